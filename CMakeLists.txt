@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(kinegen VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# The SIMD joint trigonometry and the batch path use the widest vector unit the
+# compiler is allowed to target; on by default because the generated code is
+# meant to run on the machine that builds it.
+option(KINEGEN_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
+option(KINEGEN_BUILD_TESTS "Build the test suite" ON)
+option(KINEGEN_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(KINEGEN_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+
+add_subdirectory(runtime)
+add_subdirectory(generator)
+
+# Every robots/*.yaml is compiled in; adding a robot is adding a file.
+include(cmake/KinegenRobots.cmake)
+file(GLOB KINEGEN_ROBOT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
+foreach(robot_file IN LISTS KINEGEN_ROBOT_FILES)
+  get_filename_component(robot_name ${robot_file} NAME_WE)
+  kinegen_add_robot(${robot_name} ${robot_file})
+endforeach()
+kinegen_robot_registry(kinegen_robots)
+kinegen_add_runtime_library()
+
+add_subdirectory(apps/kinegen)
+
+if(KINEGEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(KINEGEN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

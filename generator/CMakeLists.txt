@@ -1,0 +1,25 @@
+# kinegen_generator: symbolic derivation (GiNaC) and emission through templates/.
+file(GLOB KINEGEN_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.mustache)
+set(KINEGEN_TEMPLATE_ENTRIES "")
+foreach(template_file IN LISTS KINEGEN_TEMPLATES)
+  file(READ ${template_file} template_body)
+  get_filename_component(template_name ${template_file} NAME)
+  string(REGEX REPLACE "\\.mustache$" "" template_name "${template_name}")
+  string(APPEND KINEGEN_TEMPLATE_ENTRIES
+         "      {\"${template_name}\", R\"kinegen_template(${template_body})kinegen_template\"},\n")
+endforeach()
+# Editing a template re-runs this embedding, which rebuilds the generator and so regenerates every robot.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KINEGEN_TEMPLATES})
+configure_file(src/templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp @ONLY)
+
+add_library(kinegen_generator
+  src/program.cpp
+  src/cpp_printer.cpp
+  src/derive.cpp
+  src/emit.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp)
+target_include_directories(kinegen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kinegen_generator PUBLIC kinegen_model PkgConfig::GINAC PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+
+add_executable(kinegen-gen src/tool_main.cpp)
+target_link_libraries(kinegen-gen PRIVATE kinegen_generator)

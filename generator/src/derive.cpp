@@ -1,0 +1,164 @@
+#include "kinegen/generator/derive.hpp"
+
+#include <fmt/format.h>
+
+#include <optional>
+
+#include "kinegen/generator/cpp_printer.hpp"
+
+namespace kinegen::gen {
+
+using GiNaC::ex;
+
+namespace {
+
+struct JointSymbols {
+  ex s, c;  // sine and cosine of the joint angle q + offset (revolute)
+  ex q;     // the joint variable (prismatic)
+};
+
+// Symbols of every joint, and how their trigonometry is evaluated. An offset
+// that is a multiple of 90 degrees is folded into exact +-sin/+-cos of q.
+std::vector<JointSymbols> joint_symbols(const ChainModel& model, std::vector<JointTrig>& trig) {
+  std::vector<JointSymbols> result;
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[i];
+    JointSymbols js;
+    js.q = GiNaC::symbol(fmt::format("q[{}]", i));
+    if (joint.type == JointType::Revolute) {
+      const GiNaC::symbol s(fmt::format("s{}", i + 1)), c(fmt::format("c{}", i + 1));
+      const SinCos offset = exact_sincos(joint.offset);
+      std::string angle = fmt::format("q[{}]", i);
+      if (offset.quadrantal) {
+        // sin(q + k pi/2), cos(q + k pi/2) from sin q, cos q
+        static constexpr int kSinSign[4] = {1, 1, -1, -1};
+        const bool swap = offset.quadrant % 2 == 1;
+        js.s = kSinSign[offset.quadrant] * (swap ? ex(c) : ex(s));
+        js.c = (offset.quadrant == 0 || offset.quadrant == 3 ? 1 : -1) * (swap ? ex(s) : ex(c));
+      } else {
+        angle += " + " + format_double(joint.offset);
+        js.s = s;
+        js.c = c;
+      }
+      trig.push_back({i, angle});
+    }
+    result.push_back(js);
+  }
+  return result;
+}
+
+SymTransform motion(const Joint& joint, const JointSymbols& js) {
+  SymTransform m = SymTransform::identity();
+  const ex a[3] = {exact(joint.axis.x()), exact(joint.axis.y()), exact(joint.axis.z())};
+  if (joint.type == JointType::Revolute) {
+    // Rodrigues: R = c I + s [a]x + (1 - c) a a^T
+    const ex cross[3][3] = {{0, -a[2], a[1]}, {a[2], 0, -a[0]}, {-a[1], a[0], 0}};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        m.R[i][j] = (i == j ? js.c : ex(0)) + js.s * cross[i][j] + (1 - js.c) * a[i] * a[j];
+        m.R[i][j] = m.R[i][j].expand();
+      }
+    }
+  } else {
+    const ex travel = js.q + exact(joint.offset);
+    for (int i = 0; i < 3; ++i) m.p[i] = (travel * a[i]).expand();
+  }
+  return m;
+}
+
+bool is_identity(const Eigen::Isometry3d& t) { return t.matrix() == Eigen::Matrix4d::Identity(); }
+
+// Walks the chain once, recording the frames each function needs.
+struct ChainWalk {
+  std::vector<SymTransform> joint_frames;  // frame in which joint i's axis and origin are fixed
+  std::vector<SymTransform> link_frames;   // T_0 .. T_n (only when requested)
+  SymTransform tool;
+};
+
+ChainWalk walk(Program& program, const ChainModel& model, const std::vector<JointSymbols>& symbols,
+               bool link_frames) {
+  ChainWalk w;
+  // `moving` is the product up to the last joint motion; `pending` the constant
+  // transform accumulated since, multiplied in only where a frame is needed.
+  std::optional<SymTransform> moving;
+  Eigen::Isometry3d pending = model.base;
+  auto apply = [&](const Eigen::Isometry3d& constant) {
+    return moving ? compose(program, *moving, exact(constant)) : exact(constant);
+  };
+  if (link_frames) w.link_frames.push_back(exact(model.base));
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[i];
+    SymTransform joint_frame;
+    if (link_frames && i > 0) {
+      joint_frame = is_identity(joint.before) ? w.link_frames.back()
+                                              : compose(program, w.link_frames.back(), exact(joint.before));
+    } else {
+      joint_frame = apply(pending * joint.before);
+    }
+    w.joint_frames.push_back(joint_frame);
+    moving = compose(program, joint_frame, motion(joint, symbols[i]));
+    pending = joint.after;
+    if (link_frames) w.link_frames.push_back(is_identity(pending) ? *moving : apply(pending));
+  }
+  w.tool = apply(pending * model.tool);
+  return w;
+}
+
+void output_pose(Program& program, const std::string& target, const SymTransform& t) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) program.output(fmt::format("{}.rotation({}, {})", target, i, j), t.R[i][j]);
+  }
+  for (int i = 0; i < 3; ++i) program.output(fmt::format("{}.translation[{}]", target, i), t.p[i]);
+}
+
+}  // namespace
+
+DerivedKinematics derive(const ChainModel& model) {
+  DerivedKinematics result;
+  const std::vector<JointSymbols> symbols = joint_symbols(model, result.trig);
+
+  {
+    const ChainWalk w = walk(result.fk, model, symbols, false);
+    output_pose(result.fk, "pose", w.tool);
+    result.fk.finish();
+  }
+  {
+    const ChainWalk w = walk(result.frames, model, symbols, true);
+    for (std::size_t k = 0; k < w.link_frames.size(); ++k) {
+      output_pose(result.frames, fmt::format("frame[{}]", k), w.link_frames[k]);
+    }
+    result.frames.finish();
+  }
+  {
+    Program& p = result.jacobian;
+    const ChainWalk w = walk(p, model, symbols, false);
+    for (int i = 0; i < model.dof(); ++i) {
+      const Joint& joint = model.joints[i];
+      const SymTransform& f = w.joint_frames[i];
+      ex axis[3];
+      for (int r = 0; r < 3; ++r) {
+        axis[r] = p.name(f.R[r][0] * exact(joint.axis.x()) + f.R[r][1] * exact(joint.axis.y()) +
+                         f.R[r][2] * exact(joint.axis.z()));
+      }
+      ex linear[3], angular[3];
+      if (joint.type == JointType::Revolute) {
+        ex lever[3];
+        for (int r = 0; r < 3; ++r) lever[r] = p.name(w.tool.p[r] - f.p[r]);
+        linear[0] = axis[1] * lever[2] - axis[2] * lever[1];
+        linear[1] = axis[2] * lever[0] - axis[0] * lever[2];
+        linear[2] = axis[0] * lever[1] - axis[1] * lever[0];
+        for (int r = 0; r < 3; ++r) angular[r] = axis[r];
+      } else {
+        for (int r = 0; r < 3; ++r) linear[r] = axis[r], angular[r] = 0;
+      }
+      for (int r = 0; r < 3; ++r) {
+        p.output(fmt::format("J({}, {})", r, i), linear[r]);
+        p.output(fmt::format("J({}, {})", r + 3, i), angular[r]);
+      }
+    }
+    p.finish();
+  }
+  return result;
+}
+
+}  // namespace kinegen::gen

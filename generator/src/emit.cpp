@@ -1,0 +1,236 @@
+#include "kinegen/generator/emit.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <kainjow/mustache.hpp>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "kinegen/generator/cpp_printer.hpp"
+#include "kinegen/generator/derive.hpp"
+
+namespace kinegen::gen {
+
+const std::string& template_text(const std::string& name);  // templates.cpp
+
+namespace mustache = kainjow::mustache;
+
+std::string struct_name(const std::string& robot_name) {
+  std::string out;
+  bool upper = true;
+  for (char ch : robot_name) {
+    if (ch == '_') {
+      upper = true;
+      continue;
+    }
+    out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(ch))) : ch;
+    upper = false;
+  }
+  return out;
+}
+
+namespace {
+
+struct FunctionCode {
+  mustache::data data{mustache::data::type::object};
+  OpCount ops;
+  int sincos = 0;
+};
+
+std::set<std::string> used_symbols(const Program& program) {
+  std::set<std::string> names;
+  auto collect = [&](const GiNaC::ex& e, auto&& self) -> void {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      names.insert(GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+      return;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) self(e.op(i), self);
+  };
+  for (const Assignment& a : program.assignments()) collect(a.rhs, collect);
+  for (const Output& o : program.outputs()) collect(o.value, collect);
+  return names;
+}
+
+FunctionCode function_code(const Program& program, const std::vector<JointTrig>& trig) {
+  FunctionCode code;
+  const std::set<std::string> used = used_symbols(program);
+
+  // Only the joints whose sine or cosine this function reads.
+  std::vector<JointTrig> needed;
+  for (const JointTrig& t : trig) {
+    const std::string j = std::to_string(t.joint + 1);
+    if (used.count("s" + j) || used.count("c" + j)) needed.push_back(t);
+  }
+  code.sincos = static_cast<int>(needed.size());
+  code.data.set("has_trig", needed.empty() ? mustache::data::type::bool_false : mustache::data::type::bool_true);
+  code.data.set("trig_count", std::to_string(needed.size()));
+  std::string angles;
+  mustache::data aliases{mustache::data::type::list};
+  for (std::size_t k = 0; k < needed.size(); ++k) {
+    angles += (k ? ", " : "") + needed[k].angle;
+    const std::string j = std::to_string(needed[k].joint + 1);
+    std::string alias;
+    if (used.count("s" + j)) alias += fmt::format("&s{} = sn[{}]", j, k);
+    if (used.count("c" + j)) alias += fmt::format("{}&c{} = cs[{}]", alias.empty() ? "" : ", ", j, k);
+    aliases.push_back("const Scalar " + alias + ";");
+  }
+  code.data.set("trig_angles", angles);
+  code.data.set("trig_aliases", aliases);
+
+  mustache::data temporaries{mustache::data::type::list};
+  for (const Assignment& a : program.assignments()) {
+    for (const std::string& line : statement_lines("const Scalar " + a.lhs.get_name(), to_cpp(a.rhs), 4)) {
+      temporaries.push_back(line);
+    }
+  }
+  code.data.set("temporaries", temporaries);
+  mustache::data outputs{mustache::data::type::list};
+  for (const Output& o : program.outputs()) {
+    for (const std::string& line : statement_lines(o.target, to_cpp(o.value), 4)) outputs.push_back(line);
+  }
+  code.data.set("output_lines", outputs);
+  code.ops = count_ops(program);
+  return code;
+}
+
+std::string join_doubles(const std::vector<double>& values) {
+  std::string out;
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + format_double(values[i]);
+  return out;
+}
+
+std::string render(const std::string& template_name, const mustache::data& data) {
+  mustache::mustache tmpl(template_text(template_name));
+  if (!tmpl.is_valid()) {
+    throw std::logic_error("generator: template " + template_name + ": " + tmpl.error_message());
+  }
+  std::string out = tmpl.render(data);
+  if (!tmpl.is_valid()) {
+    throw std::logic_error("generator: template " + template_name + ": " + tmpl.error_message());
+  }
+  return out;
+}
+
+}  // namespace
+
+GeneratedFiles generate(const ChainModel& model, const std::string& source_file) {
+  if (model.source_text.find(")kinegen_source\"") != std::string::npos) {
+    throw std::invalid_argument(source_file + ": the file contains the text ')kinegen_source\"', which cannot be embedded");
+  }
+  const DerivedKinematics derived = derive(model);
+  const bool degrees = model.file_angle_unit == AngleUnit::Degree;
+  const double angle_scale = degrees ? 180.0 / M_PI : 1.0;
+
+  mustache::data data;
+  data.set("version", kGeneratorVersion);
+  data.set("name", model.name);
+  data.set("struct_name", struct_name(model.name));
+  data.set("description", model.description.empty() ? model.name : model.description);
+  data.set("source_file", source_file);
+  data.set("source_hash", content_hash(model.source_text));
+  data.set("source_text", model.source_text);
+  data.set("dof", std::to_string(model.dof()));
+  data.set("convention", model.convention ? to_string(*model.convention) : "general chain");
+  data.set("length_unit", to_string(model.length_unit));
+  data.set("length_unit_enum", model.length_unit == LengthUnit::Millimetre ? "Millimetre" : "Metre");
+
+  mustache::data rows{mustache::data::type::list};
+  std::string types;
+  std::vector<double> lower, upper;
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[i];
+    const DhRow row = i < static_cast<int>(model.dh.size()) ? model.dh[i] : DhRow{};
+    const double limit_scale = joint.type == JointType::Revolute ? angle_scale : 1.0;
+    const char* angle_unit = to_string(model.file_angle_unit);
+    rows.push_back(fmt::format("{:<6} {:<10} {:<12.6g} {:<12.6g} {:<12.6g} {:<12.6g} [{:.6g}, {:.6g}]", i + 1,
+                               to_string(joint.type), row.a, row.d, row.alpha * angle_scale, row.theta * angle_scale,
+                               joint.lower * limit_scale, joint.upper * limit_scale) +
+                   (i == 0 ? fmt::format("   ({}, {})", to_string(model.length_unit), angle_unit) : ""));
+    types += std::string(i ? ", " : "") + (joint.type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic");
+    lower.push_back(joint.lower);
+    upper.push_back(joint.upper);
+  }
+  data.set("joint_rows", rows);
+  data.set("joint_types", types);
+  data.set("lower_limits", join_doubles(lower));
+  data.set("upper_limits", join_doubles(upper));
+
+  nlohmann::ordered_json functions = nlohmann::ordered_json::object();
+  mustache::data function_list{mustache::data::type::list};
+  auto add_function = [&](const char* name, const Program& program) {
+    FunctionCode code = function_code(program, derived.trig);
+    data.set(name, code.data);
+    mustache::data summary;
+    summary.set("label", fmt::format("{:<9}", name));
+    summary.set("sincos", std::to_string(code.sincos));
+    summary.set("mul", std::to_string(code.ops.mul));
+    summary.set("add", std::to_string(code.ops.add));
+    function_list.push_back(summary);
+    functions[name] = {{"sincos", code.sincos}, {"mul", code.ops.mul}, {"add", code.ops.add}};
+  };
+  add_function("fk", derived.fk);
+  add_function("jacobian", derived.jacobian);
+  add_function("frames", derived.frames);
+  data.set("functions", function_list);
+  data.set("body", mustache::partial([] { return template_text("body"); }));
+  data.set("outputs", mustache::partial([] { return template_text("outputs"); }));
+
+  GeneratedFiles files;
+  files.name = model.name;
+  files.header = render("robot.hpp", data);
+
+  nlohmann::ordered_json manifest;
+  manifest["generator"] = {{"name", "kinegen"}, {"version", kGeneratorVersion}};
+  manifest["source"] = {{"file", source_file}, {"fnv1a64", content_hash(model.source_text)}};
+  manifest["robot"] = {{"name", model.name},
+                       {"description", model.description},
+                       {"struct", "kinegen::generated::" + struct_name(model.name)},
+                       {"dof", model.dof()},
+                       {"convention", model.convention ? to_string(*model.convention) : "chain"},
+                       {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}}}};
+  nlohmann::ordered_json joints = nlohmann::ordered_json::array();
+  for (const Joint& joint : model.joints) {
+    joints.push_back({{"name", joint.name}, {"type", to_string(joint.type)}, {"limits", {joint.lower, joint.upper}}});
+  }
+  manifest["robot"]["joints"] = joints;
+  manifest["header"] = model.name + ".hpp";
+  manifest["functions"] = functions;
+  files.manifest = manifest.dump(2) + "\n";
+  return files;
+}
+
+namespace {
+void write_atomically(const std::filesystem::path& path, const std::string& content) {
+  {
+    std::ifstream existing(path, std::ios::binary);
+    if (existing) {
+      std::stringstream buffer;
+      buffer << existing.rdbuf();
+      if (buffer.str() == content) return;
+    }
+  }
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+    out << content;
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+  }
+  std::filesystem::rename(temporary, path);
+}
+}  // namespace
+
+void write_generated(const GeneratedFiles& files, const std::string& out_dir) {
+  const std::filesystem::path dir = std::filesystem::path(out_dir) / files.name;
+  std::filesystem::create_directories(dir);
+  write_atomically(dir / (files.name + ".hpp"), files.header);
+  write_atomically(dir / "manifest.json", files.manifest);
+}
+
+}  // namespace kinegen::gen

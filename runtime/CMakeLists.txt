@@ -1,0 +1,22 @@
+# kinegen_model: the chain model, the robot-file parser and the numeric reference.
+add_library(kinegen_model
+  src/chain_model.cpp
+  src/robot_file.cpp
+  src/numeric_reference.cpp)
+target_include_directories(kinegen_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kinegen_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+set_target_properties(kinegen_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# kinegen_support: what generated code includes (pose, batch type, joint trigonometry).
+add_library(kinegen_support INTERFACE)
+target_include_directories(kinegen_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kinegen_support INTERFACE Eigen3::Eigen PkgConfig::SLEEF)
+
+# kinegen_runtime: robots chosen at run time (compiled-in generated code or the numeric reference).
+# Defined from the top level once the robot registry exists.
+function(kinegen_add_runtime_library)
+  add_library(kinegen_runtime
+    ${PROJECT_SOURCE_DIR}/runtime/src/robot.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/src/check.cpp)
+  target_link_libraries(kinegen_runtime PUBLIC kinegen_model PRIVATE kinegen_robots)
+endfunction()

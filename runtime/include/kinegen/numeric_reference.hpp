@@ -1,0 +1,25 @@
+// The numeric reference: kinematics evaluated at run time from a ChainModel by
+// plain matrix products. It shares nothing with the generated code except the
+// model, so agreement between the two checks the generator's derivation.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "kinegen/chain_model.hpp"
+
+namespace kinegen::numeric {
+
+// Link frames T_0 (the base frame) ... T_n in the world frame.
+std::vector<Eigen::Isometry3d> frames(const ChainModel& model, const Eigen::VectorXd& q);
+// Tool pose in the world frame: base * A_1(q_1) ... A_n(q_n) * tool.
+Eigen::Isometry3d fk(const ChainModel& model, const Eigen::VectorXd& q);
+// Geometric Jacobian (6 x n) of the tool point in the world frame: rows 0-2 the
+// linear velocity of the tool origin, rows 3-5 the angular velocity.
+Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q);
+
+// Motion of one joint (rotation about / translation along its axis by value).
+Eigen::Isometry3d joint_motion(const Joint& joint, double value);
+
+}  // namespace kinegen::numeric

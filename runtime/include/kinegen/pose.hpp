@@ -1,0 +1,23 @@
+// A rigid transform as generated code returns it: rotation and translation,
+// fixed-size, templated on the scalar (double, ceres::Jet, kinegen::Batch).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace kinegen {
+
+template <class Scalar>
+struct Pose {
+  Eigen::Matrix<Scalar, 3, 3> rotation;
+  Eigen::Matrix<Scalar, 3, 1> translation;
+
+  // Homogeneous 4x4 form (for printing and comparison).
+  Eigen::Matrix<Scalar, 4, 4> matrix() const {
+    Eigen::Matrix<Scalar, 4, 4> m = Eigen::Matrix<Scalar, 4, 4>::Identity();
+    m.template topLeftCorner<3, 3>() = rotation;
+    m.template topRightCorner<3, 1>() = translation;
+    return m;
+  }
+};
+
+}  // namespace kinegen

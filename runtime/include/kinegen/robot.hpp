@@ -1,0 +1,50 @@
+// Robot: one robot evaluable at run time, by its generated code when it is
+// compiled in, otherwise by the numeric reference. The CLI and the runtime
+// algorithms that work on a robot chosen at run time go through it.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "kinegen/chain_model.hpp"
+
+namespace kinegen {
+
+class Robot {
+ public:
+  virtual ~Robot() = default;
+  virtual const ChainModel& model() const = 0;
+  // "generated" (compiled-in code) or "numeric" (numeric reference).
+  virtual const char* backend() const = 0;
+  virtual Eigen::Isometry3d fk(const Eigen::VectorXd& q) const = 0;
+  virtual Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const = 0;
+  virtual std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const = 0;
+};
+
+// Raised for a robot name that is neither compiled in nor an existing file.
+class UnknownRobot : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Names of the robots compiled into this build.
+std::vector<std::string> compiled_robot_names();
+
+// A compiled-in name, or a robot file. A file is evaluated by generated code
+// only when it is byte-for-byte the source of a compiled-in robot (same content
+// hash); any other file by the numeric reference. Throws UnknownRobot or
+// RobotFileError.
+std::unique_ptr<Robot> load_robot(const std::string& name_or_file);
+
+// The numeric reference for a model.
+std::unique_ptr<Robot> numeric_robot(ChainModel model);
+
+// A configuration drawn uniformly inside the joint limits.
+Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng);
+
+}  // namespace kinegen

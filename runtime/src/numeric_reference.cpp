@@ -1,0 +1,58 @@
+#include "kinegen/numeric_reference.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace kinegen::numeric {
+
+namespace {
+void check_size(const ChainModel& model, const Eigen::VectorXd& q) {
+  if (q.size() != model.dof()) {
+    throw std::invalid_argument("robot '" + model.name + "' has " + std::to_string(model.dof()) +
+                                " joints, got " + std::to_string(q.size()) + " joint values");
+  }
+}
+}  // namespace
+
+Eigen::Isometry3d joint_motion(const Joint& joint, double value) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  if (joint.type == JointType::Revolute) {
+    m.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+  } else {
+    m.translation() = value * joint.axis;
+  }
+  return m;
+}
+
+std::vector<Eigen::Isometry3d> frames(const ChainModel& model, const Eigen::VectorXd& q) {
+  check_size(model, q);
+  std::vector<Eigen::Isometry3d> result;
+  result.reserve(model.joints.size() + 1);
+  result.push_back(model.base);
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[i];
+    result.push_back(result.back() * joint.before * joint_motion(joint, q[i] + joint.offset) * joint.after);
+  }
+  return result;
+}
+
+Eigen::Isometry3d fk(const ChainModel& model, const Eigen::VectorXd& q) {
+  return frames(model, q).back() * model.tool;
+}
+
+Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q) {
+  const std::vector<Eigen::Isometry3d> link = frames(model, q);
+  const Eigen::Vector3d tip = (link.back() * model.tool).translation();
+  Eigen::MatrixXd J(6, model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[i];
+    const Eigen::Isometry3d joint_frame = link[i] * joint.before;
+    const Eigen::Vector3d axis = joint_frame.linear() * joint.axis;
+    const bool revolute = joint.type == JointType::Revolute;
+    J.block<3, 1>(0, i) = revolute ? axis.cross(tip - joint_frame.translation()) : axis;
+    J.block<3, 1>(3, i) = revolute ? axis : Eigen::Vector3d::Zero();
+  }
+  return J;
+}
+
+}  // namespace kinegen::numeric

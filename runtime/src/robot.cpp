@@ -1,0 +1,121 @@
+#include "kinegen/robot.hpp"
+
+#include <filesystem>
+#include <kinegen/compiled_robots_main.hpp>
+
+#include "kinegen/numeric_reference.hpp"
+#include "kinegen/robot_file.hpp"
+
+namespace kinegen {
+
+namespace {
+
+Eigen::Isometry3d to_isometry(const Pose<double>& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = pose.rotation;
+  t.translation() = pose.translation;
+  return t;
+}
+
+class NumericRobot final : public Robot {
+ public:
+  explicit NumericRobot(ChainModel model) : model_(std::move(model)) {}
+  const ChainModel& model() const override { return model_; }
+  const char* backend() const override { return "numeric"; }
+  Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override { return numeric::fk(model_, q); }
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override { return numeric::jacobian(model_, q); }
+  std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override {
+    return numeric::frames(model_, q);
+  }
+
+ private:
+  ChainModel model_;
+};
+
+template <class Generated>
+class GeneratedRobot final : public Robot {
+ public:
+  explicit GeneratedRobot(ChainModel model) : model_(std::move(model)) {}
+  const ChainModel& model() const override { return model_; }
+  const char* backend() const override { return "generated"; }
+  Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override {
+    return to_isometry(Generated::template fk<double>(joints(q)));
+  }
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override {
+    return Generated::template jacobian<double>(joints(q));
+  }
+  std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override {
+    const auto poses = Generated::template frames<double>(joints(q));
+    std::vector<Eigen::Isometry3d> result;
+    for (const auto& pose : poses) result.push_back(to_isometry(pose));
+    return result;
+  }
+
+ private:
+  typename Generated::template JointVector<double> joints(const Eigen::VectorXd& q) const {
+    if (q.size() != Generated::kDof) {
+      throw std::invalid_argument("robot '" + model_.name + "' has " + std::to_string(Generated::kDof) +
+                                  " joints, got " + std::to_string(q.size()) + " joint values");
+    }
+    return q;
+  }
+  ChainModel model_;
+};
+
+// The compiled-in robot whose source is exactly `model`'s, if any.
+std::unique_ptr<Robot> generated_for(const ChainModel& model) {
+  std::unique_ptr<Robot> result;
+  const std::string hash = content_hash(model.source_text);
+#define KINEGEN_MATCH(G)                                            \
+  if (!result && G::kName == model.name && G::kSourceHash == hash) { \
+    result = std::make_unique<GeneratedRobot<G>>(model);             \
+  }
+  KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_MATCH)
+#undef KINEGEN_MATCH
+  return result;
+}
+
+}  // namespace
+
+std::vector<std::string> compiled_robot_names() {
+  std::vector<std::string> names;
+#define KINEGEN_NAME(G) names.emplace_back(G::kName);
+  KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_NAME)
+#undef KINEGEN_NAME
+  return names;
+}
+
+std::unique_ptr<Robot> numeric_robot(ChainModel model) { return std::make_unique<NumericRobot>(std::move(model)); }
+
+std::unique_ptr<Robot> load_robot(const std::string& name_or_file) {
+  ChainModel model;
+  bool found = false;
+#define KINEGEN_EMBEDDED(G)                                                                  \
+  if (!found && G::kName == name_or_file) {                                                  \
+    model = parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile));      \
+    found = true;                                                                            \
+  }
+  KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_EMBEDDED)
+#undef KINEGEN_EMBEDDED
+  if (!found) {
+    if (!std::filesystem::exists(name_or_file)) {
+      std::string list;
+      for (const std::string& n : compiled_robot_names()) list += (list.empty() ? "" : ", ") + n;
+      throw UnknownRobot("'" + name_or_file + "' is neither a compiled-in robot (" + list + ") nor a robot file");
+    }
+    model = load_robot_file(name_or_file);
+  }
+  if (std::unique_ptr<Robot> generated = generated_for(model)) return generated;
+  return numeric_robot(std::move(model));
+}
+
+Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng) {
+  Eigen::VectorXd q(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    std::uniform_real_distribution<double> u(model.joints[i].lower, model.joints[i].upper);
+    q[i] = u(rng);
+  }
+  return q;
+}
+
+}  // namespace kinegen
