@@ -44,6 +44,9 @@ kinegen_add_runtime_library()
 
 add_subdirectory(apps/kinegen)
 
+if(KINEGEN_BUILD_TESTS OR KINEGEN_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(KINEGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -7,7 +7,8 @@
 #   kinegen_robot_registry(TARGET [GROUP GROUP])
 #     An interface library that puts the group's generated headers on the include
 #     path and provides <kinegen/compiled_robots_GROUP.hpp> with
-#     KINEGEN_FOR_EACH_ROBOT(X), one X(kinegen::generated::Struct) per robot.
+#     KINEGEN_FOR_EACH_ROBOT_GROUP(X), one X(kinegen::generated::Struct) per robot,
+#     and KINEGEN_ROBOT_TYPES_GROUP, the same structs as a type list.
 
 set(KINEGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated)
 
@@ -57,10 +58,15 @@ function(kinegen_robot_registry TARGET)
   get_property(robot_dir GLOBAL PROPERTY KINEGEN_ROBOT_DIR_${ARG_GROUP})
   set(includes "")
   set(entries "")
+  set(types "")
   foreach(robot IN LISTS robots)
     kinegen_struct_name(${robot} struct)
     string(APPEND includes "#include \"${robot}/${robot}.hpp\"\n")
     string(APPEND entries " X(::kinegen::generated::${struct})")
+    if(types)
+      string(APPEND types ", ")
+    endif()
+    string(APPEND types "::kinegen::generated::${struct}")
   endforeach()
   set(registry_dir ${CMAKE_BINARY_DIR}/kinegen_registry/${ARG_GROUP})
   file(CONFIGURE OUTPUT ${registry_dir}/kinegen/compiled_robots_${ARG_GROUP}.hpp CONTENT
@@ -70,6 +76,8 @@ function(kinegen_robot_registry TARGET)
 ${includes}
 // Expands X(kinegen::generated::Struct) once per compiled-in robot.
 #define KINEGEN_FOR_EACH_ROBOT_${ARG_GROUP}(X)${entries}
+// The same robots as a comma-separated type list.
+#define KINEGEN_ROBOT_TYPES_${ARG_GROUP} ${types}
 ")
   add_library(${TARGET} INTERFACE)
   target_include_directories(${TARGET} INTERFACE ${robot_dir} ${registry_dir})

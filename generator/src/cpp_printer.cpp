@@ -1,5 +1,7 @@
 #include "kinegen/generator/cpp_printer.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <stdexcept>
 
@@ -20,16 +22,30 @@ namespace {
 
 double numeric_value(const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(e).to_double(); }
 
-// Splits a term into its numeric coefficient and the rest.
+std::string print(const ex& e, bool in_product);
+bool natural_less(const std::string& a, const std::string& b);
+
+// Splits a term into its numeric coefficient and the rest. A sum inside a
+// product has two equal forms, (a - b) * x and -(b - a) * x; GiNaC keeps
+// whichever it met first, so the printer picks the one whose text sorts first.
 void split_coefficient(const ex& term, double& coefficient, std::vector<ex>& factors) {
   coefficient = 1;
   factors.clear();
   if (GiNaC::is_a<GiNaC::mul>(term)) {
     for (std::size_t i = 0; i < term.nops(); ++i) {
-      if (GiNaC::is_a<GiNaC::numeric>(term.op(i))) {
-        coefficient *= numeric_value(term.op(i));
+      const ex& f = term.op(i);
+      if (GiNaC::is_a<GiNaC::numeric>(f)) {
+        coefficient *= numeric_value(f);
+      } else if (GiNaC::is_a<GiNaC::add>(f)) {
+        const ex negated = (-f).expand();
+        if (natural_less(print(negated, false), print(f, false))) {
+          factors.push_back(negated);
+          coefficient = -coefficient;
+        } else {
+          factors.push_back(f);
+        }
       } else {
-        factors.push_back(term.op(i));
+        factors.push_back(f);
       }
     }
   } else if (GiNaC::is_a<GiNaC::numeric>(term)) {
@@ -41,15 +57,50 @@ void split_coefficient(const ex& term, double& coefficient, std::vector<ex>& fac
 
 std::string print(const ex& e, bool in_product);
 
+// Natural order ("c2" < "c10"), so that printed output does not depend on
+// GiNaC's internal term order (which follows symbol creation serials).
+bool natural_less(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+      std::size_t i2 = i, j2 = j;
+      while (i2 < a.size() && std::isdigit(static_cast<unsigned char>(a[i2]))) ++i2;
+      while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
+      const std::string na = a.substr(i, i2 - i), nb = b.substr(j, j2 - j);
+      if (na.size() != nb.size()) return na.size() < nb.size();
+      if (na != nb) return na < nb;
+      i = i2;
+      j = j2;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+struct Term {
+  double coefficient;
+  std::string body;  // the product without its coefficient's sign
+};
+
+std::vector<std::string> sorted_factors(const std::vector<ex>& factors) {
+  std::vector<std::string> printed;
+  for (const ex& f : factors) printed.push_back(print(f, true));
+  std::sort(printed.begin(), printed.end(), natural_less);
+  return printed;
+}
+
 // A product without its sign: "0.15 * c1 * s2".
 std::string print_magnitude(double coefficient, const std::vector<ex>& factors) {
   std::string out;
   const double magnitude = std::abs(coefficient);
   if (factors.empty()) return format_double(magnitude);
   if (magnitude != 1) out = format_double(magnitude);
-  for (const ex& f : factors) {
+  for (const std::string& f : sorted_factors(factors)) {
     if (!out.empty()) out += " * ";
-    out += print(f, true);
+    out += f;
   }
   return out;
 }
@@ -61,17 +112,24 @@ std::string print(const ex& e, bool in_product) {
   }
   if (GiNaC::is_a<GiNaC::symbol>(e)) return GiNaC::ex_to<GiNaC::symbol>(e).get_name();
   if (GiNaC::is_a<GiNaC::add>(e)) {
-    std::string out;
+    std::vector<Term> terms;
     for (std::size_t i = 0; i < e.nops(); ++i) {
-      double coefficient;
+      Term t;
       std::vector<ex> factors;
-      split_coefficient(e.op(i), coefficient, factors);
-      const std::string body = print_magnitude(coefficient, factors);
-      if (i == 0) {
-        out = coefficient < 0 ? "-" + body : body;
-      } else {
-        out += coefficient < 0 ? " - " + body : " + " + body;
-      }
+      split_coefficient(e.op(i), t.coefficient, factors);
+      t.body = print_magnitude(t.coefficient, factors);
+      terms.push_back(t);
+    }
+    // Positive terms first, each group in natural order of its text.
+    std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
+      if ((a.coefficient < 0) != (b.coefficient < 0)) return a.coefficient > 0;
+      return natural_less(a.body, b.body);
+    });
+    std::string out;
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      const bool negative = terms[i].coefficient < 0;
+      out += i == 0 ? (negative ? "-" : "") : (negative ? " - " : " + ");
+      out += terms[i].body;
     }
     return in_product ? "(" + out + ")" : out;
   }

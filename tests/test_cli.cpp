@@ -1,0 +1,146 @@
+// The kinegen command line, run as a user runs it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr
+};
+
+Result kinegen(const std::string& args, bool merge_stderr = true) {
+  const std::string command = std::string(KINEGEN_CLI) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, ""};
+  std::array<char, 4096> buffer;
+  std::string out;
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("kinegen_cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+const char* kArm = R"(name: two_link
+units: {length: m, angle: deg}
+convention: standard_dh
+joints:
+  - {type: revolute, a: 0.7, d: 0, alpha: 0, theta: 0, limits: [-180, 180]}
+  - {type: revolute, a: 0.4, d: 0, alpha: 0, theta: 0, limits: [-180, 180]}
+)";
+
+TEST(Cli, FkJsonReportsUnitsBackendAndPose) {
+  const Result r = kinegen("fk puma560 --q 0,0,0,0,0,0 --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["backend"], "generated");
+  EXPECT_EQ(j["units"]["length"], "m");
+  EXPECT_EQ(j["units"]["angle"], "rad");
+  EXPECT_NEAR(j["translation"][0].get<double>(), 0.4521, 1e-12);
+}
+
+TEST(Cli, DegreesFlagConvertsRevoluteJoints) {
+  const auto rad = nlohmann::json::parse(kinegen("fk ta40 --q 10,20,30,40,50,60 --deg --json", false).out);
+  const auto deg = nlohmann::json::parse(
+      kinegen("fk ta40 --json --q 0.17453292519943295,0.3490658503988659,0.5235987755982988,"
+              "0.6981317007977318,0.8726646259971648,1.0471975511965976",
+              false)
+          .out);
+  EXPECT_EQ(rad["translation"], deg["translation"]);
+}
+
+TEST(Cli, FileNotCompiledInUsesNumericReference) {
+  const fs::path dir = temp_dir("numeric");
+  write(dir / "arm.yaml", kArm);
+  const Result r = kinegen("fk " + (dir / "arm.yaml").string() + " --q 0,90 --deg --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["backend"], "numeric");
+  EXPECT_NEAR(j["translation"][0].get<double>(), 0.7, 1e-12);
+  EXPECT_NEAR(j["translation"][1].get<double>(), 0.4, 1e-12);
+  // check needs generated code: a clear refusal, not a crash.
+  const Result c = kinegen("check " + (dir / "arm.yaml").string());
+  EXPECT_EQ(c.code, 2);
+  EXPECT_NE(c.out.find("not compiled in"), std::string::npos) << c.out;
+}
+
+TEST(Cli, CheckPassesForEveryCompiledRobot) {
+  const auto list = nlohmann::json::parse(kinegen("robots --json", false).out);
+  ASSERT_GE(list["robots"].size(), 5u);
+  for (const auto& robot : list["robots"]) {
+    const Result r = kinegen("check " + robot["name"].get<std::string>() + " --samples 300 --seed 7 --json", false);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["pass"].get<bool>());
+    EXPECT_LE(j["functions"]["fk"]["max_rel_length"].get<double>(), 1e-12);
+  }
+}
+
+TEST(Cli, WrongNumberOfJointValues) {
+  const Result r = kinegen("fk ta40 --q 0,0,0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("has 6 joints, got 3 values"), std::string::npos) << r.out;
+}
+
+TEST(Cli, NonNumericJointValue) {
+  const Result r = kinegen("jacobian ta40 --q 0,0,x,0,0,0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("'x' is not a number"), std::string::npos) << r.out;
+  EXPECT_EQ(kinegen("fk ta40 --q 0,0,nan,0,0,0").code, 2);
+}
+
+TEST(Cli, UnknownRobot) {
+  const Result r = kinegen("fk no_such_arm --q 0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("neither a compiled-in robot"), std::string::npos) << r.out;
+}
+
+TEST(Cli, BadRobotFileNamesLineAndKeyAndWritesNothing) {
+  const fs::path dir = temp_dir("bad");
+  std::string text = kArm;
+  text.replace(text.find("alpha: 0, theta: 0, limits: [-180, 180]}\n  - "), 5, "alfa");
+  write(dir / "bad.yaml", text);
+  const Result r = kinegen("generate " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad.yaml:5:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("joints[0].alfa: unknown key"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, GenerateWritesHeaderAndManifest) {
+  const fs::path dir = temp_dir("generate");
+  write(dir / "arm.yaml", kArm);
+  const Result r = kinegen("generate " + (dir / "arm.yaml").string() + " --out " + (dir / "out").string() + " --json",
+                           false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "out/two_link/two_link.hpp"));
+  EXPECT_TRUE(fs::exists(dir / "out/two_link/manifest.json"));
+  std::ifstream manifest(dir / "out/two_link/manifest.json");
+  const auto m = nlohmann::json::parse(manifest);
+  EXPECT_EQ(m["robot"]["dof"], 2);
+  EXPECT_EQ(m["robot"]["struct"], "kinegen::generated::TwoLink");
+  EXPECT_GT(m["functions"]["fk"]["mul"].get<int>(), 0);
+  for (const auto& entry : fs::directory_iterator(dir / "out/two_link")) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left behind";
+  }
+}
+
+}  // namespace

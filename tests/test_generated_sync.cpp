@@ -1,0 +1,76 @@
+// The committed generated/ must be exactly what the generator emits today from
+// robots/ and templates/. The build regenerates generated/ in the source tree,
+// so the comparison is against git's index (what will be committed) when the
+// source is a git checkout, and against the files on disk otherwise.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "kinegen/generator/emit.hpp"
+#include "kinegen/robot_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kSource = KINEGEN_SOURCE_DIR;
+
+bool run(const std::string& command, std::string& output) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return false;
+  std::array<char, 4096> buffer;
+  output.clear();
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe.get())) > 0) output.append(buffer.data(), n);
+  return pclose(pipe.release()) == 0;
+}
+
+std::string committed(const std::string& relative) {
+  std::string out;
+  if (fs::exists(kSource / ".git") &&
+      run("git -C '" + kSource.string() + "' show ':" + relative + "' 2>/dev/null", out)) {
+    return out;
+  }
+  std::ifstream in(kSource / relative, std::ios::binary);
+  if (!in) return "<missing " + relative + ">";
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(GeneratedSync, CommittedCodeEqualsFreshGeneration) {
+  int robots = 0;
+  for (const auto& entry : fs::directory_iterator(kSource / "robots")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++robots;
+    const std::string source_name = "robots/" + entry.path().filename().string();
+    const auto model = kinegen::load_robot_file(entry.path().string());
+    const auto files = kinegen::gen::generate(model, source_name);
+    const std::string dir = "generated/" + model.name + "/";
+    EXPECT_TRUE(committed(dir + model.name + ".hpp") == files.header)
+        << dir << model.name << ".hpp differs from what the generator emits: rebuild and commit generated/";
+    EXPECT_TRUE(committed(dir + "manifest.json") == files.manifest)
+        << dir << "manifest.json differs from what the generator emits: rebuild and commit generated/";
+  }
+  EXPECT_GE(robots, 5);
+}
+
+TEST(GeneratedSync, GenerationIsDeterministic) {
+  const auto model = kinegen::load_robot_file((kSource / "robots/ta40.yaml").string());
+  EXPECT_EQ(kinegen::gen::generate(model, "robots/ta40.yaml").header,
+            kinegen::gen::generate(model, "robots/ta40.yaml").header);
+}
+
+TEST(GeneratedSync, HeaderNamesItsSourceAndHash) {
+  const auto model = kinegen::load_robot_file((kSource / "robots/ta40.yaml").string());
+  const auto files = kinegen::gen::generate(model, "robots/ta40.yaml");
+  EXPECT_NE(files.header.find("Source: robots/ta40.yaml (fnv1a64 " + kinegen::content_hash(model.source_text)),
+            std::string::npos);
+  EXPECT_NE(files.header.find("fk        6 sincos,"), std::string::npos);
+}
+
+}  // namespace
