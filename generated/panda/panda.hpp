@@ -15,7 +15,8 @@
 //   7      revolute   0.088        0.107        90           0            [-166.003, 166.003]
 //
 // Operation counts, after folding exact constants and sharing subexpressions
-// (sincos: joint angles evaluated together by kinegen::sincos_joints):
+// (sincos: joints whose sine and cosine the function reads, all evaluated in
+// one kinegen::sincos_joints call):
 //   fk        7 sincos, 92 mul, 50 add
 //   jacobian  6 sincos, 105 mul, 67 add
 //   frames    7 sincos, 80 mul, 44 add
@@ -42,6 +43,10 @@ struct Panda {
       -2.897300663517399, -1.762799997806793, -2.897300663517399, -3.071800427461044, -2.897300663517399, -0.01750041640974714, -2.897300663517399};
   static constexpr std::array<double, kDof> kUpperLimits = {
       2.897300663517399, 1.762799997806793, 2.897300663517399, -0.06979920744575722, 2.897300663517399, 3.7524997796898565, 2.897300663517399};
+  // Angle offsets added to q before its sine and cosine are taken (offsets that
+  // are multiples of 90 degrees are folded into the expressions instead).
+  static constexpr std::array<double, kDof> kAngleOffsets = {
+      0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   static constexpr std::string_view kSourceFile = "robots/panda.yaml";
   static constexpr std::string_view kSourceHash = "1377b3494ff4566b";
 
@@ -53,9 +58,8 @@ struct Panda {
   // Tool pose in the world frame: base * A1(q1) * ... * A7(q7) * tool.
   template <class Scalar>
   static Pose<Scalar> fk(const JointVector<Scalar>& q) {
-    const Scalar angle[7] = { q[0], q[1], q[2], q[3], q[4], q[5], q[6] };
-    Scalar sn[7], cs[7];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -122,9 +126,8 @@ struct Panda {
   // velocity of the tool origin, rows 3-5 angular velocity; column i is joint i.
   template <class Scalar>
   static Jacobian<Scalar> jacobian(const JointVector<Scalar>& q) {
-    const Scalar angle[6] = { q[0], q[1], q[2], q[3], q[4], q[5] };
-    Scalar sn[6], cs[6];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -236,9 +239,8 @@ struct Panda {
   // frame after joint i's link transform (the tool frame is fk()).
   template <class Scalar>
   static std::array<Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
-    const Scalar angle[7] = { q[0], q[1], q[2], q[3], q[4], q[5], q[6] };
-    Scalar sn[7], cs[7];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];

@@ -14,7 +14,8 @@
 //   6      revolute   0            0            0            0            [-266, 266]
 //
 // Operation counts, after folding exact constants and sharing subexpressions
-// (sincos: joint angles evaluated together by kinegen::sincos_joints):
+// (sincos: joints whose sine and cosine the function reads, all evaluated in
+// one kinegen::sincos_joints call):
 //   fk        6 sincos, 61 mul, 30 add
 //   jacobian  5 sincos, 57 mul, 32 add
 //   frames    6 sincos, 61 mul, 30 add
@@ -41,6 +42,10 @@ struct Puma560 {
       -2.792526803190927, -0.7853981633974483, -3.9269908169872414, -1.9198621771937625, -1.7453292519943295, -4.642575810304916};
   static constexpr std::array<double, kDof> kUpperLimits = {
       2.792526803190927, 3.9269908169872414, 0.7853981633974483, 2.9670597283903604, 1.7453292519943295, 4.642575810304916};
+  // Angle offsets added to q before its sine and cosine are taken (offsets that
+  // are multiples of 90 degrees are folded into the expressions instead).
+  static constexpr std::array<double, kDof> kAngleOffsets = {
+      0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   static constexpr std::string_view kSourceFile = "robots/puma560.yaml";
   static constexpr std::string_view kSourceHash = "803746991d53eb22";
 
@@ -52,9 +57,8 @@ struct Puma560 {
   // Tool pose in the world frame: base * A1(q1) * ... * A6(q6) * tool.
   template <class Scalar>
   static Pose<Scalar> fk(const JointVector<Scalar>& q) {
-    const Scalar angle[6] = { q[0], q[1], q[2], q[3], q[4], q[5] };
-    Scalar sn[6], cs[6];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -102,9 +106,8 @@ struct Puma560 {
   // velocity of the tool origin, rows 3-5 angular velocity; column i is joint i.
   template <class Scalar>
   static Jacobian<Scalar> jacobian(const JointVector<Scalar>& q) {
-    const Scalar angle[5] = { q[0], q[1], q[2], q[3], q[4] };
-    Scalar sn[5], cs[5];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -179,9 +182,8 @@ struct Puma560 {
   // frame after joint i's link transform (the tool frame is fk()).
   template <class Scalar>
   static std::array<Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
-    const Scalar angle[6] = { q[0], q[1], q[2], q[3], q[4], q[5] };
-    Scalar sn[6], cs[6];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];

@@ -14,7 +14,8 @@
 //   6      revolute   0            0.263        0            0            [-170, 170]
 //
 // Operation counts, after folding exact constants and sharing subexpressions
-// (sincos: joint angles evaluated together by kinegen::sincos_joints):
+// (sincos: joints whose sine and cosine the function reads, all evaluated in
+// one kinegen::sincos_joints call):
 //   fk        5 sincos, 46 mul, 22 add
 //   jacobian  4 sincos, 50 mul, 27 add
 //   frames    5 sincos, 46 mul, 22 add
@@ -41,6 +42,10 @@ struct Stanford {
       -2.9670597283903604, -2.9670597283903604, 0.3048, -2.9670597283903604, -1.5707963267948966, -2.9670597283903604};
   static constexpr std::array<double, kDof> kUpperLimits = {
       2.9670597283903604, 2.9670597283903604, 1.27, 2.9670597283903604, 1.5707963267948966, 2.9670597283903604};
+  // Angle offsets added to q before its sine and cosine are taken (offsets that
+  // are multiples of 90 degrees are folded into the expressions instead).
+  static constexpr std::array<double, kDof> kAngleOffsets = {
+      0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   static constexpr std::string_view kSourceFile = "robots/stanford.yaml";
   static constexpr std::string_view kSourceHash = "7649bdb7199797a5";
 
@@ -52,14 +57,13 @@ struct Stanford {
   // Tool pose in the world frame: base * A1(q1) * ... * A6(q6) * tool.
   template <class Scalar>
   static Pose<Scalar> fk(const JointVector<Scalar>& q) {
-    const Scalar angle[5] = { q[0], q[1], q[3], q[4], q[5] };
-    Scalar sn[5], cs[5];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
-    const Scalar &s4 = sn[2], &c4 = cs[2];
-    const Scalar &s5 = sn[3], &c5 = cs[3];
-    const Scalar &s6 = sn[4], &c6 = cs[4];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
     const Scalar t0 = c1 * c2;
     const Scalar t1 = -c1 * s2;
     const Scalar t2 = c2 * s1;
@@ -98,13 +102,12 @@ struct Stanford {
   // velocity of the tool origin, rows 3-5 angular velocity; column i is joint i.
   template <class Scalar>
   static Jacobian<Scalar> jacobian(const JointVector<Scalar>& q) {
-    const Scalar angle[4] = { q[0], q[1], q[3], q[4] };
-    Scalar sn[4], cs[4];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
-    const Scalar &s4 = sn[2], &c4 = cs[2];
-    const Scalar &s5 = sn[3], &c5 = cs[3];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
     const Scalar t0 = c1 * c2;
     const Scalar t1 = -c1 * s2;
     const Scalar t2 = c2 * s1;
@@ -171,14 +174,13 @@ struct Stanford {
   // frame after joint i's link transform (the tool frame is fk()).
   template <class Scalar>
   static std::array<Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
-    const Scalar angle[5] = { q[0], q[1], q[3], q[4], q[5] };
-    Scalar sn[5], cs[5];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
-    const Scalar &s4 = sn[2], &c4 = cs[2];
-    const Scalar &s5 = sn[3], &c5 = cs[3];
-    const Scalar &s6 = sn[4], &c6 = cs[4];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
     const Scalar t0 = c1 * c2;
     const Scalar t1 = -c1 * s2;
     const Scalar t2 = c2 * s1;

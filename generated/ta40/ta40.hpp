@@ -14,7 +14,8 @@
 //   6      revolute   0            360          0            0            [-180, 180]
 //
 // Operation counts, after folding exact constants and sharing subexpressions
-// (sincos: joint angles evaluated together by kinegen::sincos_joints):
+// (sincos: joints whose sine and cosine the function reads, all evaluated in
+// one kinegen::sincos_joints call):
 //   fk        6 sincos, 64 mul, 33 add
 //   jacobian  5 sincos, 72 mul, 46 add
 //   frames    6 sincos, 64 mul, 33 add
@@ -41,6 +42,10 @@ struct Ta40 {
       -0.17453292519943295, -1.5707963267948966, -2.6179938779914944, -3.141592653589793, -2.0943951023931953, -3.141592653589793};
   static constexpr std::array<double, kDof> kUpperLimits = {
       1.5707963267948966, 1.5707963267948966, 2.6179938779914944, 3.141592653589793, 2.0943951023931953, 3.141592653589793};
+  // Angle offsets added to q before its sine and cosine are taken (offsets that
+  // are multiples of 90 degrees are folded into the expressions instead).
+  static constexpr std::array<double, kDof> kAngleOffsets = {
+      0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   static constexpr std::string_view kSourceFile = "robots/ta40.yaml";
   static constexpr std::string_view kSourceHash = "19838733afe27b6b";
 
@@ -52,9 +57,8 @@ struct Ta40 {
   // Tool pose in the world frame: base * A1(q1) * ... * A6(q6) * tool.
   template <class Scalar>
   static Pose<Scalar> fk(const JointVector<Scalar>& q) {
-    const Scalar angle[6] = { q[0], q[1], q[2], q[3], q[4], q[5] };
-    Scalar sn[6], cs[6];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -105,9 +109,8 @@ struct Ta40 {
   // velocity of the tool origin, rows 3-5 angular velocity; column i is joint i.
   template <class Scalar>
   static Jacobian<Scalar> jacobian(const JointVector<Scalar>& q) {
-    const Scalar angle[5] = { q[0], q[1], q[2], q[3], q[4] };
-    Scalar sn[5], cs[5];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -196,9 +199,8 @@ struct Ta40 {
   // frame after joint i's link transform (the tool frame is fk()).
   template <class Scalar>
   static std::array<Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
-    const Scalar angle[6] = { q[0], q[1], q[2], q[3], q[4], q[5] };
-    Scalar sn[6], cs[6];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];

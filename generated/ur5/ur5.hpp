@@ -14,7 +14,8 @@
 //   6      revolute   0            0.0823       0            0            [-360, 360]
 //
 // Operation counts, after folding exact constants and sharing subexpressions
-// (sincos: joint angles evaluated together by kinegen::sincos_joints):
+// (sincos: joints whose sine and cosine the function reads, all evaluated in
+// one kinegen::sincos_joints call):
 //   fk        6 sincos, 64 mul, 34 add
 //   jacobian  5 sincos, 71 mul, 47 add
 //   frames    6 sincos, 64 mul, 34 add
@@ -41,6 +42,10 @@ struct Ur5 {
       -6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586};
   static constexpr std::array<double, kDof> kUpperLimits = {
       6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586};
+  // Angle offsets added to q before its sine and cosine are taken (offsets that
+  // are multiples of 90 degrees are folded into the expressions instead).
+  static constexpr std::array<double, kDof> kAngleOffsets = {
+      0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   static constexpr std::string_view kSourceFile = "robots/ur5.yaml";
   static constexpr std::string_view kSourceHash = "f24ec9ce4a5a8580";
 
@@ -52,9 +57,8 @@ struct Ur5 {
   // Tool pose in the world frame: base * A1(q1) * ... * A6(q6) * tool.
   template <class Scalar>
   static Pose<Scalar> fk(const JointVector<Scalar>& q) {
-    const Scalar angle[6] = { q[0], q[1], q[2], q[3], q[4], q[5] };
-    Scalar sn[6], cs[6];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -105,9 +109,8 @@ struct Ur5 {
   // velocity of the tool origin, rows 3-5 angular velocity; column i is joint i.
   template <class Scalar>
   static Jacobian<Scalar> jacobian(const JointVector<Scalar>& q) {
-    const Scalar angle[5] = { q[0], q[1], q[2], q[3], q[4] };
-    Scalar sn[5], cs[5];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -197,9 +200,8 @@ struct Ur5 {
   // frame after joint i's link transform (the tool frame is fk()).
   template <class Scalar>
   static std::array<Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
-    const Scalar angle[6] = { q[0], q[1], q[2], q[3], q[4], q[5] };
-    Scalar sn[6], cs[6];
-    sincos_joints(angle, sn, cs);
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];

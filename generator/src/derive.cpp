@@ -4,7 +4,6 @@
 
 #include <optional>
 
-#include "kinegen/generator/cpp_printer.hpp"
 
 namespace kinegen::gen {
 
@@ -19,7 +18,7 @@ struct JointSymbols {
 
 // Symbols of every joint, and how their trigonometry is evaluated. An offset
 // that is a multiple of 90 degrees is folded into exact +-sin/+-cos of q.
-std::vector<JointSymbols> joint_symbols(const ChainModel& model, std::vector<JointTrig>& trig) {
+std::vector<JointSymbols> joint_symbols(const ChainModel& model, std::vector<double>& angle_offset) {
   std::vector<JointSymbols> result;
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.joints[i];
@@ -28,7 +27,7 @@ std::vector<JointSymbols> joint_symbols(const ChainModel& model, std::vector<Joi
     if (joint.type == JointType::Revolute) {
       const GiNaC::symbol s(fmt::format("s{}", i + 1)), c(fmt::format("c{}", i + 1));
       const SinCos offset = exact_sincos(joint.offset);
-      std::string angle = fmt::format("q[{}]", i);
+      angle_offset.push_back(0);
       if (offset.quadrantal) {
         // sin(q + k pi/2), cos(q + k pi/2) from sin q, cos q
         static constexpr int kSinSign[4] = {1, 1, -1, -1};
@@ -36,11 +35,12 @@ std::vector<JointSymbols> joint_symbols(const ChainModel& model, std::vector<Joi
         js.s = kSinSign[offset.quadrant] * (swap ? ex(c) : ex(s));
         js.c = (offset.quadrant == 0 || offset.quadrant == 3 ? 1 : -1) * (swap ? ex(s) : ex(c));
       } else {
-        angle += " + " + format_double(joint.offset);
+        angle_offset.back() = joint.offset;
         js.s = s;
         js.c = c;
       }
-      trig.push_back({i, angle});
+    } else {
+      angle_offset.push_back(0);
     }
     result.push_back(js);
   }
@@ -115,7 +115,7 @@ void output_pose(Program& program, const std::string& target, const SymTransform
 
 DerivedKinematics derive(const ChainModel& model) {
   DerivedKinematics result;
-  const std::vector<JointSymbols> symbols = joint_symbols(model, result.trig);
+  const std::vector<JointSymbols> symbols = joint_symbols(model, result.angle_offset);
 
   {
     const ChainWalk w = walk(result.fk, model, symbols, false);

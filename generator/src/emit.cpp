@@ -56,30 +56,20 @@ std::set<std::string> used_symbols(const Program& program) {
   return names;
 }
 
-FunctionCode function_code(const Program& program, const std::vector<JointTrig>& trig) {
+FunctionCode function_code(const Program& program, int dof) {
   FunctionCode code;
   const std::set<std::string> used = used_symbols(program);
-
-  // Only the joints whose sine or cosine this function reads.
-  std::vector<JointTrig> needed;
-  for (const JointTrig& t : trig) {
-    const std::string j = std::to_string(t.joint + 1);
-    if (used.count("s" + j) || used.count("c" + j)) needed.push_back(t);
-  }
-  code.sincos = static_cast<int>(needed.size());
-  code.data.set("has_trig", needed.empty() ? mustache::data::type::bool_false : mustache::data::type::bool_true);
-  code.data.set("trig_count", std::to_string(needed.size()));
-  std::string angles;
   mustache::data aliases{mustache::data::type::list};
-  for (std::size_t k = 0; k < needed.size(); ++k) {
-    angles += (k ? ", " : "") + needed[k].angle;
-    const std::string j = std::to_string(needed[k].joint + 1);
+  for (int i = 0; i < dof; ++i) {
+    const std::string j = std::to_string(i + 1);
     std::string alias;
-    if (used.count("s" + j)) alias += fmt::format("&s{} = sn[{}]", j, k);
-    if (used.count("c" + j)) alias += fmt::format("{}&c{} = cs[{}]", alias.empty() ? "" : ", ", j, k);
+    if (used.count("s" + j)) alias += fmt::format("&s{} = sn[{}]", j, i);
+    if (used.count("c" + j)) alias += fmt::format("{}&c{} = cs[{}]", alias.empty() ? "" : ", ", j, i);
+    if (alias.empty()) continue;
     aliases.push_back("const Scalar " + alias + ";");
+    ++code.sincos;
   }
-  code.data.set("trig_angles", angles);
+  code.data.set("has_trig", code.sincos ? mustache::data::type::bool_true : mustache::data::type::bool_false);
   code.data.set("trig_aliases", aliases);
 
   mustache::data temporaries{mustache::data::type::list};
@@ -159,11 +149,12 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   data.set("joint_types", types);
   data.set("lower_limits", join_doubles(lower));
   data.set("upper_limits", join_doubles(upper));
+  data.set("angle_offsets", join_doubles(derived.angle_offset));
 
   nlohmann::ordered_json functions = nlohmann::ordered_json::object();
   mustache::data function_list{mustache::data::type::list};
   auto add_function = [&](const char* name, const Program& program) {
-    FunctionCode code = function_code(program, derived.trig);
+    FunctionCode code = function_code(program, model.dof());
     data.set(name, code.data);
     mustache::data summary;
     summary.set("label", fmt::format("{:<9}", name));

@@ -79,6 +79,16 @@ Eigen::VectorXd ChainModel::upper_limits() const {
   return v;
 }
 
+Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng) {
+  Eigen::VectorXd q(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    std::uniform_real_distribution<double> u(model.joints[i].lower, model.joints[i].upper);
+    q[i] = u(rng);
+  }
+  return q;
+}
+
+
 std::string content_hash(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char ch : text) {

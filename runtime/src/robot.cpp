@@ -109,13 +109,4 @@ std::unique_ptr<Robot> load_robot(const std::string& name_or_file) {
   return numeric_robot(std::move(model));
 }
 
-Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng) {
-  Eigen::VectorXd q(model.dof());
-  for (int i = 0; i < model.dof(); ++i) {
-    std::uniform_real_distribution<double> u(model.joints[i].lower, model.joints[i].upper);
-    q[i] = u(rng);
-  }
-  return q;
-}
-
 }  // namespace kinegen

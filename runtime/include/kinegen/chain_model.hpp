@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,9 @@ struct ChainModel {
   Eigen::VectorXd lower_limits() const;
   Eigen::VectorXd upper_limits() const;
 };
+
+// A configuration drawn uniformly inside the joint limits.
+Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng);
 
 // 64-bit FNV-1a of a text, as 16 hex digits: identifies the exact source a
 // generated file came from (not a cryptographic hash).

@@ -6,7 +6,6 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -43,8 +42,5 @@ std::unique_ptr<Robot> load_robot(const std::string& name_or_file);
 
 // The numeric reference for a model.
 std::unique_ptr<Robot> numeric_robot(ChainModel model);
-
-// A configuration drawn uniformly inside the joint limits.
-Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng);
 
 }  // namespace kinegen

@@ -9,15 +9,11 @@
 
 namespace kinegen::gen {
 
-// How joint i's sine and cosine enter the generated code: the function
-// evaluates sin/cos of `angle` (a C++ expression) once, into s<i+1>, c<i+1>.
-struct JointTrig {
-  int joint;          // 0-based joint index
-  std::string angle;  // e.g. "q[0]" or "q[2] + 0.5"
-};
-
 struct DerivedKinematics {
-  std::vector<JointTrig> trig;  // revolute joints only
+  // Generated functions evaluate s<i+1> = sin(q[i] + angle_offset[i]) and
+  // c<i+1> likewise, for all joints at once. An offset that is a multiple of
+  // 90 degrees is folded into the expressions instead, and its entry is 0.
+  std::vector<double> angle_offset;
   Program fk;                   // outputs pose.rotation(i, j), pose.translation[i]
   Program jacobian;             // outputs J(r, c)
   Program frames;               // outputs frame[k].rotation(i, j), frame[k].translation[i]

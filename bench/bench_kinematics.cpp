@@ -1,0 +1,238 @@
+// Generated kinematics against the numeric reference and orocos-KDL, measured
+// in one run so that the ratios printed at the end compare like with like.
+//   build/bench/kinegen_bench [--benchmark_min_time=0.5]
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <map>
+#include <random>
+
+#include "kdl_chain.hpp"
+#include "kinegen/numeric_reference.hpp"
+#include "kinegen/robot.hpp"
+#include "kinegen/robot_file.hpp"
+#include "panda/panda.hpp"
+#include "puma560/puma560.hpp"
+#include "ta40/ta40.hpp"
+
+namespace {
+
+constexpr int kPool = 1024;  // configurations cycled through, so nothing is constant-folded
+
+template <class G>
+const kinegen::ChainModel& model_of() {
+  static const kinegen::ChainModel model =
+      kinegen::parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile));
+  return model;
+}
+
+template <class G>
+const std::vector<typename G::template JointVector<double>>& pool() {
+  static const auto configurations = [] {
+    std::mt19937_64 rng(42);
+    std::vector<typename G::template JointVector<double>> out;
+    for (int k = 0; k < kPool; ++k) out.push_back(kinegen::random_configuration(model_of<G>(), rng));
+    return out;
+  }();
+  return configurations;
+}
+
+template <class G>
+void generated_fk(benchmark::State& state) {
+  const auto& qs = pool<G>();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto pose = G::fk(qs[k++ & (kPool - 1)]);
+    benchmark::DoNotOptimize(pose);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <class G>
+void generated_jacobian(benchmark::State& state) {
+  const auto& qs = pool<G>();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto J = G::jacobian(qs[k++ & (kPool - 1)]);
+    benchmark::DoNotOptimize(J);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// kNativeBatchWidth configurations per call, one per SIMD lane.
+template <class G, bool kJacobian>
+void generated_batch(benchmark::State& state) {
+  constexpr int W = kinegen::kNativeBatchWidth;
+  using B = kinegen::Batch<W>;
+  const auto& qs = pool<G>();
+  std::vector<typename G::template JointVector<B>> batches(kPool / W);
+  for (int b = 0; b < kPool / W; ++b)
+    for (int i = 0; i < G::kDof; ++i)
+      for (int lane = 0; lane < W; ++lane) batches[b][i].lane(lane) = qs[b * W + lane][i];
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& q = batches[k++ % batches.size()];
+    if constexpr (kJacobian) {
+      auto J = G::jacobian(q);
+      benchmark::DoNotOptimize(J);
+    } else {
+      auto pose = G::fk(q);
+      benchmark::DoNotOptimize(pose);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * W);
+}
+
+template <class G>
+void numeric_fk(benchmark::State& state) {
+  const auto& qs = pool<G>();
+  std::vector<Eigen::VectorXd> dyn(qs.begin(), qs.end());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto pose = kinegen::numeric::fk(model_of<G>(), dyn[k++ & (kPool - 1)]);
+    benchmark::DoNotOptimize(pose);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <class G>
+void numeric_jacobian(benchmark::State& state) {
+  const auto& qs = pool<G>();
+  std::vector<Eigen::VectorXd> dyn(qs.begin(), qs.end());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto J = kinegen::numeric::jacobian(model_of<G>(), dyn[k++ & (kPool - 1)]);
+    benchmark::DoNotOptimize(J);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <class G>
+std::vector<KDL::JntArray> kdl_pool() {
+  std::vector<KDL::JntArray> out;
+  for (const auto& q : pool<G>()) {
+    KDL::JntArray j(G::kDof);
+    j.data = q;
+    out.push_back(j);
+  }
+  return out;
+}
+
+template <class G>
+void kdl_fk(benchmark::State& state) {
+  const KDL::Chain chain = kinegen::testing::kdl_chain_from_dh(model_of<G>());
+  KDL::ChainFkSolverPos_recursive solver(chain);
+  const auto qs = kdl_pool<G>();
+  KDL::Frame frame;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    solver.JntToCart(qs[k++ & (kPool - 1)], frame);
+    benchmark::DoNotOptimize(frame);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <class G>
+void kdl_jacobian(benchmark::State& state) {
+  const KDL::Chain chain = kinegen::testing::kdl_chain_from_dh(model_of<G>());
+  KDL::ChainJntToJacSolver solver(chain);
+  const auto qs = kdl_pool<G>();
+  KDL::Jacobian J(G::kDof);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    solver.JntToJac(qs[k++ & (kPool - 1)], J);
+    benchmark::DoNotOptimize(J.data.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// The joint trigonometry alone: six libm calls against one SIMD evaluation.
+void sincos_libm_x6(benchmark::State& state) {
+  const auto& qs = pool<kinegen::generated::Ta40>();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& q = qs[k++ & (kPool - 1)];
+    double s[6], c[6];
+    for (int i = 0; i < 6; ++i) ::sincos(q[i], &s[i], &c[i]);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(c);
+  }
+}
+
+void sincos_simd_x6(benchmark::State& state) {
+  const auto& qs = pool<kinegen::generated::Ta40>();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    double s[6], c[6];
+    kinegen::sincos_joints(qs[k++ & (kPool - 1)], kinegen::generated::Ta40::kAngleOffsets, s, c);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(c);
+  }
+}
+
+template <class G>
+void register_robot(const char* name) {
+  benchmark::RegisterBenchmark(fmt::format("fk/{}/generated", name).c_str(), generated_fk<G>);
+  benchmark::RegisterBenchmark(fmt::format("fk/{}/batch", name).c_str(), generated_batch<G, false>);
+  benchmark::RegisterBenchmark(fmt::format("fk/{}/numeric", name).c_str(), numeric_fk<G>);
+  benchmark::RegisterBenchmark(fmt::format("fk/{}/kdl", name).c_str(), kdl_fk<G>);
+  benchmark::RegisterBenchmark(fmt::format("jacobian/{}/generated", name).c_str(), generated_jacobian<G>);
+  benchmark::RegisterBenchmark(fmt::format("jacobian/{}/batch", name).c_str(), generated_batch<G, true>);
+  benchmark::RegisterBenchmark(fmt::format("jacobian/{}/numeric", name).c_str(), numeric_jacobian<G>);
+  benchmark::RegisterBenchmark(fmt::format("jacobian/{}/kdl", name).c_str(), kdl_jacobian<G>);
+}
+
+// Collects per-item times and prints the ratio table after the usual output.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      const auto items = run.counters.find("items_per_second");
+      const double ns = items != run.counters.end() ? 1e9 / items->second.value
+                                                    : run.GetAdjustedRealTime();  // default unit is ns
+      ns_per_item_[run.benchmark_name()] = ns;
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    auto at = [&](const std::string& key) {
+      const auto it = ns_per_item_.find(key);
+      return it == ns_per_item_.end() ? NAN : it->second;
+    };
+    std::printf("\nns per configuration, and speed-up of generated code (same run):\n");
+    std::printf("%-10s %-9s %10s %10s %10s %10s %12s %12s %12s\n", "function", "robot", "generated", "batch",
+                "numeric", "kdl", "vs numeric", "vs kdl", "batch/scalar");
+    for (const char* function : {"fk", "jacobian"}) {
+      for (const char* robot : {"ta40", "puma560", "panda"}) {
+        const std::string base = std::string(function) + "/" + robot + "/";
+        const double g = at(base + "generated"), b = at(base + "batch"), n = at(base + "numeric"),
+                     k = at(base + "kdl");
+        std::printf("%-10s %-9s %10.1f %10.1f %10.1f %10.1f %11.1fx %11.1fx %11.2fx\n", function, robot, g, b, n, k,
+                    n / g, k / g, g / b);
+      }
+    }
+    std::printf("sincos x6: libm %.1f ns, SIMD %.1f ns\n", at("sincos/libm_x6"), at("sincos/simd_x6"));
+  }
+
+ private:
+  std::map<std::string, double> ns_per_item_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_robot<kinegen::generated::Ta40>("ta40");
+  register_robot<kinegen::generated::Puma560>("puma560");
+  register_robot<kinegen::generated::Panda>("panda");
+  benchmark::RegisterBenchmark("sincos/libm_x6", sincos_libm_x6);
+  benchmark::RegisterBenchmark("sincos/simd_x6", sincos_simd_x6);
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
