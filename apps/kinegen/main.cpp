@@ -70,7 +70,10 @@ json matrix_json(const Eigen::MatrixXd& m) {
 void print_matrix(const Eigen::MatrixXd& m, const std::string& indent = "  ") {
   for (int r = 0; r < m.rows(); ++r) {
     std::string line = indent;
-    for (int c = 0; c < m.cols(); ++c) line += fmt::format("{:>14.8f}", m(r, c));
+    for (int c = 0; c < m.cols(); ++c) {
+      const double v = std::abs(m(r, c)) < 5e-9 ? 0.0 : m(r, c);  // no "-0.00000000" for rounding noise
+      line += fmt::format("{:>14.8f}", v);
+    }
     std::cout << line << "\n";
   }
 }
