@@ -37,12 +37,15 @@ struct Panda {
   static constexpr int kDof = 7;
   static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
   static constexpr std::array<JointType, kDof> kJointTypes = {
-      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute};
+      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,
+      JointType::Revolute, JointType::Revolute, JointType::Revolute};
   // Joint limits: radians for revolute joints, m for prismatic ones.
   static constexpr std::array<double, kDof> kLowerLimits = {
-      -2.897300663517399, -1.762799997806793, -2.897300663517399, -3.071800427461044, -2.897300663517399, -0.01750041640974714, -2.897300663517399};
+      -2.897300663517399, -1.762799997806793, -2.897300663517399, -3.071800427461044,
+      -2.897300663517399, -0.01750041640974714, -2.897300663517399};
   static constexpr std::array<double, kDof> kUpperLimits = {
-      2.897300663517399, 1.762799997806793, 2.897300663517399, -0.06979920744575722, 2.897300663517399, 3.7524997796898565, 2.897300663517399};
+      2.897300663517399, 1.762799997806793, 2.897300663517399, -0.06979920744575722,
+      2.897300663517399, 3.7524997796898565, 2.897300663517399};
   // Angle offsets added to q before its sine and cosine are taken (offsets that
   // are multiples of 90 degrees are folded into the expressions instead).
   static constexpr std::array<double, kDof> kAngleOffsets = {

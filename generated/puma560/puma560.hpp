@@ -36,12 +36,15 @@ struct Puma560 {
   static constexpr int kDof = 6;
   static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
   static constexpr std::array<JointType, kDof> kJointTypes = {
-      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute};
+      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,
+      JointType::Revolute, JointType::Revolute};
   // Joint limits: radians for revolute joints, m for prismatic ones.
   static constexpr std::array<double, kDof> kLowerLimits = {
-      -2.792526803190927, -0.7853981633974483, -3.9269908169872414, -1.9198621771937625, -1.7453292519943295, -4.642575810304916};
+      -2.792526803190927, -0.7853981633974483, -3.9269908169872414, -1.9198621771937625,
+      -1.7453292519943295, -4.642575810304916};
   static constexpr std::array<double, kDof> kUpperLimits = {
-      2.792526803190927, 3.9269908169872414, 0.7853981633974483, 2.9670597283903604, 1.7453292519943295, 4.642575810304916};
+      2.792526803190927, 3.9269908169872414, 0.7853981633974483, 2.9670597283903604,
+      1.7453292519943295, 4.642575810304916};
   // Angle offsets added to q before its sine and cosine are taken (offsets that
   // are multiples of 90 degrees are folded into the expressions instead).
   static constexpr std::array<double, kDof> kAngleOffsets = {

@@ -36,12 +36,15 @@ struct Stanford {
   static constexpr int kDof = 6;
   static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
   static constexpr std::array<JointType, kDof> kJointTypes = {
-      JointType::Revolute, JointType::Revolute, JointType::Prismatic, JointType::Revolute, JointType::Revolute, JointType::Revolute};
+      JointType::Revolute, JointType::Revolute, JointType::Prismatic, JointType::Revolute,
+      JointType::Revolute, JointType::Revolute};
   // Joint limits: radians for revolute joints, m for prismatic ones.
   static constexpr std::array<double, kDof> kLowerLimits = {
-      -2.9670597283903604, -2.9670597283903604, 0.3048, -2.9670597283903604, -1.5707963267948966, -2.9670597283903604};
+      -2.9670597283903604, -2.9670597283903604, 0.3048, -2.9670597283903604, -1.5707963267948966,
+      -2.9670597283903604};
   static constexpr std::array<double, kDof> kUpperLimits = {
-      2.9670597283903604, 2.9670597283903604, 1.27, 2.9670597283903604, 1.5707963267948966, 2.9670597283903604};
+      2.9670597283903604, 2.9670597283903604, 1.27, 2.9670597283903604, 1.5707963267948966,
+      2.9670597283903604};
   // Angle offsets added to q before its sine and cosine are taken (offsets that
   // are multiples of 90 degrees are folded into the expressions instead).
   static constexpr std::array<double, kDof> kAngleOffsets = {

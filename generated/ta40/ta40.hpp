@@ -36,12 +36,15 @@ struct Ta40 {
   static constexpr int kDof = 6;
   static constexpr LengthUnit kLengthUnit = LengthUnit::Millimetre;
   static constexpr std::array<JointType, kDof> kJointTypes = {
-      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute};
+      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,
+      JointType::Revolute, JointType::Revolute};
   // Joint limits: radians for revolute joints, mm for prismatic ones.
   static constexpr std::array<double, kDof> kLowerLimits = {
-      -0.17453292519943295, -1.5707963267948966, -2.6179938779914944, -3.141592653589793, -2.0943951023931953, -3.141592653589793};
+      -0.17453292519943295, -1.5707963267948966, -2.6179938779914944, -3.141592653589793,
+      -2.0943951023931953, -3.141592653589793};
   static constexpr std::array<double, kDof> kUpperLimits = {
-      1.5707963267948966, 1.5707963267948966, 2.6179938779914944, 3.141592653589793, 2.0943951023931953, 3.141592653589793};
+      1.5707963267948966, 1.5707963267948966, 2.6179938779914944, 3.141592653589793,
+      2.0943951023931953, 3.141592653589793};
   // Angle offsets added to q before its sine and cosine are taken (offsets that
   // are multiples of 90 degrees are folded into the expressions instead).
   static constexpr std::array<double, kDof> kAngleOffsets = {

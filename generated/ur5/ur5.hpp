@@ -36,12 +36,15 @@ struct Ur5 {
   static constexpr int kDof = 6;
   static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
   static constexpr std::array<JointType, kDof> kJointTypes = {
-      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute};
+      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,
+      JointType::Revolute, JointType::Revolute};
   // Joint limits: radians for revolute joints, m for prismatic ones.
   static constexpr std::array<double, kDof> kLowerLimits = {
-      -6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586};
+      -6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586,
+      -6.283185307179586, -6.283185307179586};
   static constexpr std::array<double, kDof> kUpperLimits = {
-      6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586};
+      6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586,
+      6.283185307179586};
   // Angle offsets added to q before its sine and cosine are taken (offsets that
   // are multiples of 90 degrees are folded into the expressions instead).
   static constexpr std::array<double, kDof> kAngleOffsets = {

@@ -88,10 +88,24 @@ FunctionCode function_code(const Program& program, int dof) {
   return code;
 }
 
+// "a, b, c" broken into lines of at most 100 columns (continuation lines indented 6).
+std::string wrap_list(const std::vector<std::string>& items) {
+  std::string out, line;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string piece = items[i] + (i + 1 < items.size() ? "," : "");
+    if (!line.empty() && 6 + line.size() + 1 + piece.size() > 100) {
+      out += line + "\n      ";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + piece;
+  }
+  return out + line;
+}
+
 std::string join_doubles(const std::vector<double>& values) {
-  std::string out;
-  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + format_double(values[i]);
-  return out;
+  std::vector<std::string> items;
+  for (double v : values) items.push_back(format_double(v));
+  return wrap_list(items);
 }
 
 std::string render(const std::string& template_name, const mustache::data& data) {
@@ -130,7 +144,7 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   data.set("length_unit_enum", model.length_unit == LengthUnit::Millimetre ? "Millimetre" : "Metre");
 
   mustache::data rows{mustache::data::type::list};
-  std::string types;
+  std::vector<std::string> types;
   std::vector<double> lower, upper;
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.joints[i];
@@ -141,12 +155,12 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
                                to_string(joint.type), row.a, row.d, row.alpha * angle_scale, row.theta * angle_scale,
                                joint.lower * limit_scale, joint.upper * limit_scale) +
                    (i == 0 ? fmt::format("   ({}, {})", to_string(model.length_unit), angle_unit) : ""));
-    types += std::string(i ? ", " : "") + (joint.type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic");
+    types.push_back(joint.type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic");
     lower.push_back(joint.lower);
     upper.push_back(joint.upper);
   }
   data.set("joint_rows", rows);
-  data.set("joint_types", types);
+  data.set("joint_types", wrap_list(types));
   data.set("lower_limits", join_doubles(lower));
   data.set("upper_limits", join_doubles(upper));
   data.set("angle_offsets", join_doubles(derived.angle_offset));

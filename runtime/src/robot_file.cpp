@@ -71,6 +71,19 @@ class Reader {
     return {number(node[0], key + "[0]"), number(node[1], key + "[1]"), number(node[2], key + "[2]")};
   }
 
+  // One of a fixed set of words, e.g. units.length: mm | m.
+  template <class E>
+  E choice(const YAML::Node& node, const std::string& key,
+           std::initializer_list<std::pair<const char*, E>> options) const {
+    const std::string word = text(node, key);
+    std::string list;
+    for (const auto& [name, value] : options) {
+      if (word == name) return value;
+      list += (list.empty() ? "'" : " or '") + std::string(name) + "'";
+    }
+    fail(node, key, "must be " + list + ", got '" + word + "'");
+  }
+
   static std::string join(const std::string& parent, const std::string& child) {
     return parent.empty() ? child : parent + "." + child;
   }
@@ -108,35 +121,14 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
 
   const YAML::Node units = r.required(root, "", "units");
   r.expect_map(units, "units", {"length", "angle"});
-  const YAML::Node length = r.required(units, "units", "length");
-  const std::string length_unit = r.text(length, "units.length");
-  if (length_unit == "mm") {
-    model.length_unit = LengthUnit::Millimetre;
-  } else if (length_unit == "m") {
-    model.length_unit = LengthUnit::Metre;
-  } else {
-    r.fail(length, "units.length", "must be 'mm' or 'm', got '" + length_unit + "'");
-  }
-  const YAML::Node angle = r.required(units, "units", "angle");
-  const std::string angle_unit = r.text(angle, "units.angle");
-  if (angle_unit == "deg") {
-    model.file_angle_unit = AngleUnit::Degree;
-  } else if (angle_unit == "rad") {
-    model.file_angle_unit = AngleUnit::Radian;
-  } else {
-    r.fail(angle, "units.angle", "must be 'deg' or 'rad', got '" + angle_unit + "'");
-  }
+  model.length_unit = r.choice<LengthUnit>(r.required(units, "units", "length"), "units.length",
+                                           {{"mm", LengthUnit::Millimetre}, {"m", LengthUnit::Metre}});
+  model.file_angle_unit = r.choice<AngleUnit>(r.required(units, "units", "angle"), "units.angle",
+                                              {{"deg", AngleUnit::Degree}, {"rad", AngleUnit::Radian}});
   const double to_rad = model.file_angle_unit == AngleUnit::Degree ? M_PI / 180.0 : 1.0;
-
-  const YAML::Node convention = r.required(root, "", "convention");
-  const std::string convention_name = r.text(convention, "convention");
-  if (convention_name == "standard_dh") {
-    model.convention = DhConvention::Standard;
-  } else if (convention_name == "modified_dh") {
-    model.convention = DhConvention::Modified;
-  } else {
-    r.fail(convention, "convention", "must be 'standard_dh' or 'modified_dh', got '" + convention_name + "'");
-  }
+  model.convention = r.choice<DhConvention>(
+      r.required(root, "", "convention"), "convention",
+      {{"standard_dh", DhConvention::Standard}, {"modified_dh", DhConvention::Modified}});
 
   auto read_transform = [&](const char* key) {
     const YAML::Node node = root[key];
@@ -163,15 +155,8 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
     joint.source_line = line_of(j);
     joint.name = j["name"] ? r.text(j["name"], key + ".name") : "joint" + std::to_string(i + 1);
 
-    const YAML::Node type = r.required(j, key, "type");
-    const std::string type_name = r.text(type, key + ".type");
-    if (type_name == "revolute") {
-      joint.type = JointType::Revolute;
-    } else if (type_name == "prismatic") {
-      joint.type = JointType::Prismatic;
-    } else {
-      r.fail(type, key + ".type", "must be 'revolute' or 'prismatic', got '" + type_name + "'");
-    }
+    joint.type = r.choice<JointType>(r.required(j, key, "type"), key + ".type",
+                                     {{"revolute", JointType::Revolute}, {"prismatic", JointType::Prismatic}});
     DhRow row;
     row.a = r.number(r.required(j, key, "a"), key + ".a");
     row.d = r.number(r.required(j, key, "d"), key + ".d");
