@@ -2,7 +2,8 @@
 add_library(kinegen_model
   src/chain_model.cpp
   src/robot_file.cpp
-  src/numeric_reference.cpp)
+  src/numeric_reference.cpp
+  src/identifiability.cpp)
 target_include_directories(kinegen_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kinegen_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 set_target_properties(kinegen_model PROPERTIES POSITION_INDEPENDENT_CODE ON)

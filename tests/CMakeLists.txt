@@ -17,7 +17,9 @@ add_executable(kinegen_tests
   test_numeric_reference.cpp
   test_robot_file.cpp
   test_generated_sync.cpp
-  test_cli.cpp)
+  test_cli.cpp
+  test_error_model.cpp
+  test_identifiability.cpp)
 target_link_libraries(kinegen_tests PRIVATE
   GTest::gtest_main kinegen_runtime kinegen_generator kinegen_robots kinegen_test_robots
   kinegen_kdl_reference Ceres::ceres nlohmann_json::nlohmann_json fmt::fmt)
@@ -26,3 +28,5 @@ target_compile_definitions(kinegen_tests PRIVATE
   KINEGEN_CLI="$<TARGET_FILE:kinegen>")
 add_dependencies(kinegen_tests kinegen)
 gtest_discover_tests(kinegen_tests DISCOVERY_TIMEOUT 60)
+# GCC 12 reports a false "may be used uninitialized" inside Eigen's AVX-512 GEMV kernels.
+target_compile_options(kinegen_tests PRIVATE -Wno-maybe-uninitialized)

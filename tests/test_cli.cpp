@@ -144,3 +144,34 @@ TEST(Cli, GenerateWritesHeaderAndManifest) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, ModelExplainsEveryParameter) {
+  const Result r = kinegen("model ta40 --measure position --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["identifiable"], 25);
+  EXPECT_EQ(j["parameters"].size(), 42u);
+  for (const auto& p : j["parameters"]) {
+    if (!p["kept"].get<bool>()) {
+      EXPECT_FALSE(p["explanation"].get<std::string>().empty()) << p["name"];
+    }
+  }
+  const Result text = kinegen("model ta40 --measure pose");
+  EXPECT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("30 of 42 parameters are identifiable"), std::string::npos) << text.out;
+}
+
+TEST(Cli, ModelRejectsUnknownMeasurementAndDegenerateRobot) {
+  EXPECT_EQ(kinegen("model ta40 --measure orientation").code, 2);
+  const fs::path dir = temp_dir("model");
+  std::string text = kArm;
+  text.replace(text.find("[-180, 180]"), 11, "[10, 10]");
+  write(dir / "locked.yaml", text);
+  const Result r = kinegen("model " + (dir / "locked.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("no motion"), std::string::npos) << r.out;
+}
+
+}  // namespace

@@ -70,7 +70,8 @@ TEST(GeneratedSync, HeaderNamesItsSourceAndHash) {
   const auto files = kinegen::gen::generate(model, "robots/ta40.yaml");
   EXPECT_NE(files.header.find("Source: robots/ta40.yaml (fnv1a64 " + kinegen::content_hash(model.source_text)),
             std::string::npos);
-  EXPECT_NE(files.header.find("fk        6 sincos,"), std::string::npos);
+  EXPECT_NE(files.header.find("//   fk "), std::string::npos);
+  EXPECT_NE(files.header.find("//   identification_matrix_position "), std::string::npos);
 }
 
 }  // namespace

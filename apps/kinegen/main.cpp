@@ -10,6 +10,7 @@
 
 #include "kinegen/check.hpp"
 #include "kinegen/generator/emit.hpp"
+#include "kinegen/identifiability.hpp"
 #include "kinegen/robot.hpp"
 #include "kinegen/robot_file.hpp"
 
@@ -147,13 +148,69 @@ int run_check(const std::string& robot_name, int samples, std::uint64_t seed, bo
                              report.robot, report.samples, report.seed, report.reach,
                              kinegen::to_string(robot->model().length_unit));
     for (const auto& f : report.functions) {
-      std::cout << fmt::format("  {:<9} max |d length| {:.3e} (relative {:.3e})  max |d rotation| {:.3e}  {}\n",
+      std::cout << fmt::format("  {:<17} max |d length| {:.3e} (relative {:.3e})  max |d rotation| {:.3e}  {}\n",
                                f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless,
                                f.pass ? "ok" : "FAIL");
     }
-    std::cout << (report.pass ? "pass" : "FAIL") << fmt::format(" (tolerance {:.0e})\n", report.tolerance);
+    std::cout << (report.pass ? "pass" : "FAIL") << fmt::format(" (tolerance {:.0e}; 1e-06 for central differences)\n", report.tolerance);
   }
   return report.pass ? 0 : 1;
+}
+
+json combination_json(const kinegen::IdentifiabilityReport& report, const std::vector<std::pair<int, double>>& terms) {
+  json out = json::array();
+  for (const auto& [j, c] : terms) out.push_back({{"parameter", report.parameters[j].name}, {"coefficient", c}});
+  return out;
+}
+
+int run_model(const std::string& robot_name, const std::string& measure, bool as_json) {
+  const auto robot = kinegen::load_robot(robot_name);
+  const auto& model = robot->model();
+  const kinegen::Measurement m =
+      measure == "pose" ? kinegen::Measurement::Pose : kinegen::Measurement::Position;
+  const kinegen::IdentifiabilityReport report = kinegen::analyze_identifiability(model, m);
+  const int total = static_cast<int>(report.parameters.size());
+  if (as_json) {
+    json parameters = json::array();
+    for (const auto& p : report.parameters) {
+      json entry = {{"name", p.name}, {"frame", p.frame}, {"kept", p.kept}};
+      if (!p.kept) {
+        entry["rule"] = p.rule;
+        entry["explanation"] = p.explanation;
+        entry["absorbed_by"] = combination_json(report, p.absorbed_by);
+        entry["in_kept"] = combination_json(report, p.in_kept);
+      }
+      parameters.push_back(entry);
+    }
+    json out = {{"robot", model.name},
+                {"measurement", kinegen::to_string(m)},
+                {"units", {{"length", kinegen::to_string(model.length_unit)}, {"angle", "rad"}}},
+                {"parameters_total", total},
+                {"identifiable", report.kept.size()},
+                {"full_rank", report.full_rank},
+                {"configurations", report.configurations},
+                {"singular_values", std::vector<double>(report.singular_values.data(),
+                                                        report.singular_values.data() + report.singular_values.size())},
+                {"condition_number", report.condition_number},
+                {"parameters", parameters}};
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << fmt::format("{}: error model with {} parameters (E0 after the base, E1..E{} after each link), {} "
+                           "measurements\n",
+                           model.name, total, model.dof(), kinegen::to_string(m));
+  for (const auto& p : report.parameters) {
+    if (p.kept) {
+      std::cout << fmt::format("  {:<8} kept\n", p.name);
+    } else {
+      std::cout << fmt::format("  {:<8} eliminated ({}): {}\n", p.name, p.rule, p.explanation);
+    }
+  }
+  std::cout << fmt::format("{} of {} parameters are identifiable (numeric rank of the full error Jacobian over {} "
+                           "random configurations: {}); condition number of the scaled kept columns {:.4g}\n",
+                           report.kept.size(), total, report.configurations, report.full_rank,
+                           report.condition_number);
+  return 0;
 }
 
 int run_generate(const std::string& file, const std::string& out_dir, bool as_json) {
@@ -218,7 +275,13 @@ int main(int argc, char** argv) {
   check->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
   check->add_option("--samples", samples, "Random configurations inside the limits");
   check->add_option("--seed", seed, "Random seed");
-  for (auto* cmd : {generate, robots, fk, jacobian, check}) cmd->add_flag("--json", as_json, "Print one JSON object");
+  auto* model_cmd = app.add_subcommand("model", "Error model: which parameters a measurement can identify, and why");
+  std::string measure = "position";
+  model_cmd->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  model_cmd->add_option("--measure", measure, "position or pose")->check(CLI::IsMember({"position", "pose"}));
+  for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd}) {
+    cmd->add_flag("--json", as_json, "Print one JSON object");
+  }
 
   try {
     app.parse(argc, argv);
@@ -232,10 +295,14 @@ int main(int argc, char** argv) {
     if (*fk) return run_fk(robot, q_text, degrees, as_json);
     if (*jacobian) return run_jacobian(robot, q_text, degrees, as_json);
     if (*check) return run_check(robot, samples, seed, as_json);
+    if (*model_cmd) return run_model(robot, measure, as_json);
   } catch (const kinegen::RobotFileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const kinegen::UnknownRobot& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const UsageError& e) {

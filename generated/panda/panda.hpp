@@ -17,15 +17,23 @@
 // Operation counts, after folding exact constants and sharing subexpressions
 // (sincos: joints whose sine and cosine the function reads, all evaluated in
 // one kinegen::sincos_joints call):
-//   fk        7 sincos, 92 mul, 50 add
-//   jacobian  6 sincos, 105 mul, 67 add
-//   frames    7 sincos, 80 mul, 44 add
+//   fk                              7 sincos, 92 mul, 50 add
+//   jacobian                        6 sincos, 105 mul, 67 add
+//   frames                          7 sincos, 80 mul, 44 add
+//   link_transforms                 7 sincos, 0 mul, 0 add
+//   base_transform                  0 sincos, 0 mul, 0 add
+//   tool_transform                  0 sincos, 0 mul, 0 add
+//   error_jacobian_pose             7 sincos, 197 mul, 114 add
+//   error_jacobian_position         7 sincos, 197 mul, 114 add
+//   identification_matrix_position  7 sincos, 130 mul, 77 add
+//   identification_matrix_pose      7 sincos, 163 mul, 98 add
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <string_view>
 
+#include "kinegen/error_model.hpp"
 #include "kinegen/pose.hpp"
 #include "kinegen/trig.hpp"
 #include "kinegen/types.hpp"
@@ -388,6 +396,1070 @@ struct Panda {
     frame[7].translation[2] = 0.088 * t35 + t30 - 0.107 * t36;
 
     return frame;
+  }
+
+  // Local link transforms A_1(q_1) ... A_n(q_n): frame[i + 1] = frame[i] * link[i].
+  template <class Scalar>
+  static std::array<Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar &s7 = sn[6], &c7 = cs[6];
+
+
+    std::array<Pose<Scalar>, kDof> link;
+    link[0].rotation(0, 0) = c1;
+    link[0].rotation(0, 1) = -s1;
+    link[0].rotation(0, 2) = Scalar(0.0);
+    link[0].rotation(1, 0) = s1;
+    link[0].rotation(1, 1) = c1;
+    link[0].rotation(1, 2) = Scalar(0.0);
+    link[0].rotation(2, 0) = Scalar(0.0);
+    link[0].rotation(2, 1) = Scalar(0.0);
+    link[0].rotation(2, 2) = Scalar(1.0);
+    link[0].translation[0] = Scalar(0.0);
+    link[0].translation[1] = Scalar(0.0);
+    link[0].translation[2] = Scalar(0.333);
+    link[1].rotation(0, 0) = c2;
+    link[1].rotation(0, 1) = -s2;
+    link[1].rotation(0, 2) = Scalar(0.0);
+    link[1].rotation(1, 0) = Scalar(0.0);
+    link[1].rotation(1, 1) = Scalar(0.0);
+    link[1].rotation(1, 2) = Scalar(1.0);
+    link[1].rotation(2, 0) = -s2;
+    link[1].rotation(2, 1) = -c2;
+    link[1].rotation(2, 2) = Scalar(0.0);
+    link[1].translation[0] = Scalar(0.0);
+    link[1].translation[1] = Scalar(0.0);
+    link[1].translation[2] = Scalar(0.0);
+    link[2].rotation(0, 0) = c3;
+    link[2].rotation(0, 1) = -s3;
+    link[2].rotation(0, 2) = Scalar(0.0);
+    link[2].rotation(1, 0) = Scalar(0.0);
+    link[2].rotation(1, 1) = Scalar(0.0);
+    link[2].rotation(1, 2) = Scalar(-1.0);
+    link[2].rotation(2, 0) = s3;
+    link[2].rotation(2, 1) = c3;
+    link[2].rotation(2, 2) = Scalar(0.0);
+    link[2].translation[0] = Scalar(0.0);
+    link[2].translation[1] = Scalar(-0.316);
+    link[2].translation[2] = Scalar(0.0);
+    link[3].rotation(0, 0) = c4;
+    link[3].rotation(0, 1) = -s4;
+    link[3].rotation(0, 2) = Scalar(0.0);
+    link[3].rotation(1, 0) = Scalar(0.0);
+    link[3].rotation(1, 1) = Scalar(0.0);
+    link[3].rotation(1, 2) = Scalar(-1.0);
+    link[3].rotation(2, 0) = s4;
+    link[3].rotation(2, 1) = c4;
+    link[3].rotation(2, 2) = Scalar(0.0);
+    link[3].translation[0] = Scalar(0.0825);
+    link[3].translation[1] = Scalar(0.0);
+    link[3].translation[2] = Scalar(0.0);
+    link[4].rotation(0, 0) = c5;
+    link[4].rotation(0, 1) = -s5;
+    link[4].rotation(0, 2) = Scalar(0.0);
+    link[4].rotation(1, 0) = Scalar(0.0);
+    link[4].rotation(1, 1) = Scalar(0.0);
+    link[4].rotation(1, 2) = Scalar(1.0);
+    link[4].rotation(2, 0) = -s5;
+    link[4].rotation(2, 1) = -c5;
+    link[4].rotation(2, 2) = Scalar(0.0);
+    link[4].translation[0] = Scalar(-0.0825);
+    link[4].translation[1] = Scalar(0.384);
+    link[4].translation[2] = Scalar(0.0);
+    link[5].rotation(0, 0) = c6;
+    link[5].rotation(0, 1) = -s6;
+    link[5].rotation(0, 2) = Scalar(0.0);
+    link[5].rotation(1, 0) = Scalar(0.0);
+    link[5].rotation(1, 1) = Scalar(0.0);
+    link[5].rotation(1, 2) = Scalar(-1.0);
+    link[5].rotation(2, 0) = s6;
+    link[5].rotation(2, 1) = c6;
+    link[5].rotation(2, 2) = Scalar(0.0);
+    link[5].translation[0] = Scalar(0.0);
+    link[5].translation[1] = Scalar(0.0);
+    link[5].translation[2] = Scalar(0.0);
+    link[6].rotation(0, 0) = c7;
+    link[6].rotation(0, 1) = -s7;
+    link[6].rotation(0, 2) = Scalar(0.0);
+    link[6].rotation(1, 0) = Scalar(0.0);
+    link[6].rotation(1, 1) = Scalar(0.0);
+    link[6].rotation(1, 2) = Scalar(-1.0);
+    link[6].rotation(2, 0) = s7;
+    link[6].rotation(2, 1) = c7;
+    link[6].rotation(2, 2) = Scalar(0.0);
+    link[6].translation[0] = Scalar(0.088);
+    link[6].translation[1] = Scalar(-0.107);
+    link[6].translation[2] = Scalar(0.0);
+
+    return link;
+  }
+
+  // World (mounting) frame -> frame 0.
+  template <class Scalar>
+  static Pose<Scalar> base_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(1.0);
+    pose.rotation(0, 1) = Scalar(0.0);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(0.0);
+    pose.rotation(1, 1) = Scalar(1.0);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.0);
+
+    return pose;
+  }
+
+  // Frame 7 -> tool frame.
+  template <class Scalar>
+  static Pose<Scalar> tool_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(0.7071067811865476);
+    pose.rotation(0, 1) = Scalar(0.7071067811865475);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(-0.7071067811865475);
+    pose.rotation(1, 1) = Scalar(0.7071067811865476);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.103);
+
+    return pose;
+  }
+
+  // ---------------------------------------------------------------------------
+  // Error model (kinegen/error_model.hpp): E_0 after the base and E_k after link
+  // frame k, six parameters each in the order x, y, z, p (about x), r (about z),
+  // s (about y); eps[6 k + j] is component j of E_k.
+  static constexpr int kErrorParameters = 48;
+  template <class Scalar>
+  using ErrorVector = Eigen::Matrix<Scalar, kErrorParameters, 1>;
+
+  // Tool pose with exact rigid error transforms: base E_0 A_1 E_1 ... A_7 E_7 tool.
+  template <class Scalar>
+  static Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
+    const std::array<Pose<Scalar>, kDof> link = link_transforms(q);
+    Pose<Scalar> pose = compose(base_transform<Scalar>(), error_transform(eps.data()));
+    for (int i = 0; i < kDof; ++i) {
+      pose = compose(compose(pose, link[i]), error_transform(eps.data() + kErrorsPerFrame * (i + 1)));
+    }
+    return compose(pose, tool_transform<Scalar>());
+  }
+
+  // d fk_errors / d eps at eps = 0: rows 0-2 the tool position, rows 3-5 the
+  // small rotation vector, in the world frame.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar &s7 = sn[6], &c7 = cs[6];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = c3 * t0 - s1 * s3;
+    const Scalar t5 = -c3 * s1 - s3 * t0;
+    const Scalar t6 = c1 * s3 + c3 * t2;
+    const Scalar t7 = c1 * c3 - s3 * t2;
+    const Scalar t8 = -c3 * s2;
+    const Scalar t9 = s2 * s3;
+    const Scalar t10 = -0.316 * t1;
+    const Scalar t11 = -0.316 * t3;
+    const Scalar t12 = 0.316 * c2 + 0.333;
+    const Scalar t13 = 0.0825 * t4 + t10;
+    const Scalar t14 = 0.0825 * t6 + t11;
+    const Scalar t15 = 0.0825 * t8 + t12;
+    const Scalar t16 = c4 * t4 - s4 * t1;
+    const Scalar t17 = -c4 * t1 - s4 * t4;
+    const Scalar t18 = c4 * t6 - s4 * t3;
+    const Scalar t19 = -c4 * t3 - s4 * t6;
+    const Scalar t20 = c2 * s4 + c4 * t8;
+    const Scalar t21 = c2 * c4 - s4 * t8;
+    const Scalar t22 = c5 * t16 + s5 * t5;
+    const Scalar t23 = c5 * t5 - s5 * t16;
+    const Scalar t24 = c5 * t18 + s5 * t7;
+    const Scalar t25 = c5 * t7 - s5 * t18;
+    const Scalar t26 = c5 * t20 + s5 * t9;
+    const Scalar t27 = c5 * t9 - s5 * t20;
+    const Scalar t28 = 0.384 * t17 + t13 - 0.0825 * t16;
+    const Scalar t29 = 0.384 * t19 + t14 - 0.0825 * t18;
+    const Scalar t30 = 0.384 * t21 + t15 - 0.0825 * t20;
+    const Scalar t31 = c6 * t22 + s6 * t17;
+    const Scalar t32 = c6 * t17 - s6 * t22;
+    const Scalar t33 = c6 * t24 + s6 * t19;
+    const Scalar t34 = c6 * t19 - s6 * t24;
+    const Scalar t35 = c6 * t26 + s6 * t21;
+    const Scalar t36 = c6 * t21 - s6 * t26;
+    const Scalar t37 = 0.088 * t31 + t28;
+    const Scalar t38 = 0.088 * t33 + t29;
+    const Scalar t39 = 0.088 * t35 + t30;
+    const Scalar t40 = c7 * t31 - s7 * t23;
+    const Scalar t41 = -c7 * t23 - s7 * t31;
+    const Scalar t42 = c7 * t33 - s7 * t25;
+    const Scalar t43 = -c7 * t25 - s7 * t33;
+    const Scalar t44 = c7 * t35 - s7 * t27;
+    const Scalar t45 = -c7 * t27 - s7 * t35;
+    const Scalar t46 = t37 - 0.21 * t32;
+    const Scalar t47 = t38 - 0.21 * t34;
+    const Scalar t48 = t39 - 0.21 * t36;
+    const Scalar t49 = t48 - 0.333;
+    const Scalar t50 = t46 - t10;
+    const Scalar t51 = t47 - t11;
+    const Scalar t52 = t48 - t12;
+    const Scalar t53 = t46 - t13;
+    const Scalar t54 = t47 - t14;
+    const Scalar t55 = t48 - t15;
+    const Scalar t56 = t46 - t28;
+    const Scalar t57 = t47 - t29;
+    const Scalar t58 = t48 - t30;
+    const Scalar t59 = 0.107 * t32 + t46 - t37;
+    const Scalar t60 = 0.107 * t34 + t47 - t38;
+    const Scalar t61 = 0.107 * t36 + t48 - t39;
+
+    Eigen::Matrix<Scalar, 6, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t48;
+    J(2, 3) = t47;
+    J(3, 3) = Scalar(1.0);
+    J(0, 4) = -t47;
+    J(1, 4) = t46;
+    J(5, 4) = Scalar(1.0);
+    J(0, 5) = t48;
+    J(2, 5) = -t46;
+    J(4, 5) = Scalar(1.0);
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(0, 7) = -s1;
+    J(1, 7) = c1;
+    J(2, 8) = Scalar(1.0);
+    J(0, 9) = s1 * t49;
+    J(1, 9) = -c1 * t49;
+    J(2, 9) = c1 * t47 - s1 * t46;
+    J(3, 9) = c1;
+    J(4, 9) = s1;
+    J(0, 10) = -t47;
+    J(1, 10) = t46;
+    J(5, 10) = Scalar(1.0);
+    J(0, 11) = c1 * t49;
+    J(1, 11) = s1 * t49;
+    J(2, 11) = -c1 * t46 - s1 * t47;
+    J(3, 11) = -s1;
+    J(4, 11) = c1;
+    J(0, 12) = t0;
+    J(1, 12) = t2;
+    J(2, 12) = -s2;
+    J(0, 13) = t1;
+    J(1, 13) = t3;
+    J(2, 13) = -c2;
+    J(0, 14) = -s1;
+    J(1, 14) = c1;
+    J(0, 15) = s2 * t47 + t2 * t49;
+    J(1, 15) = -s2 * t46 - t0 * t49;
+    J(2, 15) = t0 * t47 - t2 * t46;
+    J(3, 15) = t0;
+    J(4, 15) = t2;
+    J(5, 15) = -s2;
+    J(0, 16) = c1 * t49;
+    J(1, 16) = s1 * t49;
+    J(2, 16) = -c1 * t46 - s1 * t47;
+    J(3, 16) = -s1;
+    J(4, 16) = c1;
+    J(0, 17) = c2 * t47 + t3 * t49;
+    J(1, 17) = -c2 * t46 - t1 * t49;
+    J(2, 17) = t1 * t47 - t3 * t46;
+    J(3, 17) = t1;
+    J(4, 17) = t3;
+    J(5, 17) = -c2;
+    J(0, 18) = t4;
+    J(1, 18) = t6;
+    J(2, 18) = t8;
+    J(0, 19) = t5;
+    J(1, 19) = t7;
+    J(2, 19) = t9;
+    J(0, 20) = -t1;
+    J(1, 20) = -t3;
+    J(2, 20) = c2;
+    J(0, 21) = t6 * t52 - t8 * t51;
+    J(1, 21) = t8 * t50 - t4 * t52;
+    J(2, 21) = t4 * t51 - t6 * t50;
+    J(3, 21) = t4;
+    J(4, 21) = t6;
+    J(5, 21) = t8;
+    J(0, 22) = -c2 * t51 - t3 * t52;
+    J(1, 22) = c2 * t50 + t1 * t52;
+    J(2, 22) = t3 * t50 - t1 * t51;
+    J(3, 22) = -t1;
+    J(4, 22) = -t3;
+    J(5, 22) = c2;
+    J(0, 23) = t7 * t52 - t9 * t51;
+    J(1, 23) = t9 * t50 - t5 * t52;
+    J(2, 23) = t5 * t51 - t7 * t50;
+    J(3, 23) = t5;
+    J(4, 23) = t7;
+    J(5, 23) = t9;
+    J(0, 24) = t16;
+    J(1, 24) = t18;
+    J(2, 24) = t20;
+    J(0, 25) = t17;
+    J(1, 25) = t19;
+    J(2, 25) = t21;
+    J(0, 26) = -t5;
+    J(1, 26) = -t7;
+    J(2, 26) = -t9;
+    J(0, 27) = t18 * t55 - t20 * t54;
+    J(1, 27) = t20 * t53 - t16 * t55;
+    J(2, 27) = t16 * t54 - t18 * t53;
+    J(3, 27) = t16;
+    J(4, 27) = t18;
+    J(5, 27) = t20;
+    J(0, 28) = t9 * t54 - t7 * t55;
+    J(1, 28) = t5 * t55 - t9 * t53;
+    J(2, 28) = t7 * t53 - t5 * t54;
+    J(3, 28) = -t5;
+    J(4, 28) = -t7;
+    J(5, 28) = -t9;
+    J(0, 29) = t19 * t55 - t21 * t54;
+    J(1, 29) = t21 * t53 - t17 * t55;
+    J(2, 29) = t17 * t54 - t19 * t53;
+    J(3, 29) = t17;
+    J(4, 29) = t19;
+    J(5, 29) = t21;
+    J(0, 30) = t22;
+    J(1, 30) = t24;
+    J(2, 30) = t26;
+    J(0, 31) = t23;
+    J(1, 31) = t25;
+    J(2, 31) = t27;
+    J(0, 32) = t17;
+    J(1, 32) = t19;
+    J(2, 32) = t21;
+    J(0, 33) = t24 * t58 - t26 * t57;
+    J(1, 33) = t26 * t56 - t22 * t58;
+    J(2, 33) = t22 * t57 - t24 * t56;
+    J(3, 33) = t22;
+    J(4, 33) = t24;
+    J(5, 33) = t26;
+    J(0, 34) = t19 * t58 - t21 * t57;
+    J(1, 34) = t21 * t56 - t17 * t58;
+    J(2, 34) = t17 * t57 - t19 * t56;
+    J(3, 34) = t17;
+    J(4, 34) = t19;
+    J(5, 34) = t21;
+    J(0, 35) = t25 * t58 - t27 * t57;
+    J(1, 35) = t27 * t56 - t23 * t58;
+    J(2, 35) = t23 * t57 - t25 * t56;
+    J(3, 35) = t23;
+    J(4, 35) = t25;
+    J(5, 35) = t27;
+    J(0, 36) = t31;
+    J(1, 36) = t33;
+    J(2, 36) = t35;
+    J(0, 37) = t32;
+    J(1, 37) = t34;
+    J(2, 37) = t36;
+    J(0, 38) = -t23;
+    J(1, 38) = -t25;
+    J(2, 38) = -t27;
+    J(0, 39) = t33 * t58 - t35 * t57;
+    J(1, 39) = t35 * t56 - t31 * t58;
+    J(2, 39) = t31 * t57 - t33 * t56;
+    J(3, 39) = t31;
+    J(4, 39) = t33;
+    J(5, 39) = t35;
+    J(0, 40) = t27 * t57 - t25 * t58;
+    J(1, 40) = t23 * t58 - t27 * t56;
+    J(2, 40) = t25 * t56 - t23 * t57;
+    J(3, 40) = -t23;
+    J(4, 40) = -t25;
+    J(5, 40) = -t27;
+    J(0, 41) = t34 * t58 - t36 * t57;
+    J(1, 41) = t36 * t56 - t32 * t58;
+    J(2, 41) = t32 * t57 - t34 * t56;
+    J(3, 41) = t32;
+    J(4, 41) = t34;
+    J(5, 41) = t36;
+    J(0, 42) = t40;
+    J(1, 42) = t42;
+    J(2, 42) = t44;
+    J(0, 43) = t41;
+    J(1, 43) = t43;
+    J(2, 43) = t45;
+    J(0, 44) = -t32;
+    J(1, 44) = -t34;
+    J(2, 44) = -t36;
+    J(0, 45) = t42 * t61 - t44 * t60;
+    J(1, 45) = t44 * t59 - t40 * t61;
+    J(2, 45) = t40 * t60 - t42 * t59;
+    J(3, 45) = t40;
+    J(4, 45) = t42;
+    J(5, 45) = t44;
+    J(0, 46) = t36 * t60 - t34 * t61;
+    J(1, 46) = t32 * t61 - t36 * t59;
+    J(2, 46) = t34 * t59 - t32 * t60;
+    J(3, 46) = -t32;
+    J(4, 46) = -t34;
+    J(5, 46) = -t36;
+    J(0, 47) = t43 * t61 - t45 * t60;
+    J(1, 47) = t45 * t59 - t41 * t61;
+    J(2, 47) = t41 * t60 - t43 * t59;
+    J(3, 47) = t41;
+    J(4, 47) = t43;
+    J(5, 47) = t45;
+
+    return J;
+  }
+
+  // The position rows of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar &s7 = sn[6], &c7 = cs[6];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = c3 * t0 - s1 * s3;
+    const Scalar t5 = -c3 * s1 - s3 * t0;
+    const Scalar t6 = c1 * s3 + c3 * t2;
+    const Scalar t7 = c1 * c3 - s3 * t2;
+    const Scalar t8 = -c3 * s2;
+    const Scalar t9 = s2 * s3;
+    const Scalar t10 = -0.316 * t1;
+    const Scalar t11 = -0.316 * t3;
+    const Scalar t12 = 0.316 * c2 + 0.333;
+    const Scalar t13 = 0.0825 * t4 + t10;
+    const Scalar t14 = 0.0825 * t6 + t11;
+    const Scalar t15 = 0.0825 * t8 + t12;
+    const Scalar t16 = c4 * t4 - s4 * t1;
+    const Scalar t17 = -c4 * t1 - s4 * t4;
+    const Scalar t18 = c4 * t6 - s4 * t3;
+    const Scalar t19 = -c4 * t3 - s4 * t6;
+    const Scalar t20 = c2 * s4 + c4 * t8;
+    const Scalar t21 = c2 * c4 - s4 * t8;
+    const Scalar t22 = c5 * t16 + s5 * t5;
+    const Scalar t23 = c5 * t5 - s5 * t16;
+    const Scalar t24 = c5 * t18 + s5 * t7;
+    const Scalar t25 = c5 * t7 - s5 * t18;
+    const Scalar t26 = c5 * t20 + s5 * t9;
+    const Scalar t27 = c5 * t9 - s5 * t20;
+    const Scalar t28 = 0.384 * t17 + t13 - 0.0825 * t16;
+    const Scalar t29 = 0.384 * t19 + t14 - 0.0825 * t18;
+    const Scalar t30 = 0.384 * t21 + t15 - 0.0825 * t20;
+    const Scalar t31 = c6 * t22 + s6 * t17;
+    const Scalar t32 = c6 * t17 - s6 * t22;
+    const Scalar t33 = c6 * t24 + s6 * t19;
+    const Scalar t34 = c6 * t19 - s6 * t24;
+    const Scalar t35 = c6 * t26 + s6 * t21;
+    const Scalar t36 = c6 * t21 - s6 * t26;
+    const Scalar t37 = 0.088 * t31 + t28;
+    const Scalar t38 = 0.088 * t33 + t29;
+    const Scalar t39 = 0.088 * t35 + t30;
+    const Scalar t40 = c7 * t31 - s7 * t23;
+    const Scalar t41 = -c7 * t23 - s7 * t31;
+    const Scalar t42 = c7 * t33 - s7 * t25;
+    const Scalar t43 = -c7 * t25 - s7 * t33;
+    const Scalar t44 = c7 * t35 - s7 * t27;
+    const Scalar t45 = -c7 * t27 - s7 * t35;
+    const Scalar t46 = t37 - 0.21 * t32;
+    const Scalar t47 = t38 - 0.21 * t34;
+    const Scalar t48 = t39 - 0.21 * t36;
+    const Scalar t49 = t48 - 0.333;
+    const Scalar t50 = t46 - t10;
+    const Scalar t51 = t47 - t11;
+    const Scalar t52 = t48 - t12;
+    const Scalar t53 = t46 - t13;
+    const Scalar t54 = t47 - t14;
+    const Scalar t55 = t48 - t15;
+    const Scalar t56 = t46 - t28;
+    const Scalar t57 = t47 - t29;
+    const Scalar t58 = t48 - t30;
+    const Scalar t59 = 0.107 * t32 + t46 - t37;
+    const Scalar t60 = 0.107 * t34 + t47 - t38;
+    const Scalar t61 = 0.107 * t36 + t48 - t39;
+
+    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t48;
+    J(2, 3) = t47;
+    J(0, 4) = -t47;
+    J(1, 4) = t46;
+    J(0, 5) = t48;
+    J(2, 5) = -t46;
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(0, 7) = -s1;
+    J(1, 7) = c1;
+    J(2, 8) = Scalar(1.0);
+    J(0, 9) = s1 * t49;
+    J(1, 9) = -c1 * t49;
+    J(2, 9) = c1 * t47 - s1 * t46;
+    J(0, 10) = -t47;
+    J(1, 10) = t46;
+    J(0, 11) = c1 * t49;
+    J(1, 11) = s1 * t49;
+    J(2, 11) = -c1 * t46 - s1 * t47;
+    J(0, 12) = t0;
+    J(1, 12) = t2;
+    J(2, 12) = -s2;
+    J(0, 13) = t1;
+    J(1, 13) = t3;
+    J(2, 13) = -c2;
+    J(0, 14) = -s1;
+    J(1, 14) = c1;
+    J(0, 15) = s2 * t47 + t2 * t49;
+    J(1, 15) = -s2 * t46 - t0 * t49;
+    J(2, 15) = t0 * t47 - t2 * t46;
+    J(0, 16) = c1 * t49;
+    J(1, 16) = s1 * t49;
+    J(2, 16) = -c1 * t46 - s1 * t47;
+    J(0, 17) = c2 * t47 + t3 * t49;
+    J(1, 17) = -c2 * t46 - t1 * t49;
+    J(2, 17) = t1 * t47 - t3 * t46;
+    J(0, 18) = t4;
+    J(1, 18) = t6;
+    J(2, 18) = t8;
+    J(0, 19) = t5;
+    J(1, 19) = t7;
+    J(2, 19) = t9;
+    J(0, 20) = -t1;
+    J(1, 20) = -t3;
+    J(2, 20) = c2;
+    J(0, 21) = t6 * t52 - t8 * t51;
+    J(1, 21) = t8 * t50 - t4 * t52;
+    J(2, 21) = t4 * t51 - t6 * t50;
+    J(0, 22) = -c2 * t51 - t3 * t52;
+    J(1, 22) = c2 * t50 + t1 * t52;
+    J(2, 22) = t3 * t50 - t1 * t51;
+    J(0, 23) = t7 * t52 - t9 * t51;
+    J(1, 23) = t9 * t50 - t5 * t52;
+    J(2, 23) = t5 * t51 - t7 * t50;
+    J(0, 24) = t16;
+    J(1, 24) = t18;
+    J(2, 24) = t20;
+    J(0, 25) = t17;
+    J(1, 25) = t19;
+    J(2, 25) = t21;
+    J(0, 26) = -t5;
+    J(1, 26) = -t7;
+    J(2, 26) = -t9;
+    J(0, 27) = t18 * t55 - t20 * t54;
+    J(1, 27) = t20 * t53 - t16 * t55;
+    J(2, 27) = t16 * t54 - t18 * t53;
+    J(0, 28) = t9 * t54 - t7 * t55;
+    J(1, 28) = t5 * t55 - t9 * t53;
+    J(2, 28) = t7 * t53 - t5 * t54;
+    J(0, 29) = t19 * t55 - t21 * t54;
+    J(1, 29) = t21 * t53 - t17 * t55;
+    J(2, 29) = t17 * t54 - t19 * t53;
+    J(0, 30) = t22;
+    J(1, 30) = t24;
+    J(2, 30) = t26;
+    J(0, 31) = t23;
+    J(1, 31) = t25;
+    J(2, 31) = t27;
+    J(0, 32) = t17;
+    J(1, 32) = t19;
+    J(2, 32) = t21;
+    J(0, 33) = t24 * t58 - t26 * t57;
+    J(1, 33) = t26 * t56 - t22 * t58;
+    J(2, 33) = t22 * t57 - t24 * t56;
+    J(0, 34) = t19 * t58 - t21 * t57;
+    J(1, 34) = t21 * t56 - t17 * t58;
+    J(2, 34) = t17 * t57 - t19 * t56;
+    J(0, 35) = t25 * t58 - t27 * t57;
+    J(1, 35) = t27 * t56 - t23 * t58;
+    J(2, 35) = t23 * t57 - t25 * t56;
+    J(0, 36) = t31;
+    J(1, 36) = t33;
+    J(2, 36) = t35;
+    J(0, 37) = t32;
+    J(1, 37) = t34;
+    J(2, 37) = t36;
+    J(0, 38) = -t23;
+    J(1, 38) = -t25;
+    J(2, 38) = -t27;
+    J(0, 39) = t33 * t58 - t35 * t57;
+    J(1, 39) = t35 * t56 - t31 * t58;
+    J(2, 39) = t31 * t57 - t33 * t56;
+    J(0, 40) = t27 * t57 - t25 * t58;
+    J(1, 40) = t23 * t58 - t27 * t56;
+    J(2, 40) = t25 * t56 - t23 * t57;
+    J(0, 41) = t34 * t58 - t36 * t57;
+    J(1, 41) = t36 * t56 - t32 * t58;
+    J(2, 41) = t32 * t57 - t34 * t56;
+    J(0, 42) = t40;
+    J(1, 42) = t42;
+    J(2, 42) = t44;
+    J(0, 43) = t41;
+    J(1, 43) = t43;
+    J(2, 43) = t45;
+    J(0, 44) = -t32;
+    J(1, 44) = -t34;
+    J(2, 44) = -t36;
+    J(0, 45) = t42 * t61 - t44 * t60;
+    J(1, 45) = t44 * t59 - t40 * t61;
+    J(2, 45) = t40 * t60 - t42 * t59;
+    J(0, 46) = t36 * t60 - t34 * t61;
+    J(1, 46) = t32 * t61 - t36 * t59;
+    J(2, 46) = t34 * t59 - t32 * t60;
+    J(0, 47) = t43 * t61 - t45 * t60;
+    J(1, 47) = t45 * t59 - t41 * t61;
+    J(2, 47) = t41 * t60 - t43 * t59;
+
+    return J;
+  }
+
+  // Identifiable parameters for each kind of measurement (`kinegen model`
+  // explains every elimination; the manifest carries the same tables).
+  static constexpr int kIdentifiablePosition = 29;
+  static constexpr std::array<int, kIdentifiablePosition> kIdentifiablePositionIndices = {
+      0, 1, 3, 5, 6, 8, 9, 10, 12, 14, 15, 16, 18, 20, 21, 22, 24, 26, 27, 28, 30, 32, 33, 34, 36,
+      38, 42, 43, 44};
+  static constexpr std::array<std::string_view, kIdentifiablePosition> kIdentifiablePositionNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_z1", "eps_p1", "eps_r1", "eps_x2",
+      "eps_z2", "eps_p2", "eps_r2", "eps_x3", "eps_z3", "eps_p3", "eps_r3", "eps_x4", "eps_z4",
+      "eps_p4", "eps_r4", "eps_x5", "eps_z5", "eps_p5", "eps_r5", "eps_x6", "eps_z6", "eps_x7",
+      "eps_y7", "eps_z7"};
+  static constexpr std::array<EliminatedParameter, 19> kEliminatedPosition = { {
+      {"eps_z0", "revolute-axis", "eps_z1* = eps_z1 + eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_r1* = eps_r1 + eps_r0"},
+      {"eps_y1", "revolute-axis", "eps_z2* = eps_z2 + eps_y1"},
+      {"eps_s1", "revolute-axis", "eps_r2* = eps_r2 + eps_s1"},
+      {"eps_y2", "revolute-axis", "eps_z3* = eps_z3 - eps_y2"},
+      {"eps_s2", "revolute-axis", "eps_r3* = eps_r3 - eps_s2"},
+      {"eps_y3", "revolute-axis", "eps_z4* = eps_z4 - eps_y3"},
+      {"eps_s3", "revolute-axis", "eps_z3* = eps_z3 - 0.0825 eps_s3, eps_r4* = eps_r4 - eps_s3"},
+      {"eps_y4", "revolute-axis", "eps_z5* = eps_z5 + eps_y4"},
+      {"eps_s4", "revolute-axis", "eps_z4* = eps_z4 + 0.0825 eps_s4, eps_r5* = eps_r5 + eps_s4"},
+      {"eps_y5", "revolute-axis", "eps_z6* = eps_z6 - eps_y5"},
+      {"eps_s5", "revolute-axis", "eps_r6* = eps_r6 - eps_s5"},
+      {"eps_y6", "revolute-axis", "eps_z7* = eps_z7 - eps_y6"},
+      {"eps_p6", "tool-on-last-axes", "eps_z6* = eps_z6 - 0.21 eps_p6"},
+      {"eps_r6", "tool-on-last-axes", "eps_x6* = eps_x6 + 0.21 eps_r6, eps_y6* = eps_y6 + 0.088 eps_r6"},
+      {"eps_s6", "revolute-axis", "eps_z6* = eps_z6 - 0.088 eps_s6, eps_r7* = eps_r7 - eps_s6"},
+      {"eps_p7", "last-frame-rotation", "eps_y7* = eps_y7 - 0.103 eps_p7"},
+      {"eps_r7", "last-frame-rotation", "no effect"},
+      {"eps_s7", "last-frame-rotation", "eps_x7* = eps_x7 + 0.103 eps_s7"},
+  } };
+  static constexpr int kIdentifiablePose = 34;
+  static constexpr std::array<int, kIdentifiablePose> kIdentifiablePoseIndices = {
+      0, 1, 3, 5, 6, 8, 9, 10, 12, 14, 15, 16, 18, 20, 21, 22, 24, 26, 27, 28, 30, 32, 33, 34, 36,
+      38, 39, 40, 42, 43, 44, 45, 46, 47};
+  static constexpr std::array<std::string_view, kIdentifiablePose> kIdentifiablePoseNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_z1", "eps_p1", "eps_r1", "eps_x2",
+      "eps_z2", "eps_p2", "eps_r2", "eps_x3", "eps_z3", "eps_p3", "eps_r3", "eps_x4", "eps_z4",
+      "eps_p4", "eps_r4", "eps_x5", "eps_z5", "eps_p5", "eps_r5", "eps_x6", "eps_z6", "eps_p6",
+      "eps_r6", "eps_x7", "eps_y7", "eps_z7", "eps_p7", "eps_r7", "eps_s7"};
+  static constexpr std::array<EliminatedParameter, 14> kEliminatedPose = { {
+      {"eps_z0", "revolute-axis", "eps_z1* = eps_z1 + eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_r1* = eps_r1 + eps_r0"},
+      {"eps_y1", "revolute-axis", "eps_z2* = eps_z2 + eps_y1"},
+      {"eps_s1", "revolute-axis", "eps_r2* = eps_r2 + eps_s1"},
+      {"eps_y2", "revolute-axis", "eps_z3* = eps_z3 - eps_y2"},
+      {"eps_s2", "revolute-axis", "eps_r3* = eps_r3 - eps_s2"},
+      {"eps_y3", "revolute-axis", "eps_z4* = eps_z4 - eps_y3"},
+      {"eps_s3", "revolute-axis", "eps_z3* = eps_z3 - 0.0825 eps_s3, eps_r4* = eps_r4 - eps_s3"},
+      {"eps_y4", "revolute-axis", "eps_z5* = eps_z5 + eps_y4"},
+      {"eps_s4", "revolute-axis", "eps_z4* = eps_z4 + 0.0825 eps_s4, eps_r5* = eps_r5 + eps_s4"},
+      {"eps_y5", "revolute-axis", "eps_z6* = eps_z6 - eps_y5"},
+      {"eps_s5", "revolute-axis", "eps_r6* = eps_r6 - eps_s5"},
+      {"eps_y6", "revolute-axis", "eps_z7* = eps_z7 - eps_y6"},
+      {"eps_s6", "revolute-axis", "eps_z6* = eps_z6 - 0.088 eps_s6, eps_r7* = eps_r7 - eps_s6"},
+  } };
+
+  // Full-rank identification matrix for position measurements: the columns
+  // kIdentifiablePositionIndices of error_jacobian_position.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar &s7 = sn[6], &c7 = cs[6];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = c3 * t0 - s1 * s3;
+    const Scalar t5 = -c3 * s1 - s3 * t0;
+    const Scalar t6 = c1 * s3 + c3 * t2;
+    const Scalar t7 = c1 * c3 - s3 * t2;
+    const Scalar t8 = -c3 * s2;
+    const Scalar t9 = s2 * s3;
+    const Scalar t10 = -0.316 * t1;
+    const Scalar t11 = -0.316 * t3;
+    const Scalar t12 = 0.316 * c2 + 0.333;
+    const Scalar t13 = 0.0825 * t4 + t10;
+    const Scalar t14 = 0.0825 * t6 + t11;
+    const Scalar t15 = 0.0825 * t8 + t12;
+    const Scalar t16 = c4 * t4 - s4 * t1;
+    const Scalar t17 = -c4 * t1 - s4 * t4;
+    const Scalar t18 = c4 * t6 - s4 * t3;
+    const Scalar t19 = -c4 * t3 - s4 * t6;
+    const Scalar t20 = c2 * s4 + c4 * t8;
+    const Scalar t21 = c2 * c4 - s4 * t8;
+    const Scalar t22 = c5 * t16 + s5 * t5;
+    const Scalar t23 = c5 * t5 - s5 * t16;
+    const Scalar t24 = c5 * t18 + s5 * t7;
+    const Scalar t25 = c5 * t7 - s5 * t18;
+    const Scalar t26 = c5 * t20 + s5 * t9;
+    const Scalar t27 = c5 * t9 - s5 * t20;
+    const Scalar t28 = 0.384 * t17 + t13 - 0.0825 * t16;
+    const Scalar t29 = 0.384 * t19 + t14 - 0.0825 * t18;
+    const Scalar t30 = 0.384 * t21 + t15 - 0.0825 * t20;
+    const Scalar t31 = c6 * t22 + s6 * t17;
+    const Scalar t32 = c6 * t17 - s6 * t22;
+    const Scalar t33 = c6 * t24 + s6 * t19;
+    const Scalar t34 = c6 * t19 - s6 * t24;
+    const Scalar t35 = c6 * t26 + s6 * t21;
+    const Scalar t36 = c6 * t21 - s6 * t26;
+    const Scalar t37 = 0.088 * t31 + t28 - 0.21 * t32;
+    const Scalar t38 = 0.088 * t33 + t29 - 0.21 * t34;
+    const Scalar t39 = 0.088 * t35 + t30 - 0.21 * t36;
+    const Scalar t40 = t39 - 0.333;
+    const Scalar t41 = t37 - t10;
+    const Scalar t42 = t38 - t11;
+    const Scalar t43 = t39 - t12;
+    const Scalar t44 = t37 - t13;
+    const Scalar t45 = t38 - t14;
+    const Scalar t46 = t39 - t15;
+    const Scalar t47 = t37 - t28;
+    const Scalar t48 = t38 - t29;
+    const Scalar t49 = t39 - t30;
+
+    Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t39;
+    G(2, 2) = t38;
+    G(0, 3) = t39;
+    G(2, 3) = -t37;
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(1.0);
+    G(0, 6) = s1 * t40;
+    G(1, 6) = -c1 * t40;
+    G(2, 6) = c1 * t38 - s1 * t37;
+    G(0, 7) = -t38;
+    G(1, 7) = t37;
+    G(0, 8) = t0;
+    G(1, 8) = t2;
+    G(2, 8) = -s2;
+    G(0, 9) = -s1;
+    G(1, 9) = c1;
+    G(0, 10) = s2 * t38 + t2 * t40;
+    G(1, 10) = -s2 * t37 - t0 * t40;
+    G(2, 10) = t0 * t38 - t2 * t37;
+    G(0, 11) = c1 * t40;
+    G(1, 11) = s1 * t40;
+    G(2, 11) = -c1 * t37 - s1 * t38;
+    G(0, 12) = t4;
+    G(1, 12) = t6;
+    G(2, 12) = t8;
+    G(0, 13) = -t1;
+    G(1, 13) = -t3;
+    G(2, 13) = c2;
+    G(0, 14) = t6 * t43 - t8 * t42;
+    G(1, 14) = t8 * t41 - t4 * t43;
+    G(2, 14) = t4 * t42 - t6 * t41;
+    G(0, 15) = -c2 * t42 - t3 * t43;
+    G(1, 15) = c2 * t41 + t1 * t43;
+    G(2, 15) = t3 * t41 - t1 * t42;
+    G(0, 16) = t16;
+    G(1, 16) = t18;
+    G(2, 16) = t20;
+    G(0, 17) = -t5;
+    G(1, 17) = -t7;
+    G(2, 17) = -t9;
+    G(0, 18) = t18 * t46 - t20 * t45;
+    G(1, 18) = t20 * t44 - t16 * t46;
+    G(2, 18) = t16 * t45 - t18 * t44;
+    G(0, 19) = t9 * t45 - t7 * t46;
+    G(1, 19) = t5 * t46 - t9 * t44;
+    G(2, 19) = t7 * t44 - t5 * t45;
+    G(0, 20) = t22;
+    G(1, 20) = t24;
+    G(2, 20) = t26;
+    G(0, 21) = t17;
+    G(1, 21) = t19;
+    G(2, 21) = t21;
+    G(0, 22) = t24 * t49 - t26 * t48;
+    G(1, 22) = t26 * t47 - t22 * t49;
+    G(2, 22) = t22 * t48 - t24 * t47;
+    G(0, 23) = t19 * t49 - t21 * t48;
+    G(1, 23) = t21 * t47 - t17 * t49;
+    G(2, 23) = t17 * t48 - t19 * t47;
+    G(0, 24) = t31;
+    G(1, 24) = t33;
+    G(2, 24) = t35;
+    G(0, 25) = -t23;
+    G(1, 25) = -t25;
+    G(2, 25) = -t27;
+    G(0, 26) = c7 * t31 - s7 * t23;
+    G(1, 26) = c7 * t33 - s7 * t25;
+    G(2, 26) = c7 * t35 - s7 * t27;
+    G(0, 27) = -c7 * t23 - s7 * t31;
+    G(1, 27) = -c7 * t25 - s7 * t33;
+    G(2, 27) = -c7 * t27 - s7 * t35;
+    G(0, 28) = -t32;
+    G(1, 28) = -t34;
+    G(2, 28) = -t36;
+
+    return G;
+  }
+
+  // Full-rank identification matrix for pose measurements: the columns
+  // kIdentifiablePoseIndices of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar &s7 = sn[6], &c7 = cs[6];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = c3 * t0 - s1 * s3;
+    const Scalar t5 = -c3 * s1 - s3 * t0;
+    const Scalar t6 = c1 * s3 + c3 * t2;
+    const Scalar t7 = c1 * c3 - s3 * t2;
+    const Scalar t8 = -c3 * s2;
+    const Scalar t9 = s2 * s3;
+    const Scalar t10 = -0.316 * t1;
+    const Scalar t11 = -0.316 * t3;
+    const Scalar t12 = 0.316 * c2 + 0.333;
+    const Scalar t13 = 0.0825 * t4 + t10;
+    const Scalar t14 = 0.0825 * t6 + t11;
+    const Scalar t15 = 0.0825 * t8 + t12;
+    const Scalar t16 = c4 * t4 - s4 * t1;
+    const Scalar t17 = -c4 * t1 - s4 * t4;
+    const Scalar t18 = c4 * t6 - s4 * t3;
+    const Scalar t19 = -c4 * t3 - s4 * t6;
+    const Scalar t20 = c2 * s4 + c4 * t8;
+    const Scalar t21 = c2 * c4 - s4 * t8;
+    const Scalar t22 = c5 * t16 + s5 * t5;
+    const Scalar t23 = c5 * t5 - s5 * t16;
+    const Scalar t24 = c5 * t18 + s5 * t7;
+    const Scalar t25 = c5 * t7 - s5 * t18;
+    const Scalar t26 = c5 * t20 + s5 * t9;
+    const Scalar t27 = c5 * t9 - s5 * t20;
+    const Scalar t28 = 0.384 * t17 + t13 - 0.0825 * t16;
+    const Scalar t29 = 0.384 * t19 + t14 - 0.0825 * t18;
+    const Scalar t30 = 0.384 * t21 + t15 - 0.0825 * t20;
+    const Scalar t31 = c6 * t22 + s6 * t17;
+    const Scalar t32 = c6 * t17 - s6 * t22;
+    const Scalar t33 = c6 * t24 + s6 * t19;
+    const Scalar t34 = c6 * t19 - s6 * t24;
+    const Scalar t35 = c6 * t26 + s6 * t21;
+    const Scalar t36 = c6 * t21 - s6 * t26;
+    const Scalar t37 = 0.088 * t31 + t28;
+    const Scalar t38 = 0.088 * t33 + t29;
+    const Scalar t39 = 0.088 * t35 + t30;
+    const Scalar t40 = c7 * t31 - s7 * t23;
+    const Scalar t41 = -c7 * t23 - s7 * t31;
+    const Scalar t42 = c7 * t33 - s7 * t25;
+    const Scalar t43 = -c7 * t25 - s7 * t33;
+    const Scalar t44 = c7 * t35 - s7 * t27;
+    const Scalar t45 = -c7 * t27 - s7 * t35;
+    const Scalar t46 = t37 - 0.21 * t32;
+    const Scalar t47 = t38 - 0.21 * t34;
+    const Scalar t48 = t39 - 0.21 * t36;
+    const Scalar t49 = t48 - 0.333;
+    const Scalar t50 = t46 - t10;
+    const Scalar t51 = t47 - t11;
+    const Scalar t52 = t48 - t12;
+    const Scalar t53 = t46 - t13;
+    const Scalar t54 = t47 - t14;
+    const Scalar t55 = t48 - t15;
+    const Scalar t56 = t46 - t28;
+    const Scalar t57 = t47 - t29;
+    const Scalar t58 = t48 - t30;
+    const Scalar t59 = 0.107 * t32 + t46 - t37;
+    const Scalar t60 = 0.107 * t34 + t47 - t38;
+    const Scalar t61 = 0.107 * t36 + t48 - t39;
+
+    Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t48;
+    G(2, 2) = t47;
+    G(3, 2) = Scalar(1.0);
+    G(0, 3) = t48;
+    G(2, 3) = -t46;
+    G(4, 3) = Scalar(1.0);
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(1.0);
+    G(0, 6) = s1 * t49;
+    G(1, 6) = -c1 * t49;
+    G(2, 6) = c1 * t47 - s1 * t46;
+    G(3, 6) = c1;
+    G(4, 6) = s1;
+    G(0, 7) = -t47;
+    G(1, 7) = t46;
+    G(5, 7) = Scalar(1.0);
+    G(0, 8) = t0;
+    G(1, 8) = t2;
+    G(2, 8) = -s2;
+    G(0, 9) = -s1;
+    G(1, 9) = c1;
+    G(0, 10) = s2 * t47 + t2 * t49;
+    G(1, 10) = -s2 * t46 - t0 * t49;
+    G(2, 10) = t0 * t47 - t2 * t46;
+    G(3, 10) = t0;
+    G(4, 10) = t2;
+    G(5, 10) = -s2;
+    G(0, 11) = c1 * t49;
+    G(1, 11) = s1 * t49;
+    G(2, 11) = -c1 * t46 - s1 * t47;
+    G(3, 11) = -s1;
+    G(4, 11) = c1;
+    G(0, 12) = t4;
+    G(1, 12) = t6;
+    G(2, 12) = t8;
+    G(0, 13) = -t1;
+    G(1, 13) = -t3;
+    G(2, 13) = c2;
+    G(0, 14) = t6 * t52 - t8 * t51;
+    G(1, 14) = t8 * t50 - t4 * t52;
+    G(2, 14) = t4 * t51 - t6 * t50;
+    G(3, 14) = t4;
+    G(4, 14) = t6;
+    G(5, 14) = t8;
+    G(0, 15) = -c2 * t51 - t3 * t52;
+    G(1, 15) = c2 * t50 + t1 * t52;
+    G(2, 15) = t3 * t50 - t1 * t51;
+    G(3, 15) = -t1;
+    G(4, 15) = -t3;
+    G(5, 15) = c2;
+    G(0, 16) = t16;
+    G(1, 16) = t18;
+    G(2, 16) = t20;
+    G(0, 17) = -t5;
+    G(1, 17) = -t7;
+    G(2, 17) = -t9;
+    G(0, 18) = t18 * t55 - t20 * t54;
+    G(1, 18) = t20 * t53 - t16 * t55;
+    G(2, 18) = t16 * t54 - t18 * t53;
+    G(3, 18) = t16;
+    G(4, 18) = t18;
+    G(5, 18) = t20;
+    G(0, 19) = t9 * t54 - t7 * t55;
+    G(1, 19) = t5 * t55 - t9 * t53;
+    G(2, 19) = t7 * t53 - t5 * t54;
+    G(3, 19) = -t5;
+    G(4, 19) = -t7;
+    G(5, 19) = -t9;
+    G(0, 20) = t22;
+    G(1, 20) = t24;
+    G(2, 20) = t26;
+    G(0, 21) = t17;
+    G(1, 21) = t19;
+    G(2, 21) = t21;
+    G(0, 22) = t24 * t58 - t26 * t57;
+    G(1, 22) = t26 * t56 - t22 * t58;
+    G(2, 22) = t22 * t57 - t24 * t56;
+    G(3, 22) = t22;
+    G(4, 22) = t24;
+    G(5, 22) = t26;
+    G(0, 23) = t19 * t58 - t21 * t57;
+    G(1, 23) = t21 * t56 - t17 * t58;
+    G(2, 23) = t17 * t57 - t19 * t56;
+    G(3, 23) = t17;
+    G(4, 23) = t19;
+    G(5, 23) = t21;
+    G(0, 24) = t31;
+    G(1, 24) = t33;
+    G(2, 24) = t35;
+    G(0, 25) = -t23;
+    G(1, 25) = -t25;
+    G(2, 25) = -t27;
+    G(0, 26) = t33 * t58 - t35 * t57;
+    G(1, 26) = t35 * t56 - t31 * t58;
+    G(2, 26) = t31 * t57 - t33 * t56;
+    G(3, 26) = t31;
+    G(4, 26) = t33;
+    G(5, 26) = t35;
+    G(0, 27) = t27 * t57 - t25 * t58;
+    G(1, 27) = t23 * t58 - t27 * t56;
+    G(2, 27) = t25 * t56 - t23 * t57;
+    G(3, 27) = -t23;
+    G(4, 27) = -t25;
+    G(5, 27) = -t27;
+    G(0, 28) = t40;
+    G(1, 28) = t42;
+    G(2, 28) = t44;
+    G(0, 29) = t41;
+    G(1, 29) = t43;
+    G(2, 29) = t45;
+    G(0, 30) = -t32;
+    G(1, 30) = -t34;
+    G(2, 30) = -t36;
+    G(0, 31) = t42 * t61 - t44 * t60;
+    G(1, 31) = t44 * t59 - t40 * t61;
+    G(2, 31) = t40 * t60 - t42 * t59;
+    G(3, 31) = t40;
+    G(4, 31) = t42;
+    G(5, 31) = t44;
+    G(0, 32) = t36 * t60 - t34 * t61;
+    G(1, 32) = t32 * t61 - t36 * t59;
+    G(2, 32) = t34 * t59 - t32 * t60;
+    G(3, 32) = -t32;
+    G(4, 32) = -t34;
+    G(5, 32) = -t36;
+    G(0, 33) = t43 * t61 - t45 * t60;
+    G(1, 33) = t45 * t59 - t41 * t61;
+    G(2, 33) = t41 * t60 - t43 * t59;
+    G(3, 33) = t41;
+    G(4, 33) = t43;
+    G(5, 33) = t45;
+
+    return G;
   }
 
   // The robot file this code was generated from, verbatim.

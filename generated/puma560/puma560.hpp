@@ -16,15 +16,23 @@
 // Operation counts, after folding exact constants and sharing subexpressions
 // (sincos: joints whose sine and cosine the function reads, all evaluated in
 // one kinegen::sincos_joints call):
-//   fk        6 sincos, 61 mul, 30 add
-//   jacobian  5 sincos, 57 mul, 32 add
-//   frames    6 sincos, 61 mul, 30 add
+//   fk                              6 sincos, 61 mul, 30 add
+//   jacobian                        5 sincos, 57 mul, 32 add
+//   frames                          6 sincos, 61 mul, 30 add
+//   link_transforms                 6 sincos, 4 mul, 0 add
+//   base_transform                  0 sincos, 0 mul, 0 add
+//   tool_transform                  0 sincos, 0 mul, 0 add
+//   error_jacobian_pose             6 sincos, 101 mul, 52 add
+//   error_jacobian_position         6 sincos, 101 mul, 52 add
+//   identification_matrix_position  6 sincos, 77 mul, 40 add
+//   identification_matrix_pose      6 sincos, 87 mul, 47 add
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <string_view>
 
+#include "kinegen/error_model.hpp"
 #include "kinegen/pose.hpp"
 #include "kinegen/trig.hpp"
 #include "kinegen/types.hpp"
@@ -312,6 +320,801 @@ struct Puma560 {
     frame[6].translation[2] = t24;
 
     return frame;
+  }
+
+  // Local link transforms A_1(q_1) ... A_n(q_n): frame[i + 1] = frame[i] * link[i].
+  template <class Scalar>
+  static std::array<Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+
+
+    std::array<Pose<Scalar>, kDof> link;
+    link[0].rotation(0, 0) = c1;
+    link[0].rotation(0, 1) = Scalar(0.0);
+    link[0].rotation(0, 2) = s1;
+    link[0].rotation(1, 0) = s1;
+    link[0].rotation(1, 1) = Scalar(0.0);
+    link[0].rotation(1, 2) = -c1;
+    link[0].rotation(2, 0) = Scalar(0.0);
+    link[0].rotation(2, 1) = Scalar(1.0);
+    link[0].rotation(2, 2) = Scalar(0.0);
+    link[0].translation[0] = Scalar(0.0);
+    link[0].translation[1] = Scalar(0.0);
+    link[0].translation[2] = Scalar(0.0);
+    link[1].rotation(0, 0) = c2;
+    link[1].rotation(0, 1) = -s2;
+    link[1].rotation(0, 2) = Scalar(0.0);
+    link[1].rotation(1, 0) = s2;
+    link[1].rotation(1, 1) = c2;
+    link[1].rotation(1, 2) = Scalar(0.0);
+    link[1].rotation(2, 0) = Scalar(0.0);
+    link[1].rotation(2, 1) = Scalar(0.0);
+    link[1].rotation(2, 2) = Scalar(1.0);
+    link[1].translation[0] = 0.4318 * c2;
+    link[1].translation[1] = 0.4318 * s2;
+    link[1].translation[2] = Scalar(0.0);
+    link[2].rotation(0, 0) = c3;
+    link[2].rotation(0, 1) = Scalar(0.0);
+    link[2].rotation(0, 2) = -s3;
+    link[2].rotation(1, 0) = s3;
+    link[2].rotation(1, 1) = Scalar(0.0);
+    link[2].rotation(1, 2) = c3;
+    link[2].rotation(2, 0) = Scalar(0.0);
+    link[2].rotation(2, 1) = Scalar(-1.0);
+    link[2].rotation(2, 2) = Scalar(0.0);
+    link[2].translation[0] = 0.0203 * c3;
+    link[2].translation[1] = 0.0203 * s3;
+    link[2].translation[2] = Scalar(0.15005);
+    link[3].rotation(0, 0) = c4;
+    link[3].rotation(0, 1) = Scalar(0.0);
+    link[3].rotation(0, 2) = s4;
+    link[3].rotation(1, 0) = s4;
+    link[3].rotation(1, 1) = Scalar(0.0);
+    link[3].rotation(1, 2) = -c4;
+    link[3].rotation(2, 0) = Scalar(0.0);
+    link[3].rotation(2, 1) = Scalar(1.0);
+    link[3].rotation(2, 2) = Scalar(0.0);
+    link[3].translation[0] = Scalar(0.0);
+    link[3].translation[1] = Scalar(0.0);
+    link[3].translation[2] = Scalar(0.4318);
+    link[4].rotation(0, 0) = c5;
+    link[4].rotation(0, 1) = Scalar(0.0);
+    link[4].rotation(0, 2) = -s5;
+    link[4].rotation(1, 0) = s5;
+    link[4].rotation(1, 1) = Scalar(0.0);
+    link[4].rotation(1, 2) = c5;
+    link[4].rotation(2, 0) = Scalar(0.0);
+    link[4].rotation(2, 1) = Scalar(-1.0);
+    link[4].rotation(2, 2) = Scalar(0.0);
+    link[4].translation[0] = Scalar(0.0);
+    link[4].translation[1] = Scalar(0.0);
+    link[4].translation[2] = Scalar(0.0);
+    link[5].rotation(0, 0) = c6;
+    link[5].rotation(0, 1) = -s6;
+    link[5].rotation(0, 2) = Scalar(0.0);
+    link[5].rotation(1, 0) = s6;
+    link[5].rotation(1, 1) = c6;
+    link[5].rotation(1, 2) = Scalar(0.0);
+    link[5].rotation(2, 0) = Scalar(0.0);
+    link[5].rotation(2, 1) = Scalar(0.0);
+    link[5].rotation(2, 2) = Scalar(1.0);
+    link[5].translation[0] = Scalar(0.0);
+    link[5].translation[1] = Scalar(0.0);
+    link[5].translation[2] = Scalar(0.0);
+
+    return link;
+  }
+
+  // World (mounting) frame -> frame 0.
+  template <class Scalar>
+  static Pose<Scalar> base_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(1.0);
+    pose.rotation(0, 1) = Scalar(0.0);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(0.0);
+    pose.rotation(1, 1) = Scalar(1.0);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.0);
+
+    return pose;
+  }
+
+  // Frame 6 -> tool frame.
+  template <class Scalar>
+  static Pose<Scalar> tool_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(1.0);
+    pose.rotation(0, 1) = Scalar(0.0);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(0.0);
+    pose.rotation(1, 1) = Scalar(1.0);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.0);
+
+    return pose;
+  }
+
+  // ---------------------------------------------------------------------------
+  // Error model (kinegen/error_model.hpp): E_0 after the base and E_k after link
+  // frame k, six parameters each in the order x, y, z, p (about x), r (about z),
+  // s (about y); eps[6 k + j] is component j of E_k.
+  static constexpr int kErrorParameters = 42;
+  template <class Scalar>
+  using ErrorVector = Eigen::Matrix<Scalar, kErrorParameters, 1>;
+
+  // Tool pose with exact rigid error transforms: base E_0 A_1 E_1 ... A_6 E_6 tool.
+  template <class Scalar>
+  static Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
+    const std::array<Pose<Scalar>, kDof> link = link_transforms(q);
+    Pose<Scalar> pose = compose(base_transform<Scalar>(), error_transform(eps.data()));
+    for (int i = 0; i < kDof; ++i) {
+      pose = compose(compose(pose, link[i]), error_transform(eps.data() + kErrorsPerFrame * (i + 1)));
+    }
+    return compose(pose, tool_transform<Scalar>());
+  }
+
+  // d fk_errors / d eps at eps = 0: rows 0-2 the tool position, rows 3-5 the
+  // small rotation vector, in the world frame.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = 0.4318 * t0;
+    const Scalar t5 = 0.4318 * t2;
+    const Scalar t6 = 0.4318 * s2;
+    const Scalar t7 = c3 * t0 + s3 * t1;
+    const Scalar t8 = c3 * t1 - s3 * t0;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c2 * s3 + c3 * s2;
+    const Scalar t12 = c2 * c3 - s2 * s3;
+    const Scalar t13 = 0.0203 * t7 + 0.15005 * s1 + t4;
+    const Scalar t14 = 0.0203 * t9 + t5 - 0.15005 * c1;
+    const Scalar t15 = 0.0203 * t11 + t6;
+    const Scalar t16 = c4 * t7 - s1 * s4;
+    const Scalar t17 = -c4 * s1 - s4 * t7;
+    const Scalar t18 = c1 * s4 + c4 * t9;
+    const Scalar t19 = c1 * c4 - s4 * t9;
+    const Scalar t20 = c4 * t11;
+    const Scalar t21 = -s4 * t11;
+    const Scalar t22 = 0.4318 * t8 + t13;
+    const Scalar t23 = 0.4318 * t10 + t14;
+    const Scalar t24 = 0.4318 * t12 + t15;
+    const Scalar t25 = c5 * t16 + s5 * t8;
+    const Scalar t26 = c5 * t8 - s5 * t16;
+    const Scalar t27 = c5 * t18 + s5 * t10;
+    const Scalar t28 = c5 * t10 - s5 * t18;
+    const Scalar t29 = c5 * t20 + s5 * t12;
+    const Scalar t30 = c5 * t12 - s5 * t20;
+    const Scalar t31 = c6 * t25 + s6 * t17;
+    const Scalar t32 = c6 * t17 - s6 * t25;
+    const Scalar t33 = c6 * t27 + s6 * t19;
+    const Scalar t34 = c6 * t19 - s6 * t27;
+    const Scalar t35 = c6 * t29 + s6 * t21;
+    const Scalar t36 = c6 * t21 - s6 * t29;
+    const Scalar t37 = t22 - t4;
+    const Scalar t38 = t23 - t5;
+    const Scalar t39 = t24 - t6;
+    const Scalar t40 = t22 - t13;
+    const Scalar t41 = t23 - t14;
+    const Scalar t42 = t24 - t15;
+
+    Eigen::Matrix<Scalar, 6, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t24;
+    J(2, 3) = t23;
+    J(3, 3) = Scalar(1.0);
+    J(0, 4) = -t23;
+    J(1, 4) = t22;
+    J(5, 4) = Scalar(1.0);
+    J(0, 5) = t24;
+    J(2, 5) = -t22;
+    J(4, 5) = Scalar(1.0);
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(2, 7) = Scalar(1.0);
+    J(0, 8) = s1;
+    J(1, 8) = -c1;
+    J(0, 9) = s1 * t24;
+    J(1, 9) = -c1 * t24;
+    J(2, 9) = c1 * t23 - s1 * t22;
+    J(3, 9) = c1;
+    J(4, 9) = s1;
+    J(0, 10) = -c1 * t24;
+    J(1, 10) = -s1 * t24;
+    J(2, 10) = c1 * t22 + s1 * t23;
+    J(3, 10) = s1;
+    J(4, 10) = -c1;
+    J(0, 11) = -t23;
+    J(1, 11) = t22;
+    J(5, 11) = Scalar(1.0);
+    J(0, 12) = t0;
+    J(1, 12) = t2;
+    J(2, 12) = s2;
+    J(0, 13) = t1;
+    J(1, 13) = t3;
+    J(2, 13) = c2;
+    J(0, 14) = s1;
+    J(1, 14) = -c1;
+    J(0, 15) = t2 * t39 - s2 * t38;
+    J(1, 15) = s2 * t37 - t0 * t39;
+    J(2, 15) = t0 * t38 - t2 * t37;
+    J(3, 15) = t0;
+    J(4, 15) = t2;
+    J(5, 15) = s2;
+    J(0, 16) = -c1 * t39;
+    J(1, 16) = -s1 * t39;
+    J(2, 16) = c1 * t37 + s1 * t38;
+    J(3, 16) = s1;
+    J(4, 16) = -c1;
+    J(0, 17) = t3 * t39 - c2 * t38;
+    J(1, 17) = c2 * t37 - t1 * t39;
+    J(2, 17) = t1 * t38 - t3 * t37;
+    J(3, 17) = t1;
+    J(4, 17) = t3;
+    J(5, 17) = c2;
+    J(0, 18) = t7;
+    J(1, 18) = t9;
+    J(2, 18) = t11;
+    J(0, 19) = -s1;
+    J(1, 19) = c1;
+    J(0, 20) = t8;
+    J(1, 20) = t10;
+    J(2, 20) = t12;
+    J(0, 21) = t9 * t42 - t11 * t41;
+    J(1, 21) = t11 * t40 - t7 * t42;
+    J(2, 21) = t7 * t41 - t9 * t40;
+    J(3, 21) = t7;
+    J(4, 21) = t9;
+    J(5, 21) = t11;
+    J(0, 22) = t10 * t42 - t12 * t41;
+    J(1, 22) = t12 * t40 - t8 * t42;
+    J(2, 22) = t8 * t41 - t10 * t40;
+    J(3, 22) = t8;
+    J(4, 22) = t10;
+    J(5, 22) = t12;
+    J(0, 23) = c1 * t42;
+    J(1, 23) = s1 * t42;
+    J(2, 23) = -c1 * t40 - s1 * t41;
+    J(3, 23) = -s1;
+    J(4, 23) = c1;
+    J(0, 24) = t16;
+    J(1, 24) = t18;
+    J(2, 24) = t20;
+    J(0, 25) = t8;
+    J(1, 25) = t10;
+    J(2, 25) = t12;
+    J(0, 26) = -t17;
+    J(1, 26) = -t19;
+    J(2, 26) = -t21;
+    J(3, 27) = t16;
+    J(4, 27) = t18;
+    J(5, 27) = t20;
+    J(3, 28) = -t17;
+    J(4, 28) = -t19;
+    J(5, 28) = -t21;
+    J(3, 29) = t8;
+    J(4, 29) = t10;
+    J(5, 29) = t12;
+    J(0, 30) = t25;
+    J(1, 30) = t27;
+    J(2, 30) = t29;
+    J(0, 31) = t17;
+    J(1, 31) = t19;
+    J(2, 31) = t21;
+    J(0, 32) = t26;
+    J(1, 32) = t28;
+    J(2, 32) = t30;
+    J(3, 33) = t25;
+    J(4, 33) = t27;
+    J(5, 33) = t29;
+    J(3, 34) = t26;
+    J(4, 34) = t28;
+    J(5, 34) = t30;
+    J(3, 35) = t17;
+    J(4, 35) = t19;
+    J(5, 35) = t21;
+    J(0, 36) = t31;
+    J(1, 36) = t33;
+    J(2, 36) = t35;
+    J(0, 37) = t32;
+    J(1, 37) = t34;
+    J(2, 37) = t36;
+    J(0, 38) = t26;
+    J(1, 38) = t28;
+    J(2, 38) = t30;
+    J(3, 39) = t31;
+    J(4, 39) = t33;
+    J(5, 39) = t35;
+    J(3, 40) = t26;
+    J(4, 40) = t28;
+    J(5, 40) = t30;
+    J(3, 41) = t32;
+    J(4, 41) = t34;
+    J(5, 41) = t36;
+
+    return J;
+  }
+
+  // The position rows of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = 0.4318 * t0;
+    const Scalar t5 = 0.4318 * t2;
+    const Scalar t6 = 0.4318 * s2;
+    const Scalar t7 = c3 * t0 + s3 * t1;
+    const Scalar t8 = c3 * t1 - s3 * t0;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c2 * s3 + c3 * s2;
+    const Scalar t12 = c2 * c3 - s2 * s3;
+    const Scalar t13 = 0.0203 * t7 + 0.15005 * s1 + t4;
+    const Scalar t14 = 0.0203 * t9 + t5 - 0.15005 * c1;
+    const Scalar t15 = 0.0203 * t11 + t6;
+    const Scalar t16 = c4 * t7 - s1 * s4;
+    const Scalar t17 = -c4 * s1 - s4 * t7;
+    const Scalar t18 = c1 * s4 + c4 * t9;
+    const Scalar t19 = c1 * c4 - s4 * t9;
+    const Scalar t20 = c4 * t11;
+    const Scalar t21 = -s4 * t11;
+    const Scalar t22 = 0.4318 * t8 + t13;
+    const Scalar t23 = 0.4318 * t10 + t14;
+    const Scalar t24 = 0.4318 * t12 + t15;
+    const Scalar t25 = c5 * t16 + s5 * t8;
+    const Scalar t26 = c5 * t8 - s5 * t16;
+    const Scalar t27 = c5 * t18 + s5 * t10;
+    const Scalar t28 = c5 * t10 - s5 * t18;
+    const Scalar t29 = c5 * t20 + s5 * t12;
+    const Scalar t30 = c5 * t12 - s5 * t20;
+    const Scalar t31 = t22 - t4;
+    const Scalar t32 = t23 - t5;
+    const Scalar t33 = t24 - t6;
+    const Scalar t34 = t22 - t13;
+    const Scalar t35 = t23 - t14;
+    const Scalar t36 = t24 - t15;
+
+    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t24;
+    J(2, 3) = t23;
+    J(0, 4) = -t23;
+    J(1, 4) = t22;
+    J(0, 5) = t24;
+    J(2, 5) = -t22;
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(2, 7) = Scalar(1.0);
+    J(0, 8) = s1;
+    J(1, 8) = -c1;
+    J(0, 9) = s1 * t24;
+    J(1, 9) = -c1 * t24;
+    J(2, 9) = c1 * t23 - s1 * t22;
+    J(0, 10) = -c1 * t24;
+    J(1, 10) = -s1 * t24;
+    J(2, 10) = c1 * t22 + s1 * t23;
+    J(0, 11) = -t23;
+    J(1, 11) = t22;
+    J(0, 12) = t0;
+    J(1, 12) = t2;
+    J(2, 12) = s2;
+    J(0, 13) = t1;
+    J(1, 13) = t3;
+    J(2, 13) = c2;
+    J(0, 14) = s1;
+    J(1, 14) = -c1;
+    J(0, 15) = t2 * t33 - s2 * t32;
+    J(1, 15) = s2 * t31 - t0 * t33;
+    J(2, 15) = t0 * t32 - t2 * t31;
+    J(0, 16) = -c1 * t33;
+    J(1, 16) = -s1 * t33;
+    J(2, 16) = c1 * t31 + s1 * t32;
+    J(0, 17) = t3 * t33 - c2 * t32;
+    J(1, 17) = c2 * t31 - t1 * t33;
+    J(2, 17) = t1 * t32 - t3 * t31;
+    J(0, 18) = t7;
+    J(1, 18) = t9;
+    J(2, 18) = t11;
+    J(0, 19) = -s1;
+    J(1, 19) = c1;
+    J(0, 20) = t8;
+    J(1, 20) = t10;
+    J(2, 20) = t12;
+    J(0, 21) = t9 * t36 - t11 * t35;
+    J(1, 21) = t11 * t34 - t7 * t36;
+    J(2, 21) = t7 * t35 - t9 * t34;
+    J(0, 22) = t10 * t36 - t12 * t35;
+    J(1, 22) = t12 * t34 - t8 * t36;
+    J(2, 22) = t8 * t35 - t10 * t34;
+    J(0, 23) = c1 * t36;
+    J(1, 23) = s1 * t36;
+    J(2, 23) = -c1 * t34 - s1 * t35;
+    J(0, 24) = t16;
+    J(1, 24) = t18;
+    J(2, 24) = t20;
+    J(0, 25) = t8;
+    J(1, 25) = t10;
+    J(2, 25) = t12;
+    J(0, 26) = -t17;
+    J(1, 26) = -t19;
+    J(2, 26) = -t21;
+    J(0, 30) = t25;
+    J(1, 30) = t27;
+    J(2, 30) = t29;
+    J(0, 31) = t17;
+    J(1, 31) = t19;
+    J(2, 31) = t21;
+    J(0, 32) = t26;
+    J(1, 32) = t28;
+    J(2, 32) = t30;
+    J(0, 36) = c6 * t25 + s6 * t17;
+    J(1, 36) = c6 * t27 + s6 * t19;
+    J(2, 36) = c6 * t29 + s6 * t21;
+    J(0, 37) = c6 * t17 - s6 * t25;
+    J(1, 37) = c6 * t19 - s6 * t27;
+    J(2, 37) = c6 * t21 - s6 * t29;
+    J(0, 38) = t26;
+    J(1, 38) = t28;
+    J(2, 38) = t30;
+
+    return J;
+  }
+
+  // Identifiable parameters for each kind of measurement (`kinegen model`
+  // explains every elimination; the manifest carries the same tables).
+  static constexpr int kIdentifiablePosition = 21;
+  static constexpr std::array<int, kIdentifiablePosition> kIdentifiablePositionIndices = {
+      0, 1, 3, 5, 6, 7, 9, 11, 12, 13, 15, 17, 18, 19, 24, 25, 30, 31, 36, 37, 38};
+  static constexpr std::array<std::string_view, kIdentifiablePosition> kIdentifiablePositionNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_x2",
+      "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_x4", "eps_y4", "eps_x5", "eps_y5",
+      "eps_x6", "eps_y6", "eps_z6"};
+  static constexpr std::array<EliminatedParameter, 21> kEliminatedPosition = { {
+      {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 + eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_s1* = eps_s1 + eps_r0"},
+      {"eps_z1", "revolute-axis", "eps_z2* = eps_z2 + eps_z1"},
+      {"eps_r1", "revolute-axis", "eps_y2* = eps_y2 + 0.4318 eps_r1, eps_r2* = eps_r2 + eps_r1"},
+      {"eps_z2", "revolute-axis", "eps_y3* = eps_y3 - eps_z2"},
+      {"eps_r2", "revolute-axis", "eps_z3* = eps_z3 + 0.0203 eps_r2, eps_s3* = eps_s3 - eps_r2"},
+      {"eps_z3", "revolute-axis", "eps_y4* = eps_y4 + eps_z3"},
+      {"eps_p3", "tool-on-last-axes", "eps_y3* = eps_y3 - 0.4318 eps_p3"},
+      {"eps_r3", "revolute-axis", "eps_s4* = eps_s4 + eps_r3"},
+      {"eps_s3", "tool-on-last-axes", "eps_x3* = eps_x3 + 0.4318 eps_s3"},
+      {"eps_z4", "revolute-axis", "eps_y5* = eps_y5 - eps_z4"},
+      {"eps_p4", "tool-on-last-axes", "no effect"},
+      {"eps_r4", "revolute-axis", "eps_s5* = eps_s5 - eps_r4"},
+      {"eps_s4", "tool-on-last-axes", "no effect"},
+      {"eps_z5", "revolute-axis", "eps_z6* = eps_z6 + eps_z5"},
+      {"eps_p5", "tool-on-last-axes", "no effect"},
+      {"eps_r5", "revolute-axis", "eps_r6* = eps_r6 + eps_r5"},
+      {"eps_s5", "tool-on-last-axes", "no effect"},
+      {"eps_p6", "last-frame-rotation", "no effect"},
+      {"eps_r6", "last-frame-rotation", "no effect"},
+      {"eps_s6", "last-frame-rotation", "no effect"},
+  } };
+  static constexpr int kIdentifiablePose = 30;
+  static constexpr std::array<int, kIdentifiablePose> kIdentifiablePoseIndices = {
+      0, 1, 3, 5, 6, 7, 9, 11, 12, 13, 15, 17, 18, 19, 21, 23, 24, 25, 27, 29, 30, 31, 33, 35, 36,
+      37, 38, 39, 40, 41};
+  static constexpr std::array<std::string_view, kIdentifiablePose> kIdentifiablePoseNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_x2",
+      "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4",
+      "eps_p4", "eps_s4", "eps_x5", "eps_y5", "eps_p5", "eps_s5", "eps_x6", "eps_y6", "eps_z6",
+      "eps_p6", "eps_r6", "eps_s6"};
+  static constexpr std::array<EliminatedParameter, 12> kEliminatedPose = { {
+      {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 + eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_s1* = eps_s1 + eps_r0"},
+      {"eps_z1", "revolute-axis", "eps_z2* = eps_z2 + eps_z1"},
+      {"eps_r1", "revolute-axis", "eps_y2* = eps_y2 + 0.4318 eps_r1, eps_r2* = eps_r2 + eps_r1"},
+      {"eps_z2", "revolute-axis", "eps_y3* = eps_y3 - eps_z2"},
+      {"eps_r2", "revolute-axis", "eps_z3* = eps_z3 + 0.0203 eps_r2, eps_s3* = eps_s3 - eps_r2"},
+      {"eps_z3", "revolute-axis", "eps_y4* = eps_y4 + eps_z3"},
+      {"eps_r3", "revolute-axis", "eps_s4* = eps_s4 + eps_r3"},
+      {"eps_z4", "revolute-axis", "eps_y5* = eps_y5 - eps_z4"},
+      {"eps_r4", "revolute-axis", "eps_s5* = eps_s5 - eps_r4"},
+      {"eps_z5", "revolute-axis", "eps_z6* = eps_z6 + eps_z5"},
+      {"eps_r5", "revolute-axis", "eps_r6* = eps_r6 + eps_r5"},
+  } };
+
+  // Full-rank identification matrix for position measurements: the columns
+  // kIdentifiablePositionIndices of error_jacobian_position.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = 0.4318 * t0;
+    const Scalar t5 = 0.4318 * t2;
+    const Scalar t6 = 0.4318 * s2;
+    const Scalar t7 = c3 * t0 + s3 * t1;
+    const Scalar t8 = c3 * t1 - s3 * t0;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c2 * s3 + c3 * s2;
+    const Scalar t12 = c2 * c3 - s2 * s3;
+    const Scalar t13 = c4 * t7 - s1 * s4;
+    const Scalar t14 = -c4 * s1 - s4 * t7;
+    const Scalar t15 = c1 * s4 + c4 * t9;
+    const Scalar t16 = c1 * c4 - s4 * t9;
+    const Scalar t17 = c4 * t11;
+    const Scalar t18 = -s4 * t11;
+    const Scalar t19 = 0.0203 * t7 + 0.4318 * t8 + 0.15005 * s1 + t4;
+    const Scalar t20 = 0.0203 * t9 + 0.4318 * t10 + t5 - 0.15005 * c1;
+    const Scalar t21 = 0.0203 * t11 + 0.4318 * t12 + t6;
+    const Scalar t22 = c5 * t13 + s5 * t8;
+    const Scalar t23 = c5 * t15 + s5 * t10;
+    const Scalar t24 = c5 * t17 + s5 * t12;
+    const Scalar t25 = t19 - t4;
+    const Scalar t26 = t20 - t5;
+    const Scalar t27 = t21 - t6;
+
+    Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t21;
+    G(2, 2) = t20;
+    G(0, 3) = t21;
+    G(2, 3) = -t19;
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(1.0);
+    G(0, 6) = s1 * t21;
+    G(1, 6) = -c1 * t21;
+    G(2, 6) = c1 * t20 - s1 * t19;
+    G(0, 7) = -t20;
+    G(1, 7) = t19;
+    G(0, 8) = t0;
+    G(1, 8) = t2;
+    G(2, 8) = s2;
+    G(0, 9) = t1;
+    G(1, 9) = t3;
+    G(2, 9) = c2;
+    G(0, 10) = t2 * t27 - s2 * t26;
+    G(1, 10) = s2 * t25 - t0 * t27;
+    G(2, 10) = t0 * t26 - t2 * t25;
+    G(0, 11) = t3 * t27 - c2 * t26;
+    G(1, 11) = c2 * t25 - t1 * t27;
+    G(2, 11) = t1 * t26 - t3 * t25;
+    G(0, 12) = t7;
+    G(1, 12) = t9;
+    G(2, 12) = t11;
+    G(0, 13) = -s1;
+    G(1, 13) = c1;
+    G(0, 14) = t13;
+    G(1, 14) = t15;
+    G(2, 14) = t17;
+    G(0, 15) = t8;
+    G(1, 15) = t10;
+    G(2, 15) = t12;
+    G(0, 16) = t22;
+    G(1, 16) = t23;
+    G(2, 16) = t24;
+    G(0, 17) = t14;
+    G(1, 17) = t16;
+    G(2, 17) = t18;
+    G(0, 18) = c6 * t22 + s6 * t14;
+    G(1, 18) = c6 * t23 + s6 * t16;
+    G(2, 18) = c6 * t24 + s6 * t18;
+    G(0, 19) = c6 * t14 - s6 * t22;
+    G(1, 19) = c6 * t16 - s6 * t23;
+    G(2, 19) = c6 * t18 - s6 * t24;
+    G(0, 20) = c5 * t8 - s5 * t13;
+    G(1, 20) = c5 * t10 - s5 * t15;
+    G(2, 20) = c5 * t12 - s5 * t17;
+
+    return G;
+  }
+
+  // Full-rank identification matrix for pose measurements: the columns
+  // kIdentifiablePoseIndices of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = 0.4318 * t0;
+    const Scalar t5 = 0.4318 * t2;
+    const Scalar t6 = 0.4318 * s2;
+    const Scalar t7 = c3 * t0 + s3 * t1;
+    const Scalar t8 = c3 * t1 - s3 * t0;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c2 * s3 + c3 * s2;
+    const Scalar t12 = c2 * c3 - s2 * s3;
+    const Scalar t13 = 0.0203 * t7 + 0.15005 * s1 + t4;
+    const Scalar t14 = 0.0203 * t9 + t5 - 0.15005 * c1;
+    const Scalar t15 = 0.0203 * t11 + t6;
+    const Scalar t16 = c4 * t7 - s1 * s4;
+    const Scalar t17 = -c4 * s1 - s4 * t7;
+    const Scalar t18 = c1 * s4 + c4 * t9;
+    const Scalar t19 = c1 * c4 - s4 * t9;
+    const Scalar t20 = c4 * t11;
+    const Scalar t21 = -s4 * t11;
+    const Scalar t22 = 0.4318 * t8 + t13;
+    const Scalar t23 = 0.4318 * t10 + t14;
+    const Scalar t24 = 0.4318 * t12 + t15;
+    const Scalar t25 = c5 * t16 + s5 * t8;
+    const Scalar t26 = c5 * t8 - s5 * t16;
+    const Scalar t27 = c5 * t18 + s5 * t10;
+    const Scalar t28 = c5 * t10 - s5 * t18;
+    const Scalar t29 = c5 * t20 + s5 * t12;
+    const Scalar t30 = c5 * t12 - s5 * t20;
+    const Scalar t31 = c6 * t25 + s6 * t17;
+    const Scalar t32 = c6 * t17 - s6 * t25;
+    const Scalar t33 = c6 * t27 + s6 * t19;
+    const Scalar t34 = c6 * t19 - s6 * t27;
+    const Scalar t35 = c6 * t29 + s6 * t21;
+    const Scalar t36 = c6 * t21 - s6 * t29;
+    const Scalar t37 = t22 - t4;
+    const Scalar t38 = t23 - t5;
+    const Scalar t39 = t24 - t6;
+    const Scalar t40 = t22 - t13;
+    const Scalar t41 = t23 - t14;
+    const Scalar t42 = t24 - t15;
+
+    Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t24;
+    G(2, 2) = t23;
+    G(3, 2) = Scalar(1.0);
+    G(0, 3) = t24;
+    G(2, 3) = -t22;
+    G(4, 3) = Scalar(1.0);
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(1.0);
+    G(0, 6) = s1 * t24;
+    G(1, 6) = -c1 * t24;
+    G(2, 6) = c1 * t23 - s1 * t22;
+    G(3, 6) = c1;
+    G(4, 6) = s1;
+    G(0, 7) = -t23;
+    G(1, 7) = t22;
+    G(5, 7) = Scalar(1.0);
+    G(0, 8) = t0;
+    G(1, 8) = t2;
+    G(2, 8) = s2;
+    G(0, 9) = t1;
+    G(1, 9) = t3;
+    G(2, 9) = c2;
+    G(0, 10) = t2 * t39 - s2 * t38;
+    G(1, 10) = s2 * t37 - t0 * t39;
+    G(2, 10) = t0 * t38 - t2 * t37;
+    G(3, 10) = t0;
+    G(4, 10) = t2;
+    G(5, 10) = s2;
+    G(0, 11) = t3 * t39 - c2 * t38;
+    G(1, 11) = c2 * t37 - t1 * t39;
+    G(2, 11) = t1 * t38 - t3 * t37;
+    G(3, 11) = t1;
+    G(4, 11) = t3;
+    G(5, 11) = c2;
+    G(0, 12) = t7;
+    G(1, 12) = t9;
+    G(2, 12) = t11;
+    G(0, 13) = -s1;
+    G(1, 13) = c1;
+    G(0, 14) = t9 * t42 - t11 * t41;
+    G(1, 14) = t11 * t40 - t7 * t42;
+    G(2, 14) = t7 * t41 - t9 * t40;
+    G(3, 14) = t7;
+    G(4, 14) = t9;
+    G(5, 14) = t11;
+    G(0, 15) = c1 * t42;
+    G(1, 15) = s1 * t42;
+    G(2, 15) = -c1 * t40 - s1 * t41;
+    G(3, 15) = -s1;
+    G(4, 15) = c1;
+    G(0, 16) = t16;
+    G(1, 16) = t18;
+    G(2, 16) = t20;
+    G(0, 17) = t8;
+    G(1, 17) = t10;
+    G(2, 17) = t12;
+    G(3, 18) = t16;
+    G(4, 18) = t18;
+    G(5, 18) = t20;
+    G(3, 19) = t8;
+    G(4, 19) = t10;
+    G(5, 19) = t12;
+    G(0, 20) = t25;
+    G(1, 20) = t27;
+    G(2, 20) = t29;
+    G(0, 21) = t17;
+    G(1, 21) = t19;
+    G(2, 21) = t21;
+    G(3, 22) = t25;
+    G(4, 22) = t27;
+    G(5, 22) = t29;
+    G(3, 23) = t17;
+    G(4, 23) = t19;
+    G(5, 23) = t21;
+    G(0, 24) = t31;
+    G(1, 24) = t33;
+    G(2, 24) = t35;
+    G(0, 25) = t32;
+    G(1, 25) = t34;
+    G(2, 25) = t36;
+    G(0, 26) = t26;
+    G(1, 26) = t28;
+    G(2, 26) = t30;
+    G(3, 27) = t31;
+    G(4, 27) = t33;
+    G(5, 27) = t35;
+    G(3, 28) = t26;
+    G(4, 28) = t28;
+    G(5, 28) = t30;
+    G(3, 29) = t32;
+    G(4, 29) = t34;
+    G(5, 29) = t36;
+
+    return G;
   }
 
   // The robot file this code was generated from, verbatim.

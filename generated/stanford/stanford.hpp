@@ -16,15 +16,23 @@
 // Operation counts, after folding exact constants and sharing subexpressions
 // (sincos: joints whose sine and cosine the function reads, all evaluated in
 // one kinegen::sincos_joints call):
-//   fk        5 sincos, 46 mul, 22 add
-//   jacobian  4 sincos, 50 mul, 27 add
-//   frames    5 sincos, 46 mul, 22 add
+//   fk                              5 sincos, 46 mul, 22 add
+//   jacobian                        4 sincos, 50 mul, 27 add
+//   frames                          5 sincos, 46 mul, 22 add
+//   link_transforms                 5 sincos, 0 mul, 0 add
+//   base_transform                  0 sincos, 0 mul, 0 add
+//   tool_transform                  0 sincos, 0 mul, 0 add
+//   error_jacobian_pose             5 sincos, 122 mul, 62 add
+//   error_jacobian_position         5 sincos, 122 mul, 62 add
+//   identification_matrix_position  5 sincos, 82 mul, 43 add
+//   identification_matrix_pose      5 sincos, 94 mul, 49 add
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <string_view>
 
+#include "kinegen/error_model.hpp"
 #include "kinegen/pose.hpp"
 #include "kinegen/trig.hpp"
 #include "kinegen/types.hpp"
@@ -293,6 +301,824 @@ struct Stanford {
     frame[6].translation[2] = t8 - 0.263 * t20;
 
     return frame;
+  }
+
+  // Local link transforms A_1(q_1) ... A_n(q_n): frame[i + 1] = frame[i] * link[i].
+  template <class Scalar>
+  static std::array<Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+
+
+    std::array<Pose<Scalar>, kDof> link;
+    link[0].rotation(0, 0) = c1;
+    link[0].rotation(0, 1) = Scalar(0.0);
+    link[0].rotation(0, 2) = -s1;
+    link[0].rotation(1, 0) = s1;
+    link[0].rotation(1, 1) = Scalar(0.0);
+    link[0].rotation(1, 2) = c1;
+    link[0].rotation(2, 0) = Scalar(0.0);
+    link[0].rotation(2, 1) = Scalar(-1.0);
+    link[0].rotation(2, 2) = Scalar(0.0);
+    link[0].translation[0] = Scalar(0.0);
+    link[0].translation[1] = Scalar(0.0);
+    link[0].translation[2] = Scalar(0.412);
+    link[1].rotation(0, 0) = c2;
+    link[1].rotation(0, 1) = Scalar(0.0);
+    link[1].rotation(0, 2) = s2;
+    link[1].rotation(1, 0) = s2;
+    link[1].rotation(1, 1) = Scalar(0.0);
+    link[1].rotation(1, 2) = -c2;
+    link[1].rotation(2, 0) = Scalar(0.0);
+    link[1].rotation(2, 1) = Scalar(1.0);
+    link[1].rotation(2, 2) = Scalar(0.0);
+    link[1].translation[0] = Scalar(0.0);
+    link[1].translation[1] = Scalar(0.0);
+    link[1].translation[2] = Scalar(0.154);
+    link[2].rotation(0, 0) = Scalar(0.0);
+    link[2].rotation(0, 1) = Scalar(1.0);
+    link[2].rotation(0, 2) = Scalar(0.0);
+    link[2].rotation(1, 0) = Scalar(-1.0);
+    link[2].rotation(1, 1) = Scalar(0.0);
+    link[2].rotation(1, 2) = Scalar(0.0);
+    link[2].rotation(2, 0) = Scalar(0.0);
+    link[2].rotation(2, 1) = Scalar(0.0);
+    link[2].rotation(2, 2) = Scalar(1.0);
+    link[2].translation[0] = Scalar(0.0);
+    link[2].translation[1] = Scalar(0.0);
+    link[2].translation[2] = q[2];
+    link[3].rotation(0, 0) = c4;
+    link[3].rotation(0, 1) = Scalar(0.0);
+    link[3].rotation(0, 2) = -s4;
+    link[3].rotation(1, 0) = s4;
+    link[3].rotation(1, 1) = Scalar(0.0);
+    link[3].rotation(1, 2) = c4;
+    link[3].rotation(2, 0) = Scalar(0.0);
+    link[3].rotation(2, 1) = Scalar(-1.0);
+    link[3].rotation(2, 2) = Scalar(0.0);
+    link[3].translation[0] = Scalar(0.0);
+    link[3].translation[1] = Scalar(0.0);
+    link[3].translation[2] = Scalar(0.0);
+    link[4].rotation(0, 0) = c5;
+    link[4].rotation(0, 1) = Scalar(0.0);
+    link[4].rotation(0, 2) = s5;
+    link[4].rotation(1, 0) = s5;
+    link[4].rotation(1, 1) = Scalar(0.0);
+    link[4].rotation(1, 2) = -c5;
+    link[4].rotation(2, 0) = Scalar(0.0);
+    link[4].rotation(2, 1) = Scalar(1.0);
+    link[4].rotation(2, 2) = Scalar(0.0);
+    link[4].translation[0] = Scalar(0.0);
+    link[4].translation[1] = Scalar(0.0);
+    link[4].translation[2] = Scalar(0.0);
+    link[5].rotation(0, 0) = c6;
+    link[5].rotation(0, 1) = -s6;
+    link[5].rotation(0, 2) = Scalar(0.0);
+    link[5].rotation(1, 0) = s6;
+    link[5].rotation(1, 1) = c6;
+    link[5].rotation(1, 2) = Scalar(0.0);
+    link[5].rotation(2, 0) = Scalar(0.0);
+    link[5].rotation(2, 1) = Scalar(0.0);
+    link[5].rotation(2, 2) = Scalar(1.0);
+    link[5].translation[0] = Scalar(0.0);
+    link[5].translation[1] = Scalar(0.0);
+    link[5].translation[2] = Scalar(0.263);
+
+    return link;
+  }
+
+  // World (mounting) frame -> frame 0.
+  template <class Scalar>
+  static Pose<Scalar> base_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(1.0);
+    pose.rotation(0, 1) = Scalar(0.0);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(0.0);
+    pose.rotation(1, 1) = Scalar(1.0);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.0);
+
+    return pose;
+  }
+
+  // Frame 6 -> tool frame.
+  template <class Scalar>
+  static Pose<Scalar> tool_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(1.0);
+    pose.rotation(0, 1) = Scalar(0.0);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(0.0);
+    pose.rotation(1, 1) = Scalar(1.0);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.0);
+
+    return pose;
+  }
+
+  // ---------------------------------------------------------------------------
+  // Error model (kinegen/error_model.hpp): E_0 after the base and E_k after link
+  // frame k, six parameters each in the order x, y, z, p (about x), r (about z),
+  // s (about y); eps[6 k + j] is component j of E_k.
+  static constexpr int kErrorParameters = 42;
+  template <class Scalar>
+  using ErrorVector = Eigen::Matrix<Scalar, kErrorParameters, 1>;
+
+  // Tool pose with exact rigid error transforms: base E_0 A_1 E_1 ... A_6 E_6 tool.
+  template <class Scalar>
+  static Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
+    const std::array<Pose<Scalar>, kDof> link = link_transforms(q);
+    Pose<Scalar> pose = compose(base_transform<Scalar>(), error_transform(eps.data()));
+    for (int i = 0; i < kDof; ++i) {
+      pose = compose(compose(pose, link[i]), error_transform(eps.data() + kErrorsPerFrame * (i + 1)));
+    }
+    return compose(pose, tool_transform<Scalar>());
+  }
+
+  // d fk_errors / d eps at eps = 0: rows 0-2 the tool position, rows 3-5 the
+  // small rotation vector, in the world frame.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = -0.154 * s1;
+    const Scalar t5 = 0.154 * c1;
+    const Scalar t6 = t4 - q[2] * t1;
+    const Scalar t7 = t5 - q[2] * t3;
+    const Scalar t8 = 0.412 + c2 * q[2];
+    const Scalar t9 = c4 * s1 + s4 * t0;
+    const Scalar t10 = c4 * t0 - s1 * s4;
+    const Scalar t11 = s4 * t2 - c1 * c4;
+    const Scalar t12 = c1 * s4 + c4 * t2;
+    const Scalar t13 = -s2 * s4;
+    const Scalar t14 = -c4 * s2;
+    const Scalar t15 = c5 * t9 + s5 * t1;
+    const Scalar t16 = c5 * t1 - s5 * t9;
+    const Scalar t17 = c5 * t11 + s5 * t3;
+    const Scalar t18 = c5 * t3 - s5 * t11;
+    const Scalar t19 = c5 * t13 - c2 * s5;
+    const Scalar t20 = -c2 * c5 - s5 * t13;
+    const Scalar t21 = c6 * t15 + s6 * t10;
+    const Scalar t22 = c6 * t10 - s6 * t15;
+    const Scalar t23 = c6 * t17 + s6 * t12;
+    const Scalar t24 = c6 * t12 - s6 * t17;
+    const Scalar t25 = c6 * t19 + s6 * t14;
+    const Scalar t26 = c6 * t14 - s6 * t19;
+    const Scalar t27 = t6 - 0.263 * t16;
+    const Scalar t28 = t7 - 0.263 * t18;
+    const Scalar t29 = t8 - 0.263 * t20;
+    const Scalar t30 = t29 - 0.412;
+    const Scalar t31 = t27 - t4;
+    const Scalar t32 = t28 - t5;
+    const Scalar t33 = t27 - t6;
+    const Scalar t34 = t28 - t7;
+    const Scalar t35 = t29 - t8;
+
+    Eigen::Matrix<Scalar, 6, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t29;
+    J(2, 3) = t28;
+    J(3, 3) = Scalar(1.0);
+    J(0, 4) = -t28;
+    J(1, 4) = t27;
+    J(5, 4) = Scalar(1.0);
+    J(0, 5) = t29;
+    J(2, 5) = -t27;
+    J(4, 5) = Scalar(1.0);
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(2, 7) = Scalar(-1.0);
+    J(0, 8) = -s1;
+    J(1, 8) = c1;
+    J(0, 9) = s1 * t30;
+    J(1, 9) = -c1 * t30;
+    J(2, 9) = c1 * t28 - s1 * t27;
+    J(3, 9) = c1;
+    J(4, 9) = s1;
+    J(0, 10) = c1 * t30;
+    J(1, 10) = s1 * t30;
+    J(2, 10) = -c1 * t27 - s1 * t28;
+    J(3, 10) = -s1;
+    J(4, 10) = c1;
+    J(0, 11) = t28;
+    J(1, 11) = -t27;
+    J(5, 11) = Scalar(-1.0);
+    J(0, 12) = t0;
+    J(1, 12) = t2;
+    J(2, 12) = -s2;
+    J(0, 13) = -s1;
+    J(1, 13) = c1;
+    J(0, 14) = -t1;
+    J(1, 14) = -t3;
+    J(2, 14) = c2;
+    J(0, 15) = s2 * t32 + t2 * t30;
+    J(1, 15) = -s2 * t31 - t0 * t30;
+    J(2, 15) = t0 * t32 - t2 * t31;
+    J(3, 15) = t0;
+    J(4, 15) = t2;
+    J(5, 15) = -s2;
+    J(0, 16) = -c2 * t32 - t3 * t30;
+    J(1, 16) = c2 * t31 + t1 * t30;
+    J(2, 16) = t3 * t31 - t1 * t32;
+    J(3, 16) = -t1;
+    J(4, 16) = -t3;
+    J(5, 16) = c2;
+    J(0, 17) = c1 * t30;
+    J(1, 17) = s1 * t30;
+    J(2, 17) = -c1 * t31 - s1 * t32;
+    J(3, 17) = -s1;
+    J(4, 17) = c1;
+    J(0, 18) = s1;
+    J(1, 18) = -c1;
+    J(0, 19) = t0;
+    J(1, 19) = t2;
+    J(2, 19) = -s2;
+    J(0, 20) = -t1;
+    J(1, 20) = -t3;
+    J(2, 20) = c2;
+    J(0, 21) = -c1 * t35;
+    J(1, 21) = -s1 * t35;
+    J(2, 21) = c1 * t33 + s1 * t34;
+    J(3, 21) = s1;
+    J(4, 21) = -c1;
+    J(0, 22) = -c2 * t34 - t3 * t35;
+    J(1, 22) = c2 * t33 + t1 * t35;
+    J(2, 22) = t3 * t33 - t1 * t34;
+    J(3, 22) = -t1;
+    J(4, 22) = -t3;
+    J(5, 22) = c2;
+    J(0, 23) = s2 * t34 + t2 * t35;
+    J(1, 23) = -s2 * t33 - t0 * t35;
+    J(2, 23) = t0 * t34 - t2 * t33;
+    J(3, 23) = t0;
+    J(4, 23) = t2;
+    J(5, 23) = -s2;
+    J(0, 24) = t9;
+    J(1, 24) = t11;
+    J(2, 24) = t13;
+    J(0, 25) = t1;
+    J(1, 25) = t3;
+    J(2, 25) = -c2;
+    J(0, 26) = t10;
+    J(1, 26) = t12;
+    J(2, 26) = t14;
+    J(0, 27) = t11 * t35 - t13 * t34;
+    J(1, 27) = t13 * t33 - t9 * t35;
+    J(2, 27) = t9 * t34 - t11 * t33;
+    J(3, 27) = t9;
+    J(4, 27) = t11;
+    J(5, 27) = t13;
+    J(0, 28) = t12 * t35 - t14 * t34;
+    J(1, 28) = t14 * t33 - t10 * t35;
+    J(2, 28) = t10 * t34 - t12 * t33;
+    J(3, 28) = t10;
+    J(4, 28) = t12;
+    J(5, 28) = t14;
+    J(0, 29) = c2 * t34 + t3 * t35;
+    J(1, 29) = -c2 * t33 - t1 * t35;
+    J(2, 29) = t1 * t34 - t3 * t33;
+    J(3, 29) = t1;
+    J(4, 29) = t3;
+    J(5, 29) = -c2;
+    J(0, 30) = t15;
+    J(1, 30) = t17;
+    J(2, 30) = t19;
+    J(0, 31) = t10;
+    J(1, 31) = t12;
+    J(2, 31) = t14;
+    J(0, 32) = -t16;
+    J(1, 32) = -t18;
+    J(2, 32) = -t20;
+    J(0, 33) = t17 * t35 - t19 * t34;
+    J(1, 33) = t19 * t33 - t15 * t35;
+    J(2, 33) = t15 * t34 - t17 * t33;
+    J(3, 33) = t15;
+    J(4, 33) = t17;
+    J(5, 33) = t19;
+    J(0, 34) = t20 * t34 - t18 * t35;
+    J(1, 34) = t16 * t35 - t20 * t33;
+    J(2, 34) = t18 * t33 - t16 * t34;
+    J(3, 34) = -t16;
+    J(4, 34) = -t18;
+    J(5, 34) = -t20;
+    J(0, 35) = t12 * t35 - t14 * t34;
+    J(1, 35) = t14 * t33 - t10 * t35;
+    J(2, 35) = t10 * t34 - t12 * t33;
+    J(3, 35) = t10;
+    J(4, 35) = t12;
+    J(5, 35) = t14;
+    J(0, 36) = t21;
+    J(1, 36) = t23;
+    J(2, 36) = t25;
+    J(0, 37) = t22;
+    J(1, 37) = t24;
+    J(2, 37) = t26;
+    J(0, 38) = -t16;
+    J(1, 38) = -t18;
+    J(2, 38) = -t20;
+    J(3, 39) = t21;
+    J(4, 39) = t23;
+    J(5, 39) = t25;
+    J(3, 40) = -t16;
+    J(4, 40) = -t18;
+    J(5, 40) = -t20;
+    J(3, 41) = t22;
+    J(4, 41) = t24;
+    J(5, 41) = t26;
+
+    return J;
+  }
+
+  // The position rows of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = -0.154 * s1;
+    const Scalar t5 = 0.154 * c1;
+    const Scalar t6 = t4 - q[2] * t1;
+    const Scalar t7 = t5 - q[2] * t3;
+    const Scalar t8 = 0.412 + c2 * q[2];
+    const Scalar t9 = c4 * s1 + s4 * t0;
+    const Scalar t10 = c4 * t0 - s1 * s4;
+    const Scalar t11 = s4 * t2 - c1 * c4;
+    const Scalar t12 = c1 * s4 + c4 * t2;
+    const Scalar t13 = -s2 * s4;
+    const Scalar t14 = -c4 * s2;
+    const Scalar t15 = c5 * t9 + s5 * t1;
+    const Scalar t16 = c5 * t1 - s5 * t9;
+    const Scalar t17 = c5 * t11 + s5 * t3;
+    const Scalar t18 = c5 * t3 - s5 * t11;
+    const Scalar t19 = c5 * t13 - c2 * s5;
+    const Scalar t20 = -c2 * c5 - s5 * t13;
+    const Scalar t21 = t6 - 0.263 * t16;
+    const Scalar t22 = t7 - 0.263 * t18;
+    const Scalar t23 = t8 - 0.263 * t20;
+    const Scalar t24 = t23 - 0.412;
+    const Scalar t25 = t21 - t4;
+    const Scalar t26 = t22 - t5;
+    const Scalar t27 = t21 - t6;
+    const Scalar t28 = t22 - t7;
+    const Scalar t29 = t23 - t8;
+
+    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t23;
+    J(2, 3) = t22;
+    J(0, 4) = -t22;
+    J(1, 4) = t21;
+    J(0, 5) = t23;
+    J(2, 5) = -t21;
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(2, 7) = Scalar(-1.0);
+    J(0, 8) = -s1;
+    J(1, 8) = c1;
+    J(0, 9) = s1 * t24;
+    J(1, 9) = -c1 * t24;
+    J(2, 9) = c1 * t22 - s1 * t21;
+    J(0, 10) = c1 * t24;
+    J(1, 10) = s1 * t24;
+    J(2, 10) = -c1 * t21 - s1 * t22;
+    J(0, 11) = t22;
+    J(1, 11) = -t21;
+    J(0, 12) = t0;
+    J(1, 12) = t2;
+    J(2, 12) = -s2;
+    J(0, 13) = -s1;
+    J(1, 13) = c1;
+    J(0, 14) = -t1;
+    J(1, 14) = -t3;
+    J(2, 14) = c2;
+    J(0, 15) = s2 * t26 + t2 * t24;
+    J(1, 15) = -s2 * t25 - t0 * t24;
+    J(2, 15) = t0 * t26 - t2 * t25;
+    J(0, 16) = -c2 * t26 - t3 * t24;
+    J(1, 16) = c2 * t25 + t1 * t24;
+    J(2, 16) = t3 * t25 - t1 * t26;
+    J(0, 17) = c1 * t24;
+    J(1, 17) = s1 * t24;
+    J(2, 17) = -c1 * t25 - s1 * t26;
+    J(0, 18) = s1;
+    J(1, 18) = -c1;
+    J(0, 19) = t0;
+    J(1, 19) = t2;
+    J(2, 19) = -s2;
+    J(0, 20) = -t1;
+    J(1, 20) = -t3;
+    J(2, 20) = c2;
+    J(0, 21) = -c1 * t29;
+    J(1, 21) = -s1 * t29;
+    J(2, 21) = c1 * t27 + s1 * t28;
+    J(0, 22) = -c2 * t28 - t3 * t29;
+    J(1, 22) = c2 * t27 + t1 * t29;
+    J(2, 22) = t3 * t27 - t1 * t28;
+    J(0, 23) = s2 * t28 + t2 * t29;
+    J(1, 23) = -s2 * t27 - t0 * t29;
+    J(2, 23) = t0 * t28 - t2 * t27;
+    J(0, 24) = t9;
+    J(1, 24) = t11;
+    J(2, 24) = t13;
+    J(0, 25) = t1;
+    J(1, 25) = t3;
+    J(2, 25) = -c2;
+    J(0, 26) = t10;
+    J(1, 26) = t12;
+    J(2, 26) = t14;
+    J(0, 27) = t11 * t29 - t13 * t28;
+    J(1, 27) = t13 * t27 - t9 * t29;
+    J(2, 27) = t9 * t28 - t11 * t27;
+    J(0, 28) = t12 * t29 - t14 * t28;
+    J(1, 28) = t14 * t27 - t10 * t29;
+    J(2, 28) = t10 * t28 - t12 * t27;
+    J(0, 29) = c2 * t28 + t3 * t29;
+    J(1, 29) = -c2 * t27 - t1 * t29;
+    J(2, 29) = t1 * t28 - t3 * t27;
+    J(0, 30) = t15;
+    J(1, 30) = t17;
+    J(2, 30) = t19;
+    J(0, 31) = t10;
+    J(1, 31) = t12;
+    J(2, 31) = t14;
+    J(0, 32) = -t16;
+    J(1, 32) = -t18;
+    J(2, 32) = -t20;
+    J(0, 33) = t17 * t29 - t19 * t28;
+    J(1, 33) = t19 * t27 - t15 * t29;
+    J(2, 33) = t15 * t28 - t17 * t27;
+    J(0, 34) = t20 * t28 - t18 * t29;
+    J(1, 34) = t16 * t29 - t20 * t27;
+    J(2, 34) = t18 * t27 - t16 * t28;
+    J(0, 35) = t12 * t29 - t14 * t28;
+    J(1, 35) = t14 * t27 - t10 * t29;
+    J(2, 35) = t10 * t28 - t12 * t27;
+    J(0, 36) = c6 * t15 + s6 * t10;
+    J(1, 36) = c6 * t17 + s6 * t12;
+    J(2, 36) = c6 * t19 + s6 * t14;
+    J(0, 37) = c6 * t10 - s6 * t15;
+    J(1, 37) = c6 * t12 - s6 * t17;
+    J(2, 37) = c6 * t14 - s6 * t19;
+    J(0, 38) = -t16;
+    J(1, 38) = -t18;
+    J(2, 38) = -t20;
+
+    return J;
+  }
+
+  // Identifiable parameters for each kind of measurement (`kinegen model`
+  // explains every elimination; the manifest carries the same tables).
+  static constexpr int kIdentifiablePosition = 23;
+  static constexpr std::array<int, kIdentifiablePosition> kIdentifiablePositionIndices = {
+      0, 1, 3, 5, 6, 7, 9, 11, 15, 17, 18, 19, 21, 23, 24, 25, 27, 29, 30, 31, 36, 37, 38};
+  static constexpr std::array<std::string_view, kIdentifiablePosition> kIdentifiablePositionNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_p2",
+      "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4", "eps_p4", "eps_s4",
+      "eps_x5", "eps_y5", "eps_x6", "eps_y6", "eps_z6"};
+  static constexpr std::array<EliminatedParameter, 19> kEliminatedPosition = { {
+      {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 - eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_s1* = eps_s1 - eps_r0"},
+      {"eps_z1", "revolute-axis", "eps_y2* = eps_y2 + eps_z1"},
+      {"eps_r1", "revolute-axis", "eps_s2* = eps_s2 + eps_r1"},
+      {"eps_x2", "prismatic-axis", "eps_y3* = eps_y3 + eps_x2"},
+      {"eps_y2", "prismatic-axis", "eps_x3* = eps_x3 - eps_y2"},
+      {"eps_z2", "prismatic-axis", "eps_z3* = eps_z3 + eps_z2"},
+      {"eps_r2", "prismatic-axis", "eps_r3* = eps_r3 + eps_r2"},
+      {"eps_z3", "revolute-axis", "eps_y4* = eps_y4 - eps_z3"},
+      {"eps_r3", "revolute-axis", "eps_s4* = eps_s4 - eps_r3"},
+      {"eps_z4", "revolute-axis", "eps_y5* = eps_y5 + eps_z4"},
+      {"eps_r4", "revolute-axis", "eps_s5* = eps_s5 + eps_r4"},
+      {"eps_z5", "revolute-axis", "eps_z6* = eps_z6 + eps_z5"},
+      {"eps_p5", "tool-on-last-axes", "eps_y5* = eps_y5 - 0.263 eps_p5"},
+      {"eps_r5", "revolute-axis", "eps_r6* = eps_r6 + eps_r5"},
+      {"eps_s5", "tool-on-last-axes", "eps_x5* = eps_x5 + 0.263 eps_s5"},
+      {"eps_p6", "last-frame-rotation", "no effect"},
+      {"eps_r6", "last-frame-rotation", "no effect"},
+      {"eps_s6", "last-frame-rotation", "no effect"},
+  } };
+  static constexpr int kIdentifiablePose = 28;
+  static constexpr std::array<int, kIdentifiablePose> kIdentifiablePoseIndices = {
+      0, 1, 3, 5, 6, 7, 9, 11, 15, 17, 18, 19, 21, 23, 24, 25, 27, 29, 30, 31, 33, 35, 36, 37, 38,
+      39, 40, 41};
+  static constexpr std::array<std::string_view, kIdentifiablePose> kIdentifiablePoseNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_p2",
+      "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4", "eps_p4", "eps_s4",
+      "eps_x5", "eps_y5", "eps_p5", "eps_s5", "eps_x6", "eps_y6", "eps_z6", "eps_p6", "eps_r6",
+      "eps_s6"};
+  static constexpr std::array<EliminatedParameter, 14> kEliminatedPose = { {
+      {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 - eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_s1* = eps_s1 - eps_r0"},
+      {"eps_z1", "revolute-axis", "eps_y2* = eps_y2 + eps_z1"},
+      {"eps_r1", "revolute-axis", "eps_s2* = eps_s2 + eps_r1"},
+      {"eps_x2", "prismatic-axis", "eps_y3* = eps_y3 + eps_x2"},
+      {"eps_y2", "prismatic-axis", "eps_x3* = eps_x3 - eps_y2"},
+      {"eps_z2", "prismatic-axis", "eps_z3* = eps_z3 + eps_z2"},
+      {"eps_r2", "prismatic-axis", "eps_r3* = eps_r3 + eps_r2"},
+      {"eps_z3", "revolute-axis", "eps_y4* = eps_y4 - eps_z3"},
+      {"eps_r3", "revolute-axis", "eps_s4* = eps_s4 - eps_r3"},
+      {"eps_z4", "revolute-axis", "eps_y5* = eps_y5 + eps_z4"},
+      {"eps_r4", "revolute-axis", "eps_s5* = eps_s5 + eps_r4"},
+      {"eps_z5", "revolute-axis", "eps_z6* = eps_z6 + eps_z5"},
+      {"eps_r5", "revolute-axis", "eps_r6* = eps_r6 + eps_r5"},
+  } };
+
+  // Full-rank identification matrix for position measurements: the columns
+  // kIdentifiablePositionIndices of error_jacobian_position.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = -0.154 * s1;
+    const Scalar t5 = 0.154 * c1;
+    const Scalar t6 = t4 - q[2] * t1;
+    const Scalar t7 = t5 - q[2] * t3;
+    const Scalar t8 = 0.412 + c2 * q[2];
+    const Scalar t9 = c4 * s1 + s4 * t0;
+    const Scalar t10 = c4 * t0 - s1 * s4;
+    const Scalar t11 = s4 * t2 - c1 * c4;
+    const Scalar t12 = c1 * s4 + c4 * t2;
+    const Scalar t13 = -s2 * s4;
+    const Scalar t14 = -c4 * s2;
+    const Scalar t15 = c5 * t9 + s5 * t1;
+    const Scalar t16 = c5 * t1 - s5 * t9;
+    const Scalar t17 = c5 * t11 + s5 * t3;
+    const Scalar t18 = c5 * t3 - s5 * t11;
+    const Scalar t19 = c5 * t13 - c2 * s5;
+    const Scalar t20 = -c2 * c5 - s5 * t13;
+    const Scalar t21 = t6 - 0.263 * t16;
+    const Scalar t22 = t7 - 0.263 * t18;
+    const Scalar t23 = t8 - 0.263 * t20;
+    const Scalar t24 = t23 - 0.412;
+    const Scalar t25 = t21 - t4;
+    const Scalar t26 = t22 - t5;
+    const Scalar t27 = t21 - t6;
+    const Scalar t28 = t22 - t7;
+    const Scalar t29 = t23 - t8;
+
+    Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t23;
+    G(2, 2) = t22;
+    G(0, 3) = t23;
+    G(2, 3) = -t21;
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(-1.0);
+    G(0, 6) = s1 * t24;
+    G(1, 6) = -c1 * t24;
+    G(2, 6) = c1 * t22 - s1 * t21;
+    G(0, 7) = t22;
+    G(1, 7) = -t21;
+    G(0, 8) = s2 * t26 + t2 * t24;
+    G(1, 8) = -s2 * t25 - t0 * t24;
+    G(2, 8) = t0 * t26 - t2 * t25;
+    G(0, 9) = c1 * t24;
+    G(1, 9) = s1 * t24;
+    G(2, 9) = -c1 * t25 - s1 * t26;
+    G(0, 10) = s1;
+    G(1, 10) = -c1;
+    G(0, 11) = t0;
+    G(1, 11) = t2;
+    G(2, 11) = -s2;
+    G(0, 12) = -c1 * t29;
+    G(1, 12) = -s1 * t29;
+    G(2, 12) = c1 * t27 + s1 * t28;
+    G(0, 13) = s2 * t28 + t2 * t29;
+    G(1, 13) = -s2 * t27 - t0 * t29;
+    G(2, 13) = t0 * t28 - t2 * t27;
+    G(0, 14) = t9;
+    G(1, 14) = t11;
+    G(2, 14) = t13;
+    G(0, 15) = t1;
+    G(1, 15) = t3;
+    G(2, 15) = -c2;
+    G(0, 16) = t11 * t29 - t13 * t28;
+    G(1, 16) = t13 * t27 - t9 * t29;
+    G(2, 16) = t9 * t28 - t11 * t27;
+    G(0, 17) = c2 * t28 + t3 * t29;
+    G(1, 17) = -c2 * t27 - t1 * t29;
+    G(2, 17) = t1 * t28 - t3 * t27;
+    G(0, 18) = t15;
+    G(1, 18) = t17;
+    G(2, 18) = t19;
+    G(0, 19) = t10;
+    G(1, 19) = t12;
+    G(2, 19) = t14;
+    G(0, 20) = c6 * t15 + s6 * t10;
+    G(1, 20) = c6 * t17 + s6 * t12;
+    G(2, 20) = c6 * t19 + s6 * t14;
+    G(0, 21) = c6 * t10 - s6 * t15;
+    G(1, 21) = c6 * t12 - s6 * t17;
+    G(2, 21) = c6 * t14 - s6 * t19;
+    G(0, 22) = -t16;
+    G(1, 22) = -t18;
+    G(2, 22) = -t20;
+
+    return G;
+  }
+
+  // Full-rank identification matrix for pose measurements: the columns
+  // kIdentifiablePoseIndices of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = -0.154 * s1;
+    const Scalar t5 = 0.154 * c1;
+    const Scalar t6 = t4 - q[2] * t1;
+    const Scalar t7 = t5 - q[2] * t3;
+    const Scalar t8 = 0.412 + c2 * q[2];
+    const Scalar t9 = c4 * s1 + s4 * t0;
+    const Scalar t10 = c4 * t0 - s1 * s4;
+    const Scalar t11 = s4 * t2 - c1 * c4;
+    const Scalar t12 = c1 * s4 + c4 * t2;
+    const Scalar t13 = -s2 * s4;
+    const Scalar t14 = -c4 * s2;
+    const Scalar t15 = c5 * t9 + s5 * t1;
+    const Scalar t16 = c5 * t1 - s5 * t9;
+    const Scalar t17 = c5 * t11 + s5 * t3;
+    const Scalar t18 = c5 * t3 - s5 * t11;
+    const Scalar t19 = c5 * t13 - c2 * s5;
+    const Scalar t20 = -c2 * c5 - s5 * t13;
+    const Scalar t21 = c6 * t15 + s6 * t10;
+    const Scalar t22 = c6 * t10 - s6 * t15;
+    const Scalar t23 = c6 * t17 + s6 * t12;
+    const Scalar t24 = c6 * t12 - s6 * t17;
+    const Scalar t25 = c6 * t19 + s6 * t14;
+    const Scalar t26 = c6 * t14 - s6 * t19;
+    const Scalar t27 = t6 - 0.263 * t16;
+    const Scalar t28 = t7 - 0.263 * t18;
+    const Scalar t29 = t8 - 0.263 * t20;
+    const Scalar t30 = t29 - 0.412;
+    const Scalar t31 = t27 - t4;
+    const Scalar t32 = t28 - t5;
+    const Scalar t33 = t27 - t6;
+    const Scalar t34 = t28 - t7;
+    const Scalar t35 = t29 - t8;
+
+    Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t29;
+    G(2, 2) = t28;
+    G(3, 2) = Scalar(1.0);
+    G(0, 3) = t29;
+    G(2, 3) = -t27;
+    G(4, 3) = Scalar(1.0);
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(-1.0);
+    G(0, 6) = s1 * t30;
+    G(1, 6) = -c1 * t30;
+    G(2, 6) = c1 * t28 - s1 * t27;
+    G(3, 6) = c1;
+    G(4, 6) = s1;
+    G(0, 7) = t28;
+    G(1, 7) = -t27;
+    G(5, 7) = Scalar(-1.0);
+    G(0, 8) = s2 * t32 + t2 * t30;
+    G(1, 8) = -s2 * t31 - t0 * t30;
+    G(2, 8) = t0 * t32 - t2 * t31;
+    G(3, 8) = t0;
+    G(4, 8) = t2;
+    G(5, 8) = -s2;
+    G(0, 9) = c1 * t30;
+    G(1, 9) = s1 * t30;
+    G(2, 9) = -c1 * t31 - s1 * t32;
+    G(3, 9) = -s1;
+    G(4, 9) = c1;
+    G(0, 10) = s1;
+    G(1, 10) = -c1;
+    G(0, 11) = t0;
+    G(1, 11) = t2;
+    G(2, 11) = -s2;
+    G(0, 12) = -c1 * t35;
+    G(1, 12) = -s1 * t35;
+    G(2, 12) = c1 * t33 + s1 * t34;
+    G(3, 12) = s1;
+    G(4, 12) = -c1;
+    G(0, 13) = s2 * t34 + t2 * t35;
+    G(1, 13) = -s2 * t33 - t0 * t35;
+    G(2, 13) = t0 * t34 - t2 * t33;
+    G(3, 13) = t0;
+    G(4, 13) = t2;
+    G(5, 13) = -s2;
+    G(0, 14) = t9;
+    G(1, 14) = t11;
+    G(2, 14) = t13;
+    G(0, 15) = t1;
+    G(1, 15) = t3;
+    G(2, 15) = -c2;
+    G(0, 16) = t11 * t35 - t13 * t34;
+    G(1, 16) = t13 * t33 - t9 * t35;
+    G(2, 16) = t9 * t34 - t11 * t33;
+    G(3, 16) = t9;
+    G(4, 16) = t11;
+    G(5, 16) = t13;
+    G(0, 17) = c2 * t34 + t3 * t35;
+    G(1, 17) = -c2 * t33 - t1 * t35;
+    G(2, 17) = t1 * t34 - t3 * t33;
+    G(3, 17) = t1;
+    G(4, 17) = t3;
+    G(5, 17) = -c2;
+    G(0, 18) = t15;
+    G(1, 18) = t17;
+    G(2, 18) = t19;
+    G(0, 19) = t10;
+    G(1, 19) = t12;
+    G(2, 19) = t14;
+    G(0, 20) = t17 * t35 - t19 * t34;
+    G(1, 20) = t19 * t33 - t15 * t35;
+    G(2, 20) = t15 * t34 - t17 * t33;
+    G(3, 20) = t15;
+    G(4, 20) = t17;
+    G(5, 20) = t19;
+    G(0, 21) = t12 * t35 - t14 * t34;
+    G(1, 21) = t14 * t33 - t10 * t35;
+    G(2, 21) = t10 * t34 - t12 * t33;
+    G(3, 21) = t10;
+    G(4, 21) = t12;
+    G(5, 21) = t14;
+    G(0, 22) = t21;
+    G(1, 22) = t23;
+    G(2, 22) = t25;
+    G(0, 23) = t22;
+    G(1, 23) = t24;
+    G(2, 23) = t26;
+    G(0, 24) = -t16;
+    G(1, 24) = -t18;
+    G(2, 24) = -t20;
+    G(3, 25) = t21;
+    G(4, 25) = t23;
+    G(5, 25) = t25;
+    G(3, 26) = -t16;
+    G(4, 26) = -t18;
+    G(5, 26) = -t20;
+    G(3, 27) = t22;
+    G(4, 27) = t24;
+    G(5, 27) = t26;
+
+    return G;
   }
 
   // The robot file this code was generated from, verbatim.

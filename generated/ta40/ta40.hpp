@@ -16,15 +16,23 @@
 // Operation counts, after folding exact constants and sharing subexpressions
 // (sincos: joints whose sine and cosine the function reads, all evaluated in
 // one kinegen::sincos_joints call):
-//   fk        6 sincos, 64 mul, 33 add
-//   jacobian  5 sincos, 72 mul, 46 add
-//   frames    6 sincos, 64 mul, 33 add
+//   fk                              6 sincos, 64 mul, 33 add
+//   jacobian                        5 sincos, 72 mul, 46 add
+//   frames                          6 sincos, 64 mul, 33 add
+//   link_transforms                 6 sincos, 6 mul, 0 add
+//   base_transform                  0 sincos, 0 mul, 0 add
+//   tool_transform                  0 sincos, 0 mul, 0 add
+//   error_jacobian_pose             6 sincos, 140 mul, 78 add
+//   error_jacobian_position         6 sincos, 140 mul, 78 add
+//   identification_matrix_position  6 sincos, 102 mul, 61 add
+//   identification_matrix_pose      6 sincos, 114 mul, 67 add
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <string_view>
 
+#include "kinegen/error_model.hpp"
 #include "kinegen/pose.hpp"
 #include "kinegen/trig.hpp"
 #include "kinegen/types.hpp"
@@ -331,6 +339,906 @@ struct Ta40 {
     frame[6].translation[2] = t26 - 360.0 * t32;
 
     return frame;
+  }
+
+  // Local link transforms A_1(q_1) ... A_n(q_n): frame[i + 1] = frame[i] * link[i].
+  template <class Scalar>
+  static std::array<Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+
+
+    std::array<Pose<Scalar>, kDof> link;
+    link[0].rotation(0, 0) = c1;
+    link[0].rotation(0, 1) = Scalar(0.0);
+    link[0].rotation(0, 2) = s1;
+    link[0].rotation(1, 0) = s1;
+    link[0].rotation(1, 1) = Scalar(0.0);
+    link[0].rotation(1, 2) = -c1;
+    link[0].rotation(2, 0) = Scalar(0.0);
+    link[0].rotation(2, 1) = Scalar(1.0);
+    link[0].rotation(2, 2) = Scalar(0.0);
+    link[0].translation[0] = 115.0 * c1;
+    link[0].translation[1] = 115.0 * s1;
+    link[0].translation[2] = Scalar(0.0);
+    link[1].rotation(0, 0) = c2;
+    link[1].rotation(0, 1) = -s2;
+    link[1].rotation(0, 2) = Scalar(0.0);
+    link[1].rotation(1, 0) = s2;
+    link[1].rotation(1, 1) = c2;
+    link[1].rotation(1, 2) = Scalar(0.0);
+    link[1].rotation(2, 0) = Scalar(0.0);
+    link[1].rotation(2, 1) = Scalar(0.0);
+    link[1].rotation(2, 2) = Scalar(1.0);
+    link[1].translation[0] = 753.0 * c2;
+    link[1].translation[1] = 753.0 * s2;
+    link[1].translation[2] = Scalar(0.0);
+    link[2].rotation(0, 0) = c3;
+    link[2].rotation(0, 1) = Scalar(0.0);
+    link[2].rotation(0, 2) = s3;
+    link[2].rotation(1, 0) = s3;
+    link[2].rotation(1, 1) = Scalar(0.0);
+    link[2].rotation(1, 2) = -c3;
+    link[2].rotation(2, 0) = Scalar(0.0);
+    link[2].rotation(2, 1) = Scalar(1.0);
+    link[2].rotation(2, 2) = Scalar(0.0);
+    link[2].translation[0] = 188.0 * c3;
+    link[2].translation[1] = 188.0 * s3;
+    link[2].translation[2] = Scalar(0.0);
+    link[3].rotation(0, 0) = c4;
+    link[3].rotation(0, 1) = Scalar(0.0);
+    link[3].rotation(0, 2) = -s4;
+    link[3].rotation(1, 0) = s4;
+    link[3].rotation(1, 1) = Scalar(0.0);
+    link[3].rotation(1, 2) = c4;
+    link[3].rotation(2, 0) = Scalar(0.0);
+    link[3].rotation(2, 1) = Scalar(-1.0);
+    link[3].rotation(2, 2) = Scalar(0.0);
+    link[3].translation[0] = Scalar(0.0);
+    link[3].translation[1] = Scalar(0.0);
+    link[3].translation[2] = Scalar(747.0);
+    link[4].rotation(0, 0) = c5;
+    link[4].rotation(0, 1) = Scalar(0.0);
+    link[4].rotation(0, 2) = s5;
+    link[4].rotation(1, 0) = s5;
+    link[4].rotation(1, 1) = Scalar(0.0);
+    link[4].rotation(1, 2) = -c5;
+    link[4].rotation(2, 0) = Scalar(0.0);
+    link[4].rotation(2, 1) = Scalar(1.0);
+    link[4].rotation(2, 2) = Scalar(0.0);
+    link[4].translation[0] = Scalar(0.0);
+    link[4].translation[1] = Scalar(0.0);
+    link[4].translation[2] = Scalar(0.0);
+    link[5].rotation(0, 0) = c6;
+    link[5].rotation(0, 1) = -s6;
+    link[5].rotation(0, 2) = Scalar(0.0);
+    link[5].rotation(1, 0) = s6;
+    link[5].rotation(1, 1) = c6;
+    link[5].rotation(1, 2) = Scalar(0.0);
+    link[5].rotation(2, 0) = Scalar(0.0);
+    link[5].rotation(2, 1) = Scalar(0.0);
+    link[5].rotation(2, 2) = Scalar(1.0);
+    link[5].translation[0] = Scalar(0.0);
+    link[5].translation[1] = Scalar(0.0);
+    link[5].translation[2] = Scalar(360.0);
+
+    return link;
+  }
+
+  // World (mounting) frame -> frame 0.
+  template <class Scalar>
+  static Pose<Scalar> base_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(1.0);
+    pose.rotation(0, 1) = Scalar(0.0);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(0.0);
+    pose.rotation(1, 1) = Scalar(1.0);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.0);
+
+    return pose;
+  }
+
+  // Frame 6 -> tool frame.
+  template <class Scalar>
+  static Pose<Scalar> tool_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(1.0);
+    pose.rotation(0, 1) = Scalar(0.0);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(0.0);
+    pose.rotation(1, 1) = Scalar(1.0);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.0);
+
+    return pose;
+  }
+
+  // ---------------------------------------------------------------------------
+  // Error model (kinegen/error_model.hpp): E_0 after the base and E_k after link
+  // frame k, six parameters each in the order x, y, z, p (about x), r (about z),
+  // s (about y); eps[6 k + j] is component j of E_k.
+  static constexpr int kErrorParameters = 42;
+  template <class Scalar>
+  using ErrorVector = Eigen::Matrix<Scalar, kErrorParameters, 1>;
+
+  // Tool pose with exact rigid error transforms: base E_0 A_1 E_1 ... A_6 E_6 tool.
+  template <class Scalar>
+  static Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
+    const std::array<Pose<Scalar>, kDof> link = link_transforms(q);
+    Pose<Scalar> pose = compose(base_transform<Scalar>(), error_transform(eps.data()));
+    for (int i = 0; i < kDof; ++i) {
+      pose = compose(compose(pose, link[i]), error_transform(eps.data() + kErrorsPerFrame * (i + 1)));
+    }
+    return compose(pose, tool_transform<Scalar>());
+  }
+
+  // d fk_errors / d eps at eps = 0: rows 0-2 the tool position, rows 3-5 the
+  // small rotation vector, in the world frame.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = 115.0 * c1;
+    const Scalar t1 = 115.0 * s1;
+    const Scalar t2 = c1 * c2;
+    const Scalar t3 = -c1 * s2;
+    const Scalar t4 = c2 * s1;
+    const Scalar t5 = -s1 * s2;
+    const Scalar t6 = 753.0 * t2 + t0;
+    const Scalar t7 = 753.0 * t4 + t1;
+    const Scalar t8 = 753.0 * s2;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c3 * t4 + s3 * t5;
+    const Scalar t12 = c3 * t5 - s3 * t4;
+    const Scalar t13 = c2 * s3 + c3 * s2;
+    const Scalar t14 = c2 * c3 - s2 * s3;
+    const Scalar t15 = 188.0 * t9 + t6;
+    const Scalar t16 = 188.0 * t11 + t7;
+    const Scalar t17 = 188.0 * t13 + t8;
+    const Scalar t18 = c4 * t9 + s1 * s4;
+    const Scalar t19 = c4 * s1 - s4 * t9;
+    const Scalar t20 = c4 * t11 - c1 * s4;
+    const Scalar t21 = -c1 * c4 - s4 * t11;
+    const Scalar t22 = c4 * t13;
+    const Scalar t23 = -s4 * t13;
+    const Scalar t24 = t15 - 747.0 * t10;
+    const Scalar t25 = t16 - 747.0 * t12;
+    const Scalar t26 = t17 - 747.0 * t14;
+    const Scalar t27 = c5 * t18 + s5 * t10;
+    const Scalar t28 = c5 * t10 - s5 * t18;
+    const Scalar t29 = c5 * t20 + s5 * t12;
+    const Scalar t30 = c5 * t12 - s5 * t20;
+    const Scalar t31 = c5 * t22 + s5 * t14;
+    const Scalar t32 = c5 * t14 - s5 * t22;
+    const Scalar t33 = c6 * t27 + s6 * t19;
+    const Scalar t34 = c6 * t19 - s6 * t27;
+    const Scalar t35 = c6 * t29 + s6 * t21;
+    const Scalar t36 = c6 * t21 - s6 * t29;
+    const Scalar t37 = c6 * t31 + s6 * t23;
+    const Scalar t38 = c6 * t23 - s6 * t31;
+    const Scalar t39 = t24 - 360.0 * t28;
+    const Scalar t40 = t25 - 360.0 * t30;
+    const Scalar t41 = t26 - 360.0 * t32;
+    const Scalar t42 = t39 - t0;
+    const Scalar t43 = t40 - t1;
+    const Scalar t44 = t39 - t6;
+    const Scalar t45 = t40 - t7;
+    const Scalar t46 = t41 - t8;
+    const Scalar t47 = t39 - t15;
+    const Scalar t48 = t40 - t16;
+    const Scalar t49 = t41 - t17;
+    const Scalar t50 = t39 - t24;
+    const Scalar t51 = t40 - t25;
+    const Scalar t52 = t41 - t26;
+
+    Eigen::Matrix<Scalar, 6, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t41;
+    J(2, 3) = t40;
+    J(3, 3) = Scalar(1.0);
+    J(0, 4) = -t40;
+    J(1, 4) = t39;
+    J(5, 4) = Scalar(1.0);
+    J(0, 5) = t41;
+    J(2, 5) = -t39;
+    J(4, 5) = Scalar(1.0);
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(2, 7) = Scalar(1.0);
+    J(0, 8) = s1;
+    J(1, 8) = -c1;
+    J(0, 9) = s1 * t41;
+    J(1, 9) = -c1 * t41;
+    J(2, 9) = c1 * t43 - s1 * t42;
+    J(3, 9) = c1;
+    J(4, 9) = s1;
+    J(0, 10) = -c1 * t41;
+    J(1, 10) = -s1 * t41;
+    J(2, 10) = c1 * t42 + s1 * t43;
+    J(3, 10) = s1;
+    J(4, 10) = -c1;
+    J(0, 11) = -t43;
+    J(1, 11) = t42;
+    J(5, 11) = Scalar(1.0);
+    J(0, 12) = t2;
+    J(1, 12) = t4;
+    J(2, 12) = s2;
+    J(0, 13) = t3;
+    J(1, 13) = t5;
+    J(2, 13) = c2;
+    J(0, 14) = s1;
+    J(1, 14) = -c1;
+    J(0, 15) = t4 * t46 - s2 * t45;
+    J(1, 15) = s2 * t44 - t2 * t46;
+    J(2, 15) = t2 * t45 - t4 * t44;
+    J(3, 15) = t2;
+    J(4, 15) = t4;
+    J(5, 15) = s2;
+    J(0, 16) = -c1 * t46;
+    J(1, 16) = -s1 * t46;
+    J(2, 16) = c1 * t44 + s1 * t45;
+    J(3, 16) = s1;
+    J(4, 16) = -c1;
+    J(0, 17) = t5 * t46 - c2 * t45;
+    J(1, 17) = c2 * t44 - t3 * t46;
+    J(2, 17) = t3 * t45 - t5 * t44;
+    J(3, 17) = t3;
+    J(4, 17) = t5;
+    J(5, 17) = c2;
+    J(0, 18) = t9;
+    J(1, 18) = t11;
+    J(2, 18) = t13;
+    J(0, 19) = s1;
+    J(1, 19) = -c1;
+    J(0, 20) = -t10;
+    J(1, 20) = -t12;
+    J(2, 20) = -t14;
+    J(0, 21) = t11 * t49 - t13 * t48;
+    J(1, 21) = t13 * t47 - t9 * t49;
+    J(2, 21) = t9 * t48 - t11 * t47;
+    J(3, 21) = t9;
+    J(4, 21) = t11;
+    J(5, 21) = t13;
+    J(0, 22) = t14 * t48 - t12 * t49;
+    J(1, 22) = t10 * t49 - t14 * t47;
+    J(2, 22) = t12 * t47 - t10 * t48;
+    J(3, 22) = -t10;
+    J(4, 22) = -t12;
+    J(5, 22) = -t14;
+    J(0, 23) = -c1 * t49;
+    J(1, 23) = -s1 * t49;
+    J(2, 23) = c1 * t47 + s1 * t48;
+    J(3, 23) = s1;
+    J(4, 23) = -c1;
+    J(0, 24) = t18;
+    J(1, 24) = t20;
+    J(2, 24) = t22;
+    J(0, 25) = t10;
+    J(1, 25) = t12;
+    J(2, 25) = t14;
+    J(0, 26) = t19;
+    J(1, 26) = t21;
+    J(2, 26) = t23;
+    J(0, 27) = t20 * t52 - t22 * t51;
+    J(1, 27) = t22 * t50 - t18 * t52;
+    J(2, 27) = t18 * t51 - t20 * t50;
+    J(3, 27) = t18;
+    J(4, 27) = t20;
+    J(5, 27) = t22;
+    J(0, 28) = t21 * t52 - t23 * t51;
+    J(1, 28) = t23 * t50 - t19 * t52;
+    J(2, 28) = t19 * t51 - t21 * t50;
+    J(3, 28) = t19;
+    J(4, 28) = t21;
+    J(5, 28) = t23;
+    J(0, 29) = t12 * t52 - t14 * t51;
+    J(1, 29) = t14 * t50 - t10 * t52;
+    J(2, 29) = t10 * t51 - t12 * t50;
+    J(3, 29) = t10;
+    J(4, 29) = t12;
+    J(5, 29) = t14;
+    J(0, 30) = t27;
+    J(1, 30) = t29;
+    J(2, 30) = t31;
+    J(0, 31) = t19;
+    J(1, 31) = t21;
+    J(2, 31) = t23;
+    J(0, 32) = -t28;
+    J(1, 32) = -t30;
+    J(2, 32) = -t32;
+    J(0, 33) = t29 * t52 - t31 * t51;
+    J(1, 33) = t31 * t50 - t27 * t52;
+    J(2, 33) = t27 * t51 - t29 * t50;
+    J(3, 33) = t27;
+    J(4, 33) = t29;
+    J(5, 33) = t31;
+    J(0, 34) = t32 * t51 - t30 * t52;
+    J(1, 34) = t28 * t52 - t32 * t50;
+    J(2, 34) = t30 * t50 - t28 * t51;
+    J(3, 34) = -t28;
+    J(4, 34) = -t30;
+    J(5, 34) = -t32;
+    J(0, 35) = t21 * t52 - t23 * t51;
+    J(1, 35) = t23 * t50 - t19 * t52;
+    J(2, 35) = t19 * t51 - t21 * t50;
+    J(3, 35) = t19;
+    J(4, 35) = t21;
+    J(5, 35) = t23;
+    J(0, 36) = t33;
+    J(1, 36) = t35;
+    J(2, 36) = t37;
+    J(0, 37) = t34;
+    J(1, 37) = t36;
+    J(2, 37) = t38;
+    J(0, 38) = -t28;
+    J(1, 38) = -t30;
+    J(2, 38) = -t32;
+    J(3, 39) = t33;
+    J(4, 39) = t35;
+    J(5, 39) = t37;
+    J(3, 40) = -t28;
+    J(4, 40) = -t30;
+    J(5, 40) = -t32;
+    J(3, 41) = t34;
+    J(4, 41) = t36;
+    J(5, 41) = t38;
+
+    return J;
+  }
+
+  // The position rows of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = 115.0 * c1;
+    const Scalar t1 = 115.0 * s1;
+    const Scalar t2 = c1 * c2;
+    const Scalar t3 = -c1 * s2;
+    const Scalar t4 = c2 * s1;
+    const Scalar t5 = -s1 * s2;
+    const Scalar t6 = 753.0 * t2 + t0;
+    const Scalar t7 = 753.0 * t4 + t1;
+    const Scalar t8 = 753.0 * s2;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c3 * t4 + s3 * t5;
+    const Scalar t12 = c3 * t5 - s3 * t4;
+    const Scalar t13 = c2 * s3 + c3 * s2;
+    const Scalar t14 = c2 * c3 - s2 * s3;
+    const Scalar t15 = 188.0 * t9 + t6;
+    const Scalar t16 = 188.0 * t11 + t7;
+    const Scalar t17 = 188.0 * t13 + t8;
+    const Scalar t18 = c4 * t9 + s1 * s4;
+    const Scalar t19 = c4 * s1 - s4 * t9;
+    const Scalar t20 = c4 * t11 - c1 * s4;
+    const Scalar t21 = -c1 * c4 - s4 * t11;
+    const Scalar t22 = c4 * t13;
+    const Scalar t23 = -s4 * t13;
+    const Scalar t24 = t15 - 747.0 * t10;
+    const Scalar t25 = t16 - 747.0 * t12;
+    const Scalar t26 = t17 - 747.0 * t14;
+    const Scalar t27 = c5 * t18 + s5 * t10;
+    const Scalar t28 = c5 * t10 - s5 * t18;
+    const Scalar t29 = c5 * t20 + s5 * t12;
+    const Scalar t30 = c5 * t12 - s5 * t20;
+    const Scalar t31 = c5 * t22 + s5 * t14;
+    const Scalar t32 = c5 * t14 - s5 * t22;
+    const Scalar t33 = t24 - 360.0 * t28;
+    const Scalar t34 = t25 - 360.0 * t30;
+    const Scalar t35 = t26 - 360.0 * t32;
+    const Scalar t36 = t33 - t0;
+    const Scalar t37 = t34 - t1;
+    const Scalar t38 = t33 - t6;
+    const Scalar t39 = t34 - t7;
+    const Scalar t40 = t35 - t8;
+    const Scalar t41 = t33 - t15;
+    const Scalar t42 = t34 - t16;
+    const Scalar t43 = t35 - t17;
+    const Scalar t44 = t33 - t24;
+    const Scalar t45 = t34 - t25;
+    const Scalar t46 = t35 - t26;
+
+    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t35;
+    J(2, 3) = t34;
+    J(0, 4) = -t34;
+    J(1, 4) = t33;
+    J(0, 5) = t35;
+    J(2, 5) = -t33;
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(2, 7) = Scalar(1.0);
+    J(0, 8) = s1;
+    J(1, 8) = -c1;
+    J(0, 9) = s1 * t35;
+    J(1, 9) = -c1 * t35;
+    J(2, 9) = c1 * t37 - s1 * t36;
+    J(0, 10) = -c1 * t35;
+    J(1, 10) = -s1 * t35;
+    J(2, 10) = c1 * t36 + s1 * t37;
+    J(0, 11) = -t37;
+    J(1, 11) = t36;
+    J(0, 12) = t2;
+    J(1, 12) = t4;
+    J(2, 12) = s2;
+    J(0, 13) = t3;
+    J(1, 13) = t5;
+    J(2, 13) = c2;
+    J(0, 14) = s1;
+    J(1, 14) = -c1;
+    J(0, 15) = t4 * t40 - s2 * t39;
+    J(1, 15) = s2 * t38 - t2 * t40;
+    J(2, 15) = t2 * t39 - t4 * t38;
+    J(0, 16) = -c1 * t40;
+    J(1, 16) = -s1 * t40;
+    J(2, 16) = c1 * t38 + s1 * t39;
+    J(0, 17) = t5 * t40 - c2 * t39;
+    J(1, 17) = c2 * t38 - t3 * t40;
+    J(2, 17) = t3 * t39 - t5 * t38;
+    J(0, 18) = t9;
+    J(1, 18) = t11;
+    J(2, 18) = t13;
+    J(0, 19) = s1;
+    J(1, 19) = -c1;
+    J(0, 20) = -t10;
+    J(1, 20) = -t12;
+    J(2, 20) = -t14;
+    J(0, 21) = t11 * t43 - t13 * t42;
+    J(1, 21) = t13 * t41 - t9 * t43;
+    J(2, 21) = t9 * t42 - t11 * t41;
+    J(0, 22) = t14 * t42 - t12 * t43;
+    J(1, 22) = t10 * t43 - t14 * t41;
+    J(2, 22) = t12 * t41 - t10 * t42;
+    J(0, 23) = -c1 * t43;
+    J(1, 23) = -s1 * t43;
+    J(2, 23) = c1 * t41 + s1 * t42;
+    J(0, 24) = t18;
+    J(1, 24) = t20;
+    J(2, 24) = t22;
+    J(0, 25) = t10;
+    J(1, 25) = t12;
+    J(2, 25) = t14;
+    J(0, 26) = t19;
+    J(1, 26) = t21;
+    J(2, 26) = t23;
+    J(0, 27) = t20 * t46 - t22 * t45;
+    J(1, 27) = t22 * t44 - t18 * t46;
+    J(2, 27) = t18 * t45 - t20 * t44;
+    J(0, 28) = t21 * t46 - t23 * t45;
+    J(1, 28) = t23 * t44 - t19 * t46;
+    J(2, 28) = t19 * t45 - t21 * t44;
+    J(0, 29) = t12 * t46 - t14 * t45;
+    J(1, 29) = t14 * t44 - t10 * t46;
+    J(2, 29) = t10 * t45 - t12 * t44;
+    J(0, 30) = t27;
+    J(1, 30) = t29;
+    J(2, 30) = t31;
+    J(0, 31) = t19;
+    J(1, 31) = t21;
+    J(2, 31) = t23;
+    J(0, 32) = -t28;
+    J(1, 32) = -t30;
+    J(2, 32) = -t32;
+    J(0, 33) = t29 * t46 - t31 * t45;
+    J(1, 33) = t31 * t44 - t27 * t46;
+    J(2, 33) = t27 * t45 - t29 * t44;
+    J(0, 34) = t32 * t45 - t30 * t46;
+    J(1, 34) = t28 * t46 - t32 * t44;
+    J(2, 34) = t30 * t44 - t28 * t45;
+    J(0, 35) = t21 * t46 - t23 * t45;
+    J(1, 35) = t23 * t44 - t19 * t46;
+    J(2, 35) = t19 * t45 - t21 * t44;
+    J(0, 36) = c6 * t27 + s6 * t19;
+    J(1, 36) = c6 * t29 + s6 * t21;
+    J(2, 36) = c6 * t31 + s6 * t23;
+    J(0, 37) = c6 * t19 - s6 * t27;
+    J(1, 37) = c6 * t21 - s6 * t29;
+    J(2, 37) = c6 * t23 - s6 * t31;
+    J(0, 38) = -t28;
+    J(1, 38) = -t30;
+    J(2, 38) = -t32;
+
+    return J;
+  }
+
+  // Identifiable parameters for each kind of measurement (`kinegen model`
+  // explains every elimination; the manifest carries the same tables).
+  static constexpr int kIdentifiablePosition = 25;
+  static constexpr std::array<int, kIdentifiablePosition> kIdentifiablePositionIndices = {
+      0, 1, 3, 5, 6, 7, 9, 11, 12, 13, 15, 17, 18, 19, 21, 23, 24, 25, 27, 29, 30, 31, 36, 37, 38};
+  static constexpr std::array<std::string_view, kIdentifiablePosition> kIdentifiablePositionNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_x2",
+      "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4",
+      "eps_p4", "eps_s4", "eps_x5", "eps_y5", "eps_x6", "eps_y6", "eps_z6"};
+  static constexpr std::array<EliminatedParameter, 17> kEliminatedPosition = { {
+      {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 + eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_z1* = eps_z1 - 115 eps_r0, eps_s1* = eps_s1 + eps_r0"},
+      {"eps_z1", "revolute-axis", "eps_z2* = eps_z2 + eps_z1"},
+      {"eps_r1", "revolute-axis", "eps_y2* = eps_y2 + 753 eps_r1, eps_r2* = eps_r2 + eps_r1"},
+      {"eps_z2", "revolute-axis", "eps_y3* = eps_y3 + eps_z2"},
+      {"eps_r2", "revolute-axis", "eps_z3* = eps_z3 - 188 eps_r2, eps_s3* = eps_s3 + eps_r2"},
+      {"eps_z3", "revolute-axis", "eps_y4* = eps_y4 - eps_z3"},
+      {"eps_r3", "revolute-axis", "eps_s4* = eps_s4 - eps_r3"},
+      {"eps_z4", "revolute-axis", "eps_y5* = eps_y5 + eps_z4"},
+      {"eps_r4", "revolute-axis", "eps_s5* = eps_s5 + eps_r4"},
+      {"eps_z5", "revolute-axis", "eps_z6* = eps_z6 + eps_z5"},
+      {"eps_p5", "tool-on-last-axes", "eps_y5* = eps_y5 - 360 eps_p5"},
+      {"eps_r5", "revolute-axis", "eps_r6* = eps_r6 + eps_r5"},
+      {"eps_s5", "tool-on-last-axes", "eps_x5* = eps_x5 + 360 eps_s5"},
+      {"eps_p6", "last-frame-rotation", "no effect"},
+      {"eps_r6", "last-frame-rotation", "no effect"},
+      {"eps_s6", "last-frame-rotation", "no effect"},
+  } };
+  static constexpr int kIdentifiablePose = 30;
+  static constexpr std::array<int, kIdentifiablePose> kIdentifiablePoseIndices = {
+      0, 1, 3, 5, 6, 7, 9, 11, 12, 13, 15, 17, 18, 19, 21, 23, 24, 25, 27, 29, 30, 31, 33, 35, 36,
+      37, 38, 39, 40, 41};
+  static constexpr std::array<std::string_view, kIdentifiablePose> kIdentifiablePoseNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_x2",
+      "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4",
+      "eps_p4", "eps_s4", "eps_x5", "eps_y5", "eps_p5", "eps_s5", "eps_x6", "eps_y6", "eps_z6",
+      "eps_p6", "eps_r6", "eps_s6"};
+  static constexpr std::array<EliminatedParameter, 12> kEliminatedPose = { {
+      {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 + eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_z1* = eps_z1 - 115 eps_r0, eps_s1* = eps_s1 + eps_r0"},
+      {"eps_z1", "revolute-axis", "eps_z2* = eps_z2 + eps_z1"},
+      {"eps_r1", "revolute-axis", "eps_y2* = eps_y2 + 753 eps_r1, eps_r2* = eps_r2 + eps_r1"},
+      {"eps_z2", "revolute-axis", "eps_y3* = eps_y3 + eps_z2"},
+      {"eps_r2", "revolute-axis", "eps_z3* = eps_z3 - 188 eps_r2, eps_s3* = eps_s3 + eps_r2"},
+      {"eps_z3", "revolute-axis", "eps_y4* = eps_y4 - eps_z3"},
+      {"eps_r3", "revolute-axis", "eps_s4* = eps_s4 - eps_r3"},
+      {"eps_z4", "revolute-axis", "eps_y5* = eps_y5 + eps_z4"},
+      {"eps_r4", "revolute-axis", "eps_s5* = eps_s5 + eps_r4"},
+      {"eps_z5", "revolute-axis", "eps_z6* = eps_z6 + eps_z5"},
+      {"eps_r5", "revolute-axis", "eps_r6* = eps_r6 + eps_r5"},
+  } };
+
+  // Full-rank identification matrix for position measurements: the columns
+  // kIdentifiablePositionIndices of error_jacobian_position.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = 115.0 * c1;
+    const Scalar t1 = 115.0 * s1;
+    const Scalar t2 = c1 * c2;
+    const Scalar t3 = -c1 * s2;
+    const Scalar t4 = c2 * s1;
+    const Scalar t5 = -s1 * s2;
+    const Scalar t6 = 753.0 * t2 + t0;
+    const Scalar t7 = 753.0 * t4 + t1;
+    const Scalar t8 = 753.0 * s2;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c3 * t4 + s3 * t5;
+    const Scalar t12 = c3 * t5 - s3 * t4;
+    const Scalar t13 = c2 * s3 + c3 * s2;
+    const Scalar t14 = c2 * c3 - s2 * s3;
+    const Scalar t15 = 188.0 * t9 + t6;
+    const Scalar t16 = 188.0 * t11 + t7;
+    const Scalar t17 = 188.0 * t13 + t8;
+    const Scalar t18 = c4 * t9 + s1 * s4;
+    const Scalar t19 = c4 * s1 - s4 * t9;
+    const Scalar t20 = c4 * t11 - c1 * s4;
+    const Scalar t21 = -c1 * c4 - s4 * t11;
+    const Scalar t22 = c4 * t13;
+    const Scalar t23 = -s4 * t13;
+    const Scalar t24 = t15 - 747.0 * t10;
+    const Scalar t25 = t16 - 747.0 * t12;
+    const Scalar t26 = t17 - 747.0 * t14;
+    const Scalar t27 = c5 * t18 + s5 * t10;
+    const Scalar t28 = c5 * t10 - s5 * t18;
+    const Scalar t29 = c5 * t20 + s5 * t12;
+    const Scalar t30 = c5 * t12 - s5 * t20;
+    const Scalar t31 = c5 * t22 + s5 * t14;
+    const Scalar t32 = c5 * t14 - s5 * t22;
+    const Scalar t33 = t24 - 360.0 * t28;
+    const Scalar t34 = t25 - 360.0 * t30;
+    const Scalar t35 = t26 - 360.0 * t32;
+    const Scalar t36 = t33 - t0;
+    const Scalar t37 = t34 - t1;
+    const Scalar t38 = t33 - t6;
+    const Scalar t39 = t34 - t7;
+    const Scalar t40 = t35 - t8;
+    const Scalar t41 = t33 - t15;
+    const Scalar t42 = t34 - t16;
+    const Scalar t43 = t35 - t17;
+    const Scalar t44 = t33 - t24;
+    const Scalar t45 = t34 - t25;
+    const Scalar t46 = t35 - t26;
+
+    Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t35;
+    G(2, 2) = t34;
+    G(0, 3) = t35;
+    G(2, 3) = -t33;
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(1.0);
+    G(0, 6) = s1 * t35;
+    G(1, 6) = -c1 * t35;
+    G(2, 6) = c1 * t37 - s1 * t36;
+    G(0, 7) = -t37;
+    G(1, 7) = t36;
+    G(0, 8) = t2;
+    G(1, 8) = t4;
+    G(2, 8) = s2;
+    G(0, 9) = t3;
+    G(1, 9) = t5;
+    G(2, 9) = c2;
+    G(0, 10) = t4 * t40 - s2 * t39;
+    G(1, 10) = s2 * t38 - t2 * t40;
+    G(2, 10) = t2 * t39 - t4 * t38;
+    G(0, 11) = t5 * t40 - c2 * t39;
+    G(1, 11) = c2 * t38 - t3 * t40;
+    G(2, 11) = t3 * t39 - t5 * t38;
+    G(0, 12) = t9;
+    G(1, 12) = t11;
+    G(2, 12) = t13;
+    G(0, 13) = s1;
+    G(1, 13) = -c1;
+    G(0, 14) = t11 * t43 - t13 * t42;
+    G(1, 14) = t13 * t41 - t9 * t43;
+    G(2, 14) = t9 * t42 - t11 * t41;
+    G(0, 15) = -c1 * t43;
+    G(1, 15) = -s1 * t43;
+    G(2, 15) = c1 * t41 + s1 * t42;
+    G(0, 16) = t18;
+    G(1, 16) = t20;
+    G(2, 16) = t22;
+    G(0, 17) = t10;
+    G(1, 17) = t12;
+    G(2, 17) = t14;
+    G(0, 18) = t20 * t46 - t22 * t45;
+    G(1, 18) = t22 * t44 - t18 * t46;
+    G(2, 18) = t18 * t45 - t20 * t44;
+    G(0, 19) = t12 * t46 - t14 * t45;
+    G(1, 19) = t14 * t44 - t10 * t46;
+    G(2, 19) = t10 * t45 - t12 * t44;
+    G(0, 20) = t27;
+    G(1, 20) = t29;
+    G(2, 20) = t31;
+    G(0, 21) = t19;
+    G(1, 21) = t21;
+    G(2, 21) = t23;
+    G(0, 22) = c6 * t27 + s6 * t19;
+    G(1, 22) = c6 * t29 + s6 * t21;
+    G(2, 22) = c6 * t31 + s6 * t23;
+    G(0, 23) = c6 * t19 - s6 * t27;
+    G(1, 23) = c6 * t21 - s6 * t29;
+    G(2, 23) = c6 * t23 - s6 * t31;
+    G(0, 24) = -t28;
+    G(1, 24) = -t30;
+    G(2, 24) = -t32;
+
+    return G;
+  }
+
+  // Full-rank identification matrix for pose measurements: the columns
+  // kIdentifiablePoseIndices of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = 115.0 * c1;
+    const Scalar t1 = 115.0 * s1;
+    const Scalar t2 = c1 * c2;
+    const Scalar t3 = -c1 * s2;
+    const Scalar t4 = c2 * s1;
+    const Scalar t5 = -s1 * s2;
+    const Scalar t6 = 753.0 * t2 + t0;
+    const Scalar t7 = 753.0 * t4 + t1;
+    const Scalar t8 = 753.0 * s2;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c3 * t4 + s3 * t5;
+    const Scalar t12 = c3 * t5 - s3 * t4;
+    const Scalar t13 = c2 * s3 + c3 * s2;
+    const Scalar t14 = c2 * c3 - s2 * s3;
+    const Scalar t15 = 188.0 * t9 + t6;
+    const Scalar t16 = 188.0 * t11 + t7;
+    const Scalar t17 = 188.0 * t13 + t8;
+    const Scalar t18 = c4 * t9 + s1 * s4;
+    const Scalar t19 = c4 * s1 - s4 * t9;
+    const Scalar t20 = c4 * t11 - c1 * s4;
+    const Scalar t21 = -c1 * c4 - s4 * t11;
+    const Scalar t22 = c4 * t13;
+    const Scalar t23 = -s4 * t13;
+    const Scalar t24 = t15 - 747.0 * t10;
+    const Scalar t25 = t16 - 747.0 * t12;
+    const Scalar t26 = t17 - 747.0 * t14;
+    const Scalar t27 = c5 * t18 + s5 * t10;
+    const Scalar t28 = c5 * t10 - s5 * t18;
+    const Scalar t29 = c5 * t20 + s5 * t12;
+    const Scalar t30 = c5 * t12 - s5 * t20;
+    const Scalar t31 = c5 * t22 + s5 * t14;
+    const Scalar t32 = c5 * t14 - s5 * t22;
+    const Scalar t33 = c6 * t27 + s6 * t19;
+    const Scalar t34 = c6 * t19 - s6 * t27;
+    const Scalar t35 = c6 * t29 + s6 * t21;
+    const Scalar t36 = c6 * t21 - s6 * t29;
+    const Scalar t37 = c6 * t31 + s6 * t23;
+    const Scalar t38 = c6 * t23 - s6 * t31;
+    const Scalar t39 = t24 - 360.0 * t28;
+    const Scalar t40 = t25 - 360.0 * t30;
+    const Scalar t41 = t26 - 360.0 * t32;
+    const Scalar t42 = t39 - t0;
+    const Scalar t43 = t40 - t1;
+    const Scalar t44 = t39 - t6;
+    const Scalar t45 = t40 - t7;
+    const Scalar t46 = t41 - t8;
+    const Scalar t47 = t39 - t15;
+    const Scalar t48 = t40 - t16;
+    const Scalar t49 = t41 - t17;
+    const Scalar t50 = t39 - t24;
+    const Scalar t51 = t40 - t25;
+    const Scalar t52 = t41 - t26;
+
+    Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t41;
+    G(2, 2) = t40;
+    G(3, 2) = Scalar(1.0);
+    G(0, 3) = t41;
+    G(2, 3) = -t39;
+    G(4, 3) = Scalar(1.0);
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(1.0);
+    G(0, 6) = s1 * t41;
+    G(1, 6) = -c1 * t41;
+    G(2, 6) = c1 * t43 - s1 * t42;
+    G(3, 6) = c1;
+    G(4, 6) = s1;
+    G(0, 7) = -t43;
+    G(1, 7) = t42;
+    G(5, 7) = Scalar(1.0);
+    G(0, 8) = t2;
+    G(1, 8) = t4;
+    G(2, 8) = s2;
+    G(0, 9) = t3;
+    G(1, 9) = t5;
+    G(2, 9) = c2;
+    G(0, 10) = t4 * t46 - s2 * t45;
+    G(1, 10) = s2 * t44 - t2 * t46;
+    G(2, 10) = t2 * t45 - t4 * t44;
+    G(3, 10) = t2;
+    G(4, 10) = t4;
+    G(5, 10) = s2;
+    G(0, 11) = t5 * t46 - c2 * t45;
+    G(1, 11) = c2 * t44 - t3 * t46;
+    G(2, 11) = t3 * t45 - t5 * t44;
+    G(3, 11) = t3;
+    G(4, 11) = t5;
+    G(5, 11) = c2;
+    G(0, 12) = t9;
+    G(1, 12) = t11;
+    G(2, 12) = t13;
+    G(0, 13) = s1;
+    G(1, 13) = -c1;
+    G(0, 14) = t11 * t49 - t13 * t48;
+    G(1, 14) = t13 * t47 - t9 * t49;
+    G(2, 14) = t9 * t48 - t11 * t47;
+    G(3, 14) = t9;
+    G(4, 14) = t11;
+    G(5, 14) = t13;
+    G(0, 15) = -c1 * t49;
+    G(1, 15) = -s1 * t49;
+    G(2, 15) = c1 * t47 + s1 * t48;
+    G(3, 15) = s1;
+    G(4, 15) = -c1;
+    G(0, 16) = t18;
+    G(1, 16) = t20;
+    G(2, 16) = t22;
+    G(0, 17) = t10;
+    G(1, 17) = t12;
+    G(2, 17) = t14;
+    G(0, 18) = t20 * t52 - t22 * t51;
+    G(1, 18) = t22 * t50 - t18 * t52;
+    G(2, 18) = t18 * t51 - t20 * t50;
+    G(3, 18) = t18;
+    G(4, 18) = t20;
+    G(5, 18) = t22;
+    G(0, 19) = t12 * t52 - t14 * t51;
+    G(1, 19) = t14 * t50 - t10 * t52;
+    G(2, 19) = t10 * t51 - t12 * t50;
+    G(3, 19) = t10;
+    G(4, 19) = t12;
+    G(5, 19) = t14;
+    G(0, 20) = t27;
+    G(1, 20) = t29;
+    G(2, 20) = t31;
+    G(0, 21) = t19;
+    G(1, 21) = t21;
+    G(2, 21) = t23;
+    G(0, 22) = t29 * t52 - t31 * t51;
+    G(1, 22) = t31 * t50 - t27 * t52;
+    G(2, 22) = t27 * t51 - t29 * t50;
+    G(3, 22) = t27;
+    G(4, 22) = t29;
+    G(5, 22) = t31;
+    G(0, 23) = t21 * t52 - t23 * t51;
+    G(1, 23) = t23 * t50 - t19 * t52;
+    G(2, 23) = t19 * t51 - t21 * t50;
+    G(3, 23) = t19;
+    G(4, 23) = t21;
+    G(5, 23) = t23;
+    G(0, 24) = t33;
+    G(1, 24) = t35;
+    G(2, 24) = t37;
+    G(0, 25) = t34;
+    G(1, 25) = t36;
+    G(2, 25) = t38;
+    G(0, 26) = -t28;
+    G(1, 26) = -t30;
+    G(2, 26) = -t32;
+    G(3, 27) = t33;
+    G(4, 27) = t35;
+    G(5, 27) = t37;
+    G(3, 28) = -t28;
+    G(4, 28) = -t30;
+    G(5, 28) = -t32;
+    G(3, 29) = t34;
+    G(4, 29) = t36;
+    G(5, 29) = t38;
+
+    return G;
   }
 
   // The robot file this code was generated from, verbatim.

@@ -16,15 +16,23 @@
 // Operation counts, after folding exact constants and sharing subexpressions
 // (sincos: joints whose sine and cosine the function reads, all evaluated in
 // one kinegen::sincos_joints call):
-//   fk        6 sincos, 64 mul, 34 add
-//   jacobian  5 sincos, 71 mul, 47 add
-//   frames    6 sincos, 64 mul, 34 add
+//   fk                              6 sincos, 64 mul, 34 add
+//   jacobian                        5 sincos, 71 mul, 47 add
+//   frames                          6 sincos, 64 mul, 34 add
+//   link_transforms                 6 sincos, 4 mul, 0 add
+//   base_transform                  0 sincos, 0 mul, 0 add
+//   tool_transform                  0 sincos, 0 mul, 0 add
+//   error_jacobian_pose             6 sincos, 138 mul, 78 add
+//   error_jacobian_position         6 sincos, 138 mul, 78 add
+//   identification_matrix_position  6 sincos, 102 mul, 60 add
+//   identification_matrix_pose      6 sincos, 114 mul, 69 add
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <string_view>
 
+#include "kinegen/error_model.hpp"
 #include "kinegen/pose.hpp"
 #include "kinegen/trig.hpp"
 #include "kinegen/types.hpp"
@@ -332,6 +340,901 @@ struct Ur5 {
     frame[6].translation[2] = 0.0823 * t29 + t32;
 
     return frame;
+  }
+
+  // Local link transforms A_1(q_1) ... A_n(q_n): frame[i + 1] = frame[i] * link[i].
+  template <class Scalar>
+  static std::array<Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+
+
+    std::array<Pose<Scalar>, kDof> link;
+    link[0].rotation(0, 0) = c1;
+    link[0].rotation(0, 1) = Scalar(0.0);
+    link[0].rotation(0, 2) = s1;
+    link[0].rotation(1, 0) = s1;
+    link[0].rotation(1, 1) = Scalar(0.0);
+    link[0].rotation(1, 2) = -c1;
+    link[0].rotation(2, 0) = Scalar(0.0);
+    link[0].rotation(2, 1) = Scalar(1.0);
+    link[0].rotation(2, 2) = Scalar(0.0);
+    link[0].translation[0] = Scalar(0.0);
+    link[0].translation[1] = Scalar(0.0);
+    link[0].translation[2] = Scalar(0.089159);
+    link[1].rotation(0, 0) = c2;
+    link[1].rotation(0, 1) = -s2;
+    link[1].rotation(0, 2) = Scalar(0.0);
+    link[1].rotation(1, 0) = s2;
+    link[1].rotation(1, 1) = c2;
+    link[1].rotation(1, 2) = Scalar(0.0);
+    link[1].rotation(2, 0) = Scalar(0.0);
+    link[1].rotation(2, 1) = Scalar(0.0);
+    link[1].rotation(2, 2) = Scalar(1.0);
+    link[1].translation[0] = -0.425 * c2;
+    link[1].translation[1] = -0.425 * s2;
+    link[1].translation[2] = Scalar(0.0);
+    link[2].rotation(0, 0) = c3;
+    link[2].rotation(0, 1) = -s3;
+    link[2].rotation(0, 2) = Scalar(0.0);
+    link[2].rotation(1, 0) = s3;
+    link[2].rotation(1, 1) = c3;
+    link[2].rotation(1, 2) = Scalar(0.0);
+    link[2].rotation(2, 0) = Scalar(0.0);
+    link[2].rotation(2, 1) = Scalar(0.0);
+    link[2].rotation(2, 2) = Scalar(1.0);
+    link[2].translation[0] = -0.39225 * c3;
+    link[2].translation[1] = -0.39225 * s3;
+    link[2].translation[2] = Scalar(0.0);
+    link[3].rotation(0, 0) = c4;
+    link[3].rotation(0, 1) = Scalar(0.0);
+    link[3].rotation(0, 2) = s4;
+    link[3].rotation(1, 0) = s4;
+    link[3].rotation(1, 1) = Scalar(0.0);
+    link[3].rotation(1, 2) = -c4;
+    link[3].rotation(2, 0) = Scalar(0.0);
+    link[3].rotation(2, 1) = Scalar(1.0);
+    link[3].rotation(2, 2) = Scalar(0.0);
+    link[3].translation[0] = Scalar(0.0);
+    link[3].translation[1] = Scalar(0.0);
+    link[3].translation[2] = Scalar(0.10915);
+    link[4].rotation(0, 0) = c5;
+    link[4].rotation(0, 1) = Scalar(0.0);
+    link[4].rotation(0, 2) = -s5;
+    link[4].rotation(1, 0) = s5;
+    link[4].rotation(1, 1) = Scalar(0.0);
+    link[4].rotation(1, 2) = c5;
+    link[4].rotation(2, 0) = Scalar(0.0);
+    link[4].rotation(2, 1) = Scalar(-1.0);
+    link[4].rotation(2, 2) = Scalar(0.0);
+    link[4].translation[0] = Scalar(0.0);
+    link[4].translation[1] = Scalar(0.0);
+    link[4].translation[2] = Scalar(0.09465);
+    link[5].rotation(0, 0) = c6;
+    link[5].rotation(0, 1) = -s6;
+    link[5].rotation(0, 2) = Scalar(0.0);
+    link[5].rotation(1, 0) = s6;
+    link[5].rotation(1, 1) = c6;
+    link[5].rotation(1, 2) = Scalar(0.0);
+    link[5].rotation(2, 0) = Scalar(0.0);
+    link[5].rotation(2, 1) = Scalar(0.0);
+    link[5].rotation(2, 2) = Scalar(1.0);
+    link[5].translation[0] = Scalar(0.0);
+    link[5].translation[1] = Scalar(0.0);
+    link[5].translation[2] = Scalar(0.0823);
+
+    return link;
+  }
+
+  // World (mounting) frame -> frame 0.
+  template <class Scalar>
+  static Pose<Scalar> base_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(1.0);
+    pose.rotation(0, 1) = Scalar(0.0);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(0.0);
+    pose.rotation(1, 1) = Scalar(1.0);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.0);
+
+    return pose;
+  }
+
+  // Frame 6 -> tool frame.
+  template <class Scalar>
+  static Pose<Scalar> tool_transform() {
+    Pose<Scalar> pose;
+    pose.rotation(0, 0) = Scalar(1.0);
+    pose.rotation(0, 1) = Scalar(0.0);
+    pose.rotation(0, 2) = Scalar(0.0);
+    pose.rotation(1, 0) = Scalar(0.0);
+    pose.rotation(1, 1) = Scalar(1.0);
+    pose.rotation(1, 2) = Scalar(0.0);
+    pose.rotation(2, 0) = Scalar(0.0);
+    pose.rotation(2, 1) = Scalar(0.0);
+    pose.rotation(2, 2) = Scalar(1.0);
+    pose.translation[0] = Scalar(0.0);
+    pose.translation[1] = Scalar(0.0);
+    pose.translation[2] = Scalar(0.0);
+
+    return pose;
+  }
+
+  // ---------------------------------------------------------------------------
+  // Error model (kinegen/error_model.hpp): E_0 after the base and E_k after link
+  // frame k, six parameters each in the order x, y, z, p (about x), r (about z),
+  // s (about y); eps[6 k + j] is component j of E_k.
+  static constexpr int kErrorParameters = 42;
+  template <class Scalar>
+  using ErrorVector = Eigen::Matrix<Scalar, kErrorParameters, 1>;
+
+  // Tool pose with exact rigid error transforms: base E_0 A_1 E_1 ... A_6 E_6 tool.
+  template <class Scalar>
+  static Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
+    const std::array<Pose<Scalar>, kDof> link = link_transforms(q);
+    Pose<Scalar> pose = compose(base_transform<Scalar>(), error_transform(eps.data()));
+    for (int i = 0; i < kDof; ++i) {
+      pose = compose(compose(pose, link[i]), error_transform(eps.data() + kErrorsPerFrame * (i + 1)));
+    }
+    return compose(pose, tool_transform<Scalar>());
+  }
+
+  // d fk_errors / d eps at eps = 0: rows 0-2 the tool position, rows 3-5 the
+  // small rotation vector, in the world frame.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = -0.425 * t0;
+    const Scalar t5 = -0.425 * t2;
+    const Scalar t6 = 0.089159 - 0.425 * s2;
+    const Scalar t7 = c3 * t0 + s3 * t1;
+    const Scalar t8 = c3 * t1 - s3 * t0;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c2 * s3 + c3 * s2;
+    const Scalar t12 = c2 * c3 - s2 * s3;
+    const Scalar t13 = t4 - 0.39225 * t7;
+    const Scalar t14 = t5 - 0.39225 * t9;
+    const Scalar t15 = t6 - 0.39225 * t11;
+    const Scalar t16 = c4 * t7 + s4 * t8;
+    const Scalar t17 = c4 * t8 - s4 * t7;
+    const Scalar t18 = c4 * t9 + s4 * t10;
+    const Scalar t19 = c4 * t10 - s4 * t9;
+    const Scalar t20 = c4 * t11 + s4 * t12;
+    const Scalar t21 = c4 * t12 - s4 * t11;
+    const Scalar t22 = 0.10915 * s1 + t13;
+    const Scalar t23 = t14 - 0.10915 * c1;
+    const Scalar t24 = c5 * t16 + s1 * s5;
+    const Scalar t25 = c5 * s1 - s5 * t16;
+    const Scalar t26 = c5 * t18 - c1 * s5;
+    const Scalar t27 = -c1 * c5 - s5 * t18;
+    const Scalar t28 = c5 * t20;
+    const Scalar t29 = -s5 * t20;
+    const Scalar t30 = t22 - 0.09465 * t17;
+    const Scalar t31 = t23 - 0.09465 * t19;
+    const Scalar t32 = t15 - 0.09465 * t21;
+    const Scalar t33 = c6 * t24 + s6 * t17;
+    const Scalar t34 = c6 * t17 - s6 * t24;
+    const Scalar t35 = c6 * t26 + s6 * t19;
+    const Scalar t36 = c6 * t19 - s6 * t26;
+    const Scalar t37 = c6 * t28 + s6 * t21;
+    const Scalar t38 = c6 * t21 - s6 * t28;
+    const Scalar t39 = 0.0823 * t25 + t30;
+    const Scalar t40 = 0.0823 * t27 + t31;
+    const Scalar t41 = 0.0823 * t29 + t32;
+    const Scalar t42 = t41 - 0.089159;
+    const Scalar t43 = t39 - t4;
+    const Scalar t44 = t40 - t5;
+    const Scalar t45 = t41 - t6;
+    const Scalar t46 = t39 - t13;
+    const Scalar t47 = t40 - t14;
+    const Scalar t48 = t41 - t15;
+    const Scalar t49 = t39 - t22;
+    const Scalar t50 = t40 - t23;
+    const Scalar t51 = t39 - t30;
+    const Scalar t52 = t40 - t31;
+    const Scalar t53 = t41 - t32;
+
+    Eigen::Matrix<Scalar, 6, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t41;
+    J(2, 3) = t40;
+    J(3, 3) = Scalar(1.0);
+    J(0, 4) = -t40;
+    J(1, 4) = t39;
+    J(5, 4) = Scalar(1.0);
+    J(0, 5) = t41;
+    J(2, 5) = -t39;
+    J(4, 5) = Scalar(1.0);
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(2, 7) = Scalar(1.0);
+    J(0, 8) = s1;
+    J(1, 8) = -c1;
+    J(0, 9) = s1 * t42;
+    J(1, 9) = -c1 * t42;
+    J(2, 9) = c1 * t40 - s1 * t39;
+    J(3, 9) = c1;
+    J(4, 9) = s1;
+    J(0, 10) = -c1 * t42;
+    J(1, 10) = -s1 * t42;
+    J(2, 10) = c1 * t39 + s1 * t40;
+    J(3, 10) = s1;
+    J(4, 10) = -c1;
+    J(0, 11) = -t40;
+    J(1, 11) = t39;
+    J(5, 11) = Scalar(1.0);
+    J(0, 12) = t0;
+    J(1, 12) = t2;
+    J(2, 12) = s2;
+    J(0, 13) = t1;
+    J(1, 13) = t3;
+    J(2, 13) = c2;
+    J(0, 14) = s1;
+    J(1, 14) = -c1;
+    J(0, 15) = t2 * t45 - s2 * t44;
+    J(1, 15) = s2 * t43 - t0 * t45;
+    J(2, 15) = t0 * t44 - t2 * t43;
+    J(3, 15) = t0;
+    J(4, 15) = t2;
+    J(5, 15) = s2;
+    J(0, 16) = -c1 * t45;
+    J(1, 16) = -s1 * t45;
+    J(2, 16) = c1 * t43 + s1 * t44;
+    J(3, 16) = s1;
+    J(4, 16) = -c1;
+    J(0, 17) = t3 * t45 - c2 * t44;
+    J(1, 17) = c2 * t43 - t1 * t45;
+    J(2, 17) = t1 * t44 - t3 * t43;
+    J(3, 17) = t1;
+    J(4, 17) = t3;
+    J(5, 17) = c2;
+    J(0, 18) = t7;
+    J(1, 18) = t9;
+    J(2, 18) = t11;
+    J(0, 19) = t8;
+    J(1, 19) = t10;
+    J(2, 19) = t12;
+    J(0, 20) = s1;
+    J(1, 20) = -c1;
+    J(0, 21) = t9 * t48 - t11 * t47;
+    J(1, 21) = t11 * t46 - t7 * t48;
+    J(2, 21) = t7 * t47 - t9 * t46;
+    J(3, 21) = t7;
+    J(4, 21) = t9;
+    J(5, 21) = t11;
+    J(0, 22) = -c1 * t48;
+    J(1, 22) = -s1 * t48;
+    J(2, 22) = c1 * t46 + s1 * t47;
+    J(3, 22) = s1;
+    J(4, 22) = -c1;
+    J(0, 23) = t10 * t48 - t12 * t47;
+    J(1, 23) = t12 * t46 - t8 * t48;
+    J(2, 23) = t8 * t47 - t10 * t46;
+    J(3, 23) = t8;
+    J(4, 23) = t10;
+    J(5, 23) = t12;
+    J(0, 24) = t16;
+    J(1, 24) = t18;
+    J(2, 24) = t20;
+    J(0, 25) = s1;
+    J(1, 25) = -c1;
+    J(0, 26) = -t17;
+    J(1, 26) = -t19;
+    J(2, 26) = -t21;
+    J(0, 27) = t18 * t48 - t20 * t50;
+    J(1, 27) = t20 * t49 - t16 * t48;
+    J(2, 27) = t16 * t50 - t18 * t49;
+    J(3, 27) = t16;
+    J(4, 27) = t18;
+    J(5, 27) = t20;
+    J(0, 28) = t21 * t50 - t19 * t48;
+    J(1, 28) = t17 * t48 - t21 * t49;
+    J(2, 28) = t19 * t49 - t17 * t50;
+    J(3, 28) = -t17;
+    J(4, 28) = -t19;
+    J(5, 28) = -t21;
+    J(0, 29) = -c1 * t48;
+    J(1, 29) = -s1 * t48;
+    J(2, 29) = c1 * t49 + s1 * t50;
+    J(3, 29) = s1;
+    J(4, 29) = -c1;
+    J(0, 30) = t24;
+    J(1, 30) = t26;
+    J(2, 30) = t28;
+    J(0, 31) = t17;
+    J(1, 31) = t19;
+    J(2, 31) = t21;
+    J(0, 32) = t25;
+    J(1, 32) = t27;
+    J(2, 32) = t29;
+    J(0, 33) = t26 * t53 - t28 * t52;
+    J(1, 33) = t28 * t51 - t24 * t53;
+    J(2, 33) = t24 * t52 - t26 * t51;
+    J(3, 33) = t24;
+    J(4, 33) = t26;
+    J(5, 33) = t28;
+    J(0, 34) = t27 * t53 - t29 * t52;
+    J(1, 34) = t29 * t51 - t25 * t53;
+    J(2, 34) = t25 * t52 - t27 * t51;
+    J(3, 34) = t25;
+    J(4, 34) = t27;
+    J(5, 34) = t29;
+    J(0, 35) = t19 * t53 - t21 * t52;
+    J(1, 35) = t21 * t51 - t17 * t53;
+    J(2, 35) = t17 * t52 - t19 * t51;
+    J(3, 35) = t17;
+    J(4, 35) = t19;
+    J(5, 35) = t21;
+    J(0, 36) = t33;
+    J(1, 36) = t35;
+    J(2, 36) = t37;
+    J(0, 37) = t34;
+    J(1, 37) = t36;
+    J(2, 37) = t38;
+    J(0, 38) = t25;
+    J(1, 38) = t27;
+    J(2, 38) = t29;
+    J(3, 39) = t33;
+    J(4, 39) = t35;
+    J(5, 39) = t37;
+    J(3, 40) = t25;
+    J(4, 40) = t27;
+    J(5, 40) = t29;
+    J(3, 41) = t34;
+    J(4, 41) = t36;
+    J(5, 41) = t38;
+
+    return J;
+  }
+
+  // The position rows of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = -0.425 * t0;
+    const Scalar t5 = -0.425 * t2;
+    const Scalar t6 = 0.089159 - 0.425 * s2;
+    const Scalar t7 = c3 * t0 + s3 * t1;
+    const Scalar t8 = c3 * t1 - s3 * t0;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c2 * s3 + c3 * s2;
+    const Scalar t12 = c2 * c3 - s2 * s3;
+    const Scalar t13 = t4 - 0.39225 * t7;
+    const Scalar t14 = t5 - 0.39225 * t9;
+    const Scalar t15 = t6 - 0.39225 * t11;
+    const Scalar t16 = c4 * t7 + s4 * t8;
+    const Scalar t17 = c4 * t8 - s4 * t7;
+    const Scalar t18 = c4 * t9 + s4 * t10;
+    const Scalar t19 = c4 * t10 - s4 * t9;
+    const Scalar t20 = c4 * t11 + s4 * t12;
+    const Scalar t21 = c4 * t12 - s4 * t11;
+    const Scalar t22 = 0.10915 * s1 + t13;
+    const Scalar t23 = t14 - 0.10915 * c1;
+    const Scalar t24 = c5 * t16 + s1 * s5;
+    const Scalar t25 = c5 * s1 - s5 * t16;
+    const Scalar t26 = c5 * t18 - c1 * s5;
+    const Scalar t27 = -c1 * c5 - s5 * t18;
+    const Scalar t28 = c5 * t20;
+    const Scalar t29 = -s5 * t20;
+    const Scalar t30 = t22 - 0.09465 * t17;
+    const Scalar t31 = t23 - 0.09465 * t19;
+    const Scalar t32 = t15 - 0.09465 * t21;
+    const Scalar t33 = 0.0823 * t25 + t30;
+    const Scalar t34 = 0.0823 * t27 + t31;
+    const Scalar t35 = 0.0823 * t29 + t32;
+    const Scalar t36 = t35 - 0.089159;
+    const Scalar t37 = t33 - t4;
+    const Scalar t38 = t34 - t5;
+    const Scalar t39 = t35 - t6;
+    const Scalar t40 = t33 - t13;
+    const Scalar t41 = t34 - t14;
+    const Scalar t42 = t35 - t15;
+    const Scalar t43 = t33 - t22;
+    const Scalar t44 = t34 - t23;
+    const Scalar t45 = t33 - t30;
+    const Scalar t46 = t34 - t31;
+    const Scalar t47 = t35 - t32;
+
+    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
+    J.setZero();
+    J(0, 0) = Scalar(1.0);
+    J(1, 1) = Scalar(1.0);
+    J(2, 2) = Scalar(1.0);
+    J(1, 3) = -t35;
+    J(2, 3) = t34;
+    J(0, 4) = -t34;
+    J(1, 4) = t33;
+    J(0, 5) = t35;
+    J(2, 5) = -t33;
+    J(0, 6) = c1;
+    J(1, 6) = s1;
+    J(2, 7) = Scalar(1.0);
+    J(0, 8) = s1;
+    J(1, 8) = -c1;
+    J(0, 9) = s1 * t36;
+    J(1, 9) = -c1 * t36;
+    J(2, 9) = c1 * t34 - s1 * t33;
+    J(0, 10) = -c1 * t36;
+    J(1, 10) = -s1 * t36;
+    J(2, 10) = c1 * t33 + s1 * t34;
+    J(0, 11) = -t34;
+    J(1, 11) = t33;
+    J(0, 12) = t0;
+    J(1, 12) = t2;
+    J(2, 12) = s2;
+    J(0, 13) = t1;
+    J(1, 13) = t3;
+    J(2, 13) = c2;
+    J(0, 14) = s1;
+    J(1, 14) = -c1;
+    J(0, 15) = t2 * t39 - s2 * t38;
+    J(1, 15) = s2 * t37 - t0 * t39;
+    J(2, 15) = t0 * t38 - t2 * t37;
+    J(0, 16) = -c1 * t39;
+    J(1, 16) = -s1 * t39;
+    J(2, 16) = c1 * t37 + s1 * t38;
+    J(0, 17) = t3 * t39 - c2 * t38;
+    J(1, 17) = c2 * t37 - t1 * t39;
+    J(2, 17) = t1 * t38 - t3 * t37;
+    J(0, 18) = t7;
+    J(1, 18) = t9;
+    J(2, 18) = t11;
+    J(0, 19) = t8;
+    J(1, 19) = t10;
+    J(2, 19) = t12;
+    J(0, 20) = s1;
+    J(1, 20) = -c1;
+    J(0, 21) = t9 * t42 - t11 * t41;
+    J(1, 21) = t11 * t40 - t7 * t42;
+    J(2, 21) = t7 * t41 - t9 * t40;
+    J(0, 22) = -c1 * t42;
+    J(1, 22) = -s1 * t42;
+    J(2, 22) = c1 * t40 + s1 * t41;
+    J(0, 23) = t10 * t42 - t12 * t41;
+    J(1, 23) = t12 * t40 - t8 * t42;
+    J(2, 23) = t8 * t41 - t10 * t40;
+    J(0, 24) = t16;
+    J(1, 24) = t18;
+    J(2, 24) = t20;
+    J(0, 25) = s1;
+    J(1, 25) = -c1;
+    J(0, 26) = -t17;
+    J(1, 26) = -t19;
+    J(2, 26) = -t21;
+    J(0, 27) = t18 * t42 - t20 * t44;
+    J(1, 27) = t20 * t43 - t16 * t42;
+    J(2, 27) = t16 * t44 - t18 * t43;
+    J(0, 28) = t21 * t44 - t19 * t42;
+    J(1, 28) = t17 * t42 - t21 * t43;
+    J(2, 28) = t19 * t43 - t17 * t44;
+    J(0, 29) = -c1 * t42;
+    J(1, 29) = -s1 * t42;
+    J(2, 29) = c1 * t43 + s1 * t44;
+    J(0, 30) = t24;
+    J(1, 30) = t26;
+    J(2, 30) = t28;
+    J(0, 31) = t17;
+    J(1, 31) = t19;
+    J(2, 31) = t21;
+    J(0, 32) = t25;
+    J(1, 32) = t27;
+    J(2, 32) = t29;
+    J(0, 33) = t26 * t47 - t28 * t46;
+    J(1, 33) = t28 * t45 - t24 * t47;
+    J(2, 33) = t24 * t46 - t26 * t45;
+    J(0, 34) = t27 * t47 - t29 * t46;
+    J(1, 34) = t29 * t45 - t25 * t47;
+    J(2, 34) = t25 * t46 - t27 * t45;
+    J(0, 35) = t19 * t47 - t21 * t46;
+    J(1, 35) = t21 * t45 - t17 * t47;
+    J(2, 35) = t17 * t46 - t19 * t45;
+    J(0, 36) = c6 * t24 + s6 * t17;
+    J(1, 36) = c6 * t26 + s6 * t19;
+    J(2, 36) = c6 * t28 + s6 * t21;
+    J(0, 37) = c6 * t17 - s6 * t24;
+    J(1, 37) = c6 * t19 - s6 * t26;
+    J(2, 37) = c6 * t21 - s6 * t28;
+    J(0, 38) = t25;
+    J(1, 38) = t27;
+    J(2, 38) = t29;
+
+    return J;
+  }
+
+  // Identifiable parameters for each kind of measurement (`kinegen model`
+  // explains every elimination; the manifest carries the same tables).
+  static constexpr int kIdentifiablePosition = 25;
+  static constexpr std::array<int, kIdentifiablePosition> kIdentifiablePositionIndices = {
+      0, 1, 3, 5, 6, 7, 9, 11, 12, 13, 15, 17, 18, 19, 21, 23, 24, 25, 27, 29, 30, 31, 36, 37, 38};
+  static constexpr std::array<std::string_view, kIdentifiablePosition> kIdentifiablePositionNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_x2",
+      "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4",
+      "eps_p4", "eps_s4", "eps_x5", "eps_y5", "eps_x6", "eps_y6", "eps_z6"};
+  static constexpr std::array<EliminatedParameter, 17> kEliminatedPosition = { {
+      {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 + eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_s1* = eps_s1 + eps_r0"},
+      {"eps_z1", "revolute-axis", "eps_z2* = eps_z2 + eps_z1"},
+      {"eps_r1", "revolute-axis", "eps_y2* = eps_y2 - 0.425 eps_r1, eps_r2* = eps_r2 + eps_r1"},
+      {"eps_z2", "revolute-axis", "eps_z3* = eps_z3 + eps_z2"},
+      {"eps_r2", "revolute-axis", "eps_y3* = eps_y3 - 0.39225 eps_r2, eps_r3* = eps_r3 + eps_r2"},
+      {"eps_z3", "revolute-axis", "eps_y4* = eps_y4 + eps_z3"},
+      {"eps_r3", "revolute-axis", "eps_s4* = eps_s4 + eps_r3"},
+      {"eps_z4", "revolute-axis", "eps_y5* = eps_y5 - eps_z4"},
+      {"eps_r4", "revolute-axis", "eps_s5* = eps_s5 - eps_r4"},
+      {"eps_z5", "revolute-axis", "eps_z6* = eps_z6 + eps_z5"},
+      {"eps_p5", "tool-on-last-axes", "eps_y5* = eps_y5 - 0.0823 eps_p5"},
+      {"eps_r5", "revolute-axis", "eps_r6* = eps_r6 + eps_r5"},
+      {"eps_s5", "tool-on-last-axes", "eps_x5* = eps_x5 + 0.0823 eps_s5"},
+      {"eps_p6", "last-frame-rotation", "no effect"},
+      {"eps_r6", "last-frame-rotation", "no effect"},
+      {"eps_s6", "last-frame-rotation", "no effect"},
+  } };
+  static constexpr int kIdentifiablePose = 30;
+  static constexpr std::array<int, kIdentifiablePose> kIdentifiablePoseIndices = {
+      0, 1, 3, 5, 6, 7, 9, 11, 12, 13, 15, 17, 18, 19, 21, 23, 24, 25, 27, 29, 30, 31, 33, 35, 36,
+      37, 38, 39, 40, 41};
+  static constexpr std::array<std::string_view, kIdentifiablePose> kIdentifiablePoseNames = {
+      "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_x2",
+      "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4",
+      "eps_p4", "eps_s4", "eps_x5", "eps_y5", "eps_p5", "eps_s5", "eps_x6", "eps_y6", "eps_z6",
+      "eps_p6", "eps_r6", "eps_s6"};
+  static constexpr std::array<EliminatedParameter, 12> kEliminatedPose = { {
+      {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 + eps_z0"},
+      {"eps_r0", "revolute-axis", "eps_s1* = eps_s1 + eps_r0"},
+      {"eps_z1", "revolute-axis", "eps_z2* = eps_z2 + eps_z1"},
+      {"eps_r1", "revolute-axis", "eps_y2* = eps_y2 - 0.425 eps_r1, eps_r2* = eps_r2 + eps_r1"},
+      {"eps_z2", "revolute-axis", "eps_z3* = eps_z3 + eps_z2"},
+      {"eps_r2", "revolute-axis", "eps_y3* = eps_y3 - 0.39225 eps_r2, eps_r3* = eps_r3 + eps_r2"},
+      {"eps_z3", "revolute-axis", "eps_y4* = eps_y4 + eps_z3"},
+      {"eps_r3", "revolute-axis", "eps_s4* = eps_s4 + eps_r3"},
+      {"eps_z4", "revolute-axis", "eps_y5* = eps_y5 - eps_z4"},
+      {"eps_r4", "revolute-axis", "eps_s5* = eps_s5 - eps_r4"},
+      {"eps_z5", "revolute-axis", "eps_z6* = eps_z6 + eps_z5"},
+      {"eps_r5", "revolute-axis", "eps_r6* = eps_r6 + eps_r5"},
+  } };
+
+  // Full-rank identification matrix for position measurements: the columns
+  // kIdentifiablePositionIndices of error_jacobian_position.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = -0.425 * t0;
+    const Scalar t5 = -0.425 * t2;
+    const Scalar t6 = 0.089159 - 0.425 * s2;
+    const Scalar t7 = c3 * t0 + s3 * t1;
+    const Scalar t8 = c3 * t1 - s3 * t0;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c2 * s3 + c3 * s2;
+    const Scalar t12 = c2 * c3 - s2 * s3;
+    const Scalar t13 = t4 - 0.39225 * t7;
+    const Scalar t14 = t5 - 0.39225 * t9;
+    const Scalar t15 = t6 - 0.39225 * t11;
+    const Scalar t16 = c4 * t7 + s4 * t8;
+    const Scalar t17 = c4 * t8 - s4 * t7;
+    const Scalar t18 = c4 * t9 + s4 * t10;
+    const Scalar t19 = c4 * t10 - s4 * t9;
+    const Scalar t20 = c4 * t11 + s4 * t12;
+    const Scalar t21 = c4 * t12 - s4 * t11;
+    const Scalar t22 = 0.10915 * s1 + t13;
+    const Scalar t23 = t14 - 0.10915 * c1;
+    const Scalar t24 = c5 * t16 + s1 * s5;
+    const Scalar t25 = c5 * s1 - s5 * t16;
+    const Scalar t26 = c5 * t18 - c1 * s5;
+    const Scalar t27 = -c1 * c5 - s5 * t18;
+    const Scalar t28 = c5 * t20;
+    const Scalar t29 = -s5 * t20;
+    const Scalar t30 = 0.0823 * t25 + t22 - 0.09465 * t17;
+    const Scalar t31 = 0.0823 * t27 + t23 - 0.09465 * t19;
+    const Scalar t32 = 0.0823 * t29 + t15 - 0.09465 * t21;
+    const Scalar t33 = t32 - 0.089159;
+    const Scalar t34 = t30 - t4;
+    const Scalar t35 = t31 - t5;
+    const Scalar t36 = t32 - t6;
+    const Scalar t37 = t30 - t13;
+    const Scalar t38 = t31 - t14;
+    const Scalar t39 = t32 - t15;
+    const Scalar t40 = t30 - t22;
+    const Scalar t41 = t31 - t23;
+
+    Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t32;
+    G(2, 2) = t31;
+    G(0, 3) = t32;
+    G(2, 3) = -t30;
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(1.0);
+    G(0, 6) = s1 * t33;
+    G(1, 6) = -c1 * t33;
+    G(2, 6) = c1 * t31 - s1 * t30;
+    G(0, 7) = -t31;
+    G(1, 7) = t30;
+    G(0, 8) = t0;
+    G(1, 8) = t2;
+    G(2, 8) = s2;
+    G(0, 9) = t1;
+    G(1, 9) = t3;
+    G(2, 9) = c2;
+    G(0, 10) = t2 * t36 - s2 * t35;
+    G(1, 10) = s2 * t34 - t0 * t36;
+    G(2, 10) = t0 * t35 - t2 * t34;
+    G(0, 11) = t3 * t36 - c2 * t35;
+    G(1, 11) = c2 * t34 - t1 * t36;
+    G(2, 11) = t1 * t35 - t3 * t34;
+    G(0, 12) = t7;
+    G(1, 12) = t9;
+    G(2, 12) = t11;
+    G(0, 13) = t8;
+    G(1, 13) = t10;
+    G(2, 13) = t12;
+    G(0, 14) = t9 * t39 - t11 * t38;
+    G(1, 14) = t11 * t37 - t7 * t39;
+    G(2, 14) = t7 * t38 - t9 * t37;
+    G(0, 15) = t10 * t39 - t12 * t38;
+    G(1, 15) = t12 * t37 - t8 * t39;
+    G(2, 15) = t8 * t38 - t10 * t37;
+    G(0, 16) = t16;
+    G(1, 16) = t18;
+    G(2, 16) = t20;
+    G(0, 17) = s1;
+    G(1, 17) = -c1;
+    G(0, 18) = t18 * t39 - t20 * t41;
+    G(1, 18) = t20 * t40 - t16 * t39;
+    G(2, 18) = t16 * t41 - t18 * t40;
+    G(0, 19) = -c1 * t39;
+    G(1, 19) = -s1 * t39;
+    G(2, 19) = c1 * t40 + s1 * t41;
+    G(0, 20) = t24;
+    G(1, 20) = t26;
+    G(2, 20) = t28;
+    G(0, 21) = t17;
+    G(1, 21) = t19;
+    G(2, 21) = t21;
+    G(0, 22) = c6 * t24 + s6 * t17;
+    G(1, 22) = c6 * t26 + s6 * t19;
+    G(2, 22) = c6 * t28 + s6 * t21;
+    G(0, 23) = c6 * t17 - s6 * t24;
+    G(1, 23) = c6 * t19 - s6 * t26;
+    G(2, 23) = c6 * t21 - s6 * t28;
+    G(0, 24) = t25;
+    G(1, 24) = t27;
+    G(2, 24) = t29;
+
+    return G;
+  }
+
+  // Full-rank identification matrix for pose measurements: the columns
+  // kIdentifiablePoseIndices of error_jacobian_pose.
+  template <class Scalar>
+  static Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
+    Scalar sn[kDof], cs[kDof];
+    sincos_joints(q, kAngleOffsets, sn, cs);
+    const Scalar &s1 = sn[0], &c1 = cs[0];
+    const Scalar &s2 = sn[1], &c2 = cs[1];
+    const Scalar &s3 = sn[2], &c3 = cs[2];
+    const Scalar &s4 = sn[3], &c4 = cs[3];
+    const Scalar &s5 = sn[4], &c5 = cs[4];
+    const Scalar &s6 = sn[5], &c6 = cs[5];
+    const Scalar t0 = c1 * c2;
+    const Scalar t1 = -c1 * s2;
+    const Scalar t2 = c2 * s1;
+    const Scalar t3 = -s1 * s2;
+    const Scalar t4 = -0.425 * t0;
+    const Scalar t5 = -0.425 * t2;
+    const Scalar t6 = 0.089159 - 0.425 * s2;
+    const Scalar t7 = c3 * t0 + s3 * t1;
+    const Scalar t8 = c3 * t1 - s3 * t0;
+    const Scalar t9 = c3 * t2 + s3 * t3;
+    const Scalar t10 = c3 * t3 - s3 * t2;
+    const Scalar t11 = c2 * s3 + c3 * s2;
+    const Scalar t12 = c2 * c3 - s2 * s3;
+    const Scalar t13 = t4 - 0.39225 * t7;
+    const Scalar t14 = t5 - 0.39225 * t9;
+    const Scalar t15 = t6 - 0.39225 * t11;
+    const Scalar t16 = c4 * t7 + s4 * t8;
+    const Scalar t17 = c4 * t8 - s4 * t7;
+    const Scalar t18 = c4 * t9 + s4 * t10;
+    const Scalar t19 = c4 * t10 - s4 * t9;
+    const Scalar t20 = c4 * t11 + s4 * t12;
+    const Scalar t21 = c4 * t12 - s4 * t11;
+    const Scalar t22 = 0.10915 * s1 + t13;
+    const Scalar t23 = t14 - 0.10915 * c1;
+    const Scalar t24 = c5 * t16 + s1 * s5;
+    const Scalar t25 = c5 * s1 - s5 * t16;
+    const Scalar t26 = c5 * t18 - c1 * s5;
+    const Scalar t27 = -c1 * c5 - s5 * t18;
+    const Scalar t28 = c5 * t20;
+    const Scalar t29 = -s5 * t20;
+    const Scalar t30 = t22 - 0.09465 * t17;
+    const Scalar t31 = t23 - 0.09465 * t19;
+    const Scalar t32 = t15 - 0.09465 * t21;
+    const Scalar t33 = c6 * t24 + s6 * t17;
+    const Scalar t34 = c6 * t17 - s6 * t24;
+    const Scalar t35 = c6 * t26 + s6 * t19;
+    const Scalar t36 = c6 * t19 - s6 * t26;
+    const Scalar t37 = c6 * t28 + s6 * t21;
+    const Scalar t38 = c6 * t21 - s6 * t28;
+    const Scalar t39 = 0.0823 * t25 + t30;
+    const Scalar t40 = 0.0823 * t27 + t31;
+    const Scalar t41 = 0.0823 * t29 + t32;
+    const Scalar t42 = t41 - 0.089159;
+    const Scalar t43 = t39 - t4;
+    const Scalar t44 = t40 - t5;
+    const Scalar t45 = t41 - t6;
+    const Scalar t46 = t39 - t13;
+    const Scalar t47 = t40 - t14;
+    const Scalar t48 = t41 - t15;
+    const Scalar t49 = t39 - t22;
+    const Scalar t50 = t40 - t23;
+    const Scalar t51 = t39 - t30;
+    const Scalar t52 = t40 - t31;
+    const Scalar t53 = t41 - t32;
+
+    Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
+    G.setZero();
+    G(0, 0) = Scalar(1.0);
+    G(1, 1) = Scalar(1.0);
+    G(1, 2) = -t41;
+    G(2, 2) = t40;
+    G(3, 2) = Scalar(1.0);
+    G(0, 3) = t41;
+    G(2, 3) = -t39;
+    G(4, 3) = Scalar(1.0);
+    G(0, 4) = c1;
+    G(1, 4) = s1;
+    G(2, 5) = Scalar(1.0);
+    G(0, 6) = s1 * t42;
+    G(1, 6) = -c1 * t42;
+    G(2, 6) = c1 * t40 - s1 * t39;
+    G(3, 6) = c1;
+    G(4, 6) = s1;
+    G(0, 7) = -t40;
+    G(1, 7) = t39;
+    G(5, 7) = Scalar(1.0);
+    G(0, 8) = t0;
+    G(1, 8) = t2;
+    G(2, 8) = s2;
+    G(0, 9) = t1;
+    G(1, 9) = t3;
+    G(2, 9) = c2;
+    G(0, 10) = t2 * t45 - s2 * t44;
+    G(1, 10) = s2 * t43 - t0 * t45;
+    G(2, 10) = t0 * t44 - t2 * t43;
+    G(3, 10) = t0;
+    G(4, 10) = t2;
+    G(5, 10) = s2;
+    G(0, 11) = t3 * t45 - c2 * t44;
+    G(1, 11) = c2 * t43 - t1 * t45;
+    G(2, 11) = t1 * t44 - t3 * t43;
+    G(3, 11) = t1;
+    G(4, 11) = t3;
+    G(5, 11) = c2;
+    G(0, 12) = t7;
+    G(1, 12) = t9;
+    G(2, 12) = t11;
+    G(0, 13) = t8;
+    G(1, 13) = t10;
+    G(2, 13) = t12;
+    G(0, 14) = t9 * t48 - t11 * t47;
+    G(1, 14) = t11 * t46 - t7 * t48;
+    G(2, 14) = t7 * t47 - t9 * t46;
+    G(3, 14) = t7;
+    G(4, 14) = t9;
+    G(5, 14) = t11;
+    G(0, 15) = t10 * t48 - t12 * t47;
+    G(1, 15) = t12 * t46 - t8 * t48;
+    G(2, 15) = t8 * t47 - t10 * t46;
+    G(3, 15) = t8;
+    G(4, 15) = t10;
+    G(5, 15) = t12;
+    G(0, 16) = t16;
+    G(1, 16) = t18;
+    G(2, 16) = t20;
+    G(0, 17) = s1;
+    G(1, 17) = -c1;
+    G(0, 18) = t18 * t48 - t20 * t50;
+    G(1, 18) = t20 * t49 - t16 * t48;
+    G(2, 18) = t16 * t50 - t18 * t49;
+    G(3, 18) = t16;
+    G(4, 18) = t18;
+    G(5, 18) = t20;
+    G(0, 19) = -c1 * t48;
+    G(1, 19) = -s1 * t48;
+    G(2, 19) = c1 * t49 + s1 * t50;
+    G(3, 19) = s1;
+    G(4, 19) = -c1;
+    G(0, 20) = t24;
+    G(1, 20) = t26;
+    G(2, 20) = t28;
+    G(0, 21) = t17;
+    G(1, 21) = t19;
+    G(2, 21) = t21;
+    G(0, 22) = t26 * t53 - t28 * t52;
+    G(1, 22) = t28 * t51 - t24 * t53;
+    G(2, 22) = t24 * t52 - t26 * t51;
+    G(3, 22) = t24;
+    G(4, 22) = t26;
+    G(5, 22) = t28;
+    G(0, 23) = t19 * t53 - t21 * t52;
+    G(1, 23) = t21 * t51 - t17 * t53;
+    G(2, 23) = t17 * t52 - t19 * t51;
+    G(3, 23) = t17;
+    G(4, 23) = t19;
+    G(5, 23) = t21;
+    G(0, 24) = t33;
+    G(1, 24) = t35;
+    G(2, 24) = t37;
+    G(0, 25) = t34;
+    G(1, 25) = t36;
+    G(2, 25) = t38;
+    G(0, 26) = t25;
+    G(1, 26) = t27;
+    G(2, 26) = t29;
+    G(3, 27) = t33;
+    G(4, 27) = t35;
+    G(5, 27) = t37;
+    G(3, 28) = t25;
+    G(4, 28) = t27;
+    G(5, 28) = t29;
+    G(3, 29) = t34;
+    G(4, 29) = t36;
+    G(5, 29) = t38;
+
+    return G;
   }
 
   // The robot file this code was generated from, verbatim.

@@ -111,9 +111,51 @@ void output_pose(Program& program, const std::string& target, const SymTransform
   for (int i = 0; i < 3; ++i) program.output(fmt::format("{}.translation[{}]", target, i), t.p[i]);
 }
 
+// Columns of d(tool pose)/d eps at eps = 0 from the link frames: a twist of
+// error frame k moves the tool point by v + w x (p - o_k).
+struct ErrorColumns {
+  ex linear[3];
+  ex angular[3];
+};
+std::vector<ErrorColumns> error_columns(Program& p, const ChainWalk& w) {
+  std::vector<ErrorColumns> columns;
+  for (const SymTransform& f : w.link_frames) {
+    ex lever[3];
+    for (int r = 0; r < 3; ++r) lever[r] = p.name(w.tool.p[r] - f.p[r]);
+    ErrorColumns translation[3], rotation[3];
+    for (int axis = 0; axis < 3; ++axis) {
+      const ex e[3] = {f.R[0][axis], f.R[1][axis], f.R[2][axis]};
+      for (int r = 0; r < 3; ++r) {
+        translation[axis].linear[r] = e[r];
+        translation[axis].angular[r] = 0;
+        rotation[axis].angular[r] = e[r];
+      }
+      rotation[axis].linear[0] = e[1] * lever[2] - e[2] * lever[1];
+      rotation[axis].linear[1] = e[2] * lever[0] - e[0] * lever[2];
+      rotation[axis].linear[2] = e[0] * lever[1] - e[1] * lever[0];
+    }
+    // Parameter order x, y, z, p (about x), r (about z), s (about y).
+    for (const ErrorColumns& c : {translation[0], translation[1], translation[2], rotation[0], rotation[2], rotation[1]}) {
+      columns.push_back(c);
+    }
+  }
+  return columns;
+}
+
+void output_error_columns(Program& p, const std::vector<ErrorColumns>& columns, const std::vector<int>& selected,
+                          int rows, const char* target) {
+  for (std::size_t c = 0; c < selected.size(); ++c) {
+    const ErrorColumns& column = columns[selected[c]];
+    for (int r = 0; r < rows; ++r) {
+      p.output(fmt::format("{}({}, {})", target, r, c), r < 3 ? column.linear[r] : column.angular[r - 3]);
+    }
+  }
+}
+
 }  // namespace
 
-DerivedKinematics derive(const ChainModel& model) {
+DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& position,
+                         const IdentifiabilityReport& pose) {
   DerivedKinematics result;
   const std::vector<JointSymbols> symbols = joint_symbols(model, result.angle_offset);
 
@@ -157,6 +199,34 @@ DerivedKinematics derive(const ChainModel& model) {
       }
     }
     p.finish();
+  }
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[i];
+    const SymTransform a = compose(result.links, compose(result.links, exact(joint.before), motion(joint, symbols[i])),
+                                   exact(joint.after));
+    output_pose(result.links, fmt::format("link[{}]", i), a);
+  }
+  result.links.finish();
+  output_pose(result.base, "pose", exact(model.base));
+  result.base.finish();
+  output_pose(result.tool, "pose", exact(model.tool));
+  result.tool.finish();
+
+  std::vector<int> all(kErrorsPerFrame * (model.dof() + 1));
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  struct ErrorFunction {
+    Program* program;
+    const std::vector<int>* columns;
+    int rows;
+    const char* target;
+  };
+  for (const ErrorFunction& f : {ErrorFunction{&result.error_jacobian_pose, &all, 6, "J"},
+                                 ErrorFunction{&result.error_jacobian_position, &all, 3, "J"},
+                                 ErrorFunction{&result.identification_matrix_position, &position.kept, 3, "G"},
+                                 ErrorFunction{&result.identification_matrix_pose, &pose.kept, 6, "G"}}) {
+    const ChainWalk w = walk(*f.program, model, symbols, true);
+    output_error_columns(*f.program, error_columns(*f.program, w), *f.columns, f.rows, f.target);
+    f.program->finish();
   }
   return result;
 }

@@ -56,7 +56,8 @@ std::set<std::string> used_symbols(const Program& program) {
   return names;
 }
 
-FunctionCode function_code(const Program& program, int dof) {
+// skip_zeros: the function clears its output first, so exact zeros are not assigned.
+FunctionCode function_code(const Program& program, int dof, bool skip_zeros) {
   FunctionCode code;
   const std::set<std::string> used = used_symbols(program);
   mustache::data aliases{mustache::data::type::list};
@@ -81,6 +82,7 @@ FunctionCode function_code(const Program& program, int dof) {
   code.data.set("temporaries", temporaries);
   mustache::data outputs{mustache::data::type::list};
   for (const Output& o : program.outputs()) {
+    if (skip_zeros && o.value.is_zero()) continue;
     for (const std::string& line : statement_lines(o.target, to_cpp(o.value), 4)) outputs.push_back(line);
   }
   code.data.set("output_lines", outputs);
@@ -126,7 +128,9 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   if (model.source_text.find(")kinegen_source\"") != std::string::npos) {
     throw std::invalid_argument(source_file + ": the file contains the text ')kinegen_source\"', which cannot be embedded");
   }
-  const DerivedKinematics derived = derive(model);
+  const IdentifiabilityReport position = analyze_identifiability(model, Measurement::Position);
+  const IdentifiabilityReport pose = analyze_identifiability(model, Measurement::Pose);
+  const DerivedKinematics derived = derive(model, position, pose);
   const bool degrees = model.file_angle_unit == AngleUnit::Degree;
   const double angle_scale = degrees ? 180.0 / M_PI : 1.0;
 
@@ -167,11 +171,11 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
 
   nlohmann::ordered_json functions = nlohmann::ordered_json::object();
   mustache::data function_list{mustache::data::type::list};
-  auto add_function = [&](const char* name, const Program& program) {
-    FunctionCode code = function_code(program, model.dof());
+  auto add_function = [&](const char* name, const Program& program, bool skip_zeros = false) {
+    FunctionCode code = function_code(program, model.dof(), skip_zeros);
     data.set(name, code.data);
     mustache::data summary;
-    summary.set("label", fmt::format("{:<9}", name));
+    summary.set("label", fmt::format("{:<31}", name));
     summary.set("sincos", std::to_string(code.sincos));
     summary.set("mul", std::to_string(code.ops.mul));
     summary.set("add", std::to_string(code.ops.add));
@@ -181,6 +185,49 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   add_function("fk", derived.fk);
   add_function("jacobian", derived.jacobian);
   add_function("frames", derived.frames);
+  add_function("link_transforms", derived.links);
+  add_function("base_transform", derived.base);
+  add_function("tool_transform", derived.tool);
+  add_function("error_jacobian_pose", derived.error_jacobian_pose, true);
+  add_function("error_jacobian_position", derived.error_jacobian_position, true);
+  add_function("identification_matrix_position", derived.identification_matrix_position, true);
+  add_function("identification_matrix_pose", derived.identification_matrix_pose, true);
+
+  data.set("error_count", std::to_string(kErrorsPerFrame * (model.dof() + 1)));
+  nlohmann::ordered_json identification = nlohmann::ordered_json::object();
+  for (const IdentifiabilityReport* report : {&position, &pose}) {
+    const std::string kind = report == &position ? "position" : "pose";
+    std::vector<std::string> indices, names;
+    for (int k : report->kept) {
+      indices.push_back(std::to_string(k));
+      names.push_back("\"" + error_parameter_name(k) + "\"");
+    }
+    mustache::data eliminated{mustache::data::type::list};
+    nlohmann::ordered_json eliminated_json = nlohmann::ordered_json::array();
+    for (const ErrorParameter& p : report->parameters) {
+      if (p.kept) continue;
+      eliminated.push_back(fmt::format("{{\"{}\", \"{}\", \"{}\"}},", p.name, p.rule, p.absorption));
+      nlohmann::ordered_json absorbed = nlohmann::ordered_json::array();
+      for (const auto& [j, c] : p.absorbed_by) absorbed.push_back({{"parameter", error_parameter_name(j)}, {"coefficient", c}});
+      eliminated_json.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation},
+                                 {"absorbed_by", absorbed}});
+    }
+    data.set("kept_" + kind + "_count", std::to_string(report->kept.size()));
+    data.set("kept_" + kind + "_indices", wrap_list(indices));
+    data.set("kept_" + kind + "_names", wrap_list(names));
+    data.set("eliminated_" + kind + "_count", std::to_string(eliminated.list_value().size()));
+    data.set("eliminated_" + kind, eliminated);
+    std::vector<double> singular(report->singular_values.data(),
+                                 report->singular_values.data() + report->singular_values.size());
+    identification[kind] = {{"identifiable", report->kept.size()},
+                            {"kept", std::vector<std::string>()},
+                            {"eliminated", eliminated_json},
+                            {"full_rank", report->full_rank},
+                            {"configurations", report->configurations},
+                            {"condition_number", report->condition_number},
+                            {"singular_values", singular}};
+    for (int k : report->kept) identification[kind]["kept"].push_back(error_parameter_name(k));
+  }
   data.set("functions", function_list);
   data.set("body", mustache::partial([] { return template_text("body"); }));
   data.set("outputs", mustache::partial([] { return template_text("outputs"); }));
@@ -205,6 +252,7 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   manifest["robot"]["joints"] = joints;
   manifest["header"] = model.name + ".hpp";
   manifest["functions"] = functions;
+  manifest["identification"] = identification;
   files.manifest = manifest.dump(2) + "\n";
   return files;
 }

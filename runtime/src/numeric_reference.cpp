@@ -1,6 +1,8 @@
 #include "kinegen/numeric_reference.hpp"
 
 #include <stdexcept>
+
+#include "kinegen/error_model.hpp"
 #include <string>
 
 namespace kinegen::numeric {
@@ -51,6 +53,47 @@ Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q) {
     const bool revolute = joint.type == JointType::Revolute;
     J.block<3, 1>(0, i) = revolute ? axis.cross(tip - joint_frame.translation()) : axis;
     J.block<3, 1>(3, i) = revolute ? axis : Eigen::Vector3d::Zero();
+  }
+  return J;
+}
+
+Eigen::Isometry3d fk_errors(const ChainModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& eps) {
+  check_size(model, q);
+  if (eps.size() != kErrorsPerFrame * (model.dof() + 1)) {
+    throw std::invalid_argument("robot '" + model.name + "' has " +
+                                std::to_string(kErrorsPerFrame * (model.dof() + 1)) + " error parameters, got " +
+                                std::to_string(eps.size()));
+  }
+  auto error = [&](int frame) {
+    const Pose<double> e = error_transform(eps.data() + kErrorsPerFrame * frame);
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = e.rotation;
+    t.translation() = e.translation;
+    return t;
+  };
+  Eigen::Isometry3d T = model.base * error(0);
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[i];
+    T = T * joint.before * joint_motion(joint, q[i] + joint.offset) * joint.after * error(i + 1);
+  }
+  return T * model.tool;
+}
+
+Eigen::MatrixXd error_jacobian(const ChainModel& model, const Eigen::VectorXd& q) {
+  const std::vector<Eigen::Isometry3d> link = frames(model, q);
+  const Eigen::Vector3d tip = (link.back() * model.tool).translation();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, kErrorsPerFrame * (model.dof() + 1));
+  for (int k = 0; k <= model.dof(); ++k) {
+    const Eigen::Matrix3d& R = link[k].linear();
+    const Eigen::Vector3d lever = tip - link[k].translation();
+    const int c = kErrorsPerFrame * k;
+    // A twist of frame k moves the tool point by v + w x lever.
+    for (int axis = 0; axis < 3; ++axis) J.block<3, 1>(0, c + axis) = R.col(axis);
+    const int rotation_column[3] = {kErrP, kErrS, kErrR};  // about x, y, z
+    for (int axis = 0; axis < 3; ++axis) {
+      J.block<3, 1>(0, c + rotation_column[axis]) = R.col(axis).cross(lever);
+      J.block<3, 1>(3, c + rotation_column[axis]) = R.col(axis);
+    }
   }
   return J;
 }

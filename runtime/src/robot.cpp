@@ -27,6 +27,12 @@ class NumericRobot final : public Robot {
   std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override {
     return numeric::frames(model_, q);
   }
+  Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& eps) const override {
+    return numeric::fk_errors(model_, q, eps);
+  }
+  Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override {
+    return numeric::error_jacobian(model_, q);
+  }
 
  private:
   ChainModel model_;
@@ -49,6 +55,16 @@ class GeneratedRobot final : public Robot {
     std::vector<Eigen::Isometry3d> result;
     for (const auto& pose : poses) result.push_back(to_isometry(pose));
     return result;
+  }
+  Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& eps) const override {
+    if (eps.size() != Generated::kErrorParameters) {
+      throw std::invalid_argument("robot '" + model_.name + "' has " + std::to_string(Generated::kErrorParameters) +
+                                  " error parameters, got " + std::to_string(eps.size()));
+    }
+    return to_isometry(Generated::template fk_errors<double>(joints(q), eps));
+  }
+  Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override {
+    return Generated::template error_jacobian_pose<double>(joints(q));
   }
 
  private:

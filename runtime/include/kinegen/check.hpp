@@ -11,7 +11,7 @@
 namespace kinegen {
 
 struct FunctionAgreement {
-  std::string function;        // "fk", "jacobian", "frames"
+  std::string function;        // "fk", "jacobian", "frames", "error_jacobian", "error_jacobian_fd"
   double max_abs_length = 0;   // largest difference of a length (length unit)
   double max_rel_length = 0;   // the same divided by the robot's reach
   double max_abs_unitless = 0; // largest difference of a rotation or angular entry
@@ -30,7 +30,9 @@ struct CheckReport {
 
 // Evaluates `generated` (a robot with backend "generated") and the numeric
 // reference of the same model at `samples` random configurations inside the
-// limits and reports the largest differences of every function.
+// limits and reports the largest differences of every function. The generated
+// error Jacobian is also compared with central differences of the generated
+// fk_errors ("error_jacobian_fd", tolerance 1e-6 relative: differencing error).
 CheckReport check_against_reference(const Robot& generated, int samples, std::uint64_t seed,
                                     double tolerance = 1e-12);
 

@@ -19,6 +19,13 @@ Eigen::Isometry3d fk(const ChainModel& model, const Eigen::VectorXd& q);
 // linear velocity of the tool origin, rows 3-5 the angular velocity.
 Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q);
 
+// Tool pose with the error model: base E_0 A_1 E_1 ... A_n E_n tool, with
+// exact rigid error transforms (eps has 6(n+1) entries, see error_model.hpp).
+Eigen::Isometry3d fk_errors(const ChainModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& eps);
+// d(tool pose)/d eps at eps = 0 (6 x 6(n+1)): rows 0-2 the tool position, rows
+// 3-5 the small rotation vector, both in the world frame.
+Eigen::MatrixXd error_jacobian(const ChainModel& model, const Eigen::VectorXd& q);
+
 // Motion of one joint (rotation about / translation along its axis by value).
 Eigen::Isometry3d joint_motion(const Joint& joint, double value);
 

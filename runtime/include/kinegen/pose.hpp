@@ -21,3 +21,13 @@ struct Pose {
 };
 
 }  // namespace kinegen
+
+namespace kinegen {
+
+// a * b
+template <class Scalar>
+Pose<Scalar> compose(const Pose<Scalar>& a, const Pose<Scalar>& b) {
+  return {a.rotation * b.rotation, a.rotation * b.translation + a.translation};
+}
+
+}  // namespace kinegen

@@ -23,6 +23,10 @@ class Robot {
   virtual Eigen::Isometry3d fk(const Eigen::VectorXd& q) const = 0;
   virtual Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const = 0;
   virtual std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const = 0;
+  // Error model (error_model.hpp): tool pose for error parameters eps, and its
+  // derivative at eps = 0 (6 x 6(n+1), position rows then rotation rows).
+  virtual Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& eps) const = 0;
+  virtual Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const = 0;
 };
 
 // Raised for a robot name that is neither compiled in nor an existing file.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "kinegen/chain_model.hpp"
+#include "kinegen/identifiability.hpp"
 #include "kinegen/generator/program.hpp"
 
 namespace kinegen::gen {
@@ -17,8 +18,16 @@ struct DerivedKinematics {
   Program fk;                   // outputs pose.rotation(i, j), pose.translation[i]
   Program jacobian;             // outputs J(r, c)
   Program frames;               // outputs frame[k].rotation(i, j), frame[k].translation[i]
+  Program links;                // outputs link[i]: the local transform A_{i+1}(q)
+  Program base, tool;           // constant: outputs pose.*
+  Program error_jacobian_pose;      // outputs J(r, c), 6 x 6(n+1)
+  Program error_jacobian_position;  // outputs J(r, c), 3 x 6(n+1)
+  Program identification_matrix_position;  // outputs G(r, c) for the kept position columns
+  Program identification_matrix_pose;      // outputs G(r, c) for the kept pose columns
 };
 
-DerivedKinematics derive(const ChainModel& model);
+// `position` and `pose` say which error parameters are kept for each measurement.
+DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& position,
+                         const IdentifiabilityReport& pose);
 
 }  // namespace kinegen::gen
