@@ -149,6 +149,55 @@ void kdl_jacobian(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+template <class G>
+void generated_identification_position(benchmark::State& state) {
+  const auto& qs = pool<G>();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto M = G::identification_matrix_position(qs[k++ & (kPool - 1)]);
+    benchmark::DoNotOptimize(M);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <class G>
+void generated_error_jacobian_pose(benchmark::State& state) {
+  const auto& qs = pool<G>();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto J = G::error_jacobian_pose(qs[k++ & (kPool - 1)]);
+    benchmark::DoNotOptimize(J);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// What one does without generated error Jacobians: central differences of the
+// numeric reference's fk_errors, 2 * 6(n+1) evaluations.
+template <class G>
+void numeric_error_jacobian_central_differences(benchmark::State& state) {
+  const auto& qs = pool<G>();
+  std::vector<Eigen::VectorXd> dyn(qs.begin(), qs.end());
+  const int m = G::kErrorParameters;
+  Eigen::MatrixXd J(6, m);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Eigen::VectorXd& q = dyn[k++ & (kPool - 1)];
+    const Eigen::Matrix3d R = kinegen::numeric::fk(model_of<G>(), q).linear();
+    for (int p = 0; p < m; ++p) {
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(m);
+      e[p] = 1e-6;
+      const Eigen::Isometry3d a = kinegen::numeric::fk_errors(model_of<G>(), q, e);
+      e[p] = -1e-6;
+      const Eigen::Isometry3d b = kinegen::numeric::fk_errors(model_of<G>(), q, e);
+      J.col(p).head<3>() = (a.translation() - b.translation()) / 2e-6;
+      const Eigen::Matrix3d W = (a.linear() - b.linear()) / 2e-6 * R.transpose();
+      J.col(p).tail<3>() << W(2, 1), W(0, 2), W(1, 0);
+    }
+    benchmark::DoNotOptimize(J.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 // The joint trigonometry alone: six libm calls against one SIMD evaluation.
 void sincos_libm_x6(benchmark::State& state) {
   const auto& qs = pool<kinegen::generated::Ta40>();
@@ -183,6 +232,12 @@ void register_robot(const char* name) {
   benchmark::RegisterBenchmark(fmt::format("jacobian/{}/batch", name).c_str(), generated_batch<G, true>);
   benchmark::RegisterBenchmark(fmt::format("jacobian/{}/numeric", name).c_str(), numeric_jacobian<G>);
   benchmark::RegisterBenchmark(fmt::format("jacobian/{}/kdl", name).c_str(), kdl_jacobian<G>);
+  benchmark::RegisterBenchmark(fmt::format("identification_position/{}/generated", name).c_str(),
+                               generated_identification_position<G>);
+  benchmark::RegisterBenchmark(fmt::format("error_jacobian_pose/{}/generated", name).c_str(),
+                               generated_error_jacobian_pose<G>);
+  benchmark::RegisterBenchmark(fmt::format("error_jacobian_pose/{}/central_differences", name).c_str(),
+                               numeric_error_jacobian_central_differences<G>);
 }
 
 // Collects per-item times and prints the ratio table after the usual output.
@@ -214,6 +269,15 @@ class RatioReporter : public benchmark::ConsoleReporter {
         std::printf("%-10s %-9s %10.1f %10.1f %10.1f %10.1f %11.1fx %11.1fx %11.2fx\n", function, robot, g, b, n, k,
                     n / g, k / g, g / b);
       }
+    }
+    std::printf("\nerror model, ns per configuration (central differences: of the numeric reference's fk_errors):\n");
+    std::printf("%-9s %14s %14s %14s %16s %14s\n", "robot", "ident. pos.", "err. jac. pose", "central diff.",
+                "cd / ident. pos.", "ident. / fk");
+    for (const char* robot : {"ta40", "puma560", "panda"}) {
+      const std::string r = robot;
+      const double g = at("identification_position/" + r + "/generated"), e = at("error_jacobian_pose/" + r + "/generated"),
+                   cd = at("error_jacobian_pose/" + r + "/central_differences"), fk = at("fk/" + r + "/generated");
+      std::printf("%-9s %14.1f %14.1f %14.1f %15.0fx %13.2fx\n", robot, g, e, cd, cd / g, g / fk);
     }
     std::printf("sincos x6: libm %.1f ns, SIMD %.1f ns\n", at("sincos/libm_x6"), at("sincos/simd_x6"));
   }

@@ -21,5 +21,9 @@ $kinegen fk ta40 --deg --q 10,20,-30,40,50,60
 $kinegen jacobian ta40 --deg --q 10,20,-30,40,50,60
 
 echo
-echo "== 4. Speed against orocos-KDL (same run; full table: build/bench/kinegen_bench)"
-build/bench/kinegen_bench --benchmark_filter='ta40|sincos' --benchmark_min_time=0.2 2>/dev/null | sed -n '/^ns per/,$p' | grep -E "ns per|function|ta40|sincos"
+echo "== 4. Error model: which of the 42 error parameters position measurements identify"
+$kinegen model ta40 --measure position | tail -1
+
+echo
+echo "== 5. Speed against orocos-KDL (same run; full table: build/bench/kinegen_bench)"
+build/bench/kinegen_bench --benchmark_filter='ta40|sincos' --benchmark_min_time=0.2 2>/dev/null | sed -n '/^ns per/,$p' | grep -E "ns per|function|ta40|sincos|error model|robot"
