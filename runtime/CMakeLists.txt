@@ -3,7 +3,8 @@ add_library(kinegen_model
   src/chain_model.cpp
   src/robot_file.cpp
   src/numeric_reference.cpp
-  src/identifiability.cpp)
+  src/identifiability.cpp
+  src/error_model.cpp)
 target_include_directories(kinegen_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kinegen_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 set_target_properties(kinegen_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -18,6 +19,7 @@ target_link_libraries(kinegen_support INTERFACE Eigen3::Eigen PkgConfig::SLEEF)
 function(kinegen_add_runtime_library)
   add_library(kinegen_runtime
     ${PROJECT_SOURCE_DIR}/runtime/src/robot.cpp
-    ${PROJECT_SOURCE_DIR}/runtime/src/check.cpp)
-  target_link_libraries(kinegen_runtime PUBLIC kinegen_model PRIVATE kinegen_robots)
+    ${PROJECT_SOURCE_DIR}/runtime/src/check.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/src/calibration.cpp)
+  target_link_libraries(kinegen_runtime PUBLIC kinegen_model PRIVATE kinegen_robots Ceres::ceres)
 endfunction()

@@ -5,9 +5,12 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "kinegen/calibration.hpp"
 #include "kinegen/check.hpp"
 #include "kinegen/generator/emit.hpp"
 #include "kinegen/identifiability.hpp"
@@ -213,6 +216,193 @@ int run_model(const std::string& robot_name, const std::string& measure, bool as
   return 0;
 }
 
+kinegen::Measurement measurement_kind(const std::string& text) {
+  return text == "pose" ? kinegen::Measurement::Pose : kinegen::Measurement::Position;
+}
+
+// The calibrated (or true) arm in `file` must be `model` plus errors.
+void check_same_robot(const kinegen::ChainModel& model, const kinegen::ChainModel& other, const std::string& file) {
+  bool same = other.name == model.name && other.dof() == model.dof() && other.length_unit == model.length_unit &&
+              other.dh.size() == model.dh.size();
+  for (std::size_t i = 0; same && i < model.dh.size(); ++i) {
+    same = other.dh[i].a == model.dh[i].a && other.dh[i].d == model.dh[i].d &&
+           other.dh[i].alpha == model.dh[i].alpha && other.dh[i].theta == model.dh[i].theta;
+  }
+  if (!same) {
+    throw UsageError(fmt::format("{} describes robot '{}' ({} joints), which does not match '{}' ({} joints) with the "
+                                 "same DH table and units",
+                                 file, other.name, other.dof(), model.name, model.dof()));
+  }
+}
+
+int run_simulate(const std::string& robot_name, int poses, double noise, double outliers, double outlier_size,
+                 const std::string& measure, std::uint64_t seed, const std::string& truth_out,
+                 const std::string& truth_in, const std::string& configurations, double translation_error,
+                 double rotation_error_deg, const std::string& out, bool as_json) {
+  const auto robot = kinegen::load_robot(robot_name);
+  const auto& model = robot->model();
+  if (noise < 0 || !std::isfinite(noise)) throw UsageError("--noise must be a non-negative number");
+  if (outliers < 0 || outliers > 1) throw UsageError("--outliers is a fraction between 0 and 1");
+  std::mt19937_64 rng(seed);
+  Eigen::VectorXd truth;
+  if (!truth_in.empty()) {
+    const kinegen::ChainModel true_arm = kinegen::load_robot_file(truth_in);
+    check_same_robot(model, true_arm, truth_in);
+    truth = true_arm.errors.size() ? true_arm.errors : Eigen::VectorXd::Zero(6 * (model.dof() + 1));
+  } else {
+    const double t = translation_error >= 0 ? translation_error : 5e-4 * model.reach();
+    truth = kinegen::draw_errors(model, t, rotation_error_deg * M_PI / 180.0, rng);
+  }
+  std::vector<Eigen::VectorXd> qs;
+  if (!configurations.empty()) {
+    qs = kinegen::read_configurations(configurations, model);
+  } else {
+    if (poses < 1) throw UsageError("--poses must be at least 1");
+    for (int k = 0; k < poses; ++k) qs.push_back(kinegen::random_configuration(model, rng));
+  }
+  kinegen::SimulationOptions options;
+  options.kind = measurement_kind(measure);
+  options.noise = noise;
+  options.outlier_fraction = outliers;
+  options.outlier_size = outlier_size >= 0 ? outlier_size : 10 * std::max(noise, 1e-6 * model.reach());
+  const kinegen::Measurements m = kinegen::simulate_measurements(*robot, truth, qs, options, rng);
+  kinegen::write_measurements(out, model, m);
+  if (!truth_out.empty()) {
+    const std::string text = kinegen::calibrated_robot_text(
+        model, truth, "simulated TRUE errors (seed " + std::to_string(seed) + "); hidden from calibration");
+    std::ofstream(truth_out + ".tmp") << text;
+    std::filesystem::rename(truth_out + ".tmp", truth_out);
+  }
+  if (as_json) {
+    std::cout << json{{"robot", model.name}, {"measurements", out}, {"poses", m.size()},
+                      {"measurement", kinegen::to_string(m.kind)}, {"noise", noise}, {"outliers", outliers},
+                      {"units", units_json(model)}, {"truth", truth_out}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("simulated {} {} measurements of {} (noise {} {}) -> {}\n", m.size(),
+                             kinegen::to_string(m.kind), model.name, noise, kinegen::to_string(model.length_unit), out);
+  }
+  return 0;
+}
+
+int run_calibrate(const std::string& robot_name, const std::string& measurements, const std::string& method,
+                  const std::string& loss, const std::string& out, bool as_json) {
+  const auto robot = kinegen::load_robot(robot_name);
+  const auto& model = robot->model();
+  std::vector<std::string> warnings;
+  const kinegen::Measurements m = kinegen::read_measurements(measurements, model, &warnings);
+  kinegen::CalibrationOptions options;
+  options.method = method == "linear" ? kinegen::CalibrationMethod::Linear : kinegen::CalibrationMethod::LevenbergMarquardt;
+  options.loss = loss == "huber" ? kinegen::RobustLoss::Huber
+                                 : (loss == "cauchy" ? kinegen::RobustLoss::Cauchy : kinegen::RobustLoss::None);
+  const kinegen::CalibrationResult r = kinegen::calibrate(*robot, m, options);
+  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  if (!out.empty()) {
+    const std::string text = kinegen::calibrated_robot_text(
+        model, r.errors,
+        fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(),
+                    kinegen::to_string(m.kind), measurements, method, loss, r.rms_before, r.rms_after,
+                    kinegen::to_string(model.length_unit)));
+    std::ofstream(out + ".tmp") << text;
+    std::filesystem::rename(out + ".tmp", out);
+  }
+  if (as_json) {
+    json parameters = json::array();
+    for (int k : r.identifiability.kept) {
+      parameters.push_back({{"name", kinegen::error_parameter_name(k)}, {"estimate", r.errors[k]},
+                            {"stddev", r.stddev[k]},
+                            {"unit", k % 6 >= 3 ? "rad" : kinegen::to_string(model.length_unit)}});
+    }
+    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", method}, {"loss", loss},
+                      {"measurements", m.size()}, {"measurement", kinegen::to_string(m.kind)},
+                      {"identifiable", r.identifiability.kept.size()}, {"rms_before", r.rms_before},
+                      {"rms_after", r.rms_after}, {"sigma", r.sigma}, {"iterations", r.iterations},
+                      {"parameters", parameters}, {"warnings", warnings}, {"calibrated_robot", out}}
+                     .dump(2)
+              << "\n";
+  } else {
+    for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+    std::cout << fmt::format("{}: {} {} measurements, {} identifiable parameters, method {} (loss {})\n", model.name,
+                             m.size(), kinegen::to_string(m.kind), r.identifiability.kept.size(), method, loss);
+    for (int k : r.identifiability.kept) {
+      std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", kinegen::error_parameter_name(k), r.errors[k],
+                               r.stddev[k], k % 6 >= 3 ? "rad" : kinegen::to_string(model.length_unit));
+    }
+    std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} ({} iterations); noise estimate {:.3g}\n",
+                             r.rms_before, r.rms_after, kinegen::to_string(model.length_unit), r.iterations, r.sigma);
+    if (!out.empty()) std::cout << "calibrated robot written to " << out << "\n";
+  }
+  return 0;
+}
+
+json statistics_json(const kinegen::ErrorStatistics& s) {
+  return {{"rms", s.rms}, {"mean", s.mean}, {"max", s.max}, {"p95", s.p95}};
+}
+
+int run_validate(const std::string& robot_name, const std::string& calibration, const std::string& measurements,
+                 bool as_json) {
+  const auto nominal = kinegen::load_robot(robot_name);
+  const auto calibrated = kinegen::load_robot(calibration);
+  check_same_robot(nominal->model(), calibrated->model(), calibration);
+  const kinegen::Measurements m = kinegen::read_measurements(measurements, nominal->model(), nullptr);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6 * (nominal->model().dof() + 1));
+  const kinegen::ErrorStatistics a = kinegen::position_errors(*nominal, zero, m);
+  const kinegen::ErrorStatistics b = kinegen::position_errors(*calibrated, zero, m);
+  const char* unit = kinegen::to_string(nominal->model().length_unit);
+  if (as_json) {
+    std::cout << json{{"robot", nominal->model().name}, {"units", units_json(nominal->model())}, {"poses", m.size()},
+                      {"nominal", statistics_json(a)}, {"calibrated", statistics_json(b)},
+                      {"improvement_rms", a.rms / b.rms}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("{}: position error on {} poses ({})\n", nominal->model().name, m.size(), unit);
+    std::cout << fmt::format("  {:<11} {:>10} {:>10} {:>10} {:>10}\n", "", "rms", "mean", "p95", "max");
+    std::cout << fmt::format("  {:<11} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", "nominal", a.rms, a.mean, a.p95, a.max);
+    std::cout << fmt::format("  {:<11} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", "calibrated", b.rms, b.mean, b.p95,
+                             b.max);
+    std::cout << fmt::format("calibration reduces the RMS error {:.1f}x\n", a.rms / b.rms);
+  }
+  return 0;
+}
+
+int run_plan(const std::string& robot_name, int count, const std::string& measure, const std::string& criterion,
+             std::uint64_t seed, const std::string& out, bool as_json) {
+  const auto robot = kinegen::load_robot(robot_name);
+  const auto& model = robot->model();
+  if (count < 1) throw UsageError("--count must be at least 1");
+  const kinegen::Measurement kind = measurement_kind(measure);
+  const auto c = criterion == "O3" ? kinegen::PlanCriterion::O3
+                                   : (criterion == "O5" ? kinegen::PlanCriterion::O5 : kinegen::PlanCriterion::O1);
+  const auto plan = kinegen::plan_poses(model, kind, count, c, seed);
+  kinegen::write_configurations(out, model, plan);
+  const auto report = kinegen::analyze_identifiability(model, kind);
+  std::mt19937_64 rng(seed + 1);
+  std::vector<Eigen::VectorXd> random;
+  for (int k = 0; k < count; ++k) random.push_back(kinegen::random_configuration(model, rng));
+  const auto op = kinegen::observability(kinegen::scaled_identification_matrix(model, report, plan), count);
+  const auto orand = kinegen::observability(kinegen::scaled_identification_matrix(model, report, random), count);
+  auto index_json = [](const kinegen::ObservabilityIndices& o) {
+    return json{{"O1", o.o1}, {"O2", o.o2}, {"O3", o.o3}, {"O4", o.o4}, {"O5", o.o5}};
+  };
+  if (as_json) {
+    std::cout << json{{"robot", model.name}, {"poses", count}, {"criterion", criterion}, {"out", out},
+                      {"planned", index_json(op)}, {"random", index_json(orand)}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("{}: {} poses maximizing {} for {} measurements -> {}\n", model.name, count, criterion,
+                             kinegen::to_string(kind), out);
+    std::cout << fmt::format("  {:<8} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "", "O1", "O2", "O3", "O4", "O5");
+    std::cout << fmt::format("  {:<8} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g}\n", "planned", op.o1, op.o2,
+                             op.o3, op.o4, op.o5);
+    std::cout << fmt::format("  {:<8} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g}\n", "random", orand.o1,
+                             orand.o2, orand.o3, orand.o4, orand.o5);
+  }
+  return 0;
+}
+
 int run_generate(const std::string& file, const std::string& out_dir, bool as_json) {
   const kinegen::ChainModel model = kinegen::load_robot_file(file);
   const auto files = kinegen::gen::generate(model, file);
@@ -279,7 +469,49 @@ int main(int argc, char** argv) {
   std::string measure = "position";
   model_cmd->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
   model_cmd->add_option("--measure", measure, "position or pose")->check(CLI::IsMember({"position", "pose"}));
-  for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd}) {
+  auto* simulate = app.add_subcommand("simulate", "Simulate a measurement campaign on an arm with hidden errors");
+  int poses = 100;
+  double noise = 0, outliers = 0, outlier_size = -1, translation_error = -1, rotation_error = 0.15;
+  std::string truth_out, truth_in, configurations, out, measurements, method = "lm", loss = "none", calibration;
+  simulate->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  simulate->add_option("--poses", poses, "Number of random configurations inside the limits");
+  simulate->add_option("--configurations", configurations, "CSV of configurations to use instead (q1..qn)");
+  simulate->add_option("--noise", noise, "Gaussian measurement noise per coordinate (length unit)")->required();
+  simulate->add_option("--outliers", outliers, "Fraction of gross outliers");
+  simulate->add_option("--outlier-size", outlier_size, "Outlier size per coordinate (default 10 x noise)");
+  simulate->add_option("--measure", measure, "position or pose")->check(CLI::IsMember({"position", "pose"}));
+  simulate->add_option("--seed", seed, "Random seed");
+  simulate->add_option("--translation-error", translation_error, "True error sigma per frame (default 5e-4 x reach)");
+  simulate->add_option("--rotation-error", rotation_error, "True rotation error sigma per frame, degrees");
+  auto* truth_group = simulate->add_option_group("truth");
+  truth_group->add_option("--truth-out", truth_out, "Write the true arm as a robot file");
+  truth_group->add_option("--truth-in", truth_in, "Use the true errors of this robot file");
+  truth_group->require_option(0, 1);
+  simulate->add_option("--out", out, "Measurement CSV")->required();
+
+  auto* calibrate = app.add_subcommand("calibrate", "Identify the error parameters from measurements");
+  calibrate->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  calibrate->add_option("--measurements", measurements, "Measurement CSV")->required();
+  calibrate->add_option("--method", method, "linear (the seed's) or lm (Ceres)")->check(CLI::IsMember({"linear", "lm"}));
+  calibrate->add_option("--loss", loss, "Robust loss for lm")->check(CLI::IsMember({"none", "huber", "cauchy"}));
+  calibrate->add_option("--out", out, "Write the calibrated robot file");
+
+  auto* validate = app.add_subcommand("validate", "Nominal vs calibrated position error on held-out measurements");
+  validate->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  validate->add_option("--calibration", calibration, "Calibrated robot file")->required();
+  validate->add_option("--measurements", measurements, "Held-out measurement CSV")->required();
+
+  auto* plan = app.add_subcommand("plan-poses", "Choose calibration poses that maximize observability");
+  int count = 50;
+  std::string criterion = "O1";
+  plan->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  plan->add_option("--count", count, "Number of poses");
+  plan->add_option("--measure", measure, "position or pose")->check(CLI::IsMember({"position", "pose"}));
+  plan->add_option("--criterion", criterion, "O1, O3 or O5")->check(CLI::IsMember({"O1", "O3", "O5"}));
+  plan->add_option("--seed", seed, "Random seed");
+  plan->add_option("--out", out, "Configuration CSV")->required();
+
+  for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd, simulate, calibrate, validate, plan}) {
     cmd->add_flag("--json", as_json, "Print one JSON object");
   }
 
@@ -296,10 +528,20 @@ int main(int argc, char** argv) {
     if (*jacobian) return run_jacobian(robot, q_text, degrees, as_json);
     if (*check) return run_check(robot, samples, seed, as_json);
     if (*model_cmd) return run_model(robot, measure, as_json);
+    if (*simulate) {
+      return run_simulate(robot, poses, noise, outliers, outlier_size, measure, seed, truth_out, truth_in,
+                          configurations, translation_error, rotation_error, out, as_json);
+    }
+    if (*calibrate) return run_calibrate(robot, measurements, method, loss, out, as_json);
+    if (*validate) return run_validate(robot, calibration, measurements, as_json);
+    if (*plan) return run_plan(robot, count, measure, criterion, seed, out, as_json);
   } catch (const kinegen::RobotFileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const kinegen::UnknownRobot& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const kinegen::MeasurementFileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {

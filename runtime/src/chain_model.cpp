@@ -1,5 +1,9 @@
 #include "kinegen/chain_model.hpp"
 
+#include <stdexcept>
+
+#include "kinegen/error_model.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -88,6 +92,42 @@ Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& r
   return q;
 }
 
+
+Eigen::Isometry3d error_isometry(const double* e) {
+  const Pose<double> pose = error_transform(e);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = pose.rotation;
+  t.translation() = pose.translation;
+  return t;
+}
+
+Eigen::Matrix<double, 6, 1> error_parameters(const Eigen::Isometry3d& t) {
+  const Eigen::AngleAxisd aa(t.linear());
+  const Eigen::Vector3d w = aa.angle() * aa.axis();
+  Eigen::Matrix<double, 6, 1> e;
+  e << t.translation(), w.x(), w.z(), w.y();  // x, y, z, p (about x), r (about z), s (about y)
+  return e;
+}
+
+void apply_errors(ChainModel& model, const Eigen::VectorXd& eps) {
+  const int count = kErrorsPerFrame * (model.dof() + 1);
+  if (eps.size() != count) {
+    throw std::invalid_argument("robot '" + model.name + "' has " + std::to_string(count) +
+                                " error parameters, got " + std::to_string(eps.size()));
+  }
+  Eigen::VectorXd total = eps;
+  for (int k = 0; k <= model.dof(); ++k) {
+    const Eigen::Isometry3d e = error_isometry(eps.data() + kErrorsPerFrame * k);
+    Eigen::Isometry3d& target = k == 0 ? model.base : model.joints[k - 1].after;
+    target = target * e;
+    if (model.errors.size() == count) {
+      // Errors already folded in: the frame's total error is old * new.
+      total.segment<6>(kErrorsPerFrame * k) =
+          error_parameters(error_isometry(model.errors.data() + kErrorsPerFrame * k) * e);
+    }
+  }
+  model.errors = total;
+}
 
 std::string content_hash(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;

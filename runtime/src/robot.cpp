@@ -33,6 +33,15 @@ class NumericRobot final : public Robot {
   Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override {
     return numeric::error_jacobian(model_, q);
   }
+  std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const override {
+    if (q.size() != model_.dof()) numeric::frames(model_, q);  // throws the size error
+    std::vector<Eigen::Isometry3d> links;
+    for (int i = 0; i < model_.dof(); ++i) {
+      const Joint& j = model_.joints[i];
+      links.push_back(j.before * numeric::joint_motion(j, q[i] + j.offset) * j.after);
+    }
+    return links;
+  }
 
  private:
   ChainModel model_;
@@ -65,6 +74,11 @@ class GeneratedRobot final : public Robot {
   }
   Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override {
     return Generated::template error_jacobian_pose<double>(joints(q));
+  }
+  std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const override {
+    std::vector<Eigen::Isometry3d> links;
+    for (const auto& pose : Generated::template link_transforms<double>(joints(q))) links.push_back(to_isometry(pose));
+    return links;
   }
 
  private:

@@ -1,5 +1,7 @@
 #include "kinegen/robot_file.hpp"
 
+#include "kinegen/error_model.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -105,7 +107,7 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
     throw RobotFileError(path, e.mark.line + 1, e.mark.column + 1, "", "malformed YAML: " + e.msg);
   }
   if (!root || root.IsNull()) throw RobotFileError(path, 1, 1, "", "the file is empty");
-  r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool"});
+  r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "errors"});
 
   ChainModel model;
   model.source_path = path;
@@ -190,6 +192,28 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
     }
     model.dh.push_back(row);
     model.joints.push_back(joint);
+  }
+
+  // A calibrated robot: identified error parameters by name, translations in
+  // the file's length unit, rotations in its angle unit; unnamed ones are 0.
+  if (const YAML::Node errors = root["errors"]) {
+    if (!errors.IsMap()) r.fail(errors, "errors", "expected a mapping of error parameters (eps_x0: value, ...)");
+    const int count = kErrorsPerFrame * (model.dof() + 1);
+    Eigen::VectorXd eps = Eigen::VectorXd::Zero(count);
+    for (const auto& entry : errors) {
+      const std::string name = entry.first.as<std::string>();
+      int index = -1;
+      for (int i = 0; i < count; ++i) {
+        if (error_parameter_name(i) == name) index = i;
+      }
+      if (index < 0) {
+        r.fail(entry.first, "errors." + name,
+               "unknown error parameter (this robot has eps_x0 ... " + error_parameter_name(count - 1) + ")");
+      }
+      const bool rotation = index % kErrorsPerFrame >= kErrP;
+      eps[index] = r.number(entry.second, "errors." + name) * (rotation ? to_rad : 1.0);
+    }
+    apply_errors(model, eps);
   }
   return model;
 }

@@ -72,6 +72,11 @@ struct ChainModel {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
   std::vector<Joint> joints;
+  // Identified error parameters (error_model.hpp), 6(n+1) of them, from a
+  // calibrated robot file's `errors` section; empty for a nominal robot. They
+  // are already folded into the chain: base <- base E_0, joint i's after <-
+  // after E_i, so everything that reads the chain sees the calibrated arm.
+  Eigen::VectorXd errors;
 
   int dof() const { return static_cast<int>(joints.size()); }
   // A length that scales the arm: the sum of every fixed offset plus the
@@ -80,6 +85,14 @@ struct ChainModel {
   Eigen::VectorXd lower_limits() const;
   Eigen::VectorXd upper_limits() const;
 };
+
+// The exact error transform of one frame (six parameters x, y, z, p, r, s).
+Eigen::Isometry3d error_isometry(const double* e);
+// Inverse of error_isometry: the six parameters of a rigid transform.
+Eigen::Matrix<double, 6, 1> error_parameters(const Eigen::Isometry3d& t);
+// Folds error parameters into the chain (base and each joint's `after`),
+// composing with errors already folded in, and records the total in `errors`.
+void apply_errors(ChainModel& model, const Eigen::VectorXd& eps);
 
 // A configuration drawn uniformly inside the joint limits.
 Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng);

@@ -27,6 +27,8 @@ class Robot {
   // derivative at eps = 0 (6 x 6(n+1), position rows then rotation rows).
   virtual Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& eps) const = 0;
   virtual Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const = 0;
+  // Local link transforms A_1(q_1) ... A_n(q_n) (frame i = frame i-1 * A_i).
+  virtual std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const = 0;
 };
 
 // Raised for a robot name that is neither compiled in nor an existing file.
