@@ -19,7 +19,8 @@ add_executable(kinegen_tests
   test_generated_sync.cpp
   test_cli.cpp
   test_error_model.cpp
-  test_identifiability.cpp)
+  test_identifiability.cpp
+  test_calibration.cpp)
 target_link_libraries(kinegen_tests PRIVATE
   GTest::gtest_main kinegen_runtime kinegen_generator kinegen_robots kinegen_test_robots
   kinegen_kdl_reference Ceres::ceres nlohmann_json::nlohmann_json fmt::fmt)

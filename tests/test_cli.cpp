@@ -175,3 +175,57 @@ TEST(Cli, ModelRejectsUnknownMeasurementAndDegenerateRobot) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, CalibrationCampaignEndToEnd) {
+  const fs::path dir = temp_dir("campaign");
+  const std::string d = dir.string();
+  ASSERT_EQ(kinegen("plan-poses ta40 --count 60 --seed 2 --out " + d + "/poses.csv").code, 0);
+  ASSERT_EQ(kinegen("simulate ta40 --configurations " + d + "/poses.csv --noise 0.1 --seed 3 --truth-out " + d +
+                    "/truth.yaml --out " + d + "/meas.csv")
+                .code,
+            0);
+  ASSERT_EQ(kinegen("simulate ta40 --poses 300 --noise 0 --seed 4 --truth-in " + d + "/truth.yaml --out " + d +
+                    "/holdout.csv")
+                .code,
+            0);
+  const Result cal = kinegen("calibrate ta40 --measurements " + d + "/meas.csv --out " + d + "/cal.yaml --json", false);
+  ASSERT_EQ(cal.code, 0) << cal.out;
+  const auto c = nlohmann::json::parse(cal.out);
+  EXPECT_EQ(c["identifiable"], 25);
+  EXPECT_LT(c["rms_after"].get<double>(), 0.25);
+  const Result val = kinegen("validate ta40 --calibration " + d + "/cal.yaml --measurements " + d + "/holdout.csv --json",
+                             false);
+  ASSERT_EQ(val.code, 0) << val.out;
+  const auto v = nlohmann::json::parse(val.out);
+  EXPECT_GT(v["improvement_rms"].get<double>(), 20);
+  // Every command takes the calibrated file; fk answers with the calibrated arm.
+  const auto fk_cal = nlohmann::json::parse(kinegen("fk " + d + "/cal.yaml --q 0,0,0,0,0,0 --json", false).out);
+  const auto fk_nom = nlohmann::json::parse(kinegen("fk ta40 --q 0,0,0,0,0,0 --json", false).out);
+  EXPECT_EQ(fk_cal["backend"], "numeric");
+  EXPECT_NE(fk_cal["translation"], fk_nom["translation"]);
+  EXPECT_EQ(kinegen("generate " + d + "/cal.yaml --out " + d + "/gen").code, 0);
+  EXPECT_TRUE(fs::exists(dir / "gen/ta40/ta40.hpp"));
+}
+
+TEST(Cli, CalibrationBadInput) {
+  const fs::path dir = temp_dir("calbad");
+  const std::string d = dir.string();
+  write(dir / "short.csv", "q1,q2,q3,q4,q5,q6,x,y,z\n0,0,0,0,0,0,1,2,3\n");
+  Result r = kinegen("calibrate ta40 --measurements " + d + "/short.csv --out " + d + "/cal.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("fewer than the 25 identifiable parameters"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "cal.yaml"));
+  write(dir / "bad.csv", "q1,q2,q3,q4,q5,q6,x,y,z\n0,0,0,0,0,0,1,2\n");
+  r = kinegen("calibrate ta40 --measurements " + d + "/bad.csv");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad.csv:2:1: row has 8 columns"), std::string::npos) << r.out;
+  // A calibration of another robot does not validate this one.
+  ASSERT_EQ(kinegen("simulate puma560 --poses 50 --noise 0.0001 --truth-out " + d + "/puma.yaml --out " + d + "/p.csv").code, 0);
+  r = kinegen("validate ta40 --calibration " + d + "/puma.yaml --measurements " + d + "/short.csv");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("does not match"), std::string::npos) << r.out;
+}
+
+}  // namespace

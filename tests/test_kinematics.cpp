@@ -153,6 +153,9 @@ TYPED_TEST(GeneratedRobot, BatchPathEqualsScalarPath) {
 }
 
 TYPED_TEST(GeneratedRobot, AgreesWithKdlBuiltFromTheDhTable) {
+  if (this->model.errors.size()) {
+    GTEST_SKIP() << "calibrated arm: its chain is no longer the DH table (checked against the numeric reference)";
+  }
   const KDL::Chain chain = kinegen::testing::kdl_chain_from_dh(this->model);
   ASSERT_EQ(static_cast<int>(chain.getNrOfJoints()), TypeParam::kDof);
   KDL::ChainFkSolverPos_recursive fk_solver(chain);

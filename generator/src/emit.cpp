@@ -143,7 +143,9 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   data.set("source_hash", content_hash(model.source_text));
   data.set("source_text", model.source_text);
   data.set("dof", std::to_string(model.dof()));
-  data.set("convention", model.convention ? to_string(*model.convention) : "general chain");
+  data.set("convention", std::string(model.convention ? to_string(*model.convention) : "general chain") +
+                             (model.errors.size() ? ", calibrated (the file's identified errors are folded into the chain)"
+                                                  : ""));
   data.set("length_unit", to_string(model.length_unit));
   data.set("length_unit_enum", model.length_unit == LengthUnit::Millimetre ? "Millimetre" : "Metre");
 

@@ -399,16 +399,19 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
     };
     solve(nullptr, 0);
     if (options.loss != RobustLoss::None) {
-      // Scale of the robust loss from the residuals of the plain fit (MAD).
-      Eigen::VectorXd full = Eigen::VectorXd::Zero(count);
-      for (int c = 0; c < p; ++c) full[kept[c]] = x[c];
-      const Eigen::VectorXd r = stacked_residual(full);
-      std::vector<double> magnitudes(r.data(), r.data() + r.size());
-      for (double& v : magnitudes) v = std::abs(v);
-      const double sigma = 1.4826 * median(magnitudes);
+      // Iteratively reweighted: the loss scale follows the residuals' robust
+      // spread (MAD), re-estimated after each robust fit.
       auto huber = [](double a) -> ceres::LossFunction* { return new ceres::HuberLoss(a); };
       auto cauchy = [](double a) -> ceres::LossFunction* { return new ceres::CauchyLoss(a); };
-      solve(options.loss == RobustLoss::Huber ? +huber : +cauchy, 3.0 * sigma);
+      for (int round = 0; round < 3; ++round) {
+        Eigen::VectorXd full = Eigen::VectorXd::Zero(count);
+        for (int c = 0; c < p; ++c) full[kept[c]] = x[c];
+        const Eigen::VectorXd r = stacked_residual(full);
+        std::vector<double> magnitudes(r.data(), r.data() + r.size());
+        for (double& v : magnitudes) v = std::abs(v);
+        const double sigma = 1.4826 * median(magnitudes);
+        solve(options.loss == RobustLoss::Huber ? +huber : +cauchy, 2.0 * sigma);
+      }
     }
     for (int c = 0; c < p; ++c) eps[kept[c]] = x[c];
   }

@@ -1,0 +1,253 @@
+// Calibration on simulated arms whose true errors are hidden from the solver.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <filesystem>
+#include <fstream>
+
+#include "kinegen/calibration.hpp"
+#include "kinegen/numeric_reference.hpp"
+#include "kinegen/robot_file.hpp"
+
+namespace {
+
+using kinegen::Measurement;
+
+struct Campaign {
+  std::unique_ptr<kinegen::Robot> robot;
+  Eigen::VectorXd truth;
+};
+
+Campaign campaign(const std::string& name, std::uint64_t seed, bool kept_only, Measurement kind) {
+  Campaign c{kinegen::load_robot(name), {}};
+  const auto& model = c.robot->model();
+  std::mt19937_64 rng(seed);
+  c.truth = kinegen::draw_errors(model, 5e-4 * model.reach(), 0.15 * M_PI / 180, rng);
+  if (kept_only) {
+    const auto report = kinegen::analyze_identifiability(model, kind);
+    Eigen::VectorXd only = Eigen::VectorXd::Zero(c.truth.size());
+    for (int k : report.kept) only[k] = c.truth[k];
+    c.truth = only;
+  }
+  return c;
+}
+
+std::vector<Eigen::VectorXd> random_poses(const kinegen::ChainModel& model, int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Eigen::VectorXd> qs;
+  for (int k = 0; k < n; ++k) qs.push_back(kinegen::random_configuration(model, rng));
+  return qs;
+}
+
+kinegen::Measurements measure(const Campaign& c, const std::vector<Eigen::VectorXd>& qs, Measurement kind, double noise,
+                              std::uint64_t seed, double outliers = 0, double outlier_size = 0) {
+  std::mt19937_64 rng(seed);
+  kinegen::SimulationOptions o;
+  o.kind = kind;
+  o.noise = noise;
+  o.outlier_fraction = outliers;
+  o.outlier_size = outlier_size;
+  return kinegen::simulate_measurements(*c.robot, c.truth, qs, o, rng);
+}
+
+// RMS distance between the calibrated model and the true arm on held-out poses.
+double held_out_error(const Campaign& c, const Eigen::VectorXd& estimate, const std::vector<Eigen::VectorXd>& qs) {
+  double sum = 0;
+  for (const auto& q : qs) {
+    sum += (c.robot->fk_errors(q, estimate).translation() - c.robot->fk_errors(q, c.truth).translation()).squaredNorm();
+  }
+  return std::sqrt(sum / qs.size());
+}
+
+TEST(Calibration, NoiseFreeRecoversIdentifiableParametersExactly) {
+  for (const auto& [name, kind] : std::vector<std::pair<std::string, Measurement>>{
+           {"ta40", Measurement::Position}, {"puma560", Measurement::Pose}, {"stanford", Measurement::Position}}) {
+    const Campaign c = campaign(name, 1, true, kind);
+    const auto& model = c.robot->model();
+    for (const auto method : {kinegen::CalibrationMethod::LevenbergMarquardt, kinegen::CalibrationMethod::Linear}) {
+      kinegen::CalibrationOptions options;
+      options.method = method;
+      const auto result = kinegen::calibrate(*c.robot, measure(c, random_poses(model, 60, 2), kind, 0, 3), options);
+      EXPECT_LE((result.errors - c.truth).norm(), 1e-8 * c.truth.norm()) << name;
+      EXPECT_LE(held_out_error(c, result.errors, random_poses(model, 200, 4)), 1e-9 * model.reach()) << name;
+    }
+  }
+}
+
+TEST(Calibration, NoiseFreeWithErrorsInEveryParameterFitsTheTrueArm) {
+  // Eliminated parameters carry errors too. The rules are exact at first order;
+  // with finite errors (1 mm, 0.15 deg) what the 25 kept parameters cannot
+  // absorb is second order (e.g. eps_x6, eps_y6 move the tool point off joint
+  // 6's axis, so E5's rotations no longer act as pure translations): about a
+  // micrometre, against millimetres before calibration.
+  const Campaign c = campaign("ta40", 5, false, Measurement::Position);
+  const auto qs = random_poses(c.robot->model(), 1000, 8);
+  const auto result = kinegen::calibrate(*c.robot, measure(c, random_poses(c.robot->model(), 80, 6), Measurement::Position, 0, 7), {});
+  const double nominal = held_out_error(c, Eigen::VectorXd::Zero(c.truth.size()), qs);
+  const double calibrated = held_out_error(c, result.errors, qs);
+  EXPECT_LT(calibrated, 5e-3) << calibrated;  // mm
+  EXPECT_LT(calibrated, 1e-3 * nominal) << calibrated << " vs nominal " << nominal;
+}
+
+class NoisyTa40 : public ::testing::Test {
+ protected:
+  static constexpr double kNoise = 0.1;  // mm
+  Campaign c = campaign("ta40", 11, false, Measurement::Position);
+  const kinegen::ChainModel& model = c.robot->model();
+  std::vector<Eigen::VectorXd> planned = kinegen::plan_poses(model, Measurement::Position, 100, kinegen::PlanCriterion::O1, 12);
+  std::vector<Eigen::VectorXd> holdout = random_poses(model, 1000, 13);
+};
+
+TEST_F(NoisyTa40, HeldOutErrorMatchesCovarianceAndBeatsNominal) {
+  const auto result = kinegen::calibrate(*c.robot, measure(c, planned, Measurement::Position, kNoise, 14), {});
+  const double calibrated = held_out_error(c, result.errors, holdout);
+  const double nominal = held_out_error(c, Eigen::VectorXd::Zero(c.truth.size()), holdout);
+  // Prediction from the covariance: E|G (x - x*)|^2 = trace(G Sigma G^T).
+  double predicted = 0;
+  for (const auto& q : holdout) {
+    const Eigen::MatrixXd J = kinegen::error_jacobian_at(*c.robot, q, result.errors).topRows(3);
+    Eigen::MatrixXd G(3, result.identifiability.kept.size());
+    for (std::size_t i = 0; i < result.identifiability.kept.size(); ++i) G.col(i) = J.col(result.identifiability.kept[i]);
+    predicted += (G * result.covariance * G.transpose()).trace();
+  }
+  predicted = std::sqrt(predicted / holdout.size());
+  EXPECT_LT(calibrated, 1.5 * predicted) << "calibrated " << calibrated << " predicted " << predicted;
+  EXPECT_GT(calibrated, predicted / 1.5) << "calibrated " << calibrated << " predicted " << predicted;
+  EXPECT_LT(20 * calibrated, nominal) << "calibrated " << calibrated << " nominal " << nominal;
+  EXPECT_NEAR(result.sigma, kNoise, 0.2 * kNoise);
+}
+
+TEST_F(NoisyTa40, NormalizedEstimationErrorIsChiSquare) {
+  // Truth in the kept parameters only, so their true values are known exactly.
+  double nees = 0;
+  int dof = 0;
+  const int campaigns = 20;
+  for (int k = 0; k < campaigns; ++k) {
+    const Campaign kc = campaign("ta40", 100 + k, true, Measurement::Position);
+    const auto r = kinegen::calibrate(*kc.robot, measure(kc, planned, Measurement::Position, kNoise, 200 + k), {});
+    Eigen::VectorXd e(r.identifiability.kept.size());
+    for (std::size_t i = 0; i < r.identifiability.kept.size(); ++i) {
+      e[i] = r.errors[r.identifiability.kept[i]] - kc.truth[r.identifiability.kept[i]];
+    }
+    nees += e.dot(r.covariance.ldlt().solve(e));
+    dof += static_cast<int>(e.size());
+  }
+  // Sum of 20 chi-square(25) draws: chi-square(500), 99.9 % interval about [404, 606].
+  EXPECT_GT(nees, 404) << nees;
+  EXPECT_LT(nees, 606) << nees;
+  EXPECT_EQ(dof, 500);
+}
+
+TEST_F(NoisyTa40, HuberLossWithstandsOutliers) {
+  const auto clean = kinegen::calibrate(*c.robot, measure(c, planned, Measurement::Position, kNoise, 15), {});
+  const auto dirty_data = measure(c, planned, Measurement::Position, kNoise, 15, 0.05, 10.0);
+  kinegen::CalibrationOptions huber;
+  huber.loss = kinegen::RobustLoss::Huber;
+  const auto robust = kinegen::calibrate(*c.robot, dirty_data, huber);
+  const auto plain = kinegen::calibrate(*c.robot, dirty_data, {});
+  const double e_clean = held_out_error(c, clean.errors, holdout);
+  const double e_robust = held_out_error(c, robust.errors, holdout);
+  const double e_plain = held_out_error(c, plain.errors, holdout);
+  EXPECT_LT(e_robust, 1.5 * e_clean) << "robust " << e_robust << " clean " << e_clean;
+  EXPECT_GT(e_plain, e_robust) << "plain " << e_plain << " robust " << e_robust;
+}
+
+TEST_F(NoisyTa40, PlannedPosesGiveLowerUncertaintyThanRandom) {
+  const auto plan = kinegen::calibrate(*c.robot, measure(c, planned, Measurement::Position, kNoise, 16), {});
+  const auto random = kinegen::calibrate(*c.robot, measure(c, random_poses(model, 100, 17), Measurement::Position, kNoise, 16), {});
+  EXPECT_LT(plan.covariance.trace(), random.covariance.trace());
+  const auto report = kinegen::analyze_identifiability(model, Measurement::Position);
+  const auto o_plan = kinegen::observability(kinegen::scaled_identification_matrix(model, report, planned), 100);
+  const auto o_random =
+      kinegen::observability(kinegen::scaled_identification_matrix(model, report, random_poses(model, 100, 17)), 100);
+  EXPECT_GT(o_plan.o1, o_random.o1);
+}
+
+TEST(Calibration, RejectsTooFewAndDegeneratePoses) {
+  const Campaign c = campaign("ta40", 1, false, Measurement::Position);
+  const auto qs = random_poses(c.robot->model(), 5, 1);
+  EXPECT_THROW(kinegen::calibrate(*c.robot, measure(c, qs, Measurement::Position, 0.1, 1), {}), std::invalid_argument);
+  const std::vector<Eigen::VectorXd> repeated(40, qs[0]);
+  try {
+    kinegen::calibrate(*c.robot, measure(c, repeated, Measurement::Position, 0.1, 1), {});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unidentifiable"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("eps_"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Calibration, CalibratedRobotFileIsTheCalibratedArm) {
+  const Campaign c = campaign("ta40", 21, false, Measurement::Position);
+  const auto& model = c.robot->model();
+  const auto result = kinegen::calibrate(*c.robot, measure(c, random_poses(model, 80, 22), Measurement::Position, 0.05, 23), {});
+  const std::string text = kinegen::calibrated_robot_text(model, result.errors, "test");
+  const auto calibrated = kinegen::parse_robot_text(text, "calibrated.yaml");
+  for (const auto& q : random_poses(model, 50, 24)) {
+    const Eigen::Isometry3d a = kinegen::numeric::fk(calibrated, q);
+    const Eigen::Isometry3d b = c.robot->fk_errors(q, result.errors);
+    EXPECT_LE((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  // Writing again replaces the section instead of adding a second one.
+  const std::string again = kinegen::calibrated_robot_text(calibrated, Eigen::VectorXd::Zero(result.errors.size()), "again");
+  EXPECT_EQ(again.find("errors:"), again.rfind("errors:"));
+  const auto reread = kinegen::parse_robot_text(again, "again.yaml");
+  EXPECT_LE((reread.errors - calibrated.errors).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(MeasurementFile, BadFilesNameLineAndColumn) {
+  const auto model = kinegen::load_robot("ta40")->model();
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "kinegen_meas";
+  std::filesystem::create_directories(dir);
+  const std::string header = "q1,q2,q3,q4,q5,q6,x,y,z\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {header + "0,0,0,0,0,0,1,2\n", "row has 8 columns"},
+      {header + "0,0,zero,0,0,0,1,2,3\n", "q3: 'zero' is not a number"},
+      {header + "0,0,0,0,0,0,nan,2,3\n", "x: not finite"},
+      {"q1,q2,x,y,z\n0,0,1,2,3\n", "columns"},
+      {header, "no data rows"},
+  };
+  for (const auto& [text, fragment] : cases) {
+    std::ofstream(dir / "m.csv") << text;
+    try {
+      kinegen::read_measurements((dir / "m.csv").string(), model, nullptr);
+      ADD_FAILURE() << "no error for: " << fragment;
+    } catch (const kinegen::MeasurementFileError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("m.csv:"), std::string::npos) << e.what();
+    }
+  }
+  std::ofstream(dir / "m.csv") << header << "3,0,0,0,0,0,1,2,3\n";
+  std::vector<std::string> warnings;
+  kinegen::read_measurements((dir / "m.csv").string(), model, &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("joint 1"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Calibration, Puma560PoseMeasurementsReachTheNoiseFloor) {
+  const double noise = 1e-4;  // m
+  const Campaign c = campaign("puma560", 31, false, Measurement::Pose);
+  const auto& model = c.robot->model();
+  const auto planned = kinegen::plan_poses(model, Measurement::Pose, 100, kinegen::PlanCriterion::O1, 32);
+  const auto holdout = random_poses(model, 1000, 33);
+  const auto result = kinegen::calibrate(*c.robot, measure(c, planned, Measurement::Pose, noise, 34), {});
+  const double calibrated = held_out_error(c, result.errors, holdout);
+  const double nominal = held_out_error(c, Eigen::VectorXd::Zero(c.truth.size()), holdout);
+  double predicted = 0;
+  for (const auto& q : holdout) {
+    const Eigen::MatrixXd J = kinegen::error_jacobian_at(*c.robot, q, result.errors).topRows(3);
+    Eigen::MatrixXd G(3, result.identifiability.kept.size());
+    for (std::size_t i = 0; i < result.identifiability.kept.size(); ++i) G.col(i) = J.col(result.identifiability.kept[i]);
+    predicted += (G * result.covariance * G.transpose()).trace();
+  }
+  predicted = std::sqrt(predicted / holdout.size());
+  EXPECT_EQ(result.identifiability.kept.size(), 30u);
+  EXPECT_LT(calibrated, 1.5 * predicted) << calibrated << " predicted " << predicted;
+  EXPECT_LT(20 * calibrated, nominal) << calibrated << " nominal " << nominal;
+}
+
+}  // namespace
