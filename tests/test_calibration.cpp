@@ -59,6 +59,19 @@ double held_out_error(const Campaign& c, const Eigen::VectorXd& estimate, const 
   return std::sqrt(sum / qs.size());
 }
 
+// What the reported covariance predicts for that error: E|G (x - x*)|^2 = trace(G Sigma G^T).
+double predicted_error(const Campaign& c, const kinegen::CalibrationResult& result,
+                       const std::vector<Eigen::VectorXd>& qs) {
+  double sum = 0;
+  for (const auto& q : qs) {
+    const Eigen::MatrixXd J = kinegen::error_jacobian_at(*c.robot, q, result.errors).topRows(3);
+    Eigen::MatrixXd G(3, result.identifiability.kept.size());
+    for (std::size_t i = 0; i < result.identifiability.kept.size(); ++i) G.col(i) = J.col(result.identifiability.kept[i]);
+    sum += (G * result.covariance * G.transpose()).trace();
+  }
+  return std::sqrt(sum / qs.size());
+}
+
 TEST(Calibration, NoiseFreeRecoversIdentifiableParametersExactly) {
   for (const auto& [name, kind] : std::vector<std::pair<std::string, Measurement>>{
            {"ta40", Measurement::Position}, {"puma560", Measurement::Pose}, {"stanford", Measurement::Position}}) {
@@ -102,15 +115,7 @@ TEST_F(NoisyTa40, HeldOutErrorMatchesCovarianceAndBeatsNominal) {
   const auto result = kinegen::calibrate(*c.robot, measure(c, planned, Measurement::Position, kNoise, 14), {});
   const double calibrated = held_out_error(c, result.errors, holdout);
   const double nominal = held_out_error(c, Eigen::VectorXd::Zero(c.truth.size()), holdout);
-  // Prediction from the covariance: E|G (x - x*)|^2 = trace(G Sigma G^T).
-  double predicted = 0;
-  for (const auto& q : holdout) {
-    const Eigen::MatrixXd J = kinegen::error_jacobian_at(*c.robot, q, result.errors).topRows(3);
-    Eigen::MatrixXd G(3, result.identifiability.kept.size());
-    for (std::size_t i = 0; i < result.identifiability.kept.size(); ++i) G.col(i) = J.col(result.identifiability.kept[i]);
-    predicted += (G * result.covariance * G.transpose()).trace();
-  }
-  predicted = std::sqrt(predicted / holdout.size());
+  const double predicted = predicted_error(c, result, holdout);
   EXPECT_LT(calibrated, 1.5 * predicted) << "calibrated " << calibrated << " predicted " << predicted;
   EXPECT_GT(calibrated, predicted / 1.5) << "calibrated " << calibrated << " predicted " << predicted;
   EXPECT_LT(20 * calibrated, nominal) << "calibrated " << calibrated << " nominal " << nominal;
@@ -237,14 +242,7 @@ TEST(Calibration, Puma560PoseMeasurementsReachTheNoiseFloor) {
   const auto result = kinegen::calibrate(*c.robot, measure(c, planned, Measurement::Pose, noise, 34), {});
   const double calibrated = held_out_error(c, result.errors, holdout);
   const double nominal = held_out_error(c, Eigen::VectorXd::Zero(c.truth.size()), holdout);
-  double predicted = 0;
-  for (const auto& q : holdout) {
-    const Eigen::MatrixXd J = kinegen::error_jacobian_at(*c.robot, q, result.errors).topRows(3);
-    Eigen::MatrixXd G(3, result.identifiability.kept.size());
-    for (std::size_t i = 0; i < result.identifiability.kept.size(); ++i) G.col(i) = J.col(result.identifiability.kept[i]);
-    predicted += (G * result.covariance * G.transpose()).trace();
-  }
-  predicted = std::sqrt(predicted / holdout.size());
+  const double predicted = predicted_error(c, result, holdout);
   EXPECT_EQ(result.identifiability.kept.size(), 30u);
   EXPECT_LT(calibrated, 1.5 * predicted) << calibrated << " predicted " << predicted;
   EXPECT_LT(20 * calibrated, nominal) << calibrated << " nominal " << nominal;

@@ -8,6 +8,7 @@
 #include <kinegen/compiled_robots_main.hpp>
 #include <random>
 
+#include "jet_pose.hpp"
 #include "kinegen/identifiability.hpp"
 #include "kinegen/numeric_reference.hpp"
 #include "kinegen/robot_file.hpp"
@@ -102,19 +103,11 @@ TYPED_TEST(ErrorModel, JetDerivativesOfFkErrorsEqualErrorJacobian) {
     for (int p = 0; p < TypeParam::kErrorParameters; ++p) ej[p] = Jet(0.0, p);
     const auto pose = TypeParam::fk_errors(qj, ej);
     const Eigen::MatrixXd J = TypeParam::error_jacobian_pose(q);
-    Eigen::Matrix3d R;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) R(r, c) = pose.rotation(r, c).a;
     for (int p = 0; p < TypeParam::kErrorParameters; ++p) {
-      Eigen::Vector3d linear;
-      Eigen::Matrix3d dR;
-      for (int r = 0; r < 3; ++r) {
-        linear[r] = pose.translation[r].v[p];
-        for (int c = 0; c < 3; ++c) dR(r, c) = pose.rotation(r, c).v[p];
-      }
-      const Eigen::Matrix3d W = dR * R.transpose();
+      Eigen::Vector3d linear, angular;
+      kinegen::testing::jet_twist(pose, p, linear, angular);
       ASSERT_LE((J.col(p).head<3>() - linear).cwiseAbs().maxCoeff(), 1e-12 * this->reach);
-      ASSERT_LE((J.col(p).tail<3>() - Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0))).cwiseAbs().maxCoeff(), 1e-12);
+      ASSERT_LE((J.col(p).tail<3>() - angular).cwiseAbs().maxCoeff(), 1e-12);
     }
   }
 }

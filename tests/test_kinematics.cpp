@@ -10,6 +10,7 @@
 #include <fstream>
 #include <random>
 
+#include "jet_pose.hpp"
 #include "kdl_chain.hpp"
 #include "kinegen/numeric_reference.hpp"
 #include "kinegen/robot.hpp"
@@ -109,18 +110,10 @@ TYPED_TEST(GeneratedRobot, JetDerivativesEqualJacobian) {
     for (int i = 0; i < TypeParam::kDof; ++i) qj[i] = Jet(q[i], i);
     const kinegen::Pose<Jet> pose = TypeParam::fk(qj);
     const Eigen::MatrixXd J = TypeParam::jacobian(q);
-    Eigen::Matrix3d R;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) R(r, c) = pose.rotation(r, c).a;
     for (int i = 0; i < TypeParam::kDof; ++i) {
-      Eigen::Vector3d linear;
-      Eigen::Matrix3d dR;
-      for (int r = 0; r < 3; ++r) {
-        linear[r] = pose.translation[r].v[i];
-        for (int c = 0; c < 3; ++c) dR(r, c) = pose.rotation(r, c).v[i];
-      }
-      const Eigen::Matrix3d W = dR * R.transpose();
-      const Eigen::Vector3d angular(W(2, 1), W(0, 2), W(1, 0));
+      Eigen::Vector3d linear, angular;
+      Eigen::Matrix3d W;
+      kinegen::testing::jet_twist(pose, i, linear, angular, &W);
       ASSERT_LE((J.col(i).head<3>() - linear).cwiseAbs().maxCoeff(), 1e-12 * this->reach) << "joint " << i + 1;
       ASSERT_LE((J.col(i).tail<3>() - angular).cwiseAbs().maxCoeff(), 1e-12) << "joint " << i + 1;
       ASSERT_LE((W + W.transpose()).cwiseAbs().maxCoeff(), 1e-12);  // dR R^T is skew-symmetric

@@ -301,20 +301,7 @@ Eigen::MatrixXd error_jacobian_at(const Robot& robot, const Eigen::VectorXd& q, 
   for (int k = 1; k <= model.dof(); ++k) {
     W.push_back(W.back() * links[k - 1] * error_isometry(eps.data() + kErrorsPerFrame * k));
   }
-  const Eigen::Vector3d tip = (W.back() * model.tool).translation();
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, kErrorsPerFrame * (model.dof() + 1));
-  for (int k = 0; k <= model.dof(); ++k) {
-    const Eigen::Matrix3d& R = W[k].linear();
-    const Eigen::Vector3d lever = tip - W[k].translation();
-    const int c = kErrorsPerFrame * k;
-    const int rotation_column[3] = {kErrP, kErrS, kErrR};
-    for (int axis = 0; axis < 3; ++axis) {
-      J.block<3, 1>(0, c + axis) = R.col(axis);
-      J.block<3, 1>(0, c + rotation_column[axis]) = R.col(axis).cross(lever);
-      J.block<3, 1>(3, c + rotation_column[axis]) = R.col(axis);
-    }
-  }
-  return J;
+  return numeric::error_jacobian_from_frames(W, model.tool);
 }
 
 CalibrationResult calibrate(const Robot& robot, const Measurements& m, const CalibrationOptions& options) {

@@ -80,17 +80,20 @@ Eigen::Isometry3d fk_errors(const ChainModel& model, const Eigen::VectorXd& q, c
 }
 
 Eigen::MatrixXd error_jacobian(const ChainModel& model, const Eigen::VectorXd& q) {
-  const std::vector<Eigen::Isometry3d> link = frames(model, q);
-  const Eigen::Vector3d tip = (link.back() * model.tool).translation();
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, kErrorsPerFrame * (model.dof() + 1));
-  for (int k = 0; k <= model.dof(); ++k) {
-    const Eigen::Matrix3d& R = link[k].linear();
-    const Eigen::Vector3d lever = tip - link[k].translation();
-    const int c = kErrorsPerFrame * k;
-    // A twist of frame k moves the tool point by v + w x lever.
-    for (int axis = 0; axis < 3; ++axis) J.block<3, 1>(0, c + axis) = R.col(axis);
+  return error_jacobian_from_frames(frames(model, q), model.tool);
+}
+
+Eigen::MatrixXd error_jacobian_from_frames(const std::vector<Eigen::Isometry3d>& error_frames,
+                                           const Eigen::Isometry3d& tool) {
+  const Eigen::Vector3d tip = (error_frames.back() * tool).translation();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, kErrorsPerFrame * error_frames.size());
+  for (std::size_t k = 0; k < error_frames.size(); ++k) {
+    const Eigen::Matrix3d& R = error_frames[k].linear();
+    const Eigen::Vector3d lever = tip - error_frames[k].translation();
+    const int c = kErrorsPerFrame * static_cast<int>(k);
     const int rotation_column[3] = {kErrP, kErrS, kErrR};  // about x, y, z
     for (int axis = 0; axis < 3; ++axis) {
+      J.block<3, 1>(0, c + axis) = R.col(axis);
       J.block<3, 1>(0, c + rotation_column[axis]) = R.col(axis).cross(lever);
       J.block<3, 1>(3, c + rotation_column[axis]) = R.col(axis);
     }
