@@ -20,6 +20,7 @@ function(kinegen_add_runtime_library)
   add_library(kinegen_runtime
     ${PROJECT_SOURCE_DIR}/runtime/src/robot.cpp
     ${PROJECT_SOURCE_DIR}/runtime/src/check.cpp
-    ${PROJECT_SOURCE_DIR}/runtime/src/calibration.cpp)
+    ${PROJECT_SOURCE_DIR}/runtime/src/calibration.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/src/ik.cpp)
   target_link_libraries(kinegen_runtime PUBLIC kinegen_model PRIVATE kinegen_robots Ceres::ceres)
 endfunction()

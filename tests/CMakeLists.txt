@@ -20,7 +20,8 @@ add_executable(kinegen_tests
   test_cli.cpp
   test_error_model.cpp
   test_identifiability.cpp
-  test_calibration.cpp)
+  test_calibration.cpp
+  test_ik.cpp)
 target_link_libraries(kinegen_tests PRIVATE
   GTest::gtest_main kinegen_runtime kinegen_generator kinegen_robots kinegen_test_robots
   kinegen_kdl_reference Ceres::ceres nlohmann_json::nlohmann_json fmt::fmt)

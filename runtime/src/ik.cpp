@@ -1,0 +1,493 @@
+#include "kinegen/ik.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "kinegen/error_model.hpp"
+#include "kinegen/numeric_reference.hpp"
+
+namespace kinegen {
+
+namespace {
+
+double wrap(double a) { return std::remainder(a, 2 * M_PI); }
+
+Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& current, const Eigen::Isometry3d& target) {
+  const Eigen::AngleAxisd d(target.linear() * current.linear().transpose());
+  Eigen::Matrix<double, 6, 1> e;
+  e << target.translation() - current.translation(), d.angle() * d.axis();
+  return e;
+}
+
+// Puts revolute joint values inside their limits by whole turns where possible.
+bool fit_limits(const ChainModel& model, Eigen::VectorXd& q) {
+  bool inside = true;
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& j = model.joints[i];
+    if (j.type == JointType::Revolute) {
+      for (double candidate : {q[i], q[i] - 2 * M_PI, q[i] + 2 * M_PI, q[i] - 4 * M_PI, q[i] + 4 * M_PI}) {
+        if (candidate >= j.lower - 1e-12 && candidate <= j.upper + 1e-12) {
+          q[i] = candidate;
+          break;
+        }
+      }
+    }
+    inside = inside && q[i] >= j.lower - 1e-12 && q[i] <= j.upper + 1e-12;
+  }
+  return inside;
+}
+
+// Newton steps on the pose (or position) error with the robot's Jacobian,
+// using `pose_of` for the forward model (nominal fk or fk with errors).
+template <class PoseOf, class JacobianOf>
+bool newton(const Robot& robot, const Eigen::Isometry3d& target, bool position_only, double tolerance, PoseOf pose_of,
+            JacobianOf jacobian_of, Eigen::VectorXd& q, int iterations = 20, double rotation_tolerance = -1) {
+  if (rotation_tolerance < 0) rotation_tolerance = tolerance;
+  const double reach = robot.model().reach();
+  for (int it = 0; it < iterations; ++it) {
+    const Eigen::Matrix<double, 6, 1> e = pose_error(pose_of(q), target);
+    const bool done =
+        e.head<3>().norm() <= tolerance * reach && (position_only || e.tail<3>().norm() <= rotation_tolerance);
+    if (done) return true;
+    const Eigen::MatrixXd J = jacobian_of(q);
+    const Eigen::MatrixXd A = position_only ? Eigen::MatrixXd(J.topRows(3)) : J;
+    const Eigen::VectorXd b = position_only ? Eigen::VectorXd(e.head<3>()) : Eigen::VectorXd(e);
+    Eigen::VectorXd step = A.completeOrthogonalDecomposition().solve(b);
+    // Backtrack when a full step makes things worse (far from the solution or near a singularity).
+    auto size = [&](const Eigen::Matrix<double, 6, 1>& err) {
+      return err.head<3>().norm() / reach + (position_only ? 0.0 : err.tail<3>().norm());
+    };
+    const double before = size(e);
+    for (int halving = 0; halving < 8 && size(pose_error(pose_of(q + step), target)) > before; ++halving) step /= 2;
+    q += step;
+  }
+  const Eigen::Matrix<double, 6, 1> e = pose_error(pose_of(q), target);
+  return e.head<3>().norm() <= tolerance * reach && (position_only || e.tail<3>().norm() <= rotation_tolerance);
+}
+
+IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& target,
+                         bool position_only, const Eigen::Isometry3d& reached) {
+  IkSolution s;
+  s.q = q;
+  const Eigen::Matrix<double, 6, 1> e = pose_error(reached, target);
+  s.position_residual = e.head<3>().norm();
+  s.rotation_residual = position_only ? 0 : e.tail<3>().norm();
+  s.within_limits = true;
+  for (int i = 0; i < robot.model().dof(); ++i) {
+    s.within_limits = s.within_limits && q[i] >= robot.model().joints[i].lower - 1e-12 &&
+                      q[i] <= robot.model().joints[i].upper + 1e-12;
+  }
+  return s;
+}
+
+void add_distinct(std::vector<IkSolution>& list, const IkSolution& s) {
+  for (const IkSolution& o : list) {
+    Eigen::VectorXd d = o.q - s.q;
+    for (int i = 0; i < d.size(); ++i) d[i] = std::abs(wrap(d[i])) < std::abs(d[i]) ? wrap(d[i]) : d[i];
+    if (d.cwiseAbs().maxCoeff() < 1e-6) return;
+  }
+  list.push_back(s);
+}
+
+// Real roots of c[0] + c[1] x + ... + c[4] x^4.
+std::vector<double> real_roots(Eigen::Matrix<double, 5, 1> c) {
+  const double scale = c.cwiseAbs().maxCoeff();
+  std::vector<double> roots;
+  if (scale == 0) return roots;
+  int degree = 4;
+  while (degree > 0 && std::abs(c[degree]) < 1e-11 * scale) --degree;
+  if (degree == 1) {
+    roots.push_back(-c[0] / c[1]);
+  } else if (degree == 2) {
+    const double disc = c[1] * c[1] - 4 * c[2] * c[0];
+    if (disc >= -1e-12 * c[1] * c[1]) {
+      const double r = std::sqrt(std::max(0.0, disc));
+      const double q = -0.5 * (c[1] + (c[1] >= 0 ? r : -r));
+      if (q != 0) roots.push_back(c[0] / q);
+      roots.push_back(q / c[2]);
+    }
+  } else if (degree >= 3) {
+    Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(degree, degree);
+    for (int i = 1; i < degree; ++i) companion(i, i - 1) = 1;
+    for (int i = 0; i < degree; ++i) companion(i, degree - 1) = -c[i] / c[degree];
+    const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(companion, false).eigenvalues();
+    for (int i = 0; i < eig.size(); ++i) {
+      if (std::abs(eig[i].imag()) <= 1e-6 * (1 + std::abs(eig[i].real()))) roots.push_back(eig[i].real());
+    }
+  }
+  return roots;
+}
+
+}  // namespace
+
+struct SphericalWristIk::Data {
+  const ChainModel* model_ptr = nullptr;
+  Eigen::Isometry3d base_inverse;   // (base * before_1)^-1
+  Eigen::Isometry3d tool_inverse;
+  Eigen::Matrix3d R1;               // after_1 * before_2
+  Eigen::Vector3d t1;
+  Eigen::Matrix2d M;                // rows: R1^T t1 (x, y) and R1 row 3 (x, y)
+  Eigen::Vector3d w;                // R1^T t1
+  Eigen::Vector3d r3;               // R1 row 3
+  bool full_rank = true;
+  Eigen::Vector2d left_null;        // when not full rank
+  int line_row = 0;
+  Eigen::Vector3d c3, c6;           // wrist centre in frame 3 and frame 6
+  Eigen::Matrix3d B4, C45, C56, A6;
+  double offset[6];
+  bool prismatic3 = false;
+  double scale3 = 1;                // variable scale for a prismatic joint 3
+  Joint j2, j3;                     // joints 2, 3 (0-based 1, 2)
+};
+
+std::optional<SphericalWristIk> SphericalWristIk::derive(const ChainModel& model, std::string* why_not) {
+  auto refuse = [&](const std::string& why) {
+    if (why_not) *why_not = why;
+    return std::optional<SphericalWristIk>();
+  };
+  if (model.dof() != 6) return refuse("the analytic solver needs 6 joints, robot has " + std::to_string(model.dof()));
+  for (int i = 0; i < 6; ++i) {
+    const Joint& j = model.joints[i];
+    if (j.axis != Eigen::Vector3d::UnitZ()) return refuse("joint " + std::to_string(i + 1) + "'s axis is not z");
+    if (i != 2 && j.type != JointType::Revolute) {
+      return refuse("joint " + std::to_string(i + 1) + " is prismatic; only joint 3 may be");
+    }
+  }
+  if (!model.joints[1].before.isApprox(Eigen::Isometry3d::Identity(), 0) &&
+      model.joints[1].before.matrix() != Eigen::Matrix4d::Identity()) {
+    // Folded into after_1 below; nothing to refuse.
+  }
+  auto d = std::make_shared<Data>();
+  d->model_ptr = &model;
+  d->base_inverse = (model.base * model.joints[0].before).inverse();
+  d->tool_inverse = model.tool.inverse();
+  const Eigen::Isometry3d T1 = model.joints[0].after * model.joints[1].before;
+  d->R1 = T1.linear();
+  d->t1 = T1.translation();
+  d->w = d->R1.transpose() * d->t1;
+  d->r3 = d->R1.row(2).transpose();
+  d->M << d->w.x(), d->w.y(), d->r3.x(), d->r3.y();
+  const double norm = d->M.norm();
+  if (norm < 1e-12) return refuse("joints 1 and 2 leave the wrist position underdetermined");
+  d->full_rank = std::abs(d->M.determinant()) > 1e-9 * norm * norm;
+  if (!d->full_rank) {
+    const Eigen::JacobiSVD<Eigen::Matrix2d> svd(d->M, Eigen::ComputeFullU);
+    d->left_null = svd.matrixU().col(1);
+    d->line_row = d->M.row(0).norm() >= d->M.row(1).norm() ? 0 : 1;
+  }
+  // Wrist centre: where axes 4 and 5 meet (frame 3 coordinates), checked on axis 6 for many wrist angles.
+  const Joint &j4 = model.joints[3], &j5 = model.joints[4], &j6 = model.joints[5];
+  auto wrist = [&](double q4, double q5, double q6) {
+    return j4.before * numeric::joint_motion(j4, q4 + j4.offset) * j4.after * j5.before *
+           numeric::joint_motion(j5, q5 + j5.offset) * j5.after * j6.before * numeric::joint_motion(j6, q6 + j6.offset) *
+           j6.after;
+  };
+  const Eigen::Vector3d p4 = j4.before.translation(), a4 = j4.before.linear().col(2);
+  const Eigen::Isometry3d f5 = j4.before * numeric::joint_motion(j4, j4.offset) * j4.after * j5.before;
+  const Eigen::Vector3d p5 = f5.translation(), a5 = f5.linear().col(2);
+  const Eigen::Vector3d n = a4.cross(a5);
+  if (n.norm() < 1e-9) return refuse("joint axes 4 and 5 are parallel: not a spherical wrist");
+  // Closest points of the two lines: p4 + s a4, p5 + u a5.
+  const Eigen::Matrix<double, 3, 2> A = (Eigen::Matrix<double, 3, 2>() << a4, -a5).finished();
+  const Eigen::Vector2d su = A.colPivHouseholderQr().solve(p5 - p4);
+  const Eigen::Vector3d c = p4 + su[0] * a4;
+  const double reach = model.reach();
+  auto distance_to_axis = [](const Eigen::Vector3d& point, const Eigen::Isometry3d& frame) {
+    const Eigen::Vector3d v = point - frame.translation();
+    return (v - v.dot(frame.linear().col(2)) * frame.linear().col(2)).norm();
+  };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  for (int k = 0; k < 20; ++k) {
+    const double q4 = angle(rng), q5 = angle(rng);
+    const Eigen::Isometry3d f4 = j4.before;
+    const Eigen::Isometry3d g5 = j4.before * numeric::joint_motion(j4, q4 + j4.offset) * j4.after * j5.before;
+    const Eigen::Isometry3d g6 = g5 * numeric::joint_motion(j5, q5 + j5.offset) * j5.after * j6.before;
+    if (distance_to_axis(c, f4) > 1e-9 * reach || distance_to_axis(c, g5) > 1e-9 * reach ||
+        distance_to_axis(c, g6) > 1e-9 * reach) {
+      return refuse("joint axes 4, 5 and 6 do not meet in one point: not a spherical wrist");
+    }
+  }
+  d->c3 = c;
+  d->c6 = wrist(0, 0, 0).inverse() * c;
+  d->B4 = j4.before.linear();
+  d->C45 = (j4.after * j5.before).linear();
+  d->C56 = (j5.after * j6.before).linear();
+  d->A6 = j6.after.linear();
+  const Eigen::Vector3d u = d->C56.col(2), m = d->C45.col(2);
+  if (u.head<2>().norm() < 1e-9 || m.head<2>().norm() < 1e-9) return refuse("wrist axes coincide");
+  for (int i = 0; i < 6; ++i) d->offset[i] = model.joints[i].offset;
+  d->j2 = model.joints[1];
+  d->j3 = model.joints[2];
+  d->prismatic3 = d->j3.type == JointType::Prismatic;
+  d->scale3 = reach;
+  SphericalWristIk ik;
+  ik.data_ = d;
+  return ik;
+}
+
+IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const {
+  const Data& d = *data_;
+  const ChainModel& model = robot.model();
+  const double reach = model.reach();
+  IkResult result;
+  result.method = "analytic";
+  const Eigen::Isometry3d T0 = d.base_inverse * target * d.tool_inverse;  // frame 6 in joint 1's frame
+  const Eigen::Vector3d pw = T0 * d.c6;
+
+  // Joint 3's variable x: the motion value (angle or travel, offset included).
+  auto h_of = [&](double x) {
+    return (d.j2.after * d.j3.before * numeric::joint_motion(d.j3, x) * d.j3.after) * d.c3;
+  };
+  struct Terms {
+    Eigen::Vector3d h;
+    double e1, e2, e3;
+  };
+  auto terms = [&](double x) {
+    Terms t;
+    t.h = h_of(x);
+    t.e1 = 0.5 * (pw.squaredNorm() - d.t1.squaredNorm() - t.h.squaredNorm()) - d.w.z() * t.h.z();
+    t.e2 = pw.z() - d.t1.z() - d.r3.z() * t.h.z();
+    t.e3 = t.h.squaredNorm() - t.h.z() * t.h.z();
+    return t;
+  };
+  // The equation in x alone whose roots give joint 3 (Pieper's reduction).
+  auto equation = [&](double x) {
+    const Terms t = terms(x);
+    if (d.full_rank) {
+      const Eigen::Vector2d g = d.M.lu().solve(Eigen::Vector2d(t.e1, t.e2));
+      return (g.squaredNorm() - t.e3) / (reach * reach);
+    }
+    return d.left_null.dot(Eigen::Vector2d(t.e1, t.e2)) / (reach * reach);
+  };
+  // x(u): t = tan(x/2) for a revolute joint 3, x = scale * u for a prismatic one.
+  auto x_of = [&](double u) { return d.prismatic3 ? d.scale3 * u : 2 * std::atan(u); };
+  auto weight = [&](double u) { return d.prismatic3 ? 1.0 : (1 + u * u) * (1 + u * u); };
+  // The weighted equation is a polynomial of degree <= 4 in u: interpolate it at 5 points.
+  static const Eigen::Matrix<double, 5, 5> kVandermondeInverse = [] {
+    Eigen::Matrix<double, 5, 5> V;
+    for (int r = 0; r < 5; ++r)
+      for (int c = 0; c < 5; ++c) V(r, c) = std::pow(r - 2.0, c);
+    return Eigen::Matrix<double, 5, 5>(V.inverse());
+  }();
+  Eigen::Matrix<double, 5, 1> samples;
+  for (int k = 0; k < 5; ++k) samples[k] = weight(k - 2.0) * equation(x_of(k - 2.0));
+  std::vector<double> xs;
+  for (double u : real_roots(kVandermondeInverse * samples)) xs.push_back(x_of(u));
+  if (!d.prismatic3 && std::abs(equation(M_PI)) < 1e-9) xs.push_back(M_PI);  // the root at u = infinity
+  // Polish each root on the unweighted equation (secant steps).
+  for (double& x : xs) {
+    for (int it = 0; it < 4; ++it) {
+      const double step = 1e-7 * (d.prismatic3 ? d.scale3 : 1.0);
+      const double f = equation(x), df = (equation(x + step) - equation(x - step)) / (2 * step);
+      if (df == 0) break;
+      x -= f / df;
+    }
+  }
+
+  const double current[6] = {options.current ? (*options.current)[0] : 0, 0, 0,
+                             options.current ? (*options.current)[3] : 0, 0, 0};
+  for (double x : xs) {
+    const Terms t = terms(x);
+    std::vector<Eigen::Vector2d> gs;
+    if (d.full_rank) {
+      gs.push_back(d.M.lu().solve(Eigen::Vector2d(t.e1, t.e2)));
+    } else {
+      // Line row . g = e_row meets the circle |g|^2 = e3.
+      const Eigen::Vector2d row = d.M.row(d.line_row).transpose();
+      const double e = d.line_row == 0 ? t.e1 : t.e2;
+      const Eigen::Vector2d foot = row * (e / row.squaredNorm());
+      const Eigen::Vector2d along(-row.y() / row.norm(), row.x() / row.norm());
+      const double rest = t.e3 - foot.squaredNorm();
+      if (rest < -1e-9 * reach * reach) continue;
+      const double s = std::sqrt(std::max(0.0, rest));
+      gs.push_back(foot + s * along);
+      if (s > 0) gs.push_back(foot - s * along);
+    }
+    for (const Eigen::Vector2d& g : gs) {
+      IkSolution candidate;
+      Eigen::VectorXd q(6);
+      const double theta2 = std::atan2(g.y(), g.x()) - std::atan2(t.h.y(), t.h.x());
+      const Eigen::Vector3d g3(g.x(), g.y(), t.h.z());
+      const Eigen::Vector3d v = d.R1 * g3 + d.t1;
+      double theta1;
+      if (v.head<2>().norm() < 1e-9 * reach) {
+        candidate.shoulder_singular = true;
+        theta1 = current[0] + d.offset[0];
+      } else {
+        theta1 = std::atan2(pw.y(), pw.x()) - std::atan2(v.y(), v.x());
+      }
+      q[0] = wrap(theta1 - d.offset[0]);
+      q[1] = wrap(theta2 - d.offset[1]);
+      q[2] = d.prismatic3 ? x - d.offset[2] : wrap(x - d.offset[2]);
+      // Orientation of frame 3, then the wrist: B4 Rz(t4) C45 Rz(t5) C56 Rz(t6) A6 = R36.
+      const Eigen::Matrix3d R03 = rot_z(theta1).linear() * d.R1 * rot_z(theta2).linear() *
+                                  (d.j2.after * d.j3.before * numeric::joint_motion(d.j3, x) * d.j3.after).linear();
+      const Eigen::Matrix3d N = d.B4.transpose() * R03.transpose() * T0.linear() * d.A6.transpose();
+      const Eigen::Vector3d nz = N.col(2), m = d.C45.col(2), u = d.C56.col(2);
+      const double a = m.x() * nz.x() + m.y() * nz.y(), b = m.x() * nz.y() - m.y() * nz.x();
+      const double rhs = u.z() - m.z() * nz.z();
+      const double r = std::hypot(a, b);
+      std::vector<double> theta4s;
+      bool wrist_singular = false;
+      if (r < 1e-9) {
+        wrist_singular = true;  // joints 4 and 6 aligned: keep joint 4, joint 6 takes the rest
+        theta4s.push_back(current[3] + d.offset[3]);
+      } else {
+        if (std::abs(rhs) > r * (1 + 1e-9)) continue;  // this arm branch cannot reach the orientation
+        const double base = std::atan2(b, a), spread = std::acos(std::clamp(rhs / r, -1.0, 1.0));
+        theta4s.push_back(base + spread);
+        if (spread > 1e-12) theta4s.push_back(base - spread);
+      }
+      for (double theta4 : theta4s) {
+        const Eigen::Vector3d wv = d.C45.transpose() * rot_z(-theta4).linear() * nz;
+        const double theta5 = std::atan2(wv.y(), wv.x()) - std::atan2(u.y(), u.x());
+        const Eigen::Matrix3d K = (rot_z(theta4).linear() * d.C45 * rot_z(theta5).linear() * d.C56).transpose() * N;
+        const double theta6 = std::atan2(K(1, 0), K(0, 0));
+        Eigen::VectorXd full = q;
+        full[3] = wrap(theta4 - d.offset[3]);
+        full[4] = wrap(theta5 - d.offset[4]);
+        full[5] = wrap(theta6 - d.offset[5]);
+        // Polish: the root finding leaves ~1e-10; Newton takes it to rounding.
+        newton(robot, target, false, options.tolerance, [&](const Eigen::VectorXd& qq) { return robot.fk(qq); },
+               [&](const Eigen::VectorXd& qq) { return robot.jacobian(qq); }, full, 4);
+        for (int i = 0; i < 6; ++i) {
+          if (model.joints[i].type == JointType::Revolute) full[i] = wrap(full[i]);
+        }
+        fit_limits(model, full);
+        IkSolution s = make_solution(robot, full, target, false, robot.fk(full));
+        s.shoulder_singular = candidate.shoulder_singular;
+        s.wrist_singular = wrist_singular;
+        if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(result.solutions, s);
+      }
+    }
+  }
+  result.reachable = !result.solutions.empty();
+  return result;
+}
+
+IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
+  const ChainModel& model = robot.model();
+  const double reach = model.reach();
+  IkResult result;
+  result.method = "numeric";
+  std::mt19937_64 rng(options.seed);
+  double closest = INFINITY;
+  for (int k = 0; k < options.seeds; ++k) {
+    Eigen::VectorXd q = k == 0 && options.current ? *options.current : random_configuration(model, rng);
+    double lambda = 1e-3;
+    Eigen::Matrix<double, 6, 1> e = pose_error(robot.fk(q), target);
+    auto cost = [&](const Eigen::Matrix<double, 6, 1>& err) {
+      return options.position_only ? err.head<3>().squaredNorm() / (reach * reach)
+                                   : err.head<3>().squaredNorm() / (reach * reach) + err.tail<3>().squaredNorm();
+    };
+    for (int it = 0; it < 500; ++it) {
+      if (e.head<3>().norm() <= options.tolerance * reach &&
+          (options.position_only || e.tail<3>().norm() <= options.tolerance)) {
+        break;
+      }
+      Eigen::MatrixXd J = robot.jacobian(q);
+      Eigen::VectorXd b = e;
+      J.topRows(3) /= reach;
+      b.head<3>() /= reach;
+      if (options.position_only) {
+        J = Eigen::MatrixXd(J.topRows(3));
+        b = Eigen::VectorXd(b.head<3>());
+      }
+      // Levenberg-Marquardt (damped least squares) step, clamped to the limits.
+      const Eigen::MatrixXd H = J.transpose() * J;
+      const Eigen::VectorXd step =
+          (H + lambda * Eigen::MatrixXd(H.diagonal().asDiagonal()) + 1e-12 * Eigen::MatrixXd::Identity(H.rows(), H.rows()))
+              .ldlt()
+              .solve(J.transpose() * b);
+      Eigen::VectorXd trial = q + step;
+      for (int i = 0; i < model.dof(); ++i) trial[i] = std::clamp(trial[i], model.joints[i].lower, model.joints[i].upper);
+      const Eigen::Matrix<double, 6, 1> e_trial = pose_error(robot.fk(trial), target);
+      if (cost(e_trial) < cost(e)) {
+        q = trial;
+        e = e_trial;
+        lambda = std::max(lambda / 3, 1e-9);
+      } else {
+        lambda *= 4;
+        if (lambda > 1e8) break;
+      }
+    }
+    closest = std::min(closest, e.head<3>().norm());
+    IkSolution s = make_solution(robot, q, target, options.position_only, robot.fk(q));
+    if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(result.solutions, s);
+  }
+  result.reachable = !result.solutions.empty();
+  if (!result.reachable) result.distance_outside = closest;
+  return result;
+}
+
+IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
+  if (!options.position_only) {
+    if (const auto analytic = SphericalWristIk::derive(robot.model(), nullptr)) {
+      IkResult result = analytic->solve(robot, target, options);
+      if (result.reachable) return result;
+      // Out of reach: measure by how much with the position-only numeric search.
+      IkOptions position = options;
+      position.position_only = true;
+      const IkResult numeric = numeric_ik(robot, target, position);
+      result.distance_outside = numeric.reachable ? 0 : numeric.distance_outside;
+      return result;
+    }
+  }
+  return numeric_ik(robot, target, options);
+}
+
+int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current) {
+  int best = -1;
+  double best_cost = INFINITY;
+  Eigen::VectorXd reference = current ? *current : (model.lower_limits() + model.upper_limits()) / 2;
+  for (std::size_t k = 0; k < result.solutions.size(); ++k) {
+    const IkSolution& s = result.solutions[k];
+    double cost = (s.q - reference).norm();
+    if (!s.within_limits) cost += 1e6;
+    // The seed's TA-40 rule: elbow up (joint 3 negative in Table 1's frames).
+    if (model.name == "ta40" && s.q[2] > 0) cost += 1e3;
+    if (cost < best_cost) best_cost = cost, best = static_cast<int>(k);
+  }
+  return best;
+}
+
+IkResult refine_for_errors(const Robot& robot, const Eigen::VectorXd& eps, const Eigen::Isometry3d& target,
+                           const IkResult& nominal, const IkOptions& options) {
+  IkResult result = nominal;
+  result.solutions.clear();
+  ChainModel calibrated = robot.model();
+  apply_errors(calibrated, eps);
+  auto pose_of = [&](const Eigen::VectorXd& q) { return robot.fk_errors(q, eps); };
+  auto jacobian_of = [&](const Eigen::VectorXd& q) { return numeric::jacobian(calibrated, q); };
+  for (IkSolution s : nominal.solutions) {
+    Eigen::VectorXd q = s.q;
+    // 1e-13 of the reach: below 1e-9 of the length unit for arms up to 10 000 units.
+    if (!newton(robot, target, options.position_only, 1e-13, pose_of, jacobian_of, q, 30, 1e-11)) continue;
+    IkSolution refined = make_solution(robot, q, target, options.position_only, robot.fk_errors(q, eps));
+    refined.wrist_singular = s.wrist_singular;
+    refined.shoulder_singular = s.shoulder_singular;
+    result.solutions.push_back(refined);
+  }
+  result.reachable = !result.solutions.empty();
+  return result;
+}
+
+Eigen::Isometry3d target_from_point(const Eigen::Vector3d& point, const Eigen::Vector3d& approach, double roll) {
+  const Eigen::Vector3d z = approach.normalized();
+  const Eigen::Vector3d helper = std::abs(z.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d x0 = helper.cross(z).normalized();
+  const Eigen::Vector3d y0 = z.cross(x0);
+  Eigen::Matrix3d R;
+  R << x0, y0, z;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = point;
+  return T;
+}
+
+}  // namespace kinegen

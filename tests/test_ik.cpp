@@ -1,0 +1,177 @@
+// Inverse kinematics: analytic round trips, numeric IK, calibrated IK.
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <random>
+
+#include "kinegen/calibration.hpp"
+#include "kinegen/ik.hpp"
+
+namespace {
+
+double angle_distance(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const kinegen::ChainModel& m) {
+  double worst = 0;
+  for (int i = 0; i < a.size(); ++i) {
+    const double d = a[i] - b[i];
+    worst = std::max(worst, m.joints[i].type == kinegen::JointType::Revolute ? std::abs(std::remainder(d, 2 * M_PI))
+                                                                             : std::abs(d));
+  }
+  return worst;
+}
+
+class AnalyticIk : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AnalyticIk, RoundTripRecoversTheConfiguration) {
+  const auto robot = kinegen::load_robot(GetParam());
+  const auto& model = robot->model();
+  std::string why;
+  const auto ik = kinegen::SphericalWristIk::derive(model, &why);
+  ASSERT_TRUE(ik.has_value()) << why;
+  std::mt19937_64 rng(42);
+  const int samples = 100000;
+  int nonsingular = 0, recovered = 0, solutions = 0;
+  for (int k = 0; k < samples; ++k) {
+    const Eigen::VectorXd q = kinegen::random_configuration(model, rng);
+    const Eigen::Isometry3d target = robot->fk(q);
+    const kinegen::IkResult r = ik->solve(*robot, target, {});
+    for (const auto& s : r.solutions) {
+      ASSERT_LE(s.position_residual, 1e-9 * model.reach());
+      ASSERT_LE(s.rotation_residual, 1e-9);
+    }
+    solutions += static_cast<int>(r.solutions.size());
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(robot->jacobian(q)).singularValues();
+    if (sv[5] < 1e-6 * sv[0]) continue;  // singular configurations are not counted
+    ++nonsingular;
+    for (const auto& s : r.solutions) {
+      if (angle_distance(s.q, q, model) < 1e-6) {
+        ++recovered;
+        break;
+      }
+    }
+  }
+  EXPECT_GE(recovered, 0.9999 * nonsingular) << recovered << " of " << nonsingular;
+  RecordProperty("mean_solutions", std::to_string(static_cast<double>(solutions) / samples));
+}
+
+INSTANTIATE_TEST_SUITE_P(SphericalWrist, AnalyticIk, ::testing::Values("ta40", "puma560", "stanford"));
+
+TEST(AnalyticIk, EightSolutionsForAGenericPuma560Pose) {
+  const auto robot = kinegen::load_robot("puma560");
+  Eigen::VectorXd q(6);
+  q << 0.3, -0.4, 0.5, 0.6, 0.7, 0.8;
+  const auto r = kinegen::solve_ik(*robot, robot->fk(q), {});
+  EXPECT_EQ(r.method, "analytic");
+  EXPECT_EQ(r.solutions.size(), 8u);
+}
+
+TEST(AnalyticIk, RefusesArmsWithoutASphericalWrist) {
+  std::string why;
+  EXPECT_FALSE(kinegen::SphericalWristIk::derive(kinegen::load_robot("ur5")->model(), &why));
+  EXPECT_NE(why.find("spherical wrist"), std::string::npos) << why;
+  EXPECT_FALSE(kinegen::SphericalWristIk::derive(kinegen::load_robot("panda")->model(), &why));
+  EXPECT_NE(why.find("6 joints"), std::string::npos) << why;
+}
+
+TEST(AnalyticIk, WristSingularityKeepsJoint4) {
+  const auto robot = kinegen::load_robot("ta40");
+  Eigen::VectorXd q(6);
+  q << 0.4, 0.3, -0.8, 0.9, 0.0, -0.5;  // joint 5 at 0: joints 4 and 6 aligned
+  kinegen::IkOptions options;
+  Eigen::VectorXd current = q;
+  current[3] = 0.25;
+  options.current = current;
+  const auto r = kinegen::solve_ik(*robot, robot->fk(q), options);
+  ASSERT_TRUE(r.reachable);
+  bool kept = false;
+  for (const auto& s : r.solutions) {
+    if (s.wrist_singular && std::abs(s.q[3] - 0.25) < 1e-9) kept = true;
+  }
+  EXPECT_TRUE(kept);
+}
+
+class NumericIk : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NumericIk, SolvesReachableTargetsFromRandomStarts) {
+  const auto robot = kinegen::load_robot(GetParam());
+  const auto& model = robot->model();
+  std::mt19937_64 rng(7);
+  const int samples = 300;
+  int solved = 0;
+  for (int k = 0; k < samples; ++k) {
+    const Eigen::Isometry3d target = robot->fk(kinegen::random_configuration(model, rng));
+    kinegen::IkOptions options;
+    options.seed = k;
+    const auto r = kinegen::numeric_ik(*robot, target, options);
+    if (r.reachable) ++solved;
+    for (const auto& s : r.solutions) {
+      ASSERT_LE(s.position_residual, 1e-9 * model.reach());
+      ASSERT_TRUE(s.within_limits);
+    }
+  }
+  EXPECT_GE(solved, 0.99 * samples) << solved << " of " << samples;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryArm, NumericIk, ::testing::Values("ta40", "puma560", "ur5", "panda", "stanford"));
+
+TEST(Ik, UnreachableTargetReportsDistance) {
+  const auto robot = kinegen::load_robot("ta40");
+  const Eigen::Isometry3d far = kinegen::target_from_point(Eigen::Vector3d(5000, 0, 0), Eigen::Vector3d::UnitX());
+  const auto r = kinegen::solve_ik(*robot, far, {});
+  EXPECT_FALSE(r.reachable);
+  EXPECT_GT(r.distance_outside, 2500);  // the arm reaches about 2 m
+  EXPECT_LT(r.distance_outside, 3500);
+}
+
+TEST(Ik, PositionOnlyTargets) {
+  const auto robot = kinegen::load_robot("ta40");
+  kinegen::IkOptions options;
+  options.position_only = true;
+  const Eigen::Isometry3d target = kinegen::target_from_point(Eigen::Vector3d(900, 300, -400), Eigen::Vector3d::UnitZ());
+  const auto r = kinegen::solve_ik(*robot, target, options);
+  ASSERT_TRUE(r.reachable);
+  EXPECT_LE(r.solutions[0].position_residual, 1e-9 * robot->model().reach());
+  EXPECT_LE((target.linear().col(2) - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+}
+
+TEST(Ik, CalibratedArmReachesTheTargetNominalMisses) {
+  const auto robot = kinegen::load_robot("ta40");
+  const auto& model = robot->model();
+  std::mt19937_64 rng(3);
+  const Eigen::VectorXd truth = kinegen::draw_errors(model, 1.0, 0.15 * M_PI / 180, rng);
+  double nominal_miss = 0;
+  int tested = 0;
+  for (int k = 0; k < 200 && tested < 100; ++k) {
+    const Eigen::VectorXd q0 = kinegen::random_configuration(model, rng);
+    // Near a singularity (e.g. the arm stretched out) a target of the nominal arm
+    // can lie outside the erroneous arm's workspace: not a failure of IK.
+    Eigen::MatrixXd J = robot->jacobian(q0);
+    J.topRows(3) /= model.reach();
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+    if (sv[5] < 1e-2 * sv[0]) continue;
+    ++tested;
+    const Eigen::Isometry3d target = robot->fk(q0);
+    const auto nominal = kinegen::solve_ik(*robot, target, {});
+    ASSERT_TRUE(nominal.reachable);
+    const auto calibrated = kinegen::refine_for_errors(*robot, truth, target, nominal, {});
+    ASSERT_TRUE(calibrated.reachable) << "target " << k;
+    for (const auto& s : calibrated.solutions) {
+      EXPECT_LE((robot->fk_errors(s.q, truth).translation() - target.translation()).norm(), 1e-9);  // mm
+    }
+    nominal_miss = std::max(nominal_miss,
+                            (robot->fk_errors(nominal.solutions[0].q, truth).translation() - target.translation()).norm());
+  }
+  EXPECT_EQ(tested, 100);
+  EXPECT_GT(nominal_miss, 1.0);  // mm: the nominal IK misses the real arm by millimetres
+}
+
+TEST(Ik, ChooserPrefersLimitsElbowUpAndCurrent) {
+  const auto robot = kinegen::load_robot("ta40");
+  Eigen::VectorXd q(6);
+  q << 0.5, 0.4, -0.9, 0.3, 0.8, -0.2;
+  const auto r = kinegen::solve_ik(*robot, robot->fk(q), {});
+  const int k = kinegen::choose_solution(robot->model(), r, q);
+  ASSERT_GE(k, 0);
+  EXPECT_LT(angle_distance(r.solutions[k].q, q, robot->model()), 1e-6);
+}
+
+}  // namespace
