@@ -11,6 +11,7 @@
 #include <random>
 
 #include "kdl_chain.hpp"
+#include "kinegen/ik.hpp"
 #include "kinegen/numeric_reference.hpp"
 #include "kinegen/robot.hpp"
 #include "kinegen/robot_file.hpp"
@@ -198,6 +199,54 @@ void numeric_error_jacobian_central_differences(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// Inverse kinematics on targets reached by random configurations.
+template <class G>
+std::vector<Eigen::Isometry3d> ik_targets() {
+  std::vector<Eigen::Isometry3d> targets;
+  for (const auto& q : pool<G>()) {
+    const auto pose = G::fk(q);
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = pose.rotation;
+    t.translation() = pose.translation;
+    targets.push_back(t);
+  }
+  return targets;
+}
+
+template <class G>
+void analytic_ik(benchmark::State& state) {
+  const auto robot = kinegen::load_robot(std::string(G::kName));
+  const auto ik = kinegen::SphericalWristIk::derive(robot->model(), nullptr);
+  const auto targets = ik_targets<G>();
+  std::size_t k = 0, solutions = 0;
+  for (auto _ : state) {
+    auto r = ik->solve(*robot, targets[k++ & (kPool - 1)], {});
+    solutions += r.solutions.size();
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["solutions_per_call"] = static_cast<double>(solutions) / state.iterations();
+}
+
+// One start per target (a fixed random configuration), the same for both solvers.
+template <class G>
+void numeric_ik_dls(benchmark::State& state) {
+  const auto robot = kinegen::load_robot(std::string(G::kName));
+  const auto targets = ik_targets<G>();
+  const auto& starts = pool<G>();
+  std::size_t k = 0, solved = 0;
+  for (auto _ : state) {
+    kinegen::IkOptions options;
+    options.seeds = 1;
+    options.current = Eigen::VectorXd(starts[(k * 7 + 3) & (kPool - 1)]);
+    auto r = kinegen::numeric_ik(*robot, targets[k++ & (kPool - 1)], options);
+    solved += r.reachable;
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["success"] = static_cast<double>(solved) / state.iterations();
+}
+
 // The joint trigonometry alone: six libm calls against one SIMD evaluation.
 void sincos_libm_x6(benchmark::State& state) {
   const auto& qs = pool<kinegen::generated::Ta40>();
@@ -250,6 +299,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const double ns = items != run.counters.end() ? 1e9 / items->second.value
                                                     : run.GetAdjustedRealTime();  // default unit is ns
       ns_per_item_[run.benchmark_name()] = ns;
+      if (const auto success = run.counters.find("success"); success != run.counters.end()) {
+        success_[run.benchmark_name()] = success->second.value;
+      }
     }
   }
   void Finalize() override {
@@ -279,11 +331,20 @@ class RatioReporter : public benchmark::ConsoleReporter {
                    cd = at("error_jacobian_pose/" + r + "/central_differences"), fk = at("fk/" + r + "/generated");
       std::printf("%-9s %14.1f %14.1f %14.1f %15.0fx %13.2fx\n", robot, g, e, cd, cd / g, g / fk);
     }
+    std::printf("\ninverse kinematics, us per target: analytic (all solutions) ta40 %.2f, puma560 %.2f\n",
+                at("ik/ta40/analytic") / 1e3, at("ik/puma560/analytic") / 1e3);
+    std::printf("%-9s %12s %10s   (damped least squares, one random start per target)\n", "robot", "numeric us",
+                "success");
+    for (const char* robot : {"ta40", "puma560", "panda"}) {
+      const std::string r = std::string("ik/") + robot;
+      std::printf("%-9s %12.2f %9.1f%%\n", robot, at(r + "/numeric") / 1e3, 100 * success_[r + "/numeric"]);
+    }
     std::printf("sincos x6: libm %.1f ns, SIMD %.1f ns\n", at("sincos/libm_x6"), at("sincos/simd_x6"));
   }
 
  private:
   std::map<std::string, double> ns_per_item_;
+  std::map<std::string, double> success_;
 };
 
 }  // namespace
@@ -292,6 +353,11 @@ int main(int argc, char** argv) {
   register_robot<kinegen::generated::Ta40>("ta40");
   register_robot<kinegen::generated::Puma560>("puma560");
   register_robot<kinegen::generated::Panda>("panda");
+  benchmark::RegisterBenchmark("ik/ta40/analytic", analytic_ik<kinegen::generated::Ta40>);
+  benchmark::RegisterBenchmark("ik/puma560/analytic", analytic_ik<kinegen::generated::Puma560>);
+  benchmark::RegisterBenchmark("ik/ta40/numeric", numeric_ik_dls<kinegen::generated::Ta40>);
+  benchmark::RegisterBenchmark("ik/puma560/numeric", numeric_ik_dls<kinegen::generated::Puma560>);
+  benchmark::RegisterBenchmark("ik/panda/numeric", numeric_ik_dls<kinegen::generated::Panda>);
   benchmark::RegisterBenchmark("sincos/libm_x6", sincos_libm_x6);
   benchmark::RegisterBenchmark("sincos/simd_x6", sincos_simd_x6);
   benchmark::Initialize(&argc, argv);

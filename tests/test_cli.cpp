@@ -229,3 +229,33 @@ TEST(Cli, CalibrationBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, IkPrintsEverySolutionAndReportsUnreachable) {
+  const auto fk = nlohmann::json::parse(kinegen("fk ta40 --q 0.3,0.2,-0.9,0.4,0.7,-0.3 --json", false).out);
+  // The pose at full JSON precision, as the 3 x 4 [R | p] row by row.
+  std::string exact;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) exact += nlohmann::json(fk["rotation"][r][c]).dump() + ",";
+    exact += nlohmann::json(fk["translation"][r]).dump() + (r < 2 ? "," : "");
+  }
+  const Result r = kinegen("ik ta40 --matrix " + exact + " --current 0.3,0.2,-0.9,0.4,0.7,-0.3 --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["method"], "analytic");
+  EXPECT_GE(j["solutions"].size(), 4u);
+  const auto chosen = j["solutions"][j["chosen"].get<int>()]["q"];
+  EXPECT_NEAR(chosen[0].get<double>(), 0.3, 1e-6);
+  EXPECT_NEAR(chosen[2].get<double>(), -0.9, 1e-6);
+  const Result far = kinegen("ik ta40 --xyz 5000,0,0 --rpy 0,0,0");
+  EXPECT_EQ(far.code, 1);
+  EXPECT_NE(far.out.find("unreachable"), std::string::npos) << far.out;
+  EXPECT_EQ(kinegen("ik ta40 --xyz 1,2 --rpy 0,0,0").code, 2);
+  EXPECT_EQ(kinegen("ik ta40 --matrix 1,0,0,0,0,1,0,0,0,0,2,0").code, 2);  // not a rotation
+  const Result numeric = kinegen("ik ur5 --xyz 0.3,0.2,0.4 --position-only --json", false);
+  ASSERT_EQ(numeric.code, 0) << numeric.out;
+  EXPECT_EQ(nlohmann::json::parse(numeric.out)["method"], "numeric");
+}
+
+}  // namespace

@@ -14,6 +14,7 @@
 #include "kinegen/check.hpp"
 #include "kinegen/generator/emit.hpp"
 #include "kinegen/identifiability.hpp"
+#include "kinegen/ik.hpp"
 #include "kinegen/robot.hpp"
 #include "kinegen/robot_file.hpp"
 
@@ -30,7 +31,8 @@ json units_json(const kinegen::ChainModel& model) {
   return {{"length", kinegen::to_string(model.length_unit)}, {"angle", "rad"}};
 }
 
-Eigen::VectorXd parse_joints(const std::string& text, const kinegen::ChainModel& model, bool degrees) {
+// Comma-separated finite numbers; `count` of them unless count < 0.
+std::vector<double> parse_numbers(const std::string& text, int count, const std::string& option) {
   std::vector<double> values;
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -39,12 +41,20 @@ Eigen::VectorXd parse_joints(const std::string& text, const kinegen::ChainModel&
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
     if (item.empty() || end == item.c_str() || *end != '\0') {
-      throw UsageError(fmt::format("--q: '{}' is not a number (value {})", item, values.size() + 1));
+      throw UsageError(fmt::format("{}: '{}' is not a number (value {})", option, item, values.size() + 1));
     }
-    if (!std::isfinite(v)) throw UsageError(fmt::format("--q: value {} is not finite", values.size() + 1));
+    if (!std::isfinite(v)) throw UsageError(fmt::format("{}: value {} is not finite", option, values.size() + 1));
     values.push_back(v);
     start = comma + 1;
   }
+  if (count >= 0 && static_cast<int>(values.size()) != count) {
+    throw UsageError(fmt::format("{}: expected {} values, got {}", option, count, values.size()));
+  }
+  return values;
+}
+
+Eigen::VectorXd parse_joints(const std::string& text, const kinegen::ChainModel& model, bool degrees) {
+  const std::vector<double> values = parse_numbers(text, -1, "--q");
   if (static_cast<int>(values.size()) != model.dof()) {
     throw UsageError(fmt::format("--q: robot '{}' has {} joints, got {} values", model.name, model.dof(),
                                  values.size()));
@@ -403,6 +413,84 @@ int run_plan(const std::string& robot_name, int count, const std::string& measur
   return 0;
 }
 
+int run_ik(const std::string& robot_name, const std::string& xyz, const std::string& rpy, const std::string& matrix,
+           const std::string& calibration, const std::string& current, bool position_only, bool as_json) {
+  const auto robot = kinegen::load_robot(robot_name);
+  const auto& model = robot->model();
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  if (!matrix.empty()) {
+    const std::vector<double> m = parse_numbers(matrix, 12, "--matrix");
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) target.linear()(r, c) = m[4 * r + c];
+      target.translation()[r] = m[4 * r + 3];
+    }
+    if ((target.linear().transpose() * target.linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+        target.linear().determinant() < 0) {
+      throw UsageError("--matrix: the 3 x 3 block is not a rotation (orthonormal, determinant +1) within 1e-6");
+    }
+  } else {
+    if (xyz.empty()) throw UsageError("give the target as --xyz x,y,z [--rpy r,p,y] or as --matrix m11,...,m34");
+    const std::vector<double> p = parse_numbers(xyz, 3, "--xyz");
+    std::vector<double> a = {0, 0, 0};
+    if (!rpy.empty()) a = parse_numbers(rpy, 3, "--rpy");
+    else if (!position_only) throw UsageError("--rpy is required unless --position-only");
+    target = kinegen::xyz_rpy(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(a[0], a[1], a[2]));
+  }
+  kinegen::IkOptions options;
+  options.position_only = position_only;
+  if (!current.empty()) options.current = parse_joints(current, model, false);
+  kinegen::IkResult result = kinegen::solve_ik(*robot, target, options);
+  std::string refined_for;
+  if (!calibration.empty() && result.reachable) {
+    const kinegen::ChainModel calibrated = kinegen::load_robot_file(calibration);
+    check_same_robot(model, calibrated, calibration);
+    if (calibrated.errors.size()) {
+      result = kinegen::refine_for_errors(*robot, calibrated.errors, target, result, options);
+      refined_for = calibration;
+    }
+  }
+  const int chosen = kinegen::choose_solution(model, result, options.current);
+  const char* unit = kinegen::to_string(model.length_unit);
+  if (as_json) {
+    json solutions = json::array();
+    for (const auto& s : result.solutions) {
+      solutions.push_back({{"q", std::vector<double>(s.q.data(), s.q.data() + s.q.size())},
+                           {"position_residual", s.position_residual},
+                           {"rotation_residual", s.rotation_residual},
+                           {"within_limits", s.within_limits},
+                           {"wrist_singular", s.wrist_singular},
+                           {"shoulder_singular", s.shoulder_singular}});
+    }
+    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", result.method},
+                      {"reachable", result.reachable}, {"distance_outside", result.distance_outside},
+                      {"calibration", refined_for}, {"solutions", solutions}, {"chosen", chosen}}
+                     .dump(2)
+              << "\n";
+  } else if (!result.reachable) {
+    std::cout << fmt::format("{}: unreachable: the target lies {:.6g} {} outside the workspace\n", model.name,
+                             result.distance_outside, unit);
+  } else {
+    std::cout << fmt::format("{}: {} solution(s) ({} IK{}); joint values in rad{}\n", model.name,
+                             result.solutions.size(), result.method,
+                             refined_for.empty() ? "" : ", refined on the calibrated arm " + refined_for,
+                             std::string(model.joints.size() && model.joints[2].type == kinegen::JointType::Prismatic
+                                             ? fmt::format(" ({} for prismatic)", unit)
+                                             : ""));
+    for (std::size_t k = 0; k < result.solutions.size(); ++k) {
+      const auto& s = result.solutions[k];
+      std::string q;
+      for (int i = 0; i < s.q.size(); ++i) q += fmt::format("{:>10.6f}", s.q[i]);
+      std::cout << fmt::format("  {} {}{}  residual {:.1e} {} / {:.1e} rad{}{}{}\n",
+                               static_cast<int>(k) == chosen ? "*" : " ", k + 1, q, s.position_residual, unit,
+                               s.rotation_residual, s.within_limits ? "" : "  OUTSIDE LIMITS",
+                               s.wrist_singular ? "  wrist singular (joint 4 kept)" : "",
+                               s.shoulder_singular ? "  shoulder singular" : "");
+    }
+    if (chosen >= 0) std::cout << fmt::format("chosen: {} (*)\n", chosen + 1);
+  }
+  return result.reachable ? 0 : 1;
+}
+
 int run_generate(const std::string& file, const std::string& out_dir, bool as_json) {
   const kinegen::ChainModel model = kinegen::load_robot_file(file);
   const auto files = kinegen::gen::generate(model, file);
@@ -511,7 +599,18 @@ int main(int argc, char** argv) {
   plan->add_option("--seed", seed, "Random seed");
   plan->add_option("--out", out, "Configuration CSV")->required();
 
-  for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd, simulate, calibrate, validate, plan}) {
+  auto* ik = app.add_subcommand("ik", "Inverse kinematics: every solution, flags, residuals and the chosen one");
+  std::string xyz, rpy, matrix, current;
+  bool position_only = false;
+  ik->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  ik->add_option("--xyz", xyz, "Target position x,y,z (length unit)");
+  ik->add_option("--rpy", rpy, "Target orientation roll,pitch,yaw (rad; fixed axes x, y, z as in URDF)");
+  ik->add_option("--matrix", matrix, "Target as the 3 x 4 [R | p], row by row");
+  ik->add_option("--calibration", calibration, "Calibrated robot file: refine the solutions for the real arm");
+  ik->add_option("--current", current, "Current joint values q1,...,qn (rad)");
+  ik->add_flag("--position-only", position_only, "Orientation free");
+
+  for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd, simulate, calibrate, validate, plan, ik}) {
     cmd->add_flag("--json", as_json, "Print one JSON object");
   }
 
@@ -535,6 +634,7 @@ int main(int argc, char** argv) {
     if (*calibrate) return run_calibrate(robot, measurements, method, loss, out, as_json);
     if (*validate) return run_validate(robot, calibration, measurements, as_json);
     if (*plan) return run_plan(robot, count, measure, criterion, seed, out, as_json);
+    if (*ik) return run_ik(robot, xyz, rpy, matrix, calibration, current, position_only, as_json);
   } catch (const kinegen::RobotFileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -352,9 +352,13 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
         full[3] = wrap(theta4 - d.offset[3]);
         full[4] = wrap(theta5 - d.offset[4]);
         full[5] = wrap(theta6 - d.offset[5]);
-        // Polish: the root finding leaves ~1e-10; Newton takes it to rounding.
-        newton(robot, target, false, options.tolerance, [&](const Eigen::VectorXd& qq) { return robot.fk(qq); },
-               [&](const Eigen::VectorXd& qq) { return robot.jacobian(qq); }, full, 4);
+        // Polish only when the algebra left more than the tolerance (near
+        // double roots); Newton then takes it to rounding.
+        const Eigen::Matrix<double, 6, 1> e = pose_error(robot.fk(full), target);
+        if (e.head<3>().norm() > options.tolerance * reach || e.tail<3>().norm() > options.tolerance) {
+          newton(robot, target, false, options.tolerance, [&](const Eigen::VectorXd& qq) { return robot.fk(qq); },
+                 [&](const Eigen::VectorXd& qq) { return robot.jacobian(qq); }, full, 4);
+        }
         for (int i = 0; i < 6; ++i) {
           if (model.joints[i].type == JointType::Revolute) full[i] = wrap(full[i]);
         }
@@ -385,7 +389,9 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
       return options.position_only ? err.head<3>().squaredNorm() / (reach * reach)
                                    : err.head<3>().squaredNorm() / (reach * reach) + err.tail<3>().squaredNorm();
     };
-    for (int it = 0; it < 500; ++it) {
+    double previous = cost(e);
+    int stalled = 0;
+    for (int it = 0; it < 150; ++it) {
       if (e.head<3>().norm() <= options.tolerance * reach &&
           (options.position_only || e.tail<3>().norm() <= options.tolerance)) {
         break;
@@ -411,6 +417,10 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
         q = trial;
         e = e_trial;
         lambda = std::max(lambda / 3, 1e-9);
+        // A local minimum away from the target (typically against a limit): restart elsewhere.
+        stalled = cost(e) > 0.999 * previous ? stalled + 1 : 0;
+        previous = cost(e);
+        if (stalled > 10 && cost(e) > 1e-6) break;
       } else {
         lambda *= 4;
         if (lambda > 1e8) break;
@@ -441,16 +451,27 @@ IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkO
   return numeric_ik(robot, target, options);
 }
 
+namespace {
+// The seed's TA-40 rule (section 4.5): elbow up, i.e. the elbow (frame 2's
+// origin) above the line from the shoulder (frame 1) to the wrist centre (frame 4).
+bool elbow_up(const ChainModel& model, const Eigen::VectorXd& q) {
+  const auto f = numeric::frames(model, q);
+  const Eigen::Vector3d shoulder = f[1].translation(), elbow = f[2].translation(), wrist = f[4].translation();
+  const Eigen::Vector3d line = wrist - shoulder;
+  const Eigen::Vector3d foot = shoulder + line * ((elbow - shoulder).dot(line) / line.squaredNorm());
+  return (elbow - foot).z() > 0;
+}
+}  // namespace
+
 int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current) {
   int best = -1;
   double best_cost = INFINITY;
-  Eigen::VectorXd reference = current ? *current : (model.lower_limits() + model.upper_limits()) / 2;
+  const Eigen::VectorXd reference = current ? *current : Eigen::VectorXd((model.lower_limits() + model.upper_limits()) / 2);
   for (std::size_t k = 0; k < result.solutions.size(); ++k) {
     const IkSolution& s = result.solutions[k];
     double cost = (s.q - reference).norm();
     if (!s.within_limits) cost += 1e6;
-    // The seed's TA-40 rule: elbow up (joint 3 negative in Table 1's frames).
-    if (model.name == "ta40" && s.q[2] > 0) cost += 1e3;
+    if (model.name == "ta40" && model.dof() == 6 && !elbow_up(model, s.q)) cost += 1e3;
     if (cost < best_cost) best_cost = cost, best = static_cast<int>(k);
   }
   return best;

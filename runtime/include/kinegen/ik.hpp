@@ -62,8 +62,9 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
 IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options);
 
 // Index of the preferred solution, or -1: within limits first; for the TA-40
-// the seed's elbow-up branch; then the smallest distance to `current` (or to
-// the middle of the limits).
+// the seed's elbow-up branch (elbow above the shoulder-wrist line; joint 1's
+// [-10, 90] deg comes with its limits); then the smallest distance to `current`
+// (or to the middle of the limits).
 int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current);
 
 // Newton steps on fk_errors(q, eps) from each solution, so that the arm with
