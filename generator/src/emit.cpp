@@ -90,6 +90,15 @@ FunctionCode function_code(const Program& program, int dof, bool skip_zeros) {
   return code;
 }
 
+// Numbers from the numeric rank analysis (SVD, least squares) differ in their
+// last digits between builds (vector width, optimization): the manifest keeps 9
+// significant digits so that it is the same wherever it is generated.
+double rounded(double v) {
+  if (v == 0 || !std::isfinite(v)) return v;
+  const double scale = std::pow(10.0, 8 - static_cast<int>(std::floor(std::log10(std::abs(v)))));
+  return std::round(v * scale) / scale;
+}
+
 // "a, b, c" broken into lines of at most 100 columns (continuation lines indented 6).
 std::string wrap_list(const std::vector<std::string>& items) {
   std::string out, line;
@@ -210,7 +219,9 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
       if (p.kept) continue;
       eliminated.push_back(fmt::format("{{\"{}\", \"{}\", \"{}\"}},", p.name, p.rule, p.absorption));
       nlohmann::ordered_json absorbed = nlohmann::ordered_json::array();
-      for (const auto& [j, c] : p.absorbed_by) absorbed.push_back({{"parameter", error_parameter_name(j)}, {"coefficient", c}});
+      for (const auto& [j, c] : p.absorbed_by) {
+        absorbed.push_back({{"parameter", error_parameter_name(j)}, {"coefficient", rounded(c)}});
+      }
       eliminated_json.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation},
                                  {"absorbed_by", absorbed}});
     }
@@ -219,14 +230,14 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
     data.set("kept_" + kind + "_names", wrap_list(names));
     data.set("eliminated_" + kind + "_count", std::to_string(eliminated.list_value().size()));
     data.set("eliminated_" + kind, eliminated);
-    std::vector<double> singular(report->singular_values.data(),
-                                 report->singular_values.data() + report->singular_values.size());
+    std::vector<double> singular;
+    for (int k = 0; k < report->singular_values.size(); ++k) singular.push_back(rounded(report->singular_values[k]));
     identification[kind] = {{"identifiable", report->kept.size()},
                             {"kept", std::vector<std::string>()},
                             {"eliminated", eliminated_json},
                             {"full_rank", report->full_rank},
                             {"configurations", report->configurations},
-                            {"condition_number", report->condition_number},
+                            {"condition_number", rounded(report->condition_number)},
                             {"singular_values", singular}};
     for (int k : report->kept) identification[kind]["kept"].push_back(error_parameter_name(k));
   }

@@ -111,11 +111,20 @@ std::vector<double> real_roots(Eigen::Matrix<double, 5, 1> c) {
       roots.push_back(q / c[2]);
     }
   } else if (degree >= 3) {
-    Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(degree, degree);
-    for (int i = 1; i < degree; ++i) companion(i, i - 1) = 1;
-    for (int i = 0; i < degree; ++i) companion(i, degree - 1) = -c[i] / c[degree];
-    const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(companion, false).eigenvalues();
-    for (int i = 0; i < eig.size(); ++i) {
+    // Companion matrix of the monic polynomial (fixed size: no allocation).
+    Eigen::Matrix4d companion = Eigen::Matrix4d::Zero();
+    const int n = degree;
+    for (int i = 1; i < n; ++i) companion(i, i - 1) = 1;
+    for (int i = 0; i < n; ++i) companion(i, n - 1) = -c[i] / c[n];
+    if (n == 3) companion(3, 3) = 0, companion(3, 2) = 0;
+    Eigen::Vector4cd eig;
+    if (n == 4) {
+      eig = Eigen::EigenSolver<Eigen::Matrix4d>(companion, false).eigenvalues();
+    } else {
+      const Eigen::Matrix3d c3 = companion.topLeftCorner<3, 3>();
+      eig.head<3>() = Eigen::EigenSolver<Eigen::Matrix3d>(c3, false).eigenvalues();
+    }
+    for (int i = 0; i < n; ++i) {
       if (std::abs(eig[i].imag()) <= 1e-6 * (1 + std::abs(eig[i].real()))) roots.push_back(eig[i].real());
     }
   }
@@ -141,6 +150,10 @@ struct SphericalWristIk::Data {
   double offset[6];
   bool prismatic3 = false;
   double scale3 = 1;                // variable scale for a prismatic joint 3
+  // Wrist centre in frame 2 as a function of joint 3's motion x:
+  // h = P + cos(x) U + sin(x) V (revolute) or P + x U (prismatic).
+  Eigen::Vector3d P, U, V;
+  Eigen::Isometry3d before3_to_motion;  // after_2 * before_3
   Joint j2, j3;                     // joints 2, 3 (0-based 1, 2)
 };
 
@@ -225,6 +238,18 @@ std::optional<SphericalWristIk> SphericalWristIk::derive(const ChainModel& model
   d->j3 = model.joints[2];
   d->prismatic3 = d->j3.type == JointType::Prismatic;
   d->scale3 = reach;
+  d->before3_to_motion = d->j2.after * d->j3.before;
+  const Eigen::Matrix3d& RK = d->before3_to_motion.linear();
+  const Eigen::Vector3d w3 = d->j3.after * c;  // wrist centre in the moved joint-3 frame
+  if (d->prismatic3) {
+    d->P = d->before3_to_motion * w3;
+    d->U = RK.col(2);
+    d->V.setZero();
+  } else {
+    d->P = d->before3_to_motion.translation() + RK * Eigen::Vector3d(0, 0, w3.z());
+    d->U = RK * Eigen::Vector3d(w3.x(), w3.y(), 0);
+    d->V = RK * Eigen::Vector3d(-w3.y(), w3.x(), 0);
+  }
   SphericalWristIk ik;
   ik.data_ = d;
   return ik;
@@ -240,9 +265,11 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
   const Eigen::Vector3d pw = T0 * d.c6;
 
   // Joint 3's variable x: the motion value (angle or travel, offset included).
-  auto h_of = [&](double x) {
-    return (d.j2.after * d.j3.before * numeric::joint_motion(d.j3, x) * d.j3.after) * d.c3;
+  auto h_of = [&](double x) -> Eigen::Vector3d {
+    if (d.prismatic3) return d.P + x * d.U;
+    return d.P + std::cos(x) * d.U + std::sin(x) * d.V;
   };
+  const Eigen::Matrix2d M_inverse = d.full_rank ? Eigen::Matrix2d(d.M.inverse()) : Eigen::Matrix2d::Zero();
   struct Terms {
     Eigen::Vector3d h;
     double e1, e2, e3;
@@ -259,7 +286,7 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
   auto equation = [&](double x) {
     const Terms t = terms(x);
     if (d.full_rank) {
-      const Eigen::Vector2d g = d.M.lu().solve(Eigen::Vector2d(t.e1, t.e2));
+      const Eigen::Vector2d g = M_inverse * Eigen::Vector2d(t.e1, t.e2);
       return (g.squaredNorm() - t.e3) / (reach * reach);
     }
     return d.left_null.dot(Eigen::Vector2d(t.e1, t.e2)) / (reach * reach);
@@ -281,7 +308,7 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
   if (!d.prismatic3 && std::abs(equation(M_PI)) < 1e-9) xs.push_back(M_PI);  // the root at u = infinity
   // Polish each root on the unweighted equation (secant steps).
   for (double& x : xs) {
-    for (int it = 0; it < 4; ++it) {
+    for (int it = 0; it < 2; ++it) {
       const double step = 1e-7 * (d.prismatic3 ? d.scale3 : 1.0);
       const double f = equation(x), df = (equation(x + step) - equation(x - step)) / (2 * step);
       if (df == 0) break;
@@ -295,7 +322,7 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
     const Terms t = terms(x);
     std::vector<Eigen::Vector2d> gs;
     if (d.full_rank) {
-      gs.push_back(d.M.lu().solve(Eigen::Vector2d(t.e1, t.e2)));
+      gs.push_back(M_inverse * Eigen::Vector2d(t.e1, t.e2));
     } else {
       // Line row . g = e_row meets the circle |g|^2 = e3.
       const Eigen::Vector2d row = d.M.row(d.line_row).transpose();
@@ -326,7 +353,7 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
       q[2] = d.prismatic3 ? x - d.offset[2] : wrap(x - d.offset[2]);
       // Orientation of frame 3, then the wrist: B4 Rz(t4) C45 Rz(t5) C56 Rz(t6) A6 = R36.
       const Eigen::Matrix3d R03 = rot_z(theta1).linear() * d.R1 * rot_z(theta2).linear() *
-                                  (d.j2.after * d.j3.before * numeric::joint_motion(d.j3, x) * d.j3.after).linear();
+                                  (d.before3_to_motion * numeric::joint_motion(d.j3, x) * d.j3.after).linear();
       const Eigen::Matrix3d N = d.B4.transpose() * R03.transpose() * T0.linear() * d.A6.transpose();
       const Eigen::Vector3d nz = N.col(2), m = d.C45.col(2), u = d.C56.col(2);
       const double a = m.x() * nz.x() + m.y() * nz.y(), b = m.x() * nz.y() - m.y() * nz.x();
@@ -354,16 +381,18 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
         full[5] = wrap(theta6 - d.offset[5]);
         // Polish only when the algebra left more than the tolerance (near
         // double roots); Newton then takes it to rounding.
-        const Eigen::Matrix<double, 6, 1> e = pose_error(robot.fk(full), target);
+        Eigen::Isometry3d reached = robot.fk(full);
+        const Eigen::Matrix<double, 6, 1> e = pose_error(reached, target);
         if (e.head<3>().norm() > options.tolerance * reach || e.tail<3>().norm() > options.tolerance) {
           newton(robot, target, false, options.tolerance, [&](const Eigen::VectorXd& qq) { return robot.fk(qq); },
                  [&](const Eigen::VectorXd& qq) { return robot.jacobian(qq); }, full, 4);
+          for (int i = 0; i < 6; ++i) {
+            if (model.joints[i].type == JointType::Revolute) full[i] = wrap(full[i]);
+          }
+          reached = robot.fk(full);
         }
-        for (int i = 0; i < 6; ++i) {
-          if (model.joints[i].type == JointType::Revolute) full[i] = wrap(full[i]);
-        }
-        fit_limits(model, full);
-        IkSolution s = make_solution(robot, full, target, false, robot.fk(full));
+        fit_limits(model, full);  // whole turns: the pose is unchanged
+        IkSolution s = make_solution(robot, full, target, false, reached);
         s.shoulder_singular = candidate.shoulder_singular;
         s.wrist_singular = wrist_singular;
         if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(result.solutions, s);
