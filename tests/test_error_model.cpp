@@ -8,6 +8,7 @@
 #include <kinegen/compiled_robots_main.hpp>
 #include <random>
 
+#include "generated_robot_test.hpp"
 #include "jet_pose.hpp"
 #include "kinegen/identifiability.hpp"
 #include "kinegen/numeric_reference.hpp"
@@ -18,19 +19,10 @@ namespace {
 using kinegen::ChainModel;
 
 template <class G>
-class ErrorModel : public ::testing::Test {
+class ErrorModel : public kinegen::testing::GeneratedRobotTest<G> {
  protected:
-  using Q = typename G::template JointVector<double>;
   using Eps = typename G::template ErrorVector<double>;
-  const ChainModel model = kinegen::parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile));
-  const double reach = model.reach();
-
-  std::vector<Q> samples(int count, std::uint64_t seed) const {
-    std::mt19937_64 rng(seed);
-    std::vector<Q> out;
-    for (int k = 0; k < count; ++k) out.push_back(kinegen::random_configuration(model, rng));
-    return out;
-  }
+  using kinegen::testing::GeneratedRobotTest<G>::reach;
   // Errors of a large hydraulic arm: about 1e-3 of the reach and 0.2 degree.
   Eps random_errors(std::mt19937_64& rng, double scale = 1.0) const {
     std::normal_distribution<double> n(0, 1);

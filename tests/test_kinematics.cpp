@@ -10,6 +10,7 @@
 #include <fstream>
 #include <random>
 
+#include "generated_robot_test.hpp"
 #include "jet_pose.hpp"
 #include "kdl_chain.hpp"
 #include "kinegen/numeric_reference.hpp"
@@ -21,19 +22,7 @@ namespace {
 using kinegen::ChainModel;
 
 template <class G>
-class GeneratedRobot : public ::testing::Test {
- protected:
-  using Q = typename G::template JointVector<double>;
-  const ChainModel model = kinegen::parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile));
-  const double reach = model.reach();
-
-  std::vector<Q> samples(int count, std::uint64_t seed) const {
-    std::mt19937_64 rng(seed);
-    std::vector<Q> out;
-    for (int k = 0; k < count; ++k) out.push_back(kinegen::random_configuration(model, rng));
-    return out;
-  }
-};
+using GeneratedRobot = kinegen::testing::GeneratedRobotTest<G>;
 
 using AllRobots = ::testing::Types<KINEGEN_ROBOT_TYPES_main, KINEGEN_ROBOT_TYPES_extra>;
 TYPED_TEST_SUITE(GeneratedRobot, AllRobots);
