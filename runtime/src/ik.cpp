@@ -170,14 +170,11 @@ std::optional<SphericalWristIk> SphericalWristIk::derive(const ChainModel& model
       return refuse("joint " + std::to_string(i + 1) + " is prismatic; only joint 3 may be");
     }
   }
-  if (!model.joints[1].before.isApprox(Eigen::Isometry3d::Identity(), 0) &&
-      model.joints[1].before.matrix() != Eigen::Matrix4d::Identity()) {
-    // Folded into after_1 below; nothing to refuse.
-  }
   auto d = std::make_shared<Data>();
   d->model_ptr = &model;
   d->base_inverse = (model.base * model.joints[0].before).inverse();
   d->tool_inverse = model.tool.inverse();
+  // Joint 2's fixed `before` folds into joint 1's `after`: any value works.
   const Eigen::Isometry3d T1 = model.joints[0].after * model.joints[1].before;
   d->R1 = T1.linear();
   d->t1 = T1.translation();
