@@ -24,3 +24,15 @@ function(kinegen_add_runtime_library)
     ${PROJECT_SOURCE_DIR}/runtime/src/ik.cpp)
   target_link_libraries(kinegen_runtime PUBLIC kinegen_model PRIVATE kinegen_robots Ceres::ceres)
 endfunction()
+
+# kinegen_vision: cameras, the simulated scene, calibration, correspondence, triangulation.
+function(kinegen_add_vision_library)
+  add_library(kinegen_vision
+    ${PROJECT_SOURCE_DIR}/runtime/src/vision/camera.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/src/vision/scene.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/src/vision/correspondence.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/src/vision/camera_calibration.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/src/vision/triangulation.cpp)
+  target_include_directories(kinegen_vision PUBLIC ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(kinegen_vision PUBLIC kinegen_runtime ${OpenCV_LIBS} PRIVATE yaml-cpp fmt::fmt Ceres::ceres)
+endfunction()

@@ -1,0 +1,80 @@
+// Camera calibration (Zhang's method through cv::calibrateCamera and
+// cv::stereoCalibrate, seed section 4.7) and hand-eye calibration of A_C
+// (cv::calibrateHandEye, every method, then a joint refinement).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <map>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kinegen/vision/camera.hpp"
+
+namespace kinegen::vision {
+
+struct Board {
+  int inner_cols = 9, inner_rows = 6;
+  double square = 1;  // length unit
+  std::vector<Eigen::Vector3d> corners() const;  // board frame, row by row
+};
+
+// Inner corners of the board at sub-pixel accuracy, in a consistent order
+// (when the board's two orientations are distinguishable by colour: the
+// square diagonally outside the first corner is black). nullopt when the
+// board is not found.
+std::optional<std::vector<Eigen::Vector2d>> find_board(const cv::Mat& image, const Board& board);
+
+struct CameraCalibration {
+  Camera camera;
+  double rms_px = 0;
+  // Standard deviations of fx, fy, cx, cy (pixels) from OpenCV's covariance.
+  Eigen::Vector4d intrinsics_sigma = Eigen::Vector4d::Zero();
+  std::vector<double> view_rms_px;
+  std::vector<Eigen::Isometry3d> camera_from_board;  // per view
+};
+
+// Zhang's method from board views (each: the detected corners). At least 3
+// views (the seed uses 8 or more). Distortion k1, k2, p1, p2; k3 only when
+// `estimate_k3` (a 6th-order term is for wide-angle lenses and, with a narrow
+// field of view, trades off against the principal point). Throws VisionError.
+CameraCalibration calibrate_camera(const Board& board, const std::vector<std::vector<Eigen::Vector2d>>& views,
+                                   cv::Size image_size, bool estimate_k3 = false);
+
+struct StereoCalibration {
+  StereoRig rig;
+  CameraCalibration left, right;
+  double stereo_rms_px = 0;
+  int pairs = 0;
+};
+
+// Each camera on its own views, then the pair (pairs where both found the
+// board) with intrinsics fixed. Throws VisionError.
+StereoCalibration calibrate_stereo(const Board& board, const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& left,
+                                   const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& right,
+                                   cv::Size left_size, cv::Size right_size, bool estimate_k3 = false);
+
+// Camera pose relative to a board from one view (solvePnP, iterative).
+Eigen::Isometry3d camera_from_board(const Camera& camera, const Board& board, const std::vector<Eigen::Vector2d>& corners);
+
+struct HandEyeResult {
+  Eigen::Isometry3d tool_from_camera = Eigen::Isometry3d::Identity();  // the refined A_C
+  Eigen::Isometry3d base_from_board = Eigen::Isometry3d::Identity();   // by-product of the refinement
+  std::map<std::string, Eigen::Isometry3d> by_method;                  // cv::calibrateHandEye, each method
+  double rms_px = 0;                                                   // of the joint refinement
+  int views = 0;
+};
+
+// A_C from views of a fixed board at several arm poses: base_from_tool from the
+// (calibrated) forward kinematics, corners from the camera. Every OpenCV
+// method (Tsai, Park, Horaud, Andreff, Daniilidis) is run; the joint
+// refinement (Ceres: A_C and the board pose, minimizing corner reprojection
+// over all views) starts from Tsai's result. At least 3 views with
+// non-parallel rotation axes. Throws VisionError.
+HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
+                                 const std::vector<Eigen::Isometry3d>& base_from_tool,
+                                 const std::vector<std::vector<Eigen::Vector2d>>& corners);
+
+}  // namespace kinegen::vision

@@ -1,0 +1,49 @@
+// Triangulation with uncertainty, and the step into the robot's base frame
+// (seed Eq. 4.6.2: P0 = E0 A1 ... An En A_C P_C).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "kinegen/robot.hpp"
+#include "kinegen/vision/camera.hpp"
+
+namespace kinegen::vision {
+
+// A calibrated camera at a known pose in the frame the points are wanted in.
+struct View {
+  Camera camera;
+  Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
+};
+
+struct TriangulatedPoint {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  // First-order covariance from isotropic pixel noise sigma: sigma^2 (J^T J)^-1.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  double rms_reprojection_px = 0;
+  bool valid = false;  // false: behind a camera, or rays (nearly) parallel
+};
+
+// Linear (DLT on undistorted normalized coordinates) then Gauss-Newton on the
+// reprojection error through the full camera model. Two or more views.
+TriangulatedPoint triangulate(const std::vector<View>& views, const std::vector<Eigen::Vector2d>& pixels,
+                              double pixel_sigma);
+
+// Many points at once, with Ceres: each point's observations (view index, pixel)
+// in a structure-only bundle adjustment (camera poses fixed: they come from the
+// calibrated kinematics). Covariance per point as above.
+struct Track {
+  std::vector<int> views;
+  std::vector<Eigen::Vector2d> pixels;
+};
+std::vector<TriangulatedPoint> bundle_adjust_points(const std::vector<View>& views, const std::vector<Track>& tracks,
+                                                    double pixel_sigma);
+
+// The stereo rig's two views in the robot's base frame at joint angles q, from
+// the error-model FK (eps = identified errors, or zero for the nominal model)
+// and A_C (rig.tool_from_left, required).
+std::vector<View> rig_views(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
+                            const StereoRig& rig);
+
+}  // namespace kinegen::vision
