@@ -44,6 +44,7 @@ endforeach()
 kinegen_robot_registry(kinegen_robots)
 kinegen_add_runtime_library()
 kinegen_add_vision_library()
+kinegen_add_demo_library()
 
 add_subdirectory(apps/kinegen)
 

@@ -36,3 +36,9 @@ function(kinegen_add_vision_library)
   target_include_directories(kinegen_vision PUBLIC ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(kinegen_vision PUBLIC kinegen_runtime ${OpenCV_LIBS} PRIVATE yaml-cpp fmt::fmt Ceres::ceres)
 endfunction()
+
+# kinegen_demo: the main job (docs/demo.md), the end-to-end TA-40 pipeline on the simulated scene.
+function(kinegen_add_demo_library)
+  add_library(kinegen_demo ${PROJECT_SOURCE_DIR}/runtime/src/demo/demo.cpp)
+  target_link_libraries(kinegen_demo PUBLIC kinegen_vision nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+endfunction()

@@ -22,9 +22,10 @@ add_executable(kinegen_tests
   test_identifiability.cpp
   test_calibration.cpp
   test_ik.cpp
-  test_vision.cpp)
+  test_vision.cpp
+  test_demo.cpp)
 target_link_libraries(kinegen_tests PRIVATE
-  GTest::gtest_main kinegen_runtime kinegen_vision kinegen_generator kinegen_robots kinegen_test_robots
+  GTest::gtest_main kinegen_runtime kinegen_vision kinegen_demo kinegen_generator kinegen_robots kinegen_test_robots
   kinegen_kdl_reference Ceres::ceres nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(kinegen_tests PRIVATE
   KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

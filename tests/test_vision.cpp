@@ -25,17 +25,7 @@ namespace {
 
 const std::string kOpenCvData = "/usr/share/doc/opencv-doc/examples/data/";
 
-// A camera at `eye` looking at `target`, image y roughly along -up.
-Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(up).normalized();
-  pose.linear().col(0) = x;
-  pose.linear().col(1) = z.cross(x);
-  pose.linear().col(2) = z;
-  pose.translation() = eye;
-  return pose;
-}
+using kv::look_at;
 
 // The panel site at the origin, seen by a camera 1300 mm in front of it.
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
@@ -56,25 +46,6 @@ std::vector<std::optional<std::vector<Eigen::Vector2d>>> board_views(const kv::C
     out.push_back(kv::find_board(kv::render(scene, camera, c, options).image, board));
   }
   return out;
-}
-
-// Camera poses around a board: tilted views at 0.8-1.2 m, as a person calibrating would take.
-std::vector<Eigen::Isometry3d> board_camera_poses(const Eigen::Isometry3d& world_from_board, const kv::Board& board, int n,
-                                                  std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> angle(-0.5, 0.5), dist(850, 1150), jitter(-25, 25);
-  const Eigen::Vector3d centre =
-      world_from_board * Eigen::Vector3d((board.inner_cols - 1) * board.square / 2, (board.inner_rows - 1) * board.square / 2, 0);
-  std::vector<Eigen::Isometry3d> poses;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d dir = (Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitY()) *
-                                 Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitX()) * -Eigen::Vector3d::UnitZ());
-    const Eigen::Vector3d eye = centre + world_from_board.linear() * dir * dist(rng);
-    const Eigen::Vector3d up = world_from_board.linear() *
-                               Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitZ()) * -Eigen::Vector3d::UnitY();
-    poses.push_back(look_at(eye, centre + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng)), up));
-  }
-  return poses;
 }
 
 }  // namespace
@@ -158,7 +129,7 @@ TEST(Vision, CalibrationRecoversRenderedIntrinsicsAndBaseline) {
   const kv::Board board{9, 6, 20.0};
   const Eigen::Isometry3d world_from_board = Eigen::Isometry3d::Identity();
   // The rig moves as one: the right camera's pose follows the left's.
-  const auto left_poses = board_camera_poses(world_from_board, board, 10, 11);
+  const auto left_poses = kv::board_viewpoints(world_from_board, board.inner_cols, board.inner_rows, board.square, 10, 11);
   std::vector<Eigen::Isometry3d> right_poses;
   for (const auto& p : left_poses) right_poses.push_back(p * rig.right_from_left.inverse());
   const auto left = board_views(rig.left, board, left_poses, world_from_board);

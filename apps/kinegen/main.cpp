@@ -17,6 +17,7 @@
 #include "kinegen/ik.hpp"
 #include "kinegen/robot.hpp"
 #include "kinegen/robot_file.hpp"
+#include "vision_commands.hpp"
 
 namespace {
 
@@ -610,7 +611,41 @@ int main(int argc, char** argv) {
   ik->add_option("--current", current, "Current joint values q1,...,qn (rad)");
   ik->add_flag("--position-only", position_only, "Orientation free");
 
-  for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd, simulate, calibrate, validate, plan, ik}) {
+  auto* demo = app.add_subcommand("demo", "The main job: the TA-40 calibrated vision pipeline on the simulated site, with a report");
+  std::string pixel;
+  bool quick = false;
+  out = "";
+  demo->add_option("ROBOT", robot, "Robot (the scene is built for the TA-40)")->required();
+  demo->add_option("--out", out, "Report directory (default out/demo)");
+  demo->add_option("--seed", seed, "Seed of the hidden errors, the scene and the noise");
+  demo->add_option("--pixel", pixel, "Operator's pick u,v in the left image (default: valve V-102's hub)");
+  demo->add_flag("--quick", quick, "Smaller run (fewer views, 2x2 anti-aliasing), as in the test suite");
+  auto* cameras_cmd = app.add_subcommand("calibrate-cameras", "Stereo camera calibration from chessboard image pairs");
+  std::string left_glob, right_glob, board = "9x6", unit = "mm", cameras, draw, match_model = "fundamental", left, right;
+  double square = 0;
+  cameras_cmd->add_option("--left", left_glob, "Left images (glob, e.g. 'left*.jpg')")->required();
+  cameras_cmd->add_option("--right", right_glob, "Right images (glob), paired with the left ones in sorted order")->required();
+  cameras_cmd->add_option("--board", board, "Inner corners COLSxROWS");
+  cameras_cmd->add_option("--square", square, "Square size (length unit)")->required();
+  cameras_cmd->add_option("--unit", unit, "Length unit of --square: mm or m")->check(CLI::IsMember({"mm", "m"}));
+  cameras_cmd->add_option("--out", out, "Camera file to write")->required();
+  auto* match_cmd = app.add_subcommand("match", "SIFT + Hough + RANSAC correspondence between two images");
+  match_cmd->add_option("IMG1", left, "First image")->required();
+  match_cmd->add_option("IMG2", right, "Second image")->required();
+  match_cmd->add_option("--model", match_model, "epipolar, fundamental, homography or affine")
+      ->check(CLI::IsMember({"epipolar", "fundamental", "homography", "affine"}));
+  match_cmd->add_option("--cameras", cameras, "Camera file (required for epipolar; undistorts for the others)");
+  match_cmd->add_option("--draw", draw, "Write the numbered match lines to this image");
+  auto* locate = app.add_subcommand("locate", "3D points of a stereo pair in the robot's base frame, with uncertainty");
+  locate->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  locate->add_option("--left", left, "Left image")->required();
+  locate->add_option("--right", right, "Right image")->required();
+  locate->add_option("--q", q_text, "Joint values at capture (rad)")->required();
+  locate->add_option("--cameras", cameras, "Camera file with tool_from_left")->required();
+  locate->add_option("--calibration", calibration, "Calibrated robot file (identified errors)");
+
+  for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd, simulate, calibrate, validate, plan, ik, demo,
+                    cameras_cmd, match_cmd, locate}) {
     cmd->add_flag("--json", as_json, "Print one JSON object");
   }
 
@@ -635,6 +670,10 @@ int main(int argc, char** argv) {
     if (*validate) return run_validate(robot, calibration, measurements, as_json);
     if (*plan) return run_plan(robot, count, measure, criterion, seed, out, as_json);
     if (*ik) return run_ik(robot, xyz, rpy, matrix, calibration, current, position_only, as_json);
+    if (*demo) return kinegen::cli::run_demo(robot, out.empty() ? "out/demo" : out, seed, pixel, quick, as_json);
+    if (*cameras_cmd) return kinegen::cli::run_calibrate_cameras(left_glob, right_glob, board, square, unit, out, as_json);
+    if (*match_cmd) return kinegen::cli::run_match(left, right, match_model, cameras, draw, as_json);
+    if (*locate) return kinegen::cli::run_locate(robot, left, right, q_text, cameras, calibration, as_json);
   } catch (const kinegen::RobotFileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

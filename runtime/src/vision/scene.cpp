@@ -367,4 +367,33 @@ TexturedPlane chessboard(int inner_cols, int inner_rows, double square, const Ei
   return {"calibration board", world_from_board * board_from_plane, cols * square, rows * square, tex};
 }
 
+Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(up).normalized();
+  pose.linear().col(0) = x;
+  pose.linear().col(1) = z.cross(x);
+  pose.linear().col(2) = z;
+  pose.translation() = eye;
+  return pose;
+}
+
+std::vector<Eigen::Isometry3d> board_viewpoints(const Eigen::Isometry3d& world_from_board, int inner_cols, int inner_rows,
+                                                double square, int n, std::uint64_t seed, double unit_scale) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> angle(-0.5, 0.5), dist(850 * unit_scale, 1150 * unit_scale),
+      jitter(-25 * unit_scale, 25 * unit_scale);
+  const Eigen::Vector3d centre = world_from_board * Eigen::Vector3d((inner_cols - 1) * square / 2, (inner_rows - 1) * square / 2, 0);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d dir = Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitX()) * -Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d eye = centre + world_from_board.linear() * dir * dist(rng);
+    const Eigen::Vector3d up =
+        world_from_board.linear() * Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitZ()) * -Eigen::Vector3d::UnitY();
+    poses.push_back(look_at(eye, centre + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng)), up));
+  }
+  return poses;
+}
+
 }  // namespace kinegen::vision

@@ -75,4 +75,14 @@ TexturedPlane chessboard(int inner_cols, int inner_rows, double square, const Ei
 // The inner corners in the board frame, row by row (z = 0).
 std::vector<Eigen::Vector3d> chessboard_corners(int inner_cols, int inner_rows, double square);
 
+// A camera pose at `eye` looking at `target`, the image's up along `up`
+// (camera z forward, y down as in OpenCV).
+Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up);
+
+// Camera poses for calibrating with a board: `n` views from 850-1150 mm
+// (times `unit_scale`: 1e-3 for metres) at up to +-29 degrees of slant and
+// random roll, aimed near the board centre, as a person calibrating would take.
+std::vector<Eigen::Isometry3d> board_viewpoints(const Eigen::Isometry3d& world_from_board, int inner_cols, int inner_rows,
+                                                double square, int n, std::uint64_t seed, double unit_scale = 1.0);
+
 }  // namespace kinegen::vision

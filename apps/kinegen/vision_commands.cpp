@@ -1,0 +1,254 @@
+#include "vision_commands.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "kinegen/demo/demo.hpp"
+#include "kinegen/robot.hpp"
+#include "kinegen/robot_file.hpp"
+#include "kinegen/vision/camera.hpp"
+#include "kinegen/vision/camera_calibration.hpp"
+#include "kinegen/vision/correspondence.hpp"
+#include "kinegen/vision/triangulation.hpp"
+
+namespace kinegen::cli {
+
+namespace kv = kinegen::vision;
+using json = nlohmann::ordered_json;
+
+namespace {
+
+std::vector<double> numbers(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(v)) {
+      throw std::invalid_argument(fmt::format("{}: '{}' is not a finite number", option, item));
+    }
+    out.push_back(v);
+    start = comma + 1;
+  }
+  return out;
+}
+
+cv::Mat read_image(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::invalid_argument(fmt::format("{}: no such image", path));
+  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+  if (image.empty()) throw std::invalid_argument(fmt::format("{}: not a readable image", path));
+  return image;
+}
+
+// Vision errors are bad input (exit 2), as are unreadable camera files.
+template <typename F>
+int guarded(F&& body) {
+  try {
+    return body();
+  } catch (const kv::VisionError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const kv::CameraFileError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace
+
+int run_demo(const std::string& robot, const std::string& out_dir, std::uint64_t seed, const std::string& pixel, bool quick,
+             bool as_json) {
+  demo::DemoOptions options;
+  options.robot = robot;
+  options.out_dir = out_dir;
+  options.seed = seed;
+  if (!pixel.empty()) {
+    const auto v = numbers(pixel, "--pixel");
+    if (v.size() != 2) throw std::invalid_argument("--pixel: expected u,v");
+    options.pixel = Eigen::Vector2d(v[0], v[1]);
+  }
+  if (quick) {
+    options.calibration_poses = 30;
+    options.board_views = 8;
+    options.hand_eye_views = 8;
+    options.extra_poses = 4;
+    options.supersampling = 2;
+  }
+  const json report = demo::run_demo(options, [&](const std::string& line) {
+    if (!as_json) std::cout << line << std::endl;
+  });
+  if (as_json) {
+    std::cout << report.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("report: {}/report.html (figures in report.json)\n", out_dir);
+  }
+  return 0;
+}
+
+int run_calibrate_cameras(const std::string& left_glob, const std::string& right_glob, const std::string& board_text,
+                          double square, const std::string& unit, const std::string& out, bool as_json) {
+  return guarded([&] {
+    const auto x = board_text.find('x');
+    kv::Board board;
+    try {
+      board.inner_cols = std::stoi(board_text.substr(0, x));
+      board.inner_rows = std::stoi(board_text.substr(x + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument(fmt::format("--board: '{}' is not COLSxROWS (inner corners, e.g. 9x6)", board_text));
+    }
+    if (x == std::string::npos || board.inner_cols < 2 || board.inner_rows < 2) {
+      throw std::invalid_argument(fmt::format("--board: '{}' is not COLSxROWS with at least 2x2 inner corners", board_text));
+    }
+    if (!(square > 0)) throw std::invalid_argument("--square must be positive");
+    board.square = square;
+    std::vector<cv::String> left_files, right_files;
+    cv::glob(left_glob, left_files, false);
+    cv::glob(right_glob, right_files, false);
+    std::sort(left_files.begin(), left_files.end());
+    std::sort(right_files.begin(), right_files.end());
+    if (left_files.empty()) throw std::invalid_argument(fmt::format("--left: no file matches '{}'", left_glob));
+    if (left_files.size() != right_files.size()) {
+      throw std::invalid_argument(fmt::format("--left matches {} files but --right matches {}: images must come in pairs",
+                                              left_files.size(), right_files.size()));
+    }
+    std::vector<std::optional<std::vector<Eigen::Vector2d>>> left, right;
+    cv::Size left_size, right_size;
+    json views = json::array();
+    for (std::size_t i = 0; i < left_files.size(); ++i) {
+      const cv::Mat a = read_image(left_files[i]), b = read_image(right_files[i]);
+      if (i > 0 && (a.size() != left_size || b.size() != right_size)) {
+        throw std::invalid_argument(fmt::format("{}: image size differs from the first pair's", a.size() != left_size ? left_files[i] : right_files[i]));
+      }
+      left_size = a.size();
+      right_size = b.size();
+      left.push_back(kv::find_board(a, board));
+      right.push_back(kv::find_board(b, board));
+      views.push_back({{"left", left_files[i]}, {"right", right_files[i]}, {"left_board", left.back().has_value()},
+                       {"right_board", right.back().has_value()}});
+    }
+    const auto result = kv::calibrate_stereo(board, left, right, left_size, right_size);
+    kv::StereoRig rig = result.rig;
+    rig.length_unit = unit;
+    kv::write_camera_file(out, rig);
+    auto cam = [](const kv::CameraCalibration& c) {
+      return json{{"focal_px", {c.camera.fx, c.camera.fy}}, {"principal_point_px", {c.camera.cx, c.camera.cy}},
+                  {"distortion", {c.camera.distortion(0), c.camera.distortion(1), c.camera.distortion(2), c.camera.distortion(3), c.camera.distortion(4)}},
+                  {"rms_px", c.rms_px}, {"views", c.view_rms_px.size()}};
+    };
+    if (as_json) {
+      std::cout << json{{"units", {{"length", unit}, {"pixels", "px"}}}, {"left", cam(result.left)}, {"right", cam(result.right)},
+                        {"stereo_rms_px", result.stereo_rms_px}, {"pairs", result.pairs}, {"baseline", rig.baseline()},
+                        {"out", out}, {"images", views}}
+                       .dump(2)
+                << "\n";
+    } else {
+      std::cout << fmt::format("left:  {} views, RMS {:.3f} px, focal ({:.2f}, {:.2f}) px, principal point ({:.2f}, {:.2f}) px\n",
+                               result.left.view_rms_px.size(), result.left.rms_px, rig.left.fx, rig.left.fy, rig.left.cx, rig.left.cy);
+      std::cout << fmt::format("right: {} views, RMS {:.3f} px, focal ({:.2f}, {:.2f}) px, principal point ({:.2f}, {:.2f}) px\n",
+                               result.right.view_rms_px.size(), result.right.rms_px, rig.right.fx, rig.right.fy, rig.right.cx,
+                               rig.right.cy);
+      std::cout << fmt::format("stereo: {} pairs, RMS {:.3f} px, baseline {:.4f} {}\nwrote {}\n", result.pairs, result.stereo_rms_px,
+                               rig.baseline(), unit, out);
+    }
+    return 0;
+  });
+}
+
+int run_match(const std::string& first, const std::string& second, const std::string& model, const std::string& cameras,
+              const std::string& draw, bool as_json) {
+  return guarded([&] {
+    kv::MatchOptions options;
+    options.model = kv::match_model_from_string(model);
+    if (!cameras.empty()) {
+      const auto rig = kv::read_camera_file(cameras);
+      options.first_camera = rig.left;
+      options.second_camera = rig.right;
+      options.second_from_first = rig.right_from_left;
+    } else if (options.model == kv::MatchModel::Epipolar) {
+      throw std::invalid_argument("--model epipolar needs --cameras (the calibrated rig)");
+    }
+    const cv::Mat a = read_image(first), b = read_image(second);
+    const auto result = kv::match_images(a, b, options);
+    if (!draw.empty() && !cv::imwrite(draw, kv::draw_matches(a, b, result.inliers))) {
+      throw std::invalid_argument(fmt::format("--draw: cannot write {}", draw));
+    }
+    if (as_json) {
+      json inliers = json::array();
+      for (const auto& m : result.inliers) inliers.push_back({{"first", {m.first_px.x(), m.first_px.y()}}, {"second", {m.second_px.x(), m.second_px.y()}}});
+      json matrix = json::array();
+      for (int i = 0; i < 3; ++i) matrix.push_back({result.matrix(i, 0), result.matrix(i, 1), result.matrix(i, 2)});
+      std::cout << json{{"units", {{"pixels", "px"}}}, {"model", kv::to_string(result.model)},
+                        {"keypoints", {result.keypoints_first, result.keypoints_second}}, {"tentative", result.tentative},
+                        {"hough_clusters", result.clusters}, {"clustered", result.clustered}, {"inliers", result.inliers.size()},
+                        {"rms_error_px", result.rms_error_px}, {"matrix", matrix}, {"matches", inliers}}
+                       .dump(2)
+                << "\n";
+    } else {
+      std::cout << fmt::format("keypoints {} / {}, tentative {}, in Hough clusters {} ({} clusters), {} inliers ({} model, RMS {:.3f} px)\n",
+                               result.keypoints_first, result.keypoints_second, result.tentative, result.clustered, result.clusters,
+                               result.inliers.size(), kv::to_string(result.model), result.rms_error_px);
+      for (int i = 0; i < 3; ++i) std::cout << fmt::format("  {:14.8g} {:14.8g} {:14.8g}\n", result.matrix(i, 0), result.matrix(i, 1), result.matrix(i, 2));
+    }
+    return 0;
+  });
+}
+
+int run_locate(const std::string& robot_name, const std::string& left_file, const std::string& right_file,
+               const std::string& q_text, const std::string& cameras, const std::string& calibration, bool as_json) {
+  return guarded([&] {
+    const auto rig = kv::read_camera_file(cameras);
+    if (!rig.has_tool_from_left) throw std::invalid_argument(cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
+    auto robot = load_robot(robot_name);
+    Eigen::VectorXd eps = Eigen::VectorXd::Zero(6 * (robot->model().dof() + 1));
+    if (!calibration.empty()) {
+      const ChainModel calibrated = load_robot_file(calibration);
+      if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;
+    }
+    const auto q = numbers(q_text, "--q");
+    if (static_cast<int>(q.size()) != robot->model().dof()) {
+      throw std::invalid_argument(fmt::format("--q: robot has {} joints, got {} values", robot->model().dof(), q.size()));
+    }
+    const Eigen::VectorXd qv = Eigen::Map<const Eigen::VectorXd>(q.data(), q.size());
+    kv::MatchOptions options;
+    options.model = kv::MatchModel::Epipolar;
+    options.first_camera = rig.left;
+    options.second_camera = rig.right;
+    options.second_from_first = rig.right_from_left;
+    const auto result = kv::match_images(read_image(left_file), read_image(right_file), options);
+    const auto views = kv::rig_views(*robot, qv, eps, rig);
+    const double sigma = std::max(0.1, result.rms_error_px);
+    json points = json::array();
+    int valid = 0;
+    for (const auto& m : result.inliers) {
+      const auto t = kv::triangulate(views, {m.first_px, m.second_px}, sigma);
+      if (!t.valid) continue;
+      ++valid;
+      points.push_back({{"pixel", {m.first_px.x(), m.first_px.y()}}, {"point", {t.point.x(), t.point.y(), t.point.z()}},
+                        {"sigma", {std::sqrt(t.covariance(0, 0)), std::sqrt(t.covariance(1, 1)), std::sqrt(t.covariance(2, 2))}}});
+      if (!as_json) {
+        std::cout << fmt::format("({:7.1f}, {:7.1f}) px -> ({:10.3f}, {:10.3f}, {:10.3f}) +- ({:.2f}, {:.2f}, {:.2f})\n", m.first_px.x(),
+                                 m.first_px.y(), t.point.x(), t.point.y(), t.point.z(), std::sqrt(t.covariance(0, 0)),
+                                 std::sqrt(t.covariance(1, 1)), std::sqrt(t.covariance(2, 2)));
+      }
+    }
+    if (as_json) {
+      std::cout << json{{"units", {{"length", to_string(robot->model().length_unit)}, {"pixels", "px"}}},
+                        {"frame", "robot base"}, {"pixel_sigma_px", sigma}, {"points", points}}
+                       .dump(2)
+                << "\n";
+    } else {
+      std::cout << fmt::format("{} points in the base frame ({}), 1-sigma from {:.2f} px pixel noise\n", valid,
+                               to_string(robot->model().length_unit), sigma);
+    }
+    return 0;
+  });
+}
+
+}  // namespace kinegen::cli
