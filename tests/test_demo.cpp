@@ -27,6 +27,9 @@ TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
   EXPECT_LT(report["joint_calibration"]["calibrated_rms_mm"].get<double>(), 0.1);
   EXPECT_LT(report["hand_eye"]["position_error_mm"].get<double>(), 1.0);
   EXPECT_LT(report["points"]["multiview_rms_error_mm"].get<double>(), report["points"]["stereo_rms_error_mm"].get<double>());
+  // Honest uncertainties: errors within 3 sigma on every principal axis.
+  EXPECT_GE(report["points"]["stereo_within_3_sigma"].get<double>(), 0.95);
+  EXPECT_GE(report["points"]["multiview_within_3_sigma"].get<double>(), 0.95);
   // The report exists and every picture it references exists.
   const std::filesystem::path dir(options.out_dir);
   ASSERT_TRUE(std::filesystem::exists(dir / "report.json"));

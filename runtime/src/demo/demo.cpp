@@ -446,7 +446,28 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
       tracks[p].pixels.push_back(px);
     }
   }
-  const auto multi = kv::bundle_adjust_points(views, tracks, pixel_sigma);
+  double residual_sigma = pixel_sigma;
+  auto multi = kv::bundle_adjust_points(views, tracks, pixel_sigma, &residual_sigma);
+  // The camera poses (kinematics + A_C) are not exact: the residuals say how
+  // much noise the observations really carry; scale the covariances to it.
+  const double variance_factor = std::max(1.0, std::pow(residual_sigma / pixel_sigma, 2));
+  for (auto& m : multi) m.covariance *= variance_factor;
+  // The mount's uncertainty is common to every view: it does not show in the
+  // residuals and must be added.
+  // So is the principal point's: a shift of it turns every ray by
+  // shift / focal, like a rotation of the camera about its x and y axes.
+  Eigen::Matrix<double, 6, 6> mount = hand_eye.tool_from_camera_covariance;
+  const Eigen::Vector4d& s_in = cameras.left.intrinsics_sigma;
+  const Eigen::Matrix3d pp_rotation =
+      Eigen::Vector3d(std::pow(s_in(3) / rig_hat.left.fy, 2), std::pow(s_in(2) / rig_hat.left.fx, 2), 0).asDiagonal();
+  mount.topLeftCorner<3, 3>() += rig_hat.tool_from_left.linear() * pp_rotation * rig_hat.tool_from_left.linear().transpose();
+  const Eigen::Isometry3d tool_at_work = robot->fk_errors(q_work, eps_hat);
+  for (auto& m : multi) {
+    if (m.valid) m.covariance += kv::mount_covariance(tool_at_work, rig_hat.tool_from_left, mount, m.point);
+  }
+  for (std::size_t p = 0; p < stereo_tri.size(); ++p) {
+    stereo_tri[p].covariance += kv::mount_covariance(tool_at_work, rig_hat.tool_from_left, mount, stereo_tri[p].point);
+  }
   // Accuracy against the hidden ground truth.
   double stereo_sq = 0, multi_sq = 0, stereo_depth_sigma = 0;
   int n_points = 0, stereo_within = 0, multi_within = 0, multi_views_sum = 0, rejected = 0;
@@ -500,6 +521,7 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
                       {"multiview_median_error_mm", multi_median},
                       {"stereo_within_3_sigma", static_cast<double>(stereo_within) / n_points},
                       {"stereo_mean_largest_sigma_mm", stereo_depth_sigma / n_points},
+                      {"multiview_residual_sigma_px", residual_sigma},
                       {"multiview_poses", used_poses + 1},
                       {"multiview_mean_views_per_point", static_cast<double>(multi_views_sum) / n_points},
                       {"multiview_rms_error_mm", multi_rms},

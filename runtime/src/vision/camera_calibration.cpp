@@ -273,6 +273,15 @@ HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
   out.tool_from_camera = from_params(tool_cam);
   out.base_from_board = from_params(base_board);
   out.rms_px = std::sqrt(2 * summary.final_cost / residuals);
+  ceres::Covariance::Options covariance_options;
+  ceres::Covariance covariance(covariance_options);
+  const std::vector<std::pair<const double*, const double*>> blocks{{tool_cam, tool_cam}};
+  if (covariance.Compute(blocks, &problem)) {
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> c;
+    covariance.GetCovarianceBlock(tool_cam, tool_cam, c.data());
+    const double variance = 2 * summary.final_cost / std::max(1, 2 * residuals - 12);
+    out.tool_from_camera_covariance = c * variance;
+  }
   return out;
 }
 

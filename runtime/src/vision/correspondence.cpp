@@ -50,9 +50,16 @@ std::vector<cv::DMatch> ratio_matches(const Features& first, const Features& sec
   if (first.keypoints.empty() || second.keypoints.size() < 2) return {};
   std::vector<std::vector<cv::DMatch>> knn;
   cv::BFMatcher(cv::NORM_L2).knnMatch(first.descriptors, second.descriptors, knn, 2);
+  // Mutual nearest neighbours only: repeated texture (letters, bolts,
+  // stripes) otherwise yields matches that satisfy the epipolar constraint
+  // at the wrong place along the line.
+  std::vector<cv::DMatch> back;
+  cv::BFMatcher(cv::NORM_L2).match(second.descriptors, first.descriptors, back);
   std::vector<cv::DMatch> kept;
   for (const auto& m : knn) {
-    if (m.size() == 2 && m[0].distance < ratio * m[1].distance) kept.push_back(m[0]);
+    if (m.size() == 2 && m[0].distance < ratio * m[1].distance && back[m[0].trainIdx].trainIdx == m[0].queryIdx) {
+      kept.push_back(m[0]);
+    }
   }
   return kept;
 }

@@ -4,6 +4,7 @@
 #include <map>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
+#include <algorithm>
 #include <random>
 #include <tuple>
 
@@ -103,9 +104,15 @@ cv::Mat panel_texture(cv::Size size, std::mt19937_64& rng) {
   draw_gauge(tex, {w - 150, 170}, 70, needle(rng), "BAR");
   draw_gauge(tex, {w - 330, 170}, 55, needle(rng), "PSI");
   const char* tags[] = {"V-101", "V-102", "V-103", "HYD SUPPLY", "RETURN", "ISOL", "CHEM INJ", "A1", "B2", "C3"};
-  std::uniform_int_distribution<int> px(40, w - 200), py(140, h - 100);
-  for (int k = 0; k < 10; ++k) {
-    const cv::Point at(px(rng), py(rng));
+  // Tags on a grid of free slots (left of the gauges, above the stripes), in random order.
+  std::vector<cv::Point> slots;
+  for (int y = 170; y < h - 110; y += 70) {
+    for (int x = 40; x < w - 440; x += 170) slots.emplace_back(x, y);
+  }
+  std::shuffle(slots.begin(), slots.end(), rng);
+  std::uniform_int_distribution<int> wiggle(-12, 12);
+  for (std::size_t k = 0; k < std::min<std::size_t>(10, slots.size()); ++k) {
+    const cv::Point at = slots[k] + cv::Point(wiggle(rng), wiggle(rng));
     cv::rectangle(tex, {at.x - 6, at.y - 28}, {at.x + 16 * static_cast<int>(std::string(tags[k]).size()), at.y + 8},
                   cv::Scalar(230, 230, 230), cv::FILLED);
     label(tex, tags[k], at, 0.7, cv::Scalar(10, 10, 10));

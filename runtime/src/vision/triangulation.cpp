@@ -112,7 +112,7 @@ TriangulatedPoint triangulate(const std::vector<View>& views, const std::vector<
 }
 
 std::vector<TriangulatedPoint> bundle_adjust_points(const std::vector<View>& views, const std::vector<Track>& tracks,
-                                                    double pixel_sigma) {
+                                                    double pixel_sigma, double* residual_sigma) {
   std::vector<Eigen::Vector3d> points(tracks.size());
   std::vector<std::vector<Reprojection>> costs(tracks.size());
   ceres::Problem::Options problem_options;
@@ -140,7 +140,33 @@ std::vector<TriangulatedPoint> bundle_adjust_points(const std::vector<View>& vie
     for (int v : tracks[t].views) used.push_back(views[v]);
     out[t] = finish(costs[t], used, points[t], pixel_sigma);
   }
+  if (residual_sigma) {
+    double sum = 0;
+    int observations = 0, points_used = 0;
+    for (std::size_t t = 0; t < tracks.size(); ++t) {
+      if (!out[t].valid || out[t].rms_reprojection_px > 3 * pixel_sigma || tracks[t].views.size() < 3) continue;
+      sum += out[t].rms_reprojection_px * out[t].rms_reprojection_px * tracks[t].views.size();
+      observations += static_cast<int>(tracks[t].views.size());
+      ++points_used;
+    }
+    const int dof = 2 * observations - 3 * points_used;
+    *residual_sigma = dof > 0 ? std::sqrt(sum / dof) : pixel_sigma;
+  }
   return out;
+}
+
+Eigen::Matrix3d mount_covariance(const Eigen::Isometry3d& base_from_tool, const Eigen::Isometry3d& tool_from_camera,
+                                 const Eigen::Matrix<double, 6, 6>& mount, const Eigen::Vector3d& point) {
+  // In the tool frame p = R_AC p_c + t_AC; a small rotation d(theta) of A_C
+  // moves it by d(theta) x (p - t_AC), a translation dt by dt.
+  const Eigen::Vector3d arm = base_from_tool.inverse() * point - tool_from_camera.translation();
+  Eigen::Matrix<double, 3, 6> j;
+  Eigen::Matrix3d skew;
+  skew << 0, -arm.z(), arm.y(), arm.z(), 0, -arm.x(), -arm.y(), arm.x(), 0;
+  j.leftCols<3>() = -skew;
+  j.rightCols<3>().setIdentity();
+  const Eigen::Matrix<double, 3, 6> in_base = base_from_tool.linear() * j;
+  return in_base * mount * in_base.transpose();
 }
 
 std::vector<View> rig_views(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,

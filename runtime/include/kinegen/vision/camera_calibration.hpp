@@ -64,6 +64,9 @@ struct HandEyeResult {
   Eigen::Isometry3d base_from_board = Eigen::Isometry3d::Identity();   // by-product of the refinement
   std::map<std::string, Eigen::Isometry3d> by_method;                  // cv::calibrateHandEye, each method
   double rms_px = 0;                                                   // of the joint refinement
+  // Covariance of A_C's (rotation vector, translation) from the refinement,
+  // scaled by the residual variance: what carries into base-frame points.
+  Eigen::Matrix<double, 6, 6> tool_from_camera_covariance = Eigen::Matrix<double, 6, 6>::Zero();
   int views = 0;
 };
 

@@ -72,7 +72,8 @@ struct MatchResult {
   double rms_error_px = 0;     // of the inliers under the model
 };
 
-// Ratio-test matches of two feature sets (brute force, L2).
+// Ratio-test matches of two feature sets (brute force, L2) that are also
+// mutual nearest neighbours.
 std::vector<cv::DMatch> ratio_matches(const Features& first, const Features& second, double ratio);
 
 // Hough clustering: returns, for each cluster with at least min_votes matches,

@@ -37,13 +37,24 @@ struct Track {
   std::vector<int> views;
   std::vector<Eigen::Vector2d> pixels;
 };
+// `residual_sigma`, when given, receives the a-posteriori pixel noise
+// sqrt(sum r^2 / (2 observations - 3 points)) over the points whose
+// reprojection RMS is within 3 pixel_sigma: when it exceeds pixel_sigma, the
+// camera poses are less accurate than the pixels, and covariances should be
+// scaled by (residual_sigma / pixel_sigma)^2.
 std::vector<TriangulatedPoint> bundle_adjust_points(const std::vector<View>& views, const std::vector<Track>& tracks,
-                                                    double pixel_sigma);
+                                                    double pixel_sigma, double* residual_sigma = nullptr);
 
 // The stereo rig's two views in the robot's base frame at joint angles q, from
 // the error-model FK (eps = identified errors, or zero for the nominal model)
 // and A_C (rig.tool_from_left, required).
 std::vector<View> rig_views(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
                             const StereoRig& rig);
+
+// Covariance a base-frame point inherits from the camera mount's uncertainty:
+// J C J^T, where C is the covariance of A_C's (rotation vector, translation)
+// and J moves the point with A_C (the tool pose held fixed).
+Eigen::Matrix3d mount_covariance(const Eigen::Isometry3d& base_from_tool, const Eigen::Isometry3d& tool_from_camera,
+                                 const Eigen::Matrix<double, 6, 6>& mount, const Eigen::Vector3d& point);
 
 }  // namespace kinegen::vision
