@@ -30,13 +30,14 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d cali
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml2)
 
 add_subdirectory(runtime)
 add_subdirectory(generator)
 
 # Every robots/*.yaml is compiled in; adding a robot is adding a file.
 include(cmake/KinegenRobots.cmake)
-file(GLOB KINEGEN_ROBOT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
+file(GLOB KINEGEN_ROBOT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml ${PROJECT_SOURCE_DIR}/robots/*.urdf)
 foreach(robot_file IN LISTS KINEGEN_ROBOT_FILES)
   get_filename_component(robot_name ${robot_file} NAME_WE)
   kinegen_add_robot(${robot_name} ${robot_file})

@@ -124,7 +124,7 @@ std::vector<KDL::JntArray> kdl_pool() {
 
 template <class G>
 void kdl_fk(benchmark::State& state) {
-  const KDL::Chain chain = kinegen::testing::kdl_chain_from_dh(model_of<G>());
+  const KDL::Chain chain = kinegen::testing::kdl_reference_chain(model_of<G>());
   KDL::ChainFkSolverPos_recursive solver(chain);
   const auto qs = kdl_pool<G>();
   KDL::Frame frame;
@@ -138,7 +138,7 @@ void kdl_fk(benchmark::State& state) {
 
 template <class G>
 void kdl_jacobian(benchmark::State& state) {
-  const KDL::Chain chain = kinegen::testing::kdl_chain_from_dh(model_of<G>());
+  const KDL::Chain chain = kinegen::testing::kdl_reference_chain(model_of<G>());
   KDL::ChainJntToJacSolver solver(chain);
   const auto qs = kdl_pool<G>();
   KDL::Jacobian J(G::kDof);

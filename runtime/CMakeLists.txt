@@ -2,11 +2,13 @@
 add_library(kinegen_model
   src/chain_model.cpp
   src/robot_file.cpp
+  src/urdf_file.cpp
+  src/dh_extraction.cpp
   src/numeric_reference.cpp
   src/identifiability.cpp
   src/error_model.cpp)
 target_include_directories(kinegen_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kinegen_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(kinegen_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp fmt::fmt PkgConfig::URDFDOM)
 set_target_properties(kinegen_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # kinegen_support: what generated code includes (pose, batch type, joint trigonometry).

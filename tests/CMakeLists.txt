@@ -4,7 +4,7 @@ include(GoogleTest)
 
 # Robot files "written by someone else": generated into the build tree (not
 # committed) and checked exactly like the robots in robots/.
-file(GLOB KINEGEN_TEST_ROBOT_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.yaml)
+file(GLOB KINEGEN_TEST_ROBOT_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.urdf)
 foreach(robot_file IN LISTS KINEGEN_TEST_ROBOT_FILES)
   get_filename_component(robot_name ${robot_file} NAME_WE)
   kinegen_add_robot(${robot_name} ${robot_file} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_test GROUP extra)
@@ -23,7 +23,8 @@ add_executable(kinegen_tests
   test_calibration.cpp
   test_ik.cpp
   test_vision.cpp
-  test_demo.cpp)
+  test_demo.cpp
+  test_urdf.cpp)
 target_link_libraries(kinegen_tests PRIVATE
   GTest::gtest_main kinegen_runtime kinegen_vision kinegen_demo kinegen_generator kinegen_robots kinegen_test_robots
   kinegen_kdl_reference Ceres::ceres nlohmann_json::nlohmann_json fmt::fmt)

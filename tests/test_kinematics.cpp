@@ -134,11 +134,13 @@ TYPED_TEST(GeneratedRobot, BatchPathEqualsScalarPath) {
   }
 }
 
-TYPED_TEST(GeneratedRobot, AgreesWithKdlBuiltFromTheDhTable) {
+// KDL built independently: from the DH table (Frame::DH), or for a URDF robot
+// by kdl_parser from the same file.
+TYPED_TEST(GeneratedRobot, AgreesWithKdlBuiltFromTheSourceFile) {
   if (this->model.errors.size()) {
     GTEST_SKIP() << "calibrated arm: its chain is no longer the DH table (checked against the numeric reference)";
   }
-  const KDL::Chain chain = kinegen::testing::kdl_chain_from_dh(this->model);
+  const KDL::Chain chain = kinegen::testing::kdl_reference_chain(this->model);
   ASSERT_EQ(static_cast<int>(chain.getNrOfJoints()), TypeParam::kDof);
   KDL::ChainFkSolverPos_recursive fk_solver(chain);
   KDL::ChainJntToJacSolver jac_solver(chain);

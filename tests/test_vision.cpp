@@ -189,7 +189,7 @@ TEST(Vision, GrafHomographyMatchesGroundTruth) {
   options.model = kv::MatchModel::Homography;
   const auto result = kv::match_images(a, b, options);
   EXPECT_GT(result.inliers.size(), 50u);
-  for (const Eigen::Vector2d corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(a.cols - 1, 0),
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(a.cols - 1, 0),
                                        Eigen::Vector2d(0, a.rows - 1), Eigen::Vector2d(a.cols - 1, a.rows - 1)}) {
     const Eigen::Vector2d est = (result.matrix * corner.homogeneous()).hnormalized();
     const Eigen::Vector2d gt = (truth * corner.homogeneous()).hnormalized();

@@ -17,6 +17,8 @@
 #include "kinegen/ik.hpp"
 #include "kinegen/robot.hpp"
 #include "kinegen/robot_file.hpp"
+#include "kinegen/urdf_file.hpp"
+#include "kinegen/dh_extraction.hpp"
 #include "vision_commands.hpp"
 
 namespace {
@@ -492,8 +494,11 @@ int run_ik(const std::string& robot_name, const std::string& xyz, const std::str
   return result.reachable ? 0 : 1;
 }
 
-int run_generate(const std::string& file, const std::string& out_dir, bool as_json) {
-  const kinegen::ChainModel model = kinegen::load_robot_file(file);
+int run_generate(const std::string& file, const std::string& out_dir, const std::string& base, const std::string& tip,
+                 bool as_json) {
+  const bool urdf = file.size() > 5 && file.compare(file.size() - 5, 5, ".urdf") == 0;
+  if (!urdf && (!base.empty() || !tip.empty())) throw UsageError("--base/--tip: only for URDF files");
+  const kinegen::ChainModel model = urdf ? kinegen::load_urdf_file(file, base, tip) : kinegen::load_robot_file(file);
   const auto files = kinegen::gen::generate(model, file);
   kinegen::gen::write_generated(files, out_dir);
   const std::string dir = out_dir + "/" + model.name;
@@ -541,6 +546,9 @@ int main(int argc, char** argv) {
   auto* generate = app.add_subcommand("generate", "Generate C++ kinematics from a robot file");
   generate->add_option("FILE", file, "Robot file (YAML)")->required();
   generate->add_option("--out", out_dir, "Output directory (files go to DIR/<name>/)");
+  std::string base_link, tip_link, urdf_name;
+  generate->add_option("--base", base_link, "URDF: the chain's base link");
+  generate->add_option("--tip", tip_link, "URDF: the chain's tip link");
   auto* robots = app.add_subcommand("robots", "List the compiled-in robots");
   auto* fk = app.add_subcommand("fk", "Forward kinematics: tool pose in the world frame");
   auto* jacobian = app.add_subcommand("jacobian", "Geometric Jacobian of the tool point in the world frame");
@@ -644,6 +652,17 @@ int main(int argc, char** argv) {
   locate->add_option("--cameras", cameras, "Camera file with tool_from_left")->required();
   locate->add_option("--calibration", calibration, "Calibrated robot file (identified errors)");
 
+  auto* urdf_cmd = app.add_subcommand("urdf", "Write a URDF of a robot (for viewing a DH robot in common robotics tools)");
+  urdf_cmd->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  urdf_cmd->add_option("--name", urdf_name, "Robot name in the URDF (default: the robot's)");
+  urdf_cmd->add_option("--out", out, "File to write (default: standard output)");
+
+  auto* dh_cmd = app.add_subcommand("dh", "The equivalent standard DH table (a robot file) of a URDF chain or any robot");
+  dh_cmd->add_option("FILE", file, "URDF file, robot file or compiled-in robot")->required();
+  dh_cmd->add_option("--base", base_link, "URDF: the chain's base link");
+  dh_cmd->add_option("--tip", tip_link, "URDF: the chain's tip link");
+  dh_cmd->add_option("--out", out, "File to write (default: standard output)");
+
   for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd, simulate, calibrate, validate, plan, ik, demo,
                     cameras_cmd, match_cmd, locate}) {
     cmd->add_flag("--json", as_json, "Print one JSON object");
@@ -656,7 +675,40 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (*generate) return run_generate(file, out_dir, as_json);
+    if (*generate) return run_generate(file, out_dir, base_link, tip_link, as_json);
+    if (*dh_cmd) {
+      const bool urdf = file.size() > 5 && file.compare(file.size() - 5, 5, ".urdf") == 0;
+      const kinegen::ChainModel model = urdf ? kinegen::load_urdf_file(file, base_link, tip_link) : kinegen::load_robot(file)->model();
+      std::string why;
+      const auto text = kinegen::dh_robot_text(model, &why);
+      if (!text) {
+        std::cerr << "error: " << file << ": not DH-representable: " << why << "\n";
+        return 1;
+      }
+      if (out.empty()) {
+        std::cout << *text;
+      } else {
+        const std::string tmp = out + ".tmp";
+        std::ofstream(tmp) << *text;
+        std::filesystem::rename(tmp, out);
+        std::cerr << "wrote " << out << "\n";
+      }
+      return 0;
+    }
+    if (*urdf_cmd) {
+      kinegen::ChainModel model = kinegen::load_robot(robot)->model();
+      if (!urdf_name.empty()) model.name = urdf_name;
+      const std::string text = kinegen::urdf_text(model);
+      if (out.empty()) {
+        std::cout << text;
+      } else {
+        const std::string tmp = out + ".tmp";
+        std::ofstream(tmp) << text;
+        std::filesystem::rename(tmp, out);
+        std::cerr << "wrote " << out << "\n";
+      }
+      return 0;
+    }
     if (*robots) return run_robots(as_json);
     if (*fk) return run_fk(robot, q_text, degrees, as_json);
     if (*jacobian) return run_jacobian(robot, q_text, degrees, as_json);

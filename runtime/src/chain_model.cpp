@@ -1,5 +1,6 @@
 #include "kinegen/chain_model.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "kinegen/error_model.hpp"
@@ -54,6 +55,12 @@ Eigen::Isometry3d translation(double x, double y, double z) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() << x, y, z;
   return t;
+}
+
+Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  if (std::abs(std::cos(pitch)) > 1e-9) return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+  return {0, pitch, std::atan2(-r(0, 1), r(1, 1))};
 }
 
 Eigen::Isometry3d xyz_rpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {

@@ -1,4 +1,5 @@
 #include "kinegen/robot_file.hpp"
+#include "kinegen/urdf_file.hpp"
 
 #include "kinegen/error_model.hpp"
 
@@ -99,6 +100,7 @@ int line_of(const YAML::Node& node) { return node.Mark().is_null() ? 0 : node.Ma
 }  // namespace
 
 ChainModel parse_robot_text(const std::string& source, const std::string& path) {
+  if (path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0) return parse_urdf_text(source, path);
   Reader r(path);
   YAML::Node root;
   try {

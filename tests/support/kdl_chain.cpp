@@ -1,5 +1,10 @@
 #include "kdl_chain.hpp"
 
+#include <kdl_parser/kdl_parser.hpp>
+#include <tinyxml2.h>
+
+#include <stdexcept>
+
 #include <stdexcept>
 
 namespace kinegen::testing {
@@ -31,6 +36,24 @@ KDL::Chain kdl_chain_from_dh(const ChainModel& model) {
   }
   chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(model.tool)));
   return chain;
+}
+
+KDL::Chain kdl_chain_from_urdf(const ChainModel& model) {
+  tinyxml2::XMLDocument doc;
+  doc.Parse(model.source_text.c_str());
+  const auto* k = doc.FirstChildElement("robot") ? doc.FirstChildElement("robot")->FirstChildElement("kinegen") : nullptr;
+  if (!k || !k->Attribute("base") || !k->Attribute("tip")) throw std::runtime_error(model.source_path + ": no <kinegen> element");
+  KDL::Tree tree;
+  if (!kdl_parser::treeFromString(model.source_text, tree)) throw std::runtime_error(model.source_path + ": kdl_parser failed");
+  KDL::Chain chain;
+  if (!tree.getChain(k->Attribute("base"), k->Attribute("tip"), chain)) {
+    throw std::runtime_error(model.source_path + ": KDL found no chain between the named links");
+  }
+  return chain;
+}
+
+KDL::Chain kdl_reference_chain(const ChainModel& model) {
+  return model.convention ? kdl_chain_from_dh(model) : kdl_chain_from_urdf(model);
 }
 
 }  // namespace kinegen::testing

@@ -12,4 +12,11 @@ namespace kinegen::testing {
 // or Frame::DH_Craig1989 (modified) around a joint about/along z.
 KDL::Chain kdl_chain_from_dh(const ChainModel& model);
 
+// For a robot read from a URDF: KDL's own URDF reader (kdl_parser) on the same
+// file, the chain between the links its <kinegen> element names.
+KDL::Chain kdl_chain_from_urdf(const ChainModel& model);
+
+// The DH-table chain, or the URDF one for robots without a table.
+KDL::Chain kdl_reference_chain(const ChainModel& model);
+
 }  // namespace kinegen::testing

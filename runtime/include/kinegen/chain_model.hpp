@@ -38,6 +38,9 @@ Eigen::Isometry3d translation(double x, double y, double z);
 // URDF convention: fixed axes, roll about x, then pitch about y, then yaw about z,
 // i.e. R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Isometry3d xyz_rpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);
+// Its inverse: (roll, pitch, yaw) of a rotation, pitch in [-pi/2, pi/2]
+// (roll = 0 at the gimbal-lock pitches).
+Eigen::Vector3d rpy_of(const Eigen::Matrix3d& rotation);
 
 // One DH row as written in the file, converted to radians and the file's length unit.
 struct DhRow {

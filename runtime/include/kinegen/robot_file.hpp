@@ -26,7 +26,8 @@ class RobotFileError : public std::runtime_error {
   std::string key_;
 };
 
-// Reads and validates a robot file. Throws RobotFileError.
+// Reads and validates a robot file: YAML (a DH table), or a URDF (*.urdf,
+// urdf_file.hpp) that names its chain in a <kinegen> element. Throws RobotFileError.
 ChainModel load_robot_file(const std::string& path);
 // Same, from text already in memory; `path` names it in messages.
 ChainModel parse_robot_text(const std::string& text, const std::string& path);
