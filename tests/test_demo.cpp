@@ -5,6 +5,12 @@
 #include <fstream>
 #include <regex>
 
+#include <fmt/format.h>
+
+#include <Eigen/Core>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
 #include "kinegen/demo/demo.hpp"
 
 TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
@@ -42,4 +48,28 @@ TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
     ++images;
   }
   EXPECT_GE(images, 7);
+
+  // The operator's single step on the demo's files, through the CLI: the same
+  // target point from the stereo pair alone, and joint angles within the limits.
+  std::string q;
+  for (const auto& v : report["work_pose_rad"]) q += (q.empty() ? "" : ",") + fmt::format("{:.17g}", v.get<double>());
+  const auto pick = report["reach"]["pixel"];
+  const std::string command = fmt::format(
+      "{} reach ta40 --pixel {},{} --left {d}/left.png --right {d}/right.png --q {} --cameras {d}/cameras.yaml "
+      "--calibration {d}/calibrated.yaml --json",
+      KINEGEN_CLI, pick[0].get<double>(), pick[1].get<double>(), q, fmt::arg("d", options.out_dir));
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  ASSERT_EQ(pclose(pipe), 0) << output;
+  const auto reach = nlohmann::json::parse(output);
+  ASSERT_TRUE(reach["reachable"].get<bool>());
+  Eigen::Vector3d point, truth;
+  for (int i = 0; i < 3; ++i) {
+    point(i) = reach["point"][i].get<double>();
+    truth(i) = report["reach"]["true_point_mm"][i].get<double>();
+  }
+  EXPECT_LT((point - truth).norm(), 5.0) << "stereo-only estimate of the picked point";
 }

@@ -652,6 +652,14 @@ int main(int argc, char** argv) {
   locate->add_option("--cameras", cameras, "Camera file with tool_from_left")->required();
   locate->add_option("--calibration", calibration, "Calibrated robot file (identified errors)");
 
+  auto* reach = app.add_subcommand("reach", "The operator's step: joint angles that put the tool on a picked image point");
+  reach->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  reach->add_option("--pixel", pixel, "Picked pixel u,v in the left image")->required();
+  reach->add_option("--left", left, "Left image")->required();
+  reach->add_option("--right", right, "Right image")->required();
+  reach->add_option("--q", q_text, "Joint values at capture (rad)")->required();
+  reach->add_option("--cameras", cameras, "Camera file with tool_from_left")->required();
+  reach->add_option("--calibration", calibration, "Calibrated robot file (identified errors)");
   auto* urdf_cmd = app.add_subcommand("urdf", "Write a URDF of a robot (for viewing a DH robot in common robotics tools)");
   urdf_cmd->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
   urdf_cmd->add_option("--name", urdf_name, "Robot name in the URDF (default: the robot's)");
@@ -664,7 +672,7 @@ int main(int argc, char** argv) {
   dh_cmd->add_option("--out", out, "File to write (default: standard output)");
 
   for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd, simulate, calibrate, validate, plan, ik, demo,
-                    cameras_cmd, match_cmd, locate}) {
+                    cameras_cmd, match_cmd, locate, reach}) {
     cmd->add_flag("--json", as_json, "Print one JSON object");
   }
 
@@ -726,6 +734,7 @@ int main(int argc, char** argv) {
     if (*cameras_cmd) return kinegen::cli::run_calibrate_cameras(left_glob, right_glob, board, square, unit, out, as_json);
     if (*match_cmd) return kinegen::cli::run_match(left, right, match_model, cameras, draw, as_json);
     if (*locate) return kinegen::cli::run_locate(robot, left, right, q_text, cameras, calibration, as_json);
+    if (*reach) return kinegen::cli::run_reach(robot, pixel, left, right, q_text, cameras, calibration, as_json);
   } catch (const kinegen::RobotFileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -1,6 +1,7 @@
 #include "vision_commands.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "kinegen/demo/demo.hpp"
+#include "kinegen/ik.hpp"
 #include "kinegen/robot.hpp"
 #include "kinegen/robot_file.hpp"
 #include "kinegen/vision/camera.hpp"
@@ -200,52 +202,157 @@ int run_match(const std::string& first, const std::string& second, const std::st
   });
 }
 
+namespace {
+
+// The robot, its identified errors (zero without a calibration file) and the joint angles.
+struct ArmState {
+  std::unique_ptr<Robot> robot;
+  Eigen::VectorXd eps, q;
+};
+
+ArmState arm_state(const std::string& robot_name, const std::string& calibration, const std::string& q_text) {
+  ArmState arm;
+  arm.robot = load_robot(robot_name);
+  arm.eps = Eigen::VectorXd::Zero(6 * (arm.robot->model().dof() + 1));
+  if (!calibration.empty()) {
+    const ChainModel calibrated = load_robot_file(calibration);
+    if (calibrated.dof() != arm.robot->model().dof()) {
+      throw std::invalid_argument(fmt::format("--calibration: {} has {} joints, the robot {}", calibration, calibrated.dof(),
+                                              arm.robot->model().dof()));
+    }
+    if (calibrated.errors.size() == arm.eps.size()) arm.eps = calibrated.errors;
+  }
+  const auto q = numbers(q_text, "--q");
+  if (static_cast<int>(q.size()) != arm.robot->model().dof()) {
+    throw std::invalid_argument(fmt::format("--q: robot has {} joints, got {} values", arm.robot->model().dof(), q.size()));
+  }
+  arm.q = Eigen::Map<const Eigen::VectorXd>(q.data(), q.size());
+  return arm;
+}
+
+// Base-frame points of a stereo pair: matches (SIFT, Hough, calibrated
+// epipolar geometry) triangulated through the arm's error-model FK and A_C.
+struct LocatedPoints {
+  std::vector<Eigen::Vector2d> pixels;
+  std::vector<kv::TriangulatedPoint> points;
+  std::vector<kv::View> views;
+  double sigma = 0;
+};
+
+LocatedPoints locate_points(const ArmState& arm, const kv::StereoRig& rig, const std::string& left_file,
+                            const std::string& right_file) {
+  kv::MatchOptions options;
+  options.model = kv::MatchModel::Epipolar;
+  options.first_camera = rig.left;
+  options.second_camera = rig.right;
+  options.second_from_first = rig.right_from_left;
+  const auto result = kv::match_images(read_image(left_file), read_image(right_file), options);
+  LocatedPoints out;
+  out.views = kv::rig_views(*arm.robot, arm.q, arm.eps, rig);
+  out.sigma = std::max(0.1, result.rms_error_px);
+  for (const auto& m : result.inliers) {
+    const auto t = kv::triangulate(out.views, {m.first_px, m.second_px}, out.sigma);
+    if (!t.valid) continue;
+    out.pixels.push_back(m.first_px);
+    out.points.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
 int run_locate(const std::string& robot_name, const std::string& left_file, const std::string& right_file,
                const std::string& q_text, const std::string& cameras, const std::string& calibration, bool as_json) {
   return guarded([&] {
     const auto rig = kv::read_camera_file(cameras);
     if (!rig.has_tool_from_left) throw std::invalid_argument(cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
-    auto robot = load_robot(robot_name);
-    Eigen::VectorXd eps = Eigen::VectorXd::Zero(6 * (robot->model().dof() + 1));
-    if (!calibration.empty()) {
-      const ChainModel calibrated = load_robot_file(calibration);
-      if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;
-    }
-    const auto q = numbers(q_text, "--q");
-    if (static_cast<int>(q.size()) != robot->model().dof()) {
-      throw std::invalid_argument(fmt::format("--q: robot has {} joints, got {} values", robot->model().dof(), q.size()));
-    }
-    const Eigen::VectorXd qv = Eigen::Map<const Eigen::VectorXd>(q.data(), q.size());
-    kv::MatchOptions options;
-    options.model = kv::MatchModel::Epipolar;
-    options.first_camera = rig.left;
-    options.second_camera = rig.right;
-    options.second_from_first = rig.right_from_left;
-    const auto result = kv::match_images(read_image(left_file), read_image(right_file), options);
-    const auto views = kv::rig_views(*robot, qv, eps, rig);
-    const double sigma = std::max(0.1, result.rms_error_px);
+    const ArmState arm = arm_state(robot_name, calibration, q_text);
+    const LocatedPoints located = locate_points(arm, rig, left_file, right_file);
+    const std::string unit = to_string(arm.robot->model().length_unit);
     json points = json::array();
-    int valid = 0;
-    for (const auto& m : result.inliers) {
-      const auto t = kv::triangulate(views, {m.first_px, m.second_px}, sigma);
-      if (!t.valid) continue;
-      ++valid;
-      points.push_back({{"pixel", {m.first_px.x(), m.first_px.y()}}, {"point", {t.point.x(), t.point.y(), t.point.z()}},
-                        {"sigma", {std::sqrt(t.covariance(0, 0)), std::sqrt(t.covariance(1, 1)), std::sqrt(t.covariance(2, 2))}}});
+    for (std::size_t i = 0; i < located.points.size(); ++i) {
+      const auto& t = located.points[i];
+      const Eigen::Vector3d sigma = t.covariance.diagonal().cwiseSqrt();
+      points.push_back({{"pixel", {located.pixels[i].x(), located.pixels[i].y()}}, {"point", {t.point.x(), t.point.y(), t.point.z()}},
+                        {"sigma", {sigma.x(), sigma.y(), sigma.z()}}});
       if (!as_json) {
-        std::cout << fmt::format("({:7.1f}, {:7.1f}) px -> ({:10.3f}, {:10.3f}, {:10.3f}) +- ({:.2f}, {:.2f}, {:.2f})\n", m.first_px.x(),
-                                 m.first_px.y(), t.point.x(), t.point.y(), t.point.z(), std::sqrt(t.covariance(0, 0)),
-                                 std::sqrt(t.covariance(1, 1)), std::sqrt(t.covariance(2, 2)));
+        std::cout << fmt::format("({:7.1f}, {:7.1f}) px -> ({:10.3f}, {:10.3f}, {:10.3f}) +- ({:.2f}, {:.2f}, {:.2f})\n",
+                                 located.pixels[i].x(), located.pixels[i].y(), t.point.x(), t.point.y(), t.point.z(), sigma.x(),
+                                 sigma.y(), sigma.z());
       }
     }
     if (as_json) {
-      std::cout << json{{"units", {{"length", to_string(robot->model().length_unit)}, {"pixels", "px"}}},
-                        {"frame", "robot base"}, {"pixel_sigma_px", sigma}, {"points", points}}
+      std::cout << json{{"units", {{"length", unit}, {"pixels", "px"}}}, {"frame", "robot base"},
+                        {"pixel_sigma_px", located.sigma}, {"points", points}}
                        .dump(2)
                 << "\n";
     } else {
-      std::cout << fmt::format("{} points in the base frame ({}), 1-sigma from {:.2f} px pixel noise\n", valid,
-                               to_string(robot->model().length_unit), sigma);
+      std::cout << fmt::format("{} points in the base frame ({}), 1-sigma from {:.2f} px pixel noise (camera mount "
+                               "uncertainty not included)\n",
+                               located.points.size(), unit, located.sigma);
+    }
+    return 0;
+  });
+}
+
+int run_reach(const std::string& robot_name, const std::string& pixel, const std::string& left_file,
+              const std::string& right_file, const std::string& q_text, const std::string& cameras,
+              const std::string& calibration, bool as_json) {
+  return guarded([&] {
+    const auto pick_values = numbers(pixel, "--pixel");
+    if (pick_values.size() != 2) throw std::invalid_argument("--pixel: expected u,v");
+    const Eigen::Vector2d pick(pick_values[0], pick_values[1]);
+    const auto rig = kv::read_camera_file(cameras);
+    if (!rig.has_tool_from_left) throw std::invalid_argument(cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
+    if (pick.x() < 0 || pick.y() < 0 || pick.x() > rig.left.size.width - 1 || pick.y() > rig.left.size.height - 1) {
+      throw std::invalid_argument(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", pick.x(), pick.y(),
+                                              rig.left.size.width, rig.left.size.height));
+    }
+    const ArmState arm = arm_state(robot_name, calibration, q_text);
+    const LocatedPoints located = locate_points(arm, rig, left_file, right_file);
+    std::vector<Eigen::Vector3d> points;
+    for (const auto& t : located.points) points.push_back(t.point);
+    const std::string unit = to_string(arm.robot->model().length_unit);
+    auto refuse = [&](const std::string& reason) {
+      if (as_json) {
+        std::cout << json{{"units", {{"length", unit}, {"angle", "rad"}}}, {"reachable", false}, {"reason", reason}}.dump(2) << "\n";
+      } else {
+        std::cout << "cannot reach: " << reason << "\n";
+      }
+      return 1;
+    };
+    std::string why;
+    const auto surface = kv::surface_point_at_pixel(located.pixels, points, pick, located.views[0], 30, &why);
+    if (!surface) return refuse(why);
+    // The tool pushes into the surface, along its normal.
+    const Eigen::Isometry3d target = target_from_point(surface->point, surface->normal, 0);
+    IkOptions ik;
+    ik.current = arm.q;
+    const IkResult nominal = solve_ik(*arm.robot, target, ik);
+    if (!nominal.reachable) return refuse(fmt::format("unreachable: {:.3g} {} outside the workspace", nominal.distance_outside, unit));
+    const IkResult refined = refine_for_errors(*arm.robot, arm.eps, target, nominal, ik);
+    const int chosen = choose_solution(arm.robot->model(), refined, arm.q);
+    if (chosen < 0 || !refined.solutions[chosen].within_limits) {
+      return refuse(fmt::format("outside joint limits: none of the {} IK solutions is within them", refined.solutions.size()));
+    }
+    const auto& s = refined.solutions[chosen];
+    if (as_json) {
+      std::cout << json{{"units", {{"length", unit}, {"angle", "rad"}}},
+                        {"reachable", true},
+                        {"point", {surface->point.x(), surface->point.y(), surface->point.z()}},
+                        {"surface_normal", {surface->normal.x(), surface->normal.y(), surface->normal.z()}},
+                        {"surface_points", surface->support},
+                        {"q", std::vector<double>(s.q.data(), s.q.data() + s.q.size())},
+                        {"position_residual", s.position_residual},
+                        {"solutions", refined.solutions.size()}}
+                       .dump(2)
+                << "\n";
+    } else {
+      std::cout << fmt::format("point ({:.3f}, {:.3f}, {:.3f}) {} from {} surface points; q = [{:.6f}] rad ({} of {} IK "
+                               "solutions, residual {:.2g} {})\n",
+                               surface->point.x(), surface->point.y(), surface->point.z(), unit, surface->support,
+                               fmt::join(std::vector<double>(s.q.data(), s.q.data() + s.q.size()), ", "), chosen + 1,
+                               refined.solutions.size(), s.position_residual, unit);
     }
     return 0;
   });

@@ -16,4 +16,7 @@ int run_match(const std::string& first, const std::string& second, const std::st
 int run_locate(const std::string& robot, const std::string& left, const std::string& right, const std::string& q,
                const std::string& cameras, const std::string& calibration, bool as_json);
 
+int run_reach(const std::string& robot, const std::string& pixel, const std::string& left, const std::string& right,
+              const std::string& q, const std::string& cameras, const std::string& calibration, bool as_json);
+
 }  // namespace kinegen::cli

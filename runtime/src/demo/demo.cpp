@@ -98,59 +98,6 @@ struct Stage {
   std::string figure;
 };
 
-// A plane through points near an image point (least squares, then one pass
-// without points farther than 3 x RMS), and the pixel's ray through it.
-std::optional<Eigen::Vector3d> point_at_pixel(const std::vector<Eigen::Vector2d>& pixels, const std::vector<Eigen::Vector3d>& points,
-                                              const Eigen::Vector2d& pick, const kv::View& view, double radius,
-                                              std::string* why) {
-  std::vector<std::pair<double, int>> by_distance;
-  for (std::size_t i = 0; i < pixels.size(); ++i) by_distance.emplace_back((pixels[i] - pick).norm(), static_cast<int>(i));
-  std::sort(by_distance.begin(), by_distance.end());
-  if (by_distance.empty() || by_distance[0].first > radius) {
-    *why = fmt::format("no depth there: no triangulated point within {:.0f} px of the picked pixel", radius);
-    return std::nullopt;
-  }
-  // The surface of the nearest point: neighbours (up to 2 x radius) at its
-  // depth (within 10 length units); a valve plate stands in front of the panel.
-  const Eigen::Isometry3d camera_from_world = view.world_from_camera.inverse();
-  const double depth0 = (camera_from_world * points[by_distance[0].second]).z();
-  std::vector<Eigen::Vector3d> near;
-  for (const auto& [d, i] : by_distance) {
-    if (d > 2 * radius || near.size() >= 16) break;
-    if (std::abs((camera_from_world * points[i]).z() - depth0) < 10) near.push_back(points[i]);
-  }
-  if (near.size() < 4) {
-    *why = fmt::format("no depth there: only {} triangulated points on the surface at the picked pixel", near.size());
-    return std::nullopt;
-  }
-  auto fit = [](const std::vector<Eigen::Vector3d>& p, Eigen::Vector3d& centre, Eigen::Vector3d& normal) {
-    centre.setZero();
-    for (const auto& x : p) centre += x;
-    centre /= static_cast<double>(p.size());
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-    for (const auto& x : p) scatter += (x - centre) * (x - centre).transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
-    normal = eig.eigenvectors().col(0);
-    return std::sqrt(eig.eigenvalues()(0) / p.size());
-  };
-  Eigen::Vector3d centre, normal;
-  const double rms = fit(near, centre, normal);
-  std::vector<Eigen::Vector3d> kept;
-  for (const auto& x : near) {
-    if (std::abs((x - centre).dot(normal)) <= 3 * rms + 1e-9) kept.push_back(x);
-  }
-  if (kept.size() >= 4) fit(kept, centre, normal);
-  const Eigen::Vector2d n = kv::normalized(view.camera, {pick})[0];
-  const Eigen::Vector3d dir = view.world_from_camera.linear() * Eigen::Vector3d(n.x(), n.y(), 1).normalized();
-  const Eigen::Vector3d origin = view.world_from_camera.translation();
-  const double denominator = normal.dot(dir);
-  if (std::abs(denominator) < 1e-6) {
-    *why = "the surface at the picked pixel is seen edge-on";
-    return std::nullopt;
-  }
-  return Eigen::Vector3d(origin + normal.dot(centre - origin) / denominator * dir);
-}
-
 }  // namespace
 
 json run_demo(const DemoOptions& o, const std::function<void(const std::string&)>& progress) {
@@ -234,6 +181,11 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
       const double b = (robot->fk_errors(validation.q[i], eps_hat).translation() - validation.position[i]).norm();
       data << i + 1 << " " << a << " " << b << "\n";
     }
+  }
+  {
+    // The identified arm as a robot file, for `kinegen reach` on the demo's images.
+    std::ofstream file(out / "calibrated.yaml");
+    file << calibrated_robot_text(model, eps_hat, fmt::format("identified by kinegen demo (seed {})", o.seed));
   }
   json parameters = json::array();
   for (int i = 0; i < eps_hat.size(); ++i) {
@@ -555,8 +507,9 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
     multi_pixels.push_back(stereo_pixels[p]);
   }
   std::string why;
-  const auto target_point = point_at_pixel(multi_pixels, multi_points, pick, pair_views[0], 30, &why);
-  if (!target_point) throw std::runtime_error(why);
+  const auto surface = kv::surface_point_at_pixel(multi_pixels, multi_points, pick, pair_views[0], 30, &why);
+  if (!surface) throw std::runtime_error(why);
+  const std::optional<Eigen::Vector3d> target_point = surface->point;
   // Approach along the viewing direction, horizontal: the tool pushes into the panel.
   const Eigen::Vector3d approach = world_from_site.linear().col(0);
   const Eigen::Isometry3d target = target_from_point(*target_point, approach, 0);
@@ -601,10 +554,10 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
         pts.push_back(t.point);
       }
       std::string nominal_why;
-      const auto p = point_at_pixel(px, pts, pick, nominal_views[0], 30, &nominal_why);
+      const auto p = kv::surface_point_at_pixel(px, pts, pick, nominal_views[0], 30, &nominal_why);
       if (!p) throw std::runtime_error(nominal_why);
-      nominal_point = *p;
-      const IkResult n_ik = solve_ik(*robot, target_from_point(*p, approach, 0), ik);
+      nominal_point = p->point;
+      const IkResult n_ik = solve_ik(*robot, target_from_point(p->point, approach, 0), ik);
       const int n_chosen = n_ik.reachable ? choose_solution(model, n_ik, q_work) : -1;
       if (n_chosen < 0) throw std::runtime_error("unreachable");
       nominal_miss = (robot->fk_errors(n_ik.solutions[n_chosen].q, eps_true).translation() - *truth_point).norm();
@@ -626,6 +579,7 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
                 cv::LINE_AA);
     cv::imwrite((out / "target.png").string(), marked);
   }
+  report["work_pose_rad"] = vec_json(q_work);
   report["reach"] = {{"target", target_name},
                      {"pixel", {pick.x(), pick.y()}},
                      {"true_point_mm", vec_json(*truth_point)},

@@ -3,6 +3,8 @@
 #include <ceres/ceres.h>
 #include <ceres/jet.h>
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
@@ -168,6 +170,65 @@ Eigen::Matrix3d mount_covariance(const Eigen::Isometry3d& base_from_tool, const 
   const Eigen::Matrix<double, 3, 6> in_base = base_from_tool.linear() * j;
   return in_base * mount * in_base.transpose();
 }
+
+// A plane through points near an image point (least squares, then one pass
+// without points farther than 3 x RMS), and the pixel's ray through it.
+std::optional<SurfacePoint> surface_point_at_pixel(const std::vector<Eigen::Vector2d>& pixels,
+                                                  const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& pick,
+                                                  const View& view, double radius, std::string* why) {
+  std::vector<std::pair<double, int>> by_distance;
+  for (std::size_t i = 0; i < pixels.size(); ++i) by_distance.emplace_back((pixels[i] - pick).norm(), static_cast<int>(i));
+  std::sort(by_distance.begin(), by_distance.end());
+  if (by_distance.empty() || by_distance[0].first > radius) {
+    *why = fmt::format("no depth there: no triangulated point within {:.0f} px of the picked pixel", radius);
+    return std::nullopt;
+  }
+  // The surface of the nearest point: neighbours (up to 2 x radius) at its
+  // depth (within 10 length units); a valve plate stands in front of the panel.
+  const Eigen::Isometry3d camera_from_world = view.world_from_camera.inverse();
+  const double depth0 = (camera_from_world * points[by_distance[0].second]).z();
+  std::vector<Eigen::Vector3d> near;
+  for (const auto& [d, i] : by_distance) {
+    if (d > 2 * radius || near.size() >= 16) break;
+    if (std::abs((camera_from_world * points[i]).z() - depth0) < 10) near.push_back(points[i]);
+  }
+  if (near.size() < 4) {
+    *why = fmt::format("no depth there: only {} triangulated points on the surface at the picked pixel", near.size());
+    return std::nullopt;
+  }
+  auto fit = [](const std::vector<Eigen::Vector3d>& p, Eigen::Vector3d& centre, Eigen::Vector3d& normal) {
+    centre.setZero();
+    for (const auto& x : p) centre += x;
+    centre /= static_cast<double>(p.size());
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (const auto& x : p) scatter += (x - centre) * (x - centre).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+    normal = eig.eigenvectors().col(0);
+    return std::sqrt(eig.eigenvalues()(0) / p.size());
+  };
+  Eigen::Vector3d centre, normal;
+  const double rms = fit(near, centre, normal);
+  std::vector<Eigen::Vector3d> kept;
+  for (const auto& x : near) {
+    if (std::abs((x - centre).dot(normal)) <= 3 * rms + 1e-9) kept.push_back(x);
+  }
+  if (kept.size() >= 4) fit(kept, centre, normal);
+  const Eigen::Vector2d n = normalized(view.camera, {pick})[0];
+  const Eigen::Vector3d dir = view.world_from_camera.linear() * Eigen::Vector3d(n.x(), n.y(), 1).normalized();
+  const Eigen::Vector3d origin = view.world_from_camera.translation();
+  const double denominator = normal.dot(dir);
+  if (std::abs(denominator) < 1e-6) {
+    *why = "the surface at the picked pixel is seen edge-on";
+    return std::nullopt;
+  }
+  SurfacePoint out;
+  out.point = origin + normal.dot(centre - origin) / denominator * dir;
+  out.normal = denominator > 0 ? normal : Eigen::Vector3d(-normal);  // pointing away from the camera
+  out.support = static_cast<int>(kept.size() >= 4 ? kept.size() : near.size());
+  out.rms = rms;
+  return out;
+}
+
 
 std::vector<View> rig_views(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
                             const StereoRig& rig) {

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "kinegen/robot.hpp"
@@ -50,6 +52,21 @@ std::vector<TriangulatedPoint> bundle_adjust_points(const std::vector<View>& vie
 // and A_C (rig.tool_from_left, required).
 std::vector<View> rig_views(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
                             const StereoRig& rig);
+
+// The 3D point an operator means by a pixel: the local surface of the
+// triangulated points nearest to it in the image (those at the nearest one's
+// depth, within 2 x radius pixels; a plane fitted by least squares, then
+// without points beyond 3 x RMS), intersected with the pixel's ray. nullopt
+// with the reason ("no depth there: ...") when fewer than 4 points support it.
+struct SurfacePoint {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, pointing away from the camera
+  int support = 0;                                    // points in the fit
+  double rms = 0;                                     // their distance to the plane
+};
+std::optional<SurfacePoint> surface_point_at_pixel(const std::vector<Eigen::Vector2d>& pixels,
+                                                  const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& pick,
+                                                  const View& view, double radius, std::string* why);
 
 // Covariance a base-frame point inherits from the camera mount's uncertainty:
 // J C J^T, where C is the covariance of A_C's (rotation vector, translation)
