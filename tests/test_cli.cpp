@@ -259,3 +259,75 @@ TEST(Cli, IkPrintsEverySolutionAndReportsUnreachable) {
 }
 
 }  // namespace
+
+TEST(Cli, CalibrateCamerasOnTheOpenCvSamples) {
+  const fs::path dir = temp_dir("cameras");
+  const std::string data = "/usr/share/doc/opencv-doc/examples/data/";
+  const Result r = kinegen("calibrate-cameras --left '" + data + "left??.jpg' --right '" + data +
+                               "right??.jpg' --board 9x6 --square 25 --out " + (dir / "cameras.yaml").string() + " --json",
+                           false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["pairs"], 13);
+  EXPECT_LT(j["left"]["rms_px"].get<double>(), 0.3);
+  EXPECT_NEAR(j["baseline"].get<double>() / 25, 3.33, 0.05);
+  EXPECT_TRUE(fs::exists(dir / "cameras.yaml"));
+  // Unpaired globs and a board that is not COLSxROWS are bad input.
+  EXPECT_EQ(kinegen("calibrate-cameras --left '" + data + "left??.jpg' --right '" + data +
+                    "right0?.jpg' --board 9x6 --square 25 --out " + (dir / "x.yaml").string())
+                .code,
+            2);
+  const Result bad_board = kinegen("calibrate-cameras --left '" + data + "left??.jpg' --right '" + data +
+                                   "right??.jpg' --board nine --square 25 --out " + (dir / "x.yaml").string());
+  EXPECT_EQ(bad_board.code, 2);
+  EXPECT_NE(bad_board.out.find("--board"), std::string::npos) << bad_board.out;
+  EXPECT_FALSE(fs::exists(dir / "x.yaml"));
+}
+
+TEST(Cli, MatchDrawsAndReportsAHomography) {
+  const fs::path dir = temp_dir("match");
+  const std::string data = "/usr/share/doc/opencv-doc/examples/data/";
+  const Result r = kinegen("match " + data + "graf1.png " + data + "graf3.png --model homography --draw " +
+                               (dir / "m.png").string() + " --json",
+                           false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["model"], "homography");
+  EXPECT_GT(j["inliers"].get<int>(), 50);
+  EXPECT_EQ(j["matches"].size(), j["inliers"].get<std::size_t>());
+  EXPECT_TRUE(fs::exists(dir / "m.png"));
+  const Result missing = kinegen("match " + data + "graf1.png /no/such.png");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("/no/such.png"), std::string::npos) << missing.out;
+  const Result epipolar = kinegen("match " + data + "graf1.png " + data + "graf3.png --model epipolar");
+  EXPECT_EQ(epipolar.code, 2);
+  EXPECT_NE(epipolar.out.find("--cameras"), std::string::npos) << epipolar.out;
+}
+
+TEST(Cli, UrdfExportAndDhTable) {
+  const fs::path dir = temp_dir("urdf");
+  ASSERT_EQ(kinegen("urdf puma560 --out " + (dir / "puma.urdf").string()).code, 0);
+  // The exported URDF's DH table reproduces the arm (dh checks it by FK before printing).
+  const Result dh = kinegen("dh " + (dir / "puma.urdf").string() + " --out " + (dir / "puma_dh.yaml").string());
+  ASSERT_EQ(dh.code, 0) << dh.out;
+  const Result a = kinegen("fk puma560 --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false);
+  const Result b = kinegen("fk " + (dir / "puma_dh.yaml").string() + " --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false);
+  ASSERT_EQ(b.code, 0) << b.out;
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(ja["translation"][i].get<double>(), jb["translation"][i].get<double>(), 1e-12);
+  // A URDF without a <kinegen> element needs --base and --tip.
+  const std::string urdf = KINEGEN_SOURCE_DIR "/tests/robots/skew_urdf.urdf";
+  std::ifstream in(urdf);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.erase(text.find("<kinegen"), text.find("/>", text.find("<kinegen")) + 2 - text.find("<kinegen"));
+  write(dir / "plain.urdf", text);
+  const Result unnamed = kinegen("dh " + (dir / "plain.urdf").string());
+  EXPECT_EQ(unnamed.code, 2);
+  EXPECT_NE(unnamed.out.find("--base"), std::string::npos) << unnamed.out;
+  EXPECT_EQ(kinegen("dh " + (dir / "plain.urdf").string() + " --base pedestal --tip tcp").code, 0);
+  EXPECT_EQ(kinegen("generate " + (dir / "plain.urdf").string() + " --base pedestal --tip tcp --out " + dir.string()).code, 0);
+  EXPECT_TRUE(fs::exists(dir / "skew_urdf" / "skew_urdf.hpp"));
+  const Result wrong_tip = kinegen("dh " + (dir / "plain.urdf").string() + " --base pedestal --tip nowhere");
+  EXPECT_EQ(wrong_tip.code, 2);
+  EXPECT_NE(wrong_tip.out.find("no link named 'nowhere'"), std::string::npos) << wrong_tip.out;
+}

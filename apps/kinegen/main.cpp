@@ -19,6 +19,7 @@
 #include "kinegen/robot_file.hpp"
 #include "kinegen/urdf_file.hpp"
 #include "kinegen/dh_extraction.hpp"
+#include "arguments.hpp"
 #include "vision_commands.hpp"
 
 namespace {
@@ -34,30 +35,8 @@ json units_json(const kinegen::ChainModel& model) {
   return {{"length", kinegen::to_string(model.length_unit)}, {"angle", "rad"}};
 }
 
-// Comma-separated finite numbers; `count` of them unless count < 0.
-std::vector<double> parse_numbers(const std::string& text, int count, const std::string& option) {
-  std::vector<double> values;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || end == item.c_str() || *end != '\0') {
-      throw UsageError(fmt::format("{}: '{}' is not a number (value {})", option, item, values.size() + 1));
-    }
-    if (!std::isfinite(v)) throw UsageError(fmt::format("{}: value {} is not finite", option, values.size() + 1));
-    values.push_back(v);
-    start = comma + 1;
-  }
-  if (count >= 0 && static_cast<int>(values.size()) != count) {
-    throw UsageError(fmt::format("{}: expected {} values, got {}", option, count, values.size()));
-  }
-  return values;
-}
-
 Eigen::VectorXd parse_joints(const std::string& text, const kinegen::ChainModel& model, bool degrees) {
-  const std::vector<double> values = parse_numbers(text, -1, "--q");
+  const std::vector<double> values = kinegen::cli::parse_numbers(text, -1, "--q");
   if (static_cast<int>(values.size()) != model.dof()) {
     throw UsageError(fmt::format("--q: robot '{}' has {} joints, got {} values", model.name, model.dof(),
                                  values.size()));
@@ -422,7 +401,7 @@ int run_ik(const std::string& robot_name, const std::string& xyz, const std::str
   const auto& model = robot->model();
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
   if (!matrix.empty()) {
-    const std::vector<double> m = parse_numbers(matrix, 12, "--matrix");
+    const std::vector<double> m = kinegen::cli::parse_numbers(matrix, 12, "--matrix");
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) target.linear()(r, c) = m[4 * r + c];
       target.translation()[r] = m[4 * r + 3];
@@ -433,9 +412,9 @@ int run_ik(const std::string& robot_name, const std::string& xyz, const std::str
     }
   } else {
     if (xyz.empty()) throw UsageError("give the target as --xyz x,y,z [--rpy r,p,y] or as --matrix m11,...,m34");
-    const std::vector<double> p = parse_numbers(xyz, 3, "--xyz");
+    const std::vector<double> p = kinegen::cli::parse_numbers(xyz, 3, "--xyz");
     std::vector<double> a = {0, 0, 0};
-    if (!rpy.empty()) a = parse_numbers(rpy, 3, "--rpy");
+    if (!rpy.empty()) a = kinegen::cli::parse_numbers(rpy, 3, "--rpy");
     else if (!position_only) throw UsageError("--rpy is required unless --position-only");
     target = kinegen::xyz_rpy(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(a[0], a[1], a[2]));
   }
@@ -693,28 +672,14 @@ int main(int argc, char** argv) {
         std::cerr << "error: " << file << ": not DH-representable: " << why << "\n";
         return 1;
       }
-      if (out.empty()) {
-        std::cout << *text;
-      } else {
-        const std::string tmp = out + ".tmp";
-        std::ofstream(tmp) << *text;
-        std::filesystem::rename(tmp, out);
-        std::cerr << "wrote " << out << "\n";
-      }
+      kinegen::cli::print_or_write(*text, out);
       return 0;
     }
     if (*urdf_cmd) {
       kinegen::ChainModel model = kinegen::load_robot(robot)->model();
       if (!urdf_name.empty()) model.name = urdf_name;
       const std::string text = kinegen::urdf_text(model);
-      if (out.empty()) {
-        std::cout << text;
-      } else {
-        const std::string tmp = out + ".tmp";
-        std::ofstream(tmp) << text;
-        std::filesystem::rename(tmp, out);
-        std::cerr << "wrote " << out << "\n";
-      }
+      kinegen::cli::print_or_write(text, out);
       return 0;
     }
     if (*robots) return run_robots(as_json);

@@ -1,5 +1,7 @@
 #include "vision_commands.hpp"
 
+#include "arguments.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -24,23 +26,6 @@ namespace kv = kinegen::vision;
 using json = nlohmann::ordered_json;
 
 namespace {
-
-std::vector<double> numbers(const std::string& text, const std::string& option) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !std::isfinite(v)) {
-      throw std::invalid_argument(fmt::format("{}: '{}' is not a finite number", option, item));
-    }
-    out.push_back(v);
-    start = comma + 1;
-  }
-  return out;
-}
 
 cv::Mat read_image(const std::string& path) {
   if (!std::filesystem::exists(path)) throw std::invalid_argument(fmt::format("{}: no such image", path));
@@ -72,8 +57,7 @@ int run_demo(const std::string& robot, const std::string& out_dir, std::uint64_t
   options.out_dir = out_dir;
   options.seed = seed;
   if (!pixel.empty()) {
-    const auto v = numbers(pixel, "--pixel");
-    if (v.size() != 2) throw std::invalid_argument("--pixel: expected u,v");
+    const auto v = parse_numbers(pixel, 2, "--pixel");
     options.pixel = Eigen::Vector2d(v[0], v[1]);
   }
   if (quick) {
@@ -222,7 +206,7 @@ ArmState arm_state(const std::string& robot_name, const std::string& calibration
     }
     if (calibrated.errors.size() == arm.eps.size()) arm.eps = calibrated.errors;
   }
-  const auto q = numbers(q_text, "--q");
+  const auto q = parse_numbers(q_text, -1, "--q");
   if (static_cast<int>(q.size()) != arm.robot->model().dof()) {
     throw std::invalid_argument(fmt::format("--q: robot has {} joints, got {} values", arm.robot->model().dof(), q.size()));
   }
@@ -299,8 +283,7 @@ int run_reach(const std::string& robot_name, const std::string& pixel, const std
               const std::string& right_file, const std::string& q_text, const std::string& cameras,
               const std::string& calibration, bool as_json) {
   return guarded([&] {
-    const auto pick_values = numbers(pixel, "--pixel");
-    if (pick_values.size() != 2) throw std::invalid_argument("--pixel: expected u,v");
+    const auto pick_values = parse_numbers(pixel, 2, "--pixel");
     const Eigen::Vector2d pick(pick_values[0], pick_values[1]);
     const auto rig = kv::read_camera_file(cameras);
     if (!rig.has_tool_from_left) throw std::invalid_argument(cameras + ": no tool_from_left (A_C): run hand-eye calibration first");

@@ -1,0 +1,49 @@
+#include "arguments.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+namespace kinegen::cli {
+
+std::vector<double> parse_numbers(const std::string& text, int count, const std::string& option) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || end == item.c_str() || *end != '\0') {
+      throw std::invalid_argument(fmt::format("{}: '{}' is not a number (value {})", option, item, values.size() + 1));
+    }
+    if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("{}: value {} is not finite", option, values.size() + 1));
+    values.push_back(v);
+    start = comma + 1;
+  }
+  if (count >= 0 && static_cast<int>(values.size()) != count) {
+    throw std::invalid_argument(fmt::format("{}: expected {} values, got {}", option, count, values.size()));
+  }
+  return values;
+}
+
+void print_or_write(const std::string& text, const std::string& path) {
+  if (path.empty()) {
+    std::cout << text;
+    return;
+  }
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream file(tmp);
+    file << text;
+    if (!file) throw std::invalid_argument(fmt::format("--out: cannot write {}", path));
+  }
+  std::filesystem::rename(tmp, path);
+  std::cerr << "wrote " << path << "\n";
+}
+
+}  // namespace kinegen::cli
