@@ -54,7 +54,10 @@ kv::StereoRig design_rig(int width) {
   }
   rig.right_from_left = Eigen::Isometry3d::Identity();
   rig.right_from_left.translation() = Eigen::Vector3d(-20, 0, 0);
+  // The bracket as drawn: square to the tool, and a few millimetres from where
+  // it was actually mounted.
   rig.tool_from_left.linear().setIdentity();
+  rig.tool_from_left.translation() += Eigen::Vector3d(3, -2, 4);
   return rig;
 }
 
