@@ -16,6 +16,13 @@ option(KINEGEN_BUILD_TESTS "Build the test suite" ON)
 option(KINEGEN_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Our code is built with -march=native; shared libraries we link (orocos-KDL)
+# were built for baseline x86-64 and call inline Eigen templates that our
+# executables would otherwise export and interpose (64-byte vs 16-byte aligned
+# allocation: a double free inside KDL). Hidden visibility keeps each side's
+# instantiations to itself.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 if(KINEGEN_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "kdl_chain.hpp"
+#include "kdl_lma.hpp"
 #include "kinegen/ik.hpp"
 #include "kinegen/numeric_reference.hpp"
 #include "kinegen/robot.hpp"
@@ -247,6 +248,42 @@ void numeric_ik_dls(benchmark::State& state) {
   state.counters["success"] = static_cast<double>(solved) / state.iterations();
 }
 
+// KDL's Levenberg-Marquardt solver on the same targets from the same starts;
+// success = the pose reached within 1e-9 of the reach and 1e-7 rad (checked
+// with our FK; KDL weighs rotation by 0.01, so its rotation converges less
+// tightly; our numeric IK reports success at 1e-10 in both).
+template <class G>
+void kdl_lma_ik(benchmark::State& state) {
+  const auto robot = kinegen::load_robot(std::string(G::kName));
+  const bool millimetres = model_of<G>().length_unit == kinegen::LengthUnit::Millimetre;
+  kinegen::bench::KdlLma kdl(kinegen::testing::kdl_reference_chain(model_of<G>()), millimetres ? 1e-3 : 1.0);
+  const auto targets = ik_targets<G>();
+  const auto& starts = pool<G>();
+  const double reach = robot->model().reach();
+  std::size_t k = 0, solved = 0;
+  double q_out[G::kDof];
+  for (auto _ : state) {
+    const Eigen::VectorXd start = starts[(k * 7 + 3) & (kPool - 1)];
+    const Eigen::Isometry3d& target = targets[k++ & (kPool - 1)];
+    double t[12];
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) t[4 * i + j] = target.linear()(i, j);
+      t[4 * i + 3] = target.translation()(i);
+    }
+    const int code = kdl.solve(start.data(), t, q_out);
+    benchmark::DoNotOptimize(q_out);
+    if (code >= 0) {
+      state.PauseTiming();
+      const Eigen::Isometry3d reached = robot->fk(Eigen::Map<const Eigen::VectorXd>(q_out, G::kDof));
+      solved += (reached.translation() - target.translation()).norm() < 1e-9 * reach &&
+                Eigen::AngleAxisd(reached.linear() * target.linear().transpose()).angle() < 1e-7;
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["success"] = static_cast<double>(solved) / state.iterations();
+}
+
 // The joint trigonometry alone: six libm calls against one SIMD evaluation.
 void sincos_libm_x6(benchmark::State& state) {
   const auto& qs = pool<kinegen::generated::Ta40>();
@@ -333,11 +370,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
     }
     std::printf("\ninverse kinematics, us per target: analytic (all solutions) ta40 %.2f, puma560 %.2f\n",
                 at("ik/ta40/analytic") / 1e3, at("ik/puma560/analytic") / 1e3);
-    std::printf("%-9s %12s %10s   (damped least squares, one random start per target)\n", "robot", "numeric us",
-                "success");
+    std::printf("%-9s %12s %10s %12s %10s   (one random start per target, same starts)\n", "robot", "numeric us",
+                "success", "KDL LMA us", "success");
     for (const char* robot : {"ta40", "puma560", "panda"}) {
       const std::string r = std::string("ik/") + robot;
-      std::printf("%-9s %12.2f %9.1f%%\n", robot, at(r + "/numeric") / 1e3, 100 * success_[r + "/numeric"]);
+      std::printf("%-9s %12.2f %9.1f%% %12.2f %9.1f%%\n", robot, at(r + "/numeric") / 1e3, 100 * success_[r + "/numeric"],
+                  at(r + "/kdl_lma") / 1e3, 100 * success_[r + "/kdl_lma"]);
     }
     std::printf("sincos x6: libm %.1f ns, SIMD %.1f ns\n", at("sincos/libm_x6"), at("sincos/simd_x6"));
   }
@@ -358,6 +396,9 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("ik/ta40/numeric", numeric_ik_dls<kinegen::generated::Ta40>);
   benchmark::RegisterBenchmark("ik/puma560/numeric", numeric_ik_dls<kinegen::generated::Puma560>);
   benchmark::RegisterBenchmark("ik/panda/numeric", numeric_ik_dls<kinegen::generated::Panda>);
+  benchmark::RegisterBenchmark("ik/ta40/kdl_lma", kdl_lma_ik<kinegen::generated::Ta40>);
+  benchmark::RegisterBenchmark("ik/puma560/kdl_lma", kdl_lma_ik<kinegen::generated::Puma560>);
+  benchmark::RegisterBenchmark("ik/panda/kdl_lma", kdl_lma_ik<kinegen::generated::Panda>);
   benchmark::RegisterBenchmark("sincos/libm_x6", sincos_libm_x6);
   benchmark::RegisterBenchmark("sincos/simd_x6", sincos_simd_x6);
   benchmark::Initialize(&argc, argv);
