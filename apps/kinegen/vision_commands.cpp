@@ -307,8 +307,11 @@ int run_reach(const std::string& robot_name, const std::string& pixel, const std
     std::string why;
     const auto surface = kv::surface_point_at_pixel(located.pixels, points, pick, located.views[0], 30, &why);
     if (!surface) return refuse(why);
-    // The tool pushes into the surface, along its normal.
-    const Eigen::Isometry3d target = target_from_point(surface->point, surface->normal, 0);
+    // The tool approaches along the line of sight (the camera sees the point
+    // from there, so the way is clear); a surface normal from a handful of
+    // points is too noisy to steer the wrist by.
+    const Eigen::Vector3d approach = (surface->point - located.views[0].world_from_camera.translation()).normalized();
+    const Eigen::Isometry3d target = target_from_point(surface->point, approach, 0);
     IkOptions ik;
     ik.current = arm.q;
     const IkResult nominal = solve_ik(*arm.robot, target, ik);
@@ -316,13 +319,25 @@ int run_reach(const std::string& robot_name, const std::string& pixel, const std
     const IkResult refined = refine_for_errors(*arm.robot, arm.eps, target, nominal, ik);
     const int chosen = choose_solution(arm.robot->model(), refined, arm.q);
     if (chosen < 0 || !refined.solutions[chosen].within_limits) {
-      return refuse(fmt::format("outside joint limits: none of the {} IK solutions is within them", refined.solutions.size()));
+      std::string detail;
+      if (!refined.solutions.empty()) {
+        const auto& m = arm.robot->model();
+        const Eigen::VectorXd& q0 = refined.solutions[chosen < 0 ? 0 : chosen].q;
+        for (int i = 0; i < m.dof(); ++i) {
+          if (q0(i) < m.joints[i].lower || q0(i) > m.joints[i].upper) {
+            detail += fmt::format(" {} = {:.4f} outside [{:.4f}, {:.4f}];", m.joints[i].name, q0(i), m.joints[i].lower, m.joints[i].upper);
+          }
+        }
+      }
+      return refuse(fmt::format("outside joint limits: none of the {} IK solutions is within them (e.g.{})",
+                                refined.solutions.size(), detail));
     }
     const auto& s = refined.solutions[chosen];
     if (as_json) {
       std::cout << json{{"units", {{"length", unit}, {"angle", "rad"}}},
                         {"reachable", true},
                         {"point", {surface->point.x(), surface->point.y(), surface->point.z()}},
+                        {"approach", {approach.x(), approach.y(), approach.z()}},
                         {"surface_normal", {surface->normal.x(), surface->normal.y(), surface->normal.z()}},
                         {"surface_points", surface->support},
                         {"q", std::vector<double>(s.q.data(), s.q.data() + s.q.size())},
