@@ -331,3 +331,14 @@ TEST(Cli, UrdfExportAndDhTable) {
   EXPECT_EQ(wrong_tip.code, 2);
   EXPECT_NE(wrong_tip.out.find("no link named 'nowhere'"), std::string::npos) << wrong_tip.out;
 }
+
+TEST(Cli, DemoRejectsBadInputBeforeWriting) {
+  const fs::path dir = temp_dir("demo") / "out";
+  const Result robot = kinegen("demo puma560 --out " + dir.string());
+  EXPECT_EQ(robot.code, 2);
+  EXPECT_NE(robot.out.find("millimetres"), std::string::npos) << robot.out;
+  const Result pixel = kinegen("demo ta40 --pixel 5000,3 --out " + dir.string());
+  EXPECT_EQ(pixel.code, 2);
+  EXPECT_NE(pixel.out.find("--pixel"), std::string::npos) << pixel.out;
+  EXPECT_FALSE(fs::exists(dir));
+}

@@ -106,7 +106,6 @@ struct Stage {
 json run_demo(const DemoOptions& o, const std::function<void(const std::string&)>& progress) {
   namespace fs = std::filesystem;
   const fs::path out(o.out_dir);
-  fs::create_directories(out);
   Stopwatch total;
   std::vector<Stage> stages;
   json report;
@@ -115,8 +114,15 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
   auto robot = load_robot(o.robot);
   const ChainModel& model = robot->model();
   if (model.dof() != 6 || to_string(model.length_unit) != std::string("mm")) {
-    throw std::runtime_error(fmt::format("the demo's scene is built for a 6-joint arm in millimetres; '{}' is not", model.name));
+    throw std::invalid_argument(fmt::format("the demo's scene is built for a 6-joint arm in millimetres (the TA-40); '{}' is not",
+                                            model.name));
   }
+  const int image_height = o.image_width * 2 / 3;
+  if (o.pixel && (o.pixel->x() < 0 || o.pixel->y() < 0 || o.pixel->x() > o.image_width - 1 || o.pixel->y() > image_height - 1)) {
+    throw std::invalid_argument(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", o.pixel->x(), o.pixel->y(),
+                                            o.image_width, image_height));
+  }
+  fs::create_directories(out);
   report["robot"] = {{"name", model.name}, {"backend", robot->backend()}};
   std::mt19937_64 rng(o.seed);
 
@@ -495,10 +501,11 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
     target_name = hub.name;
   }
   if (pick.x() < 0 || pick.y() < 0 || pick.x() > o.image_width - 1 || pick.y() > left.image.rows - 1) {
-    throw std::runtime_error(fmt::format("the picked pixel ({}, {}) is outside the left image", pick.x(), pick.y()));
+    throw std::invalid_argument(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", pick.x(), pick.y(), o.image_width,
+                                            left.image.rows));
   }
   const auto truth_point = kv::ray_hit(site, rig_true.left, true_left, pick);
-  if (!truth_point) throw std::runtime_error("the picked pixel shows open water: there is nothing to reach");
+  if (!truth_point) throw std::invalid_argument("--pixel: the picked pixel shows open water: there is nothing to reach");
   std::vector<Eigen::Vector3d> multi_points;
   std::vector<Eigen::Vector2d> multi_pixels;
   // Each point's best estimate: multi-view where its track is consistent,

@@ -32,8 +32,9 @@ struct DemoOptions {
 
 // Runs every stage, writes report.json, report.html and the pictures into
 // out_dir, prints one progress line per stage through `progress`, and returns
-// the report. Throws std::runtime_error when a stage cannot go on (the message
-// says which and why).
+// the report. Throws std::invalid_argument for a robot or pixel the scene
+// cannot use, std::runtime_error when a stage cannot go on (the message says
+// which and why).
 nlohmann::ordered_json run_demo(const DemoOptions& options, const std::function<void(const std::string&)>& progress);
 
 }  // namespace kinegen::demo
