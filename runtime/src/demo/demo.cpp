@@ -650,8 +650,8 @@ th{background:#eee}.pair img{width:49%}h2{border-bottom:2px solid #468;margin-to
   html += "<table><tr><th>stage</th><th>time (s)</th><th style='text-align:left'>result</th></tr>";
   for (const auto& s : stages) html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.1f}</td><td style='text-align:left'>{}</td></tr>", s.name, s.seconds, s.figure);
   html += "</table>";
-  html += fmt::format("<h2>1. Joint calibration (seed 4.4)</h2><p>{} planned poses (observability O1), tool positions measured "
-                      "with {:.2f} mm noise; {} of {} error parameters identifiable and estimated. On {} held-out poses the tool "
+  html += fmt::format("<h2>1. Joint calibration (seed 4.4)</h2><p>{} planned poses (observability O1), tool poses measured "
+                      "(laser tracker with a 6-DOF probe, {:.2f} mm noise); {} of {} error parameters identifiable and estimated. On {} held-out poses the tool "
                       "position error drops from {:.2f} mm to {:.3f} mm RMS (max {:.2f} -> {:.3f}).</p>",
                       campaign.size(), sim.noise, identified.identifiability.kept.size(), eps_hat.size(), validation.size(),
                       nominal_stats.rms, calibrated_stats.rms, nominal_stats.max, calibrated_stats.max);
@@ -663,8 +663,10 @@ th{background:#eee}.pair img{width:49%}h2{border-bottom:2px solid #468;margin-to
     html += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.4f}</td><td>{:.4f}</td><td>{:.4f}</td></tr>", p["name"].get<std::string>(),
                         p["unit"].get<std::string>(), p["true"].get<double>(), p["identified"].get<double>(), p["stddev"].get<double>());
   }
-  html += "</table><p>Parameters not listed are not identifiable from position measurements; their effect is absorbed by "
-          "the listed ones (see <code>kinegen model ta40</code>).</p></details>";
+  html += "</table><p>Parameters not listed are not identifiable from pose measurements; their effect is absorbed by "
+          "the listed ones (see <code>kinegen model ta40 --measure pose</code>), so an identified value differs from its "
+          "true one by what it absorbs, well beyond its standard deviation: the figure that matters is the held-out "
+          "tool error above.</p></details>";
   html += fmt::format("<h2>2. Cameras and hand-eye (seed 4.7)</h2><p>Zhang's method on {} board views per camera: left RMS "
                       "{:.3f} px, right {:.3f} px; focal {:.1f} px (true {:.1f}); baseline {:.3f} mm (true {:.3f}). Hand-eye from "
                       "{} arm poses (poses from the calibrated kinematics): A_C within {:.3f} mm and {:.4f} deg of the truth; "
