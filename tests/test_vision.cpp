@@ -12,6 +12,9 @@
 #include <random>
 #include <regex>
 
+#include <sys/wait.h>
+
+#include "kinegen/calibration.hpp"
 #include "kinegen/robot.hpp"
 #include "kinegen/vision/camera.hpp"
 #include "kinegen/vision/camera_calibration.hpp"
@@ -443,4 +446,55 @@ TEST(Vision, HandEyeCalibrationRecoversTheCameraMount) {
   EXPECT_LT(error.translation().norm(), 0.5);
   EXPECT_LT(angle, 0.05);
   EXPECT_LT(result.rms_px, 0.2);
+}
+
+TEST(Vision, HandEyeCommandWritesTheMountIntoTheCameraFile) {
+  // Rendered board images at arm poses, their joint values in a CSV, then `kinegen hand-eye`.
+  const auto robot = kinegen::load_robot("ta40");
+  const kv::StereoRig truth = kv::seed_rig();
+  const double deg = M_PI / 180;
+  Eigen::VectorXd work(6);
+  work << 30 * deg, 70 * deg, -90 * deg, 0, 110 * deg, 90 * deg;
+  const Eigen::Isometry3d camera_at_work = robot->fk(work) * truth.tool_from_left;
+  Eigen::Isometry3d base_from_board = camera_at_work;
+  base_from_board.translation() = camera_at_work * Eigen::Vector3d(-80, -50, 1000);
+  kv::Scene scene;
+  scene.planes.push_back(kv::chessboard(9, 6, 20.0, base_from_board));
+  const std::string dir = testing::TempDir() + "/kinegen_hand_eye";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> small(-2 * deg, 2 * deg), wrist(-3 * deg, 3 * deg);
+  std::vector<Eigen::VectorXd> qs;
+  for (int i = 0; i < 9; ++i) {
+    Eigen::VectorXd q = work;
+    for (int j = 0; j < 3; ++j) q(j) += small(rng);
+    for (int j = 3; j < 6; ++j) q(j) += wrist(rng);
+    kv::RenderOptions options;
+    options.noise_sigma = 1.0;
+    options.seed = i;
+    cv::imwrite(dir + cv::format("/view%02d.png", i), kv::render(scene, truth.left, robot->fk(q) * truth.tool_from_left, options).image);
+    qs.push_back(q);
+  }
+  kinegen::write_configurations(dir + "/poses.csv", robot->model(), qs);
+  kv::StereoRig without = truth;
+  without.has_tool_from_left = false;
+  kv::write_camera_file(dir + "/cameras.yaml", without);
+  const std::string command = std::string(KINEGEN_CLI) + " hand-eye ta40 --images '" + dir + "/view*.png' --poses " + dir +
+                              "/poses.csv --cameras " + dir + "/cameras.yaml --square 20 > " + dir + "/out.txt 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const kv::StereoRig written = kv::read_camera_file(dir + "/cameras.yaml");
+  ASSERT_TRUE(written.has_tool_from_left);
+  const Eigen::Isometry3d error = truth.tool_from_left.inverse() * written.tool_from_left;
+  EXPECT_LT(error.translation().norm(), 0.5);
+  EXPECT_LT(Eigen::AngleAxisd(error.linear()).angle() / deg, 0.05);
+  // One configuration short: a clear error, the camera file untouched.
+  qs.pop_back();
+  kinegen::write_configurations(dir + "/short.csv", robot->model(), qs);
+  const std::string bad = std::string(KINEGEN_CLI) + " hand-eye ta40 --images '" + dir + "/view*.png' --poses " + dir +
+                          "/short.csv --cameras " + dir + "/cameras.yaml --square 20 > " + dir + "/bad.txt 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  std::ifstream in(dir + "/bad.txt");
+  const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find("one per image"), std::string::npos) << message;
 }

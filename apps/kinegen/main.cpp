@@ -639,6 +639,16 @@ int main(int argc, char** argv) {
   reach->add_option("--q", q_text, "Joint values at capture (rad)")->required();
   reach->add_option("--cameras", cameras, "Camera file with tool_from_left")->required();
   reach->add_option("--calibration", calibration, "Calibrated robot file (identified errors)");
+  auto* hand_eye = app.add_subcommand("hand-eye", "A_C (left camera in the tool frame) from board images at several arm poses");
+  std::string images, poses_file;
+  hand_eye->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+  hand_eye->add_option("--images", images, "Left-camera images of a fixed board (glob; sorted order)")->required();
+  hand_eye->add_option("--poses", poses_file, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
+  hand_eye->add_option("--cameras", cameras, "Camera file (intrinsics); A_C is written into it")->required();
+  hand_eye->add_option("--board", board, "Inner corners COLSxROWS");
+  hand_eye->add_option("--square", square, "Square size (length unit)")->required();
+  hand_eye->add_option("--calibration", calibration, "Calibrated robot file (tool poses from the identified arm)");
+  hand_eye->add_option("--out", out, "Camera file to write (default: update --cameras)");
   auto* urdf_cmd = app.add_subcommand("urdf", "Write a URDF of a robot (for viewing a DH robot in common robotics tools)");
   urdf_cmd->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
   urdf_cmd->add_option("--name", urdf_name, "Robot name in the URDF (default: the robot's)");
@@ -651,7 +661,7 @@ int main(int argc, char** argv) {
   dh_cmd->add_option("--out", out, "File to write (default: standard output)");
 
   for (auto* cmd : {generate, robots, fk, jacobian, check, model_cmd, simulate, calibrate, validate, plan, ik, demo,
-                    cameras_cmd, match_cmd, locate, reach}) {
+                    cameras_cmd, match_cmd, locate, reach, hand_eye}) {
     cmd->add_flag("--json", as_json, "Print one JSON object");
   }
 
@@ -699,6 +709,9 @@ int main(int argc, char** argv) {
     if (*cameras_cmd) return kinegen::cli::run_calibrate_cameras(left_glob, right_glob, board, square, unit, out, as_json);
     if (*match_cmd) return kinegen::cli::run_match(left, right, match_model, cameras, draw, as_json);
     if (*locate) return kinegen::cli::run_locate(robot, left, right, q_text, cameras, calibration, as_json);
+    if (*hand_eye) {
+      return kinegen::cli::run_hand_eye(robot, images, poses_file, cameras, board, square, calibration, out, as_json);
+    }
     if (*reach) return kinegen::cli::run_reach(robot, pixel, left, right, q_text, cameras, calibration, as_json);
   } catch (const kinegen::RobotFileError& e) {
     std::cerr << "error: " << e.what() << "\n";

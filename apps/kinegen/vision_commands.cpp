@@ -11,6 +11,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "kinegen/calibration.hpp"
 #include "kinegen/demo/demo.hpp"
 #include "kinegen/ik.hpp"
 #include "kinegen/robot.hpp"
@@ -26,6 +27,23 @@ namespace kv = kinegen::vision;
 using json = nlohmann::ordered_json;
 
 namespace {
+
+kv::Board parse_board(const std::string& board_text, double square) {
+  const auto x = board_text.find('x');
+  kv::Board board;
+  try {
+    board.inner_cols = std::stoi(board_text.substr(0, x));
+    board.inner_rows = std::stoi(board_text.substr(x + 1));
+  } catch (const std::exception&) {
+    throw std::invalid_argument(fmt::format("--board: '{}' is not COLSxROWS (inner corners, e.g. 9x6)", board_text));
+  }
+  if (x == std::string::npos || board.inner_cols < 2 || board.inner_rows < 2) {
+    throw std::invalid_argument(fmt::format("--board: '{}' is not COLSxROWS with at least 2x2 inner corners", board_text));
+  }
+  if (!(square > 0)) throw std::invalid_argument("--square must be positive");
+  board.square = square;
+  return board;
+}
 
 cv::Mat read_image(const std::string& path) {
   if (!std::filesystem::exists(path)) throw std::invalid_argument(fmt::format("{}: no such image", path));
@@ -81,19 +99,7 @@ int run_demo(const std::string& robot, const std::string& out_dir, std::uint64_t
 int run_calibrate_cameras(const std::string& left_glob, const std::string& right_glob, const std::string& board_text,
                           double square, const std::string& unit, const std::string& out, bool as_json) {
   return guarded([&] {
-    const auto x = board_text.find('x');
-    kv::Board board;
-    try {
-      board.inner_cols = std::stoi(board_text.substr(0, x));
-      board.inner_rows = std::stoi(board_text.substr(x + 1));
-    } catch (const std::exception&) {
-      throw std::invalid_argument(fmt::format("--board: '{}' is not COLSxROWS (inner corners, e.g. 9x6)", board_text));
-    }
-    if (x == std::string::npos || board.inner_cols < 2 || board.inner_rows < 2) {
-      throw std::invalid_argument(fmt::format("--board: '{}' is not COLSxROWS with at least 2x2 inner corners", board_text));
-    }
-    if (!(square > 0)) throw std::invalid_argument("--square must be positive");
-    board.square = square;
+    const kv::Board board = parse_board(board_text, square);
     std::vector<cv::String> left_files, right_files;
     cv::glob(left_glob, left_files, false);
     cv::glob(right_glob, right_files, false);
@@ -351,6 +357,70 @@ int run_reach(const std::string& robot_name, const std::string& pixel, const std
                                surface->point.x(), surface->point.y(), surface->point.z(), unit, surface->support,
                                fmt::join(std::vector<double>(s.q.data(), s.q.data() + s.q.size()), ", "), chosen + 1,
                                refined.solutions.size(), s.position_residual, unit);
+    }
+    return 0;
+  });
+}
+
+int run_hand_eye(const std::string& robot_name, const std::string& images, const std::string& poses, const std::string& cameras,
+                 const std::string& board_text, double square, const std::string& calibration, const std::string& out,
+                 bool as_json) {
+  return guarded([&] {
+    const kv::Board board = parse_board(board_text, square);
+    kv::StereoRig rig = kv::read_camera_file(cameras);
+    auto robot = load_robot(robot_name);
+    Eigen::VectorXd eps = Eigen::VectorXd::Zero(6 * (robot->model().dof() + 1));
+    if (!calibration.empty()) {
+      const ChainModel calibrated = load_robot_file(calibration);
+      if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;
+    }
+    const std::vector<Eigen::VectorXd> qs = read_configurations(poses, robot->model());
+    std::vector<cv::String> files;
+    cv::glob(images, files, false);
+    std::sort(files.begin(), files.end());
+    if (files.size() != qs.size()) {
+      throw std::invalid_argument(fmt::format("--images matches {} files but {} has {} configurations: one per image, in "
+                                              "sorted file order",
+                                              files.size(), poses, qs.size()));
+    }
+    std::vector<Eigen::Isometry3d> tools;
+    std::vector<std::vector<Eigen::Vector2d>> corners;
+    json views = json::array();
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const auto found = kv::find_board(read_image(files[i]), board);
+      views.push_back({{"image", files[i]}, {"board", found.has_value()}});
+      if (!found) continue;
+      tools.push_back(robot->fk_errors(qs[i], eps));
+      corners.push_back(*found);
+    }
+    const kv::HandEyeResult result = kv::calibrate_hand_eye(rig.left, board, tools, corners);
+    rig.has_tool_from_left = true;
+    rig.tool_from_left = result.tool_from_camera;
+    const std::string target = out.empty() ? cameras : out;
+    kv::write_camera_file(target, rig);
+    const Eigen::Vector3d t = result.tool_from_camera.translation();
+    const Eigen::Matrix<double, 6, 6>& c = result.tool_from_camera_covariance;
+    if (as_json) {
+      json methods;
+      for (const auto& [name, pose] : result.by_method) {
+        methods[name] = {{"translation", {pose.translation().x(), pose.translation().y(), pose.translation().z()}}};
+      }
+      std::cout << json{{"units", {{"length", rig.length_unit}, {"pixels", "px"}}},
+                        {"views", result.views},
+                        {"rms_px", result.rms_px},
+                        {"tool_from_left_translation", {t.x(), t.y(), t.z()}},
+                        {"translation_sigma", {std::sqrt(c(3, 3)), std::sqrt(c(4, 4)), std::sqrt(c(5, 5))}},
+                        {"rotation_sigma_rad", {std::sqrt(c(0, 0)), std::sqrt(c(1, 1)), std::sqrt(c(2, 2))}},
+                        {"opencv_methods", methods},
+                        {"images", views},
+                        {"out", target}}
+                       .dump(2)
+                << "\n";
+    } else {
+      std::cout << fmt::format("hand-eye from {} of {} images: RMS {:.3f} px; A_C translation ({:.3f}, {:.3f}, {:.3f}) +- ({:.3f}, "
+                               "{:.3f}, {:.3f}) {}\nwrote {}\n",
+                               result.views, files.size(), result.rms_px, t.x(), t.y(), t.z(), std::sqrt(c(3, 3)),
+                               std::sqrt(c(4, 4)), std::sqrt(c(5, 5)), rig.length_unit, target);
     }
     return 0;
   });

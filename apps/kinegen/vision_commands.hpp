@@ -19,4 +19,8 @@ int run_locate(const std::string& robot, const std::string& left, const std::str
 int run_reach(const std::string& robot, const std::string& pixel, const std::string& left, const std::string& right,
               const std::string& q, const std::string& cameras, const std::string& calibration, bool as_json);
 
+int run_hand_eye(const std::string& robot, const std::string& images, const std::string& poses, const std::string& cameras,
+                 const std::string& board, double square, const std::string& calibration, const std::string& out,
+                 bool as_json);
+
 }  // namespace kinegen::cli
