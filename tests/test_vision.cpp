@@ -372,7 +372,7 @@ TEST(Vision, RenderedStereoMatchesAreCorrectAndTriangulateWithinTheirUncertainty
   ASSERT_GT(result.inliers.size(), 150u);
   const std::vector<kv::View> views{{rig.left, left_pose}, {rig.right, left_pose * rig.right_from_left.inverse()}};
   // Pixel noise of SIFT locations, estimated from the data (epipolar residuals).
-  const double sigma = std::max(0.1, result.rms_error_px / std::sqrt(2.0) * std::sqrt(2.0));
+  const double sigma = std::max(0.1, result.rms_error_px);
   int correct = 0, within = 0, checked = 0;
   for (const auto& m : result.inliers) {
     const auto gt = kv::ray_hit(scene, rig.left, left_pose, m.first_px);
@@ -404,37 +404,57 @@ TEST(Vision, RenderedStereoMatchesAreCorrectAndTriangulateWithinTheirUncertainty
   EXPECT_GE(within, 0.95 * checked);
 }
 
+namespace {
+
+// A board fixed 1 m in front of the TA-40's cameras at the work pose, and
+// left-camera views of it from the arm moved a few degrees per joint.
+struct HandEyeViews {
+  std::unique_ptr<kinegen::Robot> robot = kinegen::load_robot("ta40");
+  kv::StereoRig rig = kv::seed_rig();
+  kv::Board board{9, 6, 20.0};
+  std::vector<Eigen::VectorXd> q;
+  std::vector<cv::Mat> images;
+
+  explicit HandEyeViews(int count) {
+    const double deg = M_PI / 180;
+    Eigen::VectorXd work(6);
+    work << 30 * deg, 70 * deg, -90 * deg, 0, 110 * deg, 90 * deg;
+    const Eigen::Isometry3d camera_at_work = robot->fk(work) * rig.tool_from_left;
+    Eigen::Isometry3d base_from_board = camera_at_work;  // facing the camera
+    base_from_board.translation() = camera_at_work * Eigen::Vector3d(-80, -50, 1000);
+    kv::Scene scene;
+    scene.planes.push_back(kv::chessboard(board.inner_cols, board.inner_rows, board.square, base_from_board));
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> small(-2 * deg, 2 * deg), wrist(-3 * deg, 3 * deg);
+    for (int i = 0; i < count; ++i) {
+      Eigen::VectorXd qi = work;
+      for (int j = 0; j < 3; ++j) qi(j) += small(rng);
+      for (int j = 3; j < 6; ++j) qi(j) += wrist(rng);
+      kv::RenderOptions options;
+      options.noise_sigma = 1.0;
+      options.seed = i;
+      images.push_back(kv::render(scene, rig.left, robot->fk(qi) * rig.tool_from_left, options).image);
+      q.push_back(qi);
+    }
+  }
+};
+
+}  // namespace
+
 TEST(Vision, HandEyeCalibrationRecoversTheCameraMount) {
-  const auto robot = kinegen::load_robot("ta40");
-  const kv::StereoRig rig = kv::seed_rig();
+  const HandEyeViews views(12);
+  const kv::StereoRig& rig = views.rig;
   const double deg = M_PI / 180;
-  Eigen::VectorXd work(6);
-  work << 30 * deg, 70 * deg, -90 * deg, 0, 110 * deg, 90 * deg;
-  const Eigen::Isometry3d camera_at_work = robot->fk(work) * rig.tool_from_left;
-  const kv::Board board{9, 6, 20.0};
-  Eigen::Isometry3d base_from_board = camera_at_work;  // facing the camera, 800 mm ahead
-  base_from_board.translation() = camera_at_work * Eigen::Vector3d(-80, -50, 1000);
-  kv::Scene scene;
-  scene.planes.push_back(kv::chessboard(board.inner_cols, board.inner_rows, board.square, base_from_board));
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> small(-2 * deg, 2 * deg), wrist(-3 * deg, 3 * deg);
   std::vector<Eigen::Isometry3d> tool_poses;
   std::vector<std::vector<Eigen::Vector2d>> corners;
-  for (int i = 0; i < 12 && corners.size() < 10; ++i) {
-    Eigen::VectorXd q = work;
-    for (int j = 0; j < 3; ++j) q(j) += small(rng);
-    for (int j = 3; j < 6; ++j) q(j) += wrist(rng);
-    const Eigen::Isometry3d tool = robot->fk(q);
-    kv::RenderOptions options;
-    options.noise_sigma = 1.0;
-    options.seed = i;
-    const auto found = kv::find_board(kv::render(scene, rig.left, tool * rig.tool_from_left, options).image, board);
+  for (std::size_t i = 0; i < views.images.size() && corners.size() < 10; ++i) {
+    const auto found = kv::find_board(views.images[i], views.board);
     if (!found) continue;
-    tool_poses.push_back(tool);
+    tool_poses.push_back(views.robot->fk(views.q[i]));
     corners.push_back(*found);
   }
   ASSERT_GE(corners.size(), 8u);
-  const auto result = kv::calibrate_hand_eye(rig.left, board, tool_poses, corners);
+  const auto result = kv::calibrate_hand_eye(rig.left, views.board, tool_poses, corners);
   const Eigen::Isometry3d error = rig.tool_from_left.inverse() * result.tool_from_camera;
   const double angle = Eigen::AngleAxisd(error.linear()).angle() / deg;
   std::printf("hand-eye: %d views, refined A_C error %.3f mm, %.4f deg, rms %.3f px; by method:", result.views,
@@ -450,32 +470,15 @@ TEST(Vision, HandEyeCalibrationRecoversTheCameraMount) {
 
 TEST(Vision, HandEyeCommandWritesTheMountIntoTheCameraFile) {
   // Rendered board images at arm poses, their joint values in a CSV, then `kinegen hand-eye`.
-  const auto robot = kinegen::load_robot("ta40");
-  const kv::StereoRig truth = kv::seed_rig();
+  const HandEyeViews views(9);
+  const auto& robot = views.robot;
+  const kv::StereoRig& truth = views.rig;
   const double deg = M_PI / 180;
-  Eigen::VectorXd work(6);
-  work << 30 * deg, 70 * deg, -90 * deg, 0, 110 * deg, 90 * deg;
-  const Eigen::Isometry3d camera_at_work = robot->fk(work) * truth.tool_from_left;
-  Eigen::Isometry3d base_from_board = camera_at_work;
-  base_from_board.translation() = camera_at_work * Eigen::Vector3d(-80, -50, 1000);
-  kv::Scene scene;
-  scene.planes.push_back(kv::chessboard(9, 6, 20.0, base_from_board));
   const std::string dir = testing::TempDir() + "/kinegen_hand_eye";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> small(-2 * deg, 2 * deg), wrist(-3 * deg, 3 * deg);
-  std::vector<Eigen::VectorXd> qs;
-  for (int i = 0; i < 9; ++i) {
-    Eigen::VectorXd q = work;
-    for (int j = 0; j < 3; ++j) q(j) += small(rng);
-    for (int j = 3; j < 6; ++j) q(j) += wrist(rng);
-    kv::RenderOptions options;
-    options.noise_sigma = 1.0;
-    options.seed = i;
-    cv::imwrite(dir + cv::format("/view%02d.png", i), kv::render(scene, truth.left, robot->fk(q) * truth.tool_from_left, options).image);
-    qs.push_back(q);
-  }
+  for (std::size_t i = 0; i < views.images.size(); ++i) cv::imwrite(dir + cv::format("/view%02zu.png", i), views.images[i]);
+  std::vector<Eigen::VectorXd> qs = views.q;
   kinegen::write_configurations(dir + "/poses.csv", robot->model(), qs);
   kv::StereoRig without = truth;
   without.has_tool_from_left = false;

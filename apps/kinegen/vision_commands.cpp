@@ -194,6 +194,19 @@ int run_match(const std::string& first, const std::string& second, const std::st
 
 namespace {
 
+// The identified errors of a calibrated robot file (zero without one).
+Eigen::VectorXd identified_errors(const Robot& robot, const std::string& calibration) {
+  Eigen::VectorXd eps = Eigen::VectorXd::Zero(6 * (robot.model().dof() + 1));
+  if (calibration.empty()) return eps;
+  const ChainModel calibrated = load_robot_file(calibration);
+  if (calibrated.dof() != robot.model().dof()) {
+    throw std::invalid_argument(fmt::format("--calibration: {} has {} joints, the robot {}", calibration, calibrated.dof(),
+                                            robot.model().dof()));
+  }
+  if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;
+  return eps;
+}
+
 // The robot, its identified errors (zero without a calibration file) and the joint angles.
 struct ArmState {
   std::unique_ptr<Robot> robot;
@@ -203,15 +216,7 @@ struct ArmState {
 ArmState arm_state(const std::string& robot_name, const std::string& calibration, const std::string& q_text) {
   ArmState arm;
   arm.robot = load_robot(robot_name);
-  arm.eps = Eigen::VectorXd::Zero(6 * (arm.robot->model().dof() + 1));
-  if (!calibration.empty()) {
-    const ChainModel calibrated = load_robot_file(calibration);
-    if (calibrated.dof() != arm.robot->model().dof()) {
-      throw std::invalid_argument(fmt::format("--calibration: {} has {} joints, the robot {}", calibration, calibrated.dof(),
-                                              arm.robot->model().dof()));
-    }
-    if (calibrated.errors.size() == arm.eps.size()) arm.eps = calibrated.errors;
-  }
+  arm.eps = identified_errors(*arm.robot, calibration);
   const auto q = parse_numbers(q_text, -1, "--q");
   if (static_cast<int>(q.size()) != arm.robot->model().dof()) {
     throw std::invalid_argument(fmt::format("--q: robot has {} joints, got {} values", arm.robot->model().dof(), q.size()));
@@ -369,11 +374,7 @@ int run_hand_eye(const std::string& robot_name, const std::string& images, const
     const kv::Board board = parse_board(board_text, square);
     kv::StereoRig rig = kv::read_camera_file(cameras);
     auto robot = load_robot(robot_name);
-    Eigen::VectorXd eps = Eigen::VectorXd::Zero(6 * (robot->model().dof() + 1));
-    if (!calibration.empty()) {
-      const ChainModel calibrated = load_robot_file(calibration);
-      if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;
-    }
+    const Eigen::VectorXd eps = identified_errors(*robot, calibration);
     const std::vector<Eigen::VectorXd> qs = read_configurations(poses, robot->model());
     std::vector<cv::String> files;
     cv::glob(images, files, false);

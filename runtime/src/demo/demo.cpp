@@ -341,30 +341,21 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
   std::vector<Eigen::Vector2d> stereo_pixels;
   std::vector<Eigen::Vector3d> stereo_points, truths;
   std::vector<kv::TriangulatedPoint> stereo_tri;
+  // Each point's observations (view index -> pixel); views 0 and 1 are the pair.
+  std::vector<std::map<int, Eigen::Vector2d>> observed;
+  std::map<int, int> inlier_of_point;  // left keypoint index -> point index
   for (const auto& m : stereo.inliers) {
     const auto t = kv::triangulate(pair_views, {m.first_px, m.second_px}, pixel_sigma);
     const auto gt = kv::ray_hit(site, rig_true.left, true_left, m.first_px);
     if (!t.valid || !gt) continue;
+    inlier_of_point[m.first] = static_cast<int>(stereo_points.size());
     stereo_pixels.push_back(m.first_px);
     stereo_points.push_back(t.point);
     stereo_tri.push_back(t);
     truths.push_back(*gt);
+    observed.push_back({{0, m.first_px}, {1, m.second_px}});
   }
-  // Extra arm poses: the camera moved sideways and up/down by 100-150 mm.
   std::vector<kv::View> views = pair_views;
-  std::vector<std::map<int, Eigen::Vector2d>> observed(stereo_pixels.size());
-  std::map<int, int> inlier_of_point;  // left keypoint index -> point index
-  {
-    int p = 0;
-    for (const auto& m : stereo.inliers) {
-      const auto t = kv::triangulate(pair_views, {m.first_px, m.second_px}, pixel_sigma);
-      const auto gt = kv::ray_hit(site, rig_true.left, true_left, m.first_px);
-      if (!t.valid || !gt) continue;
-      observed[p][0] = m.first_px;
-      observed[p][1] = m.second_px;
-      inlier_of_point[m.first] = p++;
-    }
-  }
   // The camera moved 150 mm sideways or 100 mm up and down, still aimed at the panel centre.
   const double offsets[][2] = {{150, 0}, {-150, 0}, {0, 100}, {0, -100}, {150, 100}, {-150, -100}};
   int used_poses = 0;
