@@ -6,7 +6,8 @@ add_library(kinegen_model
   src/dh_extraction.cpp
   src/numeric_reference.cpp
   src/identifiability.cpp
-  src/error_model.cpp)
+  src/error_model.cpp
+  src/spherical_wrist.cpp)
 target_include_directories(kinegen_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kinegen_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp fmt::fmt PkgConfig::URDFDOM)
 set_target_properties(kinegen_model PROPERTIES POSITION_INDEPENDENT_CODE ON)

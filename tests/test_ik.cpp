@@ -6,6 +6,7 @@
 
 #include "kinegen/calibration.hpp"
 #include "kinegen/ik.hpp"
+#include "kinegen/polynomial.hpp"
 
 namespace {
 
@@ -17,6 +18,73 @@ double angle_distance(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const 
                                                                              : std::abs(d));
   }
   return worst;
+}
+
+// Coefficients of (x - r0)(x - r1)... times `lead`, lowest degree first.
+std::array<double, 5> from_roots(const std::vector<double>& roots, double lead = 1) {
+  std::array<double, 5> c{lead, 0, 0, 0, 0};
+  for (std::size_t k = 0; k < roots.size(); ++k) {
+    for (std::size_t i = k + 1; i > 0; --i) c[i] = c[i - 1] - roots[k] * c[i];
+    c[0] = -roots[k] * c[0];
+  }
+  return c;
+}
+
+bool has_root(const std::array<double, 4>& found, int count, double root, double tolerance) {
+  for (int i = 0; i < count; ++i) {
+    if (std::abs(found[i] - root) <= tolerance * (1 + std::abs(root))) return true;
+  }
+  return false;
+}
+
+TEST(Polynomial, FindsEveryRealRootOfRandomPolynomials) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> value(-5, 5);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int degree = 1 + trial % 4;
+    std::vector<double> roots;
+    for (int k = 0; k < degree; ++k) roots.push_back(value(rng));
+    const std::array<double, 5> c = from_roots(roots, value(rng));
+    std::array<double, 4> found;
+    const int n = kinegen::real_roots(c, found);
+    ASSERT_LE(n, degree);
+    for (double r : roots) {
+      // Close roots are ill-conditioned: the accuracy is sqrt(eps) relative to their gap.
+      double gap = INFINITY;
+      for (double o : roots) if (o != r) gap = std::min(gap, std::abs(o - r));
+      if (gap < 1e-3) continue;
+      ASSERT_TRUE(has_root(found, n, r, 1e-9)) << "trial " << trial << " root " << r;
+    }
+  }
+}
+
+TEST(Polynomial, ComplexPairsDoubleRootsAndDegreeDrops) {
+  std::array<double, 4> found;
+  // (x^2 + 1)(x - 2)(x + 0.5): two real roots.
+  std::array<double, 5> c = from_roots({2, -0.5});
+  const std::array<double, 5> complex_pair{c[0], c[1], c[2] + c[0], c[3] + c[1], c[2]};
+  int n = kinegen::real_roots(complex_pair, found);
+  EXPECT_EQ(n, 2);
+  EXPECT_TRUE(has_root(found, n, 2, 1e-12));
+  EXPECT_TRUE(has_root(found, n, -0.5, 1e-12));
+  // (x - 1)^2 (x + 2)(x - 3): the double root is found.
+  n = kinegen::real_roots(from_roots({1, 1, -2, 3}), found);
+  EXPECT_TRUE(has_root(found, n, 1, 1e-7));
+  EXPECT_TRUE(has_root(found, n, -2, 1e-12));
+  EXPECT_TRUE(has_root(found, n, 3, 1e-12));
+  // x^4 + 1: none.
+  EXPECT_EQ(kinegen::real_roots({1, 0, 0, 0, 1}, found), 0);
+  // A vanishing leading coefficient: the cubic's roots.
+  c = from_roots({0.5, -1.5, 4});
+  c[4] = 1e-14 * c[3];
+  n = kinegen::real_roots(c, found);
+  EXPECT_EQ(n, 3);
+  EXPECT_TRUE(has_root(found, n, 4, 1e-9));
+  // Biquadratic (x^2 - 4)(x^2 - 9) and the zero polynomial.
+  n = kinegen::real_roots({36, 0, -13, 0, 1}, found);
+  EXPECT_EQ(n, 4);
+  EXPECT_TRUE(has_root(found, n, -3, 1e-12));
+  EXPECT_EQ(kinegen::real_roots({0, 0, 0, 0, 0}, found), 0);
 }
 
 class AnalyticIk : public ::testing::TestWithParam<std::string> {};

@@ -1,6 +1,5 @@
 #include "kinegen/ik.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -9,6 +8,7 @@
 
 #include "kinegen/error_model.hpp"
 #include "kinegen/numeric_reference.hpp"
+#include "kinegen/polynomial.hpp"
 
 namespace kinegen {
 
@@ -93,173 +93,24 @@ void add_distinct(std::vector<IkSolution>& list, const IkSolution& s) {
   list.push_back(s);
 }
 
-// Real roots of c[0] + c[1] x + ... + c[4] x^4.
-std::vector<double> real_roots(Eigen::Matrix<double, 5, 1> c) {
-  const double scale = c.cwiseAbs().maxCoeff();
-  std::vector<double> roots;
-  if (scale == 0) return roots;
-  int degree = 4;
-  while (degree > 0 && std::abs(c[degree]) < 1e-11 * scale) --degree;
-  if (degree == 1) {
-    roots.push_back(-c[0] / c[1]);
-  } else if (degree == 2) {
-    const double disc = c[1] * c[1] - 4 * c[2] * c[0];
-    if (disc >= -1e-12 * c[1] * c[1]) {
-      const double r = std::sqrt(std::max(0.0, disc));
-      const double q = -0.5 * (c[1] + (c[1] >= 0 ? r : -r));
-      if (q != 0) roots.push_back(c[0] / q);
-      roots.push_back(q / c[2]);
-    }
-  } else if (degree >= 3) {
-    // Companion matrix of the monic polynomial (fixed size: no allocation).
-    Eigen::Matrix4d companion = Eigen::Matrix4d::Zero();
-    const int n = degree;
-    for (int i = 1; i < n; ++i) companion(i, i - 1) = 1;
-    for (int i = 0; i < n; ++i) companion(i, n - 1) = -c[i] / c[n];
-    if (n == 3) companion(3, 3) = 0, companion(3, 2) = 0;
-    Eigen::Vector4cd eig;
-    if (n == 4) {
-      eig = Eigen::EigenSolver<Eigen::Matrix4d>(companion, false).eigenvalues();
-    } else {
-      const Eigen::Matrix3d c3 = companion.topLeftCorner<3, 3>();
-      eig.head<3>() = Eigen::EigenSolver<Eigen::Matrix3d>(c3, false).eigenvalues();
-    }
-    for (int i = 0; i < n; ++i) {
-      if (std::abs(eig[i].imag()) <= 1e-6 * (1 + std::abs(eig[i].real()))) roots.push_back(eig[i].real());
-    }
-  }
-  return roots;
-}
-
 }  // namespace
 
-struct SphericalWristIk::Data {
-  const ChainModel* model_ptr = nullptr;
-  Eigen::Isometry3d base_inverse;   // (base * before_1)^-1
-  Eigen::Isometry3d tool_inverse;
-  Eigen::Matrix3d R1;               // after_1 * before_2
-  Eigen::Vector3d t1;
-  Eigen::Matrix2d M;                // rows: R1^T t1 (x, y) and R1 row 3 (x, y)
-  Eigen::Vector3d w;                // R1^T t1
-  Eigen::Vector3d r3;               // R1 row 3
-  bool full_rank = true;
-  Eigen::Vector2d left_null;        // when not full rank
-  int line_row = 0;
-  Eigen::Vector3d c3, c6;           // wrist centre in frame 3 and frame 6
-  Eigen::Matrix3d B4, C45, C56, A6;
-  double offset[6];
-  bool prismatic3 = false;
-  double scale3 = 1;                // variable scale for a prismatic joint 3
-  // Wrist centre in frame 2 as a function of joint 3's motion x:
-  // h = P + cos(x) U + sin(x) V (revolute) or P + x U (prismatic).
-  Eigen::Vector3d P, U, V;
-  Eigen::Isometry3d before3_to_motion;  // after_2 * before_3
-  Joint j2, j3;                     // joints 2, 3 (0-based 1, 2)
-};
-
 std::optional<SphericalWristIk> SphericalWristIk::derive(const ChainModel& model, std::string* why_not) {
-  auto refuse = [&](const std::string& why) {
-    if (why_not) *why_not = why;
-    return std::optional<SphericalWristIk>();
-  };
-  if (model.dof() != 6) return refuse("the analytic solver needs 6 joints, robot has " + std::to_string(model.dof()));
-  for (int i = 0; i < 6; ++i) {
-    const Joint& j = model.joints[i];
-    if (j.axis != Eigen::Vector3d::UnitZ()) return refuse("joint " + std::to_string(i + 1) + "'s axis is not z");
-    if (i != 2 && j.type != JointType::Revolute) {
-      return refuse("joint " + std::to_string(i + 1) + " is prismatic; only joint 3 may be");
-    }
-  }
-  auto d = std::make_shared<Data>();
-  d->model_ptr = &model;
-  d->base_inverse = (model.base * model.joints[0].before).inverse();
-  d->tool_inverse = model.tool.inverse();
-  // Joint 2's fixed `before` folds into joint 1's `after`: any value works.
-  const Eigen::Isometry3d T1 = model.joints[0].after * model.joints[1].before;
-  d->R1 = T1.linear();
-  d->t1 = T1.translation();
-  d->w = d->R1.transpose() * d->t1;
-  d->r3 = d->R1.row(2).transpose();
-  d->M << d->w.x(), d->w.y(), d->r3.x(), d->r3.y();
-  const double norm = d->M.norm();
-  if (norm < 1e-12) return refuse("joints 1 and 2 leave the wrist position underdetermined");
-  d->full_rank = std::abs(d->M.determinant()) > 1e-9 * norm * norm;
-  if (!d->full_rank) {
-    const Eigen::JacobiSVD<Eigen::Matrix2d> svd(d->M, Eigen::ComputeFullU);
-    d->left_null = svd.matrixU().col(1);
-    d->line_row = d->M.row(0).norm() >= d->M.row(1).norm() ? 0 : 1;
-  }
-  // Wrist centre: where axes 4 and 5 meet (frame 3 coordinates), checked on axis 6 for many wrist angles.
-  const Joint &j4 = model.joints[3], &j5 = model.joints[4], &j6 = model.joints[5];
-  auto wrist = [&](double q4, double q5, double q6) {
-    return j4.before * numeric::joint_motion(j4, q4 + j4.offset) * j4.after * j5.before *
-           numeric::joint_motion(j5, q5 + j5.offset) * j5.after * j6.before * numeric::joint_motion(j6, q6 + j6.offset) *
-           j6.after;
-  };
-  const Eigen::Vector3d p4 = j4.before.translation(), a4 = j4.before.linear().col(2);
-  const Eigen::Isometry3d f5 = j4.before * numeric::joint_motion(j4, j4.offset) * j4.after * j5.before;
-  const Eigen::Vector3d p5 = f5.translation(), a5 = f5.linear().col(2);
-  const Eigen::Vector3d n = a4.cross(a5);
-  if (n.norm() < 1e-9) return refuse("joint axes 4 and 5 are parallel: not a spherical wrist");
-  // Closest points of the two lines: p4 + s a4, p5 + u a5.
-  const Eigen::Matrix<double, 3, 2> A = (Eigen::Matrix<double, 3, 2>() << a4, -a5).finished();
-  const Eigen::Vector2d su = A.colPivHouseholderQr().solve(p5 - p4);
-  const Eigen::Vector3d c = p4 + su[0] * a4;
-  const double reach = model.reach();
-  auto distance_to_axis = [](const Eigen::Vector3d& point, const Eigen::Isometry3d& frame) {
-    const Eigen::Vector3d v = point - frame.translation();
-    return (v - v.dot(frame.linear().col(2)) * frame.linear().col(2)).norm();
-  };
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  for (int k = 0; k < 20; ++k) {
-    const double q4 = angle(rng), q5 = angle(rng);
-    const Eigen::Isometry3d f4 = j4.before;
-    const Eigen::Isometry3d g5 = j4.before * numeric::joint_motion(j4, q4 + j4.offset) * j4.after * j5.before;
-    const Eigen::Isometry3d g6 = g5 * numeric::joint_motion(j5, q5 + j5.offset) * j5.after * j6.before;
-    if (distance_to_axis(c, f4) > 1e-9 * reach || distance_to_axis(c, g5) > 1e-9 * reach ||
-        distance_to_axis(c, g6) > 1e-9 * reach) {
-      return refuse("joint axes 4, 5 and 6 do not meet in one point: not a spherical wrist");
-    }
-  }
-  d->c3 = c;
-  d->c6 = wrist(0, 0, 0).inverse() * c;
-  d->B4 = j4.before.linear();
-  d->C45 = (j4.after * j5.before).linear();
-  d->C56 = (j5.after * j6.before).linear();
-  d->A6 = j6.after.linear();
-  const Eigen::Vector3d u = d->C56.col(2), m = d->C45.col(2);
-  if (u.head<2>().norm() < 1e-9 || m.head<2>().norm() < 1e-9) return refuse("wrist axes coincide");
-  for (int i = 0; i < 6; ++i) d->offset[i] = model.joints[i].offset;
-  d->j2 = model.joints[1];
-  d->j3 = model.joints[2];
-  d->prismatic3 = d->j3.type == JointType::Prismatic;
-  d->scale3 = reach;
-  d->before3_to_motion = d->j2.after * d->j3.before;
-  const Eigen::Matrix3d& RK = d->before3_to_motion.linear();
-  const Eigen::Vector3d w3 = d->j3.after * c;  // wrist centre in the moved joint-3 frame
-  if (d->prismatic3) {
-    d->P = d->before3_to_motion * w3;
-    d->U = RK.col(2);
-    d->V.setZero();
-  } else {
-    d->P = d->before3_to_motion.translation() + RK * Eigen::Vector3d(0, 0, w3.z());
-    d->U = RK * Eigen::Vector3d(w3.x(), w3.y(), 0);
-    d->V = RK * Eigen::Vector3d(-w3.y(), w3.x(), 0);
-  }
+  std::optional<SphericalWrist> structure = find_spherical_wrist(model, why_not);
+  if (!structure) return std::nullopt;
   SphericalWristIk ik;
-  ik.data_ = d;
+  ik.data_ = std::make_shared<const SphericalWrist>(std::move(*structure));
   return ik;
 }
 
 IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const {
-  const Data& d = *data_;
+  const SphericalWrist& d = *data_;
   const ChainModel& model = robot.model();
   const double reach = model.reach();
   IkResult result;
   result.method = "analytic";
   const Eigen::Isometry3d T0 = d.base_inverse * target * d.tool_inverse;  // frame 6 in joint 1's frame
-  const Eigen::Vector3d pw = T0 * d.c6;
+  const Eigen::Vector3d pw = T0 * d.wrist_in_6;
 
   // Joint 3's variable x: the motion value (angle or travel, offset included).
   auto h_of = [&](double x) -> Eigen::Vector3d {
@@ -301,7 +152,10 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
   Eigen::Matrix<double, 5, 1> samples;
   for (int k = 0; k < 5; ++k) samples[k] = weight(k - 2.0) * equation(x_of(k - 2.0));
   std::vector<double> xs;
-  for (double u : real_roots(kVandermondeInverse * samples)) xs.push_back(x_of(u));
+  const Eigen::Matrix<double, 5, 1> coefficients = kVandermondeInverse * samples;
+  std::array<double, 4> us;
+  const int root_count = real_roots({coefficients[0], coefficients[1], coefficients[2], coefficients[3], coefficients[4]}, us);
+  for (int k = 0; k < root_count; ++k) xs.push_back(x_of(us[k]));
   if (!d.prismatic3 && std::abs(equation(M_PI)) < 1e-9) xs.push_back(M_PI);  // the root at u = infinity
   // Polish each root on the unweighted equation (secant steps).
   for (double& x : xs) {
@@ -350,7 +204,7 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
       q[2] = d.prismatic3 ? x - d.offset[2] : wrap(x - d.offset[2]);
       // Orientation of frame 3, then the wrist: B4 Rz(t4) C45 Rz(t5) C56 Rz(t6) A6 = R36.
       const Eigen::Matrix3d R03 = rot_z(theta1).linear() * d.R1 * rot_z(theta2).linear() *
-                                  (d.before3_to_motion * numeric::joint_motion(d.j3, x) * d.j3.after).linear();
+                                  d.before3_to_motion * (d.prismatic3 ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(rot_z(x).linear())) * d.after3;
       const Eigen::Matrix3d N = d.B4.transpose() * R03.transpose() * T0.linear() * d.A6.transpose();
       const Eigen::Vector3d nz = N.col(2), m = d.C45.col(2), u = d.C56.col(2);
       const double a = m.x() * nz.x() + m.y() * nz.y(), b = m.x() * nz.y() - m.y() * nz.x();

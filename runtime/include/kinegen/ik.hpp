@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kinegen/robot.hpp"
+#include "kinegen/spherical_wrist.hpp"
 
 namespace kinegen {
 
@@ -50,8 +51,7 @@ class SphericalWristIk {
   IkResult solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const;
 
  private:
-  struct Data;
-  std::shared_ptr<const Data> data_;
+  std::shared_ptr<const SphericalWrist> data_;
 };
 
 // Damped least squares on the robot's Jacobian from several seeds, joint
