@@ -18,6 +18,7 @@
 #include "kinegen/robot_file.hpp"
 #include "panda/panda.hpp"
 #include "puma560/puma560.hpp"
+#include "stanford/stanford.hpp"
 #include "ta40/ta40.hpp"
 
 namespace {
@@ -214,6 +215,22 @@ std::vector<Eigen::Isometry3d> ik_targets() {
   return targets;
 }
 
+// The robot's generated ik(): every solution, with FK residuals and flags.
+template <class G>
+void generated_ik(benchmark::State& state) {
+  std::vector<kinegen::Pose<double>> targets;
+  for (const auto& q : pool<G>()) targets.push_back(G::fk(q));
+  std::size_t k = 0, solutions = 0;
+  for (auto _ : state) {
+    const auto r = G::ik(targets[k++ & (kPool - 1)]);
+    solutions += r.count;
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["solutions_per_call"] = static_cast<double>(solutions) / state.iterations();
+}
+
+// The run-time solver (SphericalWristIk, for robots that are not compiled in).
 template <class G>
 void analytic_ik(benchmark::State& state) {
   const auto robot = kinegen::load_robot(std::string(G::kName));
@@ -368,8 +385,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
                    cd = at("error_jacobian_pose/" + r + "/central_differences"), fk = at("fk/" + r + "/generated");
       std::printf("%-9s %14.1f %14.1f %14.1f %15.0fx %13.2fx\n", robot, g, e, cd, cd / g, g / fk);
     }
-    std::printf("\ninverse kinematics, us per target: analytic (all solutions) ta40 %.2f, puma560 %.2f\n",
-                at("ik/ta40/analytic") / 1e3, at("ik/puma560/analytic") / 1e3);
+    std::printf("\nanalytic inverse kinematics, all solutions, us per target (same run):\n");
+    std::printf("%-9s %12s %12s %12s %14s\n", "robot", "generated", "runtime", "speed-up", "generated / fk");
+    for (const char* robot : {"ta40", "puma560", "stanford"}) {
+      const std::string r = std::string("ik/") + robot;
+      const double g = at(r + "/generated"), a = at(r + "/runtime");
+      std::printf("%-9s %12.3f %12.2f %11.1fx %13.1fx\n", robot, g / 1e3, a / 1e3, a / g,
+                  g / at(std::string("fk/") + robot + "/generated"));
+    }
     std::printf("%-9s %12s %10s %12s %10s   (one random start per target, same starts)\n", "robot", "numeric us",
                 "success", "KDL LMA us", "success");
     for (const char* robot : {"ta40", "puma560", "panda"}) {
@@ -391,8 +414,13 @@ int main(int argc, char** argv) {
   register_robot<kinegen::generated::Ta40>("ta40");
   register_robot<kinegen::generated::Puma560>("puma560");
   register_robot<kinegen::generated::Panda>("panda");
-  benchmark::RegisterBenchmark("ik/ta40/analytic", analytic_ik<kinegen::generated::Ta40>);
-  benchmark::RegisterBenchmark("ik/puma560/analytic", analytic_ik<kinegen::generated::Puma560>);
+  benchmark::RegisterBenchmark("fk/stanford/generated", generated_fk<kinegen::generated::Stanford>);
+  benchmark::RegisterBenchmark("ik/ta40/generated", generated_ik<kinegen::generated::Ta40>);
+  benchmark::RegisterBenchmark("ik/puma560/generated", generated_ik<kinegen::generated::Puma560>);
+  benchmark::RegisterBenchmark("ik/stanford/generated", generated_ik<kinegen::generated::Stanford>);
+  benchmark::RegisterBenchmark("ik/ta40/runtime", analytic_ik<kinegen::generated::Ta40>);
+  benchmark::RegisterBenchmark("ik/puma560/runtime", analytic_ik<kinegen::generated::Puma560>);
+  benchmark::RegisterBenchmark("ik/stanford/runtime", analytic_ik<kinegen::generated::Stanford>);
   benchmark::RegisterBenchmark("ik/ta40/numeric", numeric_ik_dls<kinegen::generated::Ta40>);
   benchmark::RegisterBenchmark("ik/puma560/numeric", numeric_ik_dls<kinegen::generated::Puma560>);
   benchmark::RegisterBenchmark("ik/panda/numeric", numeric_ik_dls<kinegen::generated::Panda>);

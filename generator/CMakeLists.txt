@@ -16,6 +16,7 @@ add_library(kinegen_generator
   src/program.cpp
   src/cpp_printer.cpp
   src/derive.cpp
+  src/derive_ik.cpp
   src/emit.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp)
 target_include_directories(kinegen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

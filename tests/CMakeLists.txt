@@ -22,6 +22,7 @@ add_executable(kinegen_tests
   test_identifiability.cpp
   test_calibration.cpp
   test_ik.cpp
+  test_generated_ik.cpp
   test_vision.cpp
   test_demo.cpp
   test_urdf.cpp)

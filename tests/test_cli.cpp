@@ -244,6 +244,7 @@ TEST(Cli, IkPrintsEverySolutionAndReportsUnreachable) {
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["method"], "analytic");
+  EXPECT_EQ(j["code"], "generated");  // the ik() emitted into generated/ta40/ta40.hpp
   EXPECT_GE(j["solutions"].size(), 4u);
   const auto chosen = j["solutions"][j["chosen"].get<int>()]["q"];
   EXPECT_NEAR(chosen[0].get<double>(), 0.3, 1e-6);

@@ -444,7 +444,7 @@ int run_ik(const std::string& robot_name, const std::string& xyz, const std::str
                            {"shoulder_singular", s.shoulder_singular}});
     }
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", result.method},
-                      {"reachable", result.reachable}, {"distance_outside", result.distance_outside},
+                      {"code", result.code}, {"reachable", result.reachable}, {"distance_outside", result.distance_outside},
                       {"calibration", refined_for}, {"solutions", solutions}, {"chosen", chosen}}
                      .dump(2)
               << "\n";
@@ -452,8 +452,8 @@ int run_ik(const std::string& robot_name, const std::string& xyz, const std::str
     std::cout << fmt::format("{}: unreachable: the target lies {:.6g} {} outside the workspace\n", model.name,
                              result.distance_outside, unit);
   } else {
-    std::cout << fmt::format("{}: {} solution(s) ({} IK{}); joint values in rad{}\n", model.name,
-                             result.solutions.size(), result.method,
+    std::cout << fmt::format("{}: {} solution(s) ({} IK{}{}); joint values in rad{}\n", model.name,
+                             result.solutions.size(), result.method, result.code.empty() ? "" : ", " + result.code + " code",
                              refined_for.empty() ? "" : ", refined on the calibrated arm " + refined_for,
                              std::string(model.joints.size() && model.joints[2].type == kinegen::JointType::Prismatic
                                              ? fmt::format(" ({} for prismatic)", unit)

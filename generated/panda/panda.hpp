@@ -33,7 +33,9 @@
 #include <array>
 #include <string_view>
 
+#include "kinegen/analytic_ik.hpp"
 #include "kinegen/error_model.hpp"
+#include "kinegen/polynomial.hpp"
 #include "kinegen/pose.hpp"
 #include "kinegen/trig.hpp"
 #include "kinegen/types.hpp"
@@ -58,6 +60,8 @@ struct Panda {
   // are multiples of 90 degrees are folded into the expressions instead).
   static constexpr std::array<double, kDof> kAngleOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // Length scale of the arm (length unit): tolerances are relative to it.
+  static constexpr double kReach = 1.4960000000000002;
   static constexpr std::string_view kSourceFile = "robots/panda.yaml";
   static constexpr std::string_view kSourceHash = "1377b3494ff4566b";
 
@@ -1461,6 +1465,11 @@ struct Panda {
 
     return G;
   }
+
+  // No analytic inverse kinematics: the analytic solver needs 6 joints, robot has 7.
+  // kinegen::numeric_ik (runtime) solves it through the Jacobian.
+  static constexpr bool kAnalyticIk = false;
+  static constexpr std::string_view kAnalyticIkRefusal = "the analytic solver needs 6 joints, robot has 7";
 
   // The robot file this code was generated from, verbatim.
   static constexpr std::string_view kSourceText = R"kinegen_source(# Franka Emika Panda, 7-DOF, modified DH (Craig's convention: row i holds

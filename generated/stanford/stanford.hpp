@@ -32,7 +32,9 @@
 #include <array>
 #include <string_view>
 
+#include "kinegen/analytic_ik.hpp"
 #include "kinegen/error_model.hpp"
+#include "kinegen/polynomial.hpp"
 #include "kinegen/pose.hpp"
 #include "kinegen/trig.hpp"
 #include "kinegen/types.hpp"
@@ -57,6 +59,8 @@ struct Stanford {
   // are multiples of 90 degrees are folded into the expressions instead).
   static constexpr std::array<double, kDof> kAngleOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // Length scale of the arm (length unit): tolerances are relative to it.
+  static constexpr double kReach = 2.0989999999999998;
   static constexpr std::string_view kSourceFile = "robots/stanford.yaml";
   static constexpr std::string_view kSourceHash = "7649bdb7199797a5";
 
@@ -1119,6 +1123,152 @@ struct Stanford {
     G(5, 27) = t26;
 
     return G;
+  }
+
+  // ---------------------------------------------------------------------------
+  // Analytic inverse kinematics, derived from the chain by the generator
+  // (Pieper's reduction, docs/ik.md). Joint axes 4, 5 and 6 meet at
+  // (0.0, 0.0, -0.263) in frame 6. Joint 3's variable x (angle or travel,
+  // offset included) solves a polynomial of degree 2 in the travel x;
+  // joint 2 from a line-circle intersection (two branches);
+  // joint 1 from the wrist centre's horizontal angle; joints 4, 5 and 6 from
+  // the wrist rotation. Operation counts of the straight-line blocks:
+  //   target      3 mul, 3 add
+  //   equation    2 mul, 2 add
+  //   arm         2 mul, 2 add
+  //   shoulder    0 mul, 0 add
+  //   wrist_axis  16 mul, 8 add
+  //   wrist5      2 mul, 1 add
+  //   wrist6      6 mul, 3 add
+  static constexpr bool kAnalyticIk = true;
+  static constexpr int kMaxIkSolutions = 8;
+  using IkSolutions = AnalyticIkSolutions<kDof, kMaxIkSolutions>;
+  // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
+  static constexpr std::array<double, kDof> kJointOffsets = {
+      0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // Every solution of fk(q) = target (up to 8), each with its FK residual and
+  // its limit and singularity flags; revolute values are moved by whole turns
+  // into the limits where possible. At the wrist singularity (joints 4 and 6
+  // aligned) joint 4 keeps current[3] and joint 6 solves the orientation (the
+  // seed's rule, section 4.5); with the wrist centre on joint 1's axis joint 1
+  // keeps current[0]. `tolerance` is relative to kReach for positions and in
+  // radians for rotations: candidates beyond it get Newton steps. No solution
+  // (count 0): the target is out of reach.
+  static IkSolutions ik(const Pose<double>& target, const JointVector<double>& current = JointVector<double>::Zero(),
+                        double tolerance = 1e-10) {
+    using Scalar = double;
+    using std::sqrt;
+    const Eigen::Matrix<double, 3, 3>& R = target.rotation;
+    const Eigen::Matrix<double, 3, 1>& p = target.translation;
+    IkCandidates<kDof> candidates;
+    // 1. The wrist centre (wx, wy, wz) and the target orientation in joint 1's frame.
+    const Scalar wx = p[0] - 0.263 * R(0, 2);
+    const Scalar wy = p[1] - 0.263 * R(1, 2);
+    const Scalar wz = p[2] - 0.263 * R(2, 2);
+    const Scalar xa0 = R(0, 0);
+    const Scalar xa1 = R(1, 0);
+    const Scalar xa2 = R(2, 0);
+    const Scalar xc0 = R(0, 2);
+    const Scalar xc1 = R(1, 2);
+    const Scalar xc2 = R(2, 2);
+    const Scalar rho = wx * wx + wy * wy + wz * wz;
+    const Scalar wxy = sqrt(wx * wx + wy * wy);
+    // 2. Joint 3 from the equation that joints 1 and 2 leave invariant.
+    int roots = 0;
+    Scalar xs[4];
+    std::array<double, 5> coefficients;  // in v = x / 2.0989999999999998
+    coefficients[0] = 0.10493000995265608 * rho + 0.015322719493366459 - 0.0864623282009886 * wz;
+    coefficients[1] = Scalar(0.0);
+    coefficients[2] = Scalar(-0.462300742779422);
+    coefficients[3] = Scalar(0.0);
+    coefficients[4] = Scalar(0.0);
+    std::array<double, 4> vs;
+    const int polynomial_roots = real_roots(coefficients, vs);
+    for (int k = 0; k < polynomial_roots; ++k) xs[roots++] = 2.0989999999999998 * vs[k];
+    for (int root = 0; root < roots; ++root) {
+      const Scalar x3 = xs[root];
+      // 3. Joint 2: h is the wrist centre in frame 2, g = Rz(theta2) h.
+      const Scalar ar0 = wz - 0.412;
+      const Scalar hx = Scalar(0.0);
+      const Scalar hy = -x3;
+      const Scalar hz = Scalar(0.154);
+      const Scalar fx = Scalar(0.0);
+      const Scalar fy = -ar0;
+      const Scalar rest = (x3 * x3) - (ar0 * ar0);
+      Scalar gxs[2], gys[2];
+      int branches = 0;
+      // One row of the shoulder's equations is a line that meets the circle |g|^2 = hx^2 + hy^2.
+      if (rest < -1e-9 * kReach * kReach) continue;
+      const Scalar along = sqrt(std::max(rest, 0.0));
+      gxs[0] = fx + along * (1.0);
+      gys[0] = fy + along * (0.0);
+      gxs[1] = fx - along * (1.0);
+      gys[1] = fy - along * (0.0);
+      branches = along > 0 ? 2 : 1;
+      for (int branch = 0; branch < branches; ++branch) {
+        const Scalar gx = gxs[branch], gy = gys[branch];
+        const Scalar gh = sqrt((gx * gx + gy * gy) * (hx * hx + hy * hy));
+        const Scalar c2 = gh > 0 ? (gx * hx + gy * hy) / gh : 1, s2 = gh > 0 ? (gy * hx - gx * hy) / gh : 0;
+        // 4. Joint 1: the horizontal angle from v (the wrist centre before joint 1's motion) to w.
+        const Scalar vx = gx;
+        const Scalar vy = hz;
+        const Scalar vxy = sqrt(vx * vx + vy * vy);
+        const bool shoulder_singular = vxy < 1e-9 * kReach || wxy < 1e-9 * kReach;
+        Scalar c1, s1;
+        if (shoulder_singular) {
+          const Scalar theta1 = current[0] + kJointOffsets[0];
+          c1 = std::cos(theta1);
+          s1 = std::sin(theta1);
+        } else {
+          c1 = (wx * vx + wy * vy) / (wxy * vxy);
+          s1 = (wy * vx - wx * vy) / (wxy * vxy);
+        }
+        // 5. Wrist: N = B4^T R03^T R A6^T, and wa cos(theta4) + wb sin(theta4) = wr.
+        const Scalar wa0 = c1 * xa0 + s1 * xa1;
+        const Scalar wa1 = c1 * xc0 + s1 * xc1;
+        const Scalar wa2 = c1 * xc1 - s1 * xc0;
+        const Scalar wa3 = c2 * wa1 - s2 * xc2;
+        const Scalar na0 = s1 * xa0 - c1 * xa1;
+        const Scalar na1 = c2 * wa0 - s2 * xa2;
+        const Scalar na2 = c2 * xa2 + s2 * wa0;
+        const Scalar nc0 = -wa2;
+        const Scalar nc1 = wa3;
+        const Scalar nc2 = c2 * xc2 + s2 * wa1;
+        const Scalar wa = wa3;
+        const Scalar wb = wa2;
+        const Scalar wr = Scalar(0.0);
+        const Scalar wn = sqrt(wa * wa + wb * wb);
+        Scalar c4s[2], s4s[2];
+        int wrists = 0;
+        const bool wrist_singular = wn < 1e-9;
+        if (wrist_singular) {
+          const Scalar theta4 = current[3] + kJointOffsets[3];
+          c4s[0] = std::cos(theta4);
+          s4s[0] = std::sin(theta4);
+          wrists = 1;
+        } else if (std::abs(wr) <= wn * (1 + 1e-9)) {
+          const Scalar k = std::clamp(wr / wn, -1.0, 1.0), spread = sqrt(1 - k * k), ca = wa / wn, sa = wb / wn;
+          c4s[0] = ca * k - sa * spread;
+          s4s[0] = sa * k + ca * spread;
+          c4s[1] = ca * k + sa * spread;
+          s4s[1] = sa * k - ca * spread;
+          wrists = spread > 1e-12 ? 2 : 1;
+        }
+        for (int w = 0; w < wrists; ++w) {
+          const Scalar c4 = c4s[w], s4 = s4s[w];
+          const Scalar w5c = nc2;
+          const Scalar w5s = c4 * nc0 + nc1 * s4;
+          const Scalar n5 = sqrt(w5c * w5c + w5s * w5s);
+          const Scalar c5 = n5 > 0 ? w5c / n5 : 1, s5 = n5 > 0 ? w5s / n5 : 0;
+          const Scalar k0 = -(-c4 * na0 - na1 * s4) * c5 - na2 * s5;
+          const Scalar k1 = c4 * na1 - na0 * s4;
+          // Joint i's angle is atan2 of the i-th entries of the two lists (joint 3: its travel).
+          candidates.add({s1, s2, x3, s4, s5, k1}, {c1, c2, 0, c4, c5, k0}, wrist_singular, shoulder_singular);
+        }
+      }
+    }
+    // 6. Joint values, FK check (polishing what the algebra left beyond the tolerance), limits.
+    return ik_detail::finish<Stanford>(candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

@@ -32,7 +32,9 @@
 #include <array>
 #include <string_view>
 
+#include "kinegen/analytic_ik.hpp"
 #include "kinegen/error_model.hpp"
+#include "kinegen/polynomial.hpp"
 #include "kinegen/pose.hpp"
 #include "kinegen/trig.hpp"
 #include "kinegen/types.hpp"
@@ -57,6 +59,8 @@ struct Ta40Urdf {
   // are multiples of 90 degrees are folded into the expressions instead).
   static constexpr std::array<double, kDof> kAngleOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // Length scale of the arm (length unit): tolerances are relative to it.
+  static constexpr double kReach = 2.163;
   static constexpr std::string_view kSourceFile = "robots/ta40_urdf.urdf";
   static constexpr std::string_view kSourceHash = "8227ba347a43a2cd";
 
@@ -1266,6 +1270,164 @@ struct Ta40Urdf {
     G(5, 29) = t38;
 
     return G;
+  }
+
+  // ---------------------------------------------------------------------------
+  // Analytic inverse kinematics, derived from the chain by the generator
+  // (Pieper's reduction, docs/ik.md). Joint axes 4, 5 and 6 meet at
+  // (0.0, 0.0, 0.0) in frame 6. Joint 3's variable x (angle or travel,
+  // offset included) solves a polynomial of degree 4 in tan(x / 2);
+  // joint 2 from a 2 x 2 linear system;
+  // joint 1 from the wrist centre's horizontal angle; joints 4, 5 and 6 from
+  // the wrist rotation. Operation counts of the straight-line blocks:
+  //   target      3 mul, 3 add
+  //   equation    17 mul, 11 add
+  //   arm         7 mul, 6 add
+  //   shoulder    0 mul, 1 add
+  //   wrist_axis  24 mul, 12 add
+  //   wrist5      2 mul, 1 add
+  //   wrist6      6 mul, 3 add
+  static constexpr bool kAnalyticIk = true;
+  static constexpr int kMaxIkSolutions = 8;
+  using IkSolutions = AnalyticIkSolutions<kDof, kMaxIkSolutions>;
+  // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
+  static constexpr std::array<double, kDof> kJointOffsets = {
+      0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // Every solution of fk(q) = target (up to 8), each with its FK residual and
+  // its limit and singularity flags; revolute values are moved by whole turns
+  // into the limits where possible. At the wrist singularity (joints 4 and 6
+  // aligned) joint 4 keeps current[3] and joint 6 solves the orientation (the
+  // seed's rule, section 4.5); with the wrist centre on joint 1's axis joint 1
+  // keeps current[0]. `tolerance` is relative to kReach for positions and in
+  // radians for rotations: candidates beyond it get Newton steps. No solution
+  // (count 0): the target is out of reach.
+  static IkSolutions ik(const Pose<double>& target, const JointVector<double>& current = JointVector<double>::Zero(),
+                        double tolerance = 1e-10) {
+    using Scalar = double;
+    using std::sqrt;
+    const Eigen::Matrix<double, 3, 3>& R = target.rotation;
+    const Eigen::Matrix<double, 3, 1>& p = target.translation;
+    IkCandidates<kDof> candidates;
+    // 1. The wrist centre (wx, wy, wz) and the target orientation in joint 1's frame.
+    const Scalar wx = p[0] - 0.36 * R(0, 2);
+    const Scalar wy = p[1] - 0.36 * R(1, 2);
+    const Scalar wz = p[2] - 0.36 * R(2, 2);
+    const Scalar xa0 = R(0, 0);
+    const Scalar xa1 = R(1, 0);
+    const Scalar xa2 = R(2, 0);
+    const Scalar xc0 = R(0, 2);
+    const Scalar xc1 = R(1, 2);
+    const Scalar xc2 = R(2, 2);
+    const Scalar rho = wx * wx + wy * wy + wz * wz;
+    const Scalar wxy = sqrt(wx * wx + wy * wy);
+    // 2. Joint 3 from the equation that joints 1 and 2 leave invariant.
+    int roots = 0;
+    Scalar c3s[5], s3s[5];
+    std::array<double, 5> coefficients;
+    coefficients[0] = 0.21374056896457017 * (wz * wz) + 4.040464441674294 * (rho * rho)
+        + 8.265408288521725 - 11.771610318307138 * rho;
+    coefficients[1] = 26.004790852709803 - 18.181799074094524 * rho;
+    coefficients[2] = 0.42748113792914033 * (wz * wz) + 8.080928883348587 * (rho * rho)
+        + 30.440300170232728 - 18.967346170844838 * rho;
+    coefficients[3] = 15.709238036209333 - 18.181799074094524 * rho;
+    coefficients[4] = 0.21374056896457017 * (wz * wz) + 3.016253381482368
+        + 4.040464441674294 * (rho * rho) - 7.1957358525377 * rho;
+    std::array<double, 4> us;
+    const int polynomial_roots = real_roots(coefficients, us);
+    for (int k = 0; k < polynomial_roots; ++k) {
+      const Scalar uu = us[k] * us[k];
+      c3s[roots] = (1 - uu) / (1 + uu);
+      s3s[roots] = 2 * us[k] / (1 + uu);
+      ++roots;
+    }
+    // x = pi is the root at u = infinity; the leading coefficient is the equation's value there.
+    if (std::abs(coefficients[4]) < 1e-9) {
+      c3s[roots] = -1;
+      s3s[roots] = 0;
+      ++roots;
+    }
+    for (int root = 0; root < roots; ++root) {
+      const Scalar c3 = c3s[root], s3 = s3s[root];
+      // 3. Joint 2: h is the wrist centre in frame 2, g = Rz(theta2) h.
+      const Scalar hx = 0.188 * c3 + 0.747 * s3 + 0.753;
+      const Scalar hy = 0.188 * s3 - 0.747 * c3;
+      const Scalar hz = Scalar(0.0);
+      const Scalar gx = 4.3478260869565215 * rho - 1.230991304347826 * c3 - 4.891226086956522 * s3
+          - 5.102552173913043;
+      const Scalar gy = wz;
+      Scalar gxs[2], gys[2];
+      int branches = 0;
+      gxs[0] = gx;
+      gys[0] = gy;
+      branches = 1;
+      for (int branch = 0; branch < branches; ++branch) {
+        const Scalar gx = gxs[branch], gy = gys[branch];
+        const Scalar gh = sqrt((gx * gx + gy * gy) * (hx * hx + hy * hy));
+        const Scalar c2 = gh > 0 ? (gx * hx + gy * hy) / gh : 1, s2 = gh > 0 ? (gy * hx - gx * hy) / gh : 0;
+        // 4. Joint 1: the horizontal angle from v (the wrist centre before joint 1's motion) to w.
+        const Scalar vx = 0.115 + gx;
+        const Scalar vy = -hz;
+        const Scalar vxy = sqrt(vx * vx + vy * vy);
+        const bool shoulder_singular = vxy < 1e-9 * kReach || wxy < 1e-9 * kReach;
+        Scalar c1, s1;
+        if (shoulder_singular) {
+          const Scalar theta1 = current[0] + kJointOffsets[0];
+          c1 = std::cos(theta1);
+          s1 = std::sin(theta1);
+        } else {
+          c1 = (wx * vx + wy * vy) / (wxy * vxy);
+          s1 = (wy * vx - wx * vy) / (wxy * vxy);
+        }
+        // 5. Wrist: N = B4^T R03^T R A6^T, and wa cos(theta4) + wb sin(theta4) = wr.
+        const Scalar wa0 = c1 * xa0 + s1 * xa1;
+        const Scalar wa1 = c2 * wa0 + s2 * xa2;
+        const Scalar wa2 = c2 * xa2 - s2 * wa0;
+        const Scalar wa3 = c1 * xc0 + s1 * xc1;
+        const Scalar wa4 = c1 * xc1 - s1 * xc0;
+        const Scalar wa5 = c2 * wa3 + s2 * xc2;
+        const Scalar wa6 = c2 * xc2 - s2 * wa3;
+        const Scalar wa7 = c3 * wa5 + s3 * wa6;
+        const Scalar na0 = c3 * wa1 + s3 * wa2;
+        const Scalar na1 = s1 * xa0 - c1 * xa1;
+        const Scalar na2 = s3 * wa1 - c3 * wa2;
+        const Scalar nc0 = wa7;
+        const Scalar nc1 = -wa4;
+        const Scalar nc2 = s3 * wa5 - c3 * wa6;
+        const Scalar wa = -wa4;
+        const Scalar wb = -wa7;
+        const Scalar wr = Scalar(0.0);
+        const Scalar wn = sqrt(wa * wa + wb * wb);
+        Scalar c4s[2], s4s[2];
+        int wrists = 0;
+        const bool wrist_singular = wn < 1e-9;
+        if (wrist_singular) {
+          const Scalar theta4 = current[3] + kJointOffsets[3];
+          c4s[0] = std::cos(theta4);
+          s4s[0] = std::sin(theta4);
+          wrists = 1;
+        } else if (std::abs(wr) <= wn * (1 + 1e-9)) {
+          const Scalar k = std::clamp(wr / wn, -1.0, 1.0), spread = sqrt(1 - k * k), ca = wa / wn, sa = wb / wn;
+          c4s[0] = ca * k - sa * spread;
+          s4s[0] = sa * k + ca * spread;
+          c4s[1] = ca * k + sa * spread;
+          s4s[1] = sa * k - ca * spread;
+          wrists = spread > 1e-12 ? 2 : 1;
+        }
+        for (int w = 0; w < wrists; ++w) {
+          const Scalar c4 = c4s[w], s4 = s4s[w];
+          const Scalar w5c = nc2;
+          const Scalar w5s = c4 * nc0 + nc1 * s4;
+          const Scalar n5 = sqrt(w5c * w5c + w5s * w5s);
+          const Scalar c5 = n5 > 0 ? w5c / n5 : 1, s5 = n5 > 0 ? w5s / n5 : 0;
+          const Scalar k0 = -(-c4 * na0 - na1 * s4) * c5 - na2 * s5;
+          const Scalar k1 = c4 * na1 - na0 * s4;
+          // Joint i's angle is atan2 of the i-th entries of the two lists.
+          candidates.add({s1, s2, s3, s4, s5, k1}, {c1, c2, c3, c4, c5, k0}, wrist_singular, shoulder_singular);
+        }
+      }
+    }
+    // 6. Joint values, FK check (polishing what the algebra left beyond the tolerance), limits.
+    return ik_detail::finish<Ta40Urdf>(candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

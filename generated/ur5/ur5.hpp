@@ -32,7 +32,9 @@
 #include <array>
 #include <string_view>
 
+#include "kinegen/analytic_ik.hpp"
 #include "kinegen/error_model.hpp"
+#include "kinegen/polynomial.hpp"
 #include "kinegen/pose.hpp"
 #include "kinegen/trig.hpp"
 #include "kinegen/types.hpp"
@@ -57,6 +59,8 @@ struct Ur5 {
   // are multiples of 90 degrees are folded into the expressions instead).
   static constexpr std::array<double, kDof> kAngleOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // Length scale of the arm (length unit): tolerances are relative to it.
+  static constexpr double kReach = 1.192509;
   static constexpr std::string_view kSourceFile = "robots/ur5.yaml";
   static constexpr std::string_view kSourceHash = "f24ec9ce4a5a8580";
 
@@ -1236,6 +1240,11 @@ struct Ur5 {
 
     return G;
   }
+
+  // No analytic inverse kinematics: joint axes 4, 5 and 6 do not meet in one point: not a spherical wrist.
+  // kinegen::numeric_ik (runtime) solves it through the Jacobian.
+  static constexpr bool kAnalyticIk = false;
+  static constexpr std::string_view kAnalyticIkRefusal = "joint axes 4, 5 and 6 do not meet in one point: not a spherical wrist";
 
   // The robot file this code was generated from, verbatim.
   static constexpr std::string_view kSourceText = R"kinegen_source(# Universal Robots UR5, standard DH from the manufacturer's published

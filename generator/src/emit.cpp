@@ -13,6 +13,7 @@
 
 #include "kinegen/generator/cpp_printer.hpp"
 #include "kinegen/generator/derive.hpp"
+#include "kinegen/generator/derive_ik.hpp"
 
 namespace kinegen::gen {
 
@@ -119,6 +120,109 @@ std::string join_doubles(const std::vector<double>& values) {
   return wrap_list(items);
 }
 
+// A straight-line block printed inside a function body at `indent` spaces:
+// its temporaries, then its outputs (which declare the block's results).
+std::string block_text(const Program& program, int indent) {
+  std::string out;
+  for (const Assignment& a : program.assignments()) {
+    for (const std::string& line : statement_lines("const Scalar " + a.lhs.get_name(), to_cpp(a.rhs), indent)) {
+      out += line + "\n";
+    }
+  }
+  for (const Output& o : program.outputs()) {
+    for (const std::string& line : statement_lines(o.target, to_cpp(o.value), indent)) out += line + "\n";
+  }
+  if (!out.empty()) out.pop_back();  // the template ends the line
+  return out;
+}
+
+// kainjow's mustache leaves an empty line for each section that renders
+// nothing; templates whose output has no blank lines of its own go through this.
+std::string without_blank_lines(const std::string& text) {
+  std::string out;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find_first_not_of(' ') == std::string::npos) continue;
+    out += (out.empty() ? "" : "\n") + line;
+  }
+  return out;
+}
+
+// The analytic IK section of the template, or the reason there is none.
+void set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, const ChainModel& model) {
+  const DerivedIk ik = derive_ik(model);
+  if (!ik.available) {
+    data.set("ik", mustache::data::type::bool_false);
+    data.set("ik_refusal", ik.refusal);
+    std::string literal;  // the reason as the body of a C++ string literal
+    for (char ch : ik.refusal) {
+      if (ch == '"' || ch == '\\') literal += '\\';
+      literal += ch;
+    }
+    data.set("ik_refusal_literal", literal);
+    manifest_ik = {{"analytic", false}, {"reason", ik.refusal}};
+    return;
+  }
+  mustache::data d;
+  const char* kind = ik.equation == Joint3Equation::Harmonic    ? "harmonic"
+                     : ik.equation == Joint3Equation::HalfAngle ? "half_angle"
+                                                                : "travel";
+  std::string equation;
+  switch (ik.equation) {
+    case Joint3Equation::Harmonic:
+      equation = "ka cos(x) + kb sin(x) + kc = 0, solved in closed form (two solutions)";
+      break;
+    case Joint3Equation::HalfAngle:
+      equation = fmt::format("a polynomial of degree {} in tan(x / 2)", ik.degree);
+      break;
+    case Joint3Equation::Travel:
+      equation = fmt::format("a polynomial of degree {} in the travel x", ik.degree);
+      break;
+  }
+  for (const char* k : {"harmonic", "half_angle", "travel"}) {
+    d.set(std::string("ik_") + k, std::string(k) == kind ? mustache::data::type::bool_true : mustache::data::type::bool_false);
+  }
+  d.set("ik_revolute3", ik.equation == Joint3Equation::Travel ? mustache::data::type::bool_false
+                                                               : mustache::data::type::bool_true);
+  d.set("ik_full_rank", ik.full_rank ? mustache::data::type::bool_true : mustache::data::type::bool_false);
+  d.set("equation", equation);
+  d.set("shoulder", ik.full_rank ? "joint 2 from a 2 x 2 linear system" : "joint 2 from a line-circle intersection (two branches)");
+  d.set("wrist_point", fmt::format("{}, {}, {}", format_double(ik.wrist_in_6.x()), format_double(ik.wrist_in_6.y()),
+                                   format_double(ik.wrist_in_6.z())));
+  d.set("along_x", format_double(ik.along.x()));
+  d.set("along_y", format_double(ik.along.y()));
+  d.set("travel_scale", format_double(ik.travel_scale));
+  d.set("joint_offsets", join_doubles(std::vector<double>(ik.offset, ik.offset + 6)));
+  mustache::data blocks{mustache::data::type::list};
+  nlohmann::ordered_json block_ops = nlohmann::ordered_json::object();
+  struct Block {
+    const char* name;
+    const Program* program;
+    int indent;
+  };
+  for (const Block& b : {Block{"target", &ik.target, 4}, Block{"equation", &ik.equation_block, 4},
+                         Block{"arm", &ik.arm, 6}, Block{"shoulder", &ik.shoulder, 8},
+                         Block{"wrist_axis", &ik.wrist_axis, 8}, Block{"wrist5", &ik.wrist5, 10},
+                         Block{"wrist6", &ik.wrist6, 10}}) {
+    d.set(std::string("ik_") + b.name, block_text(*b.program, b.indent));
+    const OpCount ops = count_ops(*b.program);
+    mustache::data row;
+    row.set("label", fmt::format("{:<11}", b.name));
+    row.set("mul", std::to_string(ops.mul));
+    row.set("add", std::to_string(ops.add));
+    blocks.push_back(row);
+    block_ops[b.name] = {{"mul", ops.mul}, {"add", ops.add}};
+  }
+  d.set("blocks", blocks);
+  data.set("ik", d);
+  manifest_ik = {{"analytic", true},
+                 {"joint3_equation", kind},
+                 {"degree", ik.degree},
+                 {"shoulder", ik.full_rank ? "linear" : "line_circle"},
+                 {"wrist_centre_in_frame6", {ik.wrist_in_6.x(), ik.wrist_in_6.y(), ik.wrist_in_6.z()}},
+                 {"blocks", block_ops}};
+}
+
 std::string render(const std::string& template_name, const mustache::data& data) {
   mustache::mustache tmpl(template_text(template_name));
   if (!tmpl.is_valid()) {
@@ -179,6 +283,9 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   data.set("lower_limits", join_doubles(lower));
   data.set("upper_limits", join_doubles(upper));
   data.set("angle_offsets", join_doubles(derived.angle_offset));
+  data.set("reach", format_double(model.reach()));
+  nlohmann::ordered_json manifest_ik;
+  set_ik_data(data, manifest_ik, model);
 
   nlohmann::ordered_json functions = nlohmann::ordered_json::object();
   mustache::data function_list{mustache::data::type::list};
@@ -242,6 +349,7 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
     for (int k : report->kept) identification[kind]["kept"].push_back(error_parameter_name(k));
   }
   data.set("functions", function_list);
+  data.set("ik_section", without_blank_lines(render("ik", data)));
   data.set("body", mustache::partial([] { return template_text("body"); }));
   data.set("outputs", mustache::partial([] { return template_text("outputs"); }));
 
@@ -266,6 +374,7 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   manifest["header"] = model.name + ".hpp";
   manifest["functions"] = functions;
   manifest["identification"] = identification;
+  manifest["inverse_kinematics"] = manifest_ik;
   files.manifest = manifest.dump(2) + "\n";
   return files;
 }

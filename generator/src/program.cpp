@@ -40,7 +40,7 @@ ex Program::name(const ex& e) {
 
 void Program::output(std::string target, const ex& value) { outputs_.push_back({std::move(target), value}); }
 
-void Program::finish() {
+void Program::finish(const std::string& prefix) {
   std::map<ex, int, GiNaC::ex_is_less> uses;
   std::set<ex, GiNaC::ex_is_less> temporaries;
   for (const Assignment& a : assignments_) temporaries.insert(a.lhs);
@@ -81,10 +81,10 @@ void Program::finish() {
     if (!inline_map.empty()) o.value = o.value.subs(inline_map, GiNaC::subs_options::no_pattern);
   }
 
-  // Renumber t0, t1, ... in order of appearance.
+  // Renumber <prefix>0, <prefix>1, ... in order of appearance.
   GiNaC::exmap rename;
   for (std::size_t i = 0; i < result.size(); ++i) {
-    GiNaC::symbol t("t" + std::to_string(i));
+    GiNaC::symbol t(prefix + std::to_string(i));
     rename[result[i].lhs] = t;
     result[i].lhs = t;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "kinegen/analytic_ik.hpp"
 #include "kinegen/error_model.hpp"
 #include "kinegen/numeric_reference.hpp"
 #include "kinegen/polynomial.hpp"
@@ -14,7 +15,7 @@ namespace kinegen {
 
 namespace {
 
-double wrap(double a) { return std::remainder(a, 2 * M_PI); }
+using ik_detail::wrap;
 
 Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& current, const Eigen::Isometry3d& target) {
   const Eigen::AngleAxisd d(target.linear() * current.linear().transpose());
@@ -109,6 +110,7 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
   const double reach = model.reach();
   IkResult result;
   result.method = "analytic";
+  result.code = "runtime";
   const Eigen::Isometry3d T0 = d.base_inverse * target * d.tool_inverse;  // frame 6 in joint 1's frame
   const Eigen::Vector3d pw = T0 * d.wrist_in_6;
 
@@ -317,15 +319,21 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
 
 IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
   if (!options.position_only) {
-    if (const auto analytic = SphericalWristIk::derive(robot.model(), nullptr)) {
-      IkResult result = analytic->solve(robot, target, options);
-      if (result.reachable) return result;
+    const Eigen::VectorXd current = options.current.value_or(Eigen::VectorXd::Zero(robot.model().dof()));
+    std::optional<IkResult> analytic;
+    if (auto generated = robot.analytic_ik(target, current, options.tolerance)) {
+      analytic = IkResult{"analytic", "generated", !generated->empty(), 0, std::move(*generated)};
+    } else if (const auto runtime = SphericalWristIk::derive(robot.model(), nullptr)) {
+      analytic = runtime->solve(robot, target, options);
+    }
+    if (analytic) {
+      if (analytic->reachable) return *analytic;
       // Out of reach: measure by how much with the position-only numeric search.
       IkOptions position = options;
       position.position_only = true;
       const IkResult numeric = numeric_ik(robot, target, position);
-      result.distance_outside = numeric.reachable ? 0 : numeric.distance_outside;
-      return result;
+      analytic->distance_outside = numeric.reachable ? 0 : numeric.distance_outside;
+      return *analytic;
     }
   }
   return numeric_ik(robot, target, options);

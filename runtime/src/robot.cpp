@@ -80,6 +80,20 @@ class GeneratedRobot final : public Robot {
     for (const auto& pose : Generated::template link_transforms<double>(joints(q))) links.push_back(to_isometry(pose));
     return links;
   }
+  std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,
+                                                     double tolerance) const override {
+    if constexpr (Generated::kAnalyticIk) {
+      const Pose<double> pose{target.linear(), target.translation()};
+      std::vector<IkSolution> solutions;
+      for (const auto& s : Generated::ik(pose, joints(current), tolerance)) {
+        solutions.push_back({s.q, s.position_residual, s.rotation_residual, s.within_limits, s.wrist_singular,
+                             s.shoulder_singular});
+      }
+      return solutions;
+    } else {
+      return std::nullopt;
+    }
+  }
 
  private:
   typename Generated::template JointVector<double> joints(const Eigen::VectorXd& q) const {

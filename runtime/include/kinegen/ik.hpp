@@ -16,17 +16,9 @@
 
 namespace kinegen {
 
-struct IkSolution {
-  Eigen::VectorXd q;
-  double position_residual = 0;  // |p(q) - p_target| (length unit)
-  double rotation_residual = 0;  // angle of R(q) R_target^T (rad); 0 for position-only targets
-  bool within_limits = false;
-  bool wrist_singular = false;     // joint 5 near 0: joints 4 and 6 aligned (joint 4 kept, joint 6 solves)
-  bool shoulder_singular = false;  // wrist centre on joint 1's axis (joint 1 kept)
-};
-
 struct IkResult {
   std::string method;  // "analytic" or "numeric"
+  std::string code;    // analytic: "generated" (the robot's emitted ik()) or "runtime" (SphericalWristIk)
   bool reachable = false;
   double distance_outside = 0;  // how far the target position lies outside the reachable workspace
   std::vector<IkSolution> solutions;
@@ -58,7 +50,9 @@ class SphericalWristIk {
 // limits respected; returns the distinct solutions found.
 IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options);
 
-// Analytic when the structure allows (and the target is a full pose), numeric otherwise.
+// Analytic when the structure allows (and the target is a full pose): the
+// robot's generated ik() when it is compiled in, SphericalWristIk otherwise;
+// numeric otherwise.
 IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options);
 
 // Index of the preferred solution, or -1: within limits first; for the TA-40

@@ -6,11 +6,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "kinegen/chain_model.hpp"
+#include "kinegen/ik_solution.hpp"
 
 namespace kinegen {
 
@@ -29,6 +31,15 @@ class Robot {
   virtual Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const = 0;
   // Local link transforms A_1(q_1) ... A_n(q_n) (frame i = frame i-1 * A_i).
   virtual std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const = 0;
+  // Every solution of fk(q) = target from the robot's generated analytic IK
+  // (`current` keeps joints 1 and 4 at singular branches; `tolerance` relative
+  // to the reach and in rad), or nothing when it has none: the numeric backend,
+  // or an arm without a closed form (kinegen::numeric_ik then).
+  virtual std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& /*target*/,
+                                                             const Eigen::VectorXd& /*current*/,
+                                                             double /*tolerance*/) const {
+    return std::nullopt;
+  }
 };
 
 // Raised for a robot name that is neither compiled in nor an existing file.

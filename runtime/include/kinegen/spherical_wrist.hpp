@@ -44,8 +44,9 @@ struct SphericalWrist {
 };
 
 // The structure, or nothing with the reason in `why_not` when the robot is not a
-// 6-joint arm with revolute joints 1, 2, 4, 5, 6 about z, joint 3 revolute or
-// prismatic about z, and joint axes 4, 5, 6 meeting in one point.
+// 6-joint arm with revolute joints 1, 2, 4, 5, 6, joint 3 revolute or
+// prismatic, and joint axes 4, 5, 6 meeting in one point. Joint axes may point
+// anywhere (URDF): each joint's frames are turned so that it moves about z.
 std::optional<SphericalWrist> find_spherical_wrist(const ChainModel& model, std::string* why_not);
 
 }  // namespace kinegen

@@ -100,4 +100,25 @@ inline void sincos_joints(const Eigen::Matrix<Batch<W>, N, 1>& q, const std::arr
 }
 #endif
 
+// out[i] = atan2(y[i], x[i]) for i < count: SLEEF lanes (1 ulp) where
+// available, std::atan2 otherwise. Analytic IK turns all its sine-cosine
+// pairs into angles with one call.
+inline void atan2_all(const double* y, const double* x, int count, double* out) {
+#if KINEGEN_HAVE_SLEEF && defined(__AVX512F__)
+  for (int i = 0; i < count; i += 8) {
+    const __mmask8 mask = static_cast<__mmask8>(count - i >= 8 ? 0xFF : (1u << (count - i)) - 1u);
+    const __m512d r = Sleef_atan2d8_u10avx512f(_mm512_maskz_loadu_pd(mask, y + i), _mm512_maskz_loadu_pd(mask, x + i));
+    _mm512_mask_storeu_pd(out + i, mask, r);
+  }
+#elif KINEGEN_HAVE_SLEEF && defined(__AVX2__) && defined(__FMA__)
+  int i = 0;
+  for (; i + 4 <= count; i += 4) {
+    _mm256_storeu_pd(out + i, Sleef_atan2d4_u10avx2(_mm256_loadu_pd(y + i), _mm256_loadu_pd(x + i)));
+  }
+  for (; i < count; ++i) out[i] = std::atan2(y[i], x[i]);
+#else
+  for (int i = 0; i < count; ++i) out[i] = std::atan2(y[i], x[i]);
+#endif
+}
+
 }  // namespace kinegen

@@ -29,8 +29,9 @@ class Program {
   // `e` itself when it is a number, a symbol or a negated symbol.
   GiNaC::ex name(const GiNaC::ex& e);
   void output(std::string target, const GiNaC::ex& value);
-  // Removes unused temporaries, inlines those used once, renumbers the rest t0, t1, ...
-  void finish();
+  // Removes unused temporaries, inlines those used once, renumbers the rest
+  // <prefix>0, <prefix>1, ... (several programs printed in one scope need different prefixes).
+  void finish(const std::string& prefix = "t");
 
   const std::vector<Assignment>& assignments() const { return assignments_; }
   const std::vector<Output>& outputs() const { return outputs_; }

@@ -1,0 +1,190 @@
+// The generated analytic IK (G::ik) of every compiled-in robot: round trips
+// checked with the numeric reference's FK (not the generated FK the solver
+// itself uses), agreement with the run-time solver (a second derivation of the
+// same reduction), solution counts, singular branches and bad targets.
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <kinegen/compiled_robots_extra.hpp>
+#include <kinegen/compiled_robots_main.hpp>
+#include <cmath>
+#include <random>
+
+#include "generated_robot_test.hpp"
+#include "kinegen/ik.hpp"
+#include "kinegen/numeric_reference.hpp"
+#include "kinegen/robot.hpp"
+
+namespace {
+
+template <class G>
+using GeneratedIk = kinegen::testing::GeneratedRobotTest<G>;
+
+using AllRobots = ::testing::Types<KINEGEN_ROBOT_TYPES_main, KINEGEN_ROBOT_TYPES_extra>;
+TYPED_TEST_SUITE(GeneratedIk, AllRobots);
+
+kinegen::Pose<double> pose_of(const Eigen::Isometry3d& t) { return {t.linear(), t.translation()}; }
+
+// Largest joint difference, revolute joints modulo 2 pi.
+template <class G, class A, class B>
+double joint_distance(const A& a, const B& b) {
+  double worst = 0;
+  for (int i = 0; i < G::kDof; ++i) {
+    const double d = a[i] - b[i];
+    worst = std::max(worst, G::kJointTypes[i] == kinegen::JointType::Revolute ? std::abs(std::remainder(d, 2 * M_PI))
+                                                                             : std::abs(d));
+  }
+  return worst;
+}
+
+TYPED_TEST(GeneratedIk, StructureMatchesTheRuntimeAnalysis) {
+  std::string why;
+  const bool runtime = kinegen::find_spherical_wrist(this->model, &why).has_value();
+  EXPECT_EQ(TypeParam::kAnalyticIk, runtime) << why;
+  if constexpr (!TypeParam::kAnalyticIk) {
+    EXPECT_EQ(TypeParam::kAnalyticIkRefusal, why);
+  }
+}
+
+TYPED_TEST(GeneratedIk, RoundTripsRecoverTheConfiguration) {
+  using G = TypeParam;
+  if constexpr (G::kAnalyticIk) {
+    const int samples = 100000;
+    int nonsingular = 0, recovered = 0;
+    std::size_t solutions = 0;
+    std::mt19937_64 rng(11);
+    for (int k = 0; k < samples; ++k) {
+      const typename G::template JointVector<double> q = kinegen::random_configuration(this->model, rng);
+      const auto result = G::ik(G::fk(q));
+      solutions += result.count;
+      bool found = false;
+      for (const auto& s : result) {
+        // Independent check: the numeric reference's FK of the returned joints.
+        const Eigen::Isometry3d reached = kinegen::numeric::fk(this->model, s.q);
+        const Eigen::Isometry3d target = kinegen::numeric::fk(this->model, q);
+        ASSERT_LE((reached.translation() - target.translation()).norm(), 1e-9 * this->reach) << "sample " << k;
+        ASSERT_LE(Eigen::AngleAxisd(reached.linear() * target.linear().transpose()).angle(), 1e-9) << "sample " << k;
+        ASSERT_LE(s.position_residual, 1e-9 * this->reach);
+        found = found || joint_distance<G>(s.q, q) < 1e-6;
+      }
+      const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(G::jacobian(q)).singularValues();
+      if (sv[G::kDof - 1] < 1e-6 * sv[0]) continue;  // singular configurations are not counted
+      ++nonsingular;
+      recovered += found;
+    }
+    EXPECT_GE(recovered, 0.9999 * nonsingular) << recovered << " of " << nonsingular;
+    this->RecordProperty("mean_solutions", std::to_string(static_cast<double>(solutions) / samples));
+  }
+}
+
+// The generated code and the run-time solver (which interpolates its polynomial
+// numerically from the chain) return the same solutions.
+TYPED_TEST(GeneratedIk, AgreesWithTheRuntimeSolver) {
+  using G = TypeParam;
+  if constexpr (G::kAnalyticIk) {
+    const auto robot = kinegen::numeric_robot(this->model);
+    const auto runtime = kinegen::SphericalWristIk::derive(this->model, nullptr);
+    ASSERT_TRUE(runtime.has_value());
+    std::mt19937_64 rng(5);
+    int compared = 0;
+    for (int k = 0; k < 2000; ++k) {
+      const typename G::template JointVector<double> q = kinegen::random_configuration(this->model, rng);
+      const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(G::jacobian(q)).singularValues();
+      if (sv[G::kDof - 1] < 1e-4 * sv[0]) continue;  // near singular: solutions may merge differently
+      const auto generated = G::ik(G::fk(q));
+      const kinegen::IkResult other = runtime->solve(*robot, kinegen::numeric::fk(this->model, q), {});
+      ASSERT_EQ(generated.count, static_cast<int>(other.solutions.size())) << "sample " << k;
+      for (const auto& s : generated) {
+        bool match = false;
+        for (const auto& o : other.solutions) match = match || joint_distance<G>(s.q, o.q) < 1e-7;
+        EXPECT_TRUE(match) << "sample " << k << ": generated solution " << s.q.transpose() << " not found by the runtime";
+      }
+      ++compared;
+    }
+    EXPECT_GE(compared, 1000);
+  }
+}
+
+// No solution inside the limits that many numeric searches find is missing from
+// the analytic set, and each analytic solution inside the limits is distinct.
+TYPED_TEST(GeneratedIk, NumericSearchFindsNoOtherSolution) {
+  using G = TypeParam;
+  if constexpr (G::kAnalyticIk) {
+    const auto robot = kinegen::numeric_robot(this->model);
+    std::mt19937_64 rng(9);
+    for (int k = 0; k < 20; ++k) {
+      const typename G::template JointVector<double> q = kinegen::random_configuration(this->model, rng);
+      const auto analytic = G::ik(G::fk(q));
+      kinegen::IkOptions options;
+      options.seeds = 150;
+      options.seed = k;
+      const kinegen::IkResult numeric = kinegen::numeric_ik(*robot, kinegen::numeric::fk(this->model, q), options);
+      for (const auto& n : numeric.solutions) {
+        bool match = false;
+        for (const auto& s : analytic) match = match || joint_distance<G>(s.q, n.q) < 1e-6;
+        EXPECT_TRUE(match) << "target " << k << ": numeric solution " << n.q.transpose() << " missing";
+      }
+    }
+  }
+}
+
+TYPED_TEST(GeneratedIk, UnreachableAndNonFiniteTargetsHaveNoSolution) {
+  using G = TypeParam;
+  if constexpr (G::kAnalyticIk) {
+    kinegen::Pose<double> far{Eigen::Matrix3d::Identity(), Eigen::Vector3d(10 * G::kReach, 0, 0)};
+    // A prismatic joint reaches anywhere without its limits: then none may be inside them.
+    for (const auto& s : G::ik(far)) EXPECT_FALSE(s.within_limits) << s.q.transpose();
+    if (G::kJointTypes[2] == kinegen::JointType::Revolute) EXPECT_EQ(G::ik(far).count, 0);
+    kinegen::Pose<double> nan{Eigen::Matrix3d::Identity(), Eigen::Vector3d(std::nan(""), 0, 0)};
+    EXPECT_EQ(G::ik(nan).count, 0);
+  }
+}
+
+TEST(GeneratedIkCounts, GenericPuma560PoseHasEightSolutions) {
+  using G = kinegen::generated::Puma560;
+  G::JointVector<double> q;
+  q << 0.3, -0.4, 0.5, 0.6, 0.7, 0.8;
+  EXPECT_EQ(G::ik(G::fk(q)).count, 8);
+}
+
+// The Stanford arm: joint 3's travel solves a quadratic (two signs) and joint 2
+// a line-circle intersection (two branches), times two wrists: 8, half of them
+// with the boom retracted through the shoulder (negative travel, outside the limits).
+TEST(GeneratedIkCounts, GenericStanfordPoseHasEightSolutionsFourInsideTheTravel) {
+  using G = kinegen::generated::Stanford;
+  G::JointVector<double> q;
+  q << 0.3, -0.4, 0.5, 0.6, 0.7, 0.8;
+  const auto r = G::ik(G::fk(q));
+  EXPECT_EQ(r.count, 8);
+  int positive_travel = 0;
+  for (const auto& s : r) positive_travel += s.q[2] + G::kJointOffsets[2] > 0;
+  EXPECT_EQ(positive_travel, 4);
+}
+
+TEST(GeneratedIkCounts, Ta40WristSingularityKeepsJoint4) {
+  using G = kinegen::generated::Ta40;
+  G::JointVector<double> q;
+  q << 0.4, 0.3, -0.8, 0.9, 0.0, -0.5;  // joint 5 at 0: joints 4 and 6 aligned
+  G::JointVector<double> current = q;
+  current[3] = 0.25;
+  const auto r = G::ik(G::fk(q), current);
+  bool kept = false;
+  for (const auto& s : r) kept = kept || (s.wrist_singular && std::abs(s.q[3] - 0.25) < 1e-9);
+  EXPECT_TRUE(kept);
+}
+
+// solve_ik uses the generated code for compiled-in robots, the run-time solver
+// for the same arm read from a file that is not compiled in.
+TEST(GeneratedIkCounts, SolveIkPrefersTheGeneratedCode) {
+  const auto compiled = kinegen::load_robot("ta40");
+  const auto numeric = kinegen::numeric_robot(compiled->model());
+  Eigen::VectorXd q(6);
+  q << 0.4, 0.3, -0.8, 0.9, 0.5, -0.5;
+  const auto a = kinegen::solve_ik(*compiled, compiled->fk(q), {});
+  const auto b = kinegen::solve_ik(*numeric, compiled->fk(q), {});
+  EXPECT_EQ(a.code, "generated");
+  EXPECT_EQ(b.code, "runtime");
+  EXPECT_EQ(a.solutions.size(), b.solutions.size());
+}
+
+}  // namespace
