@@ -141,6 +141,16 @@ TEST(Cli, GenerateWritesHeaderAndManifest) {
   for (const auto& entry : fs::directory_iterator(dir / "out/two_link")) {
     EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left behind";
   }
+  // A 2-joint arm has no closed form: the reason is said, numeric IK applies.
+  EXPECT_EQ(m["inverse_kinematics"]["analytic"], false);
+  const Result text = kinegen("generate " + (dir / "arm.yaml").string() + " --out " + (dir / "out").string(), false);
+  EXPECT_NE(text.out.find("no analytic IK: the analytic solver needs 6 joints, robot has 2"), std::string::npos)
+      << text.out;
+  const Result ta40 = kinegen("generate " + std::string(KINEGEN_SOURCE_DIR "/robots/ta40.yaml") + " --out " +
+                                  (dir / "out").string(),
+                              false);
+  EXPECT_NE(ta40.out.find("analytic IK: ik() with joint 3 from a half_angle equation of degree 4"), std::string::npos)
+      << ta40.out;
 }
 
 }  // namespace
