@@ -277,7 +277,7 @@ void kdl_lma_ik(benchmark::State& state) {
   const auto targets = ik_targets<G>();
   const auto& starts = pool<G>();
   const double reach = robot->model().reach();
-  std::size_t k = 0, solved = 0;
+  std::size_t k = 0, solved = 0, solved_in_limits = 0;
   double q_out[G::kDof];
   for (auto _ : state) {
     const Eigen::VectorXd start = starts[(k * 7 + 3) & (kPool - 1)];
@@ -292,13 +292,27 @@ void kdl_lma_ik(benchmark::State& state) {
     if (code >= 0) {
       state.PauseTiming();
       const Eigen::Isometry3d reached = robot->fk(Eigen::Map<const Eigen::VectorXd>(q_out, G::kDof));
-      solved += (reached.translation() - target.translation()).norm() < 1e-9 * reach &&
-                Eigen::AngleAxisd(reached.linear() * target.linear().transpose()).angle() < 1e-7;
+      const bool reached_target = (reached.translation() - target.translation()).norm() < 1e-9 * reach &&
+                                  Eigen::AngleAxisd(reached.linear() * target.linear().transpose()).angle() < 1e-7;
+      solved += reached_target;
+      // KDL's LMA ignores joint limits; ours keeps to them. Inside = some whole turn fits the limits.
+      bool inside = true;
+      for (int i = 0; i < G::kDof; ++i) {
+        bool fits = false;
+        for (double turn : {0.0, -2 * M_PI, 2 * M_PI, -4 * M_PI, 4 * M_PI}) {
+          if (G::kJointTypes[i] != kinegen::JointType::Revolute && turn != 0) continue;
+          fits = fits || (q_out[i] + turn >= G::kLowerLimits[i] && q_out[i] + turn <= G::kUpperLimits[i]);
+        }
+        inside = inside && fits;
+      }
+      solved_in_limits += reached_target && inside;
       state.ResumeTiming();
     }
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["success"] = static_cast<double>(solved) / state.iterations();
+  state.counters["success_in_limits"] = static_cast<double>(solved_in_limits) / state.iterations();
+  state.counters["success_in_limits"] = static_cast<double>(solved_in_limits) / state.iterations();
 }
 
 // The joint trigonometry alone: six libm calls against one SIMD evaluation.
@@ -356,6 +370,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
       if (const auto success = run.counters.find("success"); success != run.counters.end()) {
         success_[run.benchmark_name()] = success->second.value;
       }
+      if (const auto inside = run.counters.find("success_in_limits"); inside != run.counters.end()) {
+        success_in_limits_[run.benchmark_name()] = inside->second.value;
+      }
     }
   }
   void Finalize() override {
@@ -393,12 +410,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
       std::printf("%-9s %12.3f %12.2f %11.1fx %13.1fx\n", robot, g / 1e3, a / 1e3, a / g,
                   g / at(std::string("fk/") + robot + "/generated"));
     }
-    std::printf("%-9s %12s %10s %12s %10s   (one random start per target, same starts)\n", "robot", "numeric us",
-                "success", "KDL LMA us", "success");
+    std::printf("%-9s %12s %10s %12s %10s %14s   (one random start per target, same starts)\n", "robot",
+                "numeric us", "success", "KDL LMA us", "success", "within limits");
     for (const char* robot : {"ta40", "puma560", "panda"}) {
       const std::string r = std::string("ik/") + robot;
-      std::printf("%-9s %12.2f %9.1f%% %12.2f %9.1f%%\n", robot, at(r + "/numeric") / 1e3, 100 * success_[r + "/numeric"],
-                  at(r + "/kdl_lma") / 1e3, 100 * success_[r + "/kdl_lma"]);
+      std::printf("%-9s %12.2f %9.1f%% %12.2f %9.1f%% %13.1f%%\n", robot, at(r + "/numeric") / 1e3,
+                  100 * success_[r + "/numeric"], at(r + "/kdl_lma") / 1e3, 100 * success_[r + "/kdl_lma"],
+                  100 * success_in_limits_[r + "/kdl_lma"]);
     }
     std::printf("sincos x6: libm %.1f ns, SIMD %.1f ns\n", at("sincos/libm_x6"), at("sincos/simd_x6"));
   }
@@ -406,6 +424,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
  private:
   std::map<std::string, double> ns_per_item_;
   std::map<std::string, double> success_;
+  std::map<std::string, double> success_in_limits_;
 };
 
 }  // namespace
