@@ -149,7 +149,7 @@ TEST(Cli, GenerateWritesHeaderAndManifest) {
   const Result ta40 = kinegen("generate " + std::string(KINEGEN_SOURCE_DIR "/robots/ta40.yaml") + " --out " +
                                   (dir / "out").string(),
                               false);
-  EXPECT_NE(ta40.out.find("analytic IK: ik() with joint 3 from a half_angle equation of degree 4"), std::string::npos)
+  EXPECT_NE(ta40.out.find("analytic IK: ik(), decoupled method, joint 3 from a harmonic equation of degree 1"), std::string::npos)
       << ta40.out;
 }
 

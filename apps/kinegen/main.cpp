@@ -492,9 +492,9 @@ int run_generate(const std::string& file, const std::string& out_dir, const std:
     std::cout << fmt::format("generated {0}/{1}.hpp and {0}/manifest.json\n", dir, model.name);
     const json ik = json::parse(files.manifest)["inverse_kinematics"];
     if (ik["analytic"].get<bool>()) {
-      std::cout << fmt::format("analytic IK: ik() with joint 3 from a {} equation of degree {}, shoulder {}\n",
-                               ik["joint3_equation"].get<std::string>(), ik["degree"].get<int>(),
-                               ik["shoulder"].get<std::string>());
+      std::cout << fmt::format("analytic IK: ik(), {} method, joint 3 from a {} equation of degree {}\n",
+                               ik["method"].get<std::string>(), ik["joint3_equation"].get<std::string>(),
+                               ik["degree"].get<int>());
     } else {
       std::cout << fmt::format("no analytic IK: {}; numeric IK (kinegen ik, kinegen::numeric_ik) applies\n",
                                ik["reason"].get<std::string>());

@@ -1127,16 +1127,17 @@ struct Stanford {
 
   // ---------------------------------------------------------------------------
   // Analytic inverse kinematics, derived from the chain by the generator
-  // (Pieper's reduction, docs/ik.md). Joint axes 4, 5 and 6 meet at
-  // (0.0, 0.0, -0.263) in frame 6. Joint 3's variable x (angle or travel,
-  // offset included) solves a polynomial of degree 2 in the travel x;
-  // joint 2 from a line-circle intersection (two branches);
-  // joint 1 from the wrist centre's horizontal angle; joints 4, 5 and 6 from
-  // the wrist rotation. Operation counts of the straight-line blocks:
+  // (docs/ik.md). Joint axes 4, 5 and 6 meet at (0.0, 0.0, -0.263) in frame 6.
+  // Method: joint 1 first (the wrist centre's offset along joint 2's axis is constant), then joints
+  // 2 and 3 as a planar arm (the seed's method, section 4.5). Joint 3's variable x (angle or
+  // travel, offset included) solves a polynomial of degree 2 in the travel x; joint 1 from |w_xy|
+  // cos(phi - beta - theta1) = d (two solutions), joint 2 from g and h; joints 4, 5 and 6 from the
+  // wrist rotation.
+  // Operation counts of the straight-line blocks:
   //   target      3 mul, 3 add
-  //   equation    2 mul, 2 add
-  //   arm         2 mul, 2 add
-  //   shoulder    0 mul, 0 add
+  //   plane       7 mul, 5 add
+  //   equation    1 mul, 1 add
+  //   arm         0 mul, 0 add
   //   wrist_axis  16 mul, 8 add
   //   wrist5      2 mul, 1 add
   //   wrist6      6 mul, 3 add
@@ -1171,58 +1172,49 @@ struct Stanford {
     const Scalar xc0 = R(0, 2);
     const Scalar xc1 = R(1, 2);
     const Scalar xc2 = R(2, 2);
-    const Scalar rho = wx * wx + wy * wy + wz * wz;
     const Scalar wxy = sqrt(wx * wx + wy * wy);
-    // 2. Joint 3 from the equation that joints 1 and 2 leave invariant.
-    int roots = 0;
-    Scalar xs[4];
-    std::array<double, 5> coefficients;  // in v = x / 2.0989999999999998
-    coefficients[0] = 0.10493000995265608 * rho + 0.015322719493366459 - 0.0864623282009886 * wz;
-    coefficients[1] = Scalar(0.0);
-    coefficients[2] = Scalar(-0.462300742779422);
-    coefficients[3] = Scalar(0.0);
-    coefficients[4] = Scalar(0.0);
-    std::array<double, 4> vs;
-    const int polynomial_roots = real_roots(coefficients, vs);
-    for (int k = 0; k < polynomial_roots; ++k) xs[roots++] = 2.0989999999999998 * vs[k];
-    for (int root = 0; root < roots; ++root) {
-      const Scalar x3 = xs[root];
-      // 3. Joint 2: h is the wrist centre in frame 2, g = Rz(theta2) h.
-      const Scalar ar0 = wz - 0.412;
-      const Scalar hx = Scalar(0.0);
-      const Scalar hy = -x3;
-      const Scalar hz = Scalar(0.154);
-      const Scalar fx = Scalar(0.0);
-      const Scalar fy = -ar0;
-      const Scalar rest = (x3 * x3) - (ar0 * ar0);
-      Scalar gxs[2], gys[2];
-      int branches = 0;
-      // One row of the shoulder's equations is a line that meets the circle |g|^2 = hx^2 + hy^2.
-      if (rest < -1e-9 * kReach * kReach) continue;
-      const Scalar along = sqrt(std::max(rest, 0.0));
-      gxs[0] = fx + along * (1.0);
-      gys[0] = fy + along * (0.0);
-      gxs[1] = fx - along * (1.0);
-      gys[1] = fy - along * (0.0);
-      branches = along > 0 ? 2 : 1;
-      for (int branch = 0; branch < branches; ++branch) {
-        const Scalar gx = gxs[branch], gy = gys[branch];
+    // 2. Joint 1: the wrist centre's component along joint 2's axis is fixed by the
+    //    geometry (d = 0.154); with that axis at angle beta in frame 1,
+    //    |w_xy| cos(phi - beta - theta1) = d, phi the wrist centre's horizontal angle.
+    double c1s[2], s1s[2];
+    int shoulders = 0;
+    const bool shoulder_singular = wxy < 1e-9 * kReach && std::abs(0.154) < 1e-9 * kReach;
+    if (shoulder_singular) {
+      const Scalar theta1 = current[0] + kJointOffsets[0];
+      c1s[0] = std::cos(theta1);
+      s1s[0] = std::sin(theta1);
+      shoulders = 1;
+    } else {
+      shoulders = ik_detail::harmonic_roots(wx * (0.0) + wy * (1.0), wy * (0.0) - wx * (1.0),
+                                            -(0.154), c1s, s1s);
+    }
+    for (int shoulder = 0; shoulder < shoulders; ++shoulder) {
+      const Scalar c1 = c1s[shoulder], s1 = s1s[shoulder];
+      // 3. In the arm's plane: g is the wrist centre in frame 2 before joint 2's motion,
+      //    g = Rz(theta2) h(x) with h the wrist centre in frame 2, so |h(x)| = |g|.
+      const Scalar pl0 = c1 * wx + s1 * wy;
+      const Scalar pl1 = wz - 0.412;
+      const Scalar gx = pl0;
+      const Scalar gy = -pl1;
+      const Scalar gg = ((c1 * wy - s1 * wx) * (c1 * wy - s1 * wx)) + (pl0 * pl0) + (pl1 * pl1);
+      int roots = 0;
+      double xs[2];
+      std::array<double, 5> coefficients;  // in v = x / 2.0989999999999998
+      coefficients[0] = 0.005382903131575848 - 0.2269734833688585 * gg;
+      coefficients[1] = Scalar(0.0);
+      coefficients[2] = Scalar(1.0);
+      coefficients[3] = Scalar(0.0);
+      coefficients[4] = Scalar(0.0);
+      std::array<double, 4> vs;
+      const int polynomial_roots = real_roots(coefficients, vs);
+      for (int k = 0; k < polynomial_roots && k < 2; ++k) xs[roots++] = 2.0989999999999998 * vs[k];
+      for (int root = 0; root < roots; ++root) {
+        const Scalar x3 = xs[root];
+        // 4. Joint 2: the angle from h to g.
+        const Scalar hx = Scalar(0.0);
+        const Scalar hy = -x3;
         const Scalar gh = sqrt((gx * gx + gy * gy) * (hx * hx + hy * hy));
         const Scalar c2 = gh > 0 ? (gx * hx + gy * hy) / gh : 1, s2 = gh > 0 ? (gy * hx - gx * hy) / gh : 0;
-        // 4. Joint 1: the horizontal angle from v (the wrist centre before joint 1's motion) to w.
-        const Scalar vx = gx;
-        const Scalar vy = hz;
-        const Scalar vxy = sqrt(vx * vx + vy * vy);
-        const bool shoulder_singular = vxy < 1e-9 * kReach || wxy < 1e-9 * kReach;
-        Scalar c1, s1;
-        if (shoulder_singular) {
-          const Scalar theta1 = current[0] + kJointOffsets[0];
-          c1 = std::cos(theta1);
-          s1 = std::sin(theta1);
-        } else {
-          c1 = (wx * vx + wy * vy) / (wxy * vxy);
-          s1 = (wy * vx - wx * vy) / (wxy * vxy);
-        }
         // 5. Wrist: N = B4^T R03^T R A6^T, and wa cos(theta4) + wb sin(theta4) = wr.
         const Scalar wa0 = c1 * xa0 + s1 * xa1;
         const Scalar wa1 = c1 * xc0 + s1 * xc1;
@@ -1237,22 +1229,16 @@ struct Stanford {
         const Scalar wa = wa3;
         const Scalar wb = wa2;
         const Scalar wr = Scalar(0.0);
-        const Scalar wn = sqrt(wa * wa + wb * wb);
-        Scalar c4s[2], s4s[2];
+        double c4s[2], s4s[2];
         int wrists = 0;
-        const bool wrist_singular = wn < 1e-9;
+        const bool wrist_singular = sqrt(wa * wa + wb * wb) < 1e-9;
         if (wrist_singular) {
           const Scalar theta4 = current[3] + kJointOffsets[3];
           c4s[0] = std::cos(theta4);
           s4s[0] = std::sin(theta4);
           wrists = 1;
-        } else if (std::abs(wr) <= wn * (1 + 1e-9)) {
-          const Scalar k = std::clamp(wr / wn, -1.0, 1.0), spread = sqrt(1 - k * k), ca = wa / wn, sa = wb / wn;
-          c4s[0] = ca * k - sa * spread;
-          s4s[0] = sa * k + ca * spread;
-          c4s[1] = ca * k + sa * spread;
-          s4s[1] = sa * k - ca * spread;
-          wrists = spread > 1e-12 ? 2 : 1;
+        } else {
+          wrists = ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s);
         }
         for (int w = 0; w < wrists; ++w) {
           const Scalar c4 = c4s[w], s4 = s4s[w];

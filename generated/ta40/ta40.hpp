@@ -1247,16 +1247,17 @@ struct Ta40 {
 
   // ---------------------------------------------------------------------------
   // Analytic inverse kinematics, derived from the chain by the generator
-  // (Pieper's reduction, docs/ik.md). Joint axes 4, 5 and 6 meet at
-  // (0.0, 0.0, -360.0) in frame 6. Joint 3's variable x (angle or travel,
-  // offset included) solves a polynomial of degree 4 in tan(x / 2);
-  // joint 2 from a 2 x 2 linear system;
-  // joint 1 from the wrist centre's horizontal angle; joints 4, 5 and 6 from
-  // the wrist rotation. Operation counts of the straight-line blocks:
+  // (docs/ik.md). Joint axes 4, 5 and 6 meet at (0.0, 0.0, -360.0) in frame 6.
+  // Method: joint 1 first (the wrist centre's offset along joint 2's axis is constant), then joints
+  // 2 and 3 as a planar arm (the seed's method, section 4.5). Joint 3's variable x (angle or
+  // travel, offset included) solves |h(x)| = |g|, ka cos(x) + kb sin(x) + kc = 0 (two closed-form
+  // solutions); joint 1 from |w_xy| cos(phi - beta - theta1) = d (two solutions), joint 2 from g
+  // and h; joints 4, 5 and 6 from the wrist rotation.
+  // Operation counts of the straight-line blocks:
   //   target      3 mul, 3 add
-  //   equation    17 mul, 11 add
-  //   arm         7 mul, 6 add
-  //   shoulder    0 mul, 1 add
+  //   plane       7 mul, 5 add
+  //   equation    0 mul, 1 add
+  //   arm         4 mul, 3 add
   //   wrist_axis  24 mul, 12 add
   //   wrist5      2 mul, 1 add
   //   wrist6      6 mul, 3 add
@@ -1291,66 +1292,43 @@ struct Ta40 {
     const Scalar xc0 = R(0, 2);
     const Scalar xc1 = R(1, 2);
     const Scalar xc2 = R(2, 2);
-    const Scalar rho = wx * wx + wy * wy + wz * wz;
     const Scalar wxy = sqrt(wx * wx + wy * wy);
-    // 2. Joint 3 from the equation that joints 1 and 2 leave invariant.
-    int roots = 0;
-    Scalar c3s[5], s3s[5];
-    std::array<double, 5> coefficients;
-    coefficients[0] = 2.1374056896457015e-07 * (wz * wz) + 4.040464441674294e-12 * (rho * rho)
-        + 8.265408288521725 - 1.1771610318307138e-05 * rho;
-    coefficients[1] = 26.004790852709803 - 1.8181799074094522e-05 * rho;
-    coefficients[2] = 4.274811379291403e-07 * (wz * wz) + 8.080928883348589e-12 * (rho * rho)
-        + 30.440300170232728 - 1.8967346170844837e-05 * rho;
-    coefficients[3] = 15.709238036209333 - 1.8181799074094522e-05 * rho;
-    coefficients[4] = 2.1374056896457015e-07 * (wz * wz) + 3.016253381482368
-        + 4.040464441674294e-12 * (rho * rho) - 7.1957358525377e-06 * rho;
-    std::array<double, 4> us;
-    const int polynomial_roots = real_roots(coefficients, us);
-    for (int k = 0; k < polynomial_roots; ++k) {
-      const Scalar uu = us[k] * us[k];
-      c3s[roots] = (1 - uu) / (1 + uu);
-      s3s[roots] = 2 * us[k] / (1 + uu);
-      ++roots;
+    // 2. Joint 1: the wrist centre's component along joint 2's axis is fixed by the
+    //    geometry (d = 0.0); with that axis at angle beta in frame 1,
+    //    |w_xy| cos(phi - beta - theta1) = d, phi the wrist centre's horizontal angle.
+    double c1s[2], s1s[2];
+    int shoulders = 0;
+    const bool shoulder_singular = wxy < 1e-9 * kReach && std::abs(0.0) < 1e-9 * kReach;
+    if (shoulder_singular) {
+      const Scalar theta1 = current[0] + kJointOffsets[0];
+      c1s[0] = std::cos(theta1);
+      s1s[0] = std::sin(theta1);
+      shoulders = 1;
+    } else {
+      shoulders = ik_detail::harmonic_roots(wx * (0.0) + wy * (-1.0), wy * (0.0) - wx * (-1.0),
+                                            -(0.0), c1s, s1s);
     }
-    // x = pi is the root at u = infinity; the leading coefficient is the equation's value there.
-    if (std::abs(coefficients[4]) < 1e-9) {
-      c3s[roots] = -1;
-      s3s[roots] = 0;
-      ++roots;
-    }
-    for (int root = 0; root < roots; ++root) {
-      const Scalar c3 = c3s[root], s3 = s3s[root];
-      // 3. Joint 2: h is the wrist centre in frame 2, g = Rz(theta2) h.
-      const Scalar hx = 188.0 * c3 + 747.0 * s3 + 753.0;
-      const Scalar hy = 188.0 * s3 - 747.0 * c3;
-      const Scalar hz = Scalar(0.0);
-      const Scalar gx = 0.004347826086956522 * rho - 1230.9913043478261 * c3
-          - 4891.226086956522 * s3 - 5102.552173913044;
+    for (int shoulder = 0; shoulder < shoulders; ++shoulder) {
+      const Scalar c1 = c1s[shoulder], s1 = s1s[shoulder];
+      // 3. In the arm's plane: g is the wrist centre in frame 2 before joint 2's motion,
+      //    g = Rz(theta2) h(x) with h the wrist centre in frame 2, so |h(x)| = |g|.
+      const Scalar pl0 = c1 * wx + s1 * wy - 115.0;
+      const Scalar gx = pl0;
       const Scalar gy = wz;
-      Scalar gxs[2], gys[2];
-      int branches = 0;
-      gxs[0] = gx;
-      gys[0] = gy;
-      branches = 1;
-      for (int branch = 0; branch < branches; ++branch) {
-        const Scalar gx = gxs[branch], gy = gys[branch];
+      const Scalar gg = ((c1 * wy - s1 * wx) * (c1 * wy - s1 * wx)) + (pl0 * pl0) + (wz * wz);
+      int roots = 0;
+      double c3s[2], s3s[2];
+      const Scalar ka = Scalar(283128.0);
+      const Scalar kb = Scalar(1124982.0);
+      const Scalar kc = 1160362.0 - gg;
+      roots = ik_detail::harmonic_roots(ka, kb, kc, c3s, s3s);
+      for (int root = 0; root < roots; ++root) {
+        const Scalar c3 = c3s[root], s3 = s3s[root];
+        // 4. Joint 2: the angle from h to g.
+        const Scalar hx = 188.0 * c3 + 747.0 * s3 + 753.0;
+        const Scalar hy = 188.0 * s3 - 747.0 * c3;
         const Scalar gh = sqrt((gx * gx + gy * gy) * (hx * hx + hy * hy));
         const Scalar c2 = gh > 0 ? (gx * hx + gy * hy) / gh : 1, s2 = gh > 0 ? (gy * hx - gx * hy) / gh : 0;
-        // 4. Joint 1: the horizontal angle from v (the wrist centre before joint 1's motion) to w.
-        const Scalar vx = 115.0 + gx;
-        const Scalar vy = -hz;
-        const Scalar vxy = sqrt(vx * vx + vy * vy);
-        const bool shoulder_singular = vxy < 1e-9 * kReach || wxy < 1e-9 * kReach;
-        Scalar c1, s1;
-        if (shoulder_singular) {
-          const Scalar theta1 = current[0] + kJointOffsets[0];
-          c1 = std::cos(theta1);
-          s1 = std::sin(theta1);
-        } else {
-          c1 = (wx * vx + wy * vy) / (wxy * vxy);
-          s1 = (wy * vx - wx * vy) / (wxy * vxy);
-        }
         // 5. Wrist: N = B4^T R03^T R A6^T, and wa cos(theta4) + wb sin(theta4) = wr.
         const Scalar wa0 = c1 * xa0 + s1 * xa1;
         const Scalar wa1 = c2 * wa0 + s2 * xa2;
@@ -1369,22 +1347,16 @@ struct Ta40 {
         const Scalar wa = -wa4;
         const Scalar wb = -wa7;
         const Scalar wr = Scalar(0.0);
-        const Scalar wn = sqrt(wa * wa + wb * wb);
-        Scalar c4s[2], s4s[2];
+        double c4s[2], s4s[2];
         int wrists = 0;
-        const bool wrist_singular = wn < 1e-9;
+        const bool wrist_singular = sqrt(wa * wa + wb * wb) < 1e-9;
         if (wrist_singular) {
           const Scalar theta4 = current[3] + kJointOffsets[3];
           c4s[0] = std::cos(theta4);
           s4s[0] = std::sin(theta4);
           wrists = 1;
-        } else if (std::abs(wr) <= wn * (1 + 1e-9)) {
-          const Scalar k = std::clamp(wr / wn, -1.0, 1.0), spread = sqrt(1 - k * k), ca = wa / wn, sa = wb / wn;
-          c4s[0] = ca * k - sa * spread;
-          s4s[0] = sa * k + ca * spread;
-          c4s[1] = ca * k + sa * spread;
-          s4s[1] = sa * k - ca * spread;
-          wrists = spread > 1e-12 ? 2 : 1;
+        } else {
+          wrists = ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s);
         }
         for (int w = 0; w < wrists; ++w) {
           const Scalar c4 = c4s[w], s4 = s4s[w];

@@ -144,9 +144,21 @@ std::string print(const ex& e, bool in_product) {
   if (GiNaC::is_a<GiNaC::power>(e)) {
     const ex exponent = e.op(1);
     if (exponent.info(GiNaC::info_flags::posint) && numeric_value(exponent) <= 4) {
-      const std::string base = print(e.op(0), true);
+      // A sum's two equal forms (a - b and -(b - a)), as in split_coefficient:
+      // the one whose text sorts first, its sign carried out for odd powers.
+      ex base_ex = e.op(0);
+      bool negated = false;
+      if (GiNaC::is_a<GiNaC::add>(base_ex)) {
+        const ex other = (-base_ex).expand();
+        if (natural_less(print(other, false), print(base_ex, false))) {
+          base_ex = other;
+          negated = static_cast<int>(numeric_value(exponent)) % 2 == 1;
+        }
+      }
+      const std::string base = print(base_ex, true);
       std::string out = base;
       for (int k = 1; k < static_cast<int>(numeric_value(exponent)); ++k) out += " * " + base;
+      if (negated) return in_product ? "(-(" + out + "))" : "-(" + out + ")";
       return in_product ? "(" + out + ")" : out;
     }
   }

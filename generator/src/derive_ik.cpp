@@ -61,6 +61,26 @@ ex reduce_circle(const ex& f, const GiNaC::symbol& c, const GiNaC::symbol& s) {
   return out.expand();
 }
 
+// f without the terms that are rounding of the model's doubles (a rotation's
+// exact rationals are orthonormal only to 1e-16, so |U|^2 - |V|^2 and U.V leave
+// such terms): a term goes when its size, with every symbol at its `scale`, is
+// below 1e-12 of the largest term's.
+ex chop(const ex& f, const GiNaC::exmap& scale) {
+  const ex e = f.expand();
+  if (!GiNaC::is_a<GiNaC::add>(e)) return e;
+  std::vector<double> size(e.nops());
+  double largest = 0;
+  for (std::size_t i = 0; i < e.nops(); ++i) {
+    size[i] = std::abs(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.op(i).subs(scale))).to_double());
+    largest = std::max(largest, size[i]);
+  }
+  ex out = 0;
+  for (std::size_t i = 0; i < e.nops(); ++i) {
+    if (size[i] >= 1e-12 * largest) out += e.op(i);
+  }
+  return out;
+}
+
 // The invariants of the reduction for a wrist-centre position h in frame 2:
 // e1 = (|pw|^2 - |t1|^2 - |h|^2) / 2 - w_z h_z, e2 = pw_z - t1_z - r3_z h_z,
 // e3 = h_x^2 + h_y^2 (see SphericalWrist).
@@ -128,96 +148,155 @@ DerivedIk derive_ik(const ChainModel& model) {
   }
 
   const GiNaC::symbol rho("rho"), wz("wz"), c3("c3"), s3("s3"), x3("x3");
-  {  // Joint 3's equation in x alone.
-    const GiNaC::symbol c("c"), s("s"), v("v");
-    const Vec h = wrist_in_frame2(w, c, s, x3);
-    Invariants inv = invariants(w, h, rho, wz);
-    if (!w.prismatic3) {
-      inv.e1 = reduce_circle(inv.e1, c, s);
-      inv.e2 = reduce_circle(inv.e2, c, s);
-      inv.e3 = reduce_circle(inv.e3, c, s);
-    }
-    ex F;
-    if (w.full_rank) {
-      const std::array<ex, 2> g = solve_shoulder(w, inv.e1, inv.e2);
-      F = g[0] * g[0] + g[1] * g[1] - inv.e3;
-    } else {
-      F = gen::exact(w.left_null[0]) * inv.e1 + gen::exact(w.left_null[1]) * inv.e2;
-    }
-    F = (F / gen::exact(reach * reach)).expand();
-    Program& p = d.equation_block;
-    std::array<ex, 5> e;
-    if (w.prismatic3) {
-      d.equation = Joint3Equation::Travel;
-      const ex Fv = F.subs(x3 == gen::exact(w.scale3) * v).expand();
-      for (int k = 0; k < 5; ++k) e[k] = Fv.coeff(v, k);
-    } else {
-      F = reduce_circle(F, c, s);
-      const ex alpha = F.coeff(c, 2).coeff(s, 0), beta = F.coeff(c, 1).coeff(s, 1);
-      const ex gamma = F.coeff(c, 1).coeff(s, 0), delta = F.coeff(c, 0).coeff(s, 1), epsilon = F.coeff(c, 0).coeff(s, 0);
-      if (F.degree(c) > 2 || F.degree(s) > 1) throw std::logic_error("generator: joint 3's equation is not quadratic");
-      if (alpha.expand().is_zero() && beta.expand().is_zero()) {
-        d.equation = Joint3Equation::Harmonic;
-        d.degree = 1;
-        p.output("const Scalar ka", gamma);
-        p.output("const Scalar kb", delta);
-        p.output("const Scalar kc", epsilon);
-      } else {
-        // (1 + u^2)^2 F with cos x = (1 - u^2) / (1 + u^2), sin x = 2 u / (1 + u^2).
-        d.equation = Joint3Equation::HalfAngle;
-        const GiNaC::symbol u("u");
-        const ex one_minus = 1 - u * u, one_plus = 1 + u * u;
-        const ex Fu = (alpha * one_minus * one_minus + beta * one_minus * 2 * u + gamma * one_minus * one_plus +
-                       delta * 2 * u * one_plus + epsilon * one_plus * one_plus)
-                          .expand();
-        for (int k = 0; k < 5; ++k) e[k] = Fu.coeff(u, k);
-      }
-    }
-    if (d.equation != Joint3Equation::Harmonic) {
-      for (int k = 0; k < 5; ++k) {
-        e[k] = e[k].expand();
-        if (!e[k].is_zero()) d.degree = k;
-        p.output(fmt::format("coefficients[{}]", k), e[k]);
-      }
-    }
-    p.finish("te");
-  }
-
-  {  // Per root of joint 3: the wrist centre in frame 2 and joint 2's g.
-    Program& p = d.arm;
-    const Vec h = wrist_in_frame2(w, c3, s3, x3);
-    Invariants inv = invariants(w, h, rho, wz);
-    if (!w.prismatic3) {
-      inv.e1 = reduce_circle(inv.e1, c3, s3);
-      inv.e3 = reduce_circle(inv.e3, c3, s3);
-    }
-    p.output("const Scalar hx", h[0]);
-    p.output("const Scalar hy", h[1]);
-    p.output("const Scalar hz", h[2]);
-    if (w.full_rank) {
-      const std::array<ex, 2> g = solve_shoulder(w, p.name(inv.e1), p.name(inv.e2));
+  const Eigen::Vector3d joint2_axis = w.R1.col(2);  // in frame 1
+  const double length_tolerance = 1e-12 * reach;
+  d.decoupled = std::abs(joint2_axis.z()) < 1e-12 && std::abs(w.U.z()) < length_tolerance &&
+                std::abs(w.V.z()) < length_tolerance &&
+                (w.prismatic3 ? w.U.norm() > length_tolerance
+                              : std::hypot(w.P.dot(w.U), w.P.dot(w.V)) > length_tolerance * reach);
+  if (d.decoupled) {
+    d.shoulder_offset = w.P.z() + joint2_axis.dot(w.t1);
+    d.shoulder_axis = joint2_axis.head<2>().normalized();
+    {  // g = R1^T (Rz(theta1)^T w - t1), the wrist centre in frame 2 before joint 2's motion.
+      Program& p = d.plane;
+      const GiNaC::symbol c1("c1"), s1("s1");
+      const Vec v = rz_transpose(p, c1, s1, symbols("wx", "wy", "wz"));
+      const Vec g = times(p, w.R1.transpose(), plus(p, v, exact(Eigen::Vector3d(-w.t1))));
       p.output("const Scalar gx", g[0]);
       p.output("const Scalar gy", g[1]);
-    } else {
-      // The row of M used as a line meets the circle |g|^2 = e3.
-      const Eigen::Vector2d row = w.M.row(w.line_row).transpose();
-      const ex e = p.name(w.line_row == 0 ? inv.e1 : inv.e2);
-      const ex fx = (gen::exact(row.x() / row.squaredNorm()) * e).expand();
-      const ex fy = (gen::exact(row.y() / row.squaredNorm()) * e).expand();
-      d.along = Eigen::Vector2d(-row.y(), row.x()).normalized();
-      p.output("const Scalar fx", fx);
-      p.output("const Scalar fy", fy);
-      p.output("const Scalar rest", (inv.e3 - fx * fx - fy * fy).expand());
+      p.output("const Scalar gg", dot(g, g));
+      p.finish("pl");
     }
-    p.finish("ar");
+    {  // |h(x)|^2 = |g|^2.
+      Program& p = d.equation_block;
+      const GiNaC::symbol gg("gg");
+      if (w.prismatic3) {
+        d.equation = Joint3Equation::Travel;
+        d.degree = 2;
+        const double s = w.scale3, r2 = reach * reach;
+        p.output("coefficients[0]", (gen::exact(w.P.squaredNorm() / r2) - gg / gen::exact(r2)).expand());
+        p.output("coefficients[1]", gen::exact(2 * w.P.dot(w.U) * s / r2));
+        p.output("coefficients[2]", gen::exact(w.U.squaredNorm() * s * s / r2));
+        p.output("coefficients[3]", ex(0));
+        p.output("coefficients[4]", ex(0));
+      } else {
+        d.equation = Joint3Equation::Harmonic;
+        d.degree = 1;
+        p.output("const Scalar ka", gen::exact(2 * w.P.dot(w.U)));
+        p.output("const Scalar kb", gen::exact(2 * w.P.dot(w.V)));
+        p.output("const Scalar kc", (gen::exact(w.P.squaredNorm() + w.U.squaredNorm()) - gg).expand());
+      }
+      p.finish("te");
+    }
+    {
+      Program& p = d.arm;
+      const Vec h = wrist_in_frame2(w, c3, s3, x3);
+      p.output("const Scalar hx", h[0]);
+      p.output("const Scalar hy", h[1]);
+      p.finish("ar");
+    }
   }
+  if (!d.decoupled) {
+    {  // Joint 3's equation in x alone.
+      const GiNaC::symbol c("c"), s("s"), v("v");
+      const Vec h = wrist_in_frame2(w, c, s, x3);
+      Invariants inv = invariants(w, h, rho, wz);
+      const GiNaC::exmap scale = {{c, 1}, {s, 1}, {x3, gen::exact(reach)}, {rho, gen::exact(reach * reach)},
+                                  {wz, gen::exact(reach)}};
+      if (!w.prismatic3) {
+        inv.e1 = reduce_circle(inv.e1, c, s);
+        inv.e2 = reduce_circle(inv.e2, c, s);
+        inv.e3 = reduce_circle(inv.e3, c, s);
+      }
+      inv.e1 = chop(inv.e1, scale);
+      inv.e2 = chop(inv.e2, scale);
+      inv.e3 = chop(inv.e3, scale);
+      ex F;
+      if (w.full_rank) {
+        const std::array<ex, 2> g = solve_shoulder(w, inv.e1, inv.e2);
+        F = g[0] * g[0] + g[1] * g[1] - inv.e3;
+      } else {
+        F = gen::exact(w.left_null[0]) * inv.e1 + gen::exact(w.left_null[1]) * inv.e2;
+      }
+      F = chop((F / gen::exact(reach * reach)).expand(), scale);
+      Program& p = d.equation_block;
+      std::array<ex, 5> e;
+      if (w.prismatic3) {
+        d.equation = Joint3Equation::Travel;
+        const ex Fv = F.subs(x3 == gen::exact(w.scale3) * v).expand();
+        for (int k = 0; k < 5; ++k) e[k] = Fv.coeff(v, k);
+      } else {
+        F = reduce_circle(F, c, s);
+        const ex alpha = F.coeff(c, 2).coeff(s, 0), beta = F.coeff(c, 1).coeff(s, 1);
+        const ex gamma = F.coeff(c, 1).coeff(s, 0), delta = F.coeff(c, 0).coeff(s, 1), epsilon = F.coeff(c, 0).coeff(s, 0);
+        if (F.degree(c) > 2 || F.degree(s) > 1) throw std::logic_error("generator: joint 3's equation is not quadratic");
+        if (alpha.expand().is_zero() && beta.expand().is_zero()) {
+          d.equation = Joint3Equation::Harmonic;
+          d.degree = 1;
+          p.output("const Scalar ka", gamma);
+          p.output("const Scalar kb", delta);
+          p.output("const Scalar kc", epsilon);
+        } else {
+          // (1 + u^2)^2 F with cos x = (1 - u^2) / (1 + u^2), sin x = 2 u / (1 + u^2).
+          d.equation = Joint3Equation::HalfAngle;
+          const GiNaC::symbol u("u");
+          const ex one_minus = 1 - u * u, one_plus = 1 + u * u;
+          const ex Fu = (alpha * one_minus * one_minus + beta * one_minus * 2 * u + gamma * one_minus * one_plus +
+                         delta * 2 * u * one_plus + epsilon * one_plus * one_plus)
+                            .expand();
+          for (int k = 0; k < 5; ++k) e[k] = Fu.coeff(u, k);
+        }
+      }
+      if (d.equation != Joint3Equation::Harmonic) {
+        for (int k = 0; k < 5; ++k) {
+          e[k] = e[k].expand();
+          if (!e[k].is_zero()) d.degree = k;
+          p.output(fmt::format("coefficients[{}]", k), e[k]);
+        }
+      }
+      p.finish("te");
+    }
 
-  {  // The wrist centre before joint 1's motion: v = R1 (g_x, g_y, h_z) + t1.
-    Program& p = d.shoulder;
-    const Vec v = plus(p, times(p, w.R1, symbols("gx", "gy", "hz")), exact(w.t1));
-    p.output("const Scalar vx", v[0]);
-    p.output("const Scalar vy", v[1]);
-    p.finish("sh");
+    {  // Per root of joint 3: the wrist centre in frame 2 and joint 2's g.
+      Program& p = d.arm;
+      const Vec h = wrist_in_frame2(w, c3, s3, x3);
+      Invariants inv = invariants(w, h, rho, wz);
+      if (!w.prismatic3) {
+        inv.e1 = reduce_circle(inv.e1, c3, s3);
+        inv.e3 = reduce_circle(inv.e3, c3, s3);
+      }
+      const GiNaC::exmap scale = {{c3, 1}, {s3, 1}, {x3, gen::exact(reach)}, {rho, gen::exact(reach * reach)},
+                                  {wz, gen::exact(reach)}};
+      inv.e1 = chop(inv.e1, scale);
+      inv.e3 = chop(inv.e3, scale);
+      p.output("const Scalar hx", h[0]);
+      p.output("const Scalar hy", h[1]);
+      p.output("const Scalar hz", h[2]);
+      if (w.full_rank) {
+        const std::array<ex, 2> g = solve_shoulder(w, p.name(inv.e1), p.name(inv.e2));
+        p.output("const Scalar gx", g[0]);
+        p.output("const Scalar gy", g[1]);
+      } else {
+        // The row of M used as a line meets the circle |g|^2 = e3.
+        const Eigen::Vector2d row = w.M.row(w.line_row).transpose();
+        const ex e = p.name(w.line_row == 0 ? inv.e1 : inv.e2);
+        const ex fx = (gen::exact(row.x() / row.squaredNorm()) * e).expand();
+        const ex fy = (gen::exact(row.y() / row.squaredNorm()) * e).expand();
+        d.along = Eigen::Vector2d(-row.y(), row.x()).normalized();
+        p.output("const Scalar fx", fx);
+        p.output("const Scalar fy", fy);
+        p.output("const Scalar rest", (inv.e3 - fx * fx - fy * fy).expand());
+      }
+      p.finish("ar");
+    }
+
+    {  // The wrist centre before joint 1's motion: v = R1 (g_x, g_y, h_z) + t1.
+      Program& p = d.shoulder;
+      const Vec v = plus(p, times(p, w.R1, symbols("gx", "gy", "hz")), exact(w.t1));
+      p.output("const Scalar vx", v[0]);
+      p.output("const Scalar vy", v[1]);
+      p.finish("sh");
+    }
   }
 
   {  // N = B4^T K3^T Rz(theta2)^T R1^T Rz(theta1)^T X (columns 0 and 2).

@@ -170,7 +170,8 @@ void set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, cons
   std::string equation;
   switch (ik.equation) {
     case Joint3Equation::Harmonic:
-      equation = "ka cos(x) + kb sin(x) + kc = 0, solved in closed form (two solutions)";
+      equation = ik.decoupled ? "|h(x)| = |g|, ka cos(x) + kb sin(x) + kc = 0 (two closed-form solutions)"
+                              : "ka cos(x) + kb sin(x) + kc = 0, solved in closed form (two solutions)";
       break;
     case Joint3Equation::HalfAngle:
       equation = fmt::format("a polynomial of degree {} in tan(x / 2)", ik.degree);
@@ -185,8 +186,35 @@ void set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, cons
   d.set("ik_revolute3", ik.equation == Joint3Equation::Travel ? mustache::data::type::bool_false
                                                                : mustache::data::type::bool_true);
   d.set("ik_full_rank", ik.full_rank ? mustache::data::type::bool_true : mustache::data::type::bool_false);
+  d.set("ik_decoupled", ik.decoupled ? mustache::data::type::bool_true : mustache::data::type::bool_false);
+  d.set("ik_pieper", ik.decoupled ? mustache::data::type::bool_false : mustache::data::type::bool_true);
   d.set("equation", equation);
-  d.set("shoulder", ik.full_rank ? "joint 2 from a 2 x 2 linear system" : "joint 2 from a line-circle intersection (two branches)");
+  d.set("method", ik.decoupled ? "joint 1 first (the wrist centre's offset along joint 2's axis is constant), then "
+                                 "joints 2 and 3 as a planar arm (the seed's method, section 4.5)"
+                               : "Pieper's reduction: joint 3 from the equation joints 1 and 2 leave invariant");
+  d.set("shoulder", ik.decoupled ? "joint 1 from |w_xy| cos(phi - beta - theta1) = d (two solutions), joint 2 from g and h"
+                    : ik.full_rank ? "joint 2 from a 2 x 2 linear system, joint 1 from the wrist centre's horizontal angle"
+                                   : "joint 2 from a line-circle intersection (two branches), joint 1 from the wrist "
+                                     "centre's horizontal angle");
+  // The header comment's description, wrapped at 100 columns.
+  const std::string description =
+      "Method: " + d.get("method")->string_value() + ". Joint 3's variable x (angle or travel, offset included) solves " +
+      equation + "; " + d.get("shoulder")->string_value() + "; joints 4, 5 and 6 from the wrist rotation.";
+  mustache::data lines{mustache::data::type::list};
+  std::string line;
+  std::istringstream words(description);
+  for (std::string word; words >> word;) {
+    if (!line.empty() && line.size() + 1 + word.size() > 95) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) lines.push_back(line);
+  d.set("description_lines", lines);
+  d.set("shoulder_offset", format_double(ik.shoulder_offset));
+  d.set("beta_cos", format_double(ik.shoulder_axis.x()));
+  d.set("beta_sin", format_double(ik.shoulder_axis.y()));
   d.set("wrist_point", fmt::format("{}, {}, {}", format_double(ik.wrist_in_6.x()), format_double(ik.wrist_in_6.y()),
                                    format_double(ik.wrist_in_6.z())));
   d.set("along_x", format_double(ik.along.x()));
@@ -200,10 +228,17 @@ void set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, cons
     const Program* program;
     int indent;
   };
-  for (const Block& b : {Block{"target", &ik.target, 4}, Block{"equation", &ik.equation_block, 4},
-                         Block{"arm", &ik.arm, 6}, Block{"shoulder", &ik.shoulder, 8},
-                         Block{"wrist_axis", &ik.wrist_axis, 8}, Block{"wrist5", &ik.wrist5, 10},
-                         Block{"wrist6", &ik.wrist6, 10}}) {
+  std::vector<Block> list = {Block{"target", &ik.target, 4}};
+  if (ik.decoupled) {
+    list.insert(list.end(), {Block{"plane", &ik.plane, 6}, Block{"equation", &ik.equation_block, 6},
+                             Block{"arm", &ik.arm, 8}});
+  } else {
+    list.insert(list.end(), {Block{"equation", &ik.equation_block, 4}, Block{"arm", &ik.arm, 6},
+                             Block{"shoulder", &ik.shoulder, 8}});
+  }
+  list.insert(list.end(), {Block{"wrist_axis", &ik.wrist_axis, 8}, Block{"wrist5", &ik.wrist5, 10},
+                           Block{"wrist6", &ik.wrist6, 10}});
+  for (const Block& b : list) {
     d.set(std::string("ik_") + b.name, block_text(*b.program, b.indent));
     const OpCount ops = count_ops(*b.program);
     mustache::data row;
@@ -216,9 +251,10 @@ void set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, cons
   d.set("blocks", blocks);
   data.set("ik", d);
   manifest_ik = {{"analytic", true},
+                 {"method", ik.decoupled ? "decoupled" : "pieper"},
                  {"joint3_equation", kind},
                  {"degree", ik.degree},
-                 {"shoulder", ik.full_rank ? "linear" : "line_circle"},
+                 {"shoulder", ik.decoupled ? "offset" : ik.full_rank ? "linear" : "line_circle"},
                  {"wrist_centre_in_frame6", {ik.wrist_in_6.x(), ik.wrist_in_6.y(), ik.wrist_in_6.z()}},
                  {"blocks", block_ops}};
 }
@@ -349,6 +385,7 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
     for (int k : report->kept) identification[kind]["kept"].push_back(error_parameter_name(k));
   }
   data.set("functions", function_list);
+  data.set("ik_wrist", mustache::partial([] { return template_text("ik_wrist"); }));
   data.set("ik_section", without_blank_lines(render("ik", data)));
   data.set("body", mustache::partial([] { return template_text("body"); }));
   data.set("outputs", mustache::partial([] { return template_text("outputs"); }));

@@ -63,6 +63,20 @@ inline double wrap(double angle) {
   return std::remainder(angle, 2 * M_PI);
 }
 
+// Solutions x of a cos x + b sin x + c = 0 as (cos x, sin x), x = atan2(b, a)
+// +- acos(-c / r): none when a = b = 0 or |c| > r (1 + 1e-9) (rounding at the
+// tangent counts as touching), one when the two coincide.
+inline int harmonic_roots(double a, double b, double c, double (&cosines)[2], double (&sines)[2]) {
+  const double r = std::sqrt(a * a + b * b);
+  if (!(r > 0) || !(std::abs(c) <= r * (1 + 1e-9))) return 0;
+  const double k = std::clamp(-c / r, -1.0, 1.0), spread = std::sqrt(1 - k * k), ca = a / r, sa = b / r;
+  cosines[0] = ca * k - sa * spread;
+  sines[0] = sa * k + ca * spread;
+  cosines[1] = ca * k + sa * spread;
+  sines[1] = sa * k - ca * spread;
+  return spread > 0 ? 2 : 1;
+}
+
 // Position error and rotation vector taking `reached` to `target`.
 inline Eigen::Matrix<double, 6, 1> pose_error(const Pose<double>& reached, const Pose<double>& target) {
   const Eigen::AngleAxisd d(target.rotation * reached.rotation.transpose());

@@ -22,6 +22,16 @@ enum class Joint3Equation {
 
 struct DerivedIk {
   bool available = false;
+  // Decoupled (the seed's way, section 4.5): joint 2's axis is perpendicular to
+  // joint 1's and joint 3 moves in the plane normal to joint 2's axis, so the
+  // wrist centre's component along joint 2's axis is a constant d: joint 1 in
+  // closed form (two solutions), then joints 2 and 3 as a planar arm
+  // (|h(x)| = |g|: two more). Otherwise Pieper's general reduction below.
+  bool decoupled = false;
+  double shoulder_offset = 0;                          // d
+  Eigen::Vector2d shoulder_axis = Eigen::Vector2d::Zero();  // joint 2's axis in frame 1: (cos beta, sin beta)
+  // c1, s1, wx, wy, wz -> gx, gy, gg = |g|^2 (decoupled only).
+  Program plane;
   std::string refusal;  // why there is no closed form, when not available
   Joint3Equation equation = Joint3Equation::Harmonic;
   int degree = 0;        // of the equation: 1 (Harmonic) or the polynomial's structural degree
@@ -34,10 +44,10 @@ struct DerivedIk {
   // frame), xa0..2 and xc0..2 (columns 0 and 2 of the target orientation in
   // joint 1's frame times A6^T).
   Program target;
-  // rho = |w|^2, wz -> ka, kb, kc or e0..e4 (normalized by the reach squared).
+  // rho = |w|^2, wz (decoupled: gg) -> ka, kb, kc or e0..e4 (normalized by the reach squared).
   Program equation_block;
   // c3, s3 (or x3), rho, wz -> hz and either gx, gy (full rank) or fx, fy, rest
-  // (joint 2's g is f +- sqrt(rest) along).
+  // (joint 2's g is f +- sqrt(rest) along); decoupled: c3, s3 (or x3) -> hx, hy.
   Program arm;
   // gx, gy, hz -> vx, vy (the wrist centre, before joint 1's motion).
   // hx, hy -> joint 2's angle is that of g minus that of h.
