@@ -230,6 +230,8 @@ TEST(Ik, CalibratedArmReachesTheTargetNominalMisses) {
   }
   EXPECT_EQ(tested, 100);
   EXPECT_GT(nominal_miss, 1.0);  // mm: the nominal IK misses the real arm by millimetres
+  std::printf("calibrated IK: 100 targets within 1e-9 mm on the erroneous arm; nominal IK misses by up to %.2f mm\n",
+              nominal_miss);
 }
 
 TEST(Ik, ChooserPrefersLimitsElbowUpAndCurrent) {
