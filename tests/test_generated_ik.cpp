@@ -23,8 +23,6 @@ using GeneratedIk = kinegen::testing::GeneratedRobotTest<G>;
 using AllRobots = ::testing::Types<KINEGEN_ROBOT_TYPES_main, KINEGEN_ROBOT_TYPES_extra>;
 TYPED_TEST_SUITE(GeneratedIk, AllRobots);
 
-kinegen::Pose<double> pose_of(const Eigen::Isometry3d& t) { return {t.linear(), t.translation()}; }
-
 // Largest joint difference, revolute joints modulo 2 pi.
 template <class G, class A, class B>
 double joint_distance(const A& a, const B& b) {
@@ -134,7 +132,9 @@ TYPED_TEST(GeneratedIk, UnreachableAndNonFiniteTargetsHaveNoSolution) {
     kinegen::Pose<double> far{Eigen::Matrix3d::Identity(), Eigen::Vector3d(10 * G::kReach, 0, 0)};
     // A prismatic joint reaches anywhere without its limits: then none may be inside them.
     for (const auto& s : G::ik(far)) EXPECT_FALSE(s.within_limits) << s.q.transpose();
-    if (G::kJointTypes[2] == kinegen::JointType::Revolute) EXPECT_EQ(G::ik(far).count, 0);
+    if (G::kJointTypes[2] == kinegen::JointType::Revolute) {
+      EXPECT_EQ(G::ik(far).count, 0);
+    }
     kinegen::Pose<double> nan{Eigen::Matrix3d::Identity(), Eigen::Vector3d(std::nan(""), 0, 0)};
     EXPECT_EQ(G::ik(nan).count, 0);
   }

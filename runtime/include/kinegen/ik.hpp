@@ -36,8 +36,9 @@ struct IkOptions {
 class SphericalWristIk {
  public:
   // Empty, with the reason in `why_not`, when the robot is not a 6-joint arm
-  // with revolute joints 1, 2, 4, 5, 6 about z, joint 3 revolute or prismatic
-  // about z, and joint axes 4, 5, 6 meeting in one point.
+  // with revolute joints 1, 2, 4, 5, 6, joint 3 revolute or prismatic, and
+  // joint axes 4, 5, 6 meeting in one point (find_spherical_wrist). Compiled-in
+  // robots have their own generated solver (G::ik, Robot::analytic_ik).
   static std::optional<SphericalWristIk> derive(const ChainModel& model, std::string* why_not);
   // Every solution (up to 8), polished by Newton steps to the tolerance.
   IkResult solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const;
