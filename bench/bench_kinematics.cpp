@@ -232,7 +232,7 @@ void generated_ik(benchmark::State& state) {
 
 // The run-time solver (SphericalWristIk, for robots that are not compiled in).
 template <class G>
-void analytic_ik(benchmark::State& state) {
+void runtime_ik(benchmark::State& state) {
   const auto robot = kinegen::load_robot(std::string(G::kName));
   const auto ik = kinegen::SphericalWristIk::derive(robot->model(), nullptr);
   const auto targets = ik_targets<G>();
@@ -437,9 +437,9 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("ik/ta40/generated", generated_ik<kinegen::generated::Ta40>);
   benchmark::RegisterBenchmark("ik/puma560/generated", generated_ik<kinegen::generated::Puma560>);
   benchmark::RegisterBenchmark("ik/stanford/generated", generated_ik<kinegen::generated::Stanford>);
-  benchmark::RegisterBenchmark("ik/ta40/runtime", analytic_ik<kinegen::generated::Ta40>);
-  benchmark::RegisterBenchmark("ik/puma560/runtime", analytic_ik<kinegen::generated::Puma560>);
-  benchmark::RegisterBenchmark("ik/stanford/runtime", analytic_ik<kinegen::generated::Stanford>);
+  benchmark::RegisterBenchmark("ik/ta40/runtime", runtime_ik<kinegen::generated::Ta40>);
+  benchmark::RegisterBenchmark("ik/puma560/runtime", runtime_ik<kinegen::generated::Puma560>);
+  benchmark::RegisterBenchmark("ik/stanford/runtime", runtime_ik<kinegen::generated::Stanford>);
   benchmark::RegisterBenchmark("ik/ta40/numeric", numeric_ik_dls<kinegen::generated::Ta40>);
   benchmark::RegisterBenchmark("ik/puma560/numeric", numeric_ik_dls<kinegen::generated::Puma560>);
   benchmark::RegisterBenchmark("ik/panda/numeric", numeric_ik_dls<kinegen::generated::Panda>);

@@ -56,10 +56,10 @@ TYPED_TEST(GeneratedIk, RoundTripsRecoverTheConfiguration) {
       const auto result = G::ik(G::fk(q));
       solutions += result.count;
       bool found = false;
+      const Eigen::Isometry3d target = kinegen::numeric::fk(this->model, q);
       for (const auto& s : result) {
         // Independent check: the numeric reference's FK of the returned joints.
         const Eigen::Isometry3d reached = kinegen::numeric::fk(this->model, s.q);
-        const Eigen::Isometry3d target = kinegen::numeric::fk(this->model, q);
         ASSERT_LE((reached.translation() - target.translation()).norm(), 1e-9 * this->reach) << "sample " << k;
         ASSERT_LE(Eigen::AngleAxisd(reached.linear() * target.linear().transpose()).angle(), 1e-9) << "sample " << k;
         ASSERT_LE(s.position_residual, 1e-9 * this->reach);

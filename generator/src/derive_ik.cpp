@@ -148,6 +148,9 @@ DerivedIk derive_ik(const ChainModel& model) {
   }
 
   const GiNaC::symbol rho("rho"), wz("wz"), c3("c3"), s3("s3"), x3("x3");
+  // Each symbol's size, for telling rounding terms from real ones (chop).
+  const GiNaC::exmap scale = {{c3, 1}, {s3, 1}, {x3, gen::exact(reach)}, {rho, gen::exact(reach * reach)},
+                              {wz, gen::exact(reach)}};
   const Eigen::Vector3d joint2_axis = w.R1.col(2);  // in frame 1
   const double length_tolerance = 1e-12 * reach;
   d.decoupled = std::abs(joint2_axis.z()) < 1e-12 && std::abs(w.U.z()) < length_tolerance &&
@@ -198,11 +201,9 @@ DerivedIk derive_ik(const ChainModel& model) {
   }
   if (!d.decoupled) {
     {  // Joint 3's equation in x alone.
-      const GiNaC::symbol c("c"), s("s"), v("v");
+      const GiNaC::symbol &c = c3, &s = s3, v("v");
       const Vec h = wrist_in_frame2(w, c, s, x3);
       Invariants inv = invariants(w, h, rho, wz);
-      const GiNaC::exmap scale = {{c, 1}, {s, 1}, {x3, gen::exact(reach)}, {rho, gen::exact(reach * reach)},
-                                  {wz, gen::exact(reach)}};
       if (!w.prismatic3) {
         inv.e1 = reduce_circle(inv.e1, c, s);
         inv.e2 = reduce_circle(inv.e2, c, s);
@@ -265,8 +266,6 @@ DerivedIk derive_ik(const ChainModel& model) {
         inv.e1 = reduce_circle(inv.e1, c3, s3);
         inv.e3 = reduce_circle(inv.e3, c3, s3);
       }
-      const GiNaC::exmap scale = {{c3, 1}, {s3, 1}, {x3, gen::exact(reach)}, {rho, gen::exact(reach * reach)},
-                                  {wz, gen::exact(reach)}};
       inv.e1 = chop(inv.e1, scale);
       inv.e3 = chop(inv.e3, scale);
       p.output("const Scalar hx", h[0]);

@@ -188,18 +188,18 @@ void set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, cons
   d.set("ik_full_rank", ik.full_rank ? mustache::data::type::bool_true : mustache::data::type::bool_false);
   d.set("ik_decoupled", ik.decoupled ? mustache::data::type::bool_true : mustache::data::type::bool_false);
   d.set("ik_pieper", ik.decoupled ? mustache::data::type::bool_false : mustache::data::type::bool_true);
-  d.set("equation", equation);
-  d.set("method", ik.decoupled ? "joint 1 first (the wrist centre's offset along joint 2's axis is constant), then "
-                                 "joints 2 and 3 as a planar arm (the seed's method, section 4.5)"
-                               : "Pieper's reduction: joint 3 from the equation joints 1 and 2 leave invariant");
-  d.set("shoulder", ik.decoupled ? "joint 1 from |w_xy| cos(phi - beta - theta1) = d (two solutions), joint 2 from g and h"
-                    : ik.full_rank ? "joint 2 from a 2 x 2 linear system, joint 1 from the wrist centre's horizontal angle"
-                                   : "joint 2 from a line-circle intersection (two branches), joint 1 from the wrist "
-                                     "centre's horizontal angle");
+  const std::string method =
+      ik.decoupled ? "joint 1 first (the wrist centre's offset along joint 2's axis is constant), then joints 2 and 3 "
+                     "as a planar arm (the seed's method, section 4.5)"
+                   : "Pieper's reduction: joint 3 from the equation joints 1 and 2 leave invariant";
+  const std::string shoulder =
+      ik.decoupled ? "joint 1 from |w_xy| cos(phi - beta - theta1) = d (two solutions), joint 2 from g and h"
+      : ik.full_rank
+          ? "joint 2 from a 2 x 2 linear system, joint 1 from the wrist centre's horizontal angle"
+          : "joint 2 from a line-circle intersection (two branches), joint 1 from the wrist centre's horizontal angle";
   // The header comment's description, wrapped at 100 columns.
-  const std::string description =
-      "Method: " + d.get("method")->string_value() + ". Joint 3's variable x (angle or travel, offset included) solves " +
-      equation + "; " + d.get("shoulder")->string_value() + "; joints 4, 5 and 6 from the wrist rotation.";
+  const std::string description = "Method: " + method + ". Joint 3's variable x (angle or travel, offset included) solves " +
+                                  equation + "; " + shoulder + "; joints 4, 5 and 6 from the wrist rotation.";
   mustache::data lines{mustache::data::type::list};
   std::string line;
   std::istringstream words(description);

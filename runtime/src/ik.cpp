@@ -29,15 +29,7 @@ bool fit_limits(const ChainModel& model, Eigen::VectorXd& q) {
   bool inside = true;
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& j = model.joints[i];
-    if (j.type == JointType::Revolute) {
-      for (double candidate : {q[i], q[i] - 2 * M_PI, q[i] + 2 * M_PI, q[i] - 4 * M_PI, q[i] + 4 * M_PI}) {
-        if (candidate >= j.lower - 1e-12 && candidate <= j.upper + 1e-12) {
-          q[i] = candidate;
-          break;
-        }
-      }
-    }
-    inside = inside && q[i] >= j.lower - 1e-12 && q[i] <= j.upper + 1e-12;
+    inside = ik_detail::fit_joint_limits(q[i], j.type, j.lower, j.upper) && inside;
   }
   return inside;
 }
@@ -85,11 +77,13 @@ IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eig
   return s;
 }
 
-void add_distinct(std::vector<IkSolution>& list, const IkSolution& s) {
+void add_distinct(const ChainModel& model, std::vector<IkSolution>& list, const IkSolution& s) {
   for (const IkSolution& o : list) {
-    Eigen::VectorXd d = o.q - s.q;
-    for (int i = 0; i < d.size(); ++i) d[i] = std::abs(wrap(d[i])) < std::abs(d[i]) ? wrap(d[i]) : d[i];
-    if (d.cwiseAbs().maxCoeff() < 1e-6) return;
+    double largest = 0;
+    for (int i = 0; i < model.dof(); ++i) {
+      largest = std::max(largest, ik_detail::joint_distance(o.q[i], s.q[i], model.joints[i].type));
+    }
+    if (largest < 1e-6) return;
   }
   list.push_back(s);
 }
@@ -211,17 +205,14 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
       const Eigen::Vector3d nz = N.col(2), m = d.C45.col(2), u = d.C56.col(2);
       const double a = m.x() * nz.x() + m.y() * nz.y(), b = m.x() * nz.y() - m.y() * nz.x();
       const double rhs = u.z() - m.z() * nz.z();
-      const double r = std::hypot(a, b);
       std::vector<double> theta4s;
-      bool wrist_singular = false;
-      if (r < 1e-9) {
-        wrist_singular = true;  // joints 4 and 6 aligned: keep joint 4, joint 6 takes the rest
+      const bool wrist_singular = std::hypot(a, b) < 1e-9;
+      if (wrist_singular) {  // joints 4 and 6 aligned: keep joint 4, joint 6 takes the rest
         theta4s.push_back(current[3] + d.offset[3]);
-      } else {
-        if (std::abs(rhs) > r * (1 + 1e-9)) continue;  // this arm branch cannot reach the orientation
-        const double base = std::atan2(b, a), spread = std::acos(std::clamp(rhs / r, -1.0, 1.0));
-        theta4s.push_back(base + spread);
-        if (spread > 1e-12) theta4s.push_back(base - spread);
+      } else {  // none: this arm branch cannot reach the orientation
+        double c4[2], s4[2];
+        const int n = ik_detail::harmonic_roots(a, b, -rhs, c4, s4);
+        for (int k = 0; k < n; ++k) theta4s.push_back(std::atan2(s4[k], c4[k]));
       }
       for (double theta4 : theta4s) {
         const Eigen::Vector3d wv = d.C45.transpose() * rot_z(-theta4).linear() * nz;
@@ -248,7 +239,7 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
         IkSolution s = make_solution(robot, full, target, false, reached);
         s.shoulder_singular = candidate.shoulder_singular;
         s.wrist_singular = wrist_singular;
-        if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(result.solutions, s);
+        if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(model, result.solutions, s);
       }
     }
   }
@@ -310,7 +301,7 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
     }
     closest = std::min(closest, e.head<3>().norm());
     IkSolution s = make_solution(robot, q, target, options.position_only, robot.fk(q));
-    if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(result.solutions, s);
+    if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(model, result.solutions, s);
   }
   result.reachable = !result.solutions.empty();
   if (!result.reachable) result.distance_outside = closest;

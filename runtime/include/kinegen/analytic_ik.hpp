@@ -63,6 +63,27 @@ inline double wrap(double angle) {
   return std::remainder(angle, 2 * M_PI);
 }
 
+// A joint value moved by whole turns into [lower, upper] where one fits
+// (revolute joints; the pose is unchanged); returns whether it is inside.
+inline bool fit_joint_limits(double& q, JointType type, double lower, double upper) {
+  lower -= 1e-12;
+  upper += 1e-12;
+  if (type == JointType::Revolute && (q < lower || q > upper)) {
+    for (double turn : {-2 * M_PI, 2 * M_PI, -4 * M_PI, 4 * M_PI}) {
+      if (q + turn >= lower && q + turn <= upper) {
+        q += turn;
+        break;
+      }
+    }
+  }
+  return q >= lower && q <= upper;
+}
+
+// |a - b|, modulo 2 pi for revolute joints.
+inline double joint_distance(double a, double b, JointType type) {
+  return type == JointType::Revolute ? std::abs(wrap(a - b)) : std::abs(a - b);
+}
+
 // Solutions x of a cos x + b sin x + c = 0 as (cos x, sin x), x = atan2(b, a)
 // +- acos(-c / r): none when a = b = 0 or |c| > r (1 + 1e-9) (rounding at the
 // tangent counts as touching), one when the two coincide.
@@ -117,23 +138,11 @@ void add_solution(Solutions& out, typename G::template JointVector<double> q, Po
   if (!(position <= 1e-9 * G::kReach && rotation <= 1e-9)) return;  // not a solution (or NaN)
   bool inside = true;
   for (int i = 0; i < G::kDof; ++i) {
-    const double lower = G::kLowerLimits[i] - 1e-12, upper = G::kUpperLimits[i] + 1e-12;
-    if (G::kJointTypes[i] == JointType::Revolute && (q[i] < lower || q[i] > upper)) {
-      for (double turn : {-2 * M_PI, 2 * M_PI, -4 * M_PI, 4 * M_PI}) {
-        if (q[i] + turn >= lower && q[i] + turn <= upper) {
-          q[i] += turn;
-          break;
-        }
-      }
-    }
-    inside = inside && q[i] >= lower && q[i] <= upper;
+    inside = fit_joint_limits(q[i], G::kJointTypes[i], G::kLowerLimits[i], G::kUpperLimits[i]) && inside;
   }
   for (const auto& other : out) {
     double largest = 0;
-    for (int i = 0; i < G::kDof; ++i) {
-      const double d = other.q[i] - q[i];
-      largest = std::max(largest, G::kJointTypes[i] == JointType::Revolute ? std::abs(wrap(d)) : std::abs(d));
-    }
+    for (int i = 0; i < G::kDof; ++i) largest = std::max(largest, joint_distance(other.q[i], q[i], G::kJointTypes[i]));
     if (largest < 1e-6) return;
   }
   if (out.count == static_cast<int>(out.solution.size())) return;

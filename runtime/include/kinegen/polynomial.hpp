@@ -120,7 +120,7 @@ inline int real_roots(const std::array<double, 5>& c, std::array<double, 4>& roo
     const double r = d - a * cc / 4 + a2 * b / 16 - 3 * a2 * a2 / 256;
     const double shift = -a / 4;
     double y[4];
-    int m_count = 0;
+    int found = 0;
     const double size = p * p + std::abs(r);
     if (q * q <= 1e-24 * size * std::max(1.0, std::sqrt(size))) {
       // Biquadratic: y^2 = z with z^2 + p z + r = 0.
@@ -128,10 +128,10 @@ inline int real_roots(const std::array<double, 5>& c, std::array<double, 4>& roo
       const int nz = monic_quadratic(p, r, z);
       for (int i = 0; i < nz; ++i) {
         if (z[i] >= 0) {
-          y[m_count++] = std::sqrt(z[i]);
-          y[m_count++] = -std::sqrt(z[i]);
+          y[found++] = std::sqrt(z[i]);
+          y[found++] = -std::sqrt(z[i]);
         } else if (z[i] > -1e-9 * std::sqrt(size)) {
-          y[m_count++] = 0;
+          y[found++] = 0;
         }
       }
     } else {
@@ -147,11 +147,11 @@ inline int real_roots(const std::array<double, 5>& c, std::array<double, 4>& roo
       }
       if (m > 0) {
         const double s = std::sqrt(2 * m);
-        m_count += monic_quadratic(-s, p / 2 + m + q / (2 * s), y + m_count);
-        m_count += monic_quadratic(s, p / 2 + m - q / (2 * s), y + m_count);
+        found += monic_quadratic(-s, p / 2 + m + q / (2 * s), y + found);
+        found += monic_quadratic(s, p / 2 + m - q / (2 * s), y + found);
       }
     }
-    for (int i = 0; i < m_count; ++i) candidates[n++] = y[i] + shift;
+    for (int i = 0; i < found; ++i) candidates[n++] = y[i] + shift;
   }
   int count = 0;
   for (int i = 0; i < n; ++i) {
