@@ -39,10 +39,17 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml2)
 
-add_subdirectory(runtime)
+# The components, lowest first; each may use only those above it in this list
+# (its DEPENDS; docs/architecture.md, checked by tests/architecture).
+include(cmake/KinegenComponent.cmake)
+add_subdirectory(runtime/codegen)
+add_subdirectory(runtime/core)
+add_subdirectory(runtime/kinematics)
+add_subdirectory(runtime/io)
+add_subdirectory(runtime/identification)
 add_subdirectory(generator)
 
-# Every robots/*.yaml is compiled in; adding a robot is adding a file.
+# Every robots/*.yaml and robots/*.urdf is compiled in; adding a robot is adding a file.
 include(cmake/KinegenRobots.cmake)
 file(GLOB KINEGEN_ROBOT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml ${PROJECT_SOURCE_DIR}/robots/*.urdf)
 foreach(robot_file IN LISTS KINEGEN_ROBOT_FILES)
@@ -50,11 +57,16 @@ foreach(robot_file IN LISTS KINEGEN_ROBOT_FILES)
   kinegen_add_robot(${robot_name} ${robot_file})
 endforeach()
 kinegen_robot_registry(kinegen_robots)
-kinegen_add_runtime_library()
-kinegen_add_vision_library()
-kinegen_add_demo_library()
 
+add_subdirectory(runtime/registry)
+add_subdirectory(runtime/ik)
+add_subdirectory(runtime/calibration)
+add_subdirectory(runtime/vision)
+add_subdirectory(runtime/sim)
+add_subdirectory(runtime/pipelines)
+add_subdirectory(apps/demo)
 add_subdirectory(apps/kinegen)
+kinegen_write_component_graph(${CMAKE_BINARY_DIR}/kinegen_components.cmake)
 
 if(KINEGEN_BUILD_TESTS OR KINEGEN_BUILD_BENCH)
   add_subdirectory(tests/support)

@@ -2,5 +2,5 @@ find_package(benchmark REQUIRED)
 add_executable(kinegen_bench bench_kinematics.cpp kdl_lma.cpp)
 # See kdl_lma.hpp: this file must match the Debian KDL library's Eigen ABI.
 set_source_files_properties(kdl_lma.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
-target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots kinegen_runtime kinegen_model kinegen_kdl_reference
+target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots kinegen_registry kinegen_ik kinegen_kdl_reference
                                             fmt::fmt)

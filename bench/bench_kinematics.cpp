@@ -12,10 +12,10 @@
 
 #include "kdl_chain.hpp"
 #include "kdl_lma.hpp"
-#include "kinegen/ik.hpp"
-#include "kinegen/numeric_reference.hpp"
-#include "kinegen/robot.hpp"
-#include "kinegen/robot_file.hpp"
+#include "kinegen/ik/ik.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "kinegen/io/robot_file.hpp"
 #include "panda/panda.hpp"
 #include "puma560/puma560.hpp"
 #include "stanford/stanford.hpp"
@@ -206,11 +206,7 @@ template <class G>
 std::vector<Eigen::Isometry3d> ik_targets() {
   std::vector<Eigen::Isometry3d> targets;
   for (const auto& q : pool<G>()) {
-    const auto pose = G::fk(q);
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = pose.rotation;
-    t.translation() = pose.translation;
-    targets.push_back(t);
+    targets.push_back(kinegen::to_isometry(G::fk(q)));
   }
   return targets;
 }

@@ -81,7 +81,7 @@ ${includes}
 ")
   add_library(${TARGET} INTERFACE)
   target_include_directories(${TARGET} INTERFACE ${robot_dir} ${registry_dir})
-  target_link_libraries(${TARGET} INTERFACE kinegen_support)
+  target_link_libraries(${TARGET} INTERFACE kinegen_codegen)
   foreach(robot IN LISTS robots)
     add_dependencies(${TARGET} kinegen_generate_${ARG_GROUP}_${robot})
   endforeach()

@@ -1,4 +1,4 @@
-# kinegen_generator: symbolic derivation (GiNaC) and emission through templates/.
+# generator: symbolic derivation (GiNaC) and emission through templates/.
 file(GLOB KINEGEN_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.mustache)
 set(KINEGEN_TEMPLATE_ENTRIES "")
 foreach(template_file IN LISTS KINEGEN_TEMPLATES)
@@ -12,15 +12,12 @@ endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KINEGEN_TEMPLATES})
 configure_file(src/templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp @ONLY)
 
-add_library(kinegen_generator
-  src/program.cpp
-  src/cpp_printer.cpp
-  src/derive.cpp
-  src/derive_ik.cpp
-  src/emit.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp)
-target_include_directories(kinegen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kinegen_generator PUBLIC kinegen_model PkgConfig::GINAC PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+kinegen_component(generator
+  SOURCES src/program.cpp src/cpp_printer.cpp src/derive.cpp src/derive_ik.cpp src/emit.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp
+  DEPENDS io identification
+  PUBLIC PkgConfig::GINAC
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 
 add_executable(kinegen-gen src/tool_main.cpp)
 target_link_libraries(kinegen-gen PRIVATE kinegen_generator)

@@ -6,6 +6,10 @@ name: ta40
 description: TA-40 hydraulic manipulator, 6R, spherical wrist (seed Table 1)
 units: {length: mm, angle: deg}
 convention: standard_dh
+# The seed's rule (section 4.5): of the IK solutions inside the limits, the one
+# with the elbow above the shoulder-wrist line, then the nearest to the current
+# configuration.
+ik: {prefer: [elbow_up]}
 joints:
   # Joint 1 limits are from the seed (section 4.5: -10 to 90 deg).
   - {name: shoulder_yaw, type: revolute, a: 115, d: 0, alpha: 90, theta: 0, limits: [-10, 90]}

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- Written by kinegen from robots/ta40.yaml (TA-40 hydraulic manipulator, 6R, spherical wrist (seed Table 1)). Lengths in metres. -->
 <robot name="ta40_urdf">
-  <kinegen base="world" tip="tool"/>
+  <kinegen base="world" tip="tool" prefer="elbow_up"/>
   <link name="world"/>
   <link name="link0"/>
   <link name="link1"/>

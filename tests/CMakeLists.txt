@@ -27,7 +27,8 @@ add_executable(kinegen_tests
   test_demo.cpp
   test_urdf.cpp)
 target_link_libraries(kinegen_tests PRIVATE
-  GTest::gtest_main kinegen_runtime kinegen_vision kinegen_demo kinegen_generator kinegen_robots kinegen_test_robots
+  GTest::gtest_main kinegen_registry kinegen_calibration kinegen_ik kinegen_sim kinegen_pipelines kinegen_demo
+  kinegen_generator kinegen_robots kinegen_test_robots
   kinegen_kdl_reference Ceres::ceres nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(kinegen_tests PRIVATE
   KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,9 +5,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "kinegen/calibration.hpp"
-#include "kinegen/numeric_reference.hpp"
-#include "kinegen/robot_file.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/solver.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/io/robot_file.hpp"
 
 namespace {
 
@@ -107,7 +111,7 @@ class NoisyTa40 : public ::testing::Test {
   static constexpr double kNoise = 0.1;  // mm
   Campaign c = campaign("ta40", 11, false, Measurement::Position);
   const kinegen::ChainModel& model = c.robot->model();
-  std::vector<Eigen::VectorXd> planned = kinegen::plan_poses(model, Measurement::Position, 100, kinegen::PlanCriterion::O1, 12);
+  std::vector<Eigen::VectorXd> planned = kinegen::plan_poses(model, Measurement::Position, 100, kinegen::ObservabilityIndex::O1, 12);
   std::vector<Eigen::VectorXd> holdout = random_poses(model, 1000, 13);
 };
 
@@ -237,7 +241,7 @@ TEST(Calibration, Puma560PoseMeasurementsReachTheNoiseFloor) {
   const double noise = 1e-4;  // m
   const Campaign c = campaign("puma560", 31, false, Measurement::Pose);
   const auto& model = c.robot->model();
-  const auto planned = kinegen::plan_poses(model, Measurement::Pose, 100, kinegen::PlanCriterion::O1, 32);
+  const auto planned = kinegen::plan_poses(model, Measurement::Pose, 100, kinegen::ObservabilityIndex::O1, 32);
   const auto holdout = random_poses(model, 1000, 33);
   const auto result = kinegen::calibrate(*c.robot, measure(c, planned, Measurement::Pose, noise, 34), {});
   const double calibrated = held_out_error(c, result.errors, holdout);

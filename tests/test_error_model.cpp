@@ -10,9 +10,9 @@
 
 #include "generated_robot_test.hpp"
 #include "jet_pose.hpp"
-#include "kinegen/identifiability.hpp"
-#include "kinegen/numeric_reference.hpp"
-#include "kinegen/robot_file.hpp"
+#include "kinegen/identification/identifiability.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/io/robot_file.hpp"
 
 namespace {
 

@@ -11,9 +11,9 @@
 #include <random>
 
 #include "generated_robot_test.hpp"
-#include "kinegen/ik.hpp"
-#include "kinegen/numeric_reference.hpp"
-#include "kinegen/robot.hpp"
+#include "kinegen/ik/ik.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/registry/registry.hpp"
 
 namespace {
 

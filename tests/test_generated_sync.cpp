@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "kinegen/generator/emit.hpp"
-#include "kinegen/robot_file.hpp"
+#include "kinegen/io/robot_file.hpp"
 
 namespace {
 
@@ -45,7 +45,7 @@ std::string committed(const std::string& relative) {
 TEST(GeneratedSync, CommittedCodeEqualsFreshGeneration) {
   int robots = 0;
   for (const auto& entry : fs::directory_iterator(kSource / "robots")) {
-    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().extension() != ".yaml" && entry.path().extension() != ".urdf") continue;
     ++robots;
     const std::string source_name = "robots/" + entry.path().filename().string();
     const auto model = kinegen::load_robot_file(entry.path().string());
@@ -56,7 +56,7 @@ TEST(GeneratedSync, CommittedCodeEqualsFreshGeneration) {
     EXPECT_TRUE(committed(dir + "manifest.json") == files.manifest)
         << dir << "manifest.json differs from what the generator emits: rebuild and commit generated/";
   }
-  EXPECT_GE(robots, 5);
+  EXPECT_GE(robots, 7);  // the YAML and the URDF robots
 }
 
 TEST(GeneratedSync, GenerationIsDeterministic) {

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <set>
 
-#include "kinegen/identifiability.hpp"
-#include "kinegen/robot.hpp"
-#include "kinegen/robot_file.hpp"
+#include "kinegen/identification/identifiability.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "kinegen/io/robot_file.hpp"
 
 namespace {
 

@@ -4,9 +4,13 @@
 #include <Eigen/SVD>
 #include <random>
 
-#include "kinegen/calibration.hpp"
-#include "kinegen/ik.hpp"
-#include "kinegen/polynomial.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/solver.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/ik/ik.hpp"
+#include "kinegen/codegen/polynomial.hpp"
 
 namespace {
 

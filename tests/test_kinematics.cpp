@@ -13,9 +13,9 @@
 #include "generated_robot_test.hpp"
 #include "jet_pose.hpp"
 #include "kdl_chain.hpp"
-#include "kinegen/numeric_reference.hpp"
-#include "kinegen/robot.hpp"
-#include "kinegen/robot_file.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "kinegen/io/robot_file.hpp"
 
 namespace {
 
@@ -27,12 +27,7 @@ using GeneratedRobot = kinegen::testing::GeneratedRobotTest<G>;
 using AllRobots = ::testing::Types<KINEGEN_ROBOT_TYPES_main, KINEGEN_ROBOT_TYPES_extra>;
 TYPED_TEST_SUITE(GeneratedRobot, AllRobots);
 
-Eigen::Isometry3d isometry(const kinegen::Pose<double>& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = p.rotation;
-  t.translation() = p.translation;
-  return t;
-}
+using kinegen::to_isometry;
 
 TYPED_TEST(GeneratedRobot, ModelMatchesGeneratedConstants) {
   ASSERT_EQ(this->model.dof(), TypeParam::kDof);
@@ -58,7 +53,7 @@ TYPED_TEST(GeneratedRobot, FkAndFramesMatchNumericReference) {
       ASSERT_LE((frames[i].rotation - reference_frames[i].linear()).cwiseAbs().maxCoeff(), 1e-12);
     }
     // The tool pose is the last link frame times the tool transform.
-    ASSERT_LE(((isometry(frames.back()) * this->model.tool).matrix() - isometry(pose).matrix()).cwiseAbs().maxCoeff(),
+    ASSERT_LE(((to_isometry(frames.back()) * this->model.tool).matrix() - to_isometry(pose).matrix()).cwiseAbs().maxCoeff(),
               1e-12 * this->reach);
   }
 }

@@ -2,8 +2,8 @@
 // reference itself is checked by something other than the generator.
 #include <gtest/gtest.h>
 
-#include "kinegen/numeric_reference.hpp"
-#include "kinegen/robot_file.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/io/robot_file.hpp"
 
 namespace {
 

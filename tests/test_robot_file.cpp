@@ -1,7 +1,7 @@
 // Bad robot files: each gives a RobotFileError naming the file, line, column and key.
 #include <gtest/gtest.h>
 
-#include "kinegen/robot_file.hpp"
+#include "kinegen/io/robot_file.hpp"
 
 namespace {
 

@@ -4,11 +4,11 @@
 #include <fstream>
 #include <random>
 
-#include "kinegen/dh_extraction.hpp"
-#include "kinegen/numeric_reference.hpp"
-#include "kinegen/robot.hpp"
-#include "kinegen/robot_file.hpp"
-#include "kinegen/urdf_file.hpp"
+#include "kinegen/io/dh_extraction.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
 
 namespace {
 

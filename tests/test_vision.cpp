@@ -14,21 +14,25 @@
 
 #include <sys/wait.h>
 
-#include "kinegen/calibration.hpp"
-#include "kinegen/robot.hpp"
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/solver.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/registry/registry.hpp"
 #include "kinegen/vision/camera.hpp"
 #include "kinegen/vision/camera_calibration.hpp"
 #include "kinegen/vision/correspondence.hpp"
-#include "kinegen/vision/scene.hpp"
+#include "kinegen/sim/scene.hpp"
 #include "kinegen/vision/triangulation.hpp"
 
 namespace kv = kinegen::vision;
+namespace ksim = kinegen::sim;
 
 namespace {
 
 const std::string kOpenCvData = "/usr/share/doc/opencv-doc/examples/data/";
 
-using kv::look_at;
+using ksim::look_at;
 
 // The panel site at the origin, seen by a camera 1300 mm in front of it.
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
@@ -39,14 +43,14 @@ Eigen::Isometry3d panel_camera(double dy = 0, double dz = 0, double distance = 1
 std::vector<std::optional<std::vector<Eigen::Vector2d>>> board_views(const kv::Camera& camera, const kv::Board& board,
                                                                      const std::vector<Eigen::Isometry3d>& cameras,
                                                                      const Eigen::Isometry3d& world_from_board) {
-  kv::Scene scene;
-  scene.planes.push_back(kv::chessboard(board.inner_cols, board.inner_rows, board.square, world_from_board));
+  ksim::Scene scene;
+  scene.planes.push_back(ksim::chessboard(board.inner_cols, board.inner_rows, board.square, world_from_board));
   std::vector<std::optional<std::vector<Eigen::Vector2d>>> out;
   for (const auto& c : cameras) {
-    kv::RenderOptions options;
+    ksim::RenderOptions options;
     options.noise_sigma = 1.5;
     options.seed = out.size() + 1;
-    out.push_back(kv::find_board(kv::render(scene, camera, c, options).image, board));
+    out.push_back(kv::find_board(ksim::render(scene, camera, c, options).image, board));
   }
   return out;
 }
@@ -54,7 +58,7 @@ std::vector<std::optional<std::vector<Eigen::Vector2d>>> board_views(const kv::C
 }  // namespace
 
 TEST(Vision, CameraModelRoundTripsThroughNormalizedCoordinates) {
-  const kv::Camera c = kv::seed_rig().left;
+  const kv::Camera c = ksim::seed_rig().left;
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0, c.size.width - 1), v(0, c.size.height - 1);
   std::vector<Eigen::Vector2d> px;
@@ -67,14 +71,14 @@ TEST(Vision, CameraModelRoundTripsThroughNormalizedCoordinates) {
 }
 
 TEST(Vision, RenderingIsDeterministicWithExactGroundTruth) {
-  const auto rig = kv::seed_rig();
-  const kv::Scene scene = kv::subsea_site(Eigen::Isometry3d::Identity(), 5);
+  const auto rig = ksim::seed_rig();
+  const ksim::Scene scene = ksim::subsea_site(Eigen::Isometry3d::Identity(), 5);
   const Eigen::Isometry3d cam = panel_camera();
-  kv::RenderOptions options;
+  ksim::RenderOptions options;
   options.noise_sigma = 2;
   options.haze_per_unit = 3e-4;
-  const auto a = kv::render(scene, rig.left, cam, options);
-  const auto b = kv::render(scene, rig.left, cam, options);
+  const auto a = ksim::render(scene, rig.left, cam, options);
+  const auto b = ksim::render(scene, rig.left, cam, options);
   ASSERT_EQ(cv::norm(a.image, b.image, cv::NORM_INF), 0);
   // Not blank: the panel fills the view with texture.
   cv::Mat grey;
@@ -97,7 +101,7 @@ TEST(Vision, RenderingIsDeterministicWithExactGroundTruth) {
 }
 
 TEST(Vision, CameraFileRoundTripAndErrors) {
-  const auto rig = kv::seed_rig();
+  const auto rig = ksim::seed_rig();
   const std::string path = testing::TempDir() + "/cameras.yaml";
   kv::write_camera_file(path, rig);
   const auto back = kv::read_camera_file(path);
@@ -128,11 +132,11 @@ TEST(Vision, CameraFileRoundTripAndErrors) {
 }
 
 TEST(Vision, CalibrationRecoversRenderedIntrinsicsAndBaseline) {
-  const auto rig = kv::seed_rig();
+  const auto rig = ksim::seed_rig();
   const kv::Board board{9, 6, 20.0};
   const Eigen::Isometry3d world_from_board = Eigen::Isometry3d::Identity();
   // The rig moves as one: the right camera's pose follows the left's.
-  const auto left_poses = kv::board_viewpoints(world_from_board, board.inner_cols, board.inner_rows, board.square, 10, 11);
+  const auto left_poses = ksim::board_viewpoints(world_from_board, board.inner_cols, board.inner_rows, board.square, 10, 11);
   std::vector<Eigen::Isometry3d> right_poses;
   for (const auto& p : left_poses) right_poses.push_back(p * rig.right_from_left.inverse());
   const auto left = board_views(rig.left, board, left_poses, world_from_board);
@@ -256,7 +260,7 @@ namespace {
 
 // A stereo pair observing random points: 0.5 px noise, the seed rig.
 struct SyntheticStereo {
-  kv::StereoRig rig = kv::seed_rig();
+  kv::StereoRig rig = ksim::seed_rig();
   std::vector<kv::View> views;
   SyntheticStereo() {
     views.push_back({rig.left, Eigen::Isometry3d::Identity()});
@@ -306,7 +310,7 @@ TEST(Vision, StereoTriangulationUncertaintyIsHonest) {
 
 TEST(Vision, MultiViewBundleAdjustmentBeatsTheStereoPair) {
   // The rig at 9 arm poses spread over +-150 mm, all looking at points 1 m away.
-  const kv::StereoRig rig = kv::seed_rig();
+  const kv::StereoRig rig = ksim::seed_rig();
   std::vector<kv::View> views;
   for (int i = -1; i <= 1; ++i) {
     for (int j = -1; j <= 1; ++j) {
@@ -354,15 +358,15 @@ TEST(Vision, MultiViewBundleAdjustmentBeatsTheStereoPair) {
 }
 
 TEST(Vision, RenderedStereoMatchesAreCorrectAndTriangulateWithinTheirUncertainty) {
-  const auto rig = kv::seed_rig();
-  const kv::Scene scene = kv::subsea_site(Eigen::Isometry3d::Identity(), 8);
+  const auto rig = ksim::seed_rig();
+  const ksim::Scene scene = ksim::subsea_site(Eigen::Isometry3d::Identity(), 8);
   const Eigen::Isometry3d left_pose = panel_camera(30, 20, 1150);
-  kv::RenderOptions options;
+  ksim::RenderOptions options;
   options.noise_sigma = 1.0;
   options.haze_per_unit = 2e-4;
-  const auto left = kv::render(scene, rig.left, left_pose, options);
+  const auto left = ksim::render(scene, rig.left, left_pose, options);
   options.seed = 2;
-  const auto right = kv::render(scene, rig.right, left_pose * rig.right_from_left.inverse(), options);
+  const auto right = ksim::render(scene, rig.right, left_pose * rig.right_from_left.inverse(), options);
   kv::MatchOptions match;
   match.model = kv::MatchModel::Epipolar;
   match.first_camera = rig.left;
@@ -375,14 +379,14 @@ TEST(Vision, RenderedStereoMatchesAreCorrectAndTriangulateWithinTheirUncertainty
   const double sigma = std::max(0.1, result.rms_error_px);
   int correct = 0, within = 0, checked = 0;
   for (const auto& m : result.inliers) {
-    const auto gt = kv::ray_hit(scene, rig.left, left_pose, m.first_px);
+    const auto gt = ksim::ray_hit(scene, rig.left, left_pose, m.first_px);
     ASSERT_TRUE(gt.has_value());
     // Correct: the right pixel is where the surface at the left pixel, or
     // within 2 px of it (a keypoint on an occluding edge), projects.
     bool near_truth = false;
     for (int du = -2; du <= 2 && !near_truth; ++du) {
       for (int dv = -2; dv <= 2 && !near_truth; ++dv) {
-        const auto p = kv::ray_hit(scene, rig.left, left_pose, m.first_px + Eigen::Vector2d(du, dv));
+        const auto p = ksim::ray_hit(scene, rig.left, left_pose, m.first_px + Eigen::Vector2d(du, dv));
         if (!p) continue;
         const Eigen::Vector2d expected = kv::project(rig.right, Eigen::Vector3d(views[1].world_from_camera.inverse() * *p));
         near_truth = (expected - (m.second_px + Eigen::Vector2d(du, dv))).norm() < 2.0;
@@ -410,7 +414,7 @@ namespace {
 // left-camera views of it from the arm moved a few degrees per joint.
 struct HandEyeViews {
   std::unique_ptr<kinegen::Robot> robot = kinegen::load_robot("ta40");
-  kv::StereoRig rig = kv::seed_rig();
+  kv::StereoRig rig = ksim::seed_rig();
   kv::Board board{9, 6, 20.0};
   std::vector<Eigen::VectorXd> q;
   std::vector<cv::Mat> images;
@@ -422,18 +426,18 @@ struct HandEyeViews {
     const Eigen::Isometry3d camera_at_work = robot->fk(work) * rig.tool_from_left;
     Eigen::Isometry3d base_from_board = camera_at_work;  // facing the camera
     base_from_board.translation() = camera_at_work * Eigen::Vector3d(-80, -50, 1000);
-    kv::Scene scene;
-    scene.planes.push_back(kv::chessboard(board.inner_cols, board.inner_rows, board.square, base_from_board));
+    ksim::Scene scene;
+    scene.planes.push_back(ksim::chessboard(board.inner_cols, board.inner_rows, board.square, base_from_board));
     std::mt19937_64 rng(4);
     std::uniform_real_distribution<double> small(-2 * deg, 2 * deg), wrist(-3 * deg, 3 * deg);
     for (int i = 0; i < count; ++i) {
       Eigen::VectorXd qi = work;
       for (int j = 0; j < 3; ++j) qi(j) += small(rng);
       for (int j = 3; j < 6; ++j) qi(j) += wrist(rng);
-      kv::RenderOptions options;
+      ksim::RenderOptions options;
       options.noise_sigma = 1.0;
       options.seed = i;
-      images.push_back(kv::render(scene, rig.left, robot->fk(qi) * rig.tool_from_left, options).image);
+      images.push_back(ksim::render(scene, rig.left, robot->fk(qi) * rig.tool_from_left, options).image);
       q.push_back(qi);
     }
   }

@@ -1,3 +1,3 @@
 add_executable(kinegen main.cpp arguments.cpp vision_commands.cpp)
-target_link_libraries(kinegen PRIVATE kinegen_runtime kinegen_vision kinegen_demo kinegen_generator CLI11::CLI11 fmt::fmt
-                                      nlohmann_json::nlohmann_json)
+target_link_libraries(kinegen PRIVATE kinegen_registry kinegen_calibration kinegen_ik kinegen_demo kinegen_generator
+                                      kinegen_pipelines CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

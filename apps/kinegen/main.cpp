@@ -10,15 +10,18 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "kinegen/calibration.hpp"
-#include "kinegen/check.hpp"
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/solver.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/kinematics/check.hpp"
 #include "kinegen/generator/emit.hpp"
-#include "kinegen/identifiability.hpp"
-#include "kinegen/ik.hpp"
-#include "kinegen/robot.hpp"
-#include "kinegen/robot_file.hpp"
-#include "kinegen/urdf_file.hpp"
-#include "kinegen/dh_extraction.hpp"
+#include "kinegen/identification/identifiability.hpp"
+#include "kinegen/ik/ik.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
+#include "kinegen/io/dh_extraction.hpp"
 #include "arguments.hpp"
 #include "vision_commands.hpp"
 
@@ -365,8 +368,8 @@ int run_plan(const std::string& robot_name, int count, const std::string& measur
   const auto& model = robot->model();
   if (count < 1) throw UsageError("--count must be at least 1");
   const kinegen::Measurement kind = measurement_kind(measure);
-  const auto c = criterion == "O3" ? kinegen::PlanCriterion::O3
-                                   : (criterion == "O5" ? kinegen::PlanCriterion::O5 : kinegen::PlanCriterion::O1);
+  const auto c = criterion == "O3" ? kinegen::ObservabilityIndex::O3
+                                   : (criterion == "O5" ? kinegen::ObservabilityIndex::O5 : kinegen::ObservabilityIndex::O1);
   const auto plan = kinegen::plan_poses(model, kind, count, c, seed);
   kinegen::write_configurations(out, model, plan);
   const auto report = kinegen::analyze_identifiability(model, kind);

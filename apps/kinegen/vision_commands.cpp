@@ -11,15 +11,19 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "kinegen/calibration.hpp"
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/solver.hpp"
+#include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/demo/demo.hpp"
-#include "kinegen/ik.hpp"
-#include "kinegen/robot.hpp"
-#include "kinegen/robot_file.hpp"
+#include "kinegen/ik/ik.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "kinegen/io/robot_file.hpp"
 #include "kinegen/vision/camera.hpp"
 #include "kinegen/vision/camera_calibration.hpp"
 #include "kinegen/vision/correspondence.hpp"
 #include "kinegen/vision/triangulation.hpp"
+#include "kinegen/pipelines/stereo_arm.hpp"
 
 namespace kinegen::cli {
 
@@ -225,33 +229,9 @@ ArmState arm_state(const std::string& robot_name, const std::string& calibration
   return arm;
 }
 
-// Base-frame points of a stereo pair: matches (SIFT, Hough, calibrated
-// epipolar geometry) triangulated through the arm's error-model FK and A_C.
-struct LocatedPoints {
-  std::vector<Eigen::Vector2d> pixels;
-  std::vector<kv::TriangulatedPoint> points;
-  std::vector<kv::View> views;
-  double sigma = 0;
-};
-
-LocatedPoints locate_points(const ArmState& arm, const kv::StereoRig& rig, const std::string& left_file,
-                            const std::string& right_file) {
-  kv::MatchOptions options;
-  options.model = kv::MatchModel::Epipolar;
-  options.first_camera = rig.left;
-  options.second_camera = rig.right;
-  options.second_from_first = rig.right_from_left;
-  const auto result = kv::match_images(read_image(left_file), read_image(right_file), options);
-  LocatedPoints out;
-  out.views = kv::rig_views(*arm.robot, arm.q, arm.eps, rig);
-  out.sigma = std::max(0.1, result.rms_error_px);
-  for (const auto& m : result.inliers) {
-    const auto t = kv::triangulate(out.views, {m.first_px, m.second_px}, out.sigma);
-    if (!t.valid) continue;
-    out.pixels.push_back(m.first_px);
-    out.points.push_back(t);
-  }
-  return out;
+pipelines::LocatedPoints locate_points(const ArmState& arm, const kv::StereoRig& rig, const std::string& left_file,
+                                       const std::string& right_file) {
+  return pipelines::locate_points(*arm.robot, arm.q, arm.eps, rig, read_image(left_file), read_image(right_file));
 }
 
 }  // namespace
@@ -262,7 +242,7 @@ int run_locate(const std::string& robot_name, const std::string& left_file, cons
     const auto rig = kv::read_camera_file(cameras);
     if (!rig.has_tool_from_left) throw std::invalid_argument(cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
     const ArmState arm = arm_state(robot_name, calibration, q_text);
-    const LocatedPoints located = locate_points(arm, rig, left_file, right_file);
+    const pipelines::LocatedPoints located = locate_points(arm, rig, left_file, right_file);
     const std::string unit = to_string(arm.robot->model().length_unit);
     json points = json::array();
     for (std::size_t i = 0; i < located.points.size(); ++i) {
@@ -303,7 +283,7 @@ int run_reach(const std::string& robot_name, const std::string& pixel, const std
                                               rig.left.size.width, rig.left.size.height));
     }
     const ArmState arm = arm_state(robot_name, calibration, q_text);
-    const LocatedPoints located = locate_points(arm, rig, left_file, right_file);
+    const pipelines::LocatedPoints located = locate_points(arm, rig, left_file, right_file);
     std::vector<Eigen::Vector3d> points;
     for (const auto& t : located.points) points.push_back(t.point);
     const std::string unit = to_string(arm.robot->model().length_unit);
@@ -315,34 +295,13 @@ int run_reach(const std::string& robot_name, const std::string& pixel, const std
       }
       return 1;
     };
-    std::string why;
-    const auto surface = kv::surface_point_at_pixel(located.pixels, points, pick, located.views[0], 30, &why);
-    if (!surface) return refuse(why);
-    // The tool approaches along the line of sight (the camera sees the point
-    // from there, so the way is clear); a surface normal from a handful of
-    // points is too noisy to steer the wrist by.
-    const Eigen::Vector3d approach = (surface->point - located.views[0].world_from_camera.translation()).normalized();
-    const Eigen::Isometry3d target = target_from_point(surface->point, approach, 0);
-    IkOptions ik;
-    ik.current = arm.q;
-    const IkResult nominal = solve_ik(*arm.robot, target, ik);
-    if (!nominal.reachable) return refuse(fmt::format("unreachable: {:.3g} {} outside the workspace", nominal.distance_outside, unit));
-    const IkResult refined = refine_for_errors(*arm.robot, arm.eps, target, nominal, ik);
-    const int chosen = choose_solution(arm.robot->model(), refined, arm.q);
-    if (chosen < 0 || !refined.solutions[chosen].within_limits) {
-      std::string detail;
-      if (!refined.solutions.empty()) {
-        const auto& m = arm.robot->model();
-        const Eigen::VectorXd& q0 = refined.solutions[chosen < 0 ? 0 : chosen].q;
-        for (int i = 0; i < m.dof(); ++i) {
-          if (q0(i) < m.joints[i].lower || q0(i) > m.joints[i].upper) {
-            detail += fmt::format(" {} = {:.4f} outside [{:.4f}, {:.4f}];", m.joints[i].name, q0(i), m.joints[i].lower, m.joints[i].upper);
-          }
-        }
-      }
-      return refuse(fmt::format("outside joint limits: none of the {} IK solutions is within them (e.g.{})",
-                                refined.solutions.size(), detail));
-    }
+    const pipelines::ReachResult reach =
+        pipelines::reach_pixel(*arm.robot, arm.eps, arm.q, located.pixels, points, pick, located.views[0]);
+    if (!reach.reached()) return refuse(reach.refusal);
+    const auto& surface = reach.surface;
+    const Eigen::Vector3d& approach = reach.approach;
+    const IkResult& refined = reach.ik;
+    const int chosen = reach.chosen;
     const auto& s = refined.solutions[chosen];
     if (as_json) {
       std::cout << json{{"units", {{"length", unit}, {"angle", "rad"}}},

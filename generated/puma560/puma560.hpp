@@ -32,12 +32,12 @@
 #include <array>
 #include <string_view>
 
-#include "kinegen/analytic_ik.hpp"
-#include "kinegen/error_model.hpp"
-#include "kinegen/polynomial.hpp"
-#include "kinegen/pose.hpp"
-#include "kinegen/trig.hpp"
-#include "kinegen/types.hpp"
+#include "kinegen/codegen/analytic_ik.hpp"
+#include "kinegen/codegen/error_transform.hpp"
+#include "kinegen/codegen/polynomial.hpp"
+#include "kinegen/codegen/pose.hpp"
+#include "kinegen/codegen/trig.hpp"
+#include "kinegen/codegen/types.hpp"
 
 namespace kinegen::generated {
 

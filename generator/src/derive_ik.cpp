@@ -5,7 +5,7 @@
 #include <array>
 #include <optional>
 
-#include "kinegen/spherical_wrist.hpp"
+#include "kinegen/kinematics/spherical_wrist.hpp"
 
 namespace kinegen::gen {
 

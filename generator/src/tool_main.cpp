@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "kinegen/generator/emit.hpp"
-#include "kinegen/robot_file.hpp"
+#include "kinegen/io/robot_file.hpp"
 
 int main(int argc, char** argv) {
   std::string file, out = "generated", source_name;

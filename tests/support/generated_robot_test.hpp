@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/robot_file.hpp"
+#include "kinegen/io/robot_file.hpp"
 
 namespace kinegen::testing {
 

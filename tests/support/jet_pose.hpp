@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "kinegen/pose.hpp"
+#include "kinegen/codegen/pose.hpp"
 
 namespace kinegen::testing {
 

@@ -4,7 +4,7 @@
 
 #include <kdl/chain.hpp>
 
-#include "kinegen/chain_model.hpp"
+#include "kinegen/core/chain_model.hpp"
 
 namespace kinegen::testing {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/chain_model.hpp"
-#include "kinegen/identifiability.hpp"
+#include "kinegen/core/chain_model.hpp"
+#include "kinegen/identification/identifiability.hpp"
 #include "kinegen/generator/program.hpp"
 
 namespace kinegen::gen {

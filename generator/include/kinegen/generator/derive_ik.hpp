@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "kinegen/chain_model.hpp"
+#include "kinegen/core/chain_model.hpp"
 #include "kinegen/generator/program.hpp"
 
 namespace kinegen::gen {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "kinegen/chain_model.hpp"
+#include "kinegen/core/chain_model.hpp"
 
 namespace kinegen::gen {
 

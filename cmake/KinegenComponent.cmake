@@ -1,0 +1,46 @@
+# One component = one folder runtime/<name>/ (or apps/<name>/) with
+# include/kinegen/<name>/*.hpp and src/*.cpp, one CMake target kinegen_<name>
+# (alias kinegen::<name>), and the components it may use named in DEPENDS.
+#
+#   kinegen_component(NAME [INTERFACE] [SOURCES ...] [DEPENDS comp ...]
+#                     [PUBLIC lib ...] [PRIVATE lib ...])
+#
+# DEPENDS are other components (linked PUBLIC): the only ones whose headers
+# this component may include. tests/architecture checks that the includes keep
+# to this graph and that the graph has no cycle (docs/architecture.md).
+
+function(kinegen_component NAME)
+  cmake_parse_arguments(ARG "INTERFACE" "" "SOURCES;DEPENDS;PUBLIC;PRIVATE" ${ARGN})
+  set(target kinegen_${NAME})
+  set(deps "")
+  foreach(d IN LISTS ARG_DEPENDS)
+    list(APPEND deps kinegen_${d})
+  endforeach()
+  if(ARG_INTERFACE)
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+    target_link_libraries(${target} INTERFACE ${deps} ${ARG_PUBLIC})
+  else()
+    add_library(${target} ${ARG_SOURCES})
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+    target_link_libraries(${target} PUBLIC ${deps} ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+  add_library(kinegen::${NAME} ALIAS ${target})
+  set_property(GLOBAL APPEND PROPERTY KINEGEN_COMPONENTS ${NAME})
+  set_property(GLOBAL PROPERTY KINEGEN_COMPONENT_DIR_${NAME} ${CMAKE_CURRENT_SOURCE_DIR})
+  set_property(GLOBAL PROPERTY KINEGEN_COMPONENT_DEPENDS_${NAME} "${ARG_DEPENDS}")
+endfunction()
+
+# Writes the component graph (names, folders, declared dependencies) for the
+# architecture test.
+function(kinegen_write_component_graph FILE)
+  get_property(components GLOBAL PROPERTY KINEGEN_COMPONENTS)
+  set(text "set(KINEGEN_COMPONENTS \"${components}\")\n")
+  foreach(c IN LISTS components)
+    get_property(dir GLOBAL PROPERTY KINEGEN_COMPONENT_DIR_${c})
+    get_property(deps GLOBAL PROPERTY KINEGEN_COMPONENT_DEPENDS_${c})
+    string(APPEND text "set(KINEGEN_DIR_${c} \"${dir}\")\nset(KINEGEN_DEPENDS_${c} \"${deps}\")\n")
+  endforeach()
+  file(WRITE ${FILE} "${text}")
+endfunction()

@@ -1,0 +1,5 @@
+# calibration: simulated campaigns, the identification solve (Ceres), pose planning.
+kinegen_component(calibration
+  SOURCES src/campaign.cpp src/solver.cpp src/planning.cpp
+  DEPENDS io identification
+  PRIVATE Ceres::ceres)

@@ -1,0 +1,30 @@
+// Simulated measurement campaigns: an arm with hidden errors measured by an
+// instrument with noise and outliers, for testing calibration against a known truth.
+#pragma once
+
+#include <Eigen/Core>
+#include <random>
+#include <vector>
+
+#include "kinegen/io/measurement_file.hpp"
+#include "kinegen/kinematics/robot.hpp"
+
+namespace kinegen {
+
+// Hidden "true" errors of a simulated arm: Gaussian, per frame, translations
+// with `translation_sigma` (length unit) and rotations with `rotation_sigma` (rad).
+Eigen::VectorXd draw_errors(const ChainModel& model, double translation_sigma, double rotation_sigma,
+                            std::mt19937_64& rng);
+
+struct SimulationOptions {
+  Measurement kind = Measurement::Position;
+  double noise = 0;            // Gaussian per coordinate (length unit; rad / reach-scaled for orientation)
+  double outlier_fraction = 0;
+  double outlier_size = 0;     // extra Gaussian error of an outlier (length unit)
+};
+// Measurements of the arm with errors `truth` (exact rigid error transforms).
+Measurements simulate_measurements(const Robot& robot, const Eigen::VectorXd& truth,
+                                   const std::vector<Eigen::VectorXd>& configurations, const SimulationOptions& options,
+                                   std::mt19937_64& rng);
+
+}  // namespace kinegen

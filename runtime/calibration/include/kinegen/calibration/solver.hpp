@@ -1,0 +1,53 @@
+// Identification of the error parameters from measurements (Ceres
+// Levenberg-Marquardt with the generated analytic error Jacobians, or the seed's
+// linear iteration), and the position errors a model leaves on measurements.
+// Every function takes any robot through the Robot interface.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "kinegen/identification/identifiability.hpp"
+#include "kinegen/io/measurement_file.hpp"
+#include "kinegen/kinematics/robot.hpp"
+
+namespace kinegen {
+
+enum class CalibrationMethod { Linear, LevenbergMarquardt };
+enum class RobustLoss { None, Huber, Cauchy };
+
+struct CalibrationOptions {
+  CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
+  RobustLoss loss = RobustLoss::None;
+  int max_iterations = 50;
+};
+
+struct CalibrationResult {
+  IdentifiabilityReport identifiability;  // which parameters were estimated
+  Eigen::VectorXd errors;                  // all 6(n+1); eliminated ones 0
+  Eigen::VectorXd stddev;                  // all 6(n+1); eliminated ones 0
+  Eigen::MatrixXd covariance;              // of the kept parameters, in identifiability.kept order
+  double sigma = 0;                        // noise level estimated from the residuals
+  double rms_before = 0, rms_after = 0;    // position residual RMS (length unit)
+  int iterations = 0;
+  bool converged = true;  // false when the solver stopped short (then a warning says why)
+  std::vector<std::string> warnings;
+};
+
+// Identifies the error parameters from measurements. Throws std::invalid_argument
+// for too few measurements or poses that leave parameters unidentifiable (it
+// names them).
+CalibrationResult calibrate(const Robot& robot, const Measurements& measurements, const CalibrationOptions& options);
+
+// d(tool pose)/d delta of the chain with errors `eps`, where delta perturbs each
+// E_k on its right (6 x 6(n+1), position rows then rotation rows, world frame).
+Eigen::MatrixXd error_jacobian_at(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps);
+
+struct ErrorStatistics {
+  double rms = 0, mean = 0, max = 0, p95 = 0;
+};
+// Distances between the model's tool position (with errors eps) and the measured one.
+ErrorStatistics position_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& measurements);
+
+}  // namespace kinegen

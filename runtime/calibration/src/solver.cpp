@@ -1,0 +1,291 @@
+#include "kinegen/calibration/solver.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+
+#include "kinegen/codegen/so3.hpp"
+#include "kinegen/core/error_model.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+
+namespace kinegen {
+
+namespace {
+
+// Tool position (and rotation) residual of one measurement, weighted so that
+// orientation (rad) counts at the arm's scale: orientation residual * reach.
+Eigen::VectorXd residual(const Robot& robot, const Measurements& m, std::size_t k, const Eigen::VectorXd& eps) {
+  const Eigen::Isometry3d T = robot.fk_errors(m.q[k], eps);
+  const int rows = m.kind == Measurement::Position ? 3 : 6;
+  Eigen::VectorXd r(rows);
+  r.head<3>() = T.translation() - m.position[k];
+  if (rows == 6) {
+    r.tail<3>() = so3::log(T.linear() * so3::exp(m.rotation[k]).transpose()) * robot.model().reach();
+  }
+  return r;
+}
+
+// d residual / d (kept parameters), additive in eps: the right-perturbation
+// Jacobian times the inverse of the parameterization's plus-Jacobian.
+Eigen::MatrixXd residual_jacobian(const Robot& robot, Measurement kind, const Eigen::VectorXd& q,
+                                  const Eigen::VectorXd& eps, const std::vector<int>& kept) {
+  const int rows = kind == Measurement::Position ? 3 : 6;
+  Eigen::MatrixXd Jt = error_jacobian_at(robot, q, eps).topRows(rows);
+  if (rows == 6) Jt.bottomRows(3) *= robot.model().reach();
+  Eigen::MatrixXd J(rows, kept.size());
+  for (int k = 0; k <= robot.model().dof(); ++k) {
+    const double* e = eps.data() + kErrorsPerFrame * k;
+    const Eigen::Vector3d w(e[kErrP], e[kErrS], e[kErrR]);
+    const Eigen::Matrix3d R = error_isometry(e).linear();
+    // d log(exp(w) exp(d)) / d d = Jr(w)^-1, so d/dw = d/dd * Jr(w).
+    const Eigen::Matrix3d Jr = so3::right_jacobian(w);
+    const int c = kErrorsPerFrame * k;
+    const Eigen::MatrixXd translation = Jt.middleCols(c, 3) * R.transpose();
+    Eigen::MatrixXd rotation(rows, 3);  // columns about x, y, z
+    rotation << Jt.col(c + kErrP), Jt.col(c + kErrS), Jt.col(c + kErrR);
+    rotation = rotation * Jr;
+    Jt.middleCols(c, 3) = translation;
+    Jt.col(c + kErrP) = rotation.col(0);
+    Jt.col(c + kErrS) = rotation.col(1);
+    Jt.col(c + kErrR) = rotation.col(2);
+  }
+  for (std::size_t i = 0; i < kept.size(); ++i) J.col(i) = Jt.col(kept[i]);
+  return J;
+}
+
+class MeasurementCost final : public ceres::CostFunction {
+ public:
+  MeasurementCost(const Robot& robot, const Measurements& m, std::size_t k, const std::vector<int>& kept)
+      : robot_(robot), m_(m), k_(k), kept_(kept) {
+    set_num_residuals(m.kind == Measurement::Position ? 3 : 6);
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(kept.size()));
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(robot_.model().dof()));
+    for (std::size_t i = 0; i < kept_.size(); ++i) eps[kept_[i]] = parameters[0][i];
+    const Eigen::VectorXd r = residual(robot_, m_, k_, eps);
+    if (!r.allFinite()) return false;  // Ceres shrinks the step instead of accepting garbage
+    Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
+    if (jacobians && jacobians[0]) {
+      const Eigen::MatrixXd J = residual_jacobian(robot_, m_.kind, m_.q[k_], eps, kept_);
+      if (!J.allFinite()) return false;
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobians[0], r.size(),
+                                                                                          kept_.size()) = J;
+    }
+    return true;
+  }
+
+ private:
+  const Robot& robot_;
+  const Measurements& m_;
+  std::size_t k_;
+  const std::vector<int>& kept_;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// A solve that did not converge is reported, never silently returned: Ceres'
+// NO_CONVERGENCE (iteration limit) and FAILURE / USER_FAILURE become warnings
+// and clear `converged`.
+void note_termination(const ceres::Solver::Summary& summary, CalibrationResult& result) {
+  if (summary.termination_type == ceres::CONVERGENCE) return;
+  result.converged = false;
+  result.warnings.push_back("the Levenberg-Marquardt solve did not converge (" +
+                            std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " +
+                            summary.message + "); the result may not be the least-squares optimum");
+}
+
+}  // namespace
+
+Eigen::MatrixXd error_jacobian_at(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps) {
+  const ChainModel& model = robot.model();
+  const std::vector<Eigen::Isometry3d> links = robot.link_transforms(q);
+  // Frames after each error transform: W_0 = base E_0, W_k = W_{k-1} A_k E_k.
+  std::vector<Eigen::Isometry3d> W;
+  W.push_back(model.base * error_isometry(eps.data()));
+  for (int k = 1; k <= model.dof(); ++k) {
+    W.push_back(W.back() * links[k - 1] * error_isometry(eps.data() + kErrorsPerFrame * k));
+  }
+  return numeric::error_jacobian_from_frames(W, model.tool);
+}
+
+namespace {
+
+int rows_of(Measurement kind) { return kind == Measurement::Position ? 3 : 6; }
+
+// The poses must give enough equations and excite every identifiable parameter.
+void check_excitation(const ChainModel& model, const Measurements& m, const IdentifiabilityReport& report) {
+  const std::vector<int>& kept = report.kept;
+  const int p = static_cast<int>(kept.size());
+  const int rows = rows_of(m.kind);
+  if (static_cast<int>(m.size()) * rows < p) {
+    throw std::invalid_argument(std::to_string(m.size()) + " " + to_string(m.kind) + " measurements give " +
+                                std::to_string(m.size() * rows) + " equations, fewer than the " + std::to_string(p) +
+                                " identifiable parameters");
+  }
+  const Eigen::MatrixXd A = scaled_identification_matrix(model, report, m.q);
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+  qr.setThreshold(1e-9);
+  if (qr.rank() < p) {
+    std::string names;
+    for (int i = static_cast<int>(qr.rank()); i < p; ++i) {
+      names += (names.empty() ? "" : ", ") + error_parameter_name(kept[qr.colsPermutation().indices()[i]]);
+    }
+    throw std::invalid_argument("these poses leave " + std::to_string(p - qr.rank()) +
+                                " parameter(s) unidentifiable (repeated or degenerate poses): " + names +
+                                "; use more varied poses (kinegen plan-poses)");
+  }
+}
+
+Eigen::VectorXd stacked_residual(const Robot& robot, const Measurements& m, const Eigen::VectorXd& eps) {
+  const int rows = rows_of(m.kind);
+  Eigen::VectorXd r(rows * m.size());
+  for (std::size_t k = 0; k < m.size(); ++k) r.segment(rows * k, rows) = residual(robot, m, k, eps);
+  return r;
+}
+
+double position_rms(const Robot& robot, const Measurements& m, const Eigen::VectorXd& eps) {
+  double sum = 0;
+  for (std::size_t k = 0; k < m.size(); ++k) sum += residual(robot, m, k, eps).head<3>().squaredNorm();
+  return std::sqrt(sum / m.size());
+}
+
+double robust_sigma(const Eigen::VectorXd& r) {
+  std::vector<double> magnitudes(r.data(), r.data() + r.size());
+  for (double& v : magnitudes) v = std::abs(v);
+  return 1.4826 * median(magnitudes);
+}
+
+// The seed's method: the identification matrix at the nominal model,
+// residuals from the nonlinear model, iterated until the step vanishes.
+void solve_linear(const Robot& robot, const Measurements& m, const CalibrationOptions& options, Eigen::VectorXd& eps,
+                  CalibrationResult& result) {
+  const std::vector<int>& kept = result.identifiability.kept;
+  const int p = static_cast<int>(kept.size()), rows = rows_of(m.kind);
+  Eigen::MatrixXd G(rows * m.size(), p);
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    const Eigen::MatrixXd J = robot.error_jacobian(m.q[k]);
+    for (int c = 0; c < p; ++c) {
+      G.block(rows * k, c, 3, 1) = J.block(0, kept[c], 3, 1);
+      if (rows == 6) G.block(rows * k + 3, c, 3, 1) = J.block(3, kept[c], 3, 1) * robot.model().reach();
+    }
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(G);
+  for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
+    const Eigen::VectorXd step = qr.solve(-stacked_residual(robot, m, eps));
+    for (int c = 0; c < p; ++c) eps[kept[c]] += step[c];
+    if (step.norm() <= 1e-13 * (1 + eps.norm())) return;
+  }
+  result.converged = false;
+  result.iterations = options.max_iterations;
+  result.warnings.push_back("the linear iteration did not converge in " + std::to_string(options.max_iterations) +
+                            " iterations; the result may not be the least-squares optimum");
+}
+
+// Ceres Levenberg-Marquardt on the kept parameters; with a robust loss,
+// iteratively reweighted: the loss scale follows the residuals' robust spread
+// (MAD), re-estimated after each robust fit.
+void solve_lm(const Robot& robot, const Measurements& m, const CalibrationOptions& options, Eigen::VectorXd& eps,
+              CalibrationResult& result) {
+  const std::vector<int>& kept = result.identifiability.kept;
+  const int p = static_cast<int>(kept.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(p);
+  auto solve = [&](ceres::LossFunction* (*make_loss)(double), double scale) {
+    ceres::Problem problem;
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      problem.AddResidualBlock(new MeasurementCost(robot, m, k, kept), make_loss ? make_loss(scale) : nullptr, x.data());
+    }
+    ceres::Solver::Options so;
+    so.minimizer_type = ceres::TRUST_REGION;
+    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = options.max_iterations;
+    so.function_tolerance = 1e-16;
+    so.parameter_tolerance = 1e-15;
+    so.gradient_tolerance = 1e-16;
+    so.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    result.iterations += static_cast<int>(summary.iterations.size());
+    note_termination(summary, result);
+  };
+  solve(nullptr, 0);
+  auto huber = [](double a) -> ceres::LossFunction* { return new ceres::HuberLoss(a); };
+  auto cauchy = [](double a) -> ceres::LossFunction* { return new ceres::CauchyLoss(a); };
+  for (int round = 0; options.loss != RobustLoss::None && round < 3; ++round) {
+    for (int c = 0; c < p; ++c) eps[kept[c]] = x[c];
+    const double sigma = robust_sigma(stacked_residual(robot, m, eps));
+    solve(options.loss == RobustLoss::Huber ? +huber : +cauchy, 2.0 * sigma);
+  }
+  for (int c = 0; c < p; ++c) eps[kept[c]] = x[c];
+}
+
+// Noise level, covariance and standard deviations at the solution, and a
+// warning for each parameter whose variance correlation inflates 100-fold.
+void fill_statistics(const Robot& robot, const Measurements& m, const CalibrationOptions& options,
+                     CalibrationResult& result) {
+  const std::vector<int>& kept = result.identifiability.kept;
+  const int p = static_cast<int>(kept.size()), rows = rows_of(m.kind);
+  const Eigen::VectorXd r = stacked_residual(robot, m, result.errors);
+  result.sigma = options.loss == RobustLoss::None
+                     ? std::sqrt(r.squaredNorm() / std::max(1, static_cast<int>(r.size()) - p))
+                     : robust_sigma(r);
+  Eigen::MatrixXd J(rows * m.size(), p);
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    J.middleRows(rows * k, rows) = residual_jacobian(robot, m.kind, m.q[k], result.errors, kept);
+  }
+  const Eigen::MatrixXd information = J.transpose() * J;
+  const Eigen::MatrixXd inverse = information.inverse();
+  result.covariance = result.sigma * result.sigma * inverse;
+  result.stddev = Eigen::VectorXd::Zero(result.errors.size());
+  for (int c = 0; c < p; ++c) {
+    result.stddev[kept[c]] = std::sqrt(result.covariance(c, c));
+    const double inflation = information(c, c) * inverse(c, c);
+    if (inflation > 100) {
+      result.warnings.push_back(error_parameter_name(kept[c]) + " is poorly observable from these poses (variance "
+                                "inflated " + number_text(std::round(inflation)) + "x by correlation); plan poses");
+    }
+  }
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const Robot& robot, const Measurements& m, const CalibrationOptions& options) {
+  CalibrationResult result;
+  result.identifiability = analyze_identifiability(robot.model(), m.kind);
+  check_excitation(robot.model(), m, result.identifiability);
+  Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
+  result.rms_before = position_rms(robot, m, eps);
+  if (options.method == CalibrationMethod::Linear) {
+    solve_linear(robot, m, options, eps, result);
+  } else {
+    solve_lm(robot, m, options, eps, result);
+  }
+  result.errors = eps;
+  result.rms_after = position_rms(robot, m, eps);
+  fill_statistics(robot, m, options, result);
+  return result;
+}
+
+ErrorStatistics position_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m) {
+  std::vector<double> d;
+  for (std::size_t k = 0; k < m.size(); ++k) d.push_back((robot.fk_errors(m.q[k], eps).translation() - m.position[k]).norm());
+  ErrorStatistics s;
+  if (d.empty()) return s;
+  double sum = 0, squares = 0;
+  for (double v : d) sum += v, squares += v * v;
+  s.mean = sum / d.size();
+  s.rms = std::sqrt(squares / d.size());
+  s.max = *std::max_element(d.begin(), d.end());
+  std::sort(d.begin(), d.end());
+  s.p95 = d[std::min(d.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * d.size())) - 1)];
+  return s;
+}
+
+}  // namespace kinegen

@@ -1,0 +1,119 @@
+// The one kinematic model every part of kinegen reads: a serial chain of
+// fixed transforms and joint motions. DH and modified-DH tables (and later URDF)
+// are front ends that build it; the generator and the numeric reference both
+// consume it, so a check between them compares two derivations of one model.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "kinegen/codegen/types.hpp"
+
+namespace kinegen {
+
+const char* to_string(JointType type);
+const char* to_string(LengthUnit unit);  // "mm" or "m"
+const char* to_string(AngleUnit unit);   // "deg" or "rad"
+const char* to_string(DhConvention convention);
+
+// Sine and cosine of an angle in radians; exact 0 and +-1 when the angle is a
+// multiple of 90 degrees (within 1e-12 rad), so that generated code can fold
+// them away and the numeric reference sees the same constants.
+struct SinCos {
+  double s;
+  double c;
+  bool quadrantal;  // true when the angle is k * pi/2
+  int quadrant;     // k mod 4 when quadrantal
+};
+SinCos exact_sincos(double angle_rad);
+
+// Rigid transforms built with exact_sincos.
+Eigen::Isometry3d rot_x(double angle_rad);
+Eigen::Isometry3d rot_y(double angle_rad);
+Eigen::Isometry3d rot_z(double angle_rad);
+Eigen::Isometry3d translation(double x, double y, double z);
+// URDF convention: fixed axes, roll about x, then pitch about y, then yaw about z,
+// i.e. R = Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Isometry3d xyz_rpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);
+// Its inverse: (roll, pitch, yaw) of a rotation, pitch in [-pi/2, pi/2]
+// (roll = 0 at the gimbal-lock pitches).
+Eigen::Vector3d rpy_of(const Eigen::Matrix3d& rotation);
+
+// One DH row as written in the file, converted to radians and the file's length unit.
+struct DhRow {
+  double a = 0, d = 0, alpha = 0, theta = 0;
+};
+
+// One joint of the chain. Link i's transform is
+//   before * motion(q_i + offset) * after,
+// where motion is a rotation about `axis` (revolute) or a translation along it
+// (prismatic), with `axis` a unit vector in the frame reached after `before`.
+struct Joint {
+  std::string name;
+  JointType type = JointType::Revolute;
+  Eigen::Isometry3d before = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double offset = 0;  // rad or length unit
+  Eigen::Isometry3d after = Eigen::Isometry3d::Identity();
+  double lower = 0, upper = 0;  // limits on q (not on q + offset)
+  int source_line = 0;          // 1-based line in the robot file, 0 if unknown
+};
+
+// How to choose among inverse-kinematics solutions, declared in the robot file
+// (docs/robot-format.md) and applied in order by kinegen::choose_solution,
+// after "within the joint limits" and before "nearest to the current
+// configuration". The elbow rules compare the elbow (frame 2's origin) with the
+// line from the shoulder (frame 1) to the wrist centre (frame 4), along world z;
+// the wrist rules the sign of joint 5.
+enum class IkPreference { ElbowUp, ElbowDown, WristNoFlip, WristFlip };
+const char* to_string(IkPreference preference);  // "elbow_up", ...
+std::optional<IkPreference> parse_ik_preference(const std::string& word);
+inline constexpr const char* kIkPreferenceWords = "elbow_up, elbow_down, wrist_noflip, wrist_flip";
+
+struct ChainModel {
+  std::string name;
+  std::string description;
+  std::string source_path;  // as given to the parser
+  std::string source_text;  // the file's exact content
+  LengthUnit length_unit = LengthUnit::Metre;
+  AngleUnit file_angle_unit = AngleUnit::Radian;  // angles inside the model are radians
+  std::optional<DhConvention> convention;          // set when built from a DH table
+  std::vector<DhRow> dh;                           // the table, when built from one
+  // world (mounting) frame -> frame 0; frame n -> tool frame
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  std::vector<Joint> joints;
+  // Identified error parameters (error_model.hpp), 6(n+1) of them, from a
+  // calibrated robot file's `errors` section; empty for a nominal robot. They
+  // are already folded into the chain: base <- base E_0, joint i's after <-
+  // after E_i, so everything that reads the chain sees the calibrated arm.
+  Eigen::VectorXd errors;
+  std::vector<IkPreference> ik_preferences;  // in order of importance
+
+  int dof() const { return static_cast<int>(joints.size()); }
+  // A length that scales the arm: the sum of every fixed offset plus the
+  // largest prismatic travel. Absolute tolerances are taken relative to it.
+  double reach() const;
+  Eigen::VectorXd lower_limits() const;
+  Eigen::VectorXd upper_limits() const;
+};
+
+// The exact error transform of one frame (six parameters x, y, z, p, r, s).
+Eigen::Isometry3d error_isometry(const double* e);
+// Inverse of error_isometry: the six parameters of a rigid transform.
+Eigen::Matrix<double, 6, 1> error_parameters(const Eigen::Isometry3d& t);
+// Folds error parameters into the chain (base and each joint's `after`),
+// composing with errors already folded in, and records the total in `errors`.
+void apply_errors(ChainModel& model, const Eigen::VectorXd& eps);
+
+// A configuration drawn uniformly inside the joint limits.
+Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng);
+
+// 64-bit FNV-1a of a text, as 16 hex digits: identifies the exact source a
+// generated file came from (not a cryptographic hash).
+std::string content_hash(const std::string& text);
+
+}  // namespace kinegen

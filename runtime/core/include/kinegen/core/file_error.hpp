@@ -1,0 +1,46 @@
+// An input file that cannot be used: robot files, measurement and camera files
+// derive from it. what() reads "FILE:LINE:COLUMN: KEY: reason" (line and column
+// 1-based; "FILE: KEY: reason" when the problem has no position). Commands map
+// it to exit code 2.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace kinegen {
+
+class FileError : public std::runtime_error {
+ public:
+  FileError(std::string file, int line, int column, std::string key, const std::string& reason);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string key_;
+};
+
+// A robot file (YAML or URDF) that cannot be used.
+class RobotFileError : public FileError {
+ public:
+  using FileError::FileError;
+};
+
+// A measurement or configuration file (CSV) that cannot be used.
+class MeasurementFileError : public FileError {
+ public:
+  using FileError::FileError;
+};
+
+// An output that could not be written (a directory that is missing or not
+// writable, a target that is not a regular file). Commands map it to exit code 2.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace kinegen

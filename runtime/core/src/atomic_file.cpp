@@ -1,0 +1,74 @@
+#include "kinegen/core/atomic_file.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "kinegen/core/file_error.hpp"
+
+namespace kinegen {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path directory_of(const fs::path& path) {
+  const fs::path parent = path.parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+void check_one(const fs::path& path) {
+  std::error_code ec;
+  const fs::path dir = directory_of(path);
+  if (!fs::is_directory(dir, ec)) {
+    throw OutputError(path.string() + ": cannot write: directory '" + dir.string() + "' does not exist");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw OutputError(path.string() + ": cannot write: directory '" + dir.string() + "' is not writable");
+  }
+  const fs::file_status status = fs::symlink_status(path, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    throw OutputError(path.string() + ": cannot write: it exists and is not a regular file");
+  }
+}
+
+}  // namespace
+
+void check_writable(const std::vector<std::string>& paths) {
+  for (const auto& p : paths) {
+    if (!p.empty()) check_one(p);
+  }
+}
+
+void write_file_atomically(const std::string& path_text, const std::string& text) {
+  const fs::path path(path_text);
+  check_one(path);
+  std::string pattern = (directory_of(path) / ("." + path.filename().string() + ".XXXXXX")).string();
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) throw OutputError(path_text + ": cannot create a temporary file beside it");
+  const fs::path temporary(pattern);
+  bool ok = true;
+  for (std::size_t done = 0; ok && done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    ok = n > 0;
+    if (ok) done += static_cast<std::size_t>(n);
+  }
+  ok = ::fsync(fd) == 0 && ok;
+  ok = ::close(fd) == 0 && ok;
+  // mkstemp creates the file 0600; outputs are ordinary files (0666 less the umask).
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::chmod(temporary.c_str(), 0666 & ~mask);
+  std::error_code ec;
+  if (ok) fs::rename(temporary, path, ec);
+  if (!ok || ec) {
+    fs::remove(temporary, ec);
+    throw OutputError(path_text + ": cannot write: " + (ok ? "rename failed" : "write failed (disk full?)"));
+  }
+}
+
+}  // namespace kinegen

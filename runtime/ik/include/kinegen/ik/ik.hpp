@@ -1,0 +1,74 @@
+// Inverse kinematics for any robot through the Robot interface: an analytic
+// solver for 6-joint arms whose last three revolute axes meet in a point
+// (derived from the chain model, not transcribed from the seed), damped least
+// squares for every robot, a solution chooser, and refinement on a calibrated arm.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kinegen/kinematics/robot.hpp"
+#include "kinegen/kinematics/spherical_wrist.hpp"
+
+namespace kinegen {
+
+struct IkResult {
+  std::string method;  // "analytic" or "numeric"
+  std::string code;    // analytic: "generated" (the robot's emitted ik()) or "runtime" (SphericalWristIk)
+  bool reachable = false;
+  double distance_outside = 0;  // how far the target position lies outside the reachable workspace
+  std::vector<IkSolution> solutions;
+};
+
+struct IkOptions {
+  bool position_only = false;              // orientation free
+  std::optional<Eigen::VectorXd> current;  // current configuration: seeds, singular branches, chooser
+  int seeds = 24;                          // numeric IK restarts
+  std::uint64_t seed = 1;
+  double tolerance = 1e-10;                // relative to the reach (position) / rad (rotation)
+};
+
+// The analytic solver of a robot, when its structure allows one.
+class SphericalWristIk {
+ public:
+  // Empty, with the reason in `why_not`, when the robot is not a 6-joint arm
+  // with revolute joints 1, 2, 4, 5, 6, joint 3 revolute or prismatic, and
+  // joint axes 4, 5, 6 meeting in one point (find_spherical_wrist). Compiled-in
+  // robots have their own generated solver (G::ik, Robot::analytic_ik).
+  static std::optional<SphericalWristIk> derive(const ChainModel& model, std::string* why_not);
+  // Every solution (up to 8), polished by Newton steps to the tolerance.
+  IkResult solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const;
+
+ private:
+  std::shared_ptr<const SphericalWrist> data_;
+};
+
+// Damped least squares on the robot's Jacobian from several seeds, joint
+// limits respected; returns the distinct solutions found.
+IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options);
+
+// Analytic when the structure allows (and the target is a full pose): the
+// robot's generated ik() when it is compiled in, SphericalWristIk otherwise;
+// numeric otherwise.
+IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options);
+
+// Index of the preferred solution, or -1: within limits first; then the
+// robot file's IK preferences in order (ChainModel::ik_preferences, e.g. the
+// TA-40's elbow up); then the smallest distance to `current` (or to the middle
+// of the limits).
+int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current);
+
+// Newton steps on fk_errors(q, eps) from each solution, so that the arm with
+// errors eps (a calibrated arm) reaches the target to `tolerance` x reach.
+IkResult refine_for_errors(const Robot& robot, const Eigen::VectorXd& eps, const Eigen::Isometry3d& target,
+                           const IkResult& nominal, const IkOptions& options);
+
+// A target pose from a point and an approach direction (the tool z axis),
+// rotated by `roll` about it; x is chosen perpendicular to z deterministically.
+Eigen::Isometry3d target_from_point(const Eigen::Vector3d& point, const Eigen::Vector3d& approach, double roll = 0);
+
+}  // namespace kinegen

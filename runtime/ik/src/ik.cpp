@@ -1,0 +1,403 @@
+#include "kinegen/ik/ik.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "kinegen/codegen/analytic_ik.hpp"
+#include "kinegen/core/error_model.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/codegen/polynomial.hpp"
+#include "kinegen/codegen/so3.hpp"
+
+namespace kinegen {
+
+namespace {
+
+using ik_detail::wrap;
+
+// Puts revolute joint values inside their limits by whole turns where possible.
+bool fit_limits(const ChainModel& model, Eigen::VectorXd& q) {
+  bool inside = true;
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& j = model.joints[i];
+    inside = ik_detail::fit_joint_limits(q[i], j.type, j.lower, j.upper) && inside;
+  }
+  return inside;
+}
+
+// Newton steps on the pose (or position) error with the robot's Jacobian,
+// using `pose_of` for the forward model (nominal fk or fk with errors).
+template <class PoseOf, class JacobianOf>
+bool newton(const Robot& robot, const Eigen::Isometry3d& target, bool position_only, double tolerance, PoseOf pose_of,
+            JacobianOf jacobian_of, Eigen::VectorXd& q, int iterations = 20, double rotation_tolerance = -1) {
+  if (rotation_tolerance < 0) rotation_tolerance = tolerance;
+  const double reach = robot.model().reach();
+  for (int it = 0; it < iterations; ++it) {
+    const Eigen::Matrix<double, 6, 1> e = pose_error(pose_of(q), target);
+    const bool done =
+        e.head<3>().norm() <= tolerance * reach && (position_only || e.tail<3>().norm() <= rotation_tolerance);
+    if (done) return true;
+    const Eigen::MatrixXd J = jacobian_of(q);
+    const Eigen::MatrixXd A = position_only ? Eigen::MatrixXd(J.topRows(3)) : J;
+    const Eigen::VectorXd b = position_only ? Eigen::VectorXd(e.head<3>()) : Eigen::VectorXd(e);
+    Eigen::VectorXd step = A.completeOrthogonalDecomposition().solve(b);
+    // Backtrack when a full step makes things worse (far from the solution or near a singularity).
+    auto size = [&](const Eigen::Matrix<double, 6, 1>& err) {
+      return err.head<3>().norm() / reach + (position_only ? 0.0 : err.tail<3>().norm());
+    };
+    const double before = size(e);
+    for (int halving = 0; halving < 8 && size(pose_error(pose_of(q + step), target)) > before; ++halving) step /= 2;
+    q += step;
+  }
+  const Eigen::Matrix<double, 6, 1> e = pose_error(pose_of(q), target);
+  return e.head<3>().norm() <= tolerance * reach && (position_only || e.tail<3>().norm() <= rotation_tolerance);
+}
+
+IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& target,
+                         bool position_only, const Eigen::Isometry3d& reached) {
+  IkSolution s;
+  s.q = q;
+  const Eigen::Matrix<double, 6, 1> e = pose_error(reached, target);
+  s.position_residual = e.head<3>().norm();
+  s.rotation_residual = position_only ? 0 : e.tail<3>().norm();
+  s.within_limits = true;
+  for (int i = 0; i < robot.model().dof(); ++i) {
+    s.within_limits = s.within_limits && q[i] >= robot.model().joints[i].lower - 1e-12 &&
+                      q[i] <= robot.model().joints[i].upper + 1e-12;
+  }
+  return s;
+}
+
+void add_distinct(const ChainModel& model, std::vector<IkSolution>& list, const IkSolution& s) {
+  for (const IkSolution& o : list) {
+    double largest = 0;
+    for (int i = 0; i < model.dof(); ++i) {
+      largest = std::max(largest, ik_detail::joint_distance(o.q[i], s.q[i], model.joints[i].type));
+    }
+    if (largest < 1e-6) return;
+  }
+  list.push_back(s);
+}
+
+}  // namespace
+
+std::optional<SphericalWristIk> SphericalWristIk::derive(const ChainModel& model, std::string* why_not) {
+  std::optional<SphericalWrist> structure = find_spherical_wrist(model, why_not);
+  if (!structure) return std::nullopt;
+  SphericalWristIk ik;
+  ik.data_ = std::make_shared<const SphericalWrist>(std::move(*structure));
+  return ik;
+}
+
+IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const {
+  const SphericalWrist& d = *data_;
+  const ChainModel& model = robot.model();
+  const double reach = model.reach();
+  IkResult result;
+  result.method = "analytic";
+  result.code = "runtime";
+  const Eigen::Isometry3d T0 = d.base_inverse * target * d.tool_inverse;  // frame 6 in joint 1's frame
+  const Eigen::Vector3d pw = T0 * d.wrist_in_6;
+
+  // Joint 3's variable x: the motion value (angle or travel, offset included).
+  auto h_of = [&](double x) -> Eigen::Vector3d {
+    if (d.prismatic3) return d.P + x * d.U;
+    return d.P + std::cos(x) * d.U + std::sin(x) * d.V;
+  };
+  const Eigen::Matrix2d M_inverse = d.full_rank ? Eigen::Matrix2d(d.M.inverse()) : Eigen::Matrix2d::Zero();
+  struct Terms {
+    Eigen::Vector3d h;
+    double e1, e2, e3;
+  };
+  auto terms = [&](double x) {
+    Terms t;
+    t.h = h_of(x);
+    t.e1 = 0.5 * (pw.squaredNorm() - d.t1.squaredNorm() - t.h.squaredNorm()) - d.w.z() * t.h.z();
+    t.e2 = pw.z() - d.t1.z() - d.r3.z() * t.h.z();
+    t.e3 = t.h.squaredNorm() - t.h.z() * t.h.z();
+    return t;
+  };
+  // The equation in x alone whose roots give joint 3 (Pieper's reduction).
+  auto equation = [&](double x) {
+    const Terms t = terms(x);
+    if (d.full_rank) {
+      const Eigen::Vector2d g = M_inverse * Eigen::Vector2d(t.e1, t.e2);
+      return (g.squaredNorm() - t.e3) / (reach * reach);
+    }
+    return d.left_null.dot(Eigen::Vector2d(t.e1, t.e2)) / (reach * reach);
+  };
+  // x(u): t = tan(x/2) for a revolute joint 3, x = scale * u for a prismatic one.
+  auto x_of = [&](double u) { return d.prismatic3 ? d.scale3 * u : 2 * std::atan(u); };
+  auto weight = [&](double u) { return d.prismatic3 ? 1.0 : (1 + u * u) * (1 + u * u); };
+  // The weighted equation is a polynomial of degree <= 4 in u: interpolate it at 5 points.
+  static const Eigen::Matrix<double, 5, 5> kVandermondeInverse = [] {
+    Eigen::Matrix<double, 5, 5> V;
+    for (int r = 0; r < 5; ++r)
+      for (int c = 0; c < 5; ++c) V(r, c) = std::pow(r - 2.0, c);
+    return Eigen::Matrix<double, 5, 5>(V.inverse());
+  }();
+  Eigen::Matrix<double, 5, 1> samples;
+  for (int k = 0; k < 5; ++k) samples[k] = weight(k - 2.0) * equation(x_of(k - 2.0));
+  std::vector<double> xs;
+  const Eigen::Matrix<double, 5, 1> coefficients = kVandermondeInverse * samples;
+  std::array<double, 4> us;
+  const int root_count = real_roots({coefficients[0], coefficients[1], coefficients[2], coefficients[3], coefficients[4]}, us);
+  for (int k = 0; k < root_count; ++k) xs.push_back(x_of(us[k]));
+  if (!d.prismatic3 && std::abs(equation(M_PI)) < 1e-9) xs.push_back(M_PI);  // the root at u = infinity
+  // Polish each root on the unweighted equation (secant steps).
+  for (double& x : xs) {
+    for (int it = 0; it < 2; ++it) {
+      const double step = 1e-7 * (d.prismatic3 ? d.scale3 : 1.0);
+      const double f = equation(x), df = (equation(x + step) - equation(x - step)) / (2 * step);
+      if (df == 0) break;
+      x -= f / df;
+    }
+  }
+
+  const double current[6] = {options.current ? (*options.current)[0] : 0, 0, 0,
+                             options.current ? (*options.current)[3] : 0, 0, 0};
+  for (double x : xs) {
+    const Terms t = terms(x);
+    std::vector<Eigen::Vector2d> gs;
+    if (d.full_rank) {
+      gs.push_back(M_inverse * Eigen::Vector2d(t.e1, t.e2));
+    } else {
+      // Line row . g = e_row meets the circle |g|^2 = e3.
+      const Eigen::Vector2d row = d.M.row(d.line_row).transpose();
+      const double e = d.line_row == 0 ? t.e1 : t.e2;
+      const Eigen::Vector2d foot = row * (e / row.squaredNorm());
+      const Eigen::Vector2d along(-row.y() / row.norm(), row.x() / row.norm());
+      const double rest = t.e3 - foot.squaredNorm();
+      if (rest < -1e-9 * reach * reach) continue;
+      const double s = std::sqrt(std::max(0.0, rest));
+      gs.push_back(foot + s * along);
+      if (s > 0) gs.push_back(foot - s * along);
+    }
+    for (const Eigen::Vector2d& g : gs) {
+      IkSolution candidate;
+      Eigen::VectorXd q(6);
+      const double theta2 = std::atan2(g.y(), g.x()) - std::atan2(t.h.y(), t.h.x());
+      const Eigen::Vector3d g3(g.x(), g.y(), t.h.z());
+      const Eigen::Vector3d v = d.R1 * g3 + d.t1;
+      double theta1;
+      if (v.head<2>().norm() < 1e-9 * reach) {
+        candidate.shoulder_singular = true;
+        theta1 = current[0] + d.offset[0];
+      } else {
+        theta1 = std::atan2(pw.y(), pw.x()) - std::atan2(v.y(), v.x());
+      }
+      q[0] = wrap(theta1 - d.offset[0]);
+      q[1] = wrap(theta2 - d.offset[1]);
+      q[2] = d.prismatic3 ? x - d.offset[2] : wrap(x - d.offset[2]);
+      // Orientation of frame 3, then the wrist: B4 Rz(t4) C45 Rz(t5) C56 Rz(t6) A6 = R36.
+      const Eigen::Matrix3d R03 = rot_z(theta1).linear() * d.R1 * rot_z(theta2).linear() *
+                                  d.before3_to_motion * (d.prismatic3 ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(rot_z(x).linear())) * d.after3;
+      const Eigen::Matrix3d N = d.B4.transpose() * R03.transpose() * T0.linear() * d.A6.transpose();
+      const Eigen::Vector3d nz = N.col(2), m = d.C45.col(2), u = d.C56.col(2);
+      const double a = m.x() * nz.x() + m.y() * nz.y(), b = m.x() * nz.y() - m.y() * nz.x();
+      const double rhs = u.z() - m.z() * nz.z();
+      std::vector<double> theta4s;
+      const bool wrist_singular = std::hypot(a, b) < 1e-9;
+      if (wrist_singular) {  // joints 4 and 6 aligned: keep joint 4, joint 6 takes the rest
+        theta4s.push_back(current[3] + d.offset[3]);
+      } else {  // none: this arm branch cannot reach the orientation
+        double c4[2], s4[2];
+        const int n = ik_detail::harmonic_roots(a, b, -rhs, c4, s4);
+        for (int k = 0; k < n; ++k) theta4s.push_back(std::atan2(s4[k], c4[k]));
+      }
+      for (double theta4 : theta4s) {
+        const Eigen::Vector3d wv = d.C45.transpose() * rot_z(-theta4).linear() * nz;
+        const double theta5 = std::atan2(wv.y(), wv.x()) - std::atan2(u.y(), u.x());
+        const Eigen::Matrix3d K = (rot_z(theta4).linear() * d.C45 * rot_z(theta5).linear() * d.C56).transpose() * N;
+        const double theta6 = std::atan2(K(1, 0), K(0, 0));
+        Eigen::VectorXd full = q;
+        full[3] = wrap(theta4 - d.offset[3]);
+        full[4] = wrap(theta5 - d.offset[4]);
+        full[5] = wrap(theta6 - d.offset[5]);
+        // Polish only when the algebra left more than the tolerance (near
+        // double roots); Newton then takes it to rounding.
+        Eigen::Isometry3d reached = robot.fk(full);
+        const Eigen::Matrix<double, 6, 1> e = pose_error(reached, target);
+        if (e.head<3>().norm() > options.tolerance * reach || e.tail<3>().norm() > options.tolerance) {
+          newton(robot, target, false, options.tolerance, [&](const Eigen::VectorXd& qq) { return robot.fk(qq); },
+                 [&](const Eigen::VectorXd& qq) { return robot.jacobian(qq); }, full, 4);
+          for (int i = 0; i < 6; ++i) {
+            if (model.joints[i].type == JointType::Revolute) full[i] = wrap(full[i]);
+          }
+          reached = robot.fk(full);
+        }
+        fit_limits(model, full);  // whole turns: the pose is unchanged
+        IkSolution s = make_solution(robot, full, target, false, reached);
+        s.shoulder_singular = candidate.shoulder_singular;
+        s.wrist_singular = wrist_singular;
+        if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(model, result.solutions, s);
+      }
+    }
+  }
+  result.reachable = !result.solutions.empty();
+  return result;
+}
+
+IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
+  const ChainModel& model = robot.model();
+  const double reach = model.reach();
+  IkResult result;
+  result.method = "numeric";
+  std::mt19937_64 rng(options.seed);
+  double closest = INFINITY;
+  for (int k = 0; k < options.seeds; ++k) {
+    Eigen::VectorXd q = k == 0 && options.current ? *options.current : random_configuration(model, rng);
+    double lambda = 1e-3;
+    Eigen::Matrix<double, 6, 1> e = pose_error(robot.fk(q), target);
+    auto cost = [&](const Eigen::Matrix<double, 6, 1>& err) {
+      return options.position_only ? err.head<3>().squaredNorm() / (reach * reach)
+                                   : err.head<3>().squaredNorm() / (reach * reach) + err.tail<3>().squaredNorm();
+    };
+    double previous = cost(e);
+    int stalled = 0;
+    for (int it = 0; it < 150; ++it) {
+      if (e.head<3>().norm() <= options.tolerance * reach &&
+          (options.position_only || e.tail<3>().norm() <= options.tolerance)) {
+        break;
+      }
+      Eigen::MatrixXd J = robot.jacobian(q);
+      Eigen::VectorXd b = e;
+      J.topRows(3) /= reach;
+      b.head<3>() /= reach;
+      if (options.position_only) {
+        J = Eigen::MatrixXd(J.topRows(3));
+        b = Eigen::VectorXd(b.head<3>());
+      }
+      // Levenberg-Marquardt (damped least squares) step, clamped to the limits.
+      const Eigen::MatrixXd H = J.transpose() * J;
+      const Eigen::VectorXd step =
+          (H + lambda * Eigen::MatrixXd(H.diagonal().asDiagonal()) + 1e-12 * Eigen::MatrixXd::Identity(H.rows(), H.rows()))
+              .ldlt()
+              .solve(J.transpose() * b);
+      Eigen::VectorXd trial = q + step;
+      for (int i = 0; i < model.dof(); ++i) trial[i] = std::clamp(trial[i], model.joints[i].lower, model.joints[i].upper);
+      const Eigen::Matrix<double, 6, 1> e_trial = pose_error(robot.fk(trial), target);
+      if (cost(e_trial) < cost(e)) {
+        q = trial;
+        e = e_trial;
+        lambda = std::max(lambda / 3, 1e-9);
+        // A local minimum away from the target (typically against a limit): restart elsewhere.
+        stalled = cost(e) > 0.999 * previous ? stalled + 1 : 0;
+        previous = cost(e);
+        if (stalled > 10 && cost(e) > 1e-6) break;
+      } else {
+        lambda *= 4;
+        if (lambda > 1e8) break;
+      }
+    }
+    closest = std::min(closest, e.head<3>().norm());
+    IkSolution s = make_solution(robot, q, target, options.position_only, robot.fk(q));
+    if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(model, result.solutions, s);
+  }
+  result.reachable = !result.solutions.empty();
+  if (!result.reachable) result.distance_outside = closest;
+  return result;
+}
+
+IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
+  if (!options.position_only) {
+    const Eigen::VectorXd current = options.current.value_or(Eigen::VectorXd::Zero(robot.model().dof()));
+    std::optional<IkResult> analytic;
+    if (auto generated = robot.analytic_ik(target, current, options.tolerance)) {
+      analytic = IkResult{"analytic", "generated", !generated->empty(), 0, std::move(*generated)};
+    } else if (const auto runtime = SphericalWristIk::derive(robot.model(), nullptr)) {
+      analytic = runtime->solve(robot, target, options);
+    }
+    if (analytic) {
+      if (analytic->reachable) return *analytic;
+      // Out of reach: measure by how much with the position-only numeric search.
+      IkOptions position = options;
+      position.position_only = true;
+      const IkResult numeric = numeric_ik(robot, target, position);
+      analytic->distance_outside = numeric.reachable ? 0 : numeric.distance_outside;
+      return *analytic;
+    }
+  }
+  return numeric_ik(robot, target, options);
+}
+
+namespace {
+
+// The elbow (frame 2's origin) above the line from the shoulder (frame 1) to
+// the wrist centre (frame 4), along world z: the seed's TA-40 rule (section 4.5).
+bool elbow_up(const ChainModel& model, const Eigen::VectorXd& q) {
+  const auto f = numeric::frames(model, q);
+  const Eigen::Vector3d shoulder = f[1].translation(), elbow = f[2].translation(), wrist = f[4].translation();
+  const Eigen::Vector3d line = wrist - shoulder;
+  const Eigen::Vector3d foot = shoulder + line * ((elbow - shoulder).dot(line) / line.squaredNorm());
+  return (elbow - foot).z() > 0;
+}
+
+bool satisfies(const ChainModel& model, IkPreference preference, const Eigen::VectorXd& q) {
+  switch (preference) {
+    case IkPreference::ElbowUp: return model.dof() >= 4 && elbow_up(model, q);
+    case IkPreference::ElbowDown: return model.dof() >= 4 && !elbow_up(model, q);
+    case IkPreference::WristNoFlip: return model.dof() >= 5 && q[4] >= 0;
+    case IkPreference::WristFlip: return model.dof() >= 5 && q[4] < 0;
+  }
+  return true;
+}
+
+}  // namespace
+
+int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current) {
+  int best = -1;
+  double best_cost = INFINITY;
+  const Eigen::VectorXd reference = current ? *current : Eigen::VectorXd((model.lower_limits() + model.upper_limits()) / 2);
+  const std::size_t rules = model.ik_preferences.size();
+  for (std::size_t k = 0; k < result.solutions.size(); ++k) {
+    const IkSolution& s = result.solutions[k];
+    // Lexicographic: limits, then each declared preference in order, then the distance.
+    double cost = (s.q - reference).norm();
+    if (!s.within_limits) cost += 1e3 * std::pow(2.0, static_cast<double>(rules + 1));
+    for (std::size_t r = 0; r < rules; ++r) {
+      if (!satisfies(model, model.ik_preferences[r], s.q)) cost += 1e3 * std::pow(2.0, static_cast<double>(rules - r - 1));
+    }
+    if (cost < best_cost) best_cost = cost, best = static_cast<int>(k);
+  }
+  return best;
+}
+
+IkResult refine_for_errors(const Robot& robot, const Eigen::VectorXd& eps, const Eigen::Isometry3d& target,
+                           const IkResult& nominal, const IkOptions& options) {
+  IkResult result = nominal;
+  result.solutions.clear();
+  ChainModel calibrated = robot.model();
+  apply_errors(calibrated, eps);
+  auto pose_of = [&](const Eigen::VectorXd& q) { return robot.fk_errors(q, eps); };
+  auto jacobian_of = [&](const Eigen::VectorXd& q) { return numeric::jacobian(calibrated, q); };
+  for (IkSolution s : nominal.solutions) {
+    Eigen::VectorXd q = s.q;
+    // 1e-13 of the reach: below 1e-9 of the length unit for arms up to 10 000 units.
+    if (!newton(robot, target, options.position_only, 1e-13, pose_of, jacobian_of, q, 30, 1e-11)) continue;
+    IkSolution refined = make_solution(robot, q, target, options.position_only, robot.fk_errors(q, eps));
+    refined.wrist_singular = s.wrist_singular;
+    refined.shoulder_singular = s.shoulder_singular;
+    result.solutions.push_back(refined);
+  }
+  result.reachable = !result.solutions.empty();
+  return result;
+}
+
+Eigen::Isometry3d target_from_point(const Eigen::Vector3d& point, const Eigen::Vector3d& approach, double roll) {
+  const Eigen::Vector3d z = approach.normalized();
+  const Eigen::Vector3d helper = std::abs(z.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d x0 = helper.cross(z).normalized();
+  const Eigen::Vector3d y0 = z.cross(x0);
+  Eigen::Matrix3d R;
+  R << x0, y0, z;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = point;
+  return T;
+}
+
+}  // namespace kinegen

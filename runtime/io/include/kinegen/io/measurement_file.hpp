@@ -1,0 +1,40 @@
+// Measurement campaigns on disk: CSV files of joint configurations and of
+// measured tool positions or poses (docs/calibration.md). Errors name the file,
+// line, column and column name (MeasurementFileError, core/file_error.hpp).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "kinegen/core/chain_model.hpp"
+#include "kinegen/core/error_model.hpp"
+#include "kinegen/core/file_error.hpp"
+
+namespace kinegen {
+
+// Measured tool positions (and, for pose measurements, orientations as a
+// rotation vector in the world frame, radians) at joint configurations.
+struct Measurements {
+  Measurement kind = Measurement::Position;
+  std::vector<Eigen::VectorXd> q;
+  std::vector<Eigen::Vector3d> position;
+  std::vector<Eigen::Vector3d> rotation;  // pose measurements only
+  std::size_t size() const { return q.size(); }
+};
+
+// CSV (docs/calibration.md): a header line, then one row per pose:
+// q1..qn, x, y, z [, rx, ry, rz]. The header decides position or pose.
+// Joint values outside the limits are accepted with a warning in `warnings`.
+Measurements read_measurements(const std::string& path, const ChainModel& model, std::vector<std::string>* warnings);
+// Joint configurations only (q1..qn), e.g. planned poses.
+std::vector<Eigen::VectorXd> read_configurations(const std::string& path, const ChainModel& model);
+void write_measurements(const std::string& path, const ChainModel& model, const Measurements& m);
+void write_configurations(const std::string& path, const ChainModel& model, const std::vector<Eigen::VectorXd>& qs);
+
+// The joint-name header of a CSV: "q1,q2,...,qn".
+std::string joint_header(const ChainModel& model);
+// Shortest text that reads back to the same double.
+std::string number_text(double value);
+
+}  // namespace kinegen

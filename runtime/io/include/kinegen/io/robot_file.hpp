@@ -1,0 +1,18 @@
+// The robot-file parser: the single front end that turns a YAML robot
+// description (docs/robot-format.md) into a ChainModel.
+#pragma once
+
+#include <string>
+
+#include "kinegen/core/chain_model.hpp"
+#include "kinegen/core/file_error.hpp"
+
+namespace kinegen {
+
+// Reads and validates a robot file: YAML (a DH table), or a URDF (*.urdf,
+// urdf_file.hpp) that names its chain in a <kinegen> element. Throws RobotFileError.
+ChainModel load_robot_file(const std::string& path);
+// Same, from text already in memory; `path` names it in messages.
+ChainModel parse_robot_text(const std::string& text, const std::string& path);
+
+}  // namespace kinegen

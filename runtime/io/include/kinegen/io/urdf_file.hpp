@@ -1,0 +1,29 @@
+// The URDF front end (urdfdom): the chain from a base link to a tip link as a
+// ChainModel (lengths in metres, angles in radians), and the URDF of any
+// chain model (for viewing a DH robot in common robotics tools).
+#pragma once
+
+#include <string>
+
+#include "kinegen/core/chain_model.hpp"
+#include "kinegen/core/file_error.hpp"
+
+namespace kinegen {
+
+// Reads the chain base -> tip of a URDF. `base` and `tip` empty: taken from the
+// file's <kinegen base="..." tip="..."/> element (written by urdf_text; URDF
+// tools ignore it). Revolute, continuous (limits -pi..pi) and prismatic joints
+// with any axis; fixed joints are folded into the neighbouring transforms.
+// Throws RobotFileError naming the element for malformed XML, a missing link,
+// a tip not below the base, mimic, floating and planar joints, a zero axis or
+// inverted limits.
+ChainModel parse_urdf_text(const std::string& text, const std::string& path, const std::string& base = "",
+                           const std::string& tip = "");
+ChainModel load_urdf_file(const std::string& path, const std::string& base = "", const std::string& tip = "");
+
+// A URDF of the chain (links link0..linkN and "tool", joint origins with
+// xyz/rpy, axes and limits in metres and radians) with the <kinegen> element
+// naming the chain, so that parse_urdf_text(urdf_text(m)) has m's kinematics.
+std::string urdf_text(const ChainModel& model);
+
+}  // namespace kinegen

@@ -1,0 +1,150 @@
+#include "kinegen/io/dh_extraction.hpp"
+
+#include <fmt/format.h>
+
+#include <fmt/ranges.h>
+
+#include <cmath>
+
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/io/robot_file.hpp"
+
+namespace kinegen {
+
+namespace {
+
+struct Line {
+  Eigen::Vector3d point, direction;
+};
+
+// Common normal from line a to line b: its direction (unit) and its feet on a
+// and b. Parallel lines: the normal through `hint` on a. Intersecting lines:
+// direction a x b.
+void common_normal(const Line& a, const Line& b, const Eigen::Vector3d& hint, Eigen::Vector3d& direction,
+                   Eigen::Vector3d& foot_a, Eigen::Vector3d& foot_b) {
+  const Eigen::Vector3d cross = a.direction.cross(b.direction);
+  if (cross.norm() < 1e-9) {
+    foot_a = a.point + (hint - a.point).dot(a.direction) * a.direction;
+    foot_b = b.point + (foot_a - b.point).dot(b.direction) * b.direction;
+    direction = foot_b - foot_a;
+    if (direction.norm() < 1e-12) {
+      // Coincident axes: any perpendicular; keep it deterministic.
+      direction = a.direction.unitOrthogonal();
+    }
+    direction.normalize();
+    return;
+  }
+  // Closest points: solve for s, t in a.p + s a.d - (b.p + t b.d) perpendicular to both.
+  const Eigen::Vector3d w = a.point - b.point;
+  const double aa = a.direction.dot(a.direction), ab = a.direction.dot(b.direction), bb = b.direction.dot(b.direction);
+  const double d = a.direction.dot(w), e = b.direction.dot(w);
+  const double den = aa * bb - ab * ab;
+  const double s = (ab * e - bb * d) / den, t = (aa * e - ab * d) / den;
+  foot_a = a.point + s * a.direction;
+  foot_b = b.point + t * b.direction;
+  direction = foot_b - foot_a;
+  if (direction.norm() < 1e-12) direction = cross;  // intersecting
+  direction.normalize();
+}
+
+// Round-off below 1e-12 printed as 0.
+double clean(double v) { return std::abs(v) < 1e-12 ? 0.0 : v; }
+
+double signed_angle(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& about) {
+  return std::atan2(from.cross(to).dot(about), from.dot(to));
+}
+
+}  // namespace
+
+std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* why_not) {
+  const int n = model.dof();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const std::vector<Eigen::Isometry3d> frames = numeric::frames(model, zero);  // T_0 .. T_n at q = 0
+  // Joint axes at q = 0, in the world frame.
+  const Eigen::Isometry3d tool_at_zero = frames[n] * model.tool;
+  std::vector<Line> axes;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Isometry3d at_axis = frames[i] * model.joints[i].before;
+    axes.push_back({at_axis.translation(), at_axis.linear() * model.joints[i].axis});
+  }
+  // DH frames F_0 .. F_n: z_{i} along axis i+1 (F_n: along axis n), x_i the common normal from axis i to axis i+1.
+  std::vector<Eigen::Vector3d> x(n + 1), origin(n + 1), z(n + 1);
+  for (int i = 0; i < n; ++i) z[i] = axes[i].direction;
+  z[n] = axes[n - 1].direction;
+  std::vector<Eigen::Vector3d> foot_on_previous(n + 1);
+  for (int i = 1; i < n; ++i) {
+    const Eigen::Vector3d hint = i == 1 ? axes[0].point : origin[i - 1];
+    common_normal(axes[i - 1], axes[i], hint, x[i], foot_on_previous[i], origin[i]);
+  }
+  // Frame n: on the last axis, x_n = x_{n-1} (no twist or offset), at the foot of the tool point.
+  if (n == 1) {
+    x[1] = z[0].unitOrthogonal();
+    origin[1] = axes[0].point;
+  } else {
+    // x_{n-1} is perpendicular to z_{n-1} = z_n, so it is a valid x_n; the
+    // origin is the foot of the tool point on the last axis.
+    x[n] = x[n - 1];
+    const Eigen::Vector3d tool_point = tool_at_zero.translation();
+    origin[n] = axes[n - 1].point + (tool_point - axes[n - 1].point).dot(z[n]) * z[n];
+  }
+  foot_on_previous[n] = origin[n];
+  // Frame 0: on axis 1, x_0 = x_1, origin at the foot of x_1's line.
+  x[0] = x[1] - x[1].dot(z[0]) * z[0];
+  x[0].normalize();
+  origin[0] = n == 1 ? axes[0].point : foot_on_previous[1];
+  auto frame = [&](int i) {
+    Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+    f.linear().col(0) = x[i];
+    f.linear().col(2) = z[i];
+    f.linear().col(1) = z[i].cross(x[i]);
+    f.translation() = origin[i];
+    return f;
+  };
+  const double deg = 180 / M_PI;
+  std::string table;
+  for (int i = 1; i <= n; ++i) {
+    const Joint& j = model.joints[i - 1];
+    const Eigen::Vector3d foot = origin[i - 1] + (origin[i] - origin[i - 1]).dot(z[i - 1]) * z[i - 1];
+    const double d = (foot - origin[i - 1]).dot(z[i - 1]);
+    const double a = (origin[i] - foot).dot(x[i]);
+    const double alpha = signed_angle(z[i - 1], z[i], x[i]);
+    const double theta = signed_angle(x[i - 1], x[i], z[i - 1]);
+    const bool prismatic = j.type == JointType::Prismatic;
+    const double lo = prismatic ? j.lower : j.lower * deg, hi = prismatic ? j.upper : j.upper * deg;
+    table += fmt::format("  - {{name: {}, type: {}, a: {:.15g}, d: {:.15g}, alpha: {:.15g}, theta: {:.15g}, limits: [{:.15g}, {:.15g}]}}\n",
+                         j.name, prismatic ? "prismatic" : "revolute", clean(a), clean(d), clean(alpha * deg),
+                         clean(theta * deg), lo, hi);
+  }
+  const Eigen::Isometry3d base = frame(0);
+  const Eigen::Isometry3d tool = frame(n).inverse() * tool_at_zero;
+  auto pose = [&](const Eigen::Isometry3d& t) {
+    const Eigen::Vector3d p = t.translation(), r = rpy_of(t.linear()) * deg;
+    return fmt::format("{{xyz: [{:.15g}, {:.15g}, {:.15g}], rpy: [{:.15g}, {:.15g}, {:.15g}]}}", clean(p.x()), clean(p.y()),
+                       clean(p.z()), clean(r.x()), clean(r.y()), clean(r.z()));
+  };
+  std::string prefer;
+  for (IkPreference p : model.ik_preferences) prefer += (prefer.empty() ? "" : ", ") + std::string(to_string(p));
+  if (!prefer.empty()) prefer = "ik: {prefer: [" + prefer + "]}\n";
+  const std::string text = fmt::format(
+      "# Standard DH table of {} (kinegen dh), checked by forward kinematics.\nname: {}_dh\ndescription: \"{} as a DH table\"\n"
+      "units: {{length: {}, angle: deg}}\nconvention: standard_dh\nbase: {}\ntool: {}\n{}joints:\n{}",
+      model.source_path, model.name, model.description, to_string(model.length_unit), pose(base), pose(tool), prefer, table);
+  // The check: the table's forward kinematics against the chain's.
+  const ChainModel dh = parse_robot_text(text, model.name + "_dh.yaml");
+  std::mt19937_64 rng(1);
+  const double reach = std::max(model.reach(), 1e-9);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::VectorXd q = k == 0 ? zero : random_configuration(model, rng);
+    const Eigen::Isometry3d a = numeric::fk(model, q), b = numeric::fk(dh, q);
+    const double dp = (a.translation() - b.translation()).norm() / reach, dr = (a.linear() - b.linear()).norm();
+    if (!(dp < 1e-9 && dr < 1e-9)) {
+      *why_not = fmt::format("the DH construction does not reproduce the chain at q = [{}] (position {:.3g} of reach, "
+                             "rotation {:.3g})",
+                             fmt::join(std::vector<double>(q.data(), q.data() + q.size()), ", "), dp, dr);
+      return std::nullopt;
+    }
+  }
+  return text;
+}
+
+}  // namespace kinegen

@@ -1,0 +1,5 @@
+# kinematics: the numeric reference, the Robot interface (numeric and generated
+# back ends), the generated-vs-numeric check, and structure analysis for IK.
+kinegen_component(kinematics
+  SOURCES src/numeric_reference.cpp src/numeric_robot.cpp src/check.cpp src/spherical_wrist.cpp
+  DEPENDS core)

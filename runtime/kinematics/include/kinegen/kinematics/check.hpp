@@ -1,0 +1,39 @@
+// Agreement of a compiled-in robot's generated code with the numeric reference
+// (the `kinegen check` command and the test suite use it).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "kinegen/kinematics/robot.hpp"
+
+namespace kinegen {
+
+struct FunctionAgreement {
+  std::string function;        // "fk", "jacobian", "frames", "error_jacobian", "error_jacobian_fd"
+  double max_abs_length = 0;   // largest difference of a length (length unit)
+  double max_rel_length = 0;   // the same divided by the robot's reach
+  double max_abs_unitless = 0; // largest difference of a rotation or angular entry
+  bool pass = false;
+};
+
+struct CheckReport {
+  std::string robot;
+  int samples = 0;
+  std::uint64_t seed = 0;
+  double reach = 0;
+  double tolerance = 0;  // on max_rel_length and max_abs_unitless
+  std::vector<FunctionAgreement> functions;
+  bool pass = false;
+};
+
+// Evaluates `generated` (a robot with backend "generated") and the numeric
+// reference of the same model at `samples` random configurations inside the
+// limits and reports the largest differences of every function. The generated
+// error Jacobian is also compared with central differences of the generated
+// fk_errors ("error_jacobian_fd", tolerance 1e-6 relative: differencing error).
+CheckReport check_against_reference(const Robot& generated, int samples, std::uint64_t seed,
+                                    double tolerance = 1e-12);
+
+}  // namespace kinegen

@@ -1,0 +1,48 @@
+// Robot: one robot evaluable at run time, by its generated code
+// (GeneratedRobot<G>, generated_robot.hpp) or by the numeric reference
+// (numeric_robot). Calibration, IK, vision pipelines and the CLI take any robot
+// through it; kinegen/registry/ chooses one by name or file.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kinegen/core/chain_model.hpp"
+#include "kinegen/codegen/ik_solution.hpp"
+
+namespace kinegen {
+
+class Robot {
+ public:
+  virtual ~Robot() = default;
+  virtual const ChainModel& model() const = 0;
+  // "generated" (compiled-in code) or "numeric" (numeric reference).
+  virtual const char* backend() const = 0;
+  virtual Eigen::Isometry3d fk(const Eigen::VectorXd& q) const = 0;
+  virtual Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const = 0;
+  virtual std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const = 0;
+  // Error model (error_model.hpp): tool pose for error parameters eps, and its
+  // derivative at eps = 0 (6 x 6(n+1), position rows then rotation rows).
+  virtual Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& eps) const = 0;
+  virtual Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const = 0;
+  // Local link transforms A_1(q_1) ... A_n(q_n) (frame i = frame i-1 * A_i).
+  virtual std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const = 0;
+  // Every solution of fk(q) = target from the robot's generated analytic IK
+  // (`current` keeps joints 1 and 4 at singular branches; `tolerance` relative
+  // to the reach and in rad), or nothing when it has none: the numeric backend,
+  // or an arm without a closed form (kinegen::numeric_ik then).
+  virtual std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& /*target*/,
+                                                             const Eigen::VectorXd& /*current*/,
+                                                             double /*tolerance*/) const {
+    return std::nullopt;
+  }
+};
+
+// The numeric reference for a model.
+std::unique_ptr<Robot> numeric_robot(ChainModel model);
+
+}  // namespace kinegen

@@ -1,0 +1,43 @@
+// The Robot interface over the numeric reference.
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/kinematics/robot.hpp"
+
+namespace kinegen {
+
+namespace {
+
+class NumericRobot final : public Robot {
+ public:
+  explicit NumericRobot(ChainModel model) : model_(std::move(model)) {}
+  const ChainModel& model() const override { return model_; }
+  const char* backend() const override { return "numeric"; }
+  Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override { return numeric::fk(model_, q); }
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override { return numeric::jacobian(model_, q); }
+  std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override {
+    return numeric::frames(model_, q);
+  }
+  Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& eps) const override {
+    return numeric::fk_errors(model_, q, eps);
+  }
+  Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override {
+    return numeric::error_jacobian(model_, q);
+  }
+  std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const override {
+    if (q.size() != model_.dof()) numeric::frames(model_, q);  // throws the size error
+    std::vector<Eigen::Isometry3d> links;
+    for (int i = 0; i < model_.dof(); ++i) {
+      const Joint& j = model_.joints[i];
+      links.push_back(j.before * numeric::joint_motion(j, q[i] + j.offset) * j.after);
+    }
+    return links;
+  }
+
+ private:
+  ChainModel model_;
+};
+
+}  // namespace
+
+std::unique_ptr<Robot> numeric_robot(ChainModel model) { return std::make_unique<NumericRobot>(std::move(model)); }
+
+}  // namespace kinegen

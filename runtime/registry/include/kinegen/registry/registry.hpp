@@ -1,0 +1,29 @@
+// The robots of this build, chosen at run time: a compiled-in robot's name
+// gives its generated code; any robot file gives generated code when it is
+// byte-for-byte the source of a compiled-in robot, otherwise the numeric
+// reference. The CLI, the demo, the tests and the benchmarks load robots here.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "kinegen/kinematics/robot.hpp"
+
+namespace kinegen {
+
+// Raised for a robot name that is neither compiled in nor an existing file.
+class UnknownRobot : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Names of the robots compiled into this build.
+std::vector<std::string> compiled_robot_names();
+
+// A compiled-in name, or a robot file (same content hash: generated code).
+// Throws UnknownRobot or RobotFileError.
+std::unique_ptr<Robot> load_robot(const std::string& name_or_file);
+
+}  // namespace kinegen

@@ -1,0 +1,58 @@
+#include "kinegen/registry/registry.hpp"
+
+#include <filesystem>
+#include <kinegen/compiled_robots_main.hpp>
+
+#include "kinegen/io/robot_file.hpp"
+#include "kinegen/kinematics/generated_robot.hpp"
+
+namespace kinegen {
+
+namespace {
+
+// The compiled-in robot whose source is exactly `model`'s, if any.
+std::unique_ptr<Robot> generated_for(const ChainModel& model) {
+  std::unique_ptr<Robot> result;
+  const std::string hash = content_hash(model.source_text);
+#define KINEGEN_MATCH(G)                                            \
+  if (!result && G::kName == model.name && G::kSourceHash == hash) { \
+    result = std::make_unique<GeneratedRobot<G>>(model);             \
+  }
+  KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_MATCH)
+#undef KINEGEN_MATCH
+  return result;
+}
+
+}  // namespace
+
+std::vector<std::string> compiled_robot_names() {
+  std::vector<std::string> names;
+#define KINEGEN_NAME(G) names.emplace_back(G::kName);
+  KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_NAME)
+#undef KINEGEN_NAME
+  return names;
+}
+
+std::unique_ptr<Robot> load_robot(const std::string& name_or_file) {
+  ChainModel model;
+  bool found = false;
+#define KINEGEN_EMBEDDED(G)                                                                  \
+  if (!found && G::kName == name_or_file) {                                                  \
+    model = parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile));      \
+    found = true;                                                                            \
+  }
+  KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_EMBEDDED)
+#undef KINEGEN_EMBEDDED
+  if (!found) {
+    if (!std::filesystem::exists(name_or_file)) {
+      std::string list;
+      for (const std::string& n : compiled_robot_names()) list += (list.empty() ? "" : ", ") + n;
+      throw UnknownRobot("'" + name_or_file + "' is neither a compiled-in robot (" + list + ") nor a robot file");
+    }
+    model = load_robot_file(name_or_file);
+  }
+  if (std::unique_ptr<Robot> generated = generated_for(model)) return generated;
+  return numeric_robot(std::move(model));
+}
+
+}  // namespace kinegen

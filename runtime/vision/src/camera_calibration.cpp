@@ -1,0 +1,288 @@
+#include "kinegen/vision/camera_calibration.hpp"
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+#include <fmt/format.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "kinegen/vision/correspondence.hpp"
+#include "kinegen/codegen/so3.hpp"
+
+namespace kinegen::vision {
+
+std::vector<Eigen::Vector3d> Board::corners() const {
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i < inner_rows; ++i) {
+    for (int j = 0; j < inner_cols; ++j) out.emplace_back(j * square, i * square, 0);
+  }
+  return out;
+}
+
+namespace {
+
+cv::Mat grey_of(const cv::Mat& image) {
+  cv::Mat grey;
+  if (image.channels() == 3) {
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  } else {
+    grey = image;
+  }
+  return grey;
+}
+
+double intensity(const cv::Mat& grey, const cv::Point2f& p) {
+  cv::Mat patch;
+  cv::getRectSubPix(grey, {3, 3}, p, patch, CV_32F);
+  return cv::mean(patch)[0];
+}
+
+std::vector<cv::Point3f> object_points(const Board& board) {
+  std::vector<cv::Point3f> out;
+  for (const auto& c : board.corners()) out.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()), 0.f);
+  return out;
+}
+
+std::vector<cv::Point2f> to_cv(const std::vector<Eigen::Vector2d>& px) {
+  std::vector<cv::Point2f> out;
+  for (const auto& p : px) out.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<Eigen::Vector2d>> find_board(const cv::Mat& image, const Board& board) {
+  if (image.empty()) throw VisionError("the image is empty or unreadable");
+  const cv::Mat grey = grey_of(image);
+  const cv::Size pattern(board.inner_cols, board.inner_rows);
+  std::vector<cv::Point2f> corners;
+  // Detection by the sector-based detector (Duda and Frese 2018): a
+  // predictable run time, where the classic detector can spend seconds on a
+  // board seen at a slant; then the classic saddle-point refinement, which
+  // measured 3x more accurate on rendered boards (0.03 px against 0.1 px).
+  if (!cv::findChessboardCornersSB(grey, pattern, corners, cv::CALIB_CB_NORMALIZE_IMAGE)) return std::nullopt;
+  // Refinement window: a third of the smallest corner spacing, between 2 and 11 pixels.
+  double spacing = 1e9;
+  for (int i = 0; i < board.inner_rows; ++i) {
+    for (int j = 0; j + 1 < board.inner_cols; ++j) {
+      spacing = std::min<double>(spacing, cv::norm(corners[i * board.inner_cols + j + 1] - corners[i * board.inner_cols + j]));
+    }
+  }
+  const int half = std::clamp(static_cast<int>(spacing / 3), 2, 11);
+  cv::cornerSubPix(grey, corners, {half, half}, {-1, -1},
+                   cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 100, 1e-4));
+  // A board with an odd number of squares along one side only looks different
+  // when turned by 180 degrees: put the black square outside corner 0.
+  if ((board.inner_cols + board.inner_rows) % 2 == 1) {
+    const cv::Point2f c0 = corners[0];
+    const cv::Point2f along = corners[1] - c0, across = corners[board.inner_cols] - c0;
+    const double outside = intensity(grey, c0 - 0.5f * along - 0.5f * across);
+    const double beside = intensity(grey, c0 + 0.5f * along - 0.5f * across);
+    if (outside > beside) std::reverse(corners.begin(), corners.end());
+  }
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& c : corners) out.emplace_back(c.x, c.y);
+  return out;
+}
+
+CameraCalibration calibrate_camera(const Board& board, const std::vector<std::vector<Eigen::Vector2d>>& views,
+                                   cv::Size image_size, bool estimate_k3) {
+  if (views.size() < 3) {
+    throw VisionError(fmt::format("camera calibration needs at least 3 board views (the seed uses 8), got {}", views.size()));
+  }
+  std::vector<std::vector<cv::Point3f>> objects(views.size(), object_points(board));
+  std::vector<std::vector<cv::Point2f>> images;
+  for (const auto& v : views) images.push_back(to_cv(v));
+  cv::Mat k, d;
+  std::vector<cv::Mat> rvecs, tvecs;
+  CameraCalibration out;
+  cv::Mat sigma_intrinsics, sigma_extrinsics, view_errors;
+  out.rms_px = cv::calibrateCamera(objects, images, image_size, k, d, rvecs, tvecs, sigma_intrinsics, sigma_extrinsics,
+                                   view_errors, estimate_k3 ? 0 : cv::CALIB_FIX_K3);
+  for (int i = 0; i < 4; ++i) out.intrinsics_sigma(i) = sigma_intrinsics.at<double>(i);
+  out.camera = Camera::from_opencv(image_size, k, d);
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    std::vector<cv::Point2f> projected;
+    cv::projectPoints(objects[i], rvecs[i], tvecs[i], k, d, projected);
+    double sum = 0;
+    for (std::size_t j = 0; j < projected.size(); ++j) sum += std::pow(cv::norm(projected[j] - images[i][j]), 2);
+    out.view_rms_px.push_back(std::sqrt(sum / projected.size()));
+    out.camera_from_board.push_back(isometry_from_opencv(rvecs[i], tvecs[i]));
+  }
+  return out;
+}
+
+StereoCalibration calibrate_stereo(const Board& board, const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& left,
+                                   const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& right,
+                                   cv::Size left_size, cv::Size right_size, bool estimate_k3) {
+  if (left.size() != right.size()) {
+    throw VisionError(fmt::format("stereo calibration needs image pairs: {} left and {} right images", left.size(), right.size()));
+  }
+  std::vector<std::vector<Eigen::Vector2d>> lv, rv;
+  std::vector<std::vector<cv::Point2f>> lp, rp;
+  for (std::size_t i = 0; i < left.size(); ++i) {
+    if (left[i]) lv.push_back(*left[i]);
+    if (right[i]) rv.push_back(*right[i]);
+    if (left[i] && right[i]) {
+      lp.push_back(to_cv(*left[i]));
+      rp.push_back(to_cv(*right[i]));
+    }
+  }
+  StereoCalibration out;
+  out.left = calibrate_camera(board, lv, left_size, estimate_k3);
+  out.right = calibrate_camera(board, rv, right_size, estimate_k3);
+  if (lp.size() < 3) throw VisionError(fmt::format("stereo calibration needs at least 3 pairs that both see the board, got {}", lp.size()));
+  std::vector<std::vector<cv::Point3f>> objects(lp.size(), object_points(board));
+  cv::Mat k1(out.left.camera.camera_matrix()), d1 = out.left.camera.distortion_mat();
+  cv::Mat k2(out.right.camera.camera_matrix()), d2 = out.right.camera.distortion_mat();
+  cv::Mat r, t, e, f;
+  out.stereo_rms_px = cv::stereoCalibrate(objects, lp, rp, k1, d1, k2, d2, left_size, r, t, e, f, cv::CALIB_FIX_INTRINSIC);
+  out.pairs = static_cast<int>(lp.size());
+  out.rig.left = out.left.camera;
+  out.rig.right = out.right.camera;
+  out.rig.right_from_left = isometry_from_opencv(r, t);
+  return out;
+}
+
+Eigen::Isometry3d camera_from_board(const Camera& camera, const Board& board, const std::vector<Eigen::Vector2d>& corners) {
+  cv::Mat rvec, tvec;
+  if (!cv::solvePnP(object_points(board), to_cv(corners), cv::Mat(camera.camera_matrix()), camera.distortion_mat(), rvec, tvec)) {
+    throw VisionError("solvePnP failed on the board corners");
+  }
+  return isometry_from_opencv(rvec, tvec);
+}
+
+namespace {
+
+// Corner reprojection for the joint hand-eye refinement.
+struct HandEyeCornerCost {
+  const Camera* camera;
+  Eigen::Isometry3d tool_from_base;
+  Eigen::Vector3d corner;
+  Eigen::Vector2d observed;
+
+  template <typename T>
+  bool operator()(const T* tool_cam, const T* base_board, T* residual) const {
+    const T x[3] = {T(corner.x()), T(corner.y()), T(corner.z())};
+    T base[3];
+    ceres::AngleAxisRotatePoint(base_board, x, base);
+    for (int i = 0; i < 3; ++i) base[i] += base_board[3 + i];
+    Eigen::Matrix<T, 3, 1> tool;
+    for (int i = 0; i < 3; ++i) {
+      tool(i) = T(tool_from_base.translation()(i));
+      for (int j = 0; j < 3; ++j) tool(i) += T(tool_from_base.linear()(i, j)) * base[j];
+    }
+    const T rel[3] = {tool(0) - tool_cam[3], tool(1) - tool_cam[4], tool(2) - tool_cam[5]};
+    const T inverse_rotation[3] = {-tool_cam[0], -tool_cam[1], -tool_cam[2]};
+    T cam[3];
+    ceres::AngleAxisRotatePoint(inverse_rotation, rel, cam);
+    const Eigen::Matrix<T, 2, 1> px = project(*camera, Eigen::Matrix<T, 3, 1>(cam[0], cam[1], cam[2]));
+    residual[0] = px(0) - T(observed.x());
+    residual[1] = px(1) - T(observed.y());
+    return true;
+  }
+};
+
+void to_params(const Eigen::Isometry3d& pose, double* p) {
+  const Eigen::Vector3d v = so3::log(pose.linear());
+  for (int i = 0; i < 3; ++i) {
+    p[i] = v(i);
+    p[3 + i] = pose.translation()(i);
+  }
+}
+
+Eigen::Isometry3d from_params(const double* p) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d v(p[0], p[1], p[2]);
+  pose.linear() = so3::exp(v);
+  pose.translation() = Eigen::Vector3d(p[3], p[4], p[5]);
+  return pose;
+}
+
+}  // namespace
+
+HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
+                                 const std::vector<Eigen::Isometry3d>& base_from_tool,
+                                 const std::vector<std::vector<Eigen::Vector2d>>& corners) {
+  if (base_from_tool.size() != corners.size()) {
+    throw VisionError(fmt::format("hand-eye calibration: {} arm poses but {} board views", base_from_tool.size(), corners.size()));
+  }
+  if (corners.size() < 3) throw VisionError(fmt::format("hand-eye calibration needs at least 3 views, got {}", corners.size()));
+  std::vector<cv::Mat> r_g2b, t_g2b, r_t2c, t_t2c;
+  std::vector<Eigen::Isometry3d> cam_from_board;
+  auto mat = [](const auto& m) {
+    cv::Mat out(m.rows(), m.cols(), CV_64F);
+    for (int i = 0; i < m.rows(); ++i) {
+      for (int j = 0; j < m.cols(); ++j) out.at<double>(i, j) = m(i, j);
+    }
+    return out;
+  };
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    cam_from_board.push_back(camera_from_board(camera, board, corners[i]));
+    r_g2b.push_back(mat(base_from_tool[i].linear()));
+    t_g2b.push_back(mat(base_from_tool[i].translation()));
+    r_t2c.push_back(mat(cam_from_board[i].linear()));
+    t_t2c.push_back(mat(cam_from_board[i].translation()));
+  }
+  // Rotation axes of the relative motions must not all be parallel.
+  double spread = 0;
+  for (std::size_t i = 1; i < base_from_tool.size(); ++i) {
+    const Eigen::AngleAxisd a((base_from_tool[0].linear().transpose() * base_from_tool[i].linear()));
+    for (std::size_t j = 1; j < i; ++j) {
+      const Eigen::AngleAxisd b((base_from_tool[0].linear().transpose() * base_from_tool[j].linear()));
+      if (a.angle() > 1e-3 && b.angle() > 1e-3) spread = std::max(spread, a.axis().cross(b.axis()).norm());
+    }
+  }
+  if (spread < 0.05) {
+    throw VisionError("hand-eye calibration: the arm poses rotate about (nearly) one axis; A_C is not observable "
+                      "(use poses that rotate about at least two different axes)");
+  }
+  HandEyeResult out;
+  out.views = static_cast<int>(corners.size());
+  const std::pair<const char*, cv::HandEyeCalibrationMethod> methods[] = {
+      {"tsai", cv::CALIB_HAND_EYE_TSAI},       {"park", cv::CALIB_HAND_EYE_PARK},
+      {"horaud", cv::CALIB_HAND_EYE_HORAUD},   {"andreff", cv::CALIB_HAND_EYE_ANDREFF},
+      {"daniilidis", cv::CALIB_HAND_EYE_DANIILIDIS}};
+  for (const auto& [name, method] : methods) {
+    cv::Mat r, t;
+    cv::calibrateHandEye(r_g2b, t_g2b, r_t2c, t_t2c, r, t, method);
+    out.by_method[name] = isometry_from_opencv(r, t);
+  }
+  double tool_cam[6], base_board[6];
+  to_params(out.by_method["tsai"], tool_cam);
+  to_params(base_from_tool[0] * out.by_method["tsai"] * cam_from_board[0], base_board);
+  ceres::Problem problem;
+  const auto points = board.corners();
+  int residuals = 0;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      auto* cost = new ceres::AutoDiffCostFunction<HandEyeCornerCost, 2, 6, 6>(
+          new HandEyeCornerCost{&camera, base_from_tool[i].inverse(), points[j], corners[i][j]});
+      problem.AddResidualBlock(cost, nullptr, tool_cam, base_board);
+      ++residuals;
+    }
+  }
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = 100;
+  options.function_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-14;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  out.tool_from_camera = from_params(tool_cam);
+  out.base_from_board = from_params(base_board);
+  out.rms_px = std::sqrt(2 * summary.final_cost / residuals);
+  ceres::Covariance::Options covariance_options;
+  ceres::Covariance covariance(covariance_options);
+  const std::vector<std::pair<const double*, const double*>> blocks{{tool_cam, tool_cam}};
+  if (covariance.Compute(blocks, &problem)) {
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> c;
+    covariance.GetCovarianceBlock(tool_cam, tool_cam, c.data());
+    const double variance = 2 * summary.final_cost / std::max(1, 2 * residuals - 12);
+    out.tool_from_camera_covariance = c * variance;
+  }
+  return out;
+}
+
+}  // namespace kinegen::vision
