@@ -8,6 +8,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "kinegen/core/atomic_file.hpp"
+
 namespace kinegen::cli {
 
 std::vector<double> parse_numbers(const std::string& text, int count, const std::string& option) {
@@ -36,13 +38,7 @@ void print_or_write(const std::string& text, const std::string& path) {
     std::cout << text;
     return;
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp);
-    file << text;
-    if (!file) throw std::invalid_argument(fmt::format("--out: cannot write {}", path));
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, text);
   std::cerr << "wrote " << path << "\n";
 }
 

@@ -1,6 +1,5 @@
-#include "vision_commands.hpp"
-
 #include "arguments.hpp"
+#include "cli.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -32,6 +31,33 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
+struct DemoCommandOptions {
+  std::string robot, out = "out/demo", pixel;
+  std::uint64_t seed = 1;
+  bool quick = false, json = false;
+};
+struct CamerasOptions {
+  std::string left, right, board = "9x6", unit = "mm", out;
+  double square = 0;
+  bool json = false;
+};
+struct MatchCommandOptions {
+  std::string first, second, model = "fundamental", cameras, draw;
+  bool json = false;
+};
+struct LocateOptions {
+  std::string robot, left, right, q, cameras, calibration;
+  bool json = false;
+};
+struct ReachCommandOptions : LocateOptions {
+  std::string pixel;
+};
+struct HandEyeOptions {
+  std::string robot, images, poses, cameras, board = "9x6", calibration, out;
+  double square = 0;
+  bool json = false;
+};
+
 kv::Board parse_board(const std::string& board_text, double square) {
   const auto x = board_text.find('x');
   kv::Board board;
@@ -56,33 +82,18 @@ cv::Mat read_image(const std::string& path) {
   return image;
 }
 
-// Vision errors are bad input (exit 2), as are unreadable camera files.
-template <typename F>
-int guarded(F&& body) {
-  try {
-    return body();
-  } catch (const kv::VisionError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const kv::CameraFileError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
-}
-
 }  // namespace
 
-int run_demo(const std::string& robot, const std::string& out_dir, std::uint64_t seed, const std::string& pixel, bool quick,
-             bool as_json) {
+int run_demo(const DemoCommandOptions& o) {
   demo::DemoOptions options;
-  options.robot = robot;
-  options.out_dir = out_dir;
-  options.seed = seed;
-  if (!pixel.empty()) {
-    const auto v = parse_numbers(pixel, 2, "--pixel");
+  options.robot = o.robot;
+  options.out_dir = o.out;
+  options.seed = o.seed;
+  if (!o.pixel.empty()) {
+    const auto v = parse_numbers(o.pixel, 2, "--pixel");
     options.pixel = Eigen::Vector2d(v[0], v[1]);
   }
-  if (quick) {
+  if (o.quick) {
     options.calibration_poses = 30;
     options.board_views = 8;
     options.hand_eye_views = 8;
@@ -90,26 +101,25 @@ int run_demo(const std::string& robot, const std::string& out_dir, std::uint64_t
     options.supersampling = 2;
   }
   const json report = demo::run_demo(options, [&](const std::string& line) {
-    if (!as_json) std::cout << line << std::endl;
+    if (!o.json) std::cout << line << std::endl;
   });
-  if (as_json) {
+  if (o.json) {
     std::cout << report.dump(2) << "\n";
   } else {
-    std::cout << fmt::format("report: {}/report.html (figures in report.json)\n", out_dir);
+    std::cout << fmt::format("report: {}/report.html (figures in report.json)\n", o.out);
   }
   return 0;
 }
 
-int run_calibrate_cameras(const std::string& left_glob, const std::string& right_glob, const std::string& board_text,
-                          double square, const std::string& unit, const std::string& out, bool as_json) {
-  return guarded([&] {
-    const kv::Board board = parse_board(board_text, square);
+int run_calibrate_cameras(const CamerasOptions& o) {
+  {
+    const kv::Board board = parse_board(o.board, o.square);
     std::vector<cv::String> left_files, right_files;
-    cv::glob(left_glob, left_files, false);
-    cv::glob(right_glob, right_files, false);
+    cv::glob(o.left, left_files, false);
+    cv::glob(o.right, right_files, false);
     std::sort(left_files.begin(), left_files.end());
     std::sort(right_files.begin(), right_files.end());
-    if (left_files.empty()) throw std::invalid_argument(fmt::format("--left: no file matches '{}'", left_glob));
+    if (left_files.empty()) throw std::invalid_argument(fmt::format("--left: no file matches '{}'", o.left));
     if (left_files.size() != right_files.size()) {
       throw std::invalid_argument(fmt::format("--left matches {} files but --right matches {}: images must come in pairs",
                                               left_files.size(), right_files.size()));
@@ -131,17 +141,17 @@ int run_calibrate_cameras(const std::string& left_glob, const std::string& right
     }
     const auto result = kv::calibrate_stereo(board, left, right, left_size, right_size);
     kv::StereoRig rig = result.rig;
-    rig.length_unit = unit;
-    kv::write_camera_file(out, rig);
+    rig.length_unit = o.unit;
+    kv::write_camera_file(o.out, rig);
     auto cam = [](const kv::CameraCalibration& c) {
       return json{{"focal_px", {c.camera.fx, c.camera.fy}}, {"principal_point_px", {c.camera.cx, c.camera.cy}},
                   {"distortion", {c.camera.distortion(0), c.camera.distortion(1), c.camera.distortion(2), c.camera.distortion(3), c.camera.distortion(4)}},
                   {"rms_px", c.rms_px}, {"views", c.view_rms_px.size()}};
     };
-    if (as_json) {
-      std::cout << json{{"units", {{"length", unit}, {"pixels", "px"}}}, {"left", cam(result.left)}, {"right", cam(result.right)},
+    if (o.json) {
+      std::cout << json{{"units", {{"length", o.unit}, {"pixels", "px"}}}, {"left", cam(result.left)}, {"right", cam(result.right)},
                         {"stereo_rms_px", result.stereo_rms_px}, {"pairs", result.pairs}, {"baseline", rig.baseline()},
-                        {"out", out}, {"images", views}}
+                        {"out", o.out}, {"images", views}}
                        .dump(2)
                 << "\n";
     } else {
@@ -151,31 +161,30 @@ int run_calibrate_cameras(const std::string& left_glob, const std::string& right
                                result.right.view_rms_px.size(), result.right.rms_px, rig.right.fx, rig.right.fy, rig.right.cx,
                                rig.right.cy);
       std::cout << fmt::format("stereo: {} pairs, RMS {:.3f} px, baseline {:.4f} {}\nwrote {}\n", result.pairs, result.stereo_rms_px,
-                               rig.baseline(), unit, out);
+                               rig.baseline(), o.unit, o.out);
     }
     return 0;
-  });
+  }
 }
 
-int run_match(const std::string& first, const std::string& second, const std::string& model, const std::string& cameras,
-              const std::string& draw, bool as_json) {
-  return guarded([&] {
+int run_match(const MatchCommandOptions& o) {
+  {
     kv::MatchOptions options;
-    options.model = kv::match_model_from_string(model);
-    if (!cameras.empty()) {
-      const auto rig = kv::read_camera_file(cameras);
+    options.model = kv::match_model_from_string(o.model);
+    if (!o.cameras.empty()) {
+      const auto rig = kv::read_camera_file(o.cameras);
       options.first_camera = rig.left;
       options.second_camera = rig.right;
       options.second_from_first = rig.right_from_left;
     } else if (options.model == kv::MatchModel::Epipolar) {
       throw std::invalid_argument("--model epipolar needs --cameras (the calibrated rig)");
     }
-    const cv::Mat a = read_image(first), b = read_image(second);
+    const cv::Mat a = read_image(o.first), b = read_image(o.second);
     const auto result = kv::match_images(a, b, options);
-    if (!draw.empty() && !cv::imwrite(draw, kv::draw_matches(a, b, result.inliers))) {
-      throw std::invalid_argument(fmt::format("--draw: cannot write {}", draw));
+    if (!o.draw.empty() && !cv::imwrite(o.draw, kv::draw_matches(a, b, result.inliers))) {
+      throw std::invalid_argument(fmt::format("--draw: cannot write {}", o.draw));
     }
-    if (as_json) {
+    if (o.json) {
       json inliers = json::array();
       for (const auto& m : result.inliers) inliers.push_back({{"first", {m.first_px.x(), m.first_px.y()}}, {"second", {m.second_px.x(), m.second_px.y()}}});
       json matrix = json::array();
@@ -193,23 +202,10 @@ int run_match(const std::string& first, const std::string& second, const std::st
       for (int i = 0; i < 3; ++i) std::cout << fmt::format("  {:14.8g} {:14.8g} {:14.8g}\n", result.matrix(i, 0), result.matrix(i, 1), result.matrix(i, 2));
     }
     return 0;
-  });
+  }
 }
 
 namespace {
-
-// The identified errors of a calibrated robot file (zero without one).
-Eigen::VectorXd identified_errors(const Robot& robot, const std::string& calibration) {
-  Eigen::VectorXd eps = Eigen::VectorXd::Zero(6 * (robot.model().dof() + 1));
-  if (calibration.empty()) return eps;
-  const ChainModel calibrated = load_robot_file(calibration);
-  if (calibrated.dof() != robot.model().dof()) {
-    throw std::invalid_argument(fmt::format("--calibration: {} has {} joints, the robot {}", calibration, calibrated.dof(),
-                                            robot.model().dof()));
-  }
-  if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;
-  return eps;
-}
 
 // The robot, its identified errors (zero without a calibration file) and the joint angles.
 struct ArmState {
@@ -220,7 +216,7 @@ struct ArmState {
 ArmState arm_state(const std::string& robot_name, const std::string& calibration, const std::string& q_text) {
   ArmState arm;
   arm.robot = load_robot(robot_name);
-  arm.eps = identified_errors(*arm.robot, calibration);
+  arm.eps = identified_errors(arm.robot->model(), calibration);
   const auto q = parse_numbers(q_text, -1, "--q");
   if (static_cast<int>(q.size()) != arm.robot->model().dof()) {
     throw std::invalid_argument(fmt::format("--q: robot has {} joints, got {} values", arm.robot->model().dof(), q.size()));
@@ -236,13 +232,12 @@ pipelines::LocatedPoints locate_points(const ArmState& arm, const kv::StereoRig&
 
 }  // namespace
 
-int run_locate(const std::string& robot_name, const std::string& left_file, const std::string& right_file,
-               const std::string& q_text, const std::string& cameras, const std::string& calibration, bool as_json) {
-  return guarded([&] {
-    const auto rig = kv::read_camera_file(cameras);
-    if (!rig.has_tool_from_left) throw std::invalid_argument(cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
-    const ArmState arm = arm_state(robot_name, calibration, q_text);
-    const pipelines::LocatedPoints located = locate_points(arm, rig, left_file, right_file);
+int run_locate(const LocateOptions& o) {
+  {
+    const auto rig = kv::read_camera_file(o.cameras);
+    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
+    const ArmState arm = arm_state(o.robot, o.calibration, o.q);
+    const pipelines::LocatedPoints located = locate_points(arm, rig, o.left, o.right);
     const std::string unit = to_string(arm.robot->model().length_unit);
     json points = json::array();
     for (std::size_t i = 0; i < located.points.size(); ++i) {
@@ -250,13 +245,13 @@ int run_locate(const std::string& robot_name, const std::string& left_file, cons
       const Eigen::Vector3d sigma = t.covariance.diagonal().cwiseSqrt();
       points.push_back({{"pixel", {located.pixels[i].x(), located.pixels[i].y()}}, {"point", {t.point.x(), t.point.y(), t.point.z()}},
                         {"sigma", {sigma.x(), sigma.y(), sigma.z()}}});
-      if (!as_json) {
+      if (!o.json) {
         std::cout << fmt::format("({:7.1f}, {:7.1f}) px -> ({:10.3f}, {:10.3f}, {:10.3f}) +- ({:.2f}, {:.2f}, {:.2f})\n",
                                  located.pixels[i].x(), located.pixels[i].y(), t.point.x(), t.point.y(), t.point.z(), sigma.x(),
                                  sigma.y(), sigma.z());
       }
     }
-    if (as_json) {
+    if (o.json) {
       std::cout << json{{"units", {{"length", unit}, {"pixels", "px"}}}, {"frame", "robot base"},
                         {"pixel_sigma_px", located.sigma}, {"points", points}}
                        .dump(2)
@@ -267,28 +262,26 @@ int run_locate(const std::string& robot_name, const std::string& left_file, cons
                                located.points.size(), unit, located.sigma);
     }
     return 0;
-  });
+  }
 }
 
-int run_reach(const std::string& robot_name, const std::string& pixel, const std::string& left_file,
-              const std::string& right_file, const std::string& q_text, const std::string& cameras,
-              const std::string& calibration, bool as_json) {
-  return guarded([&] {
-    const auto pick_values = parse_numbers(pixel, 2, "--pixel");
+int run_reach(const ReachCommandOptions& o) {
+  {
+    const auto pick_values = parse_numbers(o.pixel, 2, "--pixel");
     const Eigen::Vector2d pick(pick_values[0], pick_values[1]);
-    const auto rig = kv::read_camera_file(cameras);
-    if (!rig.has_tool_from_left) throw std::invalid_argument(cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
+    const auto rig = kv::read_camera_file(o.cameras);
+    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
     if (pick.x() < 0 || pick.y() < 0 || pick.x() > rig.left.size.width - 1 || pick.y() > rig.left.size.height - 1) {
       throw std::invalid_argument(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", pick.x(), pick.y(),
                                               rig.left.size.width, rig.left.size.height));
     }
-    const ArmState arm = arm_state(robot_name, calibration, q_text);
-    const pipelines::LocatedPoints located = locate_points(arm, rig, left_file, right_file);
+    const ArmState arm = arm_state(o.robot, o.calibration, o.q);
+    const pipelines::LocatedPoints located = locate_points(arm, rig, o.left, o.right);
     std::vector<Eigen::Vector3d> points;
     for (const auto& t : located.points) points.push_back(t.point);
     const std::string unit = to_string(arm.robot->model().length_unit);
     auto refuse = [&](const std::string& reason) {
-      if (as_json) {
+      if (o.json) {
         std::cout << json{{"units", {{"length", unit}, {"angle", "rad"}}}, {"reachable", false}, {"reason", reason}}.dump(2) << "\n";
       } else {
         std::cout << "cannot reach: " << reason << "\n";
@@ -303,7 +296,7 @@ int run_reach(const std::string& robot_name, const std::string& pixel, const std
     const IkResult& refined = reach.ik;
     const int chosen = reach.chosen;
     const auto& s = refined.solutions[chosen];
-    if (as_json) {
+    if (o.json) {
       std::cout << json{{"units", {{"length", unit}, {"angle", "rad"}}},
                         {"reachable", true},
                         {"point", {surface->point.x(), surface->point.y(), surface->point.z()}},
@@ -323,25 +316,23 @@ int run_reach(const std::string& robot_name, const std::string& pixel, const std
                                refined.solutions.size(), s.position_residual, unit);
     }
     return 0;
-  });
+  }
 }
 
-int run_hand_eye(const std::string& robot_name, const std::string& images, const std::string& poses, const std::string& cameras,
-                 const std::string& board_text, double square, const std::string& calibration, const std::string& out,
-                 bool as_json) {
-  return guarded([&] {
-    const kv::Board board = parse_board(board_text, square);
-    kv::StereoRig rig = kv::read_camera_file(cameras);
-    auto robot = load_robot(robot_name);
-    const Eigen::VectorXd eps = identified_errors(*robot, calibration);
-    const std::vector<Eigen::VectorXd> qs = read_configurations(poses, robot->model());
+int run_hand_eye(const HandEyeOptions& o) {
+  {
+    const kv::Board board = parse_board(o.board, o.square);
+    kv::StereoRig rig = kv::read_camera_file(o.cameras);
+    auto robot = load_robot(o.robot);
+    const Eigen::VectorXd eps = identified_errors(robot->model(), o.calibration);
+    const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, robot->model());
     std::vector<cv::String> files;
-    cv::glob(images, files, false);
+    cv::glob(o.images, files, false);
     std::sort(files.begin(), files.end());
     if (files.size() != qs.size()) {
       throw std::invalid_argument(fmt::format("--images matches {} files but {} has {} configurations: one per image, in "
                                               "sorted file order",
-                                              files.size(), poses, qs.size()));
+                                              files.size(), o.poses, qs.size()));
     }
     std::vector<Eigen::Isometry3d> tools;
     std::vector<std::vector<Eigen::Vector2d>> corners;
@@ -356,11 +347,11 @@ int run_hand_eye(const std::string& robot_name, const std::string& images, const
     const kv::HandEyeResult result = kv::calibrate_hand_eye(rig.left, board, tools, corners);
     rig.has_tool_from_left = true;
     rig.tool_from_left = result.tool_from_camera;
-    const std::string target = out.empty() ? cameras : out;
+    const std::string target = o.out.empty() ? o.cameras : o.out;
     kv::write_camera_file(target, rig);
     const Eigen::Vector3d t = result.tool_from_camera.translation();
     const Eigen::Matrix<double, 6, 6>& c = result.tool_from_camera_covariance;
-    if (as_json) {
+    if (o.json) {
       json methods;
       for (const auto& [name, pose] : result.by_method) {
         methods[name] = {{"translation", {pose.translation().x(), pose.translation().y(), pose.translation().z()}}};
@@ -383,7 +374,83 @@ int run_hand_eye(const std::string& robot_name, const std::string& images, const
                                std::sqrt(c(4, 4)), std::sqrt(c(5, 5)), rig.length_unit, target);
     }
     return 0;
-  });
+  }
+}
+
+namespace {
+
+// The options locate and reach share.
+void add_arm_camera_options(CLI::App* cmd, LocateOptions& o) {
+  cmd->add_option("ROBOT", o.robot, "Compiled-in robot name or robot file")->required();
+  cmd->add_option("--left", o.left, "Left image")->required();
+  cmd->add_option("--right", o.right, "Right image")->required();
+  cmd->add_option("--q", o.q, "Joint values at capture (rad)")->required();
+  cmd->add_option("--cameras", o.cameras, "Camera file with tool_from_left")->required();
+  cmd->add_option("--calibration", o.calibration, "Calibrated robot file (identified errors)");
+  cmd->add_flag("--json", o.json, "Print one JSON object");
+}
+
+// locate, reach and hand-eye: the arm and its cameras.
+void add_arm_camera_commands(CLI::App& app, Command& command) {
+  auto locate = std::make_shared<LocateOptions>();
+  auto* locate_cmd = app.add_subcommand("locate", "3D points of a stereo pair in the robot's base frame, with uncertainty");
+  add_arm_camera_options(locate_cmd, *locate);
+  on_run(locate_cmd, command, locate, run_locate);
+  auto reach = std::make_shared<ReachCommandOptions>();
+  auto* reach_cmd = app.add_subcommand("reach", "The operator's step: joint angles that put the tool on a picked image point");
+  add_arm_camera_options(reach_cmd, *reach);
+  reach_cmd->add_option("--pixel", reach->pixel, "Picked pixel u,v in the left image")->required();
+  on_run(reach_cmd, command, reach, run_reach);
+  auto he = std::make_shared<HandEyeOptions>();
+  auto* he_cmd = app.add_subcommand("hand-eye", "A_C (left camera in the tool frame) from board images at several arm poses");
+  he_cmd->add_option("ROBOT", he->robot, "Compiled-in robot name or robot file")->required();
+  he_cmd->add_option("--images", he->images, "Left-camera images of a fixed board (glob; sorted order)")->required();
+  he_cmd->add_option("--poses", he->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
+  he_cmd->add_option("--cameras", he->cameras, "Camera file (intrinsics); A_C is written into it")->required();
+  he_cmd->add_option("--board", he->board, "Inner corners COLSxROWS");
+  he_cmd->add_option("--square", he->square, "Square size (length unit)")->required();
+  he_cmd->add_option("--calibration", he->calibration, "Calibrated robot file (tool poses from the identified arm)");
+  he_cmd->add_option("--out", he->out, "Camera file to write (default: update --cameras)");
+  he_cmd->add_flag("--json", he->json, "Print one JSON object");
+  on_run(he_cmd, command, he, run_hand_eye);
+}
+
+}  // namespace
+
+void add_vision_commands(CLI::App& app, Command& command) {
+  auto demo = std::make_shared<DemoCommandOptions>();
+  auto* demo_cmd =
+      app.add_subcommand("demo", "The main job: the TA-40 calibrated vision pipeline on the simulated site, with a report");
+  demo_cmd->add_option("ROBOT", demo->robot, "Robot (the scene is built for the TA-40)")->required();
+  demo_cmd->add_option("--out", demo->out, "Report directory (default out/demo)");
+  demo_cmd->add_option("--seed", demo->seed, "Seed of the hidden errors, the scene and the noise");
+  demo_cmd->add_option("--pixel", demo->pixel, "Operator's pick u,v in the left image (default: valve V-102's hub)");
+  demo_cmd->add_flag("--quick", demo->quick, "Smaller run (fewer views, 2x2 anti-aliasing), as in the test suite");
+  demo_cmd->add_flag("--json", demo->json, "Print one JSON object");
+  on_run(demo_cmd, command, demo, run_demo);
+
+  auto cams = std::make_shared<CamerasOptions>();
+  auto* cams_cmd = app.add_subcommand("calibrate-cameras", "Stereo camera calibration from chessboard image pairs");
+  cams_cmd->add_option("--left", cams->left, "Left images (glob, e.g. 'left*.jpg')")->required();
+  cams_cmd->add_option("--right", cams->right, "Right images (glob), paired with the left ones in sorted order")->required();
+  cams_cmd->add_option("--board", cams->board, "Inner corners COLSxROWS");
+  cams_cmd->add_option("--square", cams->square, "Square size (length unit)")->required();
+  cams_cmd->add_option("--unit", cams->unit, "Length unit of --square: mm or m")->check(CLI::IsMember({"mm", "m"}));
+  cams_cmd->add_option("--out", cams->out, "Camera file to write")->required();
+  cams_cmd->add_flag("--json", cams->json, "Print one JSON object");
+  on_run(cams_cmd, command, cams, run_calibrate_cameras);
+
+  auto match = std::make_shared<MatchCommandOptions>();
+  auto* match_cmd = app.add_subcommand("match", "SIFT + Hough + RANSAC correspondence between two images");
+  match_cmd->add_option("IMG1", match->first, "First image")->required();
+  match_cmd->add_option("IMG2", match->second, "Second image")->required();
+  match_cmd->add_option("--model", match->model, "epipolar, fundamental, homography or affine")
+      ->check(CLI::IsMember({"epipolar", "fundamental", "homography", "affine"}));
+  match_cmd->add_option("--cameras", match->cameras, "Camera file (required for epipolar; undistorts for the others)");
+  match_cmd->add_option("--draw", match->draw, "Write the numbered match lines to this image");
+  match_cmd->add_flag("--json", match->json, "Print one JSON object");
+  on_run(match_cmd, command, match, run_match);
+  add_arm_camera_commands(app, command);
 }
 
 }  // namespace kinegen::cli

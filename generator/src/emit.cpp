@@ -1,5 +1,7 @@
 #include "kinegen/generator/emit.hpp"
 
+#include "kinegen/core/atomic_file.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -417,7 +419,8 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
 }
 
 namespace {
-void write_atomically(const std::filesystem::path& path, const std::string& content) {
+// Unchanged content is not rewritten (keeps timestamps, so nothing rebuilds).
+void write_if_changed(const std::filesystem::path& path, const std::string& content) {
   {
     std::ifstream existing(path, std::ios::binary);
     if (existing) {
@@ -426,23 +429,15 @@ void write_atomically(const std::filesystem::path& path, const std::string& cont
       if (buffer.str() == content) return;
     }
   }
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-    out << content;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::filesystem::rename(temporary, path);
+  write_file_atomically(path.string(), content);
 }
 }  // namespace
 
 void write_generated(const GeneratedFiles& files, const std::string& out_dir) {
   const std::filesystem::path dir = std::filesystem::path(out_dir) / files.name;
   std::filesystem::create_directories(dir);
-  write_atomically(dir / (files.name + ".hpp"), files.header);
-  write_atomically(dir / "manifest.json", files.manifest);
+  write_if_changed(dir / (files.name + ".hpp"), files.header);
+  write_if_changed(dir / "manifest.json", files.manifest);
 }
 
 }  // namespace kinegen::gen

@@ -1,0 +1,283 @@
+// Calibration commands: simulate, calibrate, validate, plan-poses.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "cli.hpp"
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/solver.hpp"
+#include "kinegen/core/atomic_file.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/io/robot_file.hpp"
+#include "kinegen/registry/registry.hpp"
+
+namespace kinegen::cli {
+
+namespace {
+
+const char* to_string(CalibrationMethod m) { return m == CalibrationMethod::Linear ? "linear" : "lm"; }
+const char* to_string(RobustLoss l) { return l == RobustLoss::Huber ? "huber" : l == RobustLoss::Cauchy ? "cauchy" : "none"; }
+using kinegen::to_string;
+
+struct SimulateOptions {
+  std::string robot, truth_out, truth_in, configurations, out;
+  int poses = 100;
+  double noise = 0, outliers = 0, outlier_size = -1, translation_error = -1, rotation_error_deg = 0.15;
+  Measurement measure = Measurement::Position;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+struct CalibrateOptions {
+  std::string robot, measurements, out;
+  CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
+  RobustLoss loss = RobustLoss::None;
+  bool json = false;
+};
+struct ValidateOptions {
+  std::string robot, calibration, measurements;
+  bool json = false;
+};
+struct PlanOptions {
+  std::string robot, out;
+  int count = 50;
+  Measurement measure = Measurement::Position;
+  ObservabilityIndex criterion = ObservabilityIndex::O1;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+int run_simulate(const SimulateOptions& o) {
+  const auto robot = load_robot(o.robot);
+  const auto& model = robot->model();
+  if (o.noise < 0 || !std::isfinite(o.noise)) throw UsageError("--noise must be a non-negative number");
+  if (o.outliers < 0 || o.outliers > 1) throw UsageError("--outliers is a fraction between 0 and 1");
+  std::mt19937_64 rng(o.seed);
+  Eigen::VectorXd truth;
+  if (!o.truth_in.empty()) {
+    const ChainModel true_arm = load_robot_file(o.truth_in);
+    check_same_robot(model, true_arm, o.truth_in);
+    truth = true_arm.errors.size() ? true_arm.errors : Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
+  } else {
+    const double t = o.translation_error >= 0 ? o.translation_error : 5e-4 * model.reach();
+    truth = draw_errors(model, t, o.rotation_error_deg * M_PI / 180.0, rng);
+  }
+  std::vector<Eigen::VectorXd> qs;
+  if (!o.configurations.empty()) {
+    qs = read_configurations(o.configurations, model);
+  } else {
+    if (o.poses < 1) throw UsageError("--poses must be at least 1");
+    for (int k = 0; k < o.poses; ++k) qs.push_back(random_configuration(model, rng));
+  }
+  SimulationOptions options;
+  options.kind = o.measure;
+  options.noise = o.noise;
+  options.outlier_fraction = o.outliers;
+  options.outlier_size = o.outlier_size >= 0 ? o.outlier_size : 10 * std::max(o.noise, 1e-6 * model.reach());
+  const Measurements m = simulate_measurements(*robot, truth, qs, options, rng);
+  check_writable({o.out, o.truth_out});  // refuse before either file is written
+  write_measurements(o.out, model, m);
+  if (!o.truth_out.empty()) {
+    write_file_atomically(o.truth_out, calibrated_robot_text(model, truth, "simulated TRUE errors (seed " +
+                                                                              std::to_string(o.seed) +
+                                                                              "); hidden from calibration"));
+  }
+  if (o.json) {
+    std::cout << json{{"robot", model.name}, {"measurements", o.out}, {"poses", m.size()},
+                      {"measurement", to_string(m.kind)}, {"noise", o.noise}, {"outliers", o.outliers},
+                      {"units", units_json(model)}, {"truth", o.truth_out}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("simulated {} {} measurements of {} (noise {} {}) -> {}\n", m.size(),
+                             to_string(m.kind), model.name, o.noise, to_string(model.length_unit), o.out);
+  }
+  return 0;
+}
+
+int run_calibrate(const CalibrateOptions& o) {
+  const auto robot = load_robot(o.robot);
+  const auto& model = robot->model();
+  std::vector<std::string> warnings;
+  const Measurements m = read_measurements(o.measurements, model, &warnings);
+  CalibrationOptions options;
+  options.method = o.method;
+  options.loss = o.loss;
+  check_writable({o.out});
+  const CalibrationResult r = calibrate(*robot, m, options);
+  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  if (!o.out.empty()) {
+    const std::string text = calibrated_robot_text(
+        model, r.errors,
+        fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(),
+                    to_string(m.kind), o.measurements, to_string(o.method), to_string(o.loss), r.rms_before, r.rms_after,
+                    to_string(model.length_unit)));
+    write_file_atomically(o.out, text);
+  }
+  if (o.json) {
+    json parameters = json::array();
+    for (int k : r.identifiability.kept) {
+      parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", r.errors[k]},
+                            {"stddev", r.stddev[k]},
+                            {"unit", is_rotation_parameter(k) ? "rad" : to_string(model.length_unit)}});
+    }
+    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", to_string(o.method)}, {"loss", to_string(o.loss)},
+                      {"measurements", m.size()}, {"measurement", to_string(m.kind)},
+                      {"identifiable", r.identifiability.kept.size()}, {"rms_before", r.rms_before},
+                      {"rms_after", r.rms_after}, {"sigma", r.sigma}, {"iterations", r.iterations},
+                      {"parameters", parameters}, {"converged", r.converged}, {"warnings", warnings}, {"calibrated_robot", o.out}}
+                     .dump(2)
+              << "\n";
+  } else {
+    for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+    std::cout << fmt::format("{}: {} {} measurements, {} identifiable parameters, method {} (loss {})\n", model.name,
+                             m.size(), to_string(m.kind), r.identifiability.kept.size(), to_string(o.method), to_string(o.loss));
+    for (int k : r.identifiability.kept) {
+      std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), r.errors[k],
+                               r.stddev[k], is_rotation_parameter(k) ? "rad" : to_string(model.length_unit));
+    }
+    std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} ({} iterations); noise estimate {:.3g}\n",
+                             r.rms_before, r.rms_after, to_string(model.length_unit), r.iterations, r.sigma);
+    if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
+  }
+  return 0;
+}
+
+json statistics_json(const ErrorStatistics& s) {
+  return {{"rms", s.rms}, {"mean", s.mean}, {"max", s.max}, {"p95", s.p95}};
+}
+
+int run_validate(const ValidateOptions& o) {
+  const auto nominal = load_robot(o.robot);
+  const auto calibrated = load_robot(o.calibration);
+  check_same_robot(nominal->model(), calibrated->model(), o.calibration);
+  const Measurements m = read_measurements(o.measurements, nominal->model(), nullptr);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(nominal->model().dof()));
+  const ErrorStatistics a = position_errors(*nominal, zero, m);
+  const ErrorStatistics b = position_errors(*calibrated, zero, m);
+  const char* unit = to_string(nominal->model().length_unit);
+  if (o.json) {
+    std::cout << json{{"robot", nominal->model().name}, {"units", units_json(nominal->model())}, {"poses", m.size()},
+                      {"nominal", statistics_json(a)}, {"calibrated", statistics_json(b)},
+                      {"improvement_rms", a.rms / b.rms}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("{}: position error on {} poses ({})\n", nominal->model().name, m.size(), unit);
+    std::cout << fmt::format("  {:<11} {:>10} {:>10} {:>10} {:>10}\n", "", "rms", "mean", "p95", "max");
+    std::cout << fmt::format("  {:<11} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", "nominal", a.rms, a.mean, a.p95, a.max);
+    std::cout << fmt::format("  {:<11} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", "calibrated", b.rms, b.mean, b.p95,
+                             b.max);
+    std::cout << fmt::format("calibration reduces the RMS error {:.1f}x\n", a.rms / b.rms);
+  }
+  return 0;
+}
+
+int run_plan(const PlanOptions& o) {
+  const auto robot = load_robot(o.robot);
+  const auto& model = robot->model();
+  if (o.count < 1) throw UsageError("--count must be at least 1");
+  const Measurement kind = o.measure;
+  check_writable({o.out});
+  const auto plan = plan_poses(model, kind, o.count, o.criterion, o.seed);
+  write_configurations(o.out, model, plan);
+  const auto report = analyze_identifiability(model, kind);
+  std::mt19937_64 rng(o.seed + 1);
+  std::vector<Eigen::VectorXd> random;
+  for (int k = 0; k < o.count; ++k) random.push_back(random_configuration(model, rng));
+  const auto op = observability(scaled_identification_matrix(model, report, plan), o.count);
+  const auto orand = observability(scaled_identification_matrix(model, report, random), o.count);
+  auto index_json = [](const ObservabilityIndices& o) {
+    return json{{"O1", o.o1}, {"O2", o.o2}, {"O3", o.o3}, {"O4", o.o4}, {"O5", o.o5}};
+  };
+  if (o.json) {
+    std::cout << json{{"robot", model.name}, {"poses", o.count}, {"criterion", to_string(o.criterion)}, {"out", o.out},
+                      {"planned", index_json(op)}, {"random", index_json(orand)}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("{}: {} poses maximizing {} for {} measurements -> {}\n", model.name, o.count, to_string(o.criterion),
+                             to_string(kind), o.out);
+    std::cout << fmt::format("  {:<8} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "", "O1", "O2", "O3", "O4", "O5");
+    std::cout << fmt::format("  {:<8} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g}\n", "planned", op.o1, op.o2,
+                             op.o3, op.o4, op.o5);
+    std::cout << fmt::format("  {:<8} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g}\n", "random", orand.o1,
+                             orand.o2, orand.o3, orand.o4, orand.o5);
+  }
+  return 0;
+}
+
+const std::map<std::string, Measurement> kMeasures = {{"position", Measurement::Position}, {"pose", Measurement::Pose}};
+
+void add_simulate(CLI::App& app, Command& command) {
+  auto o = std::make_shared<SimulateOptions>();
+  auto* cmd = app.add_subcommand("simulate", "Simulate a measurement campaign on an arm with hidden errors");
+  cmd->add_option("ROBOT", o->robot, "Compiled-in robot name or robot file")->required();
+  cmd->add_option("--poses", o->poses, "Number of random configurations inside the limits");
+  cmd->add_option("--configurations", o->configurations, "CSV of configurations to use instead (q1..qn)");
+  cmd->add_option("--noise", o->noise, "Gaussian measurement noise per coordinate (length unit)")->required();
+  cmd->add_option("--outliers", o->outliers, "Fraction of gross outliers");
+  cmd->add_option("--outlier-size", o->outlier_size, "Outlier size per coordinate (default 10 x noise)");
+  cmd->add_option("--measure", o->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
+  cmd->add_option("--seed", o->seed, "Random seed");
+  cmd->add_option("--translation-error", o->translation_error, "True error sigma per frame (default 5e-4 x reach)");
+  cmd->add_option("--rotation-error", o->rotation_error_deg, "True rotation error sigma per frame, degrees");
+  auto* truth = cmd->add_option_group("truth");
+  truth->add_option("--truth-out", o->truth_out, "Write the true arm as a robot file");
+  truth->add_option("--truth-in", o->truth_in, "Use the true errors of this robot file");
+  truth->require_option(0, 1);
+  cmd->add_option("--out", o->out, "Measurement CSV")->required();
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  on_run(cmd, command, o, run_simulate);
+}
+
+void add_calibrate(CLI::App& app, Command& command) {
+  auto o = std::make_shared<CalibrateOptions>();
+  auto* cmd = app.add_subcommand("calibrate", "Identify the error parameters from measurements");
+  cmd->add_option("ROBOT", o->robot, "Compiled-in robot name or robot file")->required();
+  cmd->add_option("--measurements", o->measurements, "Measurement CSV")->required();
+  const std::map<std::string, CalibrationMethod> methods = {{"linear", CalibrationMethod::Linear},
+                                                            {"lm", CalibrationMethod::LevenbergMarquardt}};
+  cmd->add_option("--method", o->method, "linear (the seed's) or lm (Ceres)")->transform(CLI::CheckedTransformer(methods));
+  const std::map<std::string, RobustLoss> losses = {
+      {"none", RobustLoss::None}, {"huber", RobustLoss::Huber}, {"cauchy", RobustLoss::Cauchy}};
+  cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")->transform(CLI::CheckedTransformer(losses));
+  cmd->add_option("--out", o->out, "Write the calibrated robot file");
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  on_run(cmd, command, o, run_calibrate);
+}
+
+void add_validate_and_plan(CLI::App& app, Command& command) {
+  auto v = std::make_shared<ValidateOptions>();
+  auto* validate = app.add_subcommand("validate", "Nominal vs calibrated position error on held-out measurements");
+  validate->add_option("ROBOT", v->robot, "Compiled-in robot name or robot file")->required();
+  validate->add_option("--calibration", v->calibration, "Calibrated robot file")->required();
+  validate->add_option("--measurements", v->measurements, "Held-out measurement CSV")->required();
+  validate->add_flag("--json", v->json, "Print one JSON object");
+  on_run(validate, command, v, run_validate);
+
+  auto p = std::make_shared<PlanOptions>();
+  auto* plan = app.add_subcommand("plan-poses", "Choose calibration poses that maximize observability");
+  plan->add_option("ROBOT", p->robot, "Compiled-in robot name or robot file")->required();
+  plan->add_option("--count", p->count, "Number of poses");
+  plan->add_option("--measure", p->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
+  const std::map<std::string, ObservabilityIndex> criteria = {
+      {"O1", ObservabilityIndex::O1}, {"O3", ObservabilityIndex::O3}, {"O5", ObservabilityIndex::O5}};
+  plan->add_option("--criterion", p->criterion, "O1, O3 or O5")->transform(CLI::CheckedTransformer(criteria));
+  plan->add_option("--seed", p->seed, "Random seed");
+  plan->add_option("--out", p->out, "Configuration CSV")->required();
+  plan->add_flag("--json", p->json, "Print one JSON object");
+  on_run(plan, command, p, run_plan);
+}
+
+}  // namespace
+
+void add_calibration_commands(CLI::App& app, Command& command) {
+  add_simulate(app, command);
+  add_calibrate(app, command);
+  add_validate_and_plan(app, command);
+}
+
+}  // namespace kinegen::cli

@@ -1,0 +1,81 @@
+#include "cli.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "arguments.hpp"
+#include "kinegen/core/error_model.hpp"
+#include "kinegen/io/robot_file.hpp"
+
+namespace kinegen::cli {
+
+json units_json(const ChainModel& model) {
+  return {{"length", to_string(model.length_unit)}, {"angle", "rad"}};
+}
+
+Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees) {
+  const std::vector<double> values = parse_numbers(text, -1, "--q");
+  if (static_cast<int>(values.size()) != model.dof()) {
+    throw UsageError(fmt::format("--q: robot '{}' has {} joints, got {} values", model.name, model.dof(),
+                                 values.size()));
+  }
+  Eigen::VectorXd q(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    const bool revolute = model.joints[i].type == JointType::Revolute;
+    q[i] = degrees && revolute ? values[i] * M_PI / 180.0 : values[i];
+    if (q[i] < model.joints[i].lower || q[i] > model.joints[i].upper) {
+      std::cerr << fmt::format("warning: joint {} ({}) = {} is outside its limits [{}, {}]\n", i + 1,
+                               model.joints[i].name, q[i], model.joints[i].lower, model.joints[i].upper);
+    }
+  }
+  return q;
+}
+
+json matrix_json(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void print_matrix(const Eigen::MatrixXd& m, const std::string& indent) {
+  for (int r = 0; r < m.rows(); ++r) {
+    std::string line = indent;
+    for (int c = 0; c < m.cols(); ++c) {
+      const double v = std::abs(m(r, c)) < 5e-9 ? 0.0 : m(r, c);  // no "-0.00000000" for rounding noise
+      line += fmt::format("{:>14.8f}", v);
+    }
+    std::cout << line << "\n";
+  }
+}
+
+// The calibrated (or true) arm in `file` must be `model` plus errors.
+void check_same_robot(const ChainModel& model, const ChainModel& other, const std::string& file) {
+  bool same = other.name == model.name && other.dof() == model.dof() && other.length_unit == model.length_unit &&
+              other.dh.size() == model.dh.size();
+  for (std::size_t i = 0; same && i < model.dh.size(); ++i) {
+    same = other.dh[i].a == model.dh[i].a && other.dh[i].d == model.dh[i].d &&
+           other.dh[i].alpha == model.dh[i].alpha && other.dh[i].theta == model.dh[i].theta;
+  }
+  if (!same) {
+    throw UsageError(fmt::format("{} describes robot '{}' ({} joints), which does not match '{}' ({} joints) with the "
+                                 "same DH table and units",
+                                 file, other.name, other.dof(), model.name, model.dof()));
+  }
+}
+
+Eigen::VectorXd identified_errors(const ChainModel& model, const std::string& calibration) {
+  Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
+  if (calibration.empty()) return eps;
+  const ChainModel calibrated = load_robot_file(calibration);
+  check_same_robot(model, calibrated, calibration);
+  if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;
+  return eps;
+}
+
+}  // namespace kinegen::cli

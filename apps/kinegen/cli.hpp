@@ -1,0 +1,48 @@
+// What the CLI's command groups share: the command slot main() runs, the
+// bad-input exception (exit code 2), units and matrices in text and JSON,
+// joint-value parsing and the same-robot check for calibrated files.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "kinegen/core/chain_model.hpp"
+
+namespace kinegen::cli {
+
+using json = nlohmann::ordered_json;
+
+// The parsed command, run by main() inside the one error handler.
+using Command = std::function<int()>;
+
+// Binds a subcommand to its run function with the options it filled in.
+template <class Options>
+void on_run(CLI::App* sub, Command& command, const std::shared_ptr<Options>& options, int (*run)(const Options&)) {
+  sub->callback([&command, options, run] { command = [options, run] { return run(*options); }; });
+}
+
+// Bad input: printed as "error: ..." with exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+json units_json(const ChainModel& model);
+// --q text as joint values (degrees for revolute joints when `degrees`); warns on stderr outside the limits.
+Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees);
+json matrix_json(const Eigen::MatrixXd& m);
+void print_matrix(const Eigen::MatrixXd& m, const std::string& indent = "  ");
+// The calibrated (or true) arm in `file` must be `model` plus errors (UsageError otherwise).
+void check_same_robot(const ChainModel& model, const ChainModel& other, const std::string& file);
+// The identified errors of a calibrated robot file for `model` (zero without one).
+Eigen::VectorXd identified_errors(const ChainModel& model, const std::string& calibration);
+
+// The command groups (one file each).
+void add_kinematics_commands(CLI::App& app, Command& command);
+void add_calibration_commands(CLI::App& app, Command& command);
+void add_vision_commands(CLI::App& app, Command& command);
+
+}  // namespace kinegen::cli

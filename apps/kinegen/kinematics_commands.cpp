@@ -1,0 +1,408 @@
+// Kinematics commands: robots, fk, jacobian, check, model, ik, generate, urdf, dh.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "arguments.hpp"
+#include "cli.hpp"
+#include "kinegen/generator/emit.hpp"
+#include "kinegen/identification/identifiability.hpp"
+#include "kinegen/ik/ik.hpp"
+#include "kinegen/io/dh_extraction.hpp"
+#include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
+#include "kinegen/kinematics/check.hpp"
+#include "kinegen/registry/registry.hpp"
+
+namespace kinegen::cli {
+
+namespace {
+
+struct RobotsOptions {
+  bool json = false;
+};
+struct JointsOptions {  // fk, jacobian
+  std::string robot, q;
+  bool degrees = false, json = false;
+};
+struct CheckOptions {
+  std::string robot;
+  int samples = 1000;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+struct ModelOptions {
+  std::string robot;
+  Measurement measure = Measurement::Position;
+  bool json = false;
+};
+struct IkCommandOptions {
+  std::string robot, xyz, rpy, matrix, calibration, current;
+  bool position_only = false, json = false;
+};
+struct GenerateOptions {
+  std::string file, out = "generated", base, tip;
+  bool json = false;
+};
+struct UrdfOptions {
+  std::string robot, name, out;
+};
+struct DhOptions {
+  std::string file, base, tip, out;
+};
+
+int run_fk(const JointsOptions& o) {
+  const auto robot = load_robot(o.robot);
+  const Eigen::VectorXd q = parse_joints(o.q, robot->model(), o.degrees);
+  const Eigen::Isometry3d pose = robot->fk(q);
+  if (o.json) {
+    json out = {{"robot", robot->model().name},
+                {"backend", robot->backend()},
+                {"units", units_json(robot->model())},
+                {"q", std::vector<double>(q.data(), q.data() + q.size())},
+                {"rotation", matrix_json(pose.linear())},
+                {"translation", {pose.translation().x(), pose.translation().y(), pose.translation().z()}}};
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("{} tool pose ({} backend; lengths in {}):\n", robot->model().name, robot->backend(),
+                             to_string(robot->model().length_unit));
+    print_matrix(pose.matrix().topRows(3));
+  }
+  return 0;
+}
+
+int run_jacobian(const JointsOptions& o) {
+  const auto robot = load_robot(o.robot);
+  const Eigen::VectorXd q = parse_joints(o.q, robot->model(), o.degrees);
+  const Eigen::MatrixXd J = robot->jacobian(q);
+  const char* length = to_string(robot->model().length_unit);
+  if (o.json) {
+    json out = {{"robot", robot->model().name},
+                {"backend", robot->backend()},
+                {"units", units_json(robot->model())},
+                {"rows", "linear velocity (length/rad or length/length) then angular velocity (rad/rad)"},
+                {"q", std::vector<double>(q.data(), q.data() + q.size())},
+                {"jacobian", matrix_json(J)}};
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("{} geometric Jacobian in the world frame ({} backend); rows 1-3 linear [{} per joint "
+                             "unit], rows 4-6 angular:\n",
+                             robot->model().name, robot->backend(), length);
+    print_matrix(J);
+  }
+  return 0;
+}
+
+int run_check(const CheckOptions& o) {
+  const auto robot = load_robot(o.robot);
+  if (std::string(robot->backend()) != "generated") {
+    throw UsageError(fmt::format("robot '{}' from {} is not compiled in (or its file differs from the compiled-in "
+                                 "source): there is no generated code to check. Add the file to robots/ and rebuild.",
+                                 robot->model().name, o.robot));
+  }
+  if (o.samples < 1) throw UsageError("--samples must be at least 1");
+  const CheckReport report = check_against_reference(*robot, o.samples, o.seed);
+  if (o.json) {
+    json functions = json::object();
+    for (const auto& f : report.functions) {
+      functions[f.function] = {{"max_abs_length", f.max_abs_length},
+                               {"max_rel_length", f.max_rel_length},
+                               {"max_abs_unitless", f.max_abs_unitless},
+                               {"pass", f.pass}};
+    }
+    json out = {{"robot", report.robot},     {"units", units_json(robot->model())},
+                {"samples", report.samples}, {"seed", report.seed},
+                {"reach", report.reach},     {"tolerance", report.tolerance},
+                {"functions", functions},    {"pass", report.pass}};
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("{}: generated vs numeric reference, {} random configurations (seed {}), reach {:.6g} {}\n",
+                             report.robot, report.samples, report.seed, report.reach,
+                             to_string(robot->model().length_unit));
+    for (const auto& f : report.functions) {
+      std::cout << fmt::format("  {:<17} max |d length| {:.3e} (relative {:.3e})  max |d rotation| {:.3e}  {}\n",
+                               f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless,
+                               f.pass ? "ok" : "FAIL");
+    }
+    std::cout << (report.pass ? "pass" : "FAIL") << fmt::format(" (tolerance {:.0e}; 1e-06 for central differences)\n", report.tolerance);
+  }
+  return report.pass ? 0 : 1;
+}
+
+json combination_json(const IdentifiabilityReport& report, const std::vector<std::pair<int, double>>& terms) {
+  json out = json::array();
+  for (const auto& [j, c] : terms) out.push_back({{"parameter", report.parameters[j].name}, {"coefficient", c}});
+  return out;
+}
+
+int run_model(const ModelOptions& o) {
+  const auto robot = load_robot(o.robot);
+  const auto& model = robot->model();
+  const Measurement m = o.measure;
+  const IdentifiabilityReport report = analyze_identifiability(model, m);
+  const int total = static_cast<int>(report.parameters.size());
+  if (o.json) {
+    json parameters = json::array();
+    for (const auto& p : report.parameters) {
+      json entry = {{"name", p.name}, {"frame", p.frame}, {"kept", p.kept}};
+      if (!p.kept) {
+        entry["rule"] = p.rule;
+        entry["explanation"] = p.explanation;
+        entry["absorbed_by"] = combination_json(report, p.absorbed_by);
+        entry["in_kept"] = combination_json(report, p.in_kept);
+      }
+      parameters.push_back(entry);
+    }
+    json out = {{"robot", model.name},
+                {"measurement", to_string(m)},
+                {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}}},
+                {"parameters_total", total},
+                {"identifiable", report.kept.size()},
+                {"full_rank", report.full_rank},
+                {"configurations", report.configurations},
+                {"singular_values", std::vector<double>(report.singular_values.data(),
+                                                        report.singular_values.data() + report.singular_values.size())},
+                {"condition_number", report.condition_number},
+                {"parameters", parameters}};
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << fmt::format("{}: error model with {} parameters (E0 after the base, E1..E{} after each link), {} "
+                           "measurements\n",
+                           model.name, total, model.dof(), to_string(m));
+  for (const auto& p : report.parameters) {
+    if (p.kept) {
+      std::cout << fmt::format("  {:<8} kept\n", p.name);
+    } else {
+      std::cout << fmt::format("  {:<8} eliminated ({}): {}\n", p.name, p.rule, p.explanation);
+    }
+  }
+  std::cout << fmt::format("{} of {} parameters are identifiable (numeric rank of the full error Jacobian over {} "
+                           "random configurations: {}); condition number of the scaled kept columns {:.4g}\n",
+                           report.kept.size(), total, report.configurations, report.full_rank,
+                           report.condition_number);
+  return 0;
+}
+
+int run_ik(const IkCommandOptions& o) {
+  const auto robot = load_robot(o.robot);
+  const auto& model = robot->model();
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  if (!o.matrix.empty()) {
+    const std::vector<double> m = parse_numbers(o.matrix, 12, "--matrix");
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) target.linear()(r, c) = m[4 * r + c];
+      target.translation()[r] = m[4 * r + 3];
+    }
+    if ((target.linear().transpose() * target.linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+        target.linear().determinant() < 0) {
+      throw UsageError("--matrix: the 3 x 3 block is not a rotation (orthonormal, determinant +1) within 1e-6");
+    }
+  } else {
+    if (o.xyz.empty()) throw UsageError("give the target as --xyz x,y,z [--rpy r,p,y] or as --matrix m11,...,m34");
+    const std::vector<double> p = parse_numbers(o.xyz, 3, "--xyz");
+    std::vector<double> a = {0, 0, 0};
+    if (!o.rpy.empty()) a = parse_numbers(o.rpy, 3, "--rpy");
+    else if (!o.position_only) throw UsageError("--rpy is required unless --position-only");
+    target = xyz_rpy(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(a[0], a[1], a[2]));
+  }
+  IkOptions options;
+  options.position_only = o.position_only;
+  if (!o.current.empty()) options.current = parse_joints(o.current, model, false);
+  IkResult result = solve_ik(*robot, target, options);
+  std::string refined_for;
+  if (!o.calibration.empty() && result.reachable) {
+    const ChainModel calibrated = load_robot_file(o.calibration);
+    check_same_robot(model, calibrated, o.calibration);
+    if (calibrated.errors.size()) {
+      result = refine_for_errors(*robot, calibrated.errors, target, result, options);
+      refined_for = o.calibration;
+    }
+  }
+  const int chosen = choose_solution(model, result, options.current);
+  const char* unit = to_string(model.length_unit);
+  if (o.json) {
+    json solutions = json::array();
+    for (const auto& s : result.solutions) {
+      solutions.push_back({{"q", std::vector<double>(s.q.data(), s.q.data() + s.q.size())},
+                           {"position_residual", s.position_residual},
+                           {"rotation_residual", s.rotation_residual},
+                           {"within_limits", s.within_limits},
+                           {"wrist_singular", s.wrist_singular},
+                           {"shoulder_singular", s.shoulder_singular}});
+    }
+    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", result.method},
+                      {"code", result.code}, {"reachable", result.reachable}, {"distance_outside", result.distance_outside},
+                      {"calibration", refined_for}, {"solutions", solutions}, {"chosen", chosen}}
+                     .dump(2)
+              << "\n";
+  } else if (!result.reachable) {
+    std::cout << fmt::format("{}: unreachable: the target lies {:.6g} {} outside the workspace\n", model.name,
+                             result.distance_outside, unit);
+  } else {
+    std::cout << fmt::format("{}: {} solution(s) ({} IK{}{}); joint values in rad{}\n", model.name,
+                             result.solutions.size(), result.method, result.code.empty() ? "" : ", " + result.code + " code",
+                             refined_for.empty() ? "" : ", refined on the calibrated arm " + refined_for,
+                             std::string(model.joints.size() && model.joints[2].type == JointType::Prismatic
+                                             ? fmt::format(" ({} for prismatic)", unit)
+                                             : ""));
+    for (std::size_t k = 0; k < result.solutions.size(); ++k) {
+      const auto& s = result.solutions[k];
+      std::string q;
+      for (int i = 0; i < s.q.size(); ++i) q += fmt::format("{:>10.6f}", s.q[i]);
+      std::cout << fmt::format("  {} {}{}  residual {:.1e} {} / {:.1e} rad{}{}{}\n",
+                               static_cast<int>(k) == chosen ? "*" : " ", k + 1, q, s.position_residual, unit,
+                               s.rotation_residual, s.within_limits ? "" : "  OUTSIDE LIMITS",
+                               s.wrist_singular ? "  wrist singular (joint 4 kept)" : "",
+                               s.shoulder_singular ? "  shoulder singular" : "");
+    }
+    if (chosen >= 0) std::cout << fmt::format("chosen: {} (*)\n", chosen + 1);
+  }
+  return result.reachable ? 0 : 1;
+}
+
+int run_generate(const GenerateOptions& o) {
+  const bool urdf = o.file.size() > 5 && o.file.compare(o.file.size() - 5, 5, ".urdf") == 0;
+  if (!urdf && (!o.base.empty() || !o.tip.empty())) throw UsageError("--base/--tip: only for URDF files");
+  const ChainModel model = urdf ? load_urdf_file(o.file, o.base, o.tip) : load_robot_file(o.file);
+  const auto files = gen::generate(model, o.file);
+  gen::write_generated(files, o.out);
+  const std::string dir = o.out + "/" + model.name;
+  if (o.json) {
+    std::cout << json{{"robot", model.name},
+                      {"header", dir + "/" + model.name + ".hpp"},
+                      {"manifest", dir + "/manifest.json"},
+                      {"manifest_content", json::parse(files.manifest)}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("generated {0}/{1}.hpp and {0}/manifest.json\n", dir, model.name);
+    const json ik = json::parse(files.manifest)["inverse_kinematics"];
+    if (ik["analytic"].get<bool>()) {
+      std::cout << fmt::format("analytic IK: ik(), {} method, joint 3 from a {} equation of degree {}\n",
+                               ik["method"].get<std::string>(), ik["joint3_equation"].get<std::string>(),
+                               ik["degree"].get<int>());
+    } else {
+      std::cout << fmt::format("no analytic IK: {}; numeric IK (kinegen ik, numeric_ik) applies\n",
+                               ik["reason"].get<std::string>());
+    }
+  }
+  return 0;
+}
+
+int run_robots(const RobotsOptions& o) {
+  json list = json::array();
+  for (const std::string& name : compiled_robot_names()) {
+    const auto robot = load_robot(name);
+    const auto& m = robot->model();
+    list.push_back({{"name", name}, {"dof", m.dof()}, {"source", m.source_path}, {"description", m.description},
+                    {"units", units_json(m)}});
+    if (!o.json) {
+      std::cout << fmt::format("{:<10} {} joints  {:<8} {:<20} {}\n", name, m.dof(),
+                               m.convention ? to_string(*m.convention) : "chain", m.source_path,
+                               m.description);
+    }
+  }
+  if (o.json) std::cout << json{{"robots", list}}.dump(2) << "\n";
+  return 0;
+}
+
+int run_urdf(const UrdfOptions& o) {
+  ChainModel model = load_robot(o.robot)->model();
+  if (!o.name.empty()) model.name = o.name;
+  print_or_write(urdf_text(model), o.out);
+  return 0;
+}
+
+int run_dh(const DhOptions& o) {
+  const bool urdf = o.file.size() > 5 && o.file.compare(o.file.size() - 5, 5, ".urdf") == 0;
+  const ChainModel model = urdf ? load_urdf_file(o.file, o.base, o.tip) : load_robot(o.file)->model();
+  std::string why;
+  const auto text = dh_robot_text(model, &why);
+  if (!text) {
+    std::cerr << "error: " << o.file << ": not DH-representable: " << why << "\n";
+    return 1;
+  }
+  print_or_write(*text, o.out);
+  return 0;
+}
+
+const std::map<std::string, Measurement> kMeasures = {{"position", Measurement::Position}, {"pose", Measurement::Pose}};
+
+void add_robot_argument(CLI::App* cmd, std::string& robot) {
+  cmd->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
+}
+
+}  // namespace
+
+void add_kinematics_commands(CLI::App& app, Command& command) {
+  auto robots = std::make_shared<RobotsOptions>();
+  auto* robots_cmd = app.add_subcommand("robots", "List the compiled-in robots");
+  robots_cmd->add_flag("--json", robots->json, "Print one JSON object");
+  on_run(robots_cmd, command, robots, run_robots);
+
+  for (const auto& [name, help, run] : {std::tuple{"fk", "Forward kinematics: tool pose in the world frame", &run_fk},
+                                        std::tuple{"jacobian", "Geometric Jacobian of the tool point in the world frame",
+                                                   &run_jacobian}}) {
+    auto o = std::make_shared<JointsOptions>();
+    auto* cmd = app.add_subcommand(name, help);
+    add_robot_argument(cmd, o->robot);
+    cmd->add_option("--q", o->q, "Joint values q1,...,qn (radians; the file's length unit for prismatic)")->required();
+    cmd->add_flag("--deg", o->degrees, "Revolute joint values are in degrees");
+    cmd->add_flag("--json", o->json, "Print one JSON object");
+    on_run(cmd, command, o, run);
+  }
+
+  auto check = std::make_shared<CheckOptions>();
+  auto* check_cmd = app.add_subcommand("check", "Compare generated code with the numeric reference");
+  add_robot_argument(check_cmd, check->robot);
+  check_cmd->add_option("--samples", check->samples, "Random configurations inside the limits");
+  check_cmd->add_option("--seed", check->seed, "Random seed");
+  check_cmd->add_flag("--json", check->json, "Print one JSON object");
+  on_run(check_cmd, command, check, run_check);
+
+  auto model = std::make_shared<ModelOptions>();
+  auto* model_cmd = app.add_subcommand("model", "Error model: which parameters a measurement can identify, and why");
+  add_robot_argument(model_cmd, model->robot);
+  model_cmd->add_option("--measure", model->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
+  model_cmd->add_flag("--json", model->json, "Print one JSON object");
+  on_run(model_cmd, command, model, run_model);
+
+  auto ik = std::make_shared<IkCommandOptions>();
+  auto* ik_cmd = app.add_subcommand("ik", "Inverse kinematics: every solution, flags, residuals and the chosen one");
+  add_robot_argument(ik_cmd, ik->robot);
+  ik_cmd->add_option("--xyz", ik->xyz, "Target position x,y,z (length unit)");
+  ik_cmd->add_option("--rpy", ik->rpy, "Target orientation roll,pitch,yaw (rad; fixed axes x, y, z as in URDF)");
+  ik_cmd->add_option("--matrix", ik->matrix, "Target as the 3 x 4 [R | p], row by row");
+  ik_cmd->add_option("--calibration", ik->calibration, "Calibrated robot file: refine the solutions for the real arm");
+  ik_cmd->add_option("--current", ik->current, "Current joint values q1,...,qn (rad)");
+  ik_cmd->add_flag("--position-only", ik->position_only, "Orientation free");
+  ik_cmd->add_flag("--json", ik->json, "Print one JSON object");
+  on_run(ik_cmd, command, ik, run_ik);
+
+  auto generate = std::make_shared<GenerateOptions>();
+  auto* generate_cmd = app.add_subcommand("generate", "Generate C++ kinematics from a robot file");
+  generate_cmd->add_option("FILE", generate->file, "Robot file (YAML or URDF)")->required();
+  generate_cmd->add_option("--out", generate->out, "Output directory (files go to DIR/<name>/)");
+  generate_cmd->add_option("--base", generate->base, "URDF: the chain's base link");
+  generate_cmd->add_option("--tip", generate->tip, "URDF: the chain's tip link");
+  generate_cmd->add_flag("--json", generate->json, "Print one JSON object");
+  on_run(generate_cmd, command, generate, run_generate);
+
+  auto urdf = std::make_shared<UrdfOptions>();
+  auto* urdf_cmd = app.add_subcommand("urdf", "Write a URDF of a robot (for viewing a DH robot in common robotics tools)");
+  add_robot_argument(urdf_cmd, urdf->robot);
+  urdf_cmd->add_option("--name", urdf->name, "Robot name in the URDF (default: the robot's)");
+  urdf_cmd->add_option("--out", urdf->out, "File to write (default: standard output)");
+  on_run(urdf_cmd, command, urdf, run_urdf);
+
+  auto dh = std::make_shared<DhOptions>();
+  auto* dh_cmd = app.add_subcommand("dh", "The equivalent standard DH table (a robot file) of a URDF chain or any robot");
+  dh_cmd->add_option("FILE", dh->file, "URDF file, robot file or compiled-in robot")->required();
+  dh_cmd->add_option("--base", dh->base, "URDF: the chain's base link");
+  dh_cmd->add_option("--tip", dh->tip, "URDF: the chain's tip link");
+  dh_cmd->add_option("--out", dh->out, "File to write (default: standard output)");
+  on_run(dh_cmd, command, dh, run_dh);
+}
+
+}  // namespace kinegen::cli
