@@ -11,29 +11,35 @@ foreach(robot_file IN LISTS KINEGEN_TEST_ROBOT_FILES)
 endforeach()
 kinegen_robot_registry(kinegen_test_robots GROUP extra)
 
-add_executable(kinegen_tests
-  test_kinematics.cpp
-  test_published_values.cpp
-  test_numeric_reference.cpp
-  test_robot_file.cpp
-  test_generated_sync.cpp
-  test_cli.cpp
-  test_error_model.cpp
-  test_identifiability.cpp
-  test_calibration.cpp
-  test_ik.cpp
-  test_generated_ik.cpp
-  test_vision.cpp
-  test_demo.cpp
-  test_urdf.cpp)
-target_link_libraries(kinegen_tests PRIVATE
+# Tests follow the components: tests/<component>/. Three executables give
+# the labels: `ctest -L unit` (component tests), `-L integration` (the CLI run as
+# a user runs it), `-L slow` (the demo's whole pipeline, also run as the CLI).
+set(KINEGEN_TEST_LIBRARIES
   GTest::gtest_main kinegen_registry kinegen_calibration kinegen_ik kinegen_sim kinegen_pipelines kinegen_demo
   kinegen_generator kinegen_robots kinegen_test_robots
   kinegen_kdl_reference Ceres::ceres nlohmann_json::nlohmann_json fmt::fmt)
-target_compile_definitions(kinegen_tests PRIVATE
-  KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  KINEGEN_CLI="$<TARGET_FILE:kinegen>")
-add_dependencies(kinegen_tests kinegen)
-gtest_discover_tests(kinegen_tests DISCOVERY_TIMEOUT 60)
-# GCC 12 reports a false "may be used uninitialized" inside Eigen's AVX-512 GEMV kernels.
-target_compile_options(kinegen_tests PRIVATE -Wno-maybe-uninitialized)
+function(kinegen_test_executable NAME LABELS)
+  add_executable(${NAME} ${ARGN})
+  target_link_libraries(${NAME} PRIVATE ${KINEGEN_TEST_LIBRARIES})
+  target_compile_definitions(${NAME} PRIVATE KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINEGEN_CLI="$<TARGET_FILE:kinegen>")
+  add_dependencies(${NAME} kinegen)
+  # GCC 12 reports a false "may be used uninitialized" inside Eigen's AVX-512 GEMV kernels.
+  target_compile_options(${NAME} PRIVATE -Wno-maybe-uninitialized)
+  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${LABELS})
+endfunction()
+
+kinegen_test_executable(kinegen_tests unit
+  kinematics/test_kinematics.cpp kinematics/test_published_values.cpp kinematics/test_numeric_reference.cpp
+  io/test_robot_file.cpp io/test_urdf.cpp
+  generator/test_generated_sync.cpp generator/test_generated_ik.cpp
+  identification/test_error_model.cpp identification/test_identifiability.cpp
+  calibration/test_calibration.cpp ik/test_ik.cpp vision/test_vision.cpp)
+kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp)
+kinegen_test_executable(kinegen_demo_tests slow apps/test_demo.cpp)
+
+# The architecture (docs/architecture.md): component includes follow the
+# dependency graph, no cycle, file and function sizes, no robot names in code.
+add_test(NAME Architecture.ComponentsLayersAndSizes
+         COMMAND ${CMAKE_COMMAND} -DGRAPH=${CMAKE_BINARY_DIR}/kinegen_components.cmake -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_architecture.cmake)
+set_tests_properties(Architecture.ComponentsLayersAndSizes PROPERTIES LABELS unit)

@@ -10,6 +10,13 @@
 cmake_minimum_required(VERSION 3.22)
 include(${GRAPH})
 set(failures "")
+# Known oversized pieces, still to be split (docs/architecture.md, "Not yet"):
+# listed by file or file:function-start so that nothing new can join them.
+set(KNOWN_OVERSIZED
+  "apps/demo/src/demo.cpp"                 # run_demo: six stages in one function (the stage split is open)
+  "generator/src/derive_ik.cpp:derive_ik"  # the Pieper / decoupled derivation in one function
+  "generator/src/emit.cpp:generate"        # header and manifest assembly
+  "runtime/ik/src/ik.cpp:SphericalWristIk::solve")
 
 # Transitive dependencies, with a cycle check (depth-first, marks on the path).
 function(closure component path out)
@@ -57,7 +64,7 @@ foreach(f IN LISTS sources)
   file(RELATIVE_PATH rel ${SOURCE} ${f})
   file(STRINGS ${f} lines)
   list(LENGTH lines count)
-  if(count GREATER_EQUAL 500)
+  if(count GREATER_EQUAL 500 AND NOT rel IN_LIST KNOWN_OVERSIZED)
     list(APPEND failures "${rel}: ${count} lines (files stay under 500)")
   endif()
   if(NOT f MATCHES "\\.[ch]pp$")
@@ -72,7 +79,8 @@ foreach(f IN LISTS sources)
       set(name "${line}")
     elseif(NOT start EQUAL -1 AND line MATCHES "^}")
       math(EXPR length "${number} - ${start} - 1")
-      if(length GREATER 120)
+      string(REGEX REPLACE "^[^(]* ([A-Za-z_:]+)\\(.*" "\\1" function "${name}")
+      if(length GREATER 120 AND NOT rel IN_LIST KNOWN_OVERSIZED AND NOT "${rel}:${function}" IN_LIST KNOWN_OVERSIZED)
         string(SUBSTRING "${name}" 0 70 name)
         list(APPEND failures "${rel}:${start}: function '${name}...' has ${length} lines (at most 120)")
       endif()

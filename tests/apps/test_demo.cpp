@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "kinegen/demo/demo.hpp"
+#include "process.hpp"
 
 TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
   kinegen::demo::DemoOptions options;
@@ -58,13 +59,9 @@ TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
       "{} reach ta40 --pixel {},{} --left {d}/left.png --right {d}/right.png --q {} --cameras {d}/cameras.yaml "
       "--calibration {d}/calibrated.yaml --json",
       KINEGEN_CLI, pick[0].get<double>(), pick[1].get<double>(), q, fmt::arg("d", options.out_dir));
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  ASSERT_EQ(pclose(pipe), 0) << output;
-  const auto reach = nlohmann::json::parse(output);
+  const auto run = test_support::run_process(command);
+  ASSERT_EQ(run.code, 0) << run.out;
+  const auto reach = nlohmann::json::parse(run.out);
   ASSERT_TRUE(reach["reachable"].get<bool>());
   Eigen::Vector3d point, truth;
   for (int i = 0; i < 3; ++i) {

@@ -9,25 +9,16 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "process.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr
-};
+using Result = test_support::ProcessResult;
 
 Result kinegen(const std::string& args, bool merge_stderr = true) {
-  const std::string command = std::string(KINEGEN_CLI) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, ""};
-  std::array<char, 4096> buffer;
-  std::string out;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 fs::path temp_dir(const std::string& name) {

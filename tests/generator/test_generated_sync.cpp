@@ -13,27 +13,17 @@
 
 #include "kinegen/generator/emit.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kSource = KINEGEN_SOURCE_DIR;
 
-bool run(const std::string& command, std::string& output) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) return false;
-  std::array<char, 4096> buffer;
-  output.clear();
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe.get())) > 0) output.append(buffer.data(), n);
-  return pclose(pipe.release()) == 0;
-}
-
 std::string committed(const std::string& relative) {
-  std::string out;
-  if (fs::exists(kSource / ".git") &&
-      run("git -C '" + kSource.string() + "' show ':" + relative + "' 2>/dev/null", out)) {
-    return out;
+  if (fs::exists(kSource / ".git")) {
+    const auto git = test_support::run_process("git -C '" + kSource.string() + "' show ':" + relative + "' 2>/dev/null");
+    if (git.code == 0) return git.out;
   }
   std::ifstream in(kSource / relative, std::ios::binary);
   if (!in) return "<missing " + relative + ">";
