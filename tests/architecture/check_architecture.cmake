@@ -13,7 +13,6 @@ set(failures "")
 # Known oversized pieces, still to be split (docs/architecture.md, "Not yet"):
 # listed by file or file:function-start so that nothing new can join them.
 set(KNOWN_OVERSIZED
-  "apps/demo/src/demo.cpp"                 # run_demo: six stages in one function (the stage split is open)
   "generator/src/derive_ik.cpp:derive_ik"  # the Pieper / decoupled derivation in one function
   "generator/src/emit.cpp:generate"        # header and manifest assembly
   "runtime/ik/src/ik.cpp:SphericalWristIk::solve")
