@@ -273,33 +273,9 @@ std::string render(const std::string& template_name, const mustache::data& data)
   return out;
 }
 
-}  // namespace
-
-GeneratedFiles generate(const ChainModel& model, const std::string& source_file) {
-  if (model.source_text.find(")kinegen_source\"") != std::string::npos) {
-    throw std::invalid_argument(source_file + ": the file contains the text ')kinegen_source\"', which cannot be embedded");
-  }
-  const IdentifiabilityReport position = analyze_identifiability(model, Measurement::Position);
-  const IdentifiabilityReport pose = analyze_identifiability(model, Measurement::Pose);
-  const DerivedKinematics derived = derive(model, position, pose);
-  const bool degrees = model.file_angle_unit == AngleUnit::Degree;
-  const double angle_scale = degrees ? 180.0 / M_PI : 1.0;
-
-  mustache::data data;
-  data.set("version", kGeneratorVersion);
-  data.set("name", model.name);
-  data.set("struct_name", struct_name(model.name));
-  data.set("description", model.description.empty() ? model.name : model.description);
-  data.set("source_file", source_file);
-  data.set("source_hash", content_hash(model.source_text));
-  data.set("source_text", model.source_text);
-  data.set("dof", std::to_string(model.dof()));
-  data.set("convention", std::string(model.convention ? to_string(*model.convention) : "general chain") +
-                             (model.errors.size() ? ", calibrated (the file's identified errors are folded into the chain)"
-                                                  : ""));
-  data.set("length_unit", to_string(model.length_unit));
-  data.set("length_unit_enum", model.length_unit == LengthUnit::Millimetre ? "Millimetre" : "Metre");
-
+// The joint table of the header comment, joint types and limits.
+void set_joint_data(mustache::data& data, const ChainModel& model, const DerivedKinematics& derived) {
+  const double angle_scale = model.file_angle_unit == AngleUnit::Degree ? 180.0 / M_PI : 1.0;
   mustache::data rows{mustache::data::type::list};
   std::vector<std::string> types;
   std::vector<double> lower, upper;
@@ -321,10 +297,11 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   data.set("lower_limits", join_doubles(lower));
   data.set("upper_limits", join_doubles(upper));
   data.set("angle_offsets", join_doubles(derived.angle_offset));
-  data.set("reach", format_double(model.reach()));
-  nlohmann::ordered_json manifest_ik;
-  set_ik_data(data, manifest_ik, model);
+}
 
+// Every straight-line function into the template data, with its operation
+// counts (the header comment's table and the manifest's "functions").
+nlohmann::ordered_json set_function_data(mustache::data& data, const ChainModel& model, const DerivedKinematics& derived) {
   nlohmann::ordered_json functions = nlohmann::ordered_json::object();
   mustache::data function_list{mustache::data::type::list};
   auto add_function = [&](const char* name, const Program& program, bool skip_zeros = false) {
@@ -349,7 +326,14 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   add_function("identification_matrix_position", derived.identification_matrix_position, true);
   add_function("identification_matrix_pose", derived.identification_matrix_pose, true);
 
-  data.set("error_count", std::to_string(kErrorsPerFrame * (model.dof() + 1)));
+  data.set("functions", function_list);
+  return functions;
+}
+
+// The kept and eliminated error parameters of both measurements (tables in the
+// header, the manifest's "identification").
+nlohmann::ordered_json set_identification_data(mustache::data& data, const IdentifiabilityReport& position,
+                                               const IdentifiabilityReport& pose) {
   nlohmann::ordered_json identification = nlohmann::ordered_json::object();
   for (const IdentifiabilityReport* report : {&position, &pose}) {
     const std::string kind = report == &position ? "position" : "pose";
@@ -386,16 +370,10 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
                             {"singular_values", singular}};
     for (int k : report->kept) identification[kind]["kept"].push_back(error_parameter_name(k));
   }
-  data.set("functions", function_list);
-  data.set("ik_wrist", mustache::partial([] { return template_text("ik_wrist"); }));
-  data.set("ik_section", without_blank_lines(render("ik", data)));
-  data.set("body", mustache::partial([] { return template_text("body"); }));
-  data.set("outputs", mustache::partial([] { return template_text("outputs"); }));
+  return identification;
+}
 
-  GeneratedFiles files;
-  files.name = model.name;
-  files.header = render("robot.hpp", data);
-
+nlohmann::ordered_json manifest_of(const ChainModel& model, const std::string& source_file) {
   nlohmann::ordered_json manifest;
   manifest["generator"] = {{"name", "kinegen"}, {"version", kGeneratorVersion}};
   manifest["source"] = {{"file", source_file}, {"fnv1a64", content_hash(model.source_text)}};
@@ -411,6 +389,49 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   }
   manifest["robot"]["joints"] = joints;
   manifest["header"] = model.name + ".hpp";
+  return manifest;
+}
+
+}  // namespace
+
+GeneratedFiles generate(const ChainModel& model, const std::string& source_file) {
+  if (model.source_text.find(")kinegen_source\"") != std::string::npos) {
+    throw std::invalid_argument(source_file + ": the file contains the text ')kinegen_source\"', which cannot be embedded");
+  }
+  const IdentifiabilityReport position = analyze_identifiability(model, Measurement::Position);
+  const IdentifiabilityReport pose = analyze_identifiability(model, Measurement::Pose);
+  const DerivedKinematics derived = derive(model, position, pose);
+
+  mustache::data data;
+  data.set("version", kGeneratorVersion);
+  data.set("name", model.name);
+  data.set("struct_name", struct_name(model.name));
+  data.set("description", model.description.empty() ? model.name : model.description);
+  data.set("source_file", source_file);
+  data.set("source_hash", content_hash(model.source_text));
+  data.set("source_text", model.source_text);
+  data.set("dof", std::to_string(model.dof()));
+  data.set("convention", std::string(model.convention ? to_string(*model.convention) : "general chain") +
+                             (model.errors.size() ? ", calibrated (the file's identified errors are folded into the chain)"
+                                                  : ""));
+  data.set("length_unit", to_string(model.length_unit));
+  data.set("length_unit_enum", model.length_unit == LengthUnit::Millimetre ? "Millimetre" : "Metre");
+  set_joint_data(data, model, derived);
+  data.set("reach", format_double(model.reach()));
+  nlohmann::ordered_json manifest_ik;
+  set_ik_data(data, manifest_ik, model);
+  const nlohmann::ordered_json functions = set_function_data(data, model, derived);
+  data.set("error_count", std::to_string(error_parameter_count(model.dof())));
+  const nlohmann::ordered_json identification = set_identification_data(data, position, pose);
+  data.set("ik_wrist", mustache::partial([] { return template_text("ik_wrist"); }));
+  data.set("ik_section", without_blank_lines(render("ik", data)));
+  data.set("body", mustache::partial([] { return template_text("body"); }));
+  data.set("outputs", mustache::partial([] { return template_text("outputs"); }));
+
+  GeneratedFiles files;
+  files.name = model.name;
+  files.header = render("robot.hpp", data);
+  nlohmann::ordered_json manifest = manifest_of(model, source_file);
   manifest["functions"] = functions;
   manifest["identification"] = identification;
   manifest["inverse_kinematics"] = manifest_ik;

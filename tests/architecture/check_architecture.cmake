@@ -10,12 +10,9 @@
 cmake_minimum_required(VERSION 3.22)
 include(${GRAPH})
 set(failures "")
-# Known oversized pieces, still to be split (docs/architecture.md, "Not yet"):
-# listed by file or file:function-start so that nothing new can join them.
-set(KNOWN_OVERSIZED
-  "generator/src/derive_ik.cpp:derive_ik"  # the Pieper / decoupled derivation in one function
-  "generator/src/emit.cpp:generate"        # header and manifest assembly
-  "runtime/ik/src/ik.cpp:SphericalWristIk::solve")
+# Known oversized pieces, to be split: "file" or "file:function" (none today;
+# an entry here is a debt the architecture document names).
+set(KNOWN_OVERSIZED "")
 
 # Transitive dependencies, with a cycle check (depth-first, marks on the path).
 function(closure component path out)

@@ -92,43 +92,44 @@ std::optional<SphericalWristIk> SphericalWristIk::derive(const ChainModel& model
   return ik;
 }
 
-IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const {
-  const SphericalWrist& d = *data_;
-  const ChainModel& model = robot.model();
-  const double reach = model.reach();
-  IkResult result;
-  result.method = "analytic";
-  result.code = "runtime";
-  const Eigen::Isometry3d T0 = d.base_inverse * target * d.tool_inverse;  // frame 6 in joint 1's frame
-  const Eigen::Vector3d pw = T0 * d.wrist_in_6;
+namespace {
 
-  // Joint 3's variable x: the motion value (angle or travel, offset included).
-  auto h_of = [&](double x) -> Eigen::Vector3d {
-    if (d.prismatic3) return d.P + x * d.U;
-    return d.P + std::cos(x) * d.U + std::sin(x) * d.V;
-  };
-  const Eigen::Matrix2d M_inverse = d.full_rank ? Eigen::Matrix2d(d.M.inverse()) : Eigen::Matrix2d::Zero();
+// Pieper's reduction for one target: joint 3's equation and the arm (joints 1
+// to 3) that goes with each of its roots. Joint 3's variable x is the motion
+// value (angle or travel, offset included).
+struct Reduction {
+  const SphericalWrist& d;
+  Eigen::Vector3d pw;  // the wrist centre in joint 1's frame
+  double reach;
+  Eigen::Matrix2d M_inverse = d.full_rank ? Eigen::Matrix2d(d.M.inverse()) : Eigen::Matrix2d::Zero();
+
   struct Terms {
     Eigen::Vector3d h;
     double e1, e2, e3;
   };
-  auto terms = [&](double x) {
+  Terms terms(double x) const {
     Terms t;
-    t.h = h_of(x);
+    t.h = d.prismatic3 ? Eigen::Vector3d(d.P + x * d.U) : Eigen::Vector3d(d.P + std::cos(x) * d.U + std::sin(x) * d.V);
     t.e1 = 0.5 * (pw.squaredNorm() - d.t1.squaredNorm() - t.h.squaredNorm()) - d.w.z() * t.h.z();
     t.e2 = pw.z() - d.t1.z() - d.r3.z() * t.h.z();
     t.e3 = t.h.squaredNorm() - t.h.z() * t.h.z();
     return t;
-  };
-  // The equation in x alone whose roots give joint 3 (Pieper's reduction).
-  auto equation = [&](double x) {
+  }
+  // The equation in x alone whose roots give joint 3.
+  double equation(double x) const {
     const Terms t = terms(x);
     if (d.full_rank) {
       const Eigen::Vector2d g = M_inverse * Eigen::Vector2d(t.e1, t.e2);
       return (g.squaredNorm() - t.e3) / (reach * reach);
     }
     return d.left_null.dot(Eigen::Vector2d(t.e1, t.e2)) / (reach * reach);
-  };
+  }
+  std::vector<double> joint3_roots() const;
+  // g = Rz(theta2) h(x) (x, y) for a root: one point, or where a line meets a circle.
+  std::vector<Eigen::Vector2d> arm_solutions(const Terms& t) const;
+};
+
+std::vector<double> Reduction::joint3_roots() const {
   // x(u): t = tan(x/2) for a revolute joint 3, x = scale * u for a prismatic one.
   auto x_of = [&](double u) { return d.prismatic3 ? d.scale3 * u : 2 * std::atan(u); };
   auto weight = [&](double u) { return d.prismatic3 ? 1.0 : (1 + u * u) * (1 + u * u); };
@@ -142,9 +143,9 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
   Eigen::Matrix<double, 5, 1> samples;
   for (int k = 0; k < 5; ++k) samples[k] = weight(k - 2.0) * equation(x_of(k - 2.0));
   std::vector<double> xs;
-  const Eigen::Matrix<double, 5, 1> coefficients = kVandermondeInverse * samples;
+  const Eigen::Matrix<double, 5, 1> c = kVandermondeInverse * samples;
   std::array<double, 4> us;
-  const int root_count = real_roots({coefficients[0], coefficients[1], coefficients[2], coefficients[3], coefficients[4]}, us);
+  const int root_count = real_roots({c[0], c[1], c[2], c[3], c[4]}, us);
   for (int k = 0; k < root_count; ++k) xs.push_back(x_of(us[k]));
   if (!d.prismatic3 && std::abs(equation(M_PI)) < 1e-9) xs.push_back(M_PI);  // the root at u = infinity
   // Polish each root on the unweighted equation (secant steps).
@@ -156,85 +157,108 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
       x -= f / df;
     }
   }
+  return xs;
+}
 
-  const double current[6] = {options.current ? (*options.current)[0] : 0, 0, 0,
-                             options.current ? (*options.current)[3] : 0, 0, 0};
-  for (double x : xs) {
-    const Terms t = terms(x);
-    std::vector<Eigen::Vector2d> gs;
-    if (d.full_rank) {
-      gs.push_back(M_inverse * Eigen::Vector2d(t.e1, t.e2));
-    } else {
-      // Line row . g = e_row meets the circle |g|^2 = e3.
-      const Eigen::Vector2d row = d.M.row(d.line_row).transpose();
-      const double e = d.line_row == 0 ? t.e1 : t.e2;
-      const Eigen::Vector2d foot = row * (e / row.squaredNorm());
-      const Eigen::Vector2d along(-row.y() / row.norm(), row.x() / row.norm());
-      const double rest = t.e3 - foot.squaredNorm();
-      if (rest < -1e-9 * reach * reach) continue;
-      const double s = std::sqrt(std::max(0.0, rest));
-      gs.push_back(foot + s * along);
-      if (s > 0) gs.push_back(foot - s * along);
+std::vector<Eigen::Vector2d> Reduction::arm_solutions(const Terms& t) const {
+  if (d.full_rank) return {M_inverse * Eigen::Vector2d(t.e1, t.e2)};
+  // Line row . g = e_row meets the circle |g|^2 = e3.
+  const Eigen::Vector2d row = d.M.row(d.line_row).transpose();
+  const double e = d.line_row == 0 ? t.e1 : t.e2;
+  const Eigen::Vector2d foot = row * (e / row.squaredNorm());
+  const Eigen::Vector2d along(-row.y() / row.norm(), row.x() / row.norm());
+  const double rest = t.e3 - foot.squaredNorm();
+  if (rest < -1e-9 * reach * reach) return {};
+  const double s = std::sqrt(std::max(0.0, rest));
+  if (s > 0) return {foot + s * along, foot - s * along};
+  return {foot};
+}
+
+// The wrist's solutions (joints 4 to 6) for one arm solution: B4 Rz(t4) C45
+// Rz(t5) C56 Rz(t6) A6 = R36; each polished where the algebra left more than
+// the tolerance, moved into the limits by whole turns, and kept when distinct.
+struct WristStep {
+  const Robot& robot;
+  const SphericalWrist& d;
+  const Eigen::Isometry3d& target;
+  const Eigen::Isometry3d& T0;
+  const IkOptions& options;
+  double current4;  // joint 4 at the wrist singularity
+
+  void solve(const Eigen::VectorXd& q, const Eigen::Matrix3d& R03, bool shoulder_singular, IkResult& result) const {
+    const ChainModel& model = robot.model();
+    const double reach = model.reach();
+    const Eigen::Matrix3d N = d.B4.transpose() * R03.transpose() * T0.linear() * d.A6.transpose();
+    const Eigen::Vector3d nz = N.col(2), m = d.C45.col(2), u = d.C56.col(2);
+    const double a = m.x() * nz.x() + m.y() * nz.y(), b = m.x() * nz.y() - m.y() * nz.x();
+    const double rhs = u.z() - m.z() * nz.z();
+    std::vector<double> theta4s;
+    const bool wrist_singular = std::hypot(a, b) < 1e-9;
+    if (wrist_singular) {  // joints 4 and 6 aligned: keep joint 4, joint 6 takes the rest
+      theta4s.push_back(current4 + d.offset[3]);
+    } else {  // none: this arm branch cannot reach the orientation
+      double c4[2], s4[2];
+      const int n = ik_detail::harmonic_roots(a, b, -rhs, c4, s4);
+      for (int k = 0; k < n; ++k) theta4s.push_back(std::atan2(s4[k], c4[k]));
     }
-    for (const Eigen::Vector2d& g : gs) {
-      IkSolution candidate;
-      Eigen::VectorXd q(6);
-      const double theta2 = std::atan2(g.y(), g.x()) - std::atan2(t.h.y(), t.h.x());
-      const Eigen::Vector3d g3(g.x(), g.y(), t.h.z());
-      const Eigen::Vector3d v = d.R1 * g3 + d.t1;
-      double theta1;
-      if (v.head<2>().norm() < 1e-9 * reach) {
-        candidate.shoulder_singular = true;
-        theta1 = current[0] + d.offset[0];
-      } else {
-        theta1 = std::atan2(pw.y(), pw.x()) - std::atan2(v.y(), v.x());
+    for (double theta4 : theta4s) {
+      const Eigen::Vector3d wv = d.C45.transpose() * rot_z(-theta4).linear() * nz;
+      const double theta5 = std::atan2(wv.y(), wv.x()) - std::atan2(u.y(), u.x());
+      const Eigen::Matrix3d K = (rot_z(theta4).linear() * d.C45 * rot_z(theta5).linear() * d.C56).transpose() * N;
+      const double theta6 = std::atan2(K(1, 0), K(0, 0));
+      Eigen::VectorXd full = q;
+      full[3] = wrap(theta4 - d.offset[3]);
+      full[4] = wrap(theta5 - d.offset[4]);
+      full[5] = wrap(theta6 - d.offset[5]);
+      Eigen::Isometry3d reached = robot.fk(full);
+      const Eigen::Matrix<double, 6, 1> e = pose_error(reached, target);
+      if (e.head<3>().norm() > options.tolerance * reach || e.tail<3>().norm() > options.tolerance) {
+        newton(robot, target, false, options.tolerance, [&](const Eigen::VectorXd& qq) { return robot.fk(qq); },
+               [&](const Eigen::VectorXd& qq) { return robot.jacobian(qq); }, full, 4);
+        for (int i = 0; i < 6; ++i) {
+          if (model.joints[i].type == JointType::Revolute) full[i] = wrap(full[i]);
+        }
+        reached = robot.fk(full);
       }
+      fit_limits(model, full);  // whole turns: the pose is unchanged
+      IkSolution s = make_solution(robot, full, target, false, reached);
+      s.shoulder_singular = shoulder_singular;
+      s.wrist_singular = wrist_singular;
+      if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(model, result.solutions, s);
+    }
+  }
+};
+
+}  // namespace
+
+IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const {
+  const SphericalWrist& d = *data_;
+  const double reach = robot.model().reach();
+  IkResult result;
+  result.method = "analytic";
+  result.code = "runtime";
+  const Eigen::Isometry3d T0 = d.base_inverse * target * d.tool_inverse;  // frame 6 in joint 1's frame
+  const Reduction reduction{d, T0 * d.wrist_in_6, reach};
+  const Eigen::Vector3d& pw = reduction.pw;
+  const double current1 = options.current ? (*options.current)[0] : 0;
+  const WristStep wrist{robot, d, target, T0, options, options.current ? (*options.current)[3] : 0};
+  for (double x : reduction.joint3_roots()) {
+    const Reduction::Terms t = reduction.terms(x);
+    for (const Eigen::Vector2d& g : reduction.arm_solutions(t)) {
+      const double theta2 = std::atan2(g.y(), g.x()) - std::atan2(t.h.y(), t.h.x());
+      const Eigen::Vector3d v = d.R1 * Eigen::Vector3d(g.x(), g.y(), t.h.z()) + d.t1;
+      const bool shoulder_singular = v.head<2>().norm() < 1e-9 * reach;
+      const double theta1 =
+          shoulder_singular ? current1 + d.offset[0] : std::atan2(pw.y(), pw.x()) - std::atan2(v.y(), v.x());
+      Eigen::VectorXd q(6);
       q[0] = wrap(theta1 - d.offset[0]);
       q[1] = wrap(theta2 - d.offset[1]);
       q[2] = d.prismatic3 ? x - d.offset[2] : wrap(x - d.offset[2]);
-      // Orientation of frame 3, then the wrist: B4 Rz(t4) C45 Rz(t5) C56 Rz(t6) A6 = R36.
-      const Eigen::Matrix3d R03 = rot_z(theta1).linear() * d.R1 * rot_z(theta2).linear() *
-                                  d.before3_to_motion * (d.prismatic3 ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(rot_z(x).linear())) * d.after3;
-      const Eigen::Matrix3d N = d.B4.transpose() * R03.transpose() * T0.linear() * d.A6.transpose();
-      const Eigen::Vector3d nz = N.col(2), m = d.C45.col(2), u = d.C56.col(2);
-      const double a = m.x() * nz.x() + m.y() * nz.y(), b = m.x() * nz.y() - m.y() * nz.x();
-      const double rhs = u.z() - m.z() * nz.z();
-      std::vector<double> theta4s;
-      const bool wrist_singular = std::hypot(a, b) < 1e-9;
-      if (wrist_singular) {  // joints 4 and 6 aligned: keep joint 4, joint 6 takes the rest
-        theta4s.push_back(current[3] + d.offset[3]);
-      } else {  // none: this arm branch cannot reach the orientation
-        double c4[2], s4[2];
-        const int n = ik_detail::harmonic_roots(a, b, -rhs, c4, s4);
-        for (int k = 0; k < n; ++k) theta4s.push_back(std::atan2(s4[k], c4[k]));
-      }
-      for (double theta4 : theta4s) {
-        const Eigen::Vector3d wv = d.C45.transpose() * rot_z(-theta4).linear() * nz;
-        const double theta5 = std::atan2(wv.y(), wv.x()) - std::atan2(u.y(), u.x());
-        const Eigen::Matrix3d K = (rot_z(theta4).linear() * d.C45 * rot_z(theta5).linear() * d.C56).transpose() * N;
-        const double theta6 = std::atan2(K(1, 0), K(0, 0));
-        Eigen::VectorXd full = q;
-        full[3] = wrap(theta4 - d.offset[3]);
-        full[4] = wrap(theta5 - d.offset[4]);
-        full[5] = wrap(theta6 - d.offset[5]);
-        // Polish only when the algebra left more than the tolerance (near
-        // double roots); Newton then takes it to rounding.
-        Eigen::Isometry3d reached = robot.fk(full);
-        const Eigen::Matrix<double, 6, 1> e = pose_error(reached, target);
-        if (e.head<3>().norm() > options.tolerance * reach || e.tail<3>().norm() > options.tolerance) {
-          newton(robot, target, false, options.tolerance, [&](const Eigen::VectorXd& qq) { return robot.fk(qq); },
-                 [&](const Eigen::VectorXd& qq) { return robot.jacobian(qq); }, full, 4);
-          for (int i = 0; i < 6; ++i) {
-            if (model.joints[i].type == JointType::Revolute) full[i] = wrap(full[i]);
-          }
-          reached = robot.fk(full);
-        }
-        fit_limits(model, full);  // whole turns: the pose is unchanged
-        IkSolution s = make_solution(robot, full, target, false, reached);
-        s.shoulder_singular = candidate.shoulder_singular;
-        s.wrist_singular = wrist_singular;
-        if (s.position_residual <= 1e-9 * reach && s.rotation_residual <= 1e-9) add_distinct(model, result.solutions, s);
-      }
+      // Orientation of frame 3, then the wrist.
+      const Eigen::Matrix3d R03 = rot_z(theta1).linear() * d.R1 * rot_z(theta2).linear() * d.before3_to_motion *
+                                  (d.prismatic3 ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(rot_z(x).linear())) *
+                                  d.after3;
+      wrist.solve(q, R03, shoulder_singular, result);
     }
   }
   result.reachable = !result.solutions.empty();
