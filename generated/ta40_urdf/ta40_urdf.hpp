@@ -1282,6 +1282,7 @@ struct Ta40Urdf {
   // and h; joints 4, 5 and 6 from the wrist rotation.
   // Operation counts of the straight-line blocks:
   //   target      3 mul, 3 add
+  //   shoulder    0 mul, 0 add
   //   plane       7 mul, 5 add
   //   equation    0 mul, 1 add
   //   arm         4 mul, 3 add
@@ -1319,21 +1320,22 @@ struct Ta40Urdf {
     const Scalar xc0 = R(0, 2);
     const Scalar xc1 = R(1, 2);
     const Scalar xc2 = R(2, 2);
-    const Scalar wxy = sqrt(wx * wx + wy * wy);
     // 2. Joint 1: the wrist centre's component along joint 2's axis is fixed by the
     //    geometry (d = 0.0); with that axis at angle beta in frame 1,
     //    |w_xy| cos(phi - beta - theta1) = d, phi the wrist centre's horizontal angle.
     double c1s[2], s1s[2];
     int shoulders = 0;
-    const bool shoulder_singular = wxy < 1e-9 * kReach && std::abs(0.0) < 1e-9 * kReach;
+    const bool shoulder_singular = sqrt(wx * wx + wy * wy) < 1e-9 * kReach;
     if (shoulder_singular) {
       const Scalar theta1 = current[0] + kJointOffsets[0];
       c1s[0] = std::cos(theta1);
       s1s[0] = std::sin(theta1);
       shoulders = 1;
     } else {
-      shoulders = ik_detail::harmonic_roots(wx * (0.0) + wy * (-1.0), wy * (0.0) - wx * (-1.0),
-                                            -(0.0), c1s, s1s);
+      const Scalar ja = -wy;
+      const Scalar jb = wx;
+      const Scalar jc = Scalar(0.0);
+      shoulders = ik_detail::harmonic_roots(ja, jb, -jc, c1s, s1s);
     }
     for (int shoulder = 0; shoulder < shoulders; ++shoulder) {
       const Scalar c1 = c1s[shoulder], s1 = s1s[shoulder];
