@@ -212,7 +212,7 @@ DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& p
   output_pose(result.tool, "pose", exact(model.tool));
   result.tool.finish();
 
-  std::vector<int> all(kErrorsPerFrame * (model.dof() + 1));
+  std::vector<int> all(error_parameter_count(model.dof()));
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   struct ErrorFunction {
     Program* program;

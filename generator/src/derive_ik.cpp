@@ -328,6 +328,20 @@ void derive_wrist56(const SphericalWrist& w, DerivedIk& d) {
 
 }  // namespace
 
+// Decoupled: joint 1's harmonic equation ja cos(theta1) + jb sin(theta1) = jc,
+// |w_xy| cos(phi - beta - theta1) = d with (cos beta, sin beta) joint 2's axis
+// in frame 1 and d the shoulder offset, folded to exact constants. Derived last:
+// its symbols then leave the term order of the other blocks as it was.
+void derive_decoupled_shoulder(DerivedIk& d) {
+  Program& p = d.shoulder;
+  const Vec w = symbols("wx", "wy", "wz");
+  const ex bc = gen::exact(d.shoulder_axis.x()), bs = gen::exact(d.shoulder_axis.y());
+  p.output("const Scalar ja", (w[0] * bc + w[1] * bs).expand());
+  p.output("const Scalar jb", (w[1] * bc - w[0] * bs).expand());
+  p.output("const Scalar jc", gen::exact(d.shoulder_offset));
+  p.finish("j1");
+}
+
 DerivedIk derive_ik(const ChainModel& model) {
   DerivedIk d;
   std::string why;
@@ -367,6 +381,7 @@ DerivedIk derive_ik(const ChainModel& model) {
   }
   derive_wrist_axis(w, y, d);
   derive_wrist56(w, d);
+  if (d.decoupled) derive_decoupled_shoulder(d);
   return d;
 }
 

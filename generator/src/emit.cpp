@@ -215,8 +215,8 @@ void set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, cons
   if (!line.empty()) lines.push_back(line);
   d.set("description_lines", lines);
   d.set("shoulder_offset", format_double(ik.shoulder_offset));
-  d.set("beta_cos", format_double(ik.shoulder_axis.x()));
-  d.set("beta_sin", format_double(ik.shoulder_axis.y()));
+  // The wrist centre reaches joint 1's axis only when the shoulder offset is zero.
+  d.set("shoulder_on_axis", std::abs(ik.shoulder_offset) < 1e-9 * model.reach());
   d.set("wrist_point", fmt::format("{}, {}, {}", format_double(ik.wrist_in_6.x()), format_double(ik.wrist_in_6.y()),
                                    format_double(ik.wrist_in_6.z())));
   d.set("along_x", format_double(ik.along.x()));
@@ -232,8 +232,8 @@ void set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, cons
   };
   std::vector<Block> list = {Block{"target", &ik.target, 4}};
   if (ik.decoupled) {
-    list.insert(list.end(), {Block{"plane", &ik.plane, 6}, Block{"equation", &ik.equation_block, 6},
-                             Block{"arm", &ik.arm, 8}});
+    list.insert(list.end(), {Block{"shoulder", &ik.shoulder, 6}, Block{"plane", &ik.plane, 6},
+                             Block{"equation", &ik.equation_block, 6}, Block{"arm", &ik.arm, 8}});
   } else {
     list.insert(list.end(), {Block{"equation", &ik.equation_block, 4}, Block{"arm", &ik.arm, 6},
                              Block{"shoulder", &ik.shoulder, 8}});

@@ -28,11 +28,11 @@ class ErrorModel : public kinegen::testing::GeneratedRobotTest<G> {
     std::normal_distribution<double> n(0, 1);
     Eps e;
     for (int i = 0; i < G::kErrorParameters; ++i) {
-      e[i] = scale * n(rng) * (i % 6 < 3 ? 1e-3 * reach : 0.0035);
+      e[i] = scale * n(rng) * (kinegen::is_rotation_parameter(i) ? 0.0035 : 1e-3 * reach);
     }
     return e;
   }
-  static bool is_rotation(int index) { return index % 6 >= 3; }
+  static bool is_rotation(int index) { return kinegen::is_rotation_parameter(index); }
 };
 
 using AllRobots = ::testing::Types<KINEGEN_ROBOT_TYPES_main, KINEGEN_ROBOT_TYPES_extra>;

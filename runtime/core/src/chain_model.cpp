@@ -125,7 +125,7 @@ Eigen::Matrix<double, 6, 1> error_parameters(const Eigen::Isometry3d& t) {
 }
 
 void apply_errors(ChainModel& model, const Eigen::VectorXd& eps) {
-  const int count = kErrorsPerFrame * (model.dof() + 1);
+  const int count = error_parameter_count(model.dof());
   if (eps.size() != count) {
     throw std::invalid_argument("robot '" + model.name + "' has " + std::to_string(count) +
                                 " error parameters, got " + std::to_string(eps.size()));

@@ -49,13 +49,13 @@ std::string format_coefficient(double c) {
 class Analysis {
  public:
   Analysis(const ChainModel& model, Measurement measurement) : model_(model), measurement_(measurement) {
-    const int count = kErrorsPerFrame * (model.dof() + 1);
+    const int count = error_parameter_count(model.dof());
     for (int i = 0; i < count; ++i) {
       ErrorParameter p;
       p.index = i;
       p.name = error_parameter_name(i);
-      p.frame = i / kErrorsPerFrame;
-      p.component = i % kErrorsPerFrame;
+      p.frame = error_frame(i);
+      p.component = error_component(i);
       parameters_.push_back(p);
     }
   }
@@ -197,7 +197,7 @@ Eigen::MatrixXd scaled_stack(const ChainModel& model, Measurement measurement, c
     Eigen::MatrixXd J = numeric::error_jacobian(model, configurations[k]).topRows(rows);
     if (rows == 6) J.bottomRows(3) *= reach;
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const int component = columns[c] % kErrorsPerFrame;
+      const int component = error_component(columns[c]);
       const bool rotation = component == kErrP || component == kErrR || component == kErrS;
       A.block(rows * k, c, rows, 1) = J.col(columns[c]) / (rotation ? reach : 1.0);
     }
@@ -225,7 +225,7 @@ IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measureme
                                   "be decided numerically; give it a range");
     }
   }
-  const int count = kErrorsPerFrame * (model.dof() + 1);
+  const int count = error_parameter_count(model.dof());
   if (configurations <= 0) configurations = std::max(60, 2 * count);
   std::mt19937_64 rng(seed);
   std::vector<Eigen::VectorXd> qs;
@@ -238,7 +238,7 @@ IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measureme
   // coefficient found on the scaled columns converts back to parameter units.
   const double reach = model.reach();
   auto scale = [&](int index) {
-    const int c = index % kErrorsPerFrame;
+    const int c = error_component(index);
     return c == kErrP || c == kErrR || c == kErrS ? reach : 1.0;
   };
 

@@ -72,14 +72,7 @@ IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eig
 }
 
 void add_distinct(const ChainModel& model, std::vector<IkSolution>& list, const IkSolution& s) {
-  for (const IkSolution& o : list) {
-    double largest = 0;
-    for (int i = 0; i < model.dof(); ++i) {
-      largest = std::max(largest, ik_detail::joint_distance(o.q[i], s.q[i], model.joints[i].type));
-    }
-    if (largest < 1e-6) return;
-  }
-  list.push_back(s);
+  if (ik_detail::distinct_from(list, s.q, model.dof(), [&](int i) { return model.joints[i].type; })) list.push_back(s);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ CheckReport check_against_reference(const Robot& generated, int samples, std::ui
   report.tolerance = tolerance;
   FunctionAgreement fk{"fk"}, jacobian{"jacobian"}, frames{"frames"}, error_jacobian{"error_jacobian"},
       error_fd{"error_jacobian_fd"};
-  const int parameters = kErrorsPerFrame * (model.dof() + 1);
+  const int parameters = error_parameter_count(model.dof());
   const int fd_samples = std::max(1, samples / 20);  // 2 * 6(n+1) fk_errors per sample
   std::mt19937_64 rng(seed);
   for (int k = 0; k < samples; ++k) {
@@ -45,7 +45,7 @@ CheckReport check_against_reference(const Robot& generated, int samples, std::ui
       const double h = 1e-6;
       for (int p = 0; p < parameters; ++p) {
         Eigen::VectorXd plus = Eigen::VectorXd::Zero(parameters), minus = plus;
-        const bool rotation = p % kErrorsPerFrame >= kErrP;
+        const bool rotation = is_rotation_parameter(p);
         const double step = rotation ? h : h * report.reach;
         plus[p] = step;
         minus[p] = -step;

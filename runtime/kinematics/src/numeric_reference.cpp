@@ -59,9 +59,9 @@ Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q) {
 
 Eigen::Isometry3d fk_errors(const ChainModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& eps) {
   check_size(model, q);
-  if (eps.size() != kErrorsPerFrame * (model.dof() + 1)) {
+  if (eps.size() != error_parameter_count(model.dof())) {
     throw std::invalid_argument("robot '" + model.name + "' has " +
-                                std::to_string(kErrorsPerFrame * (model.dof() + 1)) + " error parameters, got " +
+                                std::to_string(error_parameter_count(model.dof())) + " error parameters, got " +
                                 std::to_string(eps.size()));
   }
   auto error = [&](int frame) { return error_isometry(eps.data() + kErrorsPerFrame * frame); };

@@ -50,7 +50,8 @@ struct DerivedIk {
   // (joint 2's g is f +- sqrt(rest) along); decoupled: c3, s3 (or x3) -> hx, hy.
   Program arm;
   // gx, gy, hz -> vx, vy (the wrist centre, before joint 1's motion).
-  // hx, hy -> joint 2's angle is that of g minus that of h.
+  // hx, hy -> joint 2's angle is that of g minus that of h. Decoupled: wx, wy
+  // -> ja, jb, jc: joint 1 from ja cos(theta1) + jb sin(theta1) = jc.
   Program shoulder;
   // c1, s1, c2, s2, c3, s3, xa*, xc* -> na0..2, nc0..2 (columns 0 and 2 of the
   // wrist rotation N) and wa, wb, wr: wa cos(theta4) + wb sin(theta4) = wr.

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -76,6 +77,19 @@ inline double joint_distance(double a, double b, JointType type) {
   return type == JointType::Revolute ? std::abs(wrap(a - b)) : std::abs(a - b);
 }
 
+// Whether q differs from every solution in `existing` by at least 1e-6 in some
+// joint (revolute joints modulo 2 pi): the one rule for distinct IK solutions,
+// used by generated ik() and the run-time solvers.
+template <class Solutions, class Q, class TypeOf>
+bool distinct_from(const Solutions& existing, const Q& q, int dof, TypeOf type_of) {
+  for (const auto& other : existing) {
+    double largest = 0;
+    for (int i = 0; i < dof; ++i) largest = std::max(largest, joint_distance(other.q[i], q[i], type_of(i)));
+    if (largest < 1e-6) return false;
+  }
+  return true;
+}
+
 // Solutions x of a cos x + b sin x + c = 0 as (cos x, sin x), x = atan2(b, a)
 // +- acos(-c / r): none when a = b = 0 or |c| > r (1 + 1e-9) (rounding at the
 // tangent counts as touching), one when the two coincide.
@@ -124,11 +138,7 @@ void add_solution(Solutions& out, typename G::template JointVector<double> q, Po
   for (int i = 0; i < G::kDof; ++i) {
     inside = fit_joint_limits(q[i], G::kJointTypes[i], G::kLowerLimits[i], G::kUpperLimits[i]) && inside;
   }
-  for (const auto& other : out) {
-    double largest = 0;
-    for (int i = 0; i < G::kDof; ++i) largest = std::max(largest, joint_distance(other.q[i], q[i], G::kJointTypes[i]));
-    if (largest < 1e-6) return;
-  }
+  if (!distinct_from(out, q, G::kDof, [](int i) { return G::kJointTypes[i]; })) return;
   if (out.count == static_cast<int>(out.solution.size())) return;
   auto& s = out.solution[out.count++];
   s.q = q;
