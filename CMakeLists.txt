@@ -27,6 +27,9 @@ if(KINEGEN_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+include(GNUInstallDirs)
+set(KINEGEN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/kinegen)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
@@ -67,6 +70,7 @@ add_subdirectory(runtime/pipelines)
 add_subdirectory(apps/demo)
 add_subdirectory(apps/kinegen)
 kinegen_write_component_graph(${CMAKE_BINARY_DIR}/kinegen_components.cmake)
+include(cmake/KinegenInstall.cmake)
 
 if(KINEGEN_BUILD_TESTS OR KINEGEN_BUILD_BENCH)
   add_subdirectory(tests/support)

@@ -17,7 +17,8 @@ kinegen_component(generator
           ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp
   DEPENDS io identification
   PUBLIC PkgConfig::GINAC
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json
+  FIND GINAC fmt nlohmann_json)
 
 add_executable(kinegen-gen src/tool_main.cpp)
 target_link_libraries(kinegen-gen PRIVATE kinegen_generator)

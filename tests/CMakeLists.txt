@@ -22,7 +22,7 @@ function(kinegen_test_executable NAME LABELS)
   add_executable(${NAME} ${ARGN})
   target_link_libraries(${NAME} PRIVATE ${KINEGEN_TEST_LIBRARIES})
   target_compile_definitions(${NAME} PRIVATE KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINEGEN_CLI="$<TARGET_FILE:kinegen>")
-  add_dependencies(${NAME} kinegen)
+  add_dependencies(${NAME} kinegen kinegen-calibration kinegen-vision kinegen-generate)
   # GCC 12 reports a false "may be used uninitialized" inside Eigen's AVX-512 GEMV kernels.
   target_compile_options(${NAME} PRIVATE -Wno-maybe-uninitialized)
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${LABELS})

@@ -1,4 +1,19 @@
-# The kinegen command line: main.cpp and one file per command group.
-add_executable(kinegen main.cpp cli.cpp arguments.cpp kinematics_commands.cpp calibration_commands.cpp vision_commands.cpp)
-target_link_libraries(kinegen PRIVATE kinegen_registry kinegen_calibration kinegen_ik kinegen_demo kinegen_generator
-                                      kinegen_pipelines CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+# The kinegen command line. `kinegen` holds the kinematics commands and links
+# no Ceres, OpenCV or GiNaC (fast start-up); the calibration, vision and
+# generate groups are helper executables it runs (main.cpp). One file per
+# command group, one options struct per command.
+add_library(kinegen_cli_common STATIC cli.cpp arguments.cpp)
+target_link_libraries(kinegen_cli_common PUBLIC kinegen_registry CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+
+add_executable(kinegen main.cpp kinematics_commands.cpp)
+target_link_libraries(kinegen PRIVATE kinegen_cli_common kinegen_ik kinegen_identification)
+add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp)
+target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_calibration)
+add_executable(kinegen-vision main_vision.cpp vision_commands.cpp)
+target_link_libraries(kinegen-vision PRIVATE kinegen_cli_common kinegen_demo kinegen_pipelines)
+add_executable(kinegen-generate main_generate.cpp generate_command.cpp)
+target_link_libraries(kinegen-generate PRIVATE kinegen_cli_common kinegen_generator)
+foreach(tool kinegen kinegen-calibration kinegen-vision kinegen-generate)
+  # Load only the shared libraries a tool calls into (start-up time).
+  target_link_options(${tool} PRIVATE -Wl,--as-needed)
+endforeach()

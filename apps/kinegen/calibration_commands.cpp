@@ -23,7 +23,8 @@ const char* to_string(RobustLoss l) { return l == RobustLoss::Huber ? "huber" : 
 using kinegen::to_string;
 
 struct SimulateOptions {
-  std::string robot, truth_out, truth_in, configurations, out;
+  RobotArgument robot;
+  std::string truth_out, truth_in, configurations, out;
   int poses = 100;
   double noise = 0, outliers = 0, outlier_size = -1, translation_error = -1, rotation_error_deg = 0.15;
   Measurement measure = Measurement::Position;
@@ -31,17 +32,20 @@ struct SimulateOptions {
   bool json = false;
 };
 struct CalibrateOptions {
-  std::string robot, measurements, out;
+  RobotArgument robot;
+  std::string measurements, out;
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
   bool json = false;
 };
 struct ValidateOptions {
-  std::string robot, calibration, measurements;
+  RobotArgument robot;
+  std::string calibration, measurements;
   bool json = false;
 };
 struct PlanOptions {
-  std::string robot, out;
+  RobotArgument robot;
+  std::string out;
   int count = 50;
   Measurement measure = Measurement::Position;
   ObservabilityIndex criterion = ObservabilityIndex::O1;
@@ -214,7 +218,7 @@ const std::map<std::string, Measurement> kMeasures = {{"position", Measurement::
 void add_simulate(CLI::App& app, Command& command) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Simulate a measurement campaign on an arm with hidden errors");
-  cmd->add_option("ROBOT", o->robot, "Compiled-in robot name or robot file")->required();
+  add_robot_options(cmd, o->robot);
   cmd->add_option("--poses", o->poses, "Number of random configurations inside the limits");
   cmd->add_option("--configurations", o->configurations, "CSV of configurations to use instead (q1..qn)");
   cmd->add_option("--noise", o->noise, "Gaussian measurement noise per coordinate (length unit)")->required();
@@ -236,7 +240,7 @@ void add_simulate(CLI::App& app, Command& command) {
 void add_calibrate(CLI::App& app, Command& command) {
   auto o = std::make_shared<CalibrateOptions>();
   auto* cmd = app.add_subcommand("calibrate", "Identify the error parameters from measurements");
-  cmd->add_option("ROBOT", o->robot, "Compiled-in robot name or robot file")->required();
+  add_robot_options(cmd, o->robot);
   cmd->add_option("--measurements", o->measurements, "Measurement CSV")->required();
   const std::map<std::string, CalibrationMethod> methods = {{"linear", CalibrationMethod::Linear},
                                                             {"lm", CalibrationMethod::LevenbergMarquardt}};
@@ -252,7 +256,7 @@ void add_calibrate(CLI::App& app, Command& command) {
 void add_validate_and_plan(CLI::App& app, Command& command) {
   auto v = std::make_shared<ValidateOptions>();
   auto* validate = app.add_subcommand("validate", "Nominal vs calibrated position error on held-out measurements");
-  validate->add_option("ROBOT", v->robot, "Compiled-in robot name or robot file")->required();
+  add_robot_options(validate, v->robot);
   validate->add_option("--calibration", v->calibration, "Calibrated robot file")->required();
   validate->add_option("--measurements", v->measurements, "Held-out measurement CSV")->required();
   validate->add_flag("--json", v->json, "Print one JSON object");
@@ -260,7 +264,7 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
 
   auto p = std::make_shared<PlanOptions>();
   auto* plan = app.add_subcommand("plan-poses", "Choose calibration poses that maximize observability");
-  plan->add_option("ROBOT", p->robot, "Compiled-in robot name or robot file")->required();
+  add_robot_options(plan, p->robot);
   plan->add_option("--count", p->count, "Number of poses");
   plan->add_option("--measure", p->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
   const std::map<std::string, ObservabilityIndex> criteria = {

@@ -7,7 +7,9 @@
 
 #include "arguments.hpp"
 #include "kinegen/core/error_model.hpp"
+#include "kinegen/core/file_error.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/registry/registry.hpp"
 
 namespace kinegen::cli {
 
@@ -69,6 +71,20 @@ void check_same_robot(const ChainModel& model, const ChainModel& other, const st
   }
 }
 
+void add_robot_options(CLI::App* command, RobotArgument& robot) {
+  command->add_option("ROBOT", robot.file, "Compiled-in robot name or robot file (YAML or URDF)")->required();
+  command->add_option("--base", robot.base, "URDF: the chain's base link (default: the file's <kinegen base>)");
+  command->add_option("--tip", robot.tip, "URDF: the chain's tip link (default: the file's <kinegen tip>)");
+}
+
+std::unique_ptr<Robot> load_robot(const RobotArgument& robot) {
+  const bool urdf = robot.file.size() > 5 && robot.file.compare(robot.file.size() - 5, 5, ".urdf") == 0;
+  if (!urdf && (!robot.base.empty() || !robot.tip.empty())) {
+    throw UsageError("--base/--tip name a URDF chain; '" + robot.file + "' is not a .urdf file");
+  }
+  return kinegen::load_robot(robot.file, robot.base, robot.tip);
+}
+
 Eigen::VectorXd identified_errors(const ChainModel& model, const std::string& calibration) {
   Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   if (calibration.empty()) return eps;
@@ -76,6 +92,51 @@ Eigen::VectorXd identified_errors(const ChainModel& model, const std::string& ca
   check_same_robot(model, calibrated, calibration);
   if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;
   return eps;
+}
+
+namespace {
+
+// Bad input (a file, an option, an output path) is exit code 2; a well-formed
+// request without an answer is 1.
+int report(const std::exception& e, int code) {
+  std::cerr << "error: " << e.what() << "\n";
+  return code;
+}
+
+int run_guarded(const Command& command) {
+  try {
+    return command();
+  } catch (const FileError& e) {
+    return report(e, 2);
+  } catch (const OutputError& e) {
+    return report(e, 2);
+  } catch (const UnknownRobot& e) {
+    return report(e, 2);
+  } catch (const UsageError& e) {
+    return report(e, 2);
+  } catch (const std::invalid_argument& e) {
+    return report(e, 2);
+  } catch (const std::exception& e) {
+    return report(e, 1);
+  }
+}
+
+}  // namespace
+
+int cli_main(int argc, char** argv, std::initializer_list<Group> groups,
+             const std::vector<std::pair<std::string, std::string>>& extra) {
+  CLI::App app{"kinegen: generated, verified kinematics for serial arms"};
+  app.require_subcommand(1);
+  Command command;
+  for (Group add : groups) add(app, command);
+  for (const auto& [name, description] : extra) app.add_subcommand(name, description)->allow_extras();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  return command ? run_guarded(command) : 2;
 }
 
 }  // namespace kinegen::cli

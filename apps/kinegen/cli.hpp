@@ -6,11 +6,16 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <functional>
+#include <initializer_list>
+#include <memory>
+#include <utility>
+#include <vector>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
 #include "kinegen/core/chain_model.hpp"
+#include "kinegen/registry/registry.hpp"
 
 namespace kinegen::cli {
 
@@ -30,6 +35,16 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A robot on the command line: a compiled-in name or a robot file; for a URDF
+// the chain may be named with --base LINK --tip LINK (default: the file's
+// <kinegen base tip/> element).
+struct RobotArgument {
+  std::string file, base, tip;
+};
+void add_robot_options(CLI::App* command, RobotArgument& robot);
+std::unique_ptr<Robot> load_robot(const RobotArgument& robot);
+using kinegen::load_robot;  // by name or file
+
 json units_json(const ChainModel& model);
 // --q text as joint values (degrees for revolute joints when `degrees`); warns on stderr outside the limits.
 Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees);
@@ -40,9 +55,20 @@ void check_same_robot(const ChainModel& model, const ChainModel& other, const st
 // The identified errors of a calibrated robot file for `model` (zero without one).
 Eigen::VectorXd identified_errors(const ChainModel& model, const std::string& calibration);
 
-// The command groups (one file each).
+// The command groups (one file each). `kinegen` itself holds the kinematics
+// group; the others are helper executables it runs (kinegen-calibration,
+// kinegen-vision, kinegen-generate), so that a kinematics command loads none of
+// Ceres, OpenCV or GiNaC.
+using Group = void (*)(CLI::App& app, Command& command);
 void add_kinematics_commands(CLI::App& app, Command& command);
 void add_calibration_commands(CLI::App& app, Command& command);
 void add_vision_commands(CLI::App& app, Command& command);
+void add_generate_commands(CLI::App& app, Command& command);
+
+// Parses the command line with the given groups, runs the command, and maps
+// errors to exit codes (2 bad input, 1 no answer). `extra` names commands of
+// other executables, listed in --help only.
+int cli_main(int argc, char** argv, std::initializer_list<Group> groups,
+             const std::vector<std::pair<std::string, std::string>>& extra = {});
 
 }  // namespace kinegen::cli

@@ -1,11 +1,11 @@
-// Kinematics commands: robots, fk, jacobian, check, model, ik, generate, urdf, dh.
+// Kinematics commands: robots, fk, jacobian, check, model, ik, urdf, dh (the fast `kinegen`
+// executable: no Ceres, OpenCV or GiNaC).
 #include <fmt/format.h>
 
 #include <iostream>
 
 #include "arguments.hpp"
 #include "cli.hpp"
-#include "kinegen/generator/emit.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/io/dh_extraction.hpp"
@@ -22,30 +22,29 @@ struct RobotsOptions {
   bool json = false;
 };
 struct JointsOptions {  // fk, jacobian
-  std::string robot, q;
+  RobotArgument robot;
+  std::string q;
   bool degrees = false, json = false;
 };
 struct CheckOptions {
-  std::string robot;
+  RobotArgument robot;
   int samples = 1000;
   std::uint64_t seed = 1;
   bool json = false;
 };
 struct ModelOptions {
-  std::string robot;
+  RobotArgument robot;
   Measurement measure = Measurement::Position;
   bool json = false;
 };
 struct IkCommandOptions {
-  std::string robot, xyz, rpy, matrix, calibration, current;
+  RobotArgument robot;
+  std::string xyz, rpy, matrix, calibration, current;
   bool position_only = false, json = false;
 };
-struct GenerateOptions {
-  std::string file, out = "generated", base, tip;
-  bool json = false;
-};
 struct UrdfOptions {
-  std::string robot, name, out;
+  RobotArgument robot;
+  std::string name, out;
 };
 struct DhOptions {
   std::string file, base, tip, out;
@@ -98,7 +97,7 @@ int run_check(const CheckOptions& o) {
   if (std::string(robot->backend()) != "generated") {
     throw UsageError(fmt::format("robot '{}' from {} is not compiled in (or its file differs from the compiled-in "
                                  "source): there is no generated code to check. Add the file to robots/ and rebuild.",
-                                 robot->model().name, o.robot));
+                                 robot->model().name, o.robot.file));
   }
   if (o.samples < 1) throw UsageError("--samples must be at least 1");
   const CheckReport report = check_against_reference(*robot, o.samples, o.seed);
@@ -261,34 +260,6 @@ int run_ik(const IkCommandOptions& o) {
   return result.reachable ? 0 : 1;
 }
 
-int run_generate(const GenerateOptions& o) {
-  const bool urdf = o.file.size() > 5 && o.file.compare(o.file.size() - 5, 5, ".urdf") == 0;
-  if (!urdf && (!o.base.empty() || !o.tip.empty())) throw UsageError("--base/--tip: only for URDF files");
-  const ChainModel model = urdf ? load_urdf_file(o.file, o.base, o.tip) : load_robot_file(o.file);
-  const auto files = gen::generate(model, o.file);
-  gen::write_generated(files, o.out);
-  const std::string dir = o.out + "/" + model.name;
-  if (o.json) {
-    std::cout << json{{"robot", model.name},
-                      {"header", dir + "/" + model.name + ".hpp"},
-                      {"manifest", dir + "/manifest.json"},
-                      {"manifest_content", json::parse(files.manifest)}}
-                     .dump(2)
-              << "\n";
-  } else {
-    std::cout << fmt::format("generated {0}/{1}.hpp and {0}/manifest.json\n", dir, model.name);
-    const json ik = json::parse(files.manifest)["inverse_kinematics"];
-    if (ik["analytic"].get<bool>()) {
-      std::cout << fmt::format("analytic IK: ik(), {} method, joint 3 from a {} equation of degree {}\n",
-                               ik["method"].get<std::string>(), ik["joint3_equation"].get<std::string>(),
-                               ik["degree"].get<int>());
-    } else {
-      std::cout << fmt::format("no analytic IK: {}; numeric IK (kinegen ik, numeric_ik) applies\n",
-                               ik["reason"].get<std::string>());
-    }
-  }
-  return 0;
-}
 
 int run_robots(const RobotsOptions& o) {
   json list = json::array();
@@ -329,10 +300,6 @@ int run_dh(const DhOptions& o) {
 
 const std::map<std::string, Measurement> kMeasures = {{"position", Measurement::Position}, {"pose", Measurement::Pose}};
 
-void add_robot_argument(CLI::App* cmd, std::string& robot) {
-  cmd->add_option("ROBOT", robot, "Compiled-in robot name or robot file")->required();
-}
-
 }  // namespace
 
 void add_kinematics_commands(CLI::App& app, Command& command) {
@@ -346,7 +313,7 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
                                                    &run_jacobian}}) {
     auto o = std::make_shared<JointsOptions>();
     auto* cmd = app.add_subcommand(name, help);
-    add_robot_argument(cmd, o->robot);
+    add_robot_options(cmd, o->robot);
     cmd->add_option("--q", o->q, "Joint values q1,...,qn (radians; the file's length unit for prismatic)")->required();
     cmd->add_flag("--deg", o->degrees, "Revolute joint values are in degrees");
     cmd->add_flag("--json", o->json, "Print one JSON object");
@@ -355,7 +322,7 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
 
   auto check = std::make_shared<CheckOptions>();
   auto* check_cmd = app.add_subcommand("check", "Compare generated code with the numeric reference");
-  add_robot_argument(check_cmd, check->robot);
+  add_robot_options(check_cmd, check->robot);
   check_cmd->add_option("--samples", check->samples, "Random configurations inside the limits");
   check_cmd->add_option("--seed", check->seed, "Random seed");
   check_cmd->add_flag("--json", check->json, "Print one JSON object");
@@ -363,14 +330,14 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
 
   auto model = std::make_shared<ModelOptions>();
   auto* model_cmd = app.add_subcommand("model", "Error model: which parameters a measurement can identify, and why");
-  add_robot_argument(model_cmd, model->robot);
+  add_robot_options(model_cmd, model->robot);
   model_cmd->add_option("--measure", model->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
   model_cmd->add_flag("--json", model->json, "Print one JSON object");
   on_run(model_cmd, command, model, run_model);
 
   auto ik = std::make_shared<IkCommandOptions>();
   auto* ik_cmd = app.add_subcommand("ik", "Inverse kinematics: every solution, flags, residuals and the chosen one");
-  add_robot_argument(ik_cmd, ik->robot);
+  add_robot_options(ik_cmd, ik->robot);
   ik_cmd->add_option("--xyz", ik->xyz, "Target position x,y,z (length unit)");
   ik_cmd->add_option("--rpy", ik->rpy, "Target orientation roll,pitch,yaw (rad; fixed axes x, y, z as in URDF)");
   ik_cmd->add_option("--matrix", ik->matrix, "Target as the 3 x 4 [R | p], row by row");
@@ -380,18 +347,10 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   ik_cmd->add_flag("--json", ik->json, "Print one JSON object");
   on_run(ik_cmd, command, ik, run_ik);
 
-  auto generate = std::make_shared<GenerateOptions>();
-  auto* generate_cmd = app.add_subcommand("generate", "Generate C++ kinematics from a robot file");
-  generate_cmd->add_option("FILE", generate->file, "Robot file (YAML or URDF)")->required();
-  generate_cmd->add_option("--out", generate->out, "Output directory (files go to DIR/<name>/)");
-  generate_cmd->add_option("--base", generate->base, "URDF: the chain's base link");
-  generate_cmd->add_option("--tip", generate->tip, "URDF: the chain's tip link");
-  generate_cmd->add_flag("--json", generate->json, "Print one JSON object");
-  on_run(generate_cmd, command, generate, run_generate);
 
   auto urdf = std::make_shared<UrdfOptions>();
   auto* urdf_cmd = app.add_subcommand("urdf", "Write a URDF of a robot (for viewing a DH robot in common robotics tools)");
-  add_robot_argument(urdf_cmd, urdf->robot);
+  add_robot_options(urdf_cmd, urdf->robot);
   urdf_cmd->add_option("--name", urdf->name, "Robot name in the URDF (default: the robot's)");
   urdf_cmd->add_option("--out", urdf->out, "File to write (default: standard output)");
   on_run(urdf_cmd, command, urdf, run_urdf);

@@ -1,57 +1,68 @@
-// kinegen: the command-line front end. A thin layer: each command group
-// (kinematics_commands.cpp, calibration_commands.cpp, vision_commands.cpp)
-// declares its commands with one options struct each; main() parses, runs the
-// chosen command, and maps errors to exit codes in one place.
+// kinegen: the command line. This executable holds the kinematics commands
+// (robots, fk, jacobian, check, model, ik, urdf, dh) and loads none of Ceres,
+// OpenCV or GiNaC; every other command runs in a helper executable beside it
+// (kinegen-calibration, kinegen-vision, kinegen-generate: the same directory
+// in the build tree, ../libexec/kinegen/ when installed), which it replaces
+// itself with. docs/benchmarks.md measures the start-up this saves.
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli.hpp"
-#include "kinegen/core/file_error.hpp"
-#include "kinegen/registry/registry.hpp"
-#include "kinegen/vision/correspondence.hpp"
 
 namespace {
 
-// Bad input (a file, an option, an output path) is exit code 2; a well-formed
-// request without an answer is 1.
-int report(const std::exception& e, int code) {
-  std::cerr << "error: " << e.what() << "\n";
-  return code;
-}
+struct Helper {
+  const char* command;
+  const char* executable;
+  const char* description;
+};
 
-int run_guarded(const kinegen::cli::Command& command) {
-  try {
-    return command();
-  } catch (const kinegen::FileError& e) {
-    return report(e, 2);
-  } catch (const kinegen::OutputError& e) {
-    return report(e, 2);
-  } catch (const kinegen::UnknownRobot& e) {
-    return report(e, 2);
-  } catch (const kinegen::vision::VisionError& e) {
-    return report(e, 2);
-  } catch (const kinegen::cli::UsageError& e) {
-    return report(e, 2);
-  } catch (const std::invalid_argument& e) {
-    return report(e, 2);
-  } catch (const std::exception& e) {
-    return report(e, 1);
+constexpr Helper kHelpers[] = {
+    {"simulate", "kinegen-calibration", "Simulate a measurement campaign on an arm with hidden errors"},
+    {"calibrate", "kinegen-calibration", "Identify the error parameters from measurements"},
+    {"validate", "kinegen-calibration", "Nominal vs calibrated position error on held-out measurements"},
+    {"plan-poses", "kinegen-calibration", "Choose calibration poses that maximize observability"},
+    {"demo", "kinegen-vision", "The main job: the TA-40 calibrated vision pipeline on the simulated site, with a report"},
+    {"calibrate-cameras", "kinegen-vision", "Stereo camera calibration from chessboard image pairs"},
+    {"match", "kinegen-vision", "SIFT + Hough + RANSAC correspondence between two images"},
+    {"locate", "kinegen-vision", "3D points of a stereo pair in the robot's base frame, with uncertainty"},
+    {"reach", "kinegen-vision", "The operator's step: joint angles that put the tool on a picked image point"},
+    {"hand-eye", "kinegen-vision", "A_C (left camera in the tool frame) from board images at several arm poses"},
+    {"generate", "kinegen-generate", "Generate C++ kinematics from a robot file"},
+};
+
+// Replaces this process with the helper; returns only when it cannot.
+int run_helper(const Helper& helper, char** argv) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path dir = ec ? fs::path(argv[0]).parent_path() : self.parent_path();
+  for (const fs::path& candidate : {dir / helper.executable, dir / ".." / "libexec" / "kinegen" / helper.executable}) {
+    if (::access(candidate.c_str(), X_OK) == 0) {
+      ::execv(candidate.c_str(), argv);
+      std::cerr << "error: cannot run " << candidate.string() << ": " << std::strerror(errno) << "\n";
+      return 1;
+    }
   }
+  std::cerr << "error: '" << helper.command << "' needs " << helper.executable << ", which is not installed beside "
+            << dir.string() << " (nor in ../libexec/kinegen)\n";
+  return 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"kinegen: generated, verified kinematics for serial arms"};
-  app.require_subcommand(1);
-  kinegen::cli::Command command;
-  kinegen::cli::add_kinematics_commands(app, command);
-  kinegen::cli::add_calibration_commands(app, command);
-  kinegen::cli::add_vision_commands(app, command);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+  if (argc > 1) {
+    for (const Helper& h : kHelpers) {
+      if (std::strcmp(argv[1], h.command) == 0) return run_helper(h, argv);
+    }
   }
-  return command ? run_guarded(command) : 2;
+  std::vector<std::pair<std::string, std::string>> listed;
+  for (const Helper& h : kHelpers) listed.emplace_back(h.command, h.description);
+  return kinegen::cli::cli_main(argc, argv, {kinegen::cli::add_kinematics_commands}, listed);
 }

@@ -31,6 +31,21 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
+// Vision errors (an unreadable image, too few features) are bad input, exit 2.
+template <class Options>
+void on_vision_run(CLI::App* sub, Command& command, const std::shared_ptr<Options>& options,
+                   int (*run)(const Options&)) {
+  sub->callback([&command, options, run] {
+    command = [options, run] {
+      try {
+        return run(*options);
+      } catch (const kv::VisionError& e) {
+        throw UsageError(e.what());
+      }
+    };
+  });
+}
+
 struct DemoCommandOptions {
   std::string robot, out = "out/demo", pixel;
   std::uint64_t seed = 1;
@@ -46,14 +61,16 @@ struct MatchCommandOptions {
   bool json = false;
 };
 struct LocateOptions {
-  std::string robot, left, right, q, cameras, calibration;
+  RobotArgument robot;
+  std::string left, right, q, cameras, calibration;
   bool json = false;
 };
 struct ReachCommandOptions : LocateOptions {
   std::string pixel;
 };
 struct HandEyeOptions {
-  std::string robot, images, poses, cameras, board = "9x6", calibration, out;
+  RobotArgument robot;
+  std::string images, poses, cameras, board = "9x6", calibration, out;
   double square = 0;
   bool json = false;
 };
@@ -213,9 +230,9 @@ struct ArmState {
   Eigen::VectorXd eps, q;
 };
 
-ArmState arm_state(const std::string& robot_name, const std::string& calibration, const std::string& q_text) {
+ArmState arm_state(const RobotArgument& robot, const std::string& calibration, const std::string& q_text) {
   ArmState arm;
-  arm.robot = load_robot(robot_name);
+  arm.robot = load_robot(robot);
   arm.eps = identified_errors(arm.robot->model(), calibration);
   const auto q = parse_numbers(q_text, -1, "--q");
   if (static_cast<int>(q.size()) != arm.robot->model().dof()) {
@@ -381,7 +398,7 @@ namespace {
 
 // The options locate and reach share.
 void add_arm_camera_options(CLI::App* cmd, LocateOptions& o) {
-  cmd->add_option("ROBOT", o.robot, "Compiled-in robot name or robot file")->required();
+  add_robot_options(cmd, o.robot);
   cmd->add_option("--left", o.left, "Left image")->required();
   cmd->add_option("--right", o.right, "Right image")->required();
   cmd->add_option("--q", o.q, "Joint values at capture (rad)")->required();
@@ -395,15 +412,15 @@ void add_arm_camera_commands(CLI::App& app, Command& command) {
   auto locate = std::make_shared<LocateOptions>();
   auto* locate_cmd = app.add_subcommand("locate", "3D points of a stereo pair in the robot's base frame, with uncertainty");
   add_arm_camera_options(locate_cmd, *locate);
-  on_run(locate_cmd, command, locate, run_locate);
+  on_vision_run(locate_cmd, command, locate, run_locate);
   auto reach = std::make_shared<ReachCommandOptions>();
   auto* reach_cmd = app.add_subcommand("reach", "The operator's step: joint angles that put the tool on a picked image point");
   add_arm_camera_options(reach_cmd, *reach);
   reach_cmd->add_option("--pixel", reach->pixel, "Picked pixel u,v in the left image")->required();
-  on_run(reach_cmd, command, reach, run_reach);
+  on_vision_run(reach_cmd, command, reach, run_reach);
   auto he = std::make_shared<HandEyeOptions>();
   auto* he_cmd = app.add_subcommand("hand-eye", "A_C (left camera in the tool frame) from board images at several arm poses");
-  he_cmd->add_option("ROBOT", he->robot, "Compiled-in robot name or robot file")->required();
+  add_robot_options(he_cmd, he->robot);
   he_cmd->add_option("--images", he->images, "Left-camera images of a fixed board (glob; sorted order)")->required();
   he_cmd->add_option("--poses", he->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
   he_cmd->add_option("--cameras", he->cameras, "Camera file (intrinsics); A_C is written into it")->required();
@@ -412,7 +429,7 @@ void add_arm_camera_commands(CLI::App& app, Command& command) {
   he_cmd->add_option("--calibration", he->calibration, "Calibrated robot file (tool poses from the identified arm)");
   he_cmd->add_option("--out", he->out, "Camera file to write (default: update --cameras)");
   he_cmd->add_flag("--json", he->json, "Print one JSON object");
-  on_run(he_cmd, command, he, run_hand_eye);
+  on_vision_run(he_cmd, command, he, run_hand_eye);
 }
 
 }  // namespace
@@ -427,7 +444,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   demo_cmd->add_option("--pixel", demo->pixel, "Operator's pick u,v in the left image (default: valve V-102's hub)");
   demo_cmd->add_flag("--quick", demo->quick, "Smaller run (fewer views, 2x2 anti-aliasing), as in the test suite");
   demo_cmd->add_flag("--json", demo->json, "Print one JSON object");
-  on_run(demo_cmd, command, demo, run_demo);
+  on_vision_run(demo_cmd, command, demo, run_demo);
 
   auto cams = std::make_shared<CamerasOptions>();
   auto* cams_cmd = app.add_subcommand("calibrate-cameras", "Stereo camera calibration from chessboard image pairs");
@@ -438,7 +455,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   cams_cmd->add_option("--unit", cams->unit, "Length unit of --square: mm or m")->check(CLI::IsMember({"mm", "m"}));
   cams_cmd->add_option("--out", cams->out, "Camera file to write")->required();
   cams_cmd->add_flag("--json", cams->json, "Print one JSON object");
-  on_run(cams_cmd, command, cams, run_calibrate_cameras);
+  on_vision_run(cams_cmd, command, cams, run_calibrate_cameras);
 
   auto match = std::make_shared<MatchCommandOptions>();
   auto* match_cmd = app.add_subcommand("match", "SIFT + Hough + RANSAC correspondence between two images");
@@ -449,7 +466,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   match_cmd->add_option("--cameras", match->cameras, "Camera file (required for epipolar; undistorts for the others)");
   match_cmd->add_option("--draw", match->draw, "Write the numbered match lines to this image");
   match_cmd->add_flag("--json", match->json, "Print one JSON object");
-  on_run(match_cmd, command, match, run_match);
+  on_vision_run(match_cmd, command, match, run_match);
   add_arm_camera_commands(app, command);
 }
 

@@ -1,38 +1,72 @@
-// kinegen-gen: the build's code generator (the `kinegen generate` command
-// without the rest of the CLI, so the build can run it before the CLI exists).
-//   kinegen-gen ROBOT_FILE --out DIR [--source-name NAME]
+// kinegen-gen: the code generator as the build runs it (in this repository and,
+// through kinegen_add_robot, in a user's project), without the rest of the CLI.
+//   kinegen-gen ROBOT_FILE --out DIR [--base LINK --tip LINK] [--source-name NAME]
+//   kinegen-gen ROBOT_FILE --print-name [--base LINK --tip LINK]   (prints "name StructName")
 #include <cstring>
 #include <iostream>
 
 #include "kinegen/generator/emit.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
 
-int main(int argc, char** argv) {
-  std::string file, out = "generated", source_name;
+namespace {
+
+constexpr const char* kUsage =
+    "usage: kinegen-gen ROBOT_FILE (--out DIR | --print-name) [--base LINK --tip LINK] [--source-name NAME]\n";
+
+struct Arguments {
+  std::string file, out = "generated", source_name, base, tip;
+  bool print_name = false;
+};
+
+bool parse(int argc, char** argv, Arguments& a) {
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
-      out = argv[++i];
-    } else if (!std::strcmp(argv[i], "--source-name") && i + 1 < argc) {
-      source_name = argv[++i];
-    } else if (file.empty() && argv[i][0] != '-') {
-      file = argv[i];
+    const bool value = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--out") && value) {
+      a.out = argv[++i];
+    } else if (!std::strcmp(argv[i], "--source-name") && value) {
+      a.source_name = argv[++i];
+    } else if (!std::strcmp(argv[i], "--base") && value) {
+      a.base = argv[++i];
+    } else if (!std::strcmp(argv[i], "--tip") && value) {
+      a.tip = argv[++i];
+    } else if (!std::strcmp(argv[i], "--print-name")) {
+      a.print_name = true;
+    } else if (a.file.empty() && argv[i][0] != '-') {
+      a.file = argv[i];
     } else {
-      std::cerr << "usage: kinegen-gen ROBOT_FILE --out DIR [--source-name NAME]\n";
-      return 2;
+      return false;
     }
   }
-  if (file.empty()) {
-    std::cerr << "usage: kinegen-gen ROBOT_FILE --out DIR [--source-name NAME]\n";
+  return !a.file.empty();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Arguments a;
+  if (!parse(argc, argv, a)) {
+    std::cerr << kUsage;
     return 2;
   }
   try {
-    const kinegen::ChainModel model = kinegen::load_robot_file(file);
-    kinegen::gen::write_generated(kinegen::gen::generate(model, source_name.empty() ? file : source_name), out);
-  } catch (const kinegen::RobotFileError& e) {
+    const bool urdf = a.file.size() > 5 && a.file.compare(a.file.size() - 5, 5, ".urdf") == 0;
+    if (!urdf && (!a.base.empty() || !a.tip.empty())) throw kinegen::RobotFileError(a.file, 0, 0, "", "--base/--tip: only for URDF files");
+    const kinegen::ChainModel model =
+        urdf ? kinegen::load_urdf_file(a.file, a.base, a.tip) : kinegen::load_robot_file(a.file);
+    if (a.print_name) {
+      std::cout << model.name << " " << kinegen::gen::struct_name(model.name) << "\n";
+      return 0;
+    }
+    kinegen::gen::write_generated(kinegen::gen::generate(model, a.source_name.empty() ? a.file : a.source_name), a.out);
+  } catch (const kinegen::FileError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const kinegen::OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << file << ": " << e.what() << "\n";
+    std::cerr << "error: " << a.file << ": " << e.what() << "\n";
     return 1;
   }
   return 0;

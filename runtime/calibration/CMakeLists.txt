@@ -2,4 +2,5 @@
 kinegen_component(calibration
   SOURCES src/campaign.cpp src/solver.cpp src/planning.cpp
   DEPENDS io identification
-  PRIVATE Ceres::ceres)
+  PRIVATE Ceres::ceres
+  FIND Ceres)

@@ -3,4 +3,5 @@
 kinegen_component(core
   SOURCES src/chain_model.cpp src/error_model.cpp src/file_error.cpp src/atomic_file.cpp
   DEPENDS codegen
-  PUBLIC yaml-cpp)
+  PUBLIC yaml-cpp
+  FIND yaml-cpp)

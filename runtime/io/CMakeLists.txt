@@ -3,4 +3,5 @@
 kinegen_component(io
   SOURCES src/robot_file.cpp src/urdf_file.cpp src/dh_extraction.cpp src/calibrated_file.cpp src/measurement_file.cpp
   DEPENDS kinematics
-  PRIVATE fmt::fmt PkgConfig::URDFDOM)
+  PRIVATE fmt::fmt PkgConfig::URDFDOM
+  FIND fmt URDFDOM)

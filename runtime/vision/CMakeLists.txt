@@ -4,5 +4,6 @@ kinegen_component(vision
   SOURCES src/camera.cpp src/camera_calibration.cpp src/correspondence.cpp src/triangulation.cpp
   DEPENDS core
   PUBLIC ${OpenCV_LIBS}
-  PRIVATE fmt::fmt Ceres::ceres)
-target_include_directories(kinegen_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+  PRIVATE fmt::fmt Ceres::ceres
+  FIND OpenCV fmt Ceres)
+target_include_directories(kinegen_vision SYSTEM PUBLIC $<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>)

@@ -4,6 +4,7 @@
 #include <kinegen/compiled_robots_main.hpp>
 
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
 #include "kinegen/kinematics/generated_robot.hpp"
 
 namespace kinegen {
@@ -33,7 +34,8 @@ std::vector<std::string> compiled_robot_names() {
   return names;
 }
 
-std::unique_ptr<Robot> load_robot(const std::string& name_or_file) {
+std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base, const std::string& tip) {
+  if (!base.empty() || !tip.empty()) return numeric_robot(load_urdf_file(name_or_file, base, tip));
   ChainModel model;
   bool found = false;
 #define KINEGEN_EMBEDDED(G)                                                                  \

@@ -11,10 +11,15 @@
 
 #include "kinegen/codegen/batch.hpp"
 
-#if defined(__x86_64__) || defined(__i386__)
+// SLEEF is optional: without it (not installed, or KINEGEN_NO_SLEEF defined, as
+// the installed CMake package does when it finds no libsleef) the joint
+// trigonometry falls back to std::sin / std::cos, exact to the last bit of libm.
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(KINEGEN_NO_SLEEF) && __has_include(<sleef.h>)
 #include <immintrin.h>
 #include <sleef.h>
 #define KINEGEN_HAVE_SLEEF 1
+#else
+#define KINEGEN_HAVE_SLEEF 0
 #endif
 
 namespace kinegen {
@@ -72,11 +77,16 @@ inline void sincos_lanes(const double* q, const double* offset, int count, doubl
 
 template <int W>
 inline void sincos_vector(const Batch<W>& angle, Batch<W>& s, Batch<W>& c) {
+#if defined(__AVX512F__)
+  // Only an AVX-512 build has (and declares) the 8-lane SLEEF type.
   if constexpr (W == 8 && kLanes == 8) {
     const Sleef___m512d_2 r = Sleef_sincosd8_u10avx512f(reinterpret_cast<const __m512d&>(angle.v));
     s.v = reinterpret_cast<const typename Batch<W>::Vector&>(r.x);
     c.v = reinterpret_cast<const typename Batch<W>::Vector&>(r.y);
-  } else {
+    return;
+  }
+#endif
+  {
     alignas(64) double in[W], zero[W] = {}, out_s[W], out_c[W];
     for (int i = 0; i < W; ++i) in[i] = angle.v[i];
     for (int i = 0; i < W; i += kLanes) sincos_lanes(in + i, zero, std::min(kLanes, W - i), out_s + i, out_c + i);

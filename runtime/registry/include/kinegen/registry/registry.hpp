@@ -23,7 +23,11 @@ class UnknownRobot : public std::runtime_error {
 std::vector<std::string> compiled_robot_names();
 
 // A compiled-in name, or a robot file (same content hash: generated code).
+// For a URDF, `base` and `tip` name the chain (empty: the file's <kinegen>
+// element); a chain named that way is evaluated by the numeric reference,
+// since the compiled-in code was generated for the element's chain.
 // Throws UnknownRobot or RobotFileError.
-std::unique_ptr<Robot> load_robot(const std::string& name_or_file);
+std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base = "",
+                                  const std::string& tip = "");
 
 }  // namespace kinegen

@@ -1,0 +1,63 @@
+// The generate command: C++ kinematics from a robot file (the `kinegen-generate`
+// helper: the only one that loads GiNaC).
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli.hpp"
+#include "kinegen/generator/emit.hpp"
+#include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
+
+namespace kinegen::cli {
+
+namespace {
+
+struct GenerateOptions {
+  std::string file, out = "generated", base, tip;
+  bool json = false;
+};
+
+int run_generate(const GenerateOptions& o) {
+  const bool urdf = o.file.size() > 5 && o.file.compare(o.file.size() - 5, 5, ".urdf") == 0;
+  if (!urdf && (!o.base.empty() || !o.tip.empty())) throw UsageError("--base/--tip: only for URDF files");
+  const ChainModel model = urdf ? load_urdf_file(o.file, o.base, o.tip) : load_robot_file(o.file);
+  const auto files = gen::generate(model, o.file);
+  gen::write_generated(files, o.out);
+  const std::string dir = o.out + "/" + model.name;
+  if (o.json) {
+    std::cout << json{{"robot", model.name},
+                      {"header", dir + "/" + model.name + ".hpp"},
+                      {"manifest", dir + "/manifest.json"},
+                      {"manifest_content", json::parse(files.manifest)}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("generated {0}/{1}.hpp and {0}/manifest.json\n", dir, model.name);
+    const json ik = json::parse(files.manifest)["inverse_kinematics"];
+    if (ik["analytic"].get<bool>()) {
+      std::cout << fmt::format("analytic IK: ik(), {} method, joint 3 from a {} equation of degree {}\n",
+                               ik["method"].get<std::string>(), ik["joint3_equation"].get<std::string>(),
+                               ik["degree"].get<int>());
+    } else {
+      std::cout << fmt::format("no analytic IK: {}; numeric IK (kinegen ik, numeric_ik) applies\n",
+                               ik["reason"].get<std::string>());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_generate_commands(CLI::App& app, Command& command) {
+  auto generate = std::make_shared<GenerateOptions>();
+  auto* generate_cmd = app.add_subcommand("generate", "Generate C++ kinematics from a robot file");
+  generate_cmd->add_option("FILE", generate->file, "Robot file (YAML or URDF)")->required();
+  generate_cmd->add_option("--out", generate->out, "Output directory (files go to DIR/<name>/)");
+  generate_cmd->add_option("--base", generate->base, "URDF: the chain's base link");
+  generate_cmd->add_option("--tip", generate->tip, "URDF: the chain's tip link");
+  generate_cmd->add_flag("--json", generate->json, "Print one JSON object");
+  on_run(generate_cmd, command, generate, run_generate);
+}
+
+}  // namespace kinegen::cli
