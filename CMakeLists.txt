@@ -27,6 +27,11 @@ if(KINEGEN_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# Debian's layout (multiarch libraries, lib/<triplet>/cmake/kinegen) for every
+# prefix, so that the .deb and a local install look alike.
+if(EXISTS /etc/debian_version AND CMAKE_LIBRARY_ARCHITECTURE AND NOT DEFINED CMAKE_INSTALL_LIBDIR)
+  set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE})
+endif()
 include(GNUInstallDirs)
 set(KINEGEN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/kinegen)
 

@@ -4,3 +4,6 @@ add_executable(kinegen_bench bench_kinematics.cpp kdl_lma.cpp)
 set_source_files_properties(kdl_lma.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
 target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots kinegen_registry kinegen_ik kinegen_kdl_reference
                                             fmt::fmt)
+
+# The start-up benchmark's baseline (bench/cli_startup.sh).
+add_executable(kinegen_minimal_main minimal_main.cpp)

@@ -34,7 +34,7 @@ kinegen_test_executable(kinegen_tests unit
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
   calibration/test_calibration.cpp ik/test_ik.cpp vision/test_vision.cpp)
-kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp)
+kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp)
 kinegen_test_executable(kinegen_demo_tests slow apps/test_demo.cpp)
 
 # The architecture (docs/architecture.md): component includes follow the
@@ -43,3 +43,12 @@ add_test(NAME Architecture.ComponentsLayersAndSizes
          COMMAND ${CMAKE_COMMAND} -DGRAPH=${CMAKE_BINARY_DIR}/kinegen_components.cmake -DSOURCE=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_architecture.cmake)
 set_tests_properties(Architecture.ComponentsLayersAndSizes PROPERTIES LABELS unit)
+
+# The package as others use it (tests/package/): the install, moved, used by
+# examples/consumer from outside the source tree; the Debian package's contents.
+add_test(NAME Package.Consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/package_test/consumer)
+add_test(NAME Package.Deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${CMAKE_BINARY_DIR}
+                                  ${CMAKE_BINARY_DIR}/package_test/deb)
+set_tests_properties(Package.Consumer Package.Deb PROPERTIES LABELS integration RESOURCE_LOCK kinegen_install)

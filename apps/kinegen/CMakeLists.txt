@@ -5,7 +5,7 @@
 add_library(kinegen_cli_common STATIC cli.cpp arguments.cpp)
 target_link_libraries(kinegen_cli_common PUBLIC kinegen_registry CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
-add_executable(kinegen main.cpp kinematics_commands.cpp)
+add_executable(kinegen main.cpp kinematics_commands.cpp batch_commands.cpp)
 target_link_libraries(kinegen PRIVATE kinegen_cli_common kinegen_ik kinegen_identification)
 add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp)
 target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_calibration)

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "arguments.hpp"
+#include "batch.hpp"
 #include "cli.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/ik/ik.hpp"
@@ -23,7 +24,7 @@ struct RobotsOptions {
 };
 struct JointsOptions {  // fk, jacobian
   RobotArgument robot;
-  std::string q;
+  std::string q, configurations, out;
   bool degrees = false, json = false;
 };
 struct CheckOptions {
@@ -39,7 +40,7 @@ struct ModelOptions {
 };
 struct IkCommandOptions {
   RobotArgument robot;
-  std::string xyz, rpy, matrix, calibration, current;
+  std::string xyz, rpy, matrix, calibration, current, poses, out;
   bool position_only = false, json = false;
 };
 struct UrdfOptions {
@@ -52,6 +53,7 @@ struct DhOptions {
 
 int run_fk(const JointsOptions& o) {
   const auto robot = load_robot(o.robot);
+  if (!o.configurations.empty()) return run_fk_batch(*robot, o.configurations, o.out);
   const Eigen::VectorXd q = parse_joints(o.q, robot->model(), o.degrees);
   const Eigen::Isometry3d pose = robot->fk(q);
   if (o.json) {
@@ -72,6 +74,7 @@ int run_fk(const JointsOptions& o) {
 
 int run_jacobian(const JointsOptions& o) {
   const auto robot = load_robot(o.robot);
+  if (!o.configurations.empty()) return run_jacobian_batch(*robot, o.configurations, o.out);
   const Eigen::VectorXd q = parse_joints(o.q, robot->model(), o.degrees);
   const Eigen::MatrixXd J = robot->jacobian(q);
   const char* length = to_string(robot->model().length_unit);
@@ -186,6 +189,14 @@ int run_model(const ModelOptions& o) {
 int run_ik(const IkCommandOptions& o) {
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
+  if (!o.poses.empty()) {
+    IkOptions options;
+    options.position_only = o.position_only;
+    if (!o.current.empty()) options.current = parse_joints(o.current, model, false);
+    std::optional<Eigen::VectorXd> errors;
+    if (!o.calibration.empty()) errors = identified_errors(model, o.calibration);
+    return run_ik_batch(*robot, o.poses, options, errors, o.out);
+  }
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
   if (!o.matrix.empty()) {
     const std::vector<double> m = parse_numbers(o.matrix, 12, "--matrix");
@@ -314,7 +325,11 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
     auto o = std::make_shared<JointsOptions>();
     auto* cmd = app.add_subcommand(name, help);
     add_robot_options(cmd, o->robot);
-    cmd->add_option("--q", o->q, "Joint values q1,...,qn (radians; the file's length unit for prismatic)")->required();
+    auto* input = cmd->add_option_group("joint values");
+    input->add_option("--q", o->q, "Joint values q1,...,qn (radians; the file's length unit for prismatic)");
+    input->add_option("--configurations", o->configurations, "CSV of configurations (header q1..qn): one row out per row in");
+    input->require_option(1);
+    cmd->add_option("--out", o->out, "With --configurations: the CSV to write (default: standard output)");
     cmd->add_flag("--deg", o->degrees, "Revolute joint values are in degrees");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     on_run(cmd, command, o, run);
@@ -344,6 +359,8 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   ik_cmd->add_option("--calibration", ik->calibration, "Calibrated robot file: refine the solutions for the real arm");
   ik_cmd->add_option("--current", ik->current, "Current joint values q1,...,qn (rad)");
   ik_cmd->add_flag("--position-only", ik->position_only, "Orientation free");
+  ik_cmd->add_option("--poses", ik->poses, "CSV of targets (header x,y,z,roll,pitch,yaw): the chosen solution per row");
+  ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)");
   ik_cmd->add_flag("--json", ik->json, "Print one JSON object");
   on_run(ik_cmd, command, ik, run_ik);
 

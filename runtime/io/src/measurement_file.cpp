@@ -69,6 +69,27 @@ std::vector<std::vector<double>> read_table(const std::string& path, std::size_t
 
 }  // namespace
 
+std::vector<Eigen::VectorXd> read_rows(const std::string& path, const std::vector<std::string>& columns) {
+  std::vector<std::string> header;
+  const auto rows = read_table(path, columns.size(), header);
+  if (header != columns) {
+    std::string expected;
+    for (const auto& c : columns) expected += (expected.empty() ? "" : ",") + c;
+    std::string given;
+    for (const auto& c : header) given += (given.empty() ? "" : ",") + c;
+    throw MeasurementFileError(path, 1, 1, "header", "expected '" + expected + "', got '" + given + "'");
+  }
+  std::vector<Eigen::VectorXd> out;
+  for (const auto& row : rows) out.push_back(Eigen::Map<const Eigen::VectorXd>(row.data(), row.size()));
+  return out;
+}
+
+std::vector<std::string> joint_columns(const ChainModel& model) {
+  std::vector<std::string> names;
+  for (int i = 0; i < model.dof(); ++i) names.push_back("q" + std::to_string(i + 1));
+  return names;
+}
+
 std::string number_text(double v) {
   char buffer[64];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);

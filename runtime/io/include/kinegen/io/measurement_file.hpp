@@ -32,6 +32,14 @@ std::vector<Eigen::VectorXd> read_configurations(const std::string& path, const 
 void write_measurements(const std::string& path, const ChainModel& model, const Measurements& m);
 void write_configurations(const std::string& path, const ChainModel& model, const std::vector<Eigen::VectorXd>& qs);
 
+// A CSV whose header is exactly `columns` (names and order), one row of finite
+// numbers per line after it (blank lines skipped). Throws MeasurementFileError
+// "FILE:LINE:COLUMN: column: reason" for another header, a short or long row,
+// a cell that is not a number, or no rows.
+std::vector<Eigen::VectorXd> read_rows(const std::string& path, const std::vector<std::string>& columns);
+// "q1", ..., "qn".
+std::vector<std::string> joint_columns(const ChainModel& model);
+
 // The joint-name header of a CSV: "q1,q2,...,qn".
 std::string joint_header(const ChainModel& model);
 // Shortest text that reads back to the same double.

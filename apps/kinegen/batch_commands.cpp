@@ -1,0 +1,101 @@
+#include <iostream>
+
+#include "arguments.hpp"
+#include "batch.hpp"
+#include "kinegen/core/atomic_file.hpp"
+#include "kinegen/io/measurement_file.hpp"
+
+namespace kinegen::cli {
+
+namespace {
+
+void emit(const std::string& text, const std::string& out) {
+  if (out.empty()) {
+    std::cout << text;
+  } else {
+    write_file_atomically(out, text);
+  }
+}
+
+void append_row(std::string& text, const Eigen::VectorXd& q) {
+  for (int i = 0; i < q.size(); ++i) text += (i ? "," : "") + number_text(q[i]);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string h;
+  for (const auto& n : names) h += (h.empty() ? "" : ",") + n;
+  return h;
+}
+
+}  // namespace
+
+int run_fk_batch(const Robot& robot, const std::string& configurations, const std::string& out) {
+  const ChainModel& model = robot.model();
+  const auto rows = read_rows(configurations, joint_columns(model));
+  std::string text = joined(joint_columns(model)) + ",x,y,z,r11,r12,r13,r21,r22,r23,r31,r32,r33\n";
+  text.reserve(rows.size() * (model.dof() + 12) * 24);
+  for (const Eigen::VectorXd& q : rows) {
+    const Eigen::Isometry3d pose = robot.fk(q);
+    append_row(text, q);
+    for (int i = 0; i < 3; ++i) text += "," + number_text(pose.translation()[i]);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) text += "," + number_text(pose.linear()(r, c));
+    text += "\n";
+  }
+  emit(text, out);
+  return 0;
+}
+
+int run_jacobian_batch(const Robot& robot, const std::string& configurations, const std::string& out) {
+  const ChainModel& model = robot.model();
+  const auto rows = read_rows(configurations, joint_columns(model));
+  std::vector<std::string> header = joint_columns(model);
+  for (int r = 1; r <= 6; ++r)
+    for (int c = 1; c <= model.dof(); ++c) header.push_back("j" + std::to_string(r) + "_" + std::to_string(c));
+  std::string text = joined(header) + "\n";
+  for (const Eigen::VectorXd& q : rows) {
+    const Eigen::MatrixXd J = robot.jacobian(q);
+    append_row(text, q);
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < model.dof(); ++c) text += "," + number_text(J(r, c));
+    text += "\n";
+  }
+  emit(text, out);
+  return 0;
+}
+
+int run_ik_batch(const Robot& robot, const std::string& poses, const IkOptions& options,
+                 const std::optional<Eigen::VectorXd>& calibration_errors, const std::string& out) {
+  const ChainModel& model = robot.model();
+  const auto rows = read_rows(poses, {"x", "y", "z", "roll", "pitch", "yaw"});
+  std::vector<std::string> header = {"x", "y", "z", "roll", "pitch", "yaw", "reachable", "solutions"};
+  for (const auto& q : joint_columns(model)) header.push_back(q);
+  header.insert(header.end(), {"position_residual", "rotation_residual"});
+  std::string text = joined(header) + "\n";
+  int unreachable = 0;
+  for (const Eigen::VectorXd& row : rows) {
+    const Eigen::Isometry3d target = xyz_rpy(row.head<3>(), row.tail<3>());
+    IkResult result = solve_ik(robot, target, options);
+    if (calibration_errors && result.reachable) {
+      result = refine_for_errors(robot, *calibration_errors, target, result, options);
+    }
+    const int chosen = result.reachable ? choose_solution(model, result, options.current) : -1;
+    append_row(text, row);
+    text += std::string(",") + (chosen >= 0 ? "1" : "0") + "," + std::to_string(result.solutions.size());
+    if (chosen >= 0) {
+      const IkSolution& s = result.solutions[chosen];
+      text += ",";
+      append_row(text, s.q);
+      text += "," + number_text(s.position_residual) + "," + number_text(s.rotation_residual);
+    } else {
+      text += std::string(model.dof() + 2, ',');
+      ++unreachable;
+    }
+    text += "\n";
+  }
+  emit(text, out);
+  if (unreachable) std::cerr << "kinegen ik: " << unreachable << " of " << rows.size() << " targets unreachable\n";
+  return 0;
+}
+
+}  // namespace kinegen::cli

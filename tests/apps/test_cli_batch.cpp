@@ -1,0 +1,127 @@
+// Batch files (fk, jacobian --configurations; ik --poses) give the numbers the
+// single-call forms give, and every robot-taking command accepts a URDF chain
+// named by --base/--tip.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Result = test_support::ProcessResult;
+
+Result kinegen(const std::string& args) { return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + " 2>&1"); }
+
+fs::path temp_file(const std::string& name, const std::string& text) {
+  const fs::path path = fs::path(::testing::TempDir()) / ("kinegen_batch_" + name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::vector<std::vector<std::string>> csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream cells_in(line);
+    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+const char* kConfigurations = "q1,q2,q3,q4,q5,q6\n0.1,0.2,-0.3,0.4,0.5,0.6\n0.7,-0.2,0.9,-1.4,0.3,2.0\n\n1.2,0.4,-1.1,0.2,-0.9,-0.6\n";
+
+TEST(CliBatch, FkRowsEqualSingleCalls) {
+  const fs::path in = temp_file("fk.csv", kConfigurations);
+  const Result batch = kinegen("fk ta40 --configurations " + in.string());
+  ASSERT_EQ(batch.code, 0) << batch.out;
+  const auto rows = csv(batch.out);
+  ASSERT_EQ(rows.size(), 4u) << batch.out;  // header + 3 (the blank line skipped)
+  EXPECT_EQ(rows[0][6], "x");
+  EXPECT_EQ(rows[0].size(), 18u);
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    std::string q;
+    for (int i = 0; i < 6; ++i) q += (i ? "," : "") + rows[r][i];
+    const Result single = kinegen("fk ta40 --json --q " + q);
+    ASSERT_EQ(single.code, 0) << single.out;
+    const auto j = nlohmann::json::parse(single.out);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::stod(rows[r][6 + i]), j["translation"][i].get<double>(), 1e-9);
+    for (int i = 0; i < 9; ++i) EXPECT_NEAR(std::stod(rows[r][9 + i]), j["rotation"][i / 3][i % 3].get<double>(), 1e-12);
+  }
+}
+
+TEST(CliBatch, JacobianRowsEqualSingleCalls) {
+  const fs::path in = temp_file("jac.csv", kConfigurations);
+  const fs::path out = fs::path(::testing::TempDir()) / "kinegen_batch_jac_out.csv";
+  const Result batch = kinegen("jacobian ta40 --configurations " + in.string() + " --out " + out.string());
+  ASSERT_EQ(batch.code, 0) << batch.out;
+  std::ifstream file(out);
+  const auto rows = csv(std::string(std::istreambuf_iterator<char>(file), {}));
+  ASSERT_EQ(rows.size(), 4u);
+  ASSERT_EQ(rows[0].size(), 6u + 36u);
+  const Result single = kinegen("jacobian ta40 --json --q " + std::string("0.7,-0.2,0.9,-1.4,0.3,2.0"));
+  const auto j = nlohmann::json::parse(single.out);
+  for (int k = 0; k < 36; ++k) EXPECT_NEAR(std::stod(rows[2][6 + k]), j["jacobian"][k / 6][k % 6].get<double>(), 1e-9);
+}
+
+TEST(CliBatch, IkRowsGiveTheChosenSolutionOrEmptyCells) {
+  const fs::path in = temp_file("poses.csv", "x,y,z,roll,pitch,yaw\n1000,300,-400,0,3.1,0\n99999,0,0,0,0,0\n");
+  const Result batch = kinegen("ik ta40 --poses " + in.string());
+  ASSERT_EQ(batch.code, 0) << batch.out;
+  const auto rows = csv(batch.out.substr(0, batch.out.find("kinegen ik:")));
+  ASSERT_EQ(rows.size(), 3u) << batch.out;
+  EXPECT_EQ(rows[1][6], "1");
+  EXPECT_EQ(rows[2][6], "0");
+  EXPECT_EQ(rows[2][8], "");
+  EXPECT_NE(batch.out.find("1 of 2 targets unreachable"), std::string::npos);
+  const auto single = nlohmann::json::parse(kinegen("ik ta40 --json --xyz 1000,300,-400 --rpy 0,3.1,0").out);
+  const auto& chosen = single["solutions"][single["chosen"].get<int>()]["q"];
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(std::stod(rows[1][8 + i]), chosen[i].get<double>(), 1e-9);
+}
+
+TEST(CliBatch, BadHeaderIsALocatedError) {
+  const fs::path in = temp_file("bad.csv", "a,b,c,d,e,f\n1,2,3,4,5,6\n");
+  const Result r = kinegen("fk ta40 --configurations " + in.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(in.string() + ":1:1: header: expected 'q1,q2,q3,q4,q5,q6'"), std::string::npos) << r.out;
+  const Result both = kinegen("fk ta40 --q 0,0,0,0,0,0 --configurations " + in.string());
+  EXPECT_EQ(both.code, 2) << both.out;
+}
+
+TEST(CliBatch, UrdfChainNamedOnTheCommandLine) {
+  const std::string urdf = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/abb_irb120.urdf";
+  const Result by_element = kinegen("fk " + urdf + " --json --q 0.1,0.2,0.3,0.4,0.5,0.6");
+  const Result by_option = kinegen("fk " + urdf + " --base base_link --tip tool0 --json --q 0.1,0.2,0.3,0.4,0.5,0.6");
+  ASSERT_EQ(by_element.code, 0) << by_element.out;
+  ASSERT_EQ(by_option.code, 0) << by_option.out;
+  const auto a = nlohmann::json::parse(by_element.out), b = nlohmann::json::parse(by_option.out);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a["translation"][i].get<double>(), b["translation"][i].get<double>(), 1e-12);
+  // A shorter chain of the same file: three joints.
+  const Result short_chain = kinegen("jacobian " + urdf + " --base base_link --tip link_3 --q 0.1,0.2,0.3");
+  EXPECT_EQ(short_chain.code, 0) << short_chain.out;
+  const Result missing = kinegen("model " + urdf + " --base base_link --tip no_such_link");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("no_such_link"), std::string::npos) << missing.out;
+  const Result yaml = kinegen("fk ta40 --base a --tip b --q 0,0,0,0,0,0");
+  EXPECT_EQ(yaml.code, 2);
+  EXPECT_NE(yaml.out.find("is not a .urdf file"), std::string::npos) << yaml.out;
+}
+
+TEST(CliBatch, HeavyCommandsRunInTheirHelpers) {
+  const Result help = kinegen("--help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* command : {"calibrate", "demo", "generate", "fk"}) EXPECT_NE(help.out.find(command), std::string::npos);
+  const Result plan = kinegen("plan-poses ta40 --count 3 --out " + (fs::path(::testing::TempDir()) / "kb_plan.csv").string());
+  EXPECT_EQ(plan.code, 0) << plan.out;
+}
+
+}  // namespace
