@@ -39,6 +39,8 @@ function(kinegen_component NAME)
             ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
     install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
     install(EXPORT kinegen_${NAME}Targets NAMESPACE kinegen:: DESTINATION ${KINEGEN_INSTALL_CMAKEDIR})
+    # The same package for the build tree (build/package: `kinegen check FILE` uses it).
+    export(EXPORT kinegen_${NAME}Targets NAMESPACE kinegen:: FILE ${CMAKE_BINARY_DIR}/package/kinegen_${NAME}Targets.cmake)
     set_property(GLOBAL APPEND PROPERTY KINEGEN_INSTALLED_COMPONENTS ${NAME})
   endif()
   set_property(GLOBAL APPEND PROPERTY KINEGEN_COMPONENTS ${NAME})

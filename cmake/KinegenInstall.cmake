@@ -8,6 +8,8 @@ install(TARGETS kinegen-gen kinegen EXPORT kinegenTools RUNTIME DESTINATION ${CM
 # The CLI's helper executables, which `kinegen` runs from ../libexec/kinegen.
 install(TARGETS kinegen-calibration kinegen-vision kinegen-generate RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/kinegen)
 install(EXPORT kinegenTools NAMESPACE kinegen:: DESTINATION ${KINEGEN_INSTALL_CMAKEDIR})
+export(EXPORT kinegenTools NAMESPACE kinegen:: FILE ${CMAKE_BINARY_DIR}/package/kinegenTools.cmake)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/kinegenRobot.cmake ${CMAKE_BINARY_DIR}/package/kinegenRobot.cmake COPYONLY)
 
 kinegen_write_package_components(${CMAKE_BINARY_DIR}/package/kinegenComponents.cmake)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/kinegenConfig.cmake.in

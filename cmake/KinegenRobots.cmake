@@ -80,7 +80,7 @@ ${includes}
 #define KINEGEN_ROBOT_TYPES_${ARG_GROUP} ${types}
 ")
   add_library(${TARGET} INTERFACE)
-  target_include_directories(${TARGET} INTERFACE ${robot_dir} ${registry_dir})
+  target_include_directories(${TARGET} INTERFACE $<BUILD_INTERFACE:${robot_dir}> $<BUILD_INTERFACE:${registry_dir}>)
   target_link_libraries(${TARGET} INTERFACE kinegen_codegen)
   foreach(robot IN LISTS robots)
     add_dependencies(${TARGET} kinegen_generate_${ARG_GROUP}_${robot})

@@ -5,8 +5,12 @@
 add_library(kinegen_cli_common STATIC cli.cpp arguments.cpp)
 target_link_libraries(kinegen_cli_common PUBLIC kinegen_registry CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
-add_executable(kinegen main.cpp kinematics_commands.cpp batch_commands.cpp)
+add_executable(kinegen main.cpp kinematics_commands.cpp batch_commands.cpp check_file.cpp)
 target_link_libraries(kinegen PRIVATE kinegen_cli_common kinegen_ik kinegen_identification)
+# `kinegen check FILE` builds against this kinegen's CMake package: installed
+# (PREFIX/lib/<arch>/cmake/kinegen) or, in the build tree, build/package.
+target_compile_definitions(kinegen PRIVATE KINEGEN_BUILD_PACKAGE_DIR="${CMAKE_BINARY_DIR}/package"
+                                           KINEGEN_LIBRARY_ARCHITECTURE="${CMAKE_LIBRARY_ARCHITECTURE}")
 add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp)
 target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_calibration)
 add_executable(kinegen-vision main_vision.cpp vision_commands.cpp)

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "kinegen/core/chain_model.hpp"
+#include "kinegen/kinematics/check.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace kinegen::cli {
@@ -54,6 +55,11 @@ void print_matrix(const Eigen::MatrixXd& m, const std::string& indent = "  ");
 void check_same_robot(const ChainModel& model, const ChainModel& other, const std::string& file);
 // The identified errors of a calibrated robot file for `model` (zero without one).
 Eigen::VectorXd identified_errors(const ChainModel& model, const std::string& calibration);
+
+// `kinegen check FILE` for a robot file that is not compiled in: generates its
+// code, compiles it with the system compiler into a temporary checker against
+// this kinegen's package, and returns that checker's report (check_file.cpp).
+CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint64_t seed);
 
 // The command groups (one file each). `kinegen` itself holds the kinematics
 // group; the others are helper executables it runs (kinegen-calibration,

@@ -95,16 +95,8 @@ int run_jacobian(const JointsOptions& o) {
   return 0;
 }
 
-int run_check(const CheckOptions& o) {
-  const auto robot = load_robot(o.robot);
-  if (std::string(robot->backend()) != "generated") {
-    throw UsageError(fmt::format("robot '{}' from {} is not compiled in (or its file differs from the compiled-in "
-                                 "source): there is no generated code to check. Add the file to robots/ and rebuild.",
-                                 robot->model().name, o.robot.file));
-  }
-  if (o.samples < 1) throw UsageError("--samples must be at least 1");
-  const CheckReport report = check_against_reference(*robot, o.samples, o.seed);
-  if (o.json) {
+void print_check(const CheckReport& report, const ChainModel& model, bool as_json) {
+  if (as_json) {
     json functions = json::object();
     for (const auto& f : report.functions) {
       functions[f.function] = {{"max_abs_length", f.max_abs_length},
@@ -112,22 +104,32 @@ int run_check(const CheckOptions& o) {
                                {"max_abs_unitless", f.max_abs_unitless},
                                {"pass", f.pass}};
     }
-    json out = {{"robot", report.robot},     {"units", units_json(robot->model())},
+    json out = {{"robot", report.robot},     {"units", units_json(model)},
                 {"samples", report.samples}, {"seed", report.seed},
                 {"reach", report.reach},     {"tolerance", report.tolerance},
                 {"functions", functions},    {"pass", report.pass}};
     std::cout << out.dump(2) << "\n";
-  } else {
-    std::cout << fmt::format("{}: generated vs numeric reference, {} random configurations (seed {}), reach {:.6g} {}\n",
-                             report.robot, report.samples, report.seed, report.reach,
-                             to_string(robot->model().length_unit));
-    for (const auto& f : report.functions) {
-      std::cout << fmt::format("  {:<17} max |d length| {:.3e} (relative {:.3e})  max |d rotation| {:.3e}  {}\n",
-                               f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless,
-                               f.pass ? "ok" : "FAIL");
-    }
-    std::cout << (report.pass ? "pass" : "FAIL") << fmt::format(" (tolerance {:.0e}; 1e-06 for central differences)\n", report.tolerance);
+    return;
   }
+  std::cout << fmt::format("{}: generated vs numeric reference, {} random configurations (seed {}), reach {:.6g} {}\n",
+                           report.robot, report.samples, report.seed, report.reach, to_string(model.length_unit));
+  for (const auto& f : report.functions) {
+    std::cout << fmt::format("  {:<17} max |d length| {:.3e} (relative {:.3e})  max |d rotation| {:.3e}  {}\n",
+                             f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.pass ? "ok" : "FAIL");
+  }
+  std::cout << (report.pass ? "pass" : "FAIL")
+            << fmt::format(" (tolerance {:.0e}; 1e-06 for central differences)\n", report.tolerance);
+}
+
+// A compiled-in robot is checked here; any other robot file is generated and
+// compiled into a temporary checker with the system compiler (check_file.cpp).
+int run_check(const CheckOptions& o) {
+  const auto robot = load_robot(o.robot);
+  if (o.samples < 1) throw UsageError("--samples must be at least 1");
+  const CheckReport report = std::string(robot->backend()) == "generated"
+                                 ? check_against_reference(*robot, o.samples, o.seed)
+                                 : check_robot_file(o.robot, o.samples, o.seed);
+  print_check(report, robot->model(), o.json);
   return report.pass ? 0 : 1;
 }
 

@@ -124,4 +124,19 @@ TEST(CliBatch, HeavyCommandsRunInTheirHelpers) {
   EXPECT_EQ(plan.code, 0) << plan.out;
 }
 
+TEST(CliBatch, CheckBuildsARobotFileThatIsNotCompiledIn) {
+  const std::string file = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/pieper_arm.yaml";
+  const Result r = kinegen("check " + file + " --samples 100 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  EXPECT_EQ(j["robot"], "pieper_arm");
+  EXPECT_TRUE(j["pass"].get<bool>());
+  EXPECT_EQ(j["samples"], 100);
+  EXPECT_LT(j["functions"]["fk"]["max_rel_length"].get<double>(), 1e-12);
+  // Without cmake or a compiler on the PATH: a clear refusal, exit 2.
+  const Result none = test_support::run_process("env PATH=/nonexistent " + std::string(KINEGEN_CLI) + " check " + file + " 2>&1");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.out.find("needs cmake and a C++ compiler"), std::string::npos) << none.out;
+}
+
 }  // namespace

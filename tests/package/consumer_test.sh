@@ -55,4 +55,6 @@ compare side_arm 6 1.5 "$work/src/arms/side_arm.urdf" --base mount --tip flange
 
 # The installed CLI runs its helpers from the moved prefix's libexec.
 "$kinegen" plan-poses "$work/src/arms/pick_arm.yaml" --count 3 --out "$work/plan.csv" > /dev/null
+# ... and checks a robot file that is not compiled in against the installed package.
+"$kinegen" check "$work/src/arms/pick_arm.yaml" --samples 50 | tail -1
 echo "consumer test: passed"

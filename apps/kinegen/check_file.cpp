@@ -1,0 +1,160 @@
+// `kinegen check FILE` for any robot file: the generated code of a file that
+// is not compiled into kinegen, built the way a user's project builds it
+// (find_package(kinegen) + kinegen_add_robot, the system compiler), checked
+// by the same check_against_reference as the compiled-in robots.
+#include <fmt/format.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+
+namespace kinegen::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kProject = R"(cmake_minimum_required(VERSION 3.22)
+project(kinegen_check LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(kinegen REQUIRED COMPONENTS kinematics io)
+if(KINEGEN_BASE OR KINEGEN_TIP)
+  kinegen_add_robot(checked "${KINEGEN_ROBOT_FILE}" BASE "${KINEGEN_BASE}" TIP "${KINEGEN_TIP}")
+else()
+  kinegen_add_robot(checked "${KINEGEN_ROBOT_FILE}")
+endif()
+add_executable(checker checker.cpp)
+target_link_libraries(checker PRIVATE checked kinegen::kinematics kinegen::io)
+target_compile_definitions(checker PRIVATE "KINEGEN_ROBOT_HEADER=<$<TARGET_PROPERTY:checked,KINEGEN_ROBOT_HEADER>>"
+                                           "KINEGEN_ROBOT_STRUCT=$<TARGET_PROPERTY:checked,KINEGEN_ROBOT_STRUCT>")
+)";
+
+constexpr const char* kChecker = R"(#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include KINEGEN_ROBOT_HEADER
+#include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
+#include "kinegen/kinematics/check.hpp"
+#include "kinegen/kinematics/generated_robot.hpp"
+
+int main(int argc, char** argv) {
+  const std::string file = argv[1], base = argv[4], tip = argv[5];
+  const kinegen::ChainModel model = base.empty() && tip.empty() ? kinegen::load_robot_file(file)
+                                                                : kinegen::load_urdf_file(file, base, tip);
+  const kinegen::GeneratedRobot<kinegen::generated::KINEGEN_ROBOT_STRUCT> robot(model);
+  const auto r = kinegen::check_against_reference(robot, std::atoi(argv[2]), std::strtoull(argv[3], nullptr, 10));
+  std::printf("{\"robot\": \"%s\", \"samples\": %d, \"seed\": %llu, \"reach\": %.17g, \"tolerance\": %.17g, \"pass\": %s, \"functions\": [",
+              r.robot.c_str(), r.samples, static_cast<unsigned long long>(r.seed), r.reach, r.tolerance, r.pass ? "true" : "false");
+  for (std::size_t i = 0; i < r.functions.size(); ++i) {
+    const auto& f = r.functions[i];
+    std::printf("%s{\"function\": \"%s\", \"max_abs_length\": %.17g, \"max_rel_length\": %.17g, \"max_abs_unitless\": %.17g, \"pass\": %s}",
+                i ? ", " : "", f.function.c_str(), f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.pass ? "true" : "false");
+  }
+  std::printf("]}\n");
+  return 0;
+}
+)";
+
+std::string find_in_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string rest = path ? path : "";
+  for (std::size_t start = 0; start <= rest.size();) {
+    const std::size_t end = std::min(rest.find(':', start), rest.size());
+    const fs::path candidate = fs::path(rest.substr(start, end - start)) / name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+    start = end + 1;
+  }
+  return "";
+}
+
+// This kinegen's CMake package: installed beside the executable, or the build tree's.
+std::string package_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path prefix = exe.parent_path().parent_path();
+  for (const fs::path& dir : {prefix / "lib" / KINEGEN_LIBRARY_ARCHITECTURE / "cmake" / "kinegen",
+                              prefix / "lib" / "cmake" / "kinegen", fs::path(KINEGEN_BUILD_PACKAGE_DIR)}) {
+    if (fs::exists(dir / "kinegenConfig.cmake")) return dir.string();
+  }
+  throw UsageError("kinegen check FILE: kinegen's CMake package (kinegenConfig.cmake) is not installed beside " +
+                   exe.string());
+}
+
+int run(const std::string& command, const fs::path& log) {
+  const int status = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string tail(const fs::path& log) {
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  return text.size() > 2000 ? "..." + text.substr(text.size() - 2000) : text;
+}
+
+CheckReport parse_report(const std::string& text) {
+  const auto j = nlohmann::json::parse(text);
+  CheckReport r;
+  r.robot = j["robot"].get<std::string>();
+  r.samples = j["samples"].get<int>();
+  r.seed = j["seed"].get<std::uint64_t>();
+  r.reach = j["reach"].get<double>();
+  r.tolerance = j["tolerance"].get<double>();
+  r.pass = j["pass"].get<bool>();
+  for (const auto& f : j["functions"]) {
+    r.functions.push_back({f["function"].get<std::string>(), f["max_abs_length"].get<double>(),
+                           f["max_rel_length"].get<double>(), f["max_abs_unitless"].get<double>(), f["pass"].get<bool>()});
+  }
+  return r;
+}
+
+}  // namespace
+
+CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint64_t seed) {
+  const std::string cmake = find_in_path("cmake");
+  const char* cxx_env = std::getenv("CXX");
+  std::string cxx = cxx_env && *cxx_env ? find_in_path(cxx_env) : "";
+  for (const char* name : {"c++", "g++", "clang++"}) {
+    if (cxx.empty()) cxx = find_in_path(name);
+  }
+  if (cmake.empty() || cxx.empty()) {
+    throw UsageError(fmt::format("kinegen check {}: the file is not compiled into kinegen, so its generated code must be "
+                                 "built here, which needs cmake and a C++ compiler (set CXX or install g++); not found: {}",
+                                 robot.file, cmake.empty() ? "cmake" : "a C++ compiler"));
+  }
+  const std::string package = package_dir();
+  std::string dir_template = (fs::temp_directory_path() / "kinegen-check-XXXXXX").string();
+  if (!::mkdtemp(dir_template.data())) throw std::runtime_error("cannot create a temporary directory");
+  const fs::path dir(dir_template);
+  std::ofstream(dir / "CMakeLists.txt") << kProject;
+  std::ofstream(dir / "checker.cpp") << kChecker;
+  const std::string file = fs::absolute(robot.file).string();
+  std::cerr << "kinegen check: generating and compiling " << file << " with " << cxx << " ...\n";
+  const std::string configure = fmt::format(
+      "'{}' -S '{}' -B '{}/build' -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER='{}' -Dkinegen_DIR='{}' "
+      "-DKINEGEN_ROBOT_FILE='{}' -DKINEGEN_BASE='{}' -DKINEGEN_TIP='{}'",
+      cmake, dir.string(), dir.string(), cxx, package, file, robot.base, robot.tip);
+  const fs::path log = dir / "log.txt";
+  if (run(configure, log) != 0 || run(fmt::format("'{}' --build '{}/build'", cmake, dir.string()), log) != 0) {
+    const std::string details = tail(log);
+    fs::remove_all(dir);
+    throw std::runtime_error("kinegen check " + robot.file + ": building the generated code failed:\n" + details);
+  }
+  const fs::path out = dir / "report.json";
+  const int code = run(fmt::format("'{}/build/checker' '{}' {} {} '{}' '{}'", dir.string(), file, samples, seed, robot.base,
+                                   robot.tip),
+                       out);
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  fs::remove_all(dir);
+  if (code != 0) throw std::runtime_error("kinegen check " + robot.file + ": the checker failed: " + text);
+  return parse_report(text);
+}
+
+}  // namespace kinegen::cli
