@@ -67,10 +67,11 @@ TEST(Cli, FileNotCompiledInUsesNumericReference) {
   EXPECT_EQ(j["backend"], "numeric");
   EXPECT_NEAR(j["translation"][0].get<double>(), 0.7, 1e-12);
   EXPECT_NEAR(j["translation"][1].get<double>(), 0.4, 1e-12);
-  // check needs generated code: a clear refusal, not a crash.
-  const Result c = kinegen("check " + (dir / "arm.yaml").string());
-  EXPECT_EQ(c.code, 2);
-  EXPECT_NE(c.out.find("not compiled in"), std::string::npos) << c.out;
+  // check generates and compiles the file's code itself (docs/package.md).
+  const Result c = kinegen("check " + (dir / "arm.yaml").string() + " --samples 50");
+  EXPECT_EQ(c.code, 0) << c.out;
+  EXPECT_NE(c.out.find("generating and compiling"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("\npass (tolerance"), std::string::npos) << c.out;
 }
 
 TEST(Cli, CheckPassesForEveryCompiledRobot) {
