@@ -74,7 +74,7 @@ add_subdirectory(runtime/sim)
 add_subdirectory(runtime/pipelines)
 add_subdirectory(apps/demo)
 add_subdirectory(apps/kinegen)
-kinegen_write_component_graph(${CMAKE_BINARY_DIR}/kinegen_components.cmake)
+kinegen_write_components(${CMAKE_BINARY_DIR}/kinegen_components.cmake KINEGEN KINEGEN_COMPONENTS DIR DEPENDS)
 include(cmake/KinegenInstall.cmake)
 
 if(KINEGEN_BUILD_TESTS OR KINEGEN_BUILD_BENCH)

@@ -49,28 +49,19 @@ function(kinegen_component NAME)
   set_property(GLOBAL PROPERTY KINEGEN_COMPONENT_FIND_${NAME} "${ARG_FIND}")
 endfunction()
 
-# The package description kinegenConfig.cmake reads: for each installed
-# component, the components it depends on and the packages it needs found.
-function(kinegen_write_package_components FILE)
-  get_property(components GLOBAL PROPERTY KINEGEN_INSTALLED_COMPONENTS)
-  set(text "# Written by kinegen's build (cmake/KinegenComponent.cmake).\nset(kinegen_COMPONENTS \"${components}\")\n")
+# Writes a description of components as CMake variables: PREFIX_COMPONENTS
+# (the list), and per component PREFIX_<c>_<FIELD> for each FIELD (DIR,
+# DEPENDS, FIND). The architecture test reads the graph of all components
+# (kinegen_components.cmake); kinegenConfig.cmake reads the installed ones'
+# dependencies and packages (kinegenComponents.cmake).
+function(kinegen_write_components FILE PREFIX LIST_PROPERTY)
+  get_property(components GLOBAL PROPERTY ${LIST_PROPERTY})
+  set(text "# Written by kinegen's build (cmake/KinegenComponent.cmake).\nset(${PREFIX}_COMPONENTS \"${components}\")\n")
   foreach(c IN LISTS components)
-    get_property(deps GLOBAL PROPERTY KINEGEN_COMPONENT_DEPENDS_${c})
-    get_property(find GLOBAL PROPERTY KINEGEN_COMPONENT_FIND_${c})
-    string(APPEND text "set(kinegen_${c}_DEPENDS \"${deps}\")\nset(kinegen_${c}_FIND \"${find}\")\n")
-  endforeach()
-  file(WRITE ${FILE} "${text}")
-endfunction()
-
-# Writes the component graph (names, folders, declared dependencies) for the
-# architecture test.
-function(kinegen_write_component_graph FILE)
-  get_property(components GLOBAL PROPERTY KINEGEN_COMPONENTS)
-  set(text "set(KINEGEN_COMPONENTS \"${components}\")\n")
-  foreach(c IN LISTS components)
-    get_property(dir GLOBAL PROPERTY KINEGEN_COMPONENT_DIR_${c})
-    get_property(deps GLOBAL PROPERTY KINEGEN_COMPONENT_DEPENDS_${c})
-    string(APPEND text "set(KINEGEN_DIR_${c} \"${dir}\")\nset(KINEGEN_DEPENDS_${c} \"${deps}\")\n")
+    foreach(field IN LISTS ARGN)
+      get_property(value GLOBAL PROPERTY KINEGEN_COMPONENT_${field}_${c})
+      string(APPEND text "set(${PREFIX}_${c}_${field} \"${value}\")\n")
+    endforeach()
   endforeach()
   file(WRITE ${FILE} "${text}")
 endfunction()

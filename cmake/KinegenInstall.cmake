@@ -11,7 +11,8 @@ install(EXPORT kinegenTools NAMESPACE kinegen:: DESTINATION ${KINEGEN_INSTALL_CM
 export(EXPORT kinegenTools NAMESPACE kinegen:: FILE ${CMAKE_BINARY_DIR}/package/kinegenTools.cmake)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/kinegenRobot.cmake ${CMAKE_BINARY_DIR}/package/kinegenRobot.cmake COPYONLY)
 
-kinegen_write_package_components(${CMAKE_BINARY_DIR}/package/kinegenComponents.cmake)
+kinegen_write_components(${CMAKE_BINARY_DIR}/package/kinegenComponents.cmake kinegen KINEGEN_INSTALLED_COMPONENTS
+                         DEPENDS FIND)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/kinegenConfig.cmake.in
                               ${CMAKE_BINARY_DIR}/package/kinegenConfig.cmake
                               INSTALL_DESTINATION ${KINEGEN_INSTALL_CMAKEDIR})
