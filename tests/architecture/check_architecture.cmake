@@ -55,7 +55,7 @@ endforeach()
 # Sizes: files and top-level function bodies (a line at column 0 ending in
 # '{' that is not a namespace, class, struct or enum opens one; '}' at column 0 closes it).
 file(GLOB_RECURSE sources ${SOURCE}/runtime/*.[ch]pp ${SOURCE}/generator/*.[ch]pp ${SOURCE}/apps/*.[ch]pp
-     ${SOURCE}/bench/*.[ch]pp ${SOURCE}/templates/*.mustache ${SOURCE}/cmake/*.cmake ${SOURCE}/tools/*.sh)
+     ${SOURCE}/bench/*.[ch]pp ${SOURCE}/python/*.[ch]pp ${SOURCE}/templates/*.mustache ${SOURCE}/cmake/*.cmake ${SOURCE}/tools/*.sh)
 foreach(f IN LISTS sources)
   file(RELATIVE_PATH rel ${SOURCE} ${f})
   file(STRINGS ${f} lines)
@@ -87,7 +87,7 @@ endforeach()
 
 # Robot names: every robots/<name>.* file's name, quoted, in library or app code.
 file(GLOB robot_files ${SOURCE}/robots/*)
-file(GLOB_RECURSE code ${SOURCE}/runtime/*.[ch]pp ${SOURCE}/generator/*.[ch]pp ${SOURCE}/apps/*.[ch]pp)
+file(GLOB_RECURSE code ${SOURCE}/runtime/*.[ch]pp ${SOURCE}/generator/*.[ch]pp ${SOURCE}/apps/*.[ch]pp ${SOURCE}/python/*.[ch]pp)
 foreach(r IN LISTS robot_files)
   get_filename_component(robot ${r} NAME_WE)
   foreach(f IN LISTS code)

@@ -55,6 +55,11 @@ compare side_arm 6 1.5 "$work/src/arms/side_arm.urdf" --base mount --tip flange
 
 # The installed CLI runs its helpers from the moved prefix's libexec.
 "$kinegen" plan-poses "$work/src/arms/pick_arm.yaml" --count 3 --out "$work/plan.csv" > /dev/null
+# The Python module from the moved prefix, when it was built.
+if [ -d "$work/prefix/lib/python3/dist-packages/kinegen" ]; then
+  PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+    "import kinegen; arm = kinegen.Robot('$work/src/arms/pick_arm.yaml'); print('python from the prefix:', arm, arm.fk([0.1] * 5)[:3, 3])"
+fi
 # ... and checks a robot file that is not compiled in against the installed package.
 "$kinegen" check "$work/src/arms/pick_arm.yaml" --samples 50 | tail -1
 echo "consumer test: passed"

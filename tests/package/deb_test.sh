@@ -13,7 +13,7 @@ status=0
 for pattern in '^\./usr/bin/kinegen$' '^\./usr/bin/kinegen-gen$' '^\./usr/libexec/kinegen/kinegen-vision$' \
                '^\./usr/lib/[^/]+/cmake/kinegen/kinegenConfig\.cmake$' '^\./usr/lib/[^/]+/cmake/kinegen/kinegenRobot\.cmake$' \
                '^\./usr/lib/[^/]+/libkinegen_core\.a$' '^\./usr/include/kinegen/codegen/pose\.hpp$' \
-               '^\./usr/share/doc/kinegen/architecture\.md$'; do
+               '^\./usr/share/doc/kinegen/architecture\.md$' '^\./usr/lib/python3/dist-packages/kinegen/__init__\.py$'; do
   if grep -Eq "$pattern" "$work/contents.txt"; then echo "has $pattern"; else echo "MISSING $pattern"; status=1; fi
 done
 depends=$(dpkg-deb -f "$deb" Depends)

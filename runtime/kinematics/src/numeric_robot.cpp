@@ -4,6 +4,22 @@
 
 namespace kinegen {
 
+void Robot::fk_many(const double* q, std::size_t count, double* out) const {
+  const int n = model().dof();
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Matrix4d T = fk(Eigen::Map<const Eigen::VectorXd>(q + k * n, n)).matrix();
+    Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(out + 16 * k) = T;
+  }
+}
+
+void Robot::jacobian_many(const double* q, std::size_t count, double* out) const {
+  const int n = model().dof();
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::MatrixXd J = jacobian(Eigen::Map<const Eigen::VectorXd>(q + k * n, n));
+    Eigen::Map<Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>>(out + 6 * n * k, 6, n) = J;
+  }
+}
+
 namespace {
 
 class NumericRobot final : public Robot {

@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <cstddef>
 
+#include "kinegen/codegen/batch.hpp"
 #include "kinegen/codegen/pose.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
@@ -44,6 +46,36 @@ class GeneratedRobot final : public Robot {
     for (const auto& pose : Generated::template link_transforms<double>(joints(q))) links.push_back(to_isometry(pose));
     return links;
   }
+  void fk_many(const double* q, std::size_t count, double* out) const override {
+    constexpr int n = Generated::kDof;
+    std::size_t k = 0;
+    for (; k + W <= count; k += W) {
+      const auto pose = Generated::template fk<B>(gather(q + k * n));
+      for (int lane = 0; lane < W; ++lane) {
+        double* T = out + 16 * (k + lane);
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 3; ++c) T[4 * r + c] = pose.rotation(r, c)[lane];
+          T[4 * r + 3] = pose.translation[r][lane];
+        }
+        T[12] = T[13] = T[14] = 0;
+        T[15] = 1;
+      }
+    }
+    if (k < count) Robot::fk_many(q + k * n, count - k, out + 16 * k);
+  }
+  void jacobian_many(const double* q, std::size_t count, double* out) const override {
+    constexpr int n = Generated::kDof;
+    std::size_t k = 0;
+    for (; k + W <= count; k += W) {
+      const auto J = Generated::template jacobian<B>(gather(q + k * n));
+      for (int lane = 0; lane < W; ++lane) {
+        double* o = out + 6 * n * (k + lane);
+        for (int r = 0; r < 6; ++r)
+          for (int c = 0; c < n; ++c) o[n * r + c] = J(r, c)[lane];
+      }
+    }
+    if (k < count) Robot::jacobian_many(q + k * n, count - k, out + 6 * n * k);
+  }
   std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,
                                                      double tolerance) const override {
     if constexpr (Generated::kAnalyticIk) {
@@ -55,6 +87,20 @@ class GeneratedRobot final : public Robot {
   }
 
  private:
+  static constexpr int W = kNativeBatchWidth;
+  using B = Batch<W>;
+  // W consecutive configurations (rows of q) as one joint vector of lanes,
+  // each lane vector built in registers (writing lanes through memory would
+  // stall on store forwarding).
+  template <std::size_t... Lane>
+  static B lanes_of(const double* q, int joint, std::index_sequence<Lane...>) {
+    return B::from(typename B::Vector{q[static_cast<int>(Lane) * Generated::kDof + joint]...});
+  }
+  static typename Generated::template JointVector<B> gather(const double* q) {
+    typename Generated::template JointVector<B> qb;
+    for (int i = 0; i < Generated::kDof; ++i) qb[i] = lanes_of(q, i, std::make_index_sequence<W>());
+    return qb;
+  }
   typename Generated::template JointVector<double> joints(const Eigen::VectorXd& q) const {
     if (q.size() != Generated::kDof) {
       throw std::invalid_argument("robot '" + model_.name + "' has " + std::to_string(Generated::kDof) +

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,13 @@ class Robot {
   virtual Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const = 0;
   // Local link transforms A_1(q_1) ... A_n(q_n) (frame i = frame i-1 * A_i).
   virtual std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const = 0;
+  // Many configurations at once (the batch path of the Python module and of
+  // batch tools): q holds `count` rows of dof() values; fk_many writes `count`
+  // homogeneous 4 x 4 matrices, jacobian_many `count` 6 x dof() matrices, all
+  // row-major and contiguous. Generated robots evaluate them SIMD lanes at a
+  // time (Batch<W>); the default loops over fk / jacobian.
+  virtual void fk_many(const double* q, std::size_t count, double* out) const;
+  virtual void jacobian_many(const double* q, std::size_t count, double* out) const;
   // Every solution of fk(q) = target from the robot's generated analytic IK
   // (`current` keeps joints 1 and 4 at singular branches; `tolerance` relative
   // to the reach and in rad), or nothing when it has none: the numeric backend,

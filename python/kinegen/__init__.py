@@ -1,0 +1,14 @@
+"""kinegen: generated, verified kinematics and calibration for serial robot arms.
+
+    import kinegen
+    arm = kinegen.Robot("ta40")            # compiled-in robot, robot file, or URDF (base=, tip=)
+    T = arm.fk([0] * 6)                    # (4, 4); arm.fk(Q) for Q of shape (N, 6) gives (N, 4, 4)
+    J = arm.jacobian(Q)                    # (N, 6, 6): linear rows, then angular
+    res = kinegen.calibrate(arm, Q, P)     # P: (N, 3) positions or (N, 6) with rotation vectors
+
+Radians and the robot file's length unit everywhere (docs/python.md).
+"""
+from ._kinegen import (Calibration, IkSolution, Robot, calibrate, plan_poses, robots,  # noqa: F401
+                       simulate, validate)
+
+__all__ = ["Calibration", "IkSolution", "Robot", "calibrate", "plan_poses", "robots", "simulate", "validate"]

@@ -1,0 +1,160 @@
+// Calibration from Python: calibrate, validate, plan_poses and simulated
+// campaigns, over numpy arrays of configurations and measurements.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <random>
+
+#include "bindings.hpp"
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/solver.hpp"
+#include "kinegen/core/error_model.hpp"
+
+namespace kinegen::python {
+
+namespace {
+
+// Q (N, dof) and P (N, 3) positions or (N, 6) positions and rotation vectors.
+Measurements measurements(const PyRobot& r, const Array& Q, const Array& P) {
+  const int n = r.model().dof();
+  const Rows rows = joint_rows(Q, n, "measurements");
+  if (rows.single) throw std::invalid_argument("measurements: expected Q of shape (N, " + std::to_string(n) + ")");
+  if (P.ndim() != 2 || static_cast<std::size_t>(P.shape(0)) != rows.count || (P.shape(1) != 3 && P.shape(1) != 6)) {
+    throw std::invalid_argument("measurements: expected P of shape (" + std::to_string(rows.count) + ", 3) positions or (" +
+                                std::to_string(rows.count) + ", 6) positions and rotation vectors");
+  }
+  Measurements m;
+  m.kind = P.shape(1) == 6 ? Measurement::Pose : Measurement::Position;
+  for (std::size_t k = 0; k < rows.count; ++k) {
+    const Eigen::VectorXd p = row(P, k, static_cast<int>(P.shape(1)));
+    if (!p.allFinite() || !row(Q, k, n).allFinite()) {
+      throw std::invalid_argument("measurements: row " + std::to_string(k) + " has a value that is not finite");
+    }
+    m.q.push_back(row(Q, k, n));
+    m.position.push_back(p.head<3>());
+    if (m.kind == Measurement::Pose) m.rotation.push_back(p.tail<3>());
+  }
+  return m;
+}
+
+struct PyCalibration {
+  CalibrationResult result;
+  std::shared_ptr<PyRobot> calibrated;
+  py::dict parameters;  // name -> identified value (rad or length unit), the identifiable ones
+  py::dict stddev;
+};
+
+PyCalibration calibrate(const PyRobot& r, const Array& Q, const Array& P, const std::string& method, const std::string& loss) {
+  CalibrationOptions options;
+  if (method == "lm") {
+    options.method = CalibrationMethod::LevenbergMarquardt;
+  } else if (method == "linear") {
+    options.method = CalibrationMethod::Linear;
+  } else {
+    throw std::invalid_argument("method: expected 'lm' or 'linear', got '" + method + "'");
+  }
+  if (loss == "none") {
+    options.loss = RobustLoss::None;
+  } else if (loss == "huber") {
+    options.loss = RobustLoss::Huber;
+  } else if (loss == "cauchy") {
+    options.loss = RobustLoss::Cauchy;
+  } else {
+    throw std::invalid_argument("loss: expected 'none', 'huber' or 'cauchy', got '" + loss + "'");
+  }
+  const Measurements m = measurements(r, Q, P);
+  PyCalibration out;
+  {
+    py::gil_scoped_release release;
+    out.result = kinegen::calibrate(*r.robot, m, options);
+  }
+  for (int k : out.result.identifiability.kept) {
+    out.parameters[py::str(error_parameter_name(k))] = out.result.errors[k];
+    out.stddev[py::str(error_parameter_name(k))] = out.result.stddev[k];
+  }
+  ChainModel calibrated = r.model();
+  apply_errors(calibrated, out.result.errors);
+  out.calibrated = std::make_shared<PyRobot>();
+  out.calibrated->robot = numeric_robot(std::move(calibrated));
+  return out;
+}
+
+py::dict validate(const PyRobot& r, const Array& Q, const Array& P) {
+  const Measurements m = measurements(r, Q, P);
+  const ErrorStatistics s = position_errors(*r.robot, Eigen::VectorXd::Zero(error_parameter_count(r.model().dof())), m);
+  py::dict d;
+  d["rms"] = s.rms;
+  d["mean"] = s.mean;
+  d["max"] = s.max;
+  d["p95"] = s.p95;
+  d["unit"] = std::string(to_string(r.model().length_unit));
+  return d;
+}
+
+Eigen::MatrixXd plan(const PyRobot& r, int count, const std::string& measure, const std::string& criterion,
+                     std::uint64_t seed) {
+  const std::map<std::string, ObservabilityIndex> indices = {{"O1", ObservabilityIndex::O1},
+                                                             {"O3", ObservabilityIndex::O3},
+                                                             {"O5", ObservabilityIndex::O5}};
+  const auto it = indices.find(criterion);
+  if (it == indices.end()) throw std::invalid_argument("criterion: expected 'O1', 'O3' or 'O5', got '" + criterion + "'");
+  std::vector<Eigen::VectorXd> poses;
+  {
+    py::gil_scoped_release release;
+    poses = plan_poses(r.model(), measurement_of(measure), count, it->second, seed);
+  }
+  Eigen::MatrixXd out(poses.size(), r.model().dof());
+  for (std::size_t k = 0; k < poses.size(); ++k) out.row(k) = poses[k].transpose();
+  return out;
+}
+
+// A simulated campaign: the arm with hidden errors `truth` measured at Q with
+// Gaussian noise (length unit; orientation noise scaled by the reach).
+Eigen::MatrixXd simulate(const PyRobot& r, const Array& Q, const Eigen::VectorXd& truth, const std::string& measure,
+                         double noise, std::uint64_t seed) {
+  const int n = r.model().dof();
+  if (truth.size() != error_parameter_count(n)) {
+    throw std::invalid_argument("simulate: truth must have " + std::to_string(error_parameter_count(n)) + " error parameters");
+  }
+  const Rows rows = joint_rows(Q, n, "simulate");
+  std::vector<Eigen::VectorXd> qs;
+  for (std::size_t k = 0; k < rows.count; ++k) qs.push_back(row(Q, k, n));
+  SimulationOptions options;
+  options.kind = measurement_of(measure);
+  options.noise = noise;
+  std::mt19937_64 rng(seed);
+  const Measurements m = simulate_measurements(*r.robot, truth, qs, options, rng);
+  Eigen::MatrixXd out(m.size(), options.kind == Measurement::Pose ? 6 : 3);
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    out.row(k).head<3>() = m.position[k].transpose();
+    if (options.kind == Measurement::Pose) out.row(k).tail<3>() = m.rotation[k].transpose();
+  }
+  return out;
+}
+
+}  // namespace
+
+void bind_calibration(py::module_& m) {
+  py::class_<PyCalibration>(m, "Calibration", "The result of kinegen.calibrate")
+      .def_readonly("parameters", &PyCalibration::parameters, "Identified error parameters by name")
+      .def_readonly("stddev", &PyCalibration::stddev, "Their standard deviations")
+      .def_property_readonly("errors", [](const PyCalibration& c) { return c.result.errors; }, "All 6(n+1) parameters")
+      .def_property_readonly("sigma", [](const PyCalibration& c) { return c.result.sigma; }, "Noise level of the residuals")
+      .def_property_readonly("covariance", [](const PyCalibration& c) { return c.result.covariance; })
+      .def_property_readonly("residual_rms", [](const PyCalibration& c) { return c.result.rms_after; })
+      .def_property_readonly("residual_rms_before", [](const PyCalibration& c) { return c.result.rms_before; })
+      .def_property_readonly("converged", [](const PyCalibration& c) { return c.result.converged; })
+      .def_property_readonly("warnings", [](const PyCalibration& c) { return c.result.warnings; })
+      .def_readonly("calibrated", &PyCalibration::calibrated, "The calibrated arm, a kinegen.Robot");
+  m.def("calibrate", &calibrate, py::arg("robot"), py::arg("Q"), py::arg("P"), py::arg("method") = "lm",
+        py::arg("loss") = "none", "Identify the error parameters from measured positions (N, 3) or poses (N, 6)");
+  m.def("validate", &validate, py::arg("robot"), py::arg("Q"), py::arg("P"),
+        "Position errors of the robot on measurements: rms, mean, max, p95");
+  m.def("plan_poses", &plan, py::arg("robot"), py::arg("count") = 50, py::arg("measure") = "position",
+        py::arg("criterion") = "O1", py::arg("seed") = 1, "Calibration poses maximizing an observability index, (count, dof)");
+  m.def("simulate", &simulate, py::arg("robot"), py::arg("Q"), py::arg("truth"), py::arg("measure") = "position",
+        py::arg("noise") = 0.0, py::arg("seed") = 1, "Measurements (N, 3) or (N, 6) of the arm with errors `truth`");
+}
+
+}  // namespace kinegen::python

@@ -1,0 +1,246 @@
+// kinegen's Python module (_kinegen; the package python/kinegen re-exports it):
+// robots and their kinematics on numpy arrays, on the same generated code as
+// the C++ API. Shapes follow docs/python.md; radians and the robot file's
+// length unit; errors become ValueError, FileNotFoundError, OSError or
+// RuntimeError with the CLI's messages.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <stdexcept>
+
+#include "bindings.hpp"
+#include "kinegen/core/file_error.hpp"
+#include "kinegen/ik/ik.hpp"
+#include "kinegen/registry/registry.hpp"
+
+namespace kinegen::python {
+
+const IdentifiabilityReport& PyRobot::report(Measurement m) const {
+  auto it = reports.find(m);
+  if (it == reports.end()) it = reports.emplace(m, analyze_identifiability(model(), m)).first;
+  return it->second;
+}
+
+Measurement measurement_of(const std::string& text) {
+  if (text == "position") return Measurement::Position;
+  if (text == "pose") return Measurement::Pose;
+  throw std::invalid_argument("measure: expected 'position' or 'pose', got '" + text + "'");
+}
+
+namespace {
+
+std::string shape_text(const Array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+}  // namespace
+
+Rows joint_rows(const Array& q, int dof, const char* what) {
+  if (q.ndim() == 1 && q.shape(0) == dof) return {1, true};
+  if (q.ndim() == 2 && q.shape(1) == dof) return {static_cast<std::size_t>(q.shape(0)), false};
+  throw std::invalid_argument(std::string(what) + ": expected q of shape (" + std::to_string(dof) + ",) or (N, " +
+                              std::to_string(dof) + "), got " + shape_text(q));
+}
+
+Eigen::VectorXd row(const Array& a, std::size_t i, int width) {
+  return Eigen::Map<const Eigen::VectorXd>(a.data() + i * width, width);
+}
+
+namespace {
+
+std::shared_ptr<PyRobot> make_robot(const std::string& name, const std::string& base, const std::string& tip) {
+  const bool urdf = name.size() > 5 && name.compare(name.size() - 5, 5, ".urdf") == 0;
+  if (!urdf && (!base.empty() || !tip.empty())) {
+    throw std::invalid_argument("base/tip name a URDF chain; '" + name + "' is not a .urdf file");
+  }
+  auto r = std::make_shared<PyRobot>();
+  r->robot = load_robot(name, base, tip);
+  return r;
+}
+
+// fk or jacobian over one configuration or N: one result, or N in one array,
+// computed by the batch path with the GIL released.
+// `out`, when given, is written instead of a new array (a float64 C-contiguous
+// array of the result's shape): repeated batch calls then skip the allocation.
+py::array batch(const PyRobot& r, const Array& q, bool jacobian, std::optional<py::array_t<double>> given) {
+  const int n = r.model().dof();
+  const Rows rows = joint_rows(q, n, jacobian ? "jacobian" : "fk");
+  const std::vector<py::ssize_t> one = jacobian ? std::vector<py::ssize_t>{6, n} : std::vector<py::ssize_t>{4, 4};
+  std::vector<py::ssize_t> shape = one;
+  if (!rows.single) shape.insert(shape.begin(), static_cast<py::ssize_t>(rows.count));
+  py::array_t<double> out;
+  if (given) {
+    const bool fits = (given->flags() & py::array::c_style) && given->writeable() &&
+                      std::vector<py::ssize_t>(given->shape(), given->shape() + given->ndim()) == shape;
+    if (!fits) throw std::invalid_argument("out: expected a writable C-contiguous float64 array of the result's shape");
+    out = *given;
+  } else {
+    out = py::array_t<double>(shape);
+  }
+  double* o = out.mutable_data();
+  const double* in = q.data();
+  auto compute = [&] {
+    if (jacobian) {
+      r.robot->jacobian_many(in, rows.count, o);
+    } else {
+      r.robot->fk_many(in, rows.count, o);
+    }
+  };
+  if (rows.count < 64) {
+    compute();  // releasing the GIL would cost more than the work
+  } else {
+    py::gil_scoped_release release;
+    compute();
+  }
+  return out;
+}
+
+py::array frames(const PyRobot& r, const Array& q) {
+  joint_rows(q, r.model().dof(), "frames");
+  if (q.ndim() != 1) throw std::invalid_argument("frames: expected one configuration, of shape (dof,)");
+  const auto f = r.robot->frames(row(q, 0, r.model().dof()));
+  py::array_t<double> out({static_cast<py::ssize_t>(f.size()), py::ssize_t{4}, py::ssize_t{4}});
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(out.mutable_data() + 16 * k) = f[k].matrix();
+  }
+  return out;
+}
+
+py::array identification_matrix(const PyRobot& r, const Array& q, const std::string& measure) {
+  const Measurement m = measurement_of(measure);
+  const int n = r.model().dof(), rows = m == Measurement::Position ? 3 : 6;
+  const Rows count = joint_rows(q, n, "identification_matrix");
+  const std::vector<int>& kept = r.report(m).kept;
+  const py::ssize_t k = static_cast<py::ssize_t>(kept.size());
+  std::vector<py::ssize_t> shape = {rows, k};
+  if (!count.single) shape.insert(shape.begin(), static_cast<py::ssize_t>(count.count));
+  py::array_t<double> out(shape);
+  double* o = out.mutable_data();
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < count.count; ++i) {
+    const Eigen::MatrixXd J = r.robot->error_jacobian(row(q, i, n));
+    for (int a = 0; a < rows; ++a)
+      for (py::ssize_t c = 0; c < k; ++c) o[(i * rows + a) * k + c] = J(a, kept[c]);
+  }
+  return out;
+}
+
+py::dict model_summary(const PyRobot& r, const std::string& measure) {
+  const IdentifiabilityReport& report = r.report(measurement_of(measure));
+  py::list identifiable, eliminated;
+  for (const ErrorParameter& p : report.parameters) {
+    if (p.kept) {
+      identifiable.append(p.name);
+    } else {
+      py::dict e;
+      e["name"] = p.name;
+      e["rule"] = p.rule;
+      e["explanation"] = p.explanation;
+      e["absorption"] = p.absorption;
+      eliminated.append(e);
+    }
+  }
+  py::dict d;
+  d["measurement"] = measure;
+  d["parameters"] = report.parameters.size();
+  d["identifiable"] = identifiable;
+  d["eliminated"] = eliminated;
+  d["full_rank"] = report.full_rank;
+  d["condition_number"] = report.condition_number;
+  return d;
+}
+
+std::vector<IkSolution> ik(const PyRobot& r, const Eigen::Matrix4d& T, const std::optional<Eigen::VectorXd>& current,
+                           bool position_only) {
+  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0 ||
+      (T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-12) {
+    throw std::invalid_argument("ik: the target is not a homogeneous rigid transform (orthonormal R, det +1, last row 0 0 0 1)");
+  }
+  if (current && current->size() != r.model().dof()) {
+    throw std::invalid_argument("ik: current must have shape (" + std::to_string(r.model().dof()) + ",)");
+  }
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.matrix() = T;
+  IkOptions options;
+  options.current = current;
+  options.position_only = position_only;
+  py::gil_scoped_release release;
+  IkResult result = solve_ik(*r.robot, target, options);
+  // The preferred solution (limits, the robot file's preferences, nearest) first.
+  const int chosen = result.reachable ? choose_solution(r.model(), result, current) : -1;
+  if (chosen > 0) std::rotate(result.solutions.begin(), result.solutions.begin() + chosen, result.solutions.begin() + chosen + 1);
+  return result.solutions;
+}
+
+void bind_robot(py::module_& m) {
+  py::class_<IkSolution>(m, "IkSolution", "One inverse-kinematics solution")
+      .def_property_readonly("q", [](const IkSolution& s) { return Eigen::VectorXd(s.q); })
+      .def_readonly("position_residual", &IkSolution::position_residual)
+      .def_readonly("rotation_residual", &IkSolution::rotation_residual)
+      .def_property_readonly("residual", [](const IkSolution& s) { return s.position_residual; })
+      .def_readonly("within_limits", &IkSolution::within_limits)
+      .def_readonly("wrist_singular", &IkSolution::wrist_singular)
+      .def_readonly("shoulder_singular", &IkSolution::shoulder_singular)
+      .def("__repr__", [](const IkSolution& s) {
+        return "IkSolution(q=" + py::repr(py::cast(Eigen::VectorXd(s.q))).cast<std::string>() +
+               ", residual=" + std::to_string(s.position_residual) + (s.within_limits ? "" : ", outside limits") + ")";
+      });
+  py::class_<PyRobot, std::shared_ptr<PyRobot>>(m, "Robot", "A robot: compiled-in name, robot file or URDF chain")
+      .def(py::init(&make_robot), py::arg("name_or_file"), py::arg("base") = "", py::arg("tip") = "")
+      .def_property_readonly("name", [](const PyRobot& r) { return r.model().name; })
+      .def_property_readonly("dof", [](const PyRobot& r) { return r.model().dof(); })
+      .def_property_readonly("length_unit", [](const PyRobot& r) { return std::string(to_string(r.model().length_unit)); })
+      .def_property_readonly("lower_limits", [](const PyRobot& r) { return r.model().lower_limits(); })
+      .def_property_readonly("upper_limits", [](const PyRobot& r) { return r.model().upper_limits(); })
+      .def_property_readonly("reach", [](const PyRobot& r) { return r.model().reach(); })
+      .def_property_readonly("backend", [](const PyRobot& r) { return std::string(r.robot->backend()); })
+      .def("fk", [](const PyRobot& r, const Array& q, std::optional<py::array_t<double>> out) {
+             return batch(r, q, false, out); }, py::arg("q"), py::arg("out") = std::nullopt,
+           "Tool pose (4, 4), or (N, 4, 4) for q of shape (N, dof); `out` to write into an existing array")
+      .def("jacobian", [](const PyRobot& r, const Array& q, std::optional<py::array_t<double>> out) {
+             return batch(r, q, true, out); }, py::arg("q"), py::arg("out") = std::nullopt,
+           "Geometric Jacobian (6, dof): linear rows, then angular; (N, 6, dof) for q of shape (N, dof)")
+      .def("frames", &frames, py::arg("q"), "Base frame and every link frame, (dof + 1, 4, 4)")
+      .def("identification_matrix", &identification_matrix, py::arg("q"), py::arg("measure") = "position",
+           "Identifiable columns of the error Jacobian: (3, k) or (6, k) for 'pose'; (N, ., k) for q of shape (N, dof)")
+      .def("model", &model_summary, py::arg("measure") = "position",
+           "Identifiable and eliminated error parameters, with the rule and reason of each elimination")
+      .def("ik", &ik, py::arg("target"), py::arg("current") = std::nullopt, py::arg("position_only") = false,
+           "Every solution of fk(q) = target (4 x 4), the preferred one first; [] when unreachable")
+      .def("__repr__", [](const PyRobot& r) {
+        return "kinegen.Robot('" + r.model().name + "', dof=" + std::to_string(r.model().dof()) + ", backend='" +
+               r.robot->backend() + "')";
+      });
+}
+
+void bind_errors() {
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const UnknownRobot& e) {
+      PyErr_SetString(PyExc_FileNotFoundError, e.what());
+    } catch (const OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const FileError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const std::invalid_argument& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+}
+
+}  // namespace
+
+}  // namespace kinegen::python
+
+PYBIND11_MODULE(_kinegen, m) {
+  using namespace kinegen::python;
+  m.doc() = "kinegen: generated, verified kinematics and calibration for serial arms";
+  bind_errors();
+  m.def("robots", &kinegen::compiled_robot_names, "Names of the compiled-in robots");
+  bind_robot(m);
+  bind_calibration(m);
+}

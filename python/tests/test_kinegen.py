@@ -1,0 +1,180 @@
+"""The Python module against the C++ results, an independent numpy DH chain,
+its own batch and single paths, IK round trips, a calibration with a known
+truth, and every documented error path. Run by ctest (Python.pytest) with
+PYTHONPATH=<build>/python and KINEGEN_SOURCE_DIR set."""
+import json
+import os
+import pathlib
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import kinegen
+
+SOURCE = pathlib.Path(os.environ.get("KINEGEN_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+CLI = os.environ.get("KINEGEN_CLI", "")
+
+# The TA-40's standard DH table (robots/ta40.yaml, seed Table 1): a, d, alpha, theta in mm and degrees.
+TA40_DH = [(115, 0, 90, 0), (753, 0, 0, 0), (188, 0, 90, 0), (0, 747, -90, 0), (0, 0, 90, 0), (0, 360, 0, 0)]
+
+
+def dh_frames(q):
+    """Independent standard-DH chain: A_i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)."""
+    frames = [np.eye(4)]
+    for (a, d, alpha, theta), qi in zip(TA40_DH, q):
+        t, al = np.radians(theta) + qi, np.radians(alpha)
+        ct, st, ca, sa = np.cos(t), np.sin(t), np.cos(al), np.sin(al)
+        A = np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st], [0, sa, ca, d], [0, 0, 0, 1]])
+        frames.append(frames[-1] @ A)
+    return frames
+
+
+def dh_jacobian(q):
+    frames = dh_frames(q)
+    p = frames[-1][:3, 3]
+    J = np.zeros((6, 6))
+    for i in range(6):
+        z, o = frames[i][:3, 2], frames[i][:3, 3]
+        J[:3, i] = np.cross(z, p - o)
+        J[3:, i] = z
+    return J
+
+
+@pytest.fixture(scope="module")
+def ta40():
+    return kinegen.Robot("ta40")
+
+
+def configurations(arm, n, seed=1):
+    return np.random.default_rng(seed).uniform(arm.lower_limits, arm.upper_limits, (n, arm.dof))
+
+
+def test_robots_and_properties(ta40):
+    assert "ta40" in kinegen.robots()
+    assert (ta40.name, ta40.dof, ta40.length_unit, ta40.backend) == ("ta40", 6, "mm", "generated")
+    np.testing.assert_allclose(ta40.lower_limits, np.radians([-10, -90, -150, -180, -120, -180]))
+
+
+def test_fk_and_jacobian_against_an_independent_dh_chain(ta40):
+    reach = ta40.reach
+    for q in configurations(ta40, 200):
+        T = ta40.fk(q)
+        assert T.shape == (4, 4)
+        np.testing.assert_allclose(T[:3, 3], dh_frames(q)[-1][:3, 3], atol=1e-9 * reach)
+        np.testing.assert_allclose(T[:3, :3], dh_frames(q)[-1][:3, :3], atol=1e-12)
+        np.testing.assert_allclose(ta40.jacobian(q), dh_jacobian(q), atol=1e-9 * reach)
+    frames = ta40.frames(q)
+    assert frames.shape == (7, 4, 4)
+    np.testing.assert_allclose(frames[3][:3, 3], dh_frames(q)[3][:3, 3], atol=1e-9 * reach)
+
+
+def test_batch_equals_the_loop(ta40):
+    Q = configurations(ta40, 1003)  # SIMD lanes and a remainder
+    Ts, Js = ta40.fk(Q), ta40.jacobian(Q)
+    assert Ts.shape == (1003, 4, 4) and Js.shape == (1003, 6, 6)
+    for k in (0, 1, 7, 8, 500, 1002):
+        np.testing.assert_allclose(Ts[k], ta40.fk(Q[k]), atol=1e-9 * ta40.reach, rtol=0)
+        np.testing.assert_allclose(Js[k], ta40.jacobian(Q[k]), atol=1e-9 * ta40.reach, rtol=0)
+    G = ta40.identification_matrix(Q[:10])
+    assert G.shape == (10, 3, len(ta40.model()["identifiable"]))
+    np.testing.assert_array_equal(G[4], ta40.identification_matrix(Q[4]))
+
+
+def test_matches_the_cli_and_the_numeric_reference(ta40, tmp_path):
+    q = configurations(ta40, 1, seed=5)[0]
+    if CLI:
+        out = subprocess.run([CLI, "fk", "ta40", "--json", "--q", ",".join(repr(v) for v in q)], check=True,
+                             capture_output=True, text=True).stdout
+        cli = json.loads(out)
+        np.testing.assert_allclose(ta40.fk(q)[:3, 3], cli["translation"], atol=1e-9)
+    # The same file with one comment more is not compiled in: the numeric reference.
+    copy = tmp_path / "ta40.yaml"
+    copy.write_text((SOURCE / "robots/ta40.yaml").read_text() + "# a copy\n")
+    numeric = kinegen.Robot(str(copy))
+    assert numeric.backend == "numeric"
+    np.testing.assert_allclose(numeric.fk(q), ta40.fk(q), atol=1e-9 * ta40.reach)
+    np.testing.assert_allclose(numeric.identification_matrix(q, "pose"), ta40.identification_matrix(q, "pose"),
+                               atol=1e-9 * ta40.reach)
+
+
+def test_model_explains_eliminations(ta40):
+    m = ta40.model("position")
+    assert m["parameters"] == 42 and len(m["identifiable"]) + len(m["eliminated"]) == 42
+    assert all(e["rule"] and e["explanation"] for e in m["eliminated"])
+    assert len(ta40.model("pose")["identifiable"]) > len(m["identifiable"])
+
+
+def wrapped(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+def test_ik_round_trips(ta40):
+    found = 0
+    for q in configurations(ta40, 200, seed=3):
+        solutions = ta40.ik(ta40.fk(q), current=q)
+        assert solutions, q
+        for s in solutions:
+            np.testing.assert_allclose(ta40.fk(s.q), ta40.fk(q), atol=1e-9 * ta40.reach)
+            assert s.residual <= 1e-9 * ta40.reach
+        found += any(np.abs(wrapped(s.q - q)).max() < 1e-6 for s in solutions)
+    assert found >= 199
+    far = np.eye(4)
+    far[:3, 3] = [1e5, 0, 0]
+    assert ta40.ik(far) == []
+
+
+def test_calibration_recovers_the_truth(ta40):
+    rng = np.random.default_rng(7)
+    n = 6 * (ta40.dof + 1)
+    truth = np.where(np.arange(n) % 6 < 3, rng.normal(0, 0.5, n), rng.normal(0, 0.002, n))
+    Q = kinegen.plan_poses(ta40, count=60, measure="pose", seed=2)
+    assert Q.shape == (60, 6)
+    assert np.all(Q >= ta40.lower_limits - 1e-12) and np.all(Q <= ta40.upper_limits + 1e-12)
+    P = kinegen.simulate(ta40, Q, truth, measure="pose", noise=0.0)
+    res = kinegen.calibrate(ta40, Q, P)
+    assert res.converged and res.residual_rms < 1e-6 < res.residual_rms_before
+    assert set(res.parameters) == set(ta40.model("pose")["identifiable"])
+    assert res.covariance.shape == (len(res.parameters),) * 2
+    held_out = configurations(ta40, 40, seed=11)
+    truth_positions = kinegen.simulate(ta40, held_out, truth)
+    nominal = kinegen.validate(ta40, held_out, truth_positions)
+    calibrated = kinegen.validate(res.calibrated, held_out, truth_positions)
+    assert nominal["rms"] > 1 and calibrated["rms"] < 1e-6, (nominal, calibrated)
+    assert set(calibrated) == {"rms", "mean", "max", "p95", "unit"}
+
+
+def test_urdf_chain():
+    urdf = str(SOURCE / "tests/robots/abb_irb120.urdf")
+    by_element = kinegen.Robot(urdf)
+    by_name = kinegen.Robot(urdf, base="base_link", tip="tool0")
+    q = np.full(6, 0.3)
+    np.testing.assert_allclose(by_element.fk(q), by_name.fk(q), atol=1e-12)
+    assert kinegen.Robot(urdf, base="base_link", tip="link_3").dof == 3
+
+
+@pytest.mark.parametrize("call, error, fragment", [
+    (lambda a: a.fk([0, 0, 0]), ValueError, "expected q of shape (6,) or (N, 6), got (3,)"),
+    (lambda a: a.jacobian(np.zeros((2, 5))), ValueError, "expected q of shape (6,) or (N, 6), got (2, 5)"),
+    (lambda a: a.identification_matrix(np.zeros(6), "joints"), ValueError, "expected 'position' or 'pose'"),
+    (lambda a: a.ik(np.zeros((4, 4))), ValueError, "not a homogeneous rigid transform"),
+    (lambda a: kinegen.calibrate(a, np.zeros((5, 6)), np.zeros((5, 4))), ValueError, "expected P of shape (5, 3)"),
+    (lambda a: kinegen.calibrate(a, np.zeros((5, 6)), np.zeros((5, 3)), method="gauss"), ValueError, "'lm' or 'linear'"),
+    (lambda a: kinegen.calibrate(a, np.zeros((2, 6)), np.zeros((2, 3))), ValueError, "fewer than the"),
+    (lambda a: kinegen.plan_poses(a, count=0), ValueError, "--count"),
+    (lambda a: kinegen.Robot("no_such_robot"), FileNotFoundError, "neither a compiled-in robot"),
+    (lambda a: kinegen.Robot("ta40", base="x", tip="y"), ValueError, "is not a .urdf file"),
+])
+def test_error_paths(ta40, call, error, fragment):
+    with pytest.raises(error) as caught:
+        call(ta40)
+    assert fragment in str(caught.value)
+
+
+def test_bad_robot_file_names_file_line_and_key(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((SOURCE / "robots/ta40.yaml").read_text().replace("alpha: 0,", "alfa: 0,", 1))
+    with pytest.raises(ValueError) as caught:
+        kinegen.Robot(str(bad))
+    assert str(bad) in str(caught.value) and "alfa: unknown key" in str(caught.value)
