@@ -64,7 +64,13 @@ std::shared_ptr<PyRobot> make_robot(const std::string& name, const std::string& 
 // computed by the batch path with the GIL released.
 // `out`, when given, is written instead of a new array (a float64 C-contiguous
 // array of the result's shape): repeated batch calls then skip the allocation.
-py::array batch(const PyRobot& r, const Array& q, bool jacobian, std::optional<py::array_t<double>> given) {
+py::array batch(const PyRobot& r, const py::object& q_object, bool jacobian, const py::object& given_object) {
+  // A float64 C-contiguous array is used as it is (no conversion call: single
+  // configurations are dominated by such overheads); anything else is converted.
+  const Array q = py::isinstance<Array>(q_object) ? py::reinterpret_borrow<Array>(q_object) : Array::ensure(q_object);
+  if (!q) throw std::invalid_argument(std::string(jacobian ? "jacobian" : "fk") + ": q must be an array of numbers");
+  std::optional<py::array_t<double>> given;
+  if (!given_object.is_none()) given = given_object.cast<py::array_t<double>>();
   const int n = r.model().dof();
   const Rows rows = joint_rows(q, n, jacobian ? "jacobian" : "fk");
   const std::vector<py::ssize_t> one = jacobian ? std::vector<py::ssize_t>{6, n} : std::vector<py::ssize_t>{4, 4};
@@ -197,11 +203,11 @@ void bind_robot(py::module_& m) {
       .def_property_readonly("upper_limits", [](const PyRobot& r) { return r.model().upper_limits(); })
       .def_property_readonly("reach", [](const PyRobot& r) { return r.model().reach(); })
       .def_property_readonly("backend", [](const PyRobot& r) { return std::string(r.robot->backend()); })
-      .def("fk", [](const PyRobot& r, const Array& q, std::optional<py::array_t<double>> out) {
-             return batch(r, q, false, out); }, py::arg("q"), py::arg("out") = std::nullopt,
+      .def("fk", [](const PyRobot& r, const py::object& q, const py::object& out) { return batch(r, q, false, out); },
+           py::arg("q"), py::arg("out") = py::none(),
            "Tool pose (4, 4), or (N, 4, 4) for q of shape (N, dof); `out` to write into an existing array")
-      .def("jacobian", [](const PyRobot& r, const Array& q, std::optional<py::array_t<double>> out) {
-             return batch(r, q, true, out); }, py::arg("q"), py::arg("out") = std::nullopt,
+      .def("jacobian", [](const PyRobot& r, const py::object& q, const py::object& out) { return batch(r, q, true, out); },
+           py::arg("q"), py::arg("out") = py::none(),
            "Geometric Jacobian (6, dof): linear rows, then angular; (N, 6, dof) for q of shape (N, dof)")
       .def("frames", &frames, py::arg("q"), "Base frame and every link frame, (dof + 1, 4, 4)")
       .def("identification_matrix", &identification_matrix, py::arg("q"), py::arg("measure") = "position",

@@ -61,7 +61,16 @@ class GeneratedRobot final : public Robot {
         T[15] = 1;
       }
     }
-    if (k < count) Robot::fk_many(q + k * n, count - k, out + 16 * k);
+    for (; k < count; ++k) {  // the remainder, one configuration at a time
+      const Pose<double> pose = Generated::template fk<double>(Eigen::Map<const typename Generated::template JointVector<double>>(q + k * n));
+      double* T = out + 16 * k;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) T[4 * r + c] = pose.rotation(r, c);
+        T[4 * r + 3] = pose.translation[r];
+      }
+      T[12] = T[13] = T[14] = 0;
+      T[15] = 1;
+    }
   }
   void jacobian_many(const double* q, std::size_t count, double* out) const override {
     constexpr int n = Generated::kDof;
@@ -74,7 +83,10 @@ class GeneratedRobot final : public Robot {
           for (int c = 0; c < n; ++c) o[n * r + c] = J(r, c)[lane];
       }
     }
-    if (k < count) Robot::jacobian_many(q + k * n, count - k, out + 6 * n * k);
+    for (; k < count; ++k) {
+      const auto J = Generated::template jacobian<double>(Eigen::Map<const typename Generated::template JointVector<double>>(q + k * n));
+      Eigen::Map<Eigen::Matrix<double, 6, n, Eigen::RowMajor>>(out + 6 * n * k) = J;
+    }
   }
   std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,
                                                      double tolerance) const override {
