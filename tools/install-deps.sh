@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libginac-dev libyaml-cpp-dev libsleef-dev
   libfmt-dev nlohmann-json3-dev libcli11-dev libkainjow-mustache-dev
   libgtest-dev libbenchmark-dev liborocos-kdl-dev libceres-dev
-  libopencv-dev opencv-doc liburdfdom-dev libkdl-parser-dev gnuplot-nox bc
+  libopencv-dev opencv-doc liburdfdom-dev liburdfdom-tools libkdl-parser-dev gnuplot-nox bc
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
 

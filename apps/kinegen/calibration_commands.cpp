@@ -18,6 +18,15 @@ namespace kinegen::cli {
 
 namespace {
 
+// A calibrated URDF robot is written as a URDF (calibrated_file.hpp), which
+// every command reads back only from a *.urdf file.
+void check_output_kind(const ChainModel& model, const std::string& out, const char* option) {
+  const bool urdf_out = out.size() > 5 && out.compare(out.size() - 5, 5, ".urdf") == 0;
+  if (!out.empty() && !model.urdf_tip.empty() && !urdf_out) {
+    throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a URDF, so its calibrated file is a URDF: name it *.urdf, not '" + out + "'");
+  }
+}
+
 const char* to_string(CalibrationMethod m) { return m == CalibrationMethod::Linear ? "linear" : "lm"; }
 const char* to_string(RobustLoss l) { return l == RobustLoss::Huber ? "huber" : l == RobustLoss::Cauchy ? "cauchy" : "none"; }
 using kinegen::to_string;
@@ -58,12 +67,15 @@ int run_simulate(const SimulateOptions& o) {
   const auto& model = robot->model();
   if (o.noise < 0 || !std::isfinite(o.noise)) throw UsageError("--noise must be a non-negative number");
   if (o.outliers < 0 || o.outliers > 1) throw UsageError("--outliers is a fraction between 0 and 1");
+  check_output_kind(model, o.truth_out, "--truth-out");
   std::mt19937_64 rng(o.seed);
   Eigen::VectorXd truth;
+  std::unique_ptr<Robot> true_robot;  // a true arm whose errors are folded into its geometry (a calibrated URDF)
   if (!o.truth_in.empty()) {
     const ChainModel true_arm = load_robot_file(o.truth_in);
     check_same_robot(model, true_arm, o.truth_in);
     truth = true_arm.errors.size() ? true_arm.errors : Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
+    if (!true_arm.urdf_tip.empty()) true_robot = numeric_robot(true_arm);
   } else {
     const double t = o.translation_error >= 0 ? o.translation_error : 5e-4 * model.reach();
     truth = draw_errors(model, t, o.rotation_error_deg * M_PI / 180.0, rng);
@@ -80,7 +92,7 @@ int run_simulate(const SimulateOptions& o) {
   options.noise = o.noise;
   options.outlier_fraction = o.outliers;
   options.outlier_size = o.outlier_size >= 0 ? o.outlier_size : 10 * std::max(o.noise, 1e-6 * model.reach());
-  const Measurements m = simulate_measurements(*robot, truth, qs, options, rng);
+  const Measurements m = simulate_measurements(true_robot ? *true_robot : *robot, truth, qs, options, rng);
   check_writable({o.out, o.truth_out});  // refuse before either file is written
   write_measurements(o.out, model, m);
   if (!o.truth_out.empty()) {
@@ -109,6 +121,7 @@ int run_calibrate(const CalibrateOptions& o) {
   CalibrationOptions options;
   options.method = o.method;
   options.loss = o.loss;
+  check_output_kind(model, o.out, "--out");
   check_writable({o.out});
   const CalibrationResult r = calibrate(*robot, m, options);
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());

@@ -1,7 +1,8 @@
 # io: robot files (YAML, URDF via urdfdom), DH extraction, calibrated robot
 # files, measurement and configuration CSV.
 kinegen_component(io
-  SOURCES src/robot_file.cpp src/urdf_file.cpp src/dh_extraction.cpp src/calibrated_file.cpp src/measurement_file.cpp
+  SOURCES src/robot_file.cpp src/urdf_file.cpp src/dh_extraction.cpp src/calibrated_file.cpp src/calibrated_urdf.cpp
+          src/measurement_file.cpp
   DEPENDS kinematics
   PRIVATE fmt::fmt PkgConfig::URDFDOM
   FIND fmt URDFDOM)

@@ -124,6 +124,25 @@ TEST(CliBatch, HeavyCommandsRunInTheirHelpers) {
   EXPECT_EQ(plan.code, 0) << plan.out;
 }
 
+TEST(CliBatch, CalibratingAUrdfRobotWritesAUrdfEveryCommandReads) {
+  const std::string urdf = std::string(KINEGEN_SOURCE_DIR) + "/robots/ur5e.urdf";
+  const fs::path dir = fs::path(::testing::TempDir());
+  const std::string fit = (dir / "ur5e_fit.csv").string(), held = (dir / "ur5e_held.csv").string();
+  const std::string truth = (dir / "ur5e_truth.urdf").string(), out = (dir / "ur5e_calibrated.urdf").string();
+  ASSERT_EQ(kinegen("simulate " + urdf + " --noise 0 --poses 80 --measure pose --out " + fit + " --truth-out " + truth).code, 0);
+  ASSERT_EQ(kinegen("simulate " + urdf + " --noise 0 --poses 30 --measure pose --seed 4 --truth-in " + truth + " --out " + held).code, 0);
+  const Result wrong = kinegen("calibrate " + urdf + " --measurements " + fit + " --out " + (dir / "x.yaml").string());
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.out.find("its calibrated file is a URDF"), std::string::npos) << wrong.out;
+  ASSERT_EQ(kinegen("calibrate " + urdf + " --measurements " + fit + " --out " + out).code, 0);
+  const Result v = kinegen("validate " + urdf + " --calibration " + out + " --measurements " + held + " --json");
+  ASSERT_EQ(v.code, 0) << v.out;
+  const auto j = nlohmann::json::parse(v.out);
+  EXPECT_GT(j["nominal"]["rms"].get<double>(), 1e-3);
+  EXPECT_LT(j["calibrated"]["rms"].get<double>(), 1e-9);
+  EXPECT_EQ(kinegen("fk " + out + " --q 0.1,0.2,0.3,0.4,0.5,0.6").code, 0);
+}
+
 TEST(CliBatch, CheckBuildsARobotFileThatIsNotCompiledIn) {
   const std::string file = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/pieper_arm.yaml";
   const Result r = kinegen("check " + file + " --samples 100 --json");

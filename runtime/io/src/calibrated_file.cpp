@@ -8,6 +8,7 @@
 namespace kinegen {
 
 std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment) {
+  if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, comment);
   ChainModel total = model;
   apply_errors(total, errors);
   // The nominal text without an `errors` section written before (always last).

@@ -102,6 +102,8 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
   model.source_path = path;
   model.source_text = text;
   model.ik_preferences = prefer;
+  model.urdf_base = base;
+  model.urdf_tip = tip;
   model.length_unit = LengthUnit::Metre;
   model.file_angle_unit = AngleUnit::Radian;
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();

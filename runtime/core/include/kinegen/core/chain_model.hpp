@@ -92,6 +92,7 @@ struct ChainModel {
   // after E_i, so everything that reads the chain sees the calibrated arm.
   Eigen::VectorXd errors;
   std::vector<IkPreference> ik_preferences;  // in order of importance
+  std::string urdf_base, urdf_tip;           // the chain's links, when read from a URDF
 
   int dof() const { return static_cast<int>(joints.size()); }
   // A length that scales the arm: the sum of every fixed offset plus the

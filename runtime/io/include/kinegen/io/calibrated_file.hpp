@@ -10,6 +10,14 @@
 
 namespace kinegen {
 
+// For a robot read from a URDF (model.urdf_tip set) the text is a URDF: the
+// source file with the errors folded into the origins of the chain's joints
+// (E_{k-1} into joint k's origin, through the fixed joints between; E_n into
+// the first fixed joint after the last movable one, or a new fixed joint and
+// link "<tip>_calibrated" when there is none), and a <kinegen base tip/>
+// element naming the chain. URDF tools read it as they read the original.
+std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment);
+
 // Text of a calibrated robot file: the nominal file with an `errors` section
 // (file units), replacing one written before.
 std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment);

@@ -1,0 +1,111 @@
+// Calibrated URDFs: the identified errors folded into the joint origins of the
+// source file (calibrated_file.hpp), so that drivers and URDF tools read the
+// calibrated arm from the file they already use.
+#include <fmt/format.h>
+#include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <stdexcept>
+
+#include "kinegen/core/error_model.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
+
+namespace kinegen {
+
+namespace {
+
+Eigen::Isometry3d origin_of(const urdf::Joint& j) {
+  const urdf::Pose& p = j.parent_to_joint_origin_transform;
+  double roll = 0, pitch = 0, yaw = 0;
+  p.rotation.getRPY(roll, pitch, yaw);
+  return xyz_rpy({p.position.x, p.position.y, p.position.z}, {roll, pitch, yaw});
+}
+
+tinyxml2::XMLElement* element(tinyxml2::XMLElement* robot, const char* tag, const std::string& name) {
+  for (auto* e = robot->FirstChildElement(tag); e; e = e->NextSiblingElement(tag)) {
+    if (e->Attribute("name") && name == e->Attribute("name")) return e;
+  }
+  return nullptr;
+}
+
+void set_origin(tinyxml2::XMLElement* joint, const Eigen::Isometry3d& t) {
+  tinyxml2::XMLElement* origin = joint->FirstChildElement("origin");
+  if (!origin) {
+    origin = joint->GetDocument()->NewElement("origin");
+    joint->InsertFirstChild(origin);
+  }
+  const Eigen::Vector3d p = t.translation(), r = rpy_of(t.linear());
+  origin->SetAttribute("xyz", fmt::format("{:.17g} {:.17g} {:.17g}", p.x(), p.y(), p.z()).c_str());
+  origin->SetAttribute("rpy", fmt::format("{:.17g} {:.17g} {:.17g}", r.x(), r.y(), r.z()).c_str());
+}
+
+// The chain's joints from the base link to the tip link, in order.
+std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& urdf, const ChainModel& model) {
+  std::vector<urdf::JointConstSharedPtr> joints;
+  for (urdf::LinkConstSharedPtr link = urdf.getLink(model.urdf_tip); link && link->name != model.urdf_base;) {
+    if (!link->parent_joint) throw std::invalid_argument(model.source_path + ": the chain no longer reaches the base");
+    joints.push_back(link->parent_joint);
+    link = urdf.getLink(link->parent_joint->parent_link_name);
+  }
+  std::reverse(joints.begin(), joints.end());
+  return joints;
+}
+
+}  // namespace
+
+std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment) {
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(model.source_text);
+  tinyxml2::XMLDocument doc;
+  if (!urdf || doc.Parse(model.source_text.c_str(), model.source_text.size()) != tinyxml2::XML_SUCCESS) {
+    throw std::invalid_argument(model.source_path + ": the URDF no longer parses");
+  }
+  tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (errors.size() != error_parameter_count(model.dof())) {
+    throw std::invalid_argument(fmt::format("{} error parameters for a {}-joint robot", errors.size(), model.dof()));
+  }
+  int k = 0;                                                  // movable joints passed
+  Eigen::Isometry3d fixed = Eigen::Isometry3d::Identity();    // fixed joints since the last movable one
+  bool tool_done = false;
+  for (const urdf::JointConstSharedPtr& j : chain_joints(*urdf, model)) {
+    const Eigen::Isometry3d E = error_isometry(errors.data() + kErrorsPerFrame * k);
+    if (j->type == urdf::Joint::FIXED) {
+      if (k == model.dof() && !tool_done) {  // E_n: into the first fixed joint after the last movable one
+        set_origin(element(robot, "joint", j->name), E * origin_of(*j));
+        tool_done = true;
+      }
+      fixed = fixed * origin_of(*j);
+      continue;
+    }
+    // P^-1 E_{k} P O: the error acts before the fixed joints between, as in the chain model.
+    set_origin(element(robot, "joint", j->name), fixed.inverse() * E * fixed * origin_of(*j));
+    fixed = Eigen::Isometry3d::Identity();
+    ++k;
+  }
+  if (!tool_done) {  // no fixed joint after the last movable one: a new link carries E_n
+    const std::string link = model.urdf_tip + "_calibrated";
+    auto* l = doc.NewElement("link");
+    l->SetAttribute("name", link.c_str());
+    robot->InsertEndChild(l);
+    auto* j = doc.NewElement("joint");
+    j->SetAttribute("name", (link + "_joint").c_str());
+    j->SetAttribute("type", "fixed");
+    auto* parent = j->InsertNewChildElement("parent");
+    parent->SetAttribute("link", model.urdf_tip.c_str());
+    auto* child = j->InsertNewChildElement("child");
+    child->SetAttribute("link", link.c_str());
+    set_origin(j, error_isometry(errors.data() + kErrorsPerFrame * model.dof()));
+    robot->InsertEndChild(j);
+  }
+  tinyxml2::XMLElement* kinegen = robot->FirstChildElement("kinegen");
+  if (!kinegen) kinegen = static_cast<tinyxml2::XMLElement*>(robot->InsertFirstChild(doc.NewElement("kinegen")));
+  kinegen->SetAttribute("base", model.urdf_base.c_str());
+  kinegen->SetAttribute("tip", tool_done ? model.urdf_tip.c_str() : (model.urdf_tip + "_calibrated").c_str());
+  robot->InsertFirstChild(doc.NewComment((" Calibrated by kinegen: " + comment + ". The identified errors are folded into "
+                                          "the origins of the chain's joints. ").c_str()));
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
+}  // namespace kinegen

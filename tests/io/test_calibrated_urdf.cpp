@@ -1,0 +1,85 @@
+// Calibrating a URDF robot writes a URDF: the identified errors folded into the
+// joint origins. It parses back (kinegen, kdl_parser, urdfdom's check_urdf)
+// to the calibrated arm, to 1e-9 of the reach.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <random>
+
+#include "kdl_chain.hpp"
+#include "kinegen/core/error_model.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+Eigen::VectorXd small_errors(const kinegen::ChainModel& model, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0, 1);
+  Eigen::VectorXd e(kinegen::error_parameter_count(model.dof()));
+  for (int i = 0; i < e.size(); ++i) e[i] = n(rng) * (kinegen::is_rotation_parameter(i) ? 2e-3 : 1e-3 * model.reach());
+  return e;
+}
+
+class CalibratedUrdf : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CalibratedUrdf, ReadsBackAsTheCalibratedArm) {
+  const std::string path = std::string(KINEGEN_SOURCE_DIR) + "/" + GetParam();
+  const kinegen::ChainModel model = kinegen::load_robot_file(path);
+  const Eigen::VectorXd eps = small_errors(model, 3);
+  const std::string text = kinegen::calibrated_robot_text(model, eps, "test errors");
+  ASSERT_EQ(text.rfind("<?xml", 0), 0u) << text.substr(0, 200);
+  const fs::path file = fs::path(::testing::TempDir()) / ("calibrated_" + fs::path(path).filename().string());
+  std::ofstream(file) << text;
+  const kinegen::ChainModel back = kinegen::load_robot_file(file.string());
+  ASSERT_EQ(back.dof(), model.dof());
+  EXPECT_EQ(back.ik_preferences.size(), model.ik_preferences.size());
+  const KDL::Chain chain = kinegen::testing::kdl_chain_from_urdf(back);
+  ASSERT_EQ(static_cast<int>(chain.getNrOfJoints()), model.dof());
+  KDL::ChainFkSolverPos_recursive kdl(chain);
+  std::mt19937_64 rng(5);
+  const double tolerance = 1e-9 * model.reach();
+  double largest = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::VectorXd q = kinegen::random_configuration(model, rng);
+    const Eigen::Isometry3d truth = kinegen::numeric::fk_errors(model, q, eps);
+    const Eigen::Isometry3d read = kinegen::numeric::fk(back, q);
+    KDL::JntArray jq(model.dof());
+    jq.data = q;
+    KDL::Frame f;
+    ASSERT_GE(kdl.JntToCart(jq, f), 0);
+    for (int r = 0; r < 3; ++r) {
+      largest = std::max({largest, std::abs(truth.translation()[r] - read.translation()[r]),
+                          std::abs(truth.translation()[r] - f.p(r))});
+      for (int c = 0; c < 3; ++c) ASSERT_NEAR(truth.linear()(r, c), f.M(r, c), 1e-9);
+    }
+    ASSERT_LE((truth.linear() - read.linear()).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  EXPECT_LE(largest, tolerance);
+  std::printf("%s: calibrated URDF read back by kinegen and kdl_parser, largest position difference %.3g (reach %.3g)\n",
+              GetParam().c_str(), largest, model.reach());
+  // urdfdom's own checker, where liburdfdom-tools is installed.
+  if (fs::exists("/usr/bin/check_urdf")) {
+    const auto check = test_support::run_process("/usr/bin/check_urdf '" + file.string() + "' 2>&1");
+    EXPECT_EQ(check.code, 0) << check.out;
+    EXPECT_NE(check.out.find("Successfully Parsed XML"), std::string::npos) << check.out;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, CalibratedUrdf,
+                         ::testing::Values("robots/ur5e.urdf", "robots/ta40_urdf.urdf", "tests/robots/abb_irb120.urdf",
+                                           "tests/robots/skew_urdf.urdf"),
+                         [](const auto& info) {
+                           std::string name = fs::path(info.param).stem().string();
+                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
+
+}  // namespace
