@@ -1,6 +1,6 @@
 # calibration: simulated campaigns, the identification solve (Ceres), pose planning.
 kinegen_component(calibration
-  SOURCES src/campaign.cpp src/solver.cpp src/planning.cpp
+  SOURCES src/campaign.cpp src/solver.cpp src/planning.cpp src/sensor_frames.cpp
   DEPENDS io identification
   PRIVATE Ceres::ceres
   FIND Ceres)

@@ -1,5 +1,7 @@
 #include "kinegen/calibration/solver.hpp"
 
+#include "residuals.hpp"
+
 #include <ceres/ceres.h>
 
 #include <Eigen/QR>
@@ -12,11 +14,9 @@
 
 namespace kinegen {
 
-namespace {
-
 // Tool position (and rotation) residual of one measurement, weighted so that
 // orientation (rad) counts at the arm's scale: orientation residual * reach.
-Eigen::VectorXd residual(const Robot& robot, const Measurements& m, std::size_t k, const Eigen::VectorXd& eps) {
+Eigen::VectorXd calibration_detail::residual(const Robot& robot, const Measurements& m, std::size_t k, const Eigen::VectorXd& eps) {
   const Eigen::Isometry3d T = robot.fk_errors(m.q[k], eps);
   const int rows = m.kind == Measurement::Position ? 3 : 6;
   Eigen::VectorXd r(rows);
@@ -29,7 +29,7 @@ Eigen::VectorXd residual(const Robot& robot, const Measurements& m, std::size_t 
 
 // d residual / d (kept parameters), additive in eps: the right-perturbation
 // Jacobian times the inverse of the parameterization's plus-Jacobian.
-Eigen::MatrixXd residual_jacobian(const Robot& robot, Measurement kind, const Eigen::VectorXd& q,
+Eigen::MatrixXd calibration_detail::residual_jacobian(const Robot& robot, Measurement kind, const Eigen::VectorXd& q,
                                   const Eigen::VectorXd& eps, const std::vector<int>& kept) {
   const int rows = kind == Measurement::Position ? 3 : 6;
   Eigen::MatrixXd Jt = error_jacobian_at(robot, q, eps).topRows(rows);
@@ -54,6 +54,11 @@ Eigen::MatrixXd residual_jacobian(const Robot& robot, Measurement kind, const Ei
   for (std::size_t i = 0; i < kept.size(); ++i) J.col(i) = Jt.col(kept[i]);
   return J;
 }
+
+namespace {
+
+using calibration_detail::residual;
+using calibration_detail::residual_jacobian;
 
 class MeasurementCost final : public ceres::CostFunction {
  public:

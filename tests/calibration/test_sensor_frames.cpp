@@ -1,0 +1,116 @@
+// Calibration in the instrument's frame: arbitrary sensor poses (half turns,
+// metres away), one frame per series, with and without orientation; then the
+// UR10 of the IPA dataset (Series A, development data) from the tracker's own
+// file, nothing registered by hand.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/codegen/so3.hpp"
+#include "kinegen/io/tracker_file.hpp"
+#include "kinegen/registry/registry.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace kinegen;
+
+Eigen::Isometry3d sensor_pose(double turn, const Eigen::Vector3d& axis, const Eigen::Vector3d& offset) {
+  Eigen::Isometry3d S = Eigen::Isometry3d::Identity();
+  S.linear() = Eigen::AngleAxisd(turn, axis.normalized()).toRotationMatrix();
+  S.translation() = offset;
+  return S;
+}
+
+struct Case {
+  const char* robot;
+  Measurement kind;
+};
+
+class SensorFrames : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SensorFrames, ConvergeFromAnyRelativePoseWithOneFramePerSeries) {
+  const auto robot = load_robot(GetParam().robot);
+  const ChainModel& model = robot->model();
+  const double reach = model.reach();
+  std::mt19937_64 rng(3);
+  const Eigen::VectorXd truth = draw_errors(model, 1e-3 * reach, 0.003, rng);
+  const auto poses = plan_poses(model, GetParam().kind, 60, ObservabilityIndex::O1, 5);
+  SimulationOptions sim;
+  sim.kind = GetParam().kind;
+  const Measurements world = simulate_measurements(*robot, truth, poses, sim, rng);
+  // Two series: the tracker turned by half a turn 5 reach-lengths away, then moved again.
+  const std::vector<Eigen::Isometry3d> S = {sensor_pose(M_PI, {0.3, -0.2, 1}, {5 * reach, -2 * reach, 0.7 * reach}),
+                                            sensor_pose(2.4, {-1, 0.5, 0.2}, {-3 * reach, 4 * reach, -1 * reach})};
+  std::vector<Measurements> series(2);
+  for (std::size_t k = 0; k < world.size(); ++k) {
+    Measurements& m = series[k % 2];
+    m.kind = world.kind;
+    m.q.push_back(world.q[k]);
+    m.position.push_back(S[k % 2].inverse() * world.position[k]);
+    if (world.kind == Measurement::Pose) {
+      m.rotation.push_back(so3::log(S[k % 2].linear().transpose() * so3::exp(world.rotation[k])));
+    }
+  }
+  const SeriesCalibration c = calibrate_with_sensor_frames(*robot, series, {});
+  EXPECT_TRUE(c.arm.converged);
+  ASSERT_EQ(c.frames.size(), 2u);
+  // As good as a calibration whose measurements were in the world frame all along
+  // (noise-free; what is left is the error model's second order, about 1e-7 of the reach).
+  const CalibrationResult in_world = calibrate(*robot, world, {});
+  EXPECT_LE(c.arm.rms_after, 1.01 * in_world.rms_after + 1e-12 * reach) << c.arm.rms_after << " vs " << in_world.rms_after;
+  EXPECT_LT(c.arm.rms_after, 1e-6 * reach);
+  double worst = 0, worst_world = 0;
+  for (int k = 0; k < 30; ++k) {
+    const Eigen::VectorXd q = random_configuration(model, rng);
+    const Eigen::Vector3d truth_point = robot->fk_errors(q, truth).translation();
+    const Eigen::Vector3d predicted = c.frames[1].world_from_sensor.inverse() * robot->fk_errors(q, c.arm.errors).translation();
+    worst = std::max(worst, (S[1].inverse() * truth_point - predicted).norm());
+    worst_world = std::max(worst_world, (truth_point - robot->fk_errors(q, in_world.errors).translation()).norm());
+  }
+  EXPECT_LE(worst, 1.5 * worst_world + 1e-9 * reach) << worst << " vs " << worst_world;
+  EXPECT_LT(worst, 1e-5 * reach);
+  for (int i = 0; i < kinegen::kErrorsPerFrame; ++i) EXPECT_EQ(c.arm.errors[i], 0.0) << "E_0 belongs to the frames";
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, SensorFrames,
+                         ::testing::Values(Case{"ta40", Measurement::Position}, Case{"ta40", Measurement::Pose},
+                                           Case{"ur5", Measurement::Position}, Case{"puma560", Measurement::Pose}),
+                         [](const auto& info) {
+                           return std::string(info.param.robot) +
+                                  (info.param.kind == Measurement::Position ? "_position" : "_pose");
+                         });
+
+// The real UR10 (Series A): even rows fit, odd rows held out, in the tracker's frame.
+TEST(SensorFramesRealData, Ur10SeriesAHeldOut) {
+  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
+  if (!fs::exists(data)) GTEST_SKIP() << data << " not found (../shared/data/realdata)";
+  const auto robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
+  const TrackerFormat format = read_tracker_format(std::string(KINEGEN_SOURCE_DIR) + "/examples/tracker/ipa_ur10_position.yaml",
+                                                   robot->model());
+  std::vector<std::string> notes;
+  const Measurements all = read_tracker_measurements(data.string(), robot->model(), format, &notes);
+  ASSERT_EQ(all.size(), 11911u);
+  Measurements fit, held;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    Measurements& m = k % 2 == 0 ? fit : held;
+    m.kind = all.kind;
+    m.q.push_back(all.q[k]);
+    m.position.push_back(all.position[k]);
+  }
+  const SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, {});
+  const ErrorStatistics nominal = position_errors(*robot, Eigen::VectorXd::Zero(c.arm.errors.size()),
+                                                  to_world(held, register_series(*robot, Eigen::VectorXd::Zero(c.arm.errors.size()), fit)));
+  const ErrorStatistics calibrated = position_errors(*robot, c.arm.errors, to_world(held, c.frames[0].world_from_sensor));
+  std::printf("UR10 Series A (tracker frame, even rows fit, odd rows held out): held-out RMS %.4f mm (rigid registration "
+              "of the nominal model %.4f mm), fit RMS %.4f mm, %zu arm parameters\n",
+              calibrated.rms, nominal.rms, c.arm.rms_after, c.arm.identifiability.kept.size());
+  EXPECT_LT(calibrated.rms, 0.46);
+  EXPECT_LT(calibrated.rms, 0.6 * nominal.rms);
+}
+
+}  // namespace
