@@ -6,6 +6,8 @@
 #include <random>
 
 #include "cli.hpp"
+#include "sensor_frame_commands.hpp"
+#include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/solver.hpp"
@@ -42,14 +44,16 @@ struct SimulateOptions {
 };
 struct CalibrateOptions {
   RobotArgument robot;
-  std::string measurements, out;
+  std::vector<std::string> measurements;
+  std::string out, format, frame = "world", frames_out;
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
   bool json = false;
 };
 struct ValidateOptions {
   RobotArgument robot;
-  std::string calibration, measurements;
+  std::string calibration, measurements, format, frames, frame = "world";
+  int series = 0;
   bool json = false;
 };
 struct PlanOptions {
@@ -113,15 +117,36 @@ int run_simulate(const SimulateOptions& o) {
   return 0;
 }
 
+// Measurements of several files in one frame, as one campaign.
+Measurements joined(const std::vector<Measurements>& series) {
+  Measurements all = series.front();
+  for (std::size_t s = 1; s < series.size(); ++s) {
+    if (series[s].kind != all.kind) throw UsageError("--measurements: every file must measure the same (positions or poses)");
+    all.q.insert(all.q.end(), series[s].q.begin(), series[s].q.end());
+    all.position.insert(all.position.end(), series[s].position.begin(), series[s].position.end());
+    all.rotation.insert(all.rotation.end(), series[s].rotation.begin(), series[s].rotation.end());
+  }
+  return all;
+}
+
 int run_calibrate(const CalibrateOptions& o) {
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
+  check_output_kind(model, o.out, "--out");
+  if (o.frame == "sensor") {
+    if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
+      throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
+    }
+    return calibrate_in_sensor_frames(*robot, o.measurements, o.format, o.out, o.frames_out, o.json);
+  }
+  if (!o.frames_out.empty()) throw UsageError("--frames-out: only with --frame sensor");
   std::vector<std::string> warnings;
-  const Measurements m = read_measurements(o.measurements, model, &warnings);
+  const Measurements m = joined(read_series(model, o.measurements, o.format, &warnings));
+  std::string sources;
+  for (const auto& f : o.measurements) sources += (sources.empty() ? "" : ", ") + f;
   CalibrationOptions options;
   options.method = o.method;
   options.loss = o.loss;
-  check_output_kind(model, o.out, "--out");
   check_writable({o.out});
   const CalibrationResult r = calibrate(*robot, m, options);
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
@@ -129,7 +154,7 @@ int run_calibrate(const CalibrateOptions& o) {
     const std::string text = calibrated_robot_text(
         model, r.errors,
         fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(),
-                    to_string(m.kind), o.measurements, to_string(o.method), to_string(o.loss), r.rms_before, r.rms_after,
+                    to_string(m.kind), sources, to_string(o.method), to_string(o.loss), r.rms_before, r.rms_after,
                     to_string(model.length_unit)));
     write_file_atomically(o.out, text);
   }
@@ -170,9 +195,25 @@ int run_validate(const ValidateOptions& o) {
   const auto nominal = load_robot(o.robot);
   const auto calibrated = load_robot(o.calibration);
   check_same_robot(nominal->model(), calibrated->model(), o.calibration);
-  const Measurements m = read_measurements(o.measurements, nominal->model(), nullptr);
+  const Measurements read = read_series(nominal->model(), {o.measurements}, o.format, nullptr).front();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(nominal->model().dof()));
-  const ErrorStatistics a = position_errors(*nominal, zero, m);
+  // In a sensor's frame: the calibrated arm through its identified frame (or one
+  // registered in closed form), the nominal arm through its own best rigid fit.
+  const bool sensor = o.frame == "sensor" || !o.frames.empty();
+  Measurements m = read, m_nominal = read;
+  if (sensor) {
+    m_nominal = to_world(read, register_series(*nominal, zero, read));
+    if (o.frames.empty()) {
+      m = to_world(read, register_series(*calibrated, zero, read));
+    } else {
+      const auto frames = read_sensor_frames(o.frames);
+      if (o.series < 0 || o.series >= static_cast<int>(frames.size())) {
+        throw UsageError(fmt::format("--series: {} has frames 0 to {}", o.frames, frames.size() - 1));
+      }
+      m = to_world(read, frames[o.series]);
+    }
+  }
+  const ErrorStatistics a = position_errors(*nominal, zero, m_nominal);
   const ErrorStatistics b = position_errors(*calibrated, zero, m);
   const char* unit = to_string(nominal->model().length_unit);
   if (o.json) {
@@ -254,7 +295,11 @@ void add_calibrate(CLI::App& app, Command& command) {
   auto o = std::make_shared<CalibrateOptions>();
   auto* cmd = app.add_subcommand("calibrate", "Identify the error parameters from measurements");
   add_robot_options(cmd, o->robot);
-  cmd->add_option("--measurements", o->measurements, "Measurement CSV")->required();
+  cmd->add_option("--measurements", o->measurements, "Measurement file; repeat it for several series")->required();
+  cmd->add_option("--format", o->format, "Tracker format file (columns by name, delimiter, units; docs/calibration.md)");
+  cmd->add_option("--frame", o->frame, "world: measured in the robot's world frame; sensor: in the instrument's own "
+                  "frame, one frame per file, identified with the arm")->check(CLI::IsMember({"world", "sensor"}));
+  cmd->add_option("--frames-out", o->frames_out, "With --frame sensor: write the identified sensor frames here");
   const std::map<std::string, CalibrationMethod> methods = {{"linear", CalibrationMethod::Linear},
                                                             {"lm", CalibrationMethod::LevenbergMarquardt}};
   cmd->add_option("--method", o->method, "linear (the seed's) or lm (Ceres)")->transform(CLI::CheckedTransformer(methods));
@@ -271,7 +316,12 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
   auto* validate = app.add_subcommand("validate", "Nominal vs calibrated position error on held-out measurements");
   add_robot_options(validate, v->robot);
   validate->add_option("--calibration", v->calibration, "Calibrated robot file")->required();
-  validate->add_option("--measurements", v->measurements, "Held-out measurement CSV")->required();
+  validate->add_option("--measurements", v->measurements, "Held-out measurement file")->required();
+  validate->add_option("--format", v->format, "Tracker format file (docs/calibration.md)");
+  validate->add_option("--frames", v->frames, "Sensor frames written by calibrate --frames-out (measurements in that frame)");
+  validate->add_option("--series", v->series, "With --frames: which frame the measurements were taken in (0-based)");
+  validate->add_option("--frame", v->frame, "sensor without --frames: register the sensor frame in closed form")
+      ->check(CLI::IsMember({"world", "sensor"}));
   validate->add_flag("--json", v->json, "Print one JSON object");
   on_run(validate, command, v, run_validate);
 

@@ -143,6 +143,33 @@ TEST(CliBatch, CalibratingAUrdfRobotWritesAUrdfEveryCommandReads) {
   EXPECT_EQ(kinegen("fk " + out + " --q 0.1,0.2,0.3,0.4,0.5,0.6").code, 0);
 }
 
+// The real UR10 from the tracker's own files (development data: Series A and B):
+// calibrate on A in the tracker's frame, validate on B, whose tracker was set up anew.
+TEST(CliBatch, TrackerFilesInTheSensorFrame) {
+  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf";
+  if (!fs::exists(data)) GTEST_SKIP() << data << " not found";
+  const std::string src = KINEGEN_SOURCE_DIR;
+  const std::string robot = src + "/examples/python/ur10.yaml", format = src + "/examples/tracker/ipa_ur10_position.yaml";
+  const fs::path dir = fs::path(::testing::TempDir());
+  const std::string cal = (dir / "ur10_cal.yaml").string(), frames = (dir / "ur10_frames.yaml").string();
+  const Result c = kinegen("calibrate " + robot + " --measurements " + (data / "Series_A/measurements_grid.csv").string() +
+                           " --format " + format + " --frame sensor --out " + cal + " --frames-out " + frames + " --json");
+  ASSERT_EQ(c.code, 0) << c.out;
+  const auto j = nlohmann::json::parse(c.out.substr(c.out.find('{')));
+  EXPECT_EQ(j["frames"].size(), 1u);
+  EXPECT_LT(j["rms_after"].get<double>(), 0.46);
+  const Result v = kinegen("validate " + robot + " --calibration " + cal + " --measurements " +
+                           (data / "Series_B/measurements_joint_configurations.csv").string() + " --format " + format +
+                           " --frame sensor --json");
+  ASSERT_EQ(v.code, 0) << v.out;
+  const auto w = nlohmann::json::parse(v.out);
+  std::printf("UR10: calibrated on Series A in the tracker frame, Series B (new set-up): %.3f -> %.3f mm RMS\n",
+              w["nominal"]["rms"].get<double>(), w["calibrated"]["rms"].get<double>());
+  EXPECT_LT(w["calibrated"]["rms"].get<double>(), 0.6 * w["nominal"]["rms"].get<double>());
+  const Result bad = kinegen("calibrate " + robot + " --measurements " + (data / "Series_A/measurements_grid.csv").string());
+  EXPECT_EQ(bad.code, 2) << bad.out;  // the tracker's file is not the plain CSV: a located error
+}
+
 TEST(CliBatch, CheckBuildsARobotFileThatIsNotCompiledIn) {
   const std::string file = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/pieper_arm.yaml";
   const Result r = kinegen("check " + file + " --samples 100 --json");

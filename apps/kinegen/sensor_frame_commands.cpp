@@ -1,0 +1,129 @@
+#include "sensor_frame_commands.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/core/atomic_file.hpp"
+#include "kinegen/core/yaml_reader.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+
+namespace kinegen::cli {
+
+std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
+                                      const std::string& format, std::vector<std::string>* warnings) {
+  std::vector<Measurements> series;
+  const std::optional<TrackerFormat> f = format.empty() ? std::nullopt : std::optional(read_tracker_format(format, model));
+  for (const std::string& file : files) {
+    series.push_back(f ? read_tracker_measurements(file, model, *f, warnings) : read_measurements(file, model, warnings));
+  }
+  return series;
+}
+
+namespace {
+
+std::string frames_text(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c) {
+  std::string text = fmt::format(
+      "# kinegen sensor frames: world_from_sensor of each measurement series (x_world = R x_sensor + t),\n"
+      "# identified with the arm's errors; rpy as in URDF, stddev = (rotation x, y, z in rad, translation x, y, z).\n"
+      "units: {{length: {}, angle: rad}}\nframes:\n",
+      to_string(model.length_unit));
+  for (std::size_t s = 0; s < c.frames.size(); ++s) {
+    const SensorFrame& f = c.frames[s];
+    const Eigen::Vector3d t = f.world_from_sensor.translation(), r = rpy_of(f.world_from_sensor.linear());
+    text += fmt::format("  - {{series: \"{}\", xyz: [{:.17g}, {:.17g}, {:.17g}], rpy: [{:.17g}, {:.17g}, {:.17g}],\n"
+                        "     stddev: [{:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}], rms: {:.6g}, rows: {}}}\n",
+                        files[s], t.x(), t.y(), t.z(), r.x(), r.y(), r.z(), f.stddev[0], f.stddev[1], f.stddev[2],
+                        f.stddev[3], f.stddev[4], f.stddev[5], f.rms_after, f.rows);
+  }
+  return text;
+}
+
+void print(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c, bool as_json) {
+  const std::string unit = to_string(model.length_unit);
+  if (as_json) {
+    json frames = json::array();
+    for (std::size_t s = 0; s < c.frames.size(); ++s) {
+      const SensorFrame& f = c.frames[s];
+      frames.push_back({{"series", files[s]}, {"rows", f.rows}, {"rms_after", f.rms_after},
+                        {"world_from_sensor", matrix_json(f.world_from_sensor.matrix().topRows(3))},
+                        {"stddev", std::vector<double>(f.stddev.data(), f.stddev.data() + 6)}});
+    }
+    json parameters = json::array();
+    for (int k : c.arm.identifiability.kept) {
+      parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", c.arm.errors[k]}, {"stddev", c.arm.stddev[k]},
+                            {"unit", is_rotation_parameter(k) ? "rad" : unit}});
+    }
+    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"frame", "sensor"}, {"frames", frames},
+                      {"identifiable", c.arm.identifiability.kept.size()}, {"rms_before", c.arm.rms_before},
+                      {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma}, {"converged", c.arm.converged},
+                      {"parameters", parameters}, {"warnings", c.arm.warnings}}
+                     .dump(2)
+              << "\n";
+    return;
+  }
+  std::cout << fmt::format("{}: {} series in the sensor's frame, {} identifiable arm parameters\n", model.name, c.frames.size(),
+                           c.arm.identifiability.kept.size());
+  for (std::size_t s = 0; s < c.frames.size(); ++s) {
+    const SensorFrame& f = c.frames[s];
+    const Eigen::Vector3d t = f.world_from_sensor.translation(), r = rpy_of(f.world_from_sensor.linear());
+    std::cout << fmt::format("  sensor frame {} ({} rows): xyz ({:.4f}, {:.4f}, {:.4f}) +- ({:.2g}, {:.2g}, {:.2g}) {}, rpy "
+                             "({:.6f}, {:.6f}, {:.6f}) rad, residual RMS {:.4g} {}\n",
+                             files[s], f.rows, t.x(), t.y(), t.z(), f.stddev[3], f.stddev[4], f.stddev[5], unit, r.x(), r.y(),
+                             r.z(), f.rms_after, unit);
+  }
+  for (int k : c.arm.identifiability.kept) {
+    std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), c.arm.errors[k], c.arm.stddev[k],
+                             is_rotation_parameter(k) ? "rad" : unit);
+  }
+  std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} (the nominal arm in the identified frames first)\n",
+                           c.arm.rms_before, c.arm.rms_after, unit);
+  for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
+}
+
+}  // namespace
+
+int calibrate_in_sensor_frames(const Robot& robot, const std::vector<std::string>& files, const std::string& format,
+                               const std::string& out, const std::string& frames_out, bool as_json) {
+  const ChainModel& model = robot.model();
+  std::vector<std::string> notes;
+  const std::vector<Measurements> series = read_series(model, files, format, &notes);
+  check_writable({out, frames_out});
+  const SeriesCalibration c = calibrate_with_sensor_frames(robot, series, {});
+  if (!as_json) {
+    for (const auto& n : notes) std::cerr << "note: " << n << "\n";
+  }
+  if (!out.empty()) {
+    write_file_atomically(out, calibrated_robot_text(model, c.arm.errors,
+                                                     fmt::format("{} series in the sensor's frame, residual RMS {:.4g} {}",
+                                                                 series.size(), c.arm.rms_after, to_string(model.length_unit))));
+  }
+  if (!frames_out.empty()) write_file_atomically(frames_out, frames_text(model, files, c));
+  print(model, files, c, as_json);
+  return 0;
+}
+
+std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw MeasurementFileError(path, 0, 0, "", "cannot open the sensor-frames file");
+  std::stringstream text;
+  text << in.rdbuf();
+  const YamlReader<MeasurementFileError> r(path);
+  const YAML::Node root = r.load(text.str());
+  r.expect_map(root, "", {"units", "frames"});
+  const YAML::Node frames = r.required(root, "", "frames");
+  if (!frames.IsSequence()) r.fail(frames, "frames", "expected a list of frames");
+  std::vector<Eigen::Isometry3d> out;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const std::string key = "frames[" + std::to_string(i) + "]";
+    r.expect_map(frames[i], key, {"series", "xyz", "rpy", "stddev", "rms", "rows"});
+    out.push_back(xyz_rpy(r.vector3(r.required(frames[i], key, "xyz"), key + ".xyz"),
+                          r.vector3(r.required(frames[i], key, "rpy"), key + ".rpy")));
+  }
+  return out;
+}
+
+}  // namespace kinegen::cli

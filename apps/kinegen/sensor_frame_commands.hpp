@@ -1,0 +1,26 @@
+// calibrate --frame sensor and validate with sensor frames (sensor_frame_commands.cpp):
+// measurements in the instrument's own frame, one frame per file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "kinegen/io/tracker_file.hpp"
+
+namespace kinegen::cli {
+
+// The measurements of each file: through the --format file when given, else the
+// CSV of docs/calibration.md.
+std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
+                                      const std::string& format, std::vector<std::string>* warnings);
+
+// Prints (text or JSON) and writes the calibration with one sensor frame per
+// file: the calibrated robot file to `out`, the frames to `frames_out`.
+int calibrate_in_sensor_frames(const Robot& robot, const std::vector<std::string>& files, const std::string& format,
+                               const std::string& out, const std::string& frames_out, bool as_json);
+
+// world_from_sensor of each series from a frames file written by calibrate.
+std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path);
+
+}  // namespace kinegen::cli
