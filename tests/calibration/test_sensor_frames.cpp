@@ -111,6 +111,29 @@ TEST(SensorFramesRealData, Ur10SeriesAHeldOut) {
               calibrated.rms, nominal.rms, c.arm.rms_after, c.arm.identifiability.kept.size());
   EXPECT_LT(calibrated.rms, 0.46);
   EXPECT_LT(calibrated.rms, 0.6 * nominal.rms);
+
+  // The fit rows as two series, the second seen by a tracker deliberately moved
+  // (a quarter turn about a tilted axis, 4 m away): the same arm, two frames.
+  const Eigen::Isometry3d moved = sensor_pose(M_PI / 2, {0.2, 1, 0.4}, {4000, -1500, 300});
+  std::vector<Measurements> halves(2);
+  for (std::size_t k = 0; k < fit.size(); ++k) {
+    const int half = (k / 2) % 2;  // interleaved: both halves see the whole workspace
+    Measurements& m = halves[half];
+    m.kind = fit.kind;
+    m.q.push_back(fit.q[k]);
+    m.position.push_back(half == 0 ? fit.position[k] : Eigen::Vector3d(moved * fit.position[k]));
+  }
+  const SeriesCalibration two = calibrate_with_sensor_frames(*robot, halves, {});
+  const ErrorStatistics held_two = position_errors(*robot, two.arm.errors, to_world(held, two.frames[0].world_from_sensor));
+  // The second frame is the first one composed with the deliberate move.
+  const Eigen::Isometry3d recovered = two.frames[0].world_from_sensor.inverse() * two.frames[1].world_from_sensor;
+  const double angle = Eigen::AngleAxisd(recovered.linear().transpose() * moved.inverse().linear()).angle();
+  std::printf("  as two series with a moved tracker: held-out RMS %.4f mm; relative frame off the deliberate move by "
+              "%.3g mm and %.3g rad\n",
+              held_two.rms, (recovered.translation() - moved.inverse().translation()).norm(), angle);
+  EXPECT_LT(held_two.rms, 0.46);
+  EXPECT_LT((recovered.translation() - moved.inverse().translation()).norm(), 0.5);
+  EXPECT_LT(angle, 2e-4);
 }
 
 }  // namespace
