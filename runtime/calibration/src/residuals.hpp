@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "kinegen/core/error_model.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
@@ -17,5 +18,12 @@ Eigen::VectorXd residual(const Robot& robot, const Measurements& m, std::size_t 
 // d residual / d (kept parameters), additive in eps.
 Eigen::MatrixXd residual_jacobian(const Robot& robot, Measurement kind, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
                                   const std::vector<int>& kept);
+
+// The full error vector (6(n+1) entries) from the values of the kept parameters.
+inline Eigen::VectorXd expand_kept(const double* values, const std::vector<int>& kept, int dof) {
+  Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(dof));
+  for (std::size_t i = 0; i < kept.size(); ++i) eps[kept[i]] = values[i];
+  return eps;
+}
 
 }  // namespace kinegen::calibration_detail

@@ -109,8 +109,7 @@ class FrameCost final : public ceres::CostFunction {
     mutable_parameter_block_sizes()->push_back(6);
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(robot_.model().dof()));
-    for (std::size_t i = 0; i < kept_.size(); ++i) eps[kept_[i]] = parameters[0][i];
+    const Eigen::VectorXd eps = calibration_detail::expand_kept(parameters[0], kept_, robot_.model().dof());
     const Eigen::Isometry3d T = robot_.fk_errors(m_.q[k_], eps);
     const Eigen::Matrix<double, 6, 1> s = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(parameters[1]);
     const Eigen::VectorXd r = residual_at(T, s);

@@ -68,8 +68,7 @@ class MeasurementCost final : public ceres::CostFunction {
     mutable_parameter_block_sizes()->push_back(static_cast<int>(kept.size()));
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(robot_.model().dof()));
-    for (std::size_t i = 0; i < kept_.size(); ++i) eps[kept_[i]] = parameters[0][i];
+    const Eigen::VectorXd eps = calibration_detail::expand_kept(parameters[0], kept_, robot_.model().dof());
     const Eigen::VectorXd r = residual(robot_, m_, k_, eps);
     if (!r.allFinite()) return false;  // Ceres shrinks the step instead of accepting garbage
     Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
