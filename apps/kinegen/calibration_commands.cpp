@@ -12,6 +12,7 @@
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/solver.hpp"
 #include "kinegen/core/atomic_file.hpp"
+#include "kinegen/core/limits.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/registry/registry.hpp"
@@ -273,15 +274,21 @@ void add_simulate(CLI::App& app, Command& command) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Simulate a measurement campaign on an arm with hidden errors");
   add_robot_options(cmd, o->robot);
-  cmd->add_option("--poses", o->poses, "Number of random configurations inside the limits");
+  cmd->add_option("--poses", o->poses, "Number of random configurations inside the limits")
+      ->check(CLI::Range(1, limits::kMaxCount));
   cmd->add_option("--configurations", o->configurations, "CSV of configurations to use instead (q1..qn)");
-  cmd->add_option("--noise", o->noise, "Gaussian measurement noise per coordinate (length unit)")->required();
-  cmd->add_option("--outliers", o->outliers, "Fraction of gross outliers");
-  cmd->add_option("--outlier-size", o->outlier_size, "Outlier size per coordinate (default 10 x noise)");
+  cmd->add_option("--noise", o->noise, "Gaussian measurement noise per coordinate (length unit)")
+      ->required()
+      ->check(finite_in(0, 1e6));
+  cmd->add_option("--outliers", o->outliers, "Fraction of gross outliers")->check(finite_in(0, 1));
+  cmd->add_option("--outlier-size", o->outlier_size, "Outlier size per coordinate (default 10 x noise)")
+      ->check(finite_in(0, 1e6));
   cmd->add_option("--measure", o->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
   cmd->add_option("--seed", o->seed, "Random seed");
-  cmd->add_option("--translation-error", o->translation_error, "True error sigma per frame (default 5e-4 x reach)");
-  cmd->add_option("--rotation-error", o->rotation_error_deg, "True rotation error sigma per frame, degrees");
+  cmd->add_option("--translation-error", o->translation_error, "True error sigma per frame (default 5e-4 x reach)")
+      ->check(finite_in(0, 1e6));
+  cmd->add_option("--rotation-error", o->rotation_error_deg, "True rotation error sigma per frame, degrees")
+      ->check(finite_in(0, 180));
   auto* truth = cmd->add_option_group("truth");
   truth->add_option("--truth-out", o->truth_out, "Write the true arm as a robot file");
   truth->add_option("--truth-in", o->truth_in, "Use the true errors of this robot file");
@@ -319,7 +326,8 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
   validate->add_option("--measurements", v->measurements, "Held-out measurement file")->required();
   validate->add_option("--format", v->format, "Tracker format file (docs/calibration.md)");
   validate->add_option("--frames", v->frames, "Sensor frames written by calibrate --frames-out (measurements in that frame)");
-  validate->add_option("--series", v->series, "With --frames: which frame the measurements were taken in (0-based)");
+  validate->add_option("--series", v->series, "With --frames: which frame the measurements were taken in (0-based)")
+      ->check(CLI::NonNegativeNumber);
   validate->add_option("--frame", v->frame, "sensor without --frames: register the sensor frame in closed form")
       ->check(CLI::IsMember({"world", "sensor"}));
   validate->add_flag("--json", v->json, "Print one JSON object");

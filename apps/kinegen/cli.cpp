@@ -8,10 +8,24 @@
 #include "arguments.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/core/file_error.hpp"
+#include "kinegen/core/limits.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace kinegen::cli {
+
+CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0') return "'" + text + "' is not a number";
+        if (!std::isfinite(v)) return "must be finite, got " + text;
+        if (v < lo || v > hi) return fmt::format("must be between {} and {}, got {}", lo, hi, text);
+        return "";
+      },
+      fmt::format("NUMBER in [{}, {}]", lo, hi));
+}
 
 json units_json(const ChainModel& model) {
   return {{"length", to_string(model.length_unit)}, {"angle", "rad"}};
@@ -27,6 +41,9 @@ Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, b
   for (int i = 0; i < model.dof(); ++i) {
     const bool revolute = model.joints[i].type == JointType::Revolute;
     q[i] = degrees && revolute ? values[i] * M_PI / 180.0 : values[i];
+    const double max = revolute ? limits::kMaxAngle : limits::max_length(model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
+    const std::string problem = limits::range_problem(q[i], max, revolute ? "rad" : to_string(model.length_unit));
+    if (!problem.empty()) throw UsageError(fmt::format("--q: joint {} ({}) {}, got {}", i + 1, model.joints[i].name, problem, values[i]));
     if (q[i] < model.joints[i].lower || q[i] > model.joints[i].upper) {
       std::cerr << fmt::format("warning: joint {} ({}) = {} is outside its limits [{}, {}]\n", i + 1,
                                model.joints[i].name, q[i], model.joints[i].lower, model.joints[i].upper);

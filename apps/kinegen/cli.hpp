@@ -46,6 +46,10 @@ void add_robot_options(CLI::App* command, RobotArgument& robot);
 std::unique_ptr<Robot> load_robot(const RobotArgument& robot);
 using kinegen::load_robot;  // by name or file
 
+// A CLI11 check for a number option: finite and within [lo, hi] (CLI::Range
+// lets NaN through), e.g. ->check(finite_in(0, 1e6)).
+CLI::Validator finite_in(double lo, double hi);
+
 json units_json(const ChainModel& model);
 // --q text as joint values (degrees for revolute joints when `degrees`); warns on stderr outside the limits.
 Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees);

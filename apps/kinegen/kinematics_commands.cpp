@@ -7,6 +7,7 @@
 #include "arguments.hpp"
 #include "batch.hpp"
 #include "cli.hpp"
+#include "kinegen/core/limits.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/io/dh_extraction.hpp"
@@ -340,7 +341,8 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   auto check = std::make_shared<CheckOptions>();
   auto* check_cmd = app.add_subcommand("check", "Compare generated code with the numeric reference");
   add_robot_options(check_cmd, check->robot);
-  check_cmd->add_option("--samples", check->samples, "Random configurations inside the limits");
+  check_cmd->add_option("--samples", check->samples, "Random configurations inside the limits")
+      ->check(CLI::Range(1, limits::kMaxCount));
   check_cmd->add_option("--seed", check->seed, "Random seed");
   check_cmd->add_flag("--json", check->json, "Print one JSON object");
   on_run(check_cmd, command, check, run_check);

@@ -1,7 +1,9 @@
 #include "arguments.hpp"
 #include "cli.hpp"
+#include "vision_inputs.hpp"
 
 #include <fmt/format.h>
+
 #include <fmt/ranges.h>
 
 #include <filesystem>
@@ -74,30 +76,6 @@ struct HandEyeOptions {
   double square = 0;
   bool json = false;
 };
-
-kv::Board parse_board(const std::string& board_text, double square) {
-  const auto x = board_text.find('x');
-  kv::Board board;
-  try {
-    board.inner_cols = std::stoi(board_text.substr(0, x));
-    board.inner_rows = std::stoi(board_text.substr(x + 1));
-  } catch (const std::exception&) {
-    throw std::invalid_argument(fmt::format("--board: '{}' is not COLSxROWS (inner corners, e.g. 9x6)", board_text));
-  }
-  if (x == std::string::npos || board.inner_cols < 2 || board.inner_rows < 2) {
-    throw std::invalid_argument(fmt::format("--board: '{}' is not COLSxROWS with at least 2x2 inner corners", board_text));
-  }
-  if (!(square > 0)) throw std::invalid_argument("--square must be positive");
-  board.square = square;
-  return board;
-}
-
-cv::Mat read_image(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::invalid_argument(fmt::format("{}: no such image", path));
-  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-  if (image.empty()) throw std::invalid_argument(fmt::format("{}: not a readable image", path));
-  return image;
-}
 
 }  // namespace
 
@@ -425,7 +403,7 @@ void add_arm_camera_commands(CLI::App& app, Command& command) {
   he_cmd->add_option("--poses", he->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
   he_cmd->add_option("--cameras", he->cameras, "Camera file (intrinsics); A_C is written into it")->required();
   he_cmd->add_option("--board", he->board, "Inner corners COLSxROWS");
-  he_cmd->add_option("--square", he->square, "Square size (length unit)")->required();
+  he_cmd->add_option("--square", he->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
   he_cmd->add_option("--calibration", he->calibration, "Calibrated robot file (tool poses from the identified arm)");
   he_cmd->add_option("--out", he->out, "Camera file to write (default: update --cameras)");
   he_cmd->add_flag("--json", he->json, "Print one JSON object");
@@ -451,7 +429,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   cams_cmd->add_option("--left", cams->left, "Left images (glob, e.g. 'left*.jpg')")->required();
   cams_cmd->add_option("--right", cams->right, "Right images (glob), paired with the left ones in sorted order")->required();
   cams_cmd->add_option("--board", cams->board, "Inner corners COLSxROWS");
-  cams_cmd->add_option("--square", cams->square, "Square size (length unit)")->required();
+  cams_cmd->add_option("--square", cams->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
   cams_cmd->add_option("--unit", cams->unit, "Length unit of --square: mm or m")->check(CLI::IsMember({"mm", "m"}));
   cams_cmd->add_option("--out", cams->out, "Camera file to write")->required();
   cams_cmd->add_flag("--json", cams->json, "Print one JSON object");

@@ -6,7 +6,8 @@ namespace {
 
 std::string located(const std::string& file, int line, int column, const std::string& key, const std::string& reason) {
   std::string where = file;
-  if (line > 0) where += ":" + std::to_string(line) + ":" + std::to_string(column);
+  if (line > 0) where += ":" + std::to_string(line);
+  if (line > 0 && column > 0) where += ":" + std::to_string(column);
   return where + ": " + (key.empty() ? "" : key + ": ") + reason;
 }
 

@@ -1,11 +1,13 @@
 #include "kinegen/io/robot_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <regex>
-#include <sstream>
+
+#include <fmt/format.h>
 
 #include "kinegen/core/error_model.hpp"
+#include "kinegen/core/input_file.hpp"
+#include "kinegen/core/limits.hpp"
 #include "kinegen/core/yaml_reader.hpp"
 #include "kinegen/io/urdf_file.hpp"
 
@@ -34,13 +36,51 @@ void read_name_and_units(const Reader& r, const YAML::Node& root, ChainModel& mo
       {{"standard_dh", DhConvention::Standard}, {"modified_dh", DhConvention::Modified}});
 }
 
-Eigen::Isometry3d read_transform(const Reader& r, const YAML::Node& root, const char* key, double to_rad) {
+// The file's units as the limits need them: the largest length and angle
+// (limits.hpp) in the numbers the file writes.
+struct Units {
+  double to_rad = 1;
+  double max_length = limits::kMaxLengthMetres;
+  double max_angle = limits::kMaxAngle;
+  std::string length, angle;
+};
+
+Units units_of(const ChainModel& model) {
+  Units u;
+  const bool mm = model.length_unit == LengthUnit::Millimetre;
+  u.max_length = limits::max_length(mm ? 1e-3 : 1.0);
+  u.length = mm ? "mm" : "m";
+  const bool deg = model.file_angle_unit == AngleUnit::Degree;
+  u.to_rad = deg ? M_PI / 180.0 : 1.0;
+  u.max_angle = limits::kMaxAngle / u.to_rad;
+  u.angle = deg ? "deg" : "rad";
+  return u;
+}
+
+double length(const Reader& r, const YAML::Node& node, const std::string& key, const Units& u) {
+  return r.bounded(node, key, u.max_length, u.length);
+}
+double angle(const Reader& r, const YAML::Node& node, const std::string& key, const Units& u) {
+  return r.bounded(node, key, u.max_angle, u.angle) * u.to_rad;
+}
+
+Eigen::Vector3d triple(const Reader& r, const YAML::Node& node, const std::string& key, const Units& u, bool angles) {
+  if (!node.IsSequence() || node.size() != 3) r.fail(node, key, "expected a list of 3 numbers");
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    v[i] = angles ? angle(r, node[i], k, u) : length(r, node[i], k, u);
+  }
+  return v;
+}
+
+Eigen::Isometry3d read_transform(const Reader& r, const YAML::Node& root, const char* key, const Units& u) {
   const YAML::Node node = root[key];
   if (!node) return Eigen::Isometry3d::Identity();
   r.expect_map(node, key, {"xyz", "rpy"});
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
-  if (node["xyz"]) xyz = r.vector3(node["xyz"], std::string(key) + ".xyz");
-  if (node["rpy"]) rpy = r.vector3(node["rpy"], std::string(key) + ".rpy") * to_rad;
+  if (node["xyz"]) xyz = triple(r, node["xyz"], std::string(key) + ".xyz", u, false);
+  if (node["rpy"]) rpy = triple(r, node["rpy"], std::string(key) + ".rpy", u, true);
   return xyz_rpy(xyz, rpy);
 }
 
@@ -60,7 +100,7 @@ void place_dh_joint(Joint& joint, const DhRow& row, bool standard) {
   }
 }
 
-void read_joint(const Reader& r, const YAML::Node& j, std::size_t i, double to_rad, ChainModel& model) {
+void read_joint(const Reader& r, const YAML::Node& j, std::size_t i, const Units& u, ChainModel& model) {
   const std::string key = "joints[" + std::to_string(i) + "]";
   r.expect_map(j, key, {"name", "type", "a", "d", "alpha", "theta", "limits"});
   Joint joint;
@@ -69,33 +109,39 @@ void read_joint(const Reader& r, const YAML::Node& j, std::size_t i, double to_r
   joint.type = r.choice<JointType>(r.required(j, key, "type"), key + ".type",
                                    {{"revolute", JointType::Revolute}, {"prismatic", JointType::Prismatic}});
   DhRow row;
-  row.a = r.number(r.required(j, key, "a"), key + ".a");
-  row.d = r.number(r.required(j, key, "d"), key + ".d");
-  row.alpha = r.number(r.required(j, key, "alpha"), key + ".alpha") * to_rad;
-  row.theta = r.number(r.required(j, key, "theta"), key + ".theta") * to_rad;
-  const YAML::Node limits = r.required(j, key, "limits");
-  if (!limits.IsSequence() || limits.size() != 2) r.fail(limits, key + ".limits", "expected [min, max]");
-  const double unit = joint.type == JointType::Revolute ? to_rad : 1.0;
-  joint.lower = r.number(limits[0], key + ".limits[0]") * unit;
-  joint.upper = r.number(limits[1], key + ".limits[1]") * unit;
-  if (joint.lower > joint.upper) r.fail(limits, key + ".limits", "min is greater than max");
+  row.a = length(r, r.required(j, key, "a"), key + ".a", u);
+  row.d = length(r, r.required(j, key, "d"), key + ".d", u);
+  row.alpha = angle(r, r.required(j, key, "alpha"), key + ".alpha", u);
+  row.theta = angle(r, r.required(j, key, "theta"), key + ".theta", u);
+  const YAML::Node range = r.required(j, key, "limits");
+  if (!range.IsSequence() || range.size() != 2) r.fail(range, key + ".limits", "expected [min, max]");
+  const bool revolute = joint.type == JointType::Revolute;
+  for (int end = 0; end < 2; ++end) {
+    const std::string k = key + ".limits[" + std::to_string(end) + "]";
+    const double value = revolute ? angle(r, range[end], k, u) : length(r, range[end], k, u);
+    (end == 0 ? joint.lower : joint.upper) = value;
+  }
+  if (joint.lower > joint.upper) r.fail(range, key + ".limits", "min is greater than max");
   place_dh_joint(joint, row, model.convention == DhConvention::Standard);
   model.dh.push_back(row);
   model.joints.push_back(joint);
 }
 
-void read_joints(const Reader& r, const YAML::Node& root, double to_rad, ChainModel& model) {
+void read_joints(const Reader& r, const YAML::Node& root, const Units& u, ChainModel& model) {
   const YAML::Node joints = r.required(root, "", "joints");
   if (!joints.IsSequence()) r.fail(joints, "joints", "expected a list of joints");
   if (joints.size() == 0) r.fail(joints, "joints", "a robot needs at least one joint");
-  if (joints.size() > 32) r.fail(joints, "joints", "more than 32 joints is not supported");
-  for (std::size_t i = 0; i < joints.size(); ++i) read_joint(r, joints[i], i, to_rad, model);
+  if (joints.size() > static_cast<std::size_t>(limits::kMaxJoints)) {
+    r.fail(joints, "joints", fmt::format("{} joints: at most {} are supported", joints.size(), limits::kMaxJoints));
+  }
+  for (std::size_t i = 0; i < joints.size(); ++i) read_joint(r, joints[i], i, u, model);
 }
 
 // A calibrated robot: identified error parameters by name, translations in
 // the file's length unit, rotations in its angle unit; unnamed ones are 0.
-void read_errors(const Reader& r, const YAML::Node& errors, double to_rad, ChainModel& model) {
+void read_errors(const Reader& r, const YAML::Node& errors, const Units& u, ChainModel& model) {
   if (!errors.IsMap()) r.fail(errors, "errors", "expected a mapping of error parameters (eps_x0: value, ...)");
+  r.expect_unique_keys(errors, "errors");
   const int count = error_parameter_count(model.dof());
   Eigen::VectorXd eps = Eigen::VectorXd::Zero(count);
   for (const auto& entry : errors) {
@@ -108,7 +154,8 @@ void read_errors(const Reader& r, const YAML::Node& errors, double to_rad, Chain
       r.fail(entry.first, "errors." + name,
              "unknown error parameter (this robot has eps_x0 ... " + error_parameter_name(count - 1) + ")");
     }
-    eps[index] = r.number(entry.second, "errors." + name) * (is_rotation_parameter(index) ? to_rad : 1.0);
+    const std::string key = "errors." + name;
+    eps[index] = is_rotation_parameter(index) ? angle(r, entry.second, key, u) : length(r, entry.second, key, u);
   }
   apply_errors(model, eps);
 }
@@ -129,6 +176,10 @@ void read_ik(const Reader& r, const YAML::Node& ik, ChainModel& model) {
 }  // namespace
 
 ChainModel parse_robot_text(const std::string& source, const std::string& path) {
+  if (source.size() > limits::kMaxRobotFileBytes) {
+    throw RobotFileError(path, 0, 0, "", fmt::format("the file has {} bytes; robot files may have at most {} MiB",
+                                                     source.size(), limits::kMaxRobotFileBytes >> 20));
+  }
   if (path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0) return parse_urdf_text(source, path);
   const Reader r(path);
   const YAML::Node root = r.load(source);
@@ -137,21 +188,17 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
   model.source_path = path;
   model.source_text = source;
   read_name_and_units(r, root, model);
-  const double to_rad = model.file_angle_unit == AngleUnit::Degree ? M_PI / 180.0 : 1.0;
-  model.base = read_transform(r, root, "base", to_rad);
-  model.tool = read_transform(r, root, "tool", to_rad);
-  read_joints(r, root, to_rad, model);
+  const Units u = units_of(model);
+  model.base = read_transform(r, root, "base", u);
+  model.tool = read_transform(r, root, "tool", u);
+  read_joints(r, root, u, model);
   if (const YAML::Node ik = root["ik"]) read_ik(r, ik, model);
-  if (const YAML::Node errors = root["errors"]) read_errors(r, errors, to_rad, model);
+  if (const YAML::Node errors = root["errors"]) read_errors(r, errors, u, model);
   return model;
 }
 
 ChainModel load_robot_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RobotFileError(path, 0, 0, "", "cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_robot_text(buffer.str(), path);
+  return parse_robot_text(read_input_file<RobotFileError>(path, limits::kMaxRobotFileBytes, "robot file"), path);
 }
 
 }  // namespace kinegen

@@ -5,165 +5,230 @@
 
 #include <cmath>
 #include <fmt/format.h>
-#include <fstream>
-#include <set>
+#include <map>
 #include <sstream>
+
+#include "kinegen/core/input_file.hpp"
+#include "kinegen/core/limits.hpp"
 
 namespace kinegen {
 
 namespace {
 
-// Line of the first element <tag name="name"> in the document (0 if not found).
-int line_of(const tinyxml2::XMLDocument& doc, const char* tag, const std::string& name) {
-  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
-  if (!robot) return 0;
-  for (const auto* e = robot->FirstChildElement(tag); e; e = e->NextSiblingElement(tag)) {
-    const char* n = e->Attribute("name");
-    if (n && name == n) return e->GetLineNum();
-  }
-  return 0;
+// Lines of the <link> and <joint> elements by name, and the checks urdfdom
+// does not make (or makes only by leaking memory or silently), with the
+// element's line: the size limits, mimic joints, a link with two parents, a
+// cycle of joints.
+struct UrdfLines {
+  std::map<std::string, int> link, joint;
+};
+
+int line_in(const std::map<std::string, int>& lines, const std::string& name) {
+  const auto it = lines.find(name);
+  return it == lines.end() ? 0 : it->second;
 }
 
-Eigen::Isometry3d pose_of(const urdf::Pose& p) {
-  double roll = 0, pitch = 0, yaw = 0;
-  p.rotation.getRPY(roll, pitch, yaw);
-  // Through xyz_rpy (exact sines and cosines) so that quarter turns give exact
-  // 0 and +-1 and the generated code folds them away.
-  return xyz_rpy({p.position.x, p.position.y, p.position.z}, {roll, pitch, yaw});
+std::string attribute(const tinyxml2::XMLElement* e, const char* name) {
+  const char* value = e ? e->Attribute(name) : nullptr;
+  return value ? value : "";
 }
 
-}  // namespace
-
-ChainModel parse_urdf_text(const std::string& text, const std::string& path, const std::string& base_name,
-                           const std::string& tip_name) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw RobotFileError(path, doc.ErrorLineNum(), 0, "", fmt::format("malformed XML: {}", doc.ErrorStr()));
+UrdfLines check_structure(const tinyxml2::XMLElement* robot, const std::string& path) {
+  UrdfLines lines;
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  std::size_t elements = 0;
+  for (const auto* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    if (tag != "link" && tag != "joint") continue;
+    if (++elements > limits::kMaxUrdfElements) {
+      throw RobotFileError(path, e->GetLineNum(), 0, "robot",
+                           fmt::format("more than {} <link> and <joint> elements are not supported", limits::kMaxUrdfElements));
+    }
+    const std::string name = attribute(e, "name");
+    if (tag == "link") {
+      lines.link.emplace(name, e->GetLineNum());
+      continue;
+    }
+    lines.joint.emplace(name, e->GetLineNum());
+    const std::string key = fmt::format("joint '{}'", name);
+    if (e->FirstChildElement("mimic")) {
+      throw RobotFileError(path, e->GetLineNum(), 0, key, "mimic joints are not supported (the chain must have independent joints)");
+    }
+    const std::string parent = attribute(e->FirstChildElement("parent"), "link");
+    const std::string child = attribute(e->FirstChildElement("child"), "link");
+    if (!child.empty() && !parent_of.emplace(child, parent).second) {
+      throw RobotFileError(path, e->GetLineNum(), 0, key, fmt::format("link '{}' already has a parent joint (a URDF is a tree)", child));
+    }
   }
-  const tinyxml2::XMLElement* robot_element = doc.FirstChildElement("robot");
-  if (!robot_element) throw RobotFileError(path, 1, 0, "robot", "not a URDF: no <robot> element");
-  std::string base = base_name, tip = tip_name;
-  std::vector<IkPreference> prefer;
-  if (const auto* k = robot_element->FirstChildElement("kinegen")) {
-    if (base.empty() && k->Attribute("base")) base = k->Attribute("base");
-    if (tip.empty() && k->Attribute("tip")) tip = k->Attribute("tip");
-    std::stringstream words(k->Attribute("prefer") ? k->Attribute("prefer") : "");
+  for (const auto& [start, ignored] : parent_of) {
+    std::string link = start;
+    for (std::size_t steps = 0; parent_of.count(link); ++steps) {
+      link = parent_of.at(link);
+      if (steps > parent_of.size()) {
+        throw RobotFileError(path, line_in(lines.link, start), 0, fmt::format("link '{}'", start),
+                             "its joints form a cycle (a URDF is a tree)");
+      }
+    }
+  }
+  return lines;
+}
+
+// The chain's name, base and tip and IK preferences from --base/--tip or the
+// <kinegen base tip prefer/> element.
+void read_kinegen_element(const tinyxml2::XMLElement* robot, const std::string& path, ChainModel& model) {
+  if (const auto* k = robot->FirstChildElement("kinegen")) {
+    if (model.urdf_base.empty()) model.urdf_base = attribute(k, "base");
+    if (model.urdf_tip.empty()) model.urdf_tip = attribute(k, "tip");
+    std::stringstream words(attribute(k, "prefer"));
     for (std::string word; words >> word;) {
       const std::optional<IkPreference> p = parse_ik_preference(word);
       if (!p) {
         throw RobotFileError(path, k->GetLineNum(), 0, "kinegen.prefer",
                              "unknown IK preference '" + word + "' (allowed: " + kIkPreferenceWords + ")");
       }
-      prefer.push_back(*p);
+      model.ik_preferences.push_back(*p);
     }
   }
-  if (base.empty() || tip.empty()) {
-    throw RobotFileError(path, robot_element->GetLineNum(), 0, "kinegen",
+  if (model.urdf_base.empty() || model.urdf_tip.empty()) {
+    throw RobotFileError(path, robot->GetLineNum(), 0, "kinegen",
                          "name the chain: --base LINK --tip LINK (or a <kinegen base=\"...\" tip=\"...\"/> element)");
   }
-  // Checks urdfdom does not make, with the element's line.
-  for (const auto* j = robot_element->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-    const std::string name = j->Attribute("name") ? j->Attribute("name") : "?";
-    if (j->FirstChildElement("mimic")) {
-      throw RobotFileError(path, j->GetLineNum(), 0, fmt::format("joint '{}'", name),
-                           "mimic joints are not supported (the chain must have independent joints)");
+}
+
+// The joints from the base to the tip, base first.
+std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& urdf_model, const UrdfLines& lines,
+                                                    const std::string& base, const std::string& tip,
+                                                    const std::string& path) {
+  const auto tip_link = urdf_model.getLink(tip);
+  if (!tip_link) throw RobotFileError(path, 0, 0, "--tip", fmt::format("no link named '{}' in the file", tip));
+  if (!urdf_model.getLink(base)) throw RobotFileError(path, 0, 0, "--base", fmt::format("no link named '{}' in the file", base));
+  std::vector<urdf::JointConstSharedPtr> joints;
+  for (urdf::LinkConstSharedPtr link = tip_link; link->name != base;) {
+    const urdf::JointConstSharedPtr joint = link->parent_joint;
+    if (!joint) {
+      throw RobotFileError(path, line_in(lines.link, tip), 0, fmt::format("link '{}'", tip),
+                           fmt::format("is not below link '{}': the chain from the tip reaches the root '{}' without "
+                                       "meeting the base",
+                                       base, link->name));
+    }
+    joints.push_back(joint);
+    link = urdf_model.getLink(joint->parent_link_name);
+  }
+  std::reverse(joints.begin(), joints.end());
+  return joints;
+}
+
+void check_value(double value, double max, const char* unit, const std::string& path, int line, const std::string& key) {
+  const std::string problem = limits::range_problem(value, max, unit);
+  if (!problem.empty()) throw RobotFileError(path, line, 0, key, fmt::format("{}, got {}", problem, value));
+}
+
+Eigen::Isometry3d origin_of(const urdf::Pose& p, const std::string& path, int line, const std::string& key) {
+  for (double v : {p.position.x, p.position.y, p.position.z}) check_value(v, limits::kMaxLengthMetres, "m", path, line, key + ".origin.xyz");
+  double roll = 0, pitch = 0, yaw = 0;
+  p.rotation.getRPY(roll, pitch, yaw);
+  for (double v : {roll, pitch, yaw}) check_value(v, limits::kMaxAngle, "rad", path, line, key + ".origin.rpy");
+  // Through xyz_rpy (exact sines and cosines) so that quarter turns give exact
+  // 0 and +-1 and the generated code folds them away.
+  return xyz_rpy({p.position.x, p.position.y, p.position.z}, {roll, pitch, yaw});
+}
+
+// One movable URDF joint as a chain joint (its origin composed after `pending`).
+Joint movable_joint(const urdf::Joint& j, const Eigen::Isometry3d& origin, const std::string& path, int line) {
+  const std::string key = fmt::format("joint '{}'", j.name);
+  if (j.type == urdf::Joint::FLOATING || j.type == urdf::Joint::PLANAR) {
+    throw RobotFileError(path, line, 0, key,
+                         fmt::format("{} joints are not supported in a serial chain (revolute, continuous, prismatic "
+                                     "or fixed only)",
+                                     j.type == urdf::Joint::FLOATING ? "floating" : "planar"));
+  }
+  Joint joint;
+  joint.name = j.name;
+  joint.type = j.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
+  joint.before = origin;
+  const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+  if (!axis.allFinite() || axis.norm() < 1e-12) throw RobotFileError(path, line, 0, key + ".axis", "the axis is zero or not finite");
+  joint.axis = axis.normalized();
+  if (j.type == urdf::Joint::CONTINUOUS) {
+    joint.lower = -M_PI;
+    joint.upper = M_PI;
+  } else {
+    if (!j.limits) throw RobotFileError(path, line, 0, key + ".limit", "missing (required for revolute and prismatic joints)");
+    const bool prismatic = joint.type == JointType::Prismatic;
+    const double max = prismatic ? limits::kMaxLengthMetres : limits::kMaxAngle;
+    check_value(j.limits->lower, max, prismatic ? "m" : "rad", path, line, key + ".limit.lower");
+    check_value(j.limits->upper, max, prismatic ? "m" : "rad", path, line, key + ".limit.upper");
+    joint.lower = j.limits->lower;
+    joint.upper = j.limits->upper;
+    if (!(joint.lower < joint.upper)) {
+      throw RobotFileError(path, line, 0, key + ".limit", fmt::format("lower {} is not below upper {}", joint.lower, joint.upper));
     }
   }
+  joint.source_line = line;
+  return joint;
+}
+
+std::string identifier_of(std::string name) {
+  for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? std::tolower(static_cast<unsigned char>(c)) : '_';
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) name = "urdf_" + name;
+  return name;
+}
+
+}  // namespace
+
+ChainModel parse_urdf_text(const std::string& text, const std::string& path, const std::string& base_name,
+                           const std::string& tip_name) {
+  if (text.size() > limits::kMaxRobotFileBytes) {
+    throw RobotFileError(path, 0, 0, "", fmt::format("the file has {} bytes; robot files may have at most {} MiB",
+                                                     text.size(), limits::kMaxRobotFileBytes >> 20));
+  }
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    throw RobotFileError(path, doc.ErrorLineNum(), 0, "", fmt::format("malformed XML: {}", doc.ErrorStr()));
+  }
+  const tinyxml2::XMLElement* robot_element = doc.FirstChildElement("robot");
+  if (!robot_element) throw RobotFileError(path, 1, 0, "robot", "not a URDF: no <robot> element");
+  ChainModel model;
+  model.urdf_base = base_name;
+  model.urdf_tip = tip_name;
+  read_kinegen_element(robot_element, path, model);
+  const UrdfLines lines = check_structure(robot_element, path);
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(text);
   if (!urdf_model) {
     throw RobotFileError(path, 0, 0, "robot", "urdfdom rejected the file (its message is above: a missing attribute, "
                                               "an unknown joint type, a link referenced but not defined, ...)");
   }
-  const auto tip_link = urdf_model->getLink(tip);
-  if (!tip_link) throw RobotFileError(path, 0, 0, "--tip", fmt::format("no link named '{}' in the file", tip));
-  if (!urdf_model->getLink(base)) throw RobotFileError(path, 0, 0, "--base", fmt::format("no link named '{}' in the file", base));
-  // Walk up from the tip to the base.
-  std::vector<urdf::JointConstSharedPtr> path_joints;
-  for (urdf::LinkConstSharedPtr link = tip_link; link->name != base;) {
-    const urdf::JointConstSharedPtr joint = link->parent_joint;
-    if (!joint) {
-      throw RobotFileError(path, line_of(doc, "link", tip), 0, fmt::format("link '{}'", tip),
-                           fmt::format("is not below link '{}': the chain from the tip reaches the root '{}' without "
-                                       "meeting the base",
-                                       base, link->name));
-    }
-    path_joints.push_back(joint);
-    link = urdf_model->getLink(joint->parent_link_name);
-  }
-  std::reverse(path_joints.begin(), path_joints.end());
-  ChainModel model;
-  model.name = urdf_model->getName();
-  for (char& c : model.name) {
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  }
-  if (model.name.empty() || std::isdigit(static_cast<unsigned char>(model.name[0]))) model.name = "urdf_" + model.name;
-  std::transform(model.name.begin(), model.name.end(), model.name.begin(), [](unsigned char c) { return std::tolower(c); });
-  model.description = fmt::format("URDF robot '{}', chain {} -> {}", urdf_model->getName(), base, tip);
+  const auto joints = chain_joints(*urdf_model, lines, model.urdf_base, model.urdf_tip, path);
+  model.name = identifier_of(urdf_model->getName());
+  model.description = fmt::format("URDF robot '{}', chain {} -> {}", urdf_model->getName(), model.urdf_base, model.urdf_tip);
   model.source_path = path;
   model.source_text = text;
-  model.ik_preferences = prefer;
-  model.urdf_base = base;
-  model.urdf_tip = tip;
   model.length_unit = LengthUnit::Metre;
   model.file_angle_unit = AngleUnit::Radian;
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
-  for (const auto& j : path_joints) {
-    const int line = line_of(doc, "joint", j->name);
-    const std::string key = fmt::format("joint '{}'", j->name);
-    const Eigen::Isometry3d origin = pose_of(j->parent_to_joint_origin_transform);
-    switch (j->type) {
-      case urdf::Joint::FIXED:
-        pending = pending * origin;
-        continue;
-      case urdf::Joint::FLOATING:
-      case urdf::Joint::PLANAR:
-        throw RobotFileError(path, line, 0, key,
-                             fmt::format("{} joints are not supported in a serial chain (revolute, continuous, prismatic "
-                                         "or fixed only)",
-                                         j->type == urdf::Joint::FLOATING ? "floating" : "planar"));
-      case urdf::Joint::REVOLUTE:
-      case urdf::Joint::CONTINUOUS:
-      case urdf::Joint::PRISMATIC:
-      default:
-        break;
+  for (const auto& j : joints) {
+    const int line = line_in(lines.joint, j->name);
+    const Eigen::Isometry3d origin = origin_of(j->parent_to_joint_origin_transform, path, line, fmt::format("joint '{}'", j->name));
+    if (j->type == urdf::Joint::FIXED) {
+      pending = pending * origin;
+      continue;
     }
-    if (j->mimic) throw RobotFileError(path, line, 0, key, "mimic joints are not supported");
-    Joint joint;
-    joint.name = j->name;
-    joint.type = j->type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
-    joint.before = pending * origin;
+    model.joints.push_back(movable_joint(*j, pending * origin, path, line));
     pending = Eigen::Isometry3d::Identity();
-    const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
-    if (!axis.allFinite() || axis.norm() < 1e-12) throw RobotFileError(path, line, 0, key + ".axis", "the axis is zero");
-    joint.axis = axis.normalized();
-    if (j->type == urdf::Joint::CONTINUOUS) {
-      joint.lower = -M_PI;
-      joint.upper = M_PI;
-    } else {
-      if (!j->limits) throw RobotFileError(path, line, 0, key + ".limit", "missing (required for revolute and prismatic joints)");
-      joint.lower = j->limits->lower;
-      joint.upper = j->limits->upper;
-      if (!(joint.lower < joint.upper)) {
-        throw RobotFileError(path, line, 0, key + ".limit",
-                             fmt::format("lower {} is not below upper {}", joint.lower, joint.upper));
-      }
+    if (model.dof() > limits::kMaxJoints) {
+      throw RobotFileError(path, line, 0, "chain", fmt::format("more than {} movable joints between '{}' and '{}' are not supported",
+                                                               limits::kMaxJoints, model.urdf_base, model.urdf_tip));
     }
-    joint.source_line = line;
-    model.joints.push_back(joint);
   }
   if (model.joints.empty()) {
-    throw RobotFileError(path, 0, 0, "chain", fmt::format("no movable joint between '{}' and '{}'", base, tip));
+    throw RobotFileError(path, 0, 0, "chain", fmt::format("no movable joint between '{}' and '{}'", model.urdf_base, model.urdf_tip));
   }
   model.tool = pending;
   return model;
 }
 
 ChainModel load_urdf_file(const std::string& path, const std::string& base, const std::string& tip) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RobotFileError(path, 0, 0, "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_urdf_text(text.str(), path, base, tip);
+  return parse_urdf_text(read_input_file<RobotFileError>(path, limits::kMaxRobotFileBytes, "robot file"), path, base, tip);
 }
 
 std::string urdf_text(const ChainModel& model) {

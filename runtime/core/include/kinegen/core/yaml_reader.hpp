@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "kinegen/core/file_error.hpp"
+#include "kinegen/core/limits.hpp"
 
 namespace kinegen {
 
@@ -41,16 +42,28 @@ class YamlReader {
     throw Error(path_, mark.line + 1, mark.column + 1, key, reason);
   }
 
-  // A mapping whose keys are all in `allowed` (scalar keys only).
+  // A mapping whose keys are all in `allowed` (scalar keys only, each once).
   void expect_map(const YAML::Node& node, const std::string& key, const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) fail(node, key, "expected a mapping");
+    expect_unique_keys(node, key);
     for (const auto& entry : node) {
-      if (!entry.first.IsScalar()) fail(entry.first, key, "a key must be a plain word, not a list or mapping");
       const std::string name = entry.first.Scalar();
       if (!allowed.count(name)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
         fail(entry.first, join(key, name), "unknown key (allowed: " + list + ")");
+      }
+    }
+  }
+
+  // A mapping with plain, distinct keys (yaml-cpp would keep one of two equal
+  // keys silently).
+  void expect_unique_keys(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsMap()) fail(node, key, "expected a mapping");
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) fail(entry.first, key, "a key must be a plain word, not a list or mapping");
+      if (!seen.insert(entry.first.Scalar()).second) {
+        fail(entry.first, join(key, entry.first.Scalar()), "duplicated key (each key may appear once)");
       }
     }
   }
@@ -66,6 +79,14 @@ class YamlReader {
     double value = 0;
     if (!YAML::convert<double>::decode(node, value)) fail(node, key, "expected a number, got '" + node.Scalar() + "'");
     if (!std::isfinite(value)) fail(node, key, "must be finite, got '" + node.Scalar() + "'");
+    return value;
+  }
+
+  // A number whose magnitude is at most `max` (in `unit`, named in the message).
+  double bounded(const YAML::Node& node, const std::string& key, double max, const std::string& unit) const {
+    const double value = number(node, key);
+    const std::string problem = limits::range_problem(value, max, unit);
+    if (!problem.empty()) fail(node, key, problem + ", got " + node.Scalar());
     return value;
   }
 
