@@ -14,6 +14,7 @@ endif()
 option(KINEGEN_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
 option(KINEGEN_BUILD_TESTS "Build the test suite" ON)
 option(KINEGEN_BUILD_BENCH "Build the benchmarks" ON)
+option(KINEGEN_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; tools/fuzz.sh)" OFF)
 # The Python module, on by default when Debian's python3-dev, pybind11-dev and
 # python3-numpy are there. Debian's python3 is preferred to one on the PATH
 # (a pyenv or virtualenv interpreter would not see python3-numpy).
@@ -108,4 +109,7 @@ if(KINEGEN_BUILD_TESTS)
 endif()
 if(KINEGEN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(KINEGEN_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

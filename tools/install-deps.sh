@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev liborocos-kdl-dev libceres-dev
   libopencv-dev opencv-doc liburdfdom-dev liburdfdom-tools libkdl-parser-dev gnuplot-nox bc
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
+  clang libclang-rt-14-dev libfuzzer-14-dev chromium
 )
 
 missing=()

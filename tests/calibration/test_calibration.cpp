@@ -212,7 +212,7 @@ TEST(MeasurementFile, BadFilesNameLineAndColumn) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {header + "0,0,0,0,0,0,1,2\n", "row has 8 columns"},
       {header + "0,0,zero,0,0,0,1,2,3\n", "q3: 'zero' is not a number"},
-      {header + "0,0,0,0,0,0,nan,2,3\n", "x: not finite"},
+      {header + "0,0,0,0,0,0,nan,2,3\n", "x: must be finite"},
       {"q1,q2,x,y,z\n0,0,1,2,3\n", "columns"},
       {header, "no data rows"},
   };

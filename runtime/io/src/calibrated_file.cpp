@@ -1,20 +1,62 @@
 #include "kinegen/io/calibrated_file.hpp"
 
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/measurement_file.hpp"
+#include "kinegen/io/robot_file.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
 
 namespace kinegen {
 
-std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment) {
-  if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, comment);
-  ChainModel total = model;
-  apply_errors(total, errors);
-  // The nominal text without an `errors` section written before (always last).
-  std::string text = model.source_text;
-  const auto at = text.find("\n# Calibrated by kinegen");
-  if (at != std::string::npos) text = text.substr(0, at + 1);
+namespace {
+
+bool is_kinegen_comment(const std::string& line) {
+  return line.rfind("# Calibrated by kinegen", 0) == 0 || line.rfind("# Identified error parameters (translations in", 0) == 0;
+}
+
+// `text` (a robot file that parsed) without its top-level `errors` section and
+// the comment kinegen writes above one, found by the YAML positions of the
+// top-level keys (so a section written by hand or a changed comment goes too).
+// With `emit`, or for a document in flow style on shared lines, the document
+// as yaml-cpp read it is emitted again instead (comments are lost).
+std::string without_errors(const std::string& text, bool emit) {
+  const YAML::Node root = YAML::Load(text);
+  std::vector<int> key_lines;
+  int errors_line = -1;
+  for (const auto& entry : root) {
+    key_lines.push_back(entry.first.Mark().line);
+    if (entry.first.Scalar() == "errors") errors_line = entry.first.Mark().line;
+  }
+  std::sort(key_lines.begin(), key_lines.end());
+  if (emit || std::adjacent_find(key_lines.begin(), key_lines.end()) != key_lines.end()) {
+    YAML::Node copy = YAML::Clone(root);
+    copy.remove("errors");
+    YAML::Emitter out;
+    out << copy;
+    return std::string(out.c_str()) + "\n";
+  }
+  const auto next = std::upper_bound(key_lines.begin(), key_lines.end(), errors_line);
+  const int end_line = errors_line < 0 || next == key_lines.end() ? -1 : *next;
+  std::istringstream in(text);
+  std::string kept;
+  int number = 0;
+  for (std::string line; std::getline(in, line); ++number) {
+    const bool in_errors = errors_line >= 0 && number >= errors_line && (end_line < 0 || number < end_line);
+    if (!in_errors && !is_kinegen_comment(line)) kept += line + "\n";
+  }
+  while (kept.size() >= 2 && kept[kept.size() - 1] == '\n' && kept[kept.size() - 2] == '\n') kept.pop_back();
+  return kept;
+}
+
+std::string with_errors(const ChainModel& model, const ChainModel& total, const std::string& comment, bool emit) {
+  std::string text = without_errors(model.source_text, emit);
   if (!text.empty() && text.back() != '\n') text += "\n";
   const double to_file = model.file_angle_unit == AngleUnit::Degree ? 180.0 / M_PI : 1.0;
   text += "\n# Calibrated by kinegen: " + comment + "\n# Identified error parameters (translations in " +
@@ -22,6 +64,40 @@ std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd
   for (int i = 0; i < total.errors.size(); ++i) {
     if (total.errors[i] == 0) continue;
     text += "  " + error_parameter_name(i) + ": " + number_text(total.errors[i] * (is_rotation_parameter(i) ? to_file : 1.0)) + "\n";
+  }
+  return text;
+}
+
+// Whether `text` reads back as `total`: the same errors and the same FK at the
+// zero and limit configurations, to 1e-9 of the reach.
+bool reads_back_as(const std::string& text, const ChainModel& total) {
+  try {
+    const ChainModel reread = parse_robot_text(text, total.source_path.empty() ? "calibrated.yaml" : total.source_path);
+    if (reread.dof() != total.dof() || reread.errors.size() != total.errors.size()) return false;
+    const double tolerance = 1e-9 * std::max(1.0, total.reach());
+    for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(total.dof())), total.lower_limits(), total.upper_limits()}) {
+      if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) return false;
+    }
+    return true;
+  } catch (const FileError&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment) {
+  if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, comment);
+  ChainModel total = model;
+  apply_errors(total, errors);
+  // The source text with its comments, unless yaml-cpp reads that edit
+  // differently (a hand-edited file with unusual layout): then the document as
+  // it was read, emitted again.
+  std::string text = with_errors(model, total, comment, false);
+  if (reads_back_as(text, total)) return text;
+  text = with_errors(model, total, comment, true);
+  if (!reads_back_as(text, total)) {
+    throw std::logic_error("kinegen: the calibrated file for '" + model.name + "' does not read back as the calibrated arm");
   }
   return text;
 }

@@ -2,10 +2,12 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+
+#include "csv_reader.hpp"
 
 #include "kinegen/codegen/so3.hpp"
+#include "kinegen/core/input_file.hpp"
+#include "kinegen/core/limits.hpp"
 #include "kinegen/core/yaml_reader.hpp"
 
 namespace kinegen {
@@ -13,19 +15,6 @@ namespace kinegen {
 namespace {
 
 using Reader = YamlReader<MeasurementFileError>;
-
-std::vector<std::string> split(const std::string& line, char delimiter) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::stringstream s(line);
-  while (std::getline(s, cell, delimiter)) {
-    const auto b = cell.find_first_not_of(" \t\r\"");
-    const auto e = cell.find_last_not_of(" \t\r\"");
-    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == delimiter) cells.push_back("");
-  return cells;
-}
 
 // R from Euler angles: upper-case sequences are intrinsic (R = R1 R2 R3),
 // lower-case extrinsic (R = R3 R2 R1), as scipy.spatial.transform.
@@ -41,9 +30,39 @@ Eigen::Matrix3d euler(const std::string& sequence, const Eigen::Vector3d& angles
   return R;
 }
 
+std::vector<std::string> names(const Reader& r, const YAML::Node& node, const std::string& key, std::size_t count) {
+  if (!node.IsSequence() || node.size() != count) r.fail(node, key, "expected a list of " + std::to_string(count) + " column names");
+  std::vector<std::string> list;
+  for (std::size_t i = 0; i < count; ++i) list.push_back(r.text(node[i], key + "[" + std::to_string(i) + "]"));
+  return list;
+}
+
 std::array<std::string, 3> three_names(const Reader& r, const YAML::Node& node, const std::string& key) {
-  if (!node.IsSequence() || node.size() != 3) r.fail(node, key, "expected a list of 3 column names");
-  return {r.text(node[0], key + "[0]"), r.text(node[1], key + "[1]"), r.text(node[2], key + "[2]")};
+  const auto list = names(r, node, key, 3);
+  return {list[0], list[1], list[2]};
+}
+
+// One column for all three coordinates, or three.
+std::vector<std::string> sigma_names(const Reader& r, const YAML::Node& node, const std::string& key) {
+  if (node.IsScalar()) return {r.text(node, key)};
+  return names(r, node, key, 3);
+}
+
+void read_orientation(const Reader& r, const YAML::Node& o, TrackerFormat& f) {
+  r.expect_map(o, "orientation", {"type", "columns", "sequence", "unit"});
+  f.orientation = r.choice<std::string>(r.required(o, "orientation", "type"), "orientation.type",
+                                        {{"rotation_vector", "rotation_vector"}, {"quaternion", "quaternion"}, {"euler", "euler"}});
+  f.orientation_columns = names(r, r.required(o, "orientation", "columns"), "orientation.columns", f.orientation == "quaternion" ? 4 : 3);
+  if (o["sequence"]) {
+    if (f.orientation != "euler") r.fail(o["sequence"], "orientation.sequence", "only Euler angles have a sequence");
+    f.euler_sequence = r.text(o["sequence"], "orientation.sequence");
+  }
+  const std::string& s = f.euler_sequence;
+  const bool upper = s.size() == 3 && std::isupper(static_cast<unsigned char>(s[0]));
+  bool valid = s.size() == 3;
+  for (char c : s) valid = valid && std::string(upper ? "XYZ" : "xyz").find(c) != std::string::npos;
+  if (!valid) r.fail(o["sequence"], "orientation.sequence", "expected three axes, all XYZ (intrinsic) or all xyz (extrinsic)");
+  if (o["unit"]) f.angle_scale = r.choice<double>(o["unit"], "orientation.unit", {{"rad", 1.0}, {"deg", M_PI / 180}});
 }
 
 char single_character(const Reader& r, const YAML::Node& node, const std::string& key) {
@@ -55,105 +74,114 @@ char single_character(const Reader& r, const YAML::Node& node, const std::string
 }  // namespace
 
 TrackerFormat read_tracker_format(const std::string& path, const ChainModel& model) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeasurementFileError(path, 0, 0, "", "cannot open the format file");
-  std::stringstream text;
-  text << in.rdbuf();
   const Reader r(path);
-  const YAML::Node root = r.load(text.str());
-  r.expect_map(root, "", {"delimiter", "decimal", "joints", "position", "position_unit", "orientation"});
+  const YAML::Node root = r.load(read_input_file<MeasurementFileError>(path, 1u << 20, "tracker format file"));
+  r.expect_map(root, "", {"delimiter", "decimal", "joints", "joint_unit", "position", "position_unit", "orientation", "sigma"});
   TrackerFormat f;
   if (root["delimiter"]) f.delimiter = single_character(r, root["delimiter"], "delimiter");
   if (root["decimal"]) f.decimal = single_character(r, root["decimal"], "decimal");
   if (f.decimal != '.' && f.decimal != ',') r.fail(root["decimal"], "decimal", "must be '.' or ','");
   if (f.decimal == f.delimiter) r.fail(root["decimal"], "decimal", "cannot be the delimiter");
-  if (const YAML::Node j = root["joints"]) {
-    if (!j.IsSequence() || static_cast<int>(j.size()) != model.dof()) {
-      r.fail(j, "joints", "expected a list of " + std::to_string(model.dof()) + " column names (the robot's joints)");
-    }
-    for (std::size_t i = 0; i < j.size(); ++i) f.joints.push_back(r.text(j[i], "joints[" + std::to_string(i) + "]"));
-  }
+  if (const YAML::Node j = root["joints"]) f.joints = names(r, j, "joints", model.dof());
+  if (root["joint_unit"]) f.joint_scale = r.choice<double>(root["joint_unit"], "joint_unit", {{"rad", 1.0}, {"deg", M_PI / 180}});
   if (root["position"]) f.position = three_names(r, root["position"], "position");
   if (const YAML::Node u = root["position_unit"]) {
     const double file_in_metres = r.choice<double>(u, "position_unit", {{"mm", 1e-3}, {"m", 1.0}});
     f.position_scale = file_in_metres / (model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
   }
-  if (const YAML::Node o = root["orientation"]) {
-    r.expect_map(o, "orientation", {"type", "columns", "sequence", "unit"});
-    f.orientation = r.choice<std::string>(r.required(o, "orientation", "type"), "orientation.type",
-                                          {{"rotation_vector", "rotation_vector"}, {"euler", "euler"}});
-    f.orientation_columns = three_names(r, r.required(o, "orientation", "columns"), "orientation.columns");
-    if (o["sequence"]) f.euler_sequence = r.text(o["sequence"], "orientation.sequence");
-    const std::string& s = f.euler_sequence;
-    const bool upper = s.size() == 3 && std::isupper(static_cast<unsigned char>(s[0]));
-    bool valid = s.size() == 3;
-    for (char c : s) valid = valid && std::string(upper ? "XYZ" : "xyz").find(c) != std::string::npos;
-    if (!valid) r.fail(o["sequence"], "orientation.sequence", "expected three axes, all XYZ (intrinsic) or all xyz (extrinsic)");
-    if (o["unit"]) f.angle_scale = r.choice<double>(o["unit"], "orientation.unit", {{"rad", 1.0}, {"deg", M_PI / 180}});
+  if (const YAML::Node o = root["orientation"]) read_orientation(r, o, f);
+  if (const YAML::Node sigma = root["sigma"]) {
+    r.expect_map(sigma, "sigma", {"position", "orientation"});
+    if (sigma["position"]) f.position_sigma = sigma_names(r, sigma["position"], "sigma.position");
+    if (sigma["orientation"]) {
+      if (f.orientation.empty()) r.fail(sigma["orientation"], "sigma.orientation", "the format has no orientation");
+      f.orientation_sigma = sigma_names(r, sigma["orientation"], "sigma.orientation");
+    }
   }
   return f;
 }
 
-Measurements read_tracker_measurements(const std::string& path, const ChainModel& model, const TrackerFormat& f,
-                                       std::vector<std::string>* notes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeasurementFileError(path, 0, 0, "", "cannot open the file");
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line) && (++number, line.find_first_not_of(" \t\r") == std::string::npos)) {
-  }
-  if (!line.empty() && static_cast<unsigned char>(line[0]) == 0xEF) line = line.substr(3);  // a UTF-8 byte-order mark
-  const std::vector<std::string> header = split(line, f.delimiter);
-  std::vector<std::string> wanted = f.joints.empty() ? joint_columns(model) : f.joints;
-  wanted.insert(wanted.end(), f.position.begin(), f.position.end());
-  if (!f.orientation.empty()) wanted.insert(wanted.end(), f.orientation_columns.begin(), f.orientation_columns.end());
+namespace {
+
+// The columns of `wanted` in the header, in that order.
+std::vector<int> column_indices(const csv::Reader& in, const std::vector<std::string>& wanted) {
   std::vector<int> index;
   for (const std::string& name : wanted) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) {
+    const auto it = std::find(in.header().begin(), in.header().end(), name);
+    if (it == in.header().end()) {
       std::string list;
-      for (const auto& h : header) list += (list.empty() ? "" : ", ") + h;
-      throw MeasurementFileError(path, number, 1, name, "not a column of the header (it has: " + list + ")");
+      for (const auto& h : in.header()) list += (list.empty() ? "" : ", ") + h;
+      throw MeasurementFileError(in.path(), 1, 1, name, "not a column of the header (it has: " + list + ")");
     }
-    index.push_back(static_cast<int>(it - header.begin()));
+    index.push_back(static_cast<int>(it - in.header().begin()));
   }
-  if (notes) {
-    std::string ignored;
-    for (const auto& h : header) {
-      if (std::find(wanted.begin(), wanted.end(), h) == wanted.end()) ignored += (ignored.empty() ? "" : ", ") + h;
-    }
-    if (!ignored.empty()) notes->push_back(path + ": columns ignored: " + ignored);
+  return index;
+}
+
+void note_ignored(const csv::Reader& in, const std::vector<std::string>& wanted, std::vector<std::string>* notes) {
+  if (!notes) return;
+  std::string ignored;
+  for (const auto& h : in.header()) {
+    if (std::find(wanted.begin(), wanted.end(), h) == wanted.end()) ignored += (ignored.empty() ? "" : ", ") + h;
   }
+  if (!ignored.empty()) notes->push_back(in.path() + ": columns ignored: " + ignored);
+}
+
+// The row's rotation (rotation vector, rad) from the orientation columns starting at `at`.
+Eigen::Vector3d rotation(const csv::Reader& in, const TrackerFormat& f, const std::vector<int>& index, std::size_t at) {
+  if (f.orientation == "quaternion") {
+    Eigen::Vector4d wxyz;
+    for (int c = 0; c < 4; ++c) wxyz[c] = in.number(index[at + c], 1e3, "");
+    if (std::abs(wxyz.norm() - 1) > 1e-3) in.fail(index[at], "the quaternion's norm is " + std::to_string(wxyz.norm()) + ", not 1");
+    const Eigen::Quaterniond q(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+    return so3::log(q.normalized().toRotationMatrix());
+  }
+  const double max = limits::kMaxAngle / f.angle_scale;
+  const Eigen::Vector3d a(in.number(index[at], max, ""), in.number(index[at + 1], max, ""), in.number(index[at + 2], max, ""));
+  return f.orientation == "euler" ? so3::log(euler(f.euler_sequence, a * f.angle_scale)) : Eigen::Vector3d(a * f.angle_scale);
+}
+
+// Three standard deviations from one or three columns starting at `at`, scaled; each positive.
+Eigen::Vector3d sigma(const csv::Reader& in, const std::vector<int>& index, std::size_t at, std::size_t count, double scale) {
+  Eigen::Vector3d s;
+  for (int c = 0; c < 3; ++c) {
+    const int column = index[at + (count == 1 ? 0 : c)];
+    s[c] = in.number(column, 1e6, "") * scale;
+    if (!(s[c] > 0)) in.fail(column, "a standard deviation must be positive");
+  }
+  return s;
+}
+
+}  // namespace
+
+Measurements read_tracker_measurements(const std::string& path, const ChainModel& model, const TrackerFormat& f,
+                                       std::vector<std::string>* notes) {
+  csv::Reader in(path, {f.delimiter, f.decimal}, limits::kMaxMeasurementRows);
+  std::vector<std::string> wanted = f.joints.empty() ? joint_columns(model) : f.joints;
+  wanted.insert(wanted.end(), f.position.begin(), f.position.end());
+  wanted.insert(wanted.end(), f.orientation_columns.begin(), f.orientation_columns.end());
+  wanted.insert(wanted.end(), f.position_sigma.begin(), f.position_sigma.end());
+  wanted.insert(wanted.end(), f.orientation_sigma.begin(), f.orientation_sigma.end());
+  const std::vector<int> index = column_indices(in, wanted);
+  note_ignored(in, wanted, notes);
   Measurements m;
   m.kind = f.orientation.empty() ? Measurement::Position : Measurement::Pose;
-  const int n = model.dof();
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::vector<std::string> cells = split(line, f.delimiter);
-    if (cells.size() != header.size()) {
-      throw MeasurementFileError(path, number, 1, "", "row has " + std::to_string(cells.size()) + " columns, the header has " +
-                                                          std::to_string(header.size()));
+  const std::size_t n = model.dof(), orientation_at = n + 3, position_sigma_at = orientation_at + f.orientation_columns.size();
+  const std::size_t orientation_sigma_at = position_sigma_at + f.position_sigma.size();
+  const double max_position = csv::max_length(model) / f.position_scale;
+  while (in.next()) {
+    m.q.push_back(in.joints(std::vector<int>(index.begin(), index.begin() + n), model, f.joint_scale));
+    m.position.emplace_back(Eigen::Vector3d(in.number(index[n], max_position, ""), in.number(index[n + 1], max_position, ""),
+                                            in.number(index[n + 2], max_position, "")) *
+                            f.position_scale);
+    if (m.kind == Measurement::Pose) m.rotation.push_back(rotation(in, f, index, orientation_at));
+    if (!f.position_sigma.empty()) {
+      m.position_sigma.push_back(sigma(in, index, position_sigma_at, f.position_sigma.size(), f.position_scale));
     }
-    std::vector<double> v;
-    for (std::size_t c = 0; c < wanted.size(); ++c) {
-      std::string cell = cells[index[c]];
-      if (f.decimal == ',') std::replace(cell.begin(), cell.end(), ',', '.');
-      double x = 0;
-      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
-      if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(x)) {
-        throw MeasurementFileError(path, number, index[c] + 1, wanted[c], "'" + cells[index[c]] + "' is not a finite number");
-      }
-      v.push_back(x);
-    }
-    m.q.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), n));
-    m.position.push_back(Eigen::Vector3d(v[n], v[n + 1], v[n + 2]) * f.position_scale);
-    if (m.kind == Measurement::Pose) {
-      const Eigen::Vector3d a = Eigen::Vector3d(v[n + 3], v[n + 4], v[n + 5]) * f.angle_scale;
-      m.rotation.push_back(f.orientation == "euler" ? so3::log(euler(f.euler_sequence, a)) : a);
+    if (!f.orientation_sigma.empty()) {
+      m.rotation_sigma.push_back(sigma(in, index, orientation_sigma_at, f.orientation_sigma.size(), f.angle_scale));
     }
   }
-  if (m.q.empty()) throw MeasurementFileError(path, number, 1, "", "no data rows");
   return m;
 }
 

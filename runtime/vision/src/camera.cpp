@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "kinegen/core/atomic_file.hpp"
+#include "kinegen/core/input_file.hpp"
+#include "kinegen/core/limits.hpp"
 #include "kinegen/core/yaml_reader.hpp"
 
 namespace kinegen::vision {
@@ -81,12 +83,16 @@ Camera read_camera(const Reader& r, const YAML::Node& node, const std::string& k
   r.expect_map(node, key, {"image_size", "focal", "principal_point", "distortion", "rms_px"});
   Camera c;
   const auto size = r.numbers(r.required(node, key, "image_size"), key + ".image_size", 2);
-  if (size[0] < 1 || size[1] < 1 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1])) {
-    r.fail(node["image_size"], key + ".image_size", "must be two positive integers");
+  if (size[0] < 1 || size[1] < 1 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]) ||
+      size[0] > limits::kMaxImageSide || size[1] > limits::kMaxImageSide) {
+    r.fail(node["image_size"], key + ".image_size",
+           "must be two positive integers of at most " + std::to_string(limits::kMaxImageSide) + " pixels");
   }
   c.size = {static_cast<int>(size[0]), static_cast<int>(size[1])};
   const auto focal = r.numbers(r.required(node, key, "focal"), key + ".focal", 2);
-  if (focal[0] <= 0 || focal[1] <= 0) r.fail(node["focal"], key + ".focal", "focal lengths must be positive");
+  if (focal[0] <= 0 || focal[1] <= 0 || focal[0] > 1e6 || focal[1] > 1e6) {
+    r.fail(node["focal"], key + ".focal", "focal lengths must be positive, at most 1e6 pixels");
+  }
   c.fx = focal[0];
   c.fy = focal[1];
   const auto pp = r.numbers(r.required(node, key, "principal_point"), key + ".principal_point", 2);
@@ -96,7 +102,10 @@ Camera read_camera(const Reader& r, const YAML::Node& node, const std::string& k
   c.cx = pp[0];
   c.cy = pp[1];
   const auto d = r.numbers(r.required(node, key, "distortion"), key + ".distortion", 5);
-  for (int i = 0; i < 5; ++i) c.distortion(i) = d[i];
+  for (int i = 0; i < 5; ++i) {
+    if (std::abs(d[i]) > 1e6) r.fail(node["distortion"], key + ".distortion", "coefficients must be at most 1e6 in magnitude");
+    c.distortion(i) = d[i];
+  }
   return c;
 }
 
@@ -109,6 +118,10 @@ Eigen::Isometry3d read_pose(const Reader& r, const YAML::Node& node, const std::
   const Eigen::Matrix3d rr = pose.linear();
   if ((rr.transpose() * rr - Eigen::Matrix3d::Identity()).norm() > 1e-6 || rr.determinant() < 0) {
     r.fail(node["rotation"], key + ".rotation", "is not a rotation matrix (row by row, orthonormal, det +1)");
+  }
+  for (int i = 0; i < 3; ++i) {
+    // Camera files are in mm or m; the larger bound (mm) applies here, the unit is checked with the file's units.
+    if (std::abs(t[i]) > limits::max_length(1e-3)) r.fail(node["translation"], key + ".translation", "is out of range (at most 1e6)");
   }
   pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
   return pose;
@@ -145,12 +158,8 @@ YAML::Node camera_yaml(const Camera& c) {
 }  // namespace
 
 StereoRig read_camera_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CameraFileError(path, 0, 0, "", "cannot open the camera file");
-  std::stringstream text;
-  text << in.rdbuf();
   const Reader reader(path);
-  const YAML::Node root = reader.load(text.str());
+  const YAML::Node root = reader.load(read_input_file<CameraFileError>(path, limits::kMaxCameraFileBytes, "camera file"));
   reader.expect_map(root, "", {"units", "left", "right", "right_from_left", "tool_from_left", "calibration"});
   StereoRig rig;
   const YAML::Node units = reader.required(root, "", "units");

@@ -20,6 +20,9 @@ struct Measurements {
   std::vector<Eigen::VectorXd> q;
   std::vector<Eigen::Vector3d> position;
   std::vector<Eigen::Vector3d> rotation;  // pose measurements only
+  // Per-row standard deviations of the position (length unit) and rotation
+  // (rad) coordinates, from a tracker file that gives them; empty otherwise.
+  std::vector<Eigen::Vector3d> position_sigma, rotation_sigma;
   std::size_t size() const { return q.size(); }
 };
 

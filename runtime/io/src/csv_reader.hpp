@@ -1,0 +1,62 @@
+// The one CSV reader of the io component (measurement, configuration and
+// tracker files; internal): a header line that names the columns, then rows
+// with as many cells, read one at a time (a 10-million-row file is not held as
+// text). Every refusal is a MeasurementFileError "FILE:LINE:COLUMN: column:
+// reason": a missing path, a directory, a file above the size limit, NUL
+// bytes, no header, a header of numbers, a short or long row, the row limit, a
+// cell that is not a finite number or outside the value limits (limits.hpp).
+// A UTF-8 byte-order mark and CR line ends are accepted.
+#pragma once
+
+#include <Eigen/Core>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "kinegen/core/chain_model.hpp"
+#include "kinegen/core/file_error.hpp"
+
+namespace kinegen::csv {
+
+struct Dialect {
+  char delimiter = ',';
+  char decimal = '.';
+};
+
+class Reader {
+ public:
+  Reader(std::string path, Dialect dialect, std::size_t max_rows);
+
+  const std::vector<std::string>& header() const { return header_; }
+  // The next data row (blank lines skipped); false after the last one, and a
+  // MeasurementFileError if there was none.
+  bool next();
+  const std::vector<std::string>& cells() const { return cells_; }
+  int line() const { return line_; }
+  std::size_t rows() const { return rows_; }
+
+  // Cell `column` of the current row as a finite number, |x| <= max (in `unit`).
+  double number(std::size_t column, double max, const std::string& unit) const;
+  // Joint values q1..qn from the cells `columns` (radians; the length unit for
+  // prismatic joints), within the value limits.
+  Eigen::VectorXd joints(const std::vector<int>& columns, const ChainModel& model, double scale = 1) const;
+  [[noreturn]] void fail(std::size_t column, const std::string& reason) const;
+  [[noreturn]] void fail_header(const std::string& reason) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  Dialect dialect_;
+  std::size_t max_rows_;
+  std::ifstream in_;
+  std::vector<std::string> header_, cells_;
+  std::vector<int> offsets_;  // 1-based character column of each cell
+  int line_ = 0, header_line_ = 0;
+  std::size_t rows_ = 0;
+  bool read_line(std::string& line);
+};
+
+// The largest length accepted in the robot's unit (limits.hpp).
+double max_length(const ChainModel& model);
+
+}  // namespace kinegen::csv
