@@ -3,6 +3,8 @@
 // and parsed again, gives the same arm: FK of the re-read file equals FK of
 // the model with those errors applied, to 1e-9 of the reach.
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <string_view>
@@ -42,6 +44,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Eigen::Matrix4d a = kinegen::numeric::fk(expected, q).matrix(), b = kinegen::numeric::fk(reread, q).matrix();
     const double scale = std::max(1.0, expected.reach());
     if (!((a - b).cwiseAbs().maxCoeff() <= 1e-9 * scale)) {
+      if (std::getenv("KINEGEN_FUZZ_DEBUG")) {
+        const auto fa = kinegen::numeric::frames(expected, q), fb = kinegen::numeric::frames(reread, q);
+        for (std::size_t f = 0; f < fa.size(); ++f) {
+          std::fprintf(stderr, "frame %zu: %g\n", f, (fa[f].matrix() - fb[f].matrix()).cwiseAbs().maxCoeff());
+        }
+        for (int i = 0; i < delta.size(); ++i) std::fprintf(stderr, "delta[%d] = %g\n", i, delta[i]);
+      }
       kinegen::fuzz::finding("the re-read calibrated file's FK differs by " + std::to_string((a - b).cwiseAbs().maxCoeff()) +
                              "; the written file:\n" + written);
     }

@@ -10,6 +10,7 @@
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
 
 namespace kinegen {
 
@@ -105,7 +106,18 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
                                           "the origins of the chain's joints. ").c_str()));
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
-  return printer.CStr();
+  std::string text = printer.CStr();
+  // What URDF tools will read: the same arm, or no file at all.
+  ChainModel total = model;
+  apply_errors(total, errors);
+  const ChainModel reread = parse_urdf_text(text, model.source_path);
+  const double tolerance = 1e-9 * std::max(1.0, total.reach());
+  for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(total.dof())), total.lower_limits(), total.upper_limits()}) {
+    if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) {
+      throw std::logic_error("kinegen: the calibrated URDF for '" + model.name + "' does not read back as the calibrated arm");
+    }
+  }
+  return text;
 }
 
 }  // namespace kinegen

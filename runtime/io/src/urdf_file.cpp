@@ -182,6 +182,7 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
     throw RobotFileError(path, 0, 0, "", fmt::format("the file has {} bytes; robot files may have at most {} MiB",
                                                      text.size(), limits::kMaxRobotFileBytes >> 20));
   }
+  expect_utf8<RobotFileError>(text, path);
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
     throw RobotFileError(path, doc.ErrorLineNum(), 0, "", fmt::format("malformed XML: {}", doc.ErrorStr()));

@@ -24,6 +24,22 @@ class FileError : public std::runtime_error {
   std::string key_;
 };
 
+// The position of the first byte of `text` that is not valid UTF-8
+// (std::string::npos when it is all valid); `line` gets its 1-based line.
+std::size_t invalid_utf8_at(const std::string& text, int& line);
+
+// Throws Error(path, line, ...) when `text` is not valid UTF-8: input files are
+// UTF-8 text (YAML requires it; XML parsers silently swallow markup after a
+// stray lead byte).
+template <class Error>
+void expect_utf8(const std::string& text, const std::string& path) {
+  int line = 0;
+  const std::size_t at = invalid_utf8_at(text, line);
+  if (at != std::string::npos) {
+    throw Error(path, line, 0, "", "not UTF-8 text (an invalid byte at offset " + std::to_string(at) + ")");
+  }
+}
+
 // A robot file (YAML or URDF) that cannot be used.
 class RobotFileError : public FileError {
  public:

@@ -26,6 +26,7 @@ class YamlReader {
 
   // The document in `text`; an empty file and malformed YAML are errors.
   YAML::Node load(const std::string& text) const {
+    expect_utf8<Error>(text, path_);
     YAML::Node root;
     try {
       root = YAML::Load(text);
