@@ -80,8 +80,8 @@ struct Ur5e {
     const Scalar &s4 = sn[3], &c4 = cs[3];
     const Scalar &s5 = sn[4], &c5 = cs[4];
     const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = -2.0510365055993608e-10 * s1;
-    const Scalar t1 = 2.0510365055993608e-10 * c1;
+    const Scalar t0 = -2.0510342851533115e-10 * s1;
+    const Scalar t1 = 2.0510342851533115e-10 * c1;
     const Scalar t2 = s2 * t0 - c1 * c2;
     const Scalar t3 = c1 * s2 + c2 * t0;
     const Scalar t4 = s2 * t1 - c2 * s1;
@@ -98,37 +98,37 @@ struct Ur5e {
     const Scalar t15 = c4 * t9 - s4 * t8;
     const Scalar t16 = c4 * t10 + s4 * t11;
     const Scalar t17 = c4 * t11 - s4 * t10;
-    const Scalar t18 = -2.0510365055993608e-10 * t13 - s1;
-    const Scalar t19 = 2.0510365055993608e-10 * s1 - t13;
-    const Scalar t20 = c1 - 2.0510365055993608e-10 * t15;
-    const Scalar t21 = -2.0510365055993608e-10 * c1 - t15;
-    const Scalar t22 = -2.0510365055993608e-10 - 2.0510365055993608e-10 * t17;
-    const Scalar t23 = 4.206750747301237e-20 - t17;
+    const Scalar t18 = -2.0510342851533115e-10 * t13 - s1;
+    const Scalar t19 = 2.0510342851533115e-10 * s1 - t13;
+    const Scalar t20 = c1 - 2.0510342851533115e-10 * t15;
+    const Scalar t21 = -2.0510342851533115e-10 * c1 - t15;
+    const Scalar t22 = -2.0510342851533115e-10 - 2.0510342851533115e-10 * t17;
+    const Scalar t23 = 4.2067416388743556e-20 - t17;
     const Scalar t24 = c5 * t12 + s5 * t18;
     const Scalar t25 = c5 * t18 - s5 * t12;
     const Scalar t26 = c5 * t14 + s5 * t20;
     const Scalar t27 = c5 * t20 - s5 * t14;
     const Scalar t28 = c5 * t16 + s5 * t22;
     const Scalar t29 = c5 * t22 - s5 * t16;
-    const Scalar t30 = -2.0510365055993608e-10 * t25 - t19;
-    const Scalar t31 = -2.0510365055993608e-10 * t27 - t21;
-    const Scalar t32 = -2.0510365055993608e-10 * t29 - t23;
+    const Scalar t30 = -2.0510355098001109e-10 * t25 - t19;
+    const Scalar t31 = -2.0510355098001109e-10 * t27 - t21;
+    const Scalar t32 = -2.0510355098001109e-10 * t29 - t23;
 
     Pose<Scalar> pose;
     pose.rotation(0, 0) = c6 * t24 + s6 * t30;
     pose.rotation(0, 1) = c6 * t30 - s6 * t24;
-    pose.rotation(0, 2) = t25 - 2.0510365055993608e-10 * t19;
+    pose.rotation(0, 2) = t25 - 2.0510355098001109e-10 * t19;
     pose.rotation(1, 0) = c6 * t26 + s6 * t31;
     pose.rotation(1, 1) = c6 * t31 - s6 * t26;
-    pose.rotation(1, 2) = t27 - 2.0510365055993608e-10 * t21;
+    pose.rotation(1, 2) = t27 - 2.0510355098001109e-10 * t21;
     pose.rotation(2, 0) = c6 * t28 + s6 * t32;
     pose.rotation(2, 1) = c6 * t32 - s6 * t28;
-    pose.rotation(2, 2) = t29 - 2.0510365055993608e-10 * t23;
+    pose.rotation(2, 2) = t29 - 2.0510355098001109e-10 * t23;
     pose.translation[0] = 0.0996 * t25 - 0.425 * t2 - 0.0997 * t13 - 0.3922 * t6
         - 0.1332999999795512 * s1 - 2.044881182297852e-11 * t19;
     pose.translation[1] = 0.0996 * t27 + 0.1332999999795512 * c1 - 0.425 * t4 - 0.0997 * t15
         - 0.3922 * t8 - 2.044881182297852e-11 * t21;
-    pose.translation[2] = 0.0996 * t29 + 0.16249999997265968 - 0.425 * s2 - 0.0997 * t17
+    pose.translation[2] = 0.0996 * t29 + 0.1624999999726597 - 0.425 * s2 - 0.0997 * t17
         - 0.3922 * t10 - 2.044881182297852e-11 * t23;
 
     return pose;
@@ -145,8 +145,8 @@ struct Ur5e {
     const Scalar &s3 = sn[2], &c3 = cs[2];
     const Scalar &s4 = sn[3], &c4 = cs[3];
     const Scalar &s5 = sn[4], &c5 = cs[4];
-    const Scalar t0 = -2.0510365055993608e-10 * s1;
-    const Scalar t1 = 2.0510365055993608e-10 * c1;
+    const Scalar t0 = -2.0510342851533115e-10 * s1;
+    const Scalar t1 = 2.0510342851533115e-10 * c1;
     const Scalar t2 = s2 * t0 - c1 * c2;
     const Scalar t3 = c1 * s2 + c2 * t0;
     const Scalar t4 = s2 * t1 - c2 * s1;
@@ -162,21 +162,21 @@ struct Ur5e {
     const Scalar t14 = c2 * c3 - s2 * s3;
     const Scalar t15 = t6 - 0.1333 * s1 - 0.3922 * t9;
     const Scalar t16 = 0.1333 * c1 + t7 - 0.3922 * t11;
-    const Scalar t17 = t8 - 0.3922 * t13 - 2.734031661963948e-11;
+    const Scalar t17 = t8 - 0.3922 * t13 - 2.7340287021093642e-11;
     const Scalar t18 = c4 * t10 - s4 * t9;
     const Scalar t19 = c4 * t12 - s4 * t11;
     const Scalar t20 = c4 * t14 - s4 * t13;
-    const Scalar t21 = 2.0510365055993608e-10 * s1 - t18;
+    const Scalar t21 = 2.0510342851533115e-10 * s1 - t18;
     const Scalar t22 = 2.044881182297852e-11 * s1 + t15 - 0.0997 * t18;
-    const Scalar t23 = -2.0510365055993608e-10 * c1 - t19;
+    const Scalar t23 = -2.0510342851533115e-10 * c1 - t19;
     const Scalar t24 = t16 - 0.0997 * t19 - 2.044881182297852e-11 * c1;
-    const Scalar t25 = 4.206750747301237e-20 - t20;
-    const Scalar t26 = 4.1941259545060755e-21 + t17 - 0.0997 * t20;
+    const Scalar t25 = 4.2067416388743556e-20 - t20;
+    const Scalar t26 = 4.194121413957733e-21 + t17 - 0.0997 * t20;
     const Scalar t27 = (-c4 * t9 - s4 * t10) * s5
-        + 2.5849394142282115e-26 * (-3.8685626227668134e+25 * s1 - 7934563163491943.0 * t18) * c5;
+        + 2.5849394142282115e-26 * (-3.8685626227668134e+25 * s1 - 7934554573557351.0 * t18) * c5;
     const Scalar t28 = (-c4 * t11 - s4 * t12) * s5
-        + 2.5849394142282115e-26 * (3.8685626227668134e+25 * c1 - 7934563163491943.0 * t19) * c5;
-    const Scalar t29 = (-c4 * t13 - s4 * t14) * s5 + 2.0510365055993608e-10 * (-1.0 - t20) * c5;
+        + 2.5849394142282115e-26 * (3.8685626227668134e+25 * c1 - 7934554573557351.0 * t19) * c5;
+    const Scalar t29 = (-c4 * t13 - s4 * t14) * s5 + 2.0510342851533115e-10 * (-1.0 - t20) * c5;
     const Scalar t30 = 0.0996 * t27 + t22 - 2.044881182297852e-11 * t21;
     const Scalar t31 = 0.0996 * t28 + t24 - 2.044881182297852e-11 * t23;
     const Scalar t32 = 0.0996 * t29 + t26 - 2.044881182297852e-11 * t25;
@@ -198,24 +198,24 @@ struct Ur5e {
     J(4, 0) = Scalar(0.0);
     J(2, 0) = Scalar(0.0);
     J(5, 0) = Scalar(1.0);
-    J(0, 1) = 2.0510365055993608e-10 * t31 + c1 * t33;
+    J(0, 1) = 2.0510342851533115e-10 * t31 + c1 * t33;
     J(3, 1) = -s1;
-    J(1, 1) = s1 * t33 - 2.0510365055993608e-10 * t30;
+    J(1, 1) = s1 * t33 - 2.0510342851533115e-10 * t30;
     J(4, 1) = c1;
     J(2, 1) = -c1 * t30 - s1 * t31;
-    J(5, 1) = Scalar(-2.0510365055993608e-10);
-    J(0, 2) = 2.0510365055993608e-10 * t35 + c1 * t36;
+    J(5, 1) = Scalar(-2.0510342851533115e-10);
+    J(0, 2) = 2.0510342851533115e-10 * t35 + c1 * t36;
     J(3, 2) = -s1;
-    J(1, 2) = s1 * t36 - 2.0510365055993608e-10 * t34;
+    J(1, 2) = s1 * t36 - 2.0510342851533115e-10 * t34;
     J(4, 2) = c1;
     J(2, 2) = -c1 * t34 - s1 * t35;
-    J(5, 2) = Scalar(-2.0510365055993608e-10);
-    J(0, 3) = 2.0510365055993608e-10 * t38 + c1 * t39;
+    J(5, 2) = Scalar(-2.0510342851533115e-10);
+    J(0, 3) = 2.0510342851533115e-10 * t38 + c1 * t39;
     J(3, 3) = -s1;
-    J(1, 3) = s1 * t39 - 2.0510365055993608e-10 * t37;
+    J(1, 3) = s1 * t39 - 2.0510342851533115e-10 * t37;
     J(4, 3) = c1;
     J(2, 3) = -c1 * t37 - s1 * t38;
-    J(5, 3) = Scalar(-2.0510365055993608e-10);
+    J(5, 3) = Scalar(-2.0510342851533115e-10);
     J(0, 4) = t23 * t42 - t25 * t41;
     J(3, 4) = t21;
     J(1, 4) = t25 * t40 - t21 * t42;
@@ -223,11 +223,11 @@ struct Ur5e {
     J(2, 4) = t21 * t41 - t23 * t40;
     J(5, 4) = t25;
     J(0, 5) = Scalar(0.0);
-    J(3, 5) = t27 - 2.0510365055993608e-10 * t21;
+    J(3, 5) = t27 - 2.0510355098001109e-10 * t21;
     J(1, 5) = Scalar(0.0);
-    J(4, 5) = t28 - 2.0510365055993608e-10 * t23;
+    J(4, 5) = t28 - 2.0510355098001109e-10 * t23;
     J(2, 5) = Scalar(0.0);
-    J(5, 5) = t29 - 2.0510365055993608e-10 * t25;
+    J(5, 5) = t29 - 2.0510355098001109e-10 * t25;
 
     return J;
   }
@@ -244,8 +244,8 @@ struct Ur5e {
     const Scalar &s4 = sn[3], &c4 = cs[3];
     const Scalar &s5 = sn[4], &c5 = cs[4];
     const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = -2.0510365055993608e-10 * s1;
-    const Scalar t1 = 2.0510365055993608e-10 * c1;
+    const Scalar t0 = -2.0510342851533115e-10 * s1;
+    const Scalar t1 = 2.0510342851533115e-10 * c1;
     const Scalar t2 = s2 * t0 - c1 * c2;
     const Scalar t3 = c1 * s2 + c2 * t0;
     const Scalar t4 = s2 * t1 - c2 * s1;
@@ -261,31 +261,31 @@ struct Ur5e {
     const Scalar t14 = c2 * c3 - s2 * s3;
     const Scalar t15 = t6 - 0.1333 * s1 - 0.3922 * t9;
     const Scalar t16 = 0.1333 * c1 + t7 - 0.3922 * t11;
-    const Scalar t17 = t8 - 0.3922 * t13 - 2.734031661963948e-11;
+    const Scalar t17 = t8 - 0.3922 * t13 - 2.7340287021093642e-11;
     const Scalar t18 = c4 * t9 + s4 * t10;
     const Scalar t19 = c4 * t10 - s4 * t9;
     const Scalar t20 = c4 * t11 + s4 * t12;
     const Scalar t21 = c4 * t12 - s4 * t11;
     const Scalar t22 = c4 * t13 + s4 * t14;
     const Scalar t23 = c4 * t14 - s4 * t13;
-    const Scalar t24 = -2.0510365055993608e-10 * t19 - s1;
-    const Scalar t25 = 2.0510365055993608e-10 * s1 - t19;
+    const Scalar t24 = -2.0510342851533115e-10 * t19 - s1;
+    const Scalar t25 = 2.0510342851533115e-10 * s1 - t19;
     const Scalar t26 = 2.044881182297852e-11 * s1 + t15 - 0.0997 * t19;
-    const Scalar t27 = c1 - 2.0510365055993608e-10 * t21;
-    const Scalar t28 = -2.0510365055993608e-10 * c1 - t21;
+    const Scalar t27 = c1 - 2.0510342851533115e-10 * t21;
+    const Scalar t28 = -2.0510342851533115e-10 * c1 - t21;
     const Scalar t29 = t16 - 0.0997 * t21 - 2.044881182297852e-11 * c1;
-    const Scalar t30 = -2.0510365055993608e-10 - 2.0510365055993608e-10 * t23;
-    const Scalar t31 = 4.206750747301237e-20 - t23;
-    const Scalar t32 = 4.1941259545060755e-21 + t17 - 0.0997 * t23;
+    const Scalar t30 = -2.0510342851533115e-10 - 2.0510342851533115e-10 * t23;
+    const Scalar t31 = 4.2067416388743556e-20 - t23;
+    const Scalar t32 = 4.194121413957733e-21 + t17 - 0.0997 * t23;
     const Scalar t33 = c5 * t18 + s5 * t24;
     const Scalar t34 = c5 * t24 - s5 * t18;
     const Scalar t35 = c5 * t20 + s5 * t27;
     const Scalar t36 = c5 * t27 - s5 * t20;
     const Scalar t37 = c5 * t22 + s5 * t30;
     const Scalar t38 = c5 * t30 - s5 * t22;
-    const Scalar t39 = -2.0510365055993608e-10 * t34 - t25;
-    const Scalar t40 = -2.0510365055993608e-10 * t36 - t28;
-    const Scalar t41 = -2.0510365055993608e-10 * t38 - t31;
+    const Scalar t39 = -2.0510355098001109e-10 * t34 - t25;
+    const Scalar t40 = -2.0510355098001109e-10 * t36 - t28;
+    const Scalar t41 = -2.0510355098001109e-10 * t38 - t31;
 
     std::array<Pose<Scalar>, kDof + 1> frame;
     frame[0].rotation(0, 0) = Scalar(1.0);
@@ -320,7 +320,7 @@ struct Ur5e {
     frame[2].rotation(1, 2) = c1;
     frame[2].rotation(2, 0) = s2;
     frame[2].rotation(2, 1) = c2;
-    frame[2].rotation(2, 2) = Scalar(-2.0510365055993608e-10);
+    frame[2].rotation(2, 2) = Scalar(-2.0510342851533115e-10);
     frame[2].translation[0] = Scalar(0.0);
     frame[2].translation[1] = Scalar(0.0);
     frame[2].translation[2] = Scalar(0.1625);
@@ -332,7 +332,7 @@ struct Ur5e {
     frame[3].rotation(1, 2) = c1;
     frame[3].rotation(2, 0) = t13;
     frame[3].rotation(2, 1) = t14;
-    frame[3].rotation(2, 2) = Scalar(-2.0510365055993608e-10);
+    frame[3].rotation(2, 2) = Scalar(-2.0510342851533115e-10);
     frame[3].translation[0] = t6;
     frame[3].translation[1] = t7;
     frame[3].translation[2] = t8;
@@ -344,7 +344,7 @@ struct Ur5e {
     frame[4].rotation(1, 2) = c1;
     frame[4].rotation(2, 0) = t22;
     frame[4].rotation(2, 1) = t23;
-    frame[4].rotation(2, 2) = Scalar(-2.0510365055993608e-10);
+    frame[4].rotation(2, 2) = Scalar(-2.0510342851533115e-10);
     frame[4].translation[0] = t15;
     frame[4].translation[1] = t16;
     frame[4].translation[2] = t17;
@@ -362,13 +362,13 @@ struct Ur5e {
     frame[5].translation[2] = t32;
     frame[6].rotation(0, 0) = c6 * t33 + s6 * t39;
     frame[6].rotation(0, 1) = c6 * t39 - s6 * t33;
-    frame[6].rotation(0, 2) = t34 - 2.0510365055993608e-10 * t25;
+    frame[6].rotation(0, 2) = t34 - 2.0510355098001109e-10 * t25;
     frame[6].rotation(1, 0) = c6 * t35 + s6 * t40;
     frame[6].rotation(1, 1) = c6 * t40 - s6 * t35;
-    frame[6].rotation(1, 2) = t36 - 2.0510365055993608e-10 * t28;
+    frame[6].rotation(1, 2) = t36 - 2.0510355098001109e-10 * t28;
     frame[6].rotation(2, 0) = c6 * t37 + s6 * t41;
     frame[6].rotation(2, 1) = c6 * t41 - s6 * t37;
-    frame[6].rotation(2, 2) = t38 - 2.0510365055993608e-10 * t31;
+    frame[6].rotation(2, 2) = t38 - 2.0510355098001109e-10 * t31;
     frame[6].translation[0] = 0.0996 * t34 + t26 - 2.044881182297852e-11 * t25;
     frame[6].translation[1] = 0.0996 * t36 + t29 - 2.044881182297852e-11 * t28;
     frame[6].translation[2] = 0.0996 * t38 + t32 - 2.044881182297852e-11 * t31;
@@ -405,12 +405,12 @@ struct Ur5e {
     link[1].rotation(0, 0) = c2;
     link[1].rotation(0, 1) = -s2;
     link[1].rotation(0, 2) = Scalar(0.0);
-    link[1].rotation(1, 0) = -2.0510365055993608e-10 * s2;
-    link[1].rotation(1, 1) = -2.0510365055993608e-10 * c2;
+    link[1].rotation(1, 0) = -2.0510342851533115e-10 * s2;
+    link[1].rotation(1, 1) = -2.0510342851533115e-10 * c2;
     link[1].rotation(1, 2) = Scalar(-1.0);
     link[1].rotation(2, 0) = s2;
     link[1].rotation(2, 1) = c2;
-    link[1].rotation(2, 2) = Scalar(-2.0510365055993608e-10);
+    link[1].rotation(2, 2) = Scalar(-2.0510342851533115e-10);
     link[1].translation[0] = Scalar(0.0);
     link[1].translation[1] = Scalar(0.0);
     link[1].translation[2] = Scalar(0.0);
@@ -441,24 +441,24 @@ struct Ur5e {
     link[4].rotation(0, 0) = c5;
     link[4].rotation(0, 1) = -s5;
     link[4].rotation(0, 2) = Scalar(0.0);
-    link[4].rotation(1, 0) = -2.0510365055993608e-10 * s5;
-    link[4].rotation(1, 1) = -2.0510365055993608e-10 * c5;
+    link[4].rotation(1, 0) = -2.0510342851533115e-10 * s5;
+    link[4].rotation(1, 1) = -2.0510342851533115e-10 * c5;
     link[4].rotation(1, 2) = Scalar(-1.0);
     link[4].rotation(2, 0) = s5;
     link[4].rotation(2, 1) = c5;
-    link[4].rotation(2, 2) = Scalar(-2.0510365055993608e-10);
+    link[4].rotation(2, 2) = Scalar(-2.0510342851533115e-10);
     link[4].translation[0] = Scalar(0.0);
     link[4].translation[1] = Scalar(-0.0997);
     link[4].translation[2] = Scalar(-2.044881182297852e-11);
     link[5].rotation(0, 0) = c6;
     link[5].rotation(0, 1) = -s6;
     link[5].rotation(0, 2) = Scalar(0.0);
-    link[5].rotation(1, 0) = -2.0510365055993608e-10 * s6;
-    link[5].rotation(1, 1) = -2.0510365055993608e-10 * c6;
+    link[5].rotation(1, 0) = -2.0510355098001109e-10 * s6;
+    link[5].rotation(1, 1) = -2.0510355098001109e-10 * c6;
     link[5].rotation(1, 2) = Scalar(1.0);
     link[5].rotation(2, 0) = -s6;
     link[5].rotation(2, 1) = -c6;
-    link[5].rotation(2, 2) = Scalar(-2.0510365055993608e-10);
+    link[5].rotation(2, 2) = Scalar(-2.0510355098001109e-10);
     link[5].translation[0] = Scalar(0.0);
     link[5].translation[1] = Scalar(0.0996);
     link[5].translation[2] = Scalar(-2.044881182297852e-11);
@@ -537,8 +537,8 @@ struct Ur5e {
     const Scalar &s4 = sn[3], &c4 = cs[3];
     const Scalar &s5 = sn[4], &c5 = cs[4];
     const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = -2.0510365055993608e-10 * s1;
-    const Scalar t1 = 2.0510365055993608e-10 * c1;
+    const Scalar t0 = -2.0510342851533115e-10 * s1;
+    const Scalar t1 = 2.0510342851533115e-10 * c1;
     const Scalar t2 = s2 * t0 - c1 * c2;
     const Scalar t3 = c1 * s2 + c2 * t0;
     const Scalar t4 = s2 * t1 - c2 * s1;
@@ -554,36 +554,36 @@ struct Ur5e {
     const Scalar t14 = c2 * c3 - s2 * s3;
     const Scalar t15 = t6 - 0.1333 * s1 - 0.3922 * t9;
     const Scalar t16 = 0.1333 * c1 + t7 - 0.3922 * t11;
-    const Scalar t17 = t8 - 0.3922 * t13 - 2.734031661963948e-11;
+    const Scalar t17 = t8 - 0.3922 * t13 - 2.7340287021093642e-11;
     const Scalar t18 = c4 * t9 + s4 * t10;
     const Scalar t19 = c4 * t10 - s4 * t9;
     const Scalar t20 = c4 * t11 + s4 * t12;
     const Scalar t21 = c4 * t12 - s4 * t11;
     const Scalar t22 = c4 * t13 + s4 * t14;
     const Scalar t23 = c4 * t14 - s4 * t13;
-    const Scalar t24 = -2.0510365055993608e-10 * t19 - s1;
-    const Scalar t25 = 2.0510365055993608e-10 * s1 - t19;
+    const Scalar t24 = -2.0510342851533115e-10 * t19 - s1;
+    const Scalar t25 = 2.0510342851533115e-10 * s1 - t19;
     const Scalar t26 = 2.044881182297852e-11 * s1 + t15 - 0.0997 * t19;
-    const Scalar t27 = c1 - 2.0510365055993608e-10 * t21;
-    const Scalar t28 = -2.0510365055993608e-10 * c1 - t21;
+    const Scalar t27 = c1 - 2.0510342851533115e-10 * t21;
+    const Scalar t28 = -2.0510342851533115e-10 * c1 - t21;
     const Scalar t29 = t16 - 0.0997 * t21 - 2.044881182297852e-11 * c1;
-    const Scalar t30 = -2.0510365055993608e-10 - 2.0510365055993608e-10 * t23;
-    const Scalar t31 = 4.206750747301237e-20 - t23;
-    const Scalar t32 = 4.1941259545060755e-21 + t17 - 0.0997 * t23;
+    const Scalar t30 = -2.0510342851533115e-10 - 2.0510342851533115e-10 * t23;
+    const Scalar t31 = 4.2067416388743556e-20 - t23;
+    const Scalar t32 = 4.194121413957733e-21 + t17 - 0.0997 * t23;
     const Scalar t33 = c5 * t18 + s5 * t24;
     const Scalar t34 = c5 * t24 - s5 * t18;
     const Scalar t35 = c5 * t20 + s5 * t27;
     const Scalar t36 = c5 * t27 - s5 * t20;
     const Scalar t37 = c5 * t22 + s5 * t30;
     const Scalar t38 = c5 * t30 - s5 * t22;
-    const Scalar t39 = -2.0510365055993608e-10 * t34 - t25;
-    const Scalar t40 = t34 - 2.0510365055993608e-10 * t25;
+    const Scalar t39 = -2.0510355098001109e-10 * t34 - t25;
+    const Scalar t40 = t34 - 2.0510355098001109e-10 * t25;
     const Scalar t41 = 0.0996 * t34 + t26 - 2.044881182297852e-11 * t25;
-    const Scalar t42 = -2.0510365055993608e-10 * t36 - t28;
-    const Scalar t43 = t36 - 2.0510365055993608e-10 * t28;
+    const Scalar t42 = -2.0510355098001109e-10 * t36 - t28;
+    const Scalar t43 = t36 - 2.0510355098001109e-10 * t28;
     const Scalar t44 = 0.0996 * t36 + t29 - 2.044881182297852e-11 * t28;
-    const Scalar t45 = -2.0510365055993608e-10 * t38 - t31;
-    const Scalar t46 = t38 - 2.0510365055993608e-10 * t31;
+    const Scalar t45 = -2.0510355098001109e-10 * t38 - t31;
+    const Scalar t46 = t38 - 2.0510355098001109e-10 * t31;
     const Scalar t47 = 0.0996 * t38 + t32 - 2.044881182297852e-11 * t31;
     const Scalar t48 = c6 * t33 + s6 * t39;
     const Scalar t49 = c6 * t39 - s6 * t33;
@@ -642,19 +642,19 @@ struct Ur5e {
     J(2, 13) = c2;
     J(0, 14) = -s1;
     J(1, 14) = c1;
-    J(2, 14) = Scalar(-2.0510365055993608e-10);
+    J(2, 14) = Scalar(-2.0510342851533115e-10);
     J(0, 15) = t4 * t54 - s2 * t44;
     J(1, 15) = s2 * t41 - t2 * t54;
     J(2, 15) = t2 * t44 - t4 * t41;
     J(3, 15) = t2;
     J(4, 15) = t4;
     J(5, 15) = s2;
-    J(0, 16) = 2.0510365055993608e-10 * t44 + c1 * t54;
-    J(1, 16) = s1 * t54 - 2.0510365055993608e-10 * t41;
+    J(0, 16) = 2.0510342851533115e-10 * t44 + c1 * t54;
+    J(1, 16) = s1 * t54 - 2.0510342851533115e-10 * t41;
     J(2, 16) = -c1 * t41 - s1 * t44;
     J(3, 16) = -s1;
     J(4, 16) = c1;
-    J(5, 16) = Scalar(-2.0510365055993608e-10);
+    J(5, 16) = Scalar(-2.0510342851533115e-10);
     J(0, 17) = t5 * t54 - c2 * t44;
     J(1, 17) = c2 * t41 - t3 * t54;
     J(2, 17) = t3 * t44 - t5 * t41;
@@ -669,19 +669,19 @@ struct Ur5e {
     J(2, 19) = t14;
     J(0, 20) = -s1;
     J(1, 20) = c1;
-    J(2, 20) = Scalar(-2.0510365055993608e-10);
+    J(2, 20) = Scalar(-2.0510342851533115e-10);
     J(0, 21) = t11 * t57 - t13 * t56;
     J(1, 21) = t13 * t55 - t9 * t57;
     J(2, 21) = t9 * t56 - t11 * t55;
     J(3, 21) = t9;
     J(4, 21) = t11;
     J(5, 21) = t13;
-    J(0, 22) = 2.0510365055993608e-10 * t56 + c1 * t57;
-    J(1, 22) = s1 * t57 - 2.0510365055993608e-10 * t55;
+    J(0, 22) = 2.0510342851533115e-10 * t56 + c1 * t57;
+    J(1, 22) = s1 * t57 - 2.0510342851533115e-10 * t55;
     J(2, 22) = -c1 * t55 - s1 * t56;
     J(3, 22) = -s1;
     J(4, 22) = c1;
-    J(5, 22) = Scalar(-2.0510365055993608e-10);
+    J(5, 22) = Scalar(-2.0510342851533115e-10);
     J(0, 23) = t12 * t57 - t14 * t56;
     J(1, 23) = t14 * t55 - t10 * t57;
     J(2, 23) = t10 * t56 - t12 * t55;
@@ -696,19 +696,19 @@ struct Ur5e {
     J(2, 25) = t23;
     J(0, 26) = -s1;
     J(1, 26) = c1;
-    J(2, 26) = Scalar(-2.0510365055993608e-10);
+    J(2, 26) = Scalar(-2.0510342851533115e-10);
     J(0, 27) = t20 * t60 - t22 * t59;
     J(1, 27) = t22 * t58 - t18 * t60;
     J(2, 27) = t18 * t59 - t20 * t58;
     J(3, 27) = t18;
     J(4, 27) = t20;
     J(5, 27) = t22;
-    J(0, 28) = 2.0510365055993608e-10 * t59 + c1 * t60;
-    J(1, 28) = s1 * t60 - 2.0510365055993608e-10 * t58;
+    J(0, 28) = 2.0510342851533115e-10 * t59 + c1 * t60;
+    J(1, 28) = s1 * t60 - 2.0510342851533115e-10 * t58;
     J(2, 28) = -c1 * t58 - s1 * t59;
     J(3, 28) = -s1;
     J(4, 28) = c1;
-    J(5, 28) = Scalar(-2.0510365055993608e-10);
+    J(5, 28) = Scalar(-2.0510342851533115e-10);
     J(0, 29) = t21 * t60 - t23 * t59;
     J(1, 29) = t23 * t58 - t19 * t60;
     J(2, 29) = t19 * t59 - t21 * t58;
@@ -775,8 +775,8 @@ struct Ur5e {
     const Scalar &s4 = sn[3], &c4 = cs[3];
     const Scalar &s5 = sn[4], &c5 = cs[4];
     const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = -2.0510365055993608e-10 * s1;
-    const Scalar t1 = 2.0510365055993608e-10 * c1;
+    const Scalar t0 = -2.0510342851533115e-10 * s1;
+    const Scalar t1 = 2.0510342851533115e-10 * c1;
     const Scalar t2 = s2 * t0 - c1 * c2;
     const Scalar t3 = c1 * s2 + c2 * t0;
     const Scalar t4 = s2 * t1 - c2 * s1;
@@ -792,33 +792,33 @@ struct Ur5e {
     const Scalar t14 = c2 * c3 - s2 * s3;
     const Scalar t15 = t6 - 0.1333 * s1 - 0.3922 * t9;
     const Scalar t16 = 0.1333 * c1 + t7 - 0.3922 * t11;
-    const Scalar t17 = t8 - 0.3922 * t13 - 2.734031661963948e-11;
+    const Scalar t17 = t8 - 0.3922 * t13 - 2.7340287021093642e-11;
     const Scalar t18 = c4 * t9 + s4 * t10;
     const Scalar t19 = c4 * t10 - s4 * t9;
     const Scalar t20 = c4 * t11 + s4 * t12;
     const Scalar t21 = c4 * t12 - s4 * t11;
     const Scalar t22 = c4 * t13 + s4 * t14;
     const Scalar t23 = c4 * t14 - s4 * t13;
-    const Scalar t24 = -2.0510365055993608e-10 * t19 - s1;
-    const Scalar t25 = 2.0510365055993608e-10 * s1 - t19;
+    const Scalar t24 = -2.0510342851533115e-10 * t19 - s1;
+    const Scalar t25 = 2.0510342851533115e-10 * s1 - t19;
     const Scalar t26 = 2.044881182297852e-11 * s1 + t15 - 0.0997 * t19;
-    const Scalar t27 = c1 - 2.0510365055993608e-10 * t21;
-    const Scalar t28 = -2.0510365055993608e-10 * c1 - t21;
+    const Scalar t27 = c1 - 2.0510342851533115e-10 * t21;
+    const Scalar t28 = -2.0510342851533115e-10 * c1 - t21;
     const Scalar t29 = t16 - 0.0997 * t21 - 2.044881182297852e-11 * c1;
-    const Scalar t30 = -2.0510365055993608e-10 - 2.0510365055993608e-10 * t23;
-    const Scalar t31 = 4.206750747301237e-20 - t23;
-    const Scalar t32 = 4.1941259545060755e-21 + t17 - 0.0997 * t23;
+    const Scalar t30 = -2.0510342851533115e-10 - 2.0510342851533115e-10 * t23;
+    const Scalar t31 = 4.2067416388743556e-20 - t23;
+    const Scalar t32 = 4.194121413957733e-21 + t17 - 0.0997 * t23;
     const Scalar t33 = c5 * t18 + s5 * t24;
     const Scalar t34 = c5 * t24 - s5 * t18;
     const Scalar t35 = c5 * t20 + s5 * t27;
     const Scalar t36 = c5 * t27 - s5 * t20;
     const Scalar t37 = c5 * t22 + s5 * t30;
     const Scalar t38 = c5 * t30 - s5 * t22;
-    const Scalar t39 = -2.0510365055993608e-10 * t34 - t25;
+    const Scalar t39 = -2.0510355098001109e-10 * t34 - t25;
     const Scalar t40 = 0.0996 * t34 + t26 - 2.044881182297852e-11 * t25;
-    const Scalar t41 = -2.0510365055993608e-10 * t36 - t28;
+    const Scalar t41 = -2.0510355098001109e-10 * t36 - t28;
     const Scalar t42 = 0.0996 * t36 + t29 - 2.044881182297852e-11 * t28;
-    const Scalar t43 = -2.0510365055993608e-10 * t38 - t31;
+    const Scalar t43 = -2.0510355098001109e-10 * t38 - t31;
     const Scalar t44 = 0.0996 * t38 + t32 - 2.044881182297852e-11 * t31;
     const Scalar t45 = t44 - 0.1625;
     const Scalar t46 = t40 - t6;
@@ -863,12 +863,12 @@ struct Ur5e {
     J(2, 13) = c2;
     J(0, 14) = -s1;
     J(1, 14) = c1;
-    J(2, 14) = Scalar(-2.0510365055993608e-10);
+    J(2, 14) = Scalar(-2.0510342851533115e-10);
     J(0, 15) = t4 * t45 - s2 * t42;
     J(1, 15) = s2 * t40 - t2 * t45;
     J(2, 15) = t2 * t42 - t4 * t40;
-    J(0, 16) = 2.0510365055993608e-10 * t42 + c1 * t45;
-    J(1, 16) = s1 * t45 - 2.0510365055993608e-10 * t40;
+    J(0, 16) = 2.0510342851533115e-10 * t42 + c1 * t45;
+    J(1, 16) = s1 * t45 - 2.0510342851533115e-10 * t40;
     J(2, 16) = -c1 * t40 - s1 * t42;
     J(0, 17) = t5 * t45 - c2 * t42;
     J(1, 17) = c2 * t40 - t3 * t45;
@@ -881,12 +881,12 @@ struct Ur5e {
     J(2, 19) = t14;
     J(0, 20) = -s1;
     J(1, 20) = c1;
-    J(2, 20) = Scalar(-2.0510365055993608e-10);
+    J(2, 20) = Scalar(-2.0510342851533115e-10);
     J(0, 21) = t11 * t48 - t13 * t47;
     J(1, 21) = t13 * t46 - t9 * t48;
     J(2, 21) = t9 * t47 - t11 * t46;
-    J(0, 22) = 2.0510365055993608e-10 * t47 + c1 * t48;
-    J(1, 22) = s1 * t48 - 2.0510365055993608e-10 * t46;
+    J(0, 22) = 2.0510342851533115e-10 * t47 + c1 * t48;
+    J(1, 22) = s1 * t48 - 2.0510342851533115e-10 * t46;
     J(2, 22) = -c1 * t46 - s1 * t47;
     J(0, 23) = t12 * t48 - t14 * t47;
     J(1, 23) = t14 * t46 - t10 * t48;
@@ -899,12 +899,12 @@ struct Ur5e {
     J(2, 25) = t23;
     J(0, 26) = -s1;
     J(1, 26) = c1;
-    J(2, 26) = Scalar(-2.0510365055993608e-10);
+    J(2, 26) = Scalar(-2.0510342851533115e-10);
     J(0, 27) = t20 * t51 - t22 * t50;
     J(1, 27) = t22 * t49 - t18 * t51;
     J(2, 27) = t18 * t50 - t20 * t49;
-    J(0, 28) = 2.0510365055993608e-10 * t50 + c1 * t51;
-    J(1, 28) = s1 * t51 - 2.0510365055993608e-10 * t49;
+    J(0, 28) = 2.0510342851533115e-10 * t50 + c1 * t51;
+    J(1, 28) = s1 * t51 - 2.0510342851533115e-10 * t49;
     J(2, 28) = -c1 * t49 - s1 * t50;
     J(0, 29) = t21 * t51 - t23 * t50;
     J(1, 29) = t23 * t49 - t19 * t51;
@@ -933,9 +933,9 @@ struct Ur5e {
     J(0, 37) = c6 * t39 - s6 * t33;
     J(1, 37) = c6 * t41 - s6 * t35;
     J(2, 37) = c6 * t43 - s6 * t37;
-    J(0, 38) = t34 - 2.0510365055993608e-10 * t25;
-    J(1, 38) = t36 - 2.0510365055993608e-10 * t28;
-    J(2, 38) = t38 - 2.0510365055993608e-10 * t31;
+    J(0, 38) = t34 - 2.0510355098001109e-10 * t25;
+    J(1, 38) = t36 - 2.0510355098001109e-10 * t28;
+    J(2, 38) = t38 - 2.0510355098001109e-10 * t31;
 
     return J;
   }
@@ -952,14 +952,14 @@ struct Ur5e {
   static constexpr std::array<EliminatedParameter, 17> kEliminatedPosition = { {
       {"eps_z0", "revolute-axis", "eps_z1* = eps_z1 + eps_z0"},
       {"eps_r0", "revolute-axis", "eps_r1* = eps_r1 + eps_r0"},
-      {"eps_y1", "revolute-axis", "eps_z1* = eps_z1 - 2.05104e-10 eps_y1, eps_z2* = eps_z2 - eps_y1"},
-      {"eps_s1", "revolute-axis", "eps_r1* = eps_r1 - 2.05104e-10 eps_s1, eps_r2* = eps_r2 - eps_s1"},
+      {"eps_y1", "revolute-axis", "eps_z1* = eps_z1 - 2.05103e-10 eps_y1, eps_z2* = eps_z2 - eps_y1"},
+      {"eps_s1", "revolute-axis", "eps_r1* = eps_r1 - 2.05103e-10 eps_s1, eps_r2* = eps_r2 - eps_s1"},
       {"eps_z2", "revolute-axis", "eps_z3* = eps_z3 + eps_z2"},
       {"eps_r2", "revolute-axis", "eps_y2* = eps_y2 - 0.425 eps_r2, eps_r3* = eps_r3 + eps_r2"},
       {"eps_z3", "revolute-axis", "eps_z4* = eps_z4 + eps_z3"},
       {"eps_r3", "revolute-axis", "eps_y3* = eps_y3 - 0.3922 eps_r3, eps_r4* = eps_r4 + eps_r3"},
-      {"eps_y4", "revolute-axis", "eps_z4* = eps_z4 - 2.05104e-10 eps_y4, eps_z5* = eps_z5 - eps_y4"},
-      {"eps_s4", "revolute-axis", "eps_r4* = eps_r4 - 2.05104e-10 eps_s4, eps_r5* = eps_r5 - eps_s4"},
+      {"eps_y4", "revolute-axis", "eps_z4* = eps_z4 - 2.05103e-10 eps_y4, eps_z5* = eps_z5 - eps_y4"},
+      {"eps_s4", "revolute-axis", "eps_r4* = eps_r4 - 2.05103e-10 eps_s4, eps_r5* = eps_r5 - eps_s4"},
       {"eps_y5", "revolute-axis", "eps_z5* = eps_z5 + 2.05104e-10 eps_y5, eps_z6* = eps_z6 + eps_y5"},
       {"eps_p5", "tool-on-last-axes", "eps_y5* = eps_y5 + 2.04488e-11 eps_p5, eps_z5* = eps_z5 + 0.0996 eps_p5"},
       {"eps_r5", "tool-on-last-axes", "eps_x5* = eps_x5 - 0.0996 eps_r5"},
@@ -980,14 +980,14 @@ struct Ur5e {
   static constexpr std::array<EliminatedParameter, 12> kEliminatedPose = { {
       {"eps_z0", "revolute-axis", "eps_z1* = eps_z1 + eps_z0"},
       {"eps_r0", "revolute-axis", "eps_r1* = eps_r1 + eps_r0"},
-      {"eps_y1", "revolute-axis", "eps_z1* = eps_z1 - 2.05104e-10 eps_y1, eps_z2* = eps_z2 - eps_y1"},
-      {"eps_s1", "revolute-axis", "eps_r1* = eps_r1 - 2.05104e-10 eps_s1, eps_r2* = eps_r2 - eps_s1"},
+      {"eps_y1", "revolute-axis", "eps_z1* = eps_z1 - 2.05103e-10 eps_y1, eps_z2* = eps_z2 - eps_y1"},
+      {"eps_s1", "revolute-axis", "eps_r1* = eps_r1 - 2.05103e-10 eps_s1, eps_r2* = eps_r2 - eps_s1"},
       {"eps_z2", "revolute-axis", "eps_z3* = eps_z3 + eps_z2"},
       {"eps_r2", "revolute-axis", "eps_y2* = eps_y2 - 0.425 eps_r2, eps_r3* = eps_r3 + eps_r2"},
       {"eps_z3", "revolute-axis", "eps_z4* = eps_z4 + eps_z3"},
       {"eps_r3", "revolute-axis", "eps_y3* = eps_y3 - 0.3922 eps_r3, eps_r4* = eps_r4 + eps_r3"},
-      {"eps_y4", "revolute-axis", "eps_z4* = eps_z4 - 2.05104e-10 eps_y4, eps_z5* = eps_z5 - eps_y4"},
-      {"eps_s4", "revolute-axis", "eps_r4* = eps_r4 - 2.05104e-10 eps_s4, eps_r5* = eps_r5 - eps_s4"},
+      {"eps_y4", "revolute-axis", "eps_z4* = eps_z4 - 2.05103e-10 eps_y4, eps_z5* = eps_z5 - eps_y4"},
+      {"eps_s4", "revolute-axis", "eps_r4* = eps_r4 - 2.05103e-10 eps_s4, eps_r5* = eps_r5 - eps_s4"},
       {"eps_y5", "revolute-axis", "eps_z5* = eps_z5 + 2.05104e-10 eps_y5, eps_z6* = eps_z6 + eps_y5"},
       {"eps_s5", "revolute-axis", "eps_r5* = eps_r5 + 2.05104e-10 eps_s5, eps_r6* = eps_r6 + eps_s5"},
   } };
@@ -1004,8 +1004,8 @@ struct Ur5e {
     const Scalar &s4 = sn[3], &c4 = cs[3];
     const Scalar &s5 = sn[4], &c5 = cs[4];
     const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = -2.0510365055993608e-10 * s1;
-    const Scalar t1 = 2.0510365055993608e-10 * c1;
+    const Scalar t0 = -2.0510342851533115e-10 * s1;
+    const Scalar t1 = 2.0510342851533115e-10 * c1;
     const Scalar t2 = s2 * t0 - c1 * c2;
     const Scalar t3 = c1 * s2 + c2 * t0;
     const Scalar t4 = s2 * t1 - c2 * s1;
@@ -1021,33 +1021,33 @@ struct Ur5e {
     const Scalar t14 = c2 * c3 - s2 * s3;
     const Scalar t15 = t6 - 0.1333 * s1 - 0.3922 * t9;
     const Scalar t16 = 0.1333 * c1 + t7 - 0.3922 * t11;
-    const Scalar t17 = t8 - 0.3922 * t13 - 2.734031661963948e-11;
+    const Scalar t17 = t8 - 0.3922 * t13 - 2.7340287021093642e-11;
     const Scalar t18 = c4 * t9 + s4 * t10;
     const Scalar t19 = c4 * t10 - s4 * t9;
     const Scalar t20 = c4 * t11 + s4 * t12;
     const Scalar t21 = c4 * t12 - s4 * t11;
     const Scalar t22 = c4 * t13 + s4 * t14;
     const Scalar t23 = c4 * t14 - s4 * t13;
-    const Scalar t24 = -2.0510365055993608e-10 * t19 - s1;
-    const Scalar t25 = 2.0510365055993608e-10 * s1 - t19;
-    const Scalar t26 = c1 - 2.0510365055993608e-10 * t21;
-    const Scalar t27 = -2.0510365055993608e-10 * c1 - t21;
-    const Scalar t28 = -2.0510365055993608e-10 - 2.0510365055993608e-10 * t23;
-    const Scalar t29 = 4.206750747301237e-20 - t23;
+    const Scalar t24 = -2.0510342851533115e-10 * t19 - s1;
+    const Scalar t25 = 2.0510342851533115e-10 * s1 - t19;
+    const Scalar t26 = c1 - 2.0510342851533115e-10 * t21;
+    const Scalar t27 = -2.0510342851533115e-10 * c1 - t21;
+    const Scalar t28 = -2.0510342851533115e-10 - 2.0510342851533115e-10 * t23;
+    const Scalar t29 = 4.2067416388743556e-20 - t23;
     const Scalar t30 = c5 * t18 + s5 * t24;
     const Scalar t31 = c5 * t24 - s5 * t18;
     const Scalar t32 = c5 * t20 + s5 * t26;
     const Scalar t33 = c5 * t26 - s5 * t20;
     const Scalar t34 = c5 * t22 + s5 * t28;
     const Scalar t35 = c5 * t28 - s5 * t22;
-    const Scalar t36 = -2.0510365055993608e-10 * t31 - t25;
+    const Scalar t36 = -2.0510355098001109e-10 * t31 - t25;
     const Scalar t37 = 0.0996 * t31 + 2.044881182297852e-11 * s1 + t15 - 0.0997 * t19
         - 2.044881182297852e-11 * t25;
-    const Scalar t38 = -2.0510365055993608e-10 * t33 - t27;
+    const Scalar t38 = -2.0510355098001109e-10 * t33 - t27;
     const Scalar t39 = 0.0996 * t33 + t16 - 0.0997 * t21 - 2.044881182297852e-11 * c1
         - 2.044881182297852e-11 * t27;
-    const Scalar t40 = -2.0510365055993608e-10 * t35 - t29;
-    const Scalar t41 = 0.0996 * t35 + 4.1941259545060755e-21 + t17 - 0.0997 * t23
+    const Scalar t40 = -2.0510355098001109e-10 * t35 - t29;
+    const Scalar t41 = 0.0996 * t35 + 4.194121413957733e-21 + t17 - 0.0997 * t23
         - 2.044881182297852e-11 * t29;
     const Scalar t42 = t41 - 0.1625;
     const Scalar t43 = t37 - t6;
@@ -1102,12 +1102,12 @@ struct Ur5e {
     G(2, 16) = t22;
     G(0, 17) = -s1;
     G(1, 17) = c1;
-    G(2, 17) = Scalar(-2.0510365055993608e-10);
+    G(2, 17) = Scalar(-2.0510342851533115e-10);
     G(0, 18) = t20 * t48 - t22 * t47;
     G(1, 18) = t22 * t46 - t18 * t48;
     G(2, 18) = t18 * t47 - t20 * t46;
-    G(0, 19) = 2.0510365055993608e-10 * t47 + c1 * t48;
-    G(1, 19) = s1 * t48 - 2.0510365055993608e-10 * t46;
+    G(0, 19) = 2.0510342851533115e-10 * t47 + c1 * t48;
+    G(1, 19) = s1 * t48 - 2.0510342851533115e-10 * t46;
     G(2, 19) = -c1 * t46 - s1 * t47;
     G(0, 20) = t30;
     G(1, 20) = t32;
@@ -1121,9 +1121,9 @@ struct Ur5e {
     G(0, 23) = c6 * t36 - s6 * t30;
     G(1, 23) = c6 * t38 - s6 * t32;
     G(2, 23) = c6 * t40 - s6 * t34;
-    G(0, 24) = t31 - 2.0510365055993608e-10 * t25;
-    G(1, 24) = t33 - 2.0510365055993608e-10 * t27;
-    G(2, 24) = t35 - 2.0510365055993608e-10 * t29;
+    G(0, 24) = t31 - 2.0510355098001109e-10 * t25;
+    G(1, 24) = t33 - 2.0510355098001109e-10 * t27;
+    G(2, 24) = t35 - 2.0510355098001109e-10 * t29;
 
     return G;
   }
@@ -1140,8 +1140,8 @@ struct Ur5e {
     const Scalar &s4 = sn[3], &c4 = cs[3];
     const Scalar &s5 = sn[4], &c5 = cs[4];
     const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = -2.0510365055993608e-10 * s1;
-    const Scalar t1 = 2.0510365055993608e-10 * c1;
+    const Scalar t0 = -2.0510342851533115e-10 * s1;
+    const Scalar t1 = 2.0510342851533115e-10 * c1;
     const Scalar t2 = s2 * t0 - c1 * c2;
     const Scalar t3 = c1 * s2 + c2 * t0;
     const Scalar t4 = s2 * t1 - c2 * s1;
@@ -1157,36 +1157,36 @@ struct Ur5e {
     const Scalar t14 = c2 * c3 - s2 * s3;
     const Scalar t15 = t6 - 0.1333 * s1 - 0.3922 * t9;
     const Scalar t16 = 0.1333 * c1 + t7 - 0.3922 * t11;
-    const Scalar t17 = t8 - 0.3922 * t13 - 2.734031661963948e-11;
+    const Scalar t17 = t8 - 0.3922 * t13 - 2.7340287021093642e-11;
     const Scalar t18 = c4 * t9 + s4 * t10;
     const Scalar t19 = c4 * t10 - s4 * t9;
     const Scalar t20 = c4 * t11 + s4 * t12;
     const Scalar t21 = c4 * t12 - s4 * t11;
     const Scalar t22 = c4 * t13 + s4 * t14;
     const Scalar t23 = c4 * t14 - s4 * t13;
-    const Scalar t24 = -2.0510365055993608e-10 * t19 - s1;
-    const Scalar t25 = 2.0510365055993608e-10 * s1 - t19;
+    const Scalar t24 = -2.0510342851533115e-10 * t19 - s1;
+    const Scalar t25 = 2.0510342851533115e-10 * s1 - t19;
     const Scalar t26 = 2.044881182297852e-11 * s1 + t15 - 0.0997 * t19;
-    const Scalar t27 = c1 - 2.0510365055993608e-10 * t21;
-    const Scalar t28 = -2.0510365055993608e-10 * c1 - t21;
+    const Scalar t27 = c1 - 2.0510342851533115e-10 * t21;
+    const Scalar t28 = -2.0510342851533115e-10 * c1 - t21;
     const Scalar t29 = t16 - 0.0997 * t21 - 2.044881182297852e-11 * c1;
-    const Scalar t30 = -2.0510365055993608e-10 - 2.0510365055993608e-10 * t23;
-    const Scalar t31 = 4.206750747301237e-20 - t23;
-    const Scalar t32 = 4.1941259545060755e-21 + t17 - 0.0997 * t23;
+    const Scalar t30 = -2.0510342851533115e-10 - 2.0510342851533115e-10 * t23;
+    const Scalar t31 = 4.2067416388743556e-20 - t23;
+    const Scalar t32 = 4.194121413957733e-21 + t17 - 0.0997 * t23;
     const Scalar t33 = c5 * t18 + s5 * t24;
     const Scalar t34 = c5 * t24 - s5 * t18;
     const Scalar t35 = c5 * t20 + s5 * t27;
     const Scalar t36 = c5 * t27 - s5 * t20;
     const Scalar t37 = c5 * t22 + s5 * t30;
     const Scalar t38 = c5 * t30 - s5 * t22;
-    const Scalar t39 = -2.0510365055993608e-10 * t34 - t25;
-    const Scalar t40 = t34 - 2.0510365055993608e-10 * t25;
+    const Scalar t39 = -2.0510355098001109e-10 * t34 - t25;
+    const Scalar t40 = t34 - 2.0510355098001109e-10 * t25;
     const Scalar t41 = 0.0996 * t34 + t26 - 2.044881182297852e-11 * t25;
-    const Scalar t42 = -2.0510365055993608e-10 * t36 - t28;
-    const Scalar t43 = t36 - 2.0510365055993608e-10 * t28;
+    const Scalar t42 = -2.0510355098001109e-10 * t36 - t28;
+    const Scalar t43 = t36 - 2.0510355098001109e-10 * t28;
     const Scalar t44 = 0.0996 * t36 + t29 - 2.044881182297852e-11 * t28;
-    const Scalar t45 = -2.0510365055993608e-10 * t38 - t31;
-    const Scalar t46 = t38 - 2.0510365055993608e-10 * t31;
+    const Scalar t45 = -2.0510355098001109e-10 * t38 - t31;
+    const Scalar t46 = t38 - 2.0510355098001109e-10 * t31;
     const Scalar t47 = 0.0996 * t38 + t32 - 2.044881182297852e-11 * t31;
     const Scalar t48 = c6 * t33 + s6 * t39;
     const Scalar t49 = c6 * t39 - s6 * t33;
@@ -1267,19 +1267,19 @@ struct Ur5e {
     G(2, 16) = t22;
     G(0, 17) = -s1;
     G(1, 17) = c1;
-    G(2, 17) = Scalar(-2.0510365055993608e-10);
+    G(2, 17) = Scalar(-2.0510342851533115e-10);
     G(0, 18) = t20 * t60 - t22 * t59;
     G(1, 18) = t22 * t58 - t18 * t60;
     G(2, 18) = t18 * t59 - t20 * t58;
     G(3, 18) = t18;
     G(4, 18) = t20;
     G(5, 18) = t22;
-    G(0, 19) = 2.0510365055993608e-10 * t59 + c1 * t60;
-    G(1, 19) = s1 * t60 - 2.0510365055993608e-10 * t58;
+    G(0, 19) = 2.0510342851533115e-10 * t59 + c1 * t60;
+    G(1, 19) = s1 * t60 - 2.0510342851533115e-10 * t58;
     G(2, 19) = -c1 * t58 - s1 * t59;
     G(3, 19) = -s1;
     G(4, 19) = c1;
-    G(5, 19) = Scalar(-2.0510365055993608e-10);
+    G(5, 19) = Scalar(-2.0510342851533115e-10);
     G(0, 20) = t33;
     G(1, 20) = t35;
     G(2, 20) = t37;

@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 
+#include "urdf_origin.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
@@ -16,11 +17,11 @@ namespace kinegen {
 
 namespace {
 
-Eigen::Isometry3d origin_of(const urdf::Joint& j) {
-  const urdf::Pose& p = j.parent_to_joint_origin_transform;
-  double roll = 0, pitch = 0, yaw = 0;
-  p.rotation.getRPY(roll, pitch, yaw);
-  return xyz_rpy({p.position.x, p.position.y, p.position.z}, {roll, pitch, yaw});
+// The origin as the URDF reader reads it (urdf_origin.hpp).
+Eigen::Isometry3d origin_of(const tinyxml2::XMLElement* joint) {
+  const auto o = urdf_origin::read(joint);
+  if (!o) throw std::invalid_argument("a joint origin is not three numbers");
+  return o->pose();
 }
 
 tinyxml2::XMLElement* element(tinyxml2::XMLElement* robot, const char* tag, const std::string& name) {
@@ -72,14 +73,14 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
     const Eigen::Isometry3d E = error_isometry(errors.data() + kErrorsPerFrame * k);
     if (j->type == urdf::Joint::FIXED) {
       if (k == model.dof() && !tool_done) {  // E_n: into the first fixed joint after the last movable one
-        set_origin(element(robot, "joint", j->name), E * origin_of(*j));
+        set_origin(element(robot, "joint", j->name), E * origin_of(element(robot, "joint", j->name)));
         tool_done = true;
       }
-      fixed = fixed * origin_of(*j);
+      fixed = fixed * origin_of(element(robot, "joint", j->name));
       continue;
     }
     // P^-1 E_{k} P O: the error acts before the fixed joints between, as in the chain model.
-    set_origin(element(robot, "joint", j->name), fixed.inverse() * E * fixed * origin_of(*j));
+    set_origin(element(robot, "joint", j->name), fixed.inverse() * E * fixed * origin_of(element(robot, "joint", j->name)));
     fixed = Eigen::Isometry3d::Identity();
     ++k;
   }
@@ -114,7 +115,7 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   const double tolerance = 1e-9 * std::max(1.0, total.reach());
   for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(total.dof())), total.lower_limits(), total.upper_limits()}) {
     if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) {
-      throw std::logic_error("kinegen: the calibrated URDF for '" + model.name + "' does not read back as the calibrated arm");
+      throw std::logic_error(fmt::format("kinegen: the calibrated URDF for '{}' does not read back as the calibrated arm", model.name));
     }
   }
   return text;

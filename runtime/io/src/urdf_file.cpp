@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "urdf_origin.hpp"
 #include "kinegen/core/input_file.hpp"
 #include "kinegen/core/limits.hpp"
 
@@ -123,14 +124,12 @@ void check_value(double value, double max, const char* unit, const std::string& 
   if (!problem.empty()) throw RobotFileError(path, line, 0, key, fmt::format("{}, got {}", problem, value));
 }
 
-Eigen::Isometry3d origin_of(const urdf::Pose& p, const std::string& path, int line, const std::string& key) {
-  for (double v : {p.position.x, p.position.y, p.position.z}) check_value(v, limits::kMaxLengthMetres, "m", path, line, key + ".origin.xyz");
-  double roll = 0, pitch = 0, yaw = 0;
-  p.rotation.getRPY(roll, pitch, yaw);
-  for (double v : {roll, pitch, yaw}) check_value(v, limits::kMaxAngle, "rad", path, line, key + ".origin.rpy");
-  // Through xyz_rpy (exact sines and cosines) so that quarter turns give exact
-  // 0 and +-1 and the generated code folds them away.
-  return xyz_rpy({p.position.x, p.position.y, p.position.z}, {roll, pitch, yaw});
+Eigen::Isometry3d origin_of(const tinyxml2::XMLElement* element, const std::string& path, int line, const std::string& key) {
+  const std::optional<urdf_origin::Origin> o = urdf_origin::read(element);
+  if (!o) throw RobotFileError(path, line, 0, key + ".origin", "xyz and rpy must be three numbers each");
+  for (double v : o->xyz) check_value(v, limits::kMaxLengthMetres, "m", path, line, key + ".origin.xyz");
+  for (double v : o->rpy) check_value(v, limits::kMaxAngle, "rad", path, line, key + ".origin.rpy");
+  return o->pose();
 }
 
 // One movable URDF joint as a chain joint (its origin composed after `pending`).
@@ -209,7 +208,8 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
   for (const auto& j : joints) {
     const int line = line_in(lines.joint, j->name);
-    const Eigen::Isometry3d origin = origin_of(j->parent_to_joint_origin_transform, path, line, fmt::format("joint '{}'", j->name));
+    const Eigen::Isometry3d origin =
+        origin_of(urdf_origin::joint_element(robot_element, j->name), path, line, fmt::format("joint '{}'", j->name));
     if (j->type == urdf::Joint::FIXED) {
       pending = pending * origin;
       continue;
