@@ -67,7 +67,7 @@ void print_matrix(const Eigen::MatrixXd& m, const std::string& indent) {
     std::string line = indent;
     for (int c = 0; c < m.cols(); ++c) {
       const double v = std::abs(m(r, c)) < 5e-9 ? 0.0 : m(r, c);  // no "-0.00000000" for rounding noise
-      line += fmt::format("{:>14.8f}", v);
+      line += fmt::format(" {:>14.8f}", v);  // a separating space even for 1e6-mm coordinates
     }
     std::cout << line << "\n";
   }

@@ -130,7 +130,7 @@ std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* w
       "units: {{length: {}, angle: deg}}\nconvention: standard_dh\nbase: {}\ntool: {}\n{}joints:\n{}",
       model.source_path, model.name, model.description, to_string(model.length_unit), pose(base), pose(tool), prefer, table);
   // The check: the table's forward kinematics against the chain's.
-  const ChainModel dh = parse_robot_text(text, model.name + "_dh.yaml");
+  const ChainModel dh = parse_robot_text(text, model.source_path + " (its DH table)");
   std::mt19937_64 rng(1);
   const double reach = std::max(model.reach(), 1e-9);
   for (int k = 0; k < 200; ++k) {

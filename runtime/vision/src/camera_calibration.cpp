@@ -1,5 +1,7 @@
 #include "kinegen/vision/camera_calibration.hpp"
 
+#include <algorithm>
+
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 #include <fmt/format.h>
@@ -86,11 +88,49 @@ std::optional<std::vector<Eigen::Vector2d>> find_board(const cv::Mat& image, con
   return out;
 }
 
+namespace {
+
+// Two views whose corners lie within half a pixel of each other carry the same
+// information (the same image twice, or a board that did not move).
+void expect_distinct_views(const std::vector<std::vector<Eigen::Vector2d>>& views) {
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    for (std::size_t j = i + 1; j < views.size(); ++j) {
+      double sum = 0;
+      for (std::size_t k = 0; k < views[i].size(); ++k) sum += (views[i][k] - views[j][k]).squaredNorm();
+      if (std::sqrt(sum / views[i].size()) < 0.5) {
+        throw VisionError(fmt::format("board views {} and {} are the same image (corners within 0.5 px): move or tilt the "
+                                      "board between views",
+                                      i + 1, j + 1));
+      }
+    }
+  }
+}
+
+// Zhang's method needs the board at different tilts: with every board plane
+// parallel the focal length trades against the distance.
+void expect_tilted_views(const std::vector<Eigen::Isometry3d>& camera_from_board) {
+  double largest = 0;
+  for (const auto& a : camera_from_board) {
+    for (const auto& b : camera_from_board) {
+      const double cosine = std::clamp(a.linear().col(2).dot(b.linear().col(2)), -1.0, 1.0);
+      largest = std::max(largest, std::acos(cosine) * 180 / M_PI);
+    }
+  }
+  if (largest < 5) {
+    throw VisionError(fmt::format("the board planes of all views are within {:.1f} degrees of each other; tilt the board by "
+                                  "at least 5 degrees between views so that the focal length is observable",
+                                  largest));
+  }
+}
+
+}  // namespace
+
 CameraCalibration calibrate_camera(const Board& board, const std::vector<std::vector<Eigen::Vector2d>>& views,
                                    cv::Size image_size, bool estimate_k3) {
   if (views.size() < 3) {
     throw VisionError(fmt::format("camera calibration needs at least 3 board views (the seed uses 8), got {}", views.size()));
   }
+  expect_distinct_views(views);
   std::vector<std::vector<cv::Point3f>> objects(views.size(), object_points(board));
   std::vector<std::vector<cv::Point2f>> images;
   for (const auto& v : views) images.push_back(to_cv(v));
@@ -110,6 +150,7 @@ CameraCalibration calibrate_camera(const Board& board, const std::vector<std::ve
     out.view_rms_px.push_back(std::sqrt(sum / projected.size()));
     out.camera_from_board.push_back(isometry_from_opencv(rvecs[i], tvecs[i]));
   }
+  expect_tilted_views(out.camera_from_board);
   return out;
 }
 
@@ -142,6 +183,10 @@ StereoCalibration calibrate_stereo(const Board& board, const std::vector<std::op
   out.rig.left = out.left.camera;
   out.rig.right = out.right.camera;
   out.rig.right_from_left = isometry_from_opencv(r, t);
+  const double distance = out.left.camera_from_board.front().translation().norm();
+  if (out.rig.right_from_left.translation().norm() < 1e-3 * distance) {
+    throw VisionError("the stereo baseline is zero: the left and right images show the board from the same place");
+  }
   return out;
 }
 
@@ -209,6 +254,7 @@ HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
     throw VisionError(fmt::format("hand-eye calibration: {} arm poses but {} board views", base_from_tool.size(), corners.size()));
   }
   if (corners.size() < 3) throw VisionError(fmt::format("hand-eye calibration needs at least 3 views, got {}", corners.size()));
+  expect_distinct_views(corners);
   std::vector<cv::Mat> r_g2b, t_g2b, r_t2c, t_t2c;
   std::vector<Eigen::Isometry3d> cam_from_board;
   auto mat = [](const auto& m) {
@@ -238,6 +284,16 @@ HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
     throw VisionError("hand-eye calibration: the arm poses rotate about (nearly) one axis; A_C is not observable "
                       "(use poses that rotate about at least two different axes)");
   }
+  // AX = XB: each relative motion turns the camera by the angle it turns the tool.
+  for (std::size_t i = 1; i < corners.size(); ++i) {
+    const double arm = Eigen::AngleAxisd(base_from_tool[0].linear().transpose() * base_from_tool[i].linear()).angle();
+    const double cam = Eigen::AngleAxisd(cam_from_board[0].linear() * cam_from_board[i].linear().transpose()).angle();
+    if (std::abs(arm - cam) > 5 * M_PI / 180) {
+      throw VisionError(fmt::format("hand-eye calibration: between views 1 and {} the arm turns {:.1f} degrees but the "
+                                    "camera's view of the board {:.1f}: the images and the poses do not belong together",
+                                    i + 1, arm * 180 / M_PI, cam * 180 / M_PI));
+    }
+  }
   HandEyeResult out;
   out.views = static_cast<int>(corners.size());
   const std::pair<const char*, cv::HandEyeCalibrationMethod> methods[] = {
@@ -246,7 +302,11 @@ HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
       {"daniilidis", cv::CALIB_HAND_EYE_DANIILIDIS}};
   for (const auto& [name, method] : methods) {
     cv::Mat r, t;
-    cv::calibrateHandEye(r_g2b, t_g2b, r_t2c, t_t2c, r, t, method);
+    try {
+      cv::calibrateHandEye(r_g2b, t_g2b, r_t2c, t_t2c, r, t, method);
+    } catch (const cv::Exception& e) {
+      throw VisionError(fmt::format("hand-eye calibration ({}) failed: {}", name, e.err));
+    }
     out.by_method[name] = isometry_from_opencv(r, t);
   }
   double tool_cam[6], base_board[6];
