@@ -34,7 +34,7 @@ kinegen_test_executable(kinegen_tests unit
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
   calibration/test_calibration.cpp calibration/test_sensor_frames.cpp ik/test_ik.cpp vision/test_vision.cpp)
-kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp)
+kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp bad_input/test_bad_input.cpp)
 kinegen_test_executable(kinegen_demo_tests slow apps/test_demo.cpp)
 
 # The architecture (docs/architecture.md): component includes follow the
@@ -52,3 +52,7 @@ add_test(NAME Package.Consumer
 add_test(NAME Package.Deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${CMAKE_BINARY_DIR}
                                   ${CMAKE_BINARY_DIR}/package_test/deb)
 set_tests_properties(Package.Consumer Package.Deb PROPERTIES LABELS integration RESOURCE_LOCK kinegen_install)
+
+# The bad-input catalogue is read when the tests are listed: a changed catalogue
+# rebuilds (and so re-lists) them.
+set_property(SOURCE bad_input/test_bad_input.cpp APPEND PROPERTY OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/catalogue.txt)

@@ -31,7 +31,7 @@ std::string joined(const std::vector<std::string>& names) {
 
 int run_fk_batch(const Robot& robot, const std::string& configurations, const std::string& out) {
   const ChainModel& model = robot.model();
-  const auto rows = read_rows(configurations, joint_columns(model));
+  const auto rows = read_configurations(configurations, model);
   std::string text = joined(joint_columns(model)) + ",x,y,z,r11,r12,r13,r21,r22,r23,r31,r32,r33\n";
   text.reserve(rows.size() * (model.dof() + 12) * 24);
   for (const Eigen::VectorXd& q : rows) {
@@ -48,7 +48,7 @@ int run_fk_batch(const Robot& robot, const std::string& configurations, const st
 
 int run_jacobian_batch(const Robot& robot, const std::string& configurations, const std::string& out) {
   const ChainModel& model = robot.model();
-  const auto rows = read_rows(configurations, joint_columns(model));
+  const auto rows = read_configurations(configurations, model);
   std::vector<std::string> header = joint_columns(model);
   for (int r = 1; r <= 6; ++r)
     for (int c = 1; c <= model.dof(); ++c) header.push_back("j" + std::to_string(r) + "_" + std::to_string(c));

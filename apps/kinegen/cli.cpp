@@ -147,6 +147,18 @@ int cli_main(int argc, char** argv, std::initializer_list<Group> groups,
   Command command;
   for (Group add : groups) add(app, command);
   for (const auto& [name, description] : extra) app.add_subcommand(name, description)->allow_extras();
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <optional>
+#include <vector>
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
 #include <stdexcept>
@@ -31,20 +34,47 @@ kv::Board parse_board(const std::string& board_text, double square) {
   return board;
 }
 
+namespace {
+
+// Width and height from a PNG or JPEG header without decoding (OpenCV reads
+// its own pixel limit once, when the library loads, so it cannot be lowered
+// from here); nullopt for other formats, which only the byte limit bounds.
+std::optional<std::pair<long, long>> header_size(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> b(1 << 16);
+  in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  b.resize(static_cast<std::size_t>(in.gcount()));
+  auto be16 = [&](std::size_t i) { return static_cast<long>(b[i]) << 8 | b[i + 1]; };
+  if (b.size() >= 24 && b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G') {
+    return std::make_pair(be16(16) << 16 | be16(18), be16(20) << 16 | be16(22));
+  }
+  if (b.size() < 4 || b[0] != 0xFF || b[1] != 0xD8) return std::nullopt;
+  for (std::size_t i = 2; i + 9 < b.size();) {
+    if (b[i] != 0xFF) return std::nullopt;
+    const unsigned char marker = b[i + 1];
+    const bool frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (frame) return std::make_pair(be16(i + 7), be16(i + 5));
+    i += 2 + static_cast<std::size_t>(be16(i + 2));
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 cv::Mat read_image(const std::string& path) {
-  // OpenCV refuses to decode images above these sizes (read once, at the first imread).
-  static const bool limited = [] {
-    setenv("OPENCV_IO_MAX_IMAGE_PIXELS", std::to_string(static_cast<long long>(limits::kMaxImagePixels)).c_str(), 0);
-    setenv("OPENCV_IO_MAX_IMAGE_WIDTH", std::to_string(limits::kMaxImageSide).c_str(), 0);
-    setenv("OPENCV_IO_MAX_IMAGE_HEIGHT", std::to_string(limits::kMaxImageSide).c_str(), 0);
-    return true;
-  }();
-  (void)limited;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw std::invalid_argument(fmt::format("{}: no such image", path));
   if (!std::filesystem::is_regular_file(path, ec)) throw std::invalid_argument(fmt::format("{}: not a regular file", path));
   if (std::filesystem::file_size(path, ec) > limits::kMaxImageFileBytes) {
     throw std::invalid_argument(fmt::format("{}: larger than {} MiB, the limit for an image file", path, limits::kMaxImageFileBytes >> 20));
+  }
+  if (const auto size = header_size(path)) {
+    const auto [width, height] = *size;
+    if (width > limits::kMaxImageSide || height > limits::kMaxImageSide ||
+        static_cast<double>(width) * static_cast<double>(height) > limits::kMaxImagePixels) {
+      throw std::invalid_argument(fmt::format("{}: {}x{} pixels is above the limit of {} megapixels and {} pixels a side", path,
+                                              width, height, limits::kMaxImagePixels / 1e6, limits::kMaxImageSide));
+    }
   }
   cv::Mat image;
   try {
@@ -53,9 +83,11 @@ cv::Mat read_image(const std::string& path) {
     image.release();
   }
   if (image.empty()) {
-    throw std::invalid_argument(fmt::format("{}: not a readable image (corrupt, not an image, or above the limit of {} "
-                                            "megapixels or {} pixels a side)",
-                                            path, limits::kMaxImagePixels / 1e6, limits::kMaxImageSide));
+    throw std::invalid_argument(fmt::format("{}: not a readable image (empty, corrupt or not an image)", path));
+  }
+  if (static_cast<double>(image.cols) * image.rows > limits::kMaxImagePixels) {
+    throw std::invalid_argument(fmt::format("{}: {}x{} pixels is above the limit of {} megapixels", path, image.cols, image.rows,
+                                            limits::kMaxImagePixels / 1e6));
   }
   if (image.cols < 16 || image.rows < 16) {
     throw std::invalid_argument(fmt::format("{}: {}x{} pixels is too small to find features in (at least 16x16)", path,

@@ -456,7 +456,7 @@ void write_if_changed(const std::filesystem::path& path, const std::string& cont
 
 void write_generated(const GeneratedFiles& files, const std::string& out_dir) {
   const std::filesystem::path dir = std::filesystem::path(out_dir) / files.name;
-  std::filesystem::create_directories(dir);
+  make_output_directory(dir.string());
   write_if_changed(dir / (files.name + ".hpp"), files.header);
   write_if_changed(dir / "manifest.json", files.manifest);
 }

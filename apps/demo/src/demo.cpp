@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "kinegen/core/atomic_file.hpp"
 #include "stages.hpp"
 
 namespace kinegen::demo {
@@ -17,7 +18,7 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
     throw std::invalid_argument(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", o.pixel->x(), o.pixel->y(),
                                             o.image_width, image_height));
   }
-  std::filesystem::create_directories(run.out);
+  make_output_directory(run.out);
   run.report["robot"] = {{"name", world.model().name}, {"backend", world.robot->backend()}};
 
   const JointCalibration joints = calibrate_joints(run, world);                           // 1

@@ -44,6 +44,19 @@ void check_writable(const std::vector<std::string>& paths) {
   }
 }
 
+void make_output_directory(const std::string& dir) {
+  std::error_code ec;
+  for (fs::path p = fs::path(dir); !p.empty(); p = p.parent_path()) {
+    const fs::file_status status = fs::status(p, ec);
+    if (fs::exists(status) && !fs::is_directory(status)) {
+      throw OutputError(dir + ": cannot create the output directory: '" + p.string() + "' is a file, not a directory");
+    }
+    if (p == p.parent_path()) break;
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError(dir + ": cannot create the output directory: " + ec.message());
+}
+
 void write_file_atomically(const std::string& path_text, const std::string& text) {
   const fs::path path(path_text);
   check_one(path);

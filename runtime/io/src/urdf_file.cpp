@@ -34,6 +34,26 @@ std::string attribute(const tinyxml2::XMLElement* e, const char* name) {
   return value ? value : "";
 }
 
+void check_value(double value, double max, const char* unit, const std::string& path, int line, const std::string& key) {
+  const std::string problem = limits::range_problem(value, max, unit);
+  if (!problem.empty()) throw RobotFileError(path, line, 0, key, fmt::format("{}, got {}", problem, value));
+}
+
+// What urdfdom would refuse with an unlocated message or accept silently: an
+// origin that is not three finite numbers in range, a revolute or prismatic
+// joint without <limit>.
+void check_joint_element(const tinyxml2::XMLElement* e, const std::string& path, const std::string& key) {
+  const int line = e->GetLineNum();
+  const std::optional<urdf_origin::Origin> o = urdf_origin::read(e);
+  if (!o) throw RobotFileError(path, line, 0, key + ".origin", "xyz and rpy must be three numbers each");
+  for (double v : o->xyz) check_value(v, limits::kMaxLengthMetres, "m", path, line, key + ".origin.xyz");
+  for (double v : o->rpy) check_value(v, limits::kMaxAngle, "rad", path, line, key + ".origin.rpy");
+  const std::string type = attribute(e, "type");
+  if ((type == "revolute" || type == "prismatic") && !e->FirstChildElement("limit")) {
+    throw RobotFileError(path, line, 0, key + ".limit", "missing (required for revolute and prismatic joints)");
+  }
+}
+
 UrdfLines check_structure(const tinyxml2::XMLElement* robot, const std::string& path) {
   UrdfLines lines;
   std::map<std::string, std::string> parent_of;  // child link -> parent link
@@ -55,6 +75,7 @@ UrdfLines check_structure(const tinyxml2::XMLElement* robot, const std::string& 
     if (e->FirstChildElement("mimic")) {
       throw RobotFileError(path, e->GetLineNum(), 0, key, "mimic joints are not supported (the chain must have independent joints)");
     }
+    check_joint_element(e, path, key);
     const std::string parent = attribute(e->FirstChildElement("parent"), "link");
     const std::string child = attribute(e->FirstChildElement("child"), "link");
     if (!child.empty() && !parent_of.emplace(child, parent).second) {
@@ -119,18 +140,7 @@ std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& 
   return joints;
 }
 
-void check_value(double value, double max, const char* unit, const std::string& path, int line, const std::string& key) {
-  const std::string problem = limits::range_problem(value, max, unit);
-  if (!problem.empty()) throw RobotFileError(path, line, 0, key, fmt::format("{}, got {}", problem, value));
-}
-
-Eigen::Isometry3d origin_of(const tinyxml2::XMLElement* element, const std::string& path, int line, const std::string& key) {
-  const std::optional<urdf_origin::Origin> o = urdf_origin::read(element);
-  if (!o) throw RobotFileError(path, line, 0, key + ".origin", "xyz and rpy must be three numbers each");
-  for (double v : o->xyz) check_value(v, limits::kMaxLengthMetres, "m", path, line, key + ".origin.xyz");
-  for (double v : o->rpy) check_value(v, limits::kMaxAngle, "rad", path, line, key + ".origin.rpy");
-  return o->pose();
-}
+Eigen::Isometry3d origin_of(const tinyxml2::XMLElement* element) { return urdf_origin::read(element)->pose(); }
 
 // One movable URDF joint as a chain joint (its origin composed after `pending`).
 Joint movable_joint(const urdf::Joint& j, const Eigen::Isometry3d& origin, const std::string& path, int line) {
@@ -208,8 +218,7 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
   for (const auto& j : joints) {
     const int line = line_in(lines.joint, j->name);
-    const Eigen::Isometry3d origin =
-        origin_of(urdf_origin::joint_element(robot_element, j->name), path, line, fmt::format("joint '{}'", j->name));
+    const Eigen::Isometry3d origin = origin_of(urdf_origin::joint_element(robot_element, j->name));
     if (j->type == urdf::Joint::FIXED) {
       pending = pending * origin;
       continue;

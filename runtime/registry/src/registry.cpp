@@ -46,6 +46,10 @@ std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::st
   KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_EMBEDDED)
 #undef KINEGEN_EMBEDDED
   if (!found) {
+    const bool looks_like_file = name_or_file.find('/') != std::string::npos || name_or_file.find('.') != std::string::npos;
+    if (!std::filesystem::exists(name_or_file) && looks_like_file) {
+      throw RobotFileError(name_or_file, 0, 0, "", "cannot open the file: no such file");
+    }
     if (!std::filesystem::exists(name_or_file)) {
       std::string list;
       for (const std::string& n : compiled_robot_names()) list += (list.empty() ? "" : ", ") + n;

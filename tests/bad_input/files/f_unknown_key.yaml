@@ -1,0 +1,8 @@
+delimiter: ";"
+decimal: ","
+joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
+position: [x, y, z]
+position_unit: mm
+orientation: {type: quaternion, columns: [qw, qx, qy, qz]}
+sigma: {position: sx}
+timestamp: t

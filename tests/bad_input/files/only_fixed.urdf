@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <kinegen base="base" tip="tip"/>
+  <link name="base"/>
+  <link name="l1"/>
+  <link name="tip"/>
+  <joint name="j1" type="fixed"><parent link="base"/><child link="l1"/><origin xyz="0 0 0.1" rpy="0 0 0"/></joint>
+  <joint name="j2" type="fixed"><parent link="l1"/><child link="tip"/><origin xyz="0 0 0.1" rpy="0 0 0"/></joint>
+</robot>
