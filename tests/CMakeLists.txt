@@ -56,3 +56,7 @@ set_tests_properties(Package.Consumer Package.Deb PROPERTIES LABELS integration 
 # The bad-input catalogue is read when the tests are listed: a changed catalogue
 # rebuilds (and so re-lists) them.
 set_property(SOURCE bad_input/test_bad_input.cpp APPEND PROPERTY OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/catalogue.txt)
+
+# The HTML reports opened in headless Chromium (tests/browser/).
+add_test(NAME Browser.DemoReport COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Browser.DemoReport PROPERTIES LABELS integration SKIP_RETURN_CODE 77)

@@ -12,6 +12,10 @@ packages=(
   clang libclang-rt-14-dev libfuzzer-14-dev chromium
 )
 
+# Node.js and npm for the browser checks (tests/browser), from Debian unless the
+# machine already has a node.
+command -v node > /dev/null || packages+=(nodejs npm)
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -2,13 +2,14 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the unit tests
 # (build-sanitize/), run by .ci/run after the README's test command:
 #   tools/sanitize.sh [ctest arguments, default: -L unit]
-# Leak detection is off: GiNaC's libcln keeps 26 bytes alive at exit by design
-# (a static table), which LeakSanitizer would report on every run.
+# Leak detection is on, with tools/lsan.supp for the one third-party library
+# that keeps memory until exit by design (GiNaC's CLN number tables).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
 # The generator runs during the build, instrumented too: the options apply from here on.
-export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export LSAN_OPTIONS=suppressions=$PWD/tools/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINEGEN_BUILD_BENCH=OFF \
