@@ -27,8 +27,10 @@ def best(function, repeats):
     return min(times)
 
 
-batch_ns = best(lambda: arm.fk(Q), 7) / len(Q) * 1e9
-jacobian_ns = best(lambda: arm.jacobian(Q), 7) / len(Q) * 1e9
+batch_ns = best(lambda: arm.fk(Q, threads=1), 7) / len(Q) * 1e9
+jacobian_ns = best(lambda: arm.jacobian(Q, threads=1), 7) / len(Q) * 1e9
+threaded_ns = best(lambda: arm.fk(Q), 7) / len(Q) * 1e9
+threaded_jacobian_ns = best(lambda: arm.jacobian(Q), 7) / len(Q) * 1e9
 loop_q = Q[:10_000]
 loop_ns = best(lambda: [arm.fk(q) for q in loop_q], 3) / len(loop_q) * 1e9
 out = subprocess.run([f"{build}/bench/kinegen_bench", "--benchmark_filter=^(fk|jacobian)/ta40/batch$",
@@ -38,7 +40,10 @@ out = re.sub(r"\x1b\[[0-9;]*m", "", out)
 rates = {m.group(1): float(m.group(2)) * {"k": 1e3, "M": 1e6, "G": 1e9}[m.group(3)]
          for m in re.finditer(r"^(fk|jacobian)/ta40/batch.*?([\d.]+)([kMG])/s", out, re.M)}
 cpp_fk_ns, cpp_jac_ns = 1e9 / rates["fk"], 1e9 / rates["jacobian"]
-print(f"TA-40, 100 000 configurations, ns per configuration")
-print(f"  Python arm.fk(Q)        {batch_ns:8.1f}   C++ batch {cpp_fk_ns:6.1f}   ratio {batch_ns / cpp_fk_ns:5.2f}x")
-print(f"  Python arm.jacobian(Q)  {jacobian_ns:8.1f}   C++ batch {cpp_jac_ns:6.1f}   ratio {jacobian_ns / cpp_jac_ns:5.2f}x")
-print(f"  Python loop of arm.fk(q) {loop_ns:7.1f}   batch is {loop_ns / batch_ns:5.0f}x faster")
+print(f"TA-40, 100 000 configurations, ns per configuration (C++ batch: one thread)")
+print(f"  Python arm.fk(Q, threads=1)        {batch_ns:8.1f}   C++ batch {cpp_fk_ns:6.1f}   ratio {batch_ns / cpp_fk_ns:5.2f}x")
+print(f"  Python arm.jacobian(Q, threads=1)  {jacobian_ns:8.1f}   C++ batch {cpp_jac_ns:6.1f}   ratio {jacobian_ns / cpp_jac_ns:5.2f}x")
+print(f"  Python arm.fk(Q), all {__import__('os').cpu_count()} cores      {threaded_ns:8.1f}")
+print(f"  Python arm.jacobian(Q), all cores   {threaded_jacobian_ns:8.1f}")
+print(f"  Python loop of arm.fk(q) {loop_ns:7.1f}   one-thread batch is {loop_ns / batch_ns:4.0f}x faster, "
+      f"all-core batch {loop_ns / threaded_ns:4.0f}x")

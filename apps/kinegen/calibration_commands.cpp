@@ -126,6 +126,11 @@ Measurements joined(const std::vector<Measurements>& series) {
     all.q.insert(all.q.end(), series[s].q.begin(), series[s].q.end());
     all.position.insert(all.position.end(), series[s].position.begin(), series[s].position.end());
     all.rotation.insert(all.rotation.end(), series[s].rotation.begin(), series[s].rotation.end());
+    if (series[s].position_sigma.empty() != all.position_sigma.empty() || series[s].rotation_sigma.empty() != all.rotation_sigma.empty()) {
+      throw UsageError("--measurements: either every file gives standard deviations or none does");
+    }
+    all.position_sigma.insert(all.position_sigma.end(), series[s].position_sigma.begin(), series[s].position_sigma.end());
+    all.rotation_sigma.insert(all.rotation_sigma.end(), series[s].rotation_sigma.begin(), series[s].rotation_sigma.end());
   }
   return all;
 }

@@ -3,6 +3,7 @@
 // the C++ API. Shapes follow docs/python.md; radians and the robot file's
 // length unit; errors become ValueError, FileNotFoundError, OSError or
 // RuntimeError with the CLI's messages.
+#include <thread>
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -64,7 +65,7 @@ std::shared_ptr<PyRobot> make_robot(const std::string& name, const std::string& 
 // computed by the batch path with the GIL released.
 // `out`, when given, is written instead of a new array (a float64 C-contiguous
 // array of the result's shape): repeated batch calls then skip the allocation.
-py::array batch(const PyRobot& r, const py::object& q_object, bool jacobian, const py::object& given_object) {
+py::array batch(const PyRobot& r, const py::object& q_object, bool jacobian, const py::object& given_object, int threads) {
   // A float64 C-contiguous array is used as it is (no conversion call: single
   // configurations are dominated by such overheads); anything else is converted.
   const Array q = py::isinstance<Array>(q_object) ? py::reinterpret_borrow<Array>(q_object) : Array::ensure(q_object);
@@ -87,12 +88,28 @@ py::array batch(const PyRobot& r, const py::object& q_object, bool jacobian, con
   }
   double* o = out.mutable_data();
   const double* in = q.data();
-  auto compute = [&] {
+  if (threads < 0) throw std::invalid_argument("threads: expected 0 (all cores) or a positive count, got " + std::to_string(threads));
+  // Large batches are split over threads (the generated code is pure): chunks
+  // of at least 16384 configurations, one per thread.
+  const std::size_t cores = threads > 0 ? static_cast<std::size_t>(threads) : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t parts = std::max<std::size_t>(1, std::min(cores, rows.count / 16384));
+  const std::size_t per_row = jacobian ? 6 * static_cast<std::size_t>(n) : 16;
+  auto run = [&](std::size_t first, std::size_t count) {
     if (jacobian) {
-      r.robot->jacobian_many(in, rows.count, o);
+      r.robot->jacobian_many(in + first * n, count, o + first * per_row);
     } else {
-      r.robot->fk_many(in, rows.count, o);
+      r.robot->fk_many(in + first * n, count, o + first * per_row);
     }
+  };
+  auto compute = [&] {
+    std::vector<std::thread> workers;
+    const std::size_t chunk = (rows.count + parts - 1) / parts;
+    for (std::size_t p = 1; p < parts; ++p) {
+      const std::size_t first = p * chunk;
+      if (first < rows.count) workers.emplace_back(run, first, std::min(chunk, rows.count - first));
+    }
+    run(0, std::min(chunk, rows.count));
+    for (auto& w : workers) w.join();
   };
   if (rows.count < 64) {
     compute();  // releasing the GIL would cost more than the work
@@ -203,12 +220,13 @@ void bind_robot(py::module_& m) {
       .def_property_readonly("upper_limits", [](const PyRobot& r) { return r.model().upper_limits(); })
       .def_property_readonly("reach", [](const PyRobot& r) { return r.model().reach(); })
       .def_property_readonly("backend", [](const PyRobot& r) { return std::string(r.robot->backend()); })
-      .def("fk", [](const PyRobot& r, const py::object& q, const py::object& out) { return batch(r, q, false, out); },
-           py::arg("q"), py::arg("out") = py::none(),
-           "Tool pose (4, 4), or (N, 4, 4) for q of shape (N, dof); `out` to write into an existing array")
-      .def("jacobian", [](const PyRobot& r, const py::object& q, const py::object& out) { return batch(r, q, true, out); },
-           py::arg("q"), py::arg("out") = py::none(),
-           "Geometric Jacobian (6, dof): linear rows, then angular; (N, 6, dof) for q of shape (N, dof)")
+      .def("fk", [](const PyRobot& r, const py::object& q, const py::object& out, int threads) { return batch(r, q, false, out, threads); },
+           py::arg("q"), py::arg("out") = py::none(), py::arg("threads") = 0,
+           "Tool pose (4, 4), or (N, 4, 4) for q of shape (N, dof); `out` to write into an existing array; "
+           "batches of 32768 or more run on `threads` threads (0: all cores)")
+      .def("jacobian", [](const PyRobot& r, const py::object& q, const py::object& out, int threads) { return batch(r, q, true, out, threads); },
+           py::arg("q"), py::arg("out") = py::none(), py::arg("threads") = 0,
+           "Geometric Jacobian (6, dof): linear rows, then angular; (N, 6, dof) for q of shape (N, dof); threads as for fk")
       .def("frames", &frames, py::arg("q"), "Base frame and every link frame, (dof + 1, 4, 4)")
       .def("identification_matrix", &identification_matrix, py::arg("q"), py::arg("measure") = "position",
            "Identifiable columns of the error Jacobian: (3, k) or (6, k) for 'pose'; (N, ., k) for q of shape (N, dof)")

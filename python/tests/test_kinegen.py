@@ -77,6 +77,15 @@ def test_batch_equals_the_loop(ta40):
     for k in (0, 1, 7, 8, 500, 1002):
         np.testing.assert_allclose(Ts[k], ta40.fk(Q[k]), atol=1e-9 * ta40.reach, rtol=0)
         np.testing.assert_allclose(Js[k], ta40.jacobian(Q[k]), atol=1e-9 * ta40.reach, rtol=0)
+    # Threaded batches (chunks of 16384 or more) equal one thread, remainders
+    # included, up to the rounding of SIMD lanes against the scalar remainder.
+    big = configurations(ta40, 3 * 16384 + 5, seed=9)
+    for threads in (2, 3):
+        np.testing.assert_allclose(ta40.fk(big, threads=threads), ta40.fk(big, threads=1), atol=1e-12 * ta40.reach, rtol=0)
+        np.testing.assert_allclose(ta40.jacobian(big, threads=threads), ta40.jacobian(big, threads=1),
+                                   atol=1e-12 * ta40.reach, rtol=0)
+    with pytest.raises(ValueError, match="threads"):
+        ta40.fk(big, threads=-1)
     G = ta40.identification_matrix(Q[:10])
     assert G.shape == (10, 3, len(ta40.model()["identifiable"]))
     np.testing.assert_array_equal(G[4], ta40.identification_matrix(Q[4]))

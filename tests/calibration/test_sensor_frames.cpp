@@ -4,12 +4,17 @@
 // file, nothing registered by hand.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/solver.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/io/tracker_file.hpp"
 #include "kinegen/registry/registry.hpp"
@@ -134,6 +139,72 @@ TEST(SensorFramesRealData, Ur10SeriesAHeldOut) {
   EXPECT_LT(held_two.rms, 0.46);
   EXPECT_LT((recovered.translation() - moved.inverse().translation()).norm(), 0.5);
   EXPECT_LT(angle, 2e-4);
+}
+
+}  // namespace
+
+namespace {
+
+// A tracker export with unit quaternions (w, x, y, z) and a per-row position
+// sigma: read back exactly, and the sigmas used as weights. Half the rows are
+// 25 times noisier; weighting them by their sigma gives a better arm than
+// treating every row alike (same data, same seeds).
+TEST(TrackerSigmas, QuaternionsReadBackAndSigmasWeightTheFit) {
+  const auto robot = load_robot("puma560");
+  const ChainModel& model = robot->model();
+  std::mt19937_64 rng(11);
+  const Eigen::VectorXd truth = draw_errors(model, 5e-4 * model.reach(), 0.002, rng);
+  const auto poses = plan_poses(model, Measurement::Pose, 120, ObservabilityIndex::O1, 2);
+  SimulationOptions sim;
+  sim.kind = Measurement::Pose;
+  const Measurements exact = simulate_measurements(*robot, truth, poses, sim, rng);
+  const fs::path dir = fs::path(::testing::TempDir()) / "kinegen_tracker_sigmas";
+  fs::create_directories(dir);
+  std::ofstream(dir / "format.yaml") << "delimiter: \";\"\ndecimal: \",\"\nposition: [X, Y, Z]\nposition_unit: m\n"
+                                        "orientation: {type: quaternion, columns: [QW, QX, QY, QZ]}\nsigma: {position: S}\n";
+  std::normal_distribution<double> n(0, 1);
+  std::ofstream csv(dir / "export.csv");
+  csv << "q1;q2;q3;q4;q5;q6;X;Y;Z;QW;QX;QY;QZ;S;Note\n";
+  Measurements noisy = exact;
+  for (std::size_t k = 0; k < exact.size(); ++k) {
+    const double sigma = k % 2 ? 2.5e-3 * model.reach() : 1e-4 * model.reach();
+    noisy.position[k] += sigma * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    const Eigen::Quaterniond qr(so3::exp(exact.rotation[k]));
+    auto text = [](double v) {
+      std::string s = fmt::format("{:.17g}", v);
+      std::replace(s.begin(), s.end(), '.', ',');
+      return s;
+    };
+    for (int i = 0; i < model.dof(); ++i) csv << text(exact.q[k][i]) << ";";
+    for (int i = 0; i < 3; ++i) csv << text(noisy.position[k][i] / (model.length_unit == LengthUnit::Millimetre ? 1e3 : 1)) << ";";
+    csv << text(qr.w()) << ";" << text(qr.x()) << ";" << text(qr.y()) << ";" << text(qr.z()) << ";"
+        << text(sigma / (model.length_unit == LengthUnit::Millimetre ? 1e3 : 1)) << ";pose " << k << "\n";
+  }
+  csv.close();
+  std::vector<std::string> notes;
+  const TrackerFormat format = read_tracker_format((dir / "format.yaml").string(), model);
+  const Measurements read = read_tracker_measurements((dir / "export.csv").string(), model, format, &notes);
+  ASSERT_EQ(read.size(), exact.size());
+  ASSERT_EQ(read.position_sigma.size(), exact.size());
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("Note"), std::string::npos);
+  for (std::size_t k = 0; k < read.size(); ++k) {
+    EXPECT_LE((so3::exp(read.rotation[k]) - so3::exp(exact.rotation[k])).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LE((read.position[k] - noisy.position[k]).norm(), 1e-9 * model.reach());
+  }
+  Measurements unweighted = read;
+  unweighted.position_sigma.clear();
+  const CalibrationResult weighted_fit = calibrate(*robot, read, {});
+  const CalibrationResult plain_fit = calibrate(*robot, unweighted, {});
+  const auto held = plan_poses(model, Measurement::Position, 80, ObservabilityIndex::O1, 7);
+  auto error = [&](const Eigen::VectorXd& eps) {
+    double sum = 0;
+    for (const auto& q : held) sum += (robot->fk_errors(q, eps).translation() - robot->fk_errors(q, truth).translation()).squaredNorm();
+    return std::sqrt(sum / held.size());
+  };
+  std::printf("per-row sigmas as weights: held-out error %.4g (weighted) vs %.4g (unweighted), reach %.3g\n",
+              error(weighted_fit.errors), error(plain_fit.errors), model.reach());
+  EXPECT_LT(error(weighted_fit.errors), 0.7 * error(plain_fit.errors));
 }
 
 }  // namespace

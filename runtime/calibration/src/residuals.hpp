@@ -19,6 +19,13 @@ Eigen::VectorXd residual(const Robot& robot, const Measurements& m, std::size_t 
 Eigen::MatrixXd residual_jacobian(const Robot& robot, Measurement kind, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
                                   const std::vector<int>& kept);
 
+// Weights of measurement k's residual rows from its standard deviations (a
+// tracker file's sigma columns): position rows sigma_ref / sigma, rotation rows
+// sigma_ref / (sigma * reach), so that a one-sigma error of either weighs like
+// a sigma_ref position error; all ones without sigmas. sigma_ref is the
+// median position sigma, so residuals stay in the length unit.
+Eigen::VectorXd row_weights(const Measurements& m, std::size_t k, double reach);
+
 // The full error vector (6(n+1) entries) from the values of the kept parameters.
 inline Eigen::VectorXd expand_kept(const double* values, const std::vector<int>& kept, int dof) {
   Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(dof));

@@ -112,13 +112,14 @@ class FrameCost final : public ceres::CostFunction {
     const Eigen::VectorXd eps = calibration_detail::expand_kept(parameters[0], kept_, robot_.model().dof());
     const Eigen::Isometry3d T = robot_.fk_errors(m_.q[k_], eps);
     const Eigen::Matrix<double, 6, 1> s = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(parameters[1]);
-    const Eigen::VectorXd r = residual_at(T, s);
+    const Eigen::VectorXd w = calibration_detail::row_weights(m_, k_, robot_.model().reach());
+    const Eigen::VectorXd r = residual_at(T, s).cwiseProduct(w);
     if (!r.allFinite()) return false;
     Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
     using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     if (jacobians && jacobians[0]) {
       Eigen::Map<RowMajor>(jacobians[0], r.size(), kept_.size()) =
-          calibration_detail::residual_jacobian(robot_, m_.kind, m_.q[k_], eps, kept_);
+          w.asDiagonal() * calibration_detail::residual_jacobian(robot_, m_.kind, m_.q[k_], eps, kept_);
     }
     if (jacobians && jacobians[1]) {
       RowMajor J(r.size(), 6);
@@ -127,7 +128,7 @@ class FrameCost final : public ceres::CostFunction {
         Eigen::Matrix<double, 6, 1> plus = s, minus = s;
         plus[i] += h;
         minus[i] -= h;
-        J.col(i) = (residual_at(T, plus) - residual_at(T, minus)) / (2 * h);
+        J.col(i) = (residual_at(T, plus) - residual_at(T, minus)).cwiseProduct(w) / (2 * h);
       }
       Eigen::Map<RowMajor>(jacobians[1], r.size(), 6) = J;
     }
@@ -224,7 +225,7 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
       r.segment(row * per, per) = rk;
       J.block(row * per, 0, per, kept.size()) = Ja;
       J.block(row * per, kept.size() + 6 * s, per, 6) = Jf;
-      f.rms_after += rk.head<3>().squaredNorm();
+      f.rms_after += rk.head<3>().cwiseQuotient(calibration_detail::row_weights(series[s], k, robot.model().reach()).head<3>()).squaredNorm();
       before += calibration_detail::residual(robot, world, k, zero).head<3>().squaredNorm();
     }
     after += f.rms_after;

@@ -55,6 +55,16 @@ Eigen::MatrixXd calibration_detail::residual_jacobian(const Robot& robot, Measur
   return J;
 }
 
+Eigen::VectorXd calibration_detail::row_weights(const Measurements& m, std::size_t k, double reach) {
+  const int rows = m.kind == Measurement::Position ? 3 : 6;
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(rows);
+  if (m.position_sigma.empty()) return w;
+  const double reference = m.sigma_reference > 0 ? m.sigma_reference : 1.0;
+  w.head<3>() = m.position_sigma[k].cwiseInverse() * reference;
+  if (rows == 6 && !m.rotation_sigma.empty()) w.tail<3>() = m.rotation_sigma[k].cwiseInverse() * (reference / reach);
+  return w;
+}
+
 namespace {
 
 using calibration_detail::residual;
@@ -69,11 +79,12 @@ class MeasurementCost final : public ceres::CostFunction {
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     const Eigen::VectorXd eps = calibration_detail::expand_kept(parameters[0], kept_, robot_.model().dof());
-    const Eigen::VectorXd r = residual(robot_, m_, k_, eps);
+    const Eigen::VectorXd w = calibration_detail::row_weights(m_, k_, robot_.model().reach());
+    const Eigen::VectorXd r = residual(robot_, m_, k_, eps).cwiseProduct(w);
     if (!r.allFinite()) return false;  // Ceres shrinks the step instead of accepting garbage
     Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
     if (jacobians && jacobians[0]) {
-      const Eigen::MatrixXd J = residual_jacobian(robot_, m_.kind, m_.q[k_], eps, kept_);
+      const Eigen::MatrixXd J = w.asDiagonal() * residual_jacobian(robot_, m_.kind, m_.q[k_], eps, kept_);
       if (!J.allFinite()) return false;
       Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobians[0], r.size(),
                                                                                           kept_.size()) = J;
@@ -147,13 +158,17 @@ void check_excitation(const ChainModel& model, const Measurements& m, const Iden
   }
 }
 
+// Weighted residuals of every measurement (row_weights).
 Eigen::VectorXd stacked_residual(const Robot& robot, const Measurements& m, const Eigen::VectorXd& eps) {
   const int rows = rows_of(m.kind);
   Eigen::VectorXd r(rows * m.size());
-  for (std::size_t k = 0; k < m.size(); ++k) r.segment(rows * k, rows) = residual(robot, m, k, eps);
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    r.segment(rows * k, rows) = residual(robot, m, k, eps).cwiseProduct(calibration_detail::row_weights(m, k, robot.model().reach()));
+  }
   return r;
 }
 
+// Unweighted position error RMS (what is reported).
 double position_rms(const Robot& robot, const Measurements& m, const Eigen::VectorXd& eps) {
   double sum = 0;
   for (std::size_t k = 0; k < m.size(); ++k) sum += residual(robot, m, k, eps).head<3>().squaredNorm();
@@ -179,6 +194,7 @@ void solve_linear(const Robot& robot, const Measurements& m, const CalibrationOp
       G.block(rows * k, c, 3, 1) = J.block(0, kept[c], 3, 1);
       if (rows == 6) G.block(rows * k + 3, c, 3, 1) = J.block(3, kept[c], 3, 1) * robot.model().reach();
     }
+    G.middleRows(rows * k, rows) = calibration_detail::row_weights(m, k, robot.model().reach()).asDiagonal() * G.middleRows(rows * k, rows);
   }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(G);
   for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
@@ -242,7 +258,8 @@ void fill_statistics(const Robot& robot, const Measurements& m, const Calibratio
                      : robust_sigma(r);
   Eigen::MatrixXd J(rows * m.size(), p);
   for (std::size_t k = 0; k < m.size(); ++k) {
-    J.middleRows(rows * k, rows) = residual_jacobian(robot, m.kind, m.q[k], result.errors, kept);
+    J.middleRows(rows * k, rows) = calibration_detail::row_weights(m, k, robot.model().reach()).asDiagonal() *
+                                   residual_jacobian(robot, m.kind, m.q[k], result.errors, kept);
   }
   const Eigen::MatrixXd information = J.transpose() * J;
   const Eigen::MatrixXd inverse = information.inverse();

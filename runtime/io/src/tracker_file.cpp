@@ -1,5 +1,6 @@
 #include "kinegen/io/tracker_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -181,6 +182,12 @@ Measurements read_tracker_measurements(const std::string& path, const ChainModel
     if (!f.orientation_sigma.empty()) {
       m.rotation_sigma.push_back(sigma(in, index, orientation_sigma_at, f.orientation_sigma.size(), f.angle_scale));
     }
+  }
+  if (!m.position_sigma.empty()) {
+    std::vector<double> all;
+    for (const auto& s : m.position_sigma) all.insert(all.end(), {s.x(), s.y(), s.z()});
+    std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
+    m.sigma_reference = all[all.size() / 2];
   }
   return m;
 }

@@ -23,6 +23,7 @@ struct Measurements {
   // Per-row standard deviations of the position (length unit) and rotation
   // (rad) coordinates, from a tracker file that gives them; empty otherwise.
   std::vector<Eigen::Vector3d> position_sigma, rotation_sigma;
+  double sigma_reference = 0;  // the median position sigma: weights are relative to it
   std::size_t size() const { return q.size(); }
 };
 
