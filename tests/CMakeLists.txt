@@ -34,7 +34,7 @@ kinegen_test_executable(kinegen_tests unit
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
   calibration/test_calibration.cpp calibration/test_sensor_frames.cpp ik/test_ik.cpp vision/test_vision.cpp)
-kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp bad_input/test_bad_input.cpp)
+kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp apps/test_cli_report.cpp bad_input/test_bad_input.cpp)
 kinegen_test_executable(kinegen_demo_tests slow apps/test_demo.cpp)
 
 # The architecture (docs/architecture.md): component includes follow the
@@ -58,5 +58,5 @@ set_tests_properties(Package.Consumer Package.Deb PROPERTIES LABELS integration 
 set_property(SOURCE bad_input/test_bad_input.cpp APPEND PROPERTY OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/catalogue.txt)
 
 # The HTML reports opened in headless Chromium (tests/browser/).
-add_test(NAME Browser.DemoReport COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(Browser.DemoReport PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
+add_test(NAME Browser.Reports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Browser.Reports PROPERTIES LABELS integration SKIP_RETURN_CODE 77)

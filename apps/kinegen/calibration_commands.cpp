@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <random>
 
 #include "cli.hpp"
@@ -16,6 +17,7 @@
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/registry/registry.hpp"
+#include "kinegen/report/calibration_report.hpp"
 
 namespace kinegen::cli {
 
@@ -46,7 +48,7 @@ struct SimulateOptions {
 struct CalibrateOptions {
   RobotArgument robot;
   std::vector<std::string> measurements;
-  std::string out, format, frame = "world", frames_out;
+  std::string out, format, frame = "world", frames_out, report, validation;
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
   bool json = false;
@@ -143,7 +145,7 @@ int run_calibrate(const CalibrateOptions& o) {
     if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
       throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
     }
-    return calibrate_in_sensor_frames(*robot, o.measurements, o.format, o.out, o.frames_out, o.json);
+    return calibrate_in_sensor_frames(*robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation}, o.json);
   }
   if (!o.frames_out.empty()) throw UsageError("--frames-out: only with --frame sensor");
   std::vector<std::string> warnings;
@@ -154,8 +156,16 @@ int run_calibrate(const CalibrateOptions& o) {
   options.method = o.method;
   options.loss = o.loss;
   check_writable({o.out});
+  std::optional<Measurements> validation;
+  if (!o.validation.empty()) validation = joined(read_series(model, {o.validation}, o.format, &warnings));
+  if (!o.validation.empty() && o.report.empty()) throw UsageError("--validation: only with --report");
   const CalibrationResult r = calibrate(*robot, m, options);
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  if (!o.report.empty()) {
+    report::CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(o.method), to_string(o.loss)),
+                                   validation ? &*validation : nullptr, o.validation, warnings};
+    report::write_calibration_report(o.report, *robot, m, r, info);
+  }
   if (!o.out.empty()) {
     const std::string text = calibrated_robot_text(
         model, r.errors,
@@ -189,6 +199,7 @@ int run_calibrate(const CalibrateOptions& o) {
     std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} ({} iterations); noise estimate {:.3g}\n",
                              r.rms_before, r.rms_after, to_string(model.length_unit), r.iterations, r.sigma);
     if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
+    if (!o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
   }
   return 0;
 }
@@ -319,6 +330,8 @@ void add_calibrate(CLI::App& app, Command& command) {
       {"none", RobustLoss::None}, {"huber", RobustLoss::Huber}, {"cauchy", RobustLoss::Cauchy}};
   cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")->transform(CLI::CheckedTransformer(losses));
   cmd->add_option("--out", o->out, "Write the calibrated robot file");
+  cmd->add_option("--report", o->report, "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here");
+  cmd->add_option("--validation", o->validation, "With --report: held-out measurements (same format and frame)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   on_run(cmd, command, o, run_calibrate);
 }

@@ -1,5 +1,9 @@
 #include "sensor_frame_commands.hpp"
 
+#include <optional>
+
+#include "kinegen/report/calibration_report.hpp"
+
 #include <fmt/format.h>
 
 #include <fstream>
@@ -86,23 +90,43 @@ void print(const ChainModel& model, const std::vector<std::string>& files, const
 
 }  // namespace
 
-int calibrate_in_sensor_frames(const Robot& robot, const std::vector<std::string>& files, const std::string& format,
-                               const std::string& out, const std::string& frames_out, bool as_json) {
+int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, bool as_json) {
   const ChainModel& model = robot.model();
   std::vector<std::string> notes;
-  const std::vector<Measurements> series = read_series(model, files, format, &notes);
-  check_writable({out, frames_out});
+  const std::vector<Measurements> series = read_series(model, o.files, o.format, &notes);
+  std::optional<Measurements> validation;
+  if (!o.validation.empty()) validation = read_series(model, {o.validation}, o.format, &notes).front();
+  check_writable({o.out, o.frames_out});
   const SeriesCalibration c = calibrate_with_sensor_frames(robot, series, {});
   if (!as_json) {
     for (const auto& n : notes) std::cerr << "note: " << n << "\n";
   }
-  if (!out.empty()) {
-    write_file_atomically(out, calibrated_robot_text(model, c.arm.errors,
-                                                     fmt::format("{} series in the sensor's frame, residual RMS {:.4g} {}",
-                                                                 series.size(), c.arm.rms_after, to_string(model.length_unit))));
+  if (!o.report.empty()) {
+    // The report in the world frame: each series through its identified frame;
+    // held-out measurements are taken in the first series' set-up.
+    Measurements world = to_world(series.front(), c.frames.front().world_from_sensor);
+    for (std::size_t s = 1; s < series.size(); ++s) {
+      const Measurements w = to_world(series[s], c.frames[s].world_from_sensor);
+      world.q.insert(world.q.end(), w.q.begin(), w.q.end());
+      world.position.insert(world.position.end(), w.position.begin(), w.position.end());
+      world.rotation.insert(world.rotation.end(), w.rotation.begin(), w.rotation.end());
+    }
+    if (validation) validation = to_world(*validation, c.frames.front().world_from_sensor);
+    std::string sources;
+    for (const auto& f : o.files) sources += (sources.empty() ? "" : ", ") + f;
+    notes.push_back(fmt::format("{} sensor frame(s) identified with the arm; positions shown in the robot's world frame", series.size()));
+    notes.insert(notes.end(), c.arm.warnings.begin(), c.arm.warnings.end());
+    report::write_calibration_report(o.report, robot, world, c.arm,
+                                     {sources, "lm, sensor frames", validation ? &*validation : nullptr, o.validation, notes});
   }
-  if (!frames_out.empty()) write_file_atomically(frames_out, frames_text(model, files, c));
-  print(model, files, c, as_json);
+  if (!o.out.empty()) {
+    write_file_atomically(o.out, calibrated_robot_text(model, c.arm.errors,
+                                                       fmt::format("{} series in the sensor's frame, residual RMS {:.4g} {}",
+                                                                   series.size(), c.arm.rms_after, to_string(model.length_unit))));
+  }
+  if (!o.frames_out.empty()) write_file_atomically(o.frames_out, frames_text(model, o.files, c));
+  print(model, o.files, c, as_json);
+  if (!as_json && !o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
   return 0;
 }
 

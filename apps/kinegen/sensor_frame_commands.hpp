@@ -15,10 +15,15 @@ namespace kinegen::cli {
 std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
                                       const std::string& format, std::vector<std::string>* warnings);
 
+struct SensorFrameOutputs {
+  std::vector<std::string> files;  // one series per file
+  std::string format, out, frames_out, report, validation;
+};
+
 // Prints (text or JSON) and writes the calibration with one sensor frame per
-// file: the calibrated robot file to `out`, the frames to `frames_out`.
-int calibrate_in_sensor_frames(const Robot& robot, const std::vector<std::string>& files, const std::string& format,
-                               const std::string& out, const std::string& frames_out, bool as_json);
+// file: the calibrated robot file to `out`, the frames to `frames_out`, the
+// report to `report` (held-out `validation` taken in the first series' frame).
+int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& outputs, bool as_json);
 
 // world_from_sensor of each series from a frames file written by calibrate.
 std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path);

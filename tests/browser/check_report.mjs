@@ -3,8 +3,8 @@
 // is logged, no request fails, and each expected figure is in the page text.
 //   node check_report.mjs REPORT.html [--json report.json --figure a.b.c:DECIMALS ...] [--text TEXT ...]
 //                         [--screenshot OUT.png]
-// --figure formats a number of the JSON report with DECIMALS decimals and
-// expects exactly that text in the page. Exit 0 when every check passes.
+// --figure formats a number of the JSON report with DECIMALS decimals (or Ng:
+// N significant digits) and expects exactly that text in the page. Exit 0 when every check passes.
 import fs from "node:fs";
 import path from "node:path";
 import puppeteer from "puppeteer-core";
@@ -25,7 +25,8 @@ for (const f of figures) {
   const [key, decimals] = f.split(":");
   const value = key.split(".").reduce((o, k) => (o === undefined ? undefined : o[k]), json);
   if (typeof value !== "number") { console.error(`report JSON has no number at ${key}`); process.exit(1); }
-  texts.push(value.toFixed(Number(decimals)));
+  // DECIMALS as "4" is toFixed(4); "4g" is 4 significant digits without trailing zeros (C's %.4g).
+  texts.push(decimals.endsWith("g") ? String(Number(value.toPrecision(Number(decimals.slice(0, -1))))) : value.toFixed(Number(decimals)));
 }
 
 const browser = await puppeteer.launch({

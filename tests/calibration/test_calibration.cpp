@@ -7,6 +7,7 @@
 
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/iso9283.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/solver.hpp"
 #include "kinegen/io/calibrated_file.hpp"
@@ -250,6 +251,33 @@ TEST(Calibration, Puma560PoseMeasurementsReachTheNoiseFloor) {
   EXPECT_EQ(result.identifiability.kept.size(), 30u);
   EXPECT_LT(calibrated, 1.5 * predicted) << calibrated << " predicted " << predicted;
   EXPECT_LT(20 * calibrated, nominal) << calibrated << " nominal " << nominal;
+}
+
+}  // namespace
+
+namespace {
+
+// ISO 9283 on a campaign with repeated poses: three configurations measured 30
+// times each with Gaussian noise sigma per coordinate. RP = mean(l) + 3 S_l is
+// about 3.6 sigma for a 3-D Gaussian (mean distance 1.596 sigma, spread 0.673
+// sigma); AP drops from the nominal model's miss to about sigma / sqrt(30).
+TEST(Iso9283, RepeatabilityAndAccuracyOfRepeatedPoses) {
+  const Campaign c = campaign("ta40", 4, false, Measurement::Position);
+  const auto distinct = random_poses(c.robot->model(), 3, 9);
+  std::vector<Eigen::VectorXd> qs;
+  for (int cycle = 0; cycle < 30; ++cycle) qs.insert(qs.end(), distinct.begin(), distinct.end());
+  const double sigma = 0.05;
+  const kinegen::Measurements m = measure(c, qs, Measurement::Position, sigma, 3);
+  const auto groups = kinegen::iso9283_repeated_poses(*c.robot, c.truth, m);
+  ASSERT_EQ(groups.size(), 3u);
+  for (const auto& g : groups) {
+    EXPECT_EQ(g.rows.size(), 30u);
+    EXPECT_GT(g.repeatability, 2.8 * sigma);
+    EXPECT_LT(g.repeatability, 4.4 * sigma);
+    EXPECT_LT(g.accuracy_calibrated, 4 * sigma / std::sqrt(30.0));
+    EXPECT_GT(g.accuracy_nominal, 10 * g.accuracy_calibrated);
+  }
+  EXPECT_TRUE(kinegen::iso9283_repeated_poses(*c.robot, c.truth, measure(c, distinct, Measurement::Position, sigma, 3)).empty());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "kinegen/core/atomic_file.hpp"
+#include "kinegen/report/plot.hpp"
 #include "stages.hpp"
 
 namespace kinegen::demo {
@@ -17,17 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Runs gnuplot on a script; false when gnuplot is missing or fails.
 bool gnuplot(const fs::path& dir, const std::string& name, const std::string& script) {
-  const auto path = dir / (name + ".gp");
-  std::ofstream(path) << "set terminal pngcairo size 900,520 font 'Sans,11'\nset output '" << (dir / (name + ".png")).string()
-                      << "'\n"
-                      << script;
-  const std::string command = fmt::format("gnuplot '{}' > /dev/null 2>&1", path.string());
-  if (std::system(command.c_str()) == 0) return true;
-  // Debian's gnuplot-nox has no cairo terminal; the GD one draws the same plot.
-  std::ofstream(path) << "set terminal png size 900,520\nset output '" << (dir / (name + ".png")).string() << "'\n" << script;
-  return std::system(command.c_str()) == 0;
+  return report::gnuplot_png(dir, name, script);
 }
 
 void draw_target(const fs::path& out, const World& world, const StereoPair& pair, const TargetAndIk& t, const Execution& e) {

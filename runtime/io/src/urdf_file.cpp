@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <algorithm>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "urdf_origin.hpp"
@@ -177,6 +179,20 @@ Joint movable_joint(const urdf::Joint& j, const Eigen::Isometry3d& origin, const
   return joint;
 }
 
+// XML requires every '&' to start an entity; tinyxml2 accepts a bare one and
+// reads it differently from how it writes it back.
+void expect_entities(const std::string& text, const std::string& path) {
+  static const std::regex entity("&(amp|lt|gt|quot|apos|#[0-9]+|#x[0-9a-fA-F]+);");
+  for (std::size_t at = text.find('&'); at != std::string::npos; at = text.find('&', at + 1)) {
+    std::smatch m;
+    const std::string rest = text.substr(at, 12);
+    if (!std::regex_search(rest, m, entity, std::regex_constants::match_continuous)) {
+      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+      throw RobotFileError(path, line, 0, "", "malformed XML: an '&' that does not start an entity (write &amp;)");
+    }
+  }
+}
+
 std::string identifier_of(std::string name) {
   for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? std::tolower(static_cast<unsigned char>(c)) : '_';
   if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) name = "urdf_" + name;
@@ -192,6 +208,7 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
                                                      text.size(), limits::kMaxRobotFileBytes >> 20));
   }
   expect_utf8<RobotFileError>(text, path);
+  expect_entities(text, path);
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
     throw RobotFileError(path, doc.ErrorLineNum(), 0, "", fmt::format("malformed XML: {}", doc.ErrorStr()));

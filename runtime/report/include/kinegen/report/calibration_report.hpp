@@ -1,0 +1,30 @@
+// The calibration report (`kinegen calibrate ... --report DIR`): report.html
+// and report.json with the per-pose error before and after (plot), the error
+// histogram, held-out validation when a validation set is given, the parameter
+// table with standard deviations, the correlation matrix as an image, which
+// parameters were eliminated and why, and ISO 9283 pose accuracy and
+// repeatability where poses repeat. Plots by gnuplot.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kinegen/calibration/solver.hpp"
+
+namespace kinegen::report {
+
+struct CalibrationReport {
+  std::string sources;            // the measurement files, for the title
+  std::string method;             // e.g. "lm, loss none"
+  const Measurements* validation = nullptr;  // held-out measurements in the same frame, or none
+  std::string validation_source;
+  std::vector<std::string> notes;  // warnings and notes shown as a list
+};
+
+// Writes DIR/report.html, DIR/report.json and the plots (DIR is created).
+// `fit` are the measurements the result was fitted to, in the robot's world
+// frame. Throws OutputError when DIR cannot be written.
+void write_calibration_report(const std::string& dir, const Robot& robot, const Measurements& fit,
+                              const CalibrationResult& result, const CalibrationReport& info);
+
+}  // namespace kinegen::report

@@ -1,0 +1,247 @@
+#include "kinegen/report/calibration_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "kinegen/calibration/iso9283.hpp"
+#include "kinegen/core/atomic_file.hpp"
+#include "kinegen/core/error_model.hpp"
+#include "kinegen/report/plot.hpp"
+
+namespace kinegen {
+
+// ErrorStatistics in report.json: {rms, mean, p95, max}.
+void to_json(nlohmann::ordered_json& j, const ErrorStatistics& s) {
+  j = {{"rms", s.rms}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}};
+}
+void from_json(const nlohmann::ordered_json& j, ErrorStatistics& s) {
+  s.rms = j.at("rms"), s.mean = j.at("mean"), s.p95 = j.at("p95"), s.max = j.at("max");
+}
+
+}  // namespace kinegen
+
+namespace kinegen::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+// Tool position error of each measurement under the nominal model and with the errors.
+struct PoseErrors {
+  std::vector<double> before, after;
+};
+
+PoseErrors pose_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m) {
+  PoseErrors e;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(eps.size());
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    e.before.push_back((robot.fk_errors(m.q[k], zero).translation() - m.position[k]).norm());
+    e.after.push_back((robot.fk_errors(m.q[k], eps).translation() - m.position[k]).norm());
+  }
+  return e;
+}
+
+// The correlation matrix of the kept parameters from the covariance.
+Eigen::MatrixXd correlation(const Eigen::MatrixXd& covariance) {
+  const Eigen::VectorXd d = covariance.diagonal().cwiseSqrt().cwiseMax(1e-300);
+  return d.cwiseInverse().asDiagonal() * covariance * d.cwiseInverse().asDiagonal();
+}
+
+void write_data(const fs::path& dir, const PoseErrors& fit, const PoseErrors* held, const Eigen::MatrixXd& corr) {
+  std::ofstream poses(dir / "poses.dat");
+  for (std::size_t k = 0; k < fit.before.size(); ++k) poses << k + 1 << " " << fit.before[k] << " " << fit.after[k] << "\n";
+  if (held) {
+    std::ofstream h(dir / "validation.dat");
+    for (std::size_t k = 0; k < held->before.size(); ++k) h << k + 1 << " " << held->before[k] << " " << held->after[k] << "\n";
+  }
+  std::ofstream c(dir / "correlation.dat");
+  for (int r = 0; r < corr.rows(); ++r) {
+    for (int col = 0; col < corr.cols(); ++col) c << (col ? " " : "") << corr(r, col);
+    c << "\n";
+  }
+}
+
+// Bars per pose; points beyond 200 poses, where bars would merge.
+std::string bars(const fs::path& data, const std::string& title, const std::string& unit, std::size_t poses) {
+  const std::string head = fmt::format("set title '{}'\nset xlabel 'pose'\nset ylabel 'error ({})'\nset logscale y\nset grid\n", title, unit);
+  if (poses > 200) {
+    return head + fmt::format("plot '{}' using 1:2 with points pt 7 ps 0.3 title 'nominal model', '' using 1:3 with points pt 7 "
+                              "ps 0.3 title 'calibrated model'\n",
+                              data.string());
+  }
+  return head + fmt::format("set style fill solid 0.6\nset boxwidth 0.4\nplot '{}' using ($1-0.2):2 with boxes title 'nominal "
+                            "model', '' using ($1+0.2):3 with boxes title 'calibrated model'\n",
+                            data.string());
+}
+
+// The plots; the names of those gnuplot drew.
+std::vector<std::string> draw(const fs::path& dir, const PoseErrors& fit, const PoseErrors* held, const std::vector<int>& kept,
+                              const std::string& unit) {
+  std::vector<std::string> drawn;
+  if (gnuplot_png(dir, "poses", bars(dir / "poses.dat", "Tool position error per fitted pose", unit, fit.before.size()))) {
+    drawn.push_back("poses");
+  }
+  if (held && gnuplot_png(dir, "validation", bars(dir / "validation.dat", "Tool position error per held-out pose", unit,
+                                                  held->before.size()))) {
+    drawn.push_back("validation");
+  }
+  double largest = 0;
+  for (double v : fit.before) largest = std::max(largest, v);
+  const double width = std::max(largest, 1e-12) / 40;
+  const std::string histogram = fmt::format(
+      "set title 'Error histogram (fitted poses)'\nset xlabel 'tool position error ({})'\nset ylabel 'poses'\nset grid\n"
+      "set style fill solid 0.5\nw = {}\nbin(x) = w * floor(x / w) + w / 2\nset boxwidth w\n"
+      "plot '{}' using (bin($2)):(1.0) smooth freq with boxes title 'nominal model', "
+      "'' using (bin($3)):(1.0) smooth freq with boxes title 'calibrated model'\n",
+      unit, width, (dir / "poses.dat").string());
+  if (gnuplot_png(dir, "histogram", histogram)) drawn.push_back("histogram");
+  std::string tics;
+  for (std::size_t i = 0; i < kept.size(); ++i) tics += fmt::format("{}\"{}\" {}", i ? ", " : "", error_parameter_name(kept[i]), i);
+  const std::string matrix = fmt::format(
+      "set title 'Correlation of the identified parameters'\nset palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n"
+      "set cbrange [-1:1]\nset size ratio -1\nset xtics ({}) rotate by 90 font ',8'\nset ytics ({}) font ',8'\n"
+      "set yrange [] reverse\nunset key\nplot '{}' matrix with image\n",
+      tics, tics, (dir / "correlation.dat").string());
+  if (gnuplot_png(dir, "correlation", matrix, 820, 760)) drawn.push_back("correlation");
+  return drawn;
+}
+
+json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen::MatrixXd& corr) {
+  json kept = json::array(), eliminated = json::array();
+  const std::string unit = to_string(robot.model().length_unit);
+  for (int k : r.identifiability.kept) {
+    kept.push_back({{"name", error_parameter_name(k)}, {"estimate", r.errors[k]}, {"stddev", r.stddev[k]},
+                    {"unit", is_rotation_parameter(k) ? "rad" : unit}});
+  }
+  for (const ErrorParameter& p : r.identifiability.parameters) {
+    if (!p.kept) eliminated.push_back({{"name", p.name}, {"rule", p.rule}, {"why", p.explanation}, {"absorbed", p.absorption}});
+  }
+  json matrix = json::array();
+  for (int i = 0; i < corr.rows(); ++i) {
+    json row = json::array();
+    for (int j = 0; j < corr.cols(); ++j) row.push_back(corr(i, j));
+    matrix.push_back(row);
+  }
+  return {{"identified", kept}, {"eliminated", eliminated}, {"correlation", matrix}};
+}
+
+json iso_json(const std::vector<RepeatedPose>& groups) {
+  json out = json::array();
+  for (const auto& g : groups) {
+    out.push_back({{"q", std::vector<double>(g.q.data(), g.q.data() + g.q.size())}, {"measurements", g.rows.size()},
+                   {"AP_nominal", g.accuracy_nominal}, {"AP_calibrated", g.accuracy_calibrated}, {"RP", g.repeatability}});
+  }
+  return out;
+}
+
+std::string stats_row(const std::string& label, const ErrorStatistics& s) {
+  return fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td></tr>", label,
+                     s.rms, s.mean, s.p95, s.max);
+}
+
+std::string html_parameters(const json& parameters) {
+  std::string html = "<h2>Identified parameters</h2><table><tr><th>parameter</th><th>estimate</th><th>std. dev.</th><th>unit</th></tr>";
+  for (const auto& p : parameters["identified"]) {
+    html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.6g}</td><td>{:.3g}</td><td>{}</td></tr>",
+                        p["name"].get<std::string>(), p["estimate"].get<double>(), p["stddev"].get<double>(),
+                        p["unit"].get<std::string>());
+  }
+  html += "</table><h2>Why the other parameters are not identified</h2><table><tr><th>parameter</th><th>rule</th>"
+          "<th style='text-align:left'>explanation</th></tr>";
+  for (const auto& p : parameters["eliminated"]) {
+    html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{}</td><td style='text-align:left'>{} {}</td></tr>",
+                        p["name"].get<std::string>(), p["rule"].get<std::string>(), html_escape(p["why"].get<std::string>()),
+                        html_escape(p["absorbed"].get<std::string>()));
+  }
+  return html + "</table>";
+}
+
+std::string html_iso(const std::vector<RepeatedPose>& groups, const std::string& unit) {
+  std::string html = "<h2>ISO 9283 pose accuracy and repeatability</h2>";
+  if (groups.empty()) {
+    return html + "<p>No configuration was measured more than once, so ISO 9283 repeatability cannot be given. Measure "
+                  "the same poses several times (ISO 9283 uses 30 cycles) to have it.</p>";
+  }
+  html += fmt::format("<p>{} configurations measured more than once. AP: distance from the barycentre of the measured "
+                      "positions to the model's position (nominal and calibrated); RP: mean distance to the barycentre "
+                      "plus 3 standard deviations ({}).</p><table><tr><th>pose</th><th>measurements</th><th>AP nominal</th>"
+                      "<th>AP calibrated</th><th>RP</th></tr>",
+                      groups.size(), unit);
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    html += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td></tr>", i + 1, groups[i].rows.size(),
+                        groups[i].accuracy_nominal, groups[i].accuracy_calibrated, groups[i].repeatability);
+  }
+  return html + "</table>";
+}
+
+std::string html_page(const Robot& robot, const CalibrationReport& info, const json& j, const std::vector<std::string>& drawn,
+                      const std::vector<RepeatedPose>& iso) {
+  const std::string unit = to_string(robot.model().length_unit);
+  auto has = [&](const std::string& name) { return std::find(drawn.begin(), drawn.end(), name) != drawn.end(); };
+  auto image = [&](const std::string& name) { return has(name) ? "<p><img src='" + name + ".png' alt='" + name + "'></p>" : ""; };
+  std::string html = "<!doctype html><html><head><meta charset='utf-8'><title>kinegen calibration report</title><style>"
+                     "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}img{max-width:100%;border:1px "
+                     "solid #ccc}table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #ccc;padding:2px 6px;"
+                     "text-align:right}th{background:#eee}h2{border-bottom:2px solid #468;margin-top:1.6em}</style></head><body>";
+  html += fmt::format("<h1>Calibration of {}</h1><p>{} {} measurements from {}; method {}. Lengths in {}, angles in rad.</p>",
+                      html_escape(robot.model().name), j["measurements"].get<int>(), j["measurement"].get<std::string>(),
+                      html_escape(info.sources), html_escape(info.method), unit);
+  html += "<table><tr><th></th><th>RMS</th><th>mean</th><th>p95</th><th>max</th></tr>";
+  html += stats_row("fitted poses, nominal model", j["fit"]["nominal"].get<ErrorStatistics>());
+  html += stats_row("fitted poses, calibrated model", j["fit"]["calibrated"].get<ErrorStatistics>());
+  if (info.validation) {
+    html += stats_row("held-out poses, nominal model", j["validation"]["nominal"].get<ErrorStatistics>());
+    html += stats_row("held-out poses, calibrated model", j["validation"]["calibrated"].get<ErrorStatistics>());
+  }
+  html += fmt::format("</table><p>Estimated noise: {:.4g} {} per coordinate.</p>", j["sigma"].get<double>(), unit);
+  if (!info.notes.empty()) {
+    html += "<ul>";
+    for (const auto& n : info.notes) html += "<li>" + html_escape(n) + "</li>";
+    html += "</ul>";
+  }
+  html += "<h2>Per-pose error</h2>" + image("poses") + image("histogram");
+  if (info.validation) html += "<h2>Held-out validation: " + html_escape(info.validation_source) + "</h2>" + image("validation");
+  html += html_parameters(j["parameters"]);
+  html += "<h2>Correlation of the identified parameters</h2>" + image("correlation");
+  return html + html_iso(iso, unit) + "</body></html>\n";
+}
+
+}  // namespace
+
+void write_calibration_report(const std::string& dir_text, const Robot& robot, const Measurements& fit,
+                              const CalibrationResult& result, const CalibrationReport& info) {
+  make_output_directory(dir_text);
+  const fs::path dir(dir_text);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(result.errors.size());
+  const PoseErrors fit_errors = pose_errors(robot, result.errors, fit);
+  PoseErrors held_errors;
+  if (info.validation) held_errors = pose_errors(robot, result.errors, *info.validation);
+  const Eigen::MatrixXd corr = correlation(result.covariance);
+  const std::vector<RepeatedPose> iso = iso9283_repeated_poses(robot, result.errors, fit);
+  json j = {{"robot", robot.model().name}, {"units", {{"length", to_string(robot.model().length_unit)}, {"angle", "rad"}}},
+            {"sources", info.sources}, {"method", info.method}, {"measurements", fit.size()},
+            {"measurement", to_string(fit.kind)}, {"sigma", result.sigma},
+            {"fit", {{"nominal", position_errors(robot, zero, fit)}, {"calibrated", position_errors(robot, result.errors, fit)}}}};
+  if (info.validation) {
+    j["validation"] = {{"source", info.validation_source}, {"poses", info.validation->size()},
+                       {"nominal", position_errors(robot, zero, *info.validation)},
+                       {"calibrated", position_errors(robot, result.errors, *info.validation)}};
+  }
+  j["parameters"] = parameters_json(robot, result, corr);
+  j["iso9283"] = iso_json(iso);
+  j["per_pose"] = {{"nominal", fit_errors.before}, {"calibrated", fit_errors.after}};
+  j["notes"] = info.notes;
+  write_data(dir, fit_errors, info.validation ? &held_errors : nullptr, corr);
+  const std::vector<std::string> drawn = draw(dir, fit_errors, info.validation ? &held_errors : nullptr, result.identifiability.kept,
+                                              to_string(robot.model().length_unit));
+  j["plots"] = drawn;
+  write_file_atomically((dir / "report.json").string(), j.dump(2) + "\n");
+  write_file_atomically((dir / "report.html").string(), html_page(robot, info, j, drawn, iso));
+}
+
+}  // namespace kinegen::report
