@@ -167,7 +167,7 @@ std::string html_iso(const std::vector<RepeatedPose>& groups, const std::string&
     return html + "<p>No configuration was measured more than once, so ISO 9283 repeatability cannot be given. Measure "
                   "the same poses several times (ISO 9283 uses 30 cycles) to have it.</p>";
   }
-  html += fmt::format("<p>{} configurations measured more than once. AP: distance from the barycentre of the measured "
+  html += fmt::format("<p>{} configurations measured more than once (joint values within the repeat tolerance). AP: distance from the barycentre of the measured "
                       "positions to the model's position (nominal and calibrated); RP: mean distance to the barycentre "
                       "plus 3 standard deviations ({}).</p><table><tr><th>pose</th><th>measurements</th><th>AP nominal</th>"
                       "<th>AP calibrated</th><th>RP</th></tr>",
@@ -222,7 +222,7 @@ void write_calibration_report(const std::string& dir_text, const Robot& robot, c
   PoseErrors held_errors;
   if (info.validation) held_errors = pose_errors(robot, result.errors, *info.validation);
   const Eigen::MatrixXd corr = correlation(result.covariance);
-  const std::vector<RepeatedPose> iso = iso9283_repeated_poses(robot, result.errors, fit);
+  const std::vector<RepeatedPose> iso = iso9283_repeated_poses(robot, result.errors, fit, info.repeat_tolerance);
   json j = {{"robot", robot.model().name}, {"units", {{"length", to_string(robot.model().length_unit)}, {"angle", "rad"}}},
             {"sources", info.sources}, {"method", info.method}, {"measurements", fit.size()},
             {"measurement", to_string(fit.kind)}, {"sigma", result.sigma},

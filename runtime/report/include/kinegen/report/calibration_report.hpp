@@ -19,6 +19,9 @@ struct CalibrationReport {
   const Measurements* validation = nullptr;  // held-out measurements in the same frame, or none
   std::string validation_source;
   std::vector<std::string> notes;  // warnings and notes shown as a list
+  // Measurements whose joint values agree within this are one commanded pose
+  // for ISO 9283 (joint readings of one commanded UR10 pose differ by ~1e-5 rad).
+  double repeat_tolerance = 1e-4;
 };
 
 // Writes DIR/report.html, DIR/report.json and the plots (DIR is created).
