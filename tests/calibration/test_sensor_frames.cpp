@@ -208,3 +208,57 @@ TEST(TrackerSigmas, QuaternionsReadBackAndSigmasWeightTheFit) {
 }
 
 }  // namespace
+
+namespace {
+
+// The real UR10 (Series A) with the T-Mac's orientation (6-D), even rows fit and
+// odd rows held out; then the fit rows as two interleaved series, the second
+// through a tracker deliberately moved, orientations moved with it.
+TEST(SensorFramesRealData, Ur10SeriesAPosesHeldOut) {
+  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
+  if (!fs::exists(data)) GTEST_SKIP() << data << " not found (../shared/data/realdata)";
+  const auto robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
+  const TrackerFormat format =
+      read_tracker_format(std::string(KINEGEN_SOURCE_DIR) + "/examples/tracker/ipa_ur10_pose.yaml", robot->model());
+  const Measurements all = read_tracker_measurements(data.string(), robot->model(), format, nullptr);
+  ASSERT_EQ(all.kind, Measurement::Pose);
+  const Eigen::Isometry3d moved = sensor_pose(M_PI / 2, {0.2, 1, 0.4}, {4000, -1500, 300});
+  Measurements fit, held;
+  std::vector<Measurements> halves(2);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    Measurements& m = k % 2 == 0 ? fit : held;
+    m.kind = all.kind;
+    m.q.push_back(all.q[k]);
+    m.position.push_back(all.position[k]);
+    m.rotation.push_back(all.rotation[k]);
+    if (k % 2) continue;
+    Measurements& h = halves[(k / 4) % 2];
+    const bool second = (k / 4) % 2 == 1;
+    h.kind = all.kind;
+    h.q.push_back(all.q[k]);
+    h.position.push_back(second ? Eigen::Vector3d(moved * all.position[k]) : all.position[k]);
+    h.rotation.push_back(second ? so3::log(moved.linear() * so3::exp(all.rotation[k])) : all.rotation[k]);
+  }
+  const SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, {});
+  const Measurements held_world = to_world(held, c.frames[0].world_from_sensor);
+  const ErrorStatistics calibrated = position_errors(*robot, c.arm.errors, held_world);
+  double rotation = 0;
+  for (std::size_t k = 0; k < held_world.size(); ++k) {
+    const Eigen::Matrix3d R = robot->fk_errors(held_world.q[k], c.arm.errors).linear();
+    rotation += so3::log(R.transpose() * so3::exp(held_world.rotation[k])).squaredNorm();
+  }
+  rotation = std::sqrt(rotation / held_world.size());
+  const SeriesCalibration two = calibrate_with_sensor_frames(*robot, halves, {});
+  const ErrorStatistics held_two = position_errors(*robot, two.arm.errors, to_world(held, two.frames[0].world_from_sensor));
+  const Eigen::Isometry3d recovered = two.frames[0].world_from_sensor.inverse() * two.frames[1].world_from_sensor;
+  std::printf("UR10 Series A, 6-D (tracker frame, even rows fit, odd held out): held-out position RMS %.4f mm, rotation "
+              "RMS %.3g mrad; as two series with a moved tracker %.4f mm, move recovered within %.3g mm / %.3g rad\n",
+              calibrated.rms, 1e3 * rotation, held_two.rms, (recovered.translation() - moved.inverse().translation()).norm(),
+              so3::log(recovered.linear() * moved.linear()).norm());
+  EXPECT_LT(calibrated.rms, 0.47);
+  EXPECT_LT(rotation, 2e-3);
+  EXPECT_LT(held_two.rms, 0.47);
+  EXPECT_LT((recovered.translation() - moved.inverse().translation()).norm(), 0.5);
+}
+
+}  // namespace
