@@ -40,7 +40,7 @@ struct SimulateOptions {
   RobotArgument robot;
   std::string truth_out, truth_in, configurations, out;
   int poses = 100;
-  double noise = 0, outliers = 0, outlier_size = -1, translation_error = -1, rotation_error_deg = 0.15;
+  double noise = 0, outliers = 0, outlier_size = -1, translation_error = -1, rotation_error_deg = 0.15, compliance = 0;
   Measurement measure = Measurement::Position;
   std::uint64_t seed = 1;
   bool json = false;
@@ -51,6 +51,7 @@ struct CalibrateOptions {
   std::string out, format, frame = "world", frames_out, report, validation;
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
+  JointTermSet terms = JointTermSet::None;
   bool json = false;
 };
 struct ValidateOptions {
@@ -99,11 +100,13 @@ int run_simulate(const SimulateOptions& o) {
   options.noise = o.noise;
   options.outlier_fraction = o.outliers;
   options.outlier_size = o.outlier_size >= 0 ? o.outlier_size : 10 * std::max(o.noise, 1e-6 * model.reach());
+  if (o.compliance != 0) options.terms.compliance = Eigen::VectorXd::Constant(model.dof(), o.compliance);
+  if (!o.truth_in.empty()) options.terms = load_robot_file(o.truth_in).joint_terms;
   const Measurements m = simulate_measurements(true_robot ? *true_robot : *robot, truth, qs, options, rng);
   check_writable({o.out, o.truth_out});  // refuse before either file is written
   write_measurements(o.out, model, m);
   if (!o.truth_out.empty()) {
-    write_file_atomically(o.truth_out, calibrated_robot_text(model, truth, "simulated TRUE errors (seed " +
+    write_file_atomically(o.truth_out, calibrated_robot_text(model, truth, options.terms, "simulated TRUE errors (seed " +
                                                                               std::to_string(o.seed) +
                                                                               "); hidden from calibration"));
   }
@@ -145,7 +148,8 @@ int run_calibrate(const CalibrateOptions& o) {
     if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
       throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
     }
-    return calibrate_in_sensor_frames(*robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation}, o.json);
+    return calibrate_in_sensor_frames(*robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms},
+                                      o.json);
   }
   if (!o.frames_out.empty()) throw UsageError("--frames-out: only with --frame sensor");
   std::vector<std::string> warnings;
@@ -155,6 +159,7 @@ int run_calibrate(const CalibrateOptions& o) {
   CalibrationOptions options;
   options.method = o.method;
   options.loss = o.loss;
+  options.terms = o.terms;
   check_writable({o.out});
   std::optional<Measurements> validation;
   if (!o.validation.empty()) validation = joined(read_series(model, {o.validation}, o.format, &warnings));
@@ -168,7 +173,7 @@ int run_calibrate(const CalibrateOptions& o) {
   }
   if (!o.out.empty()) {
     const std::string text = calibrated_robot_text(
-        model, r.errors,
+        model, r.errors, r.joint_terms,
         fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(),
                     to_string(m.kind), sources, to_string(o.method), to_string(o.loss), r.rms_before, r.rms_after,
                     to_string(model.length_unit)));
@@ -185,7 +190,8 @@ int run_calibrate(const CalibrateOptions& o) {
                       {"measurements", m.size()}, {"measurement", to_string(m.kind)},
                       {"identifiable", r.identifiability.kept.size()}, {"rms_before", r.rms_before},
                       {"rms_after", r.rms_after}, {"sigma", r.sigma}, {"iterations", r.iterations},
-                      {"parameters", parameters}, {"converged", r.converged}, {"warnings", warnings}, {"calibrated_robot", o.out}}
+                      {"parameters", parameters}, {"joint_terms", joint_terms_json(r)}, {"converged", r.converged},
+                      {"warnings", warnings}, {"calibrated_robot", o.out}}
                      .dump(2)
               << "\n";
   } else {
@@ -196,6 +202,7 @@ int run_calibrate(const CalibrateOptions& o) {
       std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), r.errors[k],
                                r.stddev[k], is_rotation_parameter(k) ? "rad" : to_string(model.length_unit));
     }
+    std::cout << joint_terms_text(r);
     std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} ({} iterations); noise estimate {:.3g}\n",
                              r.rms_before, r.rms_after, to_string(model.length_unit), r.iterations, r.sigma);
     if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
@@ -231,7 +238,7 @@ int run_validate(const ValidateOptions& o) {
     }
   }
   const ErrorStatistics a = position_errors(*nominal, zero, m_nominal);
-  const ErrorStatistics b = position_errors(*calibrated, zero, m);
+  const ErrorStatistics b = position_errors(*calibrated, zero, m, calibrated->model().joint_terms);
   const char* unit = to_string(nominal->model().length_unit);
   if (o.json) {
     std::cout << json{{"robot", nominal->model().name}, {"units", units_json(nominal->model())}, {"poses", m.size()},
@@ -305,6 +312,9 @@ void add_simulate(CLI::App& app, Command& command) {
       ->check(finite_in(0, 1e6));
   cmd->add_option("--rotation-error", o->rotation_error_deg, "True rotation error sigma per frame, degrees")
       ->check(finite_in(0, 180));
+  cmd->add_option("--compliance", o->compliance, "The true arm sags: joint compliance under gravity, the same for every joint "
+                                                 "(rad per unit mass x length unit; docs/calibration.md)")
+      ->check(finite_in(0, 1));
   auto* truth = cmd->add_option_group("truth");
   truth->add_option("--truth-out", o->truth_out, "Write the true arm as a robot file");
   truth->add_option("--truth-in", o->truth_in, "Use the true errors of this robot file");
@@ -330,6 +340,12 @@ void add_calibrate(CLI::App& app, Command& command) {
       {"none", RobustLoss::None}, {"huber", RobustLoss::Huber}, {"cauchy", RobustLoss::Cauchy}};
   cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")->transform(CLI::CheckedTransformer(losses));
   cmd->add_option("--out", o->out, "Write the calibrated robot file");
+  const std::map<std::string, JointTermSet> terms = {{"none", JointTermSet::None}, {"compliance", JointTermSet::Compliance},
+                                                     {"harmonics", JointTermSet::Harmonics}, {"all", JointTermSet::All},
+                                                     {"auto", JointTermSet::Auto}};
+  cmd->add_option("--terms", o->terms, "Non-geometric joint terms: none, compliance, harmonics, all, or auto (k-fold "
+                                       "cross-validation keeps those that help)")
+      ->transform(CLI::CheckedTransformer(terms));
   cmd->add_option("--report", o->report, "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here");
   cmd->add_option("--validation", o->validation, "With --report: held-out measurements (same format and frame)");
   cmd->add_flag("--json", o->json, "Print one JSON object");

@@ -64,7 +64,7 @@ void print(const ChainModel& model, const std::vector<std::string>& files, const
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"frame", "sensor"}, {"frames", frames},
                       {"identifiable", c.arm.identifiability.kept.size()}, {"rms_before", c.arm.rms_before},
                       {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma}, {"converged", c.arm.converged},
-                      {"parameters", parameters}, {"warnings", c.arm.warnings}}
+                      {"parameters", parameters}, {"joint_terms", joint_terms_json(c.arm)}, {"warnings", c.arm.warnings}}
                      .dump(2)
               << "\n";
     return;
@@ -83,12 +83,41 @@ void print(const ChainModel& model, const std::vector<std::string>& files, const
     std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), c.arm.errors[k], c.arm.stddev[k],
                              is_rotation_parameter(k) ? "rad" : unit);
   }
+  std::cout << joint_terms_text(c.arm);
   std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} (the nominal arm in the identified frames first)\n",
                            c.arm.rms_before, c.arm.rms_after, unit);
   for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
 }
 
 }  // namespace
+
+json joint_terms_json(const CalibrationResult& r) {
+  json selection = json::array();
+  for (const auto& c : r.term_selection) selection.push_back({{"terms", c.name}, {"cv_rms", c.cv_rms}, {"chosen", c.chosen}});
+  auto vector = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  const JointTerms& t = r.joint_terms;
+  const JointTerms& s = r.joint_terms_stddev;
+  return {{"cross_validation", selection},
+          {"compliance", vector(t.compliance)}, {"compliance_stddev", vector(s.compliance)},
+          {"sine", vector(t.sine)}, {"sine_stddev", vector(s.sine)},
+          {"cosine", vector(t.cosine)}, {"cosine_stddev", vector(s.cosine)}};
+}
+
+std::string joint_terms_text(const CalibrationResult& r) {
+  std::string text;
+  for (const auto& c : r.term_selection) {
+    text += fmt::format("  terms {:<22} cross-validated RMS {:.4g}{}\n", c.name, c.cv_rms, c.chosen ? "  (kept)" : "");
+  }
+  auto lines = [&](const char* name, const Eigen::VectorXd& v, const Eigen::VectorXd& sd) {
+    for (int i = 0; i < v.size(); ++i) {
+      if (sd.size() && sd[i] > 0) text += fmt::format("  {}_{:<5} {:>14.6g} +- {:.3g}\n", name, i + 1, v[i], sd[i]);
+    }
+  };
+  lines("compliance", r.joint_terms.compliance, r.joint_terms_stddev.compliance);
+  lines("sine", r.joint_terms.sine, r.joint_terms_stddev.sine);
+  lines("cosine", r.joint_terms.cosine, r.joint_terms_stddev.cosine);
+  return text;
+}
 
 int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, bool as_json) {
   const ChainModel& model = robot.model();
@@ -97,20 +126,25 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   std::optional<Measurements> validation;
   if (!o.validation.empty()) validation = read_series(model, {o.validation}, o.format, &notes).front();
   check_writable({o.out, o.frames_out});
-  const SeriesCalibration c = calibrate_with_sensor_frames(robot, series, {});
+  SeriesCalibration c = calibrate_with_sensor_frames(robot, series, {});
   if (!as_json) {
     for (const auto& n : notes) std::cerr << "note: " << n << "\n";
   }
+  // Every series in the world frame through its identified frame (for the
+  // joint terms, fitted with the frames held, and the report).
+  Measurements world = to_world(series.front(), c.frames.front().world_from_sensor);
+  for (std::size_t s = 1; s < series.size(); ++s) {
+    const Measurements w = to_world(series[s], c.frames[s].world_from_sensor);
+    world.q.insert(world.q.end(), w.q.begin(), w.q.end());
+    world.position.insert(world.position.end(), w.position.begin(), w.position.end());
+    world.rotation.insert(world.rotation.end(), w.rotation.begin(), w.rotation.end());
+  }
+  if (o.terms != JointTermSet::None) {
+    CalibrationOptions options;
+    options.terms = o.terms;
+    add_joint_terms(robot, world, options, c.arm);
+  }
   if (!o.report.empty()) {
-    // The report in the world frame: each series through its identified frame;
-    // held-out measurements are taken in the first series' set-up.
-    Measurements world = to_world(series.front(), c.frames.front().world_from_sensor);
-    for (std::size_t s = 1; s < series.size(); ++s) {
-      const Measurements w = to_world(series[s], c.frames[s].world_from_sensor);
-      world.q.insert(world.q.end(), w.q.begin(), w.q.end());
-      world.position.insert(world.position.end(), w.position.begin(), w.position.end());
-      world.rotation.insert(world.rotation.end(), w.rotation.begin(), w.rotation.end());
-    }
     if (validation) validation = to_world(*validation, c.frames.front().world_from_sensor);
     std::string sources;
     for (const auto& f : o.files) sources += (sources.empty() ? "" : ", ") + f;
@@ -120,7 +154,7 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
                                      {sources, "lm, sensor frames", validation ? &*validation : nullptr, o.validation, notes});
   }
   if (!o.out.empty()) {
-    write_file_atomically(o.out, calibrated_robot_text(model, c.arm.errors,
+    write_file_atomically(o.out, calibrated_robot_text(model, c.arm.errors, c.arm.joint_terms,
                                                        fmt::format("{} series in the sensor's frame, residual RMS {:.4g} {}",
                                                                    series.size(), c.arm.rms_after, to_string(model.length_unit))));
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "kinegen/calibration/solver.hpp"
 #include "kinegen/io/tracker_file.hpp"
 
 namespace kinegen::cli {
@@ -15,9 +16,15 @@ namespace kinegen::cli {
 std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
                                       const std::string& format, std::vector<std::string>* warnings);
 
+// The non-geometric joint terms of a calibration (--terms): the
+// cross-validation and the identified coefficients, as JSON and as text lines.
+json joint_terms_json(const CalibrationResult& r);
+std::string joint_terms_text(const CalibrationResult& r);
+
 struct SensorFrameOutputs {
   std::vector<std::string> files;  // one series per file
   std::string format, out, frames_out, report, validation;
+  JointTermSet terms = JointTermSet::None;
 };
 
 // Prints (text or JSON) and writes the calibration with one sensor frame per

@@ -281,3 +281,58 @@ TEST(Iso9283, RepeatabilityAndAccuracyOfRepeatedPoses) {
 }
 
 }  // namespace
+
+namespace {
+
+// A TA-40 that sags like a hydraulic arm: joint compliance under gravity on top
+// of its geometric errors. Cross-validation keeps the compliance terms (and no
+// harmonics); the identified compliance matches the truth within 3 of its
+// reported standard deviations; the held-out error drops to the noise. The same
+// campaign without sag keeps no terms.
+TEST(JointTerms, ComplianceIdentifiedFromASaggingArmWithinItsUncertainty) {
+  const Campaign c = campaign("ta40", 6, false, Measurement::Position);
+  const kinegen::ChainModel& model = c.robot->model();
+  kinegen::JointTerms sag;
+  sag.compliance = Eigen::VectorXd::Constant(model.dof(), 2e-7);  // rad per (unit mass x mm): ~1 mrad at full reach
+  sag.compliance[2] = 4e-7;
+  const auto poses = kinegen::plan_poses(model, Measurement::Position, 120, kinegen::ObservabilityIndex::O1, 3);
+  std::mt19937_64 rng(4);
+  kinegen::SimulationOptions sim;
+  sim.noise = 0.02;
+  sim.terms = sag;
+  const kinegen::Measurements m = kinegen::simulate_measurements(*c.robot, c.truth, poses, sim, rng);
+  kinegen::CalibrationOptions options;
+  options.terms = kinegen::JointTermSet::Auto;
+  const kinegen::CalibrationResult r = kinegen::calibrate(*c.robot, m, options);
+  for (const auto& t : r.term_selection) std::printf("  terms %-22s cross-validated RMS %.4f mm%s\n", t.name.c_str(), t.cv_rms, t.chosen ? "  (chosen)" : "");
+  ASSERT_EQ(r.joint_terms.compliance.size(), model.dof());
+  EXPECT_EQ(r.joint_terms.sine.size(), 0);
+  int identified = 0;
+  for (int i = 0; i < model.dof(); ++i) {
+    const double sd = r.joint_terms_stddev.compliance[i];
+    if (sd == 0) continue;  // not identifiable (e.g. joint 1's vertical axis carries no gravity torque)
+    ++identified;
+    std::printf("  joint %d compliance %.4g +- %.2g (true %.4g)\n", i + 1, r.joint_terms.compliance[i], sd, sag.compliance[i]);
+    EXPECT_LT(std::abs(r.joint_terms.compliance[i] - sag.compliance[i]), 3 * sd + 1e-12);
+  }
+  EXPECT_GE(identified, 3);
+  const auto held = random_poses(model, 60, 21);
+  std::mt19937_64 rng2(5);
+  kinegen::SimulationOptions exact;
+  exact.terms = sag;
+  const kinegen::Measurements truth = kinegen::simulate_measurements(*c.robot, c.truth, held, exact, rng2);
+  const double with_terms = kinegen::position_errors(*c.robot, r.errors, truth, r.joint_terms).rms;
+  kinegen::CalibrationOptions geometric;
+  const double without = kinegen::position_errors(*c.robot, kinegen::calibrate(*c.robot, m, geometric).errors, truth).rms;
+  std::printf("sagging TA-40, held-out error against the true arm: %.4f mm with compliance, %.4f mm geometric only\n",
+              with_terms, without);
+  EXPECT_LT(with_terms, 0.5 * without);
+  // No sag: cross-validation keeps no terms.
+  kinegen::SimulationOptions rigid;
+  rigid.noise = 0.02;
+  const kinegen::Measurements plain = kinegen::simulate_measurements(*c.robot, c.truth, poses, rigid, rng);
+  const kinegen::CalibrationResult none = kinegen::calibrate(*c.robot, plain, options);
+  EXPECT_TRUE(none.joint_terms.empty());
+}
+
+}  // namespace

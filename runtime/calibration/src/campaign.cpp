@@ -1,5 +1,7 @@
 #include "kinegen/calibration/campaign.hpp"
 
+#include "kinegen/kinematics/joint_terms.hpp"
+
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
 
@@ -22,7 +24,7 @@ Measurements simulate_measurements(const Robot& robot, const Eigen::VectorXd& tr
   Measurements m;
   m.kind = options.kind;
   for (const auto& q : configurations) {
-    const Eigen::Isometry3d T = robot.fk_errors(q, truth);
+    const Eigen::Isometry3d T = robot.fk_errors(effective_joints(robot.model(), options.terms, q), truth);
     Eigen::Vector3d p = T.translation() + options.noise * Eigen::Vector3d(n(rng), n(rng), n(rng));
     if (options.outlier_fraction > 0 && u(rng) < options.outlier_fraction) {
       p += options.outlier_size * Eigen::Vector3d(n(rng), n(rng), n(rng));

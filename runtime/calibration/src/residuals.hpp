@@ -8,6 +8,7 @@
 
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/measurement_file.hpp"
+#include "kinegen/calibration/solver.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
 namespace kinegen::calibration_detail {

@@ -10,6 +10,7 @@
 
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 
 namespace kinegen {
@@ -291,12 +292,21 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   result.errors = eps;
   result.rms_after = position_rms(robot, m, eps);
   fill_statistics(robot, m, options, result);
+  if (options.terms != JointTermSet::None) {
+    if (options.method != CalibrationMethod::LevenbergMarquardt || options.loss != RobustLoss::None) {
+      throw std::invalid_argument("joint terms: only with the Levenberg-Marquardt method and no robust loss");
+    }
+    add_joint_terms(robot, m, options, result);
+  }
   return result;
 }
 
-ErrorStatistics position_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m) {
+ErrorStatistics position_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m, const JointTerms& terms) {
   std::vector<double> d;
-  for (std::size_t k = 0; k < m.size(); ++k) d.push_back((robot.fk_errors(m.q[k], eps).translation() - m.position[k]).norm());
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    const Eigen::VectorXd q = effective_joints(robot.model(), terms, m.q[k]);
+    d.push_back((robot.fk_errors(q, eps).translation() - m.position[k]).norm());
+  }
   ErrorStatistics s;
   if (d.empty()) return s;
   double sum = 0, squares = 0;

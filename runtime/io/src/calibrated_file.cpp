@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 
 namespace kinegen {
@@ -18,7 +20,8 @@ namespace kinegen {
 namespace {
 
 bool is_kinegen_comment(const std::string& line) {
-  return line.rfind("# Calibrated by kinegen", 0) == 0 || line.rfind("# Identified error parameters (translations in", 0) == 0;
+  return line.rfind("# Calibrated by kinegen", 0) == 0 || line.rfind("# Identified error parameters (translations in", 0) == 0 ||
+         line.rfind("# Non-geometric joint terms (kinegen calibrate --terms)", 0) == 0;
 }
 
 // `text` (a robot file that parsed) without its top-level `errors` section and
@@ -28,31 +31,50 @@ bool is_kinegen_comment(const std::string& line) {
 // as yaml-cpp read it is emitted again instead (comments are lost).
 std::string without_errors(const std::string& text, bool emit) {
   const YAML::Node root = YAML::Load(text);
-  std::vector<int> key_lines;
-  int errors_line = -1;
+  std::vector<int> key_lines, section_lines;
   for (const auto& entry : root) {
     key_lines.push_back(entry.first.Mark().line);
-    if (entry.first.Scalar() == "errors") errors_line = entry.first.Mark().line;
+    if (entry.first.Scalar() == "errors" || entry.first.Scalar() == "joint_terms") section_lines.push_back(entry.first.Mark().line);
   }
   std::sort(key_lines.begin(), key_lines.end());
   if (emit || std::adjacent_find(key_lines.begin(), key_lines.end()) != key_lines.end()) {
     YAML::Node copy = YAML::Clone(root);
     copy.remove("errors");
+    copy.remove("joint_terms");
     YAML::Emitter out;
     out << copy;
     return std::string(out.c_str()) + "\n";
   }
-  const auto next = std::upper_bound(key_lines.begin(), key_lines.end(), errors_line);
-  const int end_line = errors_line < 0 || next == key_lines.end() ? -1 : *next;
+  // Each section runs from its key's line to the next top-level key (or the end).
+  std::vector<std::pair<int, int>> removed;
+  for (int start : section_lines) {
+    const auto next = std::upper_bound(key_lines.begin(), key_lines.end(), start);
+    removed.emplace_back(start, next == key_lines.end() ? std::numeric_limits<int>::max() : *next);
+  }
   std::istringstream in(text);
   std::string kept;
   int number = 0;
   for (std::string line; std::getline(in, line); ++number) {
-    const bool in_errors = errors_line >= 0 && number >= errors_line && (end_line < 0 || number < end_line);
-    if (!in_errors && !is_kinegen_comment(line)) kept += line + "\n";
+    const bool in_section = std::any_of(removed.begin(), removed.end(), [&](const auto& r) { return number >= r.first && number < r.second; });
+    if (!in_section && !is_kinegen_comment(line)) kept += line + "\n";
   }
   while (kept.size() >= 2 && kept[kept.size() - 1] == '\n' && kept[kept.size() - 2] == '\n') kept.pop_back();
   return kept;
+}
+
+std::string list(const Eigen::VectorXd& v) {
+  std::string text;
+  for (int i = 0; i < v.size(); ++i) text += (i ? ", " : "") + number_text(v[i]);
+  return "[" + text + "]";
+}
+
+std::string terms_section(const JointTerms& t) {
+  if (t.empty()) return "";
+  std::string text = "# Non-geometric joint terms (kinegen calibrate --terms): the joint moves to q + compliance tau(q) + sine sin(q) + cosine cos(q).\njoint_terms:\n";
+  if (t.compliance.size()) text += "  compliance: " + list(t.compliance) + "\n";
+  if (t.sine.size()) text += "  sine: " + list(t.sine) + "\n";
+  if (t.cosine.size()) text += "  cosine: " + list(t.cosine) + "\n";
+  return text;
 }
 
 std::string with_errors(const ChainModel& model, const ChainModel& total, const std::string& comment, bool emit) {
@@ -65,7 +87,7 @@ std::string with_errors(const ChainModel& model, const ChainModel& total, const 
     if (total.errors[i] == 0) continue;
     text += "  " + error_parameter_name(i) + ": " + number_text(total.errors[i] * (is_rotation_parameter(i) ? to_file : 1.0)) + "\n";
   }
-  return text;
+  return text + terms_section(total.joint_terms);
 }
 
 // Whether `text` reads back as `total`: the same errors and the same FK at the
@@ -74,6 +96,8 @@ bool reads_back_as(const std::string& text, const ChainModel& total) {
   try {
     const ChainModel reread = parse_robot_text(text, total.source_path.empty() ? "calibrated.yaml" : total.source_path);
     if (reread.dof() != total.dof() || reread.errors.size() != total.errors.size()) return false;
+    const int n = total.dof();
+    if (joint_term_coefficients(reread.joint_terms, n) != joint_term_coefficients(total.joint_terms, n)) return false;
     const double tolerance = 1e-9 * std::max(1.0, total.reach());
     for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(total.dof())), total.lower_limits(), total.upper_limits()}) {
       if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) return false;
@@ -87,9 +111,15 @@ bool reads_back_as(const std::string& text, const ChainModel& total) {
 }  // namespace
 
 std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment) {
-  if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, comment);
+  return calibrated_robot_text(model, errors, {}, comment);
+}
+
+std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
+                                  const std::string& comment) {
+  if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, terms, comment);
   ChainModel total = model;
   apply_errors(total, errors);
+  total.joint_terms = terms;
   // The source text with its comments, unless yaml-cpp reads that edit
   // differently (a hand-edited file with unusual layout): then the document as
   // it was read, emitted again.

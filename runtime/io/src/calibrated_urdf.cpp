@@ -11,6 +11,7 @@
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 
 namespace kinegen {
@@ -56,7 +57,26 @@ std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& 
 
 }  // namespace
 
-std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment) {
+// The joint terms as a <kinegen_joint_terms> element (URDF tools ignore unknown
+// elements), replacing one written before.
+void set_joint_terms(tinyxml2::XMLElement* robot, const JointTerms& terms) {
+  if (auto* old = robot->FirstChildElement("kinegen_joint_terms")) robot->DeleteChild(old);
+  if (terms.empty()) return;
+  auto* e = robot->GetDocument()->NewElement("kinegen_joint_terms");
+  auto set = [&](const char* name, const Eigen::VectorXd& v) {
+    if (v.size() == 0) return;
+    std::string text;
+    for (int i = 0; i < v.size(); ++i) text += fmt::format("{}{:.17g}", i ? " " : "", v[i]);
+    e->SetAttribute(name, text.c_str());
+  };
+  set("compliance", terms.compliance);
+  set("sine", terms.sine);
+  set("cosine", terms.cosine);
+  robot->InsertEndChild(e);
+}
+
+std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
+                                 const std::string& comment) {
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(model.source_text);
   tinyxml2::XMLDocument doc;
   if (!urdf || doc.Parse(model.source_text.c_str(), model.source_text.size()) != tinyxml2::XML_SUCCESS) {
@@ -103,6 +123,7 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   if (!kinegen) kinegen = static_cast<tinyxml2::XMLElement*>(robot->InsertFirstChild(doc.NewElement("kinegen")));
   kinegen->SetAttribute("base", model.urdf_base.c_str());
   kinegen->SetAttribute("tip", tool_done ? model.urdf_tip.c_str() : (model.urdf_tip + "_calibrated").c_str());
+  set_joint_terms(robot, terms);
   robot->InsertFirstChild(doc.NewComment((" Calibrated by kinegen: " + comment + ". The identified errors are folded into "
                                           "the origins of the chain's joints. ").c_str()));
   tinyxml2::XMLPrinter printer;
@@ -112,6 +133,9 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   ChainModel total = model;
   apply_errors(total, errors);
   const ChainModel reread = parse_urdf_text(text, model.source_path);
+  if (joint_term_coefficients(reread.joint_terms, model.dof()) != joint_term_coefficients(terms, model.dof())) {
+    throw std::logic_error("kinegen: the joint terms of the calibrated URDF for '" + model.name + "' do not read back");
+  }
   const double tolerance = 1e-9 * std::max(1.0, total.reach());
   for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(total.dof())), total.lower_limits(), total.upper_limits()}) {
     if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) {

@@ -160,6 +160,23 @@ void read_errors(const Reader& r, const YAML::Node& errors, const Units& u, Chai
   apply_errors(model, eps);
 }
 
+// Non-geometric joint terms of a calibrated robot: lists of one number per joint.
+void read_joint_terms(const Reader& r, const YAML::Node& node, ChainModel& model) {
+  r.expect_map(node, "joint_terms", {"compliance", "sine", "cosine"});
+  const std::size_t n = static_cast<std::size_t>(model.dof());
+  auto read = [&](const char* name, Eigen::VectorXd& out) {
+    const YAML::Node list = node[name];
+    if (!list) return;
+    const std::string key = std::string("joint_terms.") + name;
+    if (!list.IsSequence() || list.size() != n) r.fail(list, key, "expected a list of " + std::to_string(n) + " numbers (one per joint)");
+    out.resize(static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) out[static_cast<Eigen::Index>(i)] = r.bounded(list[i], key + "[" + std::to_string(i) + "]", 1e3, "");
+  };
+  read("compliance", model.joint_terms.compliance);
+  read("sine", model.joint_terms.sine);
+  read("cosine", model.joint_terms.cosine);
+}
+
 void read_ik(const Reader& r, const YAML::Node& ik, ChainModel& model) {
   r.expect_map(ik, "ik", {"prefer"});
   const YAML::Node prefer = ik["prefer"];
@@ -183,7 +200,7 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
   if (path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0) return parse_urdf_text(source, path);
   const Reader r(path);
   const YAML::Node root = r.load(source);
-  r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors"});
+  r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors", "joint_terms"});
   ChainModel model;
   model.source_path = path;
   model.source_text = source;
@@ -194,6 +211,7 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
   read_joints(r, root, u, model);
   if (const YAML::Node ik = root["ik"]) read_ik(r, ik, model);
   if (const YAML::Node errors = root["errors"]) read_errors(r, errors, u, model);
+  if (const YAML::Node terms = root["joint_terms"]) read_joint_terms(r, terms, model);
   return model;
 }
 

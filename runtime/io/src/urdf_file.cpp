@@ -193,6 +193,63 @@ void expect_entities(const std::string& text, const std::string& path) {
   }
 }
 
+// <kinegen_joint_terms compliance="..." sine="..." cosine="..."/>: one number per joint each.
+void read_joint_terms(const tinyxml2::XMLElement* robot, const std::string& path, ChainModel& model) {
+  const auto* e = robot->FirstChildElement("kinegen_joint_terms");
+  if (!e) return;
+  auto read = [&](const char* name, Eigen::VectorXd& out) {
+    const char* text = e->Attribute(name);
+    if (!text) return;
+    std::istringstream in(text);
+    std::vector<double> values;
+    for (std::string word; in >> word;) {
+      char* end = nullptr;
+      values.push_back(std::strtod(word.c_str(), &end));
+      if (*end != '\0' || !std::isfinite(values.back()) || std::abs(values.back()) > 1e3) {
+        throw RobotFileError(path, e->GetLineNum(), 0, std::string("kinegen_joint_terms.") + name, "'" + word + "' is not a number up to 1e3");
+      }
+    }
+    if (static_cast<int>(values.size()) != model.dof()) {
+      throw RobotFileError(path, e->GetLineNum(), 0, std::string("kinegen_joint_terms.") + name,
+                           fmt::format("expected {} numbers (one per joint), got {}", model.dof(), values.size()));
+    }
+    out = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  };
+  read("compliance", model.joint_terms.compliance);
+  read("sine", model.joint_terms.sine);
+  read("cosine", model.joint_terms.cosine);
+}
+
+// A '<' followed by a blank starts no tag: tinyxml2 reads one anyway,
+// urdfdom's XML parser does not, so the two would see different robots.
+void expect_tags(const std::string& text, const std::string& path) {
+  for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1)) {
+    if (text.compare(at, 4, "<!--") == 0) {
+      at = text.find("-->", at);
+      if (at == std::string::npos) return;
+      continue;
+    }
+    if (at + 1 < text.size() && std::isspace(static_cast<unsigned char>(text[at + 1]))) {
+      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+      throw RobotFileError(path, line, 0, "", "malformed XML: '<' followed by a blank (a tag starts with '<name')");
+    }
+  }
+}
+
+// Our origin (from the XML's numbers) must be urdfdom's (from its quaternion):
+// anything else means the two parsers read the file differently.
+void expect_same_origin(const Eigen::Isometry3d& ours, const urdf::Pose& theirs, const std::string& path, int line,
+                        const std::string& key) {
+  const Eigen::Vector3d p(theirs.position.x, theirs.position.y, theirs.position.z);
+  const Eigen::Matrix3d R = Eigen::Quaterniond(theirs.rotation.w, theirs.rotation.x, theirs.rotation.y, theirs.rotation.z)
+                                .normalized().toRotationMatrix();
+  if ((ours.translation() - p).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, p.norm()) ||
+      (ours.linear() - R).cwiseAbs().maxCoeff() > 1e-9) {
+    throw RobotFileError(path, line, 0, key + ".origin", "urdfdom reads this origin differently from the XML's own numbers "
+                                                         "(malformed or unusual XML)");
+  }
+}
+
 std::string identifier_of(std::string name) {
   for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? std::tolower(static_cast<unsigned char>(c)) : '_';
   if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) name = "urdf_" + name;
@@ -209,6 +266,7 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
   }
   expect_utf8<RobotFileError>(text, path);
   expect_entities(text, path);
+  expect_tags(text, path);
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
     throw RobotFileError(path, doc.ErrorLineNum(), 0, "", fmt::format("malformed XML: {}", doc.ErrorStr()));
@@ -236,6 +294,7 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
   for (const auto& j : joints) {
     const int line = line_in(lines.joint, j->name);
     const Eigen::Isometry3d origin = origin_of(urdf_origin::joint_element(robot_element, j->name));
+    expect_same_origin(origin, j->parent_to_joint_origin_transform, path, line, fmt::format("joint '{}'", j->name));
     if (j->type == urdf::Joint::FIXED) {
       pending = pending * origin;
       continue;
@@ -251,6 +310,7 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
     throw RobotFileError(path, 0, 0, "chain", fmt::format("no movable joint between '{}' and '{}'", model.urdf_base, model.urdf_tip));
   }
   model.tool = pending;
+  read_joint_terms(robot_element, path, model);
   return model;
 }
 

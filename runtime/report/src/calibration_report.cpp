@@ -1,6 +1,7 @@
 #include "kinegen/report/calibration_report.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "kinegen/calibration/iso9283.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/error_model.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/report/plot.hpp"
 
 namespace kinegen {
@@ -36,12 +38,13 @@ struct PoseErrors {
   std::vector<double> before, after;
 };
 
-PoseErrors pose_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m) {
+PoseErrors pose_errors(const Robot& robot, const Eigen::VectorXd& eps, const JointTerms& terms, const Measurements& m) {
   PoseErrors e;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(eps.size());
   for (std::size_t k = 0; k < m.size(); ++k) {
     e.before.push_back((robot.fk_errors(m.q[k], zero).translation() - m.position[k]).norm());
-    e.after.push_back((robot.fk_errors(m.q[k], eps).translation() - m.position[k]).norm());
+    const Eigen::VectorXd q = effective_joints(robot.model(), terms, m.q[k]);
+    e.after.push_back((robot.fk_errors(q, eps).translation() - m.position[k]).norm());
   }
   return e;
 }
@@ -130,6 +133,33 @@ json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen
   return {{"identified", kept}, {"eliminated", eliminated}, {"correlation", matrix}};
 }
 
+json terms_json(const CalibrationResult& r) {
+  json selection = json::array();
+  for (const auto& c : r.term_selection) selection.push_back({{"terms", c.name}, {"cv_rms", c.cv_rms}, {"chosen", c.chosen}});
+  auto vector = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  return {{"cross_validation", selection}, {"compliance", vector(r.joint_terms.compliance)},
+          {"compliance_stddev", vector(r.joint_terms_stddev.compliance)}, {"sine", vector(r.joint_terms.sine)},
+          {"cosine", vector(r.joint_terms.cosine)}};
+}
+
+std::string html_terms(const json& terms, const std::string& unit) {
+  if (terms["cross_validation"].empty() && terms["compliance"].empty() && terms["sine"].empty() && terms["cosine"].empty()) return "";
+  std::string html = "<h2>Non-geometric joint terms</h2>";
+  if (!terms["cross_validation"].empty()) {
+    html += "<table><tr><th>terms</th><th>cross-validated RMS (" + unit + ")</th><th></th></tr>";
+    for (const auto& c : terms["cross_validation"]) {
+      html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.4g}</td><td>{}</td></tr>", c["terms"].get<std::string>(),
+                          c["cv_rms"].get<double>(), c["chosen"].get<bool>() ? "kept" : "");
+    }
+    html += "</table>";
+  }
+  for (const char* name : {"compliance", "sine", "cosine"}) {
+    if (terms[name].empty()) continue;
+    html += fmt::format("<p>{} per joint: {}</p>", name, fmt::join(terms[name].get<std::vector<double>>(), ", "));
+  }
+  return html;
+}
+
 json iso_json(const std::vector<RepeatedPose>& groups) {
   json out = json::array();
   for (const auto& g : groups) {
@@ -207,6 +237,7 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
   html += "<h2>Per-pose error</h2>" + image("poses") + image("histogram");
   if (info.validation) html += "<h2>Held-out validation: " + html_escape(info.validation_source) + "</h2>" + image("validation");
   html += html_parameters(j["parameters"]);
+  html += html_terms(j["joint_terms"], unit);
   html += "<h2>Correlation of the identified parameters</h2>" + image("correlation");
   return html + html_iso(iso, unit) + "</body></html>\n";
 }
@@ -218,22 +249,23 @@ void write_calibration_report(const std::string& dir_text, const Robot& robot, c
   make_output_directory(dir_text);
   const fs::path dir(dir_text);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(result.errors.size());
-  const PoseErrors fit_errors = pose_errors(robot, result.errors, fit);
+  const PoseErrors fit_errors = pose_errors(robot, result.errors, result.joint_terms, fit);
   PoseErrors held_errors;
-  if (info.validation) held_errors = pose_errors(robot, result.errors, *info.validation);
+  if (info.validation) held_errors = pose_errors(robot, result.errors, result.joint_terms, *info.validation);
   const Eigen::MatrixXd corr = correlation(result.covariance);
-  const std::vector<RepeatedPose> iso = iso9283_repeated_poses(robot, result.errors, fit, info.repeat_tolerance);
+  const std::vector<RepeatedPose> iso = iso9283_repeated_poses(robot, result.errors, fit, info.repeat_tolerance, result.joint_terms);
   json j = {{"robot", robot.model().name}, {"units", {{"length", to_string(robot.model().length_unit)}, {"angle", "rad"}}},
             {"sources", info.sources}, {"method", info.method}, {"measurements", fit.size()},
             {"measurement", to_string(fit.kind)}, {"sigma", result.sigma},
-            {"fit", {{"nominal", position_errors(robot, zero, fit)}, {"calibrated", position_errors(robot, result.errors, fit)}}}};
+            {"fit", {{"nominal", position_errors(robot, zero, fit)}, {"calibrated", position_errors(robot, result.errors, fit, result.joint_terms)}}}};
   if (info.validation) {
     j["validation"] = {{"source", info.validation_source}, {"poses", info.validation->size()},
                        {"nominal", position_errors(robot, zero, *info.validation)},
-                       {"calibrated", position_errors(robot, result.errors, *info.validation)}};
+                       {"calibrated", position_errors(robot, result.errors, *info.validation, result.joint_terms)}};
   }
   j["parameters"] = parameters_json(robot, result, corr);
   j["iso9283"] = iso_json(iso);
+  j["joint_terms"] = terms_json(result);
   j["per_pose"] = {{"nominal", fit_errors.before}, {"calibrated", fit_errors.after}};
   j["notes"] = info.notes;
   write_data(dir, fit_errors, info.validation ? &held_errors : nullptr, corr);

@@ -21,8 +21,11 @@ struct SimulationOptions {
   double noise = 0;            // Gaussian per coordinate (length unit; rad / reach-scaled for orientation)
   double outlier_fraction = 0;
   double outlier_size = 0;     // extra Gaussian error of an outlier (length unit)
+  JointTerms terms;            // the true arm's non-geometric terms (compliance sag, harmonics)
 };
-// Measurements of the arm with errors `truth` (exact rigid error transforms).
+// Measurements of the arm with errors `truth` (exact rigid error transforms)
+// and the joint terms of `options`: the measured joint values are the
+// commanded ones, the arm moves as q + delta(q).
 Measurements simulate_measurements(const Robot& robot, const Eigen::VectorXd& truth,
                                    const std::vector<Eigen::VectorXd>& configurations, const SimulationOptions& options,
                                    std::mt19937_64& rng);

@@ -24,6 +24,6 @@ struct RepeatedPose {
 // The configurations measured at least twice (joint values within
 // `tolerance`), in order of first appearance.
 std::vector<RepeatedPose> iso9283_repeated_poses(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m,
-                                                 double tolerance = 1e-9);
+                                                 double tolerance = 1e-9, const JointTerms& terms = {});
 
 }  // namespace kinegen

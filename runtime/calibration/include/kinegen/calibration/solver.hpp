@@ -16,11 +16,27 @@ namespace kinegen {
 
 enum class CalibrationMethod { Linear, LevenbergMarquardt };
 enum class RobustLoss { None, Huber, Cauchy };
+// Non-geometric joint terms (kinematics/joint_terms.hpp) identified with the
+// geometric errors: none, joint compliance under gravity, first harmonics of
+// the joint angles, both, or (Auto) whichever of these k-fold cross-validation
+// on the fit data says predicts held-out rows best.
+enum class JointTermSet { None, Compliance, Harmonics, All, Auto };
 
 struct CalibrationOptions {
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
   int max_iterations = 50;
+  JointTermSet terms = JointTermSet::None;
+  int folds = 5;  // cross-validation folds for JointTermSet::Auto
+  // Auto keeps terms only when they lower the cross-validated RMS by this fraction.
+  double minimum_gain = 0.01;
+};
+
+// One candidate of the cross-validation: its terms and the held-out position RMS.
+struct TermCandidate {
+  std::string name;  // "none", "compliance", "harmonics", "compliance+harmonics"
+  double cv_rms = 0;
+  bool chosen = false;
 };
 
 struct CalibrationResult {
@@ -33,7 +49,20 @@ struct CalibrationResult {
   int iterations = 0;
   bool converged = true;  // false when the solver stopped short (then a warning says why)
   std::vector<std::string> warnings;
+  JointTerms joint_terms;              // identified non-geometric terms (empty without)
+  JointTerms joint_terms_stddev;       // their standard deviations
+  std::vector<TermCandidate> term_selection;  // the cross-validation, with JointTermSet::Auto
 };
+
+const char* to_string(JointTermSet terms);
+
+// The joint terms of `options.terms` identified together with the geometric
+// errors of `result` (a geometric calibration of `m`, whose kept parameters it
+// re-estimates), chosen by k-fold cross-validation for Auto. Updates result's
+// errors, RMS, statistics, joint_terms and term_selection. calibrate() calls
+// it; calibrations in sensor frames call it on the measurements mapped into
+// the world by the identified frames.
+void add_joint_terms(const Robot& robot, const Measurements& m, const CalibrationOptions& options, CalibrationResult& result);
 
 // Identifies the error parameters from measurements. Throws std::invalid_argument
 // for too few measurements or poses that leave parameters unidentifiable (it
@@ -47,7 +76,9 @@ Eigen::MatrixXd error_jacobian_at(const Robot& robot, const Eigen::VectorXd& q, 
 struct ErrorStatistics {
   double rms = 0, mean = 0, max = 0, p95 = 0;
 };
-// Distances between the model's tool position (with errors eps) and the measured one.
-ErrorStatistics position_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& measurements);
+// Distances between the model's tool position (with errors eps, and the joint
+// terms when given) and the measured one.
+ErrorStatistics position_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& measurements,
+                                const JointTerms& terms = {});
 
 }  // namespace kinegen

@@ -73,6 +73,15 @@ const char* to_string(IkPreference preference);  // "elbow_up", ...
 std::optional<IkPreference> parse_ik_preference(const std::string& word);
 inline constexpr const char* kIkPreferenceWords = "elbow_up, elbow_down, wrist_noflip, wrist_flip";
 
+// Non-geometric joint errors, identified by `kinegen calibrate --terms`: the
+// joint's effective value is q_i + compliance_i tau_i(q) + sine_i sin(q_i) +
+// cosine_i cos(q_i), tau_i the gravity torque shape of a lumped-mass model
+// (kinematics/joint_terms.hpp). Each vector has one entry per joint, or none.
+struct JointTerms {
+  Eigen::VectorXd compliance, sine, cosine;
+  bool empty() const { return compliance.size() == 0 && sine.size() == 0 && cosine.size() == 0; }
+};
+
 struct ChainModel {
   std::string name;
   std::string description;
@@ -91,6 +100,7 @@ struct ChainModel {
   // are already folded into the chain: base <- base E_0, joint i's after <-
   // after E_i, so everything that reads the chain sees the calibrated arm.
   Eigen::VectorXd errors;
+  JointTerms joint_terms;  // from a calibrated robot file's `joint_terms` section; empty otherwise
   std::vector<IkPreference> ik_preferences;  // in order of importance
   std::string urdf_base, urdf_tip;           // the chain's links, when read from a URDF
 

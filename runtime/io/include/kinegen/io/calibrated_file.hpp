@@ -16,10 +16,15 @@ namespace kinegen {
 // the first fixed joint after the last movable one, or a new fixed joint and
 // link "<tip>_calibrated" when there is none), and a <kinegen base tip/>
 // element naming the chain. URDF tools read it as they read the original.
-std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment);
+std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
+                                 const std::string& comment);
 
 // Text of a calibrated robot file: the nominal file with an `errors` section
 // (file units), replacing one written before.
 std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment);
+// The same with non-geometric joint terms: a `joint_terms` section in YAML, a
+// <kinegen_joint_terms> element (which URDF tools ignore) in a URDF.
+std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
+                                  const std::string& comment);
 
 }  // namespace kinegen

@@ -1,0 +1,31 @@
+// The non-geometric joint terms (core/chain_model.hpp, JointTerms) evaluated
+// on a chain: joint compliance under gravity and first harmonics of the joint
+// angles, as a basis whose coefficients enter linearly.
+//
+// Compliance: the deflection of joint i is compliance_i * tau_i(q), where
+// tau_i is the gravity torque about joint i's axis of unit masses lumped at
+// every later link frame's origin and at the tool point (gravity along -z of
+// the world frame): tau_i = sum_p (z_i x (p - o_i)) . (0, 0, -1). The masses
+// and the joint's stiffness combine into one coefficient per joint (length
+// unit^-1 for revolute joints). Prismatic joints take the axial force
+// (number of masses) z_i . (0, 0, -1).
+// Harmonics: sine_i sin(q_i) + cosine_i cos(q_i) (gear eccentricity), revolute joints.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "kinegen/core/chain_model.hpp"
+
+namespace kinegen {
+
+// delta(q) = B(q) c with c = [compliance; sine; cosine]: B is n x 3n.
+Eigen::MatrixXd joint_term_basis(const ChainModel& model, const Eigen::VectorXd& q);
+
+// The 3n coefficients of `terms` (zeros where a vector is empty), and back.
+Eigen::VectorXd joint_term_coefficients(const JointTerms& terms, int dof);
+JointTerms joint_terms_of(const Eigen::VectorXd& coefficients, int dof);
+
+// q + delta(q) for the terms (q itself when there are none).
+Eigen::VectorXd effective_joints(const ChainModel& model, const JointTerms& terms, const Eigen::VectorXd& q);
+
+}  // namespace kinegen
