@@ -262,3 +262,40 @@ TEST(SensorFramesRealData, Ur10SeriesAPosesHeldOut) {
 }
 
 }  // namespace
+
+namespace {
+
+// The real UR10 (Series A, position, even rows fit, odd held out) with the
+// non-geometric terms chosen by cross-validation on the fit rows, the tracker
+// frame from the geometric solve.
+TEST(SensorFramesRealData, Ur10SeriesAJointTermsByCrossValidation) {
+  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
+  if (!fs::exists(data)) GTEST_SKIP() << data << " not found (../shared/data/realdata)";
+  const auto robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
+  const TrackerFormat format =
+      read_tracker_format(std::string(KINEGEN_SOURCE_DIR) + "/examples/tracker/ipa_ur10_position.yaml", robot->model());
+  const Measurements all = read_tracker_measurements(data.string(), robot->model(), format, nullptr);
+  Measurements fit, held;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    Measurements& m = k % 2 == 0 ? fit : held;
+    m.kind = all.kind;
+    m.q.push_back(all.q[k]);
+    m.position.push_back(all.position[k]);
+  }
+  SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, {});
+  const double geometric = position_errors(*robot, c.arm.errors, to_world(held, c.frames[0].world_from_sensor)).rms;
+  CalibrationOptions options;
+  options.terms = JointTermSet::Auto;
+  add_joint_terms(*robot, to_world(fit, c.frames[0].world_from_sensor), options, c.arm);
+  const double with_terms =
+      position_errors(*robot, c.arm.errors, to_world(held, c.frames[0].world_from_sensor), c.arm.joint_terms).rms;
+  for (const auto& t : c.arm.term_selection) {
+    std::printf("  UR10 terms %-22s cross-validated RMS %.4f mm%s\n", t.name.c_str(), t.cv_rms, t.chosen ? " (kept)" : "");
+  }
+  std::printf("UR10 Series A held-out RMS: geometric %.4f mm, with the terms cross-validation kept %.4f mm\n", geometric, with_terms);
+  EXPECT_FALSE(c.arm.joint_terms.empty());
+  EXPECT_LT(with_terms, 0.435);
+  EXPECT_LT(with_terms, geometric);
+}
+
+}  // namespace
