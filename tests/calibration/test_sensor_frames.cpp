@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <random>
 
 #include "kinegen/calibration/campaign.hpp"
@@ -29,6 +31,38 @@ Eigen::Isometry3d sensor_pose(double turn, const Eigen::Vector3d& axis, const Ei
   S.linear() = Eigen::AngleAxisd(turn, axis.normalized()).toRotationMatrix();
   S.translation() = offset;
   return S;
+}
+
+// The rows of `all` with index parity `parity` (0: even, 1: odd).
+Measurements every_other(const Measurements& all, std::size_t parity) {
+  Measurements m;
+  m.kind = all.kind;
+  for (std::size_t k = parity; k < all.size(); k += 2) {
+    m.q.push_back(all.q[k]);
+    m.position.push_back(all.position[k]);
+    if (all.kind == Measurement::Pose) m.rotation.push_back(all.rotation[k]);
+  }
+  return m;
+}
+
+// The real UR10 of the IPA dataset (Series A, development data) through a
+// tracker format of examples/tracker/: all rows, even rows (fit), odd (held out).
+struct Ur10SeriesA {
+  std::unique_ptr<Robot> robot;
+  Measurements all, fit, held;
+};
+
+std::optional<Ur10SeriesA> ur10_series_a(const std::string& format_name) {
+  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
+  if (!fs::exists(data)) return std::nullopt;
+  Ur10SeriesA d;
+  d.robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
+  const TrackerFormat format =
+      read_tracker_format(std::string(KINEGEN_SOURCE_DIR) + "/examples/tracker/" + format_name, d.robot->model());
+  d.all = read_tracker_measurements(data.string(), d.robot->model(), format, nullptr);
+  d.fit = every_other(d.all, 0);
+  d.held = every_other(d.all, 1);
+  return d;
 }
 
 struct Case {
@@ -92,21 +126,11 @@ INSTANTIATE_TEST_SUITE_P(Robots, SensorFrames,
 
 // The real UR10 (Series A): even rows fit, odd rows held out, in the tracker's frame.
 TEST(SensorFramesRealData, Ur10SeriesAHeldOut) {
-  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
-  if (!fs::exists(data)) GTEST_SKIP() << data << " not found (../shared/data/realdata)";
-  const auto robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
-  const TrackerFormat format = read_tracker_format(std::string(KINEGEN_SOURCE_DIR) + "/examples/tracker/ipa_ur10_position.yaml",
-                                                   robot->model());
-  std::vector<std::string> notes;
-  const Measurements all = read_tracker_measurements(data.string(), robot->model(), format, &notes);
-  ASSERT_EQ(all.size(), 11911u);
-  Measurements fit, held;
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    Measurements& m = k % 2 == 0 ? fit : held;
-    m.kind = all.kind;
-    m.q.push_back(all.q[k]);
-    m.position.push_back(all.position[k]);
-  }
+  const auto d = ur10_series_a("ipa_ur10_position.yaml");
+  if (!d) GTEST_SKIP() << "../shared/data/realdata not found";
+  ASSERT_EQ(d->all.size(), 11911u);
+  const auto& robot = d->robot;
+  const Measurements &fit = d->fit, &held = d->held;
   const SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, {});
   const ErrorStatistics nominal = position_errors(*robot, Eigen::VectorXd::Zero(c.arm.errors.size()),
                                                   to_world(held, register_series(*robot, Eigen::VectorXd::Zero(c.arm.errors.size()), fit)));
@@ -215,23 +239,15 @@ namespace {
 // odd rows held out; then the fit rows as two interleaved series, the second
 // through a tracker deliberately moved, orientations moved with it.
 TEST(SensorFramesRealData, Ur10SeriesAPosesHeldOut) {
-  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
-  if (!fs::exists(data)) GTEST_SKIP() << data << " not found (../shared/data/realdata)";
-  const auto robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
-  const TrackerFormat format =
-      read_tracker_format(std::string(KINEGEN_SOURCE_DIR) + "/examples/tracker/ipa_ur10_pose.yaml", robot->model());
-  const Measurements all = read_tracker_measurements(data.string(), robot->model(), format, nullptr);
+  const auto d = ur10_series_a("ipa_ur10_pose.yaml");
+  if (!d) GTEST_SKIP() << "../shared/data/realdata not found";
+  const auto& robot = d->robot;
+  const Measurements& all = d->all;
   ASSERT_EQ(all.kind, Measurement::Pose);
   const Eigen::Isometry3d moved = sensor_pose(M_PI / 2, {0.2, 1, 0.4}, {4000, -1500, 300});
-  Measurements fit, held;
+  const Measurements &fit = d->fit, &held = d->held;
   std::vector<Measurements> halves(2);
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    Measurements& m = k % 2 == 0 ? fit : held;
-    m.kind = all.kind;
-    m.q.push_back(all.q[k]);
-    m.position.push_back(all.position[k]);
-    m.rotation.push_back(all.rotation[k]);
-    if (k % 2) continue;
+  for (std::size_t k = 0; k < all.size(); k += 2) {
     Measurements& h = halves[(k / 4) % 2];
     const bool second = (k / 4) % 2 == 1;
     h.kind = all.kind;
@@ -269,19 +285,10 @@ namespace {
 // non-geometric terms chosen by cross-validation on the fit rows, the tracker
 // frame from the geometric solve.
 TEST(SensorFramesRealData, Ur10SeriesAJointTermsByCrossValidation) {
-  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
-  if (!fs::exists(data)) GTEST_SKIP() << data << " not found (../shared/data/realdata)";
-  const auto robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
-  const TrackerFormat format =
-      read_tracker_format(std::string(KINEGEN_SOURCE_DIR) + "/examples/tracker/ipa_ur10_position.yaml", robot->model());
-  const Measurements all = read_tracker_measurements(data.string(), robot->model(), format, nullptr);
-  Measurements fit, held;
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    Measurements& m = k % 2 == 0 ? fit : held;
-    m.kind = all.kind;
-    m.q.push_back(all.q[k]);
-    m.position.push_back(all.position[k]);
-  }
+  const auto d = ur10_series_a("ipa_ur10_position.yaml");
+  if (!d) GTEST_SKIP() << "../shared/data/realdata not found";
+  const auto& robot = d->robot;
+  const Measurements &fit = d->fit, &held = d->held;
   SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, {});
   const double geometric = position_errors(*robot, c.arm.errors, to_world(held, c.frames[0].world_from_sensor)).rms;
   CalibrationOptions options;
