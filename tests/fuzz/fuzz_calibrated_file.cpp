@@ -28,7 +28,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::normal_distribution<double> small(0, 1e-3);
   Eigen::VectorXd delta(kinegen::error_parameter_count(model.dof()));
   for (int i = 0; i < delta.size(); ++i) delta[i] = small(rng) * (kinegen::is_rotation_parameter(i) ? 1.0 : model.reach());
-  const std::string written = kinegen::calibrated_robot_text(model, delta, "fuzz round trip");
+  std::string written;
+  try {
+    written = kinegen::calibrated_robot_text(model, delta, "fuzz round trip");
+  } catch (const std::invalid_argument&) {
+    return 0;  // refused with a message (a URDF whose XML does not survive tinyxml2's round trip): no file written
+  }
   kinegen::ChainModel reread;
   try {
     reread = kinegen::parse_robot_text(written, path);

@@ -132,7 +132,14 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   // What URDF tools will read: the same arm, or no file at all.
   ChainModel total = model;
   apply_errors(total, errors);
-  const ChainModel reread = parse_urdf_text(text, model.source_path);
+  ChainModel reread;
+  try {
+    reread = parse_urdf_text(text, model.source_path);
+  } catch (const RobotFileError& e) {
+    // tinyxml2 reads some malformed XML leniently and then writes it in a form it refuses.
+    throw std::invalid_argument(model.source_path + ": cannot write a calibrated URDF that URDF tools would read the same: the "
+                                "source file's XML does not survive a round trip (" + e.what() + "); check it with check_urdf");
+  }
   if (joint_term_coefficients(reread.joint_terms, model.dof()) != joint_term_coefficients(terms, model.dof())) {
     throw std::logic_error("kinegen: the joint terms of the calibrated URDF for '" + model.name + "' do not read back");
   }
