@@ -25,6 +25,9 @@ std::size_t invalid_utf8_at(const std::string& text, int& line) {
     std::size_t extra = 0;
     std::uint32_t code = c;
     if (c < 0x80) {
+      // Control characters other than tab, LF and CR (and DEL) are not text:
+      // YAML forbids them, XML all but DEL.
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) return i;
       ++i;
       continue;
     } else if ((c & 0xE0) == 0xC0) {

@@ -4,6 +4,7 @@
 // it to exit code 2.
 #pragma once
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -24,7 +25,8 @@ class FileError : public std::runtime_error {
   std::string key_;
 };
 
-// The position of the first byte of `text` that is not valid UTF-8
+// The position of the first byte of `text` that is not valid UTF-8 text: an
+// invalid sequence, or a control character other than tab, LF and CR
 // (std::string::npos when it is all valid); `line` gets its 1-based line.
 std::size_t invalid_utf8_at(const std::string& text, int& line);
 
@@ -36,7 +38,9 @@ void expect_utf8(const std::string& text, const std::string& path) {
   int line = 0;
   const std::size_t at = invalid_utf8_at(text, line);
   if (at != std::string::npos) {
-    throw Error(path, line, 0, "", "not UTF-8 text (an invalid byte at offset " + std::to_string(at) + ")");
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[at]));
+    throw Error(path, line, 0, "", std::string("not UTF-8 text (byte ") + byte + " at offset " + std::to_string(at) + ")");
   }
 }
 
