@@ -91,7 +91,9 @@ py::array batch(const PyRobot& r, const py::object& q_object, bool jacobian, con
   if (threads < 0) throw std::invalid_argument("threads: expected 0 (all cores) or a positive count, got " + std::to_string(threads));
   // Large batches are split over threads (the generated code is pure): chunks
   // of at least 16384 configurations, one per thread.
-  const std::size_t cores = threads > 0 ? static_cast<std::size_t>(threads) : std::max(1u, std::thread::hardware_concurrency());
+  // (hardware_concurrency() costs microseconds: asked once, and only for a batch that can be split.)
+  static const std::size_t machine_cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t cores = rows.count < 2 * 16384 ? 1 : threads > 0 ? static_cast<std::size_t>(threads) : machine_cores;
   const std::size_t parts = std::max<std::size_t>(1, std::min(cores, rows.count / 16384));
   const std::size_t per_row = jacobian ? 6 * static_cast<std::size_t>(n) : 16;
   auto run = [&](std::size_t first, std::size_t count) {
