@@ -17,5 +17,7 @@ cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINEGE
   -DCMAKE_SHARED_LINKER_FLAGS="$flags" -DCMAKE_MODULE_LINKER_FLAGS="$flags" > /dev/null
 cmake --build build-sanitize -j "$(nproc)"
 cd build-sanitize
-if [ $# -eq 0 ]; then set -- -L unit; fi
+# The real-data joint-term cross-validation (30 s normally) takes over 10 min
+# under ASan: it runs in the README's test command only.
+if [ $# -eq 0 ]; then set -- -L unit -E 'Ur10SeriesAJointTermsByCrossValidation'; fi
 ctest --output-on-failure -j "$(nproc)" "$@"
