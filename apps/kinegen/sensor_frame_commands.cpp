@@ -91,18 +91,6 @@ void print(const ChainModel& model, const std::vector<std::string>& files, const
 
 }  // namespace
 
-json joint_terms_json(const CalibrationResult& r) {
-  json selection = json::array();
-  for (const auto& c : r.term_selection) selection.push_back({{"terms", c.name}, {"cv_rms", c.cv_rms}, {"chosen", c.chosen}});
-  auto vector = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
-  const JointTerms& t = r.joint_terms;
-  const JointTerms& s = r.joint_terms_stddev;
-  return {{"cross_validation", selection},
-          {"compliance", vector(t.compliance)}, {"compliance_stddev", vector(s.compliance)},
-          {"sine", vector(t.sine)}, {"sine_stddev", vector(s.sine)},
-          {"cosine", vector(t.cosine)}, {"cosine_stddev", vector(s.cosine)}};
-}
-
 std::string joint_terms_text(const CalibrationResult& r) {
   std::string text;
   for (const auto& c : r.term_selection) {

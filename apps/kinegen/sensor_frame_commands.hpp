@@ -7,6 +7,7 @@
 
 #include "cli.hpp"
 #include "kinegen/calibration/solver.hpp"
+#include "kinegen/report/calibration_report.hpp"
 #include "kinegen/io/tracker_file.hpp"
 
 namespace kinegen::cli {
@@ -16,10 +17,10 @@ namespace kinegen::cli {
 std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
                                       const std::string& format, std::vector<std::string>* warnings);
 
-// The non-geometric joint terms of a calibration (--terms): the
-// cross-validation and the identified coefficients, as JSON and as text lines.
-json joint_terms_json(const CalibrationResult& r);
+// The non-geometric joint terms of a calibration (--terms) as text lines (as
+// JSON: report::joint_terms_json).
 std::string joint_terms_text(const CalibrationResult& r);
+using report::joint_terms_json;
 
 struct SensorFrameOutputs {
   std::vector<std::string> files;  // one series per file

@@ -133,15 +133,6 @@ json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen
   return {{"identified", kept}, {"eliminated", eliminated}, {"correlation", matrix}};
 }
 
-json terms_json(const CalibrationResult& r) {
-  json selection = json::array();
-  for (const auto& c : r.term_selection) selection.push_back({{"terms", c.name}, {"cv_rms", c.cv_rms}, {"chosen", c.chosen}});
-  auto vector = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
-  return {{"cross_validation", selection}, {"compliance", vector(r.joint_terms.compliance)},
-          {"compliance_stddev", vector(r.joint_terms_stddev.compliance)}, {"sine", vector(r.joint_terms.sine)},
-          {"cosine", vector(r.joint_terms.cosine)}};
-}
-
 std::string html_terms(const json& terms, const std::string& unit) {
   if (terms["cross_validation"].empty() && terms["compliance"].empty() && terms["sine"].empty() && terms["cosine"].empty()) return "";
   std::string html = "<h2>Non-geometric joint terms</h2>";
@@ -244,6 +235,18 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
 
 }  // namespace
 
+json joint_terms_json(const CalibrationResult& r) {
+  json selection = json::array();
+  for (const auto& c : r.term_selection) selection.push_back({{"terms", c.name}, {"cv_rms", c.cv_rms}, {"chosen", c.chosen}});
+  auto vector = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  const JointTerms& t = r.joint_terms;
+  const JointTerms& s = r.joint_terms_stddev;
+  return {{"cross_validation", selection},
+          {"compliance", vector(t.compliance)}, {"compliance_stddev", vector(s.compliance)},
+          {"sine", vector(t.sine)}, {"sine_stddev", vector(s.sine)},
+          {"cosine", vector(t.cosine)}, {"cosine_stddev", vector(s.cosine)}};
+}
+
 void write_calibration_report(const std::string& dir_text, const Robot& robot, const Measurements& fit,
                               const CalibrationResult& result, const CalibrationReport& info) {
   make_output_directory(dir_text);
@@ -265,7 +268,7 @@ void write_calibration_report(const std::string& dir_text, const Robot& robot, c
   }
   j["parameters"] = parameters_json(robot, result, corr);
   j["iso9283"] = iso_json(iso);
-  j["joint_terms"] = terms_json(result);
+  j["joint_terms"] = joint_terms_json(result);
   j["per_pose"] = {{"nominal", fit_errors.before}, {"calibrated", fit_errors.after}};
   j["notes"] = info.notes;
   write_data(dir, fit_errors, info.validation ? &held_errors : nullptr, corr);

@@ -6,6 +6,7 @@
 // repeatability where poses repeat. Plots by gnuplot.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct CalibrationReport {
   // for ISO 9283 (joint readings of one commanded UR10 pose differ by ~1e-5 rad).
   double repeat_tolerance = 1e-4;
 };
+
+// The joint terms of a calibration as JSON (the cross-validation, coefficients
+// and standard deviations): report.json's "joint_terms" and the CLI's output.
+nlohmann::ordered_json joint_terms_json(const CalibrationResult& r);
 
 // Writes DIR/report.html, DIR/report.json and the plots (DIR is created).
 // `fit` are the measurements the result was fitted to, in the robot's world
