@@ -123,23 +123,6 @@ int run_simulate(const SimulateOptions& o) {
   return 0;
 }
 
-// Measurements of several files in one frame, as one campaign.
-Measurements joined(const std::vector<Measurements>& series) {
-  Measurements all = series.front();
-  for (std::size_t s = 1; s < series.size(); ++s) {
-    if (series[s].kind != all.kind) throw UsageError("--measurements: every file must measure the same (positions or poses)");
-    all.q.insert(all.q.end(), series[s].q.begin(), series[s].q.end());
-    all.position.insert(all.position.end(), series[s].position.begin(), series[s].position.end());
-    all.rotation.insert(all.rotation.end(), series[s].rotation.begin(), series[s].rotation.end());
-    if (series[s].position_sigma.empty() != all.position_sigma.empty() || series[s].rotation_sigma.empty() != all.rotation_sigma.empty()) {
-      throw UsageError("--measurements: either every file gives standard deviations or none does");
-    }
-    all.position_sigma.insert(all.position_sigma.end(), series[s].position_sigma.begin(), series[s].position_sigma.end());
-    all.rotation_sigma.insert(all.rotation_sigma.end(), series[s].rotation_sigma.begin(), series[s].rotation_sigma.end());
-  }
-  return all;
-}
-
 int run_calibrate(const CalibrateOptions& o) {
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();

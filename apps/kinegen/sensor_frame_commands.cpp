@@ -91,6 +91,22 @@ void print(const ChainModel& model, const std::vector<std::string>& files, const
 
 }  // namespace
 
+Measurements joined(const std::vector<Measurements>& series) {
+  Measurements all = series.front();
+  for (std::size_t s = 1; s < series.size(); ++s) {
+    if (series[s].kind != all.kind) throw UsageError("--measurements: every file must measure the same (positions or poses)");
+    all.q.insert(all.q.end(), series[s].q.begin(), series[s].q.end());
+    all.position.insert(all.position.end(), series[s].position.begin(), series[s].position.end());
+    all.rotation.insert(all.rotation.end(), series[s].rotation.begin(), series[s].rotation.end());
+    if (series[s].position_sigma.empty() != all.position_sigma.empty() || series[s].rotation_sigma.empty() != all.rotation_sigma.empty()) {
+      throw UsageError("--measurements: either every file gives standard deviations or none does");
+    }
+    all.position_sigma.insert(all.position_sigma.end(), series[s].position_sigma.begin(), series[s].position_sigma.end());
+    all.rotation_sigma.insert(all.rotation_sigma.end(), series[s].rotation_sigma.begin(), series[s].rotation_sigma.end());
+  }
+  return all;
+}
+
 std::string joint_terms_text(const CalibrationResult& r) {
   std::string text;
   for (const auto& c : r.term_selection) {
@@ -114,24 +130,16 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   std::optional<Measurements> validation;
   if (!o.validation.empty()) validation = read_series(model, {o.validation}, o.format, &notes).front();
   check_writable({o.out, o.frames_out});
-  SeriesCalibration c = calibrate_with_sensor_frames(robot, series, {});
+  CalibrationOptions options;
+  options.terms = o.terms;
+  const SeriesCalibration c = calibrate_with_sensor_frames(robot, series, options);
   if (!as_json) {
     for (const auto& n : notes) std::cerr << "note: " << n << "\n";
   }
-  // Every series in the world frame through its identified frame (for the
-  // joint terms, fitted with the frames held, and the report).
-  Measurements world = to_world(series.front(), c.frames.front().world_from_sensor);
-  for (std::size_t s = 1; s < series.size(); ++s) {
-    const Measurements w = to_world(series[s], c.frames[s].world_from_sensor);
-    world.q.insert(world.q.end(), w.q.begin(), w.q.end());
-    world.position.insert(world.position.end(), w.position.begin(), w.position.end());
-    world.rotation.insert(world.rotation.end(), w.rotation.begin(), w.rotation.end());
-  }
-  if (o.terms != JointTermSet::None) {
-    CalibrationOptions options;
-    options.terms = o.terms;
-    add_joint_terms(robot, world, options, c.arm);
-  }
+  // Every series in the world frame through its identified frame (for the report).
+  std::vector<Measurements> in_world;
+  for (std::size_t s = 0; s < series.size(); ++s) in_world.push_back(to_world(series[s], c.frames[s].world_from_sensor));
+  const Measurements world = joined(in_world);
   if (!o.report.empty()) {
     if (validation) validation = to_world(*validation, c.frames.front().world_from_sensor);
     std::string sources;

@@ -17,6 +17,10 @@ namespace kinegen::cli {
 std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
                                       const std::string& format, std::vector<std::string>* warnings);
 
+// Measurements of several files in one frame, as one campaign (UsageError when
+// they measure different things or only some give standard deviations).
+Measurements joined(const std::vector<Measurements>& series);
+
 // The non-geometric joint terms of a calibration (--terms) as text lines (as
 // JSON: report::joint_terms_json).
 std::string joint_terms_text(const CalibrationResult& r);

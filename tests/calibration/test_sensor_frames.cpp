@@ -282,18 +282,18 @@ TEST(SensorFramesRealData, Ur10SeriesAPosesHeldOut) {
 namespace {
 
 // The real UR10 (Series A, position, even rows fit, odd held out) with the
-// non-geometric terms chosen by cross-validation on the fit rows, the tracker
-// frame from the geometric solve.
+// non-geometric terms chosen by cross-validation on the fit rows, identified
+// with the tracker frame and the geometric errors in one solve.
 TEST(SensorFramesRealData, Ur10SeriesAJointTermsByCrossValidation) {
   const auto d = ur10_series_a("ipa_ur10_position.yaml");
   if (!d) GTEST_SKIP() << "../shared/data/realdata not found";
   const auto& robot = d->robot;
   const Measurements &fit = d->fit, &held = d->held;
-  SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, {});
-  const double geometric = position_errors(*robot, c.arm.errors, to_world(held, c.frames[0].world_from_sensor)).rms;
+  const SeriesCalibration g = calibrate_with_sensor_frames(*robot, {fit}, {});
+  const double geometric = position_errors(*robot, g.arm.errors, to_world(held, g.frames[0].world_from_sensor)).rms;
   CalibrationOptions options;
   options.terms = JointTermSet::Auto;
-  add_joint_terms(*robot, to_world(fit, c.frames[0].world_from_sensor), options, c.arm);
+  const SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, options);
   const double with_terms =
       position_errors(*robot, c.arm.errors, to_world(held, c.frames[0].world_from_sensor), c.arm.joint_terms).rms;
   for (const auto& t : c.arm.term_selection) {
@@ -301,7 +301,7 @@ TEST(SensorFramesRealData, Ur10SeriesAJointTermsByCrossValidation) {
   }
   std::printf("UR10 Series A held-out RMS: geometric %.4f mm, with the terms cross-validation kept %.4f mm\n", geometric, with_terms);
   EXPECT_FALSE(c.arm.joint_terms.empty());
-  EXPECT_LT(with_terms, 0.435);
+  EXPECT_LT(with_terms, 0.42);  // the "Real arms" issue's goal
   EXPECT_LT(with_terms, geometric);
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "kinegen/core/error_model.hpp"
@@ -16,6 +17,10 @@ namespace kinegen::calibration_detail {
 // Tool position (and rotation) residual of measurement k, orientation weighted
 // by the reach: model minus measured.
 Eigen::VectorXd residual(const Robot& robot, const Measurements& m, std::size_t k, const Eigen::VectorXd& eps);
+// The same for the model's tool pose T, the measurement taken in a sensor frame
+// (world_from_sensor maps it into the world).
+Eigen::VectorXd residual(const Eigen::Isometry3d& T, const Measurements& m, std::size_t k, double reach,
+                         const Eigen::Isometry3d& world_from_sensor);
 // d residual / d (kept parameters), additive in eps.
 Eigen::MatrixXd residual_jacobian(const Robot& robot, Measurement kind, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
                                   const std::vector<int>& kept);

@@ -1,7 +1,5 @@
 #include "kinegen/calibration/sensor_frames.hpp"
 
-#include <ceres/ceres.h>
-
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <random>
@@ -9,7 +7,9 @@
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
+#include "arm_problem.hpp"
 #include "residuals.hpp"
+#include "term_selection.hpp"
 
 namespace kinegen {
 
@@ -97,82 +97,22 @@ std::vector<int> kept_with_free_base(const ChainModel& model, IdentifiabilityRep
   return kept;
 }
 
-// Residual of one measurement taken in a sensor frame, with the frame's six
-// parameters (rotation vector, translation) as a second parameter block; the
-// arm block's derivative is analytic, the frame's by central differences.
-class FrameCost final : public ceres::CostFunction {
- public:
-  FrameCost(const Robot& robot, const Measurements& m, std::size_t k, const std::vector<int>& kept)
-      : robot_(robot), m_(m), k_(k), kept_(kept) {
-    set_num_residuals(m.kind == Measurement::Position ? 3 : 6);
-    mutable_parameter_block_sizes()->push_back(static_cast<int>(kept.size()));
-    mutable_parameter_block_sizes()->push_back(6);
-  }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const Eigen::VectorXd eps = calibration_detail::expand_kept(parameters[0], kept_, robot_.model().dof());
-    const Eigen::Isometry3d T = robot_.fk_errors(m_.q[k_], eps);
-    const Eigen::Matrix<double, 6, 1> s = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(parameters[1]);
-    const Eigen::VectorXd w = calibration_detail::row_weights(m_, k_, robot_.model().reach());
-    const Eigen::VectorXd r = residual_at(T, s).cwiseProduct(w);
-    if (!r.allFinite()) return false;
-    Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
-    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    if (jacobians && jacobians[0]) {
-      Eigen::Map<RowMajor>(jacobians[0], r.size(), kept_.size()) =
-          w.asDiagonal() * calibration_detail::residual_jacobian(robot_, m_.kind, m_.q[k_], eps, kept_);
-    }
-    if (jacobians && jacobians[1]) {
-      RowMajor J(r.size(), 6);
-      for (int i = 0; i < 6; ++i) {
-        const double h = i < 3 ? 1e-6 : 1e-6 * robot_.model().reach();
-        Eigen::Matrix<double, 6, 1> plus = s, minus = s;
-        plus[i] += h;
-        minus[i] -= h;
-        J.col(i) = (residual_at(T, plus) - residual_at(T, minus)).cwiseProduct(w) / (2 * h);
-      }
-      Eigen::Map<RowMajor>(jacobians[1], r.size(), 6) = J;
-    }
-    return true;
-  }
-
- private:
-  Eigen::VectorXd residual_at(const Eigen::Isometry3d& T, const Eigen::Matrix<double, 6, 1>& s) const {
-    const Eigen::Matrix3d R = so3::exp(s.head<3>());
-    Eigen::VectorXd r(num_residuals());
-    r.head<3>() = T.translation() - (R * m_.position[k_] + s.tail<3>());
-    if (num_residuals() == 6) {
-      r.tail<3>() = so3::log(T.linear() * (R * so3::exp(m_.rotation[k_])).transpose()) * robot_.model().reach();
-    }
-    return r;
-  }
-
-  const Robot& robot_;
-  const Measurements& m_;
-  std::size_t k_;
-  const std::vector<int>& kept_;
-};
-
-Eigen::Matrix<double, 6, 1> frame_parameters(const Eigen::Isometry3d& S) {
-  Eigen::Matrix<double, 6, 1> s;
-  s << so3::log(S.linear()), S.translation();
-  return s;
-}
-
 }  // namespace
 
 SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::vector<Measurements>& series,
                                                const CalibrationOptions& options) {
+  using namespace calibration_detail;
   if (series.empty()) throw std::invalid_argument("no measurement series");
   const ChainModel& model = robot.model();
   SeriesCalibration out;
   out.arm.identifiability = analyze_identifiability(model, series[0].kind);
   const std::vector<int> kept = kept_with_free_base(model, out.arm.identifiability);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
-  std::vector<Eigen::Matrix<double, 6, 1>> frames;
+  ArmSolution x;
   std::size_t rows = 0;
   for (const Measurements& m : series) {
     if (m.kind != series[0].kind) throw std::invalid_argument("every series must measure the same (positions or poses)");
-    frames.push_back(frame_parameters(register_series(robot, zero, m)));  // the closed-form start
+    x.frames.push_back(frame_parameters(register_series(robot, zero, m)));  // the closed-form start
     rows += m.size();
   }
   const int per = series[0].kind == Measurement::Position ? 3 : 6;
@@ -180,71 +120,33 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
     throw std::invalid_argument(std::to_string(rows) + " measurements are too few for " + std::to_string(kept.size()) +
                                 " error parameters and " + std::to_string(series.size()) + " sensor frames");
   }
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<int>(kept.size()));
-  ceres::Problem problem;
-  for (std::size_t s = 0; s < series.size(); ++s) {
-    for (std::size_t k = 0; k < series[s].size(); ++k) {
-      problem.AddResidualBlock(new FrameCost(robot, series[s], k, kept), nullptr, x.data(), frames[s].data());
-    }
+  CalibrationOptions o = options;
+  o.max_iterations = std::max(options.max_iterations, 100);
+  ArmProblem problem{series, kept, {}, true};
+  x = solve_arm(robot, problem, x, o.max_iterations, options.terms == JointTermSet::None);
+  if (options.terms != JointTermSet::None) {
+    // The terms with the frames and the geometric errors, in one solve.
+    out.arm.iterations = x.iterations;
+    problem.columns = choose_term_columns(robot, problem, x, o, out.arm);
+    x = solve_arm(robot, problem, x, o.max_iterations, true);
   }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = std::max(options.max_iterations, 100);
-  so.function_tolerance = 1e-14;
-  so.parameter_tolerance = 1e-14;
-  so.gradient_tolerance = 1e-14;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  out.arm.iterations = static_cast<int>(summary.iterations.size());
-  if (summary.termination_type != ceres::CONVERGENCE) {
-    out.arm.converged = false;
-    out.arm.warnings.push_back("the solve did not converge (" + summary.message + ")");
-  }
-  out.arm.errors = zero;
-  for (std::size_t i = 0; i < kept.size(); ++i) out.arm.errors[kept[i]] = x[i];
-  // Statistics: residual RMS per series and overall, covariance of every parameter.
-  const int p = static_cast<int>(kept.size()) + 6 * static_cast<int>(series.size());
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows * per, p);
-  Eigen::VectorXd r(rows * per);
-  std::size_t row = 0;
-  double before = 0, after = 0;
+  store_solution(robot, problem, x, out.arm);
+  double before = 0;
   for (std::size_t s = 0; s < series.size(); ++s) {
     SensorFrame f;
-    f.world_from_sensor.linear() = so3::exp(frames[s].head<3>());
-    f.world_from_sensor.translation() = frames[s].tail<3>();
+    f.world_from_sensor = frame_isometry(x.frames[s]);
     f.rows = series[s].size();
     const Measurements world = to_world(series[s], f.world_from_sensor);
-    for (std::size_t k = 0; k < series[s].size(); ++k, ++row) {
-      FrameCost cost(robot, series[s], k, kept);
-      Eigen::VectorXd rk(per);
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Ja(per, kept.size()), Jf(per, 6);
-      const double* parameters[2] = {x.data(), frames[s].data()};
-      double* jac[2] = {Ja.data(), Jf.data()};
-      cost.Evaluate(parameters, rk.data(), jac);
-      r.segment(row * per, per) = rk;
-      J.block(row * per, 0, per, kept.size()) = Ja;
-      J.block(row * per, kept.size() + 6 * s, per, 6) = Jf;
-      f.rms_after += rk.head<3>().cwiseQuotient(calibration_detail::row_weights(series[s], k, robot.model().reach()).head<3>()).squaredNorm();
-      before += calibration_detail::residual(robot, world, k, zero).head<3>().squaredNorm();
-    }
-    after += f.rms_after;
-    f.rms_after = std::sqrt(f.rms_after / f.rows);
-    out.frames.push_back(f);
-  }
-  out.arm.rms_before = std::sqrt(before / rows);  // nominal arm, in the identified frames
-  out.arm.rms_after = std::sqrt(after / rows);
-  out.arm.sigma = std::sqrt(r.squaredNorm() / std::max<double>(1, static_cast<double>(r.size()) - p));
-  const Eigen::MatrixXd covariance = out.arm.sigma * out.arm.sigma * (J.transpose() * J).inverse();
-  out.arm.covariance = covariance.topLeftCorner(kept.size(), kept.size());
-  out.arm.stddev = zero;
-  for (std::size_t i = 0; i < kept.size(); ++i) out.arm.stddev[kept[i]] = std::sqrt(covariance(i, i));
-  for (std::size_t s = 0; s < series.size(); ++s) {
+    f.rms_after = position_errors(robot, out.arm.errors, world, out.arm.joint_terms).rms;
+    const double nominal = position_errors(robot, zero, world).rms;  // the nominal arm in the identified frame
+    before += nominal * nominal * f.rows;
     for (int i = 0; i < 6; ++i) {
       const int c = static_cast<int>(kept.size() + 6 * s) + i;
-      out.frames[s].stddev[i] = std::sqrt(covariance(c, c));
+      f.stddev[i] = std::sqrt(x.covariance(c, c));
     }
+    out.frames.push_back(f);
   }
+  out.arm.rms_before = std::sqrt(before / rows);
   return out;
 }
 

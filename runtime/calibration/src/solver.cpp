@@ -1,6 +1,8 @@
 #include "kinegen/calibration/solver.hpp"
 
+#include "arm_problem.hpp"
 #include "residuals.hpp"
+#include "term_selection.hpp"
 
 #include <ceres/ceres.h>
 
@@ -17,15 +19,19 @@ namespace kinegen {
 
 // Tool position (and rotation) residual of one measurement, weighted so that
 // orientation (rad) counts at the arm's scale: orientation residual * reach.
-Eigen::VectorXd calibration_detail::residual(const Robot& robot, const Measurements& m, std::size_t k, const Eigen::VectorXd& eps) {
-  const Eigen::Isometry3d T = robot.fk_errors(m.q[k], eps);
+Eigen::VectorXd calibration_detail::residual(const Eigen::Isometry3d& T, const Measurements& m, std::size_t k, double reach,
+                                             const Eigen::Isometry3d& world_from_sensor) {
   const int rows = m.kind == Measurement::Position ? 3 : 6;
   Eigen::VectorXd r(rows);
-  r.head<3>() = T.translation() - m.position[k];
+  r.head<3>() = T.translation() - world_from_sensor * m.position[k];
   if (rows == 6) {
-    r.tail<3>() = so3::log(T.linear() * so3::exp(m.rotation[k]).transpose()) * robot.model().reach();
+    r.tail<3>() = so3::log(T.linear() * (world_from_sensor.linear() * so3::exp(m.rotation[k])).transpose()) * reach;
   }
   return r;
+}
+
+Eigen::VectorXd calibration_detail::residual(const Robot& robot, const Measurements& m, std::size_t k, const Eigen::VectorXd& eps) {
+  return residual(robot.fk_errors(m.q[k], eps), m, k, robot.model().reach(), Eigen::Isometry3d::Identity());
 }
 
 // d residual / d (kept parameters), additive in eps: the right-perturbation
@@ -70,35 +76,6 @@ namespace {
 
 using calibration_detail::residual;
 using calibration_detail::residual_jacobian;
-
-class MeasurementCost final : public ceres::CostFunction {
- public:
-  MeasurementCost(const Robot& robot, const Measurements& m, std::size_t k, const std::vector<int>& kept)
-      : robot_(robot), m_(m), k_(k), kept_(kept) {
-    set_num_residuals(m.kind == Measurement::Position ? 3 : 6);
-    mutable_parameter_block_sizes()->push_back(static_cast<int>(kept.size()));
-  }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const Eigen::VectorXd eps = calibration_detail::expand_kept(parameters[0], kept_, robot_.model().dof());
-    const Eigen::VectorXd w = calibration_detail::row_weights(m_, k_, robot_.model().reach());
-    const Eigen::VectorXd r = residual(robot_, m_, k_, eps).cwiseProduct(w);
-    if (!r.allFinite()) return false;  // Ceres shrinks the step instead of accepting garbage
-    Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
-    if (jacobians && jacobians[0]) {
-      const Eigen::MatrixXd J = w.asDiagonal() * residual_jacobian(robot_, m_.kind, m_.q[k_], eps, kept_);
-      if (!J.allFinite()) return false;
-      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobians[0], r.size(),
-                                                                                          kept_.size()) = J;
-    }
-    return true;
-  }
-
- private:
-  const Robot& robot_;
-  const Measurements& m_;
-  std::size_t k_;
-  const std::vector<int>& kept_;
-};
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -220,7 +197,8 @@ void solve_lm(const Robot& robot, const Measurements& m, const CalibrationOption
   auto solve = [&](ceres::LossFunction* (*make_loss)(double), double scale) {
     ceres::Problem problem;
     for (std::size_t k = 0; k < m.size(); ++k) {
-      problem.AddResidualBlock(new MeasurementCost(robot, m, k, kept), make_loss ? make_loss(scale) : nullptr, x.data());
+      auto* cost = new calibration_detail::ArmCost(robot, m, k, kept, false, Eigen::MatrixXd(robot.model().dof(), 0));
+      problem.AddResidualBlock(cost, make_loss ? make_loss(scale) : nullptr, x.data());
     }
     ceres::Solver::Options so;
     so.minimizer_type = ceres::TRUST_REGION;
@@ -296,7 +274,7 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
     if (options.method != CalibrationMethod::LevenbergMarquardt || options.loss != RobustLoss::None) {
       throw std::invalid_argument("joint terms: only with the Levenberg-Marquardt method and no robust loss");
     }
-    add_joint_terms(robot, m, options, result);
+    calibration_detail::add_joint_terms(robot, m, options, result);
   }
   return result;
 }

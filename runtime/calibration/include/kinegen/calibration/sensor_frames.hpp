@@ -39,10 +39,13 @@ Eigen::Isometry3d register_series(const Robot& robot, const Eigen::VectorXd& eps
 Measurements to_world(const Measurements& series, const Eigen::Isometry3d& world_from_sensor);
 
 // Identifies the arm's errors and one sensor frame per series (measurements in
-// each sensor's frame). Levenberg-Marquardt only (options.method is ignored).
-// The base error E_0 is replaced by the frames; error parameters that a frame
-// makes unidentifiable (e.g. joint 1's offset, when joint 1 turns about the
-// base z axis) are eliminated with the rule "sensor-frame". Throws
+// each sensor's frame), and the joint terms of options.terms with them: frames,
+// geometric errors and terms in one solve; Auto chooses the terms by
+// cross-validation that re-identifies the frames in every fold. Levenberg-
+// Marquardt only (options.method and options.loss are ignored). The base error
+// E_0 is replaced by the frames; error parameters that a frame makes
+// unidentifiable (e.g. joint 1's offset, when joint 1 turns about the base z
+// axis) are eliminated with the rule "sensor-frame". Throws
 // std::invalid_argument as calibrate does.
 SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::vector<Measurements>& series,
                                                const CalibrationOptions& options);

@@ -57,15 +57,9 @@ struct CalibrationResult {
 
 const char* to_string(JointTermSet terms);
 
-// The joint terms of `options.terms` identified together with the geometric
-// errors of `result` (a geometric calibration of `m`, whose kept parameters it
-// re-estimates), chosen by k-fold cross-validation for Auto. Updates result's
-// errors, RMS, statistics, joint_terms and term_selection. calibrate() calls
-// it; calibrations in sensor frames call it on the measurements mapped into
-// the world by the identified frames.
-void add_joint_terms(const Robot& robot, const Measurements& m, const CalibrationOptions& options, CalibrationResult& result);
-
-// Identifies the error parameters from measurements. Throws std::invalid_argument
+// Identifies the error parameters from measurements, and the joint terms of
+// options.terms with them (one solve; Auto: by cross-validation, every
+// candidate in term_selection). Throws std::invalid_argument
 // for too few measurements or poses that leave parameters unidentifiable (it
 // names them).
 CalibrationResult calibrate(const Robot& robot, const Measurements& measurements, const CalibrationOptions& options);
