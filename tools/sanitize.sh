@@ -23,7 +23,7 @@ cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_
 cmake --build build-sanitize -j "$(nproc)" --target kinegen_tests
 cd build-sanitize
 # Left to the README's test command:
-# - the real-data joint-term cross-validation (30 s normally, over 10 min under ASan);
+# - the real-data joint-term tests (RealArmTerms: 30 and 50 s normally, many minutes under ASan);
 # - the two longest vision tests (1 to 3 min each at -O1 under ASan): the shorter
 #   vision tests run the same rendering, detection and calibration code;
 # - the comparison of generated/ with a fresh generation: the generator's last bits
@@ -31,6 +31,6 @@ cd build-sanitize
 #   not at -O1), and generated/ is what the Release build generates. The generator itself runs
 #   here, instrumented, in the build and in the other GeneratedSync tests.
 if [ $# -eq 0 ]; then
-  set -- -L unit -E 'Ur10SeriesAJointTermsByCrossValidation|Vision.CalibrationRecoversRenderedIntrinsicsAndBaseline|Vision.HandEyeCalibrationRecoversTheCameraMount|GeneratedSync.CommittedCodeEqualsFreshGeneration'
+  set -- -L unit -E 'RealArmTerms\.|Vision.CalibrationRecoversRenderedIntrinsicsAndBaseline|Vision.HandEyeCalibrationRecoversTheCameraMount|GeneratedSync.CommittedCodeEqualsFreshGeneration'
 fi
 ctest --output-on-failure -j "$(nproc)" "$@"

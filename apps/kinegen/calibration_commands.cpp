@@ -52,6 +52,7 @@ struct CalibrateOptions {
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
   JointTermSet terms = JointTermSet::None;
+  PoseWeights pose_weights = PoseWeights::Reach;
   bool json = false;
 };
 struct ValidateOptions {
@@ -131,8 +132,8 @@ int run_calibrate(const CalibrateOptions& o) {
     if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
       throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
     }
-    return calibrate_in_sensor_frames(*robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms},
-                                      o.json);
+    return calibrate_in_sensor_frames(
+        *robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms, o.pose_weights}, o.json);
   }
   if (!o.frames_out.empty()) throw UsageError("--frames-out: only with --frame sensor");
   std::vector<std::string> warnings;
@@ -143,6 +144,7 @@ int run_calibrate(const CalibrateOptions& o) {
   options.method = o.method;
   options.loss = o.loss;
   options.terms = o.terms;
+  options.pose_weights = o.pose_weights;
   check_writable({o.out});
   std::optional<Measurements> validation;
   if (!o.validation.empty()) validation = joined(read_series(model, {o.validation}, o.format, &warnings));
@@ -173,7 +175,8 @@ int run_calibrate(const CalibrateOptions& o) {
                       {"measurements", m.size()}, {"measurement", to_string(m.kind)},
                       {"identifiable", r.identifiability.kept.size()}, {"rms_before", r.rms_before},
                       {"rms_after", r.rms_after}, {"sigma", r.sigma}, {"iterations", r.iterations},
-                      {"parameters", parameters}, {"joint_terms", joint_terms_json(r)}, {"converged", r.converged},
+                      {"parameters", parameters}, {"joint_terms", joint_terms_json(r)}, {"pose_weights", pose_weights_json(r)},
+                      {"converged", r.converged},
                       {"warnings", warnings}, {"calibrated_robot", o.out}}
                      .dump(2)
               << "\n";
@@ -185,7 +188,7 @@ int run_calibrate(const CalibrateOptions& o) {
       std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), r.errors[k],
                                r.stddev[k], is_rotation_parameter(k) ? "rad" : to_string(model.length_unit));
     }
-    std::cout << joint_terms_text(r);
+    std::cout << joint_terms_text(r) << pose_weights_text(r, model);
     std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} ({} iterations); noise estimate {:.3g}\n",
                              r.rms_before, r.rms_after, to_string(model.length_unit), r.iterations, r.sigma);
     if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
@@ -329,6 +332,10 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_option("--terms", o->terms, "Non-geometric joint terms: none, compliance, harmonics, all, or auto (k-fold "
                                        "cross-validation keeps those that help)")
       ->transform(CLI::CheckedTransformer(terms));
+  const std::map<std::string, PoseWeights> weights = {{"reach", PoseWeights::Reach}, {"estimated", PoseWeights::Estimated}};
+  cmd->add_option("--pose-weights", o->pose_weights, "Pose measurements without sigma columns: reach (1 rad weighs like the "
+                                                     "reach) or estimated (position and rotation rows by their residual levels)")
+      ->transform(CLI::CheckedTransformer(weights));
   cmd->add_option("--report", o->report, "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here");
   cmd->add_option("--validation", o->validation, "With --report: held-out measurements (same format and frame)");
   cmd->add_flag("--json", o->json, "Print one JSON object");

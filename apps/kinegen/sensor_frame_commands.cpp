@@ -64,7 +64,8 @@ void print(const ChainModel& model, const std::vector<std::string>& files, const
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"frame", "sensor"}, {"frames", frames},
                       {"identifiable", c.arm.identifiability.kept.size()}, {"rms_before", c.arm.rms_before},
                       {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma}, {"converged", c.arm.converged},
-                      {"parameters", parameters}, {"joint_terms", joint_terms_json(c.arm)}, {"warnings", c.arm.warnings}}
+                      {"parameters", parameters}, {"joint_terms", joint_terms_json(c.arm)},
+                      {"pose_weights", pose_weights_json(c.arm)}, {"warnings", c.arm.warnings}}
                      .dump(2)
               << "\n";
     return;
@@ -83,7 +84,7 @@ void print(const ChainModel& model, const std::vector<std::string>& files, const
     std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), c.arm.errors[k], c.arm.stddev[k],
                              is_rotation_parameter(k) ? "rad" : unit);
   }
-  std::cout << joint_terms_text(c.arm);
+  std::cout << joint_terms_text(c.arm) << pose_weights_text(c.arm, model);
   std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} (the nominal arm in the identified frames first)\n",
                            c.arm.rms_before, c.arm.rms_after, unit);
   for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
@@ -123,6 +124,12 @@ std::string joint_terms_text(const CalibrationResult& r) {
   return text;
 }
 
+std::string pose_weights_text(const CalibrationResult& r, const ChainModel& model) {
+  if (r.estimated_position_sigma <= 0) return "";
+  return fmt::format("  pose rows weighted by their residual levels: position {:.4g} {}, rotation {:.4g} rad per coordinate\n",
+                     r.estimated_position_sigma, to_string(model.length_unit), r.estimated_rotation_sigma);
+}
+
 int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, bool as_json) {
   const ChainModel& model = robot.model();
   std::vector<std::string> notes;
@@ -132,6 +139,7 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   check_writable({o.out, o.frames_out});
   CalibrationOptions options;
   options.terms = o.terms;
+  options.pose_weights = o.pose_weights;
   const SeriesCalibration c = calibrate_with_sensor_frames(robot, series, options);
   if (!as_json) {
     for (const auto& n : notes) std::cerr << "note: " << n << "\n";

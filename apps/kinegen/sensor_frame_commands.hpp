@@ -25,11 +25,16 @@ Measurements joined(const std::vector<Measurements>& series);
 // JSON: report::joint_terms_json).
 std::string joint_terms_text(const CalibrationResult& r);
 using report::joint_terms_json;
+// The estimated pose weights (PoseWeights::Estimated) as a text line, nothing
+// otherwise (as JSON: report::pose_weights_json).
+std::string pose_weights_text(const CalibrationResult& r, const ChainModel& model);
+using report::pose_weights_json;
 
 struct SensorFrameOutputs {
   std::vector<std::string> files;  // one series per file
   std::string format, out, frames_out, report, validation;
   JointTermSet terms = JointTermSet::None;
+  PoseWeights pose_weights = PoseWeights::Reach;
 };
 
 // Prints (text or JSON) and writes the calibration with one sensor frame per

@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/solver.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
@@ -45,6 +46,7 @@ struct PyCalibration {
   std::shared_ptr<PyRobot> calibrated;
   py::dict parameters;  // name -> identified value (rad or length unit), the identifiable ones
   py::dict stddev;
+  std::vector<SensorFrame> frames;  // calibrate_sensor_frames: one per series
 };
 
 JointTermSet term_set_named(const std::string& name) {
@@ -68,10 +70,32 @@ py::dict terms_dict(const JointTerms& t, const JointTerms& sd) {
   return d;
 }
 
+PoseWeights pose_weights_named(const std::string& name) {
+  for (PoseWeights w : {PoseWeights::Reach, PoseWeights::Estimated}) {
+    if (name == to_string(w)) return w;
+  }
+  throw std::invalid_argument("pose_weights: expected 'reach' or 'estimated', got '" + name + "'");
+}
+
+// The parameters by name and the calibrated arm (the robot's own joint terms,
+// from a calibrated file, plus the ones identified through them).
+void finish(const PyRobot& r, PyCalibration& out) {
+  for (int k : out.result.identifiability.kept) {
+    out.parameters[py::str(error_parameter_name(k))] = out.result.errors[k];
+    out.stddev[py::str(error_parameter_name(k))] = out.result.stddev[k];
+  }
+  ChainModel calibrated = r.model();
+  apply_errors(calibrated, out.result.errors);
+  const JointTerms total = joint_terms_sum(calibrated.joint_terms, out.result.joint_terms, calibrated.dof());
+  out.calibrated = std::make_shared<PyRobot>();
+  out.calibrated->robot = with_joint_terms(numeric_robot(std::move(calibrated)), total);
+}
+
 PyCalibration calibrate(const PyRobot& r, const Array& Q, const Array& P, const std::string& method, const std::string& loss,
-                        const std::string& terms) {
+                        const std::string& terms, const std::string& pose_weights) {
   CalibrationOptions options;
   options.terms = term_set_named(terms);
+  options.pose_weights = pose_weights_named(pose_weights);
   if (method == "lm") {
     options.method = CalibrationMethod::LevenbergMarquardt;
   } else if (method == "linear") {
@@ -94,16 +118,27 @@ PyCalibration calibrate(const PyRobot& r, const Array& Q, const Array& P, const 
     py::gil_scoped_release release;
     out.result = kinegen::calibrate(*r.robot, m, options);
   }
-  for (int k : out.result.identifiability.kept) {
-    out.parameters[py::str(error_parameter_name(k))] = out.result.errors[k];
-    out.stddev[py::str(error_parameter_name(k))] = out.result.stddev[k];
+  finish(r, out);
+  return out;
+}
+
+// Every series (Q, P) measured in its own sensor frame.
+PyCalibration calibrate_sensor_frames(const PyRobot& r, const std::vector<std::pair<Array, Array>>& series,
+                                      const std::string& terms, const std::string& pose_weights) {
+  if (series.empty()) throw std::invalid_argument("series: expected a list of (Q, P) pairs, got an empty list");
+  CalibrationOptions options;
+  options.terms = term_set_named(terms);
+  options.pose_weights = pose_weights_named(pose_weights);
+  std::vector<Measurements> m;
+  for (const auto& [Q, P] : series) m.push_back(measurements(r, Q, P));
+  PyCalibration out;
+  {
+    py::gil_scoped_release release;
+    SeriesCalibration c = calibrate_with_sensor_frames(*r.robot, m, options);
+    out.result = std::move(c.arm);
+    out.frames = std::move(c.frames);
   }
-  ChainModel calibrated = r.model();
-  apply_errors(calibrated, out.result.errors);
-  // The robot's own terms (a calibrated file) and the ones identified through them.
-  const JointTerms total = joint_terms_sum(calibrated.joint_terms, out.result.joint_terms, calibrated.dof());
-  out.calibrated = std::make_shared<PyRobot>();
-  out.calibrated->robot = with_joint_terms(numeric_robot(std::move(calibrated)), total);
+  finish(r, out);
   return out;
 }
 
@@ -186,11 +221,44 @@ void bind_calibration(py::module_& m) {
             return l;
           },
           "With terms='auto': (terms, cross-validated RMS, chosen) per candidate")
+      .def_property_readonly(
+          "pose_weights",
+          [](const PyCalibration& c) {
+            py::dict d;
+            d["mode"] = c.result.estimated_position_sigma > 0 ? "estimated" : "reach";
+            if (c.result.estimated_position_sigma > 0) {
+              d["position_sigma"] = c.result.estimated_position_sigma;
+              d["rotation_sigma"] = c.result.estimated_rotation_sigma;
+            }
+            return d;
+          },
+          "How pose rows were weighted: mode, and the estimated residual levels per coordinate (length unit, rad)")
+      .def_property_readonly(
+          "frames",
+          [](const PyCalibration& c) {
+            std::vector<Eigen::Matrix4d> f;
+            for (const auto& s : c.frames) f.push_back(s.world_from_sensor.matrix());
+            return f;
+          },
+          "calibrate_sensor_frames: world_from_sensor (4x4) of each series")
+      .def_property_readonly(
+          "frames_stddev",
+          [](const PyCalibration& c) {
+            std::vector<Eigen::Matrix<double, 6, 1>> f;
+            for (const auto& s : c.frames) f.push_back(s.stddev);
+            return f;
+          },
+          "Their standard deviations: rotation x, y, z (rad, a right perturbation), translation x, y, z")
       .def_readonly("calibrated", &PyCalibration::calibrated, "The calibrated arm, a kinegen.Robot");
   m.def("calibrate", &calibrate, py::arg("robot"), py::arg("Q"), py::arg("P"), py::arg("method") = "lm",
-        py::arg("loss") = "none", py::arg("terms") = "none",
+        py::arg("loss") = "none", py::arg("terms") = "none", py::arg("pose_weights") = "reach",
         "Identify the error parameters from measured positions (N, 3) or poses (N, 6); terms: none, compliance, "
-        "harmonics, all or auto (cross-validation keeps those that help)");
+        "harmonics, all or auto (cross-validation keeps those that help); pose_weights: reach or estimated "
+        "(rotation rows against position rows by their residual levels)");
+  m.def("calibrate_sensor_frames", &calibrate_sensor_frames, py::arg("robot"), py::arg("series"), py::arg("terms") = "none",
+        py::arg("pose_weights") = "reach",
+        "Identify the arm's errors and one sensor frame per series from [(Q, P), ...] measured in each sensor's own "
+        "frame (a closed-form registration starts the solve); the frames in .frames, the joint terms as in calibrate");
   m.def("validate", &validate, py::arg("robot"), py::arg("Q"), py::arg("P"),
         "Position errors of the robot on measurements: rms, mean, max, p95");
   m.def("plan_poses", &plan, py::arg("robot"), py::arg("count") = 50, py::arg("measure") = "position",

@@ -170,6 +170,48 @@ def test_calibration_recovers_the_truth(ta40):
     assert set(calibrated) == {"rms", "mean", "max", "p95", "unit"}
 
 
+def turned(axis, angle, offset):
+    """A rigid transform (4, 4): Rodrigues' rotation about `axis`, then `offset`."""
+    k = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    T = np.eye(4)
+    T[:3, :3] = np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+    T[:3, 3] = offset
+    return T
+
+
+def test_calibration_in_sensor_frames(ta40):
+    """Two series, each seen by a tracker in its own frame (half a turn, metres
+    away): the arm and both frames identified, predictions exact in either frame."""
+    rng = np.random.default_rng(9)
+    n = 6 * (ta40.dof + 1)
+    truth = np.where(np.arange(n) % 6 < 3, rng.normal(0, 0.5, n), rng.normal(0, 0.002, n))
+    Q = kinegen.plan_poses(ta40, count=80, seed=4)
+    P = kinegen.simulate(ta40, Q, truth)
+    S = [turned([0.3, -0.2, 1], np.pi, [5000, -2000, 700]), turned([-1, 0.5, 0.2], 2.4, [-3000, 4000, -1000])]
+
+    def seen(T, points):
+        return (np.linalg.inv(T) @ np.c_[points, np.ones(len(points))].T).T[:, :3]
+
+    res = kinegen.calibrate_sensor_frames(ta40, [(Q[::2], seen(S[0], P[::2])), (Q[1::2], seen(S[1], P[1::2]))])
+    # Exact data: what is left is the error model's second order (about 1e-7 of the reach).
+    assert res.converged and res.residual_rms < 1e-3 < res.residual_rms_before
+    assert len(res.frames) == 2 and len(res.frames_stddev) == 2 and res.frames[0].shape == (4, 4)
+    # The frames absorb the base error E_0, so compare the move between the trackers.
+    move, true_move = np.linalg.inv(res.frames[0]) @ res.frames[1], np.linalg.inv(S[0]) @ S[1]
+    np.testing.assert_allclose(move[:3, :3], true_move[:3, :3], atol=1e-6)
+    np.testing.assert_allclose(move[:3, 3], true_move[:3, 3], atol=1e-3)
+    held_out = configurations(ta40, 30, seed=13)
+    truth_positions = kinegen.simulate(ta40, held_out, truth)
+    predicted = seen(res.frames[1], res.calibrated.fk(held_out)[:, :3, 3])
+    np.testing.assert_allclose(predicted, seen(S[1], truth_positions), atol=2e-3)
+    assert res.pose_weights == {"mode": "reach"}
+    with pytest.raises(ValueError, match="expected a list of"):
+        kinegen.calibrate_sensor_frames(ta40, [])
+    with pytest.raises(ValueError, match="pose_weights: expected"):
+        kinegen.calibrate(ta40, Q, P, pose_weights="heavy")
+
+
 def test_sagging_arm_joint_terms(ta40, tmp_path):
     """Compliance under gravity: identified, applied by the calibrated robot, and
     read back from a calibrated file as the CLI writes it (kinegen.Robot applies its terms)."""

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/process.hpp"
+#include "kinegen/registry/registry.hpp"
 
 namespace {
 
@@ -62,6 +63,34 @@ TEST(CliReport, WorldFrameWithHeldOutPosesAndRepeats) {
   const Result bad = kinegen("calibrate ta40 --measurements " + fit + " --report " + (dir / "file").string());
   EXPECT_EQ(bad.code, 2) << bad.out;
   EXPECT_NE(bad.out.find("is a file, not a directory"), std::string::npos) << bad.out;
+}
+
+}  // namespace
+
+namespace {
+
+// --pose-weights estimated on simulated poses (0.05 mm per coordinate, rotation
+// noise reach-scaled): the levels in the output and in report.json match the
+// noise; the default says "reach"; a wrong value is a usage error.
+TEST(CliReport, PoseWeightsEstimatedFromTheResiduals) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "kinegen_report_pose_weights";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string fit = (dir / "fit.csv").string();
+  ASSERT_EQ(kinegen("simulate ta40 --noise 0.05 --poses 120 --measure pose --out " + fit).code, 0);
+  const Result r = kinegen("calibrate ta40 --measurements " + fit + " --pose-weights estimated --json --report " +
+                           (dir / "report").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  ASSERT_EQ(j["pose_weights"]["mode"], "estimated") << r.out;
+  EXPECT_NEAR(j["pose_weights"]["position_sigma"].get<double>(), 0.05, 0.01);
+  const double reach = kinegen::load_robot("ta40")->model().reach();
+  EXPECT_NEAR(j["pose_weights"]["rotation_sigma"].get<double>(), 0.05 / reach, 0.01 / reach);
+  const auto report = read_json(dir / "report" / "report.json");
+  EXPECT_EQ(report["pose_weights"], j["pose_weights"]);
+  const auto reach_weighted = nlohmann::json::parse(kinegen("calibrate ta40 --measurements " + fit + " --json").out);
+  EXPECT_EQ(reach_weighted["pose_weights"]["mode"], "reach");
+  EXPECT_EQ(kinegen("calibrate ta40 --measurements " + fit + " --pose-weights heavy").code, 2);
 }
 
 }  // namespace

@@ -20,50 +20,15 @@
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/io/tracker_file.hpp"
 #include "kinegen/registry/registry.hpp"
+#include "ur10_series_a.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace kinegen;
-
-Eigen::Isometry3d sensor_pose(double turn, const Eigen::Vector3d& axis, const Eigen::Vector3d& offset) {
-  Eigen::Isometry3d S = Eigen::Isometry3d::Identity();
-  S.linear() = Eigen::AngleAxisd(turn, axis.normalized()).toRotationMatrix();
-  S.translation() = offset;
-  return S;
-}
-
-// The rows of `all` with index parity `parity` (0: even, 1: odd).
-Measurements every_other(const Measurements& all, std::size_t parity) {
-  Measurements m;
-  m.kind = all.kind;
-  for (std::size_t k = parity; k < all.size(); k += 2) {
-    m.q.push_back(all.q[k]);
-    m.position.push_back(all.position[k]);
-    if (all.kind == Measurement::Pose) m.rotation.push_back(all.rotation[k]);
-  }
-  return m;
-}
-
-// The real UR10 of the IPA dataset (Series A, development data) through a
-// tracker format of examples/tracker/: all rows, even rows (fit), odd (held out).
-struct Ur10SeriesA {
-  std::unique_ptr<Robot> robot;
-  Measurements all, fit, held;
-};
-
-std::optional<Ur10SeriesA> ur10_series_a(const std::string& format_name) {
-  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
-  if (!fs::exists(data)) return std::nullopt;
-  Ur10SeriesA d;
-  d.robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
-  const TrackerFormat format =
-      read_tracker_format(std::string(KINEGEN_SOURCE_DIR) + "/examples/tracker/" + format_name, d.robot->model());
-  d.all = read_tracker_measurements(data.string(), d.robot->model(), format, nullptr);
-  d.fit = every_other(d.all, 0);
-  d.held = every_other(d.all, 1);
-  return d;
-}
+using kinegen::testing::sensor_pose;
+using kinegen::testing::two_series;
+using kinegen::testing::ur10_series_a;
 
 struct Case {
   const char* robot;
@@ -144,14 +109,7 @@ TEST(SensorFramesRealData, Ur10SeriesAHeldOut) {
   // The fit rows as two series, the second seen by a tracker deliberately moved
   // (a quarter turn about a tilted axis, 4 m away): the same arm, two frames.
   const Eigen::Isometry3d moved = sensor_pose(M_PI / 2, {0.2, 1, 0.4}, {4000, -1500, 300});
-  std::vector<Measurements> halves(2);
-  for (std::size_t k = 0; k < fit.size(); ++k) {
-    const int half = (k / 2) % 2;  // interleaved: both halves see the whole workspace
-    Measurements& m = halves[half];
-    m.kind = fit.kind;
-    m.q.push_back(fit.q[k]);
-    m.position.push_back(half == 0 ? fit.position[k] : Eigen::Vector3d(moved * fit.position[k]));
-  }
+  const std::vector<Measurements> halves = two_series(fit, moved);
   const SeriesCalibration two = calibrate_with_sensor_frames(*robot, halves, {});
   const ErrorStatistics held_two = position_errors(*robot, two.arm.errors, to_world(held, two.frames[0].world_from_sensor));
   // The second frame is the first one composed with the deliberate move.
@@ -246,15 +204,7 @@ TEST(SensorFramesRealData, Ur10SeriesAPosesHeldOut) {
   ASSERT_EQ(all.kind, Measurement::Pose);
   const Eigen::Isometry3d moved = sensor_pose(M_PI / 2, {0.2, 1, 0.4}, {4000, -1500, 300});
   const Measurements &fit = d->fit, &held = d->held;
-  std::vector<Measurements> halves(2);
-  for (std::size_t k = 0; k < all.size(); k += 2) {
-    Measurements& h = halves[(k / 4) % 2];
-    const bool second = (k / 4) % 2 == 1;
-    h.kind = all.kind;
-    h.q.push_back(all.q[k]);
-    h.position.push_back(second ? Eigen::Vector3d(moved * all.position[k]) : all.position[k]);
-    h.rotation.push_back(second ? so3::log(moved.linear() * so3::exp(all.rotation[k])) : all.rotation[k]);
-  }
+  const std::vector<Measurements> halves = two_series(fit, moved);
   const SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, {});
   const Measurements held_world = to_world(held, c.frames[0].world_from_sensor);
   const ErrorStatistics calibrated = position_errors(*robot, c.arm.errors, held_world);
@@ -275,34 +225,6 @@ TEST(SensorFramesRealData, Ur10SeriesAPosesHeldOut) {
   EXPECT_LT(rotation, 2e-3);
   EXPECT_LT(held_two.rms, 0.47);
   EXPECT_LT((recovered.translation() - moved.inverse().translation()).norm(), 0.5);
-}
-
-}  // namespace
-
-namespace {
-
-// The real UR10 (Series A, position, even rows fit, odd held out) with the
-// non-geometric terms chosen by cross-validation on the fit rows, identified
-// with the tracker frame and the geometric errors in one solve.
-TEST(SensorFramesRealData, Ur10SeriesAJointTermsByCrossValidation) {
-  const auto d = ur10_series_a("ipa_ur10_position.yaml");
-  if (!d) GTEST_SKIP() << "../shared/data/realdata not found";
-  const auto& robot = d->robot;
-  const Measurements &fit = d->fit, &held = d->held;
-  const SeriesCalibration g = calibrate_with_sensor_frames(*robot, {fit}, {});
-  const double geometric = position_errors(*robot, g.arm.errors, to_world(held, g.frames[0].world_from_sensor)).rms;
-  CalibrationOptions options;
-  options.terms = JointTermSet::Auto;
-  const SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, options);
-  const double with_terms =
-      position_errors(*robot, c.arm.errors, to_world(held, c.frames[0].world_from_sensor), c.arm.joint_terms).rms;
-  for (const auto& t : c.arm.term_selection) {
-    std::printf("  UR10 terms %-22s cross-validated RMS %.4f mm%s\n", t.name.c_str(), t.cv_rms, t.chosen ? " (kept)" : "");
-  }
-  std::printf("UR10 Series A held-out RMS: geometric %.4f mm, with the terms cross-validation kept %.4f mm\n", geometric, with_terms);
-  EXPECT_FALSE(c.arm.joint_terms.empty());
-  EXPECT_LT(with_terms, 0.42);  // the "Real arms" issue's goal
-  EXPECT_LT(with_terms, geometric);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "arm_problem.hpp"
 #include "residuals.hpp"
+#include "pose_weights.hpp"
 #include "term_selection.hpp"
 
 namespace kinegen {
@@ -97,12 +98,59 @@ std::vector<int> kept_with_free_base(const ChainModel& model, IdentifiabilityRep
   return kept;
 }
 
+// The identified frames with their statistics, and the nominal arm's RMS in them.
+void add_frames(const Robot& robot, const calibration_detail::ArmProblem& problem, const calibration_detail::ArmSolution& x,
+                SeriesCalibration& out) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
+  double before = 0;
+  std::size_t rows = 0;
+  for (std::size_t s = 0; s < problem.series.size(); ++s) {
+    SensorFrame f;
+    f.world_from_sensor = calibration_detail::frame_isometry(x.frames[s]);
+    f.rows = problem.series[s].size();
+    const Measurements world = to_world(problem.series[s], f.world_from_sensor);
+    f.rms_after = position_errors(robot, out.arm.errors, world, out.arm.joint_terms).rms;
+    const double nominal = position_errors(robot, zero, world).rms;
+    before += nominal * nominal * f.rows;
+    rows += f.rows;
+    for (int i = 0; i < 6; ++i) {
+      const int c = static_cast<int>(problem.kept.size() + 6 * s) + i;
+      f.stddev[i] = std::sqrt(x.covariance(c, c));
+    }
+    out.frames.push_back(f);
+  }
+  out.arm.rms_before = std::sqrt(before / std::max<std::size_t>(rows, 1));
+}
+
+// PoseWeights::Estimated: geometric solves re-weight the rows until the levels
+// settle (pose_weights.hpp), then the whole calibration runs on the weighted rows.
+SeriesCalibration with_estimated_weights(const Robot& robot, const std::vector<Measurements>& series,
+                                         const CalibrationOptions& options) {
+  using namespace calibration_detail;
+  CalibrationOptions fixed = options;
+  fixed.pose_weights = PoseWeights::Reach;
+  CalibrationOptions geometric = fixed;
+  geometric.terms = JointTermSet::None;
+  Eigen::Vector2d levels;
+  const auto weighted = weighted_by_levels(series, robot.model().reach(), [&](const std::vector<Measurements>& s) {
+    const SeriesCalibration c = calibrate_with_sensor_frames(robot, s, geometric);
+    std::vector<Eigen::Isometry3d> frames;
+    for (const SensorFrame& f : c.frames) frames.push_back(f.world_from_sensor);
+    return residual_levels(robot, s, c.arm.errors, {}, frames);
+  }, levels);
+  SeriesCalibration out = calibrate_with_sensor_frames(robot, weighted, fixed);
+  out.arm.estimated_position_sigma = levels[0];
+  out.arm.estimated_rotation_sigma = levels[1];
+  return out;
+}
+
 }  // namespace
 
 SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::vector<Measurements>& series,
                                                const CalibrationOptions& options) {
   using namespace calibration_detail;
   if (series.empty()) throw std::invalid_argument("no measurement series");
+  if (estimates_pose_weights(options, series)) return with_estimated_weights(robot, series, options);
   const ChainModel& model = robot.model();
   SeriesCalibration out;
   out.arm.identifiability = analyze_identifiability(model, series[0].kind);
@@ -131,22 +179,7 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
     x = solve_arm(robot, problem, x, o.max_iterations, true);
   }
   store_solution(robot, problem, x, out.arm);
-  double before = 0;
-  for (std::size_t s = 0; s < series.size(); ++s) {
-    SensorFrame f;
-    f.world_from_sensor = frame_isometry(x.frames[s]);
-    f.rows = series[s].size();
-    const Measurements world = to_world(series[s], f.world_from_sensor);
-    f.rms_after = position_errors(robot, out.arm.errors, world, out.arm.joint_terms).rms;
-    const double nominal = position_errors(robot, zero, world).rms;  // the nominal arm in the identified frame
-    before += nominal * nominal * f.rows;
-    for (int i = 0; i < 6; ++i) {
-      const int c = static_cast<int>(kept.size() + 6 * s) + i;
-      f.stddev[i] = std::sqrt(x.covariance(c, c));
-    }
-    out.frames.push_back(f);
-  }
-  out.arm.rms_before = std::sqrt(before / rows);
+  add_frames(robot, problem, x, out);
   return out;
 }
 

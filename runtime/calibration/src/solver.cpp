@@ -2,6 +2,7 @@
 
 #include "arm_problem.hpp"
 #include "residuals.hpp"
+#include "pose_weights.hpp"
 #include "term_selection.hpp"
 
 #include <ceres/ceres.h>
@@ -254,9 +255,27 @@ void fill_statistics(const Robot& robot, const Measurements& m, const Calibratio
   }
 }
 
+// PoseWeights::Estimated: geometric solves re-weight the rows until the levels
+// settle (pose_weights.hpp), then the whole calibration runs on the weighted rows.
+CalibrationResult with_estimated_weights(const Robot& robot, const Measurements& m, const CalibrationOptions& options) {
+  CalibrationOptions fixed = options;
+  fixed.pose_weights = PoseWeights::Reach;
+  CalibrationOptions geometric = fixed;
+  geometric.terms = JointTermSet::None;
+  Eigen::Vector2d levels;
+  const auto weighted = calibration_detail::weighted_by_levels({m}, robot.model().reach(), [&](const std::vector<Measurements>& s) {
+    return calibration_detail::residual_levels(robot, s, calibrate(robot, s[0], geometric).errors, {}, {});
+  }, levels);
+  CalibrationResult result = calibrate(robot, weighted[0], fixed);
+  result.estimated_position_sigma = levels[0];
+  result.estimated_rotation_sigma = levels[1];
+  return result;
+}
+
 }  // namespace
 
 CalibrationResult calibrate(const Robot& robot, const Measurements& m, const CalibrationOptions& options) {
+  if (calibration_detail::estimates_pose_weights(options, {m})) return with_estimated_weights(robot, m, options);
   CalibrationResult result;
   result.identifiability = analyze_identifiability(robot.model(), m.kind);
   check_excitation(robot.model(), m, result.identifiability);

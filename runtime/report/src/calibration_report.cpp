@@ -219,7 +219,13 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
     html += stats_row("held-out poses, nominal model", j["validation"]["nominal"].get<ErrorStatistics>());
     html += stats_row("held-out poses, calibrated model", j["validation"]["calibrated"].get<ErrorStatistics>());
   }
-  html += fmt::format("</table><p>Estimated noise: {:.4g} {} per coordinate.</p>", j["sigma"].get<double>(), unit);
+  html += fmt::format("</table><p>Estimated noise: {:.4g} {} per coordinate.", j["sigma"].get<double>(), unit);
+  if (j.contains("pose_weights") && j["pose_weights"]["mode"] == "estimated") {
+    html += fmt::format(" Rotation rows weighted against position rows by their residual levels (variance components): "
+                        "{:.4g} {} and {:.4g} rad per coordinate.",
+                        j["pose_weights"]["position_sigma"].get<double>(), unit, j["pose_weights"]["rotation_sigma"].get<double>());
+  }
+  html += "</p>";
   if (!info.notes.empty()) {
     html += "<ul>";
     for (const auto& n : info.notes) html += "<li>" + html_escape(n) + "</li>";
@@ -247,6 +253,11 @@ json joint_terms_json(const CalibrationResult& r) {
           {"cosine", vector(t.cosine)}, {"cosine_stddev", vector(s.cosine)}};
 }
 
+json pose_weights_json(const CalibrationResult& r) {
+  if (r.estimated_position_sigma <= 0) return {{"mode", "reach"}};
+  return {{"mode", "estimated"}, {"position_sigma", r.estimated_position_sigma}, {"rotation_sigma", r.estimated_rotation_sigma}};
+}
+
 void write_calibration_report(const std::string& dir_text, const Robot& robot, const Measurements& fit,
                               const CalibrationResult& result, const CalibrationReport& info) {
   make_output_directory(dir_text);
@@ -269,6 +280,7 @@ void write_calibration_report(const std::string& dir_text, const Robot& robot, c
   j["parameters"] = parameters_json(robot, result, corr);
   j["iso9283"] = iso_json(iso);
   j["joint_terms"] = joint_terms_json(result);
+  if (fit.kind == Measurement::Pose) j["pose_weights"] = pose_weights_json(result);
   j["per_pose"] = {{"nominal", fit_errors.before}, {"calibrated", fit_errors.after}};
   j["notes"] = info.notes;
   write_data(dir, fit_errors, info.validation ? &held_errors : nullptr, corr);

@@ -21,6 +21,12 @@ enum class RobustLoss { None, Huber, Cauchy };
 // the joint angles, both, or (Auto) whichever of these k-fold cross-validation
 // on the fit data says predicts held-out rows best.
 enum class JointTermSet { None, Compliance, Harmonics, All, Auto };
+// How the rotation rows of pose measurements weigh against their position rows
+// when the measurements give no per-row standard deviations. Reach: a rotation
+// residual of 1 rad weighs like the arm's reach in length. Estimated: variance
+// components, each kind of row weighted by the inverse of its own residual
+// level, re-estimated from the solution until the ratio settles (1 %).
+enum class PoseWeights { Reach, Estimated };
 
 struct CalibrationOptions {
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
@@ -31,6 +37,7 @@ struct CalibrationOptions {
   // Auto keeps a set of terms only when it lowers the cross-validated RMS by this
   // fraction below the best smaller set (none, compliance, harmonics, both, in that order).
   double minimum_gain = 0.01;
+  PoseWeights pose_weights = PoseWeights::Reach;
 };
 
 // One candidate of the cross-validation: its terms and the held-out position RMS.
@@ -53,9 +60,13 @@ struct CalibrationResult {
   JointTerms joint_terms;              // identified non-geometric terms (empty without)
   JointTerms joint_terms_stddev;       // their standard deviations
   std::vector<TermCandidate> term_selection;  // the cross-validation, with JointTermSet::Auto
+  // PoseWeights::Estimated: the per-coordinate residual levels that weighted the
+  // rows, position (length unit) and rotation (rad); 0 when not estimated.
+  double estimated_position_sigma = 0, estimated_rotation_sigma = 0;
 };
 
 const char* to_string(JointTermSet terms);
+const char* to_string(PoseWeights weights);
 
 // Identifies the error parameters from measurements, and the joint terms of
 // options.terms with them (one solve; Auto: by cross-validation, every

@@ -29,6 +29,11 @@ struct CalibrationReport {
 // and standard deviations): report.json's "joint_terms" and the CLI's output.
 nlohmann::ordered_json joint_terms_json(const CalibrationResult& r);
 
+// How pose rows were weighted (PoseWeights): {"mode": "reach"} or, when
+// estimated, the per-coordinate residual levels (position in the length unit,
+// rotation in rad): report.json's "pose_weights" and the CLI's output.
+nlohmann::ordered_json pose_weights_json(const CalibrationResult& r);
+
 // Writes DIR/report.html, DIR/report.json and the plots (DIR is created).
 // `fit` are the measurements the result was fitted to, in the robot's world
 // frame. Throws OutputError when DIR cannot be written.

@@ -1,0 +1,73 @@
+#include "pose_weights.hpp"
+
+#include <cmath>
+
+#include "kinegen/codegen/so3.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
+
+namespace kinegen {
+
+const char* to_string(PoseWeights weights) { return weights == PoseWeights::Reach ? "reach" : "estimated"; }
+
+}  // namespace kinegen
+
+namespace kinegen::calibration_detail {
+
+bool estimates_pose_weights(const CalibrationOptions& options, const std::vector<Measurements>& series) {
+  if (options.pose_weights != PoseWeights::Estimated) return false;
+  for (const Measurements& m : series) {
+    if (m.kind != Measurement::Pose || !m.position_sigma.empty() || !m.rotation_sigma.empty()) return false;
+  }
+  return !series.empty();
+}
+
+Eigen::Vector2d residual_levels(const Robot& robot, const std::vector<Measurements>& series, const Eigen::VectorXd& eps,
+                                const JointTerms& terms, const std::vector<Eigen::Isometry3d>& frames) {
+  double position = 0, rotation = 0;
+  std::size_t rows = 0;
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    const Measurements& m = series[s];
+    const Eigen::Isometry3d S = frames.empty() ? Eigen::Isometry3d::Identity() : frames[s];
+    for (std::size_t k = 0; k < m.size(); ++k, ++rows) {
+      const Eigen::Isometry3d T = robot.fk_errors(effective_joints(robot.model(), terms, m.q[k]), eps);
+      position += (T.translation() - S * m.position[k]).squaredNorm();
+      rotation += so3::log(T.linear() * (S.linear() * so3::exp(m.rotation[k])).transpose()).squaredNorm();
+    }
+  }
+  return Eigen::Vector2d(std::sqrt(position / (3.0 * rows)), std::sqrt(rotation / (3.0 * rows)));
+}
+
+namespace {
+
+std::vector<Measurements> with_sigmas(const std::vector<Measurements>& series, const Eigen::Vector2d& levels) {
+  std::vector<Measurements> out = series;
+  for (Measurements& m : out) {
+    m.position_sigma.assign(m.size(), Eigen::Vector3d::Constant(levels[0]));
+    m.rotation_sigma.assign(m.size(), Eigen::Vector3d::Constant(levels[1]));
+    m.sigma_reference = levels[0];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Measurements> weighted_by_levels(const std::vector<Measurements>& series, double reach,
+                                             const std::function<Eigen::Vector2d(const std::vector<Measurements>&)>& levels_of_solve,
+                                             Eigen::Vector2d& levels) {
+  levels = levels_of_solve(series);
+  if (levels.minCoeff() <= 1e-12 * reach) {
+    levels.setZero();
+    return series;
+  }
+  std::vector<Measurements> weighted = with_sigmas(series, levels);
+  for (int solve = 1; solve < 6; ++solve) {
+    const Eigen::Vector2d next = levels_of_solve(weighted);
+    const double ratio = levels[1] / levels[0], next_ratio = next[1] / next[0];
+    levels = next;
+    weighted = with_sigmas(series, levels);
+    if (std::abs(next_ratio - ratio) <= 0.01 * ratio) break;
+  }
+  return weighted;
+}
+
+}  // namespace kinegen::calibration_detail
