@@ -1,15 +1,16 @@
 """A real arm from Python: the UR10 of the IPA dataset (Series A, a Leica laser
 tracker measuring in its own frame), calibrated on the even rows and checked on
-the odd ones.
+the odd ones, nothing registered by hand.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/calibrate_ur10.py [DATASET_DIR]
 
 1. read the tracker's file (';'-separated, decimal commas) with numpy;
-2. register the tracker frame to the robot's base: the rigid transform that
-   best maps the measured points onto the nominal model's (Kabsch / Umeyama
-   without scale, on the fit rows only);
-3. calibrate the geometric error model on the registered fit rows;
-4. report the held-out position errors, nominal against calibrated.
+2. the baseline: the nominal model rigidly registered to the fit rows (Kabsch /
+   Umeyama without scale), what a base + tool fit alone gives;
+3. calibrate_sensor_frames: the tracker frame identified with the geometric
+   errors (a closed-form registration starts the solve), then again with the
+   non-geometric joint terms that cross-validation on the fit rows keeps;
+4. report the held-out position errors, each through its own tracker frame.
 """
 import pathlib
 import sys
@@ -29,23 +30,28 @@ fit, held_out = np.arange(0, len(Q), 2), np.arange(1, len(Q), 2)
 
 
 def register(model_points, tracker_points):
-    """R, t with model ~ R tracker + t (least squares, proper rotation)."""
+    """world_from_tracker (4, 4) with model ~ R tracker + t (least squares, proper rotation)."""
     mc, tc = model_points.mean(axis=0), tracker_points.mean(axis=0)
     U, _, Vt = np.linalg.svd((model_points - mc).T @ (tracker_points - tc))
-    D = np.diag([1, 1, np.sign(np.linalg.det(U @ Vt))])
-    R = U @ D @ Vt
-    return R, mc - R @ tc
+    T = np.eye(4)
+    T[:3, :3] = U @ np.diag([1, 1, np.sign(np.linalg.det(U @ Vt))]) @ Vt
+    T[:3, 3] = mc - T[:3, :3] @ tc
+    return T
 
 
-nominal = arm.fk(Q)[:, :3, 3]  # batch FK: (N, 4, 4)
-R, t = register(nominal[fit], measured[fit])
-in_base = measured @ R.T + t
-res = kinegen.calibrate(arm, Q[fit], in_base[fit])
-before = kinegen.validate(arm, Q[held_out], in_base[held_out])
-after = kinegen.validate(res.calibrated, Q[held_out], in_base[held_out])
-print(f"UR10 Series A: {len(fit)} fit rows, {len(held_out)} held out; {len(res.parameters)} identifiable parameters")
-print(f"  registration residual (nominal model, fit rows): "
-      f"{np.sqrt(np.mean(np.sum((nominal[fit] - in_base[fit]) ** 2, axis=1))):.3f} mm RMS")
-print(f"  held-out position error, nominal + registration: rms {before['rms']:.3f} mm, p95 {before['p95']:.3f}, max {before['max']:.3f}")
-print(f"  held-out position error, calibrated:             rms {after['rms']:.3f} mm, p95 {after['p95']:.3f}, max {after['max']:.3f}")
-print(f"  fit residual {res.residual_rms_before:.3f} -> {res.residual_rms:.3f} mm RMS, converged: {res.converged}")
+def held_out_error(robot, world_from_tracker):
+    in_world = measured[held_out] @ world_from_tracker[:3, :3].T + world_from_tracker[:3, 3]
+    return kinegen.validate(robot, Q[held_out], in_world)
+
+
+nominal = held_out_error(arm, register(arm.fk(Q[fit])[:, :3, 3], measured[fit]))
+geometric = kinegen.calibrate_sensor_frames(arm, [(Q[fit], measured[fit])])
+terms = kinegen.calibrate_sensor_frames(arm, [(Q[fit], measured[fit])], terms="auto")
+print(f"UR10 Series A: {len(fit)} fit rows, {len(held_out)} held out; {len(geometric.parameters)} identifiable parameters")
+for name, result in (("nominal, rigidly registered", None), ("geometric, tracker frame identified", geometric),
+                     ("with the joint terms kept", terms)):
+    e = nominal if result is None else held_out_error(result.calibrated, result.frames[0])
+    print(f"  held-out position error, {name + ':':37s} rms {e['rms']:.3f} mm, p95 {e['p95']:.3f}, max {e['max']:.3f}")
+for candidate, cv_rms, chosen in terms.term_selection:
+    print(f"    cross-validation: {candidate:22s} {cv_rms:.4f} mm{'  (kept)' if chosen else ''}")
+print(f"  fit residual {terms.residual_rms_before:.3f} -> {terms.residual_rms:.3f} mm RMS, converged: {terms.converged}")

@@ -50,8 +50,11 @@ std::vector<int> usable_columns(const Robot& robot, const ArmProblem& problem, J
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * rows, g + t);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(n));
   // A torque shape that is zero up to rounding (a vertical first axis, a roll
-  // axis through the tool point) deflects nothing: not a term.
+  // axis through the tool point) deflects nothing: not a term. Nor is a
+  // deflection that moves the tool by rounding only (a roll axis through the
+  // measured point: its harmonics), however it is scaled.
   std::vector<bool> vanishes(columns.size(), true);
+  Eigen::VectorXd basis_norm2 = Eigen::VectorXd::Zero(t);
   std::size_t row = 0;
   for (std::size_t s = 0; s < problem.series.size(); ++s) {
     for (const Eigen::VectorXd& q : problem.series[s].q) {
@@ -62,12 +65,14 @@ std::vector<int> usable_columns(const Robot& robot, const ArmProblem& problem, J
       for (int c = 0; c < t; ++c) {
         const double scale = columns[c] < n ? 1e-9 * std::max(1.0, robot.model().reach()) : 1e-9;
         if (B.col(c).cwiseAbs().maxCoeff() > scale) vanishes[c] = false;
+        basis_norm2[c] += B.col(c).squaredNorm();
       }
       ++row;
     }
   }
   for (int c = 0; c < t; ++c) {
-    if (vanishes[c]) A.col(g + c).setZero();
+    const bool still = A.col(g + c).norm() <= 1e-9 * robot.model().reach() * std::sqrt(basis_norm2[c]);
+    if (vanishes[c] || still) A.col(g + c).setZero();
   }
   for (int c = 0; c < A.cols(); ++c) A.col(c) /= std::max(A.col(c).norm(), 1e-300);
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
