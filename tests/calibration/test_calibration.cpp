@@ -336,3 +336,37 @@ TEST(JointTerms, ComplianceIdentifiedFromASaggingArmWithinItsUncertainty) {
 }
 
 }  // namespace
+
+namespace {
+
+// Gear eccentricity on a UR10 whose measured point lies on the last joint's
+// axis (the T-Mac 93 mm along the flange z): the harmonics of joints 1 to 5 are
+// identified within their uncertainty; joint 6's, which turn the point about
+// itself, are no term at all (not a column fitted to rounding).
+TEST(JointTerms, HarmonicsOfARollThroughTheMeasuredPointAreNoTerm) {
+  const auto robot = kinegen::load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
+  const kinegen::ChainModel& model = robot->model();
+  kinegen::JointTerms eccentric;
+  eccentric.sine = Eigen::VectorXd::Constant(model.dof(), 3e-4);
+  eccentric.cosine = Eigen::VectorXd::Constant(model.dof(), -2e-4);
+  std::mt19937_64 rng(8);
+  kinegen::SimulationOptions sim;
+  sim.noise = 0.01;
+  sim.terms = eccentric;
+  const auto m = kinegen::simulate_measurements(*robot, Eigen::VectorXd::Zero(kinegen::error_parameter_count(model.dof())),
+                                                random_poses(model, 300, 9), sim, rng);
+  kinegen::CalibrationOptions options;
+  options.terms = kinegen::JointTermSet::Harmonics;
+  const kinegen::CalibrationResult r = kinegen::calibrate(*robot, m, options);
+  ASSERT_EQ(r.joint_terms.sine.size(), model.dof());
+  EXPECT_EQ(r.joint_terms_stddev.sine[5], 0.0);
+  EXPECT_EQ(r.joint_terms_stddev.cosine[5], 0.0);
+  EXPECT_EQ(r.joint_terms.sine[5], 0.0);
+  for (int i = 1; i < 5; ++i) {  // joint 1's harmonics trade with the base errors: not asserted
+    const double sd = r.joint_terms_stddev.sine[i];
+    EXPECT_GT(sd, 0) << "joint " << i + 1;
+    EXPECT_LT(std::abs(r.joint_terms.sine[i] - 3e-4), 4 * sd + 1e-9) << "joint " << i + 1;
+  }
+}
+
+}  // namespace
