@@ -9,6 +9,7 @@
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/iso9283.hpp"
 #include "kinegen/calibration/planning.hpp"
+#include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/solver.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
@@ -367,6 +368,46 @@ TEST(JointTerms, HarmonicsOfARollThroughTheMeasuredPointAreNoTerm) {
     EXPECT_GT(sd, 0) << "joint " << i + 1;
     EXPECT_LT(std::abs(r.joint_terms.sine[i] - 3e-4), 4 * sd + 1e-9) << "joint " << i + 1;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The sagging TA-40 measured by a tracker half a turn and metres away: the
+// compliance identified with the tracker frame and the geometric errors in one
+// solve (cross-validation keeps compliance, no harmonics), within 3 of its
+// standard deviations of the truth; the residual down to the noise.
+TEST(JointTerms, ComplianceIdentifiedInASensorFrameWithinItsUncertainty) {
+  const Campaign c = campaign("ta40", 6, false, Measurement::Position);
+  const kinegen::ChainModel& model = c.robot->model();
+  kinegen::SimulationOptions sim;
+  sim.noise = 0.02;
+  sim.terms.compliance = Eigen::VectorXd::Constant(model.dof(), 2e-7);
+  sim.terms.compliance[2] = 4e-7;
+  std::mt19937_64 rng(4);
+  const auto poses = kinegen::plan_poses(model, Measurement::Position, 120, kinegen::ObservabilityIndex::O1, 3);
+  const kinegen::Measurements world = kinegen::simulate_measurements(*c.robot, c.truth, poses, sim, rng);
+  Eigen::Isometry3d S = Eigen::Isometry3d::Identity();  // world_from_sensor
+  S.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d(0.3, -0.2, 1).normalized()).toRotationMatrix();
+  S.translation() = Eigen::Vector3d(4000, -2500, 800);
+  kinegen::CalibrationOptions options;
+  options.terms = kinegen::JointTermSet::Auto;
+  const kinegen::SeriesCalibration r =
+      kinegen::calibrate_with_sensor_frames(*c.robot, {kinegen::to_world(world, S.inverse())}, options);
+  ASSERT_EQ(r.arm.joint_terms.compliance.size(), model.dof());
+  EXPECT_EQ(r.arm.joint_terms.sine.size(), 0);
+  int identified = 0;
+  for (int i = 0; i < model.dof(); ++i) {
+    const double sd = r.arm.joint_terms_stddev.compliance[i];
+    if (sd == 0) continue;
+    ++identified;
+    std::printf("  sensor frame: joint %d compliance %.4g +- %.2g (true %.4g)\n", i + 1, r.arm.joint_terms.compliance[i], sd,
+                sim.terms.compliance[i]);
+    EXPECT_LT(std::abs(r.arm.joint_terms.compliance[i] - sim.terms.compliance[i]), 3 * sd + 1e-12);
+  }
+  EXPECT_GE(identified, 3);
+  EXPECT_LT(r.arm.rms_after, 1.5 * sim.noise * std::sqrt(3.0));  // down to the noise
 }
 
 }  // namespace
