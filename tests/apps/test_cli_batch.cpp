@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/io/measurement_file.hpp"
+#include "kinegen/registry/registry.hpp"
 #include "process.hpp"
 
 namespace {
@@ -168,6 +171,45 @@ TEST(CliBatch, TrackerFilesInTheSensorFrame) {
   EXPECT_LT(w["calibrated"]["rms"].get<double>(), 0.6 * w["nominal"]["rms"].get<double>());
   const Result bad = kinegen("calibrate " + robot + " --measurements " + (data / "Series_A/measurements_grid.csv").string());
   EXPECT_EQ(bad.code, 2) << bad.out;  // the tracker's file is not the plain CSV: a located error
+}
+
+// A sagging TA-40's campaign as a tracker half a turn away sees it:
+// `calibrate --frame sensor --terms compliance` identifies the compliance with
+// the frame; `validate --frames` on held-out rows of the same set-up leaves the
+// noise, where the geometric calibration cannot.
+TEST(CliBatch, JointTermsInTheSensorFrame) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "kinegen_sensor_terms";
+  fs::create_directories(dir);
+  const std::string fit = (dir / "fit.csv").string(), held = (dir / "held.csv").string(), truth = (dir / "truth.yaml").string();
+  ASSERT_EQ(kinegen("simulate ta40 --noise 0.02 --poses 120 --compliance 3e-7 --out " + fit + " --truth-out " + truth).code, 0);
+  ASSERT_EQ(kinegen("simulate ta40 --noise 0.02 --poses 40 --seed 7 --truth-in " + truth + " --out " + held).code, 0);
+  const auto robot = kinegen::load_robot("ta40");
+  Eigen::Isometry3d S = Eigen::Isometry3d::Identity();  // world_from_sensor
+  S.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d(0.3, -0.2, 1).normalized()).toRotationMatrix();
+  S.translation() = Eigen::Vector3d(4000, -2500, 800);
+  for (const std::string& f : {fit, held}) {
+    const auto m = kinegen::read_measurements(f, robot->model(), nullptr);
+    kinegen::write_measurements(f + ".sensor.csv", robot->model(), kinegen::to_world(m, S.inverse()));
+  }
+  const std::string cal = (dir / "cal.yaml").string(), frames = (dir / "frames.yaml").string();
+  const std::string geometric = (dir / "geometric.yaml").string(), geometric_frames = (dir / "geometric_frames.yaml").string();
+  const Result c = kinegen("calibrate ta40 --measurements " + fit + ".sensor.csv --frame sensor --terms compliance --json --out " +
+                           cal + " --frames-out " + frames);
+  ASSERT_EQ(c.code, 0) << c.out;
+  const auto j = nlohmann::json::parse(c.out.substr(c.out.find('{')));
+  EXPECT_EQ(j["joint_terms"]["compliance"].size(), 6u) << c.out;
+  ASSERT_EQ(kinegen("calibrate ta40 --measurements " + fit + ".sensor.csv --frame sensor --out " + geometric + " --frames-out " +
+                    geometric_frames).code, 0);
+  auto held_rms = [&](const std::string& calibration, const std::string& frames_file) {
+    const Result v = kinegen("validate ta40 --calibration " + calibration + " --measurements " + held + ".sensor.csv --frames " +
+                             frames_file + " --json");
+    EXPECT_EQ(v.code, 0) << v.out;
+    return nlohmann::json::parse(v.out)["calibrated"]["rms"].get<double>();
+  };
+  const double with_terms = held_rms(cal, frames), without = held_rms(geometric, geometric_frames);
+  std::printf("sagging TA-40 in a tracker's frame, held out: %.4f mm with compliance, %.4f mm geometric\n", with_terms, without);
+  EXPECT_LT(with_terms, 0.06);  // the noise: 0.02 mm per coordinate on the measurements
+  EXPECT_LT(with_terms, 0.5 * without);
 }
 
 TEST(CliBatch, CheckBuildsARobotFileThatIsNotCompiledIn) {
