@@ -25,12 +25,8 @@ cd build-sanitize
 # Left to the README's test command:
 # - the real-data joint-term tests (RealArmTerms: 30 and 50 s normally, many minutes under ASan);
 # - the two longest vision tests (1 to 3 min each at -O1 under ASan): the shorter
-#   vision tests run the same rendering, detection and calibration code;
-# - the comparison of generated/ with a fresh generation: the generator's last bits
-#   depend on the optimisation level (GCC fuses a * b + c into one rounding at -O2,
-#   not at -O1), and generated/ is what the Release build generates. The generator itself runs
-#   here, instrumented, in the build and in the other GeneratedSync tests.
+#   vision tests run the same rendering, detection and calibration code.
 if [ $# -eq 0 ]; then
-  set -- -L unit -E 'RealArmTerms\.|Vision.CalibrationRecoversRenderedIntrinsicsAndBaseline|Vision.HandEyeCalibrationRecoversTheCameraMount|GeneratedSync.CommittedCodeEqualsFreshGeneration'
+  set -- -L unit -E 'RealArmTerms\.|Vision.CalibrationRecoversRenderedIntrinsicsAndBaseline|Vision.HandEyeCalibrationRecoversTheCameraMount'
 fi
 ctest --output-on-failure -j "$(nproc)" "$@"

@@ -1354,7 +1354,7 @@ struct Ur5e {
       s.chain.sign = { 1.0, 1.0, 1.0, 1.0, 1.0, 1.0 };
       s.chain.offset = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
       s.chain.prepare();
-      s.point_in_6 = Eigen::Vector3d(0.0, -1.072850831100576e-28, -0.0996);
+      s.point_in_6 = Eigen::Vector3d(0.0, 0.0, -0.0996);
       s.height = 0.1332999999795512;
       s.psi2 = 0.0;
       s.psi3 = 0.0;

@@ -1,6 +1,7 @@
 #include "kinegen/kinematics/closed_form_structure.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -69,6 +70,11 @@ std::optional<closed_form::ParallelAxes> find_parallel_axes(AxisChain chain, dou
   if ((t5 + along * a6).head<2>().norm() > 1e-9 * reach) return refuse("joint axes 5 and 6 do not meet");
   const Eigen::Vector3d meet(0, 0, t5.z() + along * a6.z());
   s.point_in_6 = chain.C[5].inverse() * meet;
+  // Zero up to rounding is zero: the generated constant must not depend on how
+  // the compiler rounded it (GCC fuses a * b + c at -O2, not at -O1).
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(s.point_in_6[i]) < 1e-12 * reach) s.point_in_6[i] = 0;
+  }
   s.height = chain.C[2].translation().z() + chain.C[3].translation().z() + (chain.C[4] * meet).z();
   s.chain = chain;
   s.chain.prepare();
