@@ -4,7 +4,8 @@ the odd ones, nothing registered by hand.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/calibrate_ur10.py [DATASET_DIR]
 
-1. read the tracker's file (';'-separated, decimal commas) with numpy;
+1. read the tracker's own file (';'-separated, decimal commas, named columns)
+   through the format file the command line uses (examples/tracker/);
 2. the baseline: the nominal model rigidly registered to the fit rows (Kabsch /
    Umeyama without scale), what a base + tool fit alone gives;
 3. calibrate_sensor_frames: the tracker frame identified with the geometric
@@ -21,11 +22,10 @@ import kinegen
 
 here = pathlib.Path(__file__).resolve().parent
 data = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else here.parents[2] / "shared/data/realdata/ipa_ur10_landgraf"
-text = (data / "Series_A/measurements_grid.csv").read_text().replace(",", ".").splitlines()
-rows = np.array([[float(cell) for cell in line.split(";")] for line in text[1:] if line.strip()])
-Q, measured = rows[:, 7:13], rows[:, 14:17]  # joints (rad); T-Mac position in the tracker frame (mm)
-
 arm = kinegen.Robot(str(here / "ur10.yaml"))
+m = kinegen.read_measurements(arm, str(data / "Series_A/measurements_grid.csv"),
+                              format=str(here.parent / "tracker/ipa_ur10_position.yaml"))
+Q, measured = m["Q"], m["P"]  # joints (rad); the T-Mac's position in the tracker frame (mm)
 fit, held_out = np.arange(0, len(Q), 2), np.arange(1, len(Q), 2)
 
 

@@ -6,11 +6,12 @@
     J = arm.jacobian(Q)                    # (N, 6, 6): linear rows, then angular
     res = kinegen.calibrate(arm, Q, P)     # P: (N, 3) positions or (N, 6) with rotation vectors
     res = kinegen.calibrate_sensor_frames(arm, [(Q1, P1), (Q2, P2)])  # in each tracker's own frame
+    m = kinegen.read_measurements(arm, "export.csv", format="tracker.yaml")  # {"Q", "P", sigmas, "notes"}
 
 Radians and the robot file's length unit everywhere (docs/python.md).
 """
 from ._kinegen import (Calibration, IkSolution, Robot, calibrate, calibrate_sensor_frames, plan_poses,  # noqa: F401
-                       robots, simulate, validate)
+                       read_measurements, robots, simulate, validate)
 
-__all__ = ["Calibration", "IkSolution", "Robot", "calibrate", "calibrate_sensor_frames", "plan_poses", "robots",
-           "simulate", "validate"]
+__all__ = ["Calibration", "IkSolution", "Robot", "calibrate", "calibrate_sensor_frames", "plan_poses",
+           "read_measurements", "robots", "simulate", "validate"]

@@ -1,6 +1,6 @@
 // The Python module's shared pieces (python/src): the Python-side robot and
 // numpy shape checks. module.cpp binds robots and kinematics, calibration.cpp
-// the calibration functions.
+// the calibration functions, measurements.cpp the measurements and their files.
 #pragma once
 
 #include <pybind11/numpy.h>
@@ -8,9 +8,11 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "kinegen/identification/identifiability.hpp"
+#include "kinegen/io/measurement_file.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
 namespace kinegen::python {
@@ -37,6 +39,14 @@ Rows joint_rows(const Array& q, int dof, const char* what);
 // The i-th row of a (N, width) array (or the vector itself) as an Eigen vector.
 Eigen::VectorXd row(const Array& a, std::size_t i, int width);
 
+// Measurements from Q (N, dof), P (N, 3) positions or (N, 6) positions and
+// rotation vectors, and optional (N, 3) per-row sigmas (measurements.cpp).
+Measurements measurements(const PyRobot& r, const Array& Q, const Array& P, const std::optional<Array>& position_sigma,
+                          const std::optional<Array>& rotation_sigma);
+// One series of calibrate_sensor_frames: a (Q, P) pair or a read_measurements dict.
+Measurements series_measurements(const PyRobot& r, const py::handle& item);
+
 void bind_calibration(py::module_& m);
+void bind_measurements(py::module_& m);
 
 }  // namespace kinegen::python

@@ -18,29 +18,6 @@ namespace kinegen::python {
 
 namespace {
 
-// Q (N, dof) and P (N, 3) positions or (N, 6) positions and rotation vectors.
-Measurements measurements(const PyRobot& r, const Array& Q, const Array& P) {
-  const int n = r.model().dof();
-  const Rows rows = joint_rows(Q, n, "measurements");
-  if (rows.single) throw std::invalid_argument("measurements: expected Q of shape (N, " + std::to_string(n) + ")");
-  if (P.ndim() != 2 || static_cast<std::size_t>(P.shape(0)) != rows.count || (P.shape(1) != 3 && P.shape(1) != 6)) {
-    throw std::invalid_argument("measurements: expected P of shape (" + std::to_string(rows.count) + ", 3) positions or (" +
-                                std::to_string(rows.count) + ", 6) positions and rotation vectors");
-  }
-  Measurements m;
-  m.kind = P.shape(1) == 6 ? Measurement::Pose : Measurement::Position;
-  for (std::size_t k = 0; k < rows.count; ++k) {
-    const Eigen::VectorXd p = row(P, k, static_cast<int>(P.shape(1)));
-    if (!p.allFinite() || !row(Q, k, n).allFinite()) {
-      throw std::invalid_argument("measurements: row " + std::to_string(k) + " has a value that is not finite");
-    }
-    m.q.push_back(row(Q, k, n));
-    m.position.push_back(p.head<3>());
-    if (m.kind == Measurement::Pose) m.rotation.push_back(p.tail<3>());
-  }
-  return m;
-}
-
 struct PyCalibration {
   CalibrationResult result;
   std::shared_ptr<PyRobot> calibrated;
@@ -92,7 +69,8 @@ void finish(const PyRobot& r, PyCalibration& out) {
 }
 
 PyCalibration calibrate(const PyRobot& r, const Array& Q, const Array& P, const std::string& method, const std::string& loss,
-                        const std::string& terms, const std::string& pose_weights) {
+                        const std::string& terms, const std::string& pose_weights, const std::optional<Array>& position_sigma,
+                        const std::optional<Array>& rotation_sigma) {
   CalibrationOptions options;
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
@@ -112,7 +90,7 @@ PyCalibration calibrate(const PyRobot& r, const Array& Q, const Array& P, const 
   } else {
     throw std::invalid_argument("loss: expected 'none', 'huber' or 'cauchy', got '" + loss + "'");
   }
-  const Measurements m = measurements(r, Q, P);
+  const Measurements m = measurements(r, Q, P, position_sigma, rotation_sigma);
   PyCalibration out;
   {
     py::gil_scoped_release release;
@@ -122,15 +100,15 @@ PyCalibration calibrate(const PyRobot& r, const Array& Q, const Array& P, const 
   return out;
 }
 
-// Every series (Q, P) measured in its own sensor frame.
-PyCalibration calibrate_sensor_frames(const PyRobot& r, const std::vector<std::pair<Array, Array>>& series,
-                                      const std::string& terms, const std::string& pose_weights) {
-  if (series.empty()) throw std::invalid_argument("series: expected a list of (Q, P) pairs, got an empty list");
+// Every series, (Q, P) or a read_measurements dict, measured in its own sensor frame.
+PyCalibration calibrate_sensor_frames(const PyRobot& r, const py::list& series, const std::string& terms,
+                                      const std::string& pose_weights) {
+  if (series.empty()) throw std::invalid_argument("series: expected a list of (Q, P) pairs or measurement dicts, got an empty list");
   CalibrationOptions options;
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
   std::vector<Measurements> m;
-  for (const auto& [Q, P] : series) m.push_back(measurements(r, Q, P));
+  for (const py::handle& item : series) m.push_back(series_measurements(r, item));
   PyCalibration out;
   {
     py::gil_scoped_release release;
@@ -143,7 +121,7 @@ PyCalibration calibrate_sensor_frames(const PyRobot& r, const std::vector<std::p
 }
 
 py::dict validate(const PyRobot& r, const Array& Q, const Array& P) {
-  const Measurements m = measurements(r, Q, P);
+  const Measurements m = measurements(r, Q, P, std::nullopt, std::nullopt);
   const ErrorStatistics s = position_errors(*r.robot, Eigen::VectorXd::Zero(error_parameter_count(r.model().dof())), m);
   py::dict d;
   d["rms"] = s.rms;
@@ -252,13 +230,16 @@ void bind_calibration(py::module_& m) {
       .def_readonly("calibrated", &PyCalibration::calibrated, "The calibrated arm, a kinegen.Robot");
   m.def("calibrate", &calibrate, py::arg("robot"), py::arg("Q"), py::arg("P"), py::arg("method") = "lm",
         py::arg("loss") = "none", py::arg("terms") = "none", py::arg("pose_weights") = "reach",
+        py::arg("position_sigma") = std::nullopt, py::arg("rotation_sigma") = std::nullopt,
         "Identify the error parameters from measured positions (N, 3) or poses (N, 6); terms: none, compliance, "
         "harmonics, all or auto (cross-validation keeps those that help); pose_weights: reach or estimated "
-        "(rotation rows against position rows by their residual levels)");
+        "(rotation rows against position rows by their residual levels); position_sigma, rotation_sigma: (N, 3) "
+        "per-row standard deviations that weight the rows (length unit, rad)");
   m.def("calibrate_sensor_frames", &calibrate_sensor_frames, py::arg("robot"), py::arg("series"), py::arg("terms") = "none",
         py::arg("pose_weights") = "reach",
-        "Identify the arm's errors and one sensor frame per series from [(Q, P), ...] measured in each sensor's own "
-        "frame (a closed-form registration starts the solve); the frames in .frames, the joint terms as in calibrate");
+        "Identify the arm's errors and one sensor frame per series from [(Q, P), ...] or read_measurements dicts "
+        "(their sigmas weight the rows), measured in each sensor's own frame (a closed-form registration starts the "
+        "solve); the frames in .frames, the joint terms as in calibrate");
   m.def("validate", &validate, py::arg("robot"), py::arg("Q"), py::arg("P"),
         "Position errors of the robot on measurements: rms, mean, max, p95");
   m.def("plan_poses", &plan, py::arg("robot"), py::arg("count") = 50, py::arg("measure") = "position",

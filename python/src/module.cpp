@@ -279,4 +279,5 @@ PYBIND11_MODULE(_kinegen, m) {
   m.def("robots", &kinegen::compiled_robot_names, "Names of the compiled-in robots");
   bind_robot(m);
   bind_calibration(m);
+  bind_measurements(m);
 }

@@ -212,6 +212,45 @@ def test_calibration_in_sensor_frames(ta40):
         kinegen.calibrate(ta40, Q, P, pose_weights="heavy")
 
 
+def test_tracker_export_read_and_weighted(ta40, tmp_path):
+    """A tracker's own export (';', decimal commas, metres, named columns, a sigma
+    column, a column to ignore) read as the CLI reads it; its sigmas weight the fit."""
+    Q = kinegen.plan_poses(ta40, count=60, seed=5)
+    rng = np.random.default_rng(3)
+    n = 6 * (ta40.dof + 1)
+    truth = np.where(np.arange(n) % 6 < 3, rng.normal(0, 0.5, n), rng.normal(0, 0.002, n))
+    P = kinegen.simulate(ta40, Q, truth)
+    sigma = np.where(np.arange(len(Q)) % 2 == 1, 2.0, 0.01)  # mm: odd rows 200 times noisier
+    noisy = P + sigma[:, None] * rng.normal(size=P.shape)
+    (tmp_path / "format.yaml").write_text('delimiter: ";"\ndecimal: ","\njoints: [J1, J2, J3, J4, J5, J6]\n'
+                                          "position: [X, Y, Z]\nposition_unit: m\nsigma: {position: S}\n")
+    lines = ["J1;J2;J3;J4;J5;J6;X;Y;Z;S;Note"]
+    for q, p, s in zip(Q, noisy, sigma):
+        cells = [f"{v:.17g}" for v in [*q, *(p / 1000), s / 1000]]
+        lines.append(";".join(c.replace(".", ",") for c in cells) + ";ok")
+    (tmp_path / "export.csv").write_text("\n".join(lines) + "\n")
+    m = kinegen.read_measurements(ta40, str(tmp_path / "export.csv"), format=str(tmp_path / "format.yaml"))
+    assert m["Q"].shape == (60, 6) and m["P"].shape == (60, 3) and "rotation_sigma" not in m
+    np.testing.assert_allclose(m["P"], noisy, atol=1e-9)
+    np.testing.assert_allclose(m["position_sigma"], np.repeat(sigma[:, None], 3, axis=1), rtol=1e-12)
+    assert any("Note" in note for note in m["notes"]), m["notes"]
+    held_out = configurations(ta40, 40, seed=17)
+    truth_positions = kinegen.simulate(ta40, held_out, truth)
+    weighted = kinegen.calibrate(ta40, m["Q"], m["P"], position_sigma=m["position_sigma"])
+    plain = kinegen.calibrate(ta40, m["Q"], m["P"])
+    in_frame = kinegen.calibrate_sensor_frames(ta40, [m])  # the dict's sigmas weight it too
+    errors = [kinegen.validate(r.calibrated, held_out, truth_positions)["rms"] for r in (weighted, plain)]
+    assert errors[0] < 0.3 * errors[1], errors
+    S = np.linalg.inv(in_frame.frames[0])  # the tracker's frame is the world here, up to the base error
+    predicted = in_frame.calibrated.fk(held_out)[:, :3, 3] @ S[:3, :3].T + S[:3, 3]
+    assert np.sqrt(np.mean(np.sum((predicted - truth_positions) ** 2, axis=1))) < 0.3 * errors[1]
+    (tmp_path / "bad.csv").write_text(lines[0] + "\n" + lines[1].replace(";", ";x", 1) + "\n")
+    with pytest.raises(ValueError, match="bad.csv:2:"):
+        kinegen.read_measurements(ta40, str(tmp_path / "bad.csv"), format=str(tmp_path / "format.yaml"))
+    with pytest.raises(ValueError, match="position_sigma: expected shape"):
+        kinegen.calibrate(ta40, Q, P, position_sigma=np.ones((3, 3)))
+
+
 def test_sagging_arm_joint_terms(ta40, tmp_path):
     """Compliance under gravity: identified, applied by the calibrated robot, and
     read back from a calibrated file as the CLI writes it (kinegen.Robot applies its terms)."""

@@ -1,5 +1,6 @@
 #include "kinegen/io/measurement_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -62,6 +63,14 @@ std::string joint_header(const ChainModel& model) {
   std::string h;
   for (int i = 0; i < model.dof(); ++i) h += (i ? ",q" : "q") + std::to_string(i + 1);
   return h;
+}
+
+double median_position_sigma(const Measurements& m) {
+  if (m.position_sigma.empty()) return 0;
+  std::vector<double> all;
+  for (const auto& s : m.position_sigma) all.insert(all.end(), {s.x(), s.y(), s.z()});
+  std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
+  return all[all.size() / 2];
 }
 
 Measurements read_measurements(const std::string& path, const ChainModel& model, std::vector<std::string>* warnings) {

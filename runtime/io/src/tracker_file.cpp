@@ -183,12 +183,7 @@ Measurements read_tracker_measurements(const std::string& path, const ChainModel
       m.rotation_sigma.push_back(sigma(in, index, orientation_sigma_at, f.orientation_sigma.size(), f.angle_scale));
     }
   }
-  if (!m.position_sigma.empty()) {
-    std::vector<double> all;
-    for (const auto& s : m.position_sigma) all.insert(all.end(), {s.x(), s.y(), s.z()});
-    std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
-    m.sigma_reference = all[all.size() / 2];
-  }
+  m.sigma_reference = median_position_sigma(m);
   return m;
 }
 

@@ -27,6 +27,9 @@ struct Measurements {
   std::size_t size() const { return q.size(); }
 };
 
+// The median of every position sigma coordinate (Measurements::sigma_reference); 0 without sigmas.
+double median_position_sigma(const Measurements& m);
+
 // CSV (docs/calibration.md): a header line, then one row per pose:
 // q1..qn, x, y, z [, rx, ry, rz]. The header decides position or pose.
 // Joint values outside the limits are accepted with a warning in `warnings`.
