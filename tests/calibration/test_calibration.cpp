@@ -285,6 +285,31 @@ TEST(Iso9283, RepeatabilityAndAccuracyOfRepeatedPoses) {
 
 namespace {
 
+// The sagging TA-40's compliance: 2e-7 rad per (unit mass x mm), about 1 mrad at
+// full reach, and 4e-7 on joint 3.
+kinegen::JointTerms ta40_sag(int dof) {
+  kinegen::JointTerms sag;
+  sag.compliance = Eigen::VectorXd::Constant(dof, 2e-7);
+  sag.compliance[2] = 4e-7;
+  return sag;
+}
+
+// Compliance only (no harmonics), every identifiable joint's within 3 of its
+// standard deviations of the truth, and at least 3 of them identifiable.
+void expect_compliance_within_its_uncertainty(const kinegen::CalibrationResult& r, const kinegen::JointTerms& truth) {
+  ASSERT_EQ(r.joint_terms.compliance.size(), truth.compliance.size());
+  EXPECT_EQ(r.joint_terms.sine.size(), 0);
+  int identified = 0;
+  for (int i = 0; i < truth.compliance.size(); ++i) {
+    const double sd = r.joint_terms_stddev.compliance[i];
+    if (sd == 0) continue;  // not identifiable (e.g. joint 1's vertical axis carries no gravity torque)
+    ++identified;
+    std::printf("  joint %d compliance %.4g +- %.2g (true %.4g)\n", i + 1, r.joint_terms.compliance[i], sd, truth.compliance[i]);
+    EXPECT_LT(std::abs(r.joint_terms.compliance[i] - truth.compliance[i]), 3 * sd + 1e-12);
+  }
+  EXPECT_GE(identified, 3);
+}
+
 // A TA-40 that sags like a hydraulic arm: joint compliance under gravity on top
 // of its geometric errors. Cross-validation keeps the compliance terms (and no
 // harmonics); the identified compliance matches the truth within 3 of its
@@ -293,9 +318,7 @@ namespace {
 TEST(JointTerms, ComplianceIdentifiedFromASaggingArmWithinItsUncertainty) {
   const Campaign c = campaign("ta40", 6, false, Measurement::Position);
   const kinegen::ChainModel& model = c.robot->model();
-  kinegen::JointTerms sag;
-  sag.compliance = Eigen::VectorXd::Constant(model.dof(), 2e-7);  // rad per (unit mass x mm): ~1 mrad at full reach
-  sag.compliance[2] = 4e-7;
+  const kinegen::JointTerms sag = ta40_sag(model.dof());
   const auto poses = kinegen::plan_poses(model, Measurement::Position, 120, kinegen::ObservabilityIndex::O1, 3);
   std::mt19937_64 rng(4);
   kinegen::SimulationOptions sim;
@@ -306,17 +329,7 @@ TEST(JointTerms, ComplianceIdentifiedFromASaggingArmWithinItsUncertainty) {
   options.terms = kinegen::JointTermSet::Auto;
   const kinegen::CalibrationResult r = kinegen::calibrate(*c.robot, m, options);
   for (const auto& t : r.term_selection) std::printf("  terms %-22s cross-validated RMS %.4f mm%s\n", t.name.c_str(), t.cv_rms, t.chosen ? "  (chosen)" : "");
-  ASSERT_EQ(r.joint_terms.compliance.size(), model.dof());
-  EXPECT_EQ(r.joint_terms.sine.size(), 0);
-  int identified = 0;
-  for (int i = 0; i < model.dof(); ++i) {
-    const double sd = r.joint_terms_stddev.compliance[i];
-    if (sd == 0) continue;  // not identifiable (e.g. joint 1's vertical axis carries no gravity torque)
-    ++identified;
-    std::printf("  joint %d compliance %.4g +- %.2g (true %.4g)\n", i + 1, r.joint_terms.compliance[i], sd, sag.compliance[i]);
-    EXPECT_LT(std::abs(r.joint_terms.compliance[i] - sag.compliance[i]), 3 * sd + 1e-12);
-  }
-  EXPECT_GE(identified, 3);
+  expect_compliance_within_its_uncertainty(r, sag);
   const auto held = random_poses(model, 60, 21);
   std::mt19937_64 rng2(5);
   kinegen::SimulationOptions exact;
@@ -383,8 +396,7 @@ TEST(JointTerms, ComplianceIdentifiedInASensorFrameWithinItsUncertainty) {
   const kinegen::ChainModel& model = c.robot->model();
   kinegen::SimulationOptions sim;
   sim.noise = 0.02;
-  sim.terms.compliance = Eigen::VectorXd::Constant(model.dof(), 2e-7);
-  sim.terms.compliance[2] = 4e-7;
+  sim.terms = ta40_sag(model.dof());
   std::mt19937_64 rng(4);
   const auto poses = kinegen::plan_poses(model, Measurement::Position, 120, kinegen::ObservabilityIndex::O1, 3);
   const kinegen::Measurements world = kinegen::simulate_measurements(*c.robot, c.truth, poses, sim, rng);
@@ -395,18 +407,7 @@ TEST(JointTerms, ComplianceIdentifiedInASensorFrameWithinItsUncertainty) {
   options.terms = kinegen::JointTermSet::Auto;
   const kinegen::SeriesCalibration r =
       kinegen::calibrate_with_sensor_frames(*c.robot, {kinegen::to_world(world, S.inverse())}, options);
-  ASSERT_EQ(r.arm.joint_terms.compliance.size(), model.dof());
-  EXPECT_EQ(r.arm.joint_terms.sine.size(), 0);
-  int identified = 0;
-  for (int i = 0; i < model.dof(); ++i) {
-    const double sd = r.arm.joint_terms_stddev.compliance[i];
-    if (sd == 0) continue;
-    ++identified;
-    std::printf("  sensor frame: joint %d compliance %.4g +- %.2g (true %.4g)\n", i + 1, r.arm.joint_terms.compliance[i], sd,
-                sim.terms.compliance[i]);
-    EXPECT_LT(std::abs(r.arm.joint_terms.compliance[i] - sim.terms.compliance[i]), 3 * sd + 1e-12);
-  }
-  EXPECT_GE(identified, 3);
+  expect_compliance_within_its_uncertainty(r.arm, sim.terms);
   EXPECT_LT(r.arm.rms_after, 1.5 * sim.noise * std::sqrt(3.0));  // down to the noise
 }
 
