@@ -342,17 +342,7 @@ nlohmann::ordered_json manifest_of(const ChainModel& model, const std::string& s
 // joint terms would be dropped without a word, so such a file is refused.
 void refuse_joint_terms(const ChainModel& model, const std::string& source_file) {
   if (model.joint_terms.empty()) return;
-  int line = 0;
-  std::istringstream text(model.source_text);
-  std::string row;
-  for (int k = 1; std::getline(text, row); ++k) {
-    const auto start = row.find_first_not_of(" \t");
-    if (start != std::string::npos && (row.compare(start, 12, "joint_terms:") == 0 || row.compare(start, 20, "<kinegen_joint_terms") == 0)) {
-      line = k;
-      break;
-    }
-  }
-  throw RobotFileError(source_file, line, 0, "joint_terms",
+  throw RobotFileError(source_file, model.joint_terms.source_line, 0, "joint_terms",
                        "generated code is geometric only and would drop the calibrated joint terms; use the file at "
                        "run time (kinegen fk/ik/... and the Python module apply them), or remove the section to generate "
                        "the geometric arm");

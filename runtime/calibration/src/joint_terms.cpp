@@ -166,7 +166,8 @@ std::vector<int> choose_term_columns(const Robot& robot, const ArmProblem& probl
   return columns;
 }
 
-void store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x, CalibrationResult& result) {
+std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x,
+                                   CalibrationResult& result) {
   const int n = robot.model().dof(), p = static_cast<int>(problem.kept.size());
   const int terms_at = p + 6 * static_cast<int>(x.frames.size());
   if (!x.converged) {
@@ -184,16 +185,18 @@ void store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolu
   for (std::size_t i = 0; i < problem.columns.size(); ++i) sd[i] = std::sqrt(x.covariance(terms_at + i, terms_at + i));
   result.joint_terms = terms_of(problem, x.terms, n);
   result.joint_terms_stddev = terms_of(problem, sd, n);
+  std::vector<double> series_rms;
   double sum = 0;
   std::size_t count = 0;
   for (std::size_t s = 0; s < problem.series.size(); ++s) {
     const Measurements& m = problem.series[s];
     const Measurements world = problem.free_frames ? to_world(m, frame_isometry(x.frames[s])) : m;
-    const double rms = position_errors(robot, result.errors, world, result.joint_terms).rms;
-    sum += rms * rms * m.size();
+    series_rms.push_back(position_errors(robot, result.errors, world, result.joint_terms).rms);
+    sum += series_rms.back() * series_rms.back() * m.size();
     count += m.size();
   }
   result.rms_after = std::sqrt(sum / std::max<std::size_t>(count, 1));
+  return series_rms;
 }
 
 }  // namespace calibration_detail

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "kinegen/codegen/so3.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
+#include "residuals.hpp"
 
 namespace kinegen {
 
@@ -23,6 +23,7 @@ bool estimates_pose_weights(const CalibrationOptions& options, const std::vector
 
 Eigen::Vector2d residual_levels(const Robot& robot, const std::vector<Measurements>& series, const Eigen::VectorXd& eps,
                                 const JointTerms& terms, const std::vector<Eigen::Isometry3d>& frames) {
+  const double reach = robot.model().reach();
   double position = 0, rotation = 0;
   std::size_t rows = 0;
   for (std::size_t s = 0; s < series.size(); ++s) {
@@ -30,8 +31,9 @@ Eigen::Vector2d residual_levels(const Robot& robot, const std::vector<Measuremen
     const Eigen::Isometry3d S = frames.empty() ? Eigen::Isometry3d::Identity() : frames[s];
     for (std::size_t k = 0; k < m.size(); ++k, ++rows) {
       const Eigen::Isometry3d T = robot.fk_errors(effective_joints(robot.model(), terms, m.q[k]), eps);
-      position += (T.translation() - S * m.position[k]).squaredNorm();
-      rotation += so3::log(T.linear() * (S.linear() * so3::exp(m.rotation[k])).transpose()).squaredNorm();
+      const Eigen::VectorXd r = residual(T, m, k, reach, S);  // rotation rows scaled by the reach
+      position += r.head<3>().squaredNorm();
+      rotation += r.tail<3>().squaredNorm() / (reach * reach);
     }
   }
   return Eigen::Vector2d(std::sqrt(position / (3.0 * rows)), std::sqrt(rotation / (3.0 * rows)));

@@ -100,7 +100,7 @@ std::vector<int> kept_with_free_base(const ChainModel& model, IdentifiabilityRep
 
 // The identified frames with their statistics, and the nominal arm's RMS in them.
 void add_frames(const Robot& robot, const calibration_detail::ArmProblem& problem, const calibration_detail::ArmSolution& x,
-                SeriesCalibration& out) {
+                const std::vector<double>& series_rms, SeriesCalibration& out) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
   double before = 0;
   std::size_t rows = 0;
@@ -109,7 +109,7 @@ void add_frames(const Robot& robot, const calibration_detail::ArmProblem& proble
     f.world_from_sensor = calibration_detail::frame_isometry(x.frames[s]);
     f.rows = problem.series[s].size();
     const Measurements world = to_world(problem.series[s], f.world_from_sensor);
-    f.rms_after = position_errors(robot, out.arm.errors, world, out.arm.joint_terms).rms;
+    f.rms_after = series_rms[s];
     const double nominal = position_errors(robot, zero, world).rms;
     before += nominal * nominal * f.rows;
     rows += f.rows;
@@ -178,8 +178,7 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
     problem.columns = choose_term_columns(robot, problem, x, o, out.arm);
     x = solve_arm(robot, problem, x, o.max_iterations, true);
   }
-  store_solution(robot, problem, x, out.arm);
-  add_frames(robot, problem, x, out);
+  add_frames(robot, problem, x, store_solution(robot, problem, x, out.arm), out);
   return out;
 }
 

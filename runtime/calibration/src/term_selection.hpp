@@ -20,8 +20,10 @@ std::vector<int> choose_term_columns(const Robot& robot, const ArmProblem& probl
                                      const CalibrationOptions& options, CalibrationResult& result);
 
 // result's errors, covariance, standard deviations, sigma, joint terms and
-// position RMS (every series through its frame) from a solve with statistics.
-void store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x, CalibrationResult& result);
+// position RMS (every series through its frame) from a solve with statistics;
+// returns each series' position RMS.
+std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x,
+                                   CalibrationResult& result);
 
 // The joint terms of options.terms identified with the geometric errors of
 // `result` (a world-frame calibration of m, whose kept parameters it

@@ -218,7 +218,12 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
   read_joints(r, root, u, model);
   if (const YAML::Node ik = root["ik"]) read_ik(r, ik, model);
   if (const YAML::Node errors = root["errors"]) read_errors(r, errors, u, model);
-  if (const YAML::Node terms = root["joint_terms"]) read_joint_terms(r, terms, model);
+  if (const YAML::Node terms = root["joint_terms"]) {
+    read_joint_terms(r, terms, model);
+    for (const auto& entry : root) {
+      if (entry.first.Scalar() == "joint_terms") model.joint_terms.source_line = Reader::line_of(entry.first);
+    }
+  }
   return model;
 }
 

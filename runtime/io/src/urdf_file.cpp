@@ -235,6 +235,7 @@ void read_joint_terms(const tinyxml2::XMLElement* robot, const std::string& path
   read("compliance", model.joint_terms.compliance);
   read("sine", model.joint_terms.sine);
   read("cosine", model.joint_terms.cosine);
+  model.joint_terms.source_line = e->GetLineNum();
 }
 
 // A '<' followed by a blank starts no tag: tinyxml2 reads one anyway,

@@ -79,6 +79,7 @@ inline constexpr const char* kIkPreferenceWords = "elbow_up, elbow_down, wrist_n
 // (kinematics/joint_terms.hpp). Each vector has one entry per joint, or none.
 struct JointTerms {
   Eigen::VectorXd compliance, sine, cosine;
+  int source_line = 0;  // where a robot file gives them (0: not from a file)
   bool empty() const { return compliance.size() == 0 && sine.size() == 0 && cosine.size() == 0; }
 };
 
