@@ -8,10 +8,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# The SIMD joint trigonometry and the batch path use the widest vector unit the
-# compiler is allowed to target; on by default because the generated code is
-# meant to run on the machine that builds it.
-option(KINEGEN_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
+# Portable by default: everything is built for Debian's amd64 baseline (x86-64,
+# SSE2, GCC's default target), so the build, the install and the .deb run on any
+# x86-64 CPU; the batch kernels are also compiled for AVX2 and AVX-512 and
+# chosen at run time (runtime/registry). KINEGEN_NATIVE=ON compiles kinegen's
+# own code for the building machine's CPU instead: for binaries that never leave
+# it. The flag is never exported to projects that use the installed package.
+option(KINEGEN_NATIVE "Compile kinegen for the building machine's CPU (-march=native; binaries for this machine only)" OFF)
 option(KINEGEN_BUILD_TESTS "Build the test suite" ON)
 option(KINEGEN_BUILD_BENCH "Build the benchmarks" ON)
 option(KINEGEN_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; tools/fuzz.sh)" OFF)
@@ -37,11 +40,10 @@ if(KINEGEN_BUILD_TESTS)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# Our code is built with -march=native; shared libraries we link (orocos-KDL)
-# were built for baseline x86-64 and call inline Eigen templates that our
-# executables would otherwise export and interpose (64-byte vs 16-byte aligned
-# allocation: a double free inside KDL). Hidden visibility keeps each side's
-# instantiations to itself.
+# Hidden visibility: our executables export none of the inline Eigen templates
+# they instantiate, so no shared library we link binds to our copies (and the
+# Python module exports only its init function). The Eigen ABI itself is kept
+# one by EIGEN_MAX_ALIGN_BYTES=16 (runtime/codegen, kinegen/core/eigen_abi.hpp).
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 if(KINEGEN_NATIVE)

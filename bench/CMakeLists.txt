@@ -3,8 +3,6 @@ find_package(benchmark REQUIRED)
 kinegen_add_robot(skew6 ${PROJECT_SOURCE_DIR}/tests/robots/skew6.yaml OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_bench GROUP bench)
 kinegen_robot_registry(kinegen_bench_robots GROUP bench)
 add_executable(kinegen_bench bench_kinematics.cpp kdl_lma.cpp)
-# See kdl_lma.hpp: this file must match the Debian KDL library's Eigen ABI.
-set_source_files_properties(kdl_lma.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
 target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots kinegen_bench_robots kinegen_registry kinegen_ik
                                             kinegen_kdl_reference
                                             fmt::fmt)

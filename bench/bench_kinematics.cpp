@@ -76,28 +76,30 @@ void generated_jacobian(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// kNativeBatchWidth configurations per call, one per SIMD lane.
+// The batch path as programs get it (Robot::fk_many / jacobian_many) with the
+// kernels of one instruction level (the registry's AVX2 or AVX-512 build, or the
+// baseline instantiation), over the 1024 configurations in one call.
 template <class G, bool kJacobian>
-void generated_batch(benchmark::State& state) {
-  constexpr int W = kinegen::kNativeBatchWidth;
-  using B = kinegen::Batch<W>;
+void generated_batch(benchmark::State& state, kinegen::IsaLevel level) {
+  const kinegen::GeneratedRobot<G> robot(model_of<G>(), kinegen::compiled_batch_kernels(G::kName, level));
   const auto& qs = pool<G>();
-  std::vector<typename G::template JointVector<B>> batches(kPool / W);
-  for (int b = 0; b < kPool / W; ++b)
-    for (int i = 0; i < G::kDof; ++i)
-      for (int lane = 0; lane < W; ++lane) batches[b][i].lane(lane) = qs[b * W + lane][i];
-  std::size_t k = 0;
+  std::vector<double> q(kPool * G::kDof);
+  for (int k = 0; k < kPool; ++k) Eigen::Map<Eigen::VectorXd>(q.data() + k * G::kDof, G::kDof) = qs[k];
+  std::vector<double> out(kPool * (kJacobian ? 6 * G::kDof : 16));
   for (auto _ : state) {
-    const auto& q = batches[k++ % batches.size()];
-    if constexpr (kJacobian) {
-      auto J = G::jacobian(q);
-      benchmark::DoNotOptimize(J);
-    } else {
-      auto pose = G::fk(q);
-      benchmark::DoNotOptimize(pose);
-    }
+    kJacobian ? robot.jacobian_many(q.data(), kPool, out.data()) : robot.fk_many(q.data(), kPool, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(state.iterations() * W);
+  state.SetItemsProcessed(state.iterations() * kPool);
+}
+
+// The levels this CPU has, lowest first.
+std::vector<kinegen::IsaLevel> cpu_levels() {
+  std::vector<kinegen::IsaLevel> out;
+  for (auto l : {kinegen::IsaLevel::Baseline, kinegen::IsaLevel::Avx2, kinegen::IsaLevel::Avx512})
+    if (static_cast<int>(l) <= static_cast<int>(kinegen::cpu_isa_level())) out.push_back(l);
+  return out;
 }
 
 template <class G>
@@ -350,11 +352,16 @@ void sincos_simd_x6(benchmark::State& state) {
 template <class G>
 void register_robot(const char* name) {
   benchmark::RegisterBenchmark(fmt::format("fk/{}/generated", name).c_str(), generated_fk<G>);
-  benchmark::RegisterBenchmark(fmt::format("fk/{}/batch", name).c_str(), generated_batch<G, false>);
+  for (const kinegen::IsaLevel level : cpu_levels()) {
+    const char* l = kinegen::IsaLevelToString(level);
+    benchmark::RegisterBenchmark(fmt::format("fk/{}/batch_{}", name, l).c_str(),
+                                 [level](benchmark::State& s) { generated_batch<G, false>(s, level); });
+    benchmark::RegisterBenchmark(fmt::format("jacobian/{}/batch_{}", name, l).c_str(),
+                                 [level](benchmark::State& s) { generated_batch<G, true>(s, level); });
+  }
   benchmark::RegisterBenchmark(fmt::format("fk/{}/numeric", name).c_str(), numeric_fk<G>);
   benchmark::RegisterBenchmark(fmt::format("fk/{}/kdl", name).c_str(), kdl_fk<G>);
   benchmark::RegisterBenchmark(fmt::format("jacobian/{}/generated", name).c_str(), generated_jacobian<G>);
-  benchmark::RegisterBenchmark(fmt::format("jacobian/{}/batch", name).c_str(), generated_batch<G, true>);
   benchmark::RegisterBenchmark(fmt::format("jacobian/{}/numeric", name).c_str(), numeric_jacobian<G>);
   benchmark::RegisterBenchmark(fmt::format("jacobian/{}/kdl", name).c_str(), kdl_jacobian<G>);
   benchmark::RegisterBenchmark(fmt::format("identification_position/{}/generated", name).c_str(),
@@ -389,18 +396,30 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const auto it = ns_per_item_.find(key);
       return it == ns_per_item_.end() ? NAN : it->second;
     };
-    std::printf("\nns per configuration, and speed-up of generated code (same run):\n");
+    const std::string in_use = kinegen::IsaLevelToString(kinegen::batch_isa_level());
+    std::printf("\nns per configuration, and speed-up of generated code (same run; batch: the %s kernels in use):\n",
+                in_use.c_str());
     std::printf("%-10s %-9s %10s %10s %10s %10s %12s %12s %12s\n", "function", "robot", "generated", "batch",
                 "numeric", "kdl", "vs numeric", "vs kdl", "batch/scalar");
     for (const char* function : {"fk", "jacobian"}) {
       for (const char* robot : {"ta40", "puma560", "panda"}) {
         const std::string base = std::string(function) + "/" + robot + "/";
-        const double g = at(base + "generated"), b = at(base + "batch"), n = at(base + "numeric"),
+        const double g = at(base + "generated"), b = at(base + "batch_" + in_use), n = at(base + "numeric"),
                      k = at(base + "kdl");
         std::printf("%-10s %-9s %10.1f %10.1f %10.1f %10.1f %11.1fx %11.1fx %11.2fx\n", function, robot, g, b, n, k,
                     n / g, k / g, g / b);
       }
     }
+    std::printf("\nbatch / scalar throughput at each level this CPU has (same run):\n%-10s %-9s", "function", "robot");
+    for (const auto level : cpu_levels()) std::printf(" %10s", kinegen::IsaLevelToString(level));
+    for (const char* function : {"fk", "jacobian"}) {
+      for (const char* robot : {"ta40", "puma560", "panda"}) {
+        const std::string base = std::string(function) + "/" + robot + "/";
+        std::printf("\n%-10s %-9s", function, robot);
+        for (const auto l : cpu_levels()) std::printf(" %9.2fx", at(base + "generated") / at(base + "batch_" + kinegen::IsaLevelToString(l)));
+      }
+    }
+    std::printf("\n");
     std::printf("\nerror model, ns per configuration (central differences: of the numeric reference's fk_errors):\n");
     std::printf("%-9s %14s %14s %14s %16s %14s\n", "robot", "ident. pos.", "err. jac. pose", "central diff.",
                 "cd / ident. pos.", "ident. / fk");

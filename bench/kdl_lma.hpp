@@ -1,7 +1,5 @@
 // orocos-KDL's ChainIkSolverPos_LMA behind an interface that passes no Eigen
-// type: kdl_lma.cpp is compiled for the baseline x86-64 like the Debian KDL
-// library, because Eigen objects built with AVX-512 alignment (64 bytes) and
-// freed by code built for 16 bytes corrupt the heap ("double free").
+// type (kdl_lma.cpp alone includes its solver headers).
 #pragma once
 
 #include <kdl/chain.hpp>

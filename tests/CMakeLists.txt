@@ -33,7 +33,7 @@ endfunction()
 
 kinegen_test_executable(kinegen_tests unit
   kinematics/test_kinematics.cpp kinematics/test_published_values.cpp kinematics/test_numeric_reference.cpp
-  kinematics/test_joint_terms_robot.cpp
+  kinematics/test_joint_terms_robot.cpp registry/test_batch_kernels.cpp
   io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
@@ -50,6 +50,18 @@ add_test(NAME Architecture.ComponentsLayersAndSizes
          COMMAND ${CMAKE_COMMAND} -DGRAPH=${CMAKE_BINARY_DIR}/kinegen_components.cmake -DSOURCE=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_architecture.cmake)
 set_tests_properties(Architecture.ComponentsLayersAndSizes PROPERTIES LABELS unit)
+
+# The code built for AVX2 and AVX-512 shares no symbol with the baseline code.
+if(TARGET kinegen_registry AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  add_test(NAME BatchKernels.IsaFilesDefineNoSharedSymbols
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/registry/isa_objects_test.sh $<TARGET_OBJECTS:kinegen_registry>
+                   $<TARGET_OBJECTS:kinegen_codegen> COMMAND_EXPAND_LISTS)
+  set_tests_properties(BatchKernels.IsaFilesDefineNoSharedSymbols PROPERTIES LABELS unit)
+  add_test(NAME BatchKernels.TheCliSaysAndLowersItsLevel
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/registry/isa_env_test.sh $<TARGET_FILE:kinegen>
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(BatchKernels.TheCliSaysAndLowersItsLevel PROPERTIES LABELS integration)
+endif()
 
 # The package as others use it (tests/package/): the install, moved, used by
 # examples/consumer from outside the source tree; the Debian package's contents.

@@ -4,6 +4,7 @@
 # command group, one options struct per command.
 add_library(kinegen_cli_common STATIC cli.cpp arguments.cpp)
 target_link_libraries(kinegen_cli_common PUBLIC kinegen_registry CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(kinegen_cli_common PRIVATE KINEGEN_VERSION="${PROJECT_VERSION}")
 
 add_executable(kinegen main.cpp kinematics_commands.cpp batch_commands.cpp check_file.cpp)
 target_link_libraries(kinegen PRIVATE kinegen_cli_common kinegen_ik kinegen_identification)

@@ -27,6 +27,13 @@ std::string joined(const std::vector<std::string>& names) {
   return h;
 }
 
+// The rows one after another, as the batch calls take them.
+std::vector<double> packed(const std::vector<Eigen::VectorXd>& rows, int n) {
+  std::vector<double> q(rows.size() * n);
+  for (std::size_t k = 0; k < rows.size(); ++k) Eigen::Map<Eigen::VectorXd>(q.data() + k * n, n) = rows[k];
+  return q;
+}
+
 }  // namespace
 
 int run_fk_batch(const Robot& robot, const std::string& configurations, const std::string& out) {
@@ -34,12 +41,14 @@ int run_fk_batch(const Robot& robot, const std::string& configurations, const st
   const auto rows = read_configurations(configurations, model);
   std::string text = joined(joint_columns(model)) + ",x,y,z,r11,r12,r13,r21,r22,r23,r31,r32,r33\n";
   text.reserve(rows.size() * (model.dof() + 12) * 24);
-  for (const Eigen::VectorXd& q : rows) {
-    const Eigen::Isometry3d pose = robot.fk(q);
-    append_row(text, q);
-    for (int i = 0; i < 3; ++i) text += "," + number_text(pose.translation()[i]);
+  std::vector<double> T(16 * rows.size());
+  robot.fk_many(packed(rows, model.dof()).data(), rows.size(), T.data());  // the batch kernels
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    append_row(text, rows[k]);
+    const double* t = T.data() + 16 * k;
+    for (int i = 0; i < 3; ++i) text += "," + number_text(t[4 * i + 3]);
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) text += "," + number_text(pose.linear()(r, c));
+      for (int c = 0; c < 3; ++c) text += "," + number_text(t[4 * r + c]);
     text += "\n";
   }
   emit(text, out);
@@ -53,11 +62,12 @@ int run_jacobian_batch(const Robot& robot, const std::string& configurations, co
   for (int r = 1; r <= 6; ++r)
     for (int c = 1; c <= model.dof(); ++c) header.push_back("j" + std::to_string(r) + "_" + std::to_string(c));
   std::string text = joined(header) + "\n";
-  for (const Eigen::VectorXd& q : rows) {
-    const Eigen::MatrixXd J = robot.jacobian(q);
-    append_row(text, q);
-    for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < model.dof(); ++c) text += "," + number_text(J(r, c));
+  const int n = model.dof();
+  std::vector<double> J(6 * n * rows.size());
+  robot.jacobian_many(packed(rows, n).data(), rows.size(), J.data());  // the batch kernels
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    append_row(text, rows[k]);
+    for (int i = 0; i < 6 * n; ++i) text += "," + number_text(J[6 * n * k + i]);
     text += "\n";
   }
   emit(text, out);

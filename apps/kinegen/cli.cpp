@@ -10,6 +10,7 @@
 #include "kinegen/core/file_error.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/codegen/isa.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/registry/registry.hpp"
 
@@ -26,6 +27,40 @@ CLI::Validator finite_in(double lo, double hi) {
         return "";
       },
       fmt::format("NUMBER in [{}, {}]", lo, hi));
+}
+
+// The instruction level this file was compiled for (that of the whole build
+// but the batch kernels): baseline x86-64 unless KINEGEN_NATIVE or CXXFLAGS say otherwise.
+constexpr const char* kBuiltFor =
+#if defined(__AVX512F__)
+    "x86-64-v4 (AVX-512)";
+#elif defined(__AVX2__)
+    "x86-64-v3 (AVX2)";
+#elif defined(__SSE4_2__)
+    "x86-64-v2 (SSE4.2)";
+#else
+    "x86-64 (SSE2, any x86-64 CPU)";
+#endif
+
+json build_json() {
+  const IsaLevel level = batch_isa_level();
+  json j = {{"version", KINEGEN_VERSION},
+            {"built_for", kBuiltFor},
+            {"cpu", IsaLevelToString(cpu_isa_level())},
+            {"batch_kernels", IsaLevelToString(level)},
+            {"batch_width", level == IsaLevel::Avx512 ? 8 : level == IsaLevel::Avx2 ? 4 : 2}};
+  if (!isa_level_note().empty()) j["batch_note"] = isa_level_note();
+  return j;
+}
+
+std::string version_text() {
+  const json b = build_json();
+  std::string text = fmt::format("kinegen {}\nbuilt for: {}\nCPU: {}\nbatch kernels: {} ({} configurations per call)\n",
+                                 b["version"].get<std::string>(), b["built_for"].get<std::string>(),
+                                 b["cpu"].get<std::string>(), b["batch_kernels"].get<std::string>(),
+                                 b["batch_width"].get<int>());
+  if (b.contains("batch_note")) text += "note: " + b["batch_note"].get<std::string>() + "\n";
+  return text;
 }
 
 json units_json(const ChainModel& model) {
@@ -144,6 +179,10 @@ int run_guarded(const Command& command) {
 
 int cli_main(int argc, char** argv, std::initializer_list<Group> groups,
              const std::vector<std::pair<std::string, std::string>>& extra) {
+  if (argc == 2 && std::string(argv[1]) == "--version") {
+    std::cout << version_text();
+    return 0;
+  }
   CLI::App app{"kinegen: generated, verified kinematics for serial arms"};
   app.require_subcommand(1);
   Command command;

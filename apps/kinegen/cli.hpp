@@ -51,6 +51,9 @@ using kinegen::load_robot;  // by name or file
 CLI::Validator finite_in(double lo, double hi);
 
 json units_json(const ChainModel& model);
+// The version, the instruction level the build targets, the CPU's, and the
+// batch kernels' level in use (kinegen --version, kinegen robots --json).
+json build_json();
 // --q text as joint values (degrees for revolute joints when `degrees`); warns on stderr outside the limits.
 Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees);
 json matrix_json(const Eigen::MatrixXd& m);

@@ -320,7 +320,7 @@ int run_robots(const RobotsOptions& o) {
                                m.description);
     }
   }
-  if (o.json) std::cout << json{{"robots", list}}.dump(2) << "\n";
+  if (o.json) std::cout << json{{"robots", list}, {"build", build_json()}}.dump(2) << "\n";
   return 0;
 }
 

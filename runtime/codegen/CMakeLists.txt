@@ -1,2 +1,22 @@
-# codegen: what generated headers include, and nothing else (header-only; Eigen and SLEEF).
-kinegen_component(codegen INTERFACE PUBLIC Eigen3::Eigen PkgConfig::SLEEF FIND Eigen3 SLEEF)
+# codegen: what generated headers include, and nothing else (Eigen and SLEEF),
+# plus the robot-independent code they call that is compiled once here instead
+# of in every including file: the general 6R arm's eigenproblems, and the joint
+# sines and cosines of a baseline build at the width the CPU has (SLEEF for
+# AVX2 and AVX-512, one file each compiled for its level, chosen at run time).
+set(kinegen_sincos_sources "")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(kinegen_sincos_sources src/sincos_avx2.cpp src/sincos_avx512.cpp)
+  set_source_files_properties(src/sincos_avx2.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-mtune=generic")
+  set_source_files_properties(src/sincos_avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4;-mtune=generic")
+endif()
+kinegen_component(codegen
+  SOURCES src/general_6r_ik.cpp src/isa.cpp src/sincos.cpp ${kinegen_sincos_sources}
+  PUBLIC Eigen3::Eigen PkgConfig::SLEEF FIND Eigen3 SLEEF)
+if(kinegen_sincos_sources)
+  target_compile_definitions(kinegen_codegen PRIVATE KINEGEN_SINCOS_DISPATCH=1)
+endif()
+# Eigen objects aligned to 16 bytes at most, in every file that links kinegen,
+# whatever its -march: the ABI of kinegen's libraries and of the Debian
+# libraries they link (kinegen/core/eigen_abi.hpp says why). Not a CPU flag:
+# it keeps code built for different CPUs compatible.
+target_compile_definitions(kinegen_codegen PUBLIC EIGEN_MAX_ALIGN_BYTES=16)

@@ -1,5 +1,17 @@
 # registry: the robots compiled into this build, chosen at run time by name or file.
-kinegen_component(registry SOURCES src/registry.cpp DEPENDS io PRIVATE kinegen_robots)
+# On x86-64 their batch kernels are also compiled for x86-64-v3 (AVX2) and
+# x86-64-v4 (AVX-512), one file each, and chosen at run time (src/batch_tables.hpp);
+# everything else is built for the baseline.
+set(kinegen_batch_sources "")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(kinegen_batch_sources src/batch_avx2.cpp src/batch_avx512.cpp)
+  set_source_files_properties(src/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-mtune=generic")
+  set_source_files_properties(src/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4;-mtune=generic")
+endif()
+kinegen_component(registry SOURCES src/registry.cpp ${kinegen_batch_sources} DEPENDS io PRIVATE kinegen_robots)
+if(kinegen_batch_sources)
+  target_compile_definitions(kinegen_registry PRIVATE KINEGEN_BATCH_DISPATCH=1)
+endif()
 # The compiled-in robots' headers are needed only to build the registry; the
 # target goes with it into the export set (with no include path outside the build).
-install(TARGETS kinegen_robots EXPORT kinegen_registryTargets)
+install(TARGETS kinegen_robots EXPORT kinegen_registryTargets COMPONENT dev)

@@ -87,16 +87,12 @@ std::optional<closed_form::General6R> find_general_6r(const AxisChain& chain, st
   s.chain.prepare();
   s.left = closed_form::general_6r_left(chain);
   // The structure holds for every arm; check it anyway at random angles.
-  const closed_form::general_6r_detail::Sides sides{chain};
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   for (int k = 0; k < 10; ++k) {
     const double p3 = angle(rng), p4 = angle(rng), p5 = angle(rng);
-    const Eigen::Vector3d b3 = closed_form::general_6r_detail::basis(p3), b4 = closed_form::general_6r_detail::basis(p4),
-                          b5 = closed_form::general_6r_detail::basis(p5);
-    Eigen::Matrix<double, 27, 1> x;
-    for (int i = 0; i < 27; ++i) x[i] = b3[i / 9] * b4[(i / 3) % 3] * b5[i % 3];
-    const Eigen::Matrix<double, 14, 1> direct = sides.left(p3, p4, p5);
+    const Eigen::Matrix<double, 27, 1> x = closed_form::general_6r_monomials(p3, p4, p5);
+    const Eigen::Matrix<double, 14, 1> direct = closed_form::general_6r_left_at(chain, p3, p4, p5);
     if ((s.left * x - direct).norm() > 1e-9 * (1 + direct.norm())) {
       if (why_not) *why_not = "the elimination's equations are not linear in joints 3 to 5 (internal error)";
       return std::nullopt;

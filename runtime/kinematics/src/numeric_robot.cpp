@@ -20,6 +20,14 @@ void Robot::jacobian_many(const double* q, std::size_t count, double* out) const
   }
 }
 
+void Robot::error_jacobian_many(const double* q, std::size_t count, double* out) const {
+  const int n = model().dof(), e = 6 * (n + 1);
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::MatrixXd J = error_jacobian(Eigen::Map<const Eigen::VectorXd>(q + k * n, n));
+    Eigen::Map<Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>>(out + 6 * e * k, 6, e) = J;
+  }
+}
+
 namespace {
 
 class NumericRobot final : public Robot {

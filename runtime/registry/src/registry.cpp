@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <kinegen/compiled_robots_main.hpp>
 
+#include "batch_tables.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/kinematics/generated_robot.hpp"
@@ -18,7 +19,7 @@ std::unique_ptr<Robot> generated_for(const ChainModel& model) {
   const std::string hash = content_hash(model.source_text);
 #define KINEGEN_MATCH(G)                                            \
   if (!result && G::kName == model.name && G::kSourceHash == hash) { \
-    result = std::make_unique<GeneratedRobot<G>>(model);             \
+    result = std::make_unique<GeneratedRobot<G>>(model, compiled_batch_kernels(G::kName, batch_isa_level())); \
   }
   KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_MATCH)
 #undef KINEGEN_MATCH
@@ -26,6 +27,17 @@ std::unique_ptr<Robot> generated_for(const ChainModel& model) {
 }
 
 }  // namespace
+
+const BatchKernels* compiled_batch_kernels(std::string_view name, IsaLevel level) {
+  if (static_cast<int>(level) > static_cast<int>(cpu_isa_level())) return nullptr;
+#if KINEGEN_BATCH_DISPATCH
+  if (level == IsaLevel::Avx512) return registry_detail::batch_kernels_avx512(name);
+  if (level == IsaLevel::Avx2) return registry_detail::batch_kernels_avx2(name);
+#else
+  (void)name;
+#endif
+  return nullptr;
+}
 
 std::vector<std::string> compiled_robot_names() {
   std::vector<std::string> names;

@@ -1,7 +1,7 @@
 // Joint trigonometry for generated code: the sines and cosines of all joint
 // angles at once. For double the joint vector is loaded into one SIMD register
 // and evaluated by SLEEF (1-ulp accuracy); for kinegen::Batch each lane-vector
-// goes through SLEEF; any other scalar (e.g. ceres::Jet) uses its own sin/cos.
+// goes through SLEEF (3.5 ulp); any other scalar (e.g. ceres::Jet) uses its own sin/cos.
 #pragma once
 
 #include <Eigen/Core>
@@ -75,26 +75,42 @@ inline void sincos_lanes(const double* q, const double* offset, int count, doubl
 }
 #endif
 
+// A batch's lane vector at once, in registers, by SLEEF's 3.5-ulp sincos (u35):
+// the batch path's cost is its trigonometry (six calls per block of W
+// configurations where the single path makes one or two), and u35 takes about
+// half the time of u10 (measured: docs/benchmarks.md). The single-configuration
+// path keeps 1 ulp. Other widths go through the lanes above.
 template <int W>
 inline void sincos_vector(const Batch<W>& angle, Batch<W>& s, Batch<W>& c) {
+  using V = typename Batch<W>::Vector;
 #if defined(__AVX512F__)
-  // Only an AVX-512 build has (and declares) the 8-lane SLEEF type.
-  if constexpr (W == 8 && kLanes == 8) {
-    const Sleef___m512d_2 r = Sleef_sincosd8_u10avx512f(reinterpret_cast<const __m512d&>(angle.v));
-    s.v = reinterpret_cast<const typename Batch<W>::Vector&>(r.x);
-    c.v = reinterpret_cast<const typename Batch<W>::Vector&>(r.y);
+  if constexpr (W == 8) {  // only an AVX-512 build has (and declares) the 8-lane SLEEF type
+    const Sleef___m512d_2 r = Sleef_sincosd8_u35avx512f(reinterpret_cast<const __m512d&>(angle.v));
+    s.v = reinterpret_cast<const V&>(r.x), c.v = reinterpret_cast<const V&>(r.y);
     return;
   }
 #endif
-  {
-    alignas(64) double in[W], zero[W] = {}, out_s[W], out_c[W];
-    for (int i = 0; i < W; ++i) in[i] = angle.v[i];
-    for (int i = 0; i < W; i += kLanes) sincos_lanes(in + i, zero, std::min(kLanes, W - i), out_s + i, out_c + i);
-    for (int i = 0; i < W; ++i) s.lane(i) = out_s[i], c.lane(i) = out_c[i];
+#if defined(__AVX2__) && defined(__FMA__)
+  if constexpr (W == 4) {
+    const Sleef___m256d_2 r = Sleef_sincosd4_u35avx2(reinterpret_cast<const __m256d&>(angle.v));
+    s.v = reinterpret_cast<const V&>(r.x), c.v = reinterpret_cast<const V&>(r.y);
+    return;
   }
+#endif
+  if constexpr (W == 2) {
+    const Sleef___m128d_2 r = Sleef_sincosd2_u35sse2(reinterpret_cast<const __m128d&>(angle.v));
+    s.v = reinterpret_cast<const V&>(r.x), c.v = reinterpret_cast<const V&>(r.y);
+    return;
+  }
+  alignas(64) double in[W], zero[W] = {}, out_s[W], out_c[W];
+  for (int i = 0; i < W; ++i) in[i] = angle.v[i];
+  for (int i = 0; i < W; i += kLanes) sincos_lanes(in + i, zero, std::min(kLanes, W - i), out_s + i, out_c + i);
+  for (int i = 0; i < W; ++i) s.lane(i) = out_s[i], c.lane(i) = out_c[i];
 }
 }  // namespace detail
 
+#if defined(__AVX2__) || !(defined(__x86_64__) && defined(__GNUC__))
+// A file compiled for AVX2 or wider: SLEEF inline at that width.
 template <int N>
 inline void sincos_joints(const Eigen::Matrix<double, N, 1>& q, const std::array<double, static_cast<std::size_t>(N)>& offset,
                           double (&s)[N], double (&c)[N]) {
@@ -102,6 +118,19 @@ inline void sincos_joints(const Eigen::Matrix<double, N, 1>& q, const std::array
     detail::sincos_lanes(q.data() + i, offset.data() + i, std::min(detail::kLanes, N - i), s + i, c + i);
   }
 }
+#else
+// A file compiled for the baseline (SSE2): SLEEF at the width this CPU has
+// (8 lanes with AVX-512, 4 with AVX2, else 2), chosen at run time in
+// libkinegen_codegen (src/sincos.cpp): one call instead of N/2 SSE2 ones.
+namespace detail {
+void sincos_dispatched(const double* q, const double* offset, int count, double* s, double* c);
+}
+template <int N>
+inline void sincos_joints(const Eigen::Matrix<double, N, 1>& q, const std::array<double, static_cast<std::size_t>(N)>& offset,
+                          double (&s)[N], double (&c)[N]) {
+  detail::sincos_dispatched(q.data(), offset.data(), N, s, c);
+}
+#endif
 
 template <int N, int W>
 inline void sincos_joints(const Eigen::Matrix<Batch<W>, N, 1>& q, const std::array<double, static_cast<std::size_t>(N)>& offset,

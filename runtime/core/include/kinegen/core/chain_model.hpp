@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kinegen/codegen/types.hpp"
+#include "kinegen/core/eigen_abi.hpp"
 
 namespace kinegen {
 

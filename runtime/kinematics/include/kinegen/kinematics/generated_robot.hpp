@@ -9,6 +9,7 @@
 #include <cstddef>
 
 #include "kinegen/codegen/batch.hpp"
+#include "kinegen/kinematics/batch_kernels.hpp"
 #include "kinegen/codegen/pose.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
@@ -17,7 +18,10 @@ namespace kinegen {
 template <class Generated>
 class GeneratedRobot final : public Robot {
  public:
-  explicit GeneratedRobot(ChainModel model) : model_(std::move(model)) {}
+  // `kernels`: the batch kernels compiled for this CPU's level (the registry's);
+  // without them the batch calls use this program's own instantiation.
+  explicit GeneratedRobot(ChainModel model, const BatchKernels* kernels = nullptr)
+      : model_(std::move(model)), kernels_(kernels) {}
   const ChainModel& model() const override { return model_; }
   const char* backend() const override { return "generated"; }
   Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override {
@@ -46,48 +50,33 @@ class GeneratedRobot final : public Robot {
     for (const auto& pose : Generated::template link_transforms<double>(joints(q))) links.push_back(to_isometry(pose));
     return links;
   }
+  // Whole blocks of W configurations through the kernels (the registry's,
+  // chosen for this CPU, or this program's own instantiation), the remainder
+  // one configuration at a time.
   void fk_many(const double* q, std::size_t count, double* out) const override {
-    constexpr int n = Generated::kDof;
-    std::size_t k = 0;
-    for (; k + W <= count; k += W) {
-      const auto pose = Generated::template fk<B>(gather(q + k * n));
-      for (int lane = 0; lane < W; ++lane) {
-        double* T = out + 16 * (k + lane);
-        for (int r = 0; r < 3; ++r) {
-          for (int c = 0; c < 3; ++c) T[4 * r + c] = pose.rotation(r, c)[lane];
-          T[4 * r + 3] = pose.translation[r][lane];
-        }
-        T[12] = T[13] = T[14] = 0;
-        T[15] = 1;
-      }
-    }
-    for (; k < count; ++k) {  // the remainder, one configuration at a time
-      const Pose<double> pose = Generated::template fk<double>(Eigen::Map<const typename Generated::template JointVector<double>>(q + k * n));
-      double* T = out + 16 * k;
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) T[4 * r + c] = pose.rotation(r, c);
-        T[4 * r + 3] = pose.translation[r];
-      }
-      T[12] = T[13] = T[14] = 0;
-      T[15] = 1;
+    const std::size_t done = blocks(count, kernels_ ? kernels_->fk : &Own::fk, q, out);
+    for (std::size_t k = done; k < count; ++k) {
+      const Pose<double> pose = Generated::template fk<double>(row(q, k));
+      Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(out + 16 * k) = to_isometry(pose).matrix();
     }
   }
   void jacobian_many(const double* q, std::size_t count, double* out) const override {
     constexpr int n = Generated::kDof;
-    std::size_t k = 0;
-    for (; k + W <= count; k += W) {
-      const auto J = Generated::template jacobian<B>(gather(q + k * n));
-      for (int lane = 0; lane < W; ++lane) {
-        double* o = out + 6 * n * (k + lane);
-        for (int r = 0; r < 6; ++r)
-          for (int c = 0; c < n; ++c) o[n * r + c] = J(r, c)[lane];
-      }
-    }
-    for (; k < count; ++k) {
-      const auto J = Generated::template jacobian<double>(Eigen::Map<const typename Generated::template JointVector<double>>(q + k * n));
-      Eigen::Map<Eigen::Matrix<double, 6, n, Eigen::RowMajor>>(out + 6 * n * k) = J;
+    const std::size_t done = blocks(count, kernels_ ? kernels_->jacobian : &Own::jacobian, q, out);
+    for (std::size_t k = done; k < count; ++k) {
+      Eigen::Map<Eigen::Matrix<double, 6, n, n == 1 ? Eigen::ColMajor : Eigen::RowMajor>>(out + 6 * n * k) =
+          Generated::template jacobian<double>(row(q, k));
     }
   }
+  void error_jacobian_many(const double* q, std::size_t count, double* out) const override {
+    constexpr int e = Generated::kErrorParameters;
+    const std::size_t done = blocks(count, kernels_ ? kernels_->error_jacobian : &Own::error_jacobian, q, out);
+    for (std::size_t k = done; k < count; ++k) {
+      Eigen::Map<Eigen::Matrix<double, 6, e, Eigen::RowMajor>>(out + 6 * e * k) =
+          Generated::template error_jacobian_pose<double>(row(q, k));
+    }
+  }
+  IsaLevel batch_level() const override { return kernels_ ? kernels_->level : kOwnLevel; }
   std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,
                                                      double tolerance) const override {
     if constexpr (Generated::kAnalyticIk) {
@@ -107,19 +96,19 @@ class GeneratedRobot final : public Robot {
   }
 
  private:
-  static constexpr int W = kNativeBatchWidth;
-  using B = Batch<W>;
-  // W consecutive configurations (rows of q) as one joint vector of lanes,
-  // each lane vector built in registers (writing lanes through memory would
-  // stall on store forwarding).
-  template <std::size_t... Lane>
-  static B lanes_of(const double* q, int joint, std::index_sequence<Lane...>) {
-    return B::from(typename B::Vector{q[static_cast<int>(Lane) * Generated::kDof + joint]...});
+  using Own = batch_blocks<Generated, kNativeBatchWidth>;
+  static constexpr IsaLevel kOwnLevel =
+      kNativeBatchWidth == 8 ? IsaLevel::Avx512 : kNativeBatchWidth == 4 ? IsaLevel::Avx2 : IsaLevel::Baseline;
+  using Kernel = void (*)(const double*, std::size_t, double*);
+  // Runs the kernel over the whole blocks of `count`; returns how many configurations it did.
+  std::size_t blocks(std::size_t count, Kernel kernel, const double* q, double* out) const {
+    const std::size_t width = kernels_ ? static_cast<std::size_t>(kernels_->width) : kNativeBatchWidth;
+    const std::size_t whole = count / width;
+    if (whole > 0) kernel(q, whole, out);
+    return whole * width;
   }
-  static typename Generated::template JointVector<B> gather(const double* q) {
-    typename Generated::template JointVector<B> qb;
-    for (int i = 0; i < Generated::kDof; ++i) qb[i] = lanes_of(q, i, std::make_index_sequence<W>());
-    return qb;
+  static Eigen::Map<const typename Generated::template JointVector<double>> row(const double* q, std::size_t k) {
+    return Eigen::Map<const typename Generated::template JointVector<double>>(q + k * Generated::kDof);
   }
   typename Generated::template JointVector<double> joints(const Eigen::VectorXd& q) const {
     if (q.size() != Generated::kDof) {
@@ -129,6 +118,7 @@ class GeneratedRobot final : public Robot {
     return q;
   }
   ChainModel model_;
+  const BatchKernels* kernels_;
 };
 
 }  // namespace kinegen

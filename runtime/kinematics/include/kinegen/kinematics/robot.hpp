@@ -15,6 +15,7 @@
 
 #include "kinegen/core/chain_model.hpp"
 #include "kinegen/codegen/ik_solution.hpp"
+#include "kinegen/codegen/isa.hpp"
 
 namespace kinegen {
 
@@ -36,10 +37,14 @@ class Robot {
   // Many configurations at once (the batch path of the Python module and of
   // batch tools): q holds `count` rows of dof() values; fk_many writes `count`
   // homogeneous 4 x 4 matrices, jacobian_many `count` 6 x dof() matrices, all
-  // row-major and contiguous. Generated robots evaluate them SIMD lanes at a
-  // time (Batch<W>); the default loops over fk / jacobian.
+  // row-major and contiguous; error_jacobian_many `count` 6 x 6(n+1) error
+  // Jacobians (error_jacobian). Generated robots evaluate them SIMD lanes at a
+  // time (Batch<W>, batch_kernels.hpp); the default loops over one at a time.
   virtual void fk_many(const double* q, std::size_t count, double* out) const;
   virtual void jacobian_many(const double* q, std::size_t count, double* out) const;
+  virtual void error_jacobian_many(const double* q, std::size_t count, double* out) const;
+  // The instruction level of the batch path (Baseline for the numeric backend).
+  virtual IsaLevel batch_level() const { return IsaLevel::Baseline; }
   // Every solution of fk(q) = target from the robot's generated analytic IK
   // (`current` keeps joints 1 and 4 at singular branches; `tolerance` relative
   // to the reach and in rad), or nothing when it has none: the numeric backend,

@@ -7,8 +7,10 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "kinegen/kinematics/batch_kernels.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
 namespace kinegen {
@@ -29,5 +31,12 @@ std::vector<std::string> compiled_robot_names();
 // Throws UnknownRobot or RobotFileError.
 std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base = "",
                                   const std::string& tip = "");
+
+// The batch kernels of compiled-in robot `name` built for `level`, or nullptr
+// (no such robot, a level this build has no kernels for, or a CPU without it).
+// Baseline has none: a GeneratedRobot without kernels uses its own baseline
+// instantiation. load_robot hands generated robots the kernels of
+// batch_isa_level() (isa.hpp).
+const BatchKernels* compiled_batch_kernels(std::string_view name, IsaLevel level);
 
 }  // namespace kinegen

@@ -1,0 +1,66 @@
+#include "kinegen/codegen/isa.hpp"
+
+#include <cstdlib>
+
+namespace kinegen {
+
+const char* IsaLevelToString(IsaLevel level) {
+  switch (level) {
+    case IsaLevel::Baseline: return "baseline";
+    case IsaLevel::Avx2: return "avx2";
+    case IsaLevel::Avx512: return "avx512";
+  }
+  return "unknown";
+}
+
+std::optional<IsaLevel> StringToIsaLevel(std::string_view text) {
+  for (IsaLevel level : {IsaLevel::Baseline, IsaLevel::Avx2, IsaLevel::Avx512}) {
+    if (text == IsaLevelToString(level)) return level;
+  }
+  return std::nullopt;
+}
+
+IsaLevel cpu_isa_level() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  // libgcc's cpu model checks the CPUID bits and, for AVX and AVX-512, that the
+  // operating system saves the wider registers (XGETBV).
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("x86-64-v4")) return IsaLevel::Avx512;
+  if (__builtin_cpu_supports("x86-64-v3")) return IsaLevel::Avx2;
+#endif
+  return IsaLevel::Baseline;
+}
+
+namespace {
+
+struct Chosen {
+  IsaLevel level;
+  std::string note;
+};
+
+Chosen choose() {
+  const IsaLevel cpu = cpu_isa_level();
+  const char* asked = std::getenv("KINEGEN_ISA");
+  if (asked == nullptr || *asked == '\0') return {cpu, ""};
+  const std::optional<IsaLevel> level = StringToIsaLevel(asked);
+  if (!level) {
+    return {cpu, std::string("KINEGEN_ISA='") + asked + "' is not a level (expected baseline, avx2 or avx512): ignored"};
+  }
+  if (static_cast<int>(*level) > static_cast<int>(cpu)) {
+    return {cpu, std::string("KINEGEN_ISA=") + asked + " asks for more than this CPU has (" + IsaLevelToString(cpu) +
+                     "): ignored"};
+  }
+  return {*level, *level == cpu ? "" : std::string("lowered by KINEGEN_ISA=") + asked};
+}
+
+const Chosen& chosen() {
+  static const Chosen c = choose();
+  return c;
+}
+
+}  // namespace
+
+IsaLevel batch_isa_level() { return chosen().level; }
+const std::string& isa_level_note() { return chosen().note; }
+
+}  // namespace kinegen

@@ -1,0 +1,36 @@
+// The joint sines and cosines of code built for the baseline (trig.hpp): the
+// widest SLEEF this CPU has, chosen once (isa.hpp, KINEGEN_ISA included).
+#include "kinegen/codegen/isa.hpp"
+#include "kinegen/codegen/trig.hpp"
+#include "sincos_levels.hpp"
+
+namespace kinegen::detail {
+
+namespace {
+
+using Lanes = void (*)(const double*, const double*, int, double*, double*);
+
+struct Choice {
+  Lanes lanes;
+  int width;
+};
+
+Choice choose() {
+#if KINEGEN_SINCOS_DISPATCH
+  if (batch_isa_level() == IsaLevel::Avx512) return {&sincos_avx512, kSincosAvx512Lanes};
+  if (batch_isa_level() == IsaLevel::Avx2) return {&sincos_avx2, kSincosAvx2Lanes};
+#endif
+  return {&sincos_lanes, kLanes};
+}
+
+}  // namespace
+
+void sincos_dispatched(const double* q, const double* offset, int count, double* s, double* c) {
+  static const Choice choice = choose();
+  for (int i = 0; i < count; i += choice.width) {
+    const int here = count - i < choice.width ? count - i : choice.width;
+    choice.lanes(q + i, offset + i, here, s + i, c + i);
+  }
+}
+
+}  // namespace kinegen::detail
