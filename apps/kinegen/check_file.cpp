@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "kinegen/core/run_program.hpp"
 
 namespace kinegen::cli {
 
@@ -87,11 +88,6 @@ std::string package_dir() {
                    exe.string());
 }
 
-int run(const std::string& command, const fs::path& log) {
-  const int status = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 std::string tail(const fs::path& log) {
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -136,20 +132,21 @@ CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint6
   std::ofstream(dir / "checker.cpp") << kChecker;
   const std::string file = fs::absolute(robot.file).string();
   std::cerr << "kinegen check: generating and compiling " << file << " with " << cxx << " ...\n";
-  const std::string configure = fmt::format(
-      "'{}' -S '{}' -B '{}/build' -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER='{}' -Dkinegen_DIR='{}' "
-      "-DKINEGEN_ROBOT_FILE='{}' -DKINEGEN_BASE='{}' -DKINEGEN_TIP='{}'",
-      cmake, dir.string(), dir.string(), cxx, package, file, robot.base, robot.tip);
+  // Argument vectors, no shell: the file's path may hold any character.
+  const std::vector<std::string> configure = {cmake, "-S", dir.string(), "-B", (dir / "build").string(),
+                                              "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_COMPILER=" + cxx,
+                                              "-Dkinegen_DIR=" + package, "-DKINEGEN_ROBOT_FILE=" + file,
+                                              "-DKINEGEN_BASE=" + robot.base, "-DKINEGEN_TIP=" + robot.tip};
   const fs::path log = dir / "log.txt";
-  if (run(configure, log) != 0 || run(fmt::format("'{}' --build '{}/build'", cmake, dir.string()), log) != 0) {
+  if (run_program(configure, log) != 0 || run_program({cmake, "--build", (dir / "build").string()}, log) != 0) {
     const std::string details = tail(log);
     fs::remove_all(dir);
     throw std::runtime_error("kinegen check " + robot.file + ": building the generated code failed:\n" + details);
   }
   const fs::path out = dir / "report.json";
-  const int code = run(fmt::format("'{}/build/checker' '{}' {} {} '{}' '{}'", dir.string(), file, samples, seed, robot.base,
-                                   robot.tip),
-                       out);
+  const int code = run_program({(dir / "build" / "checker").string(), file, std::to_string(samples), std::to_string(seed),
+                                robot.base, robot.tip},
+                               out);
   std::ifstream in(out);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   fs::remove_all(dir);

@@ -43,14 +43,12 @@ Plots plot(const fs::path& out) {
                           "set title 'Tool position error on held-out poses (true arm vs model)'\n"
                           "set xlabel 'pose'\nset ylabel 'error (mm)'\nset logscale y\nset grid\n"
                           "set style fill solid 0.6\nset boxwidth 0.4\n"
-                          "plot '" + (out / "calibration_errors.dat").string() +
-                              "' using ($1-0.2):2 with boxes title 'nominal model', '' using ($1+0.2):3 with boxes "
+                          "plot 'calibration_errors.dat' using ($1-0.2):2 with boxes title 'nominal model', '' using ($1+0.2):3 with boxes "
                               "title 'calibrated model'\n");
   p.points = gnuplot(out, "points",
                      "set title 'Triangulated panel points against ground truth'\n"
                      "set xlabel 'depth from the left camera (mm)'\nset ylabel 'error (mm)'\nset logscale y\n"
-                     "set grid\nplot '" + (out / "points.dat").string() +
-                         "' using 2:3 with points pt 7 ps 0.5 title 'stereo pair: error', "
+                     "set grid\nplot 'points.dat' using 2:3 with points pt 7 ps 0.5 title 'stereo pair: error', "
                          "'' using 2:4 with points pt 1 ps 0.5 title 'stereo pair: 3 sigma (largest axis)', "
                          "'' using 2:5 with points pt 7 ps 0.5 title 'multi-view: error', "
                          "'' using 2:6 with points pt 1 ps 0.5 title 'multi-view: 3 sigma'\n");

@@ -69,27 +69,28 @@ void write_data(const fs::path& dir, const PoseErrors& fit, const PoseErrors* he
   }
 }
 
-// Bars per pose; points beyond 200 poses, where bars would merge.
-std::string bars(const fs::path& data, const std::string& title, const std::string& unit, std::size_t poses) {
+// Bars per pose; points beyond 200 poses, where bars would merge. `data` is a
+// file name in the report's folder (gnuplot runs there).
+std::string bars(const std::string& data, const std::string& title, const std::string& unit, std::size_t poses) {
   const std::string head = fmt::format("set title '{}'\nset xlabel 'pose'\nset ylabel 'error ({})'\nset logscale y\nset grid\n", title, unit);
   if (poses > 200) {
     return head + fmt::format("plot '{}' using 1:2 with points pt 7 ps 0.3 title 'nominal model', '' using 1:3 with points pt 7 "
                               "ps 0.3 title 'calibrated model'\n",
-                              data.string());
+                              data);
   }
   return head + fmt::format("set style fill solid 0.6\nset boxwidth 0.4\nplot '{}' using ($1-0.2):2 with boxes title 'nominal "
                             "model', '' using ($1+0.2):3 with boxes title 'calibrated model'\n",
-                            data.string());
+                            data);
 }
 
 // The plots; the names of those gnuplot drew.
 std::vector<std::string> draw(const fs::path& dir, const PoseErrors& fit, const PoseErrors* held, const std::vector<int>& kept,
                               const std::string& unit) {
   std::vector<std::string> drawn;
-  if (gnuplot_png(dir, "poses", bars(dir / "poses.dat", "Tool position error per fitted pose", unit, fit.before.size()))) {
+  if (gnuplot_png(dir, "poses", bars("poses.dat", "Tool position error per fitted pose", unit, fit.before.size()))) {
     drawn.push_back("poses");
   }
-  if (held && gnuplot_png(dir, "validation", bars(dir / "validation.dat", "Tool position error per held-out pose", unit,
+  if (held && gnuplot_png(dir, "validation", bars("validation.dat", "Tool position error per held-out pose", unit,
                                                   held->before.size()))) {
     drawn.push_back("validation");
   }
@@ -101,7 +102,7 @@ std::vector<std::string> draw(const fs::path& dir, const PoseErrors& fit, const 
       "set style fill solid 0.5\nw = {}\nbin(x) = w * floor(x / w) + w / 2\nset boxwidth w\n"
       "plot '{}' using (bin($2)):(1.0) smooth freq with boxes title 'nominal model', "
       "'' using (bin($3)):(1.0) smooth freq with boxes title 'calibrated model'\n",
-      unit, width, (dir / "poses.dat").string());
+      unit, width, "poses.dat");
   if (gnuplot_png(dir, "histogram", histogram)) drawn.push_back("histogram");
   std::string tics;
   for (std::size_t i = 0; i < kept.size(); ++i) tics += fmt::format("{}\"{}\" {}", i ? ", " : "", error_parameter_name(kept[i]), i);
@@ -109,7 +110,7 @@ std::vector<std::string> draw(const fs::path& dir, const PoseErrors& fit, const 
       "set title 'Correlation of the identified parameters'\nset palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n"
       "set cbrange [-1:1]\nset size ratio -1\nset xtics ({}) rotate by 90 font ',8'\nset ytics ({}) font ',8'\n"
       "set yrange [] reverse\nunset key\nplot '{}' matrix with image\n",
-      tics, tics, (dir / "correlation.dat").string());
+      tics, tics, "correlation.dat");
   if (gnuplot_png(dir, "correlation", matrix, 820, 760)) drawn.push_back("correlation");
   return drawn;
 }

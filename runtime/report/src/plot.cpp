@@ -2,20 +2,21 @@
 
 #include <fmt/format.h>
 
-#include <cstdlib>
 #include <fstream>
+
+#include "kinegen/core/run_program.hpp"
 
 namespace kinegen::report {
 
 bool gnuplot_png(const std::filesystem::path& dir, const std::string& name, const std::string& script, int width, int height) {
-  const auto path = dir / (name + ".gp");
-  const std::string png = (dir / (name + ".png")).string();
-  const std::string command = fmt::format("gnuplot '{}' > /dev/null 2>&1", path.string());
+  // gnuplot runs in `dir` on NAME.gp and writes NAME.png there: the script names
+  // files relative to it, so no path of the user's enters the script or a shell.
   for (const char* terminal : {"pngcairo", "png"}) {
-    std::ofstream(path) << fmt::format("set terminal {} size {},{}{}\nset output '{}'\n", terminal, width, height,
-                                       std::string(terminal) == "pngcairo" ? " font 'Sans,11'" : "", png)
-                        << script;
-    if (std::system(command.c_str()) == 0) return true;
+    std::ofstream(dir / (name + ".gp")) << fmt::format("set terminal {} size {},{}{}\nset output '{}.png'\n", terminal, width,
+                                                        height, std::string(terminal) == "pngcairo" ? " font 'Sans,11'" : "",
+                                                        name)
+                                        << script;
+    if (run_program({"gnuplot", name + ".gp"}, "/dev/null", dir) == 0) return true;
   }
   return false;
 }
