@@ -35,10 +35,11 @@ function(kinegen_component NAME)
   add_library(kinegen::${NAME} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${NAME})
   if(NOT ARG_NO_INSTALL)
+    # Headers, static libraries and CMake files: the development package (libkinegen-dev).
     install(TARGETS ${target} EXPORT kinegen_${NAME}Targets
-            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-    install(EXPORT kinegen_${NAME}Targets NAMESPACE kinegen:: DESTINATION ${KINEGEN_INSTALL_CMAKEDIR})
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
+    install(EXPORT kinegen_${NAME}Targets NAMESPACE kinegen:: DESTINATION ${KINEGEN_INSTALL_CMAKEDIR} COMPONENT dev)
     # The same package for the build tree (build/package: `kinegen check FILE` uses it).
     export(EXPORT kinegen_${NAME}Targets NAMESPACE kinegen:: FILE ${CMAKE_BINARY_DIR}/package/kinegen_${NAME}Targets.cmake)
     set_property(GLOBAL APPEND PROPERTY KINEGEN_INSTALLED_COMPONENTS ${NAME})

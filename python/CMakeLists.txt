@@ -10,8 +10,8 @@ configure_file(kinegen/__init__.py ${KINEGEN_PYTHON_BUILD_DIR}/__init__.py COPYO
 
 set(KINEGEN_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where `cmake --install` puts the kinegen Python package, relative to the prefix (Debian's layout)")
-install(TARGETS _kinegen LIBRARY DESTINATION ${KINEGEN_PYTHON_INSTALL_DIR}/kinegen)
-install(FILES kinegen/__init__.py DESTINATION ${KINEGEN_PYTHON_INSTALL_DIR}/kinegen)
+install(TARGETS _kinegen LIBRARY DESTINATION ${KINEGEN_PYTHON_INSTALL_DIR}/kinegen COMPONENT python)
+install(FILES kinegen/__init__.py DESTINATION ${KINEGEN_PYTHON_INSTALL_DIR}/kinegen COMPONENT python)
 
 if(KINEGEN_BUILD_TESTS)
   add_test(NAME Python.pytest
