@@ -5,7 +5,11 @@
 # arm), with a report in out/demo/report.html. Then the generated code's check.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/build.sh >/dev/null
+start=$SECONDS
+# Only what this job runs: the CLI and the helpers the demo needs (not the
+# tests, benchmarks, fuzzers or the Python module).
+tools/build.sh kinegen kinegen-calibration kinegen-vision
+echo "kinegen: set-up and build took $((SECONDS - start)) s"
 kinegen=build/apps/kinegen/kinegen
 out=${1:-out}
 mkdir -p "$out"
@@ -16,3 +20,5 @@ $kinegen demo ta40 --out "$out/demo"
 echo
 echo "== Generated kinematics checked against the numeric reference"
 $kinegen check ta40 --samples 10000
+echo
+echo "main job done in $((SECONDS - start)) s"
