@@ -58,7 +58,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "libkinegen-dev (= ${PROJECT_VERSION})
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "kinegen command line: generated kinematics, calibration and vision for serial arms\n The kinegen CLI and its helpers, for any amd64 CPU (batch kernels for AVX2 and AVX-512 chosen at run time).\n `kinegen check FILE` of a robot file that is not compiled in needs libkinegen-dev.")
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libkinegen-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
-set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "kinegen (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), cmake (>= 3.22), g++, pkg-config")
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "kinegen (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), cmake (>= 3.22), make, g++, pkg-config")
 set(CPACK_DEBIAN_DEV_PACKAGE_RECOMMENDS
     "libsleef-dev, libyaml-cpp-dev, libfmt-dev, nlohmann-json3-dev, liburdfdom-dev, libtinyxml2-dev, libginac-dev, libceres-dev, libopencv-dev")
 set(CPACK_COMPONENT_DEV_DESCRIPTION "kinegen development files: headers, static libraries, CMake package, generator\n find_package(kinegen COMPONENTS codegen) and kinegen_add_robot need Eigen alone; the calibration,\n vision and generator components need the -dev packages this package recommends.")

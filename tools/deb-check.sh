@@ -43,7 +43,7 @@ inside kinegen fk ta40 --q 0.1,0.2,0.3,0.4,0.5,0.6
 echo "== python3 -c 'import kinegen'"
 inside python3 -c 'import kinegen; r = kinegen.Robot("ta40"); print("python:", r, r.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])[:3, 3])'
 echo "kinegen: apt-get install ./libkinegen-dev_*.deb and what kinegen check builds with (no recommends)"
-inside sh -c 'DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends /debs/libkinegen-dev_*.deb libyaml-cpp-dev libfmt-dev liburdfdom-dev libtinyxml2-dev libsleef-dev ninja-build' > "$work/apt2.log" 2>&1 ||
+inside sh -c 'DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends /debs/libkinegen-dev_*.deb libyaml-cpp-dev libfmt-dev liburdfdom-dev libtinyxml2-dev libsleef-dev' > "$work/apt2.log" 2>&1 ||
   { tail -20 "$work/apt2.log"; exit 1; }
 cp tests/robots/skew6.yaml "$work/root/tmp/skew6.yaml"
 echo "== kinegen check /tmp/skew6.yaml --samples 1000 (a general 6R arm, not compiled in)"
