@@ -34,7 +34,8 @@ check kinegen '^\./usr/bin/kinegen$ ^\./usr/libexec/kinegen/kinegen-vision$ ^\./
   'libc6 gnuplot-nox' 'libeigen3-dev libceres-dev libopencv-dev libginac-dev g++ cmake'
 check libkinegen-dev '^\./usr/bin/kinegen-gen$ ^\./usr/lib/[^/]+/cmake/kinegen/kinegenConfig\.cmake$ ^\./usr/lib/[^/]+/cmake/kinegen/kinegenRobot\.cmake$ ^\./usr/lib/[^/]+/libkinegen_core\.a$ ^\./usr/lib/[^/]+/libkinegen_codegen\.a$ ^\./usr/include/kinegen/codegen/pose\.hpp$' \
   'kinegen libeigen3-dev cmake make' 'libceres-dev libopencv-dev libginac-dev'
-if [ -f "$build/python/CMakeFiles/_kinegen.dir/build.make" ] || ls "$build"/python/_kinegen*.so > /dev/null 2>&1; then
+# The Python package when the module was built (KINEGEN_BUILD_PYTHON).
+if grep -q '^KINEGEN_BUILD_PYTHON:BOOL=ON' "$build/CMakeCache.txt"; then
   check python3-kinegen '^\./usr/lib/python3/dist-packages/kinegen/__init__\.py$' 'python3-numpy libc6' 'libeigen3-dev'
 fi
 # No file in two packages.
