@@ -5,7 +5,7 @@
 # the program: a weak (COMDAT) inline function or template instantiated there
 # carries AVX instructions, and if the linker kept that copy for every caller,
 # the baseline code would fault on a CPU without AVX. Each object may define one
-# global function, its entry point (batch_kernels_<level>, sincos_<level>), which
+# global function, its entry points (batch_kernels_<level>; sincos_<level> and atan2_<level>), which
 # the program calls only on a CPU that has the level; every other
 # function must be local (nm's t). Shared data (the robots' constexpr arrays,
 # nm's u and V) holds the same constants whatever the ISA and is allowed.
@@ -16,13 +16,13 @@ for object in "$@"; do
   case "$(basename "$object")" in
     batch_avx2.cpp.o) allowed='batch_kernels_avx2' ;;
     batch_avx512.cpp.o) allowed='batch_kernels_avx512' ;;
-    sincos_avx2.cpp.o) allowed='sincos_avx2' ;;
-    sincos_avx512.cpp.o) allowed='sincos_avx512' ;;
+    sincos_avx2.cpp.o) allowed='(sincos|atan2)_avx2' ;;
+    sincos_avx512.cpp.o) allowed='(sincos|atan2)_avx512' ;;
     *) continue ;;
   esac
   checked=$((checked + 1))
   # Global or weak functions: nm's T, W and w (weak), i (indirect).
-  shared=$(nm --defined-only -C "$object" | awk '$2 ~ /^[TWwi]$/ {print}' | grep -v "::${allowed}(" || true)
+  shared=$(nm --defined-only -C "$object" | awk '$2 ~ /^[TWwi]$/ {print}' | grep -Ev "::${allowed}\(" || true)
   if [ -n "$shared" ]; then
     echo "$object defines symbols the rest of the program could bind to (built for a wider ISA):"
     echo "$shared" | head -20

@@ -101,6 +101,19 @@ TEST(BatchKernels, DispatchedJointTrigonometryMatchesLibm) {
   }
 }
 
+// The analytic IK's atan2 of baseline code, at the width chosen for this CPU, in every quadrant.
+TEST(BatchKernels, DispatchedAtan2MatchesLibm) {
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> coordinate(-3, 3);
+  for (int count = 1; count <= 17; ++count) {
+    std::vector<double> y(count), x(count), out(count + 1, 42.0);
+    for (int i = 0; i < count; ++i) y[i] = coordinate(rng), x[i] = i % 5 == 0 ? 0.0 : coordinate(rng);
+    kinegen::detail::atan2_dispatched(y.data(), x.data(), count, out.data());
+    for (int i = 0; i < count; ++i) EXPECT_NEAR(out[i], std::atan2(y[i], x[i]), 1e-15) << count << " values, #" << i;
+    EXPECT_EQ(out[count], 42.0) << "wrote past " << count << " values";
+  }
+}
+
 TEST(BatchKernels, LevelNamesGoBothWays) {
   for (IsaLevel l : {IsaLevel::Baseline, IsaLevel::Avx2, IsaLevel::Avx512}) {
     EXPECT_EQ(kinegen::StringToIsaLevel(kinegen::IsaLevelToString(l)), l);

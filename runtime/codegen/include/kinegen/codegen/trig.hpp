@@ -124,6 +124,7 @@ inline void sincos_joints(const Eigen::Matrix<double, N, 1>& q, const std::array
 // libkinegen_codegen (src/sincos.cpp): one call instead of N/2 SSE2 ones.
 namespace detail {
 void sincos_dispatched(const double* q, const double* offset, int count, double* s, double* c);
+void atan2_dispatched(const double* y, const double* x, int count, double* out);
 }
 template <int N>
 inline void sincos_joints(const Eigen::Matrix<double, N, 1>& q, const std::array<double, static_cast<std::size_t>(N)>& offset,
@@ -155,6 +156,8 @@ inline void atan2_all(const double* y, const double* x, int count, double* out) 
     _mm256_storeu_pd(out + i, Sleef_atan2d4_u10avx2(_mm256_loadu_pd(y + i), _mm256_loadu_pd(x + i)));
   }
   for (; i < count; ++i) out[i] = std::atan2(y[i], x[i]);
+#elif KINEGEN_HAVE_SLEEF && defined(__x86_64__) && defined(__GNUC__)
+  detail::atan2_dispatched(y, x, count, out);  // a baseline file: the CPU's width, chosen at run time
 #else
   for (int i = 0; i < count; ++i) out[i] = std::atan2(y[i], x[i]);
 #endif
