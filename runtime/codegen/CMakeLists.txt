@@ -3,12 +3,7 @@
 # of in every including file: the general 6R arm's eigenproblems, and the joint
 # sines and cosines of a baseline build at the width the CPU has (SLEEF for
 # AVX2 and AVX-512, one file each compiled for its level, chosen at run time).
-set(kinegen_sincos_sources "")
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set(kinegen_sincos_sources src/sincos_avx2.cpp src/sincos_avx512.cpp)
-  set_source_files_properties(src/sincos_avx2.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-mtune=generic")
-  set_source_files_properties(src/sincos_avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4;-mtune=generic")
-endif()
+kinegen_isa_sources(kinegen_sincos_sources AVX2 src/sincos_avx2.cpp AVX512 src/sincos_avx512.cpp)
 kinegen_component(codegen
   SOURCES src/general_6r_ik.cpp src/isa.cpp src/sincos.cpp ${kinegen_sincos_sources}
   PUBLIC Eigen3::Eigen PkgConfig::SLEEF FIND Eigen3 SLEEF)

@@ -2,12 +2,7 @@
 # On x86-64 their batch kernels are also compiled for x86-64-v3 (AVX2) and
 # x86-64-v4 (AVX-512), one file each, and chosen at run time (src/batch_tables.hpp);
 # everything else is built for the baseline.
-set(kinegen_batch_sources "")
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set(kinegen_batch_sources src/batch_avx2.cpp src/batch_avx512.cpp)
-  set_source_files_properties(src/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-mtune=generic")
-  set_source_files_properties(src/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4;-mtune=generic")
-endif()
+kinegen_isa_sources(kinegen_batch_sources AVX2 src/batch_avx2.cpp AVX512 src/batch_avx512.cpp)
 kinegen_component(registry SOURCES src/registry.cpp ${kinegen_batch_sources} DEPENDS io PRIVATE kinegen_robots)
 if(kinegen_batch_sources)
   target_compile_definitions(kinegen_registry PRIVATE KINEGEN_BATCH_DISPATCH=1)
