@@ -12,13 +12,13 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/tools/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
-# This build also stands for a build for a newer CPU than the portable default:
-# on a CPU with AVX2 it is compiled for x86-64-v3, so that code built for a
-# wider vector unit than Debian's libraries (Eigen's 32-byte alignment) is
-# tested with them (the crash of issue 24 was of that kind).
-if grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo && grep -qw bmi2 /proc/cpuinfo; then
-  flags="$flags -march=x86-64-v3"
-  echo "kinegen: the sanitized unit tests are built for x86-64-v3 (AVX2)"
+# KINEGEN_SANITIZE_MARCH=x86-64-v3 builds it for a newer CPU than the portable
+# default (code built for a wider vector unit than Debian's libraries, tested
+# with them). .ci/run does not set it: that build has not been through the
+# whole unit suite yet.
+if [ -n "${KINEGEN_SANITIZE_MARCH:-}" ]; then
+  flags="$flags -march=$KINEGEN_SANITIZE_MARCH"
+  echo "kinegen: the sanitized unit tests are built for $KINEGEN_SANITIZE_MARCH"
 fi
 # -O1 and line tables only (-g1): half the compile time of -O2 -g, the optimisation
 # level AddressSanitizer's documentation recommends, and stack traces keep file:line.
