@@ -30,8 +30,8 @@ cd "$work"
 "$bin" plan-poses ta40 --count 30 --seed 4 --out poses.csv > /dev/null
 "$bin" simulate ta40 --configurations poses.csv --noise 0.05 --seed 5 --truth-out truth.yaml --out meas.csv > /dev/null
 "$bin" plan-poses ta40 --count 12 --seed 8 --out held.csv > /dev/null
-"$bin" simulate ta40 --configurations held.csv --truth truth.yaml --noise 0.05 --seed 9 --out holdout.csv > /dev/null 2>&1 ||
-  "$bin" simulate ta40 --configurations held.csv --noise 0.05 --seed 9 --out holdout.csv > /dev/null
+# Held-out measurements of the same hidden arm.
+"$bin" simulate ta40 --configurations held.csv --truth-in truth.yaml --noise 0.05 --seed 9 --out holdout.csv > /dev/null
 
 # run NAME COMMAND...: the same command natively and on the old CPU; stdout compared number by number.
 checks=0
