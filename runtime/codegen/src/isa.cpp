@@ -25,8 +25,20 @@ IsaLevel cpu_isa_level() {
   // libgcc's cpu model checks the CPUID bits and, for AVX and AVX-512, that the
   // operating system saves the wider registers (XGETBV).
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("x86-64-v4")) return IsaLevel::Avx512;
-  if (__builtin_cpu_supports("x86-64-v3")) return IsaLevel::Avx2;
+#if defined(__clang__)
+  // Clang 14 knows no level names, only features: these are the ones the
+  // x86-64-v3 and -v4 files use; every CPU with them has the rest of the level
+  // (F16C, LZCNT, MOVBE), which clang cannot test.
+  const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                  __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+  const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                  __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+#else
+  const bool v3 = __builtin_cpu_supports("x86-64-v3");
+  const bool v4 = __builtin_cpu_supports("x86-64-v4");
+#endif
+  if (v4) return IsaLevel::Avx512;
+  if (v3) return IsaLevel::Avx2;
 #endif
   return IsaLevel::Baseline;
 }
