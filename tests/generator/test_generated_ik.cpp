@@ -4,7 +4,6 @@
 // same reduction), solution counts, singular branches and bad targets.
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
 #include <kinegen/compiled_robots_extra.hpp>
 #include <kinegen/compiled_robots_main.hpp>
 #include <cmath>
@@ -12,6 +11,7 @@
 
 #include "generated_robot_test.hpp"
 #include "sample_count.hpp"
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/kinematics/closed_form_structure.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
@@ -74,7 +74,7 @@ TYPED_TEST(GeneratedIk, RoundTripsRecoverTheConfiguration) {
         ASSERT_LE(s.position_residual, 1e-9 * this->reach);
         found = found || joint_distance<G>(s.q, q) < 1e-6;
       }
-      const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(G::jacobian(q)).singularValues();
+      const Eigen::VectorXd sv = kinegen::linalg::singular_values(G::jacobian(q));
       if (sv[G::kDof - 1] < 1e-6 * sv[0]) continue;  // singular configurations are not counted
       ++nonsingular;
       recovered += found;
@@ -89,7 +89,7 @@ TYPED_TEST(GeneratedIk, RoundTripsRecoverTheConfiguration) {
 // Smallest over largest singular value of the Jacobian at q.
 template <class G, class Q>
 double conditioning(const Q& q) {
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(G::jacobian(q)).singularValues();
+  const Eigen::VectorXd sv = kinegen::linalg::singular_values(G::jacobian(q));
   return sv[G::kDof - 1] / sv[0];
 }
 

@@ -3,13 +3,13 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
-#include <Eigen/QR>
 #include <kinegen/compiled_robots_extra.hpp>
 #include <kinegen/compiled_robots_main.hpp>
 #include <random>
 
 #include "generated_robot_test.hpp"
 #include "jet_pose.hpp"
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "kinegen/io/robot_file.hpp"
@@ -142,11 +142,8 @@ TYPED_TEST(ErrorModel, KeptColumnsHaveFullRankEqualToFullJacobianRank) {
     everything.kept.clear();
     for (int i = 0; i < TypeParam::kErrorParameters; ++i) everything.kept.push_back(i);
     const Eigen::MatrixXd full = kinegen::scaled_identification_matrix(this->model, everything, qs);
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_kept(kept), qr_full(full);
-    qr_kept.setThreshold(1e-9);
-    qr_full.setThreshold(1e-9);
-    EXPECT_EQ(qr_kept.rank(), kept.cols()) << kinegen::to_string(m);
-    EXPECT_EQ(qr_full.rank(), kept.cols()) << kinegen::to_string(m);
+    EXPECT_EQ(kinegen::linalg::numeric_rank(kept, 1e-9), kept.cols()) << kinegen::to_string(m);
+    EXPECT_EQ(kinegen::linalg::numeric_rank(full, 1e-9), kept.cols()) << kinegen::to_string(m);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/io/robot_file.hpp"
@@ -124,7 +125,7 @@ TEST(Observability, IndicesFollowFromSingularValues) {
   ASSERT_EQ(A.rows(), 180);
   ASSERT_EQ(A.cols(), 25);
   const auto o = kinegen::observability(A, 60);
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues();
+  const Eigen::VectorXd s = kinegen::linalg::singular_values(A);
   EXPECT_NEAR(o.o2, s[24] / s[0], 1e-15);
   EXPECT_NEAR(o.o3, s[24], 1e-15);
   EXPECT_NEAR(o.o4, s[24] * s[24] / s[0], 1e-15);

@@ -4,9 +4,9 @@
 // seen from the tool, and 7-joint arms with a free joint.
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
 #include <random>
 
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/core/chain_views.hpp"
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/kinematics/closed_form_structure.hpp"
@@ -39,7 +39,7 @@ bool contains(const kinegen::IkResult& r, const Eigen::VectorXd& q, double toler
 }
 
 bool singular(const kinegen::Robot& robot, const Eigen::VectorXd& q) {
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(robot.jacobian(q)).singularValues();
+  const Eigen::VectorXd sv = kinegen::linalg::singular_values(robot.jacobian(q));
   return sv[sv.size() - 1] < 1e-6 * sv[0];
 }
 

@@ -1,9 +1,9 @@
 // Inverse kinematics: analytic round trips, numeric IK, calibrated IK.
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
 #include <random>
 
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "sample_count.hpp"
 #include "kinegen/calibration/campaign.hpp"
@@ -112,7 +112,7 @@ TEST_P(AnalyticIk, RoundTripRecoversTheConfiguration) {
       ASSERT_LE(s.rotation_residual, 1e-9);
     }
     solutions += static_cast<int>(r.solutions.size());
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(robot->jacobian(q)).singularValues();
+    const Eigen::VectorXd sv = kinegen::linalg::singular_values(robot->jacobian(q));
     if (sv[5] < 1e-6 * sv[0]) continue;  // singular configurations are not counted
     ++nonsingular;
     for (const auto& s : r.solutions) {
@@ -219,7 +219,7 @@ TEST(Ik, CalibratedArmReachesTheTargetNominalMisses) {
     // can lie outside the erroneous arm's workspace: not a failure of IK.
     Eigen::MatrixXd J = robot->jacobian(q0);
     J.topRows(3) /= model.reach();
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+    const Eigen::VectorXd sv = kinegen::linalg::singular_values(J);
     if (sv[5] < 1e-2 * sv[0]) continue;
     ++tested;
     const Eigen::Isometry3d target = robot->fk(q0);

@@ -6,11 +6,11 @@
 // by k-fold cross-validation on the fit rows.
 #include "term_selection.hpp"
 
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 
 #include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "residuals.hpp"
 
@@ -75,11 +75,11 @@ std::vector<int> usable_columns(const Robot& robot, const ArmProblem& problem, J
     if (vanishes[c] || still) A.col(g + c).setZero();
   }
   for (int c = 0; c < A.cols(); ++c) A.col(c) /= std::max(A.col(c).norm(), 1e-300);
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-  qr.setThreshold(1e-7);
+  const linalg::PivotedQr qr(A, 1e-7);
+  const std::vector<int> order = qr.column_order();
   std::vector<int> usable;
   for (int i = 0; i < qr.rank(); ++i) {
-    const int c = static_cast<int>(qr.colsPermutation().indices()[i]) - g;
+    const int c = order[i] - g;
     if (c >= 0 && A.col(g + c).norm() > 0.5) usable.push_back(columns[c]);
   }
   std::sort(usable.begin(), usable.end());

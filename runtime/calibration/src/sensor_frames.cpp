@@ -1,9 +1,9 @@
 #include "kinegen/calibration/sensor_frames.hpp"
 
-#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <random>
 
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
@@ -75,9 +75,7 @@ std::vector<int> kept_with_free_base(const ChainModel& model, IdentifiabilityRep
   auto add = [&](int c) {
     Eigen::MatrixXd grown(basis.rows(), basis.cols() + 1);
     grown << basis, column(c);
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(grown);
-    qr.setThreshold(1e-9);
-    if (qr.rank() <= basis.cols()) return false;
+    if (linalg::numeric_rank(grown, 1e-9) <= basis.cols()) return false;
     basis = grown;
     return true;
   };

@@ -7,10 +7,10 @@
 
 #include <ceres/ceres.h>
 
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
@@ -124,13 +124,11 @@ void check_excitation(const ChainModel& model, const Measurements& m, const Iden
                                 " identifiable parameters");
   }
   const Eigen::MatrixXd A = scaled_identification_matrix(model, report, m.q);
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-  qr.setThreshold(1e-9);
+  const linalg::PivotedQr qr(A, 1e-9);
   if (qr.rank() < p) {
     std::string names;
-    for (int i = static_cast<int>(qr.rank()); i < p; ++i) {
-      names += (names.empty() ? "" : ", ") + error_parameter_name(kept[qr.colsPermutation().indices()[i]]);
-    }
+    const std::vector<int> order = qr.column_order();
+    for (int i = qr.rank(); i < p; ++i) names += (names.empty() ? "" : ", ") + error_parameter_name(kept[order[i]]);
     throw std::invalid_argument("these poses leave " + std::to_string(p - qr.rank()) +
                                 " parameter(s) unidentifiable (repeated or degenerate poses): " + names +
                                 "; use more varied poses (kinegen plan-poses)");
@@ -175,7 +173,7 @@ void solve_linear(const Robot& robot, const Measurements& m, const CalibrationOp
     }
     G.middleRows(rows * k, rows) = calibration_detail::row_weights(m, k, robot.model().reach()).asDiagonal() * G.middleRows(rows * k, rows);
   }
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(G);
+  const linalg::PivotedQr qr(G);
   for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
     const Eigen::VectorXd step = qr.solve(-stacked_residual(robot, m, eps));
     for (int c = 0; c < p; ++c) eps[kept[c]] += step[c];

@@ -6,9 +6,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
-#include <Eigen/SVD>
 #include <cmath>
 #include <complex>
+
+#include "kinegen/codegen/linalg.hpp"
 
 namespace kinegen::closed_form {
 
@@ -113,7 +114,7 @@ struct Root {
     for (int it = 0; it < 2; ++it) z = lu.solve(z).normalized();
     // An exactly zero pivot (the matrix's repeated blocks can cancel to the last bit, shift and
     // all): the null vector is then the smallest singular vector.
-    if (!z.allFinite()) z = Eigen::JacobiSVD<Matrix12>(sigma(E, psi), Eigen::ComputeFullV).matrixV().col(11);
+    if (!z.allFinite()) z = linalg::smallest_right_singular_vector(sigma(E, psi));
     if (!z.allFinite()) return;
     auto at = [&](int i, int j) { return z[3 * i + j]; };
     int row = 0, column = 0;

@@ -1,10 +1,28 @@
 #include "kinegen/core/chain_views.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace kinegen {
 
 namespace {
+
+// The shortest rotation taking the direction of `from` to that of `to`: Eigen's
+// Quaternion::setFromTwoVectors, bit for bit, except that its SVD branch for
+// nearly opposite vectors (ten seconds of compile time) is replaced by a half
+// turn about a normal of `from`, which leaves a nearby, well-conditioned case.
+Eigen::Matrix3d shortest_rotation(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Vector3d a = from.normalized(), b = to.normalized();
+  const double c = b.dot(a);
+  if (c < -1 + 1e-12) {
+    const Eigen::Vector3d normal = a.unitOrthogonal();
+    const Eigen::Matrix3d half_turn = Eigen::AngleAxisd(M_PI, normal).toRotationMatrix();
+    return shortest_rotation(half_turn * a, b) * half_turn;
+  }
+  const Eigen::Vector3d axis = a.cross(b);
+  const double s = std::sqrt((1 + c) * 2), invs = 1 / s;
+  return Eigen::Quaterniond(s * 0.5, axis.x() * invs, axis.y() * invs, axis.z() * invs).toRotationMatrix();
+}
 
 // A rotation Q with Q e_z = axis; exact (entries 0, +-1) for coordinate axes.
 Eigen::Matrix3d rotation_from_z(const Eigen::Vector3d& axis) {
@@ -18,7 +36,7 @@ Eigen::Matrix3d rotation_from_z(const Eigen::Vector3d& axis) {
       return q;
     }
   }
-  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  return shortest_rotation(Eigen::Vector3d::UnitZ(), axis);
 }
 
 Eigen::Isometry3d motion(const Joint& joint, double value) {

@@ -1,14 +1,11 @@
 #include "kinegen/identification/identifiability.hpp"
 
-#include <Eigen/Eigenvalues>
-
-#include <Eigen/QR>
-#include <Eigen/SVD>
 #include <cmath>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 
 namespace kinegen {
@@ -205,12 +202,7 @@ Eigen::MatrixXd scaled_stack(const ChainModel& model, Measurement measurement, c
   return A;
 }
 
-int numeric_rank(const Eigen::MatrixXd& A) {
-  if (A.cols() == 0) return 0;
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-  qr.setThreshold(1e-9);
-  return static_cast<int>(qr.rank());
-}
+int numeric_rank(const Eigen::MatrixXd& A) { return linalg::numeric_rank(A, 1e-9); }
 
 }  // namespace
 
@@ -259,7 +251,7 @@ IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measureme
     }
     Eigen::MatrixXd K(full.rows(), kept.size());
     for (std::size_t c = 0; c < kept.size(); ++c) K.col(c) = full.col(kept[c]);
-    const Eigen::VectorXd coefficients = K.colPivHouseholderQr().solve(full.col(i));
+    const Eigen::VectorXd coefficients = linalg::PivotedQr(K).solve(full.col(i));
     std::vector<std::pair<int, double>> absorbers;
     for (std::size_t c = 0; c < kept.size(); ++c) {
       if (std::abs(coefficients[c]) > 1e-9) absorbers.push_back({kept[c], coefficients[c] * scale(i) / scale(kept[c])});
@@ -279,7 +271,7 @@ IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measureme
 
   Eigen::MatrixXd K(full.rows(), kept.size());
   for (std::size_t c = 0; c < kept.size(); ++c) K.col(c) = full.col(kept[c]);
-  const auto qr = K.colPivHouseholderQr();
+  const linalg::PivotedQr qr(K);
   for (ErrorParameter& p : analysis.parameters()) {
     if (p.kept) continue;
     const Eigen::VectorXd coefficients = qr.solve(full.col(p.index));
@@ -289,8 +281,7 @@ IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measureme
   }
   report.parameters = std::move(analysis.parameters());
 
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(K);
-  report.singular_values = svd.singularValues();
+  report.singular_values = linalg::singular_values(K);
   report.condition_number = report.singular_values.size() && report.singular_values.tail(1)[0] > 0
                                 ? report.singular_values[0] / report.singular_values.tail(1)[0]
                                 : INFINITY;
@@ -330,12 +321,11 @@ ObservabilityIndices indices(const Eigen::VectorXd& s, int configurations) {
 }  // namespace
 
 ObservabilityIndices observability(const Eigen::MatrixXd& scaled_stacked, int configurations) {
-  return indices(Eigen::JacobiSVD<Eigen::MatrixXd>(scaled_stacked).singularValues(), configurations);
+  return indices(linalg::singular_values(scaled_stacked), configurations);
 }
 
 ObservabilityIndices observability_of_information(const Eigen::MatrixXd& information, int configurations) {
-  const Eigen::VectorXd l =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(information, Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::VectorXd l = linalg::symmetric_eigenvalues(information);
   return indices(l.reverse().array().max(1e-300).sqrt().matrix(), configurations);
 }
 

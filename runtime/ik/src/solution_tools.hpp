@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/ik/ik.hpp"
@@ -43,7 +44,7 @@ bool newton(const Robot& robot, const Eigen::Isometry3d& target, bool position_o
     const Eigen::MatrixXd J = jacobian_of(q);
     const Eigen::MatrixXd A = position_only ? Eigen::MatrixXd(J.topRows(3)) : J;
     const Eigen::VectorXd b = position_only ? Eigen::VectorXd(e.head<3>()) : Eigen::VectorXd(e);
-    Eigen::VectorXd step = A.completeOrthogonalDecomposition().solve(b);
+    Eigen::VectorXd step = linalg::min_norm_solve(A, b);
     // Backtrack when a full step makes things worse (far from the solution or near a singularity).
     auto size = [&](const Eigen::Matrix<double, 6, 1>& err) {
       return err.head<3>().norm() / reach + (position_only ? 0.0 : err.tail<3>().norm());

@@ -6,7 +6,8 @@
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
+
+#include "kinegen/codegen/linalg.hpp"
 
 namespace kinegen::vision {
 
@@ -87,7 +88,7 @@ Eigen::Vector3d linear_triangulation(const std::vector<View>& views, const std::
     a.row(2 * k) = n.x() * p.row(2) - p.row(0);
     a.row(2 * k + 1) = n.y() * p.row(2) - p.row(1);
   }
-  const Eigen::Vector4d h = Eigen::JacobiSVD<Eigen::MatrixXd>(a, Eigen::ComputeFullV).matrixV().col(3);
+  const Eigen::Vector4d h = linalg::smallest_right_singular_vector(a);
   return h.head<3>() / h(3);
 }
 

@@ -7,13 +7,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "kinegen/codegen/batch.hpp"
 #include "kinegen/codegen/ik_solution.hpp"
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/codegen/pose.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/codegen/trig.hpp"
@@ -127,7 +127,10 @@ void add_solution(Solutions& out, typename G::template JointVector<double> q, Po
   if (position > tolerance * G::kReach || rotation > tolerance) {
     for (int it = 0; it < 4 && (position > tolerance * G::kReach || rotation > tolerance); ++it) {
       const Eigen::Matrix<double, 6, G::kDof> J = G::template jacobian<double>(q);
-      q += J.fullPivLu().solve(pose_error(reached, target));
+      const Eigen::Matrix<double, 6, 1> e = pose_error(reached, target);
+      Eigen::Matrix<double, G::kDof, 1> step;
+      linalg::pose_newton_step(J.data(), G::kDof, e.data(), step.data());
+      q += step;
       reached = G::template fk<double>(q);
       position = (reached.translation - target.translation).norm();
       rotation = rotation_angle(reached.rotation, target.rotation);
