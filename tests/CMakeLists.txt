@@ -27,7 +27,11 @@ function(kinegen_test_executable NAME LABELS)
     add_dependencies(${NAME} kinegen kinegen-calibration kinegen-vision kinegen-generate)
   endif()
   # GCC 12 reports a false "may be used uninitialized" inside Eigen's AVX-512 GEMV kernels.
-  target_compile_options(${NAME} PRIVATE -Wno-maybe-uninitialized)
+  # The tests' own files at -O1 (the last -O wins): half the compile time of
+  # -O3 for the files that instantiate every generated robot; without fast-math
+  # and (portable build) without FMA, a result does not depend on the level.
+  # The libraries and programs under test keep the build type's flags.
+  target_compile_options(${NAME} PRIVATE -Wno-maybe-uninitialized $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${LABELS})
 endfunction()
 
