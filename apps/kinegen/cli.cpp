@@ -48,7 +48,7 @@ json build_json() {
             {"built_for", kBuiltFor},
             {"cpu", IsaLevelToString(cpu_isa_level())},
             {"batch_kernels", IsaLevelToString(level)},
-            {"batch_width", level == IsaLevel::Avx512 ? 8 : level == IsaLevel::Avx2 ? 4 : 2}};
+            {"batch_width", batch_width(level)}};
   if (!isa_level_note().empty()) j["batch_note"] = isa_level_note();
   return j;
 }

@@ -18,7 +18,7 @@ namespace kinegen::registry_detail {
 namespace {
 
 constexpr int kWidth = kNativeBatchWidth;
-static_assert(kWidth == (KINEGEN_BATCH_LEVEL == IsaLevel::Avx512 ? 8 : 4), "this file's flags do not give its level");
+static_assert(kWidth == batch_width(KINEGEN_BATCH_LEVEL), "this file's flags do not give its level");
 
 template <class G>
 [[gnu::flatten]] void fk(const double* q, std::size_t blocks, double* out) {

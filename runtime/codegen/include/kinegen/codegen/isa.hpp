@@ -17,6 +17,15 @@ enum class IsaLevel {
   Avx512,    // x86-64-v4 (AVX-512 F/BW/CD/DQ/VL): 8 configurations per batch call
 };
 
+// Configurations per batch call at a level (doubles in its vector registers),
+// and the level of a width.
+constexpr int batch_width(IsaLevel level) {
+  return level == IsaLevel::Avx512 ? 8 : level == IsaLevel::Avx2 ? 4 : 2;
+}
+constexpr IsaLevel isa_level_of_width(int width) {
+  return width == 8 ? IsaLevel::Avx512 : width == 4 ? IsaLevel::Avx2 : IsaLevel::Baseline;
+}
+
 // "baseline", "avx2", "avx512" (Ceres' ToString/StringTo pair).
 const char* IsaLevelToString(IsaLevel level);
 std::optional<IsaLevel> StringToIsaLevel(std::string_view text);

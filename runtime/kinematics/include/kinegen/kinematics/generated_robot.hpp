@@ -97,8 +97,7 @@ class GeneratedRobot final : public Robot {
 
  private:
   using Own = batch_blocks<Generated, kNativeBatchWidth>;
-  static constexpr IsaLevel kOwnLevel =
-      kNativeBatchWidth == 8 ? IsaLevel::Avx512 : kNativeBatchWidth == 4 ? IsaLevel::Avx2 : IsaLevel::Baseline;
+  static constexpr IsaLevel kOwnLevel = isa_level_of_width(kNativeBatchWidth);
   using Kernel = void (*)(const double*, std::size_t, double*);
   // Runs the kernel over the whole blocks of `count`; returns how many configurations it did.
   std::size_t blocks(std::size_t count, Kernel kernel, const double* q, double* out) const {
