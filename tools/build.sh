@@ -15,9 +15,7 @@ targets=()
 for t in "$@"; do targets+=(--target "$t"); done
 echo "kinegen: building${*:+ $*} on $(nproc) cores"
 # Ninja's [done/total] lines, shown at every 5 %.
-if ! cmake --build build -j "$(nproc)" "${targets[@]}" 2>&1 | tee build/build.log |
-  awk '/^\[[0-9]+\/[0-9]+\]/ { split(substr($1, 2, length($1) - 2), m, "/"); p = int(100 * m[1] / m[2]);
-         if (p >= next_p) { printf "kinegen: build %3d %% (%d/%d)\n", p, m[1], m[2]; fflush(); next_p = p - p % 5 + 5 } }'; then
+if ! cmake --build build -j "$(nproc)" "${targets[@]}" 2>&1 | tee build/build.log | tools/ninja-progress.sh build; then
   echo "kinegen: the build failed; the end of build/build.log:"
   grep -B2 -A20 -m3 "FAILED\|error:" build/build.log | head -80
   exit 1

@@ -31,10 +31,13 @@ as_root=()
 [ "$(id -u)" -eq 0 ] || as_root=(sudo)
 echo "kinegen: installing ${#missing[@]} Debian packages and their dependencies (apt-get): ${missing[*]}"
 "${as_root[@]}" apt-get update -qq
-# Progress: the number of packages unpacked and set up, against apt's own count.
+# Progress: the number of packages unpacked and set up, against apt's own count
+# (mawk, Debian's awk, reads a pipe line by line only with -W interactive).
+awk_cmd=(awk)
+awk -W version 2>&1 | grep -q mawk && awk_cmd=(awk -W interactive)
 total=$(apt-get install -s --no-install-recommends "${missing[@]}" 2>/dev/null | grep -c '^Inst ' || true)
 DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" 2>&1 |
-  awk -v total="$total" '/^Get:/ { got++; if (got % 25 == 0) { printf "kinegen: apt: %d of %d packages downloaded\n", got, total; fflush() } }
+  "${awk_cmd[@]}" -v total="$total" '/^Get:/ { got++; if (got % 25 == 0) { printf "kinegen: apt: %d of %d packages downloaded\n", got, total; fflush() } }
     /^Setting up / { done++; if (done % 25 == 0 || done == total) { printf "kinegen: apt: %d of %d packages set up\n", done, total; fflush() } }
     /^E: / { print; fflush() }'
 for p in "${missing[@]}"; do
