@@ -43,7 +43,8 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # Hidden visibility: our executables export none of the inline Eigen templates
 # they instantiate, so no shared library we link binds to our copies (and the
 # Python module exports only its init function). The Eigen ABI itself is kept
-# one by EIGEN_MAX_ALIGN_BYTES=16 (runtime/codegen, kinegen/core/eigen_abi.hpp).
+# one by EIGEN_MAX_ALIGN_BYTES=16 and EIGEN_MALLOC_ALREADY_ALIGNED=1 (runtime/codegen,
+# kinegen/core/eigen_abi.hpp).
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 if(KINEGEN_NATIVE)

@@ -11,8 +11,9 @@ kinegen_component(codegen
 if(kinegen_sincos_sources)
   target_compile_definitions(kinegen_codegen PRIVATE KINEGEN_SINCOS_DISPATCH=1)
 endif()
-# Eigen objects aligned to 16 bytes at most, in every file that links kinegen,
-# whatever its -march: the ABI of kinegen's libraries and of the Debian
-# libraries they link (kinegen/core/eigen_abi.hpp says why). Not a CPU flag:
-# it keeps code built for different CPUs compatible.
-target_compile_definitions(kinegen_codegen PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
+# Eigen objects aligned to 16 bytes at most and heap blocks from plain malloc,
+# in every file that links kinegen, whatever its -march or sanitizer: the ABI of
+# kinegen's libraries and of the Debian libraries they link
+# (kinegen/core/eigen_abi.hpp says why). Not CPU flags: they keep code built for
+# different CPUs compatible.
+target_compile_definitions(kinegen_codegen PUBLIC EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
