@@ -70,4 +70,18 @@ struct NumTraits<kinegen::Batch<W>> : NumTraits<double> {
   enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0,
          ReadCost = 1, AddCost = 1, MulCost = 1 };
 };
+namespace internal {
+// A Batch is aligned by its own vector type (16 to 64 bytes). Eigen's static
+// alignment, capped at 16 bytes here (EIGEN_MAX_ALIGN_BYTES, eigen_abi.hpp),
+// must not ask a fixed-size matrix of them for less: an alignas weaker than the
+// type's own is ill-formed (clang rejects it; GCC ignores it). 0: the type's own.
+template <int W, int Size>
+struct compute_default_alignment<kinegen::Batch<W>, Size> {
+  enum { value = 0 };
+};
+template <int W>
+struct compute_default_alignment<kinegen::Batch<W>, Dynamic> {
+  enum { value = EIGEN_MAX_ALIGN_BYTES };
+};
+}  // namespace internal
 }  // namespace Eigen
