@@ -109,6 +109,16 @@ inline void sincos_vector(const Batch<W>& angle, Batch<W>& s, Batch<W>& c) {
 }
 }  // namespace detail
 
+#if defined(__x86_64__) && defined(__GNUC__)
+// SLEEF at the width this CPU has (8 lanes with AVX-512, 4 with AVX2, else 2),
+// chosen at run time in libkinegen_codegen (src/sincos.cpp), whatever this
+// file's own level: what baseline files call.
+namespace detail {
+void sincos_dispatched(const double* q, const double* offset, int count, double* s, double* c);
+void atan2_dispatched(const double* y, const double* x, int count, double* out);
+}  // namespace detail
+#endif
+
 #if defined(__AVX2__) || !(defined(__x86_64__) && defined(__GNUC__))
 // A file compiled for AVX2 or wider: SLEEF inline at that width.
 template <int N>
@@ -119,13 +129,8 @@ inline void sincos_joints(const Eigen::Matrix<double, N, 1>& q, const std::array
   }
 }
 #else
-// A file compiled for the baseline (SSE2): SLEEF at the width this CPU has
-// (8 lanes with AVX-512, 4 with AVX2, else 2), chosen at run time in
-// libkinegen_codegen (src/sincos.cpp): one call instead of N/2 SSE2 ones.
-namespace detail {
-void sincos_dispatched(const double* q, const double* offset, int count, double* s, double* c);
-void atan2_dispatched(const double* y, const double* x, int count, double* out);
-}
+// A file compiled for the baseline (SSE2): the dispatched SLEEF call, one call
+// instead of N/2 SSE2 ones.
 template <int N>
 inline void sincos_joints(const Eigen::Matrix<double, N, 1>& q, const std::array<double, static_cast<std::size_t>(N)>& offset,
                           double (&s)[N], double (&c)[N]) {
