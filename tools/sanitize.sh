@@ -14,21 +14,29 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/tools/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd build-sanitize
-# Left to the README's test command, where they run at full speed (1 400 of the
-# 2 000 CPU seconds the whole unit suite takes under the sanitizers, x86-64-v3,
-# 2 cores): tests that repeat code the kept ones run under the sanitizers too.
-# - the generated and general-6R IK round trips (fixed-size, no heap: 17 robots
-#   x 3 families; the IK's remaining tests and the closed-form ones stay);
+# Left to the README's test command, where they run at full speed (2 620 of the
+# 3 330 CPU seconds the whole unit suite took under the sanitizers, x86-64-v3):
+# tests that repeat code the kept ones run under the sanitizers too.
+# - the IK round trips (generated, spherical-wrist, parallel-axes and general
+#   6R: fixed-size, no heap) and the numeric IK from random starts over every arm (the
+#   IK's other tests and the closed-form ones stay);
 # - the real-data campaigns (RealArmTerms, SensorFramesRealData: the same
 #   solver as the synthetic sensor-frame and joint-term tests);
 # - one pose-weight test (EstimatedLevels), TrackerSigmas, one of two compliance tests;
-# - the two longest vision tests (rendering, detection and calibration).
+# - the four longest vision tests (rendering, SIFT matching and calibration:
+#   6 to 8 min each under ASan; the other vision tests run the same code).
 # `tools/sanitize.sh -L unit` runs every unit test.
 if [ $# -eq 0 ]; then
   slow='GeneratedIk\.(RoundTripsRecoverTheConfiguration|AgreesWithTheRuntimeSolver|NumericSearchFindsNoOtherSolution)'
-  slow+='|General6R\.RandomArms|RealArmTerms\.|SensorFramesRealData\.|TrackerSigmas\.'
+  slow+='|AnalyticIk\.RoundTripRecoversTheConfiguration|ParallelAxes\.RoundTripsRecover'
+  slow+='|General6R\.RandomArms|NumericIk\.SolvesReachableTargetsFromRandomStarts|RealArmTerms\.|SensorFramesRealData\.|TrackerSigmas\.'
   slow+='|PoseWeights\.EstimatedLevels|JointTerms\.ComplianceIdentifiedInASensorFrame'
   slow+='|Vision\.CalibrationRecoversRenderedIntrinsicsAndBaseline|Vision\.HandEyeCalibrationRecoversTheCameraMount'
+  slow+='|Vision\.RenderedStereoMatchesAreCorrect|Vision\.RenderingIsDeterministic'
+  # A check of the release build's objects (the README's test command runs it):
+  # clang at -O1 keeps some inline templates of the AVX2 file out of line, as
+  # weak symbols that only that file's Batch<4> types instantiate.
+  slow+='|BatchKernels\.IsaFilesDefineNoSharedSymbols'
   set -- -L unit -E "$slow"
 fi
 started=$SECONDS
