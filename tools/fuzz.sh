@@ -19,9 +19,7 @@ fi
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 tools/sanitizer-build.sh "${targets[@]}"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
-export LSAN_OPTIONS=suppressions=$PWD/tools/lsan.supp:print_suppressions=0
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+. tools/sanitizer-env.sh
 mkdir -p build-sanitize/fuzz/findings
 run() {
   local h=$1 corpus=build-sanitize/fuzz/corpus/$1

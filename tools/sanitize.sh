@@ -10,9 +10,9 @@ cd "$(dirname "$0")/.."
 # The unit tests' executable only: the CLI and demo tests are not run here, and
 # the unit tests need neither the command line nor the demo.
 tools/sanitizer-build.sh kinegen_tests
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
-export LSAN_OPTIONS=suppressions=$PWD/tools/lsan.supp:print_suppressions=0
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+. tools/sanitizer-env.sh
+# The unit tests also check that no C string function reads past a string's end.
+export ASAN_OPTIONS=$ASAN_OPTIONS:strict_string_checks=1
 cd build-sanitize
 # Left to the README's test command, where they run at full speed (2 620 of the
 # 3 330 CPU seconds the whole unit suite took under the sanitizers, x86-64-v3):

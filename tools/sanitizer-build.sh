@@ -23,9 +23,8 @@ cmake -S . -B build-sanitize -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD
   -DKINEGEN_BUILD_FUZZERS=ON -DKINEGEN_BUILD_BENCH=OFF -DKINEGEN_BUILD_PYTHON=OFF \
   -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" -DCMAKE_MODULE_LINKER_FLAGS="$link" > /dev/null
 # The generator runs during the build, instrumented too.
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
-export LSAN_OPTIONS=suppressions=$PWD/tools/lsan.supp:print_suppressions=0
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+. tools/sanitizer-env.sh
+export ASAN_OPTIONS=$ASAN_OPTIONS:strict_string_checks=1
 started=$SECONDS
 targets=()
 for t in "$@"; do targets+=(--target "$t"); done
