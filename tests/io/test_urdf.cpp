@@ -159,6 +159,13 @@ TEST(Urdf, MalformedFilesGiveClearErrors) {
   std::string missing_link = kTwoJoints;
   missing_link.replace(missing_link.find("<child link=\"c\"/>"), 17, "<child link=\"q\"/>");
   expect_urdf_error(urdf_with(missing_link), "urdfdom rejected the file");
+  // A mimic joint outside the chosen chain (a gripper finger) does not matter.
+  const std::string finger =
+      "  <joint name=\"finger\" type=\"prismatic\"><parent link=\"b\"/><child link=\"f\"/><axis xyz=\"0 1 0\"/>"
+      "<limit lower=\"0\" upper=\"0.04\" effort=\"1\" velocity=\"1\"/><mimic joint=\"j1\"/></joint>\n";
+  const std::string finger_link = "  <link name=\"f\"/>\n";
+  EXPECT_EQ(kinegen::parse_urdf_text(urdf_with(kTwoJoints + finger, finger_link), "ok.urdf", "a", "c").dof(), 2);
+  expect_urdf_error(urdf_with(mimic + finger, finger_link), "in the chain from 'a' to 'c'");
   // Line numbers for elements kinegen checks itself.
   try {
     kinegen::parse_urdf_text(urdf_with(mimic), "bad.urdf", "a", "c");

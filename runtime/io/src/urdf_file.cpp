@@ -20,8 +20,8 @@ namespace {
 
 // Lines of the <link> and <joint> elements by name, and the checks urdfdom
 // does not make (or makes only by leaking memory or silently), with the
-// element's line: the size limits, mimic joints, a link with two parents, a
-// cycle of joints.
+// element's line: the size limits, a link with two parents, a cycle of joints.
+// (Mimic joints are refused only in the chosen chain: chain_joints.)
 struct UrdfLines {
   std::map<std::string, int> link, joint;
 };
@@ -74,9 +74,6 @@ UrdfLines check_structure(const tinyxml2::XMLElement* robot, const std::string& 
     }
     lines.joint.emplace(name, e->GetLineNum());
     const std::string key = fmt::format("joint '{}'", name);
-    if (e->FirstChildElement("mimic")) {
-      throw RobotFileError(path, e->GetLineNum(), 0, key, "mimic joints are not supported (the chain must have independent joints)");
-    }
     check_joint_element(e, path, key);
     const std::string parent = attribute(e->FirstChildElement("parent"), "link");
     const std::string child = attribute(e->FirstChildElement("child"), "link");
@@ -151,6 +148,12 @@ std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& 
                            fmt::format("is not below link '{}': the chain from the tip reaches the root '{}' without "
                                        "meeting the base",
                                        base, link->name));
+    }
+    if (joint->mimic) {
+      throw RobotFileError(path, line_in(lines.joint, joint->name), 0, fmt::format("joint '{}'", joint->name),
+                           fmt::format("mimic joints are not supported in the chain from '{}' to '{}' (this one mimics "
+                                       "'{}'; the chain's joints must be independent, joints outside it may mimic)",
+                                       base, tip, joint->mimic->joint_name));
     }
     joints.push_back(joint);
     link = urdf_model.getLink(joint->parent_link_name);
