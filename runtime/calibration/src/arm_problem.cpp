@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
@@ -33,31 +34,39 @@ Eigen::MatrixXd selected_basis(const ChainModel& model, const Eigen::VectorXd& q
   return S;
 }
 
-ArmCost::ArmCost(const Robot& robot, const Measurements& m, std::size_t k, const std::vector<int>& kept, bool free_frame,
+ArmCost::ArmCost(const Robot& robot, const Measurements& m, std::size_t k, const std::vector<int>& kept, int frame_size,
                  Eigen::MatrixXd basis)
-    : robot_(robot), m_(m), k_(k), kept_(kept), free_frame_(free_frame), basis_(std::move(basis)) {
+    : robot_(robot), m_(m), k_(k), kept_(kept), frame_size_(frame_size), basis_(std::move(basis)) {
   set_num_residuals(m.kind == Measurement::Position ? 3 : 6);
   mutable_parameter_block_sizes()->push_back(static_cast<int>(kept.size()));
-  if (free_frame_) mutable_parameter_block_sizes()->push_back(6);
+  if (frame_size_ > 0) mutable_parameter_block_sizes()->push_back(frame_size_);
   if (basis_.cols() > 0) mutable_parameter_block_sizes()->push_back(static_cast<int>(basis_.cols()));
 }
 
+Eigen::Isometry3d ArmCost::frame(const FrameParameters& s) const {
+  if (frame_size_ == 6) return frame_isometry(s);
+  Eigen::Isometry3d S = Eigen::Isometry3d::Identity();
+  if (frame_size_ == 3) S.translation() = s.tail<3>();
+  return S;
+}
+
 Eigen::VectorXd ArmCost::at(const Eigen::VectorXd& q, const Eigen::VectorXd& eps, const FrameParameters& s) const {
-  const Eigen::Isometry3d S = free_frame_ ? frame_isometry(s) : Eigen::Isometry3d::Identity();
-  return residual(robot_.fk_errors(q, eps), m_, k_, robot_.model().reach(), S).cwiseProduct(
+  return residual(robot_.fk_errors(q, eps), m_, k_, robot_.model().reach(), frame(s)).cwiseProduct(
       row_weights(m_, k_, robot_.model().reach()));
 }
 
 bool ArmCost::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
   const Eigen::VectorXd eps = expand_kept(parameters[0], kept_, robot_.model().dof());
-  const FrameParameters s = free_frame_ ? FrameParameters(Eigen::Map<const FrameParameters>(parameters[1])) : FrameParameters::Zero();
-  const int terms_block = free_frame_ ? 2 : 1;
+  FrameParameters s = FrameParameters::Zero();
+  const int unused = 6 - frame_size_;  // a fixed point is the frame's translation: its last three parameters
+  if (frame_size_ > 0) s.tail(frame_size_) = Eigen::Map<const Eigen::VectorXd>(parameters[1], frame_size_);
+  const int terms_block = frame_size_ > 0 ? 2 : 1;
   Eigen::VectorXd q = m_.q[k_];
   if (basis_.cols() > 0) q += basis_ * Eigen::Map<const Eigen::VectorXd>(parameters[terms_block], basis_.cols());
   const double reach = robot_.model().reach();
   const Eigen::Isometry3d T = robot_.fk_errors(q, eps);
   const Eigen::VectorXd w = row_weights(m_, k_, reach);
-  const Eigen::VectorXd r = residual(T, m_, k_, reach, free_frame_ ? frame_isometry(s) : Eigen::Isometry3d::Identity()).cwiseProduct(w);
+  const Eigen::VectorXd r = residual(T, m_, k_, reach, frame(s)).cwiseProduct(w);
   if (!r.allFinite()) return false;  // Ceres shrinks the step instead of accepting garbage
   Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
   if (!jacobians) return true;
@@ -66,17 +75,16 @@ bool ArmCost::Evaluate(double const* const* parameters, double* residuals, doubl
     if (!J.allFinite()) return false;
     Eigen::Map<RowMajor>(jacobians[0], r.size(), kept_.size()) = J;
   }
-  if (free_frame_ && jacobians[1]) {
-    RowMajor J(r.size(), 6);
-    for (int i = 0; i < 6; ++i) {
+  if (frame_size_ > 0 && jacobians[1]) {
+    RowMajor J(r.size(), frame_size_);
+    for (int i = unused; i < 6; ++i) {
       const double h = i < 3 ? 1e-6 : 1e-6 * robot_.model().reach();
       FrameParameters plus = s, minus = s;
       plus[i] += h;
       minus[i] -= h;
-      J.col(i) = (residual(T, m_, k_, reach, frame_isometry(plus)) - residual(T, m_, k_, reach, frame_isometry(minus)))
-                     .cwiseProduct(w) / (2 * h);
+      J.col(i - unused) = (residual(T, m_, k_, reach, frame(plus)) - residual(T, m_, k_, reach, frame(minus))).cwiseProduct(w) / (2 * h);
     }
-    Eigen::Map<RowMajor>(jacobians[1], r.size(), 6) = J;
+    Eigen::Map<RowMajor>(jacobians[1], r.size(), frame_size_) = J;
   }
   if (basis_.cols() > 0 && jacobians[terms_block]) {
     Eigen::MatrixXd dq(r.size(), q.size());
@@ -93,25 +101,59 @@ bool ArmCost::Evaluate(double const* const* parameters, double* residuals, doubl
 
 namespace {
 
+// weight (|a - b| - value) for two fixed points (the translations of their frames).
+struct DistanceResidual {
+  double value, weight;
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* r) const {
+    const T dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    r[0] = T(weight) * (ceres::sqrt(dx * dx + dy * dy + dz * dz) - T(value));
+    return true;
+  }
+};
+
+// A known distance is a precise (machined) constraint: it weighs as much as
+// every contact at its two points together (sqrt of their row count), so it
+// holds to about the contacts' play over the square root of their number.
+ceres::CostFunction* distance_cost(const ArmProblem& problem, const PointDistance& d) {
+  const double rows = static_cast<double>(problem.series[d.a].size() + problem.series[d.b].size());
+  return new ceres::AutoDiffCostFunction<DistanceResidual, 1, 3, 3>(new DistanceResidual{d.value, std::sqrt(rows)});
+}
+
+// The point block of series s (the frame's translation for a fixed point).
+double* frame_block(const ArmProblem& problem, ArmSolution& x, std::size_t s) {
+  return x.frames[s].data() + (6 - problem.frame_size());
+}
+
 // The stacked weighted residuals and Jacobian (columns [geometric; frames; terms]) at the solution.
-void add_statistics(const std::vector<ArmCost*>& costs, const std::vector<std::size_t>& series_of, int per,
-                    ArmSolution& x) {
-  const int g = static_cast<int>(x.geometric.size()), f = 6 * static_cast<int>(x.frames.size());
-  const int t = static_cast<int>(x.terms.size()), p = g + f + t;
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(per * costs.size(), p);
-  Eigen::VectorXd r(per * costs.size());
+void add_statistics(const ArmProblem& problem, const std::vector<ArmCost*>& costs, const std::vector<std::size_t>& series_of,
+                    int per, ArmSolution& x) {
+  const int fs = problem.frame_size(), g = static_cast<int>(x.geometric.size());
+  const int f = fs * static_cast<int>(x.frames.size()), t = static_cast<int>(x.terms.size()), p = g + f + t;
+  const int rows = per * static_cast<int>(costs.size()), d = static_cast<int>(problem.distances.size());
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows + d, p);
+  Eigen::VectorXd r(rows + d);
   for (std::size_t k = 0; k < costs.size(); ++k) {
-    RowMajor Jg(per, g), Jf(per, 6), Jt(per, t);
+    RowMajor Jg(per, g), Jf(per, fs), Jt(per, t);
     std::vector<const double*> parameters = {x.geometric.data()};
     std::vector<double*> jac = {Jg.data()};
-    if (f > 0) parameters.push_back(x.frames[series_of[k]].data()), jac.push_back(Jf.data());
+    if (f > 0) parameters.push_back(frame_block(problem, x, series_of[k])), jac.push_back(Jf.data());
     if (t > 0) parameters.push_back(x.terms.data()), jac.push_back(Jt.data());
     Eigen::VectorXd rk(per);
     costs[k]->Evaluate(parameters.data(), rk.data(), jac.data());
     r.segment(per * k, per) = rk;
     J.block(per * k, 0, per, g) = Jg;
-    if (f > 0) J.block(per * k, g + 6 * series_of[k], per, 6) = Jf;
+    if (f > 0) J.block(per * k, g + fs * series_of[k], per, fs) = Jf;
     if (t > 0) J.block(per * k, g + f, per, t) = Jt;
+  }
+  for (int i = 0; i < d; ++i) {
+    const PointDistance& pd = problem.distances[i];
+    std::unique_ptr<ceres::CostFunction> cost(distance_cost(problem, pd));
+    double ja[3], jb[3];
+    const double* parameters[] = {frame_block(problem, x, pd.a), frame_block(problem, x, pd.b)};
+    double* jac[] = {ja, jb};
+    cost->Evaluate(parameters, &r[rows + i], jac);
+    for (int c = 0; c < 3; ++c) J(rows + i, g + fs * pd.a + c) += ja[c], J(rows + i, g + fs * pd.b + c) += jb[c];
   }
   x.sigma = std::sqrt(r.squaredNorm() / std::max(1, static_cast<int>(r.size()) - p));
   x.covariance = x.sigma * x.sigma * (J.transpose() * J).inverse();
@@ -122,7 +164,7 @@ void add_statistics(const std::vector<ArmCost*>& costs, const std::vector<std::s
 ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution x, int max_iterations, bool statistics) {
   if (x.geometric.size() == 0) x.geometric = Eigen::VectorXd::Zero(problem.kept.size());
   if (x.terms.size() == 0) x.terms = Eigen::VectorXd::Zero(problem.columns.size());
-  if (!problem.free_frames) x.frames.clear();
+  if (problem.frame_size() == 0) x.frames.clear();
   ceres::Problem p;
   std::vector<ArmCost*> costs;
   std::vector<std::size_t> series_of;
@@ -131,13 +173,16 @@ ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution
     for (std::size_t k = 0; k < m.size(); ++k) {
       Eigen::MatrixXd basis = problem.columns.empty() ? Eigen::MatrixXd(m.q[k].size(), 0)
                                                       : selected_basis(robot.model(), m.q[k], problem.columns);
-      costs.push_back(new ArmCost(robot, m, k, problem.kept, problem.free_frames, std::move(basis)));
+      costs.push_back(new ArmCost(robot, m, k, problem.kept, problem.frame_size(), std::move(basis)));
       series_of.push_back(s);
       std::vector<double*> blocks = {x.geometric.data()};
-      if (problem.free_frames) blocks.push_back(x.frames[s].data());
+      if (problem.frame_size() > 0) blocks.push_back(frame_block(problem, x, s));
       if (!problem.columns.empty()) blocks.push_back(x.terms.data());
       p.AddResidualBlock(costs.back(), nullptr, blocks);
     }
+  }
+  for (const PointDistance& d : problem.distances) {
+    p.AddResidualBlock(distance_cost(problem, d), nullptr, frame_block(problem, x, d.a), frame_block(problem, x, d.b));
   }
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
@@ -151,7 +196,7 @@ ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution
   x.converged = summary.termination_type == ceres::CONVERGENCE;
   if (!x.converged) x.message = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
   const int per = problem.series.empty() || problem.series[0].kind == Measurement::Position ? 3 : 6;
-  if (statistics) add_statistics(costs, series_of, per, x);
+  if (statistics) add_statistics(problem, costs, series_of, per, x);
   return x;
 }
 

@@ -1,8 +1,10 @@
 // The one least-squares problem behind every Levenberg-Marquardt calibration
 // (internal to the calibration component): the kept geometric error
 // parameters, optionally one sensor frame per series (measurements in the
-// instrument's own frame) and optionally the coefficients of chosen joint-term
-// columns (kinematics/joint_terms.hpp), all identified in one Ceres solve.
+// instrument's own frame) or one unknown fixed point per series (the tool held
+// at it; known distances between points), and optionally the coefficients of
+// chosen joint-term columns (kinematics/joint_terms.hpp), all identified in
+// one Ceres solve.
 #pragma once
 
 #include <ceres/ceres.h>
@@ -27,40 +29,55 @@ Eigen::MatrixXd selected_basis(const ChainModel& model, const Eigen::VectorXd& q
 
 // Weighted residual of measurement k (model minus measured, row_weights) with
 // up to three parameter blocks, in this order: the kept geometric parameters
-// (analytic Jacobian); the sensor frame, when `free_frame` (central
-// differences); the joint-term coefficients, when `basis` has columns (the
-// joint values become q + basis c; central differences through them).
+// (analytic Jacobian); the frame, when frame_size is 6 (a sensor frame,
+// FrameParameters) or 3 (a fixed point: the frame's translation alone, the
+// measured position 0), by central differences; the joint-term coefficients,
+// when `basis` has columns (the joint values become q + basis c; central
+// differences through them).
 class ArmCost final : public ceres::CostFunction {
  public:
-  ArmCost(const Robot& robot, const Measurements& m, std::size_t k, const std::vector<int>& kept, bool free_frame,
+  ArmCost(const Robot& robot, const Measurements& m, std::size_t k, const std::vector<int>& kept, int frame_size,
           Eigen::MatrixXd basis);
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
  private:
   Eigen::VectorXd at(const Eigen::VectorXd& q, const Eigen::VectorXd& eps, const FrameParameters& s) const;
+  Eigen::Isometry3d frame(const FrameParameters& s) const;
   const Robot& robot_;
   const Measurements& m_;
   std::size_t k_;
   const std::vector<int>& kept_;
-  bool free_frame_;
+  int frame_size_;
   Eigen::MatrixXd basis_;
+};
+
+// A known distance between the fixed points of series a and b.
+struct PointDistance {
+  std::size_t a = 0, b = 0;
+  double value = 0;
 };
 
 // What to identify: every series' measurements, the kept geometric
 // parameters, the joint-term columns, and whether each series is in its own
 // (free) sensor frame or in the world frame.
+// With fixed_points, series s holds the rows at fixed point s (positions 0),
+// frames[s]'s translation is that point, and `distances` tie points together
+// (one residual each, in the length unit).
 struct ArmProblem {
   const std::vector<Measurements>& series;
   const std::vector<int>& kept;
   std::vector<int> columns;
   bool free_frames = false;
+  bool fixed_points = false;
+  std::vector<PointDistance> distances;
+  int frame_size() const { return fixed_points ? 3 : free_frames ? 6 : 0; }
 };
 
 struct ArmSolution {
   Eigen::VectorXd geometric;            // values of the kept parameters
-  std::vector<FrameParameters> frames;  // free frames: one per series
+  std::vector<FrameParameters> frames;  // free frames or fixed points (translation): one per series
   Eigen::VectorXd terms;                // values of the columns
-  Eigen::MatrixXd covariance;           // of [geometric; frames; terms] (with statistics)
+  Eigen::MatrixXd covariance;           // of [geometric; frames (frame_size each); terms] (with statistics)
   double sigma = 0;                     // noise level from the residuals (with statistics)
   int iterations = 0;
   bool converged = true;

@@ -32,8 +32,8 @@ namespace calibration_detail {
 namespace {
 
 // The term columns of `set` (0 .. 3n) that the measurements can tell from the
-// geometric parameters, from a rigid motion of each free frame, and from each
-// other: rank-revealing QR of the scaled identification matrix with the term
+// geometric parameters, from a rigid motion of each free frame (or from each
+// fixed point's position), and from each other: rank-revealing QR of the scaled identification matrix with the term
 // columns appended (unit joint deflections).
 std::vector<int> usable_columns(const Robot& robot, const ArmProblem& problem, JointTermSet set) {
   const int n = robot.model().dof();
@@ -43,8 +43,8 @@ std::vector<int> usable_columns(const Robot& robot, const ArmProblem& problem, J
     if (set == JointTermSet::All || (set == JointTermSet::Compliance) == compliance) columns.push_back(c);
   }
   const std::vector<int> rigid = {0, 1, 2, 3, 4, 5};  // E_0: a rigid motion in front of the arm
-  const int frames = problem.free_frames ? static_cast<int>(problem.series.size()) : 0;
-  const int g = static_cast<int>(problem.kept.size()) + 6 * frames, t = static_cast<int>(columns.size());
+  const int fs = problem.frame_size(), frames = fs > 0 ? static_cast<int>(problem.series.size()) : 0;
+  const int g = static_cast<int>(problem.kept.size()) + fs * frames, t = static_cast<int>(columns.size());
   std::size_t rows = 0;
   for (const Measurements& m : problem.series) rows += m.size();
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * rows, g + t);
@@ -60,7 +60,8 @@ std::vector<int> usable_columns(const Robot& robot, const ArmProblem& problem, J
     for (const Eigen::VectorXd& q : problem.series[s].q) {
       const Eigen::MatrixXd B = selected_basis(robot.model(), q, columns);
       A.block(3 * row, 0, 3, problem.kept.size()) = residual_jacobian(robot, Measurement::Position, q, zero, problem.kept);
-      if (frames > 0) A.block(3 * row, problem.kept.size() + 6 * s, 3, 6) = residual_jacobian(robot, Measurement::Position, q, zero, rigid);
+      if (fs == 6) A.block(3 * row, problem.kept.size() + 6 * s, 3, 6) = residual_jacobian(robot, Measurement::Position, q, zero, rigid);
+      if (fs == 3) A.block(3 * row, problem.kept.size() + 3 * s, 3, 3) = -Eigen::Matrix3d::Identity();  // the fixed point
       A.block(3 * row, g, 3, t) = robot.jacobian(q).topRows(3) * B;
       for (int c = 0; c < t; ++c) {
         const double scale = columns[c] < n ? 1e-9 * std::max(1.0, robot.model().reach()) : 1e-9;
@@ -120,13 +121,13 @@ double cross_validated_rms(const Robot& robot, const ArmProblem& problem, const 
       train.push_back(rows_of(m, options.folds, fold, false));
       test.push_back(rows_of(m, options.folds, fold, true));
     }
-    const ArmProblem fold_problem{train, problem.kept, problem.columns, problem.free_frames};
+    const ArmProblem fold_problem{train, problem.kept, problem.columns, problem.free_frames, problem.fixed_points, problem.distances};
     ArmSolution from = start;
     from.terms.resize(0);
     const ArmSolution x = solve_arm(robot, fold_problem, from, options.max_iterations, false);
     const Eigen::VectorXd eps = expand_kept(x.geometric.data(), problem.kept, n);
     for (std::size_t s = 0; s < test.size(); ++s) {
-      const Measurements world = problem.free_frames ? to_world(test[s], frame_isometry(x.frames[s])) : test[s];
+      const Measurements world = problem.frame_size() > 0 ? to_world(test[s], frame_isometry(x.frames[s])) : test[s];
       const ErrorStatistics e = position_errors(robot, eps, world, terms_of(problem, x.terms, n));
       sum += e.rms * e.rms * world.size();
       count += world.size();
@@ -145,7 +146,7 @@ std::vector<int> choose_term_columns(const Robot& robot, const ArmProblem& probl
     // In order of size, a set replaces the one chosen so far only if it beats it by minimum_gain.
     double best = 0;
     for (JointTermSet set : {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All}) {
-      ArmProblem candidate{problem.series, problem.kept, {}, problem.free_frames};
+      ArmProblem candidate{problem.series, problem.kept, {}, problem.free_frames, problem.fixed_points, problem.distances};
       if (set != JointTermSet::None) candidate.columns = usable_columns(robot, problem, set);
       if (set != JointTermSet::None && candidate.columns.empty()) continue;
       const double rms = cross_validated_rms(robot, candidate, start, options);
@@ -169,7 +170,7 @@ std::vector<int> choose_term_columns(const Robot& robot, const ArmProblem& probl
 std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x,
                                    CalibrationResult& result) {
   const int n = robot.model().dof(), p = static_cast<int>(problem.kept.size());
-  const int terms_at = p + 6 * static_cast<int>(x.frames.size());
+  const int terms_at = p + problem.frame_size() * static_cast<int>(x.frames.size());
   if (!x.converged) {
     result.converged = false;
     result.warnings.push_back("the Levenberg-Marquardt solve did not converge (" + x.message +
@@ -190,7 +191,7 @@ std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem
   std::size_t count = 0;
   for (std::size_t s = 0; s < problem.series.size(); ++s) {
     const Measurements& m = problem.series[s];
-    const Measurements world = problem.free_frames ? to_world(m, frame_isometry(x.frames[s])) : m;
+    const Measurements world = problem.frame_size() > 0 ? to_world(m, frame_isometry(x.frames[s])) : m;
     series_rms.push_back(position_errors(robot, result.errors, world, result.joint_terms).rms);
     sum += series_rms.back() * series_rms.back() * m.size();
     count += m.size();
@@ -204,7 +205,7 @@ std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem
 void calibration_detail::add_joint_terms(const Robot& robot, const Measurements& m, const CalibrationOptions& options,
                                          CalibrationResult& result) {
   const std::vector<Measurements> series = {m};
-  ArmProblem problem{series, result.identifiability.kept, {}, false};
+  ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
   ArmSolution start;
   start.geometric.resize(problem.kept.size());
   for (std::size_t i = 0; i < problem.kept.size(); ++i) start.geometric[i] = result.errors[problem.kept[i]];

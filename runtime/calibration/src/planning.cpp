@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -71,6 +72,80 @@ std::vector<Eigen::VectorXd> plan_poses(const ChainModel& model, Measurement kin
   std::vector<Eigen::VectorXd> result;
   for (int k : chosen) result.push_back(pool[k]);
   return result;
+}
+
+}  // namespace kinegen
+
+namespace kinegen {
+
+namespace {
+
+bool inside_limits(const ChainModel& model, const Eigen::VectorXd& q) {
+  for (int i = 0; i < model.dof(); ++i) {
+    if (!(q[i] >= model.joints[i].lower && q[i] <= model.joints[i].upper)) return false;
+  }
+  return true;
+}
+
+// The information of the kept parameters from one point's rows, its position
+// eliminated: sum J^T J - (sum J)^T (sum J) / count.
+struct PointInformation {
+  Eigen::MatrixXd jtj, sum;
+  int count = 0;
+  Eigen::MatrixXd value() const { return count ? Eigen::MatrixXd(jtj - sum.transpose() * sum / count) : jtj; }
+  PointInformation with(const Eigen::MatrixXd& J) const { return {jtj + J.transpose() * J, sum + J, count + 1}; }
+};
+
+}  // namespace
+
+std::vector<std::vector<Eigen::VectorXd>> plan_point_poses(const ChainModel& model, const std::vector<Eigen::Vector3d>& targets,
+                                                           int per_point, std::uint64_t seed, int pool) {
+  if (per_point < 2) throw std::invalid_argument("a fixed point needs 2 configurations or more, got " + std::to_string(per_point));
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t p = 1; p < targets.size(); ++p) pairs.emplace_back(0, static_cast<int>(p));
+  const IdentifiabilityReport report = analyze_point_identifiability(
+      model, sample_point_layout(model, static_cast<int>(targets.size()), 20, pairs, seed));
+  const int n = static_cast<int>(report.kept.size());
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<Eigen::VectorXd>> candidates;
+  std::vector<Eigen::MatrixXd> blocks;  // scaled rows of every candidate, per point
+  for (std::size_t p = 0; p < targets.size(); ++p) {
+    std::vector<Eigen::VectorXd> starts, held;
+    for (int k = 0; k < 3 * pool; ++k) starts.push_back(random_configuration(model, rng));
+    for (const auto& q : held_at(model, targets[p], starts)) {
+      if (inside_limits(model, q) && static_cast<int>(held.size()) < pool) held.push_back(q);
+    }
+    if (static_cast<int>(held.size()) < per_point) {
+      throw std::invalid_argument("point " + std::to_string(p + 1) + " is held by only " + std::to_string(held.size()) +
+                                  " of " + std::to_string(3 * pool) + " tries inside the joint limits: out of reach?");
+    }
+    blocks.push_back(scaled_identification_matrix(model, report, held));
+    candidates.push_back(held);
+  }
+  std::vector<PointInformation> info(targets.size(), {Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(3, n), 0});
+  std::vector<std::vector<int>> chosen(targets.size());
+  auto total = [&](std::size_t p, const PointInformation& changed) {
+    Eigen::MatrixXd I = 1e-9 * Eigen::MatrixXd::Identity(n, n);
+    for (std::size_t i = 0; i < info.size(); ++i) I += i == p ? changed.value() : info[i].value();
+    return std::log(I.determinant());
+  };
+  for (int step = 0; step < per_point * static_cast<int>(targets.size()); ++step) {
+    const std::size_t p = step % targets.size();
+    int best = -1;
+    double best_score = -INFINITY;
+    for (int k = 0; k < static_cast<int>(candidates[p].size()); ++k) {
+      if (std::find(chosen[p].begin(), chosen[p].end(), k) != chosen[p].end()) continue;
+      const double s = total(p, info[p].with(blocks[p].middleRows(3 * k, 3)));
+      if (s > best_score) best_score = s, best = k;
+    }
+    chosen[p].push_back(best);
+    info[p] = info[p].with(blocks[p].middleRows(3 * best, 3));
+  }
+  std::vector<std::vector<Eigen::VectorXd>> out(targets.size());
+  for (std::size_t p = 0; p < targets.size(); ++p) {
+    for (int k : chosen[p]) out[p].push_back(candidates[p][k]);
+  }
+  return out;
 }
 
 }  // namespace kinegen

@@ -168,7 +168,7 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
   }
   CalibrationOptions o = options;
   o.max_iterations = std::max(options.max_iterations, 100);
-  ArmProblem problem{series, kept, {}, true};
+  ArmProblem problem{series, kept, {}, true, false, {}};
   x = solve_arm(robot, problem, x, o.max_iterations, options.terms == JointTermSet::None);
   if (options.terms != JointTermSet::None) {
     // The terms with the frames and the geometric errors, in one solve.

@@ -196,7 +196,7 @@ void solve_lm(const Robot& robot, const Measurements& m, const CalibrationOption
   auto solve = [&](ceres::LossFunction* (*make_loss)(double), double scale) {
     ceres::Problem problem;
     for (std::size_t k = 0; k < m.size(); ++k) {
-      auto* cost = new calibration_detail::ArmCost(robot, m, k, kept, false, Eigen::MatrixXd(robot.model().dof(), 0));
+      auto* cost = new calibration_detail::ArmCost(robot, m, k, kept, 0, Eigen::MatrixXd(robot.model().dof(), 0));
       problem.AddResidualBlock(cost, make_loss ? make_loss(scale) : nullptr, x.data());
     }
     ceres::Solver::Options so;

@@ -1,0 +1,114 @@
+#include "kinegen/io/point_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "csv_reader.hpp"
+#include "kinegen/core/atomic_file.hpp"
+#include "kinegen/core/limits.hpp"
+#include "kinegen/io/measurement_file.hpp"
+
+namespace kinegen {
+
+namespace {
+
+bool valid_name(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  return std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; });
+}
+
+std::string names_text(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
+}  // namespace
+
+std::size_t PointContacts::count(int p) const { return static_cast<std::size_t>(std::count(point.begin(), point.end(), p)); }
+
+int PointContacts::find(const std::string& name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+PointContacts read_point_contacts(const std::string& path, const ChainModel& model) {
+  csv::Reader in(path, {}, limits::kMaxMeasurementRows);
+  std::vector<std::string> columns = joint_columns(model);
+  columns.push_back("point");
+  if (in.header() != columns) {
+    std::string got;
+    for (const auto& c : in.header()) got += (got.empty() ? "" : ",") + c;
+    in.fail_header("expected '" + joint_header(model) + ",point' (" + std::to_string(model.dof()) + " joints of " + model.name +
+                   ", then the point's name), got '" + got + "'");
+  }
+  std::vector<int> joint_cells(model.dof());
+  for (int i = 0; i < model.dof(); ++i) joint_cells[i] = i;
+  PointContacts out;
+  out.path = path;
+  std::vector<int> first_line;
+  while (in.next()) {
+    const std::string& name = in.cells()[model.dof()];
+    if (!valid_name(name)) in.fail(model.dof(), "'" + name + "' is not a point name (1 to 64 letters, digits, '_', '-', '.')");
+    out.q.push_back(in.joints(joint_cells, model));
+    int p = out.find(name);
+    if (p < 0) {
+      p = static_cast<int>(out.names.size());
+      out.names.push_back(name);
+      first_line.push_back(in.line());
+    }
+    out.point.push_back(p);
+    out.line.push_back(in.line());
+  }
+  for (std::size_t p = 0; p < out.names.size(); ++p) {
+    if (out.count(static_cast<int>(p)) < 2) {
+      throw MeasurementFileError(path, first_line[p], 1, "point",
+                                 "point '" + out.names[p] + "' has 1 row; a fixed point needs 2 rows or more (its position is unknown)");
+    }
+  }
+  return out;
+}
+
+void write_point_contacts(const std::string& path, const ChainModel& model, const PointContacts& contacts) {
+  std::ostringstream text;
+  text << joint_header(model) << ",point\n";
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    for (int i = 0; i < model.dof(); ++i) text << number_text(contacts.q[k][i]) << ",";
+    text << contacts.names[contacts.point[k]] << "\n";
+  }
+  write_file_atomically(path, text.str());
+}
+
+KnownDistance parse_known_distance(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
+  if (parts.size() != 3) throw std::invalid_argument("--distance '" + text + "': expected A,B,VALUE (two point names and a length)");
+  KnownDistance d{parts[0], parts[1], 0};
+  std::size_t used = 0;
+  try {
+    d.value = std::stod(parts[2], &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != parts[2].size() || !std::isfinite(d.value) || d.value <= 0 || d.value > 1e9) {
+    throw std::invalid_argument("--distance '" + text + "': the length '" + parts[2] + "' is not a positive number");
+  }
+  if (d.a == d.b) throw std::invalid_argument("--distance '" + text + "': a distance is between two different points");
+  return d;
+}
+
+void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances) {
+  for (const KnownDistance& d : distances) {
+    for (const std::string& name : {d.a, d.b}) {
+      if (contacts.find(name) < 0) {
+        throw std::invalid_argument("--distance " + d.a + "," + d.b + "," + number_text(d.value) + ": no point '" + name + "' in " +
+                                    contacts.path + " (its points: " + names_text(contacts.names) + ")");
+      }
+    }
+  }
+}
+
+}  // namespace kinegen

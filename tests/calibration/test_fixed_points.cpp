@@ -1,0 +1,148 @@
+// Calibration without an instrument, simulated with a known truth: a ball on
+// the tool held in two sockets 50 mm apart (MUKCa's tool), 30 planned
+// configurations each, with 0.02 mm of play; judged on two other socket
+// placements anywhere in reach (random configurations there).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/fixed_points.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/codegen/linalg.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/registry/registry.hpp"
+
+namespace {
+
+using namespace kinegen;
+
+bool within_limits(const ChainModel& model, const Eigen::VectorXd& q) {
+  for (int i = 0; i < model.dof(); ++i) {
+    if (q[i] < model.joints[i].lower || q[i] > model.joints[i].upper) return false;
+  }
+  return true;
+}
+
+// A configuration of the true arm (errors eps) whose tool point is `target`, from q.
+std::optional<Eigen::VectorXd> hold(const ChainModel& model, const Eigen::VectorXd& eps, const Eigen::Vector3d& target,
+                                    Eigen::VectorXd q) {
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d e = target - numeric::fk_errors(model, q, eps).translation();
+    if (e.norm() < 1e-9 * model.reach()) return within_limits(model, q) ? std::optional(q) : std::nullopt;
+    q += linalg::min_norm_solve(numeric::jacobian(model, q).topRows(3), e);
+  }
+  return std::nullopt;
+}
+
+// The true arm's ball pushed into sockets "<tag>0" and "<tag>1" (50 mm apart,
+// the pair placed at random in reach) in `per_socket` configurations each;
+// each row sits off the socket centre by the play (RMS distance). The
+// configurations start from random ones, or from plan_point_poses (planned
+// on the nominal model), and the true arm is pushed into the socket from there.
+void add_sockets(const ChainModel& model, const Eigen::VectorXd& eps, const std::string& tag, int per_socket, double play,
+                 bool planned, std::mt19937_64& rng, PointContacts& out) {
+  const double mm = model.length_unit == LengthUnit::Millimetre ? 1 : 1e-3;
+  std::normal_distribution<double> normal(0, 1);
+  while (true) {
+    const Eigen::Vector3d c0 = numeric::fk_errors(model, random_configuration(model, rng), eps).translation();
+    const Eigen::Vector3d c1 = c0 + 50 * mm * Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    std::vector<std::vector<Eigen::VectorXd>> starts(2);
+    try {
+      if (planned) starts = plan_point_poses(model, {c0, c1}, per_socket, rng());
+    } catch (const std::invalid_argument&) {
+      continue;  // a socket out of reach: place the pair again
+    }
+    PointContacts trial = out;
+    for (int s = 0; s < 2; ++s) {
+      trial.names.push_back(tag + std::to_string(s));
+      int found = 0;
+      for (int attempt = 0; attempt < 40 * per_socket && found < per_socket; ++attempt) {
+        const Eigen::Vector3d off = play / std::sqrt(3.0) * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+        const Eigen::VectorXd start = planned ? starts[s][found] : random_configuration(model, rng);
+        const auto q = hold(model, eps, (s ? c1 : c0) + off, start);
+        if (!q) {
+          if (planned) break;
+          continue;
+        }
+        trial.q.push_back(*q);
+        trial.point.push_back(static_cast<int>(trial.names.size()) - 1);
+        trial.line.push_back(0);
+        ++found;
+      }
+      if (found < per_socket) break;
+    }
+    if (trial.names.size() == out.names.size() + 2 && static_cast<int>(trial.size() - out.size()) == 2 * per_socket) {
+      out = trial;
+      return;
+    }
+  }
+}
+
+class FixedPoints : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FixedPoints, TwoSocketsFiftyMillimetresApartCalibrateTheArm) {
+  const auto robot = load_robot(GetParam());
+  const ChainModel& model = robot->model();
+  const double mm = model.length_unit == LengthUnit::Millimetre ? 1 : 1e-3, play = 0.02 * mm;
+  std::mt19937_64 rng(11);
+  const Eigen::VectorXd truth = draw_errors(model, 5e-4 * model.reach(), 0.15 * M_PI / 180, rng);
+  PointContacts fit, held_out;
+  add_sockets(model, truth, "s", 30, play, true, rng, fit);  // planned: kinegen plan-poses --points
+  add_sockets(model, truth, "a", 30, play, false, rng, held_out);
+  add_sockets(model, truth, "b", 30, play, false, rng, held_out);
+  const std::vector<KnownDistance> distance = {{"s0", "s1", 50 * mm}};
+  const PointCalibration c = calibrate_with_fixed_points(*robot, fit, distance, {});
+  ASSERT_TRUE(c.arm.converged) << c.arm.warnings.front();
+  // E_0 and whatever a rigid motion of the sockets imitates are not identified.
+  for (int i = 0; i < kErrorsPerFrame; ++i) {
+    EXPECT_FALSE(c.arm.identifiability.parameters[i].kept);
+    EXPECT_FALSE(c.arm.identifiability.parameters[i].explanation.empty());
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(truth.size());
+  const std::vector<KnownDistance> held_distances = {{"a0", "a1", 50 * mm}, {"b0", "b1", 50 * mm}};
+  const PointEvaluation before = evaluate_points(*robot, zero, held_out, held_distances);
+  const PointEvaluation after = evaluate_points(*robot, c.arm.errors, held_out, held_distances);
+  for (std::size_t p = 0; p < after.points.size(); ++p) {
+    std::printf("%s held-out socket %s: spread %.4f -> %.4f mm\n", GetParam(), after.points[p].name.c_str(),
+                before.points[p].spread_rms / mm, after.points[p].spread_rms / mm);
+    EXPECT_LE(after.points[p].spread_rms, 2 * play) << after.points[p].name;
+  }
+  for (std::size_t d = 0; d < after.distances.size(); ++d) {
+    std::printf("%s held-out distance %s-%s: error %.4f -> %.4f mm\n", GetParam(), after.distances[d].a.c_str(),
+                after.distances[d].b.c_str(), before.distances[d].error / mm, after.distances[d].error / mm);
+    EXPECT_LT(std::abs(after.distances[d].error), 2 * play);
+  }
+  std::printf("%s fit spread %.4f -> %.4f mm, %zu of %zu parameters identified\n", GetParam(), c.arm.rms_before / mm,
+              c.arm.rms_after / mm, c.arm.identifiability.kept.size(), truth.size());
+  EXPECT_LT(c.arm.rms_after, 1.5 * play);
+}
+
+INSTANTIATE_TEST_SUITE_P(Arms, FixedPoints, ::testing::Values("ta40", "panda"));
+
+TEST(FixedPoints, WithoutADistanceTheScaleIsNotIdentified) {
+  const ChainModel model = load_robot("panda")->model();
+  const IdentifiabilityReport with = analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {{0, 1}}));
+  const IdentifiabilityReport without = analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {}));
+  EXPECT_EQ(without.kept.size() + 1, with.kept.size());
+  int scale = 0;
+  for (const ErrorParameter& p : without.parameters) scale += p.explanation.find("scale") != std::string::npos;
+  EXPECT_EQ(scale, 1);
+}
+
+TEST(FixedPoints, RefusesWhatCannotBeSolved) {
+  const auto robot = load_robot("panda");
+  std::mt19937_64 rng(3);
+  PointContacts few;
+  few.names = {"p", "q"};
+  for (int k = 0; k < 6; ++k) few.q.push_back(random_configuration(robot->model(), rng)), few.point.push_back(k % 2);
+  EXPECT_THROW(calibrate_with_fixed_points(*robot, few, {{"p", "zz", 0.05}}, {}), std::invalid_argument);
+  try {
+    calibrate_with_fixed_points(*robot, few, {}, {});
+    ADD_FAILURE() << "6 contacts accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("fewer than the"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
