@@ -12,7 +12,7 @@ target_link_libraries(kinegen PRIVATE kinegen_cli_common kinegen_ik kinegen_iden
 # (PREFIX/lib/<arch>/cmake/kinegen) or, in the build tree, build/package.
 target_compile_definitions(kinegen PRIVATE KINEGEN_BUILD_PACKAGE_DIR="${CMAKE_BINARY_DIR}/package"
                                            KINEGEN_LIBRARY_ARCHITECTURE="${CMAKE_LIBRARY_ARCHITECTURE}")
-add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp sensor_frame_commands.cpp)
+add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp sensor_frame_commands.cpp point_commands.cpp)
 target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_calibration kinegen_report)
 add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.cpp)
 target_link_libraries(kinegen-vision PRIVATE kinegen_cli_common kinegen_demo kinegen_pipelines)

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "cli.hpp"
+#include "point_commands.hpp"
 #include "sensor_frame_commands.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/campaign.hpp"
@@ -47,7 +48,8 @@ struct SimulateOptions {
 };
 struct CalibrateOptions {
   RobotArgument robot;
-  std::vector<std::string> measurements;
+  std::vector<std::string> measurements, distances;
+  std::string points;
   std::string out, format, frame = "world", frames_out, report, validation;
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
@@ -57,13 +59,15 @@ struct CalibrateOptions {
 };
 struct ValidateOptions {
   RobotArgument robot;
-  std::string calibration, measurements, format, frames, frame = "world";
+  std::string calibration, measurements, format, frames, frame = "world", points;
+  std::vector<std::string> distances;
   int series = 0;
   bool json = false;
 };
 struct PlanOptions {
   RobotArgument robot;
   std::string out;
+  std::vector<std::string> points;
   int count = 50;
   Measurement measure = Measurement::Position;
   ObservabilityIndex criterion = ObservabilityIndex::O1;
@@ -128,6 +132,15 @@ int run_calibrate(const CalibrateOptions& o) {
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
   check_output_kind(model, o.out, "--out");
+  if (!o.points.empty()) {
+    if (o.frame != "world" || !o.frames_out.empty() || !o.validation.empty() || !o.format.empty() ||
+        o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.pose_weights != PoseWeights::Reach) {
+      throw UsageError("--points: only with --distance, --terms, --out, --report and --json (no instrument frame, format, "
+                       "validation, method, loss or pose weights)");
+    }
+    return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms}, o.out, o.report, o.json);
+  }
+  if (!o.distances.empty()) throw UsageError("--distance: only with --points");
   if (o.frame == "sensor") {
     if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
       throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
@@ -203,8 +216,15 @@ json statistics_json(const ErrorStatistics& s) {
 
 int run_validate(const ValidateOptions& o) {
   const auto nominal = load_robot(o.robot);
-  const auto calibrated = load_robot(o.calibration);
+  // A calibrated URDF (ours or another tool's) is read along the robot's chain.
+  const bool urdf = o.calibration.size() > 5 && o.calibration.compare(o.calibration.size() - 5, 5, ".urdf") == 0;
+  const auto calibrated = load_robot(urdf ? RobotArgument{o.calibration, o.robot.base, o.robot.tip} : RobotArgument{o.calibration, "", ""});
   check_same_robot(nominal->model(), calibrated->model(), o.calibration);
+  if (!o.points.empty()) {
+    if (!o.frames.empty() || o.frame != "world" || !o.format.empty()) throw UsageError("--points: only with --distance and --json");
+    return validate_at_fixed_points(*nominal, *calibrated, {o.points, o.distances, JointTermSet::None}, o.json);
+  }
+  if (!o.distances.empty()) throw UsageError("--distance: only with --points");
   const Measurements read = read_series(nominal->model(), {o.measurements}, o.format, nullptr).front();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(nominal->model().dof()));
   // In a sensor's frame: the calibrated arm through its identified frame (or one
@@ -247,6 +267,7 @@ int run_plan(const PlanOptions& o) {
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
   if (o.count < 1) throw UsageError("--count must be at least 1");
+  if (!o.points.empty()) return plan_fixed_point_poses(*robot, o.points, o.count, o.seed, o.out, o.json);
   const Measurement kind = o.measure;
   check_writable({o.out});
   const auto plan = plan_poses(model, kind, o.count, o.criterion, o.seed);
@@ -314,7 +335,13 @@ void add_calibrate(CLI::App& app, Command& command) {
   auto o = std::make_shared<CalibrateOptions>();
   auto* cmd = app.add_subcommand("calibrate", "Identify the error parameters from measurements");
   add_robot_options(cmd, o->robot);
-  cmd->add_option("--measurements", o->measurements, "Measurement file; repeat it for several series")->required();
+  auto* inputs = cmd->add_option_group("inputs");
+  inputs->add_option("--measurements", o->measurements, "Measurement file; repeat it for several series");
+  inputs->add_option("--points", o->points, "No instrument: contacts at fixed points of unknown position, CSV q1..qn,point "
+                                            "(docs/calibration.md)");
+  inputs->require_option(1);
+  cmd->add_option("--distance", o->distances, "With --points: a known distance A,B,VALUE between two points (length unit); "
+                                              "repeatable");
   cmd->add_option("--format", o->format, "Tracker format file (columns by name, delimiter, units; docs/calibration.md)");
   cmd->add_option("--frame", o->frame, "world: measured in the robot's world frame; sensor: in the instrument's own "
                   "frame, one frame per file, identified with the arm")->check(CLI::IsMember({"world", "sensor"}));
@@ -347,7 +374,11 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
   auto* validate = app.add_subcommand("validate", "Nominal vs calibrated position error on held-out measurements");
   add_robot_options(validate, v->robot);
   validate->add_option("--calibration", v->calibration, "Calibrated robot file")->required();
-  validate->add_option("--measurements", v->measurements, "Held-out measurement file")->required();
+  auto* inputs = validate->add_option_group("inputs");
+  inputs->add_option("--measurements", v->measurements, "Held-out measurement file");
+  inputs->add_option("--points", v->points, "Held-out contacts at fixed points (CSV q1..qn,point): the spread of each point");
+  inputs->require_option(1);
+  validate->add_option("--distance", v->distances, "With --points: a known distance A,B,VALUE (length unit); repeatable");
   validate->add_option("--format", v->format, "Tracker format file (docs/calibration.md)");
   validate->add_option("--frames", v->frames, "Sensor frames written by calibrate --frames-out (measurements in that frame)");
   validate->add_option("--series", v->series, "With --frames: which frame the measurements were taken in (0-based)")
@@ -360,7 +391,9 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
   auto p = std::make_shared<PlanOptions>();
   auto* plan = app.add_subcommand("plan-poses", "Choose calibration poses that maximize observability");
   add_robot_options(plan, p->robot);
-  plan->add_option("--count", p->count, "Number of poses");
+  plan->add_option("--count", p->count, "Number of poses (per point with --point)");
+  plan->add_option("--point", p->points, "Fixed-point contacts: NAME,X,Y,Z of a point the tool will be held at (length unit); "
+                                         "repeatable; writes a contacts file for calibrate --points");
   plan->add_option("--measure", p->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
   const std::map<std::string, ObservabilityIndex> criteria = {
       {"O1", ObservabilityIndex::O1}, {"O3", ObservabilityIndex::O3}, {"O5", ObservabilityIndex::O5}};

@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/identification/identifiability.hpp"
+#include "kinegen/identification/point_identifiability.hpp"
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/io/dh_extraction.hpp"
@@ -37,7 +38,7 @@ struct CheckOptions {
 };
 struct ModelOptions {
   RobotArgument robot;
-  Measurement measure = Measurement::Position;
+  std::string measure = "position";  // position, pose, or points (fixed-point contacts)
   bool json = false;
 };
 struct IkCommandOptions {
@@ -143,11 +144,27 @@ json combination_json(const IdentifiabilityReport& report, const std::vector<std
   return out;
 }
 
+// What fixed-point contacts lose without a known distance: the parameters
+// kept with one between two points and eliminated without.
+std::vector<std::string> lost_without_distance(const ChainModel& model, const IdentifiabilityReport& with) {
+  const IdentifiabilityReport without = analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {}));
+  std::vector<std::string> lost;
+  for (int k : with.kept) {
+    if (!without.parameters[k].kept) lost.push_back(without.parameters[k].name + ": " + without.parameters[k].explanation);
+  }
+  return lost;
+}
+
 int run_model(const ModelOptions& o) {
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
-  const Measurement m = o.measure;
-  const IdentifiabilityReport report = analyze_identifiability(model, m);
+  const bool points = o.measure == "points";
+  const Measurement m = o.measure == "pose" ? Measurement::Pose : Measurement::Position;
+  // Points: two fixed points of unknown position with a known distance between them.
+  const IdentifiabilityReport report = points ? analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {{0, 1}}))
+                                              : analyze_identifiability(model, m);
+  const std::vector<std::string> lost = points ? lost_without_distance(model, report) : std::vector<std::string>{};
+  const std::string kind = points ? "fixed-point (unknown positions, one known distance)" : to_string(m);
   const int total = static_cast<int>(report.parameters.size());
   if (o.json) {
     json parameters = json::array();
@@ -162,7 +179,7 @@ int run_model(const ModelOptions& o) {
       parameters.push_back(entry);
     }
     json out = {{"robot", model.name},
-                {"measurement", to_string(m)},
+                {"measurement", points ? "points" : to_string(m)},
                 {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}}},
                 {"parameters_total", total},
                 {"identifiable", report.kept.size()},
@@ -172,12 +189,13 @@ int run_model(const ModelOptions& o) {
                                                         report.singular_values.data() + report.singular_values.size())},
                 {"condition_number", report.condition_number},
                 {"parameters", parameters}};
+    if (points) out["lost_without_distance"] = lost;
     std::cout << out.dump(2) << "\n";
     return 0;
   }
   std::cout << fmt::format("{}: error model with {} parameters (E0 after the base, E1..E{} after each link), {} "
                            "measurements\n",
-                           model.name, total, model.dof(), to_string(m));
+                           model.name, total, model.dof(), kind);
   for (const auto& p : report.parameters) {
     if (p.kept) {
       std::cout << fmt::format("  {:<8} kept\n", p.name);
@@ -185,10 +203,18 @@ int run_model(const ModelOptions& o) {
       std::cout << fmt::format("  {:<8} eliminated ({}): {}\n", p.name, p.rule, p.explanation);
     }
   }
-  std::cout << fmt::format("{} of {} parameters are identifiable (numeric rank of the full error Jacobian over {} "
-                           "random configurations: {}); condition number of the scaled kept columns {:.4g}\n",
-                           report.kept.size(), total, report.configurations, report.full_rank,
-                           report.condition_number);
+  if (points) {
+    std::cout << fmt::format("{} of {} parameters are identifiable from contacts at fixed points ({} configurations held at 2 "
+                             "sampled points, their positions unknown); condition number of the kept columns with the points "
+                             "projected out {:.4g}\n",
+                             report.kept.size(), total, report.configurations, report.condition_number);
+  } else {
+    std::cout << fmt::format("{} of {} parameters are identifiable (numeric rank of the full error Jacobian over {} "
+                             "random configurations: {}); condition number of the scaled kept columns {:.4g}\n",
+                             report.kept.size(), total, report.configurations, report.full_rank,
+                             report.condition_number);
+  }
+  for (const std::string& l : lost) std::cout << "without a known distance, also not identifiable: " << l << "\n";
   return 0;
 }
 
@@ -344,7 +370,6 @@ int run_dh(const DhOptions& o) {
   return 0;
 }
 
-const std::map<std::string, Measurement> kMeasures = {{"position", Measurement::Position}, {"pose", Measurement::Pose}};
 
 }  // namespace
 
@@ -382,7 +407,9 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   auto model = std::make_shared<ModelOptions>();
   auto* model_cmd = app.add_subcommand("model", "Error model: which parameters a measurement can identify, and why");
   add_robot_options(model_cmd, model->robot);
-  model_cmd->add_option("--measure", model->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
+  model_cmd->add_option("--measure", model->measure, "position, pose, or points (the tool held at fixed points of unknown "
+                                                     "position, a known distance between two)")
+      ->check(CLI::IsMember({"position", "pose", "points"}));
   model_cmd->add_flag("--json", model->json, "Print one JSON object");
   on_run(model_cmd, command, model, run_model);
 
