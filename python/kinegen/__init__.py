@@ -7,11 +7,12 @@
     res = kinegen.calibrate(arm, Q, P)     # P: (N, 3) positions or (N, 6) with rotation vectors
     res = kinegen.calibrate_sensor_frames(arm, [(Q1, P1), (Q2, P2)])  # in each tracker's own frame
     m = kinegen.read_measurements(arm, "export.csv", format="tracker.yaml")  # {"Q", "P", sigmas, "notes"}
+    res = kinegen.calibrate_points(arm, Q, names, distances=[("s0", "s1", 50)])  # no instrument: fixed points
 
 Radians and the robot file's length unit everywhere (docs/python.md).
 """
-from ._kinegen import (Calibration, IkSolution, Robot, calibrate, calibrate_sensor_frames, plan_poses,  # noqa: F401
-                       read_measurements, robots, simulate, validate)
+from ._kinegen import (Calibration, IkSolution, Robot, calibrate, calibrate_points, calibrate_sensor_frames,  # noqa: F401
+                       plan_point_poses, plan_poses, read_measurements, robots, simulate, validate, validate_points)
 
-__all__ = ["Calibration", "IkSolution", "Robot", "calibrate", "calibrate_sensor_frames", "plan_poses",
-           "read_measurements", "robots", "simulate", "validate"]
+__all__ = ["Calibration", "IkSolution", "Robot", "calibrate", "calibrate_points", "calibrate_sensor_frames",
+           "plan_point_poses", "plan_poses", "read_measurements", "robots", "simulate", "validate", "validate_points"]

@@ -4,10 +4,13 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <map>
 #include <random>
+#include <tuple>
 
 #include "bindings.hpp"
 #include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/solver.hpp"
@@ -24,6 +27,7 @@ struct PyCalibration {
   py::dict parameters;  // name -> identified value (rad or length unit), the identifiable ones
   py::dict stddev;
   std::vector<SensorFrame> frames;  // calibrate_sensor_frames: one per series
+  std::vector<FixedPointEstimate> points;  // calibrate_points: one per point
 };
 
 JointTermSet term_set_named(const std::string& name) {
@@ -175,6 +179,98 @@ Eigen::MatrixXd simulate(const PyRobot& r, const Array& Q, const Eigen::VectorXd
   return out;
 }
 
+// Contacts from Q (N, dof) and N point names.
+PointContacts contacts_of(const PyRobot& r, const Array& Q, const std::vector<std::string>& names) {
+  const int n = r.model().dof();
+  const Rows rows = joint_rows(Q, n, "Q");
+  if (rows.count != names.size()) {
+    throw std::invalid_argument("points: expected one name per row of Q (" + std::to_string(rows.count) + "), got " +
+                                std::to_string(names.size()));
+  }
+  PointContacts c;
+  c.path = "the points given";
+  for (std::size_t k = 0; k < rows.count; ++k) {
+    int p = c.find(names[k]);
+    if (p < 0) p = static_cast<int>(c.names.size()), c.names.push_back(names[k]);
+    c.q.push_back(row(Q, k, n));
+    c.point.push_back(p);
+    c.line.push_back(0);
+  }
+  return c;
+}
+
+std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string, std::string, double>>& d) {
+  std::vector<KnownDistance> out;
+  for (const auto& [a, b, v] : d) {
+    if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument("distances: " + a + "-" + b + " must be a positive length");
+    out.push_back({a, b, v});
+  }
+  return out;
+}
+
+PyCalibration calibrate_points(const PyRobot& r, const Array& Q, const std::vector<std::string>& points,
+                               const std::vector<std::tuple<std::string, std::string, double>>& distances,
+                               const std::string& terms) {
+  CalibrationOptions options;
+  options.terms = term_set_named(terms);
+  const PointContacts c = contacts_of(r, Q, points);
+  const std::vector<KnownDistance> d = distances_of(distances);
+  PyCalibration out;
+  {
+    py::gil_scoped_release release;
+    PointCalibration p = calibrate_with_fixed_points(*r.robot, c, d, options);
+    out.result = std::move(p.arm);
+    out.points = std::move(p.points);
+  }
+  finish(r, out);
+  return out;
+}
+
+py::dict validate_points(const PyRobot& r, const Array& Q, const std::vector<std::string>& points,
+                         const std::vector<std::tuple<std::string, std::string, double>>& distances) {
+  const PointContacts c = contacts_of(r, Q, points);
+  const PointEvaluation e = evaluate_points(*r.robot, Eigen::VectorXd::Zero(error_parameter_count(r.model().dof())), c,
+                                            distances_of(distances));
+  py::dict spreads, out;
+  for (const PointSpread& s : e.points) {
+    py::dict d;
+    d["spread_rms"] = s.spread_rms;
+    d["count"] = s.count;
+    spreads[py::str(s.name)] = d;
+  }
+  py::list ds;
+  for (const DistanceError& x : e.distances) {
+    py::dict d;
+    d["between"] = py::make_tuple(x.a, x.b);
+    d["expected"] = x.expected;
+    d["measured"] = x.measured;
+    d["error"] = x.error;
+    ds.append(d);
+  }
+  out["points"] = spreads;
+  out["distances"] = ds;
+  out["spread_rms"] = e.spread_rms;
+  out["unit"] = std::string(to_string(r.model().length_unit));
+  return out;
+}
+
+py::tuple plan_points(const PyRobot& r, const std::map<std::string, Eigen::Vector3d>& points, int count, std::uint64_t seed) {
+  std::vector<Eigen::Vector3d> targets;
+  std::vector<std::string> names;
+  for (const auto& [name, x] : points) names.push_back(name), targets.push_back(x);
+  std::vector<std::vector<Eigen::VectorXd>> planned;
+  {
+    py::gil_scoped_release release;
+    planned = plan_point_poses(r.model(), targets, count, seed);
+  }
+  Eigen::MatrixXd Q(count * static_cast<int>(targets.size()), r.model().dof());
+  std::vector<std::string> labels;
+  for (std::size_t p = 0; p < planned.size(); ++p) {
+    for (const auto& q : planned[p]) Q.row(static_cast<Eigen::Index>(labels.size())) = q.transpose(), labels.push_back(names[p]);
+  }
+  return py::make_tuple(Q, labels);
+}
+
 }  // namespace
 
 void bind_calibration(py::module_& m) {
@@ -227,6 +323,32 @@ void bind_calibration(py::module_& m) {
             return f;
           },
           "Their standard deviations: rotation x, y, z (rad, a right perturbation), translation x, y, z")
+      .def_property_readonly(
+          "points",
+          [](const PyCalibration& c) {
+            py::dict d;
+            for (const auto& p : c.points) d[py::str(p.name)] = p.position;
+            return d;
+          },
+          "calibrate_points: the identified fixed points by name (world frame, length unit)")
+      .def_property_readonly(
+          "points_stddev",
+          [](const PyCalibration& c) {
+            py::dict d;
+            for (const auto& p : c.points) d[py::str(p.name)] = p.stddev;
+            return d;
+          },
+          "Their standard deviations")
+      .def_property_readonly(
+          "not_identifiable",
+          [](const PyCalibration& c) {
+            py::list l;
+            for (const auto& p : c.result.identifiability.parameters) {
+              if (!p.kept) l.append(py::make_tuple(p.name, p.rule, p.explanation));
+            }
+            return l;
+          },
+          "(parameter, rule, why) of every parameter the data cannot identify")
       .def_readonly("calibrated", &PyCalibration::calibrated, "The calibrated arm, a kinegen.Robot");
   m.def("calibrate", &calibrate, py::arg("robot"), py::arg("Q"), py::arg("P"), py::arg("method") = "lm",
         py::arg("loss") = "none", py::arg("terms") = "none", py::arg("pose_weights") = "reach",
@@ -240,6 +362,17 @@ void bind_calibration(py::module_& m) {
         "Identify the arm's errors and one sensor frame per series from [(Q, P), ...] or read_measurements dicts "
         "(their sigmas weight the rows), measured in each sensor's own frame (a closed-form registration starts the "
         "solve); the frames in .frames, the joint terms as in calibrate");
+  m.def("calibrate_points", &calibrate_points, py::arg("robot"), py::arg("Q"), py::arg("points"),
+        py::arg("distances") = std::vector<std::tuple<std::string, std::string, double>>{}, py::arg("terms") = "none",
+        "No instrument: identify the error parameters from configurations Q (N, dof) in which the tool sat at the "
+        "named fixed point points[k] (unknown positions; 2 rows or more each), with known distances [(A, B, length)]; "
+        "the points in .points, what cannot be identified and why in .not_identifiable (docs/fixed-points.md)");
+  m.def("validate_points", &validate_points, py::arg("robot"), py::arg("Q"), py::arg("points"),
+        py::arg("distances") = std::vector<std::tuple<std::string, std::string, double>>{},
+        "How well the robot keeps each point fixed: points {name: {spread_rms, count}}, distances [{between, expected, "
+        "measured, error}], spread_rms, unit");
+  m.def("plan_point_poses", &plan_points, py::arg("robot"), py::arg("points"), py::arg("count") = 30, py::arg("seed") = 1,
+        "Configurations holding the tool at each point of {name: (x, y, z)}, D-optimal with the points unknown: (Q, names)");
   m.def("validate", &validate, py::arg("robot"), py::arg("Q"), py::arg("P"),
         "Position errors of the robot on measurements: rms, mean, max, p95");
   m.def("plan_poses", &plan, py::arg("robot"), py::arg("count") = 50, py::arg("measure") = "position",

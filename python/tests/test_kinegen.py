@@ -170,6 +170,41 @@ def test_calibration_recovers_the_truth(ta40):
     assert set(calibrated) == {"rms", "mean", "max", "p95", "unit"}
 
 
+MUKCA = SOURCE.parent / "shared/data/realdata/mukca_sockets"
+
+
+def contacts(placement, tag):
+    """A MUKCa placement's two sockets as (Q, point names)."""
+    rows = [(np.loadtxt(MUKCA / "data/panda_7" / placement / f"hole_{h}.csv", delimiter=","), f"{tag}{h}") for h in (0, 1)]
+    return np.vstack([q for q, _ in rows]), [name for q, name in rows for _ in range(len(q))]
+
+
+@pytest.mark.skipif(not MUKCA.exists(), reason="no MUKCa data")
+def test_calibration_at_fixed_points_of_a_real_panda():
+    """No instrument: a real Panda (MUKCa panda_7) fit on two sockets of its front placement, the
+    same as `kinegen calibrate --points`; judged on the right placement."""
+    panda = kinegen.Robot(str(MUKCA / "urdf/panda.urdf"), base="panda_link0", tip="ball_link")
+    Q, names = contacts("front", "s")
+    res = kinegen.calibrate_points(panda, Q, names, distances=[("s0", "s1", 0.05)])
+    assert res.converged and res.residual_rms < 0.1 * res.residual_rms_before
+    assert set(res.points) == {"s0", "s1"}
+    assert abs(np.linalg.norm(res.points["s0"] - res.points["s1"]) - 0.05) < 1e-4
+    assert ("eps_x0", "fixed-points") in [(n, rule) for n, rule, _ in res.not_identifiable]
+    Qr, names_r = contacts("right", "r")
+    before = kinegen.validate_points(panda, Qr, names_r, [("r0", "r1", 0.05)])
+    after = kinegen.validate_points(res.calibrated, Qr, names_r, [("r0", "r1", 0.05)])
+    assert after["unit"] == "m" and after["points"]["r0"]["count"] == len([n for n in names_r if n == "r0"])
+    assert after["spread_rms"] < 0.1 * before["spread_rms"], (before, after)
+    assert abs(after["distances"][0]["error"]) < 0.2 * abs(before["distances"][0]["error"])
+
+
+def test_planned_contacts_hold_the_tool_at_each_point(ta40):
+    Q, names = kinegen.plan_point_poses(ta40, {"a": (1200, 300, 200), "b": (1200, 350, 200)}, count=10)
+    assert Q.shape == (20, 6) and names.count("a") == 10
+    held = kinegen.validate_points(ta40, Q, names, [("a", "b", 50)])
+    assert held["spread_rms"] < 1e-6 and abs(held["distances"][0]["error"]) < 1e-6
+
+
 def turned(axis, angle, offset):
     """A rigid transform (4, 4): Rodrigues' rotation about `axis`, then `offset`."""
     k = np.asarray(axis, float) / np.linalg.norm(axis)
@@ -296,6 +331,9 @@ def test_urdf_chain():
     (lambda a: kinegen.calibrate(a, np.zeros((5, 6)), np.zeros((5, 3)), method="gauss"), ValueError, "'lm' or 'linear'"),
     (lambda a: kinegen.calibrate(a, np.zeros((2, 6)), np.zeros((2, 3))), ValueError, "fewer than the"),
     (lambda a: kinegen.plan_poses(a, count=0), ValueError, "--count"),
+    (lambda a: kinegen.calibrate_points(a, np.zeros((3, 6)), ["p", "q", "q"]), ValueError, "point 'p' has 1 row"),
+    (lambda a: kinegen.calibrate_points(a, np.zeros((4, 6)), ["p"] * 4, [("p", "z", 5.0)]), ValueError, "no point 'z'"),
+    (lambda a: kinegen.calibrate_points(a, np.zeros((4, 6)), ["p"] * 3), ValueError, "one name per row of Q (4), got 3"),
     (lambda a: kinegen.Robot("no_such_robot"), FileNotFoundError, "neither a compiled-in robot"),
     (lambda a: kinegen.Robot("ta40", base="x", tip="y"), ValueError, "is not a .urdf file"),
 ])
