@@ -1,12 +1,10 @@
 #include "kinegen/calibration/sensor_frames.hpp"
 
 #include <Eigen/SVD>
-#include <random>
 
-#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
-#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/identification/free_frames.hpp"
 #include "arm_problem.hpp"
 #include "residuals.hpp"
 #include "pose_weights.hpp"
@@ -50,51 +48,6 @@ Measurements to_world(const Measurements& series, const Eigen::Isometry3d& S) {
 }
 
 namespace {
-
-// With a free frame in front of the arm, E_0 is free in all six directions;
-// a kept parameter of another frame whose column lies in the span of E_0's
-// columns and the parameters accepted before it is then unidentifiable.
-std::vector<int> kept_with_free_base(const ChainModel& model, IdentifiabilityReport& report) {
-  const int rows = report.measurement == Measurement::Position ? 3 : 6;
-  std::mt19937_64 rng(7);
-  std::vector<Eigen::MatrixXd> J;
-  for (int k = 0; k < 60; ++k) {
-    Eigen::MatrixXd j = numeric::error_jacobian(model, random_configuration(model, rng)).topRows(rows);
-    if (rows == 6) j.bottomRows(3) *= model.reach();
-    for (int c = 0; c < j.cols(); ++c) {
-      if (is_rotation_parameter(c)) j.col(c) /= model.reach();
-    }
-    J.push_back(j);
-  }
-  auto column = [&](int c) {
-    Eigen::VectorXd v(rows * J.size());
-    for (std::size_t k = 0; k < J.size(); ++k) v.segment(rows * k, rows) = J[k].col(c);
-    return v;
-  };
-  Eigen::MatrixXd basis(rows * J.size(), 0);
-  auto add = [&](int c) {
-    Eigen::MatrixXd grown(basis.rows(), basis.cols() + 1);
-    grown << basis, column(c);
-    if (linalg::numeric_rank(grown, 1e-9) <= basis.cols()) return false;
-    basis = grown;
-    return true;
-  };
-  for (int c = 0; c < kErrorsPerFrame; ++c) add(c);
-  std::vector<int> kept;
-  for (int c : report.kept) {
-    ErrorParameter& p = report.parameters[c];
-    if (error_frame(c) == 0 || !add(c)) {
-      p.kept = false;
-      p.rule = "sensor-frame";
-      p.explanation = error_frame(c) == 0 ? "the base error E_0 is absorbed by the sensor frames"
-                                          : "a rigid motion of the sensor frame has the same effect";
-      continue;
-    }
-    kept.push_back(c);
-  }
-  report.kept = kept;
-  return kept;
-}
 
 // The identified frames with their statistics, and the nominal arm's RMS in them.
 void add_frames(const Robot& robot, const calibration_detail::ArmProblem& problem, const calibration_detail::ArmSolution& x,
@@ -152,7 +105,9 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
   const ChainModel& model = robot.model();
   SeriesCalibration out;
   out.arm.identifiability = analyze_identifiability(model, series[0].kind);
-  const std::vector<int> kept = kept_with_free_base(model, out.arm.identifiability);
+  const std::vector<int> kept = kept_with_free_frames(
+      model, out.arm.identifiability, {{0, "sensor-frame", "the base error E_0 is absorbed by the sensor frames"}},
+      "a rigid motion of the sensor frame has the same effect");
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   ArmSolution x;
   std::size_t rows = 0;
