@@ -24,7 +24,7 @@ struct Helper {
 
 constexpr Helper kHelpers[] = {
     {"simulate", "kinegen-calibration", "Simulate a measurement campaign on an arm with hidden errors"},
-    {"calibrate", "kinegen-calibration", "Identify the error parameters from measurements"},
+    {"calibrate", "kinegen-calibration", "Identify the error parameters from measurements, fixed points or (--images) the arm's own cameras"},
     {"validate", "kinegen-calibration", "Nominal vs calibrated position error on held-out measurements"},
     {"plan-poses", "kinegen-calibration", "Choose calibration poses that maximize observability"},
     {"demo", "kinegen-vision", "The main job: the TA-40 calibrated vision pipeline on the simulated site, with a report"},
@@ -54,9 +54,19 @@ int run_helper(const Helper& helper, char** argv) {
   return 1;
 }
 
+// `calibrate --images ...` (from the arm's own cameras) needs OpenCV: kinegen-vision.
+bool from_images(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "calibrate") != 0) return false;
+  for (int i = 2; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--images") == 0 || std::strncmp(argv[i], "--images=", 9) == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (from_images(argc, argv)) return run_helper({"calibrate", "kinegen-vision", ""}, argv);
   if (argc > 1) {
     for (const Helper& h : kHelpers) {
       if (std::strcmp(argv[1], h.command) == 0) return run_helper(h, argv);

@@ -33,21 +33,6 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-// Vision errors (an unreadable image, too few features) are bad input, exit 2.
-template <class Options>
-void on_vision_run(CLI::App* sub, Command& command, const std::shared_ptr<Options>& options,
-                   int (*run)(const Options&)) {
-  sub->callback([&command, options, run] {
-    command = [options, run] {
-      try {
-        return run(*options);
-      } catch (const kv::VisionError& e) {
-        throw UsageError(e.what());
-      }
-    };
-  });
-}
-
 struct DemoCommandOptions {
   std::string robot, out = "out/demo", pixel;
   std::uint64_t seed = 1;
@@ -321,9 +306,7 @@ int run_hand_eye(const HandEyeOptions& o) {
     auto robot = load_robot(o.robot);
     const Eigen::VectorXd eps = apply_calibration(robot, o.calibration);
     const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, robot->model());
-    std::vector<cv::String> files;
-    cv::glob(o.images, files, false);
-    std::sort(files.begin(), files.end());
+    const std::vector<std::string> files = sorted_glob(o.images);
     if (files.size() != qs.size()) {
       throw std::invalid_argument(fmt::format("--images matches {} files but {} has {} configurations: one per image, in "
                                               "sorted file order",
@@ -446,6 +429,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   match_cmd->add_flag("--json", match->json, "Print one JSON object");
   on_vision_run(match_cmd, command, match, run_match);
   add_arm_camera_commands(app, command);
+  add_arm_camera_calibration(app, command);
 }
 
 }  // namespace kinegen::cli

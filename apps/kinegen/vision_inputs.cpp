@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <vector>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
 #include <stdexcept>
@@ -16,6 +18,14 @@
 namespace kinegen::cli {
 
 namespace kv = kinegen::vision;
+
+std::vector<std::string> sorted_glob(const std::string& pattern) {
+  std::vector<cv::String> found;
+  cv::glob(pattern, found, false);
+  std::vector<std::string> files(found.begin(), found.end());
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 kv::Board parse_board(const std::string& board_text, double square) {
   static const std::regex shape("([0-9]{1,3})x([0-9]{1,3})");

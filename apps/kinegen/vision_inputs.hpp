@@ -2,12 +2,37 @@
 // limits (docs/limits.md) with a message naming the option or file.
 #pragma once
 
+#include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
+#include "cli.hpp"
 #include "kinegen/vision/camera_calibration.hpp"
+#include "kinegen/vision/correspondence.hpp"
 
 namespace kinegen::cli {
+
+// Binds a vision subcommand: vision errors (an unreadable image, too few
+// features) are bad input, exit 2.
+template <class Options>
+void on_vision_run(CLI::App* sub, Command& command, const std::shared_ptr<Options>& options, int (*run)(const Options&)) {
+  sub->callback([&command, options, run] {
+    command = [options, run] {
+      try {
+        return run(*options);
+      } catch (const vision::VisionError& e) {
+        throw UsageError(e.what());
+      }
+    };
+  });
+}
+
+// The files a glob pattern matches, in sorted order.
+std::vector<std::string> sorted_glob(const std::string& pattern);
+
+// calibrate --images (arm_camera_command.cpp): the arm from its own cameras.
+void add_arm_camera_calibration(CLI::App& app, Command& command);
 
 // --board COLSxROWS (inner corners) and --square (length unit); std::invalid_argument otherwise.
 vision::Board parse_board(const std::string& board_text, double square);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -339,13 +340,20 @@ bool ViewCamera::sees(const Eigen::Vector2d& u, double margin) const {
 }
 
 std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const CameraViews& design, int count, double near,
-                                               double far, std::uint64_t seed, int pool) {
+                                               double far, std::uint64_t seed, int pool, const Eigen::VectorXd& around,
+                                               double spread) {
   const auto robot = numeric_robot(model);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> move(-spread, spread);
+  auto candidate = [&] {
+    if (around.size() != model.dof()) return random_configuration(model, rng);
+    Eigen::VectorXd q = around;
+    for (int i = 0; i < model.dof(); ++i) q[i] = std::clamp(q[i] + move(rng), model.joints[i].lower, model.joints[i].upper);
+    return q;
+  };
   std::vector<Eigen::VectorXd> candidates;
   for (int tries = 0; tries < 2000 * pool && static_cast<int>(candidates.size()) < pool; ++tries) {
-    const Eigen::VectorXd q = random_configuration(model, rng);
+    const Eigen::VectorXd q = candidate();
     const Eigen::Isometry3d camera_from_target = (robot->fk(q) * design.tool_from_camera).inverse() * design.world_from_target;
     bool seen = true;
     for (std::size_t i = 0; seen && i < design.target.size(); ++i) {

@@ -79,8 +79,12 @@ IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bo
 // near and far (the focus range), 5 % of the image from its borders, chosen greedily from `pool` such random
 // poses to maximize the arm's information with the target and the mount
 // unknown (D-optimal). Throws std::invalid_argument when too few poses see it.
+// With `around`, the candidates are that configuration moved by up to
+// `spread` rad per joint (inside the limits): a narrow lens sees the target
+// from few random poses.
 std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const CameraViews& design, int count, double near,
-                                               double far, std::uint64_t seed = 1, int pool = 400);
+                                               double far, std::uint64_t seed = 1, int pool = 400,
+                                               const Eigen::VectorXd& around = {}, double spread = 0.5);
 
 // Identifies the arm's errors (and options.terms: none, compliance, harmonics
 // or all; not auto), A_C and the target pose. Throws std::invalid_argument for

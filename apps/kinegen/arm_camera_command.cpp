@@ -1,0 +1,187 @@
+// kinegen calibrate ROBOT --images ... : the arm calibrated from its own
+// cameras (pipelines/arm_cameras.hpp). `kinegen` runs it in kinegen-vision
+// when the calibrate command line has --images.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "kinegen/core/atomic_file.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/io/measurement_file.hpp"
+#include "kinegen/pipelines/arm_cameras.hpp"
+#include "vision_inputs.hpp"
+
+namespace kinegen::cli {
+
+namespace {
+
+namespace kv = kinegen::vision;
+
+struct ArmCameraOptions {
+  RobotArgument robot;
+  std::string images, right_images, poses, cameras, cameras_out, board = "9x6", touches, out, terms = "none";
+  double square = 0;
+  bool json = false;
+};
+
+// --touches FILE: q1..qn,corner (the tool point on that board corner, row-major from 0).
+std::vector<TargetTouch> read_touches(const std::string& path, const ChainModel& model) {
+  if (path.empty()) return {};
+  std::vector<std::string> columns = joint_columns(model);
+  columns.push_back("corner");
+  std::vector<TargetTouch> out;
+  for (const Eigen::VectorXd& row : read_rows(path, columns)) {
+    const double corner = row[model.dof()];
+    if (corner != std::floor(corner) || corner < 0 || corner > 1e6) {
+      throw UsageError(fmt::format("{}: corner {} is not a board corner index (0, 1, ... row by row)", path, corner));
+    }
+    out.push_back({row.head(model.dof()), static_cast<int>(corner)});
+  }
+  return out;
+}
+
+// Each pose's joints and the board corners found in its images (left, and right when given).
+std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, const ChainModel& model, const kv::Board& board,
+                                                 std::vector<std::string>& left_files) {
+  const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, model);
+  left_files = sorted_glob(o.images);
+  const std::vector<std::string> right_files = o.right_images.empty() ? std::vector<std::string>{} : sorted_glob(o.right_images);
+  if (left_files.size() != qs.size()) {
+    throw UsageError(fmt::format("--images matches {} files but {} has {} configurations: one per image, in sorted file order",
+                                 left_files.size(), o.poses, qs.size()));
+  }
+  if (!o.right_images.empty() && right_files.size() != left_files.size()) {
+    throw UsageError(fmt::format("--right-images matches {} files, --images {}: one right image per left one",
+                                 right_files.size(), left_files.size()));
+  }
+  std::vector<pipelines::ArmCameraPose> poses;
+  for (std::size_t k = 0; k < qs.size(); ++k) {
+    pipelines::ArmCameraPose p{qs[k], kv::find_board(read_image(left_files[k]), board), std::nullopt};
+    if (!right_files.empty()) p.right = kv::find_board(read_image(right_files[k]), board);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+JointTermSet terms_named(const std::string& name) {
+  for (JointTermSet t : {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All}) {
+    if (name == to_string(t) || (t == JointTermSet::All && name == "all")) return t;
+  }
+  throw UsageError("--terms: expected none, compliance, harmonics or all with --images, got '" + name + "'");
+}
+
+json isometry_json(const Eigen::Isometry3d& T, const Eigen::Matrix<double, 6, 1>& sd) {
+  return {{"matrix", matrix_json(T.matrix().topRows(3))}, {"stddev_rotation_rad", {sd[0], sd[1], sd[2]}},
+          {"stddev_translation", {sd[3], sd[4], sd[5]}}};
+}
+
+void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const std::vector<std::string>& missing,
+           const ArmCameraOptions& o, const std::string& cameras_file) {
+  const CameraArmCalibration& c = r.calibration;
+  const char* unit = to_string(model.length_unit);
+  if (o.json) {
+    json not_identifiable = json::array(), parameters = json::array();
+    for (const ErrorParameter& p : c.arm.identifiability.parameters) {
+      if (!p.kept) not_identifiable.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation}});
+    }
+    for (int k : c.arm.identifiability.kept) {
+      parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", c.arm.errors[k]}, {"stddev", c.arm.stddev[k]},
+                            {"unit", is_rotation_parameter(k) ? "rad" : unit}});
+    }
+    std::cout << json{{"robot", model.name}, {"units", {{"length", unit}, {"angle", "rad"}, {"pixels", "px"}}},
+                      {"instrument", "cameras"}, {"views", r.views}, {"board_not_found", missing},
+                      {"reprojection_rms_before_px", c.rms_before_px}, {"reprojection_rms_after_px", c.rms_after_px},
+                      {"touch_rms", c.touch_rms}, {"identifiable", c.arm.identifiability.kept.size()},
+                      {"not_identifiable", not_identifiable}, {"parameters", parameters},
+                      {"tool_from_left", isometry_json(c.tool_from_camera, c.tool_from_camera_stddev)},
+                      {"world_from_board", isometry_json(c.world_from_target, c.world_from_target_stddev)},
+                      {"converged", c.arm.converged}, {"warnings", c.arm.warnings}, {"calibrated_robot", o.out},
+                      {"cameras", cameras_file}}
+                     .dump(2)
+              << "\n";
+    return;
+  }
+  std::cout << fmt::format("{}: {} camera views of a {} board, {} identifiable parameters\n", model.name, r.views, o.board,
+                           c.arm.identifiability.kept.size());
+  for (const std::string& m : missing) std::cout << "  board not found: " << m << "\n";
+  for (const ErrorParameter& p : c.arm.identifiability.parameters) {
+    if (!p.kept) std::cout << fmt::format("  {:<8} not identifiable ({}): {}\n", p.name, p.rule, p.explanation);
+  }
+  for (int k : c.arm.identifiability.kept) {
+    std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), c.arm.errors[k], c.arm.stddev[k],
+                             is_rotation_parameter(k) ? "rad" : unit);
+  }
+  const Eigen::Vector3d t = c.tool_from_camera.translation();
+  std::cout << fmt::format("A_C translation ({:.4f}, {:.4f}, {:.4f}) +- ({:.2g}, {:.2g}, {:.2g}) {}\n", t.x(), t.y(), t.z(),
+                           c.tool_from_camera_stddev[3], c.tool_from_camera_stddev[4], c.tool_from_camera_stddev[5], unit);
+  std::cout << fmt::format("reprojection RMS {:.4g} -> {:.4g} px (the nominal arm with its best mount and board first)\n",
+                           c.rms_before_px, c.rms_after_px);
+  if (!o.touches.empty()) std::cout << fmt::format("touches: tool point RMS {:.4g} {} from the board's corners\n", c.touch_rms, unit);
+  for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
+  if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
+  std::cout << "A_C written to " << cameras_file << "\n";
+}
+
+int run(const ArmCameraOptions& o) {
+  const kv::Board board = parse_board(o.board, o.square);
+  kv::StereoRig rig = kv::read_camera_file(o.cameras);
+  const auto robot = load_robot(o.robot);
+  const ChainModel& model = robot->model();
+  CalibrationOptions options;
+  options.terms = terms_named(o.terms);
+  const std::vector<TargetTouch> touches = read_touches(o.touches, model);
+  const std::string cameras_file = o.cameras_out.empty() ? o.cameras : o.cameras_out;
+  check_writable({o.out, cameras_file});
+  std::vector<std::string> left_files, missing;
+  const std::vector<pipelines::ArmCameraPose> poses = read_poses(o, model, board, left_files);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (!poses[k].left) missing.push_back(left_files[k]);
+  }
+  if (missing.size() == poses.size()) {
+    throw UsageError(fmt::format("the {} board (inner corners) was found in none of the {} images: is --board right?", o.board,
+                                 poses.size()));
+  }
+  pipelines::ArmCameraResult r;
+  try {
+    r = pipelines::calibrate_arm_from_cameras(*robot, rig, board, poses, touches, options);
+  } catch (const std::invalid_argument& e) {
+    std::string names;
+    for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
+    throw UsageError(std::string(e.what()) + (missing.empty() ? "" : " (no board in: " + names + ")"));
+  }
+  rig.has_tool_from_left = true;
+  rig.tool_from_left = r.calibration.tool_from_camera;
+  if (!o.out.empty()) {
+    write_file_atomically(o.out, calibrated_robot_text(model, r.calibration.arm.errors, r.calibration.arm.joint_terms,
+                                                       fmt::format("{} camera views ({}), reprojection RMS {:.4g} -> {:.4g} px",
+                                                                   r.views, o.images, r.calibration.rms_before_px,
+                                                                   r.calibration.rms_after_px)));
+  }
+  kv::write_camera_file(cameras_file, rig);
+  print(model, r, missing, o, cameras_file);
+  return 0;
+}
+
+}  // namespace
+
+void add_arm_camera_calibration(CLI::App& app, Command& command) {
+  auto o = std::make_shared<ArmCameraOptions>();
+  auto* cmd = app.add_subcommand("calibrate", "Identify the arm's errors from its own cameras' images of a fixed board "
+                                              "(with --measurements or --points: kinegen-calibration)");
+  add_robot_options(cmd, o->robot);
+  cmd->add_option("--images", o->images, "Left-camera images of a fixed board (glob; sorted order)")->required();
+  cmd->add_option("--right-images", o->right_images, "Right-camera images, paired with the left ones in sorted order");
+  cmd->add_option("--poses", o->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
+  cmd->add_option("--cameras", o->cameras, "Camera file (intrinsics, stereo extrinsics); A_C is written into it")->required();
+  cmd->add_option("--cameras-out", o->cameras_out, "Write the camera file with A_C here instead");
+  cmd->add_option("--board", o->board, "Inner corners COLSxROWS");
+  cmd->add_option("--square", o->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
+  cmd->add_option("--touches", o->touches, "CSV q1..qn,corner: the tool point held on a board corner (row-major index), "
+                                           "which ties the tool to the cameras");
+  cmd->add_option("--terms", o->terms, "Joint terms: none, compliance, harmonics or all");
+  cmd->add_option("--out", o->out, "Write the calibrated robot file");
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  on_vision_run(cmd, command, o, run);
+}
+
+}  // namespace kinegen::cli

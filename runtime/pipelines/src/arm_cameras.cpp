@@ -1,0 +1,79 @@
+#include "kinegen/pipelines/arm_cameras.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace kinegen::pipelines {
+
+namespace kv = kinegen::vision;
+
+namespace {
+
+// A camera of the rig as a projection of points in the left camera's frame.
+ViewCamera view_camera(const kv::Camera& camera, const Eigen::Isometry3d& from_left) {
+  CameraProjection project = [camera, from_left](const Eigen::Vector3d& p_left) {
+    const Eigen::Vector3d p = from_left * p_left;
+    if (p.z() <= 0) return Eigen::Vector2d(Eigen::Vector2d::Constant(NAN));
+    return kv::project(camera, p);
+  };
+  return {project, static_cast<double>(camera.size.width), static_cast<double>(camera.size.height)};
+}
+
+TargetView view_of(const Eigen::VectorXd& q, int camera, const std::vector<Eigen::Vector2d>& corners) {
+  TargetView v{q, camera, {}, corners};
+  for (std::size_t i = 0; i < corners.size(); ++i) v.points.push_back(static_cast<int>(i));
+  return v;
+}
+
+}  // namespace
+
+CameraViews camera_views(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board,
+                         const std::vector<ArmCameraPose>& poses, std::vector<std::size_t>* missing) {
+  CameraViews views;
+  views.cameras = {view_camera(rig.left, Eigen::Isometry3d::Identity()), view_camera(rig.right, rig.right_from_left)};
+  views.target = board.corners();
+  std::vector<Eigen::Isometry3d> tools;
+  std::vector<std::vector<Eigen::Vector2d>> corners;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (!poses[k].left) {
+      if (missing) missing->push_back(k);
+      continue;
+    }
+    views.views.push_back(view_of(poses[k].q, 0, *poses[k].left));
+    if (poses[k].right) views.views.push_back(view_of(poses[k].q, 1, *poses[k].right));
+    tools.push_back(robot.fk_errors(poses[k].q, zero));
+    corners.push_back(*poses[k].left);
+  }
+  // Hand-eye on the nominal arm starts the mount and the board.
+  const kv::HandEyeResult start = kv::calibrate_hand_eye(rig.left, board, tools, corners);
+  views.tool_from_camera = start.tool_from_camera;
+  views.world_from_target = start.base_from_board;
+  return views;
+}
+
+ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board,
+                                           const std::vector<ArmCameraPose>& poses, const std::vector<TargetTouch>& touches,
+                                           const CalibrationOptions& options, int minimum_poses) {
+  ArmCameraResult out;
+  std::size_t seen = 0;
+  for (const ArmCameraPose& p : poses) seen += p.left.has_value();
+  if (static_cast<int>(seen) < minimum_poses) {
+    throw std::invalid_argument(fmt::format("the board was found at {} of {} arm poses, fewer than the {} needed", seen,
+                                            poses.size(), minimum_poses));
+  }
+  CameraViews views = camera_views(robot, rig, board, poses, &out.board_missing);
+  views.touches = touches;
+  for (const TargetTouch& t : touches) {
+    if (t.point < 0 || t.point >= static_cast<int>(views.target.size())) {
+      throw std::invalid_argument(fmt::format("a touch names board corner {}; the {}x{} board has corners 0 to {}", t.point,
+                                              board.inner_cols, board.inner_rows, views.target.size() - 1));
+    }
+  }
+  out.views = views.views.size();
+  out.calibration = calibrate_with_cameras(robot, views, options);
+  return out;
+}
+
+}  // namespace kinegen::pipelines

@@ -1,0 +1,148 @@
+// `kinegen calibrate --images`, run as a user runs it, on images rendered by
+// the simulator: the seed's stereo rig on a TA-40 with hidden errors sees a
+// fixed 9x6 board at 40 planned arm poses; the tool point touches three
+// corners. The calibrated robot file and A_C are judged against the truth.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+
+#include "kinegen/calibration/camera_arm.hpp"
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/codegen/linalg.hpp"
+#include "kinegen/codegen/so3.hpp"
+#include "kinegen/core/error_model.hpp"
+#include "kinegen/io/measurement_file.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "kinegen/sim/scene.hpp"
+#include "process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace kinegen;
+
+Eigen::Isometry3d turn(const Eigen::Vector3d& w, const Eigen::Vector3d& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = so3::exp(w);
+  T.translation() = t;
+  return T;
+}
+
+ViewCamera view_camera(const vision::Camera& c, const Eigen::Isometry3d& from_left) {
+  return {[c, from_left](const Eigen::Vector3d& p_left) {
+            const Eigen::Vector3d p = from_left * p_left;
+            return p.z() > 0 ? vision::project(c, p) : Eigen::Vector2d(Eigen::Vector2d::Constant(NAN));
+          },
+          double(c.size.width), double(c.size.height)};
+}
+
+std::string fmt_name(const char* side, std::size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%s%03zu.png", side, k);
+  return name;
+}
+
+TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "kinegen_arm_cameras";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "images");
+  const auto robot = load_robot("ta40");
+  const ChainModel& model = robot->model();
+  std::mt19937_64 rng(21);
+  const Eigen::VectorXd truth = draw_errors(model, 1.0, 0.15 * M_PI / 180, rng), zero = Eigen::VectorXd::Zero(truth.size());
+  vision::StereoRig rig = sim::seed_rig(960);
+  const Eigen::Isometry3d mount_true = rig.tool_from_left;
+  vision::StereoRig file = rig;  // what the user has: calibrated cameras, a design mount
+  file.tool_from_left = mount_true * turn({0.004, -0.003, 0.002}, {2, -3, 1.5});
+  vision::write_camera_file((dir / "cameras.yaml").string(), file);
+  // The board 900 mm in front of the camera at a working pose, facing it.
+  Eigen::VectorXd q0(6);
+  q0 << 40, 20, -50, 0, 70, 0;
+  q0 *= M_PI / 180;
+  const Eigen::Isometry3d board_true = robot->fk_errors(q0, truth) * mount_true * turn({0, 0, 0.2}, {-80, -50, 900});
+  sim::Scene scene;
+  scene.planes.push_back(sim::chessboard(9, 6, 20, board_true));
+  CameraViews design;
+  design.cameras = {view_camera(rig.left, Eigen::Isometry3d::Identity()), view_camera(rig.right, rig.right_from_left)};
+  design.target = sim::chessboard_corners(9, 6, 20);
+  design.tool_from_camera = file.tool_from_left;
+  design.world_from_target = robot->fk_errors(q0, zero) * file.tool_from_left * turn({0, 0, 0.2}, {-80, -50, 900});
+  const std::vector<Eigen::VectorXd> plan = plan_camera_poses(model, design, 40, 700, 1150, 4, 300, q0, 0.35);
+  sim::RenderOptions look;
+  look.supersampling = 2;
+  look.noise_sigma = 1.5;
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    const Eigen::Isometry3d left = robot->fk_errors(plan[k], truth) * mount_true;
+    look.seed = k + 1;
+    cv::imwrite((dir / "images" / fmt_name("left", k)).string(), sim::render(scene, rig.left, left, look).image);
+    cv::imwrite((dir / "images" / fmt_name("right", k)).string(),
+                sim::render(scene, rig.right, left * rig.right_from_left.inverse(), look).image);
+  }
+  write_configurations((dir / "poses.csv").string(), model, plan);
+  // The tool point on corners 0, 8 and 45, twice each (0.05 mm of play).
+  std::ofstream touches(dir / "touches.csv");
+  touches << joint_header(model) << ",corner\n";
+  std::normal_distribution<double> play(0, 0.05 / std::sqrt(3.0));
+  for (int corner : {0, 8, 45}) {
+    for (int found = 0, tries = 0; found < 2 && tries < 4000; ++tries) {
+      const Eigen::Vector3d goal = board_true * design.target[corner] + Eigen::Vector3d(play(rng), play(rng), play(rng));
+      Eigen::VectorXd q = random_configuration(model, rng);
+      for (int i = 0; i < 60; ++i) q += linalg::min_norm_solve(numeric::jacobian(model, q).topRows(3), goal - robot->fk_errors(q, truth).translation());
+      bool ok = (goal - robot->fk_errors(q, truth).translation()).norm() < 1e-6;
+      for (int j = 0; j < 6; ++j) ok = ok && q[j] >= model.joints[j].lower && q[j] <= model.joints[j].upper;
+      if (!ok) continue;
+      for (int j = 0; j < 6; ++j) touches << number_text(q[j]) << ",";
+      touches << corner << "\n";
+      ++found;
+    }
+  }
+  touches.close();
+  const std::string d = dir.string();
+  const auto r = test_support::run_process(std::string(KINEGEN_CLI) + " calibrate ta40 --images '" + d + "/images/left*.png' --right-images '" +
+                                           d + "/images/right*.png' --poses " + d + "/poses.csv --cameras " + d +
+                                           "/cameras.yaml --board 9x6 --square 20 --touches " + d + "/touches.csv --out " + d +
+                                           "/cal.yaml --json 2>&1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["instrument"], "cameras");
+  EXPECT_EQ(j["board_not_found"].size(), 0u) << j["board_not_found"].dump();
+  EXPECT_LT(j["reprojection_rms_after_px"].get<double>(), 0.5 * j["reprojection_rms_before_px"].get<double>());
+  // Held out: 30 random configurations, the true tool against the calibrated file (in the board's world).
+  const auto calibrated = load_robot(d + "/cal.yaml");
+  Eigen::Isometry3d board_hat = Eigen::Isometry3d::Identity();
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 4; ++col) board_hat.matrix()(row, col) = j["world_from_board"]["matrix"][row][col];
+  }
+  const Eigen::Isometry3d world_fix = board_true * board_hat.inverse();
+  // A_C is judged by what it is for: at every held-out configuration, the mount that would put the calibrated
+  // arm's camera where the true camera is (the same for all when the arm is right), against the identified one.
+  const vision::StereoRig written = vision::read_camera_file(d + "/cameras.yaml");
+  double nominal = 0, after = 0, mount_mm = 0, mount_deg = 0;
+  for (int k = 0; k < 30; ++k) {
+    const Eigen::VectorXd q = random_configuration(model, rng);
+    const Eigen::Vector3d real = robot->fk_errors(q, truth).translation();
+    nominal += (robot->fk(q).translation() - real).squaredNorm();
+    after += (world_fix * calibrated->fk(q).translation() - real).squaredNorm();
+    const Eigen::Isometry3d needed = (world_fix * calibrated->fk(q)).inverse() * robot->fk_errors(q, truth) * mount_true;
+    const Eigen::Isometry3d e = written.tool_from_left.inverse() * needed;
+    mount_mm += e.translation().squaredNorm();
+    mount_deg += std::pow(so3::log(e.linear()).norm() * 180 / M_PI, 2);
+  }
+  nominal = std::sqrt(nominal / 30), after = std::sqrt(after / 30);
+  mount_mm = std::sqrt(mount_mm / 30), mount_deg = std::sqrt(mount_deg / 30);
+  const Eigen::Isometry3d raw = mount_true.inverse() * written.tool_from_left;
+  std::printf("reprojection %.3f -> %.3f px over %d views; held-out tool error %.3f -> %.4f mm; A_C error %.3f mm, %.4f deg "
+              "(against the true mount %.3f mm, %.4f deg: what the views cannot tell from the last joints' errors)\n",
+              j["reprojection_rms_before_px"].get<double>(), j["reprojection_rms_after_px"].get<double>(), j["views"].get<int>(),
+              nominal, after, mount_mm, mount_deg, raw.translation().norm(), so3::log(raw.linear()).norm() * 180 / M_PI);
+  EXPECT_LT(after, 0.15);
+  EXPECT_LT(mount_mm, 0.3);
+  EXPECT_LT(mount_deg, 0.1);
+}
+
+}  // namespace
