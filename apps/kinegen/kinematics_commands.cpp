@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/identification/identifiability.hpp"
+#include "kinegen/identification/camera_identifiability.hpp"
 #include "kinegen/identification/point_identifiability.hpp"
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/ik/ik.hpp"
@@ -158,13 +159,23 @@ std::vector<std::string> lost_without_distance(const ChainModel& model, const Id
 int run_model(const ModelOptions& o) {
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
-  const bool points = o.measure == "points";
+  const bool points = o.measure == "points", cameras = o.measure == "cameras";
   const Measurement m = o.measure == "pose" ? Measurement::Pose : Measurement::Position;
   // Points: two fixed points of unknown position with a known distance between them.
-  const IdentifiabilityReport report = points ? analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {{0, 1}}))
-                                              : analyze_identifiability(model, m);
-  const std::vector<std::string> lost = points ? lost_without_distance(model, report) : std::vector<std::string>{};
-  const std::string kind = points ? "fixed-point (unknown positions, one known distance)" : to_string(m);
+  // Cameras: a camera on the tool (mount unknown) sees a fixed board (pose unknown); the tool point touches it.
+  const IdentifiabilityReport report = points    ? analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {{0, 1}}))
+                                       : cameras ? analyze_camera_identifiability(model, true)
+                                                 : analyze_identifiability(model, m);
+  std::vector<std::string> lost = points ? lost_without_distance(model, report) : std::vector<std::string>{};
+  if (cameras) {
+    const IdentifiabilityReport alone = analyze_camera_identifiability(model, false);
+    for (int k : report.kept) {
+      if (!alone.parameters[k].kept) lost.push_back(alone.parameters[k].name + ": " + alone.parameters[k].explanation);
+    }
+  }
+  const std::string kind = points    ? "fixed-point (unknown positions, one known distance)"
+                           : cameras ? "camera (board and mount unknown, tool touches on the board)"
+                                     : to_string(m);
   const int total = static_cast<int>(report.parameters.size());
   if (o.json) {
     json parameters = json::array();
@@ -179,7 +190,7 @@ int run_model(const ModelOptions& o) {
       parameters.push_back(entry);
     }
     json out = {{"robot", model.name},
-                {"measurement", points ? "points" : to_string(m)},
+                {"measurement", points ? "points" : cameras ? "cameras" : to_string(m)},
                 {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}}},
                 {"parameters_total", total},
                 {"identifiable", report.kept.size()},
@@ -190,6 +201,7 @@ int run_model(const ModelOptions& o) {
                 {"condition_number", report.condition_number},
                 {"parameters", parameters}};
     if (points) out["lost_without_distance"] = lost;
+    if (cameras) out["lost_without_touches"] = lost;
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -203,7 +215,9 @@ int run_model(const ModelOptions& o) {
       std::cout << fmt::format("  {:<8} eliminated ({}): {}\n", p.name, p.rule, p.explanation);
     }
   }
-  if (points) {
+  if (cameras) {
+    std::cout << fmt::format("{} of {} parameters are identifiable from camera views and touches\n", report.kept.size(), total);
+  } else if (points) {
     std::cout << fmt::format("{} of {} parameters are identifiable from contacts at fixed points ({} configurations held at 2 "
                              "sampled points, their positions unknown); condition number of the kept columns with the points "
                              "projected out {:.4g}\n",
@@ -214,7 +228,9 @@ int run_model(const ModelOptions& o) {
                              report.kept.size(), total, report.configurations, report.full_rank,
                              report.condition_number);
   }
-  for (const std::string& l : lost) std::cout << "without a known distance, also not identifiable: " << l << "\n";
+  for (const std::string& l : lost) {
+    std::cout << (points ? "without a known distance" : "without touches") << ", also not identifiable: " << l << "\n";
+  }
   return 0;
 }
 
@@ -407,9 +423,10 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   auto model = std::make_shared<ModelOptions>();
   auto* model_cmd = app.add_subcommand("model", "Error model: which parameters a measurement can identify, and why");
   add_robot_options(model_cmd, model->robot);
-  model_cmd->add_option("--measure", model->measure, "position, pose, or points (the tool held at fixed points of unknown "
-                                                     "position, a known distance between two)")
-      ->check(CLI::IsMember({"position", "pose", "points"}));
+  model_cmd->add_option("--measure", model->measure, "position, pose, points (the tool held at fixed points of unknown "
+                                                     "position, a known distance between two) or cameras (a camera on the "
+                                                     "tool sees a fixed board; the tool touches it)")
+      ->check(CLI::IsMember({"position", "pose", "points", "cameras"}));
   model_cmd->add_flag("--json", model->json, "Print one JSON object");
   on_run(model_cmd, command, model, run_model);
 

@@ -34,7 +34,7 @@ using json = nlohmann::ordered_json;
 namespace {
 
 struct DemoCommandOptions {
-  std::string robot, out = "out/demo", pixel;
+  std::string robot, out = "out/demo", pixel, joint_calibration = "cameras";
   std::uint64_t seed = 1;
   bool quick = false, json = false;
 };
@@ -69,13 +69,14 @@ int run_demo(const DemoCommandOptions& o) {
   options.robot = o.robot;
   options.out_dir = o.out;
   options.seed = o.seed;
+  options.joint_calibration = o.joint_calibration;
   if (!o.pixel.empty()) {
     const auto v = parse_numbers(o.pixel, 2, "--pixel");
     options.pixel = Eigen::Vector2d(v[0], v[1]);
   }
   if (o.quick) {
-    options.calibration_poses = 30;
-    options.board_views = 8;
+    options.calibration_poses = o.joint_calibration == "cameras" ? 40 : 30;
+    options.board_views = o.joint_calibration == "cameras" ? 10 : 8;  // the intrinsics carry into the arm's calibration
     options.hand_eye_views = 8;
     options.extra_poses = 4;
     options.supersampling = 2;
@@ -403,6 +404,9 @@ void add_vision_commands(CLI::App& app, Command& command) {
   demo_cmd->add_option("--out", demo->out, "Report directory (default out/demo)");
   demo_cmd->add_option("--seed", demo->seed, "Seed of the hidden errors, the scene and the noise");
   demo_cmd->add_option("--pixel", demo->pixel, "Operator's pick u,v in the left image (default: valve V-102's hub)");
+  demo_cmd->add_option("--joint-calibration", demo->joint_calibration,
+                       "cameras (the arm's own stereo rig and a board on the site, default) or tracker (a laser tracker)")
+      ->check(CLI::IsMember({"cameras", "tracker"}));
   demo_cmd->add_flag("--quick", demo->quick, "Smaller run (fewer views, 2x2 anti-aliasing), as in the test suite");
   demo_cmd->add_flag("--json", demo->json, "Print one JSON object");
   on_vision_run(demo_cmd, command, demo, run_demo);

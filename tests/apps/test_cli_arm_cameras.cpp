@@ -145,4 +145,21 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   EXPECT_LT(mount_deg, 0.1);
 }
 
+TEST(CliArmCameras, ModelSaysWhatCamerasCannotIdentifyAndWhatTouchesBringBack) {
+  const auto r = test_support::run_process(std::string(KINEGEN_CLI) + " model ta40 --measure cameras --json 2>&1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["measurement"], "cameras");
+  EXPECT_EQ(j["identifiable"], 21);
+  EXPECT_EQ(j["lost_without_touches"].size(), 3u);
+  int mount = 0, board = 0;
+  for (const auto& p : j["parameters"]) {
+    if (p["kept"].get<bool>()) continue;
+    mount += p["rule"] == "camera-mount";
+    board += p["rule"] == "camera-target";
+  }
+  EXPECT_EQ(mount, 3);  // the last frame's rotations
+  EXPECT_GE(board, 4);  // E_0 (its other two go by the revolute-axis rule) and what a motion of the board imitates
+}
+
 }  // namespace

@@ -17,8 +17,8 @@
 TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
   kinegen::demo::DemoOptions options;
   options.out_dir = testing::TempDir() + "/kinegen_demo";
-  options.calibration_poses = 30;
-  options.board_views = 8;
+  options.calibration_poses = 40;
+  options.board_views = 10;
   options.hand_eye_views = 8;
   options.supersampling = 2;
   int lines = 0;
@@ -29,12 +29,24 @@ TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
   std::printf("true tool %.3f mm from the target (nominal pipeline %.1f mm); multi-view points %.2f mm RMS, stereo %.2f mm\n",
               calibrated, nominal, report["points"]["multiview_rms_error_mm"].get<double>(),
               report["points"]["stereo_rms_error_mm"].get<double>());
-  EXPECT_LT(calibrated, 2.0);
+  EXPECT_LT(calibrated, 1.0);
   EXPECT_GE(nominal / calibrated, 5.0);
-  EXPECT_LT(report["joint_calibration"]["calibrated_rms_mm"].get<double>(), 0.1);
-  // The hidden arm sags under gravity: cross-validation keeps the compliance terms.
-  EXPECT_EQ(report["joint_calibration"]["joint_terms"]["compliance"].size(), 6u) << report["joint_calibration"]["joint_terms"];
-  EXPECT_LT(report["hand_eye"]["position_error_mm"].get<double>(), 1.0);
+  // The joints from the arm's own cameras (40 stereo poses, 2x2 anti-aliasing in this quick run): no tracker.
+  // The lab's 10 board views matter: with 8, the intrinsics leave A_C 0.6 mm off and the tool 0.2 mm.
+  const auto& joints = report["joint_calibration"];
+  EXPECT_EQ(joints["instrument"], "cameras");
+  std::printf("own cameras: reprojection %.3f -> %.3f px; held-out tool error %.2f -> %.3f mm; A_C %.3f mm, %.4f deg\n",
+              joints["reprojection_rms_before_px"].get<double>(), joints["reprojection_rms_after_px"].get<double>(),
+              joints["nominal_rms_mm"].get<double>(), joints["calibrated_rms_mm"].get<double>(),
+              report["hand_eye"]["position_error_mm"].get<double>(), report["hand_eye"]["rotation_error_deg"].get<double>());
+  EXPECT_LT(joints["calibrated_rms_mm"].get<double>(), 0.2);
+  EXPECT_GT(joints["nominal_rms_mm"].get<double>(), 10 * joints["calibrated_rms_mm"].get<double>());
+  EXPECT_LT(joints["reprojection_rms_after_px"].get<double>(), 0.1);
+  EXPECT_FALSE(joints["not_identifiable"].empty());
+  // The hidden arm sags under gravity: the compliance terms are identified with the geometry.
+  EXPECT_EQ(joints["joint_terms"]["compliance"].size(), 6u) << joints["joint_terms"];
+  EXPECT_LT(report["hand_eye"]["position_error_mm"].get<double>(), 0.5);
+  EXPECT_LT(report["hand_eye"]["rotation_error_deg"].get<double>(), 0.1);
   EXPECT_LT(report["points"]["multiview_rms_error_mm"].get<double>(), report["points"]["stereo_rms_error_mm"].get<double>());
   // Honest uncertainties: errors within 3 sigma on every principal axis.
   EXPECT_GE(report["points"]["stereo_within_3_sigma"].get<double>(), 0.95);
@@ -65,10 +77,29 @@ TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
   ASSERT_EQ(run.code, 0) << run.out;
   const auto reach = nlohmann::json::parse(run.out);
   ASSERT_TRUE(reach["reachable"].get<bool>());
-  Eigen::Vector3d point, truth;
+  Eigen::Vector3d point;
   for (int i = 0; i < 3; ++i) {
     point(i) = reach["point"][i].get<double>();
-    truth(i) = report["reach"]["true_point_mm"][i].get<double>();
   }
-  EXPECT_LT((point - truth).norm(), 5.0) << "stereo-only estimate of the picked point";
+  // The stereo-only estimate is in the calibrated model's frame (the board's): compare it there.
+  Eigen::Vector3d truth_in_model;
+  for (int i = 0; i < 3; ++i) truth_in_model(i) = report["reach"]["true_point_in_model_mm"][i].get<double>();
+  EXPECT_LT((point - truth_in_model).norm(), 5.0) << "stereo-only estimate of the picked point";
+}
+
+TEST(Demo, TheTrackerCampaignStaysAvailable) {
+  kinegen::demo::DemoOptions options;
+  options.out_dir = testing::TempDir() + "/kinegen_demo_tracker";
+  options.joint_calibration = "tracker";
+  options.calibration_poses = 30;
+  options.board_views = 8;
+  options.hand_eye_views = 8;
+  options.supersampling = 2;
+  const auto report = kinegen::demo::run_demo(options, [](const std::string&) {});
+  EXPECT_EQ(report["joint_calibration"]["instrument"], "tracker");
+  EXPECT_LT(report["joint_calibration"]["calibrated_rms_mm"].get<double>(), 0.1);
+  // The hidden arm sags under gravity: cross-validation keeps the compliance terms.
+  EXPECT_EQ(report["joint_calibration"]["joint_terms"]["compliance"].size(), 6u) << report["joint_calibration"]["joint_terms"];
+  EXPECT_LT(report["hand_eye"]["position_error_mm"].get<double>(), 1.0);
+  EXPECT_LT(report["reach"]["calibrated_miss_mm"].get<double>(), 2.0);
 }

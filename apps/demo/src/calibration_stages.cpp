@@ -78,6 +78,7 @@ JointCalibration calibrate_joints(Run& run, const World& world) {
                                fmt::format("identified by kinegen demo (seed {})", o.seed));
   c.parameters = parameter_table(world, c);
   run.report["joint_calibration"] = {
+      {"instrument", "tracker"},
       {"poses", c.poses},                       {"measurement_noise_mm", c.noise},
       {"held_out_poses", c.held_out},           {"nominal_rms_mm", c.nominal.rms},
       {"nominal_max_mm", c.nominal.max},        {"calibrated_rms_mm", c.calibrated.rms},
@@ -86,10 +87,6 @@ JointCalibration calibrate_joints(Run& run, const World& world) {
       {"true_compliance", std::vector<double>(world.sag_true.compliance.data(), world.sag_true.compliance.data() + 6)}};
   return c;
 }
-
-namespace {
-
-const vision::Board kBoard{9, 6, 20.0};
 
 // Before the mission: the rig in front of a board at several attitudes.
 vision::StereoCalibration lab_calibration(Run& run, const World& world) {
@@ -113,6 +110,8 @@ vision::StereoCalibration lab_calibration(Run& run, const World& world) {
   }
   return vision::calibrate_stereo(kBoard, left_views, right_views, world.rig_true.left.size, world.rig_true.right.size);
 }
+
+namespace {
 
 // At the site: a board fixed in front of the arm, seen from several arm poses;
 // the tool poses come from the calibrated kinematics. The camera orbits the
@@ -151,6 +150,8 @@ vision::HandEyeResult site_hand_eye(Run& run, const World& world, const JointCal
   return vision::calibrate_hand_eye(left_camera, kBoard, tool_poses, corners);
 }
 
+}  // namespace
+
 json camera_json(const vision::Camera& est, const vision::Camera& truth, const vision::CameraCalibration& c) {
   return json{{"focal_px", {est.fx, est.fy}}, {"true_focal_px", {truth.fx, truth.fy}},
               {"principal_point_px", {est.cx, est.cy}}, {"true_principal_point_px", {truth.cx, truth.cy}},
@@ -179,8 +180,6 @@ void report_cameras(Run& run, const World& world, const CameraCalibration& c) {
                             {"design_value_error_deg", c.design_error_deg},
                             {"opencv_methods", methods}};
 }
-
-}  // namespace
 
 CameraCalibration calibrate_cameras(Run& run, const World& world, const JointCalibration& joints) {
   Stopwatch watch;

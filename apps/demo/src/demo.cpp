@@ -21,8 +21,19 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
   make_output_directory(run.out);
   run.report["robot"] = {{"name", world.model().name}, {"backend", world.robot->backend()}};
 
-  const JointCalibration joints = calibrate_joints(run, world);                           // 1
-  const CameraCalibration cameras = calibrate_cameras(run, world, joints);                // 2
+  if (o.joint_calibration != "cameras" && o.joint_calibration != "tracker") {
+    throw std::invalid_argument("--joint-calibration: expected cameras or tracker, got '" + o.joint_calibration + "'");
+  }
+  // 1 and 2: the arm's own cameras calibrate the joints and the mount together, or a tracker the joints, then hand-eye.
+  SelfCalibration calibrated;
+  if (o.joint_calibration == "cameras") {
+    calibrated = calibrate_from_own_cameras(run, world);
+  } else {
+    calibrated.joints = calibrate_joints(run, world);
+    calibrated.cameras = calibrate_cameras(run, world, calibrated.joints);
+  }
+  const JointCalibration& joints = calibrated.joints;
+  const CameraCalibration& cameras = calibrated.cameras;
   const StereoPair pair = match_stereo_pair(run, world, cameras);                         // 3
   const BaseFramePoints points = locate_base_frame_points(run, world, joints, cameras, pair);  // 4
   const TargetAndIk target = reach_target(run, world, joints, pair, points);             // 5

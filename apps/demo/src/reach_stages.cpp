@@ -41,6 +41,7 @@ TargetAndIk reach_target(Run& run, const World& world, const JointCalibration& j
   const auto truth = sim::ray_hit(world.site, world.rig_true.left, pair.true_left, t.pick);
   if (!truth) throw std::invalid_argument("--pixel: the picked pixel shows open water: there is nothing to reach");
   t.truth_point = *truth;
+  t.truth_in_model = joints.model_from_world * t.truth_point;
   // Each point's best estimate: multi-view where its track is consistent, the
   // stereo pair's where it was seen from the work pose only.
   std::vector<Eigen::Vector3d> best;
@@ -118,8 +119,9 @@ Execution execute(Run& run, const World& world, const StereoPair& pair, const Ta
   run.report["reach"] = {{"target", t.target_name},
                          {"pixel", {t.pick.x(), t.pick.y()}},
                          {"true_point_mm", vec_json(t.truth_point)},
+                         {"true_point_in_model_mm", vec_json(t.truth_in_model)},
                          {"estimated_point_mm", vec_json(t.target_point)},
-                         {"estimate_error_mm", (t.target_point - t.truth_point).norm()},
+                         {"estimate_error_mm", (t.target_point - t.truth_in_model).norm()},
                          {"ik_method", t.ik.method},
                          {"ik_solutions", t.ik.solutions.size()},
                          {"commanded_joints_deg", vec_json(t.q_command / kDeg)},

@@ -95,7 +95,44 @@ std::string html_sag(const World& world, const JointCalibration& j) {
   return html + "</p>";
 }
 
+// Stages 1 and 2 from the arm's own cameras: the lab, then the site's board.
+std::string html_self_calibration(const World& world, const JointCalibration& j, const CameraCalibration& c, const Plots& plots) {
+  std::string html = fmt::format(
+      "<h2>1. The cameras in the lab (seed 4.7)</h2><p>Zhang's method on {} board views per camera: left RMS {:.3f} px, "
+      "right {:.3f} px; focal {:.1f} px (true {:.1f}); baseline {:.3f} mm (true {:.3f}).</p><img src='board_left.png' "
+      "style='width:45%'><h2>2. The joints from the arm's own cameras (no tracker)</h2><p>A 9x6 board stands on the site "
+      "in front of the arm. Both cameras see it from {} arm poses, planned on the nominal arm to keep it in view and in focus "
+      "(D-optimal with the board and the mount unknown); the tool point touches three of its corners, twice each ({} "
+      "touches). The arm's errors, its sag (joint compliance), the mount A_C and the board's pose are identified together "
+      "from {} camera views: corner reprojection RMS {:.3f} px with the nominal arm and its best mount and board, {:.3f} px "
+      "calibrated. On {} held-out poses the true tool is {:.2f} mm RMS from the nominal model and <b>{:.3f} mm</b> "
+      "(max {:.3f}) from the calibrated one, in the calibrated model's frame (the board's unknown pose absorbs the base "
+      "error, so the model's frame is the board's). A_C puts the calibrated camera within {:.3f} mm and {:.4f} deg of the "
+      "true one; the bracket's drawing value is off by {:.2f} mm and {:.2f} deg.</p>",
+      c.cameras.left.view_rms_px.size(), c.cameras.left.rms_px, c.cameras.right.rms_px, c.rig_hat.left.fx,
+      world.rig_true.left.fx, c.rig_hat.baseline(), world.rig_true.baseline(), j.poses, j.touches, j.views,
+      j.reprojection_before_px, j.reprojection_after_px, j.held_out, j.nominal.rms, j.calibrated.rms, j.calibrated.max,
+      c.mount_error_mm, c.mount_error_deg, c.design_error_mm, c.design_error_deg);
+  if (plots.calibration) html += "<img src='site_board_left.png' style='width:45%'> <img src='calibration_errors.png' style='width:50%'>";
+  const JointTerms& found = j.identified.joint_terms;
+  if (found.compliance.size() == 6) {
+    html += "<p>Compliance per joint, identified (true), 1e-7 rad per unit mass and mm:";
+    for (int i = 0; i < 6; ++i) {
+      html += fmt::format(" {:.2f} ({:.2f}){}", found.compliance[i] * 1e7, world.sag_true.compliance[i] * 1e7, i < 5 ? "," : ".");
+    }
+    html += "</p>";
+  }
+  html += fmt::format("<details><summary>What the cameras cannot identify, and why ({} of {} parameters are)</summary>"
+                      "<table><tr><th>parameter</th><th>rule</th><th>why</th></tr>",
+                      j.identified.identifiability.kept.size(), j.eps_hat.size());
+  for (const ErrorParameter& p : j.identified.identifiability.parameters) {
+    if (!p.kept) html += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>", p.name, p.rule, p.explanation);
+  }
+  return html + "</table></details>";
+}
+
 std::string html_calibration(const World& world, const JointCalibration& j, const CameraCalibration& c, const Plots& plots) {
+  if (j.instrument == "cameras") return html_self_calibration(world, j, c, plots);
   std::string html = fmt::format(
       "<h2>1. Joint calibration (seed 4.4)</h2><p>{} planned poses (observability O1), tool poses measured "
       "(laser tracker with a 6-DOF probe, {:.2f} mm noise); {} of {} error parameters identifiable and estimated. On {} held-out poses the tool "
@@ -172,6 +209,7 @@ void write_report(Run& run, const World& world, const Results& r) {
   run.report["images"] = {"left.png", "right.png", "keypoints_left.png", "keypoints_right.png", "matches.png", "target.png",
                           "board_left.png"};
   if (plots.calibration) run.report["images"].push_back("calibration_errors.png");
+  if (r.joints.instrument == "cameras") run.report["images"].push_back("site_board_left.png");
   if (plots.points) run.report["images"].push_back("points.png");
   write_file_atomically((run.out / "report.json").string(), run.report.dump(2) + "\n");
   write_file_atomically((run.out / "report.html").string(),

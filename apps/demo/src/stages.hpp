@@ -29,6 +29,7 @@ namespace kinegen::demo {
 
 using json = nlohmann::ordered_json;
 inline constexpr double kDeg = M_PI / 180;
+inline const vision::Board kBoard{9, 6, 20.0};  // the lab's and the site's calibration board (mm)
 
 class Stopwatch {
  public:
@@ -91,6 +92,14 @@ struct JointCalibration {
   double noise = 0;
   ErrorStatistics nominal, calibrated;
   json parameters;  // identified against true, per parameter
+  std::string instrument = "tracker";  // or "cameras": the arm's own cameras and a board on the site
+  // Where the calibrated model's frame sits in the true world: identity with
+  // the tracker (it measures in the world frame); with the cameras, the board's
+  // unknown pose absorbs the base error, so the model's frame is the true one
+  // moved by it (known to the simulator only, for judging).
+  Eigen::Isometry3d model_from_world = Eigen::Isometry3d::Identity();
+  double reprojection_before_px = 0, reprojection_after_px = 0;
+  std::size_t views = 0, touches = 0;
 };
 JointCalibration calibrate_joints(Run& run, const World& world);
 
@@ -101,6 +110,20 @@ struct CameraCalibration {
   double mount_error_mm = 0, mount_error_deg = 0, design_error_mm = 0, design_error_deg = 0;
 };
 CameraCalibration calibrate_cameras(Run& run, const World& world, const JointCalibration& joints);
+// Before the mission: the rig in front of a board at several attitudes (intrinsics and baseline).
+vision::StereoCalibration lab_calibration(Run& run, const World& world);
+json camera_json(const vision::Camera& est, const vision::Camera& truth, const vision::CameraCalibration& c);
+
+// Stages 1 and 2 with the arm's own cameras (self_calibration.cpp): the lab
+// calibration of the rig, then at the site a board seen by both cameras from
+// planned arm poses and touched by the tool at three corners; the arm's errors
+// and sag, the mount A_C and the board's pose from the pixels together.
+struct SelfCalibration {
+  JointCalibration joints;
+  CameraCalibration cameras;
+};
+SelfCalibration calibrate_from_own_cameras(Run& run, const World& world);
+void report_cameras(Run& run, const World& world, const CameraCalibration& c);
 
 struct StereoPair {
   Eigen::Isometry3d true_left = Eigen::Isometry3d::Identity();
@@ -133,6 +156,7 @@ struct TargetAndIk {
   Eigen::Vector2d pick = Eigen::Vector2d::Zero();
   std::string target_name;
   Eigen::Vector3d truth_point = Eigen::Vector3d::Zero(), target_point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d truth_in_model = Eigen::Vector3d::Zero();  // the true point in the calibrated model's frame
   Eigen::Vector3d approach = Eigen::Vector3d::UnitX();
   IkResult ik;
   int chosen = -1;

@@ -141,7 +141,7 @@ BaseFramePoints locate_base_frame_points(Run& run, const World& world, const Joi
     b.pixels.push_back(m.first_px);
     b.stereo_points.push_back(t.point);
     b.stereo.push_back(t);
-    b.truths.push_back(*gt);
+    b.truths.push_back(joints.model_from_world * *gt);  // in the calibrated model's frame
   }
   const auto further = further_images(world, joints, cameras, run.options.extra_poses, &b.used_poses);
   pipelines::MultiViewPoints multi = pipelines::refine_over_views(b.pair_views, pair.left_features, pair.left.image.size(),

@@ -11,7 +11,7 @@
 
 #include "arm_problem.hpp"
 #include "kinegen/codegen/linalg.hpp"
-#include "kinegen/identification/free_frames.hpp"
+#include "kinegen/identification/camera_identifiability.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "residuals.hpp"
@@ -247,10 +247,12 @@ Solution solve(const Robot& robot, const CameraViews& views, const std::vector<i
   return x;
 }
 
-// Every kept parameter must be excited by these views (and the terms asked
-// for): the columns past the rank are named.
-void check_excitation(const Solution& x, const std::vector<int>& kept, const std::vector<int>& columns, std::size_t rows) {
-  const std::size_t unknowns = kept.size() + 12 + columns.size();
+// Every kept parameter must be excited by these views: the error, mount and
+// target columns past the rank are named (std::invalid_argument); returns the
+// term columns that are past it (a torque shape that moves nothing, e.g. a
+// vertical first axis's compliance), to be dropped.
+std::vector<int> unexcited_terms(const Solution& x, const std::vector<int>& kept, const std::vector<int>& columns) {
+  const std::size_t unknowns = kept.size() + 12 + columns.size(), rows = static_cast<std::size_t>(x.jacobian.rows());
   if (rows < unknowns) {
     throw std::invalid_argument(std::to_string(rows) + " pixel coordinates are fewer than the " + std::to_string(unknowns) +
                                 " unknowns (" + std::to_string(kept.size()) + " error parameters, the mount and the target: 12" +
@@ -259,77 +261,34 @@ void check_excitation(const Solution& x, const std::vector<int>& kept, const std
   Eigen::MatrixXd A = x.jacobian;
   for (int c = 0; c < A.cols(); ++c) A.col(c) /= std::max(A.col(c).norm(), 1e-300);
   const linalg::PivotedQr qr(A, 1e-9);
-  if (qr.rank() == A.cols()) return;
   std::string names;
+  std::vector<int> terms;
   const std::vector<int> order = qr.column_order();
+  const int g = static_cast<int>(kept.size());
   for (int i = qr.rank(); i < A.cols(); ++i) {
-    const int c = order[i], g = static_cast<int>(kept.size());
-    const std::string name = c < g ? error_parameter_name(kept[c]) : c < g + 6 ? "the camera mount" : c < g + 12 ? "the target pose"
-                                                                                                      : "joint term " + std::to_string(columns[c - g - 12]);
-    names += (names.empty() ? "" : ", ") + name;
+    const int c = order[i];
+    if (c >= g + 12) {
+      terms.push_back(columns[c - g - 12]);
+      continue;
+    }
+    names += (names.empty() ? "" : ", ") + (c < g ? error_parameter_name(kept[c]) : c < g + 6 ? "the camera mount" : "the target pose");
   }
-  throw std::invalid_argument("these views leave " + std::to_string(A.cols() - qr.rank()) +
-                              " unknown(s) unidentifiable (too few or too similar arm poses): " + names);
+  if (!names.empty()) {
+    throw std::invalid_argument("these views leave " + std::to_string(A.cols() - qr.rank() - terms.size()) +
+                                " unknown(s) unidentifiable (too few or too similar arm poses): " + names);
+  }
+  return terms;
 }
 
 }  // namespace
 
 namespace {
 
-// The scaled rows of the camera's pose at q (6) and of the tool point (3):
-// every error column, then the target's 6 (a rigid motion in front of the
-// arm) and the mount's 6 (behind the last frame; the camera rows only).
-Eigen::MatrixXd camera_rows(const ChainModel& model, const Eigen::VectorXd& q) {
-  const int n = model.dof(), e = error_parameter_count(n);
-  const double reach = model.reach();
-  Eigen::MatrixXd j = numeric::error_jacobian(model, q);
-  j.bottomRows(3) *= reach;
-  for (int c = 0; c < e; ++c) {
-    if (is_rotation_parameter(c)) j.col(c) /= reach;
-  }
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(9, e + 12);
-  A.topLeftCorner(6, e) = j;
-  A.block(6, 0, 3, e) = j.topRows(3);
-  A.block(0, e, 6, 6) = j.leftCols(6);
-  A.block(6, e, 3, 6) = j.topRows(3).leftCols(6);
-  A.block(0, e + 6, 6, 6) = j.middleCols(kErrorsPerFrame * n, 6);
-  return A;
-}
-
 // log det of a symmetric positive definite matrix (Cholesky), -inf when it is not.
 double log_determinant(const Eigen::MatrixXd& m) {
   const Eigen::LLT<Eigen::MatrixXd> llt(m);
   if (llt.info() != Eigen::Success) return -INFINITY;
   return 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
-}
-
-// With touches: camera-pose rows (the target's and the mount's motions free)
-// and tool-point rows (the target's motion free, the mount's not); an arm
-// column is kept when it raises the rank of those nuisance columns and the
-// columns kept before it.
-void eliminate_with_touches(const ChainModel& model, IdentifiabilityReport& report) {
-  const int n = model.dof(), configurations = 40;
-  std::mt19937_64 rng(7);
-  Eigen::MatrixXd A(9 * configurations, error_parameter_count(n) + 12);
-  for (int k = 0; k < configurations; ++k) A.middleRows(9 * k, 9) = camera_rows(model, random_configuration(model, rng));
-  Eigen::MatrixXd basis = A.rightCols(12);
-  std::vector<int> kept;
-  for (int c : report.kept) {
-    ErrorParameter& p = report.parameters[c];
-    Eigen::MatrixXd grown(basis.rows(), basis.cols() + 1);
-    grown << basis, A.col(c);
-    if (error_frame(c) == 0 || linalg::numeric_rank(grown, 1e-9) <= basis.cols()) {
-      p.kept = false;
-      p.rule = error_frame(c) == n ? "camera-mount" : "camera-target";
-      p.explanation = error_frame(c) == 0   ? "the base error E_0 is absorbed by the target's unknown pose"
-                      : error_frame(c) == n ? "the camera mount A_C absorbs what the touches do not show of the last frame"
-                                            : "a motion of the target or of the camera mount has the same effect";
-      continue;
-    }
-    basis = grown;
-    kept.push_back(c);
-  }
-  report.kept = kept;
 }
 
 }  // namespace
@@ -375,7 +334,7 @@ std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const Ca
   const int p = static_cast<int>(columns.size()), g = static_cast<int>(report.kept.size());
   std::vector<Eigen::MatrixXd> rows;
   for (const auto& q : candidates) {
-    const Eigen::MatrixXd A = camera_rows(model, q).topRows(6);
+    const Eigen::MatrixXd A = camera_identification_rows(model, q).topRows(6);
     Eigen::MatrixXd B(6, p);
     for (int c = 0; c < p; ++c) B.col(c) = A.col(columns[c]);
     rows.push_back(B);
@@ -401,19 +360,6 @@ std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const Ca
   return out;
 }
 
-IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bool touches) {
-  IdentifiabilityReport report = analyze_identifiability(model, Measurement::Pose);
-  if (touches) {
-    eliminate_with_touches(model, report);
-    return report;
-  }
-  kept_with_free_frames(model, report,
-                        {{0, "camera-target", "the base error E_0 is absorbed by the target's unknown pose"},
-                         {model.dof(), "camera-mount", "the last frame's error is absorbed by the unknown camera mount A_C"}},
-                        "a motion of the target or of the camera mount has the same effect");
-  return report;
-}
-
 CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraViews& views, const CalibrationOptions& options) {
   if (options.method != CalibrationMethod::LevenbergMarquardt || options.loss != RobustLoss::None ||
       options.terms == JointTermSet::Auto) {
@@ -424,7 +370,7 @@ CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraView
   CameraArmCalibration out;
   out.arm.identifiability = analyze_camera_identifiability(robot.model(), !views.touches.empty());
   const std::vector<int>& kept = out.arm.identifiability.kept;
-  const std::vector<int> columns = term_columns(robot.model(), options.terms);
+  std::vector<int> columns = term_columns(robot.model(), options.terms);
   const int iterations = std::max(options.max_iterations, 100);
   Solution start;
   start.mount = frame_parameters(views.tool_from_camera);
@@ -432,7 +378,14 @@ CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraView
   // Before: the nominal arm with its best mount and target.
   const Solution before = solve(robot, views, {}, {}, start, iterations);
   Solution x = solve(robot, views, kept, columns, before, iterations);
-  check_excitation(x, kept, columns, static_cast<std::size_t>(x.jacobian.rows()));
+  const std::vector<int> dropped = unexcited_terms(x, kept, columns);
+  if (!dropped.empty()) {
+    for (int c : dropped) columns.erase(std::find(columns.begin(), columns.end(), c));
+    x = solve(robot, views, kept, columns, before, iterations);
+    unexcited_terms(x, kept, columns);
+    out.arm.warnings.push_back(std::to_string(dropped.size()) + " joint-term column(s) move nothing these views see and are "
+                               "left out (e.g. the compliance of a vertical first axis)");
+  }
   const int n = robot.model().dof(), g = static_cast<int>(kept.size());
   out.rms_before_px = before.rms;
   out.rms_after_px = x.rms;

@@ -21,8 +21,11 @@ struct DemoOptions {
   std::string out_dir = "out/demo";
   std::uint64_t seed = 1;
   std::optional<Eigen::Vector2d> pixel;  // operator's pick in the left image; default: valve V-102's hub
+  // How the joints are calibrated: "cameras" (the arm's own stereo rig and a
+  // board on the site, the default) or "tracker" (a simulated laser tracker).
+  std::string joint_calibration = "cameras";
   // Size of the run (the test suite uses a smaller one).
-  int calibration_poses = 40;
+  int calibration_poses = 40;  // tracker poses, or camera poses (each a stereo pair)
   int board_views = 10;         // per camera, for camera calibration
   int hand_eye_views = 10;
   int extra_poses = 4;          // multi-view refinement

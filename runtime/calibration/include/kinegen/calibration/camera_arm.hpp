@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "kinegen/calibration/solver.hpp"
+#include "kinegen/identification/camera_identifiability.hpp"
 
 namespace kinegen {
 
@@ -69,10 +70,6 @@ struct CameraArmCalibration {
   std::vector<double> view_rms_px;  // per view, calibrated
 };
 
-// What camera views can identify: the pose analysis with the target's pose
-// absorbing E_0 ("camera-target") and the mount absorbing E_n ("camera-mount");
-// with touches, what the tool point shows of E_n is identified too.
-IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bool touches);
 
 // Arm poses for camera views (the nominal arm, design's cameras, mount and
 // target pose): every target point seen by every camera at a depth between
