@@ -42,14 +42,16 @@ ViewCamera view_camera(const vision::Camera& c, const Eigen::Isometry3d& from_le
           double(c.size.width), double(c.size.height)};
 }
 
-// The tool point pushed onto board corners 0, 8 and 45, twice each from other starts.
+// The tool point pushed onto board corners 0, 8 and 45, twice each from other
+// starts, each time within 0.05 mm (RMS) of the corner.
 std::vector<TargetTouch> touch_corners(Run& run, const World& world, const Eigen::Isometry3d& board) {
   const ChainModel& model = world.model();
   const std::vector<Eigen::Vector3d> corners = kBoard.corners();
+  std::normal_distribution<double> play(0, 0.05 / std::sqrt(3.0));
   std::vector<TargetTouch> out;
   for (int corner : {0, 8, 45}) {
     for (int found = 0, tries = 0; found < 2 && tries < 4000; ++tries) {
-      const Eigen::Vector3d goal = board * corners[corner];
+      const Eigen::Vector3d goal = board * corners[corner] + Eigen::Vector3d(play(run.rng), play(run.rng), play(run.rng));
       Eigen::VectorXd q = random_configuration(model, run.rng);
       for (int i = 0; i < 60; ++i) {
         q += linalg::min_norm_solve(numeric::jacobian(model, q).topRows(3), goal - world.true_tool(q).translation());

@@ -161,6 +161,56 @@ void add_statistics(const ArmProblem& problem, const std::vector<ArmCost*>& cost
 
 }  // namespace
 
+SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations) {
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = max_iterations;
+  so.function_tolerance = so.gradient_tolerance = 1e-16;
+  so.parameter_tolerance = 1e-15;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  SolveOutcome out;
+  out.iterations = static_cast<int>(summary.iterations.size());
+  out.converged = summary.termination_type == ceres::CONVERGENCE;
+  if (!out.converged) out.message = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
+  return out;
+}
+
+void CentralDifferenceCost::declare(int residuals, const std::vector<int>& sizes) {
+  set_num_residuals(residuals);
+  blocks_ = sizes.size();
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    if (sizes[b] > 0) present_.push_back(b), mutable_parameter_block_sizes()->push_back(sizes[b]);
+  }
+}
+
+bool CentralDifferenceCost::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
+  std::vector<Eigen::VectorXd> x(blocks_);
+  for (std::size_t i = 0; i < present_.size(); ++i) {
+    x[present_[i]] = Eigen::Map<const Eigen::VectorXd>(parameters[i], parameter_block_sizes()[i]);
+  }
+  const Eigen::VectorXd r = at(x);
+  if (!r.allFinite()) return false;  // Ceres shrinks the step instead of accepting garbage
+  Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
+  if (!jacobians) return true;
+  for (std::size_t slot = 0; slot < present_.size(); ++slot) {
+    const std::size_t b = present_[slot];
+    if (!jacobians[slot]) continue;
+    RowMajor J(r.size(), x[b].size());
+    for (int i = 0; i < x[b].size(); ++i) {
+      const double h = step(b, i);
+      std::vector<Eigen::VectorXd> plus = x, minus = x;
+      plus[b][i] += h;
+      minus[b][i] -= h;
+      J.col(i) = (at(plus) - at(minus)) / (2 * h);
+    }
+    if (!J.allFinite()) return false;
+    Eigen::Map<RowMajor>(jacobians[slot], r.size(), x[b].size()) = J;
+  }
+  return true;
+}
+
 ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution x, int max_iterations, bool statistics) {
   if (x.geometric.size() == 0) x.geometric = Eigen::VectorXd::Zero(problem.kept.size());
   if (x.terms.size() == 0) x.terms = Eigen::VectorXd::Zero(problem.columns.size());
@@ -184,17 +234,10 @@ ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution
   for (const PointDistance& d : problem.distances) {
     p.AddResidualBlock(distance_cost(problem, d), nullptr, frame_block(problem, x, d.a), frame_block(problem, x, d.b));
   }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = max_iterations;
-  so.function_tolerance = so.gradient_tolerance = 1e-16;
-  so.parameter_tolerance = 1e-15;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &p, &summary);
-  x.iterations = static_cast<int>(summary.iterations.size());
-  x.converged = summary.termination_type == ceres::CONVERGENCE;
-  if (!x.converged) x.message = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
+  const SolveOutcome outcome = run_levenberg_marquardt(p, max_iterations);
+  x.iterations = outcome.iterations;
+  x.converged = outcome.converged;
+  x.message = outcome.message;
   const int per = problem.series.empty() || problem.series[0].kind == Measurement::Position ? 3 : 6;
   if (statistics) add_statistics(problem, costs, series_of, per, x);
   return x;

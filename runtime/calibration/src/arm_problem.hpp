@@ -84,6 +84,35 @@ struct ArmSolution {
   std::string message;  // the solver's, when it did not converge
 };
 
+// Runs Ceres' Levenberg-Marquardt (dense QR, silent, tight tolerances) on a
+// problem: the iterations, whether it converged, and the solver's message when not.
+struct SolveOutcome {
+  int iterations = 0;
+  bool converged = true;
+  std::string message;
+};
+SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations);
+
+// A cost whose Jacobian is taken by central differences over its parameter
+// blocks, some of which may be absent (Ceres has no empty block): `present`
+// lists which of the cost's blocks (0, 1, ...) are there, in order; at()
+// evaluates the residuals from all blocks (absent ones empty); step(b, i) is
+// the difference step of parameter i of block b.
+class CentralDifferenceCost : public ceres::CostFunction {
+ public:
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
+
+ protected:
+  // Declares the residual count and the blocks of `sizes` that are not empty.
+  void declare(int residuals, const std::vector<int>& sizes);
+  virtual Eigen::VectorXd at(const std::vector<Eigen::VectorXd>& x) const = 0;
+  virtual double step(std::size_t block, int i) const = 0;
+
+ private:
+  std::vector<std::size_t> present_;
+  std::size_t blocks_ = 0;
+};
+
 // Solves from `start` (its frames start the free frames; empty geometric or
 // terms start at zero). With `statistics`, also the covariance and sigma.
 ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution start, int max_iterations, bool statistics);

@@ -27,48 +27,15 @@ using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 
 // The reprojection residuals of one view (2 per seen point) over the blocks
 // [kept errors, mount, target, terms], by central differences.
-class ViewCost final : public ceres::CostFunction {
+class ViewCost final : public calibration_detail::CentralDifferenceCost {
  public:
   ViewCost(const Robot& robot, const CameraViews& views, std::size_t v, const std::vector<int>& kept, Eigen::MatrixXd basis)
       : robot_(robot), views_(views), view_(views.views[v]), kept_(kept), basis_(std::move(basis)) {
-    set_num_residuals(2 * static_cast<int>(view_.points.size()));
-    // The blocks [kept errors, mount, target, terms]; Ceres has no empty block, so those are left out.
-    const int sizes[] = {static_cast<int>(kept.size()), 6, 6, static_cast<int>(basis_.cols())};
-    for (int b = 0; b < 4; ++b) {
-      if (sizes[b] > 0) blocks_.push_back(b), mutable_parameter_block_sizes()->push_back(sizes[b]);
-    }
-  }
-
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    std::vector<Eigen::VectorXd> x(4);
-    for (std::size_t i = 0; i < blocks_.size(); ++i) {
-      x[blocks_[i]] = Eigen::Map<const Eigen::VectorXd>(parameters[i], parameter_block_sizes()[i]);
-    }
-    const Eigen::VectorXd r = at(x);
-    if (!r.allFinite()) return false;
-    Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
-    if (!jacobians) return true;
-    const double reach = robot_.model().reach();
-    for (std::size_t slot = 0; slot < blocks_.size(); ++slot) {
-      const std::size_t b = blocks_[slot];
-      if (!jacobians[slot]) continue;
-      RowMajor J(r.size(), x[b].size());
-      for (int i = 0; i < x[b].size(); ++i) {
-        const bool length = (b == 0 && !is_rotation_parameter(kept_[i])) || ((b == 1 || b == 2) && i >= 3);
-        const double h = length ? 1e-6 * reach : 1e-7;
-        std::vector<Eigen::VectorXd> plus = x, minus = x;
-        plus[b][i] += h;
-        minus[b][i] -= h;
-        J.col(i) = (at(plus) - at(minus)) / (2 * h);
-      }
-      if (!J.allFinite()) return false;
-      Eigen::Map<RowMajor>(jacobians[slot], r.size(), x[b].size()) = J;
-    }
-    return true;
+    declare(2 * static_cast<int>(view_.points.size()), {static_cast<int>(kept.size()), 6, 6, static_cast<int>(basis_.cols())});
   }
 
   // Residuals (predicted minus observed pixels) at blocks x.
-  Eigen::VectorXd at(const std::vector<Eigen::VectorXd>& x) const {
+  Eigen::VectorXd at(const std::vector<Eigen::VectorXd>& x) const override {
     const Eigen::VectorXd eps = calibration_detail::expand_kept(x[0].data(), kept_, robot_.model().dof());
     Eigen::VectorXd q = view_.q;
     if (basis_.cols() > 0) q += basis_ * x[3];
@@ -82,60 +49,38 @@ class ViewCost final : public ceres::CostFunction {
     return r;
   }
 
+  double step(std::size_t b, int i) const override {
+    const bool length = (b == 0 && !is_rotation_parameter(kept_[i])) || ((b == 1 || b == 2) && i >= 3);
+    return length ? 1e-6 * robot_.model().reach() : 1e-7;
+  }
+
  private:
   const Robot& robot_;
   const CameraViews& views_;
   const TargetView& view_;
   const std::vector<int>& kept_;
   Eigen::MatrixXd basis_;
-  std::vector<std::size_t> blocks_;  // which of the four blocks this cost has, in order
 };
 
 // w (tool point - target point) of one touch over the blocks [kept errors, target, terms].
-class TouchCost final : public ceres::CostFunction {
+class TouchCost final : public calibration_detail::CentralDifferenceCost {
  public:
   TouchCost(const Robot& robot, const CameraViews& views, std::size_t k, const std::vector<int>& kept, Eigen::MatrixXd basis)
       : robot_(robot), views_(views), touch_(views.touches[k]), kept_(kept), basis_(std::move(basis)) {
-    set_num_residuals(3);
-    const int sizes[] = {static_cast<int>(kept.size()), 6, static_cast<int>(basis_.cols())};
-    for (int b = 0; b < 3; ++b) {
-      if (sizes[b] > 0) blocks_.push_back(b), mutable_parameter_block_sizes()->push_back(sizes[b]);
-    }
+    declare(3, {static_cast<int>(kept.size()), 6, static_cast<int>(basis_.cols())});
   }
 
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    std::vector<Eigen::VectorXd> x(3);
-    for (std::size_t i = 0; i < blocks_.size(); ++i) {
-      x[blocks_[i]] = Eigen::Map<const Eigen::VectorXd>(parameters[i], parameter_block_sizes()[i]);
-    }
-    const Eigen::Vector3d r = at(x);
-    if (!r.allFinite()) return false;
-    Eigen::Map<Eigen::Vector3d> out(residuals);
-    out = r;
-    if (!jacobians) return true;
-    for (std::size_t slot = 0; slot < blocks_.size(); ++slot) {
-      const std::size_t b = blocks_[slot];
-      if (!jacobians[slot]) continue;
-      RowMajor J(3, x[b].size());
-      for (int i = 0; i < x[b].size(); ++i) {
-        const bool length = (b == 0 && !is_rotation_parameter(kept_[i])) || (b == 1 && i >= 3);
-        const double h = length ? 1e-6 * robot_.model().reach() : 1e-7;
-        std::vector<Eigen::VectorXd> plus = x, minus = x;
-        plus[b][i] += h;
-        minus[b][i] -= h;
-        J.col(i) = (at(plus) - at(minus)) / (2 * h);
-      }
-      Eigen::Map<RowMajor>(jacobians[slot], 3, x[b].size()) = J;
-    }
-    return true;
-  }
-
-  Eigen::Vector3d at(const std::vector<Eigen::VectorXd>& x) const {
+  Eigen::VectorXd at(const std::vector<Eigen::VectorXd>& x) const override {
     const Eigen::VectorXd eps = calibration_detail::expand_kept(x[0].data(), kept_, robot_.model().dof());
     Eigen::VectorXd q = touch_.q;
     if (basis_.cols() > 0) q += basis_ * x[2];
     const Eigen::Vector3d tool = robot_.fk_errors(q, eps).translation();
     return (tool - frame_isometry(x[1]) * views_.target[touch_.point]) * (views_.pixel_sigma / views_.touch_sigma);
+  }
+
+  double step(std::size_t b, int i) const override {
+    const bool length = (b == 0 && !is_rotation_parameter(kept_[i])) || (b == 1 && i >= 3);
+    return length ? 1e-6 * robot_.model().reach() : 1e-7;
   }
 
  private:
@@ -144,7 +89,6 @@ class TouchCost final : public ceres::CostFunction {
   const TargetTouch& touch_;
   const std::vector<int>& kept_;
   Eigen::MatrixXd basis_;
-  std::vector<std::size_t> blocks_;
 };
 
 struct Solution {
@@ -193,17 +137,10 @@ Solution solve(const Robot& robot, const CameraViews& views, const std::vector<i
     if (!columns.empty()) blocks.push_back(x.terms.data());
     problem.AddResidualBlock(touches.back(), nullptr, blocks);
   }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = max_iterations;
-  so.function_tolerance = so.gradient_tolerance = 1e-14;
-  so.parameter_tolerance = 1e-12;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  x.iterations = static_cast<int>(summary.iterations.size());
-  x.converged = summary.termination_type == ceres::CONVERGENCE;
-  if (!x.converged) x.message = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
+  const calibration_detail::SolveOutcome outcome = calibration_detail::run_levenberg_marquardt(problem, max_iterations);
+  x.iterations = outcome.iterations;
+  x.converged = outcome.converged;
+  x.message = outcome.message;
   // Statistics: the stacked Jacobian and residuals at the solution.
   const int g = static_cast<int>(kept.size()), t = static_cast<int>(columns.size()), p = g + 12 + t;
   int rows = 3 * static_cast<int>(touches.size());
