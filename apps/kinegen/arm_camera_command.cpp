@@ -9,6 +9,7 @@
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/pipelines/arm_cameras.hpp"
+#include "arguments.hpp"
 #include "vision_inputs.hpp"
 
 namespace kinegen::cli {
@@ -162,9 +163,69 @@ int run(const ArmCameraOptions& o) {
   return 0;
 }
 
+struct CameraPlanOptions {
+  RobotArgument robot;
+  std::string cameras, board = "9x6", board_pose, around, out;
+  double square = 0, near = 0, far = 0, spread = 0.5;
+  int count = 40;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+// plan-poses --cameras: arm poses that keep the board in view of both cameras and in focus.
+int run_plan(const CameraPlanOptions& o) {
+  const kv::Board board = parse_board(o.board, o.square);
+  const kv::StereoRig rig = kv::read_camera_file(o.cameras);
+  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (A_C): give the mount's design value or run hand-eye");
+  const auto robot = load_robot(o.robot);
+  const ChainModel& model = robot->model();
+  const std::vector<double> b = parse_numbers(o.board_pose, 6, "--board-pose");
+  if (!(o.near > 0 && o.far > o.near)) throw UsageError(fmt::format("--near {} and --far {}: expected 0 < near < far", o.near, o.far));
+  CameraViews design;
+  design.cameras = pipelines::rig_cameras(rig);
+  design.target = board.corners();
+  design.tool_from_camera = rig.tool_from_left;
+  design.world_from_target = xyz_rpy(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
+  const Eigen::VectorXd around = o.around.empty() ? Eigen::VectorXd() : parse_joints(o.around, model, false);
+  check_writable({o.out});
+  std::vector<Eigen::VectorXd> plan;
+  try {
+    plan = plan_camera_poses(model, design, o.count, o.near, o.far, o.seed, 400, around, o.spread);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(e.what()) + " (is --board-pose right? try --around a configuration that sees the board)");
+  }
+  write_configurations(o.out, model, plan);
+  if (o.json) {
+    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"poses", plan.size()}, {"out", o.out}}.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("{}: {} arm poses with the whole {} board in view of both cameras between {} and {} {} -> {}\n",
+                             model.name, plan.size(), o.board, o.near, o.far, to_string(model.length_unit), o.out);
+  }
+  return 0;
+}
+
 }  // namespace
 
 void add_arm_camera_calibration(CLI::App& app, Command& command) {
+  auto p = std::make_shared<CameraPlanOptions>();
+  auto* plan = app.add_subcommand("plan-poses", "Arm poses for calibrate --images: the board in view of both cameras and in focus "
+                                                "(without --cameras: kinegen-calibration)");
+  add_robot_options(plan, p->robot);
+  plan->add_option("--cameras", p->cameras, "Camera file (intrinsics, stereo extrinsics, the mount's design value)")->required();
+  plan->add_option("--board", p->board, "Inner corners COLSxROWS");
+  plan->add_option("--square", p->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
+  plan->add_option("--board-pose", p->board_pose, "Where the board stands, about: x,y,z,roll,pitch,yaw in the base frame "
+                                                  "(length unit, rad; the board's frame at its first inner corner)")->required();
+  plan->add_option("--near", p->near, "Nearest depth in focus (length unit)")->required()->check(finite_in(0, 1e7));
+  plan->add_option("--far", p->far, "Farthest depth in focus (length unit)")->required()->check(finite_in(0, 1e7));
+  plan->add_option("--around", p->around, "Search near this configuration (q1,...,qn rad; default: anywhere in the limits)");
+  plan->add_option("--spread", p->spread, "With --around: up to this far from it per joint (rad)")->check(finite_in(1e-3, 10));
+  plan->add_option("--count", p->count, "Number of poses")->check(CLI::Range(1, 10000));
+  plan->add_option("--seed", p->seed, "Random seed");
+  plan->add_option("--out", p->out, "Configuration CSV (the --poses file of calibrate --images)")->required();
+  plan->add_flag("--json", p->json, "Print one JSON object");
+  on_vision_run(plan, command, p, run_plan);
+
   auto o = std::make_shared<ArmCameraOptions>();
   auto* cmd = app.add_subcommand("calibrate", "Identify the arm's errors from its own cameras' images of a fixed board "
                                               "(with --measurements or --points: kinegen-calibration)");

@@ -54,11 +54,13 @@ int run_helper(const Helper& helper, char** argv) {
   return 1;
 }
 
-// `calibrate --images ...` (from the arm's own cameras) needs OpenCV: kinegen-vision.
-bool from_images(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "calibrate") != 0) return false;
+// `calibrate --images ...` and `plan-poses --cameras ...` (the arm's own
+// cameras) need OpenCV: kinegen-vision.
+bool with_option(int argc, char** argv, const char* command, const char* option) {
+  if (argc < 2 || std::strcmp(argv[1], command) != 0) return false;
+  const std::size_t n = std::strlen(option);
   for (int i = 2; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--images") == 0 || std::strncmp(argv[i], "--images=", 9) == 0) return true;
+    if (std::strcmp(argv[i], option) == 0 || (std::strncmp(argv[i], option, n) == 0 && argv[i][n] == '=')) return true;
   }
   return false;
 }
@@ -66,7 +68,9 @@ bool from_images(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (from_images(argc, argv)) return run_helper({"calibrate", "kinegen-vision", ""}, argv);
+  if (with_option(argc, argv, "calibrate", "--images") || with_option(argc, argv, "plan-poses", "--cameras")) {
+    return run_helper({argv[1], "kinegen-vision", ""}, argv);
+  }
   if (argc > 1) {
     for (const Helper& h : kHelpers) {
       if (std::strcmp(argv[1], h.command) == 0) return run_helper(h, argv);

@@ -1,7 +1,7 @@
 // `kinegen calibrate --images`, run as a user runs it, on images rendered by
 // the simulator: the seed's stereo rig on a TA-40 with hidden errors sees a
-// fixed 9x6 board at 40 planned arm poses; the tool point touches three
-// corners. The calibrated robot file and A_C are judged against the truth.
+// fixed 9x6 board at 40 arm poses planned by `kinegen plan-poses --cameras`;
+// the tool point touches three corners. The calibrated robot file and A_C are judged against the truth.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -72,7 +72,18 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   design.target = sim::chessboard_corners(9, 6, 20);
   design.tool_from_camera = file.tool_from_left;
   design.world_from_target = robot->fk_errors(q0, zero) * file.tool_from_left * turn({0, 0, 0.2}, {-80, -50, 900});
-  const std::vector<Eigen::VectorXd> plan = plan_camera_poses(model, design, 40, 700, 1150, 4, 300, q0, 0.35);
+  // The poses as a user plans them: the board's pose as guessed from the nominal arm and the design mount.
+  const Eigen::Vector3d bt = design.world_from_target.translation(), br = rpy_of(design.world_from_target.linear());
+  std::string around;
+  for (int i = 0; i < 6; ++i) around += (i ? "," : "") + number_text(q0[i]);
+  const auto planned = test_support::run_process(
+      std::string(KINEGEN_CLI) + " plan-poses ta40 --cameras " + (dir / "cameras.yaml").string() + " --board 9x6 --square 20" +
+      " --board-pose " + number_text(bt.x()) + "," + number_text(bt.y()) + "," + number_text(bt.z()) + "," + number_text(br.x()) +
+      "," + number_text(br.y()) + "," + number_text(br.z()) + " --near 700 --far 1150 --around " + around +
+      " --spread 0.35 --count 40 --seed 4 --out " + (dir / "poses.csv").string() + " 2>&1");
+  ASSERT_EQ(planned.code, 0) << planned.out;
+  const std::vector<Eigen::VectorXd> plan = read_configurations((dir / "poses.csv").string(), model);
+  ASSERT_EQ(plan.size(), 40u);
   sim::RenderOptions look;
   look.supersampling = 2;
   look.noise_sigma = 1.5;
@@ -83,7 +94,6 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
     cv::imwrite((dir / "images" / fmt_name("right", k)).string(),
                 sim::render(scene, rig.right, left * rig.right_from_left.inverse(), look).image);
   }
-  write_configurations((dir / "poses.csv").string(), model, plan);
   // The tool point on corners 0, 8 and 45, twice each (0.05 mm of play).
   std::ofstream touches(dir / "touches.csv");
   touches << joint_header(model) << ",corner\n";

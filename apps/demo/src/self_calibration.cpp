@@ -34,14 +34,6 @@ SiteBoard site_board(const World& world) {
   return {world.camera_work * ahead, world.robot->fk(world.q_work) * world.rig_design.tool_from_left * ahead};
 }
 
-ViewCamera view_camera(const vision::Camera& c, const Eigen::Isometry3d& from_left) {
-  return {[c, from_left](const Eigen::Vector3d& p_left) {
-            const Eigen::Vector3d p = from_left * p_left;
-            return p.z() > 0 ? vision::project(c, p) : Eigen::Vector2d(Eigen::Vector2d::Constant(NAN));
-          },
-          double(c.size.width), double(c.size.height)};
-}
-
 // The tool point pushed onto board corners 0, 8 and 45, twice each from other
 // starts, each time within 0.05 mm (RMS) of the corner.
 std::vector<TargetTouch> touch_corners(Run& run, const World& world, const Eigen::Isometry3d& board) {
@@ -68,7 +60,7 @@ std::vector<TargetTouch> touch_corners(Run& run, const World& world, const Eigen
 std::vector<pipelines::ArmCameraPose> board_views(Run& run, const World& world, const vision::StereoRig& rig,
                                                   const SiteBoard& board) {
   CameraViews design;
-  design.cameras = {view_camera(rig.left, Eigen::Isometry3d::Identity()), view_camera(rig.right, rig.right_from_left)};
+  design.cameras = pipelines::rig_cameras(rig);
   design.target = kBoard.corners();
   design.tool_from_camera = world.rig_design.tool_from_left;
   design.world_from_target = board.guess;

@@ -20,6 +20,14 @@ ViewCamera view_camera(const kv::Camera& camera, const Eigen::Isometry3d& from_l
   return {project, static_cast<double>(camera.size.width), static_cast<double>(camera.size.height)};
 }
 
+}  // namespace
+
+std::vector<ViewCamera> rig_cameras(const kv::StereoRig& rig) {
+  return {view_camera(rig.left, Eigen::Isometry3d::Identity()), view_camera(rig.right, rig.right_from_left)};
+}
+
+namespace {
+
 TargetView view_of(const Eigen::VectorXd& q, int camera, const std::vector<Eigen::Vector2d>& corners) {
   TargetView v{q, camera, {}, corners};
   for (std::size_t i = 0; i < corners.size(); ++i) v.points.push_back(static_cast<int>(i));
@@ -31,7 +39,7 @@ TargetView view_of(const Eigen::VectorXd& q, int camera, const std::vector<Eigen
 CameraViews camera_views(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board,
                          const std::vector<ArmCameraPose>& poses, std::vector<std::size_t>* missing) {
   CameraViews views;
-  views.cameras = {view_camera(rig.left, Eigen::Isometry3d::Identity()), view_camera(rig.right, rig.right_from_left)};
+  views.cameras = rig_cameras(rig);
   views.target = board.corners();
   std::vector<Eigen::Isometry3d> tools;
   std::vector<std::vector<Eigen::Vector2d>> corners;

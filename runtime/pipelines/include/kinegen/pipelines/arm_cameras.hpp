@@ -30,6 +30,10 @@ struct ArmCameraResult {
   std::size_t views = 0;                   // camera views used (left and right)
 };
 
+// The rig's two cameras as projections of points in the left camera's frame
+// (the right one through right_from_left), with their image sizes.
+std::vector<ViewCamera> rig_cameras(const vision::StereoRig& rig);
+
 // The views' problem for calibrate_with_cameras: the rig's cameras as
 // projections from the left camera's frame, the board's corners as the target,
 // starting values from hand-eye calibration on the nominal arm.
