@@ -115,10 +115,13 @@ std::string html_self_calibration(const World& world, const JointCalibration& j,
       c.mount_error_mm, c.mount_error_deg, c.design_error_mm, c.design_error_deg);
   if (plots.calibration) html += "<img src='site_board_left.png' style='width:45%'> <img src='calibration_errors.png' style='width:50%'>";
   const JointTerms& found = j.identified.joint_terms;
-  if (found.compliance.size() == 6) {
-    html += "<p>Compliance per joint, identified (true), 1e-7 rad per unit mass and mm:";
+  const JointTerms& sd = j.identified.joint_terms_stddev;
+  if (found.compliance.size() == 6 && sd.compliance.size() == 6) {
+    html += "<p>Compliance per joint, identified (true), 1e-7 rad per unit mass and mm (a joint whose sag moves nothing the "
+            "views see, e.g. about a vertical axis, is not identifiable):";
     for (int i = 0; i < 6; ++i) {
-      html += fmt::format(" {:.2f} ({:.2f}){}", found.compliance[i] * 1e7, world.sag_true.compliance[i] * 1e7, i < 5 ? "," : ".");
+      const std::string value = sd.compliance[i] > 0 ? fmt::format("{:.2f}", found.compliance[i] * 1e7) : "not identifiable";
+      html += fmt::format(" {} ({:.2f}){}", value, world.sag_true.compliance[i] * 1e7, i < 5 ? "," : ".");
     }
     html += "</p>";
   }
