@@ -72,6 +72,7 @@ std::vector<pipelines::ArmCameraPose> board_views(Run& run, const World& world, 
   for (std::size_t k = 0; k < plan.size(); ++k) {
     sim::RenderOptions look = world.look;
     look.seed = 300 + k;
+    look.supersampling = std::min(look.supersampling, 2);  // a board's corners need no finer anti-aliasing: 80 images
     const Eigen::Isometry3d left = world.true_left_pose(plan[k]);
     const auto image = sim::render(scene, world.rig_true.left, left, look).image;
     if (k == 0) cv::imwrite((run.out / "site_board_left.png").string(), image);
