@@ -141,6 +141,15 @@ std::unique_ptr<Robot> load_robot(const RobotArgument& robot) {
 Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::string& calibration) {
   Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(robot->model().dof()));
   if (calibration.empty()) return eps;
+  // A calibrated URDF holds the identified geometry itself (no error entries):
+  // the robot becomes that file's chain, read along the robot's base and tip.
+  const bool urdf = calibration.size() > 5 && calibration.compare(calibration.size() - 5, 5, ".urdf") == 0;
+  if (urdf) {
+    auto calibrated = kinegen::load_robot(calibration, robot->model().urdf_base, robot->model().urdf_tip);
+    check_same_robot(robot->model(), calibrated->model(), calibration);
+    robot = std::move(calibrated);  // load_robot applied its joint terms
+    return eps;
+  }
   const ChainModel calibrated = load_robot_file(calibration);
   check_same_robot(robot->model(), calibrated, calibration);
   if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;

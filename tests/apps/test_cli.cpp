@@ -269,6 +269,35 @@ TEST(Cli, CalibratedJointTermsApplyToEveryCommand) {
   EXPECT_FALSE(fs::exists(dir / "gen"));
 }
 
+// A calibrated URDF holds the identified geometry (no error entries): ik --calibration must use it.
+TEST(Cli, IkWithACalibratedUrdfSolvesForTheCalibratedArm) {
+  const fs::path dir = temp_dir("calibrated_urdf_ik");
+  const std::string urdf = std::string(KINEGEN_SOURCE_DIR) + "/robots/ur5e.urdf", truth = (dir / "true.urdf").string();
+  ASSERT_EQ(kinegen("simulate " + urdf + " --poses 2 --noise 0 --seed 3 --translation-error 0.002 --truth-out " + truth +
+                    " --out " + (dir / "m.csv").string()).code, 0);
+  const std::vector<double> q = {0.3, -1.2, 1.4, -0.8, 1.1, 0.4};
+  const auto fk = nlohmann::json::parse(kinegen("fk " + truth + " --q 0.3,-1.2,1.4,-0.8,1.1,0.4 --json", false).out);
+  std::string matrix;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) matrix += fmt_number(fk["rotation"][i][j].get<double>()) + ",";
+    matrix += fmt_number(fk["translation"][i].get<double>()) + (i < 2 ? "," : "");
+  }
+  auto nearest = [&](const std::string& extra) {
+    const Result r = kinegen("ik " + urdf + extra + " --matrix " + matrix + " --json", false);
+    EXPECT_EQ(r.code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    double best = 1e9;
+    for (const auto& s : j["solutions"]) {
+      double d = 0;
+      for (int i = 0; i < 6; ++i) d = std::max(d, std::abs(s["q"][i].get<double>() - q[i]));
+      best = std::min(best, d);
+    }
+    return best;
+  };
+  EXPECT_LT(nearest(" --calibration " + truth), 1e-6);
+  EXPECT_GT(nearest(""), 1e-3);  // the nominal arm needs other joint values
+}
+
 TEST(Cli, CalibrationBadInput) {
   const fs::path dir = temp_dir("calbad");
   const std::string d = dir.string();
