@@ -31,6 +31,9 @@ if [ $# -eq 0 ]; then
   slow+='|AnalyticIk\.RoundTripRecoversTheConfiguration|ParallelAxes\.RoundTripsRecover'
   slow+='|General6R\.RandomArms|NumericIk\.SolvesReachableTargetsFromRandomStarts|RealArmTerms\.|SensorFramesRealData\.|TrackerSigmas\.'
   slow+='|PoseWeights\.EstimatedLevels|JointTerms\.ComplianceIdentifiedInASensorFrame'
+  # The simulated socket and camera campaigns (about 140 sanitized CPU-s; run clean under the sanitizers by hand,
+  # tools/sanitize.sh -R 'FixedPoints|CameraArm'): their refusals and identifiability stay in.
+  slow+='|FixedPoints\.TwoSocketsFiftyMillimetresApart|CameraArm\.StereoViewsOfAFixedBoard'
   slow+='|Vision\.CalibrationRecoversRenderedIntrinsicsAndBaseline|Vision\.HandEyeCalibrationRecoversTheCameraMount'
   slow+='|Vision\.RenderedStereoMatchesAreCorrect|Vision\.RenderingIsDeterministic'
   # A check of the release build's objects (the README's test command runs it):
