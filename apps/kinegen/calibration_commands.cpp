@@ -333,7 +333,8 @@ void add_simulate(CLI::App& app, Command& command) {
 
 void add_calibrate(CLI::App& app, Command& command) {
   auto o = std::make_shared<CalibrateOptions>();
-  auto* cmd = app.add_subcommand("calibrate", "Identify the error parameters from measurements");
+  auto* cmd = app.add_subcommand("calibrate", "Identify the error parameters from measurements or fixed-point contacts "
+                                              "(from the arm's own cameras: calibrate ROBOT --images ... --help)");
   add_robot_options(cmd, o->robot);
   auto* inputs = cmd->add_option_group("inputs");
   inputs->add_option("--measurements", o->measurements, "Measurement file; repeat it for several series");
