@@ -11,6 +11,7 @@
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/report/calibration_report.hpp"
+#include "arguments.hpp"
 #include "sensor_frame_commands.hpp"
 
 namespace kinegen::cli {
@@ -198,23 +199,16 @@ int plan_fixed_point_poses(const Robot& robot, const std::vector<std::string>& p
   PointContacts plan;
   std::vector<Eigen::Vector3d> targets;
   for (const std::string& text : points) {
-    std::stringstream in(text);
-    std::vector<std::string> parts;
-    for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
-    Eigen::Vector3d x;
-    bool ok = parts.size() == 4;
-    for (int i = 0; ok && i < 3; ++i) {
-      std::size_t used = 0;
-      try {
-        x[i] = std::stod(parts[i + 1], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      ok = used == parts[i + 1].size() && used > 0 && std::isfinite(x[i]);
+    const std::size_t comma = text.find(',');
+    std::vector<double> x;
+    try {
+      if (comma == 0 || comma == std::string::npos) throw std::invalid_argument("no name");
+      x = parse_numbers(text.substr(comma + 1), 3, "--point");
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--point '" + text + "': expected NAME,X,Y,Z (the point's position in the robot's length unit)");
     }
-    if (!ok) throw UsageError("--point '" + text + "': expected NAME,X,Y,Z (the point's position in the robot's length unit)");
-    plan.names.push_back(parts[0]);
-    targets.push_back(x);
+    plan.names.push_back(text.substr(0, comma));
+    targets.emplace_back(x[0], x[1], x[2]);
   }
   check_writable({out});
   std::vector<std::vector<Eigen::VectorXd>> planned;

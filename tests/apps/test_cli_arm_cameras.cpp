@@ -17,6 +17,7 @@
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
+#include "kinegen/pipelines/arm_cameras.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/sim/scene.hpp"
 #include "process.hpp"
@@ -31,14 +32,6 @@ Eigen::Isometry3d turn(const Eigen::Vector3d& w, const Eigen::Vector3d& t) {
   T.linear() = so3::exp(w);
   T.translation() = t;
   return T;
-}
-
-ViewCamera view_camera(const vision::Camera& c, const Eigen::Isometry3d& from_left) {
-  return {[c, from_left](const Eigen::Vector3d& p_left) {
-            const Eigen::Vector3d p = from_left * p_left;
-            return p.z() > 0 ? vision::project(c, p) : Eigen::Vector2d(Eigen::Vector2d::Constant(NAN));
-          },
-          double(c.size.width), double(c.size.height)};
 }
 
 std::string fmt_name(const char* side, std::size_t k) {
@@ -68,7 +61,7 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   sim::Scene scene;
   scene.planes.push_back(sim::chessboard(9, 6, 20, board_true));
   CameraViews design;
-  design.cameras = {view_camera(rig.left, Eigen::Isometry3d::Identity()), view_camera(rig.right, rig.right_from_left)};
+  design.cameras = pipelines::rig_cameras(rig);
   design.target = sim::chessboard_corners(9, 6, 20);
   design.tool_from_camera = file.tool_from_left;
   design.world_from_target = robot->fk_errors(q0, zero) * file.tool_from_left * turn({0, 0, 0.2}, {-80, -50, 900});

@@ -87,33 +87,25 @@ std::vector<pipelines::ArmCameraPose> board_views(Run& run, const World& world, 
 void judge(Run& run, const World& world, SelfCalibration& s) {
   JointCalibration& j = s.joints;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(j.eps_hat.size());
-  std::vector<double> nominal, calibrated;
+  Measurements in_world, in_model;  // the true tool at held-out configurations, in either frame
   double mount_mm = 0, mount_deg = 0;
   std::ofstream data(run.out / "calibration_errors.dat");
   data << "# pose nominal_mm calibrated_mm\n";
   for (int k = 0; k < 30; ++k) {
     const Eigen::VectorXd q = random_configuration(world.model(), run.rng);
     const Eigen::Isometry3d real = world.true_tool(q), model = j.arm->fk_errors(q, j.eps_hat);
-    nominal.push_back((world.robot->fk(q).translation() - real.translation()).norm());
-    calibrated.push_back((j.model_from_world * real.translation() - model.translation()).norm());
-    data << k + 1 << " " << nominal.back() << " " << calibrated.back() << "\n";
+    in_world.q.push_back(q), in_world.position.push_back(real.translation());
+    in_model.q.push_back(q), in_model.position.push_back(j.model_from_world * real.translation());
+    data << k + 1 << " " << (world.robot->fk(q).translation() - real.translation()).norm() << " "
+         << (model.translation() - in_model.position.back()).norm() << "\n";
     const Eigen::Isometry3d e = s.cameras.rig_hat.tool_from_left.inverse() * model.inverse() * j.model_from_world * real *
                                 world.rig_true.tool_from_left;
     mount_mm += e.translation().squaredNorm() / 30;
     mount_deg += std::pow(so3::log(e.linear()).norm() / kDeg, 2) / 30;
   }
-  auto stats = [](std::vector<double> d) {
-    ErrorStatistics s;
-    double sum = 0, squares = 0;
-    for (double v : d) sum += v, squares += v * v, s.max = std::max(s.max, v);
-    s.mean = sum / d.size(), s.rms = std::sqrt(squares / d.size());
-    std::sort(d.begin(), d.end());
-    s.p95 = d[static_cast<std::size_t>(std::ceil(0.95 * d.size())) - 1];
-    return s;
-  };
-  j.nominal = stats(nominal);
-  j.calibrated = stats(calibrated);
-  j.held_out = nominal.size();
+  j.nominal = position_errors(*world.robot, zero, in_world);
+  j.calibrated = position_errors(*j.arm, j.eps_hat, in_model);  // j.arm applies the identified joint terms
+  j.held_out = in_world.size();
   s.cameras.mount_error_mm = std::sqrt(mount_mm);
   s.cameras.mount_error_deg = std::sqrt(mount_deg);
 }

@@ -45,18 +45,18 @@ void check_contacts(const ChainModel& model, const PointContacts& contacts, cons
 }
 
 // Enough equations, and contacts that excite every parameter the structure allows.
-void check_excitation(const ChainModel& model, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
+void check_excitation(const ChainModel& model, const PointContacts& contacts, const PointLayout& data,
                       const IdentifiabilityReport& report) {
   const std::size_t unknowns = report.kept.size() + 3 * contacts.names.size();
-  const std::size_t equations = 3 * contacts.size() + distances.size();
+  const std::size_t equations = 3 * contacts.size() + data.distances.size();
   if (equations < unknowns) {
-    throw std::invalid_argument(std::to_string(contacts.size()) + " contacts and " + std::to_string(distances.size()) +
+    throw std::invalid_argument(std::to_string(contacts.size()) + " contacts and " + std::to_string(data.distances.size()) +
                                 " known distance(s) give " + std::to_string(equations) + " equations, fewer than the " +
                                 std::to_string(unknowns) + " unknowns (" + std::to_string(report.kept.size()) +
                                 " identifiable error parameters and 3 coordinates for each of the " +
                                 std::to_string(contacts.names.size()) + " points)");
   }
-  const Eigen::MatrixXd A = point_identification_matrix(model, report, layout_of(model, contacts, distances));
+  const Eigen::MatrixXd A = point_identification_matrix(model, report, data);
   const linalg::PivotedQr qr(A, 1e-9);
   if (qr.rank() == A.cols()) return;
   std::string names;
@@ -95,7 +95,7 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
   const PointLayout data = layout_of(model, contacts, distances);
   out.arm.identifiability = analyze_point_identifiability(
       model, sample_point_layout(model, static_cast<int>(contacts.names.size()), 20, data.distances));
-  check_excitation(model, contacts, distances, out.arm.identifiability);
+  check_excitation(model, contacts, data, out.arm.identifiability);
   // One series per point: positions 0 in the point's frame, whose translation is the point.
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   std::vector<Measurements> series;
