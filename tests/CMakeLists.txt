@@ -38,7 +38,7 @@ endfunction()
 kinegen_test_executable(kinegen_tests unit
   kinematics/test_kinematics.cpp kinematics/test_published_values.cpp kinematics/test_numeric_reference.cpp
   kinematics/test_joint_terms_robot.cpp registry/test_batch_kernels.cpp
-  io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp
+  core/test_output_files.cpp io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
   calibration/test_calibration.cpp calibration/test_sensor_frames.cpp calibration/test_real_ur10_terms.cpp
@@ -66,6 +66,12 @@ if(TARGET kinegen_registry AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|am
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(BatchKernels.TheCliSaysAndLowersItsLevel PROPERTIES LABELS integration)
 endif()
+
+# An interrupted run (SIGTERM, SIGINT, SIGHUP) leaves no temporary behind.
+add_test(NAME Cli.InterruptedRunsLeaveNoTemporary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/interrupt_test.sh $<TARGET_FILE:kinegen>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/files/good.urdf)
+set_tests_properties(Cli.InterruptedRunsLeaveNoTemporary PROPERTIES LABELS integration)
 
 # The package as others use it (tests/package/): the install, moved, used by
 # examples/consumer from outside the source tree; the Debian package's contents.

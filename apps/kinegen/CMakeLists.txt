@@ -2,7 +2,7 @@
 # no Ceres, OpenCV or GiNaC (fast start-up); the calibration, vision and
 # generate groups are helper executables it runs (main.cpp). One file per
 # command group, one options struct per command.
-add_library(kinegen_cli_common STATIC cli.cpp arguments.cpp)
+add_library(kinegen_cli_common STATIC cli.cpp arguments.cpp output_paths.cpp)
 target_link_libraries(kinegen_cli_common PUBLIC kinegen_registry CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(kinegen_cli_common PRIVATE KINEGEN_VERSION="${PROJECT_VERSION}")
 

@@ -42,8 +42,8 @@ std::vector<TargetTouch> read_touches(const std::string& path, const ChainModel&
 }
 
 // Each pose's joints and the board corners found in its images (left, and right when given).
-std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, const ChainModel& model, const kv::Board& board,
-                                                 std::vector<std::string>& left_files) {
+std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, const ChainModel& model, const kv::StereoRig& rig,
+                                                 const kv::Board& board, std::vector<std::string>& left_files) {
   const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, model);
   left_files = sorted_glob(o.images);
   const std::vector<std::string> right_files = o.right_images.empty() ? std::vector<std::string>{} : sorted_glob(o.right_images);
@@ -57,8 +57,8 @@ std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, cons
   }
   std::vector<pipelines::ArmCameraPose> poses;
   for (std::size_t k = 0; k < qs.size(); ++k) {
-    pipelines::ArmCameraPose p{qs[k], kv::find_board(read_image(left_files[k]), board), std::nullopt};
-    if (!right_files.empty()) p.right = kv::find_board(read_image(right_files[k]), board);
+    pipelines::ArmCameraPose p{qs[k], kv::find_board(read_image(left_files[k], &rig.left), board), std::nullopt};
+    if (!right_files.empty()) p.right = kv::find_board(read_image(right_files[k], &rig.right), board);
     poses.push_back(p);
   }
   return poses;
@@ -125,16 +125,17 @@ void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const s
 
 int run(const ArmCameraOptions& o) {
   const kv::Board board = parse_board(o.board, o.square);
-  kv::StereoRig rig = kv::read_camera_file(o.cameras);
   const auto robot = load_robot(o.robot);
   const ChainModel& model = robot->model();
+  const std::string file_unit = kv::read_camera_file(o.cameras).length_unit;
+  kv::StereoRig rig = read_rig(o.cameras, model);  // --square, the touches and the arm are in the robot's unit
   CalibrationOptions options;
   options.terms = terms_named(o.terms);
   const std::vector<TargetTouch> touches = read_touches(o.touches, model);
   const std::string cameras_file = o.cameras_out.empty() ? o.cameras : o.cameras_out;
   check_writable({o.out, cameras_file});
   std::vector<std::string> left_files, missing;
-  const std::vector<pipelines::ArmCameraPose> poses = read_poses(o, model, board, left_files);
+  const std::vector<pipelines::ArmCameraPose> poses = read_poses(o, model, rig, board, left_files);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (!poses[k].left) missing.push_back(left_files[k]);
   }
@@ -158,7 +159,7 @@ int run(const ArmCameraOptions& o) {
                                                                    r.views, o.images, r.calibration.rms_before_px,
                                                                    r.calibration.rms_after_px)));
   }
-  kv::write_camera_file(cameras_file, rig);
+  kv::write_camera_file(cameras_file, kv::in_length_unit(rig, file_unit));  // the file keeps its unit
   print(model, r, missing, o, cameras_file);
   return 0;
 }
@@ -175,10 +176,10 @@ struct CameraPlanOptions {
 // plan-poses --cameras: arm poses that keep the board in view of both cameras and in focus.
 int run_plan(const CameraPlanOptions& o) {
   const kv::Board board = parse_board(o.board, o.square);
-  const kv::StereoRig rig = kv::read_camera_file(o.cameras);
-  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (A_C): give the mount's design value or run hand-eye");
   const auto robot = load_robot(o.robot);
   const ChainModel& model = robot->model();
+  const kv::StereoRig rig = read_rig(o.cameras, model);
+  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (A_C): give the mount's design value or run hand-eye");
   const std::vector<double> b = parse_numbers(o.board_pose, 6, "--board-pose");
   if (!(o.near > 0 && o.far > o.near)) throw UsageError(fmt::format("--near {} and --far {}: expected 0 < near < far", o.near, o.far));
   CameraViews design;
@@ -186,7 +187,7 @@ int run_plan(const CameraPlanOptions& o) {
   design.target = board.corners();
   design.tool_from_camera = rig.tool_from_left;
   design.world_from_target = xyz_rpy(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
-  const Eigen::VectorXd around = o.around.empty() ? Eigen::VectorXd() : parse_joints(o.around, model, false);
+  const Eigen::VectorXd around = o.around.empty() ? Eigen::VectorXd() : parse_joints(o.around, model, false, "--around");
   check_writable({o.out});
   std::vector<Eigen::VectorXd> plan;
   try {
@@ -222,7 +223,7 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   plan->add_option("--spread", p->spread, "With --around: up to this far from it per joint (rad)")->check(finite_in(1e-3, 10));
   plan->add_option("--count", p->count, "Number of poses")->check(CLI::Range(1, 10000));
   plan->add_option("--seed", p->seed, "Random seed");
-  plan->add_option("--out", p->out, "Configuration CSV (the --poses file of calibrate --images)")->required();
+  as_output(plan->add_option("--out", p->out, "Configuration CSV (the --poses file of calibrate --images)"))->required();
   plan->add_flag("--json", p->json, "Print one JSON object");
   on_vision_run(plan, command, p, run_plan);
 
@@ -234,13 +235,13 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   cmd->add_option("--right-images", o->right_images, "Right-camera images, paired with the left ones in sorted order");
   cmd->add_option("--poses", o->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
   cmd->add_option("--cameras", o->cameras, "Camera file (intrinsics, stereo extrinsics); A_C is written into it")->required();
-  cmd->add_option("--cameras-out", o->cameras_out, "Write the camera file with A_C here instead");
+  as_output(cmd->add_option("--cameras-out", o->cameras_out, "Write the camera file with A_C here instead"));
   cmd->add_option("--board", o->board, "Inner corners COLSxROWS");
   cmd->add_option("--square", o->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
   cmd->add_option("--touches", o->touches, "CSV q1..qn,corner: the tool point held on a board corner (row-major index), "
                                            "which ties the tool to the cameras");
   cmd->add_option("--terms", o->terms, "Joint terms: none, compliance, harmonics or all");
-  cmd->add_option("--out", o->out, "Write the calibrated robot file");
+  as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
   cmd->add_flag("--json", o->json, "Print one JSON object");
   on_vision_run(cmd, command, o, run);
 }

@@ -1,7 +1,10 @@
+#include <fmt/format.h>
+
 #include <iostream>
 
 #include "arguments.hpp"
 #include "batch.hpp"
+#include "cli.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/io/measurement_file.hpp"
 
@@ -83,6 +86,9 @@ int run_ik_batch(const Robot& robot, const std::string& poses, const IkOptions& 
   header.insert(header.end(), {"position_residual", "rotation_residual"});
   std::string text = joined(header) + "\n";
   int unreachable = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r) {  // every target checked before any is solved
+    check_target_range(rows[r].head<3>(), rows[r].tail<3>(), model, fmt::format("{} line {}", poses, r + 2));
+  }
   for (const Eigen::VectorXd& row : rows) {
     const Eigen::Isometry3d target = xyz_rpy(row.head<3>(), row.tail<3>());
     IkResult result = solve_ik(robot, target, options);

@@ -258,7 +258,12 @@ int run_validate(const ValidateOptions& o) {
     std::cout << fmt::format("  {:<11} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", "nominal", a.rms, a.mean, a.p95, a.max);
     std::cout << fmt::format("  {:<11} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", "calibrated", b.rms, b.mean, b.p95,
                              b.max);
-    std::cout << fmt::format("calibration reduces the RMS error {:.1f}x\n", a.rms / b.rms);
+    // A ratio, said the right way round (a worse calibration "increases" it).
+    if (a.rms >= b.rms) {
+      std::cout << fmt::format("calibration reduces the RMS error {:.1f}x\n", b.rms > 0 ? a.rms / b.rms : INFINITY);
+    } else {
+      std::cout << fmt::format("calibration INCREASES the RMS error {:.3g}x: it does not fit these measurements\n", b.rms / std::max(a.rms, 1e-300));
+    }
   }
   return 0;
 }
@@ -323,10 +328,10 @@ void add_simulate(CLI::App& app, Command& command) {
                                                  "(rad per unit mass x length unit; docs/calibration.md)")
       ->check(finite_in(0, 1));
   auto* truth = cmd->add_option_group("truth");
-  truth->add_option("--truth-out", o->truth_out, "Write the true arm as a robot file");
+  as_output(truth->add_option("--truth-out", o->truth_out, "Write the true arm as a robot file"));
   truth->add_option("--truth-in", o->truth_in, "Use the true errors of this robot file");
   truth->require_option(0, 1);
-  cmd->add_option("--out", o->out, "Measurement CSV")->required();
+  as_output(cmd->add_option("--out", o->out, "Measurement CSV"))->required();
   cmd->add_flag("--json", o->json, "Print one JSON object");
   on_run(cmd, command, o, run_simulate);
 }
@@ -346,14 +351,14 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_option("--format", o->format, "Tracker format file (columns by name, delimiter, units; docs/calibration.md)");
   cmd->add_option("--frame", o->frame, "world: measured in the robot's world frame; sensor: in the instrument's own "
                   "frame, one frame per file, identified with the arm")->check(CLI::IsMember({"world", "sensor"}));
-  cmd->add_option("--frames-out", o->frames_out, "With --frame sensor: write the identified sensor frames here");
+  as_output(cmd->add_option("--frames-out", o->frames_out, "With --frame sensor: write the identified sensor frames here"));
   const std::map<std::string, CalibrationMethod> methods = {{"linear", CalibrationMethod::Linear},
                                                             {"lm", CalibrationMethod::LevenbergMarquardt}};
   cmd->add_option("--method", o->method, "linear (the seed's) or lm (Ceres)")->transform(CLI::CheckedTransformer(methods));
   const std::map<std::string, RobustLoss> losses = {
       {"none", RobustLoss::None}, {"huber", RobustLoss::Huber}, {"cauchy", RobustLoss::Cauchy}};
   cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")->transform(CLI::CheckedTransformer(losses));
-  cmd->add_option("--out", o->out, "Write the calibrated robot file");
+  as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
   const std::map<std::string, JointTermSet> terms = {{"none", JointTermSet::None}, {"compliance", JointTermSet::Compliance},
                                                      {"harmonics", JointTermSet::Harmonics}, {"all", JointTermSet::All},
                                                      {"auto", JointTermSet::Auto}};
@@ -364,7 +369,7 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_option("--pose-weights", o->pose_weights, "Pose measurements without sigma columns: reach (1 rad weighs like the "
                                                      "reach) or estimated (position and rotation rows by their residual levels)")
       ->transform(CLI::CheckedTransformer(weights));
-  cmd->add_option("--report", o->report, "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here");
+  as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here"));
   cmd->add_option("--validation", o->validation, "With --report: held-out measurements (same format and frame)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   on_run(cmd, command, o, run_calibrate);
@@ -400,7 +405,7 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
       {"O1", ObservabilityIndex::O1}, {"O3", ObservabilityIndex::O3}, {"O5", ObservabilityIndex::O5}};
   plan->add_option("--criterion", p->criterion, "O1, O3 or O5")->transform(CLI::CheckedTransformer(criteria));
   plan->add_option("--seed", p->seed, "Random seed");
-  plan->add_option("--out", p->out, "Configuration CSV")->required();
+  as_output(plan->add_option("--out", p->out, "Configuration CSV"))->required();
   plan->add_flag("--json", p->json, "Print one JSON object");
   on_run(plan, command, p, run_plan);
 }

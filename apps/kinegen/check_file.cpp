@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "kinegen/core/interrupt_cleanup.hpp"
 #include "kinegen/core/run_program.hpp"
 
 namespace kinegen::cli {
@@ -128,6 +129,7 @@ CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint6
   std::string dir_template = (fs::temp_directory_path() / "kinegen-check-XXXXXX").string();
   if (!::mkdtemp(dir_template.data())) throw std::runtime_error("cannot create a temporary directory");
   const fs::path dir(dir_template);
+  const RemovedOnSignal interrupted(dir_template);
   std::ofstream(dir / "CMakeLists.txt") << kProject;
   std::ofstream(dir / "checker.cpp") << kChecker;
   const std::string file = fs::absolute(robot.file).string();

@@ -8,6 +8,7 @@
 #include "arguments.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/core/file_error.hpp"
+#include "kinegen/core/interrupt_cleanup.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/codegen/isa.hpp"
@@ -67,10 +68,10 @@ json units_json(const ChainModel& model) {
   return {{"length", to_string(model.length_unit)}, {"angle", "rad"}};
 }
 
-Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees) {
-  const std::vector<double> values = parse_numbers(text, -1, "--q");
+Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees, const std::string& option) {
+  const std::vector<double> values = parse_numbers(text, -1, option);
   if (static_cast<int>(values.size()) != model.dof()) {
-    throw UsageError(fmt::format("--q: robot '{}' has {} joints, got {} values", model.name, model.dof(),
+    throw UsageError(fmt::format("{}: robot '{}' has {} joints, got {} values", option, model.name, model.dof(),
                                  values.size()));
   }
   Eigen::VectorXd q(model.dof());
@@ -79,13 +80,31 @@ Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, b
     q[i] = degrees && revolute ? values[i] * M_PI / 180.0 : values[i];
     const double max = revolute ? limits::kMaxAngle : limits::max_length(model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
     const std::string problem = limits::range_problem(q[i], max, revolute ? "rad" : to_string(model.length_unit));
-    if (!problem.empty()) throw UsageError(fmt::format("--q: joint {} ({}) {}, got {}", i + 1, model.joints[i].name, problem, values[i]));
+    if (!problem.empty()) throw UsageError(fmt::format("{}: joint {} ({}) {}, got {}", option, i + 1, model.joints[i].name, problem, values[i]));
     if (q[i] < model.joints[i].lower || q[i] > model.joints[i].upper) {
-      std::cerr << fmt::format("warning: joint {} ({}) = {} is outside its limits [{}, {}]\n", i + 1,
-                               model.joints[i].name, q[i], model.joints[i].lower, model.joints[i].upper);
+      const bool deg = degrees && revolute;  // in the unit the value was given in
+      const double to = deg ? 180.0 / M_PI : 1.0;
+      std::cerr << fmt::format("warning: joint {} ({}) = {:.6g} {} is outside its limits [{:.6g}, {:.6g}]\n", i + 1,
+                               model.joints[i].name, q[i] * to, deg ? "deg" : revolute ? "rad" : to_string(model.length_unit),
+                               model.joints[i].lower * to, model.joints[i].upper * to);
     }
   }
   return q;
+}
+
+void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, const ChainModel& model,
+                        const std::string& where) {
+  const double max = limits::max_length(model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
+  for (int i = 0; i < 3; ++i) {
+    const std::string problem = limits::range_problem(xyz[i], max, to_string(model.length_unit));
+    if (!problem.empty()) throw UsageError(fmt::format("{}: the position's {} {}, got {}", where, "xyz"[i], problem, xyz[i]));
+  }
+  for (int i = 0; i < 3; ++i) {
+    const std::string problem = limits::range_problem(rpy[i], limits::kMaxAngle, "rad");
+    if (!problem.empty()) {
+      throw UsageError(fmt::format("{}: the {} angle {}, got {}", where, i == 0 ? "roll" : i == 1 ? "pitch" : "yaw", problem, rpy[i]));
+    }
+  }
 }
 
 json matrix_json(const Eigen::MatrixXd& m) {
@@ -111,16 +130,11 @@ void print_matrix(const Eigen::MatrixXd& m, const std::string& indent) {
 
 // The calibrated (or true) arm in `file` must be `model` plus errors.
 void check_same_robot(const ChainModel& model, const ChainModel& other, const std::string& file) {
-  bool same = other.name == model.name && other.dof() == model.dof() && other.length_unit == model.length_unit &&
-              other.dh.size() == model.dh.size();
-  for (std::size_t i = 0; same && i < model.dh.size(); ++i) {
-    same = other.dh[i].a == model.dh[i].a && other.dh[i].d == model.dh[i].d &&
-           other.dh[i].alpha == model.dh[i].alpha && other.dh[i].theta == model.dh[i].theta;
-  }
-  if (!same) {
-    throw UsageError(fmt::format("{} describes robot '{}' ({} joints), which does not match '{}' ({} joints) with the "
-                                 "same DH table and units",
-                                 file, other.name, other.dof(), model.name, model.dof()));
+  const std::string problem = nominal_mismatch(model, other);
+  if (!problem.empty()) throw UsageError(fmt::format("{} is not a calibration of robot '{}': {}", file, model.name, problem));
+  if (other.nominal_hash.empty()) {
+    std::cerr << fmt::format("warning: {} does not say which nominal arm it was identified on (no kinegen nominal_hash); "
+                             "only its name, units and joints were compared with '{}'\n", file, model.name);
   }
 }
 
@@ -192,6 +206,7 @@ int cli_main(int argc, char** argv, std::initializer_list<Group> groups,
     std::cout << version_text();
     return 0;
   }
+  install_interrupt_cleanup();  // an interrupted run leaves no temporary behind
   CLI::App app{"kinegen: generated, verified kinematics for serial arms"};
   app.require_subcommand(1);
   Command command;
@@ -215,7 +230,11 @@ int cli_main(int argc, char** argv, std::initializer_list<Group> groups,
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  return command ? run_guarded(command) : 2;
+  if (!command) return 2;
+  return run_guarded([&] {
+    check_output_paths(app);
+    return command();
+  });
 }
 
 }  // namespace kinegen::cli

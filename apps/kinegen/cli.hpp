@@ -54,8 +54,15 @@ json units_json(const ChainModel& model);
 // The version, the instruction level the build targets, the CPU's, and the
 // batch kernels' level in use (kinegen --version, kinegen robots --json).
 json build_json();
-// --q text as joint values (degrees for revolute joints when `degrees`); warns on stderr outside the limits.
-Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees);
+// Joint values given as `option` (--q, --current, ...; degrees for revolute
+// joints when `degrees`), checked against the range limits (UsageError naming
+// the option); warns on stderr outside the joint limits.
+Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees, const std::string& option = "--q");
+// A target pose within the limits of docs/limits.md: its position within the
+// length limit of the robot's unit, its angles within 100 rad; UsageError
+// naming `where` ("--xyz", "FILE row 3") otherwise.
+void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, const ChainModel& model,
+                        const std::string& where);
 json matrix_json(const Eigen::MatrixXd& m);
 void print_matrix(const Eigen::MatrixXd& m, const std::string& indent = "  ");
 // The calibrated (or true) arm in `file` must be `model` plus errors (UsageError otherwise).
@@ -69,6 +76,12 @@ Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::stri
 // code, compiles it with the system compiler into a temporary checker against
 // this kinegen's package, and returns that checker's report (check_file.cpp).
 CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint64_t seed);
+
+// Marks a file option as an output (returned for chaining): before a command
+// runs, check_output_paths refuses an output that resolves to one of the
+// command's input files or to another output (UsageError).
+CLI::Option* as_output(CLI::Option* option);
+void check_output_paths(const CLI::App& app);
 
 // The command groups (one file each). `kinegen` itself holds the kinematics
 // group; the others are helper executables it runs (kinegen-calibration,

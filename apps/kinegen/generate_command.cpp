@@ -57,7 +57,7 @@ void add_generate_commands(CLI::App& app, Command& command) {
   auto generate = std::make_shared<GenerateOptions>();
   auto* generate_cmd = app.add_subcommand("generate", "Generate C++ kinematics from a robot file");
   generate_cmd->add_option("FILE", generate->file, "Robot file (YAML or URDF)")->required();
-  generate_cmd->add_option("--out", generate->out, "Output directory (files go to DIR/<name>/)");
+  as_output(generate_cmd->add_option("--out", generate->out, "Output directory (files go to DIR/<name>/)"));
   generate_cmd->add_option("--base", generate->base, "URDF: the chain's base link");
   generate_cmd->add_option("--tip", generate->tip, "URDF: the chain's tip link");
   generate_cmd->add_flag("--json", generate->json, "Print one JSON object");

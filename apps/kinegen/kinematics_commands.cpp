@@ -2,6 +2,8 @@
 // executable: no Ceres, OpenCV or GiNaC).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <iostream>
 
 #include "arguments.hpp"
@@ -262,7 +264,7 @@ int run_ik(const IkCommandOptions& o) {
   if (!o.poses.empty()) {
     IkOptions options;
     options.position_only = o.position_only;
-    if (!o.current.empty()) options.current = parse_joints(o.current, model, false);
+    if (!o.current.empty()) options.current = parse_joints(o.current, model, false, "--current");
     std::optional<Eigen::VectorXd> errors;
     if (!o.calibration.empty()) errors = eps;
     return run_ik_batch(*robot, o.poses, options, errors, o.out);
@@ -274,6 +276,7 @@ int run_ik(const IkCommandOptions& o) {
       for (int c = 0; c < 3; ++c) target.linear()(r, c) = m[4 * r + c];
       target.translation()[r] = m[4 * r + 3];
     }
+    check_target_range(target.translation(), Eigen::Vector3d::Zero(), model, "--matrix");
     if ((target.linear().transpose() * target.linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
         target.linear().determinant() < 0) {
       throw UsageError("--matrix: the 3 x 3 block is not a rotation (orthonormal, determinant +1) within 1e-6");
@@ -284,11 +287,12 @@ int run_ik(const IkCommandOptions& o) {
     std::vector<double> a = {0, 0, 0};
     if (!o.rpy.empty()) a = parse_numbers(o.rpy, 3, "--rpy");
     else if (!o.position_only) throw UsageError("--rpy is required unless --position-only");
+    check_target_range({p[0], p[1], p[2]}, {a[0], a[1], a[2]}, model, o.rpy.empty() ? "--xyz" : "--xyz/--rpy");
     target = xyz_rpy(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(a[0], a[1], a[2]));
   }
   IkOptions options;
   options.position_only = o.position_only;
-  if (!o.current.empty()) options.current = parse_joints(o.current, model, false);
+  if (!o.current.empty()) options.current = parse_joints(o.current, model, false, "--current");
   options.free_value = o.free_value;
   options.free_joint = o.free_joint - 1;
   if ((o.free_value || o.scan) && model.dof() != 7) {
@@ -329,13 +333,14 @@ int run_ik(const IkCommandOptions& o) {
                              result.solutions.size(), result.method, result.code.empty() ? "" : ", " + result.code + " code",
                              result.structure.empty() ? "" : ", " + result.structure,
                              refined_for.empty() ? "" : ", refined on the calibrated arm " + refined_for,
-                             std::string(model.joints.size() && model.joints[2].type == JointType::Prismatic
-                                             ? fmt::format(" ({} for prismatic)", unit)
-                                             : ""));
+                             std::any_of(model.joints.begin(), model.joints.end(),
+                                         [](const Joint& j) { return j.type == JointType::Prismatic; })
+                                 ? fmt::format(" ({} for prismatic joints)", unit)
+                                 : std::string());
     for (std::size_t k = 0; k < result.solutions.size(); ++k) {
       const auto& s = result.solutions[k];
       std::string q;
-      for (int i = 0; i < s.q.size(); ++i) q += fmt::format("{:>10.6f}", s.q[i]);
+      for (int i = 0; i < s.q.size(); ++i) q += fmt::format(" {:>10.6f}", s.q[i]);  // apart even for 1e3-mm travels
       std::cout << fmt::format("  {} {}{}  residual {:.1e} {} / {:.1e} rad{}{}{}\n",
                                static_cast<int>(k) == chosen ? "*" : " ", k + 1, q, s.position_residual, unit,
                                s.rotation_residual, s.within_limits ? "" : "  OUTSIDE LIMITS",
@@ -405,7 +410,7 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
     input->add_option("--q", o->q, "Joint values q1,...,qn (radians; the file's length unit for prismatic)");
     input->add_option("--configurations", o->configurations, "CSV of configurations (header q1..qn): one row out per row in");
     input->require_option(1);
-    cmd->add_option("--out", o->out, "With --configurations: the CSV to write (default: standard output)");
+    as_output(cmd->add_option("--out", o->out, "With --configurations: the CSV to write (default: standard output)"));
     cmd->add_flag("--deg", o->degrees, "Revolute joint values are in degrees");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     on_run(cmd, command, o, run);
@@ -433,14 +438,17 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   auto ik = std::make_shared<IkCommandOptions>();
   auto* ik_cmd = app.add_subcommand("ik", "Inverse kinematics: every solution, flags, residuals and the chosen one");
   add_robot_options(ik_cmd, ik->robot);
-  ik_cmd->add_option("--xyz", ik->xyz, "Target position x,y,z (length unit)");
-  ik_cmd->add_option("--rpy", ik->rpy, "Target orientation roll,pitch,yaw (rad; fixed axes x, y, z as in URDF)");
-  ik_cmd->add_option("--matrix", ik->matrix, "Target as the 3 x 4 [R | p], row by row");
+  auto* xyz = ik_cmd->add_option("--xyz", ik->xyz, "Target position x,y,z (length unit)");
+  auto* rpy = ik_cmd->add_option("--rpy", ik->rpy, "Target orientation roll,pitch,yaw (rad; fixed axes x, y, z as in URDF)");
+  auto* matrix = ik_cmd->add_option("--matrix", ik->matrix, "Target as the 3 x 4 [R | p], row by row");
   ik_cmd->add_option("--calibration", ik->calibration, "Calibrated robot file: refine the solutions for the real arm");
   ik_cmd->add_option("--current", ik->current, "Current joint values q1,...,qn (rad)");
   ik_cmd->add_flag("--position-only", ik->position_only, "Orientation free");
-  ik_cmd->add_option("--poses", ik->poses, "CSV of targets (header x,y,z,roll,pitch,yaw): the chosen solution per row");
-  ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)");
+  auto* poses = ik_cmd->add_option("--poses", ik->poses, "CSV of targets (header x,y,z,roll,pitch,yaw): the chosen solution per row");
+  // One target form at a time: a second one would silently lose.
+  matrix->excludes(xyz)->excludes(rpy)->excludes(poses);
+  poses->excludes(xyz)->excludes(rpy);
+  as_output(ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)"));
   ik_cmd->add_option("--free", ik->free_value, "7-joint arms: hold the free joint at this value (rad), solve the rest in closed form")
       ->check(finite_in(-1e3, 1e3));
   ik_cmd->add_option("--free-joint", ik->free_joint, "7-joint arms: the free joint, 1-7 (default: the robot file's ik.free_joint, "
@@ -456,7 +464,7 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   auto* urdf_cmd = app.add_subcommand("urdf", "Write a URDF of a robot (for viewing a DH robot in common robotics tools)");
   add_robot_options(urdf_cmd, urdf->robot);
   urdf_cmd->add_option("--name", urdf->name, "Robot name in the URDF (default: the robot's)");
-  urdf_cmd->add_option("--out", urdf->out, "File to write (default: standard output)");
+  as_output(urdf_cmd->add_option("--out", urdf->out, "File to write (default: standard output)"));
   on_run(urdf_cmd, command, urdf, run_urdf);
 
   auto dh = std::make_shared<DhOptions>();
@@ -464,7 +472,7 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   dh_cmd->add_option("FILE", dh->file, "URDF file, robot file or compiled-in robot")->required();
   dh_cmd->add_option("--base", dh->base, "URDF: the chain's base link");
   dh_cmd->add_option("--tip", dh->tip, "URDF: the chain's tip link");
-  dh_cmd->add_option("--out", dh->out, "File to write (default: standard output)");
+  as_output(dh_cmd->add_option("--out", dh->out, "File to write (default: standard output)"));
   on_run(dh_cmd, command, dh, run_dh);
 }
 

@@ -198,26 +198,22 @@ ArmState arm_state(const RobotArgument& robot, const std::string& calibration, c
   ArmState arm;
   arm.robot = load_robot(robot);
   arm.eps = apply_calibration(arm.robot, calibration);
-  const auto q = parse_numbers(q_text, -1, "--q");
-  if (static_cast<int>(q.size()) != arm.robot->model().dof()) {
-    throw std::invalid_argument(fmt::format("--q: robot has {} joints, got {} values", arm.robot->model().dof(), q.size()));
-  }
-  arm.q = Eigen::Map<const Eigen::VectorXd>(q.data(), q.size());
+  arm.q = parse_joints(q_text, arm.robot->model(), false);  // the range and limit checks of every --q
   return arm;
 }
 
 pipelines::LocatedPoints locate_points(const ArmState& arm, const kv::StereoRig& rig, const std::string& left_file,
                                        const std::string& right_file) {
-  return pipelines::locate_points(*arm.robot, arm.q, arm.eps, rig, read_image(left_file), read_image(right_file));
+  return pipelines::locate_points(*arm.robot, arm.q, arm.eps, rig, read_image(left_file, &rig.left), read_image(right_file, &rig.right));
 }
 
 }  // namespace
 
 int run_locate(const LocateOptions& o) {
   {
-    const auto rig = kv::read_camera_file(o.cameras);
-    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
     const ArmState arm = arm_state(o.robot, o.calibration, o.q);
+    const auto rig = read_rig(o.cameras, arm.robot->model());
+    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
     const pipelines::LocatedPoints located = locate_points(arm, rig, o.left, o.right);
     const std::string unit = to_string(arm.robot->model().length_unit);
     json points = json::array();
@@ -227,7 +223,7 @@ int run_locate(const LocateOptions& o) {
       points.push_back({{"pixel", {located.pixels[i].x(), located.pixels[i].y()}}, {"point", {t.point.x(), t.point.y(), t.point.z()}},
                         {"sigma", {sigma.x(), sigma.y(), sigma.z()}}});
       if (!o.json) {
-        std::cout << fmt::format("({:7.1f}, {:7.1f}) px -> ({:10.3f}, {:10.3f}, {:10.3f}) +- ({:.2f}, {:.2f}, {:.2f})\n",
+        std::cout << fmt::format("({:7.1f}, {:7.1f}) px -> ({:10.6g}, {:10.6g}, {:10.6g}) +- ({:.3g}, {:.3g}, {:.3g})\n",
                                  located.pixels[i].x(), located.pixels[i].y(), t.point.x(), t.point.y(), t.point.z(), sigma.x(),
                                  sigma.y(), sigma.z());
       }
@@ -250,13 +246,13 @@ int run_reach(const ReachCommandOptions& o) {
   {
     const auto pick_values = parse_numbers(o.pixel, 2, "--pixel");
     const Eigen::Vector2d pick(pick_values[0], pick_values[1]);
-    const auto rig = kv::read_camera_file(o.cameras);
+    const ArmState arm = arm_state(o.robot, o.calibration, o.q);
+    const auto rig = read_rig(o.cameras, arm.robot->model());
     if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
     if (pick.x() < 0 || pick.y() < 0 || pick.x() > rig.left.size.width - 1 || pick.y() > rig.left.size.height - 1) {
       throw std::invalid_argument(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", pick.x(), pick.y(),
                                               rig.left.size.width, rig.left.size.height));
     }
-    const ArmState arm = arm_state(o.robot, o.calibration, o.q);
     const pipelines::LocatedPoints located = locate_points(arm, rig, o.left, o.right);
     std::vector<Eigen::Vector3d> points;
     for (const auto& t : located.points) points.push_back(t.point);
@@ -303,9 +299,10 @@ int run_reach(const ReachCommandOptions& o) {
 int run_hand_eye(const HandEyeOptions& o) {
   {
     const kv::Board board = parse_board(o.board, o.square);
-    kv::StereoRig rig = kv::read_camera_file(o.cameras);
     auto robot = load_robot(o.robot);
     const Eigen::VectorXd eps = apply_calibration(robot, o.calibration);
+    const std::string file_unit = kv::read_camera_file(o.cameras).length_unit;
+    kv::StereoRig rig = read_rig(o.cameras, robot->model());  // --square and the arm's poses are in the robot's unit
     const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, robot->model());
     const std::vector<std::string> files = sorted_glob(o.images);
     if (files.size() != qs.size()) {
@@ -317,7 +314,7 @@ int run_hand_eye(const HandEyeOptions& o) {
     std::vector<std::vector<Eigen::Vector2d>> corners;
     json views = json::array();
     for (std::size_t i = 0; i < files.size(); ++i) {
-      const auto found = kv::find_board(read_image(files[i]), board);
+      const auto found = kv::find_board(read_image(files[i], &rig.left), board);
       views.push_back({{"image", files[i]}, {"board", found.has_value()}});
       if (!found) continue;
       tools.push_back(robot->fk_errors(qs[i], eps));
@@ -327,7 +324,7 @@ int run_hand_eye(const HandEyeOptions& o) {
     rig.has_tool_from_left = true;
     rig.tool_from_left = result.tool_from_camera;
     const std::string target = o.out.empty() ? o.cameras : o.out;
-    kv::write_camera_file(target, rig);
+    kv::write_camera_file(target, kv::in_length_unit(rig, file_unit));  // the file keeps its unit
     const Eigen::Vector3d t = result.tool_from_camera.translation();
     const Eigen::Matrix<double, 6, 6>& c = result.tool_from_camera_covariance;
     if (o.json) {
@@ -389,7 +386,7 @@ void add_arm_camera_commands(CLI::App& app, Command& command) {
   he_cmd->add_option("--board", he->board, "Inner corners COLSxROWS");
   he_cmd->add_option("--square", he->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
   he_cmd->add_option("--calibration", he->calibration, "Calibrated robot file (tool poses from the identified arm)");
-  he_cmd->add_option("--out", he->out, "Camera file to write (default: update --cameras)");
+  as_output(he_cmd->add_option("--out", he->out, "Camera file to write (default: update --cameras)"));
   he_cmd->add_flag("--json", he->json, "Print one JSON object");
   on_vision_run(he_cmd, command, he, run_hand_eye);
 }
@@ -401,7 +398,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   auto* demo_cmd =
       app.add_subcommand("demo", "The main job: the TA-40 calibrated vision pipeline on the simulated site, with a report");
   demo_cmd->add_option("ROBOT", demo->robot, "Robot (the scene is built for the TA-40)")->required();
-  demo_cmd->add_option("--out", demo->out, "Report directory (default out/demo)");
+  as_output(demo_cmd->add_option("--out", demo->out, "Report directory (default out/demo)"));
   demo_cmd->add_option("--seed", demo->seed, "Seed of the hidden errors, the scene and the noise");
   demo_cmd->add_option("--pixel", demo->pixel, "Operator's pick u,v in the left image (default: valve V-102's hub)");
   demo_cmd->add_option("--joint-calibration", demo->joint_calibration,
@@ -418,7 +415,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   cams_cmd->add_option("--board", cams->board, "Inner corners COLSxROWS");
   cams_cmd->add_option("--square", cams->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
   cams_cmd->add_option("--unit", cams->unit, "Length unit of --square: mm or m")->check(CLI::IsMember({"mm", "m"}));
-  cams_cmd->add_option("--out", cams->out, "Camera file to write")->required();
+  as_output(cams_cmd->add_option("--out", cams->out, "Camera file to write"))->required();
   cams_cmd->add_flag("--json", cams->json, "Print one JSON object");
   on_vision_run(cams_cmd, command, cams, run_calibrate_cameras);
 
@@ -429,7 +426,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   match_cmd->add_option("--model", match->model, "epipolar, fundamental, homography or affine")
       ->check(CLI::IsMember({"epipolar", "fundamental", "homography", "affine"}));
   match_cmd->add_option("--cameras", match->cameras, "Camera file (required for epipolar; undistorts for the others)");
-  match_cmd->add_option("--draw", match->draw, "Write the numbered match lines to this image");
+  as_output(match_cmd->add_option("--draw", match->draw, "Write the numbered match lines to this image"));
   match_cmd->add_flag("--json", match->json, "Print one JSON object");
   on_vision_run(match_cmd, command, match, run_match);
   add_arm_camera_commands(app, command);

@@ -71,7 +71,7 @@ std::optional<std::pair<long, long>> header_size(const std::string& path) {
 
 }  // namespace
 
-cv::Mat read_image(const std::string& path) {
+cv::Mat read_image(const std::string& path, const vision::Camera* camera) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw std::invalid_argument(fmt::format("{}: no such image", path));
   if (!std::filesystem::is_regular_file(path, ec)) throw std::invalid_argument(fmt::format("{}: not a regular file", path));
@@ -103,7 +103,12 @@ cv::Mat read_image(const std::string& path) {
     throw std::invalid_argument(fmt::format("{}: {}x{} pixels is too small to find features in (at least 16x16)", path,
                                             image.cols, image.rows));
   }
+  if (camera) vision::check_image_size(*camera, image, path);
   return image;
+}
+
+vision::StereoRig read_rig(const std::string& path, const ChainModel& model) {
+  return vision::in_length_unit(vision::read_camera_file(path), to_string(model.length_unit));
 }
 
 }  // namespace kinegen::cli

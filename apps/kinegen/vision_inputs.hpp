@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "kinegen/vision/camera.hpp"
 #include "kinegen/vision/camera_calibration.hpp"
 #include "kinegen/vision/correspondence.hpp"
 
@@ -37,7 +38,12 @@ void add_arm_camera_calibration(CLI::App& app, Command& command);
 // --board COLSxROWS (inner corners) and --square (length unit); std::invalid_argument otherwise.
 vision::Board parse_board(const std::string& board_text, double square);
 
-// A colour image of at least 16x16 pixels within the size limits; std::invalid_argument otherwise.
-cv::Mat read_image(const std::string& path);
+// A colour image of at least 16x16 pixels within the size limits, of the
+// size `camera` was calibrated for when one is given; std::invalid_argument otherwise.
+cv::Mat read_image(const std::string& path, const vision::Camera* camera = nullptr);
+
+// A camera file read for `model`: its baseline and A_C in the robot's length
+// unit (vision::in_length_unit), whatever unit the file states.
+vision::StereoRig read_rig(const std::string& path, const ChainModel& model);
 
 }  // namespace kinegen::cli

@@ -314,7 +314,7 @@ TEST(Cli, CalibrationBadInput) {
   ASSERT_EQ(kinegen("simulate puma560 --poses 50 --noise 0.0001 --truth-out " + d + "/puma.yaml --out " + d + "/p.csv").code, 0);
   r = kinegen("validate ta40 --calibration " + d + "/puma.yaml --measurements " + d + "/short.csv");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("does not match"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("is not a calibration of robot"), std::string::npos) << r.out;
 }
 
 }  // namespace

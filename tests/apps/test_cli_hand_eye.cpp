@@ -38,6 +38,16 @@ TEST(CliHandEye, WritesTheMountIntoTheCameraFile) {
   const Eigen::Isometry3d error = truth.tool_from_left.inverse() * written.tool_from_left;
   EXPECT_LT(error.translation().norm(), 0.5);
   EXPECT_LT(Eigen::AngleAxisd(error.linear()).angle() / deg, 0.05);
+  // The same with the camera file in metres (the robot's unit is mm): the mount
+  // is found in the robot's unit and written back in the file's.
+  kv::write_camera_file(dir + "/cameras_m.yaml", kv::in_length_unit(without, "m"));
+  const std::string metres = std::string(KINEGEN_CLI) + " hand-eye ta40 --images '" + dir + "/view*.png' --poses " + dir +
+                             "/poses.csv --cameras " + dir + "/cameras_m.yaml --square 20 > " + dir + "/out_m.txt 2>&1";
+  ASSERT_EQ(std::system(metres.c_str()), 0);
+  const kv::StereoRig written_m = kv::read_camera_file(dir + "/cameras_m.yaml");
+  EXPECT_EQ(written_m.length_unit, "m");
+  EXPECT_LT((written_m.tool_from_left.translation() * 1e3 - written.tool_from_left.translation()).norm(), 1e-6);
+  EXPECT_LT((written_m.right_from_left.translation() * 1e3 - truth.right_from_left.translation()).norm(), 1e-9);
   // One configuration short: a clear error, the camera file untouched.
   qs.pop_back();
   kinegen::write_configurations(dir + "/short.csv", robot->model(), qs);

@@ -70,10 +70,15 @@ TEST(CliPoints, RealPandaCalibratesAtTwoSocketsAndValidatesOnAnotherPlacement) {
   }
   EXPECT_EQ(v["calibrated"]["distances"][0]["between"], nlohmann::json::array({"r0", "r1"}));
   EXPECT_EQ(v["calibrated"]["distances"][0]["expected"], 0.05);
-  // The source's own calibrated URDF, read along the same chain.
-  const auto theirs = kinegen("validate " + urdf + " --calibration " +
-                              (kMukca / "calibrated_urdf/panda_7/panda_calibrated.urdf").string() + held);
+  // The source's own calibrated URDF, read along the same chain. It does not
+  // say which nominal arm it was identified on: a warning on stderr.
+  const std::string err = (dir / "theirs.err").string();
+  const auto theirs = test_support::run_process(std::string(KINEGEN_CLI) + " validate " + urdf + " --calibration " +
+                                                (kMukca / "calibrated_urdf/panda_7/panda_calibrated.urdf").string() + held +
+                                                " 2> " + err);
   ASSERT_EQ(theirs.code, 0) << theirs.out;
+  std::ifstream warning(err);
+  EXPECT_NE(std::string(std::istreambuf_iterator<char>(warning), {}).find("does not say which nominal arm"), std::string::npos);
   const auto t = nlohmann::json::parse(theirs.out);
   std::printf("panda_7 right: spread %.4f mm (source's URDF %.4f), distance error %.4f mm (source's %.4f)\n",
               1e3 * v["calibrated"]["spread_rms"].get<double>(), 1e3 * t["calibrated"]["spread_rms"].get<double>(),

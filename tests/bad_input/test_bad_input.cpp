@@ -64,7 +64,7 @@ std::vector<Case> read_catalogue() {
 
 const fs::path &generated_dir() {
   static const fs::path dir =
-      fs::path(::testing::TempDir()) / "kinegen_bad_input_generated_v1";
+      fs::path(::testing::TempDir()) / "kinegen_bad_input_generated_v2";
   return dir;
 }
 
@@ -89,17 +89,18 @@ void generate_inputs() {
   const fs::path dir = generated_dir();
   fs::create_directories(dir);
   once("board.png", [](const fs::path &path) {
-    // A 9x6-inner-corner chessboard of 50 px squares, slightly rotated.
-    cv::Mat board(600, 800, CV_8UC1, cv::Scalar(255));
+    // A 9x6-inner-corner chessboard of 50 px squares, slightly rotated, at
+    // the image size of cameras_valid.yaml (960 x 640).
+    cv::Mat board(640, 960, CV_8UC1, cv::Scalar(255));
     for (int r = 0; r < 7; ++r) {
       for (int c = 0; c < 10; ++c) {
         if ((r + c) % 2 == 0)
-          cv::rectangle(board, cv::Rect(150 + 50 * c, 125 + 50 * r, 50, 50),
+          cv::rectangle(board, cv::Rect(230 + 50 * c, 145 + 50 * r, 50, 50),
                         cv::Scalar(0), cv::FILLED);
       }
     }
     cv::Mat rotated;
-    cv::warpAffine(board, rotated, cv::getRotationMatrix2D({400, 300}, 7, 1),
+    cv::warpAffine(board, rotated, cv::getRotationMatrix2D({480, 320}, 7, 1),
                    board.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
                    cv::Scalar(255));
     cv::imwrite(path.string() + ".png", rotated);
@@ -203,6 +204,12 @@ TEST_P(BadInput, IsRefusedClearly) {
     if (check.rfind("keep:", 0) == 0)
       write_text(check.substr(5),
                  "kinegen catalogue: must survive a failed run\n");
+    if (check.rfind("dir:", 0) == 0)
+      fs::create_directories(check.substr(4));
+    if (check.rfind("link:", 0) == 0) {  // link:TARGET=PATH, a symbolic link at PATH
+      const std::string spec = check.substr(5);
+      fs::create_symlink(spec.substr(0, spec.find('=')), spec.substr(spec.find('=') + 1));
+    }
     if (check.rfind("copy:", 0) == 0) {
       const std::string spec = check.substr(5);
       fs::copy_file(spec.substr(0, spec.find('=')),

@@ -63,6 +63,16 @@ TEST_P(CalibratedUrdf, ReadsBackAsTheCalibratedArm) {
     ASSERT_LE((truth.linear() - read.linear()).cwiseAbs().maxCoeff(), 1e-9);
   }
   EXPECT_LE(largest, tolerance);
+  // Read along the nominal chain (--base/--tip, as every command reads a
+  // calibration for a robot): the same calibrated arm, E_n included when it sits
+  // on a new <tip>_calibrated link, and the nominal arm it was identified on.
+  const kinegen::ChainModel along = kinegen::load_urdf_file(file.string(), model.urdf_base, model.urdf_tip);
+  EXPECT_EQ(along.urdf_tip, back.urdf_tip);
+  EXPECT_EQ(along.nominal_hash, kinegen::geometry_hash(model));
+  EXPECT_TRUE(kinegen::nominal_mismatch(model, along).empty()) << kinegen::nominal_mismatch(model, along);
+  const Eigen::VectorXd q0 = kinegen::random_configuration(model, rng);
+  EXPECT_LE((kinegen::numeric::fk(along, q0).matrix() - kinegen::numeric::fk_errors(model, q0, eps).matrix()).cwiseAbs().maxCoeff(),
+            tolerance);
   std::printf("%s: calibrated URDF read back by kinegen and kdl_parser, largest position difference %.3g (reach %.3g)\n",
               GetParam().c_str(), largest, model.reach());
   // urdfdom's own checker, where liburdfdom-tools is installed.
@@ -75,7 +85,8 @@ TEST_P(CalibratedUrdf, ReadsBackAsTheCalibratedArm) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, CalibratedUrdf,
                          ::testing::Values("robots/ur5e.urdf", "robots/ta40_urdf.urdf", "tests/robots/abb_irb120.urdf",
-                                           "tests/robots/skew_urdf.urdf"),
+                                           "tests/robots/skew_urdf.urdf",
+                                           "tests/bad_input/files/good.urdf"),
                          [](const auto& info) {
                            std::string name = fs::path(info.param).stem().string();
                            for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';

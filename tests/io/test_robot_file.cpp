@@ -1,6 +1,7 @@
 // Bad robot files: each gives a RobotFileError naming the file, line, column and key.
 #include <gtest/gtest.h>
 
+#include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/robot_file.hpp"
 
 namespace {
@@ -91,6 +92,38 @@ TEST(RobotFile, MissingFileIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.yaml"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A calibrated file names the nominal arm its errors were identified on: its
+// nominal_hash is the nominal model's geometry_hash, kept by a recalibration,
+// and nominal_mismatch says what differs for another arm.
+TEST(RobotFile, CalibratedFileNamesItsNominalArm) {
+  const kinegen::ChainModel nominal = kinegen::parse_robot_text(kValid, "arm.yaml");
+  EXPECT_EQ(nominal.nominal_hash, kinegen::geometry_hash(nominal));
+  Eigen::VectorXd eps = Eigen::VectorXd::Zero(18);
+  eps[0] = 0.3;
+  eps[16] = 0.01;
+  const std::string text = kinegen::calibrated_robot_text(nominal, eps, "test");
+  EXPECT_NE(text.find("nominal_hash: " + nominal.nominal_hash), std::string::npos) << text;
+  const kinegen::ChainModel calibrated = kinegen::parse_robot_text(text, "cal.yaml");
+  EXPECT_EQ(calibrated.nominal_hash, nominal.nominal_hash);
+  EXPECT_NE(kinegen::geometry_hash(calibrated), nominal.nominal_hash);  // its own geometry is the calibrated one
+  EXPECT_EQ(kinegen::nominal_mismatch(nominal, calibrated), "");
+  // Calibrated again: the same nominal arm, one nominal_hash line.
+  const std::string again = kinegen::calibrated_robot_text(calibrated, eps, "again");
+  EXPECT_EQ(kinegen::parse_robot_text(again, "cal2.yaml").nominal_hash, nominal.nominal_hash);
+  EXPECT_EQ(again.find("nominal_hash:"), again.rfind("nominal_hash:")) << again;
+  // Another arm of the same name and shape.
+  const kinegen::ChainModel longer = kinegen::parse_robot_text(replace(kValid, "a: 100", "a: 101"), "arm.yaml");
+  EXPECT_NE(kinegen::nominal_mismatch(longer, calibrated).find("its DH row 1 is a 100"), std::string::npos)
+      << kinegen::nominal_mismatch(longer, calibrated);
+  const kinegen::ChainModel tool =
+      kinegen::parse_robot_text(replace(kValid, "joints:", "tool: {xyz: [0, 0, 5], rpy: [0, 0, 0]}\njoints:"), "arm.yaml");
+  EXPECT_EQ(kinegen::nominal_mismatch(tool, calibrated), "its tool transform differs");
 }
 
 }  // namespace

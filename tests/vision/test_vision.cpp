@@ -134,6 +134,29 @@ TEST(Vision, CameraFileRoundTripAndErrors) {
   expect_error("left: [1, 2\n", "malformed YAML");
 }
 
+// A camera file in metres meets a mm robot in mm (baseline and A_C scaled,
+// intrinsics untouched); an image of another size than the camera's is refused.
+TEST(Vision, RigLengthUnitAndImageSize) {
+  const auto rig = ksim::seed_rig();  // mm
+  const kv::StereoRig m = kv::in_length_unit(rig, "m");
+  EXPECT_EQ(m.length_unit, "m");
+  EXPECT_NEAR(m.baseline() * 1e3, rig.baseline(), 1e-12);
+  EXPECT_LT((m.tool_from_left.translation() * 1e3 - rig.tool_from_left.translation()).norm(), 1e-12);
+  EXPECT_EQ(m.tool_from_left.linear(), rig.tool_from_left.linear());
+  EXPECT_EQ(m.left.fx, rig.left.fx);
+  const kv::StereoRig back = kv::in_length_unit(m, "mm");
+  EXPECT_LT((back.right_from_left.matrix() - rig.right_from_left.matrix()).norm(), 1e-12);
+  EXPECT_THROW(kv::in_length_unit(rig, "inch"), std::invalid_argument);
+  const cv::Mat right_size(rig.left.size, CV_8UC3), other(cv::Size(rig.left.size.width * 2, rig.left.size.height * 2), CV_8UC3);
+  EXPECT_NO_THROW(kv::check_image_size(rig.left, right_size, "a.png"));
+  try {
+    kv::check_image_size(rig.left, other, "b.png");
+    ADD_FAILURE() << "an image of twice the size was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("b.png is"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Vision, CalibrationRecoversRenderedIntrinsicsAndBaseline) {
   const auto rig = ksim::seed_rig();
   const kv::Board board{9, 6, 20.0};

@@ -4,11 +4,13 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
 
 #include "kinegen/core/file_error.hpp"
+#include "kinegen/core/interrupt_cleanup.hpp"
 
 namespace kinegen {
 
@@ -64,6 +66,7 @@ void write_file_atomically(const std::string& path_text, const std::string& text
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0) throw OutputError(path_text + ": cannot create a temporary file beside it");
   const fs::path temporary(pattern);
+  const RemovedOnSignal interrupted(pattern);
   bool ok = true;
   for (std::size_t done = 0; ok && done < text.size();) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
@@ -72,16 +75,50 @@ void write_file_atomically(const std::string& path_text, const std::string& text
   }
   ok = ::fsync(fd) == 0 && ok;
   ok = ::close(fd) == 0 && ok;
-  // mkstemp creates the file 0600; outputs are ordinary files (0666 less the umask).
+  // mkstemp creates the file 0600; outputs are ordinary files (0666 less the
+  // umask), or keep the mode of the file they replace.
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  ::chmod(temporary.c_str(), 0666 & ~mask);
+  struct stat existing {};
+  const bool replaces = ::stat(path.c_str(), &existing) == 0 && S_ISREG(existing.st_mode);
+  ::chmod(temporary.c_str(), replaces ? (existing.st_mode & 07777) : (0666 & ~mask));
   std::error_code ec;
   if (ok) fs::rename(temporary, path, ec);
   if (!ok || ec) {
     fs::remove(temporary, ec);
     throw OutputError(path_text + ": cannot write: " + (ok ? "rename failed" : "write failed (disk full?)"));
   }
+}
+
+StagedDirectory::StagedDirectory(const std::string& dir) : dir_(dir) {
+  std::error_code ec;
+  created_ = !fs::exists(dir, ec);
+  make_output_directory(dir);
+  std::string pattern = (fs::path(dir) / ".kinegen-stage-XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) {
+    if (created_) fs::remove(dir, ec);
+    throw OutputError(dir + ": cannot write into the output directory");
+  }
+  stage_ = pattern;
+  interrupted_ = std::make_unique<RemovedOnSignal>(stage_);
+}
+
+StagedDirectory::~StagedDirectory() {
+  std::error_code ec;
+  fs::remove_all(stage_, ec);
+  if (created_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
+}
+
+void StagedDirectory::commit() {
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(stage_)) files.push_back(e.path().filename());
+  for (const fs::path& name : files) check_one(fs::path(dir_) / name);
+  for (const fs::path& name : files) {
+    std::error_code ec;
+    fs::rename(fs::path(stage_) / name, fs::path(dir_) / name, ec);
+    if (ec) throw OutputError((fs::path(dir_) / name).string() + ": cannot write: " + ec.message());
+  }
+  created_ = false;
 }
 
 }  // namespace kinegen

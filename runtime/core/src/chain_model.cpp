@@ -155,4 +155,73 @@ std::string content_hash(const std::string& text) {
   return buffer;
 }
 
+namespace {
+
+std::string number(double v, int digits) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v == 0 ? 0.0 : v);  // -0 and 0 are the same geometry
+  return buffer;
+}
+void append(std::string& text, double v) { text += number(v, 17) + " "; }
+void append(std::string& text, const Eigen::Isometry3d& t) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) append(text, t.matrix()(r, c));
+}
+
+}  // namespace
+
+std::string geometry_hash(const ChainModel& model) {
+  std::string text = model.name + "\n" + to_string(model.length_unit) + "\n";
+  append(text, model.base);
+  append(text, model.tool);
+  for (const Joint& j : model.joints) {
+    text += "\n" + j.name + " " + to_string(j.type) + " ";
+    append(text, j.before);
+    for (int i = 0; i < 3; ++i) append(text, j.axis[i]);
+    append(text, j.offset);
+    append(text, j.after);
+  }
+  return content_hash(text);
+}
+
+std::string nominal_hash_of(const ChainModel& model) {
+  return model.nominal_hash.empty() ? geometry_hash(model) : model.nominal_hash;
+}
+
+std::string nominal_mismatch(const ChainModel& nominal, const ChainModel& calibrated) {
+  if (!calibrated.nominal_hash.empty() && calibrated.nominal_hash == nominal_hash_of(nominal)) return "";
+  const auto quoted = [](const std::string& s) { return "'" + s + "'"; };
+  if (calibrated.name != nominal.name) return "it is robot " + quoted(calibrated.name) + ", not " + quoted(nominal.name);
+  if (calibrated.dof() != nominal.dof()) {
+    return "it has " + std::to_string(calibrated.dof()) + " joints, not " + std::to_string(nominal.dof());
+  }
+  if (calibrated.length_unit != nominal.length_unit) {
+    return std::string("its lengths are in ") + to_string(calibrated.length_unit) + ", not " + to_string(nominal.length_unit);
+  }
+  for (int i = 0; i < nominal.dof(); ++i) {
+    const Joint &a = calibrated.joints[i], &b = nominal.joints[i];
+    const std::string joint = "its joint " + std::to_string(i + 1);
+    if (a.name != b.name) return joint + " is " + quoted(a.name) + ", not " + quoted(b.name);
+    if (a.type != b.type) return joint + " is " + to_string(a.type) + ", not " + to_string(b.type);
+  }
+  if (calibrated.convention != nominal.convention) return "its DH convention differs";
+  const auto row = [](const DhRow& r) {
+    return "a " + number(r.a, 9) + " d " + number(r.d, 9) + " alpha " + number(r.alpha, 9) + " theta " + number(r.theta, 9);
+  };
+  for (std::size_t i = 0; calibrated.dh.size() == nominal.dh.size() && i < nominal.dh.size(); ++i) {
+    if (row(calibrated.dh[i]) != row(nominal.dh[i])) {
+      return "its DH row " + std::to_string(i + 1) + " is " + row(calibrated.dh[i]) + ", not " + row(nominal.dh[i]);
+    }
+  }
+  // The identified errors leave a robot file's tool alone (E_n goes into the last joint).
+  if (nominal.urdf_tip.empty() && calibrated.urdf_tip.empty() && calibrated.tool.matrix() != nominal.tool.matrix()) {
+    return "its tool transform differs";
+  }
+  // A file that does not say which arm it was identified on (another tool's
+  // calibrated URDF): the structure above is all there is to compare.
+  if (calibrated.nominal_hash.empty()) return "";
+  return "it was identified on another nominal arm (nominal_hash " + calibrated.nominal_hash + ", this robot's " +
+         nominal_hash_of(nominal) + "): the base, tool or joint origins differ";
+}
+
 }  // namespace kinegen

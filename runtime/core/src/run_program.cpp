@@ -6,6 +6,8 @@
 
 #include <cerrno>
 
+#include "kinegen/core/interrupt_cleanup.hpp"
+
 extern char** environ;
 
 namespace kinegen {
@@ -21,14 +23,25 @@ int run_program(const std::vector<std::string>& argv, const std::filesystem::pat
   posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   if (!directory.empty()) posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
+  // Its own process group, so that stopping it (interrupt_cleanup.hpp) stops what it runs too.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   pid_t pid = 0;
-  const int started = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int started = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   if (started != 0) return -1;
+  set_interrupted_child(pid);  // an interrupted run stops it too
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
+    if (errno != EINTR) {
+      set_interrupted_child(0);
+      return -1;
+    }
   }
+  set_interrupted_child(0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

@@ -20,7 +20,7 @@ namespace kinegen {
 namespace {
 
 bool is_kinegen_comment(const std::string& line) {
-  return line.rfind("# Calibrated by kinegen", 0) == 0 || line.rfind("# Identified error parameters (translations in", 0) == 0 ||
+  return line.rfind("# Calibrated by kinegen", 0) == 0 || line.rfind("# The nominal arm these errors were identified on", 0) == 0 || line.rfind("# Identified error parameters (translations in", 0) == 0 ||
          line.rfind("# Non-geometric joint terms (kinegen calibrate --terms)", 0) == 0;
 }
 
@@ -34,13 +34,15 @@ std::string without_errors(const std::string& text, bool emit) {
   std::vector<int> key_lines, section_lines;
   for (const auto& entry : root) {
     key_lines.push_back(entry.first.Mark().line);
-    if (entry.first.Scalar() == "errors" || entry.first.Scalar() == "joint_terms") section_lines.push_back(entry.first.Mark().line);
+    const std::string& key = entry.first.Scalar();
+    if (key == "errors" || key == "joint_terms" || key == "nominal_hash") section_lines.push_back(entry.first.Mark().line);
   }
   std::sort(key_lines.begin(), key_lines.end());
   if (emit || std::adjacent_find(key_lines.begin(), key_lines.end()) != key_lines.end()) {
     YAML::Node copy = YAML::Clone(root);
     copy.remove("errors");
     copy.remove("joint_terms");
+    copy.remove("nominal_hash");
     YAML::Emitter out;
     out << copy;
     return std::string(out.c_str()) + "\n";
@@ -81,7 +83,9 @@ std::string with_errors(const ChainModel& model, const ChainModel& total, const 
   std::string text = without_errors(model.source_text, emit);
   if (!text.empty() && text.back() != '\n') text += "\n";
   const double to_file = model.file_angle_unit == AngleUnit::Degree ? 180.0 / M_PI : 1.0;
-  text += "\n# Calibrated by kinegen: " + comment + "\n# Identified error parameters (translations in " +
+  text += "\n# Calibrated by kinegen: " + comment +
+          "\n# The nominal arm these errors were identified on (kinegen refuses them for another).\nnominal_hash: " +
+          nominal_hash_of(model) + "\n# Identified error parameters (translations in " +
           to_string(model.length_unit) + ", rotations in " + to_string(model.file_angle_unit) + ").\nerrors:\n";
   for (int i = 0; i < total.errors.size(); ++i) {
     if (total.errors[i] == 0) continue;

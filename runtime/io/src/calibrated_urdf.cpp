@@ -123,6 +123,7 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   if (!kinegen) kinegen = static_cast<tinyxml2::XMLElement*>(robot->InsertFirstChild(doc.NewElement("kinegen")));
   kinegen->SetAttribute("base", model.urdf_base.c_str());
   kinegen->SetAttribute("tip", tool_done ? model.urdf_tip.c_str() : (model.urdf_tip + "_calibrated").c_str());
+  kinegen->SetAttribute("nominal_hash", nominal_hash_of(model).c_str());  // the arm the errors were identified on
   set_joint_terms(robot, terms);
   robot->InsertFirstChild(doc.NewComment((" Calibrated by kinegen: " + comment + ". The identified errors are folded into "
                                           "the origins of the chain's joints. ").c_str()));

@@ -197,6 +197,17 @@ void read_ik(const Reader& r, const YAML::Node& ik, ChainModel& model) {
   }
 }
 
+// A calibrated file's `nominal_hash` (the geometry_hash of the arm it was
+// identified on), or the hash of the file's own chain before its errors.
+std::string read_nominal_hash(const Reader& r, const YAML::Node& node, const ChainModel& model) {
+  if (!node) return geometry_hash(model);
+  const std::string text = node.IsScalar() ? node.Scalar() : "";
+  if (text.size() != 16 || text.find_first_not_of("0123456789abcdef") != std::string::npos) {
+    r.fail(node, "nominal_hash", "expected 16 hex digits (written by kinegen calibrate), got '" + text.substr(0, 40) + "'");
+  }
+  return text;
+}
+
 }  // namespace
 
 ChainModel parse_robot_text(const std::string& source, const std::string& path) {
@@ -207,7 +218,7 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
   if (path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0) return parse_urdf_text(source, path);
   const Reader r(path);
   const YAML::Node root = r.load(source);
-  r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors", "joint_terms"});
+  r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors", "joint_terms", "nominal_hash"});
   ChainModel model;
   model.source_path = path;
   model.source_text = source;
@@ -217,6 +228,7 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
   model.tool = read_transform(r, root, "tool", u);
   read_joints(r, root, u, model);
   if (const YAML::Node ik = root["ik"]) read_ik(r, ik, model);
+  model.nominal_hash = read_nominal_hash(r, root["nominal_hash"], model);
   if (const YAML::Node errors = root["errors"]) read_errors(r, errors, u, model);
   if (const YAML::Node terms = root["joint_terms"]) {
     read_joint_terms(r, terms, model);

@@ -116,6 +116,9 @@ void read_free_joint(const tinyxml2::XMLElement* robot, const std::string& path,
 void read_kinegen_element(const tinyxml2::XMLElement* robot, const std::string& path, ChainModel& model) {
   if (const auto* k = robot->FirstChildElement("kinegen")) {
     if (model.urdf_base.empty()) model.urdf_base = attribute(k, "base");
+    // kinegen's calibrated URDF of a chain that ends at a movable joint carries
+    // E_n on a new link <tip>_calibrated: the chain to the tip reads on to it.
+    if (k->Attribute("nominal_hash") && attribute(k, "tip") == model.urdf_tip + "_calibrated") model.urdf_tip.clear();
     if (model.urdf_tip.empty()) model.urdf_tip = attribute(k, "tip");
     std::stringstream words(attribute(k, "prefer"));
     for (std::string word; words >> word;) {
@@ -125,6 +128,14 @@ void read_kinegen_element(const tinyxml2::XMLElement* robot, const std::string& 
                              "unknown IK preference '" + word + "' (allowed: " + kIkPreferenceWords + ")");
       }
       model.ik_preferences.push_back(*p);
+    }
+    if (k->Attribute("nominal_hash")) {
+      const std::string hash = attribute(k, "nominal_hash");
+      if (hash.size() != 16 || hash.find_first_not_of("0123456789abcdef") != std::string::npos) {
+        throw RobotFileError(path, k->GetLineNum(), 0, "kinegen.nominal_hash",
+                             "expected 16 hex digits (written by kinegen calibrate), got '" + hash.substr(0, 40) + "'");
+      }
+      model.nominal_hash = hash;
     }
   }
   if (model.urdf_base.empty() || model.urdf_tip.empty()) {

@@ -261,8 +261,9 @@ json pose_weights_json(const CalibrationResult& r) {
 
 void write_calibration_report(const std::string& dir_text, const Robot& robot, const Measurements& fit,
                               const CalibrationResult& result, const CalibrationReport& info) {
-  make_output_directory(dir_text);
-  const fs::path dir(dir_text);
+  // Every file or none: written into a stage, moved into dir_text at the end.
+  StagedDirectory staged(dir_text);
+  const fs::path dir(staged.path());
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(result.errors.size());
   const PoseErrors fit_errors = pose_errors(robot, result.errors, result.joint_terms, fit);
   PoseErrors held_errors;
@@ -290,6 +291,7 @@ void write_calibration_report(const std::string& dir_text, const Robot& robot, c
   j["plots"] = drawn;
   write_file_atomically((dir / "report.json").string(), j.dump(2) + "\n");
   write_file_atomically((dir / "report.html").string(), html_page(robot, info, j, drawn, iso));
+  staged.commit();
 }
 
 }  // namespace kinegen::report

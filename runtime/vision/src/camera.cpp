@@ -1,5 +1,7 @@
 #include "kinegen/vision/camera.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <fstream>
 #include <opencv2/calib3d.hpp>
@@ -156,6 +158,23 @@ YAML::Node camera_yaml(const Camera& c) {
 }
 
 }  // namespace
+
+StereoRig in_length_unit(StereoRig rig, const std::string& unit) {
+  if (unit != "mm" && unit != "m") throw std::invalid_argument("length unit must be mm or m, got '" + unit + "'");
+  if (unit == rig.length_unit) return rig;
+  const double scale = unit == "mm" ? 1e3 : 1e-3;
+  rig.right_from_left.translation() *= scale;
+  rig.tool_from_left.translation() *= scale;
+  rig.length_unit = unit;
+  return rig;
+}
+
+void check_image_size(const Camera& camera, const cv::Mat& image, const std::string& what) {
+  if (image.cols != camera.size.width || image.rows != camera.size.height) {
+    throw std::invalid_argument(fmt::format("{} is {}x{} pixels, but the camera was calibrated for {}x{} (its image_size)",
+                                            what, image.cols, image.rows, camera.size.width, camera.size.height));
+  }
+}
 
 StereoRig read_camera_file(const std::string& path) {
   const Reader reader(path);

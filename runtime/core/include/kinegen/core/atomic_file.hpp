@@ -4,6 +4,7 @@
 // no temporary behind.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,5 +23,26 @@ void check_writable(const std::vector<std::string>& paths);
 // naming it when a file of that name (or of a parent's name) is in the way or
 // the directory cannot be created.
 void make_output_directory(const std::string& dir);
+
+class RemovedOnSignal;
+
+// The new files of an output directory (a report) written all at once: they
+// go into a hidden stage inside `dir`, and commit() moves them in only after
+// checking that every target can take its file. Without commit (an error, an
+// interrupt) `dir` gets no new file, and a directory made for it is removed.
+class StagedDirectory {
+ public:
+  explicit StagedDirectory(const std::string& dir);  // OutputError when dir cannot be made or written
+  ~StagedDirectory();
+  StagedDirectory(const StagedDirectory&) = delete;
+  StagedDirectory& operator=(const StagedDirectory&) = delete;
+  const std::string& path() const { return stage_; }  // where to write the files
+  void commit();  // OutputError naming a target that cannot be replaced (then nothing is moved)
+
+ private:
+  std::string dir_, stage_;
+  bool created_ = false;  // dir did not exist before
+  std::unique_ptr<RemovedOnSignal> interrupted_;
+};
 
 }  // namespace kinegen

@@ -106,6 +106,11 @@ struct ChainModel {
   std::vector<IkPreference> ik_preferences;  // in order of importance
   int ik_free_joint = -1;  // 0-based: the joint a 7-joint arm's closed-form IK holds (robot file ik.free_joint), -1: chosen
   std::string urdf_base, urdf_tip;           // the chain's links, when read from a URDF
+  // geometry_hash of the nominal chain a calibrated file was identified on:
+  // stored in a calibrated file, else (robot YAML) computed before its errors
+  // are folded in. Empty when unknown: a URDF without kinegen's
+  // <kinegen nominal_hash>, a model built in code.
+  std::string nominal_hash;
 
   int dof() const { return static_cast<int>(joints.size()); }
   // A length that scales the arm: the sum of every fixed offset plus the
@@ -129,5 +134,17 @@ Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& r
 // 64-bit FNV-1a of a text, as 16 hex digits: identifies the exact source a
 // generated file came from (not a cryptographic hash).
 std::string content_hash(const std::string& text);
+
+// content_hash of everything that places the tool for given joint values: the
+// name, length unit, base, tool, and each joint's name, type, axis, offset and
+// fixed transforms (not limits, IK preferences or joint terms).
+std::string geometry_hash(const ChainModel& model);
+// model.nominal_hash, or the model's own geometry_hash when it has none.
+std::string nominal_hash_of(const ChainModel& model);
+// Empty when `calibrated` (a calibrated or true arm read from a file) was
+// identified on `nominal`; otherwise what differs, e.g. "joint 6 is prismatic,
+// not revolute". Without a nominal_hash in `calibrated` only the name, units,
+// joints and DH rows are compared.
+std::string nominal_mismatch(const ChainModel& nominal, const ChainModel& calibrated);
 
 }  // namespace kinegen

@@ -55,6 +55,14 @@ struct StereoRig {
   double baseline() const { return right_from_left.translation().norm(); }
 };
 
+// The rig with its lengths (baseline, A_C translation) in `unit` ("mm" or "m"):
+// a camera file meets a robot in the robot's length unit.
+StereoRig in_length_unit(StereoRig rig, const std::string& unit);
+
+// std::invalid_argument unless `image` has the size the camera was calibrated
+// for (`what` names the image, e.g. its file).
+void check_image_size(const Camera& camera, const cv::Mat& image, const std::string& what);
+
 // A camera file that cannot be used: what() reads "FILE:LINE:COLUMN: key: reason".
 class CameraFileError : public FileError {
  public:

@@ -1,0 +1,104 @@
+#include "kinegen/core/interrupt_cleanup.hpp"
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstring>
+#include <mutex>
+
+namespace kinegen {
+
+namespace {
+
+constexpr int kSlots = 32;
+constexpr int kPathBytes = 4096;
+enum State : int { kFree, kClaimed, kReady };
+
+struct Slot {
+  std::atomic<int> state{kFree};
+  char path[kPathBytes];
+};
+Slot slots[kSlots];
+std::atomic<pid_t> child{0};
+
+// Removes everything below the directory open as `fd` (closes it), depth
+// first, with getdents64 into a stack buffer (no allocation). A pass that
+// removes nothing ends it (an entry that cannot be removed stays).
+void remove_below(int fd, int depth) {
+  alignas(8) char buffer[4096];
+  for (bool removed = true; removed;) {
+    removed = false;
+    ::lseek(fd, 0, SEEK_SET);
+    for (long n; (n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer)) > 0;) {
+      for (long at = 0; at < n;) {
+        const auto* entry = reinterpret_cast<const struct dirent64*>(buffer + at);
+        at += entry->d_reclen;
+        const char* name = entry->d_name;
+        if (std::strcmp(name, ".") == 0 || std::strcmp(name, "..") == 0) continue;
+        if (entry->d_type == DT_DIR && depth < 64) {
+          const int sub = ::openat(fd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW);
+          if (sub >= 0) remove_below(sub, depth + 1);
+          removed = ::unlinkat(fd, name, AT_REMOVEDIR) == 0 || removed;
+        } else {
+          removed = ::unlinkat(fd, name, 0) == 0 || removed;
+        }
+      }
+    }
+  }
+  ::close(fd);
+}
+
+void remove_path(const char* path) {
+  if (::unlink(path) == 0) return;
+  const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW);
+  if (fd < 0) return;
+  remove_below(fd, 0);
+  ::rmdir(path);
+}
+
+void on_signal(int signal) {
+  if (const pid_t pid = child.load()) ::kill(-pid, SIGTERM);  // its process group (run_program)
+  for (Slot& s : slots) {
+    if (s.state.load() == kReady) remove_path(s.path);
+  }
+  ::signal(signal, SIG_DFL);
+  ::raise(signal);
+}
+
+}  // namespace
+
+void install_interrupt_cleanup() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    struct sigaction action {};
+    action.sa_handler = on_signal;
+    sigemptyset(&action.sa_mask);
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&action.sa_mask, s);  // one cleanup at a time
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(s, &action, nullptr);
+  });
+}
+
+RemovedOnSignal::RemovedOnSignal(const std::string& path) : slot_(-1) {
+  if (path.size() >= kPathBytes) return;
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = kFree;
+    if (slots[i].state.compare_exchange_strong(expected, kClaimed)) {
+      std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
+      slots[i].state.store(kReady);
+      slot_ = i;
+      return;
+    }
+  }
+}
+
+RemovedOnSignal::~RemovedOnSignal() {
+  if (slot_ >= 0) slots[slot_].state.store(kFree);
+}
+
+void set_interrupted_child(pid_t pid) { child.store(pid); }
+
+}  // namespace kinegen
