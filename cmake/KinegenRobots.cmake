@@ -1,9 +1,14 @@
 # Robot registration.
 #
 #   kinegen_add_robot(NAME FILE [OUTPUT_DIR DIR] [GROUP GROUP])
-#     Generates DIR/NAME/NAME.hpp and DIR/NAME/manifest.json from the robot file
-#     (DIR defaults to the committed generated/). The code is regenerated when the
-#     robot file, a template or the generator changes.
+#     DIR/NAME/NAME.hpp and DIR/NAME/manifest.json from the robot file. With an
+#     OUTPUT_DIR (in the build tree) they are generated at build time, again when
+#     the robot file, a template or the generator changes. Without one the
+#     committed generated/ is compiled as it is: no build writes into the source
+#     tree or needs the generator for it. The target update-generated writes it
+#     from robots/ (then commit it); the test GeneratedSync.CommittedCodeEqualsFreshGeneration
+#     fails when it is stale. A robot file without committed code is generated
+#     into the build tree.
 #   kinegen_robot_registry(TARGET [GROUP GROUP])
 #     An interface library that puts the group's generated headers on the include
 #     path and provides <kinegen/compiled_robots_GROUP.hpp> with
@@ -26,19 +31,35 @@ endfunction()
 
 function(kinegen_add_robot NAME FILE)
   cmake_parse_arguments(ARG "" "OUTPUT_DIR;GROUP" "" ${ARGN})
-  if(NOT ARG_OUTPUT_DIR)
-    set(ARG_OUTPUT_DIR ${KINEGEN_GENERATED_DIR})
-  endif()
   if(NOT ARG_GROUP)
     set(ARG_GROUP main)
   endif()
   get_filename_component(file_abs ${FILE} ABSOLUTE)
   file(RELATIVE_PATH source_name ${PROJECT_SOURCE_DIR} ${file_abs})
+  set(generate_command $<TARGET_FILE:kinegen-gen> ${source_name} --out)
+  if(NOT ARG_OUTPUT_DIR)
+    # The committed code, and the explicit step that rewrites it.
+    if(NOT TARGET update-generated)
+      add_custom_target(update-generated COMMENT "kinegen: generated/ written from robots/ (commit it)")
+    endif()
+    add_custom_command(TARGET update-generated POST_BUILD COMMAND ${generate_command} ${KINEGEN_GENERATED_DIR}
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
+    add_dependencies(update-generated kinegen-gen)
+    if(EXISTS ${KINEGEN_GENERATED_DIR}/${NAME}/${NAME}.hpp)
+      set_property(GLOBAL APPEND PROPERTY KINEGEN_ROBOTS_${ARG_GROUP} ${NAME})
+      set_property(GLOBAL PROPERTY KINEGEN_ROBOT_DIR_${ARG_GROUP} ${KINEGEN_GENERATED_DIR})
+      return()
+    endif()
+    message(WARNING "kinegen: ${source_name} has no code in generated/: it is generated into the build tree; "
+                    "run `cmake --build build --target update-generated` and commit generated/")
+    set(ARG_OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_new)
+    set_property(GLOBAL APPEND PROPERTY KINEGEN_NEW_ROBOT_DIRS_${ARG_GROUP} ${ARG_OUTPUT_DIR})
+  endif()
   set(stamp ${CMAKE_BINARY_DIR}/kinegen_stamps/${ARG_GROUP}_${NAME}.stamp)
   add_custom_command(
     OUTPUT ${stamp}
     BYPRODUCTS ${ARG_OUTPUT_DIR}/${NAME}/${NAME}.hpp ${ARG_OUTPUT_DIR}/${NAME}/manifest.json
-    COMMAND $<TARGET_FILE:kinegen-gen> ${source_name} --out ${ARG_OUTPUT_DIR}
+    COMMAND ${generate_command} ${ARG_OUTPUT_DIR}
     COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DEPENDS kinegen-gen ${file_abs}
@@ -46,7 +67,10 @@ function(kinegen_add_robot NAME FILE)
     VERBATIM)
   add_custom_target(kinegen_generate_${ARG_GROUP}_${NAME} DEPENDS ${stamp})
   set_property(GLOBAL APPEND PROPERTY KINEGEN_ROBOTS_${ARG_GROUP} ${NAME})
-  set_property(GLOBAL PROPERTY KINEGEN_ROBOT_DIR_${ARG_GROUP} ${ARG_OUTPUT_DIR})
+  set_property(GLOBAL APPEND PROPERTY KINEGEN_GENERATED_TARGETS_${ARG_GROUP} kinegen_generate_${ARG_GROUP}_${NAME})
+  if(NOT ARG_OUTPUT_DIR STREQUAL "${CMAKE_BINARY_DIR}/generated_new")
+    set_property(GLOBAL PROPERTY KINEGEN_ROBOT_DIR_${ARG_GROUP} ${ARG_OUTPUT_DIR})
+  endif()
 endfunction()
 
 function(kinegen_robot_registry TARGET)
@@ -56,6 +80,9 @@ function(kinegen_robot_registry TARGET)
   endif()
   get_property(robots GLOBAL PROPERTY KINEGEN_ROBOTS_${ARG_GROUP})
   get_property(robot_dir GLOBAL PROPERTY KINEGEN_ROBOT_DIR_${ARG_GROUP})
+  get_property(new_dirs GLOBAL PROPERTY KINEGEN_NEW_ROBOT_DIRS_${ARG_GROUP})
+  list(REMOVE_DUPLICATES new_dirs)
+  get_property(generation GLOBAL PROPERTY KINEGEN_GENERATED_TARGETS_${ARG_GROUP})
   set(includes "")
   set(entries "")
   set(types "")
@@ -81,8 +108,11 @@ ${includes}
 ")
   add_library(${TARGET} INTERFACE)
   target_include_directories(${TARGET} INTERFACE $<BUILD_INTERFACE:${robot_dir}> $<BUILD_INTERFACE:${registry_dir}>)
+  foreach(dir IN LISTS new_dirs)
+    target_include_directories(${TARGET} INTERFACE $<BUILD_INTERFACE:${dir}>)
+  endforeach()
   target_link_libraries(${TARGET} INTERFACE kinegen_codegen)
-  foreach(robot IN LISTS robots)
-    add_dependencies(${TARGET} kinegen_generate_${ARG_GROUP}_${robot})
+  foreach(target IN LISTS generation)  # code generated at build time (none for the committed robots)
+    add_dependencies(${TARGET} ${target})
   endforeach()
 endfunction()

@@ -6,9 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
-# Only what this job runs: the CLI and the helpers the demo needs (not the
-# tests, benchmarks, fuzzers or the Python module).
-tools/build.sh kinegen kinegen-calibration kinegen-vision
+# Only what this job runs: the CLI and the helper the demo runs in (not the
+# calibration helper, the generator, tests, benchmarks, fuzzers or the Python module).
+tools/build.sh kinegen kinegen-vision
 echo "kinegen: set-up and build took $((SECONDS - start)) s"
 kinegen=build/apps/kinegen/kinegen
 out=${1:-out}

@@ -22,3 +22,8 @@ foreach(tool kinegen kinegen-calibration kinegen-vision kinegen-generate)
   # Load only the shared libraries a tool calls into (start-up time).
   target_link_options(${tool} PRIVATE -Wl,--as-needed)
 endforeach()
+# One translation unit per executable: CLI11's header alone costs each file
+# that includes it about 10 s of compile time (code for its validator objects),
+# and every command file includes it.
+set_target_properties(kinegen_cli_common kinegen kinegen-calibration kinegen-vision kinegen-generate
+                      PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)

@@ -1,7 +1,8 @@
 // The committed generated/ must be exactly what the generator emits today from
-// robots/ and templates/. The build regenerates generated/ in the source tree,
-// so the comparison is against git's index (what will be committed) when the
-// source is a git checkout, and against the files on disk otherwise.
+// robots/ and templates/: the build compiles it as it is, and only the target
+// update-generated rewrites it. The comparison is against git's index (what
+// will be committed) when the source is a git checkout, and against the files
+// on disk otherwise.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -42,9 +43,9 @@ TEST(GeneratedSync, CommittedCodeEqualsFreshGeneration) {
     const auto files = kinegen::gen::generate(model, source_name);
     const std::string dir = "generated/" + model.name + "/";
     EXPECT_TRUE(committed(dir + model.name + ".hpp") == files.header)
-        << dir << model.name << ".hpp differs from what the generator emits: rebuild and commit generated/";
+        << dir << model.name << ".hpp differs from what the generator emits: run `cmake --build build --target update-generated` and commit generated/";
     EXPECT_TRUE(committed(dir + "manifest.json") == files.manifest)
-        << dir << "manifest.json differs from what the generator emits: rebuild and commit generated/";
+        << dir << "manifest.json differs from what the generator emits: run `cmake --build build --target update-generated` and commit generated/";
   }
   EXPECT_GE(robots, 7);  // the YAML and the URDF robots
 }
