@@ -65,9 +65,8 @@ std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, cons
 }
 
 JointTermSet terms_named(const std::string& name) {
-  for (JointTermSet t : {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All}) {
-    if (name == to_string(t) || (t == JointTermSet::All && name == "all")) return t;
-  }
+  const auto t = joint_term_set_from_string(name);
+  if (t && *t != JointTermSet::Auto) return *t;  // too few views, too much alike, for a cross-validation
   throw UsageError("--terms: expected none, compliance, harmonics or all with --images, got '" + name + "'");
 }
 

@@ -359,9 +359,10 @@ void add_calibrate(CLI::App& app, Command& command) {
       {"none", RobustLoss::None}, {"huber", RobustLoss::Huber}, {"cauchy", RobustLoss::Cauchy}};
   cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")->transform(CLI::CheckedTransformer(losses));
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
-  const std::map<std::string, JointTermSet> terms = {{"none", JointTermSet::None}, {"compliance", JointTermSet::Compliance},
-                                                     {"harmonics", JointTermSet::Harmonics}, {"all", JointTermSet::All},
-                                                     {"auto", JointTermSet::Auto}};
+  std::map<std::string, JointTermSet> terms;
+  for (JointTermSet t : {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All, JointTermSet::Auto}) {
+    terms[to_string(t)] = t;  // the library's words (joint_term_set_from_string)
+  }
   cmd->add_option("--terms", o->terms, "Non-geometric joint terms: none, compliance, harmonics, all, or auto (k-fold "
                                        "cross-validation keeps those that help)")
       ->transform(CLI::CheckedTransformer(terms));

@@ -31,10 +31,7 @@ struct PyCalibration {
 };
 
 JointTermSet term_set_named(const std::string& name) {
-  for (JointTermSet t : {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All,
-                         JointTermSet::Auto}) {
-    if (name == to_string(t) || (t == JointTermSet::All && name == "all")) return t;
-  }
+  if (const auto t = joint_term_set_from_string(name)) return *t;
   throw std::invalid_argument("terms: expected 'none', 'compliance', 'harmonics', 'all' or 'auto', got '" + name + "'");
 }
 

@@ -412,3 +412,18 @@ TEST(JointTerms, ComplianceIdentifiedInASensorFrameWithinItsUncertainty) {
 }
 
 }  // namespace
+
+namespace {
+
+// The joint-term sets' words go both ways in the library (the CLI and Python
+// use them): "all" is what to_string gives and what the parser takes.
+TEST(Calibration, JointTermSetWordsGoBothWays) {
+  for (kinegen::JointTermSet t : {kinegen::JointTermSet::None, kinegen::JointTermSet::Compliance, kinegen::JointTermSet::Harmonics,
+                                  kinegen::JointTermSet::All, kinegen::JointTermSet::Auto}) {
+    EXPECT_EQ(kinegen::joint_term_set_from_string(kinegen::to_string(t)), t) << kinegen::to_string(t);
+  }
+  EXPECT_STREQ(kinegen::to_string(kinegen::JointTermSet::All), "all");
+  EXPECT_FALSE(kinegen::joint_term_set_from_string("compliance+harmonics").has_value());
+}
+
+}  // namespace

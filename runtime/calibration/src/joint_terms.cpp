@@ -21,10 +21,17 @@ const char* to_string(JointTermSet terms) {
     case JointTermSet::None: return "none";
     case JointTermSet::Compliance: return "compliance";
     case JointTermSet::Harmonics: return "harmonics";
-    case JointTermSet::All: return "compliance+harmonics";
+    case JointTermSet::All: return "all";
     case JointTermSet::Auto: return "auto";
   }
   return "?";
+}
+
+std::optional<JointTermSet> joint_term_set_from_string(const std::string& word) {
+  for (JointTermSet t : {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All, JointTermSet::Auto}) {
+    if (word == to_string(t)) return t;
+  }
+  return std::nullopt;
 }
 
 namespace calibration_detail {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,7 @@ struct CalibrationOptions {
 
 // One candidate of the cross-validation: its terms and the held-out position RMS.
 struct TermCandidate {
-  std::string name;  // "none", "compliance", "harmonics", "compliance+harmonics"
+  std::string name;  // to_string of the set: "none", "compliance", "harmonics", "all"
   double cv_rms = 0;
   bool chosen = false;
 };
@@ -65,7 +66,10 @@ struct CalibrationResult {
   double estimated_position_sigma = 0, estimated_rotation_sigma = 0;
 };
 
+// "none", "compliance", "harmonics", "all", "auto": the words the CLI and
+// Python take, and joint_term_set_from_string's inverse.
 const char* to_string(JointTermSet terms);
+std::optional<JointTermSet> joint_term_set_from_string(const std::string& word);
 const char* to_string(PoseWeights weights);
 
 // Identifies the error parameters from measurements, and the joint terms of
