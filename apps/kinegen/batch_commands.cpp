@@ -37,11 +37,32 @@ std::vector<double> packed(const std::vector<Eigen::VectorXd>& rows, int n) {
   return q;
 }
 
+// The configurations file's rows outside the joint limits, said once on stderr
+// (as --q warns for one configuration): how many, and the first.
+void warn_outside_limits(const ChainModel& model, const std::vector<Eigen::VectorXd>& rows, const std::string& file) {
+  std::size_t outside = 0, first_row = 0;
+  int first_joint = -1;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (int i = 0; i < model.dof(); ++i) {
+      if (rows[k][i] >= model.joints[i].lower && rows[k][i] <= model.joints[i].upper) continue;
+      if (outside++ == 0) first_row = k, first_joint = i;
+      break;
+    }
+  }
+  if (outside == 0) return;
+  const Joint& j = model.joints[first_joint];
+  std::cerr << fmt::format("warning: {} of {} configurations in {} are outside the joint limits (first: line {}, joint {} "
+                           "({}) = {:.6g} outside [{:.6g}, {:.6g}])\n",
+                           outside, rows.size(), file, first_row + 2, first_joint + 1, j.name, rows[first_row][first_joint],
+                           j.lower, j.upper);
+}
+
 }  // namespace
 
 int run_fk_batch(const Robot& robot, const std::string& configurations, const std::string& out) {
   const ChainModel& model = robot.model();
   const auto rows = read_configurations(configurations, model);
+  warn_outside_limits(model, rows, configurations);
   std::string text = joined(joint_columns(model)) + ",x,y,z,r11,r12,r13,r21,r22,r23,r31,r32,r33\n";
   text.reserve(rows.size() * (model.dof() + 12) * 24);
   std::vector<double> T(16 * rows.size());
@@ -61,6 +82,7 @@ int run_fk_batch(const Robot& robot, const std::string& configurations, const st
 int run_jacobian_batch(const Robot& robot, const std::string& configurations, const std::string& out) {
   const ChainModel& model = robot.model();
   const auto rows = read_configurations(configurations, model);
+  warn_outside_limits(model, rows, configurations);
   std::vector<std::string> header = joint_columns(model);
   for (int r = 1; r <= 6; ++r)
     for (int c = 1; c <= model.dof(); ++c) header.push_back("j" + std::to_string(r) + "_" + std::to_string(c));

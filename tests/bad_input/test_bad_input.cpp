@@ -141,6 +141,10 @@ void generate_inputs() {
     }
     write_text(path, chain + "</robot>\n");
   });
+  once("long_cell.csv", [](const fs::path &path) {
+    write_text(path, "q1,q2,q3,q4,q5,q6,x,y,z\n0,0,0,0,0,0," +
+                         std::string(10'000'000, '7') + "x,0,0\n");
+  });
   once("big.yaml", [](const fs::path &path) {
     std::ifstream ta40(std::string(KINEGEN_SOURCE_DIR) + "/robots/ta40.yaml");
     std::stringstream big;

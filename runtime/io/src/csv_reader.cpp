@@ -103,11 +103,21 @@ void Reader::fail_header(const std::string& reason) const {
   throw MeasurementFileError(path_, header_line_, 1, "header", reason);
 }
 
+namespace {
+
+// A cell as quoted in a message: at most 40 characters of it (a 10 MB cell is not echoed whole).
+std::string quoted(const std::string& cell) {
+  if (cell.size() <= 40) return cell;
+  return cell.substr(0, 40) + "... (" + std::to_string(cell.size()) + " characters)";
+}
+
+}  // namespace
+
 double Reader::number(std::size_t column, double max, const std::string& unit) const {
   double v = 0;
-  if (!parse_number(cells_[column], dialect_.decimal, v)) fail(column, "'" + cells_[column] + "' is not a number");
+  if (!parse_number(cells_[column], dialect_.decimal, v)) fail(column, "'" + quoted(cells_[column]) + "' is not a number");
   const std::string problem = limits::range_problem(v, max, unit);
-  if (!problem.empty()) fail(column, problem + ", got " + cells_[column]);
+  if (!problem.empty()) fail(column, problem + ", got " + quoted(cells_[column]));
   return v;
 }
 
