@@ -167,7 +167,9 @@ int run_calibrate(const CalibrateOptions& o) {
   if (!o.report.empty()) {
     report::CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(o.method), to_string(o.loss)),
                                    validation ? &*validation : nullptr, o.validation, warnings};
-    report::write_calibration_report(o.report, *robot, m, r, info);
+    for (const std::string& missing : report::write_calibration_report(o.report, *robot, m, r, info)) {
+      std::cerr << "warning: report: " << missing << "\n";
+    }
   }
   if (!o.out.empty()) {
     const std::string text = calibrated_robot_text(

@@ -128,7 +128,9 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
     }
     notes.insert(notes.end(), c.arm.warnings.begin(), c.arm.warnings.end());
     const Measurements world = at_identified_points(contacts, c);
-    report::write_calibration_report(report, robot, world, c.arm, {in.points, "lm, fixed points", nullptr, "", notes});
+    for (const std::string& missing : report::write_calibration_report(report, robot, world, c.arm, {in.points, "lm, fixed points", nullptr, "", notes})) {
+      std::cerr << "warning: report: " << missing << "\n";
+    }
   }
   if (!out.empty()) {
     write_file_atomically(out, calibrated_robot_text(model, c.arm.errors, c.arm.joint_terms,

@@ -154,8 +154,10 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
     for (const auto& f : o.files) sources += (sources.empty() ? "" : ", ") + f;
     notes.push_back(fmt::format("{} sensor frame(s) identified with the arm; positions shown in the robot's world frame", series.size()));
     notes.insert(notes.end(), c.arm.warnings.begin(), c.arm.warnings.end());
-    report::write_calibration_report(o.report, robot, world, c.arm,
-                                     {sources, "lm, sensor frames", validation ? &*validation : nullptr, o.validation, notes});
+    for (const std::string& missing : report::write_calibration_report(o.report, robot, world, c.arm,
+                                     {sources, "lm, sensor frames", validation ? &*validation : nullptr, o.validation, notes})) {
+      std::cerr << "warning: report: " << missing << "\n";
+    }
   }
   if (!o.out.empty()) {
     write_file_atomically(o.out, calibrated_robot_text(model, c.arm.errors, c.arm.joint_terms,

@@ -94,3 +94,28 @@ TEST(CliReport, PoseWeightsEstimatedFromTheResiduals) {
 }
 
 }  // namespace
+
+namespace {
+
+// A figure gnuplot cannot draw is said on stderr and in the report's notes
+// (it was dropped silently with exit 0).
+TEST(CliReport, AFigureThatCannotBeDrawnIsSaid) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "kinegen_report_no_gnuplot";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bin");
+  std::ofstream(dir / "bin" / "gnuplot") << "#!/bin/sh\nexit 1\n";
+  fs::permissions(dir / "bin" / "gnuplot", fs::perms::owner_all);
+  const auto r = test_support::run_process("PATH='" + (dir / "bin").string() + "':\"$PATH\" " + std::string(KINEGEN_CLI) +
+                                           " calibrate ta40 --measurements " + KINEGEN_SOURCE_DIR +
+                                           "/tests/bad_input/files/ta40_valid40.csv --report " + (dir / "report").string() + " 2>&1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("warning: report: figure 'poses' was not drawn"), std::string::npos) << r.out;
+  std::ifstream in(dir / "report" / "report.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["plots"].size(), 0u);
+  bool noted = false;
+  for (const auto& n : j["notes"]) noted = noted || n.get<std::string>().find("'correlation' was not drawn") != std::string::npos;
+  EXPECT_TRUE(noted) << j["notes"].dump();
+}
+
+}  // namespace

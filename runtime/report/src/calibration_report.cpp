@@ -259,8 +259,8 @@ json pose_weights_json(const CalibrationResult& r) {
   return {{"mode", "estimated"}, {"position_sigma", r.estimated_position_sigma}, {"rotation_sigma", r.estimated_rotation_sigma}};
 }
 
-void write_calibration_report(const std::string& dir_text, const Robot& robot, const Measurements& fit,
-                              const CalibrationResult& result, const CalibrationReport& info) {
+std::vector<std::string> write_calibration_report(const std::string& dir_text, const Robot& robot, const Measurements& fit,
+                                                  const CalibrationResult& result, const CalibrationReport& info) {
   // Every file or none: written into a stage, moved into dir_text at the end.
   StagedDirectory staged(dir_text);
   const fs::path dir(staged.path());
@@ -284,14 +284,24 @@ void write_calibration_report(const std::string& dir_text, const Robot& robot, c
   j["joint_terms"] = joint_terms_json(result);
   if (fit.kind == Measurement::Pose) j["pose_weights"] = pose_weights_json(result);
   j["per_pose"] = {{"nominal", fit_errors.before}, {"calibrated", fit_errors.after}};
-  j["notes"] = info.notes;
   write_data(dir, fit_errors, info.validation ? &held_errors : nullptr, corr);
   const std::vector<std::string> drawn = draw(dir, fit_errors, info.validation ? &held_errors : nullptr, result.identifiability.kept,
                                               to_string(robot.model().length_unit));
   j["plots"] = drawn;
+  // A figure gnuplot could not draw is said, in the report and to the caller.
+  std::vector<std::string> missing;
+  for (const char* figure : {"poses", "validation", "histogram", "correlation"}) {
+    if ((info.validation || std::string(figure) != "validation") && std::find(drawn.begin(), drawn.end(), figure) == drawn.end()) {
+      missing.push_back(std::string("figure '") + figure + "' was not drawn: gnuplot failed or is not installed");
+    }
+  }
+  CalibrationReport shown = info;
+  shown.notes.insert(shown.notes.end(), missing.begin(), missing.end());
+  j["notes"] = shown.notes;
   write_file_atomically((dir / "report.json").string(), j.dump(2) + "\n");
-  write_file_atomically((dir / "report.html").string(), html_page(robot, info, j, drawn, iso));
+  write_file_atomically((dir / "report.html").string(), html_page(robot, shown, j, drawn, iso));
   staged.commit();
+  return missing;
 }
 
 }  // namespace kinegen::report

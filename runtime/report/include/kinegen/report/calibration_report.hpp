@@ -34,10 +34,11 @@ nlohmann::ordered_json joint_terms_json(const CalibrationResult& r);
 // rotation in rad): report.json's "pose_weights" and the CLI's output.
 nlohmann::ordered_json pose_weights_json(const CalibrationResult& r);
 
-// Writes DIR/report.html, DIR/report.json and the plots (DIR is created).
-// `fit` are the measurements the result was fitted to, in the robot's world
-// frame. Throws OutputError when DIR cannot be written.
-void write_calibration_report(const std::string& dir, const Robot& robot, const Measurements& fit,
-                              const CalibrationResult& result, const CalibrationReport& info);
+// Writes DIR/report.html, DIR/report.json and the plots (DIR is created), all
+// of them or none. `fit` are the measurements the result was fitted to, in the
+// robot's world frame. Throws OutputError when DIR cannot be written. Returns
+// a note for each figure gnuplot could not draw (also listed in the report).
+[[nodiscard]] std::vector<std::string> write_calibration_report(const std::string& dir, const Robot& robot, const Measurements& fit,
+                                                                const CalibrationResult& result, const CalibrationReport& info);
 
 }  // namespace kinegen::report
