@@ -68,6 +68,15 @@ json units_json(const ChainModel& model) {
   return {{"length", to_string(model.length_unit)}, {"angle", "rad"}};
 }
 
+namespace {
+
+// The largest length accepted in the robot's unit (docs/limits.md).
+double length_limit(const ChainModel& model) {
+  return limits::max_length(model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
+}
+
+}  // namespace
+
 Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees, const std::string& option) {
   const std::vector<double> values = parse_numbers(text, -1, option);
   if (static_cast<int>(values.size()) != model.dof()) {
@@ -78,7 +87,7 @@ Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, b
   for (int i = 0; i < model.dof(); ++i) {
     const bool revolute = model.joints[i].type == JointType::Revolute;
     q[i] = degrees && revolute ? values[i] * M_PI / 180.0 : values[i];
-    const double max = revolute ? limits::kMaxAngle : limits::max_length(model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
+    const double max = revolute ? limits::kMaxAngle : length_limit(model);
     const std::string problem = limits::range_problem(q[i], max, revolute ? "rad" : to_string(model.length_unit));
     if (!problem.empty()) throw UsageError(fmt::format("{}: joint {} ({}) {}, got {}", option, i + 1, model.joints[i].name, problem, values[i]));
     if (q[i] < model.joints[i].lower || q[i] > model.joints[i].upper) {
@@ -94,7 +103,7 @@ Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, b
 
 void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, const ChainModel& model,
                         const std::string& where) {
-  const double max = limits::max_length(model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
+  const double max = length_limit(model);
   for (int i = 0; i < 3; ++i) {
     const std::string problem = limits::range_problem(xyz[i], max, to_string(model.length_unit));
     if (!problem.empty()) throw UsageError(fmt::format("{}: the position's {} {}, got {}", where, "xyz"[i], problem, xyz[i]));
