@@ -42,6 +42,27 @@ if [ $# -eq 0 ]; then
   slow+='|BatchKernels\.IsaFilesDefineNoSharedSymbols'
   set -- -L unit -E "$slow"
 fi
+# LeakSanitizer's stop-the-world tracer sometimes crashes at exit in a process
+# with many threads ("Tracer caught signal 11", google/sanitizers#1353): the
+# test has passed and no leak is reported, LSan itself failed. Only when every
+# failed test passed its assertions and shows that crash, and no sanitizer
+# report, are the failed tests run once more; any other failure fails at once.
+tracer_crash_only() {
+  local log=Testing/Temporary/LastTest.log failed name block
+  failed=$(cut -d: -f2- Testing/Temporary/LastTestsFailed.log 2>/dev/null) || return 1
+  [ -n "$failed" ] || return 1
+  while IFS= read -r name; do
+    block=$(awk -v t="Testing: $name" 'substr($0, length($0) - length(t) + 1) == t {on = 1} on {print} on && /<end of output>/ {exit}' "$log")
+    grep -q 'Tracer caught signal' <<<"$block" || return 1
+    grep -q '\[  PASSED  \] 1 test' <<<"$block" || return 1
+    grep -qE 'ERROR: (Address|Leak|UndefinedBehavior)Sanitizer|runtime error:' <<<"$block" && return 1
+  done <<<"$failed"
+  return 0
+}
 started=$SECONDS
-ctest --output-on-failure -j "$(nproc)" "$@"
+if ! ctest --output-on-failure -j "$(nproc)" "$@"; then
+  tracer_crash_only || exit 1
+  echo "kinegen: LeakSanitizer's tracer crashed after a passing test (no leak reported); running the failed tests again"
+  ctest --output-on-failure --rerun-failed
+fi
 echo "kinegen: sanitized unit tests done in $((SECONDS - started)) s"
