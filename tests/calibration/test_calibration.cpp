@@ -427,3 +427,31 @@ TEST(Calibration, JointTermSetWordsGoBothWays) {
 }
 
 }  // namespace
+
+// jacobian_at is the derivative of fk_errors in q (central differences), for
+// revolute and prismatic joints, DH and URDF chains, with errors in every frame.
+TEST(Calibration, JacobianAtIsTheDerivativeOfTheArmWithErrors) {
+  for (const std::string name : {"ta40", "stanford", "ur5e", "panda"}) {
+    const Campaign c = campaign(name, 7, false, Measurement::Pose);
+    const auto& model = c.robot->model();
+    for (const Eigen::VectorXd& q : random_poses(model, 5, 11)) {
+      const Eigen::MatrixXd J = kinegen::jacobian_at(*c.robot, q, c.truth);
+      ASSERT_EQ(J.rows(), 6);
+      ASSERT_EQ(J.cols(), model.dof());
+      for (int i = 0; i < model.dof(); ++i) {
+        const double h = 1e-6;
+        Eigen::VectorXd plus = q, minus = q;
+        plus[i] += h;
+        minus[i] -= h;
+        const Eigen::Isometry3d a = c.robot->fk_errors(plus, c.truth), b = c.robot->fk_errors(minus, c.truth);
+        const Eigen::Vector3d v = (a.translation() - b.translation()) / (2 * h);
+        const Eigen::AngleAxisd w(a.linear() * b.linear().transpose());
+        EXPECT_LT((J.block<3, 1>(0, i) - v).norm(), 1e-6 * model.reach()) << name << " joint " << i;
+        EXPECT_LT((J.block<3, 1>(3, i) - w.angle() * w.axis() / (2 * h)).norm(), 1e-6) << name << " joint " << i;
+      }
+      // Without errors it is the nominal Jacobian.
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c.truth.size());
+      EXPECT_LT((kinegen::jacobian_at(*c.robot, q, zero) - c.robot->jacobian(q)).norm(), 1e-9 * model.reach()) << name;
+    }
+  }
+}

@@ -50,11 +50,6 @@ Eigen::Isometry3d ArmCost::frame(const FrameParameters& s) const {
   return S;
 }
 
-Eigen::VectorXd ArmCost::at(const Eigen::VectorXd& q, const Eigen::VectorXd& eps, const FrameParameters& s) const {
-  return residual(robot_.fk_errors(q, eps), m_, k_, robot_.model().reach(), frame(s)).cwiseProduct(
-      row_weights(m_, k_, robot_.model().reach()));
-}
-
 bool ArmCost::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
   const Eigen::VectorXd eps = expand_kept(parameters[0], kept_, robot_.model().dof());
   FrameParameters s = FrameParameters::Zero();
@@ -87,14 +82,10 @@ bool ArmCost::Evaluate(double const* const* parameters, double* residuals, doubl
     Eigen::Map<RowMajor>(jacobians[1], r.size(), frame_size_) = J;
   }
   if (basis_.cols() > 0 && jacobians[terms_block]) {
-    Eigen::MatrixXd dq(r.size(), q.size());
-    for (int i = 0; i < q.size(); ++i) {
-      Eigen::VectorXd plus = q, minus = q;
-      plus[i] += 1e-7;
-      minus[i] -= 1e-7;
-      dq.col(i) = (at(plus, eps, s) - at(minus, eps, s)) / 2e-7;
-    }
-    Eigen::Map<RowMajor>(jacobians[terms_block], r.size(), basis_.cols()) = dq * basis_;
+    // The arm's Jacobian with its errors, rotation rows at the arm's scale as in residual_jacobian.
+    Eigen::MatrixXd dq = jacobian_at(robot_, q, eps).topRows(r.size());
+    if (r.size() == 6) dq.bottomRows(3) *= reach;
+    Eigen::Map<RowMajor>(jacobians[terms_block], r.size(), basis_.cols()) = w.asDiagonal() * dq * basis_;
   }
   return true;
 }

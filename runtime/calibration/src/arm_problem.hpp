@@ -32,8 +32,8 @@ Eigen::MatrixXd selected_basis(const ChainModel& model, const Eigen::VectorXd& q
 // (analytic Jacobian); the frame, when frame_size is 6 (a sensor frame,
 // FrameParameters) or 3 (a fixed point: the frame's translation alone, the
 // measured position 0), by central differences; the joint-term coefficients,
-// when `basis` has columns (the joint values become q + basis c; central
-// differences through them).
+// when `basis` has columns (the joint values become q + basis c; the arm's
+// Jacobian with its errors, jacobian_at, times the basis).
 class ArmCost final : public ceres::CostFunction {
  public:
   ArmCost(const Robot& robot, const Measurements& m, std::size_t k, const std::vector<int>& kept, int frame_size,
@@ -41,7 +41,6 @@ class ArmCost final : public ceres::CostFunction {
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
  private:
-  Eigen::VectorXd at(const Eigen::VectorXd& q, const Eigen::VectorXd& eps, const FrameParameters& s) const;
   Eigen::Isometry3d frame(const FrameParameters& s) const;
   const Robot& robot_;
   const Measurements& m_;

@@ -97,16 +97,30 @@ void note_termination(const ceres::Solver::Summary& summary, CalibrationResult& 
 
 }  // namespace
 
-Eigen::MatrixXd error_jacobian_at(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps) {
+namespace {
+
+// The frames after each error transform: W_0 = base E_0, W_k = W_{k-1} A_k E_k.
+std::vector<Eigen::Isometry3d> error_frames(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps) {
   const ChainModel& model = robot.model();
   const std::vector<Eigen::Isometry3d> links = robot.link_transforms(q);
-  // Frames after each error transform: W_0 = base E_0, W_k = W_{k-1} A_k E_k.
   std::vector<Eigen::Isometry3d> W;
+  W.reserve(model.dof() + 1);
   W.push_back(model.base * error_isometry(eps.data()));
   for (int k = 1; k <= model.dof(); ++k) {
     W.push_back(W.back() * links[k - 1] * error_isometry(eps.data() + kErrorsPerFrame * k));
   }
-  return numeric::error_jacobian_from_frames(W, model.tool);
+  return W;
+}
+
+}  // namespace
+
+Eigen::MatrixXd error_jacobian_at(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps) {
+  return numeric::error_jacobian_from_frames(error_frames(robot, q, eps), robot.model().tool);
+}
+
+// W_i precedes joint i as frames(q)[i] does in the nominal chain.
+Eigen::MatrixXd jacobian_at(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps) {
+  return numeric::jacobian_from_frames(robot.model(), error_frames(robot, q, eps));
 }
 
 namespace {

@@ -42,8 +42,9 @@ Eigen::Isometry3d fk(const ChainModel& model, const Eigen::VectorXd& q) {
   return frames(model, q).back() * model.tool;
 }
 
-Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q) {
-  const std::vector<Eigen::Isometry3d> link = frames(model, q);
+Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q) { return jacobian_from_frames(model, frames(model, q)); }
+
+Eigen::MatrixXd jacobian_from_frames(const ChainModel& model, const std::vector<Eigen::Isometry3d>& link) {
   const Eigen::Vector3d tip = (link.back() * model.tool).translation();
   Eigen::MatrixXd J(6, model.dof());
   for (int i = 0; i < model.dof(); ++i) {

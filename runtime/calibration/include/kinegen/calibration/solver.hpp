@@ -82,6 +82,9 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& measurements
 // d(tool pose)/d delta of the chain with errors `eps`, where delta perturbs each
 // E_k on its right (6 x 6(n+1), position rows then rotation rows, world frame).
 Eigen::MatrixXd error_jacobian_at(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps);
+// d(tool pose)/dq of the chain with errors `eps`: the calibrated arm's geometric
+// Jacobian (6 x n, position rows then rotation rows, world frame).
+Eigen::MatrixXd jacobian_at(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps);
 
 struct ErrorStatistics {
   double rms = 0, mean = 0, max = 0, p95 = 0;

@@ -18,6 +18,9 @@ Eigen::Isometry3d fk(const ChainModel& model, const Eigen::VectorXd& q);
 // Geometric Jacobian (6 x n) of the tool point in the world frame: rows 0-2 the
 // linear velocity of the tool origin, rows 3-5 the angular velocity.
 Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q);
+// The same from the frames before each joint (frames[i] precedes joint i, the
+// last one is the flange), as `frames` gives them or with error transforms in.
+Eigen::MatrixXd jacobian_from_frames(const ChainModel& model, const std::vector<Eigen::Isometry3d>& frames);
 
 // Tool pose with the error model: base E_0 A_1 E_1 ... A_n E_n tool, with
 // exact rigid error transforms (eps has 6(n+1) entries, see error_model.hpp).
