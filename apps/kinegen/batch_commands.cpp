@@ -117,7 +117,7 @@ int run_ik_batch(const Robot& robot, const std::string& poses, const IkOptions& 
     if (calibration_errors && result.reachable) {
       result = refine_for_errors(robot, *calibration_errors, target, result, options);
     }
-    const int chosen = result.reachable ? choose_solution(model, result, options.current) : -1;
+    const int chosen = result.reachable ? choose_solution(model, result, options.current, options.weights) : -1;
     append_row(text, row);
     text += std::string(",") + (chosen >= 0 ? "1" : "0") + "," + std::to_string(result.solutions.size());
     if (chosen >= 0) {

@@ -15,6 +15,7 @@
 #include "kinegen/identification/point_identifiability.hpp"
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/ik/ik.hpp"
+#include "kinegen/ik/turns.hpp"
 #include "kinegen/io/dh_extraction.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
@@ -46,10 +47,10 @@ struct ModelOptions {
 };
 struct IkCommandOptions {
   RobotArgument robot;
-  std::string xyz, rpy, matrix, calibration, current, poses, out;
+  std::string xyz, rpy, matrix, calibration, current, weights, poses, out;
   std::optional<double> free_value;
   int free_joint = 0, scan = 0;  // free_joint 1-based (0: the robot file's or the chosen one)
-  bool position_only = false, json = false;
+  bool position_only = false, all_turns = false, json = false;
 };
 struct UrdfOptions {
   RobotArgument robot;
@@ -257,14 +258,41 @@ IkResult free_joint_scan(const Robot& robot, const Eigen::Isometry3d& target, in
   return r;
 }
 
+IkOptions ik_options(const IkCommandOptions& o, const ChainModel& model) {
+  IkOptions options;
+  options.position_only = o.position_only;
+  if (!o.current.empty()) options.current = parse_joints(o.current, model, false, "--current");
+  if (!o.weights.empty()) {
+    const std::vector<double> w = parse_numbers(o.weights, model.dof(), "--weights");
+    options.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), model.dof());
+    if ((options.weights.array() < 0).any()) throw UsageError("--weights: every weight must be 0 or more");
+  }
+  options.free_value = o.free_value;
+  options.free_joint = o.free_joint - 1;
+  return options;
+}
+
+// --all-turns: every 2 pi copy within the limits, of a complete (closed-form) solution set only.
+IkResult every_turn(const Robot& robot, const Eigen::Isometry3d& target, const IkResult& result, bool position_only,
+                    const std::optional<Eigen::VectorXd>& errors) {
+  if (result.method != "analytic") {
+    throw UsageError(fmt::format("--all-turns needs the complete solution set of a closed form; {} was solved by the "
+                                 "numeric search, which finds some solutions, not all{}",
+                                 robot.model().name, result.note.empty() ? "" : " (" + result.note + ")"));
+  }
+  try {
+    return all_turns(robot, target, result, position_only, errors);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--all-turns: ") + e.what());
+  }
+}
+
 int run_ik(const IkCommandOptions& o) {
   auto robot = load_robot(o.robot);
   const Eigen::VectorXd eps = apply_calibration(robot, o.calibration);
   const auto& model = robot->model();
   if (!o.poses.empty()) {
-    IkOptions options;
-    options.position_only = o.position_only;
-    if (!o.current.empty()) options.current = parse_joints(o.current, model, false, "--current");
+    IkOptions options = ik_options(o, model);
     std::optional<Eigen::VectorXd> errors;
     if (!o.calibration.empty()) errors = eps;
     return run_ik_batch(*robot, o.poses, options, errors, o.out);
@@ -290,15 +318,15 @@ int run_ik(const IkCommandOptions& o) {
     check_target_range({p[0], p[1], p[2]}, {a[0], a[1], a[2]}, model, o.rpy.empty() ? "--xyz" : "--xyz/--rpy");
     target = xyz_rpy(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(a[0], a[1], a[2]));
   }
-  IkOptions options;
-  options.position_only = o.position_only;
-  if (!o.current.empty()) options.current = parse_joints(o.current, model, false, "--current");
-  options.free_value = o.free_value;
-  options.free_joint = o.free_joint - 1;
+  const IkOptions options = ik_options(o, model);
   if ((o.free_value || o.scan) && model.dof() != 7) {
     throw UsageError(fmt::format("--free and --scan are for 7-joint arms; {} has {} joints", model.name, model.dof()));
   }
   if (o.free_joint > model.dof()) throw UsageError(fmt::format("--free-joint: {} has joints 1 to {}", model.name, model.dof()));
+  if (o.all_turns && model.dof() == 7 && !o.free_value && !o.scan) {
+    throw UsageError(fmt::format("--all-turns: {} has 7 joints, so a pose has infinitely many solutions; hold the free "
+                                 "joint with --free VALUE (or --scan N)", model.name));
+  }
   IkResult result = o.scan ? free_joint_scan(*robot, target, o.scan, options) : solve_ik(*robot, target, options);
   std::string refined_for;
   if (!o.calibration.empty() && result.reachable) {
@@ -307,7 +335,8 @@ int run_ik(const IkCommandOptions& o) {
       refined_for = o.calibration;
     }
   }
-  const int chosen = choose_solution(model, result, options.current);
+  if (o.all_turns) result = every_turn(*robot, target, result, o.position_only, refined_for.empty() ? std::nullopt : std::optional(eps));
+  const int chosen = choose_solution(model, result, options.current, options.weights);
   const char* unit = to_string(model.length_unit);
   if (o.json) {
     json solutions = json::array();
@@ -322,7 +351,7 @@ int run_ik(const IkCommandOptions& o) {
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", result.method},
                       {"code", result.code}, {"structure", result.structure}, {"note", result.note},
                       {"reachable", result.reachable}, {"distance_outside", result.distance_outside},
-                      {"calibration", refined_for}, {"solutions", solutions}, {"chosen", chosen}}
+                      {"calibration", refined_for}, {"all_turns", o.all_turns}, {"solutions", solutions}, {"chosen", chosen}}
                      .dump(2)
               << "\n";
   } else if (!result.reachable) {
@@ -442,12 +471,16 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   auto* rpy = ik_cmd->add_option("--rpy", ik->rpy, "Target orientation roll,pitch,yaw (rad; fixed axes x, y, z as in URDF)");
   auto* matrix = ik_cmd->add_option("--matrix", ik->matrix, "Target as the 3 x 4 [R | p], row by row");
   ik_cmd->add_option("--calibration", ik->calibration, "Calibrated robot file: refine the solutions for the real arm");
-  ik_cmd->add_option("--current", ik->current, "Current joint values q1,...,qn (rad)");
+  ik_cmd->add_option("--current", ik->current, "Current joint values q1,...,qn (rad): each solution at its turn nearest "
+                     "them, and the nearest solution chosen");
+  ik_cmd->add_option("--weights", ik->weights, "Per-joint weights w1,...,wn of the chooser's distance to --current "
+                     "(sqrt(sum w dq^2); default all 1)");
+  auto* all_turns = ik_cmd->add_flag("--all-turns", ik->all_turns, "Every 2 pi copy of every solution within the joint limits");
   ik_cmd->add_flag("--position-only", ik->position_only, "Orientation free");
   auto* poses = ik_cmd->add_option("--poses", ik->poses, "CSV of targets (header x,y,z,roll,pitch,yaw): the chosen solution per row");
   // One target form at a time: a second one would silently lose.
   matrix->excludes(xyz)->excludes(rpy)->excludes(poses);
-  poses->excludes(xyz)->excludes(rpy);
+  poses->excludes(xyz)->excludes(rpy)->excludes(all_turns);  // a batch writes one chosen solution per row
   as_output(ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)"));
   ik_cmd->add_option("--free", ik->free_value, "7-joint arms: hold the free joint at this value (rad), solve the rest in closed form")
       ->check(finite_in(-1e3, 1e3));

@@ -12,6 +12,7 @@
 #include "bindings.hpp"
 #include "kinegen/core/file_error.hpp"
 #include "kinegen/ik/ik.hpp"
+#include "kinegen/ik/turns.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace kinegen::python {
@@ -178,7 +179,8 @@ py::dict model_summary(const PyRobot& r, const std::string& measure) {
 }
 
 std::vector<IkSolution> ik(const PyRobot& r, const Eigen::Matrix4d& T, const std::optional<Eigen::VectorXd>& current,
-                           bool position_only, std::optional<double> free) {
+                           bool position_only, std::optional<double> free, bool every_turn,
+                           const std::optional<Eigen::VectorXd>& weights) {
   const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0 ||
       (T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-12) {
@@ -187,10 +189,17 @@ std::vector<IkSolution> ik(const PyRobot& r, const Eigen::Matrix4d& T, const std
   if (current && current->size() != r.model().dof()) {
     throw std::invalid_argument("ik: current must have shape (" + std::to_string(r.model().dof()) + ",)");
   }
+  if (weights && (weights->size() != r.model().dof() || (weights->array() < 0).any() || !weights->allFinite())) {
+    throw std::invalid_argument("ik: weights must have shape (" + std::to_string(r.model().dof()) + ",), each finite and >= 0");
+  }
+  if (every_turn && r.model().dof() == 7 && !free) {
+    throw std::invalid_argument("ik: all_turns on a 7-joint arm needs free (a pose has infinitely many solutions otherwise)");
+  }
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
   target.matrix() = T;
   IkOptions options;
   options.current = current;
+  if (weights) options.weights = *weights;
   options.position_only = position_only;
   options.free_value = free;
   if (free && (r.model().dof() != 7 || !std::isfinite(*free))) {
@@ -199,8 +208,15 @@ std::vector<IkSolution> ik(const PyRobot& r, const Eigen::Matrix4d& T, const std
   }
   py::gil_scoped_release release;
   IkResult result = solve_ik(*r.robot, target, options);
+  if (every_turn && result.reachable) {
+    if (result.method != "analytic") {
+      throw std::invalid_argument("ik: all_turns needs the complete solution set of a closed form; this target was "
+                                  "solved by the numeric search");
+    }
+    result = all_turns(*r.robot, target, result, position_only);
+  }
   // The preferred solution (limits, the robot file's preferences, nearest) first.
-  const int chosen = result.reachable ? choose_solution(r.model(), result, current) : -1;
+  const int chosen = result.reachable ? choose_solution(r.model(), result, current, options.weights) : -1;
   if (chosen > 0) std::rotate(result.solutions.begin(), result.solutions.begin() + chosen, result.solutions.begin() + chosen + 1);
   return result.solutions;
 }
@@ -242,10 +258,12 @@ void bind_robot(py::module_& m) {
       .def("model", &model_summary, py::arg("measure") = "position",
            "Identifiable and eliminated error parameters, with the rule and reason of each elimination")
       .def("ik", &ik, py::arg("target"), py::arg("current") = std::nullopt, py::arg("position_only") = false,
-           py::arg("free") = std::nullopt,
+           py::arg("free") = std::nullopt, py::arg("all_turns") = false, py::arg("weights") = std::nullopt,
            "Every solution of fk(q) = target (4 x 4), the preferred one first; [] when unreachable. Closed form where "
            "the structure allows (spherical wrist, three parallel axes, general 6R); 7-joint arms: `free` holds the "
-           "free joint at that angle and solves the other six in closed form")
+           "free joint at that angle and solves the other six in closed form. With `current`, each solution is at its "
+           "2 pi turn nearest it; `all_turns` lists every 2 pi copy within the joint limits; `weights` (dof,) weigh "
+           "the distance to `current` that chooses")
       .def("__repr__", [](const PyRobot& r) {
         return "kinegen.Robot('" + r.model().name + "', dof=" + std::to_string(r.model().dof()) + ", backend='" +
                r.robot->backend() + "')";

@@ -150,6 +150,26 @@ def test_ik_closed_forms_beyond_the_spherical_wrist():
         ur5.ik(ur5.fk(q), free=0.1)
 
 
+def test_ik_every_turn():
+    # UR5 (limits +-360 deg): the current configuration with q6 - 2 pi is chosen as it is; all_turns gives 512.
+    ur5 = kinegen.Robot("ur5")
+    q = np.array([0.3, -1.2, 1.4, -0.5, 1.1, 0.7])
+    current = q - np.array([0, 0, 0, 0, 0, 2 * np.pi])
+    first = ur5.ik(ur5.fk(q), current=current)[0]
+    assert np.abs(first.q - current).max() < 1e-9
+    every = ur5.ik(ur5.fk(q), current=current, all_turns=True)
+    assert len(every) == 512
+    assert np.abs(every[0].q - current).max() < 1e-9
+    assert all(s.within_limits and s.position_residual < 1e-9 for s in every)
+    assert len({tuple(np.round(s.q, 6)) for s in every}) == 512
+    assert np.abs(ur5.ik(ur5.fk(q), current=current, weights=np.ones(6))[0].q - current).max() < 1e-9
+    with pytest.raises(ValueError, match="weights"):
+        ur5.ik(ur5.fk(q), current=current, weights=np.ones(2))
+    panda = kinegen.Robot("panda")
+    with pytest.raises(ValueError, match="all_turns"):
+        panda.ik(panda.fk(np.zeros(7) + 0.3), all_turns=True)
+
+
 def test_calibration_recovers_the_truth(ta40):
     rng = np.random.default_rng(7)
     n = 6 * (ta40.dof + 1)

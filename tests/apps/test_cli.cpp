@@ -348,6 +348,42 @@ TEST(Cli, IkPrintsEverySolutionAndReportsUnreachable) {
   EXPECT_EQ(nlohmann::json::parse(numeric.out)["method"], "numeric");
 }
 
+// Every turn (issue 26 item 1): the UR5 (limits +-360 deg) at the issue's target,
+// its current configuration with q6 - 2 pi: that configuration itself is chosen,
+// and --all-turns lists the 512 copies within the limits, each on the target.
+TEST(Cli, IkChoosesTheCurrentTurnAndListsEveryTurn) {
+  const auto fk = nlohmann::json::parse(kinegen("fk ur5 --q 0.3,-1.2,1.4,-0.5,1.1,0.7 --json", false).out);
+  std::string exact;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) exact += nlohmann::json(fk["rotation"][r][c]).dump() + ",";
+    exact += nlohmann::json(fk["translation"][r]).dump() + (r < 2 ? "," : "");
+  }
+  const std::string current = " --current 0.3,-1.2,1.4,-0.5,1.1," + fmt_number(0.7 - 2 * M_PI);
+  const Result one = kinegen("ik ur5 --matrix " + exact + current + " --json", false);
+  ASSERT_EQ(one.code, 0) << one.out;
+  const auto j = nlohmann::json::parse(one.out);
+  const auto chosen = j["solutions"][j["chosen"].get<int>()]["q"];
+  const std::vector<double> expected = {0.3, -1.2, 1.4, -0.5, 1.1, 0.7 - 2 * M_PI};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(chosen[i].get<double>(), expected[i], 1e-9) << i;
+  const Result all = kinegen("ik ur5 --matrix " + exact + current + " --all-turns --json", false);
+  ASSERT_EQ(all.code, 0) << all.out;
+  const auto a = nlohmann::json::parse(all.out);
+  EXPECT_TRUE(a["all_turns"].get<bool>());
+  ASSERT_EQ(a["solutions"].size(), 512u);
+  for (const auto& s : a["solutions"]) {
+    EXPECT_TRUE(s["within_limits"].get<bool>());
+    EXPECT_LT(s["position_residual"].get<double>(), 1e-9);
+    EXPECT_LT(s["rotation_residual"].get<double>(), 1e-9);
+  }
+  const auto chosen_all = a["solutions"][a["chosen"].get<int>()]["q"];
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(chosen_all[i].get<double>(), expected[i], 1e-9) << i;
+  // Weights: joint 6 weighed 0, the chooser picks by the other joints alone (still the same configuration).
+  const Result weighted = kinegen("ik ur5 --matrix " + exact + current + " --weights 1,1,1,1,1,0 --json", false);
+  ASSERT_EQ(weighted.code, 0) << weighted.out;
+  const auto w = nlohmann::json::parse(weighted.out);
+  EXPECT_NEAR(w["solutions"][w["chosen"].get<int>()]["q"][4].get<double>(), 1.1, 1e-9);
+}
+
 // The issue's example: a UR5 target had 7 numeric solutions; the generated
 // three-parallel-axes ik() gives all 8. A Panda with a free joint, and a scan of it.
 TEST(Cli, IkClosedFormsBeyondTheSphericalWrist) {

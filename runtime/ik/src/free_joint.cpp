@@ -2,6 +2,7 @@
 
 #include "kinegen/core/chain_views.hpp"
 #include "kinegen/ik/closed_form.hpp"
+#include "kinegen/ik/turns.hpp"
 #include "solution_tools.hpp"
 
 namespace kinegen {
@@ -92,6 +93,7 @@ IkResult FreeJointIk::solve(const Robot& robot, const Eigen::Isometry3d& target,
     }
   }
   result.reachable = !result.solutions.empty();
+  if (options.current) turn_toward(model_, result, *options.current, free_joint_);
   return result;
 }
 

@@ -1,4 +1,5 @@
 #include "kinegen/ik/ik.hpp"
+#include "kinegen/ik/turns.hpp"
 
 #include "kinegen/ik/closed_form.hpp"
 
@@ -249,7 +250,9 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
   return result;
 }
 
-IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
+namespace {
+
+IkResult solve_principal(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
   if (options.free_value) {
     std::string why;
     const auto free = FreeJointIk::derive(robot.model(), options.free_joint, &why);
@@ -284,6 +287,15 @@ IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkO
   return numeric_ik(robot, target, options);
 }
 
+}  // namespace
+
+IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
+  IkResult result = solve_principal(robot, target, options);
+  // A held free joint: FreeJointIk turned the other joints itself.
+  if (options.current && !options.free_value) turn_toward(robot.model(), result, *options.current);
+  return result;
+}
+
 namespace {
 
 // The elbow (frame 2's origin) above the line from the shoulder (frame 1) to
@@ -308,20 +320,27 @@ bool satisfies(const ChainModel& model, IkPreference preference, const Eigen::Ve
 
 }  // namespace
 
-int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current) {
-  int best = -1;
-  double best_cost = INFINITY;
+int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current,
+                    const Eigen::VectorXd& weights) {
+  if (weights.size() != 0 && (weights.size() != model.dof() || (weights.array() < 0).any() || !weights.allFinite())) {
+    throw std::invalid_argument("IK joint weights: expected " + std::to_string(model.dof()) +
+                                " finite values >= 0, given " + std::to_string(weights.size()));
+  }
   const Eigen::VectorXd reference = current ? *current : Eigen::VectorXd((model.lower_limits() + model.upper_limits()) / 2);
-  const std::size_t rules = model.ik_preferences.size();
+  const Eigen::VectorXd w = weights.size() ? weights : Eigen::VectorXd::Ones(model.dof());
+  // Lexicographic: limits, then each declared preference in order, then the
+  // weighted distance; no distance can outweigh a rule.
+  std::vector<bool> best_rules;
+  double best_distance = INFINITY;
+  int best = -1;
   for (std::size_t k = 0; k < result.solutions.size(); ++k) {
     const IkSolution& s = result.solutions[k];
-    // Lexicographic: limits, then each declared preference in order, then the distance.
-    double cost = (s.q - reference).norm();
-    if (!s.within_limits) cost += 1e3 * std::pow(2.0, static_cast<double>(rules + 1));
-    for (std::size_t r = 0; r < rules; ++r) {
-      if (!satisfies(model, model.ik_preferences[r], s.q)) cost += 1e3 * std::pow(2.0, static_cast<double>(rules - r - 1));
+    std::vector<bool> broken = {!s.within_limits};
+    for (IkPreference p : model.ik_preferences) broken.push_back(!satisfies(model, p, s.q));
+    const double distance = std::sqrt((w.array() * (s.q - reference).array().square()).sum());
+    if (best < 0 || broken < best_rules || (broken == best_rules && distance < best_distance)) {
+      best = static_cast<int>(k), best_rules = broken, best_distance = distance;
     }
-    if (cost < best_cost) best_cost = cost, best = static_cast<int>(k);
   }
   return best;
 }

@@ -36,6 +36,7 @@ struct IkOptions {
   // robot file's or the chosen one) at this value and solve the rest in closed form.
   std::optional<double> free_value;
   int free_joint = -1;
+  Eigen::VectorXd weights;  // the chooser's per-joint weights of the distance to `current` (empty: all 1)
 };
 
 // The analytic solver of a robot, when its structure allows one.
@@ -60,13 +61,18 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
 // Analytic when the structure allows (and the target is a full pose): the
 // robot's generated ik() when it is compiled in, ClosedFormIk (closed_form.hpp)
 // otherwise, FreeJointIk for a 7-joint arm given options.free_value; numeric otherwise.
+// With options.current, every revolute joint is at its 2 pi copy within the
+// limits nearest the current value (turn_toward); else the copy fit_limits gives.
 IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options);
 
-// Index of the preferred solution, or -1: within limits first; then the
-// robot file's IK preferences in order (ChainModel::ik_preferences, e.g. the
-// TA-40's elbow up); then the smallest distance to `current` (or to the middle
-// of the limits).
-int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current);
+// Index of the preferred solution, or -1, lexicographically (no distance
+// outweighs a rule): within limits first; then the robot file's IK preferences
+// in order (ChainModel::ik_preferences, e.g. the TA-40's elbow up); then the
+// smallest distance to `current` (or to the middle of the limits), weighted per
+// joint by `weights` (empty: all 1; sqrt(sum w_i dq_i^2)). solve_ik with
+// options.current already moved each solution to its turn nearest it (turns.hpp).
+int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current,
+                    const Eigen::VectorXd& weights = {});
 
 // Newton steps on fk_errors(q, eps) from each solution, so that the arm with
 // errors eps (a calibrated arm) reaches the target to `tolerance` x reach.
