@@ -89,6 +89,7 @@ void check_output_paths(const CLI::App& app);
 // Ceres, OpenCV or GiNaC.
 using Group = void (*)(CLI::App& app, Command& command);
 void add_kinematics_commands(CLI::App& app, Command& command);
+void add_export_commands(CLI::App& app, Command& command);
 void add_calibration_commands(CLI::App& app, Command& command);
 void add_vision_commands(CLI::App& app, Command& command);
 void add_generate_commands(CLI::App& app, Command& command);

@@ -16,7 +16,6 @@
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/ik/turns.hpp"
-#include "kinegen/io/dh_extraction.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/kinematics/check.hpp"
@@ -51,13 +50,6 @@ struct IkCommandOptions {
   std::optional<double> free_value;
   int free_joint = 0, scan = 0;  // free_joint 1-based (0: the robot file's or the chosen one)
   bool position_only = false, all_turns = false, json = false;
-};
-struct UrdfOptions {
-  RobotArgument robot;
-  std::string name, out;
-};
-struct DhOptions {
-  std::string file, base, tip, out;
 };
 
 int run_fk(const JointsOptions& o) {
@@ -400,27 +392,6 @@ int run_robots(const RobotsOptions& o) {
   return 0;
 }
 
-int run_urdf(const UrdfOptions& o) {
-  ChainModel model = load_robot(o.robot)->model();
-  if (!o.name.empty()) model.name = o.name;
-  print_or_write(urdf_text(model), o.out);
-  return 0;
-}
-
-int run_dh(const DhOptions& o) {
-  const bool urdf = o.file.size() > 5 && o.file.compare(o.file.size() - 5, 5, ".urdf") == 0;
-  const ChainModel model = urdf ? load_urdf_file(o.file, o.base, o.tip) : load_robot(o.file)->model();
-  std::string why;
-  const auto text = dh_robot_text(model, &why);
-  if (!text) {
-    std::cerr << "error: " << o.file << ": not DH-representable: " << why << "\n";
-    return 1;
-  }
-  print_or_write(*text, o.out);
-  return 0;
-}
-
-
 }  // namespace
 
 void add_kinematics_commands(CLI::App& app, Command& command) {
@@ -491,22 +462,6 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
       ->check(CLI::Range(1, 100000));
   ik_cmd->add_flag("--json", ik->json, "Print one JSON object");
   on_run(ik_cmd, command, ik, run_ik);
-
-
-  auto urdf = std::make_shared<UrdfOptions>();
-  auto* urdf_cmd = app.add_subcommand("urdf", "Write a URDF of a robot (for viewing a DH robot in common robotics tools)");
-  add_robot_options(urdf_cmd, urdf->robot);
-  urdf_cmd->add_option("--name", urdf->name, "Robot name in the URDF (default: the robot's)");
-  as_output(urdf_cmd->add_option("--out", urdf->out, "File to write (default: standard output)"));
-  on_run(urdf_cmd, command, urdf, run_urdf);
-
-  auto dh = std::make_shared<DhOptions>();
-  auto* dh_cmd = app.add_subcommand("dh", "The equivalent standard DH table (a robot file) of a URDF chain or any robot");
-  dh_cmd->add_option("FILE", dh->file, "URDF file, robot file or compiled-in robot")->required();
-  dh_cmd->add_option("--base", dh->base, "URDF: the chain's base link");
-  dh_cmd->add_option("--tip", dh->tip, "URDF: the chain's tip link");
-  as_output(dh_cmd->add_option("--out", dh->out, "File to write (default: standard output)"));
-  on_run(dh_cmd, command, dh, run_dh);
 }
 
 }  // namespace kinegen::cli

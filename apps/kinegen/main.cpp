@@ -78,5 +78,5 @@ int main(int argc, char** argv) {
   }
   std::vector<std::pair<std::string, std::string>> listed;
   for (const Helper& h : kHelpers) listed.emplace_back(h.command, h.description);
-  return kinegen::cli::cli_main(argc, argv, {kinegen::cli::add_kinematics_commands}, listed);
+  return kinegen::cli::cli_main(argc, argv, {kinegen::cli::add_kinematics_commands, kinegen::cli::add_export_commands}, listed);
 }

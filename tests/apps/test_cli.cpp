@@ -384,6 +384,32 @@ TEST(Cli, IkChoosesTheCurrentTurnAndListsEveryTurn) {
   EXPECT_NEAR(w["solutions"][w["chosen"].get<int>()]["q"][4].get<double>(), 1.1, 1e-9);
 }
 
+// kinegen export (issue 26 item 3): the ABB IRB 2400's OPW parameters as
+// opw_kinematics publishes them, to a file MoveIt's OPW plugin reads; DH and
+// URDF as further formats of the one command.
+TEST(Cli, ExportWritesOpwDhAndUrdf) {
+  const fs::path dir = temp_dir("export");
+  const std::string abb = std::string(KINEGEN_SOURCE_DIR) + "/tests/io/files/abb_irb2400.urdf";
+  const Result opw = kinegen("export " + abb + " --format opw --out " + (dir / "opw.yaml").string());
+  ASSERT_EQ(opw.code, 0) << opw.out;
+  std::ifstream in(dir / "opw.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* line : {"  a1: 0.1\n", "  a2: -0.135\n", "  b: 0\n", "  c1: 0.615\n", "  c2: 0.705\n", "  c3: 0.755\n",
+                           "  c4: 0.085\n", "kinematics_solver_joint_offsets: [0, 0, -1.5707963267949, 0, 0, 0]\n",
+                           "kinematics_solver_joint_sign_corrections: [1, 1, 1, 1, 1, 1]\n"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << " in\n" << text;
+  }
+  // The DH case reads back as the same arm.
+  const Result dh = kinegen("export " + abb + " --format dh --out " + (dir / "abb_dh.yaml").string());
+  ASSERT_EQ(dh.code, 0) << dh.out;
+  const auto a = nlohmann::json::parse(kinegen("fk " + abb + " --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false).out);
+  const auto b = nlohmann::json::parse(kinegen("fk " + (dir / "abb_dh.yaml").string() + " --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false).out);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a["translation"][i].get<double>(), b["translation"][i].get<double>(), 1e-9);
+  const Result urdf = kinegen("export ta40 --format urdf --name my_ta40");
+  ASSERT_EQ(urdf.code, 0);
+  EXPECT_NE(urdf.out.find("<robot name=\"my_ta40\""), std::string::npos) << urdf.out.substr(0, 300);
+}
+
 // The issue's example: a UR5 target had 7 numeric solutions; the generated
 // three-parallel-axes ik() gives all 8. A Panda with a free joint, and a scan of it.
 TEST(Cli, IkClosedFormsBeyondTheSphericalWrist) {

@@ -1,0 +1,111 @@
+// The arm out to other tools' formats: `kinegen export ROBOT [--calibration CAL]
+// --format opw|dh|urdf [--out FILE]`; `kinegen urdf` and `kinegen dh` are its
+// urdf and dh cases under their earlier names.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "arguments.hpp"
+#include "cli.hpp"
+#include "kinegen/io/dh_extraction.hpp"
+#include "kinegen/io/opw_parameters.hpp"
+#include "kinegen/io/urdf_file.hpp"
+
+namespace kinegen::cli {
+
+namespace {
+
+enum class ExportFormat { Opw, Dh, Urdf };
+constexpr const char* kExportFormats = "opw, dh, urdf";
+
+const char* to_string(ExportFormat f) { return f == ExportFormat::Opw ? "opw" : f == ExportFormat::Dh ? "dh" : "urdf"; }
+
+std::optional<ExportFormat> export_format_from_string(const std::string& word) {
+  for (ExportFormat f : {ExportFormat::Opw, ExportFormat::Dh, ExportFormat::Urdf}) {
+    if (word == to_string(f)) return f;
+  }
+  return std::nullopt;
+}
+
+struct ExportOptions {
+  RobotArgument robot;
+  std::string calibration, format, name, out;
+  bool drop_terms = false;
+};
+
+// The arm to export: the robot, with a calibration's errors folded into its
+// geometry. Joint terms have no place in these formats: refused unless dropped.
+ChainModel exported_model(const ExportOptions& o) {
+  auto robot = load_robot(o.robot);
+  const Eigen::VectorXd eps = apply_calibration(robot, o.calibration);
+  ChainModel model = robot->model();
+  if (!model.joint_terms.empty()) {
+    if (!o.drop_terms) {
+      throw UsageError(fmt::format("{} has joint terms (compliance or harmonics), which the {} format cannot hold; give "
+                                   "--drop-terms to export the geometric part alone", o.calibration.empty() ? o.robot.file : o.calibration,
+                                   o.format));
+    }
+    std::cerr << "warning: the joint terms are dropped: the exported arm is the calibration's geometric part only\n";
+    model.joint_terms = {};
+  }
+  if (eps.size() > 0 && eps.any()) {
+    apply_errors(model, eps);
+    model.source_path = o.calibration;  // what the output's provenance names
+  }
+  if (!o.name.empty()) model.name = o.name;
+  return model;
+}
+
+int run_export(const ExportOptions& o) {
+  const auto format = export_format_from_string(o.format);
+  if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", kExportFormats, o.format));
+  const ChainModel model = exported_model(o);
+  std::string why;
+  switch (*format) {
+    case ExportFormat::Urdf: print_or_write(urdf_text(model), o.out); return 0;
+    case ExportFormat::Dh: {
+      const auto text = dh_robot_text(model, &why);
+      if (!text) throw UsageError(fmt::format("{}: not DH-representable: {}", model.name, why));
+      print_or_write(*text, o.out);
+      return 0;
+    }
+    case ExportFormat::Opw: {
+      const auto p = opw_parameters(model, &why);
+      if (!p) throw UsageError(fmt::format("{} has no OPW parameters: {}", model.name, why));
+      print_or_write(opw_yaml(*p, model), o.out);
+      return 0;
+    }
+  }
+  return 2;
+}
+
+CLI::App* add_export_options(CLI::App& app, const char* name, const char* help, ExportOptions& o, bool with_format) {
+  auto* cmd = app.add_subcommand(name, help);
+  add_robot_options(cmd, o.robot);
+  cmd->add_option("--calibration", o.calibration, "Calibrated robot file: export the calibrated arm");
+  cmd->add_flag("--drop-terms", o.drop_terms, "Export a calibration with joint terms as its geometric part alone");
+  if (with_format) cmd->add_option("--format", o.format, std::string("Output format: ") + kExportFormats)->required();
+  if (o.format == "urdf" || with_format) cmd->add_option("--name", o.name, "Robot name in the output (default: the robot's)");
+  as_output(cmd->add_option("--out", o.out, "File to write (default: standard output)"));
+  return cmd;
+}
+
+}  // namespace
+
+void add_export_commands(CLI::App& app, Command& command) {
+  auto any = std::make_shared<ExportOptions>();
+  on_run(add_export_options(app, "export", "Write the (calibrated) arm for other tools: OPW parameters (opw_kinematics, "
+                                           "MoveIt), a standard DH robot file, or a URDF", *any, true),
+         command, any, run_export);
+  auto urdf = std::make_shared<ExportOptions>();
+  urdf->format = "urdf";
+  on_run(add_export_options(app, "urdf", "Write a URDF of a robot (kinegen export --format urdf)", *urdf, false), command,
+         urdf, run_export);
+  auto dh = std::make_shared<ExportOptions>();
+  dh->format = "dh";
+  on_run(add_export_options(app, "dh", "The equivalent standard DH table, as a robot file, of a URDF chain or any robot "
+                                       "(kinegen export --format dh)", *dh, false),
+         command, dh, run_export);
+}
+
+}  // namespace kinegen::cli
