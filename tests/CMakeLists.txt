@@ -38,7 +38,7 @@ endfunction()
 kinegen_test_executable(kinegen_tests unit
   kinematics/test_kinematics.cpp kinematics/test_published_values.cpp kinematics/test_numeric_reference.cpp
   kinematics/test_joint_terms_robot.cpp registry/test_batch_kernels.cpp
-  core/test_output_files.cpp io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp io/test_opw.cpp
+  core/test_output_files.cpp io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp io/test_opw.cpp io/test_ur_kinematics.cpp
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
   calibration/test_calibration.cpp calibration/test_sensor_frames.cpp calibration/test_real_ur10_terms.cpp

@@ -1,5 +1,5 @@
 // The arm out to other tools' formats: `kinegen export ROBOT [--calibration CAL]
-// --format opw|dh|urdf [--out FILE]`; `kinegen urdf` and `kinegen dh` are its
+// --format ur|opw|dh|urdf [--out FILE]`; `kinegen urdf` and `kinegen dh` are its
 // urdf and dh cases under their earlier names.
 #include <fmt/format.h>
 
@@ -9,19 +9,28 @@
 #include "cli.hpp"
 #include "kinegen/io/dh_extraction.hpp"
 #include "kinegen/io/opw_parameters.hpp"
+#include "kinegen/io/ur_kinematics.hpp"
 #include "kinegen/io/urdf_file.hpp"
 
 namespace kinegen::cli {
 
 namespace {
 
-enum class ExportFormat { Opw, Dh, Urdf };
-constexpr const char* kExportFormats = "opw, dh, urdf";
+enum class ExportFormat { Ur, Opw, Dh, Urdf };
+constexpr const char* kExportFormats = "ur, opw, dh, urdf";
 
-const char* to_string(ExportFormat f) { return f == ExportFormat::Opw ? "opw" : f == ExportFormat::Dh ? "dh" : "urdf"; }
+const char* to_string(ExportFormat f) {
+  switch (f) {
+    case ExportFormat::Ur: return "ur";
+    case ExportFormat::Opw: return "opw";
+    case ExportFormat::Dh: return "dh";
+    case ExportFormat::Urdf: return "urdf";
+  }
+  return "";
+}
 
 std::optional<ExportFormat> export_format_from_string(const std::string& word) {
-  for (ExportFormat f : {ExportFormat::Opw, ExportFormat::Dh, ExportFormat::Urdf}) {
+  for (ExportFormat f : {ExportFormat::Ur, ExportFormat::Opw, ExportFormat::Dh, ExportFormat::Urdf}) {
     if (word == to_string(f)) return f;
   }
   return std::nullopt;
@@ -29,13 +38,13 @@ std::optional<ExportFormat> export_format_from_string(const std::string& word) {
 
 struct ExportOptions {
   RobotArgument robot;
-  std::string calibration, format, name, out;
-  bool drop_terms = false;
+  std::string calibration, format, name, hash, out;
+  bool drop_terms = false, drop_tool = false;
 };
 
-// The arm to export: the robot, with a calibration's errors folded into its
-// geometry. Joint terms have no place in these formats: refused unless dropped.
-ChainModel exported_model(const ExportOptions& o) {
+// The arm to export: the robot and a calibration's errors (zero without one).
+// Joint terms have no place in these formats: refused unless dropped.
+std::pair<ChainModel, Eigen::VectorXd> exported_arm(const ExportOptions& o) {
   auto robot = load_robot(o.robot);
   const Eigen::VectorXd eps = apply_calibration(robot, o.calibration);
   ChainModel model = robot->model();
@@ -48,19 +57,25 @@ ChainModel exported_model(const ExportOptions& o) {
     std::cerr << "warning: the joint terms are dropped: the exported arm is the calibration's geometric part only\n";
     model.joint_terms = {};
   }
-  if (eps.size() > 0 && eps.any()) {
-    apply_errors(model, eps);
-    model.source_path = o.calibration;  // what the output's provenance names
-  }
+  if (!o.calibration.empty()) model.source_path = o.calibration;  // what the output's provenance names
   if (!o.name.empty()) model.name = o.name;
-  return model;
+  return {model, eps};
 }
 
 int run_export(const ExportOptions& o) {
   const auto format = export_format_from_string(o.format);
   if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", kExportFormats, o.format));
-  const ChainModel model = exported_model(o);
+  auto [model, eps] = exported_arm(o);
   std::string why;
+  if (*format == ExportFormat::Ur) {
+    std::vector<std::string> notes;
+    const auto text = ur_kinematics_text(model, eps, {o.hash, o.drop_tool}, &why, &notes);
+    if (!text) throw UsageError(fmt::format("{} cannot be written as a UR calibration file: {}", model.name, why));
+    for (const std::string& n : notes) std::cerr << "warning: " << n << "\n";
+    print_or_write(*text, o.out);
+    return 0;
+  }
+  if (eps.any()) apply_errors(model, eps);
   switch (*format) {
     case ExportFormat::Urdf: print_or_write(urdf_text(model), o.out); return 0;
     case ExportFormat::Dh: {
@@ -69,6 +84,7 @@ int run_export(const ExportOptions& o) {
       print_or_write(*text, o.out);
       return 0;
     }
+    case ExportFormat::Ur: return 2;  // above
     case ExportFormat::Opw: {
       const auto p = opw_parameters(model, &why);
       if (!p) throw UsageError(fmt::format("{} has no OPW parameters: {}", model.name, why));
@@ -86,6 +102,11 @@ CLI::App* add_export_options(CLI::App& app, const char* name, const char* help, 
   cmd->add_flag("--drop-terms", o.drop_terms, "Export a calibration with joint terms as its geometric part alone");
   if (with_format) cmd->add_option("--format", o.format, std::string("Output format: ") + kExportFormats)->required();
   if (o.format == "urdf" || with_format) cmd->add_option("--name", o.name, "Robot name in the output (default: the robot's)");
+  if (with_format) {
+    cmd->add_option("--hash", o.hash, "ur: kinematics.hash, the controller's calibration checksum (default: the source UR "
+                    "file's, else calib_<kinegen's geometry hash>)");
+    cmd->add_flag("--drop-tool", o.drop_tool, "ur: write the arm without a tip off joint 6's axis (UR's format has no tool transform)");
+  }
   as_output(cmd->add_option("--out", o.out, "File to write (default: standard output)"));
   return cmd;
 }
@@ -94,8 +115,8 @@ CLI::App* add_export_options(CLI::App& app, const char* name, const char* help, 
 
 void add_export_commands(CLI::App& app, Command& command) {
   auto any = std::make_shared<ExportOptions>();
-  on_run(add_export_options(app, "export", "Write the (calibrated) arm for other tools: OPW parameters (opw_kinematics, "
-                                           "MoveIt), a standard DH robot file, or a URDF", *any, true),
+  on_run(add_export_options(app, "export", "Write the (calibrated) arm for other tools: a UR calibration file (ROS drivers), "
+                                           "OPW parameters (opw_kinematics, MoveIt), a standard DH robot file, or a URDF", *any, true),
          command, any, run_export);
   auto urdf = std::make_shared<ExportOptions>();
   urdf->format = "urdf";

@@ -410,6 +410,32 @@ TEST(Cli, ExportWritesOpwDhAndUrdf) {
   EXPECT_NE(urdf.out.find("<robot name=\"my_ta40\""), std::string::npos) << urdf.out.substr(0, 300);
 }
 
+// The worked example of docs/calibration.md (issue 26 item 2): ur_description's
+// UR10 file is the robot, calibrated on the real Series A (development data),
+// and written back as a UR calibration file with the controller's hash.
+TEST(Cli, RealUr10CalibrationIsWrittenAsAUrCalibrationFile) {
+  const std::string data = std::string(KINEGEN_SOURCE_DIR) + "/../shared/data/realdata/ipa_ur10_landgraf/";
+  if (!fs::exists(data)) GTEST_SKIP() << "../shared/data/realdata not found";
+  const fs::path dir = temp_dir("ur_export");
+  const std::string ur = data + "nominal/ur10_default_kinematics.yaml";
+  const Result cal = kinegen("calibrate " + ur + " --measurements " + data + "Series_A/measurements_grid.csv --format " +
+                             KINEGEN_SOURCE_DIR "/examples/tracker/ipa_ur10_position.yaml --frame sensor --out " +
+                             (dir / "cal.yaml").string());
+  ASSERT_EQ(cal.code, 0) << cal.out;
+  EXPECT_NE(cal.out.find("-> 0.0004"), std::string::npos) << cal.out;  // 0.44 mm RMS in the tracker's frame
+  const Result exported = kinegen("export " + ur + " --calibration " + (dir / "cal.yaml").string() + " --format ur --out " +
+                                  (dir / "ur10_calibration.yaml").string());
+  ASSERT_EQ(exported.code, 0) << exported.out;
+  EXPECT_NE(exported.out.find("warning: E_6 (after the last joint: the tool's offset from tool0"), std::string::npos) << exported.out;
+  std::ifstream in(dir / "ur10_calibration.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("  hash: calib_17227329492635474227\n"), std::string::npos) << text;
+  // Every kinegen command reads it as a robot; it is the calibrated arm up to tool0.
+  const Result fk = kinegen("fk " + (dir / "ur10_calibration.yaml").string() + " --q 0.1,-1.2,1.3,0.4,1.5,0.6");
+  EXPECT_EQ(fk.code, 0) << fk.out;
+  EXPECT_EQ(kinegen("export " + ur + " --calibration " + (dir / "cal.yaml").string() + " --format opw").code, 2);
+}
+
 // The issue's example: a UR5 target had 7 numeric solutions; the generated
 // three-parallel-axes ik() gives all 8. A Panda with a free joint, and a scan of it.
 TEST(Cli, IkClosedFormsBeyondTheSphericalWrist) {

@@ -1,6 +1,8 @@
 #include "kinegen/io/robot_file.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <regex>
 
 #include <fmt/format.h>
@@ -208,6 +210,50 @@ std::string read_nominal_hash(const Reader& r, const YAML::Node& node, const Cha
   return text;
 }
 
+// UR's calibration file (ur_description's config/<arm>/default_kinematics.yaml,
+// what ur_calibration writes): each joint's origin (x, y, z in m; roll, pitch,
+// yaw in rad, fixed axes) from the previous link, every joint about its z;
+// base_link is the controller's base turned by pi about z (ur_description's
+// base_link-base_link_inertia), tool0 is wrist_3_link (its flange joints cancel).
+void read_ur_kinematics(const Reader& r, const YAML::Node& root, ChainModel& model) {
+  const YAML::Node k = root["kinematics"];
+  const char* names[] = {"shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2", "wrist_3"};
+  const char* joint_names[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                               "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+  r.expect_map(k, "kinematics", {"shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2", "wrist_3", "hash"});
+  const std::string hash = r.text(r.required(k, "kinematics", "hash"), "kinematics.hash");
+  if (hash.rfind("calib_", 0) != 0 || hash.size() == 6 || hash.find_first_not_of("0123456789", 6) != std::string::npos) r.fail(k["hash"], "kinematics.hash", "expected calib_<digits> (UR's calibration checksum), got '" + hash.substr(0, 40) + "'");
+  model.length_unit = LengthUnit::Metre;
+  model.file_angle_unit = AngleUnit::Radian;
+  const Units u = units_of(model);
+  model.base = xyz_rpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, M_PI));
+  for (int i = 0; i < 6; ++i) {
+    const std::string key = std::string("kinematics.") + names[i];
+    const YAML::Node j = r.required(k, "kinematics", names[i]);
+    r.expect_map(j, key, {"x", "y", "z", "roll", "pitch", "yaw"});
+    Eigen::Vector3d xyz, rpy;
+    for (int c = 0; c < 3; ++c) {
+      const char* t[] = {"x", "y", "z"};
+      const char* a[] = {"roll", "pitch", "yaw"};
+      xyz[c] = length(r, r.required(j, key, t[c]), key + "." + t[c], u);
+      rpy[c] = angle(r, r.required(j, key, a[c]), key + "." + a[c], u);
+    }
+    Joint joint;
+    joint.name = joint_names[i];
+    joint.type = JointType::Revolute;
+    joint.source_line = Reader::line_of(j);
+    joint.before = xyz_rpy(xyz, rpy);
+    joint.axis = Eigen::Vector3d::UnitZ();
+    joint.lower = -2 * M_PI;  // ur_description's joint_limits.yaml: +-2 pi (the elbow's +-pi on some arms)
+    joint.upper = 2 * M_PI;
+    model.joints.push_back(joint);
+  }
+  std::string stem = std::filesystem::path(r.path()).stem().string();
+  for (char& c : stem) c = std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
+  model.name = stem.empty() || !std::isalpha(static_cast<unsigned char>(stem[0])) ? "ur_" + stem : stem;
+  model.description = "UR calibration file (" + hash + ")";
+}
+
 }  // namespace
 
 ChainModel parse_robot_text(const std::string& source, const std::string& path) {
@@ -218,18 +264,23 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
   if (path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0) return parse_urdf_text(source, path);
   const Reader r(path);
   const YAML::Node root = r.load(source);
-  r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors", "joint_terms", "nominal_hash"});
   ChainModel model;
   model.source_path = path;
   model.source_text = source;
-  read_name_and_units(r, root, model);
-  const Units u = units_of(model);
-  model.base = read_transform(r, root, "base", u);
-  model.tool = read_transform(r, root, "tool", u);
-  read_joints(r, root, u, model);
-  if (const YAML::Node ik = root["ik"]) read_ik(r, ik, model);
+  if (root.IsMap() && root["kinematics"]) {
+    r.expect_map(root, "", {"kinematics", "errors", "joint_terms", "nominal_hash"});
+    read_ur_kinematics(r, root, model);
+  } else {
+    r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors", "joint_terms", "nominal_hash"});
+    read_name_and_units(r, root, model);
+    const Units u = units_of(model);
+    model.base = read_transform(r, root, "base", u);
+    model.tool = read_transform(r, root, "tool", u);
+    read_joints(r, root, u, model);
+    if (const YAML::Node ik = root["ik"]) read_ik(r, ik, model);
+  }
   model.nominal_hash = read_nominal_hash(r, root["nominal_hash"], model);
-  if (const YAML::Node errors = root["errors"]) read_errors(r, errors, u, model);
+  if (const YAML::Node errors = root["errors"]) read_errors(r, errors, units_of(model), model);
   if (const YAML::Node terms = root["joint_terms"]) {
     read_joint_terms(r, terms, model);
     for (const auto& entry : root) {
