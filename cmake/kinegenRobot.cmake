@@ -18,6 +18,8 @@ function(kinegen_add_robot TARGET FILE)
     message(FATAL_ERROR "kinegen_add_robot(${TARGET} ...): unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
   get_filename_component(file ${FILE} ABSOLUTE)
+  # The header names the file, not where it was (as `kinegen generate` does).
+  get_filename_component(file_name ${FILE} NAME)
   if(NOT EXISTS ${file})
     message(FATAL_ERROR "kinegen_add_robot(${TARGET}): robot file ${file} does not exist")
   endif()
@@ -43,7 +45,7 @@ function(kinegen_add_robot TARGET FILE)
   set(header ${ARG_OUTPUT_DIR}/${name}/${name}.hpp)
   add_custom_command(
     OUTPUT ${header} ${ARG_OUTPUT_DIR}/${name}/manifest.json
-    COMMAND ${generator} ${file} --out ${ARG_OUTPUT_DIR} ${chain}
+    COMMAND ${generator} ${file} --out ${ARG_OUTPUT_DIR} ${chain} --source-name ${file_name}
     COMMAND ${CMAKE_COMMAND} -E touch ${header}
     DEPENDS ${file} ${generator}
     COMMENT "kinegen: generating ${name} from ${FILE}"
@@ -52,7 +54,7 @@ function(kinegen_add_robot TARGET FILE)
   add_library(${TARGET} INTERFACE)
   target_include_directories(${TARGET} INTERFACE ${ARG_OUTPUT_DIR})
   target_link_libraries(${TARGET} INTERFACE kinegen::codegen)
-  target_compile_features(${TARGET} INTERFACE cxx_std_20)
+  target_compile_features(${TARGET} INTERFACE cxx_std_17)  # docs/package.md: a C++17 compiler
   add_dependencies(${TARGET} ${TARGET}_kinegen_generate)
   set_target_properties(${TARGET} PROPERTIES KINEGEN_ROBOT_NAME ${name} KINEGEN_ROBOT_STRUCT ${struct}
                                              KINEGEN_ROBOT_HEADER ${name}/${name}.hpp)

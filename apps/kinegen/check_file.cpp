@@ -25,14 +25,14 @@ namespace fs = std::filesystem;
 constexpr const char* kProject = R"(cmake_minimum_required(VERSION 3.22)
 project(kinegen_check LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
-find_package(kinegen REQUIRED COMPONENTS kinematics io)
+find_package(kinegen REQUIRED COMPONENTS kinematics io ik)
 if(KINEGEN_BASE OR KINEGEN_TIP)
   kinegen_add_robot(checked "${KINEGEN_ROBOT_FILE}" BASE "${KINEGEN_BASE}" TIP "${KINEGEN_TIP}")
 else()
   kinegen_add_robot(checked "${KINEGEN_ROBOT_FILE}")
 endif()
 add_executable(checker checker.cpp)
-target_link_libraries(checker PRIVATE checked kinegen::kinematics kinegen::io)
+target_link_libraries(checker PRIVATE checked kinegen::kinematics kinegen::io kinegen::ik)
 target_compile_definitions(checker PRIVATE "KINEGEN_ROBOT_HEADER=<$<TARGET_PROPERTY:checked,KINEGEN_ROBOT_HEADER>>"
                                            "KINEGEN_ROBOT_STRUCT=$<TARGET_PROPERTY:checked,KINEGEN_ROBOT_STRUCT>")
 )";
@@ -43,6 +43,7 @@ constexpr const char* kChecker = R"(#include <cstdio>
 #include KINEGEN_ROBOT_HEADER
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
+#include "kinegen/ik/check_ik.hpp"
 #include "kinegen/kinematics/check.hpp"
 #include "kinegen/kinematics/generated_robot.hpp"
 
@@ -51,13 +52,19 @@ int main(int argc, char** argv) {
   const kinegen::ChainModel model = base.empty() && tip.empty() ? kinegen::load_robot_file(file)
                                                                 : kinegen::load_urdf_file(file, base, tip);
   const kinegen::GeneratedRobot<kinegen::generated::KINEGEN_ROBOT_STRUCT> robot(model);
-  const auto r = kinegen::check_against_reference(robot, std::atoi(argv[2]), std::strtoull(argv[3], nullptr, 10));
+  auto r = kinegen::check_against_reference(robot, std::atoi(argv[2]), std::strtoull(argv[3], nullptr, 10));
+  r.functions.push_back(kinegen::check_ik(robot, std::atoi(argv[2]), std::strtoull(argv[3], nullptr, 10)));
+  r.pass = r.pass && r.functions.back().pass;
   std::printf("{\"robot\": \"%s\", \"samples\": %d, \"seed\": %llu, \"reach\": %.17g, \"tolerance\": %.17g, \"pass\": %s, \"functions\": [",
               r.robot.c_str(), r.samples, static_cast<unsigned long long>(r.seed), r.reach, r.tolerance, r.pass ? "true" : "false");
   for (std::size_t i = 0; i < r.functions.size(); ++i) {
     const auto& f = r.functions[i];
-    std::printf("%s{\"function\": \"%s\", \"max_abs_length\": %.17g, \"max_rel_length\": %.17g, \"max_abs_unitless\": %.17g, \"pass\": %s}",
-                i ? ", " : "", f.function.c_str(), f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.pass ? "true" : "false");
+    std::string note;
+    for (char c : f.note) note += c == '"' || c == '\\' ? '\'' : c;
+    std::printf("%s{\"function\": \"%s\", \"max_abs_length\": %.17g, \"max_rel_length\": %.17g, \"max_abs_unitless\": %.17g, "
+                "\"mismatches\": %d, \"missed\": %d, \"note\": \"%s\", \"pass\": %s}",
+                i ? ", " : "", f.function.c_str(), f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.mismatches,
+                f.missed, note.c_str(), f.pass ? "true" : "false");
   }
   std::printf("]}\n");
   return 0;
@@ -105,8 +112,16 @@ CheckReport parse_report(const std::string& text) {
   r.tolerance = j["tolerance"].get<double>();
   r.pass = j["pass"].get<bool>();
   for (const auto& f : j["functions"]) {
-    r.functions.push_back({f["function"].get<std::string>(), f["max_abs_length"].get<double>(),
-                           f["max_rel_length"].get<double>(), f["max_abs_unitless"].get<double>(), f["pass"].get<bool>()});
+    FunctionAgreement a;
+    a.function = f["function"].get<std::string>();
+    a.max_abs_length = f["max_abs_length"].get<double>();
+    a.max_rel_length = f["max_rel_length"].get<double>();
+    a.max_abs_unitless = f["max_abs_unitless"].get<double>();
+    a.mismatches = f["mismatches"].get<int>();
+    a.missed = f["missed"].get<int>();
+    a.note = f["note"].get<std::string>();
+    a.pass = f["pass"].get<bool>();
+    r.functions.push_back(a);
   }
   return r;
 }

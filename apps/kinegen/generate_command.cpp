@@ -1,5 +1,6 @@
 // The generate command: C++ kinematics from a robot file (the `kinegen-generate`
 // helper: the only one that loads GiNaC).
+#include <filesystem>
 #include <fmt/format.h>
 
 #include <iostream>
@@ -22,7 +23,9 @@ int run_generate(const GenerateOptions& o) {
   const bool urdf = o.file.size() > 5 && o.file.compare(o.file.size() - 5, 5, ".urdf") == 0;
   if (!urdf && (!o.base.empty() || !o.tip.empty())) throw UsageError("--base/--tip: only for URDF files");
   const ChainModel model = urdf ? load_urdf_file(o.file, o.base, o.tip) : load_robot_file(o.file);
-  const auto files = gen::generate(model, o.file);
+  // The header names the file, not where it was: the same file gives the same
+  // header from any directory, and through kinegen_add_robot.
+  const auto files = gen::generate(model, std::filesystem::path(o.file).filename().string());
   gen::write_generated(files, o.out);
   const std::string dir = o.out + "/" + model.name;
   if (o.json) {

@@ -13,6 +13,7 @@
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/identification/camera_identifiability.hpp"
 #include "kinegen/identification/point_identifiability.hpp"
+#include "kinegen/ik/check_ik.hpp"
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/ik/turns.hpp"
@@ -104,6 +105,11 @@ void print_check(const CheckReport& report, const ChainModel& model, bool as_jso
                                {"max_rel_length", f.max_rel_length},
                                {"max_abs_unitless", f.max_abs_unitless},
                                {"pass", f.pass}};
+      if (f.function == "ik") {
+        functions[f.function]["count_mismatches"] = f.mismatches;
+        functions[f.function]["missed"] = f.missed;
+        functions[f.function]["note"] = f.note;
+      }
     }
     json out = {{"robot", report.robot},     {"units", units_json(model)},
                 {"samples", report.samples}, {"seed", report.seed},
@@ -115,6 +121,14 @@ void print_check(const CheckReport& report, const ChainModel& model, bool as_jso
   std::cout << fmt::format("{}: generated vs numeric reference, {} random configurations (seed {}), reach {:.6g} {}\n",
                            report.robot, report.samples, report.seed, report.reach, to_string(model.length_unit));
   for (const auto& f : report.functions) {
+    if (f.function == "ik") {
+      std::cout << (f.note.empty() ? fmt::format("  {:<17} max |fk(ik(T)) - T| {:.3e} (relative {:.3e}) / {:.3e} rad; {} "
+                                                 "count mismatches with the run-time solver, {} configurations missed  {}\n",
+                                                 f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless,
+                                                 f.mismatches, f.missed, f.pass ? "ok" : "FAIL")
+                                   : fmt::format("  {:<17} not checked: {}\n", f.function, f.note));
+      continue;
+    }
     std::cout << fmt::format("  {:<17} max |d length| {:.3e} (relative {:.3e})  max |d rotation| {:.3e}  {}\n",
                              f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.pass ? "ok" : "FAIL");
   }
@@ -127,9 +141,12 @@ void print_check(const CheckReport& report, const ChainModel& model, bool as_jso
 int run_check(const CheckOptions& o) {
   const auto robot = load_robot(o.robot);
   if (o.samples < 1) throw UsageError("--samples must be at least 1");
-  const CheckReport report = std::string(robot->backend()) == "generated"
-                                 ? check_against_reference(*robot, o.samples, o.seed)
-                                 : check_robot_file(o.robot, o.samples, o.seed);
+  CheckReport report = std::string(robot->backend()) == "generated" ? check_against_reference(*robot, o.samples, o.seed)
+                                                                     : check_robot_file(o.robot, o.samples, o.seed);
+  if (std::string(robot->backend()) == "generated") {  // the checker program adds it for other files
+    report.functions.push_back(check_ik(*robot, o.samples, o.seed));
+    report.pass = report.pass && report.functions.back().pass;
+  }
   print_check(report, robot->model(), o.json);
   return report.pass ? 0 : 1;
 }

@@ -91,7 +91,19 @@ TEST(Cli, CheckPassesForEveryCompiledRobot) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_TRUE(j["pass"].get<bool>());
     EXPECT_LE(j["functions"]["fk"]["max_rel_length"].get<double>(), 1e-12);
+    // IK (issue 26 item 5): fk(ik(T)) on T, every configuration found, counts as the run-time solver's.
+    const auto& ik = j["functions"]["ik"];
+    if (ik["note"].get<std::string>().empty()) {
+      EXPECT_LE(ik["max_rel_length"].get<double>(), 1e-9) << robot["name"];
+      EXPECT_EQ(ik["missed"].get<int>(), 0) << robot["name"];
+      EXPECT_LE(ik["count_mismatches"].get<int>(), 3) << robot["name"];
+    } else {
+      EXPECT_NE(robot["dof"].get<int>(), 6) << robot["name"] << ": every 6-joint arm here has a closed form; " << ik["note"];
+    }
   }
+  // The text form says what it checked.
+  const Result text = kinegen("check ur5 --samples 50");
+  EXPECT_NE(text.out.find("count mismatches with the run-time solver, 0 configurations missed  ok"), std::string::npos) << text.out;
 }
 
 TEST(Cli, WrongNumberOfJointValues) {
@@ -146,6 +158,15 @@ TEST(Cli, GenerateWritesHeaderAndManifest) {
   const Result text = kinegen("generate " + (dir / "arm.yaml").string() + " --out " + (dir / "out").string(), false);
   EXPECT_NE(text.out.find("no analytic IK: the analytic solver needs 6 joints, robot has 2"), std::string::npos)
       << text.out;
+  // The same file gives the same header wherever it is named from (issue 26 item 5).
+  const Result relative = test_support::run_process("cd " + dir.string() + " && " + KINEGEN_CLI + " generate arm.yaml --out out2 2>&1");
+  ASSERT_EQ(relative.code, 0) << relative.out;
+  const auto read_all = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(read_all(dir / "out/two_link/two_link.hpp"), read_all(dir / "out2/two_link/two_link.hpp"));
+  EXPECT_NE(read_all(dir / "out2/two_link/two_link.hpp").find("kSourceFile = \"arm.yaml\""), std::string::npos);
   const Result ta40 = kinegen("generate " + std::string(KINEGEN_SOURCE_DIR "/robots/ta40.yaml") + " --out " +
                                   (dir / "out").string(),
                               false);

@@ -221,6 +221,10 @@ TEST(CliBatch, CheckBuildsARobotFileThatIsNotCompiledIn) {
   EXPECT_TRUE(j["pass"].get<bool>());
   EXPECT_EQ(j["samples"], 100);
   EXPECT_LT(j["functions"]["fk"]["max_rel_length"].get<double>(), 1e-12);
+  // The checker checks the generated IK too (a spherical-wrist arm: closed form).
+  EXPECT_TRUE(j["functions"]["ik"]["note"].get<std::string>().empty()) << j["functions"]["ik"];
+  EXPECT_LE(j["functions"]["ik"]["max_rel_length"].get<double>(), 1e-9);
+  EXPECT_EQ(j["functions"]["ik"]["missed"].get<int>(), 0);
   // Without cmake or a compiler on the PATH: a clear refusal, exit 2.
   const Result none = test_support::run_process("env PATH=/nonexistent " + std::string(KINEGEN_CLI) + " check " + file + " 2>&1");
   EXPECT_EQ(none.code, 2);

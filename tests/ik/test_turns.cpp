@@ -7,6 +7,7 @@
 
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/ik/turns.hpp"
+#include "kinegen/ik/check_ik.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace {
@@ -113,6 +114,49 @@ TEST(IkTurns, NoDistanceOutweighsAPreference) {
   EXPECT_EQ(kinegen::choose_solution(model, r, current), 1);
   EXPECT_EQ(kinegen::choose_solution(model, r, current, vec({1, 1, 0, 1, 1, 1})), 0);
   EXPECT_THROW(kinegen::choose_solution(model, r, keeps.q, vec({1, 1})), std::invalid_argument);
+}
+
+}  // namespace
+
+namespace {
+
+// The UR5's generated robot with one solution of every target lost.
+class LosesASolution final : public kinegen::Robot {
+ public:
+  LosesASolution() : inner_(kinegen::load_robot("ur5")) {}
+  const kinegen::ChainModel& model() const override { return inner_->model(); }
+  const char* backend() const override { return "generated"; }
+  Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override { return inner_->fk(q); }
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override { return inner_->jacobian(q); }
+  std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override { return inner_->frames(q); }
+  Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& e) const override { return inner_->fk_errors(q, e); }
+  Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override { return inner_->error_jacobian(q); }
+  std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const override { return inner_->link_transforms(q); }
+  std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,
+                                                     double tolerance) const override {
+    auto all = inner_->analytic_ik(target, current, tolerance);
+    if (all && !all->empty()) all->erase(all->begin());
+    return all;
+  }
+  std::string_view analytic_ik_method() const override { return inner_->analytic_ik_method(); }
+
+ private:
+  std::unique_ptr<kinegen::Robot> inner_;
+};
+
+// kinegen check's IK entry (issue 26 item 5) passes for the generated solver and fails when it loses solutions.
+TEST(IkCheck, GeneratedIkAgreesWithTheRuntimeSolverAndALostSolutionFails) {
+  const auto ur5 = kinegen::load_robot("ur5");
+  const kinegen::FunctionAgreement good = kinegen::check_ik(*ur5, 100, 3);
+  EXPECT_TRUE(good.pass) << good.max_rel_length << " " << good.mismatches << " " << good.missed;
+  EXPECT_TRUE(good.note.empty());
+  EXPECT_LE(good.max_rel_length, 1e-9);
+  const kinegen::FunctionAgreement bad = kinegen::check_ik(LosesASolution(), 100, 3);
+  EXPECT_FALSE(bad.pass);
+  EXPECT_GT(bad.mismatches, 90);
+  const kinegen::FunctionAgreement none = kinegen::check_ik(*kinegen::load_robot("panda"), 10, 3);
+  EXPECT_TRUE(none.pass);
+  EXPECT_FALSE(none.note.empty());
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <random>
+#include <sstream>
 
 #include "kdl_chain.hpp"
 #include "kinegen/core/error_model.hpp"
@@ -81,6 +82,45 @@ TEST_P(CalibratedUrdf, ReadsBackAsTheCalibratedArm) {
     EXPECT_EQ(check.code, 0) << check.out;
     EXPECT_NE(check.out.find("Successfully Parsed XML"), std::string::npos) << check.out;
   }
+}
+
+// A calibrated URDF keeps the user's file (issue 26 item 6): visuals, collisions,
+// inertials, comments, a joint outside the chain and the order stay; only the
+// chain joints' <origin> elements and kinegen's own lines change.
+TEST(CalibratedUrdfFile, KeepsEverythingButTheChainOrigins) {
+  const std::string path = std::string(KINEGEN_SOURCE_DIR) + "/tests/io/files/ur5e_full.urdf";
+  const kinegen::ChainModel model = kinegen::load_robot_file(path);
+  const std::string text = kinegen::calibrated_robot_text(model, small_errors(model, 4), "test errors");
+  std::ifstream in(path);
+  const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Lines with the chain joints' origins masked, kinegen's own lines left out.
+  const auto masked = [&](const std::string& t) {
+    std::vector<std::string> out;
+    std::istringstream lines(t);
+    std::string line, joint;
+    while (std::getline(lines, line)) {
+      if (line.find("kinegen") != std::string::npos) continue;
+      const auto name = line.find("<joint name=\"");
+      if (name != std::string::npos) joint = line.substr(name + 13, line.find('"', name + 13) - name - 13);
+      const bool in_chain = joint.rfind("forearm_camera", 0) != 0 && !joint.empty();
+      if (in_chain && line.find("<origin") != std::string::npos && line.find("<joint") == std::string::npos) {
+        line = "<origin/> of " + joint;
+      }
+      if (line.find("</joint>") != std::string::npos) joint.clear();
+      out.push_back(line);
+    }
+    return out;
+  };
+  EXPECT_EQ(masked(source), masked(text));
+  // Origins that changed: the six joints' (E_0..E_5 folded in) and one fixed joint's after the last (E_6).
+  int changed = 0;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("<origin") != std::string::npos && source.find(line) == std::string::npos) ++changed;
+  }
+  EXPECT_EQ(changed, model.dof() + 1);
+  EXPECT_NE(text.find("<origin xyz=\"0.1 0.02 0.05\" rpy=\"0 -1.2 0\"/>"), std::string::npos);  // the camera stays
+  EXPECT_NE(text.find("<mesh filename=\"package://ur_description/meshes/ur5e/visual/forearm_link.dae\"/>"), std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, CalibratedUrdf,

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "urdf_origin.hpp"
+#include "urdf_text_edit.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
@@ -32,7 +33,14 @@ tinyxml2::XMLElement* element(tinyxml2::XMLElement* robot, const char* tag, cons
   return nullptr;
 }
 
-void set_origin(tinyxml2::XMLElement* joint, const Eigen::Isometry3d& t) {
+std::string origin_tag(const Eigen::Isometry3d& t) {
+  const Eigen::Vector3d p = t.translation(), r = rpy_of(t.linear());
+  return fmt::format("<origin xyz=\"{:.17g} {:.17g} {:.17g}\" rpy=\"{:.17g} {:.17g} {:.17g}\"/>", p.x(), p.y(), p.z(), r.x(),
+                     r.y(), r.z());
+}
+
+// The joint's origin in the document, and the same edit for the source text.
+void set_origin(tinyxml2::XMLElement* joint, const Eigen::Isometry3d& t, urdf_edit::Edits* edits = nullptr) {
   tinyxml2::XMLElement* origin = joint->FirstChildElement("origin");
   if (!origin) {
     origin = joint->GetDocument()->NewElement("origin");
@@ -41,6 +49,7 @@ void set_origin(tinyxml2::XMLElement* joint, const Eigen::Isometry3d& t) {
   const Eigen::Vector3d p = t.translation(), r = rpy_of(t.linear());
   origin->SetAttribute("xyz", fmt::format("{:.17g} {:.17g} {:.17g}", p.x(), p.y(), p.z()).c_str());
   origin->SetAttribute("rpy", fmt::format("{:.17g} {:.17g} {:.17g}", r.x(), r.y(), r.z()).c_str());
+  if (edits) edits->origins.emplace_back(joint->Attribute("name"), origin_tag(t));
 }
 
 // The chain's joints from the base link to the tip link, in order.
@@ -55,25 +64,60 @@ std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& 
   return joints;
 }
 
-}  // namespace
-
 // The joint terms as a <kinegen_joint_terms> element (URDF tools ignore unknown
 // elements), replacing one written before.
-void set_joint_terms(tinyxml2::XMLElement* robot, const JointTerms& terms) {
+void set_joint_terms(tinyxml2::XMLElement* robot, const JointTerms& terms, urdf_edit::Edits& edits) {
   if (auto* old = robot->FirstChildElement("kinegen_joint_terms")) robot->DeleteChild(old);
+  edits.removed_tags.push_back("kinegen_joint_terms");
   if (terms.empty()) return;
   auto* e = robot->GetDocument()->NewElement("kinegen_joint_terms");
+  std::string tag = "  <kinegen_joint_terms";
   auto set = [&](const char* name, const Eigen::VectorXd& v) {
     if (v.size() == 0) return;
     std::string text;
     for (int i = 0; i < v.size(); ++i) text += fmt::format("{}{:.17g}", i ? " " : "", v[i]);
     e->SetAttribute(name, text.c_str());
+    tag += fmt::format(" {}=\"{}\"", name, text);
   };
   set("compliance", terms.compliance);
   set("sine", terms.sine);
   set("cosine", terms.cosine);
   robot->InsertEndChild(e);
+  edits.appended += tag + "/>\n";
 }
+
+// Whether `text` reads as `total` (the calibrated arm with `terms`); throws
+// RobotFileError when URDF tools refuse it.
+bool reads_back(const std::string& text, const ChainModel& model, const ChainModel& total, const JointTerms& terms) {
+  const ChainModel reread = parse_urdf_text(text, model.source_path);
+  if (joint_term_coefficients(reread.joint_terms, model.dof()) != joint_term_coefficients(terms, model.dof())) return false;
+  const double tolerance = 1e-9 * std::max(1.0, total.reach());
+  for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(total.dof())), total.lower_limits(), total.upper_limits()}) {
+    if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) return false;
+  }
+  return true;
+}
+
+// E_n on a new fixed joint and link after the tip, when no fixed joint follows the last movable one.
+void add_tip_link(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* robot, const ChainModel& model,
+                  const Eigen::Isometry3d& E, urdf_edit::Edits& edits) {
+  const std::string link = model.urdf_tip + "_calibrated";
+  auto* l = doc.NewElement("link");
+  l->SetAttribute("name", link.c_str());
+  robot->InsertEndChild(l);
+  auto* j = doc.NewElement("joint");
+  j->SetAttribute("name", (link + "_joint").c_str());
+  j->SetAttribute("type", "fixed");
+  j->InsertNewChildElement("parent")->SetAttribute("link", model.urdf_tip.c_str());
+  j->InsertNewChildElement("child")->SetAttribute("link", link.c_str());
+  set_origin(j, E);
+  robot->InsertEndChild(j);
+  edits.appended += fmt::format("  <link name=\"{0}\"/>\n  <joint name=\"{0}_joint\" type=\"fixed\">\n    <parent link=\"{1}\"/>\n"
+                                "    <child link=\"{0}\"/>\n    {2}\n  </joint>\n",
+                                link, model.urdf_tip, origin_tag(E));
+}
+
+}  // namespace
 
 std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
                                  const std::string& comment) {
@@ -86,70 +130,59 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   if (errors.size() != error_parameter_count(model.dof())) {
     throw std::invalid_argument(fmt::format("{} error parameters for a {}-joint robot", errors.size(), model.dof()));
   }
+  urdf_edit::Edits edits;  // the same changes for the source text, which keeps the rest of the file as it is
   int k = 0;                                                  // movable joints passed
   Eigen::Isometry3d fixed = Eigen::Isometry3d::Identity();    // fixed joints since the last movable one
   bool tool_done = false;
   for (const urdf::JointConstSharedPtr& j : chain_joints(*urdf, model)) {
+    tinyxml2::XMLElement* joint = element(robot, "joint", j->name);
     const Eigen::Isometry3d E = error_isometry(errors.data() + kErrorsPerFrame * k);
     if (j->type == urdf::Joint::FIXED) {
       if (k == model.dof() && !tool_done) {  // E_n: into the first fixed joint after the last movable one
-        set_origin(element(robot, "joint", j->name), E * origin_of(element(robot, "joint", j->name)));
+        set_origin(joint, E * origin_of(joint), &edits);
         tool_done = true;
       }
-      fixed = fixed * origin_of(element(robot, "joint", j->name));
+      fixed = fixed * origin_of(joint);
       continue;
     }
     // P^-1 E_{k} P O: the error acts before the fixed joints between, as in the chain model.
-    set_origin(element(robot, "joint", j->name), fixed.inverse() * E * fixed * origin_of(element(robot, "joint", j->name)));
+    set_origin(joint, fixed.inverse() * E * fixed * origin_of(joint), &edits);
     fixed = Eigen::Isometry3d::Identity();
     ++k;
   }
-  if (!tool_done) {  // no fixed joint after the last movable one: a new link carries E_n
-    const std::string link = model.urdf_tip + "_calibrated";
-    auto* l = doc.NewElement("link");
-    l->SetAttribute("name", link.c_str());
-    robot->InsertEndChild(l);
-    auto* j = doc.NewElement("joint");
-    j->SetAttribute("name", (link + "_joint").c_str());
-    j->SetAttribute("type", "fixed");
-    auto* parent = j->InsertNewChildElement("parent");
-    parent->SetAttribute("link", model.urdf_tip.c_str());
-    auto* child = j->InsertNewChildElement("child");
-    child->SetAttribute("link", link.c_str());
-    set_origin(j, error_isometry(errors.data() + kErrorsPerFrame * model.dof()));
-    robot->InsertEndChild(j);
-  }
+  if (!tool_done) add_tip_link(doc, robot, model, error_isometry(errors.data() + kErrorsPerFrame * model.dof()), edits);
+  const std::string tip = tool_done ? model.urdf_tip : model.urdf_tip + "_calibrated";
   tinyxml2::XMLElement* kinegen = robot->FirstChildElement("kinegen");
   if (!kinegen) kinegen = static_cast<tinyxml2::XMLElement*>(robot->InsertFirstChild(doc.NewElement("kinegen")));
   kinegen->SetAttribute("base", model.urdf_base.c_str());
-  kinegen->SetAttribute("tip", tool_done ? model.urdf_tip.c_str() : (model.urdf_tip + "_calibrated").c_str());
+  kinegen->SetAttribute("tip", tip.c_str());
   kinegen->SetAttribute("nominal_hash", nominal_hash_of(model).c_str());  // the arm the errors were identified on
-  set_joint_terms(robot, terms);
-  robot->InsertFirstChild(doc.NewComment((" Calibrated by kinegen: " + comment + ". The identified errors are folded into "
-                                          "the origins of the chain's joints. ").c_str()));
-  tinyxml2::XMLPrinter printer;
-  doc.Print(&printer);
-  std::string text = printer.CStr();
-  // What URDF tools will read: the same arm, or no file at all.
+  edits.kinegen_attributes = {{"base", model.urdf_base}, {"tip", tip}, {"nominal_hash", nominal_hash_of(model)}};
+  set_joint_terms(robot, terms, edits);
+  const std::string note = " Calibrated by kinegen: " + comment + ". The identified errors are folded into the origins of the chain's joints. ";
+  robot->InsertFirstChild(doc.NewComment(note.c_str()));
+  edits.comment = "<!--" + note + "-->";
   ChainModel total = model;
   apply_errors(total, errors);
-  ChainModel reread;
+  // The user's file with only these edits; else the document as tinyxml2 prints it.
+  if (const auto edited = urdf_edit::apply(model.source_text, edits)) {
+    try {
+      if (reads_back(*edited, model, total, terms)) return *edited;
+    } catch (const RobotFileError&) {
+    }
+  }
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  const std::string text = printer.CStr();
+  bool same = false;
   try {
-    reread = parse_urdf_text(text, model.source_path);
+    same = reads_back(text, model, total, terms);
   } catch (const RobotFileError& e) {
     // tinyxml2 reads some malformed XML leniently and then writes it in a form it refuses.
     throw std::invalid_argument(model.source_path + ": cannot write a calibrated URDF that URDF tools would read the same: the "
                                 "source file's XML does not survive a round trip (" + e.what() + "); check it with check_urdf");
   }
-  if (joint_term_coefficients(reread.joint_terms, model.dof()) != joint_term_coefficients(terms, model.dof())) {
-    throw std::logic_error("kinegen: the joint terms of the calibrated URDF for '" + model.name + "' do not read back");
-  }
-  const double tolerance = 1e-9 * std::max(1.0, total.reach());
-  for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(total.dof())), total.lower_limits(), total.upper_limits()}) {
-    if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) {
-      throw std::logic_error(fmt::format("kinegen: the calibrated URDF for '{}' does not read back as the calibrated arm", model.name));
-    }
-  }
+  if (!same) throw std::logic_error(fmt::format("kinegen: the calibrated URDF for '{}' does not read back as the calibrated arm", model.name));
   return text;
 }
 

@@ -11,10 +11,13 @@
 namespace kinegen {
 
 struct FunctionAgreement {
-  std::string function;        // "fk", "jacobian", "frames", "error_jacobian", "error_jacobian_fd"
-  double max_abs_length = 0;   // largest difference of a length (length unit)
+  std::string function;        // "fk", "jacobian", "frames", "error_jacobian", "error_jacobian_fd", "ik"
+  double max_abs_length = 0;   // largest difference of a length (length unit); ik: of fk(ik(T)) from T
   double max_rel_length = 0;   // the same divided by the robot's reach
   double max_abs_unitless = 0; // largest difference of a rotation or angular entry
+  int mismatches = 0;          // ik: targets whose solution count differs from the run-time solver's
+  int missed = 0;              // ik: targets whose own configuration is not among the solutions
+  std::string note = {};       // ik: why it was not checked (no closed form)
   bool pass = false;
 };
 
