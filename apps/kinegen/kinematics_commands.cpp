@@ -360,12 +360,16 @@ int run_ik(const IkCommandOptions& o) {
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", result.method},
                       {"code", result.code}, {"structure", result.structure}, {"note", result.note},
                       {"reachable", result.reachable}, {"distance_outside", result.distance_outside},
+                      {"unreachable", result.reachable ? "" : result.distance_outside > 0 ? "position" : "orientation"},
                       {"calibration", refined_for}, {"all_turns", o.all_turns}, {"solutions", solutions}, {"chosen", chosen}}
                      .dump(2)
               << "\n";
-  } else if (!result.reachable) {
+  } else if (!result.reachable && result.distance_outside > 0) {
     std::cout << fmt::format("{}: unreachable: the target lies {:.6g} {} outside the workspace\n", model.name,
                              result.distance_outside, unit);
+  } else if (!result.reachable) {  // the position is in reach: the orientation is not, within the limits
+    std::cout << fmt::format("{}: unreachable: the position is within reach, but no configuration within the joint "
+                             "limits gives this orientation\n", model.name);
   } else {
     std::cout << fmt::format("{}: {} solution(s) ({} IK{}{}{}); joint values in rad{}\n", model.name,
                              result.solutions.size(), result.method, result.code.empty() ? "" : ", " + result.code + " code",

@@ -342,14 +342,19 @@ TEST(Cli, CalibrationBadInput) {
 
 namespace {
 
-TEST(Cli, IkPrintsEverySolutionAndReportsUnreachable) {
-  const auto fk = nlohmann::json::parse(kinegen("fk ta40 --q 0.3,0.2,-0.9,0.4,0.7,-0.3 --json", false).out);
-  // The pose at full JSON precision, as the 3 x 4 [R | p] row by row.
+// The pose of `robot` at q at full JSON precision, as --matrix takes it: the 3 x 4 [R | p] row by row.
+std::string exact_matrix(const std::string& robot, const std::string& q) {
+  const auto fk = nlohmann::json::parse(kinegen("fk " + robot + " --q " + q + " --json", false).out);
   std::string exact;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) exact += nlohmann::json(fk["rotation"][r][c]).dump() + ",";
     exact += nlohmann::json(fk["translation"][r]).dump() + (r < 2 ? "," : "");
   }
+  return exact;
+}
+
+TEST(Cli, IkPrintsEverySolutionAndReportsUnreachable) {
+  const std::string exact = exact_matrix("ta40", "0.3,0.2,-0.9,0.4,0.7,-0.3");
   const Result r = kinegen("ik ta40 --matrix " + exact + " --current 0.3,0.2,-0.9,0.4,0.7,-0.3 --json", false);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
@@ -373,12 +378,7 @@ TEST(Cli, IkPrintsEverySolutionAndReportsUnreachable) {
 // its current configuration with q6 - 2 pi: that configuration itself is chosen,
 // and --all-turns lists the 512 copies within the limits, each on the target.
 TEST(Cli, IkChoosesTheCurrentTurnAndListsEveryTurn) {
-  const auto fk = nlohmann::json::parse(kinegen("fk ur5 --q 0.3,-1.2,1.4,-0.5,1.1,0.7 --json", false).out);
-  std::string exact;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) exact += nlohmann::json(fk["rotation"][r][c]).dump() + ",";
-    exact += nlohmann::json(fk["translation"][r]).dump() + (r < 2 ? "," : "");
-  }
+  const std::string exact = exact_matrix("ur5", "0.3,-1.2,1.4,-0.5,1.1,0.7");
   const std::string current = " --current 0.3,-1.2,1.4,-0.5,1.1," + fmt_number(0.7 - 2 * M_PI);
   const Result one = kinegen("ik ur5 --matrix " + exact + current + " --json", false);
   ASSERT_EQ(one.code, 0) << one.out;

@@ -284,7 +284,15 @@ IkResult solve_principal(const Robot& robot, const Eigen::Isometry3d& target, co
       return *analytic;
     }
   }
-  return numeric_ik(robot, target, options);
+  IkResult numeric = numeric_ik(robot, target, options);
+  if (!numeric.reachable && !options.position_only) {
+    // The pose search's best miss is no distance to the workspace: measure the position alone.
+    IkOptions position = options;
+    position.position_only = true;
+    const IkResult reach = numeric_ik(robot, target, position);
+    numeric.distance_outside = reach.reachable ? 0 : reach.distance_outside;
+  }
+  return numeric;
 }
 
 }  // namespace

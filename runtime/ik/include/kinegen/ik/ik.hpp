@@ -23,6 +23,7 @@ struct IkResult {
   std::string note;       // why a closed form fell back to the numeric search, when it did
   bool reachable = false;
   double distance_outside = 0;  // how far the target position lies outside the reachable workspace
+                                // (0 when unreachable: the position is in reach, its orientation is not)
   std::vector<IkSolution> solutions;
 };
 
