@@ -21,8 +21,12 @@ for signal in TERM INT HUP; do
     if compgen -G "$dir/.big.csv.*" > /dev/null && kill -"$signal" "$pid" 2> /dev/null; then
       wait "$pid"
       rc=$?
-      caught=yes
-      break
+      # Exit 0: the write finished between the look and the signal (a loaded machine); try again.
+      if [ "$rc" -ne 0 ]; then caught=yes; break; fi
+      left=$(compgen -G "$dir/.big.csv.*")
+      [ -z "$left" ] || fail "SIG$signal: simulate finished but left $left"
+      rm -f "$dir/big.csv"
+      continue
     fi
     wait "$pid"
     rm -f "$dir/big.csv"
