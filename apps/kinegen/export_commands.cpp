@@ -67,6 +67,10 @@ int run_export(const ExportOptions& o) {
   if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", kExportFormats, o.format));
   auto [model, eps] = exported_arm(o);
   std::string why;
+  if (!o.hash.empty() && (o.hash.rfind("calib_", 0) != 0 || o.hash.size() == 6 ||
+                          o.hash.find_first_not_of("0123456789", 6) != std::string::npos)) {
+    throw UsageError(fmt::format("--hash: expected calib_<digits> (UR's calibration checksum), given '{}'", o.hash.substr(0, 40)));
+  }
   if (*format == ExportFormat::Ur) {
     std::vector<std::string> notes;
     const auto text = ur_kinematics_text(model, eps, {o.hash, o.drop_tool}, &why, &notes);
