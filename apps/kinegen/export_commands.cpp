@@ -1,5 +1,5 @@
 // The arm out to other tools' formats: `kinegen export ROBOT [--calibration CAL]
-// --format ur|opw|dh|urdf [--out FILE]`; `kinegen urdf` and `kinegen dh` are its
+// --format ur|opw|dh|mdh|urdf [--out FILE]`; `kinegen urdf` and `kinegen dh` are its
 // urdf and dh cases under their earlier names.
 #include <fmt/format.h>
 
@@ -16,21 +16,22 @@ namespace kinegen::cli {
 
 namespace {
 
-enum class ExportFormat { Ur, Opw, Dh, Urdf };
-constexpr const char* kExportFormats = "ur, opw, dh, urdf";
+enum class ExportFormat { Ur, Opw, Dh, Mdh, Urdf };
+constexpr const char* kExportFormats = "ur, opw, dh, mdh, urdf";
 
 const char* to_string(ExportFormat f) {
   switch (f) {
     case ExportFormat::Ur: return "ur";
     case ExportFormat::Opw: return "opw";
     case ExportFormat::Dh: return "dh";
+    case ExportFormat::Mdh: return "mdh";
     case ExportFormat::Urdf: return "urdf";
   }
   return "";
 }
 
 std::optional<ExportFormat> export_format_from_string(const std::string& word) {
-  for (ExportFormat f : {ExportFormat::Ur, ExportFormat::Opw, ExportFormat::Dh, ExportFormat::Urdf}) {
+  for (ExportFormat f : {ExportFormat::Ur, ExportFormat::Opw, ExportFormat::Dh, ExportFormat::Mdh, ExportFormat::Urdf}) {
     if (word == to_string(f)) return f;
   }
   return std::nullopt;
@@ -82,8 +83,9 @@ int run_export(const ExportOptions& o) {
   if (eps.any()) apply_errors(model, eps);
   switch (*format) {
     case ExportFormat::Urdf: print_or_write(urdf_text(model), o.out); return 0;
-    case ExportFormat::Dh: {
-      const auto text = dh_robot_text(model, &why);
+    case ExportFormat::Dh:
+    case ExportFormat::Mdh: {
+      const auto text = dh_robot_text(model, &why, *format == ExportFormat::Mdh ? DhConvention::Modified : DhConvention::Standard);
       if (!text) throw UsageError(fmt::format("{}: not DH-representable: {}", model.name, why));
       print_or_write(*text, o.out);
       return 0;
@@ -120,7 +122,7 @@ CLI::App* add_export_options(CLI::App& app, const char* name, const char* help, 
 void add_export_commands(CLI::App& app, Command& command) {
   auto any = std::make_shared<ExportOptions>();
   on_run(add_export_options(app, "export", "Write the (calibrated) arm for other tools: a UR calibration file (ROS drivers), "
-                                           "OPW parameters (opw_kinematics, MoveIt), a standard DH robot file, or a URDF", *any, true),
+                                           "OPW parameters (opw_kinematics, MoveIt), a standard or modified DH robot file, or a URDF", *any, true),
          command, any, run_export);
   auto urdf = std::make_shared<ExportOptions>();
   urdf->format = "urdf";

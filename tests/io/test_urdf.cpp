@@ -134,6 +134,14 @@ TEST(Urdf, DhExtractionReproducesGeneralChains) {
     const kinegen::ChainModel dh = kinegen::parse_robot_text(*text, model.name + "_dh.yaml");
     ASSERT_TRUE(dh.convention.has_value());
     expect_same_fk(model, dh, 1.0);
+    // The modified (Craig) table of the same chain (kinegen export --format mdh).
+    const auto mdh_text = kinegen::dh_robot_text(model, &why, kinegen::DhConvention::Modified);
+    ASSERT_TRUE(mdh_text.has_value()) << why;
+    const kinegen::ChainModel mdh = kinegen::parse_robot_text(*mdh_text, model.name + "_mdh.yaml");
+    ASSERT_EQ(mdh.convention, kinegen::DhConvention::Modified);
+    EXPECT_EQ(mdh.dh[0].a, 0.0);
+    EXPECT_EQ(mdh.dh[0].alpha, 0.0);
+    expect_same_fk(model, mdh, 1.0);
   }
 }
 

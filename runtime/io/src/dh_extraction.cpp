@@ -58,7 +58,7 @@ double signed_angle(const Eigen::Vector3d& from, const Eigen::Vector3d& to, cons
 
 }  // namespace
 
-std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* why_not) {
+std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* why_not, DhConvention convention) {
   const int n = model.dof();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   const std::vector<Eigen::Isometry3d> frames = numeric::frames(model, zero);  // T_0 .. T_n at q = 0
@@ -103,22 +103,35 @@ std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* w
     return f;
   };
   const double deg = 180 / M_PI;
-  std::string table;
+  std::vector<DhRow> rows(n);
   for (int i = 1; i <= n; ++i) {
-    const Joint& j = model.joints[i - 1];
     const Eigen::Vector3d foot = origin[i - 1] + (origin[i] - origin[i - 1]).dot(z[i - 1]) * z[i - 1];
-    const double d = (foot - origin[i - 1]).dot(z[i - 1]);
-    const double a = (origin[i] - foot).dot(x[i]);
-    const double alpha = signed_angle(z[i - 1], z[i], x[i]);
-    const double theta = signed_angle(x[i - 1], x[i], z[i - 1]);
+    rows[i - 1].d = (foot - origin[i - 1]).dot(z[i - 1]);
+    rows[i - 1].a = (origin[i] - foot).dot(x[i]);
+    rows[i - 1].alpha = signed_angle(z[i - 1], z[i], x[i]);
+    rows[i - 1].theta = signed_angle(x[i - 1], x[i], z[i - 1]);
+  }
+  const Eigen::Isometry3d base = frame(0);
+  Eigen::Isometry3d tool = frame(n).inverse() * tool_at_zero;
+  // Modified DH (Craig): Tx(a) Rx(alpha) commutes, so row i takes row i-1's
+  // alpha and a (row 1 none), and the last row's go into the tool.
+  const bool modified = convention == DhConvention::Modified;
+  if (modified) {
+    tool = Eigen::Translation3d(rows[n - 1].a, 0, 0) * Eigen::AngleAxisd(rows[n - 1].alpha, Eigen::Vector3d::UnitX()) * tool;
+    for (int i = n - 1; i >= 0; --i) {
+      rows[i].a = i > 0 ? rows[i - 1].a : 0;
+      rows[i].alpha = i > 0 ? rows[i - 1].alpha : 0;
+    }
+  }
+  std::string table;
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = model.joints[i];
     const bool prismatic = j.type == JointType::Prismatic;
     const double lo = prismatic ? j.lower : j.lower * deg, hi = prismatic ? j.upper : j.upper * deg;
     table += fmt::format("  - {{name: {}, type: {}, a: {:.15g}, d: {:.15g}, alpha: {:.15g}, theta: {:.15g}, limits: [{:.15g}, {:.15g}]}}\n",
-                         j.name, prismatic ? "prismatic" : "revolute", clean(a), clean(d), clean(alpha * deg),
-                         clean(theta * deg), lo, hi);
+                         j.name, prismatic ? "prismatic" : "revolute", clean(rows[i].a), clean(rows[i].d),
+                         clean(rows[i].alpha * deg), clean(rows[i].theta * deg), lo, hi);
   }
-  const Eigen::Isometry3d base = frame(0);
-  const Eigen::Isometry3d tool = frame(n).inverse() * tool_at_zero;
   auto pose = [&](const Eigen::Isometry3d& t) {
     const Eigen::Vector3d p = t.translation(), r = rpy_of(t.linear()) * deg;
     return fmt::format("{{xyz: [{:.15g}, {:.15g}, {:.15g}], rpy: [{:.15g}, {:.15g}, {:.15g}]}}", clean(p.x()), clean(p.y()),
@@ -131,9 +144,11 @@ std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* w
   if (model.ik_free_joint >= 0) ik.push_back("free_joint: " + std::to_string(model.ik_free_joint + 1));
   prefer = ik.empty() ? "" : "ik: {" + ik[0] + (ik.size() > 1 ? ", " + ik[1] : "") + "}\n";
   const std::string text = fmt::format(
-      "# Standard DH table of {} (kinegen dh), checked by forward kinematics.\nname: {}_dh\ndescription: \"{} as a DH table\"\n"
-      "units: {{length: {}, angle: deg}}\nconvention: standard_dh\nbase: {}\ntool: {}\n{}joints:\n{}",
-      model.source_path, model.name, model.description, to_string(model.length_unit), pose(base), pose(tool), prefer, table);
+      "# {} DH table of {} (kinegen export --format {}), checked by forward kinematics.\nname: {}_{}\n"
+      "description: \"{} as a {} DH table\"\nunits: {{length: {}, angle: deg}}\nconvention: {}\nbase: {}\ntool: {}\n{}joints:\n{}",
+      modified ? "Modified (Craig)" : "Standard", model.source_path, modified ? "mdh" : "dh", model.name,
+      modified ? "mdh" : "dh", model.description, modified ? "modified" : "standard", to_string(model.length_unit),
+      modified ? "modified_dh" : "standard_dh", pose(base), pose(tool), prefer, table);
   // The check: the table's forward kinematics against the chain's.
   const ChainModel dh = parse_robot_text(text, model.source_path + " (its DH table)");
   std::mt19937_64 rng(1);

@@ -13,7 +13,9 @@ namespace kinegen {
 
 // A YAML robot file (docs/robot-format.md; lengths in the model's unit,
 // angles in degrees) with the same forward kinematics as `model`, or nullopt
-// with the reason in `why_not` (the check failed).
-std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* why_not);
+// with the reason in `why_not` (the check failed); a standard or a modified
+// (Craig) DH table.
+std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* why_not,
+                                         DhConvention convention = DhConvention::Standard);
 
 }  // namespace kinegen
