@@ -367,9 +367,8 @@ int run_ik(const IkCommandOptions& o) {
   } else if (!result.reachable && result.distance_outside > 0) {
     std::cout << fmt::format("{}: unreachable: the target lies {:.6g} {} outside the workspace\n", model.name,
                              result.distance_outside, unit);
-  } else if (!result.reachable) {  // the position is in reach: the orientation is not, within the limits
-    std::cout << fmt::format("{}: unreachable: the position is within reach, but no configuration within the joint "
-                             "limits gives this orientation\n", model.name);
+  } else if (!result.reachable) {  // the position is in reach: the orientation is not
+    std::cout << fmt::format("{}: unreachable: the position is within reach, but not with this orientation\n", model.name);
   } else {
     std::cout << fmt::format("{}: {} solution(s) ({} IK{}{}{}); joint values in rad{}\n", model.name,
                              result.solutions.size(), result.method, result.code.empty() ? "" : ", " + result.code + " code",

@@ -113,6 +113,9 @@ TEST(IkTurns, NoDistanceOutweighsAPreference) {
   const Eigen::VectorXd current = vec({0, 0, 0, 0, 0.42, 0});
   EXPECT_EQ(kinegen::choose_solution(model, r, current), 1);
   EXPECT_EQ(kinegen::choose_solution(model, r, current, vec({1, 1, 0, 1, 1, 1})), 0);
+  // Only the weights' ratios count: huge finite ones do not overflow into a tie.
+  EXPECT_EQ(kinegen::choose_solution(model, r, current, vec({1e308, 1e308, 0, 1e308, 1e308, 1e308})), 0);
+  EXPECT_EQ(kinegen::choose_solution(model, r, current, vec({1e308, 1e308, 1e308, 1e308, 1e308, 1e308})), 1);
   EXPECT_THROW(kinegen::choose_solution(model, r, keeps.q, vec({1, 1})), std::invalid_argument);
 }
 

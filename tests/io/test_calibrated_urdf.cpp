@@ -123,6 +123,35 @@ TEST(CalibratedUrdfFile, KeepsEverythingButTheChainOrigins) {
   EXPECT_NE(text.find("<mesh filename=\"package://ur_description/meshes/ur5e/visual/forearm_link.dae\"/>"), std::string::npos);
 }
 
+// What the text edit must not touch (found by review): a <kinegen> element and
+// a chain joint inside comments, and a transmission naming a chain joint.
+TEST(CalibratedUrdfFile, CommentsAndTransmissionsAreLeftAlone) {
+  std::ifstream in(std::string(KINEGEN_SOURCE_DIR) + "/tests/io/files/ur5e_full.urdf");
+  std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string old_element = "<!-- old: <kinegen base=\"base_link\" tip=\"flange\"/> -->";
+  const std::string old_joint = "<!-- <joint name=\"shoulder_pan_joint\" type=\"revolute\"><origin xyz=\"9 9 9\"/></joint> -->";
+  const std::string transmission = "<transmission name=\"t1\"><type>transmission_interface/SimpleTransmission</type>"
+                                   "<joint name=\"shoulder_pan_joint\"><hardwareInterface>PositionJointInterface</hardwareInterface>"
+                                   "</joint></transmission>";
+  source.insert(source.find("<robot name=\"ur5e\">") + 19, "\n  " + old_element + "\n  " + old_joint + "\n  " + transmission);
+  const fs::path file = fs::path(::testing::TempDir()) / "ur5e_commented.urdf";
+  std::ofstream(file) << source;
+  const kinegen::ChainModel model = kinegen::load_robot_file(file.string());
+  const std::string text = kinegen::calibrated_robot_text(model, small_errors(model, 5), "test errors");
+  for (const std::string& kept : {old_element, old_joint, transmission}) EXPECT_NE(text.find(kept), std::string::npos) << kept;
+  // One kinegen element outside the comment, and it is the file's own line edited in place.
+  std::size_t elements = 0;
+  for (std::size_t at = text.find("<kinegen "); at != std::string::npos; at = text.find("<kinegen ", at + 1)) ++elements;
+  EXPECT_EQ(elements, 2u);
+  EXPECT_NE(text.find("  <kinegen base=\"base_link\" tip=\"tool0\" nominal_hash=\""), std::string::npos) << text.substr(0, 1200);
+  int changed = 0;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("<origin") != std::string::npos && source.find(line) == std::string::npos) ++changed;
+  }
+  EXPECT_EQ(changed, model.dof() + 1);  // the text was edited in place (no re-printed layout)
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, CalibratedUrdf,
                          ::testing::Values("robots/ur5e.urdf", "robots/ta40_urdf.urdf", "tests/robots/abb_irb120.urdf",
                                            "tests/robots/skew_urdf.urdf",

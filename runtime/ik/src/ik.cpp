@@ -335,7 +335,9 @@ int choose_solution(const ChainModel& model, const IkResult& result, const std::
                                 " finite values >= 0, given " + std::to_string(weights.size()));
   }
   const Eigen::VectorXd reference = current ? *current : Eigen::VectorXd((model.lower_limits() + model.upper_limits()) / 2);
-  const Eigen::VectorXd w = weights.size() ? weights : Eigen::VectorXd::Ones(model.dof());
+  // Weights relative to the largest, so that no product overflows (only their ratios choose).
+  Eigen::VectorXd w = weights.size() ? weights : Eigen::VectorXd::Ones(model.dof());
+  if (w.maxCoeff() > 0) w /= w.maxCoeff();
   // Lexicographic: limits, then each declared preference in order, then the
   // weighted distance; no distance can outweigh a rule.
   std::vector<bool> best_rules;

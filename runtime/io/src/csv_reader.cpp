@@ -44,14 +44,16 @@ double max_length(const ChainModel& model) {
   return limits::max_length(model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
 }
 
-void check_plausible_position(const Reader& in, std::size_t column, const Eigen::Vector3d& p, const ChainModel& model) {
-  const double reaches = (p - model.base.translation()).norm() / model.reach();
-  if (reaches <= 100) return;
+void check_plausible_position(const Reader& in, std::size_t column, const Eigen::Vector3d& p, const Eigen::Vector3d& first,
+                              const ChainModel& model) {
+  const double reaches = (p - first).norm() / model.reach();
+  if (reaches <= 20) return;
   const char* unit = to_string(model.length_unit);
-  char text[256];
-  std::snprintf(text, sizeof text, "the measured position (%.6g, %.6g, %.6g) %s is %.0f times the arm's reach (%.6g %s) from its "
-                "base: positions are in the robot file's unit (%s)%s", p.x(), p.y(), p.z(), unit, reaches, model.reach(), unit,
-                unit, model.length_unit == LengthUnit::Metre && reaches > 300 ? "; are these millimetres?" : "");
+  char text[320];
+  std::snprintf(text, sizeof text, "the measured position (%.6g, %.6g, %.6g) %s is %.0f times the arm's reach (%.6g %s) from the "
+                "first row's (%.6g, %.6g, %.6g): positions are in the robot file's unit (%s)%s", p.x(), p.y(), p.z(), unit,
+                reaches, model.reach(), unit, first.x(), first.y(), first.z(), unit,
+                model.length_unit == LengthUnit::Metre ? "; are these millimetres?" : "");
   in.fail(column, text);
 }
 

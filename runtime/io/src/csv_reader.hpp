@@ -59,10 +59,11 @@ class Reader {
 // The largest length accepted in the robot's unit (limits.hpp).
 double max_length(const ChainModel& model);
 
-// A measured position more than 100 reaches from the arm's base is not this
-// arm's (a tracker 30 m from a 0.8 m arm is 37 reaches away): its numbers are
-// likely in another unit than the robot file's (mm for a metre arm: 1000
-// reaches). Fails naming the row, cell `column` and both units.
-void check_plausible_position(const Reader& in, std::size_t column, const Eigen::Vector3d& p, const ChainModel& model);
+// Two measured positions of one arm's workspace lie within a few reaches of
+// each other, in any frame; more than 20 reaches from the first row's, the
+// numbers are likely in another unit than the robot file's (mm values for a
+// metre arm: hundreds of reaches). Fails naming the row, cell `column` and both units.
+void check_plausible_position(const Reader& in, std::size_t column, const Eigen::Vector3d& p, const Eigen::Vector3d& first,
+                              const ChainModel& model);
 
 }  // namespace kinegen::csv

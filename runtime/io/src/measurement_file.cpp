@@ -97,7 +97,7 @@ Measurements read_measurements(const std::string& path, const ChainModel& model,
     }
     m.q.push_back(q);
     m.position.push_back(triple(in, n, csv::max_length(model), to_string(model.length_unit)));
-    csv::check_plausible_position(in, n, m.position.back(), model);
+    csv::check_plausible_position(in, n, m.position.back(), m.position.front(), model);
     if (m.kind == Measurement::Pose) m.rotation.push_back(triple(in, n + 3, limits::kMaxAngle, "rad"));
   }
   return m;

@@ -175,7 +175,7 @@ Measurements read_tracker_measurements(const std::string& path, const ChainModel
     m.position.emplace_back(Eigen::Vector3d(in.number(index[n], max_position, ""), in.number(index[n + 1], max_position, ""),
                                             in.number(index[n + 2], max_position, "")) *
                             f.position_scale);
-    csv::check_plausible_position(in, index[n], m.position.back(), model);
+    csv::check_plausible_position(in, index[n], m.position.back(), m.position.front(), model);
     if (m.kind == Measurement::Pose) m.rotation.push_back(rotation(in, f, index, orientation_at));
     if (!f.position_sigma.empty()) {
       m.position_sigma.push_back(sigma(in, index, position_sigma_at, f.position_sigma.size(), f.position_scale));
