@@ -66,13 +66,12 @@ std::pair<ChainModel, Eigen::VectorXd> exported_arm(const ExportOptions& o) {
 int run_export(const ExportOptions& o) {
   const auto format = export_format_from_string(o.format);
   if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", kExportFormats, o.format));
-  auto [model, eps] = exported_arm(o);
-  std::string why;
-  if (!o.hash.empty() && (o.hash.rfind("calib_", 0) != 0 || o.hash.size() == 6 ||
-                          o.hash.find_first_not_of("0123456789", 6) != std::string::npos)) {
+  if (!o.hash.empty() && !is_ur_hash(o.hash)) {
     throw UsageError(fmt::format("--hash: expected calib_<digits> (UR's calibration checksum), given '{}'", o.hash.substr(0, 40)));
   }
-  if (*format == ExportFormat::Ur) {
+  auto [model, eps] = exported_arm(o);
+  std::string why;
+  if (*format == ExportFormat::Ur) {  // E_6 is not folded in: ur_kinematics_text says it and leaves it out
     std::vector<std::string> notes;
     const auto text = ur_kinematics_text(model, eps, {o.hash, o.drop_tool}, &why, &notes);
     if (!text) throw UsageError(fmt::format("{} cannot be written as a UR calibration file: {}", model.name, why));
@@ -81,24 +80,19 @@ int run_export(const ExportOptions& o) {
     return 0;
   }
   if (eps.any()) apply_errors(model, eps);
-  switch (*format) {
-    case ExportFormat::Urdf: print_or_write(urdf_text(model), o.out); return 0;
-    case ExportFormat::Dh:
-    case ExportFormat::Mdh: {
-      const auto text = dh_robot_text(model, &why, *format == ExportFormat::Mdh ? DhConvention::Modified : DhConvention::Standard);
-      if (!text) throw UsageError(fmt::format("{}: not DH-representable: {}", model.name, why));
-      print_or_write(*text, o.out);
-      return 0;
-    }
-    case ExportFormat::Ur: return 2;  // above
-    case ExportFormat::Opw: {
-      const auto p = opw_parameters(model, &why);
-      if (!p) throw UsageError(fmt::format("{} has no OPW parameters: {}", model.name, why));
-      print_or_write(opw_yaml(*p, model), o.out);
-      return 0;
-    }
+  std::optional<std::string> text;
+  if (*format == ExportFormat::Urdf) {
+    text = urdf_text(model);
+  } else if (*format == ExportFormat::Opw) {
+    const auto p = opw_parameters(model, &why);
+    if (!p) throw UsageError(fmt::format("{} has no OPW parameters: {}", model.name, why));
+    text = opw_yaml(*p, model);
+  } else {
+    text = dh_robot_text(model, &why, *format == ExportFormat::Mdh ? DhConvention::Modified : DhConvention::Standard);
+    if (!text) throw UsageError(fmt::format("{}: not DH-representable: {}", model.name, why));
   }
-  return 2;
+  print_or_write(*text, o.out);
+  return 0;
 }
 
 CLI::App* add_export_options(CLI::App& app, const char* name, const char* help, ExportOptions& o, bool with_format) {

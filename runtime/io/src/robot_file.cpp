@@ -11,6 +11,7 @@
 #include "kinegen/core/input_file.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/core/yaml_reader.hpp"
+#include "kinegen/io/ur_kinematics.hpp"
 #include "kinegen/io/urdf_file.hpp"
 
 namespace kinegen {
@@ -222,7 +223,7 @@ void read_ur_kinematics(const Reader& r, const YAML::Node& root, ChainModel& mod
                                "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
   r.expect_map(k, "kinematics", {"shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2", "wrist_3", "hash"});
   const std::string hash = r.text(r.required(k, "kinematics", "hash"), "kinematics.hash");
-  if (hash.rfind("calib_", 0) != 0 || hash.size() == 6 || hash.find_first_not_of("0123456789", 6) != std::string::npos) r.fail(k["hash"], "kinematics.hash", "expected calib_<digits> (UR's calibration checksum), got '" + hash.substr(0, 40) + "'");
+  if (!is_ur_hash(hash)) r.fail(k["hash"], "kinematics.hash", "expected calib_<digits> (UR's calibration checksum), got '" + hash.substr(0, 40) + "'");
   model.length_unit = LengthUnit::Metre;
   model.file_angle_unit = AngleUnit::Radian;
   const Units u = units_of(model);

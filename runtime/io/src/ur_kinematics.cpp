@@ -112,6 +112,10 @@ ChainModel without_tool_errors(const ChainModel& nominal, const Eigen::VectorXd&
 
 }  // namespace
 
+bool is_ur_hash(const std::string& hash) {
+  return hash.size() > 6 && hash.rfind("calib_", 0) == 0 && hash.find_first_not_of("0123456789", 6) == std::string::npos;
+}
+
 std::optional<std::string> ur_kinematics_text(const ChainModel& nominal, const Eigen::VectorXd& errors,
                                               const UrKinematicsOptions& options, std::string* why_not,
                                               std::vector<std::string>* notes) {

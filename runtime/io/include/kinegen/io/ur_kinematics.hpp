@@ -12,6 +12,9 @@
 
 namespace kinegen {
 
+// Whether `hash` has the form of UR's calibration checksum, calib_<digits>.
+bool is_ur_hash(const std::string& hash);
+
 struct UrKinematicsOptions {
   // kinematics.hash: UR's calibration checksum (ur_calibration reads it from
   // the controller). Empty: the source file's own when it was a UR file, else
