@@ -1,7 +1,7 @@
 # Robot registration.
 #
 #   kinegen_add_robot(NAME FILE [OUTPUT_DIR DIR] [GROUP GROUP])
-#     DIR/NAME/NAME.hpp and DIR/NAME/manifest.json from the robot file. With an
+#     DIR/NAME/NAME.hpp, NAME.mjs (JavaScript frames) and manifest.json from the robot file. With an
 #     OUTPUT_DIR (in the build tree) they are generated at build time, again when
 #     the robot file, a template or the generator changes. Without one the
 #     committed generated/ is compiled as it is: no build writes into the source
@@ -58,7 +58,7 @@ function(kinegen_add_robot NAME FILE)
   set(stamp ${CMAKE_BINARY_DIR}/kinegen_stamps/${ARG_GROUP}_${NAME}.stamp)
   add_custom_command(
     OUTPUT ${stamp}
-    BYPRODUCTS ${ARG_OUTPUT_DIR}/${NAME}/${NAME}.hpp ${ARG_OUTPUT_DIR}/${NAME}/manifest.json
+    BYPRODUCTS ${ARG_OUTPUT_DIR}/${NAME}/${NAME}.hpp ${ARG_OUTPUT_DIR}/${NAME}/${NAME}.mjs ${ARG_OUTPUT_DIR}/${NAME}/manifest.json
     COMMAND ${generate_command} ${ARG_OUTPUT_DIR}
     COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

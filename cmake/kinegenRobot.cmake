@@ -3,7 +3,7 @@
 #   kinegen_add_robot(<target> <robot-file> [BASE <link> TIP <link>] [OUTPUT_DIR <dir>])
 #
 # Runs the installed generator (kinegen::kinegen-gen) in the project's build
-# to produce <dir>/<name>/<name>.hpp and manifest.json (<name> is the robot's
+# to produce <dir>/<name>/<name>.hpp, <name>.mjs and manifest.json (<name> is the robot's
 # name in the file; <dir> defaults to ${CMAKE_CURRENT_BINARY_DIR}/kinegen/<target>),
 # regenerates them when the robot file or the generator changes, and defines
 # the INTERFACE target <target>: link it for the include path and the codegen
@@ -44,7 +44,7 @@ function(kinegen_add_robot TARGET FILE)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
   set(header ${ARG_OUTPUT_DIR}/${name}/${name}.hpp)
   add_custom_command(
-    OUTPUT ${header} ${ARG_OUTPUT_DIR}/${name}/manifest.json
+    OUTPUT ${header} ${ARG_OUTPUT_DIR}/${name}/${name}.mjs ${ARG_OUTPUT_DIR}/${name}/manifest.json
     COMMAND ${generator} ${file} --out ${ARG_OUTPUT_DIR} ${chain} --source-name ${file_name}
     COMMAND ${CMAKE_COMMAND} -E touch ${header}
     DEPENDS ${file} ${generator}

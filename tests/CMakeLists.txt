@@ -21,7 +21,7 @@ set(KINEGEN_TEST_LIBRARIES
 function(kinegen_test_executable NAME LABELS)
   add_executable(${NAME} ${ARGN})
   target_link_libraries(${NAME} PRIVATE ${KINEGEN_TEST_LIBRARIES})
-  target_compile_definitions(${NAME} PRIVATE KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINEGEN_CLI="$<TARGET_FILE:kinegen>")
+  target_compile_definitions(${NAME} PRIVATE KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINEGEN_BINARY_DIR="${CMAKE_BINARY_DIR}" KINEGEN_CLI="$<TARGET_FILE:kinegen>")
   # The component tests (unit) do not run the command line; the others do.
   if(NOT LABELS STREQUAL "unit")
     add_dependencies(${NAME} kinegen kinegen-calibration kinegen-vision kinegen-generate)
@@ -39,7 +39,7 @@ kinegen_test_executable(kinegen_tests unit
   kinematics/test_kinematics.cpp kinematics/test_published_values.cpp kinematics/test_numeric_reference.cpp
   kinematics/test_joint_terms_robot.cpp registry/test_batch_kernels.cpp
   core/test_output_files.cpp io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp io/test_opw.cpp io/test_ur_kinematics.cpp
-  generator/test_generated_sync.cpp generator/test_generated_ik.cpp
+  generator/test_generated_sync.cpp generator/test_generated_ik.cpp generator/test_generated_js.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
   calibration/test_calibration.cpp calibration/test_sensor_frames.cpp calibration/test_real_ur10_terms.cpp
   calibration/test_pose_weights.cpp calibration/test_fixed_points.cpp calibration/test_real_mukca.cpp calibration/test_camera_arm.cpp ik/test_ik.cpp ik/test_closed_form_ik.cpp ik/test_turns.cpp vision/test_vision.cpp)
@@ -89,3 +89,8 @@ set_property(SOURCE bad_input/test_bad_input.cpp APPEND PROPERTY OBJECT_DEPENDS 
 # The HTML reports opened in headless Chromium (tests/browser/).
 add_test(NAME Browser.Reports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Browser.Reports PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
+# kinegen view's pages (tests/browser/view_test.sh); without the page's script (no npm at build time) it is not run.
+if(KINEGEN_BUILD_VIEW)
+  add_test(NAME Browser.View COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(Browser.View PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
+endif()

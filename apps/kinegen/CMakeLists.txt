@@ -16,8 +16,8 @@ add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp
 target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_calibration kinegen_report)
 add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.cpp arm_camera_command.cpp)
 target_link_libraries(kinegen-vision PRIVATE kinegen_cli_common kinegen_demo kinegen_pipelines)
-add_executable(kinegen-generate main_generate.cpp generate_command.cpp)
-target_link_libraries(kinegen-generate PRIVATE kinegen_cli_common kinegen_generator)
+add_executable(kinegen-generate main_generate.cpp generate_command.cpp view_command.cpp)
+target_link_libraries(kinegen-generate PRIVATE kinegen_cli_common kinegen_generator kinegen_view kinegen_ik)
 foreach(tool kinegen kinegen-calibration kinegen-vision kinegen-generate)
   # Load only the shared libraries a tool calls into (start-up time).
   target_link_options(${tool} PRIVATE -Wl,--as-needed)

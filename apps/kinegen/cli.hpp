@@ -93,6 +93,7 @@ void add_export_commands(CLI::App& app, Command& command);
 void add_calibration_commands(CLI::App& app, Command& command);
 void add_vision_commands(CLI::App& app, Command& command);
 void add_generate_commands(CLI::App& app, Command& command);
+void add_view_commands(CLI::App& app, Command& command);
 
 // Parses the command line with the given groups, runs the command, and maps
 // errors to exit codes (2 bad input, 1 no answer). `extra` names commands of

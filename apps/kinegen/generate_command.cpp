@@ -31,12 +31,13 @@ int run_generate(const GenerateOptions& o) {
   if (o.json) {
     std::cout << json{{"robot", model.name},
                       {"header", dir + "/" + model.name + ".hpp"},
+                      {"javascript", dir + "/" + model.name + ".mjs"},
                       {"manifest", dir + "/manifest.json"},
                       {"manifest_content", json::parse(files.manifest)}}
                      .dump(2)
               << "\n";
   } else {
-    std::cout << fmt::format("generated {0}/{1}.hpp and {0}/manifest.json\n", dir, model.name);
+    std::cout << fmt::format("generated {0}/{1}.hpp, {0}/{1}.mjs and {0}/manifest.json\n", dir, model.name);
     const json ik = json::parse(files.manifest)["inverse_kinematics"];
     if (ik["analytic"].get<bool>() && ik.contains("joint3_equation")) {
       std::cout << fmt::format("analytic IK: ik(), {} method, joint 3 from a {} equation of degree {}\n",

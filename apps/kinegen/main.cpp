@@ -34,6 +34,7 @@ constexpr Helper kHelpers[] = {
     {"reach", "kinegen-vision", "The operator's step: joint angles that put the tool on a picked image point"},
     {"hand-eye", "kinegen-vision", "A_C (left camera in the tool frame) from board images at several arm poses"},
     {"generate", "kinegen-generate", "Generate C++ kinematics from a robot file"},
+    {"view", "kinegen-generate", "An interactive 3D page of the robot (DIR/index.html, works offline)"},
 };
 
 // Replaces this process with the helper; returns only when it cannot.

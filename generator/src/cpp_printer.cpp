@@ -172,6 +172,8 @@ std::string to_cpp(const ex& e) {
   return print(e, false);
 }
 
+std::string to_js(const ex& e) { return print(e, false); }
+
 OpCount count_ops(const ex& e) {
   OpCount n;
   if (GiNaC::is_a<GiNaC::add>(e)) {

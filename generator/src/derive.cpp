@@ -152,7 +152,32 @@ void output_error_columns(Program& p, const std::vector<ErrorColumns>& columns, 
   }
 }
 
+Program frames_program(const ChainModel& model, const std::vector<JointSymbols>& symbols, bool with_tool,
+                       const FrameTarget& target) {
+  Program program;
+  const ChainWalk w = walk(program, model, symbols, true);
+  std::vector<const SymTransform*> frames;
+  for (const SymTransform& f : w.link_frames) frames.push_back(&f);
+  if (with_tool) frames.push_back(&w.tool);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const int frame = static_cast<int>(k);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) program.output(target(frame, i, j), frames[k]->R[i][j]);
+    }
+    for (int i = 0; i < 3; ++i) program.output(target(frame, i, 3), frames[k]->p[i]);
+  }
+  program.finish();
+  return program;
+}
+
 }  // namespace
+
+DerivedFrames derive_frames(const ChainModel& model, const FrameTarget& target) {
+  DerivedFrames result;
+  const std::vector<JointSymbols> symbols = joint_symbols(model, result.angle_offset);
+  result.program = frames_program(model, symbols, true, target);
+  return result;
+}
 
 DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& position,
                          const IdentifiabilityReport& pose) {
@@ -164,13 +189,9 @@ DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& p
     output_pose(result.fk, "pose", w.tool);
     result.fk.finish();
   }
-  {
-    const ChainWalk w = walk(result.frames, model, symbols, true);
-    for (std::size_t k = 0; k < w.link_frames.size(); ++k) {
-      output_pose(result.frames, fmt::format("frame[{}]", k), w.link_frames[k]);
-    }
-    result.frames.finish();
-  }
+  result.frames = frames_program(model, symbols, false, [](int k, int i, int j) {
+    return j < 3 ? fmt::format("frame[{}].rotation({}, {})", k, i, j) : fmt::format("frame[{}].translation[{}]", k, i);
+  });
   {
     Program& p = result.jacobian;
     const ChainWalk w = walk(p, model, symbols, false);

@@ -17,6 +17,7 @@
 #include "kinegen/generator/cpp_printer.hpp"
 #include "kinegen/generator/derive.hpp"
 #include "kinegen/generator/derive_ik.hpp"
+#include "kinegen/generator/emit_js.hpp"
 #include "emit_helpers.hpp"
 
 namespace kinegen::gen {
@@ -49,20 +50,6 @@ struct FunctionCode {
   OpCount ops;
   int sincos = 0;
 };
-
-std::set<std::string> used_symbols(const Program& program) {
-  std::set<std::string> names;
-  auto collect = [&](const GiNaC::ex& e, auto&& self) -> void {
-    if (GiNaC::is_a<GiNaC::symbol>(e)) {
-      names.insert(GiNaC::ex_to<GiNaC::symbol>(e).get_name());
-      return;
-    }
-    for (std::size_t i = 0; i < e.nops(); ++i) self(e.op(i), self);
-  };
-  for (const Assignment& a : program.assignments()) collect(a.rhs, collect);
-  for (const Output& o : program.outputs()) collect(o.value, collect);
-  return names;
-}
 
 // skip_zeros: the function clears its output first, so exact zeros are not assigned.
 FunctionCode function_code(const Program& program, int dof, bool skip_zeros) {
@@ -335,6 +322,7 @@ nlohmann::ordered_json manifest_of(const ChainModel& model, const std::string& s
   }
   manifest["robot"]["joints"] = joints;
   manifest["header"] = model.name + ".hpp";
+  manifest["javascript"] = model.name + ".mjs";
   return manifest;
 }
 
@@ -388,6 +376,7 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   GeneratedFiles files;
   files.name = model.name;
   files.header = render("robot.hpp", data);
+  files.module = generate_js(model, source_file, JsForm::Module);
   nlohmann::ordered_json manifest = manifest_of(model, source_file);
   manifest["functions"] = functions;
   manifest["identification"] = identification;
@@ -415,6 +404,7 @@ void write_generated(const GeneratedFiles& files, const std::string& out_dir) {
   const std::filesystem::path dir = std::filesystem::path(out_dir) / files.name;
   make_output_directory(dir.string());
   write_if_changed(dir / (files.name + ".hpp"), files.header);
+  write_if_changed(dir / (files.name + ".mjs"), files.module);
   write_if_changed(dir / "manifest.json", files.manifest);
 }
 

@@ -59,6 +59,20 @@ std::string without_blank_lines(const std::string& text) {
   return out;
 }
 
+std::set<std::string> used_symbols(const Program& program) {
+  std::set<std::string> names;
+  auto collect = [&](const GiNaC::ex& e, auto&& self) -> void {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      names.insert(GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+      return;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) self(e.op(i), self);
+  };
+  for (const Assignment& a : program.assignments()) collect(a.rhs, collect);
+  for (const Output& o : program.outputs()) collect(o.value, collect);
+  return names;
+}
+
 std::string render(const std::string& template_name, const mustache::data& data) {
   mustache::mustache tmpl(template_text(template_name));
   if (!tmpl.is_valid()) {

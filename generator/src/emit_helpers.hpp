@@ -3,6 +3,7 @@
 #pragma once
 
 #include <kainjow/mustache.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ std::string block_text(const Program& program, int indent);
 std::string without_blank_lines(const std::string& text);
 // A text as a list of lines of at most `width` columns, for header comments.
 kainjow::mustache::data wrapped_lines(const std::string& text, std::size_t width = 95);
+// The names of the symbols a program reads (q[0], s1, c2, ...).
+std::set<std::string> used_symbols(const Program& program);
 std::string render(const std::string& template_name, const kainjow::mustache::data& data);
 
 }  // namespace kinegen::gen

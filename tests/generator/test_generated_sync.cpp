@@ -44,6 +44,8 @@ TEST(GeneratedSync, CommittedCodeEqualsFreshGeneration) {
     const std::string dir = "generated/" + model.name + "/";
     EXPECT_TRUE(committed(dir + model.name + ".hpp") == files.header)
         << dir << model.name << ".hpp differs from what the generator emits: run `cmake --build build --target update-generated` and commit generated/";
+    EXPECT_TRUE(committed(dir + model.name + ".mjs") == files.module)
+        << dir << model.name << ".mjs differs from what the generator emits: run `cmake --build build --target update-generated` and commit generated/";
     EXPECT_TRUE(committed(dir + "manifest.json") == files.manifest)
         << dir << "manifest.json differs from what the generator emits: run `cmake --build build --target update-generated` and commit generated/";
   }

@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 
+#include "urdf_chain.hpp"
 #include "urdf_origin.hpp"
 #include "kinegen/core/input_file.hpp"
 #include "kinegen/core/limits.hpp"
@@ -18,13 +19,10 @@ namespace kinegen {
 
 namespace {
 
-// Lines of the <link> and <joint> elements by name, and the checks urdfdom
-// does not make (or makes only by leaking memory or silently), with the
-// element's line: the size limits, a link with two parents, a cycle of joints.
-// (Mimic joints are refused only in the chosen chain: chain_joints.)
-struct UrdfLines {
-  std::map<std::string, int> link, joint;
-};
+// The checks urdfdom does not make (or makes only by leaking memory or
+// silently), with the element's line: the size limits, a link with two
+// parents, a cycle of joints. (Mimic joints are refused only in the chosen
+// chain: chain_joints.)
 
 int line_in(const std::map<std::string, int>& lines, const std::string& name) {
   const auto it = lines.find(name);
@@ -145,34 +143,6 @@ void read_kinegen_element(const tinyxml2::XMLElement* robot, const std::string& 
 }
 
 // The joints from the base to the tip, base first.
-std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& urdf_model, const UrdfLines& lines,
-                                                    const std::string& base, const std::string& tip,
-                                                    const std::string& path) {
-  const auto tip_link = urdf_model.getLink(tip);
-  if (!tip_link) throw RobotFileError(path, 0, 0, "--tip", fmt::format("no link named '{}' in the file", tip));
-  if (!urdf_model.getLink(base)) throw RobotFileError(path, 0, 0, "--base", fmt::format("no link named '{}' in the file", base));
-  std::vector<urdf::JointConstSharedPtr> joints;
-  for (urdf::LinkConstSharedPtr link = tip_link; link->name != base;) {
-    const urdf::JointConstSharedPtr joint = link->parent_joint;
-    if (!joint) {
-      throw RobotFileError(path, line_in(lines.link, tip), 0, fmt::format("link '{}'", tip),
-                           fmt::format("is not below link '{}': the chain from the tip reaches the root '{}' without "
-                                       "meeting the base",
-                                       base, link->name));
-    }
-    if (joint->mimic) {
-      throw RobotFileError(path, line_in(lines.joint, joint->name), 0, fmt::format("joint '{}'", joint->name),
-                           fmt::format("mimic joints are not supported in the chain from '{}' to '{}' (this one mimics "
-                                       "'{}'; the chain's joints must be independent, joints outside it may mimic)",
-                                       base, tip, joint->mimic->joint_name));
-    }
-    joints.push_back(joint);
-    link = urdf_model.getLink(joint->parent_link_name);
-  }
-  std::reverse(joints.begin(), joints.end());
-  return joints;
-}
-
 Eigen::Isometry3d origin_of(const tinyxml2::XMLElement* element) { return urdf_origin::read(element)->pose(); }
 
 // One movable URDF joint as a chain joint (its origin composed after `pending`).
@@ -289,6 +259,35 @@ std::string identifier_of(std::string name) {
 }
 
 }  // namespace
+
+std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& urdf_model, const UrdfLines& lines,
+                                                    const std::string& base, const std::string& tip,
+                                                    const std::string& path) {
+  const auto tip_link = urdf_model.getLink(tip);
+  if (!tip_link) throw RobotFileError(path, 0, 0, "--tip", fmt::format("no link named '{}' in the file", tip));
+  if (!urdf_model.getLink(base)) throw RobotFileError(path, 0, 0, "--base", fmt::format("no link named '{}' in the file", base));
+  std::vector<urdf::JointConstSharedPtr> joints;
+  for (urdf::LinkConstSharedPtr link = tip_link; link->name != base;) {
+    const urdf::JointConstSharedPtr joint = link->parent_joint;
+    if (!joint) {
+      throw RobotFileError(path, line_in(lines.link, tip), 0, fmt::format("link '{}'", tip),
+                           fmt::format("is not below link '{}': the chain from the tip reaches the root '{}' without "
+                                       "meeting the base",
+                                       base, link->name));
+    }
+    if (joint->mimic) {
+      throw RobotFileError(path, line_in(lines.joint, joint->name), 0, fmt::format("joint '{}'", joint->name),
+                           fmt::format("mimic joints are not supported in the chain from '{}' to '{}' (this one mimics "
+                                       "'{}'; the chain's joints must be independent, joints outside it may mimic)",
+                                       base, tip, joint->mimic->joint_name));
+    }
+    joints.push_back(joint);
+    link = urdf_model.getLink(joint->parent_link_name);
+  }
+  std::reverse(joints.begin(), joints.end());
+  return joints;
+}
+
 
 ChainModel parse_urdf_text(const std::string& text, const std::string& path, const std::string& base_name,
                            const std::string& tip_name) {

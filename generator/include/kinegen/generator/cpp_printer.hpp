@@ -24,6 +24,9 @@ struct OpCount {
 };
 
 std::string to_cpp(const GiNaC::ex& e);
+// The same expression as JavaScript: the printer writes only numbers, named
+// symbols (q[0], s1, t4), +, - and *, which read the same there; a bare number has no Scalar().
+std::string to_js(const GiNaC::ex& e);
 OpCount count_ops(const GiNaC::ex& e);
 OpCount count_ops(const Program& program);
 

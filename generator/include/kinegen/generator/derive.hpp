@@ -1,6 +1,7 @@
 // Symbolic derivation of a chain's kinematics into straight-line programs.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,16 @@ struct DerivedKinematics {
 // `position` and `pose` say which error parameters are kept for each measurement.
 DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& position,
                          const IdentifiabilityReport& pose);
+
+// Where entry (row, column) of frame k goes; column 3 is the translation.
+using FrameTarget = std::function<std::string(int frame, int row, int column)>;
+
+// Every frame of the chain: T_0 (the base) .. T_n (after joint n), then the tool
+// pose as frame n + 1. The JavaScript target (emit_js.hpp) is printed from it.
+struct DerivedFrames {
+  std::vector<double> angle_offset;  // as in DerivedKinematics
+  Program program;
+};
+DerivedFrames derive_frames(const ChainModel& model, const FrameTarget& target);
 
 }  // namespace kinegen::gen

@@ -1,0 +1,100 @@
+#include "kinegen/generator/emit_js.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <set>
+
+#include <kainjow/mustache.hpp>
+#include <nlohmann/json.hpp>
+
+#include "kinegen/generator/cpp_printer.hpp"
+#include "kinegen/generator/derive.hpp"
+#include "kinegen/generator/emit.hpp"
+#include "emit_helpers.hpp"
+
+namespace kinegen::gen {
+
+namespace mustache = kainjow::mustache;
+
+namespace {
+
+// Column-major 4 x 4 entries (three.js Matrix4.elements): (row, column) at column * 4 + row.
+std::string js_target(int frame, int row, int column) { return fmt::format("  f[{}][{}]", frame, column * 4 + row); }
+
+// `const s1 = Math.sin(q[0]), c1 = Math.cos(q[0]);` for each joint whose sine or cosine the frames use.
+mustache::data trig_lines(const DerivedFrames& derived, const ChainModel& model, int& pairs) {
+  const std::set<std::string> used = used_symbols(derived.program);
+  mustache::data lines{mustache::data::type::list};
+  pairs = 0;
+  for (int i = 0; i < model.dof(); ++i) {
+    const std::string j = std::to_string(i + 1);
+    const double offset = derived.angle_offset[i];
+    const std::string angle = offset == 0 ? fmt::format("q[{}]", i) : fmt::format("q[{}] + {}", i, format_double(offset));
+    std::vector<std::string> parts;
+    if (used.count("s" + j)) parts.push_back(fmt::format("s{} = Math.sin({})", j, angle));
+    if (used.count("c" + j)) parts.push_back(fmt::format("c{} = Math.cos({})", j, angle));
+    if (parts.empty()) continue;
+    lines.push_back("const " + fmt::format("{}", fmt::join(parts, ", ")) + ";");
+    ++pairs;
+  }
+  return lines;
+}
+
+// A JavaScript number: limits may be infinite.
+std::string js_numbers(const std::vector<double>& values) {
+  std::vector<std::string> items;
+  for (double v : values) items.push_back(std::isfinite(v) ? format_double(v) : v > 0 ? "Infinity" : "-Infinity");
+  return "[" + fmt::format("{}", fmt::join(items, ", ")) + "]";
+}
+
+}  // namespace
+
+std::string generate_js(const ChainModel& model, const std::string& source_file, JsForm form) {
+  const DerivedFrames derived = derive_frames(model, js_target);
+  mustache::data data;
+  data.set("module", form == JsForm::Module ? mustache::data::type::bool_true : mustache::data::type::bool_false);
+  data.set("version", kGeneratorVersion);
+  data.set("name", model.name);
+  data.set("name_literal", nlohmann::json(model.name).dump());
+  data.set("description", model.description.empty() ? model.name : model.description);
+  data.set("source_file", source_file);
+  data.set("source_hash", content_hash(model.source_text));
+  data.set("dof", std::to_string(model.dof()));
+  data.set("frame_count", std::to_string(model.dof() + 2));
+  data.set("length_unit", to_string(model.length_unit));
+  data.set("reach", format_double(model.reach()));
+  nlohmann::json names = nlohmann::json::array(), types = nlohmann::json::array();
+  std::vector<double> lower, upper;
+  for (const Joint& joint : model.joints) {
+    names.push_back(joint.name);
+    types.push_back(to_string(joint.type));
+    lower.push_back(joint.lower);
+    upper.push_back(joint.upper);
+  }
+  data.set("joint_names", names.dump());
+  data.set("joint_types", types.dump());
+  data.set("lower", js_numbers(lower));
+  data.set("upper", js_numbers(upper));
+  int pairs = 0;
+  data.set("trig", trig_lines(derived, model, pairs));
+  mustache::data temporaries{mustache::data::type::list};
+  for (const Assignment& a : derived.program.assignments()) {
+    for (const std::string& line : statement_lines("const " + a.lhs.get_name(), to_js(a.rhs), 2)) temporaries.push_back(line);
+  }
+  data.set("temporaries", temporaries);
+  mustache::data outputs{mustache::data::type::list};
+  for (const Output& o : derived.program.outputs()) {
+    if (o.value.is_zero()) continue;  // the matrices start at zero
+    for (const std::string& line : statement_lines(o.target, to_js(o.value), 2)) outputs.push_back(line);
+  }
+  data.set("output_lines", outputs);
+  const OpCount ops = count_ops(derived.program);
+  data.set("sincos", std::to_string(pairs));
+  data.set("mul", std::to_string(ops.mul));
+  data.set("add", std::to_string(ops.add));
+  return render("robot.js", data);
+}
+
+}  // namespace kinegen::gen

@@ -1,0 +1,20 @@
+# Writes OUTPUT, a C++ file defining kinegen::view::viewer_bundle() as the text
+# of INPUT (the bundled page script), in raw string pieces the compiler accepts.
+#   cmake -DINPUT=viewer.js -DOUTPUT=viewer_bundle.cpp -P embed_bundle.cmake
+file(READ ${INPUT} text)
+string(FIND "${text}" ")kinegen_bundle\"" clash)
+if(NOT clash EQUAL -1)
+  message(FATAL_ERROR "${INPUT} contains the raw string's delimiter")
+endif()
+string(LENGTH "${text}" length)
+set(out "// Generated from ${INPUT} by embed_bundle.cmake.\n#include <string>\nnamespace kinegen::view {\nconst std::string& viewer_bundle() {\n  static const std::string text = std::string()\n")
+set(piece 16000)
+set(at 0)
+while(at LESS length)
+  string(SUBSTRING "${text}" ${at} ${piece} chunk)
+  string(APPEND out "    + R\"kinegen_bundle(${chunk})kinegen_bundle\"\n")
+  math(EXPR at "${at} + ${piece}")
+endwhile()
+string(APPEND out "    ;\n  return text;\n}\n}  // namespace kinegen::view\n")
+file(WRITE ${OUTPUT}.tmp "${out}")
+file(RENAME ${OUTPUT}.tmp ${OUTPUT})

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# kinegen view's pages in a real browser (check_view.mjs): the TA-40 with an IK
+# target, a URDF arm with meshes (one drawn, one through package://, one broken,
+# one missing), a calibrated TA-40 with its measurements, and a 32-joint snake.
+# Each page: no console error, no request outside its folder, a slider per joint,
+# a drawn canvas, the tool pose of `kinegen fk` at 10 configurations, and as many
+# IK solutions as `kinegen ik`. Screenshots go to BUILD/view_test/*.png.
+# Skipped (exit 77) with the reason when Chromium, Node.js or puppeteer-core is missing.
+#   tests/browser/view_test.sh BUILD_DIR
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+source_dir="$(cd "$here/../.." && pwd)"
+build="$1"
+for tool in node "${CHROMIUM:-/usr/bin/chromium}"; do
+  command -v "$tool" > /dev/null || { echo "SKIPPED: $tool is not installed (Debian: chromium, nodejs)"; exit 77; }
+done
+[ -d "$here/node_modules/puppeteer-core" ] || { echo "SKIPPED: run 'npm ci' in tests/browser (tools/test.sh does)"; exit 77; }
+k="$build/apps/kinegen/kinegen"
+out="$build/view_test"
+rm -rf "$out"
+mkdir -p "$out"
+solutions() { python3 -c 'import json, sys; print(len(json.load(sys.stdin)["solutions"]))'; }
+
+# The TA-40 and every IK solution of a target.
+target=(--xyz 1500,200,800 --rpy 0,1.5708,0)
+"$k" view ta40 --target 1500,200,800,0,1.5708,0 --out "$out/ta40" > "$out/ta40.log"
+n=$("$k" ik ta40 "${target[@]}" --json | solutions)
+node "$here/check_view.mjs" "$out/ta40/index.html" --fk "$k fk ta40" --ik-count "$n" --arms nominal \
+  --screenshot "$out/ta40.png"
+
+# A URDF arm with meshes.
+files="$source_dir/tests/view/files"
+"$k" view "$files/meshes.urdf" --out "$out/urdf" > "$out/urdf.log"
+node "$here/check_view.mjs" "$out/urdf/index.html" --fk "$k fk $files/meshes.urdf" --meshes 2 \
+  --note "meshes/broken.stl (link link2): not an STL file" --note "meshes/missing.stl (link link3): file not found" \
+  --screenshot "$out/urdf.png"
+
+# A calibrated TA-40 over the nominal one, with the measurements it was calibrated on.
+"$k" simulate ta40 --noise 0.05 --poses 40 --out "$out/fit.csv" --truth-out "$out/truth.yaml" > /dev/null
+"$k" calibrate ta40 --measurements "$out/fit.csv" --out "$out/calibrated.yaml" > /dev/null
+"$k" view ta40 --calibration "$out/calibrated.yaml" --measurements "$out/fit.csv" --target 1500,200,800,0,1.5708,0 \
+  --out "$out/calibrated" > "$out/calibrated.log"
+n=$("$k" ik ta40 --calibration "$out/calibrated.yaml" "${target[@]}" --json | solutions)
+node "$here/check_view.mjs" "$out/calibrated/index.html" --fk "$k fk $out/calibrated.yaml" \
+  --ik-count "$n" --arms nominal,calibrated --note "40 measured points" --screenshot "$out/calibrated.png"
+
+# 32 joints, the most a chain may have.
+"$k" view "$files/snake32.yaml" --out "$out/snake32" > "$out/snake32.log"
+node "$here/check_view.mjs" "$out/snake32/index.html" --fk "$k fk $files/snake32.yaml" --screenshot "$out/snake32.png"
