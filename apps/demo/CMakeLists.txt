@@ -3,6 +3,6 @@
 kinegen_component(demo NO_INSTALL
   SOURCES src/demo.cpp src/world.cpp src/calibration_stages.cpp src/self_calibration.cpp src/vision_stages.cpp src/reach_stages.cpp
           src/report.cpp
-  DEPENDS registry calibration sim pipelines report
+  DEPENDS registry calibration sim pipelines report view
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)

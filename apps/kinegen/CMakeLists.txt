@@ -17,7 +17,7 @@ target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_cal
 add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.cpp arm_camera_command.cpp)
 target_link_libraries(kinegen-vision PRIVATE kinegen_cli_common kinegen_demo kinegen_pipelines)
 add_executable(kinegen-generate main_generate.cpp generate_command.cpp view_command.cpp)
-target_link_libraries(kinegen-generate PRIVATE kinegen_cli_common kinegen_generator kinegen_view kinegen_ik)
+target_link_libraries(kinegen-generate PRIVATE kinegen_cli_common kinegen_generator kinegen_view)
 foreach(tool kinegen kinegen-calibration kinegen-vision kinegen-generate)
   # Load only the shared libraries a tool calls into (start-up time).
   target_link_options(${tool} PRIVATE -Wl,--as-needed)

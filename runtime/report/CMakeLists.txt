@@ -2,6 +2,6 @@
 # plotting helper the demo's report uses too, and the calibration report.
 kinegen_component(report
   SOURCES src/plot.cpp src/calibration_report.cpp
-  DEPENDS calibration
+  DEPENDS calibration view
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json
   FIND fmt nlohmann_json)

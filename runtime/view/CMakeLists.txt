@@ -40,7 +40,7 @@ else()
 endif()
 
 kinegen_component(view
-  SOURCES src/page.cpp src/scene_json.cpp ${bundle_cpp}
-  DEPENDS generator
+  SOURCES src/page.cpp src/scene_json.cpp src/scene.cpp src/meshes.cpp ${bundle_cpp}
+  DEPENDS generator ik
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json
   FIND fmt nlohmann_json)

@@ -20,7 +20,7 @@ mkdir -p "$out"
 node "$here/check_report.mjs" "$out/demo/report.html" --json "$out/demo/report.json" \
   --figure joint_calibration.nominal_rms_mm:2 --figure joint_calibration.calibrated_rms_mm:3 \
   --figure correspondence.inliers:0 --figure points.count:0 \
-  --text "IK solutions" --text "tool lands" --screenshot "$out/demo.png"
+  --text "IK solutions" --text "tool lands" --text "The arm in 3D" --screenshot "$out/demo.png"
 # The calibration report (kinegen calibrate --report) of a simulated TA-40 campaign with held-out poses.
 k="$build/apps/kinegen/kinegen"
 "$k" simulate ta40 --noise 0.05 --poses 60 --out "$out/fit.csv" --truth-out "$out/truth.yaml" > /dev/null
@@ -28,4 +28,4 @@ k="$build/apps/kinegen/kinegen"
 "$k" calibrate ta40 --measurements "$out/fit.csv" --validation "$out/held.csv" --report "$out/calibration" > /dev/null
 node "$here/check_report.mjs" "$out/calibration/report.html" --json "$out/calibration/report.json" \
   --figure fit.calibrated.rms:4g --figure validation.nominal.rms:4g --figure validation.calibrated.rms:4g \
-  --text "Identified parameters" --text "ISO 9283" --text "revolute-axis" --screenshot "$out/calibration.png"
+  --text "Identified parameters" --text "ISO 9283" --text "revolute-axis" --text "The arm in 3D" --screenshot "$out/calibration.png"

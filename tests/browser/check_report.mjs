@@ -32,9 +32,10 @@ for (const f of figures) {
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
   headless: true,
-  args: ["--no-sandbox", "--allow-file-access-from-files", "--disable-gpu"],
+  // WebGL (the embedded 3D view) without a GPU: SwiftShader, Chromium's software renderer.
+  args: ["--no-sandbox", "--allow-file-access-from-files", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
 });
-const problems = [];
+const problems = [], views = [];
 try {
   const page = await browser.newPage();
   await page.setViewport({ width: 1200, height: 900 });
@@ -46,11 +47,20 @@ try {
     Array.from(document.images).map((i) => ({ src: i.getAttribute("src"), ok: i.complete && i.naturalWidth > 0, w: i.naturalWidth, h: i.naturalHeight })));
   if (images.length === 0) problems.push("the page has no image");
   for (const i of images) if (!i.ok) problems.push(`image did not load: ${i.src}`);
+  // An embedded 3D view (kinegen view's page in an iframe) must start: its test hook appears.
+  for (const frame of page.frames().filter((f) => f.url().endsWith("view.html"))) {
+    try {
+      await frame.waitForFunction(() => window.kinegenView !== undefined, { timeout: 20000 });
+      views.push(await frame.evaluate(() => `${window.kinegenView.arms().join("+")} arm(s), ${window.kinegenView.solutions().length} IK solutions`));
+    } catch (e) {
+      problems.push(`the embedded view ${frame.url()} did not start: ${e.message}`);
+    }
+  }
   const text = await page.evaluate(() => document.body.innerText);
   for (const t of texts) if (!text.includes(t)) problems.push(`not in the page text: '${t}'`);
   if (screenshot) await page.screenshot({ path: screenshot, fullPage: true });
   console.log(`${report}: ${images.length} images loaded (${images.map((i) => `${i.src} ${i.w}x${i.h}`).join(", ")}); ` +
-              `${texts.length} figures found`);
+              `${texts.length} figures found${views.length ? "; embedded view: " + views.join(", ") : ""}`);
 } finally {
   await browser.close();
 }

@@ -10,6 +10,7 @@
 
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/report/plot.hpp"
+#include "kinegen/view/scene.hpp"
 #include "stages.hpp"
 
 namespace kinegen::demo {
@@ -200,6 +201,29 @@ std::string html_reach(const TargetAndIk& t, const Execution& e) {
   return html;
 }
 
+// The 3D page (kinegen view) of the arm at its work pose: the calibrated arm
+// over the nominal one, the operator's target and every IK solution of it.
+bool write_view(const Run& run, const World& world, const Results& r) {
+  if (!view::page_available()) return false;
+  view::Scene scene = view::scene_of(world.robot->model());
+  ChainModel calibrated = world.robot->model();
+  apply_errors(calibrated, r.joints.eps_hat);
+  calibrated.joint_terms = r.joints.identified.joint_terms;
+  view::set_calibration(scene, calibrated, r.joints.eps_hat);
+  scene.q = world.q_work;
+  if (r.target.chosen >= 0) {
+    view::set_solutions(scene, r.joints.arm->fk_errors(r.target.q_command, r.joints.eps_hat), r.target.ik, r.target.chosen);
+  }
+  write_file_atomically((run.out / "view.html").string(), view::page_html(scene));
+  return true;
+}
+
+std::string html_view() {
+  return "<h2>The arm in 3D</h2><p>The calibrated arm (blue) over the nominal one (grey) at the work pose, the target "
+         "and every IK solution as a ghost (green the chosen one); drag to turn (<a href='view.html'>full page</a>).</p>"
+         "<iframe src='view.html' title='kinegen view' style='width:100%;height:640px;border:1px solid #ccc'></iframe>";
+}
+
 }  // namespace
 
 void write_report(Run& run, const World& world, const Results& r) {
@@ -214,10 +238,14 @@ void write_report(Run& run, const World& world, const Results& r) {
   if (plots.calibration) run.report["images"].push_back("calibration_errors.png");
   if (r.joints.instrument == "cameras") run.report["images"].push_back("site_board_left.png");
   if (plots.points) run.report["images"].push_back("points.png");
+  const bool view = write_view(run, world, r);
+  if (view) run.report["view"] = "view.html";
   write_file_atomically((run.out / "report.json").string(), run.report.dump(2) + "\n");
+  std::string reach = html_reach(r.target, r.execution);
+  if (view) reach.insert(reach.find("<h2>From the demo"), html_view());
   write_file_atomically((run.out / "report.html").string(),
                         html_head(run, r.execution) + html_calibration(world, r.joints, r.cameras, plots) +
-                            html_vision(r.pair, r.points, plots) + html_reach(r.target, r.execution));
+                            html_vision(r.pair, r.points, plots) + reach);
 }
 
 }  // namespace kinegen::demo

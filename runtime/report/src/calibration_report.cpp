@@ -13,6 +13,7 @@
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/report/plot.hpp"
+#include "kinegen/view/scene.hpp"
 
 namespace kinegen {
 
@@ -237,6 +238,11 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
   html += html_parameters(j["parameters"]);
   html += html_terms(j["joint_terms"], unit);
   html += "<h2>Correlation of the identified parameters</h2>" + image("correlation");
+  if (j.contains("view")) {
+    html += "<h2>The arm in 3D</h2><p>The calibrated arm (blue) over the nominal one (grey), each fitted pose's measured "
+            "point with its residual arrow; drag to turn, the sliders move the joints (<a href='view.html'>full page</a>).</p>"
+            "<iframe src='view.html' title='kinegen view' style='width:100%;height:640px;border:1px solid #ccc'></iframe>";
+  }
   return html + html_iso(iso, unit) + "</body></html>\n";
 }
 
@@ -257,6 +263,17 @@ json joint_terms_json(const CalibrationResult& r) {
 json pose_weights_json(const CalibrationResult& r) {
   if (r.estimated_position_sigma <= 0) return {{"mode", "reach"}};
   return {{"mode", "estimated"}, {"position_sigma", r.estimated_position_sigma}, {"rotation_sigma", r.estimated_rotation_sigma}};
+}
+
+// The 3D page of the calibration (kinegen view): the calibrated arm over the nominal one, the fitted points.
+std::string view_page(const Robot& robot, const Measurements& fit, const CalibrationResult& result, const CalibrationReport& info) {
+  view::Scene scene = view::scene_of(robot.model());
+  ChainModel calibrated = robot.model();
+  apply_errors(calibrated, result.errors);
+  calibrated.joint_terms = result.joint_terms;
+  view::set_calibration(scene, calibrated, result.errors);
+  view::add_points(scene, fit, robot, result.errors, result.joint_terms, info.sources);
+  return view::page_html(scene);
 }
 
 std::vector<std::string> write_calibration_report(const std::string& dir_text, const Robot& robot, const Measurements& fit,
@@ -297,6 +314,10 @@ std::vector<std::string> write_calibration_report(const std::string& dir_text, c
   }
   CalibrationReport shown = info;
   shown.notes.insert(shown.notes.end(), missing.begin(), missing.end());
+  if (view::page_available()) {
+    write_file_atomically((dir / "view.html").string(), view_page(robot, fit, result, info));
+    j["view"] = "view.html";
+  }
   j["notes"] = shown.notes;
   write_file_atomically((dir / "report.json").string(), j.dump(2) + "\n");
   write_file_atomically((dir / "report.html").string(), html_page(robot, shown, j, drawn, iso));

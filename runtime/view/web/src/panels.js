@@ -108,7 +108,8 @@ export function buildPanels(data, actions) {
   });
   ik.append(element("label", { text: `target (${robot.lengthUnit}, rad)` }), target, solve, ikMessage,
             element("p", { class: "note", id: "ik-source" }), list);
-  if (data.target) target.value = data.target.xyzrpy.map((v) => Number(v.toPrecision(6))).join(",");
+  const short = (v) => (Math.abs(v) < 1e-9 ? 0 : Number(v.toPrecision(6)));
+  if (data.target) target.value = data.target.xyzrpy.map(short).join(",");
 
   // Calibration
   if (data.parameters) {
@@ -157,7 +158,7 @@ export function buildPanels(data, actions) {
         ? `${solutions.length} solutions (${solutions[0].source}); click one to select it`
         : data.target || solutions.source ? "no solution" : "enter a target, or give --target to kinegen view";
     },
-    showTarget(xyzrpy) { target.value = xyzrpy.map((v) => Number(v.toPrecision(6))).join(","); },
+    showTarget(xyzrpy) { target.value = xyzrpy.map(short).join(","); },
     highlightRow(frame) { for (const [f, tr] of rows) tr.classList.toggle("hover", f === frame); },
     showNotes(notes) {
       notesSection.replaceChildren(element("h2", { text: "Notes" }), ...notes.map((n) => element("p", { class: "note", text: n })));

@@ -1,0 +1,37 @@
+// Filling a page's Scene from kinegen's components: the CLI (kinegen view), the
+// calibration report and the demo's report build theirs with these.
+#pragma once
+
+#include "kinegen/ik/ik.hpp"
+#include "kinegen/io/measurement_file.hpp"
+#include "kinegen/kinematics/robot.hpp"
+#include "kinegen/view/page.hpp"
+
+namespace kinegen::view {
+
+// The scene of the robot file's arm: its file's name, zero moved into the
+// limits as the first configuration, and its URDF visual meshes that can be
+// read (STL, COLLADA; 64 MiB together); each one that cannot is named in the notes.
+Scene scene_of(const ChainModel& nominal);
+
+// The calibrated arm (`calibrated`: the nominal arm with `eps` folded in), its
+// identified errors, and the parameters the identification model eliminates,
+// with their reasons (for pose measurements when an identified error is one
+// position measurements cannot identify, else for position measurements).
+void set_calibration(Scene& scene, const ChainModel& calibrated, const Eigen::VectorXd& eps);
+
+// Every IK solution of `target` on `arm` (the nominal robot with the
+// calibration's joint terms; refined for `eps` when it is not zero), as
+// `kinegen ik` finds them, the chooser's pick marked, from scene.q.
+void set_target(Scene& scene, const Robot& arm, const Eigen::VectorXd& eps, const Eigen::Isometry3d& target);
+
+// A solved target: `result`'s solutions, `chosen` (an index or -1) marked.
+void set_solutions(Scene& scene, const Eigen::Isometry3d& target, const IkResult& result, int chosen);
+
+// Measured tool positions (in the robot's base frame) with where the nominal
+// arm and the calibrated one (`eps` and its joint `terms`) put the tool;
+// `source` names them in the notes.
+void add_points(Scene& scene, const Measurements& m, const Robot& nominal, const Eigen::VectorXd& eps, const JointTerms& terms,
+                const std::string& source);
+
+}  // namespace kinegen::view
