@@ -27,7 +27,7 @@ namespace {
 // A calibrated URDF robot is written as a URDF (calibrated_file.hpp), which
 // every command reads back only from a *.urdf file.
 void check_output_kind(const ChainModel& model, const std::string& out, const char* option) {
-  const bool urdf_out = out.size() > 5 && out.compare(out.size() - 5, 5, ".urdf") == 0;
+  const bool urdf_out = is_urdf_path(out);
   if (!out.empty() && !model.urdf_tip.empty() && !urdf_out) {
     throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a URDF, so its calibrated file is a URDF: name it *.urdf, not '" + out + "'");
   }
@@ -219,7 +219,7 @@ json statistics_json(const ErrorStatistics& s) {
 int run_validate(const ValidateOptions& o) {
   const auto nominal = load_robot(o.robot);
   // A calibrated URDF (ours or another tool's) is read along the robot's chain.
-  const bool urdf = o.calibration.size() > 5 && o.calibration.compare(o.calibration.size() - 5, 5, ".urdf") == 0;
+  const bool urdf = is_urdf_path(o.calibration);
   const auto calibrated = load_robot(urdf ? RobotArgument{o.calibration, o.robot.base, o.robot.tip} : RobotArgument{o.calibration, "", ""});
   check_same_robot(nominal->model(), calibrated->model(), o.calibration);
   if (!o.points.empty()) {

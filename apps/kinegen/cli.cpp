@@ -154,22 +154,23 @@ void add_robot_options(CLI::App* command, RobotArgument& robot) {
 }
 
 std::unique_ptr<Robot> load_robot(const RobotArgument& robot) {
-  const bool urdf = robot.file.size() > 5 && robot.file.compare(robot.file.size() - 5, 5, ".urdf") == 0;
+  const bool urdf = is_urdf_path(robot.file);
   if (!urdf && (!robot.base.empty() || !robot.tip.empty())) {
     throw UsageError("--base/--tip name a URDF chain; '" + robot.file + "' is not a .urdf file");
   }
   return kinegen::load_robot(robot.file, robot.base, robot.tip);
 }
 
-Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::string& calibration) {
+Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::string& calibration, ChainModel* model) {
   Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(robot->model().dof()));
   if (calibration.empty()) return eps;
   // A calibrated URDF holds the identified geometry itself (no error entries):
   // the robot becomes that file's chain, read along the robot's base and tip.
-  const bool urdf = calibration.size() > 5 && calibration.compare(calibration.size() - 5, 5, ".urdf") == 0;
+  const bool urdf = is_urdf_path(calibration);
   if (urdf) {
     auto calibrated = kinegen::load_robot(calibration, robot->model().urdf_base, robot->model().urdf_tip);
     check_same_robot(robot->model(), calibrated->model(), calibration);
+    if (model) *model = calibrated->model();
     robot = std::move(calibrated);  // load_robot applied its joint terms
     return eps;
   }
@@ -177,6 +178,7 @@ Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::stri
   check_same_robot(robot->model(), calibrated, calibration);
   if (calibrated.errors.size() == eps.size()) eps = calibrated.errors;
   robot = with_joint_terms(std::move(robot), calibrated.joint_terms);
+  if (model) *model = calibrated;
   return eps;
 }
 

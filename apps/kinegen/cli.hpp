@@ -70,7 +70,8 @@ void check_same_robot(const ChainModel& model, const ChainModel& other, const st
 // A calibrated robot file for `robot` (nothing without one): its joint terms
 // go into `robot` (they apply at every evaluation, kinematics/joint_terms.hpp);
 // its identified errors are returned (zero without a file).
-Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::string& calibration);
+// `model`, when given, receives the calibrated arm's chain model.
+Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::string& calibration, ChainModel* model = nullptr);
 
 // `kinegen check FILE` for a robot file that is not compiled in: generates its
 // code, compiles it with the system compiler into a temporary checker against

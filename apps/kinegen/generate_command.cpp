@@ -20,7 +20,7 @@ struct GenerateOptions {
 };
 
 int run_generate(const GenerateOptions& o) {
-  const bool urdf = o.file.size() > 5 && o.file.compare(o.file.size() - 5, 5, ".urdf") == 0;
+  const bool urdf = is_urdf_path(o.file);
   if (!urdf && (!o.base.empty() || !o.tip.empty())) throw UsageError("--base/--tip: only for URDF files");
   const ChainModel model = urdf ? load_urdf_file(o.file, o.base, o.tip) : load_robot_file(o.file);
   // The header names the file, not where it was: the same file gives the same

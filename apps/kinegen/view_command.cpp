@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "arguments.hpp"
 #include "cli.hpp"
@@ -20,46 +21,54 @@ namespace fs = std::filesystem;
 
 struct ViewOptions {
   RobotArgument robot;
-  std::string calibration, q, target, measurements, out;
+  std::string calibration, measurements, out;
+  std::optional<std::string> q, target;  // given (even empty) or not
 };
 
-Eigen::Isometry3d parse_target(const std::string& text, const ChainModel& model) {
-  const std::vector<double> v = parse_numbers(text, 6, "--target");
-  const Eigen::Vector3d xyz(v[0], v[1], v[2]), rpy(v[3], v[4], v[5]);
-  check_target_range(xyz, rpy, model, "--target");
-  return xyz_rpy(xyz, rpy);
+// DIR/index.html must not be one of the command's inputs (as_output covers DIR itself).
+void check_not_an_input(const std::string& page, const ViewOptions& o) {
+  for (const std::string& input : {o.robot.file, o.calibration, o.measurements}) {
+    std::error_code error;
+    if (!input.empty() && fs::equivalent(input, page, error)) {
+      throw UsageError("--out: " + page + " would overwrite the input " + input);
+    }
+  }
 }
 
 int run_view(const ViewOptions& o) {
   if (!view::page_available()) {
     throw UsageError("this kinegen was built without the 3D page (npm was not found at build time; Debian: nodejs npm)");
   }
-  if (fs::exists(o.out) && !fs::is_directory(o.out)) throw UsageError("--out: " + o.out + " is a file, not a directory");
+  std::error_code error;
+  if (fs::exists(o.out, error) && !fs::is_directory(o.out, error)) throw UsageError("--out: " + o.out + " is a file, not a directory");
+  if (error) throw UsageError("--out: " + o.out + ": " + error.message());
+  const std::string page = (fs::path(o.out) / "index.html").string();
+  check_not_an_input(page, o);
   const auto nominal = load_robot(o.robot);
   auto arm = load_robot(o.robot);
-  const Eigen::VectorXd eps = apply_calibration(arm, o.calibration);
+  ChainModel calibrated;
+  const Eigen::VectorXd eps = apply_calibration(arm, o.calibration, &calibrated);
   view::Scene scene = view::scene_of(nominal->model());
   if (!o.calibration.empty()) {
-    const bool urdf = o.calibration.size() > 5 && o.calibration.compare(o.calibration.size() - 5, 5, ".urdf") == 0;
-    const ChainModel calibrated =
-        load_robot(urdf ? RobotArgument{o.calibration, o.robot.base, o.robot.tip} : RobotArgument{o.calibration, "", ""})->model();
-    check_same_robot(scene.nominal, calibrated, o.calibration);
-    view::set_calibration(scene, calibrated, eps);
+    // A calibrated URDF holds its geometry, not error entries: then its own record of them, if any.
+    view::set_calibration(scene, calibrated, calibrated.errors.size() == eps.size() ? calibrated.errors : eps);
   }
-  if (!o.q.empty()) scene.q = parse_joints(o.q, scene.nominal, false);
-  if (!o.target.empty()) {
-    view::set_target(scene, *arm, eps, parse_target(o.target, scene.nominal));
-    scene.target_xyzrpy = parse_numbers(o.target, 6, "--target");
+  if (o.q) scene.q = parse_joints(*o.q, scene.nominal, false);
+  if (o.target) {
+    scene.target_xyzrpy = parse_numbers(*o.target, 6, "--target");
+    const std::vector<double>& v = scene.target_xyzrpy;
+    const Eigen::Vector3d xyz(v[0], v[1], v[2]), rpy(v[3], v[4], v[5]);
+    check_target_range(xyz, rpy, scene.nominal, "--target");
+    view::set_target(scene, *arm, eps, xyz_rpy(xyz, rpy));
   }
   if (!o.measurements.empty()) {
     std::vector<std::string> warnings;
     const Measurements m = read_measurements(o.measurements, nominal->model(), &warnings);
     for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
-    view::add_points(scene, m, *nominal, eps, scene.calibrated ? scene.calibrated->joint_terms : JointTerms{}, o.measurements);
+    view::add_points(scene, m, *nominal, o.measurements);
   }
   const std::string html = view::page_html(scene);
   make_output_directory(o.out);
-  const std::string page = (fs::path(o.out) / "index.html").string();
   write_file_atomically(page, html);
   std::cout << fmt::format("wrote {} ({:.0f} KB): {}, {} joints{}{}{}\n", page, html.size() / 1024.0, scene.nominal.name,
                            scene.nominal.dof(), scene.calibrated ? ", nominal and calibrated" : "",

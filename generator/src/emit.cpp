@@ -351,8 +351,8 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   data.set("version", kGeneratorVersion);
   data.set("name", model.name);
   data.set("struct_name", struct_name(model.name));
-  data.set("description", model.description.empty() ? model.name : model.description);
-  data.set("source_file", source_file);
+  data.set("description", one_line(model.description.empty() ? model.name : model.description));
+  data.set("source_file", one_line(source_file));
   data.set("source_hash", content_hash(model.source_text));
   data.set("source_text", model.source_text);
   data.set("dof", std::to_string(model.dof()));

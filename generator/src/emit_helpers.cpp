@@ -59,6 +59,20 @@ std::string without_blank_lines(const std::string& text) {
   return out;
 }
 
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const bool separator = text.compare(i, 3, "\xE2\x80\xA8") == 0 || text.compare(i, 3, "\xE2\x80\xA9") == 0;
+    if (separator) {
+      out += ' ';
+      i += 2;
+    } else {
+      out += text[i] == '\n' || text[i] == '\r' ? ' ' : text[i];
+    }
+  }
+  return out;
+}
+
 std::set<std::string> used_symbols(const Program& program) {
   std::set<std::string> names;
   auto collect = [&](const GiNaC::ex& e, auto&& self) -> void {

@@ -20,6 +20,9 @@ std::string block_text(const Program& program, int indent);
 std::string without_blank_lines(const std::string& text);
 // A text as a list of lines of at most `width` columns, for header comments.
 kainjow::mustache::data wrapped_lines(const std::string& text, std::size_t width = 95);
+// `text` on one line, for a comment of the generated code: every line end
+// (\r, \n, U+2028, U+2029, which end a JavaScript comment too) becomes a space.
+std::string one_line(const std::string& text);
 // The names of the symbols a program reads (q[0], s1, c2, ...).
 std::set<std::string> used_symbols(const Program& program);
 std::string render(const std::string& template_name, const kainjow::mustache::data& data);

@@ -57,9 +57,9 @@ std::string generate_js(const ChainModel& model, const std::string& source_file,
   data.set("module", form == JsForm::Module ? mustache::data::type::bool_true : mustache::data::type::bool_false);
   data.set("version", kGeneratorVersion);
   data.set("name", model.name);
-  data.set("name_literal", nlohmann::json(model.name).dump());
-  data.set("description", model.description.empty() ? model.name : model.description);
-  data.set("source_file", source_file);
+  data.set("name_literal", nlohmann::json(model.name).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  data.set("description", one_line(model.description.empty() ? model.name : model.description));
+  data.set("source_file", one_line(source_file));
   data.set("source_hash", content_hash(model.source_text));
   data.set("dof", std::to_string(model.dof()));
   data.set("frame_count", std::to_string(model.dof() + 2));
@@ -73,7 +73,7 @@ std::string generate_js(const ChainModel& model, const std::string& source_file,
     lower.push_back(joint.lower);
     upper.push_back(joint.upper);
   }
-  data.set("joint_names", names.dump());
+  data.set("joint_names", names.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   data.set("joint_types", types.dump());
   data.set("lower", js_numbers(lower));
   data.set("upper", js_numbers(upper));

@@ -13,6 +13,7 @@
 #include "kinegen/core/file_error.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/ik/turns.hpp"
+#include "kinegen/io/robot_file.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace kinegen::python {
@@ -53,7 +54,7 @@ Eigen::VectorXd row(const Array& a, std::size_t i, int width) {
 namespace {
 
 std::shared_ptr<PyRobot> make_robot(const std::string& name, const std::string& base, const std::string& tip) {
-  const bool urdf = name.size() > 5 && name.compare(name.size() - 5, 5, ".urdf") == 0;
+  const bool urdf = is_urdf_path(name);
   if (!urdf && (!base.empty() || !tip.empty())) {
     throw std::invalid_argument("base/tip name a URDF chain; '" + name + "' is not a .urdf file");
   }

@@ -3,10 +3,13 @@
 // joint, a canvas that is not blank, the page's tool pose equal to `kinegen fk` at
 // each given configuration, and as many IK solutions as `kinegen ik`.
 //   node check_view.mjs DIR/index.html --fk "KINEGEN fk ROBOT [--calibration CAL]" [--ik-count N]
-//                       [--arms nominal,calibrated] [--note TEXT]... [--meshes N] [--screenshot OUT.png]
+//                       [--arms nominal,calibrated] [--note TEXT]... [--meshes N] [--solve x,y,z,r,p,y]
+//                       [--screenshot OUT.png]
 // --fk is the command whose --json output (rotation, translation) the page must
 // equal at 10 random configurations within the limits. Prints the page's size, its
-// load time and the largest difference. Exit 0 when every check passes.
+// load time and the largest difference. --solve types a target into the IK panel and
+// presses "solve" (the page's own numeric IK): at least one solution must appear, and a
+// click on each must put the tool on the target. Exit 0 when every check passes.
 import fs from "node:fs";
 import path from "node:path";
 import { execFileSync } from "node:child_process";
@@ -14,7 +17,7 @@ import puppeteer from "puppeteer-core";
 
 const args = process.argv.slice(2);
 const page_file = path.resolve(args.shift());
-let fk = null, ikCount = null, arms = null, meshes = null, screenshot = null;
+let fk = null, ikCount = null, arms = null, meshes = null, screenshot = null, solve = null;
 const notes = [];
 while (args.length) {
   const flag = args.shift(), value = args.shift();
@@ -23,6 +26,7 @@ while (args.length) {
   else if (flag === "--arms") arms = value.split(",");
   else if (flag === "--note") notes.push(value);
   else if (flag === "--meshes") meshes = Number(value);
+  else if (flag === "--solve") solve = value;
   else if (flag === "--screenshot") screenshot = value;
   else { console.error(`unknown option ${flag}`); process.exit(2); }
 }
@@ -39,6 +43,7 @@ try {
   await page.setViewport({ width: 1400, height: 900 });
   page.on("console", (m) => { if (m.type() === "error") problems.push(`console error: ${m.text()}`); });
   page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+  page.on("dialog", async (d) => { problems.push(`the page opened a dialog: ${d.message()}`); await d.dismiss(); });
   page.on("requestfailed", (r) => problems.push(`request failed: ${r.url()}`));
   page.on("request", (r) => {
     const url = r.url();
@@ -97,6 +102,24 @@ try {
   if (!(worst <= 1e-9)) problems.push(`tool pose differs from kinegen fk by ${worst} (relative to the reach)`);
   const solutions = await page.evaluate(() => window.kinegenView.solutions().length);
   if (ikCount !== null && solutions !== ikCount) problems.push(`${solutions} IK solutions in the page, kinegen ik has ${ikCount}`);
+  if (solve) {
+    await page.$eval("#target-box", (box, v) => { box.value = v; }, solve);
+    await page.click("#ik-panel-solve");
+    const found = await page.$$eval("#solutions li", (items) => items.length);
+    if (found === 0) problems.push(`the page's IK found no solution of ${solve}`);
+    const [x, y, z] = solve.split(",").map(Number);
+    const r = await page.evaluate(() => window.kinegenArms[0].robot.reach);
+    let farthest = 0;
+    for (let i = 0; i < found; ++i) {
+      await page.click(`#solutions li:nth-child(${i + 1})`);
+      const p = await page.evaluate(() => window.kinegenView.toolPose().position);
+      farthest = Math.max(farthest, Math.hypot(p[0] - x, p[1] - y, p[2] - z) / r);
+    }
+    if (!(farthest <= 1e-9)) problems.push(`a page IK solution puts the tool ${farthest} of the reach from the target`);
+    console.log(`page IK of ${solve}: ${found} solutions, the farthest tool ${farthest.toExponential(2)} of the reach from the target`);
+    const back = await page.evaluate((n) => window.kinegenView.solutions().length, 0);
+    if (back !== found) problems.push(`solutions() has ${back}, the list ${found}`);
+  }
   const size = fs.statSync(page_file).size;
   console.log(`${page_file}: ${(size / 1024).toFixed(0)} KB, loaded in ${loaded} ms; ${view.dof} sliders; ` +
               `${(100 * drawn).toFixed(1)} % of the canvas drawn; ${shownMeshes} meshes; ${configurations} configurations, largest difference ` +

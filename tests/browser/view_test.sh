@@ -25,14 +25,16 @@ solutions() { python3 -c 'import json, sys; print(len(json.load(sys.stdin)["solu
 target=(--xyz 1500,200,800 --rpy 0,1.5708,0)
 "$k" view ta40 --target 1500,200,800,0,1.5708,0 --out "$out/ta40" > "$out/ta40.log"
 n=$("$k" ik ta40 "${target[@]}" --json | solutions)
-node "$here/check_view.mjs" "$out/ta40/index.html" --fk "$k fk ta40" --ik-count "$n" --arms nominal \
+node "$here/check_view.mjs" "$out/ta40/index.html" --fk "$k fk ta40" --ik-count "$n" --arms nominal --solve 1200,300,900,0,1.5,0.3 \
   --screenshot "$out/ta40.png"
 
-# A URDF arm with meshes.
+# A URDF arm with meshes: two drawn, four left out and said.
 files="$source_dir/tests/view/files"
 "$k" view "$files/meshes.urdf" --out "$out/urdf" > "$out/urdf.log"
 node "$here/check_view.mjs" "$out/urdf/index.html" --fk "$k fk $files/meshes.urdf" --meshes 2 \
   --note "meshes/broken.stl (link link2): not an STL file" --note "meshes/missing.stl (link link3): file not found" \
+  --note "meshes/truncated.dae could not be read" --note "(link link3): leaves its package" \
+  --note "3 of the 6 URDF visual meshes embedded" --note "2 of the 3 embedded meshes drawn" \
   --screenshot "$out/urdf.png"
 
 # A calibrated TA-40 over the nominal one, with the measurements it was calibrated on.
@@ -47,3 +49,7 @@ node "$here/check_view.mjs" "$out/calibrated/index.html" --fk "$k fk $out/calibr
 # 32 joints, the most a chain may have.
 "$k" view "$files/snake32.yaml" --out "$out/snake32" > "$out/snake32.log"
 node "$here/check_view.mjs" "$out/snake32/index.html" --fk "$k fk $files/snake32.yaml" --screenshot "$out/snake32.png"
+
+# Text that must stay text: line ends and U+2028 in the description, script tags and quotes in joint names.
+"$k" view "$files/hostile_text.yaml" --out "$out/hostile" > "$out/hostile.log"
+node "$here/check_view.mjs" "$out/hostile/index.html" --fk "$k fk $files/hostile_text.yaml"

@@ -257,12 +257,19 @@ void read_ur_kinematics(const Reader& r, const YAML::Node& root, ChainModel& mod
 
 }  // namespace
 
+bool is_urdf_path(const std::string& path) {
+  if (path.size() < 5) return false;
+  std::string suffix = path.substr(path.size() - 5);
+  for (char& c : suffix) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return suffix == ".urdf";
+}
+
 ChainModel parse_robot_text(const std::string& source, const std::string& path) {
   if (source.size() > limits::kMaxRobotFileBytes) {
     throw RobotFileError(path, 0, 0, "", fmt::format("the file has {} bytes; robot files may have at most {} MiB",
                                                      source.size(), limits::kMaxRobotFileBytes >> 20));
   }
-  if (path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0) return parse_urdf_text(source, path);
+  if (is_urdf_path(path)) return parse_urdf_text(source, path);
   const Reader r(path);
   const YAML::Node root = r.load(source);
   ChainModel model;

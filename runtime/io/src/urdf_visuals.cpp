@@ -19,22 +19,37 @@ Eigen::Isometry3d isometry(const urdf::Pose& p) {
   return t;
 }
 
-std::string resolve(const std::string& filename, const fs::path& folder) {
-  const std::string package = "package://", file = "file://";
+// The file a mesh filename names, or why there is none (UrdfMesh::problem).
+struct Found {
+  std::string path, problem;
+};
+
+Found regular_file(const fs::path& p) {
   std::error_code error;
-  if (filename.rfind(package, 0) == 0) {
-    const std::string rest = filename.substr(package.size());
-    const std::string name = rest.substr(0, rest.find('/'));
-    const std::string inside = rest.find('/') == std::string::npos ? "" : rest.substr(rest.find('/') + 1);
-    for (fs::path d = fs::absolute(folder, error); !d.empty(); d = d.parent_path()) {
-      if (fs::is_regular_file(d / rest, error)) return (d / rest).string();
-      if (d.filename() == name && fs::is_regular_file(d / inside, error)) return (d / inside).string();
-      if (d == d.parent_path()) break;
-    }
-    return "";
+  if (fs::is_regular_file(p, error)) return {p.string(), ""};
+  return {"", fs::exists(p, error) ? "not a regular file" : "file not found"};
+}
+
+Found resolve(const std::string& filename, const fs::path& folder) {
+  const std::string package = "package://", file = "file://";
+  if (filename.rfind(package, 0) != 0) {
+    return regular_file(filename.rfind(file, 0) == 0 ? fs::path(filename.substr(file.size())) : folder / filename);
   }
-  const fs::path p = filename.rfind(file, 0) == 0 ? fs::path(filename.substr(file.size())) : folder / filename;
-  return fs::is_regular_file(p, error) ? p.string() : "";
+  const fs::path rest = fs::path(filename.substr(package.size())).lexically_normal();
+  if (rest.empty() || rest.is_absolute() || *rest.begin() == "..") return {"", "leaves its package"};
+  const fs::path inside = rest.lexically_relative(*rest.begin());
+  if (inside.empty() || *inside.begin() == "..") return {"", "leaves its package"};
+  std::error_code error;
+  Found found{"", "file not found"};
+  for (fs::path d = fs::absolute(folder, error); !d.empty(); d = d.parent_path()) {
+    for (const fs::path& candidate : {d / rest, d.filename() == *rest.begin() ? d / inside : fs::path()}) {
+      if (candidate.empty() || !fs::exists(candidate, error)) continue;
+      found = regular_file(candidate);
+      if (!found.path.empty()) return found;
+    }
+    if (d == d.parent_path()) break;
+  }
+  return found;
 }
 
 void add_link(std::vector<UrdfMesh>& out, const urdf::Link& link, int frame, const Eigen::Isometry3d& offset,
@@ -48,7 +63,9 @@ void add_link(std::vector<UrdfMesh>& out, const urdf::Link& link, int frame, con
     m.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
     m.link = link.name;
     m.filename = mesh.filename;
-    m.path = resolve(mesh.filename, folder);
+    const Found found = resolve(mesh.filename, folder);
+    m.path = found.path;
+    m.problem = found.problem;
     out.push_back(m);
   }
 }

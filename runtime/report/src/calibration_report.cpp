@@ -272,7 +272,7 @@ std::string view_page(const Robot& robot, const Measurements& fit, const Calibra
   apply_errors(calibrated, result.errors);
   calibrated.joint_terms = result.joint_terms;
   view::set_calibration(scene, calibrated, result.errors);
-  view::add_points(scene, fit, robot, result.errors, result.joint_terms, info.sources);
+  view::add_points(scene, fit, robot, info.sources);
   return view::page_html(scene);
 }
 

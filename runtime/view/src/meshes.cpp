@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "kinegen/io/urdf_visuals.hpp"
 
@@ -27,34 +26,53 @@ std::string mesh_problem(const std::string& format, const std::string& bytes) {
   return ascii ? "" : "not an STL file (neither binary with a matching triangle count nor ASCII solid ... endsolid)";
 }
 
+namespace {
+
+// The mesh's bytes, at most `budget` of them; empty with the reason in `why` otherwise.
+std::string read_mesh(const UrdfMesh& m, const std::string& extension, std::uintmax_t budget, std::string& why) {
+  if (extension != ".stl" && extension != ".dae") {
+    why = "not STL or COLLADA";
+    return "";
+  }
+  if (m.path.empty()) {
+    why = m.problem;
+    return "";
+  }
+  std::ifstream in(m.path, std::ios::binary);
+  std::string bytes(static_cast<std::size_t>(std::min<std::uintmax_t>(budget, 1u << 20)) + 1, '\0');
+  std::size_t size = 0;
+  while (in && size <= budget) {
+    if (size == bytes.size()) bytes.resize(static_cast<std::size_t>(std::min<std::uintmax_t>(2 * bytes.size(), budget + 1)));
+    in.read(bytes.data() + size, static_cast<std::streamsize>(bytes.size() - size));
+    size += static_cast<std::size_t>(in.gcount());
+  }
+  if (!in.eof()) {
+    why = size > budget ? fmt::format("the meshes together pass {} MiB", kMaxMeshBytes >> 20) : "cannot be read";
+    return "";
+  }
+  bytes.resize(size);
+  why = mesh_problem(extension, bytes);
+  return why.empty() ? bytes : "";
+}
+
+}  // namespace
+
 void add_meshes(Scene& scene) {
-  constexpr std::uintmax_t kMaxBytes = 64u << 20;  // all meshes together
   std::uintmax_t total = 0;
-  for (const UrdfMesh& m : urdf_chain_meshes(scene.nominal)) {
+  const std::vector<UrdfMesh> meshes = urdf_chain_meshes(scene.nominal);
+  for (const UrdfMesh& m : meshes) {
     std::string extension = fs::path(m.filename).extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-    const std::string what = fmt::format("mesh {} (link {})", m.filename, m.link);
-    std::error_code error;
-    const std::uintmax_t size = m.path.empty() ? 0 : fs::file_size(m.path, error);
-    std::ifstream in(m.path, std::ios::binary);
     std::string why;
-    if (extension != ".stl" && extension != ".dae") why = "not STL or COLLADA";
-    else if (m.path.empty()) why = "file not found";
-    else if (!in || error) why = "cannot be read";
-    else if (total + size > kMaxBytes) why = fmt::format("the meshes pass {} MiB", kMaxBytes >> 20);
+    std::string bytes = read_mesh(m, extension, kMaxMeshBytes - total, why);
     if (!why.empty()) {
-      scene.notes.push_back(what + ": " + why + "; its link is drawn as a cylinder");
+      scene.notes.push_back(fmt::format("mesh {} (link {}): {}; its link is drawn as a cylinder", m.filename, m.link, why));
       continue;
     }
-    std::stringstream bytes;
-    bytes << in.rdbuf();
-    if (const std::string problem = mesh_problem(extension, bytes.str()); !problem.empty()) {
-      scene.notes.push_back(what + ": " + problem + "; its link is drawn as a cylinder");
-      continue;
-    }
-    total += size;
-    scene.meshes.push_back({m.frame, m.origin, m.scale, extension.substr(1), m.filename, bytes.str()});
+    total += bytes.size();
+    scene.meshes.push_back({m.frame, m.origin, m.scale, extension.substr(1), m.filename, std::move(bytes)});
   }
+  if (!meshes.empty()) scene.notes.push_back(fmt::format("{} of the {} URDF visual meshes embedded", scene.meshes.size(), meshes.size()));
 }
 
 }  // namespace kinegen::view

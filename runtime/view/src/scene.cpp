@@ -68,13 +68,17 @@ void set_target(Scene& scene, const Robot& arm, const Eigen::VectorXd& eps, cons
   set_solutions(scene, target, result, choose_solution(arm.model(), result, options.current));
 }
 
-void add_points(Scene& scene, const Measurements& m, const Robot& nominal, const Eigen::VectorXd& eps, const JointTerms& terms,
-                const std::string& source) {
+void add_points(Scene& scene, const Measurements& m, const Robot& nominal, const std::string& source) {
+  std::unique_ptr<Robot> calibrated;
+  if (scene.calibrated) calibrated = with_joint_terms(numeric_robot(*scene.calibrated), scene.calibrated->joint_terms);
+  const Robot& arm = calibrated ? *calibrated : nominal;
   for (std::size_t i = 0; i < m.size(); ++i) {
-    const Eigen::VectorXd q = terms.empty() ? m.q[i] : effective_joints(nominal.model(), terms, m.q[i]);
-    scene.points.push_back({m.q[i], m.position[i], nominal.fk(m.q[i]).translation(), nominal.fk_errors(q, eps).translation()});
+    scene.points.push_back({m.q[i], m.position[i], nominal.fk(m.q[i]).translation(), arm.fk(m.q[i]).translation()});
   }
-  scene.notes.push_back(fmt::format("{} measured points from {}, in the robot's base frame", m.size(), source));
+  scene.notes.push_back(fmt::format("{} measured points from {}, in the robot's base frame{}", m.size(), source,
+                                    scene.calibrated && !scene.calibrated->joint_terms.empty()
+                                        ? "; the residuals after calibration include the joint terms"
+                                        : ""));
 }
 
 }  // namespace kinegen::view

@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- A 3-joint arm with visual meshes for kinegen view's tests: an STL the page
-     draws, a COLLADA file found through package://, a file that is not a mesh and
-     one that is missing (both drawn as cylinders, and said). -->
+     draws, a COLLADA file found through package://, a file that is not a mesh, one
+     that is missing, a truncated COLLADA file and one whose package:// path climbs out
+     of its package (all four left out: their links keep their cylinders, and the notes say why). -->
 <robot name="mesh_arm">
   <kinegen base="base_link" tip="tool0"/>
   <link name="base_link">
@@ -15,6 +16,8 @@
   </link>
   <link name="link3">
     <visual><geometry><mesh filename="meshes/missing.stl"/></geometry></visual>
+    <visual><geometry><mesh filename="meshes/truncated.dae"/></geometry></visual>
+    <visual><geometry><mesh filename="package://files/../../../tests/view/files/meshes/base.stl"/></geometry></visual>
   </link>
   <link name="tool0"/>
   <joint name="j1" type="revolute">

@@ -17,21 +17,52 @@ function bytes(base64) {
   return out;
 }
 
-function parse(mesh) {
+// Every vertex finite, and at least one triangle.
+function checkGeometry(object) {
+  let vertices = 0;
+  object.traverse((o) => {
+    const p = o.geometry && o.geometry.attributes.position;
+    if (!p) return;
+    for (let i = 0; i < p.array.length; ++i) if (!Number.isFinite(p.array[i])) throw new Error("a vertex is not a finite number");
+    vertices += p.count;
+  });
+  if (vertices < 3) throw new Error("no triangle");
+}
+
+function parseFile(mesh) {
   if (mesh.format === "stl") {
     const geometry = new STLLoader(manager).parse(bytes(mesh.data).buffer);
+    const object = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color: 0xb8c0c8, metalness: 0.2, roughness: 0.55 }));
+    checkGeometry(object);
     geometry.computeVertexNormals();  // an STL file's own normals are often zero or wrong
-    const colour = mesh.colour ? new THREE.Color(...mesh.colour) : new THREE.Color(0xb8c0c8);
-    return new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color: colour, metalness: 0.2, roughness: 0.55 }));
+    return object;
   }
   const text = new TextDecoder().decode(bytes(mesh.data));
   const collada = new ColladaLoader(manager).parse(text, "");
   if (!collada || !collada.scene) throw new Error("no scene in the COLLADA file");
+  // The vertices are in the link's frame, as URDF tools take them: the loader's
+  // turn of a Z_UP file to three.js's Y-up is undone (the scene here is z-up).
+  collada.scene.rotation.set(0, 0, 0);
+  collada.scene.updateMatrix();
   collada.scene.traverse((o) => {
     if (!o.material) return;
     for (const m of Array.isArray(o.material) ? o.material : [o.material]) m.side = THREE.DoubleSide;
   });
+  checkGeometry(collada.scene);
   return collada.scene;
+}
+
+// The loaders report a file they cannot read as a console error; those messages become the reason.
+function parse(mesh) {
+  const said = [], error = console.error;
+  console.error = (...words) => said.push(words.join(" "));
+  try {
+    const object = parseFile(mesh);
+    if (said.length) throw new Error(said.join("; "));
+    return object;
+  } finally {
+    console.error = error;
+  }
 }
 
 export function loadMeshes(meshes, armViews, notes) {
@@ -55,5 +86,5 @@ export function loadMeshes(meshes, armViews, notes) {
     arm.meshed.add(mesh.frame);
     ++shown;
   }
-  if (meshes.length) notes.push(`${shown} of ${meshes.length} URDF visual meshes shown`);
+  if (meshes.length) notes.push(`${shown} of the ${meshes.length} embedded meshes drawn`);
 }

@@ -41,10 +41,11 @@ export function buildPanels(data, actions) {
   const sliders = [], labels = [];
   data.joints.forEach((j, i) => {
     const [lo, hi] = sliderRange(robot, i);
-    const slider = element("input", { type: "range", min: lo, max: hi, step: (hi - lo) / 2000, class: "joint", "data-joint": i });
+    const slider = element("input", { type: "range", min: lo, max: hi, step: hi > lo ? (hi - lo) / 2000 : "any", class: "joint", "data-joint": i });
     const label = element("span", { class: "value" });
-    slider.addEventListener("input", () => {
-      const q = sliders.map((s) => Number(s.value));
+    slider.addEventListener("input", () => {  // this joint only: the others keep their exact values
+      const q = actions.joints();
+      q[i] = Number(slider.value);
       actions.setJoints(q);
     });
     sliders.push(slider);
@@ -98,7 +99,7 @@ export function buildPanels(data, actions) {
   const ik = section("Inverse kinematics");
   const target = element("input", { type: "text", id: "target-box", placeholder: "x,y,z,roll,pitch,yaw" });
   const ikMessage = element("div", { class: "message" });
-  const solve = element("button", { text: "solve" });
+  const solve = element("button", { text: "solve", id: "ik-panel-solve" });
   const list = element("ol", { id: "solutions" });
   solve.addEventListener("click", () => {
     const v = target.value.split(/[\s,]+/).filter((s) => s.length).map(Number);
@@ -112,8 +113,8 @@ export function buildPanels(data, actions) {
   if (data.target) target.value = data.target.xyzrpy.map(short).join(",");
 
   // Calibration
-  if (data.parameters) {
-    const cal = section("Calibration");
+  if (data.parameters || data.measurements) {
+    const cal = section(data.parameters ? "Calibration" : "Measurements");
     if (data.measurements) {
       const m = data.measurements;
       cal.append(element("p", { text: `${m.points.length} measured points (black); residual arrows from the predicted to the measured point. ` +
@@ -121,11 +122,14 @@ export function buildPanels(data, actions) {
       const which = element("select", {}, element("option", { value: "calibrated", text: "after (calibrated arm)" }),
                             element("option", { value: "nominal", text: "before (nominal arm)" }));
       const scale = element("input", { type: "number", value: m.suggestedScale.calibrated, min: 1, step: 1 });
-      const redraw = () => actions.residuals(which.value, Number(scale.value) || 1);
+      const redraw = () => actions.residuals(which.value, Math.max(1, Number(scale.value) || 1));
       which.addEventListener("change", () => { scale.value = m.suggestedScale[which.value]; redraw(); });
       scale.addEventListener("change", redraw);
       cal.append(element("label", { text: "residuals " }, which), element("label", { text: " arrows x " }, scale));
     }
+  }
+  if (data.parameters) {
+    const cal = document.querySelector("#panel section:last-of-type");
     const p = data.parameters;
     const identified = element("table", { class: "params" });
     identified.append(element("tr", {}, element("th", { text: "identified" }), element("th", { text: "value" })));
@@ -147,16 +151,17 @@ export function buildPanels(data, actions) {
       });
       qBox.value = q.map((v) => Number(v.toPrecision(8))).join(",");
     },
-    showSolutions(solutions, selected) {
+    showSolutions(solutions, selected, solved) {
       list.replaceChildren(...solutions.map((s, i) => {
-        const flags = [s.withinLimits ? null : "outside limits", s.singular ? "singular" : null].filter(Boolean);
+        const flags = [s.withinLimits ? null : "outside limits", s.singular ? "singular" : null,
+                       s.positionOnly ? "position only" : null].filter(Boolean);
         const li = element("li", { class: i === selected ? "selected" : "", text: `${s.q.map((v) => v.toFixed(3)).join(", ")}${flags.length ? "  (" + flags.join(", ") + ")" : ""}` });
         li.addEventListener("click", () => actions.selectSolution(i));
         return li;
       }));
       document.getElementById("ik-source").textContent = solutions.length
         ? `${solutions.length} solutions (${solutions[0].source}); click one to select it`
-        : data.target || solutions.source ? "no solution" : "enter a target, or give --target to kinegen view";
+        : solved ? "no solution found" : "enter a target, or give --target to kinegen view";
     },
     showTarget(xyzrpy) { target.value = xyzrpy.map(short).join(","); },
     highlightRow(frame) { for (const [f, tr] of rows) tr.classList.toggle("hover", f === frame); },

@@ -163,6 +163,7 @@ const ghosts = new THREE.Group();
 scene.add(ghosts);
 let solutions = data.solutions.map((s) => ({ ...s, source: "kinegen ik" }));
 let selected = solutions.findIndex((s) => s.chosen);
+let solved = !!data.target;  // a target was solved (by kinegen ik or in the page)
 
 function ghostArm(q, colour) {
   const g = new THREE.Group();
@@ -214,7 +215,7 @@ function drawMeasurements(which) {
   measurementGroup.clear();
   const m = data.measurements;
   if (!m) return;
-  const worst = Math.max(...m.points.map((p) => p.errors[which]));
+  const worst = m.points.reduce((w, p) => Math.max(w, p.errors[which]), 0);
   const dot = new THREE.SphereGeometry(linkRadius * 0.6, 10, 8);
   for (const p of m.points) {
     const measured = new THREE.Vector3(...p.measured);
@@ -249,18 +250,21 @@ function solveTarget(pose) {
   solutions = solveNumeric(main.code, data.robot, pose, q).map((s) => ({ ...s, source: "page (numeric)" }));
   selected = solutions.length ? 0 : -1;
   drawGhosts();
-  panels.showSolutions(solutions, selected);
+  solved = true;
+  panels.showSolutions(solutions, selected, solved);
+  if (selected >= 0) setJoints(solutions[selected].q);
 }
 
 const panels = buildPanels(data, {
   setJoints,
+  joints: () => q.slice(),
   frameAxes: (on) => { for (const a of armViews) for (const x of a.axes) x.visible = on; },
   jointAxes: (on) => { for (const a of armViews) for (const x of a.jointArrows) x.visible = on; },
   showArm: (index, on) => { armViews[index].group.visible = on; },
   cylinders: (on) => { for (const a of armViews) { a.allCylinders = on; a.set(q); } },
   showGhosts: (on) => { ghosts.visible = on; },
   residuals: (which, scale) => { residualScale = scale; drawMeasurements(which); },
-  selectSolution: (i) => { selected = i; drawGhosts(); panels.showSolutions(solutions, selected); setJoints(solutions[i].q); },
+  selectSolution: (i) => { selected = i; drawGhosts(); panels.showSolutions(solutions, selected, solved); setJoints(solutions[i].q); },
   solveTarget: (xyzrpy) => solveTarget(rpyMatrix(xyzrpy)),
   highlightFrame: (k) => highlight(k),
 });
@@ -280,7 +284,7 @@ renderer.domElement.addEventListener("pointermove", (event) => {
   const r = renderer.domElement.getBoundingClientRect();
   pointer.set(((event.clientX - r.left) / r.width) * 2 - 1, -((event.clientY - r.top) / r.height) * 2 + 1);
   raycaster.setFromCamera(pointer, camera);
-  const hit = raycaster.intersectObjects(main.spheres, false)[0];
+  const hit = main.group.visible ? raycaster.intersectObjects(main.spheres, false)[0] : undefined;
   highlight(hit ? hit.object.userData.frame : -1);
 });
 
@@ -319,7 +323,7 @@ fitCamera();
 showTarget();
 drawGhosts();
 drawMeasurements("calibrated");
-panels.showSolutions(solutions, selected);
+panels.showSolutions(solutions, selected, solved);
 panels.showNotes(notes);
 function frame() {
   controls.update();

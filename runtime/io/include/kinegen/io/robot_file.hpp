@@ -12,6 +12,8 @@ namespace kinegen {
 // Reads and validates a robot file: YAML (a DH table), or a URDF (*.urdf,
 // urdf_file.hpp) that names its chain in a <kinegen> element. Throws RobotFileError.
 ChainModel load_robot_file(const std::string& path);
+// Whether a path names a URDF (it ends in ".urdf", in any case): such a file is read as one.
+bool is_urdf_path(const std::string& path);
 // Same, from text already in memory; `path` names it in messages.
 ChainModel parse_robot_text(const std::string& text, const std::string& path);
 

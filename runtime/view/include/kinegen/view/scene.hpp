@@ -29,9 +29,8 @@ void set_target(Scene& scene, const Robot& arm, const Eigen::VectorXd& eps, cons
 void set_solutions(Scene& scene, const Eigen::Isometry3d& target, const IkResult& result, int chosen);
 
 // Measured tool positions (in the robot's base frame) with where the nominal
-// arm and the calibrated one (`eps` and its joint `terms`) put the tool;
-// `source` names them in the notes.
-void add_points(Scene& scene, const Measurements& m, const Robot& nominal, const Eigen::VectorXd& eps, const JointTerms& terms,
-                const std::string& source);
+// arm and, after set_calibration, the calibrated arm (with its joint terms)
+// put the tool; `source` names them in the notes.
+void add_points(Scene& scene, const Measurements& m, const Robot& nominal, const std::string& source);
 
 }  // namespace kinegen::view
