@@ -9,13 +9,9 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$1"
-for tool in node "${CHROMIUM:-/usr/bin/chromium}"; do
-  command -v "$tool" > /dev/null || { echo "SKIPPED: $tool is not installed (Debian: chromium, nodejs)"; exit 77; }
-done
-[ -d "$here/node_modules/puppeteer-core" ] || { echo "SKIPPED: run 'npm ci' in tests/browser (tools/test.sh does)"; exit 77; }
+. "$here/preflight.sh"
 out="$build/browser_test"
-rm -rf "$out"
-mkdir -p "$out"
+preflight "$out"
 "$build/apps/kinegen/kinegen" demo ta40 --quick --out "$out/demo" > "$out/demo.log"
 node "$here/check_report.mjs" "$out/demo/report.html" --json "$out/demo/report.json" \
   --figure joint_calibration.nominal_rms_mm:2 --figure joint_calibration.calibrated_rms_mm:3 \

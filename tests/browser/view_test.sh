@@ -11,14 +11,10 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 source_dir="$(cd "$here/../.." && pwd)"
 build="$1"
-for tool in node "${CHROMIUM:-/usr/bin/chromium}"; do
-  command -v "$tool" > /dev/null || { echo "SKIPPED: $tool is not installed (Debian: chromium, nodejs)"; exit 77; }
-done
-[ -d "$here/node_modules/puppeteer-core" ] || { echo "SKIPPED: run 'npm ci' in tests/browser (tools/test.sh does)"; exit 77; }
+. "$here/preflight.sh"
 k="$build/apps/kinegen/kinegen"
 out="$build/view_test"
-rm -rf "$out"
-mkdir -p "$out"
+preflight "$out"
 solutions() { python3 -c 'import json, sys; print(len(json.load(sys.stdin)["solutions"]))'; }
 
 # The TA-40 and every IK solution of a target.

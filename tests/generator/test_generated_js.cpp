@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include "generated_robot_test.hpp"
+#include "kinegen/generator/emit_js.hpp"
+#include "kinegen/io/robot_file.hpp"
 #include "process.hpp"
 
 namespace {
@@ -67,6 +69,30 @@ TYPED_TEST(GeneratedJs, FramesEqualTheCppCodeInNode) {
   fs::remove(data);
   EXPECT_EQ(result.code, 0) << result.out;
   std::cout << result.out;
+}
+
+}  // namespace
+
+namespace {
+
+// A description with line ends, U+2028/U+2029 (which end a JavaScript comment),
+// script tags and quotes stays inside the module's header comment: the module
+// imports and has the robot's joints (a broken-out line would be a syntax error
+// or call an undefined alert()).
+TEST(GeneratedJsText, HostileTextStaysText) {
+  if (test_support::run_process("node --version > /dev/null 2>&1").code != 0) GTEST_SKIP() << "Node.js is not installed";
+  const auto model = kinegen::load_robot_file(std::string(KINEGEN_SOURCE_DIR) + "/tests/view/files/hostile_text.yaml");
+  ASSERT_NE(model.description.find('\n'), std::string::npos);
+  const fs::path module = fs::temp_directory_path() / ("kinegen_hostile_" + std::to_string(getpid()) + ".mjs");
+  {
+    std::ofstream out(module);
+    out << kinegen::gen::generate_js(model, "hostile\ntext.yaml", kinegen::gen::JsForm::Module);
+  }
+  const auto result = test_support::run_process("node --input-type=module -e \"import('" + module.string() +
+                                                "').then((m) => console.log(m.robot.dof, m.robot.jointNames.length))\" 2>&1");
+  fs::remove(module);
+  EXPECT_EQ(result.code, 0) << result.out;
+  EXPECT_EQ(result.out, "3 3\n");
 }
 
 }  // namespace

@@ -127,3 +127,12 @@ TEST(RobotFile, CalibratedFileNamesItsNominalArm) {
 }
 
 }  // namespace
+
+TEST(RobotFile, UrdfPathsAreKnownByTheirSuffixInAnyCase) {
+  EXPECT_TRUE(kinegen::is_urdf_path("arm.urdf"));
+  EXPECT_TRUE(kinegen::is_urdf_path("dir/ARM.URDF"));
+  EXPECT_TRUE(kinegen::is_urdf_path(".Urdf"));
+  EXPECT_FALSE(kinegen::is_urdf_path("arm.urdf.yaml"));
+  EXPECT_FALSE(kinegen::is_urdf_path("urdf"));
+  EXPECT_FALSE(kinegen::is_urdf_path("arm.yaml"));
+}
