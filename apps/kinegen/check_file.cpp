@@ -42,15 +42,13 @@ constexpr const char* kChecker = R"(#include <cstdio>
 #include <string>
 #include KINEGEN_ROBOT_HEADER
 #include "kinegen/io/robot_file.hpp"
-#include "kinegen/io/urdf_file.hpp"
 #include "kinegen/ik/check_ik.hpp"
 #include "kinegen/kinematics/check.hpp"
 #include "kinegen/kinematics/generated_robot.hpp"
 
 int main(int argc, char** argv) {
   const std::string file = argv[1], base = argv[4], tip = argv[5];
-  const kinegen::ChainModel model = base.empty() && tip.empty() ? kinegen::load_robot_file(file)
-                                                                : kinegen::load_urdf_file(file, base, tip);
+  const kinegen::ChainModel model = kinegen::load_chain(file, base, tip);
   const kinegen::GeneratedRobot<kinegen::generated::KINEGEN_ROBOT_STRUCT> robot(model);
   auto r = kinegen::check_against_reference(robot, std::atoi(argv[2]), std::strtoull(argv[3], nullptr, 10));
   r.functions.push_back(kinegen::check_ik(robot, std::atoi(argv[2]), std::strtoull(argv[3], nullptr, 10)));

@@ -72,7 +72,7 @@ namespace {
 
 // The largest length accepted in the robot's unit (docs/limits.md).
 double length_limit(const ChainModel& model) {
-  return limits::max_length(model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
+  return limits::max_length(metres_per_unit(model.length_unit));
 }
 
 }  // namespace
@@ -154,11 +154,7 @@ void add_robot_options(CLI::App* command, RobotArgument& robot) {
 }
 
 std::unique_ptr<Robot> load_robot(const RobotArgument& robot) {
-  const bool urdf = is_urdf_path(robot.file);
-  if (!urdf && (!robot.base.empty() || !robot.tip.empty())) {
-    throw UsageError("--base/--tip name a URDF chain; '" + robot.file + "' is not a .urdf file");
-  }
-  return kinegen::load_robot(robot.file, robot.base, robot.tip);
+  return kinegen::load_robot(robot.file, robot.base, robot.tip);  // base/tip for a file that is not a URDF: refused there
 }
 
 Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::string& calibration, ChainModel* model) {

@@ -8,7 +8,6 @@
 #include "cli.hpp"
 #include "kinegen/generator/emit.hpp"
 #include "kinegen/io/robot_file.hpp"
-#include "kinegen/io/urdf_file.hpp"
 
 namespace kinegen::cli {
 
@@ -20,9 +19,7 @@ struct GenerateOptions {
 };
 
 int run_generate(const GenerateOptions& o) {
-  const bool urdf = is_urdf_path(o.file);
-  if (!urdf && (!o.base.empty() || !o.tip.empty())) throw UsageError("--base/--tip: only for URDF files");
-  const ChainModel model = urdf ? load_urdf_file(o.file, o.base, o.tip) : load_robot_file(o.file);
+  const ChainModel model = load_chain(o.file, o.base, o.tip);
   // The header names the file, not where it was: the same file gives the same
   // header from any directory, and through kinegen_add_robot.
   const auto files = gen::generate(model, std::filesystem::path(o.file).filename().string());

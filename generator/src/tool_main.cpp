@@ -7,7 +7,6 @@
 
 #include "kinegen/generator/emit.hpp"
 #include "kinegen/io/robot_file.hpp"
-#include "kinegen/io/urdf_file.hpp"
 
 namespace {
 
@@ -50,10 +49,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const bool urdf = a.file.size() > 5 && a.file.compare(a.file.size() - 5, 5, ".urdf") == 0;
-    if (!urdf && (!a.base.empty() || !a.tip.empty())) throw kinegen::RobotFileError(a.file, 0, 0, "", "--base/--tip: only for URDF files");
-    const kinegen::ChainModel model =
-        urdf ? kinegen::load_urdf_file(a.file, a.base, a.tip) : kinegen::load_robot_file(a.file);
+    const kinegen::ChainModel model = kinegen::load_chain(a.file, a.base, a.tip);
     if (a.print_name) {
       std::cout << model.name << " " << kinegen::gen::struct_name(model.name) << "\n";
       return 0;

@@ -13,7 +13,6 @@
 #include "kinegen/core/file_error.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/ik/turns.hpp"
-#include "kinegen/io/robot_file.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace kinegen::python {
@@ -54,11 +53,7 @@ Eigen::VectorXd row(const Array& a, std::size_t i, int width) {
 namespace {
 
 std::shared_ptr<PyRobot> make_robot(const std::string& name, const std::string& base, const std::string& tip) {
-  const bool urdf = is_urdf_path(name);
-  if (!urdf && (!base.empty() || !tip.empty())) {
-    throw std::invalid_argument("base/tip name a URDF chain; '" + name + "' is not a .urdf file");
-  }
-  auto r = std::make_shared<PyRobot>();
+  auto r = std::make_shared<PyRobot>();  // load_robot refuses base/tip for a file that is not a URDF
   r->robot = load_robot(name, base, tip);
   return r;
 }

@@ -14,6 +14,7 @@ namespace kinegen {
 
 const char* to_string(JointType type) { return type == JointType::Revolute ? "revolute" : "prismatic"; }
 const char* to_string(LengthUnit unit) { return unit == LengthUnit::Millimetre ? "mm" : "m"; }
+double metres_per_unit(LengthUnit unit) { return unit == LengthUnit::Millimetre ? 1e-3 : 1.0; }
 const char* to_string(AngleUnit unit) { return unit == AngleUnit::Degree ? "deg" : "rad"; }
 const char* to_string(IkPreference preference) {
   switch (preference) {

@@ -41,7 +41,7 @@ bool parse_number(std::string cell, char decimal, double& value) {
 }  // namespace
 
 double max_length(const ChainModel& model) {
-  return limits::max_length(model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
+  return limits::max_length(metres_per_unit(model.length_unit));
 }
 
 void check_plausible_position(const Reader& in, std::size_t column, const Eigen::Vector3d& p, const Eigen::Vector3d& first,

@@ -208,7 +208,7 @@ Eigen::Isometry3d opw_forward(const OpwParameters& p, const Eigen::Matrix<double
 }
 
 std::string opw_yaml(const OpwParameters& p, const ChainModel& model) {
-  const double m = model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0;
+  const double m = metres_per_unit(model.length_unit);
   // 14 significant digits, and rounding residue (below 1e-12 of the reach, or of a radian) as 0.
   const double tiny = 1e-12 * model.reach() * m;
   auto length = [&](double v) { return std::abs(v * m) < tiny ? 0.0 : v * m; };

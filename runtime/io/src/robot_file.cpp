@@ -264,6 +264,14 @@ bool is_urdf_path(const std::string& path) {
   return suffix == ".urdf";
 }
 
+ChainModel load_chain(const std::string& path, const std::string& base, const std::string& tip) {
+  if (is_urdf_path(path)) return load_urdf_file(path, base, tip);
+  if (!base.empty() || !tip.empty()) {
+    throw RobotFileError(path, 0, 0, "--base/--tip", "they name a URDF chain, and this file is not a .urdf file");
+  }
+  return load_robot_file(path);
+}
+
 ChainModel parse_robot_text(const std::string& source, const std::string& path) {
   if (source.size() > limits::kMaxRobotFileBytes) {
     throw RobotFileError(path, 0, 0, "", fmt::format("the file has {} bytes; robot files may have at most {} MiB",

@@ -88,7 +88,7 @@ TrackerFormat read_tracker_format(const std::string& path, const ChainModel& mod
   if (root["position"]) f.position = three_names(r, root["position"], "position");
   if (const YAML::Node u = root["position_unit"]) {
     const double file_in_metres = r.choice<double>(u, "position_unit", {{"mm", 1e-3}, {"m", 1.0}});
-    f.position_scale = file_in_metres / (model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0);
+    f.position_scale = file_in_metres / metres_per_unit(model.length_unit);
   }
   if (const YAML::Node o = root["orientation"]) read_orientation(r, o, f);
   if (const YAML::Node sigma = root["sigma"]) {

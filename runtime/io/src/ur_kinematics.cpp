@@ -53,7 +53,7 @@ std::vector<Eigen::Isometry3d> origins(const ChainModel& model, Eigen::Isometry3
 std::string number(double v) { return fmt::format("{}", std::abs(v) < 1e-15 ? 0.0 : v); }
 
 std::string text_of(const ChainModel& model, const std::vector<Eigen::Isometry3d>& O, const std::string& hash) {
-  const double to_m = model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0;
+  const double to_m = metres_per_unit(model.length_unit);
   std::string s = fmt::format(
       "# UR calibration file of {} (kinegen export --format ur{}{}).\n"
       "# ur_description's kinematics parameters, base_link to tool0: each joint's origin from the previous\n"
@@ -77,7 +77,7 @@ bool fail(std::string* why, const std::string& text) {
 // The text read back equals the model (times `dropped` inverse) at 64 configurations.
 bool reads_back(const std::string& text, const ChainModel& model, const Eigen::Isometry3d& dropped, std::string* why) {
   const ChainModel back = parse_robot_text(text, model.name + "_ur.yaml");
-  const double to_m = model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0;
+  const double to_m = metres_per_unit(model.length_unit);
   std::mt19937_64 rng(26);
   double worst = 0;
   for (int k = 0; k < 64; ++k) {

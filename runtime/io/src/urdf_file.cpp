@@ -351,7 +351,7 @@ ChainModel load_urdf_file(const std::string& path, const std::string& base, cons
 }
 
 std::string urdf_text(const ChainModel& model) {
-  const double to_metres = model.length_unit == LengthUnit::Millimetre ? 1e-3 : 1.0;
+  const double to_metres = metres_per_unit(model.length_unit);
   auto origin = [&](const Eigen::Isometry3d& t) {
     const Eigen::Vector3d p = t.translation() * to_metres;
     const Eigen::Vector3d rpy = rpy_of(t.linear());

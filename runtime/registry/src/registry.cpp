@@ -5,7 +5,6 @@
 
 #include "batch_tables.hpp"
 #include "kinegen/io/robot_file.hpp"
-#include "kinegen/io/urdf_file.hpp"
 #include "kinegen/kinematics/generated_robot.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 
@@ -49,31 +48,30 @@ std::vector<std::string> compiled_robot_names() {
 
 std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base, const std::string& tip) {
   if (!base.empty() || !tip.empty()) {
-    ChainModel urdf = load_urdf_file(name_or_file, base, tip);
+    ChainModel urdf = load_chain(name_or_file, base, tip);  // refuses base/tip for a file that is not a URDF
     const JointTerms terms = urdf.joint_terms;
     return with_joint_terms(numeric_robot(std::move(urdf)), terms);
   }
-  ChainModel model;
-  bool found = false;
-#define KINEGEN_EMBEDDED(G)                                                                  \
-  if (!found && G::kName == name_or_file) {                                                  \
-    model = parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile));      \
-    found = true;                                                                            \
+  // A compiled-in robot by name: its model from the source its header embeds, and its generated code.
+  std::unique_ptr<Robot> named;
+#define KINEGEN_EMBEDDED(G)                                                                                           \
+  if (!named && G::kName == name_or_file) {                                                                           \
+    named = std::make_unique<GeneratedRobot<G>>(parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile)), \
+                                                compiled_batch_kernels(G::kName, batch_isa_level()));                  \
   }
   KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_EMBEDDED)
 #undef KINEGEN_EMBEDDED
-  if (!found) {
-    const bool looks_like_file = name_or_file.find('/') != std::string::npos || name_or_file.find('.') != std::string::npos;
-    if (!std::filesystem::exists(name_or_file) && looks_like_file) {
-      throw RobotFileError(name_or_file, 0, 0, "", "cannot open the file: no such file");
-    }
-    if (!std::filesystem::exists(name_or_file)) {
-      std::string list;
-      for (const std::string& n : compiled_robot_names()) list += (list.empty() ? "" : ", ") + n;
-      throw UnknownRobot("'" + name_or_file + "' is neither a compiled-in robot (" + list + ") nor a robot file");
-    }
-    model = load_robot_file(name_or_file);
+  if (named) return named;
+  const bool looks_like_file = name_or_file.find('/') != std::string::npos || name_or_file.find('.') != std::string::npos;
+  if (!std::filesystem::exists(name_or_file) && looks_like_file) {
+    throw RobotFileError(name_or_file, 0, 0, "", "cannot open the file: no such file");
   }
+  if (!std::filesystem::exists(name_or_file)) {
+    std::string list;
+    for (const std::string& n : compiled_robot_names()) list += (list.empty() ? "" : ", ") + n;
+    throw UnknownRobot("'" + name_or_file + "' is neither a compiled-in robot (" + list + ") nor a robot file");
+  }
+  ChainModel model = load_chain(name_or_file);
   // A calibrated file's non-geometric terms apply to every evaluation (joint_terms.hpp).
   const JointTerms terms = model.joint_terms;
   if (std::unique_ptr<Robot> generated = generated_for(model)) return with_joint_terms(std::move(generated), terms);

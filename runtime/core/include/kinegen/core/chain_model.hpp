@@ -17,6 +17,7 @@ namespace kinegen {
 
 const char* to_string(JointType type);
 const char* to_string(LengthUnit unit);  // "mm" or "m"
+double metres_per_unit(LengthUnit unit);  // 1e-3 or 1
 const char* to_string(AngleUnit unit);   // "deg" or "rad"
 const char* to_string(DhConvention convention);
 

@@ -14,6 +14,12 @@ namespace kinegen {
 ChainModel load_robot_file(const std::string& path);
 // Whether a path names a URDF (it ends in ".urdf", in any case): such a file is read as one.
 bool is_urdf_path(const std::string& path);
+// The one chain loader, where the file's format is told: the chain base -> tip
+// of a URDF (base and tip empty: the file's <kinegen> element), otherwise a
+// robot file (load_robot_file: a DH table, a calibrated file, UR's
+// default_kinematics.yaml). `base` or `tip` for a file that is not a URDF:
+// RobotFileError naming the file.
+ChainModel load_chain(const std::string& path, const std::string& base = "", const std::string& tip = "");
 // Same, from text already in memory; `path` names it in messages.
 ChainModel parse_robot_text(const std::string& text, const std::string& path);
 
