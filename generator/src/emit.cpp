@@ -94,10 +94,6 @@ double rounded(double v) {
   return std::round(v * scale) / scale;
 }
 
-
-
-
-
 // The analytic IK section of the template, or the reason there is none.
 // Returns the section's template: ik (spherical wrist), ik_closed_form.
 std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, const ChainModel& model) {
@@ -204,7 +200,6 @@ std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_i
                  {"blocks", block_ops}};
   return "ik";
 }
-
 
 // The joint table of the header comment, joint types and limits.
 void set_joint_data(mustache::data& data, const ChainModel& model, const DerivedKinematics& derived) {

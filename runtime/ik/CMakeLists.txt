@@ -1,5 +1,7 @@
-# ik: inverse kinematics through the Robot interface (generated closed form,
-# run-time spherical-wrist solver, numeric search), the solution chooser, refinement.
+# ik: inverse kinematics through the Robot interface (the generated closed form,
+# the run-time closed forms on the same solvers, FreeJointIk for 7-joint arms,
+# numeric search), every 2 pi turn, the solution chooser, refinement on a
+# calibrated arm, and the IK check (kinegen check).
 kinegen_component(ik
   SOURCES src/ik.cpp src/solution_tools.cpp src/turns.cpp src/check_ik.cpp
           src/closed_form.cpp src/free_joint.cpp

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process.hpp"
+#include "real_data.hpp"
 
 namespace {
 
@@ -436,7 +437,7 @@ TEST(Cli, ExportWritesOpwDhAndUrdf) {
 // and written back as a UR calibration file with the controller's hash.
 TEST(Cli, RealUr10CalibrationIsWrittenAsAUrCalibrationFile) {
   const std::string data = std::string(KINEGEN_SOURCE_DIR) + "/../shared/data/realdata/ipa_ur10_landgraf/";
-  if (!fs::exists(data)) GTEST_SKIP() << "../shared/data/realdata not found";
+  KINEGEN_REQUIRE_REAL_DATA(fs::exists(data), data);
   const fs::path dir = temp_dir("ur_export");
   const std::string ur = data + "nominal/ur10_default_kinematics.yaml";
   const Result cal = kinegen("calibrate " + ur + " --measurements " + data + "Series_A/measurements_grid.csv --format " +

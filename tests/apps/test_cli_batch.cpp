@@ -14,6 +14,7 @@
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "process.hpp"
+#include "real_data.hpp"
 
 namespace {
 
@@ -150,7 +151,7 @@ TEST(CliBatch, CalibratingAUrdfRobotWritesAUrdfEveryCommandReads) {
 // calibrate on A in the tracker's frame, validate on B, whose tracker was set up anew.
 TEST(CliBatch, TrackerFilesInTheSensorFrame) {
   const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf";
-  if (!fs::exists(data)) GTEST_SKIP() << data << " not found";
+  KINEGEN_REQUIRE_REAL_DATA(fs::exists(data), data.string());
   const std::string src = KINEGEN_SOURCE_DIR;
   const std::string robot = src + "/examples/python/ur10.yaml", format = src + "/examples/tracker/ipa_ur10_position.yaml";
   const fs::path dir = fs::path(::testing::TempDir());

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process.hpp"
+#include "real_data.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ void write_contacts(const fs::path& placement, const std::string& tag, const fs:
 }
 
 TEST(CliPoints, RealPandaCalibratesAtTwoSocketsAndValidatesOnAnotherPlacement) {
-  if (!fs::exists(kMukca)) GTEST_SKIP() << "no " << kMukca;
+  KINEGEN_REQUIRE_REAL_DATA(fs::exists(kMukca), kMukca.string());
   const fs::path dir = temp_dir("panda_7");
   write_contacts(kMukca / "data/panda_7/front", "s", dir / "front.csv");
   write_contacts(kMukca / "data/panda_7/right", "r", dir / "right.csv");

@@ -12,6 +12,7 @@
 
 #include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/registry/registry.hpp"
+#include "real_data.hpp"
 
 namespace {
 
@@ -59,7 +60,7 @@ class MukcaSockets : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MukcaSockets, MatchesTheSourcesCalibratedUrdfOnHeldOutPlacements) {
   const std::string name = GetParam();
-  if (!fs::exists(kData)) GTEST_SKIP() << "no " << kData;
+  KINEGEN_REQUIRE_REAL_DATA(fs::exists(kData), kData.string());
   const auto nominal = load_robot((kData / "urdf/panda.urdf").string(), "panda_link0", "ball_link");
   const auto theirs = load_robot((kData / "calibrated_urdf" / name / "panda_calibrated.urdf").string(), "panda_link0", "ball_link");
   std::vector<fs::path> placements;

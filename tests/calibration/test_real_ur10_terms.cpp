@@ -11,6 +11,7 @@
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/solver.hpp"
 #include "ur10_series_a.hpp"
+#include "real_data.hpp"
 
 namespace {
 
@@ -51,7 +52,7 @@ void expect_two_series_meet_the_goal(const kinegen::testing::Ur10SeriesA& d, con
 
 TEST(RealArmTerms, Ur10SeriesAPositionsMeetTheGoal) {
   const auto d = ur10_series_a("ipa_ur10_position.yaml");
-  if (!d) GTEST_SKIP() << "../shared/data/realdata not found";
+  KINEGEN_REQUIRE_REAL_DATA(d, "../shared/data/realdata");
   const Robot& robot = *d->robot;
   const double geometric = held_out_rms(robot, calibrate_with_sensor_frames(robot, {d->fit}, {}), d->held);
   CalibrationOptions options;
@@ -69,7 +70,7 @@ TEST(RealArmTerms, Ur10SeriesAPositionsMeetTheGoal) {
 
 TEST(RealArmTerms, Ur10SeriesAPosesWithEstimatedWeightsMeetTheGoal) {
   const auto d = ur10_series_a("ipa_ur10_pose.yaml");
-  if (!d) GTEST_SKIP() << "../shared/data/realdata not found";
+  KINEGEN_REQUIRE_REAL_DATA(d, "../shared/data/realdata");
   const Robot& robot = *d->robot;
   ASSERT_EQ(d->fit.kind, Measurement::Pose);
   CalibrationOptions options;

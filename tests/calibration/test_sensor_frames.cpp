@@ -21,6 +21,7 @@
 #include "kinegen/io/tracker_file.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "ur10_series_a.hpp"
+#include "real_data.hpp"
 
 namespace {
 
@@ -92,7 +93,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, SensorFrames,
 // The real UR10 (Series A): even rows fit, odd rows held out, in the tracker's frame.
 TEST(SensorFramesRealData, Ur10SeriesAHeldOut) {
   const auto d = ur10_series_a("ipa_ur10_position.yaml");
-  if (!d) GTEST_SKIP() << "../shared/data/realdata not found";
+  KINEGEN_REQUIRE_REAL_DATA(d, "../shared/data/realdata");
   ASSERT_EQ(d->all.size(), 11911u);
   const auto& robot = d->robot;
   const Measurements &fit = d->fit, &held = d->held;
@@ -198,7 +199,7 @@ namespace {
 // through a tracker deliberately moved, orientations moved with it.
 TEST(SensorFramesRealData, Ur10SeriesAPosesHeldOut) {
   const auto d = ur10_series_a("ipa_ur10_pose.yaml");
-  if (!d) GTEST_SKIP() << "../shared/data/realdata not found";
+  KINEGEN_REQUIRE_REAL_DATA(d, "../shared/data/realdata");
   const auto& robot = d->robot;
   const Measurements& all = d->all;
   ASSERT_EQ(all.kind, Measurement::Pose);

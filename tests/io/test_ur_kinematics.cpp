@@ -14,6 +14,7 @@
 #include "kinegen/io/ur_kinematics.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "kinegen/registry/registry.hpp"
+#include "real_data.hpp"
 
 namespace {
 
@@ -37,7 +38,7 @@ double worst_difference(const kinegen::ChainModel& a, const kinegen::ChainModel&
 Eigen::VectorXd zero_errors(const kinegen::ChainModel& m) { return Eigen::VectorXd::Zero(kinegen::error_parameter_count(m.dof())); }
 
 TEST(UrFile, ReadsUrDescriptionsFileAsTheUr10) {
-  if (!std::filesystem::exists(kUr10)) GTEST_SKIP() << "../shared/data/realdata not found";
+  KINEGEN_REQUIRE_REAL_DATA(std::filesystem::exists(kUr10), kUr10);
   const kinegen::ChainModel ur = kinegen::load_robot_file(kUr10);
   EXPECT_EQ(ur.dof(), 6);
   EXPECT_EQ(ur.joints[0].name, "shoulder_pan_joint");

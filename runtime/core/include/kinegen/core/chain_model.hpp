@@ -1,6 +1,6 @@
 // The one kinematic model every part of kinegen reads: a serial chain of
-// fixed transforms and joint motions. DH and modified-DH tables (and later URDF)
-// are front ends that build it; the generator and the numeric reference both
+// fixed transforms and joint motions. DH and modified-DH tables, URDF chains and
+// UR calibration files are front ends that build it (io's load_chain); the generator and the numeric reference both
 // consume it, so a check between them compares two derivations of one model.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The generalized error model (Meggiolaro & Dubowsky; NOTES.md): an error
+// The generalized error model (Meggiolaro & Dubowsky; docs/error-model.md): an error
 // transform E_k after the base (k = 0) and after every link frame k = 1..n,
 //   T(q, eps) = base E_0 A_1(q_1) E_1 ... A_n(q_n) E_n tool,
 // six parameters per frame in the order x, y, z, p, r, s: translations along

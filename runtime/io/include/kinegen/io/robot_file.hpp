@@ -1,5 +1,6 @@
-// The robot-file parser: the single front end that turns a YAML robot
-// description (docs/robot-format.md) into a ChainModel.
+// Robot files into a ChainModel: the YAML robot description (docs/robot-format.md,
+// calibrated files included), UR's default_kinematics.yaml, and through
+// load_chain the URDF front end (urdf_file.hpp) as well.
 #pragma once
 
 #include <string>
