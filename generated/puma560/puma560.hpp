@@ -23,7 +23,7 @@
 //   base_transform                  0 sincos, 0 mul, 0 add
 //   tool_transform                  0 sincos, 0 mul, 0 add
 //   error_jacobian_pose             6 sincos, 101 mul, 52 add
-//   error_jacobian_position         6 sincos, 101 mul, 52 add
+//   error_jacobian_position         0 sincos, 0 mul, 0 add (rows 0-2 of error_jacobian_pose)
 //   identification_matrix_position  6 sincos, 77 mul, 40 add
 //   identification_matrix_pose      6 sincos, 87 mul, 47 add
 #pragma once
@@ -671,142 +671,11 @@ struct Puma560 {
     return J;
   }
 
-  // The position rows of error_jacobian_pose.
+  // The position rows of error_jacobian_pose: its first three rows (the angular
+  // rows cost no operation, so one derivation serves both).
   template <class Scalar>
   static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
-    Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
-    const Scalar &s1 = sn[0], &c1 = cs[0];
-    const Scalar &s2 = sn[1], &c2 = cs[1];
-    const Scalar &s3 = sn[2], &c3 = cs[2];
-    const Scalar &s4 = sn[3], &c4 = cs[3];
-    const Scalar &s5 = sn[4], &c5 = cs[4];
-    const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = c1 * c2;
-    const Scalar t1 = -c1 * s2;
-    const Scalar t2 = c2 * s1;
-    const Scalar t3 = -s1 * s2;
-    const Scalar t4 = 0.4318 * t0;
-    const Scalar t5 = 0.4318 * t2;
-    const Scalar t6 = 0.4318 * s2;
-    const Scalar t7 = c3 * t0 + s3 * t1;
-    const Scalar t8 = c3 * t1 - s3 * t0;
-    const Scalar t9 = c3 * t2 + s3 * t3;
-    const Scalar t10 = c3 * t3 - s3 * t2;
-    const Scalar t11 = c2 * s3 + c3 * s2;
-    const Scalar t12 = c2 * c3 - s2 * s3;
-    const Scalar t13 = 0.0203 * t7 + 0.15005 * s1 + t4;
-    const Scalar t14 = 0.0203 * t9 + t5 - 0.15005 * c1;
-    const Scalar t15 = 0.0203 * t11 + t6;
-    const Scalar t16 = c4 * t7 - s1 * s4;
-    const Scalar t17 = -c4 * s1 - s4 * t7;
-    const Scalar t18 = c1 * s4 + c4 * t9;
-    const Scalar t19 = c1 * c4 - s4 * t9;
-    const Scalar t20 = c4 * t11;
-    const Scalar t21 = -s4 * t11;
-    const Scalar t22 = 0.4318 * t8 + t13;
-    const Scalar t23 = 0.4318 * t10 + t14;
-    const Scalar t24 = 0.4318 * t12 + t15;
-    const Scalar t25 = c5 * t16 + s5 * t8;
-    const Scalar t26 = c5 * t8 - s5 * t16;
-    const Scalar t27 = c5 * t18 + s5 * t10;
-    const Scalar t28 = c5 * t10 - s5 * t18;
-    const Scalar t29 = c5 * t20 + s5 * t12;
-    const Scalar t30 = c5 * t12 - s5 * t20;
-    const Scalar t31 = t22 - t4;
-    const Scalar t32 = t23 - t5;
-    const Scalar t33 = t24 - t6;
-    const Scalar t34 = t22 - t13;
-    const Scalar t35 = t23 - t14;
-    const Scalar t36 = t24 - t15;
-
-    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
-    J.setZero();
-    J(0, 0) = Scalar(1.0);
-    J(1, 1) = Scalar(1.0);
-    J(2, 2) = Scalar(1.0);
-    J(1, 3) = -t24;
-    J(2, 3) = t23;
-    J(0, 4) = -t23;
-    J(1, 4) = t22;
-    J(0, 5) = t24;
-    J(2, 5) = -t22;
-    J(0, 6) = c1;
-    J(1, 6) = s1;
-    J(2, 7) = Scalar(1.0);
-    J(0, 8) = s1;
-    J(1, 8) = -c1;
-    J(0, 9) = s1 * t24;
-    J(1, 9) = -c1 * t24;
-    J(2, 9) = c1 * t23 - s1 * t22;
-    J(0, 10) = -c1 * t24;
-    J(1, 10) = -s1 * t24;
-    J(2, 10) = c1 * t22 + s1 * t23;
-    J(0, 11) = -t23;
-    J(1, 11) = t22;
-    J(0, 12) = t0;
-    J(1, 12) = t2;
-    J(2, 12) = s2;
-    J(0, 13) = t1;
-    J(1, 13) = t3;
-    J(2, 13) = c2;
-    J(0, 14) = s1;
-    J(1, 14) = -c1;
-    J(0, 15) = t2 * t33 - s2 * t32;
-    J(1, 15) = s2 * t31 - t0 * t33;
-    J(2, 15) = t0 * t32 - t2 * t31;
-    J(0, 16) = -c1 * t33;
-    J(1, 16) = -s1 * t33;
-    J(2, 16) = c1 * t31 + s1 * t32;
-    J(0, 17) = t3 * t33 - c2 * t32;
-    J(1, 17) = c2 * t31 - t1 * t33;
-    J(2, 17) = t1 * t32 - t3 * t31;
-    J(0, 18) = t7;
-    J(1, 18) = t9;
-    J(2, 18) = t11;
-    J(0, 19) = -s1;
-    J(1, 19) = c1;
-    J(0, 20) = t8;
-    J(1, 20) = t10;
-    J(2, 20) = t12;
-    J(0, 21) = t9 * t36 - t11 * t35;
-    J(1, 21) = t11 * t34 - t7 * t36;
-    J(2, 21) = t7 * t35 - t9 * t34;
-    J(0, 22) = t10 * t36 - t12 * t35;
-    J(1, 22) = t12 * t34 - t8 * t36;
-    J(2, 22) = t8 * t35 - t10 * t34;
-    J(0, 23) = c1 * t36;
-    J(1, 23) = s1 * t36;
-    J(2, 23) = -c1 * t34 - s1 * t35;
-    J(0, 24) = t16;
-    J(1, 24) = t18;
-    J(2, 24) = t20;
-    J(0, 25) = t8;
-    J(1, 25) = t10;
-    J(2, 25) = t12;
-    J(0, 26) = -t17;
-    J(1, 26) = -t19;
-    J(2, 26) = -t21;
-    J(0, 30) = t25;
-    J(1, 30) = t27;
-    J(2, 30) = t29;
-    J(0, 31) = t17;
-    J(1, 31) = t19;
-    J(2, 31) = t21;
-    J(0, 32) = t26;
-    J(1, 32) = t28;
-    J(2, 32) = t30;
-    J(0, 36) = c6 * t25 + s6 * t17;
-    J(1, 36) = c6 * t27 + s6 * t19;
-    J(2, 36) = c6 * t29 + s6 * t21;
-    J(0, 37) = c6 * t17 - s6 * t25;
-    J(1, 37) = c6 * t19 - s6 * t27;
-    J(2, 37) = c6 * t21 - s6 * t29;
-    J(0, 38) = t26;
-    J(1, 38) = t28;
-    J(2, 38) = t30;
-
-    return J;
+    return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
   // Identifiable parameters for each kind of measurement (`kinegen model`

@@ -23,7 +23,7 @@
 //   base_transform                  0 sincos, 0 mul, 0 add
 //   tool_transform                  0 sincos, 0 mul, 0 add
 //   error_jacobian_pose             5 sincos, 122 mul, 62 add
-//   error_jacobian_position         5 sincos, 122 mul, 62 add
+//   error_jacobian_position         0 sincos, 0 mul, 0 add (rows 0-2 of error_jacobian_pose)
 //   identification_matrix_position  5 sincos, 82 mul, 43 add
 //   identification_matrix_pose      5 sincos, 94 mul, 49 add
 #pragma once
@@ -661,152 +661,11 @@ struct Stanford {
     return J;
   }
 
-  // The position rows of error_jacobian_pose.
+  // The position rows of error_jacobian_pose: its first three rows (the angular
+  // rows cost no operation, so one derivation serves both).
   template <class Scalar>
   static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
-    Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
-    const Scalar &s1 = sn[0], &c1 = cs[0];
-    const Scalar &s2 = sn[1], &c2 = cs[1];
-    const Scalar &s4 = sn[3], &c4 = cs[3];
-    const Scalar &s5 = sn[4], &c5 = cs[4];
-    const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = c1 * c2;
-    const Scalar t1 = -c1 * s2;
-    const Scalar t2 = c2 * s1;
-    const Scalar t3 = -s1 * s2;
-    const Scalar t4 = -0.154 * s1;
-    const Scalar t5 = 0.154 * c1;
-    const Scalar t6 = t4 - q[2] * t1;
-    const Scalar t7 = t5 - q[2] * t3;
-    const Scalar t8 = 0.412 + c2 * q[2];
-    const Scalar t9 = c4 * s1 + s4 * t0;
-    const Scalar t10 = c4 * t0 - s1 * s4;
-    const Scalar t11 = s4 * t2 - c1 * c4;
-    const Scalar t12 = c1 * s4 + c4 * t2;
-    const Scalar t13 = -s2 * s4;
-    const Scalar t14 = -c4 * s2;
-    const Scalar t15 = c5 * t9 + s5 * t1;
-    const Scalar t16 = c5 * t1 - s5 * t9;
-    const Scalar t17 = c5 * t11 + s5 * t3;
-    const Scalar t18 = c5 * t3 - s5 * t11;
-    const Scalar t19 = c5 * t13 - c2 * s5;
-    const Scalar t20 = -c2 * c5 - s5 * t13;
-    const Scalar t21 = t6 - 0.263 * t16;
-    const Scalar t22 = t7 - 0.263 * t18;
-    const Scalar t23 = t8 - 0.263 * t20;
-    const Scalar t24 = t23 - 0.412;
-    const Scalar t25 = t21 - t4;
-    const Scalar t26 = t22 - t5;
-    const Scalar t27 = t21 - t6;
-    const Scalar t28 = t22 - t7;
-    const Scalar t29 = t23 - t8;
-
-    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
-    J.setZero();
-    J(0, 0) = Scalar(1.0);
-    J(1, 1) = Scalar(1.0);
-    J(2, 2) = Scalar(1.0);
-    J(1, 3) = -t23;
-    J(2, 3) = t22;
-    J(0, 4) = -t22;
-    J(1, 4) = t21;
-    J(0, 5) = t23;
-    J(2, 5) = -t21;
-    J(0, 6) = c1;
-    J(1, 6) = s1;
-    J(2, 7) = Scalar(-1.0);
-    J(0, 8) = -s1;
-    J(1, 8) = c1;
-    J(0, 9) = s1 * t24;
-    J(1, 9) = -c1 * t24;
-    J(2, 9) = c1 * t22 - s1 * t21;
-    J(0, 10) = c1 * t24;
-    J(1, 10) = s1 * t24;
-    J(2, 10) = -c1 * t21 - s1 * t22;
-    J(0, 11) = t22;
-    J(1, 11) = -t21;
-    J(0, 12) = t0;
-    J(1, 12) = t2;
-    J(2, 12) = -s2;
-    J(0, 13) = -s1;
-    J(1, 13) = c1;
-    J(0, 14) = -t1;
-    J(1, 14) = -t3;
-    J(2, 14) = c2;
-    J(0, 15) = s2 * t26 + t2 * t24;
-    J(1, 15) = -s2 * t25 - t0 * t24;
-    J(2, 15) = t0 * t26 - t2 * t25;
-    J(0, 16) = -c2 * t26 - t3 * t24;
-    J(1, 16) = c2 * t25 + t1 * t24;
-    J(2, 16) = t3 * t25 - t1 * t26;
-    J(0, 17) = c1 * t24;
-    J(1, 17) = s1 * t24;
-    J(2, 17) = -c1 * t25 - s1 * t26;
-    J(0, 18) = s1;
-    J(1, 18) = -c1;
-    J(0, 19) = t0;
-    J(1, 19) = t2;
-    J(2, 19) = -s2;
-    J(0, 20) = -t1;
-    J(1, 20) = -t3;
-    J(2, 20) = c2;
-    J(0, 21) = -c1 * t29;
-    J(1, 21) = -s1 * t29;
-    J(2, 21) = c1 * t27 + s1 * t28;
-    J(0, 22) = -c2 * t28 - t3 * t29;
-    J(1, 22) = c2 * t27 + t1 * t29;
-    J(2, 22) = t3 * t27 - t1 * t28;
-    J(0, 23) = s2 * t28 + t2 * t29;
-    J(1, 23) = -s2 * t27 - t0 * t29;
-    J(2, 23) = t0 * t28 - t2 * t27;
-    J(0, 24) = t9;
-    J(1, 24) = t11;
-    J(2, 24) = t13;
-    J(0, 25) = t1;
-    J(1, 25) = t3;
-    J(2, 25) = -c2;
-    J(0, 26) = t10;
-    J(1, 26) = t12;
-    J(2, 26) = t14;
-    J(0, 27) = t11 * t29 - t13 * t28;
-    J(1, 27) = t13 * t27 - t9 * t29;
-    J(2, 27) = t9 * t28 - t11 * t27;
-    J(0, 28) = t12 * t29 - t14 * t28;
-    J(1, 28) = t14 * t27 - t10 * t29;
-    J(2, 28) = t10 * t28 - t12 * t27;
-    J(0, 29) = c2 * t28 + t3 * t29;
-    J(1, 29) = -c2 * t27 - t1 * t29;
-    J(2, 29) = t1 * t28 - t3 * t27;
-    J(0, 30) = t15;
-    J(1, 30) = t17;
-    J(2, 30) = t19;
-    J(0, 31) = t10;
-    J(1, 31) = t12;
-    J(2, 31) = t14;
-    J(0, 32) = -t16;
-    J(1, 32) = -t18;
-    J(2, 32) = -t20;
-    J(0, 33) = t17 * t29 - t19 * t28;
-    J(1, 33) = t19 * t27 - t15 * t29;
-    J(2, 33) = t15 * t28 - t17 * t27;
-    J(0, 34) = t20 * t28 - t18 * t29;
-    J(1, 34) = t16 * t29 - t20 * t27;
-    J(2, 34) = t18 * t27 - t16 * t28;
-    J(0, 35) = t12 * t29 - t14 * t28;
-    J(1, 35) = t14 * t27 - t10 * t29;
-    J(2, 35) = t10 * t28 - t12 * t27;
-    J(0, 36) = c6 * t15 + s6 * t10;
-    J(1, 36) = c6 * t17 + s6 * t12;
-    J(2, 36) = c6 * t19 + s6 * t14;
-    J(0, 37) = c6 * t10 - s6 * t15;
-    J(1, 37) = c6 * t12 - s6 * t17;
-    J(2, 37) = c6 * t14 - s6 * t19;
-    J(0, 38) = -t16;
-    J(1, 38) = -t18;
-    J(2, 38) = -t20;
-
-    return J;
+    return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
   // Identifiable parameters for each kind of measurement (`kinegen model`

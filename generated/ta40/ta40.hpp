@@ -23,7 +23,7 @@
 //   base_transform                  0 sincos, 0 mul, 0 add
 //   tool_transform                  0 sincos, 0 mul, 0 add
 //   error_jacobian_pose             6 sincos, 140 mul, 78 add
-//   error_jacobian_position         6 sincos, 140 mul, 78 add
+//   error_jacobian_position         0 sincos, 0 mul, 0 add (rows 0-2 of error_jacobian_pose)
 //   identification_matrix_position  6 sincos, 102 mul, 61 add
 //   identification_matrix_pose      6 sincos, 114 mul, 67 add
 #pragma once
@@ -718,170 +718,11 @@ struct Ta40 {
     return J;
   }
 
-  // The position rows of error_jacobian_pose.
+  // The position rows of error_jacobian_pose: its first three rows (the angular
+  // rows cost no operation, so one derivation serves both).
   template <class Scalar>
   static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
-    Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
-    const Scalar &s1 = sn[0], &c1 = cs[0];
-    const Scalar &s2 = sn[1], &c2 = cs[1];
-    const Scalar &s3 = sn[2], &c3 = cs[2];
-    const Scalar &s4 = sn[3], &c4 = cs[3];
-    const Scalar &s5 = sn[4], &c5 = cs[4];
-    const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = 115.0 * c1;
-    const Scalar t1 = 115.0 * s1;
-    const Scalar t2 = c1 * c2;
-    const Scalar t3 = -c1 * s2;
-    const Scalar t4 = c2 * s1;
-    const Scalar t5 = -s1 * s2;
-    const Scalar t6 = 753.0 * t2 + t0;
-    const Scalar t7 = 753.0 * t4 + t1;
-    const Scalar t8 = 753.0 * s2;
-    const Scalar t9 = c3 * t2 + s3 * t3;
-    const Scalar t10 = c3 * t3 - s3 * t2;
-    const Scalar t11 = c3 * t4 + s3 * t5;
-    const Scalar t12 = c3 * t5 - s3 * t4;
-    const Scalar t13 = c2 * s3 + c3 * s2;
-    const Scalar t14 = c2 * c3 - s2 * s3;
-    const Scalar t15 = 188.0 * t9 + t6;
-    const Scalar t16 = 188.0 * t11 + t7;
-    const Scalar t17 = 188.0 * t13 + t8;
-    const Scalar t18 = c4 * t9 + s1 * s4;
-    const Scalar t19 = c4 * s1 - s4 * t9;
-    const Scalar t20 = c4 * t11 - c1 * s4;
-    const Scalar t21 = -c1 * c4 - s4 * t11;
-    const Scalar t22 = c4 * t13;
-    const Scalar t23 = -s4 * t13;
-    const Scalar t24 = t15 - 747.0 * t10;
-    const Scalar t25 = t16 - 747.0 * t12;
-    const Scalar t26 = t17 - 747.0 * t14;
-    const Scalar t27 = c5 * t18 + s5 * t10;
-    const Scalar t28 = c5 * t10 - s5 * t18;
-    const Scalar t29 = c5 * t20 + s5 * t12;
-    const Scalar t30 = c5 * t12 - s5 * t20;
-    const Scalar t31 = c5 * t22 + s5 * t14;
-    const Scalar t32 = c5 * t14 - s5 * t22;
-    const Scalar t33 = t24 - 360.0 * t28;
-    const Scalar t34 = t25 - 360.0 * t30;
-    const Scalar t35 = t26 - 360.0 * t32;
-    const Scalar t36 = t33 - t0;
-    const Scalar t37 = t34 - t1;
-    const Scalar t38 = t33 - t6;
-    const Scalar t39 = t34 - t7;
-    const Scalar t40 = t35 - t8;
-    const Scalar t41 = t33 - t15;
-    const Scalar t42 = t34 - t16;
-    const Scalar t43 = t35 - t17;
-    const Scalar t44 = t33 - t24;
-    const Scalar t45 = t34 - t25;
-    const Scalar t46 = t35 - t26;
-
-    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
-    J.setZero();
-    J(0, 0) = Scalar(1.0);
-    J(1, 1) = Scalar(1.0);
-    J(2, 2) = Scalar(1.0);
-    J(1, 3) = -t35;
-    J(2, 3) = t34;
-    J(0, 4) = -t34;
-    J(1, 4) = t33;
-    J(0, 5) = t35;
-    J(2, 5) = -t33;
-    J(0, 6) = c1;
-    J(1, 6) = s1;
-    J(2, 7) = Scalar(1.0);
-    J(0, 8) = s1;
-    J(1, 8) = -c1;
-    J(0, 9) = s1 * t35;
-    J(1, 9) = -c1 * t35;
-    J(2, 9) = c1 * t37 - s1 * t36;
-    J(0, 10) = -c1 * t35;
-    J(1, 10) = -s1 * t35;
-    J(2, 10) = c1 * t36 + s1 * t37;
-    J(0, 11) = -t37;
-    J(1, 11) = t36;
-    J(0, 12) = t2;
-    J(1, 12) = t4;
-    J(2, 12) = s2;
-    J(0, 13) = t3;
-    J(1, 13) = t5;
-    J(2, 13) = c2;
-    J(0, 14) = s1;
-    J(1, 14) = -c1;
-    J(0, 15) = t4 * t40 - s2 * t39;
-    J(1, 15) = s2 * t38 - t2 * t40;
-    J(2, 15) = t2 * t39 - t4 * t38;
-    J(0, 16) = -c1 * t40;
-    J(1, 16) = -s1 * t40;
-    J(2, 16) = c1 * t38 + s1 * t39;
-    J(0, 17) = t5 * t40 - c2 * t39;
-    J(1, 17) = c2 * t38 - t3 * t40;
-    J(2, 17) = t3 * t39 - t5 * t38;
-    J(0, 18) = t9;
-    J(1, 18) = t11;
-    J(2, 18) = t13;
-    J(0, 19) = s1;
-    J(1, 19) = -c1;
-    J(0, 20) = -t10;
-    J(1, 20) = -t12;
-    J(2, 20) = -t14;
-    J(0, 21) = t11 * t43 - t13 * t42;
-    J(1, 21) = t13 * t41 - t9 * t43;
-    J(2, 21) = t9 * t42 - t11 * t41;
-    J(0, 22) = t14 * t42 - t12 * t43;
-    J(1, 22) = t10 * t43 - t14 * t41;
-    J(2, 22) = t12 * t41 - t10 * t42;
-    J(0, 23) = -c1 * t43;
-    J(1, 23) = -s1 * t43;
-    J(2, 23) = c1 * t41 + s1 * t42;
-    J(0, 24) = t18;
-    J(1, 24) = t20;
-    J(2, 24) = t22;
-    J(0, 25) = t10;
-    J(1, 25) = t12;
-    J(2, 25) = t14;
-    J(0, 26) = t19;
-    J(1, 26) = t21;
-    J(2, 26) = t23;
-    J(0, 27) = t20 * t46 - t22 * t45;
-    J(1, 27) = t22 * t44 - t18 * t46;
-    J(2, 27) = t18 * t45 - t20 * t44;
-    J(0, 28) = t21 * t46 - t23 * t45;
-    J(1, 28) = t23 * t44 - t19 * t46;
-    J(2, 28) = t19 * t45 - t21 * t44;
-    J(0, 29) = t12 * t46 - t14 * t45;
-    J(1, 29) = t14 * t44 - t10 * t46;
-    J(2, 29) = t10 * t45 - t12 * t44;
-    J(0, 30) = t27;
-    J(1, 30) = t29;
-    J(2, 30) = t31;
-    J(0, 31) = t19;
-    J(1, 31) = t21;
-    J(2, 31) = t23;
-    J(0, 32) = -t28;
-    J(1, 32) = -t30;
-    J(2, 32) = -t32;
-    J(0, 33) = t29 * t46 - t31 * t45;
-    J(1, 33) = t31 * t44 - t27 * t46;
-    J(2, 33) = t27 * t45 - t29 * t44;
-    J(0, 34) = t32 * t45 - t30 * t46;
-    J(1, 34) = t28 * t46 - t32 * t44;
-    J(2, 34) = t30 * t44 - t28 * t45;
-    J(0, 35) = t21 * t46 - t23 * t45;
-    J(1, 35) = t23 * t44 - t19 * t46;
-    J(2, 35) = t19 * t45 - t21 * t44;
-    J(0, 36) = c6 * t27 + s6 * t19;
-    J(1, 36) = c6 * t29 + s6 * t21;
-    J(2, 36) = c6 * t31 + s6 * t23;
-    J(0, 37) = c6 * t19 - s6 * t27;
-    J(1, 37) = c6 * t21 - s6 * t29;
-    J(2, 37) = c6 * t23 - s6 * t31;
-    J(0, 38) = -t28;
-    J(1, 38) = -t30;
-    J(2, 38) = -t32;
-
-    return J;
+    return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
   // Identifiable parameters for each kind of measurement (`kinegen model`

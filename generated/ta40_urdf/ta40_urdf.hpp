@@ -23,7 +23,7 @@
 //   base_transform                  0 sincos, 0 mul, 0 add
 //   tool_transform                  0 sincos, 0 mul, 0 add
 //   error_jacobian_pose             6 sincos, 158 mul, 87 add
-//   error_jacobian_position         6 sincos, 158 mul, 87 add
+//   error_jacobian_position         0 sincos, 0 mul, 0 add (rows 0-2 of error_jacobian_pose)
 //   identification_matrix_position  6 sincos, 102 mul, 58 add
 //   identification_matrix_pose      6 sincos, 132 mul, 76 add
 #pragma once
@@ -727,185 +727,11 @@ struct Ta40Urdf {
     return J;
   }
 
-  // The position rows of error_jacobian_pose.
+  // The position rows of error_jacobian_pose: its first three rows (the angular
+  // rows cost no operation, so one derivation serves both).
   template <class Scalar>
   static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
-    Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
-    const Scalar &s1 = sn[0], &c1 = cs[0];
-    const Scalar &s2 = sn[1], &c2 = cs[1];
-    const Scalar &s3 = sn[2], &c3 = cs[2];
-    const Scalar &s4 = sn[3], &c4 = cs[3];
-    const Scalar &s5 = sn[4], &c5 = cs[4];
-    const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = 0.115 * c1;
-    const Scalar t1 = 0.115 * s1;
-    const Scalar t2 = c1 * c2;
-    const Scalar t3 = -c1 * s2;
-    const Scalar t4 = c2 * s1;
-    const Scalar t5 = -s1 * s2;
-    const Scalar t6 = 0.753 * t2 + t0;
-    const Scalar t7 = 0.753 * t4 + t1;
-    const Scalar t8 = 0.753 * s2;
-    const Scalar t9 = c3 * t2 + s3 * t3;
-    const Scalar t10 = c3 * t3 - s3 * t2;
-    const Scalar t11 = c3 * t4 + s3 * t5;
-    const Scalar t12 = c3 * t5 - s3 * t4;
-    const Scalar t13 = c2 * s3 + c3 * s2;
-    const Scalar t14 = c2 * c3 - s2 * s3;
-    const Scalar t15 = 0.188 * t9 + t6;
-    const Scalar t16 = 0.188 * t11 + t7;
-    const Scalar t17 = 0.188 * t13 + t8;
-    const Scalar t18 = c4 * t9 + s1 * s4;
-    const Scalar t19 = c4 * s1 - s4 * t9;
-    const Scalar t20 = c4 * t11 - c1 * s4;
-    const Scalar t21 = -c1 * c4 - s4 * t11;
-    const Scalar t22 = c4 * t13;
-    const Scalar t23 = -s4 * t13;
-    const Scalar t24 = t15 - 0.747 * t10;
-    const Scalar t25 = t16 - 0.747 * t12;
-    const Scalar t26 = t17 - 0.747 * t14;
-    const Scalar t27 = c5 * t18 + s5 * t10;
-    const Scalar t28 = c5 * t10 - s5 * t18;
-    const Scalar t29 = c5 * t20 + s5 * t12;
-    const Scalar t30 = c5 * t12 - s5 * t20;
-    const Scalar t31 = c5 * t22 + s5 * t14;
-    const Scalar t32 = c5 * t14 - s5 * t22;
-    const Scalar t33 = c6 * t27 + s6 * t19;
-    const Scalar t34 = c6 * t19 - s6 * t27;
-    const Scalar t35 = c6 * t29 + s6 * t21;
-    const Scalar t36 = c6 * t21 - s6 * t29;
-    const Scalar t37 = c6 * t31 + s6 * t23;
-    const Scalar t38 = c6 * t23 - s6 * t31;
-    const Scalar t39 = t24 - 0.36 * t28;
-    const Scalar t40 = t25 - 0.36 * t30;
-    const Scalar t41 = t26 - 0.36 * t32;
-    const Scalar t42 = t39 - t0;
-    const Scalar t43 = t40 - t1;
-    const Scalar t44 = t39 - t6;
-    const Scalar t45 = t40 - t7;
-    const Scalar t46 = t41 - t8;
-    const Scalar t47 = t39 - t15;
-    const Scalar t48 = t40 - t16;
-    const Scalar t49 = t41 - t17;
-    const Scalar t50 = t39 - t24;
-    const Scalar t51 = t40 - t25;
-    const Scalar t52 = t41 - t26;
-
-    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
-    J.setZero();
-    J(0, 0) = Scalar(1.0);
-    J(1, 1) = Scalar(1.0);
-    J(2, 2) = Scalar(1.0);
-    J(1, 3) = -t41;
-    J(2, 3) = t40;
-    J(0, 4) = -t40;
-    J(1, 4) = t39;
-    J(0, 5) = t41;
-    J(2, 5) = -t39;
-    J(0, 6) = c1;
-    J(1, 6) = s1;
-    J(0, 7) = -s1;
-    J(1, 7) = c1;
-    J(2, 8) = Scalar(1.0);
-    J(0, 9) = s1 * t41;
-    J(1, 9) = -c1 * t41;
-    J(2, 9) = c1 * t40 - s1 * t39;
-    J(0, 10) = -t40;
-    J(1, 10) = t39;
-    J(0, 11) = c1 * t41;
-    J(1, 11) = s1 * t41;
-    J(2, 11) = -c1 * t39 - s1 * t40;
-    J(0, 12) = t2;
-    J(1, 12) = t4;
-    J(2, 12) = s2;
-    J(0, 13) = t3;
-    J(1, 13) = t5;
-    J(2, 13) = c2;
-    J(0, 14) = s1;
-    J(1, 14) = -c1;
-    J(0, 15) = t4 * t41 - s2 * t43;
-    J(1, 15) = s2 * t42 - t2 * t41;
-    J(2, 15) = t2 * t43 - t4 * t42;
-    J(0, 16) = -c1 * t41;
-    J(1, 16) = -s1 * t41;
-    J(2, 16) = c1 * t42 + s1 * t43;
-    J(0, 17) = t5 * t41 - c2 * t43;
-    J(1, 17) = c2 * t42 - t3 * t41;
-    J(2, 17) = t3 * t43 - t5 * t42;
-    J(0, 18) = t9;
-    J(1, 18) = t11;
-    J(2, 18) = t13;
-    J(0, 19) = t10;
-    J(1, 19) = t12;
-    J(2, 19) = t14;
-    J(0, 20) = s1;
-    J(1, 20) = -c1;
-    J(0, 21) = t11 * t46 - t13 * t45;
-    J(1, 21) = t13 * t44 - t9 * t46;
-    J(2, 21) = t9 * t45 - t11 * t44;
-    J(0, 22) = -c1 * t46;
-    J(1, 22) = -s1 * t46;
-    J(2, 22) = c1 * t44 + s1 * t45;
-    J(0, 23) = t12 * t46 - t14 * t45;
-    J(1, 23) = t14 * t44 - t10 * t46;
-    J(2, 23) = t10 * t45 - t12 * t44;
-    J(0, 24) = t18;
-    J(1, 24) = t20;
-    J(2, 24) = t22;
-    J(0, 25) = t19;
-    J(1, 25) = t21;
-    J(2, 25) = t23;
-    J(0, 26) = -t10;
-    J(1, 26) = -t12;
-    J(2, 26) = -t14;
-    J(0, 27) = t20 * t49 - t22 * t48;
-    J(1, 27) = t22 * t47 - t18 * t49;
-    J(2, 27) = t18 * t48 - t20 * t47;
-    J(0, 28) = t14 * t48 - t12 * t49;
-    J(1, 28) = t10 * t49 - t14 * t47;
-    J(2, 28) = t12 * t47 - t10 * t48;
-    J(0, 29) = t21 * t49 - t23 * t48;
-    J(1, 29) = t23 * t47 - t19 * t49;
-    J(2, 29) = t19 * t48 - t21 * t47;
-    J(0, 30) = t27;
-    J(1, 30) = t29;
-    J(2, 30) = t31;
-    J(0, 31) = t28;
-    J(1, 31) = t30;
-    J(2, 31) = t32;
-    J(0, 32) = t19;
-    J(1, 32) = t21;
-    J(2, 32) = t23;
-    J(0, 33) = t29 * t52 - t31 * t51;
-    J(1, 33) = t31 * t50 - t27 * t52;
-    J(2, 33) = t27 * t51 - t29 * t50;
-    J(0, 34) = t21 * t52 - t23 * t51;
-    J(1, 34) = t23 * t50 - t19 * t52;
-    J(2, 34) = t19 * t51 - t21 * t50;
-    J(0, 35) = t30 * t52 - t32 * t51;
-    J(1, 35) = t32 * t50 - t28 * t52;
-    J(2, 35) = t28 * t51 - t30 * t50;
-    J(0, 36) = t33;
-    J(1, 36) = t35;
-    J(2, 36) = t37;
-    J(0, 37) = t34;
-    J(1, 37) = t36;
-    J(2, 37) = t38;
-    J(0, 38) = -t28;
-    J(1, 38) = -t30;
-    J(2, 38) = -t32;
-    J(0, 39) = t35 * t52 - t37 * t51;
-    J(1, 39) = t37 * t50 - t33 * t52;
-    J(2, 39) = t33 * t51 - t35 * t50;
-    J(0, 40) = t32 * t51 - t30 * t52;
-    J(1, 40) = t28 * t52 - t32 * t50;
-    J(2, 40) = t30 * t50 - t28 * t51;
-    J(0, 41) = t36 * t52 - t38 * t51;
-    J(1, 41) = t38 * t50 - t34 * t52;
-    J(2, 41) = t34 * t51 - t36 * t50;
-
-    return J;
+    return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
   // Identifiable parameters for each kind of measurement (`kinegen model`

@@ -23,7 +23,7 @@
 //   base_transform                  0 sincos, 0 mul, 0 add
 //   tool_transform                  0 sincos, 0 mul, 0 add
 //   error_jacobian_pose             6 sincos, 138 mul, 78 add
-//   error_jacobian_position         6 sincos, 138 mul, 78 add
+//   error_jacobian_position         0 sincos, 0 mul, 0 add (rows 0-2 of error_jacobian_pose)
 //   identification_matrix_position  6 sincos, 102 mul, 60 add
 //   identification_matrix_pose      6 sincos, 114 mul, 69 add
 #pragma once
@@ -719,170 +719,11 @@ struct Ur5 {
     return J;
   }
 
-  // The position rows of error_jacobian_pose.
+  // The position rows of error_jacobian_pose: its first three rows (the angular
+  // rows cost no operation, so one derivation serves both).
   template <class Scalar>
   static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
-    Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
-    const Scalar &s1 = sn[0], &c1 = cs[0];
-    const Scalar &s2 = sn[1], &c2 = cs[1];
-    const Scalar &s3 = sn[2], &c3 = cs[2];
-    const Scalar &s4 = sn[3], &c4 = cs[3];
-    const Scalar &s5 = sn[4], &c5 = cs[4];
-    const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = c1 * c2;
-    const Scalar t1 = -c1 * s2;
-    const Scalar t2 = c2 * s1;
-    const Scalar t3 = -s1 * s2;
-    const Scalar t4 = -0.425 * t0;
-    const Scalar t5 = -0.425 * t2;
-    const Scalar t6 = 0.089159 - 0.425 * s2;
-    const Scalar t7 = c3 * t0 + s3 * t1;
-    const Scalar t8 = c3 * t1 - s3 * t0;
-    const Scalar t9 = c3 * t2 + s3 * t3;
-    const Scalar t10 = c3 * t3 - s3 * t2;
-    const Scalar t11 = c2 * s3 + c3 * s2;
-    const Scalar t12 = c2 * c3 - s2 * s3;
-    const Scalar t13 = t4 - 0.39225 * t7;
-    const Scalar t14 = t5 - 0.39225 * t9;
-    const Scalar t15 = t6 - 0.39225 * t11;
-    const Scalar t16 = c4 * t7 + s4 * t8;
-    const Scalar t17 = c4 * t8 - s4 * t7;
-    const Scalar t18 = c4 * t9 + s4 * t10;
-    const Scalar t19 = c4 * t10 - s4 * t9;
-    const Scalar t20 = c4 * t11 + s4 * t12;
-    const Scalar t21 = c4 * t12 - s4 * t11;
-    const Scalar t22 = 0.10915 * s1 + t13;
-    const Scalar t23 = t14 - 0.10915 * c1;
-    const Scalar t24 = c5 * t16 + s1 * s5;
-    const Scalar t25 = c5 * s1 - s5 * t16;
-    const Scalar t26 = c5 * t18 - c1 * s5;
-    const Scalar t27 = -c1 * c5 - s5 * t18;
-    const Scalar t28 = c5 * t20;
-    const Scalar t29 = -s5 * t20;
-    const Scalar t30 = t22 - 0.09465 * t17;
-    const Scalar t31 = t23 - 0.09465 * t19;
-    const Scalar t32 = t15 - 0.09465 * t21;
-    const Scalar t33 = 0.0823 * t25 + t30;
-    const Scalar t34 = 0.0823 * t27 + t31;
-    const Scalar t35 = 0.0823 * t29 + t32;
-    const Scalar t36 = t35 - 0.089159;
-    const Scalar t37 = t33 - t4;
-    const Scalar t38 = t34 - t5;
-    const Scalar t39 = t35 - t6;
-    const Scalar t40 = t33 - t13;
-    const Scalar t41 = t34 - t14;
-    const Scalar t42 = t35 - t15;
-    const Scalar t43 = t33 - t22;
-    const Scalar t44 = t34 - t23;
-    const Scalar t45 = t33 - t30;
-    const Scalar t46 = t34 - t31;
-    const Scalar t47 = t35 - t32;
-
-    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
-    J.setZero();
-    J(0, 0) = Scalar(1.0);
-    J(1, 1) = Scalar(1.0);
-    J(2, 2) = Scalar(1.0);
-    J(1, 3) = -t35;
-    J(2, 3) = t34;
-    J(0, 4) = -t34;
-    J(1, 4) = t33;
-    J(0, 5) = t35;
-    J(2, 5) = -t33;
-    J(0, 6) = c1;
-    J(1, 6) = s1;
-    J(2, 7) = Scalar(1.0);
-    J(0, 8) = s1;
-    J(1, 8) = -c1;
-    J(0, 9) = s1 * t36;
-    J(1, 9) = -c1 * t36;
-    J(2, 9) = c1 * t34 - s1 * t33;
-    J(0, 10) = -c1 * t36;
-    J(1, 10) = -s1 * t36;
-    J(2, 10) = c1 * t33 + s1 * t34;
-    J(0, 11) = -t34;
-    J(1, 11) = t33;
-    J(0, 12) = t0;
-    J(1, 12) = t2;
-    J(2, 12) = s2;
-    J(0, 13) = t1;
-    J(1, 13) = t3;
-    J(2, 13) = c2;
-    J(0, 14) = s1;
-    J(1, 14) = -c1;
-    J(0, 15) = t2 * t39 - s2 * t38;
-    J(1, 15) = s2 * t37 - t0 * t39;
-    J(2, 15) = t0 * t38 - t2 * t37;
-    J(0, 16) = -c1 * t39;
-    J(1, 16) = -s1 * t39;
-    J(2, 16) = c1 * t37 + s1 * t38;
-    J(0, 17) = t3 * t39 - c2 * t38;
-    J(1, 17) = c2 * t37 - t1 * t39;
-    J(2, 17) = t1 * t38 - t3 * t37;
-    J(0, 18) = t7;
-    J(1, 18) = t9;
-    J(2, 18) = t11;
-    J(0, 19) = t8;
-    J(1, 19) = t10;
-    J(2, 19) = t12;
-    J(0, 20) = s1;
-    J(1, 20) = -c1;
-    J(0, 21) = t9 * t42 - t11 * t41;
-    J(1, 21) = t11 * t40 - t7 * t42;
-    J(2, 21) = t7 * t41 - t9 * t40;
-    J(0, 22) = -c1 * t42;
-    J(1, 22) = -s1 * t42;
-    J(2, 22) = c1 * t40 + s1 * t41;
-    J(0, 23) = t10 * t42 - t12 * t41;
-    J(1, 23) = t12 * t40 - t8 * t42;
-    J(2, 23) = t8 * t41 - t10 * t40;
-    J(0, 24) = t16;
-    J(1, 24) = t18;
-    J(2, 24) = t20;
-    J(0, 25) = s1;
-    J(1, 25) = -c1;
-    J(0, 26) = -t17;
-    J(1, 26) = -t19;
-    J(2, 26) = -t21;
-    J(0, 27) = t18 * t42 - t20 * t44;
-    J(1, 27) = t20 * t43 - t16 * t42;
-    J(2, 27) = t16 * t44 - t18 * t43;
-    J(0, 28) = t21 * t44 - t19 * t42;
-    J(1, 28) = t17 * t42 - t21 * t43;
-    J(2, 28) = t19 * t43 - t17 * t44;
-    J(0, 29) = -c1 * t42;
-    J(1, 29) = -s1 * t42;
-    J(2, 29) = c1 * t43 + s1 * t44;
-    J(0, 30) = t24;
-    J(1, 30) = t26;
-    J(2, 30) = t28;
-    J(0, 31) = t17;
-    J(1, 31) = t19;
-    J(2, 31) = t21;
-    J(0, 32) = t25;
-    J(1, 32) = t27;
-    J(2, 32) = t29;
-    J(0, 33) = t26 * t47 - t28 * t46;
-    J(1, 33) = t28 * t45 - t24 * t47;
-    J(2, 33) = t24 * t46 - t26 * t45;
-    J(0, 34) = t27 * t47 - t29 * t46;
-    J(1, 34) = t29 * t45 - t25 * t47;
-    J(2, 34) = t25 * t46 - t27 * t45;
-    J(0, 35) = t19 * t47 - t21 * t46;
-    J(1, 35) = t21 * t45 - t17 * t47;
-    J(2, 35) = t17 * t46 - t19 * t45;
-    J(0, 36) = c6 * t24 + s6 * t17;
-    J(1, 36) = c6 * t26 + s6 * t19;
-    J(2, 36) = c6 * t28 + s6 * t21;
-    J(0, 37) = c6 * t17 - s6 * t24;
-    J(1, 37) = c6 * t19 - s6 * t26;
-    J(2, 37) = c6 * t21 - s6 * t28;
-    J(0, 38) = t25;
-    J(1, 38) = t27;
-    J(2, 38) = t29;
-
-    return J;
+    return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
   // Identifiable parameters for each kind of measurement (`kinegen model`

@@ -23,7 +23,7 @@
 //   base_transform                  0 sincos, 0 mul, 0 add
 //   tool_transform                  0 sincos, 0 mul, 0 add
 //   error_jacobian_pose             6 sincos, 168 mul, 107 add
-//   error_jacobian_position         6 sincos, 168 mul, 107 add
+//   error_jacobian_position         0 sincos, 0 mul, 0 add (rows 0-2 of error_jacobian_pose)
 //   identification_matrix_position  6 sincos, 128 mul, 85 add
 //   identification_matrix_pose      6 sincos, 140 mul, 94 add
 #pragma once
@@ -765,180 +765,11 @@ struct Ur5e {
     return J;
   }
 
-  // The position rows of error_jacobian_pose.
+  // The position rows of error_jacobian_pose: its first three rows (the angular
+  // rows cost no operation, so one derivation serves both).
   template <class Scalar>
   static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
-    Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
-    const Scalar &s1 = sn[0], &c1 = cs[0];
-    const Scalar &s2 = sn[1], &c2 = cs[1];
-    const Scalar &s3 = sn[2], &c3 = cs[2];
-    const Scalar &s4 = sn[3], &c4 = cs[3];
-    const Scalar &s5 = sn[4], &c5 = cs[4];
-    const Scalar &s6 = sn[5], &c6 = cs[5];
-    const Scalar t0 = -2.0510342851533115e-10 * s1;
-    const Scalar t1 = 2.0510342851533115e-10 * c1;
-    const Scalar t2 = s2 * t0 - c1 * c2;
-    const Scalar t3 = c1 * s2 + c2 * t0;
-    const Scalar t4 = s2 * t1 - c2 * s1;
-    const Scalar t5 = c2 * t1 + s1 * s2;
-    const Scalar t6 = -0.425 * t2;
-    const Scalar t7 = -0.425 * t4;
-    const Scalar t8 = 0.1625 - 0.425 * s2;
-    const Scalar t9 = c3 * t2 + s3 * t3;
-    const Scalar t10 = c3 * t3 - s3 * t2;
-    const Scalar t11 = c3 * t4 + s3 * t5;
-    const Scalar t12 = c3 * t5 - s3 * t4;
-    const Scalar t13 = c2 * s3 + c3 * s2;
-    const Scalar t14 = c2 * c3 - s2 * s3;
-    const Scalar t15 = t6 - 0.1333 * s1 - 0.3922 * t9;
-    const Scalar t16 = 0.1333 * c1 + t7 - 0.3922 * t11;
-    const Scalar t17 = t8 - 0.3922 * t13 - 2.7340287021093642e-11;
-    const Scalar t18 = c4 * t9 + s4 * t10;
-    const Scalar t19 = c4 * t10 - s4 * t9;
-    const Scalar t20 = c4 * t11 + s4 * t12;
-    const Scalar t21 = c4 * t12 - s4 * t11;
-    const Scalar t22 = c4 * t13 + s4 * t14;
-    const Scalar t23 = c4 * t14 - s4 * t13;
-    const Scalar t24 = -2.0510342851533115e-10 * t19 - s1;
-    const Scalar t25 = 2.0510342851533115e-10 * s1 - t19;
-    const Scalar t26 = 2.044881182297852e-11 * s1 + t15 - 0.0997 * t19;
-    const Scalar t27 = c1 - 2.0510342851533115e-10 * t21;
-    const Scalar t28 = -2.0510342851533115e-10 * c1 - t21;
-    const Scalar t29 = t16 - 0.0997 * t21 - 2.044881182297852e-11 * c1;
-    const Scalar t30 = -2.0510342851533115e-10 - 2.0510342851533115e-10 * t23;
-    const Scalar t31 = 4.2067416388743556e-20 - t23;
-    const Scalar t32 = 4.194121413957733e-21 + t17 - 0.0997 * t23;
-    const Scalar t33 = c5 * t18 + s5 * t24;
-    const Scalar t34 = c5 * t24 - s5 * t18;
-    const Scalar t35 = c5 * t20 + s5 * t27;
-    const Scalar t36 = c5 * t27 - s5 * t20;
-    const Scalar t37 = c5 * t22 + s5 * t30;
-    const Scalar t38 = c5 * t30 - s5 * t22;
-    const Scalar t39 = -2.0510355098001109e-10 * t34 - t25;
-    const Scalar t40 = 0.0996 * t34 + t26 - 2.044881182297852e-11 * t25;
-    const Scalar t41 = -2.0510355098001109e-10 * t36 - t28;
-    const Scalar t42 = 0.0996 * t36 + t29 - 2.044881182297852e-11 * t28;
-    const Scalar t43 = -2.0510355098001109e-10 * t38 - t31;
-    const Scalar t44 = 0.0996 * t38 + t32 - 2.044881182297852e-11 * t31;
-    const Scalar t45 = t44 - 0.1625;
-    const Scalar t46 = t40 - t6;
-    const Scalar t47 = t42 - t7;
-    const Scalar t48 = t44 - t8;
-    const Scalar t49 = t40 - t15;
-    const Scalar t50 = t42 - t16;
-    const Scalar t51 = t44 - t17;
-    const Scalar t52 = t40 - t26;
-    const Scalar t53 = t42 - t29;
-    const Scalar t54 = t44 - t32;
-
-    Eigen::Matrix<Scalar, 3, kErrorParameters> J;
-    J.setZero();
-    J(0, 0) = Scalar(1.0);
-    J(1, 1) = Scalar(1.0);
-    J(2, 2) = Scalar(1.0);
-    J(1, 3) = -t44;
-    J(2, 3) = t42;
-    J(0, 4) = -t42;
-    J(1, 4) = t40;
-    J(0, 5) = t44;
-    J(2, 5) = -t40;
-    J(0, 6) = -c1;
-    J(1, 6) = -s1;
-    J(0, 7) = s1;
-    J(1, 7) = -c1;
-    J(2, 8) = Scalar(1.0);
-    J(0, 9) = -s1 * t45;
-    J(1, 9) = c1 * t45;
-    J(2, 9) = s1 * t40 - c1 * t42;
-    J(0, 10) = -t42;
-    J(1, 10) = t40;
-    J(0, 11) = -c1 * t45;
-    J(1, 11) = -s1 * t45;
-    J(2, 11) = c1 * t40 + s1 * t42;
-    J(0, 12) = t2;
-    J(1, 12) = t4;
-    J(2, 12) = s2;
-    J(0, 13) = t3;
-    J(1, 13) = t5;
-    J(2, 13) = c2;
-    J(0, 14) = -s1;
-    J(1, 14) = c1;
-    J(2, 14) = Scalar(-2.0510342851533115e-10);
-    J(0, 15) = t4 * t45 - s2 * t42;
-    J(1, 15) = s2 * t40 - t2 * t45;
-    J(2, 15) = t2 * t42 - t4 * t40;
-    J(0, 16) = 2.0510342851533115e-10 * t42 + c1 * t45;
-    J(1, 16) = s1 * t45 - 2.0510342851533115e-10 * t40;
-    J(2, 16) = -c1 * t40 - s1 * t42;
-    J(0, 17) = t5 * t45 - c2 * t42;
-    J(1, 17) = c2 * t40 - t3 * t45;
-    J(2, 17) = t3 * t42 - t5 * t40;
-    J(0, 18) = t9;
-    J(1, 18) = t11;
-    J(2, 18) = t13;
-    J(0, 19) = t10;
-    J(1, 19) = t12;
-    J(2, 19) = t14;
-    J(0, 20) = -s1;
-    J(1, 20) = c1;
-    J(2, 20) = Scalar(-2.0510342851533115e-10);
-    J(0, 21) = t11 * t48 - t13 * t47;
-    J(1, 21) = t13 * t46 - t9 * t48;
-    J(2, 21) = t9 * t47 - t11 * t46;
-    J(0, 22) = 2.0510342851533115e-10 * t47 + c1 * t48;
-    J(1, 22) = s1 * t48 - 2.0510342851533115e-10 * t46;
-    J(2, 22) = -c1 * t46 - s1 * t47;
-    J(0, 23) = t12 * t48 - t14 * t47;
-    J(1, 23) = t14 * t46 - t10 * t48;
-    J(2, 23) = t10 * t47 - t12 * t46;
-    J(0, 24) = t18;
-    J(1, 24) = t20;
-    J(2, 24) = t22;
-    J(0, 25) = t19;
-    J(1, 25) = t21;
-    J(2, 25) = t23;
-    J(0, 26) = -s1;
-    J(1, 26) = c1;
-    J(2, 26) = Scalar(-2.0510342851533115e-10);
-    J(0, 27) = t20 * t51 - t22 * t50;
-    J(1, 27) = t22 * t49 - t18 * t51;
-    J(2, 27) = t18 * t50 - t20 * t49;
-    J(0, 28) = 2.0510342851533115e-10 * t50 + c1 * t51;
-    J(1, 28) = s1 * t51 - 2.0510342851533115e-10 * t49;
-    J(2, 28) = -c1 * t49 - s1 * t50;
-    J(0, 29) = t21 * t51 - t23 * t50;
-    J(1, 29) = t23 * t49 - t19 * t51;
-    J(2, 29) = t19 * t50 - t21 * t49;
-    J(0, 30) = t33;
-    J(1, 30) = t35;
-    J(2, 30) = t37;
-    J(0, 31) = t34;
-    J(1, 31) = t36;
-    J(2, 31) = t38;
-    J(0, 32) = t25;
-    J(1, 32) = t28;
-    J(2, 32) = t31;
-    J(0, 33) = t35 * t54 - t37 * t53;
-    J(1, 33) = t37 * t52 - t33 * t54;
-    J(2, 33) = t33 * t53 - t35 * t52;
-    J(0, 34) = t28 * t54 - t31 * t53;
-    J(1, 34) = t31 * t52 - t25 * t54;
-    J(2, 34) = t25 * t53 - t28 * t52;
-    J(0, 35) = t36 * t54 - t38 * t53;
-    J(1, 35) = t38 * t52 - t34 * t54;
-    J(2, 35) = t34 * t53 - t36 * t52;
-    J(0, 36) = c6 * t33 + s6 * t39;
-    J(1, 36) = c6 * t35 + s6 * t41;
-    J(2, 36) = c6 * t37 + s6 * t43;
-    J(0, 37) = c6 * t39 - s6 * t33;
-    J(1, 37) = c6 * t41 - s6 * t35;
-    J(2, 37) = c6 * t43 - s6 * t37;
-    J(0, 38) = t34 - 2.0510355098001109e-10 * t25;
-    J(1, 38) = t36 - 2.0510355098001109e-10 * t28;
-    J(2, 38) = t38 - 2.0510355098001109e-10 * t31;
-
-    return J;
+    return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
   // Identifiable parameters for each kind of measurement (`kinegen model`

@@ -242,7 +242,6 @@ DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& p
     const char* target;
   };
   for (const ErrorFunction& f : {ErrorFunction{&result.error_jacobian_pose, &all, 6, "J"},
-                                 ErrorFunction{&result.error_jacobian_position, &all, 3, "J"},
                                  ErrorFunction{&result.identification_matrix_position, &position.kept, 3, "G"},
                                  ErrorFunction{&result.identification_matrix_pose, &pose.kept, 6, "G"}}) {
     const ChainWalk w = walk(*f.program, model, symbols, true);

@@ -250,7 +250,16 @@ nlohmann::ordered_json set_function_data(mustache::data& data, const ChainModel&
   add_function("base_transform", derived.base);
   add_function("tool_transform", derived.tool);
   add_function("error_jacobian_pose", derived.error_jacobian_pose, true);
-  add_function("error_jacobian_position", derived.error_jacobian_position, true);
+  // The position rows are the pose function's first three: the angular rows
+  // cost no operation, so one derivation serves both (the template delegates).
+  mustache::data rows_of;
+  rows_of.set("label", fmt::format("{:<31}", "error_jacobian_position"));
+  rows_of.set("sincos", "0");
+  rows_of.set("mul", "0");
+  rows_of.set("add", "0");
+  rows_of.set("note", " (rows 0-2 of error_jacobian_pose)");
+  function_list.push_back(rows_of);
+  functions["error_jacobian_position"] = {{"sincos", 0}, {"mul", 0}, {"add", 0}, {"rows_of", "error_jacobian_pose"}};
   add_function("identification_matrix_position", derived.identification_matrix_position, true);
   add_function("identification_matrix_pose", derived.identification_matrix_pose, true);
 

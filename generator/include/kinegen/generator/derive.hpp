@@ -22,7 +22,6 @@ struct DerivedKinematics {
   Program links;                // outputs link[i]: the local transform A_{i+1}(q)
   Program base, tool;           // constant: outputs pose.*
   Program error_jacobian_pose;      // outputs J(r, c), 6 x 6(n+1)
-  Program error_jacobian_position;  // outputs J(r, c), 3 x 6(n+1)
   Program identification_matrix_position;  // outputs G(r, c) for the kept position columns
   Program identification_matrix_pose;      // outputs G(r, c) for the kept pose columns
 };
