@@ -7,6 +7,7 @@
 #include <random>
 
 #include "cli.hpp"
+#include "helper_commands.hpp"
 #include "point_commands.hpp"
 #include "sensor_frame_commands.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
@@ -309,7 +310,7 @@ const std::map<std::string, Measurement> kMeasures = {{"position", Measurement::
 
 void add_simulate(CLI::App& app, Command& command) {
   auto o = std::make_shared<SimulateOptions>();
-  auto* cmd = app.add_subcommand("simulate", "Simulate a measurement campaign on an arm with hidden errors");
+  auto* cmd = app.add_subcommand("simulate", helper_description("simulate"));
   add_robot_options(cmd, o->robot);
   cmd->add_option("--poses", o->poses, "Number of random configurations inside the limits")
       ->check(CLI::Range(1, limits::kMaxCount));
@@ -340,8 +341,7 @@ void add_simulate(CLI::App& app, Command& command) {
 
 void add_calibrate(CLI::App& app, Command& command) {
   auto o = std::make_shared<CalibrateOptions>();
-  auto* cmd = app.add_subcommand("calibrate", "Identify the error parameters from measurements or fixed-point contacts "
-                                              "(from the arm's own cameras: calibrate ROBOT --images ... --help)");
+  auto* cmd = app.add_subcommand("calibrate", helper_description("calibrate"));
   add_robot_options(cmd, o->robot);
   auto* inputs = cmd->add_option_group("inputs");
   inputs->add_option("--measurements", o->measurements, "Measurement file; repeat it for several series");
@@ -380,7 +380,7 @@ void add_calibrate(CLI::App& app, Command& command) {
 
 void add_validate_and_plan(CLI::App& app, Command& command) {
   auto v = std::make_shared<ValidateOptions>();
-  auto* validate = app.add_subcommand("validate", "Nominal vs calibrated position error on held-out measurements");
+  auto* validate = app.add_subcommand("validate", helper_description("validate"));
   add_robot_options(validate, v->robot);
   validate->add_option("--calibration", v->calibration, "Calibrated robot file")->required();
   auto* inputs = validate->add_option_group("inputs");
@@ -398,7 +398,7 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
   on_run(validate, command, v, run_validate);
 
   auto p = std::make_shared<PlanOptions>();
-  auto* plan = app.add_subcommand("plan-poses", "Choose calibration poses that maximize observability");
+  auto* plan = app.add_subcommand("plan-poses", helper_description("plan-poses"));
   add_robot_options(plan, p->robot);
   plan->add_option("--count", p->count, "Number of poses (per point with --point)");
   plan->add_option("--point", p->points, "Fixed-point contacts: NAME,X,Y,Z of a point the tool will be held at (length unit); "

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "helper_commands.hpp"
 #include "kinegen/generator/emit.hpp"
 #include "kinegen/io/robot_file.hpp"
 
@@ -56,7 +57,7 @@ int run_generate(const GenerateOptions& o) {
 
 void add_generate_commands(CLI::App& app, Command& command) {
   auto generate = std::make_shared<GenerateOptions>();
-  auto* generate_cmd = app.add_subcommand("generate", "Generate C++ kinematics from a robot file");
+  auto* generate_cmd = app.add_subcommand("generate", helper_description("generate"));
   generate_cmd->add_option("FILE", generate->file, "Robot file (YAML or URDF)")->required();
   as_output(generate_cmd->add_option("--out", generate->out, "Output directory (files go to DIR/<name>/)"));
   generate_cmd->add_option("--base", generate->base, "URDF: the chain's base link");

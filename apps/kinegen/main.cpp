@@ -13,32 +13,15 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "helper_commands.hpp"
+
+using kinegen::cli::HelperCommand;
+using kinegen::cli::kHelperCommands;
 
 namespace {
 
-struct Helper {
-  const char* command;
-  const char* executable;
-  const char* description;
-};
-
-constexpr Helper kHelpers[] = {
-    {"simulate", "kinegen-calibration", "Simulate a measurement campaign on an arm with hidden errors"},
-    {"calibrate", "kinegen-calibration", "Identify the error parameters from measurements, fixed points or (--images) the arm's own cameras"},
-    {"validate", "kinegen-calibration", "Nominal vs calibrated position error on held-out measurements"},
-    {"plan-poses", "kinegen-calibration", "Choose calibration poses that maximize observability"},
-    {"demo", "kinegen-vision", "The main job: the TA-40 calibrated vision pipeline on the simulated site, with a report"},
-    {"calibrate-cameras", "kinegen-vision", "Stereo camera calibration from chessboard image pairs"},
-    {"match", "kinegen-vision", "SIFT + Hough + RANSAC correspondence between two images"},
-    {"locate", "kinegen-vision", "3D points of a stereo pair in the robot's base frame, with uncertainty"},
-    {"reach", "kinegen-vision", "The operator's step: joint angles that put the tool on a picked image point"},
-    {"hand-eye", "kinegen-vision", "A_C (left camera in the tool frame) from board images at several arm poses"},
-    {"generate", "kinegen-generate", "Generate C++ kinematics from a robot file"},
-    {"view", "kinegen-generate", "An interactive 3D page of the robot (DIR/index.html, works offline)"},
-};
-
 // Replaces this process with the helper; returns only when it cannot.
-int run_helper(const Helper& helper, char** argv) {
+int run_helper(const HelperCommand& helper, char** argv) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
@@ -73,11 +56,11 @@ int main(int argc, char** argv) {
     return run_helper({argv[1], "kinegen-vision", ""}, argv);
   }
   if (argc > 1) {
-    for (const Helper& h : kHelpers) {
+    for (const HelperCommand& h : kHelperCommands) {
       if (std::strcmp(argv[1], h.command) == 0) return run_helper(h, argv);
     }
   }
   std::vector<std::pair<std::string, std::string>> listed;
-  for (const Helper& h : kHelpers) listed.emplace_back(h.command, h.description);
+  for (const HelperCommand& h : kHelperCommands) listed.emplace_back(h.command, h.description);
   return kinegen::cli::cli_main(argc, argv, {kinegen::cli::add_kinematics_commands, kinegen::cli::add_export_commands}, listed);
 }

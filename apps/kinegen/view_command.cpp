@@ -9,6 +9,7 @@
 
 #include "arguments.hpp"
 #include "cli.hpp"
+#include "helper_commands.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/view/scene.hpp"
@@ -82,7 +83,7 @@ int run_view(const ViewOptions& o) {
 
 void add_view_commands(CLI::App& app, Command& command) {
   auto v = std::make_shared<ViewOptions>();
-  auto* view = app.add_subcommand("view", "An interactive 3D page of the robot (DIR/index.html, works offline)");
+  auto* view = app.add_subcommand("view", helper_description("view"));
   add_robot_options(view, v->robot);
   view->add_option("--calibration", v->calibration, "Calibrated robot file: the calibrated arm over the nominal one");
   view->add_option("--q", v->q, "The first configuration, comma-separated (rad; prismatic joints in the length unit)");

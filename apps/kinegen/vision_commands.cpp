@@ -1,5 +1,6 @@
 #include "arguments.hpp"
 #include "cli.hpp"
+#include "helper_commands.hpp"
 #include "vision_inputs.hpp"
 
 #include <fmt/format.h>
@@ -369,16 +370,16 @@ void add_arm_camera_options(CLI::App* cmd, LocateOptions& o) {
 // locate, reach and hand-eye: the arm and its cameras.
 void add_arm_camera_commands(CLI::App& app, Command& command) {
   auto locate = std::make_shared<LocateOptions>();
-  auto* locate_cmd = app.add_subcommand("locate", "3D points of a stereo pair in the robot's base frame, with uncertainty");
+  auto* locate_cmd = app.add_subcommand("locate", helper_description("locate"));
   add_arm_camera_options(locate_cmd, *locate);
   on_vision_run(locate_cmd, command, locate, run_locate);
   auto reach = std::make_shared<ReachCommandOptions>();
-  auto* reach_cmd = app.add_subcommand("reach", "The operator's step: joint angles that put the tool on a picked image point");
+  auto* reach_cmd = app.add_subcommand("reach", helper_description("reach"));
   add_arm_camera_options(reach_cmd, *reach);
   reach_cmd->add_option("--pixel", reach->pixel, "Picked pixel u,v in the left image")->required();
   on_vision_run(reach_cmd, command, reach, run_reach);
   auto he = std::make_shared<HandEyeOptions>();
-  auto* he_cmd = app.add_subcommand("hand-eye", "A_C (left camera in the tool frame) from board images at several arm poses");
+  auto* he_cmd = app.add_subcommand("hand-eye", helper_description("hand-eye"));
   add_robot_options(he_cmd, he->robot);
   he_cmd->add_option("--images", he->images, "Left-camera images of a fixed board (glob; sorted order)")->required();
   he_cmd->add_option("--poses", he->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
@@ -396,7 +397,7 @@ void add_arm_camera_commands(CLI::App& app, Command& command) {
 void add_vision_commands(CLI::App& app, Command& command) {
   auto demo = std::make_shared<DemoCommandOptions>();
   auto* demo_cmd =
-      app.add_subcommand("demo", "The main job: the TA-40 calibrated vision pipeline on the simulated site, with a report");
+      app.add_subcommand("demo", helper_description("demo"));
   demo_cmd->add_option("ROBOT", demo->robot, "Robot (the scene is built for the TA-40)")->required();
   as_output(demo_cmd->add_option("--out", demo->out, "Report directory (default out/demo)"));
   demo_cmd->add_option("--seed", demo->seed, "Seed of the hidden errors, the scene and the noise");
@@ -409,7 +410,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   on_vision_run(demo_cmd, command, demo, run_demo);
 
   auto cams = std::make_shared<CamerasOptions>();
-  auto* cams_cmd = app.add_subcommand("calibrate-cameras", "Stereo camera calibration from chessboard image pairs");
+  auto* cams_cmd = app.add_subcommand("calibrate-cameras", helper_description("calibrate-cameras"));
   cams_cmd->add_option("--left", cams->left, "Left images (glob, e.g. 'left*.jpg')")->required();
   cams_cmd->add_option("--right", cams->right, "Right images (glob), paired with the left ones in sorted order")->required();
   cams_cmd->add_option("--board", cams->board, "Inner corners COLSxROWS");
@@ -420,7 +421,7 @@ void add_vision_commands(CLI::App& app, Command& command) {
   on_vision_run(cams_cmd, command, cams, run_calibrate_cameras);
 
   auto match = std::make_shared<MatchCommandOptions>();
-  auto* match_cmd = app.add_subcommand("match", "SIFT + Hough + RANSAC correspondence between two images");
+  auto* match_cmd = app.add_subcommand("match", helper_description("match"));
   match_cmd->add_option("IMG1", match->first, "First image")->required();
   match_cmd->add_option("IMG2", match->second, "Second image")->required();
   match_cmd->add_option("--model", match->model, "epipolar, fundamental, homography or affine")
