@@ -87,10 +87,14 @@ set_tests_properties(Package.Consumer Package.Deb PROPERTIES LABELS integration 
 set_property(SOURCE bad_input/test_bad_input.cpp APPEND PROPERTY OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/catalogue.txt)
 
 # The HTML reports opened in headless Chromium (tests/browser/).
-add_test(NAME Browser.Reports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.sh ${CMAKE_BINARY_DIR})
+# With the page's script bundled, the reports must embed the 3D view.
+get_property(reports_view GLOBAL PROPERTY KINEGEN_VIEW_BUNDLED)
+add_test(NAME Browser.Reports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.sh ${CMAKE_BINARY_DIR}
+         $<IF:$<BOOL:${reports_view}>,with-view,without-view>)
 set_tests_properties(Browser.Reports PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
 # kinegen view's pages (tests/browser/view_test.sh); without the page's script (no npm at build time) it is not run.
-if(KINEGEN_BUILD_VIEW)
+get_property(view_bundled GLOBAL PROPERTY KINEGEN_VIEW_BUNDLED)
+if(view_bundled)
   add_test(NAME Browser.View COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_test.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(Browser.View PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
 endif()

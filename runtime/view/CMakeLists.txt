@@ -4,15 +4,23 @@
 # the page works offline and the installed kinegen needs no Node.js.
 set(web ${CMAKE_CURRENT_SOURCE_DIR}/web)
 set(bundle_cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_bundle.cpp)
+# AUTO (the default) decides at every configure: a build first configured
+# without npm (the main job's) bundles the page once npm is installed (tools/test.sh).
+set(KINEGEN_BUILD_VIEW AUTO CACHE STRING "Bundle the 3D page's script: ON, OFF or AUTO (when npm and node are found; needs the npm registry at build time)")
 find_program(KINEGEN_NPM npm)
 find_program(KINEGEN_NODE node)
-if(KINEGEN_NPM AND KINEGEN_NODE)
-  option(KINEGEN_BUILD_VIEW "Bundle the 3D page's script (needs npm and the npm registry at build time)" ON)
+if(KINEGEN_BUILD_VIEW STREQUAL "AUTO")
+  if(KINEGEN_NPM AND KINEGEN_NODE)
+    set(bundled ON)
+  else()
+    set(bundled OFF)
+    message(STATUS "kinegen: npm or node not found: kinegen view is left out (Debian: nodejs npm)")
+  endif()
 else()
-  option(KINEGEN_BUILD_VIEW "Bundle the 3D page's script (needs npm and the npm registry at build time)" OFF)
-  message(STATUS "kinegen: npm or node not found: kinegen view is left out (Debian: nodejs npm)")
+  set(bundled ${KINEGEN_BUILD_VIEW})
 endif()
-if(KINEGEN_BUILD_VIEW)
+set_property(GLOBAL PROPERTY KINEGEN_VIEW_BUNDLED ${bundled})
+if(bundled)
   set(npm_dir ${CMAKE_CURRENT_BINARY_DIR}/web)
   file(GLOB view_scripts CONFIGURE_DEPENDS ${web}/src/*.js)
   add_custom_command(
