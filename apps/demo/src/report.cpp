@@ -206,10 +206,7 @@ std::string html_reach(const TargetAndIk& t, const Execution& e) {
 bool write_view(const Run& run, const World& world, const Results& r) {
   if (!view::page_available()) return false;
   view::Scene scene = view::scene_of(world.robot->model());
-  ChainModel calibrated = world.robot->model();
-  apply_errors(calibrated, r.joints.eps_hat);
-  calibrated.joint_terms = r.joints.identified.joint_terms;
-  view::set_calibration(scene, calibrated, r.joints.eps_hat);
+  view::set_calibration(scene, r.joints.eps_hat, r.joints.identified.joint_terms);
   scene.q = world.q_work;
   if (r.target.chosen >= 0) {
     view::set_solutions(scene, r.joints.arm->fk_errors(r.target.q_command, r.joints.eps_hat), r.target.ik, r.target.chosen);

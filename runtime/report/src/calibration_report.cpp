@@ -268,10 +268,7 @@ json pose_weights_json(const CalibrationResult& r) {
 // The 3D page of the calibration (kinegen view): the calibrated arm over the nominal one, the fitted points.
 std::string view_page(const Robot& robot, const Measurements& fit, const CalibrationResult& result, const CalibrationReport& info) {
   view::Scene scene = view::scene_of(robot.model());
-  ChainModel calibrated = robot.model();
-  apply_errors(calibrated, result.errors);
-  calibrated.joint_terms = result.joint_terms;
-  view::set_calibration(scene, calibrated, result.errors);
+  view::set_calibration(scene, result.errors, result.joint_terms);
   view::add_points(scene, fit, robot, info.sources);
   return view::page_html(scene);
 }

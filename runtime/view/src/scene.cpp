@@ -60,6 +60,13 @@ void set_solutions(Scene& scene, const Eigen::Isometry3d& target, const IkResult
                                           "limits, orange singular", result.solutions.size(), result.method));
 }
 
+void set_calibration(Scene& scene, const Eigen::VectorXd& eps, const JointTerms& terms) {
+  ChainModel calibrated = scene.nominal;
+  apply_errors(calibrated, eps);
+  calibrated.joint_terms = terms;
+  set_calibration(scene, calibrated, eps);
+}
+
 void set_target(Scene& scene, const Robot& arm, const Eigen::VectorXd& eps, const Eigen::Isometry3d& target) {
   IkOptions options;
   options.current = scene.q;

@@ -19,6 +19,8 @@ Scene scene_of(const ChainModel& nominal);
 // with their reasons (for pose measurements when an identified error is one
 // position measurements cannot identify, else for position measurements).
 void set_calibration(Scene& scene, const ChainModel& calibrated, const Eigen::VectorXd& eps);
+// The same from the identified errors and joint terms alone (the nominal arm with them folded in).
+void set_calibration(Scene& scene, const Eigen::VectorXd& eps, const JointTerms& terms);
 
 // Every IK solution of `target` on `arm` (the nominal robot with the
 // calibration's joint terms; refined for `eps` when it is not zero), as
