@@ -9,7 +9,7 @@
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/core/file_error.hpp"
 #include "kinegen/core/interrupt_cleanup.hpp"
-#include "kinegen/core/limits.hpp"
+#include "kinegen/core/value_checks.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/codegen/isa.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
@@ -68,17 +68,8 @@ json units_json(const ChainModel& model) {
   return {{"length", to_string(model.length_unit)}, {"angle", "rad"}};
 }
 
-namespace {
-
-// The largest length accepted in the robot's unit (docs/limits.md).
-double length_limit(const ChainModel& model) {
-  return limits::max_length(metres_per_unit(model.length_unit));
-}
-
-}  // namespace
-
 Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees, const std::string& option) {
-  const std::vector<double> values = parse_numbers(text, -1, option);
+  const std::vector<double> values = parse_numbers(text, -1, option, true);  // NaN: the joint's own message
   if (static_cast<int>(values.size()) != model.dof()) {
     throw UsageError(fmt::format("{}: robot '{}' has {} joints, got {} values", option, model.name, model.dof(),
                                  values.size()));
@@ -87,9 +78,8 @@ Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, b
   for (int i = 0; i < model.dof(); ++i) {
     const bool revolute = model.joints[i].type == JointType::Revolute;
     q[i] = degrees && revolute ? values[i] * M_PI / 180.0 : values[i];
-    const double max = revolute ? limits::kMaxAngle : length_limit(model);
-    const std::string problem = limits::range_problem(q[i], max, revolute ? "rad" : to_string(model.length_unit));
-    if (!problem.empty()) throw UsageError(fmt::format("{}: joint {} ({}) {}, got {}", option, i + 1, model.joints[i].name, problem, values[i]));
+    const std::string problem = joint_value_problem(model, i, q[i]);
+    if (!problem.empty()) throw UsageError(fmt::format("{}: {} {}, got {}", option, joint_label(model, i), problem, values[i]));
     if (q[i] < model.joints[i].lower || q[i] > model.joints[i].upper) {
       const bool deg = degrees && revolute;  // in the unit the value was given in
       const double to = deg ? 180.0 / M_PI : 1.0;
@@ -103,17 +93,8 @@ Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, b
 
 void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, const ChainModel& model,
                         const std::string& where) {
-  const double max = length_limit(model);
-  for (int i = 0; i < 3; ++i) {
-    const std::string problem = limits::range_problem(xyz[i], max, to_string(model.length_unit));
-    if (!problem.empty()) throw UsageError(fmt::format("{}: the position's {} {}, got {}", where, "xyz"[i], problem, xyz[i]));
-  }
-  for (int i = 0; i < 3; ++i) {
-    const std::string problem = limits::range_problem(rpy[i], limits::kMaxAngle, "rad");
-    if (!problem.empty()) {
-      throw UsageError(fmt::format("{}: the {} angle {}, got {}", where, i == 0 ? "roll" : i == 1 ? "pitch" : "yaw", problem, rpy[i]));
-    }
-  }
+  const std::string problem = target_problem(model, xyz, rpy);
+  if (!problem.empty()) throw UsageError(where + ": " + problem);
 }
 
 json matrix_json(const Eigen::MatrixXd& m) {

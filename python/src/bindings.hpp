@@ -36,13 +36,23 @@ struct Rows {
   bool single;
 };
 Rows joint_rows(const Array& q, int dof, const char* what);
+// `obj` as a float64 C-contiguous array (no copy when it is one). A ValueError
+// for complex, boolean, string or object input, which numpy's cast would
+// silently turn into numbers (the imaginary part dropped).
+Array real_array(const py::handle& obj, const char* what);
+// joint_rows, and every value within the ranges the CLI accepts
+// (core/value_checks.hpp): a ValueError "WHAT: row K: joint I (NAME) must be finite, got nan".
+Rows checked_joint_rows(const Array& q, const ChainModel& model, const char* what);
+// A path given as str or os.PathLike (pathlib.Path).
+std::string path_text(const py::handle& obj);
 // The i-th row of a (N, width) array (or the vector itself) as an Eigen vector.
 Eigen::VectorXd row(const Array& a, std::size_t i, int width);
 
 // Measurements from Q (N, dof), P (N, 3) positions or (N, 6) positions and
 // rotation vectors, and optional (N, 3) per-row sigmas (measurements.cpp).
-Measurements measurements(const PyRobot& r, const Array& Q, const Array& P, const std::optional<Array>& position_sigma,
-                          const std::optional<Array>& rotation_sigma);
+// Checked as the file readers check (measurements_problem): ValueError with their reason.
+Measurements measurements(const PyRobot& r, const py::handle& Q, const py::handle& P, const py::handle& position_sigma,
+                          const py::handle& rotation_sigma);
 // One series of calibrate_sensor_frames: a (Q, P) pair or a read_measurements dict.
 Measurements series_measurements(const PyRobot& r, const py::handle& item);
 

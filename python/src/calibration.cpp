@@ -69,9 +69,9 @@ void finish(const PyRobot& r, PyCalibration& out) {
   out.calibrated->robot = with_joint_terms(numeric_robot(std::move(calibrated)), total);
 }
 
-PyCalibration calibrate(const PyRobot& r, const Array& Q, const Array& P, const std::string& method, const std::string& loss,
-                        const std::string& terms, const std::string& pose_weights, const std::optional<Array>& position_sigma,
-                        const std::optional<Array>& rotation_sigma) {
+PyCalibration calibrate(const PyRobot& r, const py::object& Q, const py::object& P, const std::string& method,
+                        const std::string& loss, const std::string& terms, const std::string& pose_weights,
+                        const py::object& position_sigma, const py::object& rotation_sigma) {
   CalibrationOptions options;
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
@@ -121,8 +121,8 @@ PyCalibration calibrate_sensor_frames(const PyRobot& r, const py::list& series, 
   return out;
 }
 
-py::dict validate(const PyRobot& r, const Array& Q, const Array& P) {
-  const Measurements m = measurements(r, Q, P, std::nullopt, std::nullopt);
+py::dict validate(const PyRobot& r, const py::object& Q, const py::object& P) {
+  const Measurements m = measurements(r, Q, P, py::none(), py::none());
   const ErrorStatistics s = position_errors(*r.robot, Eigen::VectorXd::Zero(error_parameter_count(r.model().dof())), m);
   py::dict d;
   d["rms"] = s.rms;
@@ -152,19 +152,22 @@ Eigen::MatrixXd plan(const PyRobot& r, int count, const std::string& measure, co
 
 // A simulated campaign: the arm with hidden errors `truth` measured at Q with
 // Gaussian noise (length unit; orientation noise scaled by the reach).
-Eigen::MatrixXd simulate(const PyRobot& r, const Array& Q, const Eigen::VectorXd& truth, const std::string& measure,
-                         double noise, std::uint64_t seed, double compliance) {
+Eigen::MatrixXd simulate(const PyRobot& r, const py::object& Q_object, const py::object& truth_object,
+                         const std::string& measure, double noise, std::uint64_t seed, double compliance) {
   const int n = r.model().dof();
-  if (truth.size() != error_parameter_count(n)) {
-    throw std::invalid_argument("simulate: truth must have " + std::to_string(error_parameter_count(n)) + " error parameters");
-  }
+  const Array Q = real_array(Q_object, "simulate: Q"), truth_array = real_array(truth_object, "simulate: truth");
+  if (truth_array.ndim() != 1) throw std::invalid_argument("simulate: truth: expected a vector of error parameters");
+  const Eigen::VectorXd truth = row(truth_array, 0, static_cast<int>(truth_array.shape(0)));
   const Rows rows = joint_rows(Q, n, "simulate");
   std::vector<Eigen::VectorXd> qs;
   for (std::size_t k = 0; k < rows.count; ++k) qs.push_back(row(Q, k, n));
   SimulationOptions options;
   options.kind = measurement_of(measure);
   options.noise = noise;
-  if (!std::isfinite(compliance)) throw std::invalid_argument("simulate: compliance must be finite");
+  // As the CLI's --compliance: one sag for every joint, from 0 to 1.
+  if (!(std::isfinite(compliance) && compliance >= 0 && compliance <= 1)) {
+    throw std::invalid_argument("simulate: compliance: expected a finite value from 0 to 1, got " + number_text(compliance));
+  }
   if (compliance != 0) options.terms.compliance = Eigen::VectorXd::Constant(n, compliance);
   std::mt19937_64 rng(seed);
   const Measurements m = simulate_measurements(*r.robot, truth, qs, options, rng);
@@ -177,9 +180,10 @@ Eigen::MatrixXd simulate(const PyRobot& r, const Array& Q, const Eigen::VectorXd
 }
 
 // Contacts from Q (N, dof) and N point names.
-PointContacts contacts_of(const PyRobot& r, const Array& Q, const std::vector<std::string>& names) {
+PointContacts contacts_of(const PyRobot& r, const py::object& Q_object, const std::vector<std::string>& names) {
   const int n = r.model().dof();
-  const Rows rows = joint_rows(Q, n, "Q");
+  const Array Q = real_array(Q_object, "Q");
+  const Rows rows = checked_joint_rows(Q, r.model(), "Q");
   if (rows.count != names.size()) {
     throw std::invalid_argument("points: expected one name per row of Q (" + std::to_string(rows.count) + "), got " +
                                 std::to_string(names.size()));
@@ -205,7 +209,7 @@ std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string
   return out;
 }
 
-PyCalibration calibrate_points(const PyRobot& r, const Array& Q, const std::vector<std::string>& points,
+PyCalibration calibrate_points(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
                                const std::vector<std::tuple<std::string, std::string, double>>& distances,
                                const std::string& terms) {
   CalibrationOptions options;
@@ -223,7 +227,7 @@ PyCalibration calibrate_points(const PyRobot& r, const Array& Q, const std::vect
   return out;
 }
 
-py::dict validate_points(const PyRobot& r, const Array& Q, const std::vector<std::string>& points,
+py::dict validate_points(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
                          const std::vector<std::tuple<std::string, std::string, double>>& distances) {
   const PointContacts c = contacts_of(r, Q, points);
   const PointEvaluation e = evaluate_points(*r.robot, Eigen::VectorXd::Zero(error_parameter_count(r.model().dof())), c,
@@ -349,7 +353,7 @@ void bind_calibration(py::module_& m) {
       .def_readonly("calibrated", &PyCalibration::calibrated, "The calibrated arm, a kinegen.Robot");
   m.def("calibrate", &calibrate, py::arg("robot"), py::arg("Q"), py::arg("P"), py::arg("method") = "lm",
         py::arg("loss") = "none", py::arg("terms") = "none", py::arg("pose_weights") = "reach",
-        py::arg("position_sigma") = std::nullopt, py::arg("rotation_sigma") = std::nullopt,
+        py::arg("position_sigma") = py::none(), py::arg("rotation_sigma") = py::none(),
         "Identify the error parameters from measured positions (N, 3) or poses (N, 6); terms: none, compliance, "
         "harmonics, all or auto (cross-validation keeps those that help); pose_weights: reach or estimated "
         "(rotation rows against position rows by their residual levels); position_sigma, rotation_sigma: (N, 3) "

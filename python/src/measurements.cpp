@@ -11,19 +11,15 @@ namespace kinegen::python {
 
 namespace {
 
-// An (N, 3) array of standard deviations, every one positive and finite.
-std::vector<Eigen::Vector3d> sigmas(const Array& a, std::size_t rows, const char* name) {
+// An optional (N, 3) array of standard deviations (checked with the rows, measurements_problem).
+std::vector<Eigen::Vector3d> sigmas(const py::handle& obj, std::size_t rows, const char* name) {
+  if (obj.is_none()) return {};
+  const Array a = real_array(obj, name);
   if (a.ndim() != 2 || static_cast<std::size_t>(a.shape(0)) != rows || a.shape(1) != 3) {
     throw std::invalid_argument(std::string(name) + ": expected shape (" + std::to_string(rows) + ", 3)");
   }
   std::vector<Eigen::Vector3d> out;
-  for (std::size_t k = 0; k < rows; ++k) {
-    const Eigen::Vector3d s = row(a, k, 3);
-    if (!s.allFinite() || s.minCoeff() <= 0) {
-      throw std::invalid_argument(std::string(name) + ": row " + std::to_string(k) + " is not positive and finite");
-    }
-    out.push_back(s);
-  }
+  for (std::size_t k = 0; k < rows; ++k) out.push_back(row(a, k, 3));
   return out;
 }
 
@@ -34,10 +30,12 @@ Eigen::MatrixXd rows_of(const std::vector<Eigen::Vector3d>& v) {
 }
 
 // The file's measurements as numpy arrays: Q, P and the sigmas it gives; the notes.
-py::dict read(const PyRobot& r, const std::string& path, const std::optional<std::string>& format) {
+py::dict read(const PyRobot& r, const py::object& path_object, const py::object& format) {
   std::vector<std::string> notes;
-  const Measurements m = format ? read_tracker_measurements(path, r.model(), read_tracker_format(*format, r.model()), &notes)
-                                : read_measurements(path, r.model(), &notes);
+  const std::string path = path_text(path_object);
+  const Measurements m = !format.is_none()
+                             ? read_tracker_measurements(path, r.model(), read_tracker_format(path_text(format), r.model()), &notes)
+                             : read_measurements(path, r.model(), &notes);
   const int n = r.model().dof(), width = m.kind == Measurement::Pose ? 6 : 3;
   Eigen::MatrixXd Q(m.size(), n), P(m.size(), width);
   for (std::size_t k = 0; k < m.size(); ++k) {
@@ -56,9 +54,10 @@ py::dict read(const PyRobot& r, const std::string& path, const std::optional<std
 
 }  // namespace
 
-Measurements measurements(const PyRobot& r, const Array& Q, const Array& P, const std::optional<Array>& position_sigma,
-                          const std::optional<Array>& rotation_sigma) {
+Measurements measurements(const PyRobot& r, const py::handle& Q_object, const py::handle& P_object,
+                          const py::handle& position_sigma, const py::handle& rotation_sigma) {
   const int n = r.model().dof();
+  const Array Q = real_array(Q_object, "measurements: Q"), P = real_array(P_object, "measurements: P");
   const Rows rows = joint_rows(Q, n, "measurements");
   if (rows.single) throw std::invalid_argument("measurements: expected Q of shape (N, " + std::to_string(n) + ")");
   if (P.ndim() != 2 || static_cast<std::size_t>(P.shape(0)) != rows.count || (P.shape(1) != 3 && P.shape(1) != 6)) {
@@ -69,17 +68,18 @@ Measurements measurements(const PyRobot& r, const Array& Q, const Array& P, cons
   m.kind = P.shape(1) == 6 ? Measurement::Pose : Measurement::Position;
   for (std::size_t k = 0; k < rows.count; ++k) {
     const Eigen::VectorXd p = row(P, k, static_cast<int>(P.shape(1)));
-    if (!p.allFinite() || !row(Q, k, n).allFinite()) {
-      throw std::invalid_argument("measurements: row " + std::to_string(k) + " has a value that is not finite");
-    }
     m.q.push_back(row(Q, k, n));
     m.position.push_back(p.head<3>());
     if (m.kind == Measurement::Pose) m.rotation.push_back(p.tail<3>());
   }
-  if (rotation_sigma && !position_sigma) throw std::invalid_argument("rotation_sigma: only with position_sigma");
-  if (rotation_sigma && m.kind != Measurement::Pose) throw std::invalid_argument("rotation_sigma: only with poses (P of width 6)");
-  if (position_sigma) m.position_sigma = sigmas(*position_sigma, rows.count, "position_sigma");
-  if (rotation_sigma) m.rotation_sigma = sigmas(*rotation_sigma, rows.count, "rotation_sigma");
+  if (!rotation_sigma.is_none() && position_sigma.is_none()) throw std::invalid_argument("rotation_sigma: only with position_sigma");
+  if (!rotation_sigma.is_none() && m.kind != Measurement::Pose) {
+    throw std::invalid_argument("rotation_sigma: only with poses (P of width 6)");
+  }
+  m.position_sigma = sigmas(position_sigma, rows.count, "position_sigma");
+  m.rotation_sigma = sigmas(rotation_sigma, rows.count, "rotation_sigma");
+  const std::string problem = measurements_problem(r.model(), m);
+  if (!problem.empty()) throw std::invalid_argument("measurements: " + problem);
   m.sigma_reference = median_position_sigma(m);
   return m;
 }
@@ -88,18 +88,16 @@ Measurements series_measurements(const PyRobot& r, const py::handle& item) {
   if (py::isinstance<py::dict>(item)) {
     const py::dict d = py::reinterpret_borrow<py::dict>(item);
     if (!d.contains("Q") || !d.contains("P")) throw std::invalid_argument("series: a measurement dict needs 'Q' and 'P'");
-    auto optional = [&](const char* key) {
-      return d.contains(key) ? std::optional<Array>(d[key].cast<Array>()) : std::nullopt;
-    };
-    return measurements(r, d["Q"].cast<Array>(), d["P"].cast<Array>(), optional("position_sigma"), optional("rotation_sigma"));
+    auto optional = [&](const char* key) { return d.contains(key) ? py::object(d[key]) : py::object(py::none()); };
+    return measurements(r, d["Q"], d["P"], optional("position_sigma"), optional("rotation_sigma"));
   }
   const py::tuple pair = py::reinterpret_borrow<py::object>(item).cast<py::tuple>();
   if (pair.size() != 2) throw std::invalid_argument("series: expected (Q, P) pairs or measurement dicts");
-  return measurements(r, pair[0].cast<Array>(), pair[1].cast<Array>(), std::nullopt, std::nullopt);
+  return measurements(r, pair[0], pair[1], py::none(), py::none());
 }
 
 void bind_measurements(py::module_& m) {
-  m.def("read_measurements", &read, py::arg("robot"), py::arg("path"), py::arg("format") = std::nullopt,
+  m.def("read_measurements", &read, py::arg("robot"), py::arg("path"), py::arg("format") = py::none(),
         "A measurement CSV (docs/calibration.md), or a tracker's own export through a format file: "
         "{'Q': (N, dof), 'P': (N, 3) or (N, 6), 'position_sigma', 'rotation_sigma': (N, 3) when the file gives them, "
         "'notes': the columns ignored}; in the robot's length unit and rad");

@@ -11,6 +11,8 @@
 
 #include "bindings.hpp"
 #include "kinegen/core/file_error.hpp"
+#include "kinegen/core/limits.hpp"
+#include "kinegen/core/value_checks.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/ik/turns.hpp"
 #include "kinegen/registry/registry.hpp"
@@ -46,15 +48,39 @@ Rows joint_rows(const Array& q, int dof, const char* what) {
                               std::to_string(dof) + "), got " + shape_text(q));
 }
 
+Array real_array(const py::handle& obj, const char* what) {
+  if (py::isinstance<Array>(obj)) return py::reinterpret_borrow<Array>(obj);
+  const py::array a = py::array::ensure(obj);  // in numpy's own dtype for it
+  if (!a) throw std::invalid_argument(std::string(what) + ": expected an array of real numbers");
+  const char kind = a.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u') {
+    throw std::invalid_argument(std::string(what) + ": expected real numbers, got " +
+                                py::str(a.dtype()).cast<std::string>() + (kind == 'c' ? " (complex values are not cast)" : ""));
+  }
+  return Array::ensure(a);
+}
+
+Rows checked_joint_rows(const Array& q, const ChainModel& model, const char* what) {
+  const Rows rows = joint_rows(q, model.dof(), what);
+  const std::string problem = configuration_problem(model, q.data(), rows.count);
+  if (!problem.empty()) throw std::invalid_argument(std::string(what) + ": " + problem);
+  return rows;
+}
+
+std::string path_text(const py::handle& obj) {
+  const py::module_ os = py::module_::import("os");
+  return os.attr("fsdecode")(os.attr("fspath")(obj)).cast<std::string>();
+}
+
 Eigen::VectorXd row(const Array& a, std::size_t i, int width) {
   return Eigen::Map<const Eigen::VectorXd>(a.data() + i * width, width);
 }
 
 namespace {
 
-std::shared_ptr<PyRobot> make_robot(const std::string& name, const std::string& base, const std::string& tip) {
+std::shared_ptr<PyRobot> make_robot(const py::object& name, const std::string& base, const std::string& tip) {
   auto r = std::make_shared<PyRobot>();  // load_robot refuses base/tip for a file that is not a URDF
-  r->robot = load_robot(name, base, tip);
+  r->robot = load_robot(path_text(name), base, tip);
   return r;
 }
 
@@ -65,21 +91,22 @@ std::shared_ptr<PyRobot> make_robot(const std::string& name, const std::string& 
 py::array batch(const PyRobot& r, const py::object& q_object, bool jacobian, const py::object& given_object, int threads) {
   // A float64 C-contiguous array is used as it is (no conversion call: single
   // configurations are dominated by such overheads); anything else is converted.
-  const Array q = py::isinstance<Array>(q_object) ? py::reinterpret_borrow<Array>(q_object) : Array::ensure(q_object);
-  if (!q) throw std::invalid_argument(std::string(jacobian ? "jacobian" : "fk") + ": q must be an array of numbers");
-  std::optional<py::array_t<double>> given;
-  if (!given_object.is_none()) given = given_object.cast<py::array_t<double>>();
+  const char* what = jacobian ? "jacobian" : "fk";
+  const Array q = real_array(q_object, what);
   const int n = r.model().dof();
-  const Rows rows = joint_rows(q, n, jacobian ? "jacobian" : "fk");
+  const Rows rows = checked_joint_rows(q, r.model(), what);
   const std::vector<py::ssize_t> one = jacobian ? std::vector<py::ssize_t>{6, n} : std::vector<py::ssize_t>{4, 4};
   std::vector<py::ssize_t> shape = one;
   if (!rows.single) shape.insert(shape.begin(), static_cast<py::ssize_t>(rows.count));
   py::array_t<double> out;
-  if (given) {
-    const bool fits = (given->flags() & py::array::c_style) && given->writeable() &&
-                      std::vector<py::ssize_t>(given->shape(), given->shape() + given->ndim()) == shape;
-    if (!fits) throw std::invalid_argument("out: expected a writable C-contiguous float64 array of the result's shape");
-    out = *given;
+  if (!given_object.is_none()) {
+    // Exactly float64 and C-contiguous: a cast would write into a copy and leave `out` as it was.
+    const char* expected = "out: expected a writable C-contiguous float64 array of the result's shape";
+    if (!py::isinstance<Array>(given_object)) throw std::invalid_argument(expected);
+    out = py::reinterpret_borrow<py::array_t<double>>(given_object);
+    if (!out.writeable() || std::vector<py::ssize_t>(out.shape(), out.shape() + out.ndim()) != shape) {
+      throw std::invalid_argument(expected);
+    }
   } else {
     out = py::array_t<double>(shape);
   }
@@ -119,8 +146,9 @@ py::array batch(const PyRobot& r, const py::object& q_object, bool jacobian, con
   return out;
 }
 
-py::array frames(const PyRobot& r, const Array& q) {
-  joint_rows(q, r.model().dof(), "frames");
+py::array frames(const PyRobot& r, const py::object& q_object) {
+  const Array q = real_array(q_object, "frames");
+  checked_joint_rows(q, r.model(), "frames");
   if (q.ndim() != 1) throw std::invalid_argument("frames: expected one configuration, of shape (dof,)");
   const auto f = r.robot->frames(row(q, 0, r.model().dof()));
   py::array_t<double> out({static_cast<py::ssize_t>(f.size()), py::ssize_t{4}, py::ssize_t{4}});
@@ -130,10 +158,11 @@ py::array frames(const PyRobot& r, const Array& q) {
   return out;
 }
 
-py::array identification_matrix(const PyRobot& r, const Array& q, const std::string& measure) {
+py::array identification_matrix(const PyRobot& r, const py::object& q_object, const std::string& measure) {
   const Measurement m = measurement_of(measure);
   const int n = r.model().dof(), rows = m == Measurement::Position ? 3 : 6;
-  const Rows count = joint_rows(q, n, "identification_matrix");
+  const Array q = real_array(q_object, "identification_matrix");
+  const Rows count = checked_joint_rows(q, r.model(), "identification_matrix");
   const std::vector<int>& kept = r.report(m).kept;
   const py::ssize_t k = static_cast<py::ssize_t>(kept.size());
   std::vector<py::ssize_t> shape = {rows, k};
@@ -174,18 +203,42 @@ py::dict model_summary(const PyRobot& r, const std::string& measure) {
   return d;
 }
 
-std::vector<IkSolution> ik(const PyRobot& r, const Eigen::Matrix4d& T, const std::optional<Eigen::VectorXd>& current,
-                           bool position_only, std::optional<double> free, bool every_turn,
-                           const std::optional<Eigen::VectorXd>& weights) {
+// A (dof,) vector of real numbers, or nothing for None.
+std::optional<Eigen::VectorXd> joint_vector(const py::object& v, const PyRobot& r, const char* what) {
+  if (v.is_none()) return std::nullopt;
+  const Array a = real_array(v, what);
+  if (a.ndim() != 1 || a.shape(0) != r.model().dof()) {
+    throw std::invalid_argument(std::string(what) + ": expected shape (" + std::to_string(r.model().dof()) + ",)");
+  }
+  return row(a, 0, r.model().dof());
+}
+
+// The target of ik: a finite rigid transform within the CLI's ranges.
+Eigen::Matrix4d ik_target(const py::object& target, const ChainModel& model) {
+  const Array a = real_array(target, "ik: target");
+  if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4) throw std::invalid_argument("ik: target: expected shape (4, 4)");
+  const Eigen::Matrix4d T = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(a.data());
+  if (!T.allFinite()) throw std::invalid_argument("ik: target: every value must be finite");
   const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0 ||
       (T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-12) {
     throw std::invalid_argument("ik: the target is not a homogeneous rigid transform (orthonormal R, det +1, last row 0 0 0 1)");
   }
-  if (current && current->size() != r.model().dof()) {
-    throw std::invalid_argument("ik: current must have shape (" + std::to_string(r.model().dof()) + ",)");
+  const std::string problem = target_problem(model, T.topRightCorner<3, 1>(), Eigen::Vector3d::Zero());
+  if (!problem.empty()) throw std::invalid_argument("ik: target: " + problem);
+  return T;
+}
+
+std::vector<IkSolution> ik(const PyRobot& r, const py::object& target_object, const py::object& current_object,
+                           bool position_only, std::optional<double> free, bool every_turn, const py::object& weights_object) {
+  const Eigen::Matrix4d T = ik_target(target_object, r.model());
+  const std::optional<Eigen::VectorXd> current = joint_vector(current_object, r, "ik: current");
+  const std::optional<Eigen::VectorXd> weights = joint_vector(weights_object, r, "ik: weights");
+  if (current) {
+    const std::string problem = configuration_problem(r.model(), current->data(), 1);
+    if (!problem.empty()) throw std::invalid_argument("ik: current: " + problem);
   }
-  if (weights && (weights->size() != r.model().dof() || (weights->array() < 0).any() || !weights->allFinite())) {
+  if (weights && ((weights->array() < 0).any() || !weights->allFinite())) {
     throw std::invalid_argument("ik: weights must have shape (" + std::to_string(r.model().dof()) + ",), each finite and >= 0");
   }
   if (every_turn && r.model().dof() == 7 && !free) {
@@ -198,9 +251,13 @@ std::vector<IkSolution> ik(const PyRobot& r, const Eigen::Matrix4d& T, const std
   if (weights) options.weights = *weights;
   options.position_only = position_only;
   options.free_value = free;
-  if (free && (r.model().dof() != 7 || !std::isfinite(*free))) {
-    throw std::invalid_argument("ik: free is for 7-joint arms (a finite angle of the free joint); this robot has " +
+  if (free && r.model().dof() != 7) {
+    throw std::invalid_argument("ik: free is for 7-joint arms (an angle of the free joint); this robot has " +
                                 std::to_string(r.model().dof()) + " joints");
+  }
+  if (free) {
+    const std::string problem = limits::range_problem(*free, limits::kMaxAngle, "rad");
+    if (!problem.empty()) throw std::invalid_argument("ik: free " + problem);
   }
   py::gil_scoped_release release;
   IkResult result = solve_ik(*r.robot, target, options);
@@ -253,8 +310,8 @@ void bind_robot(py::module_& m) {
            "Identifiable columns of the error Jacobian: (3, k) or (6, k) for 'pose'; (N, ., k) for q of shape (N, dof)")
       .def("model", &model_summary, py::arg("measure") = "position",
            "Identifiable and eliminated error parameters, with the rule and reason of each elimination")
-      .def("ik", &ik, py::arg("target"), py::arg("current") = std::nullopt, py::arg("position_only") = false,
-           py::arg("free") = std::nullopt, py::arg("all_turns") = false, py::arg("weights") = std::nullopt,
+      .def("ik", &ik, py::arg("target"), py::arg("current") = py::none(), py::arg("position_only") = false,
+           py::arg("free") = std::nullopt, py::arg("all_turns") = false, py::arg("weights") = py::none(),
            "Every solution of fk(q) = target (4 x 4), the preferred one first; [] when unreachable. Closed form where "
            "the structure allows (spherical wrist, three parallel axes, general 6R); 7-joint arms: `free` holds the "
            "free joint at that angle and solves the other six in closed form. With `current`, each solution is at its "

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "kinegen/core/limits.hpp"
+#include "kinegen/core/value_checks.hpp"
 #include "kinegen/io/measurement_file.hpp"
 
 namespace kinegen::csv {
@@ -40,21 +41,10 @@ bool parse_number(std::string cell, char decimal, double& value) {
 
 }  // namespace
 
-double max_length(const ChainModel& model) {
-  return limits::max_length(metres_per_unit(model.length_unit));
-}
-
 void check_plausible_position(const Reader& in, std::size_t column, const Eigen::Vector3d& p, const Eigen::Vector3d& first,
                               const ChainModel& model) {
-  const double reaches = (p - first).norm() / model.reach();
-  if (reaches <= 20) return;
-  const char* unit = to_string(model.length_unit);
-  char text[320];
-  std::snprintf(text, sizeof text, "the measured position (%.6g, %.6g, %.6g) %s is %.0f times the arm's reach (%.6g %s) from the "
-                "first row's (%.6g, %.6g, %.6g): positions are in the robot file's unit (%s)%s", p.x(), p.y(), p.z(), unit,
-                reaches, model.reach(), unit, first.x(), first.y(), first.z(), unit,
-                model.length_unit == LengthUnit::Metre ? "; are these millimetres?" : "");
-  in.fail(column, text);
+  const std::string problem = position_problem(model, p, &first);
+  if (!problem.empty()) in.fail(column, problem);
 }
 
 Reader::Reader(std::string path, Dialect dialect, std::size_t max_rows)
@@ -139,8 +129,8 @@ Eigen::VectorXd Reader::joints(const std::vector<int>& columns, const ChainModel
   Eigen::VectorXd q(model.dof());
   for (int i = 0; i < model.dof(); ++i) {
     const bool revolute = model.joints[i].type == JointType::Revolute;
-    q[i] = number(columns[i], revolute ? limits::kMaxAngle / scale : max_length(model),
-                  revolute ? (scale == 1 ? "rad" : "deg") : to_string(model.length_unit)) * (revolute ? scale : 1.0);
+    q[i] = number(columns[i], joint_value_max(model, i) / (revolute ? scale : 1.0),
+                  revolute && scale != 1 ? "deg" : joint_value_unit(model, i)) * (revolute ? scale : 1.0);
   }
   return q;
 }

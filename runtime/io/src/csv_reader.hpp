@@ -15,6 +15,7 @@
 
 #include "kinegen/core/chain_model.hpp"
 #include "kinegen/core/file_error.hpp"
+#include "kinegen/core/value_checks.hpp"
 
 namespace kinegen::csv {
 
@@ -55,9 +56,6 @@ class Reader {
   std::size_t rows_ = 0;
   bool read_line(std::string& line);
 };
-
-// The largest length accepted in the robot's unit (limits.hpp).
-double max_length(const ChainModel& model);
 
 // Two measured positions of one arm's workspace lie within a few reaches of
 // each other, in any frame; more than 20 reaches from the first row's, the

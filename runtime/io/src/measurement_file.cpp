@@ -8,6 +8,7 @@
 #include "kinegen/core/atomic_file.hpp"
 #include "csv_reader.hpp"
 #include "kinegen/core/limits.hpp"
+#include "kinegen/core/value_checks.hpp"
 
 namespace kinegen {
 
@@ -73,6 +74,42 @@ double median_position_sigma(const Measurements& m) {
   return all[all.size() / 2];
 }
 
+namespace {
+
+std::string sigma_problem(const std::vector<Eigen::Vector3d>& sigmas, std::size_t rows, const char* what) {
+  if (sigmas.empty()) return "";
+  if (sigmas.size() != rows) return std::string(what) + ": expected " + std::to_string(rows) + " rows, got " + std::to_string(sigmas.size());
+  for (std::size_t k = 0; k < rows; ++k) {
+    if (!sigmas[k].allFinite() || sigmas[k].minCoeff() <= 0) return std::string(what) + ": row " + std::to_string(k) + " is not positive and finite";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string measurements_problem(const ChainModel& model, const Measurements& m) {
+  const std::size_t rows = m.size();
+  if (rows == 0) return "no rows (at least one is needed)";
+  if (m.position.size() != rows || (m.kind == Measurement::Pose && m.rotation.size() != rows)) {
+    return "the joint values and the measured positions (or rotations) have different row counts";
+  }
+  for (std::size_t k = 0; k < rows; ++k) {
+    const std::string at = "row " + std::to_string(k) + ": ";
+    if (m.q[k].size() != model.dof()) {
+      return at + "expected " + std::to_string(model.dof()) + " joint values, got " + std::to_string(m.q[k].size());
+    }
+    std::string problem = configuration_problem(model, m.q[k].data(), 1);
+    if (problem.empty()) problem = position_problem(model, m.position[k], &m.position.front());
+    for (int c = 0; problem.empty() && m.kind == Measurement::Pose && c < 3; ++c) {
+      problem = limits::range_problem(m.rotation[k][c], limits::kMaxAngle, "rad");
+      if (!problem.empty()) problem = std::string("r") + "xyz"[c] + " " + problem + ", got " + number_text(m.rotation[k][c]);
+    }
+    if (!problem.empty()) return at + problem;
+  }
+  const std::string position = sigma_problem(m.position_sigma, rows, "position_sigma");
+  return position.empty() ? sigma_problem(m.rotation_sigma, rows, "rotation_sigma") : position;
+}
+
 Measurements read_measurements(const std::string& path, const ChainModel& model, std::vector<std::string>* warnings) {
   csv::Reader in(path, {}, limits::kMaxMeasurementRows);
   const std::size_t n = model.dof();
@@ -96,7 +133,7 @@ Measurements read_measurements(const std::string& path, const ChainModel& model,
       }
     }
     m.q.push_back(q);
-    m.position.push_back(triple(in, n, csv::max_length(model), to_string(model.length_unit)));
+    m.position.push_back(triple(in, n, length_value_max(model), to_string(model.length_unit)));
     csv::check_plausible_position(in, n, m.position.back(), m.position.front(), model);
     if (m.kind == Measurement::Pose) m.rotation.push_back(triple(in, n + 3, limits::kMaxAngle, "rad"));
   }

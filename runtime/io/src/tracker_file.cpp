@@ -169,7 +169,7 @@ Measurements read_tracker_measurements(const std::string& path, const ChainModel
   m.kind = f.orientation.empty() ? Measurement::Position : Measurement::Pose;
   const std::size_t n = model.dof(), orientation_at = n + 3, position_sigma_at = orientation_at + f.orientation_columns.size();
   const std::size_t orientation_sigma_at = position_sigma_at + f.position_sigma.size();
-  const double max_position = csv::max_length(model) / f.position_scale;
+  const double max_position = length_value_max(model) / f.position_scale;
   while (in.next()) {
     m.q.push_back(in.joints(std::vector<int>(index.begin(), index.begin() + n), model, f.joint_scale));
     m.position.emplace_back(Eigen::Vector3d(in.number(index[n], max_position, ""), in.number(index[n + 1], max_position, ""),

@@ -23,6 +23,14 @@ struct SimulationOptions {
   double outlier_size = 0;     // extra Gaussian error of an outlier (length unit)
   JointTerms terms;            // the true arm's non-geometric terms (compliance sag, harmonics)
 };
+// "" or why a simulation is refused before any work (the CLI's option ranges):
+// noise and outlier size from 0 to 1e6 (length unit), the outlier fraction
+// from 0 to 1, compliance within 1 (a calibrated file may have a small negative one) and harmonics finite within
+// limits::kMaxAngle, `truth` of 6(n+1) finite errors (translations within
+// core/value_checks.hpp's length range, rotations within kMaxAngle), and every
+// configuration of the robot's joint count within the joint value ranges.
+std::string simulation_problem(const ChainModel& model, const Eigen::VectorXd& truth,
+                               const std::vector<Eigen::VectorXd>& configurations, const SimulationOptions& options);
 // Measurements of the arm with errors `truth` (exact rigid error transforms)
 // and the joint terms of `options`: the measured joint values are the
 // commanded ones, the arm moves as q + delta(q).

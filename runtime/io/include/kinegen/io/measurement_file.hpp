@@ -27,6 +27,13 @@ struct Measurements {
   std::size_t size() const { return q.size(); }
 };
 
+// "" or why measurements given in memory (the Python module, a caller's own
+// arrays) are refused, with the file readers' reasons: no rows, rows of
+// different lengths, a joint value or position out of range or not finite
+// (core/value_checks.hpp, 20 reaches from the first position included), a
+// rotation vector beyond limits::kMaxAngle, a sigma that is not positive and finite.
+std::string measurements_problem(const ChainModel& model, const Measurements& m);
+
 // The median of every position sigma coordinate (Measurements::sigma_reference); 0 without sigmas.
 double median_position_sigma(const Measurements& m);
 
