@@ -111,9 +111,10 @@ int run_ik_batch(const Robot& robot, const std::string& poses, const IkOptions& 
   for (std::size_t r = 0; r < rows.size(); ++r) {  // every target checked before any is solved
     check_target_range(rows[r].head<3>(), rows[r].tail<3>(), model, fmt::format("{} line {}", poses, r + 2));
   }
+  const IkSolver solver(robot);  // the closed form derived once for every row
   for (const Eigen::VectorXd& row : rows) {
     const Eigen::Isometry3d target = xyz_rpy(row.head<3>(), row.tail<3>());
-    IkResult result = solve_ik(robot, target, options);
+    IkResult result = solver.solve(target, options);
     if (calibration_errors && result.reachable) {
       result = refine_for_errors(robot, *calibration_errors, target, result, options);
     }

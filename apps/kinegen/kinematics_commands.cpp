@@ -8,6 +8,7 @@
 
 #include "arguments.hpp"
 #include "batch.hpp"
+#include "ik_output.hpp"
 #include "cli.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/identification/identifiability.hpp"
@@ -296,16 +297,8 @@ IkResult every_turn(const Robot& robot, const Eigen::Isometry3d& target, const I
   }
 }
 
-int run_ik(const IkCommandOptions& o) {
-  auto robot = load_robot(o.robot);
-  const Eigen::VectorXd eps = apply_calibration(robot, o.calibration);
-  const auto& model = robot->model();
-  if (!o.poses.empty()) {
-    IkOptions options = ik_options(o, model);
-    std::optional<Eigen::VectorXd> errors;
-    if (!o.calibration.empty()) errors = eps;
-    return run_ik_batch(*robot, o.poses, options, errors, o.out);
-  }
+// The target of --matrix or --xyz/--rpy, checked.
+Eigen::Isometry3d ik_target(const IkCommandOptions& o, const ChainModel& model) {
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
   if (!o.matrix.empty()) {
     const std::vector<double> m = parse_numbers(o.matrix, 12, "--matrix");
@@ -318,16 +311,18 @@ int run_ik(const IkCommandOptions& o) {
         target.linear().determinant() < 0) {
       throw UsageError("--matrix: the 3 x 3 block is not a rotation (orthonormal, determinant +1) within 1e-6");
     }
-  } else {
-    if (o.xyz.empty()) throw UsageError("give the target as --xyz x,y,z [--rpy r,p,y] or as --matrix m11,...,m34");
-    const std::vector<double> p = parse_numbers(o.xyz, 3, "--xyz");
-    std::vector<double> a = {0, 0, 0};
-    if (!o.rpy.empty()) a = parse_numbers(o.rpy, 3, "--rpy");
-    else if (!o.position_only) throw UsageError("--rpy is required unless --position-only");
-    check_target_range({p[0], p[1], p[2]}, {a[0], a[1], a[2]}, model, o.rpy.empty() ? "--xyz" : "--xyz/--rpy");
-    target = xyz_rpy(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(a[0], a[1], a[2]));
+    return target;
   }
-  const IkOptions options = ik_options(o, model);
+  if (o.xyz.empty()) throw UsageError("give the target as --xyz x,y,z [--rpy r,p,y] or as --matrix m11,...,m34");
+  const std::vector<double> p = parse_numbers(o.xyz, 3, "--xyz");
+  std::vector<double> a = {0, 0, 0};
+  if (!o.rpy.empty()) a = parse_numbers(o.rpy, 3, "--rpy");
+  else if (!o.position_only) throw UsageError("--rpy is required unless --position-only");
+  check_target_range({p[0], p[1], p[2]}, {a[0], a[1], a[2]}, model, o.rpy.empty() ? "--xyz" : "--xyz/--rpy");
+  return xyz_rpy(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(a[0], a[1], a[2]));
+}
+
+void check_ik_request(const IkCommandOptions& o, const ChainModel& model) {
   if ((o.free_value || o.scan) && model.dof() != 7) {
     throw UsageError(fmt::format("--free and --scan are for 7-joint arms; {} has {} joints", model.name, model.dof()));
   }
@@ -336,64 +331,35 @@ int run_ik(const IkCommandOptions& o) {
     throw UsageError(fmt::format("--all-turns: {} has 7 joints, so a pose has infinitely many solutions; hold the free "
                                  "joint with --free VALUE (or --scan N)", model.name));
   }
+}
+
+int run_ik(const IkCommandOptions& o) {
+  auto robot = load_robot(o.robot);
+  const Eigen::VectorXd eps = apply_calibration(robot, o.calibration);
+  const auto& model = robot->model();
+  const IkOptions options = ik_options(o, model);
+  if (!o.poses.empty()) {
+    std::optional<Eigen::VectorXd> errors;
+    if (!o.calibration.empty()) errors = eps;
+    return run_ik_batch(*robot, o.poses, options, errors, o.out);
+  }
+  const Eigen::Isometry3d target = ik_target(o, model);
+  check_ik_request(o, model);
   IkResult result = o.scan ? free_joint_scan(*robot, target, o.scan, options) : solve_ik(*robot, target, options);
   std::string refined_for;
-  if (!o.calibration.empty() && result.reachable) {
-    if (eps.any()) {
-      result = refine_for_errors(*robot, eps, target, result, options);
-      refined_for = o.calibration;
-    }
+  if (!o.calibration.empty() && result.reachable && eps.any()) {
+    result = refine_for_errors(*robot, eps, target, result, options);
+    refined_for = o.calibration;
   }
   if (o.all_turns) result = every_turn(*robot, target, result, o.position_only, refined_for.empty() ? std::nullopt : std::optional(eps));
   const int chosen = choose_solution(model, result, options.current, options.weights);
-  const char* unit = to_string(model.length_unit);
   if (o.json) {
-    json solutions = json::array();
-    for (const auto& s : result.solutions) {
-      solutions.push_back({{"q", std::vector<double>(s.q.data(), s.q.data() + s.q.size())},
-                           {"position_residual", s.position_residual},
-                           {"rotation_residual", s.rotation_residual},
-                           {"within_limits", s.within_limits},
-                           {"wrist_singular", s.wrist_singular},
-                           {"shoulder_singular", s.shoulder_singular}});
-    }
-    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", result.method},
-                      {"code", result.code}, {"structure", result.structure}, {"note", result.note},
-                      {"reachable", result.reachable}, {"distance_outside", result.distance_outside},
-                      {"unreachable", result.reachable ? "" : result.distance_outside > 0 ? "position" : "orientation"},
-                      {"calibration", refined_for}, {"all_turns", o.all_turns}, {"solutions", solutions}, {"chosen", chosen}}
-                     .dump(2)
-              << "\n";
-  } else if (!result.reachable && result.distance_outside > 0) {
-    std::cout << fmt::format("{}: unreachable: the target lies {:.6g} {} outside the workspace\n", model.name,
-                             result.distance_outside, unit);
-  } else if (!result.reachable) {  // the position is in reach: the orientation is not
-    std::cout << fmt::format("{}: unreachable: the position is within reach, but not with this orientation\n", model.name);
+    print_ik_json(model, result, chosen, refined_for, o.all_turns);
   } else {
-    std::cout << fmt::format("{}: {} solution(s) ({} IK{}{}{}); joint values in rad{}\n", model.name,
-                             result.solutions.size(), result.method, result.code.empty() ? "" : ", " + result.code + " code",
-                             result.structure.empty() ? "" : ", " + result.structure,
-                             refined_for.empty() ? "" : ", refined on the calibrated arm " + refined_for,
-                             std::any_of(model.joints.begin(), model.joints.end(),
-                                         [](const Joint& j) { return j.type == JointType::Prismatic; })
-                                 ? fmt::format(" ({} for prismatic joints)", unit)
-                                 : std::string());
-    for (std::size_t k = 0; k < result.solutions.size(); ++k) {
-      const auto& s = result.solutions[k];
-      std::string q;
-      for (int i = 0; i < s.q.size(); ++i) q += fmt::format(" {:>10.6f}", s.q[i]);  // apart even for 1e3-mm travels
-      std::cout << fmt::format("  {} {}{}  residual {:.1e} {} / {:.1e} rad{}{}{}\n",
-                               static_cast<int>(k) == chosen ? "*" : " ", k + 1, q, s.position_residual, unit,
-                               s.rotation_residual, s.within_limits ? "" : "  OUTSIDE LIMITS",
-                               s.wrist_singular ? "  wrist singular (joint 4 kept)" : "",
-                               s.shoulder_singular ? "  shoulder singular" : "");
-    }
-    if (chosen >= 0) std::cout << fmt::format("chosen: {} (*)\n", chosen + 1);
-    if (!result.note.empty()) std::cout << "note: " << result.note << "\n";
+    print_ik_text(model, result, chosen, refined_for);
   }
   return result.reachable ? 0 : 1;
 }
-
 
 int run_robots(const RobotsOptions& o) {
   json list = json::array();

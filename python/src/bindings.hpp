@@ -12,6 +12,7 @@
 #include <string>
 
 #include "kinegen/identification/identifiability.hpp"
+#include "kinegen/ik/ik.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
@@ -25,6 +26,7 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 struct PyRobot {
   std::shared_ptr<const Robot> robot;
   mutable std::map<Measurement, IdentifiabilityReport> reports;
+  mutable std::shared_ptr<const IkSolver> ik_solver;  // built on the first ik call, kept for the next ones
   const ChainModel& model() const { return robot->model(); }
   const IdentifiabilityReport& report(Measurement m) const;
 };

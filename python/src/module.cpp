@@ -259,8 +259,16 @@ std::vector<IkSolution> ik(const PyRobot& r, const py::object& target_object, co
     const std::string problem = limits::range_problem(*free, limits::kMaxAngle, "rad");
     if (!problem.empty()) throw std::invalid_argument("ik: free " + problem);
   }
+  if (!r.ik_solver) r.ik_solver = std::make_shared<const IkSolver>(*r.robot);
+  IkResult result;
+  {
+    py::gil_scoped_release release;
+    result = r.ik_solver->solve(target, options);
+  }
+  if (result.family_dimension > 0 && PyErr_WarnEx(PyExc_RuntimeWarning, result.note.c_str(), 1) != 0) {
+    throw py::error_already_set();  // warnings turned into errors
+  }
   py::gil_scoped_release release;
-  IkResult result = solve_ik(*r.robot, target, options);
   if (every_turn && result.reachable) {
     if (result.method != "analytic") {
       throw std::invalid_argument("ik: all_turns needs the complete solution set of a closed form; this target was "

@@ -3,6 +3,6 @@
 # numeric search), every 2 pi turn, the solution chooser, refinement on a
 # calibrated arm, and the IK check (kinegen check).
 kinegen_component(ik
-  SOURCES src/ik.cpp src/solution_tools.cpp src/turns.cpp src/check_ik.cpp
+  SOURCES src/ik.cpp src/ik_solver.cpp src/solution_tools.cpp src/turns.cpp src/check_ik.cpp
           src/closed_form.cpp src/free_joint.cpp
   DEPENDS kinematics)

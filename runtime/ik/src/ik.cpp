@@ -252,60 +252,6 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
 
 namespace {
 
-IkResult solve_principal(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
-  if (options.free_value) {
-    std::string why;
-    const auto free = FreeJointIk::derive(robot.model(), options.free_joint, &why);
-    if (!free) throw std::invalid_argument("a free joint value was given, but " + why);
-    if (options.position_only) throw std::invalid_argument("a free joint value needs a full pose, not a position only");
-    return free->solve(robot, target, *options.free_value, options);
-  }
-  if (!options.position_only) {
-    const Eigen::VectorXd current = options.current.value_or(Eigen::VectorXd::Zero(robot.model().dof()));
-    std::optional<IkResult> analytic;
-    if (auto generated = robot.analytic_ik(target, current, options.tolerance)) {
-      analytic = IkResult{};
-      analytic->method = "analytic";
-      analytic->code = "generated";
-      analytic->structure = std::string(robot.analytic_ik_method());
-      analytic->reachable = !generated->empty();
-      analytic->solutions = std::move(*generated);
-    } else if (const auto runtime = ClosedFormIk::derive(robot.model(), nullptr)) {
-      analytic = runtime->solve(robot, target, options);
-      if (analytic->method != "analytic") return *analytic;  // the numeric fallback, with its reason
-    }
-    if (analytic) {
-      if (analytic->reachable) return *analytic;
-      // Out of reach: measure by how much with the position-only numeric search.
-      IkOptions position = options;
-      position.position_only = true;
-      const IkResult numeric = numeric_ik(robot, target, position);
-      analytic->distance_outside = numeric.reachable ? 0 : numeric.distance_outside;
-      return *analytic;
-    }
-  }
-  IkResult numeric = numeric_ik(robot, target, options);
-  if (!numeric.reachable && !options.position_only) {
-    // The pose search's best miss is no distance to the workspace: measure the position alone.
-    IkOptions position = options;
-    position.position_only = true;
-    const IkResult reach = numeric_ik(robot, target, position);
-    numeric.distance_outside = reach.reachable ? 0 : reach.distance_outside;
-  }
-  return numeric;
-}
-
-}  // namespace
-
-IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) {
-  IkResult result = solve_principal(robot, target, options);
-  // A held free joint: FreeJointIk turned the other joints itself.
-  if (options.current && !options.free_value) turn_toward(robot.model(), result, *options.current);
-  return result;
-}
-
-namespace {
-
 // The elbow (frame 2's origin) above the line from the shoulder (frame 1) to
 // the wrist centre (frame 4), along world z: the seed's TA-40 rule (section 4.5).
 bool elbow_up(const ChainModel& model, const Eigen::VectorXd& q) {

@@ -24,6 +24,10 @@ struct IkResult {
   bool reachable = false;
   double distance_outside = 0;  // how far the target position lies outside the reachable workspace
                                 // (0 when unreachable: the position is in reach, its orientation is not)
+  // > 0 for a degenerate arm (IkSolver::family_dimension): every reachable
+  // target has a family of solutions of this many dimensions, and `solutions`
+  // are samples of it within the limits (the numeric search's), not all of them.
+  int family_dimension = 0;
   std::vector<IkSolution> solutions;
 };
 
@@ -59,11 +63,47 @@ class SphericalWristIk {
 // limits respected; returns the distinct solutions found.
 IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options);
 
+class ClosedFormIk;
+class FreeJointIk;
+
+// The inverse kinematics of one robot, built once (as KDL builds a solver per
+// chain): it derives the closed form that the structure allows (when the robot
+// has no generated one), the 7-joint arm's free-joint solver, and the rank of
+// the Jacobian at generic configurations, which tells a degenerate arm (one
+// whose every target has a family of solutions: links of zero length, two
+// coincident axes). Batch IK and pipelines solve many targets with one. The
+// robot must outlive it.
+class IkSolver {
+ public:
+  explicit IkSolver(const Robot& robot);
+  // As solve_ik below.
+  IkResult solve(const Eigen::Isometry3d& target, const IkOptions& options) const;
+  const Robot& robot() const { return *robot_; }
+  // The largest rank of the Jacobian (position rows scaled by the reach) at
+  // generic configurations within the limits; of its position rows alone.
+  int jacobian_rank() const { return rank_; }
+  int position_rank() const { return position_rank_; }
+  // dof - rank when the rank is below min(dof, 6) (min(dof, 3) for a position
+  // target): the dimension of every reachable target's solution family; else 0.
+  int family_dimension(bool position_only) const;
+
+ private:
+  IkResult solve_principal(const Eigen::Isometry3d& target, const IkOptions& options) const;
+  IkResult solve_degenerate(const Eigen::Isometry3d& target, const IkOptions& options) const;
+  const Robot* robot_;
+  std::shared_ptr<const ClosedFormIk> closed_form_;  // the run-time closed form (also where the generated one fails)
+  std::shared_ptr<const FreeJointIk> free_joint_;    // 7 joints: the free-joint solver of the robot file's (or chosen) joint
+  int rank_ = 0, position_rank_ = 0;
+};
+
 // Analytic when the structure allows (and the target is a full pose): the
 // robot's generated ik() when it is compiled in, ClosedFormIk (closed_form.hpp)
 // otherwise, FreeJointIk for a 7-joint arm given options.free_value; numeric otherwise.
 // With options.current, every revolute joint is at its 2 pi copy within the
 // limits nearest the current value (turn_toward); else the copy fit_limits gives.
+// A degenerate arm (IkSolver::family_dimension) is solved by the numeric
+// search within the limits, with the family's dimension and a note.
+// Builds an IkSolver for the one call: to solve many targets, keep one.
 IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options);
 
 // Index of the preferred solution, or -1, lexicographically (no distance
