@@ -18,12 +18,15 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
     throw std::invalid_argument(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", o.pixel->x(), o.pixel->y(),
                                             o.image_width, image_height));
   }
-  make_output_directory(run.out);
-  run.report["robot"] = {{"name", world.model().name}, {"backend", world.robot->backend()}};
-
   if (o.joint_calibration != "cameras" && o.joint_calibration != "tracker") {
     throw std::invalid_argument("--joint-calibration: expected cameras or tracker, got '" + o.joint_calibration + "'");
   }
+  // Every file goes into a hidden stage of the output directory and moves in at
+  // the end: a run that fails or is interrupted leaves no partial report.
+  StagedDirectory staged(o.out_dir);
+  run.out = staged.path();
+  run.report["robot"] = {{"name", world.model().name}, {"backend", world.robot->backend()}};
+
   // 1 and 2: the arm's own cameras calibrate the joints and the mount together, or a tracker the joints, then hand-eye.
   SelfCalibration calibrated;
   if (o.joint_calibration == "cameras") {
@@ -39,6 +42,7 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
   const TargetAndIk target = reach_target(run, world, joints, pair, points);             // 5
   const Execution execution = execute(run, world, pair, target);                         // 6
   write_report(run, world, {joints, cameras, pair, points, target, execution});
+  staged.commit();
   return run.report;
 }
 
