@@ -6,6 +6,9 @@
 #   kinegen --version, kinegen fk, kinegen check FILE (libkinegen-dev, g++,
 #   cmake and the -dev packages of the components check asks for), python3 -c 'import kinegen'.
 #   tools/deb-check.sh [BUILD_DIR]       (root: it runs mmdebstrap and chroot)
+# Exit 3 (not 1) when this machine cannot make the root at all (mmdebstrap not
+# installable, Debian's mirrors not reachable, no right to mount): .ci/run
+# then says so and goes on. Anything that fails with the root made fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=$(realpath "${1:-build}")
@@ -13,7 +16,8 @@ start=$SECONDS
 command -v mmdebstrap > /dev/null || {
   echo "kinegen: installing mmdebstrap"
   apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends mmdebstrap > /dev/null
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends mmdebstrap > /dev/null ||
+    { echo "deb check: cannot install mmdebstrap here"; exit 3; }
 }
 work=$(mktemp -d /tmp/kinegen-deb.XXXXXX)
 cleanup() {
@@ -28,10 +32,13 @@ suite=$(. /etc/os-release && echo "$VERSION_CODENAME")
 sources=/etc/apt/sources.list.d/debian.sources
 [ -f "$sources" ] || sources=/etc/apt/sources.list
 echo "kinegen: a clean Debian root ($suite, the sources of $sources)"
-mmdebstrap --variant=apt --quiet "$suite" "$work/root" "$sources" > "$work/mmdebstrap.log" 2>&1 || { tail -20 "$work/mmdebstrap.log"; exit 1; }
+mmdebstrap --variant=apt --quiet "$suite" "$work/root" "$sources" > "$work/mmdebstrap.log" 2>&1 ||
+  { tail -20 "$work/mmdebstrap.log"; echo "deb check: this machine cannot make a Debian root"; exit 3; }
 mkdir -p "$work/root/debs"
 cp "$work"/debs/*.deb "$work/root/debs/"
-for m in proc sys dev; do mount --bind "/$m" "$work/root/$m"; done
+for m in proc sys dev; do
+  mount --bind "/$m" "$work/root/$m" || { echo "deb check: no right to mount /$m into the root here"; exit 3; }
+done
 inside() { chroot "$work/root" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root "$@"; }
 echo "kinegen: apt-get install ./kinegen_*.deb ./python3-kinegen_*.deb (with what they depend on)"
 inside sh -c 'apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends /debs/kinegen_*.deb /debs/python3-kinegen_*.deb' > "$work/apt1.log" 2>&1 ||
