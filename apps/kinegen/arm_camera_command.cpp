@@ -95,7 +95,7 @@ void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const s
                       {"not_identifiable", not_identifiable}, {"parameters", parameters},
                       {"tool_from_left", isometry_json(c.tool_from_camera, c.tool_from_camera_stddev)},
                       {"world_from_board", isometry_json(c.world_from_target, c.world_from_target_stddev)},
-                      {"converged", c.arm.converged}, {"warnings", c.arm.warnings}, {"calibrated_robot", o.out},
+                      {"converged", c.arm.converged()}, {"warnings", c.arm.warnings}, {"calibrated_robot", o.out},
                       {"cameras", cameras_file}}
                      .dump(2)
               << "\n";

@@ -34,8 +34,6 @@ void check_output_kind(const ChainModel& model, const std::string& out, const ch
   }
 }
 
-const char* to_string(CalibrationMethod m) { return m == CalibrationMethod::Linear ? "linear" : "lm"; }
-const char* to_string(RobustLoss l) { return l == RobustLoss::Huber ? "huber" : l == RobustLoss::Cauchy ? "cauchy" : "none"; }
 using kinegen::to_string;
 
 struct SimulateOptions {
@@ -129,6 +127,41 @@ int run_simulate(const SimulateOptions& o) {
   return 0;
 }
 
+// calibrate's answer: the identified parameters, terms, residuals and warnings, as JSON or text.
+void print_calibration(const ChainModel& model, const CalibrateOptions& o, const Measurements& m, const CalibrationResult& r,
+                       const std::vector<std::string>& warnings) {
+  if (o.json) {
+    json parameters = json::array();
+    for (int k : r.identifiability.kept) {
+      parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", r.errors[k]},
+                            {"stddev", r.stddev[k]},
+                            {"unit", is_rotation_parameter(k) ? "rad" : to_string(model.length_unit)}});
+    }
+    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", to_string(o.method)}, {"loss", to_string(o.loss)},
+                      {"measurements", m.size()}, {"measurement", to_string(m.kind)},
+                      {"identifiable", r.identifiability.kept.size()}, {"rms_before", r.rms_before},
+                      {"rms_after", r.rms_after}, {"sigma", r.sigma}, {"iterations", r.iterations},
+                      {"parameters", parameters}, {"joint_terms", joint_terms_json(r)}, {"pose_weights", pose_weights_json(r)},
+                      {"converged", r.converged()}, {"termination", to_string(r.termination)},
+                      {"warnings", warnings}, {"calibrated_robot", o.out}}
+                     .dump(2)
+              << "\n";
+  } else {
+    for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+    std::cout << fmt::format("{}: {} {} measurements, {} identifiable parameters, method {} (loss {})\n", model.name,
+                             m.size(), to_string(m.kind), r.identifiability.kept.size(), to_string(o.method), to_string(o.loss));
+    for (int k : r.identifiability.kept) {
+      std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), r.errors[k],
+                               r.stddev[k], is_rotation_parameter(k) ? "rad" : to_string(model.length_unit));
+    }
+    std::cout << joint_terms_text(r) << pose_weights_text(r, model);
+    std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} ({} iterations); noise estimate {:.3g}\n",
+                             r.rms_before, r.rms_after, to_string(model.length_unit), r.iterations, r.sigma);
+    if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
+    if (!o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
+  }
+}
+
 int run_calibrate(const CalibrateOptions& o) {
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
@@ -180,36 +213,7 @@ int run_calibrate(const CalibrateOptions& o) {
                     to_string(model.length_unit)));
     write_file_atomically(o.out, text);
   }
-  if (o.json) {
-    json parameters = json::array();
-    for (int k : r.identifiability.kept) {
-      parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", r.errors[k]},
-                            {"stddev", r.stddev[k]},
-                            {"unit", is_rotation_parameter(k) ? "rad" : to_string(model.length_unit)}});
-    }
-    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", to_string(o.method)}, {"loss", to_string(o.loss)},
-                      {"measurements", m.size()}, {"measurement", to_string(m.kind)},
-                      {"identifiable", r.identifiability.kept.size()}, {"rms_before", r.rms_before},
-                      {"rms_after", r.rms_after}, {"sigma", r.sigma}, {"iterations", r.iterations},
-                      {"parameters", parameters}, {"joint_terms", joint_terms_json(r)}, {"pose_weights", pose_weights_json(r)},
-                      {"converged", r.converged},
-                      {"warnings", warnings}, {"calibrated_robot", o.out}}
-                     .dump(2)
-              << "\n";
-  } else {
-    for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
-    std::cout << fmt::format("{}: {} {} measurements, {} identifiable parameters, method {} (loss {})\n", model.name,
-                             m.size(), to_string(m.kind), r.identifiability.kept.size(), to_string(o.method), to_string(o.loss));
-    for (int k : r.identifiability.kept) {
-      std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), r.errors[k],
-                               r.stddev[k], is_rotation_parameter(k) ? "rad" : to_string(model.length_unit));
-    }
-    std::cout << joint_terms_text(r) << pose_weights_text(r, model);
-    std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} ({} iterations); noise estimate {:.3g}\n",
-                             r.rms_before, r.rms_after, to_string(model.length_unit), r.iterations, r.sigma);
-    if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
-    if (!o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
-  }
+  print_calibration(model, o, m, r, warnings);
   return 0;
 }
 
@@ -354,11 +358,11 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_option("--frame", o->frame, "world: measured in the robot's world frame; sensor: in the instrument's own "
                   "frame, one frame per file, identified with the arm")->check(CLI::IsMember({"world", "sensor"}));
   as_output(cmd->add_option("--frames-out", o->frames_out, "With --frame sensor: write the identified sensor frames here"));
-  const std::map<std::string, CalibrationMethod> methods = {{"linear", CalibrationMethod::Linear},
-                                                            {"lm", CalibrationMethod::LevenbergMarquardt}};
+  std::map<std::string, CalibrationMethod> methods;  // the library's words (solver.hpp)
+  for (CalibrationMethod m : {CalibrationMethod::Linear, CalibrationMethod::LevenbergMarquardt}) methods[to_string(m)] = m;
   cmd->add_option("--method", o->method, "linear (the seed's) or lm (Ceres)")->transform(CLI::CheckedTransformer(methods));
-  const std::map<std::string, RobustLoss> losses = {
-      {"none", RobustLoss::None}, {"huber", RobustLoss::Huber}, {"cauchy", RobustLoss::Cauchy}};
+  std::map<std::string, RobustLoss> losses;
+  for (RobustLoss l : {RobustLoss::None, RobustLoss::Huber, RobustLoss::Cauchy}) losses[to_string(l)] = l;
   cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")->transform(CLI::CheckedTransformer(losses));
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
   std::map<std::string, JointTermSet> terms;

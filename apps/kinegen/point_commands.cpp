@@ -153,7 +153,7 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
                     {"identifiable", c.arm.identifiability.kept.size()},
                     {"not_identifiable", eliminated_json(c.arm.identifiability)}, {"rms_before", c.arm.rms_before},
                     {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma}, {"iterations", c.arm.iterations},
-                    {"converged", c.arm.converged}, {"parameters", parameters_json(model, c.arm)},
+                    {"converged", c.arm.converged()}, {"parameters", parameters_json(model, c.arm)},
                     {"joint_terms", joint_terms_json(c.arm)},
                     {"warnings", c.arm.warnings}, {"calibrated_robot", out}}
                    .dump(2)

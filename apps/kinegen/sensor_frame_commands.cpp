@@ -63,7 +63,7 @@ void print(const ChainModel& model, const std::vector<std::string>& files, const
     }
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"frame", "sensor"}, {"frames", frames},
                       {"identifiable", c.arm.identifiability.kept.size()}, {"rms_before", c.arm.rms_before},
-                      {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma}, {"converged", c.arm.converged},
+                      {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma}, {"converged", c.arm.converged()},
                       {"parameters", parameters}, {"joint_terms", joint_terms_json(c.arm)},
                       {"pose_weights", pose_weights_json(c.arm)}, {"warnings", c.arm.warnings}}
                      .dump(2)

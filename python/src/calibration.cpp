@@ -49,9 +49,7 @@ py::dict terms_dict(const JointTerms& t, const JointTerms& sd) {
 }
 
 PoseWeights pose_weights_named(const std::string& name) {
-  for (PoseWeights w : {PoseWeights::Reach, PoseWeights::Estimated}) {
-    if (name == to_string(w)) return w;
-  }
+  if (const auto w = pose_weights_from_string(name)) return *w;
   throw std::invalid_argument("pose_weights: expected 'reach' or 'estimated', got '" + name + "'");
 }
 
@@ -75,22 +73,12 @@ PyCalibration calibrate(const PyRobot& r, const py::object& Q, const py::object&
   CalibrationOptions options;
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
-  if (method == "lm") {
-    options.method = CalibrationMethod::LevenbergMarquardt;
-  } else if (method == "linear") {
-    options.method = CalibrationMethod::Linear;
-  } else {
-    throw std::invalid_argument("method: expected 'lm' or 'linear', got '" + method + "'");
-  }
-  if (loss == "none") {
-    options.loss = RobustLoss::None;
-  } else if (loss == "huber") {
-    options.loss = RobustLoss::Huber;
-  } else if (loss == "cauchy") {
-    options.loss = RobustLoss::Cauchy;
-  } else {
-    throw std::invalid_argument("loss: expected 'none', 'huber' or 'cauchy', got '" + loss + "'");
-  }
+  const auto chosen_method = calibration_method_from_string(method);
+  if (!chosen_method) throw std::invalid_argument("method: expected 'lm' or 'linear', got '" + method + "'");
+  options.method = *chosen_method;
+  const auto chosen_loss = robust_loss_from_string(loss);
+  if (!chosen_loss) throw std::invalid_argument("loss: expected 'none', 'huber' or 'cauchy', got '" + loss + "'");
+  options.loss = *chosen_loss;
   const Measurements m = measurements(r, Q, P, position_sigma, rotation_sigma);
   PyCalibration out;
   {
@@ -272,18 +260,25 @@ py::tuple plan_points(const PyRobot& r, const std::map<std::string, Eigen::Vecto
   return py::make_tuple(Q, labels);
 }
 
-}  // namespace
+using CalibrationClass = py::class_<PyCalibration>;
 
-void bind_calibration(py::module_& m) {
-  py::class_<PyCalibration>(m, "Calibration", "The result of kinegen.calibrate")
-      .def_readonly("parameters", &PyCalibration::parameters, "Identified error parameters by name")
+// The unknowns beside the arm: sensor frames and fixed points.
+void bind_other_unknowns(CalibrationClass& cls);
+
+// kinegen.Calibration: what every calibrate function returns.
+void bind_result(py::module_& m) {
+  CalibrationClass cls(m, "Calibration", "The result of kinegen.calibrate");
+  bind_other_unknowns(cls);
+  cls.def_readonly("parameters", &PyCalibration::parameters, "Identified error parameters by name")
       .def_readonly("stddev", &PyCalibration::stddev, "Their standard deviations")
       .def_property_readonly("errors", [](const PyCalibration& c) { return c.result.errors; }, "All 6(n+1) parameters")
       .def_property_readonly("sigma", [](const PyCalibration& c) { return c.result.sigma; }, "Noise level of the residuals")
       .def_property_readonly("covariance", [](const PyCalibration& c) { return c.result.covariance; })
       .def_property_readonly("residual_rms", [](const PyCalibration& c) { return c.result.rms_after; })
       .def_property_readonly("residual_rms_before", [](const PyCalibration& c) { return c.result.rms_before; })
-      .def_property_readonly("converged", [](const PyCalibration& c) { return c.result.converged; })
+      .def_property_readonly("converged", [](const PyCalibration& c) { return c.result.converged(); })
+      .def_property_readonly("termination", [](const PyCalibration& c) { return std::string(to_string(c.result.termination)); },
+                             "How the solve ended: converged, iteration-limit or failure (its message in warnings)")
       .def_property_readonly("warnings", [](const PyCalibration& c) { return c.result.warnings; })
       .def_property_readonly(
           "joint_terms", [](const PyCalibration& c) { return terms_dict(c.result.joint_terms, c.result.joint_terms_stddev); },
@@ -307,8 +302,11 @@ void bind_calibration(py::module_& m) {
             }
             return d;
           },
-          "How pose rows were weighted: mode, and the estimated residual levels per coordinate (length unit, rad)")
-      .def_property_readonly(
+          "How pose rows were weighted: mode, and the estimated residual levels per coordinate (length unit, rad)");
+}
+
+void bind_other_unknowns(CalibrationClass& cls) {
+  cls.def_property_readonly(
           "frames",
           [](const PyCalibration& c) {
             std::vector<Eigen::Matrix4d> f;
@@ -351,6 +349,12 @@ void bind_calibration(py::module_& m) {
           },
           "(parameter, rule, why) of every parameter the data cannot identify")
       .def_readonly("calibrated", &PyCalibration::calibrated, "The calibrated arm, a kinegen.Robot");
+}
+
+}  // namespace
+
+void bind_calibration(py::module_& m) {
+  bind_result(m);
   m.def("calibrate", &calibrate, py::arg("robot"), py::arg("Q"), py::arg("P"), py::arg("method") = "lm",
         py::arg("loss") = "none", py::arg("terms") = "none", py::arg("pose_weights") = "reach",
         py::arg("position_sigma") = py::none(), py::arg("rotation_sigma") = py::none(),

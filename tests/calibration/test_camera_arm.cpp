@@ -109,7 +109,7 @@ TEST(CameraArm, StereoViewsOfAFixedBoardCalibrateTheArmAndTheMount) {
   ASSERT_EQ(views.touches.size(), 6u);
   views.touch_sigma = 0.05;
   const CameraArmCalibration c = calibrate_with_cameras(*robot, views, {});
-  ASSERT_TRUE(c.arm.converged) << c.arm.warnings.front();
+  ASSERT_TRUE(c.arm.converged()) << c.arm.warnings.front();
   // Held out: 30 random configurations, the true tool against the calibrated model (positions up to the
   // unknown world frame, which the board absorbs: compared after the board's registration).
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(truth.size());

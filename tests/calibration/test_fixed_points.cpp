@@ -93,7 +93,7 @@ TEST_P(FixedPoints, TwoSocketsFiftyMillimetresApartCalibrateTheArm) {
   add_sockets(model, truth, "b", 30, play, false, rng, held_out);
   const std::vector<KnownDistance> distance = {{"s0", "s1", 50 * mm}};
   const PointCalibration c = calibrate_with_fixed_points(*robot, fit, distance, {});
-  ASSERT_TRUE(c.arm.converged) << c.arm.warnings.front();
+  ASSERT_TRUE(c.arm.converged()) << c.arm.warnings.front();
   // E_0 and whatever a rigid motion of the sockets imitates are not identified.
   for (int i = 0; i < kErrorsPerFrame; ++i) {
     EXPECT_FALSE(c.arm.identifiability.parameters[i].kept);

@@ -85,7 +85,7 @@ TEST_P(MukcaSockets, MatchesTheSourcesCalibratedUrdfOnHeldOutPlacements) {
     held_distances.push_back({tag + "0", tag + "1", 0.05});
   }
   const PointCalibration c = calibrate_with_fixed_points(*nominal, fit, {{"fit0", "fit1", 0.05}}, {});
-  EXPECT_TRUE(c.arm.converged);
+  EXPECT_TRUE(c.arm.converged());
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c.arm.errors.size());
   const Figures before = figures(*nominal, zero, held, held_distances);
   const Figures source = figures(*theirs, zero, held, held_distances);

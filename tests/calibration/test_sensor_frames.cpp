@@ -62,7 +62,7 @@ TEST_P(SensorFrames, ConvergeFromAnyRelativePoseWithOneFramePerSeries) {
     }
   }
   const SeriesCalibration c = calibrate_with_sensor_frames(*robot, series, {});
-  EXPECT_TRUE(c.arm.converged);
+  EXPECT_TRUE(c.arm.converged());
   ASSERT_EQ(c.frames.size(), 2u);
   // As good as a calibration whose measurements were in the world frame all along
   // (noise-free; what is left is the error model's second order, about 1e-7 of the reach).

@@ -116,9 +116,54 @@ double* frame_block(const ArmProblem& problem, ArmSolution& x, std::size_t s) {
   return x.frames[s].data() + (6 - problem.frame_size());
 }
 
+ceres::LossFunction* loss_function(const ArmProblem& problem) {
+  switch (problem.loss) {
+    case RobustLoss::None: return nullptr;
+    case RobustLoss::Huber: return new ceres::HuberLoss(problem.loss_scale);
+    case RobustLoss::Cauchy: return new ceres::CauchyLoss(problem.loss_scale);
+  }
+  return nullptr;
+}
+
+// One cost per measurement row, and the series of each.
+std::vector<std::unique_ptr<ArmCost>> arm_costs(const Robot& robot, const ArmProblem& problem, std::vector<std::size_t>& series_of) {
+  std::vector<std::unique_ptr<ArmCost>> costs;
+  for (std::size_t s = 0; s < problem.series.size(); ++s) {
+    const Measurements& m = problem.series[s];
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      Eigen::MatrixXd basis = problem.columns.empty() ? Eigen::MatrixXd(m.q[k].size(), 0)
+                                                      : selected_basis(robot.model(), m.q[k], problem.columns);
+      costs.push_back(std::make_unique<ArmCost>(robot, m, k, problem.kept, problem.frame_size(), std::move(basis)));
+      series_of.push_back(s);
+    }
+  }
+  return costs;
+}
+
+}  // namespace
+
+double robust_sigma(const Eigen::VectorXd& r) {
+  std::vector<double> magnitudes(r.data(), r.data() + r.size());
+  for (double& v : magnitudes) v = std::abs(v);
+  if (magnitudes.empty()) return 0;
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + magnitudes.size() / 2, magnitudes.end());
+  return 1.4826 * magnitudes[magnitudes.size() / 2];
+}
+
+void note_termination(Termination termination, const std::string& message, CalibrationResult& result) {
+  if (termination == Termination::Converged) return;
+  result.termination = termination;
+  result.termination_message = message;
+  result.warnings.push_back("the Levenberg-Marquardt solve did not converge (" + message +
+                            "); the result may not be the least-squares optimum");
+}
+
 // The stacked weighted residuals and Jacobian (columns [geometric; frames; terms]) at the solution.
-void add_statistics(const ArmProblem& problem, const std::vector<ArmCost*>& costs, const std::vector<std::size_t>& series_of,
-                    int per, ArmSolution& x) {
+void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& x) {
+  if (x.terms.size() == 0) x.terms = Eigen::VectorXd::Zero(problem.columns.size());
+  std::vector<std::size_t> series_of;
+  const std::vector<std::unique_ptr<ArmCost>> costs = arm_costs(robot, problem, series_of);
+  const int per = problem.series.empty() || problem.series[0].kind == Measurement::Position ? 3 : 6;
   const int fs = problem.frame_size(), g = static_cast<int>(x.geometric.size());
   const int f = fs * static_cast<int>(x.frames.size()), t = static_cast<int>(x.terms.size()), p = g + f + t;
   const int rows = per * static_cast<int>(costs.size()), d = static_cast<int>(problem.distances.size());
@@ -146,8 +191,21 @@ void add_statistics(const ArmProblem& problem, const std::vector<ArmCost*>& cost
     cost->Evaluate(parameters, &r[rows + i], jac);
     for (int c = 0; c < 3; ++c) J(rows + i, g + fs * pd.a + c) += ja[c], J(rows + i, g + fs * pd.b + c) += jb[c];
   }
-  x.sigma = std::sqrt(r.squaredNorm() / std::max(1, static_cast<int>(r.size()) - p));
-  x.covariance = x.sigma * x.sigma * (J.transpose() * J).inverse();
+  x.sigma = problem.loss == RobustLoss::None ? std::sqrt(r.squaredNorm() / std::max(1, static_cast<int>(r.size()) - p))
+                                             : robust_sigma(r);
+  x.information = J.transpose() * J;
+  x.covariance = x.sigma * x.sigma * x.information.inverse();
+}
+
+namespace {
+
+Termination termination_of(ceres::TerminationType t) {
+  switch (t) {
+    case ceres::CONVERGENCE:
+    case ceres::USER_SUCCESS: return Termination::Converged;
+    case ceres::NO_CONVERGENCE: return Termination::IterationLimit;
+    default: return Termination::Failure;
+  }
 }
 
 }  // namespace
@@ -163,8 +221,8 @@ SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations
   ceres::Solve(so, &problem, &summary);
   SolveOutcome out;
   out.iterations = static_cast<int>(summary.iterations.size());
-  out.converged = summary.termination_type == ceres::CONVERGENCE;
-  if (!out.converged) out.message = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
+  out.termination = termination_of(summary.termination_type);
+  if (out.termination != Termination::Converged) out.message = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
   return out;
 }
 
@@ -207,30 +265,22 @@ ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution
   if (x.terms.size() == 0) x.terms = Eigen::VectorXd::Zero(problem.columns.size());
   if (problem.frame_size() == 0) x.frames.clear();
   ceres::Problem p;
-  std::vector<ArmCost*> costs;
   std::vector<std::size_t> series_of;
-  for (std::size_t s = 0; s < problem.series.size(); ++s) {
-    const Measurements& m = problem.series[s];
-    for (std::size_t k = 0; k < m.size(); ++k) {
-      Eigen::MatrixXd basis = problem.columns.empty() ? Eigen::MatrixXd(m.q[k].size(), 0)
-                                                      : selected_basis(robot.model(), m.q[k], problem.columns);
-      costs.push_back(new ArmCost(robot, m, k, problem.kept, problem.frame_size(), std::move(basis)));
-      series_of.push_back(s);
-      std::vector<double*> blocks = {x.geometric.data()};
-      if (problem.frame_size() > 0) blocks.push_back(frame_block(problem, x, s));
-      if (!problem.columns.empty()) blocks.push_back(x.terms.data());
-      p.AddResidualBlock(costs.back(), nullptr, blocks);
-    }
+  std::vector<std::unique_ptr<ArmCost>> costs = arm_costs(robot, problem, series_of);
+  for (std::size_t k = 0; k < costs.size(); ++k) {
+    std::vector<double*> blocks = {x.geometric.data()};
+    if (problem.frame_size() > 0) blocks.push_back(frame_block(problem, x, series_of[k]));
+    if (!problem.columns.empty()) blocks.push_back(x.terms.data());
+    p.AddResidualBlock(costs[k].release(), loss_function(problem), blocks);  // the problem owns both
   }
   for (const PointDistance& d : problem.distances) {
     p.AddResidualBlock(distance_cost(problem, d), nullptr, frame_block(problem, x, d.a), frame_block(problem, x, d.b));
   }
   const SolveOutcome outcome = run_levenberg_marquardt(p, max_iterations);
   x.iterations = outcome.iterations;
-  x.converged = outcome.converged;
+  x.termination = outcome.termination;
   x.message = outcome.message;
-  const int per = problem.series.empty() || problem.series[0].kind == Measurement::Position ? 3 : 6;
-  if (statistics) add_statistics(problem, costs, series_of, per, x);
+  if (statistics) arm_statistics(robot, problem, x);
   return x;
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "kinegen/calibration/solver.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
@@ -69,6 +70,10 @@ struct ArmProblem {
   bool free_frames = false;
   bool fixed_points = false;
   std::vector<PointDistance> distances;
+  // A robust loss on every measurement's residual block, at this scale (the
+  // weighted residuals' unit); the noise level then is their robust spread.
+  RobustLoss loss = RobustLoss::None;
+  double loss_scale = 0;
   int frame_size() const { return fixed_points ? 3 : free_frames ? 6 : 0; }
 };
 
@@ -77,17 +82,18 @@ struct ArmSolution {
   std::vector<FrameParameters> frames;  // free frames or fixed points (translation): one per series
   Eigen::VectorXd terms;                // values of the columns
   Eigen::MatrixXd covariance;           // of [geometric; frames (frame_size each); terms] (with statistics)
+  Eigen::MatrixXd information;          // J^T J of the weighted residuals, the same order (with statistics)
   double sigma = 0;                     // noise level from the residuals (with statistics)
   int iterations = 0;
-  bool converged = true;
+  Termination termination = Termination::Converged;
   std::string message;  // the solver's, when it did not converge
 };
 
 // Runs Ceres' Levenberg-Marquardt (dense QR, silent, tight tolerances) on a
-// problem: the iterations, whether it converged, and the solver's message when not.
+// problem: the iterations, how it ended, and the solver's message when not converged.
 struct SolveOutcome {
   int iterations = 0;
-  bool converged = true;
+  Termination termination = Termination::Converged;
   std::string message;
 };
 SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations);
@@ -113,7 +119,16 @@ class CentralDifferenceCost : public ceres::CostFunction {
 };
 
 // Solves from `start` (its frames start the free frames; empty geometric or
-// terms start at zero). With `statistics`, also the covariance and sigma.
+// terms start at zero). With `statistics`, also arm_statistics.
 ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution start, int max_iterations, bool statistics);
+// The noise level (sigma: from the residual sum of squares and the degrees of
+// freedom, or with a robust loss their robust spread), the information J^T J
+// and the covariance sigma^2 (J^T J)^-1 at x, from the same costs as the solve.
+void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& x);
+// 1.4826 x the median absolute value: a noise level that outliers do not move.
+double robust_sigma(const Eigen::VectorXd& r);
+// Records how a solve ended: a termination other than Converged sets the
+// result's termination and message and adds a warning (never silently returned).
+void note_termination(Termination termination, const std::string& message, CalibrationResult& result);
 
 }  // namespace kinegen::calibration_detail

@@ -98,7 +98,7 @@ struct Solution {
   double rms = 0, sigma = 0, touch_rms = 0;  // rms: pixels only; touch_rms: length unit
   std::vector<double> view_rms;
   Eigen::MatrixXd jacobian;  // stacked at the solution
-  bool converged = true;
+  Termination termination = Termination::Converged;
   std::string message;
   int iterations = 0;
 };
@@ -139,7 +139,7 @@ Solution solve(const Robot& robot, const CameraViews& views, const std::vector<i
   }
   const calibration_detail::SolveOutcome outcome = calibration_detail::run_levenberg_marquardt(problem, max_iterations);
   x.iterations = outcome.iterations;
-  x.converged = outcome.converged;
+  x.termination = outcome.termination;
   x.message = outcome.message;
   // Statistics: the stacked Jacobian and residuals at the solution.
   const int g = static_cast<int>(kept.size()), t = static_cast<int>(columns.size()), p = g + 12 + t;
@@ -298,10 +298,10 @@ std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const Ca
 }
 
 CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraViews& views, const CalibrationOptions& options) {
-  if (options.method != CalibrationMethod::LevenbergMarquardt || options.loss != RobustLoss::None ||
-      options.terms == JointTermSet::Auto) {
-    throw std::invalid_argument("cameras: only the Levenberg-Marquardt method without a robust loss, and joint terms none, "
-                                "compliance, harmonics or all (not auto)");
+  if (std::string why; !options.validate(&why, false)) throw std::invalid_argument("cameras: " + why);
+  if (options.terms == JointTermSet::Auto) {
+    throw std::invalid_argument("cameras: joint terms none, compliance, harmonics or all (not auto: the views are too few "
+                                "and alike to cross-validate)");
   }
   if (views.cameras.empty() || views.views.empty()) throw std::invalid_argument("cameras: no views");
   CameraArmCalibration out;
@@ -349,8 +349,7 @@ CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraView
   arm.rms_before = before.rms;
   arm.rms_after = x.rms;
   arm.iterations = before.iterations + x.iterations;
-  arm.converged = x.converged;
-  if (!x.converged) arm.warnings.push_back("the Levenberg-Marquardt solve did not converge (" + x.message + ")");
+  calibration_detail::note_termination(x.termination, x.message, arm);
   return out;
 }
 

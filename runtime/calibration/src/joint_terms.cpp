@@ -16,24 +16,6 @@
 
 namespace kinegen {
 
-const char* to_string(JointTermSet terms) {
-  switch (terms) {
-    case JointTermSet::None: return "none";
-    case JointTermSet::Compliance: return "compliance";
-    case JointTermSet::Harmonics: return "harmonics";
-    case JointTermSet::All: return "all";
-    case JointTermSet::Auto: return "auto";
-  }
-  return "?";
-}
-
-std::optional<JointTermSet> joint_term_set_from_string(const std::string& word) {
-  for (JointTermSet t : {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All, JointTermSet::Auto}) {
-    if (word == to_string(t)) return t;
-  }
-  return std::nullopt;
-}
-
 namespace calibration_detail {
 
 namespace {
@@ -178,11 +160,7 @@ std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem
                                    CalibrationResult& result) {
   const int n = robot.model().dof(), p = static_cast<int>(problem.kept.size());
   const int terms_at = p + problem.frame_size() * static_cast<int>(x.frames.size());
-  if (!x.converged) {
-    result.converged = false;
-    result.warnings.push_back("the Levenberg-Marquardt solve did not converge (" + x.message +
-                              "); the result may not be the least-squares optimum");
-  }
+  note_termination(x.termination, x.message, result);
   result.iterations += x.iterations;
   result.errors = expand_kept(x.geometric.data(), problem.kept, n);
   result.covariance = x.covariance.topLeftCorner(p, p);

@@ -5,13 +5,13 @@
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "residuals.hpp"
 
-namespace kinegen {
-
-const char* to_string(PoseWeights weights) { return weights == PoseWeights::Reach ? "reach" : "estimated"; }
-
-}  // namespace kinegen
-
 namespace kinegen::calibration_detail {
+
+std::vector<Eigen::Isometry3d> frames_of(const SeriesCalibration& c) {
+  std::vector<Eigen::Isometry3d> frames;
+  for (const SensorFrame& f : c.frames) frames.push_back(f.world_from_sensor);
+  return frames;
+}
 
 bool estimates_pose_weights(const CalibrationOptions& options, const std::vector<Measurements>& series) {
   if (options.pose_weights != PoseWeights::Estimated) return false;

@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/solver.hpp"
 
 namespace kinegen::calibration_detail {
@@ -31,5 +32,34 @@ Eigen::Vector2d residual_levels(const Robot& robot, const std::vector<Measuremen
 std::vector<Measurements> weighted_by_levels(const std::vector<Measurements>& series, double reach,
                                              const std::function<Eigen::Vector2d(const std::vector<Measurements>&)>& levels_of_solve,
                                              Eigen::Vector2d& levels);
+
+// The arm's part of a calibration's result, and the sensor frames its rows were
+// measured in (none: the world frame), for with_estimated_weights.
+inline CalibrationResult& arm_of(CalibrationResult& r) { return r; }
+inline CalibrationResult& arm_of(SeriesCalibration& c) { return c.arm; }
+inline std::vector<Eigen::Isometry3d> frames_of(const CalibrationResult&) { return {}; }
+std::vector<Eigen::Isometry3d> frames_of(const SeriesCalibration& c);
+
+// PoseWeights::Estimated, for calibrate and calibrate_with_sensor_frames alike:
+// geometric solves (`solve(series, options)` with reach weights and no joint
+// terms) re-weight the rows until the levels settle (weighted_by_levels), then
+// the whole calibration runs on the weighted rows; the levels go into the result.
+template <class Result, class Solve>
+Result with_estimated_weights(const Robot& robot, const std::vector<Measurements>& series, const CalibrationOptions& options,
+                              const Solve& solve) {
+  CalibrationOptions fixed = options;
+  fixed.pose_weights = PoseWeights::Reach;
+  CalibrationOptions geometric = fixed;
+  geometric.terms = JointTermSet::None;
+  Eigen::Vector2d levels;
+  const auto weighted = weighted_by_levels(series, robot.model().reach(), [&](const std::vector<Measurements>& s) {
+    Result r = solve(s, geometric);
+    return residual_levels(robot, s, arm_of(r).errors, {}, frames_of(r));
+  }, levels);
+  Result out = solve(weighted, fixed);
+  arm_of(out).estimated_position_sigma = levels[0];
+  arm_of(out).estimated_rotation_sigma = levels[1];
+  return out;
+}
 
 }  // namespace kinegen::calibration_detail

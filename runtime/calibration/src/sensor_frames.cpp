@@ -73,35 +73,18 @@ void add_frames(const Robot& robot, const calibration_detail::ArmProblem& proble
   out.arm.rms_before = std::sqrt(before / std::max<std::size_t>(rows, 1));
 }
 
-// PoseWeights::Estimated: geometric solves re-weight the rows until the levels
-// settle (pose_weights.hpp), then the whole calibration runs on the weighted rows.
-SeriesCalibration with_estimated_weights(const Robot& robot, const std::vector<Measurements>& series,
-                                         const CalibrationOptions& options) {
-  using namespace calibration_detail;
-  CalibrationOptions fixed = options;
-  fixed.pose_weights = PoseWeights::Reach;
-  CalibrationOptions geometric = fixed;
-  geometric.terms = JointTermSet::None;
-  Eigen::Vector2d levels;
-  const auto weighted = weighted_by_levels(series, robot.model().reach(), [&](const std::vector<Measurements>& s) {
-    const SeriesCalibration c = calibrate_with_sensor_frames(robot, s, geometric);
-    std::vector<Eigen::Isometry3d> frames;
-    for (const SensorFrame& f : c.frames) frames.push_back(f.world_from_sensor);
-    return residual_levels(robot, s, c.arm.errors, {}, frames);
-  }, levels);
-  SeriesCalibration out = calibrate_with_sensor_frames(robot, weighted, fixed);
-  out.arm.estimated_position_sigma = levels[0];
-  out.arm.estimated_rotation_sigma = levels[1];
-  return out;
-}
-
 }  // namespace
 
 SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::vector<Measurements>& series,
                                                const CalibrationOptions& options) {
   using namespace calibration_detail;
   if (series.empty()) throw std::invalid_argument("no measurement series");
-  if (estimates_pose_weights(options, series)) return with_estimated_weights(robot, series, options);
+  if (std::string why; !options.validate(&why, false)) throw std::invalid_argument("sensor frames: " + why);
+  if (estimates_pose_weights(options, series)) {
+    return with_estimated_weights<SeriesCalibration>(robot, series, options, [&](const std::vector<Measurements>& s, const CalibrationOptions& o) {
+      return calibrate_with_sensor_frames(robot, s, o);
+    });
+  }
   const ChainModel& model = robot.model();
   SeriesCalibration out;
   out.arm.identifiability = analyze_identifiability(model, series[0].kind);

@@ -78,22 +78,6 @@ namespace {
 using calibration_detail::residual;
 using calibration_detail::residual_jacobian;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-// A solve that did not converge is reported, never silently returned: Ceres'
-// NO_CONVERGENCE (iteration limit) and FAILURE / USER_FAILURE become warnings
-// and clear `converged`.
-void note_termination(const ceres::Solver::Summary& summary, CalibrationResult& result) {
-  if (summary.termination_type == ceres::CONVERGENCE) return;
-  result.converged = false;
-  result.warnings.push_back("the Levenberg-Marquardt solve did not converge (" +
-                            std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " +
-                            summary.message + "); the result may not be the least-squares optimum");
-}
 
 }  // namespace
 
@@ -166,11 +150,6 @@ double position_rms(const Robot& robot, const Measurements& m, const Eigen::Vect
   return std::sqrt(sum / m.size());
 }
 
-double robust_sigma(const Eigen::VectorXd& r) {
-  std::vector<double> magnitudes(r.data(), r.data() + r.size());
-  for (double& v : magnitudes) v = std::abs(v);
-  return 1.4826 * median(magnitudes);
-}
 
 // The seed's method: the identification matrix at the nominal model,
 // residuals from the nonlinear model, iterated until the step vanishes.
@@ -193,73 +172,40 @@ void solve_linear(const Robot& robot, const Measurements& m, const CalibrationOp
     for (int c = 0; c < p; ++c) eps[kept[c]] += step[c];
     if (step.norm() <= 1e-13 * (1 + eps.norm())) return;
   }
-  result.converged = false;
   result.iterations = options.max_iterations;
-  result.warnings.push_back("the linear iteration did not converge in " + std::to_string(options.max_iterations) +
-                            " iterations; the result may not be the least-squares optimum");
+  calibration_detail::note_termination(Termination::IterationLimit, "the linear iteration did not converge in " +
+                                       std::to_string(options.max_iterations) + " iterations", result);
 }
 
-// Ceres Levenberg-Marquardt on the kept parameters; with a robust loss,
-// iteratively reweighted: the loss scale follows the residuals' robust spread
-// (MAD), re-estimated after each robust fit.
-void solve_lm(const Robot& robot, const Measurements& m, const CalibrationOptions& options, Eigen::VectorXd& eps,
-              CalibrationResult& result) {
-  const std::vector<int>& kept = result.identifiability.kept;
-  const int p = static_cast<int>(kept.size());
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(p);
-  auto solve = [&](ceres::LossFunction* (*make_loss)(double), double scale) {
-    ceres::Problem problem;
-    for (std::size_t k = 0; k < m.size(); ++k) {
-      auto* cost = new calibration_detail::ArmCost(robot, m, k, kept, 0, Eigen::MatrixXd(robot.model().dof(), 0));
-      problem.AddResidualBlock(cost, make_loss ? make_loss(scale) : nullptr, x.data());
-    }
-    ceres::Solver::Options so;
-    so.minimizer_type = ceres::TRUST_REGION;
-    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    so.linear_solver_type = ceres::DENSE_QR;
-    so.max_num_iterations = options.max_iterations;
-    so.function_tolerance = 1e-16;
-    so.parameter_tolerance = 1e-15;
-    so.gradient_tolerance = 1e-16;
-    so.logging_type = ceres::SILENT;
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-    result.iterations += static_cast<int>(summary.iterations.size());
-    note_termination(summary, result);
+// Levenberg-Marquardt on the one arm problem (arm_problem.hpp), the kept
+// parameters only; with a robust loss, iteratively reweighted: the loss scale
+// follows the residuals' robust spread (MAD), re-estimated after each robust fit.
+calibration_detail::ArmSolution solve_lm(const Robot& robot, calibration_detail::ArmProblem& problem, const Measurements& m,
+                                         const CalibrationOptions& options, CalibrationResult& result) {
+  using namespace calibration_detail;
+  const RobustLoss loss = problem.loss;
+  auto solve = [&](const ArmSolution& start) {  // a solve that stopped short is reported, never silently returned
+    ArmSolution x = solve_arm(robot, problem, start, options.max_iterations, false);
+    result.iterations += x.iterations;
+    note_termination(x.termination, x.message, result);
+    return x;
   };
-  solve(nullptr, 0);
-  auto huber = [](double a) -> ceres::LossFunction* { return new ceres::HuberLoss(a); };
-  auto cauchy = [](double a) -> ceres::LossFunction* { return new ceres::CauchyLoss(a); };
-  for (int round = 0; options.loss != RobustLoss::None && round < 3; ++round) {
-    for (int c = 0; c < p; ++c) eps[kept[c]] = x[c];
-    const double sigma = robust_sigma(stacked_residual(robot, m, eps));
-    solve(options.loss == RobustLoss::Huber ? +huber : +cauchy, 2.0 * sigma);
+  problem.loss = RobustLoss::None;
+  ArmSolution x = solve({});
+  for (int round = 0; loss != RobustLoss::None && round < 3; ++round) {
+    problem.loss = loss;
+    problem.loss_scale = 2.0 * robust_sigma(stacked_residual(robot, m, expand_kept(x.geometric.data(), problem.kept, robot.model().dof())));
+    x = solve(x);
   }
-  for (int c = 0; c < p; ++c) eps[kept[c]] = x[c];
+  problem.loss = loss;
+  return x;
 }
 
-// Noise level, covariance and standard deviations at the solution, and a
-// warning for each parameter whose variance correlation inflates 100-fold.
-void fill_statistics(const Robot& robot, const Measurements& m, const CalibrationOptions& options,
-                     CalibrationResult& result) {
-  const std::vector<int>& kept = result.identifiability.kept;
-  const int p = static_cast<int>(kept.size()), rows = rows_of(m.kind);
-  const Eigen::VectorXd r = stacked_residual(robot, m, result.errors);
-  result.sigma = options.loss == RobustLoss::None
-                     ? std::sqrt(r.squaredNorm() / std::max(1, static_cast<int>(r.size()) - p))
-                     : robust_sigma(r);
-  Eigen::MatrixXd J(rows * m.size(), p);
-  for (std::size_t k = 0; k < m.size(); ++k) {
-    J.middleRows(rows * k, rows) = calibration_detail::row_weights(m, k, robot.model().reach()).asDiagonal() *
-                                   residual_jacobian(robot, m.kind, m.q[k], result.errors, kept);
-  }
-  const Eigen::MatrixXd information = J.transpose() * J;
-  const Eigen::MatrixXd inverse = information.inverse();
-  result.covariance = result.sigma * result.sigma * inverse;
-  result.stddev = Eigen::VectorXd::Zero(result.errors.size());
-  for (int c = 0; c < p; ++c) {
-    result.stddev[kept[c]] = std::sqrt(result.covariance(c, c));
-    const double inflation = information(c, c) * inverse(c, c);
+// A warning for each parameter whose variance correlation inflates 100-fold.
+void warn_poorly_observable(const calibration_detail::ArmSolution& x, const std::vector<int>& kept, CalibrationResult& result) {
+  const Eigen::MatrixXd inverse = x.information.inverse();
+  for (std::size_t c = 0; c < kept.size(); ++c) {
+    const double inflation = x.information(c, c) * inverse(c, c);
     if (inflation > 100) {
       result.warnings.push_back(error_parameter_name(kept[c]) + " is poorly observable from these poses (variance "
                                 "inflated " + number_text(std::round(inflation)) + "x by correlation); plan poses");
@@ -267,46 +213,42 @@ void fill_statistics(const Robot& robot, const Measurements& m, const Calibratio
   }
 }
 
-// PoseWeights::Estimated: geometric solves re-weight the rows until the levels
-// settle (pose_weights.hpp), then the whole calibration runs on the weighted rows.
-CalibrationResult with_estimated_weights(const Robot& robot, const Measurements& m, const CalibrationOptions& options) {
-  CalibrationOptions fixed = options;
-  fixed.pose_weights = PoseWeights::Reach;
-  CalibrationOptions geometric = fixed;
-  geometric.terms = JointTermSet::None;
-  Eigen::Vector2d levels;
-  const auto weighted = calibration_detail::weighted_by_levels({m}, robot.model().reach(), [&](const std::vector<Measurements>& s) {
-    return calibration_detail::residual_levels(robot, s, calibrate(robot, s[0], geometric).errors, {}, {});
-  }, levels);
-  CalibrationResult result = calibrate(robot, weighted[0], fixed);
-  result.estimated_position_sigma = levels[0];
-  result.estimated_rotation_sigma = levels[1];
-  return result;
-}
-
 }  // namespace
 
 CalibrationResult calibrate(const Robot& robot, const Measurements& m, const CalibrationOptions& options) {
-  if (calibration_detail::estimates_pose_weights(options, {m})) return with_estimated_weights(robot, m, options);
+  using namespace calibration_detail;
+  if (std::string why; !options.validate(&why)) throw std::invalid_argument("calibration options: " + why);
+  if (estimates_pose_weights(options, {m})) {
+    return with_estimated_weights<CalibrationResult>(robot, {m}, options, [&](const std::vector<Measurements>& s, const CalibrationOptions& o) {
+      return calibrate(robot, s[0], o);
+    });
+  }
   CalibrationResult result;
   result.identifiability = analyze_identifiability(robot.model(), m.kind);
   check_excitation(robot.model(), m, result.identifiability);
+  const std::vector<Measurements> series = {m};
+  ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
+  problem.loss = options.loss;
+  ArmSolution x;
   Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
   result.rms_before = position_rms(robot, m, eps);
   if (options.method == CalibrationMethod::Linear) {
     solve_linear(robot, m, options, eps, result);
+    x.geometric = Eigen::VectorXd(problem.kept.size());
+    for (std::size_t c = 0; c < problem.kept.size(); ++c) x.geometric[c] = eps[problem.kept[c]];
   } else {
-    solve_lm(robot, m, options, eps, result);
+    x = solve_lm(robot, problem, m, options, result);
+    eps = expand_kept(x.geometric.data(), problem.kept, robot.model().dof());
   }
+  arm_statistics(robot, problem, x);
   result.errors = eps;
   result.rms_after = position_rms(robot, m, eps);
-  fill_statistics(robot, m, options, result);
-  if (options.terms != JointTermSet::None) {
-    if (options.method != CalibrationMethod::LevenbergMarquardt || options.loss != RobustLoss::None) {
-      throw std::invalid_argument("joint terms: only with the Levenberg-Marquardt method and no robust loss");
-    }
-    calibration_detail::add_joint_terms(robot, m, options, result);
-  }
+  result.sigma = x.sigma;
+  result.covariance = x.covariance;
+  result.stddev = Eigen::VectorXd::Zero(result.errors.size());
+  for (std::size_t c = 0; c < problem.kept.size(); ++c) result.stddev[problem.kept[c]] = std::sqrt(result.covariance(c, c));
+  warn_poorly_observable(x, problem.kept, result);
+  if (options.terms != JointTermSet::None) add_joint_terms(robot, m, options, result);
   return result;
 }
 

@@ -29,6 +29,10 @@ enum class JointTermSet { None, Compliance, Harmonics, All, Auto };
 // level, re-estimated from the solution until the ratio settles (1 %).
 enum class PoseWeights { Reach, Estimated };
 
+// How a solve ended (as Ceres' TerminationType): at the optimum, stopped by the
+// iteration limit, or failed (a residual that cannot be evaluated, a solver failure).
+enum class Termination { Converged, IterationLimit, Failure };
+
 struct CalibrationOptions {
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
@@ -39,6 +43,15 @@ struct CalibrationOptions {
   // fraction below the best smaller set (none, compliance, harmonics, both, in that order).
   double minimum_gain = 0.01;
   PoseWeights pose_weights = PoseWeights::Reach;
+
+  // As Ceres' Options::IsValid, checked by every calibration before any work:
+  // false, with the reason in *why, for a value out of range (max_iterations
+  // >= 1, folds >= 2, minimum_gain from 0 to 1) or a combination that cannot be
+  // solved: the linear method has no robust loss; joint terms need
+  // Levenberg-Marquardt without a robust loss, and so
+  // does every solve with more unknowns than the arm (`arm_only` false: sensor
+  // frames, fixed points, cameras), which has no linear method or robust loss.
+  bool validate(std::string* why, bool arm_only = true) const;
 };
 
 // One candidate of the cross-validation: its terms and the held-out position RMS.
@@ -56,7 +69,9 @@ struct CalibrationResult {
   double sigma = 0;                        // noise level estimated from the residuals
   double rms_before = 0, rms_after = 0;    // position residual RMS (length unit)
   int iterations = 0;
-  bool converged = true;  // false when the solver stopped short (then a warning says why)
+  Termination termination = Termination::Converged;
+  std::string termination_message;  // the solver's own words when it did not converge (also in warnings)
+  bool converged() const { return termination == Termination::Converged; }
   std::vector<std::string> warnings;
   JointTerms joint_terms;              // identified non-geometric terms (empty without)
   JointTerms joint_terms_stddev;       // their standard deviations
@@ -66,16 +81,25 @@ struct CalibrationResult {
   double estimated_position_sigma = 0, estimated_rotation_sigma = 0;
 };
 
-// "none", "compliance", "harmonics", "all", "auto": the words the CLI and
-// Python take, and joint_term_set_from_string's inverse.
+// Every enum both ways (Ceres' XToString / StringToX), in the words the CLI
+// and Python take: "lm", "linear"; "none", "huber", "cauchy"; "none",
+// "compliance", "harmonics", "all", "auto"; "reach", "estimated";
+// "converged", "iteration-limit", "failure". from_string: nothing for another word.
+const char* to_string(CalibrationMethod method);
+std::optional<CalibrationMethod> calibration_method_from_string(const std::string& word);
+const char* to_string(RobustLoss loss);
+std::optional<RobustLoss> robust_loss_from_string(const std::string& word);
 const char* to_string(JointTermSet terms);
 std::optional<JointTermSet> joint_term_set_from_string(const std::string& word);
 const char* to_string(PoseWeights weights);
+std::optional<PoseWeights> pose_weights_from_string(const std::string& word);
+const char* to_string(Termination termination);
+std::optional<Termination> termination_from_string(const std::string& word);
 
 // Identifies the error parameters from measurements, and the joint terms of
 // options.terms with them (one solve; Auto: by cross-validation, every
-// candidate in term_selection). Throws std::invalid_argument
-// for too few measurements or poses that leave parameters unidentifiable (it
+// candidate in term_selection). Throws std::invalid_argument for options that
+// do not validate (before any work), for too few measurements or poses that leave parameters unidentifiable (it
 // names them).
 CalibrationResult calibrate(const Robot& robot, const Measurements& measurements, const CalibrationOptions& options);
 

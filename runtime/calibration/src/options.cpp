@@ -1,0 +1,79 @@
+// The calibration's vocabulary (every enum both ways, in the CLI's and
+// Python's words) and CalibrationOptions::validate.
+#include <array>
+#include <utility>
+
+#include "kinegen/calibration/solver.hpp"
+
+namespace kinegen {
+
+namespace {
+
+template <class E, std::size_t N>
+const char* word_of(const std::array<std::pair<E, const char*>, N>& words, E value) {
+  for (const auto& [e, w] : words) {
+    if (e == value) return w;
+  }
+  return "?";
+}
+
+template <class E, std::size_t N>
+std::optional<E> value_of(const std::array<std::pair<E, const char*>, N>& words, const std::string& word) {
+  for (const auto& [e, w] : words) {
+    if (word == w) return e;
+  }
+  return std::nullopt;
+}
+
+constexpr std::array<std::pair<CalibrationMethod, const char*>, 2> kMethods = {
+    {{CalibrationMethod::LevenbergMarquardt, "lm"}, {CalibrationMethod::Linear, "linear"}}};
+constexpr std::array<std::pair<RobustLoss, const char*>, 3> kLosses = {
+    {{RobustLoss::None, "none"}, {RobustLoss::Huber, "huber"}, {RobustLoss::Cauchy, "cauchy"}}};
+constexpr std::array<std::pair<JointTermSet, const char*>, 5> kTermSets = {{{JointTermSet::None, "none"},
+                                                                             {JointTermSet::Compliance, "compliance"},
+                                                                             {JointTermSet::Harmonics, "harmonics"},
+                                                                             {JointTermSet::All, "all"},
+                                                                             {JointTermSet::Auto, "auto"}}};
+constexpr std::array<std::pair<PoseWeights, const char*>, 2> kPoseWeights = {
+    {{PoseWeights::Reach, "reach"}, {PoseWeights::Estimated, "estimated"}}};
+constexpr std::array<std::pair<Termination, const char*>, 3> kTerminations = {
+    {{Termination::Converged, "converged"}, {Termination::IterationLimit, "iteration-limit"}, {Termination::Failure, "failure"}}};
+
+}  // namespace
+
+const char* to_string(CalibrationMethod method) { return word_of(kMethods, method); }
+std::optional<CalibrationMethod> calibration_method_from_string(const std::string& word) { return value_of(kMethods, word); }
+const char* to_string(RobustLoss loss) { return word_of(kLosses, loss); }
+std::optional<RobustLoss> robust_loss_from_string(const std::string& word) { return value_of(kLosses, word); }
+const char* to_string(JointTermSet terms) { return word_of(kTermSets, terms); }
+std::optional<JointTermSet> joint_term_set_from_string(const std::string& word) { return value_of(kTermSets, word); }
+const char* to_string(PoseWeights weights) { return word_of(kPoseWeights, weights); }
+std::optional<PoseWeights> pose_weights_from_string(const std::string& word) { return value_of(kPoseWeights, word); }
+const char* to_string(Termination termination) { return word_of(kTerminations, termination); }
+std::optional<Termination> termination_from_string(const std::string& word) { return value_of(kTerminations, word); }
+
+bool CalibrationOptions::validate(std::string* why, bool arm_only) const {
+  auto refuse = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  if (max_iterations < 1) return refuse("max_iterations: expected 1 or more, got " + std::to_string(max_iterations));
+  if (folds < 2) return refuse("folds: expected 2 or more, got " + std::to_string(folds));
+  if (!(minimum_gain >= 0 && minimum_gain < 1)) return refuse("minimum_gain: expected a fraction from 0 to 1");
+  if (method == CalibrationMethod::Linear && loss != RobustLoss::None) {
+    return refuse(std::string("the linear iteration has no robust loss: use method lm with loss ") + to_string(loss));
+  }
+  const bool plain = method == CalibrationMethod::LevenbergMarquardt && loss == RobustLoss::None;
+  if (!plain && terms != JointTermSet::None) {
+    return refuse(std::string("joint terms (") + to_string(terms) + ") need the Levenberg-Marquardt method and no robust loss, got method " +
+                  to_string(method) + " and loss " + to_string(loss));
+  }
+  if (!plain && !arm_only) {
+    return refuse(std::string("this calibration solves for more than the arm (sensor frames, fixed points or a camera mount) "
+                              "by Levenberg-Marquardt without a robust loss; got method ") +
+                  to_string(method) + " and loss " + to_string(loss));
+  }
+  return true;
+}
+
+}  // namespace kinegen
