@@ -20,8 +20,8 @@ void print_ik_json(const ChainModel& model, const IkResult& result, int chosen, 
                          {"wrist_singular", s.wrist_singular},
                          {"shoulder_singular", s.shoulder_singular}});
   }
-  std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", result.method},
-                    {"code", result.code}, {"structure", result.structure}, {"note", result.note},
+  std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", to_string(result.method)},
+                    {"code", to_string(result.code)}, {"structure", result.structure}, {"note", result.note},
                     {"family_dimension", result.family_dimension},
                     {"reachable", result.reachable}, {"distance_outside", result.distance_outside},
                     {"unreachable", result.reachable ? "" : result.distance_outside > 0 ? "position" : "orientation"},
@@ -45,7 +45,7 @@ void print_ik_text(const ChainModel& model, const IkResult& result, int chosen, 
                                      [](const Joint& j) { return j.type == JointType::Prismatic; });
   std::cout << fmt::format("{}: {} solution(s){} ({} IK{}{}{}); joint values in rad{}\n", model.name, result.solutions.size(),
                            result.family_dimension ? fmt::format(", samples of a {}-dimensional family", result.family_dimension) : "",
-                           result.method, result.code.empty() ? "" : ", " + result.code + " code",
+                           to_string(result.method), result.code == IkCode::None ? "" : ", " + std::string(to_string(result.code)) + " code",
                            result.structure.empty() ? "" : ", " + result.structure,
                            refined_for.empty() ? "" : ", refined on the calibrated arm " + refined_for,
                            prismatic ? fmt::format(" ({} for prismatic joints)", unit) : std::string());

@@ -253,8 +253,8 @@ IkResult free_joint_scan(const Robot& robot, const Eigen::Isometry3d& target, in
   const auto ik = FreeJointIk::derive(robot.model(), options.free_joint, &why);
   if (!ik) throw UsageError("--scan: " + why);
   IkResult r;
-  r.method = "analytic";
-  r.code = "runtime";
+  r.method = IkSolveMethod::Analytic;
+  r.code = IkCode::Runtime;
   r.structure = fmt::format("{}, joint {} held at {} values", ik->method().name, ik->free_joint() + 1, samples);
   r.solutions = ik->scan(robot, target, samples, options).solutions;
   r.reachable = !r.solutions.empty();
@@ -285,7 +285,7 @@ IkOptions ik_options(const IkCommandOptions& o, const ChainModel& model) {
 // --all-turns: every 2 pi copy within the limits, of a complete (closed-form) solution set only.
 IkResult every_turn(const Robot& robot, const Eigen::Isometry3d& target, const IkResult& result, bool position_only,
                     const std::optional<Eigen::VectorXd>& errors) {
-  if (result.method != "analytic") {
+  if (result.method != IkSolveMethod::Analytic) {
     throw UsageError(fmt::format("--all-turns needs the complete solution set of a closed form; {} was solved by the "
                                  "numeric search, which finds some solutions, not all{}",
                                  robot.model().name, result.note.empty() ? "" : " (" + result.note + ")"));

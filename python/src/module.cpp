@@ -270,7 +270,7 @@ std::vector<IkSolution> ik(const PyRobot& r, const py::object& target_object, co
   }
   py::gil_scoped_release release;
   if (every_turn && result.reachable) {
-    if (result.method != "analytic") {
+    if (result.method != IkSolveMethod::Analytic) {
       throw std::invalid_argument("ik: all_turns needs the complete solution set of a closed form; this target was "
                                   "solved by the numeric search");
     }

@@ -247,8 +247,8 @@ TEST(GeneratedIkCounts, SolveIkPrefersTheGeneratedCode) {
   q << 0.4, 0.3, -0.8, 0.9, 0.5, -0.5;
   const auto a = kinegen::solve_ik(*compiled, compiled->fk(q), {});
   const auto b = kinegen::solve_ik(*numeric, compiled->fk(q), {});
-  EXPECT_EQ(a.code, "generated");
-  EXPECT_EQ(b.code, "runtime");
+  EXPECT_EQ(a.code, kinegen::IkCode::Generated);
+  EXPECT_EQ(b.code, kinegen::IkCode::Runtime);
   EXPECT_EQ(a.solutions.size(), b.solutions.size());
 }
 

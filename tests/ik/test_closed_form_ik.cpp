@@ -55,7 +55,7 @@ RoundTrips round_trips(const kinegen::Robot& robot, const kinegen::ClosedFormIk&
   for (int k = 0; k < samples; ++k) {
     const Eigen::VectorXd q = kinegen::random_configuration(model, rng);
     const kinegen::IkResult r = ik.solve(robot, robot.fk(q), {});
-    if (r.method == "analytic") ++t.analytic;
+    if (r.method == kinegen::IkSolveMethod::Analytic) ++t.analytic;
     t.most = std::max(t.most, static_cast<int>(r.solutions.size()));
     for (const auto& s : r.solutions) {
       EXPECT_LE(s.position_residual, 1e-9 * model.reach());
@@ -107,7 +107,7 @@ TEST(ParallelAxes, EightSolutionsForAGenericUr5PoseThroughSolveIk) {
   Eigen::VectorXd q(6);
   q << 0.3, -1.1, 1.2, -0.7, 1.1, 0.4;
   const auto r = kinegen::solve_ik(*robot, robot->fk(q), {});
-  EXPECT_EQ(r.method, "analytic");
+  EXPECT_EQ(r.method, kinegen::IkSolveMethod::Analytic);
   EXPECT_EQ(r.structure, "three parallel axes");
   EXPECT_EQ(r.solutions.size(), 8u);
   EXPECT_TRUE(contains(r, q));

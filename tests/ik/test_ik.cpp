@@ -133,7 +133,7 @@ TEST(AnalyticIk, EightSolutionsForAGenericPuma560Pose) {
   Eigen::VectorXd q(6);
   q << 0.3, -0.4, 0.5, 0.6, 0.7, 0.8;
   const auto r = kinegen::solve_ik(*robot, robot->fk(q), {});
-  EXPECT_EQ(r.method, "analytic");
+  EXPECT_EQ(r.method, kinegen::IkSolveMethod::Analytic);
   EXPECT_EQ(r.solutions.size(), 8u);
 }
 

@@ -122,7 +122,7 @@ Execution execute(Run& run, const World& world, const StereoPair& pair, const Ta
                          {"true_point_in_model_mm", vec_json(t.truth_in_model)},
                          {"estimated_point_mm", vec_json(t.target_point)},
                          {"estimate_error_mm", (t.target_point - t.truth_in_model).norm()},
-                         {"ik_method", t.ik.method},
+                         {"ik_method", to_string(t.ik.method)},
                          {"ik_solutions", t.ik.solutions.size()},
                          {"commanded_joints_deg", vec_json(t.q_command / kDeg)},
                          {"true_tool_position_mm", vec_json(e.reached)},

@@ -192,7 +192,7 @@ std::string html_reach(const TargetAndIk& t, const Execution& e) {
       "(the robot file's preferences, within the joint limits, nearest to the work pose) commands q = [{:.3f}] deg.</p>"
       "<p class='big'>On the true arm the tool lands {:.2f} mm from the target; nominal pipeline: {:.1f} mm "
       "({}).</p><img src='target.png'>",
-      t.target_name, t.pick.x(), t.pick.y(), (t.target_point - t.truth_point).norm(), t.ik.method, t.ik.solutions.size(),
+      t.target_name, t.pick.x(), t.pick.y(), (t.target_point - t.truth_point).norm(), to_string(t.ik.method), t.ik.solutions.size(),
       fmt::join(std::vector<double>(t.q_command.data(), t.q_command.data() + t.q_command.size()), ", "), e.calibrated_miss,
       e.nominal_miss, e.nominal_status);
   html += "<h2>From the demo to a real arm</h2><p>Provide the robot file (DH table), a measurement campaign "

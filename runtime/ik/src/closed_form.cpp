@@ -30,7 +30,7 @@ std::optional<ClosedFormIk> ClosedFormIk::derive(const ChainModel& model, std::s
   std::optional<ClosedFormStructure> found = find_closed_form(model, why_not);
   if (!found) return std::nullopt;
   auto plan = std::make_shared<Plan>();
-  plan->method = IkMethod{found->name, found->detail, found->passed, found->max_solutions};
+  plan->method = IkMethod{found->name, found->detail, found->passed, found->max_solutions, found->kind};
   plan->reversed = found->reversed;
   plan->solved_model = found->reversed ? reversed_chain(model) : model;
   plan->solved_robot = numeric_robot(plan->solved_model);
@@ -47,8 +47,8 @@ const IkMethod& ClosedFormIk::method() const { return plan_->method; }
 IkResult ClosedFormIk::solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const {
   const Plan& plan = *plan_;
   IkResult result;
-  result.method = "analytic";
-  result.code = "runtime";
+  result.method = IkSolveMethod::Analytic;
+  result.code = IkCode::Runtime;
   result.structure = plan.method.name;
   const Eigen::Isometry3d solved_target = plan.reversed ? Eigen::Isometry3d(target.inverse()) : target;
   Eigen::VectorXd current = options.current.value_or(Eigen::VectorXd::Zero(6));

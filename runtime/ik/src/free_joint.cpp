@@ -9,12 +9,9 @@ namespace kinegen {
 
 namespace {
 
-// How specific a closed form is: the order FreeJointIk prefers them in.
-int rank(const IkMethod& m) {
-  if (m.name == "spherical wrist") return 3;
-  if (m.name == "three parallel axes") return 2;
-  return 1;
-}
+// How specific a closed form is: the order FreeJointIk prefers them in (the
+// order find_closed_form tries them: spherical wrist, three parallel axes, general 6R).
+int rank(const IkMethod& m) { return 3 - static_cast<int>(m.kind); }
 
 // A value inside the joint's limits that is no special angle.
 double generic_value(const Joint& j) { return j.lower + 0.3819 * (j.upper - j.lower); }
@@ -70,7 +67,7 @@ IkResult FreeJointIk::solve(const Robot& robot, const Eigen::Isometry3d& target,
   std::string why;
   const auto closed = ClosedFormIk::derive(rest, &why);
   if (!closed) {
-    result.method = "numeric";
+    result.method = IkSolveMethod::Numeric;
     result.note = "joint " + std::to_string(free_joint_ + 1) + " held at this value: " + why;
     return result;
   }

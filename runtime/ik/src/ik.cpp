@@ -24,6 +24,31 @@ using ik_tools::add_distinct;
 using ik_tools::make_solution;
 using ik_tools::newton;
 
+const char* to_string(IkSolveMethod method) { return method == IkSolveMethod::Analytic ? "analytic" : "numeric"; }
+
+std::optional<IkSolveMethod> ik_solve_method_from_string(const std::string& word) {
+  for (IkSolveMethod m : {IkSolveMethod::Analytic, IkSolveMethod::Numeric}) {
+    if (word == to_string(m)) return m;
+  }
+  return std::nullopt;
+}
+
+const char* to_string(IkCode code) {
+  switch (code) {
+    case IkCode::None: return "";
+    case IkCode::Generated: return "generated";
+    case IkCode::Runtime: return "runtime";
+  }
+  return "";
+}
+
+std::optional<IkCode> ik_code_from_string(const std::string& word) {
+  for (IkCode c : {IkCode::None, IkCode::Generated, IkCode::Runtime}) {
+    if (word == to_string(c)) return c;
+  }
+  return std::nullopt;
+}
+
 std::optional<SphericalWristIk> SphericalWristIk::derive(const ChainModel& model, std::string* why_not) {
   std::optional<SphericalWrist> structure = find_spherical_wrist(model, why_not);
   if (!structure) return std::nullopt;
@@ -159,8 +184,8 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
   const SphericalWrist& d = *data_;
   const double reach = robot.model().reach();
   IkResult result;
-  result.method = "analytic";
-  result.code = "runtime";
+  result.method = IkSolveMethod::Analytic;
+  result.code = IkCode::Runtime;
   const Eigen::Isometry3d T0 = d.base_inverse * target * d.tool_inverse;  // frame 6 in joint 1's frame
   const Reduction reduction{d, T0 * d.wrist_in_6, reach};
   const Eigen::Vector3d& pw = reduction.pw;
@@ -193,7 +218,7 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
   const ChainModel& model = robot.model();
   const double reach = model.reach();
   IkResult result;
-  result.method = "numeric";
+  result.method = IkSolveMethod::Numeric;
   std::mt19937_64 rng(options.seed);
   double closest = INFINITY;
   for (int k = 0; k < options.seeds; ++k) {

@@ -87,14 +87,14 @@ IkResult IkSolver::solve_principal(const Eigen::Isometry3d& target, const IkOpti
     std::optional<IkResult> analytic;
     if (auto generated = robot.analytic_ik(target, current, options.tolerance)) {
       analytic = IkResult{};
-      analytic->method = "analytic";
-      analytic->code = "generated";
+      analytic->method = IkSolveMethod::Analytic;
+      analytic->code = IkCode::Generated;
       analytic->structure = std::string(robot.analytic_ik_method());
       analytic->reachable = !generated->empty();
       analytic->solutions = std::move(*generated);
     } else if (closed_form_) {
       analytic = closed_form_->solve(robot, target, options);
-      if (analytic->method != "analytic") return *analytic;  // the numeric fallback, with its reason
+      if (analytic->method != IkSolveMethod::Analytic) return *analytic;  // the numeric fallback, with its reason
     }
     if (analytic) {
       if (analytic->reachable) return *analytic;

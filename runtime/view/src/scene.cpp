@@ -57,7 +57,7 @@ void set_solutions(Scene& scene, const Eigen::Isometry3d& target, const IkResult
   scene.notes.push_back(result.solutions.empty()
                             ? "kinegen ik finds no solution of the target" + std::string(result.reachable ? "" : " (out of reach)")
                             : fmt::format("{} IK solutions of the target ({} IK); ghosts: green chosen, red outside the "
-                                          "limits, orange singular", result.solutions.size(), result.method));
+                                          "limits, orange singular", result.solutions.size(), to_string(result.method)));
 }
 
 void set_calibration(Scene& scene, const Eigen::VectorXd& eps, const JointTerms& terms) {

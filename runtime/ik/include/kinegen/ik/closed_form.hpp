@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "kinegen/ik/ik.hpp"
+#include "kinegen/kinematics/closed_form_structure.hpp"
 
 namespace kinegen {
 
@@ -26,6 +27,7 @@ struct IkMethod {
   std::string detail;  // the structure found, e.g. "joint axes 2, 3, 4 parallel; axes 5 and 6 meet"
   std::string passed;  // why the more specific methods before it do not apply ("; "-separated)
   int max_solutions = 0;
+  ClosedFormStructure::Kind kind = ClosedFormStructure::Kind::General6R;  // what FreeJointIk ranks by
 };
 
 class ClosedFormIk {
@@ -34,7 +36,7 @@ class ClosedFormIk {
   // reason (every method's) in `why_not`.
   static std::optional<ClosedFormIk> derive(const ChainModel& model, std::string* why_not);
   const IkMethod& method() const;
-  // Every solution; result.method is "analytic", or "numeric" with the reason
+  // Every solution; result.method is Analytic, or Numeric with the reason
   // in result.note when the general elimination loses rank for this target.
   IkResult solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const;
 

@@ -16,9 +16,19 @@
 
 namespace kinegen {
 
+// How a result was found: a closed form (every solution) or the numeric search (the ones its starts reach).
+enum class IkSolveMethod { Analytic, Numeric };
+// Which code ran a closed form: the robot's generated ik() or the run-time solver (SphericalWristIk, ClosedFormIk).
+enum class IkCode { None, Generated, Runtime };
+// "analytic", "numeric"; "", "generated", "runtime" (the CLI's and the JSON's words); from_string: nothing for another.
+const char* to_string(IkSolveMethod method);
+std::optional<IkSolveMethod> ik_solve_method_from_string(const std::string& word);
+const char* to_string(IkCode code);
+std::optional<IkCode> ik_code_from_string(const std::string& word);
+
 struct IkResult {
-  std::string method;  // "analytic" or "numeric"
-  std::string code;    // analytic: "generated" (the robot's emitted ik()) or "runtime" (SphericalWristIk, ClosedFormIk)
+  IkSolveMethod method = IkSolveMethod::Numeric;
+  IkCode code = IkCode::None;  // with IkSolveMethod::Analytic
   std::string structure;  // analytic: the closed form's IkMethod::name ("spherical wrist", ...)
   std::string note;       // why a closed form fell back to the numeric search, when it did
   bool reachable = false;
