@@ -41,7 +41,7 @@ kinegen_test_executable(kinegen_tests unit
   core/test_output_files.cpp io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp io/test_opw.cpp io/test_ur_kinematics.cpp
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp generator/test_generated_js.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
-  calibration/test_calibration.cpp calibration/test_sensor_frames.cpp calibration/test_real_ur10_terms.cpp
+  calibration/test_calibration.cpp calibration/test_options.cpp calibration/test_sensor_frames.cpp calibration/test_real_ur10_terms.cpp
   calibration/test_pose_weights.cpp calibration/test_fixed_points.cpp calibration/test_real_mukca.cpp calibration/test_camera_arm.cpp ik/test_ik.cpp ik/test_ik_solver.cpp ik/test_closed_form_ik.cpp ik/test_turns.cpp vision/test_vision.cpp)
 kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp apps/test_cli_report.cpp
   apps/test_cli_hand_eye.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp bad_input/test_bad_input.cpp)
@@ -54,6 +54,15 @@ add_test(NAME Architecture.ComponentsLayersAndSizes
          COMMAND ${CMAKE_COMMAND} -DGRAPH=${CMAKE_BINARY_DIR}/kinegen_components.cmake -DSOURCE=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_architecture.cmake)
 set_tests_properties(Architecture.ComponentsLayersAndSizes PROPERTIES LABELS unit)
+# Every function under 80 lines, measured by Universal Ctags (Debian's universal-ctags).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(KINEGEN_CTAGS NAMES ctags universal-ctags)
+if(NOT KINEGEN_CTAGS)
+  set(KINEGEN_CTAGS ctags)  # the test then fails, saying the program is missing (tools/install-deps.sh installs it)
+endif()
+add_test(NAME Architecture.FunctionLengths
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_function_lengths.py ${PROJECT_SOURCE_DIR} ${KINEGEN_CTAGS})
+set_tests_properties(Architecture.FunctionLengths PROPERTIES LABELS unit)
 
 # The code built for AVX2 and AVX-512 shares no symbol with the baseline code.
 if(TARGET kinegen_registry AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")

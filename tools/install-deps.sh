@@ -14,7 +14,7 @@ packages=(
   python3-dev pybind11-dev python3-pybind11 python3-numpy
 )
 if [ "${1:-all}" != main ]; then
-  packages+=(opencv-doc python3-pytest clang libclang-rt-14-dev libfuzzer-14-dev chromium)
+  packages+=(opencv-doc python3-pytest universal-ctags clang libclang-rt-14-dev libfuzzer-14-dev chromium)
   # Node.js and npm for the browser checks (tests/browser), from Debian unless the
   # machine already has a node.
   command -v node > /dev/null || packages+=(nodejs npm)

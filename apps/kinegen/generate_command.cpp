@@ -36,19 +36,7 @@ int run_generate(const GenerateOptions& o) {
               << "\n";
   } else {
     std::cout << fmt::format("generated {0}/{1}.hpp, {0}/{1}.mjs and {0}/manifest.json\n", dir, model.name);
-    const json ik = json::parse(files.manifest)["inverse_kinematics"];
-    if (ik["analytic"].get<bool>() && ik.contains("joint3_equation")) {
-      std::cout << fmt::format("analytic IK: ik(), {} method, joint 3 from a {} equation of degree {}\n",
-                               ik["method"].get<std::string>(), ik["joint3_equation"].get<std::string>(),
-                               ik["degree"].get<int>());
-    } else if (ik["analytic"].get<bool>()) {
-      std::cout << fmt::format("analytic IK: ik(), {} method ({}), up to {} solutions\n", ik["method"].get<std::string>(),
-                               ik["structure"].get<std::string>(), ik["max_solutions"].get<int>());
-      std::cout << fmt::format("  not a simpler form: {}\n", ik["simpler_forms"].get<std::string>());
-    } else {
-      std::cout << fmt::format("no analytic IK: {}; numeric IK (kinegen ik, numeric_ik) applies\n",
-                               ik["reason"].get<std::string>());
-    }
+    std::cout << files.ik_summary << "\n";
   }
   return 0;
 }

@@ -94,31 +94,25 @@ double rounded(double v) {
   return std::round(v * scale) / scale;
 }
 
-// The analytic IK section of the template, or the reason there is none.
-// Returns the section's template: ik (spherical wrist), ik_closed_form.
-std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, const ChainModel& model) {
-  const DerivedIk ik = derive_ik(model);
-  data.set("ik_includes", "");
-  if (!ik.available) {
-    std::string refusal;
-    if (set_closed_form_ik_data(data, manifest_ik, model, &refusal)) return "ik_closed_form";
-    if (model.dof() != 6) refusal = ik.refusal;
-    if (model.dof() == 7) refusal += " (the run-time FreeJointIk holds one joint and solves the other six in closed form)";
-    data.set("ik", mustache::data::type::bool_false);
-    data.set("ik_refusal", refusal);
-    std::string literal;  // the reason as the body of a C++ string literal
-    for (char ch : refusal) {
-      if (ch == '"' || ch == '\\') literal += '\\';
-      literal += ch;
-    }
-    data.set("ik_refusal_literal", literal);
-    manifest_ik = {{"analytic", false}, {"reason", refusal}};
-    return "ik";
+// No analytic ik(): the reason (the closed forms' when one would apply), in
+// the header's comment, in a C++ string literal and in the manifest.
+void set_ik_refusal(mustache::data& data, nlohmann::ordered_json& manifest_ik, const ChainModel& model,
+                    const DerivedIk& ik, std::string refusal) {
+  if (model.dof() != 6) refusal = ik.refusal;
+  if (model.dof() == 7) refusal += " (the run-time FreeJointIk holds one joint and solves the other six in closed form)";
+  data.set("ik", mustache::data::type::bool_false);
+  data.set("ik_refusal", refusal);
+  std::string literal;  // the reason as the body of a C++ string literal
+  for (char ch : refusal) {
+    if (ch == '"' || ch == '\\') literal += '\\';
+    literal += ch;
   }
-  mustache::data d;
-  const char* kind = ik.equation == Joint3Equation::Harmonic    ? "harmonic"
-                     : ik.equation == Joint3Equation::HalfAngle ? "half_angle"
-                                                                : "travel";
+  data.set("ik_refusal_literal", literal);
+  manifest_ik = {{"analytic", false}, {"reason", refusal}};
+}
+
+// The header comment's description of the spherical-wrist solver, wrapped at 100 columns.
+mustache::data ik_description(const DerivedIk& ik) {
   std::string equation;
   switch (ik.equation) {
     case Joint3Equation::Harmonic:
@@ -132,14 +126,6 @@ std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_i
       equation = fmt::format("a polynomial of degree {} in the travel x", ik.degree);
       break;
   }
-  for (const char* k : {"harmonic", "half_angle", "travel"}) {
-    d.set(std::string("ik_") + k, std::string(k) == kind ? mustache::data::type::bool_true : mustache::data::type::bool_false);
-  }
-  d.set("ik_revolute3", ik.equation == Joint3Equation::Travel ? mustache::data::type::bool_false
-                                                               : mustache::data::type::bool_true);
-  d.set("ik_full_rank", ik.full_rank ? mustache::data::type::bool_true : mustache::data::type::bool_false);
-  d.set("ik_decoupled", ik.decoupled ? mustache::data::type::bool_true : mustache::data::type::bool_false);
-  d.set("ik_pieper", ik.decoupled ? mustache::data::type::bool_false : mustache::data::type::bool_true);
   const std::string method =
       ik.decoupled ? "joint 1 first (the wrist centre's offset along joint 2's axis is constant), then joints 2 and 3 "
                      "as a planar arm (the seed's method, section 4.5)"
@@ -149,21 +135,13 @@ std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_i
       : ik.full_rank
           ? "joint 2 from a 2 x 2 linear system, joint 1 from the wrist centre's horizontal angle"
           : "joint 2 from a line-circle intersection (two branches), joint 1 from the wrist centre's horizontal angle";
-  // The header comment's description, wrapped at 100 columns.
-  const std::string description = "Method: " + method + ". Joint 3's variable x (angle or travel, offset included) solves " +
-                                  equation + "; " + shoulder + "; joints 4, 5 and 6 from the wrist rotation.";
-  d.set("description_lines", wrapped_lines(description));
-  d.set("shoulder_offset", format_double(ik.shoulder_offset));
-  // The wrist centre reaches joint 1's axis only when the shoulder offset is zero.
-  d.set("shoulder_on_axis", std::abs(ik.shoulder_offset) < 1e-9 * model.reach());
-  d.set("wrist_point", fmt::format("{}, {}, {}", format_double(ik.wrist_in_6.x()), format_double(ik.wrist_in_6.y()),
-                                   format_double(ik.wrist_in_6.z())));
-  d.set("along_x", format_double(ik.along.x()));
-  d.set("along_y", format_double(ik.along.y()));
-  d.set("travel_scale", format_double(ik.travel_scale));
-  d.set("joint_offsets", join_doubles(std::vector<double>(ik.offset, ik.offset + 6)));
+  return wrapped_lines("Method: " + method + ". Joint 3's variable x (angle or travel, offset included) solves " + equation +
+                       "; " + shoulder + "; joints 4, 5 and 6 from the wrist rotation.");
+}
+
+// The solver's straight-line blocks, in the order the template uses them, with their op counts.
+void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const DerivedIk& ik) {
   mustache::data blocks{mustache::data::type::list};
-  nlohmann::ordered_json block_ops = nlohmann::ordered_json::object();
   struct Block {
     const char* name;
     const Program* program;
@@ -190,6 +168,41 @@ std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_i
     block_ops[b.name] = {{"mul", ops.mul}, {"add", ops.add}};
   }
   d.set("blocks", blocks);
+}
+
+// The analytic IK section of the template, or the reason there is none.
+// Returns the section's template: ik (spherical wrist), ik_closed_form.
+std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, const ChainModel& model) {
+  const DerivedIk ik = derive_ik(model);
+  data.set("ik_includes", "");
+  if (!ik.available) {
+    std::string refusal;
+    if (set_closed_form_ik_data(data, manifest_ik, model, &refusal)) return "ik_closed_form";
+    set_ik_refusal(data, manifest_ik, model, ik, refusal);
+    return "ik";
+  }
+  mustache::data d;
+  const char* kind = ik.equation == Joint3Equation::Harmonic    ? "harmonic"
+                     : ik.equation == Joint3Equation::HalfAngle ? "half_angle"
+                                                                : "travel";
+  auto flag = [](bool b) { return b ? mustache::data::type::bool_true : mustache::data::type::bool_false; };
+  for (const char* k : {"harmonic", "half_angle", "travel"}) d.set(std::string("ik_") + k, flag(std::string(k) == kind));
+  d.set("ik_revolute3", flag(ik.equation != Joint3Equation::Travel));
+  d.set("ik_full_rank", flag(ik.full_rank));
+  d.set("ik_decoupled", flag(ik.decoupled));
+  d.set("ik_pieper", flag(!ik.decoupled));
+  d.set("description_lines", ik_description(ik));
+  d.set("shoulder_offset", format_double(ik.shoulder_offset));
+  // The wrist centre reaches joint 1's axis only when the shoulder offset is zero.
+  d.set("shoulder_on_axis", std::abs(ik.shoulder_offset) < 1e-9 * model.reach());
+  d.set("wrist_point", fmt::format("{}, {}, {}", format_double(ik.wrist_in_6.x()), format_double(ik.wrist_in_6.y()),
+                                   format_double(ik.wrist_in_6.z())));
+  d.set("along_x", format_double(ik.along.x()));
+  d.set("along_y", format_double(ik.along.y()));
+  d.set("travel_scale", format_double(ik.travel_scale));
+  d.set("joint_offsets", join_doubles(std::vector<double>(ik.offset, ik.offset + 6)));
+  nlohmann::ordered_json block_ops = nlohmann::ordered_json::object();
+  set_ik_blocks(d, block_ops, ik);
   data.set("ik", d);
   manifest_ik = {{"analytic", true},
                  {"method", ik.decoupled ? "decoupled" : "pieper"},
@@ -199,6 +212,20 @@ std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_i
                  {"wrist_centre_in_frame6", {ik.wrist_in_6.x(), ik.wrist_in_6.y(), ik.wrist_in_6.z()}},
                  {"blocks", block_ops}};
   return "ik";
+}
+
+// What `kinegen generate` says of the IK: the method and form of ik(), or why there is none.
+std::string ik_summary(const nlohmann::ordered_json& ik) {
+  if (ik["analytic"].get<bool>() && ik.contains("joint3_equation")) {
+    return fmt::format("analytic IK: ik(), {} method, joint 3 from a {} equation of degree {}", ik["method"].get<std::string>(),
+                       ik["joint3_equation"].get<std::string>(), ik["degree"].get<int>());
+  }
+  if (ik["analytic"].get<bool>()) {
+    return fmt::format("analytic IK: ik(), {} method ({}), up to {} solutions\n  not a simpler form: {}",
+                       ik["method"].get<std::string>(), ik["structure"].get<std::string>(), ik["max_solutions"].get<int>(),
+                       ik["simpler_forms"].get<std::string>());
+  }
+  return fmt::format("no analytic IK: {}; numeric IK (kinegen ik, numeric_ik) applies", ik["reason"].get<std::string>());
 }
 
 // The joint table of the header comment, joint types and limits.
@@ -386,6 +413,7 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   manifest["identification"] = identification;
   manifest["inverse_kinematics"] = manifest_ik;
   files.manifest = manifest.dump(2) + "\n";
+  files.ik_summary = ik_summary(manifest_ik);
   return files;
 }
 

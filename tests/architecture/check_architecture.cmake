@@ -2,15 +2,15 @@
 #   1. the component graph (kinegen_component DEPENDS) has no cycle;
 #   2. a component's files include only its own headers and those of the
 #      components it depends on, directly or through others (never upward);
-#   3. every file outside generated/ and tests/ is under 500 lines, and no
-#      top-level function body is longer than 120 lines;
+#   3. every file outside generated/ and tests/ is under 500 lines (function
+#      lengths: check_function_lengths.py, with a C++ parser);
 #   4. no library or app code names a robot of robots/ in a string: behaviour
 #      comes from the robot file (the demo's default robot aside).
 # Usage: cmake -DGRAPH=<build>/kinegen_components.cmake -DSOURCE=<source dir> -P check_architecture.cmake
 cmake_minimum_required(VERSION 3.22)
 include(${GRAPH})
 set(failures "")
-# Known oversized pieces, to be split: "file" or "file:function" (none today;
+# Known oversized files, to be split (none today;
 # an entry here is a debt the architecture document names).
 set(KNOWN_OVERSIZED "")
 
@@ -52,8 +52,7 @@ foreach(c IN LISTS KINEGEN_COMPONENTS)
   endforeach()
 endforeach()
 
-# Sizes: files and top-level function bodies (a line at column 0 ending in
-# '{' that is not a namespace, class, struct or enum opens one; '}' at column 0 closes it).
+# Sizes: files (functions: Architecture.FunctionLengths).
 file(GLOB_RECURSE sources ${SOURCE}/runtime/*.[ch]pp ${SOURCE}/generator/*.[ch]pp ${SOURCE}/apps/*.[ch]pp
      ${SOURCE}/bench/*.[ch]pp ${SOURCE}/python/*.[ch]pp ${SOURCE}/templates/*.mustache ${SOURCE}/cmake/*.cmake ${SOURCE}/tools/*.sh)
 foreach(f IN LISTS sources)
@@ -63,26 +62,6 @@ foreach(f IN LISTS sources)
   if(count GREATER_EQUAL 500 AND NOT rel IN_LIST KNOWN_OVERSIZED)
     list(APPEND failures "${rel}: ${count} lines (files stay under 500)")
   endif()
-  if(NOT f MATCHES "\\.[ch]pp$")
-    continue()
-  endif()
-  set(start -1)
-  set(number 0)
-  foreach(line IN LISTS lines)
-    math(EXPR number "${number} + 1")
-    if(start EQUAL -1 AND line MATCHES "^[A-Za-z].*[{]$" AND NOT line MATCHES "^(namespace|class|struct|enum|union|template|extern)")
-      set(start ${number})
-      set(name "${line}")
-    elseif(NOT start EQUAL -1 AND line MATCHES "^}")
-      math(EXPR length "${number} - ${start} - 1")
-      string(REGEX REPLACE "^[^(]* ([A-Za-z_:]+)\\(.*" "\\1" function "${name}")
-      if(length GREATER 120 AND NOT rel IN_LIST KNOWN_OVERSIZED AND NOT "${rel}:${function}" IN_LIST KNOWN_OVERSIZED)
-        string(SUBSTRING "${name}" 0 70 name)
-        list(APPEND failures "${rel}:${start}: function '${name}...' has ${length} lines (at most 120)")
-      endif()
-      set(start -1)
-    endif()
-  endforeach()
 endforeach()
 
 # Robot names: every robots/<name>.* file's name, quoted, in library or app code.

@@ -191,6 +191,74 @@ Eigen::Matrix<double, 14, 9> general_6r_right(const AxisChain& chain, const Eige
   return samples * kron(vi, vi).transpose();
 }
 
+namespace {
+
+using general_6r_detail::Matrix12;
+using general_6r_detail::Matrix69;
+
+// The real roots psi of det((1 + y^2) sigma) = det(S0 + S1 y + S2 y^2), y = tan(psi / 2),
+// from a 24 x 24 (generalized, when S2 is singular) eigenproblem; -1 with the
+// reason when the pencil is singular for every y or the eigensolver fails.
+int pencil_roots(const Matrix12 (&S)[3], double (&psis)[24], const char** why_not) {
+  using general_6r_detail::kRealRoot;
+  // A pencil singular at every y (det identically zero) has no isolated roots:
+  // special geometries (several axes meeting or parallel) do this. Its leading
+  // matrix is then singular too, so only that case needs the check: one LU at
+  // a generic y (its pivots' spread).
+  auto spread = [](const Eigen::PartialPivLU<Matrix12>& lu) {
+    const auto d = lu.matrixLU().diagonal().cwiseAbs();
+    return d.minCoeff() / d.maxCoeff();
+  };
+  const Eigen::PartialPivLU<Matrix12> lead(S[2]);
+  const bool monic = spread(lead) > 1e-10;
+  if (!monic && !(spread(Eigen::PartialPivLU<Matrix12>(S[0] + 0.37 * S[1] + 0.37 * 0.37 * S[2])) > 1e-14)) {
+    if (why_not) *why_not = "the elimination's 12 x 12 matrix is singular for every joint 3 (a special geometry)";
+    return -1;
+  }
+  using Matrix24 = Eigen::Matrix<double, 24, 24>;
+  int roots = 0;
+  if (monic) {
+    Matrix24 A = Matrix24::Zero();
+    A.topRightCorner<12, 12>().setIdentity();
+    A.bottomLeftCorner<12, 12>() = -lead.solve(S[0]);
+    A.bottomRightCorner<12, 12>() = -lead.solve(S[1]);
+    const Eigen::EigenSolver<Matrix24> eigen(A, false);
+    if (eigen.info() != Eigen::Success) {
+      if (why_not) *why_not = "the eigenproblem did not converge for this target";
+      return -1;
+    }
+    for (int i = 0; i < 24; ++i) {
+      const std::complex<double> y = eigen.eigenvalues()[i];
+      if (std::abs(y.imag()) <= kRealRoot * (1 + std::abs(y))) psis[roots++] = 2 * std::atan(y.real());
+    }
+    return roots;
+  }
+  Matrix24 A = Matrix24::Zero(), B = Matrix24::Zero();
+  A.topRightCorner<12, 12>().setIdentity();
+  A.bottomLeftCorner<12, 12>() = -S[0];
+  A.bottomRightCorner<12, 12>() = -S[1];
+  B.topLeftCorner<12, 12>().setIdentity();
+  B.bottomRightCorner<12, 12>() = S[2];
+  Eigen::GeneralizedEigenSolver<Matrix24> eigen(A, B, false);
+  if (eigen.info() != Eigen::Success) {
+    if (why_not) *why_not = "the generalized eigenproblem did not converge for this target";
+    return -1;
+  }
+  for (int i = 0; i < 24; ++i) {
+    const std::complex<double> alpha = eigen.alphas()[i];
+    const double beta = eigen.betas()[i];
+    if (std::abs(beta) < 1e-12 * std::abs(alpha)) {  // y at infinity: psi = pi
+      psis[roots++] = M_PI;
+      continue;
+    }
+    const std::complex<double> y = alpha / beta;
+    if (std::abs(y.imag()) <= kRealRoot * (1 + std::abs(y))) psis[roots++] = 2 * std::atan(y.real());
+  }
+  return roots;
+}
+
+}  // namespace
+
 int general_6r_candidates(const General6R& d, const Eigen::Matrix<double, 14, 9>& right, const Eigen::Isometry3d& fk,
                           Candidate (&out)[kGeneral6RMaxCandidates], const char** why_not) {
   using namespace general_6r_detail;
@@ -227,60 +295,9 @@ int general_6r_candidates(const General6R& d, const Eigen::Matrix<double, 14, 9>
     S[k].topLeftCorner<6, 9>() = H[k];
     S[k].bottomRightCorner<6, 9>() = H[k];
   }
-  // A pencil singular at every y (det identically zero) has no isolated roots:
-  // special geometries (several axes meeting or parallel) do this. Its leading
-  // matrix is then singular too, so only that case needs the check: one LU at
-  // a generic y (its pivots' spread).
-  auto spread = [](const Eigen::PartialPivLU<Matrix12>& lu) {
-    const auto d = lu.matrixLU().diagonal().cwiseAbs();
-    return d.minCoeff() / d.maxCoeff();
-  };
-  const Eigen::PartialPivLU<Matrix12> lead(S[2]);
-  const bool monic = spread(lead) > 1e-10;
-  if (!monic && !(spread(Eigen::PartialPivLU<Matrix12>(S[0] + 0.37 * S[1] + 0.37 * 0.37 * S[2])) > 1e-14)) {
-    if (why_not) *why_not = "the elimination's 12 x 12 matrix is singular for every joint 3 (a special geometry)";
-    return -1;
-  }
-  using Matrix24 = Eigen::Matrix<double, 24, 24>;
   double psis[24];
-  int roots = 0;
-  if (monic) {
-    Matrix24 A = Matrix24::Zero();
-    A.topRightCorner<12, 12>().setIdentity();
-    A.bottomLeftCorner<12, 12>() = -lead.solve(S[0]);
-    A.bottomRightCorner<12, 12>() = -lead.solve(S[1]);
-    const Eigen::EigenSolver<Matrix24> eigen(A, false);
-    if (eigen.info() != Eigen::Success) {
-      if (why_not) *why_not = "the eigenproblem did not converge for this target";
-      return -1;
-    }
-    for (int i = 0; i < 24; ++i) {
-      const std::complex<double> y = eigen.eigenvalues()[i];
-      if (std::abs(y.imag()) <= kRealRoot * (1 + std::abs(y))) psis[roots++] = 2 * std::atan(y.real());
-    }
-  } else {
-    Matrix24 A = Matrix24::Zero(), B = Matrix24::Zero();
-    A.topRightCorner<12, 12>().setIdentity();
-    A.bottomLeftCorner<12, 12>() = -S[0];
-    A.bottomRightCorner<12, 12>() = -S[1];
-    B.topLeftCorner<12, 12>().setIdentity();
-    B.bottomRightCorner<12, 12>() = S[2];
-    Eigen::GeneralizedEigenSolver<Matrix24> eigen(A, B, false);
-    if (eigen.info() != Eigen::Success) {
-      if (why_not) *why_not = "the generalized eigenproblem did not converge for this target";
-      return -1;
-    }
-    for (int i = 0; i < 24; ++i) {
-      const std::complex<double> alpha = eigen.alphas()[i];
-      const double beta = eigen.betas()[i];
-      if (std::abs(beta) < 1e-12 * std::abs(alpha)) {  // y at infinity: psi = pi
-        psis[roots++] = M_PI;
-        continue;
-      }
-      const std::complex<double> y = alpha / beta;
-      if (std::abs(y.imag()) <= kRealRoot * (1 + std::abs(y))) psis[roots++] = 2 * std::atan(y.real());
-    }
-  }
+  const int roots = pencil_roots(S, psis, why_not);
+  if (roots < 0) return -1;
   const Root root{c, E, qr, left, T};
   int found = 0;
   auto keep = [&](const Candidate& k) { out[found++] = k; };

@@ -204,10 +204,7 @@ Eigen::MatrixXd scaled_stack(const ChainModel& model, Measurement measurement, c
 
 int numeric_rank(const Eigen::MatrixXd& A) { return linalg::numeric_rank(A, 1e-9); }
 
-}  // namespace
-
-IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measurement measurement, int configurations,
-                                              std::uint64_t seed) {
+void require_motion(const ChainModel& model) {
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& j = model.joints[i];
     if (!(j.upper - j.lower > 1e-6)) {
@@ -217,50 +214,64 @@ IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measureme
                                   "be decided numerically; give it a range");
     }
   }
-  const int count = error_parameter_count(model.dof());
-  if (configurations <= 0) configurations = std::max(60, 2 * count);
-  std::mt19937_64 rng(seed);
-  std::vector<Eigen::VectorXd> qs;
-  for (int k = 0; k < configurations; ++k) qs.push_back(random_configuration(model, rng));
+}
 
-  Analysis analysis(model, measurement);
-  analysis.apply_rules();
+// Columns are compared scaled (rotation columns divided by the reach); a
+// coefficient found on the scaled columns converts back to parameter units.
+double column_scale(const ChainModel& model, int index) {
+  const int c = error_component(index);
+  return c == kErrP || c == kErrR || c == kErrS ? model.reach() : 1.0;
+}
 
-  // Columns are compared scaled (rotation columns divided by the reach); a
-  // coefficient found on the scaled columns converts back to parameter units.
-  const double reach = model.reach();
-  auto scale = [&](int index) {
-    const int c = error_component(index);
-    return c == kErrP || c == kErrR || c == kErrS ? reach : 1.0;
-  };
+Eigen::MatrixXd columns_of(const Eigen::MatrixXd& full, const std::vector<int>& columns) {
+  Eigen::MatrixXd A(full.rows(), columns.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) A.col(c) = full.col(columns[c]);
+  return A;
+}
 
-  // Numeric stage: in parameter order, keep a column only if it raises the rank.
-  std::vector<int> all(count);
-  for (int i = 0; i < count; ++i) all[i] = i;
-  const Eigen::MatrixXd full = scaled_stack(model, measurement, all, qs);
+// Numeric stage: in parameter order, keep a column the rules kept only if it
+// raises the rank; otherwise eliminate it, with the kept columns that absorb it.
+std::vector<int> numeric_stage(const ChainModel& model, const Eigen::MatrixXd& full, int configurations, Analysis& analysis) {
   std::vector<int> kept;
-  for (int i = 0; i < count; ++i) {
+  for (int i = 0; i < full.cols(); ++i) {
     if (!analysis.kept(i)) continue;
     std::vector<int> trial = kept;
     trial.push_back(i);
-    Eigen::MatrixXd A(full.rows(), trial.size());
-    for (std::size_t c = 0; c < trial.size(); ++c) A.col(c) = full.col(trial[c]);
-    if (numeric_rank(A) == static_cast<int>(trial.size())) {
+    if (numeric_rank(columns_of(full, trial)) == static_cast<int>(trial.size())) {
       kept = trial;
       continue;
     }
-    Eigen::MatrixXd K(full.rows(), kept.size());
-    for (std::size_t c = 0; c < kept.size(); ++c) K.col(c) = full.col(kept[c]);
-    const Eigen::VectorXd coefficients = linalg::PivotedQr(K).solve(full.col(i));
+    const Eigen::VectorXd coefficients = linalg::PivotedQr(columns_of(full, kept)).solve(full.col(i));
     std::vector<std::pair<int, double>> absorbers;
     for (std::size_t c = 0; c < kept.size(); ++c) {
-      if (std::abs(coefficients[c]) > 1e-9) absorbers.push_back({kept[c], coefficients[c] * scale(i) / scale(kept[c])});
+      if (std::abs(coefficients[c]) > 1e-9) {
+        absorbers.push_back({kept[c], coefficients[c] * column_scale(model, i) / column_scale(model, kept[c])});
+      }
     }
     analysis.eliminate(i, "numeric-dependency",
                        "its column is a linear combination of earlier kept columns over " +
                            std::to_string(configurations) + " random configurations (no analytic rule covers it)",
                        absorbers);
   }
+  return kept;
+}
+
+}  // namespace
+
+IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measurement measurement, int configurations,
+                                              std::uint64_t seed) {
+  require_motion(model);
+  const int count = error_parameter_count(model.dof());
+  if (configurations <= 0) configurations = std::max(60, 2 * count);
+  std::mt19937_64 rng(seed);
+  std::vector<Eigen::VectorXd> qs;
+  for (int k = 0; k < configurations; ++k) qs.push_back(random_configuration(model, rng));
+  Analysis analysis(model, measurement);
+  analysis.apply_rules();
+  std::vector<int> all(count);
+  for (int i = 0; i < count; ++i) all[i] = i;
+  const Eigen::MatrixXd full = scaled_stack(model, measurement, all, qs);
+  const std::vector<int> kept = numeric_stage(model, full, configurations, analysis);
 
   IdentifiabilityReport report;
   report.robot = model.name;
@@ -268,19 +279,18 @@ IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measureme
   report.kept = kept;
   report.configurations = configurations;
   report.full_rank = numeric_rank(full);
-
-  Eigen::MatrixXd K(full.rows(), kept.size());
-  for (std::size_t c = 0; c < kept.size(); ++c) K.col(c) = full.col(kept[c]);
+  const Eigen::MatrixXd K = columns_of(full, kept);
   const linalg::PivotedQr qr(K);
-  for (ErrorParameter& p : analysis.parameters()) {
+  for (ErrorParameter& p : analysis.parameters()) {  // how each eliminated column maps onto the kept ones
     if (p.kept) continue;
     const Eigen::VectorXd coefficients = qr.solve(full.col(p.index));
     for (std::size_t c = 0; c < kept.size(); ++c) {
-      if (std::abs(coefficients[c]) > 1e-9) p.in_kept.push_back({kept[c], coefficients[c] * scale(p.index) / scale(kept[c])});
+      if (std::abs(coefficients[c]) > 1e-9) {
+        p.in_kept.push_back({kept[c], coefficients[c] * column_scale(model, p.index) / column_scale(model, kept[c])});
+      }
     }
   }
   report.parameters = std::move(analysis.parameters());
-
   report.singular_values = linalg::singular_values(K);
   report.condition_number = report.singular_values.size() && report.singular_values.tail(1)[0] > 0
                                 ? report.singular_values[0] / report.singular_values.tail(1)[0]

@@ -56,75 +56,74 @@ double signed_angle(const Eigen::Vector3d& from, const Eigen::Vector3d& to, cons
   return std::atan2(from.cross(to).dot(about), from.dot(to));
 }
 
-}  // namespace
-
-std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* why_not, DhConvention convention) {
-  const int n = model.dof();
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  const std::vector<Eigen::Isometry3d> frames = numeric::frames(model, zero);  // T_0 .. T_n at q = 0
-  // Joint axes at q = 0, in the world frame.
-  const Eigen::Isometry3d tool_at_zero = frames[n] * model.tool;
-  std::vector<Line> axes;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Isometry3d at_axis = frames[i] * model.joints[i].before;
-    axes.push_back({at_axis.translation(), at_axis.linear() * model.joints[i].axis});
-  }
-  // DH frames F_0 .. F_n: z_{i} along axis i+1 (F_n: along axis n), x_i the common normal from axis i to axis i+1.
-  std::vector<Eigen::Vector3d> x(n + 1), origin(n + 1), z(n + 1);
-  for (int i = 0; i < n; ++i) z[i] = axes[i].direction;
-  z[n] = axes[n - 1].direction;
-  std::vector<Eigen::Vector3d> foot_on_previous(n + 1);
-  for (int i = 1; i < n; ++i) {
-    const Eigen::Vector3d hint = i == 1 ? axes[0].point : origin[i - 1];
-    common_normal(axes[i - 1], axes[i], hint, x[i], foot_on_previous[i], origin[i]);
-  }
-  // Frame n: on the last axis, x_n = x_{n-1} (no twist or offset), at the foot of the tool point.
-  if (n == 1) {
-    x[1] = z[0].unitOrthogonal();
-    origin[1] = axes[0].point;
-  } else {
-    // x_{n-1} is perpendicular to z_{n-1} = z_n, so it is a valid x_n; the
-    // origin is the foot of the tool point on the last axis.
-    x[n] = x[n - 1];
-    const Eigen::Vector3d tool_point = tool_at_zero.translation();
-    origin[n] = axes[n - 1].point + (tool_point - axes[n - 1].point).dot(z[n]) * z[n];
-  }
-  foot_on_previous[n] = origin[n];
-  // Frame 0: on axis 1, x_0 = x_1, origin at the foot of x_1's line.
-  x[0] = x[1] - x[1].dot(z[0]) * z[0];
-  x[0].normalize();
-  origin[0] = n == 1 ? axes[0].point : foot_on_previous[1];
-  auto frame = [&](int i) {
+// The DH frames F_0 .. F_n of the chain at q = 0: z_i along axis i+1 (F_n:
+// along axis n), x_i the common normal from axis i to axis i+1; the tool pose.
+struct DhFrames {
+  std::vector<Eigen::Vector3d> x, origin, z;
+  Eigen::Isometry3d tool_at_zero;
+  Eigen::Isometry3d frame(int i) const {
     Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
     f.linear().col(0) = x[i];
     f.linear().col(2) = z[i];
     f.linear().col(1) = z[i].cross(x[i]);
     f.translation() = origin[i];
     return f;
-  };
-  const double deg = 180 / M_PI;
+  }
+};
+
+DhFrames dh_frames(const ChainModel& model) {
+  const int n = model.dof();
+  const std::vector<Eigen::Isometry3d> frames = numeric::frames(model, Eigen::VectorXd::Zero(n));  // T_0 .. T_n at q = 0
+  DhFrames f{std::vector<Eigen::Vector3d>(n + 1), std::vector<Eigen::Vector3d>(n + 1), std::vector<Eigen::Vector3d>(n + 1),
+             frames[n] * model.tool};
+  std::vector<Line> axes;  // joint axes at q = 0, in the world frame
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Isometry3d at_axis = frames[i] * model.joints[i].before;
+    axes.push_back({at_axis.translation(), at_axis.linear() * model.joints[i].axis});
+  }
+  for (int i = 0; i < n; ++i) f.z[i] = axes[i].direction;
+  f.z[n] = axes[n - 1].direction;
+  std::vector<Eigen::Vector3d> foot_on_previous(n + 1);
+  for (int i = 1; i < n; ++i) {
+    const Eigen::Vector3d hint = i == 1 ? axes[0].point : f.origin[i - 1];
+    common_normal(axes[i - 1], axes[i], hint, f.x[i], foot_on_previous[i], f.origin[i]);
+  }
+  // Frame n: on the last axis, x_n = x_{n-1} (no twist or offset), at the foot of the tool point.
+  if (n == 1) {
+    f.x[1] = f.z[0].unitOrthogonal();
+    f.origin[1] = axes[0].point;
+  } else {
+    // x_{n-1} is perpendicular to z_{n-1} = z_n, so it is a valid x_n; the
+    // origin is the foot of the tool point on the last axis.
+    f.x[n] = f.x[n - 1];
+    const Eigen::Vector3d tool_point = f.tool_at_zero.translation();
+    f.origin[n] = axes[n - 1].point + (tool_point - axes[n - 1].point).dot(f.z[n]) * f.z[n];
+  }
+  foot_on_previous[n] = f.origin[n];
+  // Frame 0: on axis 1, x_0 = x_1, origin at the foot of x_1's line.
+  f.x[0] = (f.x[1] - f.x[1].dot(f.z[0]) * f.z[0]).normalized();
+  f.origin[0] = n == 1 ? axes[0].point : foot_on_previous[1];
+  return f;
+}
+
+std::vector<DhRow> dh_rows(const DhFrames& f, int n) {
   std::vector<DhRow> rows(n);
   for (int i = 1; i <= n; ++i) {
-    const Eigen::Vector3d foot = origin[i - 1] + (origin[i] - origin[i - 1]).dot(z[i - 1]) * z[i - 1];
-    rows[i - 1].d = (foot - origin[i - 1]).dot(z[i - 1]);
-    rows[i - 1].a = (origin[i] - foot).dot(x[i]);
-    rows[i - 1].alpha = signed_angle(z[i - 1], z[i], x[i]);
-    rows[i - 1].theta = signed_angle(x[i - 1], x[i], z[i - 1]);
+    const Eigen::Vector3d foot = f.origin[i - 1] + (f.origin[i] - f.origin[i - 1]).dot(f.z[i - 1]) * f.z[i - 1];
+    rows[i - 1].d = (foot - f.origin[i - 1]).dot(f.z[i - 1]);
+    rows[i - 1].a = (f.origin[i] - foot).dot(f.x[i]);
+    rows[i - 1].alpha = signed_angle(f.z[i - 1], f.z[i], f.x[i]);
+    rows[i - 1].theta = signed_angle(f.x[i - 1], f.x[i], f.z[i - 1]);
   }
-  const Eigen::Isometry3d base = frame(0);
-  Eigen::Isometry3d tool = frame(n).inverse() * tool_at_zero;
-  // Modified DH (Craig): Tx(a) Rx(alpha) commutes, so row i takes row i-1's
-  // alpha and a (row 1 none), and the last row's go into the tool.
-  const bool modified = convention == DhConvention::Modified;
-  if (modified) {
-    tool = Eigen::Translation3d(rows[n - 1].a, 0, 0) * Eigen::AngleAxisd(rows[n - 1].alpha, Eigen::Vector3d::UnitX()) * tool;
-    for (int i = n - 1; i >= 0; --i) {
-      rows[i].a = i > 0 ? rows[i - 1].a : 0;
-      rows[i].alpha = i > 0 ? rows[i - 1].alpha : 0;
-    }
-  }
+  return rows;
+}
+
+// The robot file's text: the table (degrees), base, tool and IK preferences.
+std::string dh_yaml(const ChainModel& model, const std::vector<DhRow>& rows, const Eigen::Isometry3d& base,
+                    const Eigen::Isometry3d& tool, bool modified) {
+  const double deg = 180 / M_PI;
   std::string table;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < model.dof(); ++i) {
     const Joint& j = model.joints[i];
     const bool prismatic = j.type == JointType::Prismatic;
     const double lo = prismatic ? j.lower : j.lower * deg, hi = prismatic ? j.upper : j.upper * deg;
@@ -143,26 +142,54 @@ std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* w
   if (!prefer.empty()) ik.push_back("prefer: [" + prefer + "]");
   if (model.ik_free_joint >= 0) ik.push_back("free_joint: " + std::to_string(model.ik_free_joint + 1));
   prefer = ik.empty() ? "" : "ik: {" + ik[0] + (ik.size() > 1 ? ", " + ik[1] : "") + "}\n";
-  const std::string text = fmt::format(
+  return fmt::format(
       "# {} DH table of {} (kinegen export --format {}), checked by forward kinematics.\nname: {}_{}\n"
       "description: \"{} as a {} DH table\"\nunits: {{length: {}, angle: deg}}\nconvention: {}\nbase: {}\ntool: {}\n{}joints:\n{}",
       modified ? "Modified (Craig)" : "Standard", model.source_path, modified ? "mdh" : "dh", model.name,
       modified ? "mdh" : "dh", model.description, modified ? "modified" : "standard", to_string(model.length_unit),
       modified ? "modified_dh" : "standard_dh", pose(base), pose(tool), prefer, table);
-  // The check: the table's forward kinematics against the chain's.
+}
+
+// "" when the table's forward kinematics equals the chain's at q = 0 and 199 random configurations, else where not.
+std::string fk_mismatch(const ChainModel& model, const std::string& text) {
   const ChainModel dh = parse_robot_text(text, model.source_path + " (its DH table)");
   std::mt19937_64 rng(1);
   const double reach = std::max(model.reach(), 1e-9);
   for (int k = 0; k < 200; ++k) {
-    const Eigen::VectorXd q = k == 0 ? zero : random_configuration(model, rng);
+    const Eigen::VectorXd q = k == 0 ? Eigen::VectorXd::Zero(model.dof()) : random_configuration(model, rng);
     const Eigen::Isometry3d a = numeric::fk(model, q), b = numeric::fk(dh, q);
     const double dp = (a.translation() - b.translation()).norm() / reach, dr = (a.linear() - b.linear()).norm();
     if (!(dp < 1e-9 && dr < 1e-9)) {
-      *why_not = fmt::format("the DH construction does not reproduce the chain at q = [{}] (position {:.3g} of reach, "
-                             "rotation {:.3g})",
-                             fmt::join(std::vector<double>(q.data(), q.data() + q.size()), ", "), dp, dr);
-      return std::nullopt;
+      return fmt::format("the DH construction does not reproduce the chain at q = [{}] (position {:.3g} of reach, "
+                         "rotation {:.3g})",
+                         fmt::join(std::vector<double>(q.data(), q.data() + q.size()), ", "), dp, dr);
     }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::optional<std::string> dh_robot_text(const ChainModel& model, std::string* why_not, DhConvention convention) {
+  const int n = model.dof();
+  const DhFrames f = dh_frames(model);
+  std::vector<DhRow> rows = dh_rows(f, n);
+  Eigen::Isometry3d tool = f.frame(n).inverse() * f.tool_at_zero;
+  // Modified DH (Craig): Tx(a) Rx(alpha) commutes, so row i takes row i-1's
+  // alpha and a (row 1 none), and the last row's go into the tool.
+  const bool modified = convention == DhConvention::Modified;
+  if (modified) {
+    tool = Eigen::Translation3d(rows[n - 1].a, 0, 0) * Eigen::AngleAxisd(rows[n - 1].alpha, Eigen::Vector3d::UnitX()) * tool;
+    for (int i = n - 1; i >= 0; --i) {
+      rows[i].a = i > 0 ? rows[i - 1].a : 0;
+      rows[i].alpha = i > 0 ? rows[i - 1].alpha : 0;
+    }
+  }
+  const std::string text = dh_yaml(model, rows, f.frame(0), tool, modified);
+  const std::string mismatch = fk_mismatch(model, text);
+  if (!mismatch.empty()) {
+    *why_not = mismatch;
+    return std::nullopt;
   }
   return text;
 }

@@ -245,33 +245,10 @@ Eigen::Isometry3d from_params(const double* p) {
   return pose;
 }
 
-}  // namespace
-
-HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
-                                 const std::vector<Eigen::Isometry3d>& base_from_tool,
-                                 const std::vector<std::vector<Eigen::Vector2d>>& corners) {
-  if (base_from_tool.size() != corners.size()) {
-    throw VisionError(fmt::format("hand-eye calibration: {} arm poses but {} board views", base_from_tool.size(), corners.size()));
-  }
-  if (corners.size() < 3) throw VisionError(fmt::format("hand-eye calibration needs at least 3 views, got {}", corners.size()));
-  expect_distinct_views(corners);
-  std::vector<cv::Mat> r_g2b, t_g2b, r_t2c, t_t2c;
-  std::vector<Eigen::Isometry3d> cam_from_board;
-  auto mat = [](const auto& m) {
-    cv::Mat out(m.rows(), m.cols(), CV_64F);
-    for (int i = 0; i < m.rows(); ++i) {
-      for (int j = 0; j < m.cols(); ++j) out.at<double>(i, j) = m(i, j);
-    }
-    return out;
-  };
-  for (std::size_t i = 0; i < corners.size(); ++i) {
-    cam_from_board.push_back(camera_from_board(camera, board, corners[i]));
-    r_g2b.push_back(mat(base_from_tool[i].linear()));
-    t_g2b.push_back(mat(base_from_tool[i].translation()));
-    r_t2c.push_back(mat(cam_from_board[i].linear()));
-    t_t2c.push_back(mat(cam_from_board[i].translation()));
-  }
-  // Rotation axes of the relative motions must not all be parallel.
+// The poses must make A_C observable and belong to the images: relative
+// rotations about at least two axes, and each turning the camera by the angle
+// it turns the tool (AX = XB).
+void check_hand_eye_views(const std::vector<Eigen::Isometry3d>& base_from_tool, const std::vector<Eigen::Isometry3d>& cam_from_board) {
   double spread = 0;
   for (std::size_t i = 1; i < base_from_tool.size(); ++i) {
     const Eigen::AngleAxisd a((base_from_tool[0].linear().transpose() * base_from_tool[i].linear()));
@@ -284,8 +261,7 @@ HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
     throw VisionError("hand-eye calibration: the arm poses rotate about (nearly) one axis; A_C is not observable "
                       "(use poses that rotate about at least two different axes)");
   }
-  // AX = XB: each relative motion turns the camera by the angle it turns the tool.
-  for (std::size_t i = 1; i < corners.size(); ++i) {
+  for (std::size_t i = 1; i < base_from_tool.size(); ++i) {
     const double arm = Eigen::AngleAxisd(base_from_tool[0].linear().transpose() * base_from_tool[i].linear()).angle();
     const double cam = Eigen::AngleAxisd(cam_from_board[0].linear() * cam_from_board[i].linear().transpose()).angle();
     if (std::abs(arm - cam) > 5 * M_PI / 180) {
@@ -294,12 +270,30 @@ HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
                                     i + 1, arm * 180 / M_PI, cam * 180 / M_PI));
     }
   }
-  HandEyeResult out;
-  out.views = static_cast<int>(corners.size());
+}
+
+// OpenCV's five closed-form solutions of AX = XB, by method name.
+std::map<std::string, Eigen::Isometry3d> hand_eye_closed_forms(const std::vector<Eigen::Isometry3d>& base_from_tool,
+                                                              const std::vector<Eigen::Isometry3d>& cam_from_board) {
+  auto mat = [](const auto& m) {
+    cv::Mat out(m.rows(), m.cols(), CV_64F);
+    for (int i = 0; i < m.rows(); ++i) {
+      for (int j = 0; j < m.cols(); ++j) out.at<double>(i, j) = m(i, j);
+    }
+    return out;
+  };
+  std::vector<cv::Mat> r_g2b, t_g2b, r_t2c, t_t2c;
+  for (std::size_t i = 0; i < base_from_tool.size(); ++i) {
+    r_g2b.push_back(mat(base_from_tool[i].linear()));
+    t_g2b.push_back(mat(base_from_tool[i].translation()));
+    r_t2c.push_back(mat(cam_from_board[i].linear()));
+    t_t2c.push_back(mat(cam_from_board[i].translation()));
+  }
   const std::pair<const char*, cv::HandEyeCalibrationMethod> methods[] = {
       {"tsai", cv::CALIB_HAND_EYE_TSAI},       {"park", cv::CALIB_HAND_EYE_PARK},
       {"horaud", cv::CALIB_HAND_EYE_HORAUD},   {"andreff", cv::CALIB_HAND_EYE_ANDREFF},
       {"daniilidis", cv::CALIB_HAND_EYE_DANIILIDIS}};
+  std::map<std::string, Eigen::Isometry3d> out;
   for (const auto& [name, method] : methods) {
     cv::Mat r, t;
     try {
@@ -307,8 +301,16 @@ HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
     } catch (const cv::Exception& e) {
       throw VisionError(fmt::format("hand-eye calibration ({}) failed: {}", name, e.err));
     }
-    out.by_method[name] = isometry_from_opencv(r, t);
+    out[name] = isometry_from_opencv(r, t);
   }
+  return out;
+}
+
+// Both unknowns (tool_from_camera, base_from_board) refined on every corner's
+// reprojection, from Tsai's solution; the mount's covariance.
+void refine_hand_eye(const Camera& camera, const Board& board, const std::vector<Eigen::Isometry3d>& base_from_tool,
+                     const std::vector<Eigen::Isometry3d>& cam_from_board,
+                     const std::vector<std::vector<Eigen::Vector2d>>& corners, HandEyeResult& out) {
   double tool_cam[6], base_board[6];
   to_params(out.by_method["tsai"], tool_cam);
   to_params(base_from_tool[0] * out.by_method["tsai"] * cam_from_board[0], base_board);
@@ -342,6 +344,25 @@ HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
     const double variance = 2 * summary.final_cost / std::max(1, 2 * residuals - 12);
     out.tool_from_camera_covariance = c * variance;
   }
+}
+
+}  // namespace
+
+HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
+                                 const std::vector<Eigen::Isometry3d>& base_from_tool,
+                                 const std::vector<std::vector<Eigen::Vector2d>>& corners) {
+  if (base_from_tool.size() != corners.size()) {
+    throw VisionError(fmt::format("hand-eye calibration: {} arm poses but {} board views", base_from_tool.size(), corners.size()));
+  }
+  if (corners.size() < 3) throw VisionError(fmt::format("hand-eye calibration needs at least 3 views, got {}", corners.size()));
+  expect_distinct_views(corners);
+  std::vector<Eigen::Isometry3d> cam_from_board;
+  for (const auto& c : corners) cam_from_board.push_back(camera_from_board(camera, board, c));
+  check_hand_eye_views(base_from_tool, cam_from_board);
+  HandEyeResult out;
+  out.views = static_cast<int>(corners.size());
+  for (const auto& [name, pose] : hand_eye_closed_forms(base_from_tool, cam_from_board)) out.by_method[name] = pose;
+  refine_hand_eye(camera, board, base_from_tool, cam_from_board, corners, out);
   return out;
 }
 

@@ -176,6 +176,136 @@ Eigen::Matrix3d to_eigen(const cv::Mat& m) {
 
 }  // namespace
 
+namespace {
+
+// The clustered tentative matches, the clusters (as indices into them) and the
+// points in model space (undistorted pixels when both cameras are known).
+struct Candidates {
+  std::vector<PointMatch> matches;
+  std::vector<std::vector<int>> clusters;  // candidate indices
+  std::vector<Eigen::Vector2d> p1, p2;
+  std::vector<cv::Point2d> c1, c2;
+};
+
+Candidates clustered_candidates(const Features& first, const Features& second, cv::Size first_size, const MatchOptions& options,
+                                MatchResult& result) {
+  const auto tentative = ratio_matches(first, second, options.ratio);
+  result.tentative = tentative.size();
+  const auto clusters = hough_clusters(first.keypoints, second.keypoints, tentative, first_size, options.hough);
+  result.clusters = clusters.size();
+  std::set<int> clustered;
+  for (const auto& c : clusters) clustered.insert(c.begin(), c.end());
+  result.clustered = clustered.size();
+  Candidates out;
+  std::map<int, int> candidate_of;  // tentative match -> candidate
+  for (int m : clustered) {
+    candidate_of[m] = static_cast<int>(out.matches.size());
+    const auto& d = tentative[m];
+    const auto& a = first.keypoints[d.queryIdx].pt;
+    const auto& b = second.keypoints[d.trainIdx].pt;
+    out.matches.push_back({d.queryIdx, d.trainIdx, {a.x, a.y}, {b.x, b.y}});
+    out.p1.push_back({a.x, a.y});
+    out.p2.push_back({b.x, b.y});
+  }
+  for (const auto& c : clusters) {
+    out.clusters.emplace_back();
+    for (int m : c) out.clusters.back().push_back(candidate_of[m]);
+  }
+  if (options.first_camera && options.second_camera) {
+    out.p1 = undistorted_pixels(*options.first_camera, out.p1);
+    out.p2 = undistorted_pixels(*options.second_camera, out.p2);
+  }
+  for (std::size_t i = 0; i < out.p1.size(); ++i) {
+    out.c1.emplace_back(out.p1[i].x(), out.p1[i].y());
+    out.c2.emplace_back(out.p2[i].x(), out.p2[i].y());
+  }
+  return out;
+}
+
+// Each candidate's error under the model and whether it is within the threshold.
+struct Fit {
+  std::vector<double> errors;
+  std::vector<uchar> mask;
+};
+
+double transfer_error(const Eigen::Matrix3d& H, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return ((H * a.homogeneous()).hnormalized() - b).norm();
+}
+
+void fit_epipolar(const Candidates& c, const MatchOptions& options, double threshold, MatchResult& result, Fit& fit) {
+  if (!options.first_camera || !options.second_camera || !options.second_from_first) {
+    throw VisionError("the epipolar model needs both calibrated cameras and their relative pose (--cameras)");
+  }
+  result.matrix = fundamental_from_pose(*options.first_camera, *options.second_camera, *options.second_from_first);
+  for (std::size_t i = 0; i < c.p1.size(); ++i) {
+    fit.errors[i] = sampson(result.matrix, c.p1[i], c.p2[i]);
+    fit.mask[i] = fit.errors[i] < threshold;
+  }
+}
+
+void fit_fundamental(const Candidates& c, double threshold, MatchResult& result, Fit& fit) {
+  const cv::Mat f = cv::findFundamentalMat(c.c1, c.c2, cv::FM_RANSAC, threshold, 0.999, fit.mask);
+  if (f.empty() || f.rows != 3) throw VisionError("RANSAC found no fundamental matrix (degenerate matches)");
+  result.matrix = to_eigen(f);
+  for (std::size_t i = 0; i < c.p1.size(); ++i) fit.errors[i] = sampson(result.matrix, c.p1[i], c.p2[i]);
+}
+
+// Final fit weighted by keypoint scale: a SIFT location's error grows with its
+// scale, so large blobs should count less.
+void refine_weighted(const Features& first, const Features& second, const Candidates& c, double threshold,
+                     MatchResult& result, Fit& fit) {
+  std::vector<Eigen::Vector2d> a, b;
+  std::vector<double> w;
+  for (std::size_t i = 0; i < c.p1.size(); ++i) {
+    if (!fit.mask[i]) continue;
+    a.push_back(c.p1[i]);
+    b.push_back(c.p2[i]);
+    w.push_back(1.0 / std::sqrt(first.keypoints[c.matches[i].first].size * second.keypoints[c.matches[i].second].size));
+  }
+  result.matrix = refine_homography(result.matrix, a, b, w);
+  for (std::size_t i = 0; i < c.p1.size(); ++i) {
+    fit.errors[i] = transfer_error(result.matrix, c.p1[i], c.p2[i]);
+    fit.mask[i] = fit.errors[i] < threshold;
+  }
+}
+
+// One plane (or one object under an affine map): as in Lowe's verification,
+// the model comes from the strongest Hough cluster (RANSAC within it), then is
+// refitted on every clustered match it explains. RANSAC over the union of all
+// clusters can settle on a compromise between two surfaces.
+void fit_planar(const Features& first, const Features& second, const Candidates& c, const MatchOptions& options,
+                double threshold, MatchResult& result, Fit& fit) {
+  const auto& peak = *std::max_element(c.clusters.begin(), c.clusters.end(),
+                                       [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  std::vector<cv::Point2d> s1, s2;
+  for (int m : peak) s1.push_back(c.c1[m]), s2.push_back(c.c2[m]);
+  auto estimate = [&](const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& b, int method) {
+    std::vector<uchar> ignored;
+    if (static_cast<int>(a.size()) < (options.model == MatchModel::Homography ? 4 : 3)) return cv::Mat();
+    return options.model == MatchModel::Homography
+               ? cv::findHomography(a, b, method, threshold, ignored, 4000, 0.999)
+               : cv::estimateAffine2D(a, b, ignored, method == 0 ? cv::LMEDS : cv::RANSAC, threshold, 4000, 0.999);
+  };
+  cv::Mat m = estimate(s1, s2, cv::RANSAC);
+  for (int round = 0; round < 4 && !m.empty(); ++round) {
+    result.matrix = to_eigen(m);
+    std::vector<cv::Point2d> a, b;
+    for (std::size_t i = 0; i < c.p1.size(); ++i) {
+      fit.errors[i] = transfer_error(result.matrix, c.p1[i], c.p2[i]);
+      fit.mask[i] = fit.errors[i] < threshold;
+      if (fit.mask[i]) a.push_back(c.c1[i]), b.push_back(c.c2[i]);
+    }
+    if (round == 3) break;
+    const cv::Mat refit = estimate(a, b, 0);
+    if (refit.empty()) break;
+    m = refit;
+  }
+  if (m.empty()) throw VisionError(fmt::format("RANSAC found no {} (degenerate matches)", to_string(options.model)));
+  if (options.model == MatchModel::Homography) refine_weighted(first, second, c, threshold, result, fit);
+}
+
+}  // namespace
+
 MatchResult match_features(const Features& first, const Features& second, cv::Size first_size,
                            const MatchOptions& options) {
   MatchResult result;
@@ -184,134 +314,30 @@ MatchResult match_features(const Features& first, const Features& second, cv::Si
   result.keypoints_second = second.keypoints.size();
   if (first.keypoints.empty()) throw VisionError("the first image has no SIFT features (uniform or empty image?)");
   if (second.keypoints.empty()) throw VisionError("the second image has no SIFT features (uniform or empty image?)");
-  const auto tentative = ratio_matches(first, second, options.ratio);
-  result.tentative = tentative.size();
-  const auto clusters = hough_clusters(first.keypoints, second.keypoints, tentative, first_size, options.hough);
-  result.clusters = clusters.size();
-  std::set<int> clustered;
-  for (const auto& c : clusters) clustered.insert(c.begin(), c.end());
-  result.clustered = clustered.size();
-  std::vector<PointMatch> candidates;
-  std::map<int, int> candidate_of;  // tentative match -> candidate
-  for (int m : clustered) {
-    candidate_of[m] = static_cast<int>(candidates.size());
-    const auto& d = tentative[m];
-    const auto& a = first.keypoints[d.queryIdx].pt;
-    const auto& b = second.keypoints[d.trainIdx].pt;
-    candidates.push_back({d.queryIdx, d.trainIdx, {a.x, a.y}, {b.x, b.y}});
-  }
+  const Candidates c = clustered_candidates(first, second, first_size, options, result);
   const int need = std::max(options.min_inliers, options.model == MatchModel::Fundamental ? 8 : 4);
-  if (static_cast<int>(candidates.size()) < need) {
+  if (static_cast<int>(c.matches.size()) < need) {
     throw VisionError(fmt::format("too few matches: {} tentative, {} in Hough clusters, need at least {} for the {} model",
-                                  result.tentative, candidates.size(), need, to_string(options.model)));
+                                  result.tentative, c.matches.size(), need, to_string(options.model)));
   }
-  // Model-space coordinates: undistorted pixels when the cameras are known.
-  std::vector<Eigen::Vector2d> p1, p2;
-  for (const auto& c : candidates) {
-    p1.push_back(c.first_px);
-    p2.push_back(c.second_px);
-  }
-  if (options.first_camera && options.second_camera) {
-    p1 = undistorted_pixels(*options.first_camera, p1);
-    p2 = undistorted_pixels(*options.second_camera, p2);
-  }
-  std::vector<cv::Point2d> c1, c2;
-  for (std::size_t i = 0; i < p1.size(); ++i) {
-    c1.emplace_back(p1[i].x(), p1[i].y());
-    c2.emplace_back(p2[i].x(), p2[i].y());
-  }
-  const bool planar = options.model == MatchModel::Homography || options.model == MatchModel::Affine;
   const double threshold = options.threshold_px > 0 ? options.threshold_px : 1.5;
-  std::vector<double> errors(p1.size(), 0);
-  std::vector<uchar> mask(p1.size(), 0);
+  Fit fit{std::vector<double>(c.p1.size(), 0), std::vector<uchar>(c.p1.size(), 0)};
   switch (options.model) {
-    case MatchModel::Epipolar: {
-      if (!options.first_camera || !options.second_camera || !options.second_from_first) {
-        throw VisionError("the epipolar model needs both calibrated cameras and their relative pose (--cameras)");
-      }
-      result.matrix = fundamental_from_pose(*options.first_camera, *options.second_camera, *options.second_from_first);
-      for (std::size_t i = 0; i < p1.size(); ++i) {
-        errors[i] = sampson(result.matrix, p1[i], p2[i]);
-        mask[i] = errors[i] < threshold;
-      }
-      break;
-    }
-    case MatchModel::Fundamental: {
-      const cv::Mat f = cv::findFundamentalMat(c1, c2, cv::FM_RANSAC, threshold, 0.999, mask);
-      if (f.empty() || f.rows != 3) throw VisionError("RANSAC found no fundamental matrix (degenerate matches)");
-      result.matrix = to_eigen(f);
-      for (std::size_t i = 0; i < p1.size(); ++i) errors[i] = sampson(result.matrix, p1[i], p2[i]);
-      break;
-    }
+    case MatchModel::Epipolar: fit_epipolar(c, options, threshold, result, fit); break;
+    case MatchModel::Fundamental: fit_fundamental(c, threshold, result, fit); break;
     case MatchModel::Homography:
-    case MatchModel::Affine: {
-      // One plane (or one object under an affine map): as in Lowe's
-      // verification, the model comes from the strongest Hough cluster (RANSAC
-      // within it), then is refitted on every clustered match it explains.
-      // RANSAC over the union of all clusters can settle on a compromise
-      // between two surfaces.
-      const auto& peak = *std::max_element(clusters.begin(), clusters.end(),
-                                           [](const auto& a, const auto& b) { return a.size() < b.size(); });
-      std::vector<cv::Point2d> s1, s2;
-      for (int m : peak) {
-        s1.push_back(c1[candidate_of[m]]);
-        s2.push_back(c2[candidate_of[m]]);
-      }
-      auto fit = [&](const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& b, int method) {
-        std::vector<uchar> ignored;
-        if (static_cast<int>(a.size()) < (options.model == MatchModel::Homography ? 4 : 3)) return cv::Mat();
-        return options.model == MatchModel::Homography
-                   ? cv::findHomography(a, b, method, threshold, ignored, 4000, 0.999)
-                   : cv::estimateAffine2D(a, b, ignored, method == 0 ? cv::LMEDS : cv::RANSAC, threshold, 4000, 0.999);
-      };
-      cv::Mat m = fit(s1, s2, cv::RANSAC);
-      for (int round = 0; round < 4 && !m.empty(); ++round) {
-        result.matrix = to_eigen(m);
-        std::vector<cv::Point2d> a, b;
-        for (std::size_t i = 0; i < p1.size(); ++i) {
-          errors[i] = ((result.matrix * p1[i].homogeneous()).hnormalized() - p2[i]).norm();
-          mask[i] = errors[i] < threshold;
-          if (mask[i]) {
-            a.push_back(c1[i]);
-            b.push_back(c2[i]);
-          }
-        }
-        if (round == 3) break;
-        const cv::Mat refit = fit(a, b, 0);
-        if (refit.empty()) break;
-        m = refit;
-      }
-      if (m.empty()) throw VisionError(fmt::format("RANSAC found no {} (degenerate matches)", to_string(options.model)));
-      if (options.model == MatchModel::Homography) {
-        // Final fit weighted by keypoint scale: a SIFT location's error grows
-        // with its scale, so large blobs should count less.
-        std::vector<Eigen::Vector2d> a, b;
-        std::vector<double> w;
-        for (std::size_t i = 0; i < p1.size(); ++i) {
-          if (!mask[i]) continue;
-          a.push_back(p1[i]);
-          b.push_back(p2[i]);
-          w.push_back(1.0 / std::sqrt(first.keypoints[candidates[i].first].size * second.keypoints[candidates[i].second].size));
-        }
-        result.matrix = refine_homography(result.matrix, a, b, w);
-        for (std::size_t i = 0; i < p1.size(); ++i) {
-          errors[i] = ((result.matrix * p1[i].homogeneous()).hnormalized() - p2[i]).norm();
-          mask[i] = errors[i] < threshold;
-        }
-      }
-      break;
-    }
+    case MatchModel::Affine: fit_planar(first, second, c, options, threshold, result, fit); break;
   }
   double sum = 0;
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    if (!mask[i]) continue;
-    result.inliers.push_back(candidates[i]);
-    sum += errors[i] * errors[i];
+  for (std::size_t i = 0; i < c.matches.size(); ++i) {
+    if (!fit.mask[i]) continue;
+    result.inliers.push_back(c.matches[i]);
+    sum += fit.errors[i] * fit.errors[i];
   }
   if (static_cast<int>(result.inliers.size()) < need) {
     throw VisionError(fmt::format("too few matches: {} tentative, {} in Hough clusters, {} consistent with the {} model "
                                   "(need {})",
-                                  result.tentative, candidates.size(), result.inliers.size(), to_string(options.model), need));
+                                  result.tentative, c.matches.size(), result.inliers.size(), to_string(options.model), need));
   }
   result.rms_error_px = std::sqrt(sum / result.inliers.size());
   return result;

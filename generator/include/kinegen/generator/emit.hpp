@@ -16,6 +16,9 @@ struct GeneratedFiles {
   std::string header;     // <name>.hpp
   std::string module;     // <name>.mjs: the frames as an ES module
   std::string manifest;   // manifest.json
+  // What the manifest's inverse_kinematics says, in words: the method and form
+  // of ik(), or why there is none (what `kinegen generate` prints).
+  std::string ik_summary;
 };
 
 // `source_file` is how the header names its source (e.g. "robots/ta40.yaml").
