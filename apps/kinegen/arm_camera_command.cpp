@@ -9,6 +9,7 @@
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/pipelines/arm_cameras.hpp"
+#include "kinegen/report/camera_report.hpp"
 #include "arguments.hpp"
 #include "vision_inputs.hpp"
 
@@ -20,7 +21,7 @@ namespace kv = kinegen::vision;
 
 struct ArmCameraOptions {
   RobotArgument robot;
-  std::string images, right_images, poses, cameras, cameras_out, board = "9x6", touches, out, terms = "none";
+  std::string images, right_images, poses, cameras, cameras_out, board = "9x6", touches, out, report, terms = "none";
   double square = 0;
   bool json = false;
 };
@@ -43,10 +44,11 @@ std::vector<TargetTouch> read_touches(const std::string& path, const ChainModel&
 
 // Each pose's joints and the board corners found in its images (left, and right when given).
 std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, const ChainModel& model, const kv::StereoRig& rig,
-                                                 const kv::Board& board, std::vector<std::string>& left_files) {
+                                                 const kv::Board& board, std::vector<std::string>& left_files,
+                                                 std::vector<std::string>& right_files) {
   const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, model);
   left_files = sorted_glob(o.images);
-  const std::vector<std::string> right_files = o.right_images.empty() ? std::vector<std::string>{} : sorted_glob(o.right_images);
+  right_files = o.right_images.empty() ? std::vector<std::string>{} : sorted_glob(o.right_images);
   if (left_files.size() != qs.size()) {
     throw UsageError(fmt::format("--images matches {} files but {} has {} configurations: one per image, in sorted file order",
                                  left_files.size(), o.poses, qs.size()));
@@ -96,7 +98,7 @@ void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const s
                       {"tool_from_left", isometry_json(c.tool_from_camera, c.tool_from_camera_stddev)},
                       {"world_from_board", isometry_json(c.world_from_target, c.world_from_target_stddev)},
                       {"converged", c.arm.converged()}, {"warnings", c.arm.warnings}, {"calibrated_robot", o.out},
-                      {"cameras", cameras_file}}
+                      {"cameras", cameras_file}, {"report", o.report}}
                      .dump(2)
               << "\n";
     return;
@@ -119,7 +121,28 @@ void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const s
   if (!o.touches.empty()) std::cout << fmt::format("touches: tool point RMS {:.4g} {} from the board's corners\n", c.touch_rms, unit);
   for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
   if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
+  if (!o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
   std::cout << "A_C written to " << cameras_file << "\n";
+}
+
+// --report DIR: the camera calibration's report (report/camera_report.hpp), each view named by its image.
+void write_report(const Robot& robot, const pipelines::ArmCameraResult& r, const std::vector<pipelines::ArmCameraPose>& poses,
+                  const std::vector<std::string>& left_files, const std::vector<std::string>& right_files,
+                  const std::vector<std::string>& missing, const ArmCameraOptions& o, std::size_t touches) {
+  report::CameraReport info;
+  info.images = o.images + (o.right_images.empty() ? "" : " and " + o.right_images);
+  info.board = fmt::format("{} inner corners, squares of {} {}", o.board, o.square, to_string(robot.model().length_unit));
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (!poses[k].left) continue;
+    info.views.push_back(left_files[k]);
+    if (poses[k].right) info.views.push_back(right_files[k]);
+  }
+  info.board_missing = missing;
+  info.touches = touches;
+  info.notes = r.calibration.arm.warnings;
+  for (const std::string& note : report::write_camera_calibration_report(o.report, robot, r.calibration, info)) {
+    std::cerr << "warning: report: " << note << "\n";
+  }
 }
 
 int run(const ArmCameraOptions& o) {
@@ -133,8 +156,9 @@ int run(const ArmCameraOptions& o) {
   const std::vector<TargetTouch> touches = read_touches(o.touches, model);
   const std::string cameras_file = o.cameras_out.empty() ? o.cameras : o.cameras_out;
   check_writable({o.out, cameras_file});
-  std::vector<std::string> left_files, missing;
-  const std::vector<pipelines::ArmCameraPose> poses = read_poses(o, model, rig, board, left_files);
+  if (!o.report.empty()) check_output_directory(o.report);  // before the images are read and the arm solved
+  std::vector<std::string> left_files, right_files, missing;
+  const std::vector<pipelines::ArmCameraPose> poses = read_poses(o, model, rig, board, left_files, right_files);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (!poses[k].left) missing.push_back(left_files[k]);
   }
@@ -152,6 +176,8 @@ int run(const ArmCameraOptions& o) {
   }
   rig.has_tool_from_left = true;
   rig.tool_from_left = r.calibration.tool_from_camera;
+  // The report first: written whole or not at all, before the files checked writable above.
+  if (!o.report.empty()) write_report(*robot, r, poses, left_files, right_files, missing, o, touches.size());
   if (!o.out.empty()) {
     write_file_atomically(o.out, calibrated_robot_text(model, r.calibration.arm.errors, r.calibration.arm.joint_terms,
                                                        fmt::format("{} camera views ({}), reprojection RMS {:.4g} -> {:.4g} px",
@@ -241,6 +267,8 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
                                            "which ties the tool to the cameras");
   cmd->add_option("--terms", o->terms, "Joint terms: none, compliance, harmonics or all");
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
+  as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (reprojection per view, parameters, "
+                                                   "what the cameras cannot identify, A_C, the arm in 3D) here"));
   cmd->add_flag("--json", o->json, "Print one JSON object");
   on_vision_run(cmd, command, o, run);
 }

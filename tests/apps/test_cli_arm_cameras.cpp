@@ -2,6 +2,7 @@
 // the simulator: the seed's stereo rig on a TA-40 with hidden errors sees a
 // fixed 9x6 board at 40 arm poses planned by `kinegen plan-poses --cameras`;
 // the tool point touches three corners. The calibrated robot file and A_C are judged against the truth.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -38,6 +39,34 @@ std::string fmt_name(const char* side, std::size_t k) {
   char name[32];
   std::snprintf(name, sizeof name, "%s%03zu.png", side, k);
   return name;
+}
+
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// calibrate --images --report: report.json says what the command said, each view names its image, and
+// report.html shows the figures, the unidentifiable parameters with their reasons and every image it links.
+void expect_report(const std::string& dir, const nlohmann::json& command) {
+  const auto report = nlohmann::json::parse(text_of(dir + "/report.json"));
+  EXPECT_EQ(report["instrument"], "cameras");
+  EXPECT_EQ(report["units"]["pixels"], "px");
+  ASSERT_EQ(report["views"].size(), command["views"].get<std::size_t>());
+  EXPECT_NE(report["views"][0]["image"].get<std::string>().find("left"), std::string::npos);
+  EXPECT_NE(report["views"][1]["image"].get<std::string>().find("right"), std::string::npos);
+  for (const auto& v : report["views"]) EXPECT_LT(v["rms_px"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(report["reprojection_rms_after_px"].get<double>(), command["reprojection_rms_after_px"].get<double>());
+  EXPECT_EQ(report["parameters"]["identified"].size(), command["identifiable"].get<std::size_t>());
+  EXPECT_EQ(report["parameters"]["eliminated"].size(), command["not_identifiable"].size());
+  const std::string html = text_of(dir + "/report.html");
+  EXPECT_NE(html.find("from its own cameras"), std::string::npos);
+  EXPECT_NE(html.find("camera-target"), std::string::npos);  // the rule of what the board absorbs
+  EXPECT_NE(html.find(fmt::format("{:.4g}", report["reprojection_rms_after_px"].get<double>())), std::string::npos);
+  for (const char* image : {"views.png", "correlation.png"}) {
+    EXPECT_NE(html.find(image), std::string::npos) << image;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + image)) << image;
+  }
 }
 
 TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
@@ -109,7 +138,7 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   const auto r = test_support::run_process(std::string(KINEGEN_CLI) + " calibrate ta40 --images '" + d + "/images/left*.png' --right-images '" +
                                            d + "/images/right*.png' --poses " + d + "/poses.csv --cameras " + d +
                                            "/cameras.yaml --board 9x6 --square 20 --touches " + d + "/touches.csv --out " + d +
-                                           "/cal.yaml --json 2>&1");
+                                           "/cal.yaml --report " + d + "/report --json 2>&1");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["instrument"], "cameras");
@@ -146,6 +175,7 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   EXPECT_LT(after, 0.15);
   EXPECT_LT(mount_mm, 0.3);
   EXPECT_LT(mount_deg, 0.1);
+  expect_report(d + "/report", j);
 }
 
 TEST(CliArmCameras, ModelSaysWhatCamerasCannotIdentifyAndWhatTouchesBringBack) {

@@ -46,7 +46,7 @@ void check_writable(const std::vector<std::string>& paths) {
   }
 }
 
-void make_output_directory(const std::string& dir) {
+void check_output_directory(const std::string& dir) {
   std::error_code ec;
   for (fs::path p = fs::path(dir); !p.empty(); p = p.parent_path()) {
     const fs::file_status status = fs::status(p, ec);
@@ -55,6 +55,11 @@ void make_output_directory(const std::string& dir) {
     }
     if (p == p.parent_path()) break;
   }
+}
+
+void make_output_directory(const std::string& dir) {
+  check_output_directory(dir);
+  std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw OutputError(dir + ": cannot create the output directory: " + ec.message());
 }

@@ -14,6 +14,7 @@
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/report/plot.hpp"
 #include "kinegen/view/scene.hpp"
+#include "report_parts.hpp"
 
 namespace kinegen {
 
@@ -33,6 +34,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
+using namespace parts;
 
 // Tool position error of each measurement under the nominal model and with the errors.
 struct PoseErrors {
@@ -50,12 +52,6 @@ PoseErrors pose_errors(const Robot& robot, const Eigen::VectorXd& eps, const Joi
   return e;
 }
 
-// The correlation matrix of the kept parameters from the covariance.
-Eigen::MatrixXd correlation(const Eigen::MatrixXd& covariance) {
-  const Eigen::VectorXd d = covariance.diagonal().cwiseSqrt().cwiseMax(1e-300);
-  return d.cwiseInverse().asDiagonal() * covariance * d.cwiseInverse().asDiagonal();
-}
-
 void write_data(const fs::path& dir, const PoseErrors& fit, const PoseErrors* held, const Eigen::MatrixXd& corr) {
   std::ofstream poses(dir / "poses.dat");
   for (std::size_t k = 0; k < fit.before.size(); ++k) poses << k + 1 << " " << fit.before[k] << " " << fit.after[k] << "\n";
@@ -63,11 +59,7 @@ void write_data(const fs::path& dir, const PoseErrors& fit, const PoseErrors* he
     std::ofstream h(dir / "validation.dat");
     for (std::size_t k = 0; k < held->before.size(); ++k) h << k + 1 << " " << held->before[k] << " " << held->after[k] << "\n";
   }
-  std::ofstream c(dir / "correlation.dat");
-  for (int r = 0; r < corr.rows(); ++r) {
-    for (int col = 0; col < corr.cols(); ++col) c << (col ? " " : "") << corr(r, col);
-    c << "\n";
-  }
+  write_correlation_data(dir, corr);
 }
 
 // Bars per pose; points beyond 200 poses, where bars would merge. `data` is a
@@ -105,52 +97,8 @@ std::vector<std::string> draw(const fs::path& dir, const PoseErrors& fit, const 
       "'' using (bin($3)):(1.0) smooth freq with boxes title 'calibrated model'\n",
       unit, width, "poses.dat");
   if (gnuplot_png(dir, "histogram", histogram)) drawn.push_back("histogram");
-  std::string tics;
-  for (std::size_t i = 0; i < kept.size(); ++i) tics += fmt::format("{}\"{}\" {}", i ? ", " : "", error_parameter_name(kept[i]), i);
-  const std::string matrix = fmt::format(
-      "set title 'Correlation of the identified parameters'\nset palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n"
-      "set cbrange [-1:1]\nset size ratio -1\nset xtics ({}) rotate by 90 font ',8'\nset ytics ({}) font ',8'\n"
-      "set yrange [] reverse\nunset key\nplot '{}' matrix with image\n",
-      tics, tics, "correlation.dat");
-  if (gnuplot_png(dir, "correlation", matrix, 820, 760)) drawn.push_back("correlation");
+  if (draw_correlation(dir, kept)) drawn.push_back("correlation");
   return drawn;
-}
-
-json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen::MatrixXd& corr) {
-  json kept = json::array(), eliminated = json::array();
-  const std::string unit = to_string(robot.model().length_unit);
-  for (int k : r.identifiability.kept) {
-    kept.push_back({{"name", error_parameter_name(k)}, {"estimate", r.errors[k]}, {"stddev", r.stddev[k]},
-                    {"unit", is_rotation_parameter(k) ? "rad" : unit}});
-  }
-  for (const ErrorParameter& p : r.identifiability.parameters) {
-    if (!p.kept) eliminated.push_back({{"name", p.name}, {"rule", p.rule}, {"why", p.explanation}, {"absorbed", p.absorption}});
-  }
-  json matrix = json::array();
-  for (int i = 0; i < corr.rows(); ++i) {
-    json row = json::array();
-    for (int j = 0; j < corr.cols(); ++j) row.push_back(corr(i, j));
-    matrix.push_back(row);
-  }
-  return {{"identified", kept}, {"eliminated", eliminated}, {"correlation", matrix}};
-}
-
-std::string html_terms(const json& terms, const std::string& unit) {
-  if (terms["cross_validation"].empty() && terms["compliance"].empty() && terms["sine"].empty() && terms["cosine"].empty()) return "";
-  std::string html = "<h2>Non-geometric joint terms</h2>";
-  if (!terms["cross_validation"].empty()) {
-    html += "<table><tr><th>terms</th><th>cross-validated RMS (" + unit + ")</th><th></th></tr>";
-    for (const auto& c : terms["cross_validation"]) {
-      html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.4g}</td><td>{}</td></tr>", c["terms"].get<std::string>(),
-                          c["cv_rms"].get<double>(), c["chosen"].get<bool>() ? "kept" : "");
-    }
-    html += "</table>";
-  }
-  for (const char* name : {"compliance", "sine", "cosine"}) {
-    if (terms[name].empty()) continue;
-    html += fmt::format("<p>{} per joint: {}</p>", name, fmt::join(terms[name].get<std::vector<double>>(), ", "));
-  }
-  return html;
 }
 
 json iso_json(const std::vector<RepeatedPose>& groups) {
@@ -165,23 +113,6 @@ json iso_json(const std::vector<RepeatedPose>& groups) {
 std::string stats_row(const std::string& label, const ErrorStatistics& s) {
   return fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td></tr>", label,
                      s.rms, s.mean, s.p95, s.max);
-}
-
-std::string html_parameters(const json& parameters) {
-  std::string html = "<h2>Identified parameters</h2><table><tr><th>parameter</th><th>estimate</th><th>std. dev.</th><th>unit</th></tr>";
-  for (const auto& p : parameters["identified"]) {
-    html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.6g}</td><td>{:.3g}</td><td>{}</td></tr>",
-                        p["name"].get<std::string>(), p["estimate"].get<double>(), p["stddev"].get<double>(),
-                        p["unit"].get<std::string>());
-  }
-  html += "</table><h2>Why the other parameters are not identified</h2><table><tr><th>parameter</th><th>rule</th>"
-          "<th style='text-align:left'>explanation</th></tr>";
-  for (const auto& p : parameters["eliminated"]) {
-    html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{}</td><td style='text-align:left'>{} {}</td></tr>",
-                        p["name"].get<std::string>(), p["rule"].get<std::string>(), html_escape(p["why"].get<std::string>()),
-                        html_escape(p["absorbed"].get<std::string>()));
-  }
-  return html + "</table>";
 }
 
 std::string html_iso(const std::vector<RepeatedPose>& groups, const std::string& unit) {
@@ -207,10 +138,7 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
   const std::string unit = to_string(robot.model().length_unit);
   auto has = [&](const std::string& name) { return std::find(drawn.begin(), drawn.end(), name) != drawn.end(); };
   auto image = [&](const std::string& name) { return has(name) ? "<p><img src='" + name + ".png' alt='" + name + "'></p>" : ""; };
-  std::string html = "<!doctype html><html><head><meta charset='utf-8'><title>kinegen calibration report</title><style>"
-                     "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}img{max-width:100%;border:1px "
-                     "solid #ccc}table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #ccc;padding:2px 6px;"
-                     "text-align:right}th{background:#eee}h2{border-bottom:2px solid #468;margin-top:1.6em}</style></head><body>";
+  std::string html = html_head("kinegen calibration report");
   html += fmt::format("<h1>Calibration of {}</h1><p>{} {} measurements from {}; method {}. Lengths in {}, angles in rad.</p>",
                       html_escape(robot.model().name), j["measurements"].get<int>(), j["measurement"].get<std::string>(),
                       html_escape(info.sources), html_escape(info.method), unit);
@@ -238,11 +166,8 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
   html += html_parameters(j["parameters"]);
   html += html_terms(j["joint_terms"], unit);
   html += "<h2>Correlation of the identified parameters</h2>" + image("correlation");
-  if (j.contains("view")) {
-    html += "<h2>The arm in 3D</h2><p>The calibrated arm (blue) over the nominal one (grey), each fitted pose's measured "
-            "point with its residual arrow; drag to turn, the sliders move the joints (<a href='view.html'>full page</a>).</p>"
-            "<iframe src='view.html' title='kinegen view' style='width:100%;height:640px;border:1px solid #ccc'></iframe>";
-  }
+  if (j.contains("view")) html += html_view("The calibrated arm (blue) over the nominal one (grey), each fitted pose's measured "
+                                           "point with its residual arrow");
   return html + html_iso(iso, unit) + "</body></html>\n";
 }
 

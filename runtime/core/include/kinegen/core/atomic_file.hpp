@@ -19,6 +19,10 @@ void write_file_atomically(const std::string& path, const std::string& text);
 // several files: refuse before anything is written). Throws OutputError.
 void check_writable(const std::vector<std::string>& paths);
 
+// Checks up front that `dir` can be made an output directory, creating
+// nothing: throws OutputError naming it when a file of that name (or of a
+// parent's name) is in the way. For commands that write a report after long work.
+void check_output_directory(const std::string& dir);
 // Creates the directory `dir` (and its parents) for outputs. Throws OutputError
 // naming it when a file of that name (or of a parent's name) is in the way or
 // the directory cannot be created.

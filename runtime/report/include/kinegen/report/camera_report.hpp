@@ -1,0 +1,33 @@
+// The report of a calibration from the arm's own cameras (`kinegen calibrate
+// ROBOT --images ... --report DIR`): report.html and report.json with the
+// reprojection before and after, each view's reprojection RMS (plot), the
+// images in which no board was found, the identified parameters and why the
+// others are not (what the cameras cannot identify), the camera mount A_C and
+// the board pose with their standard deviations, the joint terms, the
+// correlation matrix and the calibrated arm in 3D.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kinegen/calibration/camera_arm.hpp"
+
+namespace kinegen::report {
+
+struct CameraReport {
+  std::string images;                      // the --images pattern(s), for the title
+  std::string board;                       // e.g. "9x6 corners, squares of 20 mm"
+  std::vector<std::string> views;          // the image of each view, in the calibration's order
+  std::vector<std::string> board_missing;  // images in which no board was found (left out)
+  std::size_t touches = 0;                 // tool-point touches of board corners
+  std::vector<std::string> notes;          // warnings, shown as a list
+};
+
+// Writes DIR/report.html, DIR/report.json and the figures, all of them or
+// none (DIR is created). Throws OutputError when DIR cannot be written.
+// Returns a note for each figure gnuplot could not draw (also in the report).
+[[nodiscard]] std::vector<std::string> write_camera_calibration_report(const std::string& dir, const Robot& robot,
+                                                                       const CameraArmCalibration& calibration,
+                                                                       const CameraReport& info);
+
+}  // namespace kinegen::report

@@ -1,0 +1,35 @@
+// Pieces every calibration report shares (internal to the report component):
+// the identified parameters and why the others are not, the joint terms, the
+// correlation matrix (data and figure), the page's head and the embedded 3D view.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "kinegen/calibration/solver.hpp"
+
+namespace kinegen::report::parts {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+// The correlation matrix of the kept parameters from the covariance.
+Eigen::MatrixXd correlation(const Eigen::MatrixXd& covariance);
+// {"identified": [{name, estimate, stddev, unit}], "eliminated": [{name, rule, why, absorbed}], "correlation": rows}.
+json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen::MatrixXd& corr);
+// The tables of parameters_json: identified, then why the others are not.
+std::string html_parameters(const json& parameters);
+// The joint terms' section (joint_terms_json), or "" without terms.
+std::string html_terms(const json& terms, const std::string& unit);
+// DIR/correlation.dat, and DIR/correlation.png drawn from it (false when gnuplot could not).
+void write_correlation_data(const fs::path& dir, const Eigen::MatrixXd& corr);
+bool draw_correlation(const fs::path& dir, const std::vector<int>& kept);
+// The page up to <body>, with the reports' style.
+std::string html_head(const std::string& title);
+// The section embedding view.html, saying what it shows.
+std::string html_view(const std::string& what);
+
+}  // namespace kinegen::report::parts
