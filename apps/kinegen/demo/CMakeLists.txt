@@ -1,4 +1,5 @@
-# demo: the main job, the TA-40 pipeline on the simulated site: a sequence of
+# demo: the scenario behind `kinegen demo` (the main job), a library of the CLI
+# linked into kinegen-vision: the TA-40 pipeline on the simulated site: a sequence of
 # stage calls (src/*_stages.cpp) and a report writer (src/report.cpp).
 kinegen_component(demo NO_INSTALL
   SOURCES src/demo.cpp src/world.cpp src/calibration_stages.cpp src/self_calibration.cpp src/vision_stages.cpp src/reach_stages.cpp
