@@ -4,7 +4,8 @@
 # there with apt (which brings only what they declare: no build tree, no
 # -dev package kinegen does not ask for), and runs, inside that root:
 #   kinegen --version, kinegen fk, kinegen check FILE (libkinegen-dev, g++,
-#   cmake and the -dev packages of the components check asks for), python3 -c 'import kinegen'.
+#   cmake and the -dev packages of the components check asks for), python3 -c 'import kinegen',
+#   and kinegen.Robot(FILE, compile=True) with the same packages.
 #   tools/deb-check.sh [BUILD_DIR]       (root: it runs mmdebstrap and chroot)
 # Exit 3 (not 1) when this machine cannot make the root at all (mmdebstrap not
 # installable, Debian's mirrors not reachable, no right to mount): .ci/run
@@ -57,5 +58,7 @@ echo "== kinegen check /tmp/skew6.yaml --samples 1000 (a general 6R arm, not com
 check_start=$SECONDS
 inside kinegen check /tmp/skew6.yaml --samples 1000 | tail -4
 echo "(kinegen check took $((SECONDS - check_start)) s)"
+echo "== python3: kinegen.Robot('/tmp/skew6.yaml', compile=True) (its generated code, built with the system compiler)"
+inside python3 -c 'import kinegen; r = kinegen.Robot("/tmp/skew6.yaml", compile=True); n = kinegen.Robot("/tmp/skew6.yaml"); import numpy as np; q = np.full(6, 0.3); print("python:", r, "max |fk - numeric fk| =", abs(r.fk(q) - n.fk(q)).max())'
 inside dpkg-query -W -f='${Package} ${Installed-Size} KiB\n' kinegen libkinegen-dev python3-kinegen
 echo "deb check: passed in $((SECONDS - start)) s"

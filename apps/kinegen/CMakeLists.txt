@@ -9,9 +9,7 @@ target_compile_definitions(kinegen_cli_common PRIVATE KINEGEN_VERSION="${PROJECT
 add_executable(kinegen main.cpp kinematics_commands.cpp ik_output.cpp export_commands.cpp batch_commands.cpp check_file.cpp)
 target_link_libraries(kinegen PRIVATE kinegen_cli_common kinegen_ik kinegen_identification)
 # `kinegen check FILE` builds against this kinegen's CMake package: installed
-# (PREFIX/lib/<arch>/cmake/kinegen) or, in the build tree, build/package.
-target_compile_definitions(kinegen PRIVATE KINEGEN_BUILD_PACKAGE_DIR="${CMAKE_BINARY_DIR}/package"
-                                           KINEGEN_LIBRARY_ARCHITECTURE="${CMAKE_LIBRARY_ARCHITECTURE}")
+# (PREFIX/lib/<arch>/cmake/kinegen) or, in the build tree, build/package (registry/compiled_robot.hpp).
 add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp sensor_frame_commands.cpp point_commands.cpp)
 target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_calibration kinegen_report)
 add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.cpp arm_camera_command.cpp)

@@ -15,6 +15,7 @@
 #include "cli.hpp"
 #include "kinegen/core/interrupt_cleanup.hpp"
 #include "kinegen/core/run_program.hpp"
+#include "kinegen/registry/compiled_robot.hpp"
 
 namespace kinegen::cli {
 
@@ -69,35 +70,16 @@ int main(int argc, char** argv) {
 }
 )";
 
-std::string find_in_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::string rest = path ? path : "";
-  for (std::size_t start = 0; start <= rest.size();) {
-    const std::size_t end = std::min(rest.find(':', start), rest.size());
-    const fs::path candidate = fs::path(rest.substr(start, end - start)) / name;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-    start = end + 1;
-  }
-  return "";
-}
-
 // This kinegen's CMake package: installed beside the executable, or the build tree's.
 std::string package_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path prefix = exe.parent_path().parent_path();
-  for (const fs::path& dir : {prefix / "lib" / KINEGEN_LIBRARY_ARCHITECTURE / "cmake" / "kinegen",
-                              prefix / "lib" / "cmake" / "kinegen", fs::path(KINEGEN_BUILD_PACKAGE_DIR)}) {
-    if (fs::exists(dir / "kinegenConfig.cmake")) return dir.string();
+  const std::string dir = find_package_dir(exe.parent_path().parent_path());
+  if (dir.empty()) {
+    throw UsageError("kinegen check FILE: kinegen's CMake package (kinegenConfig.cmake) is not installed beside " + exe.string() +
+                     " (Debian: libkinegen-dev)");
   }
-  throw UsageError("kinegen check FILE: kinegen's CMake package (kinegenConfig.cmake) is not installed beside " +
-                   exe.string());
-}
-
-std::string tail(const fs::path& log) {
-  std::ifstream in(log);
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
-  return text.size() > 2000 ? "..." + text.substr(text.size() - 2000) : text;
+  return dir;
 }
 
 CheckReport parse_report(const std::string& text) {
@@ -127,16 +109,11 @@ CheckReport parse_report(const std::string& text) {
 }  // namespace
 
 CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint64_t seed) {
-  const std::string cmake = find_in_path("cmake");
-  const char* cxx_env = std::getenv("CXX");
-  std::string cxx = cxx_env && *cxx_env ? find_in_path(cxx_env) : "";
-  for (const char* name : {"c++", "g++", "clang++"}) {
-    if (cxx.empty()) cxx = find_in_path(name);
-  }
-  if (cmake.empty() || cxx.empty()) {
+  const Toolchain tools = find_toolchain();
+  if (!tools.missing().empty()) {
     throw UsageError(fmt::format("kinegen check {}: the file is not compiled into kinegen, so its generated code must be "
                                  "built here, which needs cmake and a C++ compiler (set CXX or install g++); not found: {}",
-                                 robot.file, cmake.empty() ? "cmake" : "a C++ compiler"));
+                                 robot.file, tools.missing()));
   }
   const std::string package = package_dir();
   std::string dir_template = (fs::temp_directory_path() / "kinegen-check-XXXXXX").string();
@@ -146,17 +123,13 @@ CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint6
   std::ofstream(dir / "CMakeLists.txt") << kProject;
   std::ofstream(dir / "checker.cpp") << kChecker;
   const std::string file = fs::absolute(robot.file).string();
-  std::cerr << "kinegen check: generating and compiling " << file << " with " << cxx << " ...\n";
-  // Argument vectors, no shell: the file's path may hold any character.
-  const std::vector<std::string> configure = {cmake, "-S", dir.string(), "-B", (dir / "build").string(),
-                                              "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_COMPILER=" + cxx,
-                                              "-Dkinegen_DIR=" + package, "-DKINEGEN_ROBOT_FILE=" + file,
-                                              "-DKINEGEN_BASE=" + robot.base, "-DKINEGEN_TIP=" + robot.tip};
-  const fs::path log = dir / "log.txt";
-  if (run_program(configure, log) != 0 || run_program({cmake, "--build", (dir / "build").string()}, log) != 0) {
-    const std::string details = tail(log);
+  std::cerr << "kinegen check: generating and compiling " << file << " with " << tools.cxx << " ...\n";
+  try {
+    build_cmake_project(tools, dir, package, {"KINEGEN_ROBOT_FILE=" + file, "KINEGEN_BASE=" + robot.base, "KINEGEN_TIP=" + robot.tip},
+                        "kinegen check " + robot.file);
+  } catch (const std::runtime_error&) {
     fs::remove_all(dir);
-    throw std::runtime_error("kinegen check " + robot.file + ": building the generated code failed:\n" + details);
+    throw;
   }
   const fs::path out = dir / "report.json";
   const int code = run_program({(dir / "build" / "checker").string(), file, std::to_string(samples), std::to_string(seed),

@@ -3,6 +3,10 @@
 // the C++ API. Shapes follow docs/python.md; radians and the robot file's
 // length unit; errors become ValueError, FileNotFoundError, OSError or
 // RuntimeError with the CLI's messages.
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <filesystem>
 #include <thread>
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -15,6 +19,7 @@
 #include "kinegen/core/value_checks.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/ik/turns.hpp"
+#include "kinegen/registry/compiled_robot.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace kinegen::python {
@@ -78,9 +83,27 @@ Eigen::VectorXd row(const Array& a, std::size_t i, int width) {
 
 namespace {
 
-std::shared_ptr<PyRobot> make_robot(const py::object& name, const std::string& base, const std::string& tip) {
+// Where this module is installed: PREFIX/lib/python3/dist-packages/kinegen/_kinegen*.so gives PREFIX.
+std::filesystem::path module_prefix() {
+  Dl_info info{};
+  if (!::dladdr(reinterpret_cast<void*>(&module_prefix), &info) || !info.dli_fname) return {};
+  std::filesystem::path p = std::filesystem::absolute(info.dli_fname);
+  for (int i = 0; i < 5; ++i) p = p.parent_path();
+  return p;
+}
+
+std::shared_ptr<PyRobot> make_robot(const py::object& name, const std::string& base, const std::string& tip, bool compile) {
   auto r = std::make_shared<PyRobot>();  // load_robot refuses base/tip for a file that is not a URDF
-  r->robot = load_robot(path_text(name), base, tip);
+  const std::string text = path_text(name);
+  const std::vector<std::string> names = compiled_robot_names();
+  const bool compiled_in = std::find(names.begin(), names.end(), text) != names.end();
+  if (compile && !compiled_in) {
+    const CompileOptions options{find_package_dir(module_prefix()), ""};
+    py::gil_scoped_release release;  // tens of seconds the first time: other threads run
+    r->robot = compile_robot(text, base, tip, options);
+  } else {
+    r->robot = load_robot(text, base, tip);
+  }
   return r;
 }
 
@@ -296,7 +319,10 @@ void bind_robot(py::module_& m) {
                ", residual=" + std::to_string(s.position_residual) + (s.within_limits ? "" : ", outside limits") + ")";
       });
   py::class_<PyRobot, std::shared_ptr<PyRobot>>(m, "Robot", "A robot: compiled-in name, robot file or URDF chain")
-      .def(py::init(&make_robot), py::arg("name_or_file"), py::arg("base") = "", py::arg("tip") = "")
+      .def(py::init(&make_robot), py::arg("name_or_file"), py::arg("base") = "", py::arg("tip") = "", py::arg("compile") = false,
+           "A compiled-in robot by name, or a robot file (URDF: along base and tip). compile=True builds a file's "
+           "generated code with the system compiler (cmake, a C++ compiler and libkinegen-dev), cached by content, "
+           "for generated speed instead of the numeric backend")
       .def_property_readonly("name", [](const PyRobot& r) { return r.model().name; })
       .def_property_readonly("dof", [](const PyRobot& r) { return r.model().dof(); })
       .def_property_readonly("length_unit", [](const PyRobot& r) { return std::string(to_string(r.model().length_unit)); })
@@ -339,6 +365,8 @@ void bind_errors() {
       PyErr_SetString(PyExc_FileNotFoundError, e.what());
     } catch (const OutputError& e) {
       PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const CompileError& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
     } catch (const FileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const std::invalid_argument& e) {

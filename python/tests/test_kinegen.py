@@ -369,3 +369,35 @@ def test_bad_robot_file_names_file_line_and_key(tmp_path):
     with pytest.raises(ValueError) as caught:
         kinegen.Robot(str(bad))
     assert str(bad) in str(caught.value) and "alfa: unknown key" in str(caught.value)
+
+
+@pytest.mark.skipif(not shutil.which("cmake") or not (shutil.which("c++") or shutil.which("g++")),
+                    reason="compile=True needs cmake and a C++ compiler")
+def test_compile_true_gives_generated_speed_code_for_a_file_that_is_not_compiled_in(tmp_path, monkeypatch):
+    """Robot(file, compile=True) builds the file's generated code with the system compiler (kept in a cache by
+    content): it must agree with the numeric backend, be the generated backend, and come from the cache the
+    second time."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    source = SOURCE / "tests" / "robots" / "pieper_arm.yaml"
+    numeric = kinegen.Robot(str(source))
+    compiled = kinegen.Robot(source, compile=True)
+    assert numeric.backend == "numeric" and compiled.backend == "generated"
+    modules = list((tmp_path / "cache" / "kinegen" / "robots").glob("*.so"))
+    assert len(modules) == 1
+    Q = np.random.default_rng(3).uniform(numeric.lower_limits, numeric.upper_limits, (200, numeric.dof))
+    np.testing.assert_allclose(compiled.fk(Q), numeric.fk(Q), rtol=0, atol=1e-12 * numeric.reach)
+    np.testing.assert_allclose(compiled.jacobian(Q), numeric.jacobian(Q), rtol=0, atol=1e-10 * numeric.reach)
+    T = numeric.fk(Q[0])
+    assert any(np.allclose(s.q, Q[0], atol=1e-8) for s in compiled.ik(T, all_turns=False))
+    stamp = modules[0].stat().st_mtime_ns
+    again = kinegen.Robot(source, compile=True)
+    assert again.backend == "generated" and modules[0].stat().st_mtime_ns == stamp  # loaded, not rebuilt
+    assert kinegen.Robot("ta40", compile=True).backend == "generated"  # compiled in already: nothing to build
+
+
+def test_compile_true_says_what_it_needs(tmp_path, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path))  # no cmake, no compiler
+    with pytest.raises(RuntimeError, match="needs cmake and a C\\+\\+ compiler"):
+        kinegen.Robot(SOURCE / "tests" / "robots" / "pieper_arm.yaml", compile=True)
+    with pytest.raises(ValueError, match="cannot open the file"):  # the file's own error first
+        kinegen.Robot(tmp_path / "missing.yaml", compile=True)

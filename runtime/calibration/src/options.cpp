@@ -1,42 +1,24 @@
 // The calibration's vocabulary (every enum both ways, in the CLI's and
 // Python's words) and CalibrationOptions::validate.
-#include <array>
-#include <utility>
-
 #include "kinegen/calibration/solver.hpp"
+#include "kinegen/core/enum_words.hpp"
 
 namespace kinegen {
 
 namespace {
 
-template <class E, std::size_t N>
-const char* word_of(const std::array<std::pair<E, const char*>, N>& words, E value) {
-  for (const auto& [e, w] : words) {
-    if (e == value) return w;
-  }
-  return "?";
-}
-
-template <class E, std::size_t N>
-std::optional<E> value_of(const std::array<std::pair<E, const char*>, N>& words, const std::string& word) {
-  for (const auto& [e, w] : words) {
-    if (word == w) return e;
-  }
-  return std::nullopt;
-}
-
-constexpr std::array<std::pair<CalibrationMethod, const char*>, 2> kMethods = {
+constexpr EnumWords<CalibrationMethod, 2> kMethods = {
     {{CalibrationMethod::LevenbergMarquardt, "lm"}, {CalibrationMethod::Linear, "linear"}}};
-constexpr std::array<std::pair<RobustLoss, const char*>, 3> kLosses = {
+constexpr EnumWords<RobustLoss, 3> kLosses = {
     {{RobustLoss::None, "none"}, {RobustLoss::Huber, "huber"}, {RobustLoss::Cauchy, "cauchy"}}};
-constexpr std::array<std::pair<JointTermSet, const char*>, 5> kTermSets = {{{JointTermSet::None, "none"},
+constexpr EnumWords<JointTermSet, 5> kTermSets = {{{JointTermSet::None, "none"},
                                                                              {JointTermSet::Compliance, "compliance"},
                                                                              {JointTermSet::Harmonics, "harmonics"},
                                                                              {JointTermSet::All, "all"},
                                                                              {JointTermSet::Auto, "auto"}}};
-constexpr std::array<std::pair<PoseWeights, const char*>, 2> kPoseWeights = {
+constexpr EnumWords<PoseWeights, 2> kPoseWeights = {
     {{PoseWeights::Reach, "reach"}, {PoseWeights::Estimated, "estimated"}}};
-constexpr std::array<std::pair<Termination, const char*>, 3> kTerminations = {
+constexpr EnumWords<Termination, 3> kTerminations = {
     {{Termination::Converged, "converged"}, {Termination::IterationLimit, "iteration-limit"}, {Termination::Failure, "failure"}}};
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "kinegen/codegen/analytic_ik.hpp"
+#include "kinegen/core/enum_words.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "kinegen/codegen/polynomial.hpp"
@@ -24,30 +25,17 @@ using ik_tools::add_distinct;
 using ik_tools::make_solution;
 using ik_tools::newton;
 
-const char* to_string(IkSolveMethod method) { return method == IkSolveMethod::Analytic ? "analytic" : "numeric"; }
+namespace {
 
-std::optional<IkSolveMethod> ik_solve_method_from_string(const std::string& word) {
-  for (IkSolveMethod m : {IkSolveMethod::Analytic, IkSolveMethod::Numeric}) {
-    if (word == to_string(m)) return m;
-  }
-  return std::nullopt;
-}
+constexpr EnumWords<IkSolveMethod, 2> kSolveMethods = {{{IkSolveMethod::Analytic, "analytic"}, {IkSolveMethod::Numeric, "numeric"}}};
+constexpr EnumWords<IkCode, 3> kCodes = {{{IkCode::None, ""}, {IkCode::Generated, "generated"}, {IkCode::Runtime, "runtime"}}};
 
-const char* to_string(IkCode code) {
-  switch (code) {
-    case IkCode::None: return "";
-    case IkCode::Generated: return "generated";
-    case IkCode::Runtime: return "runtime";
-  }
-  return "";
-}
+}  // namespace
 
-std::optional<IkCode> ik_code_from_string(const std::string& word) {
-  for (IkCode c : {IkCode::None, IkCode::Generated, IkCode::Runtime}) {
-    if (word == to_string(c)) return c;
-  }
-  return std::nullopt;
-}
+const char* to_string(IkSolveMethod method) { return word_of(kSolveMethods, method); }
+std::optional<IkSolveMethod> ik_solve_method_from_string(const std::string& word) { return value_of(kSolveMethods, word); }
+const char* to_string(IkCode code) { return word_of(kCodes, code); }
+std::optional<IkCode> ik_code_from_string(const std::string& word) { return value_of(kCodes, word); }
 
 std::optional<SphericalWristIk> SphericalWristIk::derive(const ChainModel& model, std::string* why_not) {
   std::optional<SphericalWrist> structure = find_spherical_wrist(model, why_not);
