@@ -17,10 +17,11 @@ function(kinegen_add_robot TARGET FILE)
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "kinegen_add_robot(${TARGET} ...): unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
-  get_filename_component(file ${FILE} ABSOLUTE)
+  # Quoted everywhere: a path may hold ';', which CMake would split into a list.
+  get_filename_component(file "${FILE}" ABSOLUTE)
   # The header names the file, not where it was (as `kinegen generate` does).
-  get_filename_component(file_name ${FILE} NAME)
-  if(NOT EXISTS ${file})
+  get_filename_component(file_name "${FILE}" NAME)
+  if(NOT EXISTS "${file}")
     message(FATAL_ERROR "kinegen_add_robot(${TARGET}): robot file ${file} does not exist")
   endif()
   if(NOT ARG_OUTPUT_DIR)
@@ -33,7 +34,7 @@ function(kinegen_add_robot TARGET FILE)
   get_target_property(generator kinegen::kinegen-gen LOCATION)
   # The robot's name decides the header's path: ask the generator (it parses
   # the file, with the same errors as the build would give).
-  execute_process(COMMAND ${generator} ${file} --print-name ${chain}
+  execute_process(COMMAND ${generator} "${file}" --print-name ${chain}
                   OUTPUT_VARIABLE names ERROR_VARIABLE error RESULT_VARIABLE result OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(NOT result EQUAL 0)
     message(FATAL_ERROR "kinegen_add_robot(${TARGET}): ${error}")
@@ -41,13 +42,13 @@ function(kinegen_add_robot TARGET FILE)
   separate_arguments(names)
   list(GET names 0 name)
   list(GET names 1 struct)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
   set(header ${ARG_OUTPUT_DIR}/${name}/${name}.hpp)
   add_custom_command(
     OUTPUT ${header} ${ARG_OUTPUT_DIR}/${name}/${name}.mjs ${ARG_OUTPUT_DIR}/${name}/manifest.json
-    COMMAND ${generator} ${file} --out ${ARG_OUTPUT_DIR} ${chain} --source-name ${file_name}
+    COMMAND ${generator} "${file}" --out ${ARG_OUTPUT_DIR} ${chain} --source-name "${file_name}"
     COMMAND ${CMAKE_COMMAND} -E touch ${header}
-    DEPENDS ${file} ${generator}
+    DEPENDS "${file}" ${generator}
     COMMENT "kinegen: generating ${name} from ${FILE}"
     VERBATIM)
   add_custom_target(${TARGET}_kinegen_generate DEPENDS ${header})

@@ -122,7 +122,7 @@ CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint6
   const RemovedOnSignal interrupted(dir_template);
   std::ofstream(dir / "CMakeLists.txt") << kProject;
   std::ofstream(dir / "checker.cpp") << kChecker;
-  const std::string file = fs::absolute(robot.file).string();
+  const std::string file = cmake_safe_path(fs::absolute(robot.file).string(), dir);
   std::cerr << "kinegen check: generating and compiling " << file << " with " << tools.cxx << " ...\n";
   try {
     build_cmake_project(tools, dir, package, {"KINEGEN_ROBOT_FILE=" + file, "KINEGEN_BASE=" + robot.base, "KINEGEN_TIP=" + robot.tip},

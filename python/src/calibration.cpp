@@ -188,12 +188,10 @@ PointContacts contacts_of(const PyRobot& r, const py::object& Q_object, const st
   return c;
 }
 
+// Checked by the library with the CLI's messages (check_distances).
 std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string, std::string, double>>& d) {
   std::vector<KnownDistance> out;
-  for (const auto& [a, b, v] : d) {
-    if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument("distances: " + a + "-" + b + " must be a positive length");
-    out.push_back({a, b, v});
-  }
+  for (const auto& [a, b, v] : d) out.push_back({a, b, v});
   return out;
 }
 

@@ -130,6 +130,12 @@ py::array batch(const PyRobot& r, const py::object& q_object, bool jacobian, con
     if (!out.writeable() || std::vector<py::ssize_t>(out.shape(), out.shape() + out.ndim()) != shape) {
       throw std::invalid_argument(expected);
     }
+    // Written while q is read: they must not share memory (numpy's may_share_memory, by address ranges).
+    const char* o_begin = reinterpret_cast<const char*>(out.data());
+    const char* q_begin = reinterpret_cast<const char*>(q.data());
+    if (o_begin < q_begin + q.nbytes() && q_begin < o_begin + out.nbytes()) {
+      throw std::invalid_argument("out: must not share memory with q (it is written while q is read)");
+    }
   } else {
     out = py::array_t<double>(shape);
   }

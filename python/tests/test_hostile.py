@@ -205,3 +205,26 @@ def test_paths_may_be_pathlib_paths(tmp_path):
     assert kinegen.read_measurements(robot, csv)["Q"].shape == (1, 6)
     with pytest.raises(ValueError, match="missing.yaml: cannot open the file: no such file"):
         kinegen.Robot(tmp_path / "missing.yaml")
+
+
+def test_fixed_point_inputs_that_crashed_the_process(ta40):
+    """A distance from a point to itself aborted Python inside Ceres; an empty plan segfaulted."""
+    Q = kinegen.plan_poses(ta40, 10, seed=2)
+    names = ["a"] * 5 + ["b"] * 5
+    for call in (kinegen.calibrate_points, kinegen.validate_points):
+        with pytest.raises(ValueError, match="a distance is between two different points"):
+            call(ta40, Q, names, [("a", "a", 400.0)])
+        with pytest.raises(ValueError, match="not a positive number up to 1e9"):
+            call(ta40, Q, names, [("a", "b", 1e300)])
+    with pytest.raises(ValueError, match="at least one point"):
+        kinegen.plan_point_poses(ta40, {}, count=5)
+    with pytest.raises(ValueError, match="x must be finite"):
+        kinegen.plan_point_poses(ta40, {"a": (np.nan, 0.0, 0.0)}, count=5)
+
+
+def test_an_out_array_that_shares_memory_with_q_is_refused(ta40):
+    n = 10
+    buffer = np.zeros(n * 16)
+    q = buffer[: n * 6].reshape(n, 6)
+    with pytest.raises(ValueError, match="must not share memory with q"):
+        ta40.fk(q, out=buffer.reshape(n, 4, 4))

@@ -7,6 +7,7 @@ import os
 import pathlib
 import shutil
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -378,7 +379,10 @@ def test_compile_true_gives_generated_speed_code_for_a_file_that_is_not_compiled
     content): it must agree with the numeric backend, be the generated backend, and come from the cache the
     second time."""
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
-    source = SOURCE / "tests" / "robots" / "pieper_arm.yaml"
+    # In a folder whose name CMake would split at its ';' (kinegen_add_robot gets a copy).
+    (tmp_path / "a;b c").mkdir()
+    source = tmp_path / "a;b c" / "pieper_arm.yaml"
+    shutil.copy(SOURCE / "tests" / "robots" / "pieper_arm.yaml", source)
     numeric = kinegen.Robot(str(source))
     compiled = kinegen.Robot(source, compile=True)
     assert numeric.backend == "numeric" and compiled.backend == "generated"
@@ -393,6 +397,19 @@ def test_compile_true_gives_generated_speed_code_for_a_file_that_is_not_compiled
     again = kinegen.Robot(source, compile=True)
     assert again.backend == "generated" and modules[0].stat().st_mtime_ns == stamp  # loaded, not rebuilt
     assert kinegen.Robot("ta40", compile=True).backend == "generated"  # compiled in already: nothing to build
+    # A module that no longer hashes to its record (truncated: dlopen would crash the process) is never loaded:
+    # a copy of the cache with the module truncated, in a process without cmake, must say it cannot rebuild it.
+    # (This process has the module mapped: truncating that file would crash it.)
+    copy = tmp_path / "copy" / "kinegen" / "robots"
+    copy.mkdir(parents=True)
+    (copy / modules[0].name).write_bytes(modules[0].read_bytes()[:4096])
+    (copy / (modules[0].name + ".hash")).write_bytes((modules[0].parent / (modules[0].name + ".hash")).read_bytes())
+    env = dict(os.environ, XDG_CACHE_HOME=str(tmp_path / "copy"), PATH=str(tmp_path))
+    run = subprocess.run([sys.executable, "-c", f"import kinegen; kinegen.Robot({str(source)!r}, compile=True)"],
+                         env=env, capture_output=True, text=True)
+    assert run.returncode == 1 and "needs cmake" in run.stderr, (run.returncode, run.stderr[-500:])
+    with pytest.raises(RuntimeError, match="joint terms"):
+        kinegen.Robot(SOURCE / "tests" / "bad_input" / "files" / "ta40_with_joint_terms.yaml", compile=True)
 
 
 def test_compile_true_says_what_it_needs(tmp_path, monkeypatch):

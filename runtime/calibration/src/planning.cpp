@@ -1,4 +1,5 @@
 #include "kinegen/calibration/planning.hpp"
+#include "kinegen/core/value_checks.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -101,6 +102,12 @@ struct PointInformation {
 std::vector<std::vector<Eigen::VectorXd>> plan_point_poses(const ChainModel& model, const std::vector<Eigen::Vector3d>& targets,
                                                            int per_point, std::uint64_t seed, int pool) {
   if (per_point < 2) throw std::invalid_argument("a fixed point needs 2 configurations or more, got " + std::to_string(per_point));
+  if (targets.empty()) throw std::invalid_argument("points: expected at least one point to plan contacts at, got none");
+  for (std::size_t p = 0; p < targets.size(); ++p) {
+    if (const std::string problem = position_problem(model, targets[p]); !problem.empty()) {
+      throw std::invalid_argument("points: point " + std::to_string(p + 1) + ": " + problem);
+    }
+  }
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t p = 1; p < targets.size(); ++p) pairs.emplace_back(0, static_cast<int>(p));
   const IdentifiabilityReport report = analyze_point_identifiability(

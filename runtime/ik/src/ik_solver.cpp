@@ -1,6 +1,7 @@
 // IkSolver: which solver a target goes to (generated or run-time closed form,
 // the free-joint solver, the numeric search), derived once per robot.
 #include <Eigen/SVD>
+#include <algorithm>
 #include <random>
 #include <stdexcept>
 
@@ -59,7 +60,11 @@ IkResult IkSolver::solve_degenerate(const Eigen::Isometry3d& target, const IkOpt
                                 std::to_string(rank_) + " at every configuration, so holding one joint leaves a family");
   }
   const int dimension = family_dimension(options.position_only);
-  IkResult result = numeric_ik(*robot_, target, options);
+  // A family is found from anywhere on it, but the search within the limits
+  // misses it from some starts: four times the usual starts.
+  IkOptions search = options;
+  search.seeds = std::max(options.seeds, 4 * IkOptions().seeds);
+  IkResult result = numeric_ik(*robot_, target, search);
   result.family_dimension = dimension;
   result.note = "degenerate arm: its Jacobian has rank " + std::to_string(options.position_only ? position_rank_ : rank_) +
                 " at every configuration (of " + std::to_string(robot_->model().dof()) + " joints), so every reachable " +

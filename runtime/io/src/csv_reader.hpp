@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -54,7 +55,10 @@ class Reader {
   std::vector<int> offsets_;  // 1-based character column of each cell
   int line_ = 0, header_line_ = 0;
   std::size_t rows_ = 0;
+  bool stream_ = false;        // not a regular file (a FIFO, a device): no size to check up front
+  std::uintmax_t bytes_ = 0;   // read so far from such a stream
   bool read_line(std::string& line);
+  bool read_stream_line(std::string& line);
 };
 
 // Two measured positions of one arm's workspace lie within a few reaches of

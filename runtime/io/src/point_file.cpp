@@ -102,6 +102,12 @@ KnownDistance parse_known_distance(const std::string& text) {
 
 void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances) {
   for (const KnownDistance& d : distances) {
+    const std::string text = d.a + "," + d.b + "," + number_text(d.value);
+    // As --distance is parsed: the library's callers (Python) get the same refusals.
+    if (!std::isfinite(d.value) || d.value <= 0 || d.value > 1e9) {
+      throw std::invalid_argument("--distance " + text + ": the length is not a positive number up to 1e9");
+    }
+    if (d.a == d.b) throw std::invalid_argument("--distance " + text + ": a distance is between two different points");
     for (const std::string& name : {d.a, d.b}) {
       if (contacts.find(name) < 0) {
         throw std::invalid_argument("--distance " + d.a + "," + d.b + "," + number_text(d.value) + ": no point '" + name + "' in " +

@@ -11,7 +11,6 @@
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/run_program.hpp"
 #include "kinegen/io/robot_file.hpp"
-#include "kinegen/kinematics/joint_terms.hpp"
 
 namespace kinegen {
 
@@ -74,11 +73,27 @@ extern "C" __attribute__((visibility("default"))) kinegen::Robot* kinegen_compil
 
 using Factory = Robot* (*)(const char*, const char*, const char*, char*, unsigned long);
 
+// The user's own cache (never a shared directory such as /tmp: its modules are loaded into the process).
 fs::path default_cache() {
   const char* xdg = std::getenv("XDG_CACHE_HOME");
   if (xdg && *xdg) return fs::path(xdg) / "kinegen" / "robots";
   const char* home = std::getenv("HOME");
-  return fs::path(home && *home ? home : fs::temp_directory_path().c_str()) / ".cache" / "kinegen" / "robots";
+  if (home && *home) return fs::path(home) / ".cache" / "kinegen" / "robots";
+  throw CompileError("compiled robots are kept in $XDG_CACHE_HOME/kinegen or ~/.cache/kinegen, and neither "
+                     "XDG_CACHE_HOME nor HOME is set");
+}
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// A module is loaded only when its bytes hash to what was recorded beside it when it was built
+// (a truncated or foreign file would crash the process inside dlopen).
+bool intact(const fs::path& module) {
+  std::error_code ec;
+  if (!fs::is_regular_file(module, ec)) return false;
+  return file_text(fs::path(module.string() + ".hash")) == content_hash(file_text(module));
 }
 
 // Builds the module into `target` (through a temporary directory beside it, renamed in at the end).
@@ -91,9 +106,15 @@ void build_module(const Toolchain& tools, const std::string& file, const std::st
   std::ofstream(dir / "CMakeLists.txt") << kModuleProject;
   std::ofstream(dir / "robot.cpp") << kModuleSource;
   try {
-    build_cmake_project(tools, dir, package, {"KINEGEN_ROBOT_FILE=" + file, "KINEGEN_BASE=" + base, "KINEGEN_TIP=" + tip},
+    build_cmake_project(tools, dir, package, {"KINEGEN_ROBOT_FILE=" + cmake_safe_path(file, dir), "KINEGEN_BASE=" + base, "KINEGEN_TIP=" + tip},
                         "compiling " + file);
   } catch (const std::runtime_error& e) {
+    fs::remove_all(dir);
+    throw CompileError(e.what());
+  }
+  try {
+    write_file_atomically(target.string() + ".hash", content_hash(file_text(dir / "build" / "robot.so")));
+  } catch (const std::exception& e) {
     fs::remove_all(dir);
     throw CompileError(e.what());
   }
@@ -104,6 +125,17 @@ void build_module(const Toolchain& tools, const std::string& file, const std::st
 }
 
 }  // namespace
+
+std::string cmake_safe_path(const std::string& file, const fs::path& dir) {
+  if (file.find(';') == std::string::npos) return file;
+  std::string name = fs::path(file).filename().string();
+  for (char& c : name) c = c == ';' ? '_' : c;
+  const fs::path copy = dir / name;
+  std::error_code ec;
+  fs::copy_file(file, copy, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw CompileError(file + ": cannot copy it to " + copy.string() + ": " + ec.message());
+  return copy.string();
+}
 
 std::string Toolchain::missing() const {
   if (cmake.empty() && cxx.empty()) return "cmake and a C++ compiler (set CXX or install g++)";
@@ -116,7 +148,10 @@ Toolchain find_toolchain() {
   Toolchain t;
   t.cmake = find_in_path("cmake");
   const char* cxx = std::getenv("CXX");
-  if (cxx && *cxx) t.cxx = find_in_path(cxx);
+  if (cxx && *cxx) {
+    t.cxx = find_in_path(cxx);  // a CXX that is not there is missing, not replaced by another compiler
+    return t;
+  }
   for (const char* name : {"c++", "g++", "clang++"}) {
     if (t.cxx.empty()) t.cxx = find_in_path(name);
   }
@@ -144,29 +179,33 @@ void build_cmake_project(const Toolchain& tools, const fs::path& dir, const std:
   }
 }
 
-std::shared_ptr<const Robot> compile_robot(const std::string& file_text, const std::string& base, const std::string& tip,
+std::shared_ptr<const Robot> compile_robot(const std::string& path, const std::string& base, const std::string& tip,
                                            const CompileOptions& options) {
-  const ChainModel model = load_chain(file_text, base, tip);  // the file's own errors first, with their lines
+  const ChainModel model = load_chain(path, base, tip);  // the file's own errors first, with their lines
+  if (!model.joint_terms.empty()) {
+    throw CompileError(path + ": its joint terms (compliance, harmonics) are not in generated code yet, so it cannot "
+                       "be compiled; kinegen.Robot(file) applies them on the numeric backend");
+  }
   const Toolchain tools = find_toolchain();
   if (!tools.missing().empty() || options.package_dir.empty()) {
-    throw CompileError("compiling " + file_text + " needs " +
+    throw CompileError("compiling " + path + " needs " +
                        (tools.missing().empty() ? "" : tools.missing() + (options.package_dir.empty() ? " and " : "")) +
                        (options.package_dir.empty() ? "kinegen's CMake package (Debian: libkinegen-dev)" : "") +
                        ", which this machine does not have; without compiling, kinegen.Robot(file) uses the numeric backend");
   }
-  const std::string file = fs::absolute(file_text).string();
+  const std::string file = fs::absolute(path).string();
   const std::string key = content_hash(model.source_text + "\n" + base + "\n" + tip + "\n" + KINEGEN_VERSION + "\n" + tools.cxx +
                                        "\n" + options.package_dir);
   const fs::path target = (options.cache_dir.empty() ? default_cache() : fs::path(options.cache_dir)) / (key + ".so");
-  if (!fs::exists(target)) build_module(tools, file, base, tip, options.package_dir, target);
+  if (!intact(target)) build_module(tools, file, base, tip, options.package_dir, target);
   void* module = ::dlopen(target.c_str(), RTLD_NOW | RTLD_LOCAL);  // never closed: its code runs every call
   if (!module) throw CompileError(target.string() + ": cannot load the compiled module: " + ::dlerror());
   const auto factory = reinterpret_cast<Factory>(::dlsym(module, "kinegen_compiled_robot"));
   if (!factory) throw CompileError(target.string() + ": not a kinegen compiled robot (no kinegen_compiled_robot)");
   char error[1024] = "";
   std::unique_ptr<Robot> robot(factory(file.c_str(), base.c_str(), tip.c_str(), error, sizeof error));
-  if (!robot) throw CompileError(file_text + ": " + error);
-  return std::shared_ptr<const Robot>(with_joint_terms(std::move(robot), model.joint_terms));
+  if (!robot) throw CompileError(path + ": " + error);
+  return std::shared_ptr<const Robot>(std::move(robot));
 }
 
 }  // namespace kinegen

@@ -34,6 +34,11 @@ std::string find_package_dir(const std::filesystem::path& prefix);
 void build_cmake_project(const Toolchain& tools, const std::filesystem::path& dir, const std::string& package,
                          const std::vector<std::string>& definitions, const std::string& what);
 
+// The robot file as a CMake project may name it: `file` itself, or, when its
+// path holds a ';' (which CMake splits lists at, even quoted), a copy in `dir`
+// under its name with ';' replaced by '_'.
+std::string cmake_safe_path(const std::string& file, const std::filesystem::path& dir);
+
 // Thrown when a compiled robot cannot be had here: the tools or the package are
 // missing (the message names them and the Debian packages), or the build failed.
 struct CompileError : std::runtime_error {
@@ -48,8 +53,10 @@ struct CompileOptions {
 // The robot of `file` (URDF: along base and tip) from its generated code,
 // compiled once: the module is kept in the cache under a hash of the file's
 // content, the chain, kinegen's version and the compiler, so the next call
-// with the same file loads it in milliseconds. A calibrated file's joint terms
-// are applied (with_joint_terms). Modules stay loaded for the process's life.
+// with the same file loads it in milliseconds; a module whose bytes no longer
+// hash to what was recorded beside it (<hash>.so.hash) is rebuilt, never loaded.
+// A file with joint terms is refused (generated code is geometric only), and
+// so is a cache without XDG_CACHE_HOME or HOME. Modules stay loaded for the process's life.
 std::shared_ptr<const Robot> compile_robot(const std::string& file, const std::string& base, const std::string& tip,
                                            const CompileOptions& options);
 
