@@ -327,6 +327,10 @@ void check_ik_request(const IkCommandOptions& o, const ChainModel& model) {
     throw UsageError(fmt::format("--free and --scan are for 7-joint arms; {} has {} joints", model.name, model.dof()));
   }
   if (o.free_joint > model.dof()) throw UsageError(fmt::format("--free-joint: {} has joints 1 to {}", model.name, model.dof()));
+  if (o.scan && o.position_only) {
+    throw UsageError("--scan needs a full pose (it holds the free joint and solves the other six in closed form), not "
+                     "--position-only");
+  }
   if (o.all_turns && model.dof() == 7 && !o.free_value && !o.scan) {
     throw UsageError(fmt::format("--all-turns: {} has 7 joints, so a pose has infinitely many solutions; hold the free "
                                  "joint with --free VALUE (or --scan N)", model.name));
@@ -439,13 +443,15 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   matrix->excludes(xyz)->excludes(rpy)->excludes(poses);
   poses->excludes(xyz)->excludes(rpy)->excludes(all_turns);  // a batch writes one chosen solution per row
   as_output(ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)"));
-  ik_cmd->add_option("--free", ik->free_value, "7-joint arms: hold the free joint at this value (rad), solve the rest in closed form")
-      ->check(finite_in(-1e3, 1e3));
+  auto* free = ik_cmd->add_option("--free", ik->free_value, "7-joint arms: hold the free joint at this value (rad), solve the rest in "
+                                                            "closed form")
+                   ->check(finite_in(-limits::kMaxAngle, limits::kMaxAngle));  // as every joint value
   ik_cmd->add_option("--free-joint", ik->free_joint, "7-joint arms: the free joint, 1-7 (default: the robot file's ik.free_joint, "
                                                      "else the one leaving the simplest closed form)")
       ->check(CLI::Range(1, 7));
   ik_cmd->add_option("--scan", ik->scan, "7-joint arms: solve at this many free-joint values across its limits")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, 100000))
+      ->excludes(free);  // one or the other: the held value, or values across the limits
   ik_cmd->add_flag("--json", ik->json, "Print one JSON object");
   on_run(ik_cmd, command, ik, run_ik);
 }
