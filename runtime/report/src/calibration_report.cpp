@@ -236,14 +236,8 @@ std::vector<std::string> write_calibration_report(const std::string& dir_text, c
   }
   CalibrationReport shown = info;
   shown.notes.insert(shown.notes.end(), missing.begin(), missing.end());
-  if (view::page_available()) {
-    write_file_atomically((dir / "view.html").string(), view_page(robot, fit, result, info));
-    j["view"] = "view.html";
-  }
-  j["notes"] = shown.notes;
-  write_file_atomically((dir / "report.json").string(), j.dump(2) + "\n");
-  write_file_atomically((dir / "report.html").string(), html_page(robot, shown, j, drawn, iso));
-  staged.commit();
+  finish_report(staged, j, shown.notes, [&] { return view_page(robot, fit, result, info); },
+                [&](const json& final) { return html_page(robot, shown, final, drawn, iso); });
   return missing;
 }
 

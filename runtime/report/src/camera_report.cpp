@@ -117,16 +117,13 @@ std::vector<std::string> write_camera_calibration_report(const std::string& dir_
   if (!correlation_drawn) missing.push_back("figure 'correlation' was not drawn: gnuplot failed or is not installed");
   CameraReport shown = info;
   shown.notes.insert(shown.notes.end(), missing.begin(), missing.end());
-  if (view::page_available()) {
+  auto view_page = [&] {
     view::Scene scene = view::scene_of(robot.model());
     view::set_calibration(scene, c.arm.errors, c.arm.joint_terms);
-    write_file_atomically((dir / "view.html").string(), view::page_html(scene));
-    j["view"] = "view.html";
-  }
-  j["notes"] = shown.notes;
-  write_file_atomically((dir / "report.json").string(), j.dump(2) + "\n");
-  write_file_atomically((dir / "report.html").string(), html_page(robot, shown, j, views_drawn, correlation_drawn));
-  staged.commit();
+    return view::page_html(scene);
+  };
+  finish_report(staged, j, shown.notes, view_page,
+                [&](const json& final) { return html_page(robot, shown, final, views_drawn, correlation_drawn); });
   return missing;
 }
 

@@ -7,6 +7,7 @@
 
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/report/plot.hpp"
+#include "kinegen/view/page.hpp"
 
 namespace kinegen::report::parts {
 
@@ -100,6 +101,19 @@ std::string html_view(const std::string& what) {
   return "<h2>The arm in 3D</h2><p>" + html_escape(what) + "; drag to turn, the sliders move the joints "
          "(<a href='view.html'>full page</a>).</p>"
          "<iframe src='view.html' title='kinegen view' style='width:100%;height:640px;border:1px solid #ccc'></iframe>";
+}
+
+void finish_report(StagedDirectory& staged, json& j, const std::vector<std::string>& notes,
+                   const std::function<std::string()>& view_page, const std::function<std::string(const json&)>& html) {
+  const fs::path dir(staged.path());
+  if (view::page_available()) {
+    write_file_atomically((dir / "view.html").string(), view_page());
+    j["view"] = "view.html";
+  }
+  j["notes"] = notes;
+  write_file_atomically((dir / "report.json").string(), j.dump(2) + "\n");
+  write_file_atomically((dir / "report.html").string(), html(j));
+  staged.commit();
 }
 
 }  // namespace kinegen::report::parts

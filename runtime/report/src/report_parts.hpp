@@ -5,11 +5,13 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "kinegen/calibration/solver.hpp"
+#include "kinegen/core/atomic_file.hpp"
 
 namespace kinegen::report::parts {
 
@@ -31,5 +33,10 @@ bool draw_correlation(const fs::path& dir, const std::vector<int>& kept);
 std::string html_head(const std::string& title);
 // The section embedding view.html, saying what it shows.
 std::string html_view(const std::string& what);
+// The end of every report: DIR/view.html from `view_page` when the build has the
+// page (j["view"] then names it), j["notes"], report.json, report.html from
+// `html` (given the final JSON), then the stage moved in.
+void finish_report(StagedDirectory& staged, json& j, const std::vector<std::string>& notes,
+                   const std::function<std::string()>& view_page, const std::function<std::string(const json&)>& html);
 
 }  // namespace kinegen::report::parts
