@@ -72,11 +72,6 @@ JointTermSet terms_named(const std::string& name) {
   throw UsageError("--terms: expected none, compliance, harmonics or all with --images, got '" + name + "'");
 }
 
-json isometry_json(const Eigen::Isometry3d& T, const Eigen::Matrix<double, 6, 1>& sd) {
-  return {{"matrix", matrix_json(T.matrix().topRows(3))}, {"stddev_rotation_rad", {sd[0], sd[1], sd[2]}},
-          {"stddev_translation", {sd[3], sd[4], sd[5]}}};
-}
-
 void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const std::vector<std::string>& missing,
            const ArmCameraOptions& o, const std::string& cameras_file) {
   const CameraArmCalibration& c = r.calibration;
@@ -95,8 +90,8 @@ void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const s
                       {"reprojection_rms_before_px", c.rms_before_px}, {"reprojection_rms_after_px", c.rms_after_px},
                       {"touch_rms", c.touch_rms}, {"identifiable", c.arm.identifiability.kept.size()},
                       {"not_identifiable", not_identifiable}, {"parameters", parameters},
-                      {"tool_from_left", isometry_json(c.tool_from_camera, c.tool_from_camera_stddev)},
-                      {"world_from_board", isometry_json(c.world_from_target, c.world_from_target_stddev)},
+                      {"tool_from_left", report::pose_json(c.tool_from_camera, c.tool_from_camera_stddev)},
+                      {"world_from_board", report::pose_json(c.world_from_target, c.world_from_target_stddev)},
                       {"converged", c.arm.converged()}, {"warnings", c.arm.warnings}, {"calibrated_robot", o.out},
                       {"cameras", cameras_file}, {"report", o.report}}
                      .dump(2)

@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/ik/turns.hpp"
@@ -13,39 +14,43 @@ namespace kinegen {
 
 namespace {
 
-// The Jacobian's rank at 8 configurations drawn within the limits (a fixed
-// seed: the same answer every time), position rows in reaches; its largest.
+// The Jacobian's rank at configurations drawn within the limits (a fixed
+// seed: the same answer every time), position rows in reaches: the largest
+// over up to 8 of them, stopping at the first that has the full rank (the
+// common case: one pivoted QR).
 std::pair<int, int> generic_ranks(const Robot& robot) {
   const ChainModel& model = robot.model();
   const double reach = model.reach() > 0 ? model.reach() : 1.0;
+  const int full_pose = std::min(model.dof(), 6), full_position = std::min(model.dof(), 3);
   std::mt19937_64 rng(20261222);
   int pose = 0, position = 0;
-  auto rank = [](const Eigen::MatrixXd& J) {
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-    const Eigen::VectorXd& s = svd.singularValues();
-    int r = 0;
-    for (Eigen::Index i = 0; i < s.size(); ++i) r += s[i] > 1e-8 * std::max(1.0, s[0]);
-    return r;
-  };
-  for (int k = 0; k < 8; ++k) {
+  for (int k = 0; k < 8 && (pose < full_pose || position < full_position); ++k) {
     Eigen::MatrixXd J = robot.jacobian(random_configuration(model, rng));
     J.topRows<3>() /= reach;
-    pose = std::max(pose, rank(J));
-    position = std::max(position, rank(J.topRows<3>()));
+    pose = std::max(pose, linalg::numeric_rank(J, 1e-8));
+    position = std::max(position, linalg::numeric_rank(J.topRows<3>(), 1e-8));
   }
   return {pose, position};
 }
 
 }  // namespace
 
-IkSolver::IkSolver(const Robot& robot) : robot_(&robot) {
-  const ChainModel& model = robot.model();
-  // Also next to a generated ik(): the target where it fails (found.failure) comes here.
-  if (auto c = ClosedFormIk::derive(model, nullptr)) closed_form_ = std::make_shared<const ClosedFormIk>(std::move(*c));
-  if (model.dof() == 7) {
-    if (auto f = FreeJointIk::derive(model, -1, nullptr)) free_joint_ = std::make_shared<const FreeJointIk>(std::move(*f));
-  }
-  std::tie(rank_, position_rank_) = generic_ranks(robot);
+IkSolver::IkSolver(const Robot& robot) : robot_(&robot) { std::tie(rank_, position_rank_) = generic_ranks(robot); }
+
+// Also next to a generated ik(): a target where it fails (found.failure) comes here.
+const ClosedFormIk* IkSolver::closed_form() const {
+  std::call_once(closed_form_once_, [&] {
+    if (auto c = ClosedFormIk::derive(robot_->model(), nullptr)) closed_form_ = std::make_shared<const ClosedFormIk>(std::move(*c));
+  });
+  return closed_form_.get();
+}
+
+const FreeJointIk* IkSolver::free_joint() const {
+  std::call_once(free_joint_once_, [&] {
+    if (robot_->model().dof() != 7) return;
+    if (auto f = FreeJointIk::derive(robot_->model(), -1, nullptr)) free_joint_ = std::make_shared<const FreeJointIk>(std::move(*f));
+  });
+  return free_joint_.get();
 }
 
 int IkSolver::family_dimension(bool position_only) const {
@@ -78,11 +83,12 @@ IkResult IkSolver::solve_principal(const Eigen::Isometry3d& target, const IkOpti
   if (family_dimension(options.position_only) > 0) return solve_degenerate(target, options);
   if (options.free_value) {
     std::string why;
-    std::shared_ptr<const FreeJointIk> free = free_joint_;
+    const FreeJointIk* free = free_joint();
+    std::optional<FreeJointIk> other;  // another joint than the robot file's (or the chosen) one, for this call
     if (!free || (options.free_joint >= 0 && options.free_joint != free->free_joint())) {
-      auto derived = FreeJointIk::derive(robot.model(), options.free_joint, &why);
-      if (!derived) throw std::invalid_argument("a free joint value was given, but " + why);
-      free = std::make_shared<const FreeJointIk>(std::move(*derived));
+      other = FreeJointIk::derive(robot.model(), options.free_joint, &why);
+      if (!other) throw std::invalid_argument("a free joint value was given, but " + why);
+      free = &*other;
     }
     if (options.position_only) throw std::invalid_argument("a free joint value needs a full pose, not a position only");
     return free->solve(robot, target, *options.free_value, options);
@@ -97,8 +103,8 @@ IkResult IkSolver::solve_principal(const Eigen::Isometry3d& target, const IkOpti
       analytic->structure = std::string(robot.analytic_ik_method());
       analytic->reachable = !generated->empty();
       analytic->solutions = std::move(*generated);
-    } else if (closed_form_) {
-      analytic = closed_form_->solve(robot, target, options);
+    } else if (const ClosedFormIk* closed = closed_form()) {
+      analytic = closed->solve(robot, target, options);
       if (analytic->method != IkSolveMethod::Analytic) return *analytic;  // the numeric fallback, with its reason
     }
     if (analytic) {

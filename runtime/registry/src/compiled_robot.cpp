@@ -31,9 +31,16 @@ std::string find_in_path(const std::string& name) {
   return "";
 }
 
+
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// The end of a build log, for the message of a failed build.
 std::string tail(const fs::path& log) {
-  std::ifstream in(log);
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string text = file_text(log);
   return text.size() > 2000 ? "..." + text.substr(text.size() - 2000) : text;
 }
 
@@ -83,10 +90,6 @@ fs::path default_cache() {
                      "XDG_CACHE_HOME nor HOME is set");
 }
 
-std::string file_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
 
 // A module is loaded only when its bytes hash to what was recorded beside it when it was built
 // (a truncated or foreign file would crash the process inside dlopen).

@@ -17,12 +17,6 @@ namespace {
 
 using namespace parts;
 
-json pose_json(const Eigen::Isometry3d& T, const Eigen::Matrix<double, 6, 1>& sd) {
-  json rows = json::array();
-  for (int r = 0; r < 3; ++r) rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
-  return {{"matrix", rows}, {"stddev_rotation_rad", {sd[0], sd[1], sd[2]}}, {"stddev_translation", {sd[3], sd[4], sd[5]}}};
-}
-
 json report_json(const Robot& robot, const CameraArmCalibration& c, const CameraReport& info, const Eigen::MatrixXd& corr) {
   json views = json::array();
   for (std::size_t k = 0; k < c.view_rms_px.size(); ++k) {
@@ -103,6 +97,12 @@ std::string html_page(const Robot& robot, const CameraReport& info, const json& 
 }
 
 }  // namespace
+
+json pose_json(const Eigen::Isometry3d& T, const Eigen::Matrix<double, 6, 1>& sd) {
+  json rows = json::array();
+  for (int r = 0; r < 3; ++r) rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
+  return {{"matrix", rows}, {"stddev_rotation_rad", {sd[0], sd[1], sd[2]}}, {"stddev_translation", {sd[3], sd[4], sd[5]}}};
+}
 
 std::vector<std::string> write_camera_calibration_report(const std::string& dir_text, const Robot& robot,
                                                          const CameraArmCalibration& c, const CameraReport& info) {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,8 +78,8 @@ class ClosedFormIk;
 class FreeJointIk;
 
 // The inverse kinematics of one robot, built once (as KDL builds a solver per
-// chain): it derives the closed form that the structure allows (when the robot
-// has no generated one), the 7-joint arm's free-joint solver, and the rank of
+// chain): it derives the closed form that the structure allows (the first time
+// a target needs it), the 7-joint arm's free-joint solver, and the rank of
 // the Jacobian at generic configurations, which tells a degenerate arm (one
 // whose every target has a family of solutions: links of zero length, two
 // coincident axes). Batch IK and pipelines solve many targets with one. The
@@ -100,9 +101,14 @@ class IkSolver {
  private:
   IkResult solve_principal(const Eigen::Isometry3d& target, const IkOptions& options) const;
   IkResult solve_degenerate(const Eigen::Isometry3d& target, const IkOptions& options) const;
+  // Derived on first use (a compiled-in robot's generated ik() seldom needs
+  // them), once, also when threads share the solver.
+  const ClosedFormIk* closed_form() const;
+  const FreeJointIk* free_joint() const;
   const Robot* robot_;
-  std::shared_ptr<const ClosedFormIk> closed_form_;  // the run-time closed form (also where the generated one fails)
-  std::shared_ptr<const FreeJointIk> free_joint_;    // 7 joints: the free-joint solver of the robot file's (or chosen) joint
+  mutable std::once_flag closed_form_once_, free_joint_once_;
+  mutable std::shared_ptr<const ClosedFormIk> closed_form_;  // the run-time closed form (also where the generated one fails)
+  mutable std::shared_ptr<const FreeJointIk> free_joint_;    // 7 joints: the free-joint solver of the robot file's (or chosen) joint
   int rank_ = 0, position_rank_ = 0;
 };
 

@@ -7,6 +7,7 @@
 // correlation matrix and the calibrated arm in 3D.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,11 @@ struct CameraReport {
   std::size_t touches = 0;                 // tool-point touches of board corners
   std::vector<std::string> notes;          // warnings, shown as a list
 };
+
+// A pose with its standard deviations, as report.json and `calibrate --images
+// --json` give A_C and the board: {"matrix": 3 x 4 rows, "stddev_rotation_rad",
+// "stddev_translation"} (sd: rotation vector x, y, z, then translation).
+nlohmann::ordered_json pose_json(const Eigen::Isometry3d& T, const Eigen::Matrix<double, 6, 1>& sd);
 
 // Writes DIR/report.html, DIR/report.json and the figures, all of them or
 // none (DIR is created). Throws OutputError when DIR cannot be written.
