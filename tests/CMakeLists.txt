@@ -10,13 +10,20 @@ foreach(robot_file IN LISTS KINEGEN_TEST_ROBOT_FILES)
   kinegen_add_robot(${robot_name} ${robot_file} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_test GROUP extra)
 endforeach()
 kinegen_robot_registry(kinegen_test_robots GROUP extra)
+# Calibrated files with joint terms (generated code that applies them), checked against the run-time terms.
+file(GLOB KINEGEN_TERMS_ROBOT_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generator/terms/*.yaml)
+foreach(robot_file IN LISTS KINEGEN_TERMS_ROBOT_FILES)
+  get_filename_component(robot_name ${robot_file} NAME_WE)
+  kinegen_add_robot(${robot_name} ${robot_file} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_terms GROUP terms)
+endforeach()
+kinegen_robot_registry(kinegen_terms_robots GROUP terms)
 
 # Tests follow the components: tests/<component>/. Three executables give
 # the labels: `ctest -L unit` (component tests), `-L integration` (the CLI run as
 # a user runs it), `-L slow` (the demo's whole pipeline, also run as the CLI).
 set(KINEGEN_TEST_LIBRARIES
   GTest::gtest_main kinegen_registry kinegen_calibration kinegen_ik kinegen_sim kinegen_pipelines
-  kinegen_generator kinegen_robots kinegen_test_robots
+  kinegen_generator kinegen_robots kinegen_test_robots kinegen_terms_robots
   kinegen_kdl_reference Ceres::ceres nlohmann_json::nlohmann_json fmt::fmt)
 function(kinegen_test_executable NAME LABELS)
   add_executable(${NAME} ${ARGN})
@@ -39,7 +46,7 @@ kinegen_test_executable(kinegen_tests unit
   kinematics/test_kinematics.cpp kinematics/test_published_values.cpp kinematics/test_numeric_reference.cpp
   kinematics/test_joint_terms_robot.cpp registry/test_batch_kernels.cpp
   core/test_output_files.cpp io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp io/test_opw.cpp io/test_ur_kinematics.cpp
-  generator/test_generated_sync.cpp generator/test_generated_ik.cpp generator/test_generated_js.cpp
+  generator/test_generated_sync.cpp generator/test_generated_ik.cpp generator/test_generated_js.cpp generator/test_generated_joint_terms.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
   calibration/test_calibration.cpp calibration/test_options.cpp calibration/test_sensor_frames.cpp calibration/test_real_ur10_terms.cpp
   calibration/test_pose_weights.cpp calibration/test_fixed_points.cpp calibration/test_real_mukca.cpp calibration/test_camera_arm.cpp ik/test_ik.cpp ik/test_ik_solver.cpp ik/test_closed_form_ik.cpp ik/test_turns.cpp vision/test_vision.cpp)

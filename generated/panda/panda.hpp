@@ -45,6 +45,7 @@ namespace kinegen::generated {
 struct Panda {
   static constexpr std::string_view kName = "panda";
   static constexpr int kDof = 7;
+  static constexpr bool kJointTerms = false;  // true for an arm whose file has joint terms (codegen/joint_terms.hpp)
   static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
   static constexpr std::array<JointType, kDof> kJointTypes = {
       JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,

@@ -44,6 +44,7 @@ namespace kinegen::generated {
 struct Ta40Urdf {
   static constexpr std::string_view kName = "ta40_urdf";
   static constexpr int kDof = 6;
+  static constexpr bool kJointTerms = false;  // true for an arm whose file has joint terms (codegen/joint_terms.hpp)
   static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
   static constexpr std::array<JointType, kDof> kJointTypes = {
       JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,

@@ -45,6 +45,7 @@ namespace kinegen::generated {
 struct Ur5e {
   static constexpr std::string_view kName = "ur5e";
   static constexpr int kDof = 6;
+  static constexpr bool kJointTerms = false;  // true for an arm whose file has joint terms (codegen/joint_terms.hpp)
   static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
   static constexpr std::array<JointType, kDof> kJointTypes = {
       JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,

@@ -1,20 +1,14 @@
 #include "kinegen/generator/derive.hpp"
 
+#include "chain_walk.hpp"
+
 #include <fmt/format.h>
 
 #include <optional>
 
-
 namespace kinegen::gen {
 
 using GiNaC::ex;
-
-namespace {
-
-struct JointSymbols {
-  ex s, c;  // sine and cosine of the joint angle q + offset (revolute)
-  ex q;     // the joint variable (prismatic)
-};
 
 // Symbols of every joint, and how their trigonometry is evaluated. An offset
 // that is a multiple of 90 degrees is folded into exact +-sin/+-cos of q.
@@ -47,6 +41,8 @@ std::vector<JointSymbols> joint_symbols(const ChainModel& model, std::vector<dou
   return result;
 }
 
+namespace {
+
 SymTransform motion(const Joint& joint, const JointSymbols& js) {
   SymTransform m = SymTransform::identity();
   const ex a[3] = {exact(joint.axis.x()), exact(joint.axis.y()), exact(joint.axis.z())};
@@ -68,12 +64,7 @@ SymTransform motion(const Joint& joint, const JointSymbols& js) {
 
 bool is_identity(const Eigen::Isometry3d& t) { return t.matrix() == Eigen::Matrix4d::Identity(); }
 
-// Walks the chain once, recording the frames each function needs.
-struct ChainWalk {
-  std::vector<SymTransform> joint_frames;  // frame in which joint i's axis and origin are fixed
-  std::vector<SymTransform> link_frames;   // T_0 .. T_n (only when requested)
-  SymTransform tool;
-};
+}  // namespace
 
 ChainWalk walk(Program& program, const ChainModel& model, const std::vector<JointSymbols>& symbols,
                bool link_frames) {
@@ -103,6 +94,8 @@ ChainWalk walk(Program& program, const ChainModel& model, const std::vector<Join
   w.tool = apply(pending * model.tool);
   return w;
 }
+
+namespace {
 
 void output_pose(Program& program, const std::string& target, const SymTransform& t) {
   for (int i = 0; i < 3; ++i) {

@@ -4,6 +4,7 @@
 #include "kinegen/core/file_error.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "kinegen/generator/derive.hpp"
 #include "kinegen/generator/derive_ik.hpp"
 #include "kinegen/generator/emit_js.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 #include "emit_helpers.hpp"
 
 namespace kinegen::gen {
@@ -289,6 +291,11 @@ nlohmann::ordered_json set_function_data(mustache::data& data, const ChainModel&
   functions["error_jacobian_position"] = {{"sincos", 0}, {"mul", 0}, {"add", 0}, {"rows_of", "error_jacobian_pose"}};
   add_function("identification_matrix_position", derived.identification_matrix_position, true);
   add_function("identification_matrix_pose", derived.identification_matrix_pose, true);
+  if (!model.joint_terms.empty()) {
+    const DerivedJointTerms terms = derive_joint_terms(model);
+    add_function("joint_term_offsets", terms.offsets, true);
+    add_function("joint_term_derivative", terms.derivative, true);
+  }
 
   data.set("functions", function_list);
   return functions;
@@ -357,14 +364,32 @@ nlohmann::ordered_json manifest_of(const ChainModel& model, const std::string& s
   return manifest;
 }
 
-// The generated code is the geometric model: a calibrated file's non-geometric
-// joint terms would be dropped without a word, so such a file is refused.
-void refuse_joint_terms(const ChainModel& model, const std::string& source_file) {
-  if (model.joint_terms.empty()) return;
-  throw RobotFileError(source_file, model.joint_terms.source_line, 0, "joint_terms",
-                       "generated code is geometric only and would drop the calibrated joint terms; use the file at "
-                       "run time (kinegen fk/ik/... and the Python module apply them), or remove the section to generate "
-                       "the geometric arm");
+// A calibrated file's joint terms: the terms struct's coefficients, the public
+// struct's name (the geometric one gets "Geometric" appended) and the manifest's entry.
+nlohmann::ordered_json set_joint_terms_data(mustache::data& data, const ChainModel& model) {
+  const std::string name = struct_name(model.name);
+  data.set("struct_name", model.joint_terms.empty() ? name : name + "Geometric");
+  if (model.joint_terms.empty()) {
+    data.set("joint_terms", mustache::data::type::bool_false);
+    return nullptr;
+  }
+  mustache::data terms;
+  terms.set("public_struct", name);
+  terms.set("terms_struct", name + "JointTerms");
+  const Eigen::VectorXd c = joint_term_coefficients(model.joint_terms, model.dof());
+  const int n = model.dof();
+  std::vector<std::string> kinds;
+  nlohmann::ordered_json manifest = {{"geometric_struct", "kinegen::generated::" + name + "Geometric"}};
+  for (int k = 0; k < 3; ++k) {
+    static constexpr const char* kNames[3] = {"compliance", "sine", "cosine"};
+    const Eigen::VectorXd v = c.segment(k * n, n);
+    terms.set(kNames[k], join_doubles(std::vector<double>(v.data(), v.data() + n)));
+    manifest[kNames[k]] = std::vector<double>(v.data(), v.data() + n);
+    if (v.any()) kinds.push_back(kNames[k]);
+  }
+  terms.set("kinds", kinds.empty() ? std::string("all zero") : fmt::format("{}", fmt::join(kinds, ", ")));
+  data.set("joint_terms", terms);
+  return manifest;
 }
 
 }  // namespace
@@ -373,7 +398,6 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   if (model.source_text.find(")kinegen_source\"") != std::string::npos) {
     throw std::invalid_argument(source_file + ": the file contains the text ')kinegen_source\"', which cannot be embedded");
   }
-  refuse_joint_terms(model, source_file);
   const IdentifiabilityReport position = analyze_identifiability(model, Measurement::Position);
   const IdentifiabilityReport pose = analyze_identifiability(model, Measurement::Pose);
   const DerivedKinematics derived = derive(model, position, pose);
@@ -381,7 +405,7 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   mustache::data data;
   data.set("version", kGeneratorVersion);
   data.set("name", model.name);
-  data.set("struct_name", struct_name(model.name));
+  const nlohmann::ordered_json manifest_terms = set_joint_terms_data(data, model);
   data.set("description", one_line(model.description.empty() ? model.name : model.description));
   data.set("source_file", one_line(source_file));
   data.set("source_hash", content_hash(model.source_text));
@@ -412,6 +436,7 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   manifest["functions"] = functions;
   manifest["identification"] = identification;
   manifest["inverse_kinematics"] = manifest_ik;
+  if (!manifest_terms.is_null()) manifest["joint_terms"] = manifest_terms;
   files.manifest = manifest.dump(2) + "\n";
   files.ik_summary = ik_summary(manifest_ik);
   return files;

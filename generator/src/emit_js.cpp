@@ -23,14 +23,15 @@ namespace {
 // Column-major 4 x 4 entries (three.js Matrix4.elements): (row, column) at column * 4 + row.
 std::string js_target(int frame, int row, int column) { return fmt::format("  f[{}][{}]", frame, column * 4 + row); }
 
-// `const s1 = Math.sin(q[0]), c1 = Math.cos(q[0]);` for each joint whose sine or cosine the frames use.
-mustache::data trig_lines(const DerivedFrames& derived, const ChainModel& model, int& pairs) {
-  const std::set<std::string> used = used_symbols(derived.program);
+// `const s1 = Math.sin(q[0]), c1 = Math.cos(q[0]);` for each joint whose sine or cosine `program` uses.
+mustache::data trig_lines(const Program& program, const std::vector<double>& angle_offset, const ChainModel& model,
+                          int& pairs) {
+  const std::set<std::string> used = used_symbols(program);
   mustache::data lines{mustache::data::type::list};
   pairs = 0;
   for (int i = 0; i < model.dof(); ++i) {
     const std::string j = std::to_string(i + 1);
-    const double offset = derived.angle_offset[i];
+    const double offset = angle_offset[i];
     const std::string angle = offset == 0 ? fmt::format("q[{}]", i) : fmt::format("q[{}] + {}", i, format_double(offset));
     std::vector<std::string> parts;
     if (used.count("s" + j)) parts.push_back(fmt::format("s{} = Math.sin({})", j, angle));
@@ -47,6 +48,35 @@ std::string js_numbers(const std::vector<double>& values) {
   std::vector<std::string> items;
   for (double v : values) items.push_back(std::isfinite(v) ? format_double(v) : v > 0 ? "Infinity" : "-Infinity");
   return "[" + fmt::format("{}", fmt::join(items, ", ")) + "]";
+}
+
+// A program's temporaries and non-zero outputs as JavaScript statements.
+void set_statements(mustache::data& data, const Program& program) {
+  mustache::data temporaries{mustache::data::type::list};
+  for (const Assignment& a : program.assignments()) {
+    for (const std::string& line : statement_lines("const " + a.lhs.get_name(), to_js(a.rhs), 2)) temporaries.push_back(line);
+  }
+  data.set("temporaries", temporaries);
+  mustache::data outputs{mustache::data::type::list};
+  for (const Output& o : program.outputs()) {
+    if (o.value.is_zero()) continue;  // the arrays start at zero
+    for (const std::string& line : statement_lines(o.target, to_js(o.value), 2)) outputs.push_back(line);
+  }
+  data.set("output_lines", outputs);
+}
+
+// A calibrated file's joint terms: effectiveJoints(q), which frames(q) applies first.
+void set_terms(mustache::data& data, const ChainModel& model) {
+  if (model.joint_terms.empty()) {
+    data.set("terms", mustache::data::type::bool_false);
+    return;
+  }
+  const DerivedJointTerms derived = derive_joint_terms(model);
+  mustache::data terms;
+  int pairs = 0;
+  terms.set("trig", trig_lines(derived.offsets, derived.angle_offset, model, pairs));
+  set_statements(terms, derived.offsets);
+  data.set("terms", terms);
 }
 
 }  // namespace
@@ -78,18 +108,9 @@ std::string generate_js(const ChainModel& model, const std::string& source_file,
   data.set("lower", js_numbers(lower));
   data.set("upper", js_numbers(upper));
   int pairs = 0;
-  data.set("trig", trig_lines(derived, model, pairs));
-  mustache::data temporaries{mustache::data::type::list};
-  for (const Assignment& a : derived.program.assignments()) {
-    for (const std::string& line : statement_lines("const " + a.lhs.get_name(), to_js(a.rhs), 2)) temporaries.push_back(line);
-  }
-  data.set("temporaries", temporaries);
-  mustache::data outputs{mustache::data::type::list};
-  for (const Output& o : derived.program.outputs()) {
-    if (o.value.is_zero()) continue;  // the matrices start at zero
-    for (const std::string& line : statement_lines(o.target, to_js(o.value), 2)) outputs.push_back(line);
-  }
-  data.set("output_lines", outputs);
+  data.set("trig", trig_lines(derived.program, derived.angle_offset, model, pairs));
+  set_statements(data, derived.program);
+  set_terms(data, model);
   const OpCount ops = count_ops(derived.program);
   data.set("sincos", std::to_string(pairs));
   data.set("mul", std::to_string(ops.mul));

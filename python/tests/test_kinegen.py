@@ -408,8 +408,24 @@ def test_compile_true_gives_generated_speed_code_for_a_file_that_is_not_compiled
     run = subprocess.run([sys.executable, "-c", f"import kinegen; kinegen.Robot({str(source)!r}, compile=True)"],
                          env=env, capture_output=True, text=True)
     assert run.returncode == 1 and "needs cmake" in run.stderr, (run.returncode, run.stderr[-500:])
-    with pytest.raises(RuntimeError, match="joint terms"):
-        kinegen.Robot(SOURCE / "tests" / "bad_input" / "files" / "ta40_with_joint_terms.yaml", compile=True)
+
+
+@pytest.mark.skipif(not shutil.which("cmake") or not (shutil.which("c++") or shutil.which("g++")),
+                    reason="compile=True needs cmake and a C++ compiler")
+def test_compile_true_applies_joint_terms(tmp_path, monkeypatch):
+    # A calibrated file with joint terms compiles (its generated code applies them) and agrees with the
+    # numeric backend, which applies them at run time.
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    source = SOURCE / "tests" / "generator" / "terms" / "ur5_terms.yaml"
+    compiled, numeric = kinegen.Robot(source, compile=True), kinegen.Robot(source)
+    assert compiled.backend == "generated" and numeric.backend == "numeric"
+    Q = np.random.default_rng(4).uniform(-3, 3, size=(200, 6))
+    assert np.abs(compiled.fk(Q) - numeric.fk(Q)).max() <= 1e-12 * numeric.reach
+    assert np.abs(compiled.jacobian(Q) - numeric.jacobian(Q)).max() <= 1e-9 * numeric.reach
+    target = compiled.fk(Q[0])
+    solutions = compiled.ik(target, all_turns=False)
+    assert len(solutions) == 8
+    assert min(np.abs(np.remainder(s.q - Q[0] + np.pi, 2 * np.pi) - np.pi).max() for s in solutions) < 1e-7
 
 
 def test_compile_true_says_what_it_needs(tmp_path, monkeypatch):

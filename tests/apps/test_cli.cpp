@@ -285,10 +285,12 @@ TEST(Cli, CalibratedJointTermsApplyToEveryCommand) {
   const Result val = kinegen("validate ta40 --calibration " + d + "/truth.yaml --measurements " + d + "/exact.csv --json", false);
   ASSERT_EQ(val.code, 0) << val.out;
   EXPECT_LT(nlohmann::json::parse(val.out)["calibrated"]["rms"].get<double>(), 1e-3);  // mm; the sag is about 1 mm
+  // Generated code applies the terms (codegen/joint_terms.hpp; GeneratedJointTerms.* checks its numbers).
   const Result gen = kinegen("generate " + d + "/truth.yaml --out " + d + "/gen");
-  EXPECT_EQ(gen.code, 2) << gen.out;
-  EXPECT_NE(gen.out.find("joint_terms: generated code is geometric only"), std::string::npos) << gen.out;
-  EXPECT_FALSE(fs::exists(dir / "gen"));
+  ASSERT_EQ(gen.code, 0) << gen.out;
+  std::ifstream header(dir / "gen" / "ta40" / "ta40.hpp");
+  const std::string generated((std::istreambuf_iterator<char>(header)), {});
+  EXPECT_NE(generated.find("struct Ta40 final : WithJointTerms<Ta40Geometric, Ta40JointTerms>"), std::string::npos);
 }
 
 // A calibrated URDF holds the identified geometry (no error entries): ik --calibration must use it.

@@ -1,10 +1,11 @@
-// The JavaScript target (generated/<name>/<name>.mjs) of every compiled-in robot
-// equals the C++ generated code: frames T_0 .. T_n and the tool pose at 1000
+// The JavaScript target (generated/<name>/<name>.mjs) of every compiled-in robot, and of the
+// calibrated files with joint terms, equals the C++ generated code: frames T_0 .. T_n and the tool pose at 1000
 // random configurations, to 1e-12 of the reach, run in Node.js (check_js_fk.mjs).
 #include <gtest/gtest.h>
 
 #include <kinegen/compiled_robots_extra.hpp>
 #include <kinegen/compiled_robots_main.hpp>
+#include <kinegen/compiled_robots_terms.hpp>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -21,7 +22,8 @@ namespace fs = std::filesystem;
 template <class G>
 using GeneratedJs = kinegen::testing::GeneratedRobotTest<G>;
 
-using AllRobots = ::testing::Types<KINEGEN_ROBOT_TYPES_main, KINEGEN_ROBOT_TYPES_extra>;
+// The calibrated files with joint terms too: their modules apply the terms (effectiveJoints).
+using AllRobots = ::testing::Types<KINEGEN_ROBOT_TYPES_main, KINEGEN_ROBOT_TYPES_extra, KINEGEN_ROBOT_TYPES_terms>;
 TYPED_TEST_SUITE(GeneratedJs, AllRobots);
 
 // Column-major, as the JavaScript frames are.
@@ -43,6 +45,7 @@ TYPED_TEST(GeneratedJs, FramesEqualTheCppCodeInNode) {
   const std::string name(G::kName);
   fs::path module = fs::path(KINEGEN_SOURCE_DIR) / "generated" / name / (name + ".mjs");
   if (!fs::exists(module)) module = fs::path(KINEGEN_BINARY_DIR) / "generated_test" / name / (name + ".mjs");
+  if (!fs::exists(module)) module = fs::path(KINEGEN_BINARY_DIR) / "generated_terms" / name / (name + ".mjs");
   ASSERT_TRUE(fs::exists(module)) << module;
   const fs::path data = fs::temp_directory_path() / ("kinegen_js_fk_" + name + "_" + std::to_string(getpid()) + ".json");
   {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "kinegen/core/error_model.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 
 namespace kinegen {
@@ -25,19 +26,21 @@ CheckReport check_against_reference(const Robot& generated, int samples, std::ui
   FunctionAgreement fk{"fk"}, jacobian{"jacobian"}, frames{"frames"}, error_jacobian{"error_jacobian"},
       error_fd{"error_jacobian_fd"};
   const int parameters = error_parameter_count(model.dof());
+  // The reference applies a calibrated file's joint terms as the run time does (joint_terms.hpp).
+  const std::unique_ptr<Robot> reference = with_joint_terms(numeric_robot(model), model.joint_terms);
   const int fd_samples = std::max(1, samples / 20);  // 2 * 6(n+1) fk_errors per sample
   std::mt19937_64 rng(seed);
   for (int k = 0; k < samples; ++k) {
     const Eigen::VectorXd q = random_configuration(model, rng);
-    compare_pose(generated.fk(q), numeric::fk(model, q), fk);
-    const Eigen::MatrixXd dJ = generated.jacobian(q) - numeric::jacobian(model, q);
+    compare_pose(generated.fk(q), reference->fk(q), fk);
+    const Eigen::MatrixXd dJ = generated.jacobian(q) - reference->jacobian(q);
     jacobian.max_abs_length = std::max(jacobian.max_abs_length, dJ.topRows(3).cwiseAbs().maxCoeff());
     jacobian.max_abs_unitless = std::max(jacobian.max_abs_unitless, dJ.bottomRows(3).cwiseAbs().maxCoeff());
     const auto g = generated.frames(q);
-    const auto n = numeric::frames(model, q);
+    const auto n = reference->frames(q);
     for (std::size_t i = 0; i < g.size(); ++i) compare_pose(g[i], n[i], frames);
     const Eigen::MatrixXd Je = generated.error_jacobian(q);
-    const Eigen::MatrixXd dJe = Je - numeric::error_jacobian(model, q);
+    const Eigen::MatrixXd dJe = Je - reference->error_jacobian(q);
     error_jacobian.max_abs_length = std::max(error_jacobian.max_abs_length, dJe.topRows(3).cwiseAbs().maxCoeff());
     error_jacobian.max_abs_unitless =
         std::max(error_jacobian.max_abs_unitless, dJe.bottomRows(3).cwiseAbs().maxCoeff());

@@ -11,6 +11,16 @@
 
 namespace kinegen {
 
+ChainModel joint_term_geometry(ChainModel m) {
+  if (m.errors.size() != error_parameter_count(m.dof())) return m;
+  for (int k = 0; k <= m.dof(); ++k) {
+    Eigen::Isometry3d& frame = k == 0 ? m.base : m.joints[k - 1].after;
+    frame = frame * error_isometry(m.errors.data() + kErrorsPerFrame * k).inverse();
+  }
+  m.errors.resize(0);
+  return m;
+}
+
 std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const JointTerms& terms,
                                                 const Eigen::VectorXd& q_eff) {
   Eigen::VectorXd q = q_eff;
@@ -25,22 +35,10 @@ std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const J
 
 namespace {
 
-// The geometry the terms' lever arms are taken on: the nominal arm, as in the
-// identification (a calibrated file folds its errors into the frames).
-ChainModel nominal_geometry(ChainModel m) {
-  if (m.errors.size() != error_parameter_count(m.dof())) return m;
-  for (int k = 0; k <= m.dof(); ++k) {
-    Eigen::Isometry3d& frame = k == 0 ? m.base : m.joints[k - 1].after;
-    frame = frame * error_isometry(m.errors.data() + kErrorsPerFrame * k).inverse();
-  }
-  m.errors.resize(0);
-  return m;
-}
-
 class JointTermsRobot final : public Robot {
  public:
   JointTermsRobot(std::unique_ptr<Robot> inner, const JointTerms& terms)
-      : inner_(std::move(inner)), model_(inner_->model()), lever_(nominal_geometry(model_)) {
+      : inner_(std::move(inner)), model_(inner_->model()), lever_(joint_term_geometry(model_)) {
     model_.joint_terms = terms;
   }
   const ChainModel& model() const override { return model_; }
@@ -70,16 +68,22 @@ class JointTermsRobot final : public Robot {
     if (q.size() != model().dof()) return q;  // the inner robot reports the size error
     return effective_joints(lever_, model_.joint_terms, q);
   }
-  // d(q + delta(q)) / dq by central differences (delta is smooth and small).
+  // d(q + delta(q)) / dq: I plus the five-point central difference of delta
+  // alone (smooth and small: with h = 1e-3 truncation and rounding both stay
+  // below 1e-15 of delta's scale, so the chain rule is exact to double precision).
   Eigen::MatrixXd chain_rule(const Eigen::VectorXd& q) const {
     const int n = model().dof();
     Eigen::MatrixXd D = Eigen::MatrixXd::Identity(n, n);
     if (q.size() != n) return D;
+    const Eigen::VectorXd c = joint_term_coefficients(model_.joint_terms, n);
+    const double h = 1e-3;
+    auto delta_at = [&](int j, double step) {
+      Eigen::VectorXd at = q;
+      at[j] += step;
+      return Eigen::VectorXd(joint_term_basis(lever_, at) * c);
+    };
     for (int j = 0; j < n; ++j) {
-      Eigen::VectorXd plus = q, minus = q;
-      plus[j] += 1e-6;
-      minus[j] -= 1e-6;
-      D.col(j) = (effective(plus) - effective(minus)) / 2e-6;
+      D.col(j) += (delta_at(j, -2 * h) - 8 * delta_at(j, -h) + 8 * delta_at(j, h) - delta_at(j, 2 * h)) / (12 * h);
     }
     return D;
   }

@@ -185,10 +185,6 @@ void build_cmake_project(const Toolchain& tools, const fs::path& dir, const std:
 std::shared_ptr<const Robot> compile_robot(const std::string& path, const std::string& base, const std::string& tip,
                                            const CompileOptions& options) {
   const ChainModel model = load_chain(path, base, tip);  // the file's own errors first, with their lines
-  if (!model.joint_terms.empty()) {
-    throw CompileError(path + ": its joint terms (compliance, harmonics) are not in generated code yet, so it cannot "
-                       "be compiled; kinegen.Robot(file) applies them on the numeric backend");
-  }
   const Toolchain tools = find_toolchain();
   if (!tools.missing().empty() || options.package_dir.empty()) {
     throw CompileError("compiling " + path + " needs " +

@@ -12,13 +12,15 @@ namespace kinegen {
 
 namespace {
 
-// The compiled-in robot whose source is exactly `model`'s, if any.
+// The compiled-in robot whose source is exactly `model`'s, if any, with the
+// file's joint terms applied (by its generated code when it has them, G::kJointTerms).
 std::unique_ptr<Robot> generated_for(const ChainModel& model) {
   std::unique_ptr<Robot> result;
   const std::string hash = content_hash(model.source_text);
-#define KINEGEN_MATCH(G)                                            \
-  if (!result && G::kName == model.name && G::kSourceHash == hash) { \
+#define KINEGEN_MATCH(G)                                                                                        \
+  if (!result && G::kName == model.name && G::kSourceHash == hash) {                                             \
     result = std::make_unique<GeneratedRobot<G>>(model, compiled_batch_kernels(G::kName, batch_isa_level())); \
+    if (!G::kJointTerms) result = with_joint_terms(std::move(result), model.joint_terms);                      \
   }
   KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_MATCH)
 #undef KINEGEN_MATCH
@@ -74,7 +76,7 @@ std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::st
   ChainModel model = load_chain(name_or_file);
   // A calibrated file's non-geometric terms apply to every evaluation (joint_terms.hpp).
   const JointTerms terms = model.joint_terms;
-  if (std::unique_ptr<Robot> generated = generated_for(model)) return with_joint_terms(std::move(generated), terms);
+  if (std::unique_ptr<Robot> generated = generated_for(model)) return generated;
   return with_joint_terms(numeric_robot(std::move(model)), terms);
 }
 

@@ -42,8 +42,8 @@ void set_calibration(Scene& scene, const ChainModel& calibrated, const Eigen::Ve
     if (!p.kept) scene.eliminated.push_back({p.name, p.rule + ": " + p.explanation});
   }
   if (!calibrated.joint_terms.empty()) {
-    scene.notes.push_back("the calibrated arm is drawn without its joint terms (compliance, sine, cosine); "
-                          "kinegen fk CALIBRATED_FILE applies them");
+    scene.notes.push_back("the calibrated arm is drawn with its joint terms (compliance, sine, cosine), as "
+                          "kinegen fk CALIBRATED_FILE computes it");
   }
 }
 

@@ -30,6 +30,17 @@ struct DerivedKinematics {
 DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& position,
                          const IdentifiabilityReport& pose);
 
+// A calibrated file's joint terms (JointTerms, kinematics/joint_terms.hpp) over
+// the commanded joints q: `offsets` outputs delta[i], the change the terms make
+// to joint i; `derivative` outputs delta[i] and D(i, j) = d delta_i / d q_j.
+// Derived on joint_term_geometry(model), the lever arms of the identification;
+// coefficients that are zero give no code.
+struct DerivedJointTerms {
+  std::vector<double> angle_offset;  // as in DerivedKinematics
+  Program offsets, derivative;
+};
+DerivedJointTerms derive_joint_terms(const ChainModel& model);
+
 // Where entry (row, column) of frame k goes; column 3 is the translation.
 using FrameTarget = std::function<std::string(int frame, int row, int column)>;
 

@@ -31,6 +31,11 @@ JointTerms joint_terms_of(const Eigen::VectorXd& coefficients, int dof);
 // Coefficient by coefficient a + b (terms identified through a robot that already applies a).
 JointTerms joint_terms_sum(const JointTerms& a, const JointTerms& b, int dof);
 
+// The geometry the terms' lever arms are taken on: the nominal arm, as in the
+// identification (a calibrated file's errors, folded into its frames, taken out).
+// Generated code (kinegen-gen) derives the terms on it too.
+ChainModel joint_term_geometry(ChainModel model);
+
 // q + delta(q) for the terms (q itself when there are none).
 Eigen::VectorXd effective_joints(const ChainModel& model, const JointTerms& terms, const Eigen::VectorXd& q);
 

@@ -55,8 +55,8 @@ struct CompileOptions {
 // content, the chain, kinegen's version and the compiler, so the next call
 // with the same file loads it in milliseconds; a module whose bytes no longer
 // hash to what was recorded beside it (<hash>.so.hash) is rebuilt, never loaded.
-// A file with joint terms is refused (generated code is geometric only), and
-// so is a cache without XDG_CACHE_HOME or HOME. Modules stay loaded for the process's life.
+// A calibrated file's joint terms are in its generated code (codegen/joint_terms.hpp).
+// A cache without XDG_CACHE_HOME or HOME is refused. Modules stay loaded for the process's life.
 std::shared_ptr<const Robot> compile_robot(const std::string& file, const std::string& base, const std::string& tip,
                                            const CompileOptions& options);
 
