@@ -81,14 +81,12 @@ add_subdirectory(runtime/io)
 add_subdirectory(runtime/identification)
 add_subdirectory(generator)
 
-# Every robots/*.yaml and robots/*.urdf is compiled in; adding a robot is adding a file.
+# Every robots/*.yaml and robots/*.urdf is compiled in; adding a robot is adding a file. Generated
+# at build time into the build tree; update-generated writes the committed generated/ (a test compares).
 include(cmake/KinegenRobots.cmake)
 file(GLOB KINEGEN_ROBOT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml ${PROJECT_SOURCE_DIR}/robots/*.urdf)
-foreach(robot_file IN LISTS KINEGEN_ROBOT_FILES)
-  get_filename_component(robot_name ${robot_file} NAME_WE)
-  kinegen_add_robot(${robot_name} ${robot_file})
-endforeach()
-kinegen_robot_registry(kinegen_robots)
+kinegen_robot_group(kinegen_robots main OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated FILES ${KINEGEN_ROBOT_FILES})
+kinegen_update_generated(FILES ${KINEGEN_ROBOT_FILES})
 
 add_subdirectory(runtime/registry)
 add_subdirectory(runtime/ik)

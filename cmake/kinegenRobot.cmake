@@ -1,28 +1,39 @@
-# kinegen_add_robot: generated kinematics for one arm in any CMake project.
+# kinegen_add_robot: generated kinematics for one arm in any CMake project (and
+# in kinegen's own build, which uses this same function for its robots).
 #
-#   kinegen_add_robot(<target> <robot-file> [BASE <link> TIP <link>] [OUTPUT_DIR <dir>])
+#   kinegen_add_robot(<target> <robot-file> [BASE <link> TIP <link>] [OUTPUT_DIR <dir>]
+#                     [NAME <name>] [SOURCE_NAME <text>])
 #
-# Runs the installed generator (kinegen::kinegen-gen) in the project's build
-# to produce <dir>/<name>/<name>.hpp, <name>.mjs and manifest.json (<name> is the robot's
+# Runs the generator (kinegen::kinegen-gen) in the project's build to produce
+# <dir>/<name>/<name>.hpp, <name>.mjs and manifest.json (<name> is the robot's
 # name in the file; <dir> defaults to ${CMAKE_CURRENT_BINARY_DIR}/kinegen/<target>),
 # regenerates them when the robot file or the generator changes, and defines
 # the INTERFACE target <target>: link it for the include path and the codegen
-# headers. The struct is kinegen::generated::<StructName>; the target's
-# properties KINEGEN_ROBOT_NAME and KINEGEN_ROBOT_STRUCT name both, and
-# KINEGEN_ROBOT_HEADER is the header to include ("<name>/<name>.hpp").
+# headers. The struct is kinegen::generated::<StructName> (the manifest's
+# robot.struct); the target's properties KINEGEN_ROBOT_NAME, KINEGEN_ROBOT_HEADER
+# ("<name>/<name>.hpp") and KINEGEN_ROBOT_MANIFEST name them, and
+# KINEGEN_ROBOT_STRUCT too when the name was asked at configure time.
 # YAML robot files and URDFs (BASE/TIP, or the file's <kinegen base tip/> element).
+#
+# NAME: the robot's name, when the project knows it. Without it the generator
+# reads the file at configure time (--print-name); with it nothing runs at
+# configure time, and the build refuses a file that names another robot. A
+# build that compiles the generator itself (kinegen's) gives NAME.
+# SOURCE_NAME: how the generated header names its source (default: the file's
+# name, so the same file gives the same header wherever it is).
 
 function(kinegen_add_robot TARGET FILE)
-  cmake_parse_arguments(ARG "" "BASE;TIP;OUTPUT_DIR" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "BASE;TIP;OUTPUT_DIR;NAME;SOURCE_NAME" "" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "kinegen_add_robot(${TARGET} ...): unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
   # Quoted everywhere: a path may hold ';', which CMake would split into a list.
   get_filename_component(file "${FILE}" ABSOLUTE)
-  # The header names the file, not where it was (as `kinegen generate` does).
-  get_filename_component(file_name "${FILE}" NAME)
   if(NOT EXISTS "${file}")
     message(FATAL_ERROR "kinegen_add_robot(${TARGET}): robot file ${file} does not exist")
+  endif()
+  if(NOT ARG_SOURCE_NAME)
+    get_filename_component(ARG_SOURCE_NAME "${FILE}" NAME)
   endif()
   if(NOT ARG_OUTPUT_DIR)
     set(ARG_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/kinegen/${TARGET})
@@ -31,32 +42,58 @@ function(kinegen_add_robot TARGET FILE)
   if(ARG_BASE OR ARG_TIP)
     set(chain --base ${ARG_BASE} --tip ${ARG_TIP})
   endif()
-  get_target_property(generator kinegen::kinegen-gen LOCATION)
-  # The robot's name decides the header's path: ask the generator (it parses
-  # the file, with the same errors as the build would give).
-  execute_process(COMMAND ${generator} "${file}" --print-name ${chain}
-                  OUTPUT_VARIABLE names ERROR_VARIABLE error RESULT_VARIABLE result OUTPUT_STRIP_TRAILING_WHITESPACE)
-  if(NOT result EQUAL 0)
-    message(FATAL_ERROR "kinegen_add_robot(${TARGET}): ${error}")
+  # The generator: an imported program (an installed kinegen) or this build's own target.
+  get_target_property(imported kinegen::kinegen-gen IMPORTED)
+  if(imported)
+    get_target_property(generator kinegen::kinegen-gen LOCATION)
+    set(generator_dependency ${generator})
+  else()
+    set(generator $<TARGET_FILE:kinegen::kinegen-gen>)
+    get_target_property(generator_dependency kinegen::kinegen-gen ALIASED_TARGET)
   endif()
-  separate_arguments(names)
-  list(GET names 0 name)
-  list(GET names 1 struct)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
-  set(header ${ARG_OUTPUT_DIR}/${name}/${name}.hpp)
+  set(struct "")
+  if(ARG_NAME)
+    set(name ${ARG_NAME})
+    set(expect --expect-name ${name})
+  elseif(imported)
+    # The robot's name decides the header's path: ask the generator (it parses
+    # the file, with the same errors as the build would give).
+    execute_process(COMMAND ${generator} "${file}" --print-name ${chain}
+                    OUTPUT_VARIABLE names ERROR_VARIABLE error RESULT_VARIABLE result OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT result EQUAL 0)
+      message(FATAL_ERROR "kinegen_add_robot(${TARGET}): ${error}")
+    endif()
+    separate_arguments(names)
+    list(GET names 0 name)
+    list(GET names 1 struct)
+    set(expect "")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
+  else()
+    message(FATAL_ERROR "kinegen_add_robot(${TARGET}): give NAME (the robot's name in ${FILE}): this build compiles "
+                        "the generator, so it cannot read the file at configure time")
+  endif()
+  set(dir ${ARG_OUTPUT_DIR}/${name})
+  # A stamp is the rule's output: the generator rewrites a file only when its text
+  # changes, so what includes the header rebuilds only then.
+  set(stamp ${CMAKE_CURRENT_BINARY_DIR}/kinegen_stamps/${TARGET}.stamp)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/kinegen_stamps)  # Makefile generators do not make it
   add_custom_command(
-    OUTPUT ${header} ${ARG_OUTPUT_DIR}/${name}/${name}.mjs ${ARG_OUTPUT_DIR}/${name}/manifest.json
-    COMMAND ${generator} "${file}" --out ${ARG_OUTPUT_DIR} ${chain} --source-name "${file_name}"
-    COMMAND ${CMAKE_COMMAND} -E touch ${header}
-    DEPENDS "${file}" ${generator}
-    COMMENT "kinegen: generating ${name} from ${FILE}"
+    OUTPUT ${stamp}
+    BYPRODUCTS ${dir}/${name}.hpp ${dir}/${name}.mjs ${dir}/manifest.json
+    COMMAND ${generator} "${file}" --out ${ARG_OUTPUT_DIR} ${chain} --source-name "${ARG_SOURCE_NAME}" ${expect}
+    COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
+    DEPENDS "${file}" ${generator_dependency}
+    COMMENT "kinegen: generating ${name} from ${ARG_SOURCE_NAME}"
     VERBATIM)
-  add_custom_target(${TARGET}_kinegen_generate DEPENDS ${header})
+  add_custom_target(${TARGET}_kinegen_generate DEPENDS ${stamp})
   add_library(${TARGET} INTERFACE)
-  target_include_directories(${TARGET} INTERFACE ${ARG_OUTPUT_DIR})
+  target_include_directories(${TARGET} INTERFACE $<BUILD_INTERFACE:${ARG_OUTPUT_DIR}>)
   target_link_libraries(${TARGET} INTERFACE kinegen::codegen)
   target_compile_features(${TARGET} INTERFACE cxx_std_17)  # docs/package.md: a C++17 compiler
   add_dependencies(${TARGET} ${TARGET}_kinegen_generate)
-  set_target_properties(${TARGET} PROPERTIES KINEGEN_ROBOT_NAME ${name} KINEGEN_ROBOT_STRUCT ${struct}
-                                             KINEGEN_ROBOT_HEADER ${name}/${name}.hpp)
+  set_target_properties(${TARGET} PROPERTIES KINEGEN_ROBOT_NAME ${name} KINEGEN_ROBOT_HEADER ${name}/${name}.hpp
+                                             KINEGEN_ROBOT_MANIFEST ${dir}/manifest.json KINEGEN_ROBOT_STAMP ${stamp})
+  if(struct)
+    set_target_properties(${TARGET} PROPERTIES KINEGEN_ROBOT_STRUCT ${struct})
+  endif()
 endfunction()

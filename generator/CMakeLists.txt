@@ -22,4 +22,6 @@ kinegen_component(generator
   FIND GINAC fmt nlohmann_json)
 
 add_executable(kinegen-gen src/tool_main.cpp)
+# The name kinegen_add_robot uses (cmake/kinegenRobot.cmake), as the installed package exports it.
+add_executable(kinegen::kinegen-gen ALIAS kinegen-gen)
 target_link_libraries(kinegen-gen PRIVATE kinegen_generator)

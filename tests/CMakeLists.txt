@@ -5,18 +5,10 @@ include(GoogleTest)
 # Robot files "written by someone else": generated into the build tree (not
 # committed) and checked exactly like the robots in robots/.
 file(GLOB KINEGEN_TEST_ROBOT_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.urdf)
-foreach(robot_file IN LISTS KINEGEN_TEST_ROBOT_FILES)
-  get_filename_component(robot_name ${robot_file} NAME_WE)
-  kinegen_add_robot(${robot_name} ${robot_file} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_test GROUP extra)
-endforeach()
-kinegen_robot_registry(kinegen_test_robots GROUP extra)
+kinegen_robot_group(kinegen_test_robots extra OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_test FILES ${KINEGEN_TEST_ROBOT_FILES})
 # Calibrated files with joint terms (generated code that applies them), checked against the run-time terms.
 file(GLOB KINEGEN_TERMS_ROBOT_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generator/terms/*.yaml)
-foreach(robot_file IN LISTS KINEGEN_TERMS_ROBOT_FILES)
-  get_filename_component(robot_name ${robot_file} NAME_WE)
-  kinegen_add_robot(${robot_name} ${robot_file} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_terms GROUP terms)
-endforeach()
-kinegen_robot_registry(kinegen_terms_robots GROUP terms)
+kinegen_robot_group(kinegen_terms_robots terms OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_terms FILES ${KINEGEN_TERMS_ROBOT_FILES})
 
 # Tests follow the components: tests/<component>/. Three executables give
 # the labels: `ctest -L unit` (component tests), `-L integration` (the CLI run as
@@ -70,6 +62,12 @@ endif()
 add_test(NAME Architecture.FunctionLengths
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_function_lengths.py ${PROJECT_SOURCE_DIR} ${KINEGEN_CTAGS})
 set_tests_properties(Architecture.FunctionLengths PROPERTIES LABELS unit)
+# kinegen_add_robot(... NAME) fixes the header's path at configure time: the build refuses a file naming another robot.
+add_test(NAME Generator.ExpectedNameIsChecked
+         COMMAND $<TARGET_FILE:kinegen-gen> ${PROJECT_SOURCE_DIR}/robots/ta40.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/expect_name
+                 --expect-name ur5)
+set_tests_properties(Generator.ExpectedNameIsChecked PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "the file names the robot 'ta40', but kinegen_add_robot\\(\\.\\.\\. NAME ur5\\) expects 'ur5'")
 
 # The code built for AVX2 and AVX-512 shares no symbol with the baseline code.
 if(TARGET kinegen_registry AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")

@@ -1,6 +1,8 @@
 // kinegen-gen: the code generator as the build runs it (in this repository and,
 // through kinegen_add_robot, in a user's project), without the rest of the CLI.
-//   kinegen-gen ROBOT_FILE --out DIR [--base LINK --tip LINK] [--source-name NAME]
+//   kinegen-gen ROBOT_FILE --out DIR [--base LINK --tip LINK] [--source-name NAME] [--expect-name NAME]
+//     (--expect-name: kinegen_add_robot(... NAME) decided the output's paths at configure time;
+//      a file that names another robot is refused)
 //   kinegen-gen ROBOT_FILE --print-name [--base LINK --tip LINK]   (prints "name StructName")
 #include <cstring>
 #include <iostream>
@@ -11,10 +13,10 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: kinegen-gen ROBOT_FILE (--out DIR | --print-name) [--base LINK --tip LINK] [--source-name NAME]\n";
+    "usage: kinegen-gen ROBOT_FILE (--out DIR | --print-name) [--base LINK --tip LINK] [--source-name NAME] [--expect-name NAME]\n";
 
 struct Arguments {
-  std::string file, out = "generated", source_name, base, tip;
+  std::string file, out = "generated", source_name, base, tip, expect_name;
   bool print_name = false;
 };
 
@@ -25,6 +27,8 @@ bool parse(int argc, char** argv, Arguments& a) {
       a.out = argv[++i];
     } else if (!std::strcmp(argv[i], "--source-name") && value) {
       a.source_name = argv[++i];
+    } else if (!std::strcmp(argv[i], "--expect-name") && value) {
+      a.expect_name = argv[++i];
     } else if (!std::strcmp(argv[i], "--base") && value) {
       a.base = argv[++i];
     } else if (!std::strcmp(argv[i], "--tip") && value) {
@@ -53,6 +57,11 @@ int main(int argc, char** argv) {
     if (a.print_name) {
       std::cout << model.name << " " << kinegen::gen::struct_name(model.name) << "\n";
       return 0;
+    }
+    if (!a.expect_name.empty() && model.name != a.expect_name) {
+      std::cerr << "error: " << a.file << ": the file names the robot '" << model.name << "', but kinegen_add_robot(... NAME "
+                << a.expect_name << ") expects '" << a.expect_name << "' (the generated header's path is <name>/<name>.hpp)\n";
+      return 2;
     }
     kinegen::gen::write_generated(kinegen::gen::generate(model, a.source_name.empty() ? a.file : a.source_name), a.out);
   } catch (const kinegen::FileError& e) {

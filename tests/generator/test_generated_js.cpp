@@ -43,7 +43,8 @@ TYPED_TEST(GeneratedJs, FramesEqualTheCppCodeInNode) {
   using G = TypeParam;
   if (test_support::run_process("node --version > /dev/null 2>&1").code != 0) GTEST_SKIP() << "Node.js is not installed";
   const std::string name(G::kName);
-  fs::path module = fs::path(KINEGEN_SOURCE_DIR) / "generated" / name / (name + ".mjs");
+  // The modules the build generated beside the headers this test compiles.
+  fs::path module = fs::path(KINEGEN_BINARY_DIR) / "generated" / name / (name + ".mjs");
   if (!fs::exists(module)) module = fs::path(KINEGEN_BINARY_DIR) / "generated_test" / name / (name + ".mjs");
   if (!fs::exists(module)) module = fs::path(KINEGEN_BINARY_DIR) / "generated_terms" / name / (name + ".mjs");
   ASSERT_TRUE(fs::exists(module)) << module;
