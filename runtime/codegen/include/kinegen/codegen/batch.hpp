@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 namespace kinegen {
 
@@ -57,6 +58,34 @@ template <int W> inline Batch<W> operator+(double a, const Batch<W>& b) { return
 template <int W> inline Batch<W> operator-(double a, const Batch<W>& b) { return Batch<W>(a) -= b; }
 template <int W> inline Batch<W> operator*(double a, const Batch<W>& b) { return Batch<W>(a) *= b; }
 template <int W> inline Batch<W> operator-(const Batch<W>& a) { return Batch<W>::from(-a.v); }
+
+namespace detail {
+// One stage of an in-register transpose: rows a and b (H apart) swap their
+// off-diagonal H x H blocks, one two-vector shuffle each.
+template <int W, int H, std::size_t... P>
+void swap_blocks(typename DoubleVector<W>::type& a, typename DoubleVector<W>::type& b, std::index_sequence<P...>) {
+  const typename DoubleVector<W>::type low = __builtin_shufflevector(a, b, ((P & H) ? W + P - H : P)...);
+  const typename DoubleVector<W>::type high = __builtin_shufflevector(a, b, ((P & H) ? W + P : P + H)...);
+  a = low;
+  b = high;
+}
+template <int W, int H>
+void transpose_stage(Batch<W> (&rows)[W]) {
+  if constexpr (H >= 1) {
+    for (int i = 0; i < W; ++i) {
+      if (!(i & H)) swap_blocks<W, H>(rows[i].v, rows[i + H].v, std::make_index_sequence<W>());
+    }
+    transpose_stage<W, H / 2>(rows);
+  }
+}
+}  // namespace detail
+
+// rows[k][l] becomes rows[l][k]: W batches of W lanes transposed in registers
+// (log2 W stages of W shuffles), so that W results of one lane leave in one store.
+template <int W>
+void transpose(Batch<W> (&rows)[W]) {
+  detail::transpose_stage<W, W / 2>(rows);
+}
 
 }  // namespace kinegen
 

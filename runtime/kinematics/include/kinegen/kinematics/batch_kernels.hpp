@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstring>
 #include <utility>
 
 #include "kinegen/codegen/batch.hpp"
@@ -36,14 +37,20 @@ struct batch_blocks {
   static void fk(const double* q, std::size_t blocks, double* out) {
     for (std::size_t b = 0; b < blocks; ++b, q += W * n, out += 16 * W) {
       const auto pose = G::template fk<B>(gather(q));
-      for (int lane = 0; lane < W; ++lane) {
-        double* T = out + 16 * lane;
-        for (int r = 0; r < 3; ++r) {
-          for (int c = 0; c < 3; ++c) T[4 * r + c] = pose.rotation(r, c)[lane];
-          T[4 * r + 3] = pose.translation[r][lane];
+      if constexpr (W == 8) {
+        transposed<16>([&](int k) { return k < 12 ? (k % 4 == 3 ? pose.translation[k / 4] : pose.rotation(k / 4, k % 4))
+                                                  : B(k == 15 ? 1.0 : 0.0); },
+                       out);
+      } else {
+        for (int lane = 0; lane < W; ++lane) {
+          double* T = out + 16 * lane;
+          for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) T[4 * r + c] = pose.rotation(r, c)[lane];
+            T[4 * r + 3] = pose.translation[r][lane];
+          }
+          T[12] = T[13] = T[14] = 0;
+          T[15] = 1;
         }
-        T[12] = T[13] = T[14] = 0;
-        T[15] = 1;
       }
     }
   }
@@ -69,12 +76,35 @@ struct batch_blocks {
     for (int i = 0; i < n; ++i) qb[i] = lanes_of(q, i, std::make_index_sequence<W>());
     return qb;
   }
+  // Entries 0 .. E-1 (E >= 8) of each of 8 lanes (AVX-512) to out + E * lane:
+  // 8 entries at a time transposed in registers, leaving as one vector per lane.
+  // Extracting single lanes cost as much as the Jacobian itself (batch / scalar
+  // 2.85x -> 3.35x for the Puma 560). With 2 or 4 lanes, lane-by-lane stores are
+  // the faster (the cross-lane shuffles cost more: AVX2 2.0x -> 1.7x).
+  template <int E, class Entry>
+  static void transposed(const Entry& entry, double* out) {
+    constexpr int whole = E / W * W;
+    for (int first = 0; first < whole; first += W) {
+      B rows[W];
+      for (int k = 0; k < W; ++k) rows[k] = entry(first + k);
+      transpose(rows);
+      for (int lane = 0; lane < W; ++lane) std::memcpy(out + E * lane + first, &rows[lane].v, sizeof(double) * W);
+    }
+    for (int k = whole; k < E; ++k) {
+      const B value = entry(k);
+      for (int lane = 0; lane < W; ++lane) out[E * lane + k] = value[lane];
+    }
+  }
   template <int R, int C, class M>
   static void scatter(const M& m, double* out) {
-    for (int lane = 0; lane < W; ++lane) {
-      double* o = out + R * C * lane;
-      for (int r = 0; r < R; ++r)
-        for (int c = 0; c < C; ++c) o[C * r + c] = m(r, c)[lane];
+    if constexpr (W == 8 && R * C >= 8) {
+      transposed<R * C>([&](int k) { return m(k / C, k % C); }, out);
+    } else {
+      for (int lane = 0; lane < W; ++lane) {
+        double* o = out + R * C * lane;
+        for (int r = 0; r < R; ++r)
+          for (int c = 0; c < C; ++c) o[C * r + c] = m(r, c)[lane];
+      }
     }
   }
 };
