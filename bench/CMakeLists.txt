@@ -1,8 +1,9 @@
 find_package(benchmark REQUIRED)
 # A general 6R arm for the general elimination's benchmark, generated for the bench alone.
+# and a UR5 with joint terms, for what the terms cost in generated code (bench_joint_terms.cpp).
 kinegen_robot_group(kinegen_bench_robots bench OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_bench
-                    FILES ${PROJECT_SOURCE_DIR}/tests/robots/skew6.yaml)
-add_executable(kinegen_bench bench_kinematics.cpp kdl_lma.cpp)
+                    FILES ${PROJECT_SOURCE_DIR}/tests/robots/skew6.yaml ${PROJECT_SOURCE_DIR}/tests/generator/terms/ur5_terms.yaml)
+add_executable(kinegen_bench bench_kinematics.cpp bench_joint_terms.cpp kdl_lma.cpp)
 target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots kinegen_bench_robots kinegen_registry kinegen_ik
                                             kinegen_kdl_reference
                                             fmt::fmt)

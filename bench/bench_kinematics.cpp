@@ -460,7 +460,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
+void register_joint_term_benchmarks();  // bench_joint_terms.cpp
 int main(int argc, char** argv) {
+  register_joint_term_benchmarks();
   register_robot<kinegen::generated::Ta40>("ta40");
   register_robot<kinegen::generated::Puma560>("puma560");
   register_robot<kinegen::generated::Panda>("panda");
