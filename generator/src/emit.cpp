@@ -365,21 +365,23 @@ nlohmann::ordered_json manifest_of(const ChainModel& model, const std::string& s
 }
 
 // A calibrated file's joint terms: the terms struct's coefficients, the public
-// struct's name (the geometric one gets "Geometric" appended) and the manifest's entry.
+// struct's name and the manifest's entry. The geometric and the terms structs
+// are <Name>_Geometric and <Name>_JointTerms: struct_name never gives an
+// underscore, so no other robot's struct can have these names.
 nlohmann::ordered_json set_joint_terms_data(mustache::data& data, const ChainModel& model) {
   const std::string name = struct_name(model.name);
-  data.set("struct_name", model.joint_terms.empty() ? name : name + "Geometric");
+  data.set("struct_name", model.joint_terms.empty() ? name : name + "_Geometric");
   if (model.joint_terms.empty()) {
     data.set("joint_terms", mustache::data::type::bool_false);
     return nullptr;
   }
   mustache::data terms;
   terms.set("public_struct", name);
-  terms.set("terms_struct", name + "JointTerms");
+  terms.set("terms_struct", name + "_JointTerms");
   const Eigen::VectorXd c = joint_term_coefficients(model.joint_terms, model.dof());
   const int n = model.dof();
   std::vector<std::string> kinds;
-  nlohmann::ordered_json manifest = {{"geometric_struct", "kinegen::generated::" + name + "Geometric"}};
+  nlohmann::ordered_json manifest = {{"geometric_struct", "kinegen::generated::" + name + "_Geometric"}};
   for (int k = 0; k < 3; ++k) {
     static constexpr const char* kNames[3] = {"compliance", "sine", "cosine"};
     const Eigen::VectorXd v = c.segment(k * n, n);
@@ -460,6 +462,8 @@ void write_if_changed(const std::filesystem::path& path, const std::string& cont
 void write_generated(const GeneratedFiles& files, const std::string& out_dir) {
   const std::filesystem::path dir = std::filesystem::path(out_dir) / files.name;
   make_output_directory(dir.string());
+  // All three or none: a target in the way of one is refused before any is written.
+  check_writable({(dir / (files.name + ".hpp")).string(), (dir / (files.name + ".mjs")).string(), (dir / "manifest.json").string()});
   write_if_changed(dir / (files.name + ".hpp"), files.header);
   write_if_changed(dir / (files.name + ".mjs"), files.module);
   write_if_changed(dir / "manifest.json", files.manifest);

@@ -25,17 +25,7 @@ using GeneratedIk = kinegen::testing::GeneratedRobotTest<G>;
 using AllRobots = ::testing::Types<KINEGEN_ROBOT_TYPES_main, KINEGEN_ROBOT_TYPES_extra>;
 TYPED_TEST_SUITE(GeneratedIk, AllRobots);
 
-// Largest joint difference, revolute joints modulo 2 pi.
-template <class G, class A, class B>
-double joint_distance(const A& a, const B& b) {
-  double worst = 0;
-  for (int i = 0; i < G::kDof; ++i) {
-    const double d = a[i] - b[i];
-    worst = std::max(worst, G::kJointTypes[i] == kinegen::JointType::Revolute ? std::abs(std::remainder(d, 2 * M_PI))
-                                                                             : std::abs(d));
-  }
-  return worst;
-}
+using kinegen::testing::joint_distance;
 
 // Generated ik() exists exactly where the run-time analysis finds a closed form
 // (a spherical wrist seen from the tool is left to the run-time solver).

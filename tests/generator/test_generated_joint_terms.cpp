@@ -18,6 +18,7 @@
 
 namespace {
 
+using kinegen::testing::joint_distance;
 using kinegen::to_isometry;
 
 template <class G>
@@ -126,18 +127,6 @@ TYPED_TEST(GeneratedJointTerms, CommandedJointsAndBatchesAgree) {
       for (int c = 0; c < G::kDof; ++c) EXPECT_NEAR(jacobians[6 * G::kDof * k + G::kDof * r + c], J(r, c), 1e-12 * this->reach);
     }
   }
-}
-
-// Largest joint difference, revolute joints modulo 2 pi.
-template <class G, class A, class B>
-double joint_distance(const A& a, const B& b) {
-  double worst = 0;
-  for (int i = 0; i < G::kDof; ++i) {
-    const double d = a[i] - b[i];
-    worst = std::max(worst, G::kJointTypes[i] == kinegen::JointType::Revolute ? std::abs(std::remainder(d, 2 * M_PI))
-                                                                             : std::abs(d));
-  }
-  return worst;
 }
 
 // ik(): every solution reaches the target through the terms (generated fk and the

@@ -5,6 +5,7 @@
 // form, the numeric search) returns commanded joints that reach the target.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 
 #include "kinegen/codegen/so3.hpp"
@@ -106,3 +107,54 @@ TEST(JointTermsRobot, NoTermsGiveTheRobotBackAndWrongSizesAreRefused) {
 }
 
 }  // namespace
+
+// Terms of about 0.03 rad (a UR5 that sags by degrees): the run-time closed form
+// solves the geometric arm and maps every solution back (IkSolver); polishing its
+// candidates on the arm with its terms missed 3 of 60 such targets. A 7-joint arm
+// with a held free joint (ignored by the terms before: "unreachable") gets Newton
+// steps on the arm with its terms from the geometric solutions at the held value:
+// 58 of 60 targets recovered, against 60 of 60 for the arm without terms (the
+// geometric arm at the commanded free value can lack the branch).
+TEST(JointTermsRobot, LargeTermsAndAHeldFreeJointKeepTheirTargets) {
+  kinegen::JointTerms large;
+  large.compliance = (Eigen::VectorXd(6) << 0, 0.01, 0.01, 0.01, 0, 0).finished();
+  large.sine = Eigen::VectorXd::Constant(6, 2e-3);
+  kinegen::ChainModel ur5 = kinegen::load_robot("ur5")->model();
+  const auto robot = kinegen::with_joint_terms(kinegen::numeric_robot(ur5), large);
+  kinegen::JointTerms panda_terms = sag_and_eccentricity(7);
+  panda_terms.compliance *= 5e3;  // metres: about 1 mrad
+  const auto panda = kinegen::with_joint_terms(kinegen::numeric_robot(kinegen::load_robot("panda")->model()), panda_terms);
+  std::mt19937_64 rng(12);
+  int held_found = 0, geometric_found = 0;
+  const auto geometric_panda = kinegen::numeric_robot(panda->model());
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::VectorXd q = kinegen::random_configuration(robot->model(), rng);
+    const kinegen::IkResult r = kinegen::solve_ik(*robot, robot->fk(q), {});
+    bool found = false;
+    for (const auto& s : r.solutions) {
+      EXPECT_LE(s.position_residual, 1e-9 * robot->model().reach());
+      found = found || joint_distance(s.q, q) < 1e-7;
+    }
+    EXPECT_TRUE(found) << "target " << k << ": " << r.solutions.size() << " solutions, " << r.note;
+    const Eigen::VectorXd p = kinegen::random_configuration(panda->model(), rng);
+    kinegen::IkOptions held;
+    held.free_value = p[2];
+    held.free_joint = 2;
+    const kinegen::IkResult f = kinegen::solve_ik(*panda, panda->fk(p), held);
+    bool found_held = false;
+    for (const auto& s : f.solutions) {
+      EXPECT_NEAR(s.q[2], p[2], 1e-12);
+      EXPECT_LE(s.position_residual, 1e-9 * panda->model().reach());
+      found_held = found_held || joint_distance(s.q, p) < 1e-7;
+    }
+    held_found += found_held;
+    // The same held joint on the arm without terms, at its own configuration p.
+    const kinegen::IkResult g = kinegen::solve_ik(*geometric_panda, geometric_panda->fk(p), held);
+    bool found_geometric = false;
+    for (const auto& s : g.solutions) found_geometric = found_geometric || joint_distance(s.q, p) < 1e-7;
+    geometric_found += found_geometric;
+  }
+  std::cout << "held free joint: configuration found for " << held_found << " of 60 targets with terms, "
+            << geometric_found << " without\n";
+  EXPECT_GE(held_found, geometric_found - 3);
+}

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -11,6 +13,17 @@
 #include "kinegen/io/robot_file.hpp"
 
 namespace kinegen::testing {
+
+// Largest joint difference of two configurations of G, revolute joints modulo 2 pi.
+template <class G, class A, class B>
+double joint_distance(const A& a, const B& b) {
+  double worst = 0;
+  for (int i = 0; i < G::kDof; ++i) {
+    const double d = a[i] - b[i];
+    worst = std::max(worst, G::kJointTypes[i] == JointType::Revolute ? std::abs(std::remainder(d, 2 * M_PI)) : std::abs(d));
+  }
+  return worst;
+}
 
 template <class G>
 class GeneratedRobotTest : public ::testing::Test {

@@ -80,8 +80,20 @@ IkResult FreeJointIk::solve(const Robot& robot, const Eigen::Isometry3d& target,
   result.structure = found.structure;
   result.note = found.note;
   const double reach = model_.reach();
+  const bool terms = !robot.model().joint_terms.empty();
   for (const IkSolution& s : found.solutions) {
-    const Eigen::VectorXd q = with(s.q, free_joint_, free_value);
+    Eigen::VectorXd q = with(s.q, free_joint_, free_value);
+    // The geometric arm's solution; with joint terms, Newton steps on the arm itself, the free joint held.
+    if (terms) {
+      ik_tools::newton(robot, target, false, 1e-12, [&](const Eigen::VectorXd& x) { return robot.fk(x); },
+                       [&](const Eigen::VectorXd& x) {
+                         Eigen::MatrixXd J = robot.jacobian(x);
+                         J.col(free_joint_).setZero();
+                         return J;
+                       },
+                       q);
+      ik_tools::fit_limits(model_, q);
+    }
     IkSolution full = ik_tools::make_solution(robot, q, target, false, robot.fk(q));
     full.wrist_singular = s.wrist_singular;
     full.shoulder_singular = s.shoulder_singular;

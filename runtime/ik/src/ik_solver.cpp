@@ -9,6 +9,7 @@
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/ik/turns.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 
 namespace kinegen {
 
@@ -104,7 +105,8 @@ IkResult IkSolver::solve_principal(const Eigen::Isometry3d& target, const IkOpti
       analytic->reachable = !generated->empty();
       analytic->solutions = std::move(*generated);
     } else if (const ClosedFormIk* closed = closed_form()) {
-      analytic = closed->solve(robot, target, options);
+      analytic = robot.model().joint_terms.empty() ? closed->solve(robot, target, options)
+                                                   : solve_through_terms(*closed, target, options);
       if (analytic->method != IkSolveMethod::Analytic) return *analytic;  // the numeric fallback, with its reason
     }
     if (analytic) {
@@ -126,6 +128,34 @@ IkResult IkSolver::solve_principal(const Eigen::Isometry3d& target, const IkOpti
     numeric.distance_outside = reach.reachable ? 0 : reach.distance_outside;
   }
   return numeric;
+}
+
+// A robot with joint terms and no generated ik(): the closed form of its
+// geometric arm at the effective joints, every solution mapped back to the
+// commanded joints (commanded_solutions). Polishing the geometric candidates on
+// the arm with its terms instead missed targets once the terms reach 0.01 rad.
+IkResult IkSolver::solve_through_terms(const ClosedFormIk& closed, const Eigen::Isometry3d& target,
+                                       const IkOptions& options) const {
+  const ChainModel& model = robot_->model();
+  std::call_once(geometric_once_, [&] {
+    ChainModel geometric = model;
+    geometric.joint_terms = JointTerms{};
+    geometric_ = numeric_robot(std::move(geometric));
+    lever_ = std::make_shared<const ChainModel>(joint_term_geometry(model));
+  });
+  IkOptions effective = options;
+  if (options.current) effective.current = effective_joints(*lever_, model.joint_terms, *options.current);
+  IkResult result = closed.solve(*geometric_, target, effective);
+  if (result.method != IkSolveMethod::Analytic) return numeric_ik(*robot_, target, options);
+  const bool found = !result.solutions.empty();
+  result.solutions = commanded_solutions(*robot_, *lever_, model.joint_terms, result.solutions, target, 1e-9);
+  result.reachable = !result.solutions.empty();
+  if (found && !result.reachable) {  // terms too large for the mapping to converge: search the arm itself
+    IkResult numeric = numeric_ik(*robot_, target, options);
+    numeric.note = "the joint terms moved every closed-form solution out of reach of the mapping back: numeric search";
+    return numeric;
+  }
+  return result;
 }
 
 IkResult IkSolver::solve(const Eigen::Isometry3d& target, const IkOptions& options) const {

@@ -178,6 +178,15 @@ void read_joint_terms(const Reader& r, const YAML::Node& node, ChainModel& model
   read("compliance", model.joint_terms.compliance);
   read("sine", model.joint_terms.sine);
   read("cosine", model.joint_terms.cosine);
+  for (const char* name : {"sine", "cosine"}) {
+    const Eigen::VectorXd& v = std::string(name) == "sine" ? model.joint_terms.sine : model.joint_terms.cosine;
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      if (v[i] != 0 && model.joints[static_cast<std::size_t>(i)].type == JointType::Prismatic) {
+        r.fail(node[name][static_cast<std::size_t>(i)], std::string("joint_terms.") + name + "[" + std::to_string(i) + "]",
+               "joint " + std::to_string(i + 1) + " is prismatic: harmonics are for revolute joints (give 0)");
+      }
+    }
+  }
 }
 
 void read_ik(const Reader& r, const YAML::Node& ik, ChainModel& model) {

@@ -194,20 +194,42 @@ void expect_entities(const std::string& text, const std::string& path) {
   }
 }
 
-// <kinegen_joint_terms compliance="..." sine="..." cosine="..."/>: one number per joint each.
+// <kinegen_joint_terms compliance="..." sine="..." cosine="..."/>: one decimal
+// number per joint each, nothing else (a typo must not drop a calibration).
+void check_joint_terms_element(const tinyxml2::XMLElement* e, const std::string& path) {
+  const std::string where = "kinegen_joint_terms";
+  if (e->NextSiblingElement("kinegen_joint_terms")) {
+    throw RobotFileError(path, e->NextSiblingElement("kinegen_joint_terms")->GetLineNum(), 0, where, "a second element (give one)");
+  }
+  for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    const std::string name = a->Name();
+    if (name != "compliance" && name != "sine" && name != "cosine") {
+      throw RobotFileError(path, e->GetLineNum(), 0, where + "." + name, "unknown attribute (expected compliance, sine, cosine)");
+    }
+  }
+  if (e->FirstChild()) throw RobotFileError(path, e->GetLineNum(), 0, where, "the element takes attributes only, no content");
+}
+
 void read_joint_terms(const tinyxml2::XMLElement* robot, const std::string& path, ChainModel& model) {
   const auto* e = robot->FirstChildElement("kinegen_joint_terms");
   if (!e) return;
+  check_joint_terms_element(e, path);
+  static const std::regex decimal(R"([+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?)");
   auto read = [&](const char* name, Eigen::VectorXd& out) {
     const char* text = e->Attribute(name);
     if (!text) return;
     std::istringstream in(text);
     std::vector<double> values;
     for (std::string word; in >> word;) {
-      char* end = nullptr;
-      values.push_back(std::strtod(word.c_str(), &end));
-      if (*end != '\0' || !std::isfinite(values.back()) || std::abs(values.back()) > 1e3) {
-        throw RobotFileError(path, e->GetLineNum(), 0, std::string("kinegen_joint_terms.") + name, "'" + word + "' is not a number up to 1e3");
+      values.push_back(std::regex_match(word, decimal) ? std::strtod(word.c_str(), nullptr) : NAN);
+      if (!std::isfinite(values.back()) || std::abs(values.back()) > 1e3) {
+        throw RobotFileError(path, e->GetLineNum(), 0, std::string("kinegen_joint_terms.") + name, "'" + word + "' is not a decimal number up to 1e3");
+      }
+      const std::size_t joint = values.size() - 1;
+      if (std::string(name) != "compliance" && values.back() != 0 && joint < model.joints.size() &&
+          model.joints[joint].type == JointType::Prismatic) {
+        throw RobotFileError(path, e->GetLineNum(), 0, std::string("kinegen_joint_terms.") + name,
+                             "joint " + std::to_string(joint + 1) + " is prismatic: harmonics are for revolute joints (give 0)");
       }
     }
     if (static_cast<int>(values.size()) != model.dof()) {

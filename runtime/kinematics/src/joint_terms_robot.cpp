@@ -33,6 +33,28 @@ std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const J
   return std::nullopt;
 }
 
+std::vector<IkSolution> commanded_solutions(const Robot& robot, const ChainModel& lever, const JointTerms& terms,
+                                            const std::vector<IkSolution>& effective, const Eigen::Isometry3d& target,
+                                            double tolerance) {
+  const ChainModel& m = robot.model();
+  std::vector<IkSolution> out;
+  for (IkSolution s : effective) {
+    const auto q = commanded_joints(lever, terms, s.q);
+    if (!q) continue;
+    s.q = *q;
+    bool inside = true;
+    for (int i = 0; i < m.dof(); ++i) {
+      inside = ik_detail::fit_joint_limits(s.q[i], m.joints[i].type, m.joints[i].lower, m.joints[i].upper) && inside;
+    }
+    const Eigen::Matrix<double, 6, 1> e = pose_error(robot.fk(s.q), target);
+    s.position_residual = e.head<3>().norm();
+    s.rotation_residual = e.tail<3>().norm();
+    s.within_limits = inside;
+    if (s.position_residual <= tolerance * m.reach() && s.rotation_residual <= tolerance) out.push_back(s);
+  }
+  return out;
+}
+
 namespace {
 
 class JointTermsRobot final : public Robot {
@@ -92,30 +114,13 @@ class JointTermsRobot final : public Robot {
   ChainModel lever_;  // its nominal geometry, for the terms' basis
 };
 
-// The inner robot's solutions reach the target at q_eff; each becomes the
-// commanded q, kept when it reaches the target within the tolerance.
+// The inner robot's solutions reach the target at q_eff; commanded_solutions maps them.
 std::optional<std::vector<IkSolution>> JointTermsRobot::analytic_ik(const Eigen::Isometry3d& target,
                                                                     const Eigen::VectorXd& current,
                                                                     double tolerance) const {
   const auto effective_solutions = inner_->analytic_ik(target, effective(current), tolerance);
   if (!effective_solutions) return std::nullopt;
-  const ChainModel& m = model();
-  std::vector<IkSolution> out;
-  for (IkSolution s : *effective_solutions) {
-    const auto q = commanded_joints(lever_, m.joint_terms, s.q);
-    if (!q) continue;
-    s.q = *q;
-    bool inside = true;
-    for (int i = 0; i < m.dof(); ++i) {
-      inside = ik_detail::fit_joint_limits(s.q[i], m.joints[i].type, m.joints[i].lower, m.joints[i].upper) && inside;
-    }
-    const Eigen::Matrix<double, 6, 1> e = pose_error(fk(s.q), target);
-    s.position_residual = e.head<3>().norm();
-    s.rotation_residual = e.tail<3>().norm();
-    s.within_limits = inside;
-    if (s.position_residual <= tolerance * m.reach() && s.rotation_residual <= tolerance) out.push_back(s);
-  }
-  return out;
+  return commanded_solutions(*this, lever_, model_.joint_terms, *effective_solutions, target, tolerance);
 }
 
 }  // namespace

@@ -139,6 +139,8 @@ struct WithJointTerms : Geometric {
       if (!(c.position_residual <= 1e-9 * Geometric::kReach && c.rotation_residual <= 1e-9)) continue;
       out.solution[out.count++] = c;
     }
+    // Terms too large for the mapping: the caller's run-time solver takes over (GeneratedRobot reads failure).
+    if (found.count > 0 && out.count == 0 && !out.failure) out.failure = "the joint terms' Newton steps back to the commanded joints did not converge";
     return out;
   }
 };

@@ -101,12 +101,16 @@ class IkSolver {
  private:
   IkResult solve_principal(const Eigen::Isometry3d& target, const IkOptions& options) const;
   IkResult solve_degenerate(const Eigen::Isometry3d& target, const IkOptions& options) const;
+  IkResult solve_through_terms(const ClosedFormIk& closed, const Eigen::Isometry3d& target, const IkOptions& options) const;
   // Derived on first use (a compiled-in robot's generated ik() seldom needs
   // them), once, also when threads share the solver.
   const ClosedFormIk* closed_form() const;
   const FreeJointIk* free_joint() const;
   const Robot* robot_;
-  mutable std::once_flag closed_form_once_, free_joint_once_;
+  mutable std::once_flag closed_form_once_, free_joint_once_, geometric_once_;
+  // A robot with joint terms: its geometric arm (the closed form solves it) and the terms' lever geometry.
+  mutable std::shared_ptr<const Robot> geometric_;
+  mutable std::shared_ptr<const ChainModel> lever_;
   mutable std::shared_ptr<const ClosedFormIk> closed_form_;  // the run-time closed form (also where the generated one fails)
   mutable std::shared_ptr<const FreeJointIk> free_joint_;    // 7 joints: the free-joint solver of the robot file's (or chosen) joint
   int rank_ = 0, position_rank_ = 0;

@@ -16,6 +16,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "kinegen/core/chain_model.hpp"
 #include "kinegen/kinematics/robot.hpp"
@@ -44,6 +45,14 @@ Eigen::VectorXd effective_joints(const ChainModel& model, const JointTerms& term
 // it does not converge to 1e-14 rad in 50 steps.
 std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const JointTerms& terms,
                                                 const Eigen::VectorXd& q_eff);
+
+// Solutions of the geometric arm (its joints at the effective values) as
+// commanded joints of `robot`, the arm with `terms` (lever: joint_term_geometry):
+// each through commanded_joints, kept when robot.fk reaches the target within
+// `tolerance` (relative to the reach; rad), its limit flags taken on the commanded values.
+std::vector<IkSolution> commanded_solutions(const Robot& robot, const ChainModel& lever, const JointTerms& terms,
+                                            const std::vector<IkSolution>& effective, const Eigen::Isometry3d& target,
+                                            double tolerance);
 
 // The robot with joint terms applied (its model() carries them): every
 // evaluation at q is the inner robot's at q + delta(q); the Jacobians carry
