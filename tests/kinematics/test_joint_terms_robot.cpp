@@ -112,9 +112,9 @@ TEST(JointTermsRobot, NoTermsGiveTheRobotBackAndWrongSizesAreRefused) {
 // solves the geometric arm and maps every solution back (IkSolver); polishing its
 // candidates on the arm with its terms missed 3 of 60 such targets. A 7-joint arm
 // with a held free joint (ignored by the terms before: "unreachable") gets Newton
-// steps on the arm with its terms from the geometric solutions at the held value:
-// 58 of 60 targets recovered, against 60 of 60 for the arm without terms (the
-// geometric arm at the commanded free value can lack the branch).
+// steps on the arm with its terms from the geometric solutions at the held value
+// and at the held value plus each solution's delta (58 of 60 targets from the
+// first alone): every target the arm without terms recovers.
 TEST(JointTermsRobot, LargeTermsAndAHeldFreeJointKeepTheirTargets) {
   kinegen::JointTerms large;
   large.compliance = (Eigen::VectorXd(6) << 0, 0.01, 0.01, 0.01, 0, 0).finished();
@@ -156,5 +156,5 @@ TEST(JointTermsRobot, LargeTermsAndAHeldFreeJointKeepTheirTargets) {
   }
   std::cout << "held free joint: configuration found for " << held_found << " of 60 targets with terms, "
             << geometric_found << " without\n";
-  EXPECT_GE(held_found, geometric_found - 3);
+  EXPECT_GE(held_found, geometric_found);
 }

@@ -1,8 +1,10 @@
 #include <algorithm>
+#include <cmath>
 
 #include "kinegen/core/chain_views.hpp"
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/ik/turns.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 #include "solution_tools.hpp"
 
 namespace kinegen {
@@ -60,46 +62,78 @@ std::optional<FreeJointIk> FreeJointIk::derive(const ChainModel& model, int free
   return ik;
 }
 
-IkResult FreeJointIk::solve(const Robot& robot, const Eigen::Isometry3d& target, double free_value,
-                            const IkOptions& options) const {
-  const ChainModel rest = with_joint_fixed(model_, free_joint_, free_value);
-  IkResult result;
+namespace {
+
+// The arm with joint `free` at `geometric_value`, solved in closed form on its
+// geometry; each solution, with the joint at `held` (and Newton steps on `robot`
+// holding it when the robot has joint terms), added to `result` when it reaches
+// the target. `geometric` gets the geometric solutions. False: no closed form.
+bool solve_held(const ChainModel& model, int free, const Robot& robot, const Eigen::Isometry3d& target,
+                double geometric_value, double held, const IkOptions& options, IkResult& result,
+                std::vector<Eigen::VectorXd>& geometric) {
+  const ChainModel rest = with_joint_fixed(model, free, geometric_value);
   std::string why;
   const auto closed = ClosedFormIk::derive(rest, &why);
   if (!closed) {
     result.method = IkSolveMethod::Numeric;
-    result.note = "joint " + std::to_string(free_joint_ + 1) + " held at this value: " + why;
-    return result;
+    result.note = "joint " + std::to_string(free + 1) + " held at this value: " + why;
+    return false;
   }
   const std::unique_ptr<Robot> rest_robot = numeric_robot(rest);
   IkOptions six = options;
-  if (options.current) six.current = without(*options.current, free_joint_);
+  if (options.current) six.current = without(*options.current, free);
   const IkResult found = closed->solve(*rest_robot, target, six);
   result.method = found.method;
   result.code = found.code;
   result.structure = found.structure;
   result.note = found.note;
-  const double reach = model_.reach();
   const bool terms = !robot.model().joint_terms.empty();
   for (const IkSolution& s : found.solutions) {
-    Eigen::VectorXd q = with(s.q, free_joint_, free_value);
-    // The geometric arm's solution; with joint terms, Newton steps on the arm itself, the free joint held.
+    geometric.push_back(with(s.q, free, geometric_value));
+    Eigen::VectorXd q = with(s.q, free, held);
     if (terms) {
       ik_tools::newton(robot, target, false, 1e-12, [&](const Eigen::VectorXd& x) { return robot.fk(x); },
                        [&](const Eigen::VectorXd& x) {
                          Eigen::MatrixXd J = robot.jacobian(x);
-                         J.col(free_joint_).setZero();
+                         J.col(free).setZero();
                          return J;
                        },
                        q);
-      ik_tools::fit_limits(model_, q);
+      ik_tools::fit_limits(model, q);
     }
     IkSolution full = ik_tools::make_solution(robot, q, target, false, robot.fk(q));
     full.wrist_singular = s.wrist_singular;
     full.shoulder_singular = s.shoulder_singular;
-    if (full.position_residual <= 1e-9 * reach && full.rotation_residual <= 1e-9) {
-      ik_tools::add_distinct(model_, result.solutions, full);
+    if (full.position_residual <= 1e-9 * model.reach() && full.rotation_residual <= 1e-9) {
+      ik_tools::add_distinct(model, result.solutions, full);
     }
+  }
+  return true;
+}
+
+}  // namespace
+
+IkResult FreeJointIk::solve(const Robot& robot, const Eigen::Isometry3d& target, double free_value,
+                            const IkOptions& options) const {
+  IkResult result;
+  std::vector<Eigen::VectorXd> geometric;
+  if (!solve_held(model_, free_joint_, robot, target, free_value, free_value, options, result, geometric)) return result;
+  const JointTerms& terms = robot.model().joint_terms;
+  if (!terms.empty()) {
+    // With joint terms the geometry sees the held joint at free_value + delta(q): solve it there
+    // too, at each geometric solution's own delta (a branch the first pass can lack).
+    const ChainModel lever = joint_term_geometry(robot.model());
+    // None at all (the geometry at free_value lacks the pose): probe beside it for configurations to take delta at.
+    for (double probe : {-0.02, 0.02}) {
+      if (geometric.empty()) solve_held(model_, free_joint_, robot, target, free_value + probe, free_value, options, result, geometric);
+    }
+    std::vector<double> offsets;
+    for (const Eigen::VectorXd& q : geometric) {
+      const double d = (effective_joints(lever, terms, q) - q)[free_joint_];
+      if (std::none_of(offsets.begin(), offsets.end(), [&](double o) { return std::abs(o - d) < 1e-9; })) offsets.push_back(d);
+    }
+    std::vector<Eigen::VectorXd> more;
+    for (double d : offsets) solve_held(model_, free_joint_, robot, target, free_value + d, free_value, options, result, more);
   }
   result.reachable = !result.solutions.empty();
   if (options.current) turn_toward(model_, result, *options.current, free_joint_);
