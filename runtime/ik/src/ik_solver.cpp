@@ -146,7 +146,11 @@ IkResult IkSolver::solve_through_terms(const ClosedFormIk& closed, const Eigen::
   IkOptions effective = options;
   if (options.current) effective.current = effective_joints(*lever_, model.joint_terms, *options.current);
   IkResult result = closed.solve(*geometric_, target, effective);
-  if (result.method != IkSolveMethod::Analytic) return numeric_ik(*robot_, target, options);
+  if (result.method != IkSolveMethod::Analytic) {  // the closed form cannot decide: search the arm itself
+    IkResult numeric = numeric_ik(*robot_, target, options);
+    numeric.note = result.note;
+    return numeric;
+  }
   const bool found = !result.solutions.empty();
   result.solutions = commanded_solutions(*robot_, *lever_, model.joint_terms, result.solutions, target, 1e-9);
   result.reachable = !result.solutions.empty();

@@ -116,28 +116,18 @@ struct WithJointTerms : Geometric {
   }
 
   // Every solution of fk(q) = target: the geometric arm's (Geometric::ik at
-  // the effective joints) mapped to commanded joints, each checked by this
-  // fk and its limits flag taken on the commanded values.
+  // the effective joints) mapped to commanded joints, each then taken as
+  // every generated ik() takes a candidate (ik_detail::add_solution: checked
+  // by this fk, limit flags on the commanded values, distinct).
   static auto ik(const Pose<double>& target, const JointVector<double>& current = JointVector<double>::Zero(),
                  double tolerance = 1e-10) {
     const auto found = Geometric::ik(target, effective_joints<double>(current), tolerance);
     std::decay_t<decltype(found)> out;
     out.failure = found.failure;
     for (const auto& s : found) {
-      auto c = s;
-      if (!commanded_joints(s.q, c.q)) continue;
-      bool inside = true;
-      for (int i = 0; i < kDof; ++i) {
-        inside = ik_detail::fit_joint_limits(c.q[i], Geometric::kJointTypes[i], Geometric::kLowerLimits[i],
-                                             Geometric::kUpperLimits[i]) &&
-                 inside;
-      }
-      const Pose<double> reached = fk<double>(c.q);
-      c.position_residual = (reached.translation - target.translation).norm();
-      c.rotation_residual = ik_detail::rotation_angle(reached.rotation, target.rotation);
-      c.within_limits = inside;
-      if (!(c.position_residual <= 1e-9 * Geometric::kReach && c.rotation_residual <= 1e-9)) continue;
-      out.solution[out.count++] = c;
+      JointVector<double> q;
+      if (!commanded_joints(s.q, q)) continue;
+      ik_detail::add_solution<WithJointTerms>(out, q, fk<double>(q), target, tolerance, s.wrist_singular, s.shoulder_singular);
     }
     // Terms too large for the mapping: the caller's run-time solver takes over (GeneratedRobot reads failure).
     if (found.count > 0 && out.count == 0 && !out.failure) out.failure = "the joint terms' Newton steps back to the commanded joints did not converge";
