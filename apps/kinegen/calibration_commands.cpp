@@ -54,6 +54,7 @@ struct CalibrateOptions {
   RobustLoss loss = RobustLoss::None;
   JointTermSet terms = JointTermSet::None;
   PoseWeights pose_weights = PoseWeights::Reach;
+  std::string prior;  // empty: the default (relevance with --points)
   bool json = false;
 };
 struct ValidateOptions {
@@ -169,12 +170,14 @@ int run_calibrate(const CalibrateOptions& o) {
   if (!o.points.empty()) {
     if (o.frame != "world" || !o.frames_out.empty() || !o.validation.empty() || !o.format.empty() ||
         o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.pose_weights != PoseWeights::Reach) {
-      throw UsageError("--points: only with --distance, --terms, --out, --report and --json (no instrument frame, format, "
-                       "validation, method, loss or pose weights)");
+      throw UsageError("--points: only with --distance, --terms, --prior, --out, --report and --json (no instrument frame, "
+                       "format, validation, method, loss or pose weights)");
     }
-    return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms}, o.out, o.report, o.json);
+    const Prior prior = o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior);
+    return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms, prior}, o.out, o.report, o.json);
   }
   if (!o.distances.empty()) throw UsageError("--distance: only with --points");
+  if (!o.prior.empty()) throw UsageError("--prior: only with --points (fixed-point calibrations)");
   if (o.frame == "sensor") {
     if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
       throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
@@ -372,6 +375,9 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_option("--terms", o->terms, "Non-geometric joint terms: none, compliance, harmonics, all, or auto (k-fold "
                                        "cross-validation keeps those that help)")
       ->transform(CLI::CheckedTransformer(terms));
+  cmd->add_option("--prior", o->prior, "With --points: relevance (the default: a prior the fit data choose holds the "
+                                       "parameters they barely determine at nominal) or none (least squares)")
+      ->check(CLI::IsMember({to_string(Prior::None), to_string(Prior::Relevance)}));
   const std::map<std::string, PoseWeights> weights = {{"reach", PoseWeights::Reach}, {"estimated", PoseWeights::Estimated}};
   cmd->add_option("--pose-weights", o->pose_weights, "Pose measurements without sigma columns: reach (1 rad weighs like the "
                                                      "reach) or estimated (position and rotation rows by their residual levels)")

@@ -64,6 +64,20 @@ Measurements at_identified_points(const PointContacts& contacts, const PointCali
   return m;
 }
 
+// What the relevance prior did, in words (empty without one).
+std::string prior_text(const CalibrationResult& r) {
+  if (r.prior == Prior::None) return "";
+  std::string held;
+  for (const std::string& n : r.held_by_prior) held += (held.empty() ? "" : ", ") + n;
+  return fmt::format("  relevance prior: the contacts determine {:.1f} of the {} parameters; held at nominal: {}\n",
+                     r.effective_parameters, r.prior_parameters, held.empty() ? "none" : held);
+}
+
+json prior_json(const CalibrationResult& r) {
+  if (r.prior == Prior::None) return {{"kind", to_string(r.prior)}};
+  return {{"kind", to_string(r.prior)}, {"effective_parameters", r.effective_parameters}, {"held_at_nominal", r.held_by_prior}};
+}
+
 void print(const ChainModel& model, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
            const PointCalibration& c, const PointEvaluation& after, const std::string& out) {
   const char* unit = to_string(model.length_unit);
@@ -86,7 +100,7 @@ void print(const ChainModel& model, const PointContacts& contacts, const std::ve
     std::cout << fmt::format("  distance {}-{}: {:.6g} {} (expected {:.6g}, error {:+.3g})\n", d.a, d.b, d.measured, unit,
                              d.expected, d.error);
   }
-  std::cout << joint_terms_text(c.arm);
+  std::cout << joint_terms_text(c.arm) << prior_text(c.arm);
   std::cout << fmt::format("spread RMS {:.4g} -> {:.4g} {} ({} iterations)\n", c.arm.rms_before, c.arm.rms_after, unit,
                            c.arm.iterations);
   for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
@@ -94,11 +108,12 @@ void print(const ChainModel& model, const PointContacts& contacts, const std::ve
 }
 
 PointCalibration solve(const Robot& robot, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
-                       JointTermSet terms) {
+                       const PointInputs& in) {
   try {
     check_distances(contacts, distances);
     CalibrationOptions options;
-    options.terms = terms;
+    options.terms = in.terms;
+    options.prior = in.prior;
     return calibrate_with_fixed_points(robot, contacts, distances, options);
   } catch (const std::invalid_argument& e) {
     throw UsageError(contacts.path + ": " + e.what());
@@ -113,7 +128,7 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
   const std::vector<KnownDistance> distances = parse_distances(in.distances);
   const PointContacts contacts = read_point_contacts(in.points, model);
   check_writable({out});
-  const PointCalibration c = solve(robot, contacts, distances, in.terms);
+  const PointCalibration c = solve(robot, contacts, distances, in);
   const PointEvaluation after = evaluate_points(robot, c.arm.errors, contacts, distances);
   if (!report.empty()) {
     std::vector<std::string> notes = {
@@ -122,6 +137,7 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
                     contacts.size(), contacts.names.size()),
         fmt::format("spread of the predicted tool points (RMS distance from each point's mean): nominal {:.4g}, calibrated {:.4g} {}",
                     c.arm.rms_before, after.spread_rms, to_string(model.length_unit))};
+    if (c.arm.prior != Prior::None) notes.push_back(prior_text(c.arm).substr(2, prior_text(c.arm).size() - 3));
     for (const DistanceError& d : after.distances) {
       notes.push_back(fmt::format("known distance {}-{}: {:.6g} {} expected, {:.6g} calibrated", d.a, d.b, d.expected,
                                   to_string(model.length_unit), d.measured));
@@ -154,7 +170,7 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
                     {"not_identifiable", eliminated_json(c.arm.identifiability)}, {"rms_before", c.arm.rms_before},
                     {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma}, {"iterations", c.arm.iterations},
                     {"converged", c.arm.converged()}, {"parameters", parameters_json(model, c.arm)},
-                    {"joint_terms", joint_terms_json(c.arm)},
+                    {"joint_terms", joint_terms_json(c.arm)}, {"prior", prior_json(c.arm)},
                     {"warnings", c.arm.warnings}, {"calibrated_robot", out}}
                    .dump(2)
             << "\n";

@@ -18,6 +18,7 @@ struct PointInputs {
   std::string points;                  // the contacts file
   std::vector<std::string> distances;  // --distance A,B,VALUE
   JointTermSet terms = JointTermSet::None;
+  Prior prior = Prior::Relevance;
 };
 
 // Identifies the arm and the points; writes the calibrated robot to `out` and

@@ -48,6 +48,11 @@ py::dict terms_dict(const JointTerms& t, const JointTerms& sd) {
   return d;
 }
 
+Prior prior_named(const std::string& name) {
+  if (const auto p = prior_from_string(name)) return *p;
+  throw std::invalid_argument("prior: expected 'relevance' or 'none', got '" + name + "'");
+}
+
 PoseWeights pose_weights_named(const std::string& name) {
   if (const auto w = pose_weights_from_string(name)) return *w;
   throw std::invalid_argument("pose_weights: expected 'reach' or 'estimated', got '" + name + "'");
@@ -197,9 +202,10 @@ std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string
 
 PyCalibration calibrate_points(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
                                const std::vector<std::tuple<std::string, std::string, double>>& distances,
-                               const std::string& terms) {
+                               const std::string& terms, const std::string& prior) {
   CalibrationOptions options;
   options.terms = term_set_named(terms);
+  options.prior = prior_named(prior);
   const PointContacts c = contacts_of(r, Q, points);
   const std::vector<KnownDistance> d = distances_of(distances);
   PyCalibration out;
@@ -278,6 +284,18 @@ void bind_result(py::module_& m) {
       .def_property_readonly("termination", [](const PyCalibration& c) { return std::string(to_string(c.result.termination)); },
                              "How the solve ended: converged, iteration-limit or failure (its message in warnings)")
       .def_property_readonly("warnings", [](const PyCalibration& c) { return c.result.warnings; })
+      .def_property_readonly(
+          "prior",
+          [](const PyCalibration& c) {
+            py::dict d;
+            d["kind"] = std::string(to_string(c.result.prior));
+            if (c.result.prior != Prior::None) {
+              d["effective_parameters"] = c.result.effective_parameters;
+              d["held_at_nominal"] = c.result.held_by_prior;
+            }
+            return d;
+          },
+          "The prior: {kind, effective_parameters (how many the data determine), held_at_nominal (names)}")
       .def_property_readonly(
           "joint_terms", [](const PyCalibration& c) { return terms_dict(c.result.joint_terms, c.result.joint_terms_stddev); },
           "Identified non-geometric terms: compliance, sine, cosine (one per joint) and their *_stddev; {} without")
@@ -367,9 +385,11 @@ void bind_calibration(py::module_& m) {
         "solve); the frames in .frames, the joint terms as in calibrate");
   m.def("calibrate_points", &calibrate_points, py::arg("robot"), py::arg("Q"), py::arg("points"),
         py::arg("distances") = std::vector<std::tuple<std::string, std::string, double>>{}, py::arg("terms") = "none",
+        py::arg("prior") = "relevance",
         "No instrument: identify the error parameters from configurations Q (N, dof) in which the tool sat at the "
         "named fixed point points[k] (unknown positions; 2 rows or more each), with known distances [(A, B, length)]; "
-        "the points in .points, what cannot be identified and why in .not_identifiable (docs/fixed-points.md)");
+        "the points in .points, what cannot be identified and why in .not_identifiable; prior: relevance (the "
+        "parameters the contacts barely determine held at nominal: .prior) or none (docs/fixed-points.md)");
   m.def("validate_points", &validate_points, py::arg("robot"), py::arg("Q"), py::arg("points"),
         py::arg("distances") = std::vector<std::tuple<std::string, std::string, double>>{},
         "How well the robot keeps each point fixed: points {name: {spread_rms, count}}, distances [{between, expected, "

@@ -217,6 +217,15 @@ def test_calibration_at_fixed_points_of_a_real_panda():
     assert after["unit"] == "m" and after["points"]["r0"]["count"] == len([n for n in names_r if n == "r0"])
     assert after["spread_rms"] < 0.1 * before["spread_rms"], (before, after)
     assert abs(after["distances"][0]["error"]) < 0.2 * abs(before["distances"][0]["error"])
+    # The relevance prior is the default; least squares fits the same contacts no better held out.
+    assert res.prior["kind"] == "relevance" and res.prior["held_at_nominal"], res.prior
+    assert res.prior["effective_parameters"] < len(res.parameters)
+    plain = kinegen.calibrate_points(panda, Q, names, distances=[("s0", "s1", 0.05)], prior="none")
+    assert plain.prior == {"kind": "none"}
+    held_plain = kinegen.validate_points(plain.calibrated, Qr, names_r, [("r0", "r1", 0.05)])
+    assert after["spread_rms"] < held_plain["spread_rms"], (after, held_plain)
+    with pytest.raises(ValueError, match="prior: expected 'relevance' or 'none', got 'ridge'"):
+        kinegen.calibrate_points(panda, Q, names, distances=[("s0", "s1", 0.05)], prior="ridge")
 
 
 def test_planned_contacts_hold_the_tool_at_each_point(ta40):

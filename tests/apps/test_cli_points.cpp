@@ -60,6 +60,13 @@ TEST(CliPoints, RealPandaCalibratesAtTwoSocketsAndValidatesOnAnotherPlacement) {
   for (const auto& p : j["not_identifiable"]) base_explained |= p["name"] == "eps_x0" && p["rule"] == "fixed-points";
   EXPECT_TRUE(base_explained) << j["not_identifiable"].dump(1);
   EXPECT_TRUE(fs::exists(dir / "report/report.html"));
+  // The relevance prior is the default for contacts: it says how many
+  // parameters the contacts determine and which it held at nominal.
+  EXPECT_EQ(j["prior"]["kind"], "relevance");
+  EXPECT_LT(j["prior"]["effective_parameters"].get<double>(), j["identifiable"].get<double>());
+  EXPECT_FALSE(j["prior"]["held_at_nominal"].empty());
+  std::ifstream html(dir / "report/report.html");
+  EXPECT_NE(std::string(std::istreambuf_iterator<char>(html), {}).find("relevance prior: the contacts determine"), std::string::npos);
 
   const std::string held = " --points " + (dir / "right.csv").string() + " --distance r0,r1,0.05 --json";
   const auto ours = kinegen("validate " + urdf + " --calibration " + (dir / "cal.urdf").string() + held);

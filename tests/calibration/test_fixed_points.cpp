@@ -92,30 +92,42 @@ TEST_P(FixedPoints, TwoSocketsFiftyMillimetresApartCalibrateTheArm) {
   add_sockets(model, truth, "a", 30, play, false, rng, held_out);
   add_sockets(model, truth, "b", 30, play, false, rng, held_out);
   const std::vector<KnownDistance> distance = {{"s0", "s1", 50 * mm}};
-  const PointCalibration c = calibrate_with_fixed_points(*robot, fit, distance, {});
-  ASSERT_TRUE(c.arm.converged()) << c.arm.warnings.front();
-  // E_0 and whatever a rigid motion of the sockets imitates are not identified.
-  for (int i = 0; i < kErrorsPerFrame; ++i) {
-    EXPECT_FALSE(c.arm.identifiability.parameters[i].kept);
-    EXPECT_FALSE(c.arm.identifiability.parameters[i].explanation.empty());
+  // Least squares and the relevance prior (the CLI's default) alike.
+  for (Prior prior : {Prior::None, Prior::Relevance}) {
+    CalibrationOptions options;
+    options.prior = prior;
+    const PointCalibration c = calibrate_with_fixed_points(*robot, fit, distance, options);
+    ASSERT_TRUE(c.arm.converged()) << c.arm.warnings.front();
+    std::printf("%s, prior %s:\n", GetParam(), to_string(prior));
+    // E_0 and whatever a rigid motion of the sockets imitates are not identified.
+    for (int i = 0; i < kErrorsPerFrame; ++i) {
+      EXPECT_FALSE(c.arm.identifiability.parameters[i].kept);
+      EXPECT_FALSE(c.arm.identifiability.parameters[i].explanation.empty());
+    }
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(truth.size());
+    const std::vector<KnownDistance> held_distances = {{"a0", "a1", 50 * mm}, {"b0", "b1", 50 * mm}};
+    const PointEvaluation before = evaluate_points(*robot, zero, held_out, held_distances);
+    const PointEvaluation after = evaluate_points(*robot, c.arm.errors, held_out, held_distances);
+    for (std::size_t p = 0; p < after.points.size(); ++p) {
+      std::printf("%s held-out socket %s: spread %.4f -> %.4f mm\n", GetParam(), after.points[p].name.c_str(),
+                  before.points[p].spread_rms / mm, after.points[p].spread_rms / mm);
+      EXPECT_LE(after.points[p].spread_rms, 2 * play) << after.points[p].name;
+    }
+    for (std::size_t d = 0; d < after.distances.size(); ++d) {
+      std::printf("%s held-out distance %s-%s: error %.4f -> %.4f mm\n", GetParam(), after.distances[d].a.c_str(),
+                  after.distances[d].b.c_str(), before.distances[d].error / mm, after.distances[d].error / mm);
+      EXPECT_LT(std::abs(after.distances[d].error), 2 * play);
+    }
+    std::printf("%s fit spread %.4f -> %.4f mm, %zu of %zu parameters identified\n", GetParam(), c.arm.rms_before / mm,
+                c.arm.rms_after / mm, c.arm.identifiability.kept.size(), truth.size());
+    EXPECT_LT(c.arm.rms_after, 1.5 * play);
+    if (prior == Prior::Relevance) {
+      EXPECT_EQ(c.arm.prior, Prior::Relevance);
+      EXPECT_EQ(c.arm.prior_parameters, c.arm.identifiability.kept.size());
+      EXPECT_GT(c.arm.effective_parameters, 0.5 * c.arm.prior_parameters);
+      EXPECT_LE(c.arm.effective_parameters, c.arm.prior_parameters + 1e-9);
+    }
   }
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(truth.size());
-  const std::vector<KnownDistance> held_distances = {{"a0", "a1", 50 * mm}, {"b0", "b1", 50 * mm}};
-  const PointEvaluation before = evaluate_points(*robot, zero, held_out, held_distances);
-  const PointEvaluation after = evaluate_points(*robot, c.arm.errors, held_out, held_distances);
-  for (std::size_t p = 0; p < after.points.size(); ++p) {
-    std::printf("%s held-out socket %s: spread %.4f -> %.4f mm\n", GetParam(), after.points[p].name.c_str(),
-                before.points[p].spread_rms / mm, after.points[p].spread_rms / mm);
-    EXPECT_LE(after.points[p].spread_rms, 2 * play) << after.points[p].name;
-  }
-  for (std::size_t d = 0; d < after.distances.size(); ++d) {
-    std::printf("%s held-out distance %s-%s: error %.4f -> %.4f mm\n", GetParam(), after.distances[d].a.c_str(),
-                after.distances[d].b.c_str(), before.distances[d].error / mm, after.distances[d].error / mm);
-    EXPECT_LT(std::abs(after.distances[d].error), 2 * play);
-  }
-  std::printf("%s fit spread %.4f -> %.4f mm, %zu of %zu parameters identified\n", GetParam(), c.arm.rms_before / mm,
-              c.arm.rms_after / mm, c.arm.identifiability.kept.size(), truth.size());
-  EXPECT_LT(c.arm.rms_after, 1.5 * play);
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, FixedPoints, ::testing::Values("ta40", "panda"));

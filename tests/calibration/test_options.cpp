@@ -87,6 +87,28 @@ TEST(CalibrationOptions, SolvesWithMoreThanTheArmNoLongerIgnoreMethodAndLoss) {
   EXPECT_THROW(calibrate_with_fixed_points(*robot, c, {}, huber), std::invalid_argument);
 }
 
+TEST(CalibrationOptions, TheRelevancePriorIsForFixedPointsOnly) {
+  CalibrationOptions o;
+  o.prior = Prior::Relevance;
+  std::string why;
+  EXPECT_TRUE(o.validate(&why, false));
+  EXPECT_FALSE(o.validate(&why));  // an instrument's calibration
+  EXPECT_NE(why.find("relevance prior is for fixed-point calibrations"), std::string::npos) << why;
+  o.loss = RobustLoss::Cauchy;
+  EXPECT_FALSE(o.validate(&why, false));
+  o.loss = RobustLoss::None;
+  const auto robot = load_robot("ta40");
+  const Measurements m = campaign(*robot, 60, 0.05);
+  EXPECT_THROW(calibrate(*robot, m, o), std::invalid_argument);
+  try {
+    calibrate_with_sensor_frames(*robot, {m}, o);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor frames: the relevance prior is for fixed-point calibrations only"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(CalibrationEnums, EveryValueRoundTripsThroughItsWord) {
   for (auto v : {CalibrationMethod::Linear, CalibrationMethod::LevenbergMarquardt}) {
     EXPECT_EQ(calibration_method_from_string(to_string(v)), v);
@@ -96,6 +118,7 @@ TEST(CalibrationEnums, EveryValueRoundTripsThroughItsWord) {
     EXPECT_EQ(joint_term_set_from_string(to_string(v)), v);
   }
   for (auto v : {PoseWeights::Reach, PoseWeights::Estimated}) EXPECT_EQ(pose_weights_from_string(to_string(v)), v);
+  for (auto v : {Prior::None, Prior::Relevance}) EXPECT_EQ(prior_from_string(to_string(v)), v);
   for (auto v : {Termination::Converged, Termination::IterationLimit, Termination::Failure}) {
     EXPECT_EQ(termination_from_string(to_string(v)), v);
   }

@@ -3,12 +3,14 @@
 // two sockets 50 mm apart at unknown places; fit on one placement of the
 // tool, judged on the robot's other placements against the source's own
 // calibrated URDF, evaluated here the same way. The source fit on "front"
-// where its config.yaml says (panda_6, panda_7); so do we, on every robot.
+// where its config.yaml says (panda_6, panda_7); so do we, on every robot,
+// with the relevance prior (calibrate --points' default).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/registry/registry.hpp"
@@ -56,17 +58,18 @@ Figures figures(const Robot& robot, const Eigen::VectorXd& eps, const PointConta
   return f;
 }
 
-class MukcaSockets : public ::testing::TestWithParam<const char*> {};
+// One robot: fit on its front placement with `prior`, judged on the others.
+struct Comparison {
+  Figures before, source, ours;
+  PointCalibration fit;
+};
 
-TEST_P(MukcaSockets, MatchesTheSourcesCalibratedUrdfOnHeldOutPlacements) {
-  const std::string name = GetParam();
-  KINEGEN_REQUIRE_REAL_DATA(fs::exists(kData), kData.string());
+Comparison compare(const std::string& name, Prior prior) {
   const auto nominal = load_robot((kData / "urdf/panda.urdf").string(), "panda_link0", "ball_link");
   const auto theirs = load_robot((kData / "calibrated_urdf" / name / "panda_calibrated.urdf").string(), "panda_link0", "ball_link");
   std::vector<fs::path> placements;
   for (const auto& e : fs::directory_iterator(kData / "data" / name)) placements.push_back(e.path());
   std::sort(placements.begin(), placements.end());
-  ASSERT_GE(placements.size(), 2u);
   // Fit on the front (centre) placement, as the source did where its
   // calibrated_urdf/<robot>/config.yaml says (panda_6, panda_7: "front");
   // hold out the others.
@@ -74,7 +77,7 @@ TEST_P(MukcaSockets, MatchesTheSourcesCalibratedUrdfOnHeldOutPlacements) {
     const std::string n = p.filename().string();
     return n == "front" || n == "front_center" || n == "frontcenter";
   });
-  ASSERT_NE(front, placements.end());
+  if (placements.size() < 2 || front == placements.end()) throw std::runtime_error(name + ": no front placement and another");
   std::iter_swap(placements.begin(), front);
   PointContacts fit, held;
   add_placement(placements[0], "fit", 7, fit);
@@ -84,27 +87,62 @@ TEST_P(MukcaSockets, MatchesTheSourcesCalibratedUrdfOnHeldOutPlacements) {
     add_placement(placements[p], tag, 7, held);
     held_distances.push_back({tag + "0", tag + "1", 0.05});
   }
-  const PointCalibration c = calibrate_with_fixed_points(*nominal, fit, {{"fit0", "fit1", 0.05}}, {});
-  EXPECT_TRUE(c.arm.converged());
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c.arm.errors.size());
-  const Figures before = figures(*nominal, zero, held, held_distances);
-  const Figures source = figures(*theirs, zero, held, held_distances);
-  const Figures ours = figures(*nominal, c.arm.errors, held, held_distances);
-  std::printf("%s: fit on %s (%zu rows, spread %.3f -> %.3f mm); %zu held-out placements, %zu rows\n", name.c_str(),
-              placements[0].filename().c_str(), fit.size(), 1e3 * c.arm.rms_before, 1e3 * c.arm.rms_after,
-              placements.size() - 1, held.size());
-  std::printf("  held-out spread RMS (mm): nominal %.3f, source's calibrated URDF %.3f, kinegen %.3f\n", before.spread,
-              source.spread, ours.spread);
+  CalibrationOptions options;
+  options.prior = prior;
+  Comparison c{{}, {}, {}, calibrate_with_fixed_points(*nominal, fit, {{"fit0", "fit1", 0.05}}, options)};
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c.fit.arm.errors.size());
+  c.before = figures(*nominal, zero, held, held_distances);
+  c.source = figures(*theirs, zero, held, held_distances);
+  c.ours = figures(*nominal, c.fit.arm.errors, held, held_distances);
+  std::printf("%s, prior %s: fit on %s (%zu rows, spread %.3f -> %.3f mm); %zu held-out placements, %zu rows\n", name.c_str(),
+              to_string(prior), placements[0].filename().c_str(), fit.size(), 1e3 * c.fit.arm.rms_before,
+              1e3 * c.fit.arm.rms_after, placements.size() - 1, held.size());
+  std::printf("  held-out spread RMS (mm): nominal %.3f, source's calibrated URDF %.3f, kinegen %.3f\n", c.before.spread,
+              c.source.spread, c.ours.spread);
   std::printf("  held-out distance error RMS (mm): nominal %.3f, source's calibrated URDF %.3f, kinegen %.3f\n",
-              before.distance, source.distance, ours.distance);
-  // The issue asks for figures below the source's; measured here they are
-  // within 6 % of them (some below, some above: docs/calibration.md), so that
-  // is what the test holds, and a tenth of the nominal arm's.
-  EXPECT_LT(ours.spread, 1.06 * source.spread);
-  EXPECT_LT(ours.distance, 1.06 * source.distance);
-  EXPECT_LT(ours.spread, 0.1 * before.spread);
+              c.before.distance, c.source.distance, c.ours.distance);
+  return c;
 }
 
-INSTANTIATE_TEST_SUITE_P(Development, MukcaSockets, ::testing::Values("panda_2", "panda_3", "panda_4", "panda_6", "panda_7"));
+const char* const kDevelopment[] = {"panda_2", "panda_3", "panda_4", "panda_6", "panda_7"};
+
+class MukcaSockets : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MukcaSockets, MatchesTheSourcesCalibratedUrdfOnHeldOutPlacements) {
+  KINEGEN_REQUIRE_REAL_DATA(fs::exists(kData), kData.string());
+  const Comparison c = compare(GetParam(), Prior::Relevance);  // the CLI's default for contacts
+  EXPECT_TRUE(c.fit.arm.converged());
+  // Measured: 9 of the 10 figures below the source's, panda_3's spread 1 %
+  // above (docs/fixed-points.md). Each within 2 % of it, and a tenth of the nominal arm's.
+  EXPECT_LT(c.ours.spread, 1.02 * c.source.spread);
+  EXPECT_LT(c.ours.distance, 1.02 * c.source.distance);
+  EXPECT_LT(c.ours.spread, 0.1 * c.before.spread);
+  // The prior holds what the contacts barely determine (panda_3: the joint
+  // frames' z offsets and eps_p6, whose least-squares stddev is 0.07 rad).
+  EXPECT_FALSE(c.fit.arm.held_by_prior.empty());
+  EXPECT_LT(c.fit.arm.effective_parameters, c.fit.arm.prior_parameters);
+}
+
+// Over the five robots: below the source on average, and below least squares
+// (the prior is what brings the figures under the source's).
+TEST(MukcaSocketsOverall, TheRelevancePriorBeatsTheSourceAndLeastSquares) {
+  KINEGEN_REQUIRE_REAL_DATA(fs::exists(kData), kData.string());
+  double relevance = 0, least_squares = 0;
+  int below = 0;
+  for (const char* name : kDevelopment) {
+    const Comparison r = compare(name, Prior::Relevance), l = compare(name, Prior::None);
+    relevance += r.ours.spread / r.source.spread + r.ours.distance / r.source.distance;
+    least_squares += l.ours.spread / l.source.spread + l.ours.distance / l.source.distance;
+    below += (r.ours.spread < r.source.spread) + (r.ours.distance < r.source.distance);
+  }
+  relevance /= 10, least_squares /= 10;
+  std::printf("mean ratio to the source's figures: relevance prior %.3f, least squares %.3f; %d of 10 below\n", relevance,
+              least_squares, below);
+  EXPECT_LT(relevance, 0.9);
+  EXPECT_LT(relevance, least_squares - 0.05);
+  EXPECT_GE(below, 9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Development, MukcaSockets, ::testing::ValuesIn(kDevelopment));
 
 }  // namespace

@@ -116,6 +116,31 @@ double* frame_block(const ArmProblem& problem, ArmSolution& x, std::size_t s) {
   return x.frames[s].data() + (6 - problem.frame_size());
 }
 
+// w (.) x for one parameter block: a zero-mean Gaussian prior with precisions w^2.
+class PriorCost final : public ceres::CostFunction {
+ public:
+  explicit PriorCost(Eigen::VectorXd w) : w_(std::move(w)) {
+    set_num_residuals(static_cast<int>(w_.size()));
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(w_.size()));
+  }
+  bool Evaluate(double const* const* x, double* r, double** jacobians) const override {
+    Eigen::Map<Eigen::VectorXd>(r, w_.size()) = w_.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(x[0], w_.size()));
+    if (jacobians && jacobians[0]) Eigen::Map<RowMajor>(jacobians[0], w_.size(), w_.size()) = w_.asDiagonal();
+    return true;
+  }
+
+ private:
+  Eigen::VectorXd w_;
+};
+
+// The prior's weights on the kept parameters (block 0) or the columns' coefficients (block 1).
+Eigen::VectorXd prior_weights(const ArmProblem& problem, int block) {
+  const int g = static_cast<int>(problem.kept.size()), t = static_cast<int>(problem.columns.size());
+  if (problem.prior.empty()) return {};
+  const Eigen::Map<const Eigen::VectorXd> w(problem.prior.data(), g + t);
+  return block == 0 ? Eigen::VectorXd(w.head(g)) : Eigen::VectorXd(w.tail(t));
+}
+
 ceres::LossFunction* loss_function(const ArmProblem& problem) {
   switch (problem.loss) {
     case RobustLoss::None: return nullptr;
@@ -194,7 +219,20 @@ void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& 
   x.sigma = problem.loss == RobustLoss::None ? std::sqrt(r.squaredNorm() / std::max(1, static_cast<int>(r.size()) - p))
                                              : robust_sigma(r);
   x.information = J.transpose() * J;
+  if (!problem.prior.empty()) {  // the prior's rows: w^2 on the diagonal
+    const std::vector<int> at = prior_positions(problem, x);
+    for (std::size_t i = 0; i < at.size(); ++i) x.information(at[i], at[i]) += problem.prior[i] * problem.prior[i];
+  }
   x.covariance = x.sigma * x.sigma * x.information.inverse();
+}
+
+std::vector<int> prior_positions(const ArmProblem& problem, const ArmSolution& x) {
+  const int g = static_cast<int>(problem.kept.size()), t = static_cast<int>(problem.columns.size());
+  const int after_frames = g + problem.frame_size() * static_cast<int>(x.frames.size());
+  std::vector<int> at;
+  for (int i = 0; i < g; ++i) at.push_back(i);
+  for (int i = 0; i < t; ++i) at.push_back(after_frames + i);
+  return at;
 }
 
 namespace {
@@ -275,6 +313,10 @@ ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution
   }
   for (const PointDistance& d : problem.distances) {
     p.AddResidualBlock(distance_cost(problem, d), nullptr, frame_block(problem, x, d.a), frame_block(problem, x, d.b));
+  }
+  if (!problem.prior.empty()) {
+    if (x.geometric.size() > 0) p.AddResidualBlock(new PriorCost(prior_weights(problem, 0)), nullptr, x.geometric.data());
+    if (x.terms.size() > 0) p.AddResidualBlock(new PriorCost(prior_weights(problem, 1)), nullptr, x.terms.data());
   }
   const SolveOutcome outcome = run_levenberg_marquardt(p, max_iterations);
   x.iterations = outcome.iterations;

@@ -74,6 +74,10 @@ struct ArmProblem {
   // weighted residuals' unit); the noise level then is their robust spread.
   RobustLoss loss = RobustLoss::None;
   double loss_scale = 0;
+  // A zero-mean Gaussian prior on the kept parameters, then the columns'
+  // coefficients: the residual prior[i] x value, in the weighted residuals'
+  // unit (empty: none; relevance.hpp chooses it).
+  std::vector<double> prior;
   int frame_size() const { return fixed_points ? 3 : free_frames ? 6 : 0; }
 };
 
@@ -82,7 +86,7 @@ struct ArmSolution {
   std::vector<FrameParameters> frames;  // free frames or fixed points (translation): one per series
   Eigen::VectorXd terms;                // values of the columns
   Eigen::MatrixXd covariance;           // of [geometric; frames (frame_size each); terms] (with statistics)
-  Eigen::MatrixXd information;          // J^T J of the weighted residuals, the same order (with statistics)
+  Eigen::MatrixXd information;          // J^T J of the weighted residuals and the prior's, the same order (with statistics)
   double sigma = 0;                     // noise level from the residuals (with statistics)
   int iterations = 0;
   Termination termination = Termination::Converged;
@@ -123,8 +127,12 @@ class CentralDifferenceCost : public ceres::CostFunction {
 ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution start, int max_iterations, bool statistics);
 // The noise level (sigma: from the residual sum of squares and the degrees of
 // freedom, or with a robust loss their robust spread), the information J^T J
-// and the covariance sigma^2 (J^T J)^-1 at x, from the same costs as the solve.
+// and the covariance sigma^2 (J^T J)^-1 at x, from the same costs as the solve
+// (with a prior, its rows too: the posterior's; sigma from the data alone).
 void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& x);
+// Where the prior's entries sit in [geometric; frames; terms]: the kept
+// parameters, then the columns' coefficients.
+std::vector<int> prior_positions(const ArmProblem& problem, const ArmSolution& x);
 // 1.4826 x the median absolute value: a noise level that outliers do not move.
 double robust_sigma(const Eigen::VectorXd& r);
 // Records how a solve ended: a termination other than Converged sets the

@@ -18,6 +18,7 @@ constexpr EnumWords<JointTermSet, 5> kTermSets = {{{JointTermSet::None, "none"},
                                                                              {JointTermSet::Auto, "auto"}}};
 constexpr EnumWords<PoseWeights, 2> kPoseWeights = {
     {{PoseWeights::Reach, "reach"}, {PoseWeights::Estimated, "estimated"}}};
+constexpr EnumWords<Prior, 2> kPriors = {{{Prior::None, "none"}, {Prior::Relevance, "relevance"}}};
 constexpr EnumWords<Termination, 3> kTerminations = {
     {{Termination::Converged, "converged"}, {Termination::IterationLimit, "iteration-limit"}, {Termination::Failure, "failure"}}};
 
@@ -31,6 +32,8 @@ const char* to_string(JointTermSet terms) { return word_of(kTermSets, terms); }
 std::optional<JointTermSet> joint_term_set_from_string(const std::string& word) { return value_of(kTermSets, word); }
 const char* to_string(PoseWeights weights) { return word_of(kPoseWeights, weights); }
 std::optional<PoseWeights> pose_weights_from_string(const std::string& word) { return value_of(kPoseWeights, word); }
+const char* to_string(Prior prior) { return word_of(kPriors, prior); }
+std::optional<Prior> prior_from_string(const std::string& word) { return value_of(kPriors, word); }
 const char* to_string(Termination termination) { return word_of(kTerminations, termination); }
 std::optional<Termination> termination_from_string(const std::string& word) { return value_of(kTerminations, word); }
 
@@ -49,6 +52,11 @@ bool CalibrationOptions::validate(std::string* why, bool arm_only) const {
   if (!plain && terms != JointTermSet::None) {
     return refuse(std::string("joint terms (") + to_string(terms) + ") need the Levenberg-Marquardt method and no robust loss, got method " +
                   to_string(method) + " and loss " + to_string(loss));
+  }
+  if (prior != Prior::None && (!plain || arm_only)) {
+    return refuse(std::string("the ") + to_string(prior) + " prior is for fixed-point calibrations (Levenberg-Marquardt without a "
+                  "robust loss); got method " + to_string(method) + " and loss " + to_string(loss) +
+                  (arm_only ? " in a calibration from an instrument" : ""));
   }
   if (!plain && !arm_only) {
     return refuse(std::string("this calibration solves for more than the arm (sensor frames, fixed points or a camera mount) "

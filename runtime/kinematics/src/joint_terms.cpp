@@ -1,6 +1,7 @@
 #include "kinegen/kinematics/joint_terms.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "kinegen/kinematics/numeric_reference.hpp"
 
@@ -37,6 +38,11 @@ Eigen::VectorXd joint_term_coefficients(const JointTerms& terms, int dof) {
   if (terms.sine.size() == dof) c.segment(dof, dof) = terms.sine;
   if (terms.cosine.size() == dof) c.segment(2 * dof, dof) = terms.cosine;
   return c;
+}
+
+std::string joint_term_coefficient_name(int index, int dof) {
+  static const char* const kinds[] = {"compliance", "sine", "cosine"};
+  return std::string(kinds[index / dof]) + "_" + std::to_string(index % dof + 1);
 }
 
 JointTerms joint_terms_of(const Eigen::VectorXd& c, int dof) {

@@ -28,6 +28,13 @@ enum class JointTermSet { None, Compliance, Harmonics, All, Auto };
 // components, each kind of row weighted by the inverse of its own residual
 // level, re-estimated from the solution until the ratio settles (1 %).
 enum class PoseWeights { Reach, Estimated };
+// A prior on the error parameters (and joint-term coefficients). None: least
+// squares. Relevance: automatic relevance determination (MacKay 1992, Tipping
+// 2001): each parameter gets a zero-mean Gaussian prior whose precision is
+// chosen from the fit data by maximizing the evidence, so a parameter the data
+// barely determine is held near nominal instead of taking a large value that
+// fits the noise and extrapolates badly. Fixed-point calibrations only.
+enum class Prior { None, Relevance };
 
 // How a solve ended (as Ceres' TerminationType): at the optimum, stopped by the
 // iteration limit, or failed (a residual that cannot be evaluated, a solver failure).
@@ -43,6 +50,7 @@ struct CalibrationOptions {
   // fraction below the best smaller set (none, compliance, harmonics, both, in that order).
   double minimum_gain = 0.01;
   PoseWeights pose_weights = PoseWeights::Reach;
+  Prior prior = Prior::None;
 
   // As Ceres' Options::IsValid, checked by every calibration before any work:
   // false, with the reason in *why, for a value out of range (max_iterations
@@ -79,6 +87,14 @@ struct CalibrationResult {
   // PoseWeights::Estimated: the per-coordinate residual levels that weighted the
   // rows, position (length unit) and rotation (rad); 0 when not estimated.
   double estimated_position_sigma = 0, estimated_rotation_sigma = 0;
+  // Prior::Relevance: how many parameters the data determine (the sum over the
+  // parameters of 1 - prior precision x posterior variance, each from 0 to 1),
+  // and the ones the data determine less than 5 % (the prior holds them at
+  // nominal), by name. The covariance and stddev are then the posterior's.
+  Prior prior = Prior::None;
+  std::size_t prior_parameters = 0;  // how many it covers: the kept parameters and the terms' coefficients
+  double effective_parameters = 0;
+  std::vector<std::string> held_by_prior;
 };
 
 // Every enum both ways (Ceres' XToString / StringToX), in the words the CLI
@@ -93,6 +109,8 @@ const char* to_string(JointTermSet terms);
 std::optional<JointTermSet> joint_term_set_from_string(const std::string& word);
 const char* to_string(PoseWeights weights);
 std::optional<PoseWeights> pose_weights_from_string(const std::string& word);
+const char* to_string(Prior prior);
+std::optional<Prior> prior_from_string(const std::string& word);
 const char* to_string(Termination termination);
 std::optional<Termination> termination_from_string(const std::string& word);
 

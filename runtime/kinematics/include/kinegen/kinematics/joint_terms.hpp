@@ -16,6 +16,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "kinegen/core/chain_model.hpp"
@@ -29,6 +30,8 @@ Eigen::MatrixXd joint_term_basis(const ChainModel& model, const Eigen::VectorXd&
 // The 3n coefficients of `terms` (zeros where a vector is empty), and back.
 Eigen::VectorXd joint_term_coefficients(const JointTerms& terms, int dof);
 JointTerms joint_terms_of(const Eigen::VectorXd& coefficients, int dof);
+// "compliance_2", "sine_1", ...: coefficient `index` of that vector (joints from 1).
+std::string joint_term_coefficient_name(int index, int dof);
 // Coefficient by coefficient a + b (terms identified through a robot that already applies a).
 JointTerms joint_terms_sum(const JointTerms& a, const JointTerms& b, int dof);
 
