@@ -6,6 +6,8 @@
 // the touches.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <random>
 
 #include "kinegen/calibration/camera_arm.hpp"
@@ -147,6 +149,93 @@ TEST(CameraArm, StereoViewsOfAFixedBoardCalibrateTheArmAndTheMount) {
   EXPECT_LT(mount_deg, 0.1);
   for (const ErrorParameter& p : c.arm.identifiability.parameters) {
     if (p.frame == 0 && p.kept) ADD_FAILURE() << p.name << " kept: the board's pose absorbs E_0";
+  }
+}
+
+// Natural features instead of a board: 150 fixed points of unknown position on
+// an uneven patch (a rock face) 700 mm in front of the arm, seen by the stereo
+// pair at 40 planned poses, 0.2 px of noise, 1 % of the observations
+// mismatched (a random pixel). The arm's errors, the mount and every feature
+// are identified together; the features absorb E_0 as a board's pose does, so
+// the held-out camera poses are compared after registering the identified
+// features on the true ones.
+TEST(CameraArm, StereoViewsOfNaturalFeaturesCalibrateTheArmAndTheMount) {
+  const auto robot = load_robot("ta40");
+  const ChainModel& model = robot->model();
+  std::mt19937_64 rng(7);
+  const Eigen::VectorXd truth = draw_errors(model, 1.0, 0.15 * M_PI / 180, rng);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(truth.size());
+  const Eigen::Isometry3d mount_true = pose({0.02, -0.015, 0.01}, {-60, 40, 80});
+  const Eigen::Isometry3d mount_design = pose({0, 0, 0}, {-60, 40, 80});
+  Pinhole left, right;
+  right.from_reference = pose({0, 0.05, 0}, {-120, 0, 0});
+  Eigen::VectorXd q0(6);
+  q0 << 40, 10, -40, 0, 60, 0;
+  q0 *= M_PI / 180;
+  const Eigen::Isometry3d patch = robot->fk_errors(q0, truth) * mount_true * pose({0, 0, 0.3}, {-150, -100, 700});
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Eigen::Vector3d> features;  // true, world frame
+  for (int i = 0; i < 150; ++i) features.push_back(patch * Eigen::Vector3d(300 * u(rng), 200 * u(rng), 40 * u(rng)));
+  CameraViews views;
+  views.cameras = {left.view_camera(), right.view_camera()};
+  views.unknown_points = true;
+  views.tool_from_camera = mount_design;
+  views.target = features;  // to plan on; the calibration starts from the nominal arm's triangulation below
+  std::normal_distribution<double> noise(0, 0.2);
+  int mismatched = 0;
+  for (const Eigen::VectorXd& q : plan_camera_poses(model, views, 40, 200, 1500, 5)) {
+    const Eigen::Isometry3d camera_from_world = (robot->fk_errors(q, truth) * mount_true).inverse();
+    for (int cam = 0; cam < 2; ++cam) {
+      const Pinhole& p = cam ? right : left;
+      TargetView v{q, cam, {}, {}};
+      for (std::size_t i = 0; i < features.size(); ++i) {
+        if (!p.sees(camera_from_world * features[i])) continue;
+        v.points.push_back(static_cast<int>(i));
+        v.pixels.push_back(p(camera_from_world * features[i]) + Eigen::Vector2d(noise(rng), noise(rng)));
+        if (u(rng) < 0.01) v.pixels.back() = Eigen::Vector2d(p.width * u(rng), p.height * u(rng)), ++mismatched;
+      }
+      views.views.push_back(v);
+    }
+  }
+  // Start: each feature where the nominal arm's first pose and the design mount put it (the true depth).
+  const Eigen::Isometry3d nominal_world_from_true =
+      robot->fk_errors(views.views[0].q, zero) * mount_design * (robot->fk_errors(views.views[0].q, truth) * mount_true).inverse();
+  for (auto& f : views.target) f = nominal_world_from_true * f;
+  const CameraArmCalibration c = calibrate_with_cameras(*robot, views, {});
+  ASSERT_TRUE(c.arm.converged()) << c.arm.warnings.front();
+  ASSERT_EQ(c.points.size(), features.size());
+  // The identified world: registered on the true features (a rigid motion, the one E_0 leaves free).
+  Eigen::Matrix3Xd found(3, features.size()), real(3, features.size());
+  for (std::size_t i = 0; i < features.size(); ++i) found.col(i) = c.points[i], real.col(i) = features[i];
+  const Eigen::Isometry3d world_fix(Eigen::umeyama(found, real, false));
+  double feature_rms = 0, camera = 0, nominal = 0;
+  for (std::size_t i = 0; i < features.size(); ++i) feature_rms += (world_fix * c.points[i] - features[i]).squaredNorm();
+  feature_rms = std::sqrt(feature_rms / features.size());
+  for (int k = 0; k < 30; ++k) {
+    const Eigen::VectorXd q = random_configuration(model, rng);
+    const Eigen::Vector3d real_camera = (robot->fk_errors(q, truth) * mount_true).translation();
+    camera += ((world_fix * robot->fk_errors(q, c.arm.errors) * c.tool_from_camera).translation() - real_camera).squaredNorm();
+    nominal += ((robot->fk_errors(q, zero) * mount_design).translation() - real_camera).squaredNorm();
+  }
+  camera = std::sqrt(camera / 30), nominal = std::sqrt(nominal / 30);
+  std::printf("features: %zu observations, %zu left out as mismatches (%d made); reprojection %.3f -> %.3f px; features "
+              "within %.4f mm; held-out camera position error %.3f (nominal arm, design mount) -> %.4f mm\n",
+              c.observations, c.rejected, mismatched, c.rms_before_px, c.rms_after_px, feature_rms, nominal, camera);
+  EXPECT_LT(c.rms_after_px, 0.25);
+  EXPECT_GE(c.rejected, static_cast<std::size_t>(0.8 * mismatched));
+  EXPECT_LT(c.rejected, static_cast<std::size_t>(mismatched) + 20);
+  EXPECT_LT(feature_rms, 0.1);
+  EXPECT_LT(camera, 0.15);
+  // One camera cannot tell the scale.
+  CameraViews mono = views;
+  mono.cameras.pop_back();
+  mono.views.erase(std::remove_if(mono.views.begin(), mono.views.end(), [](const TargetView& v) { return v.camera == 1; }),
+                   mono.views.end());
+  try {
+    calibrate_with_cameras(*robot, mono, {});
+    ADD_FAILURE() << "one camera accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the scale of the arm and the features is not identified"), std::string::npos) << e.what();
   }
 }
 

@@ -248,9 +248,18 @@ Termination termination_of(ceres::TerminationType t) {
 
 }  // namespace
 
-SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations) {
+SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations, const std::vector<double*>& eliminate) {
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
+  if (!eliminate.empty()) {
+    so.linear_solver_type = ceres::DENSE_SCHUR;
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    std::vector<double*> blocks;
+    problem.GetParameterBlocks(&blocks);
+    for (double* b : blocks) ordering->AddElementToGroup(b, 1);
+    for (double* b : eliminate) ordering->AddElementToGroup(b, 0);
+    so.linear_solver_ordering = ordering;
+  }
   so.max_num_iterations = max_iterations;
   so.function_tolerance = so.gradient_tolerance = 1e-16;
   so.parameter_tolerance = 1e-15;

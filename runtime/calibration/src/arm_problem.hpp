@@ -100,7 +100,9 @@ struct SolveOutcome {
   Termination termination = Termination::Converged;
   std::string message;
 };
-SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations);
+// `eliminate`: parameter blocks no residual shares (e.g. unknown 3D points),
+// eliminated by the Schur complement (DENSE_SCHUR) instead of a dense QR of everything.
+SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations, const std::vector<double*>& eliminate = {});
 
 // A cost whose Jacobian is taken by central differences over its parameter
 // blocks, some of which may be absent (Ceres has no empty block): `present`

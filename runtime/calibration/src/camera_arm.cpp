@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "arm_problem.hpp"
+#include "camera_features.hpp"
 #include "kinegen/codegen/linalg.hpp"
 #include "kinegen/identification/camera_identifiability.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
@@ -312,6 +313,12 @@ CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraView
   const std::vector<int>& kept = out.arm.identifiability.kept;
   std::vector<int> columns = term_columns(robot.model(), options.terms);
   const int iterations = std::max(options.max_iterations, 100);
+  if (views.unknown_points) {
+    const IdentifiabilityReport report = out.arm.identifiability;  // the features absorb E_0 as a board's pose does
+    out = calibration_detail::calibrate_with_features(robot, views, report.kept, columns, iterations);
+    out.arm.identifiability = report;
+    return out;
+  }
   Solution start;
   start.mount = frame_parameters(views.tool_from_camera);
   start.target = frame_parameters(views.world_from_target);

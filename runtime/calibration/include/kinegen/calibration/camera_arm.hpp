@@ -55,6 +55,12 @@ struct CameraViews {
   // Starting values (e.g. hand-eye calibration on the nominal arm).
   Eigen::Isometry3d tool_from_camera = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d world_from_target = Eigen::Isometry3d::Identity();
+  // Natural features instead of a board: the target's points are fixed
+  // features of unknown position, `target` holds their starting positions in
+  // the world frame (world_from_target is not used), and each is identified
+  // with the arm (3 unknowns, eliminated by the Schur complement). The scale
+  // then comes from a stereo pair: one camera is refused. No touches.
+  bool unknown_points = false;
 };
 
 struct CameraArmCalibration {
@@ -68,6 +74,10 @@ struct CameraArmCalibration {
   double rms_before_px = 0, rms_after_px = 0;
   double touch_rms = 0;  // the touches' tool point against the target's points (length unit), calibrated
   std::vector<double> view_rms_px;  // per view, calibrated
+  // unknown_points: the features' identified positions (world frame), and the
+  // observations left out as mismatches (beyond 5 robust sigmas of the pixels).
+  std::vector<Eigen::Vector3d> points;
+  std::size_t observations = 0, rejected = 0;
 };
 
 
@@ -84,7 +94,8 @@ std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const Ca
                                                const Eigen::VectorXd& around = {}, double spread = 0.5);
 
 // Identifies the arm's errors (and options.terms: none, compliance, harmonics
-// or all; not auto), A_C and the target pose. Throws std::invalid_argument for
+// or all; not auto), A_C and the target pose (or, with unknown_points, the
+// features' positions). Throws std::invalid_argument for
 // fewer equations than unknowns or views that leave parameters unidentifiable
 // (named), and for options it does not support.
 CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraViews& views, const CalibrationOptions& options);
