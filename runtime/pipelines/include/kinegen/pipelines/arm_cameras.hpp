@@ -45,4 +45,30 @@ ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const vision::Ste
                                            const std::vector<ArmCameraPose>& poses, const std::vector<TargetTouch>& touches,
                                            const CalibrationOptions& options, int minimum_poses = 10);
 
+// One arm pose and its images (right: empty when there is none).
+struct ArmImages {
+  Eigen::VectorXd q;
+  cv::Mat left, right;
+};
+
+struct ArmFeatureResult {
+  CameraArmCalibration calibration;
+  // Images that matched too little of the reference image to be used: 2k is
+  // the left image of pose k, 2k + 1 its right one.
+  std::vector<std::size_t> unmatched;
+  std::size_t views = 0, features = 0;
+};
+
+// Natural features instead of a board (calibrate --images --features): SIFT
+// in every image, each image matched to the first pose's left image (Lowe's
+// ratio test, Hough clusters, fundamental-matrix RANSAC), one feature per
+// reference keypoint matched in `min_views` images or more, started where the
+// nominal arm and the rig's mount (rig.tool_from_left: the design's, or a
+// hand-eye result) triangulate it; then calibrate_with_cameras with the
+// features' positions unknown. Needs both cameras of the rig in every pose.
+// Throws std::invalid_argument for no mount, a missing right image, fewer than
+// `minimum_poses` poses matched, or too few features.
+ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const vision::StereoRig& rig, const std::vector<ArmImages>& poses,
+                                             const CalibrationOptions& options, int min_views = 4, int minimum_poses = 10);
+
 }  // namespace kinegen::pipelines
