@@ -21,9 +21,9 @@ namespace kv = kinegen::vision;
 
 struct ArmCameraOptions {
   RobotArgument robot;
-  std::string images, right_images, poses, cameras, cameras_out, board = "9x6", touches, out, report, terms = "none";
+  std::string images, right_images, poses, cameras, cameras_out, board, touches, out, report, terms = "none";
   double square = 0;
-  bool json = false;
+  bool features = false, json = false;
 };
 
 // --touches FILE: q1..qn,corner (the tool point on that board corner, row-major from 0).
@@ -42,10 +42,9 @@ std::vector<TargetTouch> read_touches(const std::string& path, const ChainModel&
   return out;
 }
 
-// Each pose's joints and the board corners found in its images (left, and right when given).
-std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, const ChainModel& model, const kv::StereoRig& rig,
-                                                 const kv::Board& board, std::vector<std::string>& left_files,
-                                                 std::vector<std::string>& right_files) {
+// Each pose's joints (--poses), and the left and right (when given) image files in sorted order, one per pose.
+std::vector<Eigen::VectorXd> image_files(const ArmCameraOptions& o, const ChainModel& model, std::vector<std::string>& left_files,
+                                         std::vector<std::string>& right_files) {
   const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, model);
   left_files = sorted_glob(o.images);
   right_files = o.right_images.empty() ? std::vector<std::string>{} : sorted_glob(o.right_images);
@@ -57,6 +56,14 @@ std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, cons
     throw UsageError(fmt::format("--right-images matches {} files, --images {}: one right image per left one",
                                  right_files.size(), left_files.size()));
   }
+  return qs;
+}
+
+// Each pose's joints and the board corners found in its images (left, and right when given).
+std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, const ChainModel& model, const kv::StereoRig& rig,
+                                                 const kv::Board& board, std::vector<std::string>& left_files,
+                                                 std::vector<std::string>& right_files) {
+  const std::vector<Eigen::VectorXd> qs = image_files(o, model, left_files, right_files);
   std::vector<pipelines::ArmCameraPose> poses;
   for (std::size_t k = 0; k < qs.size(); ++k) {
     pipelines::ArmCameraPose p{qs[k], kv::find_board(read_image(left_files[k], &rig.left), board), std::nullopt};
@@ -72,35 +79,25 @@ JointTermSet terms_named(const std::string& name) {
   throw UsageError("--terms: expected none, compliance, harmonics or all with --images, got '" + name + "'");
 }
 
-void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const std::vector<std::string>& missing,
-           const ArmCameraOptions& o, const std::string& cameras_file) {
-  const CameraArmCalibration& c = r.calibration;
-  const char* unit = to_string(model.length_unit);
-  if (o.json) {
-    json not_identifiable = json::array(), parameters = json::array();
-    for (const ErrorParameter& p : c.arm.identifiability.parameters) {
-      if (!p.kept) not_identifiable.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation}});
-    }
-    for (int k : c.arm.identifiability.kept) {
-      parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", c.arm.errors[k]}, {"stddev", c.arm.stddev[k]},
-                            {"unit", is_rotation_parameter(k) ? "rad" : unit}});
-    }
-    std::cout << json{{"robot", model.name}, {"units", {{"length", unit}, {"angle", "rad"}, {"pixels", "px"}}},
-                      {"instrument", "cameras"}, {"views", r.views}, {"board_not_found", missing},
-                      {"reprojection_rms_before_px", c.rms_before_px}, {"reprojection_rms_after_px", c.rms_after_px},
-                      {"touch_rms", c.touch_rms}, {"identifiable", c.arm.identifiability.kept.size()},
-                      {"not_identifiable", not_identifiable}, {"parameters", parameters},
-                      {"tool_from_left", report::pose_json(c.tool_from_camera, c.tool_from_camera_stddev)},
-                      {"world_from_board", report::pose_json(c.world_from_target, c.world_from_target_stddev)},
-                      {"converged", c.arm.converged()}, {"warnings", c.arm.warnings}, {"calibrated_robot", o.out},
-                      {"cameras", cameras_file}, {"report", o.report}}
-                     .dump(2)
-              << "\n";
-    return;
+// The identified arm as JSON: what is not identifiable and why, and the parameters.
+json arm_json(const ChainModel& model, const CameraArmCalibration& c) {
+  json not_identifiable = json::array(), parameters = json::array();
+  for (const ErrorParameter& p : c.arm.identifiability.parameters) {
+    if (!p.kept) not_identifiable.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation}});
   }
-  std::cout << fmt::format("{}: {} camera views of a {} board, {} identifiable parameters\n", model.name, r.views, o.board,
-                           c.arm.identifiability.kept.size());
-  for (const std::string& m : missing) std::cout << "  board not found: " << m << "\n";
+  for (int k : c.arm.identifiability.kept) {
+    parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", c.arm.errors[k]}, {"stddev", c.arm.stddev[k]},
+                          {"unit", is_rotation_parameter(k) ? "rad" : to_string(model.length_unit)}});
+  }
+  return {{"identifiable", c.arm.identifiability.kept.size()}, {"not_identifiable", not_identifiable}, {"parameters", parameters},
+          {"reprojection_rms_before_px", c.rms_before_px}, {"reprojection_rms_after_px", c.rms_after_px},
+          {"tool_from_left", report::pose_json(c.tool_from_camera, c.tool_from_camera_stddev)}, {"converged", c.arm.converged()},
+          {"warnings", c.arm.warnings}};
+}
+
+// The identified arm as text: the parameters, A_C and the reprojection (`target`: "board" or "features").
+void print_arm(const ChainModel& model, const CameraArmCalibration& c, const char* target) {
+  const char* unit = to_string(model.length_unit);
   for (const ErrorParameter& p : c.arm.identifiability.parameters) {
     if (!p.kept) std::cout << fmt::format("  {:<8} not identifiable ({}): {}\n", p.name, p.rule, p.explanation);
   }
@@ -111,13 +108,38 @@ void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const s
   const Eigen::Vector3d t = c.tool_from_camera.translation();
   std::cout << fmt::format("A_C translation ({:.4f}, {:.4f}, {:.4f}) +- ({:.2g}, {:.2g}, {:.2g}) {}\n", t.x(), t.y(), t.z(),
                            c.tool_from_camera_stddev[3], c.tool_from_camera_stddev[4], c.tool_from_camera_stddev[5], unit);
-  std::cout << fmt::format("reprojection RMS {:.4g} -> {:.4g} px (the nominal arm with its best mount and board first)\n",
-                           c.rms_before_px, c.rms_after_px);
-  if (!o.touches.empty()) std::cout << fmt::format("touches: tool point RMS {:.4g} {} from the board's corners\n", c.touch_rms, unit);
+  std::cout << fmt::format("reprojection RMS {:.4g} -> {:.4g} px (the nominal arm with its best mount and {} first)\n",
+                           c.rms_before_px, c.rms_after_px, target);
   for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
+}
+
+// Where the results went.
+void print_outputs(const ArmCameraOptions& o, const std::string& cameras_file) {
   if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
   if (!o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
   std::cout << "A_C written to " << cameras_file << "\n";
+}
+
+void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const std::vector<std::string>& missing,
+           const ArmCameraOptions& o, const std::string& cameras_file) {
+  const CameraArmCalibration& c = r.calibration;
+  if (o.json) {
+    json j = {{"robot", model.name}, {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}, {"pixels", "px"}}},
+              {"instrument", "cameras"}, {"target", "board"}, {"views", r.views}, {"board_not_found", missing},
+              {"touch_rms", c.touch_rms}, {"world_from_board", report::pose_json(c.world_from_target, c.world_from_target_stddev)},
+              {"calibrated_robot", o.out}, {"cameras", cameras_file}, {"report", o.report}};
+    j.update(arm_json(model, c));
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << fmt::format("{}: {} camera views of a {} board, {} identifiable parameters\n", model.name, r.views, o.board,
+                           c.arm.identifiability.kept.size());
+  for (const std::string& m : missing) std::cout << "  board not found: " << m << "\n";
+  print_arm(model, c, "board");
+  if (!o.touches.empty()) {
+    std::cout << fmt::format("touches: tool point RMS {:.4g} {} from the board's corners\n", c.touch_rms, to_string(model.length_unit));
+  }
+  print_outputs(o, cameras_file);
 }
 
 // --report DIR: the camera calibration's report (report/camera_report.hpp), each view named by its image.
@@ -140,7 +162,13 @@ void write_report(const Robot& robot, const pipelines::ArmCameraResult& r, const
   }
 }
 
-int run(const ArmCameraOptions& o) {
+int run_features(const ArmCameraOptions& o);
+
+int run(const ArmCameraOptions& given) {
+  if (given.features) return run_features(given);
+  if (given.square == 0) throw UsageError("--square: the board's square size is needed (or --features: natural features)");
+  ArmCameraOptions o = given;
+  if (o.board.empty()) o.board = "9x6";
   const kv::Board board = parse_board(o.board, o.square);
   const auto robot = load_robot(o.robot);
   const ChainModel& model = robot->model();
@@ -181,6 +209,88 @@ int run(const ArmCameraOptions& o) {
   }
   kv::write_camera_file(cameras_file, kv::in_length_unit(rig, file_unit));  // the file keeps its unit
   print(model, r, missing, o, cameras_file);
+  return 0;
+}
+
+// Natural features: what the images matched, the arm, A_C, and where it all went.
+void print_features(const ChainModel& model, const pipelines::ArmFeatureResult& r, const std::vector<std::string>& unmatched,
+                    const ArmCameraOptions& o, const std::string& cameras_file) {
+  const CameraArmCalibration& c = r.calibration;
+  if (o.json) {
+    json j = {{"robot", model.name}, {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}, {"pixels", "px"}}},
+              {"instrument", "cameras"}, {"target", "natural features"}, {"views", r.views}, {"features", r.features},
+              {"observations", c.observations}, {"rejected_observations", c.rejected}, {"unmatched_images", unmatched},
+              {"calibrated_robot", o.out}, {"cameras", cameras_file}, {"report", o.report}};
+    j.update(arm_json(model, c));
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << fmt::format("{}: {} camera views of {} natural features ({} observations, {} left out as mismatches), {} "
+                           "identifiable parameters\n", model.name, r.views, r.features, c.observations, c.rejected,
+                           c.arm.identifiability.kept.size());
+  for (const std::string& m : unmatched) std::cout << "  matched too little of the first image: " << m << "\n";
+  print_arm(model, c, "features");
+  print_outputs(o, cameras_file);
+}
+
+// The images of every pose, both cameras (natural features need the pair).
+std::vector<pipelines::ArmImages> read_images(const ArmCameraOptions& o, const ChainModel& model, const kv::StereoRig& rig,
+                                              std::vector<std::string>& left_files, std::vector<std::string>& right_files) {
+  if (o.right_images.empty()) throw UsageError("--features: needs --right-images (the stereo pair gives the scale)");
+  const std::vector<Eigen::VectorXd> qs = image_files(o, model, left_files, right_files);
+  std::vector<pipelines::ArmImages> poses;
+  for (std::size_t k = 0; k < qs.size(); ++k) {
+    poses.push_back({qs[k], read_image(left_files[k], &rig.left), read_image(right_files[k], &rig.right)});
+  }
+  return poses;
+}
+
+int run_features(const ArmCameraOptions& o) {
+  if (!o.board.empty() || o.square != 0 || !o.touches.empty()) {
+    throw UsageError("--features: natural features take no --board, --square or --touches");
+  }
+  const auto robot = load_robot(o.robot);
+  const ChainModel& model = robot->model();
+  const std::string file_unit = kv::read_camera_file(o.cameras).length_unit;
+  kv::StereoRig rig = read_rig(o.cameras, model);
+  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (A_C) to start from: give the mount's design value or run hand-eye");
+  CalibrationOptions options;
+  options.terms = terms_named(o.terms);
+  const std::string cameras_file = o.cameras_out.empty() ? o.cameras : o.cameras_out;
+  check_writable({o.out, cameras_file});
+  if (!o.report.empty()) check_output_directory(o.report);
+  std::vector<std::string> left_files, right_files, unmatched;
+  const std::vector<pipelines::ArmImages> poses = read_images(o, model, rig, left_files, right_files);
+  pipelines::ArmFeatureResult r;
+  try {
+    r = pipelines::calibrate_arm_from_features(*robot, rig, poses, options);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--features: ") + e.what());
+  }
+  auto name = [&](std::size_t i) { return i % 2 == 0 ? left_files[i / 2] : right_files[i / 2]; };
+  for (std::size_t i : r.unmatched) unmatched.push_back(name(i));
+  rig.tool_from_left = r.calibration.tool_from_camera;
+  if (!o.report.empty()) {
+    report::CameraReport info;
+    info.features = true;
+    info.images = o.images + " and " + o.right_images;
+    info.board = fmt::format("{} features matched in 4 images or more, {} observations, {} left out as mismatches", r.features,
+                             r.calibration.observations, r.calibration.rejected);
+    for (std::size_t i : r.view_images) info.views.push_back(name(i));
+    info.board_missing = unmatched;
+    info.notes = r.calibration.arm.warnings;
+    for (const std::string& note : report::write_camera_calibration_report(o.report, *robot, r.calibration, info)) {
+      std::cerr << "warning: report: " << note << "\n";
+    }
+  }
+  if (!o.out.empty()) {
+    write_file_atomically(o.out, calibrated_robot_text(model, r.calibration.arm.errors, r.calibration.arm.joint_terms,
+                                                       fmt::format("{} camera views of {} natural features ({}), reprojection RMS "
+                                                                   "{:.4g} -> {:.4g} px", r.views, r.features, o.images,
+                                                                   r.calibration.rms_before_px, r.calibration.rms_after_px)));
+  }
+  kv::write_camera_file(cameras_file, kv::in_length_unit(rig, file_unit));
+  print_features(model, r, unmatched, o, cameras_file);
   return 0;
 }
 
@@ -248,16 +358,18 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   on_vision_run(plan, command, p, run_plan);
 
   auto o = std::make_shared<ArmCameraOptions>();
-  auto* cmd = app.add_subcommand("calibrate", "Identify the arm's errors from its own cameras' images of a fixed board "
-                                              "(with --measurements or --points: kinegen-calibration)");
+  auto* cmd = app.add_subcommand("calibrate", "Identify the arm's errors from its own cameras' images of a fixed board or of "
+                                              "natural features (with --measurements or --points: kinegen-calibration)");
   add_robot_options(cmd, o->robot);
-  cmd->add_option("--images", o->images, "Left-camera images of a fixed board (glob; sorted order)")->required();
+  cmd->add_option("--images", o->images, "Left-camera images of a fixed board or scene (glob; sorted order)")->required();
   cmd->add_option("--right-images", o->right_images, "Right-camera images, paired with the left ones in sorted order");
   cmd->add_option("--poses", o->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
   cmd->add_option("--cameras", o->cameras, "Camera file (intrinsics, stereo extrinsics); A_C is written into it")->required();
   as_output(cmd->add_option("--cameras-out", o->cameras_out, "Write the camera file with A_C here instead"));
-  cmd->add_option("--board", o->board, "Inner corners COLSxROWS");
-  cmd->add_option("--square", o->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
+  cmd->add_option("--board", o->board, "Inner corners COLSxROWS (default 9x6)");
+  cmd->add_option("--square", o->square, "Square size (length unit); needed with a board")->check(finite_in(1e-6, 1e6));
+  cmd->add_flag("--features", o->features, "No board: natural features (SIFT) of whatever the cameras see, their positions "
+                                           "identified with the arm; needs --right-images and the mount's design value in --cameras");
   cmd->add_option("--touches", o->touches, "CSV q1..qn,corner: the tool point held on a board corner (row-major index), "
                                            "which ties the tool to the cameras");
   cmd->add_option("--terms", o->terms, "Joint terms: none, compliance, harmonics or all");

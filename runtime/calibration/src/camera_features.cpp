@@ -311,6 +311,22 @@ std::vector<Observation> without_mismatches(const std::vector<Observation>& obs,
   return kept;
 }
 
+// Mismatches pull the first solution, so the set is chosen again from all
+// observations (`obs` on entry) at each new solution until it settles.
+State solve_without_mismatches(const Robot& robot, const CameraViews& views, std::vector<Observation>& obs,
+                               const std::vector<int>& kept, const std::vector<int>& columns, State x, int max_iterations) {
+  const std::vector<Observation> every = obs;
+  auto same = [](const Observation& a, const Observation& b) { return a.view == b.view && a.slot == b.slot; };
+  for (int round = 0; round < 5; ++round) {
+    const std::vector<Observation> clean =
+        without_mismatches(every, statistics(robot, views, every, kept, columns, x).residuals, views.target.size());
+    if (clean.size() == obs.size() && std::equal(clean.begin(), clean.end(), obs.begin(), same)) break;
+    obs = clean;
+    x = solve(robot, views, obs, kept, columns, x, max_iterations);
+  }
+  return x;
+}
+
 double rms_of(const std::vector<Eigen::Vector2d>& r) {
   double s = 0;
   for (const auto& x : r) s += x.squaredNorm();
@@ -342,19 +358,8 @@ CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraVie
   // Before: the nominal arm with its best mount and features; then everything.
   State before = solve(robot, views, obs, {}, {}, start, max_iterations);
   State x = solve(robot, views, obs, kept, columns, before, max_iterations);
-  // Mismatches pull the first solution, so the set is chosen again from all
-  // observations at each new solution until it settles.
   const std::vector<Observation> every = obs;
-  for (int round = 0; round < 5; ++round) {
-    const std::vector<Observation> clean = without_mismatches(every, statistics(robot, views, every, kept, columns, x).residuals, points);
-    if (clean.size() == obs.size() && std::equal(clean.begin(), clean.end(), obs.begin(), [](const Observation& a, const Observation& b) {
-          return a.view == b.view && a.slot == b.slot;
-        })) {
-      break;
-    }
-    obs = clean;
-    x = solve(robot, views, obs, kept, columns, x, max_iterations);
-  }
+  x = solve_without_mismatches(robot, views, obs, kept, columns, x, max_iterations);
   if (obs.size() < every.size()) before = solve(robot, views, obs, {}, {}, before, max_iterations);
   CameraArmCalibration out;
   const std::vector<int> dropped = unexcited(statistics(robot, views, obs, kept, columns, x).reduced, kept, columns);

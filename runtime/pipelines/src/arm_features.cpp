@@ -103,8 +103,10 @@ ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::Stere
     throw std::invalid_argument(fmt::format("only {} features of the first pose's left image are matched in {} images or more: "
                                             "the scene needs texture the cameras see from every pose", views.target.size(), min_views));
   }
-  for (TargetView& v : per_image) {
-    if (!v.points.empty()) views.views.push_back(std::move(v));
+  for (std::size_t i = 0; i < per_image.size(); ++i) {
+    if (per_image[i].points.empty()) continue;
+    views.views.push_back(std::move(per_image[i]));
+    out.view_images.push_back(i);
   }
   out.views = views.views.size();
   out.features = views.target.size();

@@ -22,13 +22,14 @@ json report_json(const Robot& robot, const CameraArmCalibration& c, const Camera
   for (std::size_t k = 0; k < c.view_rms_px.size(); ++k) {
     views.push_back({{"image", k < info.views.size() ? info.views[k] : ""}, {"rms_px", c.view_rms_px[k]}});
   }
-  return {{"robot", robot.model().name},
+  json j = {{"robot", robot.model().name},
           {"units", {{"length", to_string(robot.model().length_unit)}, {"angle", "rad"}, {"pixels", "px"}}},
           {"instrument", "cameras"},
+          {"target", info.features ? "natural features" : "board"},
           {"images", info.images},
-          {"board", info.board},
+          {info.features ? "features" : "board", info.board},
           {"views", views},
-          {"board_not_found", info.board_missing},
+          {info.features ? "unmatched_images" : "board_not_found", info.board_missing},
           {"touches", info.touches},
           {"reprojection_rms_before_px", c.rms_before_px},
           {"reprojection_rms_after_px", c.rms_after_px},
@@ -36,9 +37,14 @@ json report_json(const Robot& robot, const CameraArmCalibration& c, const Camera
           {"sigma", c.arm.sigma},
           {"termination", to_string(c.arm.termination)},
           {"tool_from_camera", pose_json(c.tool_from_camera, c.tool_from_camera_stddev)},
-          {"world_from_board", pose_json(c.world_from_target, c.world_from_target_stddev)},
           {"parameters", parameters_json(robot, c.arm, corr)},
           {"joint_terms", joint_terms_json(c.arm)}};
+  if (info.features) {
+    j["observations"] = c.observations, j["rejected_observations"] = c.rejected;
+  } else {
+    j["world_from_board"] = pose_json(c.world_from_target, c.world_from_target_stddev);
+  }
+  return j;
 }
 
 // Each view's reprojection RMS, calibrated: bars, or points beyond 200 views.
@@ -66,16 +72,19 @@ std::string html_pose(const char* name, const json& pose, const std::string& uni
 std::string html_page(const Robot& robot, const CameraReport& info, const json& j, bool views_drawn, bool correlation_drawn) {
   const std::string unit = to_string(robot.model().length_unit);
   std::string html = html_head("kinegen calibration report (cameras)");
-  html += fmt::format("<h1>Calibration of {} from its own cameras</h1><p>{} camera views of a board ({}) from {}{}. Lengths in {}, "
+  const char* target = info.features ? "natural features" : "a board";
+  html += fmt::format("<h1>Calibration of {} from its own cameras</h1><p>{} camera views of {} ({}) from {}{}. Lengths in {}, "
                       "angles in rad, image coordinates in px.</p>",
-                      html_escape(robot.model().name), j["views"].size(), html_escape(info.board), html_escape(info.images),
+                      html_escape(robot.model().name), j["views"].size(), target, html_escape(info.board), html_escape(info.images),
                       info.touches ? fmt::format(", and {} touches of board corners by the tool point", info.touches) : "", unit);
   html += fmt::format("<table><tr><th></th><th>reprojection RMS (px)</th></tr><tr><td style='text-align:left'>nominal arm, best mount "
-                      "and board</td><td>{:.4g}</td></tr><tr><td style='text-align:left'>calibrated arm</td><td>{:.4g}</td></tr></table>",
-                      j["reprojection_rms_before_px"].get<double>(), j["reprojection_rms_after_px"].get<double>());
+                      "and {}</td><td>{:.4g}</td></tr><tr><td style='text-align:left'>calibrated arm</td><td>{:.4g}</td></tr></table>",
+                      info.features ? "features" : "board", j["reprojection_rms_before_px"].get<double>(),
+                      j["reprojection_rms_after_px"].get<double>());
   if (info.touches) html += fmt::format("<p>Touches: the tool point {:.4g} {} RMS from the board's corners.</p>", j["touch_rms"].get<double>(), unit);
   if (!info.board_missing.empty()) {
-    html += "<p>No board was found in these images, which were left out:</p><ul>";
+    html += info.features ? "<p>These images matched too little of the first one and were left out:</p><ul>"
+                          : "<p>No board was found in these images, which were left out:</p><ul>";
     for (const auto& f : info.board_missing) html += "<li>" + html_escape(f) + "</li>";
     html += "</ul>";
   }
@@ -85,10 +94,10 @@ std::string html_page(const Robot& robot, const CameraReport& info, const json& 
     html += "</ul>";
   }
   if (views_drawn) html += "<h2>Reprojection per view</h2><p><img src='views.png' alt='views'></p>";
-  html += "<h2>The camera mount and the board</h2><table><tr><th></th><th>x</th><th>y</th><th>z</th><th>std. dev. (translation)</th>"
-          "<th>std. dev. (rotation, rad)</th></tr>" +
-          html_pose("tool_from_camera (A_C)", j["tool_from_camera"], unit) + html_pose("world_from_board", j["world_from_board"], unit) +
-          "</table>";
+  html += std::string(info.features ? "<h2>The camera mount</h2>" : "<h2>The camera mount and the board</h2>") +
+          "<table><tr><th></th><th>x</th><th>y</th><th>z</th><th>std. dev. (translation)</th><th>std. dev. (rotation, rad)</th></tr>" +
+          html_pose("tool_from_camera (A_C)", j["tool_from_camera"], unit) +
+          (info.features ? "" : html_pose("world_from_board", j["world_from_board"], unit)) + "</table>";
   html += html_parameters(j["parameters"]);
   html += html_terms(j["joint_terms"], unit);
   if (correlation_drawn) html += "<h2>Correlation of the identified parameters</h2><p><img src='correlation.png' alt='correlation'></p>";

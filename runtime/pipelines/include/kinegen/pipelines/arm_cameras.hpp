@@ -56,6 +56,7 @@ struct ArmFeatureResult {
   // Images that matched too little of the reference image to be used: 2k is
   // the left image of pose k, 2k + 1 its right one.
   std::vector<std::size_t> unmatched;
+  std::vector<std::size_t> view_images;  // the image of each calibration view, numbered as above
   std::size_t views = 0, features = 0;
 };
 

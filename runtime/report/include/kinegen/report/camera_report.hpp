@@ -22,6 +22,9 @@ struct CameraReport {
   std::vector<std::string> board_missing;  // images in which no board was found (left out)
   std::size_t touches = 0;                 // tool-point touches of board corners
   std::vector<std::string> notes;          // warnings, shown as a list
+  // Natural features instead of a board (CameraViews::unknown_points): `board`
+  // then describes them, and `board_missing` names the images that matched too little.
+  bool features = false;
 };
 
 // A pose with its standard deviations, as report.json and `calibrate --images
