@@ -169,55 +169,10 @@ std::vector<std::string> lost_without_distance(const ChainModel& model, const Id
   return lost;
 }
 
-int run_model(const ModelOptions& o) {
-  const auto robot = load_robot(o.robot);
-  const auto& model = robot->model();
-  const bool points = o.measure == "points", cameras = o.measure == "cameras";
-  const Measurement m = o.measure == "pose" ? Measurement::Pose : Measurement::Position;
-  // Points: two fixed points of unknown position with a known distance between them.
-  // Cameras: a camera on the tool (mount unknown) sees a fixed board (pose unknown); the tool point touches it.
-  const IdentifiabilityReport report = points    ? analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {{0, 1}}))
-                                       : cameras ? analyze_camera_identifiability(model, true)
-                                                 : analyze_identifiability(model, m);
-  std::vector<std::string> lost = points ? lost_without_distance(model, report) : std::vector<std::string>{};
-  if (cameras) {
-    const IdentifiabilityReport alone = analyze_camera_identifiability(model, false);
-    for (int k : report.kept) {
-      if (!alone.parameters[k].kept) lost.push_back(alone.parameters[k].name + ": " + alone.parameters[k].explanation);
-    }
-  }
-  const std::string kind = points    ? "fixed-point (unknown positions, one known distance)"
-                           : cameras ? "camera (board and mount unknown, tool touches on the board)"
-                                     : to_string(m);
+// model's text: each parameter kept or why not, how many are identifiable, and what is lost without a distance or touches.
+void print_model(const ChainModel& model, const IdentifiabilityReport& report, const std::string& kind,
+                 const std::vector<std::string>& lost, bool points, bool cameras, bool features) {
   const int total = static_cast<int>(report.parameters.size());
-  if (o.json) {
-    json parameters = json::array();
-    for (const auto& p : report.parameters) {
-      json entry = {{"name", p.name}, {"frame", p.frame}, {"kept", p.kept}};
-      if (!p.kept) {
-        entry["rule"] = p.rule;
-        entry["explanation"] = p.explanation;
-        entry["absorbed_by"] = combination_json(report, p.absorbed_by);
-        entry["in_kept"] = combination_json(report, p.in_kept);
-      }
-      parameters.push_back(entry);
-    }
-    json out = {{"robot", model.name},
-                {"measurement", points ? "points" : cameras ? "cameras" : to_string(m)},
-                {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}}},
-                {"parameters_total", total},
-                {"identifiable", report.kept.size()},
-                {"full_rank", report.full_rank},
-                {"configurations", report.configurations},
-                {"singular_values", std::vector<double>(report.singular_values.data(),
-                                                        report.singular_values.data() + report.singular_values.size())},
-                {"condition_number", report.condition_number},
-                {"parameters", parameters}};
-    if (points) out["lost_without_distance"] = lost;
-    if (cameras) out["lost_without_touches"] = lost;
-    std::cout << out.dump(2) << "\n";
-    return 0;
-  }
   std::cout << fmt::format("{}: error model with {} parameters (E0 after the base, E1..E{} after each link), {} "
                            "measurements\n",
                            model.name, total, model.dof(), kind);
@@ -228,8 +183,10 @@ int run_model(const ModelOptions& o) {
       std::cout << fmt::format("  {:<8} eliminated ({}): {}\n", p.name, p.rule, p.explanation);
     }
   }
-  if (cameras) {
-    std::cout << fmt::format("{} of {} parameters are identifiable from camera views and touches\n", report.kept.size(), total);
+  if (cameras || features) {
+    std::cout << fmt::format("{} of {} parameters are identifiable from camera views{}\n", report.kept.size(), total,
+                             cameras ? " and touches" : " of natural features (the features absorb E_0 as a board's pose does; "
+                                                        "one camera would also lose the scale)");
   } else if (points) {
     std::cout << fmt::format("{} of {} parameters are identifiable from contacts at fixed points ({} configurations held at 2 "
                              "sampled points, their positions unknown); condition number of the kept columns with the points "
@@ -244,6 +201,61 @@ int run_model(const ModelOptions& o) {
   for (const std::string& l : lost) {
     std::cout << (points ? "without a known distance" : "without touches") << ", also not identifiable: " << l << "\n";
   }
+}
+
+int run_model(const ModelOptions& o) {
+  const auto robot = load_robot(o.robot);
+  const auto& model = robot->model();
+  const bool points = o.measure == "points", cameras = o.measure == "cameras", features = o.measure == "features";
+  const Measurement m = o.measure == "pose" ? Measurement::Pose : Measurement::Position;
+  // Points: two fixed points of unknown position with a known distance between them.
+  // Cameras: a camera on the tool (mount unknown) sees a fixed board (pose unknown); the tool point touches it.
+  // Features: the cameras see natural features of unknown position (no touches); a board's analysis without touches.
+  const IdentifiabilityReport report = points     ? analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {{0, 1}}))
+                                       : cameras  ? analyze_camera_identifiability(model, true)
+                                       : features ? analyze_camera_identifiability(model, false)
+                                                  : analyze_identifiability(model, m);
+  std::vector<std::string> lost = points ? lost_without_distance(model, report) : std::vector<std::string>{};
+  if (cameras) {
+    const IdentifiabilityReport alone = analyze_camera_identifiability(model, false);
+    for (int k : report.kept) {
+      if (!alone.parameters[k].kept) lost.push_back(alone.parameters[k].name + ": " + alone.parameters[k].explanation);
+    }
+  }
+  const std::string kind = points     ? "fixed-point (unknown positions, one known distance)"
+                           : cameras  ? "camera (board and mount unknown, tool touches on the board)"
+                           : features ? "camera (natural features of unknown position seen by a stereo pair, mount unknown)"
+                                      : to_string(m);
+  const int total = static_cast<int>(report.parameters.size());
+  if (o.json) {
+    json parameters = json::array();
+    for (const auto& p : report.parameters) {
+      json entry = {{"name", p.name}, {"frame", p.frame}, {"kept", p.kept}};
+      if (!p.kept) {
+        entry["rule"] = p.rule;
+        entry["explanation"] = p.explanation;
+        entry["absorbed_by"] = combination_json(report, p.absorbed_by);
+        entry["in_kept"] = combination_json(report, p.in_kept);
+      }
+      parameters.push_back(entry);
+    }
+    json out = {{"robot", model.name},
+                {"measurement", points ? "points" : cameras ? "cameras" : features ? "features" : to_string(m)},
+                {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}}},
+                {"parameters_total", total},
+                {"identifiable", report.kept.size()},
+                {"full_rank", report.full_rank},
+                {"configurations", report.configurations},
+                {"singular_values", std::vector<double>(report.singular_values.data(),
+                                                        report.singular_values.data() + report.singular_values.size())},
+                {"condition_number", report.condition_number},
+                {"parameters", parameters}};
+    if (points) out["lost_without_distance"] = lost;
+    if (cameras) out["lost_without_touches"] = lost;
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  print_model(model, report, kind, lost, points, cameras, features);
   return 0;
 }
 
@@ -420,8 +432,9 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   add_robot_options(model_cmd, model->robot);
   model_cmd->add_option("--measure", model->measure, "position, pose, points (the tool held at fixed points of unknown "
                                                      "position, a known distance between two) or cameras (a camera on the "
-                                                     "tool sees a fixed board; the tool touches it)")
-      ->check(CLI::IsMember({"position", "pose", "points", "cameras"}));
+                                                     "tool sees a fixed board; the tool touches it) or features (a stereo "
+                                                     "pair on the tool sees natural features of unknown position)")
+      ->check(CLI::IsMember({"position", "pose", "points", "cameras", "features"}));
   model_cmd->add_flag("--json", model->json, "Print one JSON object");
   on_run(model_cmd, command, model, run_model);
 

@@ -118,3 +118,18 @@ TEST(CliArmFeatures, RenderedViewsOfTheWorkSiteCalibrateTheArmWithoutABoard) {
 }
 
 }  // namespace
+
+namespace {
+
+// model --measure features: a board's analysis without touches (the features absorb E_0 as its pose does).
+TEST(CliArmFeatures, ModelSaysWhatNaturalFeaturesCannotIdentify) {
+  const auto r = test_support::run_process(std::string(KINEGEN_CLI) + " model ta40 --measure features --json 2>&1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["measurement"], "features");
+  EXPECT_EQ(j["identifiable"], 18);  // the 21 of a board with touches, less the last frame's translations
+  const auto text = test_support::run_process(std::string(KINEGEN_CLI) + " model ta40 --measure features 2>&1");
+  EXPECT_NE(text.out.find("identifiable from camera views of natural features"), std::string::npos) << text.out;
+}
+
+}  // namespace
