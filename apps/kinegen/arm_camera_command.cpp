@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <opencv2/imgproc.hpp>
 
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/io/calibrated_file.hpp"
@@ -239,8 +240,14 @@ std::vector<pipelines::ArmImages> read_images(const ArmCameraOptions& o, const C
   if (o.right_images.empty()) throw UsageError("--features: needs --right-images (the stereo pair gives the scale)");
   const std::vector<Eigen::VectorXd> qs = image_files(o, model, left_files, right_files);
   std::vector<pipelines::ArmImages> poses;
+  auto grey = [](const cv::Mat& image) {  // SIFT needs no colour: a third of the memory for a long campaign
+    cv::Mat g;
+    if (image.channels() == 1) return image;
+    cv::cvtColor(image, g, image.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    return g;
+  };
   for (std::size_t k = 0; k < qs.size(); ++k) {
-    poses.push_back({qs[k], read_image(left_files[k], &rig.left), read_image(right_files[k], &rig.right)});
+    poses.push_back({qs[k], grey(read_image(left_files[k], &rig.left)), grey(read_image(right_files[k], &rig.right))});
   }
   return poses;
 }

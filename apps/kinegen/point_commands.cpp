@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
@@ -38,11 +39,16 @@ json eliminated_json(const IdentifiabilityReport& report) {
   return out;
 }
 
+bool held_by_prior(const CalibrationResult& r, const std::string& name) {
+  return std::find(r.held_by_prior.begin(), r.held_by_prior.end(), name) != r.held_by_prior.end();
+}
+
 json parameters_json(const ChainModel& model, const CalibrationResult& r) {
   json out = json::array();
   for (int k : r.identifiability.kept) {
     out.push_back({{"name", error_parameter_name(k)}, {"estimate", r.errors[k]}, {"stddev", r.stddev[k]},
                    {"unit", is_rotation_parameter(k) ? "rad" : to_string(model.length_unit)}});
+    if (held_by_prior(r, error_parameter_name(k))) out.back()["held_by_prior"] = true;  // its stddev is the prior's, not the data's
   }
   return out;
 }
@@ -75,7 +81,8 @@ std::string prior_text(const CalibrationResult& r) {
 
 json prior_json(const CalibrationResult& r) {
   if (r.prior == Prior::None) return {{"kind", to_string(r.prior)}};
-  return {{"kind", to_string(r.prior)}, {"effective_parameters", r.effective_parameters}, {"held_at_nominal", r.held_by_prior}};
+  return {{"kind", to_string(r.prior)}, {"parameters", r.prior_parameters}, {"effective_parameters", r.effective_parameters},
+          {"held_at_nominal", r.held_by_prior}};
 }
 
 void print(const ChainModel& model, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
@@ -87,6 +94,10 @@ void print(const ChainModel& model, const PointContacts& contacts, const std::ve
     if (!p.kept) std::cout << fmt::format("  {:<8} not identifiable ({}): {}\n", p.name, p.rule, p.explanation);
   }
   for (int k : c.arm.identifiability.kept) {
+    if (held_by_prior(c.arm, error_parameter_name(k))) {
+      std::cout << fmt::format("  {:<8} held at nominal by the prior (the contacts determine it less than 5 %)\n", error_parameter_name(k));
+      continue;
+    }
     std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), c.arm.errors[k], c.arm.stddev[k],
                              is_rotation_parameter(k) ? "rad" : unit);
   }

@@ -118,7 +118,7 @@ TEST_P(MukcaSockets, MatchesTheSourcesCalibratedUrdfOnHeldOutPlacements) {
   EXPECT_LT(c.ours.distance, 1.02 * c.source.distance);
   EXPECT_LT(c.ours.spread, 0.1 * c.before.spread);
   // The prior holds what the contacts barely determine (panda_3: the joint
-  // frames' z offsets and eps_p6, whose least-squares stddev is 0.07 rad).
+  // frames' z offsets and eps_x6; least squares gives eps_p6 a stddev of 0.07 rad).
   EXPECT_FALSE(c.fit.arm.held_by_prior.empty());
   EXPECT_LT(c.fit.arm.effective_parameters, c.fit.arm.prior_parameters);
 }

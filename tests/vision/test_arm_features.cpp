@@ -97,7 +97,7 @@ TEST(ArmFeatures, RefusesWhatCannotBeSolved) {
     pipelines::calibrate_arm_from_features(*robot, rig, poses, {});
     ADD_FAILURE() << "a blank scene accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("match the first pose's left image"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the first pose's left image has 0 SIFT keypoints"), std::string::npos) << e.what();
   }
   poses[3].right = cv::Mat();
   EXPECT_THROW(pipelines::calibrate_arm_from_features(*robot, rig, poses, {}), std::invalid_argument);

@@ -27,6 +27,8 @@ struct Observation {
 
 // The tool pose of one view at the current arm parameters and at each of them
 // moved by +-step: computed once per state for all of the view's features.
+// A cache the view's costs share: safe because Ceres evaluates them on one
+// thread (run_levenberg_marquardt leaves num_threads at 1).
 class ViewPoses {
  public:
   ViewPoses(const Robot& robot, const Eigen::VectorXd& q, const std::vector<int>& kept, Eigen::MatrixXd basis)
@@ -211,8 +213,9 @@ State solve(const Robot& robot, const CameraViews& views, const std::vector<Obse
 // At x: every observation's residual, and the arm's reduced information (the
 // Schur complement of the points) over [kept, mount, terms].
 struct Statistics {
-  std::vector<Eigen::Vector2d> residuals;
+  std::vector<Eigen::Vector2d> residuals;  // infinite for a feature behind the camera
   Eigen::MatrixXd reduced;
+  int behind = -1;  // the first such observation
 };
 
 Statistics statistics(const Robot& robot, const CameraViews& views, const std::vector<Observation>& obs, const std::vector<int>& kept,
@@ -232,7 +235,11 @@ Statistics statistics(const Robot& robot, const CameraViews& views, const std::v
     if (t > 0) jac.push_back(Jt.data());
     const std::vector<double*> blocks = blocks_of(x, obs[k].point);
     Eigen::Vector2d r;
-    if (!c.costs[k]->Evaluate(blocks.data(), r.data(), jac.data())) throw std::runtime_error("features: a feature left the image");
+    if (!c.costs[k]->Evaluate(blocks.data(), r.data(), jac.data())) {  // behind the camera: no residual, no information
+      s.residuals.push_back(Eigen::Vector2d::Constant(INFINITY));
+      if (s.behind < 0) s.behind = static_cast<int>(k);
+      continue;
+    }
     Eigen::MatrixXd Ja(2, a);
     Ja << Jg, Jm, Jt;
     Haa += Ja.transpose() * Ja;
@@ -246,6 +253,13 @@ Statistics statistics(const Robot& robot, const CameraViews& views, const std::v
     s.reduced -= Hap[p] * Hpp[p].ldlt().solve(Hap[p].transpose());
   }
   return s;
+}
+
+// The features some observation sees.
+std::size_t used_points(const std::vector<Observation>& obs, std::size_t points) {
+  std::vector<char> used(points, 0);
+  for (const Observation& o : obs) used[o.point] = 1;
+  return static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
 }
 
 // Every kept parameter and the mount must be excited (named otherwise); returns
@@ -265,7 +279,8 @@ std::vector<int> unexcited(const Eigen::MatrixXd& reduced, const std::vector<int
       terms.push_back(columns[col - g - 6]);
       continue;
     }
-    names += (names.empty() ? "" : ", ") + (col < g ? error_parameter_name(kept[col]) : std::string("the camera mount"));
+    static const char* const mount[] = {"A_C rotation x", "A_C rotation y", "A_C rotation z", "A_C x", "A_C y", "A_C z"};
+    names += (names.empty() ? "" : ", ") + (col < g ? error_parameter_name(kept[col]) : std::string(mount[col - g]));
   }
   if (!names.empty()) {
     throw std::invalid_argument("these views of the features leave " + std::to_string(root.cols() - qr.rank() - terms.size()) +
@@ -329,8 +344,11 @@ State solve_without_mismatches(const Robot& robot, const CameraViews& views, std
 
 double rms_of(const std::vector<Eigen::Vector2d>& r) {
   double s = 0;
-  for (const auto& x : r) s += x.squaredNorm();
-  return std::sqrt(s / std::max<std::size_t>(1, 2 * r.size()));
+  std::size_t n = 0;
+  for (const auto& x : r) {
+    if (x.allFinite()) s += x.squaredNorm(), n += 2;
+  }
+  return std::sqrt(s / std::max<std::size_t>(1, n));
 }
 
 }  // namespace
@@ -343,7 +361,7 @@ CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraVie
   }
   if (!views.touches.empty()) throw std::invalid_argument("natural features take no touches (a touch names a board corner)");
   std::vector<Observation> obs = observations_of(views);
-  const std::size_t points = views.target.size();
+  const std::size_t points = used_points(obs, views.target.size());  // seen twice or more
   const int g = static_cast<int>(kept.size());
   State start;
   start.mount = frame_parameters(views.tool_from_camera);
@@ -369,9 +387,15 @@ CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraVie
     out.arm.warnings.push_back(std::to_string(dropped.size()) + " joint-term column(s) move nothing these views see and are left out");
   }
   const Statistics s = statistics(robot, views, obs, kept, columns, x);
+  if (s.behind >= 0) {
+    const Observation& o = obs[s.behind];
+    throw std::invalid_argument("features: at the solution, feature " + std::to_string(o.point) + " is behind camera " +
+                                std::to_string(views.views[o.view].camera) + " in view " + std::to_string(o.view) +
+                                " (a mismatched track?)");
+  }
   unexcited(s.reduced, kept, columns);
   const int n = robot.model().dof(), t = static_cast<int>(columns.size()), a = g + 6 + t;
-  const int dof = std::max(1, static_cast<int>(2 * obs.size()) - a - 3 * static_cast<int>(points));
+  const int dof = std::max(1, static_cast<int>(2 * obs.size()) - a - 3 * static_cast<int>(used_points(obs, views.target.size())));
   double squares = 0;
   for (const auto& r : s.residuals) squares += r.squaredNorm();
   const double sigma = std::sqrt(squares / dof);
@@ -384,7 +408,8 @@ CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraVie
   for (std::size_t v = 0; v < views.views.size(); ++v) out.view_rms_px[v] = std::sqrt(out.view_rms_px[v] / std::max(1, per_view[v]));
   out.tool_from_camera = frame_isometry(x.mount);
   for (int i = 0; i < 6; ++i) out.tool_from_camera_stddev[i] = std::sqrt(covariance(g + i, g + i));
-  out.points = x.points;
+  out.points.assign(x.points.size(), Eigen::Vector3d::Constant(NAN));  // NaN: no observation of it was kept
+  for (const Observation& o : obs) out.points[o.point] = x.points[o.point];
   out.observations = obs.size();
   out.rejected = all - obs.size();
   if (out.rejected > 0) {

@@ -19,30 +19,40 @@ Eigen::VectorXd stacked(const ArmProblem& problem, const ArmSolution& x) {
 }
 
 // One linearization: the data's precision H (information over the noise
-// variance) and least-squares point t0. MacKay's updates of the prior
-// precisions `alpha` (entries at `at`; the others 0, a flat prior) until they
-// settle: alpha_i = gamma_i / theta_i^2, gamma_i = 1 - alpha_i Sigma_ii, with
-// theta the posterior mean and Sigma = (H + diag alpha)^-1; at most `held`.
+// variance) and b = H t0, t0 the least-squares point of the quadratic model.
+// MacKay's updates of the prior precisions `alpha` (entries at `at`; the
+// others 0, a flat prior) until they settle: alpha_i = gamma_i / theta_i^2,
+// gamma_i = 1 - alpha_i Sigma_ii, with theta = Sigma b the posterior mean and
+// Sigma = (H + diag alpha)^-1; alpha_i kept between low_i and high_i.
 // Returns the gammas.
-std::vector<double> update_precisions(const Eigen::MatrixXd& H, const Eigen::VectorXd& t0, const std::vector<int>& at,
-                                      double held, Eigen::VectorXd& alpha) {
+std::vector<double> update_precisions(const Eigen::MatrixXd& H, const Eigen::VectorXd& b, const std::vector<int>& at,
+                                      const Eigen::VectorXd& low, const Eigen::VectorXd& high, Eigen::VectorXd& alpha) {
   std::vector<double> gamma(at.size(), 1.0);
   for (int iteration = 0; iteration < 500; ++iteration) {
     const Eigen::MatrixXd A = H + Eigen::MatrixXd(alpha.asDiagonal());
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
     const Eigen::MatrixXd sigma = ldlt.solve(Eigen::MatrixXd::Identity(A.rows(), A.cols()));
-    const Eigen::VectorXd theta = t0 - ldlt.solve(alpha.cwiseProduct(t0));
+    const Eigen::VectorXd theta = ldlt.solve(b);
     double change = 0;
     for (std::size_t i = 0; i < at.size(); ++i) {
       const int k = at[i];
       gamma[i] = std::clamp(1 - alpha[k] * sigma(k, k), 0.0, 1.0);
-      const double next = std::clamp(std::max(gamma[i], 1e-12) / (theta[k] * theta[k] + 1e-300), 1e-12, held);
+      const double next = std::clamp(std::max(gamma[i], 1e-12) / (theta[k] * theta[k] + 1e-300), low[k], high[k]);
       change = std::max(change, std::abs(std::log(next / alpha[k])));
       alpha[k] = next;
     }
     if (change < 1e-6) break;
   }
   return gamma;
+}
+
+// The information of the data alone (the prior's rows left out) at x.
+Eigen::MatrixXd data_information(const Robot& robot, const ArmProblem& problem, const ArmSolution& x) {
+  ArmProblem data = problem;
+  data.prior.clear();
+  ArmSolution at = x;
+  arm_statistics(robot, data, at);
+  return at.information;
 }
 
 }  // namespace
@@ -54,25 +64,28 @@ Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, Ar
   // and a prior precision alpha is the residual weight sigma sqrt(alpha).
   const double sigma = std::max(x.sigma, 1e-150);
   const std::vector<int> at = prior_positions(problem, x);
-  Eigen::VectorXd alpha = Eigen::VectorXd::Zero(x.information.rows());
-  for (int k : at) alpha[k] = 1e-6;  // weak: no parameter of the arm is held at first
-  const double held = 1e8 / (sigma * sigma);  // a residual weight of 1e4: held at nominal
+  // Bounds relative to each parameter's own precision from the data (so that
+  // they do not depend on its unit): weak at first, and at most 1e8 times
+  // the data's (held at nominal).
+  const Eigen::VectorXd own = x.information.diagonal().cwiseMax(1e-300) / (sigma * sigma);
+  Eigen::VectorXd alpha = Eigen::VectorXd::Zero(own.size()), low = alpha, high = alpha;
+  for (int k : at) alpha[k] = 1e-6 * own[k], low[k] = 1e-12 * own[k], high[k] = 1e8 * own[k];
   Relevance out;
+  int iterations = x.iterations;
   for (int round = 0; round < 3; ++round) {
-    // Linearized at x (the posterior mode of the previous prior): the data's
-    // information, and the least-squares point of the quadratic model there
-    // (at the mode the data's gradient balances the prior's, w^2 theta).
-    Eigen::MatrixXd H = x.information;
-    Eigen::VectorXd w2 = Eigen::VectorXd::Zero(H.rows());
-    for (std::size_t i = 0; i < problem.prior.size(); ++i) w2[at[i]] = problem.prior[i] * problem.prior[i];
-    H -= Eigen::MatrixXd(w2.asDiagonal());
+    // Linearized at x (the posterior mode of the previous prior): at the mode
+    // the data's gradient balances the prior's, w^2 theta, so H t0 = H mode + w^2 mode.
+    const Eigen::MatrixXd H = data_information(robot, problem, x) / (sigma * sigma);
     const Eigen::VectorXd mode = stacked(problem, x);
-    const Eigen::VectorXd t0 = mode + H.ldlt().solve(w2.cwiseProduct(mode));
-    out.determined = update_precisions(H / (sigma * sigma), t0, at, held, alpha);
+    Eigen::VectorXd b = H * mode;
+    for (std::size_t i = 0; i < problem.prior.size(); ++i) b[at[i]] += problem.prior[i] * problem.prior[i] * mode[at[i]] / (sigma * sigma);
+    out.determined = update_precisions(H, b, at, low, high, alpha);
     problem.prior.assign(at.size(), 0);
     for (std::size_t i = 0; i < at.size(); ++i) problem.prior[i] = sigma * std::sqrt(alpha[at[i]]);
     x = solve_arm(robot, problem, x, max_iterations, true);
+    iterations += x.iterations;
   }
+  x.iterations = iterations;  // every solve's
   out.effective = 0;
   for (double g : out.determined) out.effective += g;
   return out;

@@ -1,6 +1,7 @@
 #include "kinegen/kinematics/joint_terms.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "kinegen/kinematics/numeric_reference.hpp"
@@ -42,6 +43,7 @@ Eigen::VectorXd joint_term_coefficients(const JointTerms& terms, int dof) {
 
 std::string joint_term_coefficient_name(int index, int dof) {
   static const char* const kinds[] = {"compliance", "sine", "cosine"};
+  if (index < 0 || index >= 3 * dof) throw std::out_of_range("joint term coefficient " + std::to_string(index) + " of " + std::to_string(3 * dof));
   return std::string(kinds[index / dof]) + "_" + std::to_string(index % dof + 1);
 }
 

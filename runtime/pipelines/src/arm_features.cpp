@@ -35,6 +35,10 @@ using Observations = std::vector<std::pair<std::size_t, Eigen::Vector2d>>;  // (
 // image that matches the reference (the others go to `unmatched`).
 std::vector<Observations> match_to_reference(const std::vector<ArmImages>& poses, std::vector<std::size_t>& unmatched) {
   const kv::Features reference = kv::detect_sift(poses[0].left, kKeypoints);
+  if (reference.keypoints.size() < 20) {
+    throw std::invalid_argument(fmt::format("the first pose's left image has {} SIFT keypoints (a uniform or empty image?): the "
+                                            "features are taken from it", reference.keypoints.size()));
+  }
   std::vector<Observations> tracks(reference.keypoints.size());
   for (std::size_t k = 0; k < tracks.size(); ++k) {
     tracks[k].push_back({0, Eigen::Vector2d(reference.keypoints[k].pt.x, reference.keypoints[k].pt.y)});
@@ -72,8 +76,8 @@ ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::Stere
   }
   ArmFeatureResult out;
   const std::vector<Observations> tracks = match_to_reference(poses, out.unmatched);
-  std::vector<char> seen(poses.size(), 0);
-  for (std::size_t i = 0; i < 2 * poses.size(); ++i) seen[i / 2] |= std::find(out.unmatched.begin(), out.unmatched.end(), i) == out.unmatched.end();
+  std::vector<char> seen(poses.size(), 0);  // a pose counts when an image of it other than the reference matched
+  for (std::size_t i = 1; i < 2 * poses.size(); ++i) seen[i / 2] |= std::find(out.unmatched.begin(), out.unmatched.end(), i) == out.unmatched.end();
   const int matched = static_cast<int>(std::count(seen.begin(), seen.end(), 1));
   if (matched < minimum_poses) {
     throw std::invalid_argument(fmt::format("the images of {} of {} arm poses match the first pose's left image, fewer than the {} "
@@ -83,6 +87,7 @@ ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::Stere
   views.cameras = rig_cameras(rig);
   views.unknown_points = true;
   views.tool_from_camera = rig.tool_from_left;
+  std::size_t untriangulated = 0;  // matched tracks whose rays the nominal poses do not cross in front of the cameras
   std::vector<TargetView> per_image(2 * poses.size());
   for (std::size_t i = 0; i < per_image.size(); ++i) per_image[i] = {poses[i / 2].q, static_cast<int>(i % 2), {}, {}};
   for (const Observations& track : tracks) {
@@ -94,10 +99,18 @@ ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::Stere
       pixels.push_back(pixel);
     }
     const kv::TriangulatedPoint start = kv::triangulate(cameras, pixels, 1.0);
-    if (!start.valid) continue;
+    if (!start.valid) {
+      ++untriangulated;
+      continue;
+    }
     const int feature = static_cast<int>(views.target.size());
     views.target.push_back(start.point);
     for (const auto& [image, pixel] : track) per_image[image].points.push_back(feature), per_image[image].pixels.push_back(pixel);
+  }
+  if (views.target.size() < 20 && untriangulated > views.target.size()) {
+    throw std::invalid_argument(fmt::format("{} features are matched in {} images or more, but the nominal arm poses triangulate only "
+                                            "{} of them: are --poses, the left and right images and the camera file's "
+                                            "tool_from_left right?", untriangulated + views.target.size(), min_views, views.target.size()));
   }
   if (views.target.size() < 20) {
     throw std::invalid_argument(fmt::format("only {} features of the first pose's left image are matched in {} images or more: "

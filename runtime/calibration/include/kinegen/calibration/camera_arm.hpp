@@ -74,8 +74,9 @@ struct CameraArmCalibration {
   double rms_before_px = 0, rms_after_px = 0;
   double touch_rms = 0;  // the touches' tool point against the target's points (length unit), calibrated
   std::vector<double> view_rms_px;  // per view, calibrated
-  // unknown_points: the features' identified positions (world frame), and the
-  // observations left out as mismatches (beyond 5 robust sigmas of the pixels).
+  // unknown_points: the features' identified positions (world frame; NaN for
+  // one no kept observation sees), the observations used, and those left out
+  // as mismatches (beyond 5 robust sigmas of the pixels).
   std::vector<Eigen::Vector3d> points;
   std::size_t observations = 0, rejected = 0;
 };
