@@ -36,6 +36,8 @@ if [ $# -eq 0 ]; then
   slow+='|FixedPoints\.TwoSocketsFiftyMillimetresApart|CameraArm\.StereoViewsOfAFixedBoard'
   slow+='|Vision\.CalibrationRecoversRenderedIntrinsicsAndBaseline|Vision\.HandEyeCalibrationRecoversTheCameraMount'
   slow+='|Vision\.RenderedStereoMatchesAreCorrect|Vision\.RenderingIsDeterministic'
+  # Rendering and SIFT again (the natural-features campaign; its solver runs in CameraArm.StereoViewsOfNaturalFeatures).
+  slow+='|ArmFeatures\.RenderedViewsOfTheWorkSite'
   # A check of the release build's objects (the README's test command runs it):
   # clang at -O1 keeps some inline templates of the AVX2 file out of line, as
   # weak symbols that only that file's Batch<4> types instantiate.
