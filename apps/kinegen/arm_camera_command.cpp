@@ -163,6 +163,41 @@ void write_report(const Robot& robot, const pipelines::ArmCameraResult& r, const
   }
 }
 
+// What a board's and the features' calibrations start from, all checked before any image is read: the
+// robot, the rig in the robot's length unit (and the file's own unit, which the written file keeps), the
+// options, and where A_C goes.
+struct CameraInputs {
+  std::unique_ptr<Robot> robot;
+  kv::StereoRig rig;
+  std::string file_unit, cameras_file;
+  CalibrationOptions options;
+};
+
+CameraInputs camera_inputs(const ArmCameraOptions& o) {
+  CameraInputs in;
+  in.robot = load_robot(o.robot);
+  in.file_unit = kv::read_camera_file(o.cameras).length_unit;
+  in.rig = read_rig(o.cameras, in.robot->model());  // --square, the touches and the arm are in the robot's unit
+  in.options.terms = terms_named(o.terms);
+  in.cameras_file = o.cameras_out.empty() ? o.cameras : o.cameras_out;
+  check_writable({o.out, in.cameras_file});
+  if (!o.report.empty()) check_output_directory(o.report);  // before the images are read and the arm solved
+  return in;
+}
+
+// The calibrated robot (`source` says what it came from) and the camera file with the identified A_C,
+// after the report (written whole or not at all, before the files checked writable above).
+void write_outputs(CameraInputs& in, const ArmCameraOptions& o, const CameraArmCalibration& c, const std::string& source) {
+  if (!o.out.empty()) {
+    write_file_atomically(o.out, calibrated_robot_text(in.robot->model(), c.arm.errors, c.arm.joint_terms,
+                                                       fmt::format("{}, reprojection RMS {:.4g} -> {:.4g} px", source,
+                                                                   c.rms_before_px, c.rms_after_px)));
+  }
+  in.rig.has_tool_from_left = true;
+  in.rig.tool_from_left = c.tool_from_camera;
+  kv::write_camera_file(in.cameras_file, kv::in_length_unit(in.rig, in.file_unit));  // the file keeps its unit
+}
+
 int run_features(const ArmCameraOptions& o);
 
 int run(const ArmCameraOptions& given) {
@@ -171,18 +206,11 @@ int run(const ArmCameraOptions& given) {
   ArmCameraOptions o = given;
   if (o.board.empty()) o.board = "9x6";
   const kv::Board board = parse_board(o.board, o.square);
-  const auto robot = load_robot(o.robot);
-  const ChainModel& model = robot->model();
-  const std::string file_unit = kv::read_camera_file(o.cameras).length_unit;
-  kv::StereoRig rig = read_rig(o.cameras, model);  // --square, the touches and the arm are in the robot's unit
-  CalibrationOptions options;
-  options.terms = terms_named(o.terms);
+  CameraInputs in = camera_inputs(o);
+  const ChainModel& model = in.robot->model();
   const std::vector<TargetTouch> touches = read_touches(o.touches, model);
-  const std::string cameras_file = o.cameras_out.empty() ? o.cameras : o.cameras_out;
-  check_writable({o.out, cameras_file});
-  if (!o.report.empty()) check_output_directory(o.report);  // before the images are read and the arm solved
   std::vector<std::string> left_files, right_files, missing;
-  const std::vector<pipelines::ArmCameraPose> poses = read_poses(o, model, rig, board, left_files, right_files);
+  const std::vector<pipelines::ArmCameraPose> poses = read_poses(o, model, in.rig, board, left_files, right_files);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (!poses[k].left) missing.push_back(left_files[k]);
   }
@@ -192,24 +220,15 @@ int run(const ArmCameraOptions& given) {
   }
   pipelines::ArmCameraResult r;
   try {
-    r = pipelines::calibrate_arm_from_cameras(*robot, rig, board, poses, touches, options);
+    r = pipelines::calibrate_arm_from_cameras(*in.robot, in.rig, board, poses, touches, in.options);
   } catch (const std::invalid_argument& e) {
     std::string names;
     for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
     throw UsageError(std::string(e.what()) + (missing.empty() ? "" : " (no board in: " + names + ")"));
   }
-  rig.has_tool_from_left = true;
-  rig.tool_from_left = r.calibration.tool_from_camera;
-  // The report first: written whole or not at all, before the files checked writable above.
-  if (!o.report.empty()) write_report(*robot, r, poses, left_files, right_files, missing, o, touches.size());
-  if (!o.out.empty()) {
-    write_file_atomically(o.out, calibrated_robot_text(model, r.calibration.arm.errors, r.calibration.arm.joint_terms,
-                                                       fmt::format("{} camera views ({}), reprojection RMS {:.4g} -> {:.4g} px",
-                                                                   r.views, o.images, r.calibration.rms_before_px,
-                                                                   r.calibration.rms_after_px)));
-  }
-  kv::write_camera_file(cameras_file, kv::in_length_unit(rig, file_unit));  // the file keeps its unit
-  print(model, r, missing, o, cameras_file);
+  if (!o.report.empty()) write_report(*in.robot, r, poses, left_files, right_files, missing, o, touches.size());
+  write_outputs(in, o, r.calibration, fmt::format("{} camera views ({})", r.views, o.images));
+  print(model, r, missing, o, in.cameras_file);
   return 0;
 }
 
@@ -256,27 +275,21 @@ int run_features(const ArmCameraOptions& o) {
   if (!o.board.empty() || o.square != 0 || !o.touches.empty()) {
     throw UsageError("--features: natural features take no --board, --square or --touches");
   }
-  const auto robot = load_robot(o.robot);
-  const ChainModel& model = robot->model();
-  const std::string file_unit = kv::read_camera_file(o.cameras).length_unit;
-  kv::StereoRig rig = read_rig(o.cameras, model);
-  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (A_C) to start from: give the mount's design value or run hand-eye");
-  CalibrationOptions options;
-  options.terms = terms_named(o.terms);
-  const std::string cameras_file = o.cameras_out.empty() ? o.cameras : o.cameras_out;
-  check_writable({o.out, cameras_file});
-  if (!o.report.empty()) check_output_directory(o.report);
+  CameraInputs in = camera_inputs(o);
+  const ChainModel& model = in.robot->model();
+  if (!in.rig.has_tool_from_left) {
+    throw UsageError(o.cameras + ": no tool_from_left (A_C) to start from: give the mount's design value or run hand-eye");
+  }
   std::vector<std::string> left_files, right_files, unmatched;
-  const std::vector<pipelines::ArmImages> poses = read_images(o, model, rig, left_files, right_files);
+  const std::vector<pipelines::ArmImages> poses = read_images(o, model, in.rig, left_files, right_files);
   pipelines::ArmFeatureResult r;
   try {
-    r = pipelines::calibrate_arm_from_features(*robot, rig, poses, options);
+    r = pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--features: ") + e.what());
   }
   auto name = [&](std::size_t i) { return i % 2 == 0 ? left_files[i / 2] : right_files[i / 2]; };
   for (std::size_t i : r.unmatched) unmatched.push_back(name(i));
-  rig.tool_from_left = r.calibration.tool_from_camera;
   if (!o.report.empty()) {
     report::CameraReport info;
     info.features = true;
@@ -286,18 +299,12 @@ int run_features(const ArmCameraOptions& o) {
     for (std::size_t i : r.view_images) info.views.push_back(name(i));
     info.board_missing = unmatched;
     info.notes = r.calibration.arm.warnings;
-    for (const std::string& note : report::write_camera_calibration_report(o.report, *robot, r.calibration, info)) {
+    for (const std::string& note : report::write_camera_calibration_report(o.report, *in.robot, r.calibration, info)) {
       std::cerr << "warning: report: " << note << "\n";
     }
   }
-  if (!o.out.empty()) {
-    write_file_atomically(o.out, calibrated_robot_text(model, r.calibration.arm.errors, r.calibration.arm.joint_terms,
-                                                       fmt::format("{} camera views of {} natural features ({}), reprojection RMS "
-                                                                   "{:.4g} -> {:.4g} px", r.views, r.features, o.images,
-                                                                   r.calibration.rms_before_px, r.calibration.rms_after_px)));
-  }
-  kv::write_camera_file(cameras_file, kv::in_length_unit(rig, file_unit));
-  print_features(model, r, unmatched, o, cameras_file);
+  write_outputs(in, o, r.calibration, fmt::format("{} camera views of {} natural features ({})", r.views, r.features, o.images));
+  print_features(model, r, unmatched, o, in.cameras_file);
   return 0;
 }
 

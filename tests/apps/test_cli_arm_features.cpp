@@ -33,17 +33,6 @@ std::string text_of(const fs::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// The work site 1 m ahead of the camera at q (as in the demo), upright.
-Eigen::Isometry3d site_ahead(const Eigen::Isometry3d& camera) {
-  Eigen::Vector3d ahead = camera.linear().col(2);
-  ahead.z() = 0;
-  ahead.normalize();
-  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
-  site.linear() << ahead, Eigen::Vector3d::UnitZ().cross(ahead), Eigen::Vector3d::UnitZ();
-  site.translation() = camera.translation() + 1000 * ahead;
-  return site;
-}
-
 TEST(CliArmFeatures, RenderedViewsOfTheWorkSiteCalibrateTheArmWithoutABoard) {
   const fs::path dir = fs::path(::testing::TempDir()) / "kinegen_arm_features";
   fs::remove_all(dir);
@@ -60,7 +49,7 @@ TEST(CliArmFeatures, RenderedViewsOfTheWorkSiteCalibrateTheArmWithoutABoard) {
   auto true_left = [&](const Eigen::VectorXd& q) { return robot->fk_errors(q, truth) * rig.tool_from_left; };
   Eigen::VectorXd q_work(6);
   q_work << 30 * kDeg, 70 * kDeg, -90 * kDeg, 0, 110 * kDeg, 90 * kDeg;
-  const sim::Scene scene = sim::subsea_site(site_ahead(true_left(q_work)), 6);
+  const sim::Scene scene = sim::subsea_site(sim::site_ahead(true_left(q_work), 1000), 6);
   CameraViews design;
   design.cameras = pipelines::rig_cameras(file);
   design.tool_from_camera = file.tool_from_left;

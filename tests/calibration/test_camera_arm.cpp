@@ -46,6 +46,18 @@ Eigen::Isometry3d pose(const Eigen::Vector3d& rotation_vector, const Eigen::Vect
   return T;
 }
 
+// The stereo pair of both campaigns: the true mount (the left camera 120 mm
+// beside the tool axis, looking along it, turned a little), its design value,
+// the right camera 120 mm beside the left one, and a mid-range arm pose the
+// target is placed in front of.
+struct StereoSetUp {
+  Eigen::Isometry3d mount_true = pose({0.02, -0.015, 0.01}, {-60, 40, 80});
+  Eigen::Isometry3d mount_design = pose({0, 0, 0}, {-60, 40, 80});
+  Pinhole left, right;
+  Eigen::VectorXd q0 = (Eigen::VectorXd(6) << 40, 10, -40, 0, 60, 0).finished() * M_PI / 180;
+  StereoSetUp() { right.from_reference = pose({0, 0.05, 0}, {-120, 0, 0}); }
+};
+
 const int kPoses = 60;
 
 TEST(CameraArm, StereoViewsOfAFixedBoardCalibrateTheArmAndTheMount) {
@@ -53,15 +65,11 @@ TEST(CameraArm, StereoViewsOfAFixedBoardCalibrateTheArmAndTheMount) {
   const ChainModel& model = robot->model();
   std::mt19937_64 rng(5);
   const Eigen::VectorXd truth = draw_errors(model, 1.0, 0.15 * M_PI / 180, rng);
-  // The true mount: the left camera 120 mm beside the tool axis, looking along it, turned a little.
-  const Eigen::Isometry3d mount_true = pose({0.02, -0.015, 0.01}, {-60, 40, 80});
-  const Eigen::Isometry3d mount_design = pose({0, 0, 0}, {-60, 40, 80});
-  Pinhole left, right;
-  right.from_reference = pose({0, 0.05, 0}, {-120, 0, 0});
-  // The board where the camera looks at a mid-range pose, 900 mm ahead, facing it.
-  Eigen::VectorXd q0(6);
-  q0 << 40, 10, -40, 0, 60, 0;
-  q0 *= M_PI / 180;
+  const StereoSetUp rig;
+  const Eigen::Isometry3d &mount_true = rig.mount_true, &mount_design = rig.mount_design;
+  const Pinhole &left = rig.left, &right = rig.right;
+  const Eigen::VectorXd& q0 = rig.q0;
+  // The board where the camera looks at the mid-range pose, 900 mm ahead, facing it.
   const Eigen::Isometry3d camera0 = robot->fk_errors(q0, truth) * mount_true;
   const Eigen::Isometry3d board_true = camera0 * pose({0, 0, 0.3}, {-100, -62.5, 500});
   CameraViews views;
@@ -165,13 +173,10 @@ TEST(CameraArm, StereoViewsOfNaturalFeaturesCalibrateTheArmAndTheMount) {
   std::mt19937_64 rng(7);
   const Eigen::VectorXd truth = draw_errors(model, 1.0, 0.15 * M_PI / 180, rng);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(truth.size());
-  const Eigen::Isometry3d mount_true = pose({0.02, -0.015, 0.01}, {-60, 40, 80});
-  const Eigen::Isometry3d mount_design = pose({0, 0, 0}, {-60, 40, 80});
-  Pinhole left, right;
-  right.from_reference = pose({0, 0.05, 0}, {-120, 0, 0});
-  Eigen::VectorXd q0(6);
-  q0 << 40, 10, -40, 0, 60, 0;
-  q0 *= M_PI / 180;
+  const StereoSetUp rig;
+  const Eigen::Isometry3d &mount_true = rig.mount_true, &mount_design = rig.mount_design;
+  const Pinhole &left = rig.left, &right = rig.right;
+  const Eigen::VectorXd& q0 = rig.q0;
   const Eigen::Isometry3d patch = robot->fk_errors(q0, truth) * mount_true * pose({0, 0, 0.3}, {-150, -100, 700});
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<Eigen::Vector3d> features;  // true, world frame

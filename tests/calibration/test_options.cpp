@@ -14,9 +14,9 @@ namespace {
 
 using namespace kinegen;
 
-std::string why_not(const CalibrationOptions& o, bool arm_only = true) {
+std::string why_not(const CalibrationOptions& o, CalibrationKind kind = CalibrationKind::Instrument) {
   std::string why;
-  return o.validate(&why, arm_only) ? "" : why;
+  return o.validate(&why, kind) ? "" : why;
 }
 
 Measurements campaign(const Robot& robot, int poses, double noise) {
@@ -52,7 +52,7 @@ TEST(CalibrationOptions, ValidateNamesEveryValueOutOfRangeAndEveryImpossibleComb
   o = {};
   o.method = CalibrationMethod::Linear;
   EXPECT_EQ(why_not(o), "");
-  EXPECT_NE(why_not(o, false).find("more than the arm"), std::string::npos);
+  EXPECT_NE(why_not(o, CalibrationKind::SensorFrames).find("more than the arm"), std::string::npos);
 }
 
 TEST(CalibrationOptions, AnInvalidCombinationIsRefusedBeforeTheSolve) {
@@ -91,11 +91,13 @@ TEST(CalibrationOptions, TheRelevancePriorIsForFixedPointsOnly) {
   CalibrationOptions o;
   o.prior = Prior::Relevance;
   std::string why;
-  EXPECT_TRUE(o.validate(&why, false));
-  EXPECT_FALSE(o.validate(&why));  // an instrument's calibration
-  EXPECT_NE(why.find("relevance prior is for fixed-point calibrations"), std::string::npos) << why;
+  EXPECT_TRUE(o.validate(&why, CalibrationKind::FixedPoints));
+  for (CalibrationKind k : {CalibrationKind::Instrument, CalibrationKind::SensorFrames, CalibrationKind::Cameras}) {
+    EXPECT_FALSE(o.validate(&why, k));
+    EXPECT_EQ(why, "the relevance prior is for fixed-point calibrations only");
+  }
   o.loss = RobustLoss::Cauchy;
-  EXPECT_FALSE(o.validate(&why, false));
+  EXPECT_FALSE(o.validate(&why, CalibrationKind::FixedPoints));
   o.loss = RobustLoss::None;
   const auto robot = load_robot("ta40");
   const Measurements m = campaign(*robot, 60, 0.05);
@@ -119,6 +121,9 @@ TEST(CalibrationEnums, EveryValueRoundTripsThroughItsWord) {
   }
   for (auto v : {PoseWeights::Reach, PoseWeights::Estimated}) EXPECT_EQ(pose_weights_from_string(to_string(v)), v);
   for (auto v : {Prior::None, Prior::Relevance}) EXPECT_EQ(prior_from_string(to_string(v)), v);
+  for (auto v : {CalibrationKind::Instrument, CalibrationKind::SensorFrames, CalibrationKind::FixedPoints, CalibrationKind::Cameras}) {
+    EXPECT_EQ(calibration_kind_from_string(to_string(v)), v);
+  }
   for (auto v : {Termination::Converged, Termination::IterationLimit, Termination::Failure}) {
     EXPECT_EQ(termination_from_string(to_string(v)), v);
   }

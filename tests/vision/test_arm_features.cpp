@@ -34,16 +34,7 @@ TEST(ArmFeatures, RenderedViewsOfTheWorkSiteCalibrateTheArmWithoutABoard) {
   Eigen::VectorXd q_work(6);
   q_work << 30 * kDeg, 70 * kDeg, -90 * kDeg, 0, 110 * kDeg, 90 * kDeg;
   // The site 1 m ahead of the left camera at the work pose, upright (as in the demo).
-  const Eigen::Isometry3d camera_work = true_left(q_work);
-  Eigen::Vector3d ahead = camera_work.linear().col(2);
-  ahead.z() = 0;
-  ahead.normalize();
-  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
-  site.linear().col(0) = ahead;
-  site.linear().col(2) = Eigen::Vector3d::UnitZ();
-  site.linear().col(1) = Eigen::Vector3d::UnitZ().cross(ahead);
-  site.translation() = camera_work.translation() + 1000 * ahead;
-  const sim::Scene scene = sim::subsea_site(site, 4);
+  const sim::Scene scene = sim::subsea_site(sim::site_ahead(true_left(q_work), 1000), 4);
   // Poses that keep the valve hubs in view of both cameras and in focus (planned on the nominal arm).
   CameraViews design;
   design.cameras = pipelines::rig_cameras(rig);

@@ -299,10 +299,7 @@ std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const Ca
 }
 
 CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraViews& views, const CalibrationOptions& options) {
-  if (std::string why; !options.validate(&why, false)) throw std::invalid_argument("cameras: " + why);
-  if (options.prior != Prior::None) {
-    throw std::invalid_argument(std::string("cameras: the ") + to_string(options.prior) + " prior is for fixed-point calibrations only");
-  }
+  if (std::string why; !options.validate(&why, CalibrationKind::Cameras)) throw std::invalid_argument("cameras: " + why);
   if (options.terms == JointTermSet::Auto) {
     throw std::invalid_argument("cameras: joint terms none, compliance, harmonics or all (not auto: the views are too few "
                                 "and alike to cross-validate)");

@@ -351,6 +351,20 @@ double rms_of(const std::vector<Eigen::Vector2d>& r) {
   return std::sqrt(s / std::max<std::size_t>(1, n));
 }
 
+// The arm's part of the result: the errors and joint terms with their
+// standard deviations, from the covariance over [kept, mount, terms].
+void store_arm(const Robot& robot, const std::vector<int>& kept, const std::vector<int>& columns, const State& x,
+               const Eigen::MatrixXd& covariance, CalibrationResult& arm) {
+  const int n = robot.model().dof(), g = static_cast<int>(kept.size()), t = static_cast<int>(columns.size());
+  arm.errors = expand_kept(x.geometric.data(), kept, n);
+  arm.covariance = covariance.topLeftCorner(g, g);
+  arm.stddev = Eigen::VectorXd::Zero(arm.errors.size());
+  for (int i = 0; i < g; ++i) arm.stddev[kept[i]] = std::sqrt(arm.covariance(i, i));
+  Eigen::VectorXd coefficients = Eigen::VectorXd::Zero(3 * n), sd = Eigen::VectorXd::Zero(3 * n);
+  for (int i = 0; i < t; ++i) coefficients[columns[i]] = x.terms[i], sd[columns[i]] = std::sqrt(covariance(g + 6 + i, g + 6 + i));
+  if (t > 0) arm.joint_terms = joint_terms_of(coefficients, n), arm.joint_terms_stddev = joint_terms_of(sd, n);
+}
+
 }  // namespace
 
 CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraViews& views, const std::vector<int>& kept,
@@ -380,21 +394,26 @@ CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraVie
   x = solve_without_mismatches(robot, views, obs, kept, columns, x, max_iterations);
   if (obs.size() < every.size()) before = solve(robot, views, obs, {}, {}, before, max_iterations);
   CameraArmCalibration out;
-  const std::vector<int> dropped = unexcited(statistics(robot, views, obs, kept, columns, x).reduced, kept, columns);
+  auto checked = [&] {  // the statistics at x; a feature behind a camera there is refused
+    Statistics s = statistics(robot, views, obs, kept, columns, x);
+    if (s.behind >= 0) {
+      const Observation& o = obs[s.behind];
+      throw std::invalid_argument("features: at the solution, feature " + std::to_string(o.point) + " is behind camera " +
+                                  std::to_string(views.views[o.view].camera) + " in view " + std::to_string(o.view) +
+                                  " (a mismatched track?)");
+    }
+    return s;
+  };
+  Statistics s = checked();
+  const std::vector<int> dropped = unexcited(s.reduced, kept, columns);
   if (!dropped.empty()) {
     for (int c : dropped) columns.erase(std::find(columns.begin(), columns.end(), c));
     x = solve(robot, views, obs, kept, columns, x, max_iterations);
     out.arm.warnings.push_back(std::to_string(dropped.size()) + " joint-term column(s) move nothing these views see and are left out");
+    s = checked();
+    unexcited(s.reduced, kept, columns);
   }
-  const Statistics s = statistics(robot, views, obs, kept, columns, x);
-  if (s.behind >= 0) {
-    const Observation& o = obs[s.behind];
-    throw std::invalid_argument("features: at the solution, feature " + std::to_string(o.point) + " is behind camera " +
-                                std::to_string(views.views[o.view].camera) + " in view " + std::to_string(o.view) +
-                                " (a mismatched track?)");
-  }
-  unexcited(s.reduced, kept, columns);
-  const int n = robot.model().dof(), t = static_cast<int>(columns.size()), a = g + 6 + t;
+  const int a = g + 6 + static_cast<int>(columns.size());
   const int dof = std::max(1, static_cast<int>(2 * obs.size()) - a - 3 * static_cast<int>(used_points(obs, views.target.size())));
   double squares = 0;
   for (const auto& r : s.residuals) squares += r.squaredNorm();
@@ -416,14 +435,8 @@ CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraVie
     out.arm.warnings.push_back(std::to_string(out.rejected) + " of " + std::to_string(all) +
                                " feature observations left out as mismatches (beyond 5 robust sigmas)");
   }
+  store_arm(robot, kept, columns, x, covariance, out.arm);
   CalibrationResult& arm = out.arm;
-  arm.errors = expand_kept(x.geometric.data(), kept, n);
-  arm.covariance = covariance.topLeftCorner(g, g);
-  arm.stddev = Eigen::VectorXd::Zero(arm.errors.size());
-  for (int i = 0; i < g; ++i) arm.stddev[kept[i]] = std::sqrt(arm.covariance(i, i));
-  Eigen::VectorXd coefficients = Eigen::VectorXd::Zero(3 * n), sd = Eigen::VectorXd::Zero(3 * n);
-  for (int i = 0; i < t; ++i) coefficients[columns[i]] = x.terms[i], sd[columns[i]] = std::sqrt(covariance(g + 6 + i, g + 6 + i));
-  if (t > 0) arm.joint_terms = joint_terms_of(coefficients, n), arm.joint_terms_stddev = joint_terms_of(sd, n);
   arm.sigma = sigma;
   arm.rms_before = out.rms_before_px;
   arm.rms_after = out.rms_after_px;

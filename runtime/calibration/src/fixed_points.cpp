@@ -105,7 +105,7 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
                                              const std::vector<KnownDistance>& distances, const CalibrationOptions& options) {
   using namespace calibration_detail;
   const ChainModel& model = robot.model();
-  if (std::string why; !options.validate(&why, false)) throw std::invalid_argument("fixed points: " + why);
+  if (std::string why; !options.validate(&why, CalibrationKind::FixedPoints)) throw std::invalid_argument("fixed points: " + why);
   check_contacts(model, contacts, distances, options);
   PointCalibration out;
   // What contacts of this kind identify (the structure, 20 configurations per

@@ -19,6 +19,10 @@ constexpr EnumWords<JointTermSet, 5> kTermSets = {{{JointTermSet::None, "none"},
 constexpr EnumWords<PoseWeights, 2> kPoseWeights = {
     {{PoseWeights::Reach, "reach"}, {PoseWeights::Estimated, "estimated"}}};
 constexpr EnumWords<Prior, 2> kPriors = {{{Prior::None, "none"}, {Prior::Relevance, "relevance"}}};
+constexpr EnumWords<CalibrationKind, 4> kKinds = {{{CalibrationKind::Instrument, "instrument"},
+                                                   {CalibrationKind::SensorFrames, "sensor-frames"},
+                                                   {CalibrationKind::FixedPoints, "fixed-points"},
+                                                   {CalibrationKind::Cameras, "cameras"}}};
 constexpr EnumWords<Termination, 3> kTerminations = {
     {{Termination::Converged, "converged"}, {Termination::IterationLimit, "iteration-limit"}, {Termination::Failure, "failure"}}};
 
@@ -34,10 +38,13 @@ const char* to_string(PoseWeights weights) { return word_of(kPoseWeights, weight
 std::optional<PoseWeights> pose_weights_from_string(const std::string& word) { return value_of(kPoseWeights, word); }
 const char* to_string(Prior prior) { return word_of(kPriors, prior); }
 std::optional<Prior> prior_from_string(const std::string& word) { return value_of(kPriors, word); }
+const char* to_string(CalibrationKind kind) { return word_of(kKinds, kind); }
+std::optional<CalibrationKind> calibration_kind_from_string(const std::string& word) { return value_of(kKinds, word); }
 const char* to_string(Termination termination) { return word_of(kTerminations, termination); }
 std::optional<Termination> termination_from_string(const std::string& word) { return value_of(kTerminations, word); }
 
-bool CalibrationOptions::validate(std::string* why, bool arm_only) const {
+bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const {
+  const bool arm_only = kind == CalibrationKind::Instrument;
   auto refuse = [&](const std::string& reason) {
     if (why) *why = reason;
     return false;
@@ -53,10 +60,12 @@ bool CalibrationOptions::validate(std::string* why, bool arm_only) const {
     return refuse(std::string("joint terms (") + to_string(terms) + ") need the Levenberg-Marquardt method and no robust loss, got method " +
                   to_string(method) + " and loss " + to_string(loss));
   }
-  if (prior != Prior::None && (!plain || arm_only)) {
-    return refuse(std::string("the ") + to_string(prior) + " prior is for fixed-point calibrations (Levenberg-Marquardt without a "
-                  "robust loss); got method " + to_string(method) + " and loss " + to_string(loss) +
-                  (arm_only ? " in a calibration from an instrument" : ""));
+  if (prior != Prior::None && kind != CalibrationKind::FixedPoints) {
+    return refuse(std::string("the ") + to_string(prior) + " prior is for fixed-point calibrations only");
+  }
+  if (prior != Prior::None && !plain) {
+    return refuse(std::string("the ") + to_string(prior) + " prior needs the Levenberg-Marquardt method and no robust loss, got "
+                  "method " + to_string(method) + " and loss " + to_string(loss));
   }
   if (!plain && !arm_only) {
     return refuse(std::string("this calibration solves for more than the arm (sensor frames, fixed points or a camera mount) "

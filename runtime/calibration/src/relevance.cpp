@@ -58,8 +58,7 @@ Eigen::MatrixXd data_information(const Robot& robot, const ArmProblem& problem, 
 }  // namespace
 
 Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution& x, int max_iterations) {
-  problem.prior.clear();
-  arm_statistics(robot, problem, x);
+  problem.prior.clear();  // x has the least-squares statistics already
   // The least-squares noise level: the data's precision is information / sigma^2,
   // and a prior precision alpha is the residual weight sigma sqrt(alpha).
   const double sigma = std::max(x.sigma, 1e-150);
@@ -82,7 +81,7 @@ Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, Ar
     out.determined = update_precisions(H, b, at, low, high, alpha);
     problem.prior.assign(at.size(), 0);
     for (std::size_t i = 0; i < at.size(); ++i) problem.prior[i] = sigma * std::sqrt(alpha[at[i]]);
-    x = solve_arm(robot, problem, x, max_iterations, true);
+    x = solve_arm(robot, problem, x, max_iterations, round == 2);  // the posterior's statistics at the end
     iterations += x.iterations;
   }
   x.iterations = iterations;  // every solve's

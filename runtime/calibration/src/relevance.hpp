@@ -16,7 +16,8 @@ struct Relevance {
   double effective = 0;  // their sum
 };
 
-// From x, a least-squares solution of `problem` with statistics, chooses one
+// From x, a least-squares solution of `problem` with its statistics (solve_arm
+// with `statistics`), chooses one
 // prior precision per kept parameter and column coefficient by maximizing the
 // evidence of the problem linearized at the solution (MacKay's fixed-point
 // updates; the points or frames keep a flat prior), re-solves with that prior

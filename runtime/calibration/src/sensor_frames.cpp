@@ -79,10 +79,7 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
                                                const CalibrationOptions& options) {
   using namespace calibration_detail;
   if (series.empty()) throw std::invalid_argument("no measurement series");
-  if (std::string why; !options.validate(&why, false)) throw std::invalid_argument("sensor frames: " + why);
-  if (options.prior != Prior::None) {
-    throw std::invalid_argument(std::string("sensor frames: the ") + to_string(options.prior) + " prior is for fixed-point calibrations only");
-  }
+  if (std::string why; !options.validate(&why, CalibrationKind::SensorFrames)) throw std::invalid_argument("sensor frames: " + why);
   if (estimates_pose_weights(options, series)) {
     return with_estimated_weights<SeriesCalibration>(robot, series, options, [&](const std::vector<Measurements>& s, const CalibrationOptions& o) {
       return calibrate_with_sensor_frames(robot, s, o);

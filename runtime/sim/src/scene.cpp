@@ -350,6 +350,16 @@ std::optional<Eigen::Vector3d> ray_hit(const Scene& scene, const Camera& camera,
   return Eigen::Vector3d(world_from_camera.translation() + hit->distance * d);
 }
 
+Eigen::Isometry3d site_ahead(const Eigen::Isometry3d& world_from_camera, double distance) {
+  Eigen::Vector3d ahead = world_from_camera.linear().col(2);
+  ahead.z() = 0;
+  ahead.normalize();
+  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
+  site.linear() << ahead, Eigen::Vector3d::UnitZ().cross(ahead), Eigen::Vector3d::UnitZ();
+  site.translation() = world_from_camera.translation() + distance * ahead;
+  return site;
+}
+
 Scene subsea_site(const Eigen::Isometry3d& world_from_site, std::uint64_t seed, const std::string& unit) {
   const double mm = unit == "m" ? 1e-3 : 1.0;
   std::mt19937_64 rng(seed);

@@ -67,13 +67,7 @@ World make_world(const DemoOptions& o, std::mt19937_64& rng) {
   w.q_work << 30 * kDeg, 70 * kDeg, -90 * kDeg, 0, 110 * kDeg, 90 * kDeg;
   // The work site: the panel 1 m ahead of the (true) left camera at the work pose, upright.
   w.camera_work = w.true_left_pose(w.q_work);
-  Eigen::Vector3d ahead = w.camera_work.linear().col(2);
-  ahead.z() = 0;
-  ahead.normalize();
-  w.world_from_site.linear().col(0) = ahead;
-  w.world_from_site.linear().col(2) = Eigen::Vector3d::UnitZ();
-  w.world_from_site.linear().col(1) = Eigen::Vector3d::UnitZ().cross(ahead);
-  w.world_from_site.translation() = w.camera_work.translation() + 1000 * ahead;
+  w.world_from_site = sim::site_ahead(w.camera_work, 1000);
   w.site = sim::subsea_site(w.world_from_site, o.seed);
   w.look.supersampling = o.supersampling;
   w.look.noise_sigma = 1.5;

@@ -36,6 +36,11 @@ enum class PoseWeights { Reach, Estimated };
 // fits the noise and extrapolates badly. Fixed-point calibrations only.
 enum class Prior { None, Relevance };
 
+// Which calibration the options are for (what CalibrationOptions::validate
+// allows): from an instrument in the world frame (the arm's errors alone), in
+// sensor frames, at fixed points, or from the arm's own cameras.
+enum class CalibrationKind { Instrument, SensorFrames, FixedPoints, Cameras };
+
 // How a solve ended (as Ceres' TerminationType): at the optimum, stopped by the
 // iteration limit, or failed (a residual that cannot be evaluated, a solver failure).
 enum class Termination { Converged, IterationLimit, Failure };
@@ -57,9 +62,10 @@ struct CalibrationOptions {
   // >= 1, folds >= 2, minimum_gain from 0 to 1) or a combination that cannot be
   // solved: the linear method has no robust loss; joint terms need
   // Levenberg-Marquardt without a robust loss, and so
-  // does every solve with more unknowns than the arm (`arm_only` false: sensor
-  // frames, fixed points, cameras), which has no linear method or robust loss.
-  bool validate(std::string* why, bool arm_only = true) const;
+  // does every solve with more unknowns than the arm (every kind but
+  // Instrument), which has no linear method or robust loss; a prior is for
+  // fixed points only.
+  bool validate(std::string* why, CalibrationKind kind = CalibrationKind::Instrument) const;
 };
 
 // One candidate of the cross-validation: its terms and the held-out position RMS.
@@ -99,7 +105,8 @@ struct CalibrationResult {
 
 // Every enum both ways (Ceres' XToString / StringToX), in the words the CLI
 // and Python take: "lm", "linear"; "none", "huber", "cauchy"; "none",
-// "compliance", "harmonics", "all", "auto"; "reach", "estimated";
+// "compliance", "harmonics", "all", "auto"; "reach", "estimated"; "none",
+// "relevance"; "instrument", "sensor-frames", "fixed-points", "cameras";
 // "converged", "iteration-limit", "failure". from_string: nothing for another word.
 const char* to_string(CalibrationMethod method);
 std::optional<CalibrationMethod> calibration_method_from_string(const std::string& word);
@@ -111,6 +118,8 @@ const char* to_string(PoseWeights weights);
 std::optional<PoseWeights> pose_weights_from_string(const std::string& word);
 const char* to_string(Prior prior);
 std::optional<Prior> prior_from_string(const std::string& word);
+const char* to_string(CalibrationKind kind);
+std::optional<CalibrationKind> calibration_kind_from_string(const std::string& word);
 const char* to_string(Termination termination);
 std::optional<Termination> termination_from_string(const std::string& word);
 

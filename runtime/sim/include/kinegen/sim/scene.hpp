@@ -80,6 +80,11 @@ std::optional<Eigen::Vector3d> ray_hit(const Scene& scene, const Camera& camera,
 // Targets are the valve-handle hubs.
 Scene subsea_site(const Eigen::Isometry3d& world_from_site, std::uint64_t seed, const std::string& unit = "mm");
 
+// A site frame `distance` ahead of a camera (world_from_camera), upright: its
+// x along the camera's view direction made horizontal (world z up), so that
+// subsea_site's panel faces the camera.
+Eigen::Isometry3d site_ahead(const Eigen::Isometry3d& world_from_camera, double distance);
+
 // A chessboard with `inner_cols` x `inner_rows` inner corners and square size
 // `square`, with a white margin of one square. Its frame is at the first inner
 // corner (the corner order of cv::findChessboardCorners for this texture).
