@@ -116,10 +116,10 @@ CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint6
                                  robot.file, tools.missing()));
   }
   const std::string package = package_dir();
-  std::string dir_template = (fs::temp_directory_path() / "kinegen-check-XXXXXX").string();
-  if (!::mkdtemp(dir_template.data())) throw std::runtime_error("cannot create a temporary directory");
-  const fs::path dir(dir_template);
-  const RemovedOnSignal interrupted(dir_template);
+  const RemovedOnSignal interrupted(RemovedOnSignal::Create::Directory,
+                                    (fs::temp_directory_path() / "kinegen-check-XXXXXX").string());
+  if (!interrupted.created()) throw std::runtime_error("cannot create a temporary directory");
+  const fs::path dir(interrupted.path());
   std::ofstream(dir / "CMakeLists.txt") << kProject;
   std::ofstream(dir / "checker.cpp") << kChecker;
   const std::string file = cmake_safe_path(fs::absolute(robot.file).string(), dir);

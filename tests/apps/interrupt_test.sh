@@ -51,7 +51,12 @@ kill -TERM "$pid"
 wait "$pid"
 rc=$?
 [ "$rc" -ge 128 ] || fail "check exited $rc, not by the signal"
-sleep 0.5
+# kinegen ends only once its child's process group has; a grandchild that its
+# parent's death orphaned may still be on its way out: give it 10 s.
+for _ in $(seq 1 200); do
+  [ -z "$(ls -A "$TMPDIR")" ] && ! pgrep -f "$TMPDIR" > /dev/null && break
+  sleep 0.05
+done
 [ -z "$(ls -A "$TMPDIR")" ] || fail "check left $(ls -A "$TMPDIR")"
 if pgrep -f "$TMPDIR" > /dev/null; then fail "check left processes running: $(pgrep -af "$TMPDIR")"; fi
 echo "SIGTERM during check: exit $rc, scratch directory removed, no process left"

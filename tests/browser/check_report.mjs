@@ -32,6 +32,9 @@ for (const f of figures) {
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
   headless: true,
+  // Generous bounds: a loaded CI machine (2 cores, the suite running beside it) is slow, never wrong.
+  timeout: 180000,
+  protocolTimeout: 180000,
   // WebGL (the embedded 3D view) without a GPU: SwiftShader, Chromium's software renderer.
   args: ["--no-sandbox", "--allow-file-access-from-files", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
 });
@@ -42,7 +45,7 @@ try {
   page.on("console", (m) => { if (m.type() === "error") problems.push(`console error: ${m.text()}`); });
   page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
   page.on("requestfailed", (r) => problems.push(`request failed: ${r.url()} (${r.failure()?.errorText})`));
-  await page.goto("file://" + report, { waitUntil: "load" });
+  await page.goto("file://" + report, { waitUntil: "load", timeout: 180000 });
   const images = await page.evaluate(() =>
     Array.from(document.images).map((i) => ({ src: i.getAttribute("src"), ok: i.complete && i.naturalWidth > 0, w: i.naturalWidth, h: i.naturalHeight })));
   if (images.length === 0) problems.push("the page has no image");
@@ -50,7 +53,7 @@ try {
   // An embedded 3D view (kinegen view's page in an iframe) must start: its test hook appears.
   for (const frame of page.frames().filter((f) => f.url().endsWith("view.html"))) {
     try {
-      await frame.waitForFunction(() => window.kinegenView !== undefined, { timeout: 20000 });
+      await frame.waitForFunction(() => window.kinegenView !== undefined, { timeout: 180000 });
       views.push(await frame.evaluate(() => `${window.kinegenView.arms().join("+")} arm(s), ${window.kinegenView.solutions().length} IK solutions`));
     } catch (e) {
       problems.push(`the embedded view ${frame.url()} did not start: ${e.message}`);

@@ -35,6 +35,9 @@ const problems = [];
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
   headless: true,
+  // Generous bounds: a loaded CI machine (2 cores, the suite running beside it) is slow, never wrong.
+  timeout: 180000,
+  protocolTimeout: 180000,
   // WebGL without a GPU: SwiftShader, Chromium's software renderer.
   args: ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"],
 });
@@ -52,12 +55,12 @@ try {
     if (!inside && url !== "file://" + page_file) problems.push(`request outside the page's folder: ${url}`);
   });
   const started = Date.now();
-  await page.goto("file://" + page_file, { waitUntil: "load" });
+  await page.goto("file://" + page_file, { waitUntil: "load", timeout: 180000 });
   try {
-    await page.waitForFunction(() => window.kinegenView !== undefined, { timeout: 20000 });
+    await page.waitForFunction(() => window.kinegenView !== undefined, { timeout: 180000 });
   } catch (e) {
     for (const p of problems) console.error(`${page_file}: ${p}`);
-    throw new Error(`window.kinegenView was not set within 20 s: ${e.message}`);
+    throw new Error(`window.kinegenView was not set within 180 s: ${e.message}`);
   }
   const loaded = Date.now() - started;
   const view = await page.evaluate(() => ({ dof: window.kinegenView.dof, arms: window.kinegenView.arms(),

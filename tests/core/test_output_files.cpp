@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/file_error.hpp"
@@ -88,6 +89,33 @@ TEST(OutputFiles, AnInterruptedProcessRemovesItsTemporaries) {
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
   EXPECT_FALSE(fs::exists(scratch));
   EXPECT_FALSE(fs::exists(root / ".out.csv.tmp"));
+}
+
+// A signal at any moment of a write leaves no temporary: the child writes small
+// files as fast as it can (creating, registering, renaming its temporaries) and
+// is interrupted 500 times at random moments. Before a temporary was created
+// and registered in one step to the handler, a signal between the two left it.
+TEST(OutputFiles, ASignalAtAnyMomentOfAWriteLeavesNoTemporary) {
+  const fs::path root = fresh("kinegen_interrupt_stress");
+  std::mt19937 rng(7);
+  int interrupted = 0;
+  for (int round = 0; round < 500; ++round) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      kinegen::install_interrupt_cleanup();
+      for (int i = 0;; ++i) kinegen::write_file_atomically((root / "out.csv").string(), std::to_string(i));
+    }
+    ::usleep(300 + rng() % 1000);
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    interrupted += WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
+    for (const auto& e : fs::directory_iterator(root)) {
+      ASSERT_EQ(e.path().filename(), "out.csv") << "round " << round << " left " << e.path();
+    }
+  }
+  EXPECT_EQ(interrupted, 500);
 }
 
 }  // namespace

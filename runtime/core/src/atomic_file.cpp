@@ -67,11 +67,11 @@ void make_output_directory(const std::string& dir) {
 void write_file_atomically(const std::string& path_text, const std::string& text) {
   const fs::path path(path_text);
   check_one(path);
-  std::string pattern = (directory_of(path) / ("." + path.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(pattern.data());
-  if (fd < 0) throw OutputError(path_text + ": cannot create a temporary file beside it");
-  const fs::path temporary(pattern);
-  const RemovedOnSignal interrupted(pattern);
+  const RemovedOnSignal interrupted(RemovedOnSignal::Create::File,
+                                    (directory_of(path) / ("." + path.filename().string() + ".XXXXXX")).string());
+  if (!interrupted.created()) throw OutputError(path_text + ": cannot create a temporary file beside it");
+  const int fd = interrupted.fd();
+  const fs::path temporary(interrupted.path());
   bool ok = true;
   for (std::size_t done = 0; ok && done < text.size();) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
@@ -99,13 +99,13 @@ StagedDirectory::StagedDirectory(const std::string& dir) : dir_(dir) {
   std::error_code ec;
   created_ = !fs::exists(dir, ec);
   make_output_directory(dir);
-  std::string pattern = (fs::path(dir) / ".kinegen-stage-XXXXXX").string();
-  if (!::mkdtemp(pattern.data())) {
+  interrupted_ = std::make_unique<RemovedOnSignal>(RemovedOnSignal::Create::Directory,
+                                                   (fs::path(dir) / ".kinegen-stage-XXXXXX").string());
+  if (!interrupted_->created()) {
     if (created_) fs::remove(dir, ec);
     throw OutputError(dir + ": cannot write into the output directory");
   }
-  stage_ = pattern;
-  interrupted_ = std::make_unique<RemovedOnSignal>(stage_);
+  stage_ = interrupted_->path();
 }
 
 StagedDirectory::~StagedDirectory() {

@@ -2,8 +2,11 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <sys/syscall.h>
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -60,13 +63,36 @@ void remove_path(const char* path) {
   ::rmdir(path);
 }
 
+// Stops the child's process group and waits (up to about 5 s) until none of
+// it is left, so that nothing writes into a scratch directory after it is removed.
+void stop_child() {
+  const pid_t pid = child.load();
+  if (pid == 0) return;
+  ::kill(-pid, SIGTERM);
+  const struct timespec pause = {0, 10 * 1000 * 1000};
+  for (int i = 0; i < 500; ++i) {
+    int status = 0;
+    ::waitpid(pid, &status, WNOHANG);  // reaps the child itself: the group ends when every member has
+    if (::kill(-pid, 0) != 0) return;
+    ::nanosleep(&pause, nullptr);
+  }
+  ::kill(-pid, SIGKILL);
+}
+
 void on_signal(int signal) {
-  if (const pid_t pid = child.load()) ::kill(-pid, SIGTERM);  // its process group (run_program)
+  stop_child();
   for (Slot& s : slots) {
     if (s.state.load() == kReady) remove_path(s.path);
   }
   ::signal(signal, SIG_DFL);
   ::raise(signal);
+}
+
+sigset_t interrupt_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, s);
+  return set;
 }
 
 }  // namespace
@@ -76,18 +102,38 @@ void install_interrupt_cleanup() {
   std::call_once(once, [] {
     struct sigaction action {};
     action.sa_handler = on_signal;
-    sigemptyset(&action.sa_mask);
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&action.sa_mask, s);  // one cleanup at a time
+    action.sa_mask = interrupt_signals();  // one cleanup at a time
     for (int s : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(s, &action, nullptr);
   });
 }
 
-RemovedOnSignal::RemovedOnSignal(const std::string& path) : slot_(-1) {
-  if (path.size() >= kPathBytes) return;
+SignalsHeld::SignalsHeld() {
+  const sigset_t set = interrupt_signals();
+  ::pthread_sigmask(SIG_BLOCK, &set, &previous_);
+}
+
+SignalsHeld::~SignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+
+RemovedOnSignal::RemovedOnSignal(const std::string& path) : path_(path) { claim(); }
+
+RemovedOnSignal::RemovedOnSignal(Create what, std::string pattern) {
+  const SignalsHeld held;
+  if (what == Create::File) {
+    fd_ = ::mkstemp(pattern.data());
+    created_ = fd_ >= 0;
+  } else {
+    created_ = ::mkdtemp(pattern.data()) != nullptr;
+  }
+  path_ = pattern;
+  if (created_) claim();
+}
+
+void RemovedOnSignal::claim() {
+  if (path_.size() >= kPathBytes) return;
   for (int i = 0; i < kSlots; ++i) {
     int expected = kFree;
     if (slots[i].state.compare_exchange_strong(expected, kClaimed)) {
-      std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
+      std::memcpy(slots[i].path, path_.c_str(), path_.size() + 1);
       slots[i].state.store(kReady);
       slot_ = i;
       return;

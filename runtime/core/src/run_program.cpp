@@ -26,14 +26,20 @@ int run_program(const std::vector<std::string>& argv, const std::filesystem::pat
   // Its own process group, so that stopping it (interrupt_cleanup.hpp) stops what it runs too.
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
   posix_spawnattr_setpgroup(&attributes, 0);
   pid_t pid = 0;
-  const int started = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
+  int started = 0;
+  {
+    // Started and recorded in one step to the interrupt handler; the child starts with the mask of before.
+    const SignalsHeld held;
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
+    posix_spawnattr_setsigmask(&attributes, &held.previous());
+    started = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
+    if (started == 0) set_interrupted_child(pid);  // an interrupted run stops it too
+  }
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attributes);
   if (started != 0) return -1;
-  set_interrupted_child(pid);  // an interrupted run stops it too
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {

@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "kinegen/core/atomic_file.hpp"
+#include "kinegen/core/interrupt_cleanup.hpp"
 #include "kinegen/core/run_program.hpp"
 #include "kinegen/io/robot_file.hpp"
 
@@ -103,9 +104,9 @@ bool intact(const fs::path& module) {
 void build_module(const Toolchain& tools, const std::string& file, const std::string& base, const std::string& tip,
                   const std::string& package, const fs::path& target) {
   make_output_directory(target.parent_path().string());
-  std::string pattern = (target.parent_path() / ".build-XXXXXX").string();
-  if (!::mkdtemp(pattern.data())) throw CompileError(target.parent_path().string() + ": cannot create a build directory");
-  const fs::path dir(pattern);
+  const RemovedOnSignal interrupted(RemovedOnSignal::Create::Directory, (target.parent_path() / ".build-XXXXXX").string());
+  if (!interrupted.created()) throw CompileError(target.parent_path().string() + ": cannot create a build directory");
+  const fs::path dir(interrupted.path());
   std::ofstream(dir / "CMakeLists.txt") << kModuleProject;
   std::ofstream(dir / "robot.cpp") << kModuleSource;
   try {
