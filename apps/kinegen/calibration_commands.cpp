@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "helper_commands.hpp"
+#include "loop_commands.hpp"
 #include "point_commands.hpp"
 #include "sensor_frame_commands.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
@@ -18,6 +19,8 @@
 #include "kinegen/core/limits.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/target_pose_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/report/calibration_report.hpp"
 
@@ -41,6 +44,7 @@ struct SimulateOptions {
   std::string truth_out, truth_in, configurations, out;
   int poses = 100;
   double noise = 0, outliers = 0, outlier_size = -1, translation_error = -1, rotation_error_deg = 0.15, compliance = 0;
+  double rotation_noise_deg = -1;  // pose measurements: per rotation coordinate (default: noise / reach)
   Measurement measure = Measurement::Position;
   std::uint64_t seed = 1;
   bool json = false;
@@ -54,12 +58,16 @@ struct CalibrateOptions {
   RobustLoss loss = RobustLoss::None;
   JointTermSet terms = JointTermSet::None;
   PoseWeights pose_weights = PoseWeights::Reach;
-  std::string prior;  // empty: the default (relevance with --points)
+  std::string prior;  // empty: the default (relevance with --points and --target-poses)
+  std::string target_poses;
+  std::vector<std::string> joints;  // --joint NAME=VALUE with --target-poses
+  const CLI::Option* pose_weights_option = nullptr;  // given on the command line (else a loop's default: estimated)
   bool json = false;
 };
 struct ValidateOptions {
   RobotArgument robot;
-  std::string calibration, measurements, format, frames, frame = "world", points;
+  std::string calibration, measurements, format, frames, frame = "world", points, target_poses;
+  std::vector<std::string> joints;
   std::vector<std::string> distances;
   int series = 0;
   bool json = false;
@@ -85,7 +93,7 @@ int run_simulate(const SimulateOptions& o) {
   Eigen::VectorXd truth;
   std::unique_ptr<Robot> true_robot;  // a true arm whose errors are folded into its geometry (a calibrated URDF)
   if (!o.truth_in.empty()) {
-    const ChainModel true_arm = load_robot_file(o.truth_in);
+    const ChainModel true_arm = model.urdf_loop ? load_urdf_loop(o.truth_in, model.urdf_base, model.urdf_tip) : load_robot_file(o.truth_in);
     check_same_robot(model, true_arm, o.truth_in);
     truth = true_arm.errors.size() ? true_arm.errors : Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
     if (!true_arm.urdf_tip.empty()) true_robot = numeric_robot(true_arm);
@@ -103,18 +111,23 @@ int run_simulate(const SimulateOptions& o) {
   SimulationOptions options;
   options.kind = o.measure;
   options.noise = o.noise;
+  if (o.rotation_noise_deg >= 0) options.rotation_noise = o.rotation_noise_deg * M_PI / 180;
+  if (model.urdf_loop && o.measure != Measurement::Pose) throw UsageError("simulate --loop: a loop's measurements are target poses: give --measure pose");
+  if (o.rotation_noise_deg >= 0 && o.measure != Measurement::Pose) throw UsageError("--rotation-noise: only with --measure pose");
   options.outlier_fraction = o.outliers;
   options.outlier_size = o.outlier_size >= 0 ? o.outlier_size : 10 * std::max(o.noise, 1e-6 * model.reach());
   if (o.compliance != 0) options.terms.compliance = Eigen::VectorXd::Constant(model.dof(), o.compliance);
-  if (!o.truth_in.empty()) options.terms = load_robot_file(o.truth_in).joint_terms;
+  if (!o.truth_in.empty() && !model.urdf_loop) options.terms = load_robot_file(o.truth_in).joint_terms;
   const Measurements m = simulate_measurements(true_robot ? *true_robot : *robot, truth, qs, options, rng);
   check_writable({o.out, o.truth_out});  // refuse before either file is written
-  write_measurements(o.out, model, m);
-  if (!o.truth_out.empty()) {
-    write_file_atomically(o.truth_out, calibrated_robot_text(model, truth, options.terms, "simulated TRUE errors (seed " +
-                                                                              std::to_string(o.seed) +
-                                                                              "); hidden from calibration"));
+  const std::string truth_note = "simulated TRUE errors (seed " + std::to_string(o.seed) + "); hidden from calibration";
+  const std::string truth_text = o.truth_out.empty() ? "" : calibrated_robot_text(model, truth, options.terms, truth_note);
+  if (model.urdf_loop) {
+    write_target_poses(o.out, model, m);  // the format calibrate --target-poses reads
+  } else {
+    write_measurements(o.out, model, m);
   }
+  if (!o.truth_out.empty()) write_file_atomically(o.truth_out, truth_text);
   if (o.json) {
     std::cout << json{{"robot", model.name}, {"measurements", o.out}, {"poses", m.size()},
                       {"measurement", to_string(m.kind)}, {"noise", o.noise}, {"outliers", o.outliers},
@@ -163,7 +176,22 @@ void print_calibration(const ChainModel& model, const CalibrateOptions& o, const
   }
 }
 
+// calibrate --loop A:B --target-poses FILE: only the options a loop takes.
+int calibrate_loop_command(const CalibrateOptions& o) {
+  if (o.frame != "world" || !o.frames_out.empty() || !o.validation.empty() || !o.format.empty() || !o.report.empty() ||
+      o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.terms != JointTermSet::None ||
+      !o.distances.empty()) {
+    throw UsageError("--target-poses: only with --loop, --joint, --prior, --pose-weights, --out and --json (no instrument frame, "
+                     "format, validation, report, method, loss, joint terms or distances yet)");
+  }
+  LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior), PoseWeights::Estimated};
+  if (o.pose_weights_option && o.pose_weights_option->count() > 0) in.pose_weights = o.pose_weights;
+  return calibrate_through_loop(o.robot, in, o.out, o.json);
+}
+
 int run_calibrate(const CalibrateOptions& o) {
+  if (!o.target_poses.empty()) return calibrate_loop_command(o);
+  if (!o.joints.empty()) throw UsageError("--joint: only with --target-poses");
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
   check_output_kind(model, o.out, "--out");
@@ -177,7 +205,7 @@ int run_calibrate(const CalibrateOptions& o) {
     return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms, prior}, o.out, o.report, o.json);
   }
   if (!o.distances.empty()) throw UsageError("--distance: only with --points");
-  if (!o.prior.empty()) throw UsageError("--prior: only with --points (fixed-point calibrations)");
+  if (!o.prior.empty()) throw UsageError("--prior: only with --points or --target-poses (fixed-point and loop calibrations)");
   if (o.frame == "sensor") {
     if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
       throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
@@ -225,10 +253,18 @@ json statistics_json(const ErrorStatistics& s) {
 }
 
 int run_validate(const ValidateOptions& o) {
+  if (!o.target_poses.empty()) {
+    if (!o.frames.empty() || o.frame != "world" || !o.format.empty() || !o.distances.empty()) {
+      throw UsageError("--target-poses: only with --loop, --joint, --calibration and --json");
+    }
+    return validate_through_loop(o.robot, o.calibration, {o.target_poses, o.joints}, o.json);
+  }
+  if (!o.joints.empty()) throw UsageError("--joint: only with --target-poses");
   const auto nominal = load_robot(o.robot);
   // A calibrated URDF (ours or another tool's) is read along the robot's chain.
   const bool urdf = is_urdf_path(o.calibration);
-  const auto calibrated = load_robot(urdf ? RobotArgument{o.calibration, o.robot.base, o.robot.tip} : RobotArgument{o.calibration, "", ""});
+  const auto calibrated =
+      load_robot(urdf ? RobotArgument{o.calibration, o.robot.base, o.robot.tip, o.robot.loop} : RobotArgument{o.calibration, "", "", ""});
   check_same_robot(nominal->model(), calibrated->model(), o.calibration);
   if (!o.points.empty()) {
     if (!o.frames.empty() || o.frame != "world" || !o.format.empty()) throw UsageError("--points: only with --distance and --json");
@@ -329,6 +365,9 @@ void add_simulate(CLI::App& app, Command& command) {
   cmd->add_option("--outlier-size", o->outlier_size, "Outlier size per coordinate (default 10 x noise)")
       ->check(finite_in(0, 1e6));
   cmd->add_option("--measure", o->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
+  cmd->add_option("--rotation-noise", o->rotation_noise_deg, "With --measure pose: Gaussian rotation noise per coordinate, degrees "
+                                                              "(default: the noise over the reach)")
+      ->check(finite_in(0, 45));
   cmd->add_option("--seed", o->seed, "Random seed");
   cmd->add_option("--translation-error", o->translation_error, "True error sigma per frame (default 5e-4 x reach)")
       ->check(finite_in(0, 1e6));
@@ -354,7 +393,10 @@ void add_calibrate(CLI::App& app, Command& command) {
   inputs->add_option("--measurements", o->measurements, "Measurement file; repeat it for several series");
   inputs->add_option("--points", o->points, "No instrument: contacts at fixed points of unknown position, CSV q1..qn,point "
                                             "(docs/calibration.md)");
+  inputs->add_option("--target-poses", o->target_poses, "With --loop A:B: a camera on link A saw a target on link B, CSV of URDF "
+                                                        "joint names then x,y,z,qx,qy,qz,qw (metres; docs/trees.md)");
   inputs->require_option(1);
+  cmd->add_option("--joint", o->joints, "With --target-poses: NAME=VALUE for a joint of the loop the file has no column for; repeatable");
   cmd->add_option("--distance", o->distances, "With --points: a known distance A,B,VALUE between two points (length unit); "
                                               "repeatable");
   cmd->add_option("--format", o->format, "Tracker format file (columns by name, delimiter, units; docs/calibration.md)");
@@ -375,12 +417,13 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_option("--terms", o->terms, "Non-geometric joint terms: none, compliance, harmonics, all, or auto (k-fold "
                                        "cross-validation keeps those that help)")
       ->transform(CLI::CheckedTransformer(terms));
-  cmd->add_option("--prior", o->prior, "With --points: relevance (the default: a prior the fit data choose holds the "
-                                       "parameters they barely determine at nominal) or none (least squares)")
+  cmd->add_option("--prior", o->prior, "With --points or --target-poses: relevance (the default: a prior the fit data choose "
+                                       "holds the parameters they barely determine at nominal) or none (least squares)")
       ->check(CLI::IsMember({to_string(Prior::None), to_string(Prior::Relevance)}));
   const std::map<std::string, PoseWeights> weights = {{"reach", PoseWeights::Reach}, {"estimated", PoseWeights::Estimated}};
-  cmd->add_option("--pose-weights", o->pose_weights, "Pose measurements without sigma columns: reach (1 rad weighs like the "
-                                                     "reach) or estimated (position and rotation rows by their residual levels)")
+  o->pose_weights_option = cmd->add_option("--pose-weights", o->pose_weights, "Pose measurements without sigma columns: reach (1 rad weighs like the "
+                                                     "reach) or estimated (position and rotation rows by their residual levels; "
+                                                     "the default with --target-poses)")
       ->transform(CLI::CheckedTransformer(weights));
   as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here"));
   cmd->add_option("--validation", o->validation, "With --report: held-out measurements (same format and frame)");
@@ -396,7 +439,9 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
   auto* inputs = validate->add_option_group("inputs");
   inputs->add_option("--measurements", v->measurements, "Held-out measurement file");
   inputs->add_option("--points", v->points, "Held-out contacts at fixed points (CSV q1..qn,point): the spread of each point");
+  inputs->add_option("--target-poses", v->target_poses, "With --loop A:B: held-out target poses (docs/trees.md)");
   inputs->require_option(1);
+  validate->add_option("--joint", v->joints, "With --target-poses: NAME=VALUE for a joint the file has no column for; repeatable");
   validate->add_option("--distance", v->distances, "With --points: a known distance A,B,VALUE (length unit); repeatable");
   validate->add_option("--format", v->format, "Tracker format file (docs/calibration.md)");
   validate->add_option("--frames", v->frames, "Sensor frames written by calibrate --frames-out (measurements in that frame)");

@@ -132,9 +132,25 @@ void add_robot_options(CLI::App* command, RobotArgument& robot) {
   command->add_option("ROBOT", robot.file, "Compiled-in robot name or robot file (YAML or URDF)")->required();
   command->add_option("--base", robot.base, "URDF: the chain's base link (default: the file's <kinegen base>)");
   command->add_option("--tip", robot.tip, "URDF: the chain's tip link (default: the file's <kinegen tip>)");
+  command->add_option("--loop", robot.loop,
+                      "URDF tree: the loop A:B instead of a chain, link B in link A's frame through their common ancestor "
+                      "(a head camera A and a board B in the hand; docs/trees.md)");
+}
+
+std::pair<std::string, std::string> loop_links(const RobotArgument& robot) {
+  const std::size_t colon = robot.loop.find(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == robot.loop.size() || robot.loop.find(':', colon + 1) != std::string::npos) {
+    throw UsageError("--loop '" + robot.loop + "': expected two link names A:B (link B seen from link A)");
+  }
+  if (!robot.base.empty() || !robot.tip.empty()) throw UsageError("--loop names the way itself: give it without --base and --tip");
+  return {robot.loop.substr(0, colon), robot.loop.substr(colon + 1)};
 }
 
 std::unique_ptr<Robot> load_robot(const RobotArgument& robot) {
+  if (!robot.loop.empty()) {
+    const auto [a, b] = loop_links(robot);
+    return kinegen::load_robot(robot.file, a, b, true);
+  }
   return kinegen::load_robot(robot.file, robot.base, robot.tip);  // base/tip for a file that is not a URDF: refused there
 }
 
@@ -145,7 +161,7 @@ Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::stri
   // the robot becomes that file's chain, read along the robot's base and tip.
   const bool urdf = is_urdf_path(calibration);
   if (urdf) {
-    auto calibrated = kinegen::load_robot(calibration, robot->model().urdf_base, robot->model().urdf_tip);
+    auto calibrated = kinegen::load_robot(calibration, robot->model().urdf_base, robot->model().urdf_tip, robot->model().urdf_loop);
     check_same_robot(robot->model(), calibrated->model(), calibration);
     if (model) *model = calibrated->model();
     robot = std::move(calibrated);  // load_robot applied its joint terms

@@ -41,7 +41,10 @@ struct UsageError : std::runtime_error {
 // <kinegen base tip/> element).
 struct RobotArgument {
   std::string file, base, tip;
+  std::string loop;  // "A:B" (--loop): the loop through a URDF tree instead of a chain
 };
+// The two links of --loop A:B (UsageError for another form, or with --base/--tip).
+std::pair<std::string, std::string> loop_links(const RobotArgument& robot);
 void add_robot_options(CLI::App* command, RobotArgument& robot);
 std::unique_ptr<Robot> load_robot(const RobotArgument& robot);
 using kinegen::load_robot;  // by name or file

@@ -203,6 +203,20 @@ void print_model(const ChainModel& model, const IdentifiabilityReport& report, c
   }
 }
 
+// A loop's way, what it does not see, and what each error frame is in the tree (model --loop).
+TreeChain loop_of(const RobotArgument& robot, TreeModel& tree) {
+  const auto [a, b] = loop_links(robot);
+  tree = load_urdf_tree(robot.file);
+  return tree_chain(tree, a, b);
+}
+
+json loop_json(const RobotArgument& robot, json& parameters) {
+  TreeModel tree;
+  const TreeChain loop = loop_of(robot, tree);
+  for (json& p : parameters) p["in_tree"] = describe_gap(tree, loop, p["frame"].get<int>());
+  return {{"way", describe_way(tree, loop)}, {"not_seen", unseen_by_loop(tree, loop)}};
+}
+
 int run_model(const ModelOptions& o) {
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
@@ -250,12 +264,17 @@ int run_model(const ModelOptions& o) {
                                                         report.singular_values.data() + report.singular_values.size())},
                 {"condition_number", report.condition_number},
                 {"parameters", parameters}};
+    if (!o.robot.loop.empty()) out["loop"] = loop_json(o.robot, out["parameters"]);
     if (points) out["lost_without_distance"] = lost;
     if (cameras) out["lost_without_touches"] = lost;
     std::cout << out.dump(2) << "\n";
     return 0;
   }
   print_model(model, report, kind, lost, points, cameras, features);
+  if (!o.robot.loop.empty()) {
+    TreeModel tree;
+    std::cout << loop_summary(tree, loop_of(o.robot, tree));
+  }
   return 0;
 }
 

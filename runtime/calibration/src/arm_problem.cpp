@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "kinegen/codegen/linalg.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "residuals.hpp"
@@ -333,6 +334,28 @@ ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution
   x.message = outcome.message;
   if (statistics) arm_statistics(robot, problem, x);
   return x;
+}
+
+// The poses must give enough equations and excite every identifiable parameter.
+void check_excitation(const ChainModel& model, const Measurements& m, const IdentifiabilityReport& report) {
+  const std::vector<int>& kept = report.kept;
+  const int p = static_cast<int>(kept.size());
+  const int rows = m.kind == Measurement::Position ? 3 : 6;
+  if (static_cast<int>(m.size()) * rows < p) {
+    throw std::invalid_argument(std::to_string(m.size()) + " " + to_string(m.kind) + " measurements give " +
+                                std::to_string(m.size() * rows) + " equations, fewer than the " + std::to_string(p) +
+                                " identifiable parameters");
+  }
+  const Eigen::MatrixXd A = scaled_identification_matrix(model, report, m.q);
+  const linalg::PivotedQr qr(A, 1e-9);
+  if (qr.rank() < p) {
+    std::string names;
+    const std::vector<int> order = qr.column_order();
+    for (int i = qr.rank(); i < p; ++i) names += (names.empty() ? "" : ", ") + error_parameter_name(kept[order[i]]);
+    throw std::invalid_argument("these poses leave " + std::to_string(p - qr.rank()) +
+                                " parameter(s) unidentifiable (repeated or degenerate poses): " + names +
+                                "; use more varied poses (kinegen plan-poses)");
+  }
 }
 
 }  // namespace kinegen::calibration_detail

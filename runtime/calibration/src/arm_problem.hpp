@@ -137,6 +137,9 @@ void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& 
 std::vector<int> prior_positions(const ArmProblem& problem, const ArmSolution& x);
 // 1.4826 x the median absolute value: a noise level that outliers do not move.
 double robust_sigma(const Eigen::VectorXd& r);
+// Enough equations (rows of m against the kept parameters) and poses that
+// excite every kept parameter; throws std::invalid_argument naming those they leave unidentifiable.
+void check_excitation(const ChainModel& model, const Measurements& m, const IdentifiabilityReport& report);
 // Records how a solve ended: a termination other than Converged sets the
 // result's termination and message and adds a warning (never silently returned).
 void note_termination(Termination termination, const std::string& message, CalibrationResult& result);

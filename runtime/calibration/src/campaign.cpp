@@ -49,6 +49,9 @@ std::string terms_problem(const JointTerms& t, int dof) {
 std::string simulation_problem(const ChainModel& model, const Eigen::VectorXd& truth,
                                const std::vector<Eigen::VectorXd>& configurations, const SimulationOptions& options) {
   if (auto p = range_problem("noise", options.noise, 0, 1e6); !p.empty()) return p;
+  if (options.rotation_noise >= 0 || !std::isfinite(options.rotation_noise)) {
+    if (auto p = range_problem("rotation noise", options.rotation_noise, 0, 1); !p.empty()) return p;
+  }
   if (auto p = range_problem("outlier fraction", options.outlier_fraction, 0, 1); !p.empty()) return p;
   if (auto p = range_problem("outlier size", options.outlier_size, 0, 1e6); !p.empty()) return p;
   if (auto p = terms_problem(options.terms, model.dof()); !p.empty()) return p;
@@ -92,7 +95,8 @@ Measurements simulate_measurements(const Robot& robot, const Eigen::VectorXd& tr
     m.q.push_back(q);
     m.position.push_back(p);
     if (options.kind == Measurement::Pose) {
-      const Eigen::Vector3d noise = options.noise / reach * Eigen::Vector3d(n(rng), n(rng), n(rng));
+      const double sigma = options.rotation_noise >= 0 ? options.rotation_noise : options.noise / reach;
+      const Eigen::Vector3d noise = sigma * Eigen::Vector3d(n(rng), n(rng), n(rng));
       m.rotation.push_back(so3::log(so3::exp(noise) * T.linear()));
     }
   }

@@ -74,21 +74,6 @@ void check_excitation(const ChainModel& model, const PointContacts& contacts, co
                               "; vary the configurations at each point");
 }
 
-// The relevance prior on the least-squares solution x, and what it says: how
-// many parameters the data determine, and which they leave at nominal.
-void apply_relevance_prior(const Robot& robot, calibration_detail::ArmProblem& problem, calibration_detail::ArmSolution& x,
-                           int max_iterations, CalibrationResult& result) {
-  const calibration_detail::Relevance r = calibration_detail::solve_with_relevance_prior(robot, problem, x, max_iterations);
-  result.prior = Prior::Relevance;
-  result.effective_parameters = r.effective;
-  result.prior_parameters = r.determined.size();
-  for (std::size_t i = 0; i < r.determined.size(); ++i) {
-    if (r.determined[i] >= 0.05) continue;
-    result.held_by_prior.push_back(i < problem.kept.size() ? error_parameter_name(problem.kept[i])
-                                                           : joint_term_coefficient_name(problem.columns[i - problem.kept.size()], robot.model().dof()));
-  }
-}
-
 }  // namespace
 
 PointLayout layout_of(const ChainModel& model, const PointContacts& contacts, const std::vector<KnownDistance>& distances) {
@@ -141,7 +126,7 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
     problem.columns = choose_term_columns(robot, problem, x, o, out.arm);
     x = solve_arm(robot, problem, x, o.max_iterations, true);
   }
-  if (options.prior == Prior::Relevance) apply_relevance_prior(robot, problem, x, o.max_iterations, out.arm);
+  if (options.prior == Prior::Relevance) calibration_detail::apply_relevance_prior(robot, problem, x, o.max_iterations, out.arm);
   const std::vector<double> rms = store_solution(robot, problem, x, out.arm);
   for (std::size_t p = 0; p < series.size(); ++p) {
     FixedPointEstimate e;

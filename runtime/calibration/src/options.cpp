@@ -19,10 +19,11 @@ constexpr EnumWords<JointTermSet, 5> kTermSets = {{{JointTermSet::None, "none"},
 constexpr EnumWords<PoseWeights, 2> kPoseWeights = {
     {{PoseWeights::Reach, "reach"}, {PoseWeights::Estimated, "estimated"}}};
 constexpr EnumWords<Prior, 2> kPriors = {{{Prior::None, "none"}, {Prior::Relevance, "relevance"}}};
-constexpr EnumWords<CalibrationKind, 4> kKinds = {{{CalibrationKind::Instrument, "instrument"},
+constexpr EnumWords<CalibrationKind, 5> kKinds = {{{CalibrationKind::Instrument, "instrument"},
                                                    {CalibrationKind::SensorFrames, "sensor-frames"},
                                                    {CalibrationKind::FixedPoints, "fixed-points"},
-                                                   {CalibrationKind::Cameras, "cameras"}}};
+                                                   {CalibrationKind::Cameras, "cameras"},
+                                                   {CalibrationKind::Loop, "loop"}}};
 constexpr EnumWords<Termination, 3> kTerminations = {
     {{Termination::Converged, "converged"}, {Termination::IterationLimit, "iteration-limit"}, {Termination::Failure, "failure"}}};
 
@@ -60,8 +61,12 @@ bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const 
     return refuse(std::string("joint terms (") + to_string(terms) + ") need the Levenberg-Marquardt method and no robust loss, got method " +
                   to_string(method) + " and loss " + to_string(loss));
   }
-  if (prior != Prior::None && kind != CalibrationKind::FixedPoints) {
-    return refuse(std::string("the ") + to_string(prior) + " prior is for fixed-point calibrations only");
+  if (prior != Prior::None && kind != CalibrationKind::FixedPoints && kind != CalibrationKind::Loop) {
+    return refuse(std::string("the ") + to_string(prior) + " prior is for fixed-point and loop calibrations only");
+  }
+  if (kind == CalibrationKind::Loop && terms != JointTermSet::None) {
+    return refuse(std::string("joint terms '") + to_string(terms) + "' on a loop: not supported yet (the lumped-mass compliance "
+                  "needs gravity in the chain's base frame, which a loop through moving links does not have)");
   }
   if (prior != Prior::None && !plain) {
     return refuse(std::string("the ") + to_string(prior) + " prior needs the Levenberg-Marquardt method and no robust loss, got "

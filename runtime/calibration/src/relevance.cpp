@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kinegen/kinematics/joint_terms.hpp"
+
 namespace kinegen::calibration_detail {
 
 namespace {
@@ -88,6 +90,21 @@ Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, Ar
   out.effective = 0;
   for (double g : out.determined) out.effective += g;
   return out;
+}
+
+// The relevance prior on the least-squares solution x, and what it says: how
+// many parameters the data determine, and which they leave at nominal.
+void apply_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution& x,
+                           int max_iterations, CalibrationResult& result) {
+  const Relevance r = solve_with_relevance_prior(robot, problem, x, max_iterations);
+  result.prior = Prior::Relevance;
+  result.effective_parameters = r.effective;
+  result.prior_parameters = r.determined.size();
+  for (std::size_t i = 0; i < r.determined.size(); ++i) {
+    if (r.determined[i] >= 0.05) continue;
+    result.held_by_prior.push_back(i < problem.kept.size() ? error_parameter_name(problem.kept[i])
+                                                           : joint_term_coefficient_name(problem.columns[i - problem.kept.size()], robot.model().dof()));
+  }
 }
 
 }  // namespace kinegen::calibration_detail

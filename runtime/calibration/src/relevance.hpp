@@ -25,4 +25,9 @@ struct Relevance {
 // mode, with statistics.
 Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution& x, int max_iterations);
 
+// The relevance prior on x, a least-squares solution with its statistics,
+// and what it says in `result`: how many parameters the data determine, and
+// which they leave at nominal (held_by_prior).
+void apply_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution& x, int max_iterations, CalibrationResult& result);
+
 }  // namespace kinegen::calibration_detail

@@ -111,28 +111,6 @@ namespace {
 
 int rows_of(Measurement kind) { return kind == Measurement::Position ? 3 : 6; }
 
-// The poses must give enough equations and excite every identifiable parameter.
-void check_excitation(const ChainModel& model, const Measurements& m, const IdentifiabilityReport& report) {
-  const std::vector<int>& kept = report.kept;
-  const int p = static_cast<int>(kept.size());
-  const int rows = rows_of(m.kind);
-  if (static_cast<int>(m.size()) * rows < p) {
-    throw std::invalid_argument(std::to_string(m.size()) + " " + to_string(m.kind) + " measurements give " +
-                                std::to_string(m.size() * rows) + " equations, fewer than the " + std::to_string(p) +
-                                " identifiable parameters");
-  }
-  const Eigen::MatrixXd A = scaled_identification_matrix(model, report, m.q);
-  const linalg::PivotedQr qr(A, 1e-9);
-  if (qr.rank() < p) {
-    std::string names;
-    const std::vector<int> order = qr.column_order();
-    for (int i = qr.rank(); i < p; ++i) names += (names.empty() ? "" : ", ") + error_parameter_name(kept[order[i]]);
-    throw std::invalid_argument("these poses leave " + std::to_string(p - qr.rank()) +
-                                " parameter(s) unidentifiable (repeated or degenerate poses): " + names +
-                                "; use more varied poses (kinegen plan-poses)");
-  }
-}
-
 // Weighted residuals of every measurement (row_weights).
 Eigen::VectorXd stacked_residual(const Robot& robot, const Measurements& m, const Eigen::VectorXd& eps) {
   const int rows = rows_of(m.kind);
@@ -225,7 +203,7 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   }
   CalibrationResult result;
   result.identifiability = analyze_identifiability(robot.model(), m.kind);
-  check_excitation(robot.model(), m, result.identifiability);
+  calibration_detail::check_excitation(robot.model(), m, result.identifiability);
   const std::vector<Measurements> series = {m};
   ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
   problem.loss = options.loss;

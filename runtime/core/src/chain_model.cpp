@@ -6,6 +6,7 @@
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -143,6 +144,35 @@ void apply_errors(ChainModel& model, const Eigen::VectorXd& eps) {
     }
   }
   model.errors = total;
+}
+
+Eigen::VectorXd errors_between(const ChainModel& from, const ChainModel& to) {
+  if (from.dof() != to.dof()) {
+    throw std::invalid_argument("the chains have " + std::to_string(from.dof()) + " and " + std::to_string(to.dof()) + " joints");
+  }
+  const int n = from.dof();
+  for (int i = 0; i < n; ++i) {
+    const Joint &a = from.joints[i], &b = to.joints[i];
+    if (a.type != b.type || (a.axis - b.axis).norm() > 1e-12 || a.offset != b.offset) {
+      throw std::invalid_argument("joint " + std::to_string(i + 1) + " (" + a.name + ") moves differently in the two chains");
+    }
+  }
+  Eigen::VectorXd eps(error_parameter_count(n));
+  auto set = [&](int k, const Eigen::Isometry3d& e) { eps.segment<kErrorsPerFrame>(kErrorsPerFrame * k) = error_parameters(e); };
+  // from: base E_0 before_1 M_1 after_1 E_1 before_2 ... after_n E_n tool, each E_k chosen so that the products match.
+  const Eigen::Isometry3d first_from = n > 0 ? from.joints[0].before : from.tool, first_to = n > 0 ? to.joints[0].before : to.tool;
+  set(0, from.base.inverse() * to.base * first_to * first_from.inverse());
+  for (int k = 1; k <= n; ++k) {
+    const Eigen::Isometry3d next_from = k < n ? from.joints[k].before : from.tool, next_to = k < n ? to.joints[k].before : to.tool;
+    set(k, from.joints[k - 1].after.inverse() * to.joints[k - 1].after * next_to * next_from.inverse());
+  }
+  return eps;
+}
+
+std::string identifier_of(std::string name) {
+  for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? std::tolower(static_cast<unsigned char>(c)) : '_';
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) name = "urdf_" + name;
+  return name;
 }
 
 std::string content_hash(const std::string& text) {

@@ -1,39 +1,15 @@
 #include "kinegen/identification/free_frames.hpp"
 
 #include <algorithm>
-#include <random>
 
-#include "kinegen/codegen/linalg.hpp"
-#include "kinegen/kinematics/numeric_reference.hpp"
+#include "column_basis.hpp"
 
 namespace kinegen {
 
 std::vector<int> kept_with_free_frames(const ChainModel& model, IdentifiabilityReport& report,
                                        const std::vector<FreeFrame>& frames, const std::string& imitated) {
-  const int rows = report.measurement == Measurement::Position ? 3 : 6;
-  std::mt19937_64 rng(7);
-  std::vector<Eigen::MatrixXd> J;
-  for (int k = 0; k < 60; ++k) {
-    Eigen::MatrixXd j = numeric::error_jacobian(model, random_configuration(model, rng)).topRows(rows);
-    if (rows == 6) j.bottomRows(3) *= model.reach();
-    for (int c = 0; c < j.cols(); ++c) {
-      if (is_rotation_parameter(c)) j.col(c) /= model.reach();
-    }
-    J.push_back(j);
-  }
-  auto column = [&](int c) {
-    Eigen::VectorXd v(rows * J.size());
-    for (std::size_t k = 0; k < J.size(); ++k) v.segment(rows * k, rows) = J[k].col(c);
-    return v;
-  };
-  Eigen::MatrixXd basis(rows * J.size(), 0);
-  auto add = [&](int c) {
-    Eigen::MatrixXd grown(basis.rows(), basis.cols() + 1);
-    grown << basis, column(c);
-    if (linalg::numeric_rank(grown, 1e-9) <= basis.cols()) return false;
-    basis = grown;
-    return true;
-  };
+  identification_detail::ColumnBasis basis(model, report.measurement);
+  auto add = [&](int c) { return basis.add(c); };
   auto free_frame = [&](int c) {
     return std::find_if(frames.begin(), frames.end(), [&](const FreeFrame& f) { return f.frame == error_frame(c); });
   };
@@ -52,6 +28,42 @@ std::vector<int> kept_with_free_frames(const ChainModel& model, IdentifiabilityR
     }
     kept.push_back(c);
   }
+  report.kept = kept;
+  return kept;
+}
+
+std::vector<int> kept_within_chosen(const ChainModel& model, IdentifiabilityReport& report, const std::vector<int>& chosen,
+                                    const std::string& rule, const std::string& why) {
+  identification_detail::ColumnBasis basis(model, report.measurement);
+  auto is_chosen = [&](int c) { return std::find(chosen.begin(), chosen.end(), c) != chosen.end(); };
+  std::vector<int> kept;
+  for (int c : report.kept) {
+    if (is_chosen(c) && basis.add(c)) kept.push_back(c);
+  }
+  for (ErrorParameter& p : report.parameters) {
+    const bool now = std::find(kept.begin(), kept.end(), p.index) != kept.end();
+    if (!is_chosen(p.index)) {
+      p.kept = false;
+      p.rule = rule;
+      p.explanation = why;
+      p.absorption.clear();
+      p.absorbed_by.clear();
+      p.in_kept.clear();
+    } else if (!now && !p.kept && basis.add(p.index)) {
+      p.kept = true;
+      p.rule.clear();
+      p.explanation.clear();
+      p.absorption.clear();
+      p.absorbed_by.clear();
+      p.in_kept.clear();
+      kept.push_back(p.index);
+    } else if (!now && p.kept) {
+      p.kept = false;  // chosen, but dependent on the chosen ones before it
+      p.rule = "numeric-dependency";
+      p.explanation = "within the chosen parameters its column is a combination of the others";
+    }
+  }
+  std::sort(kept.begin(), kept.end());
   report.kept = kept;
   return kept;
 }

@@ -122,6 +122,7 @@ std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd
                                   const std::string& comment) {
   // Identified on top of the file's own terms (load_robot applies them): the file gets their sum.
   const JointTerms terms = joint_terms_sum(model.joint_terms, new_terms, model.dof());
+  if (model.urdf_loop) return calibrated_loop_urdf_text(model, errors, terms, comment);
   if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, terms, comment);
   ChainModel total = model;
   apply_errors(total, errors);

@@ -273,7 +273,9 @@ bool is_urdf_path(const std::string& path) {
   return suffix == ".urdf";
 }
 
-ChainModel load_chain(const std::string& path, const std::string& base, const std::string& tip) {
+ChainModel load_chain(const std::string& path, const std::string& base, const std::string& tip, bool loop) {
+  if (loop && !is_urdf_path(path)) throw RobotFileError(path, 0, 0, "--loop", "a loop is between two links of a URDF tree, and this file is not a .urdf file");
+  if (loop) return load_urdf_loop(path, base, tip);
   if (is_urdf_path(path)) return load_urdf_file(path, base, tip);
   if (!base.empty() || !tip.empty()) {
     throw RobotFileError(path, 0, 0, "--base/--tip", "they name a URDF chain, and this file is not a .urdf file");

@@ -145,41 +145,6 @@ void read_kinegen_element(const tinyxml2::XMLElement* robot, const std::string& 
 // The joints from the base to the tip, base first.
 Eigen::Isometry3d origin_of(const tinyxml2::XMLElement* element) { return urdf_origin::read(element)->pose(); }
 
-// One movable URDF joint as a chain joint (its origin composed after `pending`).
-Joint movable_joint(const urdf::Joint& j, const Eigen::Isometry3d& origin, const std::string& path, int line) {
-  const std::string key = fmt::format("joint '{}'", j.name);
-  if (j.type == urdf::Joint::FLOATING || j.type == urdf::Joint::PLANAR) {
-    throw RobotFileError(path, line, 0, key,
-                         fmt::format("{} joints are not supported in a serial chain (revolute, continuous, prismatic "
-                                     "or fixed only)",
-                                     j.type == urdf::Joint::FLOATING ? "floating" : "planar"));
-  }
-  Joint joint;
-  joint.name = j.name;
-  joint.type = j.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
-  joint.before = origin;
-  const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
-  if (!axis.allFinite() || axis.norm() < 1e-12) throw RobotFileError(path, line, 0, key + ".axis", "the axis is zero or not finite");
-  joint.axis = axis.normalized();
-  if (j.type == urdf::Joint::CONTINUOUS) {
-    joint.lower = -M_PI;
-    joint.upper = M_PI;
-  } else {
-    if (!j.limits) throw RobotFileError(path, line, 0, key + ".limit", "missing (required for revolute and prismatic joints)");
-    const bool prismatic = joint.type == JointType::Prismatic;
-    const double max = prismatic ? limits::kMaxLengthMetres : limits::kMaxAngle;
-    check_value(j.limits->lower, max, prismatic ? "m" : "rad", path, line, key + ".limit.lower");
-    check_value(j.limits->upper, max, prismatic ? "m" : "rad", path, line, key + ".limit.upper");
-    joint.lower = j.limits->lower;
-    joint.upper = j.limits->upper;
-    if (!(joint.lower < joint.upper)) {
-      throw RobotFileError(path, line, 0, key + ".limit", fmt::format("lower {} is not below upper {}", joint.lower, joint.upper));
-    }
-  }
-  joint.source_line = line;
-  return joint;
-}
-
 // XML requires every '&' to start an entity; tinyxml2 accepts a bare one and
 // reads it differently from how it writes it back.
 void expect_entities(const std::string& text, const std::string& path) {
@@ -274,12 +239,6 @@ void expect_same_origin(const Eigen::Isometry3d& ours, const urdf::Pose& theirs,
   }
 }
 
-std::string identifier_of(std::string name) {
-  for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? std::tolower(static_cast<unsigned char>(c)) : '_';
-  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) name = "urdf_" + name;
-  return name;
-}
-
 }  // namespace
 
 std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& urdf_model, const UrdfLines& lines,
@@ -311,8 +270,42 @@ std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& 
 }
 
 
-ChainModel parse_urdf_text(const std::string& text, const std::string& path, const std::string& base_name,
-                           const std::string& tip_name) {
+// One movable URDF joint as a chain joint (its origin composed after `pending`).
+Joint movable_joint(const urdf::Joint& j, const Eigen::Isometry3d& origin, const std::string& path, int line) {
+  const std::string key = fmt::format("joint '{}'", j.name);
+  if (j.type == urdf::Joint::FLOATING || j.type == urdf::Joint::PLANAR) {
+    throw RobotFileError(path, line, 0, key,
+                         fmt::format("{} joints are not supported in a serial chain (revolute, continuous, prismatic "
+                                     "or fixed only)",
+                                     j.type == urdf::Joint::FLOATING ? "floating" : "planar"));
+  }
+  Joint joint;
+  joint.name = j.name;
+  joint.type = j.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
+  joint.before = origin;
+  const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+  if (!axis.allFinite() || axis.norm() < 1e-12) throw RobotFileError(path, line, 0, key + ".axis", "the axis is zero or not finite");
+  joint.axis = axis.normalized();
+  if (j.type == urdf::Joint::CONTINUOUS) {
+    joint.lower = -M_PI;
+    joint.upper = M_PI;
+  } else {
+    if (!j.limits) throw RobotFileError(path, line, 0, key + ".limit", "missing (required for revolute and prismatic joints)");
+    const bool prismatic = joint.type == JointType::Prismatic;
+    const double max = prismatic ? limits::kMaxLengthMetres : limits::kMaxAngle;
+    check_value(j.limits->lower, max, prismatic ? "m" : "rad", path, line, key + ".limit.lower");
+    check_value(j.limits->upper, max, prismatic ? "m" : "rad", path, line, key + ".limit.upper");
+    joint.lower = j.limits->lower;
+    joint.upper = j.limits->upper;
+    if (!(joint.lower < joint.upper)) {
+      throw RobotFileError(path, line, 0, key + ".limit", fmt::format("lower {} is not below upper {}", joint.lower, joint.upper));
+    }
+  }
+  joint.source_line = line;
+  return joint;
+}
+
+UrdfDocument read_urdf_document(const std::string& text, const std::string& path) {
   if (text.size() > limits::kMaxRobotFileBytes) {
     throw RobotFileError(path, 0, 0, "", fmt::format("the file has {} bytes; robot files may have at most {} MiB",
                                                      text.size(), limits::kMaxRobotFileBytes >> 20));
@@ -320,22 +313,46 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
   expect_utf8<RobotFileError>(text, path);
   expect_entities(text, path);
   expect_tags(text, path);
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw RobotFileError(path, doc.ErrorLineNum(), 0, "", fmt::format("malformed XML: {}", doc.ErrorStr()));
+  UrdfDocument d;
+  d.xml = std::make_unique<tinyxml2::XMLDocument>();
+  if (d.xml->Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    throw RobotFileError(path, d.xml->ErrorLineNum(), 0, "", fmt::format("malformed XML: {}", d.xml->ErrorStr()));
   }
-  const tinyxml2::XMLElement* robot_element = doc.FirstChildElement("robot");
-  if (!robot_element) throw RobotFileError(path, 1, 0, "robot", "not a URDF: no <robot> element");
-  ChainModel model;
-  model.urdf_base = base_name;
-  model.urdf_tip = tip_name;
-  read_kinegen_element(robot_element, path, model);
-  const UrdfLines lines = check_structure(robot_element, path);
-  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(text);
-  if (!urdf_model) {
+  d.robot = d.xml->FirstChildElement("robot");
+  if (!d.robot) throw RobotFileError(path, 1, 0, "robot", "not a URDF: no <robot> element");
+  return d;
+}
+
+void read_urdf_model(UrdfDocument& d, const std::string& text, const std::string& path) {
+  d.lines = check_structure(d.robot, path);
+  d.model = urdf::parseURDF(text);
+  if (!d.model) {
     throw RobotFileError(path, 0, 0, "robot", "urdfdom rejected the file (its message is above: a missing attribute, "
                                               "an unknown joint type, a link referenced but not defined, ...)");
   }
+}
+
+Eigen::Isometry3d checked_origin(const UrdfDocument& d, const urdf::Joint& j, const std::string& path) {
+  const int line = line_in(d.lines.joint, j.name);
+  const Eigen::Isometry3d origin = origin_of(urdf_origin::joint_element(d.robot, j.name));
+  expect_same_origin(origin, j.parent_to_joint_origin_transform, path, line, fmt::format("joint '{}'", j.name));
+  return origin;
+}
+
+int joint_line(const UrdfDocument& d, const std::string& name) { return line_in(d.lines.joint, name); }
+int link_line(const UrdfDocument& d, const std::string& name) { return line_in(d.lines.link, name); }
+
+ChainModel parse_urdf_text(const std::string& text, const std::string& path, const std::string& base_name,
+                           const std::string& tip_name) {
+  UrdfDocument d = read_urdf_document(text, path);
+  ChainModel model;
+  model.urdf_base = base_name;
+  model.urdf_tip = tip_name;
+  read_kinegen_element(d.robot, path, model);
+  read_urdf_model(d, text, path);
+  const tinyxml2::XMLElement* robot_element = d.robot;
+  const UrdfLines& lines = d.lines;
+  const urdf::ModelInterfaceSharedPtr& urdf_model = d.model;
   const auto joints = chain_joints(*urdf_model, lines, model.urdf_base, model.urdf_tip, path);
   model.name = identifier_of(urdf_model->getName());
   model.description = fmt::format("URDF robot '{}', chain {} -> {}", urdf_model->getName(), model.urdf_base, model.urdf_tip);
@@ -346,8 +363,7 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
   for (const auto& j : joints) {
     const int line = line_in(lines.joint, j->name);
-    const Eigen::Isometry3d origin = origin_of(urdf_origin::joint_element(robot_element, j->name));
-    expect_same_origin(origin, j->parent_to_joint_origin_transform, path, line, fmt::format("joint '{}'", j->name));
+    const Eigen::Isometry3d origin = checked_origin(d, *j, path);
     if (j->type == urdf::Joint::FIXED) {
       pending = pending * origin;
       continue;

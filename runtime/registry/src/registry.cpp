@@ -48,9 +48,9 @@ std::vector<std::string> compiled_robot_names() {
   return names;
 }
 
-std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base, const std::string& tip) {
-  if (!base.empty() || !tip.empty()) {
-    ChainModel urdf = load_chain(name_or_file, base, tip);  // refuses base/tip for a file that is not a URDF
+std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base, const std::string& tip, bool loop) {
+  if (!base.empty() || !tip.empty() || loop) {
+    ChainModel urdf = load_chain(name_or_file, base, tip, loop);  // refuses base/tip for a file that is not a URDF
     const JointTerms terms = urdf.joint_terms;
     return with_joint_terms(numeric_robot(std::move(urdf)), terms);
   }

@@ -19,12 +19,14 @@ Eigen::VectorXd draw_errors(const ChainModel& model, double translation_sigma, d
 struct SimulationOptions {
   Measurement kind = Measurement::Position;
   double noise = 0;            // Gaussian per coordinate (length unit; rad / reach-scaled for orientation)
+  double rotation_noise = -1;  // pose measurements: Gaussian per rotation coordinate (rad); negative: noise / reach
   double outlier_fraction = 0;
   double outlier_size = 0;     // extra Gaussian error of an outlier (length unit)
   JointTerms terms;            // the true arm's non-geometric terms (compliance sag, harmonics)
 };
 // "" or why a simulation is refused before any work (the CLI's option ranges):
-// noise and outlier size from 0 to 1e6 (length unit), the outlier fraction
+// noise and outlier size from 0 to 1e6 (length unit), a rotation noise up to
+// 1 rad (or negative: the default), the outlier fraction
 // from 0 to 1, compliance within 1 (a calibrated file may have a small negative one) and harmonics finite within
 // limits::kMaxAngle, `truth` of 6(n+1) finite errors (translations within
 // core/value_checks.hpp's length range, rotations within kMaxAngle), and every

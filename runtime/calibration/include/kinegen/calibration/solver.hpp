@@ -33,13 +33,14 @@ enum class PoseWeights { Reach, Estimated };
 // 2001): each parameter gets a zero-mean Gaussian prior whose precision is
 // chosen from the fit data by maximizing the evidence, so a parameter the data
 // barely determine is held near nominal instead of taking a large value that
-// fits the noise and extrapolates badly. Fixed-point calibrations only.
+// fits the noise and extrapolates badly. Fixed-point and loop calibrations only.
 enum class Prior { None, Relevance };
 
 // Which calibration the options are for (what CalibrationOptions::validate
 // allows): from an instrument in the world frame (the arm's errors alone), in
-// sensor frames, at fixed points, or from the arm's own cameras.
-enum class CalibrationKind { Instrument, SensorFrames, FixedPoints, Cameras };
+// sensor frames, at fixed points, from the arm's own cameras, or through a
+// loop of a tree (a camera on one link sees a target on another: loop.hpp).
+enum class CalibrationKind { Instrument, SensorFrames, FixedPoints, Cameras, Loop };
 
 // How a solve ended (as Ceres' TerminationType): at the optimum, stopped by the
 // iteration limit, or failed (a residual that cannot be evaluated, a solver failure).
@@ -64,7 +65,7 @@ struct CalibrationOptions {
   // Levenberg-Marquardt without a robust loss, and so
   // does every solve with more unknowns than the arm (every kind but
   // Instrument), which has no linear method or robust loss; a prior is for
-  // fixed points only.
+  // fixed points and loops only; a loop takes no compliance terms.
   bool validate(std::string* why, CalibrationKind kind = CalibrationKind::Instrument) const;
 };
 
@@ -106,7 +107,7 @@ struct CalibrationResult {
 // Every enum both ways (Ceres' XToString / StringToX), in the words the CLI
 // and Python take: "lm", "linear"; "none", "huber", "cauchy"; "none",
 // "compliance", "harmonics", "all", "auto"; "reach", "estimated"; "none",
-// "relevance"; "instrument", "sensor-frames", "fixed-points", "cameras";
+// "relevance"; "instrument", "sensor-frames", "fixed-points", "cameras", "loop";
 // "converged", "iteration-limit", "failure". from_string: nothing for another word.
 const char* to_string(CalibrationMethod method);
 std::optional<CalibrationMethod> calibration_method_from_string(const std::string& word);

@@ -107,6 +107,7 @@ struct ChainModel {
   std::vector<IkPreference> ik_preferences;  // in order of importance
   int ik_free_joint = -1;  // 0-based: the joint a 7-joint arm's closed-form IK holds (robot file ik.free_joint), -1: chosen
   std::string urdf_base, urdf_tip;           // the chain's links, when read from a URDF
+  bool urdf_loop = false;  // read as the loop urdf_base -> urdf_tip through a URDF tree (tree_model.hpp), not down from the base
   // geometry_hash of the nominal chain a calibrated file was identified on:
   // stored in a calibrated file, else (robot YAML) computed before its errors
   // are folded in. Empty when unknown: a URDF without kinegen's
@@ -129,8 +130,19 @@ Eigen::Matrix<double, 6, 1> error_parameters(const Eigen::Isometry3d& t);
 // composing with errors already folded in, and records the total in `errors`.
 void apply_errors(ChainModel& model, const Eigen::VectorXd& eps);
 
+// The error parameters that turn chain `from` into chain `to` exactly, when
+// both have the same joints (types, axes, offsets) and differ only in their
+// fixed transforms: apply_errors(from, result) places the tool as `to` does for
+// every joint value (a calibrated URDF read back, a simulated true arm).
+// Throws std::invalid_argument naming the first joint that differs otherwise.
+Eigen::VectorXd errors_between(const ChainModel& from, const ChainModel& to);
+
 // A configuration drawn uniformly inside the joint limits.
 Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng);
+
+// A name as an identifier for generated code: letters and digits lower-cased,
+// anything else '_', "urdf_" in front of an empty name or a leading digit.
+std::string identifier_of(std::string name);
 
 // 64-bit FNV-1a of a text, as 16 hex digits: identifies the exact source a
 // generated file came from (not a cryptographic hash).

@@ -26,4 +26,14 @@ struct FreeFrame {
 std::vector<int> kept_with_free_frames(const ChainModel& model, IdentifiabilityReport& report,
                                        const std::vector<FreeFrame>& frames, const std::string& imitated);
 
+// Identifiability on a chosen set of parameters (a calibration of some
+// parameters only: a loop's registration, calibrate --parameters or --fix).
+// Every parameter outside `chosen` is eliminated with `rule` and `why` (held
+// at its start value); the chosen ones are kept in the analysis' order while
+// each raises the rank, then chosen ones the analysis had eliminated are
+// kept when they raise it (what absorbed them is not chosen), their rule
+// cleared. Returns the kept parameters (also report.kept), in index order.
+std::vector<int> kept_within_chosen(const ChainModel& model, IdentifiabilityReport& report, const std::vector<int>& chosen,
+                                    const std::string& rule, const std::string& why);
+
 }  // namespace kinegen

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "kinegen/core/chain_model.hpp"
@@ -18,6 +19,21 @@ namespace kinegen {
 // element naming the chain. URDF tools read it as they read the original.
 std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
                                  const std::string& comment);
+
+// For a loop through a URDF tree (model.urdf_loop: load_urdf_loop), the
+// source file with the loop's errors folded into the origins of the joints on
+// its way and of its two mounts (core/tree_model.hpp: loop_origins); checked
+// to read back as the calibrated loop. No joint terms yet. A <kinegen_loop a
+// b nominal_hash/> element records the nominal loop it was identified on, and
+// `registration` (the loop's errors with its two mounts alone fitted, E_0 and
+// E_n; empty: none) as its mount_a and mount_b, for validation against the
+// registration on held-out rows (loop_registration).
+std::string calibrated_loop_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
+                                      const std::string& comment, const Eigen::VectorXd& registration = {});
+// The registration a calibrated loop URDF stores for its loop (the errors of
+// `loop`, a loop chain read from that file: E_0 and E_n set, the rest 0), or
+// nothing. Throws RobotFileError for a malformed element.
+std::optional<Eigen::VectorXd> loop_registration(const ChainModel& loop);
 
 // Text of a calibrated robot file: the nominal file with an `errors` section
 // (file units), replacing one written before.

@@ -19,8 +19,9 @@ bool is_urdf_path(const std::string& path);
 // of a URDF (base and tip empty: the file's <kinegen> element), otherwise a
 // robot file (load_robot_file: a DH table, a calibrated file, UR's
 // default_kinematics.yaml). `base` or `tip` for a file that is not a URDF:
-// RobotFileError naming the file.
-ChainModel load_chain(const std::string& path, const std::string& base = "", const std::string& tip = "");
+// RobotFileError naming the file. With `loop`, the loop base -> tip of a URDF
+// tree instead (through the links' common ancestor: load_urdf_loop).
+ChainModel load_chain(const std::string& path, const std::string& base = "", const std::string& tip = "", bool loop = false);
 // Same, from text already in memory; `path` names it in messages.
 ChainModel parse_robot_text(const std::string& text, const std::string& path);
 

@@ -7,6 +7,7 @@
 
 #include "kinegen/core/chain_model.hpp"
 #include "kinegen/core/file_error.hpp"
+#include "kinegen/core/tree_model.hpp"
 
 namespace kinegen {
 
@@ -20,6 +21,18 @@ namespace kinegen {
 ChainModel parse_urdf_text(const std::string& text, const std::string& path, const std::string& base = "",
                            const std::string& tip = "");
 ChainModel load_urdf_file(const std::string& path, const std::string& base = "", const std::string& tip = "");
+
+// The whole URDF as a tree (every link and joint; floating, planar and mimic
+// joints kept as TreeJointKind::Unsupported, refused only on a chain's way),
+// for robots with several branches: tree_chain (core/tree_model.hpp) then
+// gives the chain or loop between any two links. The same checks as
+// parse_urdf_text; throws RobotFileError.
+TreeModel parse_urdf_tree(const std::string& text, const std::string& path);
+TreeModel load_urdf_tree(const std::string& path);
+
+// The loop a -> b of a URDF tree (tree_chain's chain: link b in link a's
+// frame, through their common ancestor). Throws RobotFileError.
+ChainModel load_urdf_loop(const std::string& path, const std::string& a, const std::string& b);
 
 // A URDF of the chain (links link0..linkN and "tool", joint origins with
 // xyz/rpy, axes and limits in metres and radians) with the <kinegen> element

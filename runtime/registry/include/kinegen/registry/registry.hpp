@@ -28,9 +28,10 @@ std::vector<std::string> compiled_robot_names();
 // For a URDF, `base` and `tip` name the chain (empty: the file's <kinegen>
 // element); a chain named that way is evaluated by the numeric reference,
 // since the compiled-in code was generated for the element's chain.
+// With `loop`, the loop base -> tip of a URDF tree (io's load_chain).
 // Throws UnknownRobot or RobotFileError.
 std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base = "",
-                                  const std::string& tip = "");
+                                  const std::string& tip = "", bool loop = false);
 
 // The batch kernels of compiled-in robot `name` built for `level`, or nullptr
 // (no such robot, a level this build has no kernels for, or a CPU without it).

@@ -1,0 +1,50 @@
+// Calibration through a loop of a tree (docs/trees.md): a camera on link A
+// (a robot's head) reports the pose of a target on link B (a board in its
+// hand) at many postures. The loop is a chain (core/tree_model.hpp:
+// tree_chain), so this is a chain calibration of pose measurements: E_0 is
+// A's mount (the camera on its link), E_n B's mount (the target on its link),
+// the frames between them the placements of the joints on the way, each
+// identified once; what the loop cannot see (the joints above the common
+// ancestor, what a joint's own motion absorbs) is what the identifiability
+// analysis of its chain eliminates.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "kinegen/calibration/solver.hpp"
+
+namespace kinegen {
+
+// One model's target-pose errors on a set of rows.
+struct LoopFit {
+  double position_rms = 0;  // the chain's length unit (metres for a URDF)
+  double rotation_rms = 0;  // rad
+  std::size_t count = 0;
+};
+
+struct LoopCalibration {
+  // The loop's chain: errors (E_0: A's mount, E_n: B's mount), identifiability,
+  // covariance, joint terms, prior; rms_before/after are position RMS.
+  CalibrationResult chain;
+  // The mounts alone (E_0 and E_n, every other error 0) fitted on the same
+  // rows: the registration a calibration is compared with.
+  Eigen::VectorXd registration;
+  LoopFit nominal, registered, calibrated;  // on the calibration's own rows
+};
+
+// Identifies the loop's errors from target poses (Measurement::Pose: the
+// target's pose in A's frame, at the loop chain's joint values). Options:
+// Levenberg-Marquardt without a robust loss, no joint terms (not yet), any
+// prior, estimated pose weights. Throws std::invalid_argument for options
+// that do not validate (CalibrationKind::Loop), position measurements, and
+// poses that do not excite the identifiable parameters (named).
+LoopCalibration calibrate_loop(const Robot& loop, const Measurements& poses, const CalibrationOptions& options);
+
+// The mounts alone fitted on `poses` (E_0 and E_n from zero; least squares).
+Eigen::VectorXd register_loop(const Robot& loop, const Measurements& poses);
+
+// The target-pose errors of the loop with errors eps (and joint terms) on rows.
+LoopFit loop_fit(const Robot& loop, const Eigen::VectorXd& eps, const Measurements& poses, const JointTerms& terms = {});
+
+}  // namespace kinegen

@@ -1,0 +1,95 @@
+#include "kinegen/calibration/loop.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "arm_problem.hpp"
+#include "kinegen/codegen/so3.hpp"
+#include "kinegen/identification/free_frames.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
+#include "pose_weights.hpp"
+#include "relevance.hpp"
+#include "residuals.hpp"
+#include "term_selection.hpp"  // store_solution
+
+namespace kinegen {
+
+namespace {
+
+// The indices of E_0 and E_n: the loop's two mounts.
+std::vector<int> mount_parameters(int dof) {
+  std::vector<int> out;
+  for (int c = 0; c < kErrorsPerFrame; ++c) {
+    out.push_back(c);
+    out.push_back(kErrorsPerFrame * dof + c);
+  }
+  return out;
+}
+
+LoopCalibration calibrate_weighted(const Robot& robot, const Measurements& poses, const CalibrationOptions& options) {
+  using namespace calibration_detail;
+  const ChainModel& model = robot.model();
+  LoopCalibration out;
+  CalibrationResult& result = out.chain;
+  result.identifiability = analyze_identifiability(model, Measurement::Pose);
+  check_excitation(model, poses, result.identifiability);
+  const std::vector<Measurements> series = {poses};
+  ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
+  result.rms_before = loop_fit(robot, zero, poses).position_rms;
+  ArmSolution x = solve_arm(robot, problem, {}, options.max_iterations, true);
+  if (options.prior == Prior::Relevance) apply_relevance_prior(robot, problem, x, options.max_iterations, result);
+  store_solution(robot, problem, x, result);
+  out.registration = register_loop(robot, poses);
+  out.nominal = loop_fit(robot, zero, poses);
+  out.registered = loop_fit(robot, out.registration, poses);
+  out.calibrated = loop_fit(robot, result.errors, poses, result.joint_terms);
+  return out;
+}
+
+}  // namespace
+
+// For with_estimated_weights (found by argument-dependent lookup).
+CalibrationResult& arm_of(LoopCalibration& c) { return c.chain; }
+std::vector<Eigen::Isometry3d> frames_of(const LoopCalibration&) { return {}; }
+
+LoopCalibration calibrate_loop(const Robot& robot, const Measurements& poses, const CalibrationOptions& options) {
+  using namespace calibration_detail;
+  if (std::string why; !options.validate(&why, CalibrationKind::Loop)) throw std::invalid_argument("loop: " + why);
+  if (poses.kind != Measurement::Pose) throw std::invalid_argument("loop: target poses are pose measurements (position and rotation)");
+  if (const std::string problem = measurements_problem(robot.model(), poses); !problem.empty()) {
+    throw std::invalid_argument("loop: " + problem);
+  }
+  if (!estimates_pose_weights(options, {poses})) return calibrate_weighted(robot, poses, options);
+  return with_estimated_weights<LoopCalibration>(robot, {poses}, options, [&](const std::vector<Measurements>& s, const CalibrationOptions& o) {
+    return calibrate_weighted(robot, s[0], o);
+  });
+}
+
+Eigen::VectorXd register_loop(const Robot& robot, const Measurements& poses) {
+  using namespace calibration_detail;
+  const ChainModel& model = robot.model();
+  IdentifiabilityReport report = analyze_identifiability(model, Measurement::Pose);
+  kept_within_chosen(model, report, mount_parameters(model.dof()), "not-a-mount", "a registration fits the mounts alone");
+  const std::vector<Measurements> series = {poses};
+  const ArmProblem problem{series, report.kept, {}, false, false, {}};
+  const ArmSolution x = solve_arm(robot, problem, {}, 100, false);
+  return expand_kept(x.geometric.data(), report.kept, model.dof());
+}
+
+LoopFit loop_fit(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& poses, const JointTerms& terms) {
+  LoopFit fit;
+  fit.count = poses.size();
+  double position = 0, rotation = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const Eigen::Isometry3d T = robot.fk_errors(effective_joints(robot.model(), terms, poses.q[k]), eps);
+    position += (T.translation() - poses.position[k]).squaredNorm();
+    rotation += so3::log(T.linear() * so3::exp(poses.rotation[k]).transpose()).squaredNorm();
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(poses.size(), 1));
+  fit.position_rms = std::sqrt(position / n);
+  fit.rotation_rms = std::sqrt(rotation / n);
+  return fit;
+}
+
+}  // namespace kinegen

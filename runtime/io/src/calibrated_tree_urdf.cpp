@@ -1,0 +1,104 @@
+// Calibrated URDFs of a loop through a tree: the loop's identified errors
+// folded into the origins of the tree's joints where each belongs
+// (core/tree_model.hpp: loop_origins), every other line of the file as it was,
+// so that every branch reads the calibrated robot (calibrated_file.hpp).
+#include <fmt/format.h>
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <sstream>
+
+#include <random>
+#include <stdexcept>
+
+#include "urdf_text_edit.hpp"
+#include "kinegen/core/error_model.hpp"
+#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
+#include "kinegen/kinematics/numeric_reference.hpp"
+
+namespace kinegen {
+
+namespace {
+
+std::string origin_tag(const Eigen::Isometry3d& t) {
+  const Eigen::Vector3d p = t.translation(), r = rpy_of(t.linear());
+  return fmt::format("<origin xyz=\"{:.17g} {:.17g} {:.17g}\" rpy=\"{:.17g} {:.17g} {:.17g}\"/>", p.x(), p.y(), p.z(), r.x(),
+                     r.y(), r.z());
+}
+
+// Whether `text`'s loop places link b in link a as `total` does (at its limits, zero and random joint values).
+bool loop_reads_back(const std::string& text, const ChainModel& model, const ChainModel& total) {
+  const ChainModel reread = tree_chain(parse_urdf_tree(text, model.source_path), model.urdf_base, model.urdf_tip).chain;
+  const double tolerance = 1e-9 * std::max(1.0, total.reach());
+  std::mt19937_64 rng(1);
+  std::vector<Eigen::VectorXd> qs = {Eigen::VectorXd::Zero(total.dof()), total.lower_limits(), total.upper_limits()};
+  for (int k = 0; k < 5; ++k) qs.push_back(random_configuration(total, rng));
+  for (const Eigen::VectorXd& q : qs) {
+    if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string calibrated_loop_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
+                                      const std::string& comment, const Eigen::VectorXd& registration) {
+  if (!terms.empty()) throw std::invalid_argument("joint terms are not written for a loop yet");
+  if (errors.size() != error_parameter_count(model.dof())) {
+    throw std::invalid_argument(fmt::format("{} error parameters for a {}-joint loop", errors.size(), model.dof()));
+  }
+  const TreeModel tree = parse_urdf_tree(model.source_text, model.source_path);
+  const TreeChain loop = tree_chain(tree, model.urdf_base, model.urdf_tip);
+  urdf_edit::Edits edits;
+  for (const auto& [t, origin] : loop_origins(tree, loop, errors)) edits.origins.emplace_back(tree.joints[t].name, origin_tag(origin));
+  edits.comment = "<!-- Calibrated by kinegen: " + comment + ". The loop " + model.urdf_base + " -> " + model.urdf_tip +
+                  "'s identified errors are folded into the origins of the joints on its way and of its two mounts. -->";
+  // The loop's own element: the nominal it was identified on, and its registration.
+  edits.removed_tags.push_back("kinegen_loop");
+  auto numbers = [&](int frame) {
+    std::string text;
+    for (int c = 0; c < kErrorsPerFrame; ++c) text += fmt::format("{}{:.17g}", c ? " " : "", registration[kErrorsPerFrame * frame + c]);
+    return text;
+  };
+  const std::string mounts = registration.size() == errors.size()
+                                 ? fmt::format(" mount_a=\"{}\" mount_b=\"{}\"", numbers(0), numbers(model.dof()))
+                                 : "";
+  edits.appended += fmt::format("  <kinegen_loop a=\"{}\" b=\"{}\" nominal_hash=\"{}\"{}/>\n", model.urdf_base, model.urdf_tip,
+                                nominal_hash_of(model), mounts);
+  const std::optional<std::string> edited = urdf_edit::apply(model.source_text, edits);
+  ChainModel total = model;
+  apply_errors(total, errors);
+  if (!edited || !loop_reads_back(*edited, model, total)) {
+    throw std::invalid_argument(model.source_path + ": cannot write the calibrated loop into this URDF's text so that it reads "
+                                "back as the calibrated loop (unusual XML layout); check it with check_urdf");
+  }
+  return *edited;
+}
+
+std::optional<Eigen::VectorXd> loop_registration(const ChainModel& loop) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(loop.source_text.c_str(), loop.source_text.size()) != tinyxml2::XML_SUCCESS) return std::nullopt;
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  for (const auto* e = robot ? robot->FirstChildElement("kinegen_loop") : nullptr; e; e = e->NextSiblingElement("kinegen_loop")) {
+    const char *a = e->Attribute("a"), *b = e->Attribute("b");
+    if (!a || !b || loop.urdf_base != a || loop.urdf_tip != b) continue;
+    if (!e->Attribute("mount_a") && !e->Attribute("mount_b")) return std::nullopt;
+    Eigen::VectorXd errors = Eigen::VectorXd::Zero(error_parameter_count(loop.dof()));
+    for (const auto& [name, frame] : {std::pair{"mount_a", 0}, std::pair{"mount_b", loop.dof()}}) {
+      std::istringstream in(e->Attribute(name) ? e->Attribute(name) : "");
+      for (int c = 0; c < kErrorsPerFrame; ++c) {
+        double v = 0;
+        if (!(in >> v) || !std::isfinite(v) || std::abs(v) > 1e3) {
+          throw RobotFileError(loop.source_path, e->GetLineNum(), 0, std::string("kinegen_loop.") + name,
+                               "expected 6 error parameters (written by kinegen calibrate --loop)");
+        }
+        errors[kErrorsPerFrame * frame + c] = v;
+      }
+    }
+    return errors;
+  }
+  return std::nullopt;
+}
+
+}  // namespace kinegen

@@ -1,0 +1,106 @@
+// A tree calibrated through its own head camera, from the command line: a
+// simulated true robot (hidden errors of 1 mm / 0.25 deg in every frame of the
+// head-to-hand loop), target poses with 0.5 mm / 0.1 deg of noise, calibrate,
+// then validate on held-out poses; the calibrated URDF keeps every line of the
+// file but the origins it calibrated, and reads back along other branches.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTree = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/mobile_manipulator.urdf";
+const std::string kLoop = " --loop camera_optical_frame:right_board";
+
+test_support::ProcessResult kinegen(const std::string& args) {
+  return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + " 2>&1");
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("kinegen_loop_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> lines_of(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
+  const fs::path dir = temp_dir("head");
+  const std::string noise = " --measure pose --noise 0.0005 --rotation-noise 0.1";
+  const auto truth = kinegen("simulate " + kTree + kLoop + noise + " --poses 40 --translation-error 0.001 --rotation-error 0.25 "
+                             "--seed 3 --truth-out " + (dir / "true.urdf").string() + " --out " + (dir / "fit.csv").string());
+  ASSERT_EQ(truth.code, 0) << truth.out;
+  const auto held = kinegen("simulate " + kTree + kLoop + noise + " --poses 200 --seed 4 --truth-in " + (dir / "true.urdf").string() +
+                            " --out " + (dir / "held.csv").string());
+  ASSERT_EQ(held.code, 0) << held.out;
+  const auto fit = kinegen("calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " +
+                           (dir / "cal.urdf").string() + " --json");
+  ASSERT_EQ(fit.code, 0) << fit.out;
+  const auto j = nlohmann::json::parse(fit.out);
+  EXPECT_EQ(j["units"]["length"], "m");
+  EXPECT_EQ(j["loop"]["moves_both_ends"], nlohmann::json::array({"torso_lift_joint"}));
+  EXPECT_EQ(j["prior"]["kind"], "relevance");
+  EXPECT_EQ(j["pose_weights"]["mode"], "estimated");
+  EXPECT_EQ(j["parameters"]["identified"][0]["frame"], "the mount of camera_optical_frame on head_2_link");
+  EXPECT_LT(j["fit"]["calibrated"]["position_rms"].get<double>(), j["fit"]["registration"]["position_rms"].get<double>());
+  // Held out: the calibrated loop within twice the noise (0.87 mm, 3.0 mrad RMS), far below the registration.
+  const auto v = kinegen("validate " + kTree + " --calibration " + (dir / "cal.urdf").string() + kLoop + " --target-poses " +
+                         (dir / "held.csv").string() + " --json");
+  ASSERT_EQ(v.code, 0) << v.out;
+  const auto h = nlohmann::json::parse(v.out.substr(v.out.find('{')));
+  EXPECT_EQ(h["poses"], 200);
+  EXPECT_LT(h["calibrated"]["position_rms"].get<double>(), 2 * 0.5e-3 * std::sqrt(3.0));
+  EXPECT_LT(h["calibrated"]["rotation_rms"].get<double>(), 2 * 0.1 * M_PI / 180 * std::sqrt(3.0));
+  EXPECT_LT(3 * h["calibrated"]["position_rms"].get<double>(), h["registration"]["position_rms"].get<double>());
+  EXPECT_LT(h["registration"]["position_rms"].get<double>(), h["nominal"]["position_rms"].get<double>());
+  EXPECT_EQ(v.out.find("does not say which nominal"), std::string::npos) << v.out;  // the file records its nominal loop
+  // The calibrated URDF is the source with origins changed and kinegen's lines added: every link, joint and mesh stays.
+  const auto source = lines_of(kTree), calibrated = lines_of(dir / "cal.urdf");
+  ASSERT_EQ(calibrated.size(), source.size() + 3);  // the comment, the <kinegen/> element, <kinegen_loop .../>
+  int origins = 0;
+  for (std::size_t a = 0, b = 0; a < source.size(); ++a, ++b) {
+    while (calibrated[b].find("kinegen") != std::string::npos) ++b;
+    if (source[a] != calibrated[b]) {
+      EXPECT_NE(source[a].find("<origin"), std::string::npos) << source[a] << "\n" << calibrated[b];
+      ++origins;
+    }
+  }
+  EXPECT_EQ(origins, 10);  // the camera's mount, head_2_joint, the turn (into right_arm_1_joint), 6 arm joints, the board's mount
+  // Other branches read the calibrated file too: the arm from the torso moves, the lift's joint and the odometry do not.
+  const std::string q = " --q 0.1,0.3,-0.4,0.5,0.6,0.2,-0.3,0.4 --json";
+  const auto arm_nominal = kinegen("fk " + kTree + " --base torso_lift_link --tip right_arm_7_link" + q);
+  const auto arm_calibrated = kinegen("fk " + (dir / "cal.urdf").string() + " --base torso_lift_link --tip right_arm_7_link" + q);
+  ASSERT_EQ(arm_calibrated.code, 0) << arm_calibrated.out;
+  EXPECT_NE(arm_nominal.out, arm_calibrated.out);
+  const auto lift_nominal = kinegen("fk " + kTree + " --base base_link --tip torso_lift_link --q 0.2 --json");
+  const auto lift_calibrated = kinegen("fk " + (dir / "cal.urdf").string() + " --base base_link --tip torso_lift_link --q 0.2 --json");
+  ASSERT_EQ(lift_calibrated.code, 0) << lift_calibrated.out;
+  EXPECT_EQ(lift_nominal.out, lift_calibrated.out);
+}
+
+TEST(CliLoop, ModelNamesWhatTheLoopCannotSee) {
+  const auto r = kinegen("model " + kTree + kLoop + " --measure pose --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["identifiable"], 42);
+  EXPECT_NE(j["loop"]["not_seen"][0].get<std::string>().find("torso_lift_joint"), std::string::npos);
+  EXPECT_EQ(j["parameters"][0]["in_tree"], "the mount of camera_optical_frame on head_2_link");
+  const auto text = kinegen("model " + kTree + kLoop + " --measure pose");
+  EXPECT_NE(text.out.find("moves both ends together"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("where head_1_joint meets right_arm_1_joint"), std::string::npos) << text.out;
+}
+
+}  // namespace

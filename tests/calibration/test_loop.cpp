@@ -1,0 +1,85 @@
+// Calibration through a loop of a tree: a head camera sees a board in the
+// hand of a simulated mobile manipulator whose joint placements and mounts
+// are off by 1 mm / 0.25 deg per frame, with target-pose noise of 0.5 mm /
+// 0.1 deg per coordinate. The calibrated loop predicts held-out target poses
+// within twice the noise, and the mounts' parameters within 3 standard
+// deviations of what the loop can see of the truth.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/loop.hpp"
+#include "kinegen/core/tree_model.hpp"
+#include "kinegen/io/urdf_file.hpp"
+
+namespace {
+
+using namespace kinegen;
+constexpr double kDeg = M_PI / 180;
+
+struct LoopCampaign {
+  TreeChain loop;
+  std::unique_ptr<Robot> robot;
+  std::mt19937_64 rng;
+  Eigen::VectorXd truth;
+  SimulationOptions sim;
+  LoopCampaign(const std::string& file, const std::string& a, const std::string& b, std::uint64_t seed)
+      : loop(tree_chain(load_urdf_tree(std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/" + file + ".urdf"), a, b)),
+        robot(numeric_robot(loop.chain)),
+        rng(seed),
+        truth(draw_errors(loop.chain, 1e-3, 0.25 * kDeg, rng)) {
+    sim.kind = Measurement::Pose;
+    sim.noise = 0.5e-3;
+    sim.rotation_noise = 0.1 * kDeg;
+  }
+  Measurements poses(int count, bool noisy = true) {
+    std::vector<Eigen::VectorXd> q;
+    for (int i = 0; i < count; ++i) q.push_back(random_configuration(loop.chain, rng));
+    SimulationOptions o = sim;
+    if (!noisy) o.noise = o.rotation_noise = 0;
+    return simulate_measurements(*robot, truth, q, o, rng);
+  }
+};
+
+// What the loop can see of the truth: each kept parameter plus what it absorbs
+// of the eliminated ones (their columns in terms of the kept columns).
+Eigen::VectorXd seen_truth(const IdentifiabilityReport& report, const Eigen::VectorXd& truth) {
+  Eigen::VectorXd seen = Eigen::VectorXd::Zero(truth.size());
+  for (int k : report.kept) seen[k] = truth[k];
+  for (const ErrorParameter& p : report.parameters) {
+    if (p.kept) continue;
+    for (const auto& [k, coefficient] : p.in_kept) seen[k] += coefficient * truth[p.index];
+  }
+  return seen;
+}
+
+TEST(LoopCalibration, AHeadCameraSeeingTheHandCalibratesTheLoopToItsNoise) {
+  LoopCampaign campaign("mobile_manipulator", "camera_optical_frame", "right_board", 11);
+  const Measurements fit = campaign.poses(40), held_out = campaign.poses(200), exact = campaign.poses(200, false);
+  const Robot& robot = *campaign.robot;
+  CalibrationOptions options;
+  options.pose_weights = PoseWeights::Estimated;
+  const LoopCalibration c = calibrate_loop(robot, fit, options);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c.chain.errors.size());
+  const LoopFit before = loop_fit(robot, zero, held_out), after = loop_fit(robot, c.chain.errors, held_out);
+  // The noise alone: 0.5 mm per axis has an RMS length of 0.87 mm, 0.1 deg per axis 0.17 deg.
+  const double position_noise = 0.5e-3 * std::sqrt(3.0), rotation_noise = 0.1 * kDeg * std::sqrt(3.0);
+  EXPECT_GT(before.position_rms, 5 * position_noise);
+  EXPECT_LT(after.position_rms, 2 * position_noise) << "before " << before.position_rms;
+  EXPECT_LT(after.rotation_rms, 2 * rotation_noise) << "before " << before.rotation_rms;
+  EXPECT_LT(loop_fit(robot, c.chain.errors, exact).position_rms, 0.5 * position_noise);  // what the calibration leaves
+  EXPECT_LT(c.calibrated.position_rms, c.registered.position_rms);
+  EXPECT_LT(c.registered.position_rms, c.nominal.position_rms);
+  // Every kept parameter of the two mounts (E_0: the camera on the head, E_n: the board in the hand).
+  const Eigen::VectorXd seen = seen_truth(c.chain.identifiability, campaign.truth);
+  int checked = 0;
+  for (int k : c.chain.identifiability.kept) {
+    if (error_frame(k) != 0 && error_frame(k) != campaign.loop.chain.dof()) continue;
+    EXPECT_LT(std::abs(c.chain.errors[k] - seen[k]), 3 * c.chain.stddev[k]) << error_parameter_name(k);
+    ++checked;
+  }
+  EXPECT_GE(checked, 6);
+}
+
+}  // namespace
