@@ -10,6 +10,8 @@
 
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/loop.hpp"
+#include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/tree.hpp"
 #include "kinegen/core/tree_model.hpp"
 #include "kinegen/io/urdf_file.hpp"
 
@@ -80,6 +82,65 @@ TEST(LoopCalibration, AHeadCameraSeeingTheHandCalibratesTheLoopToItsNoise) {
     ++checked;
   }
   EXPECT_GE(checked, 6);
+}
+
+}  // namespace
+
+namespace {
+
+// A true tree: every joint origin on the given chains off by ~1 mm / 0.25 deg.
+TreeModel perturbed(TreeModel tree, std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  for (TreeJoint& j : tree.joints) {
+    Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
+    e.translation() = 1e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    e.linear() = Eigen::AngleAxisd(0.25 * kDeg * n(rng), Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized()).toRotationMatrix();
+    j.origin = j.origin * e;
+  }
+  return tree;
+}
+
+// Motion capture of a humanoid: markers on both hands and the head, seen by
+// one camera system in its own frame. The shared waist is identified once
+// from all three; held-out marker positions land within twice the noise.
+TEST(TreeCalibration, MarkersOnThreeLinksInOneInstrumentFrame) {
+  const TreeModel tree = load_urdf_tree(std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/humanoid_torso.urdf");
+  std::mt19937_64 rng(21);
+  const TreeModel truth = perturbed(tree, rng);
+  const std::vector<std::string> marked = {"left_board", "right_board", "camera_link"};
+  std::vector<TreeChain> chains, true_chains;
+  for (const std::string& link : marked) chains.push_back(tree_chain(tree, "pelvis", link)), true_chains.push_back(tree_chain(truth, "pelvis", link));
+  // Each marker 50 mm off its link's origin (unknown to the calibration).
+  for (TreeChain& c : true_chains) c.chain.tool = c.chain.tool * translation(0.03, -0.02, 0.035);
+  Eigen::Isometry3d sensor_from_world = xyz_rpy({1.5, -0.4, 0.9}, {0.1, -0.2, 2.5});
+  std::normal_distribution<double> n(0, 1);
+  auto rows_of = [&](int count) {
+    std::vector<ChainRows> rows;
+    for (std::size_t c = 0; c < chains.size(); ++c) {
+      ChainRows r{c, {}};
+      const auto true_robot = numeric_robot(true_chains[c].chain);
+      for (int i = 0; i < count; ++i) {
+        const Eigen::VectorXd q = random_configuration(chains[c].chain, rng);
+        r.rows.q.push_back(q);
+        r.rows.position.push_back(sensor_from_world * true_robot->fk(q).translation() + 0.3e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng)));
+      }
+      rows.push_back(r);
+    }
+    return rows;
+  };
+  // The waist joints are on all three chains: their rows must share them.
+  const std::vector<ChainRows> fit = rows_of(50), held = rows_of(100);
+  const TreeCalibration c = calibrate_chains(tree, chains, fit, TreeFrame::Sensor, {});
+  int shared = 0;
+  for (const TreeUnknown& u : c.unknowns) shared += u.kept && u.chains.size() == 3;
+  EXPECT_GT(shared, 3);  // the waist's placements, once for all chains
+  for (std::size_t k = 0; k < held.size(); ++k) {
+    const auto robot = numeric_robot(chains[k].chain);
+    const Measurements world = to_world(held[k].rows, c.world_from_sensor);
+    const double after = position_errors(*robot, c.errors[k], world).rms;
+    EXPECT_LT(after, 2 * 0.3e-3 * std::sqrt(3.0)) << marked[k] << ": before " << c.rms_before[k];
+    EXPECT_GT(c.rms_before[k], 5 * after) << marked[k];
+  }
 }
 
 }  // namespace

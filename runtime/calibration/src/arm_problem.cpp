@@ -108,13 +108,16 @@ struct DistanceResidual {
 // every contact at its two points together (sqrt of their row count), so it
 // holds to about the contacts' play over the square root of their number.
 ceres::CostFunction* distance_cost(const ArmProblem& problem, const PointDistance& d) {
-  const double rows = static_cast<double>(problem.series[d.a].size() + problem.series[d.b].size());
+  double rows = 0;
+  for (std::size_t s = 0; s < problem.series.size(); ++s) {
+    if (problem.frame_of(s) == d.a || problem.frame_of(s) == d.b) rows += static_cast<double>(problem.series[s].size());
+  }
   return new ceres::AutoDiffCostFunction<DistanceResidual, 1, 3, 3>(new DistanceResidual{d.value, std::sqrt(rows)});
 }
 
-// The point block of series s (the frame's translation for a fixed point).
-double* frame_block(const ArmProblem& problem, ArmSolution& x, std::size_t s) {
-  return x.frames[s].data() + (6 - problem.frame_size());
+// The block of frame f (its translation for a fixed point).
+double* frame_block(const ArmProblem& problem, ArmSolution& x, std::size_t f) {
+  return x.frames[f].data() + (6 - problem.frame_size());
 }
 
 // w (.) x for one parameter block: a zero-mean Gaussian prior with precisions w^2.
@@ -156,10 +159,12 @@ std::vector<std::unique_ptr<ArmCost>> arm_costs(const Robot& robot, const ArmPro
   std::vector<std::unique_ptr<ArmCost>> costs;
   for (std::size_t s = 0; s < problem.series.size(); ++s) {
     const Measurements& m = problem.series[s];
+    const Robot& chain = problem.chains.empty() ? robot : *problem.chains[s].robot;
+    const std::vector<int>& kept = problem.chains.empty() ? problem.kept : problem.chains[s].kept;
     for (std::size_t k = 0; k < m.size(); ++k) {
       Eigen::MatrixXd basis = problem.columns.empty() ? Eigen::MatrixXd(m.q[k].size(), 0)
-                                                      : selected_basis(robot.model(), m.q[k], problem.columns);
-      costs.push_back(std::make_unique<ArmCost>(robot, m, k, problem.kept, problem.frame_size(), std::move(basis)));
+                                                      : selected_basis(chain.model(), m.q[k], problem.columns);
+      costs.push_back(std::make_unique<ArmCost>(chain, m, k, kept, problem.frame_size(), std::move(basis)));
       series_of.push_back(s);
     }
   }
@@ -199,13 +204,13 @@ void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& 
     RowMajor Jg(per, g), Jf(per, fs), Jt(per, t);
     std::vector<const double*> parameters = {x.geometric.data()};
     std::vector<double*> jac = {Jg.data()};
-    if (f > 0) parameters.push_back(frame_block(problem, x, series_of[k])), jac.push_back(Jf.data());
+    if (f > 0) parameters.push_back(frame_block(problem, x, problem.frame_of(series_of[k]))), jac.push_back(Jf.data());
     if (t > 0) parameters.push_back(x.terms.data()), jac.push_back(Jt.data());
     Eigen::VectorXd rk(per);
     costs[k]->Evaluate(parameters.data(), rk.data(), jac.data());
     r.segment(per * k, per) = rk;
     J.block(per * k, 0, per, g) = Jg;
-    if (f > 0) J.block(per * k, g + fs * series_of[k], per, fs) = Jf;
+    if (f > 0) J.block(per * k, g + fs * problem.frame_of(series_of[k]), per, fs) = Jf;
     if (t > 0) J.block(per * k, g + f, per, t) = Jt;
   }
   for (int i = 0; i < d; ++i) {
@@ -317,7 +322,7 @@ ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution
   std::vector<std::unique_ptr<ArmCost>> costs = arm_costs(robot, problem, series_of);
   for (std::size_t k = 0; k < costs.size(); ++k) {
     std::vector<double*> blocks = {x.geometric.data()};
-    if (problem.frame_size() > 0) blocks.push_back(frame_block(problem, x, series_of[k]));
+    if (problem.frame_size() > 0) blocks.push_back(frame_block(problem, x, problem.frame_of(series_of[k])));
     if (!problem.columns.empty()) blocks.push_back(x.terms.data());
     p.AddResidualBlock(costs[k].release(), loss_function(problem), blocks);  // the problem owns both
   }

@@ -51,7 +51,7 @@ class ArmCost final : public ceres::CostFunction {
   Eigen::MatrixXd basis_;
 };
 
-// A known distance between the fixed points of series a and b.
+// A known distance between fixed points a and b (frames; series a and b when every series has its own).
 struct PointDistance {
   std::size_t a = 0, b = 0;
   double value = 0;
@@ -63,6 +63,16 @@ struct PointDistance {
 // With fixed_points, series s holds the rows at fixed point s (positions 0),
 // frames[s]'s translation is that point, and `distances` tie points together
 // (one residual each, in the length unit).
+// The chain series s is measured through when the series do not all share
+// one (the chains of a tree, several points on one tool): its robot, and for
+// each of the problem's geometric unknowns the index of the chain's error
+// parameter it is, or -1 when the chain does not have it.
+struct SeriesChain {
+  const Robot* robot = nullptr;
+  std::vector<int> kept;
+  int frame = -1;  // the free frame or fixed point its rows are in (-1: its own, the series' index)
+};
+
 struct ArmProblem {
   const std::vector<Measurements>& series;
   const std::vector<int>& kept;
@@ -78,7 +88,14 @@ struct ArmProblem {
   // coefficients: the residual prior[i] x value, in the weighted residuals'
   // unit (empty: none; relevance.hpp chooses it).
   std::vector<double> prior;
+  // One per series when they do not all share the robot the solve is given
+  // (and its error parameters `kept`); empty: they do. Joint terms need one chain.
+  std::vector<SeriesChain> chains;
   int frame_size() const { return fixed_points ? 3 : free_frames ? 6 : 0; }
+  // The free frame (or fixed point) of series s; distances name frames.
+  std::size_t frame_of(std::size_t s) const {
+    return chains.empty() || chains[s].frame < 0 ? s : static_cast<std::size_t>(chains[s].frame);
+  }
 };
 
 struct ArmSolution {

@@ -32,10 +32,14 @@ Eigen::MatrixXd residual_jacobian(const Robot& robot, Measurement kind, const Ei
 // median position sigma, so residuals stay in the length unit.
 Eigen::VectorXd row_weights(const Measurements& m, std::size_t k, double reach);
 
-// The full error vector (6(n+1) entries) from the values of the kept parameters.
+// The full error vector (6(n+1) entries) from the values of the kept
+// parameters; an entry -1 in `kept` is an unknown this chain does not have
+// (ArmProblem::chains).
 inline Eigen::VectorXd expand_kept(const double* values, const std::vector<int>& kept, int dof) {
   Eigen::VectorXd eps = Eigen::VectorXd::Zero(error_parameter_count(dof));
-  for (std::size_t i = 0; i < kept.size(); ++i) eps[kept[i]] = values[i];
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    if (kept[i] >= 0) eps[kept[i]] = values[i];
+  }
   return eps;
 }
 

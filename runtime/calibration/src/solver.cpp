@@ -59,7 +59,7 @@ Eigen::MatrixXd calibration_detail::residual_jacobian(const Robot& robot, Measur
     Jt.col(c + kErrS) = rotation.col(1);
     Jt.col(c + kErrR) = rotation.col(2);
   }
-  for (std::size_t i = 0; i < kept.size(); ++i) J.col(i) = Jt.col(kept[i]);
+  for (std::size_t i = 0; i < kept.size(); ++i) J.col(i) = kept[i] >= 0 ? Eigen::VectorXd(Jt.col(kept[i])) : Eigen::VectorXd::Zero(rows);
   return J;
 }
 
