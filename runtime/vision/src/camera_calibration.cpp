@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <Eigen/Dense>
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 #include <fmt/format.h>
@@ -346,6 +347,14 @@ void refine_hand_eye(const Camera& camera, const Board& board, const std::vector
   }
 }
 
+// A square size the arm's motion contradicts: the scale more than 5 of its standard deviations from 1.
+void check_board_scale(const BoardScale& s, const Board& board) {
+  if (!(std::abs(s.scale - 1) > kFarOutsideScale * s.stddev)) return;
+  throw VisionError(fmt::format("the square size is likely wrong: the board's scale fits {:.4g} better than {:.4g} (the arm's "
+                                "motion shows the board at {:.4f} +- {:.2g} times the given size; expected 1 within {:.0f} "
+                                "standard deviations)", s.scale * board.square, board.square, s.scale, s.stddev, kFarOutsideScale));
+}
+
 }  // namespace
 
 HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
@@ -363,6 +372,32 @@ HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
   out.views = static_cast<int>(corners.size());
   for (const auto& [name, pose] : hand_eye_closed_forms(base_from_tool, cam_from_board)) out.by_method[name] = pose;
   refine_hand_eye(camera, board, base_from_tool, cam_from_board, corners, out);
+  out.board_scale = board_scale_from_motion(base_from_tool, cam_from_board, out.tool_from_camera.linear());
+  check_board_scale(out.board_scale, board);
+  return out;
+}
+
+BoardScale board_scale_from_motion(const std::vector<Eigen::Isometry3d>& base_from_tool,
+                                   const std::vector<Eigen::Isometry3d>& camera_from_board,
+                                   const Eigen::Matrix3d& tool_from_camera_rotation) {
+  // Unknowns [board position (3), mount translation (3), s]: p - R_k t - s R_k R_X c_k = t_k per view.
+  const int n = static_cast<int>(base_from_tool.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * n, 7);
+  Eigen::VectorXd b(3 * n);
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Matrix3d& R = base_from_tool[k].linear();
+    A.block<3, 3>(3 * k, 0).setIdentity();
+    A.block<3, 3>(3 * k, 3) = -R;
+    A.block<3, 1>(3 * k, 6) = -R * tool_from_camera_rotation * camera_from_board[k].translation();
+    b.segment<3>(3 * k) = base_from_tool[k].translation();
+  }
+  BoardScale out;
+  if (n < 3) return out;
+  const Eigen::MatrixXd normal = A.transpose() * A;
+  const Eigen::VectorXd x = normal.ldlt().solve(A.transpose() * b);
+  const double variance = (A * x - b).squaredNorm() / std::max(1, 3 * n - 7);
+  out.scale = x[6];
+  out.stddev = std::sqrt(variance * normal.inverse()(6, 6));
   return out;
 }
 

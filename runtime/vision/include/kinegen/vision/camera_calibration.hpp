@@ -59,6 +59,22 @@ StereoCalibration calibrate_stereo(const Board& board, const std::vector<std::op
 // Camera pose relative to a board from one view (solvePnP, iterative).
 Eigen::Isometry3d camera_from_board(const Camera& camera, const Board& board, const std::vector<Eigen::Vector2d>& corners);
 
+// The board's scale that the arm's motion shows: base_from_board = base_from_tool_k * tool_from_camera *
+// camera_from_board_k at every view, where PnP's camera_from_board_k translations come out in the given
+// square's scale. Their translations are linear in the board's position, the mount's translation and the
+// scale s of the camera translations (the mount's rotation fixed: rotations do not depend on the scale);
+// least squares over the views, `stddev` from the residuals (which carry the arm's own errors). s is the
+// true square over the given one: 0.8 when a 20 mm board is given as 25 mm.
+struct BoardScale {
+  double scale = 1, stddev = 0;
+};
+// calibrate_hand_eye refuses a scale more than this many standard deviations from 1 (VisionError naming the square
+// that fits): a 3-sigma band holds 99.7 % of honest boards, 5 sigma all but 6e-7 of them.
+inline constexpr double kFarOutsideScale = 5;
+BoardScale board_scale_from_motion(const std::vector<Eigen::Isometry3d>& base_from_tool,
+                                   const std::vector<Eigen::Isometry3d>& camera_from_board,
+                                   const Eigen::Matrix3d& tool_from_camera_rotation);
+
 struct HandEyeResult {
   Eigen::Isometry3d tool_from_camera = Eigen::Isometry3d::Identity();  // the refined A_C
   Eigen::Isometry3d base_from_board = Eigen::Isometry3d::Identity();   // by-product of the refinement
@@ -68,6 +84,8 @@ struct HandEyeResult {
   // scaled by the residual variance: what carries into base-frame points.
   Eigen::Matrix<double, 6, 6> tool_from_camera_covariance = Eigen::Matrix<double, 6, 6>::Zero();
   int views = 0;
+  // The board's scale the arm's motion shows (board_scale_from_motion): the true square over the given one.
+  BoardScale board_scale;
 };
 
 // A_C from views of a fixed board at several arm poses: base_from_tool from the
@@ -75,7 +93,8 @@ struct HandEyeResult {
 // method (Tsai, Park, Horaud, Andreff, Daniilidis) is run; the joint
 // refinement (Ceres: A_C and the board pose, minimizing corner reprojection
 // over all views) starts from Tsai's result. At least 3 views with
-// non-parallel rotation axes. Throws VisionError.
+// non-parallel rotation axes. Throws VisionError, also for a board whose
+// scale the arm's motion contradicts (board_scale_from_motion: a wrong --square).
 HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
                                  const std::vector<Eigen::Isometry3d>& base_from_tool,
                                  const std::vector<std::vector<Eigen::Vector2d>>& corners);
