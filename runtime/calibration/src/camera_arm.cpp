@@ -314,6 +314,7 @@ CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraView
     const IdentifiabilityReport report = out.arm.identifiability;  // the features absorb E_0 as a board's pose does
     out = calibration_detail::calibrate_with_features(robot, views, report.kept, columns, iterations);
     out.arm.identifiability = report;
+    out.fit_check = check_camera_fit(views, out, to_string(robot.model().length_unit));
     return out;
   }
   Solution start;
@@ -357,6 +358,7 @@ CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraView
   arm.rms_after = x.rms;
   arm.iterations = before.iterations + x.iterations;
   calibration_detail::note_termination(x.termination, x.message, arm);
+  out.fit_check = check_camera_fit(views, out, to_string(robot.model().length_unit));
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "kinegen/calibration/solver.hpp"
@@ -63,6 +64,23 @@ struct CameraViews {
   bool unknown_points = false;
 };
 
+// A camera fit against its noise model: the reprojection RMS against
+// CameraViews::pixel_sigma (the detector's noise), the touches' RMS distance
+// against touch_sigma (their play) and, with natural features, the share of
+// the observations left out as mismatches. Far outside: either RMS above
+// kFarOutsideNoise times its noise (the variance 25 times: no noise of the
+// declared size gives that, even for one residual the chance is below 1e-6,
+// and a declared noise that is a guess keeps a factor of 5), or more than half
+// the observations left out (a robust fit's breakdown point: the kept ones
+// are then a minority of the data). `why` says what, expected against found.
+inline constexpr double kFarOutsideNoise = 5;
+struct CameraFitCheck {
+  double pixel_ratio = 0, touch_ratio = 0;  // RMS over the noise
+  double rejected_fraction = 0;
+  bool far_outside = false;
+  std::string why;
+};
+
 struct CameraArmCalibration {
   CalibrationResult arm;  // errors, covariance, identifiability; rms_before/after in px
   Eigen::Isometry3d tool_from_camera = Eigen::Isometry3d::Identity(), world_from_target = Eigen::Isometry3d::Identity();
@@ -79,7 +97,11 @@ struct CameraArmCalibration {
   // as mismatches (beyond 5 robust sigmas of the pixels).
   std::vector<Eigen::Vector3d> points;
   std::size_t observations = 0, rejected = 0;
+  CameraFitCheck fit_check;  // the solution against the views' noise model (check_camera_fit)
 };
+
+// `unit`: the touches' length unit, for `why`.
+CameraFitCheck check_camera_fit(const CameraViews& views, const CameraArmCalibration& c, const std::string& unit);
 
 
 // Arm poses for camera views (the nominal arm, design's cameras, mount and
@@ -96,7 +118,8 @@ std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const Ca
 
 // Identifies the arm's errors (and options.terms: none, compliance, harmonics
 // or all; not auto), A_C and the target pose (or, with unknown_points, the
-// features' positions). Throws std::invalid_argument for
+// features' positions), and judges the solution (fit_check: the caller refuses
+// a fit far outside its noise model; pipelines says the likely cause). Throws std::invalid_argument for
 // fewer equations than unknowns or views that leave parameters unidentifiable
 // (named), and for options it does not support.
 CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraViews& views, const CalibrationOptions& options);
