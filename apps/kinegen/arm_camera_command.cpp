@@ -23,8 +23,9 @@ namespace kv = kinegen::vision;
 struct ArmCameraOptions {
   RobotArgument robot;
   std::string images, right_images, poses, cameras, cameras_out, board, touches, out, report, terms = "none";
-  double square = 0;
+  double square = 0, pixel_noise = 0.2, touch_play = 0;
   bool features = false, json = false;
+  pipelines::CameraNoise noise() const { return {pixel_noise, touch_play}; }
 };
 
 // --touches FILE: q1..qn,corner (the tool point on that board corner, row-major from 0).
@@ -220,7 +221,7 @@ int run(const ArmCameraOptions& given) {
   }
   pipelines::ArmCameraResult r;
   try {
-    r = pipelines::calibrate_arm_from_cameras(*in.robot, in.rig, board, poses, touches, in.options);
+    r = pipelines::calibrate_arm_from_cameras(*in.robot, in.rig, board, poses, touches, in.options, 10, o.noise());
   } catch (const std::invalid_argument& e) {
     std::string names;
     for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
@@ -284,7 +285,7 @@ int run_features(const ArmCameraOptions& o) {
   const std::vector<pipelines::ArmImages> poses = read_images(o, model, in.rig, left_files, right_files);
   pipelines::ArmFeatureResult r;
   try {
-    r = pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options);
+    r = pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options, 4, 10, o.noise());
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--features: ") + e.what());
   }
@@ -387,6 +388,10 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   cmd->add_option("--touches", o->touches, "CSV q1..qn,corner: the tool point held on a board corner (row-major index), "
                                            "which ties the tool to the cameras");
   cmd->add_option("--terms", o->terms, "Joint terms: none, compliance, harmonics or all");
+  cmd->add_option("--pixel-noise", o->pixel_noise, "The detector's noise (px, default 0.2): a fit whose reprojection RMS is "
+                                                   "more than 5 times it is refused")->check(finite_in(1e-3, 100));
+  cmd->add_option("--touch-play", o->touch_play, "The touches' play (RMS, length unit; default 0.05 mm): touches more than 5 "
+                                                 "times it from their corners are refused")->check(finite_in(1e-9, 1e6));
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
   as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (reprojection per view, parameters, "
                                                    "what the cameras cannot identify, A_C, the arm in 3D) here"));

@@ -21,25 +21,13 @@
 #include "kinegen/pipelines/arm_cameras.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/sim/scene.hpp"
+#include "arm_camera_campaign.hpp"
 #include "process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace kinegen;
-
-Eigen::Isometry3d turn(const Eigen::Vector3d& w, const Eigen::Vector3d& t) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = so3::exp(w);
-  T.translation() = t;
-  return T;
-}
-
-std::string fmt_name(const char* side, std::size_t k) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%s%03zu.png", side, k);
-  return name;
-}
 
 std::string text_of(const std::string& path) {
   std::ifstream in(path);
@@ -73,31 +61,18 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   const fs::path dir = fs::path(::testing::TempDir()) / "kinegen_arm_cameras";
   fs::remove_all(dir);
   fs::create_directories(dir / "images");
-  const auto robot = load_robot("ta40");
+  test_support::ArmCameraCampaign campaign;
+  const auto& robot = campaign.robot;
   const ChainModel& model = robot->model();
-  std::mt19937_64 rng(21);
-  const Eigen::VectorXd truth = draw_errors(model, 1.0, 0.15 * M_PI / 180, rng), zero = Eigen::VectorXd::Zero(truth.size());
-  vision::StereoRig rig = sim::seed_rig(960);
-  const Eigen::Isometry3d mount_true = rig.tool_from_left;
-  vision::StereoRig file = rig;  // what the user has: calibrated cameras, a design mount
-  file.tool_from_left = mount_true * turn({0.004, -0.003, 0.002}, {2, -3, 1.5});
-  vision::write_camera_file((dir / "cameras.yaml").string(), file);
-  // The board 900 mm in front of the camera at a working pose, facing it.
-  Eigen::VectorXd q0(6);
-  q0 << 40, 20, -50, 0, 70, 0;
-  q0 *= M_PI / 180;
-  const Eigen::Isometry3d board_true = robot->fk_errors(q0, truth) * mount_true * turn({0, 0, 0.2}, {-80, -50, 900});
-  sim::Scene scene;
-  scene.planes.push_back(sim::chessboard(9, 6, 20, board_true));
-  CameraViews design;
-  design.cameras = pipelines::rig_cameras(rig);
-  design.target = sim::chessboard_corners(9, 6, 20);
-  design.tool_from_camera = file.tool_from_left;
-  design.world_from_target = robot->fk_errors(q0, zero) * file.tool_from_left * turn({0, 0, 0.2}, {-80, -50, 900});
+  std::mt19937_64& rng = campaign.rng;
+  const Eigen::VectorXd& truth = campaign.truth;
+  const Eigen::Isometry3d mount_true = campaign.rig.tool_from_left, board_true = campaign.board_true;
+  vision::write_camera_file((dir / "cameras.yaml").string(), campaign.file);
   // The poses as a user plans them: the board's pose as guessed from the nominal arm and the design mount.
-  const Eigen::Vector3d bt = design.world_from_target.translation(), br = rpy_of(design.world_from_target.linear());
+  const Eigen::Isometry3d& guess = campaign.design.world_from_target;
+  const Eigen::Vector3d bt = guess.translation(), br = rpy_of(guess.linear());
   std::string around;
-  for (int i = 0; i < 6; ++i) around += (i ? "," : "") + number_text(q0[i]);
+  for (int i = 0; i < 6; ++i) around += (i ? "," : "") + number_text(campaign.q0[i]);
   const auto planned = test_support::run_process(
       std::string(KINEGEN_CLI) + " plan-poses ta40 --cameras " + (dir / "cameras.yaml").string() + " --board 9x6 --square 20" +
       " --board-pose " + number_text(bt.x()) + "," + number_text(bt.y()) + "," + number_text(bt.z()) + "," + number_text(br.x()) +
@@ -106,34 +81,8 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   ASSERT_EQ(planned.code, 0) << planned.out;
   const std::vector<Eigen::VectorXd> plan = read_configurations((dir / "poses.csv").string(), model);
   ASSERT_EQ(plan.size(), 40u);
-  sim::RenderOptions look;
-  look.supersampling = 2;
-  look.noise_sigma = 1.5;
-  for (std::size_t k = 0; k < plan.size(); ++k) {
-    const Eigen::Isometry3d left = robot->fk_errors(plan[k], truth) * mount_true;
-    look.seed = k + 1;
-    cv::imwrite((dir / "images" / fmt_name("left", k)).string(), sim::render(scene, rig.left, left, look).image);
-    cv::imwrite((dir / "images" / fmt_name("right", k)).string(),
-                sim::render(scene, rig.right, left * rig.right_from_left.inverse(), look).image);
-  }
-  // The tool point on corners 0, 8 and 45, twice each (0.05 mm of play).
-  std::ofstream touches(dir / "touches.csv");
-  touches << joint_header(model) << ",corner\n";
-  std::normal_distribution<double> play(0, 0.05 / std::sqrt(3.0));
-  for (int corner : {0, 8, 45}) {
-    for (int found = 0, tries = 0; found < 2 && tries < 4000; ++tries) {
-      const Eigen::Vector3d goal = board_true * design.target[corner] + Eigen::Vector3d(play(rng), play(rng), play(rng));
-      Eigen::VectorXd q = random_configuration(model, rng);
-      for (int i = 0; i < 60; ++i) q += linalg::min_norm_solve(numeric::jacobian(model, q).topRows(3), goal - robot->fk_errors(q, truth).translation());
-      bool ok = (goal - robot->fk_errors(q, truth).translation()).norm() < 1e-6;
-      for (int j = 0; j < 6; ++j) ok = ok && q[j] >= model.joints[j].lower && q[j] <= model.joints[j].upper;
-      if (!ok) continue;
-      for (int j = 0; j < 6; ++j) touches << number_text(q[j]) << ",";
-      touches << corner << "\n";
-      ++found;
-    }
-  }
-  touches.close();
+  campaign.render(dir, plan);
+  campaign.write_touches(dir / "touches.csv");
   const std::string d = dir.string();
   const auto r = test_support::run_process(std::string(KINEGEN_CLI) + " calibrate ta40 --images '" + d + "/images/left*.png' --right-images '" +
                                            d + "/images/right*.png' --poses " + d + "/poses.csv --cameras " + d +

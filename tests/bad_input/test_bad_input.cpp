@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/arm_camera_campaign.hpp"
 #include "../support/process.hpp"
 
 namespace fs = std::filesystem;
@@ -62,15 +63,18 @@ std::vector<Case> read_catalogue() {
   return cases;
 }
 
+// Versioned: a new version when a generated input changes (the directory outlives the build).
 const fs::path &generated_dir() {
   static const fs::path dir =
-      fs::path(::testing::TempDir()) / "kinegen_bad_input_generated_v2";
+      fs::path(::testing::TempDir()) / "kinegen_bad_input_generated_v3";
   return dir;
 }
 
 void write_text(const fs::path &path, const std::string &text) {
   std::ofstream(path, std::ios::binary) << text;
 }
+
+std::string contents(const fs::path &path);
 
 // Makes `name` in the generated directory once (ctest runs cases in parallel
 // processes: each writes a private file and renames it into place).
@@ -81,7 +85,35 @@ template <class Make> void once(const std::string &name, Make make) {
   const fs::path temporary =
       generated_dir() / (std::to_string(::getpid()) + "." + name);
   make(temporary);
-  fs::rename(temporary, target);
+  std::error_code taken;
+  fs::rename(temporary, target, taken);
+  if (taken) fs::remove_all(temporary);  // a directory another process made first
+}
+
+// %armcam/: a small rendered campaign of calibrate --images (tests/support/arm_camera_campaign.hpp, 12 stereo
+// poses), its camera file as written and with its mm values under `length: m`, its touches and the same with
+// the labels of corners 0 and 8 swapped. Made only for the cases that name it (rendering takes seconds).
+void make_arm_camera_campaign() {
+  once("armcam", [](const fs::path &dir) {
+    test_support::ArmCameraCampaign campaign;
+    const kinegen::ChainModel &model = campaign.robot->model();
+    const auto plan = kinegen::plan_camera_poses(model, campaign.design, 12, 700, 1150, 4, 400, campaign.q0, 0.35);
+    fs::create_directories(dir);
+    kinegen::write_configurations((dir / "poses.csv").string(), model, plan);
+    campaign.render(dir, plan);
+    campaign.write_touches(dir / "touches.csv");
+    kinegen::vision::write_camera_file((dir / "cameras.yaml").string(), campaign.file);
+    std::string text = contents(dir / "cameras.yaml");
+    text.replace(text.find("length: mm"), 10, "length: m");
+    write_text(dir / "cameras_mm_as_m.yaml", text);
+    std::ifstream in(dir / "touches.csv");
+    std::string swapped;
+    for (std::string line; std::getline(in, line);) {
+      const std::string corner = line.substr(line.rfind(',') + 1);
+      swapped += line.substr(0, line.rfind(',') + 1) + (corner == "0" ? "8" : corner == "8" ? "0" : corner) + "\n";
+    }
+    write_text(dir / "touches_swapped.csv", swapped);
+  });
 }
 
 // The inputs too large to commit (catalogue.txt's %NAME), made once per run.
@@ -196,6 +228,9 @@ protected:
 TEST_P(BadInput, IsRefusedClearly) {
   const Case &c = GetParam();
   SCOPED_TRACE("catalogue.txt:" + std::to_string(c.line) + ": " + c.id);
+  if (c.arguments.find("%armcam") != std::string::npos ||
+      c.checks.find("%armcam") != std::string::npos)
+    make_arm_camera_campaign();
   const fs::path out =
       fs::path(::testing::TempDir()) / "kinegen_bad_input" / c.id;
   fs::remove_all(out);

@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <stdexcept>
+
+#include "camera_checks.hpp"
 
 namespace kinegen::pipelines {
 
@@ -61,9 +65,18 @@ CameraViews camera_views(const Robot& robot, const kv::StereoRig& rig, const kv:
   return views;
 }
 
+namespace {
+
+// The touches' play in the robot's length unit (0.05 mm unless given).
+double touch_play(const ChainModel& model, const CameraNoise& noise) {
+  return noise.touch_play > 0 ? noise.touch_play : 0.05e-3 / metres_per_unit(model.length_unit);
+}
+
+}  // namespace
+
 ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board,
                                            const std::vector<ArmCameraPose>& poses, const std::vector<TargetTouch>& touches,
-                                           const CalibrationOptions& options, int minimum_poses) {
+                                           const CalibrationOptions& options, int minimum_poses, const CameraNoise& noise) {
   ArmCameraResult out;
   std::size_t seen = 0;
   for (const ArmCameraPose& p : poses) seen += p.left.has_value();
@@ -71,8 +84,13 @@ ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const kv::StereoR
     throw std::invalid_argument(fmt::format("the board was found at {} of {} arm poses, fewer than the {} needed", seen,
                                             poses.size(), minimum_poses));
   }
+  const bool stereo = std::any_of(poses.begin(), poses.end(), [](const ArmCameraPose& p) { return p.right.has_value(); });
+  if (stereo) detail::check_rig_scale(robot.model(), rig);
+  detail::check_distinct_stereo_corners(rig, board, poses, noise.pixel_sigma);
   CameraViews views = camera_views(robot, rig, board, poses, &out.board_missing);
   views.touches = touches;
+  views.pixel_sigma = noise.pixel_sigma;
+  views.touch_sigma = touch_play(robot.model(), noise);
   for (const TargetTouch& t : touches) {
     if (t.point < 0 || t.point >= static_cast<int>(views.target.size())) {
       throw std::invalid_argument(fmt::format("a touch names board corner {}; the {}x{} board has corners 0 to {}", t.point,
@@ -81,6 +99,10 @@ ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const kv::StereoR
   }
   out.views = views.views.size();
   out.calibration = calibrate_with_cameras(robot, views, options);
+  if (out.calibration.fit_check.far_outside) {
+    throw std::invalid_argument("the fit is far outside its noise model: " + out.calibration.fit_check.why + ". Likely cause: " +
+                                detail::likely_cause(robot, rig, board, poses, views, options));
+  }
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "camera_checks.hpp"
 #include "kinegen/pipelines/arm_cameras.hpp"
 #include "kinegen/vision/correspondence.hpp"
 #include "kinegen/vision/triangulation.hpp"
@@ -60,7 +61,8 @@ std::vector<Observations> match_to_reference(const std::vector<ArmImages>& poses
 }  // namespace
 
 ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::StereoRig& rig, const std::vector<ArmImages>& poses,
-                                             const CalibrationOptions& options, int min_views, int minimum_poses) {
+                                             const CalibrationOptions& options, int min_views, int minimum_poses,
+                                             const CameraNoise& noise) {
   if (!rig.has_tool_from_left) {
     throw std::invalid_argument("natural features need a starting mount: the camera file has no tool_from_left (A_C); give the "
                                 "design's value or run hand-eye");
@@ -74,6 +76,8 @@ ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::Stere
   if (static_cast<int>(poses.size()) < minimum_poses) {
     throw std::invalid_argument(fmt::format("{} arm poses, fewer than the {} needed", poses.size(), minimum_poses));
   }
+  detail::check_rig_scale(robot.model(), rig);
+  detail::check_distinct_stereo_images(poses);
   ArmFeatureResult out;
   const std::vector<Observations> tracks = match_to_reference(poses, out.unmatched);
   std::vector<char> seen(poses.size(), 0);  // a pose counts when an image of it other than the reference matched
@@ -123,7 +127,13 @@ ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::Stere
   }
   out.views = views.views.size();
   out.features = views.target.size();
+  views.pixel_sigma = noise.pixel_sigma;
   out.calibration = calibrate_with_cameras(robot, views, options);
+  if (out.calibration.fit_check.far_outside) {
+    throw std::invalid_argument("the fit is far outside its noise model: " + out.calibration.fit_check.why +
+                                ". Check that the poses give each image's joint values in sorted file order and that the camera "
+                                "file is this rig's");
+  }
   return out;
 }
 

@@ -24,6 +24,14 @@ struct ArmCameraPose {
   std::optional<std::vector<Eigen::Vector2d>> left, right;
 };
 
+// The noise model a camera fit is judged against (calibration/camera_arm.hpp,
+// check_camera_fit): the corner or feature detector's noise (px) and the
+// touches' play (RMS distance of the tool point from its corner, length unit;
+// 0: 0.05 mm in the robot's unit).
+struct CameraNoise {
+  double pixel_sigma = 0.2, touch_play = 0;
+};
+
 struct ArmCameraResult {
   CameraArmCalibration calibration;
   std::vector<std::size_t> board_missing;  // poses whose left image shows no board
@@ -40,10 +48,17 @@ std::vector<ViewCamera> rig_cameras(const vision::StereoRig& rig);
 CameraViews camera_views(const Robot& robot, const vision::StereoRig& rig, const vision::Board& board,
                          const std::vector<ArmCameraPose>& poses, std::vector<std::size_t>* missing);
 
-// Throws std::invalid_argument when fewer than `minimum_poses` poses show the board (it names the others).
+// Throws std::invalid_argument when fewer than `minimum_poses` poses show the
+// board (it names the others), for inputs that contradict each other (a
+// baseline longer than the arm's reach, right images that show what the left
+// ones show) and for a fit far outside `noise` (check_camera_fit), with its
+// likely cause (the camera file's unit, the two cameras' images swapped,
+// touches that name other corners than the tool was at); vision::VisionError
+// for a square size the arm's motion contradicts (calibrate_hand_eye).
 ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const vision::StereoRig& rig, const vision::Board& board,
                                            const std::vector<ArmCameraPose>& poses, const std::vector<TargetTouch>& touches,
-                                           const CalibrationOptions& options, int minimum_poses = 10);
+                                           const CalibrationOptions& options, int minimum_poses = 10,
+                                           const CameraNoise& noise = {});
 
 // One arm pose and its images (right: empty when there is none).
 struct ArmImages {
@@ -68,8 +83,11 @@ struct ArmFeatureResult {
 // hand-eye result) triangulate it; then calibrate_with_cameras with the
 // features' positions unknown. Needs both cameras of the rig in every pose.
 // Throws std::invalid_argument for no mount, a missing right image, fewer than
-// `minimum_poses` poses matched, or too few features.
+// `minimum_poses` poses matched, too few features, a baseline longer than the
+// arm's reach, right images equal to the left ones, or a fit far outside
+// `noise` (check_camera_fit).
 ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const vision::StereoRig& rig, const std::vector<ArmImages>& poses,
-                                             const CalibrationOptions& options, int min_views = 4, int minimum_poses = 10);
+                                             const CalibrationOptions& options, int min_views = 4, int minimum_poses = 10,
+                                             const CameraNoise& noise = {});
 
 }  // namespace kinegen::pipelines
