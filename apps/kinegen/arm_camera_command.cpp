@@ -94,6 +94,9 @@ json arm_json(const ChainModel& model, const CameraArmCalibration& c) {
   return {{"identifiable", c.arm.identifiability.kept.size()}, {"not_identifiable", not_identifiable}, {"parameters", parameters},
           {"reprojection_rms_before_px", c.rms_before_px}, {"reprojection_rms_after_px", c.rms_after_px},
           {"tool_from_left", report::pose_json(c.tool_from_camera, c.tool_from_camera_stddev)}, {"converged", c.arm.converged()},
+          {"noise_model", {{"pixel_sigma_px", c.fit_check.pixel_sigma}, {"touch_play", c.fit_check.touch_sigma},
+                           {"reprojection_over_noise", c.fit_check.pixel_ratio}, {"touches_over_play", c.fit_check.touch_ratio},
+                           {"refused_beyond", kFarOutsideNoise}}},
           {"warnings", c.arm.warnings}};
 }
 

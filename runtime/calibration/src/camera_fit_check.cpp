@@ -7,6 +7,8 @@ namespace kinegen {
 
 CameraFitCheck check_camera_fit(const CameraViews& views, const CameraArmCalibration& c, const std::string& unit) {
   CameraFitCheck out;
+  out.pixel_sigma = views.pixel_sigma;
+  out.touch_sigma = views.touch_sigma;
   out.pixel_ratio = c.rms_after_px / views.pixel_sigma;
   out.touch_ratio = views.touches.empty() ? 0 : c.touch_rms / views.touch_sigma;
   const std::size_t all = c.observations + c.rejected;

@@ -75,6 +75,7 @@ struct CameraViews {
 // are then a minority of the data). `why` says what, expected against found.
 inline constexpr double kFarOutsideNoise = 5;
 struct CameraFitCheck {
+  double pixel_sigma = 0, touch_sigma = 0;  // the noise model (px, length unit)
   double pixel_ratio = 0, touch_ratio = 0;  // RMS over the noise
   double rejected_fraction = 0;
   bool far_outside = false;

@@ -69,7 +69,7 @@ struct BoardScale {
   double scale = 1, stddev = 0;
 };
 // calibrate_hand_eye refuses a scale more than this many standard deviations from 1 (VisionError naming the square
-// that fits): a 3-sigma band holds 99.7 % of honest boards, 5 sigma all but 6e-7 of them.
+// that fits): a right square lands there with a chance below 6e-7.
 inline constexpr double kFarOutsideScale = 5;
 BoardScale board_scale_from_motion(const std::vector<Eigen::Isometry3d>& base_from_tool,
                                    const std::vector<Eigen::Isometry3d>& camera_from_board,
