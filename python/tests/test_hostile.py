@@ -34,8 +34,12 @@ def campaign(ta40):
 
 def entry_points(robot, campaign):
     """name -> call(Q) for every function that takes joint values, Q of shape (N, 6)."""
-    _, P = campaign
-    names = ["s%d" % (k % 2) for k in range(len(P))]
+    Q0, P = campaign
+    # Contacts need configurations that hold the tool at their points (random ones are refused: the
+    # nominal arm spreads them over metres); the hostile cell of Q goes into them.
+    half = len(Q0) // 2
+    Qc, names = kinegen.plan_point_poses(robot, {"s0": (1200, 300, 200), "s1": (1200, 350, 200)}, count=half)
+    contacts = lambda Q: np.where(Q == Q0, Qc, Q)  # noqa: E731
     truth = np.zeros(42)
     return {
         "fk": lambda Q: robot.fk(Q),
@@ -47,8 +51,8 @@ def entry_points(robot, campaign):
         "calibrate": lambda Q: kinegen.calibrate(robot, Q, P[: len(Q)]).residual_rms,
         "validate": lambda Q: kinegen.validate(robot, Q, P[: len(Q)])["rms"],
         "simulate": lambda Q: kinegen.simulate(robot, Q, truth),
-        "calibrate_points": lambda Q: kinegen.calibrate_points(robot, Q, names[: len(Q)]).residual_rms,
-        "validate_points": lambda Q: kinegen.validate_points(robot, Q, names[: len(Q)])["spread_rms"],
+        "calibrate_points": lambda Q: kinegen.calibrate_points(robot, contacts(Q), names).residual_rms,
+        "validate_points": lambda Q: kinegen.validate_points(robot, contacts(Q), names)["spread_rms"],
     }
 
 

@@ -93,6 +93,36 @@ TEST(CliPoints, RealPandaCalibratesAtTwoSocketsAndValidatesOnAnotherPlacement) {
               1e3 * v["calibrated"]["distances"][0]["error"].get<double>(), 1e3 * t["calibrated"]["distances"][0]["error"].get<double>());
 }
 
+// The cases on a real Panda (panda_3, development data): a distance in
+// mm for a robot file in metres, one that would fold the arm to a point, one
+// pair given twice with two values, and the Panda's contacts on an iiwa's
+// URDF. Each exits 2, says what was expected and what was given, and writes nothing.
+TEST(CliPoints, RealPandaRefusesWhatItsContactsContradict) {
+  KINEGEN_REQUIRE_REAL_DATA(fs::exists(kMukca), kMukca.string());
+  const fs::path dir = temp_dir("refused");
+  write_contacts(kMukca / "data/panda_3/frontcenter", "s", dir / "front.csv");
+  const std::string panda = (kMukca / "urdf/panda.urdf").string() + " --base panda_link0 --tip ball_link";
+  const std::string iiwa = (kMukca / "urdf/iiwa14_epfl.urdf").string() + " --base base_link --tip ball_link";
+  const std::string out = " --points " + (dir / "front.csv").string() + " --out " + (dir / "cal.urdf").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {panda + out + " --distance s0,s1,50",
+       "--distance s0,s1,50: the nominal arm puts s0 and s1 0.05099 m apart, with an error of about its spread there (0.00362 m): "
+       "expected a distance within 5 times that, 0.03288 to 0.0691 m (1000 times: mm for a robot file in m?)"},
+      {panda + out + " --distance s0,s1,1e-9", "--distance s0,s1,1e-09: the nominal arm puts s0 and s1 0.05099 m apart"},
+      {panda + out + " --distance s0,s1,0.05 --distance s1,s0,0.06",
+       "--distance s1,s0,0.06: the pair s0-s1 already has a distance (s0,s1,0.05): expected each pair once"},
+      {iiwa + out + " --distance s0,s1,0.05", "the robot file does not fit these contacts: its nominal arm spreads the rows of point s0 over 0.2443 m"},
+      {iiwa + out, "the robot file does not fit these contacts"}};
+  for (const auto& [args, expected] : cases) {
+    const auto r = kinegen("calibrate " + args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(expected), std::string::npos) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir / "cal.urdf")) << args;
+  }
+  // The same contacts with the tool's 50 mm are a calibration.
+  EXPECT_EQ(kinegen("calibrate " + panda + out + " --distance s0,s1,0.05").code, 0);
+}
+
 TEST(CliPoints, PlannedContactsAreAContactsFileForCalibrate) {
   const fs::path dir = temp_dir("plan");
   const auto r = kinegen("plan-poses ta40 --point a,1200,300,200 --point b,1200,350,200 --count 12 --out " + (dir / "plan.csv").string());

@@ -132,6 +132,45 @@ TEST_P(FixedPoints, TwoSocketsFiftyMillimetresApartCalibrateTheArm) {
 
 INSTANTIATE_TEST_SUITE_P(Arms, FixedPoints, ::testing::Values("ta40", "panda"));
 
+// Known distances and robot files the contacts contradict (issue 38): a
+// distance out of scale with the arm, one pair given twice, distances that
+// disagree with each other, another arm's robot file. Each refused with what
+// was expected and what was given.
+TEST(FixedPoints, RefusesWhatTheContactsContradict) {
+  const auto robot = load_robot("panda");
+  const ChainModel& model = robot->model();
+  std::mt19937_64 rng(5);
+  const Eigen::VectorXd truth = draw_errors(model, 5e-4 * model.reach(), 0.15 * M_PI / 180, rng);
+  PointContacts contacts;
+  add_sockets(model, truth, "s", 20, 2e-5, true, rng, contacts);
+  auto refusal = [&](const Robot& arm, const std::vector<KnownDistance>& d) {
+    try {
+      calibrate_with_fixed_points(arm, contacts, d, {});
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string metres = refusal(*robot, {{"s0", "s1", 50}});  // mm for a robot file in metres
+  EXPECT_NE(metres.find("expected a distance within 5 times that"), std::string::npos) << metres;
+  EXPECT_NE(metres.find("(1000 times: mm for a robot file in m?)"), std::string::npos) << metres;
+  EXPECT_NE(metres.find("twice its reach"), std::string::npos) << metres;
+  const std::string folded = refusal(*robot, {{"s0", "s1", 1e-9}});
+  EXPECT_NE(folded.find("--distance s0,s1,1e-09: the nominal arm puts s0 and s1 0.05"), std::string::npos) << folded;
+  const std::string twice = refusal(*robot, {{"s0", "s1", 0.05}, {"s1", "s0", 0.06}});
+  EXPECT_NE(twice.find("the pair s0-s1 already has a distance (s0,s1,0.05)"), std::string::npos) << twice;
+  EXPECT_EQ(refusal(*robot, {{"s0", "s1", 0.05}}), "accepted");
+  // Two placements of the same 50 mm tool, one said to be 55 mm: no scale of the arm fits both.
+  add_sockets(model, truth, "r", 20, 2e-5, true, rng, contacts);
+  const std::string disagree = refusal(*robot, {{"s0", "s1", 0.05}, {"r0", "r1", 0.055}});
+  EXPECT_NE(disagree.find("the fit is worse than the nominal arm"), std::string::npos) << disagree;
+  // Another arm's robot file: the Panda with its forearm 0.2 m longer.
+  ChainModel other = model;
+  other.joints[4].before.translation() += Eigen::Vector3d(0, 0, 0.2);
+  const std::string wrong = refusal(*numeric_robot(other), {{"s0", "s1", 0.05}, {"r0", "r1", 0.05}});
+  EXPECT_NE(wrong.find("the robot file does not fit these contacts"), std::string::npos) << wrong;
+}
+
 TEST(FixedPoints, WithoutADistanceTheScaleIsNotIdentified) {
   const ChainModel model = load_robot("panda")->model();
   const IdentifiabilityReport with = analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {{0, 1}}));

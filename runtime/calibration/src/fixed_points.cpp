@@ -6,6 +6,7 @@
 #include "arm_problem.hpp"
 #include "kinegen/codegen/linalg.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
+#include "point_checks.hpp"
 #include "relevance.hpp"
 #include "term_selection.hpp"
 
@@ -114,8 +115,10 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
   out.arm.identifiability = analyze_point_identifiability(
       model, sample_point_layout(model, static_cast<int>(contacts.names.size()), 20, data.distances));
   check_excitation(model, contacts, data, out.arm.identifiability);
-  // One series per point: positions 0 in the point's frame, whose translation is the point.
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
+  const PointEvaluation nominal = evaluate_points(robot, zero, contacts, {});
+  check_against_nominal(model, contacts, distances, nominal);
+  // One series per point: positions 0 in the point's frame, whose translation is the point.
   std::vector<Measurements> series;
   ArmSolution x;
   for (const auto& group : groups(contacts)) {
@@ -131,7 +134,7 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
   for (const KnownDistance& d : distances) {
     problem.distances.push_back({static_cast<std::size_t>(contacts.find(d.a)), static_cast<std::size_t>(contacts.find(d.b)), d.value});
   }
-  out.arm.rms_before = evaluate_points(robot, zero, contacts, {}).spread_rms;
+  out.arm.rms_before = nominal.spread_rms;
   CalibrationOptions o = options;
   o.max_iterations = std::max(options.max_iterations, 100);
   x = solve_arm(robot, problem, x, o.max_iterations, options.terms == JointTermSet::None);
@@ -152,11 +155,12 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
     e.rows = series[p].size();
     out.points.push_back(e);
   }
+  check_point_fit(robot, contacts, distances, nominal, out);
   return out;
 }
 
 PointEvaluation evaluate_points(const Robot& robot, const Eigen::VectorXd& eps, const PointContacts& contacts,
-                                const std::vector<KnownDistance>& distances) {
+                                const std::vector<KnownDistance>& distances, const JointTerms& terms) {
   check_distances(contacts, distances);
   PointEvaluation out;
   double sum = 0;
@@ -165,9 +169,11 @@ PointEvaluation evaluate_points(const Robot& robot, const Eigen::VectorXd& eps, 
     PointSpread s;
     s.name = contacts.names[p];
     s.count = all[p].size();
-    s.mean = mean_point(robot, eps, all[p]);
+    std::vector<Eigen::VectorXd> effective;
+    for (const auto& q : all[p]) effective.push_back(effective_joints(robot.model(), terms, q));
+    s.mean = mean_point(robot, eps, effective);
     double squares = 0;
-    for (const auto& q : all[p]) squares += (robot.fk_errors(q, eps).translation() - s.mean).squaredNorm();
+    for (const auto& q : effective) squares += (robot.fk_errors(q, eps).translation() - s.mean).squaredNorm();
     s.spread_rms = std::sqrt(squares / s.count);
     sum += squares;
     out.points.push_back(s);

@@ -101,7 +101,8 @@ KnownDistance parse_known_distance(const std::string& text) {
 }
 
 void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances) {
-  for (const KnownDistance& d : distances) {
+  for (std::size_t i = 0; i < distances.size(); ++i) {
+    const KnownDistance& d = distances[i];
     const std::string text = d.a + "," + d.b + "," + number_text(d.value);
     // As --distance is parsed: the library's callers (Python) get the same refusals.
     if (!std::isfinite(d.value) || d.value <= 0 || d.value > 1e9) {
@@ -112,6 +113,13 @@ void check_distances(const PointContacts& contacts, const std::vector<KnownDista
       if (contacts.find(name) < 0) {
         throw std::invalid_argument("--distance " + d.a + "," + d.b + "," + number_text(d.value) + ": no point '" + name + "' in " +
                                     contacts.path + " (its points: " + names_text(contacts.names) + ")");
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {  // one pair, one distance: twice weighs it double, two values contradict
+      const KnownDistance& e = distances[j];
+      if ((e.a == d.a && e.b == d.b) || (e.a == d.b && e.b == d.a)) {
+        throw std::invalid_argument("--distance " + text + ": the pair " + e.a + "-" + e.b + " already has a distance (" +
+                                    e.a + "," + e.b + "," + number_text(e.value) + "): expected each pair once");
       }
     }
   }

@@ -60,8 +60,9 @@ struct PointEvaluation {
   std::vector<DistanceError> distances;
   double spread_rms = 0;  // over every row
 };
+// With `terms`, the joints are the effective ones (kinematics/joint_terms.hpp).
 PointEvaluation evaluate_points(const Robot& robot, const Eigen::VectorXd& eps, const PointContacts& contacts,
-                                const std::vector<KnownDistance>& distances);
+                                const std::vector<KnownDistance>& distances, const JointTerms& terms = {});
 
 // The layout of contacts for the rank checks: each point's configurations,
 // moved to hold the nominal tool exactly at the point the nominal arm gives

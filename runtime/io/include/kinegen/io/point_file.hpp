@@ -42,8 +42,9 @@ void write_point_contacts(const std::string& path, const ChainModel& model, cons
 
 // "A,B,VALUE" (--distance): throws std::invalid_argument naming what is wrong.
 KnownDistance parse_known_distance(const std::string& text);
-// Every distance must name two different points of `contacts`; throws
-// std::invalid_argument naming the unknown point and the file's points.
+// Every distance must name two different points of `contacts`, each pair once
+// (in either order); throws std::invalid_argument naming the unknown point and
+// the file's points, or the pair's other distance.
 void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances);
 
 }  // namespace kinegen
