@@ -11,6 +11,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "kinegen/vision/correspondence.hpp"
+
 namespace kinegen::pipelines::detail {
 
 namespace kv = kinegen::vision;
@@ -95,8 +97,12 @@ std::optional<Eigen::Vector3d> seen_baseline(const kv::StereoRig& rig, const kv:
   std::vector<double> x, y, z;
   for (const ArmCameraPose& p : poses) {
     if (!p.left || !p.right) continue;
-    const Eigen::Isometry3d seen =
-        kv::camera_from_board(rig.right, board, *p.right) * kv::camera_from_board(rig.left, board, *p.left).inverse();
+    Eigen::Isometry3d seen;
+    try {
+      seen = kv::camera_from_board(rig.right, board, *p.right) * kv::camera_from_board(rig.left, board, *p.left).inverse();
+    } catch (const kv::VisionError&) {
+      continue;  // a pose PnP cannot solve tells nothing here
+    }
     x.push_back(seen.translation().x()), y.push_back(seen.translation().y()), z.push_back(seen.translation().z());
   }
   if (x.empty()) return std::nullopt;
