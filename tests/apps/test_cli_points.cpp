@@ -111,7 +111,7 @@ TEST(CliPoints, RealPandaRefusesWhatItsContactsContradict) {
       {panda + out + " --distance s0,s1,1e-9", "--distance s0,s1,1e-09: the nominal arm puts s0 and s1 0.05099 m apart"},
       {panda + out + " --distance s0,s1,0.05 --distance s1,s0,0.06",
        "--distance s1,s0,0.06: the pair s0-s1 already has a distance (s0,s1,0.05): expected each pair once"},
-      {iiwa + out + " --distance s0,s1,0.05", "the robot file does not fit these contacts: its nominal arm spreads the rows of point s0 over 0.2443 m"},
+      {iiwa + out + " --distance s0,s1,0.05", "the robot file does not fit these contacts: its nominal arm spreads them by 0.2485 m"},
       {iiwa + out, "the robot file does not fit these contacts"}};
   for (const auto& [args, expected] : cases) {
     const auto r = kinegen("calibrate " + args);

@@ -39,18 +39,6 @@ std::string unit_hint(double given, double expected, const char* unit) {
 void check_against_nominal(const ChainModel& model, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
                            const PointEvaluation& nominal) {
   const char* unit = to_string(model.length_unit);
-  for (std::size_t a = 0; a < nominal.points.size(); ++a) {
-    for (std::size_t b = a + 1; b < nominal.points.size(); ++b) {
-      const PointSpread &p = nominal.points[a], &q = nominal.points[b];
-      const double apart = distance_of(nominal, static_cast<int>(a), static_cast<int>(b));
-      if (p.spread_rms + q.spread_rms <= apart) continue;
-      throw std::invalid_argument(fmt::format(
-          "the robot file does not fit these contacts: its nominal arm spreads the rows of point {} over {:.4g} {} and those of "
-          "{} over {:.4g} {} (RMS), more together than the {:.4g} {} it puts between the two points (expected spreads of a "
-          "calibration's errors, well under it): is it this arm's robot file and chain?",
-          p.name, p.spread_rms, unit, q.name, q.spread_rms, unit, apart, unit));
-    }
-  }
   const double reach = model.reach();
   for (const KnownDistance& d : distances) {
     const int a = contacts.find(d.a), b = contacts.find(d.b);
@@ -95,10 +83,39 @@ void check_fit_distance(const ChainModel& model, const PointContacts& contacts, 
 
 }  // namespace
 
+namespace {
+
+// A calibration identifies small errors of the nominal arm, whose effect at the contacts is nearly linear in
+// them: the part beyond first order (the tool moved by the errors, less its derivative along them, by central
+// differences) more than 1/kPointsFarOutside of the first-order part means errors of the arm's own size.
+void check_small_errors(const Robot& robot, const PointContacts& contacts, const PointEvaluation& nominal, const PointCalibration& fit) {
+  const Eigen::VectorXd& eps = fit.arm.errors;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(eps.size());
+  const double h = 1e-4;
+  double first = 0, beyond = 0;
+  for (const Eigen::VectorXd& q : contacts.q) {
+    const Eigen::Vector3d linear = (robot.fk_errors(q, h * eps).translation() - robot.fk_errors(q, -h * eps).translation()) / (2 * h);
+    first += linear.squaredNorm();
+    beyond += (robot.fk_errors(q, eps).translation() - robot.fk_errors(q, zero).translation() - linear).squaredNorm();
+  }
+  if (!(std::sqrt(beyond) * kPointsFarOutside > std::sqrt(first))) return;
+  const char* unit = to_string(robot.model().length_unit);
+  const double n = static_cast<double>(std::max<std::size_t>(contacts.size(), 1));
+  throw std::invalid_argument(fmt::format(
+      "the robot file does not fit these contacts: its nominal arm spreads them by {:.4g} {} (RMS), and the errors that "
+      "would explain it are of the arm's own size: they move the tool at the contacts by {:.4g} {} to first order and by "
+      "{:.4g} {} beyond it (expected at most {:g} of the first order: a calibration's errors are small): is it this arm's "
+      "robot file and chain?", nominal.spread_rms, unit, std::sqrt(first / n), unit, std::sqrt(beyond / n), unit,
+      1 / kPointsFarOutside));
+}
+
+}  // namespace
+
 void check_point_fit(const Robot& robot, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
                      const PointEvaluation& nominal, const PointCalibration& fit) {
   const ChainModel& model = robot.model();
   const char* unit = to_string(model.length_unit);
+  check_small_errors(robot, contacts, nominal, fit);
   if (fit.arm.rms_after - numerical_floor(model) > nominal.spread_rms) {
     throw std::invalid_argument(fmt::format("the fit is worse than the nominal arm: it spreads the contacts by {:.4g} {} (RMS), the "
                                             "nominal arm by {:.4g}: do the known distances belong to these points?",

@@ -53,18 +53,21 @@ void check_rig_scale(const ChainModel& model, const kv::StereoRig& rig) {
 void check_distinct_stereo_corners(const kv::StereoRig& rig, const kv::Board& board, const std::vector<ArmCameraPose>& poses,
                                    double pixel_sigma) {
   int pairs = 0, alike = 0;
-  double shift = 0;
+  std::string shift;  // what the rig predicts instead, at the first such pose
   for (const ArmCameraPose& p : poses) {
     if (!p.left || !p.right) continue;
     ++pairs;
-    if (rms_difference(*p.left, *p.right) >= pixel_sigma) continue;
-    if (alike++ == 0) shift = rms_difference(*p.left, right_corners_predicted(rig, board, *p.left));
+    if (rms_difference(*p.left, *p.right) >= pixel_sigma || alike++ > 0) continue;
+    try {
+      shift = fmt::format(", where the camera file's baseline of {:.4g} {} would shift them by {:.3g} px", rig.baseline(),
+                          rig.length_unit, rms_difference(*p.left, right_corners_predicted(rig, board, *p.left)));
+    } catch (const kv::VisionError&) {
+    }
   }
   if (pairs == 0 || 2 * alike <= pairs) return;
-  throw std::invalid_argument(fmt::format(
-      "the right images look identical to the left ones: at {} of {} poses their board corners agree within {:.3g} px (the "
-      "detector's noise), where the camera file's baseline of {:.4g} {} would shift them by {:.3g} px: are the right images "
-      "the right camera's?", alike, pairs, pixel_sigma, rig.baseline(), rig.length_unit, shift));
+  throw std::invalid_argument(fmt::format("the right images look identical to the left ones: at {} of {} poses their board corners "
+                                          "agree within {:.3g} px (the detector's noise){}: are the right images the right "
+                                          "camera's?", alike, pairs, pixel_sigma, shift));
 }
 
 void check_distinct_stereo_images(const std::vector<ArmImages>& poses) {
