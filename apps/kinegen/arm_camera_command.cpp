@@ -23,8 +23,9 @@ namespace kv = kinegen::vision;
 struct ArmCameraOptions {
   RobotArgument robot;
   std::string images, right_images, poses, cameras, cameras_out, board, touches, out, report, terms = "none";
-  double square = 0;
+  double square = 0, pixel_noise = 0.2, touch_play = 0;
   bool features = false, json = false;
+  pipelines::CameraNoise noise() const { return {pixel_noise, touch_play}; }
 };
 
 // --touches FILE: q1..qn,corner (the tool point on that board corner, row-major from 0).
@@ -93,6 +94,9 @@ json arm_json(const ChainModel& model, const CameraArmCalibration& c) {
   return {{"identifiable", c.arm.identifiability.kept.size()}, {"not_identifiable", not_identifiable}, {"parameters", parameters},
           {"reprojection_rms_before_px", c.rms_before_px}, {"reprojection_rms_after_px", c.rms_after_px},
           {"tool_from_left", report::pose_json(c.tool_from_camera, c.tool_from_camera_stddev)}, {"converged", c.arm.converged()},
+          {"noise_model", {{"pixel_sigma_px", c.fit_check.pixel_sigma}, {"touch_play", c.fit_check.touch_sigma},
+                           {"reprojection_over_noise", c.fit_check.pixel_ratio}, {"touches_over_play", c.fit_check.touch_ratio},
+                           {"refused_beyond", kFarOutsideNoise}}},
           {"warnings", c.arm.warnings}};
 }
 
@@ -220,7 +224,7 @@ int run(const ArmCameraOptions& given) {
   }
   pipelines::ArmCameraResult r;
   try {
-    r = pipelines::calibrate_arm_from_cameras(*in.robot, in.rig, board, poses, touches, in.options);
+    r = pipelines::calibrate_arm_from_cameras(*in.robot, in.rig, board, poses, touches, in.options, 10, o.noise());
   } catch (const std::invalid_argument& e) {
     std::string names;
     for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
@@ -284,7 +288,7 @@ int run_features(const ArmCameraOptions& o) {
   const std::vector<pipelines::ArmImages> poses = read_images(o, model, in.rig, left_files, right_files);
   pipelines::ArmFeatureResult r;
   try {
-    r = pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options);
+    r = pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options, 4, 10, o.noise());
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--features: ") + e.what());
   }
@@ -387,6 +391,10 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   cmd->add_option("--touches", o->touches, "CSV q1..qn,corner: the tool point held on a board corner (row-major index), "
                                            "which ties the tool to the cameras");
   cmd->add_option("--terms", o->terms, "Joint terms: none, compliance, harmonics or all");
+  cmd->add_option("--pixel-noise", o->pixel_noise, "The detector's noise (px, default 0.2): a fit whose reprojection RMS is "
+                                                   "more than 5 times it is refused")->check(finite_in(1e-3, 100));
+  cmd->add_option("--touch-play", o->touch_play, "The touches' play (RMS, length unit; default 0.05 mm): touches more than 5 "
+                                                 "times it from their corners are refused")->check(finite_in(1e-9, 1e6));
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
   as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (reprojection per view, parameters, "
                                                    "what the cameras cannot identify, A_C, the arm in 3D) here"));
