@@ -80,6 +80,8 @@ function(kinegen_add_robot TARGET FILE)
   add_custom_command(
     OUTPUT ${stamp}
     BYPRODUCTS ${dir}/${name}.hpp ${dir}/${name}.mjs ${dir}/manifest.json
+    # The build's output tree is the build's to make (the generator, like every command, makes only the last directory).
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_OUTPUT_DIR}
     COMMAND ${generator} "${file}" --out ${ARG_OUTPUT_DIR} ${chain} --source-name "${ARG_SOURCE_NAME}" ${expect}
     COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
     DEPENDS "${file}" ${generator_dependency}

@@ -1,7 +1,9 @@
 #include "arguments.hpp"
 
 #include <fmt/format.h>
+#include <glob.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,21 @@
 #include "kinegen/core/atomic_file.hpp"
 
 namespace kinegen::cli {
+
+std::vector<std::string> sorted_glob(const std::string& pattern) {
+  std::error_code ec;
+  const std::string expanded = std::filesystem::is_directory(pattern, ec) ? pattern + "/*" : pattern;
+  std::vector<std::string> files;
+  glob_t found{};
+  if (::glob(expanded.c_str(), 0, nullptr, &found) == 0) {
+    for (std::size_t i = 0; i < found.gl_pathc; ++i) {
+      if (!std::filesystem::is_directory(found.gl_pathv[i], ec)) files.emplace_back(found.gl_pathv[i]);
+    }
+  }
+  ::globfree(&found);
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 std::vector<double> parse_numbers(const std::string& text, int count, const std::string& option, bool keep_non_finite) {
   std::vector<double> values;

@@ -9,6 +9,7 @@
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/measurement_file.hpp"
+#include "kinegen/io/point_file.hpp"
 #include "kinegen/pipelines/arm_cameras.hpp"
 #include "kinegen/report/camera_report.hpp"
 #include "arguments.hpp"
@@ -28,18 +29,10 @@ struct ArmCameraOptions {
 };
 
 // --touches FILE: q1..qn,corner (the tool point on that board corner, row-major from 0).
-std::vector<TargetTouch> read_touches(const std::string& path, const ChainModel& model) {
+std::vector<TargetTouch> read_touches(const std::string& path, const ChainModel& model, const kv::Board& board) {
   if (path.empty()) return {};
-  std::vector<std::string> columns = joint_columns(model);
-  columns.push_back("corner");
   std::vector<TargetTouch> out;
-  for (const Eigen::VectorXd& row : read_rows(path, columns)) {
-    const double corner = row[model.dof()];
-    if (corner != std::floor(corner) || corner < 0 || corner > 1e6) {
-      throw UsageError(fmt::format("{}: corner {} is not a board corner index (0, 1, ... row by row)", path, corner));
-    }
-    out.push_back({row.head(model.dof()), static_cast<int>(corner)});
-  }
+  for (const CornerTouch& t : read_corner_touches(path, model, board.inner_cols * board.inner_rows)) out.push_back({t.q, t.corner});
   return out;
 }
 
@@ -208,7 +201,7 @@ int run(const ArmCameraOptions& given) {
   const kv::Board board = parse_board(o.board, o.square);
   CameraInputs in = camera_inputs(o);
   const ChainModel& model = in.robot->model();
-  const std::vector<TargetTouch> touches = read_touches(o.touches, model);
+  const std::vector<TargetTouch> touches = read_touches(o.touches, model, board);
   std::vector<std::string> left_files, right_files, missing;
   const std::vector<pipelines::ArmCameraPose> poses = read_poses(o, model, in.rig, board, left_files, right_files);
   for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -224,7 +217,7 @@ int run(const ArmCameraOptions& given) {
   } catch (const std::invalid_argument& e) {
     std::string names;
     for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
-    throw UsageError(std::string(e.what()) + (missing.empty() ? "" : " (no board in: " + names + ")"));
+    throw UsageError(option_error(e, {{"square", "--square"}}).what() + (missing.empty() ? "" : " (no board in: " + names + ")"));
   }
   if (!o.report.empty()) write_report(*in.robot, r, poses, left_files, right_files, missing, o, touches.size());
   write_outputs(in, o, r.calibration, fmt::format("{} camera views ({})", r.views, o.images));
@@ -375,8 +368,8 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("calibrate", "Identify the arm's errors from its own cameras' images of a fixed board or of "
                                               "natural features (with --measurements or --points: kinegen-calibration)");
   add_robot_options(cmd, o->robot);
-  cmd->add_option("--images", o->images, "Left-camera images of a fixed board or scene (glob; sorted order)")->required();
-  cmd->add_option("--right-images", o->right_images, "Right-camera images, paired with the left ones in sorted order");
+  as_glob_input(cmd->add_option("--images", o->images, "Left-camera images of a fixed board or scene (glob; sorted order)"))->required();
+  as_glob_input(cmd->add_option("--right-images", o->right_images, "Right-camera images, paired with the left ones in sorted order"));
   cmd->add_option("--poses", o->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
   cmd->add_option("--cameras", o->cameras, "Camera file (intrinsics, stereo extrinsics); A_C is written into it")->required();
   as_output(cmd->add_option("--cameras-out", o->cameras_out, "Write the camera file with A_C here instead"));

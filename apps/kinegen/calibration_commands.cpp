@@ -55,7 +55,7 @@ struct CalibrateOptions {
   JointTermSet terms = JointTermSet::None;
   PoseWeights pose_weights = PoseWeights::Reach;
   std::string prior;  // empty: the default (relevance with --points)
-  bool json = false;
+  bool json = false, verbose = false;
 };
 struct ValidateOptions {
   RobotArgument robot;
@@ -130,13 +130,16 @@ int run_simulate(const SimulateOptions& o) {
 
 // calibrate's answer: the identified parameters, terms, residuals and warnings, as JSON or text.
 void print_calibration(const ChainModel& model, const CalibrateOptions& o, const Measurements& m, const CalibrationResult& r,
-                       const std::vector<std::string>& warnings) {
+                       const std::vector<std::string>& notes, const std::vector<std::string>& warnings) {
   if (o.json) {
-    json parameters = json::array();
+    json parameters = json::array(), poorly_observable = json::array();
     for (int k : r.identifiability.kept) {
       parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", r.errors[k]},
                             {"stddev", r.stddev[k]},
                             {"unit", is_rotation_parameter(k) ? "rad" : to_string(model.length_unit)}});
+    }
+    for (const PoorlyObservable& p : r.poorly_observable) {
+      poorly_observable.push_back({{"name", p.name}, {"variance_inflation", p.variance_inflation}});
     }
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", to_string(o.method)}, {"loss", to_string(o.loss)},
                       {"measurements", m.size()}, {"measurement", to_string(m.kind)},
@@ -144,11 +147,16 @@ void print_calibration(const ChainModel& model, const CalibrateOptions& o, const
                       {"rms_after", r.rms_after}, {"sigma", r.sigma}, {"iterations", r.iterations},
                       {"parameters", parameters}, {"joint_terms", joint_terms_json(r)}, {"pose_weights", pose_weights_json(r)},
                       {"converged", r.converged()}, {"termination", to_string(r.termination)},
-                      {"warnings", warnings}, {"calibrated_robot", o.out}}
+                      {"poorly_observable", poorly_observable}, {"notes", notes}, {"warnings", warnings},
+                      {"calibrated_robot", o.out}}
                      .dump(2)
               << "\n";
   } else {
+    print_read_messages({{}, notes});
     for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+    for (const PoorlyObservable& p : o.verbose ? r.poorly_observable : std::vector<PoorlyObservable>{}) {
+      std::cerr << fmt::format("  {:<8} poorly observable: variance inflated {}x by correlation\n", p.name, number_text(p.variance_inflation));
+    }
     std::cout << fmt::format("{}: {} {} measurements, {} identifiable parameters, method {} (loss {})\n", model.name,
                              m.size(), to_string(m.kind), r.identifiability.kept.size(), to_string(o.method), to_string(o.loss));
     for (int k : r.identifiability.kept) {
@@ -169,9 +177,10 @@ int run_calibrate(const CalibrateOptions& o) {
   check_output_kind(model, o.out, "--out");
   if (!o.points.empty()) {
     if (o.frame != "world" || !o.frames_out.empty() || !o.validation.empty() || !o.format.empty() ||
-        o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.pose_weights != PoseWeights::Reach) {
+        o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.pose_weights != PoseWeights::Reach ||
+        o.verbose) {
       throw UsageError("--points: only with --distance, --terms, --prior, --out, --report and --json (no instrument frame, "
-                       "format, validation, method, loss or pose weights)");
+                       "format, validation, method, loss, pose weights or --verbose)");
     }
     const Prior prior = o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior);
     return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms, prior}, o.out, o.report, o.json);
@@ -182,12 +191,13 @@ int run_calibrate(const CalibrateOptions& o) {
     if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
       throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
     }
+    if (o.verbose) throw UsageError("--verbose: only with --frame world (the sensor frames' solve lists nothing more)");
     return calibrate_in_sensor_frames(
         *robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms, o.pose_weights}, o.json);
   }
   if (!o.frames_out.empty()) throw UsageError("--frames-out: only with --frame sensor");
-  std::vector<std::string> warnings;
-  const Measurements m = joined(read_series(model, o.measurements, o.format, &warnings));
+  ReadMessages read;
+  const Measurements m = joined(read_series(model, o.measurements, o.format, &read));
   std::string sources;
   for (const auto& f : o.measurements) sources += (sources.empty() ? "" : ", ") + f;
   CalibrationOptions options;
@@ -197,13 +207,20 @@ int run_calibrate(const CalibrateOptions& o) {
   options.pose_weights = o.pose_weights;
   check_writable({o.out});
   std::optional<Measurements> validation;
-  if (!o.validation.empty()) validation = joined(read_series(model, {o.validation}, o.format, &warnings));
+  if (!o.validation.empty()) validation = joined(read_series(model, {o.validation}, o.format, &read));
   if (!o.validation.empty() && o.report.empty()) throw UsageError("--validation: only with --report");
-  const CalibrationResult r = calibrate(*robot, m, options);
+  CalibrationResult r;
+  try {
+    r = calibrate(*robot, m, options);
+  } catch (const std::invalid_argument& e) {
+    throw option_error(e, {{"pose_weights", "--pose-weights"}});
+  }
+  std::vector<std::string> warnings = read.warnings;
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   if (!o.report.empty()) {
     report::CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(o.method), to_string(o.loss)),
-                                   validation ? &*validation : nullptr, o.validation, warnings};
+                                   validation ? &*validation : nullptr, o.validation, read.notes};
+    info.notes.insert(info.notes.end(), warnings.begin(), warnings.end());
     for (const std::string& missing : report::write_calibration_report(o.report, *robot, m, r, info)) {
       std::cerr << "warning: report: " << missing << "\n";
     }
@@ -216,7 +233,7 @@ int run_calibrate(const CalibrateOptions& o) {
                     to_string(model.length_unit)));
     write_file_atomically(o.out, text);
   }
-  print_calibration(model, o, m, r, warnings);
+  print_calibration(model, o, m, r, read.notes, warnings);
   return 0;
 }
 
@@ -228,7 +245,8 @@ int run_validate(const ValidateOptions& o) {
   const auto nominal = load_robot(o.robot);
   // A calibrated URDF (ours or another tool's) is read along the robot's chain.
   const bool urdf = is_urdf_path(o.calibration);
-  const auto calibrated = load_robot(urdf ? RobotArgument{o.calibration, o.robot.base, o.robot.tip} : RobotArgument{o.calibration, "", ""});
+  const auto calibrated = urdf ? load_calibration_urdf(nominal->model(), o.calibration, o.robot.base, o.robot.tip)
+                                : load_robot(RobotArgument{o.calibration, "", ""});
   check_same_robot(nominal->model(), calibrated->model(), o.calibration);
   if (!o.points.empty()) {
     if (!o.frames.empty() || o.frame != "world" || !o.format.empty()) throw UsageError("--points: only with --distance and --json");
@@ -285,7 +303,12 @@ int run_plan(const PlanOptions& o) {
   if (!o.points.empty()) return plan_fixed_point_poses(*robot, o.points, o.count, o.seed, o.out, o.json);
   const Measurement kind = o.measure;
   check_writable({o.out});
-  const auto plan = plan_poses(model, kind, o.count, o.criterion, o.seed);
+  std::vector<Eigen::VectorXd> plan;
+  try {
+    plan = plan_poses(model, kind, o.count, o.criterion, o.seed);
+  } catch (const std::invalid_argument& e) {
+    throw option_error(e, {{"count", "--count"}});
+  }
   write_configurations(o.out, model, plan);
   const auto report = analyze_identifiability(model, kind);
   std::mt19937_64 rng(o.seed + 1);
@@ -319,27 +342,33 @@ void add_simulate(CLI::App& app, Command& command) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", helper_description("simulate"));
   add_robot_options(cmd, o->robot);
-  cmd->add_option("--poses", o->poses, "Number of random configurations inside the limits")
+  auto* poses = cmd->add_option("--poses", o->poses, "Number of random configurations inside the limits")
       ->check(CLI::Range(1, limits::kMaxCount));
-  cmd->add_option("--configurations", o->configurations, "CSV of configurations to use instead (q1..qn)");
+  cmd->add_option("--configurations", o->configurations, "CSV of configurations to use instead (q1..qn)")->excludes(poses);
   cmd->add_option("--noise", o->noise, "Gaussian measurement noise per coordinate (length unit)")
       ->required()
       ->check(finite_in(0, 1e6));
-  cmd->add_option("--outliers", o->outliers, "Fraction of gross outliers")->check(finite_in(0, 1));
-  cmd->add_option("--outlier-size", o->outlier_size, "Outlier size per coordinate (default 10 x noise)")
-      ->check(finite_in(0, 1e6));
+  auto* outliers = cmd->add_option("--outliers", o->outliers, "Fraction of gross outliers")->check(finite_in(0, 1));
+  cmd->add_option("--outlier-size", o->outlier_size, "With --outliers: outlier size per coordinate (default 10 x noise)")
+      ->check(finite_in(0, 1e6))
+      ->needs(outliers);
   cmd->add_option("--measure", o->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
   cmd->add_option("--seed", o->seed, "Random seed");
-  cmd->add_option("--translation-error", o->translation_error, "True error sigma per frame (default 5e-4 x reach)")
+  auto* translation = cmd->add_option("--translation-error", o->translation_error, "True error sigma per frame (default 5e-4 x reach)")
       ->check(finite_in(0, 1e6));
-  cmd->add_option("--rotation-error", o->rotation_error_deg, "True rotation error sigma per frame, degrees")
+  auto* rotation = cmd->add_option("--rotation-error", o->rotation_error_deg, "True rotation error sigma per frame, degrees")
       ->check(finite_in(0, 180));
-  cmd->add_option("--compliance", o->compliance, "The true arm sags: joint compliance under gravity, the same for every joint "
-                                                 "(rad per unit mass x length unit; docs/calibration.md)")
+  auto* compliance = cmd->add_option("--compliance", o->compliance, "The true arm sags: joint compliance under gravity, the "
+                                                                    "same for every joint (rad per unit mass x length unit; "
+                                                                    "docs/calibration.md)")
       ->check(finite_in(0, 1));
   auto* truth = cmd->add_option_group("truth");
   as_output(truth->add_option("--truth-out", o->truth_out, "Write the true arm as a robot file"));
-  truth->add_option("--truth-in", o->truth_in, "Use the true errors of this robot file");
+  // The true arm of a file replaces the drawn errors and the sag: those options would do nothing with it.
+  truth->add_option("--truth-in", o->truth_in, "Use the true errors (and joint terms) of this robot file")
+      ->excludes(translation)
+      ->excludes(rotation)
+      ->excludes(compliance);
   truth->require_option(0, 1);
   as_output(cmd->add_option("--out", o->out, "Measurement CSV"))->required();
   cmd->add_flag("--json", o->json, "Print one JSON object");
@@ -385,6 +414,7 @@ void add_calibrate(CLI::App& app, Command& command) {
   as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here"));
   cmd->add_option("--validation", o->validation, "With --report: held-out measurements (same format and frame)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->add_flag("--verbose", o->verbose, "Every poorly observable parameter, not only their summary (the JSON has them all)");
   on_run(cmd, command, o, run_calibrate);
 }
 
@@ -399,9 +429,11 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
   inputs->require_option(1);
   validate->add_option("--distance", v->distances, "With --points: a known distance A,B,VALUE (length unit); repeatable");
   validate->add_option("--format", v->format, "Tracker format file (docs/calibration.md)");
-  validate->add_option("--frames", v->frames, "Sensor frames written by calibrate --frames-out (measurements in that frame)");
+  auto* frames = validate->add_option("--frames", v->frames, "Sensor frames written by calibrate --frames-out (measurements in that "
+                                                            "frame)");
   validate->add_option("--series", v->series, "With --frames: which frame the measurements were taken in (0-based)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->needs(frames);
   validate->add_option("--frame", v->frame, "sensor without --frames: register the sensor frame in closed form")
       ->check(CLI::IsMember({"world", "sensor"}));
   validate->add_flag("--json", v->json, "Print one JSON object");
@@ -411,12 +443,13 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
   auto* plan = app.add_subcommand("plan-poses", helper_description("plan-poses"));
   add_robot_options(plan, p->robot);
   plan->add_option("--count", p->count, "Number of poses (per point with --point)");
-  plan->add_option("--point", p->points, "Fixed-point contacts: NAME,X,Y,Z of a point the tool will be held at (length unit); "
-                                         "repeatable; writes a contacts file for calibrate --points");
-  plan->add_option("--measure", p->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
+  auto* point = plan->add_option("--point", p->points, "Fixed-point contacts: NAME,X,Y,Z of a point the tool will be held at "
+                                                      "(length unit); repeatable; writes a contacts file for calibrate --points");
   const std::map<std::string, ObservabilityIndex> criteria = {
       {"O1", ObservabilityIndex::O1}, {"O3", ObservabilityIndex::O3}, {"O5", ObservabilityIndex::O5}};
-  plan->add_option("--criterion", p->criterion, "O1, O3 or O5")->transform(CLI::CheckedTransformer(criteria));
+  // Contacts measure nothing but the point (positions) and are chosen D-optimal: --measure and --criterion would do nothing.
+  point->excludes(plan->add_option("--measure", p->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures)));
+  point->excludes(plan->add_option("--criterion", p->criterion, "O1, O3 or O5")->transform(CLI::CheckedTransformer(criteria)));
   plan->add_option("--seed", p->seed, "Random seed");
   as_output(plan->add_option("--out", p->out, "Configuration CSV"))->required();
   plan->add_flag("--json", p->json, "Print one JSON object");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "arguments.hpp"
 #include "kinegen/core/error_model.hpp"
@@ -135,7 +136,40 @@ void add_robot_options(CLI::App* command, RobotArgument& robot) {
 }
 
 std::unique_ptr<Robot> load_robot(const RobotArgument& robot) {
-  return kinegen::load_robot(robot.file, robot.base, robot.tip);  // base/tip for a file that is not a URDF: refused there
+  try {
+    return kinegen::load_robot(robot.file, robot.base, robot.tip);  // base/tip for a file that is not a URDF: refused there
+  } catch (const RobotFileError& e) {
+    // The library names the chain's links by its arguments (base, tip); here they are options.
+    if (e.key() == "base" || e.key() == "tip") throw RobotFileError(e.file(), e.line(), e.column(), "--" + e.key(), e.reason());
+    if (e.key() == "base/tip") throw RobotFileError(e.file(), e.line(), e.column(), "--base/--tip", e.reason());
+    if (e.key() == "kinegen" && e.reason().rfind("name the chain", 0) == 0) {
+      throw RobotFileError(e.file(), e.line(), e.column(), e.key(), "name the chain: --base LINK --tip LINK (or a <kinegen "
+                                                                    "base=\"...\" tip=\"...\"/> element)");
+    }
+    throw;
+  }
+}
+
+std::unique_ptr<Robot> load_calibration_urdf(const ChainModel& nominal, const std::string& calibration, const std::string& base,
+                                              const std::string& tip) {
+  try {
+    return kinegen::load_robot(calibration, base, tip);
+  } catch (const RobotFileError& e) {
+    // The robot's chain links are not in that file: another arm's calibration (not a bad --base or --tip).
+    if ((e.key() != "base" && e.key() != "tip") || (base.empty() && tip.empty())) throw;
+    throw UsageError(fmt::format("{} is not a calibration of robot '{}': it has no link named '{}' ({}'s chain runs from '{}' "
+                                 "to '{}')", calibration, nominal.name, e.key() == "tip" ? tip : base, nominal.name,
+                                 nominal.urdf_base, nominal.urdf_tip));
+  }
+}
+
+UsageError option_error(const std::exception& e, std::initializer_list<std::pair<const char*, const char*>> options) {
+  const std::string what = e.what();
+  for (const auto& [argument, option] : options) {
+    const std::string prefix = std::string(argument) + ": ";
+    if (what.rfind(prefix, 0) == 0) return UsageError(option + (": " + what.substr(prefix.size())));
+  }
+  return UsageError(what);
 }
 
 Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::string& calibration, ChainModel* model) {
@@ -145,7 +179,7 @@ Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::stri
   // the robot becomes that file's chain, read along the robot's base and tip.
   const bool urdf = is_urdf_path(calibration);
   if (urdf) {
-    auto calibrated = kinegen::load_robot(calibration, robot->model().urdf_base, robot->model().urdf_tip);
+    auto calibrated = load_calibration_urdf(robot->model(), calibration, robot->model().urdf_base, robot->model().urdf_tip);
     check_same_robot(robot->model(), calibrated->model(), calibration);
     if (model) *model = calibrated->model();
     robot = std::move(calibrated);  // load_robot applied its joint terms
@@ -162,9 +196,10 @@ Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::stri
 namespace {
 
 // Bad input (a file, an option, an output path) is exit code 2; a well-formed
-// request without an answer is 1.
+// request without an answer is 1. A user's bytes quoted in the message are
+// printed as \xHH where they are not UTF-8 text.
 int report(const std::exception& e, int code) {
-  std::cerr << "error: " << e.what() << "\n";
+  std::cerr << "error: " << printable_text(e.what()) << "\n";
   return code;
 }
 
@@ -208,14 +243,16 @@ int cli_main(int argc, char** argv, std::initializer_list<Group> groups,
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::cerr << "error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      std::cerr << "error: unknown command '" << printable_text(argv[1]) << "' (commands: " << names << ")\n";
       return 2;
     }
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
+    std::ostringstream errors;
+    const int code = app.exit(e, std::cout, errors);
+    std::cerr << printable_text(errors.str());
     return code == 0 ? 0 : 2;
   }
   if (!command) return 2;

@@ -36,6 +36,11 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A library refusal in the API's words ("count: ...", the Python argument
+// names) as the CLI says it: the leading ARGUMENT is replaced by its option
+// from `options` ({"count", "--count"}), and a message without one is kept.
+UsageError option_error(const std::exception& e, std::initializer_list<std::pair<const char*, const char*>> options);
+
 // A robot on the command line: a compiled-in name or a robot file; for a URDF
 // the chain may be named with --base LINK --tip LINK (default: the file's
 // <kinegen base tip/> element).
@@ -44,6 +49,10 @@ struct RobotArgument {
 };
 void add_robot_options(CLI::App* command, RobotArgument& robot);
 std::unique_ptr<Robot> load_robot(const RobotArgument& robot);
+// A calibrated URDF of `nominal`'s arm read along the chain base -> tip; a file
+// without those links is another arm's calibration (UsageError saying so).
+std::unique_ptr<Robot> load_calibration_urdf(const ChainModel& nominal, const std::string& calibration, const std::string& base,
+                                              const std::string& tip);
 using kinegen::load_robot;  // by name or file
 
 // A CLI11 check for a number option: finite and within [lo, hi] (CLI::Range
@@ -82,6 +91,9 @@ CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint6
 // runs, check_output_paths refuses an output that resolves to one of the
 // command's input files or to another output (UsageError).
 CLI::Option* as_output(CLI::Option* option);
+// Marks an option whose value is a glob pattern of input files (--images): every
+// file it matches is an input the outputs may not overwrite.
+CLI::Option* as_glob_input(CLI::Option* option);
 void check_output_paths(const CLI::App& app);
 
 // The command groups (one file each). `kinegen` itself holds the kinematics

@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "kinegen/io/dh_extraction.hpp"
 #include "kinegen/io/opw_parameters.hpp"
+#include "kinegen/io/robot_file.hpp"
 #include "kinegen/io/ur_kinematics.hpp"
 #include "kinegen/io/urdf_file.hpp"
 
@@ -39,9 +40,28 @@ std::optional<ExportFormat> export_format_from_string(const std::string& word) {
 
 struct ExportOptions {
   RobotArgument robot;
-  std::string calibration, format, name, hash, out;
+  std::string calibration, format, name, hash, ur_frame, out;
   bool drop_terms = false, drop_tool = false;
 };
+
+// Options that do nothing in a format are refused, not ignored; --name is
+// checked as the format's reader will check it (before the arm is loaded, so
+// that the message blames the option, not the robot file).
+void check_format_options(const ExportOptions& o, ExportFormat format) {
+  if (format != ExportFormat::Ur) {
+    for (const auto& [given, option] : {std::pair{!o.hash.empty(), "--hash"}, {o.drop_tool, "--drop-tool"}, {!o.ur_frame.empty(), "--ur-frame"}}) {
+      if (given) throw UsageError(fmt::format("{}: only with --format ur (the {} format has no such part)", option, to_string(format)));
+    }
+  }
+  if (o.name.empty()) return;
+  if (format == ExportFormat::Ur || format == ExportFormat::Opw) {
+    throw UsageError(fmt::format("--name: the {} format holds no robot name (only with urdf, dh or mdh)", to_string(format)));
+  }
+  if ((format == ExportFormat::Dh || format == ExportFormat::Mdh) && !is_robot_name(o.name)) {
+    throw UsageError(fmt::format("--name: '{}' is not a robot name for a DH robot file: a lower-case identifier ([a-z][a-z0-9_]*)",
+                                 o.name));
+  }
+}
 
 // The arm to export: the robot and a calibration's errors (zero without one).
 // Joint terms have no place in these formats: refused unless dropped.
@@ -66,14 +86,17 @@ std::pair<ChainModel, Eigen::VectorXd> exported_arm(const ExportOptions& o) {
 int run_export(const ExportOptions& o) {
   const auto format = export_format_from_string(o.format);
   if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", kExportFormats, o.format));
+  check_format_options(o, *format);
   if (!o.hash.empty() && !is_ur_hash(o.hash)) {
     throw UsageError(fmt::format("--hash: expected calib_<digits> (UR's calibration checksum), given '{}'", o.hash.substr(0, 40)));
   }
+  const std::optional<UrWorldFrame> world = o.ur_frame.empty() ? std::nullopt : ur_world_frame_from_string(o.ur_frame);
+  if (!o.ur_frame.empty() && !world) throw UsageError(fmt::format("--ur-frame: expected base or base_link, given '{}'", o.ur_frame));
   auto [model, eps] = exported_arm(o);
   std::string why;
   if (*format == ExportFormat::Ur) {  // E_6 is not folded in: ur_kinematics_text says it and leaves it out
     std::vector<std::string> notes;
-    const auto text = ur_kinematics_text(model, eps, {o.hash, o.drop_tool}, &why, &notes);
+    const auto text = ur_kinematics_text(model, eps, {o.hash, o.drop_tool, world}, &why, &notes);
     if (!text) throw UsageError(fmt::format("{} cannot be written as a UR calibration file: {}", model.name, why));
     for (const std::string& n : notes) std::cerr << "warning: " << n << "\n";
     print_or_write(*text, o.out);
@@ -106,6 +129,8 @@ CLI::App* add_export_options(CLI::App& app, const char* name, const char* help, 
     cmd->add_option("--hash", o.hash, "ur: kinematics.hash, the controller's calibration checksum (default: the source UR "
                     "file's, else calib_<kinegen's geometry hash>)");
     cmd->add_flag("--drop-tool", o.drop_tool, "ur: write the arm without a tip off joint 6's axis (UR's format has no tool transform)");
+    cmd->add_option("--ur-frame", o.ur_frame, "ur: the robot file's world frame, base (the controller's: the default for a DH "
+                    "table, as UR publishes it) or base_link (ROS's, pi about z from it: the default for a URDF or UR file)");
   }
   as_output(cmd->add_option("--out", o.out, "File to write (default: standard output)"));
   return cmd;

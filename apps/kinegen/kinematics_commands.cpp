@@ -409,11 +409,12 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
     auto* cmd = app.add_subcommand(name, help);
     add_robot_options(cmd, o->robot);
     auto* input = cmd->add_option_group("joint values");
-    input->add_option("--q", o->q, "Joint values q1,...,qn (radians; the file's length unit for prismatic)");
-    input->add_option("--configurations", o->configurations, "CSV of configurations (header q1..qn): one row out per row in");
+    auto* q = input->add_option("--q", o->q, "Joint values q1,...,qn (radians; the file's length unit for prismatic)");
+    auto* batch = input->add_option("--configurations", o->configurations, "CSV of configurations (header q1..qn): one row out per row in");
     input->require_option(1);
-    as_output(cmd->add_option("--out", o->out, "With --configurations: the CSV to write (default: standard output)"));
-    cmd->add_flag("--deg", o->degrees, "Revolute joint values are in degrees");
+    // Options that would do nothing are refused: --out writes a batch, --deg reads --q.
+    as_output(cmd->add_option("--out", o->out, "With --configurations: the CSV to write (default: standard output)"))->needs(batch);
+    cmd->add_flag("--deg", o->degrees, "Revolute joint values of --q are in degrees")->needs(q);
     cmd->add_flag("--json", o->json, "Print one JSON object");
     on_run(cmd, command, o, run);
   }
@@ -455,7 +456,7 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   // One target form at a time: a second one would silently lose.
   matrix->excludes(xyz)->excludes(rpy)->excludes(poses);
   poses->excludes(xyz)->excludes(rpy)->excludes(all_turns);  // a batch writes one chosen solution per row
-  as_output(ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)"));
+  as_output(ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)"))->needs(poses);
   auto* free = ik_cmd->add_option("--free", ik->free_value, "7-joint arms: hold the free joint at this value (rad), solve the rest in "
                                                             "closed form")
                    ->check(finite_in(-limits::kMaxAngle, limits::kMaxAngle));  // as every joint value

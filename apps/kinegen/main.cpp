@@ -4,6 +4,8 @@
 // (kinegen-calibration, kinegen-vision, kinegen-generate: the same directory
 // in the build tree, ../libexec/kinegen/ when installed), which it replaces
 // itself with. docs/benchmarks.md measures the start-up this saves.
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -20,22 +22,45 @@ using kinegen::cli::kHelperCommands;
 
 namespace {
 
-// Replaces this process with the helper; returns only when it cannot.
-int run_helper(const HelperCommand& helper, char** argv) {
+// The helper's executable beside this one (or in ../libexec/kinegen), empty with the reason printed when there is none.
+std::filesystem::path helper_path(const HelperCommand& helper, char** argv) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   const fs::path dir = ec ? fs::path(argv[0]).parent_path() : self.parent_path();
   for (const fs::path& candidate : {dir / helper.executable, dir / ".." / "libexec" / "kinegen" / helper.executable}) {
-    if (::access(candidate.c_str(), X_OK) == 0) {
-      ::execv(candidate.c_str(), argv);
-      std::cerr << "error: cannot run " << candidate.string() << ": " << std::strerror(errno) << "\n";
-      return 1;
-    }
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
   }
   std::cerr << "error: '" << helper.command << "' needs " << helper.executable << ", which is not installed beside "
             << dir.string() << " (nor in ../libexec/kinegen)\n";
+  return {};
+}
+
+// Replaces this process with the helper; returns only when it cannot.
+int run_helper(const HelperCommand& helper, char** argv) {
+  const std::filesystem::path path = helper_path(helper, argv);
+  if (path.empty()) return 1;
+  ::execv(path.c_str(), argv);
+  std::cerr << "error: cannot run " << path.string() << ": " << std::strerror(errno) << "\n";
   return 1;
+}
+
+// `calibrate --help` and `plan-poses --help`: the options of both helpers that
+// run the command (measurements and fixed points; the arm's own cameras), one after the other.
+int print_both_helps(char** argv) {
+  int status = 0;
+  for (const char* executable : {"kinegen-calibration", "kinegen-vision"}) {
+    const std::filesystem::path path = helper_path({argv[1], executable, ""}, argv);
+    if (path.empty()) return 1;
+    if (std::strcmp(executable, "kinegen-vision") == 0) {
+      std::cout << "\nWith " << (std::strcmp(argv[1], "calibrate") == 0 ? "--images" : "--cameras")
+                << " (the arm's own cameras), these options:\n" << std::flush;
+    }
+    pid_t pid = 0;
+    if (::posix_spawn(&pid, path.c_str(), nullptr, nullptr, argv, environ) != 0 || ::waitpid(pid, &status, 0) < 0) return 1;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return 1;
+  }
+  return 0;
 }
 
 // `calibrate --images ...` and `plan-poses --cameras ...` (the arm's own
@@ -54,6 +79,9 @@ bool with_option(int argc, char** argv, const char* command, const char* option)
 int main(int argc, char** argv) {
   if (with_option(argc, argv, "calibrate", "--images") || with_option(argc, argv, "plan-poses", "--cameras")) {
     return run_helper({argv[1], "kinegen-vision", ""}, argv);
+  }
+  for (const char* command : {"calibrate", "plan-poses"}) {
+    if (with_option(argc, argv, command, "--help") || with_option(argc, argv, command, "-h")) return print_both_helps(argv);
   }
   if (argc > 1) {
     for (const HelperCommand& h : kHelperCommands) {

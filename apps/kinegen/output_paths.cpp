@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "arguments.hpp"
 #include "cli.hpp"
 
 namespace kinegen::cli {
@@ -14,6 +15,11 @@ namespace {
 namespace fs = std::filesystem;
 
 std::set<const CLI::Option*>& outputs() {
+  static std::set<const CLI::Option*> registered;
+  return registered;
+}
+
+std::set<const CLI::Option*>& glob_inputs() {
   static std::set<const CLI::Option*> registered;
   return registered;
 }
@@ -41,7 +47,8 @@ std::string name_of(const CLI::Option* o) {
 }
 
 // Every given option of the chosen subcommands (with their option groups):
-// outputs as registered, inputs for any value that names an existing file.
+// outputs as registered, inputs for any value that names an existing file and
+// every file a glob pattern (as_glob_input) matches.
 void collect(const CLI::App* app, std::vector<PathOption>& ins, std::vector<PathOption>& outs) {
   for (const CLI::Option* o : app->get_options()) {
     if (o->count() == 0) continue;
@@ -49,7 +56,9 @@ void collect(const CLI::App* app, std::vector<PathOption>& ins, std::vector<Path
     for (const std::string& value : o->results()) {
       std::error_code ec;
       if (value.empty()) continue;
-      if (output) {
+      if (glob_inputs().count(o)) {
+        for (const std::string& file : sorted_glob(value)) ins.push_back({name_of(o), file, resolved(file)});
+      } else if (output) {
         outs.push_back({name_of(o), value, resolved(value)});
       } else if (fs::is_regular_file(value, ec)) {
         ins.push_back({name_of(o), value, resolved(value)});
@@ -65,6 +74,11 @@ void collect(const CLI::App* app, std::vector<PathOption>& ins, std::vector<Path
 
 CLI::Option* as_output(CLI::Option* option) {
   outputs().insert(option);
+  return option;
+}
+
+CLI::Option* as_glob_input(CLI::Option* option) {
+  glob_inputs().insert(option);
   return option;
 }
 

@@ -23,7 +23,7 @@ std::vector<KnownDistance> parse_distances(const std::vector<std::string>& texts
     try {
       out.push_back(parse_known_distance(t));
     } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
+      throw UsageError(std::string("--distance ") + e.what());
     }
   }
   return out;
@@ -225,28 +225,24 @@ int validate_at_fixed_points(const Robot& nominal, const Robot& calibrated, cons
 int plan_fixed_point_poses(const Robot& robot, const std::vector<std::string>& points, int count, std::uint64_t seed,
                            const std::string& out, bool as_json) {
   const ChainModel& model = robot.model();
-  PointContacts plan;
-  std::vector<Eigen::Vector3d> targets;
+  std::vector<NamedPoint> targets;
   for (const std::string& text : points) {
-    const std::size_t comma = text.find(',');
-    std::vector<double> x;
     try {
-      if (comma == 0 || comma == std::string::npos) throw std::invalid_argument("no name");
-      x = parse_numbers(text.substr(comma + 1), 3, "--point");
-    } catch (const std::invalid_argument&) {
-      throw UsageError("--point '" + text + "': expected NAME,X,Y,Z (the point's position in the robot's length unit)");
+      targets.push_back(parse_named_point(text));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--point ") + e.what());
     }
-    plan.names.push_back(text.substr(0, comma));
-    targets.emplace_back(x[0], x[1], x[2]);
   }
   check_writable({out});
   std::vector<std::vector<Eigen::VectorXd>> planned;
   try {
     planned = plan_point_poses(model, targets, count, seed);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--point: ") + e.what());
+    throw option_error(e, {{"points", "--point"}, {"count", "--count"}});
   }
+  PointContacts plan;
   for (std::size_t p = 0; p < planned.size(); ++p) {
+    plan.names.push_back(targets[p].name);
     for (const auto& q : planned[p]) plan.q.push_back(q), plan.point.push_back(static_cast<int>(p)), plan.line.push_back(0);
   }
   write_point_contacts(out, model, plan);

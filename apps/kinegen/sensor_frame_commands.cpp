@@ -6,24 +6,42 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/core/atomic_file.hpp"
+#include "kinegen/core/input_file.hpp"
 #include "kinegen/core/yaml_reader.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 
 namespace kinegen::cli {
 
+void print_read_messages(const ReadMessages& messages) {
+  for (const auto& n : messages.notes) std::cerr << "note: " << n << "\n";
+  for (const auto& w : messages.warnings) std::cerr << "warning: " << w << "\n";
+}
+
 std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
-                                      const std::string& format, std::vector<std::string>* warnings) {
+                                      const std::string& format, ReadMessages* messages) {
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code ec;
+      if (files[i] == files[j] || std::filesystem::equivalent(files[i], files[j], ec)) {
+        throw UsageError(fmt::format("--measurements '{}' and '{}' are the same file: its rows would count twice (and shrink the "
+                                     "standard deviations)", files[j], files[i]));
+      }
+    }
+  }
   std::vector<Measurements> series;
   const std::optional<TrackerFormat> f = format.empty() ? std::nullopt : std::optional(read_tracker_format(format, model));
   for (const std::string& file : files) {
-    series.push_back(f ? read_tracker_measurements(file, model, *f, warnings) : read_measurements(file, model, warnings));
+    series.push_back(f ? read_tracker_measurements(file, model, *f, messages ? &messages->notes : nullptr)
+                       : read_measurements(file, model, messages ? &messages->warnings : nullptr));
   }
+  if (const std::string problem = repeated_series_problem(series, files); !problem.empty()) throw UsageError("--measurements: " + problem);
   return series;
 }
 
@@ -46,7 +64,8 @@ std::string frames_text(const ChainModel& model, const std::vector<std::string>&
   return text;
 }
 
-void print(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c, bool as_json) {
+void print(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c, const ReadMessages& read,
+           bool as_json) {
   const std::string unit = to_string(model.length_unit);
   if (as_json) {
     json frames = json::array();
@@ -61,11 +80,13 @@ void print(const ChainModel& model, const std::vector<std::string>& files, const
       parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", c.arm.errors[k]}, {"stddev", c.arm.stddev[k]},
                             {"unit", is_rotation_parameter(k) ? "rad" : unit}});
     }
+    std::vector<std::string> warnings = read.warnings;
+    warnings.insert(warnings.end(), c.arm.warnings.begin(), c.arm.warnings.end());
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"frame", "sensor"}, {"frames", frames},
                       {"identifiable", c.arm.identifiability.kept.size()}, {"rms_before", c.arm.rms_before},
                       {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma}, {"converged", c.arm.converged()},
                       {"parameters", parameters}, {"joint_terms", joint_terms_json(c.arm)},
-                      {"pose_weights", pose_weights_json(c.arm)}, {"warnings", c.arm.warnings}}
+                      {"pose_weights", pose_weights_json(c.arm)}, {"notes", read.notes}, {"warnings", warnings}}
                      .dump(2)
               << "\n";
     return;
@@ -132,18 +153,23 @@ std::string pose_weights_text(const CalibrationResult& r, const ChainModel& mode
 
 int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, bool as_json) {
   const ChainModel& model = robot.model();
-  std::vector<std::string> notes;
-  const std::vector<Measurements> series = read_series(model, o.files, o.format, &notes);
+  ReadMessages read;
+  const std::vector<Measurements> series = read_series(model, o.files, o.format, &read);
   std::optional<Measurements> validation;
-  if (!o.validation.empty()) validation = read_series(model, {o.validation}, o.format, &notes).front();
+  if (!o.validation.empty()) validation = read_series(model, {o.validation}, o.format, &read).front();
   check_writable({o.out, o.frames_out});
   CalibrationOptions options;
   options.terms = o.terms;
   options.pose_weights = o.pose_weights;
-  const SeriesCalibration c = calibrate_with_sensor_frames(robot, series, options);
-  if (!as_json) {
-    for (const auto& n : notes) std::cerr << "note: " << n << "\n";
+  SeriesCalibration c;
+  try {
+    c = calibrate_with_sensor_frames(robot, series, options);
+  } catch (const std::invalid_argument& e) {
+    throw option_error(e, {{"pose_weights", "--pose-weights"}});
   }
+  if (!as_json) print_read_messages(read);
+  std::vector<std::string> notes = read.notes;
+  notes.insert(notes.end(), read.warnings.begin(), read.warnings.end());
   // Every series in the world frame through its identified frame (for the report).
   std::vector<Measurements> in_world;
   for (std::size_t s = 0; s < series.size(); ++s) in_world.push_back(to_world(series[s], c.frames[s].world_from_sensor));
@@ -165,18 +191,14 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
                                                                    series.size(), c.arm.rms_after, to_string(model.length_unit))));
   }
   if (!o.frames_out.empty()) write_file_atomically(o.frames_out, frames_text(model, o.files, c));
-  print(model, o.files, c, as_json);
+  print(model, o.files, c, read, as_json);
   if (!as_json && !o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
   return 0;
 }
 
 std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeasurementFileError(path, 0, 0, "", "cannot open the sensor-frames file");
-  std::stringstream text;
-  text << in.rdbuf();
   const YamlReader<MeasurementFileError> r(path);
-  const YAML::Node root = r.load(text.str());
+  const YAML::Node root = r.load(read_input_file<MeasurementFileError>(path, 1u << 20, "sensor-frames file"));
   r.expect_map(root, "", {"units", "frames"});
   const YAML::Node frames = r.required(root, "", "frames");
   if (!frames.IsSequence()) r.fail(frames, "frames", "expected a list of frames");

@@ -12,10 +12,19 @@
 
 namespace kinegen::cli {
 
+// What reading measurement files said: warnings (a joint value outside its
+// limits) and notes (the columns a tracker format leaves unused).
+struct ReadMessages {
+  std::vector<std::string> warnings, notes;
+};
+// Prints them on standard error, "note: ..." then "warning: ...".
+void print_read_messages(const ReadMessages& messages);
+
 // The measurements of each file: through the --format file when given, else the
-// CSV of docs/calibration.md.
+// CSV of docs/calibration.md. The same file given twice (by its identity) or a
+// measurement repeated from an earlier file (repeated_series_problem) is refused.
 std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
-                                      const std::string& format, std::vector<std::string>* warnings);
+                                      const std::string& format, ReadMessages* messages);
 
 // Measurements of several files in one frame, as one campaign (UsageError when
 // they measure different things or only some give standard deviations).

@@ -21,6 +21,7 @@
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/pipelines/arm_cameras.hpp"
 #include "kinegen/vision/camera.hpp"
 #include "kinegen/vision/camera_calibration.hpp"
 #include "kinegen/vision/correspondence.hpp"
@@ -96,11 +97,7 @@ int run_demo(const DemoCommandOptions& o) {
 int run_calibrate_cameras(const CamerasOptions& o) {
   {
     const kv::Board board = parse_board(o.board, o.square);
-    std::vector<cv::String> left_files, right_files;
-    cv::glob(o.left, left_files, false);
-    cv::glob(o.right, right_files, false);
-    std::sort(left_files.begin(), left_files.end());
-    std::sort(right_files.begin(), right_files.end());
+    const std::vector<std::string> left_files = sorted_glob(o.left), right_files = sorted_glob(o.right);
     if (left_files.empty()) throw std::invalid_argument(fmt::format("--left: no file matches '{}'", o.left));
     if (left_files.size() != right_files.size()) {
       throw std::invalid_argument(fmt::format("--left matches {} files but --right matches {}: images must come in pairs",
@@ -321,6 +318,9 @@ int run_hand_eye(const HandEyeOptions& o) {
       tools.push_back(robot->fk_errors(qs[i], eps));
       corners.push_back(*found);
     }
+    if (const std::string problem = pipelines::board_scale_problem(robot->model(), rig.left, board, corners); !problem.empty()) {
+      throw option_error(std::invalid_argument(problem), {{"square", "--square"}});
+    }
     const kv::HandEyeResult result = kv::calibrate_hand_eye(rig.left, board, tools, corners);
     rig.has_tool_from_left = true;
     rig.tool_from_left = result.tool_from_camera;
@@ -381,7 +381,7 @@ void add_arm_camera_commands(CLI::App& app, Command& command) {
   auto he = std::make_shared<HandEyeOptions>();
   auto* he_cmd = app.add_subcommand("hand-eye", helper_description("hand-eye"));
   add_robot_options(he_cmd, he->robot);
-  he_cmd->add_option("--images", he->images, "Left-camera images of a fixed board (glob; sorted order)")->required();
+  as_glob_input(he_cmd->add_option("--images", he->images, "Left-camera images of a fixed board (glob; sorted order)"))->required();
   he_cmd->add_option("--poses", he->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
   he_cmd->add_option("--cameras", he->cameras, "Camera file (intrinsics); A_C is written into it")->required();
   he_cmd->add_option("--board", he->board, "Inner corners COLSxROWS");
@@ -411,8 +411,8 @@ void add_vision_commands(CLI::App& app, Command& command) {
 
   auto cams = std::make_shared<CamerasOptions>();
   auto* cams_cmd = app.add_subcommand("calibrate-cameras", helper_description("calibrate-cameras"));
-  cams_cmd->add_option("--left", cams->left, "Left images (glob, e.g. 'left*.jpg')")->required();
-  cams_cmd->add_option("--right", cams->right, "Right images (glob), paired with the left ones in sorted order")->required();
+  as_glob_input(cams_cmd->add_option("--left", cams->left, "Left images (glob, e.g. 'left*.jpg')"))->required();
+  as_glob_input(cams_cmd->add_option("--right", cams->right, "Right images (glob), paired with the left ones in sorted order"))->required();
   cams_cmd->add_option("--board", cams->board, "Inner corners COLSxROWS");
   cams_cmd->add_option("--square", cams->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
   cams_cmd->add_option("--unit", cams->unit, "Length unit of --square: mm or m")->check(CLI::IsMember({"mm", "m"}));

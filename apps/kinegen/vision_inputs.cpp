@@ -13,19 +13,12 @@
 #include <regex>
 #include <stdexcept>
 
+#include "kinegen/core/file_error.hpp"
 #include "kinegen/core/limits.hpp"
 
 namespace kinegen::cli {
 
 namespace kv = kinegen::vision;
-
-std::vector<std::string> sorted_glob(const std::string& pattern) {
-  std::vector<cv::String> found;
-  cv::glob(pattern, found, false);
-  std::vector<std::string> files(found.begin(), found.end());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 kv::Board parse_board(const std::string& board_text, double square) {
   static const std::regex shape("([0-9]{1,3})x([0-9]{1,3})");
@@ -74,7 +67,9 @@ std::optional<std::pair<long, long>> header_size(const std::string& path) {
 cv::Mat read_image(const std::string& path, const vision::Camera* camera) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw std::invalid_argument(fmt::format("{}: no such image", path));
-  if (!std::filesystem::is_regular_file(path, ec)) throw std::invalid_argument(fmt::format("{}: not a regular file", path));
+  if (const std::string problem = input_file_problem(path, "image file"); !problem.empty()) {
+    throw std::invalid_argument(fmt::format("{}: {}", path, problem));
+  }
   if (std::filesystem::file_size(path, ec) > limits::kMaxImageFileBytes) {
     throw std::invalid_argument(fmt::format("{}: larger than {} MiB, the limit for an image file", path, limits::kMaxImageFileBytes >> 20));
   }

@@ -29,8 +29,6 @@ void on_vision_run(CLI::App* sub, Command& command, const std::shared_ptr<Option
   });
 }
 
-// The files a glob pattern matches, in sorted order.
-std::vector<std::string> sorted_glob(const std::string& pattern);
 
 // calibrate --images (arm_camera_command.cpp): the arm from its own cameras.
 void add_arm_camera_calibration(CLI::App& app, Command& command);

@@ -461,6 +461,7 @@ void write_if_changed(const std::filesystem::path& path, const std::string& cont
 
 void write_generated(const GeneratedFiles& files, const std::string& out_dir) {
   const std::filesystem::path dir = std::filesystem::path(out_dir) / files.name;
+  make_output_directory(out_dir);  // --out DIR, made when its parent exists; then DIR/<name> in it
   make_output_directory(dir.string());
   // All three or none: a target in the way of one is refused before any is written.
   check_writable({(dir / (files.name + ".hpp")).string(), (dir / (files.name + ".mjs")).string(), (dir / "manifest.json").string()});

@@ -102,7 +102,9 @@ PyCalibration calibrate_sensor_frames(const PyRobot& r, const py::list& series, 
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
   std::vector<Measurements> m;
-  for (const py::handle& item : series) m.push_back(series_measurements(r, item));
+  std::vector<std::string> names;
+  for (const py::handle& item : series) m.push_back(series_measurements(r, item)), names.push_back("series[" + std::to_string(names.size()) + "]");
+  if (const std::string problem = repeated_series_problem(m, names); !problem.empty()) throw std::invalid_argument(problem);
   PyCalibration out;
   {
     py::gil_scoped_release release;
@@ -183,6 +185,9 @@ PointContacts contacts_of(const PyRobot& r, const py::object& Q_object, const st
   }
   PointContacts c;
   c.path = "the points given";
+  for (const std::string& name : names) {
+    if (const std::string problem = point_name_problem(name); !problem.empty()) throw std::invalid_argument("points: " + problem);
+  }
   for (std::size_t k = 0; k < rows.count; ++k) {
     int p = c.find(names[k]);
     if (p < 0) p = static_cast<int>(c.names.size()), c.names.push_back(names[k]);
@@ -193,7 +198,7 @@ PointContacts contacts_of(const PyRobot& r, const py::object& Q_object, const st
   return c;
 }
 
-// Checked by the library with the CLI's messages (check_distances).
+// Checked by the library (check_distances), in words that name the distance, not an option.
 std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string, std::string, double>>& d) {
   std::vector<KnownDistance> out;
   for (const auto& [a, b, v] : d) out.push_back({a, b, v});
@@ -248,18 +253,17 @@ py::dict validate_points(const PyRobot& r, const py::object& Q, const std::vecto
 }
 
 py::tuple plan_points(const PyRobot& r, const std::map<std::string, Eigen::Vector3d>& points, int count, std::uint64_t seed) {
-  std::vector<Eigen::Vector3d> targets;
-  std::vector<std::string> names;
-  for (const auto& [name, x] : points) names.push_back(name), targets.push_back(x);
+  std::vector<NamedPoint> targets;
+  for (const auto& [name, x] : points) targets.push_back({name, x});
   std::vector<std::vector<Eigen::VectorXd>> planned;
   {
     py::gil_scoped_release release;
-    planned = plan_point_poses(r.model(), targets, count, seed);
+    planned = plan_point_poses(r.model(), targets, count, seed);  // its refusals name `points` and `count`
   }
   Eigen::MatrixXd Q(count * static_cast<int>(targets.size()), r.model().dof());
   std::vector<std::string> labels;
   for (std::size_t p = 0; p < planned.size(); ++p) {
-    for (const auto& q : planned[p]) Q.row(static_cast<Eigen::Index>(labels.size())) = q.transpose(), labels.push_back(names[p]);
+    for (const auto& q : planned[p]) Q.row(static_cast<Eigen::Index>(labels.size())) = q.transpose(), labels.push_back(targets[p].name);
   }
   return py::make_tuple(Q, labels);
 }

@@ -367,16 +367,16 @@ void bind_errors() {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const UnknownRobot& e) {
-      PyErr_SetString(PyExc_FileNotFoundError, e.what());
+    } catch (const UnknownRobot& e) {  // messages as text: a user's bytes that are not UTF-8 as \xHH (printable_text)
+      PyErr_SetString(PyExc_FileNotFoundError, printable_text(e.what()).c_str());
     } catch (const OutputError& e) {
-      PyErr_SetString(PyExc_OSError, e.what());
+      PyErr_SetString(PyExc_OSError, printable_text(e.what()).c_str());
     } catch (const CompileError& e) {
-      PyErr_SetString(PyExc_RuntimeError, e.what());
+      PyErr_SetString(PyExc_RuntimeError, printable_text(e.what()).c_str());
     } catch (const FileError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(PyExc_ValueError, printable_text(e.what()).c_str());
     } catch (const std::invalid_argument& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(PyExc_ValueError, printable_text(e.what()).c_str());
     }
   });
 }

@@ -228,3 +228,43 @@ def test_an_out_array_that_shares_memory_with_q_is_refused(ta40):
     q = buffer[: n * 6].reshape(n, 6)
     with pytest.raises(ValueError, match="must not share memory with q"):
         ta40.fk(q, out=buffer.reshape(n, 4, 4))
+
+
+def test_python_refuses_the_point_names_the_cli_refuses(ta40):
+    """Issue 38: one point-name rule (the library's point_name_problem) for files, the CLI and Python."""
+    Q = kinegen.plan_poses(ta40, 10, seed=2)
+    for call in (kinegen.calibrate_points, kinegen.validate_points):
+        with pytest.raises(ValueError, match="points: 'socket one' is not a point name"):
+            call(ta40, Q, ["socket one"] * 5 + ["b"] * 5)
+    with pytest.raises(ValueError, match="points: 'a b' is not a point name"):
+        kinegen.plan_point_poses(ta40, {"a b": (1000.0, 0.0, 500.0)}, count=5)
+    with pytest.raises(ValueError, match="count: 1000 configurations per point asked"):
+        kinegen.plan_point_poses(ta40, {"a": (1000.0, 0.0, 500.0)}, count=1000)
+
+
+def test_python_refuses_a_series_given_twice(ta40, campaign):
+    Q, P = campaign
+    with pytest.raises(ValueError, match=r"series\[1\] row 1 repeats row 1 of series\[0\] exactly"):
+        kinegen.calibrate_sensor_frames(ta40, [(Q, P), (Q, P)])
+
+
+def test_python_errors_name_python_arguments_not_cli_options(ta40, tmp_path):
+    """The library's refusals name its arguments (count, points, tip) or the data, never a CLI option."""
+    Q = kinegen.plan_poses(ta40, 10, seed=2)
+    names = ["a"] * 5 + ["b"] * 5
+    messages = []
+    for call in (lambda: kinegen.plan_poses(ta40, 0),
+                 lambda: kinegen.calibrate_points(ta40, Q, names, [("a", "a", 400.0)]),
+                 lambda: kinegen.validate_points(ta40, Q, names, [("a", "zz", 400.0)]),
+                 lambda: kinegen.Robot(SOURCE / "tests" / "bad_input" / "files" / "good.urdf", base="base", tip="nowhere"),
+                 lambda: kinegen.Robot(SOURCE / "tests" / "bad_input" / "files" / "no_chain.urdf")):
+        with pytest.raises(ValueError) as caught:
+            call()
+        messages.append(str(caught.value))
+    assert messages[0].startswith("count: 0 poses asked"), messages[0]
+    assert "the distance a,a,400: a distance is between two different points" in messages[1], messages[1]
+    assert "no point 'zz'" in messages[2], messages[2]
+    assert "tip: no link named 'nowhere'" in messages[3], messages[3]
+    assert "name the chain: its base and tip links" in messages[4], messages[4]
+    for m in messages:
+        assert "--" not in m, m

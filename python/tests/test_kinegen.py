@@ -360,7 +360,7 @@ def test_urdf_chain():
     (lambda a: kinegen.calibrate(a, np.zeros((5, 6)), np.zeros((5, 4))), ValueError, "expected P of shape (5, 3)"),
     (lambda a: kinegen.calibrate(a, np.zeros((5, 6)), np.zeros((5, 3)), method="gauss"), ValueError, "'lm' or 'linear'"),
     (lambda a: kinegen.calibrate(a, np.zeros((2, 6)), np.zeros((2, 3))), ValueError, "fewer than the"),
-    (lambda a: kinegen.plan_poses(a, count=0), ValueError, "--count"),
+    (lambda a: kinegen.plan_poses(a, count=0), ValueError, "count: 0 poses asked"),  # the argument, not a CLI option
     (lambda a: kinegen.calibrate_points(a, np.zeros((3, 6)), ["p", "q", "q"]), ValueError, "point 'p' has 1 row"),
     (lambda a: kinegen.calibrate_points(a, np.zeros((4, 6)), ["p"] * 4, [("p", "z", 5.0)]), ValueError, "no point 'z'"),
     (lambda a: kinegen.calibrate_points(a, np.zeros((4, 6)), ["p"] * 3), ValueError, "one name per row of Q (4), got 3"),

@@ -2,6 +2,7 @@
 // `kinegen` on a hostile input and checks the exit code, a fragment of the
 // message, and that a failed run leaves its output directory as it found it.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -210,6 +211,8 @@ TEST_P(BadInput, IsRefusedClearly) {
                  "kinegen catalogue: must survive a failed run\n");
     if (check.rfind("dir:", 0) == 0)
       fs::create_directories(check.substr(4));
+    if (check.rfind("fifo:", 0) == 0)  // a named pipe no one writes: opening it to read would block forever
+      ASSERT_EQ(::mkfifo(check.substr(5).c_str(), 0600), 0) << check;
     if (check.rfind("link:", 0) == 0) {  // link:TARGET=PATH, a symbolic link at PATH
       const std::string spec = check.substr(5);
       fs::create_symlink(spec.substr(0, spec.find('=')), spec.substr(spec.find('=') + 1));

@@ -49,7 +49,7 @@ void add_sockets(const ChainModel& model, const Eigen::VectorXd& eps, const std:
     const Eigen::Vector3d c1 = c0 + 50 * mm * Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
     std::vector<std::vector<Eigen::VectorXd>> starts(2);
     try {
-      if (planned) starts = plan_point_poses(model, {c0, c1}, per_socket, rng());
+      if (planned) starts = plan_point_poses(model, {{tag + "0", c0}, {tag + "1", c1}}, per_socket, rng());
     } catch (const std::invalid_argument&) {
       continue;  // a socket out of reach: place the pair again
     }

@@ -72,7 +72,9 @@ TEST(UrFile, CalibratedArmRoundTripsWithoutTheToolOffset) {
   EXPECT_NE(notes[0].find("E_6 (after the last joint: the tool's offset from tool0"), std::string::npos) << notes[0];
   Eigen::VectorXd arm = eps;
   arm.tail<6>().setZero();
-  const kinegen::ChainModel back = kinegen::parse_robot_text(*text, "calibrated_ur.yaml");
+  kinegen::ChainModel back = kinegen::parse_robot_text(*text, "calibrated_ur.yaml");
+  // The table is in the controller's base; the file read back is in ROS's base_link, pi about z from it.
+  back.base = kinegen::xyz_rpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -M_PI)) * back.base;
   EXPECT_LT(worst_difference(back, model, arm), 1e-9);
   EXPECT_GT(worst_difference(back, model, eps), 1e-5);  // E_6 is not in the file
   // Without a UR source the hash is kinegen's geometry hash, as UR's calib_<digits>.
@@ -80,6 +82,43 @@ TEST(UrFile, CalibratedArmRoundTripsWithoutTheToolOffset) {
   ASSERT_TRUE(plain) << why;
   EXPECT_NE(plain->find("  hash: calib_"), std::string::npos);
   EXPECT_NO_THROW(kinegen::parse_robot_text(*plain, "plain_ur.yaml"));
+}
+
+// Issue 38: kinegen's UR5 DH table is in the controller's base, and UR's file
+// starts at base_link_inertia, which is that frame: written from the table, the
+// file is ur_description's own UR5 file, origin by origin (shoulder yaw 0, not
+// pi; each shift along a joint's axis in that joint's origin, as ur_calibration
+// writes it and ur_description's meshes expect), and it says which frame it took.
+TEST(UrFile, TheUr5DhTableIsWrittenAsUrDescriptionsFile) {
+  const std::string ur5_file = KINEGEN_SOURCE_DIR "/../shared/data/realdata/jacobi_ur5_wam/nominal/ur5_default_kinematics.yaml";
+  KINEGEN_REQUIRE_REAL_DATA(std::filesystem::exists(ur5_file), ur5_file);
+  const kinegen::ChainModel dh = kinegen::load_robot("ur5")->model();
+  EXPECT_EQ(kinegen::default_ur_world_frame(dh), kinegen::UrWorldFrame::Base);
+  std::string why;
+  const auto text = kinegen::ur_kinematics_text(dh, {}, {"calib_1", false}, &why);
+  ASSERT_TRUE(text) << why;
+  EXPECT_NE(text->find("The arm's world frame was taken as the controller's base"), std::string::npos) << *text;
+  EXPECT_NE(text->find("  shoulder:\n    x: 0\n    y: 0\n    z: 0.089159\n    roll: 0\n    pitch: 0\n    yaw: 0\n"), std::string::npos)
+      << *text;
+  const kinegen::ChainModel written = kinegen::parse_robot_text(*text, "written.yaml");
+  const kinegen::ChainModel theirs = kinegen::load_robot_file(ur5_file);
+  for (int i = 0; i < 6; ++i) {
+    const double d = (written.joints[i].before.matrix() - theirs.joints[i].before.matrix()).cwiseAbs().maxCoeff();
+    EXPECT_LT(d, 1e-9) << "joint " << i + 1 << "'s origin differs by " << d;  // their pi/2 is 1.570796327
+  }
+  EXPECT_LT(worst_difference(written, theirs, zero_errors(theirs)), 1e-9);
+  // The same table taken as in base_link (--ur-frame base_link): turned by pi, as asked and said.
+  const auto turned = kinegen::ur_kinematics_text(dh, {}, {"calib_1", false, kinegen::UrWorldFrame::BaseLink}, &why);
+  ASSERT_TRUE(turned) << why;
+  EXPECT_NE(turned->find("taken as ROS's base_link"), std::string::npos);
+  EXPECT_NE(turned->find("    yaw: 3.14159"), std::string::npos) << *turned;
+  // A URDF of ur_description (chain from base_link) is in base_link: its file has shoulder yaw 0 too.
+  const kinegen::ChainModel urdf = kinegen::load_robot_file(KINEGEN_SOURCE_DIR "/tests/io/files/ur5e_full.urdf");
+  EXPECT_EQ(kinegen::default_ur_world_frame(urdf), kinegen::UrWorldFrame::BaseLink);
+  const auto from_urdf = kinegen::ur_kinematics_text(urdf, {}, {}, &why);
+  ASSERT_TRUE(from_urdf) << why;
+  EXPECT_NE(from_urdf->find("  shoulder:\n    x: 0\n    y: 0\n    z: 0.1625\n    roll: 0\n    pitch: 0\n    yaw: 0\n"), std::string::npos)
+      << *from_urdf;
 }
 
 TEST(UrFile, WhatTheFormatCannotHoldIsRefused) {

@@ -31,6 +31,9 @@ void check_contacts(const ChainModel& model, const PointContacts& contacts, cons
     throw std::invalid_argument("fixed points: only the Levenberg-Marquardt method without a robust loss is supported");
   }
   if (contacts.names.empty()) throw std::invalid_argument("fixed points: no contacts");
+  for (const std::string& name : contacts.names) {
+    if (const std::string problem = point_name_problem(name); !problem.empty()) throw std::invalid_argument("points: " + problem);
+  }
   for (std::size_t p = 0; p < contacts.names.size(); ++p) {
     if (contacts.count(static_cast<int>(p)) < 2) {
       throw std::invalid_argument("point '" + contacts.names[p] + "' has " + std::to_string(contacts.count(static_cast<int>(p))) +
@@ -65,8 +68,9 @@ void check_excitation(const ChainModel& model, const PointContacts& contacts, co
   const std::vector<int> order = qr.column_order();
   for (int i = qr.rank(); i < A.cols(); ++i) {
     const int c = order[i];
-    const std::string name = c < static_cast<int>(report.kept.size()) ? error_parameter_name(report.kept[c])
-                                                                        : "point " + contacts.names[(c - report.kept.size()) / 3];
+    const int kept = static_cast<int>(report.kept.size());
+    const std::string name = c < kept ? error_parameter_name(report.kept[c])
+                                      : "point " + contacts.names[(c - kept) / 3] + " (" + std::string(1, "xyz"[(c - kept) % 3]) + ")";
     names += (names.empty() ? "" : ", ") + name;
   }
   throw std::invalid_argument("these contacts leave " + std::to_string(A.cols() - qr.rank()) +

@@ -14,7 +14,7 @@ namespace kinegen {
 std::vector<Eigen::VectorXd> plan_poses(const ChainModel& model, Measurement kind, int count,
                                         ObservabilityIndex criterion, std::uint64_t seed, int candidates) {
   if (count < 1 || count > candidates) {
-    throw std::invalid_argument("--count: " + std::to_string(count) + " poses asked, between 1 and " +
+    throw std::invalid_argument("count: " + std::to_string(count) + " poses asked, between 1 and " +
                                 std::to_string(candidates) + " (the candidate set) can be planned");
   }
   const IdentifiabilityReport report = analyze_identifiability(model, kind);
@@ -97,17 +97,35 @@ struct PointInformation {
   PointInformation with(const Eigen::MatrixXd& J) const { return {jtj + J.transpose() * J, sum + J, count + 1}; }
 };
 
-}  // namespace
-
-std::vector<std::vector<Eigen::VectorXd>> plan_point_poses(const ChainModel& model, const std::vector<Eigen::Vector3d>& targets,
-                                                           int per_point, std::uint64_t seed, int pool) {
-  if (per_point < 2) throw std::invalid_argument("a fixed point needs 2 configurations or more, got " + std::to_string(per_point));
-  if (targets.empty()) throw std::invalid_argument("points: expected at least one point to plan contacts at, got none");
-  for (std::size_t p = 0; p < targets.size(); ++p) {
-    if (const std::string problem = position_problem(model, targets[p]); !problem.empty()) {
-      throw std::invalid_argument("points: point " + std::to_string(p + 1) + ": " + problem);
+// Every refusal of plan_point_poses that needs no work (its header comment).
+void check_point_plan(const ChainModel& model, const std::vector<NamedPoint>& points, int per_point, int pool) {
+  if (points.empty()) throw std::invalid_argument("points: expected at least one point to plan contacts at, got none");
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const NamedPoint& point = points[p];
+    if (const std::string problem = point_name_problem(point.name); !problem.empty()) throw std::invalid_argument("points: " + problem);
+    for (std::size_t k = 0; k < p; ++k) {
+      if (points[k].name == point.name) {
+        throw std::invalid_argument("points: point '" + point.name + "' is given twice (points " + std::to_string(k + 1) + " and " +
+                                    std::to_string(p + 1) + "): one name is one fixed point");
+      }
+    }
+    if (const std::string problem = position_problem(model, point.position); !problem.empty()) {
+      throw std::invalid_argument("points: point '" + point.name + "': " + problem);
     }
   }
+  if (per_point < 2 || per_point > pool) {
+    throw std::invalid_argument("count: " + std::to_string(per_point) + " configurations per point asked; a fixed point needs 2 or "
+                                "more, and at most " + std::to_string(pool) + " (the candidates drawn per point) can be planned");
+  }
+}
+
+}  // namespace
+
+std::vector<std::vector<Eigen::VectorXd>> plan_point_poses(const ChainModel& model, const std::vector<NamedPoint>& points,
+                                                           int per_point, std::uint64_t seed, int pool) {
+  check_point_plan(model, points, per_point, pool);
+  std::vector<Eigen::Vector3d> targets;
+  for (const NamedPoint& p : points) targets.push_back(p.position);
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t p = 1; p < targets.size(); ++p) pairs.emplace_back(0, static_cast<int>(p));
   const IdentifiabilityReport report = analyze_point_identifiability(
@@ -123,8 +141,9 @@ std::vector<std::vector<Eigen::VectorXd>> plan_point_poses(const ChainModel& mod
       if (inside_limits(model, q) && static_cast<int>(held.size()) < pool) held.push_back(q);
     }
     if (static_cast<int>(held.size()) < per_point) {
-      throw std::invalid_argument("point " + std::to_string(p + 1) + " is held by only " + std::to_string(held.size()) +
-                                  " of " + std::to_string(3 * pool) + " tries inside the joint limits: out of reach?");
+      throw std::invalid_argument("points: point '" + points[p].name + "' is held by only " + std::to_string(held.size()) +
+                                  " of " + std::to_string(3 * pool) + " tries inside the joint limits, fewer than the " +
+                                  std::to_string(per_point) + " asked: is it out of reach?");
     }
     blocks.push_back(scaled_identification_matrix(model, report, held));
     candidates.push_back(held);

@@ -1,6 +1,7 @@
 #include "pose_weights.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "residuals.hpp"
@@ -15,8 +16,16 @@ std::vector<Eigen::Isometry3d> frames_of(const SeriesCalibration& c) {
 
 bool estimates_pose_weights(const CalibrationOptions& options, const std::vector<Measurements>& series) {
   if (options.pose_weights != PoseWeights::Estimated) return false;
+  // Estimated weights would do nothing here: refused, not ignored.
   for (const Measurements& m : series) {
-    if (m.kind != Measurement::Pose || !m.position_sigma.empty() || !m.rotation_sigma.empty()) return false;
+    if (m.kind != Measurement::Pose) {
+      throw std::invalid_argument("pose_weights: estimated weighs rotation rows against position rows; these measurements are "
+                                  "positions only");
+    }
+    if (!m.position_sigma.empty() || !m.rotation_sigma.empty()) {
+      throw std::invalid_argument("pose_weights: estimated is for rows without standard deviations; these give their own, "
+                                  "which weight the rows");
+    }
   }
   return !series.empty();
 }

@@ -15,6 +15,8 @@ namespace kinegen::calibration_detail {
 
 // True when options ask for estimated weights and they apply: pose
 // measurements, none of which carries per-row standard deviations.
+// Throws std::invalid_argument ("pose_weights: ...") when Estimated is asked of
+// series it cannot weigh: positions only, or rows that give their own sigmas.
 bool estimates_pose_weights(const CalibrationOptions& options, const std::vector<Measurements>& series);
 
 // Per-coordinate RMS of the position residuals (length unit) and of the

@@ -201,16 +201,23 @@ calibration_detail::ArmSolution solve_lm(const Robot& robot, calibration_detail:
   return x;
 }
 
-// A warning for each parameter whose variance correlation inflates 100-fold.
+// Every parameter whose variance correlation inflates 100-fold, worst first,
+// and one warning that sums them up (the list is in result.poorly_observable).
 void warn_poorly_observable(const calibration_detail::ArmSolution& x, const std::vector<int>& kept, CalibrationResult& result) {
   const Eigen::MatrixXd inverse = x.information.inverse();
   for (std::size_t c = 0; c < kept.size(); ++c) {
     const double inflation = x.information(c, c) * inverse(c, c);
-    if (inflation > 100) {
-      result.warnings.push_back(error_parameter_name(kept[c]) + " is poorly observable from these poses (variance "
-                                "inflated " + number_text(std::round(inflation)) + "x by correlation); plan poses");
-    }
+    if (inflation > 100) result.poorly_observable.push_back({error_parameter_name(kept[c]), std::round(inflation)});
   }
+  std::vector<PoorlyObservable>& p = result.poorly_observable;
+  if (p.empty()) return;
+  std::stable_sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.variance_inflation > b.variance_inflation; });
+  std::string worst;
+  for (std::size_t k = 0; k < std::min<std::size_t>(3, p.size()); ++k) worst += (k ? ", " : "") + p[k].name;
+  if (p.size() > 3) worst += " and " + std::to_string(p.size() - 3) + " more";
+  result.warnings.push_back(std::to_string(p.size()) + " of " + std::to_string(kept.size()) +
+                            " parameters are poorly observable from these poses (variance inflated by correlation up to " +
+                            number_text(p.front().variance_inflation) + "x: " + worst + "); plan poses (kinegen plan-poses)");
 }
 
 }  // namespace

@@ -55,12 +55,19 @@ void check_output_directory(const std::string& dir) {
     }
     if (p == p.parent_path()) break;
   }
+  // As for an output file (check_one): the directory is made, never the tree above it.
+  fs::path normal = fs::path(dir).lexically_normal();
+  if (!normal.has_filename()) normal = normal.parent_path();  // "out/"
+  const fs::path parent = directory_of(normal);
+  if (!fs::exists(dir, ec) && !fs::is_directory(parent, ec)) {
+    throw OutputError(dir + ": cannot create the output directory: directory '" + parent.string() + "' does not exist");
+  }
 }
 
 void make_output_directory(const std::string& dir) {
   check_output_directory(dir);
   std::error_code ec;
-  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) fs::create_directory(dir, ec);
   if (ec) throw OutputError(dir + ": cannot create the output directory: " + ec.message());
 }
 

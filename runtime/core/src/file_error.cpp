@@ -1,6 +1,8 @@
 #include "kinegen/core/file_error.hpp"
 
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
 
 namespace kinegen {
 
@@ -52,11 +54,56 @@ std::size_t invalid_utf8_at(const std::string& text, int& line) {
   return std::string::npos;
 }
 
+std::string utf8_problem(const std::string& text, std::size_t offset, int* line, std::size_t* at) {
+  int l = 0;
+  const std::size_t bad = invalid_utf8_at(text, l);
+  if (bad == std::string::npos) return "";
+  if (line) *line = l;
+  if (at) *at = bad;
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
+  return std::string("not UTF-8 text (byte ") + byte + " at offset " + std::to_string(offset + bad) + ")";
+}
+
+std::string printable_text(const std::string& text) {
+  std::string out;
+  for (std::size_t at = 0; at < text.size();) {
+    int line = 0;
+    const std::size_t bad = invalid_utf8_at(text.substr(at), line);
+    const std::size_t good = bad == std::string::npos ? text.size() - at : bad;
+    out.append(text, at, good);
+    at += good;
+    if (at == text.size()) break;
+    const unsigned char c = static_cast<unsigned char>(text[at++]);
+    char escape[8];
+    std::snprintf(escape, sizeof escape, "\\x%02X", c);
+    out += escape;
+  }
+  return out;
+}
+
+std::string input_file_problem(const std::string& path, const std::string& kind) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);  // follows symbolic links; opens nothing
+  if (ec || !fs::exists(status)) return "cannot open the file: no such file";
+  switch (status.type()) {
+    case fs::file_type::regular: return "";
+    case fs::file_type::directory: return std::string("is a directory, not a") + (kind.find_first_of("aeiou") == 0 ? "n " : " ") + kind;
+    case fs::file_type::fifo: return "is a FIFO (named pipe), not a regular file";
+    case fs::file_type::socket: return "is a socket, not a regular file";
+    case fs::file_type::character:
+    case fs::file_type::block: return "is a device, not a regular file";
+    default: return "is not a regular file";
+  }
+}
+
 FileError::FileError(std::string file, int line, int column, std::string key, const std::string& reason)
     : std::runtime_error(located(file, line, column, key, reason)),
       file_(std::move(file)),
       line_(line),
       column_(column),
-      key_(std::move(key)) {}
+      key_(std::move(key)),
+      reason_(reason) {}
 
 }  // namespace kinegen

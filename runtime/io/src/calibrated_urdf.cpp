@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 
+#include "urdf_chain.hpp"
 #include "urdf_origin.hpp"
 #include "urdf_text_edit.hpp"
 #include "kinegen/core/error_model.hpp"
@@ -98,30 +99,41 @@ bool reads_back(const std::string& text, const ChainModel& model, const ChainMod
   return true;
 }
 
-// E_n on a new fixed joint and link after the tip, when no fixed joint follows the last movable one.
-void add_tip_link(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* robot, const ChainModel& model,
-                  const Eigen::Isometry3d& E, urdf_edit::Edits& edits) {
-  const std::string link = model.urdf_tip + "_calibrated";
+// `wanted`, or wanted_2, ... when the document has an element `tag` of that name.
+std::string free_name(tinyxml2::XMLElement* robot, const char* tag, const std::string& wanted) {
+  std::string name = wanted;
+  for (int k = 2; element(robot, tag, name); ++k) name = wanted + "_" + std::to_string(k);
+  return name;
+}
+
+// E_n on a new fixed joint and link after the tip, when no fixed joint follows
+// the last movable one (named so as to clash with none of the file's). Returns the link.
+std::string add_tip_link(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* robot, const ChainModel& model,
+                         const Eigen::Isometry3d& E, urdf_edit::Edits& edits) {
+  const std::string link = free_name(robot, "link", model.urdf_tip + "_calibrated");
+  const std::string joint = free_name(robot, "joint", link + "_joint");
   auto* l = doc.NewElement("link");
   l->SetAttribute("name", link.c_str());
   robot->InsertEndChild(l);
   auto* j = doc.NewElement("joint");
-  j->SetAttribute("name", (link + "_joint").c_str());
+  j->SetAttribute("name", joint.c_str());
   j->SetAttribute("type", "fixed");
   j->InsertNewChildElement("parent")->SetAttribute("link", model.urdf_tip.c_str());
   j->InsertNewChildElement("child")->SetAttribute("link", link.c_str());
   set_origin(j, E);
   robot->InsertEndChild(j);
-  edits.appended += fmt::format("  <link name=\"{0}\"/>\n  <joint name=\"{0}_joint\" type=\"fixed\">\n    <parent link=\"{1}\"/>\n"
-                                "    <child link=\"{0}\"/>\n    {2}\n  </joint>\n",
-                                link, model.urdf_tip, origin_tag(E));
+  using urdf_edit::xml_attribute;
+  edits.appended += fmt::format("  <link name=\"{0}\"/>\n  <joint name=\"{1}\" type=\"fixed\">\n    <parent link=\"{2}\"/>\n"
+                                "    <child link=\"{0}\"/>\n    {3}\n  </joint>\n",
+                                xml_attribute(link), xml_attribute(joint), xml_attribute(model.urdf_tip), origin_tag(E));
+  return link;
 }
 
 }  // namespace
 
 std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
                                  const std::string& comment) {
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(model.source_text);
+  const urdf::ModelInterfaceSharedPtr urdf = parse_urdf_quietly(model.source_text);
   tinyxml2::XMLDocument doc;
   if (!urdf || doc.Parse(model.source_text.c_str(), model.source_text.size()) != tinyxml2::XML_SUCCESS) {
     throw std::invalid_argument(model.source_path + ": the URDF no longer parses");
@@ -150,8 +162,8 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
     fixed = Eigen::Isometry3d::Identity();
     ++k;
   }
-  if (!tool_done) add_tip_link(doc, robot, model, error_isometry(errors.data() + kErrorsPerFrame * model.dof()), edits);
-  const std::string tip = tool_done ? model.urdf_tip : model.urdf_tip + "_calibrated";
+  const std::string tip =
+      tool_done ? model.urdf_tip : add_tip_link(doc, robot, model, error_isometry(errors.data() + kErrorsPerFrame * model.dof()), edits);
   tinyxml2::XMLElement* kinegen = robot->FirstChildElement("kinegen");
   if (!kinegen) kinegen = static_cast<tinyxml2::XMLElement*>(robot->InsertFirstChild(doc.NewElement("kinegen")));
   kinegen->SetAttribute("base", model.urdf_base.c_str());
@@ -159,7 +171,8 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   kinegen->SetAttribute("nominal_hash", nominal_hash_of(model).c_str());  // the arm the errors were identified on
   edits.kinegen_attributes = {{"base", model.urdf_base}, {"tip", tip}, {"nominal_hash", nominal_hash_of(model)}};
   set_joint_terms(robot, terms, edits);
-  const std::string note = " Calibrated by kinegen: " + comment + ". The identified errors are folded into the origins of the chain's joints. ";
+  const std::string note = urdf_edit::xml_comment(" Calibrated by kinegen: " + comment +
+                                                  ". The identified errors are folded into the origins of the chain's joints. ");
   robot->InsertFirstChild(doc.NewComment(note.c_str()));
   edits.comment = "<!--" + note + "-->";
   ChainModel total = model;

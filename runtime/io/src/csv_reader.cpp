@@ -49,15 +49,14 @@ void check_plausible_position(const Reader& in, std::size_t column, const Eigen:
 
 Reader::Reader(std::string path, Dialect dialect, std::size_t max_rows)
     : path_(std::move(path)), dialect_(dialect), max_rows_(max_rows) {
+  if (const std::string problem = input_file_problem(path_, "CSV file"); !problem.empty()) {
+    throw MeasurementFileError(path_, 0, 0, "", problem);
+  }
   std::error_code ec;
-  const auto status = std::filesystem::status(path_, ec);
-  if (ec || !std::filesystem::exists(status)) throw MeasurementFileError(path_, 0, 0, "", "cannot open the file: no such file");
-  if (std::filesystem::is_directory(status)) throw MeasurementFileError(path_, 0, 0, "", "is a directory, not a CSV file");
-  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path_, ec) > limits::kMaxDataFileBytes) {
+  if (std::filesystem::file_size(path_, ec) > limits::kMaxDataFileBytes && !ec) {
     throw MeasurementFileError(path_, 0, 0, "", "the file is larger than " + std::to_string(limits::kMaxDataFileBytes >> 20) +
                                                     " MiB, the limit for a CSV file");
   }
-  stream_ = !std::filesystem::is_regular_file(status);
   in_.open(path_, std::ios::binary);
   if (!in_) throw MeasurementFileError(path_, 0, 0, "", "cannot open the file");
   std::string line;
@@ -74,27 +73,17 @@ Reader::Reader(std::string path, Dialect dialect, std::size_t max_rows)
 }
 
 // The next non-blank line (a byte-order mark dropped from the first).
-// A line of a stream, read with the size limit a regular file is checked
-// against before reading (/dev/zero has no line end: it would never stop).
-bool Reader::read_stream_line(std::string& line) {
-  line.clear();
-  for (int c; (c = in_.get()) != std::char_traits<char>::eof();) {
-    if (++bytes_ > limits::kMaxDataFileBytes) {
-      throw MeasurementFileError(path_, line_ + 1, 1, "", "more than " + std::to_string(limits::kMaxDataFileBytes >> 20) +
-                                                             " MiB read, the limit for a CSV file");
-    }
-    if (c == '\0') throw MeasurementFileError(path_, line_ + 1, 1, "", "a binary file (NUL bytes), not a CSV file");
-    if (c == '\n') return true;
-    line.push_back(static_cast<char>(c));
-  }
-  return !line.empty();
-}
-
 bool Reader::read_line(std::string& line) {
-  while (stream_ ? read_stream_line(line) : static_cast<bool>(std::getline(in_, line))) {
+  while (std::getline(in_, line)) {
     ++line_;
-    if (line_ == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
+    const std::uintmax_t start = offset_;
+    offset_ += line.size() + 1;
     if (line.find('\0') != std::string::npos) throw MeasurementFileError(path_, line_, 1, "", "a binary file (NUL bytes), not a CSV file");
+    std::size_t at = 0;
+    if (const std::string problem = utf8_problem(line, start, nullptr, &at); !problem.empty()) {
+      throw MeasurementFileError(path_, line_, static_cast<int>(at) + 1, "", problem);
+    }
+    if (line_ == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (line.find_first_not_of(" \t\r") != std::string::npos) return true;
   }
   return false;

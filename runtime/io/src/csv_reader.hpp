@@ -2,8 +2,9 @@
 // tracker files; internal): a header line that names the columns, then rows
 // with as many cells, read one at a time (a 10-million-row file is not held as
 // text). Every refusal is a MeasurementFileError "FILE:LINE:COLUMN: column:
-// reason": a missing path, a directory, a file above the size limit, NUL
-// bytes, no header, a header of numbers, a short or long row, the row limit, a
+// reason": a missing path, anything but a regular file (a directory, a FIFO,
+// a device), a file above the size limit, NUL bytes, a byte that is not UTF-8
+// text (with its offset), no header, a header of numbers, a short or long row, the row limit, a
 // cell that is not a finite number or outside the value limits (limits.hpp).
 // A UTF-8 byte-order mark and CR line ends are accepted.
 #pragma once
@@ -55,10 +56,8 @@ class Reader {
   std::vector<int> offsets_;  // 1-based character column of each cell
   int line_ = 0, header_line_ = 0;
   std::size_t rows_ = 0;
-  bool stream_ = false;        // not a regular file (a FIFO, a device): no size to check up front
-  std::uintmax_t bytes_ = 0;   // read so far from such a stream
+  std::uintmax_t offset_ = 0;  // bytes read before the current line (a non-UTF-8 byte is named by its offset)
   bool read_line(std::string& line);
-  bool read_stream_line(std::string& line);
 };
 
 // Two measured positions of one arm's workspace lie within a few reaches of

@@ -5,7 +5,9 @@
 #include <vector>
 
 #include <fmt/ranges.h>
+#include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "kinegen/kinematics/numeric_reference.hpp"
@@ -118,6 +120,19 @@ std::vector<DhRow> dh_rows(const DhFrames& f, int n) {
   return rows;
 }
 
+// `text` as a YAML double-quoted scalar (a joint name or description may hold ", #, : or braces).
+std::string yaml_quoted(const std::string& text) {
+  YAML::Emitter out;
+  out << YAML::DoubleQuoted << text;
+  return out.c_str();
+}
+
+// A path for a comment line: line ends become spaces.
+std::string one_line(std::string text) {
+  std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+  return text;
+}
+
 // The robot file's text: the table (degrees), base, tool and IK preferences.
 std::string dh_yaml(const ChainModel& model, const std::vector<DhRow>& rows, const Eigen::Isometry3d& base,
                     const Eigen::Isometry3d& tool, bool modified) {
@@ -128,7 +143,7 @@ std::string dh_yaml(const ChainModel& model, const std::vector<DhRow>& rows, con
     const bool prismatic = j.type == JointType::Prismatic;
     const double lo = prismatic ? j.lower : j.lower * deg, hi = prismatic ? j.upper : j.upper * deg;
     table += fmt::format("  - {{name: {}, type: {}, a: {:.15g}, d: {:.15g}, alpha: {:.15g}, theta: {:.15g}, limits: [{:.15g}, {:.15g}]}}\n",
-                         j.name, prismatic ? "prismatic" : "revolute", clean(rows[i].a), clean(rows[i].d),
+                         yaml_quoted(j.name), prismatic ? "prismatic" : "revolute", clean(rows[i].a), clean(rows[i].d),
                          clean(rows[i].alpha * deg), clean(rows[i].theta * deg), lo, hi);
   }
   auto pose = [&](const Eigen::Isometry3d& t) {
@@ -144,9 +159,10 @@ std::string dh_yaml(const ChainModel& model, const std::vector<DhRow>& rows, con
   prefer = ik.empty() ? "" : "ik: {" + ik[0] + (ik.size() > 1 ? ", " + ik[1] : "") + "}\n";
   return fmt::format(
       "# {} DH table of {} (kinegen export --format {}), checked by forward kinematics.\nname: {}_{}\n"
-      "description: \"{} as a {} DH table\"\nunits: {{length: {}, angle: deg}}\nconvention: {}\nbase: {}\ntool: {}\n{}joints:\n{}",
-      modified ? "Modified (Craig)" : "Standard", model.source_path, modified ? "mdh" : "dh", model.name,
-      modified ? "mdh" : "dh", model.description, modified ? "modified" : "standard", to_string(model.length_unit),
+      "description: {}\nunits: {{length: {}, angle: deg}}\nconvention: {}\nbase: {}\ntool: {}\n{}joints:\n{}",
+      modified ? "Modified (Craig)" : "Standard", one_line(model.source_path), modified ? "mdh" : "dh", model.name,
+      modified ? "mdh" : "dh", yaml_quoted(model.description + (modified ? " as a modified DH table" : " as a standard DH table")),
+      to_string(model.length_unit),
       modified ? "modified_dh" : "standard_dh", pose(base), pose(tool), prefer, table);
 }
 

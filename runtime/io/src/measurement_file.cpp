@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <map>
 #include <limits>
 
 #include "kinegen/core/atomic_file.hpp"
@@ -108,6 +109,26 @@ std::string measurements_problem(const ChainModel& model, const Measurements& m)
   }
   const std::string position = sigma_problem(m.position_sigma, rows, "position_sigma");
   return position.empty() ? sigma_problem(m.rotation_sigma, rows, "rotation_sigma") : position;
+}
+
+std::string repeated_series_problem(const std::vector<Measurements>& series, const std::vector<std::string>& names) {
+  auto values = [](const Measurements& m, std::size_t k) {
+    std::vector<double> row(m.q[k].data(), m.q[k].data() + m.q[k].size());
+    row.insert(row.end(), m.position[k].data(), m.position[k].data() + 3);
+    if (k < m.rotation.size()) row.insert(row.end(), m.rotation[k].data(), m.rotation[k].data() + 3);
+    return row;
+  };
+  std::map<std::vector<double>, std::pair<std::size_t, std::size_t>> earlier;  // a row of an earlier series -> (series, row)
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    for (std::size_t k = 0; k < series[s].size(); ++k) {
+      const auto it = earlier.find(values(series[s], k));
+      if (it == earlier.end()) continue;
+      return names[s] + " row " + std::to_string(k + 1) + " repeats row " + std::to_string(it->second.second + 1) + " of " +
+             names[it->second.first] + " exactly: a measurement given twice would count twice (and shrink the standard deviations)";
+    }
+    for (std::size_t k = 0; k < series[s].size(); ++k) earlier.emplace(values(series[s], k), std::make_pair(s, k));
+  }
+  return "";
 }
 
 Measurements read_measurements(const std::string& path, const ChainModel& model, std::vector<std::string>* warnings) {

@@ -14,11 +14,6 @@ namespace kinegen {
 
 namespace {
 
-bool valid_name(const std::string& name) {
-  if (name.empty() || name.size() > 64) return false;
-  return std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; });
-}
-
 std::string names_text(const std::vector<std::string>& names) {
   std::string text;
   for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
@@ -26,6 +21,39 @@ std::string names_text(const std::vector<std::string>& names) {
 }
 
 }  // namespace
+
+std::string point_name_problem(const std::string& name) {
+  const bool valid = !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return (c < 0x80 && std::isalnum(c)) || c == '_' || c == '-' || c == '.';
+  });
+  if (valid) return "";
+  return "'" + (name.size() > 64 ? name.substr(0, 64) + "..." : name) + "' is not a point name (1 to 64 letters, digits, '_', '-', '.')";
+}
+
+NamedPoint parse_named_point(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  const std::string expected = "'" + text + "': expected NAME,X,Y,Z (the point's position in the robot's length unit)";
+  if (comma == std::string::npos) throw std::invalid_argument(expected);
+  NamedPoint p;
+  p.name = text.substr(0, comma);
+  if (const std::string problem = point_name_problem(p.name); !problem.empty()) throw std::invalid_argument("'" + text + "': " + problem);
+  std::vector<double> x;
+  std::stringstream in(text.substr(comma + 1));
+  for (std::string part; std::getline(in, part, ',');) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size()) throw std::invalid_argument(expected);
+    x.push_back(v);
+  }
+  if (x.size() != 3 || text.back() == ',') throw std::invalid_argument(expected);
+  p.position = Eigen::Vector3d(x[0], x[1], x[2]);
+  return p;
+}
 
 std::size_t PointContacts::count(int p) const { return static_cast<std::size_t>(std::count(point.begin(), point.end(), p)); }
 
@@ -51,7 +79,7 @@ PointContacts read_point_contacts(const std::string& path, const ChainModel& mod
   std::vector<int> first_line;
   while (in.next()) {
     const std::string& name = in.cells()[model.dof()];
-    if (!valid_name(name)) in.fail(model.dof(), "'" + name + "' is not a point name (1 to 64 letters, digits, '_', '-', '.')");
+    if (const std::string problem = point_name_problem(name); !problem.empty()) in.fail(model.dof(), problem);
     out.q.push_back(in.joints(joint_cells, model));
     int p = out.find(name);
     if (p < 0) {
@@ -71,6 +99,28 @@ PointContacts read_point_contacts(const std::string& path, const ChainModel& mod
   return out;
 }
 
+std::vector<CornerTouch> read_corner_touches(const std::string& path, const ChainModel& model, int corners) {
+  csv::Reader in(path, {}, limits::kMaxMeasurementRows);
+  std::vector<std::string> columns = joint_columns(model);
+  columns.push_back("corner");
+  if (in.header() != columns) {
+    in.fail_header("expected '" + joint_header(model) + ",corner' (" + std::to_string(model.dof()) + " joints of " + model.name +
+                   ", then the board corner's index)");
+  }
+  std::vector<int> joint_cells(model.dof());
+  for (int i = 0; i < model.dof(); ++i) joint_cells[i] = i;
+  std::vector<CornerTouch> out;
+  while (in.next()) {
+    const double corner = in.number(model.dof(), 1e6, "");
+    if (corner != std::floor(corner) || corner < 0 || corner >= corners) {
+      in.fail(model.dof(), in.cells()[model.dof()] + " is not a corner of the board: an index from 0 to " + std::to_string(corners - 1) +
+                               ", row by row");
+    }
+    out.push_back({in.joints(joint_cells, model), static_cast<int>(corner)});
+  }
+  return out;
+}
+
 void write_point_contacts(const std::string& path, const ChainModel& model, const PointContacts& contacts) {
   std::ostringstream text;
   text << joint_header(model) << ",point\n";
@@ -85,7 +135,7 @@ KnownDistance parse_known_distance(const std::string& text) {
   std::vector<std::string> parts;
   std::stringstream in(text);
   for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
-  if (parts.size() != 3) throw std::invalid_argument("--distance '" + text + "': expected A,B,VALUE (two point names and a length)");
+  if (parts.size() != 3) throw std::invalid_argument("'" + text + "': expected A,B,VALUE (two point names and a length)");
   KnownDistance d{parts[0], parts[1], 0};
   std::size_t used = 0;
   try {
@@ -94,24 +144,24 @@ KnownDistance parse_known_distance(const std::string& text) {
     used = 0;
   }
   if (used != parts[2].size() || !std::isfinite(d.value) || d.value <= 0 || d.value > 1e9) {
-    throw std::invalid_argument("--distance '" + text + "': the length '" + parts[2] + "' is not a positive number");
+    throw std::invalid_argument("'" + text + "': the length '" + parts[2] + "' is not a positive number");
   }
-  if (d.a == d.b) throw std::invalid_argument("--distance '" + text + "': a distance is between two different points");
+  if (d.a == d.b) throw std::invalid_argument("'" + text + "': a distance is between two different points");
   return d;
 }
 
 void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances) {
   for (const KnownDistance& d : distances) {
-    const std::string text = d.a + "," + d.b + "," + number_text(d.value);
-    // As --distance is parsed: the library's callers (Python) get the same refusals.
+    // Named by their data, not by an option: the CLI (--distance) and Python (distances) share these refusals.
+    const std::string text = "the distance " + d.a + "," + d.b + "," + number_text(d.value);
     if (!std::isfinite(d.value) || d.value <= 0 || d.value > 1e9) {
-      throw std::invalid_argument("--distance " + text + ": the length is not a positive number up to 1e9");
+      throw std::invalid_argument(text + ": the length is not a positive number up to 1e9");
     }
-    if (d.a == d.b) throw std::invalid_argument("--distance " + text + ": a distance is between two different points");
+    if (d.a == d.b) throw std::invalid_argument(text + ": a distance is between two different points");
     for (const std::string& name : {d.a, d.b}) {
       if (contacts.find(name) < 0) {
-        throw std::invalid_argument("--distance " + d.a + "," + d.b + "," + number_text(d.value) + ": no point '" + name + "' in " +
-                                    contacts.path + " (its points: " + names_text(contacts.names) + ")");
+        throw std::invalid_argument(text + ": no point '" + name + "' in " + contacts.path + " (its points: " +
+                                    names_text(contacts.names) + ")");
       }
     }
   }

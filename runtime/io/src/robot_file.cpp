@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
 #include <regex>
 
 #include <fmt/format.h>
@@ -23,8 +24,7 @@ using Reader = YamlReader<RobotFileError>;
 void read_name_and_units(const Reader& r, const YAML::Node& root, ChainModel& model) {
   const YAML::Node name = r.required(root, "", "name");
   model.name = r.text(name, "name");
-  static const std::regex identifier("[a-z][a-z0-9_]*");
-  if (!std::regex_match(model.name, identifier)) {
+  if (!is_robot_name(model.name)) {
     r.fail(name, "name", "must be a lower-case identifier ([a-z][a-z0-9_]*), got '" + model.name + "'");
   }
   if (root["description"]) model.description = r.text(root["description"], "description");
@@ -103,12 +103,28 @@ void place_dh_joint(Joint& joint, const DhRow& row, bool standard) {
   }
 }
 
+// A joint's name is text (no control characters: a YAML escape can give them)
+// and names one joint: URDF, IK preferences and messages name joints by it.
+void check_joint_name(const Reader& r, const YAML::Node& node, const std::string& key, const std::string& name,
+                      const ChainModel& model) {
+  if (name.empty()) r.fail(node, key, "must not be empty");
+  if (std::any_of(name.begin(), name.end(), [](unsigned char c) { return c < 0x20 || c == 0x7F; })) {
+    r.fail(node, key, "control characters are not allowed in a joint name");
+  }
+  for (std::size_t k = 0; k < model.joints.size(); ++k) {
+    if (model.joints[k].name == name) {
+      r.fail(node, key, "'" + name + "' is already the name of joint " + std::to_string(k + 1) + " (each joint needs its own name)");
+    }
+  }
+}
+
 void read_joint(const Reader& r, const YAML::Node& j, std::size_t i, const Units& u, ChainModel& model) {
   const std::string key = "joints[" + std::to_string(i) + "]";
   r.expect_map(j, key, {"name", "type", "a", "d", "alpha", "theta", "limits"});
   Joint joint;
   joint.source_line = Reader::line_of(j);
   joint.name = j["name"] ? r.text(j["name"], key + ".name") : "joint" + std::to_string(i + 1);
+  check_joint_name(r, j["name"] ? j["name"] : j, key + ".name", joint.name, model);
   joint.type = r.choice<JointType>(r.required(j, key, "type"), key + ".type",
                                    {{"revolute", JointType::Revolute}, {"prismatic", JointType::Prismatic}});
   DhRow row;
@@ -266,6 +282,11 @@ void read_ur_kinematics(const Reader& r, const YAML::Node& root, ChainModel& mod
 
 }  // namespace
 
+bool is_robot_name(const std::string& name) {
+  static const std::regex identifier("[a-z][a-z0-9_]*");
+  return std::regex_match(name, identifier);
+}
+
 bool is_urdf_path(const std::string& path) {
   if (path.size() < 5) return false;
   std::string suffix = path.substr(path.size() - 5);
@@ -276,7 +297,7 @@ bool is_urdf_path(const std::string& path) {
 ChainModel load_chain(const std::string& path, const std::string& base, const std::string& tip) {
   if (is_urdf_path(path)) return load_urdf_file(path, base, tip);
   if (!base.empty() || !tip.empty()) {
-    throw RobotFileError(path, 0, 0, "--base/--tip", "they name a URDF chain, and this file is not a .urdf file");
+    throw RobotFileError(path, 0, 0, "base/tip", "they name a URDF chain, and this file is not a .urdf file");
   }
   return load_robot_file(path);
 }

@@ -1,5 +1,6 @@
 #include "kinegen/io/ur_kinematics.hpp"
 
+#include <algorithm>
 #include <random>
 
 #include <fmt/format.h>
@@ -15,8 +16,8 @@ namespace {
 
 const char* kNames[] = {"shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2", "wrist_3"};
 
-// UR's base_link is the controller's base turned by pi about z.
-Eigen::Isometry3d ur_base() { return xyz_rpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, M_PI)); }
+// ROS's base_link is the controller's base turned by pi about z (ur_description's base_link-base_link_inertia).
+Eigen::Isometry3d base_link_to_base() { return xyz_rpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, M_PI)); }
 
 // A rotation taking z onto the joint axis (identity when it is z already).
 Eigen::Isometry3d onto_axis(const Eigen::Vector3d& axis) {
@@ -34,12 +35,19 @@ std::string source_hash(const ChainModel& model) {
   return {};
 }
 
-// The origins O_1..O_6 with T(q) = ur_base O_1 Rz(q1) ... O_6 Rz(q6) rest:
-// each joint's motion written as R_i Rz(q) R_i^T and its offset folded in.
-std::vector<Eigen::Isometry3d> origins(const ChainModel& model, Eigen::Isometry3d& rest) {
+// The origins O_1..O_6 with T(q) = W O_1 Rz(q1) ... O_6 Rz(q6) rest (W: the
+// world frame to base_link_inertia): each joint's motion written as
+// R_i Rz(q) R_i^T and its offset folded in; a shift along joint i's axis that
+// follows it commutes with it and goes into O_i (ur_calibration's form).
+std::vector<Eigen::Isometry3d> origins(const ChainModel& model, UrWorldFrame world, Eigen::Isometry3d& rest) {
   std::vector<Eigen::Isometry3d> O;
-  Eigen::Isometry3d carry = ur_base().inverse() * model.base;
+  Eigen::Isometry3d carry = (world == UrWorldFrame::BaseLink ? base_link_to_base().inverse() : Eigen::Isometry3d::Identity()) * model.base;
   for (const Joint& j : model.joints) {
+    if (!O.empty()) {
+      const double along = carry.translation().z();
+      O.back() = O.back() * Eigen::Translation3d(0, 0, along);
+      carry = Eigen::Translation3d(0, 0, -along) * carry;
+    }
     const Eigen::Isometry3d R = onto_axis(j.axis);
     O.push_back(carry * j.before * R);
     Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
@@ -52,15 +60,21 @@ std::vector<Eigen::Isometry3d> origins(const ChainModel& model, Eigen::Isometry3
 
 std::string number(double v) { return fmt::format("{}", std::abs(v) < 1e-15 ? 0.0 : v); }
 
-std::string text_of(const ChainModel& model, const std::vector<Eigen::Isometry3d>& O, const std::string& hash) {
+std::string text_of(const ChainModel& model, UrWorldFrame world, const std::vector<Eigen::Isometry3d>& O, const std::string& hash) {
   const double to_m = metres_per_unit(model.length_unit);
+  std::string source = model.source_path;
+  std::replace_if(source.begin(), source.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
   std::string s = fmt::format(
       "# UR calibration file of {} (kinegen export --format ur{}{}).\n"
-      "# ur_description's kinematics parameters, base_link to tool0: each joint's origin from the previous\n"
-      "# link (x, y, z in m; roll, pitch, yaw in rad about fixed x, y, z), every joint about its z.\n"
+      "# ur_description's kinematics parameters: each joint's origin from the previous link (x, y, z in m;\n"
+      "# roll, pitch, yaw in rad about fixed x, y, z), every joint about its z, from base_link_inertia (the\n"
+      "# controller's base frame; ROS's base_link is it turned by pi about z) to wrist_3_link (tool0).\n"
+      "# The arm's world frame was taken as {} (--ur-frame).\n"
       "# The ROS drivers read it as kinematics_config (ROS 1) or kinematics_params (ROS 2).\n"
       "kinematics:\n",
-      model.name, model.source_path.empty() ? "" : ", from ", model.source_path);
+      model.name, source.empty() ? "" : ", from ", source,
+      world == UrWorldFrame::Base ? "the controller's base (base: a DH table, as UR publishes its parameters)"
+                                  : "ROS's base_link (base_link: a URDF or UR calibration file)");
   for (int i = 0; i < 6; ++i) {
     const Eigen::Vector3d t = O[i].translation() * to_m, rpy = rpy_of(O[i].linear());
     s += fmt::format("  {}:\n    x: {}\n    y: {}\n    z: {}\n    roll: {}\n    pitch: {}\n    yaw: {}\n", kNames[i],
@@ -74,9 +88,13 @@ bool fail(std::string* why, const std::string& text) {
   return false;
 }
 
-// The text read back equals the model (times `dropped` inverse) at 64 configurations.
-bool reads_back(const std::string& text, const ChainModel& model, const Eigen::Isometry3d& dropped, std::string* why) {
-  const ChainModel back = parse_robot_text(text, model.name + "_ur.yaml");
+// The text read back equals the model (times `dropped` inverse) at 64
+// configurations: the reader's world is base_link, so an arm in the
+// controller's base is compared through base_link_to_base.
+bool reads_back(const std::string& text, const ChainModel& model, UrWorldFrame world, const Eigen::Isometry3d& dropped,
+                std::string* why) {
+  ChainModel back = parse_robot_text(text, model.name + "_ur.yaml");
+  if (world == UrWorldFrame::Base) back.base = base_link_to_base().inverse() * back.base;
   const double to_m = metres_per_unit(model.length_unit);
   std::mt19937_64 rng(26);
   double worst = 0;
@@ -112,6 +130,19 @@ ChainModel without_tool_errors(const ChainModel& nominal, const Eigen::VectorXd&
 
 }  // namespace
 
+const char* to_string(UrWorldFrame frame) { return frame == UrWorldFrame::Base ? "base" : "base_link"; }
+
+std::optional<UrWorldFrame> ur_world_frame_from_string(const std::string& word) {
+  for (UrWorldFrame f : {UrWorldFrame::Base, UrWorldFrame::BaseLink}) {
+    if (word == to_string(f)) return f;
+  }
+  return std::nullopt;
+}
+
+UrWorldFrame default_ur_world_frame(const ChainModel& model) {
+  return model.convention ? UrWorldFrame::Base : UrWorldFrame::BaseLink;
+}
+
 bool is_ur_hash(const std::string& hash) {
   return hash.size() > 6 && hash.rfind("calib_", 0) == 0 && hash.find_first_not_of("0123456789", 6) == std::string::npos;
 }
@@ -126,8 +157,9 @@ std::optional<std::string> ur_kinematics_text(const ChainModel& nominal, const E
       return fail(why_not, fmt::format("UR's format has revolute joints; joint {} is prismatic", i + 1)), std::nullopt;
     }
   }
+  const UrWorldFrame world = options.world ? *options.world : default_ur_world_frame(model);
   Eigen::Isometry3d rest;
-  std::vector<Eigen::Isometry3d> O = origins(model, rest);
+  std::vector<Eigen::Isometry3d> O = origins(model, world, rest);
   // What follows joint 6: a shift along and a turn about its axis commute with
   // it and go into wrist_3's origin; anything else is a tool transform.
   const double along = rest.translation().z(), turn = std::atan2(rest.linear()(1, 0), rest.linear()(0, 0));
@@ -156,8 +188,8 @@ std::optional<std::string> ur_kinematics_text(const ChainModel& nominal, const E
   }
   std::string hash = options.hash.empty() ? source_hash(model) : options.hash;
   if (hash.empty()) hash = "calib_" + std::to_string(std::stoull(geometry_hash(model), nullptr, 16));
-  const std::string text = text_of(model, O, hash);
-  if (!reads_back(text, model, options.drop_tool ? off : Eigen::Isometry3d::Identity(), why_not)) return std::nullopt;
+  const std::string text = text_of(model, world, O, hash);
+  if (!reads_back(text, model, world, options.drop_tool ? off : Eigen::Isometry3d::Identity(), why_not)) return std::nullopt;
   return text;
 }
 

@@ -1,5 +1,6 @@
 #include "kinegen/io/urdf_file.hpp"
 
+#include <console_bridge/console.h>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -7,11 +8,13 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <map>
+#include <mutex>
 #include <regex>
 #include <sstream>
 
 #include "urdf_chain.hpp"
 #include "urdf_origin.hpp"
+#include "urdf_text_edit.hpp"
 #include "kinegen/core/input_file.hpp"
 #include "kinegen/core/limits.hpp"
 
@@ -138,7 +141,7 @@ void read_kinegen_element(const tinyxml2::XMLElement* robot, const std::string& 
   }
   if (model.urdf_base.empty() || model.urdf_tip.empty()) {
     throw RobotFileError(path, robot->GetLineNum(), 0, "kinegen",
-                         "name the chain: --base LINK --tip LINK (or a <kinegen base=\"...\" tip=\"...\"/> element)");
+                         "name the chain: its base and tip links (or a <kinegen base=\"...\" tip=\"...\"/> element)");
   }
 }
 
@@ -180,10 +183,11 @@ Joint movable_joint(const urdf::Joint& j, const Eigen::Isometry3d& origin, const
   return joint;
 }
 
-// XML requires every '&' to start an entity; tinyxml2 accepts a bare one and
-// reads it differently from how it writes it back.
-void expect_entities(const std::string& text, const std::string& path) {
+// XML requires every '&' outside comments and CDATA to start an entity;
+// tinyxml2 accepts a bare one and reads it differently from how it writes it back.
+void expect_entities(const std::string& source, const std::string& path) {
   static const std::regex entity("&(amp|lt|gt|quot|apos|#[0-9]+|#x[0-9a-fA-F]+);");
+  const std::string text = urdf_edit::masked(source);
   for (std::size_t at = text.find('&'); at != std::string::npos; at = text.find('&', at + 1)) {
     std::smatch m;
     const std::string rest = text.substr(at, 12);
@@ -282,12 +286,35 @@ std::string identifier_of(std::string name) {
 
 }  // namespace
 
+urdf::ModelInterfaceSharedPtr parse_urdf_quietly(const std::string& text, std::string* errors) {
+  struct Collector : console_bridge::OutputHandler {
+    std::string errors;
+    void log(const std::string& message, console_bridge::LogLevel level, const char*, int) override {
+      if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + message;
+    }
+  };
+  static std::mutex one_at_a_time;  // console_bridge's handler is global
+  const std::lock_guard<std::mutex> lock(one_at_a_time);
+  Collector collector;
+  console_bridge::useOutputHandler(&collector);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (...) {
+    console_bridge::restorePreviousOutputHandler();
+    throw;
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (errors) *errors = collector.errors;
+  return model;
+}
+
 std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& urdf_model, const UrdfLines& lines,
                                                     const std::string& base, const std::string& tip,
                                                     const std::string& path) {
   const auto tip_link = urdf_model.getLink(tip);
-  if (!tip_link) throw RobotFileError(path, 0, 0, "--tip", fmt::format("no link named '{}' in the file", tip));
-  if (!urdf_model.getLink(base)) throw RobotFileError(path, 0, 0, "--base", fmt::format("no link named '{}' in the file", base));
+  if (!tip_link) throw RobotFileError(path, 0, 0, "tip", fmt::format("no link named '{}' in the file", tip));
+  if (!urdf_model.getLink(base)) throw RobotFileError(path, 0, 0, "base", fmt::format("no link named '{}' in the file", base));
   std::vector<urdf::JointConstSharedPtr> joints;
   for (urdf::LinkConstSharedPtr link = tip_link; link->name != base;) {
     const urdf::JointConstSharedPtr joint = link->parent_joint;
@@ -331,10 +358,11 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
   model.urdf_tip = tip_name;
   read_kinegen_element(robot_element, path, model);
   const UrdfLines lines = check_structure(robot_element, path);
-  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(text);
+  std::string urdfdom_says;
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse_urdf_quietly(text, &urdfdom_says);
   if (!urdf_model) {
-    throw RobotFileError(path, 0, 0, "robot", "urdfdom rejected the file (its message is above: a missing attribute, "
-                                              "an unknown joint type, a link referenced but not defined, ...)");
+    throw RobotFileError(path, 0, 0, "robot", "urdfdom rejected the file: " +
+                                              (urdfdom_says.empty() ? std::string("it gave no reason") : urdfdom_says));
   }
   const auto joints = chain_joints(*urdf_model, lines, model.urdf_base, model.urdf_tip, path);
   model.name = identifier_of(urdf_model->getName());
@@ -370,57 +398,6 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
 
 ChainModel load_urdf_file(const std::string& path, const std::string& base, const std::string& tip) {
   return parse_urdf_text(read_input_file<RobotFileError>(path, limits::kMaxRobotFileBytes, "robot file"), path, base, tip);
-}
-
-std::string urdf_text(const ChainModel& model) {
-  const double to_metres = metres_per_unit(model.length_unit);
-  auto origin = [&](const Eigen::Isometry3d& t) {
-    const Eigen::Vector3d p = t.translation() * to_metres;
-    const Eigen::Vector3d rpy = rpy_of(t.linear());
-    const double roll = rpy.x(), pitch = rpy.y(), yaw = rpy.z();
-    return fmt::format("<origin xyz=\"{:.17g} {:.17g} {:.17g}\" rpy=\"{:.17g} {:.17g} {:.17g}\"/>", p.x(), p.y(), p.z(), roll,
-                       pitch, yaw);
-  };
-  std::string prefer;
-  for (IkPreference p : model.ik_preferences) prefer += (prefer.empty() ? "" : " ") + std::string(to_string(p));
-  if (!prefer.empty()) prefer = " prefer=\"" + prefer + "\"";
-  if (model.ik_free_joint >= 0) prefer += " free_joint=\"" + model.joints[model.ik_free_joint].name + "\"";
-  std::string out = fmt::format("<?xml version=\"1.0\"?>\n<!-- Written by kinegen from {} ({}). Lengths in metres. -->\n"
-                                "<robot name=\"{}\">\n  <kinegen base=\"world\" tip=\"tool\"{}/>\n  <link name=\"world\"/>\n",
-                                model.source_path, model.description, model.name, prefer);
-  for (int i = 0; i <= model.dof(); ++i) out += fmt::format("  <link name=\"link{}\"/>\n", i);
-  out += "  <link name=\"tool\"/>\n";
-  out += fmt::format("  <joint name=\"base_mount\" type=\"fixed\"><parent link=\"world\"/><child link=\"link0\"/>{}</joint>\n",
-                     origin(model.base));
-  Eigen::Isometry3d carry = Eigen::Isometry3d::Identity();  // the previous joint's `after`
-  for (int i = 0; i < model.dof(); ++i) {
-    const Joint& j = model.joints[i];
-    // URDF joints have no offset: a revolute offset becomes a rotation in the
-    // origin only when the axis is the frame's own; otherwise it is folded by
-    // rotating the origin about the axis (same motion, q measured the same way).
-    Eigen::Isometry3d before = carry * j.before;
-    if (j.offset != 0) {
-      Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
-      if (j.type == JointType::Revolute) {
-        shift.linear() = Eigen::AngleAxisd(j.offset, j.axis).toRotationMatrix();
-      } else {
-        shift.translation() = j.offset * j.axis;
-      }
-      before = before * shift;
-    }
-    const bool prismatic = j.type == JointType::Prismatic;
-    const double scale = prismatic ? to_metres : 1.0;
-    out += fmt::format("  <joint name=\"{}\" type=\"{}\"><parent link=\"link{}\"/><child link=\"link{}\"/>{}"
-                       "<axis xyz=\"{:.17g} {:.17g} {:.17g}\"/><limit lower=\"{:.17g}\" upper=\"{:.17g}\" effort=\"0\" "
-                       "velocity=\"0\"/></joint>\n",
-                       j.name, prismatic ? "prismatic" : "revolute", i, i + 1, origin(before), j.axis.x(), j.axis.y(),
-                       j.axis.z(), j.lower * scale, j.upper * scale);
-    carry = j.after;
-  }
-  out += fmt::format("  <joint name=\"tool_mount\" type=\"fixed\"><parent link=\"link{}\"/><child link=\"tool\"/>{}</joint>\n",
-                     model.dof(), origin(carry * model.tool));
-  out += "</robot>\n";
-  return out;
 }
 
 }  // namespace kinegen

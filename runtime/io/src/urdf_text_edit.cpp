@@ -7,23 +7,6 @@ namespace kinegen::urdf_edit {
 
 namespace {
 
-// The text with every comment and CDATA section blanked (same length), so
-// that searches see only the document's elements.
-std::string masked(const std::string& text) {
-  std::string out = text;
-  for (const auto& [open, close] : {std::pair<std::string, std::string>{"<!--", "-->"}, {"<![CDATA[", "]]>"}}) {
-    for (std::size_t at = out.find(open); at != std::string::npos; at = out.find(open, at)) {
-      const std::size_t end = out.find(close, at + open.size());
-      const std::size_t stop = end == std::string::npos ? out.size() : end + close.size();
-      for (std::size_t i = at; i < stop; ++i) {
-        if (out[i] != '\n') out[i] = ' ';
-      }
-      at = stop;
-    }
-  }
-  return out;
-}
-
 std::string escaped(const std::string& text) { return std::regex_replace(text, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)"); }
 
 // The indentation of the line holding position `at`.
@@ -70,15 +53,60 @@ std::string with_attributes(std::string tag, const std::vector<std::pair<std::st
     const std::regex present("\\b" + escaped(name) + "\\s*=\\s*(\"[^\"]*\"|'[^']*')");
     std::smatch m;
     if (std::regex_search(tag, m, present)) {
-      tag.replace(static_cast<std::size_t>(m.position()), static_cast<std::size_t>(m.length()), name + "=\"" + value + "\"");
+      tag.replace(static_cast<std::size_t>(m.position()), static_cast<std::size_t>(m.length()), name + "=\"" + xml_attribute(value) + "\"");
     } else {
-      tag.insert(tag.size() - 2, " " + name + "=\"" + value + "\"");
+      tag.insert(tag.size() - 2, " " + name + "=\"" + xml_attribute(value) + "\"");
     }
   }
   return tag;
 }
 
 }  // namespace
+
+// The text with every comment and CDATA section blanked (same length), so
+// that searches see only the document's elements.
+std::string masked(const std::string& text) {
+  std::string out = text;
+  for (const auto& [open, close] : {std::pair<std::string, std::string>{"<!--", "-->"}, {"<![CDATA[", "]]>"}}) {
+    for (std::size_t at = out.find(open); at != std::string::npos; at = out.find(open, at)) {
+      const std::size_t end = out.find(close, at + open.size());
+      const std::size_t stop = end == std::string::npos ? out.size() : end + close.size();
+      for (std::size_t i = at; i < stop; ++i) {
+        if (out[i] != '\n') out[i] = ' ';
+      }
+      at = stop;
+    }
+  }
+  return out;
+}
+
+std::string xml_attribute(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      case '\t': out += "&#9;"; break;
+      case '\n': out += "&#10;"; break;
+      case '\r': out += "&#13;"; break;
+      default: out.push_back(c);
+    }
+  }
+  return out;
+}
+
+std::string xml_comment(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '-' && !out.empty() && out.back() == '-') out.push_back(' ');
+    out.push_back(c);
+  }
+  if (!out.empty() && out.back() == '-') out.push_back(' ');
+  return out;
+}
 
 std::optional<std::string> apply(const std::string& source, const Edits& edits) {
   std::string text = source;

@@ -19,6 +19,19 @@ struct Edits {
   std::vector<std::string> removed_tags;  // self-closing elements to remove first (e.g. "kinegen_joint_terms")
 };
 
+// The text with every comment and CDATA section blanked (same length, line
+// ends kept), so that searches see only the document's elements.
+std::string masked(const std::string& text);
+
+// `text` as an XML attribute value between double quotes: & < > " ' as
+// entities, tab, LF and CR as character references (so that attribute
+// normalization keeps them). Names reach here as UTF-8 without other control
+// characters (the readers refuse those).
+std::string xml_attribute(const std::string& text);
+// `text` as the body of an XML comment: no "--" and no "-" at the end, which
+// XML forbids there (a file path or description may hold them).
+std::string xml_comment(const std::string& text);
+
 // The edited text, or nullopt when a place to edit is not found as expected
 // (then the caller writes the document its XML library prints).
 std::optional<std::string> apply(const std::string& source, const Edits& edits);

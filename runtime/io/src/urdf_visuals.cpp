@@ -75,7 +75,7 @@ void add_link(std::vector<UrdfMesh>& out, const urdf::Link& link, int frame, con
 std::vector<UrdfMesh> urdf_chain_meshes(const ChainModel& model) {
   std::vector<UrdfMesh> out;
   if (model.urdf_base.empty() || model.urdf_tip.empty()) return out;
-  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(model.source_text);
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse_urdf_quietly(model.source_text);
   if (!urdf_model) return out;
   const fs::path folder = fs::path(model.source_path).parent_path();
   add_link(out, *urdf_model->getLink(model.urdf_base), 0, Eigen::Isometry3d::Identity(), folder);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace kinegen::pipelines {
@@ -36,6 +37,23 @@ TargetView view_of(const Eigen::VectorXd& q, int camera, const std::vector<Eigen
 
 }  // namespace
 
+std::string board_scale_problem(const ChainModel& model, const kv::Camera& left, const kv::Board& board,
+                                const std::vector<std::vector<Eigen::Vector2d>>& corners) {
+  std::vector<double> distance;
+  for (const auto& c : corners) distance.push_back(kv::camera_from_board(left, board, c).translation().norm());
+  if (distance.empty()) return "";
+  std::nth_element(distance.begin(), distance.begin() + distance.size() / 2, distance.end());
+  const double d = distance[distance.size() / 2], reach = model.reach(), ratio = d / reach;
+  if (ratio >= 1e-2 && ratio <= 1e2) return "";
+  const char* unit = to_string(model.length_unit);
+  const bool small = ratio < 1e-2;  // e.g. metres on a mm arm
+  return fmt::format("square: a {} {} square puts the board {:.3g} {} from the left camera (the median of {} views), {:.2g} of the "
+                     "arm's reach ({:.4g} {}): the square size is in the robot file's length unit ({}); {} would be {} {}",
+                     board.square, unit, d, unit, corners.size(), ratio, reach, unit, unit,
+                     small ? "given in m on a mm arm, it" : "given in mm on a m arm, it",
+                     small ? board.square * 1000 : board.square / 1000, unit);
+}
+
 CameraViews camera_views(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board,
                          const std::vector<ArmCameraPose>& poses, std::vector<std::size_t>* missing) {
   CameraViews views;
@@ -53,6 +71,9 @@ CameraViews camera_views(const Robot& robot, const kv::StereoRig& rig, const kv:
     if (poses[k].right) views.views.push_back(view_of(poses[k].q, 1, *poses[k].right));
     tools.push_back(robot.fk_errors(poses[k].q, zero));
     corners.push_back(*poses[k].left);
+  }
+  if (const std::string problem = board_scale_problem(robot.model(), rig.left, board, corners); !problem.empty()) {
+    throw std::invalid_argument(problem);
   }
   // Hand-eye on the nominal arm starts the mount and the board.
   const kv::HandEyeResult start = kv::calibrate_hand_eye(rig.left, board, tools, corners);

@@ -102,7 +102,9 @@ bool intact(const fs::path& module) {
 // Builds the module into `target` (through a temporary directory beside it, renamed in at the end).
 void build_module(const Toolchain& tools, const std::string& file, const std::string& base, const std::string& tip,
                   const std::string& package, const fs::path& target) {
-  make_output_directory(target.parent_path().string());
+  std::error_code made;
+  fs::create_directories(target.parent_path(), made);  // the module cache's own tree (not a user's output)
+  if (made) throw CompileError(target.parent_path().string() + ": cannot create the module cache: " + made.message());
   std::string pattern = (target.parent_path() / ".build-XXXXXX").string();
   if (!::mkdtemp(pattern.data())) throw CompileError(target.parent_path().string() + ": cannot create a build directory");
   const fs::path dir(pattern);

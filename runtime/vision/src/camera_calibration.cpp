@@ -330,6 +330,7 @@ void refine_hand_eye(const Camera& camera, const Board& board, const std::vector
   options.max_num_iterations = 100;
   options.function_tolerance = 1e-14;
   options.parameter_tolerance = 1e-14;
+  options.logging_type = ceres::SILENT;  // the outcome is judged by the caller; no glog lines on the terminal
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   out.tool_from_camera = from_params(tool_cam);

@@ -158,6 +158,7 @@ Eigen::Matrix3d refine_homography(const Eigen::Matrix3d& start, const std::vecto
   }
   ceres::Solver::Options options;
   options.max_num_iterations = 100;
+  options.logging_type = ceres::SILENT;  // the outcome is judged by the caller; no glog lines on the terminal
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   Eigen::Matrix3d out;

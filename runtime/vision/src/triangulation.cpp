@@ -134,6 +134,7 @@ std::vector<TriangulatedPoint> bundle_adjust_points(const std::vector<View>& vie
   options.linear_solver_type = ceres::SPARSE_SCHUR;
   options.max_num_iterations = 50;
   options.num_threads = 2;
+  options.logging_type = ceres::SILENT;  // the outcome is judged by the caller; no glog lines on the terminal
   ceres::Solver::Summary summary;
   if (problem.NumResidualBlocks() > 0) ceres::Solve(options, &problem, &summary);
   std::vector<TriangulatedPoint> out(tracks.size());

@@ -75,6 +75,13 @@ struct TermCandidate {
   bool chosen = false;
 };
 
+// A parameter the poses barely separate from others: its variance inflated by
+// correlation (information_ii x covariance_ii) above 100.
+struct PoorlyObservable {
+  std::string name;
+  double variance_inflation = 0;
+};
+
 struct CalibrationResult {
   IdentifiabilityReport identifiability;  // which parameters were estimated
   Eigen::VectorXd errors;                  // all 6(n+1); eliminated ones 0
@@ -87,6 +94,8 @@ struct CalibrationResult {
   std::string termination_message;  // the solver's own words when it did not converge (also in warnings)
   bool converged() const { return termination == Termination::Converged; }
   std::vector<std::string> warnings;
+  // Every poorly observable parameter, worst first (warnings holds one line that sums them up).
+  std::vector<PoorlyObservable> poorly_observable;
   JointTerms joint_terms;              // identified non-geometric terms (empty without)
   JointTerms joint_terms_stddev;       // their standard deviations
   std::vector<TermCandidate> term_selection;  // the cross-validation, with JointTermSet::Auto

@@ -21,11 +21,13 @@ void check_writable(const std::vector<std::string>& paths);
 
 // Checks up front that `dir` can be made an output directory, creating
 // nothing: throws OutputError naming it when a file of that name (or of a
-// parent's name) is in the way. For commands that write a report after long work.
+// parent's name) is in the way, or when its parent directory does not exist
+// (an output directory is made, never the tree above it: as for an output
+// file). For commands that write a report after long work.
 void check_output_directory(const std::string& dir);
-// Creates the directory `dir` (and its parents) for outputs. Throws OutputError
-// naming it when a file of that name (or of a parent's name) is in the way or
-// the directory cannot be created.
+// Creates the directory `dir` for outputs (its parent must exist). Throws
+// OutputError naming it when check_output_directory refuses it or the
+// directory cannot be created.
 void make_output_directory(const std::string& dir);
 
 class RemovedOnSignal;

@@ -1,5 +1,6 @@
 // Reading a whole input file (robot, camera, tracker-format file): a missing
-// path, a directory, a file above the size limit and a binary file are
+// path, anything but a regular file (a directory, a FIFO, a device:
+// input_file_problem), a file above the size limit and a binary file are
 // refused as Error (a FileError such as RobotFileError) naming the file.
 #pragma once
 
@@ -16,19 +17,15 @@ namespace kinegen {
 
 template <class Error>
 std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, const std::string& kind) {
+  if (const std::string problem = input_file_problem(path, kind); !problem.empty()) throw Error(path, 0, 0, "", problem);
   std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw Error(path, 0, 0, "", "cannot open the file: no such file");
-  if (std::filesystem::is_directory(status)) throw Error(path, 0, 0, "", "is a directory, not a " + kind);
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    throw Error(path, 0, 0, "", "the file has " + std::to_string(size) + " bytes; a " + kind + " may have at most " +
+                                    std::to_string(max_bytes >> 20) + " MiB");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, 0, 0, "", std::string("cannot open the file: ") + std::strerror(errno));
-  if (std::filesystem::is_regular_file(status)) {
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (!ec && size > max_bytes) {
-      throw Error(path, 0, 0, "", "the file has " + std::to_string(size) + " bytes; a " + kind + " may have at most " +
-                                      std::to_string(max_bytes >> 20) + " MiB");
-    }
-  }
   std::string text;
   char buffer[65536];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {

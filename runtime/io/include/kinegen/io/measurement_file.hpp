@@ -34,6 +34,12 @@ struct Measurements {
 // rotation vector beyond limits::kMaxAngle, a sigma that is not positive and finite.
 std::string measurements_problem(const ChainModel& model, const Measurements& m);
 
+// "" or why series measured together (several --measurements, the Python
+// series) repeat a measurement: a row of one series with exactly the values of
+// a row of an earlier one (the same file given twice, or a copy of it) would
+// count twice and shrink the standard deviations. `names` names each series.
+std::string repeated_series_problem(const std::vector<Measurements>& series, const std::vector<std::string>& names);
+
 // The median of every position sigma coordinate (Measurements::sigma_reference); 0 without sigmas.
 double median_position_sigma(const Measurements& m);
 

@@ -27,23 +27,50 @@ struct PointContacts {
   int find(const std::string& name) const;
 };
 
+// "" when `name` can name a fixed point (1 to 64 letters, digits, '_', '-' or
+// '.'), else why not: the one rule of contacts files, plan-poses --point and
+// the Python functions.
+std::string point_name_problem(const std::string& name);
+
+// A fixed point to plan contacts at: its name and about where it is (the
+// robot's world frame and length unit).
+struct NamedPoint {
+  std::string name;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+// "NAME,X,Y,Z" (plan-poses --point): throws std::invalid_argument naming what
+// is wrong (the name by point_name_problem; the position is checked by the planner).
+NamedPoint parse_named_point(const std::string& text);
+
 // A known distance between two named points (the robot file's length unit).
 struct KnownDistance {
   std::string a, b;
   double value = 0;
 };
 
-// Reads FILE (header q1,...,qn,point; a point name is 1 to 64 characters of
-// letters, digits, '_', '-' or '.'). Throws MeasurementFileError for another
+// Reads FILE (header q1,...,qn,point; each name as point_name_problem allows). Throws MeasurementFileError for another
 // header (e.g. another robot's joint count), a bad cell, or a point with fewer
 // than 2 rows (it names the point and its row's line).
 PointContacts read_point_contacts(const std::string& path, const ChainModel& model);
+// The tool point held on a corner of the calibration board (calibrate --images
+// --touches): its joint values and the corner's index (row by row from 0).
+struct CornerTouch {
+  Eigen::VectorXd q;
+  int corner = 0;
+};
+// Reads FILE (header q1,...,qn,corner) for a board of `corners` inner corners.
+// Throws MeasurementFileError naming the line and cell of a joint value out of
+// range or a corner that is not an index from 0 to corners - 1.
+std::vector<CornerTouch> read_corner_touches(const std::string& path, const ChainModel& model, int corners);
+
 void write_point_contacts(const std::string& path, const ChainModel& model, const PointContacts& contacts);
 
-// "A,B,VALUE" (--distance): throws std::invalid_argument naming what is wrong.
+// "A,B,VALUE" (calibrate --distance): throws std::invalid_argument quoting the
+// text and saying what is wrong (the caller names its option).
 KnownDistance parse_known_distance(const std::string& text);
 // Every distance must name two different points of `contacts`; throws
-// std::invalid_argument naming the unknown point and the file's points.
+// std::invalid_argument "the distance A,B,VALUE: ..." naming the unknown point
+// and the file's points (the words of no option: CLI and Python share them).
 void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances);
 
 }  // namespace kinegen

@@ -13,6 +13,8 @@ namespace kinegen {
 // Reads and validates a robot file: YAML (a DH table), or a URDF (*.urdf,
 // urdf_file.hpp) that names its chain in a <kinegen> element. Throws RobotFileError.
 ChainModel load_robot_file(const std::string& path);
+// Whether `name` is a robot file's name: a lower-case identifier [a-z][a-z0-9_]*.
+bool is_robot_name(const std::string& name);
 // Whether a path names a URDF (it ends in ".urdf", in any case): such a file is read as one.
 bool is_urdf_path(const std::string& path);
 // The one chain loader, where the file's format is told: the chain base -> tip

@@ -14,7 +14,8 @@ namespace kinegen {
 // file's <kinegen base="..." tip="..."/> element (written by urdf_text; URDF
 // tools ignore it). Revolute, continuous (limits -pi..pi) and prismatic joints
 // with any axis; fixed joints are folded into the neighbouring transforms.
-// Throws RobotFileError naming the element for malformed XML, a missing link,
+// Throws RobotFileError naming the element for malformed XML, a missing link
+// (key "base" or "tip": the arguments, which the CLI calls --base and --tip),
 // a tip not below the base, mimic, floating and planar joints, a zero axis or
 // inverted limits.
 ChainModel parse_urdf_text(const std::string& text, const std::string& path, const std::string& base = "",
@@ -23,7 +24,10 @@ ChainModel load_urdf_file(const std::string& path, const std::string& base = "",
 
 // A URDF of the chain (links link0..linkN and "tool", joint origins with
 // xyz/rpy, axes and limits in metres and radians) with the <kinegen> element
-// naming the chain, so that parse_urdf_text(urdf_text(m)) has m's kinematics.
+// naming the chain, so that parse_urdf_text(urdf_text(m)) has m's kinematics:
+// names escaped, the comment free of "--", the fixed joints named apart from
+// the chain's, and the text read back before it is returned (std::logic_error
+// if it did not read as m; std::invalid_argument for two joints of one name).
 std::string urdf_text(const ChainModel& model);
 
 }  // namespace kinegen

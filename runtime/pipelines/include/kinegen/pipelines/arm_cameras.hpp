@@ -40,7 +40,17 @@ std::vector<ViewCamera> rig_cameras(const vision::StereoRig& rig);
 CameraViews camera_views(const Robot& robot, const vision::StereoRig& rig, const vision::Board& board,
                          const std::vector<ArmCameraPose>& poses, std::vector<std::size_t>* missing);
 
-// Throws std::invalid_argument when fewer than `minimum_poses` poses show the board (it names the others).
+// "" or why the board's square size looks like another unit than the robot
+// file's (mm for m or m for mm): with it, the board (solvePnP in the left
+// camera, the median over the views) would lie closer than 1/100 of the arm's
+// reach to the camera, or farther than 100 reaches; a factor 1000 puts it
+// there, a camera on the arm looking at its workspace does not. Begins
+// "square: " (the argument; the CLI's --square).
+std::string board_scale_problem(const ChainModel& model, const vision::Camera& left, const vision::Board& board,
+                                const std::vector<std::vector<Eigen::Vector2d>>& corners);
+
+// Throws std::invalid_argument when fewer than `minimum_poses` poses show the
+// board (it names the others) or the square size is in another unit (board_scale_problem).
 ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const vision::StereoRig& rig, const vision::Board& board,
                                            const std::vector<ArmCameraPose>& poses, const std::vector<TargetTouch>& touches,
                                            const CalibrationOptions& options, int minimum_poses = 10);

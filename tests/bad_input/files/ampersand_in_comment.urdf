@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <!-- made by A & B, for tests -->
+  <kinegen base="base" tip="tip"/>
+  <link name="base"/>
+  <link name="l1"/>
+  <link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="tip"/><origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>
