@@ -289,6 +289,14 @@ void bind_result(py::module_& m) {
                              "How the solve ended: converged, iteration-limit or failure (its message in warnings)")
       .def_property_readonly("warnings", [](const PyCalibration& c) { return c.result.warnings; })
       .def_property_readonly(
+          "poorly_observable",
+          [](const PyCalibration& c) {
+            py::list l;
+            for (const auto& p : c.result.poorly_observable) l.append(py::make_tuple(p.name, p.variance_inflation));
+            return l;
+          },
+          "(parameter, variance inflation) of every poorly observable parameter, worst first (warnings sums them up in one line)")
+      .def_property_readonly(
           "prior",
           [](const PyCalibration& c) {
             py::dict d;

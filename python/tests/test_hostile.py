@@ -268,3 +268,13 @@ def test_python_errors_name_python_arguments_not_cli_options(ta40, tmp_path):
     assert "name the chain: its base and tip links" in messages[4], messages[4]
     for m in messages:
         assert "--" not in m, m
+
+
+def test_poorly_observable_parameters_are_one_warning_and_a_list(ta40):
+    rng = np.random.default_rng(38)
+    Q = np.array([0.3, 0.6, -0.4, 0.5, 0.7, -0.2]) + rng.uniform(-0.12, 0.12, (80, 6))
+    P = kinegen.simulate(ta40, Q, np.zeros(42), noise=0.01, seed=3)
+    c = kinegen.calibrate(ta40, Q, P)
+    assert len(c.poorly_observable) >= 4
+    assert sum("poorly observable" in w for w in c.warnings) == 1
+    assert c.poorly_observable[0][1] >= c.poorly_observable[-1][1] > 100
