@@ -98,11 +98,20 @@ TEST(PoseWeights, EstimatedInASensorFrameAndNotWhereSigmasAreGiven) {
               estimated.arm.estimated_position_sigma, estimated.arm.estimated_rotation_sigma, error(reach), error(estimated));
   EXPECT_NEAR(estimated.arm.estimated_rotation_sigma, c.rotation_noise, 0.15 * c.rotation_noise);
   EXPECT_LT(error(estimated), 0.7 * error(reach));
-  // Rows with their own standard deviations keep them: nothing is estimated.
+  // Rows with their own standard deviations keep them: estimating weights would do nothing, so it is
+  // refused (issue 38: no option is ignored), and the reach weighting uses the given sigmas.
   Measurements with_sigmas = seen;
   with_sigmas.position_sigma.assign(seen.size(), Eigen::Vector3d::Constant(c.position_noise));
   with_sigmas.rotation_sigma.assign(seen.size(), Eigen::Vector3d::Constant(c.rotation_noise));
   with_sigmas.sigma_reference = c.position_noise;
+  try {
+    calibrate_with_sensor_frames(*c.robot, {with_sigmas}, options);
+    ADD_FAILURE() << "estimated weights on rows with sigmas were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pose_weights: estimated is for rows without standard deviations"), std::string::npos)
+        << e.what();
+  }
+  options.pose_weights = PoseWeights::Reach;
   const SeriesCalibration given = calibrate_with_sensor_frames(*c.robot, {with_sigmas}, options);
   EXPECT_EQ(given.arm.estimated_position_sigma, 0.0);
   EXPECT_LT(error(given), 0.7 * error(reach));
