@@ -48,13 +48,23 @@ std::vector<ViewCamera> rig_cameras(const vision::StereoRig& rig);
 CameraViews camera_views(const Robot& robot, const vision::StereoRig& rig, const vision::Board& board,
                          const std::vector<ArmCameraPose>& poses, std::vector<std::size_t>* missing);
 
+// "" or why the board's square size looks like another unit than the robot
+// file's (mm for m or m for mm): with it, the board (solvePnP in the left
+// camera, the median over the views) would lie closer than 1/100 of the arm's
+// reach to the camera, or farther than 100 reaches; a factor 1000 puts it
+// there, a camera on the arm looking at its workspace does not. Begins
+// "square: " (the argument; the CLI's --square).
+std::string board_scale_problem(const ChainModel& model, const vision::Camera& left, const vision::Board& board,
+                                const std::vector<std::vector<Eigen::Vector2d>>& corners);
+
 // Throws std::invalid_argument when fewer than `minimum_poses` poses show the
-// board (it names the others), for inputs that contradict each other (a
-// baseline longer than the arm's reach, right images that show what the left
-// ones show) and for a fit far outside `noise` (check_camera_fit), with its
-// likely cause (the camera file's unit, the two cameras' images swapped,
-// touches that name other corners than the tool was at); vision::VisionError
-// for a square size the arm's motion contradicts (calibrate_hand_eye).
+// board (it names the others), the square size is in another unit
+// (board_scale_problem), for inputs that contradict each other (a baseline
+// longer than the arm's reach, right images that show what the left ones
+// show) and for a fit far outside `noise` (check_camera_fit), with its likely
+// cause (the camera file's unit, the two cameras' images swapped, touches that
+// name other corners than the tool was at); vision::VisionError for a square
+// size the arm's motion contradicts (calibrate_hand_eye).
 ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const vision::StereoRig& rig, const vision::Board& board,
                                            const std::vector<ArmCameraPose>& poses, const std::vector<TargetTouch>& touches,
                                            const CalibrationOptions& options, int minimum_poses = 10,
