@@ -121,7 +121,7 @@ void print(const ChainModel& model, const PointContacts& contacts, const std::ve
 PointCalibration solve(const Robot& robot, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
                        const PointInputs& in) {
   try {
-    check_distances(contacts, distances);
+    check_distances(contacts, distances, "--distance ");
     CalibrationOptions options;
     options.terms = in.terms;
     options.prior = in.prior;
@@ -193,7 +193,7 @@ int validate_at_fixed_points(const Robot& nominal, const Robot& calibrated, cons
   const std::vector<KnownDistance> distances = parse_distances(in.distances);
   const PointContacts contacts = read_point_contacts(in.points, model);
   try {
-    check_distances(contacts, distances);
+    check_distances(contacts, distances, "--distance ");
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }

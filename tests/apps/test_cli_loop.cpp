@@ -72,7 +72,11 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   ASSERT_EQ(calibrated.size(), source.size() + 3);  // the comment, the <kinegen/> element, <kinegen_loop .../>
   int origins = 0;
   for (std::size_t a = 0, b = 0; a < source.size(); ++a, ++b) {
-    while (calibrated[b].find("kinegen") != std::string::npos) ++b;
+    while (b < calibrated.size() && (calibrated[b].find("<kinegen") != std::string::npos ||
+                                     calibrated[b].find("<!-- Calibrated by kinegen") != std::string::npos)) {
+      ++b;
+    }
+    ASSERT_LT(b, calibrated.size());
     if (source[a] != calibrated[b]) {
       EXPECT_NE(source[a].find("<origin"), std::string::npos) << source[a] << "\n" << calibrated[b];
       ++origins;

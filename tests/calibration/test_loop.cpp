@@ -10,6 +10,7 @@
 
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/loop.hpp"
+#include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/tree.hpp"
 #include "kinegen/core/tree_model.hpp"
@@ -140,6 +141,50 @@ TEST(TreeCalibration, MarkersOnThreeLinksInOneInstrumentFrame) {
     const double after = position_errors(*robot, c.errors[k], world).rms;
     EXPECT_LT(after, 2 * 0.3e-3 * std::sqrt(3.0)) << marked[k] << ": before " << c.rms_before[k];
     EXPECT_GT(c.rms_before[k], 5 * after) << marked[k];
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Two hands of the dual-arm torso held, in turn, at the same three sockets
+// (positions unknown): both arms and the shared waist identified from the
+// contacts alone; every held-out contact of the true robot lands within the
+// contacts' play of the identified point.
+TEST(TreeCalibration, TwoHandsAtSharedFixedPoints) {
+  const TreeModel tree = load_urdf_tree(std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/dual_arm_torso.urdf");
+  std::mt19937_64 rng(8);
+  const TreeModel truth = perturbed(tree, rng);
+  std::vector<TreeChain> chains = {tree_chain(tree, "base_link", "left_tool"), tree_chain(tree, "base_link", "right_tool")};
+  const std::vector<NamedPoint> sockets = {{"a", {0.55, 0.0, 1.05}}, {"b", {0.6, 0.15, 1.2}}, {"c", {0.5, -0.15, 0.95}}};
+  std::vector<ChainRows> fit, held;
+  std::normal_distribution<double> n(0, 1);
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    const ChainModel true_chain = tree_chain(truth, "base_link", c == 0 ? "left_tool" : "right_tool").chain;
+    const auto plan = plan_point_poses(true_chain, sockets, 24, 3 + c);  // configurations that put the true tool at each socket
+    for (std::size_t p = 0; p < sockets.size(); ++p) {
+      ChainRows f{c, {}, static_cast<int>(p)}, h{c, {}, static_cast<int>(p)};
+      for (std::size_t k = 0; k < plan[p].size(); ++k) {
+        Eigen::VectorXd q = plan[p][k];
+        for (int i = 0; i < q.size(); ++i) q[i] += 1e-5 * n(rng);  // the play of a ball in a socket, about 0.01 mm
+        (k < 16 ? f : h).rows.q.push_back(q);
+      }
+      fit.push_back(f);
+      held.push_back(h);
+    }
+  }
+  const TreeCalibration c = calibrate_chains(tree, chains, fit, TreeFrame::FixedPoints, {});
+  ASSERT_EQ(c.points.size(), 3u);
+  int shared = 0;
+  for (const TreeUnknown& u : c.unknowns) shared += u.kept && u.chains.size() == 2;
+  EXPECT_GT(shared, 0);  // the waist, once for both arms
+  for (const ChainRows& h : held) {
+    const auto robot = numeric_robot(chains[h.chain].chain);
+    Measurements at = h.rows;
+    at.position.assign(at.size(), c.points[h.point]);
+    const double after = position_errors(*robot, c.errors[h.chain], at).rms;
+    EXPECT_LT(after, 0.2e-3) << "arm " << h.chain << " point " << h.point << ": before " << c.rms_before[h.chain * 3 + h.point];
   }
 }
 

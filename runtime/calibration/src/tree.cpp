@@ -59,13 +59,20 @@ Layout layout_of(const TreeModel& tree, const std::vector<TreeChain>& chains) {
   return l;
 }
 
-// The scaled error Jacobians of every rows entry at `configurations` (or, when
-// empty, 40 random configurations of its chain), stacked, in the unknowns'
-// columns; with a sensor frame its six columns (each chain's E_0: the base link's frame) first.
+// What comes before the unknowns' columns: a sensor frame's six (each
+// chain's E_0, the base link's frame) or three per fixed point.
+int extra_columns(TreeFrame frame, std::size_t points) {
+  return frame == TreeFrame::Sensor ? kErrorsPerFrame : frame == TreeFrame::FixedPoints ? 3 * static_cast<int>(points) : 0;
+}
+
+// The scaled error Jacobians of every rows entry at its configurations (or 40
+// random configurations of its chain), stacked, in the unknowns' columns,
+// after the frame's or the points' columns.
 Eigen::MatrixXd stacked_columns(const std::vector<TreeChain>& chains, const std::vector<ChainRows>& rows, const Layout& l,
-                                bool frame, bool random) {
+                                TreeFrame tree_frame, std::size_t points, bool random) {
   std::mt19937_64 rng(7);
-  const int extra = frame ? kErrorsPerFrame : 0;
+  const bool frame = tree_frame == TreeFrame::Sensor;
+  const int extra = extra_columns(tree_frame, points);
   std::vector<Eigen::MatrixXd> blocks;
   for (const ChainRows& r : rows) {
     const ChainModel& model = chains[r.chain].chain;
@@ -84,6 +91,7 @@ Eigen::MatrixXd stacked_columns(const std::vector<TreeChain>& chains, const std:
         if (is_rotation_parameter(c)) J.col(c) /= model.reach();
       }
       if (frame) out.leftCols(kErrorsPerFrame) = J.leftCols(kErrorsPerFrame);
+      if (r.point >= 0) out.block(0, 3 * r.point, 3, 3) = -Eigen::Matrix3d::Identity();
       for (std::size_t u = 0; u < l.unknowns.size(); ++u) {
         if (l.index[r.chain][u] >= 0) out.col(extra + static_cast<int>(u)) = J.col(l.index[r.chain][u]);
       }
@@ -99,7 +107,7 @@ Eigen::MatrixXd stacked_columns(const std::vector<TreeChain>& chains, const std:
 }
 
 // The unknowns that raise the rank, in order, after the frame's columns.
-std::vector<int> identifiable(const Eigen::MatrixXd& A, int extra, Layout& l) {
+std::vector<int> identifiable(const Eigen::MatrixXd& A, int extra, bool points, Layout& l) {
   std::vector<int> kept;
   std::vector<int> columns;
   for (int f = 0; f < extra; ++f) columns.push_back(f);
@@ -121,6 +129,7 @@ std::vector<int> identifiable(const Eigen::MatrixXd& A, int extra, Layout& l) {
     }
     columns.pop_back();
     unknown.why = A.col(extra + static_cast<int>(u)).norm() < 1e-12 ? "the rows do not see it (no effect on what is measured)"
+                  : points ? "the contacts do not determine it apart from the points and the unknowns kept before it"
                   : extra > 0 && rank_of({0, 1, 2, 3, 4, 5, extra + static_cast<int>(u)}) <= 6
                       ? "the instrument's frame absorbs it"
                       : "a combination of the unknowns kept before it (over random configurations of every chain)";
@@ -128,15 +137,40 @@ std::vector<int> identifiable(const Eigen::MatrixXd& A, int extra, Layout& l) {
   return kept;
 }
 
-void check_rows(const std::vector<TreeChain>& chains, const std::vector<ChainRows>& rows) {
+// The number of fixed points (the largest point index + 1), checking that rows name one exactly with fixed points.
+std::size_t check_rows(const std::vector<TreeChain>& chains, const std::vector<ChainRows>& rows, TreeFrame frame) {
   if (chains.empty() || rows.empty()) throw std::invalid_argument("tree calibration: no chains or no rows");
+  std::size_t points = 0;
+  for (const ChainRows& r : rows) {
+    if ((frame == TreeFrame::FixedPoints) != (r.point >= 0)) {
+      throw std::invalid_argument("tree calibration: fixed-point rows name their point, instrument rows none");
+    }
+    points = std::max(points, static_cast<std::size_t>(r.point + 1));
+  }
   for (const TreeChain& c : chains) {
     if (c.a != chains.front().a) throw std::invalid_argument("tree calibration: every chain must start at the same base link");
   }
   for (const ChainRows& r : rows) {
     if (r.chain >= chains.size()) throw std::invalid_argument("tree calibration: rows of chain " + std::to_string(r.chain) + ", which is not given");
-    if (const std::string p = measurements_problem(chains[r.chain].chain, r.rows); !p.empty()) throw std::invalid_argument("tree calibration: " + p);
+    Measurements checked = r.rows;  // fixed points: only the joint values count
+    if (frame == TreeFrame::FixedPoints) checked.position.assign(r.rows.size(), Eigen::Vector3d::Zero());
+    if (const std::string p = measurements_problem(chains[r.chain].chain, checked); !p.empty()) throw std::invalid_argument("tree calibration: " + p);
   }
+  return points;
+}
+
+// Each fixed point where the nominal chains put the tools that touch it.
+std::vector<FrameParameters> start_points(const std::vector<std::unique_ptr<Robot>>& robots, const std::vector<ChainRows>& rows,
+                                          std::size_t points) {
+  std::vector<FrameParameters> out(points, FrameParameters::Zero());
+  std::vector<double> count(points, 0);
+  for (const ChainRows& r : rows) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robots[r.chain]->model().dof()));
+    for (const Eigen::VectorXd& q : r.rows.q) out[r.point].tail<3>() += robots[r.chain]->fk_errors(q, zero).translation();
+    count[r.point] += static_cast<double>(r.rows.size());
+  }
+  for (std::size_t p = 0; p < points; ++p) out[p].tail<3>() /= std::max(count[p], 1.0);
+  return out;
 }
 
 // The instrument's frame in closed form from the nominal chains' tool positions.
@@ -154,53 +188,88 @@ FrameParameters start_frame(const std::vector<std::unique_ptr<Robot>>& robots, c
 
 }  // namespace
 
-TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeChain>& chains,
-                                 const std::vector<ChainRows>& rows, TreeFrame frame, const CalibrationOptions& options) {
-  if (std::string why; !options.validate(&why, CalibrationKind::Loop)) throw std::invalid_argument("tree calibration: " + why);
-  check_rows(chains, rows);
-  Layout l = layout_of(tree, chains);
-  const bool sensor = frame == TreeFrame::Sensor;
-  const int extra = sensor ? kErrorsPerFrame : 0;
-  const std::vector<int> kept = identifiable(stacked_columns(chains, rows, l, sensor, true), extra, l);
-  std::size_t equations = 0;
-  for (const ChainRows& r : rows) equations += r.rows.size() * (r.rows.kind == Measurement::Position ? 3 : 6);
-  if (equations < kept.size() + extra) {
-    throw std::invalid_argument(std::to_string(equations) + " equations, fewer than the " + std::to_string(kept.size() + extra) + " unknowns");
+namespace {
+
+// Equations enough, and rows that excite every kept unknown (with the frame's or points' columns).
+void check_excitation(const Eigen::MatrixXd& data, int extra, const std::vector<int>& kept, const Layout& l) {
+  if (data.rows() < static_cast<Eigen::Index>(kept.size()) + extra) {
+    throw std::invalid_argument(std::to_string(data.rows()) + " equations, fewer than the " + std::to_string(kept.size() + extra) + " unknowns");
   }
-  const Eigen::MatrixXd data = stacked_columns(chains, rows, l, sensor, false);
   std::vector<int> columns;
   for (int f = 0; f < extra; ++f) columns.push_back(f);
   for (int u : kept) columns.push_back(extra + u);
   Eigen::MatrixXd S(data.rows(), columns.size());
   for (std::size_t i = 0; i < columns.size(); ++i) S.col(i) = data.col(columns[i]);
   const linalg::PivotedQr qr(S, 1e-9);
-  if (qr.rank() < S.cols()) {
-    const int c = qr.column_order()[qr.rank()] - extra;
-    throw std::invalid_argument("these rows leave " + std::to_string(S.cols() - qr.rank()) + " unknown(s) unidentifiable, e.g. " +
-                                (c < 0 ? std::string("the instrument's frame") : l.unknowns[kept[c]].name + " of " + l.unknowns[kept[c]].frame) +
-                                "; use more varied configurations");
+  if (qr.rank() == S.cols()) return;
+  const int c = qr.column_order()[qr.rank()] - extra;
+  throw std::invalid_argument("these rows leave " + std::to_string(S.cols() - qr.rank()) + " unknown(s) unidentifiable, e.g. " +
+                              (c < 0 ? std::string("the instrument's frame or a point") : l.unknowns[kept[c]].name + " of " + l.unknowns[kept[c]].frame) +
+                              "; use more varied configurations");
+}
+
+// Each rows entry's position RMS: against the instrument (through its frame) or about its point.
+std::vector<double> rms_of(const std::vector<std::unique_ptr<Robot>>& robots, const std::vector<ChainRows>& rows,
+                           const std::vector<Eigen::VectorXd>& errors, const ArmSolution& x, TreeFrame frame) {
+  std::vector<double> out;
+  for (const ChainRows& r : rows) {
+    Measurements world = r.rows;
+    if (frame == TreeFrame::Sensor) world = to_world(r.rows, frame_isometry(x.frames[0]));
+    if (frame == TreeFrame::FixedPoints) world.position.assign(r.rows.size(), x.frames[r.point].tail<3>());
+    out.push_back(position_errors(*robots[r.chain], errors[r.chain], world).rms);
   }
+  return out;
+}
+
+std::vector<Eigen::VectorXd> chain_errors(const std::vector<TreeChain>& chains, const Layout& l, const std::vector<int>& kept,
+                                          const Eigen::VectorXd& values) {
+  std::vector<Eigen::VectorXd> out;
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    std::vector<int> map;
+    for (int u : kept) map.push_back(l.index[c][u]);
+    out.push_back(expand_kept(values.data(), map, chains[c].chain.dof()));
+  }
+  return out;
+}
+
+}  // namespace
+
+TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeChain>& chains,
+                                 const std::vector<ChainRows>& rows, TreeFrame frame, const CalibrationOptions& options) {
+  if (std::string why; !options.validate(&why, CalibrationKind::Loop)) throw std::invalid_argument("tree calibration: " + why);
+  const std::size_t points = check_rows(chains, rows, frame);
+  Layout l = layout_of(tree, chains);
+  const bool sensor = frame == TreeFrame::Sensor, fixed = frame == TreeFrame::FixedPoints;
+  const int extra = extra_columns(frame, points);
+  // Random configurations do not hold tools at points: contacts decide on themselves.
+  const Eigen::MatrixXd data = stacked_columns(chains, rows, l, frame, points, false);
+  const std::vector<int> kept = identifiable(fixed ? data : stacked_columns(chains, rows, l, frame, points, true), extra, fixed, l);
+  check_excitation(data, extra, kept, l);
   std::vector<std::unique_ptr<Robot>> robots;
   for (const TreeChain& c : chains) robots.push_back(numeric_robot(c.chain));
   std::vector<Measurements> series;
-  for (const ChainRows& r : rows) series.push_back(r.rows);
-  ArmProblem problem{series, kept, {}, sensor, false, {}};
   for (const ChainRows& r : rows) {
-    SeriesChain sc{robots[r.chain].get(), {}, 0};
+    series.push_back(r.rows);
+    if (fixed) series.back().position.assign(r.rows.size(), Eigen::Vector3d::Zero());
+  }
+  ArmProblem problem{series, kept, {}, sensor, fixed, {}};
+  for (const ChainRows& r : rows) {
+    SeriesChain sc{robots[r.chain].get(), {}, fixed ? r.point : 0};
     for (int u : kept) sc.kept.push_back(l.index[r.chain][u]);
     problem.chains.push_back(sc);
   }
   ArmSolution x;
   if (sensor) x.frames = {start_frame(robots, rows)};
+  if (fixed) x.frames = start_points(robots, rows, points);
   TreeCalibration out;
-  for (const ChainRows& r : rows) {
-    const Measurements world = sensor ? to_world(r.rows, frame_isometry(x.frames[0])) : r.rows;
-    out.rms_before.push_back(position_errors(*robots[r.chain], Eigen::VectorXd::Zero(error_parameter_count(robots[r.chain]->model().dof())), world).rms);
-  }
-  x = solve_arm(*robots.front(), problem, x, std::max(options.max_iterations, 100), true);
+  std::vector<Eigen::VectorXd> zero;
+  for (const TreeChain& c : chains) zero.push_back(Eigen::VectorXd::Zero(error_parameter_count(c.chain.dof())));
+  out.rms_before = rms_of(robots, rows, zero, x, frame);
+  const int iterations = std::max(options.max_iterations, 100);
+  x = solve_arm(*robots.front(), problem, x, iterations, true);
   if (options.prior == Prior::Relevance) {
-    CalibrationResult ignored;
-    apply_relevance_prior(*robots.front(), problem, x, std::max(options.max_iterations, 100), ignored);
+    CalibrationResult held;
+    apply_relevance_prior(*robots.front(), problem, x, iterations, held);
   }
   out.iterations = x.iterations;
   out.termination = x.termination;
@@ -210,16 +279,10 @@ TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeCh
     l.unknowns[kept[i]].value = x.geometric[i];
     l.unknowns[kept[i]].stddev = std::sqrt(x.covariance(i, i));
   }
-  for (std::size_t c = 0; c < chains.size(); ++c) {
-    std::vector<int> map;
-    for (int u : kept) map.push_back(l.index[c][u]);
-    out.errors.push_back(expand_kept(x.geometric.data(), map, chains[c].chain.dof()));
-  }
+  out.errors = chain_errors(chains, l, kept, x.geometric);
   if (sensor) out.world_from_sensor = frame_isometry(x.frames[0]);
-  for (const ChainRows& r : rows) {
-    const Measurements world = sensor ? to_world(r.rows, out.world_from_sensor) : r.rows;
-    out.rms_after.push_back(position_errors(*robots[r.chain], out.errors[r.chain], world).rms);
-  }
+  for (std::size_t p = 0; fixed && p < points; ++p) out.points.push_back(x.frames[p].tail<3>());
+  out.rms_after = rms_of(robots, rows, out.errors, x, frame);
   out.unknowns = std::move(l.unknowns);
   return out;
 }

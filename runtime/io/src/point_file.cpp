@@ -150,11 +150,11 @@ KnownDistance parse_known_distance(const std::string& text) {
   return d;
 }
 
-void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances) {
+void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances,
+                     const std::string& named) {
   for (std::size_t i = 0; i < distances.size(); ++i) {
     const KnownDistance& d = distances[i];
-    // Named by their data, not by an option: the CLI (--distance) and Python (distances) share these refusals.
-    const std::string text = "the distance " + d.a + "," + d.b + "," + number_text(d.value);
+    const std::string text = named + d.a + "," + d.b + "," + number_text(d.value);
     if (!std::isfinite(d.value) || d.value <= 0 || d.value > 1e9) {
       throw std::invalid_argument(text + ": the length is not a positive number up to 1e9");
     }

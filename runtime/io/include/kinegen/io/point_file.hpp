@@ -69,9 +69,11 @@ void write_point_contacts(const std::string& path, const ChainModel& model, cons
 // text and saying what is wrong (the caller names its option).
 KnownDistance parse_known_distance(const std::string& text);
 // Every distance must name two different points of `contacts`, each pair once
-// (in either order); throws std::invalid_argument "the distance A,B,VALUE:
-// ..." naming the unknown point and the file's points, or the pair's other
-// distance (the words of no option: CLI and Python share them).
-void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances);
+// (in either order); throws std::invalid_argument "<named>A,B,VALUE: ..."
+// naming the unknown point and the file's points, or the pair's other
+// distance. `named` says how the caller's user gave it: the CLI's
+// "--distance ", Python's and the library's "the distance ".
+void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances,
+                     const std::string& named = "the distance ");
 
 }  // namespace kinegen
