@@ -1,10 +1,13 @@
 #include "kinegen/io/calibrated_file.hpp"
 
+#include "calibrated_read_back.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -94,25 +97,33 @@ std::string with_errors(const ChainModel& model, const ChainModel& total, const 
   return text + terms_section(total.joint_terms);
 }
 
-// Whether `text` reads back as `total`: the same errors and the same FK at the
-// zero and limit configurations, to 1e-9 of the reach.
+// Whether `text` reads back as `total`: the same errors, and the same arm.
 bool reads_back_as(const std::string& text, const ChainModel& total) {
   try {
     const ChainModel reread = parse_robot_text(text, total.source_path.empty() ? "calibrated.yaml" : total.source_path);
-    if (reread.dof() != total.dof() || reread.errors.size() != total.errors.size()) return false;
-    const int n = total.dof();
-    if (joint_term_coefficients(reread.joint_terms, n) != joint_term_coefficients(total.joint_terms, n)) return false;
-    const double tolerance = 1e-9 * std::max(1.0, total.reach());
-    for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(total.dof())), total.lower_limits(), total.upper_limits()}) {
-      if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) return false;
-    }
-    return true;
+    return reread.errors.size() == total.errors.size() && calibrated_detail::same_calibrated_arm(reread, total);
   } catch (const FileError&) {
     return false;
   }
 }
 
 }  // namespace
+
+bool calibrated_detail::same_calibrated_arm(const ChainModel& reread, const ChainModel& total) {
+  const int n = total.dof();
+  if (reread.dof() != n || joint_term_coefficients(reread.joint_terms, n) != joint_term_coefficients(total.joint_terms, n)) return false;
+  const auto a = with_joint_terms(numeric_robot(reread), reread.joint_terms);
+  const auto b = with_joint_terms(numeric_robot(total), total.joint_terms);
+  std::vector<Eigen::VectorXd> qs = {Eigen::VectorXd::Zero(n), total.lower_limits(), total.upper_limits()};
+  std::mt19937_64 rng(1);
+  for (int k = 0; k < 20; ++k) qs.push_back(random_configuration(total, rng));
+  const double tolerance = 1e-9 * std::max(1.0, total.reach());
+  for (const Eigen::VectorXd& q : qs) {
+    const Eigen::Matrix4d d = a->fk(q).matrix() - b->fk(q).matrix();
+    if (!(d.cwiseAbs().maxCoeff() <= tolerance)) return false;
+  }
+  return true;
+}
 
 std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment) {
   return calibrated_robot_text(model, errors, {}, comment);
@@ -122,6 +133,9 @@ std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd
                                   const std::string& comment) {
   // Identified on top of the file's own terms (load_robot applies them): the file gets their sum.
   const JointTerms terms = joint_terms_sum(model.joint_terms, new_terms, model.dof());
+  if (!errors.allFinite() || !joint_term_coefficients(terms, model.dof()).allFinite()) {
+    throw std::logic_error("kinegen: the identified errors or joint terms of '" + model.name + "' are not finite numbers: no calibrated file");
+  }
   if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, terms, comment);
   ChainModel total = model;
   apply_errors(total, errors);

@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 
+#include "calibrated_read_back.hpp"
 #include "urdf_origin.hpp"
 #include "urdf_text_edit.hpp"
 #include "kinegen/core/error_model.hpp"
@@ -65,8 +66,11 @@ std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& 
 }
 
 // The joint terms as a <kinegen_joint_terms> element (URDF tools ignore unknown
-// elements), replacing one written before.
-void set_joint_terms(tinyxml2::XMLElement* robot, const JointTerms& terms, urdf_edit::Edits& edits) {
+// elements), replacing one written before, with the geometry their lever arms
+// are taken on (joint_term_geometry of the arm they were identified on: the
+// origins this file had before the errors were folded in): every reader of the
+// file evaluates them as the calibration did.
+void set_joint_terms(tinyxml2::XMLElement* robot, const ChainModel& model, const JointTerms& terms, urdf_edit::Edits& edits) {
   if (auto* old = robot->FirstChildElement("kinegen_joint_terms")) robot->DeleteChild(old);
   edits.removed_tags.push_back("kinegen_joint_terms");
   if (terms.empty()) return;
@@ -82,20 +86,21 @@ void set_joint_terms(tinyxml2::XMLElement* robot, const JointTerms& terms, urdf_
   set("compliance", terms.compliance);
   set("sine", terms.sine);
   set("cosine", terms.cosine);
+  const ChainModel lever = joint_term_geometry(model);
+  Eigen::VectorXd origins(6 * (lever.dof() + 1));
+  for (int k = 0; k <= lever.dof(); ++k) {
+    const Eigen::Isometry3d& t = k < lever.dof() ? lever.joints[k].before : lever.tool;
+    origins.segment<6>(6 * k) << t.translation(), rpy_of(t.linear());
+  }
+  set("lever", origins);
   robot->InsertEndChild(e);
   edits.appended += tag + "/>\n";
 }
 
-// Whether `text` reads as `total` (the calibrated arm with `terms`); throws
-// RobotFileError when URDF tools refuse it.
-bool reads_back(const std::string& text, const ChainModel& model, const ChainModel& total, const JointTerms& terms) {
-  const ChainModel reread = parse_urdf_text(text, model.source_path);
-  if (joint_term_coefficients(reread.joint_terms, model.dof()) != joint_term_coefficients(terms, model.dof())) return false;
-  const double tolerance = 1e-9 * std::max(1.0, total.reach());
-  for (const Eigen::VectorXd& q : {Eigen::VectorXd(Eigen::VectorXd::Zero(total.dof())), total.lower_limits(), total.upper_limits()}) {
-    if ((numeric::fk(reread, q).matrix() - numeric::fk(total, q).matrix()).cwiseAbs().maxCoeff() > tolerance) return false;
-  }
-  return true;
+// Whether `text` reads as `total` (the calibrated arm with its joint terms);
+// throws RobotFileError when URDF tools refuse it.
+bool reads_back(const std::string& text, const ChainModel& model, const ChainModel& total) {
+  return calibrated_detail::same_calibrated_arm(parse_urdf_text(text, model.source_path), total);
 }
 
 // E_n on a new fixed joint and link after the tip, when no fixed joint follows the last movable one.
@@ -115,6 +120,19 @@ void add_tip_link(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* robot, const
   edits.appended += fmt::format("  <link name=\"{0}\"/>\n  <joint name=\"{0}_joint\" type=\"fixed\">\n    <parent link=\"{1}\"/>\n"
                                 "    <child link=\"{0}\"/>\n    {2}\n  </joint>\n",
                                 link, model.urdf_tip, origin_tag(E));
+}
+
+// Whether the source file, as tinyxml2 prints it unchanged, reads as it did.
+bool survives_round_trip(const ChainModel& model) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(model.source_text.c_str(), model.source_text.size()) != tinyxml2::XML_SUCCESS) return false;
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  try {
+    return calibrated_detail::same_calibrated_arm(parse_urdf_text(printer.CStr(), model.source_path, model.urdf_base, model.urdf_tip), model);
+  } catch (const RobotFileError&) {
+    return false;
+  }
 }
 
 }  // namespace
@@ -158,16 +176,17 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   kinegen->SetAttribute("tip", tip.c_str());
   kinegen->SetAttribute("nominal_hash", nominal_hash_of(model).c_str());  // the arm the errors were identified on
   edits.kinegen_attributes = {{"base", model.urdf_base}, {"tip", tip}, {"nominal_hash", nominal_hash_of(model)}};
-  set_joint_terms(robot, terms, edits);
+  set_joint_terms(robot, model, terms, edits);
   const std::string note = " Calibrated by kinegen: " + comment + ". The identified errors are folded into the origins of the chain's joints. ";
   robot->InsertFirstChild(doc.NewComment(note.c_str()));
   edits.comment = "<!--" + note + "-->";
   ChainModel total = model;
   apply_errors(total, errors);
+  total.joint_terms = terms;
   // The user's file with only these edits; else the document as tinyxml2 prints it.
   if (const auto edited = urdf_edit::apply(model.source_text, edits)) {
     try {
-      if (reads_back(*edited, model, total, terms)) return *edited;
+      if (reads_back(*edited, model, total)) return *edited;
     } catch (const RobotFileError&) {
     }
   }
@@ -176,9 +195,10 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   const std::string text = printer.CStr();
   bool same = false;
   try {
-    same = reads_back(text, model, total, terms);
+    same = reads_back(text, model, total);
   } catch (const RobotFileError& e) {
-    // tinyxml2 reads some malformed XML leniently and then writes it in a form it refuses.
+    // tinyxml2 reads some malformed XML leniently and then writes it in a form it refuses; else the values are to blame.
+    if (survives_round_trip(model)) throw std::logic_error(fmt::format("kinegen: the calibrated URDF for '{}' does not read back ({})", model.name, e.what()));
     throw std::invalid_argument(model.source_path + ": cannot write a calibrated URDF that URDF tools would read the same: the "
                                 "source file's XML does not survive a round trip (" + e.what() + "); check it with check_urdf");
   }

@@ -194,8 +194,9 @@ void expect_entities(const std::string& text, const std::string& path) {
   }
 }
 
-// <kinegen_joint_terms compliance="..." sine="..." cosine="..."/>: one decimal
-// number per joint each, nothing else (a typo must not drop a calibration).
+// <kinegen_joint_terms compliance="..." sine="..." cosine="..." lever="..."/>:
+// one decimal number per joint each, the lever 6(n+1), nothing else (a typo
+// must not drop a calibration).
 void check_joint_terms_element(const tinyxml2::XMLElement* e, const std::string& path) {
   const std::string where = "kinegen_joint_terms";
   if (e->NextSiblingElement("kinegen_joint_terms")) {
@@ -203,11 +204,37 @@ void check_joint_terms_element(const tinyxml2::XMLElement* e, const std::string&
   }
   for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
     const std::string name = a->Name();
-    if (name != "compliance" && name != "sine" && name != "cosine") {
-      throw RobotFileError(path, e->GetLineNum(), 0, where + "." + name, "unknown attribute (expected compliance, sine, cosine)");
+    if (name != "compliance" && name != "sine" && name != "cosine" && name != "lever") {
+      throw RobotFileError(path, e->GetLineNum(), 0, where + "." + name, "unknown attribute (expected compliance, sine, cosine, lever)");
     }
   }
   if (e->FirstChild()) throw RobotFileError(path, e->GetLineNum(), 0, where, "the element takes attributes only, no content");
+}
+
+// lever="x y z roll pitch yaw ...": the nominal chain the terms' lever arms are
+// taken on (JointTerms::lever), each movable joint's origin in the frame of the
+// movable joint before it (the fixed joints between composed), then the tip's
+// (m, rad), as kinegen's calibrated URDF writes it (calibrated_file.hpp).
+void read_lever(const tinyxml2::XMLElement* e, const std::string& path, ChainModel& model) {
+  const char* text = e->Attribute("lever");
+  if (!text) return;
+  const std::string key = "kinegen_joint_terms.lever";
+  std::istringstream in(text);
+  std::vector<double> v;
+  for (std::string word; in >> word;) {
+    char* end = nullptr;
+    v.push_back(std::strtod(word.c_str(), &end));
+    if (*end != '\0' || !std::isfinite(v.back()) || std::abs(v.back()) > limits::kMaxLengthMetres) {
+      throw RobotFileError(path, e->GetLineNum(), 0, key, "'" + word + "' is not a number in range");
+    }
+  }
+  if (v.size() != 6 * (model.joints.size() + 1)) {
+    throw RobotFileError(path, e->GetLineNum(), 0, key, fmt::format("expected {} numbers (x y z roll pitch yaw of each of the {} "
+                                                                    "joints and of the tip), got {}", 6 * (model.dof() + 1), model.dof(), v.size()));
+  }
+  for (std::size_t k = 0; k < v.size(); k += 6) {
+    model.joint_terms.lever.push_back(xyz_rpy({v[k], v[k + 1], v[k + 2]}, {v[k + 3], v[k + 4], v[k + 5]}));
+  }
 }
 
 void read_joint_terms(const tinyxml2::XMLElement* robot, const std::string& path, ChainModel& model) {
@@ -242,6 +269,7 @@ void read_joint_terms(const tinyxml2::XMLElement* robot, const std::string& path
   read("sine", model.joint_terms.sine);
   read("cosine", model.joint_terms.cosine);
   model.joint_terms.source_line = e->GetLineNum();
+  read_lever(e, path, model);
 }
 
 // A '<' followed by a blank starts no tag: tinyxml2 reads one anyway,

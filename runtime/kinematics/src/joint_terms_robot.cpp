@@ -11,16 +11,6 @@
 
 namespace kinegen {
 
-ChainModel joint_term_geometry(ChainModel m) {
-  if (m.errors.size() != error_parameter_count(m.dof())) return m;
-  for (int k = 0; k <= m.dof(); ++k) {
-    Eigen::Isometry3d& frame = k == 0 ? m.base : m.joints[k - 1].after;
-    frame = frame * error_isometry(m.errors.data() + kErrorsPerFrame * k).inverse();
-  }
-  m.errors.resize(0);
-  return m;
-}
-
 std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const JointTerms& terms,
                                                 const Eigen::VectorXd& q_eff) {
   Eigen::VectorXd q = q_eff;
@@ -62,9 +52,11 @@ class JointTermsRobot final : public Robot {
   JointTermsRobot(std::unique_ptr<Robot> inner, const JointTerms& terms)
       : inner_(std::move(inner)), model_(inner_->model()), lever_(joint_term_geometry(model_)) {
     model_.joint_terms = terms;
+    if (terms.lever.empty()) model_.joint_terms.lever = inner_->model().joint_terms.lever;  // the lever_ it applies
   }
   const ChainModel& model() const override { return model_; }
   const char* backend() const override { return inner_->backend(); }
+  const JointTerms* applied_terms() const override { return &model_.joint_terms; }
   Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override { return inner_->fk(effective(q)); }
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override {
     return inner_->jacobian(effective(q)) * chain_rule(q);
@@ -124,6 +116,15 @@ std::optional<std::vector<IkSolution>> JointTermsRobot::analytic_ik(const Eigen:
 }
 
 }  // namespace
+
+Eigen::VectorXd joints_with_terms(const Robot& robot, const JointTerms& extra, const Eigen::VectorXd& q) {
+  const JointTerms* own = robot.applied_terms();
+  const ChainModel& m = robot.model();
+  if (extra.empty() || q.size() != m.dof()) return q;
+  if (!own || own->empty()) return effective_joints(m, extra, q);
+  const Eigen::VectorXd moved = effective_joints(m, joint_terms_sum(*own, extra, m.dof()), q);
+  return commanded_joints(m, *own, moved).value_or(effective_joints(m, extra, q));
+}
 
 std::unique_ptr<Robot> with_joint_terms(std::unique_ptr<Robot> robot, const JointTerms& terms) {
   if (!robot || terms.empty()) return robot;

@@ -81,6 +81,12 @@ inline constexpr const char* kIkPreferenceWords = "elbow_up, elbow_down, wrist_n
 // (kinematics/joint_terms.hpp). Each vector has one entry per joint, or none.
 struct JointTerms {
   Eigen::VectorXd compliance, sine, cosine;
+  // The nominal chain the lever arms of tau are taken on (kinematics'
+  // joint_term_geometry), where the file records it: a calibrated URDF folds
+  // its errors into the joint origins, so it keeps the nominal ones in
+  // <kinegen_joint_terms> (each joint's `before`, then the tool: n + 1).
+  // Empty: the chain's own geometry with its `errors` taken out.
+  std::vector<Eigen::Isometry3d> lever;
   int source_line = 0;  // where a robot file gives them (0: not from a file)
   bool empty() const { return compliance.size() == 0 && sine.size() == 0 && cosine.size() == 0; }
 };

@@ -24,6 +24,7 @@ class GeneratedRobot final : public Robot {
       : model_(std::move(model)), kernels_(kernels) {}
   const ChainModel& model() const override { return model_; }
   const char* backend() const override { return "generated"; }
+  const JointTerms* applied_terms() const override { return Generated::kJointTerms ? &model_.joint_terms : nullptr; }
   Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override {
     return to_isometry(Generated::template fk<double>(joints(q)));
   }

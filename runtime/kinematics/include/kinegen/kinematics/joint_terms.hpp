@@ -24,7 +24,9 @@
 
 namespace kinegen {
 
-// delta(q) = B(q) c with c = [compliance; sine; cosine]: B is n x 3n.
+// delta(q) = B(q) c with c = [compliance; sine; cosine]: B is n x 3n, its
+// torques taken on joint_term_geometry(model) (whatever model is given: the
+// nominal, a calibrated one, a robot with terms).
 Eigen::MatrixXd joint_term_basis(const ChainModel& model, const Eigen::VectorXd& q);
 
 // The 3n coefficients of `terms` (zeros where a vector is empty), and back.
@@ -32,12 +34,15 @@ Eigen::VectorXd joint_term_coefficients(const JointTerms& terms, int dof);
 JointTerms joint_terms_of(const Eigen::VectorXd& coefficients, int dof);
 // "compliance_2", "sine_1", ...: coefficient `index` of that vector (joints from 1).
 std::string joint_term_coefficient_name(int index, int dof);
-// Coefficient by coefficient a + b (terms identified through a robot that already applies a).
+// Coefficient by coefficient a + b (terms identified through a robot that already applies a), on a's lever (else b's).
 JointTerms joint_terms_sum(const JointTerms& a, const JointTerms& b, int dof);
 
 // The geometry the terms' lever arms are taken on: the nominal arm, as in the
-// identification (a calibrated file's errors, folded into its frames, taken out).
-// Generated code (kinegen-gen) derives the terms on it too.
+// identification (a calibrated file's errors, folded into its frames, taken
+// out; a calibrated URDF's recorded nominal origins, JointTerms::lever, put
+// back), without a lever of its own. Every evaluation of the terms (the
+// calibration, the robot with terms, IK, generated code from kinegen-gen)
+// takes them on it, so a calibrated file reads back as the fitted arm.
 ChainModel joint_term_geometry(ChainModel model);
 
 // q + delta(q) for the terms (q itself when there are none).
@@ -56,6 +61,14 @@ std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const J
 std::vector<IkSolution> commanded_solutions(const Robot& robot, const ChainModel& lever, const JointTerms& terms,
                                             const std::vector<IkSolution>& effective, const Eigen::Isometry3d& target,
                                             double tolerance);
+
+// The joints to evaluate `robot` at so that its arm moves as q + delta(q),
+// delta of its own applied terms (Robot::applied_terms) plus `extra`, their
+// sum, as the robot's calibrated file holds them: q + delta_extra(q) for a
+// robot that applies none, else the commanded joints of its own terms that
+// reach q + delta_sum(q) (commanded_joints; to first order when that does not
+// converge). What a calibration of a robot with terms identifies on top of them.
+Eigen::VectorXd joints_with_terms(const Robot& robot, const JointTerms& extra, const Eigen::VectorXd& q);
 
 // The robot with joint terms applied (its model() carries them): every
 // evaluation at q is the inner robot's at q + delta(q); the Jacobians carry

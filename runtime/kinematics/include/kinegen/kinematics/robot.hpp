@@ -56,6 +56,11 @@ class Robot {
   }
   // The closed form analytic_ik uses ("spherical wrist", "three parallel axes", "general 6R"), or "".
   virtual std::string_view analytic_ik_method() const { return {}; }
+  // The non-geometric joint terms this robot applies to every evaluation
+  // (model().joint_terms: a robot with_joint_terms, generated code with
+  // terms), or nullptr when it applies none (the numeric reference evaluates
+  // its model's geometry alone).
+  virtual const JointTerms* applied_terms() const { return nullptr; }
 };
 
 // The numeric reference for a model.
