@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "kinegen/core/atomic_file.hpp"
-#include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/pipelines/arm_cameras.hpp"
 #include "kinegen/report/camera_report.hpp"
@@ -185,14 +185,19 @@ CameraInputs camera_inputs(const ArmCameraOptions& o) {
   return in;
 }
 
-// The calibrated robot (`source` says what it came from) and the camera file with the identified A_C,
-// after the report (written whole or not at all, before the files checked writable above).
-void write_outputs(CameraInputs& in, const ArmCameraOptions& o, const CameraArmCalibration& c, const std::string& source) {
-  if (!o.out.empty()) {
-    write_file_atomically(o.out, calibrated_robot_text(in.robot->model(), c.arm.errors, c.arm.joint_terms,
-                                                       fmt::format("{}, reprojection RMS {:.4g} -> {:.4g} px", source,
-                                                                   c.rms_before_px, c.rms_after_px)));
-  }
+// The calibrated robot file (`source` says what it came from), checked to reproduce the fit at the
+// configurations `rows` before anything is written (calibrated_output.hpp); empty without --out.
+std::string calibrated_text(const CameraInputs& in, const ArmCameraOptions& o, const CameraArmCalibration& c,
+                            const std::vector<Eigen::VectorXd>& rows, const std::string& source) {
+  if (o.out.empty()) return "";
+  return calibrated_file_text(*in.robot, c.arm, rows, o.out,
+                              fmt::format("{}, reprojection RMS {:.4g} -> {:.4g} px", source, c.rms_before_px, c.rms_after_px));
+}
+
+// The calibrated robot (its checked `text`) and the camera file with the identified A_C, after the
+// report (written whole or not at all, before the files checked writable above).
+void write_outputs(CameraInputs& in, const ArmCameraOptions& o, const CameraArmCalibration& c, const std::string& text) {
+  if (!o.out.empty()) write_file_atomically(o.out, text);
   in.rig.has_tool_from_left = true;
   in.rig.tool_from_left = c.tool_from_camera;
   kv::write_camera_file(in.cameras_file, kv::in_length_unit(in.rig, in.file_unit));  // the file keeps its unit
@@ -226,8 +231,12 @@ int run(const ArmCameraOptions& given) {
     for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
     throw UsageError(std::string(e.what()) + (missing.empty() ? "" : " (no board in: " + names + ")"));
   }
+  std::vector<Eigen::VectorXd> rows;
+  for (const auto& p : poses) rows.push_back(p.q);
+  for (const TargetTouch& t : touches) rows.push_back(t.q);
+  const std::string text = calibrated_text(in, o, r.calibration, rows, fmt::format("{} camera views ({})", r.views, o.images));
   if (!o.report.empty()) write_report(*in.robot, r, poses, left_files, right_files, missing, o, touches.size());
-  write_outputs(in, o, r.calibration, fmt::format("{} camera views ({})", r.views, o.images));
+  write_outputs(in, o, r.calibration, text);
   print(model, r, missing, o, in.cameras_file);
   return 0;
 }
@@ -288,6 +297,10 @@ int run_features(const ArmCameraOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--features: ") + e.what());
   }
+  std::vector<Eigen::VectorXd> rows;
+  for (const auto& p : poses) rows.push_back(p.q);
+  const std::string text = calibrated_text(
+      in, o, r.calibration, rows, fmt::format("{} camera views of {} natural features ({})", r.views, r.features, o.images));
   auto name = [&](std::size_t i) { return i % 2 == 0 ? left_files[i / 2] : right_files[i / 2]; };
   for (std::size_t i : r.unmatched) unmatched.push_back(name(i));
   if (!o.report.empty()) {
@@ -303,7 +316,7 @@ int run_features(const ArmCameraOptions& o) {
       std::cerr << "warning: report: " << note << "\n";
     }
   }
-  write_outputs(in, o, r.calibration, fmt::format("{} camera views of {} natural features ({})", r.views, r.features, o.images));
+  write_outputs(in, o, r.calibration, text);
   print_features(model, r, unmatched, o, in.cameras_file);
   return 0;
 }

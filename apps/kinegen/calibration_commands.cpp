@@ -11,6 +11,7 @@
 #include "point_commands.hpp"
 #include "sensor_frame_commands.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/solver.hpp"
@@ -31,6 +32,10 @@ void check_output_kind(const ChainModel& model, const std::string& out, const ch
   const bool urdf_out = is_urdf_path(out);
   if (!out.empty() && !model.urdf_tip.empty() && !urdf_out) {
     throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a URDF, so its calibrated file is a URDF: name it *.urdf, not '" + out + "'");
+  }
+  if (!out.empty() && model.urdf_tip.empty() && urdf_out) {
+    throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a YAML file, so its calibrated file is YAML "
+                     "(every command reads a *.urdf file as a URDF): name it *.yaml, not '" + out + "'");
   }
 }
 
@@ -201,6 +206,11 @@ int run_calibrate(const CalibrateOptions& o) {
   if (!o.validation.empty() && o.report.empty()) throw UsageError("--validation: only with --report");
   const CalibrationResult r = calibrate(*robot, m, options);
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  // Checked to reproduce the fit on these rows before anything is written.
+  const std::string text = o.out.empty() ? "" : calibrated_file_text(
+      *robot, r, m.q, o.out,
+      fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(), to_string(m.kind),
+                  sources, to_string(o.method), to_string(o.loss), r.rms_before, r.rms_after, to_string(model.length_unit)));
   if (!o.report.empty()) {
     report::CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(o.method), to_string(o.loss)),
                                    validation ? &*validation : nullptr, o.validation, warnings};
@@ -208,14 +218,7 @@ int run_calibrate(const CalibrateOptions& o) {
       std::cerr << "warning: report: " << missing << "\n";
     }
   }
-  if (!o.out.empty()) {
-    const std::string text = calibrated_robot_text(
-        model, r.errors, r.joint_terms,
-        fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(),
-                    to_string(m.kind), sources, to_string(o.method), to_string(o.loss), r.rms_before, r.rms_after,
-                    to_string(model.length_unit)));
-    write_file_atomically(o.out, text);
-  }
+  if (!o.out.empty()) write_file_atomically(o.out, text);
   print_calibration(model, o, m, r, warnings);
   return 0;
 }

@@ -6,10 +6,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/core/atomic_file.hpp"
-#include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "arguments.hpp"
@@ -141,6 +141,10 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
   check_writable({out});
   const PointCalibration c = solve(robot, contacts, distances, in);
   const PointEvaluation after = evaluate_points(robot, c.arm.errors, contacts, distances);
+  // Checked to reproduce the fit on the contacts before anything is written.
+  const std::string text = out.empty() ? "" : calibrated_file_text(robot, c.arm, contacts.q, out,
+      fmt::format("{} contacts at {} fixed points ({}), spread RMS {:.4g} -> {:.4g} {}", contacts.size(), contacts.names.size(),
+                  in.points, c.arm.rms_before, c.arm.rms_after, to_string(model.length_unit)));
   if (!report.empty()) {
     std::vector<std::string> notes = {
         fmt::format("no instrument: {} contacts at {} fixed points of unknown position; each row's 'measured' position is its "
@@ -159,12 +163,7 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
       std::cerr << "warning: report: " << missing << "\n";
     }
   }
-  if (!out.empty()) {
-    write_file_atomically(out, calibrated_robot_text(model, c.arm.errors, c.arm.joint_terms,
-                                                     fmt::format("{} contacts at {} fixed points ({}), spread RMS {:.4g} -> {:.4g} {}",
-                                                                 contacts.size(), contacts.names.size(), in.points,
-                                                                 c.arm.rms_before, c.arm.rms_after, to_string(model.length_unit))));
-  }
+  if (!out.empty()) write_file_atomically(out, text);
   if (!as_json) {
     print(model, contacts, distances, c, after, out);
     if (!report.empty()) std::cout << "report written to " << report << "/report.html\n";

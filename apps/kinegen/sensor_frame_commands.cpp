@@ -10,10 +10,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/yaml_reader.hpp"
-#include "kinegen/io/calibrated_file.hpp"
 
 namespace kinegen::cli {
 
@@ -121,6 +121,20 @@ std::string joint_terms_text(const CalibrationResult& r) {
   lines("compliance", r.joint_terms.compliance, r.joint_terms_stddev.compliance);
   lines("sine", r.joint_terms.sine, r.joint_terms_stddev.sine);
   lines("cosine", r.joint_terms.cosine, r.joint_terms_stddev.cosine);
+  // One line per reason: the terms it left out.
+  for (std::size_t i = 0; i < r.terms_eliminated.size(); ++i) {
+    const TermElimination& e = r.terms_eliminated[i];
+    bool first = true;
+    for (std::size_t j = 0; j < i && first; ++j) first = r.terms_eliminated[j].rule != e.rule;
+    if (!first) continue;
+    std::string names;
+    for (const TermElimination& o : r.terms_eliminated) {
+      if (o.rule != e.rule) continue;
+      names += (names.empty() ? "" : ", ") + o.name;
+      if (o.rule == "undetermined") names += fmt::format(" ({:.3g} +- {:.3g})", o.estimate, o.stddev);
+    }
+    text += fmt::format("  terms left out ({}: {}): {}\n", e.rule, e.explanation, names);
+  }
   return text;
 }
 
@@ -148,6 +162,10 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   std::vector<Measurements> in_world;
   for (std::size_t s = 0; s < series.size(); ++s) in_world.push_back(to_world(series[s], c.frames[s].world_from_sensor));
   const Measurements world = joined(in_world);
+  std::vector<Eigen::VectorXd> rows;  // the file is checked to reproduce the fit on them before anything is written
+  for (const Measurements& m : series) rows.insert(rows.end(), m.q.begin(), m.q.end());
+  const std::string text = o.out.empty() ? "" : calibrated_file_text(robot, c.arm, rows, o.out,
+      fmt::format("{} series in the sensor's frame, residual RMS {:.4g} {}", series.size(), c.arm.rms_after, to_string(model.length_unit)));
   if (!o.report.empty()) {
     if (validation) validation = to_world(*validation, c.frames.front().world_from_sensor);
     std::string sources;
@@ -159,11 +177,7 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
       std::cerr << "warning: report: " << missing << "\n";
     }
   }
-  if (!o.out.empty()) {
-    write_file_atomically(o.out, calibrated_robot_text(model, c.arm.errors, c.arm.joint_terms,
-                                                       fmt::format("{} series in the sensor's frame, residual RMS {:.4g} {}",
-                                                                   series.size(), c.arm.rms_after, to_string(model.length_unit))));
-  }
+  if (!o.out.empty()) write_file_atomically(o.out, text);
   if (!o.frames_out.empty()) write_file_atomically(o.frames_out, frames_text(model, o.files, c));
   print(model, o.files, c, as_json);
   if (!as_json && !o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";

@@ -41,6 +41,18 @@ ArmCost::ArmCost(const Robot& robot, const Measurements& m, std::size_t k, const
   mutable_parameter_block_sizes()->push_back(static_cast<int>(kept.size()));
   if (frame_size_ > 0) mutable_parameter_block_sizes()->push_back(frame_size_);
   if (basis_.cols() > 0) mutable_parameter_block_sizes()->push_back(static_cast<int>(basis_.cols()));
+  const JointTerms* own = robot.applied_terms();
+  if (basis_.cols() > 0 && own && !own->empty()) own_ = effective_joints(robot.model(), *own, m.q[k]) - m.q[k];
+}
+
+// q + basis c, the robot's own terms' deflection at q added: the joints at
+// which the robot, applying its own terms, moves so (joints_with_terms).
+Eigen::VectorXd ArmCost::joints(const double* terms) const {
+  Eigen::VectorXd q = m_.q[k_];
+  if (basis_.cols() == 0) return q;
+  q += basis_ * Eigen::Map<const Eigen::VectorXd>(terms, basis_.cols());
+  if (own_.size() == 0) return q;
+  return commanded_joints(robot_.model(), *robot_.applied_terms(), q + own_).value_or(q);
 }
 
 Eigen::Isometry3d ArmCost::frame(const FrameParameters& s) const {
@@ -56,8 +68,7 @@ bool ArmCost::Evaluate(double const* const* parameters, double* residuals, doubl
   const int unused = 6 - frame_size_;  // a fixed point is the frame's translation: its last three parameters
   if (frame_size_ > 0) s.tail(frame_size_) = Eigen::Map<const Eigen::VectorXd>(parameters[1], frame_size_);
   const int terms_block = frame_size_ > 0 ? 2 : 1;
-  Eigen::VectorXd q = m_.q[k_];
-  if (basis_.cols() > 0) q += basis_ * Eigen::Map<const Eigen::VectorXd>(parameters[terms_block], basis_.cols());
+  const Eigen::VectorXd q = joints(basis_.cols() > 0 ? parameters[terms_block] : nullptr);
   const double reach = robot_.model().reach();
   const Eigen::Isometry3d T = robot_.fk_errors(q, eps);
   const Eigen::VectorXd w = row_weights(m_, k_, reach);
@@ -175,12 +186,12 @@ double robust_sigma(const Eigen::VectorXd& r) {
   return 1.4826 * magnitudes[magnitudes.size() / 2];
 }
 
-void note_termination(Termination termination, const std::string& message, CalibrationResult& result) {
+void note_termination(Termination termination, const std::string& message, CalibrationResult& result, const std::string& solve) {
   if (termination == Termination::Converged) return;
+  if (termination == Termination::Failure) throw CalibrationFailure(solve + " failed (" + message + "): no calibration");
   result.termination = termination;
   result.termination_message = message;
-  result.warnings.push_back("the Levenberg-Marquardt solve did not converge (" + message +
-                            "); the result may not be the least-squares optimum");
+  result.warnings.push_back(solve + " did not converge (" + message + "); the result may not be the least-squares optimum");
 }
 
 // The stacked weighted residuals and Jacobian (columns [geometric; frames; terms]) at the solution.
@@ -216,14 +227,17 @@ void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& 
     cost->Evaluate(parameters, &r[rows + i], jac);
     for (int c = 0; c < 3; ++c) J(rows + i, g + fs * pd.a + c) += ja[c], J(rows + i, g + fs * pd.b + c) += jb[c];
   }
-  x.sigma = problem.loss == RobustLoss::None ? std::sqrt(r.squaredNorm() / std::max(1, static_cast<int>(r.size()) - p))
+  const int free = p - static_cast<int>(problem.held.size());
+  x.sigma = problem.loss == RobustLoss::None ? std::sqrt(r.squaredNorm() / std::max(1, static_cast<int>(r.size()) - free))
                                              : robust_sigma(r);
   x.information = J.transpose() * J;
   if (!problem.prior.empty()) {  // the prior's rows: w^2 on the diagonal
     const std::vector<int> at = prior_positions(problem, x);
     for (std::size_t i = 0; i < at.size(); ++i) x.information(at[i], at[i]) += problem.prior[i] * problem.prior[i];
   }
+  for (int h : problem.held) x.information.row(h).setZero(), x.information.col(h).setZero(), x.information(h, h) = 1;
   x.covariance = x.sigma * x.sigma * x.information.inverse();
+  for (int h : problem.held) x.covariance.row(h).setZero(), x.covariance.col(h).setZero(), x.information(h, h) = 0;
 }
 
 std::vector<int> prior_positions(const ArmProblem& problem, const ArmSolution& x) {
@@ -270,6 +284,11 @@ SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations
   out.iterations = static_cast<int>(summary.iterations.size());
   out.termination = termination_of(summary.termination_type);
   if (out.termination != Termination::Converged) out.message = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
+  // A solve that ends worse than it started, or not finite, is a failure whatever Ceres says.
+  if (!std::isfinite(summary.final_cost) || summary.final_cost > summary.initial_cost) {
+    out.termination = Termination::Failure;
+    out.message = "its cost went from " + number_text(summary.initial_cost) + " to " + number_text(summary.final_cost);
+  }
   return out;
 }
 
@@ -326,6 +345,14 @@ ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution
   if (!problem.prior.empty()) {
     if (x.geometric.size() > 0) p.AddResidualBlock(new PriorCost(prior_weights(problem, 0)), nullptr, x.geometric.data());
     if (x.terms.size() > 0) p.AddResidualBlock(new PriorCost(prior_weights(problem, 1)), nullptr, x.terms.data());
+  }
+  if (!problem.held.empty()) {
+    for (int h : problem.held) x.geometric[h] = 0;
+    if (problem.held.size() == problem.kept.size()) {
+      p.SetParameterBlockConstant(x.geometric.data());
+    } else {
+      p.SetManifold(x.geometric.data(), new ceres::SubsetManifold(static_cast<int>(problem.kept.size()), problem.held));
+    }
   }
   const SolveOutcome outcome = run_levenberg_marquardt(p, max_iterations);
   x.iterations = outcome.iterations;

@@ -33,8 +33,9 @@ Eigen::MatrixXd selected_basis(const ChainModel& model, const Eigen::VectorXd& q
 // (analytic Jacobian); the frame, when frame_size is 6 (a sensor frame,
 // FrameParameters) or 3 (a fixed point: the frame's translation alone, the
 // measured position 0), by central differences; the joint-term coefficients,
-// when `basis` has columns (the joint values become q + basis c; the arm's
-// Jacobian with its errors, jacobian_at, times the basis).
+// when `basis` has columns (the joint values become q + basis c, on top of the
+// terms the robot applies itself, as joints_with_terms; the arm's Jacobian
+// with its errors, jacobian_at, times the basis).
 class ArmCost final : public ceres::CostFunction {
  public:
   ArmCost(const Robot& robot, const Measurements& m, std::size_t k, const std::vector<int>& kept, int frame_size,
@@ -43,12 +44,14 @@ class ArmCost final : public ceres::CostFunction {
 
  private:
   Eigen::Isometry3d frame(const FrameParameters& s) const;
+  Eigen::VectorXd joints(const double* terms) const;
   const Robot& robot_;
   const Measurements& m_;
   std::size_t k_;
   const std::vector<int>& kept_;
   int frame_size_;
   Eigen::MatrixXd basis_;
+  Eigen::VectorXd own_;  // the deflection of the robot's own terms at q (empty: it applies none, or no basis)
 };
 
 // A known distance between the fixed points of series a and b.
@@ -78,6 +81,9 @@ struct ArmProblem {
   // coefficients: the residual prior[i] x value, in the weighted residuals'
   // unit (empty: none; relevance.hpp chooses it).
   std::vector<double> prior;
+  // Kept parameters (positions in `kept`) held at 0, nominal: constant in the
+  // solve, no variance (what the relevance prior holds at nominal).
+  std::vector<int> held;
   int frame_size() const { return fixed_points ? 3 : free_frames ? 6 : 0; }
 };
 
@@ -94,7 +100,8 @@ struct ArmSolution {
 };
 
 // Runs Ceres' Levenberg-Marquardt (dense QR, silent, tight tolerances) on a
-// problem: the iterations, how it ended, and the solver's message when not converged.
+// problem: the iterations, how it ended, and the solver's message when not
+// converged (Failure also when its cost ends higher than it started or not finite).
 struct SolveOutcome {
   int iterations = 0;
   Termination termination = Termination::Converged;
@@ -137,8 +144,10 @@ void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& 
 std::vector<int> prior_positions(const ArmProblem& problem, const ArmSolution& x);
 // 1.4826 x the median absolute value: a noise level that outliers do not move.
 double robust_sigma(const Eigen::VectorXd& r);
-// Records how a solve ended: a termination other than Converged sets the
-// result's termination and message and adds a warning (never silently returned).
-void note_termination(Termination termination, const std::string& message, CalibrationResult& result);
+// Records how a solve ended (`solve` names it in the message): the iteration
+// limit sets the result's termination and message and adds a warning (never
+// silently returned); a failure throws CalibrationFailure (no calibration).
+void note_termination(Termination termination, const std::string& message, CalibrationResult& result,
+                      const std::string& solve = "the Levenberg-Marquardt solve");
 
 }  // namespace kinegen::calibration_detail

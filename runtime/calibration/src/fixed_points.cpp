@@ -75,18 +75,30 @@ void check_excitation(const ChainModel& model, const PointContacts& contacts, co
 }
 
 // The relevance prior on the least-squares solution x, and what it says: how
-// many parameters the data determine, and which they leave at nominal.
+// many parameters the data determine, and which they leave at nominal. Those
+// are then nominal: the terms left out, the geometric parameters held at 0,
+// the rest solved again (their prior kept), and a term the data still leave
+// undetermined left out too.
 void apply_relevance_prior(const Robot& robot, calibration_detail::ArmProblem& problem, calibration_detail::ArmSolution& x,
                            int max_iterations, CalibrationResult& result) {
   const calibration_detail::Relevance r = calibration_detail::solve_with_relevance_prior(robot, problem, x, max_iterations);
   result.prior = Prior::Relevance;
   result.effective_parameters = r.effective;
   result.prior_parameters = r.determined.size();
-  for (std::size_t i = 0; i < r.determined.size(); ++i) {
+  const std::size_t g = problem.kept.size();
+  for (std::size_t i = r.determined.size(); i-- > 0;) {  // from the last, so that dropping a column keeps the others' places
     if (r.determined[i] >= 0.05) continue;
-    result.held_by_prior.push_back(i < problem.kept.size() ? error_parameter_name(problem.kept[i])
-                                                           : joint_term_coefficient_name(problem.columns[i - problem.kept.size()], robot.model().dof()));
+    const std::string name = i < g ? error_parameter_name(problem.kept[i]) : joint_term_coefficient_name(problem.columns[i - g], robot.model().dof());
+    result.held_by_prior.insert(result.held_by_prior.begin(), name);
+    if (i < g) {
+      problem.held.insert(problem.held.begin(), static_cast<int>(i));
+      continue;
+    }
+    result.terms_eliminated.push_back({name, "held-by-prior", "the contacts determine it less than 5 %: held at nominal by the relevance prior"});
+    calibration_detail::drop_term_column(problem, x, i - g);
   }
+  if (!result.held_by_prior.empty()) x = calibration_detail::solve_arm(robot, problem, x, max_iterations, true);
+  calibration_detail::eliminate_undetermined_terms(robot, problem, x, max_iterations, result);
 }
 
 }  // namespace
@@ -136,10 +148,10 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
   o.max_iterations = std::max(options.max_iterations, 100);
   x = solve_arm(robot, problem, x, o.max_iterations, options.terms == JointTermSet::None);
   if (options.terms != JointTermSet::None) {
-    // The terms with the points and the geometric errors, in one solve.
+    // The terms with the points and the geometric errors, in one solve (with
+    // the prior, it decides which the contacts determine).
     out.arm.iterations = x.iterations;
-    problem.columns = choose_term_columns(robot, problem, x, o, out.arm);
-    x = solve_arm(robot, problem, x, o.max_iterations, true);
+    x = solve_with_terms(robot, problem, x, o, out.arm, options.prior == Prior::None);
   }
   if (options.prior == Prior::Relevance) apply_relevance_prior(robot, problem, x, o.max_iterations, out.arm);
   const std::vector<double> rms = store_solution(robot, problem, x, out.arm);

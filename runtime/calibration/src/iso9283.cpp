@@ -27,7 +27,7 @@ std::vector<RepeatedPose> iso9283_repeated_poses(const Robot& robot, const Eigen
     for (std::size_t k : g.rows) centre += m.position[k];
     centre /= static_cast<double>(g.rows.size());
     g.accuracy_nominal = (centre - robot.fk_errors(g.q, zero).translation()).norm();
-    g.accuracy_calibrated = (centre - robot.fk_errors(effective_joints(robot.model(), terms, g.q), eps).translation()).norm();
+    g.accuracy_calibrated = (centre - robot.fk_errors(joints_with_terms(robot, terms, g.q), eps).translation()).norm();
     std::vector<double> l;
     for (std::size_t k : g.rows) l.push_back((m.position[k] - centre).norm());
     double mean = 0, spread = 0;

@@ -6,8 +6,11 @@
 // by k-fold cross-validation on the fit rows.
 #include "term_selection.hpp"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/codegen/linalg.hpp"
@@ -22,15 +25,20 @@ namespace {
 
 // The term columns of `set` (0 .. 3n) that the measurements can tell from the
 // geometric parameters, from a rigid motion of each free frame (or from each
-// fixed point's position), and from each other: rank-revealing QR of the scaled identification matrix with the term
-// columns appended (unit joint deflections).
-std::vector<int> usable_columns(const Robot& robot, const ArmProblem& problem, JointTermSet set) {
+// fixed point's position), and from each other, and those they cannot (with
+// the reason): the scaled identification matrix on these poses with the term
+// columns appended (unit joint deflections), each column of unit length; the
+// term columns' parts outside the range of the others (which are always
+// identified) must be independent, by rank-revealing QR.
+struct TermColumns {
+  std::vector<int> usable;
+  std::vector<TermElimination> eliminated;
+};
+
+// The set's columns, and the stacked matrix [geometric | frames | terms] of `problem`'s poses.
+Eigen::MatrixXd term_matrix(const Robot& robot, const ArmProblem& problem, const std::vector<int>& columns,
+                            std::vector<bool>& no_effect) {
   const int n = robot.model().dof();
-  std::vector<int> columns;
-  for (int c = 0; c < 3 * n; ++c) {
-    const bool compliance = c < n;
-    if (set == JointTermSet::All || (set == JointTermSet::Compliance) == compliance) columns.push_back(c);
-  }
   const std::vector<int> rigid = {0, 1, 2, 3, 4, 5};  // E_0: a rigid motion in front of the arm
   const int fs = problem.frame_size(), frames = fs > 0 ? static_cast<int>(problem.series.size()) : 0;
   const int g = static_cast<int>(problem.kept.size()) + fs * frames, t = static_cast<int>(columns.size());
@@ -42,7 +50,7 @@ std::vector<int> usable_columns(const Robot& robot, const ArmProblem& problem, J
   // axis through the tool point) deflects nothing: not a term. Nor is a
   // deflection that moves the tool by rounding only (a roll axis through the
   // measured point: its harmonics), however it is scaled.
-  std::vector<bool> vanishes(columns.size(), true);
+  no_effect.assign(columns.size(), true);
   Eigen::VectorXd basis_norm2 = Eigen::VectorXd::Zero(t);
   std::size_t row = 0;
   for (std::size_t s = 0; s < problem.series.size(); ++s) {
@@ -54,26 +62,65 @@ std::vector<int> usable_columns(const Robot& robot, const ArmProblem& problem, J
       A.block(3 * row, g, 3, t) = robot.jacobian(q).topRows(3) * B;
       for (int c = 0; c < t; ++c) {
         const double scale = columns[c] < n ? 1e-9 * std::max(1.0, robot.model().reach()) : 1e-9;
-        if (B.col(c).cwiseAbs().maxCoeff() > scale) vanishes[c] = false;
+        if (B.col(c).cwiseAbs().maxCoeff() > scale) no_effect[c] = false;
         basis_norm2[c] += B.col(c).squaredNorm();
       }
       ++row;
     }
   }
   for (int c = 0; c < t; ++c) {
-    const bool still = A.col(g + c).norm() <= 1e-9 * robot.model().reach() * std::sqrt(basis_norm2[c]);
-    if (vanishes[c] || still) A.col(g + c).setZero();
+    if (A.col(g + c).norm() <= 1e-9 * robot.model().reach() * std::sqrt(basis_norm2[c])) no_effect[c] = true;
   }
   for (int c = 0; c < A.cols(); ++c) A.col(c) /= std::max(A.col(c).norm(), 1e-300);
-  const linalg::PivotedQr qr(A, 1e-7);
-  const std::vector<int> order = qr.column_order();
-  std::vector<int> usable;
-  for (int i = 0; i < qr.rank(); ++i) {
-    const int c = order[i] - g;
-    if (c >= 0 && A.col(g + c).norm() > 0.5) usable.push_back(columns[c]);
+  return A;
+}
+
+TermColumns usable_columns(const Robot& robot, const ArmProblem& problem, JointTermSet set) {
+  const int n = robot.model().dof();
+  std::vector<int> columns;
+  for (int c = 0; c < 3 * n; ++c) {
+    const bool compliance = c < n, prismatic = robot.model().joints[c % n].type == JointType::Prismatic;
+    if (!compliance && prismatic) continue;  // harmonics are for revolute joints
+    if (set == JointTermSet::All || (set == JointTermSet::Compliance) == compliance) columns.push_back(c);
   }
-  std::sort(usable.begin(), usable.end());
-  return usable;
+  std::vector<bool> no_effect;
+  const Eigen::MatrixXd A = term_matrix(robot, problem, columns, no_effect);
+  const int t = static_cast<int>(columns.size()), g = static_cast<int>(A.cols()) - t;
+  // The terms' parts that no combination of the other unknowns makes.
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> others(A.leftCols(g));
+  others.setThreshold(1e-9);
+  Eigen::MatrixXd T = A.rightCols(t);
+  if (g > 0) T -= A.leftCols(g) * others.solve(T);  // the least-squares residual of each term column
+  TermColumns out;
+  std::vector<int> candidates;
+  auto eliminate = [&](int c, const char* rule, const char* why) {
+    out.eliminated.push_back({joint_term_coefficient_name(columns[c], n), rule, why});
+  };
+  for (int c = 0; c < t; ++c) {
+    if (no_effect[c]) {
+      eliminate(c, "no-effect", "on these poses it does not move the measured point (no load about its axis, or an axis through the point)");
+    } else if (T.col(c).norm() < 1e-7) {
+      eliminate(c, "geometric-dependency", "on these poses its effect is one the geometric parameters (and any sensor frames or "
+                                           "fixed points) have, e.g. a constant load: an offset");
+    } else {
+      T.col(c) /= T.col(c).norm();
+      candidates.push_back(c);
+    }
+  }
+  if (candidates.empty()) return out;
+  Eigen::MatrixXd C(T.rows(), candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) C.col(i) = T.col(candidates[i]);
+  const linalg::PivotedQr qr(C, 1e-7);
+  const std::vector<int> order = qr.column_order();
+  for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+    if (i < qr.rank()) {
+      out.usable.push_back(columns[candidates[order[i]]]);
+    } else {
+      eliminate(candidates[order[i]], "term-dependency", "on these poses its effect is a combination of the other terms'");
+    }
+  }
+  std::sort(out.usable.begin(), out.usable.end());
+  return out;
 }
 
 Measurements rows_of(const Measurements& m, int folds, int fold, bool held) {
@@ -136,7 +183,7 @@ std::vector<int> choose_term_columns(const Robot& robot, const ArmProblem& probl
     double best = 0;
     for (JointTermSet set : {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All}) {
       ArmProblem candidate{problem.series, problem.kept, {}, problem.free_frames, problem.fixed_points, problem.distances};
-      if (set != JointTermSet::None) candidate.columns = usable_columns(robot, problem, set);
+      if (set != JointTermSet::None) candidate.columns = usable_columns(robot, problem, set).usable;
       if (set != JointTermSet::None && candidate.columns.empty()) continue;
       const double rms = cross_validated_rms(robot, candidate, start, options);
       result.term_selection.push_back({to_string(set), rms, false});
@@ -149,11 +196,50 @@ std::vector<int> choose_term_columns(const Robot& robot, const ArmProblem& probl
     for (auto& c : result.term_selection) c.chosen = c.name == to_string(chosen);
   }
   if (chosen == JointTermSet::None) return {};
-  std::vector<int> columns = usable_columns(robot, problem, chosen);
-  if (columns.empty()) {
+  TermColumns columns = usable_columns(robot, problem, chosen);
+  result.terms_eliminated.insert(result.terms_eliminated.end(), columns.eliminated.begin(), columns.eliminated.end());
+  if (columns.usable.empty()) {
     result.warnings.push_back(std::string("joint terms '") + to_string(chosen) + "': none is identifiable from these poses");
   }
-  return columns;
+  return columns.usable;
+}
+
+void drop_term_column(ArmProblem& problem, ArmSolution& x, std::size_t i) {
+  if (!problem.prior.empty()) problem.prior.erase(problem.prior.begin() + static_cast<long>(problem.kept.size() + i));
+  problem.columns.erase(problem.columns.begin() + static_cast<long>(i));
+  Eigen::VectorXd terms(x.terms.size() - 1);
+  terms << x.terms.head(i), x.terms.tail(x.terms.size() - 1 - i);
+  x.terms = terms;
+}
+
+void eliminate_undetermined_terms(const Robot& robot, ArmProblem& problem, ArmSolution& x, int max_iterations,
+                                  CalibrationResult& result) {
+  const int n = robot.model().dof();
+  while (!problem.columns.empty()) {
+    const int at = static_cast<int>(problem.kept.size()) + problem.frame_size() * static_cast<int>(x.frames.size());
+    std::size_t worst = 0;
+    double lowest = INFINITY;
+    for (std::size_t i = 0; i < problem.columns.size(); ++i) {
+      const double sd = std::sqrt(x.covariance(at + i, at + i));
+      const double t = std::isfinite(sd) && sd > 0 ? std::abs(x.terms[i]) / sd : std::isfinite(sd) ? INFINITY : 0;
+      if (t < lowest) lowest = t, worst = i;
+    }
+    if (lowest >= kTermSignificance) return;
+    char why[120];
+    std::snprintf(why, sizeof why, "fewer than %.0f standard deviations from 0: the data do not determine it", kTermSignificance);
+    result.terms_eliminated.push_back({joint_term_coefficient_name(problem.columns[worst], n), "undetermined", why, x.terms[worst],
+                                       std::sqrt(x.covariance(at + worst, at + worst))});
+    drop_term_column(problem, x, worst);
+    x = solve_arm(robot, problem, x, max_iterations, true);
+  }
+}
+
+ArmSolution solve_with_terms(const Robot& robot, ArmProblem& problem, const ArmSolution& start, const CalibrationOptions& options,
+                             CalibrationResult& result, bool test_terms) {
+  problem.columns = choose_term_columns(robot, problem, start, options, result);
+  ArmSolution x = solve_arm(robot, problem, start, options.max_iterations, true);
+  if (test_terms) eliminate_undetermined_terms(robot, problem, x, options.max_iterations, result);
+  return x;
 }
 
 std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x,
@@ -194,9 +280,9 @@ void calibration_detail::add_joint_terms(const Robot& robot, const Measurements&
   ArmSolution start;
   start.geometric.resize(problem.kept.size());
   for (std::size_t i = 0; i < problem.kept.size(); ++i) start.geometric[i] = result.errors[problem.kept[i]];
-  problem.columns = choose_term_columns(robot, problem, start, options, result);
-  if (problem.columns.empty()) return;
-  store_solution(robot, problem, solve_arm(robot, problem, start, options.max_iterations, true), result);
+  const ArmSolution x = solve_with_terms(robot, problem, start, options, result, true);
+  if (problem.columns.empty()) return;  // the geometric solution stands
+  store_solution(robot, problem, x, result);
 }
 
 }  // namespace kinegen

@@ -30,7 +30,7 @@ Eigen::Vector2d residual_levels(const Robot& robot, const std::vector<Measuremen
     const Measurements& m = series[s];
     const Eigen::Isometry3d S = frames.empty() ? Eigen::Isometry3d::Identity() : frames[s];
     for (std::size_t k = 0; k < m.size(); ++k, ++rows) {
-      const Eigen::Isometry3d T = robot.fk_errors(effective_joints(robot.model(), terms, m.q[k]), eps);
+      const Eigen::Isometry3d T = robot.fk_errors(joints_with_terms(robot, terms, m.q[k]), eps);
       const Eigen::VectorXd r = residual(T, m, k, reach, S);  // rotation rows scaled by the reach
       position += r.head<3>().squaredNorm();
       rotation += r.tail<3>().squaredNorm() / (reach * reach);

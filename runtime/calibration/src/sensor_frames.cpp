@@ -111,8 +111,7 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
   if (options.terms != JointTermSet::None) {
     // The terms with the frames and the geometric errors, in one solve.
     out.arm.iterations = x.iterations;
-    problem.columns = choose_term_columns(robot, problem, x, o, out.arm);
-    x = solve_arm(robot, problem, x, o.max_iterations, true);
+    x = solve_with_terms(robot, problem, x, o, out.arm, true);
   }
   add_frames(robot, problem, x, store_solution(robot, problem, x, out.arm), out);
   return out;

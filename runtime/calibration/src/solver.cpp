@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "kinegen/codegen/linalg.hpp"
 #include "kinegen/codegen/so3.hpp"
@@ -167,14 +168,28 @@ void solve_linear(const Robot& robot, const Measurements& m, const CalibrationOp
     G.middleRows(rows * k, rows) = calibration_detail::row_weights(m, k, robot.model().reach()).asDiagonal() * G.middleRows(rows * k, rows);
   }
   const linalg::PivotedQr qr(G);
-  for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
+  const double start = stacked_residual(robot, m, eps).squaredNorm();
+  bool converged = false;
+  for (result.iterations = 0; result.iterations < options.max_iterations && !converged && eps.allFinite();) {
+    ++result.iterations;
     const Eigen::VectorXd step = qr.solve(-stacked_residual(robot, m, eps));
     for (int c = 0; c < p; ++c) eps[kept[c]] += step[c];
-    if (step.norm() <= 1e-13 * (1 + eps.norm())) return;
+    converged = step.norm() <= 1e-13 * (1 + eps.norm());
   }
-  result.iterations = options.max_iterations;
-  calibration_detail::note_termination(Termination::IterationLimit, "the linear iteration did not converge in " +
-                                       std::to_string(options.max_iterations) + " iterations", result);
+  // Its matrix is the nominal arm's: far from the arm it can step away from the fit, never to be written.
+  const double end = stacked_residual(robot, m, eps).squaredNorm();
+  if (!std::isfinite(end) || end > start) {
+    char numbers[160];
+    std::snprintf(numbers, sizeof numbers, "%.4g to %.4g %s in %d iterations", position_rms(robot, m, Eigen::VectorXd::Zero(eps.size())),
+                  position_rms(robot, m, eps), to_string(robot.model().length_unit), result.iterations);
+    throw CalibrationFailure(std::string("the linear iteration (method linear) diverged: the position residual RMS went from ") +
+                             numbers + " (its identification matrix is the nominal arm's, too far from this one): no "
+                             "calibration; method lm (Levenberg-Marquardt) solves it");
+  }
+  if (!converged) {
+    calibration_detail::note_termination(Termination::IterationLimit, "no convergence in " + std::to_string(options.max_iterations) +
+                                         " iterations", result, "the linear iteration (method linear)");
+  }
 }
 
 // Levenberg-Marquardt on the one arm problem (arm_problem.hpp), the kept
@@ -243,6 +258,10 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   arm_statistics(robot, problem, x);
   result.errors = eps;
   result.rms_after = position_rms(robot, m, eps);
+  if (!std::isfinite(result.rms_after)) {
+    throw CalibrationFailure(std::string("the ") + (options.method == CalibrationMethod::Linear ? "linear iteration" : "Levenberg-Marquardt solve") +
+                             " ended with a residual that is not finite: no calibration");
+  }
   result.sigma = x.sigma;
   result.covariance = x.covariance;
   result.stddev = Eigen::VectorXd::Zero(result.errors.size());
@@ -255,7 +274,7 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
 ErrorStatistics position_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m, const JointTerms& terms) {
   std::vector<double> d;
   for (std::size_t k = 0; k < m.size(); ++k) {
-    const Eigen::VectorXd q = effective_joints(robot.model(), terms, m.q[k]);
+    const Eigen::VectorXd q = joints_with_terms(robot, terms, m.q[k]);
     d.push_back((robot.fk_errors(q, eps).translation() - m.position[k]).norm());
   }
   ErrorStatistics s;

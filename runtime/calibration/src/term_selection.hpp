@@ -19,6 +19,24 @@ namespace kinegen::calibration_detail {
 std::vector<int> choose_term_columns(const Robot& robot, const ArmProblem& problem, const ArmSolution& start,
                                      const CalibrationOptions& options, CalibrationResult& result);
 
+// Removes term column i of `problem` (and its value in x, its prior entry).
+void drop_term_column(ArmProblem& problem, ArmSolution& x, std::size_t i);
+
+// Leaves out, one at a time (re-solving after each), the term column the data
+// determine least while its estimate is fewer than kTermSignificance standard
+// deviations from 0 (or its deviation is not finite), each named in
+// result.terms_eliminated. x: a solution of `problem` with statistics (its
+// prior, if any, loses the column's entry too).
+void eliminate_undetermined_terms(const Robot& robot, ArmProblem& problem, ArmSolution& x, int max_iterations,
+                                  CalibrationResult& result);
+
+// The terms of options.terms (choose_term_columns into problem.columns)
+// identified with the rest of `problem` from `start`, in one solve with
+// statistics; with `test_terms`, the undetermined ones then left out
+// (eliminate_undetermined_terms). No columns: start re-solved.
+ArmSolution solve_with_terms(const Robot& robot, ArmProblem& problem, const ArmSolution& start, const CalibrationOptions& options,
+                             CalibrationResult& result, bool test_terms);
+
 // result's errors, covariance, standard deviations, sigma, joint terms and
 // position RMS (every series through its frame) from a solve with statistics;
 // returns each series' position RMS.

@@ -46,7 +46,7 @@ PoseErrors pose_errors(const Robot& robot, const Eigen::VectorXd& eps, const Joi
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(eps.size());
   for (std::size_t k = 0; k < m.size(); ++k) {
     e.before.push_back((robot.fk_errors(m.q[k], zero).translation() - m.position[k]).norm());
-    const Eigen::VectorXd q = effective_joints(robot.model(), terms, m.q[k]);
+    const Eigen::VectorXd q = joints_with_terms(robot, terms, m.q[k]);
     e.after.push_back((robot.fk_errors(q, eps).translation() - m.position[k]).norm());
   }
   return e;
@@ -179,7 +179,12 @@ json joint_terms_json(const CalibrationResult& r) {
   auto vector = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
   const JointTerms& t = r.joint_terms;
   const JointTerms& s = r.joint_terms_stddev;
-  return {{"cross_validation", selection},
+  json eliminated = json::array();
+  for (const TermElimination& e : r.terms_eliminated) {
+    eliminated.push_back({{"name", e.name}, {"rule", e.rule}, {"explanation", e.explanation}});
+    if (e.rule == "undetermined") eliminated.back()["estimate"] = e.estimate, eliminated.back()["stddev"] = e.stddev;
+  }
+  return {{"cross_validation", selection}, {"eliminated", eliminated},
           {"compliance", vector(t.compliance)}, {"compliance_stddev", vector(s.compliance)},
           {"sine", vector(t.sine)}, {"sine_stddev", vector(s.sine)},
           {"cosine", vector(t.cosine)}, {"cosine_stddev", vector(s.cosine)}};

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,16 @@ enum class CalibrationKind { Instrument, SensorFrames, FixedPoints, Cameras };
 // iteration limit, or failed (a residual that cannot be evaluated, a solver failure).
 enum class Termination { Converged, IterationLimit, Failure };
 
+// A calibration that cannot be delivered (a std::runtime_error: the CLI's exit
+// 1): a solve whose objective ended worse than it started or not finite (a
+// diverged linear iteration, a failed Levenberg-Marquardt solve), or a
+// calibrated file that would not reproduce the fit. what() names the method
+// that ran and the numbers. No result is returned, nothing is to be written.
+class CalibrationFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct CalibrationOptions {
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
@@ -75,6 +86,22 @@ struct TermCandidate {
   bool chosen = false;
 };
 
+// A joint-term coefficient (joint_term_coefficient_name) a calibration left
+// out, and why (`rule`, then a sentence): "no-effect" (on these poses it does
+// not move the measured point), "geometric-dependency" (its effect is one the
+// geometric parameters, sensor frames or fixed points have, e.g. a constant
+// load: an offset), "term-dependency" (a combination of the other terms'),
+// "undetermined" (the data leave it within kTermSignificance standard
+// deviations of 0), "held-by-prior" (the relevance prior holds it at nominal).
+// It is 0 in the result and not written.
+struct TermElimination {
+  std::string name, rule, explanation;
+  double estimate = 0, stddev = 0;  // "undetermined": the values it was left out at
+};
+// A joint term is kept only when its estimate is at least this many of its
+// standard deviations from 0 (a two-sided test at about 95 %).
+inline constexpr double kTermSignificance = 2.0;
+
 struct CalibrationResult {
   IdentifiabilityReport identifiability;  // which parameters were estimated
   Eigen::VectorXd errors;                  // all 6(n+1); eliminated ones 0
@@ -90,6 +117,7 @@ struct CalibrationResult {
   JointTerms joint_terms;              // identified non-geometric terms (empty without)
   JointTerms joint_terms_stddev;       // their standard deviations
   std::vector<TermCandidate> term_selection;  // the cross-validation, with JointTermSet::Auto
+  std::vector<TermElimination> terms_eliminated;  // of the set asked for (or chosen), those left out
   // PoseWeights::Estimated: the per-coordinate residual levels that weighted the
   // rows, position (length unit) and rotation (rad); 0 when not estimated.
   double estimated_position_sigma = 0, estimated_rotation_sigma = 0;

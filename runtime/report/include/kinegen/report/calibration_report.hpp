@@ -25,8 +25,9 @@ struct CalibrationReport {
   double repeat_tolerance = 1e-4;
 };
 
-// The joint terms of a calibration as JSON (the cross-validation, coefficients
-// and standard deviations): report.json's "joint_terms" and the CLI's output.
+// The joint terms of a calibration as JSON (the cross-validation, the terms
+// left out with their reasons, coefficients and standard deviations):
+// report.json's "joint_terms" and the CLI's output.
 nlohmann::ordered_json joint_terms_json(const CalibrationResult& r);
 
 // How pose rows were weighted (PoseWeights): {"mode": "reach"} or, when
