@@ -282,7 +282,7 @@ void bind_result(py::module_& m) {
       .def_property_readonly("residual_rms_before", [](const PyCalibration& c) { return c.result.rms_before; })
       .def_property_readonly("converged", [](const PyCalibration& c) { return c.result.converged(); })
       .def_property_readonly("termination", [](const PyCalibration& c) { return std::string(to_string(c.result.termination)); },
-                             "How the solve ended: converged, iteration-limit or failure (its message in warnings)")
+                             "How the solve ended: converged or iteration-limit (its message in warnings); a failed or diverged solve raises RuntimeError")
       .def_property_readonly("warnings", [](const PyCalibration& c) { return c.result.warnings; })
       .def_property_readonly(
           "prior",
