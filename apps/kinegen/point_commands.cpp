@@ -140,7 +140,7 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
   const PointContacts contacts = read_point_contacts(in.points, model);
   check_writable({out});
   const PointCalibration c = solve(robot, contacts, distances, in);
-  const PointEvaluation after = evaluate_points(robot, c.arm.errors, contacts, distances);
+  const PointEvaluation after = evaluate_points(robot, c.arm.errors, contacts, distances, c.arm.joint_terms);
   // Checked to reproduce the fit on the contacts before anything is written.
   const std::string text = out.empty() ? "" : calibrated_file_text(robot, c.arm, contacts.q, out,
       fmt::format("{} contacts at {} fixed points ({}), spread RMS {:.4g} -> {:.4g} {}", contacts.size(), contacts.names.size(),

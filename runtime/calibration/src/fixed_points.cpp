@@ -19,9 +19,10 @@ std::vector<std::vector<Eigen::VectorXd>> groups(const PointContacts& contacts) 
   return out;
 }
 
-Eigen::Vector3d mean_point(const Robot& robot, const Eigen::VectorXd& eps, const std::vector<Eigen::VectorXd>& qs) {
+Eigen::Vector3d mean_point(const Robot& robot, const Eigen::VectorXd& eps, const std::vector<Eigen::VectorXd>& qs,
+                           const JointTerms& terms = {}) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const auto& q : qs) sum += robot.fk_errors(q, eps).translation();
+  for (const auto& q : qs) sum += robot.fk_errors(joints_with_terms(robot, terms, q), eps).translation();
   return sum / static_cast<double>(qs.size());
 }
 
@@ -168,7 +169,7 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
 }
 
 PointEvaluation evaluate_points(const Robot& robot, const Eigen::VectorXd& eps, const PointContacts& contacts,
-                                const std::vector<KnownDistance>& distances) {
+                                const std::vector<KnownDistance>& distances, const JointTerms& terms) {
   check_distances(contacts, distances);
   PointEvaluation out;
   double sum = 0;
@@ -177,9 +178,9 @@ PointEvaluation evaluate_points(const Robot& robot, const Eigen::VectorXd& eps, 
     PointSpread s;
     s.name = contacts.names[p];
     s.count = all[p].size();
-    s.mean = mean_point(robot, eps, all[p]);
+    s.mean = mean_point(robot, eps, all[p], terms);
     double squares = 0;
-    for (const auto& q : all[p]) squares += (robot.fk_errors(q, eps).translation() - s.mean).squaredNorm();
+    for (const auto& q : all[p]) squares += (robot.fk_errors(joints_with_terms(robot, terms, q), eps).translation() - s.mean).squaredNorm();
     s.spread_rms = std::sqrt(squares / s.count);
     sum += squares;
     out.points.push_back(s);

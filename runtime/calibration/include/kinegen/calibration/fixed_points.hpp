@@ -42,7 +42,8 @@ struct PointCalibration {
 PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointContacts& contacts,
                                              const std::vector<KnownDistance>& distances, const CalibrationOptions& options);
 
-// How well a model (robot with errors eps) keeps each point fixed: the spread
+// How well a model (robot with errors eps, and joint terms on top of its own:
+// joints_with_terms) keeps each point fixed: the spread
 // of its predicted tool points (RMS distance from their mean), and each known
 // distance between point means minus the expected one.
 struct PointSpread {
@@ -61,7 +62,7 @@ struct PointEvaluation {
   double spread_rms = 0;  // over every row
 };
 PointEvaluation evaluate_points(const Robot& robot, const Eigen::VectorXd& eps, const PointContacts& contacts,
-                                const std::vector<KnownDistance>& distances);
+                                const std::vector<KnownDistance>& distances, const JointTerms& terms = {});
 
 // The layout of contacts for the rank checks: each point's configurations,
 // moved to hold the nominal tool exactly at the point the nominal arm gives
