@@ -176,6 +176,7 @@ struct CameraInputs {
 CameraInputs camera_inputs(const ArmCameraOptions& o) {
   CameraInputs in;
   in.robot = load_robot(o.robot);
+  check_output_kind(in.robot->model(), o.out, "--out");
   in.file_unit = kv::read_camera_file(o.cameras).length_unit;
   in.rig = read_rig(o.cameras, in.robot->model());  // --square, the touches and the arm are in the robot's unit
   in.options.terms = terms_named(o.terms);

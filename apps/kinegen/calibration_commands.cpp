@@ -26,19 +26,6 @@ namespace kinegen::cli {
 
 namespace {
 
-// A calibrated URDF robot is written as a URDF (calibrated_file.hpp), which
-// every command reads back only from a *.urdf file.
-void check_output_kind(const ChainModel& model, const std::string& out, const char* option) {
-  const bool urdf_out = is_urdf_path(out);
-  if (!out.empty() && !model.urdf_tip.empty() && !urdf_out) {
-    throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a URDF, so its calibrated file is a URDF: name it *.urdf, not '" + out + "'");
-  }
-  if (!out.empty() && model.urdf_tip.empty() && urdf_out) {
-    throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a YAML file, so its calibrated file is YAML "
-                     "(every command reads a *.urdf file as a URDF): name it *.yaml, not '" + out + "'");
-  }
-}
-
 using kinegen::to_string;
 
 struct SimulateOptions {

@@ -128,6 +128,17 @@ void check_same_robot(const ChainModel& model, const ChainModel& other, const st
   }
 }
 
+void check_output_kind(const ChainModel& model, const std::string& out, const char* option) {
+  const bool urdf_out = is_urdf_path(out);
+  if (!out.empty() && !model.urdf_tip.empty() && !urdf_out) {
+    throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a URDF, so its calibrated file is a URDF: name it *.urdf, not '" + out + "'");
+  }
+  if (!out.empty() && model.urdf_tip.empty() && urdf_out) {
+    throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a YAML file, so its calibrated file is YAML "
+                     "(every command reads a *.urdf file as a URDF): name it *.yaml, not '" + out + "'");
+  }
+}
+
 void add_robot_options(CLI::App* command, RobotArgument& robot) {
   command->add_option("ROBOT", robot.file, "Compiled-in robot name or robot file (YAML or URDF)")->required();
   command->add_option("--base", robot.base, "URDF: the chain's base link (default: the file's <kinegen base>)");

@@ -67,6 +67,10 @@ json matrix_json(const Eigen::MatrixXd& m);
 void print_matrix(const Eigen::MatrixXd& m, const std::string& indent = "  ");
 // The calibrated (or true) arm in `file` must be `model` plus errors (UsageError otherwise).
 void check_same_robot(const ChainModel& model, const ChainModel& other, const std::string& file);
+// A calibrated robot file is in its robot's format (calibrated_file.hpp), and
+// every command reads a *.urdf file as a URDF: UsageError for `out` (given as
+// `option`) named otherwise.
+void check_output_kind(const ChainModel& model, const std::string& out, const char* option);
 // A calibrated robot file for `robot` (nothing without one): its joint terms
 // go into `robot` (they apply at every evaluation, kinematics/joint_terms.hpp);
 // its identified errors are returned (zero without a file).

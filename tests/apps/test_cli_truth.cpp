@@ -64,6 +64,23 @@ TEST(CliTruth, CalibratedYamlWithJointTermsReadsBackToTheReportedFit) {
   expect_read_back(std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/mdh_prismatic.yaml", "auto", dir, (dir / "cal.yaml").string());
 }
 
+// In a sensor's frame, with terms: the calibrated URDF and the frames file
+// written together read back (validate --frames) to the series' reported RMS.
+TEST(CliTruth, SensorFrameCalibrationReadsBackWithItsFrames) {
+  const fs::path dir = temp_dir("sensor");
+  const std::string robot = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/mobile_arm.urdf";
+  const std::string m = (dir / "m.csv").string(), out = (dir / "cal.urdf").string(), frames = (dir / "frames.yaml").string();
+  ASSERT_EQ(kinegen("simulate " + robot + " --poses 150 --noise 2e-5 --compliance 2e-3 --seed 4 --out " + m).code, 0);
+  const auto fit = kinegen("calibrate " + robot + " --measurements " + m + " --frame sensor --terms compliance --out " + out +
+                           " --frames-out " + frames + " --json", false);
+  ASSERT_EQ(fit.code, 0) << fit.out;
+  const double reported = Json::parse(fit.out)["frames"][0]["rms_after"];
+  const auto check = kinegen("validate " + robot + " --calibration " + out + " --measurements " + m + " --frames " + frames +
+                             " --series 0 --json", false);
+  ASSERT_EQ(check.code, 0) << check.out;
+  EXPECT_NEAR(Json::parse(check.out)["calibrated"]["rms"].get<double>(), reported, 1e-6 * reported);
+}
+
 // The mobile arm's lift carries a constant load (an offset, no term), and its
 // harmonics on no data are left out: named, with the reason, in text and JSON.
 TEST(CliTruth, UndeterminedTermsAreLeftOutAndNamed) {
