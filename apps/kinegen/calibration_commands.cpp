@@ -12,6 +12,7 @@
 #include "point_commands.hpp"
 #include "sensor_frame_commands.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/solver.hpp"
@@ -27,15 +28,6 @@
 namespace kinegen::cli {
 
 namespace {
-
-// A calibrated URDF robot is written as a URDF (calibrated_file.hpp), which
-// every command reads back only from a *.urdf file.
-void check_output_kind(const ChainModel& model, const std::string& out, const char* option) {
-  const bool urdf_out = is_urdf_path(out);
-  if (!out.empty() && !model.urdf_tip.empty() && !urdf_out) {
-    throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a URDF, so its calibrated file is a URDF: name it *.urdf, not '" + out + "'");
-  }
-}
 
 using kinegen::to_string;
 
@@ -245,6 +237,11 @@ int run_calibrate(const CalibrateOptions& o) {
   }
   std::vector<std::string> warnings = read.warnings;
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  // Checked to reproduce the fit on these rows before anything is written.
+  const std::string text = o.out.empty() ? "" : calibrated_file_text(
+      *robot, r, m.q, o.out,
+      fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(), to_string(m.kind),
+                  sources, to_string(o.method), to_string(o.loss), r.rms_before, r.rms_after, to_string(model.length_unit)));
   if (!o.report.empty()) {
     report::CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(o.method), to_string(o.loss)),
                                    validation ? &*validation : nullptr, o.validation, read.notes};
@@ -253,20 +250,9 @@ int run_calibrate(const CalibrateOptions& o) {
       std::cerr << "warning: report: " << missing << "\n";
     }
   }
-  if (!o.out.empty()) {
-    const std::string text = calibrated_robot_text(
-        model, r.errors, r.joint_terms,
-        fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(),
-                    to_string(m.kind), sources, to_string(o.method), to_string(o.loss), r.rms_before, r.rms_after,
-                    to_string(model.length_unit)));
-    write_file_atomically(o.out, text);
-  }
+  if (!o.out.empty()) write_file_atomically(o.out, text);
   print_calibration(model, o, m, r, read.notes, warnings);
   return 0;
-}
-
-json statistics_json(const ErrorStatistics& s) {
-  return {{"rms", s.rms}, {"mean", s.mean}, {"max", s.max}, {"p95", s.p95}};
 }
 
 int run_validate(const ValidateOptions& o) {
@@ -311,7 +297,7 @@ int run_validate(const ValidateOptions& o) {
   const char* unit = to_string(nominal->model().length_unit);
   if (o.json) {
     std::cout << json{{"robot", nominal->model().name}, {"units", units_json(nominal->model())}, {"poses", m.size()},
-                      {"nominal", statistics_json(a)}, {"calibrated", statistics_json(b)},
+                      {"nominal", a}, {"calibrated", b},
                       {"improvement_rms", a.rms / b.rms}}
                      .dump(2)
               << "\n";

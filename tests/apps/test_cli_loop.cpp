@@ -84,7 +84,7 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   }
   EXPECT_EQ(origins, 10);  // the camera's mount, head_2_joint, the turn (into right_arm_1_joint), 6 arm joints, the board's mount
   // Other branches read the calibrated file too: the arm from the torso moves, the lift's joint and the odometry do not.
-  const std::string q = " --q 0.1,0.3,-0.4,0.5,0.6,0.2,-0.3,0.4 --json";
+  const std::string q = " --q 0.1,0.3,-0.4,0.5,0.6,0.2,-0.3 --json";
   const auto arm_nominal = kinegen("fk " + kTree + " --base torso_lift_link --tip right_arm_7_link" + q);
   const auto arm_calibrated = kinegen("fk " + (dir / "cal.urdf").string() + " --base torso_lift_link --tip right_arm_7_link" + q);
   ASSERT_EQ(arm_calibrated.code, 0) << arm_calibrated.out;

@@ -20,9 +20,10 @@ std::vector<std::vector<Eigen::VectorXd>> groups(const PointContacts& contacts) 
   return out;
 }
 
-Eigen::Vector3d mean_point(const Robot& robot, const Eigen::VectorXd& eps, const std::vector<Eigen::VectorXd>& qs) {
+Eigen::Vector3d mean_point(const Robot& robot, const Eigen::VectorXd& eps, const std::vector<Eigen::VectorXd>& qs,
+                           const JointTerms& terms = {}) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const auto& q : qs) sum += robot.fk_errors(q, eps).translation();
+  for (const auto& q : qs) sum += robot.fk_errors(joints_with_terms(robot, terms, q), eps).translation();
   return sum / static_cast<double>(qs.size());
 }
 
@@ -128,10 +129,10 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
   o.max_iterations = std::max(options.max_iterations, 100);
   x = solve_arm(robot, problem, x, o.max_iterations, options.terms == JointTermSet::None);
   if (options.terms != JointTermSet::None) {
-    // The terms with the points and the geometric errors, in one solve.
+    // The terms with the points and the geometric errors, in one solve (with
+    // the prior, it decides which the contacts determine).
     out.arm.iterations = x.iterations;
-    problem.columns = choose_term_columns(robot, problem, x, o, out.arm);
-    x = solve_arm(robot, problem, x, o.max_iterations, true);
+    x = solve_with_terms(robot, problem, x, o, out.arm, options.prior == Prior::None);
   }
   if (options.prior == Prior::Relevance) calibration_detail::apply_relevance_prior(robot, problem, x, o.max_iterations, out.arm);
   const std::vector<double> rms = store_solution(robot, problem, x, out.arm);
@@ -158,11 +159,9 @@ PointEvaluation evaluate_points(const Robot& robot, const Eigen::VectorXd& eps, 
     PointSpread s;
     s.name = contacts.names[p];
     s.count = all[p].size();
-    std::vector<Eigen::VectorXd> effective;
-    for (const auto& q : all[p]) effective.push_back(effective_joints(robot.model(), terms, q));
-    s.mean = mean_point(robot, eps, effective);
+    s.mean = mean_point(robot, eps, all[p], terms);
     double squares = 0;
-    for (const auto& q : effective) squares += (robot.fk_errors(q, eps).translation() - s.mean).squaredNorm();
+    for (const auto& q : all[p]) squares += (robot.fk_errors(joints_with_terms(robot, terms, q), eps).translation() - s.mean).squaredNorm();
     s.spread_rms = std::sqrt(squares / s.count);
     sum += squares;
     out.points.push_back(s);

@@ -1,5 +1,7 @@
 #include "relevance.hpp"
 
+#include "term_selection.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
@@ -100,11 +102,20 @@ void apply_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution&
   result.prior = Prior::Relevance;
   result.effective_parameters = r.effective;
   result.prior_parameters = r.determined.size();
-  for (std::size_t i = 0; i < r.determined.size(); ++i) {
+  const std::size_t g = problem.kept.size();
+  for (std::size_t i = r.determined.size(); i-- > 0;) {  // from the last, so that dropping a column keeps the others' places
     if (r.determined[i] >= 0.05) continue;
-    result.held_by_prior.push_back(i < problem.kept.size() ? error_parameter_name(problem.kept[i])
-                                                           : joint_term_coefficient_name(problem.columns[i - problem.kept.size()], robot.model().dof()));
+    const std::string name = i < g ? error_parameter_name(problem.kept[i]) : joint_term_coefficient_name(problem.columns[i - g], robot.model().dof());
+    result.held_by_prior.insert(result.held_by_prior.begin(), name);
+    if (i < g) {
+      problem.held.insert(problem.held.begin(), static_cast<int>(i));
+      continue;
+    }
+    result.terms_eliminated.push_back({name, "held-by-prior", "the data determine it less than 5 %: held at nominal by the relevance prior"});
+    drop_term_column(problem, x, i - g);
   }
+  if (!result.held_by_prior.empty()) x = solve_arm(robot, problem, x, max_iterations, true);
+  eliminate_undetermined_terms(robot, problem, x, max_iterations, result);
 }
 
 }  // namespace kinegen::calibration_detail

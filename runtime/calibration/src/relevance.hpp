@@ -27,7 +27,9 @@ Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, Ar
 
 // The relevance prior on x, a least-squares solution with its statistics,
 // and what it says in `result`: how many parameters the data determine, and
-// which they leave at nominal (held_by_prior).
+// which they leave at nominal (held_by_prior). Those are then nominal: the
+// terms left out, the geometric parameters held at 0, the rest solved again
+// (their prior kept), and a term the data still leave undetermined left out too.
 void apply_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution& x, int max_iterations, CalibrationResult& result);
 
 }  // namespace kinegen::calibration_detail

@@ -42,7 +42,8 @@ struct PointCalibration {
 PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointContacts& contacts,
                                              const std::vector<KnownDistance>& distances, const CalibrationOptions& options);
 
-// How well a model (robot with errors eps) keeps each point fixed: the spread
+// How well a model (robot with errors eps, and joint terms on top of its own:
+// joints_with_terms) keeps each point fixed: the spread
 // of its predicted tool points (RMS distance from their mean), and each known
 // distance between point means minus the expected one.
 struct PointSpread {

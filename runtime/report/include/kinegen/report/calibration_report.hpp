@@ -12,6 +12,12 @@
 
 #include "kinegen/calibration/solver.hpp"
 
+namespace kinegen {
+// ErrorStatistics in JSON (report.json, the CLI's --json): {rms, mean, p95, max}.
+void to_json(nlohmann::ordered_json& j, const ErrorStatistics& s);
+void from_json(const nlohmann::ordered_json& j, ErrorStatistics& s);
+}  // namespace kinegen
+
 namespace kinegen::report {
 
 struct CalibrationReport {
@@ -25,8 +31,9 @@ struct CalibrationReport {
   double repeat_tolerance = 1e-4;
 };
 
-// The joint terms of a calibration as JSON (the cross-validation, coefficients
-// and standard deviations): report.json's "joint_terms" and the CLI's output.
+// The joint terms of a calibration as JSON (the cross-validation, the terms
+// left out with their reasons, coefficients and standard deviations):
+// report.json's "joint_terms" and the CLI's output.
 nlohmann::ordered_json joint_terms_json(const CalibrationResult& r);
 
 // How pose rows were weighted (PoseWeights): {"mode": "reach"} or, when
