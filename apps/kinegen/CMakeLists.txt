@@ -13,7 +13,7 @@ target_link_libraries(kinegen PRIVATE kinegen_cli_common kinegen_ik kinegen_iden
 add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp sensor_frame_commands.cpp point_commands.cpp
                loop_commands.cpp)
 target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_calibration kinegen_report)
-add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.cpp arm_camera_command.cpp)
+add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.cpp arm_camera_command.cpp loop_camera_command.cpp)
 target_link_libraries(kinegen-vision PRIVATE kinegen_cli_common kinegen_demo kinegen_pipelines kinegen_report)
 add_executable(kinegen-generate main_generate.cpp generate_command.cpp view_command.cpp)
 target_link_libraries(kinegen-generate PRIVATE kinegen_cli_common kinegen_generator kinegen_view)

@@ -12,6 +12,7 @@
 #include "kinegen/pipelines/arm_cameras.hpp"
 #include "kinegen/report/camera_report.hpp"
 #include "arguments.hpp"
+#include "loop_camera_command.hpp"
 #include "vision_inputs.hpp"
 
 namespace kinegen::cli {
@@ -24,6 +25,7 @@ struct ArmCameraOptions {
   RobotArgument robot;
   std::string images, right_images, poses, cameras, cameras_out, board, touches, out, report, terms = "none";
   double square = 0;
+  std::vector<std::string> joints;  // --joint with --loop
   bool features = false, json = false;
 };
 
@@ -47,31 +49,8 @@ std::vector<TargetTouch> read_touches(const std::string& path, const ChainModel&
 std::vector<Eigen::VectorXd> image_files(const ArmCameraOptions& o, const ChainModel& model, std::vector<std::string>& left_files,
                                          std::vector<std::string>& right_files) {
   const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, model);
-  left_files = sorted_glob(o.images);
-  right_files = o.right_images.empty() ? std::vector<std::string>{} : sorted_glob(o.right_images);
-  if (left_files.size() != qs.size()) {
-    throw UsageError(fmt::format("--images matches {} files but {} has {} configurations: one per image, in sorted file order",
-                                 left_files.size(), o.poses, qs.size()));
-  }
-  if (!o.right_images.empty() && right_files.size() != left_files.size()) {
-    throw UsageError(fmt::format("--right-images matches {} files, --images {}: one right image per left one",
-                                 right_files.size(), left_files.size()));
-  }
+  match_images(o.images, o.right_images, o.poses, qs.size(), left_files, right_files);
   return qs;
-}
-
-// Each pose's joints and the board corners found in its images (left, and right when given).
-std::vector<pipelines::ArmCameraPose> read_poses(const ArmCameraOptions& o, const ChainModel& model, const kv::StereoRig& rig,
-                                                 const kv::Board& board, std::vector<std::string>& left_files,
-                                                 std::vector<std::string>& right_files) {
-  const std::vector<Eigen::VectorXd> qs = image_files(o, model, left_files, right_files);
-  std::vector<pipelines::ArmCameraPose> poses;
-  for (std::size_t k = 0; k < qs.size(); ++k) {
-    pipelines::ArmCameraPose p{qs[k], kv::find_board(read_image(left_files[k], &rig.left), board), std::nullopt};
-    if (!right_files.empty()) p.right = kv::find_board(read_image(right_files[k], &rig.right), board);
-    poses.push_back(p);
-  }
-  return poses;
 }
 
 JointTermSet terms_named(const std::string& name) {
@@ -201,6 +180,15 @@ void write_outputs(CameraInputs& in, const ArmCameraOptions& o, const CameraArmC
 int run_features(const ArmCameraOptions& o);
 
 int run(const ArmCameraOptions& given) {
+  if (!given.robot.loop.empty()) {  // a tree's loop: the camera on link A, the board on link B (loop_camera_command.cpp)
+    if (given.features || !given.touches.empty() || !given.report.empty() || given.terms != "none") {
+      throw UsageError("--loop with --images: only --right-images, --poses, --cameras, --cameras-out, --board, --square, --joint, "
+                       "--out and --json (no natural features, touches, report or joint terms yet)");
+    }
+    return calibrate_loop_from_images({given.robot, given.images, given.right_images, given.poses, given.cameras, given.cameras_out,
+                                       given.board, given.out, given.square, given.joints, given.json});
+  }
+  if (!given.joints.empty()) throw UsageError("--joint: only with --loop");
   if (given.features) return run_features(given);
   if (given.square == 0) throw UsageError("--square: the board's square size is needed (or --features: natural features)");
   ArmCameraOptions o = given;
@@ -210,7 +198,8 @@ int run(const ArmCameraOptions& given) {
   const ChainModel& model = in.robot->model();
   const std::vector<TargetTouch> touches = read_touches(o.touches, model);
   std::vector<std::string> left_files, right_files, missing;
-  const std::vector<pipelines::ArmCameraPose> poses = read_poses(o, model, in.rig, board, left_files, right_files);
+  const std::vector<pipelines::ArmCameraPose> poses = board_poses(image_files(o, model, left_files, right_files), left_files,
+                                                                  right_files, in.rig, board);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (!poses[k].left) missing.push_back(left_files[k]);
   }
@@ -377,7 +366,7 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   add_robot_options(cmd, o->robot);
   cmd->add_option("--images", o->images, "Left-camera images of a fixed board or scene (glob; sorted order)")->required();
   cmd->add_option("--right-images", o->right_images, "Right-camera images, paired with the left ones in sorted order");
-  cmd->add_option("--poses", o->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
+  cmd->add_option("--poses", o->poses, "CSV of the joint values (q1..qn, rad) of each image, same order; with --loop, a header of URDF joint names")->required();
   cmd->add_option("--cameras", o->cameras, "Camera file (intrinsics, stereo extrinsics); A_C is written into it")->required();
   as_output(cmd->add_option("--cameras-out", o->cameras_out, "Write the camera file with A_C here instead"));
   cmd->add_option("--board", o->board, "Inner corners COLSxROWS (default 9x6)");
@@ -387,6 +376,7 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   cmd->add_option("--touches", o->touches, "CSV q1..qn,corner: the tool point held on a board corner (row-major index), "
                                            "which ties the tool to the cameras");
   cmd->add_option("--terms", o->terms, "Joint terms: none, compliance, harmonics or all");
+  cmd->add_option("--joint", o->joints, "With --loop: NAME=VALUE for a joint of the loop the --poses file has no column for");
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
   as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (reprojection per view, parameters, "
                                                    "what the cameras cannot identify, A_C, the arm in 3D) here"));

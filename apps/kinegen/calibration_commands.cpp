@@ -178,15 +178,15 @@ void print_calibration(const ChainModel& model, const CalibrateOptions& o, const
 
 // calibrate --loop A:B --target-poses FILE: only the options a loop takes.
 int calibrate_loop_command(const CalibrateOptions& o) {
-  if (o.frame != "world" || !o.frames_out.empty() || !o.validation.empty() || !o.format.empty() || !o.report.empty() ||
+  if (o.frame != "world" || !o.frames_out.empty() || !o.validation.empty() || !o.format.empty() ||
       o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.terms != JointTermSet::None ||
       !o.distances.empty()) {
-    throw UsageError("--target-poses: only with --loop, --joint, --prior, --pose-weights, --out and --json (no instrument frame, "
-                     "format, validation, report, method, loss, joint terms or distances yet)");
+    throw UsageError("--target-poses: only with --loop, --joint, --prior, --pose-weights, --out, --report and --json (no "
+                     "instrument frame, format, validation, method, loss, joint terms or distances yet)");
   }
   LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior), PoseWeights::Estimated};
   if (o.pose_weights_option && o.pose_weights_option->count() > 0) in.pose_weights = o.pose_weights;
-  return calibrate_through_loop(o.robot, in, o.out, o.json);
+  return calibrate_through_loop(o.robot, in, o.out, o.report, o.json);
 }
 
 int run_calibrate(const CalibrateOptions& o) {

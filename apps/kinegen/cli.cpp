@@ -11,6 +11,7 @@
 #include "kinegen/core/interrupt_cleanup.hpp"
 #include "kinegen/core/value_checks.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/codegen/isa.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/registry/registry.hpp"
@@ -144,6 +145,19 @@ std::pair<std::string, std::string> loop_links(const RobotArgument& robot) {
   }
   if (!robot.base.empty() || !robot.tip.empty()) throw UsageError("--loop names the way itself: give it without --base and --tip");
   return {robot.loop.substr(0, colon), robot.loop.substr(colon + 1)};
+}
+
+std::map<std::string, double> held_joints(const std::vector<std::string>& given) {
+  std::map<std::string, double> held;
+  for (const std::string& text : given) {
+    try {
+      const auto [name, value] = parse_joint_value(text);
+      if (!held.emplace(name, value).second) throw UsageError("--joint " + name + ": given twice");
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
+  return held;
 }
 
 std::unique_ptr<Robot> load_robot(const RobotArgument& robot) {

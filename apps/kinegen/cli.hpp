@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <initializer_list>
+#include <map>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -45,6 +46,8 @@ struct RobotArgument {
 };
 // The two links of --loop A:B (UsageError for another form, or with --base/--tip).
 std::pair<std::string, std::string> loop_links(const RobotArgument& robot);
+// --joint NAME=VALUE...: joints of a loop its file has no column for (UsageError for a bad or repeated one).
+std::map<std::string, double> held_joints(const std::vector<std::string>& given);
 void add_robot_options(CLI::App* command, RobotArgument& robot);
 std::unique_ptr<Robot> load_robot(const RobotArgument& robot);
 using kinegen::load_robot;  // by name or file

@@ -18,8 +18,9 @@ struct LoopInputs {
 };
 
 // Identifies the loop's errors; writes the calibrated URDF of the whole tree
-// to `out` (nothing is written when anything is refused).
-int calibrate_through_loop(const RobotArgument& robot, const LoopInputs& in, const std::string& out, bool as_json);
+// to `out` and the report to `report` (nothing is written when anything is refused).
+int calibrate_through_loop(const RobotArgument& robot, const LoopInputs& in, const std::string& out, const std::string& report,
+                           bool as_json);
 
 // The target-pose errors of the nominal loop, of the nominal loop with the
 // calibration's registration (its mounts alone fitted on its own rows, stored

@@ -27,6 +27,30 @@ std::vector<std::string> sorted_glob(const std::string& pattern) {
   return files;
 }
 
+void match_images(const std::string& images, const std::string& right_images, const std::string& poses, std::size_t count,
+                  std::vector<std::string>& left, std::vector<std::string>& right) {
+  left = sorted_glob(images);
+  right = right_images.empty() ? std::vector<std::string>{} : sorted_glob(right_images);
+  if (left.size() != count) {
+    throw UsageError(fmt::format("--images matches {} files but {} has {} configurations: one per image, in sorted file order",
+                                 left.size(), poses, count));
+  }
+  if (!right_images.empty() && right.size() != left.size()) {
+    throw UsageError(fmt::format("--right-images matches {} files, --images {}: one right image per left one", right.size(), left.size()));
+  }
+}
+
+std::vector<pipelines::ArmCameraPose> board_poses(const std::vector<Eigen::VectorXd>& qs, const std::vector<std::string>& left,
+                                                  const std::vector<std::string>& right, const kv::StereoRig& rig, const kv::Board& board) {
+  std::vector<pipelines::ArmCameraPose> poses;
+  for (std::size_t k = 0; k < qs.size(); ++k) {
+    pipelines::ArmCameraPose p{qs[k], kv::find_board(read_image(left[k], &rig.left), board), std::nullopt};
+    if (!right.empty()) p.right = kv::find_board(read_image(right[k], &rig.right), board);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
 kv::Board parse_board(const std::string& board_text, double square) {
   static const std::regex shape("([0-9]{1,3})x([0-9]{1,3})");
   std::smatch m;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "kinegen/pipelines/arm_cameras.hpp"
 #include "kinegen/vision/camera.hpp"
 #include "kinegen/vision/camera_calibration.hpp"
 #include "kinegen/vision/correspondence.hpp"
@@ -34,6 +35,15 @@ std::vector<std::string> sorted_glob(const std::string& pattern);
 
 // calibrate --images (arm_camera_command.cpp): the arm from its own cameras.
 void add_arm_camera_calibration(CLI::App& app, Command& command);
+
+// The left and right (when `right_images` is given) image files in sorted
+// order, one per each of `count` poses (read from `poses`); UsageError otherwise.
+void match_images(const std::string& images, const std::string& right_images, const std::string& poses, std::size_t count,
+                  std::vector<std::string>& left, std::vector<std::string>& right);
+// Each pose's joints and the board corners found in its images (left, and right when given).
+std::vector<pipelines::ArmCameraPose> board_poses(const std::vector<Eigen::VectorXd>& qs, const std::vector<std::string>& left,
+                                                  const std::vector<std::string>& right, const vision::StereoRig& rig,
+                                                  const vision::Board& board);
 
 // --board COLSxROWS (inner corners) and --square (length unit); std::invalid_argument otherwise.
 vision::Board parse_board(const std::string& board_text, double square);

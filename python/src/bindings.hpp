@@ -1,6 +1,7 @@
 // The Python module's shared pieces (python/src): the Python-side robot and
 // numpy shape checks. module.cpp binds robots and kinematics, calibration.cpp
-// the calibration functions, measurements.cpp the measurements and their files.
+// the calibration functions, measurements.cpp the measurements and their files,
+// loop.cpp the loops through a URDF tree.
 #pragma once
 
 #include <pybind11/numpy.h>
@@ -11,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "kinegen/calibration/solver.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/io/measurement_file.hpp"
@@ -57,8 +59,12 @@ Measurements measurements(const PyRobot& r, const py::handle& Q, const py::handl
                           const py::handle& rotation_sigma);
 // One series of calibrate_sensor_frames: a (Q, P) pair or a read_measurements dict.
 Measurements series_measurements(const PyRobot& r, const py::handle& item);
+// The options' words (calibration.cpp): ValueError "prior: expected ..., got ..." otherwise.
+Prior prior_named(const std::string& name);
+PoseWeights pose_weights_named(const std::string& name);
 
 void bind_calibration(py::module_& m);
 void bind_measurements(py::module_& m);
+void bind_loop(py::module_& m);  // loop.cpp: calibrate_loop, validate_loop
 
 }  // namespace kinegen::python

@@ -19,6 +19,16 @@
 
 namespace kinegen::python {
 
+Prior prior_named(const std::string& name) {
+  if (const auto p = prior_from_string(name)) return *p;
+  throw std::invalid_argument("prior: expected 'relevance' or 'none', got '" + name + "'");
+}
+
+PoseWeights pose_weights_named(const std::string& name) {
+  if (const auto w = pose_weights_from_string(name)) return *w;
+  throw std::invalid_argument("pose_weights: expected 'reach' or 'estimated', got '" + name + "'");
+}
+
 namespace {
 
 struct PyCalibration {
@@ -46,16 +56,6 @@ py::dict terms_dict(const JointTerms& t, const JointTerms& sd) {
   put("sine", t.sine, sd.sine);
   put("cosine", t.cosine, sd.cosine);
   return d;
-}
-
-Prior prior_named(const std::string& name) {
-  if (const auto p = prior_from_string(name)) return *p;
-  throw std::invalid_argument("prior: expected 'relevance' or 'none', got '" + name + "'");
-}
-
-PoseWeights pose_weights_named(const std::string& name) {
-  if (const auto w = pose_weights_from_string(name)) return *w;
-  throw std::invalid_argument("pose_weights: expected 'reach' or 'estimated', got '" + name + "'");
 }
 
 // The parameters by name and the calibrated arm (the robot's own joint terms,

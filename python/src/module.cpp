@@ -393,4 +393,5 @@ PYBIND11_MODULE(_kinegen, m) {
   bind_robot(m);
   bind_calibration(m);
   bind_measurements(m);
+  bind_loop(m);
 }

@@ -72,7 +72,7 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   ASSERT_EQ(calibrated.size(), source.size() + 3);  // the comment, the <kinegen/> element, <kinegen_loop .../>
   int origins = 0;
   for (std::size_t a = 0, b = 0; a < source.size(); ++a, ++b) {
-    while (calibrated[b].find("kinegen") != std::string::npos) ++b;
+    while (calibrated[b].find("<kinegen") != std::string::npos || calibrated[b].find("Calibrated by kinegen") != std::string::npos) ++b;
     if (source[a] != calibrated[b]) {
       EXPECT_NE(source[a].find("<origin"), std::string::npos) << source[a] << "\n" << calibrated[b];
       ++origins;
@@ -80,7 +80,7 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   }
   EXPECT_EQ(origins, 10);  // the camera's mount, head_2_joint, the turn (into right_arm_1_joint), 6 arm joints, the board's mount
   // Other branches read the calibrated file too: the arm from the torso moves, the lift's joint and the odometry do not.
-  const std::string q = " --q 0.1,0.3,-0.4,0.5,0.6,0.2,-0.3,0.4 --json";
+  const std::string q = " --q 0.1,0.3,-0.4,0.5,0.6,0.2,-0.3 --json";
   const auto arm_nominal = kinegen("fk " + kTree + " --base torso_lift_link --tip right_arm_7_link" + q);
   const auto arm_calibrated = kinegen("fk " + (dir / "cal.urdf").string() + " --base torso_lift_link --tip right_arm_7_link" + q);
   ASSERT_EQ(arm_calibrated.code, 0) << arm_calibrated.out;
@@ -89,6 +89,52 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   const auto lift_calibrated = kinegen("fk " + (dir / "cal.urdf").string() + " --base base_link --tip torso_lift_link --q 0.2 --json");
   ASSERT_EQ(lift_calibrated.code, 0) << lift_calibrated.out;
   EXPECT_EQ(lift_nominal.out, lift_calibrated.out);
+}
+
+std::string text_of(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// calibrate --loop --report: report.json says what --json says, with each posture's residuals of the nominal,
+// registered and calibrated loop, the two mounts and what the loop cannot see; report.html shows them.
+TEST(CliLoop, TheReportShowsEachPosturesResidualsAndWhatTheLoopCannotSee) {
+  const fs::path dir = temp_dir("report");
+  const auto truth = kinegen("simulate " + kTree + kLoop + " --measure pose --noise 0.0005 --rotation-noise 0.1 --poses 30 "
+                             "--translation-error 0.001 --rotation-error 0.25 --seed 5 --out " + (dir / "fit.csv").string());
+  ASSERT_EQ(truth.code, 0) << truth.out;
+  const std::string calibrate = "calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " +
+                                (dir / "cal.urdf").string() + " --report " + (dir / "report").string();
+  const auto fit = kinegen(calibrate + " --json");
+  ASSERT_EQ(fit.code, 0) << fit.out;
+  const auto j = nlohmann::json::parse(fit.out.substr(fit.out.find('{')));
+  const auto r = nlohmann::json::parse(text_of(dir / "report" / "report.json"));
+  EXPECT_EQ(r["fit"], j["fit"]);
+  EXPECT_EQ(r["parameters"]["identified"].size(), j["parameters"]["identified"].size());
+  for (const char* model : {"nominal", "registration", "calibrated"}) {
+    ASSERT_EQ(r["per_posture"][model]["position"].size(), 30u) << model;
+    ASSERT_EQ(r["per_posture"][model]["rotation"].size(), 30u) << model;
+    double sum = 0;
+    for (double e : r["per_posture"][model]["position"]) sum += e * e;
+    EXPECT_NEAR(std::sqrt(sum / 30), j["fit"][model]["position_rms"].get<double>(), 1e-9) << model;
+  }
+  ASSERT_EQ(r["mounts"].size(), 2u);
+  EXPECT_EQ(r["mounts"][0]["what"], "the mount of camera_optical_frame on head_2_link");
+  EXPECT_NE(r["unseen"][0].get<std::string>().find("torso_lift_joint"), std::string::npos);
+  const std::string html = text_of(dir / "report" / "report.html");
+  for (const char* part : {"Residuals per posture", "What the loop cannot see", "torso_lift_joint", "The registration baseline",
+                           "what it is in the tree", "the mount of right_board on right_arm_7_link"}) {
+    EXPECT_NE(html.find(part), std::string::npos) << part;
+  }
+  for (const auto& figure : r["plots"]) EXPECT_TRUE(fs::exists(dir / "report" / (figure.get<std::string>() + ".png"))) << figure;
+  // A report where a file is: refused before the solve, nothing written.
+  fs::remove_all(dir / "cal.urdf");
+  std::ofstream(dir / "taken") << "x";
+  const auto refused = kinegen("calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " +
+                               (dir / "cal.urdf").string() + " --report " + (dir / "taken").string());
+  EXPECT_EQ(refused.code, 2) << refused.out;
+  EXPECT_NE(refused.out.find("is a file, not a directory"), std::string::npos) << refused.out;
+  EXPECT_FALSE(fs::exists(dir / "cal.urdf"));
 }
 
 TEST(CliLoop, ModelNamesWhatTheLoopCannotSee) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # kinegen view's pages in a real browser (check_view.mjs): the TA-40 with an IK
 # target, a URDF arm with meshes (one drawn, one through package://, one broken,
-# one missing), a calibrated TA-40 with its measurements, and a 32-joint snake.
+# one missing), a calibrated TA-40 with its measurements, a 32-joint snake and a
+# tree's loop in its calibration report (the tree around the loop's way).
 # Each page: no console error, no request outside its folder, a slider per joint,
 # a drawn canvas, the tool pose of `kinegen fk` at 10 configurations, and as many
 # IK solutions as `kinegen ik`. Screenshots go to BUILD/view_test/*.png.
@@ -49,3 +50,13 @@ node "$here/check_view.mjs" "$out/snake32/index.html" --fk "$k fk $files/snake32
 # Text that must stay text: line ends and U+2028 in the description, script tags and quotes in joint names.
 "$k" view "$files/hostile_text.yaml" --out "$out/hostile" > "$out/hostile.log"
 node "$here/check_view.mjs" "$out/hostile/index.html" --fk "$k fk $files/hostile_text.yaml"
+
+# A tree's loop (calibrate --loop --report): the whole tree around the loop's way, drawn at link A (the camera);
+# the page's calibrated loop is the calibrated URDF read along the loop.
+tree="$source_dir/tests/robots/trees/mobile_manipulator.urdf"
+loop=(--loop camera_optical_frame:right_board)
+"$k" simulate "$tree" "${loop[@]}" --measure pose --noise 0.0005 --rotation-noise 0.1 --poses 30 --seed 5 \
+  --out "$out/loop_fit.csv" > /dev/null
+"$k" calibrate "$tree" "${loop[@]}" --target-poses "$out/loop_fit.csv" --out "$out/loop.urdf" --report "$out/loop" > "$out/loop.log"
+node "$here/check_view.mjs" "$out/loop/view.html" --fk "$k fk $out/loop.urdf ${loop[*]}" --arms nominal,calibrated \
+  --note "target positions in the camera's frame" --screenshot "$out/loop.png"

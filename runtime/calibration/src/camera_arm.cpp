@@ -332,6 +332,8 @@ CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraView
   }
   const int n = robot.model().dof(), g = static_cast<int>(kept.size());
   out.rms_before_px = before.rms;
+  out.registered_tool_from_camera = frame_isometry(before.mount);
+  out.registered_world_from_target = frame_isometry(before.target);
   out.rms_after_px = x.rms;
   out.touch_rms = x.touch_rms;
   out.view_rms_px = x.view_rms;

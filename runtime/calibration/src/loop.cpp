@@ -6,6 +6,7 @@
 #include "arm_problem.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/identification/free_frames.hpp"
+#include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "pose_weights.hpp"
 #include "relevance.hpp"
@@ -77,19 +78,38 @@ Eigen::VectorXd register_loop(const Robot& robot, const Measurements& poses) {
   return expand_kept(x.geometric.data(), report.kept, model.dof());
 }
 
-LoopFit loop_fit(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& poses, const JointTerms& terms) {
-  LoopFit fit;
-  fit.count = poses.size();
-  double position = 0, rotation = 0;
+LoopResiduals loop_residuals(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& poses, const JointTerms& terms) {
+  LoopResiduals r;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const Eigen::Isometry3d T = robot.fk_errors(effective_joints(robot.model(), terms, poses.q[k]), eps);
-    position += (T.translation() - poses.position[k]).squaredNorm();
-    rotation += so3::log(T.linear() * so3::exp(poses.rotation[k]).transpose()).squaredNorm();
+    r.position.push_back((T.translation() - poses.position[k]).norm());
+    r.rotation.push_back(so3::log(T.linear() * so3::exp(poses.rotation[k]).transpose()).norm());
   }
-  const double n = static_cast<double>(std::max<std::size_t>(poses.size(), 1));
-  fit.position_rms = std::sqrt(position / n);
-  fit.rotation_rms = std::sqrt(rotation / n);
-  return fit;
+  return r;
+}
+
+LoopFit loop_fit(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& poses, const JointTerms& terms) {
+  const LoopResiduals r = loop_residuals(robot, eps, poses, terms);
+  auto rms = [&](const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x * x;
+    return std::sqrt(sum / static_cast<double>(std::max<std::size_t>(v.size(), 1)));
+  };
+  return {rms(r.position), rms(r.rotation), poses.size()};
+}
+
+LoopValidation validate_loop(const ChainModel& nominal, const ChainModel& calibrated, const Measurements& poses) {
+  if (const std::string problem = nominal_mismatch(nominal, calibrated); !problem.empty()) {
+    throw std::invalid_argument(calibrated.source_path + " is not a calibration of the loop " + nominal.urdf_base + " -> " +
+                                nominal.urdf_tip + " of '" + nominal.name + "': " + problem);
+  }
+  const auto nominal_arm = numeric_robot(nominal), calibrated_arm = numeric_robot(calibrated);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(nominal.dof()));
+  LoopValidation v;
+  v.nominal = loop_fit(*nominal_arm, zero, poses);
+  if (const std::optional<Eigen::VectorXd> r = loop_registration(calibrated)) v.registration = loop_fit(*nominal_arm, *r, poses);
+  v.calibrated = loop_fit(*calibrated_arm, zero, poses);
+  return v;
 }
 
 }  // namespace kinegen

@@ -312,11 +312,25 @@ std::vector<std::pair<int, Eigen::Isometry3d>> loop_origins(const TreeModel& tre
   return out;
 }
 
+TreeModel with_origins(TreeModel tree, const std::vector<std::pair<int, Eigen::Isometry3d>>& origins) {
+  for (const auto& [t, origin] : origins) tree.joints[static_cast<std::size_t>(t)].origin = origin;
+  return tree;
+}
+
+Eigen::VectorXd loop_errors_through(const TreeModel& tree, const TreeChain& from, const Eigen::VectorXd& errors, const TreeChain& to) {
+  const TreeModel folded = with_origins(tree, loop_origins(tree, from, errors));
+  return errors_between(to.chain, tree_chain(folded, tree.links[to.a].name, tree.links[to.b].name).chain);
+}
+
+int end_a_carrier(const TreeModel& tree, const TreeChain& loop) {
+  return !loop.up.empty() && loop.up.front() ? tree.joints[loop.joints.front()].child : loop.ancestor;
+}
+
 std::string describe_gap(const TreeModel& tree, const TreeChain& loop, int k) {
   const ChainGap& g = loop.gaps.at(static_cast<std::size_t>(k));
   auto joint = [&](int t) { return tree.joints[t].name; };
   auto link = [&](int l) { return tree.links[l].name; };
-  auto carrier = [&](int t) { return t < 0 ? link(loop.ancestor) : link(tree.joints[t].child); };
+  auto carrier = [&](int t) { return t < 0 ? link(loop.ancestor) : link(tree.joints[t].child); };  // cf. end_a_carrier
   switch (g.kind) {
     case GapKind::EndA:
       if (loop.up.empty() || !loop.up.front()) return "the mount of " + link(loop.a) + (g.joint2 >= 0 ? " (with the placement of " + joint(g.joint2) + ")" : "");

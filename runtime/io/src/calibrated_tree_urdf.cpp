@@ -14,6 +14,7 @@
 #include "urdf_text_edit.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/io/robot_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 
@@ -99,6 +100,11 @@ std::optional<Eigen::VectorXd> loop_registration(const ChainModel& loop) {
     return errors;
   }
   return std::nullopt;
+}
+
+ChainModel load_calibrated_loop(const std::string& path, const ChainModel& nominal, const std::string& name) {
+  if (!is_urdf_path(path)) throw std::invalid_argument(name + ": a loop's calibration is a URDF of the whole tree (*.urdf)");
+  return load_urdf_loop(path, nominal.urdf_base, nominal.urdf_tip);
 }
 
 }  // namespace kinegen

@@ -84,4 +84,19 @@ ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const kv::StereoR
   return out;
 }
 
+LoopCameraResult calibrate_loop_from_cameras(const TreeModel& tree, const TreeChain& ab, const kv::StereoRig& rig,
+                                             const kv::Board& board, const std::vector<ArmCameraPose>& poses,
+                                             const CalibrationOptions& options, int minimum_poses) {
+  LoopCameraResult out;
+  out.reversed = reversed_loop(tree, ab);
+  std::vector<ArmCameraPose> reversed = poses;
+  for (ArmCameraPose& p : reversed) p.q = joints_in(ab, out.reversed, p.q);
+  const auto robot = numeric_robot(out.reversed.chain);
+  ArmCameraResult r = calibrate_arm_from_cameras(*robot, rig, board, reversed, {}, options, minimum_poses);
+  out.loop = loop_from_cameras(tree, ab, out.reversed, r.calibration);
+  out.board_missing = std::move(r.board_missing);
+  out.views = r.views;
+  return out;
+}
+
 }  // namespace kinegen::pipelines

@@ -54,18 +54,24 @@ std::string html_terms(const json& terms, const std::string& unit) {
   return html;
 }
 
+// A loop's parameters also say what their frame is in the tree ("frame") and which ones the prior held.
 std::string html_parameters(const json& parameters) {
-  std::string html = "<h2>Identified parameters</h2><table><tr><th>parameter</th><th>estimate</th><th>std. dev.</th><th>unit</th></tr>";
+  const bool tree = !parameters["identified"].empty() && parameters["identified"][0].contains("frame");
+  const std::string in_tree = tree ? "<th style='text-align:left'>what it is in the tree</th>" : "";
+  std::string html = "<h2>Identified parameters</h2><table><tr><th>parameter</th>" + in_tree +
+                     "<th>estimate</th><th>std. dev.</th><th>unit</th></tr>";
+  auto frame = [&](const json& p) { return tree ? "<td style='text-align:left'>" + html_escape(p["frame"].get<std::string>()) + "</td>" : ""; };
   for (const auto& p : parameters["identified"]) {
-    html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.6g}</td><td>{:.3g}</td><td>{}</td></tr>",
-                        p["name"].get<std::string>(), p["estimate"].get<double>(), p["stddev"].get<double>(),
+    const bool held = p.value("held_by_prior", false);
+    html += fmt::format("<tr><td style='text-align:left'>{}</td>{}<td>{:.6g}</td><td>{}</td><td>{}</td></tr>", p["name"].get<std::string>(),
+                        frame(p), p["estimate"].get<double>(), held ? "held at nominal by the prior" : fmt::format("{:.3g}", p["stddev"].get<double>()),
                         p["unit"].get<std::string>());
   }
-  html += "</table><h2>Why the other parameters are not identified</h2><table><tr><th>parameter</th><th>rule</th>"
-          "<th style='text-align:left'>explanation</th></tr>";
+  html += "</table><h2>Why the other parameters are not identified</h2><table><tr><th>parameter</th>" + in_tree +
+          "<th>rule</th><th style='text-align:left'>explanation</th></tr>";
   for (const auto& p : parameters["eliminated"]) {
-    html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{}</td><td style='text-align:left'>{} {}</td></tr>",
-                        p["name"].get<std::string>(), p["rule"].get<std::string>(), html_escape(p["why"].get<std::string>()),
+    html += fmt::format("<tr><td style='text-align:left'>{}</td>{}<td>{}</td><td style='text-align:left'>{} {}</td></tr>",
+                        p["name"].get<std::string>(), frame(p), p["rule"].get<std::string>(), html_escape(p["why"].get<std::string>()),
                         html_escape(p["absorbed"].get<std::string>()));
   }
   return html + "</table>";

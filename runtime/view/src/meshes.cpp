@@ -58,6 +58,7 @@ std::string read_mesh(const UrdfMesh& m, const std::string& extension, std::uint
 }  // namespace
 
 void add_meshes(Scene& scene) {
+  if (scene.nominal.urdf_loop) return;  // a loop's way is not a chain of the URDF: drawn as cylinders, the tree around it too
   std::uintmax_t total = 0;
   const std::vector<UrdfMesh> meshes = urdf_chain_meshes(scene.nominal);
   for (const UrdfMesh& m : meshes) {

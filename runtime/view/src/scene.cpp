@@ -24,6 +24,19 @@ Scene scene_of(const ChainModel& nominal) {
   return scene;
 }
 
+Scene loop_scene_of(const TreeModel& tree, const TreeChain& loop, const Eigen::VectorXd& q) {
+  Scene scene = scene_of(loop.chain);
+  scene.source_name = std::filesystem::path(tree.source_path).filename().string();
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tree.joints.size()));
+  for (std::size_t t = 0; t < tree.joints.size(); ++t) {
+    if (tree.joints[t].moves()) values[t] = std::min(std::max(0.0, tree.joints[t].lower), tree.joints[t].upper);
+  }
+  if (q.size() == loop.chain.dof()) scene.q = q;
+  for (int k = 0; k < loop.chain.dof(); ++k) values[loop.joints[k]] = scene.q[k];
+  scene.tree = TreeLoop{tree, loop, values};
+  return scene;
+}
+
 void set_calibration(Scene& scene, const ChainModel& calibrated, const Eigen::VectorXd& eps) {
   scene.calibrated = calibrated;
   const ChainModel& model = scene.nominal;
@@ -82,7 +95,10 @@ void add_points(Scene& scene, const Measurements& m, const Robot& nominal, const
   for (std::size_t i = 0; i < m.size(); ++i) {
     scene.points.push_back({m.q[i], m.position[i], nominal.fk(m.q[i]).translation(), arm.fk(m.q[i]).translation()});
   }
-  scene.notes.push_back(fmt::format("{} measured points from {}, in the robot's base frame{}", m.size(), source,
+  scene.notes.push_back(fmt::format("{} measured points from {}, {}{}", m.size(), source,
+                                    scene.tree ? "target positions in the camera's frame (link A), drawn from its pose at the "
+                                                 "shown posture"
+                                               : "in the robot's base frame",
                                     scene.calibrated && !scene.calibrated->joint_terms.empty()
                                         ? "; the residuals after calibration include the joint terms"
                                         : ""));

@@ -130,6 +130,30 @@ json parameters_json(const Scene& scene) {
   return {{"identified", identified}, {"eliminated", eliminated}, {"measurement", scene.measurement}};
 }
 
+const char* kind_word(TreeJointKind kind) {
+  switch (kind) {
+    case TreeJointKind::Revolute: return "revolute";
+    case TreeJointKind::Prismatic: return "prismatic";
+    case TreeJointKind::Fixed: return "fixed";
+    default: return "unsupported";  // drawn at its origin
+  }
+}
+
+// The tree around a loop's chain: its links and joints, the loop's ends and way, what it does not see.
+json tree_json(const TreeLoop& t) {
+  json links = json::array(), joints = json::array(), loop_joints = json::array();
+  for (const TreeLink& l : t.tree.links) links.push_back({{"name", l.name}, {"parentJoint", l.parent_joint}});
+  for (std::size_t i = 0; i < t.tree.joints.size(); ++i) {
+    const TreeJoint& j = t.tree.joints[i];
+    joints.push_back({{"name", j.name}, {"type", kind_word(j.kind)}, {"parent", j.parent}, {"child", j.child},
+                      {"origin", column_major(j.origin)}, {"axis", {j.axis.x(), j.axis.y(), j.axis.z()}},
+                      {"value", t.values[static_cast<Eigen::Index>(i)]}});
+  }
+  for (int j : t.loop.joints) loop_joints.push_back(j);
+  return {{"links", links}, {"joints", joints}, {"a", t.loop.a}, {"b", t.loop.b}, {"ancestor", t.loop.ancestor},
+          {"loopJoints", loop_joints}, {"way", describe_way(t.tree, t.loop)}, {"unseen", unseen_by_loop(t.tree, t.loop)}};
+}
+
 }  // namespace
 
 json scene_json(const Scene& scene) {
@@ -166,7 +190,8 @@ json scene_json(const Scene& scene) {
           {"measurements", measurements_json(scene)},
           {"parameters", parameters_json(scene)},
           {"meshes", meshes},
-          {"notes", scene.notes}};
+          {"notes", scene.notes},
+          {"tree", scene.tree ? tree_json(*scene.tree) : json(nullptr)}};
 }
 
 }  // namespace kinegen::view

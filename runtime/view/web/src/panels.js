@@ -80,6 +80,14 @@ export function buildPanels(data, actions) {
   toggle("IK solutions (ghosts)", true, actions.showGhosts);
   if (data.meshes && data.meshes.length) toggle("cylinders for links with meshes", false, actions.cylinders);
 
+  // A loop through a tree
+  if (data.tree) {
+    const loop = section("Loop");
+    loop.append(element("p", { text: `${data.tree.way}. The tree is grey, the loop's way ${data.arms.length > 1 ? "the arms" : "blue"}; ` +
+                                     "the sliders move the loop's joints, the tree's other joints stay at the shown posture." }));
+    for (const u of data.tree.unseen) loop.append(element("p", { class: "note", text: u }));
+  }
+
   // Table
   const table = section(data.table.title);
   const rows = [];
@@ -111,6 +119,7 @@ export function buildPanels(data, actions) {
             element("p", { class: "note", id: "ik-source" }), list);
   const short = (v) => (Math.abs(v) < 1e-9 ? 0 : Number(v.toPrecision(6)));
   if (data.target) target.value = data.target.xyzrpy.map(short).join(",");
+  ik.hidden = !!data.tree;  // a loop's chain moves link A too: its IK is not the page's to show
 
   // Calibration
   if (data.parameters || data.measurements) {
@@ -126,6 +135,13 @@ export function buildPanels(data, actions) {
       which.addEventListener("change", () => { scale.value = m.suggestedScale[which.value]; redraw(); });
       scale.addEventListener("change", redraw);
       cal.append(element("label", { text: "residuals " }, which), element("label", { text: " arrows x " }, scale));
+      // Each measurement's posture: the joints at which it was taken.
+      const posture = element("input", { type: "number", id: "posture", value: 1, min: 1, max: m.points.length, step: 1 });
+      posture.addEventListener("change", () => {
+        const k = Math.min(m.points.length, Math.max(1, Math.round(Number(posture.value)) || 1));
+        actions.setJoints(m.points[k - 1].q);
+      });
+      cal.append(element("label", { text: " show posture " }, posture));
     }
   }
   if (data.parameters) {

@@ -1,7 +1,9 @@
 // The page of `kinegen view`: the chain drawn from the generated JavaScript
 // frames (window.kinegenArms, one per arm: nominal, calibrated), with sliders,
 // the DH table or the URDF joint origins, every IK solution as a ghost arm, and
-// a calibration's measurements with their residual arrows. Its data is the JSON
+// a calibration's measurements with their residual arrows; for a loop through a
+// tree robot, the whole tree (tree.js) with the loop's way as the chain, placed
+// at link A (the camera), its measurements in A's frame. Its data is the JSON
 // in <script id="kinegen-view-data"> (runtime/view/src/page.cpp). Bundled with
 // three.js into one script at build time: the page makes no request.
 import * as THREE from "three";
@@ -10,6 +12,7 @@ import { TransformControls } from "three/addons/controls/TransformControls.js";
 import { buildPanels } from "./panels.js";
 import { loadMeshes } from "./meshes.js";
 import { solveNumeric, poseOf, rpyMatrix } from "./numeric_ik.js";
+import { TreeView } from "./tree.js";
 
 const data = JSON.parse(document.getElementById("kinegen-view-data").textContent);
 const arms = window.kinegenArms;
@@ -155,6 +158,8 @@ const armViews = data.arms.map((a, i) => new ArmView(i, a.role === "calibrated"
   ? { colour: 0x3b7dd8, joint: 0x1d4f91, opacity: 1 }
   : data.arms.length > 1 ? { colour: 0x9099a3, joint: 0x5c6670, opacity: 0.45 } : { colour: 0x3b7dd8, joint: 0x1d4f91, opacity: 1 }));
 const main = armViews[armViews.length - 1];  // the calibrated arm when there is one
+const treeView = data.tree ? new TreeView(scene, data.tree, size, { frameAxes, cylinderBetween }) : null;
+if (treeView) for (const a of armViews) a.group.matrixAutoUpdate = false;
 const notes = data.notes.slice();
 loadMeshes(data.meshes || [], armViews, notes);
 
@@ -202,7 +207,8 @@ function showTarget() {
   targetHandle.quaternion.copy(targetMarker.quaternion);
 }
 
-const measurementGroup = new THREE.Group();
+const measurementGroup = new THREE.Group();  // in the chain's base frame (a loop's: link A's)
+measurementGroup.matrixAutoUpdate = !treeView;
 scene.add(measurementGroup);
 let residualScale = data.measurements ? data.measurements.suggestedScale.calibrated : 1;
 
@@ -241,6 +247,10 @@ function setJoints(values) {
   }
   q = values.slice();
   for (const a of armViews) a.set(q);
+  if (treeView) {
+    treeView.set(q);
+    for (const g of [...armViews.map((a) => a.group), measurementGroup]) g.matrix.copy(treeView.placement());
+  }
   panels.showJoints(q);
 }
 
@@ -304,9 +314,12 @@ if (targetPose) { drag.attach(targetHandle); scene.add(drag.getHelper()); }
 // The camera looks at the arm, the target and the measured points from a distance that shows them all.
 function fitCamera() {
   const box = new THREE.Box3();
-  for (const a of armViews) for (const s of a.spheres) box.expandByPoint(s.position);
+  scene.updateMatrixWorld(true);
+  for (const a of armViews) for (const s of a.spheres) box.expandByPoint(s.getWorldPosition(new THREE.Vector3()));
+  for (const s of treeView ? treeView.dots : []) box.expandByPoint(s.position);
   if (targetPose) box.expandByPoint(new THREE.Vector3().setFromMatrixPosition(targetPose));
-  for (const p of data.measurements ? data.measurements.points : []) box.expandByPoint(new THREE.Vector3(...p.measured));
+  const measuredFrame = treeView ? treeView.placement() : new THREE.Matrix4();
+  for (const p of data.measurements ? data.measurements.points : []) box.expandByPoint(new THREE.Vector3(...p.measured).applyMatrix4(measuredFrame));
   const centre = box.getCenter(new THREE.Vector3());
   const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 0.2 * size);
   const distance = (1.15 * radius) / Math.sin((camera.fov * Math.PI) / 360);
@@ -346,4 +359,13 @@ window.kinegenView = {
   render: () => renderer.render(scene, camera),
   notes: () => notes.slice(),
   meshes: () => main.meshes.length,
+  // A loop through a tree: its links, each one's pose (root frame, column-major), and link B in link A's
+  // frame from the tree's own placement (the page's tool pose comes from the loop's generated chain).
+  tree: () => (data.tree ? { links: data.tree.links.length, joints: data.tree.joints.length, a: data.tree.a, b: data.tree.b } : null),
+  linkPoses: () => (treeView ? treeView.poses.map((m) => Array.from(m.elements)) : null),
+  loopFromTree: () => {
+    if (!treeView) return null;
+    const m = treeView.placement().clone().invert().multiply(treeView.poses[data.tree.b]).elements;
+    return { position: [m[12], m[13], m[14]], rotation: [[m[0], m[4], m[8]], [m[1], m[5], m[9]], [m[2], m[6], m[10]]] };
+  },
 };

@@ -72,6 +72,9 @@ struct CameraArmCalibration {
   // Reprojection RMS (px per coordinate): the nominal arm with its best mount
   // and target (what hand-eye calibration alone gives), then the calibrated arm.
   double rms_before_px = 0, rms_after_px = 0;
+  // That nominal arm's best mount and target (the registration a calibration is compared with; not with unknown_points).
+  Eigen::Isometry3d registered_tool_from_camera = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d registered_world_from_target = Eigen::Isometry3d::Identity();
   double touch_rms = 0;  // the touches' tool point against the target's points (length unit), calibrated
   std::vector<double> view_rms_px;  // per view, calibrated
   // unknown_points: the features' identified positions (world frame; NaN for

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "kinegen/calibration/solver.hpp"
@@ -44,7 +45,27 @@ LoopCalibration calibrate_loop(const Robot& loop, const Measurements& poses, con
 // The mounts alone fitted on `poses` (E_0 and E_n from zero; least squares).
 Eigen::VectorXd register_loop(const Robot& loop, const Measurements& poses);
 
-// The target-pose errors of the loop with errors eps (and joint terms) on rows.
+// Each row's target-pose error with errors eps (and joint terms): the
+// position's distance (chain length unit) and the rotation's angle (rad).
+struct LoopResiduals {
+  std::vector<double> position, rotation;
+};
+LoopResiduals loop_residuals(const Robot& loop, const Eigen::VectorXd& eps, const Measurements& poses, const JointTerms& terms = {});
+
+// The target-pose errors of the loop with errors eps (and joint terms) on rows: their RMS.
 LoopFit loop_fit(const Robot& loop, const Eigen::VectorXd& eps, const Measurements& poses, const JointTerms& terms = {});
+
+// A calibration judged on held-out target poses (`kinegen validate --loop`,
+// Python's validate_loop): the nominal loop, the nominal loop with the
+// registration the calibrated file stores (nothing when it stores none), and
+// the calibrated loop, all without fitting anything on the rows.
+struct LoopValidation {
+  LoopFit nominal;
+  std::optional<LoopFit> registration;
+  LoopFit calibrated;
+};
+// `calibrated`: the same loop read from a calibrated URDF (io's load_urdf_loop).
+// Throws std::invalid_argument when it is not a calibration of `nominal`'s loop.
+LoopValidation validate_loop(const ChainModel& nominal, const ChainModel& calibrated, const Measurements& poses);
 
 }  // namespace kinegen

@@ -117,6 +117,20 @@ TreeChain tree_chain(const TreeModel& tree, const std::string& a, const std::str
 std::vector<std::pair<int, Eigen::Isometry3d>> loop_origins(const TreeModel& tree, const TreeChain& loop,
                                                              const Eigen::VectorXd& errors);
 
+// The tree with new origins for some of its joints (loop_origins' result).
+TreeModel with_origins(TreeModel tree, const std::vector<std::pair<int, Eigen::Isometry3d>>& origins);
+
+// The errors of loop `to` once loop `from`'s errors are folded into the tree
+// (loop_origins): one calibration seen through another loop, exactly. For the
+// reversed loop (b:a, identified from the board's link by a camera's problem)
+// or any loop through the same tree (errors_between of the two chains).
+// Throws as loop_origins does.
+Eigen::VectorXd loop_errors_through(const TreeModel& tree, const TreeChain& from, const Eigen::VectorXd& errors, const TreeChain& to);
+
+// The link that carries loop end A: the child of the first joint on A's side
+// (a camera's head link), or the common ancestor when A's side has no joint.
+int end_a_carrier(const TreeModel& tree, const TreeChain& loop);
+
 // What error frame E_k of the loop is, in words: "the mount of
 // camera_optical_frame on head_2_link", "the placement of right_arm_3_joint",
 // "the placement of head_2_joint (inverse)", "where head_1_joint meets

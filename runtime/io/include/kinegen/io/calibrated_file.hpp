@@ -35,6 +35,11 @@ std::string calibrated_loop_urdf_text(const ChainModel& model, const Eigen::Vect
 // nothing. Throws RobotFileError for a malformed element.
 std::optional<Eigen::VectorXd> loop_registration(const ChainModel& loop);
 
+// The loop of `nominal` (a loop chain) read from a calibrated URDF for
+// validation: `path` must name a URDF of the whole tree (else
+// std::invalid_argument "NAME: ..."; `name` is how the caller calls it).
+ChainModel load_calibrated_loop(const std::string& path, const ChainModel& nominal, const std::string& name = "--calibration");
+
 // Text of a calibrated robot file: the nominal file with an `errors` section
 // (file units), replacing one written before.
 std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const std::string& comment);

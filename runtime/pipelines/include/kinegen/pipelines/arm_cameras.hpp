@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "kinegen/calibration/camera_arm.hpp"
+#include "kinegen/calibration/loop_cameras.hpp"
 #include "kinegen/vision/camera.hpp"
 #include "kinegen/vision/camera_calibration.hpp"
 
@@ -44,6 +45,19 @@ CameraViews camera_views(const Robot& robot, const vision::StereoRig& rig, const
 ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const vision::StereoRig& rig, const vision::Board& board,
                                            const std::vector<ArmCameraPose>& poses, const std::vector<TargetTouch>& touches,
                                            const CalibrationOptions& options, int minimum_poses = 10);
+
+// A loop A:B of a tree seen by its own camera on link A, of a board on link B
+// (calibration/loop_cameras.hpp): calibrate_arm_from_cameras on the loop B:A,
+// given back as the loop A:B's errors. The poses' joints are in ab's order.
+struct LoopCameraResult {
+  TreeChain reversed;  // B:A, on which the pixels were fitted
+  LoopCameraCalibration loop;
+  std::vector<std::size_t> board_missing;
+  std::size_t views = 0;
+};
+LoopCameraResult calibrate_loop_from_cameras(const TreeModel& tree, const TreeChain& ab, const vision::StereoRig& rig,
+                                             const vision::Board& board, const std::vector<ArmCameraPose>& poses,
+                                             const CalibrationOptions& options, int minimum_poses = 10);
 
 // One arm pose and its images (right: empty when there is none).
 struct ArmImages {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kinegen/core/chain_model.hpp"
+#include "kinegen/core/tree_model.hpp"
 
 namespace kinegen::view {
 
@@ -47,6 +48,16 @@ struct Mesh {
   std::string bytes;   // the file's content
 };
 
+// A loop through a tree robot (the report of calibrate --loop): the whole tree
+// drawn at `values` (one per tree joint; the loop's own joints follow the
+// page's sliders), the scene's chain being the loop's (tree_chain: link B in
+// link A's frame), drawn at link A's pose.
+struct TreeLoop {
+  TreeModel tree;
+  TreeChain loop;
+  Eigen::VectorXd values;
+};
+
 struct Scene {
   ChainModel nominal;                    // the robot file's arm
   std::optional<ChainModel> calibrated;  // with a calibration: its errors folded into the chain
@@ -61,6 +72,7 @@ struct Scene {
   std::string measurement;  // what the eliminated parameters are eliminated for: "position" or "pose"
   std::vector<Mesh> meshes;
   std::vector<std::string> notes;  // shown in the page's Notes panel
+  std::optional<TreeLoop> tree;    // a loop's page: the tree around the chain
 };
 
 // False when this kinegen was built without the page's script (no npm at build time).

@@ -14,6 +14,11 @@ namespace kinegen::view {
 // read (STL, COLLADA; 64 MiB together); each one that cannot is named in the notes.
 Scene scene_of(const ChainModel& nominal);
 
+// The scene of a loop through a tree (nominal: the loop's chain), the tree
+// drawn around it: the loop's joints at q (its first configuration), every
+// other moving joint at zero moved into its limits.
+Scene loop_scene_of(const TreeModel& tree, const TreeChain& loop, const Eigen::VectorXd& q);
+
 // The calibrated arm (`calibrated`: the nominal arm with `eps` folded in), its
 // identified errors, and the parameters the identification model eliminates,
 // with their reasons (for pose measurements when an identified error is one
