@@ -45,7 +45,7 @@ kinegen_test_executable(kinegen_tests unit
   vision/test_arm_features.cpp calibration/test_loop.cpp calibration/test_loop_cameras.cpp)
 kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp apps/test_cli_report.cpp
   apps/test_cli_hand_eye.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp bad_input/test_bad_input.cpp
-  apps/test_cli_loop.cpp)
+  apps/test_cli_loop.cpp apps/test_cli_loop_cameras.cpp)
 kinegen_test_executable(kinegen_demo_tests slow apps/test_demo.cpp)
 target_link_libraries(kinegen_demo_tests PRIVATE kinegen_demo)
 
