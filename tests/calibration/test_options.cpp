@@ -87,14 +87,15 @@ TEST(CalibrationOptions, SolvesWithMoreThanTheArmNoLongerIgnoreMethodAndLoss) {
   EXPECT_THROW(calibrate_with_fixed_points(*robot, c, {}, huber), std::invalid_argument);
 }
 
-TEST(CalibrationOptions, TheRelevancePriorIsForFixedPointsOnly) {
+TEST(CalibrationOptions, TheRelevancePriorIsForFixedPointsAndLoopsOnly) {
   CalibrationOptions o;
   o.prior = Prior::Relevance;
   std::string why;
   EXPECT_TRUE(o.validate(&why, CalibrationKind::FixedPoints));
+  EXPECT_TRUE(o.validate(&why, CalibrationKind::Loop));
   for (CalibrationKind k : {CalibrationKind::Instrument, CalibrationKind::SensorFrames, CalibrationKind::Cameras}) {
     EXPECT_FALSE(o.validate(&why, k));
-    EXPECT_EQ(why, "the relevance prior is for fixed-point calibrations only");
+    EXPECT_EQ(why, "the relevance prior is for fixed-point and loop calibrations only");
   }
   o.loss = RobustLoss::Cauchy;
   EXPECT_FALSE(o.validate(&why, CalibrationKind::FixedPoints));
@@ -106,7 +107,7 @@ TEST(CalibrationOptions, TheRelevancePriorIsForFixedPointsOnly) {
     calibrate_with_sensor_frames(*robot, {m}, o);
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sensor frames: the relevance prior is for fixed-point calibrations only"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("sensor frames: the relevance prior is for fixed-point and loop calibrations only"), std::string::npos)
         << e.what();
   }
 }
