@@ -95,6 +95,52 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   EXPECT_EQ(lift_nominal.out, lift_calibrated.out);
 }
 
+std::string text_of(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// calibrate --loop --report: report.json says what --json says, with each posture's residuals of the nominal,
+// registered and calibrated loop, the two mounts and what the loop cannot see; report.html shows them.
+TEST(CliLoop, TheReportShowsEachPosturesResidualsAndWhatTheLoopCannotSee) {
+  const fs::path dir = temp_dir("report");
+  const auto truth = kinegen("simulate " + kTree + kLoop + " --measure pose --noise 0.0005 --rotation-noise 0.1 --poses 30 "
+                             "--translation-error 0.001 --rotation-error 0.25 --seed 5 --out " + (dir / "fit.csv").string());
+  ASSERT_EQ(truth.code, 0) << truth.out;
+  const std::string calibrate = "calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " +
+                                (dir / "cal.urdf").string() + " --report " + (dir / "report").string();
+  const auto fit = kinegen(calibrate + " --json");
+  ASSERT_EQ(fit.code, 0) << fit.out;
+  const auto j = nlohmann::json::parse(fit.out.substr(fit.out.find('{')));
+  const auto r = nlohmann::json::parse(text_of(dir / "report" / "report.json"));
+  EXPECT_EQ(r["fit"], j["fit"]);
+  EXPECT_EQ(r["parameters"]["identified"].size(), j["parameters"]["identified"].size());
+  for (const char* model : {"nominal", "registration", "calibrated"}) {
+    ASSERT_EQ(r["per_posture"][model]["position"].size(), 30u) << model;
+    ASSERT_EQ(r["per_posture"][model]["rotation"].size(), 30u) << model;
+    double sum = 0;
+    for (double e : r["per_posture"][model]["position"]) sum += e * e;
+    EXPECT_NEAR(std::sqrt(sum / 30), j["fit"][model]["position_rms"].get<double>(), 1e-9) << model;
+  }
+  ASSERT_EQ(r["mounts"].size(), 2u);
+  EXPECT_EQ(r["mounts"][0]["what"], "the mount of camera_optical_frame on head_2_link");
+  EXPECT_NE(r["unseen"][0].get<std::string>().find("torso_lift_joint"), std::string::npos);
+  const std::string html = text_of(dir / "report" / "report.html");
+  for (const char* part : {"Residuals per posture", "What the loop cannot see", "torso_lift_joint", "The registration baseline",
+                           "what it is in the tree", "the mount of right_board on right_arm_7_link"}) {
+    EXPECT_NE(html.find(part), std::string::npos) << part;
+  }
+  for (const auto& figure : r["plots"]) EXPECT_TRUE(fs::exists(dir / "report" / (figure.get<std::string>() + ".png"))) << figure;
+  // A report where a file is: refused before the solve, nothing written.
+  fs::remove_all(dir / "cal.urdf");
+  std::ofstream(dir / "taken") << "x";
+  const auto refused = kinegen("calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " +
+                               (dir / "cal.urdf").string() + " --report " + (dir / "taken").string());
+  EXPECT_EQ(refused.code, 2) << refused.out;
+  EXPECT_NE(refused.out.find("is a file, not a directory"), std::string::npos) << refused.out;
+  EXPECT_FALSE(fs::exists(dir / "cal.urdf"));
+}
+
 TEST(CliLoop, ModelNamesWhatTheLoopCannotSee) {
   const auto r = kinegen("model " + kTree + kLoop + " --measure pose --json");
   ASSERT_EQ(r.code, 0) << r.out;
