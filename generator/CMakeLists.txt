@@ -13,7 +13,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KINEGEN_TEMPLAT
 configure_file(src/templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp @ONLY)
 
 kinegen_component(generator
-  SOURCES src/program.cpp src/cpp_printer.cpp src/algebra.cpp src/derive.cpp src/derive_joint_terms.cpp src/derive_ik.cpp src/derive_closed_form.cpp
+  SOURCES src/program.cpp src/printer.cpp src/targets.cpp src/algebra.cpp src/derive.cpp src/derive_joint_terms.cpp src/derive_ik.cpp src/derive_closed_form.cpp
           src/emit.cpp src/emit_helpers.cpp src/emit_closed_form.cpp src/emit_js.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp
   DEPENDS io identification

@@ -1,5 +1,5 @@
-// The generate command: C++ kinematics from a robot file (the `kinegen-generate`
-// helper: the only one that loads GiNaC).
+// The generate command: kinematics code from a robot file in one of the
+// generator's targets (the `kinegen-generate` helper: the only one that loads GiNaC).
 #include <filesystem>
 #include <fmt/format.h>
 
@@ -15,30 +15,46 @@ namespace kinegen::cli {
 namespace {
 
 struct GenerateOptions {
-  std::string file, out = "generated", base, tip;
-  bool json = false;
+  std::string file, out = "generated", base, tip, target = gen::targets().front().name, scalar = "double";
+  bool json = false, require_ik = false;
 };
 
+// "a, b and c"
+std::string listed(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  return out;
+}
+
 int run_generate(const GenerateOptions& o) {
+  gen::TargetOptions options;
+  gen::find_target(o.target);  // a bad --target or --scalar before any work
+  options.scalar = gen::scalar_type_from_string(o.scalar);
+  options.require_ik = o.require_ik;
   const ChainModel model = load_chain(o.file, o.base, o.tip);
-  // The header names the file, not where it was: the same file gives the same
-  // header from any directory, and through kinegen_add_robot.
-  const auto files = gen::generate(model, std::filesystem::path(o.file).filename().string());
+  // The code names the file, not where it was: the same file gives the same
+  // code from any directory, and through kinegen_add_robot.
+  options.source_file = std::filesystem::path(o.file).filename().string();
+  const gen::GeneratedFiles files = gen::generate(model, o.target, options);
   gen::write_generated(files, o.out);
-  const std::string dir = o.out + "/" + model.name;
+  std::vector<std::string> paths;
+  for (const gen::GeneratedFile& f : files.files) paths.push_back(o.out + "/" + f.path);
   if (o.json) {
-    std::cout << json{{"robot", model.name},
-                      {"header", dir + "/" + model.name + ".hpp"},
-                      {"javascript", dir + "/" + model.name + ".mjs"},
-                      {"manifest", dir + "/manifest.json"},
-                      {"manifest_content", json::parse(files.manifest)}}
-                     .dump(2)
-              << "\n";
+    json out = {{"robot", model.name}, {"target", o.target}, {"scalar", o.scalar}, {"files", paths}, {"ik", files.summary}};
+    for (const gen::GeneratedFile& f : files.files) {
+      if (std::filesystem::path(f.path).filename() == "manifest.json") out["manifest_content"] = json::parse(f.content);
+    }
+    std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << fmt::format("generated {0}/{1}.hpp, {0}/{1}.mjs and {0}/manifest.json\n", dir, model.name);
-    std::cout << files.ik_summary << "\n";
+    std::cout << "generated " << listed(paths) << "\n" << files.summary << "\n";
   }
   return 0;
+}
+
+std::string target_help() {
+  std::string help = "What to generate (default " + std::string(gen::targets().front().name) + "):";
+  for (const gen::Target& t : gen::targets()) help += fmt::format("\n  {}: {}", t.name, t.description);
+  return help;
 }
 
 }  // namespace
@@ -48,6 +64,10 @@ void add_generate_commands(CLI::App& app, Command& command) {
   auto* generate_cmd = app.add_subcommand("generate", helper_description("generate"));
   generate_cmd->add_option("FILE", generate->file, "Robot file (YAML or URDF)")->required();
   as_output(generate_cmd->add_option("--out", generate->out, "Output directory (files go to DIR/<name>/)"));
+  generate_cmd->add_option("--target", generate->target, target_help());
+  generate_cmd->add_option("--scalar", generate->scalar, "The C target's floating-point type: double (default) or float");
+  generate_cmd->add_flag("--require-ik", generate->require_ik,
+                         "Refuse (exit 2, nothing written) a robot whose IK the target cannot give in closed form");
   generate_cmd->add_option("--base", generate->base, "URDF: the chain's base link");
   generate_cmd->add_option("--tip", generate->tip, "URDF: the chain's tip link");
   generate_cmd->add_flag("--json", generate->json, "Print one JSON object");

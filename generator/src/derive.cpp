@@ -97,11 +97,11 @@ ChainWalk walk(Program& program, const ChainModel& model, const std::vector<Join
 
 namespace {
 
-void output_pose(Program& program, const std::string& target, const SymTransform& t) {
+void output_pose(Program& program, const std::string& name, const SymTransform& t, int index = -1) {
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) program.output(fmt::format("{}.rotation({}, {})", target, i, j), t.R[i][j]);
+    for (int j = 0; j < 3; ++j) program.output(Place::pose(name, i, j, index), t.R[i][j]);
   }
-  for (int i = 0; i < 3; ++i) program.output(fmt::format("{}.translation[{}]", target, i), t.p[i]);
+  for (int i = 0; i < 3; ++i) program.output(Place::pose(name, i, 3, index), t.p[i]);
 }
 
 // Columns of d(tool pose)/d eps at eps = 0 from the link frames: a twist of
@@ -140,35 +140,30 @@ void output_error_columns(Program& p, const std::vector<ErrorColumns>& columns, 
   for (std::size_t c = 0; c < selected.size(); ++c) {
     const ErrorColumns& column = columns[selected[c]];
     for (int r = 0; r < rows; ++r) {
-      p.output(fmt::format("{}({}, {})", target, r, c), r < 3 ? column.linear[r] : column.angular[r - 3]);
+      p.output(Place::matrix(target, r, static_cast<int>(c), static_cast<int>(selected.size())),
+               r < 3 ? column.linear[r] : column.angular[r - 3]);
     }
   }
 }
 
-Program frames_program(const ChainModel& model, const std::vector<JointSymbols>& symbols, bool with_tool,
-                       const FrameTarget& target) {
+// Outputs frame[k] for every link frame (and the tool pose as the last one, with_tool).
+Program frames_program(const ChainModel& model, const std::vector<JointSymbols>& symbols, bool with_tool) {
   Program program;
   const ChainWalk w = walk(program, model, symbols, true);
   std::vector<const SymTransform*> frames;
   for (const SymTransform& f : w.link_frames) frames.push_back(&f);
   if (with_tool) frames.push_back(&w.tool);
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const int frame = static_cast<int>(k);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) program.output(target(frame, i, j), frames[k]->R[i][j]);
-    }
-    for (int i = 0; i < 3; ++i) program.output(target(frame, i, 3), frames[k]->p[i]);
-  }
+  for (std::size_t k = 0; k < frames.size(); ++k) output_pose(program, "frame", *frames[k], static_cast<int>(k));
   program.finish();
   return program;
 }
 
 }  // namespace
 
-DerivedFrames derive_frames(const ChainModel& model, const FrameTarget& target) {
+DerivedFrames derive_frames(const ChainModel& model) {
   DerivedFrames result;
   const std::vector<JointSymbols> symbols = joint_symbols(model, result.angle_offset);
-  result.program = frames_program(model, symbols, true, target);
+  result.program = frames_program(model, symbols, true);
   return result;
 }
 
@@ -182,9 +177,7 @@ DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& p
     output_pose(result.fk, "pose", w.tool);
     result.fk.finish();
   }
-  result.frames = frames_program(model, symbols, false, [](int k, int i, int j) {
-    return j < 3 ? fmt::format("frame[{}].rotation({}, {})", k, i, j) : fmt::format("frame[{}].translation[{}]", k, i);
-  });
+  result.frames = frames_program(model, symbols, false);
   {
     Program& p = result.jacobian;
     const ChainWalk w = walk(p, model, symbols, false);
@@ -208,8 +201,8 @@ DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& p
         for (int r = 0; r < 3; ++r) linear[r] = axis[r], angular[r] = 0;
       }
       for (int r = 0; r < 3; ++r) {
-        p.output(fmt::format("J({}, {})", r, i), linear[r]);
-        p.output(fmt::format("J({}, {})", r + 3, i), angular[r]);
+        p.output(Place::matrix("J", r, i, model.dof()), linear[r]);
+        p.output(Place::matrix("J", r + 3, i, model.dof()), angular[r]);
       }
     }
     p.finish();
@@ -218,7 +211,7 @@ DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& p
     const Joint& joint = model.joints[i];
     const SymTransform a = compose(result.links, compose(result.links, exact(joint.before), motion(joint, symbols[i])),
                                    exact(joint.after));
-    output_pose(result.links, fmt::format("link[{}]", i), a);
+    output_pose(result.links, "link", a, i);
   }
   result.links.finish();
   output_pose(result.base, "pose", exact(model.base));

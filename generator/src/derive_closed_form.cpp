@@ -107,7 +107,7 @@ void derive_right(const closed_form::AxisChain& chain, double reach, DerivedClos
   const std::array<ex, 14> e = equations(p, l);
   for (int k = 0; k < 14; ++k) {
     const ex r = reduced(e[k], angles, scale);
-    for (int j = 0; j < 9; ++j) d.right.output(fmt::format("right({}, {})", k, j), coefficient(coefficient(r, a1, j / 3), a2, j % 3));
+    for (int j = 0; j < 9; ++j) d.right.output(Place::matrix("right", k, j, 9), coefficient(coefficient(r, a1, j / 3), a2, j % 3));
   }
   d.right.finish("rr");
 }

@@ -98,13 +98,13 @@ void derive_target(const SphericalWrist& w, DerivedIk& d) {
   const Vec k = exact(w.tool_inverse * w.wrist_in_6);
   const Vec pw = plus(p, times(p, w.base_inverse.linear(), plus(p, rotate_by_target(p, k), symbols("p[0]", "p[1]", "p[2]"))),
                       exact(Eigen::Vector3d(w.base_inverse.translation())));
-  p.output("const Scalar wx", pw[0]);
-  p.output("const Scalar wy", pw[1]);
-  p.output("const Scalar wz", pw[2]);
+  p.output(Place::local("wx"), pw[0]);
+  p.output(Place::local("wy"), pw[1]);
+  p.output(Place::local("wz"), pw[2]);
   const Eigen::Matrix3d after = w.tool_inverse.linear() * w.A6.transpose();
   for (int col : {0, 2}) {
     const Vec x = times(p, w.base_inverse.linear(), rotate_by_target(p, exact(Eigen::Vector3d(after.col(col)))));
-    for (int i = 0; i < 3; ++i) p.output(fmt::format("const Scalar x{}{}", col == 0 ? 'a' : 'c', i), x[i]);
+    for (int i = 0; i < 3; ++i) p.output(Place::local(fmt::format("x{}{}", col == 0 ? 'a' : 'c', i)), x[i]);
   }
   p.finish("ta");
 }
@@ -115,9 +115,9 @@ void derive_decoupled_plane(const SphericalWrist& w, DerivedIk& d) {
   const GiNaC::symbol c1("c1"), s1("s1");
   const Vec v = rz_transpose(p, c1, s1, symbols("wx", "wy", "wz"));
   const Vec g = times(p, w.R1.transpose(), plus(p, v, exact(Eigen::Vector3d(-w.t1))));
-  p.output("const Scalar gx", g[0]);
-  p.output("const Scalar gy", g[1]);
-  p.output("const Scalar gg", dot(g, g));
+  p.output(Place::local("gx"), g[0]);
+  p.output(Place::local("gy"), g[1]);
+  p.output(Place::local("gg"), dot(g, g));
   p.finish("pl");
 }
 
@@ -129,17 +129,17 @@ void derive_decoupled_equation(const SphericalWrist& w, double reach, DerivedIk&
     d.equation = Joint3Equation::Travel;
     d.degree = 2;
     const double s = w.scale3, r2 = reach * reach;
-    p.output("coefficients[0]", (gen::exact(w.P.squaredNorm() / r2) - gg / gen::exact(r2)).expand());
-    p.output("coefficients[1]", gen::exact(2 * w.P.dot(w.U) * s / r2));
-    p.output("coefficients[2]", gen::exact(w.U.squaredNorm() * s * s / r2));
-    p.output("coefficients[3]", ex(0));
-    p.output("coefficients[4]", ex(0));
+    p.output(Place::vector("coefficients", 0), (gen::exact(w.P.squaredNorm() / r2) - gg / gen::exact(r2)).expand());
+    p.output(Place::vector("coefficients", 1), gen::exact(2 * w.P.dot(w.U) * s / r2));
+    p.output(Place::vector("coefficients", 2), gen::exact(w.U.squaredNorm() * s * s / r2));
+    p.output(Place::vector("coefficients", 3), ex(0));
+    p.output(Place::vector("coefficients", 4), ex(0));
   } else {
     d.equation = Joint3Equation::Harmonic;
     d.degree = 1;
-    p.output("const Scalar ka", gen::exact(2 * w.P.dot(w.U)));
-    p.output("const Scalar kb", gen::exact(2 * w.P.dot(w.V)));
-    p.output("const Scalar kc", (gen::exact(w.P.squaredNorm() + w.U.squaredNorm()) - gg).expand());
+    p.output(Place::local("ka"), gen::exact(2 * w.P.dot(w.U)));
+    p.output(Place::local("kb"), gen::exact(2 * w.P.dot(w.V)));
+    p.output(Place::local("kc"), (gen::exact(w.P.squaredNorm() + w.U.squaredNorm()) - gg).expand());
   }
   p.finish("te");
 }
@@ -147,8 +147,8 @@ void derive_decoupled_equation(const SphericalWrist& w, double reach, DerivedIk&
 void derive_decoupled_arm(const SphericalWrist& w, const Joint3Symbols& y, DerivedIk& d) {
   Program& p = d.arm;
   const Vec h = wrist_in_frame2(w, y.c3, y.s3, y.x3);
-  p.output("const Scalar hx", h[0]);
-  p.output("const Scalar hy", h[1]);
+  p.output(Place::local("hx"), h[0]);
+  p.output(Place::local("hy"), h[1]);
   p.finish("ar");
 }
 
@@ -187,9 +187,9 @@ void derive_pieper_equation(const SphericalWrist& w, double reach, const Joint3S
     if (alpha.expand().is_zero() && beta.expand().is_zero()) {
       d.equation = Joint3Equation::Harmonic;
       d.degree = 1;
-      p.output("const Scalar ka", gamma);
-      p.output("const Scalar kb", delta);
-      p.output("const Scalar kc", epsilon);
+      p.output(Place::local("ka"), gamma);
+      p.output(Place::local("kb"), delta);
+      p.output(Place::local("kc"), epsilon);
     } else {
       // (1 + u^2)^2 F with cos x = (1 - u^2) / (1 + u^2), sin x = 2 u / (1 + u^2).
       d.equation = Joint3Equation::HalfAngle;
@@ -205,7 +205,7 @@ void derive_pieper_equation(const SphericalWrist& w, double reach, const Joint3S
     for (int k = 0; k < 5; ++k) {
       e[k] = e[k].expand();
       if (!e[k].is_zero()) d.degree = k;
-      p.output(fmt::format("coefficients[{}]", k), e[k]);
+      p.output(Place::vector("coefficients", k), e[k]);
     }
   }
   p.finish("te");
@@ -222,13 +222,13 @@ void derive_pieper_arm(const SphericalWrist& w, const Joint3Symbols& y, DerivedI
   }
   inv.e1 = chop(inv.e1, y.scale);
   inv.e3 = chop(inv.e3, y.scale);
-  p.output("const Scalar hx", h[0]);
-  p.output("const Scalar hy", h[1]);
-  p.output("const Scalar hz", h[2]);
+  p.output(Place::local("hx"), h[0]);
+  p.output(Place::local("hy"), h[1]);
+  p.output(Place::local("hz"), h[2]);
   if (w.full_rank) {
     const std::array<ex, 2> g = solve_shoulder(w, p.name(inv.e1), p.name(inv.e2));
-    p.output("const Scalar gx", g[0]);
-    p.output("const Scalar gy", g[1]);
+    p.output(Place::local("gx"), g[0]);
+    p.output(Place::local("gy"), g[1]);
   } else {
     // The row of M used as a line meets the circle |g|^2 = e3.
     const Eigen::Vector2d row = w.M.row(w.line_row).transpose();
@@ -236,9 +236,9 @@ void derive_pieper_arm(const SphericalWrist& w, const Joint3Symbols& y, DerivedI
     const ex fx = (gen::exact(row.x() / row.squaredNorm()) * e).expand();
     const ex fy = (gen::exact(row.y() / row.squaredNorm()) * e).expand();
     d.along = Eigen::Vector2d(-row.y(), row.x()).normalized();
-    p.output("const Scalar fx", fx);
-    p.output("const Scalar fy", fy);
-    p.output("const Scalar rest", (inv.e3 - fx * fx - fy * fy).expand());
+    p.output(Place::local("fx"), fx);
+    p.output(Place::local("fy"), fy);
+    p.output(Place::local("rest"), (inv.e3 - fx * fx - fy * fy).expand());
   }
   p.finish("ar");
 }
@@ -247,8 +247,8 @@ void derive_pieper_arm(const SphericalWrist& w, const Joint3Symbols& y, DerivedI
 void derive_shoulder(const SphericalWrist& w, DerivedIk& d) {
   Program& p = d.shoulder;
   const Vec v = plus(p, times(p, w.R1, symbols("gx", "gy", "hz")), exact(w.t1));
-  p.output("const Scalar vx", v[0]);
-  p.output("const Scalar vy", v[1]);
+  p.output(Place::local("vx"), v[0]);
+  p.output(Place::local("vy"), v[1]);
   p.finish("sh");
 }
 
@@ -266,13 +266,13 @@ void derive_wrist_axis(const SphericalWrist& w, const Joint3Symbols& y, DerivedI
     return times(p, w.B4.transpose(), v);
   };
   const Vec na = column(symbols("xa0", "xa1", "xa2")), nc = column(symbols("xc0", "xc1", "xc2"));
-  for (int i = 0; i < 3; ++i) p.output(fmt::format("const Scalar na{}", i), na[i]);
-  for (int i = 0; i < 3; ++i) p.output(fmt::format("const Scalar nc{}", i), nc[i]);
+  for (int i = 0; i < 3; ++i) p.output(Place::local(fmt::format("na{}", i)), na[i]);
+  for (int i = 0; i < 3; ++i) p.output(Place::local(fmt::format("nc{}", i)), nc[i]);
   const Eigen::Vector3d m = w.C45.col(2), u = w.C56.col(2);
   // m . Rz(theta4)^T nc = u_z.
-  p.output("const Scalar wa", (gen::exact(m.x()) * nc[0] + gen::exact(m.y()) * nc[1]).expand());
-  p.output("const Scalar wb", (gen::exact(m.x()) * nc[1] - gen::exact(m.y()) * nc[0]).expand());
-  p.output("const Scalar wr", (gen::exact(u.z()) - gen::exact(m.z()) * nc[2]).expand());
+  p.output(Place::local("wa"), (gen::exact(m.x()) * nc[0] + gen::exact(m.y()) * nc[1]).expand());
+  p.output(Place::local("wb"), (gen::exact(m.x()) * nc[1] - gen::exact(m.y()) * nc[0]).expand());
+  p.output(Place::local("wr"), (gen::exact(u.z()) - gen::exact(m.z()) * nc[2]).expand());
   p.finish("wa");
 }
 
@@ -283,16 +283,16 @@ void derive_wrist56(const SphericalWrist& w, DerivedIk& d) {
     Program& p = d.wrist5;
     const Vec wv = times(p, w.C45.transpose(), rz_transpose(p, c4, s4, symbols("nc0", "nc1", "nc2")));
     const Eigen::Vector3d u = w.C56.col(2);
-    p.output("const Scalar w5c", (wv[0] * gen::exact(u.x()) + wv[1] * gen::exact(u.y())).expand());
-    p.output("const Scalar w5s", (wv[1] * gen::exact(u.x()) - wv[0] * gen::exact(u.y())).expand());
+    p.output(Place::local("w5c"), (wv[0] * gen::exact(u.x()) + wv[1] * gen::exact(u.y())).expand());
+    p.output(Place::local("w5s"), (wv[1] * gen::exact(u.x()) - wv[0] * gen::exact(u.y())).expand());
     p.finish("w5");
   }
   {  // C56^T Rz(theta5)^T C45^T Rz(theta4)^T na = Rz(theta6) e_x.
     Program& p = d.wrist6;
     const Vec k = times(p, w.C56.transpose(),
                         rz_transpose(p, c5, s5, times(p, w.C45.transpose(), rz_transpose(p, c4, s4, symbols("na0", "na1", "na2")))));
-    p.output("const Scalar k0", k[0]);
-    p.output("const Scalar k1", k[1]);
+    p.output(Place::local("k0"), k[0]);
+    p.output(Place::local("k1"), k[1]);
     p.finish("w6");
   }
 }
@@ -307,9 +307,9 @@ void derive_decoupled_shoulder(DerivedIk& d) {
   Program& p = d.shoulder;
   const Vec w = symbols("wx", "wy", "wz");
   const ex bc = gen::exact(d.shoulder_axis.x()), bs = gen::exact(d.shoulder_axis.y());
-  p.output("const Scalar ja", (w[0] * bc + w[1] * bs).expand());
-  p.output("const Scalar jb", (w[1] * bc - w[0] * bs).expand());
-  p.output("const Scalar jc", gen::exact(d.shoulder_offset));
+  p.output(Place::local("ja"), (w[0] * bc + w[1] * bs).expand());
+  p.output(Place::local("jb"), (w[1] * bc - w[0] * bs).expand());
+  p.output(Place::local("jc"), gen::exact(d.shoulder_offset));
   p.finish("j1");
 }
 

@@ -108,12 +108,12 @@ void output_terms(Program& p, const ChainModel& lever, const JointTerms& terms,
       delta += exact(c[n + i]) * s + exact(c[2 * n + i]) * co;
       diagonal = exact(c[n + i]) * co - exact(c[2 * n + i]) * s;
     }
-    p.output(fmt::format("delta[{}]", i), delta);
+    p.output(Place::vector("delta", i), delta);
     if (!derivative) continue;
     for (int j = 0; j < n; ++j) {
       ex d = c[i] != 0 ? exact(c[i]) * torque_derivative(p, lever, l, i, j) : ex(0);
       if (i == j) d += diagonal;
-      p.output(fmt::format("D({}, {})", i, j), d);
+      p.output(Place::matrix("D", i, j, n), d);
     }
   }
   p.finish();

@@ -1,21 +1,17 @@
 #include "kinegen/generator/emit.hpp"
 
-#include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/file_error.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <kainjow/mustache.hpp>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
-#include "kinegen/generator/cpp_printer.hpp"
+#include "kinegen/generator/printer.hpp"
 #include "kinegen/generator/derive.hpp"
 #include "kinegen/generator/derive_ik.hpp"
 #include "kinegen/generator/emit_js.hpp"
@@ -70,19 +66,8 @@ FunctionCode function_code(const Program& program, int dof, bool skip_zeros) {
   code.data.set("has_trig", code.sincos ? mustache::data::type::bool_true : mustache::data::type::bool_false);
   code.data.set("trig_aliases", aliases);
 
-  mustache::data temporaries{mustache::data::type::list};
-  for (const Assignment& a : program.assignments()) {
-    for (const std::string& line : statement_lines("const Scalar " + a.lhs.get_name(), to_cpp(a.rhs), 4)) {
-      temporaries.push_back(line);
-    }
-  }
-  code.data.set("temporaries", temporaries);
-  mustache::data outputs{mustache::data::type::list};
-  for (const Output& o : program.outputs()) {
-    if (skip_zeros && o.value.is_zero()) continue;
-    for (const std::string& line : statement_lines(o.target, to_cpp(o.value), 4)) outputs.push_back(line);
-  }
-  code.data.set("output_lines", outputs);
+  code.data.set("temporaries", lines_data(temporary_statements(program, cpp_dialect(), 4)));
+  code.data.set("output_lines", lines_data(output_statements(program, cpp_dialect(), 4, skip_zeros)));
   code.ops = count_ops(program);
   return code;
 }
@@ -113,6 +98,10 @@ void set_ik_refusal(mustache::data& data, nlohmann::ordered_json& manifest_ik, c
   manifest_ik = {{"analytic", false}, {"reason", refusal}};
 }
 
+const char* joint3_equation_name(Joint3Equation equation) {
+  return equation == Joint3Equation::Harmonic ? "harmonic" : equation == Joint3Equation::HalfAngle ? "half_angle" : "travel";
+}
+
 // The header comment's description of the spherical-wrist solver, wrapped at 100 columns.
 mustache::data ik_description(const DerivedIk& ik) {
   std::string equation;
@@ -141,8 +130,10 @@ mustache::data ik_description(const DerivedIk& ik) {
                        "; " + shoulder + "; joints 4, 5 and 6 from the wrist rotation.");
 }
 
-// The solver's straight-line blocks, in the order the template uses them, with their op counts.
-void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const DerivedIk& ik) {
+// The solver's straight-line blocks in `dialect`, in the order the template uses
+// them, with their op counts; `indent` is added to the C++ header's indentation.
+void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const DerivedIk& ik, const Dialect& dialect,
+                   int indent) {
   mustache::data blocks{mustache::data::type::list};
   struct Block {
     const char* name;
@@ -160,7 +151,7 @@ void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const D
   list.insert(list.end(), {Block{"wrist_axis", &ik.wrist_axis, 8}, Block{"wrist5", &ik.wrist5, 10},
                            Block{"wrist6", &ik.wrist6, 10}});
   for (const Block& b : list) {
-    d.set(std::string("ik_") + b.name, block_text(*b.program, b.indent));
+    d.set(std::string("ik_") + b.name, block_text(*b.program, dialect, b.indent + indent));
     const OpCount ops = count_ops(*b.program);
     mustache::data row;
     row.set("label", fmt::format("{:<11}", b.name));
@@ -171,6 +162,36 @@ void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const D
   }
   d.set("blocks", blocks);
 }
+
+}  // namespace
+
+// The spherical-wrist solver's template data (flags, constants, blocks) in
+// `dialect`, its constants written by `number` (the C++ header and the C
+// family share the data; their templates differ).
+mustache::data wrist_ik_data(const DerivedIk& ik, const ChainModel& model, const Dialect& dialect,
+                             const std::function<std::string(double)>& number, int indent,
+                             nlohmann::ordered_json& block_ops) {
+  mustache::data d;
+  const char* kind = joint3_equation_name(ik.equation);
+  auto flag = [](bool b) { return b ? mustache::data::type::bool_true : mustache::data::type::bool_false; };
+  for (const char* k : {"harmonic", "half_angle", "travel"}) d.set(std::string("ik_") + k, flag(std::string(k) == kind));
+  d.set("ik_revolute3", flag(ik.equation != Joint3Equation::Travel));
+  d.set("ik_full_rank", flag(ik.full_rank));
+  d.set("ik_decoupled", flag(ik.decoupled));
+  d.set("ik_pieper", flag(!ik.decoupled));
+  d.set("shoulder_offset", number(ik.shoulder_offset));
+  // The wrist centre reaches joint 1's axis only when the shoulder offset is zero.
+  d.set("shoulder_on_axis", std::abs(ik.shoulder_offset) < 1e-9 * model.reach());
+  d.set("wrist_point", fmt::format("{}, {}, {}", number(ik.wrist_in_6.x()), number(ik.wrist_in_6.y()),
+                                   number(ik.wrist_in_6.z())));
+  d.set("along_x", number(ik.along.x()));
+  d.set("along_y", number(ik.along.y()));
+  d.set("travel_scale", number(ik.travel_scale));
+  set_ik_blocks(d, block_ops, ik, dialect, indent);
+  return d;
+}
+
+namespace {
 
 // The analytic IK section of the template, or the reason there is none.
 // Returns the section's template: ik (spherical wrist), ik_closed_form.
@@ -183,28 +204,11 @@ std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_i
     set_ik_refusal(data, manifest_ik, model, ik, refusal);
     return "ik";
   }
-  mustache::data d;
-  const char* kind = ik.equation == Joint3Equation::Harmonic    ? "harmonic"
-                     : ik.equation == Joint3Equation::HalfAngle ? "half_angle"
-                                                                : "travel";
-  auto flag = [](bool b) { return b ? mustache::data::type::bool_true : mustache::data::type::bool_false; };
-  for (const char* k : {"harmonic", "half_angle", "travel"}) d.set(std::string("ik_") + k, flag(std::string(k) == kind));
-  d.set("ik_revolute3", flag(ik.equation != Joint3Equation::Travel));
-  d.set("ik_full_rank", flag(ik.full_rank));
-  d.set("ik_decoupled", flag(ik.decoupled));
-  d.set("ik_pieper", flag(!ik.decoupled));
-  d.set("description_lines", ik_description(ik));
-  d.set("shoulder_offset", format_double(ik.shoulder_offset));
-  // The wrist centre reaches joint 1's axis only when the shoulder offset is zero.
-  d.set("shoulder_on_axis", std::abs(ik.shoulder_offset) < 1e-9 * model.reach());
-  d.set("wrist_point", fmt::format("{}, {}, {}", format_double(ik.wrist_in_6.x()), format_double(ik.wrist_in_6.y()),
-                                   format_double(ik.wrist_in_6.z())));
-  d.set("along_x", format_double(ik.along.x()));
-  d.set("along_y", format_double(ik.along.y()));
-  d.set("travel_scale", format_double(ik.travel_scale));
-  d.set("joint_offsets", join_doubles(std::vector<double>(ik.offset, ik.offset + 6)));
   nlohmann::ordered_json block_ops = nlohmann::ordered_json::object();
-  set_ik_blocks(d, block_ops, ik);
+  mustache::data d = wrist_ik_data(ik, model, cpp_dialect(), format_double, 0, block_ops);
+  d.set("description_lines", ik_description(ik));
+  d.set("joint_offsets", join_doubles(std::vector<double>(ik.offset, ik.offset + 6)));
+  const char* kind = joint3_equation_name(ik.equation);
   data.set("ik", d);
   manifest_ik = {{"analytic", true},
                  {"method", ik.decoupled ? "decoupled" : "pieper"},
@@ -232,24 +236,13 @@ std::string ik_summary(const nlohmann::ordered_json& ik) {
 
 // The joint table of the header comment, joint types and limits.
 void set_joint_data(mustache::data& data, const ChainModel& model, const DerivedKinematics& derived) {
-  const double angle_scale = model.file_angle_unit == AngleUnit::Degree ? 180.0 / M_PI : 1.0;
-  mustache::data rows{mustache::data::type::list};
   std::vector<std::string> types;
   std::vector<double> lower, upper;
-  for (int i = 0; i < model.dof(); ++i) {
-    const Joint& joint = model.joints[i];
-    const DhRow row = i < static_cast<int>(model.dh.size()) ? model.dh[i] : DhRow{};
-    const double limit_scale = joint.type == JointType::Revolute ? angle_scale : 1.0;
-    const char* angle_unit = to_string(model.file_angle_unit);
-    rows.push_back(fmt::format("{:<6} {:<10} {:<12.6g} {:<12.6g} {:<12.6g} {:<12.6g} [{:.6g}, {:.6g}]", i + 1,
-                               to_string(joint.type), row.a, row.d, row.alpha * angle_scale, row.theta * angle_scale,
-                               joint.lower * limit_scale, joint.upper * limit_scale) +
-                   (i == 0 ? fmt::format("   ({}, {})", to_string(model.length_unit), angle_unit) : ""));
+  for (const Joint& joint : model.joints) {
     types.push_back(joint.type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic");
     lower.push_back(joint.lower);
     upper.push_back(joint.upper);
   }
-  data.set("joint_rows", rows);
   data.set("joint_types", wrap_list(types));
   data.set("lower_limits", join_doubles(lower));
   data.set("upper_limits", join_doubles(upper));
@@ -396,7 +389,9 @@ nlohmann::ordered_json set_joint_terms_data(mustache::data& data, const ChainMod
 
 }  // namespace
 
-GeneratedFiles generate(const ChainModel& model, const std::string& source_file) {
+// The default target: the Eigen header, the JavaScript frames and the manifest.
+GeneratedFiles generate_cpp(const ChainModel& model, const TargetOptions& options) {
+  const std::string& source_file = options.source_file;
   if (model.source_text.find(")kinegen_source\"") != std::string::npos) {
     throw std::invalid_argument(source_file + ": the file contains the text ')kinegen_source\"', which cannot be embedded");
   }
@@ -405,18 +400,9 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   const DerivedKinematics derived = derive(model, position, pose);
 
   mustache::data data;
-  data.set("version", kGeneratorVersion);
-  data.set("name", model.name);
+  set_header_comment_data(data, model, source_file);
   const nlohmann::ordered_json manifest_terms = set_joint_terms_data(data, model);
-  data.set("description", one_line(model.description.empty() ? model.name : model.description));
-  data.set("source_file", one_line(source_file));
-  data.set("source_hash", content_hash(model.source_text));
   data.set("source_text", model.source_text);
-  data.set("dof", std::to_string(model.dof()));
-  data.set("convention", std::string(model.convention ? to_string(*model.convention) : "general chain") +
-                             (model.errors.size() ? ", calibrated (the file's identified errors are folded into the chain)"
-                                                  : ""));
-  data.set("length_unit", to_string(model.length_unit));
   data.set("length_unit_enum", model.length_unit == LengthUnit::Millimetre ? "Millimetre" : "Metre");
   set_joint_data(data, model, derived);
   data.set("reach", format_double(model.reach()));
@@ -430,43 +416,23 @@ GeneratedFiles generate(const ChainModel& model, const std::string& source_file)
   data.set("body", mustache::partial([] { return template_text("body"); }));
   data.set("outputs", mustache::partial([] { return template_text("outputs"); }));
 
-  GeneratedFiles files;
-  files.name = model.name;
-  files.header = render("robot.hpp", data);
-  files.module = generate_js(model, source_file, JsForm::Module);
+  if (options.require_ik && !manifest_ik["analytic"].get<bool>()) {
+    throw std::invalid_argument(source_file + ": --require-ik: " + model.name + " has no closed-form inverse kinematics: " +
+                                manifest_ik["reason"].get<std::string>());
+  }
   nlohmann::ordered_json manifest = manifest_of(model, source_file);
   manifest["functions"] = functions;
   manifest["identification"] = identification;
   manifest["inverse_kinematics"] = manifest_ik;
   if (!manifest_terms.is_null()) manifest["joint_terms"] = manifest_terms;
-  files.manifest = manifest.dump(2) + "\n";
-  files.ik_summary = ik_summary(manifest_ik);
+  GeneratedFiles files;
+  files.name = model.name;
+  const std::string dir = model.name + "/";
+  files.files = {{dir + model.name + ".hpp", render("robot.hpp", data)},
+                 {dir + model.name + ".mjs", generate_js(model, source_file, JsForm::Module)},
+                 {dir + "manifest.json", manifest.dump(2) + "\n"}};
+  files.summary = ik_summary(manifest_ik);
   return files;
-}
-
-namespace {
-// Unchanged content is not rewritten (keeps timestamps, so nothing rebuilds).
-void write_if_changed(const std::filesystem::path& path, const std::string& content) {
-  {
-    std::ifstream existing(path, std::ios::binary);
-    if (existing) {
-      std::stringstream buffer;
-      buffer << existing.rdbuf();
-      if (buffer.str() == content) return;
-    }
-  }
-  write_file_atomically(path.string(), content);
-}
-}  // namespace
-
-void write_generated(const GeneratedFiles& files, const std::string& out_dir) {
-  const std::filesystem::path dir = std::filesystem::path(out_dir) / files.name;
-  make_output_directory(dir.string());
-  // All three or none: a target in the way of one is refused before any is written.
-  check_writable({(dir / (files.name + ".hpp")).string(), (dir / (files.name + ".mjs")).string(), (dir / "manifest.json").string()});
-  write_if_changed(dir / (files.name + ".hpp"), files.header);
-  write_if_changed(dir / (files.name + ".mjs"), files.module);
-  write_if_changed(dir / "manifest.json", files.manifest);
 }
 
 }  // namespace kinegen::gen

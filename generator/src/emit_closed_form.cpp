@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "emit_helpers.hpp"
-#include "kinegen/generator/cpp_printer.hpp"
+#include "kinegen/generator/printer.hpp"
 #include "kinegen/generator/derive_closed_form.hpp"
 
 namespace kinegen::gen {

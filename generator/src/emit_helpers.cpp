@@ -1,9 +1,13 @@
 #include "emit_helpers.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "kinegen/generator/cpp_printer.hpp"
+#include "kinegen/generator/emit.hpp"
+#include "kinegen/generator/printer.hpp"
 
 namespace kinegen::gen {
 
@@ -33,18 +37,18 @@ std::string join_doubles(const std::vector<double>& values) {
 
 // A straight-line block printed inside a function body at `indent` spaces:
 // its temporaries, then its outputs (which declare the block's results).
-std::string block_text(const Program& program, int indent) {
+std::string block_text(const Program& program, const Dialect& dialect, int indent) {
   std::string out;
-  for (const Assignment& a : program.assignments()) {
-    for (const std::string& line : statement_lines("const Scalar " + a.lhs.get_name(), to_cpp(a.rhs), indent)) {
-      out += line + "\n";
-    }
-  }
-  for (const Output& o : program.outputs()) {
-    for (const std::string& line : statement_lines(o.target, to_cpp(o.value), indent)) out += line + "\n";
-  }
+  for (const std::string& line : temporary_statements(program, dialect, indent)) out += line + "\n";
+  for (const std::string& line : output_statements(program, dialect, indent)) out += line + "\n";
   if (!out.empty()) out.pop_back();  // the template ends the line
   return out;
+}
+
+mustache::data lines_data(const std::vector<std::string>& lines) {
+  mustache::data list{mustache::data::type::list};
+  for (const std::string& line : lines) list.push_back(line);
+  return list;
 }
 
 // kainjow's mustache leaves an empty line for each section that renders
@@ -71,6 +75,32 @@ std::string one_line(const std::string& text) {
     }
   }
   return out;
+}
+
+void set_header_comment_data(mustache::data& data, const ChainModel& model, const std::string& source_file) {
+  data.set("version", kGeneratorVersion);
+  data.set("name", model.name);
+  data.set("description", one_line(model.description.empty() ? model.name : model.description));
+  data.set("source_file", one_line(source_file));
+  data.set("source_hash", content_hash(model.source_text));
+  data.set("dof", std::to_string(model.dof()));
+  data.set("convention", std::string(model.convention ? to_string(*model.convention) : "general chain") +
+                             (model.errors.size() ? ", calibrated (the file's identified errors are folded into the chain)"
+                                                  : ""));
+  data.set("length_unit", to_string(model.length_unit));
+  const double angle_scale = model.file_angle_unit == AngleUnit::Degree ? 180.0 / M_PI : 1.0;
+  mustache::data rows{mustache::data::type::list};
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[i];
+    const DhRow row = i < static_cast<int>(model.dh.size()) ? model.dh[i] : DhRow{};
+    const double limit_scale = joint.type == JointType::Revolute ? angle_scale : 1.0;
+    const char* angle_unit = to_string(model.file_angle_unit);
+    rows.push_back(fmt::format("{:<6} {:<10} {:<12.6g} {:<12.6g} {:<12.6g} {:<12.6g} [{:.6g}, {:.6g}]", i + 1,
+                               to_string(joint.type), row.a, row.d, row.alpha * angle_scale, row.theta * angle_scale,
+                               joint.lower * limit_scale, joint.upper * limit_scale) +
+                   (i == 0 ? fmt::format("   ({}, {})", to_string(model.length_unit), angle_unit) : ""));
+  }
+  data.set("joint_rows", rows);
 }
 
 std::set<std::string> used_symbols(const Program& program) {

@@ -9,7 +9,7 @@
 #include <kainjow/mustache.hpp>
 #include <nlohmann/json.hpp>
 
-#include "kinegen/generator/cpp_printer.hpp"
+#include "kinegen/generator/printer.hpp"
 #include "kinegen/generator/derive.hpp"
 #include "kinegen/generator/emit.hpp"
 #include "emit_helpers.hpp"
@@ -20,8 +20,18 @@ namespace mustache = kainjow::mustache;
 
 namespace {
 
-// Column-major 4 x 4 entries (three.js Matrix4.elements): (row, column) at column * 4 + row.
-std::string js_target(int frame, int row, int column) { return fmt::format("  f[{}][{}]", frame, column * 4 + row); }
+// JavaScript: `const t0`, the frames as column-major 4 x 4 arrays (three.js
+// Matrix4.elements: (row, column) at column * 4 + row) f[k], vectors as arrays.
+class JsDialect final : public Dialect {
+ public:
+  std::string declaration(const std::string& name) const override { return "const " + name; }
+  std::string place(const Place& p) const override {
+    if (p.kind == Place::Kind::Pose) return fmt::format("f[{}][{}]", p.index, p.column * 4 + p.row);
+    if (p.kind == Place::Kind::Vector) return fmt::format("{}[{}]", p.name, p.row);
+    throw std::logic_error("generator: the JavaScript target has no output " + p.name);
+  }
+};
+const JsDialect kJs;
 
 // `const s1 = Math.sin(q[0]), c1 = Math.cos(q[0]);` for each joint whose sine or cosine `program` uses.
 mustache::data trig_lines(const Program& program, const std::vector<double>& angle_offset, const ChainModel& model,
@@ -51,18 +61,9 @@ std::string js_numbers(const std::vector<double>& values) {
 }
 
 // A program's temporaries and non-zero outputs as JavaScript statements.
-void set_statements(mustache::data& data, const Program& program) {
-  mustache::data temporaries{mustache::data::type::list};
-  for (const Assignment& a : program.assignments()) {
-    for (const std::string& line : statement_lines("const " + a.lhs.get_name(), to_js(a.rhs), 2)) temporaries.push_back(line);
-  }
-  data.set("temporaries", temporaries);
-  mustache::data outputs{mustache::data::type::list};
-  for (const Output& o : program.outputs()) {
-    if (o.value.is_zero()) continue;  // the arrays start at zero
-    for (const std::string& line : statement_lines(o.target, to_js(o.value), 2)) outputs.push_back(line);
-  }
-  data.set("output_lines", outputs);
+void set_statements(mustache::data& data, const Program& program, int output_indent) {
+  data.set("temporaries", lines_data(temporary_statements(program, kJs, 2)));
+  data.set("output_lines", lines_data(output_statements(program, kJs, output_indent, true)));  // the arrays start at zero
 }
 
 // A calibrated file's joint terms: effectiveJoints(q), which frames(q) applies first.
@@ -75,14 +76,14 @@ void set_terms(mustache::data& data, const ChainModel& model) {
   mustache::data terms;
   int pairs = 0;
   terms.set("trig", trig_lines(derived.offsets, derived.angle_offset, model, pairs));
-  set_statements(terms, derived.offsets);
+  set_statements(terms, derived.offsets, 2);
   data.set("terms", terms);
 }
 
 }  // namespace
 
 std::string generate_js(const ChainModel& model, const std::string& source_file, JsForm form) {
-  const DerivedFrames derived = derive_frames(model, js_target);
+  const DerivedFrames derived = derive_frames(model);
   mustache::data data;
   data.set("module", form == JsForm::Module ? mustache::data::type::bool_true : mustache::data::type::bool_false);
   data.set("version", kGeneratorVersion);
@@ -109,7 +110,7 @@ std::string generate_js(const ChainModel& model, const std::string& source_file,
   data.set("upper", js_numbers(upper));
   int pairs = 0;
   data.set("trig", trig_lines(derived.program, derived.angle_offset, model, pairs));
-  set_statements(data, derived.program);
+  set_statements(data, derived.program, 4);
   set_terms(data, model);
   const OpCount ops = count_ops(derived.program);
   data.set("sincos", std::to_string(pairs));

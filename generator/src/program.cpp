@@ -38,7 +38,7 @@ ex Program::name(const ex& e) {
   return t;
 }
 
-void Program::output(std::string target, const ex& value) { outputs_.push_back({std::move(target), value}); }
+void Program::output(Place target, const ex& value) { outputs_.push_back({std::move(target), value}); }
 
 void Program::finish(const std::string& prefix) {
   std::map<ex, int, GiNaC::ex_is_less> uses;

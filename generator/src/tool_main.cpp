@@ -1,11 +1,14 @@
 // kinegen-gen: the code generator as the build runs it (in this repository and,
 // through kinegen_add_robot, in a user's project), without the rest of the CLI.
 //   kinegen-gen ROBOT_FILE --out DIR [--base LINK --tip LINK] [--source-name NAME] [--expect-name NAME]
+//               [--target TARGET[,TARGET...]] [--scalar double|float] [--require-ik]
 //     (--expect-name: kinegen_add_robot(... NAME) decided the output's paths at configure time;
-//      a file that names another robot is refused)
+//      a file that names another robot is refused. --target: the targets of emit.hpp, default cpp;
+//      several write all their files, or none)
 //   kinegen-gen ROBOT_FILE --print-name [--base LINK --tip LINK]   (prints "name StructName")
 #include <cstring>
 #include <iostream>
+#include <sstream>
 
 #include "kinegen/generator/emit.hpp"
 #include "kinegen/io/robot_file.hpp"
@@ -13,11 +16,12 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: kinegen-gen ROBOT_FILE (--out DIR | --print-name) [--base LINK --tip LINK] [--source-name NAME] [--expect-name NAME]\n";
+    "usage: kinegen-gen ROBOT_FILE (--out DIR | --print-name) [--base LINK --tip LINK] [--source-name NAME] [--expect-name NAME]\n"
+    "                   [--target TARGET[,TARGET...]] [--scalar double|float] [--require-ik]\n";
 
 struct Arguments {
-  std::string file, out = "generated", source_name, base, tip, expect_name;
-  bool print_name = false;
+  std::string file, out = "generated", source_name, base, tip, expect_name, targets = "cpp", scalar = "double";
+  bool print_name = false, require_ik = false;
 };
 
 bool parse(int argc, char** argv, Arguments& a) {
@@ -33,6 +37,12 @@ bool parse(int argc, char** argv, Arguments& a) {
       a.base = argv[++i];
     } else if (!std::strcmp(argv[i], "--tip") && value) {
       a.tip = argv[++i];
+    } else if (!std::strcmp(argv[i], "--target") && value) {
+      a.targets = argv[++i];
+    } else if (!std::strcmp(argv[i], "--scalar") && value) {
+      a.scalar = argv[++i];
+    } else if (!std::strcmp(argv[i], "--require-ik")) {
+      a.require_ik = true;
     } else if (!std::strcmp(argv[i], "--print-name")) {
       a.print_name = true;
     } else if (a.file.empty() && argv[i][0] != '-') {
@@ -63,11 +73,25 @@ int main(int argc, char** argv) {
                 << a.expect_name << ") expects '" << a.expect_name << "' (the generated header's path is <name>/<name>.hpp)\n";
       return 2;
     }
-    kinegen::gen::write_generated(kinegen::gen::generate(model, a.source_name.empty() ? a.file : a.source_name), a.out);
+    kinegen::gen::TargetOptions options;
+    options.source_file = a.source_name.empty() ? a.file : a.source_name;
+    options.scalar = kinegen::gen::scalar_type_from_string(a.scalar);
+    options.require_ik = a.require_ik;
+    kinegen::gen::GeneratedFiles files;
+    std::stringstream list(a.targets);
+    for (std::string target; std::getline(list, target, ',');) {
+      kinegen::gen::GeneratedFiles more = kinegen::gen::generate(model, target, options);
+      files.name = more.name;
+      for (auto& f : more.files) files.files.push_back(std::move(f));
+    }
+    kinegen::gen::write_generated(files, a.out);
   } catch (const kinegen::FileError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const kinegen::OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

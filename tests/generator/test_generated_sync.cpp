@@ -20,6 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 const fs::path kSource = KINEGEN_SOURCE_DIR;
+// The targets update-generated writes (cmake/KinegenRobots.cmake).
+constexpr const char* kCommittedTargets[] = {"cpp"};
 
 std::string committed(const std::string& relative) {
   if (fs::exists(kSource / ".git")) {
@@ -40,31 +42,32 @@ TEST(GeneratedSync, CommittedCodeEqualsFreshGeneration) {
     ++robots;
     const std::string source_name = "robots/" + entry.path().filename().string();
     const auto model = kinegen::load_robot_file(entry.path().string());
-    const auto files = kinegen::gen::generate(model, source_name);
-    const std::string dir = "generated/" + model.name + "/";
-    EXPECT_TRUE(committed(dir + model.name + ".hpp") == files.header)
-        << dir << model.name << ".hpp differs from what the generator emits: run `cmake --build build --target update-generated` and commit generated/";
-    EXPECT_TRUE(committed(dir + model.name + ".mjs") == files.module)
-        << dir << model.name << ".mjs differs from what the generator emits: run `cmake --build build --target update-generated` and commit generated/";
-    EXPECT_TRUE(committed(dir + "manifest.json") == files.manifest)
-        << dir << "manifest.json differs from what the generator emits: run `cmake --build build --target update-generated` and commit generated/";
+    for (const char* target : kCommittedTargets) {
+      kinegen::gen::TargetOptions options;
+      options.source_file = source_name;
+      for (const auto& file : kinegen::gen::generate(model, target, options).files) {
+        EXPECT_TRUE(committed("generated/" + file.path) == file.content)
+            << "generated/" << file.path << " differs from what the generator emits (target " << target
+            << "): run `cmake --build build --target update-generated` and commit generated/";
+      }
+    }
   }
   EXPECT_GE(robots, 7);  // the YAML and the URDF robots
 }
 
 TEST(GeneratedSync, GenerationIsDeterministic) {
   const auto model = kinegen::load_robot_file((kSource / "robots/ta40.yaml").string());
-  EXPECT_EQ(kinegen::gen::generate(model, "robots/ta40.yaml").header,
-            kinegen::gen::generate(model, "robots/ta40.yaml").header);
+  EXPECT_EQ(kinegen::gen::generate(model, "robots/ta40.yaml").files.front().content,
+            kinegen::gen::generate(model, "robots/ta40.yaml").files.front().content);
 }
 
 TEST(GeneratedSync, HeaderNamesItsSourceAndHash) {
   const auto model = kinegen::load_robot_file((kSource / "robots/ta40.yaml").string());
-  const auto files = kinegen::gen::generate(model, "robots/ta40.yaml");
-  EXPECT_NE(files.header.find("Source: robots/ta40.yaml (fnv1a64 " + kinegen::content_hash(model.source_text)),
+  const std::string header = kinegen::gen::generate(model, "robots/ta40.yaml").content("ta40/ta40.hpp");
+  EXPECT_NE(header.find("Source: robots/ta40.yaml (fnv1a64 " + kinegen::content_hash(model.source_text)),
             std::string::npos);
-  EXPECT_NE(files.header.find("//   fk "), std::string::npos);
-  EXPECT_NE(files.header.find("//   identification_matrix_position "), std::string::npos);
+  EXPECT_NE(header.find("//   fk "), std::string::npos);
+  EXPECT_NE(header.find("//   identification_matrix_position "), std::string::npos);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // Symbolic derivation of a chain's kinematics into straight-line programs.
 #pragma once
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,14 +15,14 @@ struct DerivedKinematics {
   // c<i+1> likewise, for all joints at once. An offset that is a multiple of
   // 90 degrees is folded into the expressions instead, and its entry is 0.
   std::vector<double> angle_offset;
-  Program fk;                   // outputs pose.rotation(i, j), pose.translation[i]
-  Program jacobian;             // outputs J(r, c)
-  Program frames;               // outputs frame[k].rotation(i, j), frame[k].translation[i]
-  Program links;                // outputs link[i]: the local transform A_{i+1}(q)
-  Program base, tool;           // constant: outputs pose.*
-  Program error_jacobian_pose;      // outputs J(r, c), 6 x 6(n+1)
-  Program identification_matrix_position;  // outputs G(r, c) for the kept position columns
-  Program identification_matrix_pose;      // outputs G(r, c) for the kept pose columns
+  Program fk;                   // outputs the pose `pose`
+  Program jacobian;             // outputs the matrix J, 6 x n
+  Program frames;               // outputs the poses frame[0] .. frame[n]
+  Program links;                // outputs the poses link[i]: the local transform A_{i+1}(q)
+  Program base, tool;           // constant: output the pose `pose`
+  Program error_jacobian_pose;      // outputs the matrix J, 6 x 6(n+1)
+  Program identification_matrix_position;  // outputs the matrix G, 3 x the kept position columns
+  Program identification_matrix_pose;      // outputs the matrix G, 6 x the kept pose columns
 };
 
 // `position` and `pose` say which error parameters are kept for each measurement.
@@ -31,8 +30,9 @@ DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& p
                          const IdentifiabilityReport& pose);
 
 // A calibrated file's joint terms (JointTerms, kinematics/joint_terms.hpp) over
-// the commanded joints q: `offsets` outputs delta[i], the change the terms make
-// to joint i; `derivative` outputs delta[i] and D(i, j) = d delta_i / d q_j.
+// the commanded joints q: `offsets` outputs the vector delta, delta[i] the change
+// the terms make to joint i; `derivative` outputs delta and the matrix D,
+// D(i, j) = d delta_i / d q_j.
 // Derived on joint_term_geometry(model), the lever arms of the identification;
 // coefficients that are zero give no code.
 struct DerivedJointTerms {
@@ -41,15 +41,13 @@ struct DerivedJointTerms {
 };
 DerivedJointTerms derive_joint_terms(const ChainModel& model);
 
-// Where entry (row, column) of frame k goes; column 3 is the translation.
-using FrameTarget = std::function<std::string(int frame, int row, int column)>;
-
-// Every frame of the chain: T_0 (the base) .. T_n (after joint n), then the tool
-// pose as frame n + 1. The JavaScript target (emit_js.hpp) is printed from it.
+// Every frame of the chain, the poses frame[0] (the base) .. frame[n] (after
+// joint n), then the tool pose as frame[n + 1]. The JavaScript target
+// (emit_js.hpp) is printed from it.
 struct DerivedFrames {
   std::vector<double> angle_offset;  // as in DerivedKinematics
   Program program;
 };
-DerivedFrames derive_frames(const ChainModel& model, const FrameTarget& target);
+DerivedFrames derive_frames(const ChainModel& model);
 
 }  // namespace kinegen::gen

@@ -1,7 +1,7 @@
 // A straight-line program over GiNaC expressions: named temporaries with
 // common subexpressions shared, then dead code removed and single-use
-// temporaries inlined. The generator derives kinematics into it; the C++
-// printer turns it into statements.
+// temporaries inlined. The generator derives kinematics into it, its outputs
+// named in no language (Place); a target's dialect (printer.hpp) spells them.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -9,6 +9,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace kinegen::gen {
@@ -18,8 +19,32 @@ struct Assignment {
   GiNaC::ex rhs;
 };
 
+// Where an output goes, in no language: a value the code declares (Local:
+// `name`), entry `row` of vector `name`, entry (row, column) of matrix `name`
+// (`columns` wide, for the languages that store it flat), or entry (row,
+// column) of the rigid transform `name` (the `index`-th of an array of them
+// when index >= 0): column 3 is the translation. Each dialect spells a Place
+// (Dialect::place, Dialect::declaration).
+struct Place {
+  enum class Kind { Local, Vector, Matrix, Pose };
+  Kind kind = Kind::Local;
+  std::string name;
+  int row = 0, column = 0;
+  int columns = 1;  // Matrix: its width
+  int index = -1;   // Pose: its position in an array of poses, or -1
+
+  static Place local(std::string name) { return {Kind::Local, std::move(name)}; }
+  static Place vector(std::string name, int i) { return {Kind::Vector, std::move(name), i}; }
+  static Place matrix(std::string name, int row, int column, int columns) {
+    return {Kind::Matrix, std::move(name), row, column, columns};
+  }
+  static Place pose(std::string name, int row, int column, int index = -1) {
+    return {Kind::Pose, std::move(name), row, column, 1, index};
+  }
+};
+
 struct Output {
-  std::string target;  // C++ lvalue, e.g. "pose.rotation(0, 2)"
+  Place target;
   GiNaC::ex value;
 };
 
@@ -28,7 +53,7 @@ class Program {
   // A temporary equal to `e` (shared with any earlier identical expression), or
   // `e` itself when it is a number, a symbol or a negated symbol.
   GiNaC::ex name(const GiNaC::ex& e);
-  void output(std::string target, const GiNaC::ex& value);
+  void output(Place target, const GiNaC::ex& value);
   // Removes unused temporaries, inlines those used once, renumbers the rest
   // <prefix>0, <prefix>1, ... (several programs printed in one scope need different prefixes).
   void finish(const std::string& prefix = "t");

@@ -1,4 +1,6 @@
-#include "kinegen/generator/cpp_printer.hpp"
+#include "kinegen/generator/printer.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
@@ -22,13 +24,13 @@ namespace {
 
 double numeric_value(const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(e).to_double(); }
 
-std::string print(const ex& e, bool in_product);
+std::string print(const ex& e, bool in_product, const Dialect& d);
 bool natural_less(const std::string& a, const std::string& b);
 
 // Splits a term into its numeric coefficient and the rest. A sum inside a
 // product has two equal forms, (a - b) * x and -(b - a) * x; GiNaC keeps
 // whichever it met first, so the printer picks the one whose text sorts first.
-void split_coefficient(const ex& term, double& coefficient, std::vector<ex>& factors) {
+void split_coefficient(const ex& term, double& coefficient, std::vector<ex>& factors, const Dialect& d) {
   coefficient = 1;
   factors.clear();
   if (GiNaC::is_a<GiNaC::mul>(term)) {
@@ -38,7 +40,7 @@ void split_coefficient(const ex& term, double& coefficient, std::vector<ex>& fac
         coefficient *= numeric_value(f);
       } else if (GiNaC::is_a<GiNaC::add>(f)) {
         const ex negated = (-f).expand();
-        if (natural_less(print(negated, false), print(f, false))) {
+        if (natural_less(print(negated, false, d), print(f, false, d))) {
           factors.push_back(negated);
           coefficient = -coefficient;
         } else {
@@ -54,8 +56,6 @@ void split_coefficient(const ex& term, double& coefficient, std::vector<ex>& fac
     factors.push_back(term);
   }
 }
-
-std::string print(const ex& e, bool in_product);
 
 // Natural order ("c2" < "c10"), so that printed output does not depend on
 // GiNaC's internal term order (which follows symbol creation serials).
@@ -85,39 +85,39 @@ struct Term {
   std::string body;  // the product without its coefficient's sign
 };
 
-std::vector<std::string> sorted_factors(const std::vector<ex>& factors) {
+std::vector<std::string> sorted_factors(const std::vector<ex>& factors, const Dialect& d) {
   std::vector<std::string> printed;
-  for (const ex& f : factors) printed.push_back(print(f, true));
+  for (const ex& f : factors) printed.push_back(print(f, true, d));
   std::sort(printed.begin(), printed.end(), natural_less);
   return printed;
 }
 
 // A product without its sign: "0.15 * c1 * s2".
-std::string print_magnitude(double coefficient, const std::vector<ex>& factors) {
+std::string print_magnitude(double coefficient, const std::vector<ex>& factors, const Dialect& d) {
   std::string out;
   const double magnitude = std::abs(coefficient);
-  if (factors.empty()) return format_double(magnitude);
-  if (magnitude != 1) out = format_double(magnitude);
-  for (const std::string& f : sorted_factors(factors)) {
+  if (factors.empty()) return d.number(magnitude);
+  if (magnitude != 1) out = d.number(magnitude);
+  for (const std::string& f : sorted_factors(factors, d)) {
     if (!out.empty()) out += " * ";
     out += f;
   }
   return out;
 }
 
-std::string print(const ex& e, bool in_product) {
+std::string print(const ex& e, bool in_product, const Dialect& d) {
   if (GiNaC::is_a<GiNaC::numeric>(e)) {
     const double v = numeric_value(e);
-    return v < 0 ? "(" + format_double(v) + ")" : format_double(v);
+    return v < 0 ? "(-" + d.number(-v) + ")" : d.number(v);
   }
-  if (GiNaC::is_a<GiNaC::symbol>(e)) return GiNaC::ex_to<GiNaC::symbol>(e).get_name();
+  if (GiNaC::is_a<GiNaC::symbol>(e)) return d.symbol(GiNaC::ex_to<GiNaC::symbol>(e).get_name());
   if (GiNaC::is_a<GiNaC::add>(e)) {
     std::vector<Term> terms;
     for (std::size_t i = 0; i < e.nops(); ++i) {
       Term t;
       std::vector<ex> factors;
-      split_coefficient(e.op(i), t.coefficient, factors);
-      t.body = print_magnitude(t.coefficient, factors);
+      split_coefficient(e.op(i), t.coefficient, factors, d);
+      t.body = print_magnitude(t.coefficient, factors, d);
       terms.push_back(t);
     }
     // Positive terms first, each group in natural order of its text.
@@ -136,8 +136,8 @@ std::string print(const ex& e, bool in_product) {
   if (GiNaC::is_a<GiNaC::mul>(e)) {
     double coefficient;
     std::vector<ex> factors;
-    split_coefficient(e, coefficient, factors);
-    const std::string body = print_magnitude(coefficient, factors);
+    split_coefficient(e, coefficient, factors, d);
+    const std::string body = print_magnitude(coefficient, factors, d);
     if (coefficient < 0) return in_product ? "(-" + body + ")" : "-" + body;
     return body;
   }
@@ -150,29 +150,58 @@ std::string print(const ex& e, bool in_product) {
       bool negated = false;
       if (GiNaC::is_a<GiNaC::add>(base_ex)) {
         const ex other = (-base_ex).expand();
-        if (natural_less(print(other, false), print(base_ex, false))) {
+        if (natural_less(print(other, false, d), print(base_ex, false, d))) {
           base_ex = other;
           negated = static_cast<int>(numeric_value(exponent)) % 2 == 1;
         }
       }
-      const std::string base = print(base_ex, true);
+      const std::string base = print(base_ex, true, d);
       std::string out = base;
       for (int k = 1; k < static_cast<int>(numeric_value(exponent)); ++k) out += " * " + base;
       if (negated) return in_product ? "(-(" + out + "))" : "-(" + out + ")";
       return in_product ? "(" + out + ")" : out;
     }
   }
-  throw std::runtime_error("generator: cannot print expression as C++");
+  throw std::runtime_error("generator: cannot print an expression (only +, -, * and powers up to 4)");
 }
+
+// C++ with Eigen and a templated Scalar (the kinegen header).
+class CppDialect final : public Dialect {
+ public:
+  std::string constant(double value) const override { return "Scalar(" + format_double(value) + ")"; }
+  std::string declaration(const std::string& name) const override { return "const Scalar " + name; }
+  std::string place(const Place& p) const override {
+    switch (p.kind) {
+      case Place::Kind::Local:
+        return p.name;
+      case Place::Kind::Vector:
+        return fmt::format("{}[{}]", p.name, p.row);
+      case Place::Kind::Matrix:
+        return fmt::format("{}({}, {})", p.name, p.row, p.column);
+      case Place::Kind::Pose:
+        break;
+    }
+    const std::string pose = p.index >= 0 ? fmt::format("{}[{}]", p.name, p.index) : p.name;
+    return p.column < 3 ? fmt::format("{}.rotation({}, {})", pose, p.row, p.column)
+                        : fmt::format("{}.translation[{}]", pose, p.row);
+  }
+};
 
 }  // namespace
 
-std::string to_cpp(const ex& e) {
-  if (GiNaC::is_a<GiNaC::numeric>(e)) return "Scalar(" + format_double(numeric_value(e)) + ")";
-  return print(e, false);
+std::string Dialect::constant(double value) const {
+  return value < 0 ? "(-" + number(-value) + ")" : number(value);
 }
 
-std::string to_js(const ex& e) { return print(e, false); }
+const Dialect& cpp_dialect() {
+  static const CppDialect dialect;
+  return dialect;
+}
+
+std::string print(const ex& e, const Dialect& dialect) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) return dialect.constant(numeric_value(e));
+  return print(e, false, dialect);
+}
 
 OpCount count_ops(const ex& e) {
   OpCount n;
@@ -182,7 +211,7 @@ OpCount count_ops(const ex& e) {
   } else if (GiNaC::is_a<GiNaC::mul>(e)) {
     double coefficient;
     std::vector<ex> factors;
-    split_coefficient(e, coefficient, factors);
+    split_coefficient(e, coefficient, factors, cpp_dialect());  // the form does not change the count
     n.mul += static_cast<int>(factors.size()) - 1 + (std::abs(coefficient) != 1 ? 1 : 0);
     for (const ex& f : factors) n += count_ops(f);
   } else if (GiNaC::is_a<GiNaC::power>(e)) {
@@ -227,6 +256,30 @@ std::vector<std::string> statement_lines(const std::string& lhs, const std::stri
   }
   line += ";";
   lines.push_back(line);
+  return lines;
+}
+
+}  // namespace kinegen::gen
+
+namespace kinegen::gen {
+
+std::vector<std::string> temporary_statements(const Program& program, const Dialect& dialect, int indent) {
+  std::vector<std::string> lines;
+  for (const Assignment& a : program.assignments()) {
+    for (std::string& line : statement_lines(dialect.declaration(a.lhs.get_name()), print(a.rhs, dialect), indent)) {
+      lines.push_back(std::move(line));
+    }
+  }
+  return lines;
+}
+
+std::vector<std::string> output_statements(const Program& program, const Dialect& dialect, int indent, bool skip_zeros) {
+  std::vector<std::string> lines;
+  for (const Output& o : program.outputs()) {
+    if (skip_zeros && o.value.is_zero()) continue;
+    const std::string lhs = o.target.kind == Place::Kind::Local ? dialect.declaration(o.target.name) : dialect.place(o.target);
+    for (std::string& line : statement_lines(lhs, print(o.value, dialect), indent)) lines.push_back(std::move(line));
+  }
   return lines;
 }
 
