@@ -44,7 +44,10 @@ kinegen_test_executable(kinegen_tests unit
   calibration/test_pose_weights.cpp calibration/test_fixed_points.cpp calibration/test_real_mukca.cpp calibration/test_camera_arm.cpp ik/test_ik.cpp ik/test_ik_solver.cpp ik/test_closed_form_ik.cpp ik/test_turns.cpp vision/test_vision.cpp
   vision/test_arm_features.cpp)
 kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp apps/test_cli_report.cpp
-  apps/test_cli_hand_eye.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp bad_input/test_bad_input.cpp)
+  apps/test_cli_hand_eye.cpp apps/test_cli_c_target.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp bad_input/test_bad_input.cpp)
+# The C family's test compiles the Eigen header of robots with hostile names too.
+target_compile_definitions(kinegen_cli_tests PRIVATE
+  "KINEGEN_GENERATED_INCLUDES=\"-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>, -I> -I${PROJECT_SOURCE_DIR}/runtime/codegen/include\"")
 kinegen_test_executable(kinegen_demo_tests slow apps/test_demo.cpp)
 target_link_libraries(kinegen_demo_tests PRIVATE kinegen_demo)
 

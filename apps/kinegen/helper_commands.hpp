@@ -3,7 +3,10 @@
 // helper's own subcommand show (written once, here).
 #pragma once
 
+#include <unistd.h>
+
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -26,9 +29,21 @@ inline constexpr HelperCommand kHelperCommands[] = {
     {"locate", "kinegen-vision", "3D points of a stereo pair in the robot's base frame, with uncertainty"},
     {"reach", "kinegen-vision", "The operator's step: joint angles that put the tool on a picked image point"},
     {"hand-eye", "kinegen-vision", "A_C (left camera in the tool frame) from board images at several arm poses"},
-    {"generate", "kinegen-generate", "Generate C++ kinematics from a robot file"},
+    {"generate", "kinegen-generate", "Generate kinematics code from a robot file (C++ with Eigen, C99, one standalone C++ header)"},
     {"view", "kinegen-generate", "An interactive 3D page of the robot (DIR/index.html, works offline)"},
 };
+
+// The path of a helper executable: beside this one (the build tree) or in
+// ../libexec/kinegen (installed); "" when it is in neither.
+inline std::string helper_executable(const char* executable) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  for (const fs::path& candidate : {self.parent_path() / executable, self.parent_path() / ".." / "libexec" / "kinegen" / executable}) {
+    if (!ec && ::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+  }
+  return "";
+}
 
 // The description of a helper command (throws std::logic_error for a name not in the table).
 inline const char* helper_description(const char* command) {

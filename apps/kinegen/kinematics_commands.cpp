@@ -9,6 +9,7 @@
 #include "arguments.hpp"
 #include "batch.hpp"
 #include "ik_output.hpp"
+#include "c_target_check.hpp"
 #include "cli.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/identification/identifiability.hpp"
@@ -37,7 +38,8 @@ struct JointsOptions {  // fk, jacobian
 };
 struct CheckOptions {
   RobotArgument robot;
-  int samples = 1000;
+  std::string target = "cpp", scalar = "double";
+  int samples = 0;  // 1000 for the C++ code, 10 000 for the C target
   std::uint64_t seed = 1;
   bool json = false;
 };
@@ -140,12 +142,23 @@ void print_check(const CheckReport& report, const ChainModel& model, bool as_jso
 // A compiled-in robot is checked here; any other robot file is generated and
 // compiled into a temporary checker with the system compiler (check_file.cpp).
 int run_check(const CheckOptions& o) {
+  if (o.target != "cpp" && o.target != "c") {
+    throw UsageError("--target " + o.target + ": kinegen check checks the targets cpp and c (cpp-standalone is the C target's "
+                     "code in one C++ header)");
+  }
+  if (o.scalar != "double" && o.scalar != "float") throw UsageError("--scalar " + o.scalar + ": expected double or float");
+  if (o.target == "c") {
+    const CTargetReport report = check_c_target(o.robot, o.scalar == "float", o.samples ? o.samples : 10000, o.seed);
+    print_c_check(report, to_string(load_robot(o.robot)->model().length_unit), o.json);
+    return report.pass ? 0 : 1;
+  }
+  if (o.scalar != "double") throw UsageError("--scalar float: the C++ code is templated on its scalar; it takes --target c");
+  const int samples = o.samples ? o.samples : 1000;
   const auto robot = load_robot(o.robot);
-  if (o.samples < 1) throw UsageError("--samples must be at least 1");
-  CheckReport report = std::string(robot->backend()) == "generated" ? check_against_reference(*robot, o.samples, o.seed)
-                                                                     : check_robot_file(o.robot, o.samples, o.seed);
+  CheckReport report = std::string(robot->backend()) == "generated" ? check_against_reference(*robot, samples, o.seed)
+                                                                     : check_robot_file(o.robot, samples, o.seed);
   if (std::string(robot->backend()) == "generated") {  // the checker program adds it for other files
-    report.functions.push_back(check_ik(*robot, o.samples, o.seed));
+    report.functions.push_back(check_ik(*robot, samples, o.seed));
     report.pass = report.pass && report.functions.back().pass;
   }
   print_check(report, robot->model(), o.json);
@@ -421,7 +434,11 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   auto check = std::make_shared<CheckOptions>();
   auto* check_cmd = app.add_subcommand("check", "Compare generated code with the numeric reference");
   add_robot_options(check_cmd, check->robot);
-  check_cmd->add_option("--samples", check->samples, "Random configurations inside the limits")
+  check_cmd->add_option("--target", check->target,
+                         "The code to check: cpp (default; the Eigen header) or c (generated, compiled with the system C "
+                         "compiler as strict C99, and loaded)");
+  check_cmd->add_option("--scalar", check->scalar, "With --target c: double (default) or float (the accuracy of float)");
+  check_cmd->add_option("--samples", check->samples, "Random configurations inside the limits (default 1000; --target c: 10000)")
       ->check(CLI::Range(1, limits::kMaxCount));
   check_cmd->add_option("--seed", check->seed, "Random seed");
   check_cmd->add_flag("--json", check->json, "Print one JSON object");

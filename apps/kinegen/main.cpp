@@ -22,19 +22,16 @@ namespace {
 
 // Replaces this process with the helper; returns only when it cannot.
 int run_helper(const HelperCommand& helper, char** argv) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path dir = ec ? fs::path(argv[0]).parent_path() : self.parent_path();
-  for (const fs::path& candidate : {dir / helper.executable, dir / ".." / "libexec" / "kinegen" / helper.executable}) {
-    if (::access(candidate.c_str(), X_OK) == 0) {
-      ::execv(candidate.c_str(), argv);
-      std::cerr << "error: cannot run " << candidate.string() << ": " << std::strerror(errno) << "\n";
-      return 1;
-    }
+  const std::string path = kinegen::cli::helper_executable(helper.executable);
+  if (path.empty()) {
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    std::cerr << "error: '" << helper.command << "' needs " << helper.executable << ", which is not installed beside "
+              << self.parent_path().string() << " (nor in ../libexec/kinegen)\n";
+    return 1;
   }
-  std::cerr << "error: '" << helper.command << "' needs " << helper.executable << ", which is not installed beside "
-            << dir.string() << " (nor in ../libexec/kinegen)\n";
+  ::execv(path.c_str(), argv);
+  std::cerr << "error: cannot run " << path << ": " << std::strerror(errno) << "\n";
   return 1;
 }
 

@@ -89,12 +89,7 @@ void set_ik_refusal(mustache::data& data, nlohmann::ordered_json& manifest_ik, c
   if (model.dof() == 7) refusal += " (the run-time FreeJointIk holds one joint and solves the other six in closed form)";
   data.set("ik", mustache::data::type::bool_false);
   data.set("ik_refusal", refusal);
-  std::string literal;  // the reason as the body of a C++ string literal
-  for (char ch : refusal) {
-    if (ch == '"' || ch == '\\') literal += '\\';
-    literal += ch;
-  }
-  data.set("ik_refusal_literal", literal);
+  data.set("ik_refusal_literal", c_literal(refusal));
   manifest_ik = {{"analytic", false}, {"reason", refusal}};
 }
 

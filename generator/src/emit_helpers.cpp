@@ -77,11 +77,34 @@ std::string one_line(const std::string& text) {
   return out;
 }
 
+std::string comment_text(const std::string& text) {
+  std::string out = one_line(text);
+  while (!out.empty() && (out.back() == ' ' || out.back() == '\t')) out.pop_back();
+  if (!out.empty() && out.back() == '\\') out += '.';
+  return out;
+}
+
+std::string c_literal(const std::string& text) {
+  std::string out;
+  for (unsigned char ch : text) {
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += static_cast<char>(ch);
+    } else if (ch < 0x20 || ch == 0x7f) {
+      out += fmt::format("\\{:03o}", ch);
+    } else {
+      out += static_cast<char>(ch);
+    }
+  }
+  return out;
+}
+
 void set_header_comment_data(mustache::data& data, const ChainModel& model, const std::string& source_file) {
   data.set("version", kGeneratorVersion);
   data.set("name", model.name);
-  data.set("description", one_line(model.description.empty() ? model.name : model.description));
-  data.set("source_file", one_line(source_file));
+  data.set("description", comment_text(model.description.empty() ? model.name : model.description));
+  data.set("source_file", comment_text(source_file));
+  data.set("source_file_literal", c_literal(source_file));
   data.set("source_hash", content_hash(model.source_text));
   data.set("dof", std::to_string(model.dof()));
   data.set("convention", std::string(model.convention ? to_string(*model.convention) : "general chain") +

@@ -35,6 +35,13 @@ std::string one_line(const std::string& text);
 // robot's name and description, its source and hash, its joints (joint_rows)
 // and units; and dof.
 void set_header_comment_data(kainjow::mustache::data& data, const ChainModel& model, const std::string& source_file);
+// `text` on one line for a C or C++ `//` comment: one_line, trailing spaces
+// dropped, and a "." after a final backslash (which would continue the comment
+// onto the next line).
+std::string comment_text(const std::string& text);
+// The body of a C or C++ string literal: quotes and backslashes escaped, control
+// characters in octal.
+std::string c_literal(const std::string& text);
 // The names of the symbols a program reads (q[0], s1, c2, ...).
 std::set<std::string> used_symbols(const Program& program);
 std::string render(const std::string& template_name, const kainjow::mustache::data& data);

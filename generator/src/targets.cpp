@@ -11,13 +11,18 @@
 
 namespace kinegen::gen {
 
-// Each target's generator, in its own file (emit.cpp: cpp).
+// Each target's generator, in its own file (emit.cpp: cpp; emit_c.cpp: c, cpp-standalone).
 GeneratedFiles generate_cpp(const ChainModel& model, const TargetOptions& options);
+GeneratedFiles generate_c(const ChainModel& model, const TargetOptions& options);
+GeneratedFiles generate_cpp_standalone(const ChainModel& model, const TargetOptions& options);
 
 const std::vector<Target>& targets() {
   static const std::vector<Target> list = {
       {"cpp", "<name>.hpp (C++17, Eigen and the kinegen/codegen headers), <name>.mjs and manifest.json", false,
        generate_cpp},
+      {"c", "<name>.h and <name>.c (C99, nothing beyond <math.h>; --scalar double or float)", true, generate_c},
+      {"cpp-standalone", "<name>_standalone.hpp (one C++17 header, nothing else; --scalar double or float)", true,
+       generate_cpp_standalone},
   };
   return list;
 }

@@ -147,19 +147,26 @@ std::string Toolchain::missing() const {
   return "";
 }
 
+namespace {
+// The variable's program (one that is not there is missing, not replaced by another), else the first of `names`.
+std::string find_compiler(const char* variable, std::initializer_list<const char*> names) {
+  const char* chosen = std::getenv(variable);
+  if (chosen && *chosen) return find_in_path(chosen);
+  for (const char* name : names) {
+    if (const std::string found = find_in_path(name); !found.empty()) return found;
+  }
+  return "";
+}
+}  // namespace
+
 Toolchain find_toolchain() {
   Toolchain t;
   t.cmake = find_in_path("cmake");
-  const char* cxx = std::getenv("CXX");
-  if (cxx && *cxx) {
-    t.cxx = find_in_path(cxx);  // a CXX that is not there is missing, not replaced by another compiler
-    return t;
-  }
-  for (const char* name : {"c++", "g++", "clang++"}) {
-    if (t.cxx.empty()) t.cxx = find_in_path(name);
-  }
+  t.cxx = find_compiler("CXX", {"c++", "g++", "clang++"});
   return t;
 }
+
+std::string find_c_compiler() { return find_compiler("CC", {"cc", "gcc", "clang"}); }
 
 std::string find_package_dir(const fs::path& prefix) {
   for (const fs::path& dir : {prefix / "lib" / KINEGEN_LIBRARY_ARCHITECTURE / "cmake" / "kinegen",

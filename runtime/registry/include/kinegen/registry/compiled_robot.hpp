@@ -21,6 +21,8 @@ struct Toolchain {
   std::string missing() const;  // "" or "cmake", "a C++ compiler (set CXX or install g++)", "cmake and ..."
 };
 Toolchain find_toolchain();
+// A C compiler: CC, else cc, gcc or clang on PATH; "" when there is none.
+std::string find_c_compiler();
 
 // kinegen's CMake package (the directory of kinegenConfig.cmake): under
 // `prefix`/lib/<arch>/cmake/kinegen or `prefix`/lib/cmake/kinegen (an installed

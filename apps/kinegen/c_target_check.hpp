@@ -1,0 +1,47 @@
+// `kinegen check ROBOT --target c [--scalar float]` (check_c_target.cpp): the C
+// target's code compiled by the system C compiler and held against the numeric
+// reference and `kinegen ik`; the accuracy of each function relative to the reach.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+
+namespace kinegen::cli {
+
+struct CFunctionError {
+  std::string function;
+  double length = 0;    // largest difference of a length (the file's unit)
+  double unitless = 0;  // of a rotation entry or an angular (unitless) one
+};
+
+// The C ik against `kinegen ik` (solve_ik) on a set of targets.
+struct CIkAgreement {
+  int targets = 0;
+  int same_count = 0;           // targets where the C code returns the CLI's number of solutions
+  int reference_solutions = 0;  // the CLI's solutions, and of them
+  int lost = 0;                 // how many the C code does not return (the counts' difference)
+  int moved = 0;                // those the C code has none near (1e-6 rad in double, 1e-3 in float; ill-conditioned ones)
+  double position = 0, rotation = 0;  // largest residual of a C solution under the reference's fk
+};
+
+struct CTargetReport {
+  std::string robot, scalar, compiler;
+  int samples = 0;
+  std::uint64_t seed = 0;
+  double reach = 0;
+  double tolerance = 0;  // of fk, jacobian, frames, identification: relative to the reach, and rad
+  std::vector<CFunctionError> functions;
+  bool has_ik = false;
+  CIkAgreement ik;                 // random configurations' targets
+  CIkAgreement near_singular[3];   // targets 1e-2, 1e-4, 1e-6 rad from a singular configuration
+  bool pass = false;
+  void judge();
+};
+
+CTargetReport check_c_target(const RobotArgument& robot, bool single, int samples, std::uint64_t seed);
+void print_c_check(const CTargetReport& report, const std::string& length_unit, bool as_json);
+
+}  // namespace kinegen::cli

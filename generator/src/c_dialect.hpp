@@ -1,0 +1,28 @@
+// The C family's dialect: the C target (C99) and the standalone C++ header,
+// which shares the C code. Values are kg_real (double or float), arrays flat
+// and row-major: pose[4 * row + column] (a 4 x 4 transform), frame[k][4 * row +
+// column], J[row * columns + column], vectors v[i]; an input matrix R(i, j)
+// is R[i][j]. With float every constant is a float literal (0.5f), so no
+// expression is evaluated in double.
+#pragma once
+
+#include "kinegen/generator/emit.hpp"
+#include "kinegen/generator/printer.hpp"
+
+namespace kinegen::gen {
+
+class CDialect final : public Dialect {
+ public:
+  explicit CDialect(ScalarType scalar) : scalar_(scalar) {}
+  std::string number(double magnitude) const override;
+  std::string constant(double value) const override;
+  std::string symbol(const std::string& name) const override;
+  std::string declaration(const std::string& name) const override { return "const kg_real " + name; }
+  std::string place(const Place& place) const override;
+  ScalarType scalar() const { return scalar_; }
+
+ private:
+  ScalarType scalar_;
+};
+
+}  // namespace kinegen::gen

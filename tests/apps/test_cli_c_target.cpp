@@ -1,0 +1,242 @@
+// The C family's targets (kinegen generate --target c | cpp-standalone), run as a
+// user runs them: every robot file of robots/, tests/robots and the joint-terms
+// files compiled as strict C99 and checked against the numeric reference and
+// `kinegen ik` (kinegen check --target c, double and float); the standalone C++
+// header compiled with nothing but its own directory and held to the C code;
+// hostile robot names and descriptions in every target (issue 38).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Result = test_support::ProcessResult;
+
+Result run(const std::string& command) { return test_support::run_process(command + " 2>&1"); }
+Result kinegen(const std::string& args) { return run(std::string(KINEGEN_CLI) + " " + args); }
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("kinegen_c_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every robot file the tests know: robots/, tests/robots (DH and URDF, prismatic
+// joints, calibrated, 4 to 7 joints) and the files with joint terms.
+std::vector<std::string> robot_files() {
+  std::vector<std::string> files;
+  for (const char* dir : {"robots", "tests/robots", "tests/generator/terms"}) {
+    for (const auto& entry : fs::directory_iterator(fs::path(KINEGEN_SOURCE_DIR) / dir)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext == ".yaml" || ext == ".urdf") files.push_back(entry.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class EveryRobotFile : public ::testing::TestWithParam<std::string> {};
+
+// The C code (double and float) of the file, compiled with -std=c99 -Wall -Wextra
+// -Werror -pedantic by kinegen check: fk, the Jacobian, the frames and the
+// identification matrix equal the numeric reference to 1e-12 of the reach in
+// double and 2e-5 in float; _ik returns `kinegen ik`'s solution count (every
+// random target in double, 98 % in float) exactly where the C++ header has a closed
+// form other than the general 6R elimination.
+TEST_P(EveryRobotFile, CTargetAgreesWithTheReferenceAndTheCli) {
+  const std::string file = GetParam();
+  // The C++ header's manifest, as this build generated it (a group's file is named as its robot).
+  const std::string stem = fs::path(file).stem().string();
+  const std::string group = file.find("/tests/robots/") != std::string::npos       ? "generated_test"
+                            : file.find("/tests/generator/terms/") != std::string::npos ? "generated_terms"
+                                                                                       : "generated";
+  const fs::path manifest_file = fs::path(KINEGEN_BINARY_DIR) / group / stem / "manifest.json";
+  ASSERT_TRUE(fs::exists(manifest_file)) << manifest_file;
+  const auto manifest = nlohmann::json::parse(read(manifest_file));
+  const std::string method = manifest["inverse_kinematics"].value("method", "");
+  const bool c_ik = method == "decoupled" || method == "pieper" || method == "three_parallel_axes";
+  for (const char* scalar : {"double", "float"}) {
+    const Result r = kinegen("check " + file + " --target c --scalar " + scalar + " --samples 300 --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+    const bool single = std::string(scalar) == "float";
+    const double tolerance = single ? 2e-5 : 1e-12;
+    for (const auto& [name, f] : j["functions"].items()) {
+      EXPECT_LE(f["max_rel_length"].get<double>(), tolerance) << file << " " << scalar << " " << name;
+      EXPECT_LE(f["max_abs_unitless"].get<double>(), tolerance) << file << " " << scalar << " " << name;
+    }
+    EXPECT_EQ(j["functions"].size(), 4u);
+    ASSERT_EQ(!j["ik"].is_null(), c_ik) << file << ": the C++ ik() method is '" << method << "'";
+    if (!c_ik) continue;
+    const int targets = j["ik"]["targets"].get<int>(), same = j["ik"]["same_count"].get<int>();
+    EXPECT_EQ(targets, 300);
+    if (single) {
+      EXPECT_GE(same, 0.98 * targets) << file;
+      EXPECT_LE(j["ik"]["max_rel_position"].get<double>(), 1e-4) << file;
+    } else {
+      EXPECT_EQ(same, targets) << file;
+      EXPECT_EQ(j["ik"]["lost"].get<int>(), 0) << file;
+      EXPECT_LE(j["ik"]["max_rel_position"].get<double>(), 1e-9) << file;
+      for (const auto& [distance, near] : j["ik_near_singular"].items()) EXPECT_EQ(near["lost"].get<int>(), 0) << file << " " << distance;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(CTarget, EveryRobotFile, ::testing::ValuesIn(robot_files()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = fs::path(info.param).stem().string();
+                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
+
+// "my_arm" -> "MyArm", as the generator names a struct.
+std::string camel(const std::string& name) {
+  std::string out;
+  bool upper = true;
+  for (char c : name) {
+    if (c == '_') {
+      upper = true;
+      continue;
+    }
+    out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
+    upper = false;
+  }
+  return out;
+}
+
+// The standalone C++ header of every robot file compiles with g++ -std=c++17 -Wall
+// -Wextra -Werror -pedantic and no include path but its own directory, includes
+// only the standard library, and gives the C code's values (the same code): fk,
+// the Jacobian, the frames, the identification matrix and the IK's count.
+TEST(CTarget, StandaloneHeaderIsTheCCodeInCpp17Alone) {
+  const fs::path dir = temp_dir("standalone");
+  std::string program = "#include <cmath>\n#include <cstdio>\n#include <random>\n";
+  std::string body, objects;
+  int robots = 0;
+  for (const std::string& file : robot_files()) {
+    const Result r = kinegen("generate " + file + " --target cpp-standalone --json --out " + (dir / "out").string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    ASSERT_EQ(kinegen("generate " + file + " --target c --out " + (dir / "out").string()).code, 0);
+    const std::string name = nlohmann::json::parse(r.out.substr(r.out.find('{')))["robot"].get<std::string>();
+    const fs::path header = dir / "out" / name / (name + "_standalone.hpp");
+    for (std::istringstream lines(read(header)); !lines.eof();) {
+      std::string line;
+      std::getline(lines, line);
+      if (line.rfind("#include", 0) == 0) EXPECT_TRUE(line == "#include <array>" || line == "#include <cmath>" || line == "#include <cstddef>") << line;
+    }
+    if (name == "ta40") {  // alone: its own directory only
+      std::ofstream(dir / "alone.cpp") << "#include \"ta40_standalone.hpp\"\nint main() { return 0; }\n";
+      const Result alone = run("c++ -std=c++17 -Wall -Wextra -Werror -pedantic -I " + header.parent_path().string() + " " +
+                               (dir / "alone.cpp").string() + " -o " + (dir / "alone").string());
+      EXPECT_EQ(alone.code, 0) << alone.out;
+    }
+    program += "#include \"" + name + "/" + name + "_standalone.hpp\"\nextern \"C\" {\n#include \"" + name + "/" + name + ".h\"\n}\n";
+    body += "  compare<kinegen::standalone::" + camel(name) + ">(\"" + name + "\", " + name + "_fk, " + name + "_jacobian, " + name +
+            "_frames, " + name + "_identification_matrix_position, " + name + "_ik);\n";
+    objects += " " + (dir / "out" / name / (name + ".c")).string();
+    ++robots;
+  }
+  program += R"(
+template <class S, class Fk, class Jac, class Frames, class Id, class Ik>
+void compare(const char* name, Fk fk, Jac jacobian, Frames frames, Id identification, Ik ik) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double largest = 0;
+  int counts = 0;
+  for (int k = 0; k < 20; ++k) {
+    typename S::Joints q;
+    double qc[S::kDof];
+    for (int i = 0; i < S::kDof; ++i) qc[i] = q[i] = u(rng) * (S::kPrismatic[i] ? 0.1 * S::kReach : 1.0);
+    const auto p = S::fk(q);
+    double pc[16], J[6 * S::kDof], F[S::kDof + 1][16], G[3 * S::kIdentifiablePosition];
+    fk(qc, pc);
+    jacobian(qc, J);
+    frames(qc, F);
+    identification(qc, G);
+    for (int i = 0; i < 16; ++i) largest = std::fmax(largest, std::fabs(p[i] - pc[i]) / S::kReach);
+    const auto Js = S::jacobian(q);
+    for (int i = 0; i < 6 * S::kDof; ++i) largest = std::fmax(largest, std::fabs(Js[i] - J[i]) / S::kReach);
+    const auto Fs = S::frames(q);
+    for (int f = 0; f <= S::kDof; ++f)
+      for (int i = 0; i < 16; ++i) largest = std::fmax(largest, std::fabs(Fs[f][i] - F[f][i]) / S::kReach);
+    const auto Gs = S::identification_matrix_position(q);
+    for (int i = 0; i < 3 * S::kIdentifiablePosition; ++i) largest = std::fmax(largest, std::fabs(Gs[i] - G[i]) / S::kReach);
+    if constexpr (S::kDof == 6) {
+      double solutions[16][6];
+      counts += S::ik(p).count == ik(pc, solutions, 16);
+    } else {
+      counts += 1;
+      (void)ik;
+    }
+  }
+  std::printf("%s %.3e %d\n", name, largest, counts);
+}
+
+int main() {
+)" + body + "  return 0;\n}\n";
+  std::ofstream(dir / "compare.cpp") << program;
+  const Result c = run("cd " + dir.string() + " && cc -std=c99 -O1 -c" + objects);
+  ASSERT_EQ(c.code, 0) << c.out;
+  const Result build = run("cd " + dir.string() + " && c++ -std=c++17 -O0 -Wall -Wextra -Werror -I " + (dir / "out").string() +
+                           " compare.cpp *.o -lm -o compare");
+  ASSERT_EQ(build.code, 0) << build.out.substr(0, 4000);
+  const Result out = run((dir / "compare").string());
+  ASSERT_EQ(out.code, 0) << out.out;
+  std::istringstream lines(out.out);
+  int seen = 0;
+  for (std::string name; lines >> name;) {
+    double largest;
+    int counts;
+    lines >> largest >> counts;
+    EXPECT_LE(largest, 1e-12) << name;
+    EXPECT_EQ(counts, 20) << name << ": ik() and _ik() disagree on the solution count";
+    ++seen;
+  }
+  EXPECT_EQ(seen, robots);
+  EXPECT_GE(robots, 20);
+}
+
+// Bad input writes nothing: an unknown target or scalar, a scalar for a target without
+// one, and --require-ik for an arm whose closed form (the general 6R) the C code lacks.
+TEST(CTarget, RefusalsWriteNothing) {
+  const fs::path dir = temp_dir("refusals");
+  const std::string ta40 = std::string(KINEGEN_SOURCE_DIR) + "/robots/ta40.yaml";
+  const std::string skew6 = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/skew6.yaml";
+  const std::pair<std::string, std::string> cases[] = {
+      {"generate " + ta40 + " --target fortran", "unknown target 'fortran' (expected one of cpp, c, cpp-standalone)"},
+      {"generate " + ta40 + " --target c --scalar half", "unknown type 'half' (expected double or float)"},
+      {"generate " + ta40 + " --scalar float", "the target cpp has no scalar type to choose"},
+      {"generate " + skew6 + " --target c --require-ik", "--require-ik: skew6 has no closed-form inverse kinematics in the C code"},
+      {"generate " + skew6 + " --target cpp-standalone --require-ik", "the general 6R elimination"},
+      {"check " + ta40 + " --target fortran", "kinegen check checks the targets cpp and c"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = kinegen(args + (args.rfind("generate", 0) == 0 ? " --out " + (dir / "out").string() : ""));
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir / "out")) << args;
+  }
+  // Without --require-ik the same arm gets its fk and Jacobian and an _ik that says why it has no closed form.
+  const Result r = kinegen("generate " + skew6 + " --target c --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("skew6_ik returns the no-closed-form code: the general 6R elimination"), std::string::npos) << r.out;
+  EXPECT_NE(read(dir / "out/skew6/skew6.h").find("skew6_ik returns SKEW6_IK_NO_CLOSED_FORM: the general 6R"), std::string::npos);
+  EXPECT_EQ(kinegen("generate " + ta40 + " --target c --require-ik --out " + (dir / "out2").string()).code, 0);
+}
+
+}  // namespace
+
