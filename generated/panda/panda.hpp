@@ -46,10 +46,11 @@ struct Panda {
   static constexpr std::string_view kName = "panda";
   static constexpr int kDof = 7;
   static constexpr bool kJointTerms = false;  // true for an arm whose file has joint terms (codegen/joint_terms.hpp)
-  static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
-  static constexpr std::array<JointType, kDof> kJointTypes = {
-      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,
-      JointType::Revolute, JointType::Revolute, JointType::Revolute};
+  static constexpr ::kinegen::LengthUnit kLengthUnit = ::kinegen::LengthUnit::Metre;
+  static constexpr std::array<::kinegen::JointType, kDof> kJointTypes = {
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute,
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute,
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute};
   // Joint limits: radians for revolute joints, m for prismatic ones.
   static constexpr std::array<double, kDof> kLowerLimits = {
       -2.897300663517399, -1.762799997806793, -2.897300663517399, -3.071800427461044,
@@ -67,15 +68,15 @@ struct Panda {
   static constexpr std::string_view kSourceHash = "1377b3494ff4566b";
 
   template <class Scalar>
-  using JointVector = Eigen::Matrix<Scalar, kDof, 1>;
+  using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;
   template <class Scalar>
-  using Jacobian = Eigen::Matrix<Scalar, 6, kDof>;
+  using Jacobian = ::Eigen::Matrix<Scalar, 6, kDof>;
 
   // Tool pose in the world frame: base * A1(q1) * ... * A7(q7) * tool.
   template <class Scalar>
-  static Pose<Scalar> fk(const JointVector<Scalar>& q) {
+  static ::kinegen::Pose<Scalar> fk(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -118,7 +119,7 @@ struct Panda {
     const Scalar t32 = c7 * t26 - s7 * t21;
     const Scalar t33 = -c7 * t21 - s7 * t26;
 
-    Pose<Scalar> pose;
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = 0.7071067811865476 * t28 - 0.7071067811865475 * t29;
     pose.rotation(0, 1) = 0.7071067811865475 * t28 + 0.7071067811865476 * t29;
     pose.rotation(0, 2) = -t23;
@@ -143,7 +144,7 @@ struct Panda {
   template <class Scalar>
   static Jacobian<Scalar> jacobian(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -254,9 +255,9 @@ struct Panda {
   // Link frames in the world frame: frame[0] is the base frame, frame[i] the
   // frame after joint i's link transform (the tool frame is fk()).
   template <class Scalar>
-  static std::array<Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
+  static std::array<::kinegen::Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -302,7 +303,7 @@ struct Panda {
     const Scalar t35 = c6 * t26 + s6 * t21;
     const Scalar t36 = c6 * t21 - s6 * t26;
 
-    std::array<Pose<Scalar>, kDof + 1> frame;
+    std::array<::kinegen::Pose<Scalar>, kDof + 1> frame;
     frame[0].rotation(0, 0) = Scalar(1.0);
     frame[0].rotation(0, 1) = Scalar(0.0);
     frame[0].rotation(0, 2) = Scalar(0.0);
@@ -405,9 +406,9 @@ struct Panda {
 
   // Local link transforms A_1(q_1) ... A_n(q_n): frame[i + 1] = frame[i] * link[i].
   template <class Scalar>
-  static std::array<Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
+  static std::array<::kinegen::Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -417,7 +418,7 @@ struct Panda {
     const Scalar &s7 = sn[6], &c7 = cs[6];
 
 
-    std::array<Pose<Scalar>, kDof> link;
+    std::array<::kinegen::Pose<Scalar>, kDof> link;
     link[0].rotation(0, 0) = c1;
     link[0].rotation(0, 1) = -s1;
     link[0].rotation(0, 2) = Scalar(0.0);
@@ -508,8 +509,8 @@ struct Panda {
 
   // World (mounting) frame -> frame 0.
   template <class Scalar>
-  static Pose<Scalar> base_transform() {
-    Pose<Scalar> pose;
+  static ::kinegen::Pose<Scalar> base_transform() {
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = Scalar(1.0);
     pose.rotation(0, 1) = Scalar(0.0);
     pose.rotation(0, 2) = Scalar(0.0);
@@ -528,8 +529,8 @@ struct Panda {
 
   // Frame 7 -> tool frame.
   template <class Scalar>
-  static Pose<Scalar> tool_transform() {
-    Pose<Scalar> pose;
+  static ::kinegen::Pose<Scalar> tool_transform() {
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = Scalar(0.7071067811865476);
     pose.rotation(0, 1) = Scalar(0.7071067811865475);
     pose.rotation(0, 2) = Scalar(0.0);
@@ -552,25 +553,25 @@ struct Panda {
   // s (about y); eps[6 k + j] is component j of E_k.
   static constexpr int kErrorParameters = 48;
   template <class Scalar>
-  using ErrorVector = Eigen::Matrix<Scalar, kErrorParameters, 1>;
+  using ErrorVector = ::Eigen::Matrix<Scalar, kErrorParameters, 1>;
 
   // Tool pose with exact rigid error transforms: base E_0 A_1 E_1 ... A_7 E_7 tool.
   template <class Scalar>
-  static Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
-    const std::array<Pose<Scalar>, kDof> link = link_transforms(q);
-    Pose<Scalar> pose = compose(base_transform<Scalar>(), error_transform(eps.data()));
+  static ::kinegen::Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
+    const std::array<::kinegen::Pose<Scalar>, kDof> link = link_transforms(q);
+    ::kinegen::Pose<Scalar> pose = ::kinegen::compose(base_transform<Scalar>(), ::kinegen::error_transform(eps.data()));
     for (int i = 0; i < kDof; ++i) {
-      pose = compose(compose(pose, link[i]), error_transform(eps.data() + kErrorsPerFrame * (i + 1)));
+      pose = ::kinegen::compose(::kinegen::compose(pose, link[i]), ::kinegen::error_transform(eps.data() + ::kinegen::kErrorsPerFrame * (i + 1)));
     }
-    return compose(pose, tool_transform<Scalar>());
+    return ::kinegen::compose(pose, tool_transform<Scalar>());
   }
 
   // d fk_errors / d eps at eps = 0: rows 0-2 the tool position, rows 3-5 the
   // small rotation vector, in the world frame.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -641,7 +642,7 @@ struct Panda {
     const Scalar t60 = 0.107 * t34 + t47 - t38;
     const Scalar t61 = 0.107 * t36 + t48 - t39;
 
-    Eigen::Matrix<Scalar, 6, kErrorParameters> J;
+    ::Eigen::Matrix<Scalar, 6, kErrorParameters> J;
     J.setZero();
     J(0, 0) = Scalar(1.0);
     J(1, 1) = Scalar(1.0);
@@ -840,7 +841,7 @@ struct Panda {
   // The position rows of error_jacobian_pose: its first three rows (the angular
   // rows cost no operation, so one derivation serves both).
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
     return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
@@ -855,7 +856,7 @@ struct Panda {
       "eps_z2", "eps_p2", "eps_r2", "eps_x3", "eps_z3", "eps_p3", "eps_r3", "eps_x4", "eps_z4",
       "eps_p4", "eps_r4", "eps_x5", "eps_z5", "eps_p5", "eps_r5", "eps_x6", "eps_z6", "eps_x7",
       "eps_y7", "eps_z7"};
-  static constexpr std::array<EliminatedParameter, 19> kEliminatedPosition = { {
+  static constexpr std::array<::kinegen::EliminatedParameter, 19> kEliminatedPosition = { {
       {"eps_z0", "revolute-axis", "eps_z1* = eps_z1 + eps_z0"},
       {"eps_r0", "revolute-axis", "eps_r1* = eps_r1 + eps_r0"},
       {"eps_y1", "revolute-axis", "eps_z2* = eps_z2 + eps_y1"},
@@ -885,7 +886,7 @@ struct Panda {
       "eps_z2", "eps_p2", "eps_r2", "eps_x3", "eps_z3", "eps_p3", "eps_r3", "eps_x4", "eps_z4",
       "eps_p4", "eps_r4", "eps_x5", "eps_z5", "eps_p5", "eps_r5", "eps_x6", "eps_z6", "eps_p6",
       "eps_r6", "eps_x7", "eps_y7", "eps_z7", "eps_p7", "eps_r7", "eps_s7"};
-  static constexpr std::array<EliminatedParameter, 14> kEliminatedPose = { {
+  static constexpr std::array<::kinegen::EliminatedParameter, 14> kEliminatedPose = { {
       {"eps_z0", "revolute-axis", "eps_z1* = eps_z1 + eps_z0"},
       {"eps_r0", "revolute-axis", "eps_r1* = eps_r1 + eps_r0"},
       {"eps_y1", "revolute-axis", "eps_z2* = eps_z2 + eps_y1"},
@@ -905,9 +906,9 @@ struct Panda {
   // Full-rank identification matrix for position measurements: the columns
   // kIdentifiablePositionIndices of error_jacobian_position.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -966,7 +967,7 @@ struct Panda {
     const Scalar t48 = t38 - t29;
     const Scalar t49 = t39 - t30;
 
-    Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
+    ::Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
     G.setZero();
     G(0, 0) = Scalar(1.0);
     G(1, 1) = Scalar(1.0);
@@ -1051,9 +1052,9 @@ struct Panda {
   // Full-rank identification matrix for pose measurements: the columns
   // kIdentifiablePoseIndices of error_jacobian_pose.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -1124,7 +1125,7 @@ struct Panda {
     const Scalar t60 = 0.107 * t34 + t47 - t38;
     const Scalar t61 = 0.107 * t36 + t48 - t39;
 
-    Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
+    ::Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
     G.setZero();
     G(0, 0) = Scalar(1.0);
     G(1, 1) = Scalar(1.0);

@@ -45,10 +45,11 @@ struct Stanford {
   static constexpr std::string_view kName = "stanford";
   static constexpr int kDof = 6;
   static constexpr bool kJointTerms = false;  // true for an arm whose file has joint terms (codegen/joint_terms.hpp)
-  static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
-  static constexpr std::array<JointType, kDof> kJointTypes = {
-      JointType::Revolute, JointType::Revolute, JointType::Prismatic, JointType::Revolute,
-      JointType::Revolute, JointType::Revolute};
+  static constexpr ::kinegen::LengthUnit kLengthUnit = ::kinegen::LengthUnit::Metre;
+  static constexpr std::array<::kinegen::JointType, kDof> kJointTypes = {
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute,
+      ::kinegen::JointType::Prismatic, ::kinegen::JointType::Revolute,
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute};
   // Joint limits: radians for revolute joints, m for prismatic ones.
   static constexpr std::array<double, kDof> kLowerLimits = {
       -2.9670597283903604, -2.9670597283903604, 0.3048, -2.9670597283903604, -1.5707963267948966,
@@ -66,15 +67,15 @@ struct Stanford {
   static constexpr std::string_view kSourceHash = "7649bdb7199797a5";
 
   template <class Scalar>
-  using JointVector = Eigen::Matrix<Scalar, kDof, 1>;
+  using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;
   template <class Scalar>
-  using Jacobian = Eigen::Matrix<Scalar, 6, kDof>;
+  using Jacobian = ::Eigen::Matrix<Scalar, 6, kDof>;
 
   // Tool pose in the world frame: base * A1(q1) * ... * A6(q6) * tool.
   template <class Scalar>
-  static Pose<Scalar> fk(const JointVector<Scalar>& q) {
+  static ::kinegen::Pose<Scalar> fk(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s4 = sn[3], &c4 = cs[3];
@@ -97,7 +98,7 @@ struct Stanford {
     const Scalar t14 = c5 * t8 - c2 * s5;
     const Scalar t15 = -c2 * c5 - s5 * t8;
 
-    Pose<Scalar> pose;
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = c6 * t10 + s6 * t5;
     pose.rotation(0, 1) = c6 * t5 - s6 * t10;
     pose.rotation(0, 2) = -t11;
@@ -119,7 +120,7 @@ struct Stanford {
   template <class Scalar>
   static Jacobian<Scalar> jacobian(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s4 = sn[3], &c4 = cs[3];
@@ -189,9 +190,9 @@ struct Stanford {
   // Link frames in the world frame: frame[0] is the base frame, frame[i] the
   // frame after joint i's link transform (the tool frame is fk()).
   template <class Scalar>
-  static std::array<Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
+  static std::array<::kinegen::Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s4 = sn[3], &c4 = cs[3];
@@ -219,7 +220,7 @@ struct Stanford {
     const Scalar t19 = c5 * t13 - c2 * s5;
     const Scalar t20 = -c2 * c5 - s5 * t13;
 
-    std::array<Pose<Scalar>, kDof + 1> frame;
+    std::array<::kinegen::Pose<Scalar>, kDof + 1> frame;
     frame[0].rotation(0, 0) = Scalar(1.0);
     frame[0].rotation(0, 1) = Scalar(0.0);
     frame[0].rotation(0, 2) = Scalar(0.0);
@@ -310,9 +311,9 @@ struct Stanford {
 
   // Local link transforms A_1(q_1) ... A_n(q_n): frame[i + 1] = frame[i] * link[i].
   template <class Scalar>
-  static std::array<Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
+  static std::array<::kinegen::Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s4 = sn[3], &c4 = cs[3];
@@ -320,7 +321,7 @@ struct Stanford {
     const Scalar &s6 = sn[5], &c6 = cs[5];
 
 
-    std::array<Pose<Scalar>, kDof> link;
+    std::array<::kinegen::Pose<Scalar>, kDof> link;
     link[0].rotation(0, 0) = c1;
     link[0].rotation(0, 1) = Scalar(0.0);
     link[0].rotation(0, 2) = -s1;
@@ -399,8 +400,8 @@ struct Stanford {
 
   // World (mounting) frame -> frame 0.
   template <class Scalar>
-  static Pose<Scalar> base_transform() {
-    Pose<Scalar> pose;
+  static ::kinegen::Pose<Scalar> base_transform() {
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = Scalar(1.0);
     pose.rotation(0, 1) = Scalar(0.0);
     pose.rotation(0, 2) = Scalar(0.0);
@@ -419,8 +420,8 @@ struct Stanford {
 
   // Frame 6 -> tool frame.
   template <class Scalar>
-  static Pose<Scalar> tool_transform() {
-    Pose<Scalar> pose;
+  static ::kinegen::Pose<Scalar> tool_transform() {
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = Scalar(1.0);
     pose.rotation(0, 1) = Scalar(0.0);
     pose.rotation(0, 2) = Scalar(0.0);
@@ -443,25 +444,25 @@ struct Stanford {
   // s (about y); eps[6 k + j] is component j of E_k.
   static constexpr int kErrorParameters = 42;
   template <class Scalar>
-  using ErrorVector = Eigen::Matrix<Scalar, kErrorParameters, 1>;
+  using ErrorVector = ::Eigen::Matrix<Scalar, kErrorParameters, 1>;
 
   // Tool pose with exact rigid error transforms: base E_0 A_1 E_1 ... A_6 E_6 tool.
   template <class Scalar>
-  static Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
-    const std::array<Pose<Scalar>, kDof> link = link_transforms(q);
-    Pose<Scalar> pose = compose(base_transform<Scalar>(), error_transform(eps.data()));
+  static ::kinegen::Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
+    const std::array<::kinegen::Pose<Scalar>, kDof> link = link_transforms(q);
+    ::kinegen::Pose<Scalar> pose = ::kinegen::compose(base_transform<Scalar>(), ::kinegen::error_transform(eps.data()));
     for (int i = 0; i < kDof; ++i) {
-      pose = compose(compose(pose, link[i]), error_transform(eps.data() + kErrorsPerFrame * (i + 1)));
+      pose = ::kinegen::compose(::kinegen::compose(pose, link[i]), ::kinegen::error_transform(eps.data() + ::kinegen::kErrorsPerFrame * (i + 1)));
     }
-    return compose(pose, tool_transform<Scalar>());
+    return ::kinegen::compose(pose, tool_transform<Scalar>());
   }
 
   // d fk_errors / d eps at eps = 0: rows 0-2 the tool position, rows 3-5 the
   // small rotation vector, in the world frame.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s4 = sn[3], &c4 = cs[3];
@@ -504,7 +505,7 @@ struct Stanford {
     const Scalar t34 = t28 - t7;
     const Scalar t35 = t29 - t8;
 
-    Eigen::Matrix<Scalar, 6, kErrorParameters> J;
+    ::Eigen::Matrix<Scalar, 6, kErrorParameters> J;
     J.setZero();
     J(0, 0) = Scalar(1.0);
     J(1, 1) = Scalar(1.0);
@@ -665,7 +666,7 @@ struct Stanford {
   // The position rows of error_jacobian_pose: its first three rows (the angular
   // rows cost no operation, so one derivation serves both).
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
     return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
@@ -678,7 +679,7 @@ struct Stanford {
       "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_p2",
       "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4", "eps_p4", "eps_s4",
       "eps_x5", "eps_y5", "eps_x6", "eps_y6", "eps_z6"};
-  static constexpr std::array<EliminatedParameter, 19> kEliminatedPosition = { {
+  static constexpr std::array<::kinegen::EliminatedParameter, 19> kEliminatedPosition = { {
       {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 - eps_z0"},
       {"eps_r0", "revolute-axis", "eps_s1* = eps_s1 - eps_r0"},
       {"eps_z1", "revolute-axis", "eps_y2* = eps_y2 + eps_z1"},
@@ -708,7 +709,7 @@ struct Stanford {
       "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4", "eps_p4", "eps_s4",
       "eps_x5", "eps_y5", "eps_p5", "eps_s5", "eps_x6", "eps_y6", "eps_z6", "eps_p6", "eps_r6",
       "eps_s6"};
-  static constexpr std::array<EliminatedParameter, 14> kEliminatedPose = { {
+  static constexpr std::array<::kinegen::EliminatedParameter, 14> kEliminatedPose = { {
       {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 - eps_z0"},
       {"eps_r0", "revolute-axis", "eps_s1* = eps_s1 - eps_r0"},
       {"eps_z1", "revolute-axis", "eps_y2* = eps_y2 + eps_z1"},
@@ -728,9 +729,9 @@ struct Stanford {
   // Full-rank identification matrix for position measurements: the columns
   // kIdentifiablePositionIndices of error_jacobian_position.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s4 = sn[3], &c4 = cs[3];
@@ -767,7 +768,7 @@ struct Stanford {
     const Scalar t28 = t22 - t7;
     const Scalar t29 = t23 - t8;
 
-    Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
+    ::Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
     G.setZero();
     G(0, 0) = Scalar(1.0);
     G(1, 1) = Scalar(1.0);
@@ -834,9 +835,9 @@ struct Stanford {
   // Full-rank identification matrix for pose measurements: the columns
   // kIdentifiablePoseIndices of error_jacobian_pose.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s4 = sn[3], &c4 = cs[3];
@@ -879,7 +880,7 @@ struct Stanford {
     const Scalar t34 = t28 - t7;
     const Scalar t35 = t29 - t8;
 
-    Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
+    ::Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
     G.setZero();
     G(0, 0) = Scalar(1.0);
     G(1, 1) = Scalar(1.0);
@@ -1005,7 +1006,7 @@ struct Stanford {
   static constexpr bool kAnalyticIk = true;
   static constexpr std::string_view kIkMethod = "spherical wrist";
   static constexpr int kMaxIkSolutions = 8;
-  using IkSolutions = AnalyticIkSolutions<kDof, kMaxIkSolutions>;
+  using IkSolutions = ::kinegen::AnalyticIkSolutions<kDof, kMaxIkSolutions>;
   // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
   static constexpr std::array<double, kDof> kJointOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -1017,13 +1018,13 @@ struct Stanford {
   // keeps current[0]. `tolerance` is relative to kReach for positions and in
   // radians for rotations: candidates beyond it get Newton steps. No solution
   // (count 0): the target is out of reach.
-  static IkSolutions ik(const Pose<double>& target, const JointVector<double>& current = JointVector<double>::Zero(),
+  static IkSolutions ik(const ::kinegen::Pose<double>& target, const JointVector<double>& current = JointVector<double>::Zero(),
                         double tolerance = 1e-10) {
     using Scalar = double;
     using std::sqrt;
-    const Eigen::Matrix<double, 3, 3>& R = target.rotation;
-    const Eigen::Matrix<double, 3, 1>& p = target.translation;
-    IkCandidates<kDof> candidates;
+    const ::Eigen::Matrix<double, 3, 3>& R = target.rotation;
+    const ::Eigen::Matrix<double, 3, 1>& p = target.translation;
+    ::kinegen::IkCandidates<kDof> candidates;
     // 1. The wrist centre (wx, wy, wz) and the target orientation in joint 1's frame.
     const Scalar wx = p[0] - 0.263 * R(0, 2);
     const Scalar wy = p[1] - 0.263 * R(1, 2);
@@ -1049,7 +1050,7 @@ struct Stanford {
       const Scalar ja = wy;
       const Scalar jb = -wx;
       const Scalar jc = Scalar(0.154);
-      shoulders = ik_detail::harmonic_roots(ja, jb, -jc, c1s, s1s);
+      shoulders = ::kinegen::ik_detail::harmonic_roots(ja, jb, -jc, c1s, s1s);
     }
     for (int shoulder = 0; shoulder < shoulders; ++shoulder) {
       const Scalar c1 = c1s[shoulder], s1 = s1s[shoulder];
@@ -1069,7 +1070,7 @@ struct Stanford {
       coefficients[3] = Scalar(0.0);
       coefficients[4] = Scalar(0.0);
       std::array<double, 4> vs;
-      const int polynomial_roots = real_roots(coefficients, vs);
+      const int polynomial_roots = ::kinegen::real_roots(coefficients, vs);
       for (int k = 0; k < polynomial_roots && k < 2; ++k) xs[roots++] = 2.0989999999999998 * vs[k];
       for (int root = 0; root < roots; ++root) {
         const Scalar x3 = xs[root];
@@ -1101,7 +1102,7 @@ struct Stanford {
           s4s[0] = std::sin(theta4);
           wrists = 1;
         } else {
-          wrists = ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s);
+          wrists = ::kinegen::ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s);
         }
         for (int w = 0; w < wrists; ++w) {
           const Scalar c4 = c4s[w], s4 = s4s[w];
@@ -1117,7 +1118,7 @@ struct Stanford {
       }
     }
     // 6. Joint values, FK check (polishing what the algebra left beyond the tolerance), limits.
-    return ik_detail::finish<Stanford>(candidates, target, tolerance);
+    return ::kinegen::ik_detail::finish<::kinegen::generated::Stanford>(candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

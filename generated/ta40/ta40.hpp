@@ -45,10 +45,11 @@ struct Ta40 {
   static constexpr std::string_view kName = "ta40";
   static constexpr int kDof = 6;
   static constexpr bool kJointTerms = false;  // true for an arm whose file has joint terms (codegen/joint_terms.hpp)
-  static constexpr LengthUnit kLengthUnit = LengthUnit::Millimetre;
-  static constexpr std::array<JointType, kDof> kJointTypes = {
-      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,
-      JointType::Revolute, JointType::Revolute};
+  static constexpr ::kinegen::LengthUnit kLengthUnit = ::kinegen::LengthUnit::Millimetre;
+  static constexpr std::array<::kinegen::JointType, kDof> kJointTypes = {
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute,
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute,
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute};
   // Joint limits: radians for revolute joints, mm for prismatic ones.
   static constexpr std::array<double, kDof> kLowerLimits = {
       -0.17453292519943295, -1.5707963267948966, -2.6179938779914944, -3.141592653589793,
@@ -66,15 +67,15 @@ struct Ta40 {
   static constexpr std::string_view kSourceHash = "cb761812623e9897";
 
   template <class Scalar>
-  using JointVector = Eigen::Matrix<Scalar, kDof, 1>;
+  using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;
   template <class Scalar>
-  using Jacobian = Eigen::Matrix<Scalar, 6, kDof>;
+  using Jacobian = ::Eigen::Matrix<Scalar, 6, kDof>;
 
   // Tool pose in the world frame: base * A1(q1) * ... * A6(q6) * tool.
   template <class Scalar>
-  static Pose<Scalar> fk(const JointVector<Scalar>& q) {
+  static ::kinegen::Pose<Scalar> fk(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -104,7 +105,7 @@ struct Ta40 {
     const Scalar t20 = c5 * t14 + s5 * t9;
     const Scalar t21 = c5 * t9 - s5 * t14;
 
-    Pose<Scalar> pose;
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = c6 * t16 + s6 * t11;
     pose.rotation(0, 1) = c6 * t11 - s6 * t16;
     pose.rotation(0, 2) = -t17;
@@ -126,7 +127,7 @@ struct Ta40 {
   template <class Scalar>
   static Jacobian<Scalar> jacobian(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -214,9 +215,9 @@ struct Ta40 {
   // Link frames in the world frame: frame[0] is the base frame, frame[i] the
   // frame after joint i's link transform (the tool frame is fk()).
   template <class Scalar>
-  static std::array<Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
+  static std::array<::kinegen::Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -257,7 +258,7 @@ struct Ta40 {
     const Scalar t31 = c5 * t22 + s5 * t14;
     const Scalar t32 = c5 * t14 - s5 * t22;
 
-    std::array<Pose<Scalar>, kDof + 1> frame;
+    std::array<::kinegen::Pose<Scalar>, kDof + 1> frame;
     frame[0].rotation(0, 0) = Scalar(1.0);
     frame[0].rotation(0, 1) = Scalar(0.0);
     frame[0].rotation(0, 2) = Scalar(0.0);
@@ -348,9 +349,9 @@ struct Ta40 {
 
   // Local link transforms A_1(q_1) ... A_n(q_n): frame[i + 1] = frame[i] * link[i].
   template <class Scalar>
-  static std::array<Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
+  static std::array<::kinegen::Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -359,7 +360,7 @@ struct Ta40 {
     const Scalar &s6 = sn[5], &c6 = cs[5];
 
 
-    std::array<Pose<Scalar>, kDof> link;
+    std::array<::kinegen::Pose<Scalar>, kDof> link;
     link[0].rotation(0, 0) = c1;
     link[0].rotation(0, 1) = Scalar(0.0);
     link[0].rotation(0, 2) = s1;
@@ -438,8 +439,8 @@ struct Ta40 {
 
   // World (mounting) frame -> frame 0.
   template <class Scalar>
-  static Pose<Scalar> base_transform() {
-    Pose<Scalar> pose;
+  static ::kinegen::Pose<Scalar> base_transform() {
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = Scalar(1.0);
     pose.rotation(0, 1) = Scalar(0.0);
     pose.rotation(0, 2) = Scalar(0.0);
@@ -458,8 +459,8 @@ struct Ta40 {
 
   // Frame 6 -> tool frame.
   template <class Scalar>
-  static Pose<Scalar> tool_transform() {
-    Pose<Scalar> pose;
+  static ::kinegen::Pose<Scalar> tool_transform() {
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = Scalar(1.0);
     pose.rotation(0, 1) = Scalar(0.0);
     pose.rotation(0, 2) = Scalar(0.0);
@@ -482,25 +483,25 @@ struct Ta40 {
   // s (about y); eps[6 k + j] is component j of E_k.
   static constexpr int kErrorParameters = 42;
   template <class Scalar>
-  using ErrorVector = Eigen::Matrix<Scalar, kErrorParameters, 1>;
+  using ErrorVector = ::Eigen::Matrix<Scalar, kErrorParameters, 1>;
 
   // Tool pose with exact rigid error transforms: base E_0 A_1 E_1 ... A_6 E_6 tool.
   template <class Scalar>
-  static Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
-    const std::array<Pose<Scalar>, kDof> link = link_transforms(q);
-    Pose<Scalar> pose = compose(base_transform<Scalar>(), error_transform(eps.data()));
+  static ::kinegen::Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
+    const std::array<::kinegen::Pose<Scalar>, kDof> link = link_transforms(q);
+    ::kinegen::Pose<Scalar> pose = ::kinegen::compose(base_transform<Scalar>(), ::kinegen::error_transform(eps.data()));
     for (int i = 0; i < kDof; ++i) {
-      pose = compose(compose(pose, link[i]), error_transform(eps.data() + kErrorsPerFrame * (i + 1)));
+      pose = ::kinegen::compose(::kinegen::compose(pose, link[i]), ::kinegen::error_transform(eps.data() + ::kinegen::kErrorsPerFrame * (i + 1)));
     }
-    return compose(pose, tool_transform<Scalar>());
+    return ::kinegen::compose(pose, tool_transform<Scalar>());
   }
 
   // d fk_errors / d eps at eps = 0: rows 0-2 the tool position, rows 3-5 the
   // small rotation vector, in the world frame.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -561,7 +562,7 @@ struct Ta40 {
     const Scalar t51 = t40 - t25;
     const Scalar t52 = t41 - t26;
 
-    Eigen::Matrix<Scalar, 6, kErrorParameters> J;
+    ::Eigen::Matrix<Scalar, 6, kErrorParameters> J;
     J.setZero();
     J(0, 0) = Scalar(1.0);
     J(1, 1) = Scalar(1.0);
@@ -722,7 +723,7 @@ struct Ta40 {
   // The position rows of error_jacobian_pose: its first three rows (the angular
   // rows cost no operation, so one derivation serves both).
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
     return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
@@ -735,7 +736,7 @@ struct Ta40 {
       "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_y1", "eps_p1", "eps_s1", "eps_x2",
       "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4",
       "eps_p4", "eps_s4", "eps_x5", "eps_y5", "eps_x6", "eps_y6", "eps_z6"};
-  static constexpr std::array<EliminatedParameter, 17> kEliminatedPosition = { {
+  static constexpr std::array<::kinegen::EliminatedParameter, 17> kEliminatedPosition = { {
       {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 + eps_z0"},
       {"eps_r0", "revolute-axis", "eps_z1* = eps_z1 - 115 eps_r0, eps_s1* = eps_s1 + eps_r0"},
       {"eps_z1", "revolute-axis", "eps_z2* = eps_z2 + eps_z1"},
@@ -763,7 +764,7 @@ struct Ta40 {
       "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_y4",
       "eps_p4", "eps_s4", "eps_x5", "eps_y5", "eps_p5", "eps_s5", "eps_x6", "eps_y6", "eps_z6",
       "eps_p6", "eps_r6", "eps_s6"};
-  static constexpr std::array<EliminatedParameter, 12> kEliminatedPose = { {
+  static constexpr std::array<::kinegen::EliminatedParameter, 12> kEliminatedPose = { {
       {"eps_z0", "revolute-axis", "eps_y1* = eps_y1 + eps_z0"},
       {"eps_r0", "revolute-axis", "eps_z1* = eps_z1 - 115 eps_r0, eps_s1* = eps_s1 + eps_r0"},
       {"eps_z1", "revolute-axis", "eps_z2* = eps_z2 + eps_z1"},
@@ -781,9 +782,9 @@ struct Ta40 {
   // Full-rank identification matrix for position measurements: the columns
   // kIdentifiablePositionIndices of error_jacobian_position.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -838,7 +839,7 @@ struct Ta40 {
     const Scalar t45 = t34 - t25;
     const Scalar t46 = t35 - t26;
 
-    Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
+    ::Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
     G.setZero();
     G(0, 0) = Scalar(1.0);
     G(1, 1) = Scalar(1.0);
@@ -911,9 +912,9 @@ struct Ta40 {
   // Full-rank identification matrix for pose measurements: the columns
   // kIdentifiablePoseIndices of error_jacobian_pose.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -974,7 +975,7 @@ struct Ta40 {
     const Scalar t51 = t40 - t25;
     const Scalar t52 = t41 - t26;
 
-    Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
+    ::Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
     G.setZero();
     G(0, 0) = Scalar(1.0);
     G(1, 1) = Scalar(1.0);
@@ -1107,7 +1108,7 @@ struct Ta40 {
   static constexpr bool kAnalyticIk = true;
   static constexpr std::string_view kIkMethod = "spherical wrist";
   static constexpr int kMaxIkSolutions = 8;
-  using IkSolutions = AnalyticIkSolutions<kDof, kMaxIkSolutions>;
+  using IkSolutions = ::kinegen::AnalyticIkSolutions<kDof, kMaxIkSolutions>;
   // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
   static constexpr std::array<double, kDof> kJointOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -1119,13 +1120,13 @@ struct Ta40 {
   // keeps current[0]. `tolerance` is relative to kReach for positions and in
   // radians for rotations: candidates beyond it get Newton steps. No solution
   // (count 0): the target is out of reach.
-  static IkSolutions ik(const Pose<double>& target, const JointVector<double>& current = JointVector<double>::Zero(),
+  static IkSolutions ik(const ::kinegen::Pose<double>& target, const JointVector<double>& current = JointVector<double>::Zero(),
                         double tolerance = 1e-10) {
     using Scalar = double;
     using std::sqrt;
-    const Eigen::Matrix<double, 3, 3>& R = target.rotation;
-    const Eigen::Matrix<double, 3, 1>& p = target.translation;
-    IkCandidates<kDof> candidates;
+    const ::Eigen::Matrix<double, 3, 3>& R = target.rotation;
+    const ::Eigen::Matrix<double, 3, 1>& p = target.translation;
+    ::kinegen::IkCandidates<kDof> candidates;
     // 1. The wrist centre (wx, wy, wz) and the target orientation in joint 1's frame.
     const Scalar wx = p[0] - 360.0 * R(0, 2);
     const Scalar wy = p[1] - 360.0 * R(1, 2);
@@ -1151,7 +1152,7 @@ struct Ta40 {
       const Scalar ja = -wy;
       const Scalar jb = wx;
       const Scalar jc = Scalar(0.0);
-      shoulders = ik_detail::harmonic_roots(ja, jb, -jc, c1s, s1s);
+      shoulders = ::kinegen::ik_detail::harmonic_roots(ja, jb, -jc, c1s, s1s);
     }
     for (int shoulder = 0; shoulder < shoulders; ++shoulder) {
       const Scalar c1 = c1s[shoulder], s1 = s1s[shoulder];
@@ -1166,7 +1167,7 @@ struct Ta40 {
       const Scalar ka = Scalar(283128.0);
       const Scalar kb = Scalar(1124982.0);
       const Scalar kc = 1160362.0 - gg;
-      roots = ik_detail::harmonic_roots(ka, kb, kc, c3s, s3s);
+      roots = ::kinegen::ik_detail::harmonic_roots(ka, kb, kc, c3s, s3s);
       for (int root = 0; root < roots; ++root) {
         const Scalar c3 = c3s[root], s3 = s3s[root];
         // 4. Joint 2: the angle from h to g.
@@ -1201,7 +1202,7 @@ struct Ta40 {
           s4s[0] = std::sin(theta4);
           wrists = 1;
         } else {
-          wrists = ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s);
+          wrists = ::kinegen::ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s);
         }
         for (int w = 0; w < wrists; ++w) {
           const Scalar c4 = c4s[w], s4 = s4s[w];
@@ -1217,7 +1218,7 @@ struct Ta40 {
       }
     }
     // 6. Joint values, FK check (polishing what the algebra left beyond the tolerance), limits.
-    return ik_detail::finish<Ta40>(candidates, target, tolerance);
+    return ::kinegen::ik_detail::finish<::kinegen::generated::Ta40>(candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

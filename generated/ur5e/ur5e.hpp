@@ -46,10 +46,11 @@ struct Ur5e {
   static constexpr std::string_view kName = "ur5e";
   static constexpr int kDof = 6;
   static constexpr bool kJointTerms = false;  // true for an arm whose file has joint terms (codegen/joint_terms.hpp)
-  static constexpr LengthUnit kLengthUnit = LengthUnit::Metre;
-  static constexpr std::array<JointType, kDof> kJointTypes = {
-      JointType::Revolute, JointType::Revolute, JointType::Revolute, JointType::Revolute,
-      JointType::Revolute, JointType::Revolute};
+  static constexpr ::kinegen::LengthUnit kLengthUnit = ::kinegen::LengthUnit::Metre;
+  static constexpr std::array<::kinegen::JointType, kDof> kJointTypes = {
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute,
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute,
+      ::kinegen::JointType::Revolute, ::kinegen::JointType::Revolute};
   // Joint limits: radians for revolute joints, m for prismatic ones.
   static constexpr std::array<double, kDof> kLowerLimits = {
       -6.283185307179586, -6.283185307179586, -3.141592653589793, -6.283185307179586,
@@ -67,15 +68,15 @@ struct Ur5e {
   static constexpr std::string_view kSourceHash = "15d62ede09138e43";
 
   template <class Scalar>
-  using JointVector = Eigen::Matrix<Scalar, kDof, 1>;
+  using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;
   template <class Scalar>
-  using Jacobian = Eigen::Matrix<Scalar, 6, kDof>;
+  using Jacobian = ::Eigen::Matrix<Scalar, 6, kDof>;
 
   // Tool pose in the world frame: base * A1(q1) * ... * A6(q6) * tool.
   template <class Scalar>
-  static Pose<Scalar> fk(const JointVector<Scalar>& q) {
+  static ::kinegen::Pose<Scalar> fk(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -116,7 +117,7 @@ struct Ur5e {
     const Scalar t31 = -2.0510355098001109e-10 * t27 - t21;
     const Scalar t32 = -2.0510355098001109e-10 * t29 - t23;
 
-    Pose<Scalar> pose;
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = c6 * t24 + s6 * t30;
     pose.rotation(0, 1) = c6 * t30 - s6 * t24;
     pose.rotation(0, 2) = t25 - 2.0510355098001109e-10 * t19;
@@ -141,7 +142,7 @@ struct Ur5e {
   template <class Scalar>
   static Jacobian<Scalar> jacobian(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -237,9 +238,9 @@ struct Ur5e {
   // Link frames in the world frame: frame[0] is the base frame, frame[i] the
   // frame after joint i's link transform (the tool frame is fk()).
   template <class Scalar>
-  static std::array<Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
+  static std::array<::kinegen::Pose<Scalar>, kDof + 1> frames(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -289,7 +290,7 @@ struct Ur5e {
     const Scalar t40 = -2.0510355098001109e-10 * t36 - t28;
     const Scalar t41 = -2.0510355098001109e-10 * t38 - t31;
 
-    std::array<Pose<Scalar>, kDof + 1> frame;
+    std::array<::kinegen::Pose<Scalar>, kDof + 1> frame;
     frame[0].rotation(0, 0) = Scalar(1.0);
     frame[0].rotation(0, 1) = Scalar(0.0);
     frame[0].rotation(0, 2) = Scalar(0.0);
@@ -380,9 +381,9 @@ struct Ur5e {
 
   // Local link transforms A_1(q_1) ... A_n(q_n): frame[i + 1] = frame[i] * link[i].
   template <class Scalar>
-  static std::array<Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
+  static std::array<::kinegen::Pose<Scalar>, kDof> link_transforms(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -391,7 +392,7 @@ struct Ur5e {
     const Scalar &s6 = sn[5], &c6 = cs[5];
 
 
-    std::array<Pose<Scalar>, kDof> link;
+    std::array<::kinegen::Pose<Scalar>, kDof> link;
     link[0].rotation(0, 0) = -c1;
     link[0].rotation(0, 1) = s1;
     link[0].rotation(0, 2) = Scalar(0.0);
@@ -470,8 +471,8 @@ struct Ur5e {
 
   // World (mounting) frame -> frame 0.
   template <class Scalar>
-  static Pose<Scalar> base_transform() {
-    Pose<Scalar> pose;
+  static ::kinegen::Pose<Scalar> base_transform() {
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = Scalar(1.0);
     pose.rotation(0, 1) = Scalar(0.0);
     pose.rotation(0, 2) = Scalar(0.0);
@@ -490,8 +491,8 @@ struct Ur5e {
 
   // Frame 6 -> tool frame.
   template <class Scalar>
-  static Pose<Scalar> tool_transform() {
-    Pose<Scalar> pose;
+  static ::kinegen::Pose<Scalar> tool_transform() {
+    ::kinegen::Pose<Scalar> pose;
     pose.rotation(0, 0) = Scalar(1.0);
     pose.rotation(0, 1) = Scalar(0.0);
     pose.rotation(0, 2) = Scalar(0.0);
@@ -514,25 +515,25 @@ struct Ur5e {
   // s (about y); eps[6 k + j] is component j of E_k.
   static constexpr int kErrorParameters = 42;
   template <class Scalar>
-  using ErrorVector = Eigen::Matrix<Scalar, kErrorParameters, 1>;
+  using ErrorVector = ::Eigen::Matrix<Scalar, kErrorParameters, 1>;
 
   // Tool pose with exact rigid error transforms: base E_0 A_1 E_1 ... A_6 E_6 tool.
   template <class Scalar>
-  static Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
-    const std::array<Pose<Scalar>, kDof> link = link_transforms(q);
-    Pose<Scalar> pose = compose(base_transform<Scalar>(), error_transform(eps.data()));
+  static ::kinegen::Pose<Scalar> fk_errors(const JointVector<Scalar>& q, const ErrorVector<Scalar>& eps) {
+    const std::array<::kinegen::Pose<Scalar>, kDof> link = link_transforms(q);
+    ::kinegen::Pose<Scalar> pose = ::kinegen::compose(base_transform<Scalar>(), ::kinegen::error_transform(eps.data()));
     for (int i = 0; i < kDof; ++i) {
-      pose = compose(compose(pose, link[i]), error_transform(eps.data() + kErrorsPerFrame * (i + 1)));
+      pose = ::kinegen::compose(::kinegen::compose(pose, link[i]), ::kinegen::error_transform(eps.data() + ::kinegen::kErrorsPerFrame * (i + 1)));
     }
-    return compose(pose, tool_transform<Scalar>());
+    return ::kinegen::compose(pose, tool_transform<Scalar>());
   }
 
   // d fk_errors / d eps at eps = 0: rows 0-2 the tool position, rows 3-5 the
   // small rotation vector, in the world frame.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 6, kErrorParameters> error_jacobian_pose(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -604,7 +605,7 @@ struct Ur5e {
     const Scalar t62 = t44 - t29;
     const Scalar t63 = t47 - t32;
 
-    Eigen::Matrix<Scalar, 6, kErrorParameters> J;
+    ::Eigen::Matrix<Scalar, 6, kErrorParameters> J;
     J.setZero();
     J(0, 0) = Scalar(1.0);
     J(1, 1) = Scalar(1.0);
@@ -769,7 +770,7 @@ struct Ur5e {
   // The position rows of error_jacobian_pose: its first three rows (the angular
   // rows cost no operation, so one derivation serves both).
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 3, kErrorParameters> error_jacobian_position(const JointVector<Scalar>& q) {
     return error_jacobian_pose<Scalar>(q).template topRows<3>();
   }
 
@@ -782,7 +783,7 @@ struct Ur5e {
       "eps_x0", "eps_y0", "eps_p0", "eps_s0", "eps_x1", "eps_z1", "eps_p1", "eps_r1", "eps_x2",
       "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_z4",
       "eps_p4", "eps_r4", "eps_x5", "eps_z5", "eps_x6", "eps_y6", "eps_z6"};
-  static constexpr std::array<EliminatedParameter, 17> kEliminatedPosition = { {
+  static constexpr std::array<::kinegen::EliminatedParameter, 17> kEliminatedPosition = { {
       {"eps_z0", "revolute-axis", "eps_z1* = eps_z1 + eps_z0"},
       {"eps_r0", "revolute-axis", "eps_r1* = eps_r1 + eps_r0"},
       {"eps_y1", "revolute-axis", "eps_z1* = eps_z1 - 2.05103e-10 eps_y1, eps_z2* = eps_z2 - eps_y1"},
@@ -810,7 +811,7 @@ struct Ur5e {
       "eps_y2", "eps_p2", "eps_s2", "eps_x3", "eps_y3", "eps_p3", "eps_s3", "eps_x4", "eps_z4",
       "eps_p4", "eps_r4", "eps_x5", "eps_z5", "eps_p5", "eps_r5", "eps_x6", "eps_y6", "eps_z6",
       "eps_p6", "eps_r6", "eps_s6"};
-  static constexpr std::array<EliminatedParameter, 12> kEliminatedPose = { {
+  static constexpr std::array<::kinegen::EliminatedParameter, 12> kEliminatedPose = { {
       {"eps_z0", "revolute-axis", "eps_z1* = eps_z1 + eps_z0"},
       {"eps_r0", "revolute-axis", "eps_r1* = eps_r1 + eps_r0"},
       {"eps_y1", "revolute-axis", "eps_z1* = eps_z1 - 2.05103e-10 eps_y1, eps_z2* = eps_z2 - eps_y1"},
@@ -828,9 +829,9 @@ struct Ur5e {
   // Full-rank identification matrix for position measurements: the columns
   // kIdentifiablePositionIndices of error_jacobian_position.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 3, kIdentifiablePosition> identification_matrix_position(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -890,7 +891,7 @@ struct Ur5e {
     const Scalar t47 = t39 - t16;
     const Scalar t48 = t41 - t17;
 
-    Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
+    ::Eigen::Matrix<Scalar, 3, kIdentifiablePosition> G;
     G.setZero();
     G(0, 0) = Scalar(1.0);
     G(1, 1) = Scalar(1.0);
@@ -964,9 +965,9 @@ struct Ur5e {
   // Full-rank identification matrix for pose measurements: the columns
   // kIdentifiablePoseIndices of error_jacobian_pose.
   template <class Scalar>
-  static Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
+  static ::Eigen::Matrix<Scalar, 6, kIdentifiablePose> identification_matrix_pose(const JointVector<Scalar>& q) {
     Scalar sn[kDof], cs[kDof];
-    sincos_joints(q, kAngleOffsets, sn, cs);
+    ::kinegen::sincos_joints(q, kAngleOffsets, sn, cs);
     const Scalar &s1 = sn[0], &c1 = cs[0];
     const Scalar &s2 = sn[1], &c2 = cs[1];
     const Scalar &s3 = sn[2], &c3 = cs[2];
@@ -1038,7 +1039,7 @@ struct Ur5e {
     const Scalar t62 = t44 - t29;
     const Scalar t63 = t47 - t32;
 
-    Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
+    ::Eigen::Matrix<Scalar, 6, kIdentifiablePose> G;
     G.setZero();
     G(0, 0) = Scalar(1.0);
     G(1, 1) = Scalar(1.0);
@@ -1164,29 +1165,29 @@ struct Ur5e {
   static constexpr bool kAnalyticIk = true;
   static constexpr std::string_view kIkMethod = "three parallel axes";
   static constexpr int kMaxIkSolutions = 8;
-  using IkSolutions = AnalyticIkSolutions<kDof, kMaxIkSolutions>;
+  using IkSolutions = ::kinegen::AnalyticIkSolutions<kDof, kMaxIkSolutions>;
   // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
   static constexpr std::array<double, kDof> kJointOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   // The chain as constant transforms between rotations about z
   // (codegen/axis_chain.hpp, [R | t] row by row), and the structure's constants.
-  static const closed_form::ParallelAxes& ik_structure() {
-    static const closed_form::ParallelAxes s = [] {
-      closed_form::ParallelAxes s;
-      s.chain.C[0] = closed_form::transform({ -1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.1625 });
-      s.chain.C[1] = closed_form::transform({ 1.0, 0.0, 0.0, 0.0, 0.0, -2.0510342851533115e-10, -1.0, 0.0, 0.0, 1.0,
+  static const ::kinegen::closed_form::ParallelAxes& ik_structure() {
+    static const ::kinegen::closed_form::ParallelAxes s = [] {
+      ::kinegen::closed_form::ParallelAxes s;
+      s.chain.C[0] = ::kinegen::closed_form::transform({ -1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.1625 });
+      s.chain.C[1] = ::kinegen::closed_form::transform({ 1.0, 0.0, 0.0, 0.0, 0.0, -2.0510342851533115e-10, -1.0, 0.0, 0.0, 1.0,
       -2.0510342851533115e-10, 0.0 });
-      s.chain.C[2] = closed_form::transform({ 1.0, 0.0, 0.0, -0.425, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0 });
-      s.chain.C[3] = closed_form::transform({ 1.0, 0.0, 0.0, -0.3922, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.1333 });
-      s.chain.C[4] = closed_form::transform({ 1.0, 0.0, 0.0, 0.0, 0.0, -2.0510342851533115e-10, -1.0, -0.0997, 0.0, 1.0,
+      s.chain.C[2] = ::kinegen::closed_form::transform({ 1.0, 0.0, 0.0, -0.425, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0 });
+      s.chain.C[3] = ::kinegen::closed_form::transform({ 1.0, 0.0, 0.0, -0.3922, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.1333 });
+      s.chain.C[4] = ::kinegen::closed_form::transform({ 1.0, 0.0, 0.0, 0.0, 0.0, -2.0510342851533115e-10, -1.0, -0.0997, 0.0, 1.0,
       -2.0510342851533115e-10, -2.044881182297852e-11 });
-      s.chain.C[5] = closed_form::transform({ 1.0, 0.0, 0.0, 0.0, 0.0, -2.0510355098001109e-10, 1.0, 0.0996, 0.0, -1.0,
+      s.chain.C[5] = ::kinegen::closed_form::transform({ 1.0, 0.0, 0.0, 0.0, 0.0, -2.0510355098001109e-10, 1.0, 0.0996, 0.0, -1.0,
       -2.0510355098001109e-10, -2.044881182297852e-11 });
-      s.chain.C[6] = closed_form::transform({ 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0 });
+      s.chain.C[6] = ::kinegen::closed_form::transform({ 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0 });
       s.chain.sign = { 1.0, 1.0, 1.0, 1.0, 1.0, 1.0 };
       s.chain.offset = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
       s.chain.prepare();
-      s.point_in_6 = Eigen::Vector3d(0.0, 0.0, -0.0996);
+      s.point_in_6 = ::Eigen::Vector3d(0.0, 0.0, -0.0996);
       s.height = 0.1332999999795512;
       s.psi2 = 0.0;
       s.psi3 = 0.0;
@@ -1198,14 +1199,14 @@ struct Ur5e {
   // Every solution of fk(q) = target (up to 8), each checked by FK (Newton steps
   // where the algebra left more than `tolerance`, relative to kReach and in radians),
   // revolute values moved by whole turns into the limits where possible.
-  static IkSolutions ik(const Pose<double>& target, const JointVector<double>& current = JointVector<double>::Zero(),
+  static IkSolutions ik(const ::kinegen::Pose<double>& target, const JointVector<double>& current = JointVector<double>::Zero(),
                         double tolerance = 1e-10) {
     const auto& s = ik_structure();
-    const Eigen::Isometry3d fk = to_isometry(target);
-    IkCandidates<kDof, 8> candidates;
-    auto add = [&](const closed_form::Candidate& k) { closed_form::add_candidate(s.chain, k, false, candidates); };
-    closed_form::parallel_axes_solve(s, fk, s.chain.angles(closed_form::chain_order(current, false)), add);
-    return ik_detail::finish<Ur5e>(candidates, target, tolerance);
+    const ::Eigen::Isometry3d fk = ::kinegen::to_isometry(target);
+    ::kinegen::IkCandidates<kDof, 8> candidates;
+    auto add = [&](const ::kinegen::closed_form::Candidate& k) { ::kinegen::closed_form::add_candidate(s.chain, k, false, candidates); };
+    ::kinegen::closed_form::parallel_axes_solve(s, fk, s.chain.angles(::kinegen::closed_form::chain_order(current, false)), add);
+    return ::kinegen::ik_detail::finish<::kinegen::generated::Ur5e>(candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

@@ -35,6 +35,11 @@ std::string struct_name(const std::string& robot_name) {
     out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(ch))) : ch;
     upper = false;
   }
+  // A struct cannot have a member of its own name: the member types of the generated
+  // structs (C++ and standalone) get an underscore, which no other robot's name gives.
+  for (const char* member : {"JointVector", "Jacobian", "ErrorVector", "IkSolutions", "Joints", "Pose", "IkResult"}) {
+    if (out == member) return out + "_Arm";
+  }
   return out;
 }
 
@@ -234,7 +239,7 @@ void set_joint_data(mustache::data& data, const ChainModel& model, const Derived
   std::vector<std::string> types;
   std::vector<double> lower, upper;
   for (const Joint& joint : model.joints) {
-    types.push_back(joint.type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic");
+    types.push_back(joint.type == JointType::Revolute ? "::kinegen::JointType::Revolute" : "::kinegen::JointType::Prismatic");
     lower.push_back(joint.lower);
     upper.push_back(joint.upper);
   }
@@ -354,8 +359,8 @@ nlohmann::ordered_json manifest_of(const ChainModel& model, const std::string& s
 
 // A calibrated file's joint terms: the terms struct's coefficients, the public
 // struct's name and the manifest's entry. The geometric and the terms structs
-// are <Name>_Geometric and <Name>_JointTerms: struct_name never gives an
-// underscore, so no other robot's struct can have these names.
+// are <Name>_Geometric and <Name>_JointTerms: struct_name gives an underscore
+// only in <Member>_Arm, so no other robot's struct can have these names.
 nlohmann::ordered_json set_joint_terms_data(mustache::data& data, const ChainModel& model) {
   const std::string name = struct_name(model.name);
   data.set("struct_name", model.joint_terms.empty() ? name : name + "_Geometric");

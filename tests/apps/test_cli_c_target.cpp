@@ -240,3 +240,44 @@ TEST(CTarget, RefusalsWriteNothing) {
 
 }  // namespace
 
+namespace {
+
+// Robots named like what generated code declares or includes (pose, eigen, scalar,
+// jacobian, r; kinegen, the namespace; joints, a member of the standalone struct; kg,
+// whose C functions kg_fk ... would be the C code's own helpers), a description that ends in a backslash and a source file whose name
+// holds a quote and a backslash: every target compiles with -Wall -Wextra -Werror, the
+// C++ headers all in one translation unit with the TA-40's (a struct named Pose or Eigen
+// must hide nothing another robot's header uses).
+TEST(CTarget, HostileNamesCompileInEveryTarget) {
+  const fs::path dir = temp_dir("hostile");
+  std::string ta40 = read(fs::path(KINEGEN_SOURCE_DIR) / "robots/ta40.yaml");
+  const std::vector<std::string> names = {"pose", "eigen", "scalar", "jacobian", "r", "kinegen", "joints", "kg"};
+  std::string cpp = "#include \"ta40/ta40.hpp\"\n", standalone, c_headers = "extern \"C\" {\n";
+  for (const std::string& name : names) {
+    std::string text = ta40;
+    text.replace(text.find("name: ta40"), 10, "name: " + name);
+    text.replace(text.find("description: "), 13, "description: ends in a backslash \\\\ and \"quotes\" \\");
+    const fs::path file = dir / (name == "r" ? "we\"ird\\name.yaml" : name + ".yaml");
+    std::ofstream(file) << text;
+    for (const char* target : {"cpp", "c", "cpp-standalone"}) {
+      const Result r = kinegen("generate '" + file.string() + "' --target " + target + " --out " + (dir / "out").string());
+      ASSERT_EQ(r.code, 0) << name << " " << target << ": " << r.out;
+    }
+    const Result c = run("cc -std=c99 -Wall -Wextra -Werror -pedantic -c " + (dir / "out" / name / (name + ".c")).string() + " -o " +
+                         (dir / (name + ".o")).string());
+    EXPECT_EQ(c.code, 0) << name << ": " << c.out;
+    cpp += "#include \"" + name + "/" + name + ".hpp\"\n";
+    standalone += "#include \"" + name + "/" + name + "_standalone.hpp\"\n";
+    c_headers += "#include \"" + name + "/" + name + ".h\"\n";
+  }
+  ASSERT_EQ(kinegen("generate " + std::string(KINEGEN_SOURCE_DIR) + "/robots/ta40.yaml --out " + (dir / "out").string()).code, 0);
+  std::ofstream(dir / "all.cpp") << cpp << standalone << c_headers << "}\nint main() { return 0; }\n";
+  const Result all = run("c++ -std=c++17 -Wall -Wextra -Werror -fsyntax-only " KINEGEN_GENERATED_INCLUDES " -I " + (dir / "out").string() +
+                         " " + (dir / "all.cpp").string());
+  EXPECT_EQ(all.code, 0) << all.out.substr(0, 6000);
+  // The quote and the backslash of the file's name are escaped in its string literal.
+  EXPECT_NE(read(dir / "out/r/r.hpp").find(R"(kSourceFile = "we\"ird\\name.yaml")"), std::string::npos);
+  EXPECT_NE(read(dir / "out/r/r.h").find(R"(#define R_SOURCE_FILE "we\"ird\\name.yaml")"), std::string::npos);
+}
+
+}  // namespace
