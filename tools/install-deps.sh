@@ -15,6 +15,8 @@ packages=(
 )
 if [ "${1:-all}" != main ]; then
   packages+=(opencv-doc python3-pytest universal-ctags clang libclang-rt-14-dev libfuzzer-14-dev chromium)
+  # The C target on a Cortex-M4F (CTarget.CortexM4FloatRunsUnderQemu): the cross compiler, newlib, QEMU's mps2 boards.
+  packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm)
   # Node.js and npm for the browser checks (tests/browser), from Debian unless the
   # machine already has a node.
   command -v node > /dev/null || packages+=(nodejs npm)

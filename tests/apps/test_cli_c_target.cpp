@@ -6,11 +6,16 @@
 // hostile robot names and descriptions in every target (issue 38).
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
+#include "kinegen/ik/ik.hpp"
+#include "kinegen/registry/registry.hpp"
 #include "process.hpp"
 
 namespace {
@@ -278,6 +283,128 @@ TEST(CTarget, HostileNamesCompileInEveryTarget) {
   // The quote and the backslash of the file's name are escaped in its string literal.
   EXPECT_NE(read(dir / "out/r/r.hpp").find(R"(kSourceFile = "we\"ird\\name.yaml")"), std::string::npos);
   EXPECT_NE(read(dir / "out/r/r.h").find(R"(#define R_SOURCE_FILE "we\"ird\\name.yaml")"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+bool on_path(const std::string& program) { return run("command -v " + program).code == 0; }
+
+// The harness's lines: "<label> <case> <hex> ..." with each float as the hex of its bits.
+std::map<std::string, std::vector<std::vector<double>>> parse_harness(const std::string& out) {
+  std::map<std::string, std::vector<std::vector<double>>> lines;
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string label;
+    words >> label;
+    std::vector<double> values;
+    for (std::string hex; words >> hex;) {
+      const std::uint32_t bits = static_cast<std::uint32_t>(std::stoul(hex, nullptr, 16));
+      float f;
+      std::memcpy(&f, &bits, sizeof f);
+      values.push_back(label == "ik" || values.empty() ? static_cast<double>(bits) : static_cast<double>(f));
+    }
+    lines[label].push_back(values);
+  }
+  return lines;
+}
+
+// The float C code cross-compiled for a Cortex-M4F (arm-none-eabi-gcc -mcpu=cortex-m4
+// -mfpu=fpv4-sp-d16 -mfloat-abi=hard, newlib) and run under QEMU's mps2-an386 board:
+// fk and the Jacobian within 2e-5 of the reach of the numeric reference, ik with the
+// CLI's solution count and each solution within 1e-4 of the reach under the reference's
+// fk. Prints the robot code's .text size and the instructions of one fk, jacobian and
+// ik call (QEMU's trace, one instruction per block). Skipped without the tools
+// (tools/install-deps.sh installs gcc-arm-none-eabi, libnewlib-arm-none-eabi, qemu-system-arm).
+TEST(CTarget, CortexM4FloatRunsUnderQemu) {
+  if (!on_path("arm-none-eabi-gcc") || !on_path("qemu-system-arm")) {
+    GTEST_SKIP() << "arm-none-eabi-gcc or qemu-system-arm is not installed (tools/install-deps.sh installs them)";
+  }
+  const fs::path harness = fs::path(KINEGEN_SOURCE_DIR) / "tests/apps/cortex_m4";
+  const std::string flags = "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2";
+  for (const char* robot_file : {"robots/ta40.yaml", "robots/ur5.yaml"}) {
+    const std::string file = std::string(KINEGEN_SOURCE_DIR) + "/" + robot_file;
+    const auto robot = kinegen::load_robot(file);
+    const kinegen::ChainModel& model = robot->model();
+    const std::string& name = model.name;
+    const fs::path dir = temp_dir("m4_" + name);
+    ASSERT_EQ(kinegen("generate " + file + " --target c --scalar float --out " + dir.string()).code, 0);
+    std::mt19937_64 rng(5);
+    std::vector<Eigen::VectorXd> cases;
+    std::string text = "#define KG_CASES 6\nstatic const float kg_cases[KG_CASES][6] = {\n";
+    for (int k = 0; k < 6; ++k) {
+      Eigen::VectorXd q = kinegen::random_configuration(model, rng);
+      text += "    {";
+      for (int j = 0; j < 6; ++j) {
+        q[j] = static_cast<float>(q[j]);
+        char number[32];
+        std::snprintf(number, sizeof number, "%.9gf", q[j]);
+        text += std::string(j ? ", " : "") + number;
+      }
+      text += "},\n";
+      cases.push_back(q);
+    }
+    std::ofstream(dir / "cases.h") << text << "};\n";
+    const std::string object = (dir / (name + ".o")).string();
+    const Result c = run("arm-none-eabi-gcc " + flags + " -std=c99 -Wall -Wextra -Werror -pedantic -c " +
+                         (dir / name / (name + ".c")).string() + " -o " + object);
+    ASSERT_EQ(c.code, 0) << c.out;
+    const Result elf = run("arm-none-eabi-gcc " + flags + " -std=c99 -I " + (dir / name).string() + " -I " + dir.string() + " -I " +
+                           harness.string() + " -DKG_HEADER='\"" + name + ".h\"' -DKG_FK=" + name + "_fk -DKG_JACOBIAN=" + name +
+                           "_jacobian -DKG_IK=" + name + "_ik -DKG_DOF=6 -nostartfiles --specs=nano.specs --specs=nosys.specs -T " +
+                           (harness / "link.ld").string() + " " + (harness / "startup.c").string() + " " +
+                           (harness / "harness.c").string() + " " + object + " -lm -o " + (dir / "harness.elf").string());
+    ASSERT_EQ(elf.code, 0) << elf.out;
+    const std::string qemu = "timeout 120 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none "
+                             "-semihosting-config enable=on,target=native -kernel " + (dir / "harness.elf").string();
+    const Result out = run(qemu);
+    ASSERT_EQ(out.code, 0) << out.out;
+    const auto lines = parse_harness(out.out);
+    ASSERT_EQ(lines.at("fk").size(), cases.size()) << out.out;
+    const double reach = model.reach();
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const Eigen::Matrix4d T = robot->fk(cases[k]).matrix();
+      for (int i = 0; i < 12; ++i) EXPECT_NEAR(lines.at("fk")[k][1 + i], T(i / 4, i % 4), 2e-5 * reach) << name << " case " << k;
+      const Eigen::MatrixXd J = robot->jacobian(cases[k]);
+      for (int i = 0; i < 36; ++i) EXPECT_NEAR(lines.at("jacobian")[k][1 + i], J(i / 6, i % 6), 2e-5 * reach) << name << " case " << k;
+      const int count = static_cast<int>(static_cast<std::int32_t>(static_cast<std::uint32_t>(lines.at("ik")[k][1])));
+      const kinegen::IkResult cli = kinegen::solve_ik(*robot, robot->fk(cases[k]), kinegen::IkOptions{});
+      EXPECT_EQ(count, static_cast<int>(cli.solutions.size())) << name << " case " << k;
+    }
+    for (const auto& s : lines.at("solution")) {
+      const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.data() + 1, 6);
+      const std::size_t k = static_cast<std::size_t>(s[0]);
+      EXPECT_LE((robot->fk(q).translation() - robot->fk(cases[k]).translation()).norm(), 1e-4 * reach) << name << " case " << k;
+    }
+    // Size and instruction counts.
+    const Result size = run("arm-none-eabi-size " + object);
+    std::istringstream size_line(size.out.substr(size.out.find('\n') + 1));
+    long text_size = 0;
+    size_line >> text_size;
+    const Result trace = run(qemu + " -singlestep -d exec,nochain -D " + (dir / "trace.log").string());
+    ASSERT_EQ(trace.code, 0) << trace.out;
+    const Result mark = run("arm-none-eabi-nm " + (dir / "harness.elf").string() + " | grep ' kg_mark$'");
+    const std::string mark_pc = mark.out.substr(0, 8);
+    std::ifstream log(dir / "trace.log");
+    std::vector<long> at;
+    long index = 0;
+    for (std::string line; std::getline(log, line); ++index) {
+      const std::size_t slash = line.find('/');
+      if (slash != std::string::npos && line.compare(slash + 1, 8, mark_pc) == 0) at.push_back(index);
+    }
+    ASSERT_EQ(at.size(), 4u) << "kg_mark at " << mark_pc;
+    const long fk = at[1] - at[0], jacobian = at[2] - at[1], ik = at[3] - at[2];
+    std::printf("%s on a Cortex-M4F (float): .text %ld bytes; instructions per call (QEMU mps2-an386): fk %ld, jacobian %ld, "
+                "ik %ld\n", name.c_str(), text_size, fk, jacobian, ik);
+    RecordProperty(name + "_text_bytes", std::to_string(text_size));
+    RecordProperty(name + "_fk_instructions", std::to_string(fk));
+    RecordProperty(name + "_jacobian_instructions", std::to_string(jacobian));
+    RecordProperty(name + "_ik_instructions", std::to_string(ik));
+    EXPECT_GT(text_size, 0);
+    EXPECT_GT(fk, 100);
+  }
 }
 
 }  // namespace
