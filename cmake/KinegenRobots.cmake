@@ -13,7 +13,7 @@
 #     (without its extension) must be its robot's name.
 #   kinegen_update_generated(FILES FILE...)
 #     The target update-generated: the committed generated/ written from FILES
-#     (then commit it). GeneratedSync.CommittedCodeEqualsFreshGeneration fails
+#     in the targets cpp, c (double) and cpp-standalone (double) (then commit it). GeneratedSync.CommittedCodeEqualsFreshGeneration fails
 #     when generated/ differs from what the generator emits.
 
 include(${CMAKE_CURRENT_LIST_DIR}/kinegenRobot.cmake)
@@ -60,6 +60,7 @@ function(kinegen_update_generated)
     file(RELATIVE_PATH source_name ${PROJECT_SOURCE_DIR} "${file}")
     add_custom_command(TARGET update-generated POST_BUILD
                        COMMAND $<TARGET_FILE:kinegen-gen> ${source_name} --out ${PROJECT_SOURCE_DIR}/generated
+                               --target cpp,c,cpp-standalone
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
   endforeach()
   add_dependencies(update-generated kinegen-gen)

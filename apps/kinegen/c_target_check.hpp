@@ -25,6 +25,8 @@ struct CIkAgreement {
   int lost = 0;                 // how many the C code does not return (the counts' difference)
   int moved = 0;                // those the C code has none near (1e-6 rad in double, 1e-3 in float; ill-conditioned ones)
   double position = 0, rotation = 0;  // largest residual of a C solution under the reference's fk
+  std::vector<double> positions;      // every C solution's position residual (for the median)
+  double median_position() const;
 };
 
 struct CTargetReport {

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <algorithm>
 #include <random>
 
 #include "c_target_check.hpp"
@@ -181,7 +182,8 @@ void check_target(const Robot& robot, const CFunctions<T>& f, const Eigen::Isome
   if (count == static_cast<int>(cli.solutions.size()) || (count < 0 && cli.solutions.empty())) ++a.same_count;
   for (const Eigen::VectorXd& q : mine) {
     const Eigen::Isometry3d reached = robot.fk(q);
-    a.position = std::max(a.position, (reached.translation() - target.translation()).norm());
+    a.positions.push_back((reached.translation() - target.translation()).norm());
+    a.position = std::max(a.position, a.positions.back());
     a.rotation = std::max(a.rotation, Eigen::AngleAxisd(reached.linear() * target.linear().transpose()).angle());
   }
   a.reference_solutions += static_cast<int>(cli.solutions.size());
@@ -309,6 +311,13 @@ CTargetReport check_c_target(const RobotArgument& argument, bool single, int sam
 
 namespace kinegen::cli {
 
+double CIkAgreement::median_position() const {
+  if (positions.empty()) return 0;
+  std::vector<double> sorted = positions;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  return sorted[sorted.size() / 2];
+}
+
 void CTargetReport::judge() {
   const bool single = scalar == "float";
   tolerance = single ? 2e-5 : 1e-12;
@@ -324,14 +333,14 @@ namespace c_check {  // not anonymous: the CLI is one unity translation unit
 std::string ik_line(const char* label, const CIkAgreement& a, double reach, const char* match) {
   const double percent = a.targets ? 100.0 * a.same_count / a.targets : 100.0;
   return fmt::format("  {:<27} {:>5} targets: the CLI's count on {:.2f} %; of its {} solutions {} lost, {} with none "
-                     "within {}; max |fk(ik(T)) - T| {:.3e} (relative {:.3e}) / {:.3e} rad\n",
-                     label, a.targets, percent, a.reference_solutions, a.lost, a.moved, match, a.position, a.position / reach,
-                     a.rotation);
+                     "within {}; |fk(ik(T)) - T| relative median {:.2e}, max {:.2e} / {:.2e} rad\n",
+                     label, a.targets, percent, a.reference_solutions, a.lost, a.moved, match, a.median_position() / reach,
+                     a.position / reach, a.rotation);
 }
 
 json ik_json(const CIkAgreement& a, double reach) {
   return {{"targets", a.targets}, {"same_count", a.same_count}, {"reference_solutions", a.reference_solutions},
-          {"lost", a.lost}, {"none_near", a.moved}, {"max_position", a.position}, {"max_rel_position", a.position / reach}, {"max_rotation", a.rotation}};
+          {"lost", a.lost}, {"none_near", a.moved}, {"median_rel_position", a.median_position() / reach}, {"max_position", a.position}, {"max_rel_position", a.position / reach}, {"max_rotation", a.rotation}};
 }
 
 }  // namespace c_check

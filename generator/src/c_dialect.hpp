@@ -6,6 +6,9 @@
 // expression is evaluated in double.
 #pragma once
 
+#include <string>
+#include <utility>
+
 #include "kinegen/generator/emit.hpp"
 #include "kinegen/generator/printer.hpp"
 
@@ -13,16 +16,19 @@ namespace kinegen::gen {
 
 class CDialect final : public Dialect {
  public:
-  explicit CDialect(ScalarType scalar) : scalar_(scalar) {}
+  // `real`: the type the declarations name (kg_real, the code's scalar; or double for the
+  // float code's one double step).
+  explicit CDialect(ScalarType scalar, std::string real = "kg_real") : scalar_(scalar), real_(std::move(real)) {}
   std::string number(double magnitude) const override;
   std::string constant(double value) const override;
   std::string symbol(const std::string& name) const override;
-  std::string declaration(const std::string& name) const override { return "const kg_real " + name; }
+  std::string declaration(const std::string& name) const override { return "const " + real_ + " " + name; }
   std::string place(const Place& place) const override;
   ScalarType scalar() const { return scalar_; }
 
  private:
   ScalarType scalar_;
+  std::string real_;
 };
 
 }  // namespace kinegen::gen

@@ -251,6 +251,15 @@ mustache::data c_family_data(const ChainModel& model, const TargetOptions& optio
     data.set("joint_terms", t);
   }
   data.set("functions", counts);
+  // The float code's IK takes one Newton step with its residual in double (the fk in double).
+  if (d.scalar() == ScalarType::Float && model.joint_terms.empty()) {
+    const CDialect precise(ScalarType::Double, "double");
+    mustache::data unused{mustache::data::type::list};
+    Calls ignored;
+    data.set("double_step", function_data(derived.fk, derived.angle_offset, precise, false, unused, "fk", ignored));
+  } else {
+    data.set("double_step", false);
+  }
   set_tolerances(data, d);
   bool polynomial = false;
   const std::string no_ik = set_ik_data(data, model, d, polynomial);
@@ -278,7 +287,8 @@ mustache::data c_family_data(const ChainModel& model, const TargetOptions& optio
 
 GeneratedFiles generate_c(const ChainModel& model, const TargetOptions& options) {
   const CDialect dialect(options.scalar);
-  const mustache::data data = c_family_data(model, options, dialect);
+  mustache::data data = c_family_data(model, options, dialect);
+  data.set("c_target", true);
   GeneratedFiles files;
   files.name = model.name;
   const std::string dir = model.name + "/";
@@ -291,7 +301,8 @@ GeneratedFiles generate_c(const ChainModel& model, const TargetOptions& options)
 
 GeneratedFiles generate_cpp_standalone(const ChainModel& model, const TargetOptions& options) {
   const CDialect dialect(options.scalar);
-  const mustache::data data = c_family_data(model, options, dialect);
+  mustache::data data = c_family_data(model, options, dialect);
+  data.set("c_target", false);
   GeneratedFiles files;
   files.name = model.name;
   files.files = {{model.name + "/" + model.name + "_standalone.hpp", tidy(render("cpp_standalone.hpp", data))}};

@@ -6,6 +6,8 @@
 //      a file that names another robot is refused. --target: the targets of emit.hpp, default cpp;
 //      several write all their files, or none)
 //   kinegen-gen ROBOT_FILE --print-name [--base LINK --tip LINK]   (prints "name StructName")
+//   kinegen-gen ROBOT_FILE --print-files [--target ...] [--scalar ...] [--base LINK --tip LINK]
+//     (the files the targets write, relative to --out, one per line: kinegen_add_robot's outputs)
 #include <cstring>
 #include <iostream>
 #include <sstream>
@@ -16,12 +18,13 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: kinegen-gen ROBOT_FILE (--out DIR | --print-name) [--base LINK --tip LINK] [--source-name NAME] [--expect-name NAME]\n"
+    "usage: kinegen-gen ROBOT_FILE (--out DIR | --print-name | --print-files) [--base LINK --tip LINK] [--source-name NAME]\n"
+    "                   [--expect-name NAME]\n"
     "                   [--target TARGET[,TARGET...]] [--scalar double|float] [--require-ik]\n";
 
 struct Arguments {
   std::string file, out = "generated", source_name, base, tip, expect_name, targets = "cpp", scalar = "double";
-  bool print_name = false, require_ik = false;
+  bool print_name = false, print_files = false, require_ik = false;
 };
 
 bool parse(int argc, char** argv, Arguments& a) {
@@ -43,6 +46,8 @@ bool parse(int argc, char** argv, Arguments& a) {
       a.scalar = argv[++i];
     } else if (!std::strcmp(argv[i], "--require-ik")) {
       a.require_ik = true;
+    } else if (!std::strcmp(argv[i], "--print-files")) {
+      a.print_files = true;
     } else if (!std::strcmp(argv[i], "--print-name")) {
       a.print_name = true;
     } else if (a.file.empty() && argv[i][0] != '-') {
@@ -83,6 +88,10 @@ int main(int argc, char** argv) {
       kinegen::gen::GeneratedFiles more = kinegen::gen::generate(model, target, options);
       files.name = more.name;
       for (auto& f : more.files) files.files.push_back(std::move(f));
+    }
+    if (a.print_files) {
+      for (const auto& f : files.files) std::cout << f.path << "\n";
+      return 0;
     }
     kinegen::gen::write_generated(files, a.out);
   } catch (const kinegen::FileError& e) {

@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kSource = KINEGEN_SOURCE_DIR;
 // The targets update-generated writes (cmake/KinegenRobots.cmake).
-constexpr const char* kCommittedTargets[] = {"cpp"};
+constexpr const char* kCommittedTargets[] = {"cpp", "c", "cpp-standalone"};
 
 std::string committed(const std::string& relative) {
   if (fs::exists(kSource / ".git")) {

@@ -4,7 +4,8 @@
 # copies examples/consumer out of the source tree, configures and builds it
 # against the moved prefix only, runs it, and compares its FK and Jacobians
 # (generated code) with the installed `kinegen` CLI (numeric reference for
-# these files, which are not compiled in) to 1e-9 of the arm's size.
+# these files, which are not compiled in) to 1e-9 of the arm's size, and the
+# arms' C and standalone C++ code (kinegen_add_robot TARGET) with the Eigen header's.
 #   tests/package/consumer_test.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 build=$1 source=$2 work=$3
@@ -52,6 +53,10 @@ compare() {
 }
 compare pick_arm 5 1200 "$work/src/arms/pick_arm.yaml"
 compare side_arm 6 1.5 "$work/src/arms/side_arm.urdf" --base mount --tip flange
+# The C target (kinegen_add_robot ... TARGET c) and the standalone header agree with the Eigen header.
+grep " other_target " "$work/consumer.txt" | awk '{ reach = $1 == "pick_arm" ? 1200 : 1.5;
+  printf "%s: %s target, largest difference to the Eigen header %s\n", $1, $3, $4; if ($4 > 1e-12 * reach) bad = 1 }
+  END { exit bad || NR != 2 }'
 
 # The installed CLI runs its helpers from the moved prefix's libexec.
 "$kinegen" plan-poses "$work/src/arms/pick_arm.yaml" --count 3 --out "$work/plan.csv" > /dev/null
