@@ -2,28 +2,14 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <regex>
 #include <stdexcept>
 
 namespace kinegen::gen {
 
-namespace {
-
-// The shortest decimal that reads back as the same float, with a '.' or exponent, and the f suffix.
-std::string format_float(float value) {
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  if (ec != std::errc()) throw std::runtime_error("cannot format a constant");
-  std::string text(buffer, end);
-  if (text.find_first_of(".e") == std::string::npos) text += ".0";
-  return text + "f";
-}
-
-}  // namespace
 
 std::string CDialect::number(double magnitude) const {
-  return scalar_ == ScalarType::Float ? format_float(static_cast<float>(magnitude)) : format_double(magnitude);
+  return scalar_ == ScalarType::Float ? format_float(static_cast<float>(magnitude)) + "f" : format_double(magnitude);
 }
 
 std::string CDialect::constant(double value) const { return value < 0 ? "-" + number(-value) : number(value); }

@@ -283,32 +283,31 @@ mustache::data c_family_data(const ChainModel& model, const TargetOptions& optio
   return data;
 }
 
+// The files of a C-family target: each (path suffix, template) rendered from the shared data;
+// `ik` and `no_ik` phrase the summary.
+GeneratedFiles c_family_files(const ChainModel& model, const TargetOptions& options, bool c_target,
+                              const std::vector<std::pair<std::string, std::string>>& files, const std::string& ik,
+                              const std::string& no_ik) {
+  mustache::data data = c_family_data(model, options, CDialect(options.scalar));
+  data.set("c_target", flag(c_target));
+  GeneratedFiles out;
+  out.name = model.name;
+  for (const auto& [suffix, name] : files) out.files.push_back({model.name + "/" + model.name + suffix, tidy(render(name, data))});
+  const std::string why = data.get("no_ik_reason")->string_value();
+  out.summary = why.empty() ? ik + ": closed form" : no_ik + ": " + why;
+  return out;
+}
+
 }  // namespace
 
 GeneratedFiles generate_c(const ChainModel& model, const TargetOptions& options) {
-  const CDialect dialect(options.scalar);
-  mustache::data data = c_family_data(model, options, dialect);
-  data.set("c_target", true);
-  GeneratedFiles files;
-  files.name = model.name;
-  const std::string dir = model.name + "/";
-  files.files = {{dir + model.name + ".h", tidy(render("c_robot.h", data))},
-                 {dir + model.name + ".c", tidy(render("c_robot.c", data))}};
-  const std::string no_ik = data.get("no_ik_reason")->string_value();
-  files.summary = no_ik.empty() ? model.name + "_ik: closed form" : model.name + "_ik returns the no-closed-form code: " + no_ik;
-  return files;
+  return c_family_files(model, options, true, {{".h", "c_robot.h"}, {".c", "c_robot.c"}}, model.name + "_ik",
+                        model.name + "_ik returns the no-closed-form code");
 }
 
 GeneratedFiles generate_cpp_standalone(const ChainModel& model, const TargetOptions& options) {
-  const CDialect dialect(options.scalar);
-  mustache::data data = c_family_data(model, options, dialect);
-  data.set("c_target", false);
-  GeneratedFiles files;
-  files.name = model.name;
-  files.files = {{model.name + "/" + model.name + "_standalone.hpp", tidy(render("cpp_standalone.hpp", data))}};
-  const std::string no_ik = data.get("no_ik_reason")->string_value();
-  files.summary = no_ik.empty() ? "ik(): closed form" : "ik() returns kIkNoClosedForm: " + no_ik;
-  return files;
+  return c_family_files(model, options, false, {{"_standalone.hpp", "cpp_standalone.hpp"}}, "ik()",
+                        "ik() returns kIkNoClosedForm");
 }
 
 }  // namespace kinegen::gen

@@ -11,7 +11,9 @@ namespace kinegen::gen {
 
 using GiNaC::ex;
 
-std::string format_double(double value) {
+namespace {
+template <class T>
+std::string shortest(T value) {
   char buffer[64];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
   if (ec != std::errc()) throw std::runtime_error("cannot format a constant");
@@ -19,6 +21,10 @@ std::string format_double(double value) {
   if (text.find_first_of(".e") == std::string::npos) text += ".0";
   return text;
 }
+}  // namespace
+
+std::string format_double(double value) { return shortest(value); }
+std::string format_float(float value) { return shortest(value); }
 
 namespace {
 

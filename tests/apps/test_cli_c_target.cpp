@@ -14,6 +14,7 @@
 #include <random>
 #include <sstream>
 
+#include "kinegen/generator/emit.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "process.hpp"
@@ -108,21 +109,6 @@ INSTANTIATE_TEST_SUITE_P(CTarget, EveryRobotFile, ::testing::ValuesIn(robot_file
                            return name;
                          });
 
-// "my_arm" -> "MyArm", as the generator names a struct.
-std::string camel(const std::string& name) {
-  std::string out;
-  bool upper = true;
-  for (char c : name) {
-    if (c == '_') {
-      upper = true;
-      continue;
-    }
-    out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
-    upper = false;
-  }
-  return out;
-}
-
 // The standalone C++ header of every robot file compiles with g++ -std=c++17 -Wall
 // -Wextra -Werror -pedantic and no include path but its own directory, includes
 // only the standard library, and gives the C code's values (the same code): fk,
@@ -150,7 +136,7 @@ TEST(CTarget, StandaloneHeaderIsTheCCodeInCpp17Alone) {
       EXPECT_EQ(alone.code, 0) << alone.out;
     }
     program += "#include \"" + name + "/" + name + "_standalone.hpp\"\nextern \"C\" {\n#include \"" + name + "/" + name + ".h\"\n}\n";
-    body += "  compare<kinegen::standalone::" + camel(name) + ">(\"" + name + "\", " + name + "_fk, " + name + "_jacobian, " + name +
+    body += "  compare<kinegen::standalone::" + kinegen::gen::struct_name(name) + ">(\"" + name + "\", " + name + "_fk, " + name + "_jacobian, " + name +
             "_frames, " + name + "_identification_matrix_position, " + name + "_ik);\n";
     objects += " " + (dir / "out" / name / (name + ".c")).string();
     ++robots;

@@ -13,8 +13,9 @@
 
 namespace kinegen::gen {
 
-// Shortest decimal that reads back as the same double, always with a '.' or exponent.
+// Shortest decimal that reads back as the same double (float), always with a '.' or exponent.
 std::string format_double(double value);
+std::string format_float(float value);
 
 // How one language spells a straight-line program. The printer writes only
 // numbers, symbols, +, -, * and parentheses (a power is repeated
