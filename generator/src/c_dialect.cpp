@@ -21,17 +21,9 @@ std::string CDialect::symbol(const std::string& name) const {
   return name;
 }
 
-std::string CDialect::place(const Place& p) const {
-  switch (p.kind) {
-    case Place::Kind::Local:
-      return p.name;
-    case Place::Kind::Vector:
-      return fmt::format("{}[{}]", p.name, p.row);
-    case Place::Kind::Matrix:
-      return fmt::format("{}[{}]", p.name, p.row * p.columns + p.column);
-    case Place::Kind::Pose:
-      break;
-  }
+std::string CDialect::matrix_entry(const Place& p) const { return fmt::format("{}[{}]", p.name, p.row * p.columns + p.column); }
+
+std::string CDialect::pose_entry(const Place& p) const {
   if (p.index >= 0) return fmt::format("{}[{}][{}]", p.name, p.index, 4 * p.row + p.column);
   return fmt::format("{}[{}]", p.name, 4 * p.row + p.column);
 }

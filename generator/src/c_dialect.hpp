@@ -23,8 +23,11 @@ class CDialect final : public Dialect {
   std::string constant(double value) const override;
   std::string symbol(const std::string& name) const override;
   std::string declaration(const std::string& name) const override { return "const " + real_ + " " + name; }
-  std::string place(const Place& place) const override;
   ScalarType scalar() const { return scalar_; }
+
+ protected:
+  std::string matrix_entry(const Place& place) const override;
+  std::string pose_entry(const Place& place) const override;
 
  private:
   ScalarType scalar_;

@@ -25,10 +25,11 @@ namespace {
 class JsDialect final : public Dialect {
  public:
   std::string declaration(const std::string& name) const override { return "const " + name; }
-  std::string place(const Place& p) const override {
-    if (p.kind == Place::Kind::Pose) return fmt::format("f[{}][{}]", p.index, p.column * 4 + p.row);
-    if (p.kind == Place::Kind::Vector) return fmt::format("{}[{}]", p.name, p.row);
-    throw std::logic_error("generator: the JavaScript target has no output " + p.name);
+
+ protected:
+  std::string pose_entry(const Place& p) const override { return fmt::format("f[{}][{}]", p.index, p.column * 4 + p.row); }
+  std::string matrix_entry(const Place& p) const override {
+    throw std::logic_error("generator: the JavaScript target has no matrix output " + p.name);
   }
 };
 const JsDialect kJs;

@@ -176,17 +176,10 @@ class CppDialect final : public Dialect {
  public:
   std::string constant(double value) const override { return "Scalar(" + format_double(value) + ")"; }
   std::string declaration(const std::string& name) const override { return "const Scalar " + name; }
-  std::string place(const Place& p) const override {
-    switch (p.kind) {
-      case Place::Kind::Local:
-        return p.name;
-      case Place::Kind::Vector:
-        return fmt::format("{}[{}]", p.name, p.row);
-      case Place::Kind::Matrix:
-        return fmt::format("{}({}, {})", p.name, p.row, p.column);
-      case Place::Kind::Pose:
-        break;
-    }
+
+ protected:
+  std::string matrix_entry(const Place& p) const override { return fmt::format("{}({}, {})", p.name, p.row, p.column); }
+  std::string pose_entry(const Place& p) const override {
     const std::string pose = p.index >= 0 ? fmt::format("{}[{}]", p.name, p.index) : p.name;
     return p.column < 3 ? fmt::format("{}.rotation({}, {})", pose, p.row, p.column)
                         : fmt::format("{}.translation[{}]", pose, p.row);
@@ -194,6 +187,20 @@ class CppDialect final : public Dialect {
 };
 
 }  // namespace
+
+std::string Dialect::place(const Place& p) const {
+  switch (p.kind) {
+    case Place::Kind::Local:
+      return p.name;
+    case Place::Kind::Vector:
+      return fmt::format("{}[{}]", p.name, p.row);
+    case Place::Kind::Matrix:
+      return matrix_entry(p);
+    case Place::Kind::Pose:
+      break;
+  }
+  return pose_entry(p);
+}
 
 std::string Dialect::constant(double value) const {
   return value < 0 ? "(-" + number(-value) + ")" : number(value);

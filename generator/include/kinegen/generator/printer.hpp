@@ -32,8 +32,13 @@ class Dialect {
   virtual std::string symbol(const std::string& name) const { return name; }
   // The left-hand side that declares a value: a temporary or a Local output.
   virtual std::string declaration(const std::string& name) const = 0;
-  // The left-hand side of an output that is not Local.
-  virtual std::string place(const Place& place) const = 0;
+  // The left-hand side of an output that is not Local: v[i] for a vector, the
+  // dialect's spelling of a matrix's or a pose's entry.
+  std::string place(const Place& place) const;
+
+ protected:
+  virtual std::string matrix_entry(const Place& place) const = 0;
+  virtual std::string pose_entry(const Place& place) const = 0;
 };
 
 // The kinegen C++ header's dialect (Eigen, templated Scalar): "const Scalar t0",
