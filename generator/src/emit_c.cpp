@@ -201,6 +201,25 @@ std::string tidy(const std::string& text) {
   return out;
 }
 
+// The joints' limits (INFINITY where there is none) and types, as literal lists.
+void set_joint_data(mustache::data& data, const ChainModel& model, const CDialect& d) {
+  std::vector<double> lower, upper;
+  std::string prismatic, prismatic_bool;
+  bool infinite = false;
+  for (const Joint& j : model.joints) {
+    lower.push_back(j.lower);
+    upper.push_back(j.upper);
+    prismatic += std::string(prismatic.empty() ? "" : ", ") + (j.type == JointType::Prismatic ? "1" : "0");
+    prismatic_bool += std::string(prismatic_bool.empty() ? "" : ", ") + (j.type == JointType::Prismatic ? "true" : "false");
+    infinite = infinite || std::isinf(j.lower) || std::isinf(j.upper);
+  }
+  data.set("lower_limits", literals(d, lower));
+  data.set("upper_limits", literals(d, upper));
+  data.set("prismatic", prismatic);
+  data.set("prismatic_bool", prismatic_bool);
+  data.set("infinite_limits", flag(infinite));
+}
+
 // The template data of both C-family targets.
 mustache::data c_family_data(const ChainModel& model, const TargetOptions& options, const CDialect& d) {
   mustache::data data;
@@ -214,21 +233,7 @@ mustache::data c_family_data(const ChainModel& model, const TargetOptions& optio
   data.set("frame_count", std::to_string(model.dof() + 1));
   data.set("reach", format_double(model.reach()));
   data.set("reach_literal", literal(d, model.reach()));
-  std::vector<double> lower, upper_limits;
-  std::string prismatic, prismatic_bool;
-  bool infinite = false;
-  for (const Joint& j : model.joints) {
-    lower.push_back(j.lower);
-    upper_limits.push_back(j.upper);
-    prismatic += std::string(prismatic.empty() ? "" : ", ") + (j.type == JointType::Prismatic ? "1" : "0");
-    prismatic_bool += std::string(prismatic_bool.empty() ? "" : ", ") + (j.type == JointType::Prismatic ? "true" : "false");
-    infinite = infinite || std::isinf(j.lower) || std::isinf(j.upper);
-  }
-  data.set("lower_limits", literals(d, lower));
-  data.set("upper_limits", literals(d, upper_limits));
-  data.set("prismatic", prismatic);
-  data.set("prismatic_bool", prismatic_bool);
-  data.set("infinite_limits", flag(infinite));
+  set_joint_data(data, model, d);
   const IdentifiabilityReport position = analyze_identifiability(model, Measurement::Position);
   const IdentifiabilityReport pose = analyze_identifiability(model, Measurement::Pose);
   const DerivedKinematics derived = derive(model, position, pose);

@@ -290,7 +290,7 @@ TEST(Cli, CalibratedJointTermsApplyToEveryCommand) {
   ASSERT_EQ(gen.code, 0) << gen.out;
   std::ifstream header(dir / "gen" / "ta40" / "ta40.hpp");
   const std::string generated((std::istreambuf_iterator<char>(header)), {});
-  EXPECT_NE(generated.find("struct Ta40 final : WithJointTerms<Ta40_Geometric, Ta40_JointTerms>"), std::string::npos);
+  EXPECT_NE(generated.find("struct Ta40 final : ::kinegen::WithJointTerms<Ta40_Geometric, Ta40_JointTerms>"), std::string::npos);
 }
 
 // A calibrated URDF holds the identified geometry (no error entries): ik --calibration must use it.
