@@ -22,26 +22,24 @@ using kinegen::cli::kHelperCommands;
 
 namespace {
 
-// The helper's executable beside this one (or in ../libexec/kinegen), empty with the reason printed when there is none.
-std::filesystem::path helper_path(const HelperCommand& helper, char** argv) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path dir = ec ? fs::path(argv[0]).parent_path() : self.parent_path();
-  for (const fs::path& candidate : {dir / helper.executable, dir / ".." / "libexec" / "kinegen" / helper.executable}) {
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+// The helper's executable (helper_executable), empty with the reason printed when there is none.
+std::string helper_path(const HelperCommand& helper) {
+  const std::string path = kinegen::cli::helper_executable(helper.executable);
+  if (path.empty()) {
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    std::cerr << "error: '" << helper.command << "' needs " << helper.executable << ", which is not installed beside "
+              << self.parent_path().string() << " (nor in ../libexec/kinegen)\n";
   }
-  std::cerr << "error: '" << helper.command << "' needs " << helper.executable << ", which is not installed beside "
-            << dir.string() << " (nor in ../libexec/kinegen)\n";
-  return {};
+  return path;
 }
 
 // Replaces this process with the helper; returns only when it cannot.
 int run_helper(const HelperCommand& helper, char** argv) {
-  const std::filesystem::path path = helper_path(helper, argv);
+  const std::string path = helper_path(helper);
   if (path.empty()) return 1;
   ::execv(path.c_str(), argv);
-  std::cerr << "error: cannot run " << path.string() << ": " << std::strerror(errno) << "\n";
+  std::cerr << "error: cannot run " << path << ": " << std::strerror(errno) << "\n";
   return 1;
 }
 
@@ -50,7 +48,7 @@ int run_helper(const HelperCommand& helper, char** argv) {
 int print_both_helps(char** argv) {
   int status = 0;
   for (const char* executable : {"kinegen-calibration", "kinegen-vision"}) {
-    const std::filesystem::path path = helper_path({argv[1], executable, ""}, argv);
+    const std::string path = helper_path({argv[1], executable, ""});
     if (path.empty()) return 1;
     if (std::strcmp(executable, "kinegen-vision") == 0) {
       std::cout << "\nWith " << (std::strcmp(argv[1], "calibrate") == 0 ? "--images" : "--cameras")
