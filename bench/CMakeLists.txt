@@ -1,12 +1,16 @@
 find_package(benchmark REQUIRED)
-# A general 6R arm for the general elimination's benchmark, generated for the bench alone.
-# and a UR5 with joint terms, for what the terms cost in generated code (bench_joint_terms.cpp).
+# A general 6R arm for the general elimination's benchmark, generated for the bench alone,
+# a UR5 with joint terms, for what the terms cost in generated code (bench_joint_terms.cpp),
+# and the calibrated TA-40 and UR5 of simulated campaigns (bench_calibrated_ik.cpp).
 kinegen_robot_group(kinegen_bench_robots bench OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_bench
-                    FILES ${PROJECT_SOURCE_DIR}/tests/robots/skew6.yaml ${PROJECT_SOURCE_DIR}/tests/generator/terms/ur5_terms.yaml)
-add_executable(kinegen_bench bench_kinematics.cpp bench_joint_terms.cpp kdl_lma.cpp)
-target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots kinegen_bench_robots kinegen_registry kinegen_ik
-                                            kinegen_kdl_reference
+                    FILES ${PROJECT_SOURCE_DIR}/tests/robots/skew6.yaml ${PROJECT_SOURCE_DIR}/tests/generator/terms/ur5_terms.yaml
+                          ${PROJECT_SOURCE_DIR}/tests/robots/ta40_campaign.yaml ${PROJECT_SOURCE_DIR}/tests/robots/ur5_campaign.yaml)
+add_executable(kinegen_bench bench_kinematics.cpp bench_joint_terms.cpp bench_calibrated_ik.cpp kdl_lma.cpp)
+# The real UR10's calibration at run time (bench_calibrated_ik.cpp): the calibration library.
+target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots kinegen_bench_robots kinegen_registry
+                                            kinegen_ik kinegen_calibration kinegen_kdl_reference
                                             fmt::fmt)
+target_compile_definitions(kinegen_bench PRIVATE KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The start-up benchmark's baseline (bench/cli_startup.sh).
 add_executable(kinegen_minimal_main minimal_main.cpp)

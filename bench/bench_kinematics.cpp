@@ -7,9 +7,11 @@
 #include <cmath>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+#include <functional>
 #include <map>
 #include <random>
 
+#include "bench_robots.hpp"
 #include "kdl_chain.hpp"
 #include "kdl_lma.hpp"
 #include <kinegen/compiled_robots_bench.hpp>
@@ -26,33 +28,17 @@
 #include "ur5/ur5.hpp"
 #include "ta40/ta40.hpp"
 
+void register_joint_term_benchmarks();  // bench_joint_terms.cpp
+void register_calibrated_ik_benchmarks();  // bench_calibrated_ik.cpp
+void print_calibrated_ik_tables(const std::function<double(const std::string&)>& at,
+                                const std::function<double(const std::string&, const std::string&)>& counter);
+
 namespace {
 
-constexpr int kPool = 1024;  // configurations cycled through, so nothing is constant-folded
-
-template <class G>
-const kinegen::ChainModel& model_of() {
-  static const kinegen::ChainModel model =
-      kinegen::parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile));
-  return model;
-}
-
-// The robot through the Robot interface, by its generated code (compiled in here, by name or not).
-template <class G>
-std::unique_ptr<kinegen::Robot> robot_of() {
-  return std::make_unique<kinegen::GeneratedRobot<G>>(model_of<G>());
-}
-
-template <class G>
-const std::vector<typename G::template JointVector<double>>& pool() {
-  static const auto configurations = [] {
-    std::mt19937_64 rng(42);
-    std::vector<typename G::template JointVector<double>> out;
-    for (int k = 0; k < kPool; ++k) out.push_back(kinegen::random_configuration(model_of<G>(), rng));
-    return out;
-  }();
-  return configurations;
-}
+using kinegen::bench::kPool;
+using kinegen::bench::model_of;
+using kinegen::bench::pool;
+using kinegen::bench::robot_of;
 
 template <class G>
 void generated_fk(benchmark::State& state) {
@@ -322,7 +308,6 @@ void kdl_lma_ik(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.counters["success"] = static_cast<double>(solved) / state.iterations();
   state.counters["success_in_limits"] = static_cast<double>(solved_in_limits) / state.iterations();
-  state.counters["success_in_limits"] = static_cast<double>(solved_in_limits) / state.iterations();
 }
 
 // The joint trigonometry alone: six libm calls against one SIMD evaluation.
@@ -382,6 +367,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const double ns = items != run.counters.end() ? 1e9 / items->second.value
                                                     : run.GetAdjustedRealTime();  // default unit is ns
       ns_per_item_[run.benchmark_name()] = ns;
+      for (const auto& [name, c] : run.counters) counters_[run.benchmark_name()][name] = c.value;
       if (const auto success = run.counters.find("success"); success != run.counters.end()) {
         success_[run.benchmark_name()] = success->second.value;
       }
@@ -450,19 +436,21 @@ class RatioReporter : public benchmark::ConsoleReporter {
                   100 * success_in_limits_[r + "/kdl_lma"]);
     }
     std::printf("sincos x6: libm %.1f ns, SIMD %.1f ns\n", at("sincos/libm_x6"), at("sincos/simd_x6"));
+    print_calibrated_ik_tables(at, [&](const std::string& run, const std::string& name) { return counters_[run][name]; });
   }
 
  private:
   std::map<std::string, double> ns_per_item_;
   std::map<std::string, double> success_;
   std::map<std::string, double> success_in_limits_;
+  std::map<std::string, std::map<std::string, double>> counters_;
 };
 
 }  // namespace
 
-void register_joint_term_benchmarks();  // bench_joint_terms.cpp
 int main(int argc, char** argv) {
   register_joint_term_benchmarks();
+  register_calibrated_ik_benchmarks();
   register_robot<kinegen::generated::Ta40>("ta40");
   register_robot<kinegen::generated::Puma560>("puma560");
   register_robot<kinegen::generated::Panda>("panda");

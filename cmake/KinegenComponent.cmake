@@ -71,9 +71,9 @@ endfunction()
 # time by the code that calls them (kinegen/codegen/isa.hpp): sets each file's
 # -march (AVX2: x86-64-v3, AVX512: x86-64-v4) and returns them in OUT_VAR, or
 # nothing where the target is not x86-64.
-#   kinegen_isa_sources(OUT_VAR AVX2 file.cpp AVX512 file.cpp)
+#   kinegen_isa_sources(OUT_VAR AVX2 file.cpp... AVX512 file.cpp...)
 function(kinegen_isa_sources OUT_VAR)
-  cmake_parse_arguments(ARG "" "AVX2;AVX512" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "AVX2;AVX512" ${ARGN})
   set(files "")
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     set_source_files_properties(${ARG_AVX2} PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-mtune=generic")

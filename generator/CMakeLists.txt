@@ -14,7 +14,7 @@ configure_file(src/templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp @O
 
 kinegen_component(generator
   SOURCES src/program.cpp src/cpp_printer.cpp src/algebra.cpp src/derive.cpp src/derive_joint_terms.cpp src/derive_ik.cpp src/derive_closed_form.cpp
-          src/emit.cpp src/emit_helpers.cpp src/emit_closed_form.cpp src/emit_js.cpp
+          src/emit.cpp src/emit_helpers.cpp src/emit_closed_form.cpp src/emit_ik_data.cpp src/emit_js.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/templates.cpp
   DEPENDS io identification
   PUBLIC PkgConfig::GINAC

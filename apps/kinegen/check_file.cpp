@@ -61,9 +61,10 @@ int main(int argc, char** argv) {
     std::string note;
     for (char c : f.note) note += c == '"' || c == '\\' ? '\'' : c;
     std::printf("%s{\"function\": \"%s\", \"max_abs_length\": %.17g, \"max_rel_length\": %.17g, \"max_abs_unitless\": %.17g, "
-                "\"mismatches\": %d, \"missed\": %d, \"note\": \"%s\", \"pass\": %s}",
+                "\"mismatches\": %d, \"missed\": %d, \"exact_mismatches\": %d, \"exact_solved\": %d, \"note\": \"%s\", "
+                "\"pass\": %s}",
                 i ? ", " : "", f.function.c_str(), f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.mismatches,
-                f.missed, note.c_str(), f.pass ? "true" : "false");
+                f.missed, f.exact_mismatches, f.exact_solved, note.c_str(), f.pass ? "true" : "false");
   }
   std::printf("]}\n");
   return 0;
@@ -99,6 +100,8 @@ CheckReport parse_report(const std::string& text) {
     a.max_abs_unitless = f["max_abs_unitless"].get<double>();
     a.mismatches = f["mismatches"].get<int>();
     a.missed = f["missed"].get<int>();
+    a.exact_mismatches = f["exact_mismatches"].get<int>();
+    a.exact_solved = f["exact_solved"].get<int>();
     a.note = f["note"].get<std::string>();
     a.pass = f["pass"].get<bool>();
     r.functions.push_back(a);

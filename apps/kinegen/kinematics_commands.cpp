@@ -110,6 +110,10 @@ void print_check(const CheckReport& report, const ChainModel& model, bool as_jso
         functions[f.function]["count_mismatches"] = f.mismatches;
         functions[f.function]["missed"] = f.missed;
         functions[f.function]["note"] = f.note;
+        if (f.exact_mismatches >= 0) {  // a calibrated arm: its fast path against its exact method
+          functions[f.function]["exact_count_mismatches"] = f.exact_mismatches;
+          functions[f.function]["solved_by_exact_method"] = f.exact_solved;
+        }
       }
     }
     json out = {{"robot", report.robot},     {"units", units_json(model)},
@@ -123,10 +127,14 @@ void print_check(const CheckReport& report, const ChainModel& model, bool as_jso
                            report.robot, report.samples, report.seed, report.reach, to_string(model.length_unit));
   for (const auto& f : report.functions) {
     if (f.function == "ik") {
+      const std::string exact = f.exact_mismatches < 0 ? ""
+                                : fmt::format(", {} with the exact method (the calibrated arm's general 6R; it solved {} "
+                                              "targets itself)",
+                                              f.exact_mismatches, f.exact_solved);
       std::cout << (f.note.empty() ? fmt::format("  {:<17} max |fk(ik(T)) - T| {:.3e} (relative {:.3e}) / {:.3e} rad; {} "
-                                                 "count mismatches with the run-time solver, {} configurations missed  {}\n",
+                                                 "count mismatches with the run-time solver{}, {} configurations missed  {}\n",
                                                  f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless,
-                                                 f.mismatches, f.missed, f.pass ? "ok" : "FAIL")
+                                                 f.mismatches, exact, f.missed, f.pass ? "ok" : "FAIL")
                                    : fmt::format("  {:<17} not checked: {}\n", f.function, f.note));
       continue;
     }
@@ -352,22 +360,27 @@ void check_ik_request(const IkCommandOptions& o, const ChainModel& model) {
 int run_ik(const IkCommandOptions& o) {
   auto robot = load_robot(o.robot);
   const Eigen::VectorXd eps = apply_calibration(robot, o.calibration);
+  // A calibration file's errors: the calibrated arm itself is solved (its
+  // nominal structure's closed form polished on it, ClosedFormIk).
+  if (eps.any() && robot->model().joint_terms.empty()) {
+    ChainModel calibrated = robot->model();
+    apply_errors(calibrated, eps);
+    robot = numeric_robot(std::move(calibrated));
+  }
   const auto& model = robot->model();
   const IkOptions options = ik_options(o, model);
   if (!o.poses.empty()) {
     std::optional<Eigen::VectorXd> errors;
-    if (!o.calibration.empty()) errors = eps;
+    if (eps.any() && !model.joint_terms.empty()) errors = eps;
     return run_ik_batch(*robot, o.poses, options, errors, o.out);
   }
   const Eigen::Isometry3d target = ik_target(o, model);
   check_ik_request(o, model);
   IkResult result = o.scan ? free_joint_scan(*robot, target, o.scan, options) : solve_ik(*robot, target, options);
-  std::string refined_for;
-  if (!o.calibration.empty() && result.reachable && eps.any()) {
-    result = refine_for_errors(*robot, eps, target, result, options);
-    refined_for = o.calibration;
-  }
-  if (o.all_turns) result = every_turn(*robot, target, result, o.position_only, refined_for.empty() ? std::nullopt : std::optional(eps));
+  const std::string refined_for = eps.any() ? o.calibration : "";
+  const bool terms = eps.any() && !model.joint_terms.empty();  // the old refinement: an arm with joint terms
+  if (terms && result.reachable) result = refine_for_errors(*robot, eps, target, result, options);
+  if (o.all_turns) result = every_turn(*robot, target, result, o.position_only, terms ? std::optional(eps) : std::nullopt);
   const int chosen = choose_solution(model, result, options.current, options.weights);
   if (o.json) {
     print_ik_json(model, result, chosen, refined_for, o.all_turns);

@@ -1009,6 +1009,18 @@ struct Stanford {
   // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
   static constexpr std::array<double, kDof> kJointOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // The arm as the polish kernel takes it (codegen/chain_polish.hpp: the fixed
+  // transforms between joint motions about z, [R | t] row by row, prismatic
+  // joints, reach): every candidate is checked, and polished, on it.
+  static constexpr polish::Chain kIkChain = {
+      {{1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.412},
+       {0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, -1.0, 0.0, 0.0, 0.154},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.263}},
+      4u, 2.0989999999999998, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
   // Every solution of fk(q) = target (up to 8), each with its FK residual and
   // its limit and singularity flags; revolute values are moved by whole turns
   // into the limits where possible. At the wrist singularity (joints 4 and 6
@@ -1045,11 +1057,12 @@ struct Stanford {
       c1s[0] = std::cos(theta1);
       s1s[0] = std::sin(theta1);
       shoulders = 1;
+      candidates.margins.note_radius(0);
     } else {
       const Scalar ja = wy;
       const Scalar jb = -wx;
       const Scalar jc = Scalar(0.154);
-      shoulders = ik_detail::harmonic_roots(ja, jb, -jc, c1s, s1s);
+      shoulders = ik_detail::harmonic_roots(ja, jb, -jc, c1s, s1s, &candidates.margins, kReach, kReach);
     }
     for (int shoulder = 0; shoulder < shoulders; ++shoulder) {
       const Scalar c1 = c1s[shoulder], s1 = s1s[shoulder];
@@ -1069,7 +1082,7 @@ struct Stanford {
       coefficients[3] = Scalar(0.0);
       coefficients[4] = Scalar(0.0);
       std::array<double, 4> vs;
-      const int polynomial_roots = real_roots(coefficients, vs);
+      const int polynomial_roots = real_roots(coefficients, vs, &candidates.margins);
       for (int k = 0; k < polynomial_roots && k < 2; ++k) xs[roots++] = 2.0989999999999998 * vs[k];
       for (int root = 0; root < roots; ++root) {
         const Scalar x3 = xs[root];
@@ -1100,8 +1113,9 @@ struct Stanford {
           c4s[0] = std::cos(theta4);
           s4s[0] = std::sin(theta4);
           wrists = 1;
+          candidates.margins.note_radius(0);
         } else {
-          wrists = ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s);
+          wrists = ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s, &candidates.margins, 1.0, 1.0);
         }
         for (int w = 0; w < wrists; ++w) {
           const Scalar c4 = c4s[w], s4 = s4s[w];
@@ -1117,7 +1131,7 @@ struct Stanford {
       }
     }
     // 6. Joint values, FK check (polishing what the algebra left beyond the tolerance), limits.
-    return ik_detail::finish<Stanford>(candidates, target, tolerance);
+    return ik_detail::finish<Stanford>(kIkChain, candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

@@ -1123,6 +1123,18 @@ struct Ta40Urdf {
   // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
   static constexpr std::array<double, kDof> kJointOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // The arm as the polish kernel takes it (codegen/chain_polish.hpp: the fixed
+  // transforms between joint motions about z, [R | t] row by row, prismatic
+  // joints, reach): every candidate is checked, and polished, on it.
+  static constexpr polish::Chain kIkChain = {
+      {{1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, 0.115, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0},
+       {1.0, 0.0, 0.0, 0.753, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, 0.188, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.747},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.36}},
+      0u, 2.163, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
   // Every solution of fk(q) = target (up to 8), each with its FK residual and
   // its limit and singularity flags; revolute values are moved by whole turns
   // into the limits where possible. At the wrist singularity (joints 4 and 6
@@ -1159,11 +1171,12 @@ struct Ta40Urdf {
       c1s[0] = std::cos(theta1);
       s1s[0] = std::sin(theta1);
       shoulders = 1;
+      candidates.margins.note_radius(0);
     } else {
       const Scalar ja = -wy;
       const Scalar jb = wx;
       const Scalar jc = Scalar(0.0);
-      shoulders = ik_detail::harmonic_roots(ja, jb, -jc, c1s, s1s);
+      shoulders = ik_detail::harmonic_roots(ja, jb, -jc, c1s, s1s, &candidates.margins, kReach, kReach);
     }
     for (int shoulder = 0; shoulder < shoulders; ++shoulder) {
       const Scalar c1 = c1s[shoulder], s1 = s1s[shoulder];
@@ -1178,7 +1191,7 @@ struct Ta40Urdf {
       const Scalar ka = Scalar(0.283128);
       const Scalar kb = Scalar(1.124982);
       const Scalar kc = 1.1603620000000001 - gg;
-      roots = ik_detail::harmonic_roots(ka, kb, kc, c3s, s3s);
+      roots = ik_detail::harmonic_roots(ka, kb, kc, c3s, s3s, &candidates.margins, 2 * kReach * kReach);
       for (int root = 0; root < roots; ++root) {
         const Scalar c3 = c3s[root], s3 = s3s[root];
         // 4. Joint 2: the angle from h to g.
@@ -1212,8 +1225,9 @@ struct Ta40Urdf {
           c4s[0] = std::cos(theta4);
           s4s[0] = std::sin(theta4);
           wrists = 1;
+          candidates.margins.note_radius(0);
         } else {
-          wrists = ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s);
+          wrists = ik_detail::harmonic_roots(wa, wb, -wr, c4s, s4s, &candidates.margins, 1.0, 1.0);
         }
         for (int w = 0; w < wrists; ++w) {
           const Scalar c4 = c4s[w], s4 = s4s[w];
@@ -1229,7 +1243,7 @@ struct Ta40Urdf {
       }
     }
     // 6. Joint values, FK check (polishing what the algebra left beyond the tolerance), limits.
-    return ik_detail::finish<Ta40Urdf>(candidates, target, tolerance);
+    return ik_detail::finish<Ta40Urdf>(kIkChain, candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

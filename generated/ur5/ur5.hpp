@@ -1099,6 +1099,18 @@ struct Ur5 {
   // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
   static constexpr std::array<double, kDof> kJointOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // The arm as the polish kernel takes it (codegen/chain_polish.hpp: the fixed
+  // transforms between joint motions about z, [R | t] row by row, prismatic
+  // joints, reach): every candidate is checked, and polished, on it.
+  static constexpr polish::Chain kIkChain = {
+      {{1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.089159},
+       {1.0, 0.0, 0.0, -0.425, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, -0.39225, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.10915},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.09465},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0823}},
+      0u, 1.192509, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
   // The chain as constant transforms between rotations about z
   // (codegen/axis_chain.hpp, [R | t] row by row), and the structure's constants.
   static const closed_form::ParallelAxes& ik_structure() {
@@ -1132,8 +1144,9 @@ struct Ur5 {
     const Eigen::Isometry3d fk = to_isometry(target);
     IkCandidates<kDof, 8> candidates;
     auto add = [&](const closed_form::Candidate& k) { closed_form::add_candidate(s.chain, k, false, candidates); };
-    closed_form::parallel_axes_solve(s, fk, s.chain.angles(closed_form::chain_order(current, false)), add);
-    return ik_detail::finish<Ur5>(candidates, target, tolerance);
+    closed_form::parallel_axes_solve(s, fk, s.chain.angles(closed_form::chain_order(current, false)), add,
+                                     &candidates.margins);
+    return ik_detail::finish<Ur5>(kIkChain, candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

@@ -21,6 +21,7 @@
 #include "kinegen/generator/emit_js.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "emit_helpers.hpp"
+#include "emit_ik_data.hpp"
 
 namespace kinegen::gen {
 
@@ -175,7 +176,8 @@ void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const D
 // The analytic IK section of the template, or the reason there is none.
 // Returns the section's template: ik (spherical wrist), ik_closed_form.
 std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, const ChainModel& model) {
-  const DerivedIk ik = derive_ik(model);
+  const NominalStructure nominal = nominal_structure(model);  // a calibrated arm: its nominal chain's structure
+  const DerivedIk ik = derive_ik(nominal.model);
   data.set("ik_includes", "");
   if (!ik.available) {
     std::string refusal;
@@ -205,7 +207,7 @@ std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_i
   d.set("joint_offsets", join_doubles(std::vector<double>(ik.offset, ik.offset + 6)));
   nlohmann::ordered_json block_ops = nlohmann::ordered_json::object();
   set_ik_blocks(d, block_ops, ik);
-  data.set("ik", d);
+  set_ik_chain_data(d, model);
   manifest_ik = {{"analytic", true},
                  {"method", ik.decoupled ? "decoupled" : "pieper"},
                  {"joint3_equation", kind},
@@ -213,6 +215,10 @@ std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_i
                  {"shoulder", ik.decoupled ? "offset" : ik.full_rank ? "linear" : "line_circle"},
                  {"wrist_centre_in_frame6", {ik.wrist_in_6.x(), ik.wrist_in_6.y(), ik.wrist_in_6.z()}},
                  {"blocks", block_ops}};
+  std::string includes;
+  set_calibrated_ik_data(d, manifest_ik, includes, nominal, 8);
+  data.set("ik_includes", includes);
+  data.set("ik", d);
   return "ik";
 }
 

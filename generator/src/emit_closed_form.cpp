@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "emit_helpers.hpp"
+#include "emit_ik_data.hpp"
 #include "kinegen/generator/cpp_printer.hpp"
 #include "kinegen/generator/derive_closed_form.hpp"
 
@@ -46,7 +47,8 @@ void set_chain_data(mustache::data& d, const closed_form::AxisChain& chain) {
 // closed form of its own kind; false with the reason otherwise.
 bool set_closed_form_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_ik, const ChainModel& model,
                              std::string* why_not) {
-  const std::optional<DerivedClosedForm> derived = derive_closed_form(model, why_not);
+  const NominalStructure nominal = nominal_structure(model);  // a calibrated arm: its nominal chain's structure
+  const std::optional<DerivedClosedForm> derived = derive_closed_form(nominal.model, why_not);
   if (!derived) return false;
   const ClosedFormStructure& s = derived->structure;
   const bool general = s.kind == ClosedFormStructure::Kind::General6R;
@@ -94,9 +96,9 @@ bool set_closed_form_ik_data(mustache::data& data, nlohmann::ordered_json& manif
   }
   if (!s.passed.empty()) description += " Not a simpler form: " + s.passed + ".";
   d.set("description_lines", wrapped_lines(description));
-  data.set("ik", d);
-  data.set("ik_includes", general ? "\n#include \"kinegen/codegen/general_6r_ik.hpp\""
-                                  : "\n#include \"kinegen/codegen/parallel_axes_ik.hpp\"");
+  set_ik_chain_data(d, model);
+  std::string includes = general ? "\n#include \"kinegen/codegen/general_6r_ik.hpp\""
+                                 : "\n#include \"kinegen/codegen/parallel_axes_ik.hpp\"";
   manifest_ik = {{"analytic", true},
                  {"method", general ? "general_6r" : "three_parallel_axes"},
                  {"structure", s.detail},
@@ -104,6 +106,9 @@ bool set_closed_form_ik_data(mustache::data& data, nlohmann::ordered_json& manif
                  {"max_solutions", s.max_solutions},
                  {"simpler_forms", s.passed},
                  {"blocks", blocks}};
+  set_calibrated_ik_data(d, manifest_ik, includes, nominal, s.max_solutions);
+  data.set("ik_includes", includes);
+  data.set("ik", d);
   return true;
 }
 

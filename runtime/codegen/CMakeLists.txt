@@ -1,12 +1,14 @@
 # codegen: what generated headers include, and nothing else (Eigen and SLEEF),
 # plus the robot-independent code they call that is compiled once here instead
-# of in every including file: the general 6R arm's eigenproblems, the dense
+# of in every including file: the general 6R arm's eigenproblems, the Newton
+# polish of IK candidates (chain_polish.hpp, one kernel per level), the dense
 # decompositions every component uses (linalg.hpp), and the joint
 # sines and cosines of a baseline build at the width the CPU has (SLEEF for
 # AVX2 and AVX-512, one file each compiled for its level, chosen at run time).
-kinegen_isa_sources(kinegen_sincos_sources AVX2 src/sincos_avx2.cpp AVX512 src/sincos_avx512.cpp)
+kinegen_isa_sources(kinegen_sincos_sources AVX2 src/sincos_avx2.cpp src/chain_polish_avx2.cpp
+                    AVX512 src/sincos_avx512.cpp src/chain_polish_avx512.cpp)
 kinegen_component(codegen
-  SOURCES src/general_6r_ik.cpp src/isa.cpp src/linalg.cpp src/sincos.cpp ${kinegen_sincos_sources}
+  SOURCES src/chain_polish.cpp src/general_6r_ik.cpp src/isa.cpp src/linalg.cpp src/sincos.cpp ${kinegen_sincos_sources}
   PUBLIC Eigen3::Eigen PkgConfig::SLEEF FIND Eigen3 SLEEF)
 if(kinegen_sincos_sources)
   target_compile_definitions(kinegen_codegen PRIVATE KINEGEN_SINCOS_DISPATCH=1)

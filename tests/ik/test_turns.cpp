@@ -136,8 +136,8 @@ class LosesASolution final : public kinegen::Robot {
   Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override { return inner_->error_jacobian(q); }
   std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const override { return inner_->link_transforms(q); }
   std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,
-                                                     double tolerance) const override {
-    auto all = inner_->analytic_ik(target, current, tolerance);
+                                                     double tolerance, std::string* note = nullptr) const override {
+    auto all = inner_->analytic_ik(target, current, tolerance, note);
     if (all && !all->empty()) all->erase(all->begin());
     return all;
   }

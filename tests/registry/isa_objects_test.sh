@@ -5,7 +5,8 @@
 # the program: a weak (COMDAT) inline function or template instantiated there
 # carries AVX instructions, and if the linker kept that copy for every caller,
 # the baseline code would fault on a CPU without AVX. Each object may define one
-# global function, its entry points (batch_kernels_<level>; sincos_<level> and atan2_<level>), which
+# global function, its entry points (batch_kernels_<level>; sincos_<level> and atan2_<level>;
+# polish_<level>), which
 # the program calls only on a CPU that has the level; every other
 # function must be local (nm's t). Shared data (the robots' constexpr arrays,
 # nm's u and V) holds the same constants whatever the ISA and is allowed.
@@ -18,6 +19,8 @@ for object in "$@"; do
     batch_avx512.cpp.o) allowed='batch_kernels_avx512' ;;
     sincos_avx2.cpp.o) allowed='(sincos|atan2)_avx2' ;;
     sincos_avx512.cpp.o) allowed='(sincos|atan2)_avx512' ;;
+    chain_polish_avx2.cpp.o) allowed='polish_avx2' ;;
+    chain_polish_avx512.cpp.o) allowed='polish_avx512' ;;
     *) continue ;;
   esac
   checked=$((checked + 1))
@@ -30,7 +33,7 @@ for object in "$@"; do
   fi
   echo "$object: no function but ${allowed} is global"
 done
-if [ "$checked" -ne 4 ]; then
-  echo "expected the four objects built for AVX2 and AVX-512 among the arguments, found $checked"
+if [ "$checked" -ne 6 ]; then
+  echo "expected the six objects built for AVX2 and AVX-512 among the arguments, found $checked"
   exit 1
 fi

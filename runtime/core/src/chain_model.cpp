@@ -145,6 +145,17 @@ void apply_errors(ChainModel& model, const Eigen::VectorXd& eps) {
   model.errors = total;
 }
 
+ChainModel without_errors(const ChainModel& model) {
+  ChainModel nominal = model;
+  if (model.errors.size() != error_parameter_count(model.dof())) return nominal;
+  for (int k = 0; k <= model.dof(); ++k) {
+    Eigen::Isometry3d& frame = k == 0 ? nominal.base : nominal.joints[k - 1].after;
+    frame = frame * error_isometry(model.errors.data() + kErrorsPerFrame * k).inverse();
+  }
+  nominal.errors = Eigen::VectorXd();
+  return nominal;
+}
+
 std::string content_hash(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char ch : text) {

@@ -13,6 +13,7 @@
 #include "kinegen/codegen/analytic_ik.hpp"
 #include "kinegen/core/enum_words.hpp"
 #include "kinegen/core/error_model.hpp"
+#include "kinegen/kinematics/closed_form_structure.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "kinegen/codegen/polynomial.hpp"
 #include "kinegen/codegen/so3.hpp"
@@ -42,6 +43,8 @@ std::optional<SphericalWristIk> SphericalWristIk::derive(const ChainModel& model
   if (!structure) return std::nullopt;
   SphericalWristIk ik;
   ik.data_ = std::make_shared<const SphericalWrist>(std::move(*structure));
+  ik.model_ = std::make_shared<const ChainModel>(model);
+  ik.chain_ = polish_chain(model);
   return ik;
 }
 
@@ -77,12 +80,12 @@ struct Reduction {
     }
     return d.left_null.dot(Eigen::Vector2d(t.e1, t.e2)) / (reach * reach);
   }
-  std::vector<double> joint3_roots() const;
+  std::vector<double> joint3_roots(DecisionMargins& margins) const;
   // g = Rz(theta2) h(x) (x, y) for a root: one point, or where a line meets a circle.
-  std::vector<Eigen::Vector2d> arm_solutions(const Terms& t) const;
+  std::vector<Eigen::Vector2d> arm_solutions(const Terms& t, DecisionMargins& margins) const;
 };
 
-std::vector<double> Reduction::joint3_roots() const {
+std::vector<double> Reduction::joint3_roots(DecisionMargins& margins) const {
   // x(u): t = tan(x/2) for a revolute joint 3, x = scale * u for a prismatic one.
   auto x_of = [&](double u) { return d.prismatic3 ? d.scale3 * u : 2 * std::atan(u); };
   auto weight = [&](double u) { return d.prismatic3 ? 1.0 : (1 + u * u) * (1 + u * u); };
@@ -98,7 +101,7 @@ std::vector<double> Reduction::joint3_roots() const {
   std::vector<double> xs;
   const Eigen::Matrix<double, 5, 1> c = kVandermondeInverse * samples;
   std::array<double, 4> us;
-  const int root_count = real_roots({c[0], c[1], c[2], c[3], c[4]}, us);
+  const int root_count = real_roots({c[0], c[1], c[2], c[3], c[4]}, us, &margins, !d.prismatic3);
   for (int k = 0; k < root_count; ++k) xs.push_back(x_of(us[k]));
   if (!d.prismatic3 && std::abs(equation(M_PI)) < 1e-9) xs.push_back(M_PI);  // the root at u = infinity
   // Polish each root on the unweighted equation (secant steps).
@@ -113,7 +116,7 @@ std::vector<double> Reduction::joint3_roots() const {
   return xs;
 }
 
-std::vector<Eigen::Vector2d> Reduction::arm_solutions(const Terms& t) const {
+std::vector<Eigen::Vector2d> Reduction::arm_solutions(const Terms& t, DecisionMargins& margins) const {
   if (d.full_rank) return {M_inverse * Eigen::Vector2d(t.e1, t.e2)};
   // Line row . g = e_row meets the circle |g|^2 = e3.
   const Eigen::Vector2d row = d.M.row(d.line_row).transpose();
@@ -121,6 +124,7 @@ std::vector<Eigen::Vector2d> Reduction::arm_solutions(const Terms& t) const {
   const Eigen::Vector2d foot = row * (e / row.squaredNorm());
   const Eigen::Vector2d along(-row.y() / row.norm(), row.x() / row.norm());
   const double rest = t.e3 - foot.squaredNorm();
+  if (rest < 0) margins.note_gap(-rest / (2 * reach * reach));
   if (rest < -1e-9 * reach * reach) return {};
   const double s = std::sqrt(std::max(0.0, rest));
   if (s > 0) return {foot + s * along, foot - s * along};
@@ -128,17 +132,15 @@ std::vector<Eigen::Vector2d> Reduction::arm_solutions(const Terms& t) const {
 }
 
 // The wrist's solutions (joints 4 to 6) for one arm solution: B4 Rz(t4) C45
-// Rz(t5) C56 Rz(t6) A6 = R36; each polished where the algebra left more than
-// the tolerance, moved into the limits by whole turns, and kept when distinct.
+// Rz(t5) C56 Rz(t6) A6 = R36; each a candidate for the polish kernel.
 struct WristStep {
-  const Robot& robot;
+  const ChainModel& model;
   const SphericalWrist& d;
-  const Eigen::Isometry3d& target;
   const Eigen::Isometry3d& T0;
-  const IkOptions& options;
   double current4;  // joint 4 at the wrist singularity
 
-  void solve(const Eigen::VectorXd& q, const Eigen::Matrix3d& R03, bool shoulder_singular, IkResult& result) const {
+  void solve(const Eigen::VectorXd& q, const Eigen::Matrix3d& R03, bool shoulder_singular,
+             IkCandidates<6, closed_form::kGeneral6RMaxCandidates>& out) const {
     const Eigen::Matrix3d N = d.B4.transpose() * R03.transpose() * T0.linear() * d.A6.transpose();
     const Eigen::Vector3d nz = N.col(2), m = d.C45.col(2), u = d.C56.col(2);
     const double a = m.x() * nz.x() + m.y() * nz.y(), b = m.x() * nz.y() - m.y() * nz.x();
@@ -147,9 +149,10 @@ struct WristStep {
     const bool wrist_singular = std::hypot(a, b) < 1e-9;
     if (wrist_singular) {  // joints 4 and 6 aligned: keep joint 4, joint 6 takes the rest
       theta4s.push_back(current4 + d.offset[3]);
+      out.margins.note_radius(0);
     } else {  // none: this arm branch cannot reach the orientation
       double c4[2], s4[2];
-      const int n = ik_detail::harmonic_roots(a, b, -rhs, c4, s4);
+      const int n = ik_detail::harmonic_roots(a, b, -rhs, c4, s4, &out.margins, 1.0, 1.0);
       for (int k = 0; k < n; ++k) theta4s.push_back(std::atan2(s4[k], c4[k]));
     }
     for (double theta4 : theta4s) {
@@ -161,29 +164,28 @@ struct WristStep {
       full[3] = wrap(theta4 - d.offset[3]);
       full[4] = wrap(theta5 - d.offset[4]);
       full[5] = wrap(theta6 - d.offset[5]);
-      ik_tools::accept_candidate(robot, target, options, full, wrist_singular, shoulder_singular, result);
+      ik_tools::add_joint_values(model, full, wrist_singular, shoulder_singular, out);
     }
   }
 };
 
 }  // namespace
 
-IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const {
+void SphericalWristIk::candidates(const Eigen::Isometry3d& target, const IkOptions& options,
+                                  IkCandidates<6, closed_form::kGeneral6RMaxCandidates>& out) const {
   const SphericalWrist& d = *data_;
-  const double reach = robot.model().reach();
-  IkResult result;
-  result.method = IkSolveMethod::Analytic;
-  result.code = IkCode::Runtime;
+  const double reach = model_->reach();
   const Eigen::Isometry3d T0 = d.base_inverse * target * d.tool_inverse;  // frame 6 in joint 1's frame
   const Reduction reduction{d, T0 * d.wrist_in_6, reach};
   const Eigen::Vector3d& pw = reduction.pw;
   const double current1 = options.current ? (*options.current)[0] : 0;
-  const WristStep wrist{robot, d, target, T0, options, options.current ? (*options.current)[3] : 0};
-  for (double x : reduction.joint3_roots()) {
+  const WristStep wrist{*model_, d, T0, options.current ? (*options.current)[3] : 0};
+  for (double x : reduction.joint3_roots(out.margins)) {
     const Reduction::Terms t = reduction.terms(x);
-    for (const Eigen::Vector2d& g : reduction.arm_solutions(t)) {
+    for (const Eigen::Vector2d& g : reduction.arm_solutions(t, out.margins)) {
       const double theta2 = std::atan2(g.y(), g.x()) - std::atan2(t.h.y(), t.h.x());
       const Eigen::Vector3d v = d.R1 * Eigen::Vector3d(g.x(), g.y(), t.h.z()) + d.t1;
+      out.margins.note_radius(std::min(v.head<2>().norm(), pw.head<2>().norm()) / reach);
       const bool shoulder_singular = v.head<2>().norm() < 1e-9 * reach;
       const double theta1 =
           shoulder_singular ? current1 + d.offset[0] : std::atan2(pw.y(), pw.x()) - std::atan2(v.y(), v.x());
@@ -195,9 +197,18 @@ IkResult SphericalWristIk::solve(const Robot& robot, const Eigen::Isometry3d& ta
       const Eigen::Matrix3d R03 = rot_z(theta1).linear() * d.R1 * rot_z(theta2).linear() * d.before3_to_motion *
                                   (d.prismatic3 ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(rot_z(x).linear())) *
                                   d.after3;
-      wrist.solve(q, R03, shoulder_singular, result);
+      wrist.solve(q, R03, shoulder_singular, out);
     }
   }
+}
+
+IkResult SphericalWristIk::solve(const Robot& /*robot*/, const Eigen::Isometry3d& target, const IkOptions& options) const {
+  IkResult result;
+  result.method = IkSolveMethod::Analytic;
+  result.code = IkCode::Runtime;
+  ik_tools::Candidates c;
+  candidates(target, options, c);
+  ik_tools::finish_candidates(*model_, chain_, c, target, options.tolerance, 4, result);
   result.reachable = !result.solutions.empty();
   return result;
 }
@@ -316,10 +327,16 @@ int choose_solution(const ChainModel& model, const IkResult& result, const std::
 
 IkResult refine_for_errors(const Robot& robot, const Eigen::VectorXd& eps, const Eigen::Isometry3d& target,
                            const IkResult& nominal, const IkOptions& options) {
-  IkResult result = nominal;
-  result.solutions.clear();
   ChainModel calibrated = robot.model();
   apply_errors(calibrated, eps);
+  if (calibrated.joint_terms.empty()) {
+    // The calibrated arm's own closed form (its nominal structure's, polished; ClosedFormIk).
+    const auto arm = numeric_robot(calibrated);
+    IkResult own = solve_ik(*arm, target, options);
+    if (own.method == IkSolveMethod::Analytic) return own;
+  }
+  IkResult result = nominal;
+  result.solutions.clear();
   auto pose_of = [&](const Eigen::VectorXd& q) { return robot.fk_errors(q, eps); };
   auto jacobian_of = [&](const Eigen::VectorXd& q) { return numeric::jacobian(calibrated, q); };
   for (IkSolution s : nominal.solutions) {

@@ -97,11 +97,13 @@ IkResult IkSolver::solve_principal(const Eigen::Isometry3d& target, const IkOpti
   if (!options.position_only) {
     const Eigen::VectorXd current = options.current.value_or(Eigen::VectorXd::Zero(robot.model().dof()));
     std::optional<IkResult> analytic;
-    if (auto generated = robot.analytic_ik(target, current, options.tolerance)) {
+    std::string exact_reason;
+    if (auto generated = robot.analytic_ik(target, current, options.tolerance, &exact_reason)) {
       analytic = IkResult{};
       analytic->method = IkSolveMethod::Analytic;
       analytic->code = IkCode::Generated;
       analytic->structure = std::string(robot.analytic_ik_method());
+      if (!exact_reason.empty()) analytic->note = exact_reason + ": solved by the general 6R elimination on the calibrated chain";
       analytic->reachable = !generated->empty();
       analytic->solutions = std::move(*generated);
     } else if (const ClosedFormIk* closed = closed_form()) {

@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "kinegen/codegen/analytic_ik.hpp"
+#include "kinegen/codegen/general_6r_ik.hpp"
 #include "kinegen/codegen/linalg.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
@@ -21,6 +23,25 @@ IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eig
                          bool position_only, const Eigen::Isometry3d& reached);
 
 void add_distinct(const ChainModel& model, std::vector<IkSolution>& list, const IkSolution& s);
+
+// A run-time closed form's candidates, as generated ik() collects them
+// (codegen/analytic_ik.hpp): checked and polished together by the polish kernel.
+using Candidates = IkCandidates<6, closed_form::kGeneral6RMaxCandidates>;
+
+// A candidate given by its joint values q (any turn): each joint's motion
+// q + offset as a sine-cosine pair (a prismatic joint's travel).
+void add_joint_values(const ChainModel& model, const Eigen::VectorXd& q, bool wrist_singular, bool shoulder_singular,
+                      Candidates& c);
+
+// The candidates polished on `chain` (the arm's, polish_chain(model)) and kept
+// by generated ik()'s rules (keep_polished: within 1e-9, or within 1e-12 when
+// `tolerance` asks for less than 1e-11), appended to result.solutions.
+void finish_candidates(const ChainModel& model, const polish::Chain& chain, Candidates& c, const Eigen::Isometry3d& target,
+                       double tolerance, int max_steps, IkResult& result);
+
+// The polished candidates that converged within 1e-12, added to result.solutions
+// where they are not among them yet (codegen/analytic_ik.hpp's merge_converged).
+void merge_candidates(const ChainModel& model, const Candidates& c, IkResult& result);
 
 // A closed-form candidate q (any turn): Newton steps when the algebra left more
 // than the tolerance, whole turns into the limits, kept in `result` when it

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "kinegen/core/chain_views.hpp"
@@ -34,6 +35,28 @@ std::optional<AxisChain> axis_chain(const ChainModel& original, std::string* why
     chain.C[k] = k == 0 ? Eigen::Isometry3d(model.base * j.before) : Eigen::Isometry3d(model.joints[k - 1].after * j.before);
   }
   chain.C[6] = model.joints[5].after * model.tool;
+  return chain;
+}
+
+polish::Chain polish_chain(const ChainModel& original) {
+  if (original.dof() != polish::kJoints) {
+    throw std::invalid_argument("polish_chain: " + original.name + " has " + std::to_string(original.dof()) + " joints, not 6");
+  }
+  const ChainModel model = with_z_axes(original);
+  polish::Chain chain;
+  chain.reach = model.reach() > 0 ? model.reach() : 1.0;
+  for (int k = 0; k <= polish::kJoints; ++k) {
+    const Eigen::Isometry3d C = k == 0 ? Eigen::Isometry3d(model.base * model.joints[0].before)
+                                : k == polish::kJoints ? Eigen::Isometry3d(model.joints[k - 1].after * model.tool)
+                                                      : Eigen::Isometry3d(model.joints[k - 1].after * model.joints[k].before);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) chain.C[k][4 * r + c] = C.linear()(r, c);
+      chain.C[k][4 * r + 3] = C.translation()[r];
+    }
+    if (k == polish::kJoints) break;
+    if (model.joints[k].type == JointType::Prismatic) chain.prismatic |= 1u << k;
+    chain.offset[k] = model.joints[k].offset;
+  }
   return chain;
 }
 

@@ -82,7 +82,7 @@ class JointTermsRobot final : public Robot {
     return inner_->link_transforms(effective(q));
   }
   std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,
-                                                     double tolerance) const override;
+                                                     double tolerance, std::string* note = nullptr) const override;
   std::string_view analytic_ik_method() const override { return inner_->analytic_ik_method(); }
 
  private:
@@ -116,9 +116,9 @@ class JointTermsRobot final : public Robot {
 
 // The inner robot's solutions reach the target at q_eff; commanded_solutions maps them.
 std::optional<std::vector<IkSolution>> JointTermsRobot::analytic_ik(const Eigen::Isometry3d& target,
-                                                                    const Eigen::VectorXd& current,
-                                                                    double tolerance) const {
-  const auto effective_solutions = inner_->analytic_ik(target, effective(current), tolerance);
+                                                                    const Eigen::VectorXd& current, double tolerance,
+                                                                    std::string* note) const {
+  const auto effective_solutions = inner_->analytic_ik(target, effective(current), tolerance, note);
   if (!effective_solutions) return std::nullopt;
   return commanded_solutions(*this, lever_, model_.joint_terms, *effective_solutions, target, tolerance);
 }

@@ -2,7 +2,8 @@
 // candidates (a sine-cosine pair per joint) into joint values, checking them by
 // FK, polishing those the algebra left beyond the tolerance, moving them into
 // the joint limits by whole turns and keeping the distinct ones. Fixed-size: no
-// allocation; angles and FK checks go through SIMD lanes together.
+// allocation; angles and FK checks go through SIMD lanes together (the checks
+// and Newton steps in the polish kernel, codegen/chain_polish.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -11,7 +12,8 @@
 #include <array>
 #include <cmath>
 
-#include "kinegen/codegen/batch.hpp"
+#include "kinegen/codegen/chain_polish.hpp"
+#include "kinegen/codegen/decision_margins.hpp"
 #include "kinegen/codegen/ik_solution.hpp"
 #include "kinegen/codegen/linalg.hpp"
 #include "kinegen/codegen/pose.hpp"
@@ -28,20 +30,28 @@ struct AnalyticIkSolutions {
   // Set when the closed form cannot decide for this target (the general
   // elimination losing rank): the caller falls back to a numeric search.
   const char* failure = nullptr;
+  // A calibrated arm (calibrated_ik.hpp): why its exact method (the general 6R
+  // elimination on the calibrated chain) solved this target instead of the
+  // nominal structure's closed form, or nullptr.
+  const char* exact_reason = nullptr;
   const IkSolutionOf<N>* begin() const { return solution.data(); }
   const IkSolutionOf<N>* end() const { return solution.data() + count; }
 };
 
-// Candidate solutions as the algebra produces them: joint j's angle is
-// atan2(y[j], x[j]) (any common positive scale), a prismatic joint's travel is y[j].
+// Candidate solutions as the algebra produces them: joint j's motion angle is
+// atan2(y[j], x[j]) (any common positive scale), a prismatic joint's travel is
+// y[j]. They are written straight into the polish kernel's arrays
+// (codegen/chain_polish.hpp), which finish() hands it.
 template <int N, int Capacity = 16>
 struct IkCandidates {
-  double y[N][Capacity], x[N][Capacity];
+  static_assert(N == polish::kJoints && Capacity <= polish::kMaxCandidates, "the polish kernel takes 6 joints");
+  polish::Candidates p;
   bool wrist_singular[Capacity], shoulder_singular[Capacity];
   int count = 0;
+  DecisionMargins margins;
   void add(const double (&ys)[N], const double (&xs)[N], bool wrist, bool shoulder) {
     if (count == Capacity) return;
-    for (int j = 0; j < N; ++j) y[j][count] = ys[j], x[j][count] = xs[j];
+    for (int j = 0; j < N; ++j) p.y[j][count] = ys[j], p.x[j][count] = xs[j];
     wrist_singular[count] = wrist;
     shoulder_singular[count] = shoulder;
     ++count;
@@ -95,9 +105,16 @@ bool distinct_from(const Solutions& existing, const Q& q, int dof, TypeOf type_o
 
 // Solutions x of a cos x + b sin x + c = 0 as (cos x, sin x), x = atan2(b, a)
 // +- acos(-c / r): none when a = b = 0 or |c| > r (1 + 1e-9) (rounding at the
-// tangent counts as touching), one when the two coincide.
-inline int harmonic_roots(double a, double b, double c, double (&cosines)[2], double (&sines)[2]) {
+// tangent counts as touching), one when the two coincide. With `margins`, how
+// near a missed pair came to existing, (|c| - r) / scale, and r / radius_scale
+// where r -> 0 is a singular set of the arm (radius_scale > 0).
+inline int harmonic_roots(double a, double b, double c, double (&cosines)[2], double (&sines)[2],
+                          DecisionMargins* margins = nullptr, double scale = 1, double radius_scale = 0) {
   const double r = std::sqrt(a * a + b * b);
+  if (margins) {
+    if (std::abs(c) > r) margins->note_gap((std::abs(c) - r) / scale);
+    if (radius_scale > 0) margins->note_radius(r / radius_scale);
+  }
   if (!(r > 0) || !(std::abs(c) <= r * (1 + 1e-9))) return 0;
   const double k = std::clamp(-c / r, -1.0, 1.0), spread = std::sqrt(1 - k * k), ca = a / r, sa = b / r;
   cosines[0] = ca * k - sa * spread;
@@ -116,9 +133,32 @@ inline double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
   return std::atan2(2 * sine, d.trace() - 1);
 }
 
+// Keeps q (revolute values in (-pi, pi]) in `out` when it reaches the target
+// within 1e-9 of the reach and 1e-9 rad: moved by whole turns into the limits
+// where a copy fits, flagged, and kept if distinct from the solutions before it.
+template <class G, class Solutions>
+void keep_solution(Solutions& out, typename G::template JointVector<double> q, double position, double rotation,
+                   bool wrist_singular, bool shoulder_singular) {
+  if (!(position <= 1e-9 * G::kReach && rotation <= 1e-9)) return;  // not a solution (or NaN)
+  bool inside = true;
+  for (int i = 0; i < G::kDof; ++i) {
+    inside = fit_joint_limits(q[i], G::kJointTypes[i], G::kLowerLimits[i], G::kUpperLimits[i]) && inside;
+  }
+  if (!distinct_from(out, q, G::kDof, [](int i) { return G::kJointTypes[i]; })) return;
+  if (out.count == static_cast<int>(out.solution.size())) return;
+  auto& s = out.solution[out.count++];
+  s.q = q;
+  s.position_residual = position;
+  s.rotation_residual = rotation;
+  s.within_limits = inside;
+  s.wrist_singular = wrist_singular;
+  s.shoulder_singular = shoulder_singular;
+}
+
 // Adds q (joint values; revolute ones in (-pi, pi]) to `out` if it reaches the
 // target: Newton steps on the generated Jacobian only when the residual
-// exceeds the tolerance (near double roots and singular branches).
+// exceeds the tolerance. For candidates one at a time (codegen/joint_terms.hpp);
+// finish() below checks a closed form's candidates together.
 template <class G, class Solutions>
 void add_solution(Solutions& out, typename G::template JointVector<double> q, Pose<double> reached,
                   const Pose<double>& target, double tolerance, bool wrist_singular, bool shoulder_singular) {
@@ -139,56 +179,114 @@ void add_solution(Solutions& out, typename G::template JointVector<double> q, Po
       if (G::kJointTypes[i] == JointType::Revolute) q[i] = wrap(q[i]);
     }
   }
-  if (!(position <= 1e-9 * G::kReach && rotation <= 1e-9)) return;  // not a solution (or NaN)
-  bool inside = true;
-  for (int i = 0; i < G::kDof; ++i) {
-    inside = fit_joint_limits(q[i], G::kJointTypes[i], G::kLowerLimits[i], G::kUpperLimits[i]) && inside;
-  }
-  if (!distinct_from(out, q, G::kDof, [](int i) { return G::kJointTypes[i]; })) return;
-  if (out.count == static_cast<int>(out.solution.size())) return;
-  auto& s = out.solution[out.count++];
-  s.q = q;
-  s.position_residual = position;
-  s.rotation_residual = rotation;
-  s.within_limits = inside;
-  s.wrist_singular = wrist_singular;
-  s.shoulder_singular = shoulder_singular;
+  keep_solution<G>(out, q, position, rotation, wrist_singular, shoulder_singular);
 }
 
-// The candidates' joint values (offsets removed, revolute ones wrapped), their
-// FK in batches of SIMD lanes, then add_solution for each.
-template <class G, int Capacity>
-typename G::IkSolutions finish(const IkCandidates<G::kDof, Capacity>& c, const Pose<double>& target, double tolerance) {
-  constexpr int N = G::kDof;
-  constexpr int W = kNativeBatchWidth;
-  double value[N][Capacity];
-  for (int j = 0; j < N; ++j) {
-    if (G::kJointTypes[j] == JointType::Revolute) {
-      atan2_all(c.y[j], c.x[j], c.count, value[j]);
-      for (int k = 0; k < c.count; ++k) value[j][k] = wrap(value[j][k] - G::kJointOffsets[j]);
-    } else {
-      for (int k = 0; k < c.count; ++k) value[j][k] = c.y[j][k] - G::kJointOffsets[j];
-    }
+// A target pose as the polish kernel takes it: [R | t] row by row.
+inline void pose_rows(const Pose<double>& pose, double (&rows)[12]) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) rows[4 * r + c] = pose.rotation(r, c);
+    rows[4 * r + 3] = pose.translation[r];
   }
-  typename G::IkSolutions out;
-  for (int first = 0; first < c.count; first += W) {
-    const int lanes = std::min(W, c.count - first);
-    typename G::template JointVector<Batch<W>> qb;
-    for (int j = 0; j < N; ++j) {
-      for (int l = 0; l < W; ++l) qb[j].lane(l) = value[j][first + std::min(l, lanes - 1)];
-    }
-    const Pose<Batch<W>> reached = G::template fk<Batch<W>>(qb);
-    for (int l = 0; l < lanes; ++l) {
-      Pose<double> pose;
-      for (int r = 0; r < 3; ++r) {
-        for (int col = 0; col < 3; ++col) pose.rotation(r, col) = reached.rotation(r, col)[l];
-        pose.translation[r] = reached.translation[r][l];
+}
+
+// The joints of an arm as the solution rules need them (generated code's
+// constexpr arrays, or a run-time model's).
+struct JointBounds {
+  const JointType* type;
+  const double* lower;
+  const double* upper;
+  double reach;
+};
+template <class G>
+constexpr JointBounds joint_bounds() {
+  return {G::kJointTypes.data(), G::kLowerLimits.data(), G::kUpperLimits.data(), G::kReach};
+}
+
+// The candidates checked on `chain` (the arm's own: G::kIkChain) by the polish
+// kernel (codegen/chain_polish.hpp: all of them together in SIMD lanes, Newton
+// steps for those beyond the tolerance, joint values into c.p.q).
+template <int Capacity>
+void polish_candidates(const polish::Chain& chain, IkCandidates<polish::kJoints, Capacity>& c, const Pose<double>& target,
+                       double tolerance, int max_steps) {
+  c.p.count = c.count;
+  double rows[12];
+  pose_rows(target, rows);
+  polish::polish(chain, rows, polish::Options{tolerance, max_steps}, c.p);
+}
+
+// The polished candidates that reach the target within `accept` of the reach
+// and `accept` rad (1e-9: keep_solution's rule), distinct, moved by whole turns
+// into the limits where a copy fits, and flagged; into `out` (AnalyticIkSolutions).
+template <int Capacity, class Solutions>
+void keep_polished(const IkCandidates<polish::kJoints, Capacity>& c, const JointBounds& joints, Solutions& out,
+                   double accept = 1e-9) {
+  constexpr int N = polish::kJoints;
+  const polish::Candidates& p = c.p;
+  const auto& value = p.q;
+  // distinct_from's rule on values already in [-pi, pi]: a revolute difference
+  // d is 2 pi - d modulo 2 pi, so no wrap is needed.
+  int kept[Capacity], count = 0;
+  for (int k = 0; k < c.count; ++k) {
+    if (!(p.position[k] <= accept * joints.reach && p.rotation[k] <= accept)) continue;  // not a solution (or NaN)
+    bool distinct = true;
+    for (int m = 0; m < count && distinct; ++m) {
+      double largest = 0;
+      for (int j = 0; j < N; ++j) {
+        const double d = std::abs(value[j][k] - value[j][kept[m]]);
+        largest = std::max(largest, joints.type[j] == JointType::Revolute ? std::min(d, 2 * M_PI - d) : d);
       }
-      typename G::template JointVector<double> q;
-      for (int j = 0; j < N; ++j) q[j] = value[j][first + l];
-      add_solution<G>(out, q, pose, target, tolerance, c.wrist_singular[first + l], c.shoulder_singular[first + l]);
+      distinct = largest >= 1e-6;
     }
+    if (distinct) kept[count++] = k;
   }
+  for (int m = 0; m < count && out.count < static_cast<int>(out.solution.size()); ++m) {
+    const int k = kept[m];
+    auto& s = out.solution[out.count++];
+    bool inside = true;
+    for (int j = 0; j < N; ++j) {
+      s.q[j] = value[j][k];
+      inside = fit_joint_limits(s.q[j], joints.type[j], joints.lower[j], joints.upper[j]) && inside;
+    }
+    s.position_residual = p.position[k];
+    s.rotation_residual = p.rotation[k];
+    s.within_limits = inside;
+    s.wrist_singular = c.wrist_singular[k];
+    s.shoulder_singular = c.shoulder_singular[k];
+  }
+}
+
+// The polished candidates that converged (steps >= 0) within `accept`, added to
+// `out` where they are not among its solutions yet (distinct_from's rule).
+template <int Capacity, class Solutions>
+void merge_converged(const IkCandidates<polish::kJoints, Capacity>& c, const JointBounds& joints, Solutions& out,
+                     double accept) {
+  constexpr int N = polish::kJoints;
+  const polish::Candidates& p = c.p;
+  for (int k = 0; k < c.count && out.count < static_cast<int>(out.solution.size()); ++k) {
+    if (p.steps[k] < 0 || !(p.position[k] <= accept * joints.reach && p.rotation[k] <= accept)) continue;
+    Eigen::Matrix<double, N, 1> q;
+    for (int j = 0; j < N; ++j) q[j] = p.q[j][k];
+    if (!distinct_from(out, q, N, [&](int i) { return joints.type[i]; })) continue;
+    auto& s = out.solution[out.count++];
+    bool inside = true;
+    for (int j = 0; j < N; ++j) inside = fit_joint_limits(q[j], joints.type[j], joints.lower[j], joints.upper[j]) && inside;
+    s.q = q;
+    s.position_residual = p.position[k];
+    s.rotation_residual = p.rotation[k];
+    s.within_limits = inside;
+    s.wrist_singular = c.wrist_singular[k];
+    s.shoulder_singular = c.shoulder_singular[k];
+  }
+}
+
+// What generated ik() returns: the candidates polished on `chain` and kept.
+template <class G, int Capacity, class Solutions = typename G::IkSolutions>
+Solutions finish(const polish::Chain& chain, IkCandidates<G::kDof, Capacity>& c, const Pose<double>& target,
+                 double tolerance, int max_steps = 4, double accept = 1e-9) {
+  polish_candidates(chain, c, target, tolerance, max_steps);
+  Solutions out;
+  keep_polished(c, joint_bounds<G>(), out, accept);
   return out;
 }
 

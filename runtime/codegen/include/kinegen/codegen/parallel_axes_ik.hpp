@@ -23,10 +23,11 @@ struct ParallelAxes {
 };
 
 // Calls add(Candidate) for each solution of chain.pose(phi) = fk; `current`
-// (angles phi) keeps joints 1 and 6 at their singular branches.
+// (angles phi) keeps joints 1 and 6 at their singular branches. With `margins`,
+// how near the count came to changing (analytic_ik.hpp's DecisionMargins).
 template <class Add>
 void parallel_axes_solve(const ParallelAxes& d, const Eigen::Isometry3d& fk, const std::array<double, 6>& current,
-                         Add&& add) {
+                         Add&& add, DecisionMargins* margins = nullptr) {
   const AxisChain& c = d.chain;
   const Eigen::Isometry3d T = c.inverse[0] * fk * c.inverse[6];
   const Eigen::Vector3d w = T * d.point_in_6;
@@ -40,8 +41,9 @@ void parallel_axes_solve(const ParallelAxes& d, const Eigen::Isometry3d& fk, con
     c1s[0] = std::cos(current[0]);
     s1s[0] = std::sin(current[0]);
     shoulders = 1;
+    if (margins) margins->note_radius(0);
   } else {
-    shoulders = ik_detail::harmonic_roots(a, b, n1.z() * w.z() - d.height - n1.dot(t1), c1s, s1s);
+    shoulders = ik_detail::harmonic_roots(a, b, n1.z() * w.z() - d.height - n1.dot(t1), c1s, s1s, margins, d.reach, d.reach);
   }
   const Eigen::Vector3d m = c.C[4].linear().row(2).transpose(), a6 = c.C[5].linear().col(2);
   const Eigen::Vector2d t2 = c.C[2].translation().head<2>(), t3 = c.C[3].translation().head<2>();
@@ -56,7 +58,7 @@ void parallel_axes_solve(const ParallelAxes& d, const Eigen::Isometry3d& fk, con
     // Joint 5: m . Rz(phi5) a6 = u_z.
     double c5s[2], s5s[2];
     const int wrists = ik_detail::harmonic_roots(m.x() * a6.x() + m.y() * a6.y(), m.y() * a6.x() - m.x() * a6.y(),
-                                                 m.z() * a6.z() - u.z(), c5s, s5s);
+                                                 m.z() * a6.z() - u.z(), c5s, s5s, margins);
     for (int j = 0; j < wrists; ++j) {
       k.c[4] = c5s[j];
       k.s[4] = s5s[j];
@@ -64,6 +66,7 @@ void parallel_axes_solve(const ParallelAxes& d, const Eigen::Isometry3d& fk, con
       const Eigen::Vector3d v = c.C[5].linear().transpose() * (rz(c5s[j], -s5s[j]).linear() * m);
       const double uu = u.head<2>().norm();
       k.wrist_singular = uu < 1e-9;
+      if (margins) margins->note_radius(uu);
       if (k.wrist_singular) {
         k.set(5, current[5]);
       } else {  // the angle of v minus that of u
@@ -78,7 +81,8 @@ void parallel_axes_solve(const ParallelAxes& d, const Eigen::Isometry3d& fk, con
       const double ct = G.linear()(0, 0), st = G.linear()(1, 0);  // the planar rotation's angle
       double cbs[2], sbs[2];
       const int elbows = ik_detail::harmonic_roots(2 * t2.dot(t3), 2 * (t2.y() * t3.x() - t2.x() * t3.y()),
-                                                   t2.squaredNorm() + t3.squaredNorm() - g.squaredNorm(), cbs, sbs);
+                                                   t2.squaredNorm() + t3.squaredNorm() - g.squaredNorm(), cbs, sbs, margins,
+                                                   2 * d.reach * d.reach);
       for (int e = 0; e < elbows; ++e) {
         // beta = phi3 + psi2; the elbow point t2 + Rz(beta) t3; phi2 = angle(g) - angle(elbow).
         const Eigen::Vector2d elbow(t2.x() + cbs[e] * t3.x() - sbs[e] * t3.y(), t2.y() + sbs[e] * t3.x() + cbs[e] * t3.y());

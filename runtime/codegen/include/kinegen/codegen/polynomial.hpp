@@ -11,6 +11,8 @@
 #include <array>
 #include <cmath>
 
+#include "kinegen/codegen/decision_margins.hpp"
+
 namespace kinegen {
 
 namespace polynomial_detail {
@@ -94,10 +96,41 @@ inline int effective_degree(const std::array<double, 5>& c, double relative = 1e
   return degree;
 }
 
+namespace polynomial_detail {
+
+// How near p (degree <= 4) came to a pair of roots more: its value at each
+// extremum that does not reach zero (a minimum above it, a maximum below), over
+// (1 + u^2)^2 for u = tan(x / 2) (`half_angle`: the equation's own value).
+inline void note_margins(const std::array<double, 5>& c, int degree, bool half_angle, DecisionMargins& m) {
+  double e[3];
+  int extrema = 0;
+  const double lead = degree * c[degree];
+  if (degree == 2) {
+    e[extrema++] = -c[1] / (2 * c[2]);
+  } else if (degree == 3) {
+    extrema = monic_quadratic(2 * c[2] / lead, c[1] / lead, e);
+  } else if (degree == 4) {
+    extrema = monic_cubic(3 * c[3] / lead, 2 * c[2] / lead, c[1] / lead, e);
+  }
+  for (int k = 0; k < extrema; ++k) {
+    double curvature = 0;  // p'' (e), by Horner
+    for (int d = degree; d >= 2; --d) curvature = curvature * e[k] + d * (d - 1) * c[d];
+    const double value = evaluate(c, degree, e[k]);
+    if (value * curvature <= 0) continue;  // this extremum lies between two roots (or on one)
+    const double weight = half_angle ? (1 + e[k] * e[k]) * (1 + e[k] * e[k]) : 1.0;
+    m.note_gap(std::abs(value) / weight);
+  }
+}
+
+}  // namespace polynomial_detail
+
 // Real roots of c[0] + c[1] x + ... + c[4] x^4 (degree from effective_degree),
 // each polished by Newton steps and kept only if the polynomial vanishes there
 // to rounding. A double root may be listed twice. Returns the count (<= 4).
-inline int real_roots(const std::array<double, 5>& c, std::array<double, 4>& roots) {
+// With `margins`, how near the count came to changing (x = tan of a half angle
+// when `half_angle`; the polynomial in the equation's units).
+inline int real_roots(const std::array<double, 5>& c, std::array<double, 4>& roots, DecisionMargins* margins = nullptr,
+                      bool half_angle = false) {
   using namespace polynomial_detail;
   const int degree = effective_degree(c);
   if (degree <= 0) return 0;
@@ -166,6 +199,7 @@ inline int real_roots(const std::array<double, 5>& c, std::array<double, 4>& roo
     }
     if (std::abs(evaluate(c, degree, x)) <= 1e-7 * magnitude(c, degree, x)) roots[count++] = x;
   }
+  if (margins) note_margins(c, degree, half_angle, *margins);
   return count;
 }
 

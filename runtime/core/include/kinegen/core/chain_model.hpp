@@ -128,6 +128,11 @@ Eigen::Matrix<double, 6, 1> error_parameters(const Eigen::Isometry3d& t);
 // Folds error parameters into the chain (base and each joint's `after`),
 // composing with errors already folded in, and records the total in `errors`.
 void apply_errors(ChainModel& model, const Eigen::VectorXd& eps);
+// The nominal chain of a calibrated model: its errors taken out of the frames
+// again (base <- base E_0^-1, after_i <- after_i E_i^-1) and `errors` emptied;
+// the model itself when it has none. Closed-form IK finds the structure of a
+// calibrated arm on it (a calibration breaks the exact structure).
+ChainModel without_errors(const ChainModel& model);
 
 // A configuration drawn uniformly inside the joint limits.
 Eigen::VectorXd random_configuration(const ChainModel& model, std::mt19937_64& rng);

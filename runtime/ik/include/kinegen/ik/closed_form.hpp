@@ -8,7 +8,8 @@
 //   * general 6R: Raghavan and Roth's elimination to a 24 x 24 eigenproblem,
 //     up to 16 solutions, for any all-revolute arm; a target where the
 //     elimination loses rank falls back to the numeric search, with the reason.
-// Every candidate is checked by FK and polished by Newton steps.
+// Every candidate is checked by FK and polished by Newton steps (the polish
+// kernel); a calibrated arm takes its nominal structure's closed form.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -33,15 +34,32 @@ struct IkMethod {
 class ClosedFormIk {
  public:
   // The most specific closed form of a 6-joint arm, or nothing with the
-  // reason (every method's) in `why_not`.
+  // reason (every method's) in `why_not`. A calibrated arm whose calibration
+  // broke its nominal structure (nominal_structure.hpp) gets that structure's
+  // closed form, its candidates polished on the calibrated chain
+  // (codegen/calibrated_ik.hpp), and the general 6R elimination on the
+  // calibrated chain for the targets that closed form cannot decide.
   static std::optional<ClosedFormIk> derive(const ChainModel& model, std::string* why_not);
+  // The closed form of the model's own structure, never a nominal one: a
+  // calibrated arm's exact method (the general 6R elimination), which `kinegen
+  // check` compares the fast path with.
+  static std::optional<ClosedFormIk> derive_exact(const ChainModel& model, std::string* why_not);
   const IkMethod& method() const;
-  // Every solution; result.method is Analytic, or Numeric with the reason
-  // in result.note when the general elimination loses rank for this target.
+  bool calibrated() const;
+  // Every solution, checked and polished on the model's chain (the polish
+  // kernel, codegen/chain_polish.hpp). result.method is Analytic, or Numeric
+  // with the reason in result.note when the general elimination loses rank
+  // for this target; a calibrated arm's result.note says why the exact method
+  // solved it, when it did.
   IkResult solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const;
 
  private:
   struct Plan;
+  static std::optional<ClosedFormIk> derive_on(const ChainModel& arm, const ChainModel& structure, std::string* why_not);
+  bool candidates(const Eigen::Isometry3d& target, const IkOptions& options,
+                  IkCandidates<6, closed_form::kGeneral6RMaxCandidates>& c, const char** why_not) const;
+  IkResult solve_exactly(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options,
+                         const char* reason, const IkCandidates<6, closed_form::kGeneral6RMaxCandidates>& polished) const;
   std::shared_ptr<const Plan> plan_;
 };
 

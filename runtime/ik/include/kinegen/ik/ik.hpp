@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "kinegen/codegen/analytic_ik.hpp"
+#include "kinegen/codegen/general_6r_ik.hpp"
 #include "kinegen/kinematics/robot.hpp"
 #include "kinegen/kinematics/spherical_wrist.hpp"
 
@@ -63,11 +65,19 @@ class SphericalWristIk {
   // joint axes 4, 5, 6 meeting in one point (find_spherical_wrist). Compiled-in
   // robots have their own generated solver (G::ik, Robot::analytic_ik).
   static std::optional<SphericalWristIk> derive(const ChainModel& model, std::string* why_not);
-  // Every solution (up to 8), polished by Newton steps to the tolerance.
+  // Every solution (up to 8), checked and polished on the model's chain by the
+  // polish kernel (codegen/chain_polish.hpp) to the tolerance; `robot` is that
+  // model's (its solutions' limits and flags come from the model).
   IkResult solve(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options) const;
+  // The candidates alone (joint motions as sine-cosine pairs, unpolished), with
+  // how near the decisions came to changing their number (candidates.margins).
+  void candidates(const Eigen::Isometry3d& target, const IkOptions& options,
+                  IkCandidates<6, closed_form::kGeneral6RMaxCandidates>& out) const;
 
  private:
   std::shared_ptr<const SphericalWrist> data_;
+  std::shared_ptr<const ChainModel> model_;
+  polish::Chain chain_;
 };
 
 // Damped least squares on the robot's Jacobian from several seeds, joint
@@ -135,8 +145,11 @@ IkResult solve_ik(const Robot& robot, const Eigen::Isometry3d& target, const IkO
 int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current,
                     const Eigen::VectorXd& weights = {});
 
-// Newton steps on fk_errors(q, eps) from each solution, so that the arm with
-// errors eps (a calibrated arm) reaches the target to `tolerance` x reach.
+// Every solution of the arm with errors eps (a calibrated arm): solve_ik on it,
+// where its nominal structure's closed form is polished on the calibrated
+// chain and the exact method takes the targets it cannot decide (ClosedFormIk);
+// without a closed form (or with joint terms), Newton steps on fk_errors(q, eps)
+// from each of the `nominal` solutions to 1e-13 of the reach.
 IkResult refine_for_errors(const Robot& robot, const Eigen::VectorXd& eps, const Eigen::Isometry3d& target,
                            const IkResult& nominal, const IkOptions& options);
 

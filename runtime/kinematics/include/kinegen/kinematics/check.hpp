@@ -17,6 +17,12 @@ struct FunctionAgreement {
   double max_abs_unitless = 0; // largest difference of a rotation or angular entry
   int mismatches = 0;          // ik: targets whose solution count differs from the run-time solver's
   int missed = 0;              // ik: targets whose own configuration is not among the solutions
+  // ik of a calibrated arm (its nominal structure's closed form, polished):
+  // targets whose solution count differs from the exact method's (the general
+  // 6R elimination on the calibrated chain), and those it sent to the exact
+  // method itself; -1 and 0 for other arms.
+  int exact_mismatches = -1;
+  int exact_solved = 0;
   std::string note = {};       // ik: why it was not checked (no closed form)
   bool pass = false;
 };

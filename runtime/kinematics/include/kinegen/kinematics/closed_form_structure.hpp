@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "kinegen/codegen/chain_polish.hpp"
 #include "kinegen/codegen/general_6r_ik.hpp"
 #include "kinegen/codegen/parallel_axes_ik.hpp"
 #include "kinegen/core/chain_model.hpp"
@@ -18,6 +19,11 @@ namespace kinegen {
 // The chain of a 6-joint all-revolute model (every axis turned to z), or
 // nothing with the reason.
 std::optional<closed_form::AxisChain> axis_chain(const ChainModel& model, std::string* why_not);
+
+// The chain of a 6-joint model (any joint types) as the polish kernel takes it
+// (every axis turned to z, the fixed transforms between the motions): generated
+// ik() and the run-time solvers check and polish their candidates on it.
+polish::Chain polish_chain(const ChainModel& model);
 
 // Joint axes 2, 3 and 4 parallel (antiparallel ones are turned over), axes 1
 // and 2 not, axis 5 not parallel to them, axes 5 and 6 meeting.

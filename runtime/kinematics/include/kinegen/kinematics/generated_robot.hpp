@@ -78,12 +78,14 @@ class GeneratedRobot final : public Robot {
   }
   IsaLevel batch_level() const override { return kernels_ ? kernels_->level : kOwnLevel; }
   std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,
-                                                     double tolerance) const override {
+                                                     double tolerance, std::string* note = nullptr) const override {
     if constexpr (Generated::kAnalyticIk) {
       const auto found = Generated::ik(to_pose(target), joints(current), tolerance);
+      if (note && found.exact_reason) *note = found.exact_reason;
       if (found.failure) return std::nullopt;  // the run-time solver then says why, and searches numerically
       return std::vector<IkSolution>(found.begin(), found.end());
     } else {
+      (void)note;
       return std::nullopt;
     }
   }

@@ -48,10 +48,12 @@ class Robot {
   // Every solution of fk(q) = target from the robot's generated analytic IK
   // (`current` keeps joints 1 and 4 at singular branches; `tolerance` relative
   // to the reach and in rad), or nothing when it has none: the numeric backend,
-  // or an arm without a closed form (kinegen::numeric_ik then).
+  // or an arm without a closed form (kinegen::numeric_ik then). `note`, when
+  // given, says why a calibrated arm's ik() solved the target by its exact
+  // method (codegen/calibrated_ik.hpp), else it is left empty.
   virtual std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& /*target*/,
-                                                             const Eigen::VectorXd& /*current*/,
-                                                             double /*tolerance*/) const {
+                                                             const Eigen::VectorXd& /*current*/, double /*tolerance*/,
+                                                             std::string* /*note*/ = nullptr) const {
     return std::nullopt;
   }
   // The closed form analytic_ik uses ("spherical wrist", "three parallel axes", "general 6R"), or "".
