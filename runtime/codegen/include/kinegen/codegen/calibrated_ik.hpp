@@ -35,8 +35,10 @@ inline constexpr int kCalibratedSteps = 6, kExactSteps = 12;
 // less than kGapMargin x distance (the calibrated arm may have it), a singular
 // set nearer than kRadiusMargin x sqrt(distance) (its families break into
 // solutions that far from it). Margins measured on simulated calibrations
-// (docs/ik.md), with room.
-inline constexpr double kGapMargin = 2, kRadiusMargin = 0.3;
+// and the real UR10's (docs/ik.md), with room: at 0.3 the real UR10 lost a
+// pair of solutions on 1 of 10 000 targets (joint 5 at 0.0175 rad, where
+// 0.3 x sqrt(distance) was 0.0169).
+inline constexpr double kGapMargin = 2, kRadiusMargin = 0.5;
 
 inline const char* near_decision(const DecisionMargins& m, double distance) {
   if (m.gap < kGapMargin * distance) return "the nominal structure just misses a pair of solutions the calibrated arm may have";
