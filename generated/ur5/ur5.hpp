@@ -1100,6 +1100,18 @@ struct Ur5 {
   // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
   static constexpr std::array<double, kDof> kJointOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // The arm as the polish kernel takes it (codegen/chain_polish.hpp: the fixed
+  // transforms between joint motions about z, [R | t] row by row, prismatic
+  // joints, reach): every candidate is checked, and polished, on it.
+  static constexpr ::kinegen::polish::Chain kIkChain = {
+      {{1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.089159},
+       {1.0, 0.0, 0.0, -0.425, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, -0.39225, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.10915},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.09465},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0823}},
+      0u, 1.192509, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
   // The chain as constant transforms between rotations about z
   // (codegen/axis_chain.hpp, [R | t] row by row), and the structure's constants.
   static const ::kinegen::closed_form::ParallelAxes& ik_structure() {
@@ -1133,8 +1145,9 @@ struct Ur5 {
     const ::Eigen::Isometry3d fk = ::kinegen::to_isometry(target);
     ::kinegen::IkCandidates<kDof, 8> candidates;
     auto add = [&](const ::kinegen::closed_form::Candidate& k) { ::kinegen::closed_form::add_candidate(s.chain, k, false, candidates); };
-    ::kinegen::closed_form::parallel_axes_solve(s, fk, s.chain.angles(::kinegen::closed_form::chain_order(current, false)), add);
-    return ::kinegen::ik_detail::finish<::kinegen::generated::Ur5>(candidates, target, tolerance);
+    ::kinegen::closed_form::parallel_axes_solve(s, fk, s.chain.angles(::kinegen::closed_form::chain_order(current, false)), add,
+                                     &candidates.margins);
+    return ::kinegen::ik_detail::finish<::kinegen::generated::Ur5>(kIkChain, candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

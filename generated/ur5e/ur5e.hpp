@@ -1169,6 +1169,21 @@ struct Ur5e {
   // Joint i's motion (angle or travel) is q[i] + kJointOffsets[i].
   static constexpr std::array<double, kDof> kJointOffsets = {
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // The arm as the polish kernel takes it (codegen/chain_polish.hpp: the fixed
+  // transforms between joint motions about z, [R | t] row by row, prismatic
+  // joints, reach): every candidate is checked, and polished, on it.
+  static constexpr ::kinegen::polish::Chain kIkChain = {
+      {{-1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.1625},
+       {1.0, 0.0, 0.0, 0.0, 0.0, -2.0510342851533115e-10, -1.0, 0.0, 0.0, 1.0,
+      -2.0510342851533115e-10, 0.0},
+       {1.0, 0.0, 0.0, -0.425, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0},
+       {1.0, 0.0, 0.0, -0.3922, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.1333},
+       {1.0, 0.0, 0.0, 0.0, 0.0, -2.0510342851533115e-10, -1.0, -0.0997, 0.0, 1.0,
+      -2.0510342851533115e-10, -2.044881182297852e-11},
+       {1.0, 0.0, 0.0, 0.0, 0.0, -2.0510355098001109e-10, 1.0, 0.0996, 0.0, -1.0,
+      -2.0510355098001109e-10, -2.044881182297852e-11},
+       {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0}},
+      0u, 1.2010339073518728, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
   // The chain as constant transforms between rotations about z
   // (codegen/axis_chain.hpp, [R | t] row by row), and the structure's constants.
   static const ::kinegen::closed_form::ParallelAxes& ik_structure() {
@@ -1205,8 +1220,9 @@ struct Ur5e {
     const ::Eigen::Isometry3d fk = ::kinegen::to_isometry(target);
     ::kinegen::IkCandidates<kDof, 8> candidates;
     auto add = [&](const ::kinegen::closed_form::Candidate& k) { ::kinegen::closed_form::add_candidate(s.chain, k, false, candidates); };
-    ::kinegen::closed_form::parallel_axes_solve(s, fk, s.chain.angles(::kinegen::closed_form::chain_order(current, false)), add);
-    return ::kinegen::ik_detail::finish<::kinegen::generated::Ur5e>(candidates, target, tolerance);
+    ::kinegen::closed_form::parallel_axes_solve(s, fk, s.chain.angles(::kinegen::closed_form::chain_order(current, false)), add,
+                                     &candidates.margins);
+    return ::kinegen::ik_detail::finish<::kinegen::generated::Ur5e>(kIkChain, candidates, target, tolerance);
   }
 
   // The robot file this code was generated from, verbatim.

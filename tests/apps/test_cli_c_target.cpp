@@ -74,7 +74,9 @@ TEST_P(EveryRobotFile, CTargetAgreesWithTheReferenceAndTheCli) {
   ASSERT_TRUE(fs::exists(manifest_file)) << manifest_file;
   const auto manifest = nlohmann::json::parse(read(manifest_file));
   const std::string method = manifest["inverse_kinematics"].value("method", "");
-  const bool c_ik = method == "decoupled" || method == "pieper" || method == "three_parallel_axes";
+  // A calibrated arm's C++ ik() polishes its nominal structure's candidates on the calibrated chain; the C code has no such IK yet.
+  const bool calibrated = manifest["inverse_kinematics"].contains("calibrated");
+  const bool c_ik = !calibrated && (method == "decoupled" || method == "pieper" || method == "three_parallel_axes");
   for (const char* scalar : {"double", "float"}) {
     const Result r = kinegen("check " + file + " --target c --scalar " + scalar + " --samples 300 --json");
     ASSERT_EQ(r.code, 0) << r.out;

@@ -175,6 +175,17 @@ std::string identifier_of(std::string name) {
   return name;
 }
 
+ChainModel without_errors(const ChainModel& model) {
+  ChainModel nominal = model;
+  if (model.errors.size() != error_parameter_count(model.dof())) return nominal;
+  for (int k = 0; k <= model.dof(); ++k) {
+    Eigen::Isometry3d& frame = k == 0 ? nominal.base : nominal.joints[k - 1].after;
+    frame = frame * error_isometry(model.errors.data() + kErrorsPerFrame * k).inverse();
+  }
+  nominal.errors = Eigen::VectorXd();
+  return nominal;
+}
+
 std::string content_hash(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char ch : text) {
