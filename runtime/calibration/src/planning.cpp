@@ -17,12 +17,22 @@ std::vector<Eigen::VectorXd> plan_poses(const ChainModel& model, Measurement kin
     throw std::invalid_argument("--count: " + std::to_string(count) + " poses asked, between 1 and " +
                                 std::to_string(candidates) + " (the candidate set) can be planned");
   }
-  const IdentifiabilityReport report = analyze_identifiability(model, kind);
-  const int p = static_cast<int>(report.kept.size());
-  const int rows = kind == Measurement::Position ? 3 : 6;
   std::mt19937_64 rng(seed);
   std::vector<Eigen::VectorXd> pool;
   for (int k = 0; k < candidates; ++k) pool.push_back(random_configuration(model, rng));
+  return plan_from_pool(model, kind, pool, count, criterion, rng);
+}
+
+std::vector<Eigen::VectorXd> plan_from_pool(const ChainModel& model, Measurement kind, const std::vector<Eigen::VectorXd>& pool,
+                                            int count, ObservabilityIndex criterion, std::mt19937_64& rng) {
+  const int candidates = static_cast<int>(pool.size());
+  if (count < 1 || count > candidates) {
+    throw std::invalid_argument(std::to_string(count) + " poses asked from " + std::to_string(candidates) +
+                                " candidates: between 1 and the candidates can be planned");
+  }
+  const IdentifiabilityReport report = analyze_identifiability(model, kind);
+  const int p = static_cast<int>(report.kept.size());
+  const int rows = kind == Measurement::Position ? 3 : 6;
   const Eigen::MatrixXd A = scaled_identification_matrix(model, report, pool);
   auto block = [&](int k) { return A.middleRows(rows * k, rows); };
   auto score = [&](const Eigen::MatrixXd& M) { return value_of(observability_of_information(M, count), criterion); };
@@ -153,6 +163,28 @@ std::vector<std::vector<Eigen::VectorXd>> plan_point_poses(const ChainModel& mod
     for (int k : chosen[p]) out[p].push_back(candidates[p][k]);
   }
   return out;
+}
+
+}  // namespace kinegen
+
+namespace kinegen {
+
+LoopPlan plan_loop_poses(const LoopView& view, int count, ObservabilityIndex criterion, std::uint64_t seed, int candidates) {
+  if (count < 1 || count > candidates) {
+    throw std::invalid_argument("--count: " + std::to_string(count) + " postures asked, between 1 and " + std::to_string(candidates) +
+                                " (the candidate set) can be planned");
+  }
+  LoopPlan plan;
+  std::mt19937_64 rng(seed);
+  const std::vector<Eigen::VectorXd> pool =
+      draw_seen(view, candidates, rng, kMaxDrawsPerCandidate * static_cast<std::size_t>(candidates), &plan.counts, count);
+  const ChainModel& model = view.loop().chain;
+  plan.configurations = plan_from_pool(model, Measurement::Pose, pool, count, criterion, rng);
+  const IdentifiabilityReport report = analyze_identifiability(model, Measurement::Pose);
+  const std::vector<Eigen::VectorXd> random(pool.begin(), pool.begin() + count);  // the draws are random and seen
+  plan.planned = observability(scaled_identification_matrix(model, report, plan.configurations), count);
+  plan.random = observability(scaled_identification_matrix(model, report, random), count);
+  return plan;
 }
 
 }  // namespace kinegen

@@ -6,8 +6,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <random>
 #include <vector>
 
+#include "kinegen/calibration/loop_views.hpp"
 #include "kinegen/core/chain_model.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/identification/point_identifiability.hpp"
@@ -18,6 +20,12 @@ namespace kinegen {
 // pass. Throws std::invalid_argument when `count` is not between 1 and `candidates`.
 std::vector<Eigen::VectorXd> plan_poses(const ChainModel& model, Measurement kind, int count,
                                         ObservabilityIndex criterion, std::uint64_t seed, int candidates = 1500);
+
+// The same selection from given candidates (configurations of `model`), `rng`
+// for the exchange pass. Throws std::invalid_argument when `count` is not
+// between 1 and the number of candidates.
+std::vector<Eigen::VectorXd> plan_from_pool(const ChainModel& model, Measurement kind, const std::vector<Eigen::VectorXd>& pool,
+                                            int count, ObservabilityIndex criterion, std::mt19937_64& rng);
 
 }  // namespace kinegen
 
@@ -31,5 +39,31 @@ namespace kinegen {
 // is out of reach (fewer than per_point configurations hold it).
 std::vector<std::vector<Eigen::VectorXd>> plan_point_poses(const ChainModel& model, const std::vector<Eigen::Vector3d>& targets,
                                                            int per_point, std::uint64_t seed, int pool = 600);
+
+}  // namespace kinegen
+
+namespace kinegen {
+
+// A loop's plan (plan_loop_poses): the chosen configurations (the loop
+// chain's joints, in its order), what the candidate draws refused, and the
+// observability indices of the plan and of as many random seen postures.
+struct LoopPlan {
+  std::vector<Eigen::VectorXd> configurations;
+  ViewCounts counts;
+  ObservabilityIndices planned, random;
+};
+
+// Target-pose postures for the loop of `view` (a camera on link A sees the
+// target on link B, docs/trees.md): `candidates` random configurations the
+// view accepts (in view, in range, facing, free of self-collision), drawn
+// from at most kMaxDrawsPerCandidate times as many, then `count` of them
+// chosen to maximize `criterion` of the loop chain's pose identification
+// matrix, the two mounts (E_0, E_n) free with the joints' parameters
+// (plan_from_pool). With fewer seen candidates than `candidates` but at least
+// `count`, it chooses among those. Throws std::invalid_argument (the draws'
+// counts by limit) when fewer than `count` are seen, and for a count below 1
+// or above `candidates`.
+inline constexpr std::size_t kMaxDrawsPerCandidate = 100;
+LoopPlan plan_loop_poses(const LoopView& view, int count, ObservabilityIndex criterion, std::uint64_t seed, int candidates = 600);
 
 }  // namespace kinegen
