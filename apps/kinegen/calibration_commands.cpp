@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "helper_commands.hpp"
 #include "loop_commands.hpp"
+#include "plan_commands.hpp"
 #include "point_commands.hpp"
 #include "sensor_frame_commands.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
@@ -48,6 +49,7 @@ struct SimulateOptions {
   Measurement measure = Measurement::Position;
   std::uint64_t seed = 1;
   bool json = false;
+  ViewOptions view;  // --loop: where the camera sees the target
 };
 struct CalibrateOptions {
   RobotArgument robot;
@@ -81,6 +83,8 @@ struct PlanOptions {
   ObservabilityIndex criterion = ObservabilityIndex::O1;
   std::uint64_t seed = 1;
   bool json = false;
+  ViewOptions view;  // --loop: where the camera sees the target
+  const CLI::Option* measure_option = nullptr;
 };
 
 int run_simulate(const SimulateOptions& o) {
@@ -101,13 +105,12 @@ int run_simulate(const SimulateOptions& o) {
     const double t = o.translation_error >= 0 ? o.translation_error : 5e-4 * model.reach();
     truth = draw_errors(model, t, o.rotation_error_deg * M_PI / 180.0, rng);
   }
-  std::vector<Eigen::VectorXd> qs;
-  if (!o.configurations.empty()) {
-    qs = read_configurations(o.configurations, model);
-  } else {
-    if (o.poses < 1) throw UsageError("--poses must be at least 1");
-    for (int k = 0; k < o.poses; ++k) qs.push_back(random_configuration(model, rng));
-  }
+  if (!model.urdf_loop && o.view.given()) throw UsageError("--fov, --range, --facing, --target-normal, --clearance, --joint, --no-view-limits: only with --loop");
+  LoopPostures drawn;  // a loop's: where its camera sees the target
+  if (model.urdf_loop) drawn = loop_simulation_postures(o.robot, o.view, o.configurations, o.poses, rng);
+  std::vector<Eigen::VectorXd> qs = drawn.q;
+  if (!model.urdf_loop && !o.configurations.empty()) qs = read_configurations(o.configurations, model);
+  for (int k = 0; !model.urdf_loop && o.configurations.empty() && k < o.poses; ++k) qs.push_back(random_configuration(model, rng));
   SimulationOptions options;
   options.kind = o.measure;
   options.noise = o.noise;
@@ -131,12 +134,13 @@ int run_simulate(const SimulateOptions& o) {
   if (o.json) {
     std::cout << json{{"robot", model.name}, {"measurements", o.out}, {"poses", m.size()},
                       {"measurement", to_string(m.kind)}, {"noise", o.noise}, {"outliers", o.outliers},
-                      {"units", units_json(model)}, {"truth", o.truth_out}}
+                      {"units", units_json(model)}, {"truth", o.truth_out}, {"view", drawn.view}}
                      .dump(2)
               << "\n";
   } else {
     std::cout << fmt::format("simulated {} {} measurements of {} (noise {} {}) -> {}\n", m.size(),
                              to_string(m.kind), model.name, o.noise, to_string(model.length_unit), o.out);
+    if (!drawn.text.empty()) std::cout << drawn.text << "\n";
   }
   return 0;
 }
@@ -315,9 +319,16 @@ int run_validate(const ValidateOptions& o) {
 }
 
 int run_plan(const PlanOptions& o) {
+  if (o.count < 1) throw UsageError("--count must be at least 1");
+  if (!o.robot.loop.empty()) {
+    if (!o.points.empty() || (o.measure_option->count() && o.measure != Measurement::Pose)) {
+      throw UsageError("plan-poses --loop: postures for target poses (no --point, --measure position)");
+    }
+    return plan_through_loop(o.robot, o.view, o.count, o.criterion, o.seed, o.out, o.json);
+  }
+  if (o.view.given()) throw UsageError("--fov, --range, --facing, --target-normal, --clearance, --joint: only with --loop");
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
-  if (o.count < 1) throw UsageError("--count must be at least 1");
   if (!o.points.empty()) return plan_fixed_point_poses(*robot, o.points, o.count, o.seed, o.out, o.json);
   const Measurement kind = o.measure;
   check_writable({o.out});
@@ -329,22 +340,15 @@ int run_plan(const PlanOptions& o) {
   for (int k = 0; k < o.count; ++k) random.push_back(random_configuration(model, rng));
   const auto op = observability(scaled_identification_matrix(model, report, plan), o.count);
   const auto orand = observability(scaled_identification_matrix(model, report, random), o.count);
-  auto index_json = [](const ObservabilityIndices& o) {
-    return json{{"O1", o.o1}, {"O2", o.o2}, {"O3", o.o3}, {"O4", o.o4}, {"O5", o.o5}};
-  };
   if (o.json) {
     std::cout << json{{"robot", model.name}, {"poses", o.count}, {"criterion", to_string(o.criterion)}, {"out", o.out},
-                      {"planned", index_json(op)}, {"random", index_json(orand)}}
+                      {"planned", observability_json(op)}, {"random", observability_json(orand)}}
                      .dump(2)
               << "\n";
   } else {
     std::cout << fmt::format("{}: {} poses maximizing {} for {} measurements -> {}\n", model.name, o.count, to_string(o.criterion),
                              to_string(kind), o.out);
-    std::cout << fmt::format("  {:<8} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "", "O1", "O2", "O3", "O4", "O5");
-    std::cout << fmt::format("  {:<8} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g}\n", "planned", op.o1, op.o2,
-                             op.o3, op.o4, op.o5);
-    std::cout << fmt::format("  {:<8} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g}\n", "random", orand.o1,
-                             orand.o2, orand.o3, orand.o4, orand.o5);
+    std::cout << observability_table(op, orand);
   }
   return 0;
 }
@@ -382,6 +386,7 @@ void add_simulate(CLI::App& app, Command& command) {
   truth->require_option(0, 1);
   as_output(cmd->add_option("--out", o->out, "Measurement CSV"))->required();
   cmd->add_flag("--json", o->json, "Print one JSON object");
+  add_view_options(cmd, o->view, true);
   on_run(cmd, command, o, run_simulate);
 }
 
@@ -458,13 +463,14 @@ void add_validate_and_plan(CLI::App& app, Command& command) {
   plan->add_option("--count", p->count, "Number of poses (per point with --point)");
   plan->add_option("--point", p->points, "Fixed-point contacts: NAME,X,Y,Z of a point the tool will be held at (length unit); "
                                          "repeatable; writes a contacts file for calibrate --points");
-  plan->add_option("--measure", p->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
+  p->measure_option = plan->add_option("--measure", p->measure, "position or pose (a loop's: pose)")->transform(CLI::CheckedTransformer(kMeasures));
   const std::map<std::string, ObservabilityIndex> criteria = {
       {"O1", ObservabilityIndex::O1}, {"O3", ObservabilityIndex::O3}, {"O5", ObservabilityIndex::O5}};
   plan->add_option("--criterion", p->criterion, "O1, O3 or O5")->transform(CLI::CheckedTransformer(criteria));
   plan->add_option("--seed", p->seed, "Random seed");
   as_output(plan->add_option("--out", p->out, "Configuration CSV"))->required();
   plan->add_flag("--json", p->json, "Print one JSON object");
+  add_view_options(plan, p->view, false);
   on_run(plan, command, p, run_plan);
 }
 

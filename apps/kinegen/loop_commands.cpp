@@ -28,8 +28,15 @@ LoopData read_loop_data(const RobotArgument& robot, const LoopInputs& in) {
   const auto [a, b] = loop_links(robot);
   LoopData d{load_urdf_tree(robot.file), {}, {}};
   d.loop = tree_chain(d.tree, a, b);
+  d.poses = read_target_poses(in.target_poses, d.tree, d.loop, joint_values(in.joints));
+  return d;
+}
+
+}  // namespace
+
+std::map<std::string, double> joint_values(const std::vector<std::string>& options) {
   std::map<std::string, double> held;
-  for (const std::string& text : in.joints) {
+  for (const std::string& text : options) {
     try {
       const auto [name, value] = parse_joint_value(text);
       if (!held.emplace(name, value).second) throw UsageError("--joint " + name + ": given twice");
@@ -37,11 +44,8 @@ LoopData read_loop_data(const RobotArgument& robot, const LoopInputs& in) {
       throw UsageError(e.what());
     }
   }
-  d.poses = read_target_poses(in.target_poses, d.tree, d.loop, held);
-  return d;
+  return held;
 }
-
-}  // namespace
 
 int calibrate_through_loop(const RobotArgument& robot, const LoopInputs& in, const std::string& out, bool as_json) {
   const LoopData d = read_loop_data(robot, in);

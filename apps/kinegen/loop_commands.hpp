@@ -2,6 +2,7 @@
 // validate ROBOT.urdf --loop A:B --target-poses FILE [--joint NAME=VALUE]...
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ struct LoopInputs {
   Prior prior = Prior::Relevance;
   PoseWeights pose_weights = PoseWeights::Estimated;
 };
+
+// --joint NAME=VALUE options as a map (UsageError for a bad one or a name given twice).
+std::map<std::string, double> joint_values(const std::vector<std::string>& options);
 
 // Identifies the loop's errors; writes the calibrated URDF of the whole tree
 // to `out` (nothing is written when anything is refused).

@@ -18,6 +18,7 @@ namespace fs = std::filesystem;
 
 const std::string kTree = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/mobile_manipulator.urdf";
 const std::string kLoop = " --loop camera_optical_frame:right_board";
+const std::string kBoardFace = " --target-normal 0,0,-1";  // the board's seen face, for the camera's view limits
 
 test_support::ProcessResult kinegen(const std::string& args) {
   return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + " 2>&1");
@@ -39,7 +40,7 @@ std::vector<std::string> lines_of(const fs::path& path) {
 
 TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   const fs::path dir = temp_dir("head");
-  const std::string noise = " --measure pose --noise 0.0005 --rotation-noise 0.1";
+  const std::string noise = kBoardFace + " --measure pose --noise 0.0005 --rotation-noise 0.1";
   const auto truth = kinegen("simulate " + kTree + kLoop + noise + " --poses 40 --translation-error 0.001 --rotation-error 0.25 "
                              "--seed 3 --truth-out " + (dir / "true.urdf").string() + " --out " + (dir / "fit.csv").string());
   ASSERT_EQ(truth.code, 0) << truth.out;
@@ -72,7 +73,7 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   ASSERT_EQ(calibrated.size(), source.size() + 3);  // the comment, the <kinegen/> element, <kinegen_loop .../>
   int origins = 0;
   for (std::size_t a = 0, b = 0; a < source.size(); ++a, ++b) {
-    while (calibrated[b].find("kinegen") != std::string::npos) ++b;
+    while (calibrated[b] != source[a] && calibrated[b].find("kinegen") != std::string::npos) ++b;  // the lines kinegen added
     if (source[a] != calibrated[b]) {
       EXPECT_NE(source[a].find("<origin"), std::string::npos) << source[a] << "\n" << calibrated[b];
       ++origins;
@@ -80,7 +81,7 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   }
   EXPECT_EQ(origins, 10);  // the camera's mount, head_2_joint, the turn (into right_arm_1_joint), 6 arm joints, the board's mount
   // Other branches read the calibrated file too: the arm from the torso moves, the lift's joint and the odometry do not.
-  const std::string q = " --q 0.1,0.3,-0.4,0.5,0.6,0.2,-0.3,0.4 --json";
+  const std::string q = " --q 0.1,0.3,-0.4,0.5,0.6,0.2,-0.3 --json";
   const auto arm_nominal = kinegen("fk " + kTree + " --base torso_lift_link --tip right_arm_7_link" + q);
   const auto arm_calibrated = kinegen("fk " + (dir / "cal.urdf").string() + " --base torso_lift_link --tip right_arm_7_link" + q);
   ASSERT_EQ(arm_calibrated.code, 0) << arm_calibrated.out;
@@ -89,6 +90,56 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   const auto lift_calibrated = kinegen("fk " + (dir / "cal.urdf").string() + " --base base_link --tip torso_lift_link --q 0.2 --json");
   ASSERT_EQ(lift_calibrated.code, 0) << lift_calibrated.out;
   EXPECT_EQ(lift_nominal.out, lift_calibrated.out);
+}
+
+// plan-poses --loop writes postures by URDF joint names that simulate --loop
+// --configurations reads; they calibrate the loop within twice the noise on
+// held-out poses the camera sees.
+TEST(CliLoop, PlannedPosturesAreSeenAndCalibrateTheLoop) {
+  const fs::path dir = temp_dir("plan");
+  const auto plan = kinegen("plan-poses " + kTree + kLoop + kBoardFace + " --count 40 --seed 2 --json --out " + (dir / "plan.csv").string());
+  ASSERT_EQ(plan.code, 0) << plan.out;
+  const auto p = nlohmann::json::parse(plan.out);
+  EXPECT_EQ(p["poses"], 40);
+  EXPECT_GE(p["candidates"]["seen"].get<int>(), 40);
+  EXPECT_GT(p["planned"]["O1"].get<double>(), p["random"]["O1"].get<double>());
+  EXPECT_EQ(p["rest"]["torso_lift_joint"], 0.0);
+  const auto rows = lines_of(dir / "plan.csv");
+  ASSERT_EQ(rows.size(), 41u);
+  EXPECT_EQ(rows[0].rfind("head_2_joint,head_1_joint,right_arm_1_joint,", 0), 0u) << rows[0];
+  const std::string noise = kBoardFace + " --measure pose --noise 0.0005 --rotation-noise 0.1";
+  const auto fit = kinegen("simulate " + kTree + kLoop + noise + " --configurations " + (dir / "plan.csv").string() +
+                           " --translation-error 0.001 --rotation-error 0.25 --seed 3 --json --truth-out " + (dir / "true.urdf").string() +
+                           " --out " + (dir / "fit.csv").string());
+  ASSERT_EQ(fit.code, 0) << fit.out;
+  const auto f = nlohmann::json::parse(fit.out);
+  EXPECT_EQ(f["poses"], 40);
+  EXPECT_EQ(f["view"]["outside_view_limits"], 0);  // the plan's postures are all seen
+  const auto held = kinegen("simulate " + kTree + kLoop + noise + " --poses 200 --seed 4 --json --truth-in " + (dir / "true.urdf").string() +
+                            " --out " + (dir / "held.csv").string());
+  ASSERT_EQ(held.code, 0) << held.out;
+  EXPECT_EQ(nlohmann::json::parse(held.out)["view"]["seen"], 200);
+  const auto cal = kinegen("calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " + (dir / "cal.urdf").string());
+  ASSERT_EQ(cal.code, 0) << cal.out;
+  const auto v = kinegen("validate " + kTree + " --calibration " + (dir / "cal.urdf").string() + kLoop + " --target-poses " +
+                         (dir / "held.csv").string() + " --json");
+  ASSERT_EQ(v.code, 0) << v.out;
+  const auto h = nlohmann::json::parse(v.out.substr(v.out.find('{')));
+  EXPECT_LT(h["calibrated"]["position_rms"].get<double>(), 2 * 0.5e-3 * std::sqrt(3.0));  // measured 0.97 mm
+  EXPECT_LT(h["calibrated"]["rotation_rms"].get<double>(), 2 * 0.1 * M_PI / 180 * std::sqrt(3.0));  // 3.0 mrad
+  EXPECT_LT(3 * h["calibrated"]["position_rms"].get<double>(), h["registration"]["position_rms"].get<double>());
+  // Postures from anywhere inside the joint limits: most of them the camera could not see.
+  const auto anywhere = kinegen("simulate " + kTree + kLoop + " --measure pose --noise 0.0005 --poses 50 --no-view-limits --json --out " + (dir / "any.csv").string());
+  ASSERT_EQ(anywhere.code, 0) << anywhere.out;
+  EXPECT_TRUE(nlohmann::json::parse(anywhere.out)["view"].is_null());
+  // The planned postures against a narrower view: simulated all the same, the ones it refuses counted.
+  const auto recheck = kinegen("simulate " + kTree + kLoop + noise + " --configurations " + (dir / "plan.csv").string() +
+                               " --fov 10 --json --out " + (dir / "x.csv").string());
+  ASSERT_EQ(recheck.code, 0) << recheck.out;
+  EXPECT_NE(recheck.out.find("warning: "), std::string::npos) << recheck.out;
+  const auto r = nlohmann::json::parse(recheck.out.substr(recheck.out.find('{')));
+  EXPECT_GT(r["view"]["outside_view_limits"].get<int>(), 0);
+  EXPECT_EQ(r["poses"], 40);
 }
 
 TEST(CliLoop, ModelNamesWhatTheLoopCannotSee) {

@@ -116,6 +116,59 @@ void write_target_poses(const std::string& path, const ChainModel& loop, const M
   write_file_atomically(path, text.str());
 }
 
+void write_tree_postures(const std::string& path, const TreeModel& tree, const TreeChain& loop,
+                         const std::vector<Eigen::VectorXd>& postures) {
+  std::vector<int> order = loop.joints;
+  for (std::size_t t = 0; t < tree.joints.size(); ++t) {
+    if (tree.joints[t].moves() && std::find(order.begin(), order.end(), static_cast<int>(t)) == order.end()) order.push_back(static_cast<int>(t));
+  }
+  std::ostringstream text;
+  for (std::size_t c = 0; c < order.size(); ++c) text << (c ? "," : "") << tree.joints[order[c]].name;
+  text << "\n";
+  for (const Eigen::VectorXd& posture : postures) {
+    for (std::size_t c = 0; c < order.size(); ++c) text << (c ? "," : "") << number_text(posture[order[c]]);
+    text << "\n";
+  }
+  write_file_atomically(path, text.str());
+}
+
+std::vector<Eigen::VectorXd> read_tree_postures(const std::string& path, const TreeModel& tree, const TreeChain& loop,
+                                                const Eigen::VectorXd& rest) {
+  csv::Reader in(path, {}, limits::kMaxConfigurationRows);
+  const std::vector<std::string>& header = in.header();
+  std::vector<int> joint_of;  // the tree joint of each column
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    const int t = tree.joint(header[c]);
+    if (t < 0 || !tree.joints[t].moves()) {
+      in.fail(c, "'" + header[c] + "' is not a moving joint of " + tree.robot_name + " (the header names the joints of each posture)");
+    }
+    if (std::find(joint_of.begin(), joint_of.end(), t) != joint_of.end()) in.fail(c, "joint '" + header[c] + "' has a second column");
+    joint_of.push_back(t);
+  }
+  for (int t : loop.joints) {
+    if (std::find(joint_of.begin(), joint_of.end(), t) == joint_of.end()) {
+      in.fail_header("joint '" + tree.joints[t].name + "' moves the loop " + tree.links[loop.a].name + " -> " + tree.links[loop.b].name +
+                     " and has no column");
+    }
+  }
+  std::vector<Eigen::VectorXd> postures;
+  while (in.next()) {
+    Eigen::VectorXd posture = rest;
+    for (std::size_t c = 0; c < joint_of.size(); ++c) {
+      const bool revolute = tree.joints[joint_of[c]].kind == TreeJointKind::Revolute;
+      posture[joint_of[c]] = in.number(c, revolute ? limits::kMaxAngle : limits::kMaxLengthMetres, revolute ? "rad" : "m");
+    }
+    postures.push_back(posture);
+  }
+  return postures;
+}
+
+Eigen::VectorXd loop_values(const TreeChain& loop, const Eigen::VectorXd& posture) {
+  Eigen::VectorXd q(static_cast<int>(loop.joints.size()));
+  for (std::size_t k = 0; k < loop.joints.size(); ++k) q[static_cast<int>(k)] = posture[loop.joints[k]];
+  return q;
+}
+
 std::pair<std::string, double> parse_joint_value(const std::string& text) {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--joint '" + text + "': expected NAME=VALUE (radians, or metres for a prismatic joint)");

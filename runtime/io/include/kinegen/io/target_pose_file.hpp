@@ -33,6 +33,25 @@ Measurements read_target_poses(const std::string& path, const TreeModel& tree, c
 // The same format (the loop chain's joints, then the pose).
 void write_target_poses(const std::string& path, const ChainModel& loop, const Measurements& m);
 
+// Postures of a tree for a loop (plan-poses --loop writes them, simulate
+// --loop --configurations reads them; docs/trees.md): a CSV whose header
+// names moving joints of the tree, one row of their values per posture
+// (radians; metres for a prismatic joint). Written with the loop chain's
+// joints first, in its order (the target-pose file's), then every other
+// moving joint of the tree, in the tree's order, at the value the posture
+// gives it. `postures` hold one value per tree joint.
+void write_tree_postures(const std::string& path, const TreeModel& tree, const TreeChain& loop,
+                         const std::vector<Eigen::VectorXd>& postures);
+// Each row as the tree's values: the file's columns, `rest` (one value per
+// tree joint) for the joints it has no column for. Throws
+// MeasurementFileError (file, line, column) for a name that is not a moving
+// joint of the tree, a column given twice, a joint of the loop's way
+// without a column, a cell that is not a finite number, no rows.
+std::vector<Eigen::VectorXd> read_tree_postures(const std::string& path, const TreeModel& tree, const TreeChain& loop,
+                                                const Eigen::VectorXd& rest);
+// The loop chain's joint values (its order) in a posture of the tree.
+Eigen::VectorXd loop_values(const TreeChain& loop, const Eigen::VectorXd& posture);
+
 // "NAME=VALUE" (--joint): throws std::invalid_argument naming what is wrong.
 std::pair<std::string, double> parse_joint_value(const std::string& text);
 

@@ -1,0 +1,200 @@
+// Postures for a loop of a tree: plan-poses --loop and simulate --loop's draws.
+#include "plan_commands.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "arguments.hpp"
+#include "loop_commands.hpp"
+#include "kinegen/calibration/planning.hpp"
+#include "kinegen/core/atomic_file.hpp"
+#include "kinegen/io/target_pose_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
+
+namespace kinegen::cli {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+// Each option on its own against the library's checks, so that a message names the option.
+ViewLimits view_limits(const ViewOptions& o) {
+  ViewLimits v;
+  auto check = [&](const char* option) {
+    if (const std::string p = v.problem(); !p.empty()) throw UsageError(std::string(option) + ": " + p);
+  };
+  if (!o.fov.empty()) {
+    const std::vector<double> fov = parse_numbers(o.fov, -1, "--fov");
+    if (fov.size() != 1 && fov.size() != 2) throw UsageError("--fov '" + o.fov + "': expected DEG (a cone) or H,V (degrees)");
+    v.cone = fov.size() == 1;
+    v.horizontal = fov[0] * kDeg;
+    if (!v.cone) v.vertical = fov[1] * kDeg;
+    check("--fov");
+  }
+  if (!o.range.empty()) {
+    const std::vector<double> range = parse_numbers(o.range, 2, "--range");
+    v.near = range[0], v.far = range[1];
+    check("--range");
+  }
+  if (o.facing_deg) v.facing = *o.facing_deg * kDeg, check("--facing");
+  if (!o.normal.empty()) {
+    const std::vector<double> n = parse_numbers(o.normal, 3, "--target-normal");
+    v.normal = Eigen::Vector3d(n[0], n[1], n[2]);
+    check("--target-normal");
+  }
+  if (o.clearance) v.clearance = *o.clearance, check("--clearance");
+  return v;
+}
+
+// The loop, the view limits and the rest of the tree (UsageError / invalid_argument: exit 2).
+struct LoopSetup {
+  TreeModel tree;
+  TreeChain loop;
+  std::unique_ptr<LoopView> view;
+};
+
+std::unique_ptr<LoopSetup> setup_loop(const RobotArgument& robot, const ViewOptions& o) {
+  const auto [a, b] = loop_links(robot);
+  auto s = std::make_unique<LoopSetup>();
+  s->tree = load_urdf_tree(robot.file);
+  s->loop = tree_chain(s->tree, a, b);
+  const std::map<std::string, double> held = joint_values(o.joints);
+  for (const auto& [name, value] : held) {
+    const int t = s->tree.joint(name);
+    if (t >= 0 && std::find(s->loop.joints.begin(), s->loop.joints.end(), t) != s->loop.joints.end()) {
+      throw UsageError("--joint " + name + ": a joint of the loop's way (the postures choose its values); --joint holds the joints off it");
+    }
+  }
+  ViewLimits limits = view_limits(o);
+  if (o.none) limits.clearance = 0;
+  s->view = std::make_unique<LoopView>(s->tree, s->loop, limits, rest_posture(s->tree, held));
+  return s;
+}
+
+json counts_json(const ViewCounts& c) {
+  return {{"drawn", c.drawn}, {"seen", c.seen},
+          {"refused", {{"out_of_reach", c.unreached}, {"out_of_view", c.out_of_view}, {"out_of_range", c.out_of_range},
+                       {"not_facing", c.not_facing}, {"collision", c.collision}}}};
+}
+
+json limits_json(const LoopView& view) {
+  const ViewLimits& v = view.limits();
+  json fov = v.cone ? json{{"cone_deg", v.horizontal / kDeg}} : json{{"horizontal_deg", v.horizontal / kDeg}, {"vertical_deg", v.vertical / kDeg}};
+  return {{"fov", fov}, {"range", {v.near, v.far}}, {"facing_deg", v.facing / kDeg},
+          {"target_normal", {v.normal.x(), v.normal.y(), v.normal.z()}}, {"clearance", v.clearance},
+          {"collision_pairs", {{"tested", view.collision().tested_pairs()}, {"touching_by_construction", view.collision().untested_pairs()}}}};
+}
+
+// The joints off the loop's way and their values at rest.
+json rest_json(const LoopView& view) {
+  json rest = json::object();
+  const TreeModel& tree = view.tree();
+  for (std::size_t t = 0; t < tree.joints.size(); ++t) {
+    const auto& way = view.loop().joints;
+    if (tree.joints[t].moves() && std::find(way.begin(), way.end(), static_cast<int>(t)) == way.end()) {
+      rest[tree.joints[t].name] = view.rest()[static_cast<int>(t)];
+    }
+  }
+  return rest;
+}
+
+}  // namespace
+
+bool ViewOptions::given() const {
+  return !fov.empty() || !range.empty() || !normal.empty() || facing_deg || clearance || !joints.empty() || none;
+}
+
+void add_view_options(CLI::App* command, ViewOptions& view, bool simulate) {
+  command->add_option("--fov", view.fov, "With --loop: the camera's full angle of view, degrees: H,V (horizontal by vertical) or "
+                                         "one angle (a cone); default 60,45. The camera's frame is link A's, z forward");
+  command->add_option("--range", view.range, "With --loop: NEAR,FAR, the target's depth in focus (m); default 0.3,1.5");
+  command->add_option("--facing", view.facing_deg, "With --loop: the largest angle between the target's normal and its line of "
+                                                   "sight to the camera, degrees; default 60");
+  command->add_option("--target-normal", view.normal, "With --loop: X,Y,Z, the normal of the target's seen face in link B's "
+                                                      "frame, pointing out of it to the camera; default 0,0,1, 0,0,-1 "
+                                                      "for an OpenCV board (z into the board)");
+  command->add_option("--clearance", view.clearance, "With --loop: the self-collision test: the smallest distance between two "
+                                                     "links' bones (their frames and child joints' frames), m; default 0.1, 0: no test");
+  command->add_option("--joint", view.joints, "With --loop: NAME=VALUE, a joint off the loop's way at this value (radians, m for "
+                                              "a prismatic joint) for the collision test; default 0, or mid-range; repeatable");
+  if (simulate) {
+    command->add_flag("--no-view-limits", view.none, "With --loop: random postures anywhere inside the joint limits (the "
+                                                     "loop's pose measured by another instrument than a camera on link A)");
+  }
+}
+
+int plan_through_loop(const RobotArgument& robot, const ViewOptions& o, int count, ObservabilityIndex criterion, std::uint64_t seed,
+                      const std::string& out, bool as_json) {
+  if (o.none) throw UsageError("--no-view-limits: only with simulate");
+  const auto s = setup_loop(robot, o);
+  check_writable({out});
+  const LoopPlan plan = plan_loop_poses(*s->view, count, criterion, seed);
+  std::vector<Eigen::VectorXd> postures;
+  for (const Eigen::VectorXd& q : plan.configurations) postures.push_back(s->view->posture(q));
+  write_tree_postures(out, s->tree, s->loop, postures);
+  const std::string way = describe_way(s->tree, s->loop);
+  if (as_json) {
+    std::cout << json{{"robot", s->tree.robot_name}, {"units", {{"length", "m"}, {"angle", "rad"}}},
+                      {"loop", {{"a", s->loop.chain.urdf_base}, {"b", s->loop.chain.urdf_tip}, {"way", way}}},
+                      {"poses", count}, {"criterion", to_string(criterion)}, {"out", out}, {"view", limits_json(*s->view)},
+                      {"rest", rest_json(*s->view)}, {"candidates", counts_json(plan.counts)},
+                      {"planned", observability_json(plan.planned)}, {"random", observability_json(plan.random)}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+  std::cout << fmt::format("{}: {} postures of the loop {} maximizing {} for target poses -> {}\n", s->tree.robot_name, count, way,
+                           to_string(criterion), out);
+  std::cout << "  candidates: " << plan.counts.summary() << "\n";
+  std::string rest;
+  const json off_way = rest_json(*s->view);
+  for (const auto& [name, value] : off_way.items()) rest += fmt::format("{}{}={:g}", rest.empty() ? "" : ", ", name, value.get<double>());
+  if (!rest.empty()) std::cout << "  joints off the way (collision test; written after the loop's): " << rest << "\n";
+  std::cout << "  observability against " << count << " random seen postures:\n" << observability_table(plan.planned, plan.random);
+  return 0;
+}
+
+LoopPostures loop_simulation_postures(const RobotArgument& robot, const ViewOptions& o, const std::string& configurations, int count,
+                                      std::mt19937_64& rng) {
+  const auto s = setup_loop(robot, o);
+  LoopPostures out;
+  if (!configurations.empty()) {
+    if (o.none) throw UsageError("--no-view-limits: only without --configurations");
+    std::size_t refused = 0;
+    for (const Eigen::VectorXd& posture : read_tree_postures(configurations, s->tree, s->loop, s->view->rest())) {
+      out.q.push_back(loop_values(s->loop, posture));
+      refused += s->view->check(out.q.back()) != ViewRefusal::None;
+    }
+    out.view = {{"configurations", out.q.size()}, {"outside_view_limits", refused}};
+    if (refused) std::cerr << fmt::format("warning: {} of the {} configurations are outside the view limits (simulated all the same)\n", refused, out.q.size());
+    return out;
+  }
+  if (o.none) {
+    for (int k = 0; k < count; ++k) out.q.push_back(random_configuration(s->loop.chain, rng));
+    out.view = nullptr;
+    return out;
+  }
+  ViewCounts counts;
+  out.q = draw_seen(*s->view, count, rng, kMaxDrawsPerCandidate * static_cast<std::size_t>(count), &counts);
+  out.view = counts_json(counts);
+  out.text = "view limits: " + counts.summary();
+  return out;
+}
+
+json observability_json(const ObservabilityIndices& o) {
+  return json{{"O1", o.o1}, {"O2", o.o2}, {"O3", o.o3}, {"O4", o.o4}, {"O5", o.o5}};
+}
+
+std::string observability_table(const ObservabilityIndices& planned, const ObservabilityIndices& random) {
+  std::string text = fmt::format("  {:<8} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "", "O1", "O2", "O3", "O4", "O5");
+  for (const auto& [name, o] : {std::pair{"planned", planned}, std::pair{"random", random}}) {
+    text += fmt::format("  {:<8} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g}\n", name, o.o1, o.o2, o.o3, o.o4, o.o5);
+  }
+  return text;
+}
+
+}  // namespace kinegen::cli
