@@ -10,3 +10,8 @@ target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots 
 
 # The start-up benchmark's baseline (bench/cli_startup.sh).
 add_executable(kinegen_minimal_main minimal_main.cpp)
+
+# A loop of a tree on a 12-joint path: planning and calibration (bench_loop.cpp).
+add_executable(kinegen_bench_loop bench_loop.cpp)
+target_link_libraries(kinegen_bench_loop PRIVATE benchmark::benchmark kinegen_calibration)
+target_compile_definitions(kinegen_bench_loop PRIVATE KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
