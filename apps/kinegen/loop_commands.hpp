@@ -2,6 +2,7 @@
 // validate ROBOT.urdf --loop A:B --target-poses FILE [--joint NAME=VALUE]...
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 

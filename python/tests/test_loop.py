@@ -15,7 +15,7 @@ CLI = os.environ.get("KINEGEN_CLI", "")
 TREE = str(SOURCE / "tests/robots/trees/mobile_manipulator.urdf")
 A, B = "camera_optical_frame", "right_board"
 LOOP = ["--loop", f"{A}:{B}"]
-NOISE = ["--measure", "pose", "--noise", "0.0005", "--rotation-noise", "0.1"]
+NOISE = ["--target-normal", "0,0,-1", "--measure", "pose", "--noise", "0.0005", "--rotation-noise", "0.1"]
 
 
 @pytest.fixture(scope="module")
