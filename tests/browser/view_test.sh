@@ -55,7 +55,7 @@ node "$here/check_view.mjs" "$out/hostile/index.html" --fk "$k fk $files/hostile
 # the page's calibrated loop is the calibrated URDF read along the loop.
 tree="$source_dir/tests/robots/trees/mobile_manipulator.urdf"
 loop=(--loop camera_optical_frame:right_board)
-"$k" simulate "$tree" "${loop[@]}" --measure pose --noise 0.0005 --rotation-noise 0.1 --poses 30 --seed 5 \
+"$k" simulate "$tree" "${loop[@]}" --target-normal 0,0,-1 --measure pose --noise 0.0005 --rotation-noise 0.1 --poses 30 --seed 5 \
   --out "$out/loop_fit.csv" > /dev/null
 "$k" calibrate "$tree" "${loop[@]}" --target-poses "$out/loop_fit.csv" --out "$out/loop.urdf" --report "$out/loop" > "$out/loop.log"
 node "$here/check_view.mjs" "$out/loop/view.html" --fk "$k fk $out/loop.urdf ${loop[*]}" --arms nominal,calibrated \
