@@ -42,6 +42,10 @@ if [ $# -eq 0 ]; then
   # clang at -O1 keeps some inline templates of the AVX2 file out of line, as
   # weak symbols that only that file's Batch<4> types instantiate.
   slow+='|BatchKernels\.IsaFilesDefineNoSharedSymbols'
+  # The read-back of calibrations with joint terms on the 8-joint mobile arm and with every or automatic terms
+  # (about 490 sanitized CPU-s): the same read-back code runs sanitized in its cheaper cases (the YAML arm's
+  # compliance, the URDF arm without terms, a file that does not reproduce its fit).
+  slow+='|CalibratedReadBack\.ReproducesTheReportedFit/(mobile_arm_(compliance|harmonics|all|auto)|mdh_prismatic_(all|auto))'
   set -- -L unit -E "$slow"
 fi
 # LeakSanitizer's stop-the-world tracer sometimes crashes at exit in a process
