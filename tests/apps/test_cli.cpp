@@ -19,16 +19,9 @@ namespace fs = std::filesystem;
 
 using Result = test_support::ProcessResult;
 
-Result kinegen(const std::string& args, bool merge_stderr = true) {
-  return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null"));
-}
+using test_support::kinegen;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("kinegen_cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test_support::temp_dir;
 
 void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 

@@ -27,12 +27,7 @@ using Result = test_support::ProcessResult;
 Result run(const std::string& command) { return test_support::run_process(command + " 2>&1"); }
 Result kinegen(const std::string& args) { return run(std::string(KINEGEN_CLI) + " " + args); }
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("kinegen_c_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test_support::temp_dir;
 
 std::string read(const fs::path& path) {
   std::ifstream in(path);

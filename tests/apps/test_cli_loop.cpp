@@ -20,16 +20,9 @@ const std::string kTree = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees
 const std::string kLoop = " --loop camera_optical_frame:right_board";
 const std::string kBoardFace = " --target-normal 0,0,-1";  // the board's seen face, for the camera's view limits
 
-test_support::ProcessResult kinegen(const std::string& args) {
-  return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + " 2>&1");
-}
+using test_support::kinegen;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("kinegen_loop_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test_support::temp_dir;
 
 std::vector<std::string> lines_of(const fs::path& path) {
   std::ifstream in(path);

@@ -20,12 +20,7 @@ test_support::ProcessResult kinegen(const std::string& args, const char* streams
   return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + streams);
 }
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("kinegen_noise_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test_support::temp_dir;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;

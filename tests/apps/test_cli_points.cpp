@@ -17,16 +17,9 @@ namespace fs = std::filesystem;
 
 const fs::path kMukca = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/mukca_sockets";
 
-test_support::ProcessResult kinegen(const std::string& args) {
-  return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + " 2>&1");
-}
+using test_support::kinegen;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("kinegen_points_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test_support::temp_dir;
 
 // A placement's hole_0.csv and hole_1.csv as one contacts file, points <tag>0 and <tag>1.
 void write_contacts(const fs::path& placement, const std::string& tag, const fs::path& out) {

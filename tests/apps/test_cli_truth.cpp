@@ -16,16 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-test_support::ProcessResult kinegen(const std::string& args, bool merge_stderr = true) {
-  return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null"));
-}
+using test_support::kinegen;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("kinegen_truth_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test_support::temp_dir;
 
 // calibrate ROBOT --terms TERMS --out OUT, then validate on the same rows: the
 // RMS validate reads back against the one calibrate reported.

@@ -4,8 +4,11 @@
 
 #include <sys/wait.h>
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace test_support {
@@ -26,5 +29,22 @@ inline ProcessResult run_process(const std::string& command) {
   result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
+
+// An empty directory of its own for a test: TempDir()/kinegen_<suite>_<name>, made afresh.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / ("kinegen_" + std::string(test ? test->test_suite_name() : "test") + "_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+#ifdef KINEGEN_CLI
+// `kinegen ARGS` as a user types it, with its standard error in the output (or dropped).
+inline ProcessResult kinegen(const std::string& args, bool merge_stderr = true) {
+  return run_process(std::string(KINEGEN_CLI) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null"));
+}
+#endif
 
 }  // namespace test_support

@@ -1,12 +1,11 @@
 #include "relevance.hpp"
 
-#include "term_selection.hpp"
-
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
 #include "kinegen/kinematics/joint_terms.hpp"
+#include "term_selection.hpp"
 
 namespace kinegen::calibration_detail {
 
