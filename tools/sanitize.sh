@@ -46,6 +46,10 @@ if [ $# -eq 0 ]; then
   # (about 490 sanitized CPU-s): the same read-back code runs sanitized in its cheaper cases (the YAML arm's
   # compliance, the URDF arm without terms, a file that does not reproduce its fit).
   slow+='|CalibratedReadBack\.ReproducesTheReportedFit/(mobile_arm_(compliance|harmonics|all|auto)|mdh_prismatic_(all|auto))'
+  # More real-data campaigns (the Pandas' sockets, the real UR10's calibrated IK: the simulated UR5 and TA-40
+  # cases run the same IK code), the joint-term robot's large-term IK (its four other tests stay) and the two-hand
+  # tree solve (the three-link markers case runs the same multi-chain solver): about 200 sanitized CPU-s.
+  slow+='|MukcaSockets|CalibratedIk\.RealUr10|JointTermsRobot\.LargeTerms|TreeCalibration\.TwoHandsAtSharedFixedPoints'
   set -- -L unit -E "$slow"
 fi
 # LeakSanitizer's stop-the-world tracer sometimes crashes at exit in a process
