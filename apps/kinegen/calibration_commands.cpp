@@ -16,7 +16,7 @@
 #include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/io/calibrated_file.hpp"

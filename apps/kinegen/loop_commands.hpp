@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 
 namespace kinegen::cli {
 

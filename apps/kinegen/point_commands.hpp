@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/io/point_file.hpp"
 
 namespace kinegen::cli {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/io/tracker_file.hpp"
 

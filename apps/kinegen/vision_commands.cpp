@@ -15,7 +15,7 @@
 
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/demo/demo.hpp"
 #include "kinegen/ik/ik.hpp"

@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/io/measurement_file.hpp"

@@ -13,7 +13,7 @@
 #include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 

@@ -12,7 +12,7 @@
 
 #include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/campaign.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"

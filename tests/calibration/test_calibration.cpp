@@ -10,7 +10,7 @@
 #include "kinegen/calibration/iso9283.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "kinegen/io/robot_file.hpp"

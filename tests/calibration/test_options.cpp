@@ -7,7 +7,7 @@
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/registry/registry.hpp"
 

@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "kinegen/calibration/sensor_frames.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "ur10_series_a.hpp"
 #include "real_data.hpp"
 

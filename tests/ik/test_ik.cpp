@@ -8,7 +8,7 @@
 #include "sample_count.hpp"
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/codegen/polynomial.hpp"

@@ -16,7 +16,7 @@
 
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/vision/camera.hpp"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/kinematics/robot.hpp"
 

@@ -1,6 +1,6 @@
 // The calibration's vocabulary (every enum both ways, in the CLI's and
 // Python's words) and CalibrationOptions::validate.
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/core/enum_words.hpp"
 
 namespace kinegen {

@@ -1,6 +1,6 @@
 // Weights of pose measurements' rotation rows against their position rows,
 // estimated from the residuals (PoseWeights::Estimated; internal to the
-// calibration component: solver.cpp and sensor_frames.cpp).
+// calibration component: calibrate.cpp and sensor_frames.cpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "kinegen/calibration/sensor_frames.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 
 namespace kinegen::calibration_detail {
 

@@ -1,5 +1,5 @@
 // The residual of one measurement and its Jacobian with respect to the kept
-// error parameters (internal to the calibration component: solver.cpp and
+// error parameters (internal to the calibration component: calibrate.cpp and
 // sensor_frames.cpp).
 #pragma once
 
@@ -9,7 +9,7 @@
 
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/measurement_file.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
 namespace kinegen::calibration_detail {

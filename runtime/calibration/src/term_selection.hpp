@@ -1,12 +1,12 @@
 // Which joint terms a calibration identifies, and its result from a solve of
-// the arm problem (internal to the calibration component: solver.cpp and
+// the arm problem (internal to the calibration component: calibrate.cpp and
 // sensor_frames.cpp).
 #pragma once
 
 #include <vector>
 
 #include "arm_problem.hpp"
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 
 namespace kinegen::calibration_detail {
 

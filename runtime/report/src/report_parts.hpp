@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/core/atomic_file.hpp"
 
 namespace kinegen::report::parts {

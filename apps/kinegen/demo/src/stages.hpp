@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/demo/demo.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/sim/scene.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 
 namespace kinegen {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/identification/camera_identifiability.hpp"
 
 namespace kinegen {

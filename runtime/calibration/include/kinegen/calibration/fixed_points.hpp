@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/identification/point_identifiability.hpp"
 #include "kinegen/io/point_file.hpp"
 

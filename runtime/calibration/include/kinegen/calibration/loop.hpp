@@ -13,7 +13,7 @@
 #include <optional>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 
 namespace kinegen {
 

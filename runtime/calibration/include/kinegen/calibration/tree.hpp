@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/core/tree_model.hpp"
 
 namespace kinegen {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 
 namespace kinegen {
 // ErrorStatistics in JSON (report.json, the CLI's --json): {rms, mean, p95, max}.

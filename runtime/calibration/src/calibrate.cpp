@@ -1,4 +1,4 @@
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 
 #include "arm_problem.hpp"
 #include "residuals.hpp"
