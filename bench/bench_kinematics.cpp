@@ -338,7 +338,7 @@ template <class G>
 void register_robot(const char* name) {
   benchmark::RegisterBenchmark(fmt::format("fk/{}/generated", name).c_str(), generated_fk<G>);
   for (const kinegen::IsaLevel level : cpu_levels()) {
-    const char* l = kinegen::IsaLevelToString(level);
+    const char* l = kinegen::to_string(level);
     benchmark::RegisterBenchmark(fmt::format("fk/{}/batch_{}", name, l).c_str(),
                                  [level](benchmark::State& s) { generated_batch<G, false>(s, level); });
     benchmark::RegisterBenchmark(fmt::format("jacobian/{}/batch_{}", name, l).c_str(),
@@ -382,7 +382,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const auto it = ns_per_item_.find(key);
       return it == ns_per_item_.end() ? NAN : it->second;
     };
-    const std::string in_use = kinegen::IsaLevelToString(kinegen::batch_isa_level());
+    const std::string in_use = kinegen::to_string(kinegen::batch_isa_level());
     std::printf("\nns per configuration, and speed-up of generated code (same run; batch: the %s kernels in use):\n",
                 in_use.c_str());
     std::printf("%-10s %-9s %10s %10s %10s %10s %12s %12s %12s\n", "function", "robot", "generated", "batch",
@@ -397,12 +397,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
       }
     }
     std::printf("\nbatch / scalar throughput at each level this CPU has (same run):\n%-10s %-9s", "function", "robot");
-    for (const auto level : cpu_levels()) std::printf(" %10s", kinegen::IsaLevelToString(level));
+    for (const auto level : cpu_levels()) std::printf(" %10s", kinegen::to_string(level));
     for (const char* function : {"fk", "jacobian"}) {
       for (const char* robot : {"ta40", "puma560", "panda"}) {
         const std::string base = std::string(function) + "/" + robot + "/";
         std::printf("\n%-10s %-9s", function, robot);
-        for (const auto l : cpu_levels()) std::printf(" %9.2fx", at(base + "generated") / at(base + "batch_" + kinegen::IsaLevelToString(l)));
+        for (const auto l : cpu_levels()) std::printf(" %9.2fx", at(base + "generated") / at(base + "batch_" + kinegen::to_string(l)));
       }
     }
     std::printf("\n");

@@ -11,7 +11,11 @@
 # FIND names the external packages an installed kinegen::NAME needs found
 # (kinegenConfig.cmake finds them for the components a project asks for).
 # Every component but NO_INSTALL ones is installed: its headers under
-# include/kinegen/NAME/, its library, and an export file kinegen_NAMETargets.cmake.
+# include/kinegen/NAME/ (and an entry header include/kinegen/TASK.hpp), its
+# library, and an export file kinegen_NAMETargets.cmake. Headers under
+# include/kinegen/NAME/internal/ (build tooling, the readers' helpers) are
+# kinegen's own, for its components and programs: never installed, and no
+# other header includes one (tests/architecture).
 
 function(kinegen_component NAME)
   cmake_parse_arguments(ARG "INTERFACE;NO_INSTALL" "" "SOURCES;DEPENDS;PUBLIC;PRIVATE;FIND" ${ARGN})
@@ -38,7 +42,8 @@ function(kinegen_component NAME)
     # Headers, static libraries and CMake files: the development package (libkinegen-dev).
     install(TARGETS ${target} EXPORT kinegen_${NAME}Targets
             ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
-    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
+    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev
+            PATTERN internal EXCLUDE)
     install(EXPORT kinegen_${NAME}Targets NAMESPACE kinegen:: DESTINATION ${KINEGEN_INSTALL_CMAKEDIR} COMPONENT dev)
     # The same package for the build tree (build/package: `kinegen check FILE` uses it).
     export(EXPORT kinegen_${NAME}Targets NAMESPACE kinegen:: FILE ${CMAKE_BINARY_DIR}/package/kinegen_${NAME}Targets.cmake)

@@ -210,14 +210,11 @@ int run(const ArmCameraOptions& given) {
     throw UsageError(fmt::format("the {} board (inner corners) was found in none of the {} images: is --board right?", o.board,
                                  poses.size()));
   }
-  pipelines::ArmCameraResult r;
-  try {
-    r = pipelines::calibrate_arm_from_cameras(*in.robot, in.rig, board, poses, touches, in.options, 10, o.noise());
-  } catch (const std::invalid_argument& e) {
-    std::string names;
-    for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
-    throw UsageError(option_error(e, {{"square", "--square"}}).what() + (missing.empty() ? "" : " (no board in: " + names + ")"));
-  }
+  std::string names;
+  for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
+  const pipelines::ArmCameraResult r = usage_errors(
+      [&] { return pipelines::calibrate_arm_from_cameras(*in.robot, in.rig, board, poses, touches, in.options, 10, o.noise()); },
+      "", missing.empty() ? "" : " (no board in: " + names + ")", {{"square", "--square"}});
   std::vector<Eigen::VectorXd> rows;
   for (const auto& p : poses) rows.push_back(p.q);
   for (const TargetTouch& t : touches) rows.push_back(t.q);
@@ -274,16 +271,12 @@ int run_features(const ArmCameraOptions& o) {
   CameraInputs in = camera_inputs(o);
   const ChainModel& model = in.robot->model();
   if (!in.rig.has_tool_from_left) {
-    throw UsageError(o.cameras + ": no tool_from_left (A_C) to start from: give the mount's design value or run hand-eye");
+    throw UsageError(o.cameras + ": no tool_from_left (the camera mount) to start from: give the mount's design value or run hand-eye");
   }
   std::vector<std::string> left_files, right_files, unmatched;
   const std::vector<pipelines::ArmImages> poses = read_images(o, model, in.rig, left_files, right_files);
-  pipelines::ArmFeatureResult r;
-  try {
-    r = pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options, 4, 10, o.noise());
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--features: ") + e.what());
-  }
+  const pipelines::ArmFeatureResult r = usage_errors(
+      [&] { return pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options, 4, 10, o.noise()); }, "--features: ");
   std::vector<Eigen::VectorXd> rows;
   for (const auto& p : poses) rows.push_back(p.q);
   const std::string text = calibrated_text(
@@ -323,7 +316,7 @@ int run_plan(const CameraPlanOptions& o) {
   const auto robot = load_robot(o.robot);
   const ChainModel& model = robot->model();
   const kv::StereoRig rig = read_rig(o.cameras, model);
-  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (A_C): give the mount's design value or run hand-eye");
+  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (the camera mount): give the mount's design value or run hand-eye");
   const std::vector<double> b = parse_numbers(o.board_pose, 6, "--board-pose");
   if (!(o.near > 0 && o.far > o.near)) throw UsageError(fmt::format("--near {} and --far {}: expected 0 < near < far", o.near, o.far));
   CameraViews design;
@@ -333,12 +326,9 @@ int run_plan(const CameraPlanOptions& o) {
   design.world_from_target = xyz_rpy(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
   const Eigen::VectorXd around = o.around.empty() ? Eigen::VectorXd() : parse_joints(o.around, model, false, "--around");
   check_writable({o.out});
-  std::vector<Eigen::VectorXd> plan;
-  try {
-    plan = plan_camera_poses(model, design, o.count, o.near, o.far, o.seed, 400, around, o.spread);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string(e.what()) + " (is --board-pose right? try --around a configuration that sees the board)");
-  }
+  const std::vector<Eigen::VectorXd> plan =
+      usage_errors([&] { return plan_camera_poses(model, design, o.count, o.near, o.far, o.seed, 400, around, o.spread); }, "",
+                   " (is --board-pose right? try --around a configuration that sees the board)");
   write_configurations(o.out, model, plan);
   if (o.json) {
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"poses", plan.size()}, {"out", o.out}}.dump(2) << "\n";
@@ -378,8 +368,8 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   as_glob_input(cmd->add_option("--images", o->images, "Left-camera images of a fixed board or scene (glob; sorted order)"))->required();
   as_glob_input(cmd->add_option("--right-images", o->right_images, "Right-camera images, paired with the left ones in sorted order"));
   cmd->add_option("--poses", o->poses, "CSV of the joint values (q1..qn, rad) of each image, same order; with --loop, a header of URDF joint names")->required();
-  cmd->add_option("--cameras", o->cameras, "Camera file (intrinsics, stereo extrinsics); A_C is written into it")->required();
-  as_output(cmd->add_option("--cameras-out", o->cameras_out, "Write the camera file with A_C here instead"));
+  cmd->add_option("--cameras", o->cameras, "Camera file (intrinsics, stereo extrinsics); the camera mount is written into it")->required();
+  as_output(cmd->add_option("--cameras-out", o->cameras_out, "Write the camera file with the camera mount here instead"));
   cmd->add_option("--board", o->board, "Inner corners COLSxROWS (default 9x6)");
   cmd->add_option("--square", o->square, "Square size (length unit); needed with a board")->check(finite_in(1e-6, 1e6));
   cmd->add_flag("--features", o->features, "No board: natural features (SIFT) of whatever the cameras see, their positions "
@@ -394,7 +384,7 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   cmd->add_option("--joint", o->joints, "With --loop: NAME=VALUE for a joint of the loop the --poses file has no column for");
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
   as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (reprojection per view, parameters, "
-                                                   "what the cameras cannot identify, A_C, the arm in 3D) here"));
+                                                   "what the cameras cannot identify, the camera mount, the arm in 3D) here"));
   cmd->add_flag("--json", o->json, "Print one JSON object");
   on_vision_run(cmd, command, o, run);
 }

@@ -221,12 +221,7 @@ int run_calibrate(const CalibrateOptions& o) {
   std::optional<Measurements> validation;
   if (!o.validation.empty()) validation = joined(read_series(model, {o.validation}, o.format, &read));
   if (!o.validation.empty() && o.report.empty()) throw UsageError("--validation: only with --report");
-  CalibrationResult r;
-  try {
-    r = calibrate(*robot, m, options);
-  } catch (const std::invalid_argument& e) {
-    throw option_error(e, {{"pose_weights", "--pose-weights"}});
-  }
+  CalibrationResult r = usage_errors([&] { return calibrate(*robot, m, options); }, "", "", {{"pose_weights", "--pose-weights"}});
   std::vector<std::string> warnings = read.warnings;
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   // Checked to reproduce the fit on these rows before anything is written.
@@ -370,7 +365,7 @@ void add_calibrate(CLI::App& app, Command& command) {
   as_output(cmd->add_option("--frames-out", o->frames_out, "With --frame sensor: write the identified sensor frames here"));
   std::map<std::string, CalibrationMethod> methods;  // the library's words (solver.hpp)
   for (CalibrationMethod m : {CalibrationMethod::Linear, CalibrationMethod::LevenbergMarquardt}) methods[to_string(m)] = m;
-  cmd->add_option("--method", o->method, "linear (the seed's) or lm (Ceres)")->transform(CLI::CheckedTransformer(methods));
+  cmd->add_option("--method", o->method, "linear (iterated linear least squares) or lm (Levenberg-Marquardt, Ceres)")->transform(CLI::CheckedTransformer(methods));
   std::map<std::string, RobustLoss> losses;
   for (RobustLoss l : {RobustLoss::None, RobustLoss::Huber, RobustLoss::Cauchy}) losses[to_string(l)] = l;
   cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")->transform(CLI::CheckedTransformer(losses));

@@ -18,12 +18,13 @@
 
 #include "c_target_check.hpp"
 #include "helper_commands.hpp"
-#include "kinegen/core/interrupt_cleanup.hpp"
-#include "kinegen/core/run_program.hpp"
+#include "kinegen/core/internal/interrupt_cleanup.hpp"
+#include "kinegen/core/internal/run_program.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "kinegen/registry/compiled_robot.hpp"
+#include "kinegen/registry/internal/toolchain.hpp"
 
 namespace kinegen::cli {
 

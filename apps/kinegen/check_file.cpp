@@ -13,9 +13,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
-#include "kinegen/core/interrupt_cleanup.hpp"
-#include "kinegen/core/run_program.hpp"
+#include "kinegen/core/internal/interrupt_cleanup.hpp"
+#include "kinegen/core/internal/run_program.hpp"
 #include "kinegen/registry/compiled_robot.hpp"
+#include "kinegen/registry/internal/toolchain.hpp"
 
 namespace kinegen::cli {
 

@@ -9,7 +9,7 @@
 #include "arguments.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/core/file_error.hpp"
-#include "kinegen/core/interrupt_cleanup.hpp"
+#include "kinegen/core/internal/interrupt_cleanup.hpp"
 #include "kinegen/core/value_checks.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/io/target_pose_file.hpp"
@@ -49,8 +49,8 @@ json build_json() {
   const IsaLevel level = batch_isa_level();
   json j = {{"version", KINEGEN_VERSION},
             {"built_for", kBuiltFor},
-            {"cpu", IsaLevelToString(cpu_isa_level())},
-            {"batch_kernels", IsaLevelToString(level)},
+            {"cpu", to_string(cpu_isa_level())},
+            {"batch_kernels", to_string(level)},
             {"batch_width", batch_width(level)}};
   if (!isa_level_note().empty()) j["batch_note"] = isa_level_note();
   return j;
@@ -162,12 +162,8 @@ std::pair<std::string, std::string> loop_links(const RobotArgument& robot) {
 std::map<std::string, double> held_joints(const std::vector<std::string>& given) {
   std::map<std::string, double> held;
   for (const std::string& text : given) {
-    try {
-      const auto [name, value] = parse_joint_value(text);
-      if (!held.emplace(name, value).second) throw UsageError("--joint " + name + ": given twice");
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+    const auto [name, value] = usage_errors([&] { return parse_joint_value(text); }, "");
+    if (!held.emplace(name, value).second) throw UsageError("--joint " + name + ": given twice");
   }
   return held;
 }

@@ -42,6 +42,21 @@ struct UsageError : std::runtime_error {
 // from `options` ({"count", "--count"}), and a message without one is kept.
 UsageError option_error(const std::exception& e, std::initializer_list<std::pair<const char*, const char*>> options);
 
+// Runs `work`; a value the library refuses in it (std::invalid_argument)
+// becomes a UsageError saying where the value came from: `prefix` (an option,
+// a file: "--point ", "FILE: "), the library's message with its leading
+// argument renamed by `options` (option_error), then `suffix` (a hint). The one
+// place the CLI puts its context around a library's message.
+template <class Work>
+auto usage_errors(Work&& work, const std::string& prefix, const std::string& suffix = "",
+                  std::initializer_list<std::pair<const char*, const char*>> options = {}) {
+  try {
+    return work();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(prefix + option_error(e, options).what() + suffix);
+  }
+}
+
 // A robot on the command line: a compiled-in name or a robot file; for a URDF
 // the chain may be named with --base LINK --tip LINK (default: the file's
 // <kinegen base tip/> element).

@@ -7,6 +7,7 @@
 
 #include "arguments.hpp"
 #include "cli.hpp"
+#include "kinegen/codegen/enum_words.hpp"
 #include "kinegen/io/dh_extraction.hpp"
 #include "kinegen/io/opw_parameters.hpp"
 #include "kinegen/io/robot_file.hpp"
@@ -18,25 +19,11 @@ namespace kinegen::cli {
 namespace {
 
 enum class ExportFormat { Ur, Opw, Dh, Mdh, Urdf };
-constexpr const char* kExportFormats = "ur, opw, dh, mdh, urdf";
+constexpr EnumWords<ExportFormat, 5> kExportFormats = {
+    {{ExportFormat::Ur, "ur"}, {ExportFormat::Opw, "opw"}, {ExportFormat::Dh, "dh"}, {ExportFormat::Mdh, "mdh"}, {ExportFormat::Urdf, "urdf"}}};
 
-const char* to_string(ExportFormat f) {
-  switch (f) {
-    case ExportFormat::Ur: return "ur";
-    case ExportFormat::Opw: return "opw";
-    case ExportFormat::Dh: return "dh";
-    case ExportFormat::Mdh: return "mdh";
-    case ExportFormat::Urdf: return "urdf";
-  }
-  return "";
-}
-
-std::optional<ExportFormat> export_format_from_string(const std::string& word) {
-  for (ExportFormat f : {ExportFormat::Ur, ExportFormat::Opw, ExportFormat::Dh, ExportFormat::Mdh, ExportFormat::Urdf}) {
-    if (word == to_string(f)) return f;
-  }
-  return std::nullopt;
-}
+const char* to_string(ExportFormat f) { return word_of(kExportFormats, f); }
+std::optional<ExportFormat> export_format_from_string(const std::string& word) { return value_of(kExportFormats, word); }
 
 struct ExportOptions {
   RobotArgument robot;
@@ -85,7 +72,7 @@ std::pair<ChainModel, Eigen::VectorXd> exported_arm(const ExportOptions& o) {
 
 int run_export(const ExportOptions& o) {
   const auto format = export_format_from_string(o.format);
-  if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", kExportFormats, o.format));
+  if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", words_list(kExportFormats), o.format));
   check_format_options(o, *format);
   if (!o.hash.empty() && !is_ur_hash(o.hash)) {
     throw UsageError(fmt::format("--hash: expected calib_<digits> (UR's calibration checksum), given '{}'", o.hash.substr(0, 40)));
@@ -123,7 +110,7 @@ CLI::App* add_export_options(CLI::App& app, const char* name, const char* help, 
   add_robot_options(cmd, o.robot);
   cmd->add_option("--calibration", o.calibration, "Calibrated robot file: export the calibrated arm");
   cmd->add_flag("--drop-terms", o.drop_terms, "Export a calibration with joint terms as its geometric part alone");
-  if (with_format) cmd->add_option("--format", o.format, std::string("Output format: ") + kExportFormats)->required();
+  if (with_format) cmd->add_option("--format", o.format, "Output format: " + words_list(kExportFormats))->required();
   if (o.format == "urdf" || with_format) cmd->add_option("--name", o.name, "Robot name in the output (default: the robot's)");
   if (with_format) {
     cmd->add_option("--hash", o.hash, "ur: kinematics.hash, the controller's calibration checksum (default: the source UR "

@@ -29,7 +29,7 @@ std::string listed(const std::vector<std::string>& items) {
 int run_generate(const GenerateOptions& o) {
   gen::TargetOptions options;
   gen::find_target(o.target);  // a bad --target or --scalar before any work
-  options.scalar = gen::scalar_type_from_string(o.scalar);
+  options.scalar = gen::scalar_type_option(o.scalar);
   options.require_ik = o.require_ik;
   const ChainModel model = load_chain(o.file, o.base, o.tip);
   // The code names the file, not where it was: the same file gives the same

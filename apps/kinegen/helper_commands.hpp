@@ -28,7 +28,7 @@ inline constexpr HelperCommand kHelperCommands[] = {
     {"match", "kinegen-vision", "SIFT + Hough + RANSAC correspondence between two images"},
     {"locate", "kinegen-vision", "3D points of a stereo pair in the robot's base frame, with uncertainty"},
     {"reach", "kinegen-vision", "The operator's step: joint angles that put the tool on a picked image point"},
-    {"hand-eye", "kinegen-vision", "A_C (left camera in the tool frame) from board images at several arm poses"},
+    {"hand-eye", "kinegen-vision", "The camera mount (the left camera in the tool frame) from board images at several arm poses"},
     {"generate", "kinegen-generate", "Generate kinematics code from a robot file (C++ with Eigen, C99, one standalone C++ header)"},
     {"view", "kinegen-generate", "An interactive 3D page of the robot (DIR/index.html, works offline)"},
 };

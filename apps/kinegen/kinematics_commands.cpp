@@ -212,11 +212,7 @@ IkResult every_turn(const Robot& robot, const Eigen::Isometry3d& target, const I
                                  "numeric search, which finds some solutions, not all{}",
                                  robot.model().name, result.note.empty() ? "" : " (" + result.note + ")"));
   }
-  try {
-    return all_turns(robot, target, result, position_only, errors);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--all-turns: ") + e.what());
-  }
+  return usage_errors([&] { return all_turns(robot, target, result, position_only, errors); }, "--all-turns: ");
 }
 
 // The target of --matrix or --xyz/--rpy, checked.
@@ -309,6 +305,39 @@ int run_robots(const RobotsOptions& o) {
   return 0;
 }
 
+// ik: its target forms (one at a time), the chooser's inputs and the free joint of a 7-joint arm.
+void add_ik_command(CLI::App& app, Command& command) {
+  auto ik = std::make_shared<IkCommandOptions>();
+  auto* ik_cmd = app.add_subcommand("ik", "Inverse kinematics: every solution, flags, residuals and the chosen one");
+  add_robot_options(ik_cmd, ik->robot);
+  auto* xyz = ik_cmd->add_option("--xyz", ik->xyz, "Target position x,y,z (length unit)");
+  auto* rpy = ik_cmd->add_option("--rpy", ik->rpy, "Target orientation roll,pitch,yaw (rad; fixed axes x, y, z as in URDF)");
+  auto* matrix = ik_cmd->add_option("--matrix", ik->matrix, "Target as the 3 x 4 [R | p], row by row");
+  ik_cmd->add_option("--calibration", ik->calibration, "Calibrated robot file: refine the solutions for the real arm");
+  ik_cmd->add_option("--current", ik->current, "Current joint values q1,...,qn (rad): each solution at its turn nearest "
+                     "them, and the nearest solution chosen");
+  ik_cmd->add_option("--weights", ik->weights, "Per-joint weights w1,...,wn of the chooser's distance to --current "
+                     "(sqrt(sum w dq^2); default all 1)");
+  auto* all_turns = ik_cmd->add_flag("--all-turns", ik->all_turns, "Every 2 pi copy of every solution within the joint limits");
+  ik_cmd->add_flag("--position-only", ik->position_only, "Orientation free");
+  auto* poses = ik_cmd->add_option("--poses", ik->poses, "CSV of targets (header x,y,z,roll,pitch,yaw): the chosen solution per row");
+  // One target form at a time: a second one would silently lose.
+  matrix->excludes(xyz)->excludes(rpy)->excludes(poses);
+  poses->excludes(xyz)->excludes(rpy)->excludes(all_turns);  // a batch writes one chosen solution per row
+  as_output(ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)"))->needs(poses);
+  auto* free = ik_cmd->add_option("--free", ik->free_value, "7-joint arms: hold the free joint at this value (rad), solve the rest in "
+                                                            "closed form")
+                   ->check(finite_in(-limits::kMaxAngle, limits::kMaxAngle));  // as every joint value
+  ik_cmd->add_option("--free-joint", ik->free_joint, "7-joint arms: the free joint, 1-7 (default: the robot file's ik.free_joint, "
+                                                     "else the one leaving the simplest closed form)")
+      ->check(CLI::Range(1, 7));
+  ik_cmd->add_option("--scan", ik->scan, "7-joint arms: solve at this many free-joint values across its limits")
+      ->check(CLI::Range(1, 100000))
+      ->excludes(free);  // one or the other: the held value, or values across the limits
+  ik_cmd->add_flag("--json", ik->json, "Print one JSON object");
+  on_run(ik_cmd, command, ik, run_ik);
+}
+
 }  // namespace
 
 void add_kinematics_commands(CLI::App& app, Command& command) {
@@ -358,35 +387,7 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   model_cmd->add_flag("--json", model->json, "Print one JSON object");
   on_run(model_cmd, command, model, run_model);
 
-  auto ik = std::make_shared<IkCommandOptions>();
-  auto* ik_cmd = app.add_subcommand("ik", "Inverse kinematics: every solution, flags, residuals and the chosen one");
-  add_robot_options(ik_cmd, ik->robot);
-  auto* xyz = ik_cmd->add_option("--xyz", ik->xyz, "Target position x,y,z (length unit)");
-  auto* rpy = ik_cmd->add_option("--rpy", ik->rpy, "Target orientation roll,pitch,yaw (rad; fixed axes x, y, z as in URDF)");
-  auto* matrix = ik_cmd->add_option("--matrix", ik->matrix, "Target as the 3 x 4 [R | p], row by row");
-  ik_cmd->add_option("--calibration", ik->calibration, "Calibrated robot file: refine the solutions for the real arm");
-  ik_cmd->add_option("--current", ik->current, "Current joint values q1,...,qn (rad): each solution at its turn nearest "
-                     "them, and the nearest solution chosen");
-  ik_cmd->add_option("--weights", ik->weights, "Per-joint weights w1,...,wn of the chooser's distance to --current "
-                     "(sqrt(sum w dq^2); default all 1)");
-  auto* all_turns = ik_cmd->add_flag("--all-turns", ik->all_turns, "Every 2 pi copy of every solution within the joint limits");
-  ik_cmd->add_flag("--position-only", ik->position_only, "Orientation free");
-  auto* poses = ik_cmd->add_option("--poses", ik->poses, "CSV of targets (header x,y,z,roll,pitch,yaw): the chosen solution per row");
-  // One target form at a time: a second one would silently lose.
-  matrix->excludes(xyz)->excludes(rpy)->excludes(poses);
-  poses->excludes(xyz)->excludes(rpy)->excludes(all_turns);  // a batch writes one chosen solution per row
-  as_output(ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)"))->needs(poses);
-  auto* free = ik_cmd->add_option("--free", ik->free_value, "7-joint arms: hold the free joint at this value (rad), solve the rest in "
-                                                            "closed form")
-                   ->check(finite_in(-limits::kMaxAngle, limits::kMaxAngle));  // as every joint value
-  ik_cmd->add_option("--free-joint", ik->free_joint, "7-joint arms: the free joint, 1-7 (default: the robot file's ik.free_joint, "
-                                                     "else the one leaving the simplest closed form)")
-      ->check(CLI::Range(1, 7));
-  ik_cmd->add_option("--scan", ik->scan, "7-joint arms: solve at this many free-joint values across its limits")
-      ->check(CLI::Range(1, 100000))
-      ->excludes(free);  // one or the other: the held value, or values across the limits
-  ik_cmd->add_flag("--json", ik->json, "Print one JSON object");
-  on_run(ik_cmd, command, ik, run_ik);
+  add_ik_command(app, command);
 }
 
 }  // namespace kinegen::cli

@@ -42,12 +42,9 @@ int calibrate_loop_from_images(const LoopCameraOptions& o) {
   if (missing.size() == poses.size()) {
     throw UsageError(fmt::format("the {} board (inner corners) was found in none of the {} images: is --board right?", o.board, poses.size()));
   }
-  pipelines::LoopCameraResult r;
-  try {
-    r = pipelines::calibrate_loop_from_cameras(tree, loop, rig, board, poses, CalibrationOptions{});
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string(e.what()) + (missing.empty() ? "" : fmt::format(" (no board in {} images)", missing.size())));
-  }
+  const pipelines::LoopCameraResult r =
+      usage_errors([&] { return pipelines::calibrate_loop_from_cameras(tree, loop, rig, board, poses, CalibrationOptions{}); }, "",
+                   missing.empty() ? "" : fmt::format(" (no board in {} images)", missing.size()));
   const CameraArmCalibration& c = r.loop.cameras;
   if (!c.arm.converged()) throw std::runtime_error("the loop's solve did not converge (" + c.arm.termination_message + "); nothing written");
   const report::LoopCameraRun run{tree, loop, r.reversed, r.loop, r.views, missing, o.images,

@@ -230,12 +230,8 @@ int run_plan(const PlanOptions& o) {
   if (!o.points.empty()) return plan_fixed_point_poses(*robot, o.points, o.count, o.seed, o.out, o.json);
   const Measurement kind = o.measure;
   check_writable({o.out});
-  std::vector<Eigen::VectorXd> plan;
-  try {
-    plan = plan_poses(model, kind, o.count, o.criterion, o.seed);
-  } catch (const std::invalid_argument& e) {
-    throw option_error(e, {{"count", "--count"}});
-  }
+  const std::vector<Eigen::VectorXd> plan =
+      usage_errors([&] { return plan_poses(model, kind, o.count, o.criterion, o.seed); }, "", "", {{"count", "--count"}});
   write_configurations(o.out, model, plan);
   const auto report = analyze_identifiability(model, kind);
   std::mt19937_64 rng(o.seed + 1);

@@ -20,11 +20,7 @@ namespace kinegen::cli {
 std::vector<KnownDistance> parse_distances(const std::vector<std::string>& texts) {
   std::vector<KnownDistance> out;
   for (const std::string& t : texts) {
-    try {
-      out.push_back(parse_known_distance(t));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--distance ") + e.what());
-    }
+    out.push_back(usage_errors([&] { return parse_known_distance(t); }, "--distance "));
   }
   return out;
 }
@@ -120,15 +116,15 @@ void print(const ChainModel& model, const PointContacts& contacts, const std::ve
 
 PointCalibration solve(const Robot& robot, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
                        const PointInputs& in) {
-  try {
-    check_distances(contacts, distances, "--distance ");
-    CalibrationOptions options;
-    options.terms = in.terms;
-    options.prior = in.prior;
-    return calibrate_with_fixed_points(robot, contacts, distances, options);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(contacts.path + ": " + e.what());
-  }
+  return usage_errors(
+      [&] {
+        check_distances(contacts, distances, "--distance ");
+        CalibrationOptions options;
+        options.terms = in.terms;
+        options.prior = in.prior;
+        return calibrate_with_fixed_points(robot, contacts, distances, options);
+      },
+      contacts.path + ": ");
 }
 
 }  // namespace
@@ -191,11 +187,7 @@ int validate_at_fixed_points(const Robot& nominal, const Robot& calibrated, cons
   const ChainModel& model = nominal.model();
   const std::vector<KnownDistance> distances = parse_distances(in.distances);
   const PointContacts contacts = read_point_contacts(in.points, model);
-  try {
-    check_distances(contacts, distances, "--distance ");
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  usage_errors([&] { check_distances(contacts, distances, "--distance "); }, "");
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   const PointEvaluation a = evaluate_points(nominal, zero, contacts, distances);
   const PointEvaluation b = evaluate_points(calibrated, zero, contacts, distances);  // load_robot applied its errors and terms
@@ -226,19 +218,11 @@ int plan_fixed_point_poses(const Robot& robot, const std::vector<std::string>& p
   const ChainModel& model = robot.model();
   std::vector<NamedPoint> targets;
   for (const std::string& text : points) {
-    try {
-      targets.push_back(parse_named_point(text));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--point ") + e.what());
-    }
+    targets.push_back(usage_errors([&] { return parse_named_point(text); }, "--point "));
   }
   check_writable({out});
-  std::vector<std::vector<Eigen::VectorXd>> planned;
-  try {
-    planned = plan_point_poses(model, targets, count, seed);
-  } catch (const std::invalid_argument& e) {
-    throw option_error(e, {{"points", "--point"}, {"count", "--count"}});
-  }
+  const std::vector<std::vector<Eigen::VectorXd>> planned = usage_errors(
+      [&] { return plan_point_poses(model, targets, count, seed); }, "", "", {{"points", "--point"}, {"count", "--count"}});
   PointContacts plan;
   for (std::size_t p = 0; p < planned.size(); ++p) {
     plan.names.push_back(targets[p].name);

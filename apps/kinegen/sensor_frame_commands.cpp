@@ -14,8 +14,8 @@
 #include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/core/atomic_file.hpp"
-#include "kinegen/core/input_file.hpp"
-#include "kinegen/core/yaml_reader.hpp"
+#include "kinegen/core/internal/input_file.hpp"
+#include "kinegen/core/internal/yaml_reader.hpp"
 
 namespace kinegen::cli {
 
@@ -175,12 +175,8 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   CalibrationOptions options;
   options.terms = o.terms;
   options.pose_weights = o.pose_weights;
-  SeriesCalibration c;
-  try {
-    c = calibrate_with_sensor_frames(robot, series, options);
-  } catch (const std::invalid_argument& e) {
-    throw option_error(e, {{"pose_weights", "--pose-weights"}});
-  }
+  const SeriesCalibration c = usage_errors([&] { return calibrate_with_sensor_frames(robot, series, options); }, "", "",
+                                            {{"pose_weights", "--pose-weights"}});
   if (!as_json) print_read_messages(read);
   std::vector<std::string> notes = read.notes;
   notes.insert(notes.end(), read.warnings.begin(), read.warnings.end());

@@ -149,7 +149,9 @@ int run_calibrate_cameras(const CamerasOptions& o) {
 int run_match(const MatchCommandOptions& o) {
   {
     kv::MatchOptions options;
-    options.model = kv::match_model_from_string(o.model);
+    const std::optional<kv::MatchModel> model = kv::match_model_from_string(o.model);
+    if (!model) throw UsageError("--model: expected epipolar, fundamental, homography or affine, given '" + o.model + "'");
+    options.model = *model;
     if (!o.cameras.empty()) {
       const auto rig = kv::read_camera_file(o.cameras);
       options.first_camera = rig.left;
@@ -211,7 +213,7 @@ int run_locate(const LocateOptions& o) {
   {
     const ArmState arm = arm_state(o.robot, o.calibration, o.q);
     const auto rig = read_rig(o.cameras, arm.robot->model());
-    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
+    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (the camera mount): run hand-eye calibration first");
     const pipelines::LocatedPoints located = locate_points(arm, rig, o.left, o.right);
     const std::string unit = to_string(arm.robot->model().length_unit);
     json points = json::array();
@@ -246,7 +248,7 @@ int run_reach(const ReachCommandOptions& o) {
     const Eigen::Vector2d pick(pick_values[0], pick_values[1]);
     const ArmState arm = arm_state(o.robot, o.calibration, o.q);
     const auto rig = read_rig(o.cameras, arm.robot->model());
-    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
+    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (the camera mount): run hand-eye calibration first");
     if (pick.x() < 0 || pick.y() < 0 || pick.x() > rig.left.size.width - 1 || pick.y() > rig.left.size.height - 1) {
       throw std::invalid_argument(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", pick.x(), pick.y(),
                                               rig.left.size.width, rig.left.size.height));
@@ -383,7 +385,7 @@ void add_arm_camera_commands(CLI::App& app, Command& command) {
   add_robot_options(he_cmd, he->robot);
   as_glob_input(he_cmd->add_option("--images", he->images, "Left-camera images of a fixed board (glob; sorted order)"))->required();
   he_cmd->add_option("--poses", he->poses, "CSV of the joint values (q1..qn, rad) of each image, same order")->required();
-  he_cmd->add_option("--cameras", he->cameras, "Camera file (intrinsics); A_C is written into it")->required();
+  he_cmd->add_option("--cameras", he->cameras, "Camera file (intrinsics); the camera mount is written into it")->required();
   he_cmd->add_option("--board", he->board, "Inner corners COLSxROWS");
   he_cmd->add_option("--square", he->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
   he_cmd->add_option("--calibration", he->calibration, "Calibrated robot file (tool poses from the identified arm)");

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "kinegen/codegen/enum_words.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/file_error.hpp"
 #include "kinegen/generator/emit.hpp"
@@ -36,12 +37,19 @@ const Target& find_target(const std::string& name) {
   throw std::invalid_argument("--target: unknown target '" + name + "' (expected one of " + names + ")");
 }
 
-const char* to_string(ScalarType scalar) { return scalar == ScalarType::Float ? "float" : "double"; }
+namespace {
 
-ScalarType scalar_type_from_string(const std::string& text) {
-  if (text == "double") return ScalarType::Double;
-  if (text == "float") return ScalarType::Float;
-  throw std::invalid_argument("--scalar: unknown type '" + text + "' (expected double or float)");
+constexpr EnumWords<ScalarType, 2> kScalarTypes = {{{ScalarType::Double, "double"}, {ScalarType::Float, "float"}}};
+
+}  // namespace
+
+const char* to_string(ScalarType scalar) { return word_of(kScalarTypes, scalar); }
+std::optional<ScalarType> scalar_type_from_string(const std::string& word) { return value_of(kScalarTypes, word); }
+
+ScalarType scalar_type_option(const std::string& text) {
+  const std::optional<ScalarType> scalar = scalar_type_from_string(text);
+  if (!scalar) throw std::invalid_argument("--scalar: unknown type '" + text + "' (expected double or float)");
+  return *scalar;
 }
 
 const std::string& GeneratedFiles::content(const std::string& path) const {

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
     }
     kinegen::gen::TargetOptions options;
     options.source_file = a.source_name.empty() ? a.file : a.source_name;
-    options.scalar = kinegen::gen::scalar_type_from_string(a.scalar);
+    options.scalar = kinegen::gen::scalar_type_option(a.scalar);
     options.require_ik = a.require_ik;
     kinegen::gen::GeneratedFiles files;
     std::stringstream list(a.targets);

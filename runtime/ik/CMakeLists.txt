@@ -5,4 +5,4 @@
 kinegen_component(ik
   SOURCES src/ik.cpp src/ik_solver.cpp src/solution_tools.cpp src/turns.cpp src/check_ik.cpp
           src/closed_form.cpp src/free_joint.cpp
-  DEPENDS kinematics)
+  DEPENDS kinematics registry)

@@ -5,7 +5,10 @@
 #   3. every file outside generated/ and tests/ is under 500 lines (function
 #      lengths: check_function_lengths.py, with a C++ parser);
 #   4. no library or app code names a robot of robots/ in a string: behaviour
-#      comes from the robot file (the demo's default robot aside).
+#      comes from the robot file (the demo's default robot aside);
+#   5. an entry header (kinegen/TASK.hpp) is included only where its component
+#      may be used, and no installed header includes an internal one
+#      (include/kinegen/<component>/internal/, never installed).
 # Usage: cmake -DGRAPH=<build>/kinegen_components.cmake -DSOURCE=<source dir> -P check_architecture.cmake
 cmake_minimum_required(VERSION 3.22)
 include(${GRAPH})
@@ -34,6 +37,13 @@ function(closure component path out)
   set(${out} "${result}" PARENT_SCOPE)
 endfunction()
 
+# The internal headers (include/kinegen/<component>/internal/, not installed).
+set(internal_headers "")
+foreach(c IN LISTS KINEGEN_COMPONENTS)
+  file(GLOB_RECURSE internal RELATIVE ${KINEGEN_${c}_DIR}/include ${KINEGEN_${c}_DIR}/include/kinegen/*/internal/*.hpp)
+  list(APPEND internal_headers ${internal})
+endforeach()
+
 set(checked_files 0)
 foreach(c IN LISTS KINEGEN_COMPONENTS)
   closure(${c} "" allowed)
@@ -41,12 +51,30 @@ foreach(c IN LISTS KINEGEN_COMPONENTS)
   file(GLOB_RECURSE files ${KINEGEN_${c}_DIR}/*.hpp ${KINEGEN_${c}_DIR}/*.cpp ${KINEGEN_${c}_DIR}/*.in)
   foreach(f IN LISTS files)
     math(EXPR checked_files "${checked_files} + 1")
-    file(STRINGS ${f} includes REGEX "^#include [\"<]kinegen/[a-z_]+/")
+    file(RELATIVE_PATH rel ${SOURCE} ${f})
+    file(STRINGS ${f} includes REGEX "^#include [\"<]kinegen/[a-z_]+[/.]")
     foreach(line IN LISTS includes)
-      string(REGEX REPLACE "^#include [\"<]kinegen/([a-z_]+)/.*" "\\1" used "${line}")
-      if(NOT used IN_LIST allowed)
-        file(RELATIVE_PATH rel ${SOURCE} ${f})
-        list(APPEND failures "${rel}: component '${c}' includes kinegen/${used}/, which it does not depend on (allowed: ${allowed})")
+      if(line MATCHES "^#include [\"<]kinegen/([a-z_]+)/")
+        set(used ${CMAKE_MATCH_1})
+        if(NOT used IN_LIST allowed)
+          list(APPEND failures "${rel}: component '${c}' includes kinegen/${used}/, which it does not depend on (allowed: ${allowed})")
+        endif()
+        string(REGEX REPLACE "^#include [\"<](kinegen/[^\">]+)[\">].*" "\\1" header "${line}")
+        if(header IN_LIST internal_headers AND rel MATCHES "/include/kinegen/" AND NOT rel MATCHES "/internal/")
+          list(APPEND failures "${rel}: an installed header includes ${header}, which is internal (not installed)")
+        endif()
+      elseif(line MATCHES "^#include [\"<]kinegen/([a-z_]+)\\.hpp")
+        # An entry header: in the include/ of the component that owns it, which must be allowed
+        set(owner "")
+        foreach(d IN LISTS KINEGEN_COMPONENTS)
+          if(EXISTS ${KINEGEN_${d}_DIR}/include/kinegen/${CMAKE_MATCH_1}.hpp)
+            set(owner ${d})
+          endif()
+        endforeach()
+        # (none: a header the build writes, e.g. kinegen/compiled_robots_main.hpp)
+        if(owner AND NOT owner IN_LIST allowed)
+          list(APPEND failures "${rel}: component '${c}' includes the entry header kinegen/${CMAKE_MATCH_1}.hpp of '${owner}', which it does not depend on (allowed: ${allowed})")
+        endif()
       endif()
     endforeach()
   endforeach()

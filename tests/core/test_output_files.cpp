@@ -13,7 +13,7 @@
 
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/file_error.hpp"
-#include "kinegen/core/interrupt_cleanup.hpp"
+#include "kinegen/core/internal/interrupt_cleanup.hpp"
 
 namespace {
 

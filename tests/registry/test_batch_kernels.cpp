@@ -41,7 +41,7 @@ void check_levels() {
   for (IsaLevel level : levels_of_this_cpu()) {
     const kinegen::BatchKernels* kernels = kinegen::compiled_batch_kernels(G::kName, level);
     if (level != IsaLevel::Baseline) {
-      ASSERT_NE(kernels, nullptr) << G::kName << ": no " << kinegen::IsaLevelToString(level) << " kernels";
+      ASSERT_NE(kernels, nullptr) << G::kName << ": no " << kinegen::to_string(level) << " kernels";
       EXPECT_EQ(kernels->width, level == IsaLevel::Avx512 ? 8 : 4);
     }
     const kinegen::GeneratedRobot<G> robot(model, kernels);
@@ -61,7 +61,7 @@ void check_levels() {
         for (int c = 0; c < n; ++c) worst = std::max(worst, std::abs(J[6 * n * k + n * r + c] - J1(r, c)) / reach);
       for (int r = 0; r < 6; ++r)
         for (int c = 0; c < e; ++c) worst = std::max(worst, std::abs(E[6 * e * k + e * r + c] - E1(r, c)) / reach);
-      ASSERT_LT(worst, 1e-12) << G::kName << " at " << kinegen::IsaLevelToString(level) << ", configuration " << k;
+      ASSERT_LT(worst, 1e-12) << G::kName << " at " << kinegen::to_string(level) << ", configuration " << k;
     }
   }
 }
@@ -116,9 +116,9 @@ TEST(BatchKernels, DispatchedAtan2MatchesLibm) {
 
 TEST(BatchKernels, LevelNamesGoBothWays) {
   for (IsaLevel l : {IsaLevel::Baseline, IsaLevel::Avx2, IsaLevel::Avx512}) {
-    EXPECT_EQ(kinegen::StringToIsaLevel(kinegen::IsaLevelToString(l)), l);
+    EXPECT_EQ(kinegen::isa_level_from_string(kinegen::to_string(l)), l);
   }
-  EXPECT_FALSE(kinegen::StringToIsaLevel("sse9").has_value());
+  EXPECT_FALSE(kinegen::isa_level_from_string("sse9").has_value());
 }
 
 }  // namespace

@@ -365,15 +365,29 @@ void store_arm(const Robot& robot, const std::vector<int>& kept, const std::vect
   if (t > 0) arm.joint_terms = joint_terms_of(coefficients, n), arm.joint_terms_stddev = joint_terms_of(sd, n);
 }
 
-}  // namespace
-
-CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraViews& views, const std::vector<int>& kept,
-                                             std::vector<int> columns, int max_iterations) {
+// Natural features need two cameras (one leaves the scale free) and take no touches.
+void check_feature_views(const CameraViews& views) {
   if (views.cameras.size() < 2) {
     throw std::invalid_argument("natural features with one camera: the scale of the arm and the features is not identified "
                                 "(every length can grow with them); use a stereo pair or a board");
   }
   if (!views.touches.empty()) throw std::invalid_argument("natural features take no touches (a touch names a board corner)");
+}
+
+// The pixel RMS of each view's kept observations.
+std::vector<double> view_rms(const CameraViews& views, const std::vector<Observation>& obs, const std::vector<Eigen::Vector2d>& residuals) {
+  std::vector<double> rms(views.views.size(), 0);
+  std::vector<int> per_view(views.views.size(), 0);
+  for (std::size_t k = 0; k < obs.size(); ++k) rms[obs[k].view] += residuals[k].squaredNorm(), per_view[obs[k].view] += 2;
+  for (std::size_t v = 0; v < views.views.size(); ++v) rms[v] = std::sqrt(rms[v] / std::max(1, per_view[v]));
+  return rms;
+}
+
+}  // namespace
+
+CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraViews& views, const std::vector<int>& kept,
+                                             std::vector<int> columns, int max_iterations) {
+  check_feature_views(views);
   std::vector<Observation> obs = observations_of(views);
   const std::size_t points = used_points(obs, views.target.size());  // seen twice or more
   const int g = static_cast<int>(kept.size());
@@ -421,10 +435,7 @@ CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraVie
   const Eigen::MatrixXd covariance = sigma * sigma * s.reduced.inverse();
   out.rms_before_px = rms_of(statistics(robot, views, obs, {}, {}, before).residuals);
   out.rms_after_px = rms_of(s.residuals);
-  out.view_rms_px.assign(views.views.size(), 0);
-  std::vector<int> per_view(views.views.size(), 0);
-  for (std::size_t k = 0; k < obs.size(); ++k) out.view_rms_px[obs[k].view] += s.residuals[k].squaredNorm(), per_view[obs[k].view] += 2;
-  for (std::size_t v = 0; v < views.views.size(); ++v) out.view_rms_px[v] = std::sqrt(out.view_rms_px[v] / std::max(1, per_view[v]));
+  out.view_rms_px = view_rms(views, obs, s.residuals);
   out.tool_from_camera = frame_isometry(x.mount);
   for (int i = 0; i < 6; ++i) out.tool_from_camera_stddev[i] = std::sqrt(covariance(g + i, g + i));
   out.points.assign(x.points.size(), Eigen::Vector3d::Constant(NAN));  // NaN: no observation of it was kept

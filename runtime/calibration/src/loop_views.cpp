@@ -8,6 +8,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "kinegen/codegen/enum_words.hpp"
+
 namespace kinegen {
 
 namespace {
@@ -136,17 +138,18 @@ std::string ViewLimits::problem() const {
   return "";
 }
 
-const char* to_string(ViewRefusal refusal) {
-  switch (refusal) {
-    case ViewRefusal::None: return "seen";
-    case ViewRefusal::Unreached: return "out of reach";
-    case ViewRefusal::OutOfView: return "out of view";
-    case ViewRefusal::OutOfRange: return "out of range";
-    case ViewRefusal::NotFacing: return "not facing";
-    case ViewRefusal::Collision: return "collision";
-  }
-  return "?";
-}
+namespace {
+
+constexpr EnumWords<ViewRefusal, 6> kViewRefusals = {{{ViewRefusal::None, "seen"},
+                                                      {ViewRefusal::Unreached, "out of reach"},
+                                                      {ViewRefusal::OutOfView, "out of view"},
+                                                      {ViewRefusal::OutOfRange, "out of range"},
+                                                      {ViewRefusal::NotFacing, "not facing"},
+                                                      {ViewRefusal::Collision, "collision"}}};
+
+}  // namespace
+
+const char* to_string(ViewRefusal refusal) { return word_of(kViewRefusals, refusal); }
 
 TreeCollision::TreeCollision(const TreeModel& tree, double clearance) : clearance_(clearance) {
   const std::vector<int> body = body_of_links(tree);

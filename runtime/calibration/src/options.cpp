@@ -1,7 +1,7 @@
 // The calibration's vocabulary (every enum both ways, in the CLI's and
 // Python's words) and CalibrationOptions::validate.
 #include "kinegen/calibration/calibrate.hpp"
-#include "kinegen/core/enum_words.hpp"
+#include "kinegen/codegen/enum_words.hpp"
 
 namespace kinegen {
 

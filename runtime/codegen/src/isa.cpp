@@ -2,23 +2,19 @@
 
 #include <cstdlib>
 
+#include "kinegen/codegen/enum_words.hpp"
+
 namespace kinegen {
 
-const char* IsaLevelToString(IsaLevel level) {
-  switch (level) {
-    case IsaLevel::Baseline: return "baseline";
-    case IsaLevel::Avx2: return "avx2";
-    case IsaLevel::Avx512: return "avx512";
-  }
-  return "unknown";
-}
+namespace {
 
-std::optional<IsaLevel> StringToIsaLevel(std::string_view text) {
-  for (IsaLevel level : {IsaLevel::Baseline, IsaLevel::Avx2, IsaLevel::Avx512}) {
-    if (text == IsaLevelToString(level)) return level;
-  }
-  return std::nullopt;
-}
+constexpr EnumWords<IsaLevel, 3> kIsaLevels = {
+    {{IsaLevel::Baseline, "baseline"}, {IsaLevel::Avx2, "avx2"}, {IsaLevel::Avx512, "avx512"}}};
+
+}  // namespace
+
+const char* to_string(IsaLevel level) { return word_of(kIsaLevels, level); }
+std::optional<IsaLevel> isa_level_from_string(const std::string& word) { return value_of(kIsaLevels, word); }
 
 IsaLevel cpu_isa_level() {
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -54,12 +50,12 @@ Chosen choose() {
   const IsaLevel cpu = cpu_isa_level();
   const char* asked = std::getenv("KINEGEN_ISA");
   if (asked == nullptr || *asked == '\0') return {cpu, ""};
-  const std::optional<IsaLevel> level = StringToIsaLevel(asked);
+  const std::optional<IsaLevel> level = isa_level_from_string(asked);
   if (!level) {
     return {cpu, std::string("KINEGEN_ISA='") + asked + "' is not a level (expected baseline, avx2 or avx512): ignored"};
   }
   if (static_cast<int>(*level) > static_cast<int>(cpu)) {
-    return {cpu, std::string("KINEGEN_ISA=") + asked + " asks for more than this CPU has (" + IsaLevelToString(cpu) +
+    return {cpu, std::string("KINEGEN_ISA=") + asked + " asks for more than this CPU has (" + to_string(cpu) +
                      "): ignored"};
   }
   return {*level, *level == cpu ? "" : std::string("lowered by KINEGEN_ISA=") + asked};

@@ -10,7 +10,7 @@
 #include <system_error>
 
 #include "kinegen/core/file_error.hpp"
-#include "kinegen/core/interrupt_cleanup.hpp"
+#include "kinegen/core/internal/interrupt_cleanup.hpp"
 
 namespace kinegen {
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "kinegen/codegen/enum_words.hpp"
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
 
@@ -13,28 +14,27 @@
 
 namespace kinegen {
 
-const char* to_string(JointType type) { return type == JointType::Revolute ? "revolute" : "prismatic"; }
-const char* to_string(LengthUnit unit) { return unit == LengthUnit::Millimetre ? "mm" : "m"; }
+namespace {
+
+constexpr EnumWords<JointType, 2> kJointTypes = {{{JointType::Revolute, "revolute"}, {JointType::Prismatic, "prismatic"}}};
+constexpr EnumWords<LengthUnit, 2> kLengthUnits = {{{LengthUnit::Millimetre, "mm"}, {LengthUnit::Metre, "m"}}};
+constexpr EnumWords<AngleUnit, 2> kAngleUnits = {{{AngleUnit::Degree, "deg"}, {AngleUnit::Radian, "rad"}}};
+constexpr EnumWords<IkPreference, 4> kIkPreferences = {{{IkPreference::ElbowUp, "elbow_up"},
+                                                        {IkPreference::ElbowDown, "elbow_down"},
+                                                        {IkPreference::WristNoFlip, "wrist_noflip"},
+                                                        {IkPreference::WristFlip, "wrist_flip"}}};
+constexpr EnumWords<DhConvention, 2> kDhConventions = {
+    {{DhConvention::Standard, "standard_dh"}, {DhConvention::Modified, "modified_dh"}}};
+
+}  // namespace
+
+const char* to_string(JointType type) { return word_of(kJointTypes, type); }
+const char* to_string(LengthUnit unit) { return word_of(kLengthUnits, unit); }
 double metres_per_unit(LengthUnit unit) { return unit == LengthUnit::Millimetre ? 1e-3 : 1.0; }
-const char* to_string(AngleUnit unit) { return unit == AngleUnit::Degree ? "deg" : "rad"; }
-const char* to_string(IkPreference preference) {
-  switch (preference) {
-    case IkPreference::ElbowUp: return "elbow_up";
-    case IkPreference::ElbowDown: return "elbow_down";
-    case IkPreference::WristNoFlip: return "wrist_noflip";
-    case IkPreference::WristFlip: return "wrist_flip";
-  }
-  return "?";
-}
-std::optional<IkPreference> parse_ik_preference(const std::string& word) {
-  for (IkPreference p : {IkPreference::ElbowUp, IkPreference::ElbowDown, IkPreference::WristNoFlip, IkPreference::WristFlip}) {
-    if (word == to_string(p)) return p;
-  }
-  return std::nullopt;
-}
-const char* to_string(DhConvention convention) {
-  return convention == DhConvention::Standard ? "standard_dh" : "modified_dh";
-}
+const char* to_string(AngleUnit unit) { return word_of(kAngleUnits, unit); }
+const char* to_string(IkPreference preference) { return word_of(kIkPreferences, preference); }
+std::optional<IkPreference> ik_preference_from_string(const std::string& word) { return value_of(kIkPreferences, word); }
+const char* to_string(DhConvention convention) { return word_of(kDhConventions, convention); }
 
 SinCos exact_sincos(double angle_rad) {
   const double quarter = angle_rad / (M_PI / 2);

@@ -1,4 +1,4 @@
-#include "kinegen/core/interrupt_cleanup.hpp"
+#include "kinegen/core/internal/interrupt_cleanup.hpp"
 
 #include <dirent.h>
 #include <fcntl.h>

@@ -1,4 +1,4 @@
-#include "kinegen/core/run_program.hpp"
+#include "kinegen/core/internal/run_program.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -6,7 +6,7 @@
 
 #include <cerrno>
 
-#include "kinegen/core/interrupt_cleanup.hpp"
+#include "kinegen/core/internal/interrupt_cleanup.hpp"
 
 extern char** environ;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "kinegen/codegen/enum_words.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/core/file_error.hpp"
 
@@ -96,16 +97,10 @@ std::string joint_names(const TreeModel& tree, const std::vector<int>& joints) {
 
 }  // namespace
 
-const char* to_string(GapKind kind) {
-  switch (kind) {
-    case GapKind::EndA: return "end-a";
-    case GapKind::Up: return "up";
-    case GapKind::Junction: return "junction";
-    case GapKind::Down: return "down";
-    case GapKind::EndB: return "end-b";
-  }
-  return "?";
-}
+constexpr EnumWords<GapKind, 5> kGapKinds = {
+    {{GapKind::EndA, "end-a"}, {GapKind::Up, "up"}, {GapKind::Junction, "junction"}, {GapKind::Down, "down"}, {GapKind::EndB, "end-b"}}};
+
+const char* to_string(GapKind kind) { return word_of(kGapKinds, kind); }
 
 int TreeModel::link(const std::string& n) const {
   for (std::size_t i = 0; i < links.size(); ++i) {

@@ -47,7 +47,7 @@ void eliminate_with_touches(const ChainModel& model, IdentifiabilityReport& repo
       p.kept = false;
       p.rule = error_frame(c) == n ? "camera-mount" : "camera-target";
       p.explanation = error_frame(c) == 0   ? "the base error E_0 is absorbed by the target's unknown pose"
-                      : error_frame(c) == n ? "the camera mount A_C absorbs what the touches do not show of the last frame"
+                      : error_frame(c) == n ? "the camera mount absorbs what the touches do not show of the last frame"
                                             : "a motion of the target or of the camera mount has the same effect";
       continue;
     }
@@ -68,7 +68,7 @@ IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bo
   }
   kept_with_free_frames(model, report,
                         {{0, "camera-target", "the base error E_0 is absorbed by the target's unknown pose"},
-                         {model.dof(), "camera-mount", "the last frame's error is absorbed by the unknown camera mount A_C"}},
+                         {model.dof(), "camera-mount", "the last frame's error is absorbed by the unknown camera mount"}},
                         "a motion of the target or of the camera mount has the same effect");
   return report;
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "kinegen/codegen/enum_words.hpp"
 #include "kinegen/codegen/linalg.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 
@@ -339,10 +340,17 @@ ObservabilityIndices observability_of_information(const Eigen::MatrixXd& informa
   return indices(l.reverse().array().max(1e-300).sqrt().matrix(), configurations);
 }
 
-const char* to_string(ObservabilityIndex index) {
-  static const char* names[] = {"O1", "O2", "O3", "O4", "O5"};
-  return names[static_cast<int>(index)];
-}
+namespace {
+
+constexpr EnumWords<ObservabilityIndex, 5> kIndices = {{{ObservabilityIndex::O1, "O1"},
+                                                        {ObservabilityIndex::O2, "O2"},
+                                                        {ObservabilityIndex::O3, "O3"},
+                                                        {ObservabilityIndex::O4, "O4"},
+                                                        {ObservabilityIndex::O5, "O5"}}};
+
+}  // namespace
+
+const char* to_string(ObservabilityIndex index) { return word_of(kIndices, index); }
 
 double value_of(const ObservabilityIndices& o, ObservabilityIndex index) {
   switch (index) {

@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "kinegen/codegen/analytic_ik.hpp"
-#include "kinegen/core/enum_words.hpp"
+#include "kinegen/codegen/enum_words.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/closed_form_structure.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"

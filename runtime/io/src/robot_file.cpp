@@ -9,9 +9,9 @@
 #include <fmt/format.h>
 
 #include "kinegen/core/error_model.hpp"
-#include "kinegen/core/input_file.hpp"
+#include "kinegen/core/internal/input_file.hpp"
 #include "kinegen/core/limits.hpp"
-#include "kinegen/core/yaml_reader.hpp"
+#include "kinegen/core/internal/yaml_reader.hpp"
 #include "kinegen/io/ur_kinematics.hpp"
 #include "kinegen/io/urdf_file.hpp"
 
@@ -219,7 +219,7 @@ void read_ik(const Reader& r, const YAML::Node& ik, ChainModel& model) {
   if (!prefer.IsSequence()) r.fail(prefer, "ik.prefer", "expected a list, e.g. [elbow_up]");
   for (std::size_t i = 0; i < prefer.size(); ++i) {
     const std::string key = "ik.prefer[" + std::to_string(i) + "]";
-    const std::optional<IkPreference> p = parse_ik_preference(r.text(prefer[i], key));
+    const std::optional<IkPreference> p = ik_preference_from_string(r.text(prefer[i], key));
     if (!p) r.fail(prefer[i], key, "unknown IK preference (allowed: " + std::string(kIkPreferenceWords) + ")");
     model.ik_preferences.push_back(*p);
   }

@@ -7,9 +7,9 @@
 #include "csv_reader.hpp"
 
 #include "kinegen/codegen/so3.hpp"
-#include "kinegen/core/input_file.hpp"
+#include "kinegen/core/internal/input_file.hpp"
 #include "kinegen/core/limits.hpp"
-#include "kinegen/core/yaml_reader.hpp"
+#include "kinegen/core/internal/yaml_reader.hpp"
 
 namespace kinegen {
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "kinegen/codegen/enum_words.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
@@ -130,14 +131,10 @@ ChainModel without_tool_errors(const ChainModel& nominal, const Eigen::VectorXd&
 
 }  // namespace
 
-const char* to_string(UrWorldFrame frame) { return frame == UrWorldFrame::Base ? "base" : "base_link"; }
+constexpr EnumWords<UrWorldFrame, 2> kUrWorldFrames = {{{UrWorldFrame::Base, "base"}, {UrWorldFrame::BaseLink, "base_link"}}};
 
-std::optional<UrWorldFrame> ur_world_frame_from_string(const std::string& word) {
-  for (UrWorldFrame f : {UrWorldFrame::Base, UrWorldFrame::BaseLink}) {
-    if (word == to_string(f)) return f;
-  }
-  return std::nullopt;
-}
+const char* to_string(UrWorldFrame frame) { return word_of(kUrWorldFrames, frame); }
+std::optional<UrWorldFrame> ur_world_frame_from_string(const std::string& word) { return value_of(kUrWorldFrames, word); }
 
 UrWorldFrame default_ur_world_frame(const ChainModel& model) {
   return model.convention ? UrWorldFrame::Base : UrWorldFrame::BaseLink;

@@ -15,7 +15,7 @@
 #include "urdf_chain.hpp"
 #include "urdf_origin.hpp"
 #include "urdf_text_edit.hpp"
-#include "kinegen/core/input_file.hpp"
+#include "kinegen/core/internal/input_file.hpp"
 #include "kinegen/core/limits.hpp"
 
 namespace kinegen {
@@ -123,7 +123,7 @@ void read_kinegen_element(const tinyxml2::XMLElement* robot, const std::string& 
     if (model.urdf_tip.empty()) model.urdf_tip = attribute(k, "tip");
     std::stringstream words(attribute(k, "prefer"));
     for (std::string word; words >> word;) {
-      const std::optional<IkPreference> p = parse_ik_preference(word);
+      const std::optional<IkPreference> p = ik_preference_from_string(word);
       if (!p) {
         throw RobotFileError(path, k->GetLineNum(), 0, "kinegen.prefer",
                              "unknown IK preference '" + word + "' (allowed: " + kIkPreferenceWords + ")");

@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 #include <tinyxml2.h>
 
-#include "kinegen/core/input_file.hpp"
+#include "kinegen/core/internal/input_file.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "urdf_chain.hpp"

@@ -58,13 +58,11 @@ std::vector<Observations> match_to_reference(const std::vector<ArmImages>& poses
   return tracks;
 }
 
-}  // namespace
-
-ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::StereoRig& rig, const std::vector<ArmImages>& poses,
-                                             const CalibrationOptions& options, int min_views, int minimum_poses,
-                                             const CameraNoise& noise) {
+// Refuses, before any matching, what natural features cannot calibrate: no starting mount, a pose without
+// both images, too few poses, a rig of another scale, right images that repeat the left ones.
+void check_feature_inputs(const Robot& robot, const kv::StereoRig& rig, const std::vector<ArmImages>& poses, int minimum_poses) {
   if (!rig.has_tool_from_left) {
-    throw std::invalid_argument("natural features need a starting mount: the camera file has no tool_from_left (A_C); give the "
+    throw std::invalid_argument("natural features need a starting mount: the camera file has no tool_from_left (the camera mount); give the "
                                 "design's value or run hand-eye");
   }
   for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -78,6 +76,14 @@ ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::Stere
   }
   detail::check_rig_scale(robot.model(), rig);
   detail::check_distinct_stereo_images(poses);
+}
+
+}  // namespace
+
+ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::StereoRig& rig, const std::vector<ArmImages>& poses,
+                                             const CalibrationOptions& options, int min_views, int minimum_poses,
+                                             const CameraNoise& noise) {
+  check_feature_inputs(robot, rig, poses, minimum_poses);
   ArmFeatureResult out;
   const std::vector<Observations> tracks = match_to_reference(poses, out.unmatched);
   std::vector<char> seen(poses.size(), 0);  // a pose counts when an image of it other than the reference matched

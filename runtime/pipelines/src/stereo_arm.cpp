@@ -12,7 +12,7 @@ namespace kv = kinegen::vision;
 std::vector<kv::View> rig_views(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
                                 const kv::StereoRig& rig) {
   if (!rig.has_tool_from_left) {
-    throw std::invalid_argument("the camera file has no tool_from_left (A_C): run hand-eye calibration first");
+    throw std::invalid_argument("the camera file has no tool_from_left (the camera mount): run hand-eye calibration first");
   }
   const Eigen::Isometry3d left = robot.fk_errors(q, eps) * rig.tool_from_left;
   return {kv::View{rig.left, left}, kv::View{rig.right, left * rig.right_from_left.inverse()}};

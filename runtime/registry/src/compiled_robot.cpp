@@ -1,4 +1,5 @@
 #include "kinegen/registry/compiled_robot.hpp"
+#include "kinegen/registry/internal/toolchain.hpp"
 
 #include <dlfcn.h>
 #include <stdlib.h>
@@ -9,8 +10,8 @@
 #include <iterator>
 
 #include "kinegen/core/atomic_file.hpp"
-#include "kinegen/core/interrupt_cleanup.hpp"
-#include "kinegen/core/run_program.hpp"
+#include "kinegen/core/internal/interrupt_cleanup.hpp"
+#include "kinegen/core/internal/run_program.hpp"
 #include "kinegen/io/robot_file.hpp"
 
 namespace kinegen {

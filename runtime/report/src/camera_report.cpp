@@ -96,7 +96,7 @@ std::string html_page(const Robot& robot, const CameraReport& info, const json& 
   if (views_drawn) html += "<h2>Reprojection per view</h2><p><img src='views.png' alt='views'></p>";
   html += std::string(info.features ? "<h2>The camera mount</h2>" : "<h2>The camera mount and the board</h2>") +
           "<table><tr><th></th><th>x</th><th>y</th><th>z</th><th>std. dev. (translation)</th><th>std. dev. (rotation, rad)</th></tr>" +
-          html_pose("tool_from_camera (A_C)", j["tool_from_camera"], unit) +
+          html_pose("tool_from_camera (the camera mount, A_C)", j["tool_from_camera"], unit) +
           (info.features ? "" : html_pose("world_from_board", j["world_from_board"], unit)) + "</table>";
   html += html_parameters(j["parameters"]);
   html += html_terms(j["joint_terms"], unit);

@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "kinegen/core/run_program.hpp"
+#include "kinegen/core/internal/run_program.hpp"
 
 namespace kinegen::report {
 

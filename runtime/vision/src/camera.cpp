@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "kinegen/core/atomic_file.hpp"
-#include "kinegen/core/input_file.hpp"
+#include "kinegen/core/internal/input_file.hpp"
 #include "kinegen/core/limits.hpp"
-#include "kinegen/core/yaml_reader.hpp"
+#include "kinegen/core/internal/yaml_reader.hpp"
 
 namespace kinegen::vision {
 

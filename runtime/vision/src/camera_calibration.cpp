@@ -129,7 +129,7 @@ void expect_tilted_views(const std::vector<Eigen::Isometry3d>& camera_from_board
 CameraCalibration calibrate_camera(const Board& board, const std::vector<std::vector<Eigen::Vector2d>>& views,
                                    cv::Size image_size, bool estimate_k3) {
   if (views.size() < 3) {
-    throw VisionError(fmt::format("camera calibration needs at least 3 board views (the seed uses 8), got {}", views.size()));
+    throw VisionError(fmt::format("camera calibration needs at least 3 board views (8 or more give good intrinsics), got {}", views.size()));
   }
   expect_distinct_views(views);
   std::vector<std::vector<cv::Point3f>> objects(views.size(), object_points(board));
@@ -259,7 +259,7 @@ void check_hand_eye_views(const std::vector<Eigen::Isometry3d>& base_from_tool, 
     }
   }
   if (spread < 0.05) {
-    throw VisionError("hand-eye calibration: the arm poses rotate about (nearly) one axis; A_C is not observable "
+    throw VisionError("hand-eye calibration: the arm poses rotate about (nearly) one axis; the camera mount is not observable "
                       "(use poses that rotate about at least two different axes)");
   }
   for (std::size_t i = 1; i < base_from_tool.size(); ++i) {

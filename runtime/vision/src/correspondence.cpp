@@ -11,24 +11,21 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "kinegen/codegen/enum_words.hpp"
+
 namespace kinegen::vision {
 
-const char* to_string(MatchModel model) {
-  switch (model) {
-    case MatchModel::Epipolar: return "epipolar";
-    case MatchModel::Fundamental: return "fundamental";
-    case MatchModel::Homography: return "homography";
-    case MatchModel::Affine: return "affine";
-  }
-  return "?";
-}
+namespace {
 
-MatchModel match_model_from_string(const std::string& text) {
-  for (MatchModel m : {MatchModel::Epipolar, MatchModel::Fundamental, MatchModel::Homography, MatchModel::Affine}) {
-    if (text == to_string(m)) return m;
-  }
-  throw VisionError(fmt::format("unknown match model '{}' (epipolar, fundamental, homography or affine)", text));
-}
+constexpr EnumWords<MatchModel, 4> kMatchModels = {{{MatchModel::Epipolar, "epipolar"},
+                                                    {MatchModel::Fundamental, "fundamental"},
+                                                    {MatchModel::Homography, "homography"},
+                                                    {MatchModel::Affine, "affine"}}};
+
+}  // namespace
+
+const char* to_string(MatchModel model) { return word_of(kMatchModels, model); }
+std::optional<MatchModel> match_model_from_string(const std::string& word) { return value_of(kMatchModels, word); }
 
 Features detect_sift(const cv::Mat& image, int max_features) {
   if (image.empty()) throw VisionError("the image is empty");

@@ -196,7 +196,7 @@ CameraCalibration calibrate_cameras(Run& run, const World& world, const JointCal
   c.design_error_mm = (truth.inverse() * world.rig_design.tool_from_left).translation().norm();
   c.design_error_deg = pose_angle_deg(truth, world.rig_design.tool_from_left);
   run.finish("camera + hand-eye calibration", "cameras and hand-eye", watch,
-             fmt::format("RMS {:.3f}/{:.3f} px, baseline {:.3f} mm, A_C error {:.2f} mm / {:.3f} deg",
+             fmt::format("RMS {:.3f}/{:.3f} px, baseline {:.3f} mm, camera mount error {:.2f} mm / {:.3f} deg",
                          c.cameras.left.rms_px, c.cameras.right.rms_px, c.rig_hat.baseline(), c.mount_error_mm,
                          c.mount_error_deg));
   report_cameras(run, world, c);

@@ -99,12 +99,12 @@ std::string html_sag(const World& world, const JointCalibration& j) {
 // Stages 1 and 2 from the arm's own cameras: the lab, then the site's board.
 std::string html_self_calibration(const World& world, const JointCalibration& j, const CameraCalibration& c, const Plots& plots) {
   std::string html = fmt::format(
-      "<h2>1. The cameras in the lab (seed 4.7)</h2><p>Zhang's method on {} board views per camera: left RMS {:.3f} px, "
+      "<h2>1. The cameras in the lab</h2><p>Zhang's method on {} board views per camera: left RMS {:.3f} px, "
       "right {:.3f} px; focal {:.1f} px (true {:.1f}); baseline {:.3f} mm (true {:.3f}).</p><img src='board_left.png' "
       "style='width:45%'><h2>2. The joints from the arm's own cameras (no tracker)</h2><p>A 9x6 board stands on the site "
       "in front of the arm. Both cameras see it from {} arm poses, planned on the nominal arm to keep it in view and in focus "
       "(D-optimal with the board and the mount unknown); the tool point touches three of its corners, twice each ({} "
-      "touches). The arm's errors, its sag (joint compliance), the mount A_C and the board's pose are identified together "
+      "touches). The arm's errors, its sag (joint compliance), the camera mount (A_C) and the board's pose are identified together "
       "from {} camera views: corner reprojection RMS {:.3f} px with the nominal arm and its best mount and board, {:.3f} px "
       "calibrated. On {} held-out poses the true tool is {:.2f} mm RMS from the nominal model and <b>{:.3f} mm</b> "
       "(max {:.3f}) from the calibrated one, in the calibrated model's frame (the board's unknown pose absorbs the base "
@@ -138,7 +138,7 @@ std::string html_self_calibration(const World& world, const JointCalibration& j,
 std::string html_calibration(const World& world, const JointCalibration& j, const CameraCalibration& c, const Plots& plots) {
   if (j.instrument == "cameras") return html_self_calibration(world, j, c, plots);
   std::string html = fmt::format(
-      "<h2>1. Joint calibration (seed 4.4)</h2><p>{} planned poses (observability O1), tool poses measured "
+      "<h2>1. Joint calibration</h2><p>{} planned poses (observability O1), tool poses measured "
       "(laser tracker with a 6-DOF probe, {:.2f} mm noise); {} of {} error parameters identifiable and estimated. On {} held-out poses the tool "
       "position error drops from {:.2f} mm to {:.3f} mm RMS (max {:.2f} -> {:.3f}).</p>",
       j.poses, j.noise, j.identified.identifiability.kept.size(), j.eps_hat.size(), j.held_out, j.nominal.rms, j.calibrated.rms,
@@ -156,7 +156,7 @@ std::string html_calibration(const World& world, const JointCalibration& j, cons
           "the listed ones (see <code>kinegen model ta40 --measure pose</code>), so an identified value differs from its "
           "true one by what it absorbs, well beyond its standard deviation: the figure that matters is the held-out "
           "tool error above.</p></details>";
-  html += fmt::format("<h2>2. Cameras and hand-eye (seed 4.7)</h2><p>Zhang's method on {} board views per camera: left RMS "
+  html += fmt::format("<h2>2. Cameras and hand-eye</h2><p>Zhang's method on {} board views per camera: left RMS "
                       "{:.3f} px, right {:.3f} px; focal {:.1f} px (true {:.1f}); baseline {:.3f} mm (true {:.3f}). Hand-eye from "
                       "{} arm poses (poses from the calibrated kinematics): A_C within {:.3f} mm and {:.4f} deg of the truth; "
                       "the bracket's drawing value is off by {:.2f} mm and {:.2f} deg.</p><img src='board_left.png' style='width:45%'>",
@@ -168,14 +168,14 @@ std::string html_calibration(const World& world, const JointCalibration& j, cons
 
 std::string html_vision(const StereoPair& s, const BaseFramePoints& b, const Plots& plots) {
   std::string html =
-      "<h2>3. The stereo pair at the work site (seed 4.8)</h2><div class='pair'><img src='left.png'> <img src='right.png'></div>";
-  html += fmt::format("<p>SIFT: {} and {} keypoints (Figure 33):</p><div class='pair'><img src='keypoints_left.png'> "
+      "<h2>3. The stereo pair at the work site</h2><div class='pair'><img src='left.png'> <img src='right.png'></div>";
+  html += fmt::format("<p>SIFT: {} and {} keypoints:</p><div class='pair'><img src='keypoints_left.png'> "
                       "<img src='keypoints_right.png'></div><p>{} tentative matches (ratio test), {} in Hough clusters, {} "
-                      "consistent with the calibrated epipolar geometry (RMS {:.2f} px); numbered lines as in Figure 34:</p>"
+                      "consistent with the calibrated epipolar geometry (RMS {:.2f} px); numbered match lines:</p>"
                       "<img src='matches.png'>",
                       s.stereo.keypoints_first, s.stereo.keypoints_second, s.stereo.tentative, s.stereo.clustered,
                       s.stereo.inliers.size(), s.stereo.rms_error_px);
-  html += fmt::format("<h2>4. Points in the base frame (Eq. 4.6.2) and the multi-view refinement</h2><p>{} points. With the "
+  html += fmt::format("<h2>4. Points in the base frame and the multi-view refinement</h2><p>{} points. With the "
                       "stereo pair alone (20 mm baseline) the error is {:.1f} mm RMS; with {} arm poses ({:.1f} views per point on "
                       "average, camera poses from the calibrated kinematics, Ceres bundle adjustment of the points) it is {:.2f} "
                       "mm. Within their predicted 3-sigma bounds: stereo {:.1f} %, multi-view {:.1f} %.</p>",

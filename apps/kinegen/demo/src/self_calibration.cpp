@@ -154,7 +154,7 @@ SelfCalibration calibrate_from_own_cameras(Run& run, const World& world) {
       << calibrated_robot_text(world.model(), j.eps_hat, j.identified.joint_terms,
                                fmt::format("identified by kinegen demo from its own cameras (seed {})", run.options.seed));
   run.finish("joint calibration (own cameras)", "joints from own cameras", watch,
-             fmt::format("{} stereo poses: {:.2f} -> {:.3f} px, held-out tool error {:.2f} -> {:.3f} mm, A_C {:.2f} mm / {:.3f} deg",
+             fmt::format("{} stereo poses: {:.2f} -> {:.3f} px, held-out tool error {:.2f} -> {:.3f} mm, camera mount {:.2f} mm / {:.3f} deg",
                          j.poses, j.reprojection_before_px, j.reprojection_after_px, j.nominal.rms, j.calibrated.rms,
                          c.mount_error_mm, c.mount_error_deg));
   json not_identifiable = json::array();

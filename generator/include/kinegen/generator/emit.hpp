@@ -6,6 +6,7 @@
 // JavaScript frames, emit_js.hpp) and manifest.json.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,10 @@ struct GeneratedFiles {
 // The floating-point type of the targets that choose one (`--scalar`).
 enum class ScalarType { Double, Float };
 const char* to_string(ScalarType scalar);
-// "double" or "float"; std::invalid_argument (naming both) otherwise.
-ScalarType scalar_type_from_string(const std::string& text);
+// "double" or "float"; nothing for another word.
+std::optional<ScalarType> scalar_type_from_string(const std::string& word);
+// The value of --scalar TEXT: std::invalid_argument ("--scalar: ...", naming both words) for another word.
+ScalarType scalar_type_option(const std::string& text);
 
 struct TargetOptions {
   std::string source_file;  // how the code names its source (e.g. "robots/ta40.yaml")

@@ -26,9 +26,9 @@ constexpr IsaLevel isa_level_of_width(int width) {
   return width == 8 ? IsaLevel::Avx512 : width == 4 ? IsaLevel::Avx2 : IsaLevel::Baseline;
 }
 
-// "baseline", "avx2", "avx512" (Ceres' ToString/StringTo pair).
-const char* IsaLevelToString(IsaLevel level);
-std::optional<IsaLevel> StringToIsaLevel(std::string_view text);
+// "baseline", "avx2", "avx512" (Ceres' ToString/StringTo pair); from_string: nothing for another word.
+const char* to_string(IsaLevel level);
+std::optional<IsaLevel> isa_level_from_string(const std::string& word);
 
 // The widest level this CPU (and its operating system) supports.
 IsaLevel cpu_isa_level();

@@ -72,7 +72,7 @@ struct Joint {
 // the wrist rules the sign of joint 5.
 enum class IkPreference { ElbowUp, ElbowDown, WristNoFlip, WristFlip };
 const char* to_string(IkPreference preference);  // "elbow_up", ...
-std::optional<IkPreference> parse_ik_preference(const std::string& word);
+std::optional<IkPreference> ik_preference_from_string(const std::string& word);  // nothing for another word
 inline constexpr const char* kIkPreferenceWords = "elbow_up, elbow_down, wrist_noflip, wrist_flip";
 
 // Non-geometric joint errors, identified by `kinegen calibrate --terms`: the

@@ -1,8 +1,7 @@
 // A robot file that is not compiled into kinegen, at generated speed: its code
 // generated and built with the system compiler against kinegen's CMake package,
 // as a user's project builds it (find_package(kinegen) + kinegen_add_robot),
-// into a shared module that is loaded and kept in a cache by content. The
-// toolchain helpers are the ones `kinegen check FILE` builds its checker with.
+// into a shared module that is loaded and kept in a cache by content.
 #pragma once
 
 #include <filesystem>
@@ -15,31 +14,10 @@
 
 namespace kinegen {
 
-// cmake and a C++ compiler (CXX, else c++, g++, clang++) found on PATH; empty for a missing one.
-struct Toolchain {
-  std::string cmake, cxx;
-  std::string missing() const;  // "" or "cmake", "a C++ compiler (set CXX or install g++)", "cmake and ..."
-};
-Toolchain find_toolchain();
-// A C compiler: CC, else cc, gcc or clang on PATH; "" when there is none.
-std::string find_c_compiler();
-
 // kinegen's CMake package (the directory of kinegenConfig.cmake): under
 // `prefix`/lib/<arch>/cmake/kinegen or `prefix`/lib/cmake/kinegen (an installed
 // kinegen), else this build tree's; "" when there is none (no libkinegen-dev).
 std::string find_package_dir(const std::filesystem::path& prefix);
-
-// Configures and builds the CMake project of `dir` (its CMakeLists.txt) in
-// dir/build, Release, with the toolchain, kinegen_DIR = `package` and the
-// `definitions` (NAME=VALUE each, no shell); the tools' output goes to
-// dir/log.txt. Throws std::runtime_error naming `what`, with the log's end.
-void build_cmake_project(const Toolchain& tools, const std::filesystem::path& dir, const std::string& package,
-                         const std::vector<std::string>& definitions, const std::string& what);
-
-// The robot file as a CMake project may name it: `file` itself, or, when its
-// path holds a ';' (which CMake splits lists at, even quoted), a copy in `dir`
-// under its name with ';' replaced by '_'.
-std::string cmake_safe_path(const std::string& file, const std::filesystem::path& dir);
 
 // Thrown when a compiled robot cannot be had here: the tools or the package are
 // missing (the message names them and the Debian packages), or the build failed.

@@ -40,7 +40,7 @@ struct HoughOptions {
 
 enum class MatchModel { Epipolar, Fundamental, Homography, Affine };
 const char* to_string(MatchModel model);
-MatchModel match_model_from_string(const std::string& text);  // throws VisionError
+std::optional<MatchModel> match_model_from_string(const std::string& word);  // nothing for another word
 
 struct MatchOptions {
   double ratio = 0.8;                // Lowe's ratio test
