@@ -43,7 +43,7 @@ kinegen_test_executable(kinegen_tests unit
   identification/test_error_model.cpp identification/test_identifiability.cpp
   calibration/test_calibration.cpp calibration/test_options.cpp calibration/test_sensor_frames.cpp calibration/test_real_ur10_terms.cpp
   calibration/test_pose_weights.cpp calibration/test_fixed_points.cpp calibration/test_real_mukca.cpp calibration/test_camera_arm.cpp calibration/test_calibrated_read_back.cpp ik/test_ik.cpp ik/test_ik_solver.cpp ik/test_closed_form_ik.cpp ik/test_calibrated_ik.cpp ik/test_turns.cpp vision/test_vision.cpp
-  vision/test_arm_features.cpp calibration/test_loop.cpp calibration/test_loop_cameras.cpp calibration/test_loop_views.cpp)
+  calibration/test_loop.cpp calibration/test_loop_views.cpp pipelines/test_arm_features.cpp pipelines/test_loop_cameras.cpp)
 kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp apps/test_cli_report.cpp
   apps/test_cli_hand_eye.cpp apps/test_cli_c_target.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp
   apps/test_cli_noise.cpp bad_input/test_bad_input.cpp apps/test_cli_loop.cpp apps/test_cli_truth.cpp apps/test_cli_loop_cameras.cpp)
@@ -100,7 +100,11 @@ add_test(NAME Package.Consumer
                  ${CMAKE_BINARY_DIR}/package_test/consumer)
 add_test(NAME Package.Deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${CMAKE_BINARY_DIR}
                                   ${CMAKE_BINARY_DIR}/package_test/deb)
-set_tests_properties(Package.Consumer Package.Deb PROPERTIES LABELS integration RESOURCE_LOCK kinegen_install)
+# The entry headers, each alone in a program of a user's project (examples/library).
+add_test(NAME Package.EntryHeaders
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/entry_headers_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/package_test/entry_headers)
+set_tests_properties(Package.Consumer Package.Deb Package.EntryHeaders PROPERTIES LABELS integration RESOURCE_LOCK kinegen_install)
 
 # The bad-input catalogue is read when the tests are listed: a changed catalogue
 # rebuilds (and so re-lists) them.

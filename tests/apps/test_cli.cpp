@@ -246,8 +246,7 @@ TEST(Cli, CalibratedJointTermsApplyToEveryCommand) {
                     d + "/exact.csv")
                 .code,
             0);
-  std::ifstream in(dir / "truth.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = test_support::text_of(dir / "truth.yaml");
   ASSERT_NE(text.find("joint_terms:"), std::string::npos);
   write(dir / "rigid.yaml", text.substr(0, text.find("# Non-geometric joint terms")));
   const std::string q = "0.3,0.4,-0.5,0.6,0.7,0.8";
@@ -281,8 +280,7 @@ TEST(Cli, CalibratedJointTermsApplyToEveryCommand) {
   // Generated code applies the terms (codegen/joint_terms.hpp; GeneratedJointTerms.* checks its numbers).
   const Result gen = kinegen("generate " + d + "/truth.yaml --out " + d + "/gen");
   ASSERT_EQ(gen.code, 0) << gen.out;
-  std::ifstream header(dir / "gen" / "ta40" / "ta40.hpp");
-  const std::string generated((std::istreambuf_iterator<char>(header)), {});
+  const std::string generated = test_support::text_of(dir / "gen" / "ta40" / "ta40.hpp");
   EXPECT_NE(generated.find("struct Ta40 final : ::kinegen::WithJointTerms<Ta40_Geometric, Ta40_JointTerms>"), std::string::npos);
 }
 
@@ -363,8 +361,12 @@ TEST(Cli, IkPrintsEverySolutionAndReportsUnreachable) {
   const Result far = kinegen("ik ta40 --xyz 5000,0,0 --rpy 0,0,0");
   EXPECT_EQ(far.code, 1);
   EXPECT_NE(far.out.find("unreachable"), std::string::npos) << far.out;
-  EXPECT_EQ(kinegen("ik ta40 --xyz 1,2 --rpy 0,0,0").code, 2);
-  EXPECT_EQ(kinegen("ik ta40 --matrix 1,0,0,0,0,1,0,0,0,0,2,0").code, 2);  // not a rotation
+  const Result two = kinegen("ik ta40 --xyz 1,2 --rpy 0,0,0");
+  EXPECT_EQ(two.code, 2);
+  EXPECT_EQ(two.out, "error: --xyz: expected 3 values, got 2\n");
+  const Result scaled = kinegen("ik ta40 --matrix 1,0,0,0,0,1,0,0,0,0,2,0");  // not a rotation
+  EXPECT_EQ(scaled.code, 2);
+  EXPECT_EQ(scaled.out, "error: --matrix: the 3 x 3 block is not a rotation (orthonormal, determinant +1) within 1e-6\n");
   const Result numeric = kinegen("ik ur5 --xyz 0.3,0.2,0.4 --position-only --json", false);
   ASSERT_EQ(numeric.code, 0) << numeric.out;
   EXPECT_EQ(nlohmann::json::parse(numeric.out)["method"], "numeric");
@@ -409,8 +411,7 @@ TEST(Cli, ExportWritesOpwDhAndUrdf) {
   const std::string abb = std::string(KINEGEN_SOURCE_DIR) + "/tests/io/files/abb_irb2400.urdf";
   const Result opw = kinegen("export " + abb + " --format opw --out " + (dir / "opw.yaml").string());
   ASSERT_EQ(opw.code, 0) << opw.out;
-  std::ifstream in(dir / "opw.yaml");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = test_support::text_of(dir / "opw.yaml");
   for (const char* line : {"  a1: 0.1\n", "  a2: -0.135\n", "  b: 0\n", "  c1: 0.615\n", "  c2: 0.705\n", "  c3: 0.755\n",
                            "  c4: 0.085\n", "kinematics_solver_joint_offsets: [0, 0, -1.5707963267949, 0, 0, 0]\n",
                            "kinematics_solver_joint_sign_corrections: [1, 1, 1, 1, 1, 1]\n"}) {
@@ -444,8 +445,7 @@ TEST(Cli, RealUr10CalibrationIsWrittenAsAUrCalibrationFile) {
                                   (dir / "ur10_calibration.yaml").string());
   ASSERT_EQ(exported.code, 0) << exported.out;
   EXPECT_NE(exported.out.find("warning: E_6 (after the last joint: the tool's offset from tool0"), std::string::npos) << exported.out;
-  std::ifstream in(dir / "ur10_calibration.yaml");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = test_support::text_of(dir / "ur10_calibration.yaml");
   EXPECT_NE(text.find("  hash: calib_17227329492635474227\n"), std::string::npos) << text;
   // Every kinegen command reads it as a robot; it is the calibrated arm up to tool0.
   const Result fk = kinegen("fk " + (dir / "ur10_calibration.yaml").string() + " --q 0.1,-1.2,1.3,0.4,1.5,0.6");
@@ -545,8 +545,7 @@ TEST(Cli, UrdfExportAndDhTable) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(ja["translation"][i].get<double>(), jb["translation"][i].get<double>(), 1e-12);
   // A URDF without a <kinegen> element needs --base and --tip.
   const std::string urdf = KINEGEN_SOURCE_DIR "/tests/robots/skew_urdf.urdf";
-  std::ifstream in(urdf);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = test_support::text_of(urdf);
   text.erase(text.find("<kinegen"), text.find("/>", text.find("<kinegen")) + 2 - text.find("<kinegen"));
   write(dir / "plain.urdf", text);
   const Result unnamed = kinegen("dh " + (dir / "plain.urdf").string());

@@ -27,12 +27,9 @@
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::text_of;
 using namespace kinegen;
 
-std::string text_of(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // calibrate --images --report: report.json says what the command said, each view names its image, and
 // report.html shows the figures, the unidentifiable parameters with their reasons and every image it links.

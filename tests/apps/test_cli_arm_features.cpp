@@ -25,13 +25,10 @@
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::text_of;
 using namespace kinegen;
 constexpr double kDeg = M_PI / 180;
 
-std::string text_of(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 TEST(CliArmFeatures, RenderedViewsOfTheWorkSiteCalibrateTheArmWithoutABoard) {
   const fs::path dir = fs::path(::testing::TempDir()) / "kinegen_arm_features";

@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using Result = test_support::ProcessResult;
 
-Result kinegen(const std::string& args) { return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + " 2>&1"); }
+using test_support::kinegen;
 
 fs::path temp_file(const std::string& name, const std::string& text) {
   const fs::path path = fs::path(::testing::TempDir()) / ("kinegen_batch_" + name);
@@ -68,8 +68,7 @@ TEST(CliBatch, JacobianRowsEqualSingleCalls) {
   const fs::path out = fs::path(::testing::TempDir()) / "kinegen_batch_jac_out.csv";
   const Result batch = kinegen("jacobian ta40 --configurations " + in.string() + " --out " + out.string());
   ASSERT_EQ(batch.code, 0) << batch.out;
-  std::ifstream file(out);
-  const auto rows = csv(std::string(std::istreambuf_iterator<char>(file), {}));
+  const auto rows = csv(test_support::text_of(out));
   ASSERT_EQ(rows.size(), 4u);
   ASSERT_EQ(rows[0].size(), 6u + 36u);
   const Result single = kinegen("jacobian ta40 --json --q " + std::string("0.7,-0.2,0.9,-1.4,0.3,2.0"));
@@ -144,7 +143,20 @@ TEST(CliBatch, CalibratingAUrdfRobotWritesAUrdfEveryCommandReads) {
   const auto j = nlohmann::json::parse(v.out);
   EXPECT_GT(j["nominal"]["rms"].get<double>(), 1e-3);
   EXPECT_LT(j["calibrated"]["rms"].get<double>(), 1e-9);
-  EXPECT_EQ(kinegen("fk " + out + " --q 0.1,0.2,0.3,0.4,0.5,0.6").code, 0);
+  // Its FK is the true arm's (exact measurements: to 1e-9 m and rad).
+  const Result calibrated = kinegen("fk " + out + " --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false);
+  const Result true_arm = kinegen("fk " + truth + " --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false);
+  ASSERT_EQ(calibrated.code, 0) << calibrated.out;
+  ASSERT_EQ(true_arm.code, 0) << true_arm.out;
+  const auto c = nlohmann::json::parse(calibrated.out), t = nlohmann::json::parse(true_arm.out);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(c["translation"][i].get<double>(), t["translation"][i].get<double>(), 1e-9) << i;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(c["rotation"][i][k].get<double>(), t["rotation"][i][k].get<double>(), 1e-9) << i << k;
+  }
+  const Result nominal = kinegen("fk " + urdf + " --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false);
+  EXPECT_GT(std::abs(nlohmann::json::parse(nominal.out)["translation"][0].get<double>() - t["translation"][0].get<double>()) +
+                std::abs(nlohmann::json::parse(nominal.out)["translation"][2].get<double>() - t["translation"][2].get<double>()),
+            1e-5);  // the nominal arm is not (the hidden errors are of millimetres)
 }
 
 // The real UR10 from the tracker's own files (development data: Series A and B):

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 using Result = test_support::ProcessResult;
 
 Result run(const std::string& command) { return test_support::run_process(command + " 2>&1"); }
-Result kinegen(const std::string& args) { return run(std::string(KINEGEN_CLI) + " " + args); }
+using test_support::kinegen;
 
 using test_support::temp_dir;
 

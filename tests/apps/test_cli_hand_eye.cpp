@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "../vision/hand_eye_views.hpp"
+#include "process.hpp"
 #include "kinegen/io/measurement_file.hpp"
 
 namespace {
@@ -54,8 +55,7 @@ TEST(CliHandEye, WritesTheMountIntoTheCameraFile) {
   const std::string bad = std::string(KINEGEN_CLI) + " hand-eye ta40 --images '" + dir + "/view*.png' --poses " + dir +
                           "/short.csv --cameras " + dir + "/cameras.yaml --square 20 > " + dir + "/bad.txt 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
-  std::ifstream in(dir + "/bad.txt");
-  const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string message = test_support::text_of(dir + "/bad.txt");
   EXPECT_NE(message.find("one per image"), std::string::npos) << message;
 }
 

@@ -15,6 +15,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::text_of;
 
 const std::string kTree = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/mobile_manipulator.urdf";
 const std::string kLoop = " --loop camera_optical_frame:right_board";
@@ -89,10 +90,6 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   EXPECT_EQ(lift_nominal.out, lift_calibrated.out);
 }
 
-std::string text_of(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // calibrate --loop --report: report.json says what --json says, with each posture's residuals of the nominal,
 // registered and calibrated loop, the two mounts and what the loop cannot see; report.html shows them.

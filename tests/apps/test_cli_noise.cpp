@@ -16,9 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-test_support::ProcessResult kinegen(const std::string& args, const char* streams = " 2>&1") {
-  return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + streams);
-}
+using test_support::kinegen;
 
 using test_support::temp_dir;
 

@@ -58,8 +58,7 @@ TEST(CliPoints, RealPandaCalibratesAtTwoSocketsAndValidatesOnAnotherPlacement) {
   EXPECT_EQ(j["prior"]["kind"], "relevance");
   EXPECT_LT(j["prior"]["effective_parameters"].get<double>(), j["identifiable"].get<double>());
   EXPECT_FALSE(j["prior"]["held_at_nominal"].empty());
-  std::ifstream html(dir / "report/report.html");
-  EXPECT_NE(std::string(std::istreambuf_iterator<char>(html), {}).find("relevance prior: the contacts determine"), std::string::npos);
+  EXPECT_NE(test_support::text_of(dir / "report/report.html").find("relevance prior: the contacts determine"), std::string::npos);
 
   const std::string held = " --points " + (dir / "right.csv").string() + " --distance r0,r1,0.05 --json";
   const auto ours = kinegen("validate " + urdf + " --calibration " + (dir / "cal.urdf").string() + held);
@@ -78,8 +77,7 @@ TEST(CliPoints, RealPandaCalibratesAtTwoSocketsAndValidatesOnAnotherPlacement) {
                                                 (kMukca / "calibrated_urdf/panda_7/panda_calibrated.urdf").string() + held +
                                                 " 2> " + err);
   ASSERT_EQ(theirs.code, 0) << theirs.out;
-  std::ifstream warning(err);
-  EXPECT_NE(std::string(std::istreambuf_iterator<char>(warning), {}).find("does not say which nominal arm"), std::string::npos);
+  EXPECT_NE(test_support::text_of(err).find("does not say which nominal arm"), std::string::npos);
   const auto t = nlohmann::json::parse(theirs.out);
   std::printf("panda_7 right: spread %.4f mm (source's URDF %.4f), distance error %.4f mm (source's %.4f)\n",
               1e3 * v["calibrated"]["spread_rms"].get<double>(), 1e3 * t["calibrated"]["spread_rms"].get<double>(),

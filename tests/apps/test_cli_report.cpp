@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using Result = test_support::ProcessResult;
 
-Result kinegen(const std::string& args) { return test_support::run_process(std::string(KINEGEN_CLI) + " " + args + " 2>&1"); }
+using test_support::kinegen;
 
 nlohmann::json read_json(const fs::path& path) {
   std::ifstream in(path);

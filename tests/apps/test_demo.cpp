@@ -54,8 +54,7 @@ TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
   // The report exists and every picture it references exists.
   const std::filesystem::path dir(options.out_dir);
   ASSERT_TRUE(std::filesystem::exists(dir / "report.json"));
-  std::ifstream in(dir / "report.html");
-  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string html = test_support::text_of(dir / "report.html");
   const std::regex img("<img src='([^']+)'");
   int images = 0;
   for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it) {
@@ -101,5 +100,5 @@ TEST(Demo, TheTrackerCampaignStaysAvailable) {
   // The hidden arm sags under gravity: cross-validation keeps the compliance terms.
   EXPECT_EQ(report["joint_calibration"]["joint_terms"]["compliance"].size(), 6u) << report["joint_calibration"]["joint_terms"];
   EXPECT_LT(report["hand_eye"]["position_error_mm"].get<double>(), 1.0);
-  EXPECT_LT(report["reach"]["calibrated_miss_mm"].get<double>(), 2.0);
+  EXPECT_LT(report["reach"]["calibrated_miss_mm"].get<double>(), 0.8);  // it lands 0.26 mm from the target
 }

@@ -75,7 +75,6 @@ void write_text(const fs::path &path, const std::string &text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-std::string contents(const fs::path &path);
 
 // Makes `name` in the generated directory once (ctest runs cases in parallel
 // processes: each writes a private file and renames it into place).
@@ -104,7 +103,7 @@ void make_arm_camera_campaign() {
     campaign.render(dir, plan);
     campaign.write_touches(dir / "touches.csv");
     kinegen::vision::write_camera_file((dir / "cameras.yaml").string(), campaign.file);
-    std::string text = contents(dir / "cameras.yaml");
+    std::string text = test_support::text_of(dir / "cameras.yaml");
     text.replace(text.find("length: mm"), 10, "length: m");
     write_text(dir / "cameras_mm_as_m.yaml", text);
     std::ifstream in(dir / "touches.csv");
@@ -204,19 +203,13 @@ std::string expand(std::string text, const fs::path &out) {
   return text;
 }
 
-std::string contents(const fs::path &path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Every file under `dir` with its contents.
 std::map<std::string, std::string> snapshot(const fs::path &dir) {
   std::map<std::string, std::string> files;
   for (const auto &entry : fs::recursive_directory_iterator(dir)) {
     files[fs::relative(entry.path(), dir).string()] =
-        entry.is_regular_file() ? contents(entry.path()) : "<directory>";
+        entry.is_regular_file() ? test_support::text_of(entry.path()) : "<directory>";
   }
   return files;
 }
@@ -292,12 +285,20 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput,
                            return name;
                          });
 
-TEST(BadInputCatalogue, HasAtLeast150Cases) {
+// Rows are added, never dropped: the catalogue held 474 cases when this floor
+// was last raised (raise it with the rows you add). Every row is a whole case:
+// an id once, arguments, an exit code of 0, 1 or 2, and the output fragment a
+// refusal must print.
+TEST(BadInputCatalogue, KeepsEveryCaseEachWhole) {
   const auto cases = read_catalogue();
-  EXPECT_GE(cases.size(), 150u);
+  EXPECT_GE(cases.size(), 474u);
   std::map<std::string, int> ids;
-  for (const auto &c : cases)
+  for (const auto &c : cases) {
     EXPECT_EQ(++ids[c.id], 1) << "duplicate id " << c.id;
+    EXPECT_FALSE(c.id.empty() || c.arguments.empty()) << "catalogue line " << c.line;
+    EXPECT_TRUE(c.exit_code == 0 || c.exit_code == 1 || c.exit_code == 2) << c.id << ": exit code " << c.exit_code;
+    if (c.exit_code != 0) EXPECT_FALSE(c.fragment.empty()) << c.id << ": a refusal names the fragment of its message";
+  }
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // Inverse kinematics: analytic round trips, numeric IK, calibrated IK.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "kinegen/codegen/linalg.hpp"
@@ -191,8 +192,32 @@ TEST(Ik, UnreachableTargetReportsDistance) {
   const Eigen::Isometry3d far = kinegen::target_from_point(Eigen::Vector3d(5000, 0, 0), Eigen::Vector3d::UnitX());
   const auto r = kinegen::solve_ik(*robot, far, {});
   EXPECT_FALSE(r.reachable);
-  EXPECT_GT(r.distance_outside, 2500);  // the arm reaches about 2 m
-  EXPECT_LT(r.distance_outside, 3500);
+  // The distance to the nearest tool position the arm reaches, found here another
+  // way: the closest of 2000 random configurations, then steepest descent of
+  // |p(q) - target|^2 along J^T (clamped to the limits, step halved on failure).
+  const kinegen::ChainModel& model = robot->model();
+  std::mt19937_64 rng(3);
+  const Eigen::Vector3d t = far.translation();
+  auto distance = [&](const Eigen::VectorXd& q) { return (robot->fk(q).translation() - t).norm(); };
+  Eigen::VectorXd q = kinegen::random_configuration(model, rng);
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::VectorXd c = kinegen::random_configuration(model, rng);
+    if (distance(c) < distance(q)) q = c;
+  }
+  double step = 1e-7;
+  for (int k = 0; k < 3000 && step > 1e-16; ++k) {
+    const Eigen::VectorXd g = robot->jacobian(q).topRows(3).transpose() * (robot->fk(q).translation() - t);
+    Eigen::VectorXd trial = q - step * g;
+    for (int i = 0; i < model.dof(); ++i) trial[i] = std::clamp(trial[i], model.joints[i].lower, model.joints[i].upper);
+    if (distance(trial) < distance(q)) {
+      q = trial;
+      step *= 1.5;
+    } else {
+      step /= 2;
+    }
+  }
+  EXPECT_GT(r.distance_outside, 5000 - model.reach());  // no tool position is farther from the base than the reach
+  EXPECT_NEAR(r.distance_outside, distance(q), 1e-4 * model.reach()) << "descent: " << distance(q);
 }
 
 TEST(Ik, PositionOnlyTargets) {

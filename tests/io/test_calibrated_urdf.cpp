@@ -91,8 +91,7 @@ TEST(CalibratedUrdfFile, KeepsEverythingButTheChainOrigins) {
   const std::string path = std::string(KINEGEN_SOURCE_DIR) + "/tests/io/files/ur5e_full.urdf";
   const kinegen::ChainModel model = kinegen::load_robot_file(path);
   const std::string text = kinegen::calibrated_robot_text(model, small_errors(model, 4), "test errors");
-  std::ifstream in(path);
-  const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string source = test_support::text_of(path);
   // Lines with the chain joints' origins masked, kinegen's own lines left out.
   const auto masked = [&](const std::string& t) {
     std::vector<std::string> out;
@@ -126,8 +125,7 @@ TEST(CalibratedUrdfFile, KeepsEverythingButTheChainOrigins) {
 // What the text edit must not touch (found by review): a <kinegen> element and
 // a chain joint inside comments, and a transmission naming a chain joint.
 TEST(CalibratedUrdfFile, CommentsAndTransmissionsAreLeftAlone) {
-  std::ifstream in(std::string(KINEGEN_SOURCE_DIR) + "/tests/io/files/ur5e_full.urdf");
-  std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string source = test_support::text_of(std::string(KINEGEN_SOURCE_DIR) + "/tests/io/files/ur5e_full.urdf");
   const std::string old_element = "<!-- old: <kinegen base=\"base_link\" tip=\"flange\"/> -->";
   const std::string old_joint = "<!-- <joint name=\"shoulder_pan_joint\" type=\"revolute\"><origin xyz=\"9 9 9\"/></joint> -->";
   const std::string transmission = "<transmission name=\"t1\"><type>transmission_interface/SimpleTransmission</type>"

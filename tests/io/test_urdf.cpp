@@ -4,6 +4,7 @@
 #include <fstream>
 #include <random>
 
+#include "process.hpp"
 #include "kinegen/io/dh_extraction.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "kinegen/registry/registry.hpp"
@@ -112,8 +113,7 @@ TEST(Urdf, ExportRoundTripsEveryCompiledRobot) {
 // A 7-joint arm's free joint (ik.free_joint in YAML) survives the URDF export
 // as <kinegen free_joint="NAME"/> and is read back.
 TEST(Urdf, FreeJointRoundTrips) {
-  std::ifstream file(KINEGEN_SOURCE_DIR "/robots/panda.yaml");
-  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::string text = test_support::text_of(KINEGEN_SOURCE_DIR "/robots/panda.yaml");
   text.replace(text.find("joints:\n"), 8, "ik: {free_joint: 3}\njoints:\n");
   const kinegen::ChainModel yaml = kinegen::parse_robot_text(text, "panda_free.yaml");
   ASSERT_EQ(yaml.ik_free_joint, 2);

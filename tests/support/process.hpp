@@ -1,5 +1,6 @@
 // Running a command as a user would (tests of the CLI, the demo and the
-// generated-code sync): its exit code and its output.
+// generated-code sync): its exit code and its output; the text of a file it
+// wrote; a test's own temporary directory. The one copy of each for every test.
 #pragma once
 
 #include <sys/wait.h>
@@ -9,6 +10,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace test_support {
@@ -30,6 +33,12 @@ inline ProcessResult run_process(const std::string& command) {
   return result;
 }
 
+// The whole text of a file (a report, an output the command wrote); "" when it cannot be read.
+inline std::string text_of(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 // An empty directory of its own for a test: TempDir()/kinegen_<suite>_<name>, made afresh.
 inline std::filesystem::path temp_dir(const std::string& name) {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -44,6 +53,10 @@ inline std::filesystem::path temp_dir(const std::string& name) {
 // `kinegen ARGS` as a user types it, with its standard error in the output (or dropped).
 inline ProcessResult kinegen(const std::string& args, bool merge_stderr = true) {
   return run_process(std::string(KINEGEN_CLI) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null"));
+}
+// The same with the shell redirections given (" 2>&1 >/dev/null": its standard error alone).
+inline ProcessResult kinegen(const std::string& args, const char* redirections) {
+  return run_process(std::string(KINEGEN_CLI) + " " + args + redirections);
 }
 #endif
 

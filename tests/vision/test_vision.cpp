@@ -14,6 +14,7 @@
 
 #include <sys/wait.h>
 
+#include "process.hpp"
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/calibrate.hpp"
@@ -123,8 +124,7 @@ TEST(Vision, CameraFileRoundTripAndErrors) {
       EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
     }
   };
-  std::ifstream in(path);
-  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string good = test_support::text_of(path);
   expect_error(std::regex_replace(good, std::regex("focal: \\[[^\\]]*\\]"), "focal: [-1, 2]", std::regex_constants::format_first_only),
                "left.focal");
   expect_error(std::regex_replace(good, std::regex("rotation: \\[[0-9.e-]+"), "rotation: [3", std::regex_constants::format_first_only),
@@ -212,8 +212,7 @@ TEST(Vision, GrafHomographyMatchesGroundTruth) {
   const cv::Mat a = cv::imread(kOpenCvData + "graf1.png"), b = cv::imread(kOpenCvData + "graf3.png");
   ASSERT_FALSE(a.empty());
   // H1to3p.xml is an OpenCV 2 era file 4.6's FileStorage cannot parse: read its 9 numbers.
-  std::ifstream in(kOpenCvData + "H1to3p.xml");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = test_support::text_of(kOpenCvData + "H1to3p.xml");
   const std::string data = text.substr(text.find("<data>") + 6);
   std::istringstream numbers(data);
   Eigen::Matrix3d truth;
