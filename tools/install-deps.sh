@@ -15,6 +15,8 @@ packages=(
 )
 if [ "${1:-all}" != main ]; then
   packages+=(opencv-doc python3-pytest universal-ctags clang libclang-rt-14-dev libfuzzer-14-dev chromium)
+  # Every calibrate --json against docs/schema/calibration-result.schema.json (CalibrationSchema.*).
+  packages+=(python3-jsonschema)
   # The C target on a Cortex-M4F (CTarget.CortexM4FloatRunsUnderQemu): the cross compiler, newlib, QEMU's mps2 boards.
   packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm)
   # Node.js and npm for the browser checks (tests/browser), from Debian unless the

@@ -11,6 +11,7 @@
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/io/point_file.hpp"
 #include "kinegen/pipelines/arm_cameras.hpp"
+#include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/camera_report.hpp"
 #include "arguments.hpp"
 #include "loop_camera_command.hpp"
@@ -53,70 +54,19 @@ JointTermSet terms_named(const std::string& name) {
   throw UsageError("--terms: expected none, compliance, harmonics or all with --images, got '" + name + "'");
 }
 
-// The identified arm as JSON: what is not identifiable and why, and the parameters.
-json arm_json(const ChainModel& model, const CameraArmCalibration& c) {
-  json not_identifiable = json::array(), parameters = json::array();
-  for (const ErrorParameter& p : c.arm.identifiability.parameters) {
-    if (!p.kept) not_identifiable.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation}});
-  }
-  for (int k : c.arm.identifiability.kept) {
-    parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", c.arm.errors[k]}, {"stddev", c.arm.stddev[k]},
-                          {"unit", is_rotation_parameter(k) ? "rad" : to_string(model.length_unit)}});
-  }
-  return {{"identifiable", c.arm.identifiability.kept.size()}, {"not_identifiable", not_identifiable}, {"parameters", parameters},
-          {"reprojection_rms_before_px", c.rms_before_px}, {"reprojection_rms_after_px", c.rms_after_px},
-          {"tool_from_left", report::pose_json(c.tool_from_camera, c.tool_from_camera_stddev)}, {"converged", c.arm.converged()},
-          {"noise_model", {{"pixel_sigma_px", c.fit_check.pixel_sigma}, {"touch_play", c.fit_check.touch_sigma},
-                           {"reprojection_over_noise", c.fit_check.pixel_ratio}, {"touches_over_play", c.fit_check.touch_ratio},
-                           {"refused_beyond", kFarOutsideNoise}}},
-          {"warnings", c.arm.warnings}};
-}
-
-// The identified arm as text: the parameters, A_C and the reprojection (`target`: "board" or "features").
-void print_arm(const ChainModel& model, const CameraArmCalibration& c, const char* target) {
-  const char* unit = to_string(model.length_unit);
-  for (const ErrorParameter& p : c.arm.identifiability.parameters) {
-    if (!p.kept) std::cout << fmt::format("  {:<8} not identifiable ({}): {}\n", p.name, p.rule, p.explanation);
-  }
-  for (int k : c.arm.identifiability.kept) {
-    std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), c.arm.errors[k], c.arm.stddev[k],
-                             is_rotation_parameter(k) ? "rad" : unit);
-  }
-  const Eigen::Vector3d t = c.tool_from_camera.translation();
-  std::cout << fmt::format("A_C translation ({:.4f}, {:.4f}, {:.4f}) +- ({:.2g}, {:.2g}, {:.2g}) {}\n", t.x(), t.y(), t.z(),
-                           c.tool_from_camera_stddev[3], c.tool_from_camera_stddev[4], c.tool_from_camera_stddev[5], unit);
-  std::cout << fmt::format("reprojection RMS {:.4g} -> {:.4g} px (the nominal arm with its best mount and {} first)\n",
-                           c.rms_before_px, c.rms_after_px, target);
-  for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
-}
-
-// Where the results went.
-void print_outputs(const ArmCameraOptions& o, const std::string& cameras_file) {
-  if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
-  if (!o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
-  std::cout << "A_C written to " << cameras_file << "\n";
-}
-
-void print(const ChainModel& model, const pipelines::ArmCameraResult& r, const std::vector<std::string>& missing,
-           const ArmCameraOptions& o, const std::string& cameras_file) {
-  const CameraArmCalibration& c = r.calibration;
+// The answer (report/calibration_result.hpp: the one schema) with where the results went, as JSON or text.
+void print(const ChainModel& model, const CameraArmCalibration& c, const report::CameraViewsSeen& seen, const ArmCameraOptions& o,
+           const std::string& cameras_file) {
+  report::CalibrationSummary s = report::camera_summary(model, c, seen);
+  report::set_output(s, "calibrated_robot", o.out);
+  report::set_output(s, "report", o.report);
+  report::set_output(s, "cameras", cameras_file);
   if (o.json) {
-    json j = {{"robot", model.name}, {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}, {"pixels", "px"}}},
-              {"instrument", "cameras"}, {"target", "board"}, {"views", r.views}, {"board_not_found", missing},
-              {"touch_rms", c.touch_rms}, {"world_from_board", report::pose_json(c.world_from_target, c.world_from_target_stddev)},
-              {"calibrated_robot", o.out}, {"cameras", cameras_file}, {"report", o.report}};
-    j.update(arm_json(model, c));
-    std::cout << j.dump(2) << "\n";
+    std::cout << report::calibration_json(s).dump(2) << "\n";
     return;
   }
-  std::cout << fmt::format("{}: {} camera views of a {} board, {} identifiable parameters\n", model.name, r.views, o.board,
-                           c.arm.identifiability.kept.size());
-  for (const std::string& m : missing) std::cout << "  board not found: " << m << "\n";
-  print_arm(model, c, "board");
-  if (!o.touches.empty()) {
-    std::cout << fmt::format("touches: tool point RMS {:.4g} {} from the board's corners\n", c.touch_rms, to_string(model.length_unit));
-  }
-  print_outputs(o, cameras_file);
+  for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
+  std::cout << report::calibration_text(s);
 }
 
 // --report DIR: the camera calibration's report (report/camera_report.hpp), each view named by its image.
@@ -224,29 +174,9 @@ int run(const ArmCameraOptions& given) {
   const std::string text = calibrated_text(in, o, r.calibration, rows, fmt::format("{} camera views ({})", r.views, o.images));
   if (!o.report.empty()) write_report(*in.robot, r, poses, left_files, right_files, missing, o, touches.size());
   write_outputs(in, o, r.calibration, text);
-  print(model, r, missing, o, in.cameras_file);
+  const std::string board_text = fmt::format("{} inner corners, squares of {} {}", o.board, o.square, to_string(model.length_unit));
+  print(model, r.calibration, {false, o.images, board_text, r.views, missing, 0, !touches.empty()}, o, in.cameras_file);
   return 0;
-}
-
-// Natural features: what the images matched, the arm, A_C, and where it all went.
-void print_features(const ChainModel& model, const pipelines::ArmFeatureResult& r, const std::vector<std::string>& unmatched,
-                    const ArmCameraOptions& o, const std::string& cameras_file) {
-  const CameraArmCalibration& c = r.calibration;
-  if (o.json) {
-    json j = {{"robot", model.name}, {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}, {"pixels", "px"}}},
-              {"instrument", "cameras"}, {"target", "natural features"}, {"views", r.views}, {"features", r.features},
-              {"observations", c.observations}, {"rejected_observations", c.rejected}, {"unmatched_images", unmatched},
-              {"calibrated_robot", o.out}, {"cameras", cameras_file}, {"report", o.report}};
-    j.update(arm_json(model, c));
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
-  std::cout << fmt::format("{}: {} camera views of {} natural features ({} observations, {} left out as mismatches), {} "
-                           "identifiable parameters\n", model.name, r.views, r.features, c.observations, c.rejected,
-                           c.arm.identifiability.kept.size());
-  for (const std::string& m : unmatched) std::cout << "  matched too little of the first image: " << m << "\n";
-  print_arm(model, c, "features");
-  print_outputs(o, cameras_file);
 }
 
 // The images of every pose, both cameras (natural features need the pair).
@@ -304,7 +234,7 @@ int run_features(const ArmCameraOptions& o) {
     }
   }
   write_outputs(in, o, r.calibration, text);
-  print_features(model, r, unmatched, o, in.cameras_file);
+  print(model, r.calibration, {true, o.images + " and " + o.right_images, "", r.views, unmatched, r.features}, o, in.cameras_file);
   return 0;
 }
 

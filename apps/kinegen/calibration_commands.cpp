@@ -24,6 +24,7 @@
 #include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/registry/registry.hpp"
+#include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/calibration_report.hpp"
 
 namespace kinegen::cli {
@@ -125,47 +126,24 @@ int run_simulate(const SimulateOptions& o) {
   return 0;
 }
 
-// calibrate's answer: the identified parameters, terms, residuals and warnings, as JSON or text.
+// calibrate's answer (report/calibration_result.hpp: the one schema), as JSON or text; notes and warnings on stderr with text.
 void print_calibration(const ChainModel& model, const CalibrateOptions& o, const Measurements& m, const CalibrationResult& r,
                        const std::vector<std::string>& notes, const std::vector<std::string>& warnings) {
+  report::CalibrationSummary s = report::instrument_summary(model, m, r, o.method, o.loss, o.measurements);
+  report::set_output(s, "calibrated_robot", o.out);
+  report::set_output(s, "report", o.report);
+  s.notes = notes;
+  s.warnings = warnings;
   if (o.json) {
-    json parameters = json::array(), poorly_observable = json::array();
-    for (int k : r.identifiability.kept) {
-      parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", r.errors[k]},
-                            {"stddev", r.stddev[k]},
-                            {"unit", is_rotation_parameter(k) ? "rad" : to_string(model.length_unit)}});
-    }
-    for (const PoorlyObservable& p : r.poorly_observable) {
-      poorly_observable.push_back({{"name", p.name}, {"variance_inflation", p.variance_inflation}});
-    }
-    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"method", to_string(o.method)}, {"loss", to_string(o.loss)},
-                      {"measurements", m.size()}, {"measurement", to_string(m.kind)},
-                      {"identifiable", r.identifiability.kept.size()}, {"rms_before", r.rms_before},
-                      {"rms_after", r.rms_after}, {"sigma", r.sigma}, {"iterations", r.iterations},
-                      {"parameters", parameters}, {"joint_terms", joint_terms_json(r)}, {"pose_weights", pose_weights_json(r)},
-                      {"converged", r.converged()}, {"termination", to_string(r.termination)},
-                      {"poorly_observable", poorly_observable}, {"notes", notes}, {"warnings", warnings},
-                      {"calibrated_robot", o.out}}
-                     .dump(2)
-              << "\n";
-  } else {
-    print_read_messages({{}, notes});
-    for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
-    for (const PoorlyObservable& p : o.verbose ? r.poorly_observable : std::vector<PoorlyObservable>{}) {
-      std::cerr << fmt::format("  {:<8} poorly observable: variance inflated {}x by correlation\n", p.name, number_text(p.variance_inflation));
-    }
-    std::cout << fmt::format("{}: {} {} measurements, {} identifiable parameters, method {} (loss {})\n", model.name,
-                             m.size(), to_string(m.kind), r.identifiability.kept.size(), to_string(o.method), to_string(o.loss));
-    for (int k : r.identifiability.kept) {
-      std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), r.errors[k],
-                               r.stddev[k], is_rotation_parameter(k) ? "rad" : to_string(model.length_unit));
-    }
-    std::cout << joint_terms_text(r) << pose_weights_text(r, model);
-    std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} ({} iterations); noise estimate {:.3g}\n",
-                             r.rms_before, r.rms_after, to_string(model.length_unit), r.iterations, r.sigma);
-    if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
-    if (!o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
+    std::cout << report::calibration_json(s).dump(2) << "\n";
+    return;
   }
+  print_read_messages({{}, notes});
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+  for (const PoorlyObservable& p : o.verbose ? r.poorly_observable : std::vector<PoorlyObservable>{}) {
+    std::cerr << fmt::format("  {:<8} poorly observable: variance inflated {}x by correlation\n", p.name, number_text(p.variance_inflation));
+  }
+  std::cout << report::calibration_text(s);
 }
 
 // calibrate --loop A:B --target-poses FILE: only the options a loop takes.

@@ -40,14 +40,13 @@ int calibrate_through_loop(const RobotArgument& robot, const LoopInputs& in, con
   options.pose_weights = in.pose_weights;
   const auto arm = numeric_robot(d.loop.chain);
   const LoopCalibration c = calibrate_loop(*arm, d.poses, options);
-  report::LoopRun run{d.tree, d.loop, c, d.poses, in.target_poses, out, c.chain.warnings};
+  report::LoopRun run{d.tree, d.loop, c, d.poses, in.target_poses, out, c.chain.warnings, report};
   for (const std::string& note : report::write_loop_outputs(run, report)) std::cerr << "warning: report: " << note << "\n";
   if (as_json) {
     std::cout << report::loop_calibration_json(run).dump(2) << "\n";
   } else {
     for (const auto& w : run.warnings) std::cerr << "warning: " << w << "\n";
     std::cout << report::loop_calibration_text(run);
-    if (!report.empty()) std::cout << "report written to " << report << "/report.html\n";
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/calibration_report.hpp"
 
 #include <fmt/format.h>
@@ -64,51 +65,22 @@ std::string frames_text(const ChainModel& model, const std::vector<std::string>&
   return text;
 }
 
-void print(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c, const ReadMessages& read,
-           bool as_json) {
-  const std::string unit = to_string(model.length_unit);
+// The answer (report/calibration_result.hpp: the one schema), as JSON or text.
+void print(const ChainModel& model, const std::vector<Measurements>& series, const SensorFrameOutputs& o, const SeriesCalibration& c,
+           const ReadMessages& read, bool as_json) {
+  report::CalibrationSummary s = report::sensor_frames_summary(model, joined(series), o.files, c);
+  report::set_output(s, "calibrated_robot", o.out);
+  report::set_output(s, "report", o.report);
+  report::set_output(s, "sensor_frames", o.frames_out);
+  s.notes = read.notes;
+  s.warnings = read.warnings;
+  s.warnings.insert(s.warnings.end(), c.arm.warnings.begin(), c.arm.warnings.end());
   if (as_json) {
-    json frames = json::array();
-    for (std::size_t s = 0; s < c.frames.size(); ++s) {
-      const SensorFrame& f = c.frames[s];
-      frames.push_back({{"series", files[s]}, {"rows", f.rows}, {"rms_after", f.rms_after},
-                        {"world_from_sensor", matrix_json(f.world_from_sensor.matrix().topRows(3))},
-                        {"stddev", std::vector<double>(f.stddev.data(), f.stddev.data() + 6)}});
-    }
-    json parameters = json::array();
-    for (int k : c.arm.identifiability.kept) {
-      parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", c.arm.errors[k]}, {"stddev", c.arm.stddev[k]},
-                            {"unit", is_rotation_parameter(k) ? "rad" : unit}});
-    }
-    std::vector<std::string> warnings = read.warnings;
-    warnings.insert(warnings.end(), c.arm.warnings.begin(), c.arm.warnings.end());
-    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"frame", "sensor"}, {"frames", frames},
-                      {"identifiable", c.arm.identifiability.kept.size()}, {"rms_before", c.arm.rms_before},
-                      {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma}, {"converged", c.arm.converged()},
-                      {"parameters", parameters}, {"joint_terms", joint_terms_json(c.arm)},
-                      {"pose_weights", pose_weights_json(c.arm)}, {"notes", read.notes}, {"warnings", warnings}}
-                     .dump(2)
-              << "\n";
+    std::cout << report::calibration_json(s).dump(2) << "\n";
     return;
   }
-  std::cout << fmt::format("{}: {} series in the sensor's frame, {} identifiable arm parameters\n", model.name, c.frames.size(),
-                           c.arm.identifiability.kept.size());
-  for (std::size_t s = 0; s < c.frames.size(); ++s) {
-    const SensorFrame& f = c.frames[s];
-    const Eigen::Vector3d t = f.world_from_sensor.translation(), r = rpy_of(f.world_from_sensor.linear());
-    std::cout << fmt::format("  sensor frame {} ({} rows): xyz ({:.4f}, {:.4f}, {:.4f}) +- ({:.2g}, {:.2g}, {:.2g}) {}, rpy "
-                             "({:.6f}, {:.6f}, {:.6f}) rad, residual RMS {:.4g} {}\n",
-                             files[s], f.rows, t.x(), t.y(), t.z(), f.stddev[3], f.stddev[4], f.stddev[5], unit, r.x(), r.y(),
-                             r.z(), f.rms_after, unit);
-  }
-  for (int k : c.arm.identifiability.kept) {
-    std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), c.arm.errors[k], c.arm.stddev[k],
-                             is_rotation_parameter(k) ? "rad" : unit);
-  }
-  std::cout << joint_terms_text(c.arm) << pose_weights_text(c.arm, model);
-  std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} (the nominal arm in the identified frames first)\n",
-                           c.arm.rms_before, c.arm.rms_after, unit);
   for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
+  std::cout << report::calibration_text(s);
 }
 
 }  // namespace
@@ -127,42 +99,6 @@ Measurements joined(const std::vector<Measurements>& series) {
     all.rotation_sigma.insert(all.rotation_sigma.end(), series[s].rotation_sigma.begin(), series[s].rotation_sigma.end());
   }
   return all;
-}
-
-std::string joint_terms_text(const CalibrationResult& r) {
-  std::string text;
-  for (const auto& c : r.term_selection) {
-    text += fmt::format("  terms {:<22} cross-validated RMS {:.4g}{}\n", c.name, c.cv_rms, c.chosen ? "  (kept)" : "");
-  }
-  auto lines = [&](const char* name, const Eigen::VectorXd& v, const Eigen::VectorXd& sd) {
-    for (int i = 0; i < v.size(); ++i) {
-      if (sd.size() && sd[i] > 0) text += fmt::format("  {}_{:<5} {:>14.6g} +- {:.3g}\n", name, i + 1, v[i], sd[i]);
-    }
-  };
-  lines("compliance", r.joint_terms.compliance, r.joint_terms_stddev.compliance);
-  lines("sine", r.joint_terms.sine, r.joint_terms_stddev.sine);
-  lines("cosine", r.joint_terms.cosine, r.joint_terms_stddev.cosine);
-  // One line per reason: the terms it left out.
-  for (std::size_t i = 0; i < r.terms_eliminated.size(); ++i) {
-    const TermElimination& e = r.terms_eliminated[i];
-    bool first = true;
-    for (std::size_t j = 0; j < i && first; ++j) first = r.terms_eliminated[j].rule != e.rule;
-    if (!first) continue;
-    std::string names;
-    for (const TermElimination& o : r.terms_eliminated) {
-      if (o.rule != e.rule) continue;
-      names += (names.empty() ? "" : ", ") + o.name;
-      if (o.rule == "undetermined") names += fmt::format(" ({:.3g} +- {:.3g})", o.estimate, o.stddev);
-    }
-    text += fmt::format("  terms left out ({}: {}): {}\n", e.rule, e.explanation, names);
-  }
-  return text;
-}
-
-std::string pose_weights_text(const CalibrationResult& r, const ChainModel& model) {
-  if (r.estimated_position_sigma <= 0) return "";
-  return fmt::format("  pose rows weighted by their residual levels: position {:.4g} {}, rotation {:.4g} rad per coordinate\n",
-                     r.estimated_position_sigma, to_string(model.length_unit), r.estimated_rotation_sigma);
 }
 
 int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, bool as_json) {
@@ -205,8 +141,7 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   }
   if (!o.out.empty()) write_file_atomically(o.out, text);
   if (!o.frames_out.empty()) write_file_atomically(o.frames_out, frames_text(model, o.files, c));
-  print(model, o.files, c, read, as_json);
-  if (!as_json && !o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
+  print(model, series, o, c, read, as_json);
   return 0;
 }
 

@@ -93,10 +93,10 @@ PyLoopCalibration calibrate_loop(const py::object& robot, const std::string& a, 
     py::gil_scoped_release release;
     const auto arm = numeric_robot(c.loop.chain);
     c.result = kinegen::calibrate_loop(*arm, c.poses, options);
-    const report::LoopRun run{*c.tree, c.loop, c.result, c.poses, source, out, c.result.chain.warnings};
+    const report::LoopRun run{*c.tree, c.loop, c.result, c.poses, source, out, c.result.chain.warnings, report};
     notes = report::write_loop_outputs(run, report);
   }
-  const report::LoopRun run{*c.tree, c.loop, c.result, c.poses, source, out, c.result.chain.warnings};
+  const report::LoopRun run{*c.tree, c.loop, c.result, c.poses, source, out, c.result.chain.warnings, report};
   nlohmann::ordered_json j = report::loop_calibration_json(run);
   for (const std::string& n : notes) j["warnings"].push_back("report: " + n);
   c.json = python_json(j);
@@ -120,21 +120,24 @@ void bind_result(py::module_& m) {
       .def_property_readonly("json", [](const PyLoopCalibration& c) { return c.json; },
                              "Everything, as `kinegen calibrate --loop --json` prints it (a dict)")
       .def_property_readonly("loop", [](const PyLoopCalibration& c) { return field(c, "loop"); },
-                             "The way: a, b, common_ancestor, way, joints [{name, traversed}], moves_both_ends (joints it cannot see)")
+                             "The way: a, b, common_ancestor, way, joints [{name, traversed}], moves_both_ends (joints it cannot "
+                             "see), and the fits")
       .def_property_readonly("joint_names", [](const PyLoopCalibration& c) {
         std::vector<std::string> names;
         for (const Joint& j : c.loop.chain.joints) names.push_back(j.name);
         return names;
       }, "The loop's joints in the way's order (A's side first): q's default columns")
-      .def_property_readonly("parameters", [](const PyLoopCalibration& c) { return field(c, "parameters")["identified"]; },
-                             "Identified parameters [{name, frame (what it is in the tree), estimate, stddev, unit, held_by_prior}]")
-      .def_property_readonly("eliminated", [](const PyLoopCalibration& c) { return field(c, "parameters")["eliminated"]; },
-                             "What the poses cannot identify [{name, frame, rule, why, absorbed}]")
-      .def_property_readonly("fit", [](const PyLoopCalibration& c) { return field(c, "fit"); },
+      .def_property_readonly("parameters", [](const PyLoopCalibration& c) { return field(c, "parameters"); },
+                             "Identified parameters [{name, frame (error frame), estimate, stddev, unit, held_by_prior, in_tree (what "
+                             "the frame is in the tree)}]")
+      .def_property_readonly("eliminated", [](const PyLoopCalibration& c) { return field(c, "eliminated"); },
+                             "What the poses cannot identify [{name, frame, rule, explanation, absorbed, in_tree}]")
+      .def_property_readonly("fit", [](const PyLoopCalibration& c) { return field(c, "loop")["fit"]; },
                              "Target-pose RMS on the fitted poses: nominal, registration, calibrated: {position_rms (m), rotation_rms (rad), count}")
       .def_property_readonly("prior", [](const PyLoopCalibration& c) { return field(c, "prior"); })
       .def_property_readonly("pose_weights", [](const PyLoopCalibration& c) { return field(c, "pose_weights"); })
-      .def_property_readonly("termination", [](const PyLoopCalibration& c) { return field(c, "termination"); })
+      .def_property_readonly("termination", [](const PyLoopCalibration& c) { return field(c, "termination")["status"]; },
+                             "How the solve ended: converged, iteration-limit or failure (the JSON's termination.status)")
       .def_property_readonly("converged", [](const PyLoopCalibration& c) { return c.result.chain.converged(); })
       .def_property_readonly("warnings", [](const PyLoopCalibration& c) { return field(c, "warnings"); })
       .def_property_readonly("errors", [](const PyLoopCalibration& c) { return c.result.chain.errors; },

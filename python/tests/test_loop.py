@@ -42,14 +42,19 @@ def test_calibrate_loop_is_the_cli_and_validates_on_held_out_poses(campaign, tmp
     res = kinegen.calibrate_loop(TREE, A, B, campaign / "fit.csv", out=tmp_path / "cal.urdf", report=tmp_path / "report")
     assert res.converged
     assert res.loop["moves_both_ends"] == ["torso_lift_joint"]
-    assert res.parameters[0]["frame"] == "the mount of camera_optical_frame on head_2_link"
+    assert res.parameters[0]["in_tree"] == "the mount of camera_optical_frame on head_2_link"
     assert res.fit["calibrated"]["position_rms"] < res.fit["registration"]["position_rms"] < res.fit["nominal"]["position_rms"]
     assert res.errors.shape == (6 * (len(res.joint_names) + 1),)
     assert (tmp_path / "report" / "report.html").exists()
     cli = subprocess.run([CLI, "calibrate", TREE, *LOOP, "--target-poses", str(campaign / "fit.csv"), "--json"], check=True,
                          capture_output=True, text=True)
-    for model, fit in json.loads(cli.stdout)["fit"].items():
+    for model, fit in json.loads(cli.stdout)["loop"]["fit"].items():
         assert fit == pytest.approx(res.fit[model], rel=1e-9)
+    # res.json is the CLI's one calibration schema (docs/calibration-json.md).
+    import jsonschema  # python3-jsonschema (tools/install-deps.sh)
+    schema = json.loads((SOURCE / "docs/schema/calibration-result.schema.json").read_text())
+    jsonschema.Draft7Validator(schema).validate(res.json)
+    assert res.json["mode"] == "loop" and res.json["outputs"]["report"] == str(tmp_path / "report")
     v = kinegen.validate_loop(TREE, tmp_path / "cal.urdf", A, B, campaign / "held.csv")
     assert v["poses"] == 100
     assert v["calibrated"]["position_rms"] < 2 * 0.5e-3 * np.sqrt(3)

@@ -219,7 +219,7 @@ TEST(Cli, CalibrationCampaignEndToEnd) {
   ASSERT_EQ(cal.code, 0) << cal.out;
   const auto c = nlohmann::json::parse(cal.out);
   EXPECT_EQ(c["identifiable"], 25);
-  EXPECT_LT(c["rms_after"].get<double>(), 0.25);
+  EXPECT_LT(c["residuals"]["rms_after"].get<double>(), 0.25);
   const Result val = kinegen("validate ta40 --calibration " + d + "/cal.yaml --measurements " + d + "/holdout.csv --json",
                              false);
   ASSERT_EQ(val.code, 0) << val.out;

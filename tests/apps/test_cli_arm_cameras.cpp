@@ -22,6 +22,7 @@
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/sim/scene.hpp"
 #include "arm_camera_campaign.hpp"
+#include "calibration_schema.hpp"
 #include "process.hpp"
 
 namespace {
@@ -40,13 +41,13 @@ void expect_report(const std::string& dir, const nlohmann::json& command) {
   const auto report = nlohmann::json::parse(text_of(dir + "/report.json"));
   EXPECT_EQ(report["instrument"], "cameras");
   EXPECT_EQ(report["units"]["pixels"], "px");
-  ASSERT_EQ(report["views"].size(), command["views"].get<std::size_t>());
+  ASSERT_EQ(report["views"].size(), command["cameras"]["views"].get<std::size_t>());
   EXPECT_NE(report["views"][0]["image"].get<std::string>().find("left"), std::string::npos);
   EXPECT_NE(report["views"][1]["image"].get<std::string>().find("right"), std::string::npos);
   for (const auto& v : report["views"]) EXPECT_LT(v["rms_px"].get<double>(), 0.5);
-  EXPECT_DOUBLE_EQ(report["reprojection_rms_after_px"].get<double>(), command["reprojection_rms_after_px"].get<double>());
+  EXPECT_DOUBLE_EQ(report["reprojection_rms_after_px"].get<double>(), command["cameras"]["reprojection_rms_after_px"].get<double>());
   EXPECT_EQ(report["parameters"]["identified"].size(), command["identifiable"].get<std::size_t>());
-  EXPECT_EQ(report["parameters"]["eliminated"].size(), command["not_identifiable"].size());
+  EXPECT_EQ(report["parameters"]["eliminated"].size(), command["eliminated"].size());
   const std::string html = text_of(dir + "/report.html");
   EXPECT_NE(html.find("from its own cameras"), std::string::npos);
   EXPECT_NE(html.find("camera-target"), std::string::npos);  // the rule of what the board absorbs
@@ -90,14 +91,19 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
                                            "/cal.yaml --report " + d + "/report --json 2>&1");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["instrument"], "cameras");
-  EXPECT_EQ(j["board_not_found"].size(), 0u) << j["board_not_found"].dump();
-  EXPECT_LT(j["reprojection_rms_after_px"].get<double>(), 0.5 * j["reprojection_rms_before_px"].get<double>());
+  EXPECT_EQ(j["mode"], "cameras");
+  test_support::expect_calibration_schema(r.out, "calibrate --images (a board)");
+  const auto& seen = j["cameras"];
+  EXPECT_EQ(seen["board_not_found"].size(), 0u) << seen["board_not_found"].dump();
+  EXPECT_LT(seen["reprojection_rms_after_px"].get<double>(), 0.5 * seen["reprojection_rms_before_px"].get<double>());
+  ASSERT_EQ(j["mounts"].size(), 2u);
+  EXPECT_EQ(j["mounts"][0]["kind"], "camera");
+  ASSERT_EQ(j["mounts"][1]["kind"], "target");
   // Held out: 30 random configurations, the true tool against the calibrated file (in the board's world).
   const auto calibrated = load_robot(d + "/cal.yaml");
   Eigen::Isometry3d board_hat = Eigen::Isometry3d::Identity();
   for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 4; ++col) board_hat.matrix()(row, col) = j["world_from_board"]["matrix"][row][col];
+    for (int col = 0; col < 4; ++col) board_hat.matrix()(row, col) = j["mounts"][1]["matrix"][row][col];
   }
   const Eigen::Isometry3d world_fix = board_true * board_hat.inverse();
   // A_C is judged by what it is for: at every held-out configuration, the mount that would put the calibrated
@@ -119,7 +125,7 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   const Eigen::Isometry3d raw = mount_true.inverse() * written.tool_from_left;
   std::printf("reprojection %.3f -> %.3f px over %d views; held-out tool error %.3f -> %.4f mm; A_C error %.3f mm, %.4f deg "
               "(against the true mount %.3f mm, %.4f deg: what the views cannot tell from the last joints' errors)\n",
-              j["reprojection_rms_before_px"].get<double>(), j["reprojection_rms_after_px"].get<double>(), j["views"].get<int>(),
+              seen["reprojection_rms_before_px"].get<double>(), seen["reprojection_rms_after_px"].get<double>(), seen["views"].get<int>(),
               nominal, after, mount_mm, mount_deg, raw.translation().norm(), so3::log(raw.linear()).norm() * 180 / M_PI);
   EXPECT_LT(after, 0.15);
   EXPECT_LT(mount_mm, 0.3);

@@ -20,6 +20,7 @@
 #include "kinegen/pipelines/arm_cameras.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/sim/scene.hpp"
+#include "calibration_schema.hpp"
 #include "process.hpp"
 
 namespace {
@@ -72,7 +73,11 @@ TEST(CliArmFeatures, RenderedViewsOfTheWorkSiteCalibrateTheArmWithoutABoard) {
       (dir / "cameras.yaml").string() + " --features --out " + (dir / "cal.yaml").string() + " --report " +
       (dir / "report").string() + " --json 2>/dev/null");
   ASSERT_EQ(run.code, 0) << run.out;
-  const auto j = nlohmann::json::parse(run.out);
+  const auto full = nlohmann::json::parse(run.out);
+  test_support::expect_calibration_schema(run.out, "calibrate --images --features");
+  EXPECT_EQ(full["mode"], "cameras");
+  EXPECT_EQ(full["mounts"].size(), 1u);  // the camera's: natural features have no board pose
+  const auto& j = full["cameras"];
   EXPECT_EQ(j["target"], "natural features");
   EXPECT_GE(j["features"].get<int>(), 100);
   EXPECT_LT(j["reprojection_rms_after_px"].get<double>(), 0.5);

@@ -160,8 +160,9 @@ TEST(CliBatch, TrackerFilesInTheSensorFrame) {
                            " --format " + format + " --frame sensor --out " + cal + " --frames-out " + frames + " --json");
   ASSERT_EQ(c.code, 0) << c.out;
   const auto j = nlohmann::json::parse(c.out.substr(c.out.find('{')));
-  EXPECT_EQ(j["frames"].size(), 1u);
-  EXPECT_LT(j["rms_after"].get<double>(), 0.46);
+  EXPECT_EQ(j["mounts"].size(), 1u);
+  EXPECT_EQ(j["mounts"][0]["kind"], "sensor-frame");
+  EXPECT_LT(j["residuals"]["rms_after"].get<double>(), 0.46);
   const Result v = kinegen("validate " + robot + " --calibration " + cal + " --measurements " +
                            (data / "Series_B/measurements_joint_configurations.csv").string() + " --format " + format +
                            " --frame sensor --json");

@@ -48,8 +48,8 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   EXPECT_EQ(j["loop"]["moves_both_ends"], nlohmann::json::array({"torso_lift_joint"}));
   EXPECT_EQ(j["prior"]["kind"], "relevance");
   EXPECT_EQ(j["pose_weights"]["mode"], "estimated");
-  EXPECT_EQ(j["parameters"]["identified"][0]["frame"], "the mount of camera_optical_frame on head_2_link");
-  EXPECT_LT(j["fit"]["calibrated"]["position_rms"].get<double>(), j["fit"]["registration"]["position_rms"].get<double>());
+  EXPECT_EQ(j["parameters"][0]["in_tree"], "the mount of camera_optical_frame on head_2_link");
+  EXPECT_LT(j["loop"]["fit"]["calibrated"]["position_rms"].get<double>(), j["loop"]["fit"]["registration"]["position_rms"].get<double>());
   // Held out: the calibrated loop within twice the noise (0.87 mm, 3.0 mrad RMS), far below the registration.
   const auto v = kinegen("validate " + kTree + " --calibration " + (dir / "cal.urdf").string() + kLoop + " --target-poses " +
                          (dir / "held.csv").string() + " --json");
@@ -107,17 +107,17 @@ TEST(CliLoop, TheReportShowsEachPosturesResidualsAndWhatTheLoopCannotSee) {
   ASSERT_EQ(fit.code, 0) << fit.out;
   const auto j = nlohmann::json::parse(fit.out.substr(fit.out.find('{')));
   const auto r = nlohmann::json::parse(text_of(dir / "report" / "report.json"));
-  EXPECT_EQ(r["fit"], j["fit"]);
-  EXPECT_EQ(r["parameters"]["identified"].size(), j["parameters"]["identified"].size());
+  EXPECT_EQ(r["loop"]["fit"], j["loop"]["fit"]);
+  EXPECT_EQ(r["parameters"].size(), j["parameters"].size());
   for (const char* model : {"nominal", "registration", "calibrated"}) {
     ASSERT_EQ(r["per_posture"][model]["position"].size(), 30u) << model;
     ASSERT_EQ(r["per_posture"][model]["rotation"].size(), 30u) << model;
     double sum = 0;
     for (double e : r["per_posture"][model]["position"]) sum += e * e;
-    EXPECT_NEAR(std::sqrt(sum / 30), j["fit"][model]["position_rms"].get<double>(), 1e-9) << model;
+    EXPECT_NEAR(std::sqrt(sum / 30), j["loop"]["fit"][model]["position_rms"].get<double>(), 1e-9) << model;
   }
-  ASSERT_EQ(r["mounts"].size(), 2u);
-  EXPECT_EQ(r["mounts"][0]["what"], "the mount of camera_optical_frame on head_2_link");
+  ASSERT_EQ(r["registered_mounts"].size(), 2u);
+  EXPECT_EQ(r["registered_mounts"][0]["what"], "the mount of camera_optical_frame on head_2_link");
   EXPECT_NE(r["unseen"][0].get<std::string>().find("torso_lift_joint"), std::string::npos);
   const std::string html = text_of(dir / "report" / "report.html");
   for (const char* part : {"Residuals per posture", "What the loop cannot see", "torso_lift_joint", "The registration baseline",

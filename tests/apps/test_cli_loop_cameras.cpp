@@ -18,6 +18,7 @@
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/sim/scene.hpp"
+#include "calibration_schema.hpp"
 #include "process.hpp"
 
 namespace {
@@ -99,11 +100,18 @@ TEST(CliLoopCameras, RenderedViewsOfABoardInTheHandCalibrateTheTreeThroughItsHea
                                            "/cameras.yaml --cameras-out " + d + "/mounted.yaml --board 9x6 --square 0.025 --out " + d +
                                            "/cal.urdf --json 2>&1");
   ASSERT_EQ(r.code, 0) << r.out;
-  const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
-  EXPECT_EQ(j["measurement"], "pixels");
+  const std::string printed = r.out.substr(r.out.find('{'));
+  test_support::expect_calibration_schema(printed, "calibrate --loop --images");
+  const auto full = nlohmann::json::parse(printed);
+  EXPECT_EQ(full["mode"], "loop");
+  EXPECT_EQ(full["measurement"], "pixels");
+  ASSERT_EQ(full["mounts"].size(), 2u);
+  EXPECT_EQ(full["mounts"][0]["kind"], "camera");
+  EXPECT_EQ(full["mounts"][0]["parent"], "head_2_link");
+  EXPECT_EQ(full["mounts"][1]["parent"], "right_board");
+  const auto& j = full["cameras"];
   EXPECT_EQ(j["views"], 24);
   EXPECT_EQ(j["board_not_found"].size(), 0u) << j["board_not_found"].dump();
-  EXPECT_EQ(j["camera_mount"]["link"], "head_2_link");
   EXPECT_LT(j["reprojection_rms_after_px"].get<double>(), 0.3 * j["reprojection_rms_before_px"].get<double>());
   // Held out: 100 postures that see the board, the calibrated URDF read along the loop against the truth.
   const auto calibrated = numeric_robot(load_urdf_loop(d + "/cal.urdf", "camera_optical_frame", "right_board"));

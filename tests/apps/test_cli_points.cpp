@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "calibration_schema.hpp"
 #include "process.hpp"
 #include "real_data.hpp"
 
@@ -44,14 +45,15 @@ TEST(CliPoints, RealPandaCalibratesAtTwoSocketsAndValidatesOnAnotherPlacement) {
                            (dir / "cal.urdf").string() + " --report " + (dir / "report").string() + " --json");
   ASSERT_EQ(fit.code, 0) << fit.out;
   const auto j = nlohmann::json::parse(fit.out);
-  EXPECT_EQ(j["instrument"], "fixed points");
+  EXPECT_EQ(j["mode"], "fixed-points");
+  test_support::expect_calibration_schema(fit.out, "calibrate --points");
   EXPECT_EQ(j["units"]["length"], "m");
   EXPECT_EQ(j["points"].size(), 2u);
-  EXPECT_LT(j["rms_after"].get<double>(), 0.1 * j["rms_before"].get<double>());
-  EXPECT_LT(std::abs(j["after"]["distances"][0]["error"].get<double>()), 1e-4);
+  EXPECT_LT(j["residuals"]["rms_after"].get<double>(), 0.1 * j["residuals"]["rms_before"].get<double>());
+  EXPECT_LT(std::abs(j["fixed_points"]["after"]["distances"][0]["error"].get<double>()), 1e-4);
   bool base_explained = false;
-  for (const auto& p : j["not_identifiable"]) base_explained |= p["name"] == "eps_x0" && p["rule"] == "fixed-points";
-  EXPECT_TRUE(base_explained) << j["not_identifiable"].dump(1);
+  for (const auto& p : j["eliminated"]) base_explained |= p["name"] == "eps_x0" && p["rule"] == "fixed-points";
+  EXPECT_TRUE(base_explained) << j["eliminated"].dump(1);
   EXPECT_TRUE(fs::exists(dir / "report/report.html"));
   // The relevance prior is the default for contacts: it says how many
   // parameters the contacts determine and which it held at nominal.

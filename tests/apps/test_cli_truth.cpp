@@ -30,7 +30,7 @@ void expect_read_back(const std::string& robot, const std::string& terms, const 
   const Json c = Json::parse(fit.out);
   const auto check = kinegen("validate " + robot + " --calibration " + out + " --measurements " + m + " --json", false);
   ASSERT_EQ(check.code, 0) << check.out;
-  const double reported = c["rms_after"], read = Json::parse(check.out)["calibrated"]["rms"];
+  const double reported = c["residuals"]["rms_after"], read = Json::parse(check.out)["calibrated"]["rms"];
   EXPECT_NEAR(read, reported, 1e-6 * reported) << robot << " --terms " << terms;
   std::printf("%s --terms %s: reported %.7g, validate %.7g\n", robot.c_str(), terms.c_str(), reported, read);
   // Every term written is determined (at least kTermSignificance = 2 standard deviations from 0).
@@ -67,7 +67,7 @@ TEST(CliTruth, SensorFrameCalibrationReadsBackWithItsFrames) {
   const auto fit = kinegen("calibrate " + robot + " --measurements " + m + " --frame sensor --terms compliance --out " + out +
                            " --frames-out " + frames + " --json", false);
   ASSERT_EQ(fit.code, 0) << fit.out;
-  const double reported = Json::parse(fit.out)["frames"][0]["rms_after"];
+  const double reported = Json::parse(fit.out)["mounts"][0]["rms_after"];
   const auto check = kinegen("validate " + robot + " --calibration " + out + " --measurements " + m + " --frames " + frames +
                              " --series 0 --json", false);
   ASSERT_EQ(check.code, 0) << check.out;

@@ -75,7 +75,7 @@ std::string html_fits(const json& j) {
   std::string html = "<table><tr><th>target-pose RMS on the fitted poses</th><th>position (mm)</th><th>rotation (mrad)</th></tr>";
   const char* labels[] = {"nominal loop", "registration: the two mounts alone fitted", "calibrated loop"};
   for (std::size_t m = 0; m < 3; ++m) {
-    const json& f = j["fit"][kModels[m]];
+    const json& f = j["loop"]["fit"][kModels[m]];
     html += fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.4g}</td><td>{:.4g}</td></tr>", labels[m],
                         1e3 * f["position_rms"].get<double>(), 1e3 * f["rotation_rms"].get<double>());
   }
@@ -136,7 +136,8 @@ std::string html_page(const LoopRun& run, const json& j, const std::vector<std::
     html += fmt::format(" Relevance prior: the poses determine {:.1f} of the {} parameters; {} held at nominal.",
                         prior["effective_parameters"].get<double>(), prior["parameters"].get<int>(), prior["held_at_nominal"].size());
   }
-  html += fmt::format(" The solve: {} after {} iterations.</p>", j["termination"].get<std::string>(), j["iterations"].get<int>());
+  html += fmt::format(" The solve: {} after {} iterations.</p>", j["termination"]["status"].get<std::string>(),
+                      j["termination"]["iterations"].get<int>());
   if (!notes.empty()) {
     html += "<ul>";
     for (const auto& n : notes) html += "<li>" + html_escape(n) + "</li>";
@@ -145,7 +146,7 @@ std::string html_page(const LoopRun& run, const json& j, const std::vector<std::
   html += "<h2>Residuals per posture</h2><p>The distance from each measured target position to the model's, and the angle between "
           "the rotations, before (nominal), with the registration and after calibration.</p>" +
           image("posture_position") + image("posture_rotation");
-  html += html_loop(run, j) + html_parameters(j["parameters"]) + html_mounts(j["mounts"]);
+  html += html_loop(run, j) + html_parameters(j["parameters"], j["eliminated"]) + html_mounts(j["registered_mounts"]);
   html += "<h2>Correlation of the identified parameters</h2>" + image("correlation");
   if (j.contains("view")) {
     html += html_view("The whole tree (grey) at the first posture, the loop's way over it (the calibrated loop blue, the nominal grey), "
@@ -170,8 +171,8 @@ std::vector<std::string> write_loop_report(const std::string& dir_text, const Lo
   const std::vector<LoopResiduals> r = residuals(run);
   const Eigen::MatrixXd corr = correlation(run.result.chain.covariance);
   json j = loop_calibration_json(run);
-  j["parameters"]["correlation"] = parameters_json(*numeric_robot(run.loop.chain), run.result.chain, corr)["correlation"];
-  j["mounts"] = mounts_json(run);
+  j["correlation"] = parameters_json(*numeric_robot(run.loop.chain), run.result.chain, corr)["correlation"];
+  j["registered_mounts"] = mounts_json(run);
   j["unseen"] = unseen_by_loop(run.tree, run.loop);
   j["per_posture"] = per_posture_json(r);
   write_correlation_data(dir, corr);

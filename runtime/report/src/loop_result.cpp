@@ -9,6 +9,7 @@
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/report/camera_report.hpp"
 #include "kinegen/report/loop_report.hpp"
@@ -18,8 +19,6 @@ namespace kinegen::report {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-const char* unit_of(int k) { return is_rotation_parameter(k) ? "rad" : "m"; }
 
 json way_json(const TreeModel& tree, const TreeChain& loop) {
   json shared = json::array();
@@ -33,26 +32,16 @@ json way_json(const TreeModel& tree, const TreeChain& loop) {
           {"joints", joints}, {"moves_both_ends", shared}};
 }
 
-// The parameters identified on `loop` (its error frames described in the tree), and why the others are not.
-json parameters_json(const TreeModel& tree, const TreeChain& loop, const CalibrationResult& r) {
-  json kept = json::array(), eliminated = json::array();
-  for (const ErrorParameter& p : r.identifiability.parameters) {
-    const std::string what = describe_gap(tree, loop, p.frame);
-    if (p.kept) {
-      const bool held = std::find(r.held_by_prior.begin(), r.held_by_prior.end(), p.name) != r.held_by_prior.end();
-      kept.push_back({{"name", p.name}, {"frame", what}, {"estimate", r.errors[p.index]}, {"stddev", r.stddev[p.index]},
-                      {"unit", unit_of(p.index)}, {"held_by_prior", held}});
-    } else {
-      eliminated.push_back({{"name", p.name}, {"frame", what}, {"rule", p.rule}, {"why", p.explanation}, {"absorbed", p.absorption}});
-    }
-  }
-  return {{"identified", kept}, {"eliminated", eliminated}};
+// The summary every loop mode starts from: the tree's robot, the loop's frames described in the tree.
+CalibrationSummary loop_summary(const TreeModel& tree, const TreeChain& described, const CalibrationResult& r) {
+  CalibrationSummary s = summary_of(described.chain, CalibrationKind::Loop, r);
+  s.robot = tree.robot_name;
+  s.describe_frame = [&tree, &described](int frame) { return describe_gap(tree, described, frame); };
+  return s;
 }
 
-json prior_json(const CalibrationResult& r) {
-  if (r.prior == Prior::None) return {{"kind", "none"}};
-  return {{"kind", to_string(r.prior)}, {"parameters", r.prior_parameters}, {"effective_parameters", r.effective_parameters},
-          {"held_at_nominal", r.held_by_prior}};
+std::string loop_header(const TreeModel& tree, const TreeChain& loop) {
+  return fmt::format("{}: loop {}\n", tree.robot_name, describe_way(tree, loop));
 }
 
 }  // namespace
@@ -61,57 +50,40 @@ json loop_fit_json(const LoopFit& fit) {
   return {{"position_rms", fit.position_rms}, {"rotation_rms", fit.rotation_rms}, {"count", fit.count}};
 }
 
-json loop_calibration_json(const LoopRun& run) {
+CalibrationSummary loop_calibration_summary(const LoopRun& run) {
   const CalibrationResult& r = run.result.chain;
-  return {{"robot", run.tree.robot_name},
-          {"units", {{"length", "m"}, {"angle", "rad"}}},
-          {"loop", way_json(run.tree, run.loop)},
-          {"measurement", "target poses"},
-          {"source", run.source},
-          {"poses", run.poses.size()},
-          {"identifiable", r.identifiability.kept.size()},
-          {"parameters", parameters_json(run.tree, run.loop, r)},
-          {"prior", prior_json(r)},
-          {"pose_weights", pose_weights_json(r)},
-          {"fit", {{"nominal", loop_fit_json(run.result.nominal)},
-                   {"registration", loop_fit_json(run.result.registered)},
-                   {"calibrated", loop_fit_json(run.result.calibrated)}}},
-          {"sigma", r.sigma},
-          {"iterations", r.iterations},
-          {"converged", r.converged()},
-          {"termination", to_string(r.termination)},
-          {"warnings", run.warnings},
-          {"calibrated_robot", run.out}};
-}
-
-std::string loop_calibration_text(const LoopRun& run) {
-  const CalibrationResult& r = run.result.chain;
-  std::string out = fmt::format("{}: loop {}\n  {} target poses, {} identifiable parameters", run.tree.robot_name,
-                                describe_way(run.tree, run.loop), run.poses.size(), r.identifiability.kept.size());
+  CalibrationSummary s = loop_summary(run.tree, run.loop, r);
+  s.measurement = "target poses";
+  s.measurements = run.poses.size();
+  s.sources = {run.source};
+  s.residual = "target-pose position RMS";
+  s.residual_note = "the nominal loop first";
+  s.warnings = run.warnings;
+  set_output(s, "calibrated_robot", run.out);
+  set_output(s, "report", run.report);
+  json loop = way_json(run.tree, run.loop);
+  loop["fit"] = {{"nominal", loop_fit_json(run.result.nominal)}, {"registration", loop_fit_json(run.result.registered)},
+                 {"calibrated", loop_fit_json(run.result.calibrated)}};
+  s.sections.emplace_back("loop", loop);
+  s.header = loop_header(run.tree, run.loop) +
+             fmt::format("  {} target poses, {} identifiable parameters", run.poses.size(), r.identifiability.kept.size());
   if (!run.loop.shared.empty()) {
     std::string shared;
     for (int t : run.loop.shared) shared += (shared.empty() ? "" : ", ") + run.tree.joints[t].name;
-    out += fmt::format(" (not seen: {}, above {}, move both ends together)", shared, run.tree.links[run.loop.ancestor].name);
+    s.header += fmt::format(" (not seen: {}, above {}, move both ends together)", shared, run.tree.links[run.loop.ancestor].name);
   }
-  out += "\n";
-  for (int k : r.identifiability.kept) {
-    const bool held = std::find(r.held_by_prior.begin(), r.held_by_prior.end(), error_parameter_name(k)) != r.held_by_prior.end();
-    out += held ? fmt::format("  {:<8} {:>14} {:<16} {}\n", error_parameter_name(k), "held at nominal", "by the prior",
-                              describe_gap(run.tree, run.loop, error_frame(k)))
-                : fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {:<3} {}\n", error_parameter_name(k), r.errors[k], r.stddev[k],
-                              unit_of(k), describe_gap(run.tree, run.loop, error_frame(k)));
-  }
-  if (r.prior != Prior::None) {
-    out += fmt::format("relevance prior: the poses determine {:.1f} of the {} parameters\n", r.effective_parameters, r.prior_parameters);
-  }
-  out += fmt::format("target-pose RMS (position m, rotation rad) on the {} poses:\n", run.poses.size());
+  s.header += "\n";
+  s.details_text = fmt::format("target-pose RMS (position m, rotation rad) on the {} poses:\n", run.poses.size());
   for (const auto& [name, fit] : {std::pair{"nominal", &run.result.nominal}, std::pair{"registration", &run.result.registered},
                                   std::pair{"calibrated", &run.result.calibrated}}) {
-    out += fmt::format("  {:<13} {:>10.4g} {:>10.4g}\n", name, fit->position_rms, fit->rotation_rms);
+    s.details_text += fmt::format("  {:<13} {:>10.4g} {:>10.4g}\n", name, fit->position_rms, fit->rotation_rms);
   }
-  if (!run.out.empty()) out += "calibrated robot written to " + run.out + "\n";
-  return out;
+  return s;
 }
+
+json loop_calibration_json(const LoopRun& run) { return calibration_json(loop_calibration_summary(run)); }
+
+std::string loop_calibration_text(const LoopRun& run) { return calibration_text(loop_calibration_summary(run)); }
 
 void check_loop_outputs(const std::string& out, const std::string& report, const LoopOutputNames& names) {
   if (!out.empty() && !is_urdf_path(out)) {
@@ -161,54 +133,38 @@ std::string loop_validation_text(const TreeModel& tree, const TreeChain& loop, c
   return out;
 }
 
-json loop_camera_json(const LoopCameraRun& run) {
+CalibrationSummary loop_camera_summary(const LoopCameraRun& run) {
   const CameraArmCalibration& c = run.result.cameras;
+  CalibrationSummary s = loop_summary(run.tree, run.reversed, c.arm);
+  const CameraViewsSeen seen{false, run.images, run.board, run.views, run.board_missing};
+  s.pixels = true;
+  s.measurement = "pixels";
+  s.measurements = run.views;
+  s.sources = {run.images};
+  s.residual = "reprojection RMS";
+  s.residual_unit = "px";
+  s.rms_before = c.rms_before_px;
+  s.rms_after = c.rms_after_px;
+  s.residual_note = "the nominal loop with its best camera and board mounts first";
+  s.mounts.push_back({"camera", run.loop.chain.urdf_base, run.tree.links[run.result.carrier].name, run.result.camera_on_carrier,
+                      c.tool_from_camera_stddev});
+  s.mounts.push_back({"target", "board", run.loop.chain.urdf_tip, c.world_from_target, c.world_from_target_stddev});
+  set_output(s, "calibrated_robot", run.out);
+  set_output(s, "cameras", run.cameras);
   json loop = way_json(run.tree, run.loop);
   loop["identified_on"] = fmt::format("{}:{} (the board's link as the base, the camera's as the tool)", run.loop.chain.urdf_tip,
                                       run.loop.chain.urdf_base);
-  json camera = pose_json(run.result.camera_on_carrier, c.tool_from_camera_stddev);
-  camera["link"] = run.tree.links[run.result.carrier].name;
-  json board = pose_json(c.world_from_target, c.world_from_target_stddev);
-  board["link"] = run.loop.chain.urdf_tip;
-  return {{"robot", run.tree.robot_name},
-          {"units", {{"length", "m"}, {"angle", "rad"}, {"pixels", "px"}}},
-          {"loop", loop},
-          {"measurement", "pixels"},
-          {"images", run.images},
-          {"board", run.board},
-          {"views", run.views},
-          {"board_not_found", run.board_missing},
-          {"identifiable", c.arm.identifiability.kept.size()},
-          {"parameters", parameters_json(run.tree, run.reversed, c.arm)},
-          {"reprojection_rms_before_px", c.rms_before_px},
-          {"reprojection_rms_after_px", c.rms_after_px},
-          {"camera_mount", camera},
-          {"board_mount", board},
-          {"converged", c.arm.converged()},
-          {"termination", to_string(c.arm.termination)},
-          {"warnings", c.arm.warnings},
-          {"calibrated_robot", run.out},
-          {"cameras", run.cameras}};
+  s.sections.emplace_back("loop", loop);
+  s.sections.emplace_back("cameras", camera_section_json(c, seen));
+  s.header = loop_header(run.tree, run.loop) +
+             fmt::format("  {} camera views of a {} board, {} identifiable parameters (fitted on the loop {} -> {})\n", run.views,
+                         run.board, c.arm.identifiability.kept.size(), run.loop.chain.urdf_tip, run.loop.chain.urdf_base);
+  for (const std::string& m : run.board_missing) s.header += "  board not found: " + m + "\n";
+  return s;
 }
 
-std::string loop_camera_text(const LoopCameraRun& run) {
-  const CameraArmCalibration& c = run.result.cameras;
-  std::string out = fmt::format("{}: loop {}\n  {} camera views of a {} board, {} identifiable parameters (fitted on the loop {} -> {})\n",
-                                run.tree.robot_name, describe_way(run.tree, run.loop), run.views, run.board,
-                                c.arm.identifiability.kept.size(), run.loop.chain.urdf_tip, run.loop.chain.urdf_base);
-  for (const std::string& m : run.board_missing) out += "  board not found: " + m + "\n";
-  for (int k : c.arm.identifiability.kept) {
-    out += fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {:<3} {}\n", error_parameter_name(k), c.arm.errors[k], c.arm.stddev[k], unit_of(k),
-                       describe_gap(run.tree, run.reversed, error_frame(k)));
-  }
-  const Eigen::Vector3d t = run.result.camera_on_carrier.translation();
-  out += fmt::format("camera {} on {}: translation ({:.5f}, {:.5f}, {:.5f}) m +- ({:.2g}, {:.2g}, {:.2g})\n", run.loop.chain.urdf_base,
-                     run.tree.links[run.result.carrier].name, t.x(), t.y(), t.z(), c.tool_from_camera_stddev[3],
-                     c.tool_from_camera_stddev[4], c.tool_from_camera_stddev[5]);
-  out += fmt::format("reprojection RMS {:.4g} -> {:.4g} px (the nominal loop with its best camera and board mounts first)\n",
-                     c.rms_before_px, c.rms_after_px);
-  if (!run.out.empty()) out += "calibrated robot written to " + run.out + "\n";
-  return out + "camera mount written to " + run.cameras + "\n";
-}
+json loop_camera_json(const LoopCameraRun& run) { return calibration_json(loop_camera_summary(run)); }
+
+std::string loop_camera_text(const LoopCameraRun& run) { return calibration_text(loop_camera_summary(run)); }
 
 }  // namespace kinegen::report

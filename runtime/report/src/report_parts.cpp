@@ -25,7 +25,7 @@ json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen
                     {"unit", is_rotation_parameter(k) ? "rad" : unit}});
   }
   for (const ErrorParameter& p : r.identifiability.parameters) {
-    if (!p.kept) eliminated.push_back({{"name", p.name}, {"rule", p.rule}, {"why", p.explanation}, {"absorbed", p.absorption}});
+    if (!p.kept) eliminated.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation}, {"absorbed", p.absorption}});
   }
   json matrix = json::array();
   for (int i = 0; i < corr.rows(); ++i) {
@@ -54,14 +54,14 @@ std::string html_terms(const json& terms, const std::string& unit) {
   return html;
 }
 
-// A loop's parameters also say what their frame is in the tree ("frame") and which ones the prior held.
-std::string html_parameters(const json& parameters) {
-  const bool tree = !parameters["identified"].empty() && parameters["identified"][0].contains("frame");
+// A loop's parameters also say what their frame is in the tree ("in_tree") and which ones the prior held.
+std::string html_parameters(const json& identified, const json& eliminated) {
+  const bool tree = !identified.empty() && identified[0].contains("in_tree");
   const std::string in_tree = tree ? "<th style='text-align:left'>what it is in the tree</th>" : "";
   std::string html = "<h2>Identified parameters</h2><table><tr><th>parameter</th>" + in_tree +
                      "<th>estimate</th><th>std. dev.</th><th>unit</th></tr>";
-  auto frame = [&](const json& p) { return tree ? "<td style='text-align:left'>" + html_escape(p["frame"].get<std::string>()) + "</td>" : ""; };
-  for (const auto& p : parameters["identified"]) {
+  auto frame = [&](const json& p) { return tree ? "<td style='text-align:left'>" + html_escape(p["in_tree"].get<std::string>()) + "</td>" : ""; };
+  for (const auto& p : identified) {
     const bool held = p.value("held_by_prior", false);
     html += fmt::format("<tr><td style='text-align:left'>{}</td>{}<td>{:.6g}</td><td>{}</td><td>{}</td></tr>", p["name"].get<std::string>(),
                         frame(p), p["estimate"].get<double>(), held ? "held at nominal by the prior" : fmt::format("{:.3g}", p["stddev"].get<double>()),
@@ -69,9 +69,9 @@ std::string html_parameters(const json& parameters) {
   }
   html += "</table><h2>Why the other parameters are not identified</h2><table><tr><th>parameter</th>" + in_tree +
           "<th>rule</th><th style='text-align:left'>explanation</th></tr>";
-  for (const auto& p : parameters["eliminated"]) {
+  for (const auto& p : eliminated) {
     html += fmt::format("<tr><td style='text-align:left'>{}</td>{}<td>{}</td><td style='text-align:left'>{} {}</td></tr>",
-                        p["name"].get<std::string>(), frame(p), p["rule"].get<std::string>(), html_escape(p["why"].get<std::string>()),
+                        p["name"].get<std::string>(), frame(p), p["rule"].get<std::string>(), html_escape(p["explanation"].get<std::string>()),
                         html_escape(p["absorbed"].get<std::string>()));
   }
   return html + "</table>";

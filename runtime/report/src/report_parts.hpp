@@ -20,10 +20,11 @@ using json = nlohmann::ordered_json;
 
 // The correlation matrix of the kept parameters from the covariance.
 Eigen::MatrixXd correlation(const Eigen::MatrixXd& covariance);
-// {"identified": [{name, estimate, stddev, unit}], "eliminated": [{name, rule, why, absorbed}], "correlation": rows}.
+// {"identified": [{name, estimate, stddev, unit}], "eliminated": [{name, rule, explanation, absorbed}], "correlation": rows}.
 json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen::MatrixXd& corr);
-// The tables of parameters_json: identified, then why the others are not.
-std::string html_parameters(const json& parameters);
+// The tables of the identified parameters ({name, estimate, stddev, unit, held_by_prior?, in_tree?}), then why the
+// others are not ({name, rule, explanation, absorbed, in_tree?}): parameters_json's, or a calibration result's.
+std::string html_parameters(const json& identified, const json& eliminated);
 // The joint terms' section (joint_terms_json), or "" without terms.
 std::string html_terms(const json& terms, const std::string& unit);
 // DIR/correlation.dat, and DIR/correlation.png drawn from it (false when gnuplot could not).

@@ -1,11 +1,12 @@
 // What a loop calibration says (`kinegen calibrate ROBOT.urdf --loop A:B
-// --target-poses FILE`, Python's calibrate_loop), as JSON and as text: the
-// loop's way, its parameters with what each is in the tree, the eliminated
-// ones and why, the fits of the nominal, registered and calibrated loop, and
-// how the solve ended; its outputs (the calibrated URDF, the HTML report:
+// --target-poses FILE`, Python's calibrate_loop), as JSON and as text, in the
+// one schema of every calibration (calibration_result.hpp): its parameters with
+// what each is in the tree ("in_tree"), the eliminated ones and why, and the
+// section "loop": the way and the fits of the nominal, registered and
+// calibrated loop; its outputs (the calibrated URDF, the HTML report:
 // loop_report.hpp) checked before any work and written after it; and what a
 // validation on held-out poses says. The CLI and Python call these;
-// docs/trees.md describes the schema.
+// docs/calibration-json.md and docs/trees.md describe the schema.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include "kinegen/calibration/loop.hpp"
 #include "kinegen/calibration/loop_cameras.hpp"
 #include "kinegen/core/tree_model.hpp"
+#include "kinegen/report/calibration_result.hpp"
 
 namespace kinegen::report {
 
@@ -26,9 +28,11 @@ struct LoopRun {
   std::string source;         // where they came from (the target-pose file)
   std::string out;            // the calibrated URDF to write, or ""
   std::vector<std::string> warnings;
+  std::string report;  // the report's directory, or "" (for the summary's outputs)
 };
 
 nlohmann::ordered_json loop_fit_json(const LoopFit& fit);
+CalibrationSummary loop_calibration_summary(const LoopRun& run);
 nlohmann::ordered_json loop_calibration_json(const LoopRun& run);
 std::string loop_calibration_text(const LoopRun& run);
 
@@ -64,6 +68,7 @@ struct LoopCameraRun {
   std::string images, board;   // the pattern and the board's description
   std::string out, cameras;    // the calibrated URDF ("" when none) and the camera file written
 };
+CalibrationSummary loop_camera_summary(const LoopCameraRun& run);
 nlohmann::ordered_json loop_camera_json(const LoopCameraRun& run);
 std::string loop_camera_text(const LoopCameraRun& run);
 

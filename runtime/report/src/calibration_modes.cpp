@@ -1,0 +1,121 @@
+#include "kinegen/report/calibration_modes.hpp"
+
+#include <fmt/format.h>
+
+namespace kinegen::report {
+
+using json = nlohmann::ordered_json;
+
+CalibrationSummary instrument_summary(const ChainModel& model, const Measurements& m, const CalibrationResult& r,
+                                      CalibrationMethod method, RobustLoss loss, const std::vector<std::string>& sources) {
+  CalibrationSummary s = summary_of(model, CalibrationKind::Instrument, r);
+  s.measurement = to_string(m.kind);
+  s.measurements = m.size();
+  s.sources = sources;
+  s.method = method;
+  s.loss = loss;
+  s.header = fmt::format("{}: {} {} measurements, {} identifiable parameters, method {} (loss {})\n", model.name, m.size(),
+                         to_string(m.kind), r.identifiability.kept.size(), to_string(method), to_string(loss));
+  return s;
+}
+
+CalibrationSummary sensor_frames_summary(const ChainModel& model, const Measurements& all, const std::vector<std::string>& files,
+                                         const SeriesCalibration& c) {
+  CalibrationSummary s = summary_of(model, CalibrationKind::SensorFrames, c.arm);
+  s.measurement = to_string(all.kind);
+  s.measurements = all.size();
+  s.sources = files;
+  s.residual_note = "the nominal arm in the identified frames first";
+  for (std::size_t k = 0; k < c.frames.size(); ++k) {
+    const SensorFrame& f = c.frames[k];
+    s.mounts.push_back({"sensor-frame", k < files.size() ? files[k] : std::to_string(k), "world", f.world_from_sensor, f.stddev, f.rows,
+                        f.rms_after});
+  }
+  s.header = fmt::format("{}: {} series in the sensor's frame, {} identifiable arm parameters\n", model.name, c.frames.size(),
+                         c.arm.identifiability.kept.size());
+  return s;
+}
+
+json point_evaluation_json(const PointEvaluation& e) {
+  json points = json::object(), distances = json::array();
+  for (const PointSpread& p : e.points) points[p.name] = {{"spread_rms", p.spread_rms}, {"count", p.count}};
+  for (const DistanceError& d : e.distances) {
+    distances.push_back({{"between", {d.a, d.b}}, {"expected", d.expected}, {"measured", d.measured}, {"error", d.error}});
+  }
+  return {{"points", points}, {"distances", distances}, {"spread_rms", e.spread_rms}};
+}
+
+CalibrationSummary fixed_points_summary(const ChainModel& model, const PointContacts& contacts, std::size_t known_distances,
+                                        const PointCalibration& c, const PointEvaluation& after) {
+  CalibrationSummary s = summary_of(model, CalibrationKind::FixedPoints, c.arm);
+  s.measurement = "contacts";
+  s.measurements = contacts.size();
+  s.sources = {contacts.path};
+  s.residual = "spread RMS";
+  for (std::size_t p = 0; p < c.points.size(); ++p) {
+    const FixedPointEstimate& e = c.points[p];
+    s.points.push_back({e.name, e.position, e.stddev, e.rows, p < after.points.size() ? after.points[p].spread_rms : -1});
+  }
+  s.sections.emplace_back("fixed_points", json{{"contacts", contacts.size()}, {"points", contacts.names.size()},
+                                               {"known_distances", known_distances}, {"after", point_evaluation_json(after)}});
+  for (const DistanceError& d : after.distances) {
+    s.details_text += fmt::format("  distance {}-{}: {:.6g} {} (expected {:.6g}, error {:+.3g})\n", d.a, d.b, d.measured,
+                                  s.length_unit, d.expected, d.error);
+  }
+  s.header = fmt::format("{}: {} contacts at {} fixed points, {} known distance(s), {} identifiable parameters\n", model.name,
+                         contacts.size(), contacts.names.size(), known_distances, c.arm.identifiability.kept.size());
+  return s;
+}
+
+json camera_section_json(const CameraArmCalibration& c, const CameraViewsSeen& seen) {
+  json j = {{"target", seen.features ? "natural features" : "board"}, {"images", seen.images}, {"views", seen.views}};
+  if (seen.features) {
+    j["features"] = seen.features_found;
+    j["observations"] = c.observations;
+    j["rejected_observations"] = c.rejected;
+    j["unmatched_images"] = seen.left_out;
+  } else {
+    j["board"] = seen.board;
+    j["board_not_found"] = seen.left_out;
+    if (seen.touches) j["touch_rms"] = c.touch_rms;
+  }
+  j["reprojection_rms_before_px"] = c.rms_before_px;
+  j["reprojection_rms_after_px"] = c.rms_after_px;
+  j["noise_model"] = {{"pixel_sigma_px", c.fit_check.pixel_sigma}, {"touch_play", c.fit_check.touch_sigma},
+                      {"reprojection_over_noise", c.fit_check.pixel_ratio}, {"touches_over_play", c.fit_check.touch_ratio},
+                      {"refused_beyond", kFarOutsideNoise}};
+  return j;
+}
+
+CalibrationSummary camera_summary(const ChainModel& model, const CameraArmCalibration& c, const CameraViewsSeen& seen) {
+  CalibrationSummary s = summary_of(model, CalibrationKind::Cameras, c.arm);
+  s.pixels = true;
+  s.measurement = "pixels";
+  s.measurements = seen.views;
+  s.sources = {seen.images};
+  s.residual = "reprojection RMS";
+  s.residual_unit = "px";
+  s.rms_before = c.rms_before_px;
+  s.rms_after = c.rms_after_px;
+  s.residual_note = seen.features ? "the nominal arm with its best mount and features first"
+                                  : "the nominal arm with its best mount and board first";
+  s.mounts.push_back({"camera", "left camera", "tool", c.tool_from_camera, c.tool_from_camera_stddev});
+  if (!seen.features) s.mounts.push_back({"target", "board", "world", c.world_from_target, c.world_from_target_stddev});
+  s.sections.emplace_back("cameras", camera_section_json(c, seen));
+  if (seen.features) {
+    s.header = fmt::format("{}: {} camera views of {} natural features ({} observations, {} left out as mismatches), {} "
+                           "identifiable parameters\n", model.name, seen.views, seen.features_found, c.observations, c.rejected,
+                           c.arm.identifiability.kept.size());
+    for (const std::string& m : seen.left_out) s.header += "  matched too little of the first image: " + m + "\n";
+  } else {
+    s.header = fmt::format("{}: {} camera views of a board ({}), {} identifiable parameters\n", model.name, seen.views, seen.board,
+                           c.arm.identifiability.kept.size());
+    for (const std::string& m : seen.left_out) s.header += "  board not found: " + m + "\n";
+  }
+  if (seen.touches) {
+    s.details_text = fmt::format("touches: tool point RMS {:.4g} {} from the board's corners\n", c.touch_rms, s.length_unit);
+  }
+  return s;
+}
+
+}  // namespace kinegen::report

@@ -1,0 +1,107 @@
+// One result, one schema: every calibrate mode's --json, on cheap simulated
+// inputs, follows docs/schema/calibration-result.schema.json (the camera modes,
+// whose inputs are rendered images, are checked where their tests render them:
+// test_cli_arm_cameras.cpp, test_cli_arm_features.cpp, test_cli_loop_cameras.cpp);
+// and an output that breaks the schema fails the check.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
+
+#include "calibration_schema.hpp"
+#include "process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::expect_calibration_schema;
+using test_support::kinegen;
+using test_support::temp_dir;
+
+const std::string kTree = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/mobile_manipulator.urdf";
+const std::string kLoop = " --loop camera_optical_frame:right_board";
+
+// calibrate ARGS --json: exit 0, the mode it says, and the schema.
+nlohmann::json calibrated(const std::string& args, const std::string& mode) {
+  const auto r = kinegen("calibrate " + args + " --json", false);
+  EXPECT_EQ(r.code, 0) << args << "\n" << r.out;
+  if (r.code != 0) return {};
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mode"], mode) << args;
+  expect_calibration_schema(r.out, args);
+  return j;
+}
+
+TEST(CalibrationSchema, EveryInstrumentModeFollowsIt) {
+  const fs::path dir = temp_dir("instrument");
+  const std::string a = (dir / "a.csv").string(), b = (dir / "b.csv").string(), pose = (dir / "pose.csv").string();
+  ASSERT_EQ(kinegen("simulate ta40 --poses 60 --noise 0.1 --seed 2 --out " + a).code, 0);
+  ASSERT_EQ(kinegen("simulate ta40 --poses 60 --noise 0.1 --seed 3 --out " + b).code, 0);
+  ASSERT_EQ(kinegen("simulate ta40 --poses 60 --noise 0.1 --measure pose --seed 4 --out " + pose).code, 0);
+  const auto world = calibrated("ta40 --measurements " + a + " --out " + (dir / "c.yaml").string(), "instrument");
+  EXPECT_EQ(world["outputs"]["calibrated_robot"], (dir / "c.yaml").string());
+  EXPECT_EQ(world["identifiable"], world["parameters"].size());
+  EXPECT_EQ(world["parameters"].size() + world["eliminated"].size(), 42u);
+  calibrated("ta40 --measurements " + a + " --method linear", "instrument");
+  const auto terms = calibrated("ta40 --measurements " + a + " --measurements " + b + " --terms auto --loss none", "instrument");
+  EXPECT_EQ(terms["joint_terms"]["cross_validation"].size(), 4u);
+  EXPECT_EQ(terms["sources"].size(), 2u);
+  const auto weighted = calibrated("ta40 --measurements " + pose + " --pose-weights estimated", "instrument");
+  EXPECT_EQ(weighted["pose_weights"]["mode"], "estimated");
+  const auto sensor = calibrated("ta40 --frame sensor --measurements " + a + " --measurements " + b + " --frames-out " +
+                                 (dir / "frames.yaml").string(), "sensor-frames");
+  ASSERT_EQ(sensor["mounts"].size(), 2u);
+  EXPECT_EQ(sensor["mounts"][1]["name"], b);
+  EXPECT_EQ(sensor["outputs"]["sensor_frames"], (dir / "frames.yaml").string());
+}
+
+TEST(CalibrationSchema, FixedPointsAndLoopsFollowIt) {
+  const fs::path dir = temp_dir("points_loops");
+  const std::string plan = (dir / "plan.csv").string(), poses = (dir / "poses.csv").string();
+  ASSERT_EQ(kinegen("plan-poses ta40 --point a,1200,300,200 --point b,1200,350,200 --count 12 --out " + plan).code, 0);
+  const auto points = calibrated("ta40 --points " + plan + " --distance a,b,50", "fixed-points");
+  EXPECT_EQ(points["points"].size(), 2u);
+  EXPECT_EQ(points["prior"]["kind"], "relevance");
+  EXPECT_EQ(points["held"].size(), points["prior"]["held_at_nominal"].size());
+  calibrated("ta40 --points " + plan + " --distance a,b,50 --prior none --terms compliance", "fixed-points");
+  ASSERT_EQ(kinegen("simulate " + kTree + kLoop + " --target-normal 0,0,-1 --measure pose --noise 0.0005 --rotation-noise 0.1 "
+                    "--poses 40 --seed 3 --out " + poses).code, 0);
+  const auto loop = calibrated(kTree + kLoop + " --target-poses " + poses, "loop");
+  EXPECT_EQ(loop["parameters"][0]["in_tree"], "the mount of camera_optical_frame on head_2_link");
+  EXPECT_EQ(loop["loop"]["fit"]["calibrated"]["count"], 40);
+}
+
+// The checker fails what breaks the schema, naming where: the old keys, a missing section, a wrong type.
+TEST(CalibrationSchema, AnOutputThatBreaksItFails) {
+  const fs::path dir = temp_dir("broken");
+  const std::string a = (dir / "a.csv").string();
+  ASSERT_EQ(kinegen("simulate ta40 --poses 40 --noise 0.1 --seed 2 --out " + a).code, 0);
+  const auto r = kinegen("calibrate ta40 --measurements " + a + " --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json good = nlohmann::json::parse(r.out);
+  ASSERT_EQ(test_support::calibration_schema_check(good.dump()).code, 0);
+  std::vector<std::pair<nlohmann::json, std::string>> broken;
+  auto with = [&](const std::function<void(nlohmann::json&)>& change, const std::string& expected) {
+    nlohmann::json j = good;
+    change(j);
+    broken.emplace_back(j, expected);
+  };
+  with([](nlohmann::json& j) { j.erase("parameters"); }, "'parameters' is a required property");
+  with([](nlohmann::json& j) { j["rms_after"] = 0.1; }, "'rms_after' was unexpected");
+  with([](nlohmann::json& j) { j["parameters"][0]["value"] = j["parameters"][0]["estimate"]; j["parameters"][0].erase("estimate"); },
+       "parameters/0");
+  with([](nlohmann::json& j) { j["termination"] = "converged"; }, "termination");
+  with([](nlohmann::json& j) { j["mode"] = "fixed-points"; j["measurement"] = "contacts"; }, "'fixed_points' is a required property");
+  with([](nlohmann::json& j) { j["parameters"][0]["stddev"] = nullptr; }, "parameters/0/stddev");
+  with([](nlohmann::json& j) { j["units"]["length"] = "inch"; }, "units/length");
+  for (const auto& [j, expected] : broken) {
+    const auto check = test_support::calibration_schema_check(j.dump());
+    EXPECT_EQ(check.code, 1) << expected << "\n" << check.out;
+    EXPECT_NE(check.out.find(expected), std::string::npos) << check.out;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,36 @@
+// Every `kinegen calibrate --json` against the one schema of a calibration
+// result (docs/schema/calibration-result.schema.json, draft-07), checked by
+// tools/check-json-schema.py with python3-jsonschema: the CLI tests of every
+// calibrate mode call expect_calibration_schema on what they printed.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "process.hpp"
+
+namespace test_support {
+
+// What the checker says about `json_text` (empty when it validates): each problem with its path in the document.
+inline ProcessResult calibration_schema_check(const std::string& json_text) {
+  static int count = 0;
+  const std::filesystem::path file =
+      std::filesystem::path(::testing::TempDir()) / ("kinegen_schema_" + std::to_string(::getpid()) + "_" + std::to_string(++count) + ".json");
+  std::ofstream(file) << json_text;
+  const std::string source = KINEGEN_SOURCE_DIR;
+  ProcessResult r = run_process("python3 " + source + "/tools/check-json-schema.py " + source +
+                                "/docs/schema/calibration-result.schema.json " + file.string() + " 2>&1");
+  std::filesystem::remove(file);
+  return r;
+}
+
+inline void expect_calibration_schema(const std::string& json_text, const std::string& what) {
+  const ProcessResult r = calibration_schema_check(json_text);
+  EXPECT_EQ(r.code, 0) << what << ": the output does not follow docs/schema/calibration-result.schema.json:\n" << r.out;
+}
+
+}  // namespace test_support
