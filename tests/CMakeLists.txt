@@ -48,6 +48,10 @@ kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/tes
   apps/test_cli_hand_eye.cpp apps/test_cli_c_target.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp
   apps/test_cli_noise.cpp bad_input/test_bad_input.cpp apps/test_cli_loop.cpp apps/test_cli_truth.cpp apps/test_cli_loop_cameras.cpp
   apps/test_cli_schema.cpp)
+# The calibration JSON's checker runs in the interpreter the Python tests use (python3-jsonschema: tools/install-deps.sh).
+if(Python3_EXECUTABLE)
+  target_compile_definitions(kinegen_cli_tests PRIVATE "KINEGEN_PYTHON=\"${Python3_EXECUTABLE}\"")
+endif()
 # The C family's test compiles the Eigen header of robots with hostile names too.
 target_compile_definitions(kinegen_cli_tests PRIVATE
   "KINEGEN_GENERATED_INCLUDES=\"-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>, -I> -I${PROJECT_SOURCE_DIR}/runtime/codegen/include\"")

@@ -68,7 +68,7 @@ std::string frames_text(const ChainModel& model, const std::vector<std::string>&
 // The answer (report/calibration_result.hpp: the one schema), as JSON or text.
 void print(const ChainModel& model, const std::vector<Measurements>& series, const SensorFrameOutputs& o, const SeriesCalibration& c,
            const ReadMessages& read, bool as_json) {
-  report::CalibrationSummary s = report::sensor_frames_summary(model, joined(series), o.files, c);
+  report::CalibrationSummary s = report::sensor_frames_summary(model, series, o.files, c);
   report::set_output(s, "calibrated_robot", o.out);
   report::set_output(s, "report", o.report);
   report::set_output(s, "sensor_frames", o.frames_out);

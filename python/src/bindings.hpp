@@ -4,6 +4,7 @@
 // loop.cpp the loops through a URDF tree.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -47,6 +48,8 @@ Array real_array(const py::handle& obj, const char* what);
 // joint_rows, and every value within the ranges the CLI accepts
 // (core/value_checks.hpp): a ValueError "WHAT: row K: joint I (NAME) must be finite, got nan".
 Rows checked_joint_rows(const Array& q, const ChainModel& model, const char* what);
+// nlohmann's JSON as Python objects (through Python's json module: one parse, no second schema).
+py::object python_json(const nlohmann::ordered_json& j);
 // A path given as str or os.PathLike (pathlib.Path).
 std::string path_text(const py::handle& obj);
 // The i-th row of a (N, width) array (or the vector itself) as an Eigen vector.

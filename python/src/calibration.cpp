@@ -16,6 +16,7 @@
 #include "kinegen/calibration/solver.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
+#include "kinegen/report/calibration_modes.hpp"
 
 namespace kinegen::python {
 
@@ -38,6 +39,7 @@ struct PyCalibration {
   py::dict stddev;
   std::vector<SensorFrame> frames;  // calibrate_sensor_frames: one per series
   std::vector<FixedPointEstimate> points;  // calibrate_points: one per point
+  nlohmann::ordered_json json;              // what kinegen calibrate --json prints (report/calibration_result.hpp)
 };
 
 JointTermSet term_set_named(const std::string& name) {
@@ -89,6 +91,7 @@ PyCalibration calibrate(const PyRobot& r, const py::object& Q, const py::object&
   {
     py::gil_scoped_release release;
     out.result = kinegen::calibrate(*r.robot, m, options);
+    out.json = report::calibration_json(report::instrument_summary(r.model(), m, out.result, options.method, options.loss, {}));
   }
   finish(r, out);
   return out;
@@ -109,6 +112,7 @@ PyCalibration calibrate_sensor_frames(const PyRobot& r, const py::list& series, 
   {
     py::gil_scoped_release release;
     SeriesCalibration c = calibrate_with_sensor_frames(*r.robot, m, options);
+    out.json = report::calibration_json(report::sensor_frames_summary(r.model(), m, names, c));
     out.result = std::move(c.arm);
     out.frames = std::move(c.frames);
   }
@@ -217,6 +221,8 @@ PyCalibration calibrate_points(const PyRobot& r, const py::object& Q, const std:
   {
     py::gil_scoped_release release;
     PointCalibration p = calibrate_with_fixed_points(*r.robot, c, d, options);
+    const PointEvaluation after = evaluate_points(*r.robot, p.arm.errors, c, d, p.arm.joint_terms);
+    out.json = report::calibration_json(report::fixed_points_summary(r.model(), c, d.size(), p, after));
     out.result = std::move(p.arm);
     out.points = std::move(p.points);
   }
@@ -277,7 +283,9 @@ void bind_other_unknowns(CalibrationClass& cls);
 void bind_result(py::module_& m) {
   CalibrationClass cls(m, "Calibration", "The result of kinegen.calibrate");
   bind_other_unknowns(cls);
-  cls.def_readonly("parameters", &PyCalibration::parameters, "Identified error parameters by name")
+  cls.def_property_readonly("json", [](const PyCalibration& c) { return python_json(c.json); },
+                            "Everything, as `kinegen calibrate --json` prints it (a dict; docs/calibration-json.md)")
+      .def_readonly("parameters", &PyCalibration::parameters, "Identified error parameters by name")
       .def_readonly("stddev", &PyCalibration::stddev, "Their standard deviations")
       .def_property_readonly("errors", [](const PyCalibration& c) { return c.result.errors; }, "All 6(n+1) parameters")
       .def_property_readonly("sigma", [](const PyCalibration& c) { return c.result.sigma; }, "Noise level of the residuals")

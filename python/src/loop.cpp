@@ -14,6 +14,8 @@
 
 namespace kinegen::python {
 
+py::object python_json(const nlohmann::ordered_json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
 namespace {
 
 struct PyLoopCalibration {
@@ -26,8 +28,6 @@ struct PyLoopCalibration {
 
 const HeldJointWords kHeldWords{"joints['{}']", "joints={{'{}': VALUE}}"};
 
-// nlohmann's JSON as Python objects (through Python's json module: one parse, no second schema).
-py::object python_json(const nlohmann::ordered_json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 // The rows of an (N, width) array as Eigen vectors; ValueError "NAME: expected shape (N, width)".
 template <int Width>

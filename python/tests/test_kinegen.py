@@ -189,6 +189,16 @@ def test_calibration_recovers_the_truth(ta40):
     calibrated = kinegen.validate(res.calibrated, held_out, truth_positions)
     assert nominal["rms"] > 1 and calibrated["rms"] < 1e-6, (nominal, calibrated)
     assert set(calibrated) == {"rms", "mean", "max", "p95", "unit"}
+    assert_calibration_schema(res.json, "instrument")
+    assert [p["name"] for p in res.json["parameters"]] == list(res.parameters)
+
+
+def assert_calibration_schema(j, mode):
+    """A result's .json is what `kinegen calibrate --json` prints: docs/schema/calibration-result.schema.json."""
+    import jsonschema  # python3-jsonschema (tools/install-deps.sh)
+    schema = json.loads((SOURCE / "docs/schema/calibration-result.schema.json").read_text())
+    jsonschema.Draft7Validator(schema).validate(j)
+    assert j["mode"] == mode
 
 
 MUKCA = SOURCE.parent / "shared/data/realdata/mukca_sockets"
@@ -211,6 +221,8 @@ def test_calibration_at_fixed_points_of_a_real_panda():
     assert set(res.points) == {"s0", "s1"}
     assert abs(np.linalg.norm(res.points["s0"] - res.points["s1"]) - 0.05) < 1e-4
     assert ("eps_x0", "fixed-points") in [(n, rule) for n, rule, _ in res.not_identifiable]
+    assert_calibration_schema(res.json, "fixed-points")
+    assert res.json["fixed_points"]["known_distances"] == 1
     Qr, names_r = contacts("right", "r")
     before = kinegen.validate_points(panda, Qr, names_r, [("r0", "r1", 0.05)])
     after = kinegen.validate_points(res.calibrated, Qr, names_r, [("r0", "r1", 0.05)])
@@ -259,6 +271,8 @@ def test_calibration_in_sensor_frames(ta40):
         return (np.linalg.inv(T) @ np.c_[points, np.ones(len(points))].T).T[:, :3]
 
     res = kinegen.calibrate_sensor_frames(ta40, [(Q[::2], seen(S[0], P[::2])), (Q[1::2], seen(S[1], P[1::2]))])
+    assert_calibration_schema(res.json, "sensor-frames")
+    assert [m["name"] for m in res.json["mounts"]] == ["series[0]", "series[1]"]
     # Exact data: what is left is the error model's second order (about 1e-7 of the reach).
     assert res.converged and res.residual_rms < 1e-3 < res.residual_rms_before
     assert len(res.frames) == 2 and len(res.frames_stddev) == 2 and res.frames[0].shape == (4, 4)

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <utility>
@@ -83,11 +85,14 @@ TEST(CalibrationSchema, AnOutputThatBreaksItFails) {
   ASSERT_EQ(r.code, 0) << r.out;
   const nlohmann::json good = nlohmann::json::parse(r.out);
   ASSERT_EQ(test_support::calibration_schema_check(good.dump()).code, 0);
-  std::vector<std::pair<nlohmann::json, std::string>> broken;
+  // Each broken copy in its own file, all checked by one run of the checker: each must fail, saying where.
+  std::vector<std::pair<std::string, std::string>> broken;  // (file, what the checker must say about it)
   auto with = [&](const std::function<void(nlohmann::json&)>& change, const std::string& expected) {
     nlohmann::json j = good;
     change(j);
-    broken.emplace_back(j, expected);
+    const std::string file = (dir / ("broken" + std::to_string(broken.size()) + ".json")).string();
+    std::ofstream(file) << j.dump(2);
+    broken.emplace_back(file, expected);
   };
   with([](nlohmann::json& j) { j.erase("parameters"); }, "'parameters' is a required property");
   with([](nlohmann::json& j) { j["rms_after"] = 0.1; }, "'rms_after' was unexpected");
@@ -97,10 +102,15 @@ TEST(CalibrationSchema, AnOutputThatBreaksItFails) {
   with([](nlohmann::json& j) { j["mode"] = "fixed-points"; j["measurement"] = "contacts"; }, "'fixed_points' is a required property");
   with([](nlohmann::json& j) { j["parameters"][0]["stddev"] = nullptr; }, "parameters/0/stddev");
   with([](nlohmann::json& j) { j["units"]["length"] = "inch"; }, "units/length");
-  for (const auto& [j, expected] : broken) {
-    const auto check = test_support::calibration_schema_check(j.dump());
-    EXPECT_EQ(check.code, 1) << expected << "\n" << check.out;
-    EXPECT_NE(check.out.find(expected), std::string::npos) << check.out;
+  std::vector<std::string> files;
+  for (const auto& b : broken) files.push_back(b.first);
+  const auto check = test_support::check_calibration_schema(files);
+  EXPECT_EQ(check.code, 1) << check.out;
+  for (const auto& [file, expected] : broken) {
+    bool said = false;  // a line of this file's that says it
+    std::istringstream lines(check.out);
+    for (std::string line; std::getline(lines, line);) said |= line.rfind(file + ":", 0) == 0 && line.find(expected) != std::string::npos;
+    EXPECT_TRUE(said) << file << ": expected '" << expected << "' in:\n" << check.out;
   }
 }
 

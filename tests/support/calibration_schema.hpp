@@ -10,20 +10,32 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "process.hpp"
 
 namespace test_support {
 
-// What the checker says about `json_text` (empty when it validates): each problem with its path in the document.
+// The checker on the given files: exit 0 when all validate, 1 when one does not, each problem as "FILE: PATH: message".
+inline ProcessResult check_calibration_schema(const std::vector<std::string>& files) {
+  const std::string source = KINEGEN_SOURCE_DIR;
+#ifdef KINEGEN_PYTHON
+  std::string command = KINEGEN_PYTHON;
+#else
+  std::string command = "python3";
+#endif
+  command += " " + source + "/tools/check-json-schema.py " + source + "/docs/schema/calibration-result.schema.json";
+  for (const std::string& f : files) command += " " + f;
+  return run_process(command + " 2>&1");
+}
+
+// What the checker says about `json_text` (its exit code and problems).
 inline ProcessResult calibration_schema_check(const std::string& json_text) {
   static int count = 0;
   const std::filesystem::path file =
       std::filesystem::path(::testing::TempDir()) / ("kinegen_schema_" + std::to_string(::getpid()) + "_" + std::to_string(++count) + ".json");
   std::ofstream(file) << json_text;
-  const std::string source = KINEGEN_SOURCE_DIR;
-  ProcessResult r = run_process("python3 " + source + "/tools/check-json-schema.py " + source +
-                                "/docs/schema/calibration-result.schema.json " + file.string() + " 2>&1");
+  ProcessResult r = check_calibration_schema({file.string()});
   std::filesystem::remove(file);
   return r;
 }

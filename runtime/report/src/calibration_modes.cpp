@@ -19,11 +19,11 @@ CalibrationSummary instrument_summary(const ChainModel& model, const Measurement
   return s;
 }
 
-CalibrationSummary sensor_frames_summary(const ChainModel& model, const Measurements& all, const std::vector<std::string>& files,
-                                         const SeriesCalibration& c) {
+CalibrationSummary sensor_frames_summary(const ChainModel& model, const std::vector<Measurements>& series,
+                                         const std::vector<std::string>& files, const SeriesCalibration& c) {
   CalibrationSummary s = summary_of(model, CalibrationKind::SensorFrames, c.arm);
-  s.measurement = to_string(all.kind);
-  s.measurements = all.size();
+  s.measurement = to_string(series.empty() ? Measurement::Position : series.front().kind);
+  for (const Measurements& m : series) s.measurements += m.size();
   s.sources = files;
   s.residual_note = "the nominal arm in the identified frames first";
   for (std::size_t k = 0; k < c.frames.size(); ++k) {
@@ -50,7 +50,7 @@ CalibrationSummary fixed_points_summary(const ChainModel& model, const PointCont
   CalibrationSummary s = summary_of(model, CalibrationKind::FixedPoints, c.arm);
   s.measurement = "contacts";
   s.measurements = contacts.size();
-  s.sources = {contacts.path};
+  if (!contacts.path.empty()) s.sources = {contacts.path};
   s.residual = "spread RMS";
   for (std::size_t p = 0; p < c.points.size(); ++p) {
     const FixedPointEstimate& e = c.points[p];
@@ -66,6 +66,8 @@ CalibrationSummary fixed_points_summary(const ChainModel& model, const PointCont
                          contacts.size(), contacts.names.size(), known_distances, c.arm.identifiability.kept.size());
   return s;
 }
+
+namespace {
 
 json camera_section_json(const CameraArmCalibration& c, const CameraViewsSeen& seen) {
   json j = {{"target", seen.features ? "natural features" : "board"}, {"images", seen.images}, {"views", seen.views}};
@@ -87,8 +89,9 @@ json camera_section_json(const CameraArmCalibration& c, const CameraViewsSeen& s
   return j;
 }
 
-CalibrationSummary camera_summary(const ChainModel& model, const CameraArmCalibration& c, const CameraViewsSeen& seen) {
-  CalibrationSummary s = summary_of(model, CalibrationKind::Cameras, c.arm);
+}  // namespace
+
+void add_camera_views(CalibrationSummary& s, const CameraArmCalibration& c, const CameraViewsSeen& seen) {
   s.pixels = true;
   s.measurement = "pixels";
   s.measurements = seen.views;
@@ -97,11 +100,16 @@ CalibrationSummary camera_summary(const ChainModel& model, const CameraArmCalibr
   s.residual_unit = "px";
   s.rms_before = c.rms_before_px;
   s.rms_after = c.rms_after_px;
+  s.sections.emplace_back("cameras", camera_section_json(c, seen));
+}
+
+CalibrationSummary camera_summary(const ChainModel& model, const CameraArmCalibration& c, const CameraViewsSeen& seen) {
+  CalibrationSummary s = summary_of(model, CalibrationKind::Cameras, c.arm);
+  add_camera_views(s, c, seen);
   s.residual_note = seen.features ? "the nominal arm with its best mount and features first"
                                   : "the nominal arm with its best mount and board first";
   s.mounts.push_back({"camera", "left camera", "tool", c.tool_from_camera, c.tool_from_camera_stddev});
   if (!seen.features) s.mounts.push_back({"target", "board", "world", c.world_from_target, c.world_from_target_stddev});
-  s.sections.emplace_back("cameras", camera_section_json(c, seen));
   if (seen.features) {
     s.header = fmt::format("{}: {} camera views of {} natural features ({} observations, {} left out as mismatches), {} "
                            "identifiable parameters\n", model.name, seen.views, seen.features_found, c.observations, c.rejected,

@@ -136,15 +136,7 @@ std::string loop_validation_text(const TreeModel& tree, const TreeChain& loop, c
 CalibrationSummary loop_camera_summary(const LoopCameraRun& run) {
   const CameraArmCalibration& c = run.result.cameras;
   CalibrationSummary s = loop_summary(run.tree, run.reversed, c.arm);
-  const CameraViewsSeen seen{false, run.images, run.board, run.views, run.board_missing};
-  s.pixels = true;
-  s.measurement = "pixels";
-  s.measurements = run.views;
-  s.sources = {run.images};
-  s.residual = "reprojection RMS";
-  s.residual_unit = "px";
-  s.rms_before = c.rms_before_px;
-  s.rms_after = c.rms_after_px;
+  add_camera_views(s, c, {false, run.images, run.board, run.views, run.board_missing});
   s.residual_note = "the nominal loop with its best camera and board mounts first";
   s.mounts.push_back({"camera", run.loop.chain.urdf_base, run.tree.links[run.result.carrier].name, run.result.camera_on_carrier,
                       c.tool_from_camera_stddev});
@@ -154,8 +146,7 @@ CalibrationSummary loop_camera_summary(const LoopCameraRun& run) {
   json loop = way_json(run.tree, run.loop);
   loop["identified_on"] = fmt::format("{}:{} (the board's link as the base, the camera's as the tool)", run.loop.chain.urdf_tip,
                                       run.loop.chain.urdf_base);
-  s.sections.emplace_back("loop", loop);
-  s.sections.emplace_back("cameras", camera_section_json(c, seen));
+  s.sections.insert(s.sections.begin(), {"loop", loop});
   s.header = loop_header(run.tree, run.loop) +
              fmt::format("  {} camera views of a {} board, {} identifiable parameters (fitted on the loop {} -> {})\n", run.views,
                          run.board, c.arm.identifiability.kept.size(), run.loop.chain.urdf_tip, run.loop.chain.urdf_base);

@@ -18,9 +18,9 @@ namespace kinegen::report {
 CalibrationSummary instrument_summary(const ChainModel& model, const Measurements& m, const CalibrationResult& r,
                                       CalibrationMethod method, RobustLoss loss, const std::vector<std::string>& sources);
 
-// Each series (`files`) in its sensor's frame, the frames identified with the arm (mounts "sensor-frame").
-CalibrationSummary sensor_frames_summary(const ChainModel& model, const Measurements& all, const std::vector<std::string>& files,
-                                         const SeriesCalibration& c);
+// Each series (named by `files`) in its sensor's frame, the frames identified with the arm (mounts "sensor-frame").
+CalibrationSummary sensor_frames_summary(const ChainModel& model, const std::vector<Measurements>& series,
+                                         const std::vector<std::string>& files, const SeriesCalibration& c);
 
 // Contacts at fixed points (`points`), the known distances checked after: section "fixed_points".
 CalibrationSummary fixed_points_summary(const ChainModel& model, const PointContacts& contacts, std::size_t known_distances,
@@ -38,7 +38,8 @@ struct CameraViewsSeen {
   std::size_t features_found = 0;      // features: how many were identified
   bool touches = false;                // a board: tool-point touches of its corners were fitted
 };
-nlohmann::ordered_json camera_section_json(const CameraArmCalibration& c, const CameraViewsSeen& seen);
+// A camera calibration's measurement, sources, residuals (reprojection, px) and section "cameras".
+void add_camera_views(CalibrationSummary& s, const CameraArmCalibration& c, const CameraViewsSeen& seen);
 
 // The arm from its own cameras: the mounts "camera" (on the tool) and, with a board, "target" (in the world).
 CalibrationSummary camera_summary(const ChainModel& model, const CameraArmCalibration& c, const CameraViewsSeen& seen);
