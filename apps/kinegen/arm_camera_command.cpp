@@ -14,6 +14,7 @@
 #include "kinegen/report/camera_report.hpp"
 #include "arguments.hpp"
 #include "loop_camera_command.hpp"
+#include "parameter_options.hpp"
 #include "vision_inputs.hpp"
 
 namespace kinegen::cli {
@@ -27,6 +28,7 @@ struct ArmCameraOptions {
   std::string images, right_images, poses, cameras, cameras_out, board, touches, out, report, terms = "none";
   double square = 0, pixel_noise = 0.2, touch_play = 0;
   std::vector<std::string> joints;  // --joint with --loop
+  ParameterOptions parameters;      // --parameters, --fix
   bool features = false, json = false;
   pipelines::CameraNoise noise() const { return {pixel_noise, touch_play}; }
 };
@@ -156,6 +158,7 @@ CameraInputs camera_inputs(const ArmCameraOptions& o) {
   in.file_unit = kv::read_camera_file(o.cameras).length_unit;
   in.rig = read_rig(o.cameras, in.robot->model());  // --square, the touches and the arm are in the robot's unit
   in.options.terms = terms_named(o.terms);
+  use_parameters(o.parameters, in.robot->model(), CalibrationKind::Cameras, Measurement::Pose, in.options);
   in.cameras_file = o.cameras_out.empty() ? o.cameras : o.cameras_out;
   check_writable({o.out, in.cameras_file});
   if (!o.report.empty()) check_output_directory(o.report);  // before the images are read and the arm solved
@@ -184,9 +187,10 @@ int run_features(const ArmCameraOptions& o);
 
 int run(const ArmCameraOptions& given) {
   if (!given.robot.loop.empty()) {  // a tree's loop: the camera on link A, the board on link B (loop_camera_command.cpp)
-    if (given.features || !given.touches.empty() || !given.report.empty() || given.terms != "none") {
+    if (given.features || !given.touches.empty() || !given.report.empty() || given.terms != "none" ||
+        !given.parameters.parameters.empty() || !given.parameters.fix.empty()) {
       throw UsageError("--loop with --images: only --right-images, --poses, --cameras, --cameras-out, --board, --square, --joint, "
-                       "--out and --json (no natural features, touches, report or joint terms yet)");
+                       "--out and --json (no natural features, touches, report, joint terms, --parameters or --fix yet)");
     }
     return calibrate_loop_from_images({given.robot, given.images, given.right_images, given.poses, given.cameras, given.cameras_out,
                                        given.board, given.out, given.square, given.joints, given.json});
@@ -393,6 +397,7 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
                                                  "times it from their corners are refused")->check(finite_in(1e-9, 1e6));
   cmd->add_option("--joint", o->joints, "With --loop: NAME=VALUE for a joint of the loop the --poses file has no column for");
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
+  add_parameter_options(cmd, o->parameters);
   as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (reprojection per view, parameters, "
                                                    "what the cameras cannot identify, A_C, the arm in 3D) here"));
   cmd->add_flag("--json", o->json, "Print one JSON object");

@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "helper_commands.hpp"
 #include "loop_commands.hpp"
+#include "parameter_options.hpp"
 #include "plan_commands.hpp"
 #include "point_commands.hpp"
 #include "sensor_frame_commands.hpp"
@@ -56,6 +57,7 @@ struct CalibrateOptions {
   std::string target_poses;
   std::vector<std::string> joints;  // --joint NAME=VALUE with --target-poses
   const CLI::Option* pose_weights_option = nullptr;  // given on the command line (else a loop's default: estimated)
+  ParameterOptions parameters;  // --parameters, --fix
   bool json = false, verbose = false;
 };
 struct ValidateOptions {
@@ -125,6 +127,13 @@ int run_simulate(const SimulateOptions& o) {
   return 0;
 }
 
+// The parameters of the full model a chosen set holds at their start values, by name.
+std::vector<std::string> held_at_start(const CalibrationResult& r) {
+  std::vector<std::string> names;
+  for (int c : r.choice.unreached) names.push_back(error_parameter_name(c));
+  return names;
+}
+
 // calibrate's answer: the identified parameters, terms, residuals and warnings, as JSON or text.
 void print_calibration(const ChainModel& model, const CalibrateOptions& o, const Measurements& m, const CalibrationResult& r,
                        const std::vector<std::string>& notes, const std::vector<std::string>& warnings) {
@@ -145,6 +154,7 @@ void print_calibration(const ChainModel& model, const CalibrateOptions& o, const
                       {"parameters", parameters}, {"joint_terms", joint_terms_json(r)}, {"pose_weights", pose_weights_json(r)},
                       {"converged", r.converged()}, {"termination", to_string(r.termination)},
                       {"poorly_observable", poorly_observable}, {"notes", notes}, {"warnings", warnings},
+                      {"parameter_level", r.choice.level}, {"held_at_start", held_at_start(r)},
                       {"calibrated_robot", o.out}}
                      .dump(2)
               << "\n";
@@ -161,6 +171,7 @@ void print_calibration(const ChainModel& model, const CalibrateOptions& o, const
                                r.stddev[k], is_rotation_parameter(k) ? "rad" : to_string(model.length_unit));
     }
     std::cout << joint_terms_text(r) << pose_weights_text(r, model);
+    if (const std::string choice = choice_summary(r.choice, r.identifiability); !choice.empty()) std::cout << choice << "\n";
     std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} ({} iterations); noise estimate {:.3g}\n",
                              r.rms_before, r.rms_after, to_string(model.length_unit), r.iterations, r.sigma);
     if (!o.out.empty()) std::cout << "calibrated robot written to " << o.out << "\n";
@@ -176,7 +187,8 @@ int calibrate_loop_command(const CalibrateOptions& o) {
     throw UsageError("--target-poses: only with --loop, --joint, --prior, --pose-weights, --out, --report and --json (no "
                      "instrument frame, format, validation, method, loss, joint terms or distances yet)");
   }
-  LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior), PoseWeights::Estimated};
+  LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior), PoseWeights::Estimated,
+                o.parameters};
   if (o.pose_weights_option && o.pose_weights_option->count() > 0) in.pose_weights = o.pose_weights;
   return calibrate_through_loop(o.robot, in, o.out, o.report, o.json);
 }
@@ -195,7 +207,7 @@ int run_calibrate(const CalibrateOptions& o) {
                        "format, validation, method, loss, pose weights or --verbose)");
     }
     const Prior prior = o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior);
-    return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms, prior}, o.out, o.report, o.json);
+    return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms, prior, o.parameters}, o.out, o.report, o.json);
   }
   if (!o.distances.empty()) throw UsageError("--distance: only with --points");
   if (!o.prior.empty()) throw UsageError("--prior: only with --points or --target-poses (fixed-point and loop calibrations)");
@@ -205,7 +217,7 @@ int run_calibrate(const CalibrateOptions& o) {
     }
     if (o.verbose) throw UsageError("--verbose: only with --frame world (the sensor frames' solve lists nothing more)");
     return calibrate_in_sensor_frames(
-        *robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms, o.pose_weights}, o.json);
+        *robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms, o.pose_weights, o.parameters}, o.json);
   }
   if (!o.frames_out.empty()) throw UsageError("--frames-out: only with --frame sensor");
   ReadMessages read;
@@ -217,6 +229,7 @@ int run_calibrate(const CalibrateOptions& o) {
   options.loss = o.loss;
   options.terms = o.terms;
   options.pose_weights = o.pose_weights;
+  use_parameters(o.parameters, model, CalibrationKind::Instrument, m.kind, options);
   check_writable({o.out});
   std::optional<Measurements> validation;
   if (!o.validation.empty()) validation = joined(read_series(model, {o.validation}, o.format, &read));
@@ -286,19 +299,27 @@ int run_validate(const ValidateOptions& o) {
   }
   const ErrorStatistics a = position_errors(*nominal, zero, m_nominal);
   const ErrorStatistics b = position_errors(*calibrated, zero, m);  // load_robot applies its joint terms
+  // The registration the calibration stored (its base and tool fitted alone on
+  // its own training data), in the world frame only: in a sensor's frame it
+  // would need a frame fitted on these rows.
+  const std::optional<Eigen::VectorXd> stored = urdf ? std::nullopt : registration_of(calibrated->model());
+  std::optional<ErrorStatistics> registration;
+  if (!sensor && stored && stored->size() == zero.size()) registration = position_errors(*nominal, *stored, m);
   const char* unit = to_string(nominal->model().length_unit);
   if (o.json) {
-    std::cout << json{{"robot", nominal->model().name}, {"units", units_json(nominal->model())}, {"poses", m.size()},
-                      {"nominal", a}, {"calibrated", b},
-                      {"improvement_rms", a.rms / b.rms}}
-                     .dump(2)
-              << "\n";
+    json out = {{"robot", nominal->model().name}, {"units", units_json(nominal->model())}, {"poses", m.size()},
+                {"nominal", a}, {"calibrated", b}, {"improvement_rms", a.rms / b.rms}};
+    if (registration) out["registration"] = *registration, out["improvement_rms_over_registration"] = registration->rms / b.rms;
+    std::cout << out.dump(2) << "\n";
   } else {
     std::cout << fmt::format("{}: position error on {} poses ({})\n", nominal->model().name, m.size(), unit);
-    std::cout << fmt::format("  {:<11} {:>10} {:>10} {:>10} {:>10}\n", "", "rms", "mean", "p95", "max");
-    std::cout << fmt::format("  {:<11} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", "nominal", a.rms, a.mean, a.p95, a.max);
-    std::cout << fmt::format("  {:<11} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", "calibrated", b.rms, b.mean, b.p95,
-                             b.max);
+    std::cout << fmt::format("  {:<12} {:>10} {:>10} {:>10} {:>10}\n", "", "rms", "mean", "p95", "max");
+    for (const auto& [name, s] : {std::pair{"nominal", &a}, {"registration", registration ? &*registration : nullptr}, {"calibrated", &b}}) {
+      if (s) std::cout << fmt::format("  {:<12} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", name, s->rms, s->mean, s->p95, s->max);
+    }
+    if (!sensor && !registration) {
+      std::cout << "  (no registration row: " << o.calibration << " stores none; calibrate writes one into a calibrated YAML)\n";
+    }
     // A ratio, said the right way round (a worse calibration "increases" it).
     if (a.rms >= b.rms) {
       std::cout << fmt::format("calibration reduces the RMS error {:.1f}x\n", b.rms > 0 ? a.rms / b.rms : INFINITY);
@@ -394,6 +415,7 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_option("--validation", o->validation, "With --report: held-out measurements (same format and frame)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_flag("--verbose", o->verbose, "Every poorly observable parameter, not only their summary (the JSON has them all)");
+  add_parameter_options(cmd, o->parameters);
   on_run(cmd, command, o, run_calibrate);
 }
 

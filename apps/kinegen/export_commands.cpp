@@ -7,6 +7,11 @@
 
 #include "arguments.hpp"
 #include "cli.hpp"
+#include <fmt/ranges.h>
+
+#include <algorithm>
+
+#include "kinegen/identification/parameter_levels.hpp"
 #include "kinegen/io/dh_extraction.hpp"
 #include "kinegen/io/opw_parameters.hpp"
 #include "kinegen/io/robot_file.hpp"
@@ -83,6 +88,41 @@ std::pair<ChainModel, Eigen::VectorXd> exported_arm(const ExportOptions& o) {
   return {model, eps};
 }
 
+// The calibration's joint zero offsets where a controller takes them: a
+// `joint_offsets` list ending the YAML formats (joint_offset_parameters: the
+// one error parameter that is each joint's offset; rad, or deg in a DH robot
+// file, length unit for prismatic joints). Empty without a calibration, or
+// when a joint's offset is no single parameter (a warning says so).
+std::string joint_offsets_yaml(const ExportOptions& o, const ChainModel& calibrated, Eigen::VectorXd eps, bool degrees) {
+  if (o.calibration.empty()) return "";
+  const ChainModel nominal = load_robot(o.robot)->model();
+  if (!eps.any()) eps = errors_between(nominal, calibrated);  // a calibrated URDF holds its geometry, not its errors
+  const auto offsets = joint_offset_parameters(nominal);
+  std::vector<int> known = registration_parameters(nominal, Measurement::Pose);
+  std::vector<double> values;
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    if (!offsets[i]) {
+      std::cerr << "warning: no joint_offsets: joint " << nominal.joints[i].name << "'s zero offset is no single error parameter\n";
+      return "";
+    }
+    known.push_back(offsets[i]->index);
+    const bool angle = nominal.joints[i].type == JointType::Revolute;
+    values.push_back(offsets[i]->sign * eps[offsets[i]->index] * (angle && degrees ? 180 / M_PI : 1.0));
+  }
+  for (int c = 0; c < eps.size(); ++c) {
+    if (eps[c] != 0 && std::find(known.begin(), known.end(), c) == known.end()) {
+      std::cerr << "warning: joint_offsets: the calibration also changes " << error_parameter_name(c) << " (and maybe more), "
+                << "which a controller that takes joint offsets alone does not get (calibrate --parameters joint-offsets)\n";
+      break;
+    }
+  }
+  return fmt::format("# The calibration's joint zero offsets (kinegen calibrate --parameters joint-offsets), one per joint, {}: the arm's\n"
+                     "# joint i is at q_i + joint_offsets[i] when the controller reads q_i (add them to the readings, or subtract\n"
+                     "# them from the controller's zero). They are already in the kinematics above: for a controller that takes\n"
+                     "# joint offsets alone.\njoint_offsets: [{}]\n",
+                     degrees ? "deg" : "rad", fmt::join(values, ", "));
+}
+
 int run_export(const ExportOptions& o) {
   const auto format = export_format_from_string(o.format);
   if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", kExportFormats, o.format));
@@ -99,9 +139,10 @@ int run_export(const ExportOptions& o) {
     const auto text = ur_kinematics_text(model, eps, {o.hash, o.drop_tool, world}, &why, &notes);
     if (!text) throw UsageError(fmt::format("{} cannot be written as a UR calibration file: {}", model.name, why));
     for (const std::string& n : notes) std::cerr << "warning: " << n << "\n";
-    print_or_write(*text, o.out);
+    print_or_write(*text + joint_offsets_yaml(o, model, eps, false), o.out);
     return 0;
   }
+  const std::string offsets = *format == ExportFormat::Urdf ? "" : joint_offsets_yaml(o, model, eps, *format != ExportFormat::Opw);
   if (eps.any()) apply_errors(model, eps);
   std::optional<std::string> text;
   if (*format == ExportFormat::Urdf) {
@@ -114,7 +155,7 @@ int run_export(const ExportOptions& o) {
     text = dh_robot_text(model, &why, *format == ExportFormat::Mdh ? DhConvention::Modified : DhConvention::Standard);
     if (!text) throw UsageError(fmt::format("{}: not DH-representable: {}", model.name, why));
   }
-  print_or_write(*text, o.out);
+  print_or_write(*text + offsets, o.out);
   return 0;
 }
 

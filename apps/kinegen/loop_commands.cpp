@@ -38,6 +38,7 @@ int calibrate_through_loop(const RobotArgument& robot, const LoopInputs& in, con
   CalibrationOptions options;
   options.prior = in.prior;
   options.pose_weights = in.pose_weights;
+  use_parameters(in.parameters, d.loop.chain, CalibrationKind::Loop, Measurement::Pose, options);
   const auto arm = numeric_robot(d.loop.chain);
   const LoopCalibration c = calibrate_loop(*arm, d.poses, options);
   report::LoopRun run{d.tree, d.loop, c, d.poses, in.target_poses, out, c.chain.warnings};

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "parameter_options.hpp"
 #include "kinegen/calibration/solver.hpp"
 
 namespace kinegen::cli {
@@ -16,6 +17,7 @@ struct LoopInputs {
   std::vector<std::string> joints;  // --joint NAME=VALUE: joints the file has no column for
   Prior prior = Prior::Relevance;
   PoseWeights pose_weights = PoseWeights::Estimated;
+  ParameterOptions parameters;
 };
 
 // Identifies the loop's errors; writes the calibrated URDF of the whole tree

@@ -125,6 +125,7 @@ PointCalibration solve(const Robot& robot, const PointContacts& contacts, const 
     CalibrationOptions options;
     options.terms = in.terms;
     options.prior = in.prior;
+    use_parameters(in.parameters, robot.model(), CalibrationKind::FixedPoints, Measurement::Position, options);
     return calibrate_with_fixed_points(robot, contacts, distances, options);
   } catch (const std::invalid_argument& e) {
     throw UsageError(contacts.path + ": " + e.what());

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "parameter_options.hpp"
 #include "kinegen/calibration/solver.hpp"
 #include "kinegen/io/point_file.hpp"
 
@@ -19,6 +20,7 @@ struct PointInputs {
   std::vector<std::string> distances;  // --distance A,B,VALUE
   JointTermSet terms = JointTermSet::None;
   Prior prior = Prior::Relevance;
+  ParameterOptions parameters;
 };
 
 // Identifies the arm and the points; writes the calibrated robot to `out` and

@@ -175,6 +175,7 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   CalibrationOptions options;
   options.terms = o.terms;
   options.pose_weights = o.pose_weights;
+  use_parameters(o.parameters, model, CalibrationKind::SensorFrames, series.front().kind, options);
   SeriesCalibration c;
   try {
     c = calibrate_with_sensor_frames(robot, series, options);

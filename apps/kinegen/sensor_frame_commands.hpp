@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "parameter_options.hpp"
 #include "kinegen/calibration/solver.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/io/tracker_file.hpp"
@@ -44,6 +45,7 @@ struct SensorFrameOutputs {
   std::string format, out, frames_out, report, validation;
   JointTermSet terms = JointTermSet::None;
   PoseWeights pose_weights = PoseWeights::Reach;
+  ParameterOptions parameters;
 };
 
 // Prints (text or JSON) and writes the calibration with one sensor frame per

@@ -58,6 +58,24 @@ py::dict terms_dict(const JointTerms& t, const JointTerms& sd) {
   return d;
 }
 
+// parameters=: a level ("registration", "joint-offsets", "geometric") or a list
+// of names as `kinegen model` prints them; fix=: names held at their start values.
+void choose_parameters(CalibrationOptions& options, const py::object& parameters, const std::vector<std::string>& fix) {
+  options.fixed = fix;
+  if (py::isinstance<py::str>(parameters)) {
+    const std::string word = parameters.cast<std::string>();
+    const auto level = parameter_level_from_string(word);
+    if (!level || *level == ParameterLevel::List) {
+      throw std::invalid_argument("parameters: expected 'registration', 'joint-offsets', 'geometric' or a list of parameter names, got '" +
+                                  word.substr(0, 40) + "'");
+    }
+    options.parameters = *level;
+    return;
+  }
+  options.parameters = ParameterLevel::List;
+  options.parameter_names = parameters.cast<std::vector<std::string>>();
+}
+
 // The parameters by name and the calibrated arm (the robot's own joint terms,
 // from a calibrated file, plus the ones identified through them).
 void finish(const PyRobot& r, PyCalibration& out) {
@@ -74,8 +92,10 @@ void finish(const PyRobot& r, PyCalibration& out) {
 
 PyCalibration calibrate(const PyRobot& r, const py::object& Q, const py::object& P, const std::string& method,
                         const std::string& loss, const std::string& terms, const std::string& pose_weights,
-                        const py::object& position_sigma, const py::object& rotation_sigma) {
+                        const py::object& position_sigma, const py::object& rotation_sigma, const py::object& parameters,
+                        const std::vector<std::string>& fix) {
   CalibrationOptions options;
+  choose_parameters(options, parameters, fix);
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
   const auto chosen_method = calibration_method_from_string(method);
@@ -96,9 +116,10 @@ PyCalibration calibrate(const PyRobot& r, const py::object& Q, const py::object&
 
 // Every series, (Q, P) or a read_measurements dict, measured in its own sensor frame.
 PyCalibration calibrate_sensor_frames(const PyRobot& r, const py::list& series, const std::string& terms,
-                                      const std::string& pose_weights) {
+                                      const std::string& pose_weights, const py::object& parameters, const std::vector<std::string>& fix) {
   if (series.empty()) throw std::invalid_argument("series: expected a list of (Q, P) pairs or measurement dicts, got an empty list");
   CalibrationOptions options;
+  choose_parameters(options, parameters, fix);
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
   std::vector<Measurements> m;
@@ -207,8 +228,10 @@ std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string
 
 PyCalibration calibrate_points(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
                                const std::vector<std::tuple<std::string, std::string, double>>& distances,
-                               const std::string& terms, const std::string& prior) {
+                               const std::string& terms, const std::string& prior, const py::object& parameters,
+                               const std::vector<std::string>& fix) {
   CalibrationOptions options;
+  choose_parameters(options, parameters, fix);
   options.terms = term_set_named(terms);
   options.prior = prior_named(prior);
   const PointContacts c = contacts_of(r, Q, points);
@@ -288,6 +311,16 @@ void bind_result(py::module_& m) {
       .def_property_readonly("termination", [](const PyCalibration& c) { return std::string(to_string(c.result.termination)); },
                              "How the solve ended: converged or iteration-limit (its message in warnings); a failed or diverged solve raises RuntimeError")
       .def_property_readonly("warnings", [](const PyCalibration& c) { return c.result.warnings; })
+      .def_property_readonly("parameter_level", [](const PyCalibration& c) { return c.result.choice.level; },
+                             "The level or list identified: registration, joint-offsets, geometric or list (parameters=)")
+      .def_property_readonly(
+          "held_at_start",
+          [](const PyCalibration& c) {
+            std::vector<std::string> names;
+            for (int k : c.result.choice.unreached) names.push_back(error_parameter_name(k));
+            return names;
+          },
+          "The full model's identifiable parameters the chosen set (parameters=, fix=) held at their start values")
       .def_property_readonly(
           "poorly_observable",
           [](const PyCalibration& c) {
@@ -385,20 +418,23 @@ void bind_calibration(py::module_& m) {
   bind_result(m);
   m.def("calibrate", &calibrate, py::arg("robot"), py::arg("Q"), py::arg("P"), py::arg("method") = "lm",
         py::arg("loss") = "none", py::arg("terms") = "none", py::arg("pose_weights") = "reach",
-        py::arg("position_sigma") = py::none(), py::arg("rotation_sigma") = py::none(),
-        "Identify the error parameters from measured positions (N, 3) or poses (N, 6); terms: none, compliance, "
+        py::arg("position_sigma") = py::none(), py::arg("rotation_sigma") = py::none(), py::arg("parameters") = "geometric",
+        py::arg("fix") = std::vector<std::string>{},
+        "Identify the error parameters from measured positions (N, 3) or poses (N, 6); parameters: registration (base "
+        "and tool point), joint-offsets (and each joint's zero offset), geometric (every identifiable one) or a list of "
+        "names as `kinegen model` prints them; fix: names held at their start values; terms: none, compliance, "
         "harmonics, all or auto (cross-validation keeps those that help); pose_weights: reach or estimated "
         "(rotation rows against position rows by their residual levels); position_sigma, rotation_sigma: (N, 3) "
         "per-row standard deviations that weight the rows (length unit, rad)");
   m.def("calibrate_sensor_frames", &calibrate_sensor_frames, py::arg("robot"), py::arg("series"), py::arg("terms") = "none",
-        py::arg("pose_weights") = "reach",
-        "Identify the arm's errors and one sensor frame per series from [(Q, P), ...] or read_measurements dicts "
+        py::arg("pose_weights") = "reach", py::arg("parameters") = "geometric", py::arg("fix") = std::vector<std::string>{},
+        "Identify the arm's errors (parameters, fix: as in calibrate) and one sensor frame per series from [(Q, P), ...] or read_measurements dicts "
         "(their sigmas weight the rows), measured in each sensor's own frame (a closed-form registration starts the "
         "solve); the frames in .frames, the joint terms as in calibrate");
   m.def("calibrate_points", &calibrate_points, py::arg("robot"), py::arg("Q"), py::arg("points"),
         py::arg("distances") = std::vector<std::tuple<std::string, std::string, double>>{}, py::arg("terms") = "none",
-        py::arg("prior") = "relevance",
-        "No instrument: identify the error parameters from configurations Q (N, dof) in which the tool sat at the "
+        py::arg("prior") = "relevance", py::arg("parameters") = "geometric", py::arg("fix") = std::vector<std::string>{},
+        "No instrument (parameters, fix: as in calibrate): identify the error parameters from configurations Q (N, dof) in which the tool sat at the "
         "named fixed point points[k] (unknown positions; 2 rows or more each), with known distances [(A, B, length)]; "
         "the points in .points, what cannot be identified and why in .not_identifiable; prior: relevance (the "
         "parameters the contacts barely determine held at nominal: .prior) or none (docs/fixed-points.md)");

@@ -191,6 +191,32 @@ def test_calibration_recovers_the_truth(ta40):
     assert set(calibrated) == {"rms", "mean", "max", "p95", "unit"}
 
 
+def test_calibration_levels_and_fixed_parameters(ta40):
+    """parameters= and fix= (issue 41): the registration level fits E_0 and the
+    tool point alone; a fixed parameter stays at its start value."""
+    rng = np.random.default_rng(3)
+    n = 6 * (ta40.dof + 1)
+    truth = np.where(np.arange(n) % 6 < 3, rng.normal(0, 0.5, n), rng.normal(0, 0.002, n))
+    Q = kinegen.plan_poses(ta40, count=60, seed=5)
+    P = kinegen.simulate(ta40, Q, truth)
+    full = kinegen.calibrate(ta40, Q, P)
+    registration = kinegen.calibrate(ta40, Q, P, parameters="registration")
+    assert registration.parameter_level == "registration" and full.parameter_level == "geometric"
+    frames = {int(name[5:]) for name in registration.parameters}
+    assert frames <= {0, ta40.dof} and registration.residual_rms > full.residual_rms
+    assert set(registration.held_at_start) and not full.held_at_start
+    name = sorted(full.parameters)[2]
+    fixed = kinegen.calibrate(ta40, Q, P, fix=[name])
+    assert name not in fixed.parameters and fixed.held_at_start == [name]
+    assert fixed.errors[6 * int(name[5:]) + "xyzprs".index(name[4])] == 0
+    listed = kinegen.calibrate(ta40, Q, P, parameters=["eps_x0", "eps_y0", "eps_z0"])
+    assert sorted(listed.parameters) == ["eps_x0", "eps_y0", "eps_z0"]
+    with pytest.raises(ValueError, match="parameters: expected 'registration'"):
+        kinegen.calibrate(ta40, Q, P, parameters="offsets")
+    with pytest.raises(ValueError, match="'eps_w1' is not an error parameter"):
+        kinegen.calibrate(ta40, Q, P, fix=["eps_w1"])
+
+
 MUKCA = SOURCE.parent / "shared/data/realdata/mukca_sockets"
 
 

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -169,5 +170,11 @@ void check_excitation(const ChainModel& model, const Measurements& m, const Iden
 // silently returned); a failure throws CalibrationFailure (no calibration).
 void note_termination(Termination termination, const std::string& message, CalibrationResult& result,
                       const std::string& solve = "the Levenberg-Marquardt solve");
+// A calibration's identifiability analysis, `analyze`, on the parameters
+// `options` choose (parameter_choice), with result.choice, its summary against
+// the full analysis (analyze({}), run only when there is a choice).
+IdentifiabilityReport chosen_analysis(const ChainModel& model, Measurement measurement, const CalibrationOptions& options,
+                                      const std::function<IdentifiabilityReport(const ParameterChoice&)>& analyze,
+                                      CalibrationResult& result);
 
 }  // namespace kinegen::calibration_detail

@@ -37,7 +37,7 @@ ReadBack read_back(const Robot& robot, const Eigen::VectorXd& errors, const Join
 std::string calibrated_file_text(const Robot& robot, const CalibrationResult& result, const std::vector<Eigen::VectorXd>& rows,
                                  const std::string& path, const std::string& comment) {
   const ChainModel& model = robot.model();
-  const std::string text = calibrated_robot_text(model, result.errors, result.joint_terms, comment);
+  const std::string text = calibrated_robot_text(model, result.errors, result.joint_terms, comment, result.registration);
   std::vector<Eigen::VectorXd> checked = {Eigen::VectorXd::Zero(model.dof()), model.lower_limits(), model.upper_limits()};
   checked.insert(checked.end(), rows.begin(), rows.end());
   const ReadBack d = read_back(robot, result.errors, result.joint_terms, text, path, checked);

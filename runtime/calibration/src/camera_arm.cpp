@@ -306,14 +306,18 @@ CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraView
   }
   if (views.cameras.empty() || views.views.empty()) throw std::invalid_argument("cameras: no views");
   CameraArmCalibration out;
-  out.arm.identifiability = analyze_camera_identifiability(robot.model(), !views.touches.empty());
+  out.arm.identifiability = calibration_detail::chosen_analysis(robot.model(), Measurement::Pose, options, [&](const ParameterChoice& choice) {
+    return analyze_camera_identifiability(robot.model(), !views.touches.empty(), choice);
+  }, out.arm);
   const std::vector<int>& kept = out.arm.identifiability.kept;
   std::vector<int> columns = term_columns(robot.model(), options.terms);
   const int iterations = std::max(options.max_iterations, 100);
   if (views.unknown_points) {
     const IdentifiabilityReport report = out.arm.identifiability;  // the features absorb E_0 as a board's pose does
+    const ChoiceSummary choice = out.arm.choice;
     out = calibration_detail::calibrate_with_features(robot, views, report.kept, columns, iterations);
     out.arm.identifiability = report;
+    out.arm.choice = choice;
     out.fit_check = check_camera_fit(views, out, to_string(robot.model().length_unit));
     return out;
   }

@@ -102,8 +102,10 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
   // What contacts of this kind identify (the structure, 20 configurations per
   // point), then whether these contacts excite it.
   const PointLayout data = layout_of(model, contacts, distances);
-  out.arm.identifiability = analyze_point_identifiability(
-      model, sample_point_layout(model, static_cast<int>(contacts.names.size()), 20, data.distances));
+  const PointLayout sampled = sample_point_layout(model, static_cast<int>(contacts.names.size()), 20, data.distances);
+  out.arm.identifiability = chosen_analysis(model, Measurement::Position, options, [&](const ParameterChoice& choice) {
+    return analyze_point_identifiability(model, sampled, choice);
+  }, out.arm);
   check_excitation(model, contacts, data, out.arm.identifiability);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   const PointEvaluation nominal = evaluate_points(robot, zero, contacts, {});

@@ -17,22 +17,16 @@ namespace kinegen {
 
 namespace {
 
-// The indices of E_0 and E_n: the loop's two mounts.
-std::vector<int> mount_parameters(int dof) {
-  std::vector<int> out;
-  for (int c = 0; c < kErrorsPerFrame; ++c) {
-    out.push_back(c);
-    out.push_back(kErrorsPerFrame * dof + c);
-  }
-  return out;
-}
-
 LoopCalibration calibrate_weighted(const Robot& robot, const Measurements& poses, const CalibrationOptions& options) {
   using namespace calibration_detail;
   const ChainModel& model = robot.model();
   LoopCalibration out;
   CalibrationResult& result = out.chain;
-  result.identifiability = analyze_identifiability(model, Measurement::Pose);
+  result.identifiability = chosen_analysis(model, Measurement::Pose, options, [&](const ParameterChoice& choice) {
+    IdentifiabilityReport report = analyze_identifiability(model, Measurement::Pose);
+    apply_choice(model, report, choice);
+    return report;
+  }, result);
   check_excitation(model, poses, result.identifiability);
   const std::vector<Measurements> series = {poses};
   ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
@@ -71,7 +65,8 @@ Eigen::VectorXd register_loop(const Robot& robot, const Measurements& poses) {
   using namespace calibration_detail;
   const ChainModel& model = robot.model();
   IdentifiabilityReport report = analyze_identifiability(model, Measurement::Pose);
-  kept_within_chosen(model, report, mount_parameters(model.dof()), "not-a-mount", "a registration fits the mounts alone");
+  // A loop's registration level: E_0 and E_n, its two mounts (registration_parameters of pose measurements).
+  kept_within_chosen(model, report, registration_parameters(model, Measurement::Pose), "not-a-mount", "a registration fits the mounts alone");
   const std::vector<Measurements> series = {poses};
   const ArmProblem problem{series, report.kept, {}, false, false, {}};
   const ArmSolution x = solve_arm(robot, problem, {}, 100, false);

@@ -1,7 +1,9 @@
 // The calibration's vocabulary (every enum both ways, in the CLI's and
 // Python's words) and CalibrationOptions::validate.
 #include "kinegen/calibration/solver.hpp"
+#include "arm_problem.hpp"
 #include "kinegen/core/enum_words.hpp"
+#include "kinegen/core/error_model.hpp"
 
 namespace kinegen {
 
@@ -24,6 +26,10 @@ constexpr EnumWords<CalibrationKind, 5> kKinds = {{{CalibrationKind::Instrument,
                                                    {CalibrationKind::FixedPoints, "fixed-points"},
                                                    {CalibrationKind::Cameras, "cameras"},
                                                    {CalibrationKind::Loop, "loop"}}};
+constexpr EnumWords<ParameterLevel, 4> kLevels = {{{ParameterLevel::Registration, "registration"},
+                                                    {ParameterLevel::JointOffsets, "joint-offsets"},
+                                                    {ParameterLevel::Geometric, "geometric"},
+                                                    {ParameterLevel::List, "list"}}};
 constexpr EnumWords<Termination, 3> kTerminations = {
     {{Termination::Converged, "converged"}, {Termination::IterationLimit, "iteration-limit"}, {Termination::Failure, "failure"}}};
 
@@ -43,6 +49,32 @@ const char* to_string(CalibrationKind kind) { return word_of(kKinds, kind); }
 std::optional<CalibrationKind> calibration_kind_from_string(const std::string& word) { return value_of(kKinds, word); }
 const char* to_string(Termination termination) { return word_of(kTerminations, termination); }
 std::optional<Termination> termination_from_string(const std::string& word) { return value_of(kTerminations, word); }
+const char* to_string(ParameterLevel level) { return word_of(kLevels, level); }
+std::optional<ParameterLevel> parameter_level_from_string(const std::string& word) { return value_of(kLevels, word); }
+
+namespace {
+
+// Why the chosen parameters cannot be used (empty: they can).
+std::string parameters_problem(const CalibrationOptions& o, CalibrationKind kind) {
+  if (o.parameters == ParameterLevel::List && o.parameter_names.empty()) return "parameters: a list names at least one error parameter";
+  if (o.parameters != ParameterLevel::List && !o.parameter_names.empty()) {
+    return std::string("parameters: names are given with the list level only, not with ") + to_string(o.parameters);
+  }
+  for (const auto& [names, option] : {std::pair{&o.parameter_names, "parameters"}, std::pair{&o.fixed, "fix"}}) {
+    for (const std::string& name : *names) {
+      if (!error_parameter_index(name)) {
+        return std::string(option) + ": '" + name.substr(0, 40) + "' is not an error parameter (eps_<x|y|z|p|r|s><frame>, as kinegen model prints them)";
+      }
+    }
+  }
+  if (kind == CalibrationKind::Cameras && o.parameters == ParameterLevel::Registration) {
+    return "parameters: a camera calibration has no registration level: the board's pose and the camera mount, its "
+           "registration, are fitted with every level (choose joint-offsets, geometric or a list)";
+  }
+  return "";
+}
+
+}  // namespace
 
 bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const {
   const bool arm_only = kind == CalibrationKind::Instrument;
@@ -50,6 +82,7 @@ bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const 
     if (why) *why = reason;
     return false;
   };
+  if (const std::string problem = parameters_problem(*this, kind); !problem.empty()) return refuse(problem);
   if (max_iterations < 1) return refuse("max_iterations: expected 1 or more, got " + std::to_string(max_iterations));
   if (folds < 2) return refuse("folds: expected 2 or more, got " + std::to_string(folds));
   if (!(minimum_gain >= 0 && minimum_gain < 1)) return refuse("minimum_gain: expected a fraction from 0 to 1");
@@ -78,6 +111,54 @@ bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const 
                   to_string(method) + " and loss " + to_string(loss));
   }
   return true;
+}
+
+IdentifiabilityReport calibration_detail::chosen_analysis(const ChainModel& model, Measurement measurement, const CalibrationOptions& options,
+                                                         const std::function<IdentifiabilityReport(const ParameterChoice&)>& analyze,
+                                                         CalibrationResult& result) {
+  const ParameterChoice choice = parameter_choice(model, measurement, options);
+  IdentifiabilityReport report = analyze(choice);
+  if (!choice.everything()) result.choice = summarize_choice(analyze({}), report, choice);
+  return report;
+}
+
+CalibrationOptions registration_options(const CalibrationOptions& options) {
+  CalibrationOptions o = options;
+  o.parameters = ParameterLevel::Registration;
+  o.parameter_names.clear();
+  o.fixed.clear();
+  o.terms = JointTermSet::None;
+  return o;
+}
+
+ParameterChoice parameter_choice(const ChainModel& model, Measurement measurement, const CalibrationOptions& options) {
+  ParameterChoice choice;
+  choice.level = to_string(options.parameters);
+  const int count = error_parameter_count(model.dof());
+  auto index = [&](const std::string& name, const char* option) {
+    const std::optional<int> i = error_parameter_index(name);
+    if (!i || *i >= count) {
+      throw std::invalid_argument(std::string(option) + ": '" + name.substr(0, 40) + "' is not an error parameter of " + model.name +
+                                  " (eps_x0 to " + error_parameter_name(count - 1) + ", as kinegen model prints them)");
+    }
+    return *i;
+  };
+  for (const std::string& name : options.fixed) choice.fixed.push_back(index(name, "fix"));
+  for (const std::string& name : options.parameter_names) choice.chosen.push_back(index(name, "parameters"));
+  if (options.parameters == ParameterLevel::Registration || options.parameters == ParameterLevel::JointOffsets) {
+    choice.chosen = registration_parameters(model, measurement);
+  }
+  if (options.parameters != ParameterLevel::JointOffsets) return choice;
+  const auto offsets = joint_offset_parameters(model);
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    if (!offsets[i]) {
+      throw std::invalid_argument("parameters: joint-offsets: the axis of joint " + model.joints[i].name + " is no coordinate axis "
+                                  "through the origin of E_" + std::to_string(i) + " or E_" + std::to_string(i + 1) +
+                                  ", so its zero offset is no single error parameter: name the parameters (--parameters LIST)");
+    }
+    choice.chosen.push_back(offsets[i]->index);
+  }
+  return choice;
 }
 
 }  // namespace kinegen

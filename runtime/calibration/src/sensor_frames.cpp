@@ -87,10 +87,14 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
   }
   const ChainModel& model = robot.model();
   SeriesCalibration out;
-  out.arm.identifiability = analyze_identifiability(model, series[0].kind);
-  const std::vector<int> kept = kept_with_free_frames(
-      model, out.arm.identifiability, {{0, "sensor-frame", "the base error E_0 is absorbed by the sensor frames"}},
-      "a rigid motion of the sensor frame has the same effect");
+  out.arm.identifiability = chosen_analysis(model, series[0].kind, options, [&](const ParameterChoice& choice) {
+    IdentifiabilityReport report = analyze_identifiability(model, series[0].kind);
+    apply_choice(model, report, choice);
+    kept_with_free_frames(model, report, {{0, "sensor-frame", "the base error E_0 is absorbed by the sensor frames"}},
+                          "a rigid motion of the sensor frame has the same effect");
+    return report;
+  }, out.arm);
+  const std::vector<int> kept = out.arm.identifiability.kept;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   ArmSolution x;
   std::size_t rows = 0;

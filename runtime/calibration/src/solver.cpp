@@ -224,7 +224,11 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
     });
   }
   CalibrationResult result;
-  result.identifiability = analyze_identifiability(robot.model(), m.kind);
+  result.identifiability = chosen_analysis(robot.model(), m.kind, options, [&](const ParameterChoice& choice) {
+    IdentifiabilityReport report = analyze_identifiability(robot.model(), m.kind);
+    apply_choice(robot.model(), report, choice);
+    return report;
+  }, result);
   calibration_detail::check_excitation(robot.model(), m, result.identifiability);
   const std::vector<Measurements> series = {m};
   ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
@@ -253,6 +257,10 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   for (std::size_t c = 0; c < problem.kept.size(); ++c) result.stddev[problem.kept[c]] = std::sqrt(result.covariance(c, c));
   warn_poorly_observable(x, problem.kept, result);
   if (options.terms != JointTermSet::None) add_joint_terms(robot, m, options, result);
+  result.registration = result.errors;
+  if (options.parameters != ParameterLevel::Registration || !options.fixed.empty()) {
+    result.registration = calibrate(robot, m, registration_options(options)).errors;
+  }
   return result;
 }
 

@@ -237,6 +237,10 @@ std::vector<Eigen::VectorXd> chain_errors(const std::vector<TreeChain>& chains, 
 TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeChain>& chains,
                                  const std::vector<ChainRows>& rows, TreeFrame frame, const CalibrationOptions& options) {
   if (std::string why; !options.validate(&why, CalibrationKind::Loop)) throw std::invalid_argument("tree calibration: " + why);
+  if (options.parameters != ParameterLevel::Geometric || !options.fixed.empty()) {
+    throw std::invalid_argument("tree calibration: parameters: the chains of a tree are calibrated at the geometric level only "
+                                "(no level, list or fixed parameters yet)");
+  }
   const std::size_t points = check_rows(chains, rows, frame);
   Layout l = layout_of(tree, chains);
   const bool sensor = frame == TreeFrame::Sensor, fixed = frame == TreeFrame::FixedPoints;

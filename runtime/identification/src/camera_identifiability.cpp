@@ -60,8 +60,9 @@ void eliminate_with_touches(const ChainModel& model, IdentifiabilityReport& repo
 
 }  // namespace
 
-IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bool touches) {
+IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bool touches, const ParameterChoice& choice) {
   IdentifiabilityReport report = analyze_identifiability(model, Measurement::Pose);
+  apply_choice(model, report, choice);
   if (touches) {
     eliminate_with_touches(model, report);
     return report;

@@ -109,8 +109,9 @@ PointLayout sample_point_layout(const ChainModel& model, int points, int per_poi
   return layout;
 }
 
-IdentifiabilityReport analyze_point_identifiability(const ChainModel& model, const PointLayout& layout) {
+IdentifiabilityReport analyze_point_identifiability(const ChainModel& model, const PointLayout& layout, const ParameterChoice& choice) {
   IdentifiabilityReport report = analyze_identifiability(model, Measurement::Position);
+  apply_choice(model, report, choice);
   const std::vector<int> kept = kept_next_to_points(model, layout, report.kept);
   // What a known distance would add: the same check with one between points 0 and 1.
   std::vector<int> with_distance = kept;

@@ -24,7 +24,8 @@ namespace {
 
 bool is_kinegen_comment(const std::string& line) {
   return line.rfind("# Calibrated by kinegen", 0) == 0 || line.rfind("# The nominal arm these errors were identified on", 0) == 0 || line.rfind("# Identified error parameters (translations in", 0) == 0 ||
-         line.rfind("# Non-geometric joint terms (kinegen calibrate --terms)", 0) == 0;
+         line.rfind("# Non-geometric joint terms (kinegen calibrate --terms)", 0) == 0 ||
+         line.rfind("# The registration (kinegen calibrate)", 0) == 0;
 }
 
 // `text` (a robot file that parsed) without its top-level `errors` section and
@@ -38,7 +39,9 @@ std::string without_errors(const std::string& text, bool emit) {
   for (const auto& entry : root) {
     key_lines.push_back(entry.first.Mark().line);
     const std::string& key = entry.first.Scalar();
-    if (key == "errors" || key == "joint_terms" || key == "nominal_hash") section_lines.push_back(entry.first.Mark().line);
+    if (key == "errors" || key == "joint_terms" || key == "nominal_hash" || key == "registration") {
+      section_lines.push_back(entry.first.Mark().line);
+    }
   }
   std::sort(key_lines.begin(), key_lines.end());
   if (emit || std::adjacent_find(key_lines.begin(), key_lines.end()) != key_lines.end()) {
@@ -46,6 +49,7 @@ std::string without_errors(const std::string& text, bool emit) {
     copy.remove("errors");
     copy.remove("joint_terms");
     copy.remove("nominal_hash");
+    copy.remove("registration");
     YAML::Emitter out;
     out << copy;
     return std::string(out.c_str()) + "\n";
@@ -82,19 +86,34 @@ std::string terms_section(const JointTerms& t) {
   return text;
 }
 
-std::string with_errors(const ChainModel& model, const ChainModel& total, const std::string& comment, bool emit) {
+// A section of error parameters by name in the file's units (0 ones left out).
+std::string error_lines(const ChainModel& model, const Eigen::VectorXd& errors) {
+  const double to_file = model.file_angle_unit == AngleUnit::Degree ? 180.0 / M_PI : 1.0;
+  std::string text;
+  for (int i = 0; i < errors.size(); ++i) {
+    if (errors[i] == 0) continue;
+    text += "  " + error_parameter_name(i) + ": " + number_text(errors[i] * (is_rotation_parameter(i) ? to_file : 1.0)) + "\n";
+  }
+  return text;
+}
+
+std::string registration_section(const ChainModel& model, const Eigen::VectorXd& registration) {
+  if (registration.size() == 0) return "";
+  return "# The registration (kinegen calibrate): the nominal joints with the base and tool alone fitted on the same training "
+         "data, validate's registration row (not part of this arm).\nregistration:" +
+         std::string(registration.isZero(0) ? " {}\n" : "\n") + error_lines(model, registration);
+}
+
+std::string with_errors(const ChainModel& model, const ChainModel& total, const Eigen::VectorXd& registration, const std::string& comment,
+                        bool emit) {
   std::string text = without_errors(model.source_text, emit);
   if (!text.empty() && text.back() != '\n') text += "\n";
-  const double to_file = model.file_angle_unit == AngleUnit::Degree ? 180.0 / M_PI : 1.0;
   text += "\n# Calibrated by kinegen: " + comment +
           "\n# The nominal arm these errors were identified on (kinegen refuses them for another).\nnominal_hash: " +
           nominal_hash_of(model) + "\n# Identified error parameters (translations in " +
           to_string(model.length_unit) + ", rotations in " + to_string(model.file_angle_unit) + ").\nerrors:\n";
-  for (int i = 0; i < total.errors.size(); ++i) {
-    if (total.errors[i] == 0) continue;
-    text += "  " + error_parameter_name(i) + ": " + number_text(total.errors[i] * (is_rotation_parameter(i) ? to_file : 1.0)) + "\n";
-  }
-  return text + terms_section(total.joint_terms);
+  text += error_lines(model, total.errors);
+  return text + terms_section(total.joint_terms) + registration_section(model, registration);
 }
 
 // Whether `text` reads back as `total`: the same errors, and the same arm.
@@ -130,7 +149,7 @@ std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd
 }
 
 std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& new_terms,
-                                  const std::string& comment) {
+                                  const std::string& comment, const Eigen::VectorXd& registration) {
   // Identified on top of the file's own terms (load_robot applies them): the file gets their sum.
   const JointTerms terms = joint_terms_sum(model.joint_terms, new_terms, model.dof());
   if (!errors.allFinite() || !joint_term_coefficients(terms, model.dof()).allFinite()) {
@@ -141,12 +160,18 @@ std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd
   ChainModel total = model;
   apply_errors(total, errors);
   total.joint_terms = terms;
+  Eigen::VectorXd registered_errors;  // a start's own registration is not this calibration's
+  if (registration.size() == errors.size()) {  // on top of the start's own errors, as `errors` are: their composition
+    ChainModel registered = model;
+    apply_errors(registered, registration);
+    registered_errors = registered.errors;
+  }
   // The source text with its comments, unless yaml-cpp reads that edit
   // differently (a hand-edited file with unusual layout): then the document as
   // it was read, emitted again.
-  std::string text = with_errors(model, total, comment, false);
+  std::string text = with_errors(model, total, registered_errors, comment, false);
   if (reads_back_as(text, total)) return text;
-  text = with_errors(model, total, comment, true);
+  text = with_errors(model, total, registered_errors, comment, true);
   if (!reads_back_as(text, total)) {
     throw std::logic_error("kinegen: the calibrated file for '" + model.name + "' does not read back as the calibrated arm");
   }

@@ -12,6 +12,7 @@
 #include "kinegen/core/input_file.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/core/yaml_reader.hpp"
+#include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/ur_kinematics.hpp"
 #include "kinegen/io/urdf_file.hpp"
 
@@ -158,9 +159,11 @@ void read_joints(const Reader& r, const YAML::Node& root, const Units& u, ChainM
 
 // A calibrated robot: identified error parameters by name, translations in
 // the file's length unit, rotations in its angle unit; unnamed ones are 0.
-void read_errors(const Reader& r, const YAML::Node& errors, const Units& u, ChainModel& model) {
-  if (!errors.IsMap()) r.fail(errors, "errors", "expected a mapping of error parameters (eps_x0: value, ...)");
-  r.expect_unique_keys(errors, "errors");
+// Its values (the `errors` section, or the `registration` one: `section`).
+Eigen::VectorXd read_error_values(const Reader& r, const YAML::Node& errors, const Units& u, const ChainModel& model,
+                                  const std::string& section) {
+  if (!errors.IsMap()) r.fail(errors, section, "expected a mapping of error parameters (eps_x0: value, ...)");
+  r.expect_unique_keys(errors, section);
   const int count = error_parameter_count(model.dof());
   Eigen::VectorXd eps = Eigen::VectorXd::Zero(count);
   for (const auto& entry : errors) {
@@ -170,13 +173,26 @@ void read_errors(const Reader& r, const YAML::Node& errors, const Units& u, Chai
       if (error_parameter_name(i) == name) index = i;
     }
     if (index < 0) {
-      r.fail(entry.first, "errors." + name,
+      r.fail(entry.first, section + "." + name,
              "unknown error parameter (this robot has eps_x0 ... " + error_parameter_name(count - 1) + ")");
     }
-    const std::string key = "errors." + name;
+    const std::string key = section + "." + name;
     eps[index] = is_rotation_parameter(index) ? angle(r, entry.second, key, u) : length(r, entry.second, key, u);
   }
-  apply_errors(model, eps);
+  return eps;
+}
+
+// An exported file's `joint_offsets` (kinegen export: the calibration's joint
+// zero offsets, already in its kinematics, for a controller that takes offsets
+// alone): one number per joint, checked and not applied again.
+void read_joint_offsets(const Reader& r, const YAML::Node& offsets, const Units& u, const ChainModel& model) {
+  if (!offsets.IsSequence() || static_cast<int>(offsets.size()) != model.dof()) {
+    r.fail(offsets, "joint_offsets", "expected a list of " + std::to_string(model.dof()) + " numbers, one per joint");
+  }
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    const std::string key = "joint_offsets[" + std::to_string(i) + "]";
+    model.joints[i].type == JointType::Revolute ? angle(r, offsets[i], key, u) : length(r, offsets[i], key, u);
+  }
 }
 
 // Non-geometric joint terms of a calibrated robot: lists of one number per joint.
@@ -316,10 +332,11 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
   model.source_path = path;
   model.source_text = source;
   if (root.IsMap() && root["kinematics"]) {
-    r.expect_map(root, "", {"kinematics", "errors", "joint_terms", "nominal_hash"});
+    r.expect_map(root, "", {"kinematics", "errors", "joint_terms", "nominal_hash", "registration", "joint_offsets"});
     read_ur_kinematics(r, root, model);
   } else {
-    r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors", "joint_terms", "nominal_hash"});
+    r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors", "joint_terms", "nominal_hash",
+                            "registration", "joint_offsets"});
     read_name_and_units(r, root, model);
     const Units u = units_of(model);
     model.base = read_transform(r, root, "base", u);
@@ -328,7 +345,9 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
     if (const YAML::Node ik = root["ik"]) read_ik(r, ik, model);
   }
   model.nominal_hash = read_nominal_hash(r, root["nominal_hash"], model);
-  if (const YAML::Node errors = root["errors"]) read_errors(r, errors, units_of(model), model);
+  if (const YAML::Node errors = root["errors"]) apply_errors(model, read_error_values(r, errors, units_of(model), model, "errors"));
+  if (const YAML::Node registration = root["registration"]) read_error_values(r, registration, units_of(model), model, "registration");
+  if (const YAML::Node offsets = root["joint_offsets"]) read_joint_offsets(r, offsets, units_of(model), model);
   if (const YAML::Node terms = root["joint_terms"]) {
     read_joint_terms(r, terms, model);
     for (const auto& entry : root) {
@@ -336,6 +355,16 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
     }
   }
   return model;
+}
+
+std::optional<Eigen::VectorXd> registration_of(const ChainModel& model) {
+  if (model.urdf_loop) return loop_registration(model);
+  if (!model.urdf_tip.empty() || model.source_text.empty() || is_urdf_path(model.source_path)) return std::nullopt;
+  const Reader r(model.source_path);
+  const YAML::Node root = r.load(model.source_text);
+  const YAML::Node registration = root.IsMap() ? root["registration"] : YAML::Node();
+  if (!registration) return std::nullopt;
+  return read_error_values(r, registration, units_of(model), model, "registration");
 }
 
 ChainModel load_robot_file(const std::string& path) {

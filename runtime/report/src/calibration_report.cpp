@@ -143,9 +143,13 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
                       html_escape(info.sources), html_escape(info.method), unit);
   html += "<table><tr><th></th><th>RMS</th><th>mean</th><th>p95</th><th>max</th></tr>";
   html += stats_row("fitted poses, nominal model", j["fit"]["nominal"].get<ErrorStatistics>());
+  if (j["fit"].contains("registration")) html += stats_row("fitted poses, registration", j["fit"]["registration"].get<ErrorStatistics>());
   html += stats_row("fitted poses, calibrated model", j["fit"]["calibrated"].get<ErrorStatistics>());
   if (info.validation) {
     html += stats_row("held-out poses, nominal model", j["validation"]["nominal"].get<ErrorStatistics>());
+    if (j["validation"].contains("registration")) {
+      html += stats_row("held-out poses, registration", j["validation"]["registration"].get<ErrorStatistics>());
+    }
     html += stats_row("held-out poses, calibrated model", j["validation"]["calibrated"].get<ErrorStatistics>());
   }
   html += fmt::format("</table><p>Estimated noise: {:.4g} {} per coordinate.", j["sigma"].get<double>(), unit);
@@ -221,6 +225,11 @@ std::vector<std::string> write_calibration_report(const std::string& dir_text, c
     j["validation"] = {{"source", info.validation_source}, {"poses", info.validation->size()},
                        {"nominal", position_errors(robot, zero, *info.validation)},
                        {"calibrated", position_errors(robot, result.errors, *info.validation, result.joint_terms)}};
+  }
+  // The registration baseline (the base and tool alone fitted on the training rows), where the calibration has one.
+  if (result.registration.size() == zero.size()) {
+    j["fit"]["registration"] = position_errors(robot, result.registration, fit);
+    if (info.validation) j["validation"]["registration"] = position_errors(robot, result.registration, *info.validation);
   }
   j["parameters"] = parameters_json(robot, result, corr);
   j["iso9283"] = iso_json(iso);

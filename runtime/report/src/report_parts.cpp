@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "kinegen/core/error_model.hpp"
+#include "kinegen/identification/parameter_levels.hpp"
 #include "kinegen/report/plot.hpp"
 #include "kinegen/view/page.hpp"
 
@@ -33,7 +34,11 @@ json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen
     for (int j = 0; j < corr.cols(); ++j) row.push_back(corr(i, j));
     matrix.push_back(row);
   }
-  return {{"identified", kept}, {"eliminated", eliminated}, {"correlation", matrix}};
+  // The level or list the calibration identified (calibrate --parameters, --fix) and what it held.
+  json held = json::array();
+  for (int c : r.choice.unreached) held.push_back(error_parameter_name(c));
+  return {{"identified", kept}, {"eliminated", eliminated}, {"correlation", matrix}, {"level", r.choice.level},
+          {"held_at_start", held}, {"choice", choice_summary(r.choice, r.identifiability)}};
 }
 
 std::string html_terms(const json& terms, const std::string& unit) {
@@ -58,7 +63,9 @@ std::string html_terms(const json& terms, const std::string& unit) {
 std::string html_parameters(const json& parameters) {
   const bool tree = !parameters["identified"].empty() && parameters["identified"][0].contains("frame");
   const std::string in_tree = tree ? "<th style='text-align:left'>what it is in the tree</th>" : "";
-  std::string html = "<h2>Identified parameters</h2><table><tr><th>parameter</th>" + in_tree +
+  const std::string choice = parameters.value("choice", std::string());
+  std::string html = "<h2>Identified parameters</h2>" + (choice.empty() ? "" : "<p>" + html_escape(choice) + "</p>") +
+                     "<table><tr><th>parameter</th>" + in_tree +
                      "<th>estimate</th><th>std. dev.</th><th>unit</th></tr>";
   auto frame = [&](const json& p) { return tree ? "<td style='text-align:left'>" + html_escape(p["frame"].get<std::string>()) + "</td>" : ""; };
   for (const auto& p : parameters["identified"]) {

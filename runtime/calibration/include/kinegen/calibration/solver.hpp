@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kinegen/identification/identifiability.hpp"
+#include "kinegen/identification/parameter_levels.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/kinematics/robot.hpp"
 
@@ -36,6 +37,14 @@ enum class PoseWeights { Reach, Estimated };
 // barely determine is held near nominal instead of taking a large value that
 // fits the noise and extrapolates badly. Fixed-point and loop calibrations only.
 enum class Prior { None, Relevance };
+
+// Which parameters a calibration identifies (calibrate --parameters): the
+// registration (the base, or the sensor frames, and the tool point:
+// registration_parameters), that and each joint's zero offset
+// (joint_offset_parameters), every identifiable one (the default), or those
+// named in CalibrationOptions::parameter_names (as `kinegen model` prints
+// them: eps_x0, ...). The identifiability analysis runs on the chosen set.
+enum class ParameterLevel { Registration, JointOffsets, Geometric, List };
 
 // Which calibration the options are for (what CalibrationOptions::validate
 // allows): from an instrument in the world frame (the arm's errors alone), in
@@ -68,6 +77,11 @@ struct CalibrationOptions {
   double minimum_gain = 0.01;
   PoseWeights pose_weights = PoseWeights::Reach;
   Prior prior = Prior::None;
+  ParameterLevel parameters = ParameterLevel::Geometric;
+  std::vector<std::string> parameter_names;  // ParameterLevel::List: error parameter names
+  // Error parameters held at their start values (the robot file's: nominal, or
+  // a calibrated file's), by name: left out of the analysis and the solve.
+  std::vector<std::string> fixed;
 
   // As Ceres' Options::IsValid, checked by every calibration before any work:
   // false, with the reason in *why, for a value out of range (max_iterations
@@ -76,7 +90,12 @@ struct CalibrationOptions {
   // Levenberg-Marquardt without a robust loss, and so
   // does every solve with more unknowns than the arm (every kind but
   // Instrument), which has no linear method or robust loss; a prior is for
-  // fixed points and loops only; a loop takes no compliance terms.
+  // fixed points and loops only; a loop takes no compliance terms;
+  // parameter_names are given with ParameterLevel::List only (and then at
+  // least one), each of them and of `fixed` an error parameter's name
+  // (error_parameter_index; parameter_choice checks them against a chain);
+  // a camera calibration has no registration level (its board and mount are
+  // fitted with every level).
   bool validate(std::string* why, CalibrationKind kind = CalibrationKind::Instrument) const;
 };
 
@@ -138,6 +157,16 @@ struct CalibrationResult {
   std::size_t prior_parameters = 0;  // how many it covers: the kept parameters and the terms' coefficients
   double effective_parameters = 0;
   std::vector<std::string> held_by_prior;
+  // The baseline every level is compared with: the errors of the same
+  // training data calibrated at ParameterLevel::Registration (the nominal
+  // joints, the base and tool point alone fitted), written into the calibrated
+  // file for validate's registration row. All 6(n+1), from calibrate (the
+  // world frame); empty from the others (sensor frames: each level's own
+  // frames; fixed points, cameras, loops: a registration of their own or none).
+  Eigen::VectorXd registration;
+  // CalibrationOptions::parameters and fixed: the level identified, and what
+  // it holds of the full model (choice_summary says it in a sentence).
+  ChoiceSummary choice;
 };
 
 // Every enum both ways (Ceres' XToString / StringToX), in the words the CLI
@@ -159,6 +188,20 @@ const char* to_string(CalibrationKind kind);
 std::optional<CalibrationKind> calibration_kind_from_string(const std::string& word);
 const char* to_string(Termination termination);
 std::optional<Termination> termination_from_string(const std::string& word);
+// "registration", "joint-offsets", "geometric", "list".
+const char* to_string(ParameterLevel level);
+std::optional<ParameterLevel> parameter_level_from_string(const std::string& word);
+
+// The parameters `options` choose on this chain for these measurements (the
+// level or list, less the fixed ones), for apply_choice. Throws
+// std::invalid_argument "parameters: ..." or "fix: ..." (the option's name
+// first) for a name that is not one of the chain's error parameters, or
+// "parameters: ..." for a joint whose zero offset is no single parameter
+// (joint-offsets; joint_offset_parameters).
+ParameterChoice parameter_choice(const ChainModel& model, Measurement measurement, const CalibrationOptions& options);
+// `options` at ParameterLevel::Registration, nothing fixed, no joint terms: the
+// registration baseline of a calibration (CalibrationResult::registration).
+CalibrationOptions registration_options(const CalibrationOptions& options);
 
 // Identifies the error parameters from measurements, and the joint terms of
 // options.terms with them (one solve; Auto: by cross-validation, every

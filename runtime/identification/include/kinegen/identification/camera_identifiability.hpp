@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "kinegen/identification/identifiability.hpp"
+#include "kinegen/identification/parameter_levels.hpp"
 
 namespace kinegen {
 
@@ -18,7 +19,8 @@ namespace kinegen {
 // frame; the camera rows only).
 Eigen::MatrixXd camera_identification_rows(const ChainModel& model, const Eigen::VectorXd& q);
 
-// The pose analysis with those eliminations (`touches`: with touches).
-IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bool touches);
+// The pose analysis with those eliminations (`touches`: with touches), on the
+// parameters `choice` leaves free (apply_choice, before the eliminations).
+IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bool touches, const ParameterChoice& choice = {});
 
 }  // namespace kinegen

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "kinegen/identification/identifiability.hpp"
+#include "kinegen/identification/parameter_levels.hpp"
 
 namespace kinegen {
 
@@ -42,8 +43,10 @@ PointLayout sample_point_layout(const ChainModel& model, int points, int per_poi
 // unknown points absorb eliminated: rule "fixed-points", with a sentence why
 // ("scale" when a known distance would identify it). The report's
 // singular_values and condition_number are those of the kept columns with the
-// points' columns projected out.
-IdentifiabilityReport analyze_point_identifiability(const ChainModel& model, const PointLayout& layout);
+// points' columns projected out. On the parameters `choice` leaves free
+// (apply_choice, before the points' eliminations).
+IdentifiabilityReport analyze_point_identifiability(const ChainModel& model, const PointLayout& layout,
+                                                    const ParameterChoice& choice = {});
 
 // The scaled identification matrix of contacts (scaled_identification_matrix's
 // scaling): 3 rows per configuration, then one per known distance; the kept

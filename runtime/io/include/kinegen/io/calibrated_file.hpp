@@ -34,6 +34,10 @@ std::string calibrated_loop_urdf_text(const ChainModel& model, const Eigen::Vect
 // `loop`, a loop chain read from that file: E_0 and E_n set, the rest 0), or
 // nothing. Throws RobotFileError for a malformed element.
 std::optional<Eigen::VectorXd> loop_registration(const ChainModel& loop);
+// The registration a calibrated file stores: a robot YAML's `registration`
+// section (all 6(n+1) errors, in the model's units), a loop URDF's
+// (loop_registration), or nothing. Throws RobotFileError for a malformed one.
+std::optional<Eigen::VectorXd> registration_of(const ChainModel& model);
 
 // The loop of `nominal` (a loop chain) read from a calibrated URDF for
 // validation: `path` must name a URDF of the whole tree (else
@@ -47,7 +51,10 @@ std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd
 // <kinegen_joint_terms> element (which URDF tools ignore) in a URDF. The terms
 // add to the model's own, as the errors do (terms identified through a robot
 // that already applies them are increments; the sum is exact to first order).
+// A robot YAML also gets `registration` when given (the errors of the base and
+// tool fitted alone on the same training data, composed with the model's own
+// errors as `errors` are: registration_of); a URDF does not hold one yet.
 std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
-                                  const std::string& comment);
+                                  const std::string& comment, const Eigen::VectorXd& registration = {});
 
 }  // namespace kinegen
