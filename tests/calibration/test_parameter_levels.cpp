@@ -90,7 +90,10 @@ TEST(ParameterLevels, JointOffsetLevelOnOffsetErrorsReachesTheNoise) {
   o.parameters = ParameterLevel::JointOffsets;
   const CalibrationResult r = calibrate(*robot, m, o);
   EXPECT_EQ(r.choice.level, "joint-offsets");
-  EXPECT_LT(r.rms_after, 1.1 * std::sqrt(3.0) * noise);
+  // At the noise: as low as the full model's fit of the same rows (which has more parameters), give or take 10 %.
+  const CalibrationResult full = calibrate(*robot, m, CalibrationOptions{});
+  EXPECT_LT(r.rms_after, 1.1 * full.rms_after);
+  EXPECT_LT(r.rms_after, 1.3 * std::sqrt(3.0) * noise);
   for (int c = 0; c < r.errors.size(); ++c) {
     if (!contains(r.identifiability.kept, c)) EXPECT_EQ(r.errors[c], 0) << error_parameter_name(c);
   }
@@ -101,8 +104,9 @@ TEST(ParameterLevels, JointOffsetLevelOnOffsetErrorsReachesTheNoise) {
   o.parameters = ParameterLevel::Registration;
   const CalibrationResult registered = calibrate(*robot, m, o);
   EXPECT_GT(registered.rms_after, 20 * noise);
-  std::printf("ur5, offsets 2 mrad, noise %.3g: joint-offsets %.4g (%zu parameters), registration %.4g (%zu)\n", noise, r.rms_after,
-              r.identifiability.kept.size(), registered.rms_after, registered.identifiability.kept.size());
+  std::printf("ur5, offsets 2 mrad, noise %.3g: joint-offsets %.4g (%zu parameters), geometric %.4g (%zu), registration %.4g (%zu)\n",
+              noise, r.rms_after, r.identifiability.kept.size(), full.rms_after, full.identifiability.kept.size(), registered.rms_after,
+              registered.identifiability.kept.size());
 }
 
 // The registration level fits the base and the tool point alone: the written
