@@ -44,6 +44,7 @@ PointCalibration solve(const Robot& robot, const PointContacts& contacts, const 
         CalibrationOptions options;
         options.terms = in.terms;
         options.prior = in.prior;
+        use_parameters(in.parameters, robot.model(), CalibrationKind::FixedPoints, Measurement::Position, options);
         return calibrate_with_fixed_points(robot, contacts, distances, options);
       },
       contacts.path + ": ");

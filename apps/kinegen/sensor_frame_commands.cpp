@@ -111,6 +111,7 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   CalibrationOptions options;
   options.terms = o.terms;
   options.pose_weights = o.pose_weights;
+  use_parameters(o.parameters, model, CalibrationKind::SensorFrames, series.front().kind, options);
   const SeriesCalibration c = usage_errors([&] { return calibrate_with_sensor_frames(robot, series, options); }, "", "",
                                             {{"pose_weights", "--pose-weights"}});
   if (!as_json) print_read_messages(read);

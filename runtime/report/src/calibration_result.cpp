@@ -6,6 +6,7 @@
 
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/core/chain_model.hpp"
+#include "kinegen/identification/parameter_levels.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/report/camera_report.hpp"
 
@@ -55,6 +56,11 @@ void add_parameters(const CalibrationSummary& s, json& j) {
   j["held"] = held;
   j["eliminated"] = eliminated;
   j["poorly_observable"] = poorly;
+  // The level or list identified (calibrate --parameters, --fix) and what it holds of the full model at its start values.
+  json unreached = json::array();
+  for (int c : r.choice.unreached) unreached.push_back(error_parameter_name(c));
+  j["parameter_level"] = {{"level", r.choice.level}, {"identifiable_in_full", r.choice.identifiable_in_full},
+                          {"held_at_start", unreached}};
 }
 
 json mounts_json(const CalibrationSummary& s) {
@@ -199,6 +205,7 @@ std::string calibration_text(const CalibrationSummary& s) {
   const CalibrationResult& r = *s.result;
   std::string out = s.header + parameter_lines(s) + mount_lines(s) + s.details_text;
   out += joint_terms_text(r) + pose_weights_text(r, s.length_unit) + prior_text(r);
+  if (const std::string choice = choice_summary(r.choice, r.identifiability); !choice.empty()) out += choice + "\n";
   const std::string status = r.converged() ? "" : std::string(", ") + to_string(r.termination);
   out += fmt::format("{} {:.4g} -> {:.4g} {} ({}{} iterations{}); noise estimate {:.3g}\n", s.residual, s.rms_before, s.rms_after,
                      s.residual_unit, s.residual_note.empty() ? "" : s.residual_note + "; ", r.iterations, status, r.sigma);

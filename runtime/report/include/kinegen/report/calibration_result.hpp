@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "kinegen/calibration/solver.hpp"
+#include "kinegen/calibration/calibrate.hpp"
 
 namespace kinegen::report {
 
