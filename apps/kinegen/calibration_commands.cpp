@@ -12,6 +12,7 @@
 #include "plan_commands.hpp"
 #include "point_commands.hpp"
 #include "sensor_frame_commands.hpp"
+#include "tool_point_commands.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/campaign.hpp"
@@ -48,6 +49,7 @@ struct CalibrateOptions {
   std::vector<std::string> measurements, distances;
   std::string points;
   std::string out, format, frame = "world", frames_out, report, validation;
+  std::string points_out;  // --tool-points-out: a format with several points per pose
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
   JointTermSet terms = JointTermSet::None;
@@ -61,6 +63,7 @@ struct CalibrateOptions {
 struct ValidateOptions {
   RobotArgument robot;
   std::string calibration, measurements, format, frames, frame = "world", points, target_poses;
+  std::string tool_points;  // --tool-points: a format with several points per pose
   std::vector<std::string> joints;
   std::vector<std::string> distances;
   int series = 0;
@@ -199,6 +202,17 @@ int run_calibrate(const CalibrateOptions& o) {
   }
   if (!o.distances.empty()) throw UsageError("--distance: only with --points");
   if (!o.prior.empty()) throw UsageError("--prior: only with --points or --target-poses (fixed-point and loop calibrations)");
+  if (gives_tool_points(o.format, model)) {
+    if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.terms != JointTermSet::None ||
+        !o.report.empty() || !o.validation.empty() || o.verbose) {
+      throw UsageError("--format with several points per pose (positions): only with --frame, --frames-out, --pose-weights, --out, "
+                       "--tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)");
+    }
+    if (!o.frames_out.empty() && o.frame != "sensor") throw UsageError("--frames-out: only with --frame sensor");
+    return calibrate_with_tool_points(*robot, {o.measurements, o.format, o.out, o.frames_out, o.points_out, o.frame == "sensor",
+                                               o.pose_weights}, o.json);
+  }
+  if (!o.points_out.empty()) throw UsageError("--tool-points-out: only with a --format that gives several points per pose (positions)");
   if (o.frame == "sensor") {
     if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
       throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
@@ -266,6 +280,11 @@ int run_validate(const ValidateOptions& o) {
     return validate_at_fixed_points(*nominal, *calibrated, {o.points, o.distances, JointTermSet::None}, o.json);
   }
   if (!o.distances.empty()) throw UsageError("--distance: only with --points");
+  if (gives_tool_points(o.format, nominal->model())) {
+    return validate_with_tool_points(*nominal, *calibrated, {o.measurements, o.format, o.tool_points, o.frames, o.series, o.frame == "sensor"},
+                                     o.json);
+  }
+  if (!o.tool_points.empty()) throw UsageError("--tool-points: only with a --format that gives several points per pose (positions)");
   const Measurements read = read_series(nominal->model(), {o.measurements}, o.format, nullptr).front();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(nominal->model().dof()));
   // In a sensor's frame: the calibrated arm through its identified frame (or one
@@ -368,6 +387,8 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_option("--frame", o->frame, "world: measured in the robot's world frame; sensor: in the instrument's own "
                   "frame, one frame per file, identified with the arm")->check(CLI::IsMember({"world", "sensor"}));
   as_output(cmd->add_option("--frames-out", o->frames_out, "With --frame sensor: write the identified sensor frames here"));
+  as_output(cmd->add_option("--tool-points-out", o->points_out, "With a --format of several points per pose: write each point on the "
+                                                                "last link here (validate --tool-points)"));
   std::map<std::string, CalibrationMethod> methods;  // the library's words (solver.hpp)
   for (CalibrationMethod m : {CalibrationMethod::Linear, CalibrationMethod::LevenbergMarquardt}) methods[to_string(m)] = m;
   cmd->add_option("--method", o->method, "linear (the seed's) or lm (Ceres)")->transform(CLI::CheckedTransformer(methods));
@@ -410,6 +431,8 @@ void add_validate(CLI::App& app, Command& command) {
   validate->add_option("--joint", v->joints, "With --target-poses: NAME=VALUE for a joint the file has no column for; repeatable");
   validate->add_option("--distance", v->distances, "With --points: a known distance A,B,VALUE (length unit); repeatable");
   validate->add_option("--format", v->format, "Tracker format file (docs/calibration.md)");
+  validate->add_option("--tool-points", v->tool_points, "With a --format of several points per pose: the points calibrate "
+                                                        "--tool-points-out wrote");
   auto* frames = validate->add_option("--frames", v->frames, "Sensor frames written by calibrate --frames-out (measurements in that "
                                                             "frame)");
   validate->add_option("--series", v->series, "With --frames: which frame the measurements were taken in (0-based)")

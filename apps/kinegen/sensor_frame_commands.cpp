@@ -24,8 +24,7 @@ void print_read_messages(const ReadMessages& messages) {
   for (const auto& w : messages.warnings) std::cerr << "warning: " << w << "\n";
 }
 
-std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
-                                      const std::string& format, ReadMessages* messages) {
+void check_distinct_files(const std::vector<std::string>& files) {
   for (std::size_t i = 0; i < files.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       std::error_code ec;
@@ -35,6 +34,11 @@ std::vector<Measurements> read_series(const ChainModel& model, const std::vector
       }
     }
   }
+}
+
+std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
+                                      const std::string& format, ReadMessages* messages) {
+  check_distinct_files(files);
   std::vector<Measurements> series;
   const std::optional<TrackerFormat> f = format.empty() ? std::nullopt : std::optional(read_tracker_format(format, model));
   for (const std::string& file : files) {
@@ -44,8 +48,6 @@ std::vector<Measurements> read_series(const ChainModel& model, const std::vector
   if (const std::string problem = repeated_series_problem(series, files); !problem.empty()) throw UsageError("--measurements: " + problem);
   return series;
 }
-
-namespace {
 
 std::string frames_text(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c) {
   std::string text = fmt::format(
@@ -63,6 +65,8 @@ std::string frames_text(const ChainModel& model, const std::vector<std::string>&
   }
   return text;
 }
+
+namespace {
 
 void print(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c, const ReadMessages& read,
            bool as_json) {

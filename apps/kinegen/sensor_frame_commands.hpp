@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/solver.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/io/tracker_file.hpp"
@@ -23,6 +24,8 @@ void print_read_messages(const ReadMessages& messages);
 // The measurements of each file: through the --format file when given, else the
 // CSV of docs/calibration.md. The same file given twice (by its identity) or a
 // measurement repeated from an earlier file (repeated_series_problem) is refused.
+// UsageError when two --measurements files are the same (by name or identity): its rows would count twice.
+void check_distinct_files(const std::vector<std::string>& files);
 std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
                                       const std::string& format, ReadMessages* messages);
 
@@ -50,6 +53,9 @@ struct SensorFrameOutputs {
 // file: the calibrated robot file to `out`, the frames to `frames_out`, the
 // report to `report` (held-out `validation` taken in the first series' frame).
 int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& outputs, bool as_json);
+
+// The frames file calibrate --frames-out writes (read_sensor_frames reads it): one frame per file.
+std::string frames_text(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c);
 
 // world_from_sensor of each series from a frames file written by calibrate.
 std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path);

@@ -29,13 +29,8 @@ Eigen::MatrixXd rows_of(const std::vector<Eigen::Vector3d>& v) {
   return out;
 }
 
-// The file's measurements as numpy arrays: Q, P and the sigmas it gives; the notes.
-py::dict read(const PyRobot& r, const py::object& path_object, const py::object& format) {
-  std::vector<std::string> notes;
-  const std::string path = path_text(path_object);
-  const Measurements m = !format.is_none()
-                             ? read_tracker_measurements(path, r.model(), read_tracker_format(path_text(format), r.model()), &notes)
-                             : read_measurements(path, r.model(), &notes);
+// Measurements as numpy arrays: Q, P and the sigmas they give.
+py::dict arrays(const PyRobot& r, const Measurements& m) {
   const int n = r.model().dof(), width = m.kind == Measurement::Pose ? 6 : 3;
   Eigen::MatrixXd Q(m.size(), n), P(m.size(), width);
   for (std::size_t k = 0; k < m.size(); ++k) {
@@ -48,6 +43,28 @@ py::dict read(const PyRobot& r, const py::object& path_object, const py::object&
   d["P"] = P;
   if (!m.position_sigma.empty()) d["position_sigma"] = rows_of(m.position_sigma);
   if (!m.rotation_sigma.empty()) d["rotation_sigma"] = rows_of(m.rotation_sigma);
+  return d;
+}
+
+// The file's measurements (arrays), and the notes; a format of several points per pose: one dict per point under 'points'.
+py::dict read(const PyRobot& r, const py::object& path_object, const py::object& format_object) {
+  std::vector<std::string> notes;
+  const std::string path = path_text(path_object);
+  py::dict d;
+  if (format_object.is_none()) {
+    d = arrays(r, read_measurements(path, r.model(), &notes));
+  } else if (const TrackerFormat format = read_tracker_format(path_text(format_object), r.model()); format.positions.empty()) {
+    d = arrays(r, read_tracker_measurements(path, r.model(), format, &notes));
+  } else {
+    py::list points;
+    const std::vector<Measurements> rows = read_tracker_points(path, r.model(), format, &notes);
+    for (std::size_t p = 0; p < rows.size(); ++p) {
+      py::dict point = arrays(r, rows[p]);
+      point["columns"] = std::vector<std::string>(format.positions[p].begin(), format.positions[p].end());
+      points.append(point);
+    }
+    d["points"] = points;
+  }
   d["notes"] = notes;
   return d;
 }
@@ -100,7 +117,8 @@ void bind_measurements(py::module_& m) {
   m.def("read_measurements", &read, py::arg("robot"), py::arg("path"), py::arg("format") = py::none(),
         "A measurement CSV (docs/calibration.md), or a tracker's own export through a format file: "
         "{'Q': (N, dof), 'P': (N, 3) or (N, 6), 'position_sigma', 'rotation_sigma': (N, 3) when the file gives them, "
-        "'notes': the columns ignored}; in the robot's length unit and rad");
+        "'notes': the columns ignored}; in the robot's length unit and rad. A format of several points per pose "
+        "(positions): {'points': [{'Q', 'P', 'columns'} per point, the rows that see it], 'notes'}");
 }
 
 }  // namespace kinegen::python

@@ -394,4 +394,5 @@ PYBIND11_MODULE(_kinegen, m) {
   bind_calibration(m);
   bind_measurements(m);
   bind_loop(m);
+  bind_tool_points(m);
 }

@@ -443,3 +443,32 @@ def test_compile_true_says_what_it_needs(tmp_path, monkeypatch):
         kinegen.Robot(SOURCE / "tests" / "robots" / "pieper_arm.yaml", compile=True)
     with pytest.raises(ValueError, match="cannot open the file"):  # the file's own error first
         kinegen.Robot(tmp_path / "missing.yaml", compile=True)
+
+
+def test_several_points_per_pose_from_a_format_file(tmp_path):
+    """Three markers on the UR5's tool (one hidden in some rows), read through a format with positions and
+    calibrated: the nominal arm's exact rows leave no residual and the markers' distances come back."""
+    ur5 = kinegen.Robot("ur5")
+    rng = np.random.default_rng(4)
+    markers = np.array([[0.05, 0, 0.02], [0, 0.06, 0.03], [-0.04, -0.03, 0.06]])  # in the tool frame (m)
+    lines = ["q1,q2,q3,q4,q5,q6," + ",".join(f"{c}{p}" for p in range(3) for c in "xyz")]
+    for k in range(40):
+        q = rng.uniform(-2.5, 2.5, 6)
+        T = ur5.fk(q)
+        cells = []
+        for p, d in enumerate(markers):
+            x = (T[:3, :3] @ d + T[:3, 3]) * 1000
+            cells += [""] * 3 if (p == 2 and k % 4 == 0) else [repr(v) for v in x]
+        lines.append(",".join([repr(v) for v in q] + cells))
+    (tmp_path / "rows.csv").write_text("\n".join(lines) + "\n")
+    (tmp_path / "format.yaml").write_text("positions: [[x0, y0, z0], [x1, y1, z1], [x2, y2, z2]]\nposition_unit: mm\n")
+    read = kinegen.read_measurements(ur5, tmp_path / "rows.csv", format=tmp_path / "format.yaml")
+    assert [len(p["Q"]) for p in read["points"]] == [40, 40, 30]
+    assert read["points"][2]["columns"] == ["x2", "y2", "z2"]
+    c = kinegen.calibrate_tool_points(ur5, [read])
+    assert c["unit"] == "m" and c["rms_after"] < 1e-9
+    xyz = [np.asarray(p["xyz"]) for p in c["points"]]
+    for a, b in [(0, 1), (1, 2), (0, 2)]:
+        assert abs(np.linalg.norm(xyz[a] - xyz[b]) - np.linalg.norm(markers[a] - markers[b])) < 1e-9
+    with pytest.raises(ValueError, match="frame: expected"):
+        kinegen.calibrate_tool_points(ur5, [read], frame="tracker")

@@ -63,6 +63,7 @@ Reader::Reader(std::string path, Dialect dialect, std::size_t max_rows)
   if (!read_line(line)) throw MeasurementFileError(path_, 0, 0, "", "the file is empty (expected a header line, then data rows)");
   header_line_ = line_;
   header_ = split(line, dialect_.delimiter, offsets_);
+  header_offsets_ = offsets_;
   for (std::size_t c = 0; c < header_.size(); ++c) {
     double v = 0;
     if (parse_number(header_[c], dialect_.decimal, v)) {
@@ -111,6 +112,10 @@ void Reader::fail(std::size_t column, const std::string& reason) const {
 
 void Reader::fail_header(const std::string& reason) const {
   throw MeasurementFileError(path_, header_line_, 1, "header", reason);
+}
+
+void Reader::fail_header_cell(std::size_t column, const std::string& reason) const {
+  throw MeasurementFileError(path_, header_line_, header_offsets_[column], header_[column], reason);
 }
 
 namespace {

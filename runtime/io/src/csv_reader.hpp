@@ -45,6 +45,10 @@ class Reader {
   Eigen::VectorXd joints(const std::vector<int>& columns, const ChainModel& model, double scale = 1) const;
   [[noreturn]] void fail(std::size_t column, const std::string& reason) const;
   [[noreturn]] void fail_header(const std::string& reason) const;
+  // Names header cell `column` (its line and character column).
+  [[noreturn]] void fail_header_cell(std::size_t column, const std::string& reason) const;
+  // Whether cell `column` of the current row is empty (blanks and quotes only: cells are trimmed).
+  bool empty(std::size_t column) const { return cells_[column].empty(); }
   const std::string& path() const { return path_; }
 
  private:
@@ -53,7 +57,7 @@ class Reader {
   std::size_t max_rows_;
   std::ifstream in_;
   std::vector<std::string> header_, cells_;
-  std::vector<int> offsets_;  // 1-based character column of each cell
+  std::vector<int> offsets_, header_offsets_;  // 1-based character column of each cell (of the current row, of the header)
   int line_ = 0, header_line_ = 0;
   std::size_t rows_ = 0;
   std::uintmax_t offset_ = 0;  // bytes read before the current line (a non-UTF-8 byte is named by its offset)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 
 #include "csv_reader.hpp"
 
@@ -66,6 +67,18 @@ void read_orientation(const Reader& r, const YAML::Node& o, TrackerFormat& f) {
   if (o["unit"]) f.angle_scale = r.choice<double>(o["unit"], "orientation.unit", {{"rad", 1.0}, {"deg", M_PI / 180}});
 }
 
+// `positions`: a list of points, each three column names; alone (no
+// `position`, orientation or sigma columns).
+void read_positions(const Reader& r, const YAML::Node& root, TrackerFormat& f) {
+  const YAML::Node p = root["positions"];
+  if (root["position"]) r.fail(root["position"], "position", "give `position` (one point) or `positions` (several), not both");
+  if (!p.IsSequence() || p.size() == 0) r.fail(p, "positions", "expected a list of points, each a list of 3 column names");
+  for (std::size_t i = 0; i < p.size(); ++i) f.positions.push_back(three_names(r, p[i], "positions[" + std::to_string(i) + "]"));
+  for (const char* key : {"orientation", "sigma"}) {
+    if (root[key]) r.fail(root[key], key, "several points per pose (positions) are positions only: no orientation or sigma columns yet");
+  }
+}
+
 char single_character(const Reader& r, const YAML::Node& node, const std::string& key) {
   const std::string text = r.text(node, key);
   if (text.size() != 1) r.fail(node, key, "expected one character, got '" + text + "'");
@@ -77,7 +90,7 @@ char single_character(const Reader& r, const YAML::Node& node, const std::string
 TrackerFormat read_tracker_format(const std::string& path, const ChainModel& model) {
   const Reader r(path);
   const YAML::Node root = r.load(read_input_file<MeasurementFileError>(path, 1u << 20, "tracker format file"));
-  r.expect_map(root, "", {"delimiter", "decimal", "joints", "joint_unit", "position", "position_unit", "orientation", "sigma"});
+  r.expect_map(root, "", {"delimiter", "decimal", "joints", "joint_unit", "position", "positions", "position_unit", "orientation", "sigma"});
   TrackerFormat f;
   if (root["delimiter"]) f.delimiter = single_character(r, root["delimiter"], "delimiter");
   if (root["decimal"]) f.decimal = single_character(r, root["decimal"], "decimal");
@@ -85,6 +98,7 @@ TrackerFormat read_tracker_format(const std::string& path, const ChainModel& mod
   if (f.decimal == f.delimiter) r.fail(root["decimal"], "decimal", "cannot be the delimiter");
   if (const YAML::Node j = root["joints"]) f.joints = names(r, j, "joints", model.dof());
   if (root["joint_unit"]) f.joint_scale = r.choice<double>(root["joint_unit"], "joint_unit", {{"rad", 1.0}, {"deg", M_PI / 180}});
+  if (root["positions"]) read_positions(r, root, f);
   if (root["position"]) f.position = three_names(r, root["position"], "position");
   if (const YAML::Node u = root["position_unit"]) {
     const double file_in_metres = r.choice<double>(u, "position_unit", {{"mm", 1e-3}, {"m", 1.0}});
@@ -158,6 +172,7 @@ Eigen::Vector3d sigma(const csv::Reader& in, const std::vector<int>& index, std:
 Measurements read_tracker_measurements(const std::string& path, const ChainModel& model, const TrackerFormat& f,
                                        std::vector<std::string>* notes) {
   csv::Reader in(path, {f.delimiter, f.decimal}, limits::kMaxMeasurementRows);
+  if (!f.positions.empty()) in.fail_header("the format gives several points per pose (positions): read them as points");
   std::vector<std::string> wanted = f.joints.empty() ? joint_columns(model) : f.joints;
   wanted.insert(wanted.end(), f.position.begin(), f.position.end());
   wanted.insert(wanted.end(), f.orientation_columns.begin(), f.orientation_columns.end());
@@ -186,6 +201,56 @@ Measurements read_tracker_measurements(const std::string& path, const ChainModel
   }
   m.sigma_reference = median_position_sigma(m);
   return m;
+}
+
+namespace {
+
+// Point p's position in the current row starting at `at` (three cells), or nothing when all three are empty.
+std::optional<Eigen::Vector3d> point_cells(const csv::Reader& in, const std::vector<int>& index, std::size_t at, double max,
+                                           double scale) {
+  int empty = 0;
+  for (int c = 0; c < 3; ++c) empty += in.empty(index[at + c]);
+  if (empty == 3) return std::nullopt;
+  for (int c = 0; c < 3 && empty > 0; ++c) {
+    if (in.empty(index[at + c])) in.fail(index[at + c], "empty, and the point's other cells are not: a hidden point leaves all three empty");
+  }
+  return Eigen::Vector3d(in.number(index[at], max, ""), in.number(index[at + 1], max, ""), in.number(index[at + 2], max, "")) * scale;
+}
+
+}  // namespace
+
+std::vector<Measurements> read_tracker_points(const std::string& path, const ChainModel& model, const TrackerFormat& f,
+                                              std::vector<std::string>* notes) {
+  csv::Reader in(path, {f.delimiter, f.decimal}, limits::kMaxMeasurementRows);
+  if (f.positions.empty()) in.fail_header("the format gives one point per pose (position), not several (positions)");
+  std::vector<std::string> wanted = f.joints.empty() ? joint_columns(model) : f.joints;
+  for (const auto& p : f.positions) wanted.insert(wanted.end(), p.begin(), p.end());
+  const std::vector<int> index = column_indices(in, wanted);
+  note_ignored(in, wanted, notes);
+  const std::size_t n = model.dof(), points = f.positions.size();
+  std::vector<Measurements> out(points);
+  const double max_position = length_value_max(model) / f.position_scale;
+  std::size_t unseen = 0;
+  while (in.next()) {
+    const Eigen::VectorXd q = in.joints(std::vector<int>(index.begin(), index.begin() + n), model, f.joint_scale);
+    bool seen = false;
+    for (std::size_t p = 0; p < points; ++p) {
+      const auto x = point_cells(in, index, n + 3 * p, max_position, f.position_scale);
+      if (!x) continue;
+      Measurements& m = out[p];
+      m.q.push_back(q);
+      m.position.push_back(*x);
+      csv::check_plausible_position(in, index[n + 3 * p], *x, m.position.front(), model);
+      seen = true;
+    }
+    unseen += !seen;
+  }
+  for (std::size_t p = 0; p < points; ++p) {
+    if (out[p].size() > 0) continue;
+    in.fail_header_cell(index[n + 3 * p], "point " + std::to_string(p + 1) + " of positions is empty on every row (no measurement of it)");
+  }
+  if (unseen > 0 && notes) notes->push_back(path + ": " + std::to_string(unseen) + " rows see no point (skipped)");
+  return out;
 }
 
 }  // namespace kinegen

@@ -19,6 +19,10 @@ struct TrackerFormat {
   char decimal = '.';
   std::vector<std::string> joints;  // empty: q1..qn
   std::array<std::string, 3> position = {"x", "y", "z"};
+  // Several points per pose (`positions`: markers or reflectors on the tool
+  // link, all measured in the same pose): the columns of each; empty for one
+  // point (`position`).
+  std::vector<std::array<std::string, 3>> positions;
   double position_scale = 1;        // the file's length unit in the robot's
   // Orientation: none, "rotation_vector", "quaternion" (columns w, x, y, z in
   // that order) or "euler" (sequence of axes: upper case intrinsic, lower case
@@ -33,14 +37,26 @@ struct TrackerFormat {
   double joint_scale = 1;           // joint angles to rad (joint_unit: deg)
 };
 
-// The format file: delimiter, decimal, joints, joint_unit (rad | deg), position,
-// position_unit (mm | m), orientation {type, columns, sequence, unit (deg | rad)},
-// sigma {position, orientation}. Throws MeasurementFileError.
+// The format file: delimiter, decimal, joints, joint_unit (rad | deg), position
+// or positions (a list of points, each 3 column names; positions only: no
+// orientation or sigma), position_unit (mm | m), orientation {type, columns,
+// sequence, unit (deg | rad)}, sigma {position, orientation}. Throws
+// MeasurementFileError.
 TrackerFormat read_tracker_format(const std::string& path, const ChainModel& model);
 
 // Throws MeasurementFileError "FILE:LINE:COLUMN: column: reason" for a missing
-// column, a cell that is not a number, or no rows. `notes` gets the ignored columns.
+// column, a cell that is not a number, or no rows. `notes` gets the ignored
+// columns. A format with `positions` is refused (read_tracker_points).
 Measurements read_tracker_measurements(const std::string& path, const ChainModel& model, const TrackerFormat& format,
                                        std::vector<std::string>* notes);
+
+// Several points per pose (a format with `positions`): for each point, the
+// rows that see it. A point is hidden in a row when its three cells are empty
+// (a marker the cameras lost); rows that see no point are skipped (a note).
+// Throws MeasurementFileError as read_tracker_measurements does, and for a
+// point with one or two of its cells empty (naming the cell) or empty on
+// every row (naming its header cell).
+std::vector<Measurements> read_tracker_points(const std::string& path, const ChainModel& model, const TrackerFormat& format,
+                                              std::vector<std::string>* notes);
 
 }  // namespace kinegen

@@ -1,0 +1,77 @@
+// Several points per pose from Python: calibrate_tool_points over the
+// read_measurements dicts of a format with `positions` (one per file).
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "kinegen/calibration/tool_points.hpp"
+
+namespace kinegen::python {
+
+namespace {
+
+// series: a list of read_measurements dicts with 'points' ({'Q', 'P'} each), one per file or frame.
+py::dict calibrate_tool_points(const PyRobot& r, const py::list& series, const std::string& frame, const std::string& pose_weights) {
+  if (frame != "world" && frame != "sensor") throw std::invalid_argument("frame: expected 'world' or 'sensor', got '" + frame + "'");
+  if (series.empty()) throw std::invalid_argument("series: expected a list of read_measurements dicts with 'points'");
+  PointSeries rows;
+  for (const py::handle& item : series) {
+    if (!py::isinstance<py::dict>(item) || !py::reinterpret_borrow<py::dict>(item).contains("points")) {
+      throw std::invalid_argument("series: each item must be a read_measurements dict of several points per pose ('points')");
+    }
+    rows.emplace_back();
+    for (const py::handle& point : py::reinterpret_borrow<py::dict>(item)["points"]) rows.back().push_back(series_measurements(r, point));
+  }
+  CalibrationOptions options;
+  options.pose_weights = pose_weights_named(pose_weights);
+  ToolPointsCalibration c;
+  {
+    py::gil_scoped_release release;
+    c = kinegen::calibrate_tool_points(*r.robot, rows, frame == "sensor", options);
+  }
+  py::dict parameters, stddev;
+  for (int k : c.arm.identifiability.kept) {
+    parameters[py::str(error_parameter_name(k))] = c.arm.errors[k];
+    stddev[py::str(error_parameter_name(k))] = c.arm.stddev[k];
+  }
+  py::list points, frames;
+  for (const ToolPoint& t : c.points) {
+    py::dict p;
+    p["xyz"] = Eigen::Vector3d(t.offset);
+    p["stddev"] = Eigen::Vector3d(t.stddev);
+    p["rows"] = t.rows;
+    p["rms_before"] = t.rms_before;
+    p["rms_after"] = t.rms_after;
+    p["estimated_sigma"] = t.estimated_sigma;
+    points.append(p);
+  }
+  for (const SensorFrame& f : c.frames) frames.append(Eigen::Matrix4d(f.world_from_sensor.matrix()));
+  ChainModel calibrated = r.model();
+  apply_errors(calibrated, c.arm.errors);
+  auto robot = std::make_shared<PyRobot>();
+  robot->robot = numeric_robot(std::move(calibrated));
+  py::dict d;
+  d["parameters"] = parameters;
+  d["stddev"] = stddev;
+  d["points"] = points;
+  d["frames"] = frames;
+  d["rms_before"] = c.arm.rms_before;
+  d["rms_after"] = c.arm.rms_after;
+  d["sigma"] = c.arm.sigma;
+  d["unit"] = std::string(to_string(r.model().length_unit));
+  d["calibrated"] = robot;
+  return d;
+}
+
+}  // namespace
+
+void bind_tool_points(py::module_& m) {
+  m.def("calibrate_tool_points", &calibrate_tool_points, py::arg("robot"), py::arg("series"), py::arg("frame") = "world",
+        py::arg("pose_weights") = "reach",
+        "Several points per pose: identify the arm's errors and each point on the last link from read_measurements "
+        "dicts of a format with positions (one per file; frame 'sensor': one sensor frame each); points[p]['xyz'] in "
+        "the last link's frame, the calibrated arm in 'calibrated' (its tool point unchanged); pose_weights 'estimated' "
+        "weights each point by its own residual level");
+}
+
+}  // namespace kinegen::python

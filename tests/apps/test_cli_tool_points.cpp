@@ -1,0 +1,120 @@
+// Several points per pose from the command line: three markers on a UR5's
+// tool link in a motion-capture export (millimetres, some markers hidden as
+// empty cells), calibrated in the world frame and in the tracker's own frame,
+// then validated point by point on held-out rows.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/tool_points.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace kinegen;
+using test_support::kinegen;
+
+constexpr double kNoise = 1e-4;  // metres per coordinate
+
+// Rows of three markers (hidden ones empty) through world_from_sensor, in mm, a column the format ignores.
+void write_rows(const fs::path& file, const Robot& robot, const Eigen::VectorXd& truth, const std::vector<Eigen::Vector3d>& markers,
+                int poses, double hidden, const Eigen::Isometry3d& world_from_sensor, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Eigen::VectorXd> qs;
+  for (int k = 0; k < poses; ++k) qs.push_back(random_configuration(robot.model(), rng));
+  const Eigen::Isometry3d sensor_from_world = world_from_sensor.inverse();
+  std::ofstream o(file);
+  o << "frame,j1,j2,j3,j4,j5,j6,m1x,m1y,m1z,m2x,m2y,m2z,m3x,m3y,m3z\n";
+  for (std::size_t k = 0; k < qs.size(); ++k) {
+    o << k;
+    for (int i = 0; i < 6; ++i) o << "," << number_text(qs[k][i]);
+    for (std::size_t p = 0; p < markers.size(); ++p) {
+      const auto row = simulate_tool_points(robot, truth, {markers[p]}, {qs[k]}, kNoise, 0, rng)[0];
+      const bool seen = std::uniform_real_distribution<double>(0, 1)(rng) >= hidden || p == 0;
+      const Eigen::Vector3d x = 1e3 * (sensor_from_world * row.position[0]);
+      if (seen) {
+        o << "," << number_text(x.x()) << "," << number_text(x.y()) << "," << number_text(x.z());
+      } else {
+        o << ",,,";
+      }
+    }
+    o << "\n";
+  }
+}
+
+class CliToolPoints : public ::testing::TestWithParam<bool> {};  // true: in the tracker's frame
+
+TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
+  const bool sensor = GetParam();
+  const fs::path dir = test_support::temp_dir(sensor ? "sensor" : "world");
+  const auto robot = load_robot("ur5");
+  std::mt19937_64 rng(11);
+  const Eigen::VectorXd truth = draw_errors(robot->model(), 1e-3 * robot->model().reach(), 0.003, rng);
+  const Eigen::Vector3d t = robot->model().tool.translation();
+  const std::vector<Eigen::Vector3d> markers = {t + Eigen::Vector3d(0.05, 0, 0.02), t + Eigen::Vector3d(0, 0.06, 0.03),
+                                                t + Eigen::Vector3d(-0.04, -0.03, 0.06)};
+  Eigen::Isometry3d S = Eigen::Isometry3d::Identity();
+  if (sensor) {
+    S.linear() = Eigen::AngleAxisd(2.0, Eigen::Vector3d(0.2, 0.5, 1).normalized()).toRotationMatrix();
+    S.translation() = Eigen::Vector3d(2.5, 1.0, -0.4);
+  }
+  write_rows(dir / "fit.csv", *robot, truth, markers, 60, 0.25, S, 1);
+  write_rows(dir / "held.csv", *robot, truth, markers, 80, 0.25, S, 2);
+  std::ofstream(dir / "format.yaml") << "joints: [j1, j2, j3, j4, j5, j6]\npositions: [[m1x, m1y, m1z], [m2x, m2y, m2z], [m3x, m3y, m3z]]\n"
+                                        "position_unit: mm\n";
+  const std::string frame = sensor ? " --frame sensor --frames-out " + (dir / "frames.yaml").string() : "";
+  const auto fit = kinegen("calibrate ur5 --measurements " + (dir / "fit.csv").string() + " --format " + (dir / "format.yaml").string() +
+                           frame + " --out " + (dir / "cal.yaml").string() + " --tool-points-out " + (dir / "points.yaml").string() +
+                           " --json", false);
+  ASSERT_EQ(fit.code, 0) << fit.out;
+  const auto j = nlohmann::json::parse(fit.out);
+  EXPECT_EQ(j["frame"], sensor ? "sensor" : "world");
+  EXPECT_EQ(j["units"]["length"], "m");
+  ASSERT_EQ(j["points"].size(), 3u);
+  for (const auto& p : j["points"]) {
+    EXPECT_EQ(p["unit"], "m");
+    EXPECT_NEAR(p["rms_after"].get<double>(), kNoise * std::sqrt(3.0), 0.4 * kNoise);
+  }
+  EXPECT_EQ(j["points"][0]["rows"], 60);
+  EXPECT_LT(j["points"][1]["rows"].get<int>(), 60);  // hidden in some rows
+  EXPECT_TRUE(fs::exists(dir / "cal.yaml"));
+  EXPECT_EQ(fs::exists(dir / "frames.yaml"), sensor);
+  const std::string frames = sensor ? " --frames " + (dir / "frames.yaml").string() + " --series 0" : "";
+  const auto v = kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " + (dir / "held.csv").string() +
+                         " --format " + (dir / "format.yaml").string() + " --tool-points " + (dir / "points.yaml").string() + frames + " --json",
+                         false);
+  ASSERT_EQ(v.code, 0) << v.out;
+  const auto s = nlohmann::json::parse(v.out);
+  EXPECT_EQ(s["units"]["length"], "m");
+  ASSERT_EQ(s["points"].size(), 3u);
+  for (const auto& p : s["points"]) {
+    EXPECT_LT(p["calibrated"]["rms"].get<double>(), 2.0 * kNoise * std::sqrt(3.0)) << p;
+    EXPECT_GT(p["nominal"]["rms"].get<double>(), 3 * p["calibrated"]["rms"].get<double>()) << p;
+  }
+  EXPECT_EQ(s["measurements"], s["points"][0]["poses"].get<int>() + s["points"][1]["poses"].get<int>() + s["points"][2]["poses"].get<int>());
+  EXPECT_LT(s["calibrated"]["rms"].get<double>(), 2.0 * kNoise * std::sqrt(3.0));
+  // The text names each point and all of them together.
+  const auto text = kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " + (dir / "held.csv").string() +
+                            " --format " + (dir / "format.yaml").string() + " --tool-points " + (dir / "points.yaml").string() + frames);
+  ASSERT_EQ(text.code, 0) << text.out;
+  for (const char* line : {"point 1 calibrated", "point 3 nominal", "all calibrated", "calibration reduces"}) {
+    EXPECT_NE(text.out.find(line), std::string::npos) << text.out;
+  }
+  // Without the points' file the validation cannot score them: refused.
+  const auto missing = kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " + (dir / "held.csv").string() +
+                               " --format " + (dir / "format.yaml").string());
+  EXPECT_EQ(missing.code, 2) << missing.out;
+  EXPECT_NE(missing.out.find("give --tool-points"), std::string::npos) << missing.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Frames, CliToolPoints, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? std::string("Sensor") : std::string("World"); });
+
+}  // namespace

@@ -1,0 +1,5 @@
+delimiter: ";"
+decimal: ","
+joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
+positions: [[x, y, z], [x2, y2, z2]]
+position_unit: mm
