@@ -7,15 +7,16 @@
     res = kinegen.calibrate(arm, Q, P)     # P: (N, 3) positions or (N, 6) with rotation vectors
     res = kinegen.calibrate_sensor_frames(arm, [(Q1, P1), (Q2, P2)])  # in each tracker's own frame
     m = kinegen.read_measurements(arm, "export.csv", format="tracker.yaml")  # {"Q", "P", sigmas, "notes"}
+    res = kinegen.calibrate_tool_points(arm, [m])  # a format of several points per pose (positions): m["points"]
     res = kinegen.calibrate_points(arm, Q, names, distances=[("s0", "s1", 50)])  # no instrument: fixed points
     res = kinegen.calibrate_loop("tree.urdf", "camera_optical_frame", "right_board", "poses.csv")  # a tree's loop
 
 Radians and the robot file's length unit everywhere (docs/python.md).
 """
 from ._kinegen import (Calibration, IkSolution, LoopCalibration, Robot, calibrate, calibrate_loop,  # noqa: F401
-                       calibrate_points, calibrate_sensor_frames, plan_point_poses, plan_poses, read_measurements, robots,
+                       calibrate_points, calibrate_sensor_frames, calibrate_tool_points, plan_point_poses, plan_poses, read_measurements, robots,
                        simulate, validate, validate_loop, validate_points)
 
 __all__ = ["Calibration", "IkSolution", "LoopCalibration", "Robot", "calibrate", "calibrate_loop", "calibrate_points",
-           "calibrate_sensor_frames", "plan_point_poses", "plan_poses", "read_measurements", "robots", "simulate", "validate",
+           "calibrate_sensor_frames", "calibrate_tool_points", "plan_point_poses", "plan_poses", "read_measurements", "robots", "simulate", "validate",
            "validate_loop", "validate_points"]
