@@ -95,30 +95,40 @@ TEST(ToolPoints, ThreeMarkersAreAtLeastAsGoodAsOne) {
               1e3 * with_one, 1e3 * with_standard);
 }
 
-TEST(ToolPoints, SensorFrameVariantFindsTheTrackerAndTheMarkers) {
+TEST(ToolPoints, SensorFrameVariantFindsBothTrackerPlacementsAndTheMarkers) {
   std::mt19937_64 rng(7);
   const Campaign c = campaign(rng);
-  Eigen::Isometry3d world_from_sensor = Eigen::Isometry3d::Identity();
-  world_from_sensor.linear() = Eigen::AngleAxisd(2.5, Eigen::Vector3d(0.3, -0.4, 1).normalized()).toRotationMatrix();
-  world_from_sensor.translation() = Eigen::Vector3d(3, -2, 0.6);
-  std::vector<Measurements> fit = simulate_tool_points(*c.robot, c.truth, c.markers, configurations(c.robot->model(), 60, rng), kNoise, 0.25, rng);
-  for (Measurements& m : fit) m = to_world(m, world_from_sensor.inverse());
-  const ToolPointsCalibration r = calibrate_tool_points(*c.robot, {fit}, true, {});
-  ASSERT_EQ(r.frames.size(), 1u);
-  // The frame is found to what the arm's base error leaves to it (E_0 goes into the frame).
-  EXPECT_LT((r.frames[0].world_from_sensor.translation() - world_from_sensor.translation()).norm(), 0.02);
+  // Two series: the tracker turned and metres away, then moved.
+  std::vector<Eigen::Isometry3d> world_from_sensor(2, Eigen::Isometry3d::Identity());
+  world_from_sensor[0].linear() = Eigen::AngleAxisd(2.5, Eigen::Vector3d(0.3, -0.4, 1).normalized()).toRotationMatrix();
+  world_from_sensor[0].translation() = Eigen::Vector3d(3, -2, 0.6);
+  world_from_sensor[1].linear() = Eigen::AngleAxisd(-1.2, Eigen::Vector3d(1, 0.2, 0.1).normalized()).toRotationMatrix();
+  world_from_sensor[1].translation() = Eigen::Vector3d(-1, 4, -0.3);
+  PointSeries fit;
+  for (const Eigen::Isometry3d& S : world_from_sensor) {
+    fit.push_back(simulate_tool_points(*c.robot, c.truth, c.markers, configurations(c.robot->model(), 40, rng), kNoise, 0.25, rng));
+    for (Measurements& m : fit.back()) m = to_world(m, S.inverse());
+  }
+  const ToolPointsCalibration r = calibrate_tool_points(*c.robot, fit, true, {});
+  ASSERT_EQ(r.frames.size(), 2u);
   for (std::size_t p = 0; p < 3; ++p) {
     EXPECT_NEAR(r.points[p].rms_after, kNoise * std::sqrt(3.0), 0.3 * kNoise) << "marker " << p;
     const std::size_t q = (p + 1) % 3;
     EXPECT_NEAR((r.points[p].offset - r.points[q].offset).norm(), (c.markers[p] - c.markers[q]).norm(), 3 * kNoise);
   }
-  // Held out in the tracker's frame, through the identified frame.
+  // Held out in each tracker placement, through its identified frame (E_0 went into the frames: they
+  // differ from the true ones by the same rigid motion, which the base error would have been).
   std::mt19937_64 none(2);
   const auto held = simulate_tool_points(*c.robot, c.truth, c.markers, c.held, 0, 0, none);
-  for (std::size_t p = 0; p < 3; ++p) {
-    const Measurements world = to_world(to_world(held[p], world_from_sensor.inverse()), r.frames[0].world_from_sensor);
-    const double rms = position_errors(*c.robot, point_errors(c.robot->model(), r.arm.errors, r.points[p].offset), world).rms;
-    EXPECT_LT(rms, 1.5 * kNoise) << "marker " << p;
+  const Eigen::Isometry3d relative = world_from_sensor[1].inverse() * world_from_sensor[0];  // sensor 1 from sensor 0
+  const Eigen::Isometry3d identified = r.frames[1].world_from_sensor.inverse() * r.frames[0].world_from_sensor;
+  EXPECT_LT((relative.translation() - identified.translation()).norm(), 5 * kNoise);
+  for (std::size_t s = 0; s < 2; ++s) {
+    for (std::size_t p = 0; p < 3; ++p) {
+      const Measurements world = to_world(to_world(held[p], world_from_sensor[s].inverse()), r.frames[s].world_from_sensor);
+      const double rms = position_errors(*c.robot, point_errors(c.robot->model(), r.arm.errors, r.points[p].offset), world).rms;
+      EXPECT_LT(rms, 1.5 * kNoise) << "series " << s << " marker " << p;
+    }
   }
 }
 
