@@ -43,6 +43,8 @@ struct SimulateOptions {
   std::uint64_t seed = 1;
   bool json = false;
   ViewOptions view;  // --loop: where the camera sees the target
+  std::vector<std::string> markers;  // --marker: several points per pose
+  double hidden = 0;
 };
 struct CalibrateOptions {
   RobotArgument robot;
@@ -104,12 +106,19 @@ int run_simulate(const SimulateOptions& o) {
   options.outlier_size = o.outlier_size >= 0 ? o.outlier_size : 10 * std::max(o.noise, 1e-6 * model.reach());
   if (o.compliance != 0) options.terms.compliance = Eigen::VectorXd::Constant(model.dof(), o.compliance);
   if (!o.truth_in.empty() && !model.urdf_loop) options.terms = load_robot_file(o.truth_in).joint_terms;
+  if (!o.markers.empty() && (model.urdf_loop || o.measure == Measurement::Pose || o.outliers > 0 || !options.terms.empty())) {
+    throw UsageError("--marker: positions of a chain's arm, without --outliers or joint terms (--compliance, a --truth-in file's)");
+  }
+  const std::string markers = o.markers.empty() ? "" : simulated_markers_csv(true_robot ? *true_robot : *robot, truth, qs, o.markers, o.noise,
+                                                                             o.hidden, rng);
   const Measurements m = simulate_measurements(true_robot ? *true_robot : *robot, truth, qs, options, rng);
   check_writable({o.out, o.truth_out});  // refuse before either file is written
   const std::string truth_note = "simulated TRUE errors (seed " + std::to_string(o.seed) + "); hidden from calibration";
   const std::string truth_text = o.truth_out.empty() ? "" : calibrated_robot_text(model, truth, options.terms, truth_note);
   if (model.urdf_loop) {
     write_target_poses(o.out, model, m);  // the format calibrate --target-poses reads
+  } else if (!markers.empty()) {
+    write_file_atomically(o.out, markers);
   } else {
     write_measurements(o.out, model, m);
   }
@@ -364,6 +373,11 @@ void add_simulate(CLI::App& app, Command& command) {
       ->excludes(compliance);
   truth->require_option(0, 1);
   as_output(cmd->add_option("--out", o->out, "Measurement CSV"))->required();
+  auto* marker = cmd->add_option("--marker", o->markers, "Several points per pose: a marker X,Y,Z on the last link (its frame, "
+                                                          "length unit); repeatable. Columns x1,y1,z1, ... (docs/calibration.md)");
+  cmd->add_option("--hidden", o->hidden, "With --marker: the fraction of rows that miss each marker (empty cells)")
+      ->check(finite_in(0, 0.9))
+      ->needs(marker);
   cmd->add_flag("--json", o->json, "Print one JSON object");
   add_view_options(cmd, o->view, true);
   on_run(cmd, command, o, run_simulate);

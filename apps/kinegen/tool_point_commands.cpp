@@ -9,6 +9,7 @@
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/input_file.hpp"
 #include "kinegen/core/yaml_reader.hpp"
+#include "arguments.hpp"
 #include "sensor_frame_commands.hpp"
 
 namespace kinegen::cli {
@@ -262,6 +263,34 @@ int validate_with_tool_points(const Robot& nominal, const Robot& calibrated, con
   std::cout << fmt::format("calibration {} the RMS error of every point together {:.3g}x\n", a.all.rms >= b.all.rms ? "reduces" : "INCREASES",
                            a.all.rms >= b.all.rms ? a.all.rms / std::max(b.all.rms, 1e-300) : b.all.rms / std::max(a.all.rms, 1e-300));
   return 0;
+}
+
+std::string simulated_markers_csv(const Robot& robot, const Eigen::VectorXd& truth, const std::vector<Eigen::VectorXd>& qs,
+                                  const std::vector<std::string>& markers, double noise, double hidden, std::mt19937_64& rng) {
+  const ChainModel& model = robot.model();
+  std::vector<Eigen::Vector3d> offsets;
+  for (const std::string& m : markers) {
+    const std::vector<double> v = parse_numbers(m, 3, "--marker");
+    offsets.emplace_back(v[0], v[1], v[2]);
+    check_target_range(offsets.back(), Eigen::Vector3d::Zero(), model, "--marker");
+  }
+  std::string text = joint_header(model);
+  for (std::size_t p = 1; p <= offsets.size(); ++p) text += fmt::format(",x{0},y{0},z{0}", p);
+  text += "\n";
+  for (const Eigen::VectorXd& q : qs) {
+    // One pose at a time, so that each row holds every point it sees.
+    const std::vector<Measurements> row = simulate_tool_points(robot, truth, offsets, {q}, noise, hidden, rng);
+    for (int i = 0; i < model.dof(); ++i) text += (i ? "," : "") + number_text(q[i]);
+    for (const Measurements& m : row) {
+      if (m.size() == 0) {
+        text += ",,,";
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) text += "," + number_text(m.position[0][c]);
+    }
+    text += "\n";
+  }
+  return text;
 }
 
 }  // namespace kinegen::cli

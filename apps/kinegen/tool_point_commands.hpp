@@ -3,6 +3,7 @@
 // in the world frame or one sensor frame per file.
 #pragma once
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,13 @@ struct ToolPointValidation {
 // `points` (calibrate --tool-points-out), the nominal arm with offsets (and, in
 // a sensor frame, the frame) fitted on these rows.
 int validate_with_tool_points(const Robot& nominal, const Robot& calibrated, const ToolPointValidation& v, bool as_json);
+
+// simulate --marker X,Y,Z...: the CSV of several points per pose on the arm
+// with errors `truth` (q1..qn, then x1,y1,z1, x2,y2,z2, ...; a hidden point's
+// cells empty, with probability `hidden`, at least one seen per row), for a
+// format `positions: [[x1, y1, z1], ...]`. The markers (`--marker` texts)
+// are in the last link's frame, length unit (UsageError otherwise).
+std::string simulated_markers_csv(const Robot& robot, const Eigen::VectorXd& truth, const std::vector<Eigen::VectorXd>& qs,
+                                  const std::vector<std::string>& markers, double noise, double hidden, std::mt19937_64& rng);
 
 }  // namespace kinegen::cli
