@@ -101,8 +101,10 @@ void print_calibration(const ChainModel& model, const ToolPointInputs& in, const
                         {"world_from_sensor", matrix_json(c.frames[s].world_from_sensor.matrix().topRows(3))},
                         {"stddev", std::vector<double>(c.frames[s].stddev.data(), c.frames[s].stddev.data() + 6)}});
     }
+    std::size_t rows = 0;
+    for (const ToolPoint& t : c.points) rows += t.rows;
     std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"frame", in.sensor ? "sensor" : "world"},
-                      {"points", point_json(model, format, c)}, {"frames", frames}, {"identifiable", c.arm.identifiability.kept.size()},
+                      {"measurement", "position"}, {"measurements", rows}, {"points", point_json(model, format, c)}, {"frames", frames}, {"identifiable", c.arm.identifiability.kept.size()},
                       {"rms_before", c.arm.rms_before}, {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma},
                       {"iterations", c.arm.iterations}, {"converged", c.arm.converged()}, {"termination", to_string(c.arm.termination)},
                       {"pose_weights", to_string(in.pose_weights)}, {"parameters", parameters}, {"notes", read.notes},
