@@ -95,7 +95,8 @@ void print_calibration(const ChainModel& model, const ToolPointInputs& in, const
       parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", c.arm.errors[k]}, {"stddev", c.arm.stddev[k]},
                             {"unit", is_rotation_parameter(k) ? "rad" : unit}});
     }
-    json frames = json::array();
+    json frames = json::array(), poorly_observable = json::array();
+    for (const PoorlyObservable& p : c.arm.poorly_observable) poorly_observable.push_back({{"name", p.name}, {"variance_inflation", p.variance_inflation}});
     for (std::size_t s = 0; s < c.frames.size(); ++s) {
       frames.push_back({{"series", in.files[s]}, {"rows", c.frames[s].rows}, {"rms_after", c.frames[s].rms_after},
                         {"world_from_sensor", matrix_json(c.frames[s].world_from_sensor.matrix().topRows(3))},
@@ -107,7 +108,8 @@ void print_calibration(const ChainModel& model, const ToolPointInputs& in, const
                       {"measurement", "position"}, {"measurements", rows}, {"points", point_json(model, format, c)}, {"frames", frames}, {"identifiable", c.arm.identifiability.kept.size()},
                       {"rms_before", c.arm.rms_before}, {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma},
                       {"iterations", c.arm.iterations}, {"converged", c.arm.converged()}, {"termination", to_string(c.arm.termination)},
-                      {"pose_weights", to_string(in.pose_weights)}, {"parameters", parameters}, {"notes", read.notes},
+                      {"pose_weights", to_string(in.pose_weights)}, {"parameters", parameters},
+                      {"poorly_observable", poorly_observable}, {"notes", read.notes},
                       {"warnings", warnings}, {"calibrated_robot", in.out}, {"tool_points", in.points_out}}
                      .dump(2)
               << "\n";

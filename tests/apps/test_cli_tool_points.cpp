@@ -83,6 +83,7 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
     EXPECT_NEAR(p["rms_after"].get<double>(), kNoise * std::sqrt(3.0), 0.4 * kNoise);
   }
   EXPECT_EQ(j["points"][0]["rows"], 60);
+  EXPECT_TRUE(j["poorly_observable"].is_array());
   EXPECT_EQ(j["measurements"], j["points"][0]["rows"].get<int>() + j["points"][1]["rows"].get<int>() + j["points"][2]["rows"].get<int>());
   EXPECT_LT(j["points"][1]["rows"].get<int>(), 60);  // hidden in some rows
   EXPECT_TRUE(fs::exists(dir / "cal.yaml"));

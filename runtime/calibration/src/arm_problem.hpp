@@ -164,6 +164,10 @@ double robust_sigma(const Eigen::VectorXd& r);
 // Enough equations (rows of m against the kept parameters) and poses that
 // excite every kept parameter; throws std::invalid_argument naming those they leave unidentifiable.
 void check_excitation(const ChainModel& model, const Measurements& m, const IdentifiabilityReport& report);
+// Every kept parameter (kept[c]: its error parameter, the first kept.size()
+// of x's unknowns) whose variance correlation inflates 100-fold, worst first,
+// into result.poorly_observable, and one warning that sums them up.
+void warn_poorly_observable(const ArmSolution& x, const std::vector<int>& kept, CalibrationResult& result);
 // Records how a solve ended (`solve` names it in the message): the iteration
 // limit sets the result's termination and message and adds a warning (never
 // silently returned); a failure throws CalibrationFailure (no calibration).

@@ -194,9 +194,9 @@ calibration_detail::ArmSolution solve_lm(const Robot& robot, calibration_detail:
   return x;
 }
 
-// Every parameter whose variance correlation inflates 100-fold, worst first,
-// and one warning that sums them up (the list is in result.poorly_observable).
-void warn_poorly_observable(const calibration_detail::ArmSolution& x, const std::vector<int>& kept, CalibrationResult& result) {
+}  // namespace
+
+void calibration_detail::warn_poorly_observable(const ArmSolution& x, const std::vector<int>& kept, CalibrationResult& result) {
   const Eigen::MatrixXd inverse = x.information.inverse();
   for (std::size_t c = 0; c < kept.size(); ++c) {
     const double inflation = x.information(c, c) * inverse(c, c);
@@ -212,8 +212,6 @@ void warn_poorly_observable(const calibration_detail::ArmSolution& x, const std:
                             " parameters are poorly observable from these poses (variance inflated by correlation up to " +
                             number_text(p.front().variance_inflation) + "x: " + worst + "); plan poses (kinegen plan-poses)");
 }
-
-}  // namespace
 
 CalibrationResult calibrate(const Robot& robot, const Measurements& m, const CalibrationOptions& options) {
   using namespace calibration_detail;
@@ -251,7 +249,7 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   result.covariance = x.covariance;
   result.stddev = Eigen::VectorXd::Zero(result.errors.size());
   for (std::size_t c = 0; c < problem.kept.size(); ++c) result.stddev[problem.kept[c]] = std::sqrt(result.covariance(c, c));
-  warn_poorly_observable(x, problem.kept, result);
+  calibration_detail::warn_poorly_observable(x, problem.kept, result);
   if (options.terms != JointTermSet::None) add_joint_terms(robot, m, options, result);
   return result;
 }

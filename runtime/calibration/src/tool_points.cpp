@@ -261,6 +261,7 @@ ToolPointsCalibration solve_points(const Robot& robot, const PointSeries& series
   out.arm.stddev = Eigen::VectorXd::Zero(out.arm.errors.size());
   out.arm.covariance = x.covariance.topLeftCorner(kept.size(), kept.size());
   for (std::size_t c = 0; c < kept.size(); ++c) out.arm.stddev[kept[c]] = std::sqrt(x.covariance(c, c));
+  warn_poorly_observable(x, kept, out.arm);
   std::vector<Eigen::Isometry3d> frames(series.size(), Eigen::Isometry3d::Identity());
   for (std::size_t s = 0; sensor && s < series.size(); ++s) frames[s] = frame_isometry(x.frames[s]);
   double before = 0, after = 0;
