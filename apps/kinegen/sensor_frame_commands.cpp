@@ -25,8 +25,7 @@ void print_read_messages(const ReadMessages& messages) {
   for (const auto& w : messages.warnings) std::cerr << "warning: " << w << "\n";
 }
 
-std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
-                                      const std::string& format, ReadMessages* messages) {
+void check_distinct_files(const std::vector<std::string>& files) {
   for (std::size_t i = 0; i < files.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       std::error_code ec;
@@ -36,6 +35,11 @@ std::vector<Measurements> read_series(const ChainModel& model, const std::vector
       }
     }
   }
+}
+
+std::vector<Measurements> read_series(const ChainModel& model, const std::vector<std::string>& files,
+                                      const std::string& format, ReadMessages* messages) {
+  check_distinct_files(files);
   std::vector<Measurements> series;
   const std::optional<TrackerFormat> f = format.empty() ? std::nullopt : std::optional(read_tracker_format(format, model));
   for (const std::string& file : files) {
@@ -45,8 +49,6 @@ std::vector<Measurements> read_series(const ChainModel& model, const std::vector
   if (const std::string problem = repeated_series_problem(series, files); !problem.empty()) throw UsageError("--measurements: " + problem);
   return series;
 }
-
-namespace {
 
 std::string frames_text(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c) {
   std::string text = fmt::format(
@@ -64,6 +66,8 @@ std::string frames_text(const ChainModel& model, const std::vector<std::string>&
   }
   return text;
 }
+
+namespace {
 
 // The answer (report/calibration_result.hpp: the one schema), as JSON or text.
 void print(const ChainModel& model, const std::vector<Measurements>& series, const SensorFrameOutputs& o, const SeriesCalibration& c,
