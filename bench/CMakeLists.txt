@@ -19,3 +19,18 @@ add_executable(kinegen_minimal_main minimal_main.cpp)
 add_executable(kinegen_bench_loop bench_loop.cpp)
 target_link_libraries(kinegen_bench_loop PRIVATE benchmark::benchmark kinegen_calibration)
 target_compile_definitions(kinegen_bench_loop PRIVATE KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The ABB IRB 2400 against opw_kinematics (bench_opw.cpp; tools/bench-opw.sh): only when
+# KINEGEN_OPW_INCLUDE names opw_kinematics' include directory (header-only, not a Debian
+# package, and no part of kinegen: it is fetched outside the tree).
+set(KINEGEN_OPW_INCLUDE "" CACHE PATH "opw_kinematics' include directory, for kinegen_bench_opw (tools/bench-opw.sh)")
+if(KINEGEN_OPW_INCLUDE)
+  if(NOT EXISTS "${KINEGEN_OPW_INCLUDE}/opw_kinematics/opw_kinematics.h")
+    message(FATAL_ERROR "KINEGEN_OPW_INCLUDE: expected opw_kinematics/opw_kinematics.h in ${KINEGEN_OPW_INCLUDE}")
+  endif()
+  kinegen_add_robot(kinegen_bench_irb2400 ${PROJECT_SOURCE_DIR}/tests/io/files/abb_irb2400.urdf NAME abb_irb2400
+                    OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_opw SOURCE_NAME tests/io/files/abb_irb2400.urdf)
+  add_executable(kinegen_bench_opw bench_opw.cpp)
+  target_include_directories(kinegen_bench_opw SYSTEM PRIVATE ${KINEGEN_OPW_INCLUDE})
+  target_link_libraries(kinegen_bench_opw PRIVATE benchmark::benchmark kinegen_bench_irb2400 kinegen_robots kinegen_registry)
+endif()

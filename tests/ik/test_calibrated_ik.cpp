@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <kinegen/compiled_robots_extra.hpp>
+#include <cstdlib>
+#include <map>
 #include <random>
 
 #include "kinegen/calibration/sensor_frames.hpp"
@@ -47,7 +49,15 @@ struct Agreement {
   int targets = 0, fewer = 0, more = 0, exact = 0;
   double worst_position = 0, worst_rotation = 0;  // reaches, rad (the numeric reference's FK)
   std::size_t solutions = 0;
+  std::map<std::string, int> reasons;  // why the exact method took a target, and how often
 };
+
+// The targets per arm: `full`, or KINEGEN_CALIBRATED_IK_TARGETS where it is set
+// (docs/benchmarks.md measures agreement on 10 000).
+int targets_per_arm(int full) {
+  const char* set = std::getenv("KINEGEN_CALIBRATED_IK_TARGETS");
+  return set ? std::max(1, std::atoi(set)) : kinegen::testing::sample_count(full);
+}
 
 // The fast path (ClosedFormIk of the calibrated model) against the exact
 // method on targets of random configurations.
@@ -65,6 +75,7 @@ Agreement compare_with_exact(const ChainModel& calibrated, int targets, std::uin
     const IkResult e = exact->solve(*robot, target, {});
     ++a.targets;
     a.exact += !f.note.empty();
+    if (!f.note.empty()) ++a.reasons[f.note.substr(0, f.note.find(':'))];
     a.fewer += f.solutions.size() < e.solutions.size();
     a.more += f.solutions.size() > e.solutions.size();
     a.solutions += f.solutions.size();
@@ -88,6 +99,7 @@ void expect_agreement(const Agreement& a, const char* arm) {
               "it, worst residual %.2e reach / %.2e rad\n",
               arm, a.targets, static_cast<double>(a.solutions) / a.targets, a.exact, a.fewer, a.more, a.worst_position,
               a.worst_rotation);
+  for (const auto& [reason, count] : a.reasons) std::printf("  %5d: %s\n", count, reason.c_str());
 }
 
 TEST(CalibratedIk, NominalStructureOfACalibratedArm) {
@@ -116,7 +128,7 @@ TEST(CalibratedIk, NominalStructureOfACalibratedArm) {
 TEST(CalibratedIk, SimulatedTa40AgreesWithTheExactMethod) {
   for (std::uint64_t seed : {1, 2}) {
     const ChainModel calibrated = simulated_calibration("robots/ta40.yaml", 0.3, 3e-4, seed);
-    expect_agreement(compare_with_exact(calibrated, kinegen::testing::sample_count(1500), 10 + seed), "ta40");
+    expect_agreement(compare_with_exact(calibrated, targets_per_arm(1500), 10 + seed), "ta40");
   }
 }
 
@@ -124,7 +136,7 @@ TEST(CalibratedIk, SimulatedUr5AgreesWithTheExactMethod) {
   for (std::uint64_t seed : {1, 2}) {
     // The UR5's file is in metres: 0.3 mm and 0.3 mrad.
     const ChainModel calibrated = simulated_calibration("robots/ur5.yaml", 3e-4, 3e-4, seed);
-    expect_agreement(compare_with_exact(calibrated, kinegen::testing::sample_count(1500), 20 + seed), "ur5");
+    expect_agreement(compare_with_exact(calibrated, targets_per_arm(1500), 20 + seed), "ur5");
   }
 }
 
@@ -139,7 +151,7 @@ TEST(CalibratedIk, RealUr10AgreesWithTheExactMethod) {
   const NominalStructure s = nominal_structure(calibrated);
   ASSERT_TRUE(s.calibrated);
   EXPECT_EQ(s.structure, "three parallel axes");
-  expect_agreement(compare_with_exact(calibrated, kinegen::testing::sample_count(1500), 31), "real ur10");
+  expect_agreement(compare_with_exact(calibrated, targets_per_arm(1500), 31), "real ur10");
 }
 
 // The calibrated TA-40 of the test robots (errors of a simulated campaign
@@ -155,13 +167,15 @@ TEST(CalibratedIk, GeneratedTa40CalibratedAgreesWithTheExactMethod) {
   const auto robot = numeric_robot(model);
   std::mt19937_64 rng(41);
   int fewer = 0, more = 0, by_exact = 0;
-  const int targets = kinegen::testing::sample_count(1500);
+  std::map<std::string, int> reasons;
+  const int targets = targets_per_arm(1500);
   for (int k = 0; k < targets; ++k) {
     const Eigen::VectorXd q = random_configuration(model, rng);
     const Eigen::Isometry3d target = numeric::fk(model, q);
     const auto found = G::ik(to_pose(target));
     ASSERT_EQ(found.failure, nullptr);
     by_exact += found.exact_reason != nullptr;
+    if (found.exact_reason) ++reasons[found.exact_reason];
     const int reference = static_cast<int>(exact->solve(*robot, target, {}).solutions.size());
     fewer += found.count < reference;
     more += found.count > reference;
@@ -178,6 +192,7 @@ TEST(CalibratedIk, GeneratedTa40CalibratedAgreesWithTheExactMethod) {
   EXPECT_LE(by_exact, targets / 2);
   std::printf("generated ta40_calibrated: %d targets, %d by the exact method, %d with more solutions than it\n", targets,
               by_exact, more);
+  for (const auto& [reason, count] : reasons) std::printf("  %5d: %s\n", count, reason.c_str());
 }
 
 // solve_ik and kinegen's callers see the same path: the run-time result names

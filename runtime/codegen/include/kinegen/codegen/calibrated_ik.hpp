@@ -26,8 +26,13 @@ namespace kinegen::ik_detail {
 // Every solution of a calibrated arm reaches its target within kCalibratedAccept
 // (relative to the reach, and in radians), whatever tolerance ik() was given:
 // the polish aims at a tenth of it. The exact method's candidates get more steps.
+// 10 steps, not 6: near a fold from the inside (two nominal solutions close
+// together) Newton converges slowly, and a candidate 1e-10 of the reach away
+// after 6 steps sent the target to the exact method (a fifth to a half of those
+// sent because a candidate did not converge, on 10 000 targets per arm,
+// docs/benchmarks.md); a candidate that does converge is a solution.
 inline constexpr double kCalibratedTolerance = 1e-13, kCalibratedAccept = 1e-12;
-inline constexpr int kCalibratedSteps = 6, kExactSteps = 12;
+inline constexpr int kCalibratedSteps = 10, kExactSteps = 12;
 
 // The nominal decisions that the calibration can change, for an arm whose
 // calibrated pose is within `distance` of the nominal one everywhere (reaches
