@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <opw_kinematics/opw_kinematics.h>
 #include <opw_kinematics/opw_parameters_examples.h>
 #include <opw_kinematics/opw_utilities.h>
@@ -123,15 +124,23 @@ void opw_ik(benchmark::State& state, bool checked) {
   state.counters["solutions_per_call"] = static_cast<double>(solutions) / state.iterations();
 }
 
-// CPU time per call of a finished benchmark run, by name.
+// CPU time per call of a finished benchmark run, by name: the median of its
+// repetitions where there are several (--benchmark_repetitions, as
+// tools/bench-opw.sh runs it on a shared machine).
 struct Collect : benchmark::ConsoleReporter {
   std::map<std::string, double> cpu_ns;
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      if (r.run_type == Run::RT_Iteration) cpu_ns[r.benchmark_name()] = r.GetAdjustedCPUTime();
+      if (r.run_type == Run::RT_Iteration && !medians.count(r.run_name.function_name)) {
+        cpu_ns[r.run_name.function_name] = r.GetAdjustedCPUTime();
+      } else if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
+        cpu_ns[r.run_name.function_name] = r.GetAdjustedCPUTime();
+        medians.insert(r.run_name.function_name);
+      }
     }
     ConsoleReporter::ReportRuns(runs);
   }
+  std::set<std::string> medians;
 };
 
 }  // namespace

@@ -12,7 +12,8 @@
 # tests/io/files/abb_irb2400.urdf and opw_kinematics::inverse of makeIrb2400_10 in one
 # translation unit, so the same flags on both sides) and runs it. Before timing it checks
 # that opw's forward() equals kinegen's FK on every target and that every opw solution is
-# among kinegen's (exit 1 otherwise). The last line gives the ratios of CPU times, same run.
+# among kinegen's (exit 1 otherwise). The last line gives the ratios of the median CPU times of
+# five interleaved repetitions, same run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ $# -lt 1 ] || [ ! -f "$1/opw_kinematics/opw_kinematics.h" ]; then
@@ -27,4 +28,6 @@ log=$(mktemp /tmp/kinegen-opw-configure.XXXXXX)
 trap 'rm -f "$log"' EXIT
 cmake -S . -B "$build" -DKINEGEN_OPW_INCLUDE="$include" > "$log" 2>&1 || { cat "$log"; exit 1; }
 cmake --build "$build" --target kinegen_bench_opw
-"$build/bench/kinegen_bench_opw" --benchmark_min_time=0.5 "$@"
+# Five repetitions, interleaved, their medians compared: the machine may be shared.
+"$build/bench/kinegen_bench_opw" --benchmark_min_time=0.5 --benchmark_repetitions=5 \
+  --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true "$@"
