@@ -77,7 +77,7 @@ foreach(r IN LISTS robot_files)
         continue()
       endif()
       # The demo's scene is built for the TA-40: its default robot is data too.
-      if(rel STREQUAL "apps/kinegen/demo/include/kinegen/demo/demo.hpp" AND hit MATCHES "std::string robot = ")
+      if(rel STREQUAL "runtime/demo/include/kinegen/demo/demo.hpp" AND hit MATCHES "std::string robot = ")
         continue()
       endif()
       list(APPEND failures "${rel}: names robot '${robot}' in code: behaviour must come from the robot file")

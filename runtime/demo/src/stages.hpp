@@ -1,4 +1,4 @@
-// The demo's stages (internal to apps/kinegen/demo): the hidden world, then one
+// The demo's stages (internal to runtime/demo): the hidden world, then one
 // function per stage, each returning what later stages and the report use.
 // run_demo (demo.cpp) calls them in order; report.cpp writes the pictures and
 // the HTML page from their results.
