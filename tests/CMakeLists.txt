@@ -36,13 +36,13 @@ endfunction()
 
 kinegen_test_executable(kinegen_tests unit
   kinematics/test_kinematics.cpp kinematics/test_published_values.cpp kinematics/test_numeric_reference.cpp
-  kinematics/test_joint_terms_robot.cpp registry/test_batch_kernels.cpp
+  kinematics/test_joint_terms_robot.cpp kinematics/test_check_report.cpp registry/test_batch_kernels.cpp
   core/test_output_files.cpp io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp io/test_opw.cpp io/test_ur_kinematics.cpp io/test_urdf_tree.cpp
   io/test_hostile_names.cpp
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp generator/test_generated_js.cpp generator/test_generated_joint_terms.cpp
   identification/test_error_model.cpp identification/test_identifiability.cpp
-  calibration/test_calibration.cpp calibration/test_options.cpp calibration/test_sensor_frames.cpp calibration/test_real_ur10_terms.cpp
-  calibration/test_pose_weights.cpp calibration/test_fixed_points.cpp calibration/test_real_mukca.cpp calibration/test_camera_arm.cpp calibration/test_calibrated_read_back.cpp ik/test_ik.cpp ik/test_ik_solver.cpp ik/test_closed_form_ik.cpp ik/test_calibrated_ik.cpp ik/test_turns.cpp vision/test_vision.cpp
+  calibration/test_calibration.cpp calibration/test_options.cpp calibration/test_sensor_frames.cpp calibration/test_sensor_frame_file.cpp calibration/test_real_ur10_terms.cpp
+  calibration/test_pose_weights.cpp calibration/test_fixed_points.cpp calibration/test_real_mukca.cpp calibration/test_camera_arm.cpp calibration/test_calibrated_read_back.cpp ik/test_ik.cpp ik/test_ik_options.cpp ik/test_ik_solver.cpp ik/test_closed_form_ik.cpp ik/test_calibrated_ik.cpp ik/test_turns.cpp vision/test_vision.cpp
   vision/test_arm_features.cpp calibration/test_loop.cpp calibration/test_loop_cameras.cpp calibration/test_loop_views.cpp)
 kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp apps/test_cli_report.cpp
   apps/test_cli_hand_eye.cpp apps/test_cli_c_target.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <opencv2/imgproc.hpp>
 
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/calibration/calibrated_output.hpp"
@@ -30,14 +29,6 @@ struct ArmCameraOptions {
   bool features = false, json = false;
   pipelines::CameraNoise noise() const { return {pixel_noise, touch_play}; }
 };
-
-// --touches FILE: q1..qn,corner (the tool point on that board corner, row-major from 0).
-std::vector<TargetTouch> read_touches(const std::string& path, const ChainModel& model, const kv::Board& board) {
-  if (path.empty()) return {};
-  std::vector<TargetTouch> out;
-  for (const CornerTouch& t : read_corner_touches(path, model, board.inner_cols * board.inner_rows)) out.push_back({t.q, t.corner});
-  return out;
-}
 
 // Each pose's joints (--poses), and the left and right (when given) image files in sorted order, one per pose.
 std::vector<Eigen::VectorXd> image_files(const ArmCameraOptions& o, const ChainModel& model, std::vector<std::string>& left_files,
@@ -199,7 +190,7 @@ int run(const ArmCameraOptions& given) {
   const kv::Board board = parse_board(o.board, o.square);
   CameraInputs in = camera_inputs(o);
   const ChainModel& model = in.robot->model();
-  const std::vector<TargetTouch> touches = read_touches(o.touches, model, board);
+  const std::vector<TargetTouch> touches = pipelines::read_board_touches(o.touches, model, board);
   std::vector<std::string> left_files, right_files, missing;
   const std::vector<pipelines::ArmCameraPose> poses = board_poses(image_files(o, model, left_files, right_files), left_files,
                                                                   right_files, in.rig, board);
@@ -254,17 +245,7 @@ std::vector<pipelines::ArmImages> read_images(const ArmCameraOptions& o, const C
                                               std::vector<std::string>& left_files, std::vector<std::string>& right_files) {
   if (o.right_images.empty()) throw UsageError("--features: needs --right-images (the stereo pair gives the scale)");
   const std::vector<Eigen::VectorXd> qs = image_files(o, model, left_files, right_files);
-  std::vector<pipelines::ArmImages> poses;
-  auto grey = [](const cv::Mat& image) {  // SIFT needs no colour: a third of the memory for a long campaign
-    cv::Mat g;
-    if (image.channels() == 1) return image;
-    cv::cvtColor(image, g, image.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
-    return g;
-  };
-  for (std::size_t k = 0; k < qs.size(); ++k) {
-    poses.push_back({qs[k], grey(read_image(left_files[k], &rig.left)), grey(read_image(right_files[k], &rig.right))});
-  }
-  return poses;
+  return pipelines::read_arm_images(qs, left_files, right_files, rig);
 }
 
 int run_features(const ArmCameraOptions& o) {

@@ -200,12 +200,10 @@ int run_calibrate(const CalibrateOptions& o) {
   if (!o.distances.empty()) throw UsageError("--distance: only with --points");
   if (!o.prior.empty()) throw UsageError("--prior: only with --points or --target-poses (fixed-point and loop calibrations)");
   if (o.frame == "sensor") {
-    if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None) {
-      throw UsageError("--frame sensor: only --method lm without a robust loss is supported");
-    }
     if (o.verbose) throw UsageError("--verbose: only with --frame world (the sensor frames' solve lists nothing more)");
     return calibrate_in_sensor_frames(
-        *robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms, o.pose_weights}, o.json);
+        *robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms, o.pose_weights, o.method, o.loss},
+        o.json);
   }
   if (!o.frames_out.empty()) throw UsageError("--frames-out: only with --frame sensor");
   ReadMessages read;
@@ -273,16 +271,12 @@ int run_validate(const ValidateOptions& o) {
   const bool sensor = o.frame == "sensor" || !o.frames.empty();
   Measurements m = read, m_nominal = read;
   if (sensor) {
-    m_nominal = to_world(read, register_series(*nominal, zero, read));
-    if (o.frames.empty()) {
-      m = to_world(read, register_series(*calibrated, zero, read));
-    } else {
-      const auto frames = read_sensor_frames(o.frames);
-      if (o.series < 0 || o.series >= static_cast<int>(frames.size())) {
-        throw UsageError(fmt::format("--series: {} has frames 0 to {}", o.frames, frames.size() - 1));
-      }
-      m = to_world(read, frames[o.series]);
+    const auto frames = o.frames.empty() ? std::vector<Eigen::Isometry3d>{} : read_sensor_frames(o.frames);
+    if (!o.frames.empty() && (o.series < 0 || o.series >= static_cast<int>(frames.size()))) {
+      throw UsageError(fmt::format("--series: {} has frames 0 to {}", o.frames, frames.size() - 1));
     }
+    m_nominal = in_world_frame(*nominal, read);
+    m = in_world_frame(*calibrated, read, frames.empty() ? nullptr : &frames[o.series]);
   }
   const ErrorStatistics a = position_errors(*nominal, zero, m_nominal);
   const ErrorStatistics b = position_errors(*calibrated, zero, m);  // load_robot applies its joint terms

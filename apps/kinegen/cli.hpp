@@ -92,11 +92,6 @@ void check_output_kind(const ChainModel& model, const std::string& out, const ch
 // `model`, when given, receives the calibrated arm's chain model.
 Eigen::VectorXd apply_calibration(std::unique_ptr<Robot>& robot, const std::string& calibration, ChainModel* model = nullptr);
 
-// `kinegen check FILE` for a robot file that is not compiled in: generates its
-// code, compiles it with the system compiler into a temporary checker against
-// this kinegen's package, and returns that checker's report (check_file.cpp).
-CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint64_t seed);
-
 // Marks a file option as an output (returned for chaining): before a command
 // runs, check_output_paths refuses an output that resolves to one of the
 // command's input files or to another output (UsageError).

@@ -9,9 +9,12 @@
 #include "arguments.hpp"
 #include "batch.hpp"
 #include "ik_output.hpp"
-#include "c_target_check.hpp"
 #include "cli.hpp"
+#include "helper_commands.hpp"
 #include "model_command.hpp"
+#include "kinegen/check/c_target.hpp"
+#include "kinegen/check/check_output.hpp"
+#include "kinegen/check/robot_file_check.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/identification/camera_identifiability.hpp"
@@ -23,6 +26,7 @@
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/kinematics/check.hpp"
+#include "kinegen/registry/compiled_robot.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace kinegen::cli {
@@ -96,55 +100,20 @@ int run_jacobian(const JointsOptions& o) {
   return 0;
 }
 
-void print_check(const CheckReport& report, const ChainModel& model, bool as_json) {
-  if (as_json) {
-    json functions = json::object();
-    for (const auto& f : report.functions) {
-      functions[f.function] = {{"max_abs_length", f.max_abs_length},
-                               {"max_rel_length", f.max_rel_length},
-                               {"max_abs_unitless", f.max_abs_unitless},
-                               {"pass", f.pass}};
-      if (f.function == "ik") {
-        functions[f.function]["count_mismatches"] = f.mismatches;
-        functions[f.function]["missed"] = f.missed;
-        functions[f.function]["note"] = f.note;
-        if (f.exact_mismatches >= 0) {  // a calibrated arm: its fast path against its exact method
-          functions[f.function]["exact_count_mismatches"] = f.exact_mismatches;
-          functions[f.function]["solved_by_exact_method"] = f.exact_solved;
-        }
-      }
-    }
-    json out = {{"robot", report.robot},     {"units", units_json(model)},
-                {"samples", report.samples}, {"seed", report.seed},
-                {"reach", report.reach},     {"tolerance", report.tolerance},
-                {"functions", functions},    {"pass", report.pass}};
-    std::cout << out.dump(2) << "\n";
-    return;
+// This kinegen's CMake package: installed beside the executable, or the build tree's.
+std::string package_dir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string dir = find_package_dir(exe.parent_path().parent_path());
+  if (dir.empty()) {
+    throw UsageError("kinegen check FILE: kinegen's CMake package (kinegenConfig.cmake) is not installed beside " + exe.string() +
+                     " (Debian: libkinegen-dev)");
   }
-  std::cout << fmt::format("{}: generated vs numeric reference, {} random configurations (seed {}), reach {:.6g} {}\n",
-                           report.robot, report.samples, report.seed, report.reach, to_string(model.length_unit));
-  for (const auto& f : report.functions) {
-    if (f.function == "ik") {
-      const std::string exact = f.exact_mismatches < 0 ? ""
-                                : fmt::format(", {} with the exact method (the calibrated arm's general 6R; it solved {} "
-                                              "targets itself)",
-                                              f.exact_mismatches, f.exact_solved);
-      std::cout << (f.note.empty() ? fmt::format("  {:<17} max |fk(ik(T)) - T| {:.3e} (relative {:.3e}) / {:.3e} rad; {} "
-                                                 "count mismatches with the run-time solver{}, {} configurations missed  {}\n",
-                                                 f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless,
-                                                 f.mismatches, exact, f.missed, f.pass ? "ok" : "FAIL")
-                                   : fmt::format("  {:<17} not checked: {}\n", f.function, f.note));
-      continue;
-    }
-    std::cout << fmt::format("  {:<17} max |d length| {:.3e} (relative {:.3e})  max |d rotation| {:.3e}  {}\n",
-                             f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.pass ? "ok" : "FAIL");
-  }
-  std::cout << (report.pass ? "pass" : "FAIL")
-            << fmt::format(" (tolerance {:.0e}; 1e-06 for central differences)\n", report.tolerance);
+  return dir;
 }
 
 // A compiled-in robot is checked here; any other robot file is generated and
-// compiled into a temporary checker with the system compiler (check_file.cpp).
+// compiled into a temporary checker with the system compiler (check/robot_file_check.hpp).
 int run_check(const CheckOptions& o) {
   if (o.target != "cpp" && o.target != "c") {
     throw UsageError("--target " + o.target + ": kinegen check checks the targets cpp and c (cpp-standalone is the C target's "
@@ -152,42 +121,35 @@ int run_check(const CheckOptions& o) {
   }
   if (o.scalar != "double" && o.scalar != "float") throw UsageError("--scalar " + o.scalar + ": expected double or float");
   if (o.target == "c") {
-    const CTargetReport report = check_c_target(o.robot, o.scalar == "float", o.samples ? o.samples : 10000, o.seed);
-    print_c_check(report, to_string(load_robot(o.robot)->model().length_unit), o.json);
+    const auto robot = load_robot(o.robot);
+    const CTargetReport report = check_c_target(*robot, {helper_executable("kinegen-generate"), o.robot.base, o.robot.tip},
+                                                o.scalar == "float", o.samples ? o.samples : 10000, o.seed);
+    const char* unit = to_string(robot->model().length_unit);
+    std::cout << (o.json ? c_target_json(report, unit) : c_target_text(report, unit));
     return report.pass ? 0 : 1;
   }
   if (o.scalar != "double") throw UsageError("--scalar float: the C++ code is templated on its scalar; it takes --target c");
   const int samples = o.samples ? o.samples : 1000;
   const auto robot = load_robot(o.robot);
   CheckReport report = std::string(robot->backend()) == "generated" ? check_against_reference(*robot, samples, o.seed)
-                                                                     : check_robot_file(o.robot, samples, o.seed);
+                                                                     : check_robot_file(o.robot.file, o.robot.base, o.robot.tip, samples, o.seed,
+                                                                                        package_dir());
   if (std::string(robot->backend()) == "generated") {  // the checker program adds it for other files
     report.functions.push_back(check_ik(*robot, samples, o.seed));
     report.pass = report.pass && report.functions.back().pass;
   }
-  print_check(report, robot->model(), o.json);
+  const char* unit = to_string(robot->model().length_unit);
+  std::cout << (o.json ? check_report_output_json(report, unit) : check_report_text(report, unit));
   return report.pass ? 0 : 1;
 }
 
 // --scan: every solution at `samples` values of a 7-joint arm's free joint.
 IkResult free_joint_scan(const Robot& robot, const Eigen::Isometry3d& target, int samples, const IkOptions& options) {
-  std::string why;
-  const auto ik = FreeJointIk::derive(robot.model(), options.free_joint, &why);
-  if (!ik) throw UsageError("--scan: " + why);
-  IkResult r;
-  r.method = IkSolveMethod::Analytic;
-  r.code = IkCode::Runtime;
-  r.structure = fmt::format("{}, joint {} held at {} values", ik->method().name, ik->free_joint() + 1, samples);
-  r.solutions = ik->scan(robot, target, samples, options).solutions;
-  r.reachable = !r.solutions.empty();
-  if (!r.reachable) {
-    IkOptions position = options;
-    position.position_only = true;
-    position.free_value.reset();
-    const IkResult numeric = numeric_ik(robot, target, position);
-    r.distance_outside = numeric.reachable ? 0 : numeric.distance_outside;
+  try {
+    return scan_free_joint(robot, target, samples, options);
+  } catch (const std::invalid_argument& e) {
+    throw option_error(e, {{"scan_free_joint", "--scan"}});
   }
-  return r;
 }
 
 IkOptions ik_options(const IkCommandOptions& o, const ChainModel& model) {
@@ -197,7 +159,6 @@ IkOptions ik_options(const IkCommandOptions& o, const ChainModel& model) {
   if (!o.weights.empty()) {
     const std::vector<double> w = parse_numbers(o.weights, model.dof(), "--weights");
     options.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), model.dof());
-    if ((options.weights.array() < 0).any()) throw UsageError("--weights: every weight must be 0 or more");
   }
   options.free_value = o.free_value;
   options.free_joint = o.free_joint - 1;
@@ -244,6 +205,15 @@ Eigen::Isometry3d ik_target(const IkCommandOptions& o, const ChainModel& model) 
   return xyz_rpy(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(a[0], a[1], a[2]));
 }
 
+// IkOptions::validate in the CLI's words.
+void check_ik_options(const IkOptions& options, const ChainModel& model) {
+  if (std::string why; !options.validate(model, &why)) {
+    throw option_error(std::invalid_argument(why), {{"weights", "--weights"}, {"current", "--current"}, {"free_value", "--free"},
+                                                     {"free_joint", "--free-joint"}});
+  }
+}
+
+// The rules of the CLI's own options (--scan, --all-turns; --free-joint counted from 1), before IkOptions::validate.
 void check_ik_request(const IkCommandOptions& o, const ChainModel& model) {
   if ((o.free_value || o.scan) && model.dof() != 7) {
     throw UsageError(fmt::format("--free and --scan are for 7-joint arms; {} has {} joints", model.name, model.dof()));
@@ -274,10 +244,12 @@ int run_ik(const IkCommandOptions& o) {
   if (!o.poses.empty()) {
     std::optional<Eigen::VectorXd> errors;
     if (eps.any() && !model.joint_terms.empty()) errors = eps;
+    check_ik_options(options, model);
     return run_ik_batch(*robot, o.poses, options, errors, o.out);
   }
   const Eigen::Isometry3d target = ik_target(o, model);
   check_ik_request(o, model);
+  check_ik_options(options, model);
   IkResult result = o.scan ? free_joint_scan(*robot, target, o.scan, options) : solve_ik(*robot, target, options);
   const std::string refined_for = eps.any() ? o.calibration : "";
   const bool terms = eps.any() && !model.joint_terms.empty();  // the old refinement: an arm with joint terms

@@ -8,6 +8,7 @@
 #include "kinegen/core/tree_model.hpp"
 #include "kinegen/identification/camera_identifiability.hpp"
 #include "kinegen/identification/identifiability.hpp"
+#include "kinegen/identification/lost_parameters.hpp"
 #include "kinegen/identification/point_identifiability.hpp"
 #include "kinegen/io/urdf_file.hpp"
 
@@ -19,17 +20,6 @@ json combination_json(const IdentifiabilityReport& report, const std::vector<std
   json out = json::array();
   for (const auto& [j, c] : terms) out.push_back({{"parameter", report.parameters[j].name}, {"coefficient", c}});
   return out;
-}
-
-// What fixed-point contacts lose without a known distance: the parameters
-// kept with one between two points and eliminated without.
-std::vector<std::string> lost_without_distance(const ChainModel& model, const IdentifiabilityReport& with) {
-  const IdentifiabilityReport without = analyze_point_identifiability(model, sample_point_layout(model, 2, 20, {}));
-  std::vector<std::string> lost;
-  for (int k : with.kept) {
-    if (!without.parameters[k].kept) lost.push_back(without.parameters[k].name + ": " + without.parameters[k].explanation);
-  }
-  return lost;
 }
 
 // model's text: each parameter kept or why not, how many are identifiable, and what is lost without a distance or touches.
@@ -94,13 +84,9 @@ int run_model(const ModelOptions& o) {
                                        : cameras  ? analyze_camera_identifiability(model, true)
                                        : features ? analyze_camera_identifiability(model, false)
                                                   : analyze_identifiability(model, m);
-  std::vector<std::string> lost = points ? lost_without_distance(model, report) : std::vector<std::string>{};
-  if (cameras) {
-    const IdentifiabilityReport alone = analyze_camera_identifiability(model, false);
-    for (int k : report.kept) {
-      if (!alone.parameters[k].kept) lost.push_back(alone.parameters[k].name + ": " + alone.parameters[k].explanation);
-    }
-  }
+  const std::vector<std::string> lost = points    ? lost_without_distance(model, report)
+                                        : cameras ? lost_without_touches(model, report)
+                                                  : std::vector<std::string>{};
   const std::string kind = points     ? "fixed-point (unknown positions, one known distance)"
                            : cameras  ? "camera (board and mount unknown, tool touches on the board)"
                            : features ? "camera (natural features of unknown position seen by a stereo pair, mount unknown)"

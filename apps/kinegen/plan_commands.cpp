@@ -18,6 +18,7 @@
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
+#include "kinegen/report/plan_json.hpp"
 
 namespace kinegen::cli {
 
@@ -79,33 +80,6 @@ std::unique_ptr<LoopSetup> setup_loop(const RobotArgument& robot, const ViewOpti
   return s;
 }
 
-json counts_json(const ViewCounts& c) {
-  return {{"drawn", c.drawn}, {"seen", c.seen},
-          {"refused", {{"out_of_reach", c.unreached}, {"out_of_view", c.out_of_view}, {"out_of_range", c.out_of_range},
-                       {"not_facing", c.not_facing}, {"collision", c.collision}}}};
-}
-
-json limits_json(const LoopView& view) {
-  const ViewLimits& v = view.limits();
-  json fov = v.cone ? json{{"cone_deg", v.horizontal / kDeg}} : json{{"horizontal_deg", v.horizontal / kDeg}, {"vertical_deg", v.vertical / kDeg}};
-  return {{"fov", fov}, {"range", {v.near, v.far}}, {"facing_deg", v.facing / kDeg},
-          {"target_normal", {v.normal.x(), v.normal.y(), v.normal.z()}}, {"clearance", v.clearance},
-          {"collision_pairs", {{"tested", view.collision().tested_pairs()}, {"touching_by_construction", view.collision().untested_pairs()}}}};
-}
-
-// The joints off the loop's way and their values at rest.
-json rest_json(const LoopView& view) {
-  json rest = json::object();
-  const TreeModel& tree = view.tree();
-  for (std::size_t t = 0; t < tree.joints.size(); ++t) {
-    const auto& way = view.loop().joints;
-    if (tree.joints[t].moves() && std::find(way.begin(), way.end(), static_cast<int>(t)) == way.end()) {
-      rest[tree.joints[t].name] = view.rest()[static_cast<int>(t)];
-    }
-  }
-  return rest;
-}
-
 }  // namespace
 
 bool ViewOptions::given() const {
@@ -144,8 +118,8 @@ int plan_through_loop(const RobotArgument& robot, const ViewOptions& o, int coun
   if (as_json) {
     std::cout << json{{"robot", s->tree.robot_name}, {"units", {{"length", "m"}, {"angle", "rad"}}},
                       {"loop", {{"a", s->loop.chain.urdf_base}, {"b", s->loop.chain.urdf_tip}, {"way", way}}},
-                      {"poses", count}, {"criterion", to_string(criterion)}, {"out", out}, {"view", limits_json(*s->view)},
-                      {"rest", rest_json(*s->view)}, {"candidates", counts_json(plan.counts)},
+                      {"poses", count}, {"criterion", to_string(criterion)}, {"out", out}, {"view", report::view_limits_json(*s->view)},
+                      {"rest", report::rest_posture_json(*s->view)}, {"candidates", report::view_counts_json(plan.counts)},
                       {"planned", observability_json(plan.planned)}, {"random", observability_json(plan.random)}}
                      .dump(2)
               << "\n";
@@ -155,7 +129,7 @@ int plan_through_loop(const RobotArgument& robot, const ViewOptions& o, int coun
                            to_string(criterion), out);
   std::cout << "  candidates: " << plan.counts.summary() << "\n";
   std::string rest;
-  const json off_way = rest_json(*s->view);
+  const json off_way = report::rest_posture_json(*s->view);
   for (const auto& [name, value] : off_way.items()) rest += fmt::format("{}{}={:g}", rest.empty() ? "" : ", ", name, value.get<double>());
   if (!rest.empty()) std::cout << "  joints off the way (collision test; written after the loop's): " << rest << "\n";
   std::cout << "  observability against " << count << " random seen postures:\n" << observability_table(plan.planned, plan.random);
@@ -184,21 +158,9 @@ LoopPostures loop_simulation_postures(const RobotArgument& robot, const ViewOpti
   }
   ViewCounts counts;
   out.q = draw_seen(*s->view, count, rng, kMaxDrawsPerCandidate * static_cast<std::size_t>(count), &counts);
-  out.view = counts_json(counts);
+  out.view = report::view_counts_json(counts);
   out.text = "view limits: " + counts.summary();
   return out;
-}
-
-json observability_json(const ObservabilityIndices& o) {
-  return json{{"O1", o.o1}, {"O2", o.o2}, {"O3", o.o3}, {"O4", o.o4}, {"O5", o.o5}};
-}
-
-std::string observability_table(const ObservabilityIndices& planned, const ObservabilityIndices& random) {
-  std::string text = fmt::format("  {:<8} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "", "O1", "O2", "O3", "O4", "O5");
-  for (const auto& [name, o] : {std::pair{"planned", planned}, std::pair{"random", random}}) {
-    text += fmt::format("  {:<8} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g} {:>11.4g}\n", name, o.o1, o.o2, o.o3, o.o4, o.o5);
-  }
-  return text;
 }
 
 namespace {

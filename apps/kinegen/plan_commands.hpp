@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "kinegen/report/plan_json.hpp"
 #include "kinegen/identification/identifiability.hpp"
 
 namespace kinegen::cli {
@@ -51,7 +52,7 @@ LoopPostures loop_simulation_postures(const RobotArgument& robot, const ViewOpti
                                       int count, std::mt19937_64& rng);
 
 // The observability indices (plan-poses): as JSON, and the planned / random table.
-json observability_json(const ObservabilityIndices& o);
-std::string observability_table(const ObservabilityIndices& planned, const ObservabilityIndices& random);
+using report::observability_json;
+using report::observability_table;
 
 }  // namespace kinegen::cli

@@ -7,15 +7,12 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "kinegen/calibration/calibrated_output.hpp"
-#include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/sensor_frame_file.hpp"
 #include "kinegen/core/atomic_file.hpp"
-#include "kinegen/core/input_file.hpp"
-#include "kinegen/core/yaml_reader.hpp"
 
 namespace kinegen::cli {
 
@@ -46,23 +43,6 @@ std::vector<Measurements> read_series(const ChainModel& model, const std::vector
 }
 
 namespace {
-
-std::string frames_text(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c) {
-  std::string text = fmt::format(
-      "# kinegen sensor frames: world_from_sensor of each measurement series (x_world = R x_sensor + t),\n"
-      "# identified with the arm's errors; rpy as in URDF, stddev = (rotation x, y, z in rad, translation x, y, z).\n"
-      "units: {{length: {}, angle: rad}}\nframes:\n",
-      to_string(model.length_unit));
-  for (std::size_t s = 0; s < c.frames.size(); ++s) {
-    const SensorFrame& f = c.frames[s];
-    const Eigen::Vector3d t = f.world_from_sensor.translation(), r = rpy_of(f.world_from_sensor.linear());
-    text += fmt::format("  - {{series: \"{}\", xyz: [{:.17g}, {:.17g}, {:.17g}], rpy: [{:.17g}, {:.17g}, {:.17g}],\n"
-                        "     stddev: [{:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}], rms: {:.6g}, rows: {}}}\n",
-                        files[s], t.x(), t.y(), t.z(), r.x(), r.y(), r.z(), f.stddev[0], f.stddev[1], f.stddev[2],
-                        f.stddev[3], f.stddev[4], f.stddev[5], f.rms_after, f.rows);
-  }
-  return text;
-}
 
 void print(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c, const ReadMessages& read,
            bool as_json) {
@@ -175,6 +155,8 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   CalibrationOptions options;
   options.terms = o.terms;
   options.pose_weights = o.pose_weights;
+  options.method = o.method;
+  options.loss = o.loss;
   SeriesCalibration c;
   try {
     c = calibrate_with_sensor_frames(robot, series, options);
@@ -204,26 +186,10 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
     }
   }
   if (!o.out.empty()) write_file_atomically(o.out, text);
-  if (!o.frames_out.empty()) write_file_atomically(o.frames_out, frames_text(model, o.files, c));
+  if (!o.frames_out.empty()) write_sensor_frames(o.frames_out, model, o.files, c);
   print(model, o.files, c, read, as_json);
   if (!as_json && !o.report.empty()) std::cout << "report written to " << o.report << "/report.html\n";
   return 0;
-}
-
-std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path) {
-  const YamlReader<MeasurementFileError> r(path);
-  const YAML::Node root = r.load(read_input_file<MeasurementFileError>(path, 1u << 20, "sensor-frames file"));
-  r.expect_map(root, "", {"units", "frames"});
-  const YAML::Node frames = r.required(root, "", "frames");
-  if (!frames.IsSequence()) r.fail(frames, "frames", "expected a list of frames");
-  std::vector<Eigen::Isometry3d> out;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const std::string key = "frames[" + std::to_string(i) + "]";
-    r.expect_map(frames[i], key, {"series", "xyz", "rpy", "stddev", "rms", "rows"});
-    out.push_back(xyz_rpy(r.vector3(r.required(frames[i], key, "xyz"), key + ".xyz"),
-                          r.vector3(r.required(frames[i], key, "rpy"), key + ".rpy")));
-  }
-  return out;
 }
 
 }  // namespace kinegen::cli

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "kinegen/calibration/sensor_frame_file.hpp"
 #include "kinegen/calibration/solver.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/io/tracker_file.hpp"
@@ -44,14 +45,14 @@ struct SensorFrameOutputs {
   std::string format, out, frames_out, report, validation;
   JointTermSet terms = JointTermSet::None;
   PoseWeights pose_weights = PoseWeights::Reach;
+  // Refused by CalibrationOptions::validate unless lm without a loss (the frames are solved with the arm).
+  CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
+  RobustLoss loss = RobustLoss::None;
 };
 
 // Prints (text or JSON) and writes the calibration with one sensor frame per
 // file: the calibrated robot file to `out`, the frames to `frames_out`, the
 // report to `report` (held-out `validation` taken in the first series' frame).
 int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& outputs, bool as_json);
-
-// world_from_sensor of each series from a frames file written by calibrate.
-std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path);
 
 }  // namespace kinegen::cli

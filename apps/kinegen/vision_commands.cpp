@@ -98,27 +98,18 @@ int run_calibrate_cameras(const CamerasOptions& o) {
   {
     const kv::Board board = parse_board(o.board, o.square);
     const std::vector<std::string> left_files = sorted_glob(o.left), right_files = sorted_glob(o.right);
-    if (left_files.empty()) throw std::invalid_argument(fmt::format("--left: no file matches '{}'", o.left));
+    if (left_files.empty()) throw UsageError(fmt::format("--left: no file matches '{}'", o.left));
     if (left_files.size() != right_files.size()) {
-      throw std::invalid_argument(fmt::format("--left matches {} files but --right matches {}: images must come in pairs",
-                                              left_files.size(), right_files.size()));
+      throw UsageError(fmt::format("--left matches {} files but --right matches {}: images must come in pairs",
+                                   left_files.size(), right_files.size()));
     }
-    std::vector<std::optional<std::vector<Eigen::Vector2d>>> left, right;
-    cv::Size left_size, right_size;
+    const kv::StereoBoardViews found = kv::find_board_pairs(board, left_files, right_files);
     json views = json::array();
     for (std::size_t i = 0; i < left_files.size(); ++i) {
-      const cv::Mat a = read_image(left_files[i]), b = read_image(right_files[i]);
-      if (i > 0 && (a.size() != left_size || b.size() != right_size)) {
-        throw std::invalid_argument(fmt::format("{}: image size differs from the first pair's", a.size() != left_size ? left_files[i] : right_files[i]));
-      }
-      left_size = a.size();
-      right_size = b.size();
-      left.push_back(kv::find_board(a, board));
-      right.push_back(kv::find_board(b, board));
-      views.push_back({{"left", left_files[i]}, {"right", right_files[i]}, {"left_board", left.back().has_value()},
-                       {"right_board", right.back().has_value()}});
+      views.push_back({{"left", left_files[i]}, {"right", right_files[i]}, {"left_board", found.left[i].has_value()},
+                       {"right_board", found.right[i].has_value()}});
     }
-    const auto result = kv::calibrate_stereo(board, left, right, left_size, right_size);
+    const auto result = kv::calibrate_stereo(board, found.left, found.right, found.left_size, found.right_size);
     kv::StereoRig rig = result.rig;
     rig.length_unit = o.unit;
     kv::write_camera_file(o.out, rig);
@@ -156,12 +147,12 @@ int run_match(const MatchCommandOptions& o) {
       options.second_camera = rig.right;
       options.second_from_first = rig.right_from_left;
     } else if (options.model == kv::MatchModel::Epipolar) {
-      throw std::invalid_argument("--model epipolar needs --cameras (the calibrated rig)");
+      throw UsageError("--model epipolar needs --cameras (the calibrated rig)");
     }
     const cv::Mat a = read_image(o.first), b = read_image(o.second);
     const auto result = kv::match_images(a, b, options);
     if (!o.draw.empty() && !cv::imwrite(o.draw, kv::draw_matches(a, b, result.inliers))) {
-      throw std::invalid_argument(fmt::format("--draw: cannot write {}", o.draw));
+      throw UsageError(fmt::format("--draw: cannot write {}", o.draw));
     }
     if (o.json) {
       json inliers = json::array();
@@ -211,7 +202,7 @@ int run_locate(const LocateOptions& o) {
   {
     const ArmState arm = arm_state(o.robot, o.calibration, o.q);
     const auto rig = read_rig(o.cameras, arm.robot->model());
-    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
+    if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
     const pipelines::LocatedPoints located = locate_points(arm, rig, o.left, o.right);
     const std::string unit = to_string(arm.robot->model().length_unit);
     json points = json::array();
@@ -246,10 +237,10 @@ int run_reach(const ReachCommandOptions& o) {
     const Eigen::Vector2d pick(pick_values[0], pick_values[1]);
     const ArmState arm = arm_state(o.robot, o.calibration, o.q);
     const auto rig = read_rig(o.cameras, arm.robot->model());
-    if (!rig.has_tool_from_left) throw std::invalid_argument(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
+    if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (A_C): run hand-eye calibration first");
     if (pick.x() < 0 || pick.y() < 0 || pick.x() > rig.left.size.width - 1 || pick.y() > rig.left.size.height - 1) {
-      throw std::invalid_argument(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", pick.x(), pick.y(),
-                                              rig.left.size.width, rig.left.size.height));
+      throw UsageError(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", pick.x(), pick.y(),
+                                   rig.left.size.width, rig.left.size.height));
     }
     const pipelines::LocatedPoints located = locate_points(arm, rig, o.left, o.right);
     std::vector<Eigen::Vector3d> points;
@@ -302,26 +293,15 @@ int run_hand_eye(const HandEyeOptions& o) {
     const std::string file_unit = kv::read_camera_file(o.cameras).length_unit;
     kv::StereoRig rig = read_rig(o.cameras, robot->model());  // --square and the arm's poses are in the robot's unit
     const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, robot->model());
-    const std::vector<std::string> files = sorted_glob(o.images);
-    if (files.size() != qs.size()) {
-      throw std::invalid_argument(fmt::format("--images matches {} files but {} has {} configurations: one per image, in "
-                                              "sorted file order",
-                                              files.size(), o.poses, qs.size()));
-    }
-    std::vector<Eigen::Isometry3d> tools;
-    std::vector<std::vector<Eigen::Vector2d>> corners;
+    std::vector<std::string> files, no_right;
+    match_images(o.images, "", o.poses, qs.size(), files, no_right);
+    const pipelines::HandEyeViews seen = pipelines::hand_eye_views(*robot, eps, qs, files, rig.left, board);
     json views = json::array();
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      const auto found = kv::find_board(read_image(files[i], &rig.left), board);
-      views.push_back({{"image", files[i]}, {"board", found.has_value()}});
-      if (!found) continue;
-      tools.push_back(robot->fk_errors(qs[i], eps));
-      corners.push_back(*found);
-    }
-    if (const std::string problem = pipelines::board_scale_problem(robot->model(), rig.left, board, corners); !problem.empty()) {
+    for (std::size_t i = 0; i < files.size(); ++i) views.push_back({{"image", files[i]}, {"board", static_cast<bool>(seen.found[i])}});
+    if (const std::string problem = pipelines::board_scale_problem(robot->model(), rig.left, board, seen.corners); !problem.empty()) {
       throw option_error(std::invalid_argument(problem), {{"square", "--square"}});
     }
-    const kv::HandEyeResult result = kv::calibrate_hand_eye(rig.left, board, tools, corners);
+    const kv::HandEyeResult result = kv::calibrate_hand_eye(rig.left, board, seen.tools, seen.corners);
     rig.has_tool_from_left = true;
     rig.tool_from_left = result.tool_from_camera;
     const std::string target = o.out.empty() ? o.cameras : o.out;

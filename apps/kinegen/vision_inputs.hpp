@@ -12,6 +12,7 @@
 #include "kinegen/vision/camera.hpp"
 #include "kinegen/vision/camera_calibration.hpp"
 #include "kinegen/vision/correspondence.hpp"
+#include "kinegen/vision/image_file.hpp"
 
 namespace kinegen::cli {
 
@@ -38,17 +39,12 @@ void add_arm_camera_calibration(CLI::App& app, Command& command);
 // order, one per each of `count` poses (read from `poses`); UsageError otherwise.
 void match_images(const std::string& images, const std::string& right_images, const std::string& poses, std::size_t count,
                   std::vector<std::string>& left, std::vector<std::string>& right);
-// Each pose's joints and the board corners found in its images (left, and right when given).
-std::vector<pipelines::ArmCameraPose> board_poses(const std::vector<Eigen::VectorXd>& qs, const std::vector<std::string>& left,
-                                                  const std::vector<std::string>& right, const vision::StereoRig& rig,
-                                                  const vision::Board& board);
+using pipelines::board_poses;  // pipelines/arm_cameras.hpp
 
-// --board COLSxROWS (inner corners) and --square (length unit); std::invalid_argument otherwise.
+// --board COLSxROWS (inner corners) and --square (length unit); UsageError otherwise.
 vision::Board parse_board(const std::string& board_text, double square);
 
-// A colour image of at least 16x16 pixels within the size limits, of the
-// size `camera` was calibrated for when one is given; std::invalid_argument otherwise.
-cv::Mat read_image(const std::string& path, const vision::Camera* camera = nullptr);
+using vision::read_image;  // vision/image_file.hpp
 
 // A camera file read for `model`: its baseline and A_C in the robot's length
 // unit (vision::in_length_unit), whatever unit the file states.

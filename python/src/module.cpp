@@ -267,9 +267,6 @@ std::vector<IkSolution> ik(const PyRobot& r, const py::object& target_object, co
     const std::string problem = configuration_problem(r.model(), current->data(), 1);
     if (!problem.empty()) throw std::invalid_argument("ik: current: " + problem);
   }
-  if (weights && ((weights->array() < 0).any() || !weights->allFinite())) {
-    throw std::invalid_argument("ik: weights must have shape (" + std::to_string(r.model().dof()) + ",), each finite and >= 0");
-  }
   if (every_turn && r.model().dof() == 7 && !free) {
     throw std::invalid_argument("ik: all_turns on a 7-joint arm needs free (a pose has infinitely many solutions otherwise)");
   }
@@ -280,10 +277,7 @@ std::vector<IkSolution> ik(const PyRobot& r, const py::object& target_object, co
   if (weights) options.weights = *weights;
   options.position_only = position_only;
   options.free_value = free;
-  if (free && r.model().dof() != 7) {
-    throw std::invalid_argument("ik: free is for 7-joint arms (an angle of the free joint); this robot has " +
-                                std::to_string(r.model().dof()) + " joints");
-  }
+  if (std::string why; !options.validate(r.model(), &why)) throw std::invalid_argument("ik: " + why);  // current, weights, free
   if (free) {
     const std::string problem = limits::range_problem(*free, limits::kMaxAngle, "rad");
     if (!problem.empty()) throw std::invalid_argument("ik: free " + problem);

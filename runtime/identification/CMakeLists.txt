@@ -1,4 +1,4 @@
 # identification: which error parameters a measurement identifies (rules and
 # rank analysis), the identification matrix and observability indices.
 kinegen_component(identification SOURCES src/identifiability.cpp src/point_identifiability.cpp src/free_frames.cpp
-                   src/camera_identifiability.cpp src/column_basis.cpp DEPENDS kinematics)
+                   src/camera_identifiability.cpp src/column_basis.cpp src/lost_parameters.cpp DEPENDS kinematics)

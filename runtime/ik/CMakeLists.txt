@@ -4,5 +4,5 @@
 # calibrated arm, and the IK check (kinegen check).
 kinegen_component(ik
   SOURCES src/ik.cpp src/ik_solver.cpp src/solution_tools.cpp src/turns.cpp src/check_ik.cpp
-          src/closed_form.cpp src/free_joint.cpp
+          src/closed_form.cpp src/free_joint.cpp src/options.cpp
   DEPENDS kinematics)

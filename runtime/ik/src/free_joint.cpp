@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "kinegen/core/chain_views.hpp"
 #include "kinegen/ik/closed_form.hpp"
@@ -163,6 +165,27 @@ FreeJointIk::Scan FreeJointIk::scan(const Robot& robot, const Eigen::Isometry3d&
   all.solutions = scan.solutions;
   scan.nearest = choose_solution(model_, all, options.current);
   return scan;
+}
+
+IkResult scan_free_joint(const Robot& robot, const Eigen::Isometry3d& target, int samples, const IkOptions& options) {
+  std::string why;
+  const auto ik = FreeJointIk::derive(robot.model(), options.free_joint, &why);
+  if (!ik) throw std::invalid_argument("scan_free_joint: " + why);
+  IkResult r;
+  r.method = IkSolveMethod::Analytic;
+  r.code = IkCode::Runtime;
+  r.structure = ik->method().name + ", joint " + std::to_string(ik->free_joint() + 1) + " held at " + std::to_string(samples) +
+                " values";
+  r.solutions = ik->scan(robot, target, samples, options).solutions;
+  r.reachable = !r.solutions.empty();
+  if (!r.reachable) {
+    IkOptions position = options;
+    position.position_only = true;
+    position.free_value.reset();
+    const IkResult numeric = numeric_ik(robot, target, position);
+    r.distance_outside = numeric.reachable ? 0 : numeric.distance_outside;
+  }
+  return r;
 }
 
 }  // namespace kinegen

@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <opencv2/imgproc.hpp>
 
 #include <stdexcept>
 
 #include "camera_checks.hpp"
+#include "kinegen/io/point_file.hpp"
+#include "kinegen/vision/image_file.hpp"
 
 namespace kinegen::pipelines {
 
@@ -25,6 +28,52 @@ ViewCamera view_camera(const kv::Camera& camera, const Eigen::Isometry3d& from_l
 }
 
 }  // namespace
+
+std::vector<ArmCameraPose> board_poses(const std::vector<Eigen::VectorXd>& qs, const std::vector<std::string>& left,
+                                       const std::vector<std::string>& right, const kv::StereoRig& rig, const kv::Board& board) {
+  std::vector<ArmCameraPose> poses;
+  for (std::size_t k = 0; k < qs.size(); ++k) {
+    ArmCameraPose p{qs[k], kv::find_board(kv::read_image(left[k], &rig.left), board), std::nullopt};
+    if (!right.empty()) p.right = kv::find_board(kv::read_image(right[k], &rig.right), board);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+std::vector<ArmImages> read_arm_images(const std::vector<Eigen::VectorXd>& qs, const std::vector<std::string>& left,
+                                       const std::vector<std::string>& right, const kv::StereoRig& rig) {
+  auto grey = [](const cv::Mat& image) {
+    cv::Mat g;
+    if (image.channels() == 1) return image;
+    cv::cvtColor(image, g, image.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    return g;
+  };
+  std::vector<ArmImages> poses;
+  for (std::size_t k = 0; k < qs.size(); ++k) {
+    poses.push_back({qs[k], grey(kv::read_image(left[k], &rig.left)), grey(kv::read_image(right[k], &rig.right))});
+  }
+  return poses;
+}
+
+std::vector<TargetTouch> read_board_touches(const std::string& path, const ChainModel& model, const kv::Board& board) {
+  if (path.empty()) return {};
+  std::vector<TargetTouch> out;
+  for (const CornerTouch& t : read_corner_touches(path, model, board.inner_cols * board.inner_rows)) out.push_back({t.q, t.corner});
+  return out;
+}
+
+HandEyeViews hand_eye_views(const Robot& robot, const Eigen::VectorXd& eps, const std::vector<Eigen::VectorXd>& qs,
+                            const std::vector<std::string>& images, const kv::Camera& camera, const kv::Board& board) {
+  HandEyeViews views;
+  for (std::size_t i = 0; i < images.size() && i < qs.size(); ++i) {
+    const auto found = kv::find_board(kv::read_image(images[i], &camera), board);
+    views.found.push_back(found.has_value());
+    if (!found) continue;
+    views.tools.push_back(robot.fk_errors(qs[i], eps));
+    views.corners.push_back(*found);
+  }
+  return views;
+}
 
 std::vector<ViewCamera> rig_cameras(const kv::StereoRig& rig) {
   return {view_camera(rig.left, Eigen::Isometry3d::Identity()), view_camera(rig.right, rig.right_from_left)};

@@ -93,4 +93,12 @@ class FreeJointIk {
   IkMethod method_;
 };
 
+// Every solution of a 7-joint arm at `samples` values of its free joint
+// (options.free_joint, as FreeJointIk::derive) across its limits, as one result
+// (method Analytic, code Runtime; the structure names the joint and the
+// count). An unreachable target gets its distance outside from a
+// position-only numeric search. std::invalid_argument "scan_free_joint: " and
+// derive's reason when the arm has no free-joint solver.
+IkResult scan_free_joint(const Robot& robot, const Eigen::Isometry3d& target, int samples, const IkOptions& options);
+
 }  // namespace kinegen

@@ -55,6 +55,14 @@ struct IkOptions {
   std::optional<double> free_value;
   int free_joint = -1;
   Eigen::VectorXd weights;  // the chooser's per-joint weights of the distance to `current` (empty: all 1)
+
+  // Whether the options can be used for `model` (checked before any work, as
+  // CalibrationOptions::validate): current and weights have one value per
+  // joint, finite, the weights 0 or more; free_value and free_joint only for a
+  // 7-joint arm, free_joint -1 or a joint's index; seeds 1 or more; tolerance
+  // above 0. Otherwise false, and `why` says which field, what was expected and
+  // what was given ("weights: every weight must be 0 or more, got -1 for joint 6").
+  bool validate(const ChainModel& model, std::string* why) const;
 };
 
 // The analytic solver of a robot, when its structure allows one.

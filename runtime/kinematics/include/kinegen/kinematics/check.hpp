@@ -45,4 +45,11 @@ struct CheckReport {
 CheckReport check_against_reference(const Robot& generated, int samples, std::uint64_t seed,
                                     double tolerance = 1e-12);
 
+// A report as one JSON object (every field, by its name) and back: how a
+// checker program built outside kinegen hands its report to `kinegen check`.
+// check_report_from_json throws std::invalid_argument for text that is not
+// such an object.
+std::string check_report_json(const CheckReport& report);
+CheckReport check_report_from_json(const std::string& text);
+
 }  // namespace kinegen

@@ -49,6 +49,30 @@ std::vector<ViewCamera> rig_cameras(const vision::StereoRig& rig);
 CameraViews camera_views(const Robot& robot, const vision::StereoRig& rig, const vision::Board& board,
                          const std::vector<ArmCameraPose>& poses, std::vector<std::size_t>* missing);
 
+// Each pose's joints (`qs`) and the board corners found in its images (one
+// file per pose; vision::read_image at the rig's sizes): left, and right when
+// `right` is not empty.
+std::vector<ArmCameraPose> board_poses(const std::vector<Eigen::VectorXd>& qs, const std::vector<std::string>& left,
+                                       const std::vector<std::string>& right, const vision::StereoRig& rig,
+                                       const vision::Board& board);
+
+// The touches file (calibrate --images --touches: q1..qn,corner, the tool
+// point on that inner corner of `board`, row by row from 0; io's
+// read_corner_touches) as the calibration's touches; none for an empty path.
+std::vector<TargetTouch> read_board_touches(const std::string& path, const ChainModel& model, const vision::Board& board);
+
+// The views of a hand-eye calibration (vision::calibrate_hand_eye): for each
+// image file (one per configuration of `qs`) the board's corners found in it
+// (vision::read_image, of the size `camera` was calibrated for) and the tool's
+// pose fk_errors(q, eps); images without the board are left out (found false).
+struct HandEyeViews {
+  std::vector<Eigen::Isometry3d> tools;
+  std::vector<std::vector<Eigen::Vector2d>> corners;
+  std::vector<bool> found;  // per image, in order
+};
+HandEyeViews hand_eye_views(const Robot& robot, const Eigen::VectorXd& eps, const std::vector<Eigen::VectorXd>& qs,
+                            const std::vector<std::string>& images, const vision::Camera& camera, const vision::Board& board);
+
 // "" or why the board's square size looks like another unit than the robot
 // file's (mm for m or m for mm): with it, the board (solvePnP in the left
 // camera, the median over the views) would lie closer than 1/100 of the arm's
@@ -89,6 +113,12 @@ struct ArmImages {
   Eigen::VectorXd q;
   cv::Mat left, right;
 };
+
+// Each pose's joints (`qs`) and its image pair (`left`, `right` files, one per
+// pose; vision::read_image at the rig's sizes) in grey: SIFT needs no colour,
+// and a long campaign keeps a third of the memory.
+std::vector<ArmImages> read_arm_images(const std::vector<Eigen::VectorXd>& qs, const std::vector<std::string>& left,
+                                       const std::vector<std::string>& right, const vision::StereoRig& rig);
 
 struct ArmFeatureResult {
   CameraArmCalibration calibration;
