@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "parameter_options.hpp"
+#include "kinegen/calibration/sensor_frame_file.hpp"
 #include "kinegen/calibration/calibrate.hpp"
+#include "parameter_options.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/io/tracker_file.hpp"
@@ -48,6 +49,9 @@ struct SensorFrameOutputs {
   std::string format, out, frames_out, report, validation;
   JointTermSet terms = JointTermSet::None;
   PoseWeights pose_weights = PoseWeights::Reach;
+  // Refused by CalibrationOptions::validate unless lm without a loss (the frames are solved with the arm).
+  CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
+  RobustLoss loss = RobustLoss::None;
   ParameterOptions parameters;
 };
 
@@ -55,11 +59,5 @@ struct SensorFrameOutputs {
 // file: the calibrated robot file to `out`, the frames to `frames_out`, the
 // report to `report` (held-out `validation` taken in the first series' frame).
 int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& outputs, bool as_json);
-
-// The frames file calibrate --frames-out writes (read_sensor_frames reads it): one frame per file.
-std::string frames_text(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c);
-
-// world_from_sensor of each series from a frames file written by calibrate.
-std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path);
 
 }  // namespace kinegen::cli
