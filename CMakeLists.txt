@@ -85,7 +85,10 @@ add_subdirectory(generator)
 # at build time into the build tree; update-generated writes the committed generated/ (a test compares).
 include(cmake/KinegenRobots.cmake)
 file(GLOB KINEGEN_ROBOT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml ${PROJECT_SOURCE_DIR}/robots/*.urdf)
-kinegen_robot_group(kinegen_robots main OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated FILES ${KINEGEN_ROBOT_FILES})
+# One loop of a tree robot too (issue 39): the mobile manipulator's head camera to its board, so that a
+# loop calibration of that file runs on generated code (generated into the build tree; not in generated/).
+kinegen_robot_group(kinegen_robots main OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated FILES ${KINEGEN_ROBOT_FILES}
+                    LOOPS ${PROJECT_SOURCE_DIR}/tests/robots/trees/mobile_manipulator.urdf camera_optical_frame right_board)
 kinegen_update_generated(FILES ${KINEGEN_ROBOT_FILES})
 
 add_subdirectory(runtime/registry)

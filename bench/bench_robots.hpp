@@ -18,7 +18,7 @@ constexpr int kPool = 1024;
 
 template <class G>
 const ChainModel& model_of() {
-  static const ChainModel model = parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile));
+  static const ChainModel model = generated_model<G>();
   return model;
 }
 

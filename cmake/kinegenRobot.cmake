@@ -1,7 +1,7 @@
 # kinegen_add_robot: generated kinematics for one arm in any CMake project (and
 # in kinegen's own build, which uses this same function for its robots).
 #
-#   kinegen_add_robot(<target> <robot-file> [BASE <link> TIP <link>] [OUTPUT_DIR <dir>]
+#   kinegen_add_robot(<target> <robot-file> [BASE <link> TIP <link> | LOOP <link-a> <link-b>] [OUTPUT_DIR <dir>]
 #                     [NAME <name>] [SOURCE_NAME <text>] [TARGET cpp|c|cpp-standalone]
 #                     [SCALAR double|float])
 #
@@ -22,6 +22,8 @@
 # time. The files come from the generator (--print-files) at configure time;
 # with NAME and the generator of this build (kinegen's own) only TARGET cpp.
 # YAML robot files and URDFs (BASE/TIP, or the file's <kinegen base tip/> element).
+# LOOP A B: a URDF tree's loop, link B in link A's frame through their lowest
+# common ancestor (docs/trees.md); its name is <robot>_<A>_to_<B>.
 #
 # NAME: the robot's name, when the project knows it. Without it the generator
 # reads the file at configure time (--print-name); with it nothing runs at
@@ -31,7 +33,7 @@
 # name, so the same file gives the same header wherever it is).
 
 function(kinegen_add_robot TARGET FILE)
-  cmake_parse_arguments(ARG "" "BASE;TIP;OUTPUT_DIR;NAME;SOURCE_NAME;TARGET;SCALAR" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "BASE;TIP;OUTPUT_DIR;NAME;SOURCE_NAME;TARGET;SCALAR" "LOOP" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "kinegen_add_robot(${TARGET} ...): unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -49,6 +51,15 @@ function(kinegen_add_robot TARGET FILE)
   set(chain "")
   if(ARG_BASE OR ARG_TIP)
     set(chain --base ${ARG_BASE} --tip ${ARG_TIP})
+  endif()
+  if(DEFINED ARG_LOOP OR "LOOP" IN_LIST ARG_KEYWORDS_MISSING_VALUES)
+    list(LENGTH ARG_LOOP links)
+    if(NOT links EQUAL 2 OR ARG_BASE OR ARG_TIP)
+      message(FATAL_ERROR "kinegen_add_robot(${TARGET}): LOOP takes two links, A B (link B seen from link A), and no BASE or TIP")
+    endif()
+    list(GET ARG_LOOP 0 loop_a)
+    list(GET ARG_LOOP 1 loop_b)
+    set(chain --loop "${loop_a}:${loop_b}")
   endif()
   if(NOT ARG_TARGET)
     set(ARG_TARGET cpp)

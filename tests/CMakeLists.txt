@@ -36,7 +36,7 @@ endfunction()
 
 kinegen_test_executable(kinegen_tests unit
   kinematics/test_kinematics.cpp kinematics/test_published_values.cpp kinematics/test_numeric_reference.cpp
-  kinematics/test_joint_terms_robot.cpp registry/test_batch_kernels.cpp
+  kinematics/test_joint_terms_robot.cpp registry/test_batch_kernels.cpp registry/test_loop_code.cpp
   core/test_output_files.cpp io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp io/test_opw.cpp io/test_ur_kinematics.cpp io/test_urdf_tree.cpp
   io/test_hostile_names.cpp
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp generator/test_generated_js.cpp generator/test_generated_joint_terms.cpp
@@ -46,7 +46,8 @@ kinegen_test_executable(kinegen_tests unit
   vision/test_arm_features.cpp calibration/test_loop.cpp calibration/test_loop_cameras.cpp calibration/test_loop_views.cpp)
 kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp apps/test_cli_report.cpp
   apps/test_cli_hand_eye.cpp apps/test_cli_c_target.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp
-  apps/test_cli_noise.cpp bad_input/test_bad_input.cpp apps/test_cli_loop.cpp apps/test_cli_truth.cpp apps/test_cli_loop_cameras.cpp)
+  apps/test_cli_noise.cpp bad_input/test_bad_input.cpp apps/test_cli_loop.cpp apps/test_cli_truth.cpp apps/test_cli_loop_cameras.cpp
+  apps/test_cli_loop_code.cpp)
 # The C family's test compiles the Eigen header of robots with hostile names too.
 target_compile_definitions(kinegen_cli_tests PRIVATE
   "KINEGEN_GENERATED_INCLUDES=\"-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>, -I> -I${PROJECT_SOURCE_DIR}/runtime/codegen/include\"")

@@ -27,7 +27,9 @@ constexpr const char* kProject = R"(cmake_minimum_required(VERSION 3.22)
 project(kinegen_check LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 find_package(kinegen REQUIRED COMPONENTS kinematics io ik)
-if(KINEGEN_BASE OR KINEGEN_TIP)
+if(KINEGEN_LOOP)
+  kinegen_add_robot(checked "${KINEGEN_ROBOT_FILE}" LOOP "${KINEGEN_BASE}" "${KINEGEN_TIP}")
+elseif(KINEGEN_BASE OR KINEGEN_TIP)
   kinegen_add_robot(checked "${KINEGEN_ROBOT_FILE}" BASE "${KINEGEN_BASE}" TIP "${KINEGEN_TIP}")
 else()
   kinegen_add_robot(checked "${KINEGEN_ROBOT_FILE}")
@@ -49,7 +51,7 @@ constexpr const char* kChecker = R"(#include <cstdio>
 
 int main(int argc, char** argv) {
   const std::string file = argv[1], base = argv[4], tip = argv[5];
-  const kinegen::ChainModel model = kinegen::load_chain(file, base, tip);
+  const kinegen::ChainModel model = kinegen::load_chain(file, base, tip, std::string(argv[6]) == "loop");
   const kinegen::GeneratedRobot<kinegen::generated::KINEGEN_ROBOT_STRUCT> robot(model);
   auto r = kinegen::check_against_reference(robot, std::atoi(argv[2]), std::strtoull(argv[3], nullptr, 10));
   r.functions.push_back(kinegen::check_ik(robot, std::atoi(argv[2]), std::strtoull(argv[3], nullptr, 10)));
@@ -126,9 +128,14 @@ CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint6
   std::ofstream(dir / "CMakeLists.txt") << kProject;
   std::ofstream(dir / "checker.cpp") << kChecker;
   const std::string file = cmake_safe_path(fs::absolute(robot.file).string(), dir);
-  std::cerr << "kinegen check: generating and compiling " << file << " with " << tools.cxx << " ...\n";
+  // --loop A:B: the loop's links as the chain's ends (kinegen_add_robot's LOOP A B).
+  const bool loop = !robot.loop.empty();
+  const auto [base, tip] = loop ? loop_links(robot) : std::pair{robot.base, robot.tip};
+  std::cerr << "kinegen check: generating and compiling " << file << (loop ? " (loop " + robot.loop + ")" : "") << " with "
+            << tools.cxx << " ...\n";
   try {
-    build_cmake_project(tools, dir, package, {"KINEGEN_ROBOT_FILE=" + file, "KINEGEN_BASE=" + robot.base, "KINEGEN_TIP=" + robot.tip},
+    build_cmake_project(tools, dir, package, {"KINEGEN_ROBOT_FILE=" + file, "KINEGEN_BASE=" + base, "KINEGEN_TIP=" + tip,
+                                              std::string("KINEGEN_LOOP=") + (loop ? "ON" : "OFF")},
                         "kinegen check " + robot.file);
   } catch (const std::runtime_error&) {
     fs::remove_all(dir);
@@ -136,7 +143,7 @@ CheckReport check_robot_file(const RobotArgument& robot, int samples, std::uint6
   }
   const fs::path out = dir / "report.json";
   const int code = run_program({(dir / "build" / "checker").string(), file, std::to_string(samples), std::to_string(seed),
-                                robot.base, robot.tip},
+                                base, tip, loop ? "loop" : "chain"},
                                out);
   std::ifstream in(out);
   const std::string text((std::istreambuf_iterator<char>(in)), {});

@@ -15,7 +15,7 @@ namespace kinegen::cli {
 namespace {
 
 struct GenerateOptions {
-  std::string file, out = "generated", base, tip, target = gen::targets().front().name, scalar = "double";
+  std::string file, out = "generated", base, tip, loop, target = gen::targets().front().name, scalar = "double";
   bool json = false, require_ik = false;
 };
 
@@ -31,7 +31,9 @@ int run_generate(const GenerateOptions& o) {
   gen::find_target(o.target);  // a bad --target or --scalar before any work
   options.scalar = gen::scalar_type_from_string(o.scalar);
   options.require_ik = o.require_ik;
-  const ChainModel model = load_chain(o.file, o.base, o.tip);
+  // --loop A:B: the loop's chain (link B in link A's frame through the tree), generated as any chain.
+  const auto [base, tip] = o.loop.empty() ? std::pair{o.base, o.tip} : loop_links({o.file, o.base, o.tip, o.loop});
+  const ChainModel model = load_chain(o.file, base, tip, !o.loop.empty());
   // The code names the file, not where it was: the same file gives the same
   // code from any directory, and through kinegen_add_robot.
   options.source_file = std::filesystem::path(o.file).filename().string();
@@ -70,6 +72,9 @@ void add_generate_commands(CLI::App& app, Command& command) {
                          "Refuse (exit 2, nothing written) a robot whose IK the target cannot give in closed form");
   generate_cmd->add_option("--base", generate->base, "URDF: the chain's base link");
   generate_cmd->add_option("--tip", generate->tip, "URDF: the chain's tip link");
+  generate_cmd->add_option("--loop", generate->loop,
+                           "URDF tree: the loop A:B instead of a chain, link B in link A's frame through their common "
+                           "ancestor (docs/trees.md)");
   generate_cmd->add_flag("--json", generate->json, "Print one JSON object");
   on_run(generate_cmd, command, generate, run_generate);
 }

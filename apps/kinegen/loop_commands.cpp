@@ -8,6 +8,7 @@
 #include "kinegen/calibration/loop.hpp"
 #include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
+#include "kinegen/registry/registry.hpp"
 #include "kinegen/report/loop_result.hpp"
 
 namespace kinegen::cli {
@@ -38,12 +39,15 @@ int calibrate_through_loop(const RobotArgument& robot, const LoopInputs& in, con
   CalibrationOptions options;
   options.prior = in.prior;
   options.pose_weights = in.pose_weights;
-  const auto arm = numeric_robot(d.loop.chain);
+  // The loop's generated code when this build compiled it in (its error Jacobian), else the numeric reference.
+  const auto arm = robot_for(d.loop.chain);
   const LoopCalibration c = calibrate_loop(*arm, d.poses, options);
   report::LoopRun run{d.tree, d.loop, c, d.poses, in.target_poses, out, c.chain.warnings};
   for (const std::string& note : report::write_loop_outputs(run, report)) std::cerr << "warning: report: " << note << "\n";
   if (as_json) {
-    std::cout << report::loop_calibration_json(run).dump(2) << "\n";
+    auto j = report::loop_calibration_json(run);
+    j["backend"] = arm->backend();  // which code evaluated the loop's kinematics and error Jacobian
+    std::cout << j.dump(2) << "\n";
   } else {
     for (const auto& w : run.warnings) std::cerr << "warning: " << w << "\n";
     std::cout << report::loop_calibration_text(run);

@@ -66,6 +66,11 @@ struct Panda {
   static constexpr double kReach = 1.4960000000000002;
   static constexpr std::string_view kSourceFile = "robots/panda.yaml";
   static constexpr std::string_view kSourceHash = "1377b3494ff4566b";
+  // The chain of the source this code is of: a URDF's links (empty for a DH table); with kLoop, link
+  // kTipLink in link kBaseLink's frame through a URDF tree (a loop, docs/trees.md), not a chain down from it.
+  static constexpr std::string_view kBaseLink = "";
+  static constexpr std::string_view kTipLink = "";
+  static constexpr bool kLoop = false;
 
   template <class Scalar>
   using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;

@@ -65,6 +65,11 @@ struct Puma560 {
   static constexpr double kReach = 1.0150169491833725;
   static constexpr std::string_view kSourceFile = "robots/puma560.yaml";
   static constexpr std::string_view kSourceHash = "803746991d53eb22";
+  // The chain of the source this code is of: a URDF's links (empty for a DH table); with kLoop, link
+  // kTipLink in link kBaseLink's frame through a URDF tree (a loop, docs/trees.md), not a chain down from it.
+  static constexpr std::string_view kBaseLink = "";
+  static constexpr std::string_view kTipLink = "";
+  static constexpr bool kLoop = false;
 
   template <class Scalar>
   using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;

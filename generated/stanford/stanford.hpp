@@ -65,6 +65,11 @@ struct Stanford {
   static constexpr double kReach = 2.0989999999999998;
   static constexpr std::string_view kSourceFile = "robots/stanford.yaml";
   static constexpr std::string_view kSourceHash = "7649bdb7199797a5";
+  // The chain of the source this code is of: a URDF's links (empty for a DH table); with kLoop, link
+  // kTipLink in link kBaseLink's frame through a URDF tree (a loop, docs/trees.md), not a chain down from it.
+  static constexpr std::string_view kBaseLink = "";
+  static constexpr std::string_view kTipLink = "";
+  static constexpr bool kLoop = false;
 
   template <class Scalar>
   using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;

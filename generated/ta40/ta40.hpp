@@ -65,6 +65,11 @@ struct Ta40 {
   static constexpr double kReach = 2163.0;
   static constexpr std::string_view kSourceFile = "robots/ta40.yaml";
   static constexpr std::string_view kSourceHash = "cb761812623e9897";
+  // The chain of the source this code is of: a URDF's links (empty for a DH table); with kLoop, link
+  // kTipLink in link kBaseLink's frame through a URDF tree (a loop, docs/trees.md), not a chain down from it.
+  static constexpr std::string_view kBaseLink = "";
+  static constexpr std::string_view kTipLink = "";
+  static constexpr bool kLoop = false;
 
   template <class Scalar>
   using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;

@@ -2,7 +2,7 @@
 // change the robot file and rebuild (or run `kinegen generate`).
 //
 // Source: robots/ta40_urdf.urdf (fnv1a64 e7f522052997542b)
-// Robot:  URDF robot &apos;ta40_urdf&apos;, chain world -&gt; tool
+// Robot:  URDF robot 'ta40_urdf', chain world -> tool
 // Model:  6 joints, general chain; lengths in m, angles in radians.
 //
 //   joint  type        a            d            alpha        theta        limits
@@ -65,6 +65,11 @@ struct Ta40Urdf {
   static constexpr double kReach = 2.163;
   static constexpr std::string_view kSourceFile = "robots/ta40_urdf.urdf";
   static constexpr std::string_view kSourceHash = "e7f522052997542b";
+  // The chain of the source this code is of: a URDF's links (empty for a DH table); with kLoop, link
+  // kTipLink in link kBaseLink's frame through a URDF tree (a loop, docs/trees.md), not a chain down from it.
+  static constexpr std::string_view kBaseLink = "world";
+  static constexpr std::string_view kTipLink = "tool";
+  static constexpr bool kLoop = false;
 
   template <class Scalar>
   using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;

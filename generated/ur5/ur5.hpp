@@ -66,6 +66,11 @@ struct Ur5 {
   static constexpr double kReach = 1.192509;
   static constexpr std::string_view kSourceFile = "robots/ur5.yaml";
   static constexpr std::string_view kSourceHash = "f24ec9ce4a5a8580";
+  // The chain of the source this code is of: a URDF's links (empty for a DH table); with kLoop, link
+  // kTipLink in link kBaseLink's frame through a URDF tree (a loop, docs/trees.md), not a chain down from it.
+  static constexpr std::string_view kBaseLink = "";
+  static constexpr std::string_view kTipLink = "";
+  static constexpr bool kLoop = false;
 
   template <class Scalar>
   using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;

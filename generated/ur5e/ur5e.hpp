@@ -2,7 +2,7 @@
 // change the robot file and rebuild (or run `kinegen generate`).
 //
 // Source: robots/ur5e.urdf (fnv1a64 15d62ede09138e43)
-// Robot:  URDF robot &apos;ur5e&apos;, chain base_link -&gt; tool0
+// Robot:  URDF robot 'ur5e', chain base_link -> tool0
 // Model:  6 joints, general chain; lengths in m, angles in radians.
 //
 //   joint  type        a            d            alpha        theta        limits
@@ -66,6 +66,11 @@ struct Ur5e {
   static constexpr double kReach = 1.2010339073518728;
   static constexpr std::string_view kSourceFile = "robots/ur5e.urdf";
   static constexpr std::string_view kSourceHash = "15d62ede09138e43";
+  // The chain of the source this code is of: a URDF's links (empty for a DH table); with kLoop, link
+  // kTipLink in link kBaseLink's frame through a URDF tree (a loop, docs/trees.md), not a chain down from it.
+  static constexpr std::string_view kBaseLink = "base_link";
+  static constexpr std::string_view kTipLink = "tool0";
+  static constexpr bool kLoop = false;
 
   template <class Scalar>
   using JointVector = ::Eigen::Matrix<Scalar, kDof, 1>;

@@ -353,6 +353,7 @@ nlohmann::ordered_json manifest_of(const ChainModel& model, const std::string& s
                        {"dof", model.dof()},
                        {"convention", model.convention ? to_string(*model.convention) : "chain"},
                        {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}}}};
+  if (!model.urdf_tip.empty()) manifest["robot"]["chain"] = {{"base", model.urdf_base}, {"tip", model.urdf_tip}, {"loop", model.urdf_loop}};
   nlohmann::ordered_json joints = nlohmann::ordered_json::array();
   for (const Joint& joint : model.joints) {
     joints.push_back({{"name", joint.name}, {"type", to_string(joint.type)}, {"limits", {joint.lower, joint.upper}}});

@@ -1,12 +1,13 @@
 // kinegen-gen: the code generator as the build runs it (in this repository and,
 // through kinegen_add_robot, in a user's project), without the rest of the CLI.
-//   kinegen-gen ROBOT_FILE --out DIR [--base LINK --tip LINK] [--source-name NAME] [--expect-name NAME]
+//   kinegen-gen ROBOT_FILE --out DIR [--base LINK --tip LINK | --loop A:B] [--source-name NAME] [--expect-name NAME]
 //               [--target TARGET[,TARGET...]] [--scalar double|float] [--require-ik]
 //     (--expect-name: kinegen_add_robot(... NAME) decided the output's paths at configure time;
 //      a file that names another robot is refused. --target: the targets of emit.hpp, default cpp;
-//      several write all their files, or none)
-//   kinegen-gen ROBOT_FILE --print-name [--base LINK --tip LINK]   (prints "name StructName")
-//   kinegen-gen ROBOT_FILE --print-files [--target ...] [--scalar ...] [--base LINK --tip LINK]
+//      several write all their files, or none; --loop: a URDF tree's loop, link B in link A's frame through
+//      their common ancestor, docs/trees.md)
+//   kinegen-gen ROBOT_FILE --print-name [--base LINK --tip LINK | --loop A:B]   (prints "name StructName")
+//   kinegen-gen ROBOT_FILE --print-files [--target ...] [--scalar ...] [--base LINK --tip LINK | --loop A:B]
 //     (the files the targets write, relative to --out, one per line: kinegen_add_robot's outputs)
 #include <cstring>
 #include <iostream>
@@ -18,13 +19,14 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: kinegen-gen ROBOT_FILE (--out DIR | --print-name | --print-files) [--base LINK --tip LINK] [--source-name NAME]\n"
+    "usage: kinegen-gen ROBOT_FILE (--out DIR | --print-name | --print-files) [--base LINK --tip LINK | --loop A:B]\n"
+    "                   [--source-name NAME]\n"
     "                   [--expect-name NAME]\n"
     "                   [--target TARGET[,TARGET...]] [--scalar double|float] [--require-ik]\n";
 
 struct Arguments {
-  std::string file, out = "generated", source_name, base, tip, expect_name, targets = "cpp", scalar = "double";
-  bool print_name = false, print_files = false, require_ik = false;
+  std::string file, out = "generated", source_name, base, tip, loop_links, expect_name, targets = "cpp", scalar = "double";
+  bool print_name = false, print_files = false, require_ik = false, loop = false;
 };
 
 bool parse(int argc, char** argv, Arguments& a) {
@@ -40,6 +42,8 @@ bool parse(int argc, char** argv, Arguments& a) {
       a.base = argv[++i];
     } else if (!std::strcmp(argv[i], "--tip") && value) {
       a.tip = argv[++i];
+    } else if (!std::strcmp(argv[i], "--loop") && value) {
+      a.loop_links = argv[++i];
     } else if (!std::strcmp(argv[i], "--target") && value) {
       a.targets = argv[++i];
     } else if (!std::strcmp(argv[i], "--scalar") && value) {
@@ -56,6 +60,13 @@ bool parse(int argc, char** argv, Arguments& a) {
       return false;
     }
   }
+  if (a.loop_links.empty()) return !a.file.empty();
+  // --loop A:B: the loop's links as the chain's base and tip (not with --base/--tip).
+  const std::size_t colon = a.loop_links.find(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == a.loop_links.size() || !a.base.empty() || !a.tip.empty()) return false;
+  a.base = a.loop_links.substr(0, colon);
+  a.tip = a.loop_links.substr(colon + 1);
+  a.loop = true;
   return !a.file.empty();
 }
 
@@ -68,7 +79,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const kinegen::ChainModel model = kinegen::load_chain(a.file, a.base, a.tip);
+    const kinegen::ChainModel model = kinegen::load_chain(a.file, a.base, a.tip, a.loop);
     if (a.print_name) {
       std::cout << model.name << " " << kinegen::gen::struct_name(model.name) << "\n";
       return 0;

@@ -10,6 +10,7 @@
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
+#include "kinegen/registry/registry.hpp"
 #include "kinegen/report/loop_result.hpp"
 
 namespace kinegen::python {
@@ -89,9 +90,9 @@ PyLoopCalibration calibrate_loop(const py::object& robot, const std::string& a, 
   report::check_loop_outputs(out, report, {"out", "report"});
   const std::string source = in.target_poses.is_none() ? "the arrays given" : path_text(in.target_poses);
   std::vector<std::string> notes;
+  const auto arm = robot_for(c.loop.chain);  // the loop's generated code when compiled in, as the CLI's
   {
     py::gil_scoped_release release;
-    const auto arm = numeric_robot(c.loop.chain);
     c.result = kinegen::calibrate_loop(*arm, c.poses, options);
     const report::LoopRun run{*c.tree, c.loop, c.result, c.poses, source, out, c.result.chain.warnings};
     notes = report::write_loop_outputs(run, report);
@@ -99,6 +100,7 @@ PyLoopCalibration calibrate_loop(const py::object& robot, const std::string& a, 
   const report::LoopRun run{*c.tree, c.loop, c.result, c.poses, source, out, c.result.chain.warnings};
   nlohmann::ordered_json j = report::loop_calibration_json(run);
   for (const std::string& n : notes) j["warnings"].push_back("report: " + n);
+  j["backend"] = arm->backend();
   c.json = python_json(j);
   return c;
 }

@@ -45,6 +45,7 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   ASSERT_EQ(fit.code, 0) << fit.out;
   const auto j = nlohmann::json::parse(fit.out);
   EXPECT_EQ(j["units"]["length"], "m");
+  EXPECT_EQ(j["backend"], "generated");  // this loop of this file is compiled in (CMakeLists.txt): its error Jacobian is generated
   EXPECT_EQ(j["loop"]["moves_both_ends"], nlohmann::json::array({"torso_lift_joint"}));
   EXPECT_EQ(j["prior"]["kind"], "relevance");
   EXPECT_EQ(j["pose_weights"]["mode"], "estimated");

@@ -29,7 +29,7 @@ template <class G>
 class GeneratedRobotTest : public ::testing::Test {
  protected:
   using Q = typename G::template JointVector<double>;
-  const ChainModel model = parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile));
+  const ChainModel model = generated_model<G>();  // along its chain (a loop's too)
   const double reach = model.reach();
 
   std::vector<Q> samples(int count, std::uint64_t seed) const {

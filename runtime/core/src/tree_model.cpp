@@ -204,7 +204,7 @@ TreeChain tree_chain(const TreeModel& tree, const std::string& a, const std::str
     if (j.moves()) loop.shared.push_back(tree.links[l].parent_joint);
     l = j.parent;
   }
-  chain.description = "URDF robot '" + tree.robot_name + "', " + (up.empty() ? "chain " + a + " -> " + b : "loop " + a + " -> " + b);
+  chain.description = "URDF robot '" + tree.robot_name + "', " + (up.empty() ? "chain " + a + " -> " + b : "loop " + a + " -> " + b + ": " + describe_way(tree, loop));
   return loop;
 }
 

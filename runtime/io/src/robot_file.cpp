@@ -304,6 +304,13 @@ ChainModel load_chain(const std::string& path, const std::string& base, const st
   return load_robot_file(path);
 }
 
+ChainModel parse_robot_text(const std::string& text, const std::string& path, const std::string& base, const std::string& tip,
+                            bool loop) {
+  if (loop) return parse_urdf_loop(text, path, base, tip);
+  if (!base.empty() || !tip.empty()) return parse_urdf_text(text, path, base, tip);
+  return parse_robot_text(text, path);
+}
+
 ChainModel parse_robot_text(const std::string& source, const std::string& path) {
   if (source.size() > limits::kMaxRobotFileBytes) {
     throw RobotFileError(path, 0, 0, "", fmt::format("the file has {} bytes; robot files may have at most {} MiB",

@@ -66,7 +66,11 @@ TreeModel load_urdf_tree(const std::string& path) {
 }
 
 ChainModel load_urdf_loop(const std::string& path, const std::string& a, const std::string& b) {
-  ChainModel loop = tree_chain(load_urdf_tree(path), a, b).chain;
+  return parse_urdf_loop(read_input_file<RobotFileError>(path, limits::kMaxRobotFileBytes, "robot file"), path, a, b);
+}
+
+ChainModel parse_urdf_loop(const std::string& text, const std::string& path, const std::string& a, const std::string& b) {
+  ChainModel loop = tree_chain(parse_urdf_tree(text, path), a, b).chain;
   // A calibrated loop's <kinegen_loop a b nominal_hash/>: the nominal loop it was identified on.
   tinyxml2::XMLDocument doc;
   doc.Parse(loop.source_text.c_str(), loop.source_text.size());

@@ -14,11 +14,15 @@ namespace {
 
 // The compiled-in robot whose source is exactly `model`'s, if any, with the
 // file's joint terms applied (by its generated code when it has them, G::kJointTerms).
+// A loop's code matches only the loop between the same two links.
 std::unique_ptr<Robot> generated_for(const ChainModel& model) {
   std::unique_ptr<Robot> result;
   const std::string hash = content_hash(model.source_text);
+  const auto same_chain = [&](bool loop, std::string_view base, std::string_view tip) {
+    return loop == model.urdf_loop && (!loop || (base == model.urdf_base && tip == model.urdf_tip));
+  };
 #define KINEGEN_MATCH(G)                                                                                        \
-  if (!result && G::kName == model.name && G::kSourceHash == hash) {                                             \
+  if (!result && G::kName == model.name && G::kSourceHash == hash && same_chain(G::kLoop, G::kBaseLink, G::kTipLink)) { \
     result = std::make_unique<GeneratedRobot<G>>(model, compiled_batch_kernels(G::kName, batch_isa_level())); \
     if (!G::kJointTerms) result = with_joint_terms(std::move(result), model.joint_terms);                      \
   }
@@ -48,9 +52,16 @@ std::vector<std::string> compiled_robot_names() {
   return names;
 }
 
+std::unique_ptr<Robot> robot_for(ChainModel model) {
+  if (std::unique_ptr<Robot> generated = generated_for(model)) return generated;
+  const JointTerms terms = model.joint_terms;
+  return with_joint_terms(numeric_robot(std::move(model)), terms);
+}
+
 std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base, const std::string& tip, bool loop) {
-  if (!base.empty() || !tip.empty() || loop) {
-    ChainModel urdf = load_chain(name_or_file, base, tip, loop);  // refuses base/tip for a file that is not a URDF
+  if (loop) return robot_for(load_chain(name_or_file, base, tip, true));  // a compiled-in loop's code, or the numeric reference
+  if (!base.empty() || !tip.empty()) {
+    ChainModel urdf = load_chain(name_or_file, base, tip);  // refuses base/tip for a file that is not a URDF
     const JointTerms terms = urdf.joint_terms;
     return with_joint_terms(numeric_robot(std::move(urdf)), terms);
   }
@@ -58,8 +69,7 @@ std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::st
   std::unique_ptr<Robot> named;
 #define KINEGEN_EMBEDDED(G)                                                                                           \
   if (!named && G::kName == name_or_file) {                                                                           \
-    named = std::make_unique<GeneratedRobot<G>>(parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile)), \
-                                                compiled_batch_kernels(G::kName, batch_isa_level()));                  \
+    named = std::make_unique<GeneratedRobot<G>>(generated_model<G>(), compiled_batch_kernels(G::kName, batch_isa_level())); \
   }
   KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_EMBEDDED)
 #undef KINEGEN_EMBEDDED
@@ -73,11 +83,8 @@ std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::st
     for (const std::string& n : compiled_robot_names()) list += (list.empty() ? "" : ", ") + n;
     throw UnknownRobot("'" + name_or_file + "' is neither a compiled-in robot (" + list + ") nor a robot file");
   }
-  ChainModel model = load_chain(name_or_file);
   // A calibrated file's non-geometric terms apply to every evaluation (joint_terms.hpp).
-  const JointTerms terms = model.joint_terms;
-  if (std::unique_ptr<Robot> generated = generated_for(model)) return generated;
-  return with_joint_terms(numeric_robot(std::move(model)), terms);
+  return robot_for(load_chain(name_or_file));
 }
 
 }  // namespace kinegen

@@ -26,5 +26,16 @@ bool is_urdf_path(const std::string& path);
 ChainModel load_chain(const std::string& path, const std::string& base = "", const std::string& tip = "", bool loop = false);
 // Same, from text already in memory; `path` names it in messages.
 ChainModel parse_robot_text(const std::string& text, const std::string& path);
+// Same, along a chain as load_chain names it (a generated header's kBaseLink,
+// kTipLink and kLoop read its embedded source along the chain it was generated for).
+ChainModel parse_robot_text(const std::string& text, const std::string& path, const std::string& base, const std::string& tip,
+                            bool loop);
+// The model generated robot G (a generated header's struct) was generated
+// from: the source it embeds, along its chain (the file's, or its loop).
+template <class G>
+ChainModel generated_model() {
+  const std::string base(G::kLoop ? G::kBaseLink : ""), tip(G::kLoop ? G::kTipLink : "");
+  return parse_robot_text(std::string(G::kSourceText), std::string(G::kSourceFile), base, tip, G::kLoop);
+}
 
 }  // namespace kinegen

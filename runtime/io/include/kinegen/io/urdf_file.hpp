@@ -34,6 +34,8 @@ TreeModel load_urdf_tree(const std::string& path);
 // The loop a -> b of a URDF tree (tree_chain's chain: link b in link a's
 // frame, through their common ancestor). Throws RobotFileError.
 ChainModel load_urdf_loop(const std::string& path, const std::string& a, const std::string& b);
+// Same, from text already in memory; `path` names it in messages.
+ChainModel parse_urdf_loop(const std::string& text, const std::string& path, const std::string& a, const std::string& b);
 
 // A URDF of the chain (links link0..linkN and "tool", joint origins with
 // xyz/rpy, axes and limits in metres and radians) with the <kinegen> element

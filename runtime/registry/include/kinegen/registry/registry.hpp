@@ -29,9 +29,16 @@ std::vector<std::string> compiled_robot_names();
 // element); a chain named that way is evaluated by the numeric reference,
 // since the compiled-in code was generated for the element's chain.
 // With `loop`, the loop base -> tip of a URDF tree (io's load_chain).
+// A loop is generated code when this build compiled in that loop of that file
+// (kinegen_add_robot's LOOP; a tree robot's loop in the main group).
 // Throws UnknownRobot or RobotFileError.
 std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base = "",
                                   const std::string& tip = "", bool loop = false);
+
+// The robot of a chain model already read (a loop's chain from tree_chain):
+// the compiled-in code generated for exactly this chain of this file, else
+// the numeric reference; a file's joint terms applied either way.
+std::unique_ptr<Robot> robot_for(ChainModel model);
 
 // The batch kernels of compiled-in robot `name` built for `level`, or nullptr
 // (no such robot, a level this build has no kernels for, or a CPU without it).
