@@ -10,6 +10,7 @@
 #include "kinegen/core/tree_model.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/kinematics/robot.hpp"
+#include "tree_values.hpp"
 
 namespace {
 
@@ -17,20 +18,8 @@ using namespace kinegen;
 
 std::string tree_file(const std::string& name) { return std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/" + name + ".urdf"; }
 
-// Random values for every moving tree joint, inside its limits.
-Eigen::VectorXd tree_values(const TreeModel& tree, std::mt19937_64& rng) {
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tree.joints.size()));
-  for (std::size_t t = 0; t < tree.joints.size(); ++t) {
-    if (tree.joints[t].moves()) v[t] = std::uniform_real_distribution<double>(tree.joints[t].lower, tree.joints[t].upper)(rng);
-  }
-  return v;
-}
-
-Eigen::VectorXd chain_values(const TreeChain& loop, const Eigen::VectorXd& tree_q) {
-  Eigen::VectorXd q(loop.chain.dof());
-  for (int k = 0; k < loop.chain.dof(); ++k) q[k] = tree_q[loop.joints[k]];
-  return q;
-}
+using kinegen::testing::chain_values;
+using kinegen::testing::tree_values;
 
 void expect_near(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tolerance) {
   EXPECT_LT((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), tolerance) << a.matrix() << "\nvs\n" << b.matrix();

@@ -18,6 +18,7 @@
 #include "kinegen/kinematics/generated_robot.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "kinegen/registry/registry.hpp"
+#include "tree_values.hpp"
 
 namespace {
 
@@ -31,20 +32,8 @@ struct Fixture {
   TreeChain loop = tree_chain(tree, "camera_optical_frame", "right_board");
 };
 
-// Random values of every moving tree joint inside its limits, and the loop's joints among them.
-Eigen::VectorXd tree_values(const TreeModel& tree, std::mt19937_64& rng) {
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tree.joints.size()));
-  for (std::size_t t = 0; t < tree.joints.size(); ++t) {
-    if (tree.joints[t].moves()) v[t] = std::uniform_real_distribution<double>(tree.joints[t].lower, tree.joints[t].upper)(rng);
-  }
-  return v;
-}
-
-Eigen::VectorXd loop_values(const TreeChain& loop, const Eigen::VectorXd& tree_q) {
-  Eigen::VectorXd q(loop.chain.dof());
-  for (int k = 0; k < loop.chain.dof(); ++k) q[k] = tree_q[loop.joints[k]];
-  return q;
-}
+using kinegen::testing::chain_values;
+using kinegen::testing::tree_values;
 
 // Link B in link A's frame, in the tree with the loop's errors eps folded into its origins.
 Eigen::Isometry3d tree_loop_pose(const Fixture& f, const Eigen::VectorXd& tree_q, const Eigen::VectorXd& eps) {
@@ -65,7 +54,7 @@ TEST(GeneratedLoop, ThePoseIsLinkBInLinkAOfTheTree) {
   const Eigen::VectorXd none = Eigen::VectorXd::Zero(error_parameter_count(Loop::kDof));
   for (int k = 0; k < 300; ++k) {
     const Eigen::VectorXd tree_q = tree_values(f.tree, rng);
-    const Eigen::Matrix<double, Loop::kDof, 1> q = loop_values(f.loop, tree_q);
+    const Eigen::Matrix<double, Loop::kDof, 1> q = chain_values(f.loop, tree_q);
     EXPECT_LT(largest(to_isometry(Loop::fk(q)).matrix() - tree_loop_pose(f, tree_q, none).matrix()), 1e-12);
   }
 }
@@ -80,7 +69,7 @@ TEST(GeneratedLoop, TheErrorJacobianIsTheTreesWithErrorsInItsOrigins) {
   std::normal_distribution<double> small(0, 1e-3);
   const int n = error_parameter_count(Loop::kDof);
   for (int k = 0; k < 20; ++k) {
-    const Eigen::VectorXd tree_q = tree_values(f.tree, rng), q = loop_values(f.loop, tree_q);
+    const Eigen::VectorXd tree_q = tree_values(f.tree, rng), q = chain_values(f.loop, tree_q);
     Eigen::VectorXd eps(n);
     for (int i = 0; i < n; ++i) eps[i] = small(rng);
     EXPECT_LT(largest(robot->fk_errors(q, eps).matrix() - tree_loop_pose(f, tree_q, eps).matrix()), 1e-12);

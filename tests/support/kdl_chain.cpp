@@ -1,7 +1,6 @@
 #include "kdl_chain.hpp"
 
 #include <kdl_parser/kdl_parser.hpp>
-#include <tinyxml2.h>
 
 #include <stdexcept>
 
@@ -38,15 +37,14 @@ KDL::Chain kdl_chain_from_dh(const ChainModel& model) {
   return chain;
 }
 
+// The chain between the model's links as KDL reads the URDF (a loop too: KDL's
+// Tree::getChain goes up from the first link to the common ancestor, then down).
 KDL::Chain kdl_chain_from_urdf(const ChainModel& model) {
-  tinyxml2::XMLDocument doc;
-  doc.Parse(model.source_text.c_str());
-  const auto* k = doc.FirstChildElement("robot") ? doc.FirstChildElement("robot")->FirstChildElement("kinegen") : nullptr;
-  if (!k || !k->Attribute("base") || !k->Attribute("tip")) throw std::runtime_error(model.source_path + ": no <kinegen> element");
+  if (model.urdf_base.empty() || model.urdf_tip.empty()) throw std::runtime_error(model.source_path + ": no URDF chain named");
   KDL::Tree tree;
   if (!kdl_parser::treeFromString(model.source_text, tree)) throw std::runtime_error(model.source_path + ": kdl_parser failed");
   KDL::Chain chain;
-  if (!tree.getChain(k->Attribute("base"), k->Attribute("tip"), chain)) {
+  if (!tree.getChain(model.urdf_base, model.urdf_tip, chain)) {
     throw std::runtime_error(model.source_path + ": KDL found no chain between the named links");
   }
   return chain;

@@ -76,7 +76,8 @@ Eigen::Isometry3d translation(double x, double y, double z) {
 }
 
 Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
-  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  // Near +-90 deg of pitch asin loses half the digits (a camera's optical frame seen from its link); atan2 keeps them.
+  const double pitch = std::abs(r(2, 0)) < 0.999 ? std::asin(-r(2, 0)) : std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
   if (std::abs(std::cos(pitch)) > 1e-9) return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
   return {0, pitch, std::atan2(-r(0, 1), r(1, 1))};
 }
