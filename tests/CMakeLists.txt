@@ -36,7 +36,7 @@ endfunction()
 
 kinegen_test_executable(kinegen_tests unit
   kinematics/test_kinematics.cpp kinematics/test_published_values.cpp kinematics/test_numeric_reference.cpp
-  kinematics/test_joint_terms_robot.cpp kinematics/test_check_report.cpp registry/test_batch_kernels.cpp
+  kinematics/test_joint_terms_robot.cpp kinematics/test_check_report.cpp registry/test_batch_kernels.cpp registry/test_loop_code.cpp
   core/test_output_files.cpp io/test_robot_file.cpp io/test_urdf.cpp io/test_calibrated_urdf.cpp io/test_opw.cpp io/test_ur_kinematics.cpp io/test_urdf_tree.cpp
   io/test_hostile_names.cpp
   generator/test_generated_sync.cpp generator/test_generated_ik.cpp generator/test_generated_js.cpp generator/test_generated_joint_terms.cpp
@@ -48,7 +48,8 @@ kinegen_test_executable(kinegen_tests unit
 kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp apps/test_cli_report.cpp
   apps/test_cli_hand_eye.cpp apps/test_cli_c_target.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp
   apps/test_cli_noise.cpp bad_input/test_bad_input.cpp apps/test_cli_loop.cpp apps/test_cli_truth.cpp apps/test_cli_loop_cameras.cpp
-  apps/test_cli_schema.cpp apps/test_cli_levels.cpp apps/test_cli_tool_points.cpp)
+  apps/test_cli_schema.cpp apps/test_cli_levels.cpp apps/test_cli_tool_points.cpp
+  apps/test_cli_loop_code.cpp)
 # The calibration JSON's checker runs in the interpreter the Python tests use (python3-jsonschema: tools/install-deps.sh).
 if(Python3_EXECUTABLE)
   target_compile_definitions(kinegen_cli_tests PRIVATE "KINEGEN_PYTHON=\"${Python3_EXECUTABLE}\"")

@@ -131,9 +131,12 @@ int run_check(const CheckOptions& o) {
   if (o.scalar != "double") throw UsageError("--scalar float: the C++ code is templated on its scalar; it takes --target c");
   const int samples = o.samples ? o.samples : 1000;
   const auto robot = load_robot(o.robot);
-  CheckReport report = std::string(robot->backend()) == "generated" ? check_against_reference(*robot, samples, o.seed)
-                                                                     : check_robot_file(o.robot.file, o.robot.base, o.robot.tip, samples, o.seed,
-                                                                                        package_dir());
+  // --loop A:B: the loop's links as the chain's ends (kinegen_add_robot's LOOP A B).
+  const bool loop = !o.robot.loop.empty();
+  const auto [base, tip] = loop ? loop_links(o.robot) : std::pair{o.robot.base, o.robot.tip};
+  CheckReport report = std::string(robot->backend()) == "generated"
+                           ? check_against_reference(*robot, samples, o.seed)
+                           : check_robot_file(o.robot.file, base, tip, loop, samples, o.seed, package_dir());
   if (std::string(robot->backend()) == "generated") {  // the checker program adds it for other files
     report.functions.push_back(check_ik(*robot, samples, o.seed));
     report.pass = report.pass && report.functions.back().pass;
