@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The entry headers as a user's project uses them (ctest: Package.EntryHeaders):
-# installs this build into a temporary prefix, builds examples/library (one
+# installs this build's CLI and development package into a temporary prefix, builds examples/library (one
 # program per header, each including kinegen/kinematics.hpp, kinegen/ik.hpp or
 # kinegen/calibration.hpp and no other kinegen header) against it, and checks
 # what each program computes:
@@ -17,7 +17,10 @@ set -euo pipefail
 build=$1 source=$2 work=$3
 rm -rf "$work"
 mkdir -p "$work"
-cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+# The CLI and the development package (headers, libraries, CMake files); the Python module is not needed.
+for component in runtime dev; do
+  cmake --install "$build" --prefix "$work/prefix" --component $component >> "$work/install.log"
+done
 prefix=$work/prefix
 if find "$prefix/include" -path '*/internal/*' | grep -q .; then
   echo "installed internal headers:"; find "$prefix/include" -path '*/internal/*'; exit 1
