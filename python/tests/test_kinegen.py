@@ -147,7 +147,7 @@ def test_ik_closed_forms_beyond_the_spherical_wrist():
     held = panda.ik(panda.fk(q7), current=q7, free=q7[6])
     assert held and all(s.q[6] == q7[6] for s in held)
     assert np.abs(wrapped(held[0].q - q7)).max() < 1e-6
-    with pytest.raises(ValueError, match="7-joint arms"):
+    with pytest.raises(ValueError, match="expected a 7-joint arm"):
         ur5.ik(ur5.fk(q), free=0.1)
 
 

@@ -44,18 +44,18 @@ TEST(CliLevels, ValidatesRegistrationRowIsFittedOnTheTrainingRows) {
   const std::string cal = (dir / "cal.yaml").string(), reg = (dir / "reg.yaml").string();
   const Json full = run_json("calibrate ur5 --measurements " + train + " --out " + cal);
   const Json registration = run_json("calibrate ur5 --measurements " + train + " --parameters registration --out " + reg);
-  EXPECT_EQ(registration["parameter_level"], "registration");
-  EXPECT_LT(full["rms_after"].get<double>(), registration["rms_after"].get<double>());
+  EXPECT_EQ(registration["parameter_level"]["level"], "registration");
+  EXPECT_LT(full["residuals"]["rms_after"].get<double>(), registration["residuals"]["rms_after"].get<double>());
   // On the training rows the stored registration is the registration level's fit.
   const Json on_train = run_json("validate ur5 --calibration " + cal + " --measurements " + train);
   ASSERT_TRUE(on_train.contains("registration")) << on_train.dump();
-  EXPECT_NEAR(on_train["registration"]["rms"].get<double>(), registration["rms_after"].get<double>(), 1e-6 * registration["rms_after"].get<double>());
+  EXPECT_NEAR(on_train["registration"]["rms"].get<double>(), registration["residuals"]["rms_after"].get<double>(), 1e-6 * registration["residuals"]["rms_after"].get<double>());
   // On held-out rows: the training rows' registration, worse than one fitted on the held-out rows themselves.
   const Json on_held = run_json("validate ur5 --calibration " + cal + " --measurements " + held);
   const Json level = run_json("validate ur5 --calibration " + reg + " --measurements " + held);
   EXPECT_NEAR(on_held["registration"]["rms"].get<double>(), level["calibrated"]["rms"].get<double>(), 1e-9);
   const Json fitted_on_held = run_json("calibrate ur5 --measurements " + held + " --parameters registration");
-  EXPECT_LT(fitted_on_held["rms_after"].get<double>(), on_held["registration"]["rms"].get<double>());
+  EXPECT_LT(fitted_on_held["residuals"]["rms_after"].get<double>(), on_held["registration"]["rms"].get<double>());
   EXPECT_LT(on_held["calibrated"]["rms"].get<double>(), on_held["registration"]["rms"].get<double>());
   const auto text = kinegen("validate ur5 --calibration " + cal + " --measurements " + held);
   ASSERT_EQ(text.code, 0) << text.out;
@@ -83,7 +83,7 @@ TEST(CliLevels, ExportWritesTheJointOffsetsOfAJointOffsetCalibration) {
   simulate_pair(dir);
   const std::string cal = (dir / "offsets.yaml").string();
   const Json c = run_json("calibrate ur5 --measurements " + (dir / "train.csv").string() + " --parameters joint-offsets --out " + cal);
-  EXPECT_EQ(c["parameter_level"], "joint-offsets");
+  EXPECT_EQ(c["parameter_level"]["level"], "joint-offsets");
   std::map<std::string, double> estimate;
   for (const Json& p : c["parameters"]) estimate[p["name"]] = p["estimate"];
   const auto ur = kinegen("export ur5 --calibration " + cal + " --format ur", false);
@@ -116,7 +116,7 @@ TEST(CliLevels, FixHoldsANamedParameterAndTheLevelIsReported) {
   const Json fixed = run_json("calibrate ur5 --measurements " + train + " --fix " + held);
   for (const Json& p : fixed["parameters"]) EXPECT_NE(p["name"], held);
   EXPECT_EQ(fixed["identifiable"].get<int>(), free["identifiable"].get<int>() - 1);
-  EXPECT_EQ(fixed["held_at_start"], Json::array({held}));
+  EXPECT_EQ(fixed["parameter_level"]["held_at_start"], Json::array({held}));
   const auto text = kinegen("calibrate ur5 --measurements " + train + " --parameters eps_x0,eps_y0,eps_z0");
   ASSERT_EQ(text.code, 0) << text.out;
   EXPECT_NE(text.out.find("parameters: list, 3 identified of the full model's"), std::string::npos) << text.out;

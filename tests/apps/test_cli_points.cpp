@@ -60,7 +60,7 @@ TEST(CliPoints, RealPandaCalibratesAtTwoSocketsAndValidatesOnAnotherPlacement) {
   EXPECT_EQ(j["prior"]["kind"], "relevance");
   EXPECT_LT(j["prior"]["effective_parameters"].get<double>(), j["identifiable"].get<double>());
   EXPECT_FALSE(j["prior"]["held_at_nominal"].empty());
-  EXPECT_NE(test_support::text_of(dir / "report/report.html").find("relevance prior: the contacts determine"), std::string::npos);
+  EXPECT_NE(test_support::text_of(dir / "report/report.html").find("relevance prior: the data determine"), std::string::npos);
 
   const std::string held = " --points " + (dir / "right.csv").string() + " --distance r0,r1,0.05 --json";
   const auto ours = kinegen("validate " + urdf + " --calibration " + (dir / "cal.urdf").string() + held);
