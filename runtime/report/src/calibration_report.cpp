@@ -166,7 +166,7 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
   }
   html += "<h2>Per-pose error</h2>" + image("poses") + image("histogram");
   if (info.validation) html += "<h2>Held-out validation: " + html_escape(info.validation_source) + "</h2>" + image("validation");
-  html += html_parameters(j["parameters"]["identified"], j["parameters"]["eliminated"]);
+  html += html_parameters(j["parameters"]["identified"], j["parameters"]["eliminated"], j["parameters"].value("choice", std::string()));
   html += html_terms(j["joint_terms"], unit);
   html += "<h2>Correlation of the identified parameters</h2>" + image("correlation");
   if (j.contains("view")) html += html_view("The calibrated arm (blue) over the nominal one (grey), each fitted pose's measured "

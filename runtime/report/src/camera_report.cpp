@@ -98,7 +98,7 @@ std::string html_page(const Robot& robot, const CameraReport& info, const json& 
           "<table><tr><th></th><th>x</th><th>y</th><th>z</th><th>std. dev. (translation)</th><th>std. dev. (rotation, rad)</th></tr>" +
           html_pose("tool_from_camera (the camera mount, A_C)", j["tool_from_camera"], unit) +
           (info.features ? "" : html_pose("world_from_board", j["world_from_board"], unit)) + "</table>";
-  html += html_parameters(j["parameters"]["identified"], j["parameters"]["eliminated"]);
+  html += html_parameters(j["parameters"]["identified"], j["parameters"]["eliminated"], j["parameters"].value("choice", std::string()));
   html += html_terms(j["joint_terms"], unit);
   if (correlation_drawn) html += "<h2>Correlation of the identified parameters</h2><p><img src='correlation.png' alt='correlation'></p>";
   if (j.contains("view")) html += html_view("The calibrated arm (blue) over the nominal one (grey)");

@@ -60,10 +60,9 @@ std::string html_terms(const json& terms, const std::string& unit) {
 }
 
 // A loop's parameters also say what their frame is in the tree ("in_tree") and which ones the prior held.
-std::string html_parameters(const json& identified, const json& eliminated) {
+std::string html_parameters(const json& identified, const json& eliminated, const std::string& choice) {
   const bool tree = !identified.empty() && identified[0].contains("in_tree");
   const std::string in_tree = tree ? "<th style='text-align:left'>what it is in the tree</th>" : "";
-  const std::string choice = parameters.value("choice", std::string());
   std::string html = "<h2>Identified parameters</h2>" + (choice.empty() ? "" : "<p>" + html_escape(choice) + "</p>") +
                      "<table><tr><th>parameter</th>" + in_tree +
                      "<th>estimate</th><th>std. dev.</th><th>unit</th></tr>";

@@ -24,7 +24,7 @@ Eigen::MatrixXd correlation(const Eigen::MatrixXd& covariance);
 json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen::MatrixXd& corr);
 // The tables of the identified parameters ({name, estimate, stddev, unit, held_by_prior?, in_tree?}), then why the
 // others are not ({name, rule, explanation, absorbed, in_tree?}): parameters_json's, or a calibration result's.
-std::string html_parameters(const json& identified, const json& eliminated);
+std::string html_parameters(const json& identified, const json& eliminated, const std::string& choice = "");
 // The joint terms' section (joint_terms_json), or "" without terms.
 std::string html_terms(const json& terms, const std::string& unit);
 // DIR/correlation.dat, and DIR/correlation.png drawn from it (false when gnuplot could not).
