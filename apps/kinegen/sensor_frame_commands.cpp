@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
@@ -23,6 +24,19 @@ namespace kinegen::cli {
 void print_read_messages(const ReadMessages& messages) {
   for (const auto& n : messages.notes) std::cerr << "note: " << n << "\n";
   for (const auto& w : messages.warnings) std::cerr << "warning: " << w << "\n";
+}
+
+void print_calibration_summary(report::CalibrationSummary s, const ReadMessages& read, bool as_json) {
+  const std::vector<std::string> solve = s.warnings;  // summary_of: the result's
+  s.notes = read.notes;
+  s.warnings = read.warnings;
+  s.warnings.insert(s.warnings.end(), solve.begin(), solve.end());
+  if (as_json) {
+    std::cout << report::calibration_json(s).dump(2) << "\n";
+    return;
+  }
+  for (const auto& w : solve) std::cerr << "warning: " << w << "\n";
+  std::cout << report::calibration_text(s);
 }
 
 void check_distinct_files(const std::vector<std::string>& files) {
@@ -76,15 +90,7 @@ void print(const ChainModel& model, const std::vector<Measurements>& series, con
   report::set_output(s, "calibrated_robot", o.out);
   report::set_output(s, "report", o.report);
   report::set_output(s, "sensor_frames", o.frames_out);
-  s.notes = read.notes;
-  s.warnings = read.warnings;
-  s.warnings.insert(s.warnings.end(), c.arm.warnings.begin(), c.arm.warnings.end());
-  if (as_json) {
-    std::cout << report::calibration_json(s).dump(2) << "\n";
-    return;
-  }
-  for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
-  std::cout << report::calibration_text(s);
+  print_calibration_summary(std::move(s), read, as_json);
 }
 
 }  // namespace

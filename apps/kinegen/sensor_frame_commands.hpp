@@ -10,6 +10,7 @@
 #include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/report/calibration_report.hpp"
+#include "kinegen/report/calibration_result.hpp"
 #include "kinegen/io/tracker_file.hpp"
 
 namespace kinegen::cli {
@@ -21,6 +22,10 @@ struct ReadMessages {
 };
 // Prints them on standard error, "note: ..." then "warning: ...".
 void print_read_messages(const ReadMessages& messages);
+// A calibration's answer (report/calibration_result.hpp: the one schema) on
+// standard output, as JSON or text, with the readers' notes and warnings before
+// the solve's (in the JSON; the text's solve warnings on standard error).
+void print_calibration_summary(report::CalibrationSummary s, const ReadMessages& read, bool as_json);
 
 // The measurements of each file: through the --format file when given, else the
 // CSV of docs/calibration.md. The same file given twice (by its identity) or a

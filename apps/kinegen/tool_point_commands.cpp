@@ -3,12 +3,13 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <utility>
 
 #include "kinegen/calibration/calibrated_output.hpp"
+#include "kinegen/calibration/tool_point_file.hpp"
 #include "kinegen/calibration/tool_points.hpp"
 #include "kinegen/core/atomic_file.hpp"
-#include "kinegen/core/internal/input_file.hpp"
-#include "kinegen/core/internal/yaml_reader.hpp"
+#include "kinegen/report/calibration_modes.hpp"
 #include "arguments.hpp"
 #include "sensor_frame_commands.hpp"
 
@@ -38,104 +39,15 @@ PointSeries read_points(const ChainModel& model, const std::vector<std::string>&
   return series;
 }
 
-std::string points_text(const ChainModel& model, const TrackerFormat& format, const ToolPointsCalibration& c) {
-  std::string text = fmt::format(
-      "# kinegen tool points: each measured point on the tool link, in the last link's frame (frame n, where the robot\n"
-      "# file's tool xyz is given), identified with the arm's errors (calibrate --tool-points-out; validate --tool-points).\n"
-      "units: {{length: {}}}\npoints:\n", to_string(model.length_unit));
-  for (std::size_t p = 0; p < c.points.size(); ++p) {
-    const ToolPoint& t = c.points[p];
-    text += fmt::format("  - {{columns: [\"{}\", \"{}\", \"{}\"], xyz: [{:.17g}, {:.17g}, {:.17g}], stddev: [{:.6g}, {:.6g}, {:.6g}], "
-                        "rms: {:.6g}, rows: {}}}\n",
-                        format.positions[p][0], format.positions[p][1], format.positions[p][2], t.offset.x(), t.offset.y(),
-                        t.offset.z(), t.stddev.x(), t.stddev.y(), t.stddev.z(), t.rms_after, t.rows);
-  }
-  return text;
-}
-
-// Each point of a tool-points file, in `model`'s length unit (MeasurementFileError otherwise).
-std::vector<Eigen::Vector3d> read_points_file(const std::string& path, const ChainModel& model) {
-  const YamlReader<MeasurementFileError> r(path);
-  const YAML::Node root = r.load(read_input_file<MeasurementFileError>(path, 1u << 20, "tool-points file"));
-  r.expect_map(root, "", {"units", "points"});
-  const YAML::Node units = r.required(root, "", "units");
-  r.expect_map(units, "units", {"length"});
-  const std::string unit = r.text(r.required(units, "units", "length"), "units.length");
-  if (unit != to_string(model.length_unit)) r.fail(units["length"], "units.length", "expected " + std::string(to_string(model.length_unit)) + ", the robot's unit");
-  const YAML::Node points = r.required(root, "", "points");
-  if (!points.IsSequence() || points.size() == 0) r.fail(points, "points", "expected a list of points");
-  std::vector<Eigen::Vector3d> out;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const std::string key = "points[" + std::to_string(i) + "]";
-    r.expect_map(points[i], key, {"columns", "xyz", "stddev", "rms", "rows"});
-    out.push_back(r.vector3(r.required(points[i], key, "xyz"), key + ".xyz"));
-  }
-  return out;
-}
-
-json point_json(const ChainModel& model, const TrackerFormat& format, const ToolPointsCalibration& c) {
-  json points = json::array();
-  for (std::size_t p = 0; p < c.points.size(); ++p) {
-    const ToolPoint& t = c.points[p];
-    points.push_back({{"columns", format.positions[p]}, {"rows", t.rows}, {"xyz", std::vector<double>(t.offset.data(), t.offset.data() + 3)},
-                      {"stddev", std::vector<double>(t.stddev.data(), t.stddev.data() + 3)}, {"rms_before", t.rms_before},
-                      {"rms_after", t.rms_after}, {"estimated_sigma", t.estimated_sigma}, {"unit", to_string(model.length_unit)}});
-  }
-  return points;
-}
-
+// The answer (report/calibration_result.hpp: the one schema), as JSON or text.
 void print_calibration(const ChainModel& model, const ToolPointInputs& in, const TrackerFormat& format, const ToolPointsCalibration& c,
                        const ReadMessages& read, bool as_json) {
-  const std::string unit = to_string(model.length_unit);
-  std::vector<std::string> warnings = read.warnings;
-  warnings.insert(warnings.end(), c.arm.warnings.begin(), c.arm.warnings.end());
-  if (as_json) {
-    json parameters = json::array();
-    for (int k : c.arm.identifiability.kept) {
-      parameters.push_back({{"name", error_parameter_name(k)}, {"estimate", c.arm.errors[k]}, {"stddev", c.arm.stddev[k]},
-                            {"unit", is_rotation_parameter(k) ? "rad" : unit}});
-    }
-    json frames = json::array(), poorly_observable = json::array();
-    for (const PoorlyObservable& p : c.arm.poorly_observable) poorly_observable.push_back({{"name", p.name}, {"variance_inflation", p.variance_inflation}});
-    for (std::size_t s = 0; s < c.frames.size(); ++s) {
-      frames.push_back({{"series", in.files[s]}, {"rows", c.frames[s].rows}, {"rms_after", c.frames[s].rms_after},
-                        {"world_from_sensor", matrix_json(c.frames[s].world_from_sensor.matrix().topRows(3))},
-                        {"stddev", std::vector<double>(c.frames[s].stddev.data(), c.frames[s].stddev.data() + 6)}});
-    }
-    std::size_t rows = 0;
-    for (const ToolPoint& t : c.points) rows += t.rows;
-    std::cout << json{{"robot", model.name}, {"units", units_json(model)}, {"frame", in.sensor ? "sensor" : "world"},
-                      {"measurement", "position"}, {"measurements", rows}, {"points", point_json(model, format, c)}, {"frames", frames}, {"identifiable", c.arm.identifiability.kept.size()},
-                      {"rms_before", c.arm.rms_before}, {"rms_after", c.arm.rms_after}, {"sigma", c.arm.sigma},
-                      {"iterations", c.arm.iterations}, {"converged", c.arm.converged()}, {"termination", to_string(c.arm.termination)},
-                      {"pose_weights", to_string(in.pose_weights)}, {"parameters", parameters},
-                      {"poorly_observable", poorly_observable}, {"notes", read.notes},
-                      {"warnings", warnings}, {"calibrated_robot", in.out}, {"tool_points", in.points_out}}
-                     .dump(2)
-              << "\n";
-    return;
-  }
-  print_read_messages(read);
-  for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
-  std::cout << fmt::format("{}: {} points per pose in {} file(s) ({} frame), {} identifiable arm parameters\n", model.name,
-                           c.points.size(), in.files.size(), in.sensor ? "sensor" : "world", c.arm.identifiability.kept.size());
-  for (std::size_t p = 0; p < c.points.size(); ++p) {
-    const ToolPoint& t = c.points[p];
-    std::cout << fmt::format("  point {} ({}, {} rows): xyz ({:.6g}, {:.6g}, {:.6g}) +- ({:.2g}, {:.2g}, {:.2g}) {} on the last link, "
-                             "residual RMS {:.4g} -> {:.4g} {}{}\n",
-                             p + 1, columns_of(format.positions[p]), t.rows, t.offset.x(), t.offset.y(), t.offset.z(), t.stddev.x(),
-                             t.stddev.y(), t.stddev.z(), unit, t.rms_before, t.rms_after, unit,
-                             t.estimated_sigma > 0 ? fmt::format(", weighted by its level {:.4g} {}", t.estimated_sigma, unit) : "");
-  }
-  for (int k : c.arm.identifiability.kept) {
-    std::cout << fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}\n", error_parameter_name(k), c.arm.errors[k], c.arm.stddev[k],
-                             is_rotation_parameter(k) ? "rad" : unit);
-  }
-  std::cout << fmt::format("position residual RMS {:.4g} -> {:.4g} {} over every point ({} iterations; the nominal arm with the "
-                           "points' offsets{} fitted first)\n",
-                           c.arm.rms_before, c.arm.rms_after, unit, c.arm.iterations, in.sensor ? " and the frames" : "");
-  if (!in.out.empty()) std::cout << "calibrated robot written to " << in.out << "\n";
-  if (!in.points_out.empty()) std::cout << "tool points written to " << in.points_out << "\n";
+  report::CalibrationSummary s = report::tool_points_summary(model, format.positions, in.files, c);
+  report::set_output(s, "calibrated_robot", in.out);
+  report::set_output(s, "sensor_frames", in.frames_out);
+  report::set_output(s, "tool_points", in.points_out);
+  if (!as_json) print_read_messages(read);
+  print_calibration_summary(std::move(s), read, as_json);
 }
 
 }  // namespace
@@ -163,7 +75,7 @@ int calibrate_with_tool_points(const Robot& robot, const ToolPointInputs& in, bo
                   in.sensor ? "sensor" : "world", c.arm.rms_after, to_string(model.length_unit),
                   in.points_out.empty() ? "not written" : in.points_out));
   if (!in.out.empty()) write_file_atomically(in.out, text);
-  if (!in.points_out.empty()) write_file_atomically(in.points_out, points_text(model, format, c));
+  if (!in.points_out.empty()) write_tool_points(in.points_out, model, format.positions, c);
   if (!in.frames_out.empty()) write_file_atomically(in.frames_out, frames_text(model, in.files, {c.arm, c.frames}));
   print_calibration(model, in, format, c, read, as_json);
   return 0;
@@ -213,7 +125,7 @@ int validate_with_tool_points(const Robot& nominal, const Robot& calibrated, con
   const TrackerFormat format = read_tracker_format(v.format, model);
   ReadMessages read;
   const PointSeries rows = read_points(model, {v.measurements}, format, read);
-  const std::vector<Eigen::Vector3d> offsets = read_points_file(v.points, model);
+  const std::vector<Eigen::Vector3d> offsets = read_tool_points(v.points, model);
   if (offsets.size() != format.positions.size()) {
     throw UsageError(fmt::format("--tool-points: {} has {} points, the format {}", v.points, offsets.size(), format.positions.size()));
   }

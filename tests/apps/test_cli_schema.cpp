@@ -1,5 +1,5 @@
-// One result, one schema: every calibrate mode's --json, on cheap simulated
-// inputs, follows docs/schema/calibration-result.schema.json (the camera modes,
+// One result, one schema: every calibrate mode's --json (several points per
+// pose too), on cheap simulated inputs, follows docs/schema/calibration-result.schema.json (the camera modes,
 // whose inputs are rendered images, are checked where their tests render them:
 // test_cli_arm_cameras.cpp, test_cli_arm_features.cpp, test_cli_loop_cameras.cpp);
 // and an output that breaks the schema fails the check.
@@ -60,12 +60,43 @@ TEST(CalibrationSchema, EveryInstrumentModeFollowsIt) {
   EXPECT_EQ(sensor["outputs"]["sensor_frames"], (dir / "frames.yaml").string());
 }
 
+// Several points per pose (a format with `positions`): the points on the last link, in the world frame and in
+// sensor frames, and each point's own weight.
+TEST(CalibrationSchema, SeveralPointsPerPoseFollowIt) {
+  const fs::path dir = temp_dir("tool_points");
+  const std::string a = (dir / "a.csv").string(), b = (dir / "b.csv").string(), format = (dir / "format.yaml").string();
+  const std::string markers = " --noise 0.0001 --marker 0.05,0,0.12 --marker 0,0.06,0.13 --marker -0.04,-0.03,0.16 --hidden 0.25 --poses 40";
+  ASSERT_EQ(kinegen("simulate ur5" + markers + " --seed 2 --out " + a).code, 0);
+  ASSERT_EQ(kinegen("simulate ur5" + markers + " --seed 3 --out " + b).code, 0);
+  std::ofstream(format) << "positions: [[x1, y1, z1], [x2, y2, z2], [x3, y3, z3]]\n";
+  const std::string points = (dir / "points.yaml").string();
+  const auto world = calibrated("ur5 --measurements " + a + " --format " + format + " --tool-points-out " + points, "instrument");
+  ASSERT_EQ(world["points"].size(), 3u);
+  EXPECT_EQ(world["points"][2]["name"], "x3,y3,z3");
+  EXPECT_EQ(world["points"][2]["parent"], "last link");
+  EXPECT_EQ(world["mounts"].size(), 0u);
+  EXPECT_EQ(world["outputs"]["tool_points"], points);
+  EXPECT_EQ(world["pose_weights"]["mode"], "reach");
+  const auto weighted = calibrated("ur5 --measurements " + a + " --format " + format + " --pose-weights estimated", "instrument");
+  EXPECT_EQ(weighted["pose_weights"], nlohmann::json({{"mode", "estimated"}, {"per_point", true}}));
+  for (const auto& p : weighted["points"]) EXPECT_GT(p["estimated_sigma"].get<double>(), 0) << p;
+  const auto sensor = calibrated("ur5 --frame sensor --measurements " + a + " --measurements " + b + " --format " + format +
+                                 " --frames-out " + (dir / "frames.yaml").string(), "sensor-frames");
+  ASSERT_EQ(sensor["mounts"].size(), 2u);
+  EXPECT_EQ(sensor["mounts"][1]["kind"], "sensor-frame");
+  EXPECT_EQ(sensor["mounts"][1]["name"], b);
+  EXPECT_EQ(sensor["points"].size(), 3u);
+  EXPECT_EQ(sensor["sources"].size(), 2u);
+  EXPECT_EQ(sensor["outputs"]["sensor_frames"], (dir / "frames.yaml").string());
+}
+
 TEST(CalibrationSchema, FixedPointsAndLoopsFollowIt) {
   const fs::path dir = temp_dir("points_loops");
   const std::string plan = (dir / "plan.csv").string(), poses = (dir / "poses.csv").string();
   ASSERT_EQ(kinegen("plan-poses ta40 --point a,1200,300,200 --point b,1200,350,200 --count 12 --out " + plan).code, 0);
   const auto points = calibrated("ta40 --points " + plan + " --distance a,b,50", "fixed-points");
   EXPECT_EQ(points["points"].size(), 2u);
+  EXPECT_EQ(points["points"][0]["parent"], "world");
   EXPECT_EQ(points["prior"]["kind"], "relevance");
   EXPECT_EQ(points["held"].size(), points["prior"]["held_at_nominal"].size());
   calibrated("ta40 --points " + plan + " --distance a,b,50 --prior none --terms compliance", "fixed-points");
@@ -102,6 +133,7 @@ TEST(CalibrationSchema, AnOutputThatBreaksItFails) {
   with([](nlohmann::json& j) { j["mode"] = "fixed-points"; j["measurement"] = "contacts"; }, "'fixed_points' is a required property");
   with([](nlohmann::json& j) { j["parameters"][0]["stddev"] = nullptr; }, "parameters/0/stddev");
   with([](nlohmann::json& j) { j["units"]["length"] = "inch"; }, "units/length");
+  with([](nlohmann::json& j) { j["pose_weights"]["per_point"] = true; }, "pose_weights");  // per point only when estimated
   std::vector<std::string> files;
   for (const auto& b : broken) files.push_back(b.first);
   const auto check = test_support::check_calibration_schema(files);

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
@@ -74,15 +76,31 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
                            frame + " --out " + (dir / "cal.yaml").string() + " --tool-points-out " + (dir / "points.yaml").string() +
                            " --json", false);
   ASSERT_EQ(fit.code, 0) << fit.out;
-  const auto j = nlohmann::json::parse(fit.out);
-  EXPECT_EQ(j["frame"], sensor ? "sensor" : "world");
+  const auto j = nlohmann::json::parse(fit.out);  // the one calibration schema (CalibrationSchema.* validates it)
+  EXPECT_EQ(j["mode"], sensor ? "sensor-frames" : "instrument");
+  EXPECT_EQ(j["measurement"], "position");
   EXPECT_EQ(j["units"]["length"], "m");
   ASSERT_EQ(j["points"].size(), 3u);
   for (const auto& p : j["points"]) {
-    EXPECT_EQ(p["unit"], "m");
+    EXPECT_EQ(p["parent"], "last link");
     EXPECT_NEAR(p["rms_after"].get<double>(), kNoise * std::sqrt(3.0), 0.4 * kNoise);
+    EXPECT_GT(p["rms_before"].get<double>(), 3 * p["rms_after"].get<double>()) << p;
   }
+  EXPECT_EQ(j["points"][0]["name"], "m1x,m1y,m1z");
   EXPECT_EQ(j["points"][0]["rows"], 60);
+  // Each point on the last link, in its frame and in m (the CSV is in mm): the marker, moved by the true E_n the
+  // offsets take up (about 1 mm and 3 mrad here; a world position would be off by the arm's reach).
+  for (int p = 0; p < 3; ++p) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(j["points"][p]["position"][c].get<double>(), markers[p][c], 5e-3) << p << " " << c;
+  }
+  ASSERT_EQ(j["mounts"].size(), sensor ? 1u : 0u);
+  if (sensor) {
+    EXPECT_EQ(j["mounts"][0]["kind"], "sensor-frame");
+    EXPECT_EQ(j["mounts"][0]["name"], (dir / "fit.csv").string());
+    EXPECT_EQ(j["outputs"]["sensor_frames"], (dir / "frames.yaml").string());
+  }
+  EXPECT_EQ(j["outputs"]["tool_points"], (dir / "points.yaml").string());
+  EXPECT_EQ(j["outputs"]["calibrated_robot"], (dir / "cal.yaml").string());
   EXPECT_TRUE(j["poorly_observable"].is_array());
   EXPECT_EQ(j["measurements"], j["points"][0]["rows"].get<int>() + j["points"][1]["rows"].get<int>() + j["points"][2]["rows"].get<int>());
   EXPECT_LT(j["points"][1]["rows"].get<int>(), 60);  // hidden in some rows
@@ -114,6 +132,27 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
                                " --format " + (dir / "format.yaml").string());
   EXPECT_EQ(missing.code, 2) << missing.out;
   EXPECT_NE(missing.out.find("give --tool-points"), std::string::npos) << missing.out;
+}
+
+// The text says each point on the last link (its rows, residuals and, with estimated weights, its level), the
+// arm's parameters and the files written, as every calibrate mode does (report::calibration_text).
+TEST(CliToolPointsText, SaysEachPointAndItsLevel) {
+  const fs::path dir = test_support::temp_dir("text");
+  const std::string rows = (dir / "m.csv").string(), format = (dir / "format.yaml").string(), points = (dir / "points.yaml").string();
+  ASSERT_EQ(kinegen("simulate ur5 --noise 0.0001 --marker 0.05,0,0.12 --marker 0,0.06,0.13 --marker -0.04,-0.03,0.16 --poses 40 "
+                    "--seed 5 --out " + rows).code, 0);
+  std::ofstream(format) << "positions: [[x1, y1, z1], [x2, y2, z2], [x3, y3, z3]]\n";
+  const auto r = kinegen("calibrate ur5 --measurements " + rows + " --format " + format + " --pose-weights estimated --tool-points-out " + points);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::vector<std::string> lines = {"ur5: 3 points per pose in 1 file(s) (world frame)", "  point x1,y1,z1 (40 rows): (",
+                                          "  point x3,y3,z3 (40 rows)", "m on the last link, residual RMS ", ", weighted by its level ",
+                                          "  eps_", "position residual RMS ",
+                                          "(over every point; the nominal arm with the points' offsets fitted first",
+                                          "tool points written to " + points};
+  for (const std::string& line : lines) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+  }
+  EXPECT_TRUE(fs::exists(points));
 }
 
 INSTANTIATE_TEST_SUITE_P(Frames, CliToolPoints, ::testing::Values(false, true),

@@ -6,6 +6,19 @@ namespace kinegen::report {
 
 using json = nlohmann::ordered_json;
 
+namespace {
+
+// Each series' frame (named by its file) as a mount "sensor-frame" in the world.
+void add_sensor_frames(CalibrationSummary& s, const std::vector<std::string>& files, const std::vector<SensorFrame>& frames) {
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const SensorFrame& f = frames[k];
+    s.mounts.push_back({"sensor-frame", k < files.size() ? files[k] : std::to_string(k), "world", f.world_from_sensor, f.stddev, f.rows,
+                        f.rms_after});
+  }
+}
+
+}  // namespace
+
 CalibrationSummary instrument_summary(const ChainModel& model, const Measurements& m, const CalibrationResult& r,
                                       CalibrationMethod method, RobustLoss loss, const std::vector<std::string>& sources) {
   CalibrationSummary s = summary_of(model, CalibrationKind::Instrument, r);
@@ -26,13 +39,34 @@ CalibrationSummary sensor_frames_summary(const ChainModel& model, const std::vec
   for (const Measurements& m : series) s.measurements += m.size();
   s.sources = files;
   s.residual_note = "the nominal arm in the identified frames first";
-  for (std::size_t k = 0; k < c.frames.size(); ++k) {
-    const SensorFrame& f = c.frames[k];
-    s.mounts.push_back({"sensor-frame", k < files.size() ? files[k] : std::to_string(k), "world", f.world_from_sensor, f.stddev, f.rows,
-                        f.rms_after});
-  }
+  add_sensor_frames(s, files, c.frames);
   s.header = fmt::format("{}: {} series in the sensor's frame, {} identifiable arm parameters\n", model.name, c.frames.size(),
                          c.arm.identifiability.kept.size());
+  return s;
+}
+
+CalibrationSummary tool_points_summary(const ChainModel& model, const std::vector<std::array<std::string, 3>>& columns,
+                                       const std::vector<std::string>& files, const ToolPointsCalibration& c) {
+  const bool sensor = !c.frames.empty();
+  CalibrationSummary s = summary_of(model, sensor ? CalibrationKind::SensorFrames : CalibrationKind::Instrument, c.arm);
+  s.measurement = to_string(Measurement::Position);
+  s.sources = files;
+  s.residual_note = fmt::format("over every point; the nominal arm with the points' offsets{} fitted first", sensor ? " and the frames" : "");
+  for (std::size_t p = 0; p < c.points.size(); ++p) {
+    const ToolPoint& t = c.points[p];
+    IdentifiedPoint point{p < columns.size() ? columns[p][0] + "," + columns[p][1] + "," + columns[p][2] : std::to_string(p + 1),
+                          t.offset, t.stddev, t.rows};
+    point.parent = "last link";
+    point.rms_before = t.rms_before;
+    point.rms_after = t.rms_after;
+    point.estimated_sigma = t.estimated_sigma;
+    s.weights_per_point = s.weights_per_point || t.estimated_sigma > 0;
+    s.measurements += t.rows;
+    s.points.push_back(point);
+  }
+  add_sensor_frames(s, files, c.frames);
+  s.header = fmt::format("{}: {} points per pose in {} file(s) ({} frame), {} identifiable arm parameters\n", model.name, c.points.size(),
+                         files.size(), sensor ? "sensor" : "world", c.arm.identifiability.kept.size());
   return s;
 }
 

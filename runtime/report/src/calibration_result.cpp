@@ -78,9 +78,12 @@ json mounts_json(const CalibrationSummary& s) {
 json points_json(const CalibrationSummary& s) {
   json out = json::array();
   for (const IdentifiedPoint& p : s.points) {
-    json j = {{"name", p.name}, {"rows", p.rows}, {"position", {p.position.x(), p.position.y(), p.position.z()}},
+    json j = {{"name", p.name}, {"parent", p.parent}, {"rows", p.rows}, {"position", {p.position.x(), p.position.y(), p.position.z()}},
               {"stddev", {p.stddev.x(), p.stddev.y(), p.stddev.z()}}};
     if (p.spread_rms >= 0) j["spread_rms"] = p.spread_rms;
+    if (p.rms_before >= 0) j["rms_before"] = p.rms_before;
+    if (p.rms_after >= 0) j["rms_after"] = p.rms_after;
+    if (p.estimated_sigma > 0) j["estimated_sigma"] = p.estimated_sigma;
     out.push_back(j);
   }
   return out;
@@ -133,7 +136,13 @@ std::string mount_lines(const CalibrationSummary& s) {
   for (const IdentifiedPoint& p : s.points) {
     out += fmt::format("  point {} ({} rows): ({:.6g}, {:.6g}, {:.6g}) +- ({:.2g}, {:.2g}, {:.2g}) {}", p.name, p.rows, p.position.x(),
                        p.position.y(), p.position.z(), p.stddev.x(), p.stddev.y(), p.stddev.z(), s.length_unit);
+    if (p.parent != "world") out += " on the " + p.parent;
     if (p.spread_rms >= 0) out += fmt::format(", spread {:.4g} {}", p.spread_rms, s.length_unit);
+    if (p.rms_after >= 0) {
+      out += fmt::format(", residual RMS {}{:.4g} {}", p.rms_before >= 0 ? fmt::format("{:.4g} -> ", p.rms_before) : "", p.rms_after,
+                         s.residual_unit);
+    }
+    if (p.estimated_sigma > 0) out += fmt::format(", weighted by its level {:.4g} {}", p.estimated_sigma, s.length_unit);
     out += "\n";
   }
   return out;
@@ -148,6 +157,7 @@ std::string output_lines(const CalibrationSummary& s) {
     if (key == "report") out += "report written to " + path + "/report.html\n";
     if (key == "cameras") out += "camera mount written to " + path + "\n";
     if (key == "sensor_frames") out += "sensor frames written to " + path + "\n";
+    if (key == "tool_points") out += "tool points written to " + path + "\n";
   }
   return out;
 }
@@ -186,7 +196,7 @@ json calibration_json(const CalibrationSummary& s) {
   add_parameters(s, j);
   j["joint_terms"] = joint_terms_json(r);
   j["prior"] = prior_json(r);
-  j["pose_weights"] = pose_weights_json(r);
+  j["pose_weights"] = s.weights_per_point ? json{{"mode", "estimated"}, {"per_point", true}} : pose_weights_json(r);
   j["mounts"] = mounts_json(s);
   j["points"] = points_json(s);
   j["residuals"] = {{"what", s.residual}, {"unit", s.residual_unit}, {"rms_before", s.rms_before}, {"rms_after", s.rms_after},

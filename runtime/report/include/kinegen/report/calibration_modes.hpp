@@ -1,15 +1,17 @@
 // The summaries (calibration_result.hpp) of the arm's calibrate modes, for the
-// CLI and Python: an instrument in the world frame, sensor frames, fixed points,
-// the arm's cameras (a board or natural features). A tree's loops: loop_result.hpp.
+// CLI and Python: an instrument in the world frame, sensor frames, several
+// points per pose, fixed points, the arm's cameras (a board or natural features). A tree's loops: loop_result.hpp.
 // The caller sets the outputs it wrote (set_output) and adds its notes and warnings.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "kinegen/calibration/camera_arm.hpp"
 #include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/tool_points.hpp"
 #include "kinegen/report/calibration_result.hpp"
 
 namespace kinegen::report {
@@ -21,6 +23,13 @@ CalibrationSummary instrument_summary(const ChainModel& model, const Measurement
 // Each series (named by `files`) in its sensor's frame, the frames identified with the arm (mounts "sensor-frame").
 CalibrationSummary sensor_frames_summary(const ChainModel& model, const std::vector<Measurements>& series,
                                          const std::vector<std::string>& files, const SeriesCalibration& c);
+
+// Several points per pose (a tracker format with `positions`; `columns[p]`
+// names point p) in the world frame (mode "instrument") or, with c.frames, in
+// one sensor frame per file (mode "sensor-frames", the frames as mounts
+// "sensor-frame"): each point on the last link is a point with parent "last link".
+CalibrationSummary tool_points_summary(const ChainModel& model, const std::vector<std::array<std::string, 3>>& columns,
+                                       const std::vector<std::string>& files, const ToolPointsCalibration& c);
 
 // Contacts at fixed points (`points`), the known distances checked after: section "fixed_points".
 CalibrationSummary fixed_points_summary(const ChainModel& model, const PointContacts& contacts, std::size_t known_distances,

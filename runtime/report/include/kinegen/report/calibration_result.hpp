@@ -37,12 +37,17 @@ struct IdentifiedMount {
   double rms_after = -1;  // their residual RMS at the solution (< 0: not said)
 };
 
-// A point identified with the arm (a fixed point), in the world frame.
+// A point identified with the arm: a fixed point in the world, or a point
+// measured on the tool link (several points per pose) in the last link's frame.
 struct IdentifiedPoint {
   std::string name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero(), stddev = Eigen::Vector3d::Zero();
   std::size_t rows = 0;
   double spread_rms = -1;  // the calibrated arm's tool points about it (< 0: not said)
+  std::string parent = "world";  // the frame it is given in: "world" or "last link"
+  // Its rows' residual RMS, the nominal arm (its offset and frames fitted alone)
+  // and at the solution, and the level that weighted them (< 0, 0: not said).
+  double rms_before = -1, rms_after = -1, estimated_sigma = 0;
 };
 
 struct CalibrationSummary {
@@ -63,6 +68,9 @@ struct CalibrationSummary {
   std::function<std::string(int)> describe_frame;
   std::vector<IdentifiedMount> mounts;
   std::vector<IdentifiedPoint> points;
+  // The rows were weighted per point (points' estimated_sigma) instead of by one
+  // level for the arm (pose_weights {mode: "estimated", per_point: true}).
+  bool weights_per_point = false;
   // (key, path) of the files written: "calibrated_robot" and "report" always (empty: none), then the mode's.
   std::vector<std::pair<std::string, std::string>> outputs = {{"calibrated_robot", ""}, {"report", ""}};
   std::vector<std::string> notes, warnings;
@@ -74,7 +82,7 @@ struct CalibrationSummary {
 
 // The parts every summary starts from: the robot and its unit, the result, its residuals (rms_before/after).
 CalibrationSummary summary_of(const ChainModel& model, CalibrationKind mode, const CalibrationResult& result);
-// Sets output `key` ("calibrated_robot", "report", "cameras", "sensor_frames") to `path`.
+// Sets output `key` ("calibrated_robot", "report", "cameras", "sensor_frames", "tool_points") to `path`.
 void set_output(CalibrationSummary& s, const std::string& key, const std::string& path);
 
 nlohmann::ordered_json calibration_json(const CalibrationSummary& s);
