@@ -2,14 +2,17 @@
 // some rows), measured in the world frame or in a tracker's own frame. The arm
 // and the markers' offsets come back to the noise floor on held-out poses, at
 // least as well as from one marker; estimated weights find each marker's own
-// noise; the reader takes hidden markers as empty cells.
+// noise; the reader takes hidden markers as empty cells; the tool-points file
+// reads back what it wrote.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <stdexcept>
 
 #include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/tool_point_file.hpp"
 #include "kinegen/calibration/tool_points.hpp"
 #include "kinegen/core/file_error.hpp"
 #include "kinegen/io/tracker_file.hpp"
@@ -180,6 +183,37 @@ TEST(ToolPoints, ReaderTakesHiddenMarkersAsEmptyCellsAndRefusesAPartialOne) {
   } catch (const MeasurementFileError& e) {
     EXPECT_NE(std::string(e.what()).find("partial.csv:2:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("ay: empty, and the point's other cells are not"), std::string::npos) << e.what();
+  }
+}
+
+// The tool-points file (calibrate --tool-points-out): what write_tool_points writes read_tool_points reads back to
+// the digit; a file in another length unit is refused, naming the file, line and key, and nothing is half-written.
+TEST(ToolPoints, FileRoundTripsAndRefusesAnotherUnit) {
+  const auto robot = load_robot("ur5");
+  const auto dir = test_support::temp_dir("file");
+  ToolPointsCalibration c;
+  c.points.resize(2);
+  c.points[0].offset = Eigen::Vector3d(0.05, -1.0 / 3, 0.12);
+  c.points[1].offset = Eigen::Vector3d(0, 0.06, 0.13);
+  c.points[1].rows = 7;
+  const std::vector<std::array<std::string, 3>> columns = {{"ax", "ay", "az"}, {"bx", "by", "bz"}};
+  const std::string file = (dir / "points.yaml").string();
+  write_tool_points(file, robot->model(), columns, c);
+  const std::vector<Eigen::Vector3d> read = read_tool_points(file, robot->model());
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(read[0], c.points[0].offset);
+  EXPECT_EQ(read[1], c.points[1].offset);
+  EXPECT_THROW(write_tool_points((dir / "short.yaml").string(), robot->model(), {columns[0]}, c), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir / "short.yaml"));
+  std::string text = tool_points_text(robot->model(), columns, c);
+  text.replace(text.find("length: m"), 9, "length: mm");
+  std::ofstream(dir / "mm.yaml") << text;
+  try {
+    read_tool_points((dir / "mm.yaml").string(), robot->model());
+    FAIL() << "a tool-points file in mm was read for a robot in m";
+  } catch (const MeasurementFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("mm.yaml:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("units.length: expected m, the robot's unit"), std::string::npos) << e.what();
   }
 }
 
