@@ -8,16 +8,13 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <utility>
 
 #include "kinegen/calibration/calibrated_output.hpp"
-#include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/sensor_frame_file.hpp"
 #include "kinegen/core/atomic_file.hpp"
-#include "kinegen/core/internal/input_file.hpp"
-#include "kinegen/core/internal/yaml_reader.hpp"
 
 namespace kinegen::cli {
 
@@ -64,23 +61,6 @@ std::vector<Measurements> read_series(const ChainModel& model, const std::vector
   return series;
 }
 
-std::string frames_text(const ChainModel& model, const std::vector<std::string>& files, const SeriesCalibration& c) {
-  std::string text = fmt::format(
-      "# kinegen sensor frames: world_from_sensor of each measurement series (x_world = R x_sensor + t),\n"
-      "# identified with the arm's errors; rpy as in URDF, stddev = (rotation x, y, z in rad, translation x, y, z).\n"
-      "units: {{length: {}, angle: rad}}\nframes:\n",
-      to_string(model.length_unit));
-  for (std::size_t s = 0; s < c.frames.size(); ++s) {
-    const SensorFrame& f = c.frames[s];
-    const Eigen::Vector3d t = f.world_from_sensor.translation(), r = rpy_of(f.world_from_sensor.linear());
-    text += fmt::format("  - {{series: \"{}\", xyz: [{:.17g}, {:.17g}, {:.17g}], rpy: [{:.17g}, {:.17g}, {:.17g}],\n"
-                        "     stddev: [{:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}], rms: {:.6g}, rows: {}}}\n",
-                        files[s], t.x(), t.y(), t.z(), r.x(), r.y(), r.z(), f.stddev[0], f.stddev[1], f.stddev[2],
-                        f.stddev[3], f.stddev[4], f.stddev[5], f.rms_after, f.rows);
-  }
-  return text;
-}
-
 namespace {
 
 // The answer (report/calibration_result.hpp: the one schema), as JSON or text.
@@ -121,6 +101,8 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   CalibrationOptions options;
   options.terms = o.terms;
   options.pose_weights = o.pose_weights;
+  options.method = o.method;
+  options.loss = o.loss;
   use_parameters(o.parameters, model, CalibrationKind::SensorFrames, series.front().kind, options);
   const SeriesCalibration c = usage_errors([&] { return calibrate_with_sensor_frames(robot, series, options); }, "", "",
                                             {{"pose_weights", "--pose-weights"}});
@@ -147,25 +129,9 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
     }
   }
   if (!o.out.empty()) write_file_atomically(o.out, text);
-  if (!o.frames_out.empty()) write_file_atomically(o.frames_out, frames_text(model, o.files, c));
+  if (!o.frames_out.empty()) write_sensor_frames(o.frames_out, model, o.files, c);
   print(model, series, o, c, read, as_json);
   return 0;
-}
-
-std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path) {
-  const YamlReader<MeasurementFileError> r(path);
-  const YAML::Node root = r.load(read_input_file<MeasurementFileError>(path, 1u << 20, "sensor-frames file"));
-  r.expect_map(root, "", {"units", "frames"});
-  const YAML::Node frames = r.required(root, "", "frames");
-  if (!frames.IsSequence()) r.fail(frames, "frames", "expected a list of frames");
-  std::vector<Eigen::Isometry3d> out;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const std::string key = "frames[" + std::to_string(i) + "]";
-    r.expect_map(frames[i], key, {"series", "xyz", "rpy", "stddev", "rms", "rows"});
-    out.push_back(xyz_rpy(r.vector3(r.required(frames[i], key, "xyz"), key + ".xyz"),
-                          r.vector3(r.required(frames[i], key, "rpy"), key + ".rpy")));
-  }
-  return out;
 }
 
 }  // namespace kinegen::cli

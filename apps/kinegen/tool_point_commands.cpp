@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "kinegen/calibration/calibrated_output.hpp"
+#include "kinegen/calibration/sensor_frame_file.hpp"
 #include "kinegen/calibration/tool_point_file.hpp"
 #include "kinegen/calibration/tool_points.hpp"
 #include "kinegen/core/atomic_file.hpp"
@@ -76,7 +77,7 @@ int calibrate_with_tool_points(const Robot& robot, const ToolPointInputs& in, bo
                   in.points_out.empty() ? "not written" : in.points_out));
   if (!in.out.empty()) write_file_atomically(in.out, text);
   if (!in.points_out.empty()) write_tool_points(in.points_out, model, format.positions, c);
-  if (!in.frames_out.empty()) write_file_atomically(in.frames_out, frames_text(model, in.files, {c.arm, c.frames}));
+  if (!in.frames_out.empty()) write_sensor_frames(in.frames_out, model, in.files, {c.arm, c.frames});
   print_calibration(model, in, format, c, read, as_json);
   return 0;
 }
