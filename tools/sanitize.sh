@@ -36,8 +36,6 @@ if [ $# -eq 0 ]; then
   slow+='|FixedPoints\.TwoSocketsFiftyMillimetresApart|CameraArm\.StereoViewsOfAFixedBoard'
   slow+='|Vision\.CalibrationRecoversRenderedIntrinsicsAndBaseline|Vision\.HandEyeCalibrationRecoversTheCameraMount'
   slow+='|Vision\.RenderedStereoMatchesAreCorrect|Vision\.RenderingIsDeterministic'
-  # Rendering and SIFT again (the natural-features campaign; its solver runs in CameraArm.StereoViewsOfNaturalFeatures).
-  slow+='|ArmFeatures\.RenderedViewsOfTheWorkSite'
   # A check of the release build's objects (the README's test command runs it):
   # clang at -O1 keeps some inline templates of the AVX2 file out of line, as
   # weak symbols that only that file's Batch<4> types instantiate.
@@ -69,6 +67,10 @@ tracer_crash_only() {
   done <<<"$failed"
   return 0
 }
+# As tools/test.sh: the longest sanitized tests first on a fresh build (tests/ctest-costs/sanitize.txt).
+if [ ! -f Testing/Temporary/CTestCostData.txt ]; then
+  mkdir -p Testing/Temporary && cp ../tests/ctest-costs/sanitize.txt Testing/Temporary/CTestCostData.txt
+fi
 started=$SECONDS
 if ! ctest --output-on-failure -j "$(nproc)" "$@"; then
   tracer_crash_only || exit 1

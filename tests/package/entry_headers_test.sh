@@ -11,6 +11,12 @@
 #   calibrate  exact simulated measurements: the residual RMS from millimetres (1e-3 of the reach) to
 #              below 1e-5 of the reach, and the calibrated file it wrote within
 #              1e-5 of the reach of the true arm at configurations it was not fitted on.
+#              Not ~1e-12: the identifiable set leaves out parameters that are redundant to
+#              first order only, so exact data of errors e leave a residual of order e^2. For
+#              the pick arm (errors of 1e-3 of the reach and 1e-3 rad) that is about 1e-6 of
+#              the reach, and it falls 100x when the errors fall 10x (`kinegen simulate
+#              pick_arm.yaml --noise 0 --translation-error 0.1 --rotation-error 0.00573`, then
+#              calibrate: 2.3e-6 mm; at 1 mm and 0.0573 degrees: 2.3e-4 mm).
 # The installed tree holds no internal header (include/kinegen/*/internal/).
 #   tests/package/entry_headers_test.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
