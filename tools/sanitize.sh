@@ -48,6 +48,10 @@ if [ $# -eq 0 ]; then
   # cases run the same IK code), the joint-term robot's large-term IK (its four other tests stay) and the two-hand
   # tree solve (the three-link markers case runs the same multi-chain solver): about 200 sanitized CPU-s.
   slow+='|MukcaSockets|CalibratedIk\.RealUr10|JointTermsRobot\.LargeTerms|TreeCalibration\.TwoHandsAtSharedFixedPoints'
+  # The camera solve with unknown feature points (150 features, 40 stereo poses: about 120 sanitized CPU-s; its
+  # refusals, the board and touch cases of CameraArm and the loop from pixels run the same solver sanitized) and two
+  # Monte Carlo repeats of the TA-40 solve (chi-square of the estimation error, planned against random poses).
+  slow+='|CameraArm\.StereoViewsOfNaturalFeatures|NoisyTa40\.(NormalizedEstimationErrorIsChiSquare|PlannedPosesGiveLowerUncertainty)'
   set -- -L unit -E "$slow"
 fi
 # LeakSanitizer's stop-the-world tracer sometimes crashes at exit in a process
