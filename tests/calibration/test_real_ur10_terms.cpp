@@ -2,8 +2,8 @@
 // odd rows held out, in the tracker's frame, nothing registered by hand) with
 // the non-geometric joint terms that cross-validation on the fit rows keeps,
 // identified with the tracker frames and the geometric errors in one solve:
-// positions only, and 6-D poses with the rows weighted by their residual
-// levels; each also as two series seen by a deliberately moved tracker.
+// positions only (also as two series seen by a deliberately moved tracker),
+// and 6-D poses with the rows weighted by their residual levels.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -87,8 +87,7 @@ TEST(RealArmTerms, Ur10SeriesAPosesWithEstimatedWeightsMeetTheGoal) {
   EXPECT_GT(c.arm.estimated_rotation_sigma, 1e-4);
   EXPECT_LT(c.arm.estimated_rotation_sigma, 2e-3);
   EXPECT_LT(held, 0.42);
-
-  expect_two_series_meet_the_goal(*d, options);
+  // The moved tracker's second series is the positions test's (the 6-D frames of several series: SensorFrames.*).
 }
 
 }  // namespace
