@@ -8,6 +8,15 @@
 
 namespace kinegen::demo {
 
+void use_quick_size(DemoOptions& options) {
+  const bool cameras = options.joint_calibration == "cameras";
+  options.calibration_poses = cameras ? 40 : 30;
+  options.board_views = cameras ? 10 : 8;  // the intrinsics carry into the arm's calibration
+  options.hand_eye_views = 8;
+  options.extra_poses = 4;
+  options.supersampling = 2;
+}
+
 json run_demo(const DemoOptions& o, const std::function<void(const std::string&)>& progress) {
   Run run{o, o.out_dir, std::mt19937_64(o.seed), json(), {}, progress, Stopwatch()};
   run.report["units"] = {{"length", "mm"}, {"angle", "deg"}, {"pixels", "px"}};

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "kinegen/core/atomic_file.hpp"
+#include "kinegen/report/parameter_table.hpp"
 #include "kinegen/report/plot.hpp"
 #include "kinegen/view/scene.hpp"
 #include "stages.hpp"
@@ -126,13 +127,10 @@ std::string html_self_calibration(const World& world, const JointCalibration& j,
     }
     html += "</p>";
   }
-  html += fmt::format("<details><summary>What the cameras cannot identify, and why ({} of {} parameters are)</summary>"
-                      "<table><tr><th>parameter</th><th>rule</th><th>why</th></tr>",
+  html += fmt::format("<details><summary>Identified parameters against the hidden truth, and what the cameras cannot identify, "
+                      "and why ({} of {} parameters are identifiable)</summary>",
                       j.identified.identifiability.kept.size(), j.eps_hat.size());
-  for (const ErrorParameter& p : j.identified.identifiability.parameters) {
-    if (!p.kept) html += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>", p.name, p.rule, p.explanation);
-  }
-  return html + "</table></details>";
+  return html + report::parameter_tables_html(*world.robot, j.identified, &world.eps_true) + "</details>";
 }
 
 std::string html_calibration(const World& world, const JointCalibration& j, const CameraCalibration& c, const Plots& plots) {
@@ -145,15 +143,10 @@ std::string html_calibration(const World& world, const JointCalibration& j, cons
       j.nominal.max, j.calibrated.max);
   html += html_sag(world, j);
   if (plots.calibration) html += "<img src='calibration_errors.png' alt='calibration errors'>";
-  html += "<details><summary>Identified parameters against the hidden truth</summary><table><tr><th>parameter</th><th>unit</th>"
-          "<th>true</th><th>identified</th><th>std. dev.</th></tr>";
-  for (const auto& p : j.parameters) {
-    if (!p["estimated"].get<bool>()) continue;
-    html += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.4f}</td><td>{:.4f}</td><td>{:.4f}</td></tr>", p["name"].get<std::string>(),
-                        p["unit"].get<std::string>(), p["true"].get<double>(), p["identified"].get<double>(), p["stddev"].get<double>());
-  }
-  html += "</table><p>Parameters not listed are not identifiable from pose measurements; their effect is absorbed by "
-          "the listed ones (see <code>kinegen model ta40 --measure pose</code>), so an identified value differs from its "
+  html += "<details><summary>Identified parameters against the hidden truth</summary>" +
+          report::parameter_tables_html(*world.robot, j.identified, &world.eps_true) +
+          "<p>The eliminated parameters are not identifiable from pose measurements; their effect is absorbed by "
+          "the identified ones (see <code>kinegen model ta40 --measure pose</code>), so an identified value differs from its "
           "true one by what it absorbs, well beyond its standard deviation: the figure that matters is the held-out "
           "tool error above.</p></details>";
   html += fmt::format("<h2>2. Cameras and hand-eye</h2><p>Zhang's method on {} board views per camera: left RMS "

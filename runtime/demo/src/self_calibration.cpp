@@ -15,6 +15,7 @@
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/kinematics/numeric_reference.hpp"
 #include "kinegen/pipelines/arm_cameras.hpp"
+#include "kinegen/pipelines/vision_results.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "stages.hpp"
@@ -59,11 +60,7 @@ std::vector<TargetTouch> touch_corners(Run& run, const World& world, const Eigen
 // Both cameras' views of the board from poses planned on the nominal arm.
 std::vector<pipelines::ArmCameraPose> board_views(Run& run, const World& world, const vision::StereoRig& rig,
                                                   const SiteBoard& board) {
-  CameraViews design;
-  design.cameras = pipelines::rig_cameras(rig);
-  design.target = kBoard.corners();
-  design.tool_from_camera = world.rig_design.tool_from_left;
-  design.world_from_target = board.guess;
+  const CameraViews design = pipelines::board_view_design(rig, kBoard, world.rig_design.tool_from_left, board.guess);
   const auto plan = plan_camera_poses(world.model(), design, run.options.calibration_poses, 700, 1150, run.options.seed, 300,
                                       world.q_work, 0.5);  // up to 0.5 rad from the work pose per joint
   sim::Scene scene;

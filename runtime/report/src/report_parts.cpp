@@ -62,16 +62,18 @@ std::string html_terms(const json& terms, const std::string& unit) {
 // A loop's parameters also say what their frame is in the tree ("in_tree") and which ones the prior held.
 std::string html_parameters(const json& identified, const json& eliminated, const std::string& choice) {
   const bool tree = !identified.empty() && identified[0].contains("in_tree");
+  const bool truth = !identified.empty() && identified[0].contains("true");  // a simulation's hidden errors (the demo)
   const std::string in_tree = tree ? "<th style='text-align:left'>what it is in the tree</th>" : "";
   std::string html = "<h2>Identified parameters</h2>" + (choice.empty() ? "" : "<p>" + html_escape(choice) + "</p>") +
-                     "<table><tr><th>parameter</th>" + in_tree +
-                     "<th>estimate</th><th>std. dev.</th><th>unit</th></tr>";
+                     "<table><tr><th>parameter</th>" + in_tree + "<th>estimate</th>" + (truth ? "<th>true</th>" : "") +
+                     "<th>std. dev.</th><th>unit</th></tr>";
   auto frame = [&](const json& p) { return tree ? "<td style='text-align:left'>" + html_escape(p["in_tree"].get<std::string>()) + "</td>" : ""; };
   for (const auto& p : identified) {
     const bool held = p.value("held_by_prior", false);
-    html += fmt::format("<tr><td style='text-align:left'>{}</td>{}<td>{:.6g}</td><td>{}</td><td>{}</td></tr>", p["name"].get<std::string>(),
-                        frame(p), p["estimate"].get<double>(), held ? "held at nominal by the prior" : fmt::format("{:.3g}", p["stddev"].get<double>()),
-                        p["unit"].get<std::string>());
+    const std::string true_value = truth ? fmt::format("<td>{:.6g}</td>", p["true"].get<double>()) : "";
+    html += fmt::format("<tr><td style='text-align:left'>{}</td>{}<td>{:.6g}</td>{}<td>{}</td><td>{}</td></tr>", p["name"].get<std::string>(),
+                        frame(p), p["estimate"].get<double>(), true_value,
+                        held ? "held at nominal by the prior" : fmt::format("{:.3g}", p["stddev"].get<double>()), p["unit"].get<std::string>());
   }
   html += "</table><h2>Why the other parameters are not identified</h2><table><tr><th>parameter</th>" + in_tree +
           "<th>rule</th><th style='text-align:left'>explanation</th></tr>";

@@ -22,7 +22,7 @@ using json = nlohmann::ordered_json;
 Eigen::MatrixXd correlation(const Eigen::MatrixXd& covariance);
 // {"identified": [{name, estimate, stddev, unit}], "eliminated": [{name, rule, explanation, absorbed}], "correlation": rows}.
 json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen::MatrixXd& corr);
-// The tables of the identified parameters ({name, estimate, stddev, unit, held_by_prior?, in_tree?}), then why the
+// The tables of the identified parameters ({name, estimate, stddev, unit, held_by_prior?, in_tree?, true?}), then why the
 // others are not ({name, rule, explanation, absorbed, in_tree?}): parameters_json's, or a calibration result's.
 // `choice`: the parameter level's sentence (choice_summary), empty for none.
 std::string html_parameters(const json& identified, const json& eliminated, const std::string& choice = "");

@@ -104,4 +104,13 @@ void add_points(Scene& scene, const Measurements& m, const Robot& nominal, const
                                         : ""));
 }
 
+std::string scene_summary(const Scene& scene, const std::string& path, std::size_t bytes) {
+  std::string text = fmt::format("wrote {} ({:.0f} KB): {}, {} joints{}{}{}\n", path, bytes / 1024.0, scene.nominal.name,
+                                 scene.nominal.dof(), scene.calibrated ? ", nominal and calibrated" : "",
+                                 scene.target ? fmt::format(", {} IK solutions", scene.solutions.size()) : "",
+                                 scene.points.empty() ? "" : fmt::format(", {} measured points", scene.points.size()));
+  for (const std::string& n : scene.notes) text += "  " + n + "\n";
+  return text;
+}
+
 }  // namespace kinegen::view

@@ -33,6 +33,10 @@ struct DemoOptions {
   int image_width = 960;
 };
 
+// The smaller run of `kinegen demo --quick` and the test suite: fewer poses and views (the camera
+// intrinsics carry into the arm's calibration), 2x2 anti-aliasing.
+void use_quick_size(DemoOptions& options);
+
 // Runs every stage, writes report.json, report.html and the pictures into
 // out_dir, prints one progress line per stage through `progress`, and returns
 // the report. Throws std::invalid_argument for a robot or pixel the scene

@@ -40,4 +40,8 @@ void set_solutions(Scene& scene, const Eigen::Isometry3d& target, const IkResult
 // put the tool; `source` names them in the notes.
 void add_points(Scene& scene, const Measurements& m, const Robot& nominal, const std::string& source);
 
+// What `kinegen view` says of the page it wrote at `path` (`bytes` long): the arm, its joints, whether the
+// calibrated arm, IK solutions and measured points are drawn, then the scene's notes, one a line.
+std::string scene_summary(const Scene& scene, const std::string& path, std::size_t bytes);
+
 }  // namespace kinegen::view
