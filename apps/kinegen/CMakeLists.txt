@@ -6,14 +6,14 @@ add_library(kinegen_cli_common STATIC cli.cpp arguments.cpp output_paths.cpp)
 target_link_libraries(kinegen_cli_common PUBLIC kinegen_registry CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(kinegen_cli_common PRIVATE KINEGEN_VERSION="${PROJECT_VERSION}")
 
-add_executable(kinegen main.cpp kinematics_commands.cpp model_command.cpp ik_output.cpp export_commands.cpp batch_commands.cpp)
+add_executable(kinegen main.cpp kinematics_commands.cpp export_commands.cpp)
 target_link_libraries(kinegen PRIVATE kinegen_cli_common kinegen_ik kinegen_identification kinegen_check)
 # `kinegen check FILE` builds against this kinegen's CMake package: installed
 # (PREFIX/lib/<arch>/cmake/kinegen) or, in the build tree, build/package (registry/compiled_robot.hpp).
 add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp sensor_frame_commands.cpp tool_point_commands.cpp point_commands.cpp
                loop_commands.cpp plan_commands.cpp)
 target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_calibration kinegen_report)
-add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.cpp arm_camera_command.cpp loop_camera_command.cpp)
+add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.cpp arm_camera_command.cpp)
 target_link_libraries(kinegen-vision PRIVATE kinegen_cli_common kinegen_demo kinegen_pipelines kinegen_report)
 add_executable(kinegen-generate main_generate.cpp generate_command.cpp view_command.cpp)
 target_link_libraries(kinegen-generate PRIVATE kinegen_cli_common kinegen_generator kinegen_view)

@@ -1,7 +1,8 @@
-// kinegen calibrate ROBOT --images ... : the arm calibrated from its own
-// cameras (pipelines/arm_cameras.hpp). `kinegen` runs it in kinegen-vision
+// kinegen calibrate ROBOT --images ... : the arm (or with --loop A:B, a tree's
+// loop) calibrated from its own cameras (pipelines/arm_cameras.hpp). `kinegen` runs it in kinegen-vision
 // when the calibrate command line has --images.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <iostream>
 
@@ -9,11 +10,15 @@
 #include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/io/point_file.hpp"
+#include "kinegen/io/target_pose_file.hpp"
+#include "kinegen/io/urdf_file.hpp"
+#include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/pipelines/arm_cameras.hpp"
+#include "kinegen/pipelines/vision_results.hpp"
 #include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/camera_report.hpp"
+#include "kinegen/report/loop_result.hpp"
 #include "arguments.hpp"
-#include "loop_camera_command.hpp"
 #include "parameter_options.hpp"
 #include "vision_inputs.hpp"
 
@@ -63,21 +68,9 @@ void print(const ChainModel& model, const CameraArmCalibration& c, const report:
 }
 
 // --report DIR: the camera calibration's report (report/camera_report.hpp), each view named by its image.
-void write_report(const Robot& robot, const pipelines::ArmCameraResult& r, const std::vector<pipelines::ArmCameraPose>& poses,
-                  const std::vector<std::string>& left_files, const std::vector<std::string>& right_files,
-                  const std::vector<std::string>& missing, const ArmCameraOptions& o, std::size_t touches) {
-  report::CameraReport info;
-  info.images = o.images + (o.right_images.empty() ? "" : " and " + o.right_images);
-  info.board = fmt::format("{} inner corners, squares of {} {}", o.board, o.square, to_string(robot.model().length_unit));
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    if (!poses[k].left) continue;
-    info.views.push_back(left_files[k]);
-    if (poses[k].right) info.views.push_back(right_files[k]);
-  }
-  info.board_missing = missing;
-  info.touches = touches;
-  info.notes = r.calibration.arm.warnings;
-  for (const std::string& note : report::write_camera_calibration_report(o.report, robot, r.calibration, info)) {
+void write_report(const Robot& robot, const CameraArmCalibration& c, report::CameraReport info, const std::string& dir) {
+  info.notes = c.arm.warnings;
+  for (const std::string& note : report::write_camera_calibration_report(dir, robot, c, info)) {
     std::cerr << "warning: report: " << note << "\n";
   }
 }
@@ -88,7 +81,7 @@ void write_report(const Robot& robot, const pipelines::ArmCameraResult& r, const
 struct CameraInputs {
   std::unique_ptr<Robot> robot;
   kv::StereoRig rig;
-  std::string file_unit, cameras_file;
+  std::string cameras_file;
   CalibrationOptions options;
 };
 
@@ -96,7 +89,6 @@ CameraInputs camera_inputs(const ArmCameraOptions& o) {
   CameraInputs in;
   in.robot = load_robot(o.robot);
   check_output_kind(in.robot->model(), o.out, "--out");
-  in.file_unit = kv::read_camera_file(o.cameras).length_unit;
   in.rig = read_rig(o.cameras, in.robot->model());  // --square, the touches and the arm are in the robot's unit
   in.options.terms = terms_named(o.terms);
   use_parameters(o.parameters, in.robot->model(), CalibrationKind::Cameras, Measurement::Pose, in.options);
@@ -119,22 +111,61 @@ std::string calibrated_text(const CameraInputs& in, const ArmCameraOptions& o, c
 // report (written whole or not at all, before the files checked writable above).
 void write_outputs(CameraInputs& in, const ArmCameraOptions& o, const CameraArmCalibration& c, const std::string& text) {
   if (!o.out.empty()) write_file_atomically(o.out, text);
-  in.rig.has_tool_from_left = true;
-  in.rig.tool_from_left = c.tool_from_camera;
-  kv::write_camera_file(in.cameras_file, kv::in_length_unit(in.rig, in.file_unit));  // the file keeps its unit
+  write_camera_mount(in.rig, c.tool_from_camera, o.cameras, in.cameras_file);
 }
 
 int run_features(const ArmCameraOptions& o);
 
+// --loop A:B with --images: a tree's loop from its own camera's images of a board (docs/trees.md, "Pixels"),
+// the camera on link A, the board on link B (pipelines: calibrate_loop_from_cameras): the loop B:A fitted to
+// the pixels, the loop A:B's errors written into the tree's URDF and the camera's mount on its link into the
+// camera file.
+int run_loop(const ArmCameraOptions& o) {
+  if (o.square == 0) throw UsageError("--square: the board's square size is needed (metres, the URDF's unit)");
+  const auto [a, b] = loop_links(o.robot);
+  const TreeModel tree = load_urdf_tree(o.robot.file);
+  const TreeChain loop = tree_chain(tree, a, b);
+  const kv::Board board = parse_board(o.board.empty() ? "9x6" : o.board, o.square);
+  const kv::StereoRig rig = read_rig(o.cameras, loop.chain);  // in metres, as the URDF
+  const std::string cameras_file = o.cameras_out.empty() ? o.cameras : o.cameras_out;
+  report::check_loop_outputs(o.out, "");
+  check_writable({cameras_file});
+  const std::vector<Eigen::VectorXd> qs = read_loop_postures(o.poses, tree, loop, held_joints(o.joints));
+  std::vector<std::string> images, right;
+  match_images(o.images, o.right_images, o.poses, qs.size(), images, right);
+  const std::vector<pipelines::ArmCameraPose> poses = board_poses(qs, images, right, rig, board);
+  const std::vector<std::string> missing = boards_missing(poses, images, o.board);
+  const pipelines::LoopCameraResult r =
+      usage_errors([&] { return pipelines::calibrate_loop_from_cameras(tree, loop, rig, board, poses, CalibrationOptions{}); }, "",
+                   missing.empty() ? "" : fmt::format(" (no board in {} images)", missing.size()));
+  const CameraArmCalibration& c = r.loop.cameras;
+  if (!c.arm.converged()) throw std::runtime_error("the loop's solve did not converge (" + c.arm.termination_message + "); nothing written");
+  const report::LoopCameraRun run{tree, loop, r.reversed, r.loop, r.views, missing, o.images,
+                                  fmt::format("{} inner corners, squares of {} m", o.board.empty() ? "9x6" : o.board, o.square),
+                                  o.out, cameras_file};
+  if (!o.out.empty()) {
+    const std::string comment = fmt::format("loop {} -> {} from {} camera views ({}), reprojection RMS {:.4g} -> {:.4g} px", a, b,
+                                            r.views, o.images, c.rms_before_px, c.rms_after_px);
+    write_file_atomically(o.out, calibrated_loop_urdf_text(loop.chain, r.loop.errors, {}, comment, r.loop.registration));
+  }
+  write_camera_mount(rig, r.loop.camera_on_carrier, o.cameras, cameras_file);  // the camera on the link that carries it, as the URDF now has it
+  if (o.json) {
+    std::cout << report::loop_camera_json(run).dump(2) << "\n";
+  } else {
+    for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
+    std::cout << report::loop_camera_text(run);
+  }
+  return 0;
+}
+
 int run(const ArmCameraOptions& given) {
-  if (!given.robot.loop.empty()) {  // a tree's loop: the camera on link A, the board on link B (loop_camera_command.cpp)
+  if (!given.robot.loop.empty()) {  // a tree's loop: the camera on link A, the board on link B (run_loop)
     if (given.features || !given.touches.empty() || !given.report.empty() || given.terms != "none" ||
         !given.parameters.parameters.empty() || !given.parameters.fix.empty()) {
       throw UsageError("--loop with --images: only --right-images, --poses, --cameras, --cameras-out, --board, --square, --joint, "
                        "--out and --json (no natural features, touches, report, joint terms, --parameters or --fix yet)");
     }
-    return calibrate_loop_from_images({given.robot, given.images, given.right_images, given.poses, given.cameras, given.cameras_out,
-                                       given.board, given.out, given.square, given.joints, given.json});
+    return run_loop(given);
   }
   if (!given.joints.empty()) throw UsageError("--joint: only with --loop");
   if (given.features) return run_features(given);
@@ -145,38 +176,29 @@ int run(const ArmCameraOptions& given) {
   CameraInputs in = camera_inputs(o);
   const ChainModel& model = in.robot->model();
   const std::vector<TargetTouch> touches = pipelines::read_board_touches(o.touches, model, board);
-  std::vector<std::string> left_files, right_files, missing;
+  std::vector<std::string> left_files, right_files;
   const std::vector<pipelines::ArmCameraPose> poses = board_poses(image_files(o, model, left_files, right_files), left_files,
                                                                   right_files, in.rig, board);
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    if (!poses[k].left) missing.push_back(left_files[k]);
-  }
-  if (missing.size() == poses.size()) {
-    throw UsageError(fmt::format("the {} board (inner corners) was found in none of the {} images: is --board right?", o.board,
-                                 poses.size()));
-  }
-  std::string names;
-  for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
+  const std::vector<std::string> missing = boards_missing(poses, left_files, o.board);
   const pipelines::ArmCameraResult r = usage_errors(
       [&] { return pipelines::calibrate_arm_from_cameras(*in.robot, in.rig, board, poses, touches, in.options, 10, o.noise()); },
-      "", missing.empty() ? "" : " (no board in: " + names + ")", {{"square", "--square"}});
+      "", missing.empty() ? "" : fmt::format(" (no board in: {})", fmt::join(missing, ", ")), {{"square", "--square"}});
   std::vector<Eigen::VectorXd> rows;
   for (const auto& p : poses) rows.push_back(p.q);
   for (const TargetTouch& t : touches) rows.push_back(t.q);
   const std::string text = calibrated_text(in, o, r.calibration, rows, fmt::format("{} camera views ({})", r.views, o.images));
-  if (!o.report.empty()) write_report(*in.robot, r, poses, left_files, right_files, missing, o, touches.size());
-  write_outputs(in, o, r.calibration, text);
   const std::string board_text = fmt::format("{} inner corners, squares of {} {}", o.board, o.square, to_string(model.length_unit));
+  if (!o.report.empty()) {
+    report::CameraReport info{o.images + (o.right_images.empty() ? "" : " and " + o.right_images), board_text, {}, missing, touches.size(), {}, false};
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      if (poses[k].left) info.views.push_back(left_files[k]);
+      if (poses[k].left && poses[k].right) info.views.push_back(right_files[k]);
+    }
+    write_report(*in.robot, r.calibration, info, o.report);
+  }
+  write_outputs(in, o, r.calibration, text);
   print(model, r.calibration, {false, o.images, board_text, r.views, missing, 0, !touches.empty()}, o, in.cameras_file);
   return 0;
-}
-
-// The images of every pose, both cameras (natural features need the pair).
-std::vector<pipelines::ArmImages> read_images(const ArmCameraOptions& o, const ChainModel& model, const kv::StereoRig& rig,
-                                              std::vector<std::string>& left_files, std::vector<std::string>& right_files) {
-  if (o.right_images.empty()) throw UsageError("--features: needs --right-images (the stereo pair gives the scale)");
-  const std::vector<Eigen::VectorXd> qs = image_files(o, model, left_files, right_files);
-  return pipelines::read_arm_images(qs, left_files, right_files, rig);
 }
 
 int run_features(const ArmCameraOptions& o) {
@@ -189,7 +211,9 @@ int run_features(const ArmCameraOptions& o) {
     throw UsageError(o.cameras + ": no tool_from_left (the camera mount) to start from: give the mount's design value or run hand-eye");
   }
   std::vector<std::string> left_files, right_files, unmatched;
-  const std::vector<pipelines::ArmImages> poses = read_images(o, model, in.rig, left_files, right_files);
+  if (o.right_images.empty()) throw UsageError("--features: needs --right-images (the stereo pair gives the scale)");
+  const std::vector<pipelines::ArmImages> poses =  // both cameras: natural features need the pair
+      pipelines::read_arm_images(image_files(o, model, left_files, right_files), left_files, right_files, in.rig);
   const pipelines::ArmFeatureResult r = usage_errors(
       [&] { return pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options, 4, 10, o.noise()); }, "--features: ");
   std::vector<Eigen::VectorXd> rows;
@@ -199,17 +223,12 @@ int run_features(const ArmCameraOptions& o) {
   auto name = [&](std::size_t i) { return i % 2 == 0 ? left_files[i / 2] : right_files[i / 2]; };
   for (std::size_t i : r.unmatched) unmatched.push_back(name(i));
   if (!o.report.empty()) {
-    report::CameraReport info;
-    info.features = true;
-    info.images = o.images + " and " + o.right_images;
-    info.board = fmt::format("{} features matched in 4 images or more, {} observations, {} left out as mismatches", r.features,
-                             r.calibration.observations, r.calibration.rejected);
+    report::CameraReport info{o.images + " and " + o.right_images,
+                              fmt::format("{} features matched in 4 images or more, {} observations, {} left out as mismatches",
+                                          r.features, r.calibration.observations, r.calibration.rejected),
+                              {}, unmatched, 0, {}, true};
     for (std::size_t i : r.view_images) info.views.push_back(name(i));
-    info.board_missing = unmatched;
-    info.notes = r.calibration.arm.warnings;
-    for (const std::string& note : report::write_camera_calibration_report(o.report, *in.robot, r.calibration, info)) {
-      std::cerr << "warning: report: " << note << "\n";
-    }
+    write_report(*in.robot, r.calibration, info, o.report);
   }
   write_outputs(in, o, r.calibration, text);
   print(model, r.calibration, {true, o.images + " and " + o.right_images, "", r.views, unmatched, r.features}, o, in.cameras_file);
@@ -234,11 +253,8 @@ int run_plan(const CameraPlanOptions& o) {
   if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (the camera mount): give the mount's design value or run hand-eye");
   const std::vector<double> b = parse_numbers(o.board_pose, 6, "--board-pose");
   if (!(o.near > 0 && o.far > o.near)) throw UsageError(fmt::format("--near {} and --far {}: expected 0 < near < far", o.near, o.far));
-  CameraViews design;
-  design.cameras = pipelines::rig_cameras(rig);
-  design.target = board.corners();
-  design.tool_from_camera = rig.tool_from_left;
-  design.world_from_target = xyz_rpy(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
+  const CameraViews design = pipelines::board_view_design(
+      rig, board, rig.tool_from_left, xyz_rpy(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5])));
   const Eigen::VectorXd around = o.around.empty() ? Eigen::VectorXd() : parse_joints(o.around, model, false, "--around");
   check_writable({o.out});
   const std::vector<Eigen::VectorXd> plan =

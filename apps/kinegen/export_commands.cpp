@@ -2,31 +2,18 @@
 // --format ur|opw|dh|mdh|urdf [--out FILE]`; `kinegen urdf` and `kinegen dh` are its
 // urdf and dh cases under their earlier names.
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
-#include <algorithm>
 #include <iostream>
 
 #include "arguments.hpp"
 #include "cli.hpp"
-#include "kinegen/codegen/enum_words.hpp"
-#include "kinegen/identification/parameter_levels.hpp"
-#include "kinegen/io/dh_extraction.hpp"
-#include "kinegen/io/opw_parameters.hpp"
+#include "kinegen/identification/joint_offsets.hpp"
+#include "kinegen/io/export_formats.hpp"
 #include "kinegen/io/robot_file.hpp"
-#include "kinegen/io/ur_kinematics.hpp"
-#include "kinegen/io/urdf_file.hpp"
 
 namespace kinegen::cli {
 
 namespace {
-
-enum class ExportFormat { Ur, Opw, Dh, Mdh, Urdf };
-constexpr EnumWords<ExportFormat, 5> kExportFormats = {
-    {{ExportFormat::Ur, "ur"}, {ExportFormat::Opw, "opw"}, {ExportFormat::Dh, "dh"}, {ExportFormat::Mdh, "mdh"}, {ExportFormat::Urdf, "urdf"}}};
-
-const char* to_string(ExportFormat f) { return word_of(kExportFormats, f); }
-std::optional<ExportFormat> export_format_from_string(const std::string& word) { return value_of(kExportFormats, word); }
 
 struct ExportOptions {
   RobotArgument robot;
@@ -73,74 +60,33 @@ std::pair<ChainModel, Eigen::VectorXd> exported_arm(const ExportOptions& o) {
   return {model, eps};
 }
 
-// The calibration's joint zero offsets where a controller takes them: a
-// `joint_offsets` list ending the YAML formats (joint_offset_parameters: the
-// one error parameter that is each joint's offset; rad, or deg in a DH robot
-// file, length unit for prismatic joints). Empty without a calibration, or
-// when a joint's offset is no single parameter (a warning says so).
-std::string joint_offsets_yaml(const ExportOptions& o, const ChainModel& calibrated, Eigen::VectorXd eps, bool degrees) {
-  if (o.calibration.empty()) return "";
-  const ChainModel nominal = load_robot(o.robot)->model();
-  if (!eps.any()) eps = errors_between(nominal, calibrated);  // a calibrated URDF holds its geometry, not its errors
-  const auto offsets = joint_offset_parameters(nominal);
-  std::vector<int> known = registration_parameters(nominal, Measurement::Pose);
-  std::vector<double> values;
-  for (std::size_t i = 0; i < offsets.size(); ++i) {
-    if (!offsets[i]) {
-      std::cerr << "warning: no joint_offsets: joint " << nominal.joints[i].name << "'s zero offset is no single error parameter\n";
-      return "";
-    }
-    known.push_back(offsets[i]->index);
-    const bool angle = nominal.joints[i].type == JointType::Revolute;
-    values.push_back(offsets[i]->sign * eps[offsets[i]->index] * (angle && degrees ? 180 / M_PI : 1.0));
-  }
-  for (int c = 0; c < eps.size(); ++c) {
-    if (eps[c] != 0 && std::find(known.begin(), known.end(), c) == known.end()) {
-      std::cerr << "warning: joint_offsets: the calibration also changes " << error_parameter_name(c) << " (and maybe more), "
-                << "which a controller that takes joint offsets alone does not get (calibrate --parameters joint-offsets)\n";
-      break;
-    }
-  }
-  return fmt::format("# The calibration's joint zero offsets (kinegen calibrate --parameters joint-offsets), one per joint, {}: the arm's\n"
-                     "# joint i is at q_i + joint_offsets[i] when the controller reads q_i (add them to the readings, or subtract\n"
-                     "# them from the controller's zero). They are already in the kinematics above: for a controller that takes\n"
-                     "# joint offsets alone.\njoint_offsets: [{}]\n",
-                     degrees ? "deg" : "rad", fmt::join(values, ", "));
+// The calibration's joint zero offsets (identification/joint_offsets.hpp), empty without a calibration.
+std::string joint_offsets(const ExportOptions& o, const ChainModel& calibrated, const Eigen::VectorXd& eps, ExportFormat format) {
+  if (o.calibration.empty() || format == ExportFormat::Urdf) return "";
+  std::vector<std::string> warnings;
+  const std::string text = joint_offsets_yaml(load_robot(o.robot)->model(), calibrated, eps, export_in_degrees(format), &warnings);
+  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+  return text;
 }
 
 int run_export(const ExportOptions& o) {
   const auto format = export_format_from_string(o.format);
-  if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", words_list(kExportFormats), o.format));
+  if (!format) throw UsageError(fmt::format("--format: expected one of {}, given '{}'", words_list(kExportFormatWords), o.format));
   check_format_options(o, *format);
   if (!o.hash.empty() && !is_ur_hash(o.hash)) {
     throw UsageError(fmt::format("--hash: expected calib_<digits> (UR's calibration checksum), given '{}'", o.hash.substr(0, 40)));
   }
   const std::optional<UrWorldFrame> world = o.ur_frame.empty() ? std::nullopt : ur_world_frame_from_string(o.ur_frame);
   if (!o.ur_frame.empty() && !world) throw UsageError(fmt::format("--ur-frame: expected base or base_link, given '{}'", o.ur_frame));
-  auto [model, eps] = exported_arm(o);
-  std::string why;
-  if (*format == ExportFormat::Ur) {  // E_6 is not folded in: ur_kinematics_text says it and leaves it out
-    std::vector<std::string> notes;
-    const auto text = ur_kinematics_text(model, eps, {o.hash, o.drop_tool, world}, &why, &notes);
-    if (!text) throw UsageError(fmt::format("{} cannot be written as a UR calibration file: {}", model.name, why));
-    for (const std::string& n : notes) std::cerr << "warning: " << n << "\n";
-    print_or_write(*text + joint_offsets_yaml(o, model, eps, false), o.out);
-    return 0;
-  }
-  const std::string offsets = *format == ExportFormat::Urdf ? "" : joint_offsets_yaml(o, model, eps, *format != ExportFormat::Opw);
-  if (eps.any()) apply_errors(model, eps);
-  std::optional<std::string> text;
-  if (*format == ExportFormat::Urdf) {
-    text = urdf_text(model);
-  } else if (*format == ExportFormat::Opw) {
-    const auto p = opw_parameters(model, &why);
-    if (!p) throw UsageError(fmt::format("{} has no OPW parameters: {}", model.name, why));
-    text = opw_yaml(*p, model);
-  } else {
-    text = dh_robot_text(model, &why, *format == ExportFormat::Mdh ? DhConvention::Modified : DhConvention::Standard);
-    if (!text) throw UsageError(fmt::format("{}: not DH-representable: {}", model.name, why));
-  }
-  print_or_write(*text + offsets, o.out);
+  const std::pair<ChainModel, Eigen::VectorXd> arm = exported_arm(o);
+  const ChainModel& model = arm.first;
+  const Eigen::VectorXd& eps = arm.second;
+  const bool ur = *format == ExportFormat::Ur;  // its offsets' warnings after its notes, the others' before a refusal
+  const std::string offsets = ur ? "" : joint_offsets(o, model, eps, *format);
+  std::vector<std::string> notes;
+  const std::string text = usage_errors([&] { return export_text(model, eps, *format, {o.hash, o.drop_tool, world}, &notes); }, "");
+  for (const std::string& n : notes) std::cerr << "warning: " << n << "\n";
+  print_or_write(text + (ur ? joint_offsets(o, model, eps, *format) : offsets), o.out);
   return 0;
 }
 
@@ -149,7 +95,7 @@ CLI::App* add_export_options(CLI::App& app, const char* name, const char* help, 
   add_robot_options(cmd, o.robot);
   cmd->add_option("--calibration", o.calibration, "Calibrated robot file: export the calibrated arm");
   cmd->add_flag("--drop-terms", o.drop_terms, "Export a calibration with joint terms as its geometric part alone");
-  if (with_format) cmd->add_option("--format", o.format, "Output format: " + words_list(kExportFormats))->required();
+  if (with_format) cmd->add_option("--format", o.format, "Output format: " + words_list(kExportFormatWords))->required();
   if (o.format == "urdf" || with_format) cmd->add_option("--name", o.name, "Robot name in the output (default: the robot's)");
   if (with_format) {
     cmd->add_option("--hash", o.hash, "ur: kinematics.hash, the controller's calibration checksum (default: the source UR "

@@ -1,33 +1,29 @@
-// Kinematics commands: robots, fk, jacobian, check, model, ik, urdf, dh (the fast `kinegen`
-// executable: no Ceres, OpenCV or GiNaC).
+// Kinematics commands: robots, fk, jacobian (and their batch files), check, model, ik (the fast
+// `kinegen` executable: no Ceres, OpenCV or GiNaC); the answers are the library's (io, ik, identification).
 #include <fmt/format.h>
-
-#include <algorithm>
 
 #include <iostream>
 
 #include "arguments.hpp"
-#include "batch.hpp"
-#include "ik_output.hpp"
 #include "cli.hpp"
+#include "cli_choices.hpp"
 #include "helper_commands.hpp"
-#include "model_command.hpp"
 #include "kinegen/check/c_target.hpp"
 #include "kinegen/check/check_output.hpp"
 #include "kinegen/check/robot_file_check.hpp"
+#include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/limits.hpp"
-#include "kinegen/identification/identifiability.hpp"
-#include "kinegen/identification/camera_identifiability.hpp"
-#include "kinegen/identification/point_identifiability.hpp"
+#include "kinegen/identification/model_report.hpp"
 #include "kinegen/ik/check_ik.hpp"
 #include "kinegen/ik/closed_form.hpp"
 #include "kinegen/ik/ik.hpp"
+#include "kinegen/ik/ik_output.hpp"
 #include "kinegen/ik/turns.hpp"
-#include "kinegen/io/robot_file.hpp"
+#include "kinegen/io/batch_file.hpp"
+#include "kinegen/io/kinematics_output.hpp"
+#include "kinegen/io/measurement_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
-#include "kinegen/kinematics/check.hpp"
 #include "kinegen/registry/compiled_robot.hpp"
-#include "kinegen/registry/registry.hpp"
 
 namespace kinegen::cli {
 
@@ -48,6 +44,11 @@ struct CheckOptions {
   std::uint64_t seed = 1;
   bool json = false;
 };
+struct ModelOptions {
+  RobotArgument robot;
+  std::string measure = "position";  // identification/model_report.hpp: kModelMeasurementWords
+  bool json = false;
+};
 struct IkCommandOptions {
   RobotArgument robot;
   std::string xyz, rpy, matrix, calibration, current, weights, poses, out;
@@ -56,47 +57,69 @@ struct IkCommandOptions {
   bool position_only = false, all_turns = false, json = false;
 };
 
+// A batch's CSV (io/batch_file.hpp) to --out, or to standard output when none.
+void emit(const std::string& text, const std::string& out) {
+  if (out.empty()) {
+    std::cout << text;
+  } else {
+    write_file_atomically(out, text);
+  }
+}
+
+// --configurations FILE's rows, with a warning on stderr for those outside the joint limits (as --q warns for one).
+std::vector<Eigen::VectorXd> configurations_of(const ChainModel& model, const std::string& file) {
+  auto rows = read_configurations(file, model);
+  if (const std::string w = outside_limits_warning(model, rows, file); !w.empty()) std::cerr << "warning: " << w << "\n";
+  return rows;
+}
+
 int run_fk(const JointsOptions& o) {
   const auto robot = load_robot(o.robot);
-  if (!o.configurations.empty()) return run_fk_batch(*robot, o.configurations, o.out);
-  const Eigen::VectorXd q = parse_joints(o.q, robot->model(), o.degrees);
-  const Eigen::Isometry3d pose = robot->fk(q);
-  if (o.json) {
-    json out = {{"robot", robot->model().name},
-                {"backend", robot->backend()},
-                {"units", units_json(robot->model())},
-                {"q", std::vector<double>(q.data(), q.data() + q.size())},
-                {"rotation", matrix_json(pose.linear())},
-                {"translation", {pose.translation().x(), pose.translation().y(), pose.translation().z()}}};
-    std::cout << out.dump(2) << "\n";
-  } else {
-    std::cout << fmt::format("{} tool pose ({} backend; lengths in {}):\n", robot->model().name, robot->backend(),
-                             to_string(robot->model().length_unit));
-    print_matrix(pose.matrix().topRows(3));
+  if (!o.configurations.empty()) {
+    emit(fk_batch_text(*robot, configurations_of(robot->model(), o.configurations)), o.out);
+    return 0;
   }
+  const Eigen::VectorXd q = parse_joints(o.q, robot->model(), o.degrees);
+  std::cout << (o.json ? fk_json(*robot, q) : fk_text(*robot, q));
   return 0;
 }
 
 int run_jacobian(const JointsOptions& o) {
   const auto robot = load_robot(o.robot);
-  if (!o.configurations.empty()) return run_jacobian_batch(*robot, o.configurations, o.out);
-  const Eigen::VectorXd q = parse_joints(o.q, robot->model(), o.degrees);
-  const Eigen::MatrixXd J = robot->jacobian(q);
-  const char* length = to_string(robot->model().length_unit);
-  if (o.json) {
-    json out = {{"robot", robot->model().name},
-                {"backend", robot->backend()},
-                {"units", units_json(robot->model())},
-                {"rows", "linear velocity (length/rad or length/length) then angular velocity (rad/rad)"},
-                {"q", std::vector<double>(q.data(), q.data() + q.size())},
-                {"jacobian", matrix_json(J)}};
-    std::cout << out.dump(2) << "\n";
-  } else {
-    std::cout << fmt::format("{} geometric Jacobian in the world frame ({} backend); rows 1-3 linear [{} per joint "
-                             "unit], rows 4-6 angular:\n",
-                             robot->model().name, robot->backend(), length);
-    print_matrix(J);
+  if (!o.configurations.empty()) {
+    emit(jacobian_batch_text(*robot, configurations_of(robot->model(), o.configurations)), o.out);
+    return 0;
   }
+  const Eigen::VectorXd q = parse_joints(o.q, robot->model(), o.degrees);
+  std::cout << (o.json ? jacobian_json(*robot, q) : jacobian_text(*robot, q));
+  return 0;
+}
+
+// --poses FILE (header x,y,z,roll,pitch,yaw) -> --out: the chosen solution per row, every target checked before any is solved.
+int run_ik_batch(const Robot& robot, const IkCommandOptions& o, const IkOptions& options, const std::optional<Eigen::VectorXd>& errors) {
+  const auto rows = read_ik_targets(o.poses);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    check_target_range(rows[r].head<3>(), rows[r].tail<3>(), robot.model(), fmt::format("{} line {}", o.poses, r + 2));
+  }
+  int unreachable = 0;
+  emit(ik_batch_text(robot, rows, options, errors, &unreachable), o.out);
+  if (unreachable) std::cerr << "kinegen ik: " << unreachable << " of " << rows.size() << " targets unreachable\n";
+  return 0;
+}
+
+int run_model(const ModelOptions& o) {
+  const auto robot = load_robot(o.robot);
+  const ModelReport report = analyze_model(robot->model(), *model_measurement_from_string(o.measure));
+  std::optional<ModelLoop> loop;
+  TreeModel tree;
+  TreeChain chain;
+  if (!o.robot.loop.empty()) {  // its way, what it does not see, and what each error frame is in the tree
+    const auto [a, b] = loop_links(o.robot);
+    tree = load_urdf_tree(o.robot.file);
+    chain = tree_chain(tree, a, b);
+    loop.emplace(ModelLoop{tree, chain});
+  }
+  std::cout << (o.json ? model_report_json(robot->model(), report, loop) : model_report_text(robot->model(), report, loop));
   return 0;
 }
 
@@ -144,15 +167,6 @@ int run_check(const CheckOptions& o) {
   const char* unit = to_string(robot->model().length_unit);
   std::cout << (o.json ? check_report_output_json(report, unit) : check_report_text(report, unit));
   return report.pass ? 0 : 1;
-}
-
-// --scan: every solution at `samples` values of a 7-joint arm's free joint.
-IkResult free_joint_scan(const Robot& robot, const Eigen::Isometry3d& target, int samples, const IkOptions& options) {
-  try {
-    return scan_free_joint(robot, target, samples, options);
-  } catch (const std::invalid_argument& e) {
-    throw option_error(e, {{"scan_free_joint", "--scan"}});
-  }
 }
 
 IkOptions ik_options(const IkCommandOptions& o, const ChainModel& model) {
@@ -244,22 +258,22 @@ int run_ik(const IkCommandOptions& o) {
     std::optional<Eigen::VectorXd> errors;
     if (eps.any() && !model.joint_terms.empty()) errors = eps;
     check_ik_options(options, model);
-    return run_ik_batch(*robot, o.poses, options, errors, o.out);
+    return run_ik_batch(*robot, o, options, errors);
   }
   const Eigen::Isometry3d target = ik_target(o, model);
   check_ik_request(o, model);
   check_ik_options(options, model);
-  IkResult result = o.scan ? free_joint_scan(*robot, target, o.scan, options) : solve_ik(*robot, target, options);
+  // --scan: every solution at that many values of a 7-joint arm's free joint.
+  IkResult result = o.scan ? usage_errors([&] { return scan_free_joint(*robot, target, o.scan, options); }, "", "",
+                                          {{"scan_free_joint", "--scan"}})
+                           : solve_ik(*robot, target, options);
   const std::string refined_for = eps.any() ? o.calibration : "";
   const bool terms = eps.any() && !model.joint_terms.empty();  // the old refinement: an arm with joint terms
   if (terms && result.reachable) result = refine_for_errors(*robot, eps, target, result, options);
   if (o.all_turns) result = every_turn(*robot, target, result, o.position_only, terms ? std::optional(eps) : std::nullopt);
   const int chosen = choose_solution(model, result, options.current, options.weights);
-  if (o.json) {
-    print_ik_json(model, result, chosen, refined_for, o.all_turns);
-  } else {
-    print_ik_text(model, result, chosen, refined_for);
-  }
+  std::cout << (o.json ? ik_result_json(model, result, chosen, refined_for, o.all_turns)
+                       : ik_result_text(model, result, chosen, refined_for));
   return result.reachable ? 0 : 1;
 }
 
@@ -358,7 +372,7 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
                                                      "position, a known distance between two) or cameras (a camera on the "
                                                      "tool sees a fixed board; the tool touches it) or features (a stereo "
                                                      "pair on the tool sees natural features of unknown position)")
-      ->check(CLI::IsMember({"position", "pose", "points", "cameras", "features"}));
+      ->check(one_of(kModelMeasurementWords));
   model_cmd->add_flag("--json", model->json, "Print one JSON object");
   on_run(model_cmd, command, model, run_model);
 

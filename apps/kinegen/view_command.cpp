@@ -1,8 +1,6 @@
 // The view command: the interactive 3D page of a robot (runtime/view), with a
 // calibration's arm, IK solutions of a target and measured points. Runs in the
 // kinegen-generate helper: the page's frames come from the generator.
-#include <fmt/format.h>
-
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -71,11 +69,7 @@ int run_view(const ViewOptions& o) {
   const std::string html = view::page_html(scene);
   make_output_directory(o.out);
   write_file_atomically(page, html);
-  std::cout << fmt::format("wrote {} ({:.0f} KB): {}, {} joints{}{}{}\n", page, html.size() / 1024.0, scene.nominal.name,
-                           scene.nominal.dof(), scene.calibrated ? ", nominal and calibrated" : "",
-                           scene.target ? fmt::format(", {} IK solutions", scene.solutions.size()) : "",
-                           scene.points.empty() ? "" : fmt::format(", {} measured points", scene.points.size()));
-  for (const std::string& n : scene.notes) std::cout << "  " << n << "\n";
+  std::cout << view::scene_summary(scene, page, html.size());
   return 0;
 }
 

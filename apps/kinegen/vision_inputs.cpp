@@ -30,6 +30,18 @@ void match_images(const std::string& images, const std::string& right_images, co
   }
 }
 
+std::vector<std::string> boards_missing(const std::vector<pipelines::ArmCameraPose>& poses, const std::vector<std::string>& images,
+                                        const std::string& board) {
+  std::vector<std::string> missing;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (!poses[k].left) missing.push_back(images[k]);
+  }
+  if (missing.size() == poses.size()) {
+    throw UsageError(fmt::format("the {} board (inner corners) was found in none of the {} images: is --board right?", board, poses.size()));
+  }
+  return missing;
+}
+
 kv::Board parse_board(const std::string& board_text, double square) {
   static const std::regex shape("([0-9]{1,3})x([0-9]{1,3})");
   std::smatch m;
@@ -49,6 +61,14 @@ kv::Board parse_board(const std::string& board_text, double square) {
 
 vision::StereoRig read_rig(const std::string& path, const ChainModel& model) {
   return vision::in_length_unit(vision::read_camera_file(path), to_string(model.length_unit));
+}
+
+void write_camera_mount(vision::StereoRig rig, const Eigen::Isometry3d& tool_from_left, const std::string& cameras,
+                        const std::string& out) {
+  const std::string file_unit = vision::read_camera_file(cameras).length_unit;
+  rig.has_tool_from_left = true;
+  rig.tool_from_left = tool_from_left;
+  vision::write_camera_file(out, vision::in_length_unit(rig, file_unit));
 }
 
 }  // namespace kinegen::cli
