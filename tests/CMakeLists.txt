@@ -49,7 +49,7 @@ kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/tes
   apps/test_cli_hand_eye.cpp apps/test_cli_c_target.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp
   apps/test_cli_noise.cpp bad_input/test_bad_input.cpp apps/test_cli_loop.cpp apps/test_cli_truth.cpp apps/test_cli_loop_cameras.cpp
   apps/test_cli_schema.cpp apps/test_cli_levels.cpp apps/test_cli_tool_points.cpp
-  apps/test_cli_loop_code.cpp)
+  apps/test_cli_loop_code.cpp apps/test_cli_tree.cpp)
 # The calibration JSON's checker runs in the interpreter the Python tests use (python3-jsonschema: tools/install-deps.sh).
 if(Python3_EXECUTABLE)
   target_compile_definitions(kinegen_cli_tests PRIVATE "KINEGEN_PYTHON=\"${Python3_EXECUTABLE}\"")

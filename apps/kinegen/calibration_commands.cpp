@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "helper_commands.hpp"
 #include "loop_commands.hpp"
+#include "tree_commands.hpp"
 #include "parameter_options.hpp"
 #include "plan_commands.hpp"
 #include "point_commands.hpp"
@@ -63,6 +64,7 @@ struct CalibrateOptions {
   std::vector<std::string> joints;  // --joint NAME=VALUE with --target-poses
   const CLI::Option* pose_weights_option = nullptr;  // given on the command line (else a loop's default: estimated)
   ParameterOptions parameters;  // --parameters, --fix
+  TreeArguments tree;
   bool json = false, verbose = false;
 };
 struct ValidateOptions {
@@ -71,6 +73,7 @@ struct ValidateOptions {
   std::string tool_points;  // --tool-points: a format with several points per pose
   std::vector<std::string> joints;
   std::vector<std::string> distances;
+  TreeArguments tree;
   int series = 0;
   bool json = false;
 };
@@ -175,6 +178,11 @@ int calibrate_loop_command(const CalibrateOptions& o) {
 }
 
 int run_calibrate(const CalibrateOptions& o) {
+  if (o.tree.given() && (!o.frames_out.empty() || !o.report.empty() || !o.validation.empty() || o.terms != JointTermSet::None ||
+                         o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || !o.distances.empty())) {
+    throw UsageError("--tree-points, --tree-contacts: only with --format, --frame, --base, --joint, --prior, --out and --json");
+  }
+  if (o.tree.given()) return tree_command(o.robot, o.tree, o.format, o.frame, o.joints, o.prior, o.out, false, o.json);
   if (!o.target_poses.empty()) return calibrate_loop_command(o);
   if (!o.joints.empty()) throw UsageError("--joint: only with --target-poses");
   const auto robot = load_robot(o.robot);
@@ -247,6 +255,7 @@ int run_calibrate(const CalibrateOptions& o) {
 }
 
 int run_validate(const ValidateOptions& o) {
+  if (o.tree.given()) return tree_command(o.robot, o.tree, o.format, o.frame, o.joints, "", o.calibration, true, o.json);
   if (!o.target_poses.empty()) {
     if (!o.frames.empty() || o.frame != "world" || !o.format.empty() || !o.distances.empty()) {
       throw UsageError("--target-poses: only with --loop, --joint, --calibration and --json");
@@ -373,6 +382,7 @@ void add_calibrate(CLI::App& app, Command& command) {
                                             "(docs/calibration.md)");
   inputs->add_option("--target-poses", o->target_poses, "With --loop A:B: a camera on link A saw a target on link B, CSV of URDF "
                                                         "joint names then x,y,z,qx,qy,qz,qw (metres; docs/trees.md)");
+  add_tree_options(inputs, o->tree);
   inputs->require_option(1);
   cmd->add_option("--joint", o->joints, "With --target-poses: NAME=VALUE for a joint of the loop the file has no column for; repeatable");
   cmd->add_option("--distance", o->distances, "With --points: a known distance A,B,VALUE between two points (length unit); "
@@ -422,6 +432,7 @@ void add_validate(CLI::App& app, Command& command) {
   inputs->add_option("--measurements", v->measurements, "Held-out measurement file");
   inputs->add_option("--points", v->points, "Held-out contacts at fixed points (CSV q1..qn,point): the spread of each point");
   inputs->add_option("--target-poses", v->target_poses, "With --loop A:B: held-out target poses (docs/trees.md)");
+  add_tree_options(inputs, v->tree);
   inputs->require_option(1);
   validate->add_option("--joint", v->joints, "With --target-poses: NAME=VALUE for a joint the file has no column for; repeatable");
   validate->add_option("--distance", v->distances, "With --points: a known distance A,B,VALUE (length unit); repeatable");

@@ -27,15 +27,7 @@ const std::string kTree = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees
 const std::string kLoop = " --loop camera_optical_frame:right_board";
 
 // calibrate ARGS --json: exit 0, the mode it says, and the schema.
-nlohmann::json calibrated(const std::string& args, const std::string& mode) {
-  const auto r = kinegen("calibrate " + args + " --json", false);
-  EXPECT_EQ(r.code, 0) << args << "\n" << r.out;
-  if (r.code != 0) return {};
-  const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["mode"], mode) << args;
-  expect_calibration_schema(r.out, args);
-  return j;
-}
+nlohmann::json calibrated(const std::string& args, const std::string& mode) { return test_support::calibrated_json(args, mode); }
 
 TEST(CalibrationSchema, EveryInstrumentModeFollowsIt) {
   const fs::path dir = temp_dir("instrument");

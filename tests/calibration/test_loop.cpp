@@ -15,6 +15,7 @@
 #include "kinegen/calibration/tree.hpp"
 #include "kinegen/core/tree_model.hpp"
 #include "kinegen/io/urdf_file.hpp"
+#include "tree_values.hpp"
 
 namespace {
 
@@ -89,17 +90,7 @@ TEST(LoopCalibration, AHeadCameraSeeingTheHandCalibratesTheLoopToItsNoise) {
 
 namespace {
 
-// A true tree: every joint origin on the given chains off by ~1 mm / 0.25 deg.
-TreeModel perturbed(TreeModel tree, std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  for (TreeJoint& j : tree.joints) {
-    Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
-    e.translation() = 1e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng));
-    e.linear() = Eigen::AngleAxisd(0.25 * kDeg * n(rng), Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized()).toRotationMatrix();
-    j.origin = j.origin * e;
-  }
-  return tree;
-}
+using kinegen::testing::perturbed_tree;
 
 // Motion capture of a humanoid: markers on both hands and the head, seen by
 // one camera system in its own frame. The shared waist is identified once
@@ -107,7 +98,7 @@ TreeModel perturbed(TreeModel tree, std::mt19937_64& rng) {
 TEST(TreeCalibration, MarkersOnThreeLinksInOneInstrumentFrame) {
   const TreeModel tree = load_urdf_tree(std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/humanoid_torso.urdf");
   std::mt19937_64 rng(21);
-  const TreeModel truth = perturbed(tree, rng);
+  const TreeModel truth = perturbed_tree(tree, rng);
   const std::vector<std::string> marked = {"left_board", "right_board", "camera_link"};
   std::vector<TreeChain> chains, true_chains;
   for (const std::string& link : marked) chains.push_back(tree_chain(tree, "pelvis", link)), true_chains.push_back(tree_chain(truth, "pelvis", link));
@@ -155,7 +146,7 @@ namespace {
 TEST(TreeCalibration, TwoHandsAtSharedFixedPoints) {
   const TreeModel tree = load_urdf_tree(std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/dual_arm_torso.urdf");
   std::mt19937_64 rng(8);
-  const TreeModel truth = perturbed(tree, rng);
+  const TreeModel truth = perturbed_tree(tree, rng);
   std::vector<TreeChain> chains = {tree_chain(tree, "base_link", "left_tool"), tree_chain(tree, "base_link", "right_tool")};
   const std::vector<NamedPoint> sockets = {{"a", {0.55, 0.0, 1.05}}, {"b", {0.6, 0.15, 1.2}}, {"c", {0.5, -0.15, 0.95}}};
   std::vector<ChainRows> fit, held;

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,18 @@ inline void expect_calibration_schema(const std::string& json_text, const std::s
   const ProcessResult r = calibration_schema_check(json_text);
   EXPECT_EQ(r.code, 0) << what << ": the output does not follow docs/schema/calibration-result.schema.json:\n" << r.out;
 }
+
+#ifdef KINEGEN_CLI
+// `kinegen calibrate ARGS --json`: exit 0, the mode it says, and the schema; its JSON ({} when it failed).
+inline nlohmann::json calibrated_json(const std::string& args, const std::string& mode) {
+  const auto r = kinegen("calibrate " + args + " --json", false);
+  EXPECT_EQ(r.code, 0) << args << "\n" << r.out;
+  if (r.code != 0) return {};
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mode"], mode) << args;
+  expect_calibration_schema(r.out, args);
+  return j;
+}
+#endif
 
 }  // namespace test_support

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
 #include <random>
 
 #include "kinegen/core/tree_model.hpp"
@@ -22,6 +24,18 @@ inline Eigen::VectorXd chain_values(const TreeChain& loop, const Eigen::VectorXd
   Eigen::VectorXd q(loop.chain.dof());
   for (int k = 0; k < loop.chain.dof(); ++k) q[k] = tree_q[loop.joints[k]];
   return q;
+}
+
+// A true tree: every joint origin off by ~1 mm / 0.25 deg (normal draws).
+inline TreeModel perturbed_tree(TreeModel tree, std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  for (TreeJoint& j : tree.joints) {
+    Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
+    e.translation() = 1e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    e.linear() = Eigen::AngleAxisd(0.25 * M_PI / 180 * n(rng), Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized()).toRotationMatrix();
+    j.origin = j.origin * e;
+  }
+  return tree;
 }
 
 }  // namespace kinegen::testing

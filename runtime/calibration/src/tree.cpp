@@ -1,5 +1,6 @@
 #include "kinegen/calibration/tree.hpp"
 
+#include <algorithm>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -32,6 +33,7 @@ std::string gap_key(const TreeChain& loop, int k, std::size_t c) {
 
 struct Layout {
   std::vector<TreeUnknown> unknowns;
+  std::vector<bool> end;  // per unknown: a chain's end (its point on its link)
   std::vector<std::vector<int>> index;  // per chain, per unknown: its error parameter, or -1
 };
 
@@ -45,6 +47,7 @@ Layout layout_of(const TreeModel& tree, const std::vector<TreeChain>& chains) {
       auto [it, added] = first.emplace(key, static_cast<int>(l.unknowns.size()));
       for (int comp = 0; comp < kErrorsPerFrame; ++comp) {
         if (added) l.unknowns.push_back({error_parameter_name(comp).substr(0, 5), describe_gap(tree, chains[c], k), {}, false, "", 0, 0});
+        if (added) l.end.push_back(chains[c].gaps[k].kind == GapKind::EndB && key.rfind("end ", 0) == 0);
         l.unknowns[it->second + comp].chains.push_back(c);
       }
     }
@@ -117,7 +120,14 @@ std::vector<int> identifiable(const Eigen::MatrixXd& A, int extra, bool points, 
     return linalg::numeric_rank(S, 1e-9);
   };
   int rank = extra > 0 ? rank_of(columns) : 0;
-  for (std::size_t u = 0; u < l.unknowns.size(); ++u) {
+  // The chains' ends first: a point's offset along its last joint's axis is the point's, not the joint's placement.
+  std::vector<std::size_t> order;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t u = 0; u < l.unknowns.size(); ++u) {
+      if (l.end[u] == (pass == 0)) order.push_back(u);
+    }
+  }
+  for (std::size_t u : order) {
     columns.push_back(extra + static_cast<int>(u));
     const int grown = rank_of(columns);
     TreeUnknown& unknown = l.unknowns[u];
@@ -134,6 +144,7 @@ std::vector<int> identifiable(const Eigen::MatrixXd& A, int extra, bool points, 
                       ? "the instrument's frame absorbs it"
                       : "a combination of the unknowns kept before it (over random configurations of every chain)";
   }
+  std::sort(kept.begin(), kept.end());
   return kept;
 }
 
@@ -245,6 +256,7 @@ TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeCh
   Layout l = layout_of(tree, chains);
   const bool sensor = frame == TreeFrame::Sensor, fixed = frame == TreeFrame::FixedPoints;
   const int extra = extra_columns(frame, points);
+  TreeCalibration out;
   // Random configurations do not hold tools at points: contacts decide on themselves.
   const Eigen::MatrixXd data = stacked_columns(chains, rows, l, frame, points, false);
   const std::vector<int> kept = identifiable(fixed ? data : stacked_columns(chains, rows, l, frame, points, true), extra, fixed, l);
@@ -265,7 +277,6 @@ TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeCh
   ArmSolution x;
   if (sensor) x.frames = {start_frame(robots, rows)};
   if (fixed) x.frames = start_points(robots, rows, points);
-  TreeCalibration out;
   std::vector<Eigen::VectorXd> zero;
   for (const TreeChain& c : chains) zero.push_back(Eigen::VectorXd::Zero(error_parameter_count(c.chain.dof())));
   out.rms_before = rms_of(robots, rows, zero, x, frame);
@@ -274,6 +285,10 @@ TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeCh
   if (options.prior == Prior::Relevance) {
     CalibrationResult held;
     apply_relevance_prior(*robots.front(), problem, x, iterations, held);
+    out.prior = held.prior;
+    out.prior_parameters = held.prior_parameters;
+    out.effective_parameters = held.effective_parameters;
+    out.held_by_prior = held.held_by_prior;
   }
   out.iterations = x.iterations;
   out.termination = x.termination;

@@ -6,6 +6,7 @@
 #include <tinyxml2.h>
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include <random>
@@ -105,6 +106,65 @@ std::optional<Eigen::VectorXd> loop_registration(const ChainModel& loop) {
 ChainModel load_calibrated_loop(const std::string& path, const ChainModel& nominal, const std::string& name) {
   if (!is_urdf_path(path)) throw std::invalid_argument(name + ": a loop's calibration is a URDF of the whole tree (*.urdf)");
   return load_urdf_loop(path, nominal.urdf_base, nominal.urdf_tip);
+}
+
+std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<TreeChain>& chains,
+                                      const std::vector<Eigen::VectorXd>& errors, bool fold_ends,
+                                      const std::vector<LinkPoint>& points, const std::string& comment) {
+  if (errors.size() != chains.size()) throw std::invalid_argument("one error vector per chain");
+  urdf_edit::Edits edits;
+  std::vector<ChainModel> totals;
+  std::map<int, std::string> origins;  // tree joint -> its new origin
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    Eigen::VectorXd e = errors[c];
+    if (!fold_ends) e.tail<kErrorsPerFrame>().setZero();
+    for (const auto& [t, origin] : loop_origins(tree, chains[c], e)) {
+      const std::string tag = origin_tag(origin);
+      if (!origins.emplace(t, tag).second && origins[t] != tag) {
+        // Shared frames have one value; a joint two chains place differently is a caller's error.
+        throw std::invalid_argument("chains " + std::to_string(c) + " and another place joint " + tree.joints[t].name + " differently");
+      }
+    }
+    totals.push_back(chains[c].chain);
+    apply_errors(totals.back(), e);
+  }
+  for (const auto& [t, tag] : origins) edits.origins.emplace_back(tree.joints[t].name, tag);
+  edits.comment = "<!-- Calibrated by kinegen: " + comment + ". The identified errors of the chains from " + tree.links[chains.front().a].name +
+                  " are folded into the origins of the joints on their ways. -->";
+  edits.removed_tags.push_back("kinegen_point");
+  for (const LinkPoint& p : points) {
+    edits.appended += fmt::format("  <kinegen_point name=\"{}\" link=\"{}\" xyz=\"{:.17g} {:.17g} {:.17g}\"/>\n", p.name, p.link, p.xyz.x(),
+                                  p.xyz.y(), p.xyz.z());
+  }
+  const std::optional<std::string> edited = urdf_edit::apply(tree.source_text, edits);
+  for (std::size_t c = 0; edited && c < chains.size(); ++c) {
+    if (!loop_reads_back(*edited, chains[c].chain, totals[c])) {
+      throw std::invalid_argument(tree.source_path + ": the calibrated chain to " + chains[c].chain.urdf_tip + " does not read back");
+    }
+  }
+  if (!edited) throw std::invalid_argument(tree.source_path + ": cannot write the calibrated tree into this URDF's text (unusual XML layout)");
+  return *edited;
+}
+
+std::vector<LinkPoint> link_points(const TreeModel& calibrated) {
+  std::vector<LinkPoint> out;
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(calibrated.source_text.c_str(), calibrated.source_text.size()) != tinyxml2::XML_SUCCESS) return out;
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  for (const auto* e = robot ? robot->FirstChildElement("kinegen_point") : nullptr; e; e = e->NextSiblingElement("kinegen_point")) {
+    const char *name = e->Attribute("name"), *link = e->Attribute("link"), *xyz = e->Attribute("xyz");
+    LinkPoint p;
+    std::istringstream in(xyz ? xyz : "");
+    in >> p.xyz.x() >> p.xyz.y() >> p.xyz.z();
+    if (!name || !link || calibrated.link(link) < 0 || !in || !p.xyz.allFinite() || p.xyz.norm() > 1e3) {
+      throw RobotFileError(calibrated.source_path, e->GetLineNum(), 0, "kinegen_point",
+                           "expected name, a link of the tree and xyz (written by kinegen calibrate --tree-points)");
+    }
+    p.name = name;
+    p.link = link;
+    out.push_back(p);
+  }
+  return out;
 }
 
 }  // namespace kinegen

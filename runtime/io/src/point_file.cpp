@@ -1,6 +1,7 @@
 #include "kinegen/io/point_file.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include "csv_reader.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/limits.hpp"
+#include "kinegen/core/value_checks.hpp"
 #include "kinegen/io/measurement_file.hpp"
 
 namespace kinegen {
@@ -173,6 +175,89 @@ void check_distances(const PointContacts& contacts, const std::vector<KnownDista
       }
     }
   }
+}
+
+namespace {
+
+// The header's cells of `point`, `tool` and each tree joint (the rest must be joints, once each).
+std::map<std::string, int> contact_columns(const csv::Reader& in, const TreeModel& tree, const std::map<std::string, double>& held) {
+  std::map<std::string, int> cells;
+  for (std::size_t c = 0; c < in.header().size(); ++c) {
+    const std::string& name = in.header()[c];
+    if (name != "point" && name != "tool" && tree.joint(name) < 0) {
+      in.fail_header_cell(c, "'" + name + "' is not a joint of " + tree.robot_name + " (the header names URDF joints, point and tool)");
+    }
+    if (!cells.emplace(name, static_cast<int>(c)).second) in.fail_header_cell(c, "'" + name + "' has a second column");
+    if (held.count(name)) in.fail_header_cell(c, "joint '" + name + "' has a column and a --joint value: give one");
+  }
+  for (const char* key : {"point", "tool"}) {
+    if (!cells.count(key)) in.fail_header(std::string("no '") + key + "' column (the header names URDF joints, point and tool)");
+  }
+  return cells;
+}
+
+// The current row's tool (a new one gets its chain from `base`) and its chain's joint values.
+int contact_tool(const csv::Reader& in, const TreeModel& tree, const std::string& base, const std::map<std::string, int>& cells,
+                 const std::map<std::string, double>& held, TreeContacts& out) {
+  const std::size_t column = static_cast<std::size_t>(cells.at("tool"));
+  const std::string& link = in.cells()[column];
+  const auto it = std::find(out.tools.begin(), out.tools.end(), link);
+  if (it != out.tools.end()) return static_cast<int>(it - out.tools.begin());
+  if (tree.link(link) < 0) in.fail(column, "'" + link + "' is not a link of " + tree.robot_name + " (the tool's link)");
+  try {
+    out.chains.push_back(tree_chain(tree, base, link));
+  } catch (const FileError& e) {
+    in.fail(column, "no chain from " + base + " to " + link + ": " + e.key() + ": " + e.reason());
+  }
+  for (int t : out.chains.back().joints) {
+    const std::string& name = tree.joints[t].name;
+    if (!cells.count(name) && !held.count(name)) {
+      in.fail(column, "joint '" + name + "' moves tool " + link + " and has no column (give it one, or hold it: --joint " + name + "=VALUE)");
+    }
+  }
+  out.tools.push_back(link);
+  return static_cast<int>(out.tools.size()) - 1;
+}
+
+}  // namespace
+
+TreeContacts read_tree_contacts(const std::string& path, const TreeModel& tree, const std::string& base,
+                                const std::map<std::string, double>& held) {
+  if (tree.link(base) < 0) throw MeasurementFileError(path, 0, 0, "base link '" + base + "'", "not a link of " + tree.robot_name);
+  csv::Reader in(path, {}, limits::kMaxMeasurementRows);
+  const std::map<std::string, int> cells = contact_columns(in, tree, held);
+  TreeContacts out;
+  std::vector<int> first_line;
+  while (in.next()) {
+    const int tool = contact_tool(in, tree, base, cells, held, out);
+    const TreeChain& chain = out.chains[tool];
+    Eigen::VectorXd q(chain.chain.dof());
+    for (int k = 0; k < chain.chain.dof(); ++k) {
+      const std::string& name = tree.joints[chain.joints[k]].name;
+      q[k] = cells.count(name) ? in.number(static_cast<std::size_t>(cells.at(name)), joint_value_max(chain.chain, k), joint_value_unit(chain.chain, k))
+                               : held.at(name);
+    }
+    const std::size_t point_cell = static_cast<std::size_t>(cells.at("point"));
+    const std::string& name = in.cells()[point_cell];
+    if (const std::string problem = point_name_problem(name); !problem.empty()) in.fail(point_cell, problem);
+    auto at = std::find(out.names.begin(), out.names.end(), name);
+    if (at == out.names.end()) {
+      out.names.push_back(name);
+      first_line.push_back(in.line());
+      at = out.names.end() - 1;
+    }
+    out.q.push_back(q);
+    out.point.push_back(static_cast<int>(at - out.names.begin()));
+    out.tool.push_back(tool);
+    out.line.push_back(in.line());
+  }
+  for (std::size_t p = 0; p < out.names.size(); ++p) {
+    if (std::count(out.point.begin(), out.point.end(), static_cast<int>(p)) < 2) {
+      throw MeasurementFileError(path, first_line[p], cells.at("point") + 1, "point",
+                                 "point '" + out.names[p] + "' has 1 row; a fixed point needs 2 rows or more (its position is unknown)");
+    }
+  }
+  return out;
 }
 
 }  // namespace kinegen

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include "csv_reader.hpp"
@@ -248,6 +249,120 @@ std::vector<Measurements> read_tracker_points(const std::string& path, const Cha
   for (std::size_t p = 0; p < points; ++p) {
     if (out[p].size() > 0) continue;
     in.fail_header_cell(index[n + 3 * p], "point " + std::to_string(p + 1) + " of positions is empty on every row (no measurement of it)");
+  }
+  if (unseen > 0 && notes) notes->push_back(path + ": " + std::to_string(unseen) + " rows see no point (skipped)");
+  return out;
+}
+
+namespace {
+
+TreePointColumns tree_point(const Reader& r, const YAML::Node& node, const std::string& key, const TreeModel& tree,
+                            const std::string& base) {
+  r.expect_map(node, key, {"link", "columns", "name"});
+  TreePointColumns p;
+  const YAML::Node link = r.required(node, key, "link");
+  p.link = r.text(link, key + ".link");
+  p.columns = three_names(r, r.required(node, key, "columns"), key + ".columns");
+  p.name = node["name"] ? r.text(node["name"], key + ".name") : p.columns[0] + "," + p.columns[1] + "," + p.columns[2];
+  if (tree.link(p.link) < 0) r.fail(link, key + ".link", "'" + p.link + "' is not a link of " + tree.robot_name);
+  try {
+    p.chain = tree_chain(tree, base, p.link);
+  } catch (const FileError& e) {
+    r.fail(link, key + ".link", "no chain from " + base + " to " + p.link + ": " + e.key() + ": " + e.reason());
+  }
+  return p;
+}
+
+}  // namespace
+
+TreePointsFormat read_tree_points_format(const std::string& path, const TreeModel& tree, const std::string& base) {
+  const Reader r(path);
+  const YAML::Node root = r.load(read_input_file<MeasurementFileError>(path, 1u << 20, "tracker format file"));
+  r.expect_map(root, "", {"delimiter", "decimal", "joint_unit", "position_unit", "points"});
+  TreePointsFormat f;
+  f.base = base;
+  if (tree.link(base) < 0) throw MeasurementFileError(path, 0, 0, "base link '" + base + "'", "not a link of " + tree.robot_name);
+  if (root["delimiter"]) f.delimiter = single_character(r, root["delimiter"], "delimiter");
+  if (root["decimal"]) f.decimal = single_character(r, root["decimal"], "decimal");
+  if (f.decimal != '.' && f.decimal != ',') r.fail(root["decimal"], "decimal", "must be '.' or ','");
+  if (f.decimal == f.delimiter) r.fail(root["decimal"], "decimal", "cannot be the delimiter");
+  if (root["joint_unit"]) f.joint_scale = r.choice<double>(root["joint_unit"], "joint_unit", {{"rad", 1.0}, {"deg", M_PI / 180}});
+  if (const YAML::Node u = root["position_unit"]) f.position_scale = r.choice<double>(u, "position_unit", {{"mm", 1e-3}, {"m", 1.0}});
+  const YAML::Node points = r.required(root, "", "points");
+  if (!points.IsSequence() || points.size() == 0) r.fail(points, "points", "expected a list of points, each {link: LINK, columns: [X, Y, Z]}");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string key = "points[" + std::to_string(i) + "]";
+    f.points.push_back(tree_point(r, points[i], key, tree, base));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (f.points[j].name == f.points[i].name) r.fail(points[i], key, "a second point named '" + f.points[i].name + "' (give each a name)");
+    }
+  }
+  return f;
+}
+
+namespace {
+
+// The header cell of each moving joint of the points' ways, by tree joint (-1: held), checked against `held`.
+std::map<int, int> tree_joint_cells(const csv::Reader& in, const TreeModel& tree, const TreePointsFormat& f,
+                                    const std::map<std::string, double>& held) {
+  std::map<int, int> cells;
+  for (const auto& [name, value] : held) {
+    if (tree.joint(name) < 0) throw MeasurementFileError(in.path(), 0, 0, "--joint " + name, "not a joint of " + tree.robot_name);
+    if (!std::isfinite(value) || std::abs(value) > limits::kMaxAngle) throw MeasurementFileError(in.path(), 0, 0, "--joint " + name, "the value must be finite and within 100");
+  }
+  for (const TreePointColumns& p : f.points) {
+    for (int t : p.chain.joints) {
+      const std::string& name = tree.joints[t].name;
+      const auto it = std::find(in.header().begin(), in.header().end(), name);
+      const int cell = it == in.header().end() ? -1 : static_cast<int>(it - in.header().begin());
+      if (cell >= 0 && held.count(name)) in.fail_header_cell(cell, "joint '" + name + "' has a column and a --joint value: give one");
+      if (cell < 0 && !held.count(name)) {
+        in.fail_header("joint '" + name + "' moves point " + p.name + " (on " + p.link + ") and has no column (give it one, or hold "
+                       "it: --joint " + name + "=VALUE)");
+      }
+      cells[t] = cell;
+    }
+  }
+  return cells;
+}
+
+}  // namespace
+
+std::vector<Measurements> read_tree_points(const std::string& path, const TreeModel& tree, const TreePointsFormat& f,
+                                           const std::map<std::string, double>& held, std::vector<std::string>* notes) {
+  csv::Reader in(path, {f.delimiter, f.decimal}, limits::kMaxMeasurementRows);
+  std::vector<std::string> wanted;
+  for (const TreePointColumns& p : f.points) wanted.insert(wanted.end(), p.columns.begin(), p.columns.end());
+  const std::vector<int> index = column_indices(in, wanted);
+  const std::map<int, int> cells = tree_joint_cells(in, tree, f, held);
+  for (const auto& [t, cell] : cells) {
+    if (cell >= 0) wanted.push_back(tree.joints[t].name);
+  }
+  note_ignored(in, wanted, notes);
+  std::vector<Measurements> out(f.points.size());
+  std::size_t unseen = 0;
+  while (in.next()) {
+    bool seen = false;
+    for (std::size_t p = 0; p < f.points.size(); ++p) {
+      const ChainModel& chain = f.points[p].chain.chain;
+      const auto x = point_cells(in, index, 3 * p, limits::kMaxLengthMetres / f.position_scale, f.position_scale);
+      if (!x) continue;
+      Eigen::VectorXd q(chain.dof());
+      for (int k = 0; k < chain.dof(); ++k) {
+        const int t = f.points[p].chain.joints[k], cell = cells.at(t);
+        const double scale = chain.joints[k].type == JointType::Revolute ? f.joint_scale : 1.0;
+        q[k] = cell < 0 ? held.at(tree.joints[t].name)
+                        : scale * in.number(static_cast<std::size_t>(cell), joint_value_max(chain, k) / scale, joint_value_unit(chain, k));
+      }
+      out[p].q.push_back(q);
+      out[p].position.push_back(*x);
+      csv::check_plausible_position(in, index[3 * p], *x, out[p].position.front(), chain);
+      seen = true;
+    }
+    unseen += !seen;
+  }
+  for (std::size_t p = 0; p < f.points.size(); ++p) {
+    if (out[p].size() == 0) in.fail_header_cell(index[3 * p], "point " + f.points[p].name + " is empty on every row (no measurement of it)");
   }
   if (unseen > 0 && notes) notes->push_back(path + ": " + std::to_string(unseen) + " rows see no point (skipped)");
   return out;

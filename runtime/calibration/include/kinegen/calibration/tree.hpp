@@ -56,6 +56,12 @@ struct TreeCalibration {
   int iterations = 0;
   Termination termination = Termination::Converged;
   std::string termination_message;
+  // Prior::Relevance: as CalibrationResult's (the names of the unknowns held
+  // at nominal: eps_<component><u / 6> for unknown u).
+  Prior prior = Prior::None;
+  std::size_t prior_parameters = 0;
+  double effective_parameters = 0;
+  std::vector<std::string> held_by_prior;
 };
 
 // Identifies the chains' errors together (Levenberg-Marquardt without a

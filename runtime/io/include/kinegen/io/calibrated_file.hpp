@@ -6,8 +6,10 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "kinegen/core/chain_model.hpp"
+#include "kinegen/core/tree_model.hpp"
 
 namespace kinegen {
 
@@ -43,6 +45,25 @@ std::optional<Eigen::VectorXd> registration_of(const ChainModel& model);
 // validation: `path` must name a URDF of the whole tree (else
 // std::invalid_argument "NAME: ..."; `name` is how the caller calls it).
 ChainModel load_calibrated_loop(const std::string& path, const ChainModel& nominal, const std::string& name = "--calibration");
+
+// A point on a link of a tree identified with it (calibrate --tree-points: a
+// marker, a reflector), in the link's frame, metres.
+struct LinkPoint {
+  std::string name, link;
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+};
+// The tree's URDF with several chains' errors (calibrate_chains: one base
+// link, a frame the chains share has the same errors in each) folded into the
+// origins of the joints on their ways (loop_origins). Each chain's last frame
+// E_n is folded only with `fold_ends` (a tool's point held at fixed points);
+// else it is the chain's point on its link, written with `points` as
+// <kinegen_point name link xyz/> elements (which URDF tools ignore). Checked
+// to read back as every calibrated chain; throws std::invalid_argument.
+std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<TreeChain>& chains,
+                                      const std::vector<Eigen::VectorXd>& errors, bool fold_ends,
+                                      const std::vector<LinkPoint>& points, const std::string& comment);
+// The <kinegen_point/> elements of a calibrated tree's URDF; throws RobotFileError for a malformed one.
+std::vector<LinkPoint> link_points(const TreeModel& calibrated);
 
 // Text of a calibrated robot file: the nominal file with an `errors` section
 // (file units), replacing one written before.

@@ -6,11 +6,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "kinegen/core/chain_model.hpp"
 #include "kinegen/core/file_error.hpp"
+#include "kinegen/core/tree_model.hpp"
 
 namespace kinegen {
 
@@ -75,5 +77,25 @@ KnownDistance parse_known_distance(const std::string& text);
 // "--distance ", Python's and the library's "the distance ".
 void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances,
                      const std::string& named = "the distance ");
+
+// Contacts at fixed points made by the tools of several branches of a tree
+// (two hands at one socket: docs/trees.md). CSV whose header names URDF
+// joints, `point` (the fixed point's name) and `tool` (the link whose origin
+// touched it), in any order; each tool's chain runs from `base` to its link.
+struct TreeContacts {
+  std::vector<std::string> names;  // the points, in order of first appearance
+  std::vector<std::string> tools;  // the tool links, in order of first appearance
+  std::vector<TreeChain> chains;   // base -> each tool
+  std::vector<Eigen::VectorXd> q;  // per row: its tool chain's joint values
+  std::vector<int> point, tool, line;
+  std::size_t size() const { return q.size(); }
+};
+// Throws MeasurementFileError (file, line, column) for a header without
+// `point` or `tool`, another column that is not a joint of the tree or is given
+// twice, a tool that is not a link of the tree or whose way from `base` has no
+// moving joint, a joint of a tool's way with no column and no `held` value, a
+// bad cell, or a point with fewer than 2 rows.
+TreeContacts read_tree_contacts(const std::string& path, const TreeModel& tree, const std::string& base,
+                                const std::map<std::string, double>& held = {});
 
 }  // namespace kinegen

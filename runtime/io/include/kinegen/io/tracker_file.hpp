@@ -7,9 +7,11 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "kinegen/core/tree_model.hpp"
 #include "kinegen/io/measurement_file.hpp"
 
 namespace kinegen {
@@ -58,5 +60,41 @@ Measurements read_tracker_measurements(const std::string& path, const ChainModel
 // every row (naming its header cell).
 std::vector<Measurements> read_tracker_points(const std::string& path, const ChainModel& model, const TrackerFormat& format,
                                               std::vector<std::string>* notes);
+
+// Points on several links of a tree, seen by one instrument in one frame
+// (motion capture, a tracker with several reflectors: docs/trees.md). The
+// format file is the tracker format's, with `points` instead of `positions`:
+// each point names its link and its three columns,
+//   points: [{link: left_board, columns: [lx, ly, lz]}, {link: head_link, columns: [hx, hy, hz], name: head}]
+// and the measurement file's header names URDF joints (every moving joint of
+// a point's way from the base link needs a column or a held value). Each
+// point's chain runs from `base` to its link (tree_chain).
+struct TreePointColumns {
+  std::string name;  // `name`, or the columns "lx,ly,lz"
+  std::string link;
+  std::array<std::string, 3> columns;
+  TreeChain chain;  // base -> link
+};
+struct TreePointsFormat {
+  char delimiter = ',';
+  char decimal = '.';
+  std::string base;  // the chains' first link
+  std::vector<TreePointColumns> points;
+  double position_scale = 1;  // the file's length unit in metres (a tree is in metres)
+  double joint_scale = 1;     // joint angles to rad (joint_unit: deg)
+};
+// Reads the format file: delimiter, decimal, joint_unit, position_unit and
+// points (each {link, columns[, name]}). Throws MeasurementFileError (the
+// format file's line and key) for a link that is not in the tree, a point's
+// way from `base` that has no moving joint or passes a joint no chain may pass,
+// two points of one name, and the tracker format's own rules.
+TreePointsFormat read_tree_points_format(const std::string& path, const TreeModel& tree, const std::string& base);
+// Each point's rows (its chain's joint values, its position in metres), hidden
+// points (three empty cells) as read_tracker_points skips them. `held`: joints
+// the file has no column for. Throws MeasurementFileError (file, line, column)
+// for a point column or joint column missing, a joint with a column and a
+// held value, a cell that is not a finite number, a point empty on every row.
+std::vector<Measurements> read_tree_points(const std::string& path, const TreeModel& tree, const TreePointsFormat& format,
+                                           const std::map<std::string, double>& held, std::vector<std::string>* notes);
 
 }  // namespace kinegen

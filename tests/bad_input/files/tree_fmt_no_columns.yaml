@@ -1,0 +1,3 @@
+position_unit: mm
+points:
+  - {link: left_board}
