@@ -204,7 +204,7 @@ namespace {
 // Equations enough, and rows that excite every kept unknown (with the frame's or points' columns).
 void check_excitation(const Eigen::MatrixXd& data, int extra, const std::vector<int>& kept, const Layout& l) {
   if (data.rows() < static_cast<Eigen::Index>(kept.size()) + extra) {
-    throw std::invalid_argument(std::to_string(data.rows()) + " equations, fewer than the " + std::to_string(kept.size() + extra) + " unknowns");
+    throw std::invalid_argument("tree calibration: " + std::to_string(data.rows()) + " equations, fewer than the " + std::to_string(kept.size() + extra) + " unknowns");
   }
   std::vector<int> columns;
   for (int f = 0; f < extra; ++f) columns.push_back(f);
@@ -214,7 +214,7 @@ void check_excitation(const Eigen::MatrixXd& data, int extra, const std::vector<
   const linalg::PivotedQr qr(S, 1e-9);
   if (qr.rank() == S.cols()) return;
   const int c = qr.column_order()[qr.rank()] - extra;
-  throw std::invalid_argument("these rows leave " + std::to_string(S.cols() - qr.rank()) + " unknown(s) unidentifiable, e.g. " +
+  throw std::invalid_argument("tree calibration: these rows leave " + std::to_string(S.cols() - qr.rank()) + " unknown(s) unidentifiable, e.g. " +
                               (c < 0 ? std::string("the instrument's frame or a point") : l.unknowns[kept[c]].name + " of " + l.unknowns[kept[c]].frame) +
                               "; use more varied configurations");
 }

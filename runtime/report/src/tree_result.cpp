@@ -70,7 +70,9 @@ void add_points(const TreeRun& run, CalibrationSummary& s) {
     for (std::size_t u = 0; u < run.result.unknowns.size(); ++u) {
       const TreeUnknown& k = run.result.unknowns[u];
       // The chain's own frames, in its order: its end (the point) last.
-      if (k.chains == std::vector<std::size_t>{p} && u % kErrorsPerFrame >= 3) sd[u % kErrorsPerFrame - 3] = k.stddev;
+      if (k.chains == std::vector<std::size_t>{p} && !is_rotation_parameter(static_cast<int>(u % kErrorsPerFrame))) {
+        sd[u % kErrorsPerFrame] = k.stddev;
+      }
     }
     s.points.push_back({lp.name, lp.xyz, sd, t[p].rows, -1, lp.link, t[p].rms(t[p].before), t[p].rms(t[p].after), 0});
   }
