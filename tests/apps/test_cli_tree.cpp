@@ -65,20 +65,27 @@ void write_markers(const std::string& path, const TreeModel& tree, const TreeMod
   }
 }
 
+// A test tree and its true robot (every joint origin off by ~1 mm / 0.25 deg).
+struct TrueTree {
+  std::string robot;
+  TreeModel tree;
+  std::mt19937_64 rng;
+  TreeModel truth;
+  TrueTree(const std::string& file, std::uint64_t seed)
+      : robot(kTrees + file), tree(load_urdf_tree(robot)), rng(seed), truth(kinegen::testing::perturbed_tree(tree, rng)) {}
+};
+
 TEST(CliTree, MarkersOnThreeLinksCalibrateTheHumanoidToItsNoise) {
   const fs::path dir = temp_dir("tree_points");
-  const std::string robot = kTrees + "humanoid_torso.urdf";
-  const TreeModel tree = load_urdf_tree(robot);
-  std::mt19937_64 rng(21);
-  const TreeModel truth = kinegen::testing::perturbed_tree(tree, rng);
+  TrueTree t("humanoid_torso.urdf", 21);
   const std::vector<std::string> links = {"left_board", "right_board", "camera_link"};
   const std::vector<Eigen::Vector3d> markers = {{0.03, -0.02, 0.035}, {-0.02, 0.03, 0.04}, {0.05, 0.0, 0.06}};
   const std::string fit = (dir / "fit.csv").string(), held = (dir / "held.csv").string(), format = (dir / "mocap.yaml").string();
-  write_markers(fit, tree, truth, links, markers, 60, rng);
-  write_markers(held, tree, truth, links, markers, 100, rng);
+  write_markers(fit, t.tree, t.truth, links, markers, 60, t.rng);
+  write_markers(held, t.tree, t.truth, links, markers, 100, t.rng);
   std::ofstream(format) << "position_unit: mm\npoints:\n  - {link: left_board, columns: [x0, y0, z0], name: left}\n"
                            "  - {link: right_board, columns: [x1, y1, z1], name: right}\n  - {link: camera_link, columns: [x2, y2, z2], name: head}\n";
-  const std::string cal = (dir / "calibrated.urdf").string(), common = robot + " --base pelvis --format " + format + " --frame sensor";
+  const std::string cal = (dir / "calibrated.urdf").string(), common = t.robot + " --base pelvis --format " + format + " --frame sensor";
   const auto j = calibrated(common + " --tree-points " + fit + " --out " + cal, "sensor-frames");
   ASSERT_EQ(j["points"].size(), 3u);
   EXPECT_EQ(j["points"][0]["parent"], "left_board");
@@ -89,7 +96,7 @@ TEST(CliTree, MarkersOnThreeLinksCalibrateTheHumanoidToItsNoise) {
   EXPECT_GT(j["tree"]["shared_frames"].size(), 0u);
   // The calibrated URDF keeps every link, and stores the markers.
   const TreeModel written = load_urdf_tree(cal);
-  EXPECT_EQ(written.links.size(), tree.links.size());
+  EXPECT_EQ(written.links.size(), t.tree.links.size());
   EXPECT_EQ(link_points(written).size(), 3u);
   const auto v = kinegen("validate " + common + " --calibration " + cal + " --tree-points " + held + " --json", false);
   ASSERT_EQ(v.code, 0) << v.out;
@@ -100,7 +107,7 @@ TEST(CliTree, MarkersOnThreeLinksCalibrateTheHumanoidToItsNoise) {
   EXPECT_LT(w["calibrated"]["rms"].get<double>(), 2 * floor) << v.out;
   EXPECT_GT(w["nominal"]["rms"].get<double>(), 3 * w["calibrated"]["rms"].get<double>()) << v.out;
   // In the base link's frame (no sensor frame): the world-frame mode, in the schema too.
-  EXPECT_EQ(calibrated(robot + " --base pelvis --format " + format + " --tree-points " + fit, "instrument")["measurement"], "position");
+  EXPECT_EQ(calibrated(t.robot + " --base pelvis --format " + format + " --tree-points " + fit, "instrument")["measurement"], "position");
 }
 
 // Contacts: each arm's true tool held at three sockets; `take` chooses which of the planned rows go to this file.
@@ -127,24 +134,21 @@ void write_contacts(const std::string& path, const TreeModel& tree, const TreeMo
 
 TEST(CliTree, TwoHandsAtSharedSocketsCalibrateBothArms) {
   const fs::path dir = temp_dir("tree_contacts");
-  const std::string robot = kTrees + "dual_arm_torso.urdf";
-  const TreeModel tree = load_urdf_tree(robot);
-  std::mt19937_64 rng(8);
-  const TreeModel truth = kinegen::testing::perturbed_tree(tree, rng);
+  TrueTree t("dual_arm_torso.urdf", 8);
   const std::string fit = (dir / "fit.csv").string(), held = (dir / "held.csv").string(), cal = (dir / "calibrated.urdf").string();
-  write_contacts(fit, tree, truth, true, rng);
-  write_contacts(held, tree, truth, false, rng);
-  const auto j = calibrated(robot + " --tree-contacts " + fit + " --out " + cal, "fixed-points");
+  write_contacts(fit, t.tree, t.truth, true, t.rng);
+  write_contacts(held, t.tree, t.truth, false, t.rng);
+  const auto j = calibrated(t.robot + " --tree-contacts " + fit + " --out " + cal, "fixed-points");
   ASSERT_EQ(j["points"].size(), 3u);
   EXPECT_EQ(j["points"][1]["parent"], "world");
   EXPECT_EQ(j["tree"]["chains"][1]["link"], "right_tool");
-  const auto v = kinegen("validate " + robot + " --calibration " + cal + " --tree-contacts " + held + " --json", false);
+  const auto v = kinegen("validate " + t.robot + " --calibration " + cal + " --tree-contacts " + held + " --json", false);
   ASSERT_EQ(v.code, 0) << v.out;
   const auto w = nlohmann::json::parse(v.out);
   std::cout << "held-out contact spread RMS: nominal " << w["nominal"]["spread_rms"] << " m, calibrated " << w["calibrated"]["spread_rms"] << " m\n";
   EXPECT_LT(w["calibrated"]["spread_rms"].get<double>(), 0.2e-3) << v.out;
   EXPECT_GT(w["nominal"]["spread_rms"].get<double>(), 5 * w["calibrated"]["spread_rms"].get<double>()) << v.out;
-  EXPECT_EQ(load_urdf_tree(cal).links.size(), tree.links.size());
+  EXPECT_EQ(load_urdf_tree(cal).links.size(), t.tree.links.size());
 }
 
 }  // namespace
