@@ -5,6 +5,7 @@
 
 #include "bindings.hpp"
 #include "kinegen/calibration/tool_points.hpp"
+#include "kinegen/report/calibration_modes.hpp"
 
 namespace kinegen::python {
 
@@ -15,19 +16,34 @@ py::dict calibrate_tool_points(const PyRobot& r, const py::list& series, const s
   if (frame != "world" && frame != "sensor") throw std::invalid_argument("frame: expected 'world' or 'sensor', got '" + frame + "'");
   if (series.empty()) throw std::invalid_argument("series: expected a list of read_measurements dicts with 'points'");
   PointSeries rows;
+  std::vector<std::array<std::string, 3>> columns;  // the first series' (read_measurements: 'columns'), else x1,y1,z1, ...
+  std::vector<std::string> names;
   for (const py::handle& item : series) {
     if (!py::isinstance<py::dict>(item) || !py::reinterpret_borrow<py::dict>(item).contains("points")) {
       throw std::invalid_argument("series: each item must be a read_measurements dict of several points per pose ('points')");
     }
     rows.emplace_back();
-    for (const py::handle& point : py::reinterpret_borrow<py::dict>(item)["points"]) rows.back().push_back(series_measurements(r, point));
+    names.push_back("series[" + std::to_string(names.size()) + "]");
+    for (const py::handle& point : py::reinterpret_borrow<py::dict>(item)["points"]) {
+      rows.back().push_back(series_measurements(r, point));
+      if (rows.size() > 1) continue;
+      const std::string p = std::to_string(columns.size() + 1);
+      std::array<std::string, 3> named = {"x" + p, "y" + p, "z" + p};
+      if (py::isinstance<py::dict>(point) && py::reinterpret_borrow<py::dict>(point).contains("columns")) {
+        const auto given = py::reinterpret_borrow<py::dict>(point)["columns"].cast<std::vector<std::string>>();
+        if (given.size() == 3) named = {given[0], given[1], given[2]};
+      }
+      columns.push_back(named);
+    }
   }
   CalibrationOptions options;
   options.pose_weights = pose_weights_named(pose_weights);
   ToolPointsCalibration c;
+  nlohmann::ordered_json summary;  // what `kinegen calibrate --json` prints for several points per pose
   {
     py::gil_scoped_release release;
     c = kinegen::calibrate_tool_points(*r.robot, rows, frame == "sensor", options);
+    summary = report::calibration_json(report::tool_points_summary(r.model(), columns, names, c));
   }
   py::dict parameters, stddev;
   for (int k : c.arm.identifiability.kept) {
@@ -60,6 +76,7 @@ py::dict calibrate_tool_points(const PyRobot& r, const py::list& series, const s
   d["sigma"] = c.arm.sigma;
   d["unit"] = std::string(to_string(r.model().length_unit));
   d["calibrated"] = robot;
+  d["json"] = python_json(summary);
   return d;
 }
 
@@ -71,7 +88,8 @@ void bind_tool_points(py::module_& m) {
         "Several points per pose: identify the arm's errors and each point on the last link from read_measurements "
         "dicts of a format with positions (one per file; frame 'sensor': one sensor frame each); points[p]['xyz'] in "
         "the last link's frame, the calibrated arm in 'calibrated' (its tool point unchanged); pose_weights 'estimated' "
-        "weights each point by its own residual level");
+        "weights each point by its own residual level; 'json': the result as `kinegen calibrate --json` prints it "
+        "(docs/calibration-json.md)");
 }
 
 }  // namespace kinegen::python

@@ -510,5 +510,10 @@ def test_several_points_per_pose_from_a_format_file(tmp_path):
     xyz = [np.asarray(p["xyz"]) for p in c["points"]]
     for a, b in [(0, 1), (1, 2), (0, 2)]:
         assert abs(np.linalg.norm(xyz[a] - xyz[b]) - np.linalg.norm(markers[a] - markers[b])) < 1e-9
+    # The result as `kinegen calibrate --json` prints it: the one schema, each point on the last link.
+    assert_calibration_schema(c["json"], "instrument")
+    assert [p["name"] for p in c["json"]["points"]] == ["x0,y0,z0", "x1,y1,z1", "x2,y2,z2"]
+    assert [p["parent"] for p in c["json"]["points"]] == ["last link"] * 3
+    assert c["json"]["sources"] == ["series[0]"]
     with pytest.raises(ValueError, match="frame: expected"):
         kinegen.calibrate_tool_points(ur5, [read], frame="tracker")
