@@ -10,7 +10,7 @@ add_executable(kinegen main.cpp kinematics_commands.cpp model_command.cpp ik_out
 target_link_libraries(kinegen PRIVATE kinegen_cli_common kinegen_ik kinegen_identification kinegen_check)
 # `kinegen check FILE` builds against this kinegen's CMake package: installed
 # (PREFIX/lib/<arch>/cmake/kinegen) or, in the build tree, build/package (registry/compiled_robot.hpp).
-add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp sensor_frame_commands.cpp tool_point_commands.cpp point_commands.cpp
+add_executable(kinegen-calibration main_calibration.cpp calibration_commands.cpp
                loop_commands.cpp plan_commands.cpp)
 target_link_libraries(kinegen-calibration PRIVATE kinegen_cli_common kinegen_calibration kinegen_report)
 add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.cpp arm_camera_command.cpp loop_camera_command.cpp)

@@ -1,6 +1,7 @@
 // Calibration commands: simulate, calibrate, validate (plan-poses: plan_commands.cpp).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -9,12 +10,9 @@
 #include "cli.hpp"
 #include "helper_commands.hpp"
 #include "loop_commands.hpp"
+#include "arguments.hpp"
 #include "parameter_options.hpp"
 #include "plan_commands.hpp"
-#include "point_commands.hpp"
-#include "sensor_frame_commands.hpp"
-#include "tool_point_commands.hpp"
-#include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/planning.hpp"
@@ -22,12 +20,14 @@
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/limits.hpp"
 #include "kinegen/io/calibrated_file.hpp"
+#include "kinegen/io/point_file.hpp"
 #include "kinegen/io/robot_file.hpp"
 #include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/registry/registry.hpp"
-#include "kinegen/report/calibration_modes.hpp"
-#include "kinegen/report/calibration_report.hpp"
+#include "kinegen/report/calibration_runs.hpp"
+#include "kinegen/report/simulation.hpp"
+#include "kinegen/report/validation.hpp"
 
 namespace kinegen::cli {
 
@@ -81,239 +81,194 @@ int run_simulate(const SimulateOptions& o) {
   if (o.noise < 0 || !std::isfinite(o.noise)) throw UsageError("--noise must be a non-negative number");
   if (o.outliers < 0 || o.outliers > 1) throw UsageError("--outliers is a fraction between 0 and 1");
   check_output_kind(model, o.truth_out, "--truth-out");
-  std::mt19937_64 rng(o.seed);
-  Eigen::VectorXd truth;
-  std::unique_ptr<Robot> true_robot;  // a true arm whose errors are folded into its geometry (a calibrated URDF)
-  if (!o.truth_in.empty()) {
-    const ChainModel true_arm = model.urdf_loop ? load_urdf_loop(o.truth_in, model.urdf_base, model.urdf_tip) : load_robot_file(o.truth_in);
-    check_same_robot(model, true_arm, o.truth_in);
-    truth = true_arm.errors.size() ? true_arm.errors : Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
-    if (!true_arm.urdf_tip.empty()) true_robot = numeric_robot(true_arm);
-  } else {
-    const double t = o.translation_error >= 0 ? o.translation_error : 5e-4 * model.reach();
-    truth = draw_errors(model, t, o.rotation_error_deg * M_PI / 180.0, rng);
-  }
   if (!model.urdf_loop && o.view.given()) throw UsageError("--fov, --range, --facing, --target-normal, --clearance, --joint, --no-view-limits: only with --loop");
-  LoopPostures drawn;  // a loop's: where its camera sees the target
-  if (model.urdf_loop) drawn = loop_simulation_postures(o.robot, o.view, o.configurations, o.poses, rng);
-  std::vector<Eigen::VectorXd> qs = drawn.q;
-  if (!model.urdf_loop && !o.configurations.empty()) qs = read_configurations(o.configurations, model);
-  for (int k = 0; !model.urdf_loop && o.configurations.empty() && k < o.poses; ++k) qs.push_back(random_configuration(model, rng));
-  SimulationOptions options;
-  options.kind = o.measure;
-  options.noise = o.noise;
-  if (o.rotation_noise_deg >= 0) options.rotation_noise = o.rotation_noise_deg * M_PI / 180;
   if (model.urdf_loop && o.measure != Measurement::Pose) throw UsageError("simulate --loop: a loop's measurements are target poses: give --measure pose");
   if (o.rotation_noise_deg >= 0 && o.measure != Measurement::Pose) throw UsageError("--rotation-noise: only with --measure pose");
-  options.outlier_fraction = o.outliers;
-  options.outlier_size = o.outlier_size >= 0 ? o.outlier_size : 10 * std::max(o.noise, 1e-6 * model.reach());
-  if (o.compliance != 0) options.terms.compliance = Eigen::VectorXd::Constant(model.dof(), o.compliance);
-  if (!o.truth_in.empty() && !model.urdf_loop) options.terms = load_robot_file(o.truth_in).joint_terms;
-  if (!o.markers.empty() && (model.urdf_loop || o.measure == Measurement::Pose || o.outliers > 0 || !options.terms.empty())) {
+  std::optional<ChainModel> true_arm;
+  if (!o.truth_in.empty()) {
+    true_arm = model.urdf_loop ? load_urdf_loop(o.truth_in, model.urdf_base, model.urdf_tip) : load_robot_file(o.truth_in);
+    check_same_robot(model, *true_arm, o.truth_in);
+  }
+  report::CampaignSimulation in;
+  in.true_arm = true_arm ? &*true_arm : nullptr;
+  in.truth_out = o.truth_out, in.out = o.out, in.poses = o.poses, in.seed = o.seed, in.hidden = o.hidden;
+  in.translation_error = o.translation_error, in.rotation_error = o.rotation_error_deg * M_PI / 180, in.compliance = o.compliance;
+  in.options.kind = o.measure, in.options.noise = o.noise, in.options.outlier_fraction = o.outliers, in.options.outlier_size = o.outlier_size;
+  if (o.rotation_noise_deg >= 0) in.options.rotation_noise = o.rotation_noise_deg * M_PI / 180;
+  const bool terms = o.compliance != 0 || (true_arm && !model.urdf_loop && !true_arm->joint_terms.empty());
+  if (!o.markers.empty() && (model.urdf_loop || o.measure == Measurement::Pose || o.outliers > 0 || terms)) {
     throw UsageError("--marker: positions of a chain's arm, without --outliers or joint terms (--compliance, a --truth-in file's)");
   }
-  const std::string markers = o.markers.empty() ? "" : simulated_markers_csv(true_robot ? *true_robot : *robot, truth, qs, o.markers, o.noise,
-                                                                             o.hidden, rng);
-  const Measurements m = simulate_measurements(true_robot ? *true_robot : *robot, truth, qs, options, rng);
-  check_writable({o.out, o.truth_out});  // refuse before either file is written
-  const std::string truth_note = "simulated TRUE errors (seed " + std::to_string(o.seed) + "); hidden from calibration";
-  const std::string truth_text = o.truth_out.empty() ? "" : calibrated_robot_text(model, truth, options.terms, truth_note);
+  for (const std::string& m : o.markers) {
+    const std::vector<double> v = parse_numbers(m, 3, "--marker");
+    in.markers.emplace_back(v[0], v[1], v[2]);
+    check_target_range(in.markers.back(), Eigen::Vector3d::Zero(), model, "--marker");
+  }
   if (model.urdf_loop) {
-    write_target_poses(o.out, model, m);  // the format calibrate --target-poses reads
-  } else if (!markers.empty()) {
-    write_file_atomically(o.out, markers);
-  } else {
-    write_measurements(o.out, model, m);
+    in.draw_postures = [&](std::mt19937_64& rng) { return loop_simulation_postures(o.robot, o.view, o.configurations, o.poses, rng); };
+  } else if (!o.configurations.empty()) {
+    in.configurations = read_configurations(o.configurations, model);
   }
-  if (!o.truth_out.empty()) write_file_atomically(o.truth_out, truth_text);
-  if (o.json) {
-    std::cout << json{{"robot", model.name}, {"measurements", o.out}, {"poses", m.size()},
-                      {"measurement", to_string(m.kind)}, {"noise", o.noise}, {"outliers", o.outliers},
-                      {"units", units_json(model)}, {"truth", o.truth_out}, {"view", drawn.view}}
-                     .dump(2)
-              << "\n";
-  } else {
-    std::cout << fmt::format("simulated {} {} measurements of {} (noise {} {}) -> {}\n", m.size(),
-                             to_string(m.kind), model.name, o.noise, to_string(model.length_unit), o.out);
-    if (!drawn.text.empty()) std::cout << drawn.text << "\n";
-  }
+  const report::RunOutput run = report::simulate_campaign(*robot, in);
+  std::cout << (o.json ? run.json.dump(2) + "\n" : run.text);
   return 0;
 }
 
-// calibrate's answer (report/calibration_result.hpp: the one schema), as JSON or text; notes and warnings on stderr with text.
-void print_calibration(const ChainModel& model, const CalibrateOptions& o, const Measurements& m, const CalibrationResult& r,
-                       const std::vector<std::string>& notes, const std::vector<std::string>& warnings) {
-  report::CalibrationSummary s = report::instrument_summary(model, m, r, o.method, o.loss, o.measurements);
-  report::set_output(s, "calibrated_robot", o.out);
-  report::set_output(s, "report", o.report);
-  s.notes = notes;
-  s.warnings = warnings;
-  if (o.json) {
-    std::cout << report::calibration_json(s).dump(2) << "\n";
-    return;
-  }
-  print_read_messages({{}, notes});
-  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
-  for (const PoorlyObservable& p : o.verbose ? r.poorly_observable : std::vector<PoorlyObservable>{}) {
-    std::cerr << fmt::format("  {:<8} poorly observable: variance inflated {}x by correlation\n", p.name, number_text(p.variance_inflation));
-  }
-  std::cout << report::calibration_text(s);
+// --distance A,B,VALUE texts as known distances (UsageError naming the bad one).
+std::vector<KnownDistance> parse_distances(const std::vector<std::string>& texts) {
+  std::vector<KnownDistance> out;
+  for (const std::string& t : texts) out.push_back(usage_errors([&] { return parse_known_distance(t); }, "--distance "));
+  return out;
 }
 
-// calibrate --loop A:B --target-poses FILE: only the options a loop takes.
-int calibrate_loop_command(const CalibrateOptions& o) {
-  if (o.frame != "world" || !o.frames_out.empty() || !o.validation.empty() || !o.format.empty() ||
-      o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.terms != JointTermSet::None ||
-      !o.distances.empty()) {
-    throw UsageError("--target-poses: only with --loop, --joint, --prior, --pose-weights, --out, --report and --json (no "
-                     "instrument frame, format, validation, method, loss, joint terms or distances yet)");
+// What each input of calibrate and validate takes (docs/calibration.md), as data: an option given with an
+// input that does not take it is refused, with the option's own message or else the input's.
+enum Mode { kLoop = 1, kPoints = 2, kToolPoints = 4, kToolPointsSensor = 8, kSensor = 16, kWorld = 32 };
+struct Rule {
+  const char* option;
+  int modes;             // the inputs that take it
+  const char* message;   // its own message, or nullptr: the input's
+  bool first = false;    // its own message even before the input's
+};
+struct Given {
+  const char* option;
+  bool given;
+};
+
+void check_rules(int mode, const std::vector<Given>& given, const std::vector<Rule>& rules,
+                 const std::map<int, const char*>& mode_messages) {
+  for (int pass = 0; pass < 3; ++pass) {
+    for (const Rule& r : rules) {
+      const bool refused = !(r.modes & mode) && std::any_of(given.begin(), given.end(), [&](const Given& g) {
+        return g.given && std::string(g.option) == r.option;
+      });
+      if (!refused) continue;
+      if (pass == 0 && r.first) throw UsageError(r.message);
+      if (pass == 1 && mode_messages.count(mode)) throw UsageError(mode_messages.at(mode));
+      if (pass == 2 && r.message) throw UsageError(r.message);
+    }
   }
-  LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior), PoseWeights::Estimated,
-                o.parameters};
-  if (o.pose_weights_option && o.pose_weights_option->count() > 0) in.pose_weights = o.pose_weights;
-  return calibrate_through_loop(o.robot, in, o.out, o.report, o.json);
+}
+
+const int kInstrument = kToolPoints | kToolPointsSensor | kSensor | kWorld;
+const std::vector<Rule> kCalibrateRules = {
+    {"--joint", kLoop, "--joint: only with --target-poses", true},
+    {"--distance", kPoints, "--distance: only with --points", true},
+    {"--prior", kLoop | kPoints, "--prior: only with --points or --target-poses (fixed-point and loop calibrations)", true},
+    {"--frame", kInstrument, nullptr},
+    {"--format", kInstrument, nullptr},
+    {"--validation", kSensor | kWorld, nullptr},
+    {"--method", kSensor | kWorld, nullptr},
+    {"--loss", kSensor | kWorld, nullptr},
+    {"--terms", kPoints | kSensor | kWorld, nullptr},
+    {"--pose-weights", kLoop | kInstrument, nullptr},
+    {"--report", kLoop | kPoints | kSensor | kWorld, nullptr},
+    {"--tool-points-out", kToolPoints | kToolPointsSensor, "--tool-points-out: only with a --format that gives several points per pose (positions)"},
+    {"--frames-out", kToolPointsSensor | kSensor, "--frames-out: only with --frame sensor"},
+    {"--verbose", kWorld, "--verbose: only with --frame world (the sensor frames' solve lists nothing more)"},
+};
+const char* const kToolPointsOnly = "--format with several points per pose (positions): only with --frame, --frames-out, --pose-weights, "
+                                   "--out, --tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)";
+const std::map<int, const char*> kCalibrateInputs = {
+    {kLoop, "--target-poses: only with --loop, --joint, --prior, --pose-weights, --out, --report and --json (no instrument frame, "
+            "format, validation, method, loss, joint terms or distances yet)"},
+    {kPoints, "--points: only with --distance, --terms, --prior, --out, --report and --json (no instrument frame, format, "
+              "validation, method, loss, pose weights or --verbose)"},
+    {kToolPoints, kToolPointsOnly},
+    {kToolPointsSensor, kToolPointsOnly},
+};
+
+int calibrate_mode(const CalibrateOptions& o, const ChainModel* model) {
+  if (!o.target_poses.empty()) return kLoop;
+  if (!o.points.empty()) return kPoints;
+  if (report::gives_point_series(o.format, *model)) return o.frame == "sensor" ? kToolPointsSensor : kToolPoints;
+  return o.frame == "sensor" ? kSensor : kWorld;
+}
+
+void check_calibrate_options(const CalibrateOptions& o, int mode) {
+  const bool weights = o.pose_weights_option && o.pose_weights_option->count() > 0;
+  const std::vector<Given> given = {
+      {"--joint", !o.joints.empty()}, {"--distance", !o.distances.empty()}, {"--prior", !o.prior.empty()},
+      {"--frame", o.frame != "world"}, {"--format", !o.format.empty()}, {"--validation", !o.validation.empty()},
+      {"--method", o.method != CalibrationMethod::LevenbergMarquardt}, {"--loss", o.loss != RobustLoss::None},
+      {"--terms", o.terms != JointTermSet::None}, {"--pose-weights", weights}, {"--report", !o.report.empty()},
+      {"--tool-points-out", !o.points_out.empty()}, {"--frames-out", !o.frames_out.empty()}, {"--verbose", o.verbose}};
+  check_rules(mode, given, kCalibrateRules, kCalibrateInputs);
+  if (!o.validation.empty() && o.report.empty()) throw UsageError("--validation: only with --report");
 }
 
 int run_calibrate(const CalibrateOptions& o) {
-  if (!o.target_poses.empty()) return calibrate_loop_command(o);
-  if (!o.joints.empty()) throw UsageError("--joint: only with --target-poses");
+  if (!o.target_poses.empty()) {
+    check_calibrate_options(o, kLoop);
+    LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior), PoseWeights::Estimated,
+                  o.parameters};
+    if (o.pose_weights_option && o.pose_weights_option->count() > 0) in.pose_weights = o.pose_weights;
+    return calibrate_through_loop(o.robot, in, o.out, o.report, o.json);
+  }
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
   check_output_kind(model, o.out, "--out");
-  if (!o.points.empty()) {
-    if (o.frame != "world" || !o.frames_out.empty() || !o.validation.empty() || !o.format.empty() ||
-        o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.pose_weights != PoseWeights::Reach ||
-        o.verbose) {
-      throw UsageError("--points: only with --distance, --terms, --prior, --out, --report and --json (no instrument frame, "
-                       "format, validation, method, loss, pose weights or --verbose)");
-    }
-    const Prior prior = o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior);
-    return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms, prior, o.parameters}, o.out, o.report, o.json);
+  const int mode = calibrate_mode(o, &model);
+  check_calibrate_options(o, mode);
+  CalibrationOptions options = parameter_options(o.parameters);
+  options.terms = o.terms;
+  if (mode == kPoints) {
+    options.prior = o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior);
+    const report::FixedPointCalibration in{o.points, parse_distances(o.distances), options, o.out, o.report, "--distance "};
+    return print_run(calibrate_errors([&] { return report::calibrate_fixed_points(*robot, in); }), o.json);
   }
-  if (!o.distances.empty()) throw UsageError("--distance: only with --points");
-  if (!o.prior.empty()) throw UsageError("--prior: only with --points or --target-poses (fixed-point and loop calibrations)");
-  if (gives_tool_points(o.format, model)) {
-    if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.terms != JointTermSet::None ||
-        !o.report.empty() || !o.validation.empty() || o.verbose) {
-      throw UsageError("--format with several points per pose (positions): only with --frame, --frames-out, --pose-weights, --out, "
-                       "--tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)");
-    }
-    if (!o.frames_out.empty() && o.frame != "sensor") throw UsageError("--frames-out: only with --frame sensor");
-    return calibrate_with_tool_points(*robot, {o.measurements, o.format, o.out, o.frames_out, o.points_out, o.frame == "sensor",
-                                               o.pose_weights}, o.json);
-  }
-  if (!o.points_out.empty()) throw UsageError("--tool-points-out: only with a --format that gives several points per pose (positions)");
-  if (o.frame == "sensor") {
-    if (o.verbose) throw UsageError("--verbose: only with --frame world (the sensor frames' solve lists nothing more)");
-    return calibrate_in_sensor_frames(
-        *robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms, o.pose_weights, o.method, o.loss,
-                 o.parameters},
-        o.json);
-  }
-  if (!o.frames_out.empty()) throw UsageError("--frames-out: only with --frame sensor");
-  ReadMessages read;
-  const Measurements m = joined(read_series(model, o.measurements, o.format, &read));
-  std::string sources;
-  for (const auto& f : o.measurements) sources += (sources.empty() ? "" : ", ") + f;
-  CalibrationOptions options;
   options.method = o.method;
   options.loss = o.loss;
-  options.terms = o.terms;
   options.pose_weights = o.pose_weights;
-  use_parameters(o.parameters, model, CalibrationKind::Instrument, m.kind, options);
-  check_writable({o.out});
-  std::optional<Measurements> validation;
-  if (!o.validation.empty()) validation = joined(read_series(model, {o.validation}, o.format, &read));
-  if (!o.validation.empty() && o.report.empty()) throw UsageError("--validation: only with --report");
-  CalibrationResult r = usage_errors([&] { return calibrate(*robot, m, options); }, "", "", {{"pose_weights", "--pose-weights"}});
-  std::vector<std::string> warnings = read.warnings;
-  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
-  // Checked to reproduce the fit on these rows before anything is written.
-  const std::string text = o.out.empty() ? "" : calibrated_file_text(
-      *robot, r, m.q, o.out,
-      fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(), to_string(m.kind),
-                  sources, to_string(o.method), to_string(o.loss), r.rms_before, r.rms_after, to_string(model.length_unit)));
-  if (!o.report.empty()) {
-    report::CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(o.method), to_string(o.loss)),
-                                   validation ? &*validation : nullptr, o.validation, read.notes};
-    info.notes.insert(info.notes.end(), warnings.begin(), warnings.end());
-    for (const std::string& missing : report::write_calibration_report(o.report, *robot, m, r, info)) {
-      std::cerr << "warning: report: " << missing << "\n";
-    }
-  }
-  if (!o.out.empty()) write_file_atomically(o.out, text);
-  print_calibration(model, o, m, r, read.notes, warnings);
-  return 0;
+  const report::MeasurementCalibration in{o.measurements, o.format, o.validation, o.frame == "sensor", options,
+                                          o.out, o.report, o.frames_out, o.points_out, "--measurements"};
+  return print_run(calibrate_errors([&] { return report::calibrate_measurements(*robot, in); }), o.json, o.verbose);
 }
 
+const std::vector<Rule> kValidateRules = {
+    {"--joint", kLoop, "--joint: only with --target-poses", true},
+    {"--distance", kPoints, "--distance: only with --points", true},
+    {"--frames", kInstrument, nullptr},
+    {"--frame", kInstrument, nullptr},
+    {"--format", kInstrument, nullptr},
+    {"--tool-points", kToolPoints, "--tool-points: only with a --format that gives several points per pose (positions)"},
+};
+const std::map<int, const char*> kValidateInputs = {{kLoop, "--target-poses: only with --loop, --joint, --calibration and --json"},
+                                                    {kPoints, "--points: only with --distance and --json"}};
+
 int run_validate(const ValidateOptions& o) {
+  const std::vector<Given> given = {{"--joint", !o.joints.empty()}, {"--distance", !o.distances.empty()},
+                                    {"--frames", !o.frames.empty()}, {"--frame", o.frame != "world"},
+                                    {"--format", !o.format.empty()}, {"--tool-points", !o.tool_points.empty()}};
   if (!o.target_poses.empty()) {
-    if (!o.frames.empty() || o.frame != "world" || !o.format.empty() || !o.distances.empty()) {
-      throw UsageError("--target-poses: only with --loop, --joint, --calibration and --json");
-    }
+    check_rules(kLoop, given, kValidateRules, kValidateInputs);
     return validate_through_loop(o.robot, o.calibration, {o.target_poses, o.joints}, o.json);
   }
-  if (!o.joints.empty()) throw UsageError("--joint: only with --target-poses");
   const auto nominal = load_robot(o.robot);
   // A calibrated URDF (ours or another tool's) is read along the robot's chain.
-  const bool urdf = is_urdf_path(o.calibration);
-  const auto calibrated = urdf ? load_calibration_urdf(nominal->model(), o.calibration, o.robot.base, o.robot.tip)
-                                : load_robot(RobotArgument{o.calibration, "", "", ""});
+  const auto calibrated = is_urdf_path(o.calibration) ? load_calibration_urdf(nominal->model(), o.calibration, o.robot.base, o.robot.tip)
+                                                      : load_robot(RobotArgument{o.calibration, "", "", ""});
   check_same_robot(nominal->model(), calibrated->model(), o.calibration);
-  if (!o.points.empty()) {
-    if (!o.frames.empty() || o.frame != "world" || !o.format.empty()) throw UsageError("--points: only with --distance and --json");
-    return validate_at_fixed_points(*nominal, *calibrated, {o.points, o.distances, JointTermSet::None}, o.json);
+  const int mode = !o.points.empty() ? kPoints : report::gives_point_series(o.format, nominal->model()) ? kToolPoints : kWorld;
+  check_rules(mode, given, kValidateRules, kValidateInputs);
+  if (mode == kPoints) {
+    const auto v = usage_errors([&] { return report::validate_fixed_points(*nominal, *calibrated, o.points, parse_distances(o.distances), "--distance "); }, "");
+    std::cout << (o.json ? report::fixed_point_validation_json(v).dump(2) + "\n" : report::fixed_point_validation_text(v));
+    return 0;
   }
-  if (!o.distances.empty()) throw UsageError("--distance: only with --points");
-  if (gives_tool_points(o.format, nominal->model())) {
-    return validate_with_tool_points(*nominal, *calibrated, {o.measurements, o.format, o.tool_points, o.frames, o.series, o.frame == "sensor"},
-                                     o.json);
+  if (mode == kToolPoints && o.tool_points.empty()) {
+    throw UsageError("a --format with several points per pose (positions): give --tool-points (written by calibrate --tool-points-out)");
   }
-  if (!o.tool_points.empty()) throw UsageError("--tool-points: only with a --format that gives several points per pose (positions)");
-  const Measurements read = read_series(nominal->model(), {o.measurements}, o.format, nullptr).front();
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(nominal->model().dof()));
-  // In a sensor's frame: the calibrated arm through its identified frame (or one
-  // registered in closed form), the nominal arm through its own best rigid fit.
-  const bool sensor = o.frame == "sensor" || !o.frames.empty();
-  Measurements m = read, m_nominal = read;
-  if (sensor) {
-    const auto frames = o.frames.empty() ? std::vector<Eigen::Isometry3d>{} : read_sensor_frames(o.frames);
-    if (!o.frames.empty() && (o.series < 0 || o.series >= static_cast<int>(frames.size()))) {
-      throw UsageError(fmt::format("--series: {} has frames 0 to {}", o.frames, frames.size() - 1));
-    }
-    m_nominal = in_world_frame(*nominal, read);
-    m = in_world_frame(*calibrated, read, frames.empty() ? nullptr : &frames[o.series]);
-  }
-  const ErrorStatistics a = position_errors(*nominal, zero, m_nominal);
-  const ErrorStatistics b = position_errors(*calibrated, zero, m);  // load_robot applies its joint terms
-  // The registration the calibration stored (its base and tool fitted alone on
-  // its own training data), in the world frame only: in a sensor's frame it
-  // would need a frame fitted on these rows.
-  const std::optional<Eigen::VectorXd> stored = urdf ? std::nullopt : registration_of(calibrated->model());
-  std::optional<ErrorStatistics> registration;
-  if (!sensor && stored && stored->size() == zero.size()) registration = position_errors(*nominal, *stored, m);
-  const char* unit = to_string(nominal->model().length_unit);
+  const report::MeasurementValidation in{o.measurements, o.format, o.frames, o.tool_points, o.calibration, o.series,
+                                         o.frame == "sensor", "--measurements"};
+  const report::ValidationSummary s = usage_errors([&] { return report::validate_measurements(*nominal, *calibrated, in); }, "", "",
+                                                   {{"series", "--series"}, {"tool_points", "--tool-points"}});
   if (o.json) {
-    json out = {{"robot", nominal->model().name}, {"units", units_json(nominal->model())}, {"poses", m.size()},
-                {"nominal", a}, {"calibrated", b}, {"improvement_rms", a.rms / b.rms}};
-    if (registration) out["registration"] = *registration, out["improvement_rms_over_registration"] = registration->rms / b.rms;
-    std::cout << out.dump(2) << "\n";
-  } else {
-    std::cout << fmt::format("{}: position error on {} poses ({})\n", nominal->model().name, m.size(), unit);
-    std::cout << fmt::format("  {:<12} {:>10} {:>10} {:>10} {:>10}\n", "", "rms", "mean", "p95", "max");
-    for (const auto& [name, s] : {std::pair{"nominal", &a}, {"registration", registration ? &*registration : nullptr}, {"calibrated", &b}}) {
-      if (s) std::cout << fmt::format("  {:<12} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n", name, s->rms, s->mean, s->p95, s->max);
-    }
-    if (!sensor && !registration) {
-      std::cout << "  (no registration row: " << o.calibration << " stores none; calibrate writes one into a calibrated YAML)\n";
-    }
-    // A ratio, said the right way round (a worse calibration "increases" it).
-    if (a.rms >= b.rms) {
-      std::cout << fmt::format("calibration reduces the RMS error {:.1f}x\n", b.rms > 0 ? a.rms / b.rms : INFINITY);
-    } else {
-      std::cout << fmt::format("calibration INCREASES the RMS error {:.3g}x: it does not fit these measurements\n", b.rms / std::max(a.rms, 1e-300));
-    }
+    std::cout << report::validation_json(s).dump(2) << "\n";
+    return 0;
   }
+  for (const auto& n : s.notes) std::cerr << "note: " << n << "\n";
+  std::cout << report::validation_text(s);
   return 0;
 }
 
@@ -331,7 +286,7 @@ void add_simulate(CLI::App& app, Command& command) {
   cmd->add_option("--outlier-size", o->outlier_size, "With --outliers: outlier size per coordinate (default 10 x noise)")
       ->check(finite_in(0, 1e6))
       ->needs(outliers);
-  cmd->add_option("--measure", o->measure, "position or pose")->transform(CLI::CheckedTransformer(kMeasures));
+  cmd->add_option("--measure", o->measure, "position or pose")->transform(words_of({Measurement::Position, Measurement::Pose}));
   cmd->add_option("--rotation-noise", o->rotation_noise_deg, "With --measure pose: Gaussian rotation noise per coordinate, degrees "
                                                               "(default: the noise over the reach)")
       ->check(finite_in(0, 45));
@@ -383,28 +338,21 @@ void add_calibrate(CLI::App& app, Command& command) {
   as_output(cmd->add_option("--frames-out", o->frames_out, "With --frame sensor: write the identified sensor frames here"));
   as_output(cmd->add_option("--tool-points-out", o->points_out, "With a --format of several points per pose: write each point on the "
                                                                 "last link here (validate --tool-points)"));
-  std::map<std::string, CalibrationMethod> methods;  // the library's words (solver.hpp)
-  for (CalibrationMethod m : {CalibrationMethod::Linear, CalibrationMethod::LevenbergMarquardt}) methods[to_string(m)] = m;
-  cmd->add_option("--method", o->method, "linear (iterated linear least squares) or lm (Levenberg-Marquardt, Ceres)")->transform(CLI::CheckedTransformer(methods));
-  std::map<std::string, RobustLoss> losses;
-  for (RobustLoss l : {RobustLoss::None, RobustLoss::Huber, RobustLoss::Cauchy}) losses[to_string(l)] = l;
-  cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")->transform(CLI::CheckedTransformer(losses));
+  cmd->add_option("--method", o->method, "linear (iterated linear least squares) or lm (Levenberg-Marquardt, Ceres)")
+      ->transform(words_of({CalibrationMethod::Linear, CalibrationMethod::LevenbergMarquardt}));
+  cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")
+      ->transform(words_of({RobustLoss::None, RobustLoss::Huber, RobustLoss::Cauchy}));
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
-  std::map<std::string, JointTermSet> terms;
-  for (JointTermSet t : {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All, JointTermSet::Auto}) {
-    terms[to_string(t)] = t;  // the library's words (joint_term_set_from_string)
-  }
   cmd->add_option("--terms", o->terms, "Non-geometric joint terms: none, compliance, harmonics, all, or auto (k-fold "
                                        "cross-validation keeps those that help)")
-      ->transform(CLI::CheckedTransformer(terms));
+      ->transform(words_of({JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All, JointTermSet::Auto}));
   cmd->add_option("--prior", o->prior, "With --points or --target-poses: relevance (the default: a prior the fit data choose "
                                        "holds the parameters they barely determine at nominal) or none (least squares)")
       ->check(CLI::IsMember({to_string(Prior::None), to_string(Prior::Relevance)}));
-  const std::map<std::string, PoseWeights> weights = {{"reach", PoseWeights::Reach}, {"estimated", PoseWeights::Estimated}};
   o->pose_weights_option = cmd->add_option("--pose-weights", o->pose_weights, "Pose measurements without sigma columns: reach (1 rad weighs like the "
                                                      "reach) or estimated (position and rotation rows by their residual levels; "
                                                      "the default with --target-poses)")
-      ->transform(CLI::CheckedTransformer(weights));
+      ->transform(words_of({PoseWeights::Reach, PoseWeights::Estimated}));
   as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here"));
   cmd->add_option("--validation", o->validation, "With --report: held-out measurements (same format and frame)");
   cmd->add_flag("--json", o->json, "Print one JSON object");

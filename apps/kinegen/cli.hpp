@@ -76,6 +76,15 @@ std::unique_ptr<Robot> load_calibration_urdf(const ChainModel& nominal, const st
                                               const std::string& tip);
 using kinegen::load_robot;  // by name or file
 
+// A CLI11 transformer taking the library's words of `values` (to_string, the
+// enum's EnumWords table) for the enum an option holds: ->transform(words_of({...})).
+template <class E>
+CLI::CheckedTransformer words_of(std::initializer_list<E> values) {
+  std::map<std::string, E> words;
+  for (E v : values) words[to_string(v)] = v;
+  return CLI::CheckedTransformer(words);
+}
+
 // A CLI11 check for a number option: finite and within [lo, hi] (CLI::Range
 // lets NaN through), e.g. ->check(finite_in(0, 1e6)).
 CLI::Validator finite_in(double lo, double hi);

@@ -8,7 +8,7 @@
 #include "kinegen/calibration/loop.hpp"
 #include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
-#include "kinegen/registry/registry.hpp"
+#include "kinegen/report/calibration_runs.hpp"
 #include "kinegen/report/loop_result.hpp"
 
 namespace kinegen::cli {
@@ -35,25 +35,11 @@ LoopData read_loop_data(const RobotArgument& robot, const LoopInputs& in) {
 int calibrate_through_loop(const RobotArgument& robot, const LoopInputs& in, const std::string& out, const std::string& report,
                            bool as_json) {
   const LoopData d = read_loop_data(robot, in);
-  report::check_loop_outputs(out, report);  // before the solve
-  CalibrationOptions options;
+  CalibrationOptions options = parameter_options(in.parameters);
   options.prior = in.prior;
   options.pose_weights = in.pose_weights;
-  use_parameters(in.parameters, d.loop.chain, CalibrationKind::Loop, Measurement::Pose, options);
-  // The loop's generated code when this build compiled it in (its error Jacobian), else the numeric reference.
-  const auto arm = robot_for(d.loop.chain);
-  const LoopCalibration c = calibrate_loop(*arm, d.poses, options);
-  report::LoopRun run{d.tree, d.loop, c, d.poses, in.target_poses, out, c.chain.warnings, report};
-  for (const std::string& note : report::write_loop_outputs(run, report)) std::cerr << "warning: report: " << note << "\n";
-  if (as_json) {
-    auto j = report::loop_calibration_json(run);
-    j["backend"] = arm->backend();  // which code evaluated the loop's kinematics and error Jacobian
-    std::cout << j.dump(2) << "\n";
-  } else {
-    for (const auto& w : run.warnings) std::cerr << "warning: " << w << "\n";
-    std::cout << report::loop_calibration_text(run);
-  }
-  return 0;
+  const report::LoopCalibrationRun run{d.tree, d.loop, d.poses, in.target_poses, options, out, report};
+  return print_run(calibrate_errors([&] { return report::calibrate_loop_poses(run); }), as_json);
 }
 
 int validate_through_loop(const RobotArgument& robot, const std::string& calibration, const LoopInputs& in, bool as_json) {

@@ -1,13 +1,16 @@
 // calibrate --parameters LEVEL|LIST and --fix LIST: the parameters a
 // calibration identifies (calibration/calibrate.hpp: ParameterLevel), shared by
-// every calibration command (instrument, sensor frames, fixed points, loops, cameras).
+// every calibration command (instrument, sensor frames, fixed points, loops,
+// cameras), and how a calibration's answer is printed.
 #pragma once
 
+#include <iostream>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
 #include "kinegen/calibration/calibrate.hpp"
+#include "kinegen/report/calibration_runs.hpp"
 
 namespace kinegen::cli {
 
@@ -24,11 +27,9 @@ inline void add_parameter_options(CLI::App* cmd, ParameterOptions& p) {
                   "model prints them")->delimiter(',');
 }
 
-// The level, names and fixed parameters of the command line into `options`,
-// checked for this chain and kind before anything is read further or solved
-// (UsageError naming --parameters or --fix).
-inline void use_parameters(const ParameterOptions& p, const ChainModel& model, CalibrationKind kind, Measurement measurement,
-                           CalibrationOptions& options) {
+// The level, names and fixed parameters of the command line as options (checked by the library: report::check_parameters).
+inline CalibrationOptions parameter_options(const ParameterOptions& p) {
+  CalibrationOptions options;
   const std::optional<ParameterLevel> level = parameter_level_from_string(p.parameters);
   if (!p.parameters.empty() && (!level || *level == ParameterLevel::List)) {
     options.parameters = ParameterLevel::List;
@@ -45,15 +46,38 @@ inline void use_parameters(const ParameterOptions& p, const ChainModel& model, C
     options.parameters = *level;
   }
   options.fixed = p.fix;
-  const std::initializer_list<std::pair<const char*, const char*>> names = {{"parameters", "--parameters"}, {"fix", "--fix"}};
-  if (std::string why; !options.validate(&why, kind) && (why.rfind("parameters: ", 0) == 0 || why.rfind("fix: ", 0) == 0)) {
-    throw option_error(std::invalid_argument(why), names);
+  return options;
+}
+
+// The same into `options`, checked for this chain and kind before anything is
+// read further or solved (UsageError naming --parameters or --fix).
+inline void use_parameters(const ParameterOptions& p, const ChainModel& model, CalibrationKind kind, Measurement measurement,
+                           CalibrationOptions& options) {
+  const CalibrationOptions chosen = parameter_options(p);
+  options.parameters = chosen.parameters;
+  options.parameter_names = chosen.parameter_names;
+  options.fixed = chosen.fixed;
+  usage_errors([&] { report::check_parameters(model, kind, measurement, options); }, "", "", {{"parameters", "--parameters"}, {"fix", "--fix"}});
+}
+
+// A calibration's answer on standard output (JSON or text); with the text, its notes and warnings on standard error.
+inline int print_run(const report::CalibrationRun& run, bool as_json, bool verbose = false) {
+  for (const std::string& missing : run.report_missing) std::cerr << "warning: report: " << missing << "\n";
+  if (as_json) {
+    std::cout << run.json.dump(2) << "\n";
+    return 0;
   }
-  try {
-    parameter_choice(model, measurement, options);
-  } catch (const std::invalid_argument& e) {
-    throw option_error(e, names);
-  }
+  for (const auto& n : run.notes) std::cerr << "note: " << n << "\n";
+  for (const auto& w : run.warnings) std::cerr << "warning: " << w << "\n";
+  for (const auto& d : verbose ? run.details : std::vector<std::string>{}) std::cerr << d << "\n";
+  std::cout << run.text;
+  return 0;
+}
+
+// A library refusal of calibrate's options, named as the command line names them.
+template <class Work>
+auto calibrate_errors(Work&& work) {
+  return usage_errors(work, "", "", {{"parameters", "--parameters"}, {"fix", "--fix"}, {"pose_weights", "--pose-weights"}});
 }
 
 }  // namespace kinegen::cli

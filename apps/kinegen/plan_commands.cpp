@@ -11,7 +11,6 @@
 
 #include "arguments.hpp"
 #include "loop_commands.hpp"
-#include "point_commands.hpp"
 #include "helper_commands.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/calibration/planning.hpp"
@@ -19,6 +18,7 @@
 #include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/report/plan_json.hpp"
+#include "kinegen/report/plans.hpp"
 
 namespace kinegen::cli {
 
@@ -105,41 +105,10 @@ void add_view_options(CLI::App* command, ViewOptions& view, bool simulate) {
   }
 }
 
-int plan_through_loop(const RobotArgument& robot, const ViewOptions& o, int count, ObservabilityIndex criterion, std::uint64_t seed,
-                      const std::string& out, bool as_json) {
-  if (o.none) throw UsageError("--no-view-limits: only with simulate");
-  const auto s = setup_loop(robot, o);
-  check_writable({out});
-  const LoopPlan plan = plan_loop_poses(*s->view, count, criterion, seed);
-  std::vector<Eigen::VectorXd> postures;
-  for (const Eigen::VectorXd& q : plan.configurations) postures.push_back(s->view->posture(q));
-  write_tree_postures(out, s->tree, s->loop, postures);
-  const std::string way = describe_way(s->tree, s->loop);
-  if (as_json) {
-    std::cout << json{{"robot", s->tree.robot_name}, {"units", {{"length", "m"}, {"angle", "rad"}}},
-                      {"loop", {{"a", s->loop.chain.urdf_base}, {"b", s->loop.chain.urdf_tip}, {"way", way}}},
-                      {"poses", count}, {"criterion", to_string(criterion)}, {"out", out}, {"view", report::view_limits_json(*s->view)},
-                      {"rest", report::rest_posture_json(*s->view)}, {"candidates", report::view_counts_json(plan.counts)},
-                      {"planned", observability_json(plan.planned)}, {"random", observability_json(plan.random)}}
-                     .dump(2)
-              << "\n";
-    return 0;
-  }
-  std::cout << fmt::format("{}: {} postures of the loop {} maximizing {} for target poses -> {}\n", s->tree.robot_name, count, way,
-                           to_string(criterion), out);
-  std::cout << "  candidates: " << plan.counts.summary() << "\n";
-  std::string rest;
-  const json off_way = report::rest_posture_json(*s->view);
-  for (const auto& [name, value] : off_way.items()) rest += fmt::format("{}{}={:g}", rest.empty() ? "" : ", ", name, value.get<double>());
-  if (!rest.empty()) std::cout << "  joints off the way (collision test; written after the loop's): " << rest << "\n";
-  std::cout << "  observability against " << count << " random seen postures:\n" << observability_table(plan.planned, plan.random);
-  return 0;
-}
-
-LoopPostures loop_simulation_postures(const RobotArgument& robot, const ViewOptions& o, const std::string& configurations, int count,
+report::DrawnPostures loop_simulation_postures(const RobotArgument& robot, const ViewOptions& o, const std::string& configurations, int count,
                                       std::mt19937_64& rng) {
   const auto s = setup_loop(robot, o);
-  LoopPostures out;
+  report::DrawnPostures out;
   if (!configurations.empty()) {
     if (o.none) throw UsageError("--no-view-limits: only without --configurations");
     std::size_t refused = 0;
@@ -180,37 +149,27 @@ struct PlanOptions {
 
 int run_plan(const PlanOptions& o) {
   if (o.count < 1) throw UsageError("--count must be at least 1");
+  report::RunOutput run;
+  const std::initializer_list<std::pair<const char*, const char*>> names = {{"points", "--point"}, {"count", "--count"}};
   if (!o.robot.loop.empty()) {
     if (!o.points.empty() || (o.measure_option->count() && o.measure != Measurement::Pose)) {
       throw UsageError("plan-poses --loop: postures for target poses (no --point, --measure position)");
     }
-    return plan_through_loop(o.robot, o.view, o.count, o.criterion, o.seed, o.out, o.json);
-  }
-  if (o.view.given()) throw UsageError("--fov, --range, --facing, --target-normal, --clearance, --joint: only with --loop");
-  const auto robot = load_robot(o.robot);
-  const auto& model = robot->model();
-  if (!o.points.empty()) return plan_fixed_point_poses(*robot, o.points, o.count, o.seed, o.out, o.json);
-  const Measurement kind = o.measure;
-  check_writable({o.out});
-  const std::vector<Eigen::VectorXd> plan =
-      usage_errors([&] { return plan_poses(model, kind, o.count, o.criterion, o.seed); }, "", "", {{"count", "--count"}});
-  write_configurations(o.out, model, plan);
-  const auto report = analyze_identifiability(model, kind);
-  std::mt19937_64 rng(o.seed + 1);
-  std::vector<Eigen::VectorXd> random;
-  for (int k = 0; k < o.count; ++k) random.push_back(random_configuration(model, rng));
-  const auto op = observability(scaled_identification_matrix(model, report, plan), o.count);
-  const auto orand = observability(scaled_identification_matrix(model, report, random), o.count);
-  if (o.json) {
-    std::cout << json{{"robot", model.name}, {"poses", o.count}, {"criterion", to_string(o.criterion)}, {"out", o.out},
-                      {"planned", observability_json(op)}, {"random", observability_json(orand)}}
-                     .dump(2)
-              << "\n";
+    if (o.view.none) throw UsageError("--no-view-limits: only with simulate");
+    const auto s = setup_loop(o.robot, o.view);
+    run = report::plan_loop_postures(*s->view, s->tree, s->loop, o.count, o.criterion, o.seed, o.out);
+  } else if (o.view.given()) {
+    throw UsageError("--fov, --range, --facing, --target-normal, --clearance, --joint: only with --loop");
+  } else if (!o.points.empty()) {
+    const auto robot = load_robot(o.robot);
+    std::vector<NamedPoint> targets;
+    for (const std::string& text : o.points) targets.push_back(usage_errors([&] { return parse_named_point(text); }, "--point "));
+    run = usage_errors([&] { return report::plan_fixed_point_poses(robot->model(), targets, o.count, o.seed, o.out); }, "", "", names);
   } else {
-    std::cout << fmt::format("{}: {} poses maximizing {} for {} measurements -> {}\n", model.name, o.count, to_string(o.criterion),
-                             to_string(kind), o.out);
-    std::cout << observability_table(op, orand);
+    const auto robot = load_robot(o.robot);
+    run = usage_errors([&] { return report::plan_chain_poses(robot->model(), o.measure, o.count, o.criterion, o.seed, o.out); }, "", "", names);
   }
+  std::cout << (o.json ? run.json.dump(2) + "\n" : run.text);
   return 0;
 }
 
@@ -223,13 +182,11 @@ void add_plan_poses(CLI::App& app, Command& command) {
   plan->add_option("--count", p->count, "Number of poses (per point with --point)");
   auto* point = plan->add_option("--point", p->points, "Fixed-point contacts: NAME,X,Y,Z of a point the tool will be held at "
                                                       "(length unit); repeatable; writes a contacts file for calibrate --points");
-  const std::map<std::string, ObservabilityIndex> criteria = {
-      {"O1", ObservabilityIndex::O1}, {"O3", ObservabilityIndex::O3}, {"O5", ObservabilityIndex::O5}};
   // Contacts measure nothing but the point (positions) and are chosen D-optimal: --measure and --criterion would do nothing.
-  auto* measure = plan->add_option("--measure", p->measure, "position or pose (a loop's: pose)")->transform(CLI::CheckedTransformer(kMeasures));
+  auto* measure = plan->add_option("--measure", p->measure, "position or pose (a loop's: pose)")->transform(words_of({Measurement::Position, Measurement::Pose}));
   p->measure_option = measure;
   point->excludes(measure);
-  point->excludes(plan->add_option("--criterion", p->criterion, "O1, O3 or O5")->transform(CLI::CheckedTransformer(criteria)));
+  point->excludes(plan->add_option("--criterion", p->criterion, "O1, O3 or O5")->transform(words_of({ObservabilityIndex::O1, ObservabilityIndex::O3, ObservabilityIndex::O5})));
   plan->add_option("--seed", p->seed, "Random seed");
   as_output(plan->add_option("--out", p->out, "Configuration CSV"))->required();
   plan->add_flag("--json", p->json, "Print one JSON object");

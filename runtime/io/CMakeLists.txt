@@ -4,7 +4,7 @@ kinegen_component(io
   SOURCES src/robot_file.cpp src/urdf_file.cpp src/dh_extraction.cpp src/calibrated_file.cpp src/calibrated_urdf.cpp
           src/measurement_file.cpp src/point_file.cpp src/tracker_file.cpp src/csv_reader.cpp src/urdf_origin.cpp
           src/opw_parameters.cpp src/ur_kinematics.cpp src/urdf_text_edit.cpp src/urdf_visuals.cpp src/urdf_writer.cpp
-          src/urdf_tree.cpp src/target_pose_file.cpp src/calibrated_tree_urdf.cpp src/batch_file.cpp
+          src/urdf_tree.cpp src/target_pose_file.cpp src/calibrated_tree_urdf.cpp src/batch_file.cpp src/measurement_series.cpp
   DEPENDS kinematics
   PRIVATE fmt::fmt PkgConfig::URDFDOM
   FIND fmt URDFDOM)

@@ -1,0 +1,70 @@
+// What `kinegen validate` says of a calibration on held-out rows, in one
+// schema for every kind of row: the position error statistics of the nominal
+// arm, of the nominal arm with the calibration's registration (its base and
+// tool fitted alone on its own training rows, when the file stores one) and of
+// the calibrated arm; with several points per pose, the same for each point
+// and for all of them together. As JSON (validation_json) and text
+// (validation_text). The workflows read the files (io) and score the rows;
+// bad input is std::invalid_argument ("tool_points: ...", "series: ...") or FileError.
+// Fixed-point contacts (spreads, not errors) and a loop's target poses have
+// their own: fixed_point_validation_* here, loop_result.hpp.
+#pragma once
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kinegen/calibration/calibrate.hpp"
+#include "kinegen/calibration/fixed_points.hpp"
+
+namespace kinegen::report {
+
+struct ValidationRow {
+  std::string name;  // a point's columns ("x1,y1,z1"), or "all"
+  std::size_t rows = 0;
+  ErrorStatistics nominal, calibrated;
+  std::optional<ErrorStatistics> registration;
+};
+
+struct ValidationSummary {
+  std::string robot, length_unit;
+  std::string count_key = "poses";  // what the rows are counted as in the JSON ("poses", "measurements")
+  ValidationRow all;                // every row together
+  std::vector<ValidationRow> points;  // several points per pose: each point
+  std::string header;               // the text's first line
+  std::vector<std::string> notes;   // the readers' notes (stderr with the text)
+  std::string remark;               // a text line under the table, or ""
+};
+
+nlohmann::ordered_json validation_json(const ValidationSummary& s);
+std::string validation_text(const ValidationSummary& s);
+
+// Held-out measurement rows (validate --measurements): one file, through a
+// tracker `format` when given; with `sensor` or `frames` measured in a sensor's
+// frame (the calibrated arm through frame `series` of the `frames` file, or one
+// registered in closed form; the nominal arm through its own best rigid fit).
+// A format of several points per pose needs `tool_points` (calibrate --tool-points-out).
+struct MeasurementValidation {
+  std::string measurements, format, frames, tool_points;
+  std::string calibration;  // the calibrated file's name (a URDF stores no registration)
+  int series = 0;
+  bool sensor = false;
+  std::string name = "measurements";  // how messages name the measurement file (the CLI: "--measurements")
+};
+ValidationSummary validate_measurements(const Robot& nominal, const Robot& calibrated, const MeasurementValidation& in);
+
+// Contacts at fixed points: the spread of every point and the error of every
+// known distance, for the nominal and the calibrated arm.
+struct FixedPointValidation {
+  std::string robot, length_unit;
+  PointContacts contacts;
+  PointEvaluation nominal, calibrated;
+};
+FixedPointValidation validate_fixed_points(const Robot& nominal, const Robot& calibrated, const std::string& points,
+                                           const std::vector<KnownDistance>& distances, const std::string& distance_name = "distance ");
+nlohmann::ordered_json fixed_point_validation_json(const FixedPointValidation& v);
+std::string fixed_point_validation_text(const FixedPointValidation& v);
+
+}  // namespace kinegen::report
