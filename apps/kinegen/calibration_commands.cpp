@@ -1,11 +1,8 @@
 // Calibration commands: simulate, calibrate, validate (plan-poses: plan_commands.cpp).
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>
-#include <random>
 
 #include "cli.hpp"
 #include "helper_commands.hpp"
@@ -13,18 +10,11 @@
 #include "arguments.hpp"
 #include "parameter_options.hpp"
 #include "plan_commands.hpp"
-#include "kinegen/calibration/calibrated_output.hpp"
-#include "kinegen/calibration/campaign.hpp"
-#include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/calibrate.hpp"
-#include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/limits.hpp"
-#include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/point_file.hpp"
 #include "kinegen/io/robot_file.hpp"
-#include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
-#include "kinegen/registry/registry.hpp"
 #include "kinegen/report/calibration_runs.hpp"
 #include "kinegen/report/simulation.hpp"
 #include "kinegen/report/validation.hpp"
@@ -110,6 +100,7 @@ int run_simulate(const SimulateOptions& o) {
     in.configurations = read_configurations(o.configurations, model);
   }
   const report::RunOutput run = report::simulate_campaign(*robot, in);
+  for (const auto& w : run.warnings) std::cerr << "warning: " << w << "\n";
   std::cout << (o.json ? run.json.dump(2) + "\n" : run.text);
   return 0;
 }

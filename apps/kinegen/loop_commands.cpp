@@ -1,11 +1,10 @@
 // Loops through a URDF tree: calibrate and validate from target poses.
 #include "loop_commands.hpp"
 
-#include <fmt/format.h>
-
 #include <iostream>
 
 #include "kinegen/calibration/loop.hpp"
+#include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/report/calibration_runs.hpp"

@@ -4,20 +4,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <random>
 
 #include "arguments.hpp"
-#include "loop_commands.hpp"
 #include "helper_commands.hpp"
-#include "kinegen/identification/identifiability.hpp"
-#include "kinegen/calibration/planning.hpp"
-#include "kinegen/core/atomic_file.hpp"
-#include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
-#include "kinegen/report/plan_json.hpp"
 #include "kinegen/report/plans.hpp"
 
 namespace kinegen::cli {
@@ -106,30 +99,10 @@ void add_view_options(CLI::App* command, ViewOptions& view, bool simulate) {
 }
 
 report::DrawnPostures loop_simulation_postures(const RobotArgument& robot, const ViewOptions& o, const std::string& configurations, int count,
-                                      std::mt19937_64& rng) {
+                                               std::mt19937_64& rng) {
+  if (o.none && !configurations.empty()) throw UsageError("--no-view-limits: only without --configurations");
   const auto s = setup_loop(robot, o);
-  report::DrawnPostures out;
-  if (!configurations.empty()) {
-    if (o.none) throw UsageError("--no-view-limits: only without --configurations");
-    std::size_t refused = 0;
-    for (const Eigen::VectorXd& posture : read_tree_postures(configurations, s->tree, s->loop, s->view->rest())) {
-      out.q.push_back(loop_values(s->loop, posture));
-      refused += s->view->check(out.q.back()) != ViewRefusal::None;
-    }
-    out.view = {{"configurations", out.q.size()}, {"outside_view_limits", refused}};
-    if (refused) std::cerr << fmt::format("warning: {} of the {} configurations are outside the view limits (simulated all the same)\n", refused, out.q.size());
-    return out;
-  }
-  if (o.none) {
-    for (int k = 0; k < count; ++k) out.q.push_back(random_configuration(s->loop.chain, rng));
-    out.view = nullptr;
-    return out;
-  }
-  ViewCounts counts;
-  out.q = draw_seen(*s->view, count, rng, kMaxDrawsPerCandidate * static_cast<std::size_t>(count), &counts);
-  out.view = report::view_counts_json(counts);
-  out.text = "view limits: " + counts.summary();
-  return out;
+  return report::draw_loop_postures(*s->view, s->tree, s->loop, configurations, count, o.none, rng);
 }
 
 namespace {

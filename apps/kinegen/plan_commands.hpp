@@ -4,16 +4,13 @@
 // limits (kinegen/calibration/loop_views.hpp).
 #pragma once
 
-#include <map>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
-#include "kinegen/report/plan_json.hpp"
 #include "kinegen/report/simulation.hpp"
-#include "kinegen/identification/identifiability.hpp"
 
 namespace kinegen::cli {
 

@@ -43,7 +43,7 @@ RunOutput plan_fixed_point_poses(const ChainModel& model, const std::vector<Name
   }
   write_point_contacts(out, model, plan);
   RunOutput run;
-  run.json = {{"robot", model.name}, {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}}}, {"points", plan.names},
+  run.json = {{"robot", model.name}, {"units", units_json(to_string(model.length_unit))}, {"points", plan.names},
               {"per_point", count}, {"out", out}};
   run.text = fmt::format("{}: {} configurations at each of {} fixed points (D-optimal with the points unknown) -> {}\n", model.name,
                          count, points.size(), out);
@@ -60,7 +60,7 @@ RunOutput plan_loop_postures(const LoopView& view, const TreeModel& tree, const 
   const std::string way = describe_way(tree, loop);
   RunOutput run;
   const nlohmann::ordered_json rest = rest_posture_json(view);
-  run.json = {{"robot", tree.robot_name}, {"units", {{"length", "m"}, {"angle", "rad"}}},
+  run.json = {{"robot", tree.robot_name}, {"units", units_json("m")},
               {"loop", {{"a", loop.chain.urdf_base}, {"b", loop.chain.urdf_tip}, {"way", way}}},
               {"poses", count}, {"criterion", to_string(criterion)}, {"out", out}, {"view", view_limits_json(view)},
               {"rest", rest}, {"candidates", view_counts_json(plan.counts)},

@@ -6,11 +6,13 @@
 #include <memory>
 
 #include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/tool_points.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/io/target_pose_file.hpp"
+#include "kinegen/report/plan_json.hpp"
 
 namespace kinegen::report {
 
@@ -36,18 +38,44 @@ std::string simulated_markers_csv(const Robot& robot, const Eigen::VectorXd& tru
   return text;
 }
 
-namespace {
+DrawnPostures draw_loop_postures(const LoopView& view, const TreeModel& tree, const TreeChain& loop, const std::string& configurations,
+                                 int count, bool anywhere, std::mt19937_64& rng) {
+  DrawnPostures out;
+  if (!configurations.empty()) {
+    std::size_t refused = 0;
+    for (const Eigen::VectorXd& posture : read_tree_postures(configurations, tree, loop, view.rest())) {
+      out.q.push_back(loop_values(loop, posture));
+      refused += view.check(out.q.back()) != ViewRefusal::None;
+    }
+    out.view = {{"configurations", out.q.size()}, {"outside_view_limits", refused}};
+    if (refused) {
+      out.warnings.push_back(fmt::format("{} of the {} configurations are outside the view limits (simulated all the same)", refused,
+                                         out.q.size()));
+    }
+    return out;
+  }
+  if (anywhere) {
+    for (int k = 0; k < count; ++k) out.q.push_back(random_configuration(loop.chain, rng));
+    return out;
+  }
+  ViewCounts counts;
+  out.q = draw_seen(view, count, rng, kMaxDrawsPerCandidate * static_cast<std::size_t>(count), &counts);
+  out.view = view_counts_json(counts);
+  out.text = "view limits: " + counts.summary();
+  return out;
+}
 
-nlohmann::ordered_json units(const ChainModel& model) { return {{"length", to_string(model.length_unit)}, {"angle", "rad"}}; }
+namespace {
 
 RunOutput said(const ChainModel& model, const CampaignSimulation& in, const Measurements& m, const DrawnPostures& drawn) {
   RunOutput run;
   run.json = {{"robot", model.name}, {"measurements", in.out}, {"poses", m.size()}, {"measurement", to_string(m.kind)},
-              {"noise", in.options.noise}, {"outliers", in.options.outlier_fraction}, {"units", units(model)},
+              {"noise", in.options.noise}, {"outliers", in.options.outlier_fraction}, {"units", units_json(to_string(model.length_unit))},
               {"truth", in.truth_out}, {"view", drawn.view}};
   run.text = fmt::format("simulated {} {} measurements of {} (noise {} {}) -> {}\n", m.size(), to_string(m.kind), model.name,
                          in.options.noise, to_string(model.length_unit), in.out);
   if (!drawn.text.empty()) run.text += drawn.text + "\n";
+  run.warnings = drawn.warnings;
   return run;
 }
 

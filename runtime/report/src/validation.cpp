@@ -9,14 +9,13 @@
 
 #include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/calibration_report.hpp"
+#include "kinegen/report/run_output.hpp"
 
 namespace kinegen::report {
 
 namespace {
 
 using json = nlohmann::ordered_json;
-
-json units(const std::string& length_unit) { return {{"length", length_unit}, {"angle", "rad"}}; }
 
 void add_row(json& j, const ValidationRow& r) {
   j["nominal"] = r.nominal;
@@ -39,7 +38,7 @@ std::string lines(const std::string& prefix, const ValidationRow& r) {
 }  // namespace
 
 json validation_json(const ValidationSummary& s) {
-  json j = {{"robot", s.robot}, {"units", units(s.length_unit)}, {s.count_key, s.all.rows}};
+  json j = {{"robot", s.robot}, {"units", units_json(s.length_unit)}, {s.count_key, s.all.rows}};
   if (!s.points.empty()) {
     json points = json::array();
     for (const ValidationRow& p : s.points) {
@@ -79,7 +78,7 @@ FixedPointValidation validate_fixed_points(const Robot& nominal, const Robot& ca
 }
 
 json fixed_point_validation_json(const FixedPointValidation& v) {
-  return {{"robot", v.robot}, {"units", units(v.length_unit)}, {"contacts", v.contacts.size()},
+  return {{"robot", v.robot}, {"units", units_json(v.length_unit)}, {"contacts", v.contacts.size()},
           {"nominal", point_evaluation_json(v.nominal)}, {"calibrated", point_evaluation_json(v.calibrated)}};
 }
 

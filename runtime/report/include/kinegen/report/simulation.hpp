@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/loop_views.hpp"
 #include "kinegen/report/run_output.hpp"
 
 namespace kinegen::report {
@@ -25,7 +26,14 @@ struct DrawnPostures {
   std::vector<Eigen::VectorXd> q;
   nlohmann::ordered_json view;  // what the view limits refused (JSON), or null
   std::string text;             // the same in words ("": nothing to say)
+  std::vector<std::string> warnings;
 };
+
+// simulate --loop's postures of `view`'s loop: a postures file's (`configurations`;
+// a warning counts the rows outside the view limits), else `count` random ones
+// where the camera sees the target or, `anywhere`, inside the joint limits alone.
+DrawnPostures draw_loop_postures(const LoopView& view, const TreeModel& tree, const TreeChain& loop, const std::string& configurations,
+                                 int count, bool anywhere, std::mt19937_64& rng);
 
 struct CampaignSimulation {
   // The true arm's robot file (its errors and joint terms; a calibrated URDF's geometry), or none: errors drawn.
