@@ -17,6 +17,8 @@
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/cross_validation.hpp"
+#include "kinegen/report/cross_validation.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/core/atomic_file.hpp"
@@ -63,6 +65,7 @@ struct CalibrateOptions {
   std::vector<std::string> joints;  // --joint NAME=VALUE with --target-poses
   const CLI::Option* pose_weights_option = nullptr;  // given on the command line (else a loop's default: estimated)
   ParameterOptions parameters;  // --parameters, --fix
+  std::string cross_validate;   // --cross-validate sessions
   bool json = false, verbose = false;
 };
 struct ValidateOptions {
@@ -142,18 +145,19 @@ int run_simulate(const SimulateOptions& o) {
 
 // calibrate's answer (report/calibration_result.hpp: the one schema), as JSON or text; notes and warnings on stderr with text.
 void print_calibration(const ChainModel& model, const CalibrateOptions& o, const Measurements& m, const CalibrationResult& r,
-                       const std::vector<std::string>& notes, const std::vector<std::string>& warnings) {
+                       const std::vector<std::string>& notes, const std::vector<std::string>& warnings, const SessionCrossValidation* cv) {
   report::CalibrationSummary s = report::instrument_summary(model, m, r, o.method, o.loss, o.measurements);
   report::set_output(s, "calibrated_robot", o.out);
   report::set_output(s, "report", o.report);
   s.notes = notes;
   s.warnings = warnings;
+  if (cv) report::add_cross_validation(s, *cv);
   if (o.json) {
     std::cout << report::calibration_json(s).dump(2) << "\n";
     return;
   }
   print_read_messages({{}, notes});
-  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+  for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
   for (const PoorlyObservable& p : o.verbose ? r.poorly_observable : std::vector<PoorlyObservable>{}) {
     std::cerr << fmt::format("  {:<8} poorly observable: variance inflated {}x by correlation\n", p.name, number_text(p.variance_inflation));
   }
@@ -164,7 +168,7 @@ void print_calibration(const ChainModel& model, const CalibrateOptions& o, const
 int calibrate_loop_command(const CalibrateOptions& o) {
   if (o.frame != "world" || !o.frames_out.empty() || !o.validation.empty() || !o.format.empty() ||
       o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.terms != JointTermSet::None ||
-      !o.distances.empty()) {
+      !o.distances.empty() || !o.cross_validate.empty()) {
     throw UsageError("--target-poses: only with --loop, --joint, --prior, --pose-weights, --out, --report and --json (no "
                      "instrument frame, format, validation, method, loss, joint terms or distances yet)");
   }
@@ -188,13 +192,14 @@ int run_calibrate(const CalibrateOptions& o) {
                        "format, validation, method, loss, pose weights or --verbose)");
     }
     const Prior prior = o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior);
-    return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms, prior, o.parameters}, o.out, o.report, o.json);
+    return calibrate_at_fixed_points(*robot, {o.points, o.distances, o.terms, prior, o.parameters, !o.cross_validate.empty()}, o.out,
+                                     o.report, o.json);
   }
   if (!o.distances.empty()) throw UsageError("--distance: only with --points");
   if (!o.prior.empty()) throw UsageError("--prior: only with --points or --target-poses (fixed-point and loop calibrations)");
   if (gives_tool_points(o.format, model)) {
     if (o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || o.terms != JointTermSet::None ||
-        !o.report.empty() || !o.validation.empty() || o.verbose) {
+        !o.report.empty() || !o.validation.empty() || o.verbose || !o.cross_validate.empty()) {
       throw UsageError("--format with several points per pose (positions): only with --frame, --frames-out, --pose-weights, --out, "
                        "--tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)");
     }
@@ -207,12 +212,13 @@ int run_calibrate(const CalibrateOptions& o) {
     if (o.verbose) throw UsageError("--verbose: only with --frame world (the sensor frames' solve lists nothing more)");
     return calibrate_in_sensor_frames(
         *robot, {o.measurements, o.format, o.out, o.frames_out, o.report, o.validation, o.terms, o.pose_weights, o.method, o.loss,
-                 o.parameters},
+                 o.parameters, !o.cross_validate.empty()},
         o.json);
   }
   if (!o.frames_out.empty()) throw UsageError("--frames-out: only with --frame sensor");
   ReadMessages read;
-  const Measurements m = joined(read_series(model, o.measurements, o.format, &read));
+  const std::vector<Measurements> series = read_series(model, o.measurements, o.format, &read);
+  const Measurements m = joined(series);
   std::string sources;
   for (const auto& f : o.measurements) sources += (sources.empty() ? "" : ", ") + f;
   CalibrationOptions options;
@@ -226,6 +232,10 @@ int run_calibrate(const CalibrateOptions& o) {
   if (!o.validation.empty()) validation = joined(read_series(model, {o.validation}, o.format, &read));
   if (!o.validation.empty() && o.report.empty()) throw UsageError("--validation: only with --report");
   CalibrationResult r = usage_errors([&] { return calibrate(*robot, m, options); }, "", "", {{"pose_weights", "--pose-weights"}});
+  std::optional<SessionCrossValidation> cv;
+  if (!o.cross_validate.empty()) {
+    cv = usage_errors([&] { return cross_validate_sessions(*robot, series, o.measurements, options, SessionFrame::World); }, "--");
+  }
   std::vector<std::string> warnings = read.warnings;
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   // Checked to reproduce the fit on these rows before anything is written.
@@ -237,12 +247,13 @@ int run_calibrate(const CalibrateOptions& o) {
     report::CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(o.method), to_string(o.loss)),
                                    validation ? &*validation : nullptr, o.validation, read.notes};
     info.notes.insert(info.notes.end(), warnings.begin(), warnings.end());
+    if (cv) info.notes.insert(info.notes.end(), cv->warnings.begin(), cv->warnings.end()), info.cross_validation = &*cv;
     for (const std::string& missing : report::write_calibration_report(o.report, *robot, m, r, info)) {
       std::cerr << "warning: report: " << missing << "\n";
     }
   }
   if (!o.out.empty()) write_file_atomically(o.out, text);
-  print_calibration(model, o, m, r, read.notes, warnings);
+  print_calibration(model, o, m, r, read.notes, warnings, cv ? &*cv : nullptr);
   return 0;
 }
 
@@ -410,6 +421,8 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_flag("--verbose", o->verbose, "Every poorly observable parameter, not only their summary (the JSON has them all)");
   add_parameter_options(cmd, o->parameters);
+  cmd->add_option("--cross-validate", o->cross_validate, "sessions: hold each --measurements file (each placement of --points) out "
+                  "in turn, fit every level on the others and score it (docs/calibration.md)")->check(CLI::IsMember({"sessions"}));
   on_run(cmd, command, o, run_calibrate);
 }
 

@@ -4,15 +4,18 @@
 
 #include <algorithm>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "kinegen/calibration/calibrated_output.hpp"
+#include "kinegen/calibration/cross_validation.hpp"
 #include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/io/measurement_file.hpp"
 #include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/calibration_report.hpp"
+#include "kinegen/report/cross_validation.hpp"
 #include "arguments.hpp"
 #include "sensor_frame_commands.hpp"
 
@@ -36,16 +39,20 @@ Measurements at_identified_points(const PointContacts& contacts, const PointCali
   return m;
 }
 
+CalibrationOptions point_options(const Robot& robot, const PointInputs& in) {
+  CalibrationOptions options;
+  options.terms = in.terms;
+  options.prior = in.prior;
+  use_parameters(in.parameters, robot.model(), CalibrationKind::FixedPoints, Measurement::Position, options);
+  return options;
+}
+
 PointCalibration solve(const Robot& robot, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
                        const PointInputs& in) {
   return usage_errors(
       [&] {
         check_distances(contacts, distances, "--distance ");
-        CalibrationOptions options;
-        options.terms = in.terms;
-        options.prior = in.prior;
-        use_parameters(in.parameters, robot.model(), CalibrationKind::FixedPoints, Measurement::Position, options);
-        return calibrate_with_fixed_points(robot, contacts, distances, options);
+        return calibrate_with_fixed_points(robot, contacts, distances, point_options(robot, in));
       },
       contacts.path + ": ");
 }
@@ -60,6 +67,8 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
   check_writable({out});
   const PointCalibration c = solve(robot, contacts, distances, in);
   const PointEvaluation after = evaluate_points(robot, c.arm.errors, contacts, distances, c.arm.joint_terms);
+  std::optional<SessionCrossValidation> cv;
+  if (in.cross_validate) cv = usage_errors([&] { return cross_validate_placements(robot, contacts, distances, point_options(robot, in)); }, "--");
   // Checked to reproduce the fit on the contacts before anything is written.
   const std::string text = out.empty() ? "" : calibrated_file_text(robot, c.arm, contacts.q, out,
       fmt::format("{} contacts at {} fixed points ({}), spread RMS {:.4g} -> {:.4g} {}", contacts.size(), contacts.names.size(),
@@ -78,8 +87,10 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
                                   to_string(model.length_unit), d.measured));
     }
     notes.insert(notes.end(), c.arm.warnings.begin(), c.arm.warnings.end());
+    if (cv) notes.insert(notes.end(), cv->warnings.begin(), cv->warnings.end());
     const Measurements world = at_identified_points(contacts, c);
-    for (const std::string& missing : report::write_calibration_report(report, robot, world, c.arm, {in.points, "lm, fixed points", nullptr, "", notes})) {
+    for (const std::string& missing : report::write_calibration_report(report, robot, world, c.arm, {in.points, "lm, fixed points", nullptr, "",
+                                                                                                     notes, 1e-4, cv ? &*cv : nullptr})) {
       std::cerr << "warning: report: " << missing << "\n";
     }
   }
@@ -87,10 +98,11 @@ int calibrate_at_fixed_points(const Robot& robot, const PointInputs& in, const s
   report::CalibrationSummary s = report::fixed_points_summary(model, contacts, distances.size(), c, after);
   report::set_output(s, "calibrated_robot", out);
   report::set_output(s, "report", report);
+  if (cv) report::add_cross_validation(s, *cv);
   if (as_json) {
     std::cout << report::calibration_json(s).dump(2) << "\n";
   } else {
-    for (const auto& w : c.arm.warnings) std::cerr << "warning: " << w << "\n";
+    for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
     std::cout << report::calibration_text(s);
   }
   return 0;

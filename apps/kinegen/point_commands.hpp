@@ -21,6 +21,7 @@ struct PointInputs {
   JointTermSet terms = JointTermSet::None;
   Prior prior = Prior::Relevance;
   ParameterOptions parameters;
+  bool cross_validate = false;  // --cross-validate sessions: each placement held out in turn
 };
 
 // Identifies the arm and the points; writes the calibrated robot to `out` and

@@ -4,6 +4,7 @@
 
 #include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/calibration_report.hpp"
+#include "kinegen/report/cross_validation.hpp"
 
 #include <fmt/format.h>
 
@@ -65,8 +66,9 @@ namespace {
 
 // The answer (report/calibration_result.hpp: the one schema), as JSON or text.
 void print(const ChainModel& model, const std::vector<Measurements>& series, const SensorFrameOutputs& o, const SeriesCalibration& c,
-           const ReadMessages& read, bool as_json) {
+           const ReadMessages& read, bool as_json, const SessionCrossValidation* cv) {
   report::CalibrationSummary s = report::sensor_frames_summary(model, series, o.files, c);
+  if (cv) report::add_cross_validation(s, *cv);
   report::set_output(s, "calibrated_robot", o.out);
   report::set_output(s, "report", o.report);
   report::set_output(s, "sensor_frames", o.frames_out);
@@ -76,19 +78,7 @@ void print(const ChainModel& model, const std::vector<Measurements>& series, con
 }  // namespace
 
 Measurements joined(const std::vector<Measurements>& series) {
-  Measurements all = series.front();
-  for (std::size_t s = 1; s < series.size(); ++s) {
-    if (series[s].kind != all.kind) throw UsageError("--measurements: every file must measure the same (positions or poses)");
-    all.q.insert(all.q.end(), series[s].q.begin(), series[s].q.end());
-    all.position.insert(all.position.end(), series[s].position.begin(), series[s].position.end());
-    all.rotation.insert(all.rotation.end(), series[s].rotation.begin(), series[s].rotation.end());
-    if (series[s].position_sigma.empty() != all.position_sigma.empty() || series[s].rotation_sigma.empty() != all.rotation_sigma.empty()) {
-      throw UsageError("--measurements: either every file gives standard deviations or none does");
-    }
-    all.position_sigma.insert(all.position_sigma.end(), series[s].position_sigma.begin(), series[s].position_sigma.end());
-    all.rotation_sigma.insert(all.rotation_sigma.end(), series[s].rotation_sigma.begin(), series[s].rotation_sigma.end());
-  }
-  return all;
+  return usage_errors([&] { return joined_series(series); }, "--");
 }
 
 int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, bool as_json) {
@@ -106,6 +96,8 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
   use_parameters(o.parameters, model, CalibrationKind::SensorFrames, series.front().kind, options);
   const SeriesCalibration c = usage_errors([&] { return calibrate_with_sensor_frames(robot, series, options); }, "", "",
                                             {{"pose_weights", "--pose-weights"}});
+  std::optional<SessionCrossValidation> cv;
+  if (o.cross_validate) cv = usage_errors([&] { return cross_validate_sessions(robot, series, o.files, options, SessionFrame::Sensor); }, "--");
   if (!as_json) print_read_messages(read);
   std::vector<std::string> notes = read.notes;
   notes.insert(notes.end(), read.warnings.begin(), read.warnings.end());
@@ -123,14 +115,16 @@ int calibrate_in_sensor_frames(const Robot& robot, const SensorFrameOutputs& o, 
     for (const auto& f : o.files) sources += (sources.empty() ? "" : ", ") + f;
     notes.push_back(fmt::format("{} sensor frame(s) identified with the arm; positions shown in the robot's world frame", series.size()));
     notes.insert(notes.end(), c.arm.warnings.begin(), c.arm.warnings.end());
+    if (cv) notes.insert(notes.end(), cv->warnings.begin(), cv->warnings.end());
     for (const std::string& missing : report::write_calibration_report(o.report, robot, world, c.arm,
-                                     {sources, "lm, sensor frames", validation ? &*validation : nullptr, o.validation, notes})) {
+                                     {sources, "lm, sensor frames", validation ? &*validation : nullptr, o.validation, notes, 1e-4,
+                                      cv ? &*cv : nullptr})) {
       std::cerr << "warning: report: " << missing << "\n";
     }
   }
   if (!o.out.empty()) write_file_atomically(o.out, text);
   if (!o.frames_out.empty()) write_sensor_frames(o.frames_out, model, o.files, c);
-  print(model, series, o, c, read, as_json);
+  print(model, series, o, c, read, as_json, cv ? &*cv : nullptr);
   return 0;
 }
 

@@ -58,6 +58,7 @@ struct SensorFrameOutputs {
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
   RobustLoss loss = RobustLoss::None;
   ParameterOptions parameters;
+  bool cross_validate = false;  // --cross-validate sessions: each file held out in turn
 };
 
 // Prints (text or JSON) and writes the calibration with one sensor frame per

@@ -5,6 +5,7 @@
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/identification/free_frames.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 #include "arm_problem.hpp"
 #include "residuals.hpp"
 #include "pose_weights.hpp"
@@ -32,9 +33,9 @@ Eigen::Isometry3d register_points(const std::vector<Eigen::Vector3d>& world, con
   return T;
 }
 
-Eigen::Isometry3d register_series(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m) {
+Eigen::Isometry3d register_series(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m, const JointTerms& terms) {
   std::vector<Eigen::Vector3d> world;
-  for (const auto& q : m.q) world.push_back(robot.fk_errors(q, eps).translation());
+  for (const auto& q : m.q) world.push_back(robot.fk_errors(joints_with_terms(robot, terms, q), eps).translation());
   return register_points(world, m.position);
 }
 

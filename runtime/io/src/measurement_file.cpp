@@ -88,6 +88,24 @@ std::string sigma_problem(const std::vector<Eigen::Vector3d>& sigmas, std::size_
 
 }  // namespace
 
+Measurements joined_series(const std::vector<Measurements>& series) {
+  if (series.empty()) throw std::invalid_argument("measurements: no series");
+  Measurements all = series.front();
+  for (std::size_t s = 1; s < series.size(); ++s) {
+    const Measurements& m = series[s];
+    if (m.kind != all.kind) throw std::invalid_argument("measurements: every file must measure the same (positions or poses)");
+    if (m.position_sigma.empty() != all.position_sigma.empty() || m.rotation_sigma.empty() != all.rotation_sigma.empty()) {
+      throw std::invalid_argument("measurements: either every file gives standard deviations or none does");
+    }
+    all.q.insert(all.q.end(), m.q.begin(), m.q.end());
+    all.position.insert(all.position.end(), m.position.begin(), m.position.end());
+    all.rotation.insert(all.rotation.end(), m.rotation.begin(), m.rotation.end());
+    all.position_sigma.insert(all.position_sigma.end(), m.position_sigma.begin(), m.position_sigma.end());
+    all.rotation_sigma.insert(all.rotation_sigma.end(), m.rotation_sigma.begin(), m.rotation_sigma.end());
+  }
+  return all;
+}
+
 std::string measurements_problem(const ChainModel& model, const Measurements& m) {
   const std::size_t rows = m.size();
   if (rows == 0) return "no rows (at least one is needed)";

@@ -12,6 +12,7 @@
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
+#include "kinegen/report/cross_validation.hpp"
 #include "kinegen/report/plot.hpp"
 #include "kinegen/view/scene.hpp"
 #include "report_parts.hpp"
@@ -166,6 +167,7 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
   }
   html += "<h2>Per-pose error</h2>" + image("poses") + image("histogram");
   if (info.validation) html += "<h2>Held-out validation: " + html_escape(info.validation_source) + "</h2>" + image("validation");
+  if (j.contains("cross_validation")) html += cross_validation_html(j["cross_validation"]);
   html += html_parameters(j["parameters"]["identified"], j["parameters"]["eliminated"], j["parameters"].value("choice", std::string()));
   html += html_terms(j["joint_terms"], unit);
   html += "<h2>Correlation of the identified parameters</h2>" + image("correlation");
@@ -233,6 +235,7 @@ std::vector<std::string> write_calibration_report(const std::string& dir_text, c
   }
   j["parameters"] = parameters_json(robot, result, corr);
   j["iso9283"] = iso_json(iso);
+  if (info.cross_validation) j["cross_validation"] = cross_validation_json(*info.cross_validation, to_string(robot.model().length_unit));
   j["joint_terms"] = joint_terms_json(result);
   if (fit.kind == Measurement::Pose) j["pose_weights"] = pose_weights_json(result);
   j["per_pose"] = {{"nominal", fit_errors.before}, {"calibrated", fit_errors.after}};

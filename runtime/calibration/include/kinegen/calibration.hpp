@@ -17,6 +17,7 @@
 #include "kinegen/calibration/calibrated_output.hpp"
 #include "kinegen/calibration/camera_arm.hpp"
 #include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/cross_validation.hpp"
 #include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/calibration/iso9283.hpp"
 #include "kinegen/calibration/loop.hpp"

@@ -31,9 +31,11 @@ struct SeriesCalibration {
 // (least squares; a proper rotation). Needs 3 points not on one line.
 Eigen::Isometry3d register_points(const std::vector<Eigen::Vector3d>& world, const std::vector<Eigen::Vector3d>& sensor);
 
-// The sensor frame of a series for an arm with errors eps, in closed form
-// (positions only): for validating held-out measurements of a new set-up.
-Eigen::Isometry3d register_series(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& series);
+// The sensor frame of a series for an arm with errors eps (and joint terms on
+// top of its own: joints_with_terms), in closed form (positions only): for
+// validating held-out measurements of a new set-up.
+Eigen::Isometry3d register_series(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& series,
+                                  const JointTerms& terms = {});
 
 // Measurements expressed in the world frame through world_from_sensor.
 Measurements to_world(const Measurements& series, const Eigen::Isometry3d& world_from_sensor);

@@ -40,6 +40,11 @@ std::string measurements_problem(const ChainModel& model, const Measurements& m)
 // count twice and shrink the standard deviations. `names` names each series.
 std::string repeated_series_problem(const std::vector<Measurements>& series, const std::vector<std::string>& names);
 
+// Several series as one campaign in one frame, rows in order (the first
+// series' sigma_reference). Throws std::invalid_argument "measurements: ..." when they
+// measure different things (positions, poses) or only some give standard deviations.
+Measurements joined_series(const std::vector<Measurements>& series);
+
 // The median of every position sigma coordinate (Measurements::sigma_reference); 0 without sigmas.
 double median_position_sigma(const Measurements& m);
 

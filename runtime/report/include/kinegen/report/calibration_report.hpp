@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kinegen/calibration/calibrate.hpp"
+#include "kinegen/calibration/cross_validation.hpp"
 
 namespace kinegen {
 // ErrorStatistics in JSON (report.json, the CLI's --json): {rms, mean, p95, max}.
@@ -29,6 +30,8 @@ struct CalibrationReport {
   // Measurements whose joint values agree within this are one commanded pose
   // for ISO 9283 (joint readings of one commanded UR10 pose differ by ~1e-5 rad).
   double repeat_tolerance = 1e-4;
+  // calibrate --cross-validate sessions: its table and recommendation (report.json's "cross_validation"), or none.
+  const SessionCrossValidation* cross_validation = nullptr;
 };
 
 // The joint terms of a calibration as JSON (the cross-validation, the terms

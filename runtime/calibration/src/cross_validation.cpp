@@ -1,0 +1,277 @@
+#include "kinegen/calibration/cross_validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/core/error_model.hpp"
+
+namespace kinegen {
+
+namespace {
+
+struct Level {
+  std::string name, description;
+  CalibrationOptions options;
+};
+
+std::string given_description(const CalibrationOptions& o) {
+  std::string text = "as given: ";
+  if (o.parameters == ParameterLevel::List) {
+    std::string names;
+    for (const std::string& n : o.parameter_names) names += (names.empty() ? "" : ",") + n;
+    text += "the parameters " + names;
+  } else {
+    text += std::string("the ") + to_string(o.parameters) + " level";
+  }
+  if (!o.fixed.empty()) {
+    std::string names;
+    for (const std::string& n : o.fixed) names += (names.empty() ? "" : ",") + n;
+    text += ", " + names + " fixed";
+  }
+  if (o.terms != JointTermSet::None) text += std::string(", joint terms ") + to_string(o.terms);
+  return text;
+}
+
+// The levels every cross-validation compares, simplest first, and the options
+// as given when they ask for more than a level (a list, fixed parameters, joint terms).
+std::vector<Level> levels_of(const CalibrationOptions& options, bool points) {
+  auto at = [&](ParameterLevel level) {
+    CalibrationOptions o = options;
+    o.parameters = level;
+    o.parameter_names.clear();
+    o.fixed.clear();
+    o.terms = JointTermSet::None;
+    return o;
+  };
+  std::vector<Level> out = {
+      {"registration", points ? "the tool point (the points absorb the base)" : "the base (or the sensor frames) and the tool point",
+       at(ParameterLevel::Registration)},
+      {"joint-offsets", "the registration and each joint's zero offset", at(ParameterLevel::JointOffsets)},
+      {"geometric", "every identifiable parameter", at(ParameterLevel::Geometric)}};
+  if (options.parameters == ParameterLevel::List || !options.fixed.empty() || options.terms != JointTermSet::None) {
+    out.push_back({"as-given", given_description(options), options});
+  }
+  return out;
+}
+
+// A fold's score, or why the level could not be fitted without that session.
+HeldOutScore scored(const std::function<HeldOutScore()>& fold) {
+  HeldOutScore s;
+  try {
+    return fold();
+  } catch (const std::invalid_argument& e) {
+    s.why = e.what();
+  } catch (const CalibrationFailure& e) {
+    s.why = e.what();
+  }
+  s.solved = false;
+  s.error.rms = s.error.mean = s.error.p95 = s.error.max = std::numeric_limits<double>::quiet_NaN();
+  return s;
+}
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", v);
+  return text;
+}
+
+// mean_rms and holds of every level, the warnings, and the recommendation.
+void conclude(SessionCrossValidation& cv, double minimum_gain) {
+  const std::size_t n = cv.sessions.size();
+  for (LevelScores& level : cv.levels) {
+    level.mean_rms = 0;
+    level.holds = true;
+    std::string worse;
+    for (std::size_t s = 0; s < n; ++s) {
+      const HeldOutScore& h = level.sessions[s];
+      level.mean_rms += h.error.rms / n;
+      if (!h.solved) {
+        level.holds = false;
+        cv.warnings.push_back("cross-validation: the " + level.level + " level could not be fitted without session " + cv.sessions[s] +
+                              ": " + h.why);
+      } else if (h.error.rms > cv.nominal[s].error.rms) {
+        level.holds = false;
+        worse += (worse.empty() ? "" : ", ") + cv.sessions[s] + " (RMS " + number(h.error.rms) + " against " +
+                 number(cv.nominal[s].error.rms) + ")";
+      }
+    }
+    if (!worse.empty()) {
+      cv.warnings.push_back("cross-validation: the " + level.level + " level is worse than nominal on held-out session(s) " + worse +
+                            ": fitted on the other sessions, it extrapolates worse than the nominal arm");
+    }
+  }
+  cv.recommended = "nominal";
+  double best = std::numeric_limits<double>::infinity();
+  for (const LevelScores& level : cv.levels) {
+    if (!level.holds) continue;
+    if (cv.recommended == "nominal" || level.mean_rms < best * (1 - minimum_gain)) cv.recommended = level.level, best = level.mean_rms;
+  }
+  cv.rule = "a level holds when it was fitted without each session and its held-out RMS is at or below the nominal arm's on every "
+            "session; the recommended level is the holding one with the lowest mean held-out RMS over the sessions (each counts "
+            "once), a level later in the list replacing an earlier one only when it lowers that mean by at least " +
+            number(100 * minimum_gain) + " %; when none holds, nominal (no calibration)";
+  if (cv.recommended == "nominal") {
+    cv.warnings.push_back("cross-validation: no level holds on every held-out session; the nominal arm extrapolates best");
+  }
+}
+
+void check_options(const CalibrationOptions& options, CalibrationKind kind, std::size_t sessions) {
+  if (std::string why; !options.validate(&why, kind)) throw std::invalid_argument("cross-validate: " + why);
+  if (sessions < 2) {
+    throw std::invalid_argument("cross-validate: sessions: holding each session out needs 2 sessions or more (several measurement "
+                                "files, or fixed points at several placements), got " + std::to_string(sessions));
+  }
+}
+
+HeldOutScore world_fold(const Robot& robot, const std::vector<Measurements>& training, const Measurements& held,
+                        const CalibrationOptions& o) {
+  const CalibrationResult r = calibrate(robot, joined_series(training), o);
+  HeldOutScore s;
+  s.error = position_errors(robot, r.errors, held, r.joint_terms);
+  return s;
+}
+
+// The held-out session through a frame registered in closed form on its own rows (validate --frame sensor).
+HeldOutScore sensor_score(const Robot& robot, const Eigen::VectorXd& eps, const JointTerms& terms, const Measurements& held) {
+  HeldOutScore s;
+  s.error = position_errors(robot, eps, to_world(held, register_series(robot, eps, held, terms)), terms);
+  return s;
+}
+
+}  // namespace
+
+SessionCrossValidation cross_validate_sessions(const Robot& robot, const std::vector<Measurements>& sessions,
+                                               const std::vector<std::string>& names, const CalibrationOptions& options,
+                                               SessionFrame frame) {
+  const bool sensor = frame == SessionFrame::Sensor;
+  check_options(options, sensor ? CalibrationKind::SensorFrames : CalibrationKind::Instrument, sessions.size());
+  if (names.size() != sessions.size()) throw std::invalid_argument("cross-validate: one name per session is needed");
+  SessionCrossValidation cv;
+  cv.what = "position error";
+  cv.sessions = names;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
+  for (const Measurements& m : sessions) {
+    cv.rows.push_back(m.size());
+    cv.nominal.push_back(scored([&] { return sensor ? sensor_score(robot, zero, {}, m) : HeldOutScore{true, "", position_errors(robot, zero, m)}; }));
+  }
+  for (const Level& level : levels_of(options, false)) {
+    LevelScores scores{level.name, level.description, {}, 0, false};
+    for (std::size_t s = 0; s < sessions.size(); ++s) {
+      std::vector<Measurements> training;
+      for (std::size_t t = 0; t < sessions.size(); ++t) {
+        if (t != s) training.push_back(sessions[t]);
+      }
+      scores.sessions.push_back(scored([&] {
+        if (!sensor) return world_fold(robot, training, sessions[s], level.options);
+        const SeriesCalibration c = calibrate_with_sensor_frames(robot, training, level.options);
+        return sensor_score(robot, c.arm.errors, c.arm.joint_terms, sessions[s]);
+      }));
+    }
+    cv.levels.push_back(scores);
+  }
+  conclude(cv, options.minimum_gain);
+  return cv;
+}
+
+std::vector<std::vector<int>> point_placements(const PointContacts& contacts, const std::vector<KnownDistance>& distances) {
+  const int n = static_cast<int>(contacts.names.size());
+  std::vector<int> root(n);
+  std::iota(root.begin(), root.end(), 0);
+  std::function<int(int)> find = [&](int p) { return root[p] == p ? p : root[p] = find(root[p]); };
+  for (const KnownDistance& d : distances) {
+    const int a = contacts.find(d.a), b = contacts.find(d.b);
+    if (a >= 0 && b >= 0) root[find(a)] = find(b);
+  }
+  std::vector<std::vector<int>> out;
+  std::vector<int> group_of(n, -1);
+  for (int p = 0; p < n; ++p) {
+    const int r = find(p);
+    if (group_of[r] < 0) group_of[r] = static_cast<int>(out.size()), out.emplace_back();
+    out[group_of[r]].push_back(p);
+  }
+  return out;
+}
+
+namespace {
+
+// The contacts at `points` (renumbered in that order) and the distances between two of them.
+std::pair<PointContacts, std::vector<KnownDistance>> restricted(const PointContacts& c, const std::vector<KnownDistance>& distances,
+                                                                const std::vector<int>& points) {
+  PointContacts out;
+  out.path = c.path;
+  std::vector<int> index(c.names.size(), -1);
+  for (int p : points) index[p] = static_cast<int>(out.names.size()), out.names.push_back(c.names[p]);
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (index[c.point[k]] < 0) continue;
+    out.q.push_back(c.q[k]);
+    out.point.push_back(index[c.point[k]]);
+    out.line.push_back(c.line[k]);
+  }
+  std::vector<KnownDistance> kept;
+  for (const KnownDistance& d : distances) {
+    if (out.find(d.a) >= 0 && out.find(d.b) >= 0) kept.push_back(d);
+  }
+  return {out, kept};
+}
+
+// The spread of the held-out rows about each point's mean, and the error of its distances.
+HeldOutScore point_score(const Robot& robot, const Eigen::VectorXd& eps, const JointTerms& terms, const PointContacts& held,
+                         const std::vector<KnownDistance>& distances) {
+  const PointEvaluation e = evaluate_points(robot, eps, held, distances, terms);
+  Measurements at_means;
+  at_means.q = held.q;
+  for (int p : held.point) at_means.position.push_back(e.points[p].mean);
+  HeldOutScore s;
+  s.error = position_errors(robot, eps, at_means, terms);
+  if (!e.distances.empty()) {
+    double squares = 0;
+    for (const DistanceError& d : e.distances) squares += d.error * d.error;
+    s.distance_error = std::sqrt(squares / e.distances.size());
+  }
+  return s;
+}
+
+}  // namespace
+
+SessionCrossValidation cross_validate_placements(const Robot& robot, const PointContacts& contacts,
+                                                 const std::vector<KnownDistance>& distances, const CalibrationOptions& options) {
+  const std::vector<std::vector<int>> placements = point_placements(contacts, distances);
+  check_options(options, CalibrationKind::FixedPoints, placements.size());
+  SessionCrossValidation cv;
+  cv.what = "spread about each point's mean";
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
+  std::vector<std::pair<PointContacts, std::vector<KnownDistance>>> held, training;
+  for (const std::vector<int>& placement : placements) {
+    std::vector<int> others;
+    for (int p = 0; p < static_cast<int>(contacts.names.size()); ++p) {
+      if (std::find(placement.begin(), placement.end(), p) == placement.end()) others.push_back(p);
+    }
+    held.push_back(restricted(contacts, distances, placement));
+    training.push_back(restricted(contacts, distances, others));
+    std::string name;
+    for (const std::string& n : held.back().first.names) name += (name.empty() ? "" : "+") + n;
+    cv.sessions.push_back(name);
+    cv.rows.push_back(held.back().first.size());
+    cv.nominal.push_back(point_score(robot, zero, {}, held.back().first, held.back().second));
+  }
+  for (const Level& level : levels_of(options, true)) {
+    LevelScores scores{level.name, level.description, {}, 0, false};
+    for (std::size_t s = 0; s < placements.size(); ++s) {
+      scores.sessions.push_back(scored([&] {
+        const PointCalibration c = calibrate_with_fixed_points(robot, training[s].first, training[s].second, level.options);
+        return point_score(robot, c.arm.errors, c.arm.joint_terms, held[s].first, held[s].second);
+      }));
+    }
+    cv.levels.push_back(scores);
+  }
+  conclude(cv, options.minimum_gain);
+  return cv;
+}
+
+}  // namespace kinegen
