@@ -107,6 +107,50 @@ TEST(CalibrationSchema, FixedPointsAndLoopsFollowIt) {
   EXPECT_EQ(loop["loop"]["fit"]["calibrated"]["count"], 40);
 }
 
+// --cross-validate sessions: each file (or placement) held out in turn, in the world frame, in sensor frames and at
+// fixed points; the table in the JSON, the text and the report; one session is refused (exit 2, nothing written).
+TEST(CalibrationSchema, CrossValidationBySessionFollowsIt) {
+  const fs::path dir = temp_dir("cross_validation");
+  std::string files;
+  for (const char* name : {"a", "b", "c"}) {
+    const std::string file = (dir / (std::string(name) + ".csv")).string();
+    const std::string truth = (dir / "truth.yaml").string(), seed = std::to_string(name[0]);
+    ASSERT_EQ(kinegen("simulate ta40 --poses 50 --noise 0.05 --seed " + seed + (name[0] == 'a' ? " --truth-out " : " --truth-in ") + truth +
+                      " --out " + file).code, 0);
+    files += " --measurements " + file;
+  }
+  const std::string report = (dir / "report").string();
+  const auto world = calibrated("ta40" + files + " --cross-validate sessions --report " + report, "instrument");
+  const auto& cv = world["cross_validation"];
+  ASSERT_EQ(cv["sessions"].size(), 3u);
+  EXPECT_EQ(cv["sessions"][1]["name"], (dir / "b.csv").string());
+  ASSERT_EQ(cv["levels"].size(), 3u);
+  EXPECT_EQ(cv["levels"][2]["level"], "geometric");
+  EXPECT_TRUE(cv["levels"][2]["holds"]);
+  EXPECT_EQ(cv["recommended"], "geometric");
+  EXPECT_LT(cv["levels"][2]["held_out"][0]["rms"].get<double>(), 0.02 * cv["sessions"][0]["nominal"]["rms"].get<double>());
+  EXPECT_EQ(nlohmann::json::parse(test_support::text_of(report + "/report.json"))["cross_validation"]["recommended"], "geometric");
+  EXPECT_NE(test_support::text_of(report + "/report.html").find("Recommended level: geometric"), std::string::npos);
+  const auto text = kinegen("calibrate ta40" + files + " --cross-validate sessions --terms compliance");
+  EXPECT_NE(text.out.find("cross-validation by session: held-out position error (mm)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("recommended level: "), std::string::npos);
+  EXPECT_NE(text.out.find("as-given"), std::string::npos);
+  const auto sensor = calibrated("ta40 --frame sensor" + files + " --cross-validate sessions --parameters joint-offsets", "sensor-frames");
+  EXPECT_EQ(sensor["cross_validation"]["levels"].size(), 3u);
+  const std::string plan = (dir / "plan.csv").string();
+  ASSERT_EQ(kinegen("plan-poses ta40 --point a,1200,300,200 --point b,1200,350,200 --point c,900,-300,400 --point d,900,-250,400 "
+                    "--count 12 --out " + plan).code, 0);
+  const auto points = calibrated("ta40 --points " + plan + " --distance a,b,50 --distance c,d,50 --cross-validate sessions", "fixed-points");
+  ASSERT_EQ(points["cross_validation"]["sessions"].size(), 2u);
+  EXPECT_EQ(points["cross_validation"]["sessions"][0]["name"], "a+b");
+  EXPECT_EQ(points["cross_validation"]["what"], "spread about each point's mean");
+  const auto one = kinegen("calibrate ta40 --measurements " + (dir / "a.csv").string() + " --cross-validate sessions --out " +
+                           (dir / "one.yaml").string());
+  EXPECT_EQ(one.code, 2);
+  EXPECT_NE(one.out.find("--cross-validate: sessions: holding each session out needs 2 sessions or more"), std::string::npos) << one.out;
+  EXPECT_FALSE(fs::exists(dir / "one.yaml"));
+}
+
 // The checker fails what breaks the schema, naming where: the old keys, a missing section, a wrong type.
 TEST(CalibrationSchema, AnOutputThatBreaksItFails) {
   const fs::path dir = temp_dir("broken");
@@ -134,6 +178,7 @@ TEST(CalibrationSchema, AnOutputThatBreaksItFails) {
   with([](nlohmann::json& j) { j["parameters"][0]["stddev"] = nullptr; }, "parameters/0/stddev");
   with([](nlohmann::json& j) { j["units"]["length"] = "inch"; }, "units/length");
   with([](nlohmann::json& j) { j["pose_weights"]["per_point"] = true; }, "pose_weights");  // per point only when estimated
+  with([](nlohmann::json& j) { j["cross_validation"] = {{"by", "rows"}}; }, "cross_validation");
   std::vector<std::string> files;
   for (const auto& b : broken) files.push_back(b.first);
   const auto check = test_support::check_calibration_schema(files);

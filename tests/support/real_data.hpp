@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 #define KINEGEN_REQUIRE_REAL_DATA(present, what)                                      \
   do {                                                                                \
@@ -15,3 +16,12 @@
       GTEST_SKIP() << (what) << " not found";                                         \
     }                                                                                 \
   } while (false)
+
+namespace kinegen::testing {
+// Where the measured campaigns are: $KINEGEN_REAL_DATA when set (a worktree or
+// a build outside the checkout), else ../shared/data/realdata beside the source tree.
+inline std::filesystem::path real_data_dir() {
+  if (const char* given = std::getenv("KINEGEN_REAL_DATA"); given != nullptr && *given != 0) return given;
+  return std::filesystem::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata";
+}
+}  // namespace kinegen::testing

@@ -81,43 +81,64 @@ std::string number(double v) {
   return text;
 }
 
-// mean_rms and holds of every level, the warnings, and the recommendation.
-void conclude(SessionCrossValidation& cv, double minimum_gain) {
+// mean_rms, holds and the warnings of one level.
+void judge(const SessionCrossValidation& cv, LevelScores& level, std::vector<std::string>& warnings) {
   const std::size_t n = cv.sessions.size();
+  std::size_t fitted = 0;
+  double sum = 0;
+  std::string worse, unfitted, why;
+  for (std::size_t s = 0; s < n; ++s) {
+    const HeldOutScore& h = level.sessions[s];
+    if (!h.solved) {
+      unfitted += (unfitted.empty() ? "" : ", ") + cv.sessions[s];
+      if (why.empty()) why = h.why;
+      continue;
+    }
+    ++fitted, sum += h.error.rms;
+    if (h.error.rms > cv.nominal[s].error.rms) {
+      worse += (worse.empty() ? "" : ", ") + cv.sessions[s] + " (RMS " + number(h.error.rms) + " against " + number(cv.nominal[s].error.rms) + ")";
+    }
+  }
+  level.mean_rms = fitted ? sum / fitted : std::numeric_limits<double>::quiet_NaN();
+  level.holds = 2 * fitted > n && worse.empty();
+  if (!unfitted.empty()) {
+    warnings.push_back("cross-validation: the " + level.level + " level could not be fitted without session(s) " + unfitted + " (" +
+                       std::to_string(n - fitted) + " of " + std::to_string(n) + "; the first: " + why + ")");
+  }
+  if (!worse.empty()) {
+    warnings.push_back("cross-validation: the " + level.level + " level is worse than nominal on held-out session(s) " + worse +
+                       ": fitted on the other sessions, it extrapolates worse than the nominal arm");
+  }
+}
+
+// Every level judged, and the recommendation: the holding levels compared on
+// the sessions every one of them was fitted without.
+void conclude(SessionCrossValidation& cv, double minimum_gain) {
+  std::vector<const LevelScores*> holding;
   for (LevelScores& level : cv.levels) {
-    level.mean_rms = 0;
-    level.holds = true;
-    std::string worse;
-    for (std::size_t s = 0; s < n; ++s) {
-      const HeldOutScore& h = level.sessions[s];
-      level.mean_rms += h.error.rms / n;
-      if (!h.solved) {
-        level.holds = false;
-        cv.warnings.push_back("cross-validation: the " + level.level + " level could not be fitted without session " + cv.sessions[s] +
-                              ": " + h.why);
-      } else if (h.error.rms > cv.nominal[s].error.rms) {
-        level.holds = false;
-        worse += (worse.empty() ? "" : ", ") + cv.sessions[s] + " (RMS " + number(h.error.rms) + " against " +
-                 number(cv.nominal[s].error.rms) + ")";
-      }
-    }
-    if (!worse.empty()) {
-      cv.warnings.push_back("cross-validation: the " + level.level + " level is worse than nominal on held-out session(s) " + worse +
-                            ": fitted on the other sessions, it extrapolates worse than the nominal arm");
-    }
+    judge(cv, level, cv.warnings);
+    if (level.holds) holding.push_back(&level);
   }
   cv.recommended = "nominal";
   double best = std::numeric_limits<double>::infinity();
-  for (const LevelScores& level : cv.levels) {
-    if (!level.holds) continue;
-    if (cv.recommended == "nominal" || level.mean_rms < best * (1 - minimum_gain)) cv.recommended = level.level, best = level.mean_rms;
+  for (const LevelScores* level : holding) {
+    double sum = 0;
+    std::size_t common = 0;
+    for (std::size_t s = 0; s < cv.sessions.size(); ++s) {
+      bool everywhere = true;
+      for (const LevelScores* other : holding) everywhere &= other->sessions[s].solved;
+      if (everywhere) sum += level->sessions[s].error.rms, ++common;
+    }
+    const double mean = common ? sum / common : std::numeric_limits<double>::infinity();
+    if (cv.recommended == "nominal" || mean < best * (1 - minimum_gain)) cv.recommended = level->level, best = mean;
   }
-  cv.rule = "a level holds when it was fitted without each session and its held-out RMS is at or below the nominal arm's on every "
-            "session; the recommended level is the holding one with the lowest mean held-out RMS over the sessions (each counts "
-            "once), a level later in the list replacing an earlier one only when it lowers that mean by at least " +
-            number(100 * minimum_gain) + " %; when none holds, nominal (no calibration)";
+  cv.rule = "a level holds when it was fitted without more than half of the sessions and its held-out RMS is at or below the "
+            "nominal arm's on every session it was fitted without; the recommended level is the holding one with the lowest mean "
+            "held-out RMS (each session counting once, over the sessions every holding level was fitted without), a level later "
+            "in the list replacing an earlier one only when it lowers that mean by at least " + number(100 * minimum_gain) +
+            " %; when none holds, nominal (no calibration)";
   if (cv.recommended == "nominal") {
-    cv.warnings.push_back("cross-validation: no level holds on every held-out session; the nominal arm extrapolates best");
+    cv.warnings.push_back("cross-validation: no level holds (fitted without most sessions and at or below nominal on each); the nominal arm extrapolates best");
   }
 }
 

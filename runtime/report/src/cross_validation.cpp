@@ -54,15 +54,15 @@ json cross_validation_json(const SessionCrossValidation& cv, const std::string& 
 
 std::string cross_validation_text(const SessionCrossValidation& cv, const std::string& length_unit) {
   std::string out = fmt::format("cross-validation by session: held-out {} ({}), each session held out and every level fitted on "
-                                "the others\n  {:<28} {:>6}  {:<14} {:>10} {:>10} {:>10}\n",
-                                cv.what, length_unit, "session", "rows", "model", "rms", "p95", "max");
+                                "the others\n    {:<14} {:>10} {:>10} {:>10}\n",
+                                cv.what, length_unit, "", "rms", "p95", "max");
   for (std::size_t s = 0; s < cv.sessions.size(); ++s) {
-    out += fmt::format("  {:<28} {:>6}  {:<14} {}\n", cv.sessions[s], cv.rows[s], "nominal", score_text(cv.nominal[s]));
-    for (const LevelScores& l : cv.levels) out += fmt::format("  {:<28} {:>6}  {:<14} {}\n", "", "", l.level, score_text(l.sessions[s]));
+    out += fmt::format("  session {} ({} rows)\n    {:<14} {}\n", cv.sessions[s], cv.rows[s], "nominal", score_text(cv.nominal[s]));
+    for (const LevelScores& l : cv.levels) out += fmt::format("    {:<14} {}\n", l.level, score_text(l.sessions[s]));
   }
   for (const LevelScores& l : cv.levels) {
     out += fmt::format("  {:<14} mean held-out RMS {:.4g} {}{}  ({})\n", l.level, l.mean_rms, length_unit,
-                       l.holds ? ", holds on every session" : ", does NOT hold on every session", l.description);
+                       l.holds ? ", holds" : ", does NOT hold", l.description);
   }
   return out + "  recommended level: " + cv.recommended + " (" + cv.rule + ")\n";
 }

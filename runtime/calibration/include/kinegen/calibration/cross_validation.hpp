@@ -32,8 +32,11 @@ struct LevelScores {
   std::string level;        // "registration", "joint-offsets", "geometric" or "as-given"
   std::string description;  // what it identifies, in words
   std::vector<HeldOutScore> sessions;  // one per session, in order
-  double mean_rms = 0;  // of the held-out RMS over the sessions, each counting once (NaN when a fold failed)
-  bool holds = false;   // fitted without every session, and at or below nominal's RMS on every one
+  double mean_rms = 0;  // of the held-out RMS over the sessions it was fitted without, each counting once (NaN: none)
+  // Fitted without more than half of the sessions, and at or below nominal's
+  // RMS on every session it was fitted without (a fold the calibration refuses,
+  // e.g. a known distance its training contacts contradict, is a warning).
+  bool holds = false;
 };
 
 struct SessionCrossValidation {

@@ -1,0 +1,147 @@
+// Cross-validation across sessions (calibrate --cross-validate sessions) on
+// simulated arms with a known truth: sessions of one arm that every level
+// predicts (the full model best), sessions in which a fit extrapolates worse
+// than the nominal arm (said, and not recommended), fixed points at several
+// placements, and what it refuses.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "kinegen/calibration/campaign.hpp"
+#include "kinegen/calibration/cross_validation.hpp"
+#include "kinegen/registry/registry.hpp"
+#include "simulated_sockets.hpp"
+
+namespace {
+
+using namespace kinegen;
+
+// `count` measurements of the true arm at random configurations, or (spread > 0)
+// within `spread` rad of one random configuration: a session that sees one corner of the workspace.
+Measurements session(const Robot& robot, const Eigen::VectorXd& truth, int count, double noise, double spread, std::mt19937_64& rng) {
+  const ChainModel& model = robot.model();
+  const Eigen::VectorXd centre = random_configuration(model, rng);
+  std::uniform_real_distribution<double> within(-spread, spread);
+  std::vector<Eigen::VectorXd> qs;
+  while (static_cast<int>(qs.size()) < count) {
+    if (spread <= 0) {
+      qs.push_back(random_configuration(model, rng));
+      continue;
+    }
+    Eigen::VectorXd q = centre;
+    for (int i = 0; i < q.size(); ++i) q[i] = std::clamp(q[i] + within(rng), model.joints[i].lower, model.joints[i].upper);
+    qs.push_back(q);
+  }
+  SimulationOptions options;
+  options.noise = noise;
+  return simulate_measurements(robot, truth, qs, options, rng);
+}
+
+const LevelScores& level(const SessionCrossValidation& cv, const std::string& name) {
+  for (const LevelScores& l : cv.levels) {
+    if (l.level == name) return l;
+  }
+  throw std::runtime_error("no level " + name);
+}
+
+bool warns(const SessionCrossValidation& cv, const std::string& fragment) {
+  for (const std::string& w : cv.warnings) {
+    if (w.find(fragment) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(CrossValidation, SessionsOfOneArmRecommendTheFullModel) {
+  const auto robot = load_robot("ta40");
+  std::mt19937_64 rng(5);
+  const Eigen::VectorXd truth = draw_errors(robot->model(), 5e-4 * robot->model().reach(), 0.15 * M_PI / 180, rng);
+  std::vector<Measurements> sessions;
+  for (int s = 0; s < 3; ++s) sessions.push_back(session(*robot, truth, 60, 0.05, 0, rng));
+  for (SessionFrame frame : {SessionFrame::World, SessionFrame::Sensor}) {
+    const SessionCrossValidation cv = cross_validate_sessions(*robot, sessions, {"a", "b", "c"}, {}, frame);
+    ASSERT_EQ(cv.levels.size(), 3u);  // no "as-given" row: the options ask for a level
+    EXPECT_EQ(cv.sessions, (std::vector<std::string>{"a", "b", "c"}));
+    EXPECT_EQ(cv.rows, (std::vector<std::size_t>{60, 60, 60}));
+    const LevelScores& geometric = level(cv, "geometric");
+    EXPECT_TRUE(geometric.holds);
+    EXPECT_LT(geometric.mean_rms, 0.15);  // the noise: 0.05 mm per coordinate, 0.087 mm in 3-D
+    EXPECT_LT(geometric.mean_rms, 0.1 * level(cv, "joint-offsets").mean_rms);
+    for (std::size_t s = 0; s < 3; ++s) EXPECT_LT(geometric.sessions[s].error.rms, 0.05 * cv.nominal[s].error.rms);
+    EXPECT_EQ(cv.recommended, "geometric");
+    EXPECT_FALSE(warns(cv, "geometric level"));
+  }
+  // Options that ask for more than a level get their own row.
+  CalibrationOptions fixed;
+  fixed.fixed = {"eps_x1"};
+  const SessionCrossValidation given = cross_validate_sessions(*robot, sessions, {"a", "b", "c"}, fixed, SessionFrame::World);
+  ASSERT_EQ(given.levels.size(), 4u);
+  EXPECT_EQ(given.levels[3].level, "as-given");
+  EXPECT_NE(given.levels[3].description.find("eps_x1 fixed"), std::string::npos);
+}
+
+// The nominal arm is the true one and each session sees one corner of the
+// workspace through 2 mm of noise: every fit takes up noise that does not
+// extrapolate, the full model most. The warning says so, and the full model
+// is not recommended.
+TEST(CrossValidation, ALevelWorseThanNominalOutOfSessionIsSaidAndNotRecommended) {
+  const auto robot = load_robot("ta40");
+  std::mt19937_64 rng(7);
+  const Eigen::VectorXd truth = Eigen::VectorXd::Zero(error_parameter_count(robot->model().dof()));
+  std::vector<Measurements> sessions;
+  for (int s = 0; s < 3; ++s) sessions.push_back(session(*robot, truth, 40, 2.0, 0.4, rng));
+  const SessionCrossValidation cv = cross_validate_sessions(*robot, sessions, {"a", "b", "c"}, {}, SessionFrame::World);
+  const LevelScores& geometric = level(cv, "geometric");
+  EXPECT_FALSE(geometric.holds);
+  EXPECT_GT(geometric.mean_rms, 1.2 * (cv.nominal[0].error.rms + cv.nominal[1].error.rms + cv.nominal[2].error.rms) / 3);
+  EXPECT_TRUE(warns(cv, "the geometric level is worse than nominal on held-out session(s)")) << cv.warnings.size();
+  EXPECT_NE(cv.recommended, "geometric");
+  for (const LevelScores& l : cv.levels) {
+    if (l.level == cv.recommended) EXPECT_TRUE(l.holds);
+  }
+  if (cv.recommended == "nominal") EXPECT_TRUE(warns(cv, "no level holds"));
+}
+
+TEST(CrossValidation, FixedPointsAreHeldOutOnePlacementAtATime) {
+  const auto robot = load_robot("ta40");
+  const ChainModel& model = robot->model();
+  std::mt19937_64 rng(11);
+  const Eigen::VectorXd truth = draw_errors(model, 5e-4 * model.reach(), 0.15 * M_PI / 180, rng);
+  PointContacts contacts;
+  for (const char* tag : {"s", "a", "b"}) kinegen::testing::add_sockets(model, truth, tag, 20, 0.02, true, rng, contacts);
+  const std::vector<KnownDistance> distances = {{"s0", "s1", 50}, {"a0", "a1", 50}, {"b0", "b1", 50}};
+  CalibrationOptions options;
+  options.prior = Prior::Relevance;
+  const SessionCrossValidation cv = cross_validate_placements(*robot, contacts, distances, options);
+  EXPECT_EQ(cv.sessions, (std::vector<std::string>{"s0+s1", "a0+a1", "b0+b1"}));
+  EXPECT_EQ(cv.what, "spread about each point's mean");
+  const LevelScores& geometric = level(cv, "geometric");
+  EXPECT_TRUE(geometric.holds);
+  for (std::size_t s = 0; s < 3; ++s) {
+    EXPECT_LT(geometric.sessions[s].error.rms, 0.1 * cv.nominal[s].error.rms) << cv.sessions[s];
+    EXPECT_GE(geometric.sessions[s].distance_error, 0);
+    EXPECT_LT(geometric.sessions[s].distance_error, cv.nominal[s].distance_error + 0.05);
+  }
+  EXPECT_EQ(cv.recommended, "geometric");
+}
+
+TEST(CrossValidation, PlacementsAreThePointsADistanceJoinsAndOneIsRefused) {
+  PointContacts c;
+  c.names = {"a0", "b0", "a1", "c0"};
+  const std::vector<std::vector<int>> groups = point_placements(c, {{"a1", "a0", 50}});
+  EXPECT_EQ(groups, (std::vector<std::vector<int>>{{0, 2}, {1}, {3}}));
+  EXPECT_EQ(point_placements(c, {{"a0", "b0", 1}, {"b0", "a1", 1}, {"c0", "a1", 1}}).size(), 1u);
+  const auto robot = load_robot("ta40");
+  try {
+    cross_validate_sessions(*robot, {Measurements{}}, {"only"}, {}, SessionFrame::World);
+    FAIL() << "one session was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cross-validate: sessions: holding each session out needs 2 sessions or more"), std::string::npos);
+  }
+  CalibrationOptions linear;
+  linear.method = CalibrationMethod::Linear;
+  linear.loss = RobustLoss::Huber;
+  EXPECT_THROW(cross_validate_sessions(*robot, {Measurements{}, Measurements{}}, {"a", "b"}, linear, SessionFrame::World),
+               std::invalid_argument);
+}
+
+}  // namespace
