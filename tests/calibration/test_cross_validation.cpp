@@ -9,6 +9,7 @@
 
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/cross_validation.hpp"
+#include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "simulated_sockets.hpp"
 
@@ -122,6 +123,36 @@ TEST(CrossValidation, FixedPointsAreHeldOutOnePlacementAtATime) {
     EXPECT_LT(geometric.sessions[s].distance_error, cv.nominal[s].distance_error + 0.05);
   }
   EXPECT_EQ(cv.recommended, "geometric");
+}
+
+// --terms auto with three sensor series or more chooses the terms with each series held out in turn: a
+// TA-40 that sags (compliance 2e-7, 4e-7 on joint 3) keeps compliance, a rigid one no terms.
+TEST(CrossValidation, TermsOfThreeSensorSeriesAreChosenWithEachSeriesHeldOut) {
+  const auto robot = load_robot("ta40");
+  std::mt19937_64 rng(9);
+  const Eigen::VectorXd truth = draw_errors(robot->model(), 5e-4 * robot->model().reach(), 0.15 * M_PI / 180, rng);
+  for (const double sag : {2e-7, 0.0}) {
+    std::vector<Measurements> series;
+    for (int s = 0; s < 3; ++s) {
+      SimulationOptions sim;
+      sim.noise = 0.02;
+      sim.terms.compliance = Eigen::VectorXd::Constant(robot->model().dof(), sag);
+      if (sag > 0) sim.terms.compliance[2] = 2 * sag;
+      std::vector<Eigen::VectorXd> qs;
+      for (int k = 0; k < 50; ++k) qs.push_back(random_configuration(robot->model(), rng));
+      series.push_back(simulate_measurements(*robot, truth, qs, sim, rng));
+    }
+    CalibrationOptions options;
+    options.terms = JointTermSet::Auto;
+    const SeriesCalibration c = calibrate_with_sensor_frames(*robot, series, options);
+    ASSERT_EQ(c.arm.term_selection.size(), 4u);
+    std::string chosen;
+    for (const TermCandidate& t : c.arm.term_selection) {
+      if (t.chosen) chosen = t.name;
+    }
+    EXPECT_EQ(chosen, sag > 0 ? "compliance" : "none") << "sag " << sag;
+    if (sag > 0) EXPECT_LT(c.arm.term_selection[1].cv_rms, 0.5 * c.arm.term_selection[0].cv_rms);
+  }
 }
 
 TEST(CrossValidation, PlacementsAreThePointsADistanceJoinsAndOneIsRefused) {

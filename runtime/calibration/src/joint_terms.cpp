@@ -3,7 +3,8 @@
 // parameter block of the one arm problem (arm_problem.hpp), the joint values
 // replaced by q + B(q) c; term columns that the measurements cannot tell from
 // the geometric parameters or the frames are dropped; Auto chooses the terms
-// by k-fold cross-validation on the fit rows.
+// by k-fold cross-validation on the fit rows (with three sensor series or
+// more: each series held out in turn).
 #include "term_selection.hpp"
 
 #include <Eigen/QR>
@@ -145,9 +146,39 @@ JointTerms terms_of(const ArmProblem& problem, const Eigen::VectorXd& values, in
   return joint_terms_of(c, dof);
 }
 
+// Leave-one-series-out with the term columns (three series or more in sensor
+// frames: sessions, each its own set-up): each series held out, the others
+// fitted with their frames, the held-out one seen through a frame registered
+// in closed form on its rows (validate --frame sensor); the mean of the series' RMS.
+double session_cross_validated_rms(const Robot& robot, const ArmProblem& problem, const ArmSolution& start,
+                                   const CalibrationOptions& options) {
+  const int n = robot.model().dof();
+  double sum = 0;
+  for (std::size_t s = 0; s < problem.series.size(); ++s) {
+    std::vector<Measurements> train;
+    ArmSolution from = start;
+    from.terms.resize(0);
+    from.frames.clear();
+    for (std::size_t t = 0; t < problem.series.size(); ++t) {
+      if (t != s) train.push_back(problem.series[t]), from.frames.push_back(start.frames[t]);
+    }
+    const ArmProblem fold{train, problem.kept, problem.columns, problem.free_frames, problem.fixed_points, problem.distances};
+    const ArmSolution x = solve_arm(robot, fold, from, options.max_iterations, false);
+    const Eigen::VectorXd eps = expand_kept(x.geometric.data(), problem.kept, n);
+    const JointTerms terms = terms_of(problem, x.terms, n);
+    const Measurements& held = problem.series[s];
+    sum += position_errors(robot, eps, to_world(held, register_series(robot, eps, held, terms)), terms).rms;
+  }
+  return sum / problem.series.size();
+}
+
 // Held-out position RMS of k-fold cross-validation with the term columns
-// (every series split alike; the frames re-identified in every fold).
+// (every series split alike; the frames re-identified in every fold), or of
+// the sessions held out in turn (session_cross_validated_rms).
 double cross_validated_rms(const Robot& robot, const ArmProblem& problem, const ArmSolution& start, const CalibrationOptions& options) {
+  if (problem.frame_size() == 6 && problem.chains.empty() && problem.series.size() >= 3) {
+    return session_cross_validated_rms(robot, problem, start, options);
+  }
   double sum = 0;
   std::size_t count = 0;
   const int n = robot.model().dof();
