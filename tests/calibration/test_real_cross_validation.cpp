@@ -17,7 +17,7 @@ namespace {
 using namespace kinegen;
 
 TEST(RealCrossValidation, Ur10SeriesHeldOutInTurnRecommendTheFullModel) {
-  const auto dir = kinegen::testing::real_data_dir() / "ipa_ur10_landgraf";
+  const auto dir = test_support::real_data_dir() / "ipa_ur10_landgraf";
   KINEGEN_REQUIRE_REAL_DATA(std::filesystem::exists(dir / "Series_D"), dir.string());
   const auto robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");
   const TrackerFormat format =

@@ -17,11 +17,11 @@
     }                                                                                 \
   } while (false)
 
-namespace kinegen::testing {
+namespace test_support {
 // Where the measured campaigns are: $KINEGEN_REAL_DATA when set (a worktree or
 // a build outside the checkout), else ../shared/data/realdata beside the source tree.
 inline std::filesystem::path real_data_dir() {
   if (const char* given = std::getenv("KINEGEN_REAL_DATA"); given != nullptr && *given != 0) return given;
   return std::filesystem::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata";
 }
-}  // namespace kinegen::testing
+}  // namespace test_support
