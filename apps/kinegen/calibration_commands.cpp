@@ -55,6 +55,7 @@ struct CalibrateOptions {
   const CLI::Option* pose_weights_option = nullptr;  // given on the command line (else a loop's default: estimated)
   ParameterOptions parameters;  // --parameters, --fix
   TreeArguments tree;
+  std::string cross_validate;  // --cross-validate sessions
   bool json = false, verbose = false;
 };
 struct ValidateOptions {
@@ -160,6 +161,7 @@ const std::vector<Rule> kCalibrateRules = {
     {"--tool-points-out", kToolPoints | kToolPointsSensor, "--tool-points-out: only with a --format that gives several points per pose (positions)"},
     {"--frames-out", kToolPointsSensor | kSensor, "--frames-out: only with --frame sensor"},
     {"--verbose", kWorld, "--verbose: only with --frame world (the sensor frames' solve lists nothing more)"},
+    {"--cross-validate", kPoints | kSensor | kWorld, nullptr},
 };
 const char* const kToolPointsOnly = "--format with several points per pose (positions): only with --frame, --frames-out, --pose-weights, "
                                    "--out, --tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)";
@@ -186,13 +188,14 @@ void check_calibrate_options(const CalibrateOptions& o, int mode) {
       {"--frame", o.frame != "world"}, {"--format", !o.format.empty()}, {"--validation", !o.validation.empty()},
       {"--method", o.method != CalibrationMethod::LevenbergMarquardt}, {"--loss", o.loss != RobustLoss::None},
       {"--terms", o.terms != JointTermSet::None}, {"--pose-weights", weights}, {"--report", !o.report.empty()},
-      {"--tool-points-out", !o.points_out.empty()}, {"--frames-out", !o.frames_out.empty()}, {"--verbose", o.verbose}};
+      {"--tool-points-out", !o.points_out.empty()}, {"--frames-out", !o.frames_out.empty()}, {"--verbose", o.verbose},
+      {"--cross-validate", !o.cross_validate.empty()}};
   check_rules(mode, given, kCalibrateRules, kCalibrateInputs);
   if (!o.validation.empty() && o.report.empty()) throw UsageError("--validation: only with --report");
 }
 
 int run_calibrate(const CalibrateOptions& o) {
-  if (o.tree.given() && (!o.frames_out.empty() || !o.report.empty() || !o.validation.empty() || o.terms != JointTermSet::None ||
+  if (o.tree.given() && (!o.frames_out.empty() || !o.report.empty() || !o.validation.empty() || !o.cross_validate.empty() || o.terms != JointTermSet::None ||
                          o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || !o.distances.empty())) {
     throw UsageError("--tree-points, --tree-contacts: only with --format, --frame, --base, --joint, --prior, --out and --json");
   }
@@ -213,14 +216,16 @@ int run_calibrate(const CalibrateOptions& o) {
   options.terms = o.terms;
   if (mode == kPoints) {
     options.prior = o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior);
-    const report::FixedPointCalibration in{o.points, parse_distances(o.distances), options, o.out, o.report, "--distance "};
+    const report::FixedPointCalibration in{o.points, parse_distances(o.distances), options, o.out, o.report, "--distance ",
+                                                 !o.cross_validate.empty()};
     return print_run(calibrate_errors([&] { return report::calibrate_fixed_points(*robot, in); }), o.json);
   }
   options.method = o.method;
   options.loss = o.loss;
   options.pose_weights = o.pose_weights;
   const report::MeasurementCalibration in{o.measurements, o.format, o.validation, o.frame == "sensor", options,
-                                          o.out, o.report, o.frames_out, o.points_out, "--measurements"};
+                                          o.out, o.report, o.frames_out, o.points_out, "--measurements",
+                                          !o.cross_validate.empty()};
   return print_run(calibrate_errors([&] { return report::calibrate_measurements(*robot, in); }), o.json, o.verbose);
 }
 
@@ -359,6 +364,8 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_flag("--verbose", o->verbose, "Every poorly observable parameter, not only their summary (the JSON has them all)");
   add_parameter_options(cmd, o->parameters);
+  cmd->add_option("--cross-validate", o->cross_validate, "sessions: hold each --measurements file (each placement of --points) out "
+                  "in turn, fit every level on the others and score it (docs/calibration.md)")->check(CLI::IsMember({"sessions"}));
   on_run(cmd, command, o, run_calibrate);
 }
 

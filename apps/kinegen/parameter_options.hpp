@@ -77,7 +77,8 @@ inline int print_run(const report::CalibrationRun& run, bool as_json, bool verbo
 // A library refusal of calibrate's options, named as the command line names them.
 template <class Work>
 auto calibrate_errors(Work&& work) {
-  return usage_errors(work, "", "", {{"parameters", "--parameters"}, {"fix", "--fix"}, {"pose_weights", "--pose-weights"}});
+  return usage_errors(work, "", "", {{"parameters", "--parameters"}, {"fix", "--fix"}, {"pose_weights", "--pose-weights"},
+                                    {"cross-validate", "--cross-validate"}});
 }
 
 }  // namespace kinegen::cli

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "kinegen/calibration/calibrated_output.hpp"
+#include "kinegen/calibration/cross_validation.hpp"
 #include "kinegen/calibration/sensor_frame_file.hpp"
 #include "kinegen/calibration/tool_point_file.hpp"
 #include "kinegen/core/atomic_file.hpp"
@@ -11,6 +12,7 @@
 #include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/report/calibration_runs.hpp"
+#include "kinegen/report/cross_validation.hpp"
 #include "run_parts.hpp"
 
 namespace kinegen::report {
@@ -26,13 +28,16 @@ std::vector<Eigen::VectorXd> rows_of(const std::vector<Measurements>& series) {
 CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& in) {
   const ChainModel& model = robot.model();
   ReadMessages read;
-  const Measurements m = joined_series(read_measurement_series(model, in.files, in.format, &read, in.name), in.name);
+  const std::vector<Measurements> series = read_measurement_series(model, in.files, in.format, &read, in.name);
+  const Measurements m = joined_series(series, in.name);
   const std::string sources = joined_names(in.files);
   check_parameters(model, CalibrationKind::Instrument, m.kind, in.options);
   check_writable({in.out});
   std::optional<Measurements> validation;
   if (!in.validation.empty()) validation = joined_series(read_measurement_series(model, {in.validation}, in.format, &read, in.name), in.name);
   const CalibrationResult r = calibrate(robot, m, in.options);
+  std::optional<SessionCrossValidation> cv;
+  if (in.cross_validate) cv = cross_validate_sessions(robot, series, in.files, in.options, SessionFrame::World);
   std::vector<std::string> warnings = read.warnings;
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   const CalibrationMethod method = in.options.method;
@@ -47,6 +52,7 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
     CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(method), to_string(loss)), validation ? &*validation : nullptr,
                            in.validation, read.notes};
     info.notes.insert(info.notes.end(), warnings.begin(), warnings.end());
+    if (cv) info.notes.insert(info.notes.end(), cv->warnings.begin(), cv->warnings.end()), info.cross_validation = &*cv;
     run.report_missing = write_calibration_report(in.report, robot, m, r, info);
   }
   if (!in.out.empty()) write_file_atomically(in.out, text);
@@ -55,6 +61,7 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
   set_output(s, "report", in.report);
   s.notes = read.notes;
   s.warnings = warnings;
+  if (cv) add_cross_validation(s, *cv);
   finish(run, s);
   for (const PoorlyObservable& p : r.poorly_observable) {
     run.details.push_back(fmt::format("  {:<8} poorly observable: variance inflated {}x by correlation", p.name, number_text(p.variance_inflation)));
@@ -71,6 +78,8 @@ CalibrationRun in_sensor_frames(const Robot& robot, const MeasurementCalibration
   check_writable({in.out, in.frames_out});
   check_parameters(model, CalibrationKind::SensorFrames, series.front().kind, in.options);
   const SeriesCalibration c = calibrate_with_sensor_frames(robot, series, in.options);
+  std::optional<SessionCrossValidation> cv;
+  if (in.cross_validate) cv = cross_validate_sessions(robot, series, in.files, in.options, SessionFrame::Sensor);
   // Every series in the world frame through its identified frame (for the report).
   std::vector<Measurements> in_world;
   for (std::size_t s = 0; s < series.size(); ++s) in_world.push_back(to_world(series[s], c.frames[s].world_from_sensor));
@@ -84,9 +93,10 @@ CalibrationRun in_sensor_frames(const Robot& robot, const MeasurementCalibration
     notes.insert(notes.end(), read.warnings.begin(), read.warnings.end());
     notes.push_back(fmt::format("{} sensor frame(s) identified with the arm; positions shown in the robot's world frame", series.size()));
     notes.insert(notes.end(), c.arm.warnings.begin(), c.arm.warnings.end());
+    if (cv) notes.insert(notes.end(), cv->warnings.begin(), cv->warnings.end());
     run.report_missing = write_calibration_report(in.report, robot, joined_series(in_world, in.name), c.arm,
                                                   {joined_names(in.files), "lm, sensor frames", validation ? &*validation : nullptr,
-                                                   in.validation, notes});
+                                                   in.validation, notes, 1e-4, cv ? &*cv : nullptr});
   }
   if (!in.out.empty()) write_file_atomically(in.out, text);
   if (!in.frames_out.empty()) write_sensor_frames(in.frames_out, model, in.files, c);
@@ -95,6 +105,7 @@ CalibrationRun in_sensor_frames(const Robot& robot, const MeasurementCalibration
   set_output(s, "report", in.report);
   set_output(s, "sensor_frames", in.frames_out);
   with_read_messages(s, read);
+  if (cv) add_cross_validation(s, *cv);
   finish(run, s);
   return run;
 }
@@ -105,6 +116,7 @@ CalibrationRun with_point_series(const Robot& robot, const MeasurementCalibratio
   ReadMessages read;
   const PointSeries series = read_point_series(model, in.files, format, &read, in.name);
   check_writable({in.out, in.frames_out, in.points_out});
+  if (in.cross_validate) throw std::invalid_argument("cross-validate: not with several points per pose yet");
   const ToolPointsCalibration c = calibrate_tool_points(robot, series, in.sensor, in.options);
   std::vector<Eigen::VectorXd> rows;  // the file is checked to reproduce the arm on every row before anything is written
   for (const auto& s : series) {

@@ -1,14 +1,17 @@
 // calibrate --points (calibration_runs.hpp) and what the workflows share.
 #include <fmt/format.h>
 
+#include <optional>
 #include <stdexcept>
 
 #include "kinegen/calibration/calibrated_output.hpp"
+#include "kinegen/calibration/cross_validation.hpp"
 #include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/report/calibration_runs.hpp"
+#include "kinegen/report/cross_validation.hpp"
 #include "kinegen/report/loop_result.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "run_parts.hpp"
@@ -80,19 +83,24 @@ CalibrationRun calibrate_fixed_points(const Robot& robot, const FixedPointCalibr
     throw std::invalid_argument(contacts.path + ": " + e.what());
   }
   const PointEvaluation after = evaluate_points(robot, c.arm.errors, contacts, in.distances, c.arm.joint_terms);
+  std::optional<SessionCrossValidation> cv;
+  if (in.cross_validate) cv = cross_validate_placements(robot, contacts, in.distances, in.options);
   // Checked to reproduce the fit on the contacts before anything is written.
   const std::string text = in.out.empty() ? "" : calibrated_file_text(robot, c.arm, contacts.q, in.out,
       fmt::format("{} contacts at {} fixed points ({}), spread RMS {:.4g} -> {:.4g} {}", contacts.size(), contacts.names.size(),
                   in.points, c.arm.rms_before, c.arm.rms_after, to_string(model.length_unit)));
   CalibrationRun run;
   if (!in.report.empty()) {
+    std::vector<std::string> notes = report_notes(model, contacts, c, after);
+    if (cv) notes.insert(notes.end(), cv->warnings.begin(), cv->warnings.end());
     run.report_missing = write_calibration_report(in.report, robot, at_identified_points(contacts, c), c.arm,
-                                                  {in.points, "lm, fixed points", nullptr, "", report_notes(model, contacts, c, after)});
+                                                  {in.points, "lm, fixed points", nullptr, "", notes, 1e-4, cv ? &*cv : nullptr});
   }
   if (!in.out.empty()) write_file_atomically(in.out, text);
   CalibrationSummary s = fixed_points_summary(model, contacts, in.distances.size(), c, after);
   set_output(s, "calibrated_robot", in.out);
   set_output(s, "report", in.report);
+  if (cv) add_cross_validation(s, *cv);
   finish(run, s);
   return run;
 }

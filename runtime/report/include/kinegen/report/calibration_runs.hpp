@@ -44,6 +44,9 @@ struct MeasurementCalibration {
   // sensor frames (with `sensor`), each point on the last link (several points per pose).
   std::string out, report, frames_out, points_out;
   std::string name = "measurements";  // how messages name the files (the CLI: "--measurements")
+  // Each file held out in turn at every level (cross_validation.hpp; not with several points per pose):
+  // the table, warnings and recommendation in the answer and the report.
+  bool cross_validate = false;
 };
 CalibrationRun calibrate_measurements(const Robot& robot, const MeasurementCalibration& in);
 
@@ -57,6 +60,7 @@ struct FixedPointCalibration {
   CalibrationOptions options;
   std::string out, report;
   std::string distance_name = "distance ";  // how messages name a distance (the CLI: "--distance ")
+  bool cross_validate = false;  // each placement (points joined by distances) held out in turn
 };
 CalibrationRun calibrate_fixed_points(const Robot& robot, const FixedPointCalibration& in);
 
