@@ -99,27 +99,6 @@ void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, 
   if (!problem.empty()) throw UsageError(where + ": " + problem);
 }
 
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (int r = 0; r < m.rows(); ++r) {
-    json row = json::array();
-    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-void print_matrix(const Eigen::MatrixXd& m, const std::string& indent) {
-  for (int r = 0; r < m.rows(); ++r) {
-    std::string line = indent;
-    for (int c = 0; c < m.cols(); ++c) {
-      const double v = std::abs(m(r, c)) < 5e-9 ? 0.0 : m(r, c);  // no "-0.00000000" for rounding noise
-      line += fmt::format(" {:>14.8f}", v);  // a separating space even for 1e6-mm coordinates
-    }
-    std::cout << line << "\n";
-  }
-}
-
 // The calibrated (or true) arm in `file` must be `model` plus errors.
 void check_same_robot(const ChainModel& model, const ChainModel& other, const std::string& file) {
   const std::string problem = nominal_mismatch(model, other);

@@ -102,8 +102,6 @@ Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, b
 // naming `where` ("--xyz", "FILE row 3") otherwise.
 void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, const ChainModel& model,
                         const std::string& where);
-json matrix_json(const Eigen::MatrixXd& m);
-void print_matrix(const Eigen::MatrixXd& m, const std::string& indent = "  ");
 // The calibrated (or true) arm in `file` must be `model` plus errors (UsageError otherwise).
 void check_same_robot(const ChainModel& model, const ChainModel& other, const std::string& file);
 // A calibrated robot file is in its robot's format (calibrated_file.hpp), and
