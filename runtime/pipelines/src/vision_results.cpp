@@ -181,7 +181,7 @@ std::string hand_eye_text(const HandEyeRun& run, const std::string& length_unit,
   const kv::HandEyeResult& r = run.result;
   const Eigen::Vector3d t = r.tool_from_camera.translation();
   const Eigen::Matrix<double, 6, 6>& c = r.tool_from_camera_covariance;
-  return fmt::format("hand-eye from {} of {} images: RMS {:.3f} px; A_C translation ({:.3f}, {:.3f}, {:.3f}) +- ({:.3f}, {:.3f}, "
+  return fmt::format("hand-eye from {} of {} images: RMS {:.3f} px; camera mount (A_C) translation ({:.3f}, {:.3f}, {:.3f}) +- ({:.3f}, {:.3f}, "
                      "{:.3f}) {}\nwrote {}\n",
                      r.views, run.images.size(), r.rms_px, t.x(), t.y(), t.z(), std::sqrt(c(3, 3)), std::sqrt(c(4, 4)),
                      std::sqrt(c(5, 5)), length_unit, out);
