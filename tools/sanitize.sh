@@ -52,6 +52,9 @@ if [ $# -eq 0 ]; then
   # refusals, the board and touch cases of CameraArm and the loop from pixels run the same solver sanitized) and two
   # Monte Carlo repeats of the TA-40 solve (chi-square of the estimation error, planned against random poses).
   slow+='|CameraArm\.StereoViewsOfNaturalFeatures|NoisyTa40\.(NormalizedEstimationErrorIsChiSquare|PlannedPosesGiveLowerUncertainty)'
+  # Cross-validation by session: the real UR10's four series (real data, about 230 sanitized CPU-s) and the socket
+  # placements' (about 100 s); the simulated sessions and the term choice over three series run the same code sanitized.
+  slow+='|RealCrossValidation\.|CrossValidation\.FixedPointsAreHeldOutOnePlacementAtATime'
   set -- -L unit -E "$slow"
 fi
 # LeakSanitizer's stop-the-world tracer sometimes crashes at exit in a process
