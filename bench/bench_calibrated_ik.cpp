@@ -136,8 +136,8 @@ void register_calibrated_ik_benchmarks() {
 void print_calibrated_ik_tables(const std::function<double(const std::string&)>& at,
                                 const std::function<double(const std::string&, const std::string&)>& counter) {
   std::printf("\ncalibrated arms: all solutions, us per target (same run; ur10: the run-time solver, real calibration):\n");
-  std::printf("%-6s %10s %12s %9s %10s %9s %12s %22s\n", "robot", "nominal", "calibrated", "ratio", "exact", "ratio",
-              "by exact", "solutions nom/cal/ex");
+  std::printf("%-6s %10s %12s %9s %10s %9s %12s %22s\n", "robot", "nominal", "calibrated", "ratio", "exact", "ratio", "by exact",
+              "solutions nom/cal/ex");
   for (const char* robot : {"ta40", "ur5", "ur10"}) {
     const std::string r = std::string("calibrated/") + robot + "/";
     const double n = at(r + "nominal"), c = at(r + "calibrated"), e = at(r + "exact");

@@ -28,7 +28,7 @@
 #include "ur5/ur5.hpp"
 #include "ta40/ta40.hpp"
 
-void register_joint_term_benchmarks();  // bench_joint_terms.cpp
+void register_joint_term_benchmarks();     // bench_joint_terms.cpp
 void register_calibrated_ik_benchmarks();  // bench_calibrated_ik.cpp
 void print_calibrated_ik_tables(const std::function<double(const std::string&)>& at,
                                 const std::function<double(const std::string&, const std::string&)>& counter);
@@ -351,8 +351,7 @@ void register_robot(const char* name) {
   benchmark::RegisterBenchmark(fmt::format("jacobian/{}/kdl", name).c_str(), kdl_jacobian<G>);
   benchmark::RegisterBenchmark(fmt::format("identification_position/{}/generated", name).c_str(),
                                generated_identification_position<G>);
-  benchmark::RegisterBenchmark(fmt::format("error_jacobian_pose/{}/generated", name).c_str(),
-                               generated_error_jacobian_pose<G>);
+  benchmark::RegisterBenchmark(fmt::format("error_jacobian_pose/{}/generated", name).c_str(), generated_error_jacobian_pose<G>);
   benchmark::RegisterBenchmark(fmt::format("error_jacobian_pose/{}/central_differences", name).c_str(),
                                numeric_error_jacobian_central_differences<G>);
 }
@@ -364,8 +363,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
       const auto items = run.counters.find("items_per_second");
-      const double ns = items != run.counters.end() ? 1e9 / items->second.value
-                                                    : run.GetAdjustedRealTime();  // default unit is ns
+      const double ns = items != run.counters.end() ? 1e9 / items->second.value : run.GetAdjustedRealTime();  // default unit is ns
       ns_per_item_[run.benchmark_name()] = ns;
       for (const auto& [name, c] : run.counters) counters_[run.benchmark_name()][name] = c.value;
       if (const auto success = run.counters.find("success"); success != run.counters.end()) {
@@ -385,15 +383,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
     const std::string in_use = kinegen::to_string(kinegen::batch_isa_level());
     std::printf("\nns per configuration, and speed-up of generated code (same run; batch: the %s kernels in use):\n",
                 in_use.c_str());
-    std::printf("%-10s %-9s %10s %10s %10s %10s %12s %12s %12s\n", "function", "robot", "generated", "batch",
-                "numeric", "kdl", "vs numeric", "vs kdl", "batch/scalar");
+    std::printf("%-10s %-9s %10s %10s %10s %10s %12s %12s %12s\n", "function", "robot", "generated", "batch", "numeric", "kdl",
+                "vs numeric", "vs kdl", "batch/scalar");
     for (const char* function : {"fk", "jacobian"}) {
       for (const char* robot : {"ta40", "puma560", "panda"}) {
         const std::string base = std::string(function) + "/" + robot + "/";
-        const double g = at(base + "generated"), b = at(base + "batch_" + in_use), n = at(base + "numeric"),
-                     k = at(base + "kdl");
-        std::printf("%-10s %-9s %10.1f %10.1f %10.1f %10.1f %11.1fx %11.1fx %11.2fx\n", function, robot, g, b, n, k,
-                    n / g, k / g, g / b);
+        const double g = at(base + "generated"), b = at(base + "batch_" + in_use), n = at(base + "numeric"), k = at(base + "kdl");
+        std::printf("%-10s %-9s %10.1f %10.1f %10.1f %10.1f %11.1fx %11.1fx %11.2fx\n", function, robot, g, b, n, k, n / g, k / g,
+                    g / b);
       }
     }
     std::printf("\nbatch / scalar throughput at each level this CPU has (same run):\n%-10s %-9s", "function", "robot");
@@ -402,13 +399,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
       for (const char* robot : {"ta40", "puma560", "panda"}) {
         const std::string base = std::string(function) + "/" + robot + "/";
         std::printf("\n%-10s %-9s", function, robot);
-        for (const auto l : cpu_levels()) std::printf(" %9.2fx", at(base + "generated") / at(base + "batch_" + kinegen::to_string(l)));
+        for (const auto l : cpu_levels())
+          std::printf(" %9.2fx", at(base + "generated") / at(base + "batch_" + kinegen::to_string(l)));
       }
     }
     std::printf("\n");
     std::printf("\nerror model, ns per configuration (central differences: of the numeric reference's fk_errors):\n");
-    std::printf("%-9s %14s %14s %14s %16s %14s\n", "robot", "ident. pos.", "err. jac. pose", "central diff.",
-                "cd / ident. pos.", "ident. / fk");
+    std::printf("%-9s %14s %14s %14s %16s %14s\n", "robot", "ident. pos.", "err. jac. pose", "central diff.", "cd / ident. pos.",
+                "ident. / fk");
     for (const char* robot : {"ta40", "puma560", "panda"}) {
       const std::string r = robot;
       const double g = at("identification_position/" + r + "/generated"), e = at("error_jacobian_pose/" + r + "/generated"),
@@ -416,24 +414,25 @@ class RatioReporter : public benchmark::ConsoleReporter {
       std::printf("%-9s %14.1f %14.1f %14.1f %15.0fx %13.2fx\n", robot, g, e, cd, cd / g, g / fk);
     }
     std::printf("\nanalytic inverse kinematics, all solutions, us per target (same run):\n");
-    std::printf("%-9s %-20s %12s %12s %12s %14s %14s\n", "robot", "method", "generated", "runtime", "speed-up",
-                "generated / fk", "vs ta40 gen.");
+    std::printf("%-9s %-20s %12s %12s %12s %14s %14s\n", "robot", "method", "generated", "runtime", "speed-up", "generated / fk",
+                "vs ta40 gen.");
     const double ta40 = at("ik/ta40/generated");
-    for (const auto& [robot, method] : std::vector<std::pair<const char*, const char*>>{
-             {"ta40", "spherical wrist"}, {"puma560", "spherical wrist"}, {"stanford", "spherical wrist"},
-             {"ur5", "three parallel axes"}, {"skew6", "general 6R"}}) {
+    for (const auto& [robot, method] : std::vector<std::pair<const char*, const char*>>{{"ta40", "spherical wrist"},
+                                                                                        {"puma560", "spherical wrist"},
+                                                                                        {"stanford", "spherical wrist"},
+                                                                                        {"ur5", "three parallel axes"},
+                                                                                        {"skew6", "general 6R"}}) {
       const std::string r = std::string("ik/") + robot;
       const double g = at(r + "/generated"), a = at(r + "/runtime");
       std::printf("%-9s %-20s %12.3f %12.2f %11.1fx %13.1fx %13.2fx\n", robot, method, g / 1e3, a / 1e3, a / g,
                   g / at(std::string("fk/") + robot + "/generated"), g / ta40);
     }
-    std::printf("%-9s %12s %10s %12s %10s %14s   (one random start per target, same starts)\n", "robot",
-                "numeric us", "success", "KDL LMA us", "success", "within limits");
+    std::printf("%-9s %12s %10s %12s %10s %14s   (one random start per target, same starts)\n", "robot", "numeric us", "success",
+                "KDL LMA us", "success", "within limits");
     for (const char* robot : {"ta40", "puma560", "panda", "ur5", "skew6"}) {
       const std::string r = std::string("ik/") + robot;
-      std::printf("%-9s %12.2f %9.1f%% %12.2f %9.1f%% %13.1f%%\n", robot, at(r + "/numeric") / 1e3,
-                  100 * success_[r + "/numeric"], at(r + "/kdl_lma") / 1e3, 100 * success_[r + "/kdl_lma"],
-                  100 * success_in_limits_[r + "/kdl_lma"]);
+      std::printf("%-9s %12.2f %9.1f%% %12.2f %9.1f%% %13.1f%%\n", robot, at(r + "/numeric") / 1e3, 100 * success_[r + "/numeric"],
+                  at(r + "/kdl_lma") / 1e3, 100 * success_[r + "/kdl_lma"], 100 * success_in_limits_[r + "/kdl_lma"]);
     }
     std::printf("sincos x6: libm %.1f ns, SIMD %.1f ns\n", at("sincos/libm_x6"), at("sincos/simd_x6"));
     print_calibrated_ik_tables(at, [&](const std::string& run, const std::string& name) { return counters_[run][name]; });

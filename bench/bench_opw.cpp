@@ -88,10 +88,10 @@ bool agree() {
       missing += !among;
     }
   }
-  std::printf("irb2400, %d targets: opw_kinematics %.3f valid solutions per target, kinegen %.3f; forward differs on %zu, "
-              "opw solutions kinegen lacks: %zu\n",
-              kPool, static_cast<double>(opw_solutions) / kPool, static_cast<double>(kinegen_solutions) / kPool, forward,
-              missing);
+  std::printf(
+      "irb2400, %d targets: opw_kinematics %.3f valid solutions per target, kinegen %.3f; forward differs on %zu, "
+      "opw solutions kinegen lacks: %zu\n",
+      kPool, static_cast<double>(opw_solutions) / kPool, static_cast<double>(kinegen_solutions) / kPool, forward, missing);
   return forward == 0 && missing == 0;
 }
 
@@ -158,9 +158,10 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const auto at = [&](const char* name) { return reporter.cpu_ns.count(name) ? reporter.cpu_ns[name] : NAN; };
   const double kg = at("irb2400/kinegen"), opw = at("irb2400/opw_kinematics"), checked = at("irb2400/opw_kinematics_fk_checked");
-  std::printf("\nirb2400 (CPU time, same run): kinegen %.1f ns, opw_kinematics %.1f ns (%.2fx kinegen's), "
-              "opw_kinematics with its candidates checked by forward() %.1f ns (%.2fx)\n",
-              kg, opw, opw / kg, checked, checked / kg);
+  std::printf(
+      "\nirb2400 (CPU time, same run): kinegen %.1f ns, opw_kinematics %.1f ns (%.2fx kinegen's), "
+      "opw_kinematics with its candidates checked by forward() %.1f ns (%.2fx)\n",
+      kg, opw, opw / kg, checked, checked / kg);
   benchmark::Shutdown();
   return 0;
 }

@@ -41,9 +41,9 @@ KdlLma::~KdlLma() = default;
 int KdlLma::solve(const double* q_init, const double* target, double* q_out) {
   const unsigned n = impl_->chain.getNrOfJoints();
   for (unsigned i = 0; i < n; ++i) impl_->q_init(i) = q_init[i];
-  const KDL::Frame frame(KDL::Rotation(target[0], target[1], target[2], target[4], target[5], target[6], target[8],
-                                       target[9], target[10]),
-                         KDL::Vector(target[3], target[7], target[11]) * impl_->scale);
+  const KDL::Frame frame(
+      KDL::Rotation(target[0], target[1], target[2], target[4], target[5], target[6], target[8], target[9], target[10]),
+      KDL::Vector(target[3], target[7], target[11]) * impl_->scale);
   const int code = impl_->solver.CartToJnt(impl_->q_init, frame, impl_->q_out);
   for (unsigned i = 0; i < n; ++i) q_out[i] = impl_->q_out(i);
   return code;

@@ -39,7 +39,8 @@ std::vector<double> parse_numbers(const std::string& text, int count, const std:
     if (item.empty() || end == item.c_str() || *end != '\0') {
       throw std::invalid_argument(fmt::format("{}: '{}' is not a number (value {})", option, item, values.size() + 1));
     }
-    if (!std::isfinite(v) && !keep_non_finite) throw std::invalid_argument(fmt::format("{}: value {} is not finite", option, values.size() + 1));
+    if (!std::isfinite(v) && !keep_non_finite)
+      throw std::invalid_argument(fmt::format("{}: value {} is not finite", option, values.size() + 1));
     values.push_back(v);
     start = comma + 1;
   }

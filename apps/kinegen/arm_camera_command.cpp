@@ -136,19 +136,24 @@ int run_loop(const ArmCameraOptions& o) {
   const std::vector<pipelines::ArmCameraPose> poses = board_poses(qs, images, right, rig, board);
   const std::vector<std::string> missing = boards_missing(poses, images, o.board);
   const pipelines::LoopCameraResult r =
-      usage_errors([&] { return pipelines::calibrate_loop_from_cameras(tree, loop, rig, board, poses, CalibrationOptions{}); }, "",
-                   missing.empty() ? "" : fmt::format(" (no board in {} images)", missing.size()));
+      usage_errors([&] { return pipelines::calibrate_loop_from_cameras(tree, loop, rig, board, poses, CalibrationOptions{}); },
+                   "", missing.empty() ? "" : fmt::format(" (no board in {} images)", missing.size()));
   const CameraArmCalibration& c = r.loop.cameras;
-  if (!c.arm.converged()) throw std::runtime_error("the loop's solve did not converge (" + c.arm.termination_message + "); nothing written");
-  const report::LoopCameraRun run{tree, loop, r.reversed, r.loop, r.views, missing, o.images,
-                                  fmt::format("{} inner corners, squares of {} m", o.board.empty() ? "9x6" : o.board, o.square),
-                                  o.out, cameras_file};
+  if (!c.arm.converged())
+    throw std::runtime_error("the loop's solve did not converge (" + c.arm.termination_message + "); nothing written");
+  const report::LoopCameraRun run{
+      tree,       loop,
+      r.reversed, r.loop,
+      r.views,    missing,
+      o.images,   fmt::format("{} inner corners, squares of {} m", o.board.empty() ? "9x6" : o.board, o.square),
+      o.out,      cameras_file};
   if (!o.out.empty()) {
     const std::string comment = fmt::format("loop {} -> {} from {} camera views ({}), reprojection RMS {:.4g} -> {:.4g} px", a, b,
                                             r.views, o.images, c.rms_before_px, c.rms_after_px);
     write_file_atomically(o.out, calibrated_loop_urdf_text(loop.chain, r.loop.errors, {}, comment, r.loop.registration));
   }
-  write_camera_mount(rig, r.loop.camera_on_carrier, o.cameras, cameras_file);  // the camera on the link that carries it, as the URDF now has it
+  write_camera_mount(rig, r.loop.camera_on_carrier, o.cameras,
+                     cameras_file);  // the camera on the link that carries it, as the URDF now has it
   if (o.json) {
     std::cout << report::loop_camera_json(run).dump(2) << "\n";
   } else {
@@ -162,8 +167,9 @@ int run(const ArmCameraOptions& given) {
   if (!given.robot.loop.empty()) {  // a tree's loop: the camera on link A, the board on link B (run_loop)
     if (given.features || !given.touches.empty() || !given.report.empty() || given.terms != "none" ||
         !given.parameters.parameters.empty() || !given.parameters.fix.empty()) {
-      throw UsageError("--loop with --images: only --right-images, --poses, --cameras, --cameras-out, --board, --square, --joint, "
-                       "--out and --json (no natural features, touches, report, joint terms, --parameters or --fix yet)");
+      throw UsageError(
+          "--loop with --images: only --right-images, --poses, --cameras, --cameras-out, --board, --square, --joint, "
+          "--out and --json (no natural features, touches, report, joint terms, --parameters or --fix yet)");
     }
     return run_loop(given);
   }
@@ -177,8 +183,8 @@ int run(const ArmCameraOptions& given) {
   const ChainModel& model = in.robot->model();
   const std::vector<TargetTouch> touches = pipelines::read_board_touches(o.touches, model, board);
   std::vector<std::string> left_files, right_files;
-  const std::vector<pipelines::ArmCameraPose> poses = board_poses(image_files(o, model, left_files, right_files), left_files,
-                                                                  right_files, in.rig, board);
+  const std::vector<pipelines::ArmCameraPose> poses =
+      board_poses(image_files(o, model, left_files, right_files), left_files, right_files, in.rig, board);
   const std::vector<std::string> missing = boards_missing(poses, left_files, o.board);
   const pipelines::ArmCameraResult r = usage_errors(
       [&] { return pipelines::calibrate_arm_from_cameras(*in.robot, in.rig, board, poses, touches, in.options, 10, o.noise()); },
@@ -189,7 +195,8 @@ int run(const ArmCameraOptions& given) {
   const std::string text = calibrated_text(in, o, r.calibration, rows, fmt::format("{} camera views ({})", r.views, o.images));
   const std::string board_text = fmt::format("{} inner corners, squares of {} {}", o.board, o.square, to_string(model.length_unit));
   if (!o.report.empty()) {
-    report::CameraReport info{o.images + (o.right_images.empty() ? "" : " and " + o.right_images), board_text, {}, missing, touches.size(), {}, false};
+    report::CameraReport info{
+        o.images + (o.right_images.empty() ? "" : " and " + o.right_images), board_text, {}, missing, touches.size(), {}, false};
     for (std::size_t k = 0; k < poses.size(); ++k) {
       if (poses[k].left) info.views.push_back(left_files[k]);
       if (poses[k].left && poses[k].right) info.views.push_back(right_files[k]);
@@ -208,14 +215,16 @@ int run_features(const ArmCameraOptions& o) {
   CameraInputs in = camera_inputs(o);
   const ChainModel& model = in.robot->model();
   if (!in.rig.has_tool_from_left) {
-    throw UsageError(o.cameras + ": no tool_from_left (the camera mount) to start from: give the mount's design value or run hand-eye");
+    throw UsageError(o.cameras +
+                     ": no tool_from_left (the camera mount) to start from: give the mount's design value or run hand-eye");
   }
   std::vector<std::string> left_files, right_files, unmatched;
   if (o.right_images.empty()) throw UsageError("--features: needs --right-images (the stereo pair gives the scale)");
   const std::vector<pipelines::ArmImages> poses =  // both cameras: natural features need the pair
       pipelines::read_arm_images(image_files(o, model, left_files, right_files), left_files, right_files, in.rig);
-  const pipelines::ArmFeatureResult r = usage_errors(
-      [&] { return pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options, 4, 10, o.noise()); }, "--features: ");
+  const pipelines::ArmFeatureResult r =
+      usage_errors([&] { return pipelines::calibrate_arm_from_features(*in.robot, in.rig, poses, in.options, 4, 10, o.noise()); },
+                   "--features: ");
   std::vector<Eigen::VectorXd> rows;
   for (const auto& p : poses) rows.push_back(p.q);
   const std::string text = calibrated_text(
@@ -226,7 +235,11 @@ int run_features(const ArmCameraOptions& o) {
     report::CameraReport info{o.images + " and " + o.right_images,
                               fmt::format("{} features matched in 4 images or more, {} observations, {} left out as mismatches",
                                           r.features, r.calibration.observations, r.calibration.rejected),
-                              {}, unmatched, 0, {}, true};
+                              {},
+                              unmatched,
+                              0,
+                              {},
+                              true};
     for (std::size_t i : r.view_images) info.views.push_back(name(i));
     write_report(*in.robot, r.calibration, info, o.report);
   }
@@ -250,9 +263,11 @@ int run_plan(const CameraPlanOptions& o) {
   const auto robot = load_robot(o.robot);
   const ChainModel& model = robot->model();
   const kv::StereoRig rig = read_rig(o.cameras, model);
-  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (the camera mount): give the mount's design value or run hand-eye");
+  if (!rig.has_tool_from_left)
+    throw UsageError(o.cameras + ": no tool_from_left (the camera mount): give the mount's design value or run hand-eye");
   const std::vector<double> b = parse_numbers(o.board_pose, 6, "--board-pose");
-  if (!(o.near > 0 && o.far > o.near)) throw UsageError(fmt::format("--near {} and --far {}: expected 0 < near < far", o.near, o.far));
+  if (!(o.near > 0 && o.far > o.near))
+    throw UsageError(fmt::format("--near {} and --far {}: expected 0 < near < far", o.near, o.far));
   const CameraViews design = pipelines::board_view_design(
       rig, board, rig.tool_from_left, xyz_rpy(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5])));
   const Eigen::VectorXd around = o.around.empty() ? Eigen::VectorXd() : parse_joints(o.around, model, false, "--around");
@@ -274,14 +289,17 @@ int run_plan(const CameraPlanOptions& o) {
 
 void add_arm_camera_calibration(CLI::App& app, Command& command) {
   auto p = std::make_shared<CameraPlanOptions>();
-  auto* plan = app.add_subcommand("plan-poses", "Arm poses for calibrate --images: the board in view of both cameras and in focus "
-                                                "(without --cameras: kinegen-calibration)");
+  auto* plan = app.add_subcommand("plan-poses",
+                                  "Arm poses for calibrate --images: the board in view of both cameras and in focus "
+                                  "(without --cameras: kinegen-calibration)");
   add_robot_options(plan, p->robot);
   plan->add_option("--cameras", p->cameras, "Camera file (intrinsics, stereo extrinsics, the mount's design value)")->required();
   plan->add_option("--board", p->board, "Inner corners COLSxROWS");
   plan->add_option("--square", p->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
-  plan->add_option("--board-pose", p->board_pose, "Where the board stands, about: x,y,z,roll,pitch,yaw in the base frame "
-                                                  "(length unit, rad; the board's frame at its first inner corner)")->required();
+  plan->add_option("--board-pose", p->board_pose,
+                   "Where the board stands, about: x,y,z,roll,pitch,yaw in the base frame "
+                   "(length unit, rad; the board's frame at its first inner corner)")
+      ->required();
   plan->add_option("--near", p->near, "Nearest depth in focus (length unit)")->required()->check(finite_in(0, 1e7));
   plan->add_option("--far", p->far, "Farthest depth in focus (length unit)")->required()->check(finite_in(0, 1e7));
   plan->add_option("--around", p->around, "Search near this configuration (q1,...,qn rad; default: anywhere in the limits)");
@@ -293,30 +311,43 @@ void add_arm_camera_calibration(CLI::App& app, Command& command) {
   on_vision_run(plan, command, p, run_plan);
 
   auto o = std::make_shared<ArmCameraOptions>();
-  auto* cmd = app.add_subcommand("calibrate", "Identify the arm's errors from its own cameras' images of a fixed board or of "
-                                              "natural features (with --measurements or --points: kinegen-calibration)");
+  auto* cmd = app.add_subcommand("calibrate",
+                                 "Identify the arm's errors from its own cameras' images of a fixed board or of "
+                                 "natural features (with --measurements or --points: kinegen-calibration)");
   add_robot_options(cmd, o->robot);
-  as_glob_input(cmd->add_option("--images", o->images, "Left-camera images of a fixed board or scene (glob; sorted order)"))->required();
-  as_glob_input(cmd->add_option("--right-images", o->right_images, "Right-camera images, paired with the left ones in sorted order"));
-  cmd->add_option("--poses", o->poses, "CSV of the joint values (q1..qn, rad) of each image, same order; with --loop, a header of URDF joint names")->required();
-  cmd->add_option("--cameras", o->cameras, "Camera file (intrinsics, stereo extrinsics); the camera mount is written into it")->required();
+  as_glob_input(cmd->add_option("--images", o->images, "Left-camera images of a fixed board or scene (glob; sorted order)"))
+      ->required();
+  as_glob_input(
+      cmd->add_option("--right-images", o->right_images, "Right-camera images, paired with the left ones in sorted order"));
+  cmd->add_option("--poses", o->poses,
+                  "CSV of the joint values (q1..qn, rad) of each image, same order; with --loop, a header of URDF joint names")
+      ->required();
+  cmd->add_option("--cameras", o->cameras, "Camera file (intrinsics, stereo extrinsics); the camera mount is written into it")
+      ->required();
   as_output(cmd->add_option("--cameras-out", o->cameras_out, "Write the camera file with the camera mount here instead"));
   cmd->add_option("--board", o->board, "Inner corners COLSxROWS (default 9x6)");
   cmd->add_option("--square", o->square, "Square size (length unit); needed with a board")->check(finite_in(1e-6, 1e6));
-  cmd->add_flag("--features", o->features, "No board: natural features (SIFT) of whatever the cameras see, their positions "
-                                           "identified with the arm; needs --right-images and the mount's design value in --cameras");
-  cmd->add_option("--touches", o->touches, "CSV q1..qn,corner: the tool point held on a board corner (row-major index), "
-                                           "which ties the tool to the cameras");
+  cmd->add_flag("--features", o->features,
+                "No board: natural features (SIFT) of whatever the cameras see, their positions "
+                "identified with the arm; needs --right-images and the mount's design value in --cameras");
+  cmd->add_option("--touches", o->touches,
+                  "CSV q1..qn,corner: the tool point held on a board corner (row-major index), "
+                  "which ties the tool to the cameras");
   cmd->add_option("--terms", o->terms, "Joint terms: none, compliance, harmonics or all");
-  cmd->add_option("--pixel-noise", o->pixel_noise, "The detector's noise (px, default 0.2): a fit whose reprojection RMS is "
-                                                   "more than 5 times it is refused")->check(finite_in(1e-3, 100));
-  cmd->add_option("--touch-play", o->touch_play, "The touches' play (RMS, length unit; default 0.05 mm): touches more than 5 "
-                                                 "times it from their corners are refused")->check(finite_in(1e-9, 1e6));
+  cmd->add_option("--pixel-noise", o->pixel_noise,
+                  "The detector's noise (px, default 0.2): a fit whose reprojection RMS is "
+                  "more than 5 times it is refused")
+      ->check(finite_in(1e-3, 100));
+  cmd->add_option("--touch-play", o->touch_play,
+                  "The touches' play (RMS, length unit; default 0.05 mm): touches more than 5 "
+                  "times it from their corners are refused")
+      ->check(finite_in(1e-9, 1e6));
   cmd->add_option("--joint", o->joints, "With --loop: NAME=VALUE for a joint of the loop the --poses file has no column for");
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
   add_parameter_options(cmd, o->parameters);
-  as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (reprojection per view, parameters, "
-                                                   "what the cameras cannot identify, the camera mount, the arm in 3D) here"));
+  as_output(cmd->add_option("--report", o->report,
+                            "Write report.html and report.json (reprojection per view, parameters, "
+                            "what the cameras cannot identify, the camera mount, the arm in 3D) here"));
   cmd->add_flag("--json", o->json, "Print one JSON object");
   on_vision_run(cmd, command, o, run);
 }

@@ -35,7 +35,7 @@ struct SimulateOptions {
   Measurement measure = Measurement::Position;
   std::uint64_t seed = 1;
   bool json = false;
-  ViewOptions view;  // --loop: where the camera sees the target
+  ViewOptions view;                  // --loop: where the camera sees the target
   std::vector<std::string> markers;  // --marker: several points per pose
   double hidden = 0;
 };
@@ -51,9 +51,9 @@ struct CalibrateOptions {
   PoseWeights pose_weights = PoseWeights::Reach;
   std::string prior;  // empty: the default (relevance with --points and --target-poses)
   std::string target_poses;
-  std::vector<std::string> joints;  // --joint NAME=VALUE with --target-poses
+  std::vector<std::string> joints;                   // --joint NAME=VALUE with --target-poses
   const CLI::Option* pose_weights_option = nullptr;  // given on the command line (else a loop's default: estimated)
-  ParameterOptions parameters;  // --parameters, --fix
+  ParameterOptions parameters;                       // --parameters, --fix
   TreeArguments tree;
   std::string cross_validate;  // --cross-validate sessions
   bool json = false, verbose = false;
@@ -75,8 +75,10 @@ int run_simulate(const SimulateOptions& o) {
   if (o.noise < 0 || !std::isfinite(o.noise)) throw UsageError("--noise must be a non-negative number");
   if (o.outliers < 0 || o.outliers > 1) throw UsageError("--outliers is a fraction between 0 and 1");
   check_output_kind(model, o.truth_out, "--truth-out");
-  if (!model.urdf_loop && o.view.given()) throw UsageError("--fov, --range, --facing, --target-normal, --clearance, --joint, --no-view-limits: only with --loop");
-  if (model.urdf_loop && o.measure != Measurement::Pose) throw UsageError("simulate --loop: a loop's measurements are target poses: give --measure pose");
+  if (!model.urdf_loop && o.view.given())
+    throw UsageError("--fov, --range, --facing, --target-normal, --clearance, --joint, --no-view-limits: only with --loop");
+  if (model.urdf_loop && o.measure != Measurement::Pose)
+    throw UsageError("simulate --loop: a loop's measurements are target poses: give --measure pose");
   if (o.rotation_noise_deg >= 0 && o.measure != Measurement::Pose) throw UsageError("--rotation-noise: only with --measure pose");
   std::optional<ChainModel> true_arm;
   if (!o.truth_in.empty()) {
@@ -87,11 +89,13 @@ int run_simulate(const SimulateOptions& o) {
   in.true_arm = true_arm ? &*true_arm : nullptr;
   in.truth_out = o.truth_out, in.out = o.out, in.poses = o.poses, in.seed = o.seed, in.hidden = o.hidden;
   in.translation_error = o.translation_error, in.rotation_error = o.rotation_error_deg * M_PI / 180, in.compliance = o.compliance;
-  in.options.kind = o.measure, in.options.noise = o.noise, in.options.outlier_fraction = o.outliers, in.options.outlier_size = o.outlier_size;
+  in.options.kind = o.measure, in.options.noise = o.noise, in.options.outlier_fraction = o.outliers,
+  in.options.outlier_size = o.outlier_size;
   if (o.rotation_noise_deg >= 0) in.options.rotation_noise = o.rotation_noise_deg * M_PI / 180;
   const bool terms = o.compliance != 0 || (true_arm && !model.urdf_loop && !true_arm->joint_terms.empty());
   if (!o.markers.empty() && (model.urdf_loop || o.measure == Measurement::Pose || o.outliers > 0 || terms)) {
-    throw UsageError("--marker: positions of a chain's arm, without --outliers or joint terms (--compliance, a --truth-in file's)");
+    throw UsageError(
+        "--marker: positions of a chain's arm, without --outliers or joint terms (--compliance, a --truth-in file's)");
   }
   for (const std::string& m : o.markers) {
     const std::vector<double> v = parse_numbers(m, 3, "--marker");
@@ -99,7 +103,9 @@ int run_simulate(const SimulateOptions& o) {
     check_target_range(in.markers.back(), Eigen::Vector3d::Zero(), model, "--marker");
   }
   if (model.urdf_loop) {
-    in.draw_postures = [&](std::mt19937_64& rng) { return loop_simulation_postures(o.robot, o.view, o.configurations, o.poses, rng); };
+    in.draw_postures = [&](std::mt19937_64& rng) {
+      return loop_simulation_postures(o.robot, o.view, o.configurations, o.poses, rng);
+    };
   } else if (!o.configurations.empty()) {
     in.configurations = read_configurations(o.configurations, model);
   }
@@ -121,9 +127,9 @@ std::vector<KnownDistance> parse_distances(const std::vector<std::string>& texts
 enum Mode { kLoop = 1, kPoints = 2, kToolPoints = 4, kToolPointsSensor = 8, kSensor = 16, kWorld = 32 };
 struct Rule {
   const char* option;
-  int modes;             // the inputs that take it
-  const char* message;   // its own message, or nullptr: the input's
-  bool first = false;    // its own message even before the input's
+  int modes;            // the inputs that take it
+  const char* message;  // its own message, or nullptr: the input's
+  bool first = false;   // its own message even before the input's
 };
 struct Given {
   const char* option;
@@ -158,18 +164,22 @@ const std::vector<Rule> kCalibrateRules = {
     {"--terms", kPoints | kSensor | kWorld, nullptr},
     {"--pose-weights", kLoop | kInstrument, nullptr},
     {"--report", kLoop | kPoints | kSensor | kWorld, nullptr},
-    {"--tool-points-out", kToolPoints | kToolPointsSensor, "--tool-points-out: only with a --format that gives several points per pose (positions)"},
+    {"--tool-points-out", kToolPoints | kToolPointsSensor,
+     "--tool-points-out: only with a --format that gives several points per pose (positions)"},
     {"--frames-out", kToolPointsSensor | kSensor, "--frames-out: only with --frame sensor"},
     {"--verbose", kWorld, "--verbose: only with --frame world (the sensor frames' solve lists nothing more)"},
     {"--cross-validate", kPoints | kSensor | kWorld, nullptr},
 };
-const char* const kToolPointsOnly = "--format with several points per pose (positions): only with --frame, --frames-out, --pose-weights, "
-                                   "--out, --tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)";
+const char* const kToolPointsOnly =
+    "--format with several points per pose (positions): only with --frame, --frames-out, --pose-weights, "
+    "--out, --tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)";
 const std::map<int, const char*> kCalibrateInputs = {
-    {kLoop, "--target-poses: only with --loop, --joint, --prior, --pose-weights, --out, --report and --json (no instrument frame, "
-            "format, validation, method, loss, joint terms or distances yet)"},
-    {kPoints, "--points: only with --distance, --terms, --prior, --out, --report and --json (no instrument frame, format, "
-              "validation, method, loss, pose weights or --verbose)"},
+    {kLoop,
+     "--target-poses: only with --loop, --joint, --prior, --pose-weights, --out, --report and --json (no instrument frame, "
+     "format, validation, method, loss, joint terms or distances yet)"},
+    {kPoints,
+     "--points: only with --distance, --terms, --prior, --out, --report and --json (no instrument frame, format, "
+     "validation, method, loss, pose weights or --verbose)"},
     {kToolPoints, kToolPointsOnly},
     {kToolPointsSensor, kToolPointsOnly},
 };
@@ -183,27 +193,36 @@ int calibrate_mode(const CalibrateOptions& o, const ChainModel* model) {
 
 void check_calibrate_options(const CalibrateOptions& o, int mode) {
   const bool weights = o.pose_weights_option && o.pose_weights_option->count() > 0;
-  const std::vector<Given> given = {
-      {"--joint", !o.joints.empty()}, {"--distance", !o.distances.empty()}, {"--prior", !o.prior.empty()},
-      {"--frame", o.frame != "world"}, {"--format", !o.format.empty()}, {"--validation", !o.validation.empty()},
-      {"--method", o.method != CalibrationMethod::LevenbergMarquardt}, {"--loss", o.loss != RobustLoss::None},
-      {"--terms", o.terms != JointTermSet::None}, {"--pose-weights", weights}, {"--report", !o.report.empty()},
-      {"--tool-points-out", !o.points_out.empty()}, {"--frames-out", !o.frames_out.empty()}, {"--verbose", o.verbose},
-      {"--cross-validate", !o.cross_validate.empty()}};
+  const std::vector<Given> given = {{"--joint", !o.joints.empty()},
+                                    {"--distance", !o.distances.empty()},
+                                    {"--prior", !o.prior.empty()},
+                                    {"--frame", o.frame != "world"},
+                                    {"--format", !o.format.empty()},
+                                    {"--validation", !o.validation.empty()},
+                                    {"--method", o.method != CalibrationMethod::LevenbergMarquardt},
+                                    {"--loss", o.loss != RobustLoss::None},
+                                    {"--terms", o.terms != JointTermSet::None},
+                                    {"--pose-weights", weights},
+                                    {"--report", !o.report.empty()},
+                                    {"--tool-points-out", !o.points_out.empty()},
+                                    {"--frames-out", !o.frames_out.empty()},
+                                    {"--verbose", o.verbose},
+                                    {"--cross-validate", !o.cross_validate.empty()}};
   check_rules(mode, given, kCalibrateRules, kCalibrateInputs);
   if (!o.validation.empty() && o.report.empty()) throw UsageError("--validation: only with --report");
 }
 
 int run_calibrate(const CalibrateOptions& o) {
-  if (o.tree.given() && (!o.frames_out.empty() || !o.report.empty() || !o.validation.empty() || !o.cross_validate.empty() || o.terms != JointTermSet::None ||
-                         o.method != CalibrationMethod::LevenbergMarquardt || o.loss != RobustLoss::None || !o.distances.empty())) {
+  if (o.tree.given() && (!o.frames_out.empty() || !o.report.empty() || !o.validation.empty() || !o.cross_validate.empty() ||
+                         o.terms != JointTermSet::None || o.method != CalibrationMethod::LevenbergMarquardt ||
+                         o.loss != RobustLoss::None || !o.distances.empty())) {
     throw UsageError("--tree-points, --tree-contacts: only with --format, --frame, --base, --joint, --prior, --out and --json");
   }
   if (o.tree.given()) return tree_command(o.robot, o.tree, o.format, o.frame, o.joints, o.prior, o.out, false, o.json);
   if (!o.target_poses.empty()) {
     check_calibrate_options(o, kLoop);
-    LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior), PoseWeights::Estimated,
-                  o.parameters};
+    LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior),
+                  PoseWeights::Estimated, o.parameters};
     if (o.pose_weights_option && o.pose_weights_option->count() > 0) in.pose_weights = o.pose_weights;
     return calibrate_through_loop(o.robot, in, o.out, o.report, o.json);
   }
@@ -216,16 +235,16 @@ int run_calibrate(const CalibrateOptions& o) {
   options.terms = o.terms;
   if (mode == kPoints) {
     options.prior = o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior);
-    const report::FixedPointCalibration in{o.points, parse_distances(o.distances), options, o.out, o.report, "--distance ",
-                                                 !o.cross_validate.empty()};
+    const report::FixedPointCalibration in{o.points,      parse_distances(o.distances), options, o.out, o.report,
+                                           "--distance ", !o.cross_validate.empty()};
     return print_run(calibrate_errors([&] { return report::calibrate_fixed_points(*robot, in); }), o.json);
   }
   options.method = o.method;
   options.loss = o.loss;
   options.pose_weights = o.pose_weights;
-  const report::MeasurementCalibration in{o.measurements, o.format, o.validation, o.frame == "sensor", options,
-                                          o.out, o.report, o.frames_out, o.points_out, "--measurements",
-                                          !o.cross_validate.empty()};
+  const report::MeasurementCalibration in{
+      o.measurements, o.format,     o.validation,     o.frame == "sensor",      options, o.out, o.report,
+      o.frames_out,   o.points_out, "--measurements", !o.cross_validate.empty()};
   return print_run(calibrate_errors([&] { return report::calibrate_measurements(*robot, in); }), o.json, o.verbose);
 }
 
@@ -237,12 +256,13 @@ const std::vector<Rule> kValidateRules = {
     {"--format", kInstrument, nullptr},
     {"--tool-points", kToolPoints, "--tool-points: only with a --format that gives several points per pose (positions)"},
 };
-const std::map<int, const char*> kValidateInputs = {{kLoop, "--target-poses: only with --loop, --joint, --calibration and --json"},
-                                                    {kPoints, "--points: only with --distance and --json"}};
+const std::map<int, const char*> kValidateInputs = {
+    {kLoop, "--target-poses: only with --loop, --joint, --calibration and --json"},
+    {kPoints, "--points: only with --distance and --json"}};
 
 int run_validate(const ValidateOptions& o) {
   if (o.tree.given()) return tree_command(o.robot, o.tree, o.format, o.frame, o.joints, "", o.calibration, true, o.json);
-  const std::vector<Given> given = {{"--joint", !o.joints.empty()}, {"--distance", !o.distances.empty()},
+  const std::vector<Given> given = {{"--joint", !o.joints.empty()},  {"--distance", !o.distances.empty()},
                                     {"--frames", !o.frames.empty()}, {"--frame", o.frame != "world"},
                                     {"--format", !o.format.empty()}, {"--tool-points", !o.tool_points.empty()}};
   if (!o.target_poses.empty()) {
@@ -251,23 +271,27 @@ int run_validate(const ValidateOptions& o) {
   }
   const auto nominal = load_robot(o.robot);
   // A calibrated URDF (ours or another tool's) is read along the robot's chain.
-  const auto calibrated = is_urdf_path(o.calibration) ? load_calibration_urdf(nominal->model(), o.calibration, o.robot.base, o.robot.tip)
-                                                      : load_robot(RobotArgument{o.calibration, "", "", ""});
+  const auto calibrated = is_urdf_path(o.calibration)
+                              ? load_calibration_urdf(nominal->model(), o.calibration, o.robot.base, o.robot.tip)
+                              : load_robot(RobotArgument{o.calibration, "", "", ""});
   check_same_robot(nominal->model(), calibrated->model(), o.calibration);
   const int mode = !o.points.empty() ? kPoints : report::gives_point_series(o.format, nominal->model()) ? kToolPoints : kWorld;
   check_rules(mode, given, kValidateRules, kValidateInputs);
   if (mode == kPoints) {
-    const auto v = usage_errors([&] { return report::validate_fixed_points(*nominal, *calibrated, o.points, parse_distances(o.distances), "--distance "); }, "");
+    const auto v = usage_errors(
+        [&] { return report::validate_fixed_points(*nominal, *calibrated, o.points, parse_distances(o.distances), "--distance "); },
+        "");
     std::cout << (o.json ? report::fixed_point_validation_json(v).dump(2) + "\n" : report::fixed_point_validation_text(v));
     return 0;
   }
   if (mode == kToolPoints && o.tool_points.empty()) {
-    throw UsageError("a --format with several points per pose (positions): give --tool-points (written by calibrate --tool-points-out)");
+    throw UsageError(
+        "a --format with several points per pose (positions): give --tool-points (written by calibrate --tool-points-out)");
   }
-  const report::MeasurementValidation in{o.measurements, o.format, o.frames, o.tool_points, o.calibration, o.series,
+  const report::MeasurementValidation in{o.measurements,      o.format,        o.frames, o.tool_points, o.calibration, o.series,
                                          o.frame == "sensor", "--measurements"};
-  const report::ValidationSummary s = usage_errors([&] { return report::validate_measurements(*nominal, *calibrated, in); }, "", "",
-                                                   {{"series", "--series"}, {"tool_points", "--tool-points"}});
+  const report::ValidationSummary s = usage_errors([&] { return report::validate_measurements(*nominal, *calibrated, in); }, "",
+                                                   "", {{"series", "--series"}, {"tool_points", "--tool-points"}});
   if (o.json) {
     std::cout << report::validation_json(s).dump(2) << "\n";
     return 0;
@@ -282,28 +306,29 @@ void add_simulate(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("simulate", helper_description("simulate"));
   add_robot_options(cmd, o->robot);
   auto* poses = cmd->add_option("--poses", o->poses, "Number of random configurations inside the limits")
-      ->check(CLI::Range(1, limits::kMaxCount));
+                    ->check(CLI::Range(1, limits::kMaxCount));
   cmd->add_option("--configurations", o->configurations, "CSV of configurations to use instead (q1..qn)")->excludes(poses);
-  cmd->add_option("--noise", o->noise, "Gaussian measurement noise per coordinate (length unit)")
-      ->required()
-      ->check(finite_in(0, 1e6));
+  cmd->add_option("--noise", o->noise, "Gaussian measurement noise per coordinate (length unit)")->required()->check(finite_in(0, 1e6));
   auto* outliers = cmd->add_option("--outliers", o->outliers, "Fraction of gross outliers")->check(finite_in(0, 1));
   cmd->add_option("--outlier-size", o->outlier_size, "With --outliers: outlier size per coordinate (default 10 x noise)")
       ->check(finite_in(0, 1e6))
       ->needs(outliers);
   cmd->add_option("--measure", o->measure, "position or pose")->transform(words_of({Measurement::Position, Measurement::Pose}));
-  cmd->add_option("--rotation-noise", o->rotation_noise_deg, "With --measure pose: Gaussian rotation noise per coordinate, degrees "
-                                                              "(default: the noise over the reach)")
+  cmd->add_option("--rotation-noise", o->rotation_noise_deg,
+                  "With --measure pose: Gaussian rotation noise per coordinate, degrees "
+                  "(default: the noise over the reach)")
       ->check(finite_in(0, 45));
   cmd->add_option("--seed", o->seed, "Random seed");
-  auto* translation = cmd->add_option("--translation-error", o->translation_error, "True error sigma per frame (default 5e-4 x reach)")
-      ->check(finite_in(0, 1e6));
+  auto* translation =
+      cmd->add_option("--translation-error", o->translation_error, "True error sigma per frame (default 5e-4 x reach)")
+          ->check(finite_in(0, 1e6));
   auto* rotation = cmd->add_option("--rotation-error", o->rotation_error_deg, "True rotation error sigma per frame, degrees")
-      ->check(finite_in(0, 180));
-  auto* compliance = cmd->add_option("--compliance", o->compliance, "The true arm sags: joint compliance under gravity, the "
-                                                                    "same for every joint (rad per unit mass x length unit; "
-                                                                    "docs/calibration.md)")
-      ->check(finite_in(0, 1));
+                       ->check(finite_in(0, 180));
+  auto* compliance = cmd->add_option("--compliance", o->compliance,
+                                     "The true arm sags: joint compliance under gravity, the "
+                                     "same for every joint (rad per unit mass x length unit; "
+                                     "docs/calibration.md)")
+                         ->check(finite_in(0, 1));
   auto* truth = cmd->add_option_group("truth");
   as_output(truth->add_option("--truth-out", o->truth_out, "Write the true arm as a robot file"));
   // The true arm of a file replaces the drawn errors and the sag: those options would do nothing with it.
@@ -313,8 +338,9 @@ void add_simulate(CLI::App& app, Command& command) {
       ->excludes(compliance);
   truth->require_option(0, 1);
   as_output(cmd->add_option("--out", o->out, "Measurement CSV"))->required();
-  auto* marker = cmd->add_option("--marker", o->markers, "Several points per pose: a marker X,Y,Z on the last link (its frame, "
-                                                          "length unit); repeatable. Columns x1,y1,z1, ... (docs/calibration.md)");
+  auto* marker = cmd->add_option("--marker", o->markers,
+                                 "Several points per pose: a marker X,Y,Z on the last link (its frame, "
+                                 "length unit); repeatable. Columns x1,y1,z1, ... (docs/calibration.md)");
   cmd->add_option("--hidden", o->hidden, "With --marker: the fraction of rows that miss each marker (empty cells)")
       ->check(finite_in(0, 0.9))
       ->needs(marker);
@@ -329,43 +355,57 @@ void add_calibrate(CLI::App& app, Command& command) {
   add_robot_options(cmd, o->robot);
   auto* inputs = cmd->add_option_group("inputs");
   inputs->add_option("--measurements", o->measurements, "Measurement file; repeat it for several series");
-  inputs->add_option("--points", o->points, "No instrument: contacts at fixed points of unknown position, CSV q1..qn,point "
-                                            "(docs/calibration.md)");
-  inputs->add_option("--target-poses", o->target_poses, "With --loop A:B: a camera on link A saw a target on link B, CSV of URDF "
-                                                        "joint names then x,y,z,qx,qy,qz,qw (metres; docs/trees.md)");
+  inputs->add_option("--points", o->points,
+                     "No instrument: contacts at fixed points of unknown position, CSV q1..qn,point "
+                     "(docs/calibration.md)");
+  inputs->add_option("--target-poses", o->target_poses,
+                     "With --loop A:B: a camera on link A saw a target on link B, CSV of URDF "
+                     "joint names then x,y,z,qx,qy,qz,qw (metres; docs/trees.md)");
   add_tree_options(inputs, o->tree);
   inputs->require_option(1);
-  cmd->add_option("--joint", o->joints, "With --target-poses: NAME=VALUE for a joint of the loop the file has no column for; repeatable");
-  cmd->add_option("--distance", o->distances, "With --points: a known distance A,B,VALUE between two points (length unit); "
-                                              "repeatable");
+  cmd->add_option("--joint", o->joints,
+                  "With --target-poses: NAME=VALUE for a joint of the loop the file has no column for; repeatable");
+  cmd->add_option("--distance", o->distances,
+                  "With --points: a known distance A,B,VALUE between two points (length unit); "
+                  "repeatable");
   cmd->add_option("--format", o->format, "Tracker format file (columns by name, delimiter, units; docs/calibration.md)");
-  cmd->add_option("--frame", o->frame, "world: measured in the robot's world frame; sensor: in the instrument's own "
-                  "frame, one frame per file, identified with the arm")->check(CLI::IsMember({"world", "sensor"}));
+  cmd->add_option("--frame", o->frame,
+                  "world: measured in the robot's world frame; sensor: in the instrument's own "
+                  "frame, one frame per file, identified with the arm")
+      ->check(CLI::IsMember({"world", "sensor"}));
   as_output(cmd->add_option("--frames-out", o->frames_out, "With --frame sensor: write the identified sensor frames here"));
-  as_output(cmd->add_option("--tool-points-out", o->points_out, "With a --format of several points per pose: write each point on the "
-                                                                "last link here (validate --tool-points)"));
+  as_output(cmd->add_option("--tool-points-out", o->points_out,
+                            "With a --format of several points per pose: write each point on the "
+                            "last link here (validate --tool-points)"));
   cmd->add_option("--method", o->method, "linear (iterated linear least squares) or lm (Levenberg-Marquardt, Ceres)")
       ->transform(words_of({CalibrationMethod::Linear, CalibrationMethod::LevenbergMarquardt}));
   cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")
       ->transform(words_of({RobustLoss::None, RobustLoss::Huber, RobustLoss::Cauchy}));
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
-  cmd->add_option("--terms", o->terms, "Non-geometric joint terms: none, compliance, harmonics, all, or auto (k-fold "
-                                       "cross-validation keeps those that help)")
-      ->transform(words_of({JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All, JointTermSet::Auto}));
-  cmd->add_option("--prior", o->prior, "With --points or --target-poses: relevance (the default: a prior the fit data choose "
-                                       "holds the parameters they barely determine at nominal) or none (least squares)")
+  cmd->add_option("--terms", o->terms,
+                  "Non-geometric joint terms: none, compliance, harmonics, all, or auto (k-fold "
+                  "cross-validation keeps those that help)")
+      ->transform(words_of(
+          {JointTermSet::None, JointTermSet::Compliance, JointTermSet::Harmonics, JointTermSet::All, JointTermSet::Auto}));
+  cmd->add_option("--prior", o->prior,
+                  "With --points or --target-poses: relevance (the default: a prior the fit data choose "
+                  "holds the parameters they barely determine at nominal) or none (least squares)")
       ->check(CLI::IsMember({to_string(Prior::None), to_string(Prior::Relevance)}));
-  o->pose_weights_option = cmd->add_option("--pose-weights", o->pose_weights, "Pose measurements without sigma columns: reach (1 rad weighs like the "
-                                                     "reach) or estimated (position and rotation rows by their residual levels; "
-                                                     "the default with --target-poses)")
-      ->transform(words_of({PoseWeights::Reach, PoseWeights::Estimated}));
-  as_output(cmd->add_option("--report", o->report, "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here"));
+  o->pose_weights_option = cmd->add_option("--pose-weights", o->pose_weights,
+                                           "Pose measurements without sigma columns: reach (1 rad weighs like the "
+                                           "reach) or estimated (position and rotation rows by their residual levels; "
+                                           "the default with --target-poses)")
+                               ->transform(words_of({PoseWeights::Reach, PoseWeights::Estimated}));
+  as_output(cmd->add_option("--report", o->report,
+                            "Write report.html and report.json (plots, parameters, correlations, ISO 9283) here"));
   cmd->add_option("--validation", o->validation, "With --report: held-out measurements (same format and frame)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_flag("--verbose", o->verbose, "Every poorly observable parameter, not only their summary (the JSON has them all)");
   add_parameter_options(cmd, o->parameters);
-  cmd->add_option("--cross-validate", o->cross_validate, "sessions: hold each --measurements file (each placement of --points) out "
-                  "in turn, fit every level on the others and score it (docs/calibration.md)")->check(CLI::IsMember({"sessions"}));
+  cmd->add_option("--cross-validate", o->cross_validate,
+                  "sessions: hold each --measurements file (each placement of --points) out "
+                  "in turn, fit every level on the others and score it (docs/calibration.md)")
+      ->check(CLI::IsMember({"sessions"}));
   on_run(cmd, command, o, run_calibrate);
 }
 
@@ -383,10 +423,12 @@ void add_validate(CLI::App& app, Command& command) {
   validate->add_option("--joint", v->joints, "With --target-poses: NAME=VALUE for a joint the file has no column for; repeatable");
   validate->add_option("--distance", v->distances, "With --points: a known distance A,B,VALUE (length unit); repeatable");
   validate->add_option("--format", v->format, "Tracker format file (docs/calibration.md)");
-  validate->add_option("--tool-points", v->tool_points, "With a --format of several points per pose: the points calibrate "
-                                                        "--tool-points-out wrote");
-  auto* frames = validate->add_option("--frames", v->frames, "Sensor frames written by calibrate --frames-out (measurements in that "
-                                                            "frame)");
+  validate->add_option("--tool-points", v->tool_points,
+                       "With a --format of several points per pose: the points calibrate "
+                       "--tool-points-out wrote");
+  auto* frames = validate->add_option("--frames", v->frames,
+                                      "Sensor frames written by calibrate --frames-out (measurements in that "
+                                      "frame)");
   validate->add_option("--series", v->series, "With --frames: which frame the measurements were taken in (0-based)")
       ->check(CLI::NonNegativeNumber)
       ->needs(frames);

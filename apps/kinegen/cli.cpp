@@ -59,22 +59,18 @@ json build_json() {
 std::string version_text() {
   const json b = build_json();
   std::string text = fmt::format("kinegen {}\nbuilt for: {}\nCPU: {}\nbatch kernels: {} ({} configurations per call)\n",
-                                 b["version"].get<std::string>(), b["built_for"].get<std::string>(),
-                                 b["cpu"].get<std::string>(), b["batch_kernels"].get<std::string>(),
-                                 b["batch_width"].get<int>());
+                                 b["version"].get<std::string>(), b["built_for"].get<std::string>(), b["cpu"].get<std::string>(),
+                                 b["batch_kernels"].get<std::string>(), b["batch_width"].get<int>());
   if (b.contains("batch_note")) text += "note: " + b["batch_note"].get<std::string>() + "\n";
   return text;
 }
 
-json units_json(const ChainModel& model) {
-  return {{"length", to_string(model.length_unit)}, {"angle", "rad"}};
-}
+json units_json(const ChainModel& model) { return {{"length", to_string(model.length_unit)}, {"angle", "rad"}}; }
 
 Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, bool degrees, const std::string& option) {
   const std::vector<double> values = parse_numbers(text, -1, option, true);  // NaN: the joint's own message
   if (static_cast<int>(values.size()) != model.dof()) {
-    throw UsageError(fmt::format("{}: robot '{}' has {} joints, got {} values", option, model.name, model.dof(),
-                                 values.size()));
+    throw UsageError(fmt::format("{}: robot '{}' has {} joints, got {} values", option, model.name, model.dof(), values.size()));
   }
   Eigen::VectorXd q(model.dof());
   for (int i = 0; i < model.dof(); ++i) {
@@ -86,15 +82,17 @@ Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, b
       const bool deg = degrees && revolute;  // in the unit the value was given in
       const double to = deg ? 180.0 / M_PI : 1.0;
       std::cerr << fmt::format("warning: joint {} ({}) = {:.6g} {} is outside its limits [{:.6g}, {:.6g}]\n", i + 1,
-                               model.joints[i].name, q[i] * to, deg ? "deg" : revolute ? "rad" : to_string(model.length_unit),
+                               model.joints[i].name, q[i] * to,
+                               deg        ? "deg"
+                               : revolute ? "rad"
+                                          : to_string(model.length_unit),
                                model.joints[i].lower * to, model.joints[i].upper * to);
     }
   }
   return q;
 }
 
-void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, const ChainModel& model,
-                        const std::string& where) {
+void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, const ChainModel& model, const std::string& where) {
   const std::string problem = target_problem(model, xyz, rpy);
   if (!problem.empty()) throw UsageError(where + ": " + problem);
 }
@@ -104,19 +102,24 @@ void check_same_robot(const ChainModel& model, const ChainModel& other, const st
   const std::string problem = nominal_mismatch(model, other);
   if (!problem.empty()) throw UsageError(fmt::format("{} is not a calibration of robot '{}': {}", file, model.name, problem));
   if (other.nominal_hash.empty()) {
-    std::cerr << fmt::format("warning: {} does not say which nominal arm it was identified on (no kinegen nominal_hash); "
-                             "only its name, units and joints were compared with '{}'\n", file, model.name);
+    std::cerr << fmt::format(
+        "warning: {} does not say which nominal arm it was identified on (no kinegen nominal_hash); "
+        "only its name, units and joints were compared with '{}'\n",
+        file, model.name);
   }
 }
 
 void check_output_kind(const ChainModel& model, const std::string& out, const char* option) {
   const bool urdf_out = is_urdf_path(out);
   if (!out.empty() && !model.urdf_tip.empty() && !urdf_out) {
-    throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a URDF, so its calibrated file is a URDF: name it *.urdf, not '" + out + "'");
+    throw UsageError(std::string(option) + ": robot '" + model.name +
+                     "' comes from a URDF, so its calibrated file is a URDF: name it *.urdf, not '" + out + "'");
   }
   if (!out.empty() && model.urdf_tip.empty() && urdf_out) {
-    throw UsageError(std::string(option) + ": robot '" + model.name + "' comes from a YAML file, so its calibrated file is YAML "
-                     "(every command reads a *.urdf file as a URDF): name it *.yaml, not '" + out + "'");
+    throw UsageError(std::string(option) + ": robot '" + model.name +
+                     "' comes from a YAML file, so its calibrated file is YAML "
+                     "(every command reads a *.urdf file as a URDF): name it *.yaml, not '" +
+                     out + "'");
   }
 }
 
@@ -131,10 +134,12 @@ void add_robot_options(CLI::App* command, RobotArgument& robot) {
 
 std::pair<std::string, std::string> loop_links(const RobotArgument& robot) {
   const std::size_t colon = robot.loop.find(':');
-  if (colon == std::string::npos || colon == 0 || colon + 1 == robot.loop.size() || robot.loop.find(':', colon + 1) != std::string::npos) {
+  if (colon == std::string::npos || colon == 0 || colon + 1 == robot.loop.size() ||
+      robot.loop.find(':', colon + 1) != std::string::npos) {
     throw UsageError("--loop '" + robot.loop + "': expected two link names A:B (link B seen from link A)");
   }
-  if (!robot.base.empty() || !robot.tip.empty()) throw UsageError("--loop names the way itself: give it without --base and --tip");
+  if (!robot.base.empty() || !robot.tip.empty())
+    throw UsageError("--loop names the way itself: give it without --base and --tip");
   return {robot.loop.substr(0, colon), robot.loop.substr(colon + 1)};
 }
 
@@ -159,23 +164,25 @@ std::unique_ptr<Robot> load_robot(const RobotArgument& robot) {
     if (e.key() == "base" || e.key() == "tip") throw RobotFileError(e.file(), e.line(), e.column(), "--" + e.key(), e.reason());
     if (e.key() == "base/tip") throw RobotFileError(e.file(), e.line(), e.column(), "--base/--tip", e.reason());
     if (e.key() == "kinegen" && e.reason().rfind("name the chain", 0) == 0) {
-      throw RobotFileError(e.file(), e.line(), e.column(), e.key(), "name the chain: --base LINK --tip LINK (or a <kinegen "
-                                                                    "base=\"...\" tip=\"...\"/> element)");
+      throw RobotFileError(e.file(), e.line(), e.column(), e.key(),
+                           "name the chain: --base LINK --tip LINK (or a <kinegen "
+                           "base=\"...\" tip=\"...\"/> element)");
     }
     throw;
   }
 }
 
 std::unique_ptr<Robot> load_calibration_urdf(const ChainModel& nominal, const std::string& calibration, const std::string& base,
-                                              const std::string& tip) {
+                                             const std::string& tip) {
   try {
     return kinegen::load_robot(calibration, base, tip, nominal.urdf_loop);  // along the nominal's chain or loop
   } catch (const RobotFileError& e) {
     // The robot's chain links are not in that file: another arm's calibration (not a bad --base or --tip).
     if ((e.key() != "base" && e.key() != "tip") || (base.empty() && tip.empty())) throw;
-    throw UsageError(fmt::format("{} is not a calibration of robot '{}': it has no link named '{}' ({}'s chain runs from '{}' "
-                                 "to '{}')", calibration, nominal.name, e.key() == "tip" ? tip : base, nominal.name,
-                                 nominal.urdf_base, nominal.urdf_tip));
+    throw UsageError(
+        fmt::format("{} is not a calibration of robot '{}': it has no link named '{}' ({}'s chain runs from '{}' "
+                    "to '{}')",
+                    calibration, nominal.name, e.key() == "tip" ? tip : base, nominal.name, nominal.urdf_base, nominal.urdf_tip));
   }
 }
 

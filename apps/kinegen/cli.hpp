@@ -73,7 +73,7 @@ std::unique_ptr<Robot> load_robot(const RobotArgument& robot);
 // A calibrated URDF of `nominal`'s arm read along the chain base -> tip; a file
 // without those links is another arm's calibration (UsageError saying so).
 std::unique_ptr<Robot> load_calibration_urdf(const ChainModel& nominal, const std::string& calibration, const std::string& base,
-                                              const std::string& tip);
+                                             const std::string& tip);
 using kinegen::load_robot;  // by name or file
 
 // A CLI11 transformer taking the library's words of `values` (to_string, the
@@ -100,8 +100,7 @@ Eigen::VectorXd parse_joints(const std::string& text, const ChainModel& model, b
 // A target pose within the limits of docs/limits.md: its position within the
 // length limit of the robot's unit, its angles within 100 rad; UsageError
 // naming `where` ("--xyz", "FILE row 3") otherwise.
-void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, const ChainModel& model,
-                        const std::string& where);
+void check_target_range(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, const ChainModel& model, const std::string& where);
 // The calibrated (or true) arm in `file` must be `model` plus errors (UsageError otherwise).
 void check_same_robot(const ChainModel& model, const ChainModel& other, const std::string& file);
 // A calibrated robot file is in its robot's format (calibrated_file.hpp), and

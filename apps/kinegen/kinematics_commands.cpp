@@ -96,7 +96,8 @@ int run_jacobian(const JointsOptions& o) {
 }
 
 // --poses FILE (header x,y,z,roll,pitch,yaw) -> --out: the chosen solution per row, every target checked before any is solved.
-int run_ik_batch(const Robot& robot, const IkCommandOptions& o, const IkOptions& options, const std::optional<Eigen::VectorXd>& errors) {
+int run_ik_batch(const Robot& robot, const IkCommandOptions& o, const IkOptions& options,
+                 const std::optional<Eigen::VectorXd>& errors) {
   const auto rows = read_ik_targets(o.poses);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     check_target_range(rows[r].head<3>(), rows[r].tail<3>(), robot.model(), fmt::format("{} line {}", o.poses, r + 2));
@@ -139,7 +140,8 @@ std::string package_dir() {
 // compiled into a temporary checker with the system compiler (check/robot_file_check.hpp).
 int run_check(const CheckOptions& o) {
   if (o.target != "cpp" && o.target != "c") {
-    throw UsageError("--target " + o.target + ": kinegen check checks the targets cpp and c (cpp-standalone is the C target's "
+    throw UsageError("--target " + o.target +
+                     ": kinegen check checks the targets cpp and c (cpp-standalone is the C target's "
                      "code in one C++ header)");
   }
   if (o.scalar != "double" && o.scalar != "float") throw UsageError("--scalar " + o.scalar + ": expected double or float");
@@ -186,9 +188,10 @@ IkOptions ik_options(const IkCommandOptions& o, const ChainModel& model) {
 IkResult every_turn(const Robot& robot, const Eigen::Isometry3d& target, const IkResult& result, bool position_only,
                     const std::optional<Eigen::VectorXd>& errors) {
   if (result.method != IkSolveMethod::Analytic) {
-    throw UsageError(fmt::format("--all-turns needs the complete solution set of a closed form; {} was solved by the "
-                                 "numeric search, which finds some solutions, not all{}",
-                                 robot.model().name, result.note.empty() ? "" : " (" + result.note + ")"));
+    throw UsageError(
+        fmt::format("--all-turns needs the complete solution set of a closed form; {} was solved by the "
+                    "numeric search, which finds some solutions, not all{}",
+                    robot.model().name, result.note.empty() ? "" : " (" + result.note + ")"));
   }
   return usage_errors([&] { return all_turns(robot, target, result, position_only, errors); }, "--all-turns: ");
 }
@@ -221,8 +224,9 @@ Eigen::Isometry3d ik_target(const IkCommandOptions& o, const ChainModel& model) 
 // IkOptions::validate in the CLI's words.
 void check_ik_options(const IkOptions& options, const ChainModel& model) {
   if (std::string why; !options.validate(model, &why)) {
-    throw option_error(std::invalid_argument(why), {{"weights", "--weights"}, {"current", "--current"}, {"free_value", "--free"},
-                                                     {"free_joint", "--free-joint"}});
+    throw option_error(
+        std::invalid_argument(why),
+        {{"weights", "--weights"}, {"current", "--current"}, {"free_value", "--free"}, {"free_joint", "--free-joint"}});
   }
 }
 
@@ -233,12 +237,15 @@ void check_ik_request(const IkCommandOptions& o, const ChainModel& model) {
   }
   if (o.free_joint > model.dof()) throw UsageError(fmt::format("--free-joint: {} has joints 1 to {}", model.name, model.dof()));
   if (o.scan && o.position_only) {
-    throw UsageError("--scan needs a full pose (it holds the free joint and solves the other six in closed form), not "
-                     "--position-only");
+    throw UsageError(
+        "--scan needs a full pose (it holds the free joint and solves the other six in closed form), not "
+        "--position-only");
   }
   if (o.all_turns && model.dof() == 7 && !o.free_value && !o.scan) {
-    throw UsageError(fmt::format("--all-turns: {} has 7 joints, so a pose has infinitely many solutions; hold the free "
-                                 "joint with --free VALUE (or --scan N)", model.name));
+    throw UsageError(
+        fmt::format("--all-turns: {} has 7 joints, so a pose has infinitely many solutions; hold the free "
+                    "joint with --free VALUE (or --scan N)",
+                    model.name));
   }
 }
 
@@ -282,12 +289,11 @@ int run_robots(const RobotsOptions& o) {
   for (const std::string& name : compiled_robot_names()) {
     const auto robot = load_robot(name);
     const auto& m = robot->model();
-    list.push_back({{"name", name}, {"dof", m.dof()}, {"source", m.source_path}, {"description", m.description},
-                    {"units", units_json(m)}});
+    list.push_back(
+        {{"name", name}, {"dof", m.dof()}, {"source", m.source_path}, {"description", m.description}, {"units", units_json(m)}});
     if (!o.json) {
       std::cout << fmt::format("{:<10} {} joints  {:<8} {:<20} {}\n", name, m.dof(),
-                               m.convention ? to_string(*m.convention) : "chain", m.source_path,
-                               m.description);
+                               m.convention ? to_string(*m.convention) : "chain", m.source_path, m.description);
     }
   }
   if (o.json) std::cout << json{{"robots", list}, {"build", build_json()}}.dump(2) << "\n";
@@ -303,22 +309,29 @@ void add_ik_command(CLI::App& app, Command& command) {
   auto* rpy = ik_cmd->add_option("--rpy", ik->rpy, "Target orientation roll,pitch,yaw (rad; fixed axes x, y, z as in URDF)");
   auto* matrix = ik_cmd->add_option("--matrix", ik->matrix, "Target as the 3 x 4 [R | p], row by row");
   ik_cmd->add_option("--calibration", ik->calibration, "Calibrated robot file: refine the solutions for the real arm");
-  ik_cmd->add_option("--current", ik->current, "Current joint values q1,...,qn (rad): each solution at its turn nearest "
+  ik_cmd->add_option("--current", ik->current,
+                     "Current joint values q1,...,qn (rad): each solution at its turn nearest "
                      "them, and the nearest solution chosen");
-  ik_cmd->add_option("--weights", ik->weights, "Per-joint weights w1,...,wn of the chooser's distance to --current "
+  ik_cmd->add_option("--weights", ik->weights,
+                     "Per-joint weights w1,...,wn of the chooser's distance to --current "
                      "(sqrt(sum w dq^2); default all 1)");
   auto* all_turns = ik_cmd->add_flag("--all-turns", ik->all_turns, "Every 2 pi copy of every solution within the joint limits");
   ik_cmd->add_flag("--position-only", ik->position_only, "Orientation free");
-  auto* poses = ik_cmd->add_option("--poses", ik->poses, "CSV of targets (header x,y,z,roll,pitch,yaw): the chosen solution per row");
+  auto* poses =
+      ik_cmd->add_option("--poses", ik->poses, "CSV of targets (header x,y,z,roll,pitch,yaw): the chosen solution per row");
   // One target form at a time: a second one would silently lose.
   matrix->excludes(xyz)->excludes(rpy)->excludes(poses);
   poses->excludes(xyz)->excludes(rpy)->excludes(all_turns);  // a batch writes one chosen solution per row
   as_output(ik_cmd->add_option("--out", ik->out, "With --poses: the CSV to write (default: standard output)"))->needs(poses);
-  auto* free = ik_cmd->add_option("--free", ik->free_value, "7-joint arms: hold the free joint at this value (rad), solve the rest in "
-                                                            "closed form")
+  auto* free = ik_cmd
+                   ->add_option("--free", ik->free_value,
+                                "7-joint arms: hold the free joint at this value (rad), solve the rest in "
+                                "closed form")
                    ->check(finite_in(-limits::kMaxAngle, limits::kMaxAngle));  // as every joint value
-  ik_cmd->add_option("--free-joint", ik->free_joint, "7-joint arms: the free joint, 1-7 (default: the robot file's ik.free_joint, "
-                                                     "else the one leaving the simplest closed form)")
+  ik_cmd
+      ->add_option("--free-joint", ik->free_joint,
+                   "7-joint arms: the free joint, 1-7 (default: the robot file's ik.free_joint, "
+                   "else the one leaving the simplest closed form)")
       ->check(CLI::Range(1, 7));
   ik_cmd->add_option("--scan", ik->scan, "7-joint arms: solve at this many free-joint values across its limits")
       ->check(CLI::Range(1, 100000))
@@ -335,15 +348,16 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   robots_cmd->add_flag("--json", robots->json, "Print one JSON object");
   on_run(robots_cmd, command, robots, run_robots);
 
-  for (const auto& [name, help, run] : {std::tuple{"fk", "Forward kinematics: tool pose in the world frame", &run_fk},
-                                        std::tuple{"jacobian", "Geometric Jacobian of the tool point in the world frame",
-                                                   &run_jacobian}}) {
+  for (const auto& [name, help, run] :
+       {std::tuple{"fk", "Forward kinematics: tool pose in the world frame", &run_fk},
+        std::tuple{"jacobian", "Geometric Jacobian of the tool point in the world frame", &run_jacobian}}) {
     auto o = std::make_shared<JointsOptions>();
     auto* cmd = app.add_subcommand(name, help);
     add_robot_options(cmd, o->robot);
     auto* input = cmd->add_option_group("joint values");
     auto* q = input->add_option("--q", o->q, "Joint values q1,...,qn (radians; the file's length unit for prismatic)");
-    auto* batch = input->add_option("--configurations", o->configurations, "CSV of configurations (header q1..qn): one row out per row in");
+    auto* batch =
+        input->add_option("--configurations", o->configurations, "CSV of configurations (header q1..qn): one row out per row in");
     input->require_option(1);
     // Options that would do nothing are refused: --out writes a batch, --deg reads --q.
     as_output(cmd->add_option("--out", o->out, "With --configurations: the CSV to write (default: standard output)"))->needs(batch);
@@ -356,8 +370,8 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   auto* check_cmd = app.add_subcommand("check", "Compare generated code with the numeric reference");
   add_robot_options(check_cmd, check->robot);
   check_cmd->add_option("--target", check->target,
-                         "The code to check: cpp (default; the Eigen header) or c (generated, compiled with the system C "
-                         "compiler as strict C99, and loaded)");
+                        "The code to check: cpp (default; the Eigen header) or c (generated, compiled with the system C "
+                        "compiler as strict C99, and loaded)");
   check_cmd->add_option("--scalar", check->scalar, "With --target c: double (default) or float (the accuracy of float)");
   check_cmd->add_option("--samples", check->samples, "Random configurations inside the limits (default 1000; --target c: 10000)")
       ->check(CLI::Range(1, limits::kMaxCount));
@@ -368,10 +382,12 @@ void add_kinematics_commands(CLI::App& app, Command& command) {
   auto model = std::make_shared<ModelOptions>();
   auto* model_cmd = app.add_subcommand("model", "Error model: which parameters a measurement can identify, and why");
   add_robot_options(model_cmd, model->robot);
-  model_cmd->add_option("--measure", model->measure, "position, pose, points (the tool held at fixed points of unknown "
-                                                     "position, a known distance between two) or cameras (a camera on the "
-                                                     "tool sees a fixed board; the tool touches it) or features (a stereo "
-                                                     "pair on the tool sees natural features of unknown position)")
+  model_cmd
+      ->add_option("--measure", model->measure,
+                   "position, pose, points (the tool held at fixed points of unknown "
+                   "position, a known distance between two) or cameras (a camera on the "
+                   "tool sees a fixed board; the tool touches it) or features (a stereo "
+                   "pair on the tool sees natural features of unknown position)")
       ->check(one_of(kModelMeasurementWords));
   model_cmd->add_flag("--json", model->json, "Print one JSON object");
   on_run(model_cmd, command, model, run_model);

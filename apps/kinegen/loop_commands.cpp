@@ -21,7 +21,8 @@ struct LoopData {
 };
 
 LoopData read_loop_data(const RobotArgument& robot, const LoopInputs& in) {
-  if (robot.loop.empty()) throw UsageError("--target-poses: name the loop they close with --loop A:B (camera link A, target link B)");
+  if (robot.loop.empty())
+    throw UsageError("--target-poses: name the loop they close with --loop A:B (camera link A, target link B)");
   const auto [a, b] = loop_links(robot);
   LoopData d{load_urdf_tree(robot.file), {}, {}};
   d.loop = tree_chain(d.tree, a, b);

@@ -52,7 +52,8 @@ int print_both_helps(char** argv) {
     if (path.empty()) return 1;
     if (std::strcmp(executable, "kinegen-vision") == 0) {
       std::cout << "\nWith " << (std::strcmp(argv[1], "calibrate") == 0 ? "--images" : "--cameras")
-                << " (the arm's own cameras), these options:\n" << std::flush;
+                << " (the arm's own cameras), these options:\n"
+                << std::flush;
     }
     pid_t pid = 0;
     if (::posix_spawn(&pid, path.c_str(), nullptr, nullptr, argv, environ) != 0 || ::waitpid(pid, &status, 0) < 0) return 1;

@@ -20,11 +20,14 @@ struct ParameterOptions {
 };
 
 inline void add_parameter_options(CLI::App* cmd, ParameterOptions& p) {
-  cmd->add_option("--parameters", p.parameters, "What to identify: registration (the base or sensor frames, and the tool "
+  cmd->add_option("--parameters", p.parameters,
+                  "What to identify: registration (the base or sensor frames, and the tool "
                   "point), joint-offsets (that and each joint's zero offset), geometric (every identifiable parameter: the "
                   "default) or a comma-separated list of parameter names as kinegen model prints them");
-  cmd->add_option("--fix", p.fix, "Parameters held at their start values (the robot file's), comma-separated names as kinegen "
-                  "model prints them")->delimiter(',');
+  cmd->add_option("--fix", p.fix,
+                  "Parameters held at their start values (the robot file's), comma-separated names as kinegen "
+                  "model prints them")
+      ->delimiter(',');
 }
 
 // The level, names and fixed parameters of the command line as options (checked by the library: report::check_parameters).
@@ -57,7 +60,8 @@ inline void use_parameters(const ParameterOptions& p, const ChainModel& model, C
   options.parameters = chosen.parameters;
   options.parameter_names = chosen.parameter_names;
   options.fixed = chosen.fixed;
-  usage_errors([&] { report::check_parameters(model, kind, measurement, options); }, "", "", {{"parameters", "--parameters"}, {"fix", "--fix"}});
+  usage_errors([&] { report::check_parameters(model, kind, measurement, options); }, "", "",
+               {{"parameters", "--parameters"}, {"fix", "--fix"}});
 }
 
 // A calibration's answer on standard output (JSON or text); with the text, its notes and warnings on standard error.
@@ -77,8 +81,11 @@ inline int print_run(const report::CalibrationRun& run, bool as_json, bool verbo
 // A library refusal of calibrate's options, named as the command line names them.
 template <class Work>
 auto calibrate_errors(Work&& work) {
-  return usage_errors(work, "", "", {{"parameters", "--parameters"}, {"fix", "--fix"}, {"pose_weights", "--pose-weights"},
-                                    {"cross-validate", "--cross-validate"}});
+  return usage_errors(work, "", "",
+                      {{"parameters", "--parameters"},
+                       {"fix", "--fix"},
+                       {"pose_weights", "--pose-weights"},
+                       {"cross-validate", "--cross-validate"}});
 }
 
 }  // namespace kinegen::cli

@@ -64,7 +64,8 @@ std::unique_ptr<LoopSetup> setup_loop(const RobotArgument& robot, const ViewOpti
   for (const auto& [name, value] : held) {
     const int t = s->tree.joint(name);
     if (t >= 0 && std::find(s->loop.joints.begin(), s->loop.joints.end(), t) != s->loop.joints.end()) {
-      throw UsageError("--joint " + name + ": a joint of the loop's way (the postures choose its values); --joint holds the joints off it");
+      throw UsageError("--joint " + name +
+                       ": a joint of the loop's way (the postures choose its values); --joint holds the joints off it");
     }
   }
   ViewLimits limits = view_limits(o);
@@ -80,26 +81,32 @@ bool ViewOptions::given() const {
 }
 
 void add_view_options(CLI::App* command, ViewOptions& view, bool simulate) {
-  command->add_option("--fov", view.fov, "With --loop: the camera's full angle of view, degrees: H,V (horizontal by vertical) or "
-                                         "one angle (a cone); default 60,45. The camera's frame is link A's, z forward");
+  command->add_option("--fov", view.fov,
+                      "With --loop: the camera's full angle of view, degrees: H,V (horizontal by vertical) or "
+                      "one angle (a cone); default 60,45. The camera's frame is link A's, z forward");
   command->add_option("--range", view.range, "With --loop: NEAR,FAR, the target's depth in focus (m); default 0.3,1.5");
-  command->add_option("--facing", view.facing_deg, "With --loop: the largest angle between the target's normal and its line of "
-                                                   "sight to the camera, degrees; default 60");
-  command->add_option("--target-normal", view.normal, "With --loop: X,Y,Z, the normal of the target's seen face in link B's "
-                                                      "frame, pointing out of it to the camera; default 0,0,1, 0,0,-1 "
-                                                      "for an OpenCV board (z into the board)");
-  command->add_option("--clearance", view.clearance, "With --loop: the self-collision test: the smallest distance between two "
-                                                     "links' bones (their frames and child joints' frames), m; default 0.1, 0: no test");
-  command->add_option("--joint", view.joints, "With --loop: NAME=VALUE, a joint off the loop's way at this value (radians, m for "
-                                              "a prismatic joint) for the collision test; default 0, or mid-range; repeatable");
+  command->add_option("--facing", view.facing_deg,
+                      "With --loop: the largest angle between the target's normal and its line of "
+                      "sight to the camera, degrees; default 60");
+  command->add_option("--target-normal", view.normal,
+                      "With --loop: X,Y,Z, the normal of the target's seen face in link B's "
+                      "frame, pointing out of it to the camera; default 0,0,1, 0,0,-1 "
+                      "for an OpenCV board (z into the board)");
+  command->add_option("--clearance", view.clearance,
+                      "With --loop: the self-collision test: the smallest distance between two "
+                      "links' bones (their frames and child joints' frames), m; default 0.1, 0: no test");
+  command->add_option("--joint", view.joints,
+                      "With --loop: NAME=VALUE, a joint off the loop's way at this value (radians, m for "
+                      "a prismatic joint) for the collision test; default 0, or mid-range; repeatable");
   if (simulate) {
-    command->add_flag("--no-view-limits", view.none, "With --loop: random postures anywhere inside the joint limits (the "
-                                                     "loop's pose measured by another instrument than a camera on link A)");
+    command->add_flag("--no-view-limits", view.none,
+                      "With --loop: random postures anywhere inside the joint limits (the "
+                      "loop's pose measured by another instrument than a camera on link A)");
   }
 }
 
-report::DrawnPostures loop_simulation_postures(const RobotArgument& robot, const ViewOptions& o, const std::string& configurations, int count,
-                                               std::mt19937_64& rng) {
+report::DrawnPostures loop_simulation_postures(const RobotArgument& robot, const ViewOptions& o,
+                                               const std::string& configurations, int count, std::mt19937_64& rng) {
   if (o.none && !configurations.empty()) throw UsageError("--no-view-limits: only without --configurations");
   const auto s = setup_loop(robot, o);
   return report::draw_loop_postures(*s->view, s->tree, s->loop, configurations, count, o.none, rng);
@@ -137,10 +144,12 @@ int run_plan(const PlanOptions& o) {
     const auto robot = load_robot(o.robot);
     std::vector<NamedPoint> targets;
     for (const std::string& text : o.points) targets.push_back(usage_errors([&] { return parse_named_point(text); }, "--point "));
-    run = usage_errors([&] { return report::plan_fixed_point_poses(robot->model(), targets, o.count, o.seed, o.out); }, "", "", names);
+    run = usage_errors([&] { return report::plan_fixed_point_poses(robot->model(), targets, o.count, o.seed, o.out); }, "", "",
+                       names);
   } else {
     const auto robot = load_robot(o.robot);
-    run = usage_errors([&] { return report::plan_chain_poses(robot->model(), o.measure, o.count, o.criterion, o.seed, o.out); }, "", "", names);
+    run = usage_errors([&] { return report::plan_chain_poses(robot->model(), o.measure, o.count, o.criterion, o.seed, o.out); },
+                       "", "", names);
   }
   std::cout << (o.json ? run.json.dump(2) + "\n" : run.text);
   return 0;
@@ -153,13 +162,16 @@ void add_plan_poses(CLI::App& app, Command& command) {
   auto* plan = app.add_subcommand("plan-poses", helper_description("plan-poses"));
   add_robot_options(plan, p->robot);
   plan->add_option("--count", p->count, "Number of poses (per point with --point)");
-  auto* point = plan->add_option("--point", p->points, "Fixed-point contacts: NAME,X,Y,Z of a point the tool will be held at "
-                                                      "(length unit); repeatable; writes a contacts file for calibrate --points");
+  auto* point = plan->add_option("--point", p->points,
+                                 "Fixed-point contacts: NAME,X,Y,Z of a point the tool will be held at "
+                                 "(length unit); repeatable; writes a contacts file for calibrate --points");
   // Contacts measure nothing but the point (positions) and are chosen D-optimal: --measure and --criterion would do nothing.
-  auto* measure = plan->add_option("--measure", p->measure, "position or pose (a loop's: pose)")->transform(words_of({Measurement::Position, Measurement::Pose}));
+  auto* measure = plan->add_option("--measure", p->measure, "position or pose (a loop's: pose)")
+                      ->transform(words_of({Measurement::Position, Measurement::Pose}));
   p->measure_option = measure;
   point->excludes(measure);
-  point->excludes(plan->add_option("--criterion", p->criterion, "O1, O3 or O5")->transform(words_of({ObservabilityIndex::O1, ObservabilityIndex::O3, ObservabilityIndex::O5})));
+  point->excludes(plan->add_option("--criterion", p->criterion, "O1, O3 or O5")
+                      ->transform(words_of({ObservabilityIndex::O1, ObservabilityIndex::O3, ObservabilityIndex::O5})));
   plan->add_option("--seed", p->seed, "Random seed");
   as_output(plan->add_option("--out", p->out, "Configuration CSV"))->required();
   plan->add_flag("--json", p->json, "Print one JSON object");

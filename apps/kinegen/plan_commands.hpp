@@ -32,7 +32,7 @@ void add_view_options(CLI::App* command, ViewOptions& view, bool simulate);
 // simulate --loop: the loop's joint values to simulate, from `configurations`
 // (a postures file; a warning counts the rows the view limits refuse) or
 // `count` random postures where the camera sees the target (unless --no-view-limits).
-report::DrawnPostures loop_simulation_postures(const RobotArgument& robot, const ViewOptions& view, const std::string& configurations,
-                                      int count, std::mt19937_64& rng);
+report::DrawnPostures loop_simulation_postures(const RobotArgument& robot, const ViewOptions& view,
+                                               const std::string& configurations, int count, std::mt19937_64& rng);
 
 }  // namespace kinegen::cli

@@ -11,5 +11,6 @@ struct TreeArguments {
 void add_tree_options(CLI::App* inputs, TreeArguments& a);
 // `target`: calibrate's --out, or validate's --calibration (with `validate`).
 int tree_command(const RobotArgument& robot, const TreeArguments& a, const std::string& format, const std::string& frame,
-                 const std::vector<std::string>& joints, const std::string& prior, const std::string& target, bool validate, bool as_json);
+                 const std::vector<std::string>& joints, const std::string& prior, const std::string& target, bool validate,
+                 bool as_json);
 }  // namespace kinegen::cli

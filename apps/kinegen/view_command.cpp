@@ -39,7 +39,8 @@ int run_view(const ViewOptions& o) {
     throw UsageError("this kinegen was built without the 3D page (npm was not found at build time; Debian: nodejs npm)");
   }
   std::error_code error;
-  if (fs::exists(o.out, error) && !fs::is_directory(o.out, error)) throw UsageError("--out: " + o.out + " is a file, not a directory");
+  if (fs::exists(o.out, error) && !fs::is_directory(o.out, error))
+    throw UsageError("--out: " + o.out + " is a file, not a directory");
   if (error) throw UsageError("--out: " + o.out + ": " + error.message());
   const std::string page = (fs::path(o.out) / "index.html").string();
   check_not_an_input(page, o);

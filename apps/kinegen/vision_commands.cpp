@@ -126,7 +126,8 @@ ArmState arm_state(const RobotArgument& robot, const std::string& calibration, c
 
 pipelines::LocatedPoints locate_points(const ArmState& arm, const kv::StereoRig& rig, const std::string& left_file,
                                        const std::string& right_file) {
-  return pipelines::locate_points(*arm.robot, arm.q, arm.eps, rig, read_image(left_file, &rig.left), read_image(right_file, &rig.right));
+  return pipelines::locate_points(*arm.robot, arm.q, arm.eps, rig, read_image(left_file, &rig.left),
+                                  read_image(right_file, &rig.right));
 }
 
 }  // namespace
@@ -134,7 +135,8 @@ pipelines::LocatedPoints locate_points(const ArmState& arm, const kv::StereoRig&
 int run_locate(const LocateOptions& o) {
   const ArmState arm = arm_state(o.robot, o.calibration, o.q);
   const auto rig = read_rig(o.cameras, arm.robot->model());
-  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (the camera mount): run hand-eye calibration first");
+  if (!rig.has_tool_from_left)
+    throw UsageError(o.cameras + ": no tool_from_left (the camera mount): run hand-eye calibration first");
   const pipelines::LocatedPoints located = locate_points(arm, rig, o.left, o.right);
   const std::string unit = to_string(arm.robot->model().length_unit);
   std::cout << (o.json ? pipelines::located_points_json(located, unit) : pipelines::located_points_text(located, unit));
@@ -146,10 +148,11 @@ int run_reach(const ReachCommandOptions& o) {
   const Eigen::Vector2d pick(pick_values[0], pick_values[1]);
   const ArmState arm = arm_state(o.robot, o.calibration, o.q);
   const auto rig = read_rig(o.cameras, arm.robot->model());
-  if (!rig.has_tool_from_left) throw UsageError(o.cameras + ": no tool_from_left (the camera mount): run hand-eye calibration first");
+  if (!rig.has_tool_from_left)
+    throw UsageError(o.cameras + ": no tool_from_left (the camera mount): run hand-eye calibration first");
   if (pick.x() < 0 || pick.y() < 0 || pick.x() > rig.left.size.width - 1 || pick.y() > rig.left.size.height - 1) {
-    throw UsageError(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", pick.x(), pick.y(),
-                                 rig.left.size.width, rig.left.size.height));
+    throw UsageError(fmt::format("--pixel: ({}, {}) is outside the {}x{} left image", pick.x(), pick.y(), rig.left.size.width,
+                                 rig.left.size.height));
   }
   const pipelines::LocatedPoints located = locate_points(arm, rig, o.left, o.right);
   std::vector<Eigen::Vector3d> points;
@@ -169,11 +172,13 @@ int run_hand_eye(const HandEyeOptions& o) {
   const std::vector<Eigen::VectorXd> qs = read_configurations(o.poses, robot->model());
   std::vector<std::string> files, no_right;
   match_images(o.images, "", o.poses, qs.size(), files, no_right);
-  const pipelines::HandEyeRun run = usage_errors(
-      [&] { return pipelines::calibrate_hand_eye_from_images(*robot, eps, qs, files, rig.left, board); }, "", "", {{"square", "--square"}});
+  const pipelines::HandEyeRun run =
+      usage_errors([&] { return pipelines::calibrate_hand_eye_from_images(*robot, eps, qs, files, rig.left, board); }, "", "",
+                   {{"square", "--square"}});
   const std::string target = o.out.empty() ? o.cameras : o.out;
   write_camera_mount(rig, run.result.tool_from_camera, o.cameras, target);
-  std::cout << (o.json ? pipelines::hand_eye_json(run, rig.length_unit, target) : pipelines::hand_eye_text(run, rig.length_unit, target));
+  std::cout << (o.json ? pipelines::hand_eye_json(run, rig.length_unit, target)
+                       : pipelines::hand_eye_text(run, rig.length_unit, target));
   return 0;
 }
 
@@ -219,14 +224,14 @@ void add_arm_camera_commands(CLI::App& app, Command& command) {
 
 void add_vision_commands(CLI::App& app, Command& command) {
   auto demo = std::make_shared<DemoCommandOptions>();
-  auto* demo_cmd =
-      app.add_subcommand("demo", helper_description("demo"));
+  auto* demo_cmd = app.add_subcommand("demo", helper_description("demo"));
   demo_cmd->add_option("ROBOT", demo->robot, "Robot (the scene is built for the TA-40)")->required();
   as_output(demo_cmd->add_option("--out", demo->out, "Report directory (default out/demo)"));
   demo_cmd->add_option("--seed", demo->seed, "Seed of the hidden errors, the scene and the noise");
   demo_cmd->add_option("--pixel", demo->pixel, "Operator's pick u,v in the left image (default: valve V-102's hub)");
-  demo_cmd->add_option("--joint-calibration", demo->joint_calibration,
-                       "cameras (the arm's own stereo rig and a board on the site, default) or tracker (a laser tracker)")
+  demo_cmd
+      ->add_option("--joint-calibration", demo->joint_calibration,
+                   "cameras (the arm's own stereo rig and a board on the site, default) or tracker (a laser tracker)")
       ->check(CLI::IsMember({"cameras", "tracker"}));
   demo_cmd->add_flag("--quick", demo->quick, "Smaller run (fewer views, 2x2 anti-aliasing), as in the test suite");
   demo_cmd->add_flag("--json", demo->json, "Print one JSON object");
@@ -235,7 +240,8 @@ void add_vision_commands(CLI::App& app, Command& command) {
   auto cams = std::make_shared<CamerasOptions>();
   auto* cams_cmd = app.add_subcommand("calibrate-cameras", helper_description("calibrate-cameras"));
   as_glob_input(cams_cmd->add_option("--left", cams->left, "Left images (glob, e.g. 'left*.jpg')"))->required();
-  as_glob_input(cams_cmd->add_option("--right", cams->right, "Right images (glob), paired with the left ones in sorted order"))->required();
+  as_glob_input(cams_cmd->add_option("--right", cams->right, "Right images (glob), paired with the left ones in sorted order"))
+      ->required();
   cams_cmd->add_option("--board", cams->board, "Inner corners COLSxROWS");
   cams_cmd->add_option("--square", cams->square, "Square size (length unit)")->required()->check(finite_in(1e-6, 1e6));
   cams_cmd->add_option("--unit", cams->unit, "Length unit of --square: mm or m")->check(CLI::IsMember({"mm", "m"}));

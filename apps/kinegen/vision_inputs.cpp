@@ -26,18 +26,20 @@ void match_images(const std::string& images, const std::string& right_images, co
                                  left.size(), poses, count));
   }
   if (!right_images.empty() && right.size() != left.size()) {
-    throw UsageError(fmt::format("--right-images matches {} files, --images {}: one right image per left one", right.size(), left.size()));
+    throw UsageError(
+        fmt::format("--right-images matches {} files, --images {}: one right image per left one", right.size(), left.size()));
   }
 }
 
-std::vector<std::string> boards_missing(const std::vector<pipelines::ArmCameraPose>& poses, const std::vector<std::string>& images,
-                                        const std::string& board) {
+std::vector<std::string> boards_missing(const std::vector<pipelines::ArmCameraPose>& poses,
+                                        const std::vector<std::string>& images, const std::string& board) {
   std::vector<std::string> missing;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (!poses[k].left) missing.push_back(images[k]);
   }
   if (missing.size() == poses.size()) {
-    throw UsageError(fmt::format("the {} board (inner corners) was found in none of the {} images: is --board right?", board, poses.size()));
+    throw UsageError(
+        fmt::format("the {} board (inner corners) was found in none of the {} images: is --board right?", board, poses.size()));
   }
   return missing;
 }

@@ -31,7 +31,6 @@ void on_vision_run(CLI::App* sub, Command& command, const std::shared_ptr<Option
   });
 }
 
-
 // calibrate --images (arm_camera_command.cpp): the arm from its own cameras.
 void add_arm_camera_calibration(CLI::App& app, Command& command);
 
@@ -41,8 +40,8 @@ void match_images(const std::string& images, const std::string& right_images, co
                   std::vector<std::string>& left, std::vector<std::string>& right);
 using pipelines::board_poses;  // pipelines/arm_cameras.hpp
 // The left images (one per pose) in which the --board `board` was not found; UsageError when it is in none.
-std::vector<std::string> boards_missing(const std::vector<pipelines::ArmCameraPose>& poses, const std::vector<std::string>& images,
-                                        const std::string& board);
+std::vector<std::string> boards_missing(const std::vector<pipelines::ArmCameraPose>& poses,
+                                        const std::vector<std::string>& images, const std::string& board);
 
 // --board COLSxROWS (inner corners) and --square (length unit); UsageError otherwise.
 vision::Board parse_board(const std::string& board_text, double square);

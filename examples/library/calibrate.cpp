@@ -29,8 +29,7 @@ int main(int argc, char** argv) {
     const Eigen::VectorXd truth = kinegen::draw_errors(model, 1e-3 * reach, 1e-3, rng);
     const std::vector<Eigen::VectorXd> poses =
         kinegen::plan_poses(model, kinegen::Measurement::Position, 30, kinegen::ObservabilityIndex::O1, 1);
-    const kinegen::Measurements simulated =
-        kinegen::simulate_measurements(*arm, truth, poses, kinegen::SimulationOptions{}, rng);
+    const kinegen::Measurements simulated = kinegen::simulate_measurements(*arm, truth, poses, kinegen::SimulationOptions{}, rng);
     const std::string measurements = dir + "/measurements.csv";
     kinegen::write_measurements(measurements, model, simulated);
 

@@ -32,15 +32,13 @@ int main(int argc, char** argv) {
       position = std::fmax(position, s.position_residual);
       rotation = std::fmax(rotation, s.rotation_residual);
     }
-    std::printf("solutions %zu %s %.3g %.3g\n", result.solutions.size(), kinegen::to_string(result.method), position,
-                rotation);
+    std::printf("solutions %zu %s %.3g %.3g\n", result.solutions.size(), kinegen::to_string(result.method), position, rotation);
     // One of the solutions is q itself (by whole turns); the chooser's pick
     // (limits, the robot file's preferences, then nearest q).
     double nearest = INFINITY;
     for (const kinegen::IkSolution& s : result.solutions) {
       double largest = 0;
-      for (int i = 0; i < n; ++i)
-        largest = std::fmax(largest, std::fabs(std::remainder(s.q[i] - q[i], 2 * std::numbers::pi)));
+      for (int i = 0; i < n; ++i) largest = std::fmax(largest, std::fabs(std::remainder(s.q[i] - q[i], 2 * std::numbers::pi)));
       nearest = std::fmin(nearest, largest);
     }
     std::printf("nearest %.3g chosen %d\n", nearest, kinegen::choose_solution(arm->model(), result, q));

@@ -7,7 +7,6 @@
 
 namespace kinegen::gen {
 
-
 std::string CDialect::number(double magnitude) const {
   return scalar_ == ScalarType::Float ? format_float(static_cast<float>(magnitude)) + "f" : format_double(magnitude);
 }

@@ -66,8 +66,7 @@ bool is_identity(const Eigen::Isometry3d& t) { return t.matrix() == Eigen::Matri
 
 }  // namespace
 
-ChainWalk walk(Program& program, const ChainModel& model, const std::vector<JointSymbols>& symbols,
-               bool link_frames) {
+ChainWalk walk(Program& program, const ChainModel& model, const std::vector<JointSymbols>& symbols, bool link_frames) {
   ChainWalk w;
   // `moving` is the product up to the last joint motion; `pending` the constant
   // transform accumulated since, multiplied in only where a frame is needed.
@@ -81,8 +80,7 @@ ChainWalk walk(Program& program, const ChainModel& model, const std::vector<Join
     const Joint& joint = model.joints[i];
     SymTransform joint_frame;
     if (link_frames && i > 0) {
-      joint_frame = is_identity(joint.before) ? w.link_frames.back()
-                                              : compose(program, w.link_frames.back(), exact(joint.before));
+      joint_frame = is_identity(joint.before) ? w.link_frames.back() : compose(program, w.link_frames.back(), exact(joint.before));
     } else {
       joint_frame = apply(pending * joint.before);
     }
@@ -135,8 +133,8 @@ std::vector<ErrorColumns> error_columns(Program& p, const ChainWalk& w) {
   return columns;
 }
 
-void output_error_columns(Program& p, const std::vector<ErrorColumns>& columns, const std::vector<int>& selected,
-                          int rows, const char* target) {
+void output_error_columns(Program& p, const std::vector<ErrorColumns>& columns, const std::vector<int>& selected, int rows,
+                          const char* target) {
   for (std::size_t c = 0; c < selected.size(); ++c) {
     const ErrorColumns& column = columns[selected[c]];
     for (int r = 0; r < rows; ++r) {
@@ -167,8 +165,7 @@ DerivedFrames derive_frames(const ChainModel& model) {
   return result;
 }
 
-DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& position,
-                         const IdentifiabilityReport& pose) {
+DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& position, const IdentifiabilityReport& pose) {
   DerivedKinematics result;
   const std::vector<JointSymbols> symbols = joint_symbols(model, result.angle_offset);
 
@@ -186,8 +183,7 @@ DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& p
       const SymTransform& f = w.joint_frames[i];
       ex axis[3];
       for (int r = 0; r < 3; ++r) {
-        axis[r] = p.name(f.R[r][0] * exact(joint.axis.x()) + f.R[r][1] * exact(joint.axis.y()) +
-                         f.R[r][2] * exact(joint.axis.z()));
+        axis[r] = p.name(f.R[r][0] * exact(joint.axis.x()) + f.R[r][1] * exact(joint.axis.y()) + f.R[r][2] * exact(joint.axis.z()));
       }
       ex linear[3], angular[3];
       if (joint.type == JointType::Revolute) {
@@ -209,8 +205,8 @@ DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& p
   }
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = model.joints[i];
-    const SymTransform a = compose(result.links, compose(result.links, exact(joint.before), motion(joint, symbols[i])),
-                                   exact(joint.after));
+    const SymTransform a =
+        compose(result.links, compose(result.links, exact(joint.before), motion(joint, symbols[i])), exact(joint.after));
     output_pose(result.links, "link", a, i);
   }
   result.links.finish();

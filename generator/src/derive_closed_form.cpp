@@ -25,7 +25,9 @@ Vec plus(const Vec& v, const Eigen::Vector3d& t) {
 Vec constant(const Eigen::Vector3d& t) { return {exact(t.x()), exact(t.y()), exact(t.z())}; }
 // Rz(theta) v and Rz(theta)^T v with theta's cosine c and sine s.
 Vec rz(const ex& c, const ex& s, const Vec& v) { return {(c * v[0] - s * v[1]).expand(), (s * v[0] + c * v[1]).expand(), v[2]}; }
-Vec rz_t(const ex& c, const ex& s, const Vec& v) { return {(c * v[0] + s * v[1]).expand(), (c * v[1] - s * v[0]).expand(), v[2]}; }
+Vec rz_t(const ex& c, const ex& s, const Vec& v) {
+  return {(c * v[0] + s * v[1]).expand(), (c * v[1] - s * v[0]).expand(), v[2]};
+}
 ex dot(const Vec& a, const Vec& b) { return (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]).expand(); }
 
 // p, l, p.p, p.l, p x l, (p.p) l - 2 (p.l) p (general_6r_ik.hpp's equations()).
@@ -73,11 +75,12 @@ void derive_left(const closed_form::AxisChain& chain, DerivedClosedForm& d) {
   GiNaC::exmap scale;
   for (const Angle& a : angles) scale[a.c] = 1, scale[a.s] = 1;
   const auto& [a3, a4, a5] = std::tie(angles[0], angles[1], angles[2]);
-  const Vec p = rz(a3.c, a3.s,
-                   plus(rotate(chain.C[3].linear(),
-                               rz(a4.c, a4.s, plus(rotate(chain.C[4].linear(), rz(a5.c, a5.s, constant(chain.C[5].translation()))),
-                                                   chain.C[4].translation()))),
-                        chain.C[3].translation()));
+  const Vec p =
+      rz(a3.c, a3.s,
+         plus(rotate(chain.C[3].linear(), rz(a4.c, a4.s,
+                                             plus(rotate(chain.C[4].linear(), rz(a5.c, a5.s, constant(chain.C[5].translation()))),
+                                                  chain.C[4].translation()))),
+              chain.C[3].translation()));
   const Vec l = rz(a3.c, a3.s,
                    rotate(chain.C[3].linear(),
                           rz(a4.c, a4.s, rotate(chain.C[4].linear(), rz(a5.c, a5.s, constant(chain.C[5].linear().col(2)))))));
@@ -101,13 +104,14 @@ void derive_right(const closed_form::AxisChain& chain, double reach, DerivedClos
   const auto& [a1, a2] = std::tie(angles[0], angles[1]);
   // C^-1 v = R^T (v - t).
   const Eigen::Matrix3d R1t = chain.C[1].linear().transpose(), R2t = chain.C[2].linear().transpose();
-  const Vec p = rotate(R2t, plus(rz_t(a2.c, a2.s, rotate(R1t, plus(rz_t(a1.c, a1.s, p6), -chain.C[1].translation()))),
-                                 -chain.C[2].translation()));
+  const Vec p = rotate(
+      R2t, plus(rz_t(a2.c, a2.s, rotate(R1t, plus(rz_t(a1.c, a1.s, p6), -chain.C[1].translation()))), -chain.C[2].translation()));
   const Vec l = rotate(R2t, rz_t(a2.c, a2.s, rotate(R1t, rz_t(a1.c, a1.s, l6))));
   const std::array<ex, 14> e = equations(p, l);
   for (int k = 0; k < 14; ++k) {
     const ex r = reduced(e[k], angles, scale);
-    for (int j = 0; j < 9; ++j) d.right.output(Place::matrix("right", k, j, 9), coefficient(coefficient(r, a1, j / 3), a2, j % 3));
+    for (int j = 0; j < 9; ++j)
+      d.right.output(Place::matrix("right", k, j, 9), coefficient(coefficient(r, a1, j / 3), a2, j % 3));
   }
   d.right.finish("rr");
 }

@@ -78,8 +78,7 @@ Vec wrist_in_frame2(const SphericalWrist& w, const ex& c, const ex& s, const ex&
 
 // (e1, e2) -> g = M^-1 (e1, e2), exactly.
 std::array<ex, 2> solve_shoulder(const SphericalWrist& w, const ex& e1, const ex& e2) {
-  const ex m00 = gen::exact(w.M(0, 0)), m01 = gen::exact(w.M(0, 1)), m10 = gen::exact(w.M(1, 0)),
-           m11 = gen::exact(w.M(1, 1));
+  const ex m00 = gen::exact(w.M(0, 0)), m01 = gen::exact(w.M(0, 1)), m10 = gen::exact(w.M(1, 0)), m11 = gen::exact(w.M(1, 1));
   const ex det = m00 * m11 - m01 * m10;
   return {((m11 * e1 - m01 * e2) / det).expand(), ((m00 * e2 - m10 * e1) / det).expand()};
 }
@@ -289,8 +288,9 @@ void derive_wrist56(const SphericalWrist& w, DerivedIk& d) {
   }
   {  // C56^T Rz(theta5)^T C45^T Rz(theta4)^T na = Rz(theta6) e_x.
     Program& p = d.wrist6;
-    const Vec k = times(p, w.C56.transpose(),
-                        rz_transpose(p, c5, s5, times(p, w.C45.transpose(), rz_transpose(p, c4, s4, symbols("na0", "na1", "na2")))));
+    const Vec k =
+        times(p, w.C56.transpose(),
+              rz_transpose(p, c5, s5, times(p, w.C45.transpose(), rz_transpose(p, c4, s4, symbols("na0", "na1", "na2")))));
     p.output(Place::local("k0"), k[0]);
     p.output(Place::local("k1"), k[1]);
     p.finish("w6");
@@ -335,10 +335,8 @@ DerivedIk derive_ik(const ChainModel& model) {
   const Joint3Symbols y(reach);
   const Eigen::Vector3d joint2_axis = w.R1.col(2);  // in frame 1
   const double length_tolerance = 1e-12 * reach;
-  d.decoupled = std::abs(joint2_axis.z()) < 1e-12 && std::abs(w.U.z()) < length_tolerance &&
-                std::abs(w.V.z()) < length_tolerance &&
-                (w.prismatic3 ? w.U.norm() > length_tolerance
-                              : std::hypot(w.P.dot(w.U), w.P.dot(w.V)) > length_tolerance * reach);
+  d.decoupled = std::abs(joint2_axis.z()) < 1e-12 && std::abs(w.U.z()) < length_tolerance && std::abs(w.V.z()) < length_tolerance &&
+                (w.prismatic3 ? w.U.norm() > length_tolerance : std::hypot(w.P.dot(w.U), w.P.dot(w.V)) > length_tolerance * reach);
   if (d.decoupled) {
     d.shoulder_offset = w.P.z() + joint2_axis.dot(w.t1);
     d.shoulder_axis = joint2_axis.head<2>().normalized();

@@ -28,8 +28,7 @@ struct Vec {
 
 Vec named(Program& p, const ex (&v)[3]) { return Vec{{p.name(v[0]), p.name(v[1]), p.name(v[2])}}; }
 Vec cross(Program& p, const Vec& a, const Vec& b) {
-  const ex c[3] = {a.v[1] * b.v[2] - a.v[2] * b.v[1], a.v[2] * b.v[0] - a.v[0] * b.v[2],
-                   a.v[0] * b.v[1] - a.v[1] * b.v[0]};
+  const ex c[3] = {a.v[1] * b.v[2] - a.v[2] * b.v[1], a.v[2] * b.v[0] - a.v[0] * b.v[2], a.v[0] * b.v[1] - a.v[1] * b.v[0]};
   return named(p, c);
 }
 // g . (a x b) with g = (0, 0, -1).
@@ -91,8 +90,8 @@ ex torque_derivative(Program& p, const ChainModel& model, const Levers& l, int i
   return revolute_j ? down_cross(l.z[i], cross(p, l.z[j], l.R[j])) : down_cross(l.z[i], scaled(p, l.K[j], l.z[j]));
 }
 
-void output_terms(Program& p, const ChainModel& lever, const JointTerms& terms,
-                  const std::vector<JointSymbols>& symbols, bool derivative) {
+void output_terms(Program& p, const ChainModel& lever, const JointTerms& terms, const std::vector<JointSymbols>& symbols,
+                  bool derivative) {
   const int n = lever.dof();
   const Eigen::VectorXd c = joint_term_coefficients(terms, n);
   const ChainWalk w = walk(p, lever, symbols, true);

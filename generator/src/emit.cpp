@@ -89,8 +89,8 @@ double rounded(double v) {
 
 // No analytic ik(): the reason (the closed forms' when one would apply), in
 // the header's comment, in a C++ string literal and in the manifest.
-void set_ik_refusal(mustache::data& data, nlohmann::ordered_json& manifest_ik, const ChainModel& model,
-                    const DerivedIk& ik, std::string refusal) {
+void set_ik_refusal(mustache::data& data, nlohmann::ordered_json& manifest_ik, const ChainModel& model, const DerivedIk& ik,
+                    std::string refusal) {
   if (model.dof() != 6) refusal = ik.refusal;
   if (model.dof() == 7) refusal += " (the run-time FreeJointIk holds one joint and solves the other six in closed form)";
   data.set("ik", mustache::data::type::bool_false);
@@ -111,30 +111,24 @@ mustache::data ik_description(const DerivedIk& ik) {
       equation = ik.decoupled ? "|h(x)| = |g|, ka cos(x) + kb sin(x) + kc = 0 (two closed-form solutions)"
                               : "ka cos(x) + kb sin(x) + kc = 0, solved in closed form (two solutions)";
       break;
-    case Joint3Equation::HalfAngle:
-      equation = fmt::format("a polynomial of degree {} in tan(x / 2)", ik.degree);
-      break;
-    case Joint3Equation::Travel:
-      equation = fmt::format("a polynomial of degree {} in the travel x", ik.degree);
-      break;
+    case Joint3Equation::HalfAngle: equation = fmt::format("a polynomial of degree {} in tan(x / 2)", ik.degree); break;
+    case Joint3Equation::Travel: equation = fmt::format("a polynomial of degree {} in the travel x", ik.degree); break;
   }
   const std::string method =
       ik.decoupled ? "joint 1 first (the wrist centre's offset along joint 2's axis is constant), then joints 2 and 3 "
                      "as a planar arm (the seed's method, section 4.5)"
                    : "Pieper's reduction: joint 3 from the equation joints 1 and 2 leave invariant";
   const std::string shoulder =
-      ik.decoupled ? "joint 1 from |w_xy| cos(phi - beta - theta1) = d (two solutions), joint 2 from g and h"
-      : ik.full_rank
-          ? "joint 2 from a 2 x 2 linear system, joint 1 from the wrist centre's horizontal angle"
-          : "joint 2 from a line-circle intersection (two branches), joint 1 from the wrist centre's horizontal angle";
+      ik.decoupled   ? "joint 1 from |w_xy| cos(phi - beta - theta1) = d (two solutions), joint 2 from g and h"
+      : ik.full_rank ? "joint 2 from a 2 x 2 linear system, joint 1 from the wrist centre's horizontal angle"
+                     : "joint 2 from a line-circle intersection (two branches), joint 1 from the wrist centre's horizontal angle";
   return wrapped_lines("Method: " + method + ". Joint 3's variable x (angle or travel, offset included) solves " + equation +
                        "; " + shoulder + "; joints 4, 5 and 6 from the wrist rotation.");
 }
 
 // The solver's straight-line blocks in `dialect`, in the order the template uses
 // them, with their op counts; `indent` is added to the C++ header's indentation.
-void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const DerivedIk& ik, const Dialect& dialect,
-                   int indent) {
+void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const DerivedIk& ik, const Dialect& dialect, int indent) {
   mustache::data blocks{mustache::data::type::list};
   struct Block {
     const char* name;
@@ -146,11 +140,11 @@ void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const D
     list.insert(list.end(), {Block{"shoulder", &ik.shoulder, 6}, Block{"plane", &ik.plane, 6},
                              Block{"equation", &ik.equation_block, 6}, Block{"arm", &ik.arm, 8}});
   } else {
-    list.insert(list.end(), {Block{"equation", &ik.equation_block, 4}, Block{"arm", &ik.arm, 6},
-                             Block{"shoulder", &ik.shoulder, 8}});
+    list.insert(list.end(),
+                {Block{"equation", &ik.equation_block, 4}, Block{"arm", &ik.arm, 6}, Block{"shoulder", &ik.shoulder, 8}});
   }
-  list.insert(list.end(), {Block{"wrist_axis", &ik.wrist_axis, 8}, Block{"wrist5", &ik.wrist5, 10},
-                           Block{"wrist6", &ik.wrist6, 10}});
+  list.insert(list.end(),
+              {Block{"wrist_axis", &ik.wrist_axis, 8}, Block{"wrist5", &ik.wrist5, 10}, Block{"wrist6", &ik.wrist6, 10}});
   for (const Block& b : list) {
     d.set(std::string("ik_") + b.name, block_text(*b.program, dialect, b.indent + indent));
     const OpCount ops = count_ops(*b.program);
@@ -170,8 +164,7 @@ void set_ik_blocks(mustache::data& d, nlohmann::ordered_json& block_ops, const D
 // `dialect`, its constants written by `number` (the C++ header and the C
 // family share the data; their templates differ).
 mustache::data wrist_ik_data(const DerivedIk& ik, const ChainModel& model, const Dialect& dialect,
-                             const std::function<std::string(double)>& number, int indent,
-                             nlohmann::ordered_json& block_ops) {
+                             const std::function<std::string(double)>& number, int indent, nlohmann::ordered_json& block_ops) {
   mustache::data d;
   const char* kind = joint3_equation_name(ik.equation);
   auto flag = [](bool b) { return b ? mustache::data::type::bool_true : mustache::data::type::bool_false; };
@@ -183,8 +176,7 @@ mustache::data wrist_ik_data(const DerivedIk& ik, const ChainModel& model, const
   d.set("shoulder_offset", number(ik.shoulder_offset));
   // The wrist centre reaches joint 1's axis only when the shoulder offset is zero.
   d.set("shoulder_on_axis", std::abs(ik.shoulder_offset) < 1e-9 * model.reach());
-  d.set("wrist_point", fmt::format("{}, {}, {}", number(ik.wrist_in_6.x()), number(ik.wrist_in_6.y()),
-                                   number(ik.wrist_in_6.z())));
+  d.set("wrist_point", fmt::format("{}, {}, {}", number(ik.wrist_in_6.x()), number(ik.wrist_in_6.y()), number(ik.wrist_in_6.z())));
   d.set("along_x", number(ik.along.x()));
   d.set("along_y", number(ik.along.y()));
   d.set("travel_scale", number(ik.travel_scale));
@@ -216,7 +208,9 @@ std::string set_ik_data(mustache::data& data, nlohmann::ordered_json& manifest_i
                  {"method", ik.decoupled ? "decoupled" : "pieper"},
                  {"joint3_equation", kind},
                  {"degree", ik.degree},
-                 {"shoulder", ik.decoupled ? "offset" : ik.full_rank ? "linear" : "line_circle"},
+                 {"shoulder", ik.decoupled   ? "offset"
+                              : ik.full_rank ? "linear"
+                                             : "line_circle"},
                  {"wrist_centre_in_frame6", {ik.wrist_in_6.x(), ik.wrist_in_6.y(), ik.wrist_in_6.z()}},
                  {"blocks", block_ops}};
   std::string includes;
@@ -321,8 +315,7 @@ nlohmann::ordered_json set_identification_data(mustache::data& data, const Ident
       for (const auto& [j, c] : p.absorbed_by) {
         absorbed.push_back({{"parameter", error_parameter_name(j)}, {"coefficient", rounded(c)}});
       }
-      eliminated_json.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation},
-                                 {"absorbed_by", absorbed}});
+      eliminated_json.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation}, {"absorbed_by", absorbed}});
     }
     data.set("kept_" + kind + "_count", std::to_string(report->kept.size()));
     data.set("kept_" + kind + "_indices", wrap_list(indices));
@@ -353,7 +346,8 @@ nlohmann::ordered_json manifest_of(const ChainModel& model, const std::string& s
                        {"dof", model.dof()},
                        {"convention", model.convention ? to_string(*model.convention) : "chain"},
                        {"units", {{"length", to_string(model.length_unit)}, {"angle", "rad"}}}};
-  if (!model.urdf_tip.empty()) manifest["robot"]["chain"] = {{"base", model.urdf_base}, {"tip", model.urdf_tip}, {"loop", model.urdf_loop}};
+  if (!model.urdf_tip.empty())
+    manifest["robot"]["chain"] = {{"base", model.urdf_base}, {"tip", model.urdf_tip}, {"loop", model.urdf_loop}};
   nlohmann::ordered_json joints = nlohmann::ordered_json::array();
   for (const Joint& joint : model.joints) {
     joints.push_back({{"name", joint.name}, {"type", to_string(joint.type)}, {"limits", {joint.lower, joint.upper}}});
@@ -424,8 +418,8 @@ GeneratedFiles generate_cpp(const ChainModel& model, const TargetOptions& option
   data.set("outputs", mustache::partial([] { return template_text("outputs"); }));
 
   if (options.require_ik && !manifest_ik["analytic"].get<bool>()) {
-    throw std::invalid_argument(source_file + ": --require-ik: " + model.name + " has no closed-form inverse kinematics: " +
-                                manifest_ik["reason"].get<std::string>());
+    throw std::invalid_argument(source_file + ": --require-ik: " + model.name +
+                                " has no closed-form inverse kinematics: " + manifest_ik["reason"].get<std::string>());
   }
   nlohmann::ordered_json manifest = manifest_of(model, source_file);
   manifest["functions"] = functions;

@@ -46,14 +46,15 @@ struct Calls {
 };
 
 // One straight-line function: the sines and cosines it reads, its temporaries and outputs.
-mustache::data function_data(const Program& program, const std::vector<double>& angle_offset, const CDialect& d,
-                             bool skip_zeros, mustache::data& counts, const char* name, Calls& calls) {
+mustache::data function_data(const Program& program, const std::vector<double>& angle_offset, const CDialect& d, bool skip_zeros,
+                             mustache::data& counts, const char* name, Calls& calls) {
   mustache::data f;
   const std::set<std::string> used = used_symbols(program);
   std::vector<std::string> trig;
   for (std::size_t i = 0; i < angle_offset.size(); ++i) {
     const std::string j = std::to_string(i + 1);
-    const std::string angle = angle_offset[i] == 0 ? fmt::format("q[{}]", i) : fmt::format("q[{}] + {}", i, literal(d, angle_offset[i]));
+    const std::string angle =
+        angle_offset[i] == 0 ? fmt::format("q[{}]", i) : fmt::format("q[{}] + {}", i, literal(d, angle_offset[i]));
     std::string line;
     if (used.count("s" + j)) line += fmt::format("s{} = kg_sin({})", j, angle), calls.sin = true;
     if (used.count("c" + j)) line += fmt::format("{}c{} = kg_cos({})", line.empty() ? "" : ", ", j, angle), calls.cos = true;
@@ -75,13 +76,25 @@ mustache::data function_data(const Program& program, const std::vector<double>& 
 void set_tolerances(mustache::data& data, const CDialect& d) {
   const bool f = d.scalar() == ScalarType::Float;
   const std::pair<const char*, double> values[] = {
-      {"harmonic_slack", f ? 1e-5 : 1e-9},   {"singular", f ? 1e-5 : 1e-9},     {"rest_slack", f ? 1e-5 : 1e-9},
-      {"leading_zero", f ? 1e-5 : 1e-9},     {"small_angle", f ? 1e-3 : 1e-6},  {"limit_slack", f ? 1e-6 : 1e-12},
-      {"ik_polish", f ? 2e-6 : 1e-10},       {"ik_accept", f ? 2e-5 : 1e-9},    {"distinct", f ? 1e-4 : 1e-6},
+      {"harmonic_slack", f ? 1e-5 : 1e-9},
+      {"singular", f ? 1e-5 : 1e-9},
+      {"rest_slack", f ? 1e-5 : 1e-9},
+      {"leading_zero", f ? 1e-5 : 1e-9},
+      {"small_angle", f ? 1e-3 : 1e-6},
+      {"limit_slack", f ? 1e-6 : 1e-12},
+      {"ik_polish", f ? 2e-6 : 1e-10},
+      {"ik_accept", f ? 2e-5 : 1e-9},
+      {"distinct", f ? 1e-4 : 1e-6},
       {"pivot_threshold", f ? std::numeric_limits<float>::epsilon() : std::numeric_limits<double>::epsilon()},
-      {"quadratic_slack", f ? 1e-5 : 1e-9},  {"cubic_single", f ? 1e-5 : 1e-12}, {"cubic_double", f ? 1e-3 : 1e-6},
-      {"biquadratic", f ? 1e-10 : 1e-24},    {"effective_degree", f ? 1e-5 : 1e-11}, {"newton_stop", f ? 1e-7 : 1e-15},
-      {"root_accept", f ? 1e-3 : 1e-7},      {"terms_converged", f ? 2e-7 : 1e-15}, {"terms_accept", f ? 2e-6 : 1e-13},
+      {"quadratic_slack", f ? 1e-5 : 1e-9},
+      {"cubic_single", f ? 1e-5 : 1e-12},
+      {"cubic_double", f ? 1e-3 : 1e-6},
+      {"biquadratic", f ? 1e-10 : 1e-24},
+      {"effective_degree", f ? 1e-5 : 1e-11},
+      {"newton_stop", f ? 1e-7 : 1e-15},
+      {"root_accept", f ? 1e-3 : 1e-7},
+      {"terms_converged", f ? 2e-7 : 1e-15},
+      {"terms_accept", f ? 2e-6 : 1e-13},
       {"pi", M_PI}};
   for (const auto& [name, value] : values) data.set(name, d.number(value));
 }
@@ -139,14 +152,16 @@ std::string set_ik_data(mustache::data& data, const ChainModel& model, const CDi
   // A singular branch keeps the joint at its value for q = 0 (ik()'s default `current`),
   // which the joint terms move: the geometric arm's joints at the effective q = delta(0).
   const Eigen::VectorXd current = model.joint_terms.empty() ? Eigen::VectorXd::Zero(model.dof())
-      : effective_joints(joint_term_geometry(model), model.joint_terms, Eigen::VectorXd::Zero(model.dof()));
+                                                            : effective_joints(joint_term_geometry(model), model.joint_terms,
+                                                                               Eigen::VectorXd::Zero(model.dof()));
   const DerivedIk wrist = derive_ik(model);
   std::string why;
   mustache::data ik;
   std::vector<double> offsets;
   if (wrist.available) {
     nlohmann::ordered_json unused;
-    ik = wrist_ik_data(wrist, model, d, [&](double v) { return literal(d, v); }, -2, unused);
+    ik = wrist_ik_data(
+        wrist, model, d, [&](double v) { return literal(d, v); }, -2, unused);
     ik.set("wrist", true);
     polynomial = wrist.equation != Joint3Equation::Harmonic;
     ik.set("real_roots", flag(polynomial));
@@ -166,8 +181,9 @@ std::string set_ik_data(mustache::data& data, const ChainModel& model, const CDi
     ik.set("method", "three parallel axes");
   } else {
     if (s && s->kind == ClosedFormStructure::Kind::General6R) {
-      why = "the general 6R elimination (a 24 x 24 eigenproblem) is not in the C code yet; the C++ header and `kinegen ik` "
-            "solve it";
+      why =
+          "the general 6R elimination (a 24 x 24 eigenproblem) is not in the C code yet; the C++ header and `kinegen ik` "
+          "solve it";
     } else if (s) {
       why = "the spherical wrist " + s->detail + " is solved at run time only (kinegen ik, the C++ ClosedFormIk)";
     } else if (model.dof() != 6) {
@@ -243,8 +259,8 @@ mustache::data c_family_data(const ChainModel& model, const TargetOptions& optio
   data.set("fk", function_data(derived.fk, derived.angle_offset, d, false, counts, "fk", calls));
   data.set("jacobian", function_data(derived.jacobian, derived.angle_offset, d, false, counts, "jacobian", calls));
   data.set("frames", function_data(derived.frames, derived.angle_offset, d, false, counts, "frames", calls));
-  data.set("identification_matrix_position", function_data(derived.identification_matrix_position, derived.angle_offset, d,
-                                                           true, counts, "identification_matrix_position", calls));
+  data.set("identification_matrix_position", function_data(derived.identification_matrix_position, derived.angle_offset, d, true,
+                                                           counts, "identification_matrix_position", calls));
   data.set("frame_indices", frame_indices(model.dof() + 1));
   if (model.joint_terms.empty()) {
     data.set("joint_terms", false);
@@ -271,10 +287,11 @@ mustache::data c_family_data(const ChainModel& model, const TargetOptions& optio
   data.set("uses_sin", flag(calls.sin));
   data.set("uses_cos", flag(calls.cos || polynomial));
   data.set("has_ik", no_ik.empty() ? "1" : "0");
-  data.set("ik_lines", wrapped_lines(no_ik.empty() ? fmt::format("{}_ik: the closed form of {} ({}).", model.name,
-                                                                 model.name, "see " + model.name + ".c")
-                                                   : fmt::format("{}_ik returns {}_IK_NO_CLOSED_FORM: {}.", model.name, upper, no_ik),
-                                     92));
+  data.set("ik_lines",
+           wrapped_lines(no_ik.empty()
+                             ? fmt::format("{}_ik: the closed form of {} ({}).", model.name, model.name, "see " + model.name + ".c")
+                             : fmt::format("{}_ik returns {}_IK_NO_CLOSED_FORM: {}.", model.name, upper, no_ik),
+                         92));
   data.set("no_ik_reason", no_ik);
   if (options.require_ik && !no_ik.empty()) {
     throw std::invalid_argument(options.source_file + ": --require-ik: " + model.name +
@@ -297,7 +314,8 @@ GeneratedFiles c_family_files(const ChainModel& model, const TargetOptions& opti
   data.set("c_target", flag(c_target));
   GeneratedFiles out;
   out.name = model.name;
-  for (const auto& [suffix, name] : files) out.files.push_back({model.name + "/" + model.name + suffix, tidy(render(name, data))});
+  for (const auto& [suffix, name] : files)
+    out.files.push_back({model.name + "/" + model.name + suffix, tidy(render(name, data))});
   const std::string why = data.get("no_ik_reason")->string_value();
   out.summary = why.empty() ? ik + ": closed form" : no_ik + ": " + why;
   return out;

@@ -97,8 +97,8 @@ bool set_closed_form_ik_data(mustache::data& data, nlohmann::ordered_json& manif
   if (!s.passed.empty()) description += " Not a simpler form: " + s.passed + ".";
   d.set("description_lines", wrapped_lines(description));
   set_ik_chain_data(d, model);
-  std::string includes = general ? "\n#include \"kinegen/codegen/general_6r_ik.hpp\""
-                                 : "\n#include \"kinegen/codegen/parallel_axes_ik.hpp\"";
+  std::string includes =
+      general ? "\n#include \"kinegen/codegen/general_6r_ik.hpp\"" : "\n#include \"kinegen/codegen/parallel_axes_ik.hpp\"";
   manifest_ik = {{"analytic", true},
                  {"method", general ? "general_6r" : "three_parallel_axes"},
                  {"structure", s.detail},

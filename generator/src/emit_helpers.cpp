@@ -108,16 +108,18 @@ void set_header_comment_data(mustache::data& data, const ChainModel& model, cons
   data.set("source_hash", content_hash(model.source_text));
   data.set("dof", std::to_string(model.dof()));
   data.set("convention", std::string(model.convention ? to_string(*model.convention) : "general chain") +
-                             (model.errors.size() ? ", calibrated (the file's identified errors are folded into the chain)"
-                                                  : ""));
+                             (model.errors.size() ? ", calibrated (the file's identified errors are folded into the chain)" : ""));
   data.set("length_unit", to_string(model.length_unit));
   // The chain the code is of: a URDF's links (empty for a DH table), and whether it is a tree's loop.
   data.set("base_link_literal", c_literal(model.urdf_base));
   data.set("tip_link_literal", c_literal(model.urdf_tip));
   data.set("loop_value", model.urdf_loop ? "true" : "false");
   if (model.urdf_loop) {
-    data.set("loop", comment_text("link " + model.urdf_tip + " in link " + model.urdf_base + "'s frame, through their lowest "
-                                  "common ancestor; the joints on " + model.urdf_base + "'s side are traversed from child to "
+    data.set("loop", comment_text("link " + model.urdf_tip + " in link " + model.urdf_base +
+                                  "'s frame, through their lowest "
+                                  "common ancestor; the joints on " +
+                                  model.urdf_base +
+                                  "'s side are traversed from child to "
                                   "parent (each its inverse placement, turning about -axis)."));
   } else {
     data.set("loop", mustache::data::type::bool_false);

@@ -35,8 +35,7 @@ class JsDialect final : public Dialect {
 const JsDialect kJs;
 
 // `const s1 = Math.sin(q[0]), c1 = Math.cos(q[0]);` for each joint whose sine or cosine `program` uses.
-mustache::data trig_lines(const Program& program, const std::vector<double>& angle_offset, const ChainModel& model,
-                          int& pairs) {
+mustache::data trig_lines(const Program& program, const std::vector<double>& angle_offset, const ChainModel& model, int& pairs) {
   const std::set<std::string> used = used_symbols(program);
   mustache::data lines{mustache::data::type::list};
   pairs = 0;

@@ -190,21 +190,15 @@ class CppDialect final : public Dialect {
 
 std::string Dialect::place(const Place& p) const {
   switch (p.kind) {
-    case Place::Kind::Local:
-      return p.name;
-    case Place::Kind::Vector:
-      return fmt::format("{}[{}]", p.name, p.row);
-    case Place::Kind::Matrix:
-      return matrix_entry(p);
-    case Place::Kind::Pose:
-      break;
+    case Place::Kind::Local: return p.name;
+    case Place::Kind::Vector: return fmt::format("{}[{}]", p.name, p.row);
+    case Place::Kind::Matrix: return matrix_entry(p);
+    case Place::Kind::Pose: break;
   }
   return pose_entry(p);
 }
 
-std::string Dialect::constant(double value) const {
-  return value < 0 ? "(-" + number(-value) + ")" : number(value);
-}
+std::string Dialect::constant(double value) const { return value < 0 ? "(-" + number(-value) + ")" : number(value); }
 
 const Dialect& cpp_dialect() {
   static const CppDialect dialect;
@@ -254,12 +248,11 @@ std::vector<std::string> statement_lines(const std::string& lhs, const std::stri
       if (rhs[i] == '(') ++depth;
       if (rhs[i] == ')') --depth;
     }
-    const bool split = end || (depth == 0 && i + 2 < rhs.size() && rhs[i] == ' ' &&
-                               (rhs[i + 1] == '+' || rhs[i + 1] == '-') && rhs[i + 2] == ' ');
+    const bool split = end || (depth == 0 && i + 2 < rhs.size() && rhs[i] == ' ' && (rhs[i + 1] == '+' || rhs[i + 1] == '-') &&
+                               rhs[i + 2] == ' ');
     if (!split) continue;
     const std::string piece = rhs.substr(start, i - start);
-    if (line.size() + piece.size() > static_cast<std::size_t>(width) && line.size() > continuation.size() + 2 &&
-        start > 0) {
+    if (line.size() + piece.size() > static_cast<std::size_t>(width) && line.size() > continuation.size() + 2 && start > 0) {
       lines.push_back(line);
       line = continuation + piece.substr(1);  // drop the leading space
     } else {

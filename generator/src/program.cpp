@@ -13,8 +13,7 @@ namespace {
 
 bool is_trivial(const ex& e) {
   if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e)) return true;
-  return GiNaC::is_a<GiNaC::mul>(e) && e.nops() == 2 && GiNaC::is_a<GiNaC::symbol>(e.op(0)) &&
-         e.op(1).is_equal(-1);
+  return GiNaC::is_a<GiNaC::mul>(e) && e.nops() == 2 && GiNaC::is_a<GiNaC::symbol>(e.op(0)) && e.op(1).is_equal(-1);
 }
 
 // Visits every symbol occurrence (with multiplicity) in e.

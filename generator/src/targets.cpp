@@ -19,8 +19,7 @@ GeneratedFiles generate_cpp_standalone(const ChainModel& model, const TargetOpti
 
 const std::vector<Target>& targets() {
   static const std::vector<Target> list = {
-      {"cpp", "<name>.hpp (C++17, Eigen and the kinegen/codegen headers), <name>.mjs and manifest.json", false,
-       generate_cpp},
+      {"cpp", "<name>.hpp (C++17, Eigen and the kinegen/codegen headers), <name>.mjs and manifest.json", false, generate_cpp},
       {"c", "<name>.h and <name>.c (C99, nothing beyond <math.h>; --scalar double or float)", true, generate_c},
       {"cpp-standalone", "<name>_standalone.hpp (one C++17 header, nothing else; --scalar double or float)", true,
        generate_cpp_standalone},

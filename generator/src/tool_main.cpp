@@ -63,7 +63,8 @@ bool parse(int argc, char** argv, Arguments& a) {
   if (a.loop_links.empty()) return !a.file.empty();
   // --loop A:B: the loop's links as the chain's base and tip (not with --base/--tip).
   const std::size_t colon = a.loop_links.find(':');
-  if (colon == std::string::npos || colon == 0 || colon + 1 == a.loop_links.size() || !a.base.empty() || !a.tip.empty()) return false;
+  if (colon == std::string::npos || colon == 0 || colon + 1 == a.loop_links.size() || !a.base.empty() || !a.tip.empty())
+    return false;
   a.base = a.loop_links.substr(0, colon);
   a.tip = a.loop_links.substr(colon + 1);
   a.loop = true;

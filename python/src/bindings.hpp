@@ -68,7 +68,7 @@ PoseWeights pose_weights_named(const std::string& name);
 
 void bind_calibration(py::module_& m);
 void bind_measurements(py::module_& m);
-void bind_loop(py::module_& m);  // loop.cpp: calibrate_loop, validate_loop
+void bind_loop(py::module_& m);         // loop.cpp: calibrate_loop, validate_loop
 void bind_tool_points(py::module_& m);  // tool_points.cpp: calibrate_tool_points
 
 }  // namespace kinegen::python

@@ -37,9 +37,9 @@ struct PyCalibration {
   std::shared_ptr<PyRobot> calibrated;
   py::dict parameters;  // name -> identified value (rad or length unit), the identifiable ones
   py::dict stddev;
-  std::vector<SensorFrame> frames;  // calibrate_sensor_frames: one per series
+  std::vector<SensorFrame> frames;         // calibrate_sensor_frames: one per series
   std::vector<FixedPointEstimate> points;  // calibrate_points: one per point
-  nlohmann::ordered_json json;              // what kinegen calibrate --json prints (report/calibration_result.hpp)
+  nlohmann::ordered_json json;             // what kinegen calibrate --json prints (report/calibration_result.hpp)
 };
 
 JointTermSet term_set_named(const std::string& name) {
@@ -68,8 +68,9 @@ void choose_parameters(CalibrationOptions& options, const py::object& parameters
     const std::string word = parameters.cast<std::string>();
     const auto level = parameter_level_from_string(word);
     if (!level || *level == ParameterLevel::List) {
-      throw std::invalid_argument("parameters: expected 'registration', 'joint-offsets', 'geometric' or a list of parameter names, got '" +
-                                  word.substr(0, 40) + "'");
+      throw std::invalid_argument(
+          "parameters: expected 'registration', 'joint-offsets', 'geometric' or a list of parameter names, got '" +
+          word.substr(0, 40) + "'");
     }
     options.parameters = *level;
     return;
@@ -119,15 +120,18 @@ PyCalibration calibrate(const PyRobot& r, const py::object& Q, const py::object&
 
 // Every series, (Q, P) or a read_measurements dict, measured in its own sensor frame.
 PyCalibration calibrate_sensor_frames(const PyRobot& r, const py::list& series, const std::string& terms,
-                                      const std::string& pose_weights, const py::object& parameters, const std::vector<std::string>& fix) {
-  if (series.empty()) throw std::invalid_argument("series: expected a list of (Q, P) pairs or measurement dicts, got an empty list");
+                                      const std::string& pose_weights, const py::object& parameters,
+                                      const std::vector<std::string>& fix) {
+  if (series.empty())
+    throw std::invalid_argument("series: expected a list of (Q, P) pairs or measurement dicts, got an empty list");
   CalibrationOptions options;
   choose_parameters(options, parameters, fix);
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
   std::vector<Measurements> m;
   std::vector<std::string> names;
-  for (const py::handle& item : series) m.push_back(series_measurements(r, item)), names.push_back("series[" + std::to_string(names.size()) + "]");
+  for (const py::handle& item : series)
+    m.push_back(series_measurements(r, item)), names.push_back("series[" + std::to_string(names.size()) + "]");
   if (const std::string problem = repeated_series_problem(m, names); !problem.empty()) throw std::invalid_argument(problem);
   PyCalibration out;
   {
@@ -153,11 +157,9 @@ py::dict validate(const PyRobot& r, const py::object& Q, const py::object& P) {
   return d;
 }
 
-Eigen::MatrixXd plan(const PyRobot& r, int count, const std::string& measure, const std::string& criterion,
-                     std::uint64_t seed) {
-  const std::map<std::string, ObservabilityIndex> indices = {{"O1", ObservabilityIndex::O1},
-                                                             {"O3", ObservabilityIndex::O3},
-                                                             {"O5", ObservabilityIndex::O5}};
+Eigen::MatrixXd plan(const PyRobot& r, int count, const std::string& measure, const std::string& criterion, std::uint64_t seed) {
+  const std::map<std::string, ObservabilityIndex> indices = {
+      {"O1", ObservabilityIndex::O1}, {"O3", ObservabilityIndex::O3}, {"O5", ObservabilityIndex::O5}};
   const auto it = indices.find(criterion);
   if (it == indices.end()) throw std::invalid_argument("criterion: expected 'O1', 'O3' or 'O5', got '" + criterion + "'");
   std::vector<Eigen::VectorXd> poses;
@@ -172,8 +174,8 @@ Eigen::MatrixXd plan(const PyRobot& r, int count, const std::string& measure, co
 
 // A simulated campaign: the arm with hidden errors `truth` measured at Q with
 // Gaussian noise (length unit; orientation noise scaled by the reach).
-Eigen::MatrixXd simulate(const PyRobot& r, const py::object& Q_object, const py::object& truth_object,
-                         const std::string& measure, double noise, std::uint64_t seed, double compliance) {
+Eigen::MatrixXd simulate(const PyRobot& r, const py::object& Q_object, const py::object& truth_object, const std::string& measure,
+                         double noise, std::uint64_t seed, double compliance) {
   const int n = r.model().dof();
   const Array Q = real_array(Q_object, "simulate: Q"), truth_array = real_array(truth_object, "simulate: truth");
   if (truth_array.ndim() != 1) throw std::invalid_argument("simulate: truth: expected a vector of error parameters");
@@ -231,9 +233,8 @@ std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string
 }
 
 PyCalibration calibrate_points(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
-                               const std::vector<std::tuple<std::string, std::string, double>>& distances,
-                               const std::string& terms, const std::string& prior, const py::object& parameters,
-                               const std::vector<std::string>& fix) {
+                               const std::vector<std::tuple<std::string, std::string, double>>& distances, const std::string& terms,
+                               const std::string& prior, const py::object& parameters, const std::vector<std::string>& fix) {
   CalibrationOptions options;
   choose_parameters(options, parameters, fix);
   options.terms = term_set_named(terms);
@@ -256,8 +257,8 @@ PyCalibration calibrate_points(const PyRobot& r, const py::object& Q, const std:
 py::dict validate_points(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
                          const std::vector<std::tuple<std::string, std::string, double>>& distances) {
   const PointContacts c = contacts_of(r, Q, points);
-  const PointEvaluation e = evaluate_points(*r.robot, Eigen::VectorXd::Zero(error_parameter_count(r.model().dof())), c,
-                                            distances_of(distances));
+  const PointEvaluation e =
+      evaluate_points(*r.robot, Eigen::VectorXd::Zero(error_parameter_count(r.model().dof())), c, distances_of(distances));
   py::dict spreads, out;
   for (const PointSpread& s : e.points) {
     py::dict d;
@@ -292,7 +293,8 @@ py::tuple plan_points(const PyRobot& r, const std::map<std::string, Eigen::Vecto
   Eigen::MatrixXd Q(count * static_cast<int>(targets.size()), r.model().dof());
   std::vector<std::string> labels;
   for (std::size_t p = 0; p < planned.size(); ++p) {
-    for (const auto& q : planned[p]) Q.row(static_cast<Eigen::Index>(labels.size())) = q.transpose(), labels.push_back(targets[p].name);
+    for (const auto& q : planned[p])
+      Q.row(static_cast<Eigen::Index>(labels.size())) = q.transpose(), labels.push_back(targets[p].name);
   }
   return py::make_tuple(Q, labels);
 }
@@ -306,21 +308,27 @@ void bind_other_unknowns(CalibrationClass& cls);
 void bind_result(py::module_& m) {
   CalibrationClass cls(m, "Calibration", "The result of kinegen.calibrate");
   bind_other_unknowns(cls);
-  cls.def_property_readonly("json", [](const PyCalibration& c) { return python_json(c.json); },
-                            "Everything, as `kinegen calibrate --json` prints it (a dict; docs/calibration-json.md)")
+  cls.def_property_readonly(
+         "json", [](const PyCalibration& c) { return python_json(c.json); },
+         "Everything, as `kinegen calibrate --json` prints it (a dict; docs/calibration-json.md)")
       .def_readonly("parameters", &PyCalibration::parameters, "Identified error parameters by name")
       .def_readonly("stddev", &PyCalibration::stddev, "Their standard deviations")
-      .def_property_readonly("errors", [](const PyCalibration& c) { return c.result.errors; }, "All 6(n+1) parameters")
-      .def_property_readonly("sigma", [](const PyCalibration& c) { return c.result.sigma; }, "Noise level of the residuals")
+      .def_property_readonly(
+          "errors", [](const PyCalibration& c) { return c.result.errors; }, "All 6(n+1) parameters")
+      .def_property_readonly(
+          "sigma", [](const PyCalibration& c) { return c.result.sigma; }, "Noise level of the residuals")
       .def_property_readonly("covariance", [](const PyCalibration& c) { return c.result.covariance; })
       .def_property_readonly("residual_rms", [](const PyCalibration& c) { return c.result.rms_after; })
       .def_property_readonly("residual_rms_before", [](const PyCalibration& c) { return c.result.rms_before; })
       .def_property_readonly("converged", [](const PyCalibration& c) { return c.result.converged(); })
-      .def_property_readonly("termination", [](const PyCalibration& c) { return std::string(to_string(c.result.termination)); },
-                             "How the solve ended: converged or iteration-limit (its message in warnings); a failed or diverged solve raises RuntimeError")
+      .def_property_readonly(
+          "termination", [](const PyCalibration& c) { return std::string(to_string(c.result.termination)); },
+          "How the solve ended: converged or iteration-limit (its message in warnings); a failed or diverged solve raises "
+          "RuntimeError")
       .def_property_readonly("warnings", [](const PyCalibration& c) { return c.result.warnings; })
-      .def_property_readonly("parameter_level", [](const PyCalibration& c) { return c.result.choice.level; },
-                             "The level or list identified: registration, joint-offsets, geometric or list (parameters=)")
+      .def_property_readonly(
+          "parameter_level", [](const PyCalibration& c) { return c.result.choice.level; },
+          "The level or list identified: registration, joint-offsets, geometric or list (parameters=)")
       .def_property_readonly(
           "held_at_start",
           [](const PyCalibration& c) {
@@ -376,13 +384,13 @@ void bind_result(py::module_& m) {
 
 void bind_other_unknowns(CalibrationClass& cls) {
   cls.def_property_readonly(
-          "frames",
-          [](const PyCalibration& c) {
-            std::vector<Eigen::Matrix4d> f;
-            for (const auto& s : c.frames) f.push_back(s.world_from_sensor.matrix());
-            return f;
-          },
-          "calibrate_sensor_frames: world_from_sensor (4x4) of each series")
+         "frames",
+         [](const PyCalibration& c) {
+           std::vector<Eigen::Matrix4d> f;
+           for (const auto& s : c.frames) f.push_back(s.world_from_sensor.matrix());
+           return f;
+         },
+         "calibrate_sensor_frames: world_from_sensor (4x4) of each series")
       .def_property_readonly(
           "frames_stddev",
           [](const PyCalibration& c) {
@@ -424,10 +432,9 @@ void bind_other_unknowns(CalibrationClass& cls) {
 
 void bind_calibration(py::module_& m) {
   bind_result(m);
-  m.def("calibrate", &calibrate, py::arg("robot"), py::arg("Q"), py::arg("P"), py::arg("method") = "lm",
-        py::arg("loss") = "none", py::arg("terms") = "none", py::arg("pose_weights") = "reach",
-        py::arg("position_sigma") = py::none(), py::arg("rotation_sigma") = py::none(), py::arg("parameters") = "geometric",
-        py::arg("fix") = std::vector<std::string>{},
+  m.def("calibrate", &calibrate, py::arg("robot"), py::arg("Q"), py::arg("P"), py::arg("method") = "lm", py::arg("loss") = "none",
+        py::arg("terms") = "none", py::arg("pose_weights") = "reach", py::arg("position_sigma") = py::none(),
+        py::arg("rotation_sigma") = py::none(), py::arg("parameters") = "geometric", py::arg("fix") = std::vector<std::string>{},
         "Identify the error parameters from measured positions (N, 3) or poses (N, 6); parameters: registration (base "
         "and tool point), joint-offsets (and each joint's zero offset), geometric (every identifiable one) or a list of "
         "names as `kinegen model` prints them; fix: names held at their start values; terms: none, compliance, "
@@ -436,13 +443,15 @@ void bind_calibration(py::module_& m) {
         "per-row standard deviations that weight the rows (length unit, rad)");
   m.def("calibrate_sensor_frames", &calibrate_sensor_frames, py::arg("robot"), py::arg("series"), py::arg("terms") = "none",
         py::arg("pose_weights") = "reach", py::arg("parameters") = "geometric", py::arg("fix") = std::vector<std::string>{},
-        "Identify the arm's errors (parameters, fix: as in calibrate) and one sensor frame per series from [(Q, P), ...] or read_measurements dicts "
+        "Identify the arm's errors (parameters, fix: as in calibrate) and one sensor frame per series from [(Q, P), ...] or "
+        "read_measurements dicts "
         "(their sigmas weight the rows), measured in each sensor's own frame (a closed-form registration starts the "
         "solve); the frames in .frames, the joint terms as in calibrate");
   m.def("calibrate_points", &calibrate_points, py::arg("robot"), py::arg("Q"), py::arg("points"),
         py::arg("distances") = std::vector<std::tuple<std::string, std::string, double>>{}, py::arg("terms") = "none",
         py::arg("prior") = "relevance", py::arg("parameters") = "geometric", py::arg("fix") = std::vector<std::string>{},
-        "No instrument (parameters, fix: as in calibrate): identify the error parameters from configurations Q (N, dof) in which the tool sat at the "
+        "No instrument (parameters, fix: as in calibrate): identify the error parameters from configurations Q (N, dof) in which "
+        "the tool sat at the "
         "named fixed point points[k] (unknown positions; 2 rows or more each), with known distances [(A, B, length)]; "
         "the points in .points, what cannot be identified and why in .not_identifiable; prior: relevance (the "
         "parameters the contacts barely determine held at nominal: .prior) or none (docs/fixed-points.md)");

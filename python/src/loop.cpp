@@ -29,7 +29,6 @@ struct PyLoopCalibration {
 
 const HeldJointWords kHeldWords{"joints['{}']", "joints={{'{}': VALUE}}"};
 
-
 // The rows of an (N, width) array as Eigen vectors; ValueError "NAME: expected shape (N, width)".
 template <int Width>
 std::vector<Eigen::Matrix<double, Width, 1>> fixed_rows(const py::handle& obj, const char* name, long rows, int width = Width) {
@@ -37,7 +36,8 @@ std::vector<Eigen::Matrix<double, Width, 1>> fixed_rows(const py::handle& obj, c
   if (a.ndim() != 2 || (rows >= 0 && a.shape(0) != rows) || a.shape(1) != width) {
     throw std::invalid_argument(std::string(name) + ": expected shape (" + (rows >= 0 ? std::to_string(rows) : "N") + ", " +
                                 std::to_string(width) + "), got " + std::to_string(a.ndim()) + " dimensions of shape (" +
-                                std::to_string(a.ndim() > 0 ? a.shape(0) : 0) + (a.ndim() > 1 ? ", " + std::to_string(a.shape(1)) : "") + ")");
+                                std::to_string(a.ndim() > 0 ? a.shape(0) : 0) +
+                                (a.ndim() > 1 ? ", " + std::to_string(a.shape(1)) : "") + ")");
   }
   std::vector<Eigen::Matrix<double, Width, 1>> out;
   for (long k = 0; k < a.shape(0); ++k) out.push_back(row(a, static_cast<std::size_t>(k), width));
@@ -86,7 +86,8 @@ PyLoopCalibration calibrate_loop(const py::object& robot, const std::string& a, 
   c.tree = std::make_shared<const TreeModel>(load_urdf_tree(path_text(robot)));
   c.loop = tree_chain(*c.tree, a, b);
   c.poses = target_poses(*c.tree, c.loop, in.target_poses, in.q, in.positions, in.quaternions, in.joint_names, in.joints);
-  const std::string out = out_object.is_none() ? "" : path_text(out_object), report = report_object.is_none() ? "" : path_text(report_object);
+  const std::string out = out_object.is_none() ? "" : path_text(out_object),
+                    report = report_object.is_none() ? "" : path_text(report_object);
   report::check_loop_outputs(out, report, {"out", "report"});
   const std::string source = in.target_poses.is_none() ? "the arrays given" : path_text(in.target_poses);
   std::vector<std::string> notes;
@@ -109,7 +110,8 @@ py::object validate_loop(const py::object& robot, const py::object& calibration,
                          const LoopArguments& in) {
   const TreeModel tree = load_urdf_tree(path_text(robot));
   const TreeChain loop = tree_chain(tree, a, b);
-  const Measurements poses = target_poses(tree, loop, in.target_poses, in.q, in.positions, in.quaternions, in.joint_names, in.joints);
+  const Measurements poses =
+      target_poses(tree, loop, in.target_poses, in.q, in.positions, in.quaternions, in.joint_names, in.joints);
   const ChainModel calibrated = load_calibrated_loop(path_text(calibration), loop.chain, "calibration");
   return python_json(report::loop_validation_json(tree, loop, kinegen::validate_loop(loop.chain, calibrated, poses)));
 }
@@ -119,72 +121,91 @@ py::object field(const PyLoopCalibration& c, const char* key) { return c.json[ke
 
 void bind_result(py::module_& m) {
   py::class_<PyLoopCalibration>(m, "LoopCalibration", "The result of kinegen.calibrate_loop")
-      .def_property_readonly("json", [](const PyLoopCalibration& c) { return c.json; },
-                             "Everything, as `kinegen calibrate --loop --json` prints it (a dict)")
-      .def_property_readonly("loop", [](const PyLoopCalibration& c) { return field(c, "loop"); },
-                             "The way: a, b, common_ancestor, way, joints [{name, traversed}], moves_both_ends (joints it cannot "
-                             "see), and the fits")
-      .def_property_readonly("joint_names", [](const PyLoopCalibration& c) {
-        std::vector<std::string> names;
-        for (const Joint& j : c.loop.chain.joints) names.push_back(j.name);
-        return names;
-      }, "The loop's joints in the way's order (A's side first): q's default columns")
-      .def_property_readonly("parameters", [](const PyLoopCalibration& c) { return field(c, "parameters"); },
-                             "Identified parameters [{name, frame (error frame), estimate, stddev, unit, held_by_prior, in_tree (what "
-                             "the frame is in the tree)}]")
-      .def_property_readonly("eliminated", [](const PyLoopCalibration& c) { return field(c, "eliminated"); },
-                             "What the poses cannot identify [{name, frame, rule, explanation, absorbed, in_tree}]")
-      .def_property_readonly("fit", [](const PyLoopCalibration& c) { return field(c, "loop")["fit"]; },
-                             "Target-pose RMS on the fitted poses: nominal, registration, calibrated: {position_rms (m), rotation_rms (rad), count}")
+      .def_property_readonly(
+          "json", [](const PyLoopCalibration& c) { return c.json; },
+          "Everything, as `kinegen calibrate --loop --json` prints it (a dict)")
+      .def_property_readonly(
+          "loop", [](const PyLoopCalibration& c) { return field(c, "loop"); },
+          "The way: a, b, common_ancestor, way, joints [{name, traversed}], moves_both_ends (joints it cannot "
+          "see), and the fits")
+      .def_property_readonly(
+          "joint_names",
+          [](const PyLoopCalibration& c) {
+            std::vector<std::string> names;
+            for (const Joint& j : c.loop.chain.joints) names.push_back(j.name);
+            return names;
+          },
+          "The loop's joints in the way's order (A's side first): q's default columns")
+      .def_property_readonly(
+          "parameters", [](const PyLoopCalibration& c) { return field(c, "parameters"); },
+          "Identified parameters [{name, frame (error frame), estimate, stddev, unit, held_by_prior, in_tree (what "
+          "the frame is in the tree)}]")
+      .def_property_readonly(
+          "eliminated", [](const PyLoopCalibration& c) { return field(c, "eliminated"); },
+          "What the poses cannot identify [{name, frame, rule, explanation, absorbed, in_tree}]")
+      .def_property_readonly(
+          "fit", [](const PyLoopCalibration& c) { return field(c, "loop")["fit"]; },
+          "Target-pose RMS on the fitted poses: nominal, registration, calibrated: {position_rms (m), rotation_rms (rad), count}")
       .def_property_readonly("prior", [](const PyLoopCalibration& c) { return field(c, "prior"); })
       .def_property_readonly("pose_weights", [](const PyLoopCalibration& c) { return field(c, "pose_weights"); })
-      .def_property_readonly("termination", [](const PyLoopCalibration& c) { return field(c, "termination")["status"]; },
-                             "How the solve ended: converged, iteration-limit or failure (the JSON's termination.status)")
+      .def_property_readonly(
+          "termination", [](const PyLoopCalibration& c) { return field(c, "termination")["status"]; },
+          "How the solve ended: converged, iteration-limit or failure (the JSON's termination.status)")
       .def_property_readonly("converged", [](const PyLoopCalibration& c) { return c.result.chain.converged(); })
       .def_property_readonly("warnings", [](const PyLoopCalibration& c) { return field(c, "warnings"); })
-      .def_property_readonly("errors", [](const PyLoopCalibration& c) { return c.result.chain.errors; },
-                             "All 6(n+1) error parameters of the loop's chain (E_0: A's mount ... E_n: B's mount)")
+      .def_property_readonly(
+          "errors", [](const PyLoopCalibration& c) { return c.result.chain.errors; },
+          "All 6(n+1) error parameters of the loop's chain (E_0: A's mount ... E_n: B's mount)")
       .def_property_readonly("stddev", [](const PyLoopCalibration& c) { return c.result.chain.stddev; })
-      .def_property_readonly("covariance", [](const PyLoopCalibration& c) { return c.result.chain.covariance; },
-                             "Of the identified parameters, in the order of .parameters")
-      .def_property_readonly("registration", [](const PyLoopCalibration& c) { return c.result.registration; },
-                             "The registration: the loop's errors with the two mounts alone fitted (E_0 and E_n)");
+      .def_property_readonly(
+          "covariance", [](const PyLoopCalibration& c) { return c.result.chain.covariance; },
+          "Of the identified parameters, in the order of .parameters")
+      .def_property_readonly(
+          "registration", [](const PyLoopCalibration& c) { return c.result.registration; },
+          "The registration: the loop's errors with the two mounts alone fitted (E_0 and E_n)");
 }
 
 }  // namespace
 
 void bind_loop(py::module_& m) {
   bind_result(m);
-  const char* poses_doc = "target_poses: a CSV (URDF joint names, then x,y,z,qx,qy,qz,qw: link B's pose in link A's frame, m), or "
-                          "the arrays q (N, joints; columns joint_names, default the loop's joints in the way's order), positions "
-                          "(N, 3) and quaternions (N, 4: qx, qy, qz, qw); joints: {name: value} for a joint of the way with no column";
-  m.def("calibrate_loop",
-        [](const py::object& robot, const std::string& a, const std::string& b, const py::object& target_poses, const py::object& q,
-           const py::object& positions, const py::object& quaternions, const py::object& joint_names,
-           const std::map<std::string, double>& joints, const std::string& prior, const std::string& pose_weights,
-           const py::object& out, const py::object& report) {
-          return calibrate_loop(robot, a, b, {target_poses, q, positions, quaternions, joint_names, joints}, prior, pose_weights, out,
-                                report);
-        },
-        py::arg("robot"), py::arg("a"), py::arg("b"), py::arg("target_poses") = py::none(), py::kw_only(), py::arg("q") = py::none(),
-        py::arg("positions") = py::none(), py::arg("quaternions") = py::none(), py::arg("joint_names") = py::none(),
-        py::arg("joints") = std::map<std::string, double>{}, py::arg("prior") = "relevance", py::arg("pose_weights") = "estimated",
-        py::arg("out") = py::none(), py::arg("report") = py::none(),
-        (std::string("Calibrate the loop a -> b of a URDF tree from target poses (a camera on link a sees a target on link b), as "
-                     "kinegen calibrate ROBOT --loop A:B --target-poses: ") + poses_doc +
-         "; prior: relevance or none; pose_weights: estimated or reach; out: the calibrated URDF of the whole tree; report: a "
-         "directory for report.html and report.json").c_str());
-  m.def("validate_loop",
-        [](const py::object& robot, const py::object& calibration, const std::string& a, const std::string& b,
-           const py::object& target_poses, const py::object& q, const py::object& positions, const py::object& quaternions,
-           const py::object& joint_names, const std::map<std::string, double>& joints) {
-          return validate_loop(robot, calibration, a, b, {target_poses, q, positions, quaternions, joint_names, joints});
-        },
-        py::arg("robot"), py::arg("calibration"), py::arg("a"), py::arg("b"), py::arg("target_poses") = py::none(), py::kw_only(),
-        py::arg("q") = py::none(), py::arg("positions") = py::none(), py::arg("quaternions") = py::none(),
-        py::arg("joint_names") = py::none(), py::arg("joints") = std::map<std::string, double>{},
-        (std::string("Held-out target poses against a calibrated URDF, as kinegen validate --loop --json: {nominal, registration "
-                     "(None when the file stores none), calibrated: {position_rms, rotation_rms, count}, ...}; ") + poses_doc).c_str());
+  const char* poses_doc =
+      "target_poses: a CSV (URDF joint names, then x,y,z,qx,qy,qz,qw: link B's pose in link A's frame, m), or "
+      "the arrays q (N, joints; columns joint_names, default the loop's joints in the way's order), positions "
+      "(N, 3) and quaternions (N, 4: qx, qy, qz, qw); joints: {name: value} for a joint of the way with no column";
+  m.def(
+      "calibrate_loop",
+      [](const py::object& robot, const std::string& a, const std::string& b, const py::object& target_poses, const py::object& q,
+         const py::object& positions, const py::object& quaternions, const py::object& joint_names,
+         const std::map<std::string, double>& joints, const std::string& prior, const std::string& pose_weights,
+         const py::object& out, const py::object& report) {
+        return calibrate_loop(robot, a, b, {target_poses, q, positions, quaternions, joint_names, joints}, prior, pose_weights,
+                              out, report);
+      },
+      py::arg("robot"), py::arg("a"), py::arg("b"), py::arg("target_poses") = py::none(), py::kw_only(),
+      py::arg("q") = py::none(), py::arg("positions") = py::none(), py::arg("quaternions") = py::none(),
+      py::arg("joint_names") = py::none(), py::arg("joints") = std::map<std::string, double>{}, py::arg("prior") = "relevance",
+      py::arg("pose_weights") = "estimated", py::arg("out") = py::none(), py::arg("report") = py::none(),
+      (std::string("Calibrate the loop a -> b of a URDF tree from target poses (a camera on link a sees a target on link b), as "
+                   "kinegen calibrate ROBOT --loop A:B --target-poses: ") +
+       poses_doc +
+       "; prior: relevance or none; pose_weights: estimated or reach; out: the calibrated URDF of the whole tree; report: a "
+       "directory for report.html and report.json")
+          .c_str());
+  m.def(
+      "validate_loop",
+      [](const py::object& robot, const py::object& calibration, const std::string& a, const std::string& b,
+         const py::object& target_poses, const py::object& q, const py::object& positions, const py::object& quaternions,
+         const py::object& joint_names, const std::map<std::string, double>& joints) {
+        return validate_loop(robot, calibration, a, b, {target_poses, q, positions, quaternions, joint_names, joints});
+      },
+      py::arg("robot"), py::arg("calibration"), py::arg("a"), py::arg("b"), py::arg("target_poses") = py::none(), py::kw_only(),
+      py::arg("q") = py::none(), py::arg("positions") = py::none(), py::arg("quaternions") = py::none(),
+      py::arg("joint_names") = py::none(), py::arg("joints") = std::map<std::string, double>{},
+      (std::string("Held-out target poses against a calibrated URDF, as kinegen validate --loop --json: {nominal, registration "
+                   "(None when the file stores none), calibrated: {position_rms, rotation_rms, count}, ...}; ") +
+       poses_doc)
+          .c_str());
 }
 
 }  // namespace kinegen::python

@@ -89,7 +89,8 @@ Measurements measurements(const PyRobot& r, const py::handle& Q_object, const py
     m.position.push_back(p.head<3>());
     if (m.kind == Measurement::Pose) m.rotation.push_back(p.tail<3>());
   }
-  if (!rotation_sigma.is_none() && position_sigma.is_none()) throw std::invalid_argument("rotation_sigma: only with position_sigma");
+  if (!rotation_sigma.is_none() && position_sigma.is_none())
+    throw std::invalid_argument("rotation_sigma: only with position_sigma");
   if (!rotation_sigma.is_none() && m.kind != Measurement::Pose) {
     throw std::invalid_argument("rotation_sigma: only with poses (P of width 6)");
   }

@@ -59,8 +59,8 @@ Array real_array(const py::handle& obj, const char* what) {
   if (!a) throw std::invalid_argument(std::string(what) + ": expected an array of real numbers");
   const char kind = a.dtype().kind();
   if (kind != 'f' && kind != 'i' && kind != 'u') {
-    throw std::invalid_argument(std::string(what) + ": expected real numbers, got " +
-                                py::str(a.dtype()).cast<std::string>() + (kind == 'c' ? " (complex values are not cast)" : ""));
+    throw std::invalid_argument(std::string(what) + ": expected real numbers, got " + py::str(a.dtype()).cast<std::string>() +
+                                (kind == 'c' ? " (complex values are not cast)" : ""));
   }
   return Array::ensure(a);
 }
@@ -141,7 +141,8 @@ py::array batch(const PyRobot& r, const py::object& q_object, bool jacobian, con
   }
   double* o = out.mutable_data();
   const double* in = q.data();
-  if (threads < 0) throw std::invalid_argument("threads: expected 0 (all cores) or a positive count, got " + std::to_string(threads));
+  if (threads < 0)
+    throw std::invalid_argument("threads: expected 0 (all cores) or a positive count, got " + std::to_string(threads));
   // Large batches are split over threads (the generated code is pure): chunks
   // of at least 16384 configurations, one per thread.
   // (hardware_concurrency() costs microseconds: asked once, and only for a batch that can be split.)
@@ -294,8 +295,9 @@ std::vector<IkSolution> ik(const PyRobot& r, const py::object& target_object, co
   py::gil_scoped_release release;
   if (every_turn && result.reachable) {
     if (result.method != IkSolveMethod::Analytic) {
-      throw std::invalid_argument("ik: all_turns needs the complete solution set of a closed form; this target was "
-                                  "solved by the numeric search");
+      throw std::invalid_argument(
+          "ik: all_turns needs the complete solution set of a closed form; this target was "
+          "solved by the numeric search");
     }
     result = all_turns(*r.robot, target, result, position_only);
   }
@@ -330,15 +332,22 @@ void bind_robot(py::module_& m) {
       .def_property_readonly("upper_limits", [](const PyRobot& r) { return r.model().upper_limits(); })
       .def_property_readonly("reach", [](const PyRobot& r) { return r.model().reach(); })
       .def_property_readonly("backend", [](const PyRobot& r) { return std::string(r.robot->backend()); })
-      .def_property_readonly("has_joint_terms", [](const PyRobot& r) { return !r.model().joint_terms.empty(); },
-                             "Whether non-geometric joint terms (a calibrated file's) apply to every evaluation")
-      .def("fk", [](const PyRobot& r, const py::object& q, const py::object& out, int threads) { return batch(r, q, false, out, threads); },
-           py::arg("q"), py::arg("out") = py::none(), py::arg("threads") = 0,
-           "Tool pose (4, 4), or (N, 4, 4) for q of shape (N, dof); `out` to write into an existing array; "
-           "batches of 32768 or more run on `threads` threads (0: all cores)")
-      .def("jacobian", [](const PyRobot& r, const py::object& q, const py::object& out, int threads) { return batch(r, q, true, out, threads); },
-           py::arg("q"), py::arg("out") = py::none(), py::arg("threads") = 0,
-           "Geometric Jacobian (6, dof): linear rows, then angular; (N, 6, dof) for q of shape (N, dof); threads as for fk")
+      .def_property_readonly(
+          "has_joint_terms", [](const PyRobot& r) { return !r.model().joint_terms.empty(); },
+          "Whether non-geometric joint terms (a calibrated file's) apply to every evaluation")
+      .def(
+          "fk",
+          [](const PyRobot& r, const py::object& q, const py::object& out, int threads) {
+            return batch(r, q, false, out, threads);
+          },
+          py::arg("q"), py::arg("out") = py::none(), py::arg("threads") = 0,
+          "Tool pose (4, 4), or (N, 4, 4) for q of shape (N, dof); `out` to write into an existing array; "
+          "batches of 32768 or more run on `threads` threads (0: all cores)")
+      .def(
+          "jacobian",
+          [](const PyRobot& r, const py::object& q, const py::object& out, int threads) { return batch(r, q, true, out, threads); },
+          py::arg("q"), py::arg("out") = py::none(), py::arg("threads") = 0,
+          "Geometric Jacobian (6, dof): linear rows, then angular; (N, 6, dof) for q of shape (N, dof); threads as for fk")
       .def("frames", &frames, py::arg("q"), "Base frame and every link frame, (dof + 1, 4, 4)")
       .def("identification_matrix", &identification_matrix, py::arg("q"), py::arg("measure") = "position",
            "Identifiable columns of the error Jacobian: (3, k) or (6, k) for 'pose'; (N, ., k) for q of shape (N, dof)")

@@ -13,7 +13,8 @@ namespace {
 
 // series: a list of read_measurements dicts with 'points' ({'Q', 'P'} each), one per file or frame.
 py::dict calibrate_tool_points(const PyRobot& r, const py::list& series, const std::string& frame, const std::string& pose_weights) {
-  if (frame != "world" && frame != "sensor") throw std::invalid_argument("frame: expected 'world' or 'sensor', got '" + frame + "'");
+  if (frame != "world" && frame != "sensor")
+    throw std::invalid_argument("frame: expected 'world' or 'sensor', got '" + frame + "'");
   if (series.empty()) throw std::invalid_argument("series: expected a list of read_measurements dicts with 'points'");
   PointSeries rows;
   std::vector<std::array<std::string, 3>> columns;  // the first series' (read_measurements: 'columns'), else x1,y1,z1, ...

@@ -52,11 +52,10 @@ TEST(Cli, FkJsonReportsUnitsBackendAndPose) {
 
 TEST(Cli, DegreesFlagConvertsRevoluteJoints) {
   const auto rad = nlohmann::json::parse(kinegen("fk ta40 --q 10,20,30,40,50,60 --deg --json", false).out);
-  const auto deg = nlohmann::json::parse(
-      kinegen("fk ta40 --json --q 0.17453292519943295,0.3490658503988659,0.5235987755982988,"
-              "0.6981317007977318,0.8726646259971648,1.0471975511965976",
-              false)
-          .out);
+  const auto deg = nlohmann::json::parse(kinegen("fk ta40 --json --q 0.17453292519943295,0.3490658503988659,0.5235987755982988,"
+                                                 "0.6981317007977318,0.8726646259971648,1.0471975511965976",
+                                                 false)
+                                             .out);
   EXPECT_EQ(rad["translation"], deg["translation"]);
 }
 
@@ -134,8 +133,7 @@ TEST(Cli, BadRobotFileNamesLineAndKeyAndWritesNothing) {
 TEST(Cli, GenerateWritesHeaderAndManifest) {
   const fs::path dir = temp_dir("generate");
   write(dir / "arm.yaml", kArm);
-  const Result r = kinegen("generate " + (dir / "arm.yaml").string() + " --out " + (dir / "out").string() + " --json",
-                           false);
+  const Result r = kinegen("generate " + (dir / "arm.yaml").string() + " --out " + (dir / "out").string() + " --json", false);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(fs::exists(dir / "out/two_link/two_link.hpp"));
   EXPECT_TRUE(fs::exists(dir / "out/two_link/manifest.json"));
@@ -150,10 +148,10 @@ TEST(Cli, GenerateWritesHeaderAndManifest) {
   // A 2-joint arm has no closed form: the reason is said, numeric IK applies.
   EXPECT_EQ(m["inverse_kinematics"]["analytic"], false);
   const Result text = kinegen("generate " + (dir / "arm.yaml").string() + " --out " + (dir / "out").string(), false);
-  EXPECT_NE(text.out.find("no analytic IK: the analytic solver needs 6 joints, robot has 2"), std::string::npos)
-      << text.out;
+  EXPECT_NE(text.out.find("no analytic IK: the analytic solver needs 6 joints, robot has 2"), std::string::npos) << text.out;
   // The same file gives the same header wherever it is named from (issue 26 item 5).
-  const Result relative = test_support::run_process("cd " + dir.string() + " && " + KINEGEN_CLI + " generate arm.yaml --out out2 2>&1");
+  const Result relative =
+      test_support::run_process("cd " + dir.string() + " && " + KINEGEN_CLI + " generate arm.yaml --out out2 2>&1");
   ASSERT_EQ(relative.code, 0) << relative.out;
   const auto read_all = [](const fs::path& p) {
     std::ifstream in(p);
@@ -161,9 +159,8 @@ TEST(Cli, GenerateWritesHeaderAndManifest) {
   };
   EXPECT_EQ(read_all(dir / "out/two_link/two_link.hpp"), read_all(dir / "out2/two_link/two_link.hpp"));
   EXPECT_NE(read_all(dir / "out2/two_link/two_link.hpp").find("kSourceFile = \"arm.yaml\""), std::string::npos);
-  const Result ta40 = kinegen("generate " + std::string(KINEGEN_SOURCE_DIR "/robots/ta40.yaml") + " --out " +
-                                  (dir / "out").string(),
-                              false);
+  const Result ta40 =
+      kinegen("generate " + std::string(KINEGEN_SOURCE_DIR "/robots/ta40.yaml") + " --out " + (dir / "out").string(), false);
   EXPECT_NE(ta40.out.find("analytic IK: ik(), decoupled method, joint 3 from a harmonic equation of degree 1"), std::string::npos)
       << ta40.out;
 }
@@ -211,17 +208,14 @@ TEST(Cli, CalibrationCampaignEndToEnd) {
                     "/truth.yaml --out " + d + "/meas.csv")
                 .code,
             0);
-  ASSERT_EQ(kinegen("simulate ta40 --poses 300 --noise 0 --seed 4 --truth-in " + d + "/truth.yaml --out " + d +
-                    "/holdout.csv")
-                .code,
-            0);
+  ASSERT_EQ(
+      kinegen("simulate ta40 --poses 300 --noise 0 --seed 4 --truth-in " + d + "/truth.yaml --out " + d + "/holdout.csv").code, 0);
   const Result cal = kinegen("calibrate ta40 --measurements " + d + "/meas.csv --out " + d + "/cal.yaml --json", false);
   ASSERT_EQ(cal.code, 0) << cal.out;
   const auto c = nlohmann::json::parse(cal.out);
   EXPECT_EQ(c["identifiable"], 25);
   EXPECT_LT(c["residuals"]["rms_after"].get<double>(), 0.25);
-  const Result val = kinegen("validate ta40 --calibration " + d + "/cal.yaml --measurements " + d + "/holdout.csv --json",
-                             false);
+  const Result val = kinegen("validate ta40 --calibration " + d + "/cal.yaml --measurements " + d + "/holdout.csv --json", false);
   ASSERT_EQ(val.code, 0) << val.out;
   const auto v = nlohmann::json::parse(val.out);
   EXPECT_GT(v["improvement_rms"].get<double>(), 20);
@@ -242,8 +236,8 @@ TEST(Cli, CalibrationCampaignEndToEnd) {
 TEST(Cli, CalibratedJointTermsApplyToEveryCommand) {
   const fs::path dir = temp_dir("joint_terms");
   const std::string d = dir.string();
-  ASSERT_EQ(kinegen("simulate ta40 --poses 40 --noise 0 --seed 5 --compliance 3e-7 --truth-out " + d + "/truth.yaml --out " +
-                    d + "/exact.csv")
+  ASSERT_EQ(kinegen("simulate ta40 --poses 40 --noise 0 --seed 5 --compliance 3e-7 --truth-out " + d + "/truth.yaml --out " + d +
+                    "/exact.csv")
                 .code,
             0);
   std::string text = test_support::text_of(dir / "truth.yaml");
@@ -289,7 +283,9 @@ TEST(Cli, IkWithACalibratedUrdfSolvesForTheCalibratedArm) {
   const fs::path dir = temp_dir("calibrated_urdf_ik");
   const std::string urdf = std::string(KINEGEN_SOURCE_DIR) + "/robots/ur5e.urdf", truth = (dir / "true.urdf").string();
   ASSERT_EQ(kinegen("simulate " + urdf + " --poses 2 --noise 0 --seed 3 --translation-error 0.002 --truth-out " + truth +
-                    " --out " + (dir / "m.csv").string()).code, 0);
+                    " --out " + (dir / "m.csv").string())
+                .code,
+            0);
   const std::vector<double> q = {0.3, -1.2, 1.4, -0.8, 1.1, 0.4};
   const auto fk = nlohmann::json::parse(kinegen("fk " + truth + " --q 0.3,-1.2,1.4,-0.8,1.1,0.4 --json", false).out);
   std::string matrix;
@@ -421,7 +417,8 @@ TEST(Cli, ExportWritesOpwDhAndUrdf) {
   const Result dh = kinegen("export " + abb + " --format dh --out " + (dir / "abb_dh.yaml").string());
   ASSERT_EQ(dh.code, 0) << dh.out;
   const auto a = nlohmann::json::parse(kinegen("fk " + abb + " --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false).out);
-  const auto b = nlohmann::json::parse(kinegen("fk " + (dir / "abb_dh.yaml").string() + " --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false).out);
+  const auto b =
+      nlohmann::json::parse(kinegen("fk " + (dir / "abb_dh.yaml").string() + " --q 0.1,0.2,0.3,0.4,0.5,0.6 --json", false).out);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a["translation"][i].get<double>(), b["translation"][i].get<double>(), 1e-9);
   const Result urdf = kinegen("export ta40 --format urdf --name my_ta40");
   ASSERT_EQ(urdf.code, 0);
@@ -436,15 +433,16 @@ TEST(Cli, RealUr10CalibrationIsWrittenAsAUrCalibrationFile) {
   KINEGEN_REQUIRE_REAL_DATA(fs::exists(data), data);
   const fs::path dir = temp_dir("ur_export");
   const std::string ur = data + "nominal/ur10_default_kinematics.yaml";
-  const Result cal = kinegen("calibrate " + ur + " --measurements " + data + "Series_A/measurements_grid.csv --format " +
-                             KINEGEN_SOURCE_DIR "/examples/tracker/ipa_ur10_position.yaml --frame sensor --out " +
-                             (dir / "cal.yaml").string());
+  const Result cal =
+      kinegen("calibrate " + ur + " --measurements " + data + "Series_A/measurements_grid.csv --format " +
+              KINEGEN_SOURCE_DIR "/examples/tracker/ipa_ur10_position.yaml --frame sensor --out " + (dir / "cal.yaml").string());
   ASSERT_EQ(cal.code, 0) << cal.out;
   EXPECT_NE(cal.out.find("-> 0.0004"), std::string::npos) << cal.out;  // 0.44 mm RMS in the tracker's frame
   const Result exported = kinegen("export " + ur + " --calibration " + (dir / "cal.yaml").string() + " --format ur --out " +
                                   (dir / "ur10_calibration.yaml").string());
   ASSERT_EQ(exported.code, 0) << exported.out;
-  EXPECT_NE(exported.out.find("warning: E_6 (after the last joint: the tool's offset from tool0"), std::string::npos) << exported.out;
+  EXPECT_NE(exported.out.find("warning: E_6 (after the last joint: the tool's offset from tool0"), std::string::npos)
+      << exported.out;
   const std::string text = test_support::text_of(dir / "ur10_calibration.yaml");
   EXPECT_NE(text.find("  hash: calib_17227329492635474227\n"), std::string::npos) << text;
   // Every kinegen command reads it as a robot; it is the calibrated arm up to tool0.
@@ -479,10 +477,11 @@ TEST(Cli, IkClosedFormsBeyondTheSphericalWrist) {
   const auto sc = nlohmann::json::parse(scan.out);
   EXPECT_GE(sc["solutions"].size(), 16u);
   EXPECT_GE(sc["chosen"].get<int>(), 0);
-  const Result generate = kinegen("generate " + std::string(KINEGEN_SOURCE_DIR) + "/robots/ur5.yaml --out " +
-                                  temp_dir("generate_ur5").string());
-  EXPECT_NE(generate.out.find("analytic IK: ik(), three_parallel_axes method (joint axes 2, 3 and 4 parallel, axes 5 and 6 meet)"),
-            std::string::npos)
+  const Result generate =
+      kinegen("generate " + std::string(KINEGEN_SOURCE_DIR) + "/robots/ur5.yaml --out " + temp_dir("generate_ur5").string());
+  EXPECT_NE(
+      generate.out.find("analytic IK: ik(), three_parallel_axes method (joint axes 2, 3 and 4 parallel, axes 5 and 6 meet)"),
+      std::string::npos)
       << generate.out;
 }
 
@@ -515,9 +514,8 @@ TEST(Cli, CalibrateCamerasOnTheOpenCvSamples) {
 TEST(Cli, MatchDrawsAndReportsAHomography) {
   const fs::path dir = temp_dir("match");
   const std::string data = "/usr/share/doc/opencv-doc/examples/data/";
-  const Result r = kinegen("match " + data + "graf1.png " + data + "graf3.png --model homography --draw " +
-                               (dir / "m.png").string() + " --json",
-                           false);
+  const Result r = kinegen(
+      "match " + data + "graf1.png " + data + "graf3.png --model homography --draw " + (dir / "m.png").string() + " --json", false);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["model"], "homography");

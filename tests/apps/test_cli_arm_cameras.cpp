@@ -31,7 +31,6 @@ namespace fs = std::filesystem;
 using test_support::text_of;
 using namespace kinegen;
 
-
 // calibrate --images --report: report.json says what the command said, each view names its image, and
 // report.html shows the figures, the unidentifiable parameters with their reasons and every image it links.
 void expect_report(const std::string& dir, const nlohmann::json& command) {
@@ -42,7 +41,8 @@ void expect_report(const std::string& dir, const nlohmann::json& command) {
   EXPECT_NE(report["views"][0]["image"].get<std::string>().find("left"), std::string::npos);
   EXPECT_NE(report["views"][1]["image"].get<std::string>().find("right"), std::string::npos);
   for (const auto& v : report["views"]) EXPECT_LT(v["rms_px"].get<double>(), 0.5);
-  EXPECT_DOUBLE_EQ(report["reprojection_rms_after_px"].get<double>(), command["cameras"]["reprojection_rms_after_px"].get<double>());
+  EXPECT_DOUBLE_EQ(report["reprojection_rms_after_px"].get<double>(),
+                   command["cameras"]["reprojection_rms_after_px"].get<double>());
   EXPECT_EQ(report["parameters"]["identified"].size(), command["identifiable"].get<std::size_t>());
   EXPECT_EQ(report["parameters"]["eliminated"].size(), command["eliminated"].size());
   const std::string html = text_of(dir + "/report.html");
@@ -82,10 +82,10 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   campaign.render(dir, plan);
   campaign.write_touches(dir / "touches.csv");
   const std::string d = dir.string();
-  const auto r = test_support::run_process(std::string(KINEGEN_CLI) + " calibrate ta40 --images '" + d + "/images/left*.png' --right-images '" +
-                                           d + "/images/right*.png' --poses " + d + "/poses.csv --cameras " + d +
-                                           "/cameras.yaml --board 9x6 --square 20 --touches " + d + "/touches.csv --out " + d +
-                                           "/cal.yaml --report " + d + "/report --json 2>&1");
+  const auto r = test_support::run_process(std::string(KINEGEN_CLI) + " calibrate ta40 --images '" + d +
+                                           "/images/left*.png' --right-images '" + d + "/images/right*.png' --poses " + d +
+                                           "/poses.csv --cameras " + d + "/cameras.yaml --board 9x6 --square 20 --touches " + d +
+                                           "/touches.csv --out " + d + "/cal.yaml --report " + d + "/report --json 2>&1");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["mode"], "cameras");
@@ -120,10 +120,11 @@ TEST(CliArmCameras, RenderedStereoViewsCalibrateTheArmAndTheMount) {
   nominal = std::sqrt(nominal / 30), after = std::sqrt(after / 30);
   mount_mm = std::sqrt(mount_mm / 30), mount_deg = std::sqrt(mount_deg / 30);
   const Eigen::Isometry3d raw = mount_true.inverse() * written.tool_from_left;
-  std::printf("reprojection %.3f -> %.3f px over %d views; held-out tool error %.3f -> %.4f mm; A_C error %.3f mm, %.4f deg "
-              "(against the true mount %.3f mm, %.4f deg: what the views cannot tell from the last joints' errors)\n",
-              seen["reprojection_rms_before_px"].get<double>(), seen["reprojection_rms_after_px"].get<double>(), seen["views"].get<int>(),
-              nominal, after, mount_mm, mount_deg, raw.translation().norm(), so3::log(raw.linear()).norm() * 180 / M_PI);
+  std::printf(
+      "reprojection %.3f -> %.3f px over %d views; held-out tool error %.3f -> %.4f mm; A_C error %.3f mm, %.4f deg "
+      "(against the true mount %.3f mm, %.4f deg: what the views cannot tell from the last joints' errors)\n",
+      seen["reprojection_rms_before_px"].get<double>(), seen["reprojection_rms_after_px"].get<double>(), seen["views"].get<int>(),
+      nominal, after, mount_mm, mount_deg, raw.translation().norm(), so3::log(raw.linear()).norm() * 180 / M_PI);
   EXPECT_LT(after, 0.15);
   EXPECT_LT(mount_mm, 0.3);
   EXPECT_LT(mount_deg, 0.1);

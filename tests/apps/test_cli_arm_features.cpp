@@ -30,7 +30,6 @@ using test_support::text_of;
 using namespace kinegen;
 constexpr double kDeg = M_PI / 180;
 
-
 TEST(CliArmFeatures, RenderedViewsOfTheWorkSiteCalibrateTheArmWithoutABoard) {
   const fs::path dir = fs::path(::testing::TempDir()) / "kinegen_arm_features";
   fs::remove_all(dir);

@@ -43,7 +43,8 @@ std::vector<std::vector<std::string>> csv(const std::string& text) {
   return rows;
 }
 
-const char* kConfigurations = "q1,q2,q3,q4,q5,q6\n0.1,0.2,-0.3,0.4,0.5,0.6\n0.7,-0.2,0.9,-1.4,0.3,2.0\n\n1.2,0.4,-1.1,0.2,-0.9,-0.6\n";
+const char* kConfigurations =
+    "q1,q2,q3,q4,q5,q6\n0.1,0.2,-0.3,0.4,0.5,0.6\n0.7,-0.2,0.9,-1.4,0.3,2.0\n\n1.2,0.4,-1.1,0.2,-0.9,-0.6\n";
 
 TEST(CliBatch, FkRowsEqualSingleCalls) {
   const fs::path in = temp_file("fk.csv", kConfigurations);
@@ -134,7 +135,8 @@ TEST(CliBatch, CalibratingAUrdfRobotWritesAUrdfEveryCommandReads) {
   const std::string fit = (dir / "ur5e_fit.csv").string(), held = (dir / "ur5e_held.csv").string();
   const std::string truth = (dir / "ur5e_truth.urdf").string(), out = (dir / "ur5e_calibrated.urdf").string();
   ASSERT_EQ(kinegen("simulate " + urdf + " --noise 0 --poses 80 --measure pose --out " + fit + " --truth-out " + truth).code, 0);
-  ASSERT_EQ(kinegen("simulate " + urdf + " --noise 0 --poses 30 --measure pose --seed 4 --truth-in " + truth + " --out " + held).code, 0);
+  ASSERT_EQ(
+      kinegen("simulate " + urdf + " --noise 0 --poses 30 --measure pose --seed 4 --truth-in " + truth + " --out " + held).code, 0);
   const Result wrong = kinegen("calibrate " + urdf + " --measurements " + fit + " --out " + (dir / "x.yaml").string());
   EXPECT_EQ(wrong.code, 2);
   EXPECT_NE(wrong.out.find("its calibrated file is a URDF"), std::string::npos) << wrong.out;
@@ -208,13 +210,15 @@ TEST(CliBatch, JointTermsInTheSensorFrame) {
   }
   const std::string cal = (dir / "cal.yaml").string(), frames = (dir / "frames.yaml").string();
   const std::string geometric = (dir / "geometric.yaml").string(), geometric_frames = (dir / "geometric_frames.yaml").string();
-  const Result c = kinegen("calibrate ta40 --measurements " + fit + ".sensor.csv --frame sensor --terms compliance --json --out " +
-                           cal + " --frames-out " + frames);
+  const Result c = kinegen("calibrate ta40 --measurements " + fit +
+                           ".sensor.csv --frame sensor --terms compliance --json --out " + cal + " --frames-out " + frames);
   ASSERT_EQ(c.code, 0) << c.out;
   const auto j = nlohmann::json::parse(c.out.substr(c.out.find('{')));
   EXPECT_EQ(j["joint_terms"]["compliance"].size(), 6u) << c.out;
   ASSERT_EQ(kinegen("calibrate ta40 --measurements " + fit + ".sensor.csv --frame sensor --out " + geometric + " --frames-out " +
-                    geometric_frames).code, 0);
+                    geometric_frames)
+                .code,
+            0);
   auto held_rms = [&](const std::string& calibration, const std::string& frames_file) {
     const Result v = kinegen("validate ta40 --calibration " + calibration + " --measurements " + held + ".sensor.csv --frames " +
                              frames_file + " --json");

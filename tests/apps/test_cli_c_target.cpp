@@ -62,9 +62,9 @@ TEST_P(EveryRobotFile, CTargetAgreesWithTheReferenceAndTheCli) {
   const std::string file = GetParam();
   // The C++ header's manifest, as this build generated it (a group's file is named as its robot).
   const std::string stem = fs::path(file).stem().string();
-  const std::string group = file.find("/tests/robots/") != std::string::npos       ? "generated_test"
+  const std::string group = file.find("/tests/robots/") != std::string::npos            ? "generated_test"
                             : file.find("/tests/generator/terms/") != std::string::npos ? "generated_terms"
-                                                                                       : "generated";
+                                                                                        : "generated";
   const fs::path manifest_file = fs::path(KINEGEN_BINARY_DIR) / group / stem / "manifest.json";
   ASSERT_TRUE(fs::exists(manifest_file)) << manifest_file;
   const auto manifest = nlohmann::json::parse(read(manifest_file));
@@ -94,7 +94,8 @@ TEST_P(EveryRobotFile, CTargetAgreesWithTheReferenceAndTheCli) {
       EXPECT_EQ(same, targets) << file;
       EXPECT_EQ(j["ik"]["lost"].get<int>(), 0) << file;
       EXPECT_LE(j["ik"]["max_rel_position"].get<double>(), 1e-9) << file;
-      for (const auto& [distance, near] : j["ik_near_singular"].items()) EXPECT_EQ(near["lost"].get<int>(), 0) << file << " " << distance;
+      for (const auto& [distance, near] : j["ik_near_singular"].items())
+        EXPECT_EQ(near["lost"].get<int>(), 0) << file << " " << distance;
     }
   }
 }
@@ -124,7 +125,8 @@ TEST(CTarget, StandaloneHeaderIsTheCCodeInCpp17Alone) {
     for (std::istringstream lines(read(header)); !lines.eof();) {
       std::string line;
       std::getline(lines, line);
-      if (line.rfind("#include", 0) == 0) EXPECT_TRUE(line == "#include <array>" || line == "#include <cmath>" || line == "#include <cstddef>") << line;
+      if (line.rfind("#include", 0) == 0)
+        EXPECT_TRUE(line == "#include <array>" || line == "#include <cmath>" || line == "#include <cstddef>") << line;
     }
     if (name == "ta40") {  // alone: its own directory only
       std::ofstream(dir / "alone.cpp") << "#include \"ta40_standalone.hpp\"\nint main() { return 0; }\n";
@@ -132,9 +134,10 @@ TEST(CTarget, StandaloneHeaderIsTheCCodeInCpp17Alone) {
                                (dir / "alone.cpp").string() + " -o " + (dir / "alone").string());
       EXPECT_EQ(alone.code, 0) << alone.out;
     }
-    program += "#include \"" + name + "/" + name + "_standalone.hpp\"\nextern \"C\" {\n#include \"" + name + "/" + name + ".h\"\n}\n";
-    body += "  compare<kinegen::standalone::" + kinegen::gen::struct_name(name) + ">(\"" + name + "\", " + name + "_fk, " + name + "_jacobian, " + name +
-            "_frames, " + name + "_identification_matrix_position, " + name + "_ik);\n";
+    program +=
+        "#include \"" + name + "/" + name + "_standalone.hpp\"\nextern \"C\" {\n#include \"" + name + "/" + name + ".h\"\n}\n";
+    body += "  compare<kinegen::standalone::" + kinegen::gen::struct_name(name) + ">(\"" + name + "\", " + name + "_fk, " + name +
+            "_jacobian, " + name + "_frames, " + name + "_identification_matrix_position, " + name + "_ik);\n";
     objects += " " + (dir / "out" / name / (name + ".c")).string();
     ++robots;
   }
@@ -208,7 +211,8 @@ TEST(CTarget, RefusalsWriteNothing) {
       {"generate " + ta40 + " --target fortran", "unknown target 'fortran' (expected one of cpp, c, cpp-standalone)"},
       {"generate " + ta40 + " --target c --scalar half", "unknown type 'half' (expected double or float)"},
       {"generate " + ta40 + " --scalar float", "the target cpp has no scalar type to choose"},
-      {"generate " + skew6 + " --target c --require-ik", "--require-ik: skew6 has no closed-form inverse kinematics in the C code"},
+      {"generate " + skew6 + " --target c --require-ik",
+       "--require-ik: skew6 has no closed-form inverse kinematics in the C code"},
       {"generate " + skew6 + " --target cpp-standalone --require-ik", "the general 6R elimination"},
       {"check " + ta40 + " --target fortran", "kinegen check checks the targets cpp and c"},
   };
@@ -232,10 +236,9 @@ namespace {
 
 // Robots named like what generated code declares or includes (pose, eigen, scalar,
 // jacobian, r; kinegen, the namespace; joints, a member of the standalone struct; kg,
-// whose C functions kg_fk ... would be the C code's own helpers), a description that ends in a backslash and a source file whose name
-// holds a quote and a backslash: every target compiles with -Wall -Wextra -Werror, the
-// C++ headers all in one translation unit with the TA-40's (a struct named Pose or Eigen
-// must hide nothing another robot's header uses).
+// whose C functions kg_fk ... would be the C code's own helpers), a description that ends in a backslash and a source file whose
+// name holds a quote and a backslash: every target compiles with -Wall -Wextra -Werror, the C++ headers all in one translation
+// unit with the TA-40's (a struct named Pose or Eigen must hide nothing another robot's header uses).
 TEST(CTarget, HostileNamesCompileInEveryTarget) {
   const fs::path dir = temp_dir("hostile");
   std::string ta40 = read(fs::path(KINEGEN_SOURCE_DIR) / "robots/ta40.yaml");
@@ -251,8 +254,8 @@ TEST(CTarget, HostileNamesCompileInEveryTarget) {
       const Result r = kinegen("generate '" + file.string() + "' --target " + target + " --out " + (dir / "out").string());
       ASSERT_EQ(r.code, 0) << name << " " << target << ": " << r.out;
     }
-    const Result c = run("cc -std=c99 -Wall -Wextra -Werror -pedantic -c " + (dir / "out" / name / (name + ".c")).string() + " -o " +
-                         (dir / (name + ".o")).string());
+    const Result c = run("cc -std=c99 -Wall -Wextra -Werror -pedantic -c " + (dir / "out" / name / (name + ".c")).string() +
+                         " -o " + (dir / (name + ".o")).string());
     EXPECT_EQ(c.code, 0) << name << ": " << c.out;
     cpp += "#include \"" + name + "/" + name + ".hpp\"\n";
     standalone += "#include \"" + name + "/" + name + "_standalone.hpp\"\n";
@@ -260,8 +263,8 @@ TEST(CTarget, HostileNamesCompileInEveryTarget) {
   }
   ASSERT_EQ(kinegen("generate " + std::string(KINEGEN_SOURCE_DIR) + "/robots/ta40.yaml --out " + (dir / "out").string()).code, 0);
   std::ofstream(dir / "all.cpp") << cpp << standalone << c_headers << "}\nint main() { return 0; }\n";
-  const Result all = run("c++ -std=c++17 -Wall -Wextra -Werror -fsyntax-only " KINEGEN_GENERATED_INCLUDES " -I " + (dir / "out").string() +
-                         " " + (dir / "all.cpp").string());
+  const Result all = run("c++ -std=c++17 -Wall -Wextra -Werror -fsyntax-only " KINEGEN_GENERATED_INCLUDES " -I " +
+                         (dir / "out").string() + " " + (dir / "all.cpp").string());
   EXPECT_EQ(all.code, 0) << all.out.substr(0, 6000);
   // The quote and the backslash of the file's name are escaped in its string literal.
   EXPECT_NE(read(dir / "out/r/r.hpp").find(R"(kSourceFile = "we\"ird\\name.yaml")"), std::string::npos);
@@ -334,14 +337,17 @@ TEST(CTarget, CortexM4FloatRunsUnderQemu) {
     const Result c = run("arm-none-eabi-gcc " + flags + " -std=c99 -Wall -Wextra -Werror -pedantic -c " +
                          (dir / name / (name + ".c")).string() + " -o " + object);
     ASSERT_EQ(c.code, 0) << c.out;
-    const Result elf = run("arm-none-eabi-gcc " + flags + " -std=c99 -I " + (dir / name).string() + " -I " + dir.string() + " -I " +
-                           harness.string() + " -DKG_HEADER='\"" + name + ".h\"' -DKG_FK=" + name + "_fk -DKG_JACOBIAN=" + name +
-                           "_jacobian -DKG_IK=" + name + "_ik -DKG_DOF=6 -nostartfiles --specs=nano.specs --specs=nosys.specs -T " +
-                           (harness / "link.ld").string() + " " + (harness / "startup.c").string() + " " +
-                           (harness / "harness.c").string() + " " + object + " -lm -o " + (dir / "harness.elf").string());
+    const Result elf =
+        run("arm-none-eabi-gcc " + flags + " -std=c99 -I " + (dir / name).string() + " -I " + dir.string() + " -I " +
+            harness.string() + " -DKG_HEADER='\"" + name + ".h\"' -DKG_FK=" + name + "_fk -DKG_JACOBIAN=" + name +
+            "_jacobian -DKG_IK=" + name + "_ik -DKG_DOF=6 -nostartfiles --specs=nano.specs --specs=nosys.specs -T " +
+            (harness / "link.ld").string() + " " + (harness / "startup.c").string() + " " + (harness / "harness.c").string() +
+            " " + object + " -lm -o " + (dir / "harness.elf").string());
     ASSERT_EQ(elf.code, 0) << elf.out;
-    const std::string qemu = "timeout 120 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none "
-                             "-semihosting-config enable=on,target=native -kernel " + (dir / "harness.elf").string();
+    const std::string qemu =
+        "timeout 120 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none "
+        "-semihosting-config enable=on,target=native -kernel " +
+        (dir / "harness.elf").string();
     const Result out = run(qemu);
     ASSERT_EQ(out.code, 0) << out.out;
     const auto lines = parse_harness(out.out);
@@ -351,7 +357,8 @@ TEST(CTarget, CortexM4FloatRunsUnderQemu) {
       const Eigen::Matrix4d T = robot->fk(cases[k]).matrix();
       for (int i = 0; i < 12; ++i) EXPECT_NEAR(lines.at("fk")[k][1 + i], T(i / 4, i % 4), 2e-5 * reach) << name << " case " << k;
       const Eigen::MatrixXd J = robot->jacobian(cases[k]);
-      for (int i = 0; i < 36; ++i) EXPECT_NEAR(lines.at("jacobian")[k][1 + i], J(i / 6, i % 6), 2e-5 * reach) << name << " case " << k;
+      for (int i = 0; i < 36; ++i)
+        EXPECT_NEAR(lines.at("jacobian")[k][1 + i], J(i / 6, i % 6), 2e-5 * reach) << name << " case " << k;
       const int count = static_cast<int>(static_cast<std::int32_t>(static_cast<std::uint32_t>(lines.at("ik")[k][1])));
       const kinegen::IkResult cli = kinegen::solve_ik(*robot, robot->fk(cases[k]), kinegen::IkOptions{});
       EXPECT_EQ(count, static_cast<int>(cli.solutions.size())) << name << " case " << k;
@@ -379,8 +386,10 @@ TEST(CTarget, CortexM4FloatRunsUnderQemu) {
     }
     ASSERT_EQ(at.size(), 4u) << "kg_mark at " << mark_pc;
     const long fk = at[1] - at[0], jacobian = at[2] - at[1], ik = at[3] - at[2];
-    std::printf("%s on a Cortex-M4F (float): .text %ld bytes; instructions per call (QEMU mps2-an386): fk %ld, jacobian %ld, "
-                "ik %ld\n", name.c_str(), text_size, fk, jacobian, ik);
+    std::printf(
+        "%s on a Cortex-M4F (float): .text %ld bytes; instructions per call (QEMU mps2-an386): fk %ld, jacobian %ld, "
+        "ik %ld\n",
+        name.c_str(), text_size, fk, jacobian, ik);
     RecordProperty(name + "_text_bytes", std::to_string(text_size));
     RecordProperty(name + "_fk_instructions", std::to_string(fk));
     RecordProperty(name + "_jacobian_instructions", std::to_string(jacobian));

@@ -49,7 +49,8 @@ TEST(CliLevels, ValidatesRegistrationRowIsFittedOnTheTrainingRows) {
   // On the training rows the stored registration is the registration level's fit.
   const Json on_train = run_json("validate ur5 --calibration " + cal + " --measurements " + train);
   ASSERT_TRUE(on_train.contains("registration")) << on_train.dump();
-  EXPECT_NEAR(on_train["registration"]["rms"].get<double>(), registration["residuals"]["rms_after"].get<double>(), 1e-6 * registration["residuals"]["rms_after"].get<double>());
+  EXPECT_NEAR(on_train["registration"]["rms"].get<double>(), registration["residuals"]["rms_after"].get<double>(),
+              1e-6 * registration["residuals"]["rms_after"].get<double>());
   // On held-out rows: the training rows' registration, worse than one fitted on the held-out rows themselves.
   const Json on_held = run_json("validate ur5 --calibration " + cal + " --measurements " + held);
   const Json level = run_json("validate ur5 --calibration " + reg + " --measurements " + held);
@@ -59,12 +60,14 @@ TEST(CliLevels, ValidatesRegistrationRowIsFittedOnTheTrainingRows) {
   EXPECT_LT(on_held["calibrated"]["rms"].get<double>(), on_held["registration"]["rms"].get<double>());
   const auto text = kinegen("validate ur5 --calibration " + cal + " --measurements " + held);
   ASSERT_EQ(text.code, 0) << text.out;
-  for (const char* row : {"nominal", "registration", "calibrated"}) EXPECT_NE(text.out.find("  " + std::string(row) + " "), std::string::npos) << text.out;
+  for (const char* row : {"nominal", "registration", "calibrated"})
+    EXPECT_NE(text.out.find("  " + std::string(row) + " "), std::string::npos) << text.out;
   // The registration-level file leaves every joint at nominal: only E_0's and E_6's entries.
   const std::string written = text_of(reg);
   const std::string errors = written.substr(written.find("\nerrors:"));
   for (int frame = 1; frame < 6; ++frame) {
-    for (const char c : std::string("xyzprs")) EXPECT_EQ(errors.find(std::string("eps_") + c + std::to_string(frame) + ":"), std::string::npos);
+    for (const char c : std::string("xyzprs"))
+      EXPECT_EQ(errors.find(std::string("eps_") + c + std::to_string(frame) + ":"), std::string::npos);
   }
 }
 
@@ -82,7 +85,8 @@ TEST(CliLevels, ExportWritesTheJointOffsetsOfAJointOffsetCalibration) {
   const fs::path dir = temp_dir("export");
   simulate_pair(dir);
   const std::string cal = (dir / "offsets.yaml").string();
-  const Json c = run_json("calibrate ur5 --measurements " + (dir / "train.csv").string() + " --parameters joint-offsets --out " + cal);
+  const Json c =
+      run_json("calibrate ur5 --measurements " + (dir / "train.csv").string() + " --parameters joint-offsets --out " + cal);
   EXPECT_EQ(c["parameter_level"]["level"], "joint-offsets");
   std::map<std::string, double> estimate;
   for (const Json& p : c["parameters"]) estimate[p["name"]] = p["estimate"];

@@ -35,11 +35,13 @@ std::vector<std::string> lines_of(const fs::path& path) {
 TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   const fs::path dir = temp_dir("head");
   const std::string noise = kBoardFace + " --measure pose --noise 0.0005 --rotation-noise 0.1";
-  const auto truth = kinegen("simulate " + kTree + kLoop + noise + " --poses 40 --translation-error 0.001 --rotation-error 0.25 "
-                             "--seed 3 --truth-out " + (dir / "true.urdf").string() + " --out " + (dir / "fit.csv").string());
+  const auto truth = kinegen("simulate " + kTree + kLoop + noise +
+                             " --poses 40 --translation-error 0.001 --rotation-error 0.25 "
+                             "--seed 3 --truth-out " +
+                             (dir / "true.urdf").string() + " --out " + (dir / "fit.csv").string());
   ASSERT_EQ(truth.code, 0) << truth.out;
-  const auto held = kinegen("simulate " + kTree + kLoop + noise + " --poses 200 --seed 4 --truth-in " + (dir / "true.urdf").string() +
-                            " --out " + (dir / "held.csv").string());
+  const auto held = kinegen("simulate " + kTree + kLoop + noise + " --poses 200 --seed 4 --truth-in " +
+                            (dir / "true.urdf").string() + " --out " + (dir / "held.csv").string());
   ASSERT_EQ(held.code, 0) << held.out;
   const auto fit = kinegen("calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " +
                            (dir / "cal.urdf").string() + " --json");
@@ -51,7 +53,8 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   EXPECT_EQ(j["prior"]["kind"], "relevance");
   EXPECT_EQ(j["pose_weights"]["mode"], "estimated");
   EXPECT_EQ(j["parameters"][0]["in_tree"], "the mount of camera_optical_frame on head_2_link");
-  EXPECT_LT(j["loop"]["fit"]["calibrated"]["position_rms"].get<double>(), j["loop"]["fit"]["registration"]["position_rms"].get<double>());
+  EXPECT_LT(j["loop"]["fit"]["calibrated"]["position_rms"].get<double>(),
+            j["loop"]["fit"]["registration"]["position_rms"].get<double>());
   // Held out: the calibrated loop within twice the noise (0.87 mm, 3.0 mrad RMS), far below the registration.
   const auto v = kinegen("validate " + kTree + " --calibration " + (dir / "cal.urdf").string() + kLoop + " --target-poses " +
                          (dir / "held.csv").string() + " --json");
@@ -86,18 +89,20 @@ TEST(CliLoop, AHeadCameraCalibratesTheTreeAndValidatesOnHeldOutPoses) {
   ASSERT_EQ(arm_calibrated.code, 0) << arm_calibrated.out;
   EXPECT_NE(arm_nominal.out, arm_calibrated.out);
   const auto lift_nominal = kinegen("fk " + kTree + " --base base_link --tip torso_lift_link --q 0.2 --json");
-  const auto lift_calibrated = kinegen("fk " + (dir / "cal.urdf").string() + " --base base_link --tip torso_lift_link --q 0.2 --json");
+  const auto lift_calibrated =
+      kinegen("fk " + (dir / "cal.urdf").string() + " --base base_link --tip torso_lift_link --q 0.2 --json");
   ASSERT_EQ(lift_calibrated.code, 0) << lift_calibrated.out;
   EXPECT_EQ(lift_nominal.out, lift_calibrated.out);
 }
-
 
 // calibrate --loop --report: report.json says what --json says, with each posture's residuals of the nominal,
 // registered and calibrated loop, the two mounts and what the loop cannot see; report.html shows them.
 TEST(CliLoop, TheReportShowsEachPosturesResidualsAndWhatTheLoopCannotSee) {
   const fs::path dir = temp_dir("report");
-  const auto truth = kinegen("simulate " + kTree + kLoop + kBoardFace + " --measure pose --noise 0.0005 --rotation-noise 0.1 --poses 30 "
-                             "--translation-error 0.001 --rotation-error 0.25 --seed 5 --out " + (dir / "fit.csv").string());
+  const auto truth = kinegen("simulate " + kTree + kLoop + kBoardFace +
+                             " --measure pose --noise 0.0005 --rotation-noise 0.1 --poses 30 "
+                             "--translation-error 0.001 --rotation-error 0.25 --seed 5 --out " +
+                             (dir / "fit.csv").string());
   ASSERT_EQ(truth.code, 0) << truth.out;
   const std::string calibrate = "calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " +
                                 (dir / "cal.urdf").string() + " --report " + (dir / "report").string();
@@ -138,7 +143,8 @@ TEST(CliLoop, TheReportShowsEachPosturesResidualsAndWhatTheLoopCannotSee) {
 // held-out poses the camera sees.
 TEST(CliLoop, PlannedPosturesAreSeenAndCalibrateTheLoop) {
   const fs::path dir = temp_dir("plan");
-  const auto plan = kinegen("plan-poses " + kTree + kLoop + kBoardFace + " --count 40 --seed 2 --json --out " + (dir / "plan.csv").string());
+  const auto plan =
+      kinegen("plan-poses " + kTree + kLoop + kBoardFace + " --count 40 --seed 2 --json --out " + (dir / "plan.csv").string());
   ASSERT_EQ(plan.code, 0) << plan.out;
   const auto p = nlohmann::json::parse(plan.out);
   EXPECT_EQ(p["poses"], 40);
@@ -150,27 +156,30 @@ TEST(CliLoop, PlannedPosturesAreSeenAndCalibrateTheLoop) {
   EXPECT_EQ(rows[0].rfind("head_2_joint,head_1_joint,right_arm_1_joint,", 0), 0u) << rows[0];
   const std::string noise = kBoardFace + " --measure pose --noise 0.0005 --rotation-noise 0.1";
   const auto fit = kinegen("simulate " + kTree + kLoop + noise + " --configurations " + (dir / "plan.csv").string() +
-                           " --translation-error 0.001 --rotation-error 0.25 --seed 3 --json --truth-out " + (dir / "true.urdf").string() +
-                           " --out " + (dir / "fit.csv").string());
+                           " --translation-error 0.001 --rotation-error 0.25 --seed 3 --json --truth-out " +
+                           (dir / "true.urdf").string() + " --out " + (dir / "fit.csv").string());
   ASSERT_EQ(fit.code, 0) << fit.out;
   const auto f = nlohmann::json::parse(fit.out);
   EXPECT_EQ(f["poses"], 40);
   EXPECT_EQ(f["view"]["outside_view_limits"], 0);  // the plan's postures are all seen
-  const auto held = kinegen("simulate " + kTree + kLoop + noise + " --poses 200 --seed 4 --json --truth-in " + (dir / "true.urdf").string() +
-                            " --out " + (dir / "held.csv").string());
+  const auto held = kinegen("simulate " + kTree + kLoop + noise + " --poses 200 --seed 4 --json --truth-in " +
+                            (dir / "true.urdf").string() + " --out " + (dir / "held.csv").string());
   ASSERT_EQ(held.code, 0) << held.out;
   EXPECT_EQ(nlohmann::json::parse(held.out)["view"]["seen"], 200);
-  const auto cal = kinegen("calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " + (dir / "cal.urdf").string());
+  const auto cal = kinegen("calibrate " + kTree + kLoop + " --target-poses " + (dir / "fit.csv").string() + " --out " +
+                           (dir / "cal.urdf").string());
   ASSERT_EQ(cal.code, 0) << cal.out;
   const auto v = kinegen("validate " + kTree + " --calibration " + (dir / "cal.urdf").string() + kLoop + " --target-poses " +
                          (dir / "held.csv").string() + " --json");
   ASSERT_EQ(v.code, 0) << v.out;
   const auto h = nlohmann::json::parse(v.out.substr(v.out.find('{')));
-  EXPECT_LT(h["calibrated"]["position_rms"].get<double>(), 2 * 0.5e-3 * std::sqrt(3.0));  // measured 0.97 mm
+  EXPECT_LT(h["calibrated"]["position_rms"].get<double>(), 2 * 0.5e-3 * std::sqrt(3.0));            // measured 0.97 mm
   EXPECT_LT(h["calibrated"]["rotation_rms"].get<double>(), 2 * 0.1 * M_PI / 180 * std::sqrt(3.0));  // 3.0 mrad
   EXPECT_LT(3 * h["calibrated"]["position_rms"].get<double>(), h["registration"]["position_rms"].get<double>());
   // Postures from anywhere inside the joint limits: most of them the camera could not see.
-  const auto anywhere = kinegen("simulate " + kTree + kLoop + " --measure pose --noise 0.0005 --poses 50 --no-view-limits --json --out " + (dir / "any.csv").string());
+  const auto anywhere =
+      kinegen("simulate " + kTree + kLoop + " --measure pose --noise 0.0005 --poses 50 --no-view-limits --json --out " +
+              (dir / "any.csv").string());
   ASSERT_EQ(anywhere.code, 0) << anywhere.out;
   EXPECT_TRUE(nlohmann::json::parse(anywhere.out)["view"].is_null());
   // The planned postures against a narrower view: simulated all the same, the ones it refuses counted.

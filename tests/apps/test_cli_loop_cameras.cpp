@@ -63,7 +63,8 @@ struct Campaign {
     std::normal_distribution<double> spread(0, 0.3);
     while (static_cast<int>(out.size()) < count) {
       Eigen::VectorXd q = centre;
-      for (int k = 0; k < q.size(); ++k) q[k] = std::clamp(q[k] + spread(rng), ab.chain.joints[k].lower, ab.chain.joints[k].upper);
+      for (int k = 0; k < q.size(); ++k)
+        q[k] = std::clamp(q[k] + spread(rng), ab.chain.joints[k].lower, ab.chain.joints[k].upper);
       if (sees(q)) out.push_back(q);
     }
     return out;
@@ -95,10 +96,10 @@ TEST(CliLoopCameras, RenderedViewsOfABoardInTheHandCalibrateTheTreeThroughItsHea
   }
   poses.close();
   const std::string d = dir.string();
-  const auto r = test_support::run_process(std::string(KINEGEN_CLI) + " calibrate " + kTree + " --loop camera_optical_frame:right_board" +
-                                           " --images '" + d + "/images/view*.png' --poses " + d + "/poses.csv --cameras " + d +
-                                           "/cameras.yaml --cameras-out " + d + "/mounted.yaml --board 9x6 --square 0.025 --out " + d +
-                                           "/cal.urdf --json 2>&1");
+  const auto r = test_support::run_process(
+      std::string(KINEGEN_CLI) + " calibrate " + kTree + " --loop camera_optical_frame:right_board" + " --images '" + d +
+      "/images/view*.png' --poses " + d + "/poses.csv --cameras " + d + "/cameras.yaml --cameras-out " + d +
+      "/mounted.yaml --board 9x6 --square 0.025 --out " + d + "/cal.urdf --json 2>&1");
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string printed = r.out.substr(r.out.find('{'));
   test_support::expect_calibration_schema(printed, "calibrate --loop --images");
@@ -124,9 +125,11 @@ TEST(CliLoopCameras, RenderedViewsOfABoardInTheHandCalibrateTheTreeThroughItsHea
     rotation += so3::log(calibrated->fk(q).linear().transpose() * T.linear()).squaredNorm();
   }
   nominal = std::sqrt(nominal / 100), after = std::sqrt(after / 100), rotation = std::sqrt(rotation / 100);
-  std::printf("rendered head camera, 24 views: reprojection %.3f -> %.3f px; held-out board position %.3f -> %.3f mm, rotation %.3f mrad\n",
-              j["reprojection_rms_before_px"].get<double>(), j["reprojection_rms_after_px"].get<double>(), 1e3 * nominal, 1e3 * after,
-              1e3 * rotation);
+  std::printf(
+      "rendered head camera, 24 views: reprojection %.3f -> %.3f px; held-out board position %.3f -> %.3f mm, rotation %.3f "
+      "mrad\n",
+      j["reprojection_rms_before_px"].get<double>(), j["reprojection_rms_after_px"].get<double>(), 1e3 * nominal, 1e3 * after,
+      1e3 * rotation);
   EXPECT_LT(after, 0.3e-3);
   EXPECT_LT(4 * after, nominal);
   EXPECT_LT(rotation, 1e-3);

@@ -40,9 +40,10 @@ TEST(CliLoopCode, GenerateWritesTheLoopsCodeWithItsProvenance) {
   EXPECT_EQ(robot["joints"][0]["name"], "head_2_joint");  // A's side first, up to the common ancestor
   EXPECT_EQ(robot["joints"][2]["name"], "right_arm_1_joint");
   const std::string header = text_of(dir / "out" / kName / (kName + ".hpp"));
-  EXPECT_NE(header.find("// Robot:  URDF robot 'mobile_manipulator', loop camera_optical_frame -> right_board: camera_optical_frame "
-                        "up to torso_lift_link (head_2_joint, head_1_joint), down to right_board"),
-            std::string::npos);
+  EXPECT_NE(
+      header.find("// Robot:  URDF robot 'mobile_manipulator', loop camera_optical_frame -> right_board: camera_optical_frame "
+                  "up to torso_lift_link (head_2_joint, head_1_joint), down to right_board"),
+      std::string::npos);
   EXPECT_NE(header.find("// Loop:   link right_board in link camera_optical_frame's frame"), std::string::npos);
   EXPECT_NE(header.find("static constexpr bool kLoop = true;"), std::string::npos);
   EXPECT_NE(header.find("error_jacobian_pose(const JointVector<Scalar>& q)"), std::string::npos);
@@ -57,10 +58,13 @@ TEST(CliLoopCode, BadLoopsAreRefusedWithNothingWritten) {
   const fs::path out = dir / "out";
   const std::string to = " --out " + out.string();
   for (const auto& [command, expected] :
-       {std::pair{"generate " + kTree + " --loop camera_optical_frame:no_such_link" + to, "link 'no_such_link': no link of that name"},
-        std::pair{"generate " + kTree + " --loop camera_link:camera_optical_frame" + to, "no moving joint on the way between them"},
+       {std::pair{"generate " + kTree + " --loop camera_optical_frame:no_such_link" + to,
+                  "link 'no_such_link': no link of that name"},
+        std::pair{"generate " + kTree + " --loop camera_link:camera_optical_frame" + to,
+                  "no moving joint on the way between them"},
         std::pair{"generate " + kTree + kLoop + " --base torso_lift_link" + to, "--loop names the way itself"},
-        std::pair{"generate " + std::string(KINEGEN_SOURCE_DIR) + "/robots/ta40.yaml" + kLoop + to, "this file is not a .urdf file"},
+        std::pair{"generate " + std::string(KINEGEN_SOURCE_DIR) + "/robots/ta40.yaml" + kLoop + to,
+                  "this file is not a .urdf file"},
         std::pair{"check " + kTree + " --loop no_such_link:right_board", "link 'no_such_link': no link of that name"},
         std::pair{"check " + kTree + " --loop camera_link:camera_optical_frame", "no moving joint on the way between them"}}) {
     SCOPED_TRACE(command);

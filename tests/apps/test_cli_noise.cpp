@@ -34,8 +34,11 @@ TEST(CliNoise, AUrdfWithUndefinedMaterialsPrintsNothingButTheAnswer) {
   std::string urdf = text.str();
   for (const char* link : {"base", "l1", "tip"}) {  // each link drawn in a material the file never defines
     const std::string bare = std::string("<link name=\"") + link + "\"/>";
-    urdf.replace(urdf.find(bare), bare.size(), std::string("<link name=\"") + link + "\"><visual><geometry><box size=\"0.1 0.1 0.1\"/>"
-                 "</geometry><material name=\"undefined_" + link + "\"/></visual></link>");
+    urdf.replace(urdf.find(bare), bare.size(),
+                 std::string("<link name=\"") + link +
+                     "\"><visual><geometry><box size=\"0.1 0.1 0.1\"/>"
+                     "</geometry><material name=\"undefined_" +
+                     link + "\"/></visual></link>");
   }
   std::ofstream(dir / "arm.urdf") << urdf;
   const auto quiet = kinegen("fk " + (dir / "arm.urdf").string() + " --q 0.1,0.2", " 2>&1 >/dev/null");
@@ -55,7 +58,8 @@ fs::path narrow_campaign(const fs::path& dir) {
     q << "\n";
   }
   q.close();
-  const auto s = kinegen("simulate ta40 --noise 0.01 --configurations " + (dir / "q.csv").string() + " --out " + (dir / "m.csv").string());
+  const auto s =
+      kinegen("simulate ta40 --noise 0.01 --configurations " + (dir / "q.csv").string() + " --out " + (dir / "m.csv").string());
   EXPECT_EQ(s.code, 0) << s.out;
   return dir / "m.csv";
 }
@@ -67,7 +71,8 @@ TEST(CliNoise, PoorlyObservableParametersAreOneLineAndListedUnderVerboseAndInJso
   ASSERT_EQ(plain.code, 0) << plain.out;
   ASSERT_EQ(count(plain.out, "poorly observable"), 1u) << plain.out;
   EXPECT_NE(plain.out.find("parameters are poorly observable from these poses (variance inflated by correlation up to "),
-            std::string::npos) << plain.out;
+            std::string::npos)
+      << plain.out;
   const auto json_run = kinegen("calibrate ta40 --json --measurements " + m, " 2>/dev/null");
   ASSERT_EQ(json_run.code, 0);
   const auto j = nlohmann::json::parse(json_run.out);
@@ -90,7 +95,8 @@ TEST(CliNoise, IgnoredColumnsAreANoteInEveryFrame) {
   out.close();
   std::ofstream(dir / "format.yaml") << "delimiter: \",\"\ndecimal: \".\"\njoints: [q1, q2, q3, q4, q5, q6]\n"
                                         "position: [x, y, z]\nposition_unit: mm\n";
-  const std::string args = "calibrate ta40 --measurements " + (dir / "tracker.csv").string() + " --format " + (dir / "format.yaml").string();
+  const std::string args =
+      "calibrate ta40 --measurements " + (dir / "tracker.csv").string() + " --format " + (dir / "format.yaml").string();
   for (const std::string frame : {"world", "sensor"}) {
     const auto r = kinegen(args + " --frame " + frame, " 2>&1 >/dev/null");
     ASSERT_EQ(r.code, 0) << frame << ": " << r.out;

@@ -68,22 +68,24 @@ TEST(CliPoints, RealPandaCalibratesAtTwoSocketsAndValidatesOnAnotherPlacement) {
   const auto v = nlohmann::json::parse(ours.out);
   for (const char* p : {"r0", "r1"}) {
     EXPECT_GT(v["calibrated"]["points"][p]["count"].get<int>(), 25);
-    EXPECT_LT(v["calibrated"]["points"][p]["spread_rms"].get<double>(), 0.1 * v["nominal"]["points"][p]["spread_rms"].get<double>());
+    EXPECT_LT(v["calibrated"]["points"][p]["spread_rms"].get<double>(),
+              0.1 * v["nominal"]["points"][p]["spread_rms"].get<double>());
   }
   EXPECT_EQ(v["calibrated"]["distances"][0]["between"], nlohmann::json::array({"r0", "r1"}));
   EXPECT_EQ(v["calibrated"]["distances"][0]["expected"], 0.05);
   // The source's own calibrated URDF, read along the same chain. It does not
   // say which nominal arm it was identified on: a warning on stderr.
   const std::string err = (dir / "theirs.err").string();
-  const auto theirs = test_support::run_process(std::string(KINEGEN_CLI) + " validate " + urdf + " --calibration " +
-                                                (kMukca / "calibrated_urdf/panda_7/panda_calibrated.urdf").string() + held +
-                                                " 2> " + err);
+  const auto theirs =
+      test_support::run_process(std::string(KINEGEN_CLI) + " validate " + urdf + " --calibration " +
+                                (kMukca / "calibrated_urdf/panda_7/panda_calibrated.urdf").string() + held + " 2> " + err);
   ASSERT_EQ(theirs.code, 0) << theirs.out;
   EXPECT_NE(test_support::text_of(err).find("does not say which nominal arm"), std::string::npos);
   const auto t = nlohmann::json::parse(theirs.out);
   std::printf("panda_7 right: spread %.4f mm (source's URDF %.4f), distance error %.4f mm (source's %.4f)\n",
               1e3 * v["calibrated"]["spread_rms"].get<double>(), 1e3 * t["calibrated"]["spread_rms"].get<double>(),
-              1e3 * v["calibrated"]["distances"][0]["error"].get<double>(), 1e3 * t["calibrated"]["distances"][0]["error"].get<double>());
+              1e3 * v["calibrated"]["distances"][0]["error"].get<double>(),
+              1e3 * t["calibrated"]["distances"][0]["error"].get<double>());
 }
 
 // The cases on a real Panda (panda_3, development data): a distance in
@@ -99,12 +101,14 @@ TEST(CliPoints, RealPandaRefusesWhatItsContactsContradict) {
   const std::string out = " --points " + (dir / "front.csv").string() + " --out " + (dir / "cal.urdf").string();
   const std::pair<std::string, std::string> cases[] = {
       {panda + out + " --distance s0,s1,50",
-       "--distance s0,s1,50: the nominal arm puts s0 and s1 0.05099 m apart, with an error of about its spread there (0.00362 m): "
+       "--distance s0,s1,50: the nominal arm puts s0 and s1 0.05099 m apart, with an error of about its spread there (0.00362 "
+       "m): "
        "expected a distance within 5 times that, 0.03288 to 0.0691 m (1000 times: mm for a robot file in m?)"},
       {panda + out + " --distance s0,s1,1e-9", "--distance s0,s1,1e-09: the nominal arm puts s0 and s1 0.05099 m apart"},
       {panda + out + " --distance s0,s1,0.05 --distance s1,s0,0.06",
        "--distance s1,s0,0.06: the pair s0-s1 already has a distance (s0,s1,0.05): expected each pair once"},
-      {iiwa + out + " --distance s0,s1,0.05", "the robot file does not fit these contacts: its nominal arm spreads them by 0.2485 m"},
+      {iiwa + out + " --distance s0,s1,0.05",
+       "the robot file does not fit these contacts: its nominal arm spreads them by 0.2485 m"},
       {iiwa + out, "the robot file does not fit these contacts"}};
   for (const auto& [args, expected] : cases) {
     const auto r = kinegen("calibrate " + args);
@@ -118,7 +122,8 @@ TEST(CliPoints, RealPandaRefusesWhatItsContactsContradict) {
 
 TEST(CliPoints, PlannedContactsAreAContactsFileForCalibrate) {
   const fs::path dir = temp_dir("plan");
-  const auto r = kinegen("plan-poses ta40 --point a,1200,300,200 --point b,1200,350,200 --count 12 --out " + (dir / "plan.csv").string());
+  const auto r =
+      kinegen("plan-poses ta40 --point a,1200,300,200 --point b,1200,350,200 --count 12 --out " + (dir / "plan.csv").string());
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream in(dir / "plan.csv");
   std::string header;

@@ -36,7 +36,9 @@ TEST(CliReport, WorldFrameWithHeldOutPosesAndRepeats) {
   while (std::getline(in, line)) rows += line + "\n";
   std::ofstream(dir / "repeated.csv") << header << "\n" << rows << rows << rows;
   ASSERT_EQ(kinegen("simulate ta40 --noise 0.05 --configurations " + (dir / "repeated.csv").string() + " --out " + fit +
-                    " --truth-out " + truth).code, 0);
+                    " --truth-out " + truth)
+                .code,
+            0);
   ASSERT_EQ(kinegen("simulate ta40 --noise 0.05 --poses 40 --seed 8 --truth-in " + truth + " --out " + held).code, 0);
   const Result r = kinegen("calibrate ta40 --measurements " + fit + " --validation " + held + " --report " +
                            (dir / "report").string() + " --out " + (dir / "cal.yaml").string());
@@ -78,8 +80,8 @@ TEST(CliReport, PoseWeightsEstimatedFromTheResiduals) {
   fs::create_directories(dir);
   const std::string fit = (dir / "fit.csv").string();
   ASSERT_EQ(kinegen("simulate ta40 --noise 0.05 --poses 120 --measure pose --out " + fit).code, 0);
-  const Result r = kinegen("calibrate ta40 --measurements " + fit + " --pose-weights estimated --json --report " +
-                           (dir / "report").string());
+  const Result r =
+      kinegen("calibrate ta40 --measurements " + fit + " --pose-weights estimated --json --report " + (dir / "report").string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
   ASSERT_EQ(j["pose_weights"]["mode"], "estimated") << r.out;
@@ -105,9 +107,9 @@ TEST(CliReport, AFigureThatCannotBeDrawnIsSaid) {
   fs::create_directories(dir / "bin");
   std::ofstream(dir / "bin" / "gnuplot") << "#!/bin/sh\nexit 1\n";
   fs::permissions(dir / "bin" / "gnuplot", fs::perms::owner_all);
-  const auto r = test_support::run_process("PATH='" + (dir / "bin").string() + "':\"$PATH\" " + std::string(KINEGEN_CLI) +
-                                           " calibrate ta40 --measurements " + KINEGEN_SOURCE_DIR +
-                                           "/tests/bad_input/files/ta40_valid40.csv --report " + (dir / "report").string() + " 2>&1");
+  const auto r = test_support::run_process(
+      "PATH='" + (dir / "bin").string() + "':\"$PATH\" " + std::string(KINEGEN_CLI) + " calibrate ta40 --measurements " +
+      KINEGEN_SOURCE_DIR + "/tests/bad_input/files/ta40_valid40.csv --report " + (dir / "report").string() + " 2>&1");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("warning: report: figure 'poses' was not drawn"), std::string::npos) << r.out;
   std::ifstream in(dir / "report" / "report.json");

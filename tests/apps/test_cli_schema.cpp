@@ -45,8 +45,9 @@ TEST(CalibrationSchema, EveryInstrumentModeFollowsIt) {
   EXPECT_EQ(terms["sources"].size(), 2u);
   const auto weighted = calibrated("ta40 --measurements " + pose + " --pose-weights estimated", "instrument");
   EXPECT_EQ(weighted["pose_weights"]["mode"], "estimated");
-  const auto sensor = calibrated("ta40 --frame sensor --measurements " + a + " --measurements " + b + " --frames-out " +
-                                 (dir / "frames.yaml").string(), "sensor-frames");
+  const auto sensor = calibrated(
+      "ta40 --frame sensor --measurements " + a + " --measurements " + b + " --frames-out " + (dir / "frames.yaml").string(),
+      "sensor-frames");
   ASSERT_EQ(sensor["mounts"].size(), 2u);
   EXPECT_EQ(sensor["mounts"][1]["name"], b);
   EXPECT_EQ(sensor["outputs"]["sensor_frames"], (dir / "frames.yaml").string());
@@ -57,7 +58,8 @@ TEST(CalibrationSchema, EveryInstrumentModeFollowsIt) {
 TEST(CalibrationSchema, SeveralPointsPerPoseFollowIt) {
   const fs::path dir = temp_dir("tool_points");
   const std::string a = (dir / "a.csv").string(), b = (dir / "b.csv").string(), format = (dir / "format.yaml").string();
-  const std::string markers = " --noise 0.0001 --marker 0.05,0,0.12 --marker 0,0.06,0.13 --marker -0.04,-0.03,0.16 --hidden 0.25 --poses 40";
+  const std::string markers =
+      " --noise 0.0001 --marker 0.05,0,0.12 --marker 0,0.06,0.13 --marker -0.04,-0.03,0.16 --hidden 0.25 --poses 40";
   ASSERT_EQ(kinegen("simulate ur5" + markers + " --seed 2 --out " + a).code, 0);
   ASSERT_EQ(kinegen("simulate ur5" + markers + " --seed 3 --out " + b).code, 0);
   std::ofstream(format) << "positions: [[x1, y1, z1], [x2, y2, z2], [x3, y3, z3]]\n";
@@ -73,7 +75,8 @@ TEST(CalibrationSchema, SeveralPointsPerPoseFollowIt) {
   EXPECT_EQ(weighted["pose_weights"], nlohmann::json({{"mode", "estimated"}, {"per_point", true}}));
   for (const auto& p : weighted["points"]) EXPECT_GT(p["estimated_sigma"].get<double>(), 0) << p;
   const auto sensor = calibrated("ur5 --frame sensor --measurements " + a + " --measurements " + b + " --format " + format +
-                                 " --frames-out " + (dir / "frames.yaml").string(), "sensor-frames");
+                                     " --frames-out " + (dir / "frames.yaml").string(),
+                                 "sensor-frames");
   ASSERT_EQ(sensor["mounts"].size(), 2u);
   EXPECT_EQ(sensor["mounts"][1]["kind"], "sensor-frame");
   EXPECT_EQ(sensor["mounts"][1]["name"], b);
@@ -92,8 +95,12 @@ TEST(CalibrationSchema, FixedPointsAndLoopsFollowIt) {
   EXPECT_EQ(points["prior"]["kind"], "relevance");
   EXPECT_EQ(points["held"].size(), points["prior"]["held_at_nominal"].size());
   calibrated("ta40 --points " + plan + " --distance a,b,50 --prior none --terms compliance", "fixed-points");
-  ASSERT_EQ(kinegen("simulate " + kTree + kLoop + " --target-normal 0,0,-1 --measure pose --noise 0.0005 --rotation-noise 0.1 "
-                    "--poses 40 --seed 3 --out " + poses).code, 0);
+  ASSERT_EQ(kinegen("simulate " + kTree + kLoop +
+                    " --target-normal 0,0,-1 --measure pose --noise 0.0005 --rotation-noise 0.1 "
+                    "--poses 40 --seed 3 --out " +
+                    poses)
+                .code,
+            0);
   const auto loop = calibrated(kTree + kLoop + " --target-poses " + poses, "loop");
   EXPECT_EQ(loop["parameters"][0]["in_tree"], "the mount of camera_optical_frame on head_2_link");
   EXPECT_EQ(loop["loop"]["fit"]["calibrated"]["count"], 40);
@@ -107,8 +114,10 @@ TEST(CalibrationSchema, CrossValidationBySessionFollowsIt) {
   for (const char* name : {"a", "b", "c"}) {
     const std::string file = (dir / (std::string(name) + ".csv")).string();
     const std::string truth = (dir / "truth.yaml").string(), seed = std::to_string(name[0]);
-    ASSERT_EQ(kinegen("simulate ta40 --poses 50 --noise 0.05 --seed " + seed + (name[0] == 'a' ? " --truth-out " : " --truth-in ") + truth +
-                      " --out " + file).code, 0);
+    ASSERT_EQ(kinegen("simulate ta40 --poses 50 --noise 0.05 --seed " + seed +
+                      (name[0] == 'a' ? " --truth-out " : " --truth-in ") + truth + " --out " + file)
+                  .code,
+              0);
     files += " --measurements " + file;
   }
   const std::string report = (dir / "report").string();
@@ -121,25 +130,32 @@ TEST(CalibrationSchema, CrossValidationBySessionFollowsIt) {
   EXPECT_TRUE(cv["levels"][2]["holds"]);
   EXPECT_EQ(cv["recommended"], "geometric");
   EXPECT_LT(cv["levels"][2]["held_out"][0]["rms"].get<double>(), 0.02 * cv["sessions"][0]["nominal"]["rms"].get<double>());
-  EXPECT_EQ(nlohmann::json::parse(test_support::text_of(report + "/report.json"))["cross_validation"]["recommended"], "geometric");
+  EXPECT_EQ(nlohmann::json::parse(test_support::text_of(report + "/report.json"))["cross_validation"]["recommended"],
+            "geometric");
   EXPECT_NE(test_support::text_of(report + "/report.html").find("Recommended level: geometric"), std::string::npos);
   const auto text = kinegen("calibrate ta40" + files + " --cross-validate sessions --terms compliance");
   EXPECT_NE(text.out.find("cross-validation by session: held-out position error (mm)"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("recommended level: "), std::string::npos);
   EXPECT_NE(text.out.find("as-given"), std::string::npos);
-  const auto sensor = calibrated("ta40 --frame sensor" + files + " --cross-validate sessions --parameters joint-offsets", "sensor-frames");
+  const auto sensor =
+      calibrated("ta40 --frame sensor" + files + " --cross-validate sessions --parameters joint-offsets", "sensor-frames");
   EXPECT_EQ(sensor["cross_validation"]["levels"].size(), 3u);
   const std::string plan = (dir / "plan.csv").string();
   ASSERT_EQ(kinegen("plan-poses ta40 --point a,1200,300,200 --point b,1200,350,200 --point c,900,-300,400 --point d,900,-250,400 "
-                    "--count 12 --out " + plan).code, 0);
-  const auto points = calibrated("ta40 --points " + plan + " --distance a,b,50 --distance c,d,50 --cross-validate sessions", "fixed-points");
+                    "--count 12 --out " +
+                    plan)
+                .code,
+            0);
+  const auto points =
+      calibrated("ta40 --points " + plan + " --distance a,b,50 --distance c,d,50 --cross-validate sessions", "fixed-points");
   ASSERT_EQ(points["cross_validation"]["sessions"].size(), 2u);
   EXPECT_EQ(points["cross_validation"]["sessions"][0]["name"], "a+b");
   EXPECT_EQ(points["cross_validation"]["what"], "spread about each point's mean");
   const auto one = kinegen("calibrate ta40 --measurements " + (dir / "a.csv").string() + " --cross-validate sessions --out " +
                            (dir / "one.yaml").string());
   EXPECT_EQ(one.code, 2);
-  EXPECT_NE(one.out.find("--cross-validate: sessions: holding each session out needs 2 sessions or more"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("--cross-validate: sessions: holding each session out needs 2 sessions or more"), std::string::npos)
+      << one.out;
   EXPECT_FALSE(fs::exists(dir / "one.yaml"));
 }
 
@@ -163,10 +179,19 @@ TEST(CalibrationSchema, AnOutputThatBreaksItFails) {
   };
   with([](nlohmann::json& j) { j.erase("parameters"); }, "'parameters' is a required property");
   with([](nlohmann::json& j) { j["rms_after"] = 0.1; }, "'rms_after' was unexpected");
-  with([](nlohmann::json& j) { j["parameters"][0]["value"] = j["parameters"][0]["estimate"]; j["parameters"][0].erase("estimate"); },
-       "parameters/0");
+  with(
+      [](nlohmann::json& j) {
+        j["parameters"][0]["value"] = j["parameters"][0]["estimate"];
+        j["parameters"][0].erase("estimate");
+      },
+      "parameters/0");
   with([](nlohmann::json& j) { j["termination"] = "converged"; }, "termination");
-  with([](nlohmann::json& j) { j["mode"] = "fixed-points"; j["measurement"] = "contacts"; }, "'fixed_points' is a required property");
+  with(
+      [](nlohmann::json& j) {
+        j["mode"] = "fixed-points";
+        j["measurement"] = "contacts";
+      },
+      "'fixed_points' is a required property");
   with([](nlohmann::json& j) { j["parameters"][0]["stddev"] = nullptr; }, "parameters/0/stddev");
   with([](nlohmann::json& j) { j["units"]["length"] = "inch"; }, "units/length");
   with([](nlohmann::json& j) { j["pose_weights"]["per_point"] = true; }, "pose_weights");  // per point only when estimated
@@ -178,7 +203,8 @@ TEST(CalibrationSchema, AnOutputThatBreaksItFails) {
   for (const auto& [file, expected] : broken) {
     bool said = false;  // a line of this file's that says it
     std::istringstream lines(check.out);
-    for (std::string line; std::getline(lines, line);) said |= line.rfind(file + ":", 0) == 0 && line.find(expected) != std::string::npos;
+    for (std::string line; std::getline(lines, line);)
+      said |= line.rfind(file + ":", 0) == 0 && line.find(expected) != std::string::npos;
     EXPECT_TRUE(said) << file << ": expected '" << expected << "' in:\n" << check.out;
   }
 }

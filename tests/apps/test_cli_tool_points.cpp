@@ -69,12 +69,14 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
   }
   write_rows(dir / "fit.csv", *robot, truth, markers, 60, 0.25, S, 1);
   write_rows(dir / "held.csv", *robot, truth, markers, 80, 0.25, S, 2);
-  std::ofstream(dir / "format.yaml") << "joints: [j1, j2, j3, j4, j5, j6]\npositions: [[m1x, m1y, m1z], [m2x, m2y, m2z], [m3x, m3y, m3z]]\n"
-                                        "position_unit: mm\n";
+  std::ofstream(dir / "format.yaml")
+      << "joints: [j1, j2, j3, j4, j5, j6]\npositions: [[m1x, m1y, m1z], [m2x, m2y, m2z], [m3x, m3y, m3z]]\n"
+         "position_unit: mm\n";
   const std::string frame = sensor ? " --frame sensor --frames-out " + (dir / "frames.yaml").string() : "";
-  const auto fit = kinegen("calibrate ur5 --measurements " + (dir / "fit.csv").string() + " --format " + (dir / "format.yaml").string() +
-                           frame + " --out " + (dir / "cal.yaml").string() + " --tool-points-out " + (dir / "points.yaml").string() +
-                           " --json", false);
+  const auto fit = kinegen("calibrate ur5 --measurements " + (dir / "fit.csv").string() + " --format " +
+                               (dir / "format.yaml").string() + frame + " --out " + (dir / "cal.yaml").string() +
+                               " --tool-points-out " + (dir / "points.yaml").string() + " --json",
+                           false);
   ASSERT_EQ(fit.code, 0) << fit.out;
   const auto j = nlohmann::json::parse(fit.out);  // the one calibration schema (CalibrationSchema.* validates it)
   EXPECT_EQ(j["mode"], sensor ? "sensor-frames" : "instrument");
@@ -102,13 +104,15 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
   EXPECT_EQ(j["outputs"]["tool_points"], (dir / "points.yaml").string());
   EXPECT_EQ(j["outputs"]["calibrated_robot"], (dir / "cal.yaml").string());
   EXPECT_TRUE(j["poorly_observable"].is_array());
-  EXPECT_EQ(j["measurements"], j["points"][0]["rows"].get<int>() + j["points"][1]["rows"].get<int>() + j["points"][2]["rows"].get<int>());
+  EXPECT_EQ(j["measurements"],
+            j["points"][0]["rows"].get<int>() + j["points"][1]["rows"].get<int>() + j["points"][2]["rows"].get<int>());
   EXPECT_LT(j["points"][1]["rows"].get<int>(), 60);  // hidden in some rows
   EXPECT_TRUE(fs::exists(dir / "cal.yaml"));
   EXPECT_EQ(fs::exists(dir / "frames.yaml"), sensor);
   const std::string frames = sensor ? " --frames " + (dir / "frames.yaml").string() + " --series 0" : "";
-  const auto v = kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " + (dir / "held.csv").string() +
-                         " --format " + (dir / "format.yaml").string() + " --tool-points " + (dir / "points.yaml").string() + frames + " --json",
+  const auto v = kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " +
+                             (dir / "held.csv").string() + " --format " + (dir / "format.yaml").string() + " --tool-points " +
+                             (dir / "points.yaml").string() + frames + " --json",
                          false);
   ASSERT_EQ(v.code, 0) << v.out;
   const auto s = nlohmann::json::parse(v.out);
@@ -118,18 +122,20 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
     EXPECT_LT(p["calibrated"]["rms"].get<double>(), 2.0 * kNoise * std::sqrt(3.0)) << p;
     EXPECT_GT(p["nominal"]["rms"].get<double>(), 3 * p["calibrated"]["rms"].get<double>()) << p;
   }
-  EXPECT_EQ(s["measurements"], s["points"][0]["poses"].get<int>() + s["points"][1]["poses"].get<int>() + s["points"][2]["poses"].get<int>());
+  EXPECT_EQ(s["measurements"],
+            s["points"][0]["poses"].get<int>() + s["points"][1]["poses"].get<int>() + s["points"][2]["poses"].get<int>());
   EXPECT_LT(s["calibrated"]["rms"].get<double>(), 2.0 * kNoise * std::sqrt(3.0));
   // The text names each point and all of them together.
-  const auto text = kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " + (dir / "held.csv").string() +
-                            " --format " + (dir / "format.yaml").string() + " --tool-points " + (dir / "points.yaml").string() + frames);
+  const auto text =
+      kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " + (dir / "held.csv").string() +
+              " --format " + (dir / "format.yaml").string() + " --tool-points " + (dir / "points.yaml").string() + frames);
   ASSERT_EQ(text.code, 0) << text.out;
   for (const char* line : {"point 1 calibrated", "point 3 nominal", "all calibrated", "calibration reduces"}) {
     EXPECT_NE(text.out.find(line), std::string::npos) << text.out;
   }
   // Without the points' file the validation cannot score them: refused.
-  const auto missing = kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " + (dir / "held.csv").string() +
-                               " --format " + (dir / "format.yaml").string());
+  const auto missing = kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " +
+                               (dir / "held.csv").string() + " --format " + (dir / "format.yaml").string());
   EXPECT_EQ(missing.code, 2) << missing.out;
   EXPECT_NE(missing.out.find("give --tool-points"), std::string::npos) << missing.out;
 }
@@ -138,15 +144,24 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
 // arm's parameters and the files written, as every calibrate mode does (report::calibration_text).
 TEST(CliToolPointsText, SaysEachPointAndItsLevel) {
   const fs::path dir = test_support::temp_dir("text");
-  const std::string rows = (dir / "m.csv").string(), format = (dir / "format.yaml").string(), points = (dir / "points.yaml").string();
+  const std::string rows = (dir / "m.csv").string(), format = (dir / "format.yaml").string(),
+                    points = (dir / "points.yaml").string();
   ASSERT_EQ(kinegen("simulate ur5 --noise 0.0001 --marker 0.05,0,0.12 --marker 0,0.06,0.13 --marker -0.04,-0.03,0.16 --poses 40 "
-                    "--seed 5 --out " + rows).code, 0);
+                    "--seed 5 --out " +
+                    rows)
+                .code,
+            0);
   std::ofstream(format) << "positions: [[x1, y1, z1], [x2, y2, z2], [x3, y3, z3]]\n";
-  const auto r = kinegen("calibrate ur5 --measurements " + rows + " --format " + format + " --pose-weights estimated --tool-points-out " + points);
+  const auto r = kinegen("calibrate ur5 --measurements " + rows + " --format " + format +
+                         " --pose-weights estimated --tool-points-out " + points);
   ASSERT_EQ(r.code, 0) << r.out;
-  const std::vector<std::string> lines = {"ur5: 3 points per pose in 1 file(s) (world frame)", "  point x1,y1,z1 (40 rows): (",
-                                          "  point x3,y3,z3 (40 rows)", "m on the last link, residual RMS ", ", weighted by its level ",
-                                          "  eps_", "position residual RMS ",
+  const std::vector<std::string> lines = {"ur5: 3 points per pose in 1 file(s) (world frame)",
+                                          "  point x1,y1,z1 (40 rows): (",
+                                          "  point x3,y3,z3 (40 rows)",
+                                          "m on the last link, residual RMS ",
+                                          ", weighted by its level ",
+                                          "  eps_",
+                                          "position residual RMS ",
                                           "(over every point; the nominal arm with the points' offsets fitted first",
                                           "tool points written to " + points};
   for (const std::string& line : lines) {

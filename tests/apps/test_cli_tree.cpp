@@ -56,8 +56,9 @@ void write_markers(const std::string& path, const TreeModel& tree, const TreeMod
     for (int t : moving(tree)) out << v[t] << ",";
     for (std::size_t p = 0; p < links.size(); ++p) {
       const TreeChain chain = tree_chain(truth, "pelvis", links[p]);
-      const Eigen::Vector3d x = sensor_from_world * (numeric::fk(chain.chain, kinegen::testing::chain_values(chain, v)) * markers[p]) +
-                                0.3e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+      const Eigen::Vector3d x =
+          sensor_from_world * (numeric::fk(chain.chain, kinegen::testing::chain_values(chain, v)) * markers[p]) +
+          0.3e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng));
       if (u(rng) < 0.1) out << ",,";
       else out << 1e3 * x.x() << "," << 1e3 * x.y() << "," << 1e3 * x.z();
       out << (p + 1 < links.size() ? "," : "\n");
@@ -84,12 +85,15 @@ TEST(CliTree, MarkersOnThreeLinksCalibrateTheHumanoidToItsNoise) {
   write_markers(fit, t.tree, t.truth, links, markers, 60, t.rng);
   write_markers(held, t.tree, t.truth, links, markers, 100, t.rng);
   std::ofstream(format) << "position_unit: mm\npoints:\n  - {link: left_board, columns: [x0, y0, z0], name: left}\n"
-                           "  - {link: right_board, columns: [x1, y1, z1], name: right}\n  - {link: camera_link, columns: [x2, y2, z2], name: head}\n";
-  const std::string cal = (dir / "calibrated.urdf").string(), common = t.robot + " --base pelvis --format " + format + " --frame sensor";
+                           "  - {link: right_board, columns: [x1, y1, z1], name: right}\n  - {link: camera_link, columns: [x2, "
+                           "y2, z2], name: head}\n";
+  const std::string cal = (dir / "calibrated.urdf").string(),
+                    common = t.robot + " --base pelvis --format " + format + " --frame sensor";
   const auto j = calibrated(common + " --tree-points " + fit + " --out " + cal, "sensor-frames");
   ASSERT_EQ(j["points"].size(), 3u);
   EXPECT_EQ(j["points"][0]["parent"], "left_board");
-  for (std::size_t p = 0; p < 3; ++p) {  // each marker on its link within 5 mm (the placement errors of the fixed joints up to its link are part of it)
+  for (std::size_t p = 0; p < 3;
+       ++p) {  // each marker on its link within 5 mm (the placement errors of the fixed joints up to its link are part of it)
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(j["points"][p]["position"][c].get<double>(), markers[p][c], 5e-3) << p;
   }
   EXPECT_EQ(j["tree"]["chains"].size(), 3u);
@@ -107,7 +111,8 @@ TEST(CliTree, MarkersOnThreeLinksCalibrateTheHumanoidToItsNoise) {
   EXPECT_LT(w["calibrated"]["rms"].get<double>(), 2 * floor) << v.out;
   EXPECT_GT(w["nominal"]["rms"].get<double>(), 3 * w["calibrated"]["rms"].get<double>()) << v.out;
   // In the base link's frame (no sensor frame): the world-frame mode, in the schema too.
-  EXPECT_EQ(calibrated(t.robot + " --base pelvis --format " + format + " --tree-points " + fit, "instrument")["measurement"], "position");
+  EXPECT_EQ(calibrated(t.robot + " --base pelvis --format " + format + " --tree-points " + fit, "instrument")["measurement"],
+            "position");
 }
 
 // Contacts: each arm's true tool held at three sockets; `take` chooses which of the planned rows go to this file.
@@ -124,7 +129,8 @@ void write_contacts(const std::string& path, const TreeModel& tree, const TreeMo
     for (std::size_t p = 0; p < sockets.size(); ++p) {
       for (std::size_t k = fit ? 0 : 16; k < (fit ? 16 : plan[p].size()); ++k) {
         Eigen::VectorXd v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tree.joints.size()));
-        for (int i = 0; i < chain.chain.dof(); ++i) v[chain.joints[i]] = plan[p][k][i] + 1e-5 * n(rng);  // a ball's play in its socket
+        for (int i = 0; i < chain.chain.dof(); ++i)
+          v[chain.joints[i]] = plan[p][k][i] + 1e-5 * n(rng);  // a ball's play in its socket
         for (int t : moving(tree)) out << v[t] << ",";
         out << sockets[p].name << "," << tool << "\n";
       }
@@ -145,7 +151,8 @@ TEST(CliTree, TwoHandsAtSharedSocketsCalibrateBothArms) {
   const auto v = kinegen("validate " + t.robot + " --calibration " + cal + " --tree-contacts " + held + " --json", false);
   ASSERT_EQ(v.code, 0) << v.out;
   const auto w = nlohmann::json::parse(v.out);
-  std::cout << "held-out contact spread RMS: nominal " << w["nominal"]["spread_rms"] << " m, calibrated " << w["calibrated"]["spread_rms"] << " m\n";
+  std::cout << "held-out contact spread RMS: nominal " << w["nominal"]["spread_rms"] << " m, calibrated "
+            << w["calibrated"]["spread_rms"] << " m\n";
   EXPECT_LT(w["calibrated"]["spread_rms"].get<double>(), 0.2e-3) << v.out;
   EXPECT_GT(w["nominal"]["spread_rms"].get<double>(), 5 * w["calibrated"]["spread_rms"].get<double>()) << v.out;
   EXPECT_EQ(load_urdf_tree(cal).links.size(), t.tree.links.size());

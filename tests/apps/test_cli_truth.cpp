@@ -25,7 +25,8 @@ using test_support::temp_dir;
 void expect_read_back(const std::string& robot, const std::string& terms, const fs::path& dir, const std::string& out) {
   const std::string m = (dir / "m.csv").string();
   ASSERT_EQ(kinegen("simulate " + robot + " --poses 150 --noise 2e-5 --compliance 2e-3 --seed 3 --out " + m).code, 0);
-  const auto fit = kinegen("calibrate " + robot + " --measurements " + m + " --terms " + terms + " --out " + out + " --json", false);
+  const auto fit =
+      kinegen("calibrate " + robot + " --measurements " + m + " --terms " + terms + " --out " + out + " --json", false);
   ASSERT_EQ(fit.code, 0) << fit.out;
   const Json c = Json::parse(fit.out);
   const auto check = kinegen("validate " + robot + " --calibration " + out + " --measurements " + m + " --json", false);
@@ -65,11 +66,12 @@ TEST(CliTruth, SensorFrameCalibrationReadsBackWithItsFrames) {
   const std::string m = (dir / "m.csv").string(), out = (dir / "cal.urdf").string(), frames = (dir / "frames.yaml").string();
   ASSERT_EQ(kinegen("simulate " + robot + " --poses 150 --noise 2e-5 --compliance 2e-3 --seed 4 --out " + m).code, 0);
   const auto fit = kinegen("calibrate " + robot + " --measurements " + m + " --frame sensor --terms compliance --out " + out +
-                           " --frames-out " + frames + " --json", false);
+                               " --frames-out " + frames + " --json",
+                           false);
   ASSERT_EQ(fit.code, 0) << fit.out;
   const double reported = Json::parse(fit.out)["mounts"][0]["rms_after"];
-  const auto check = kinegen("validate " + robot + " --calibration " + out + " --measurements " + m + " --frames " + frames +
-                             " --series 0 --json", false);
+  const auto check = kinegen(
+      "validate " + robot + " --calibration " + out + " --measurements " + m + " --frames " + frames + " --series 0 --json", false);
   ASSERT_EQ(check.code, 0) << check.out;
   EXPECT_NEAR(Json::parse(check.out)["calibrated"]["rms"].get<double>(), reported, 1e-6 * reported);
 }
@@ -102,8 +104,11 @@ TEST(CliTruth, ADivergedLinearIterationIsNoCalibration) {
   const fs::path dir = temp_dir("linear");
   const std::string robot = std::string(KINEGEN_SOURCE_DIR) + "/robots/ur5e.urdf";
   const std::string m = (dir / "m.csv").string(), out = (dir / "cal.urdf").string();
-  ASSERT_EQ(kinegen("simulate " + robot + " --poses 60 --noise 1e-4 --translation-error 0.3 --rotation-error 20 --seed 1 --out " + m).code, 0);
-  const auto r = kinegen("calibrate " + robot + " --measurements " + m + " --method linear --out " + out + " --report " + (dir / "r").string());
+  ASSERT_EQ(
+      kinegen("simulate " + robot + " --poses 60 --noise 1e-4 --translation-error 0.3 --rotation-error 20 --seed 1 --out " + m).code,
+      0);
+  const auto r = kinegen("calibrate " + robot + " --measurements " + m + " --method linear --out " + out + " --report " +
+                         (dir / "r").string());
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("the linear iteration (method linear) diverged"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("Levenberg-Marquardt solve"), std::string::npos) << r.out;

@@ -24,7 +24,7 @@ inline bool within_limits(const ChainModel& model, const Eigen::VectorXd& q) {
 
 // A configuration of the true arm (errors eps) whose tool point is `target`, from q.
 inline std::optional<Eigen::VectorXd> hold(const ChainModel& model, const Eigen::VectorXd& eps, const Eigen::Vector3d& target,
-                                    Eigen::VectorXd q) {
+                                           Eigen::VectorXd q) {
   for (int i = 0; i < 100; ++i) {
     const Eigen::Vector3d e = target - numeric::fk_errors(model, q, eps).translation();
     if (e.norm() < 1e-9 * model.reach()) return within_limits(model, q) ? std::optional(q) : std::nullopt;
@@ -39,7 +39,7 @@ inline std::optional<Eigen::VectorXd> hold(const ChainModel& model, const Eigen:
 // configurations start from random ones, or from plan_point_poses (planned
 // on the nominal model), and the true arm is pushed into the socket from there.
 inline void add_sockets(const ChainModel& model, const Eigen::VectorXd& eps, const std::string& tag, int per_socket, double play,
-                 bool planned, std::mt19937_64& rng, PointContacts& out) {
+                        bool planned, std::mt19937_64& rng, PointContacts& out) {
   const double mm = model.length_unit == LengthUnit::Millimetre ? 1 : 1e-3;
   std::normal_distribution<double> normal(0, 1);
   while (true) {

@@ -127,7 +127,8 @@ TEST(CalibratedReadBack, AFileThatDoesNotReproduceTheFitIsRefused) {
     calibrated_file_text(robot, r, m.q, "x.urdf", "test");
     FAIL() << "accepted";
   } catch (const CalibrationFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("does not reproduce the arm the calibration fitted (0.0001 m"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not reproduce the arm the calibration fitted (0.0001 m"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -66,8 +66,7 @@ double held_out_error(const Campaign& c, const Eigen::VectorXd& estimate, const 
 }
 
 // What the reported covariance predicts for that error: E|G (x - x*)|^2 = trace(G Sigma G^T).
-double predicted_error(const Campaign& c, const kinegen::CalibrationResult& result,
-                       const std::vector<Eigen::VectorXd>& qs) {
+double predicted_error(const Campaign& c, const kinegen::CalibrationResult& result, const std::vector<Eigen::VectorXd>& qs) {
   double sum = 0;
   for (const auto& q : qs) {
     const Eigen::MatrixXd J = kinegen::error_jacobian_at(*c.robot, q, result.errors).topRows(3);
@@ -101,7 +100,8 @@ TEST(Calibration, NoiseFreeWithErrorsInEveryParameterFitsTheTrueArm) {
   // micrometre, against millimetres before calibration.
   const Campaign c = campaign("ta40", 5, false, Measurement::Position);
   const auto qs = random_poses(c.robot->model(), 1000, 8);
-  const auto result = kinegen::calibrate(*c.robot, measure(c, random_poses(c.robot->model(), 80, 6), Measurement::Position, 0, 7), {});
+  const auto result =
+      kinegen::calibrate(*c.robot, measure(c, random_poses(c.robot->model(), 80, 6), Measurement::Position, 0, 7), {});
   const double nominal = held_out_error(c, Eigen::VectorXd::Zero(c.truth.size()), qs);
   const double calibrated = held_out_error(c, result.errors, qs);
   EXPECT_LT(calibrated, 5e-3) << calibrated;  // mm
@@ -113,7 +113,8 @@ class NoisyTa40 : public ::testing::Test {
   static constexpr double kNoise = 0.1;  // mm
   Campaign c = campaign("ta40", 11, false, Measurement::Position);
   const kinegen::ChainModel& model = c.robot->model();
-  std::vector<Eigen::VectorXd> planned = kinegen::plan_poses(model, Measurement::Position, 100, kinegen::ObservabilityIndex::O1, 12);
+  std::vector<Eigen::VectorXd> planned =
+      kinegen::plan_poses(model, Measurement::Position, 100, kinegen::ObservabilityIndex::O1, 12);
   std::vector<Eigen::VectorXd> holdout = random_poses(model, 1000, 13);
 };
 
@@ -328,7 +329,8 @@ TEST(JointTerms, ComplianceIdentifiedFromASaggingArmWithinItsUncertainty) {
   kinegen::CalibrationOptions options;
   options.terms = kinegen::JointTermSet::Auto;
   const kinegen::CalibrationResult r = kinegen::calibrate(*c.robot, m, options);
-  for (const auto& t : r.term_selection) std::printf("  terms %-22s cross-validated RMS %.4f mm%s\n", t.name.c_str(), t.cv_rms, t.chosen ? "  (chosen)" : "");
+  for (const auto& t : r.term_selection)
+    std::printf("  terms %-22s cross-validated RMS %.4f mm%s\n", t.name.c_str(), t.cv_rms, t.chosen ? "  (chosen)" : "");
   expect_compliance_within_its_uncertainty(r, sag);
   const auto held = random_poses(model, 60, 21);
   std::mt19937_64 rng2(5);
@@ -338,8 +340,8 @@ TEST(JointTerms, ComplianceIdentifiedFromASaggingArmWithinItsUncertainty) {
   const double with_terms = kinegen::position_errors(*c.robot, r.errors, truth, r.joint_terms).rms;
   kinegen::CalibrationOptions geometric;
   const double without = kinegen::position_errors(*c.robot, kinegen::calibrate(*c.robot, m, geometric).errors, truth).rms;
-  std::printf("sagging TA-40, held-out error against the true arm: %.4f mm with compliance, %.4f mm geometric only\n",
-              with_terms, without);
+  std::printf("sagging TA-40, held-out error against the true arm: %.4f mm with compliance, %.4f mm geometric only\n", with_terms,
+              without);
   EXPECT_LT(with_terms, 0.5 * without);
   // No sag: cross-validation keeps no terms.
   kinegen::SimulationOptions rigid;
@@ -418,8 +420,8 @@ namespace {
 // The joint-term sets' words go both ways in the library (the CLI and Python
 // use them): "all" is what to_string gives and what the parser takes.
 TEST(Calibration, JointTermSetWordsGoBothWays) {
-  for (kinegen::JointTermSet t : {kinegen::JointTermSet::None, kinegen::JointTermSet::Compliance, kinegen::JointTermSet::Harmonics,
-                                  kinegen::JointTermSet::All, kinegen::JointTermSet::Auto}) {
+  for (kinegen::JointTermSet t : {kinegen::JointTermSet::None, kinegen::JointTermSet::Compliance,
+                                  kinegen::JointTermSet::Harmonics, kinegen::JointTermSet::All, kinegen::JointTermSet::Auto}) {
     EXPECT_EQ(kinegen::joint_term_set_from_string(kinegen::to_string(t)), t) << kinegen::to_string(t);
   }
   EXPECT_STREQ(kinegen::to_string(kinegen::JointTermSet::All), "all");

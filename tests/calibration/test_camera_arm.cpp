@@ -94,18 +94,19 @@ TEST(CameraArm, StereoViewsOfAFixedBoardCalibrateTheArmAndTheMount) {
   };
   // Arm poses from which both cameras see the whole board, planned on the nominal arm and the design mount.
   views.tool_from_camera = mount_design;
-  views.world_from_target = robot->fk_errors(q0, Eigen::VectorXd::Zero(truth.size())) * mount_design *
-                            pose({0, 0, 0.3}, {-100, -62.5, 500});
+  views.world_from_target =
+      robot->fk_errors(q0, Eigen::VectorXd::Zero(truth.size())) * mount_design * pose({0, 0, 0.3}, {-100, -62.5, 500});
   int poses = 0;
   for (const Eigen::VectorXd& q : plan_camera_poses(model, views, kPoses, 200, 1500, 3)) {
     std::vector<TargetView> pair;
     if (observe(q, pair)) views.views.insert(views.views.end(), pair.begin(), pair.end()), ++poses;
   }
   ASSERT_GE(poses, kPoses - 5);
-    // The tool point touches three corners of the board, twice each from different starts (0.05 mm of play).
+  // The tool point touches three corners of the board, twice each from different starts (0.05 mm of play).
   for (int corner : {0, 8, 45}) {
     for (int found = 0, tries = 0; found < 2 && tries < 2000; ++tries) {
-      const Eigen::Vector3d goal = board_true * views.target[corner] + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)) * 0.05 / 0.2 / std::sqrt(3.0);
+      const Eigen::Vector3d goal =
+          board_true * views.target[corner] + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)) * 0.05 / 0.2 / std::sqrt(3.0);
       Eigen::VectorXd q = random_configuration(model, rng);
       for (int i = 0; i < 60; ++i) {
         const Eigen::Vector3d e = goal - robot->fk_errors(q, truth).translation();
@@ -131,7 +132,8 @@ TEST(CameraArm, StereoViewsOfAFixedBoardCalibrateTheArmAndTheMount) {
     nominal += (robot->fk_errors(q, zero).translation() - real).squaredNorm();
     calibrated += (world_fix * robot->fk_errors(q, c.arm.errors).translation() - real).squaredNorm();
     camera += ((world_fix * robot->fk_errors(q, c.arm.errors) * c.tool_from_camera).translation() -
-               (robot->fk_errors(q, truth) * mount_true).translation()).squaredNorm();
+               (robot->fk_errors(q, truth) * mount_true).translation())
+                  .squaredNorm();
   }
   nominal = std::sqrt(nominal / 30), calibrated = std::sqrt(calibrated / 30), camera = std::sqrt(camera / 30);
   std::printf("held-out camera position error %.4f mm; touches %.4f mm\n", camera, c.touch_rms);
@@ -146,9 +148,10 @@ TEST(CameraArm, StereoViewsOfAFixedBoardCalibrateTheArmAndTheMount) {
   std::printf("A_C against the true mount: %.4f mm, %.4f deg (the last frame's rotation, %.4f deg, is not observable)\n",
               raw_error.translation().norm(), so3::log(raw_error.linear()).norm() * 180 / M_PI,
               so3::log(last_rotation.linear()).norm() * 180 / M_PI);
-  std::printf("reprojection %.3f -> %.3f px; held-out tool error %.3f -> %.4f mm; A_C error %.4f mm, %.5f deg; %zu of %zu "
-              "parameters\n", c.rms_before_px, c.rms_after_px, nominal, calibrated, mount_mm, mount_deg,
-              c.arm.identifiability.kept.size(), truth.size());
+  std::printf(
+      "reprojection %.3f -> %.3f px; held-out tool error %.3f -> %.4f mm; A_C error %.4f mm, %.5f deg; %zu of %zu "
+      "parameters\n",
+      c.rms_before_px, c.rms_after_px, nominal, calibrated, mount_mm, mount_deg, c.arm.identifiability.kept.size(), truth.size());
   EXPECT_LT(c.rms_after_px, 0.25);
   EXPECT_LT(calibrated, 0.15);
   EXPECT_LT(camera, 0.15);
@@ -223,9 +226,10 @@ TEST(CameraArm, StereoViewsOfNaturalFeaturesCalibrateTheArmAndTheMount) {
     nominal += ((robot->fk_errors(q, zero) * mount_design).translation() - real_camera).squaredNorm();
   }
   camera = std::sqrt(camera / 30), nominal = std::sqrt(nominal / 30);
-  std::printf("features: %zu observations, %zu left out as mismatches (%d made); reprojection %.3f -> %.3f px; features "
-              "within %.4f mm; held-out camera position error %.3f (nominal arm, design mount) -> %.4f mm\n",
-              c.observations, c.rejected, mismatched, c.rms_before_px, c.rms_after_px, feature_rms, nominal, camera);
+  std::printf(
+      "features: %zu observations, %zu left out as mismatches (%d made); reprojection %.3f -> %.3f px; features "
+      "within %.4f mm; held-out camera position error %.3f (nominal arm, design mount) -> %.4f mm\n",
+      c.observations, c.rejected, mismatched, c.rms_before_px, c.rms_after_px, feature_rms, nominal, camera);
   EXPECT_LT(c.rms_after_px, 0.25);
   EXPECT_GE(c.rejected, static_cast<std::size_t>(0.8 * mismatched));
   EXPECT_LT(c.rejected, static_cast<std::size_t>(mismatched) + 20);

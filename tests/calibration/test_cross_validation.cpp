@@ -19,7 +19,8 @@ using namespace kinegen;
 
 // `count` measurements of the true arm at random configurations, or (spread > 0)
 // within `spread` rad of one random configuration: a session that sees one corner of the workspace.
-Measurements session(const Robot& robot, const Eigen::VectorXd& truth, int count, double noise, double spread, std::mt19937_64& rng) {
+Measurements session(const Robot& robot, const Eigen::VectorXd& truth, int count, double noise, double spread,
+                     std::mt19937_64& rng) {
   const ChainModel& model = robot.model();
   const Eigen::VectorXd centre = random_configuration(model, rng);
   std::uniform_real_distribution<double> within(-spread, spread);
@@ -166,7 +167,8 @@ TEST(CrossValidation, PlacementsAreThePointsADistanceJoinsAndOneIsRefused) {
     cross_validate_sessions(*robot, {Measurements{}}, {"only"}, {}, SessionFrame::World);
     FAIL() << "one session was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("cross-validate: sessions: holding each session out needs 2 sessions or more"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("cross-validate: sessions: holding each session out needs 2 sessions or more"),
+              std::string::npos);
   }
   CalibrationOptions linear;
   linear.method = CalibrationMethod::Linear;

@@ -109,7 +109,8 @@ TEST(FixedPoints, RefusesWhatTheContactsContradict) {
   // Another arm's robot file: the Panda with its fourth axis turned by 90 degrees. (A link 0.2 m longer is
   // not another arm: a length error acts linearly, and the calibration finds it.)
   ChainModel other = model;
-  other.joints[3].before.linear() = other.joints[3].before.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).matrix();
+  other.joints[3].before.linear() =
+      other.joints[3].before.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).matrix();
   const std::string wrong = refusal(*numeric_robot(other), {{"s0", "s1", 0.05}, {"r0", "r1", 0.05}});
   EXPECT_NE(wrong.find("the robot file does not fit these contacts"), std::string::npos) << wrong;
 }

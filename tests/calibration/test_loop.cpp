@@ -101,7 +101,8 @@ TEST(TreeCalibration, MarkersOnThreeLinksInOneInstrumentFrame) {
   const TreeModel truth = perturbed_tree(tree, rng);
   const std::vector<std::string> marked = {"left_board", "right_board", "camera_link"};
   std::vector<TreeChain> chains, true_chains;
-  for (const std::string& link : marked) chains.push_back(tree_chain(tree, "pelvis", link)), true_chains.push_back(tree_chain(truth, "pelvis", link));
+  for (const std::string& link : marked)
+    chains.push_back(tree_chain(tree, "pelvis", link)), true_chains.push_back(tree_chain(truth, "pelvis", link));
   // Each marker 50 mm off its link's origin (unknown to the calibration).
   for (TreeChain& c : true_chains) c.chain.tool = c.chain.tool * translation(0.03, -0.02, 0.035);
   Eigen::Isometry3d sensor_from_world = xyz_rpy({1.5, -0.4, 0.9}, {0.1, -0.2, 2.5});
@@ -114,7 +115,8 @@ TEST(TreeCalibration, MarkersOnThreeLinksInOneInstrumentFrame) {
       for (int i = 0; i < count; ++i) {
         const Eigen::VectorXd q = random_configuration(chains[c].chain, rng);
         r.rows.q.push_back(q);
-        r.rows.position.push_back(sensor_from_world * true_robot->fk(q).translation() + 0.3e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng)));
+        r.rows.position.push_back(sensor_from_world * true_robot->fk(q).translation() +
+                                  0.3e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng)));
       }
       rows.push_back(r);
     }

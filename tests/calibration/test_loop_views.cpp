@@ -39,12 +39,12 @@ TEST(LoopViews, EachLimitRefusesWhatItShould) {
   const LoopView view = h.view();  // 60 x 45 degrees, 0.3 to 1.5 m, facing within 60 degrees
   EXPECT_EQ(view.sees(target_at({0.1, -0.05, 0.8}, 0)), ViewRefusal::None);
   EXPECT_EQ(view.sees(target_at({0.1, -0.05, 0.8}, 50 * kDeg)), ViewRefusal::None);
-  EXPECT_EQ(view.sees(target_at({0.6, 0, 0.8}, 0)), ViewRefusal::OutOfView);   // 36.9 deg across x: beyond 30
-  EXPECT_EQ(view.sees(target_at({0.4, 0, 0.8}, 0)), ViewRefusal::None);        // 26.6 deg
-  EXPECT_EQ(view.sees(target_at({0, 0.4, 0.8}, 0)), ViewRefusal::OutOfView);   // 26.6 deg across y: beyond 22.5
-  EXPECT_EQ(view.sees(target_at({0, 0, -0.8}, 0)), ViewRefusal::OutOfView);    // behind the camera
-  EXPECT_EQ(view.sees(target_at({0, 0, 2.0}, 0)), ViewRefusal::OutOfRange);    // too far
-  EXPECT_EQ(view.sees(target_at({0, 0, 0.2}, 0)), ViewRefusal::OutOfRange);    // too near
+  EXPECT_EQ(view.sees(target_at({0.6, 0, 0.8}, 0)), ViewRefusal::OutOfView);  // 36.9 deg across x: beyond 30
+  EXPECT_EQ(view.sees(target_at({0.4, 0, 0.8}, 0)), ViewRefusal::None);       // 26.6 deg
+  EXPECT_EQ(view.sees(target_at({0, 0.4, 0.8}, 0)), ViewRefusal::OutOfView);  // 26.6 deg across y: beyond 22.5
+  EXPECT_EQ(view.sees(target_at({0, 0, -0.8}, 0)), ViewRefusal::OutOfView);   // behind the camera
+  EXPECT_EQ(view.sees(target_at({0, 0, 2.0}, 0)), ViewRefusal::OutOfRange);   // too far
+  EXPECT_EQ(view.sees(target_at({0, 0, 0.2}, 0)), ViewRefusal::OutOfRange);   // too near
   EXPECT_EQ(view.sees(target_at({0.1, -0.05, 0.8}, 70 * kDeg)), ViewRefusal::NotFacing);
   EXPECT_EQ(view.sees(target_at({0.1, -0.05, 0.8}, 180 * kDeg)), ViewRefusal::NotFacing);  // its back
   h.limits.cone = true;  // a cone of 60 degrees: 36.9 deg off the axis is out, 26.6 in, whichever the side

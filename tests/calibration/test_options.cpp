@@ -44,7 +44,8 @@ TEST(CalibrationOptions, ValidateNamesEveryValueOutOfRangeAndEveryImpossibleComb
   o.terms = JointTermSet::Compliance;
   o.loss = RobustLoss::Huber;
   EXPECT_NE(why_not(o).find("joint terms (compliance) need the Levenberg-Marquardt method and no robust loss, got method lm "
-                            "and loss huber"), std::string::npos);
+                            "and loss huber"),
+            std::string::npos);
   o = {};
   o.method = CalibrationMethod::Linear;
   o.loss = RobustLoss::Cauchy;
@@ -107,7 +108,8 @@ TEST(CalibrationOptions, TheRelevancePriorIsForFixedPointsAndLoopsOnly) {
     calibrate_with_sensor_frames(*robot, {m}, o);
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sensor frames: the relevance prior is for fixed-point and loop calibrations only"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("sensor frames: the relevance prior is for fixed-point and loop calibrations only"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -122,7 +124,8 @@ TEST(CalibrationEnums, EveryValueRoundTripsThroughItsWord) {
   }
   for (auto v : {PoseWeights::Reach, PoseWeights::Estimated}) EXPECT_EQ(pose_weights_from_string(to_string(v)), v);
   for (auto v : {Prior::None, Prior::Relevance}) EXPECT_EQ(prior_from_string(to_string(v)), v);
-  for (auto v : {CalibrationKind::Instrument, CalibrationKind::SensorFrames, CalibrationKind::FixedPoints, CalibrationKind::Cameras}) {
+  for (auto v :
+       {CalibrationKind::Instrument, CalibrationKind::SensorFrames, CalibrationKind::FixedPoints, CalibrationKind::Cameras}) {
     EXPECT_EQ(calibration_kind_from_string(to_string(v)), v);
   }
   for (auto v : {Termination::Converged, Termination::IterationLimit, Termination::Failure}) {

@@ -73,7 +73,8 @@ TEST(ParameterLevels, EachJointsZeroOffsetIsOneExactParameter) {
       eps[offsets[i]->index] = v;
       moved[i] += offsets[i]->sign * v;
       const double d = (robot->fk_errors(q, eps).matrix() - robot->fk(moved).matrix()).cwiseAbs().maxCoeff();
-      EXPECT_LT(d, 1e-12 * std::max(1.0, model.reach())) << name << " joint " << i + 1 << " " << error_parameter_name(offsets[i]->index);
+      EXPECT_LT(d, 1e-12 * std::max(1.0, model.reach()))
+          << name << " joint " << i + 1 << " " << error_parameter_name(offsets[i]->index);
     }
   }
 }
@@ -99,14 +100,16 @@ TEST(ParameterLevels, JointOffsetLevelOnOffsetErrorsReachesTheNoise) {
   }
   double held = 0;
   const auto qs = random_poses(model, 50, 9);
-  for (const auto& q : qs) held += (robot->fk_errors(q, r.errors).translation() - robot->fk_errors(q, truth).translation()).squaredNorm();
+  for (const auto& q : qs)
+    held += (robot->fk_errors(q, r.errors).translation() - robot->fk_errors(q, truth).translation()).squaredNorm();
   EXPECT_LT(std::sqrt(held / qs.size()), 2 * noise);
   o.parameters = ParameterLevel::Registration;
   const CalibrationResult registered = calibrate(*robot, m, o);
   EXPECT_GT(registered.rms_after, 20 * noise);
-  std::printf("ur5, offsets 2 mrad, noise %.3g: joint-offsets %.4g (%zu parameters), geometric %.4g (%zu), registration %.4g (%zu)\n",
-              noise, r.rms_after, r.identifiability.kept.size(), full.rms_after, full.identifiability.kept.size(), registered.rms_after,
-              registered.identifiability.kept.size());
+  std::printf(
+      "ur5, offsets 2 mrad, noise %.3g: joint-offsets %.4g (%zu parameters), geometric %.4g (%zu), registration %.4g (%zu)\n",
+      noise, r.rms_after, r.identifiability.kept.size(), full.rms_after, full.identifiability.kept.size(), registered.rms_after,
+      registered.identifiability.kept.size());
 }
 
 // The registration level fits the base and the tool point alone: the written
@@ -131,7 +134,8 @@ TEST(ParameterLevels, RegistrationLevelLeavesTheJointsAtNominal) {
   ASSERT_EQ(full.registration.size(), r.errors.size());
   EXPECT_LT((full.registration - r.errors).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT(full.rms_after, r.rms_after);
-  const auto stored = registration_of(parse_robot_text(calibrated_robot_text(model, full.errors, {}, "test", full.registration), "cal.yaml"));
+  const auto stored =
+      registration_of(parse_robot_text(calibrated_robot_text(model, full.errors, {}, "test", full.registration), "cal.yaml"));
   ASSERT_TRUE(stored && stored->size() == full.registration.size());
   EXPECT_LT((*stored - full.registration).cwiseAbs().maxCoeff(), 1e-12);
 }
@@ -192,7 +196,8 @@ TEST(ParameterLevels, NamesAndLevelsAreChecked) {
   EXPECT_TRUE(cameras.validate(&why, CalibrationKind::Instrument));
   EXPECT_FALSE(cameras.validate(&why, CalibrationKind::Cameras));
   EXPECT_NE(why.find("a camera calibration has no registration level"), std::string::npos) << why;
-  for (ParameterLevel l : {ParameterLevel::Registration, ParameterLevel::JointOffsets, ParameterLevel::Geometric, ParameterLevel::List}) {
+  for (ParameterLevel l :
+       {ParameterLevel::Registration, ParameterLevel::JointOffsets, ParameterLevel::Geometric, ParameterLevel::List}) {
     EXPECT_EQ(parameter_level_from_string(to_string(l)), l);
   }
   EXPECT_FALSE(parameter_level_from_string("offsets"));

@@ -90,7 +90,8 @@ TEST(PoseWeights, EstimatedInASensorFrameAndNotWhereSigmasAreGiven) {
     const Eigen::Isometry3d to_truth = S * r.frames[0].world_from_sensor.inverse();
     for (int k = 0; k < 300; ++k) {
       const Eigen::VectorXd q = random_configuration(c.robot->model(), rng);
-      sum += (to_truth * c.robot->fk_errors(q, r.arm.errors).translation() - c.robot->fk_errors(q, c.truth).translation()).squaredNorm();
+      sum +=
+          (to_truth * c.robot->fk_errors(q, r.arm.errors).translation() - c.robot->fk_errors(q, c.truth).translation()).squaredNorm();
     }
     return std::sqrt(sum / 300);
   };

@@ -23,9 +23,10 @@ TEST(RealCrossValidation, Ur10SeriesHeldOutInTurnRecommendTheFullModel) {
   const TrackerFormat format =
       read_tracker_format(std::string(KINEGEN_SOURCE_DIR) + "/examples/tracker/ipa_ur10_position.yaml", robot->model());
   std::vector<Measurements> sessions;
-  const std::vector<std::string> names = {"Series_B/measurements_joint_configurations.csv", "Series_C/measurements_random_poses.csv",
-                                          "Series_D/measurements_iso_cubes.csv"};
-  for (const std::string& name : names) sessions.push_back(read_tracker_measurements((dir / name).string(), robot->model(), format, nullptr));
+  const std::vector<std::string> names = {"Series_B/measurements_joint_configurations.csv",
+                                          "Series_C/measurements_random_poses.csv", "Series_D/measurements_iso_cubes.csv"};
+  for (const std::string& name : names)
+    sessions.push_back(read_tracker_measurements((dir / name).string(), robot->model(), format, nullptr));
   const SessionCrossValidation cv = cross_validate_sessions(*robot, sessions, names, {}, SessionFrame::Sensor);
   for (std::size_t s = 0; s < names.size(); ++s) {
     std::printf("%-48s nominal %.4f", names[s].c_str(), cv.nominal[s].error.rms);
@@ -36,7 +37,8 @@ TEST(RealCrossValidation, Ur10SeriesHeldOutInTurnRecommendTheFullModel) {
   const LevelScores& geometric = cv.levels[2];
   EXPECT_TRUE(geometric.holds);
   EXPECT_EQ(cv.recommended, "geometric");
-  for (std::size_t s = 0; s < names.size(); ++s) EXPECT_LT(geometric.sessions[s].error.rms, 0.95 * cv.nominal[s].error.rms) << names[s];
+  for (std::size_t s = 0; s < names.size(); ++s)
+    EXPECT_LT(geometric.sessions[s].error.rms, 0.95 * cv.nominal[s].error.rms) << names[s];
   EXPECT_LT(geometric.mean_rms, 0.8);  // mm (0.742); within a session (Series A, even/odd rows) the geometric model leaves 0.44
 }
 

@@ -66,7 +66,8 @@ struct Comparison {
 
 Comparison compare(const std::string& name, Prior prior) {
   const auto nominal = load_robot((kData / "urdf/panda.urdf").string(), "panda_link0", "ball_link");
-  const auto theirs = load_robot((kData / "calibrated_urdf" / name / "panda_calibrated.urdf").string(), "panda_link0", "ball_link");
+  const auto theirs =
+      load_robot((kData / "calibrated_urdf" / name / "panda_calibrated.urdf").string(), "panda_link0", "ball_link");
   std::vector<fs::path> placements;
   for (const auto& e : fs::directory_iterator(kData / "data" / name)) placements.push_back(e.path());
   std::sort(placements.begin(), placements.end());

@@ -98,12 +98,14 @@ TEST(SensorFramesRealData, Ur10SeriesAHeldOut) {
   const auto& robot = d->robot;
   const Measurements &fit = d->fit, &held = d->held;
   const SeriesCalibration c = calibrate_with_sensor_frames(*robot, {fit}, {});
-  const ErrorStatistics nominal = position_errors(*robot, Eigen::VectorXd::Zero(c.arm.errors.size()),
-                                                  to_world(held, register_series(*robot, Eigen::VectorXd::Zero(c.arm.errors.size()), fit)));
+  const ErrorStatistics nominal =
+      position_errors(*robot, Eigen::VectorXd::Zero(c.arm.errors.size()),
+                      to_world(held, register_series(*robot, Eigen::VectorXd::Zero(c.arm.errors.size()), fit)));
   const ErrorStatistics calibrated = position_errors(*robot, c.arm.errors, to_world(held, c.frames[0].world_from_sensor));
-  std::printf("UR10 Series A (tracker frame, even rows fit, odd rows held out): held-out RMS %.4f mm (rigid registration "
-              "of the nominal model %.4f mm), fit RMS %.4f mm, %zu arm parameters\n",
-              calibrated.rms, nominal.rms, c.arm.rms_after, c.arm.identifiability.kept.size());
+  std::printf(
+      "UR10 Series A (tracker frame, even rows fit, odd rows held out): held-out RMS %.4f mm (rigid registration "
+      "of the nominal model %.4f mm), fit RMS %.4f mm, %zu arm parameters\n",
+      calibrated.rms, nominal.rms, c.arm.rms_after, c.arm.identifiability.kept.size());
   EXPECT_LT(calibrated.rms, 0.46);
   EXPECT_LT(calibrated.rms, 0.6 * nominal.rms);
 
@@ -116,9 +118,10 @@ TEST(SensorFramesRealData, Ur10SeriesAHeldOut) {
   // The second frame is the first one composed with the deliberate move.
   const Eigen::Isometry3d recovered = two.frames[0].world_from_sensor.inverse() * two.frames[1].world_from_sensor;
   const double angle = Eigen::AngleAxisd(recovered.linear().transpose() * moved.inverse().linear()).angle();
-  std::printf("  as two series with a moved tracker: held-out RMS %.4f mm; relative frame off the deliberate move by "
-              "%.3g mm and %.3g rad\n",
-              held_two.rms, (recovered.translation() - moved.inverse().translation()).norm(), angle);
+  std::printf(
+      "  as two series with a moved tracker: held-out RMS %.4f mm; relative frame off the deliberate move by "
+      "%.3g mm and %.3g rad\n",
+      held_two.rms, (recovered.translation() - moved.inverse().translation()).norm(), angle);
   EXPECT_LT(held_two.rms, 0.46);
   EXPECT_LT((recovered.translation() - moved.inverse().translation()).norm(), 0.5);
   EXPECT_LT(angle, 2e-4);
@@ -159,7 +162,8 @@ TEST(TrackerSigmas, QuaternionsReadBackAndSigmasWeightTheFit) {
       return s;
     };
     for (int i = 0; i < model.dof(); ++i) csv << text(exact.q[k][i]) << ";";
-    for (int i = 0; i < 3; ++i) csv << text(noisy.position[k][i] / (model.length_unit == LengthUnit::Millimetre ? 1e3 : 1)) << ";";
+    for (int i = 0; i < 3; ++i)
+      csv << text(noisy.position[k][i] / (model.length_unit == LengthUnit::Millimetre ? 1e3 : 1)) << ";";
     csv << text(qr.w()) << ";" << text(qr.x()) << ";" << text(qr.y()) << ";" << text(qr.z()) << ";"
         << text(sigma / (model.length_unit == LengthUnit::Millimetre ? 1e3 : 1)) << ";pose " << k << "\n";
   }
@@ -182,7 +186,8 @@ TEST(TrackerSigmas, QuaternionsReadBackAndSigmasWeightTheFit) {
   const auto held = plan_poses(model, Measurement::Position, 80, ObservabilityIndex::O1, 7);
   auto error = [&](const Eigen::VectorXd& eps) {
     double sum = 0;
-    for (const auto& q : held) sum += (robot->fk_errors(q, eps).translation() - robot->fk_errors(q, truth).translation()).squaredNorm();
+    for (const auto& q : held)
+      sum += (robot->fk_errors(q, eps).translation() - robot->fk_errors(q, truth).translation()).squaredNorm();
     return std::sqrt(sum / held.size());
   };
   std::printf("per-row sigmas as weights: held-out error %.4g (weighted) vs %.4g (unweighted), reach %.3g\n",
@@ -218,10 +223,11 @@ TEST(SensorFramesRealData, Ur10SeriesAPosesHeldOut) {
   const SeriesCalibration two = calibrate_with_sensor_frames(*robot, halves, {});
   const ErrorStatistics held_two = position_errors(*robot, two.arm.errors, to_world(held, two.frames[0].world_from_sensor));
   const Eigen::Isometry3d recovered = two.frames[0].world_from_sensor.inverse() * two.frames[1].world_from_sensor;
-  std::printf("UR10 Series A, 6-D (tracker frame, even rows fit, odd held out): held-out position RMS %.4f mm, rotation "
-              "RMS %.3g mrad; as two series with a moved tracker %.4f mm, move recovered within %.3g mm / %.3g rad\n",
-              calibrated.rms, 1e3 * rotation, held_two.rms, (recovered.translation() - moved.inverse().translation()).norm(),
-              so3::log(recovered.linear() * moved.linear()).norm());
+  std::printf(
+      "UR10 Series A, 6-D (tracker frame, even rows fit, odd held out): held-out position RMS %.4f mm, rotation "
+      "RMS %.3g mrad; as two series with a moved tracker %.4f mm, move recovered within %.3g mm / %.3g rad\n",
+      calibrated.rms, 1e3 * rotation, held_two.rms, (recovered.translation() - moved.inverse().translation()).norm(),
+      so3::log(recovered.linear() * moved.linear()).norm());
   EXPECT_LT(calibrated.rms, 0.47);
   EXPECT_LT(rotation, 2e-3);
   EXPECT_LT(held_two.rms, 0.47);

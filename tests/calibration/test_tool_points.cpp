@@ -141,7 +141,8 @@ TEST(ToolPoints, EstimatedWeightsFindEachMarkersOwnNoise) {
   const auto qs = configurations(c.robot->model(), 60, rng);
   std::vector<Measurements> fit;
   const double noise[] = {0.5 * kNoise, 0.5 * kNoise, 5 * kNoise};  // the third marker seen badly
-  for (std::size_t p = 0; p < 3; ++p) fit.push_back(simulate_tool_points(*c.robot, c.truth, {c.markers[p]}, qs, noise[p], 0, rng)[0]);
+  for (std::size_t p = 0; p < 3; ++p)
+    fit.push_back(simulate_tool_points(*c.robot, c.truth, {c.markers[p]}, qs, noise[p], 0, rng)[0]);
   CalibrationOptions estimated;
   estimated.pose_weights = PoseWeights::Estimated;
   const ToolPointsCalibration plain = calibrate_tool_points(*c.robot, {fit}, false, {});
@@ -174,7 +175,7 @@ TEST(ToolPoints, ReaderTakesHiddenMarkersAsEmptyCellsAndRefusesAPartialOne) {
   ASSERT_EQ(points[1].size(), 2u);
   EXPECT_DOUBLE_EQ(points[0].q[1][0], 0.2);
   EXPECT_NEAR(points[1].position[0].x(), 0.11, 1e-15);  // mm to the robot's metres
-  ASSERT_EQ(notes.size(), 2u);  // the ignored column t, and the row that sees no point
+  ASSERT_EQ(notes.size(), 2u);                          // the ignored column t, and the row that sees no point
   EXPECT_NE(notes[1].find("1 rows see no point"), std::string::npos) << notes[1];
   std::ofstream(dir / "partial.csv") << "q1,q2,q3,q4,q5,q6,ax,ay,az,bx,by,bz\n0,0.1,0.2,0.3,0.4,0.5,100,,300,1,2,3\n";
   try {

@@ -17,7 +17,8 @@ namespace kinegen::fuzz {
 // The input written to a per-process file with the given extension.
 inline std::string input_file(const std::uint8_t* data, std::size_t size, const char* extension) {
   const std::string path = "/tmp/kinegen_fuzz_" + std::to_string(getpid()) + extension;
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 

@@ -110,8 +110,8 @@ TYPED_TEST(GeneratedIk, AgreesWithTheRuntimeSolver) {
         if (match) continue;
         differ = true;
         worst = std::max(worst, conditioning<G>(s.q));
-        EXPECT_LT(conditioning<G>(s.q), 1e-3) << "sample " << k << ": generated solution " << s.q.transpose()
-                                             << " not found by the runtime";
+        EXPECT_LT(conditioning<G>(s.q), 1e-3)
+            << "sample " << k << ": generated solution " << s.q.transpose() << " not found by the runtime";
       }
       for (const auto& o : other.solutions) {
         bool match = false;
@@ -120,8 +120,8 @@ TYPED_TEST(GeneratedIk, AgreesWithTheRuntimeSolver) {
         differ = true;
         const typename G::template JointVector<double> oq = o.q;
         worst = std::max(worst, conditioning<G>(oq));
-        EXPECT_LT(conditioning<G>(oq), 1e-3) << "sample " << k << ": runtime solution " << o.q.transpose()
-                                            << " not found by the generated code";
+        EXPECT_LT(conditioning<G>(oq), 1e-3)
+            << "sample " << k << ": runtime solution " << o.q.transpose() << " not found by the generated code";
       }
       ill_conditioned += differ;
       ++compared;

@@ -18,8 +18,8 @@
 
 namespace {
 
-using kinegen::testing::joint_distance;
 using kinegen::to_isometry;
+using kinegen::testing::joint_distance;
 
 template <class G>
 class GeneratedJointTerms : public kinegen::testing::GeneratedRobotTest<G> {
@@ -70,8 +70,8 @@ TYPED_TEST(GeneratedJointTerms, EveryFunctionEqualsTheRunTimeRobot) {
     const Eigen::MatrixXd dJ = Eigen::MatrixXd(G::template jacobian<double>(q)) - this->reference->jacobian(qd);
     jacobian = std::max({jacobian, dJ.topRows(3).cwiseAbs().maxCoeff() / this->reach, dJ.bottomRows(3).cwiseAbs().maxCoeff()});
     const Eigen::MatrixXd dE = Eigen::MatrixXd(G::template error_jacobian_pose<double>(q)) - this->reference->error_jacobian(qd);
-    error_jacobian = std::max({error_jacobian, dE.topRows(3).cwiseAbs().maxCoeff() / this->reach,
-                               dE.bottomRows(3).cwiseAbs().maxCoeff()});
+    error_jacobian =
+        std::max({error_jacobian, dE.topRows(3).cwiseAbs().maxCoeff() / this->reach, dE.bottomRows(3).cwiseAbs().maxCoeff()});
   }
   EXPECT_LE(fk, 1e-12);
   EXPECT_LE(frames, 1e-12);
@@ -165,7 +165,8 @@ TYPED_TEST(GeneratedJointTerms, IkSolvesTheArmWithItsTerms) {
 TYPED_TEST(GeneratedJointTerms, CheckAgainstTheReferencePasses) {
   const kinegen::GeneratedRobot<TypeParam> robot(this->model);
   const kinegen::CheckReport report = kinegen::check_against_reference(robot, kinegen::testing::sample_count(100), 4);
-  for (const auto& f : report.functions) EXPECT_TRUE(f.pass) << f.function << " " << f.max_rel_length << " " << f.max_abs_unitless;
+  for (const auto& f : report.functions)
+    EXPECT_TRUE(f.pass) << f.function << " " << f.max_rel_length << " " << f.max_abs_unitless;
   const kinegen::FunctionAgreement ik = kinegen::check_ik(robot, kinegen::testing::sample_count(100), 4);
   EXPECT_TRUE(ik.pass) << ik.note << " missed " << ik.missed << " mismatches " << ik.mismatches << " " << ik.max_rel_length;
 }

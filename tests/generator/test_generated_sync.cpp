@@ -64,8 +64,7 @@ TEST(GeneratedSync, GenerationIsDeterministic) {
 TEST(GeneratedSync, HeaderNamesItsSourceAndHash) {
   const auto model = kinegen::load_robot_file((kSource / "robots/ta40.yaml").string());
   const std::string header = kinegen::gen::generate(model, "robots/ta40.yaml").content("ta40/ta40.hpp");
-  EXPECT_NE(header.find("Source: robots/ta40.yaml (fnv1a64 " + kinegen::content_hash(model.source_text)),
-            std::string::npos);
+  EXPECT_NE(header.find("Source: robots/ta40.yaml (fnv1a64 " + kinegen::content_hash(model.source_text)), std::string::npos);
   EXPECT_NE(header.find("//   fk "), std::string::npos);
   EXPECT_NE(header.find("//   identification_matrix_position "), std::string::npos);
 }

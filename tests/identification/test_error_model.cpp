@@ -121,8 +121,7 @@ TYPED_TEST(ErrorModel, IdentificationMatricesAreTheKeptColumns) {
     const Eigen::MatrixXd Gp = TypeParam::identification_matrix_position(q);
     const Eigen::MatrixXd G = TypeParam::identification_matrix_pose(q);
     for (int c = 0; c < TypeParam::kIdentifiablePosition; ++c) {
-      ASSERT_LE((Gp.col(c) - J.col(TypeParam::kIdentifiablePositionIndices[c]).head(3)).cwiseAbs().maxCoeff(),
-                1e-12 * this->reach);
+      ASSERT_LE((Gp.col(c) - J.col(TypeParam::kIdentifiablePositionIndices[c]).head(3)).cwiseAbs().maxCoeff(), 1e-12 * this->reach);
     }
     for (int c = 0; c < TypeParam::kIdentifiablePose; ++c) {
       ASSERT_LE((G.col(c) - J.col(TypeParam::kIdentifiablePoseIndices[c])).cwiseAbs().maxCoeff(), 1e-12 * this->reach);
@@ -165,8 +164,7 @@ TYPED_TEST(ErrorModel, EliminatedErrorsAreReproducedByKeptParameters) {
     for (const auto& q : this->samples(200, 29)) {
       const Eigen::MatrixXd J = TypeParam::error_jacobian_pose(q).topRows(rows);
       const Eigen::VectorXd a = J * eliminated, b = J * mapped;
-      ASSERT_LE((a - b).head(3).cwiseAbs().maxCoeff(), 1e-9 * this->reach * (1 + eliminated.norm()))
-          << kinegen::to_string(m);
+      ASSERT_LE((a - b).head(3).cwiseAbs().maxCoeff(), 1e-9 * this->reach * (1 + eliminated.norm())) << kinegen::to_string(m);
       if (rows == 6) {
         ASSERT_LE((a - b).tail(3).cwiseAbs().maxCoeff(), 1e-9);
       }

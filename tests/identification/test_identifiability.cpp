@@ -71,7 +71,7 @@ TEST(Identifiability, Ta40PoseKeeps30) {
 TEST(Identifiability, CountsFollowFourRPlusTwoPPlusSix) {
   const std::string dir = std::string(KINEGEN_SOURCE_DIR) + "/";
   for (const std::string& name : std::vector<std::string>{"ta40", "puma560", "stanford", "ur5", "panda", "tests/robots/skew6.yaml",
-                                  "tests/robots/scara_offsets.yaml", "tests/robots/mdh_prismatic.yaml"}) {
+                                                          "tests/robots/scara_offsets.yaml", "tests/robots/mdh_prismatic.yaml"}) {
     const auto robot = kinegen::load_robot(name.find('/') == std::string::npos ? name : dir + name);
     const auto& model = robot->model();
     int revolute = 0, prismatic = 0;

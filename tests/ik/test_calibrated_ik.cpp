@@ -95,10 +95,10 @@ void expect_agreement(const Agreement& a, const char* arm) {
   EXPECT_LE(a.worst_position, 1e-12) << arm;
   EXPECT_LE(a.worst_rotation, 1e-12) << arm;
   EXPECT_LE(a.exact, a.targets / 5) << arm << ": the exact method took " << a.exact << " of " << a.targets;
-  std::printf("%s: %d targets, %.2f solutions each, %d by the exact method, %d with fewer and %d with more solutions than "
-              "it, worst residual %.2e reach / %.2e rad\n",
-              arm, a.targets, static_cast<double>(a.solutions) / a.targets, a.exact, a.fewer, a.more, a.worst_position,
-              a.worst_rotation);
+  std::printf(
+      "%s: %d targets, %.2f solutions each, %d by the exact method, %d with fewer and %d with more solutions than "
+      "it, worst residual %.2e reach / %.2e rad\n",
+      arm, a.targets, static_cast<double>(a.solutions) / a.targets, a.exact, a.fewer, a.more, a.worst_position, a.worst_rotation);
   for (const auto& [reason, count] : a.reasons) std::printf("  %5d: %s\n", count, reason.c_str());
 }
 

@@ -20,7 +20,8 @@ using kinegen::ChainModel;
 // Robots of robots/ by name (compiled in), test arms by their file in tests/robots/.
 std::unique_ptr<kinegen::Robot> robot_named(const std::string& name) {
   for (const char* file : {"skew6.yaml", "ur_like.yaml", "wam.yaml", "sixteen_solutions.yaml", "skew_urdf.urdf"}) {
-    if (std::string(file).rfind(name + ".", 0) == 0) return kinegen::load_robot(KINEGEN_SOURCE_DIR "/tests/robots/" + std::string(file));
+    if (std::string(file).rfind(name + ".", 0) == 0)
+      return kinegen::load_robot(KINEGEN_SOURCE_DIR "/tests/robots/" + std::string(file));
   }
   return kinegen::load_robot(name);
 }
@@ -178,14 +179,14 @@ TEST(General6R, RandomArmsAndSkew6RecoverTheConfiguration) {
 // Manocha and Canny (1994), Table III: the 16 real solutions (degrees) of
 // their example pose for the arm of Table I (tests/robots/sixteen_solutions.yaml).
 constexpr double kSixteen[16][6] = {
-    {-96.28, -6.27, 179.96, 38.48, 52.55, -39.40},   {-120.78, 172.33, -179.07, 31.33, -146.71, 142.82},
-    {88.67, -176.72, -176.72, -63.24, 157.19, 140.43}, {113.84, 5.30, -177.74, -55.92, -62.98, -43.37},
+    {-96.28, -6.27, 179.96, 38.48, 52.55, -39.40},      {-120.78, 172.33, -179.07, 31.33, -146.71, 142.82},
+    {88.67, -176.72, -176.72, -63.24, 157.19, 140.43},  {113.84, 5.30, -177.74, -55.92, -62.98, -43.37},
     {-178.12, 108.19, -147.73, -5.69, -164.67, 179.58}, {168.32, -103.89, 146.60, -17.24, -171.87, 98.16},
-    {-12.94, -105.09, -114.97, 3.02, 7.41, -79.42},   {2.51, 108.07, 112.04, -10.52, 0.00, -0.10},
-    {2.51, 108.07, -67.95, -169.47, 179.99, 179.89},  {-12.94, -105.09, 65.02, 176.97, 172.58, 100.57},
-    {168.32, -103.89, -33.39, -162.75, -8.12, -81.83}, {-178.12, 108.19, 32.26, -174.30, -15.32, -0.41},
-    {88.67, -176.72, 3.27, -116.75, 22.80, -39.56},   {-96.28, -6.27, -0.03, 141.51, 127.44, 140.59},
-    {-120.78, 172.33, 0.92, 148.66, -33.28, -37.17},  {113.84, 5.30, 2.25, -124.07, -117.01, 136.62}};
+    {-12.94, -105.09, -114.97, 3.02, 7.41, -79.42},     {2.51, 108.07, 112.04, -10.52, 0.00, -0.10},
+    {2.51, 108.07, -67.95, -169.47, 179.99, 179.89},    {-12.94, -105.09, 65.02, 176.97, 172.58, 100.57},
+    {168.32, -103.89, -33.39, -162.75, -8.12, -81.83},  {-178.12, 108.19, 32.26, -174.30, -15.32, -0.41},
+    {88.67, -176.72, 3.27, -116.75, 22.80, -39.56},     {-96.28, -6.27, -0.03, 141.51, 127.44, 140.59},
+    {-120.78, 172.33, 0.92, 148.66, -33.28, -37.17},    {113.84, 5.30, 2.25, -124.07, -117.01, 136.62}};
 
 TEST(General6R, ReproducesManochaCannysSixteenSolutions) {
   const auto robot = robot_named("sixteen_solutions");
@@ -285,8 +286,8 @@ TEST(General6R, ASingularPencilIsDetectedAndTheChainFromTheToolTakesOver) {
   const Eigen::Isometry3d target = general->chain.pose(general->chain.angles(q));
   const char* why = "";
   int candidates = 0;
-  EXPECT_FALSE(kinegen::closed_form::general_6r_solve(*general, kinegen::closed_form::general_6r_right(general->chain, target),
-                                                      target, [&](const auto&) { ++candidates; }, &why));
+  EXPECT_FALSE(kinegen::closed_form::general_6r_solve(
+      *general, kinegen::closed_form::general_6r_right(general->chain, target), target, [&](const auto&) { ++candidates; }, &why));
   EXPECT_EQ(candidates, 0);
   EXPECT_NE(std::string(why).find("singular for every joint 3"), std::string::npos) << why;
   const auto ik = kinegen::ClosedFormIk::derive(held, nullptr);

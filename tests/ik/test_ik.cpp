@@ -20,8 +20,7 @@ double angle_distance(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const 
   double worst = 0;
   for (int i = 0; i < a.size(); ++i) {
     const double d = a[i] - b[i];
-    worst = std::max(worst, m.joints[i].type == kinegen::JointType::Revolute ? std::abs(std::remainder(d, 2 * M_PI))
-                                                                             : std::abs(d));
+    worst = std::max(worst, m.joints[i].type == kinegen::JointType::Revolute ? std::abs(std::remainder(d, 2 * M_PI)) : std::abs(d));
   }
   return worst;
 }
@@ -57,7 +56,8 @@ TEST(Polynomial, FindsEveryRealRootOfRandomPolynomials) {
     for (double r : roots) {
       // Close roots are ill-conditioned: the accuracy is sqrt(eps) relative to their gap.
       double gap = INFINITY;
-      for (double o : roots) if (o != r) gap = std::min(gap, std::abs(o - r));
+      for (double o : roots)
+        if (o != r) gap = std::min(gap, std::abs(o - r));
       if (gap < 1e-3) continue;
       ASSERT_TRUE(has_root(found, n, r, 1e-9)) << "trial " << trial << " root " << r;
     }
@@ -255,13 +255,12 @@ TEST(Ik, CalibratedArmReachesTheTargetNominalMisses) {
     for (const auto& s : calibrated.solutions) {
       EXPECT_LE((robot->fk_errors(s.q, truth).translation() - target.translation()).norm(), 1e-9);  // mm
     }
-    nominal_miss = std::max(nominal_miss,
-                            (robot->fk_errors(nominal.solutions[0].q, truth).translation() - target.translation()).norm());
+    nominal_miss =
+        std::max(nominal_miss, (robot->fk_errors(nominal.solutions[0].q, truth).translation() - target.translation()).norm());
   }
   EXPECT_EQ(tested, 100);
   EXPECT_GT(nominal_miss, 1.0);  // mm: the nominal IK misses the real arm by millimetres
-  std::printf("calibrated IK: 100 targets within 1e-9 mm on the erroneous arm; nominal IK misses by up to %.2f mm\n",
-              nominal_miss);
+  std::printf("calibrated IK: 100 targets within 1e-9 mm on the erroneous arm; nominal IK misses by up to %.2f mm\n", nominal_miss);
 }
 
 TEST(Ik, ChooserPrefersLimitsElbowUpAndCurrent) {

@@ -79,7 +79,8 @@ TEST(IkTurns, NarrowLimitsKeepOneCopyAndContinuousJointsAreRefused) {
     for (int i = 0; i < model.dof(); ++i) {
       const auto& j = model.joints[i];
       int copies = 0;
-      for (int k = -3; k <= 3; ++k) copies += s.q[i] + 2 * M_PI * k >= j.lower - 1e-12 && s.q[i] + 2 * M_PI * k <= j.upper + 1e-12;
+      for (int k = -3; k <= 3; ++k)
+        copies += s.q[i] + 2 * M_PI * k >= j.lower - 1e-12 && s.q[i] + 2 * M_PI * k <= j.upper + 1e-12;
       n *= std::max(copies, 1);
     }
     expected += n;
@@ -132,7 +133,9 @@ class LosesASolution final : public kinegen::Robot {
   Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override { return inner_->fk(q); }
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override { return inner_->jacobian(q); }
   std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override { return inner_->frames(q); }
-  Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& e) const override { return inner_->fk_errors(q, e); }
+  Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& e) const override {
+    return inner_->fk_errors(q, e);
+  }
   Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override { return inner_->error_jacobian(q); }
   std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const override { return inner_->link_transforms(q); }
   std::optional<std::vector<IkSolution>> analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,

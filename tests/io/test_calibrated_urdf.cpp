@@ -57,8 +57,8 @@ TEST_P(CalibratedUrdf, ReadsBackAsTheCalibratedArm) {
     KDL::Frame f;
     ASSERT_GE(kdl.JntToCart(jq, f), 0);
     for (int r = 0; r < 3; ++r) {
-      largest = std::max({largest, std::abs(truth.translation()[r] - read.translation()[r]),
-                          std::abs(truth.translation()[r] - f.p(r))});
+      largest =
+          std::max({largest, std::abs(truth.translation()[r] - read.translation()[r]), std::abs(truth.translation()[r] - f.p(r))});
       for (int c = 0; c < 3; ++c) ASSERT_NEAR(truth.linear()(r, c), f.M(r, c), 1e-9);
     }
     ASSERT_LE((truth.linear() - read.linear()).cwiseAbs().maxCoeff(), 1e-9);
@@ -128,9 +128,10 @@ TEST(CalibratedUrdfFile, CommentsAndTransmissionsAreLeftAlone) {
   std::string source = test_support::text_of(std::string(KINEGEN_SOURCE_DIR) + "/tests/io/files/ur5e_full.urdf");
   const std::string old_element = "<!-- old: <kinegen base=\"base_link\" tip=\"flange\"/> -->";
   const std::string old_joint = "<!-- <joint name=\"shoulder_pan_joint\" type=\"revolute\"><origin xyz=\"9 9 9\"/></joint> -->";
-  const std::string transmission = "<transmission name=\"t1\"><type>transmission_interface/SimpleTransmission</type>"
-                                   "<joint name=\"shoulder_pan_joint\"><hardwareInterface>PositionJointInterface</hardwareInterface>"
-                                   "</joint></transmission>";
+  const std::string transmission =
+      "<transmission name=\"t1\"><type>transmission_interface/SimpleTransmission</type>"
+      "<joint name=\"shoulder_pan_joint\"><hardwareInterface>PositionJointInterface</hardwareInterface>"
+      "</joint></transmission>";
   source.insert(source.find("<robot name=\"ur5e\">") + 19, "\n  " + old_element + "\n  " + old_joint + "\n  " + transmission);
   const fs::path file = fs::path(::testing::TempDir()) / "ur5e_commented.urdf";
   std::ofstream(file) << source;
@@ -152,8 +153,7 @@ TEST(CalibratedUrdfFile, CommentsAndTransmissionsAreLeftAlone) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, CalibratedUrdf,
                          ::testing::Values("robots/ur5e.urdf", "robots/ta40_urdf.urdf", "tests/robots/abb_irb120.urdf",
-                                           "tests/robots/skew_urdf.urdf",
-                                           "tests/bad_input/files/good.urdf"),
+                                           "tests/robots/skew_urdf.urdf", "tests/bad_input/files/good.urdf"),
                          [](const auto& info) {
                            std::string name = fs::path(info.param).stem().string();
                            for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';

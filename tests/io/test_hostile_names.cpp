@@ -28,8 +28,8 @@ ChainModel hostile_arm() {
   for (std::size_t i = 0; i < kHostile.size(); ++i) {
     std::string quoted;
     for (char c : kHostile[i]) quoted += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
-    yaml += "  - {name: \"" + quoted + "\", type: " + (i == 3 ? "prismatic" : "revolute") + ", a: " + std::to_string(100 + 10 * i) +
-            ", d: 20, alpha: " + (i % 2 ? "90" : "0") + ", theta: 10, limits: [0, 90]}\n";
+    yaml += "  - {name: \"" + quoted + "\", type: " + (i == 3 ? "prismatic" : "revolute") +
+            ", a: " + std::to_string(100 + 10 * i) + ", d: 20, alpha: " + (i % 2 ? "90" : "0") + ", theta: 10, limits: [0, 90]}\n";
   }
   return kinegen::parse_robot_text(yaml, "x--y/hostile--.yaml");
 }
@@ -135,8 +135,7 @@ TEST(HostileNames, TwoJointsOfOneNameAreRefusedWhereTheyAreRead) {
     kinegen::parse_robot_text(yaml, "twice.yaml");
     FAIL() << "accepted";
   } catch (const kinegen::RobotFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("joints[2].name: 'elbow' is already the name of joint 1"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("joints[2].name: 'elbow' is already the name of joint 1"), std::string::npos) << e.what();
   }
   ChainModel in_code = hostile_arm();
   in_code.joints[1].name = in_code.joints[0].name;  // a model built in code: urdf_text refuses it

@@ -47,10 +47,16 @@ TEST(MeasurementSeries, JoinedOnlyWhenTheyMeasureTheSame) {
   EXPECT_EQ(all.position[1], Eigen::Vector3d(1, 2, 3));
   q.kind = Measurement::Pose;
   q.rotation = {Eigen::Vector3d::Zero()};
-  EXPECT_EQ(message_of([&] { joined_series({p, q}, "series"); }), "series: every file must measure the same (positions or poses)");
+  EXPECT_EQ(message_of([&] {
+              joined_series({p, q}, "series");
+            }),
+            "series: every file must measure the same (positions or poses)");
   q = p;
   q.position_sigma = {Eigen::Vector3d::Ones()};
-  EXPECT_NE(message_of([&] { joined_series({p, q}); }).find("either every file gives standard deviations or none does"), std::string::npos);
+  EXPECT_NE(message_of([&] {
+              joined_series({p, q});
+            }).find("either every file gives standard deviations or none does"),
+            std::string::npos);
   EXPECT_EQ(joined_names({"a.csv", "b.csv"}), "a.csv, b.csv");
 }
 

@@ -71,8 +71,8 @@ TEST(Opw, PublishedParameterSetsAreDerivedFromTheArmsUrdf) {
     const auto p = kinegen::opw_parameters(model, &why);
     ASSERT_TRUE(p) << published.file << ": " << why;
     const OpwParameters& e = published.p;
-    for (const auto& [got, want] : {std::pair{p->a1, e.a1}, {p->a2, e.a2}, {p->b, e.b}, {p->c1, e.c1}, {p->c2, e.c2},
-                                    {p->c3, e.c3}, {p->c4, e.c4}}) {
+    for (const auto& [got, want] :
+         {std::pair{p->a1, e.a1}, {p->a2, e.a2}, {p->b, e.b}, {p->c1, e.c1}, {p->c2, e.c2}, {p->c3, e.c3}, {p->c4, e.c4}}) {
       EXPECT_NEAR(got, want, 1e-12) << published.file;
     }
     for (int i = 0; i < 6; ++i) {
@@ -99,10 +99,9 @@ TEST(Opw, DhArmsOfOpwFormExportAndOthersAreRefusedByName) {
   const auto ta40 = kinegen::load_robot("ta40");
   EXPECT_NE(kinegen::opw_yaml(*kinegen::opw_parameters(ta40->model(), nullptr), ta40->model()).find("  c2: 0.753\n"),
             std::string::npos);
-  const std::vector<std::pair<std::string, std::string>> refused = {
-      {"ur5", "joints 4, 5 and 6 do not meet in one point"},
-      {"panda", "OPW is for 6-joint arms; panda has 7"},
-      {"stanford", "joint 3 is prismatic"}};
+  const std::vector<std::pair<std::string, std::string>> refused = {{"ur5", "joints 4, 5 and 6 do not meet in one point"},
+                                                                    {"panda", "OPW is for 6-joint arms; panda has 7"},
+                                                                    {"stanford", "joint 3 is prismatic"}};
   for (const auto& [name, reason] : refused) {
     std::string why;
     EXPECT_FALSE(kinegen::opw_parameters(kinegen::load_robot(name)->model(), &why)) << name;

@@ -35,8 +35,8 @@ TEST(RobotFile, ValidFileParses) {
   EXPECT_EQ(model.dof(), 2);
   EXPECT_EQ(model.length_unit, kinegen::LengthUnit::Millimetre);
   EXPECT_NEAR(model.joints[0].upper, M_PI / 2, 1e-15);  // degrees converted
-  EXPECT_EQ(model.joints[1].upper, 200);                 // prismatic limits stay in mm
-  EXPECT_EQ(model.joints[1].offset, 10);                 // the prismatic variable adds to d
+  EXPECT_EQ(model.joints[1].upper, 200);                // prismatic limits stay in mm
+  EXPECT_EQ(model.joints[1].offset, 10);                // the prismatic variable adds to d
   EXPECT_EQ(model.joints[0].source_line, 6);
 }
 
@@ -44,8 +44,8 @@ TEST(RobotFile, BadInputNamesFileLineAndKey) {
   const std::vector<BadCase> cases = {
       {"malformed YAML", replace(kValid, "limits: [-90, 90]}", "limits: [-90, 90"), 0, "", "malformed YAML"},
       {"unknown top-level key", std::string(kValid) + "colour: red\n", 8, "colour", "unknown key"},
-      {"unknown joint key", replace(kValid, "theta: 0, limits: [-90", "theta: 0, offset: 3, limits: [-90"), 6,
-       "joints[0].offset", "unknown key"},
+      {"unknown joint key", replace(kValid, "theta: 0, limits: [-90", "theta: 0, offset: 3, limits: [-90"), 6, "joints[0].offset",
+       "unknown key"},
       {"missing name", replace(kValid, "name: arm\n", ""), 1, "name", "missing required key"},
       {"missing joint key", replace(kValid, "a: 100, ", ""), 6, "joints[0].a", "missing required key"},
       {"wrong type", replace(kValid, "a: 100", "a: long"), 6, "joints[0].a", "expected a number, got 'long'"},
@@ -55,13 +55,14 @@ TEST(RobotFile, BadInputNamesFileLineAndKey) {
       {"bad convention", replace(kValid, "standard_dh", "dh"), 4, "convention", "must be 'standard_dh'"},
       {"bad joint type", replace(kValid, "type: prismatic", "type: spherical"), 7, "joints[1].type",
        "must be 'revolute' or 'prismatic'"},
-      {"zero joints", replace(replace(kValid, "  - {type: revolute, a: 100, d: 0, alpha: 90, theta: 0, limits: [-90, 90]}\n", ""),
-                              "  - {type: prismatic, a: 0, d: 10, alpha: 0, theta: 0, limits: [0, 200]}\n", "  []\n"),
+      {"zero joints",
+       replace(replace(kValid, "  - {type: revolute, a: 100, d: 0, alpha: 90, theta: 0, limits: [-90, 90]}\n", ""),
+               "  - {type: prismatic, a: 0, d: 10, alpha: 0, theta: 0, limits: [0, 200]}\n", "  []\n"),
        6, "joints", "at least one joint"},
       {"min > max", replace(kValid, "[-90, 90]", "[90, -90]"), 6, "joints[0].limits", "min is greater than max"},
       {"limits not a pair", replace(kValid, "[-90, 90]", "[-90, 0, 90]"), 6, "joints[0].limits", "expected [min, max]"},
-      {"joints not a list", std::string(kValid).substr(0, std::string(kValid).find("joints:")) + "joints: 3\n", 5,
-       "joints", "expected a list of joints"},
+      {"joints not a list", std::string(kValid).substr(0, std::string(kValid).find("joints:")) + "joints: 3\n", 5, "joints",
+       "expected a list of joints"},
       {"bad name", replace(kValid, "name: arm", "name: My Arm"), 1, "name", "lower-case identifier"},
       {"tool xyz too short", std::string(kValid) + "tool: {xyz: [0, 1]}\n", 8, "tool.xyz", "list of 3 numbers"},
       {"empty file", "", 1, "", "empty"},

@@ -35,7 +35,9 @@ double worst_difference(const kinegen::ChainModel& a, const kinegen::ChainModel&
   return worst;
 }
 
-Eigen::VectorXd zero_errors(const kinegen::ChainModel& m) { return Eigen::VectorXd::Zero(kinegen::error_parameter_count(m.dof())); }
+Eigen::VectorXd zero_errors(const kinegen::ChainModel& m) {
+  return Eigen::VectorXd::Zero(kinegen::error_parameter_count(m.dof()));
+}
 
 TEST(UrFile, ReadsUrDescriptionsFileAsTheUr10) {
   KINEGEN_REQUIRE_REAL_DATA(std::filesystem::exists(kUr10), kUr10);
@@ -117,7 +119,8 @@ TEST(UrFile, TheUr5DhTableIsWrittenAsUrDescriptionsFile) {
   EXPECT_EQ(kinegen::default_ur_world_frame(urdf), kinegen::UrWorldFrame::BaseLink);
   const auto from_urdf = kinegen::ur_kinematics_text(urdf, {}, {}, &why);
   ASSERT_TRUE(from_urdf) << why;
-  EXPECT_NE(from_urdf->find("  shoulder:\n    x: 0\n    y: 0\n    z: 0.1625\n    roll: 0\n    pitch: 0\n    yaw: 0\n"), std::string::npos)
+  EXPECT_NE(from_urdf->find("  shoulder:\n    x: 0\n    y: 0\n    z: 0.1625\n    roll: 0\n    pitch: 0\n    yaw: 0\n"),
+            std::string::npos)
       << *from_urdf;
 }
 

@@ -32,8 +32,8 @@ void expect_same_fk(const kinegen::ChainModel& a, const kinegen::ChainModel& b, 
 }
 
 std::string urdf_with(const std::string& joints, const std::string& links = "") {
-  return "<?xml version=\"1.0\"?>\n<robot name=\"t\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n  <link name=\"c\"/>\n" + links +
-         joints + "</robot>\n";
+  return "<?xml version=\"1.0\"?>\n<robot name=\"t\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n  <link name=\"c\"/>\n" +
+         links + joints + "</robot>\n";
 }
 
 const std::string kTwoJoints =

@@ -16,7 +16,9 @@ namespace {
 
 using namespace kinegen;
 
-std::string tree_file(const std::string& name) { return std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/" + name + ".urdf"; }
+std::string tree_file(const std::string& name) {
+  return std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/" + name + ".urdf";
+}
 
 using kinegen::testing::chain_values;
 using kinegen::testing::tree_values;
@@ -36,15 +38,16 @@ TEST(UrdfTree, LoadsEveryLinkAndJointWithUnsupportedJointsMarked) {
   EXPECT_EQ(tree.joints[odom].unsupported, "floating");
   EXPECT_EQ(tree.joints[finger].kind, TreeJointKind::Unsupported);
   EXPECT_NE(tree.joints[finger].unsupported.find("right_left_finger_joint"), std::string::npos);
-  EXPECT_EQ(tree.links[tree.common_ancestor(tree.link("camera_optical_frame"), tree.link("right_board"))].name, "torso_lift_link");
+  EXPECT_EQ(tree.links[tree.common_ancestor(tree.link("camera_optical_frame"), tree.link("right_board"))].name,
+            "torso_lift_link");
 }
 
 TEST(UrdfTree, ALoopIsLinkBInLinkAsFrameForEveryJointValue) {
   for (const auto& [robot, a, b, dof] : {std::tuple{"mobile_manipulator", "camera_optical_frame", "right_board", 9},
-                                          std::tuple{"dual_arm_torso", "left_tool", "right_tool", 12},
-                                          std::tuple{"dual_arm_torso", "chest_camera_optical", "left_board", 6},
-                                          std::tuple{"humanoid_torso", "camera_optical_frame", "left_board", 9},
-                                          std::tuple{"humanoid_torso", "right_board", "pelvis", 9}}) {
+                                         std::tuple{"dual_arm_torso", "left_tool", "right_tool", 12},
+                                         std::tuple{"dual_arm_torso", "chest_camera_optical", "left_board", 6},
+                                         std::tuple{"humanoid_torso", "camera_optical_frame", "left_board", 9},
+                                         std::tuple{"humanoid_torso", "right_board", "pelvis", 9}}) {
     SCOPED_TRACE(std::string(robot) + " " + a + " -> " + b);
     const TreeModel tree = load_urdf_tree(tree_file(robot));
     const TreeChain loop = tree_chain(tree, a, b);
@@ -83,10 +86,16 @@ TEST(UrdfTree, EachErrorFrameOfALoopSaysWhatItIsInTheTree) {
   auto name = [&](int t) { return t < 0 ? std::string("-") : tree.joints[t].name; };
   std::vector<std::string> seen;
   for (const ChainGap& g : loop.gaps) seen.push_back(std::string(to_string(g.kind)) + " " + name(g.joint) + " " + name(g.joint2));
-  const std::vector<std::string> expected = {
-      "end-a - -", "up head_2_joint -", "junction head_1_joint right_arm_1_joint", "down right_arm_2_joint -",
-      "down right_arm_3_joint -", "down right_arm_4_joint -", "down right_arm_5_joint -", "down right_arm_6_joint -",
-      "down right_arm_7_joint -", "end-b - -"};
+  const std::vector<std::string> expected = {"end-a - -",
+                                             "up head_2_joint -",
+                                             "junction head_1_joint right_arm_1_joint",
+                                             "down right_arm_2_joint -",
+                                             "down right_arm_3_joint -",
+                                             "down right_arm_4_joint -",
+                                             "down right_arm_5_joint -",
+                                             "down right_arm_6_joint -",
+                                             "down right_arm_7_joint -",
+                                             "end-b - -"};
   EXPECT_EQ(seen, expected);
   ASSERT_EQ(loop.shared.size(), 1u);
   EXPECT_EQ(name(loop.shared[0]), "torso_lift_joint");
@@ -99,12 +108,12 @@ TEST(UrdfTree, EachErrorFrameOfALoopSaysWhatItIsInTheTree) {
 // the loop with those errors, for loops with a way up, a way down, both, and
 // ends on the common ancestor itself.
 TEST(UrdfTree, ALoopsErrorsFoldIntoTheTreesOriginsExactly) {
-  for (const auto& [robot, a, b] : {std::tuple{"mobile_manipulator", "camera_optical_frame", "right_board"},
-                                    std::tuple{"dual_arm_torso", "left_tool", "right_tool"},
-                                    std::tuple{"dual_arm_torso", "chest_camera_optical", "left_board"},
-                                    std::tuple{"dual_arm_torso", "torso_link", "right_board"},
-                                    std::tuple{"humanoid_torso", "right_board", "pelvis"},
-                                    std::tuple{"humanoid_torso", "left_board", "chest_link"}}) {
+  for (const auto& [robot, a, b] :
+       {std::tuple{"mobile_manipulator", "camera_optical_frame", "right_board"},
+        std::tuple{"dual_arm_torso", "left_tool", "right_tool"},
+        std::tuple{"dual_arm_torso", "chest_camera_optical", "left_board"},
+        std::tuple{"dual_arm_torso", "torso_link", "right_board"}, std::tuple{"humanoid_torso", "right_board", "pelvis"},
+        std::tuple{"humanoid_torso", "left_board", "chest_link"}}) {
     SCOPED_TRACE(std::string(robot) + " " + a + " -> " + b);
     TreeModel tree = load_urdf_tree(tree_file(robot));
     const TreeChain loop = tree_chain(tree, a, b);

@@ -154,7 +154,7 @@ TEST(JointTermsRobot, LargeTermsAndAHeldFreeJointKeepTheirTargets) {
     for (const auto& s : g.solutions) found_geometric = found_geometric || joint_distance(s.q, p) < 1e-7;
     geometric_found += found_geometric;
   }
-  std::cout << "held free joint: configuration found for " << held_found << " of 60 targets with terms, "
-            << geometric_found << " without\n";
+  std::cout << "held free joint: configuration found for " << held_found << " of 60 targets with terms, " << geometric_found
+            << " without\n";
   EXPECT_GE(held_found, geometric_found);
 }

@@ -48,8 +48,7 @@ TYPED_TEST(GeneratedRobot, FkAndFramesMatchNumericReference) {
     const auto reference_frames = kinegen::numeric::frames(this->model, q);
     ASSERT_EQ(frames.size(), reference_frames.size());
     for (std::size_t i = 0; i < frames.size(); ++i) {
-      ASSERT_LE((frames[i].translation - reference_frames[i].translation()).cwiseAbs().maxCoeff(),
-                1e-12 * this->reach);
+      ASSERT_LE((frames[i].translation - reference_frames[i].translation()).cwiseAbs().maxCoeff(), 1e-12 * this->reach);
       ASSERT_LE((frames[i].rotation - reference_frames[i].linear()).cwiseAbs().maxCoeff(), 1e-12);
     }
     // The tool pose is the last link frame times the tool transform.
@@ -123,8 +122,7 @@ TYPED_TEST(GeneratedRobot, BatchPathEqualsScalarPath) {
         for (int c = 0; c < 3; ++c) ASSERT_NEAR(pose.rotation(r, c)[lane], scalar.rotation(r, c), 1e-14);
       }
       for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < TypeParam::kDof; ++c)
-          ASSERT_NEAR(J(r, c)[lane], Js(r, c), 1e-14 * (r < 3 ? this->reach : 1.0));
+        for (int c = 0; c < TypeParam::kDof; ++c) ASSERT_NEAR(J(r, c)[lane], Js(r, c), 1e-14 * (r < 3 ? this->reach : 1.0));
     }
   }
 }
@@ -168,9 +166,7 @@ TEST(RobotBackend, CompiledInFileUsesGeneratedCodeAndEditedFileUsesNumeric) {
   const std::string edited = std::string(::testing::TempDir()) + "/ta40_edited.yaml";
   std::string text = by_file->model().source_text;
   text.replace(text.find("a: 753"), 6, "a: 750");
-  {
-    std::ofstream(edited) << text;
-  }
+  { std::ofstream(edited) << text; }
   const auto numeric = kinegen::load_robot(edited);
   EXPECT_STREQ(numeric->backend(), "numeric");
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(6);

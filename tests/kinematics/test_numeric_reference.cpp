@@ -56,11 +56,8 @@ joints:
   - {type: revolute, a: 0.5, d: 0.05, alpha: 0, theta: 0, limits: [-180, 180]}
 )",
                                                   "mdh.yaml");
-  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, -1.2, 2.0),
-                                  Eigen::Vector3d(-2.5, 0.7, -0.4)}) {
-    EXPECT_LE((kinegen::numeric::fk(standard, q).matrix() - kinegen::numeric::fk(modified, q).matrix())
-                  .cwiseAbs()
-                  .maxCoeff(),
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, -1.2, 2.0), Eigen::Vector3d(-2.5, 0.7, -0.4)}) {
+    EXPECT_LE((kinegen::numeric::fk(standard, q).matrix() - kinegen::numeric::fk(modified, q).matrix()).cwiseAbs().maxCoeff(),
               1e-15);
   }
 }

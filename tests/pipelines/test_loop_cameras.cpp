@@ -62,7 +62,8 @@ struct HeadCamera {
     std::normal_distribution<double> spread(0, 0.35);
     while (static_cast<int>(out.size()) < count) {
       Eigen::VectorXd q = centre;
-      for (int k = 0; k < q.size(); ++k) q[k] = std::clamp(q[k] + spread(rng), ab.chain.joints[k].lower, ab.chain.joints[k].upper);
+      for (int k = 0; k < q.size(); ++k)
+        q[k] = std::clamp(q[k] + spread(rng), ab.chain.joints[k].lower, ab.chain.joints[k].upper);
       if (pixels(q)) out.push_back(q);
     }
     return out;
@@ -84,7 +85,8 @@ TEST(LoopCameras, AHeadCameraSeeingABoardInTheHandCalibratesTheLoopFromPixels) {
     pnp.position.push_back(T.translation());
     pnp.rotation.push_back(so3::log(T.linear()));
   }
-  const pipelines::LoopCameraResult r = pipelines::calibrate_loop_from_cameras(s.tree, s.ab, s.rig, s.board, views, CalibrationOptions{});
+  const pipelines::LoopCameraResult r =
+      pipelines::calibrate_loop_from_cameras(s.tree, s.ab, s.rig, s.board, views, CalibrationOptions{});
   ASSERT_TRUE(r.loop.cameras.arm.converged()) << r.loop.cameras.arm.termination_message;
   EXPECT_EQ(r.views, 40u);
   EXPECT_LT(r.loop.cameras.rms_after_px, 0.35);
@@ -111,11 +113,12 @@ TEST(LoopCameras, AHeadCameraSeeingABoardInTheHandCalibratesTheLoopFromPixels) {
   options.pose_weights = PoseWeights::Estimated;
   options.prior = Prior::Relevance;
   const LoopFit from_poses = loop_fit(robot, calibrate_loop(robot, pnp, options).chain.errors, exact);
-  std::printf("held-out target pose (200, exact): nominal %.3f mm %.3f mrad, registration %.3f mm %.3f mrad, from PnP poses "
-              "%.3f mm %.3f mrad, from pixels %.3f mm %.3f mrad; noise floor (PnP of 0.3 px) %.3f mm %.3f mrad\n",
-              1e3 * nominal.position_rms, 1e3 * nominal.rotation_rms, 1e3 * registration.position_rms, 1e3 * registration.rotation_rms,
-              1e3 * from_poses.position_rms, 1e3 * from_poses.rotation_rms, 1e3 * calibrated.position_rms, 1e3 * calibrated.rotation_rms,
-              1e3 * floor.position_rms, 1e3 * floor.rotation_rms);
+  std::printf(
+      "held-out target pose (200, exact): nominal %.3f mm %.3f mrad, registration %.3f mm %.3f mrad, from PnP poses "
+      "%.3f mm %.3f mrad, from pixels %.3f mm %.3f mrad; noise floor (PnP of 0.3 px) %.3f mm %.3f mrad\n",
+      1e3 * nominal.position_rms, 1e3 * nominal.rotation_rms, 1e3 * registration.position_rms, 1e3 * registration.rotation_rms,
+      1e3 * from_poses.position_rms, 1e3 * from_poses.rotation_rms, 1e3 * calibrated.position_rms, 1e3 * calibrated.rotation_rms,
+      1e3 * floor.position_rms, 1e3 * floor.rotation_rms);
   EXPECT_LT(calibrated.position_rms, 2 * floor.position_rms);
   EXPECT_LT(calibrated.rotation_rms, 2 * floor.rotation_rms);
   EXPECT_LT(3 * calibrated.position_rms, registration.position_rms);
@@ -125,7 +128,8 @@ TEST(LoopCameras, AHeadCameraSeeingABoardInTheHandCalibratesTheLoopFromPixels) {
   EXPECT_EQ(s.tree.links[r.loop.carrier].name, "head_2_link");
   const TreeModel true_tree = with_origins(s.tree, loop_origins(s.tree, s.ab, s.truth));
   const auto poses = link_poses(true_tree, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(true_tree.joints.size())));
-  const Eigen::Isometry3d camera_true = poses[static_cast<std::size_t>(r.loop.carrier)].inverse() * poses[static_cast<std::size_t>(s.ab.a)];
+  const Eigen::Isometry3d camera_true =
+      poses[static_cast<std::size_t>(r.loop.carrier)].inverse() * poses[static_cast<std::size_t>(s.ab.a)];
   const Eigen::Isometry3d e = camera_true.inverse() * r.loop.camera_on_carrier;
   // What the loop sees of the camera mount: all of it but what head_2_joint's own placement absorbs; within 3 mm, 0.5 deg.
   EXPECT_LT(e.translation().norm(), 3e-3);

@@ -50,7 +50,8 @@ void check_levels() {
     robot.jacobian_many(q.data(), count, J.data());
     robot.error_jacobian_many(q.data(), count, E.data());
     for (std::size_t k = 0; k < count; ++k) {
-      const typename G::template JointVector<double> qk = Eigen::Map<const typename G::template JointVector<double>>(q.data() + k * n);
+      const typename G::template JointVector<double> qk =
+          Eigen::Map<const typename G::template JointVector<double>>(q.data() + k * n);
       const Eigen::Matrix4d T1 = kinegen::to_isometry(G::fk(qk)).matrix();
       const Eigen::Matrix<double, 6, n> J1 = G::jacobian(qk);
       const Eigen::Matrix<double, 6, e> E1 = G::error_jacobian_pose(qk);

@@ -27,7 +27,7 @@ using test_support::temp_dir;
 
 // `poses` exact measurements (no noise) of ur5 with the true errors of `truth` (written there when it does not exist yet).
 report::RunOutput simulate(const Robot& robot, const fs::path& out, const fs::path& truth, int poses, std::uint64_t seed,
-                               const std::vector<Eigen::Vector3d>& markers = {}) {
+                           const std::vector<Eigen::Vector3d>& markers = {}) {
   report::CampaignSimulation in;
   std::optional<ChainModel> true_arm;
   if (fs::exists(truth)) true_arm = load_robot_file(truth.string());
@@ -78,7 +78,8 @@ TEST(CalibrationRuns, SimulateCalibrateValidateInTheWorldFrame) {
     EXPECT_NE(text.find(line), std::string::npos) << text;
   }
   // The nominal arm "calibrated" against itself: no improvement, said the right way round.
-  const report::ValidationSummary same = report::validate_measurements(*robot, *robot, {(dir / "held.csv").string(), "", "", "", "ur5", 0, false});
+  const report::ValidationSummary same =
+      report::validate_measurements(*robot, *robot, {(dir / "held.csv").string(), "", "", "", "ur5", 0, false});
   EXPECT_NE(report::validation_text(same).find("(no registration row: ur5 stores none"), std::string::npos);
 }
 
@@ -122,8 +123,8 @@ TEST(CalibrationRuns, SeveralPointsPerPose) {
   ASSERT_TRUE(fs::exists(dir / "points.yaml"));
 
   const auto calibrated = load_robot((dir / "cal.yaml").string());
-  report::MeasurementValidation v{(dir / "held.csv").string(), format.string(), "", (dir / "points.yaml").string(),
-                                  (dir / "cal.yaml").string(), 0, false};
+  report::MeasurementValidation v{
+      (dir / "held.csv").string(), format.string(), "", (dir / "points.yaml").string(), (dir / "cal.yaml").string(), 0, false};
   const report::ValidationSummary s = report::validate_measurements(*robot, *calibrated, v);
   ASSERT_EQ(s.points.size(), 3u);
   EXPECT_LT(s.all.calibrated.rms, 1e-6);
@@ -146,16 +147,19 @@ TEST(CalibrationRuns, FixedPoints) {
   PointContacts contacts;
   for (std::size_t p = 0; p < planned.size(); ++p) {
     contacts.names.push_back(points[p].name);
-    for (const auto& q : planned[p]) contacts.q.push_back(q), contacts.point.push_back(static_cast<int>(p)), contacts.line.push_back(0);
+    for (const auto& q : planned[p])
+      contacts.q.push_back(q), contacts.point.push_back(static_cast<int>(p)), contacts.line.push_back(0);
   }
   write_point_contacts((dir / "contacts.csv").string(), robot->model(), contacts);
   const double d = (points[0].position - points[1].position).norm();
-  report::FixedPointCalibration in{(dir / "contacts.csv").string(), {{"a", "b", d}}, {}, (dir / "cal.yaml").string(), "", "--distance "};
+  report::FixedPointCalibration in{
+      (dir / "contacts.csv").string(), {{"a", "b", d}}, {}, (dir / "cal.yaml").string(), "", "--distance "};
   const report::CalibrationRun run = report::calibrate_fixed_points(*robot, in);
   EXPECT_EQ(run.json["mode"], "fixed-points");
   EXPECT_EQ(run.json["fixed_points"]["known_distances"], 1);
   EXPECT_TRUE(fs::exists(dir / "cal.yaml"));
-  const report::FixedPointValidation v = report::validate_fixed_points(*robot, *robot, (dir / "contacts.csv").string(), {{"a", "b", d}});
+  const report::FixedPointValidation v =
+      report::validate_fixed_points(*robot, *robot, (dir / "contacts.csv").string(), {{"a", "b", d}});
   EXPECT_EQ(report::fixed_point_validation_json(v)["contacts"], 40);
   EXPECT_NE(report::fixed_point_validation_text(v).find("all rows: spread RMS"), std::string::npos);
   // A distance between points the file does not have: refused, nothing written.

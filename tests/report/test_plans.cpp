@@ -24,8 +24,8 @@ namespace fs = std::filesystem;
 TEST(Plans, AChainAndFixedPoints) {
   const fs::path dir = test_support::temp_dir("chain");
   const auto robot = load_robot("ur5");
-  const report::RunOutput chain = report::plan_chain_poses(robot->model(), Measurement::Position, 12, ObservabilityIndex::O1, 3,
-                                                           (dir / "plan.csv").string());
+  const report::RunOutput chain =
+      report::plan_chain_poses(robot->model(), Measurement::Position, 12, ObservabilityIndex::O1, 3, (dir / "plan.csv").string());
   EXPECT_EQ(read_configurations((dir / "plan.csv").string(), robot->model()).size(), 12u);
   EXPECT_EQ(chain.json["poses"], 12);
   EXPECT_EQ(chain.json["criterion"], "O1");
@@ -40,8 +40,9 @@ TEST(Plans, AChainAndFixedPoints) {
   EXPECT_EQ(fixed.json["per_point"], 8);
   EXPECT_EQ(fixed.json["units"]["length"], "m");
   // A count the planner refuses names its argument; nothing is written.
-  EXPECT_THROW(report::plan_chain_poses(robot->model(), Measurement::Position, 0, ObservabilityIndex::O1, 3,
-                                        (dir / "none.csv").string()), std::invalid_argument);
+  EXPECT_THROW(
+      report::plan_chain_poses(robot->model(), Measurement::Position, 0, ObservabilityIndex::O1, 3, (dir / "none.csv").string()),
+      std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir / "none.csv"));
 }
 
@@ -52,7 +53,8 @@ TEST(Plans, ALoopsPosturesAreSeen) {
   ViewLimits limits;
   limits.normal = Eigen::Vector3d(0, 0, -1);
   const LoopView view(tree, loop, limits, rest_posture(tree, {}));
-  const report::RunOutput plan = report::plan_loop_postures(view, tree, loop, 6, ObservabilityIndex::O1, 2, (dir / "p.csv").string());
+  const report::RunOutput plan =
+      report::plan_loop_postures(view, tree, loop, 6, ObservabilityIndex::O1, 2, (dir / "p.csv").string());
   EXPECT_EQ(plan.json["poses"], 6);
   EXPECT_EQ(plan.json["loop"]["a"], "camera_optical_frame");
   EXPECT_NE(plan.text.find("candidates: "), std::string::npos);

@@ -72,7 +72,8 @@ struct ArmCameraCampaign {
       look.seed = k + 1;
       char name[32];
       std::snprintf(name, sizeof name, "%03zu.png", k);
-      cv::imwrite((dir / "images" / ("left" + std::string(name))).string(), kinegen::sim::render(scene, rig.left, left, look).image);
+      cv::imwrite((dir / "images" / ("left" + std::string(name))).string(),
+                  kinegen::sim::render(scene, rig.left, left, look).image);
       cv::imwrite((dir / "images" / ("right" + std::string(name))).string(),
                   kinegen::sim::render(scene, rig.right, left * rig.right_from_left.inverse(), look).image);
     }

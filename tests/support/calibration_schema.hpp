@@ -33,8 +33,8 @@ inline ProcessResult check_calibration_schema(const std::vector<std::string>& fi
 // What the checker says about `json_text` (its exit code and problems).
 inline ProcessResult calibration_schema_check(const std::string& json_text) {
   static int count = 0;
-  const std::filesystem::path file =
-      std::filesystem::path(::testing::TempDir()) / ("kinegen_schema_" + std::to_string(::getpid()) + "_" + std::to_string(++count) + ".json");
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) /
+                                     ("kinegen_schema_" + std::to_string(::getpid()) + "_" + std::to_string(++count) + ".json");
   std::ofstream(file) << json_text;
   ProcessResult r = check_calibration_schema({file.string()});
   std::filesystem::remove(file);

@@ -9,8 +9,7 @@
 namespace kinegen::testing {
 
 template <class Jet>
-void jet_twist(const Pose<Jet>& pose, int i, Eigen::Vector3d& linear, Eigen::Vector3d& angular,
-               Eigen::Matrix3d* skew = nullptr) {
+void jet_twist(const Pose<Jet>& pose, int i, Eigen::Vector3d& linear, Eigen::Vector3d& angular, Eigen::Matrix3d* skew = nullptr) {
   Eigen::Matrix3d R, dR;
   for (int r = 0; r < 3; ++r) {
     linear[r] = pose.translation[r].v[i];

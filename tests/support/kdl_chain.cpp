@@ -28,8 +28,7 @@ KDL::Chain kdl_chain_from_dh(const ChainModel& model) {
     if (*model.convention == DhConvention::Standard) {
       chain.addSegment(KDL::Segment(joint, KDL::Frame::DH(row.a, row.alpha, row.d, row.theta)));
     } else {
-      chain.addSegment(
-          KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame::DH_Craig1989(row.a, row.alpha, row.d, row.theta)));
+      chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame::DH_Craig1989(row.a, row.alpha, row.d, row.theta)));
       chain.addSegment(KDL::Segment(joint, KDL::Frame::Identity()));
     }
   }

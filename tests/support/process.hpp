@@ -42,8 +42,8 @@ inline std::string text_of(const std::filesystem::path& path) {
 // An empty directory of its own for a test: TempDir()/kinegen_<suite>_<name>, made afresh.
 inline std::filesystem::path temp_dir(const std::string& name) {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / ("kinegen_" + std::string(test ? test->test_suite_name() : "test") + "_" + name);
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                    ("kinegen_" + std::string(test ? test->test_suite_name() : "test") + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

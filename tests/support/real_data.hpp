@@ -9,12 +9,12 @@
 #include <cstdlib>
 #include <filesystem>
 
-#define KINEGEN_REQUIRE_REAL_DATA(present, what)                                      \
-  do {                                                                                \
-    if (!(present)) {                                                                 \
-      if (std::getenv("CI") != nullptr) FAIL() << (what) << " is missing in CI";      \
-      GTEST_SKIP() << (what) << " not found";                                         \
-    }                                                                                 \
+#define KINEGEN_REQUIRE_REAL_DATA(present, what)                                 \
+  do {                                                                           \
+    if (!(present)) {                                                            \
+      if (std::getenv("CI") != nullptr) FAIL() << (what) << " is missing in CI"; \
+      GTEST_SKIP() << (what) << " not found";                                    \
+    }                                                                            \
   } while (false)
 
 namespace test_support {

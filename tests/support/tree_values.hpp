@@ -32,7 +32,8 @@ inline TreeModel perturbed_tree(TreeModel tree, std::mt19937_64& rng) {
   for (TreeJoint& j : tree.joints) {
     Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
     e.translation() = 1e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng));
-    e.linear() = Eigen::AngleAxisd(0.25 * M_PI / 180 * n(rng), Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized()).toRotationMatrix();
+    e.linear() =
+        Eigen::AngleAxisd(0.25 * M_PI / 180 * n(rng), Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized()).toRotationMatrix();
     j.origin = j.origin * e;
   }
   return tree;

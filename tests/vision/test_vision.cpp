@@ -125,10 +125,12 @@ TEST(Vision, CameraFileRoundTripAndErrors) {
     }
   };
   const std::string good = test_support::text_of(path);
-  expect_error(std::regex_replace(good, std::regex("focal: \\[[^\\]]*\\]"), "focal: [-1, 2]", std::regex_constants::format_first_only),
-               "left.focal");
-  expect_error(std::regex_replace(good, std::regex("rotation: \\[[0-9.e-]+"), "rotation: [3", std::regex_constants::format_first_only),
-               "rotation matrix");
+  expect_error(
+      std::regex_replace(good, std::regex("focal: \\[[^\\]]*\\]"), "focal: [-1, 2]", std::regex_constants::format_first_only),
+      "left.focal");
+  expect_error(
+      std::regex_replace(good, std::regex("rotation: \\[[0-9.e-]+"), "rotation: [3", std::regex_constants::format_first_only),
+      "rotation matrix");
   expect_error(good + "\nlens: 3\n", "lens: unknown key");
   expect_error("units: {length: mm}\n", "left: missing");
   expect_error("left: [1, 2\n", "malformed YAML");
@@ -221,8 +223,8 @@ TEST(Vision, GrafHomographyMatchesGroundTruth) {
   options.model = kv::MatchModel::Homography;
   const auto result = kv::match_images(a, b, options);
   EXPECT_GT(result.inliers.size(), 50u);
-  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(a.cols - 1, 0),
-                                       Eigen::Vector2d(0, a.rows - 1), Eigen::Vector2d(a.cols - 1, a.rows - 1)}) {
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(a.cols - 1, 0), Eigen::Vector2d(0, a.rows - 1),
+                                        Eigen::Vector2d(a.cols - 1, a.rows - 1)}) {
     const Eigen::Vector2d est = (result.matrix * corner.homogeneous()).hnormalized();
     const Eigen::Vector2d gt = (truth * corner.homogeneous()).hnormalized();
     EXPECT_LT((est - gt).norm(), 2.0) << corner.transpose();
@@ -327,8 +329,8 @@ TEST(Vision, StereoTriangulationUncertaintyIsHonest) {
     }
   }
   const double rms_depth = std::sqrt(depth_error_sq / at_one_metre);
-  std::printf("stereo, 20 mm baseline, 0.5 px: depth error at 1 m %.1f mm RMS; %.2f %% within 3 sigma on every axis\n",
-              rms_depth, 100.0 * within / n);
+  std::printf("stereo, 20 mm baseline, 0.5 px: depth error at 1 m %.1f mm RMS; %.2f %% within 3 sigma on every axis\n", rms_depth,
+              100.0 * within / n);
   EXPECT_GE(within, 0.99 * n);
   EXPECT_GT(rms_depth, 5.0);  // the seed's set-up: centimetre-scale depth error at 1 m
 }
@@ -459,4 +461,3 @@ TEST(Vision, HandEyeCalibrationRecoversTheCameraMount) {
   EXPECT_LT(angle, 0.05);
   EXPECT_LT(result.rms_px, 0.2);
 }
-

@@ -89,7 +89,8 @@ bool ArmCost::Evaluate(double const* const* parameters, double* residuals, doubl
       FrameParameters plus = s, minus = s;
       plus[i] += h;
       minus[i] -= h;
-      J.col(i - unused) = (residual(T, m_, k_, reach, frame(plus)) - residual(T, m_, k_, reach, frame(minus))).cwiseProduct(w) / (2 * h);
+      J.col(i - unused) =
+          (residual(T, m_, k_, reach, frame(plus)) - residual(T, m_, k_, reach, frame(minus))).cwiseProduct(w) / (2 * h);
     }
     Eigen::Map<RowMajor>(jacobians[1], r.size(), frame_size_) = J;
   }
@@ -173,8 +174,8 @@ std::vector<std::unique_ptr<ArmCost>> arm_costs(const Robot& robot, const ArmPro
     const Robot& chain = problem.chains.empty() ? robot : *problem.chains[s].robot;
     const std::vector<int>& kept = problem.chains.empty() ? problem.kept : problem.chains[s].kept;
     for (std::size_t k = 0; k < m.size(); ++k) {
-      Eigen::MatrixXd basis = problem.columns.empty() ? Eigen::MatrixXd(m.q[k].size(), 0)
-                                                      : selected_basis(chain.model(), m.q[k], problem.columns);
+      Eigen::MatrixXd basis =
+          problem.columns.empty() ? Eigen::MatrixXd(m.q[k].size(), 0) : selected_basis(chain.model(), m.q[k], problem.columns);
       costs.push_back(std::make_unique<ArmCost>(chain, m, k, kept, problem.frame_size(), std::move(basis)));
       series_of.push_back(s);
     }
@@ -289,7 +290,8 @@ SolveOutcome run_levenberg_marquardt(ceres::Problem& problem, int max_iterations
   SolveOutcome out;
   out.iterations = static_cast<int>(summary.iterations.size());
   out.termination = termination_of(summary.termination_type);
-  if (out.termination != Termination::Converged) out.message = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
+  if (out.termination != Termination::Converged)
+    out.message = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
   // A solve that ends worse than it started, or not finite, is a failure whatever Ceres says.
   if (!std::isfinite(summary.final_cost) || summary.final_cost > summary.initial_cost) {
     out.termination = Termination::Failure;

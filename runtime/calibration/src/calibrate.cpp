@@ -39,7 +39,7 @@ Eigen::VectorXd calibration_detail::residual(const Robot& robot, const Measureme
 // d residual / d (kept parameters), additive in eps: the right-perturbation
 // Jacobian times the inverse of the parameterization's plus-Jacobian.
 Eigen::MatrixXd calibration_detail::residual_jacobian(const Robot& robot, Measurement kind, const Eigen::VectorXd& q,
-                                  const Eigen::VectorXd& eps, const std::vector<int>& kept) {
+                                                      const Eigen::VectorXd& eps, const std::vector<int>& kept) {
   const int rows = kind == Measurement::Position ? 3 : 6;
   Eigen::MatrixXd Jt = error_jacobian_at(robot, q, eps).topRows(rows);
   if (rows == 6) Jt.bottomRows(3) *= robot.model().reach();
@@ -60,7 +60,8 @@ Eigen::MatrixXd calibration_detail::residual_jacobian(const Robot& robot, Measur
     Jt.col(c + kErrS) = rotation.col(1);
     Jt.col(c + kErrR) = rotation.col(2);
   }
-  for (std::size_t i = 0; i < kept.size(); ++i) J.col(i) = kept[i] >= 0 ? Eigen::VectorXd(Jt.col(kept[i])) : Eigen::VectorXd::Zero(rows);
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    J.col(i) = kept[i] >= 0 ? Eigen::VectorXd(Jt.col(kept[i])) : Eigen::VectorXd::Zero(rows);
   return J;
 }
 
@@ -78,7 +79,6 @@ namespace {
 
 using calibration_detail::residual;
 using calibration_detail::residual_jacobian;
-
 
 }  // namespace
 
@@ -117,7 +117,8 @@ Eigen::VectorXd stacked_residual(const Robot& robot, const Measurements& m, cons
   const int rows = rows_of(m.kind);
   Eigen::VectorXd r(rows * m.size());
   for (std::size_t k = 0; k < m.size(); ++k) {
-    r.segment(rows * k, rows) = residual(robot, m, k, eps).cwiseProduct(calibration_detail::row_weights(m, k, robot.model().reach()));
+    r.segment(rows * k, rows) =
+        residual(robot, m, k, eps).cwiseProduct(calibration_detail::row_weights(m, k, robot.model().reach()));
   }
   return r;
 }
@@ -128,7 +129,6 @@ double position_rms(const Robot& robot, const Measurements& m, const Eigen::Vect
   for (std::size_t k = 0; k < m.size(); ++k) sum += residual(robot, m, k, eps).head<3>().squaredNorm();
   return std::sqrt(sum / m.size());
 }
-
 
 // The seed's method: the identification matrix at the nominal model,
 // residuals from the nonlinear model, iterated until the step vanishes.
@@ -143,7 +143,8 @@ void solve_linear(const Robot& robot, const Measurements& m, const CalibrationOp
       G.block(rows * k, c, 3, 1) = J.block(0, kept[c], 3, 1);
       if (rows == 6) G.block(rows * k + 3, c, 3, 1) = J.block(3, kept[c], 3, 1) * robot.model().reach();
     }
-    G.middleRows(rows * k, rows) = calibration_detail::row_weights(m, k, robot.model().reach()).asDiagonal() * G.middleRows(rows * k, rows);
+    G.middleRows(rows * k, rows) =
+        calibration_detail::row_weights(m, k, robot.model().reach()).asDiagonal() * G.middleRows(rows * k, rows);
   }
   const linalg::PivotedQr qr(G);
   const double start = stacked_residual(robot, m, eps).squaredNorm();
@@ -158,15 +159,18 @@ void solve_linear(const Robot& robot, const Measurements& m, const CalibrationOp
   const double end = stacked_residual(robot, m, eps).squaredNorm();
   if (!std::isfinite(end) || end > start) {
     char numbers[160];
-    std::snprintf(numbers, sizeof numbers, "%.4g to %.4g %s in %d iterations", position_rms(robot, m, Eigen::VectorXd::Zero(eps.size())),
-                  position_rms(robot, m, eps), to_string(robot.model().length_unit), result.iterations);
+    std::snprintf(numbers, sizeof numbers, "%.4g to %.4g %s in %d iterations",
+                  position_rms(robot, m, Eigen::VectorXd::Zero(eps.size())), position_rms(robot, m, eps),
+                  to_string(robot.model().length_unit), result.iterations);
     throw CalibrationFailure(std::string("the linear iteration (method linear) diverged: the position residual RMS went from ") +
-                             numbers + " (its identification matrix is the nominal arm's, too far from this one): no "
+                             numbers +
+                             " (its identification matrix is the nominal arm's, too far from this one): no "
                              "calibration; method lm (Levenberg-Marquardt) solves it");
   }
   if (!converged) {
-    calibration_detail::note_termination(Termination::IterationLimit, "no convergence in " + std::to_string(options.max_iterations) +
-                                         " iterations", result, "the linear iteration (method linear)");
+    calibration_detail::note_termination(Termination::IterationLimit,
+                                         "no convergence in " + std::to_string(options.max_iterations) + " iterations", result,
+                                         "the linear iteration (method linear)");
   }
 }
 
@@ -187,7 +191,8 @@ calibration_detail::ArmSolution solve_lm(const Robot& robot, calibration_detail:
   ArmSolution x = solve({});
   for (int round = 0; loss != RobustLoss::None && round < 3; ++round) {
     problem.loss = loss;
-    problem.loss_scale = 2.0 * robust_sigma(stacked_residual(robot, m, expand_kept(x.geometric.data(), problem.kept, robot.model().dof())));
+    problem.loss_scale =
+        2.0 * robust_sigma(stacked_residual(robot, m, expand_kept(x.geometric.data(), problem.kept, robot.model().dof())));
     x = solve(x);
   }
   problem.loss = loss;
@@ -217,16 +222,19 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   using namespace calibration_detail;
   if (std::string why; !options.validate(&why)) throw std::invalid_argument("calibration options: " + why);
   if (estimates_pose_weights(options, {m})) {
-    return with_estimated_weights<CalibrationResult>(robot, {m}, options, [&](const std::vector<Measurements>& s, const CalibrationOptions& o) {
-      return calibrate(robot, s[0], o);
-    });
+    return with_estimated_weights<CalibrationResult>(
+        robot, {m}, options,
+        [&](const std::vector<Measurements>& s, const CalibrationOptions& o) { return calibrate(robot, s[0], o); });
   }
   CalibrationResult result;
-  result.identifiability = chosen_analysis(robot.model(), m.kind, options, [&](const ParameterChoice& choice) {
-    IdentifiabilityReport report = analyze_identifiability(robot.model(), m.kind);
-    apply_choice(robot.model(), report, choice);
-    return report;
-  }, result);
+  result.identifiability = chosen_analysis(
+      robot.model(), m.kind, options,
+      [&](const ParameterChoice& choice) {
+        IdentifiabilityReport report = analyze_identifiability(robot.model(), m.kind);
+        apply_choice(robot.model(), report, choice);
+        return report;
+      },
+      result);
   calibration_detail::check_excitation(robot.model(), m, result.identifiability);
   const std::vector<Measurements> series = {m};
   ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
@@ -246,7 +254,8 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   result.errors = eps;
   result.rms_after = position_rms(robot, m, eps);
   if (!std::isfinite(result.rms_after)) {
-    throw CalibrationFailure(std::string("the ") + (options.method == CalibrationMethod::Linear ? "linear iteration" : "Levenberg-Marquardt solve") +
+    throw CalibrationFailure(std::string("the ") +
+                             (options.method == CalibrationMethod::Linear ? "linear iteration" : "Levenberg-Marquardt solve") +
                              " ended with a residual that is not finite: no calibration");
   }
   result.sigma = x.sigma;

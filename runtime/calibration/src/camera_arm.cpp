@@ -21,9 +21,9 @@ namespace kinegen {
 
 namespace {
 
-using calibration_detail::FrameParameters;
 using calibration_detail::frame_isometry;
 using calibration_detail::frame_parameters;
+using calibration_detail::FrameParameters;
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // The reprojection residuals of one view (2 per seen point) over the blocks
@@ -95,7 +95,7 @@ class TouchCost final : public calibration_detail::CentralDifferenceCost {
 struct Solution {
   Eigen::VectorXd geometric, terms;
   FrameParameters mount, target;
-  Eigen::MatrixXd covariance;  // of [geometric, mount, target, terms]
+  Eigen::MatrixXd covariance;                // of [geometric, mount, target, terms]
   double rms = 0, sigma = 0, touch_rms = 0;  // rms: pixels only; touch_rms: length unit
   std::vector<double> view_rms;
   Eigen::MatrixXd jacobian;  // stacked at the solution
@@ -178,7 +178,8 @@ Solution solve(const Robot& robot, const CameraViews& views, const std::vector<i
     if (t) x.jacobian.block(at, g + 12, 3, t) = Jc;
     at += 3;
   }
-  x.touch_rms = touches.empty() ? 0 : r.tail(rows - pixels).norm() / std::sqrt(touches.size()) * (views.touch_sigma / views.pixel_sigma);
+  x.touch_rms =
+      touches.empty() ? 0 : r.tail(rows - pixels).norm() / std::sqrt(touches.size()) * (views.touch_sigma / views.pixel_sigma);
   x.rms = std::sqrt(r.head(pixels).squaredNorm() / std::max(pixels, 1));
   x.sigma = std::sqrt(r.squaredNorm() / std::max(1, rows - p));
   x.covariance = x.sigma * x.sigma * (x.jacobian.transpose() * x.jacobian).inverse();
@@ -209,7 +210,9 @@ std::vector<int> unexcited_terms(const Solution& x, const std::vector<int>& kept
       terms.push_back(columns[c - g - 12]);
       continue;
     }
-    names += (names.empty() ? "" : ", ") + (c < g ? error_parameter_name(kept[c]) : c < g + 6 ? "the camera mount" : "the target pose");
+    names += (names.empty() ? "" : ", ") + (c < g       ? error_parameter_name(kept[c])
+                                            : c < g + 6 ? "the camera mount"
+                                                        : "the target pose");
   }
   if (!names.empty()) {
     throw std::invalid_argument("these views leave " + std::to_string(A.cols() - qr.rank() - terms.size()) +
@@ -261,9 +264,11 @@ std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const Ca
     if (seen) candidates.push_back(q);
   }
   if (static_cast<int>(candidates.size()) < count) {
-    throw std::invalid_argument("only " + std::to_string(candidates.size()) + " of the random arm poses see the whole target "
-                                "from every camera between " + std::to_string(near) + " and " + std::to_string(far) +
-                                ": fewer than the " + std::to_string(count) + " asked for");
+    throw std::invalid_argument("only " + std::to_string(candidates.size()) +
+                                " of the random arm poses see the whole target "
+                                "from every camera between " +
+                                std::to_string(near) + " and " + std::to_string(far) + ": fewer than the " +
+                                std::to_string(count) + " asked for");
   }
   const IdentifiabilityReport report = analyze_camera_identifiability(model, false);
   std::vector<int> columns = report.kept;
@@ -301,14 +306,16 @@ std::vector<Eigen::VectorXd> plan_camera_poses(const ChainModel& model, const Ca
 CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraViews& views, const CalibrationOptions& options) {
   if (std::string why; !options.validate(&why, CalibrationKind::Cameras)) throw std::invalid_argument("cameras: " + why);
   if (options.terms == JointTermSet::Auto) {
-    throw std::invalid_argument("cameras: joint terms none, compliance, harmonics or all (not auto: the views are too few "
-                                "and alike to cross-validate)");
+    throw std::invalid_argument(
+        "cameras: joint terms none, compliance, harmonics or all (not auto: the views are too few "
+        "and alike to cross-validate)");
   }
   if (views.cameras.empty() || views.views.empty()) throw std::invalid_argument("cameras: no views");
   CameraArmCalibration out;
-  out.arm.identifiability = calibration_detail::chosen_analysis(robot.model(), Measurement::Pose, options, [&](const ParameterChoice& choice) {
-    return analyze_camera_identifiability(robot.model(), !views.touches.empty(), choice);
-  }, out.arm);
+  out.arm.identifiability = calibration_detail::chosen_analysis(
+      robot.model(), Measurement::Pose, options,
+      [&](const ParameterChoice& choice) { return analyze_camera_identifiability(robot.model(), !views.touches.empty(), choice); },
+      out.arm);
   const std::vector<int>& kept = out.arm.identifiability.kept;
   std::vector<int> columns = term_columns(robot.model(), options.terms);
   const int iterations = std::max(options.max_iterations, 100);
@@ -332,7 +339,8 @@ CameraArmCalibration calibrate_with_cameras(const Robot& robot, const CameraView
     for (int c : dropped) columns.erase(std::find(columns.begin(), columns.end(), c));
     x = solve(robot, views, kept, columns, before, iterations);
     unexcited_terms(x, kept, columns);
-    out.arm.warnings.push_back(std::to_string(dropped.size()) + " joint-term column(s) move nothing these views see and are "
+    out.arm.warnings.push_back(std::to_string(dropped.size()) +
+                               " joint-term column(s) move nothing these views see and are "
                                "left out (e.g. the compliance of a vertical first axis)");
   }
   const int n = robot.model().dof(), g = static_cast<int>(kept.size());

@@ -171,8 +171,8 @@ Costs make_costs(const Robot& robot, const CameraViews& views, const std::vector
   const int g = static_cast<int>(kept.size()), t = static_cast<int>(columns.size());
   for (const Observation& o : obs) {
     const TargetView& v = views.views[o.view];
-    c.costs.push_back(std::make_unique<FeatureCost>(*c.poses[o.view], views.cameras[v.camera], v.pixels[o.slot], g, t,
-                                                    robot.model().reach()));
+    c.costs.push_back(
+        std::make_unique<FeatureCost>(*c.poses[o.view], views.cameras[v.camera], v.pixels[o.slot], g, t, robot.model().reach()));
   }
   return c;
 }
@@ -218,8 +218,8 @@ struct Statistics {
   int behind = -1;  // the first such observation
 };
 
-Statistics statistics(const Robot& robot, const CameraViews& views, const std::vector<Observation>& obs, const std::vector<int>& kept,
-                      const std::vector<int>& columns, State x) {
+Statistics statistics(const Robot& robot, const CameraViews& views, const std::vector<Observation>& obs,
+                      const std::vector<int>& kept, const std::vector<int>& columns, State x) {
   const int g = static_cast<int>(kept.size()), t = static_cast<int>(columns.size()), a = g + 6 + t;
   Costs c = make_costs(robot, views, obs, kept, columns);
   Eigen::MatrixXd Haa = Eigen::MatrixXd::Zero(a, a);
@@ -295,8 +295,8 @@ std::vector<Observation> observations_of(const CameraViews& views) {
   for (std::size_t v = 0; v < views.views.size(); ++v) {
     for (int p : views.views[v].points) {
       if (p < 0 || p >= static_cast<int>(views.target.size())) {
-        throw std::invalid_argument("features: view " + std::to_string(v) + " names feature " + std::to_string(p) + "; there are " +
-                                    std::to_string(views.target.size()));
+        throw std::invalid_argument("features: view " + std::to_string(v) + " names feature " + std::to_string(p) +
+                                    "; there are " + std::to_string(views.target.size()));
       }
       ++count[p];
     }
@@ -368,14 +368,16 @@ void store_arm(const Robot& robot, const std::vector<int>& kept, const std::vect
 // Natural features need two cameras (one leaves the scale free) and take no touches.
 void check_feature_views(const CameraViews& views) {
   if (views.cameras.size() < 2) {
-    throw std::invalid_argument("natural features with one camera: the scale of the arm and the features is not identified "
-                                "(every length can grow with them); use a stereo pair or a board");
+    throw std::invalid_argument(
+        "natural features with one camera: the scale of the arm and the features is not identified "
+        "(every length can grow with them); use a stereo pair or a board");
   }
   if (!views.touches.empty()) throw std::invalid_argument("natural features take no touches (a touch names a board corner)");
 }
 
 // The pixel RMS of each view's kept observations.
-std::vector<double> view_rms(const CameraViews& views, const std::vector<Observation>& obs, const std::vector<Eigen::Vector2d>& residuals) {
+std::vector<double> view_rms(const CameraViews& views, const std::vector<Observation>& obs,
+                             const std::vector<Eigen::Vector2d>& residuals) {
   std::vector<double> rms(views.views.size(), 0);
   std::vector<int> per_view(views.views.size(), 0);
   for (std::size_t k = 0; k < obs.size(); ++k) rms[obs[k].view] += residuals[k].squaredNorm(), per_view[obs[k].view] += 2;
@@ -396,9 +398,10 @@ CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraVie
   start.points = views.target;
   const std::size_t unknowns = g + 6 + columns.size() + 3 * points;
   if (2 * obs.size() < unknowns) {
-    throw std::invalid_argument(std::to_string(2 * obs.size()) + " pixel coordinates of features seen twice or more are fewer than the " +
-                                std::to_string(unknowns) + " unknowns (" + std::to_string(g) + " error parameters, the mount: 6, and 3 for each of the " +
-                                std::to_string(points) + " features)");
+    throw std::invalid_argument(std::to_string(2 * obs.size()) +
+                                " pixel coordinates of features seen twice or more are fewer than the " +
+                                std::to_string(unknowns) + " unknowns (" + std::to_string(g) +
+                                " error parameters, the mount: 6, and 3 for each of the " + std::to_string(points) + " features)");
   }
   const std::size_t all = obs.size();
   // Before: the nominal arm with its best mount and features; then everything.
@@ -423,7 +426,8 @@ CameraArmCalibration calibrate_with_features(const Robot& robot, const CameraVie
   if (!dropped.empty()) {
     for (int c : dropped) columns.erase(std::find(columns.begin(), columns.end(), c));
     x = solve(robot, views, obs, kept, columns, x, max_iterations);
-    out.arm.warnings.push_back(std::to_string(dropped.size()) + " joint-term column(s) move nothing these views see and are left out");
+    out.arm.warnings.push_back(std::to_string(dropped.size()) +
+                               " joint-term column(s) move nothing these views see and are left out");
     s = checked();
     unexcited(s.reduced, kept, columns);
   }

@@ -16,12 +16,15 @@ CameraFitCheck check_camera_fit(const CameraViews& views, const CameraArmCalibra
   std::string why;
   auto add = [&](const std::string& text) { why += (why.empty() ? "" : "; ") + text; };
   if (out.pixel_ratio > kFarOutsideNoise) {
-    add(fmt::format("the reprojection RMS is {:.3g} px where the detector's noise is {:.3g} px ({:.0f} times; expected at most {:g})",
-                    c.rms_after_px, views.pixel_sigma, out.pixel_ratio, kFarOutsideNoise));
+    add(fmt::format(
+        "the reprojection RMS is {:.3g} px where the detector's noise is {:.3g} px ({:.0f} times; expected at most {:g})",
+        c.rms_after_px, views.pixel_sigma, out.pixel_ratio, kFarOutsideNoise));
   }
   if (out.touch_ratio > kFarOutsideNoise) {
-    add(fmt::format("the touches are {:.3g} {} from their corners (RMS) where their play is {:.3g} {} ({:.0f} times; expected at "
-                    "most {:g})", c.touch_rms, unit, views.touch_sigma, unit, out.touch_ratio, kFarOutsideNoise));
+    add(
+        fmt::format("the touches are {:.3g} {} from their corners (RMS) where their play is {:.3g} {} ({:.0f} times; expected at "
+                    "most {:g})",
+                    c.touch_rms, unit, views.touch_sigma, unit, out.touch_ratio, kFarOutsideNoise));
   }
   if (out.rejected_fraction > 0.5) {
     add(fmt::format("{} of the {} observations disagree with the fit by more than 5 robust sigmas (expected at most half)",

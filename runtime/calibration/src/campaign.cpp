@@ -12,8 +12,7 @@
 
 namespace kinegen {
 
-Eigen::VectorXd draw_errors(const ChainModel& model, double translation_sigma, double rotation_sigma,
-                            std::mt19937_64& rng) {
+Eigen::VectorXd draw_errors(const ChainModel& model, double translation_sigma, double rotation_sigma, std::mt19937_64& rng) {
   std::normal_distribution<double> n(0, 1);
   Eigen::VectorXd e(error_parameter_count(model.dof()));
   for (int i = 0; i < e.size(); ++i) e[i] = n(rng) * (is_rotation_parameter(i) ? rotation_sigma : translation_sigma);
@@ -61,7 +60,8 @@ std::string simulation_problem(const ChainModel& model, const Eigen::VectorXd& t
   }
   for (Eigen::Index i = 0; i < truth.size(); ++i) {
     const double max = is_rotation_parameter(static_cast<int>(i)) ? limits::kMaxAngle : length_value_max(model);
-    const std::string p = limits::range_problem(truth[i], max, is_rotation_parameter(static_cast<int>(i)) ? "rad" : to_string(model.length_unit));
+    const std::string p =
+        limits::range_problem(truth[i], max, is_rotation_parameter(static_cast<int>(i)) ? "rad" : to_string(model.length_unit));
     if (!p.empty()) return "truth: " + error_parameter_name(static_cast<int>(i)) + " " + p + ", got " + number_text(truth[i]);
   }
   for (std::size_t k = 0; k < configurations.size(); ++k) {

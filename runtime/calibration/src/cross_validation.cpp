@@ -97,14 +97,15 @@ void judge(const SessionCrossValidation& cv, LevelScores& level, std::vector<std
     }
     ++fitted, sum += h.error.rms;
     if (h.error.rms > cv.nominal[s].error.rms) {
-      worse += (worse.empty() ? "" : ", ") + cv.sessions[s] + " (RMS " + number(h.error.rms) + " against " + number(cv.nominal[s].error.rms) + ")";
+      worse += (worse.empty() ? "" : ", ") + cv.sessions[s] + " (RMS " + number(h.error.rms) + " against " +
+               number(cv.nominal[s].error.rms) + ")";
     }
   }
   level.mean_rms = fitted ? sum / fitted : std::numeric_limits<double>::quiet_NaN();
   level.holds = 2 * fitted > n && worse.empty();
   if (!unfitted.empty()) {
-    warnings.push_back("cross-validation: the " + level.level + " level could not be fitted without session(s) " + unfitted + " (" +
-                       std::to_string(n - fitted) + " of " + std::to_string(n) + "; the first: " + why + ")");
+    warnings.push_back("cross-validation: the " + level.level + " level could not be fitted without session(s) " + unfitted +
+                       " (" + std::to_string(n - fitted) + " of " + std::to_string(n) + "; the first: " + why + ")");
   }
   if (!worse.empty()) {
     warnings.push_back("cross-validation: the " + level.level + " level is worse than nominal on held-out session(s) " + worse +
@@ -133,21 +134,26 @@ void conclude(SessionCrossValidation& cv, double minimum_gain) {
     const double mean = common ? sum / common : std::numeric_limits<double>::infinity();
     if (cv.recommended == "nominal" || mean < best * (1 - minimum_gain)) cv.recommended = level->level, best = mean;
   }
-  cv.rule = "a level holds when it was fitted without more than half of the sessions and its held-out RMS is at or below the "
-            "nominal arm's on every session it was fitted without; the recommended level is the holding one with the lowest mean "
-            "held-out RMS (each session counting once, over the sessions every holding level was fitted without), a level later "
-            "in the list replacing an earlier one only when it lowers that mean by at least " + number(100 * minimum_gain) +
-            " %; when none holds, nominal (no calibration)";
+  cv.rule =
+      "a level holds when it was fitted without more than half of the sessions and its held-out RMS is at or below the "
+      "nominal arm's on every session it was fitted without; the recommended level is the holding one with the lowest mean "
+      "held-out RMS (each session counting once, over the sessions every holding level was fitted without), a level later "
+      "in the list replacing an earlier one only when it lowers that mean by at least " +
+      number(100 * minimum_gain) + " %; when none holds, nominal (no calibration)";
   if (cv.recommended == "nominal") {
-    cv.warnings.push_back("cross-validation: no level holds (fitted without most sessions and at or below nominal on each); the nominal arm extrapolates best");
+    cv.warnings.push_back(
+        "cross-validation: no level holds (fitted without most sessions and at or below nominal on each); the nominal arm "
+        "extrapolates best");
   }
 }
 
 void check_options(const CalibrationOptions& options, CalibrationKind kind, std::size_t sessions) {
   if (std::string why; !options.validate(&why, kind)) throw std::invalid_argument("cross-validate: " + why);
   if (sessions < 2) {
-    throw std::invalid_argument("cross-validate: sessions: holding each session out needs 2 sessions or more (several measurement "
-                                "files, or fixed points at several placements), got " + std::to_string(sessions));
+    throw std::invalid_argument(
+        "cross-validate: sessions: holding each session out needs 2 sessions or more (several measurement "
+        "files, or fixed points at several placements), got " +
+        std::to_string(sessions));
   }
 }
 
@@ -180,7 +186,9 @@ SessionCrossValidation cross_validate_sessions(const Robot& robot, const std::ve
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
   for (const Measurements& m : sessions) {
     cv.rows.push_back(m.size());
-    cv.nominal.push_back(scored([&] { return sensor ? sensor_score(robot, zero, {}, m) : HeldOutScore{true, "", position_errors(robot, zero, m)}; }));
+    cv.nominal.push_back(scored([&] {
+      return sensor ? sensor_score(robot, zero, {}, m) : HeldOutScore{true, "", position_errors(robot, zero, m)};
+    }));
   }
   for (const Level& level : levels_of(options, false)) {
     LevelScores scores{level.name, level.description, {}, 0, false};

@@ -71,8 +71,9 @@ void check_excitation(const ChainModel& model, const PointContacts& contacts, co
   for (int i = qr.rank(); i < A.cols(); ++i) {
     const int c = order[i];
     const int kept = static_cast<int>(report.kept.size());
-    const std::string name = c < kept ? error_parameter_name(report.kept[c])
-                                      : "point " + contacts.names[(c - kept) / 3] + " (" + std::string(1, "xyz"[(c - kept) % 3]) + ")";
+    const std::string name = c < kept
+                                 ? error_parameter_name(report.kept[c])
+                                 : "point " + contacts.names[(c - kept) / 3] + " (" + std::string(1, "xyz"[(c - kept) % 3]) + ")";
     names += (names.empty() ? "" : ", ") + name;
   }
   throw std::invalid_argument("these contacts leave " + std::to_string(A.cols() - qr.rank()) +
@@ -103,9 +104,9 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
   // point), then whether these contacts excite it.
   const PointLayout data = layout_of(model, contacts, distances);
   const PointLayout sampled = sample_point_layout(model, static_cast<int>(contacts.names.size()), 20, data.distances);
-  out.arm.identifiability = chosen_analysis(model, Measurement::Position, options, [&](const ParameterChoice& choice) {
-    return analyze_point_identifiability(model, sampled, choice);
-  }, out.arm);
+  out.arm.identifiability = chosen_analysis(
+      model, Measurement::Position, options,
+      [&](const ParameterChoice& choice) { return analyze_point_identifiability(model, sampled, choice); }, out.arm);
   check_excitation(model, contacts, data, out.arm.identifiability);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   const PointEvaluation nominal = evaluate_points(robot, zero, contacts, {});
@@ -124,7 +125,8 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
   }
   ArmProblem problem{series, out.arm.identifiability.kept, {}, false, true, {}};
   for (const KnownDistance& d : distances) {
-    problem.distances.push_back({static_cast<std::size_t>(contacts.find(d.a)), static_cast<std::size_t>(contacts.find(d.b)), d.value});
+    problem.distances.push_back(
+        {static_cast<std::size_t>(contacts.find(d.a)), static_cast<std::size_t>(contacts.find(d.b)), d.value});
   }
   out.arm.rms_before = nominal.spread_rms;
   CalibrationOptions o = options;
@@ -163,7 +165,8 @@ PointEvaluation evaluate_points(const Robot& robot, const Eigen::VectorXd& eps, 
     s.count = all[p].size();
     s.mean = mean_point(robot, eps, all[p], terms);
     double squares = 0;
-    for (const auto& q : all[p]) squares += (robot.fk_errors(joints_with_terms(robot, terms, q), eps).translation() - s.mean).squaredNorm();
+    for (const auto& q : all[p])
+      squares += (robot.fk_errors(joints_with_terms(robot, terms, q), eps).translation() - s.mean).squaredNorm();
     s.spread_rms = std::sqrt(squares / s.count);
     sum += squares;
     out.points.push_back(s);

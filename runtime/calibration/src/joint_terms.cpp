@@ -58,7 +58,8 @@ Eigen::MatrixXd term_matrix(const Robot& robot, const ArmProblem& problem, const
     for (const Eigen::VectorXd& q : problem.series[s].q) {
       const Eigen::MatrixXd B = selected_basis(robot.model(), q, columns);
       A.block(3 * row, 0, 3, problem.kept.size()) = residual_jacobian(robot, Measurement::Position, q, zero, problem.kept);
-      if (fs == 6) A.block(3 * row, problem.kept.size() + 6 * s, 3, 6) = residual_jacobian(robot, Measurement::Position, q, zero, rigid);
+      if (fs == 6)
+        A.block(3 * row, problem.kept.size() + 6 * s, 3, 6) = residual_jacobian(robot, Measurement::Position, q, zero, rigid);
       if (fs == 3) A.block(3 * row, problem.kept.size() + 3 * s, 3, 3) = -Eigen::Matrix3d::Identity();  // the fixed point
       A.block(3 * row, g, 3, t) = robot.jacobian(q).topRows(3) * B;
       for (int c = 0; c < t; ++c) {
@@ -99,10 +100,12 @@ TermColumns usable_columns(const Robot& robot, const ArmProblem& problem, JointT
   };
   for (int c = 0; c < t; ++c) {
     if (no_effect[c]) {
-      eliminate(c, "no-effect", "on these poses it does not move the measured point (no load about its axis, or an axis through the point)");
+      eliminate(c, "no-effect",
+                "on these poses it does not move the measured point (no load about its axis, or an axis through the point)");
     } else if (T.col(c).norm() < 1e-7) {
-      eliminate(c, "geometric-dependency", "on these poses its effect is one the geometric parameters (and any sensor frames or "
-                                           "fixed points) have, e.g. a constant load: an offset");
+      eliminate(c, "geometric-dependency",
+                "on these poses its effect is one the geometric parameters (and any sensor frames or "
+                "fixed points) have, e.g. a constant load: an offset");
     } else {
       T.col(c) /= T.col(c).norm();
       candidates.push_back(c);
@@ -175,7 +178,8 @@ double session_cross_validated_rms(const Robot& robot, const ArmProblem& problem
 // Held-out position RMS of k-fold cross-validation with the term columns
 // (every series split alike; the frames re-identified in every fold), or of
 // the sessions held out in turn (session_cross_validated_rms).
-double cross_validated_rms(const Robot& robot, const ArmProblem& problem, const ArmSolution& start, const CalibrationOptions& options) {
+double cross_validated_rms(const Robot& robot, const ArmProblem& problem, const ArmSolution& start,
+                           const CalibrationOptions& options) {
   if (problem.frame_size() == 6 && problem.chains.empty() && problem.series.size() >= 3) {
     return session_cross_validated_rms(robot, problem, start, options);
   }
@@ -188,7 +192,8 @@ double cross_validated_rms(const Robot& robot, const ArmProblem& problem, const 
       train.push_back(rows_of(m, options.folds, fold, false));
       test.push_back(rows_of(m, options.folds, fold, true));
     }
-    const ArmProblem fold_problem{train, problem.kept, problem.columns, problem.free_frames, problem.fixed_points, problem.distances};
+    const ArmProblem fold_problem{
+        train, problem.kept, problem.columns, problem.free_frames, problem.fixed_points, problem.distances};
     ArmSolution from = start;
     from.terms.resize(0);
     const ArmSolution x = solve_arm(robot, fold_problem, from, options.max_iterations, false);
@@ -258,8 +263,8 @@ void eliminate_undetermined_terms(const Robot& robot, ArmProblem& problem, ArmSo
     if (lowest >= kTermSignificance) return;
     char why[120];
     std::snprintf(why, sizeof why, "fewer than %.0f standard deviations from 0: the data do not determine it", kTermSignificance);
-    result.terms_eliminated.push_back({joint_term_coefficient_name(problem.columns[worst], n), "undetermined", why, x.terms[worst],
-                                       std::sqrt(x.covariance(at + worst, at + worst))});
+    result.terms_eliminated.push_back({joint_term_coefficient_name(problem.columns[worst], n), "undetermined", why,
+                                       x.terms[worst], std::sqrt(x.covariance(at + worst, at + worst))});
     drop_term_column(problem, x, worst);
     x = solve_arm(robot, problem, x, max_iterations, true);
   }
@@ -273,8 +278,7 @@ ArmSolution solve_with_terms(const Robot& robot, ArmProblem& problem, const ArmS
   return x;
 }
 
-std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x,
-                                   CalibrationResult& result) {
+std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x, CalibrationResult& result) {
   const int n = robot.model().dof(), p = static_cast<int>(problem.kept.size());
   const int terms_at = p + problem.frame_size() * static_cast<int>(x.frames.size());
   note_termination(x.termination, x.message, result);

@@ -22,11 +22,14 @@ LoopCalibration calibrate_weighted(const Robot& robot, const Measurements& poses
   const ChainModel& model = robot.model();
   LoopCalibration out;
   CalibrationResult& result = out.chain;
-  result.identifiability = chosen_analysis(model, Measurement::Pose, options, [&](const ParameterChoice& choice) {
-    IdentifiabilityReport report = analyze_identifiability(model, Measurement::Pose);
-    apply_choice(model, report, choice);
-    return report;
-  }, result);
+  result.identifiability = chosen_analysis(
+      model, Measurement::Pose, options,
+      [&](const ParameterChoice& choice) {
+        IdentifiabilityReport report = analyze_identifiability(model, Measurement::Pose);
+        apply_choice(model, report, choice);
+        return report;
+      },
+      result);
   check_excitation(model, poses, result.identifiability);
   const std::vector<Measurements> series = {poses};
   ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
@@ -51,14 +54,15 @@ std::vector<Eigen::Isometry3d> frames_of(const LoopCalibration&) { return {}; }
 LoopCalibration calibrate_loop(const Robot& robot, const Measurements& poses, const CalibrationOptions& options) {
   using namespace calibration_detail;
   if (std::string why; !options.validate(&why, CalibrationKind::Loop)) throw std::invalid_argument("loop: " + why);
-  if (poses.kind != Measurement::Pose) throw std::invalid_argument("loop: target poses are pose measurements (position and rotation)");
+  if (poses.kind != Measurement::Pose)
+    throw std::invalid_argument("loop: target poses are pose measurements (position and rotation)");
   if (const std::string problem = measurements_problem(robot.model(), poses); !problem.empty()) {
     throw std::invalid_argument("loop: " + problem);
   }
   if (!estimates_pose_weights(options, {poses})) return calibrate_weighted(robot, poses, options);
-  return with_estimated_weights<LoopCalibration>(robot, {poses}, options, [&](const std::vector<Measurements>& s, const CalibrationOptions& o) {
-    return calibrate_weighted(robot, s[0], o);
-  });
+  return with_estimated_weights<LoopCalibration>(
+      robot, {poses}, options,
+      [&](const std::vector<Measurements>& s, const CalibrationOptions& o) { return calibrate_weighted(robot, s[0], o); });
 }
 
 Eigen::VectorXd register_loop(const Robot& robot, const Measurements& poses) {
@@ -66,7 +70,8 @@ Eigen::VectorXd register_loop(const Robot& robot, const Measurements& poses) {
   const ChainModel& model = robot.model();
   IdentifiabilityReport report = analyze_identifiability(model, Measurement::Pose);
   // A loop's registration level: E_0 and E_n, its two mounts (registration_parameters of pose measurements).
-  kept_within_chosen(model, report, registration_parameters(model, Measurement::Pose), "not-a-mount", "a registration fits the mounts alone");
+  kept_within_chosen(model, report, registration_parameters(model, Measurement::Pose), "not-a-mount",
+                     "a registration fits the mounts alone");
   const std::vector<Measurements> series = {poses};
   const ArmProblem problem{series, report.kept, {}, false, false, {}};
   const ArmSolution x = solve_arm(robot, problem, {}, 100, false);

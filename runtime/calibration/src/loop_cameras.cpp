@@ -22,7 +22,9 @@ Eigen::VectorXd with_mounts(const ChainModel& ba, Eigen::VectorXd eps, const Eig
 
 }  // namespace
 
-TreeChain reversed_loop(const TreeModel& tree, const TreeChain& ab) { return tree_chain(tree, tree.links[ab.b].name, tree.links[ab.a].name); }
+TreeChain reversed_loop(const TreeModel& tree, const TreeChain& ab) {
+  return tree_chain(tree, tree.links[ab.b].name, tree.links[ab.a].name);
+}
 
 Eigen::VectorXd joints_in(const TreeChain& from, const TreeChain& to, const Eigen::VectorXd& q) {
   Eigen::VectorXd out(static_cast<Eigen::Index>(to.joints.size()));
@@ -34,7 +36,8 @@ Eigen::VectorXd joints_in(const TreeChain& from, const TreeChain& to, const Eige
   return out;
 }
 
-LoopCameraCalibration loop_from_cameras(const TreeModel& tree, const TreeChain& ab, const TreeChain& ba, const CameraArmCalibration& cameras) {
+LoopCameraCalibration loop_from_cameras(const TreeModel& tree, const TreeChain& ab, const TreeChain& ba,
+                                        const CameraArmCalibration& cameras) {
   LoopCameraCalibration out;
   out.cameras = cameras;
   const Eigen::VectorXd eps = with_mounts(ba.chain, cameras.arm.errors, cameras.world_from_target, cameras.tool_from_camera);

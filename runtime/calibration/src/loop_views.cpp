@@ -82,7 +82,8 @@ bool aim(const LoopView& view, const Eigen::Vector3d& point, double facing, Eige
     *normal = T.linear() * view.limits().normal;
     const Eigen::Vector3d sight = -T.translation().normalized(), axis = normal->cross(sight);
     const double angle = std::atan2(axis.norm(), normal->dot(sight));
-    e.tail<3>() = angle > facing && axis.norm() > 1e-12 ? Eigen::Vector3d(axis.normalized() * (angle - facing)) : Eigen::Vector3d::Zero();
+    e.tail<3>() =
+        angle > facing && axis.norm() > 1e-12 ? Eigen::Vector3d(axis.normalized() * (angle - facing)) : Eigen::Vector3d::Zero();
     return e;
   };
   Eigen::Vector3d normal;
@@ -99,9 +100,10 @@ bool aim(const LoopView& view, const Eigen::Vector3d& point, double facing, Eige
     // The turn about the normal is free: only the normal's direction is asked for.
     J.bottomRows(3) = (Eigen::Matrix3d::Identity() - normal * normal.transpose()) * J.bottomRows(3);
     const Eigen::MatrixXd H = J.transpose() * J;
-    const Eigen::VectorXd step = (H + lambda * Eigen::MatrixXd(H.diagonal().asDiagonal()) + 1e-9 * Eigen::MatrixXd::Identity(H.rows(), H.cols()))
-                                     .ldlt()
-                                     .solve(J.transpose() * e);
+    const Eigen::VectorXd step =
+        (H + lambda * Eigen::MatrixXd(H.diagonal().asDiagonal()) + 1e-9 * Eigen::MatrixXd::Identity(H.rows(), H.cols()))
+            .ldlt()
+            .solve(J.transpose() * e);
     Eigen::VectorXd trial = q + step;
     for (int i = 0; i < model.dof(); ++i) trial[i] = std::clamp(trial[i], model.joints[i].lower, model.joints[i].upper);
     Eigen::Vector3d trial_normal;
@@ -204,7 +206,7 @@ std::optional<std::pair<int, int>> TreeCollision::touching(int a, int b, const s
 }
 
 std::optional<std::pair<int, int>> TreeCollision::settle(const TreeModel& tree, const std::vector<int>& moving,
-                                                        const std::vector<Eigen::Isometry3d>& poses) {
+                                                         const std::vector<Eigen::Isometry3d>& poses) {
   auto moved = [&](int a, int b) {  // a joint of `moving` on the way between a link of each body
     const int la = bodies_[a].front().link, lb = bodies_[b].front().link, top = tree.common_ancestor(la, lb);
     for (int l : {la, lb}) {
@@ -243,11 +245,13 @@ Eigen::VectorXd rest_posture(const TreeModel& tree, const std::map<std::string, 
   for (const auto& [name, value] : held) {
     const int t = tree.joint(name);
     if (t < 0 || !tree.joints[t].moves()) {
-      throw std::invalid_argument("--joint " + name + ": " + (t < 0 ? "not a joint of " : "not a moving joint of ") + tree.robot_name);
+      throw std::invalid_argument("--joint " + name + ": " + (t < 0 ? "not a joint of " : "not a moving joint of ") +
+                                  tree.robot_name);
     }
     const TreeJoint& j = tree.joints[t];
     if (!(value >= j.lower && value <= j.upper)) {
-      throw std::invalid_argument(fmt::format("--joint {}={:g}: outside the joint's limits [{:g}, {:g}]", name, value, j.lower, j.upper));
+      throw std::invalid_argument(
+          fmt::format("--joint {}={:g}: outside the joint's limits [{:g}, {:g}]", name, value, j.lower, j.upper));
     }
     rest[t] = value;
   }
@@ -273,28 +277,25 @@ ViewCounts& ViewCounts::operator+=(const ViewCounts& o) {
 }
 
 std::string ViewCounts::summary() const {
-  return fmt::format("{} of {} draws seen; refused: {} out of reach, {} out of view, {} out of range, {} not facing, {} in collision",
-                     seen, drawn, unreached, out_of_view, out_of_range, not_facing, collision);
+  return fmt::format(
+      "{} of {} draws seen; refused: {} out of reach, {} out of view, {} out of range, {} not facing, {} in collision", seen,
+      drawn, unreached, out_of_view, out_of_range, not_facing, collision);
 }
 
 LoopView::LoopView(const TreeModel& tree, const TreeChain& loop, const ViewLimits& limits, const Eigen::VectorXd& rest)
-    : tree_(tree),
-      loop_(loop),
-      limits_(limits),
-      rest_(rest),
-      robot_(numeric_robot(loop.chain)),
-      collision_(tree, limits.clearance) {
+    : tree_(tree), loop_(loop), limits_(limits), rest_(rest), robot_(numeric_robot(loop.chain)), collision_(tree, limits.clearance) {
   if (const std::string p = limits.problem(); !p.empty()) throw std::invalid_argument(p);
   if (rest.size() != static_cast<int>(tree.joints.size())) {
-    throw std::invalid_argument(fmt::format("a rest posture has one value per joint of the tree ({}), given {}", tree.joints.size(), rest.size()));
+    throw std::invalid_argument(
+        fmt::format("a rest posture has one value per joint of the tree ({}), given {}", tree.joints.size(), rest.size()));
   }
   limits_.normal.normalize();
   if (limits.clearance <= 0) return;
   if (const auto hit = collision_.settle(tree, loop.joints, link_poses(tree, rest))) {
     throw std::invalid_argument(fmt::format(
         "at rest, {} and {} are closer than the clearance ({:g} m) whatever the loop's joints do: give the joints off the "
-        "loop's way other values (--joint NAME=VALUE), or a smaller clearance", tree.links[hit->first].name,
-        tree.links[hit->second].name, limits.clearance));
+        "loop's way other values (--joint NAME=VALUE), or a smaller clearance",
+        tree.links[hit->first].name, tree.links[hit->second].name, limits.clearance));
   }
 }
 
@@ -322,9 +323,10 @@ Eigen::Vector3d LoopView::point_in_view(const Eigen::Vector3d& from, std::mt1993
   std::uniform_real_distribution<double> unit(0, 1);
   const ViewLimits& v = limits_;
   const double u = 0.2 + 0.8 * unit(rng), margin = 0.5 * (1 - u) * (v.far - v.near);  // the view's shrink factor
-  const Eigen::Vector3d direction = from.z() > 1e-9 ? Eigen::Vector3d(from / from.z())
-                                                     : Eigen::Vector3d(2 * unit(rng) - 1, 2 * unit(rng) - 1, 1);
-  const double depth = std::clamp(from.z() > 1e-9 ? from.z() : v.near + unit(rng) * (v.far - v.near), v.near + margin, v.far - margin);
+  const Eigen::Vector3d direction =
+      from.z() > 1e-9 ? Eigen::Vector3d(from / from.z()) : Eigen::Vector3d(2 * unit(rng) - 1, 2 * unit(rng) - 1, 1);
+  const double depth =
+      std::clamp(from.z() > 1e-9 ? from.z() : v.near + unit(rng) * (v.far - v.near), v.near + margin, v.far - margin);
   Eigen::Vector2d side = direction.head<2>();
   if (v.cone) {
     const double t = std::tan(u * v.horizontal / 2);
@@ -342,8 +344,8 @@ ViewRefusal LoopView::check(const Eigen::VectorXd& q) const {
   return collision_.collision(link_poses(tree_, posture(q))) ? ViewRefusal::Collision : ViewRefusal::None;
 }
 
-std::vector<Eigen::VectorXd> draw_seen(const LoopView& view, int count, std::mt19937_64& rng, std::size_t max_draws, ViewCounts* counts,
-                                       int at_least) {
+std::vector<Eigen::VectorXd> draw_seen(const LoopView& view, int count, std::mt19937_64& rng, std::size_t max_draws,
+                                       ViewCounts* counts, int at_least) {
   ViewCounts c;
   std::vector<Eigen::VectorXd> seen;
   std::uniform_real_distribution<double> unit(0, 1);

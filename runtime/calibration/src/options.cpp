@@ -14,12 +14,11 @@ constexpr EnumWords<CalibrationMethod, 2> kMethods = {
 constexpr EnumWords<RobustLoss, 3> kLosses = {
     {{RobustLoss::None, "none"}, {RobustLoss::Huber, "huber"}, {RobustLoss::Cauchy, "cauchy"}}};
 constexpr EnumWords<JointTermSet, 5> kTermSets = {{{JointTermSet::None, "none"},
-                                                                             {JointTermSet::Compliance, "compliance"},
-                                                                             {JointTermSet::Harmonics, "harmonics"},
-                                                                             {JointTermSet::All, "all"},
-                                                                             {JointTermSet::Auto, "auto"}}};
-constexpr EnumWords<PoseWeights, 2> kPoseWeights = {
-    {{PoseWeights::Reach, "reach"}, {PoseWeights::Estimated, "estimated"}}};
+                                                   {JointTermSet::Compliance, "compliance"},
+                                                   {JointTermSet::Harmonics, "harmonics"},
+                                                   {JointTermSet::All, "all"},
+                                                   {JointTermSet::Auto, "auto"}}};
+constexpr EnumWords<PoseWeights, 2> kPoseWeights = {{{PoseWeights::Reach, "reach"}, {PoseWeights::Estimated, "estimated"}}};
 constexpr EnumWords<Prior, 2> kPriors = {{{Prior::None, "none"}, {Prior::Relevance, "relevance"}}};
 constexpr EnumWords<CalibrationKind, 5> kKinds = {{{CalibrationKind::Instrument, "instrument"},
                                                    {CalibrationKind::SensorFrames, "sensor-frames"},
@@ -27,9 +26,9 @@ constexpr EnumWords<CalibrationKind, 5> kKinds = {{{CalibrationKind::Instrument,
                                                    {CalibrationKind::Cameras, "cameras"},
                                                    {CalibrationKind::Loop, "loop"}}};
 constexpr EnumWords<ParameterLevel, 4> kLevels = {{{ParameterLevel::Registration, "registration"},
-                                                    {ParameterLevel::JointOffsets, "joint-offsets"},
-                                                    {ParameterLevel::Geometric, "geometric"},
-                                                    {ParameterLevel::List, "list"}}};
+                                                   {ParameterLevel::JointOffsets, "joint-offsets"},
+                                                   {ParameterLevel::Geometric, "geometric"},
+                                                   {ParameterLevel::List, "list"}}};
 constexpr EnumWords<Termination, 3> kTerminations = {
     {{Termination::Converged, "converged"}, {Termination::IterationLimit, "iteration-limit"}, {Termination::Failure, "failure"}}};
 
@@ -56,14 +55,16 @@ namespace {
 
 // Why the chosen parameters cannot be used (empty: they can).
 std::string parameters_problem(const CalibrationOptions& o, CalibrationKind kind) {
-  if (o.parameters == ParameterLevel::List && o.parameter_names.empty()) return "parameters: a list names at least one error parameter";
+  if (o.parameters == ParameterLevel::List && o.parameter_names.empty())
+    return "parameters: a list names at least one error parameter";
   if (o.parameters != ParameterLevel::List && !o.parameter_names.empty()) {
     return std::string("parameters: names are given with the list level only, not with ") + to_string(o.parameters);
   }
   for (const auto& [names, option] : {std::pair{&o.parameter_names, "parameters"}, std::pair{&o.fixed, "fix"}}) {
     for (const std::string& name : *names) {
       if (!error_parameter_index(name)) {
-        return std::string(option) + ": '" + name.substr(0, 40) + "' is not an error parameter (eps_<x|y|z|p|r|s><frame>, as kinegen model prints them)";
+        return std::string(option) + ": '" + name.substr(0, 40) +
+               "' is not an error parameter (eps_<x|y|z|p|r|s><frame>, as kinegen model prints them)";
       }
     }
   }
@@ -91,19 +92,23 @@ bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const 
   }
   const bool plain = method == CalibrationMethod::LevenbergMarquardt && loss == RobustLoss::None;
   if (!plain && terms != JointTermSet::None) {
-    return refuse(std::string("joint terms (") + to_string(terms) + ") need the Levenberg-Marquardt method and no robust loss, got method " +
-                  to_string(method) + " and loss " + to_string(loss));
+    return refuse(std::string("joint terms (") + to_string(terms) +
+                  ") need the Levenberg-Marquardt method and no robust loss, got method " + to_string(method) + " and loss " +
+                  to_string(loss));
   }
   if (prior != Prior::None && kind != CalibrationKind::FixedPoints && kind != CalibrationKind::Loop) {
     return refuse(std::string("the ") + to_string(prior) + " prior is for fixed-point and loop calibrations only");
   }
   if (kind == CalibrationKind::Loop && terms != JointTermSet::None) {
-    return refuse(std::string("joint terms '") + to_string(terms) + "' on a loop: not supported yet (the lumped-mass compliance "
+    return refuse(std::string("joint terms '") + to_string(terms) +
+                  "' on a loop: not supported yet (the lumped-mass compliance "
                   "needs gravity in the chain's base frame, which a loop through moving links does not have)");
   }
   if (prior != Prior::None && !plain) {
-    return refuse(std::string("the ") + to_string(prior) + " prior needs the Levenberg-Marquardt method and no robust loss, got "
-                  "method " + to_string(method) + " and loss " + to_string(loss));
+    return refuse(std::string("the ") + to_string(prior) +
+                  " prior needs the Levenberg-Marquardt method and no robust loss, got "
+                  "method " +
+                  to_string(method) + " and loss " + to_string(loss));
   }
   if (!plain && !arm_only) {
     return refuse(std::string("this calibration solves for more than the arm (sensor frames, fixed points or a camera mount) "
@@ -113,9 +118,10 @@ bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const 
   return true;
 }
 
-IdentifiabilityReport calibration_detail::chosen_analysis(const ChainModel& model, Measurement measurement, const CalibrationOptions& options,
-                                                         const std::function<IdentifiabilityReport(const ParameterChoice&)>& analyze,
-                                                         CalibrationResult& result) {
+IdentifiabilityReport calibration_detail::chosen_analysis(const ChainModel& model, Measurement measurement,
+                                                          const CalibrationOptions& options,
+                                                          const std::function<IdentifiabilityReport(const ParameterChoice&)>& analyze,
+                                                          CalibrationResult& result) {
   const ParameterChoice choice = parameter_choice(model, measurement, options);
   IdentifiabilityReport report = analyze(choice);
   if (!choice.everything()) result.choice = summarize_choice(analyze({}), report, choice);
@@ -152,8 +158,10 @@ ParameterChoice parameter_choice(const ChainModel& model, Measurement measuremen
   const auto offsets = joint_offset_parameters(model);
   for (std::size_t i = 0; i < offsets.size(); ++i) {
     if (!offsets[i]) {
-      throw std::invalid_argument("parameters: joint-offsets: the axis of joint " + model.joints[i].name + " is no coordinate axis "
-                                  "through the origin of E_" + std::to_string(i) + " or E_" + std::to_string(i + 1) +
+      throw std::invalid_argument("parameters: joint-offsets: the axis of joint " + model.joints[i].name +
+                                  " is no coordinate axis "
+                                  "through the origin of E_" +
+                                  std::to_string(i) + " or E_" + std::to_string(i + 1) +
                                   ", so its zero offset is no single error parameter: name the parameters (--parameters LIST)");
     }
     choice.chosen.push_back(offsets[i]->index);

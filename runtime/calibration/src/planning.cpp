@@ -11,11 +11,11 @@
 
 namespace kinegen {
 
-std::vector<Eigen::VectorXd> plan_poses(const ChainModel& model, Measurement kind, int count,
-                                        ObservabilityIndex criterion, std::uint64_t seed, int candidates) {
+std::vector<Eigen::VectorXd> plan_poses(const ChainModel& model, Measurement kind, int count, ObservabilityIndex criterion,
+                                        std::uint64_t seed, int candidates) {
   if (count < 1 || count > candidates) {
-    throw std::invalid_argument("count: " + std::to_string(count) + " poses asked, between 1 and " +
-                                std::to_string(candidates) + " (the candidate set) can be planned");
+    throw std::invalid_argument("count: " + std::to_string(count) + " poses asked, between 1 and " + std::to_string(candidates) +
+                                " (the candidate set) can be planned");
   }
   std::mt19937_64 rng(seed);
   std::vector<Eigen::VectorXd> pool;
@@ -112,11 +112,12 @@ void check_point_plan(const ChainModel& model, const std::vector<NamedPoint>& po
   if (points.empty()) throw std::invalid_argument("points: expected at least one point to plan contacts at, got none");
   for (std::size_t p = 0; p < points.size(); ++p) {
     const NamedPoint& point = points[p];
-    if (const std::string problem = point_name_problem(point.name); !problem.empty()) throw std::invalid_argument("points: " + problem);
+    if (const std::string problem = point_name_problem(point.name); !problem.empty())
+      throw std::invalid_argument("points: " + problem);
     for (std::size_t k = 0; k < p; ++k) {
       if (points[k].name == point.name) {
-        throw std::invalid_argument("points: point '" + point.name + "' is given twice (points " + std::to_string(k + 1) + " and " +
-                                    std::to_string(p + 1) + "): one name is one fixed point");
+        throw std::invalid_argument("points: point '" + point.name + "' is given twice (points " + std::to_string(k + 1) +
+                                    " and " + std::to_string(p + 1) + "): one name is one fixed point");
       }
     }
     if (const std::string problem = position_problem(model, point.position); !problem.empty()) {
@@ -124,8 +125,10 @@ void check_point_plan(const ChainModel& model, const std::vector<NamedPoint>& po
     }
   }
   if (per_point < 2 || per_point > pool) {
-    throw std::invalid_argument("count: " + std::to_string(per_point) + " configurations per point asked; a fixed point needs 2 or "
-                                "more, and at most " + std::to_string(pool) + " (the candidates drawn per point) can be planned");
+    throw std::invalid_argument("count: " + std::to_string(per_point) +
+                                " configurations per point asked; a fixed point needs 2 or "
+                                "more, and at most " +
+                                std::to_string(pool) + " (the candidates drawn per point) can be planned");
   }
 }
 
@@ -138,8 +141,8 @@ std::vector<std::vector<Eigen::VectorXd>> plan_point_poses(const ChainModel& mod
   for (const NamedPoint& p : points) targets.push_back(p.position);
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t p = 1; p < targets.size(); ++p) pairs.emplace_back(0, static_cast<int>(p));
-  const IdentifiabilityReport report = analyze_point_identifiability(
-      model, sample_point_layout(model, static_cast<int>(targets.size()), 20, pairs, seed));
+  const IdentifiabilityReport report =
+      analyze_point_identifiability(model, sample_point_layout(model, static_cast<int>(targets.size()), 20, pairs, seed));
   const int n = static_cast<int>(report.kept.size());
   std::mt19937_64 rng(seed);
   std::vector<std::vector<Eigen::VectorXd>> candidates;
@@ -190,8 +193,8 @@ namespace kinegen {
 
 LoopPlan plan_loop_poses(const LoopView& view, int count, ObservabilityIndex criterion, std::uint64_t seed, int candidates) {
   if (count < 1 || count > candidates) {
-    throw std::invalid_argument("--count: " + std::to_string(count) + " postures asked, between 1 and " + std::to_string(candidates) +
-                                " (the candidate set) can be planned");
+    throw std::invalid_argument("--count: " + std::to_string(count) + " postures asked, between 1 and " +
+                                std::to_string(candidates) + " (the candidate set) can be planned");
   }
   LoopPlan plan;
   std::mt19937_64 rng(seed);

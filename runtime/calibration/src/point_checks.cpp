@@ -46,12 +46,12 @@ void check_against_nominal(const ChainModel& model, const PointContacts& contact
     if (d.value <= 2 * reach && std::abs(d.value - nominal_distance) <= tolerance) continue;
     throw std::invalid_argument(fmt::format(
         "{}: the nominal arm puts {} and {} {:.4g} {} apart, with an error of about its spread there ({:.3g} {}): expected a "
-        "distance within {:g} times that, {:.4g} to {:.4g} {}{}{}", distance_text(d), d.a, d.b, nominal_distance, unit,
-        tolerance / kPointsFarOutside, unit, kPointsFarOutside, std::max(0.0, nominal_distance - tolerance),
-        nominal_distance + tolerance, unit, unit_hint(d.value, nominal_distance, unit),
-        d.value > 2 * reach ? fmt::format("; no two points the tool reaches are more than twice its reach apart ({:.4g} {})",
-                                          2 * reach, unit)
-                            : ""));
+        "distance within {:g} times that, {:.4g} to {:.4g} {}{}{}",
+        distance_text(d), d.a, d.b, nominal_distance, unit, tolerance / kPointsFarOutside, unit, kPointsFarOutside,
+        std::max(0.0, nominal_distance - tolerance), nominal_distance + tolerance, unit, unit_hint(d.value, nominal_distance, unit),
+        d.value > 2 * reach
+            ? fmt::format("; no two points the tool reaches are more than twice its reach apart ({:.4g} {})", 2 * reach, unit)
+            : ""));
   }
 }
 
@@ -69,9 +69,10 @@ void check_fit_distance(const ChainModel& model, const PointContacts& contacts, 
   const double precision = fit.arm.rms_after / std::sqrt(3.0) *
                            std::sqrt(1.0 / static_cast<double>(fit.points[a].rows) + 1.0 / static_cast<double>(fit.points[b].rows));
   if (missed - floor > before) {
-    throw std::invalid_argument(fmt::format("the fit is worse than the nominal arm: the calibrated arm misses {} by {:.3g} {}, the "
-                                            "nominal arm by {:.3g}: do the known distances agree with each other?",
-                                            distance_text(d), missed, unit, before));
+    throw std::invalid_argument(
+        fmt::format("the fit is worse than the nominal arm: the calibrated arm misses {} by {:.3g} {}, the "
+                    "nominal arm by {:.3g}: do the known distances agree with each other?",
+                    distance_text(d), missed, unit, before));
   }
   if (missed - floor > kPointsFarOutside * precision) {
     throw std::invalid_argument(fmt::format(
@@ -88,13 +89,15 @@ namespace {
 // A calibration identifies small errors of the nominal arm, whose effect at the contacts is nearly linear in
 // them: the part beyond first order (the tool moved by the errors, less its derivative along them, by central
 // differences) more than 1/kPointsFarOutside of the first-order part means errors of the arm's own size.
-void check_small_errors(const Robot& robot, const PointContacts& contacts, const PointEvaluation& nominal, const PointCalibration& fit) {
+void check_small_errors(const Robot& robot, const PointContacts& contacts, const PointEvaluation& nominal,
+                        const PointCalibration& fit) {
   const Eigen::VectorXd& eps = fit.arm.errors;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(eps.size());
   const double h = 1e-4;
   double first = 0, beyond = 0;
   for (const Eigen::VectorXd& q : contacts.q) {
-    const Eigen::Vector3d linear = (robot.fk_errors(q, h * eps).translation() - robot.fk_errors(q, -h * eps).translation()) / (2 * h);
+    const Eigen::Vector3d linear =
+        (robot.fk_errors(q, h * eps).translation() - robot.fk_errors(q, -h * eps).translation()) / (2 * h);
     first += linear.squaredNorm();
     beyond += (robot.fk_errors(q, eps).translation() - robot.fk_errors(q, zero).translation() - linear).squaredNorm();
   }
@@ -105,8 +108,8 @@ void check_small_errors(const Robot& robot, const PointContacts& contacts, const
       "the robot file does not fit these contacts: its nominal arm spreads them by {:.4g} {} (RMS), and the errors that "
       "would explain it are of the arm's own size: they move the tool at the contacts by {:.4g} {} to first order and by "
       "{:.4g} {} beyond it (expected at most {:g} of the first order: a calibration's errors are small): is it this arm's "
-      "robot file and chain?", nominal.spread_rms, unit, std::sqrt(first / n), unit, std::sqrt(beyond / n), unit,
-      1 / kPointsFarOutside));
+      "robot file and chain?",
+      nominal.spread_rms, unit, std::sqrt(first / n), unit, std::sqrt(beyond / n), unit, 1 / kPointsFarOutside));
 }
 
 }  // namespace
@@ -117,9 +120,10 @@ void check_point_fit(const Robot& robot, const PointContacts& contacts, const st
   const char* unit = to_string(model.length_unit);
   check_small_errors(robot, contacts, nominal, fit);
   if (fit.arm.rms_after - numerical_floor(model) > nominal.spread_rms) {
-    throw std::invalid_argument(fmt::format("the fit is worse than the nominal arm: it spreads the contacts by {:.4g} {} (RMS), the "
-                                            "nominal arm by {:.4g}: do the known distances belong to these points?",
-                                            fit.arm.rms_after, unit, nominal.spread_rms));
+    throw std::invalid_argument(
+        fmt::format("the fit is worse than the nominal arm: it spreads the contacts by {:.4g} {} (RMS), the "
+                    "nominal arm by {:.4g}: do the known distances belong to these points?",
+                    fit.arm.rms_after, unit, nominal.spread_rms));
   }
   const PointEvaluation after = evaluate_points(robot, fit.arm.errors, contacts, distances, fit.arm.joint_terms);
   for (const DistanceError& d : after.distances) check_fit_distance(model, contacts, d, nominal, fit);
@@ -130,10 +134,11 @@ void check_point_fit(const Robot& robot, const PointContacts& contacts, const st
       const double tolerance = kPointsFarOutside * spread_of(nominal, static_cast<int>(a), static_cast<int>(b));
       if (std::abs(moved - before) <= tolerance) continue;
       throw std::invalid_argument(fmt::format(
-          "the calibrated arm puts points {} and {} {:.4g} {} apart, where the nominal arm puts them {:.4g} {} apart with an error "
+          "the calibrated arm puts points {} and {} {:.4g} {} apart, where the nominal arm puts them {:.4g} {} apart with an "
+          "error "
           "of about {:.3g} (its spread there): expected within {:g} times that (known distances that disagree with each other "
-          "rescale or fold the arm)", after.points[a].name, after.points[b].name, moved, unit, before, unit,
-          tolerance / kPointsFarOutside, kPointsFarOutside));
+          "rescale or fold the arm)",
+          after.points[a].name, after.points[b].name, moved, unit, before, unit, tolerance / kPointsFarOutside, kPointsFarOutside));
     }
   }
 }

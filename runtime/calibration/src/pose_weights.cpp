@@ -19,12 +19,14 @@ bool estimates_pose_weights(const CalibrationOptions& options, const std::vector
   // Estimated weights would do nothing here: refused, not ignored.
   for (const Measurements& m : series) {
     if (m.kind != Measurement::Pose) {
-      throw std::invalid_argument("pose_weights: estimated weighs rotation rows against position rows; these measurements are "
-                                  "positions only");
+      throw std::invalid_argument(
+          "pose_weights: estimated weighs rotation rows against position rows; these measurements are "
+          "positions only");
     }
     if (!m.position_sigma.empty() || !m.rotation_sigma.empty()) {
-      throw std::invalid_argument("pose_weights: estimated is for rows without standard deviations; these give their own, "
-                                  "which weight the rows");
+      throw std::invalid_argument(
+          "pose_weights: estimated is for rows without standard deviations; these give their own, "
+          "which weight the rows");
     }
   }
   return !series.empty();

@@ -54,10 +54,13 @@ Result with_estimated_weights(const Robot& robot, const std::vector<Measurements
   CalibrationOptions geometric = fixed;
   geometric.terms = JointTermSet::None;
   Eigen::Vector2d levels;
-  const auto weighted = weighted_by_levels(series, robot.model().reach(), [&](const std::vector<Measurements>& s) {
-    Result r = solve(s, geometric);
-    return residual_levels(robot, s, arm_of(r).errors, {}, frames_of(r));
-  }, levels);
+  const auto weighted = weighted_by_levels(
+      series, robot.model().reach(),
+      [&](const std::vector<Measurements>& s) {
+        Result r = solve(s, geometric);
+        return residual_levels(robot, s, arm_of(r).errors, {}, frames_of(r));
+      },
+      levels);
   Result out = solve(weighted, fixed);
   arm_of(out).estimated_position_sigma = levels[0];
   arm_of(out).estimated_rotation_sigma = levels[1];

@@ -80,7 +80,8 @@ Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, Ar
     const Eigen::MatrixXd H = data_information(robot, problem, x) / (sigma * sigma);
     const Eigen::VectorXd mode = stacked(problem, x);
     Eigen::VectorXd b = H * mode;
-    for (std::size_t i = 0; i < problem.prior.size(); ++i) b[at[i]] += problem.prior[i] * problem.prior[i] * mode[at[i]] / (sigma * sigma);
+    for (std::size_t i = 0; i < problem.prior.size(); ++i)
+      b[at[i]] += problem.prior[i] * problem.prior[i] * mode[at[i]] / (sigma * sigma);
     out.determined = update_precisions(H, b, at, low, high, alpha);
     problem.prior.assign(at.size(), 0);
     for (std::size_t i = 0; i < at.size(); ++i) problem.prior[i] = sigma * std::sqrt(alpha[at[i]]);
@@ -95,8 +96,7 @@ Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, Ar
 
 // The relevance prior on the least-squares solution x, and what it says: how
 // many parameters the data determine, and which they leave at nominal.
-void apply_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution& x,
-                           int max_iterations, CalibrationResult& result) {
+void apply_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution& x, int max_iterations, CalibrationResult& result) {
   const Relevance r = solve_with_relevance_prior(robot, problem, x, max_iterations);
   result.prior = Prior::Relevance;
   result.effective_parameters = r.effective;
@@ -104,13 +104,15 @@ void apply_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution&
   const std::size_t g = problem.kept.size();
   for (std::size_t i = r.determined.size(); i-- > 0;) {  // from the last, so that dropping a column keeps the others' places
     if (r.determined[i] >= 0.05) continue;
-    const std::string name = i < g ? error_parameter_name(problem.kept[i]) : joint_term_coefficient_name(problem.columns[i - g], robot.model().dof());
+    const std::string name =
+        i < g ? error_parameter_name(problem.kept[i]) : joint_term_coefficient_name(problem.columns[i - g], robot.model().dof());
     result.held_by_prior.insert(result.held_by_prior.begin(), name);
     if (i < g) {
       problem.held.insert(problem.held.begin(), static_cast<int>(i));
       continue;
     }
-    result.terms_eliminated.push_back({name, "held-by-prior", "the data determine it less than 5 %: held at nominal by the relevance prior"});
+    result.terms_eliminated.push_back(
+        {name, "held-by-prior", "the data determine it less than 5 %: held at nominal by the relevance prior"});
     drop_term_column(problem, x, i - g);
   }
   if (!result.held_by_prior.empty()) x = solve_arm(robot, problem, x, max_iterations, true);

@@ -18,10 +18,11 @@ std::string sensor_frames_text(const ChainModel& model, const std::vector<std::s
   for (std::size_t s = 0; s < c.frames.size(); ++s) {
     const SensorFrame& f = c.frames[s];
     const Eigen::Vector3d t = f.world_from_sensor.translation(), r = rpy_of(f.world_from_sensor.linear());
-    text += fmt::format("  - {{series: \"{}\", xyz: [{:.17g}, {:.17g}, {:.17g}], rpy: [{:.17g}, {:.17g}, {:.17g}],\n"
-                        "     stddev: [{:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}], rms: {:.6g}, rows: {}}}\n",
-                        files[s], t.x(), t.y(), t.z(), r.x(), r.y(), r.z(), f.stddev[0], f.stddev[1], f.stddev[2],
-                        f.stddev[3], f.stddev[4], f.stddev[5], f.rms_after, f.rows);
+    text += fmt::format(
+        "  - {{series: \"{}\", xyz: [{:.17g}, {:.17g}, {:.17g}], rpy: [{:.17g}, {:.17g}, {:.17g}],\n"
+        "     stddev: [{:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}, {:.6g}], rms: {:.6g}, rows: {}}}\n",
+        files[s], t.x(), t.y(), t.z(), r.x(), r.y(), r.z(), f.stddev[0], f.stddev[1], f.stddev[2], f.stddev[3], f.stddev[4],
+        f.stddev[5], f.rms_after, f.rows);
   }
   return text;
 }

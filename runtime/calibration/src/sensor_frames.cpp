@@ -80,21 +80,26 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
                                                const CalibrationOptions& options) {
   using namespace calibration_detail;
   if (series.empty()) throw std::invalid_argument("no measurement series");
-  if (std::string why; !options.validate(&why, CalibrationKind::SensorFrames)) throw std::invalid_argument("sensor frames: " + why);
+  if (std::string why; !options.validate(&why, CalibrationKind::SensorFrames))
+    throw std::invalid_argument("sensor frames: " + why);
   if (estimates_pose_weights(options, series)) {
-    return with_estimated_weights<SeriesCalibration>(robot, series, options, [&](const std::vector<Measurements>& s, const CalibrationOptions& o) {
-      return calibrate_with_sensor_frames(robot, s, o);
-    });
+    return with_estimated_weights<SeriesCalibration>(robot, series, options,
+                                                     [&](const std::vector<Measurements>& s, const CalibrationOptions& o) {
+                                                       return calibrate_with_sensor_frames(robot, s, o);
+                                                     });
   }
   const ChainModel& model = robot.model();
   SeriesCalibration out;
-  out.arm.identifiability = chosen_analysis(model, series[0].kind, options, [&](const ParameterChoice& choice) {
-    IdentifiabilityReport report = analyze_identifiability(model, series[0].kind);
-    apply_choice(model, report, choice);
-    kept_with_free_frames(model, report, {{0, "sensor-frame", "the base error E_0 is absorbed by the sensor frames"}},
-                          "a rigid motion of the sensor frame has the same effect");
-    return report;
-  }, out.arm);
+  out.arm.identifiability = chosen_analysis(
+      model, series[0].kind, options,
+      [&](const ParameterChoice& choice) {
+        IdentifiabilityReport report = analyze_identifiability(model, series[0].kind);
+        apply_choice(model, report, choice);
+        kept_with_free_frames(model, report, {{0, "sensor-frame", "the base error E_0 is absorbed by the sensor frames"}},
+                              "a rigid motion of the sensor frame has the same effect");
+        return report;
+      },
+      out.arm);
   const std::vector<int> kept = out.arm.identifiability.kept;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   ArmSolution x;

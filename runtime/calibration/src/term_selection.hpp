@@ -40,8 +40,7 @@ ArmSolution solve_with_terms(const Robot& robot, ArmProblem& problem, const ArmS
 // result's errors, covariance, standard deviations, sigma, joint terms and
 // position RMS (every series through its frame) from a solve with statistics;
 // returns each series' position RMS.
-std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x,
-                                   CalibrationResult& result);
+std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem, const ArmSolution& x, CalibrationResult& result);
 
 // The joint terms of options.terms identified with the geometric errors of
 // `result` (a world-frame calibration of m, whose kept parameters it

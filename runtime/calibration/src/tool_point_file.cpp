@@ -19,13 +19,15 @@ std::string tool_points_text(const ChainModel& model, const std::vector<std::arr
   std::string text = fmt::format(
       "# kinegen tool points: each measured point on the tool link, in the last link's frame (frame n, where the robot\n"
       "# file's tool xyz is given), identified with the arm's errors (calibrate --tool-points-out; validate --tool-points).\n"
-      "units: {{length: {}}}\npoints:\n", to_string(model.length_unit));
+      "units: {{length: {}}}\npoints:\n",
+      to_string(model.length_unit));
   for (std::size_t p = 0; p < c.points.size(); ++p) {
     const ToolPoint& t = c.points[p];
-    text += fmt::format("  - {{columns: [\"{}\", \"{}\", \"{}\"], xyz: [{:.17g}, {:.17g}, {:.17g}], stddev: [{:.6g}, {:.6g}, {:.6g}], "
-                        "rms: {:.6g}, rows: {}}}\n",
-                        columns[p][0], columns[p][1], columns[p][2], t.offset.x(), t.offset.y(), t.offset.z(), t.stddev.x(),
-                        t.stddev.y(), t.stddev.z(), t.rms_after, t.rows);
+    text += fmt::format(
+        "  - {{columns: [\"{}\", \"{}\", \"{}\"], xyz: [{:.17g}, {:.17g}, {:.17g}], stddev: [{:.6g}, {:.6g}, {:.6g}], "
+        "rms: {:.6g}, rows: {}}}\n",
+        columns[p][0], columns[p][1], columns[p][2], t.offset.x(), t.offset.y(), t.offset.z(), t.stddev.x(), t.stddev.y(),
+        t.stddev.z(), t.rms_after, t.rows);
   }
   return text;
 }

@@ -19,7 +19,9 @@ using namespace calibration_detail;
 int tool_frame(const ChainModel& model) { return model.dof(); }
 
 // The world-frame rows of series s through its frame.
-Measurements in_world(const Measurements& m, const Eigen::Isometry3d& world_from_sensor) { return to_world(m, world_from_sensor); }
+Measurements in_world(const Measurements& m, const Eigen::Isometry3d& world_from_sensor) {
+  return to_world(m, world_from_sensor);
+}
 
 // Point p's offset by linear least squares for the arm `arm` (rows in the world frame):
 // the measured point = W_n(q) o, W_n the arm's frame n.
@@ -137,14 +139,16 @@ std::vector<int> arm_unknowns(const Robot& robot, const PointSeries& series, boo
   report = analyze_identifiability(model, Measurement::Pose);
   std::vector<FreeFrame> free = {{tool_frame(model), "tool-points", "the points' own offsets on the last link take E_n's place"}};
   if (sensor) free.push_back({0, "sensor-frame", "the base error E_0 is absorbed by the sensor frames"});
-  std::vector<int> candidates = kept_with_free_frames(model, report, free, "a rigid motion of the last link (or of the sensor frame) has "
-                                                                           "the same effect");
+  std::vector<int> candidates = kept_with_free_frames(model, report, free,
+                                                      "a rigid motion of the last link (or of the sensor frame) has "
+                                                      "the same effect");
   const Eigen::MatrixXd A = data_columns(robot, series, candidates, sensor, start);
   const int fixed = static_cast<int>(A.cols() - candidates.size());
   std::vector<int> columns;
   for (int c = 0; c < fixed; ++c) columns.push_back(c);
   const int base_rank = rank_of(A, columns);
-  if (base_rank < fixed) throw std::invalid_argument("these rows do not determine every point's offset (or sensor frame): use more varied poses");
+  if (base_rank < fixed)
+    throw std::invalid_argument("these rows do not determine every point's offset (or sensor frame): use more varied poses");
   int rank = base_rank;
   std::vector<int> kept;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -201,12 +205,15 @@ void check_series(const Robot& robot, const PointSeries& series, const Calibrati
   if (std::string why; !options.validate(&why, sensor ? CalibrationKind::SensorFrames : CalibrationKind::Instrument)) {
     throw std::invalid_argument("tool points: " + why);
   }
-  if (options.method != CalibrationMethod::LevenbergMarquardt || options.loss != RobustLoss::None || options.terms != JointTermSet::None) {
-    throw std::invalid_argument("tool points: several points per pose take Levenberg-Marquardt without a robust loss or joint terms");
+  if (options.method != CalibrationMethod::LevenbergMarquardt || options.loss != RobustLoss::None ||
+      options.terms != JointTermSet::None) {
+    throw std::invalid_argument(
+        "tool points: several points per pose take Levenberg-Marquardt without a robust loss or joint terms");
   }
   if (series.empty() || series.front().empty()) throw std::invalid_argument("tool points: no series or no points");
   for (std::size_t s = 0; s < series.size(); ++s) {
-    if (series[s].size() != series.front().size()) throw std::invalid_argument("tool points: every series must have the same points");
+    if (series[s].size() != series.front().size())
+      throw std::invalid_argument("tool points: every series must have the same points");
     for (std::size_t p = 0; p < series[s].size(); ++p) {
       const Measurements& m = series[s][p];
       if (m.kind != Measurement::Position) throw std::invalid_argument("tool points: the points are positions");
@@ -279,7 +286,8 @@ ToolPointsCalibration solve_points(const Robot& robot, const PointSeries& series
   }
   out.arm.rms_before = std::sqrt(before / rows);
   out.arm.rms_after = std::sqrt(after / rows);
-  if (!std::isfinite(out.arm.rms_after)) throw CalibrationFailure("the Levenberg-Marquardt solve ended with a residual that is not finite: no calibration");
+  if (!std::isfinite(out.arm.rms_after))
+    throw CalibrationFailure("the Levenberg-Marquardt solve ended with a residual that is not finite: no calibration");
   for (std::size_t s = 0; sensor && s < series.size(); ++s) {
     SensorFrame f;
     f.world_from_sensor = frames[s];
@@ -301,12 +309,14 @@ ToolPointsCalibration solve_points(const Robot& robot, const PointSeries& series
 
 }  // namespace
 
-ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSeries& series, bool sensor, const CalibrationOptions& options) {
+ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSeries& series, bool sensor,
+                                            const CalibrationOptions& options) {
   check_series(robot, series, options, sensor);
   if (options.pose_weights != PoseWeights::Estimated) return solve_points(robot, series, sensor, options);
   for (const auto& s : series) {
     for (const Measurements& m : s) {
-      if (!m.position_sigma.empty()) throw std::invalid_argument("pose_weights: estimated is for rows without standard deviations");
+      if (!m.position_sigma.empty())
+        throw std::invalid_argument("pose_weights: estimated is for rows without standard deviations");
     }
   }
   // Variance components: each point's rows weighted by its own residual level until the levels settle (1 %).
@@ -318,7 +328,8 @@ ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSerie
     for (std::size_t p = 0; p < P; ++p) next[p] = c.points[p].rms_after / std::sqrt(3.0);
     if (*std::min_element(next.begin(), next.end()) <= 1e-12 * robot.model().reach()) return c;  // exact data: nothing to weigh
     bool settled = solve > 0;
-    for (std::size_t p = 0; p < P; ++p) settled = settled && std::abs(next[p] / next[0] - levels[p] / levels[0]) <= 0.01 * levels[p] / levels[0];
+    for (std::size_t p = 0; p < P; ++p)
+      settled = settled && std::abs(next[p] / next[0] - levels[p] / levels[0]) <= 0.01 * levels[p] / levels[0];
     levels = next;
     if (settled) break;
     c = solve_points(robot, weighted(series, levels), sensor, options);
@@ -327,7 +338,8 @@ ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSerie
   return c;
 }
 
-std::vector<Measurements> simulate_tool_points(const Robot& robot, const Eigen::VectorXd& truth, const std::vector<Eigen::Vector3d>& offsets,
+std::vector<Measurements> simulate_tool_points(const Robot& robot, const Eigen::VectorXd& truth,
+                                               const std::vector<Eigen::Vector3d>& offsets,
                                                const std::vector<Eigen::VectorXd>& configurations, double noise, double hidden,
                                                std::mt19937_64& rng) {
   std::normal_distribution<double> gauss(0, 1);

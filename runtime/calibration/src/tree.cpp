@@ -33,7 +33,7 @@ std::string gap_key(const TreeChain& loop, int k, std::size_t c) {
 
 struct Layout {
   std::vector<TreeUnknown> unknowns;
-  std::vector<bool> end;  // per unknown: a chain's end (its point on its link)
+  std::vector<bool> end;                // per unknown: a chain's end (its point on its link)
   std::vector<std::vector<int>> index;  // per chain, per unknown: its error parameter, or -1
 };
 
@@ -46,7 +46,8 @@ Layout layout_of(const TreeModel& tree, const std::vector<TreeChain>& chains) {
       const std::string key = gap_key(chains[c], k, c);
       auto [it, added] = first.emplace(key, static_cast<int>(l.unknowns.size()));
       for (int comp = 0; comp < kErrorsPerFrame; ++comp) {
-        if (added) l.unknowns.push_back({error_parameter_name(comp).substr(0, 5), describe_gap(tree, chains[c], k), {}, false, "", 0, 0});
+        if (added)
+          l.unknowns.push_back({error_parameter_name(comp).substr(0, 5), describe_gap(tree, chains[c], k), {}, false, "", 0, 0});
         if (added) l.end.push_back(chains[c].gaps[k].kind == GapKind::EndB && key.rfind("end ", 0) == 0);
         l.unknowns[it->second + comp].chains.push_back(c);
       }
@@ -162,10 +163,12 @@ std::size_t check_rows(const std::vector<TreeChain>& chains, const std::vector<C
     if (c.a != chains.front().a) throw std::invalid_argument("tree calibration: every chain must start at the same base link");
   }
   for (const ChainRows& r : rows) {
-    if (r.chain >= chains.size()) throw std::invalid_argument("tree calibration: rows of chain " + std::to_string(r.chain) + ", which is not given");
+    if (r.chain >= chains.size())
+      throw std::invalid_argument("tree calibration: rows of chain " + std::to_string(r.chain) + ", which is not given");
     Measurements checked = r.rows;  // fixed points: only the joint values count
     if (frame == TreeFrame::FixedPoints) checked.position.assign(r.rows.size(), Eigen::Vector3d::Zero());
-    if (const std::string p = measurements_problem(chains[r.chain].chain, checked); !p.empty()) throw std::invalid_argument("tree calibration: " + p);
+    if (const std::string p = measurements_problem(chains[r.chain].chain, checked); !p.empty())
+      throw std::invalid_argument("tree calibration: " + p);
   }
   return points;
 }
@@ -204,7 +207,8 @@ namespace {
 // Equations enough, and rows that excite every kept unknown (with the frame's or points' columns).
 void check_excitation(const Eigen::MatrixXd& data, int extra, const std::vector<int>& kept, const Layout& l) {
   if (data.rows() < static_cast<Eigen::Index>(kept.size()) + extra) {
-    throw std::invalid_argument("tree calibration: " + std::to_string(data.rows()) + " equations, fewer than the " + std::to_string(kept.size() + extra) + " unknowns");
+    throw std::invalid_argument("tree calibration: " + std::to_string(data.rows()) + " equations, fewer than the " +
+                                std::to_string(kept.size() + extra) + " unknowns");
   }
   std::vector<int> columns;
   for (int f = 0; f < extra; ++f) columns.push_back(f);
@@ -214,9 +218,10 @@ void check_excitation(const Eigen::MatrixXd& data, int extra, const std::vector<
   const linalg::PivotedQr qr(S, 1e-9);
   if (qr.rank() == S.cols()) return;
   const int c = qr.column_order()[qr.rank()] - extra;
-  throw std::invalid_argument("tree calibration: these rows leave " + std::to_string(S.cols() - qr.rank()) + " unknown(s) unidentifiable, e.g. " +
-                              (c < 0 ? std::string("the instrument's frame or a point") : l.unknowns[kept[c]].name + " of " + l.unknowns[kept[c]].frame) +
-                              "; use more varied configurations");
+  throw std::invalid_argument(
+      "tree calibration: these rows leave " + std::to_string(S.cols() - qr.rank()) + " unknown(s) unidentifiable, e.g. " +
+      (c < 0 ? std::string("the instrument's frame or a point") : l.unknowns[kept[c]].name + " of " + l.unknowns[kept[c]].frame) +
+      "; use more varied configurations");
 }
 
 // Each rows entry's position RMS: against the instrument (through its frame) or about its point.
@@ -245,12 +250,13 @@ std::vector<Eigen::VectorXd> chain_errors(const std::vector<TreeChain>& chains, 
 
 }  // namespace
 
-TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeChain>& chains,
-                                 const std::vector<ChainRows>& rows, TreeFrame frame, const CalibrationOptions& options) {
+TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeChain>& chains, const std::vector<ChainRows>& rows,
+                                 TreeFrame frame, const CalibrationOptions& options) {
   if (std::string why; !options.validate(&why, CalibrationKind::Loop)) throw std::invalid_argument("tree calibration: " + why);
   if (options.parameters != ParameterLevel::Geometric || !options.fixed.empty()) {
-    throw std::invalid_argument("tree calibration: parameters: the chains of a tree are calibrated at the geometric level only "
-                                "(no level, list or fixed parameters yet)");
+    throw std::invalid_argument(
+        "tree calibration: parameters: the chains of a tree are calibrated at the geometric level only "
+        "(no level, list or fixed parameters yet)");
   }
   const std::size_t points = check_rows(chains, rows, frame);
   Layout l = layout_of(tree, chains);

@@ -22,7 +22,8 @@ std::vector<ChainRows> tree_contact_rows(const TreeContacts& contacts) {
     for (std::size_t p = 0; p < contacts.names.size(); ++p) {
       ChainRows r{t, {}, static_cast<int>(p)};
       for (std::size_t k = 0; k < contacts.size(); ++k) {
-        if (contacts.tool[k] == static_cast<int>(t) && contacts.point[k] == static_cast<int>(p)) r.rows.q.push_back(contacts.q[k]);
+        if (contacts.tool[k] == static_cast<int>(t) && contacts.point[k] == static_cast<int>(p))
+          r.rows.q.push_back(contacts.q[k]);
       }
       r.rows.position.assign(r.rows.size(), Eigen::Vector3d::Zero());
       if (r.rows.size() > 0) out.push_back(r);
@@ -94,7 +95,8 @@ TreePointFit tree_point_registration(const std::vector<ChainModel>& chains, cons
     // Each point on its link: the mean of the measured points carried into the link's frame.
     for (std::size_t p = 0; p < chains.size(); ++p) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (std::size_t k = 0; k < rows[p].size(); ++k) sum += numeric::fk(chains[p], rows[p].q[k]).inverse() * (world_from_sensor * rows[p].position[k]);
+      for (std::size_t k = 0; k < rows[p].size(); ++k)
+        sum += numeric::fk(chains[p], rows[p].q[k]).inverse() * (world_from_sensor * rows[p].position[k]);
       points[p] = sum / static_cast<double>(std::max<std::size_t>(rows[p].size(), 1));
     }
     if (!sensor) break;
@@ -112,7 +114,8 @@ TreePointsValidation validate_tree_points(const TreeModel& calibrated, const Tre
   std::vector<ChainModel> nominal, calibrated_chains;
   std::vector<Eigen::Vector3d> points;
   for (const TreePointColumns& p : format.points) {
-    const auto it = std::find_if(stored.begin(), stored.end(), [&](const LinkPoint& s) { return s.name == p.name && s.link == p.link; });
+    const auto it =
+        std::find_if(stored.begin(), stored.end(), [&](const LinkPoint& s) { return s.name == p.name && s.link == p.link; });
     if (it == stored.end()) {
       throw std::invalid_argument("--calibration: " + calibrated.source_path + " stores no point '" + p.name + "' on " + p.link +
                                   " (calibrate --tree-points writes each point of its format)");
@@ -129,7 +132,8 @@ namespace {
 // Each fixed point's spread through `chains` (the tools' chains), and over every contact.
 std::vector<double> spreads(const std::vector<ChainModel>& chains, const TreeContacts& contacts, double& all) {
   std::vector<Eigen::Vector3d> at;
-  for (std::size_t k = 0; k < contacts.size(); ++k) at.push_back(numeric::fk(chains[contacts.tool[k]], contacts.q[k]).translation());
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    at.push_back(numeric::fk(chains[contacts.tool[k]], contacts.q[k]).translation());
   std::vector<double> out;
   double total = 0;
   for (std::size_t p = 0; p < contacts.names.size(); ++p) {

@@ -67,15 +67,26 @@ std::string build_c(const CTargetSource& robot, const ChainModel& model, bool si
     throw std::invalid_argument("kinegen check --target c: no C compiler found (set CC, or install gcc or clang)");
   }
   const fs::path file = write_source(model, dir);
-  std::vector<std::string> generate = {robot.generator, "generate", file.string(), "--target", "c",
-                                       "--scalar", single ? "float" : "double", "--out", (dir / "out").string()};
+  std::vector<std::string> generate = {
+      robot.generator,       "generate", file.string(), "--target", "c", "--scalar", single ? "float" : "double", "--out",
+      (dir / "out").string()};
   if (!robot.base.empty() || !robot.tip.empty()) generate.insert(generate.end(), {"--base", robot.base, "--tip", robot.tip});
   if (run_program(generate, dir / "log.txt") != 0) {
     throw std::runtime_error("kinegen check --target c: generating the C code failed: " + file_text(dir / "log.txt"));
   }
-  const std::vector<std::string> compile = {cc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-fPIC", "-shared",
-                                            "-o", (dir / "robot.so").string(),
-                                            (dir / "out" / model.name / (model.name + ".c")).string(), "-lm"};
+  const std::vector<std::string> compile = {cc,
+                                            "-std=c99",
+                                            "-Wall",
+                                            "-Wextra",
+                                            "-Werror",
+                                            "-pedantic",
+                                            "-O2",
+                                            "-fPIC",
+                                            "-shared",
+                                            "-o",
+                                            (dir / "robot.so").string(),
+                                            (dir / "out" / model.name / (model.name + ".c")).string(),
+                                            "-lm"};
   if (run_program(compile, dir / "log.txt") != 0) {
     throw std::runtime_error("kinegen check --target c: " + cc + " refused the generated C code: " + file_text(dir / "log.txt"));
   }
@@ -97,8 +108,8 @@ void compare_pose(const Eigen::Isometry3d& reference, const double* pose, CFunct
 
 // fk, jacobian, frames and identification_matrix_position at random configurations.
 template <class T>
-void check_functions(const Robot& robot, const CFunctions<T>& f, const std::vector<int>& kept, int samples,
-                     std::uint64_t seed, CTargetReport& report) {
+void check_functions(const Robot& robot, const CFunctions<T>& f, const std::vector<int>& kept, int samples, std::uint64_t seed,
+                     CTargetReport& report) {
   const ChainModel& model = robot.model();
   const int n = model.dof();
   std::mt19937_64 rng(seed);

@@ -31,26 +31,34 @@ using json = nlohmann::ordered_json;
 
 std::string ik_line(const char* label, const CIkAgreement& a, double reach, const char* match) {
   const double percent = a.targets ? 100.0 * a.same_count / a.targets : 100.0;
-  return fmt::format("  {:<27} {:>5} targets: the CLI's count on {:.2f} %; of its {} solutions {} lost, {} with none "
-                     "within {}; |fk(ik(T)) - T| relative median {:.2e}, max {:.2e} / {:.2e} rad\n",
-                     label, a.targets, percent, a.reference_solutions, a.lost, a.moved, match, a.median_position() / reach,
-                     a.position / reach, a.rotation);
+  return fmt::format(
+      "  {:<27} {:>5} targets: the CLI's count on {:.2f} %; of its {} solutions {} lost, {} with none "
+      "within {}; |fk(ik(T)) - T| relative median {:.2e}, max {:.2e} / {:.2e} rad\n",
+      label, a.targets, percent, a.reference_solutions, a.lost, a.moved, match, a.median_position() / reach, a.position / reach,
+      a.rotation);
 }
 
 json ik_json(const CIkAgreement& a, double reach) {
-  return {{"targets", a.targets}, {"same_count", a.same_count}, {"reference_solutions", a.reference_solutions},
-          {"lost", a.lost}, {"none_near", a.moved}, {"median_rel_position", a.median_position() / reach}, {"max_position", a.position}, {"max_rel_position", a.position / reach}, {"max_rotation", a.rotation}};
+  return {{"targets", a.targets},
+          {"same_count", a.same_count},
+          {"reference_solutions", a.reference_solutions},
+          {"lost", a.lost},
+          {"none_near", a.moved},
+          {"median_rel_position", a.median_position() / reach},
+          {"max_position", a.position},
+          {"max_rel_position", a.position / reach},
+          {"max_rotation", a.rotation}};
 }
-
 
 json c_target_object(const CTargetReport& r, const std::string& length_unit) {
   json functions = json::object();
   for (const CFunctionError& f : r.functions) {
-    functions[f.function] = {{"max_abs_length", f.length}, {"max_rel_length", f.length / r.reach}, {"max_abs_unitless", f.unitless}};
+    functions[f.function] = {
+        {"max_abs_length", f.length}, {"max_rel_length", f.length / r.reach}, {"max_abs_unitless", f.unitless}};
   }
-  json out = {{"robot", r.robot}, {"target", "c"}, {"scalar", r.scalar}, {"compiler", r.compiler}, {"samples", r.samples},
-              {"seed", r.seed}, {"reach", r.reach}, {"length_unit", length_unit}, {"tolerance", r.tolerance},
-              {"functions", functions}, {"pass", r.pass}};
+  json out = {{"robot", r.robot},         {"target", "c"},          {"scalar", r.scalar}, {"compiler", r.compiler},
+              {"samples", r.samples},     {"seed", r.seed},         {"reach", r.reach},   {"length_unit", length_unit},
+              {"tolerance", r.tolerance}, {"functions", functions}, {"pass", r.pass}};
   if (r.has_ik) {
     out["ik"] = ik_json(r.ik, r.reach);
     for (int d = 0; d < 3; ++d) out["ik_near_singular"][fmt::format("1e-{}", 2 * (d + 1))] = ik_json(r.near_singular[d], r.reach);
@@ -68,8 +76,9 @@ std::string c_target_json(const CTargetReport& r, const std::string& length_unit
 
 std::string c_target_text(const CTargetReport& r, const std::string& length_unit) {
   static constexpr const char* kNear[3] = {"ik, 1e-2 from singular", "ik, 1e-4 from singular", "ik, 1e-6 from singular"};
-  std::string text = fmt::format("{}: the C target ({}, {}) vs the numeric reference, {} random configurations (seed {}), reach {:.6g} {}\n",
-                                 r.robot, r.scalar, r.compiler, r.samples, r.seed, r.reach, length_unit);
+  std::string text =
+      fmt::format("{}: the C target ({}, {}) vs the numeric reference, {} random configurations (seed {}), reach {:.6g} {}\n",
+                  r.robot, r.scalar, r.compiler, r.samples, r.seed, r.reach, length_unit);
   for (const CFunctionError& f : r.functions) {
     text += fmt::format("  {:<31} max |d length| {:.3e} (relative {:.3e})  max |d unitless| {:.3e}\n", f.function, f.length,
                         f.length / r.reach, f.unitless);

@@ -38,19 +38,22 @@ std::string check_report_text(const CheckReport& report, const std::string& leng
                                  report.robot, report.samples, report.seed, report.reach, length_unit);
   for (const auto& f : report.functions) {
     if (f.function == "ik") {
-      const std::string exact = f.exact_mismatches < 0 ? ""
-                                : fmt::format(", {} with the exact method (the calibrated arm's general 6R; it solved {} "
-                                              "targets itself)",
-                                              f.exact_mismatches, f.exact_solved);
-      text += f.note.empty() ? fmt::format("  {:<17} max |fk(ik(T)) - T| {:.3e} (relative {:.3e}) / {:.3e} rad; {} "
-                                           "count mismatches with the run-time solver{}, {} configurations missed  {}\n",
-                                           f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless,
-                                           f.mismatches, exact, f.missed, f.pass ? "ok" : "FAIL")
+      const std::string exact = f.exact_mismatches < 0
+                                    ? ""
+                                    : fmt::format(
+                                          ", {} with the exact method (the calibrated arm's general 6R; it solved {} "
+                                          "targets itself)",
+                                          f.exact_mismatches, f.exact_solved);
+      text += f.note.empty() ? fmt::format(
+                                   "  {:<17} max |fk(ik(T)) - T| {:.3e} (relative {:.3e}) / {:.3e} rad; {} "
+                                   "count mismatches with the run-time solver{}, {} configurations missed  {}\n",
+                                   f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.mismatches, exact,
+                                   f.missed, f.pass ? "ok" : "FAIL")
                              : fmt::format("  {:<17} not checked: {}\n", f.function, f.note);
       continue;
     }
-    text += fmt::format("  {:<17} max |d length| {:.3e} (relative {:.3e})  max |d rotation| {:.3e}  {}\n",
-                        f.function, f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.pass ? "ok" : "FAIL");
+    text += fmt::format("  {:<17} max |d length| {:.3e} (relative {:.3e})  max |d rotation| {:.3e}  {}\n", f.function,
+                        f.max_abs_length, f.max_rel_length, f.max_abs_unitless, f.pass ? "ok" : "FAIL");
   }
   return text + (report.pass ? "pass" : "FAIL") +
          fmt::format(" (tolerance {:.0e}; 1e-06 for central differences)\n", report.tolerance);

@@ -63,14 +63,15 @@ int main(int argc, char** argv) {
 
 }  // namespace
 
-CheckReport check_robot_file(const std::string& robot_file, const std::string& base, const std::string& tip, bool loop, int samples,
-                             std::uint64_t seed, const std::string& package) {
+CheckReport check_robot_file(const std::string& robot_file, const std::string& base, const std::string& tip, bool loop,
+                             int samples, std::uint64_t seed, const std::string& package) {
   const Toolchain tools = find_toolchain();
   if (!tools.missing().empty()) {
-    throw std::invalid_argument(fmt::format("kinegen check {}: the file is not compiled into kinegen, so its generated code must "
-                                            "be built here, which needs cmake and a C++ compiler (set CXX or install g++); not "
-                                            "found: {}",
-                                            robot_file, tools.missing()));
+    throw std::invalid_argument(
+        fmt::format("kinegen check {}: the file is not compiled into kinegen, so its generated code must "
+                    "be built here, which needs cmake and a C++ compiler (set CXX or install g++); not "
+                    "found: {}",
+                    robot_file, tools.missing()));
   }
   const RemovedOnSignal interrupted(RemovedOnSignal::Create::Directory,
                                     (fs::temp_directory_path() / "kinegen-check-XXXXXX").string());
@@ -82,16 +83,17 @@ CheckReport check_robot_file(const std::string& robot_file, const std::string& b
   std::cerr << "kinegen check: generating and compiling " << file << (loop ? " (loop " + base + ":" + tip + ")" : "") << " with "
             << tools.cxx << " ...\n";
   try {
-    build_cmake_project(tools, dir, package, {"KINEGEN_ROBOT_FILE=" + file, "KINEGEN_BASE=" + base, "KINEGEN_TIP=" + tip,
-                                              std::string("KINEGEN_LOOP=") + (loop ? "ON" : "OFF")},
+    build_cmake_project(tools, dir, package,
+                        {"KINEGEN_ROBOT_FILE=" + file, "KINEGEN_BASE=" + base, "KINEGEN_TIP=" + tip,
+                         std::string("KINEGEN_LOOP=") + (loop ? "ON" : "OFF")},
                         "kinegen check " + robot_file);
   } catch (const std::runtime_error&) {
     fs::remove_all(dir);
     throw;
   }
   const fs::path out = dir / "report.json";
-  const int code = run_program({(dir / "build" / "checker").string(), file, std::to_string(samples), std::to_string(seed),
-                                base, tip, loop ? "loop" : "chain"},
+  const int code = run_program({(dir / "build" / "checker").string(), file, std::to_string(samples), std::to_string(seed), base,
+                                tip, loop ? "loop" : "chain"},
                                out);
   std::ifstream in(out);
   const std::string text((std::istreambuf_iterator<char>(in)), {});

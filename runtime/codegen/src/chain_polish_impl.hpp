@@ -24,10 +24,23 @@
 namespace kinegen::polish {
 namespace {
 
-template <int W> struct Lane;
-template <> struct Lane<2> { typedef double V __attribute__((vector_size(16))); typedef long long M __attribute__((vector_size(16))); };
-template <> struct Lane<4> { typedef double V __attribute__((vector_size(32))); typedef long long M __attribute__((vector_size(32))); };
-template <> struct Lane<8> { typedef double V __attribute__((vector_size(64))); typedef long long M __attribute__((vector_size(64))); };
+template <int W>
+struct Lane;
+template <>
+struct Lane<2> {
+  typedef double V __attribute__((vector_size(16)));
+  typedef long long M __attribute__((vector_size(16)));
+};
+template <>
+struct Lane<4> {
+  typedef double V __attribute__((vector_size(32)));
+  typedef long long M __attribute__((vector_size(32)));
+};
+template <>
+struct Lane<8> {
+  typedef double V __attribute__((vector_size(64)));
+  typedef long long M __attribute__((vector_size(64)));
+};
 
 template <int W>
 inline typename Lane<W>::V vsqrt(typename Lane<W>::V a) {

@@ -16,7 +16,6 @@ namespace kinegen::closed_form {
 namespace general_6r_detail {
 namespace {
 
-
 using Vector14 = Eigen::Matrix<double, 14, 1>;
 using Matrix69 = Eigen::Matrix<double, 6, 9>;
 using Matrix12 = Eigen::Matrix<double, 12, 12>;
@@ -78,7 +77,6 @@ struct Sides {
     return equations(back * T.translation(), back.linear() * T.linear().col(2));
   }
 };
-
 
 // The twelve equations in (x4^i x5^j), i <= 3, j <= 2, at joint 3's shifted angle psi: E y and x4 E y.
 inline Matrix12 sigma(const Matrix69 (&E)[3], double psi) {
@@ -144,7 +142,6 @@ struct Root {
     out(k);
   }
 };
-
 
 }  // namespace
 }  // namespace general_6r_detail

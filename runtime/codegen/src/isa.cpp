@@ -25,8 +25,8 @@ IsaLevel cpu_isa_level() {
   // Clang 14 knows no level names, only features: these are the ones the
   // x86-64-v3 and -v4 files use; every CPU with them has the rest of the level
   // (F16C, LZCNT, MOVBE), which clang cannot test.
-  const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-                  __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+  const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
+                  __builtin_cpu_supports("bmi2");
   const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
                   __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
 #else
@@ -55,8 +55,7 @@ Chosen choose() {
     return {cpu, std::string("KINEGEN_ISA='") + asked + "' is not a level (expected baseline, avx2 or avx512): ignored"};
   }
   if (static_cast<int>(*level) > static_cast<int>(cpu)) {
-    return {cpu, std::string("KINEGEN_ISA=") + asked + " asks for more than this CPU has (" + to_string(cpu) +
-                     "): ignored"};
+    return {cpu, std::string("KINEGEN_ISA=") + asked + " asks for more than this CPU has (" + to_string(cpu) + "): ignored"};
   }
   return {*level, *level == cpu ? "" : std::string("lowered by KINEGEN_ISA=") + asked};
 }

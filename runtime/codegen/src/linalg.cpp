@@ -13,7 +13,8 @@ struct PivotedQr::Impl {
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
 };
 
-PivotedQr::PivotedQr(const Eigen::MatrixXd& a, double threshold) : impl_(new Impl{Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(a)}) {
+PivotedQr::PivotedQr(const Eigen::MatrixXd& a, double threshold)
+    : impl_(new Impl{Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(a)}) {
   if (threshold >= 0) impl_->qr.setThreshold(threshold);
 }
 PivotedQr::~PivotedQr() = default;

@@ -106,8 +106,8 @@ StagedDirectory::StagedDirectory(const std::string& dir) : dir_(dir) {
   std::error_code ec;
   created_ = !fs::exists(dir, ec);
   make_output_directory(dir);
-  interrupted_ = std::make_unique<RemovedOnSignal>(RemovedOnSignal::Create::Directory,
-                                                   (fs::path(dir) / ".kinegen-stage-XXXXXX").string());
+  interrupted_ =
+      std::make_unique<RemovedOnSignal>(RemovedOnSignal::Create::Directory, (fs::path(dir) / ".kinegen-stage-XXXXXX").string());
   if (!interrupted_->created()) {
     if (created_) fs::remove(dir, ec);
     throw OutputError(dir + ": cannot write into the output directory");

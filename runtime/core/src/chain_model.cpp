@@ -130,8 +130,8 @@ Eigen::Matrix<double, 6, 1> error_parameters(const Eigen::Isometry3d& t) {
 void apply_errors(ChainModel& model, const Eigen::VectorXd& eps) {
   const int count = error_parameter_count(model.dof());
   if (eps.size() != count) {
-    throw std::invalid_argument("robot '" + model.name + "' has " + std::to_string(count) +
-                                " error parameters, got " + std::to_string(eps.size()));
+    throw std::invalid_argument("robot '" + model.name + "' has " + std::to_string(count) + " error parameters, got " +
+                                std::to_string(eps.size()));
   }
   Eigen::VectorXd total = eps;
   for (int k = 0; k <= model.dof(); ++k) {
@@ -140,8 +140,7 @@ void apply_errors(ChainModel& model, const Eigen::VectorXd& eps) {
     target = target * e;
     if (model.errors.size() == count) {
       // Errors already folded in: the frame's total error is old * new.
-      total.segment<6>(kErrorsPerFrame * k) =
-          error_parameters(error_isometry(model.errors.data() + kErrorsPerFrame * k) * e);
+      total.segment<6>(kErrorsPerFrame * k) = error_parameters(error_isometry(model.errors.data() + kErrorsPerFrame * k) * e);
     }
   }
   model.errors = total;

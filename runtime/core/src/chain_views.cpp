@@ -84,8 +84,8 @@ ChainModel reversed_chain(const ChainModel& model) {
 
 ChainModel with_joint_fixed(const ChainModel& model, int index, double value) {
   if (index < 0 || index >= model.dof()) {
-    throw std::invalid_argument("with_joint_fixed: joint " + std::to_string(index + 1) + " of a " +
-                                std::to_string(model.dof()) + "-joint chain");
+    throw std::invalid_argument("with_joint_fixed: joint " + std::to_string(index + 1) + " of a " + std::to_string(model.dof()) +
+                                "-joint chain");
   }
   ChainModel f = model;
   const Joint& held = model.joints[index];

@@ -89,7 +89,8 @@ std::string input_file_problem(const std::string& path, const std::string& kind)
   if (ec || !fs::exists(status)) return "cannot open the file: no such file";
   switch (status.type()) {
     case fs::file_type::regular: return "";
-    case fs::file_type::directory: return std::string("is a directory, not a") + (kind.find_first_of("aeiou") == 0 ? "n " : " ") + kind;
+    case fs::file_type::directory:
+      return std::string("is a directory, not a") + (kind.find_first_of("aeiou") == 0 ? "n " : " ") + kind;
     case fs::file_type::fifo: return "is a FIFO (named pipe), not a regular file";
     case fs::file_type::socket: return "is a socket, not a regular file";
     case fs::file_type::character:

@@ -12,8 +12,7 @@ extern char** environ;
 
 namespace kinegen {
 
-int run_program(const std::vector<std::string>& argv, const std::filesystem::path& output,
-                const std::filesystem::path& directory) {
+int run_program(const std::vector<std::string>& argv, const std::filesystem::path& output, const std::filesystem::path& directory) {
   if (argv.empty()) return -1;
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));

@@ -97,8 +97,11 @@ std::string joint_names(const TreeModel& tree, const std::vector<int>& joints) {
 
 }  // namespace
 
-constexpr EnumWords<GapKind, 5> kGapKinds = {
-    {{GapKind::EndA, "end-a"}, {GapKind::Up, "up"}, {GapKind::Junction, "junction"}, {GapKind::Down, "down"}, {GapKind::EndB, "end-b"}}};
+constexpr EnumWords<GapKind, 5> kGapKinds = {{{GapKind::EndA, "end-a"},
+                                              {GapKind::Up, "up"},
+                                              {GapKind::Junction, "junction"},
+                                              {GapKind::Down, "down"},
+                                              {GapKind::EndB, "end-b"}}};
 
 const char* to_string(GapKind kind) { return word_of(kGapKinds, kind); }
 
@@ -163,7 +166,9 @@ TreeChain tree_chain(const TreeModel& tree, const std::string& a, const std::str
   for (const auto& [index, name] : {std::pair{loop.a, a}, std::pair{loop.b, b}}) {
     if (index < 0) throw RobotFileError(tree.source_path, 0, 0, "link '" + name + "'", "no link of that name in the tree");
   }
-  if (loop.a == loop.b) throw RobotFileError(tree.source_path, tree.links[loop.a].source_line, 0, "link '" + a + "'", "a loop needs two different links");
+  if (loop.a == loop.b)
+    throw RobotFileError(tree.source_path, tree.links[loop.a].source_line, 0, "link '" + a + "'",
+                         "a loop needs two different links");
   loop.ancestor = tree.common_ancestor(loop.a, loop.b);
   if (loop.ancestor < 0) {
     throw RobotFileError(tree.source_path, 0, 0, "links '" + a + "' and '" + b + "'", "no common ancestor (not one tree)");
@@ -199,7 +204,8 @@ TreeChain tree_chain(const TreeModel& tree, const std::string& a, const std::str
     if (j.moves()) loop.shared.push_back(tree.links[l].parent_joint);
     l = j.parent;
   }
-  chain.description = "URDF robot '" + tree.robot_name + "', " + (up.empty() ? "chain " + a + " -> " + b : "loop " + a + " -> " + b + ": " + describe_way(tree, loop));
+  chain.description = "URDF robot '" + tree.robot_name + "', " +
+                      (up.empty() ? "chain " + a + " -> " + b : "loop " + a + " -> " + b + ": " + describe_way(tree, loop));
   return loop;
 }
 
@@ -282,7 +288,7 @@ void place_end_b(const TreeModel& tree, const Way& way, const ChainGap& gap, con
 }  // namespace
 
 std::vector<std::pair<int, Eigen::Isometry3d>> loop_origins(const TreeModel& tree, const TreeChain& loop,
-                                                             const Eigen::VectorXd& errors) {
+                                                            const Eigen::VectorXd& errors) {
   Way way{joints_up(tree, loop.a, loop.ancestor), joints_up(tree, loop.b, loop.ancestor)};
   std::reverse(way.down.begin(), way.down.end());
   std::vector<std::pair<int, Eigen::Isometry3d>> out;
@@ -312,7 +318,8 @@ TreeModel with_origins(TreeModel tree, const std::vector<std::pair<int, Eigen::I
   return tree;
 }
 
-Eigen::VectorXd loop_errors_through(const TreeModel& tree, const TreeChain& from, const Eigen::VectorXd& errors, const TreeChain& to) {
+Eigen::VectorXd loop_errors_through(const TreeModel& tree, const TreeChain& from, const Eigen::VectorXd& errors,
+                                    const TreeChain& to) {
   const TreeModel folded = with_origins(tree, loop_origins(tree, from, errors));
   return errors_between(to.chain, tree_chain(folded, tree.links[to.a].name, tree.links[to.b].name).chain);
 }
@@ -328,7 +335,8 @@ std::string describe_gap(const TreeModel& tree, const TreeChain& loop, int k) {
   auto carrier = [&](int t) { return t < 0 ? link(loop.ancestor) : link(tree.joints[t].child); };  // cf. end_a_carrier
   switch (g.kind) {
     case GapKind::EndA:
-      if (loop.up.empty() || !loop.up.front()) return "the mount of " + link(loop.a) + (g.joint2 >= 0 ? " (with the placement of " + joint(g.joint2) + ")" : "");
+      if (loop.up.empty() || !loop.up.front())
+        return "the mount of " + link(loop.a) + (g.joint2 >= 0 ? " (with the placement of " + joint(g.joint2) + ")" : "");
       return "the mount of " + link(loop.a) + " on " + carrier(loop.joints.front());
     case GapKind::Up: return "the placement of " + joint(g.joint) + " (inverse)";
     case GapKind::Junction: return "where " + joint(g.joint) + " meets " + joint(g.joint2) + " (the loop sees their product)";
@@ -349,7 +357,8 @@ std::vector<std::string> unseen_by_loop(const TreeModel& tree, const TreeChain& 
   const std::size_t on_way = joints_up(tree, loop.a, loop.ancestor).size() + joints_up(tree, loop.b, loop.ancestor).size();
   const std::size_t above = tree.ancestry(loop.ancestor).size() - 1;
   const std::size_t others = tree.joints.size() - on_way - above;
-  if (others > 0) out.push_back(std::to_string(others) + " joints on other branches of the tree: the loop's way does not pass them");
+  if (others > 0)
+    out.push_back(std::to_string(others) + " joints on other branches of the tree: the loop's way does not pass them");
   return out;
 }
 

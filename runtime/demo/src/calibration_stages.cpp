@@ -23,9 +23,12 @@ json parameter_table(const World& world, const JointCalibration& c) {
   for (int i = 0; i < c.eps_hat.size(); ++i) {
     const bool rotation = is_rotation_parameter(i);
     const double scale = rotation ? 1 / kDeg : 1;
-    parameters.push_back({{"name", error_parameter_name(i)}, {"unit", rotation ? "deg" : "mm"},
-                          {"true", world.eps_true(i) * scale}, {"identified", c.eps_hat(i) * scale},
-                          {"stddev", c.identified.stddev(i) * scale}, {"estimated", c.identified.stddev(i) > 0}});
+    parameters.push_back({{"name", error_parameter_name(i)},
+                          {"unit", rotation ? "deg" : "mm"},
+                          {"true", world.eps_true(i) * scale},
+                          {"identified", c.eps_hat(i) * scale},
+                          {"stddev", c.identified.stddev(i) * scale},
+                          {"estimated", c.identified.stddev(i) > 0}});
   }
   return parameters;
 }
@@ -44,7 +47,7 @@ JointCalibration calibrate_joints(Run& run, const World& world) {
   for (int i = 0; i < 30; ++i) held_out.push_back(random_configuration(world.model(), run.rng));
   SimulationOptions sim;
   sim.kind = Measurement::Pose;
-  sim.noise = 0.02;  // laser tracker, mm (orientation: 0.02 mm over the reach)
+  sim.noise = 0.02;            // laser tracker, mm (orientation: 0.02 mm over the reach)
   sim.terms = world.sag_true;  // the arm sags; the tracker sees it
   const Measurements campaign = simulate_measurements(robot, world.eps_true, planned, sim, run.rng);
   const Measurements validation = simulate_measurements(robot, world.eps_true, held_out, sim, run.rng);
@@ -73,17 +76,21 @@ JointCalibration calibrate_joints(Run& run, const World& world) {
     }
   }
   // The identified arm as a robot file, for `kinegen reach` on the demo's images.
-  std::ofstream(run.out / "calibrated.yaml")
-      << calibrated_robot_text(world.model(), c.eps_hat, c.identified.joint_terms,
-                               fmt::format("identified by kinegen demo (seed {})", o.seed));
+  std::ofstream(run.out / "calibrated.yaml") << calibrated_robot_text(
+      world.model(), c.eps_hat, c.identified.joint_terms, fmt::format("identified by kinegen demo (seed {})", o.seed));
   c.parameters = parameter_table(world, c);
   run.report["joint_calibration"] = {
       {"instrument", "tracker"},
-      {"poses", c.poses},                       {"measurement_noise_mm", c.noise},
-      {"held_out_poses", c.held_out},           {"nominal_rms_mm", c.nominal.rms},
-      {"nominal_max_mm", c.nominal.max},        {"calibrated_rms_mm", c.calibrated.rms},
-      {"calibrated_max_mm", c.calibrated.max},  {"estimated_parameters", c.identified.identifiability.kept.size()},
-      {"parameters", c.parameters},             {"joint_terms", report::joint_terms_json(c.identified)},
+      {"poses", c.poses},
+      {"measurement_noise_mm", c.noise},
+      {"held_out_poses", c.held_out},
+      {"nominal_rms_mm", c.nominal.rms},
+      {"nominal_max_mm", c.nominal.max},
+      {"calibrated_rms_mm", c.calibrated.rms},
+      {"calibrated_max_mm", c.calibrated.max},
+      {"estimated_parameters", c.identified.identifiability.kept.size()},
+      {"parameters", c.parameters},
+      {"joint_terms", report::joint_terms_json(c.identified)},
       {"true_compliance", std::vector<double>(world.sag_true.compliance.data(), world.sag_true.compliance.data() + 6)}};
   return c;
 }
@@ -134,8 +141,7 @@ vision::HandEyeResult site_hand_eye(Run& run, const World& world, const JointCal
                                   Eigen::AngleAxisd(orbit(run.rng), camera_work.linear().col(1)))
                                      .toRotationMatrix();
     Eigen::Isometry3d wanted = Eigen::Isometry3d::Identity();
-    wanted.linear() =
-        turn * camera_work.linear() * Eigen::AngleAxisd(roll(run.rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    wanted.linear() = turn * camera_work.linear() * Eigen::AngleAxisd(roll(run.rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     wanted.translation() = board_centre - wanted.linear().col(2) * 900;
     const auto q = world.joints_for_camera(wanted);
     if (!q) continue;
@@ -153,9 +159,12 @@ vision::HandEyeResult site_hand_eye(Run& run, const World& world, const JointCal
 }  // namespace
 
 json camera_json(const vision::Camera& est, const vision::Camera& truth, const vision::CameraCalibration& c) {
-  return json{{"focal_px", {est.fx, est.fy}}, {"true_focal_px", {truth.fx, truth.fy}},
-              {"principal_point_px", {est.cx, est.cy}}, {"true_principal_point_px", {truth.cx, truth.cy}},
-              {"principal_point_sigma_px", {c.intrinsics_sigma(2), c.intrinsics_sigma(3)}}, {"rms_px", c.rms_px},
+  return json{{"focal_px", {est.fx, est.fy}},
+              {"true_focal_px", {truth.fx, truth.fy}},
+              {"principal_point_px", {est.cx, est.cy}},
+              {"true_principal_point_px", {truth.cx, truth.cy}},
+              {"principal_point_sigma_px", {c.intrinsics_sigma(2), c.intrinsics_sigma(3)}},
+              {"rms_px", c.rms_px},
               {"views", c.view_rms_px.size()}};
 }
 
@@ -197,8 +206,7 @@ CameraCalibration calibrate_cameras(Run& run, const World& world, const JointCal
   c.design_error_deg = pose_angle_deg(truth, world.rig_design.tool_from_left);
   run.finish("camera + hand-eye calibration", "cameras and hand-eye", watch,
              fmt::format("RMS {:.3f}/{:.3f} px, baseline {:.3f} mm, camera mount error {:.2f} mm / {:.3f} deg",
-                         c.cameras.left.rms_px, c.cameras.right.rms_px, c.rig_hat.baseline(), c.mount_error_mm,
-                         c.mount_error_deg));
+                         c.cameras.left.rms_px, c.cameras.right.rms_px, c.rig_hat.baseline(), c.mount_error_mm, c.mount_error_deg));
   report_cameras(run, world, c);
   return c;
 }

@@ -46,10 +46,10 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
   }
   const JointCalibration& joints = calibrated.joints;
   const CameraCalibration& cameras = calibrated.cameras;
-  const StereoPair pair = match_stereo_pair(run, world, cameras);                         // 3
+  const StereoPair pair = match_stereo_pair(run, world, cameras);                              // 3
   const BaseFramePoints points = locate_base_frame_points(run, world, joints, cameras, pair);  // 4
-  const TargetAndIk target = reach_target(run, world, joints, pair, points);             // 5
-  const Execution execution = execute(run, world, pair, target);                         // 6
+  const TargetAndIk target = reach_target(run, world, joints, pair, points);                   // 5
+  const Execution execution = execute(run, world, pair, target);                               // 6
   write_report(run, world, {joints, cameras, pair, points, target, execution});
   staged.commit();
   return run.report;

@@ -56,8 +56,8 @@ TargetAndIk reach_target(Run& run, const World& world, const JointCalibration& j
   t.approach = world.world_from_site.linear().col(0);
   pipelines::ReachOptions options;
   options.approach = t.approach;
-  const pipelines::ReachResult reach = pipelines::reach_pixel(*joints.arm, joints.eps_hat, world.q_work, pixels, best,
-                                                              t.pick, points.pair_views[0], options);
+  const pipelines::ReachResult reach =
+      pipelines::reach_pixel(*joints.arm, joints.eps_hat, world.q_work, pixels, best, t.pick, points.pair_views[0], options);
   if (!reach.reached()) throw std::runtime_error("the operator's target: " + reach.refusal);
   t.target_point = reach.surface->point;
   t.ik = reach.ik;
@@ -113,24 +113,23 @@ Execution execute(Run& run, const World& world, const StereoPair& pair, const Ta
   e.nominal_point = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   nominal_pipeline(world, pair, t, e);
   run.finish("execution on the true arm", "execution", watch,
-             fmt::format("tool lands {:.2f} mm from the target (nominal pipeline: {:.1f} mm)", e.calibrated_miss,
-                         e.nominal_miss));
+             fmt::format("tool lands {:.2f} mm from the target (nominal pipeline: {:.1f} mm)", e.calibrated_miss, e.nominal_miss));
   run.report["work_pose_rad"] = vec_json(world.q_work);
-  run.report["reach"] = {{"target", t.target_name},
-                         {"pixel", {t.pick.x(), t.pick.y()}},
-                         {"true_point_mm", vec_json(t.truth_point)},
-                         {"true_point_in_model_mm", vec_json(t.truth_in_model)},
-                         {"estimated_point_mm", vec_json(t.target_point)},
-                         {"estimate_error_mm", (t.target_point - t.truth_in_model).norm()},
-                         {"ik_method", to_string(t.ik.method)},
-                         {"ik_solutions", t.ik.solutions.size()},
-                         {"commanded_joints_deg", vec_json(t.q_command / kDeg)},
-                         {"true_tool_position_mm", vec_json(e.reached)},
-                         {"calibrated_miss_mm", e.calibrated_miss},
-                         {"nominal_pipeline",
-                          {{"status", e.nominal_status}, {"estimated_point_mm", vec_json(e.nominal_point)},
-                           {"miss_mm", e.nominal_miss}}},
-                         {"improvement", e.nominal_miss / e.calibrated_miss}};
+  run.report["reach"] = {
+      {"target", t.target_name},
+      {"pixel", {t.pick.x(), t.pick.y()}},
+      {"true_point_mm", vec_json(t.truth_point)},
+      {"true_point_in_model_mm", vec_json(t.truth_in_model)},
+      {"estimated_point_mm", vec_json(t.target_point)},
+      {"estimate_error_mm", (t.target_point - t.truth_in_model).norm()},
+      {"ik_method", to_string(t.ik.method)},
+      {"ik_solutions", t.ik.solutions.size()},
+      {"commanded_joints_deg", vec_json(t.q_command / kDeg)},
+      {"true_tool_position_mm", vec_json(e.reached)},
+      {"calibrated_miss_mm", e.calibrated_miss},
+      {"nominal_pipeline",
+       {{"status", e.nominal_status}, {"estimated_point_mm", vec_json(e.nominal_point)}, {"miss_mm", e.nominal_miss}}},
+      {"improvement", e.nominal_miss / e.calibrated_miss}};
   return e;
 }
 

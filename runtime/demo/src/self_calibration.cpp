@@ -73,8 +73,10 @@ std::vector<pipelines::ArmCameraPose> board_views(Run& run, const World& world, 
     const Eigen::Isometry3d left = world.true_left_pose(plan[k]);
     const auto image = sim::render(scene, world.rig_true.left, left, look).image;
     if (k == 0) cv::imwrite((run.out / "site_board_left.png").string(), image);
-    poses.push_back({plan[k], vision::find_board(image, kBoard),
-                     vision::find_board(sim::render(scene, world.rig_true.right, left * world.rig_true.right_from_left.inverse(), look).image, kBoard)});
+    poses.push_back(
+        {plan[k], vision::find_board(image, kBoard),
+         vision::find_board(sim::render(scene, world.rig_true.right, left * world.rig_true.right_from_left.inverse(), look).image,
+                            kBoard)});
   }
   return poses;
 }
@@ -95,8 +97,8 @@ void judge(Run& run, const World& world, SelfCalibration& s) {
     in_model.q.push_back(q), in_model.position.push_back(j.model_from_world * real.translation());
     data << k + 1 << " " << (world.robot->fk(q).translation() - real.translation()).norm() << " "
          << (model.translation() - in_model.position.back()).norm() << "\n";
-    const Eigen::Isometry3d e = s.cameras.rig_hat.tool_from_left.inverse() * model.inverse() * j.model_from_world * real *
-                                world.rig_true.tool_from_left;
+    const Eigen::Isometry3d e =
+        s.cameras.rig_hat.tool_from_left.inverse() * model.inverse() * j.model_from_world * real * world.rig_true.tool_from_left;
     mount_mm += e.translation().squaredNorm() / 30;
     mount_deg += std::pow(so3::log(e.linear()).norm() / kDeg, 2) / 30;
   }
@@ -150,10 +152,12 @@ SelfCalibration calibrate_from_own_cameras(Run& run, const World& world) {
   std::ofstream(run.out / "calibrated.yaml")
       << calibrated_robot_text(world.model(), j.eps_hat, j.identified.joint_terms,
                                fmt::format("identified by kinegen demo from its own cameras (seed {})", run.options.seed));
-  run.finish("joint calibration (own cameras)", "joints from own cameras", watch,
-             fmt::format("{} stereo poses: {:.2f} -> {:.3f} px, held-out tool error {:.2f} -> {:.3f} mm, camera mount {:.2f} mm / {:.3f} deg",
-                         j.poses, j.reprojection_before_px, j.reprojection_after_px, j.nominal.rms, j.calibrated.rms,
-                         c.mount_error_mm, c.mount_error_deg));
+  run.finish(
+      "joint calibration (own cameras)", "joints from own cameras", watch,
+      fmt::format(
+          "{} stereo poses: {:.2f} -> {:.3f} px, held-out tool error {:.2f} -> {:.3f} mm, camera mount {:.2f} mm / {:.3f} deg",
+          j.poses, j.reprojection_before_px, j.reprojection_after_px, j.nominal.rms, j.calibrated.rms, c.mount_error_mm,
+          c.mount_error_deg));
   json not_identifiable = json::array();
   for (const ErrorParameter& p : j.identified.identifiability.parameters) {
     if (!p.kept) not_identifiable.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation}});

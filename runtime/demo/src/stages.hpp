@@ -91,7 +91,7 @@ struct JointCalibration {
   std::size_t poses = 0, held_out = 0;
   double noise = 0;
   ErrorStatistics nominal, calibrated;
-  json parameters;  // identified against true, per parameter
+  json parameters;                     // identified against true, per parameter
   std::string instrument = "tracker";  // or "cameras": the arm's own cameras and a board on the site
   // Where the calibrated model's frame sits in the true world: identity with
   // the tracker (it measures in the world frame); with the cameras, the board's

@@ -39,9 +39,12 @@ StereoPair match_stereo_pair(Run& run, const World& world, const CameraCalibrati
   run.finish("stereo correspondence", "stereo correspondence", watch,
              fmt::format("{} + {} SIFT keypoints, {} tentative, {} in Hough clusters, {} epipolar inliers", m.keypoints_first,
                          m.keypoints_second, m.tentative, m.clustered, m.inliers.size()));
-  run.report["correspondence"] = {{"keypoints_left", m.keypoints_first}, {"keypoints_right", m.keypoints_second},
-                                  {"tentative", m.tentative},           {"hough_clusters", m.clusters},
-                                  {"clustered", m.clustered},           {"inliers", m.inliers.size()},
+  run.report["correspondence"] = {{"keypoints_left", m.keypoints_first},
+                                  {"keypoints_right", m.keypoints_second},
+                                  {"tentative", m.tentative},
+                                  {"hough_clusters", m.clusters},
+                                  {"clustered", m.clustered},
+                                  {"inliers", m.inliers.size()},
                                   {"epipolar_rms_px", m.rms_error_px}};
   return s;
 }

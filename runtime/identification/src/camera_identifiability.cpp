@@ -25,7 +25,6 @@ Eigen::MatrixXd camera_identification_rows(const ChainModel& model, const Eigen:
   return A;
 }
 
-
 namespace {
 
 // With touches: camera-pose rows (the target's and the mount's motions free)
@@ -36,7 +35,8 @@ void eliminate_with_touches(const ChainModel& model, IdentifiabilityReport& repo
   const int n = model.dof(), configurations = 40;
   std::mt19937_64 rng(7);
   Eigen::MatrixXd A(9 * configurations, error_parameter_count(n) + 12);
-  for (int k = 0; k < configurations; ++k) A.middleRows(9 * k, 9) = camera_identification_rows(model, random_configuration(model, rng));
+  for (int k = 0; k < configurations; ++k)
+    A.middleRows(9 * k, 9) = camera_identification_rows(model, random_configuration(model, rng));
   Eigen::MatrixXd basis = A.rightCols(12);
   std::vector<int> kept;
   for (int c : report.kept) {
@@ -57,7 +57,6 @@ void eliminate_with_touches(const ChainModel& model, IdentifiabilityReport& repo
   report.kept = kept;
 }
 
-
 }  // namespace
 
 IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bool touches, const ParameterChoice& choice) {
@@ -73,6 +72,5 @@ IdentifiabilityReport analyze_camera_identifiability(const ChainModel& model, bo
                         "a motion of the target or of the camera mount has the same effect");
   return report;
 }
-
 
 }  // namespace kinegen

@@ -61,8 +61,7 @@ class Analysis {
   std::vector<ErrorParameter>& parameters() { return parameters_; }
   bool kept(int i) const { return parameters_[i].kept; }
 
-  void eliminate(int i, const std::string& rule, const std::string& explanation,
-                 std::vector<std::pair<int, double>> absorbed_by) {
+  void eliminate(int i, const std::string& rule, const std::string& explanation, std::vector<std::pair<int, double>> absorbed_by) {
     ErrorParameter& p = parameters_[i];
     p.kept = false;
     p.rule = rule;
@@ -71,12 +70,10 @@ class Analysis {
     std::string combination;
     for (const auto& [j, c] : p.absorbed_by) {
       combination += (combination.empty() ? "" : ", ") + parameters_[j].name + "* = " + parameters_[j].name +
-                     (c < 0 ? " - " : " + ") + (std::abs(c) == 1 ? "" : format_coefficient(std::abs(c)) + " ") +
-                     p.name;
+                     (c < 0 ? " - " : " + ") + (std::abs(c) == 1 ? "" : format_coefficient(std::abs(c)) + " ") + p.name;
     }
     p.absorption = combination.empty() ? "no effect" : combination;
-    p.explanation = explanation + (combination.empty() ? "; it has no effect on the measurement"
-                                                       : "; absorbed as " + combination);
+    p.explanation = explanation + (combination.empty() ? "; it has no effect on the measurement" : "; absorbed as " + combination);
   }
 
   // Joint i's commuting twists, moved from E_{i-1} into E_i (rules 1 and 2).
@@ -131,17 +128,16 @@ class Analysis {
       const bool translation = pivots[r] < 3;
       std::ostringstream why;
       why << (translation ? "a translation" : "a rotation") << " of E" << frame << " "
-          << (revolute ? (translation ? "along" : "about") : (translation ? "of any direction" : "about"))
-          << " the axis of " << (revolute ? "revolute" : "prismatic") << " joint " << i + 1
-          << " commutes with the joint's " << kind << ", so frame " << frame + 1 << " absorbs it";
+          << (revolute ? (translation ? "along" : "about") : (translation ? "of any direction" : "about")) << " the axis of "
+          << (revolute ? "revolute" : "prismatic") << " joint " << i + 1 << " commutes with the joint's " << kind << ", so frame "
+          << frame + 1 << " absorbs it";
       eliminate(eliminated, revolute ? "revolute-axis" : "prismatic-axis", why.str(), absorbers);
     }
   }
 
   // Rules 3 and 4 (position measurements): rotations of an error frame whose
   // lever to the tool point is constant act as translations of that frame.
-  void constant_lever_rule(int frame, const Eigen::Vector3d& lever, const std::string& rule,
-                           const std::string& why) {
+  void constant_lever_rule(int frame, const Eigen::Vector3d& lever, const std::string& rule, const std::string& why) {
     const int rotation_component[3] = {kErrP, kErrS, kErrR};  // about x, y, z
     for (int axis = 0; axis < 3; ++axis) {
       const int index = kErrorsPerFrame * frame + rotation_component[axis];
@@ -250,8 +246,8 @@ std::vector<int> numeric_stage(const ChainModel& model, const Eigen::MatrixXd& f
       }
     }
     analysis.eliminate(i, "numeric-dependency",
-                       "its column is a linear combination of earlier kept columns over " +
-                           std::to_string(configurations) + " random configurations (no analytic rule covers it)",
+                       "its column is a linear combination of earlier kept columns over " + std::to_string(configurations) +
+                           " random configurations (no analytic rule covers it)",
                        absorbers);
   }
   return kept;

@@ -58,14 +58,16 @@ std::string count_text(const ModelReport& r) {
                              "lose the scale)");
   }
   if (r.measurement == ModelMeasurement::Points) {
-    return fmt::format("{} of {} parameters are identifiable from contacts at fixed points ({} configurations held at 2 sampled "
-                       "points, their positions unknown); condition number of the kept columns with the points projected out "
-                       "{:.4g}\n",
-                       report.kept.size(), total, report.configurations, report.condition_number);
+    return fmt::format(
+        "{} of {} parameters are identifiable from contacts at fixed points ({} configurations held at 2 sampled "
+        "points, their positions unknown); condition number of the kept columns with the points projected out "
+        "{:.4g}\n",
+        report.kept.size(), total, report.configurations, report.condition_number);
   }
-  return fmt::format("{} of {} parameters are identifiable (numeric rank of the full error Jacobian over {} random "
-                     "configurations: {}); condition number of the scaled kept columns {:.4g}\n",
-                     report.kept.size(), total, report.configurations, report.full_rank, report.condition_number);
+  return fmt::format(
+      "{} of {} parameters are identifiable (numeric rank of the full error Jacobian over {} random "
+      "configurations: {}); condition number of the scaled kept columns {:.4g}\n",
+      report.kept.size(), total, report.configurations, report.full_rank, report.condition_number);
 }
 
 }  // namespace
@@ -116,14 +118,17 @@ std::string model_report_json(const ChainModel& model, const ModelReport& r, con
 }
 
 std::string model_report_text(const ChainModel& model, const ModelReport& r, const std::optional<ModelLoop>& loop) {
-  std::string text = fmt::format("{}: error model with {} parameters (E0 after the base, E1..E{} after each link), {} measurements\n",
-                                 model.name, r.report.parameters.size(), model.dof(), kind_text(r.measurement));
+  std::string text =
+      fmt::format("{}: error model with {} parameters (E0 after the base, E1..E{} after each link), {} measurements\n",
+                  model.name, r.report.parameters.size(), model.dof(), kind_text(r.measurement));
   for (const auto& p : r.report.parameters) {
-    text += p.kept ? fmt::format("  {:<8} kept\n", p.name) : fmt::format("  {:<8} eliminated ({}): {}\n", p.name, p.rule, p.explanation);
+    text += p.kept ? fmt::format("  {:<8} kept\n", p.name)
+                   : fmt::format("  {:<8} eliminated ({}): {}\n", p.name, p.rule, p.explanation);
   }
   text += count_text(r);
   for (const std::string& l : r.lost) {
-    text += fmt::format("{}, also not identifiable: {}\n", r.measurement == ModelMeasurement::Points ? "without a known distance" : "without touches", l);
+    text += fmt::format("{}, also not identifiable: {}\n",
+                        r.measurement == ModelMeasurement::Points ? "without a known distance" : "without touches", l);
   }
   if (loop) text += loop_summary(loop->tree, loop->loop);
   return text;

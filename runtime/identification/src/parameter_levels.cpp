@@ -13,7 +13,8 @@ bool contains(const std::vector<int>& v, int c) { return std::find(v.begin(), v.
 
 // The parameter of error frame `frame` that is exactly the joint's motion about
 // (revolute) or along (prismatic) `axis` through `point`, both in that frame.
-std::optional<JointOffsetParameter> single_parameter(int frame, JointType type, const Eigen::Vector3d& axis, const Eigen::Vector3d& point) {
+std::optional<JointOffsetParameter> single_parameter(int frame, JointType type, const Eigen::Vector3d& axis,
+                                                     const Eigen::Vector3d& point) {
   int along = -1;
   for (int k = 0; k < 3; ++k) {
     if (std::abs(std::abs(axis[k]) - 1) < 1e-12) along = k;
@@ -22,7 +23,7 @@ std::optional<JointOffsetParameter> single_parameter(int frame, JointType type, 
   const double sign = axis[along] > 0 ? 1 : -1;
   if (type == JointType::Prismatic) return JointOffsetParameter{kErrorsPerFrame * frame + along, sign};
   if (axis.cross(point).norm() > 1e-12 * std::max(1.0, point.norm())) return std::nullopt;  // the axis misses the origin
-  constexpr int kAbout[3] = {kErrP, kErrS, kErrR};  // the rotations about x, y, z
+  constexpr int kAbout[3] = {kErrP, kErrS, kErrR};                                          // the rotations about x, y, z
   return JointOffsetParameter{kErrorsPerFrame * frame + kAbout[along], sign};
 }
 
@@ -69,7 +70,8 @@ void apply_choice(const ChainModel& model, IdentifiabilityReport& report, const 
   if (choice.everything()) return;
   std::vector<int> chosen;
   for (const ErrorParameter& p : report.parameters) {
-    if ((choice.chosen.empty() || contains(choice.chosen, p.index)) && !contains(choice.fixed, p.index)) chosen.push_back(p.index);
+    if ((choice.chosen.empty() || contains(choice.chosen, p.index)) && !contains(choice.fixed, p.index))
+      chosen.push_back(p.index);
   }
   kept_within_chosen(model, report, chosen, "not-chosen", "outside the " + choice.level + " parameters: held at its start value");
   for (int c : choice.fixed) {
@@ -78,7 +80,8 @@ void apply_choice(const ChainModel& model, IdentifiabilityReport& report, const 
   }
 }
 
-ChoiceSummary summarize_choice(const IdentifiabilityReport& full, const IdentifiabilityReport& chosen, const ParameterChoice& choice) {
+ChoiceSummary summarize_choice(const IdentifiabilityReport& full, const IdentifiabilityReport& chosen,
+                               const ParameterChoice& choice) {
   ChoiceSummary s;
   if (choice.everything()) return s;
   s.level = choice.level;
@@ -92,11 +95,12 @@ ChoiceSummary summarize_choice(const IdentifiabilityReport& full, const Identifi
 
 std::string choice_summary(const ChoiceSummary& summary, const IdentifiabilityReport& chosen) {
   if (summary.identifiable_in_full == 0) return "";
-  std::string text = "parameters: " + summary.level + ", " + std::to_string(chosen.kept.size()) + " identified of the full model's " +
-                     std::to_string(summary.identifiable_in_full);
+  std::string text = "parameters: " + summary.level + ", " + std::to_string(chosen.kept.size()) +
+                     " identified of the full model's " + std::to_string(summary.identifiable_in_full);
   if (summary.unreached.empty()) return text;
   text += "; held at their start values (the set cannot reach them): ";
-  for (std::size_t i = 0; i < summary.unreached.size(); ++i) text += (i ? ", " : "") + chosen.parameters[summary.unreached[i]].name;
+  for (std::size_t i = 0; i < summary.unreached.size(); ++i)
+    text += (i ? ", " : "") + chosen.parameters[summary.unreached[i]].name;
   return text;
 }
 

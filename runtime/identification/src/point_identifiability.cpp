@@ -33,7 +33,8 @@ Eigen::MatrixXd point_columns(const ChainModel& model, const PointLayout& layout
   std::vector<Eigen::Vector3d> where;
   for (int p = 0; p < points; ++p) {
     where.push_back(mean_tool_point(model, layout.configurations[p]));
-    for (std::size_t k = 0; k < layout.configurations[p].size(); ++k, row += 3) P.block(row, 3 * p, 3, 3) = -Eigen::Matrix3d::Identity();
+    for (std::size_t k = 0; k < layout.configurations[p].size(); ++k, row += 3)
+      P.block(row, 3 * p, 3, 3) = -Eigen::Matrix3d::Identity();
   }
   for (const auto& [a, b] : layout.distances) {
     const Eigen::Vector3d u = (where[a] - where[b]).normalized();
@@ -77,7 +78,8 @@ bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.
 
 }  // namespace
 
-std::vector<Eigen::VectorXd> held_at(const ChainModel& model, const Eigen::Vector3d& target, const std::vector<Eigen::VectorXd>& starts) {
+std::vector<Eigen::VectorXd> held_at(const ChainModel& model, const Eigen::Vector3d& target,
+                                     const std::vector<Eigen::VectorXd>& starts) {
   std::vector<Eigen::VectorXd> out;
   const double tolerance = 1e-10 * model.reach();
   for (Eigen::VectorXd q : starts) {
@@ -109,7 +111,8 @@ PointLayout sample_point_layout(const ChainModel& model, int points, int per_poi
   return layout;
 }
 
-IdentifiabilityReport analyze_point_identifiability(const ChainModel& model, const PointLayout& layout, const ParameterChoice& choice) {
+IdentifiabilityReport analyze_point_identifiability(const ChainModel& model, const PointLayout& layout,
+                                                    const ParameterChoice& choice) {
   IdentifiabilityReport report = analyze_identifiability(model, Measurement::Position);
   apply_choice(model, report, choice);
   const std::vector<int> kept = kept_next_to_points(model, layout, report.kept);
@@ -117,7 +120,8 @@ IdentifiabilityReport analyze_point_identifiability(const ChainModel& model, con
   std::vector<int> with_distance = kept;
   if (layout.distances.empty()) {
     PointLayout scaled = layout;
-    if (scaled.configurations.size() < 2) scaled.configurations.push_back(sample_point_layout(model, 1, 20, {}, 9).configurations[0]);
+    if (scaled.configurations.size() < 2)
+      scaled.configurations.push_back(sample_point_layout(model, 1, 20, {}, 9).configurations[0]);
     scaled.distances.emplace_back(0, 1);
     with_distance = kept_next_to_points(model, scaled, report.kept);
   }
@@ -129,8 +133,9 @@ IdentifiabilityReport analyze_point_identifiability(const ChainModel& model, con
     if (error_frame(c) == 0) {
       p.explanation = "the base error E_0 moves every fixed point rigidly: the unknown points absorb it";
     } else if (contains(with_distance, c)) {
-      p.explanation = "with no known distance between the points, a common scale of the arm's lengths fits unknown points "
-                      "as well (give a known distance)";
+      p.explanation =
+          "with no known distance between the points, a common scale of the arm's lengths fits unknown points "
+          "as well (give a known distance)";
     } else {
       p.explanation = "a rigid motion of the unknown fixed points has the same effect";
     }
@@ -149,7 +154,8 @@ IdentifiabilityReport analyze_point_identifiability(const ChainModel& model, con
   return report;
 }
 
-Eigen::MatrixXd point_identification_matrix(const ChainModel& model, const IdentifiabilityReport& report, const PointLayout& layout) {
+Eigen::MatrixXd point_identification_matrix(const ChainModel& model, const IdentifiabilityReport& report,
+                                            const PointLayout& layout) {
   const Eigen::MatrixXd arm = arm_columns(model, report.kept, all_configurations(layout));
   const Eigen::MatrixXd P = point_columns(model, layout, arm.rows());
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(P.rows(), arm.cols() + P.cols());

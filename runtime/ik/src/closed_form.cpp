@@ -13,8 +13,8 @@ using closed_form::Candidate;
 
 struct ClosedFormIk::Plan {
   IkMethod method;
-  bool reversed = false;        // the solver works on reversed_chain(structure)
-  ChainModel solved_model;      // the structure's model (or its reversal) the solver derived from
+  bool reversed = false;    // the solver works on reversed_chain(structure)
+  ChainModel solved_model;  // the structure's model (or its reversal) the solver derived from
   std::optional<SphericalWristIk> wrist;
   std::optional<closed_form::ParallelAxes> parallel;
   std::optional<closed_form::General6R> general;
@@ -23,8 +23,8 @@ struct ClosedFormIk::Plan {
   ChainModel arm;
   polish::Chain chain;
   bool calibrated = false;
-  double distance = 0;                         // the calibrated arm's from its nominal chain
-  std::shared_ptr<const ClosedFormIk> exact;   // calibrated: the general 6R elimination on the arm itself
+  double distance = 0;                        // the calibrated arm's from its nominal chain
+  std::shared_ptr<const ClosedFormIk> exact;  // calibrated: the general 6R elimination on the arm itself
 };
 
 std::optional<ClosedFormIk> ClosedFormIk::derive_on(const ChainModel& arm, const ChainModel& structure, std::string* why_not) {
@@ -88,8 +88,8 @@ bool ClosedFormIk::candidates(const Eigen::Isometry3d& target, const IkOptions& 
     auto add = [&](const Candidate& k) { closed_form::add_candidate(chain, k, plan.reversed, c); };
     if (plan.parallel) {
       closed_form::parallel_axes_solve(*plan.parallel, solved_target, chain.angles(current), add, &c.margins);
-    } else if (!closed_form::general_6r_solve(*plan.general, closed_form::general_6r_right(chain, solved_target),
-                                              solved_target, add, why_not)) {
+    } else if (!closed_form::general_6r_solve(*plan.general, closed_form::general_6r_right(chain, solved_target), solved_target,
+                                              add, why_not)) {
       return false;
     }
   }
@@ -111,8 +111,8 @@ IkResult ClosedFormIk::solve(const Robot& robot, const Eigen::Isometry3d& target
   result.structure = plan.method.name;
   if (plan.calibrated) {
     const char* reason = ik_detail::near_decision(c.margins, plan.distance);
-    ik_tools::finish_candidates(plan.arm, plan.chain, c, target, ik_detail::kCalibratedTolerance,
-                                ik_detail::kCalibratedSteps, result);
+    ik_tools::finish_candidates(plan.arm, plan.chain, c, target, ik_detail::kCalibratedTolerance, ik_detail::kCalibratedSteps,
+                                result);
     if (!reason) reason = ik_detail::polished_verdict(c, static_cast<int>(result.solutions.size()));
     if (reason) return solve_exactly(robot, target, options, reason, c);
   } else {

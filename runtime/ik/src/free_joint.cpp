@@ -70,9 +70,8 @@ namespace {
 // geometry; each solution, with the joint at `held` (and Newton steps on `robot`
 // holding it when the robot has joint terms), added to `result` when it reaches
 // the target. `geometric` gets the geometric solutions. False: no closed form.
-bool solve_held(const ChainModel& model, int free, const Robot& robot, const Eigen::Isometry3d& target,
-                double geometric_value, double held, const IkOptions& options, IkResult& result,
-                std::vector<Eigen::VectorXd>& geometric) {
+bool solve_held(const ChainModel& model, int free, const Robot& robot, const Eigen::Isometry3d& target, double geometric_value,
+                double held, const IkOptions& options, IkResult& result, std::vector<Eigen::VectorXd>& geometric) {
   const ChainModel rest = with_joint_fixed(model, free, geometric_value);
   std::string why;
   const auto closed = ClosedFormIk::derive(rest, &why);
@@ -94,13 +93,14 @@ bool solve_held(const ChainModel& model, int free, const Robot& robot, const Eig
     geometric.push_back(with(s.q, free, geometric_value));
     Eigen::VectorXd q = with(s.q, free, held);
     if (terms) {
-      ik_tools::newton(robot, target, false, 1e-12, [&](const Eigen::VectorXd& x) { return robot.fk(x); },
-                       [&](const Eigen::VectorXd& x) {
-                         Eigen::MatrixXd J = robot.jacobian(x);
-                         J.col(free).setZero();
-                         return J;
-                       },
-                       q);
+      ik_tools::newton(
+          robot, target, false, 1e-12, [&](const Eigen::VectorXd& x) { return robot.fk(x); },
+          [&](const Eigen::VectorXd& x) {
+            Eigen::MatrixXd J = robot.jacobian(x);
+            J.col(free).setZero();
+            return J;
+          },
+          q);
       ik_tools::fit_limits(model, q);
     }
     IkSolution full = ik_tools::make_solution(robot, q, target, false, robot.fk(q));
@@ -115,8 +115,7 @@ bool solve_held(const ChainModel& model, int free, const Robot& robot, const Eig
 
 }  // namespace
 
-IkResult FreeJointIk::solve(const Robot& robot, const Eigen::Isometry3d& target, double free_value,
-                            const IkOptions& options) const {
+IkResult FreeJointIk::solve(const Robot& robot, const Eigen::Isometry3d& target, double free_value, const IkOptions& options) const {
   IkResult result;
   std::vector<Eigen::VectorXd> geometric;
   if (!solve_held(model_, free_joint_, robot, target, free_value, free_value, options, result, geometric)) return result;
@@ -127,7 +126,8 @@ IkResult FreeJointIk::solve(const Robot& robot, const Eigen::Isometry3d& target,
     const ChainModel lever = joint_term_geometry(robot.model());
     // None at all (the geometry at free_value lacks the pose): probe beside it for configurations to take delta at.
     for (double probe : {-0.02, 0.02}) {
-      if (geometric.empty()) solve_held(model_, free_joint_, robot, target, free_value + probe, free_value, options, result, geometric);
+      if (geometric.empty())
+        solve_held(model_, free_joint_, robot, target, free_value + probe, free_value, options, result, geometric);
     }
     std::vector<double> offsets;
     for (const Eigen::VectorXd& q : geometric) {
@@ -174,8 +174,8 @@ IkResult scan_free_joint(const Robot& robot, const Eigen::Isometry3d& target, in
   IkResult r;
   r.method = IkSolveMethod::Analytic;
   r.code = IkCode::Runtime;
-  r.structure = ik->method().name + ", joint " + std::to_string(ik->free_joint() + 1) + " held at " + std::to_string(samples) +
-                " values";
+  r.structure =
+      ik->method().name + ", joint " + std::to_string(ik->free_joint() + 1) + " held at " + std::to_string(samples) + " values";
   r.solutions = ik->scan(robot, target, samples, options).solutions;
   r.reachable = !r.solutions.empty();
   if (!r.reachable) {

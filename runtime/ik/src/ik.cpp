@@ -28,7 +28,8 @@ using ik_tools::newton;
 
 namespace {
 
-constexpr EnumWords<IkSolveMethod, 2> kSolveMethods = {{{IkSolveMethod::Analytic, "analytic"}, {IkSolveMethod::Numeric, "numeric"}}};
+constexpr EnumWords<IkSolveMethod, 2> kSolveMethods = {
+    {{IkSolveMethod::Analytic, "analytic"}, {IkSolveMethod::Numeric, "numeric"}}};
 constexpr EnumWords<IkCode, 3> kCodes = {{{IkCode::None, ""}, {IkCode::Generated, "generated"}, {IkCode::Runtime, "runtime"}}};
 
 }  // namespace
@@ -187,16 +188,14 @@ void SphericalWristIk::candidates(const Eigen::Isometry3d& target, const IkOptio
       const Eigen::Vector3d v = d.R1 * Eigen::Vector3d(g.x(), g.y(), t.h.z()) + d.t1;
       out.margins.note_radius(std::min(v.head<2>().norm(), pw.head<2>().norm()) / reach);
       const bool shoulder_singular = v.head<2>().norm() < 1e-9 * reach;
-      const double theta1 =
-          shoulder_singular ? current1 + d.offset[0] : std::atan2(pw.y(), pw.x()) - std::atan2(v.y(), v.x());
+      const double theta1 = shoulder_singular ? current1 + d.offset[0] : std::atan2(pw.y(), pw.x()) - std::atan2(v.y(), v.x());
       Eigen::VectorXd q(6);
       q[0] = wrap(theta1 - d.offset[0]);
       q[1] = wrap(theta2 - d.offset[1]);
       q[2] = d.prismatic3 ? x - d.offset[2] : wrap(x - d.offset[2]);
       // Orientation of frame 3, then the wrist.
       const Eigen::Matrix3d R03 = rot_z(theta1).linear() * d.R1 * rot_z(theta2).linear() * d.before3_to_motion *
-                                  (d.prismatic3 ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(rot_z(x).linear())) *
-                                  d.after3;
+                                  (d.prismatic3 ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(rot_z(x).linear())) * d.after3;
       wrist.solve(q, R03, shoulder_singular, out);
     }
   }
@@ -231,8 +230,7 @@ IkResult numeric_ik(const Robot& robot, const Eigen::Isometry3d& target, const I
     double previous = cost(e);
     int stalled = 0;
     for (int it = 0; it < 150; ++it) {
-      if (e.head<3>().norm() <= options.tolerance * reach &&
-          (options.position_only || e.tail<3>().norm() <= options.tolerance)) {
+      if (e.head<3>().norm() <= options.tolerance * reach && (options.position_only || e.tail<3>().norm() <= options.tolerance)) {
         break;
       }
       Eigen::MatrixXd J = robot.jacobian(q);
@@ -301,8 +299,8 @@ bool satisfies(const ChainModel& model, IkPreference preference, const Eigen::Ve
 int choose_solution(const ChainModel& model, const IkResult& result, const std::optional<Eigen::VectorXd>& current,
                     const Eigen::VectorXd& weights) {
   if (weights.size() != 0 && (weights.size() != model.dof() || (weights.array() < 0).any() || !weights.allFinite())) {
-    throw std::invalid_argument("IK joint weights: expected " + std::to_string(model.dof()) +
-                                " finite values >= 0, given " + std::to_string(weights.size()));
+    throw std::invalid_argument("IK joint weights: expected " + std::to_string(model.dof()) + " finite values >= 0, given " +
+                                std::to_string(weights.size()));
   }
   const Eigen::VectorXd reference = current ? *current : Eigen::VectorXd((model.lower_limits() + model.upper_limits()) / 2);
   // Weights relative to the largest, so that no product overflows (only their ratios choose).

@@ -25,8 +25,8 @@ json solution_json(const IkSolution& s) {
 std::string solution_line(const IkSolution& s, bool chosen, std::size_t k, const char* unit) {
   std::string q;
   for (int i = 0; i < s.q.size(); ++i) q += fmt::format(" {:>10.6f}", s.q[i]);  // apart even for 1e3-mm travels
-  return fmt::format("  {} {}{}  residual {:.1e} {} / {:.1e} rad{}{}{}\n", chosen ? "*" : " ", k + 1, q, s.position_residual, unit,
-                     s.rotation_residual, s.within_limits ? "" : "  OUTSIDE LIMITS",
+  return fmt::format("  {} {}{}  residual {:.1e} {} / {:.1e} rad{}{}{}\n", chosen ? "*" : " ", k + 1, q, s.position_residual,
+                     unit, s.rotation_residual, s.within_limits ? "" : "  OUTSIDE LIMITS",
                      s.wrist_singular ? "  wrist singular (joint 4 kept)" : "", s.shoulder_singular ? "  shoulder singular" : "");
 }
 
@@ -45,7 +45,9 @@ std::string ik_result_json(const ChainModel& model, const IkResult& result, int 
                     {"family_dimension", result.family_dimension},
                     {"reachable", result.reachable},
                     {"distance_outside", result.distance_outside},
-                    {"unreachable", result.reachable ? "" : result.distance_outside > 0 ? "position" : "orientation"},
+                    {"unreachable", result.reachable              ? ""
+                                    : result.distance_outside > 0 ? "position"
+                                                                  : "orientation"},
                     {"calibration", refined_for},
                     {"all_turns", all_turns},
                     {"solutions", solutions},

@@ -41,7 +41,8 @@ IkSolver::IkSolver(const Robot& robot) : robot_(&robot) { std::tie(rank_, positi
 // Also next to a generated ik(): a target where it fails (found.failure) comes here.
 const ClosedFormIk* IkSolver::closed_form() const {
   std::call_once(closed_form_once_, [&] {
-    if (auto c = ClosedFormIk::derive(robot_->model(), nullptr)) closed_form_ = std::make_shared<const ClosedFormIk>(std::move(*c));
+    if (auto c = ClosedFormIk::derive(robot_->model(), nullptr))
+      closed_form_ = std::make_shared<const ClosedFormIk>(std::move(*c));
   });
   return closed_form_.get();
 }
@@ -49,7 +50,8 @@ const ClosedFormIk* IkSolver::closed_form() const {
 const FreeJointIk* IkSolver::free_joint() const {
   std::call_once(free_joint_once_, [&] {
     if (robot_->model().dof() != 7) return;
-    if (auto f = FreeJointIk::derive(robot_->model(), -1, nullptr)) free_joint_ = std::make_shared<const FreeJointIk>(std::move(*f));
+    if (auto f = FreeJointIk::derive(robot_->model(), -1, nullptr))
+      free_joint_ = std::make_shared<const FreeJointIk>(std::move(*f));
   });
   return free_joint_.get();
 }
@@ -136,8 +138,7 @@ IkResult IkSolver::solve_principal(const Eigen::Isometry3d& target, const IkOpti
 // geometric arm at the effective joints, every solution mapped back to the
 // commanded joints (commanded_solutions). Polishing the geometric candidates on
 // the arm with its terms instead missed targets once the terms reach 0.01 rad.
-IkResult IkSolver::solve_through_terms(const ClosedFormIk& closed, const Eigen::Isometry3d& target,
-                                       const IkOptions& options) const {
+IkResult IkSolver::solve_through_terms(const ClosedFormIk& closed, const Eigen::Isometry3d& target, const IkOptions& options) const {
   const ChainModel& model = robot_->model();
   std::call_once(geometric_once_, [&] {
     ChainModel geometric = model;

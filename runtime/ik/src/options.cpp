@@ -22,7 +22,8 @@ std::string joint_vector_problem(const char* field, const Eigen::VectorXd& v, co
            "), got " + std::to_string(v.size());
   }
   for (int i = 0; i < v.size(); ++i) {
-    if (!std::isfinite(v[i])) return std::string(field) + ": expected finite values, got " + number(v[i]) + " for joint " + std::to_string(i + 1);
+    if (!std::isfinite(v[i]))
+      return std::string(field) + ": expected finite values, got " + number(v[i]) + " for joint " + std::to_string(i + 1);
   }
   return "";
 }
@@ -51,8 +52,8 @@ bool IkOptions::validate(const ChainModel& model, std::string* why) const {
   }
   if (free_value && !std::isfinite(*free_value)) return refuse("free_value: expected a finite angle, got " + number(*free_value));
   if (free_joint < -1 || free_joint >= model.dof()) {
-    return refuse("free_joint: expected -1 (the robot file's or the chosen one) or a joint index 0 to " + std::to_string(model.dof() - 1) +
-                  ", got " + std::to_string(free_joint));
+    return refuse("free_joint: expected -1 (the robot file's or the chosen one) or a joint index 0 to " +
+                  std::to_string(model.dof() - 1) + ", got " + std::to_string(free_joint));
   }
   if (seeds < 1) return refuse("seeds: expected 1 or more, got " + std::to_string(seeds));
   if (!(tolerance > 0)) return refuse("tolerance: expected a number above 0, got " + number(tolerance));

@@ -16,8 +16,8 @@ bool fit_limits(const ChainModel& model, Eigen::VectorXd& q) {
   return inside;
 }
 
-IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& target,
-                         bool position_only, const Eigen::Isometry3d& reached) {
+IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& target, bool position_only,
+                         const Eigen::Isometry3d& reached) {
   IkSolution s;
   s.q = q;
   const Eigen::Matrix<double, 6, 1> e = pose_error(reached, target);
@@ -25,8 +25,8 @@ IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eig
   s.rotation_residual = position_only ? 0 : e.tail<3>().norm();
   s.within_limits = true;
   for (int i = 0; i < robot.model().dof(); ++i) {
-    s.within_limits = s.within_limits && q[i] >= robot.model().joints[i].lower - 1e-12 &&
-                      q[i] <= robot.model().joints[i].upper + 1e-12;
+    s.within_limits =
+        s.within_limits && q[i] >= robot.model().joints[i].lower - 1e-12 && q[i] <= robot.model().joints[i].upper + 1e-12;
   }
   return s;
 }
@@ -57,7 +57,8 @@ struct Bounds {
   double lower[6], upper[6];
   ik_detail::JointBounds view;
   explicit Bounds(const ChainModel& model) : view{types, lower, upper, model.reach()} {
-    for (int j = 0; j < 6; ++j) types[j] = model.joints[j].type, lower[j] = model.joints[j].lower, upper[j] = model.joints[j].upper;
+    for (int j = 0; j < 6; ++j)
+      types[j] = model.joints[j].type, lower[j] = model.joints[j].lower, upper[j] = model.joints[j].upper;
   }
 };
 
@@ -82,9 +83,8 @@ void merge_candidates(const ChainModel& model, const Candidates& c, IkResult& re
   for (int k = static_cast<int>(result.solutions.size()); k < all.count; ++k) result.solutions.push_back(all.solution[k]);
 }
 
-void accept_candidate(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options,
-                      Eigen::VectorXd q, bool wrist_singular, bool shoulder_singular, IkResult& result,
-                      int newton_steps) {
+void accept_candidate(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options, Eigen::VectorXd q,
+                      bool wrist_singular, bool shoulder_singular, IkResult& result, int newton_steps) {
   const ChainModel& model = robot.model();
   const double reach = model.reach();
   for (int i = 0; i < model.dof(); ++i) {
@@ -93,8 +93,9 @@ void accept_candidate(const Robot& robot, const Eigen::Isometry3d& target, const
   Eigen::Isometry3d reached = robot.fk(q);
   const Eigen::Matrix<double, 6, 1> e = pose_error(reached, target);
   if (e.head<3>().norm() > options.tolerance * reach || e.tail<3>().norm() > options.tolerance) {
-    newton(robot, target, false, options.tolerance, [&](const Eigen::VectorXd& qq) { return robot.fk(qq); },
-           [&](const Eigen::VectorXd& qq) { return robot.jacobian(qq); }, q, newton_steps);
+    newton(
+        robot, target, false, options.tolerance, [&](const Eigen::VectorXd& qq) { return robot.fk(qq); },
+        [&](const Eigen::VectorXd& qq) { return robot.jacobian(qq); }, q, newton_steps);
     for (int i = 0; i < model.dof(); ++i) {
       if (model.joints[i].type == JointType::Revolute) q[i] = ik_detail::wrap(q[i]);
     }

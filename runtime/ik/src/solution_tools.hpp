@@ -19,8 +19,8 @@ namespace kinegen::ik_tools {
 // Puts revolute joint values inside their limits by whole turns where possible.
 bool fit_limits(const ChainModel& model, Eigen::VectorXd& q);
 
-IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& target,
-                         bool position_only, const Eigen::Isometry3d& reached);
+IkSolution make_solution(const Robot& robot, const Eigen::VectorXd& q, const Eigen::Isometry3d& target, bool position_only,
+                         const Eigen::Isometry3d& reached);
 
 void add_distinct(const ChainModel& model, std::vector<IkSolution>& list, const IkSolution& s);
 
@@ -46,9 +46,8 @@ void merge_candidates(const ChainModel& model, const Candidates& c, IkResult& re
 // A closed-form candidate q (any turn): Newton steps when the algebra left more
 // than the tolerance, whole turns into the limits, kept in `result` when it
 // reaches the target within 1e-9 of the reach and 1e-9 rad and is distinct.
-void accept_candidate(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options,
-                      Eigen::VectorXd q, bool wrist_singular, bool shoulder_singular, IkResult& result,
-                      int newton_steps = 4);
+void accept_candidate(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options, Eigen::VectorXd q,
+                      bool wrist_singular, bool shoulder_singular, IkResult& result, int newton_steps = 4);
 
 // Newton steps on the pose (or position) error with the robot's Jacobian,
 // using `pose_of` for the forward model (nominal fk or fk with errors).
@@ -59,8 +58,7 @@ bool newton(const Robot& robot, const Eigen::Isometry3d& target, bool position_o
   const double reach = robot.model().reach();
   for (int it = 0; it < iterations; ++it) {
     const Eigen::Matrix<double, 6, 1> e = pose_error(pose_of(q), target);
-    const bool done =
-        e.head<3>().norm() <= tolerance * reach && (position_only || e.tail<3>().norm() <= rotation_tolerance);
+    const bool done = e.head<3>().norm() <= tolerance * reach && (position_only || e.tail<3>().norm() <= rotation_tolerance);
     if (done) return true;
     const Eigen::MatrixXd J = jacobian_of(q);
     const Eigen::MatrixXd A = position_only ? Eigen::MatrixXd(J.topRows(3)) : J;

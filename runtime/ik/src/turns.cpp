@@ -65,8 +65,7 @@ IkResult all_turns(const Robot& robot, const Eigen::Isometry3d& target, const Ik
       count *= values[i].size();
     }
     if (out.solutions.size() + count > max_solutions) {
-      throw std::invalid_argument("every turn: more than " + std::to_string(max_solutions) +
-                                  " solutions within the joint limits");
+      throw std::invalid_argument("every turn: more than " + std::to_string(max_solutions) + " solutions within the joint limits");
     }
     // Odometer over the joints' copies.
     std::vector<std::size_t> at(model.dof(), 0);

@@ -40,10 +40,10 @@ std::string outside_limits_warning(const ChainModel& model, const std::vector<Ei
   }
   if (outside == 0) return "";
   const Joint& j = model.joints[first_joint];
-  return fmt::format("{} of {} configurations in {} are outside the joint limits (first: line {}, joint {} ({}) = {:.6g} outside "
-                     "[{:.6g}, {:.6g}])",
-                     outside, rows.size(), file, first_row + 2, first_joint + 1, j.name, rows[first_row][first_joint], j.lower,
-                     j.upper);
+  return fmt::format(
+      "{} of {} configurations in {} are outside the joint limits (first: line {}, joint {} ({}) = {:.6g} outside "
+      "[{:.6g}, {:.6g}])",
+      outside, rows.size(), file, first_row + 2, first_joint + 1, j.name, rows[first_row][first_joint], j.lower, j.upper);
 }
 
 std::string fk_batch_text(const Robot& robot, const std::vector<Eigen::VectorXd>& rows) {

@@ -23,7 +23,8 @@ namespace kinegen {
 namespace {
 
 bool is_kinegen_comment(const std::string& line) {
-  return line.rfind("# Calibrated by kinegen", 0) == 0 || line.rfind("# The nominal arm these errors were identified on", 0) == 0 || line.rfind("# Identified error parameters (translations in", 0) == 0 ||
+  return line.rfind("# Calibrated by kinegen", 0) == 0 || line.rfind("# The nominal arm these errors were identified on", 0) == 0 ||
+         line.rfind("# Identified error parameters (translations in", 0) == 0 ||
          line.rfind("# Non-geometric joint terms (kinegen calibrate --terms)", 0) == 0 ||
          line.rfind("# The registration (kinegen calibrate)", 0) == 0;
 }
@@ -64,7 +65,8 @@ std::string without_errors(const std::string& text, bool emit) {
   std::string kept;
   int number = 0;
   for (std::string line; std::getline(in, line); ++number) {
-    const bool in_section = std::any_of(removed.begin(), removed.end(), [&](const auto& r) { return number >= r.first && number < r.second; });
+    const bool in_section =
+        std::any_of(removed.begin(), removed.end(), [&](const auto& r) { return number >= r.first && number < r.second; });
     if (!in_section && !is_kinegen_comment(line)) kept += line + "\n";
   }
   while (kept.size() >= 2 && kept[kept.size() - 1] == '\n' && kept[kept.size() - 2] == '\n') kept.pop_back();
@@ -79,7 +81,9 @@ std::string list(const Eigen::VectorXd& v) {
 
 std::string terms_section(const JointTerms& t) {
   if (t.empty()) return "";
-  std::string text = "# Non-geometric joint terms (kinegen calibrate --terms): the joint moves to q + compliance tau(q) + sine sin(q) + cosine cos(q).\njoint_terms:\n";
+  std::string text =
+      "# Non-geometric joint terms (kinegen calibrate --terms): the joint moves to q + compliance tau(q) + sine sin(q) + cosine "
+      "cos(q).\njoint_terms:\n";
   if (t.compliance.size()) text += "  compliance: " + list(t.compliance) + "\n";
   if (t.sine.size()) text += "  sine: " + list(t.sine) + "\n";
   if (t.cosine.size()) text += "  cosine: " + list(t.cosine) + "\n";
@@ -104,14 +108,14 @@ std::string registration_section(const ChainModel& model, const Eigen::VectorXd&
          std::string(registration.isZero(0) ? " {}\n" : "\n") + error_lines(model, registration);
 }
 
-std::string with_errors(const ChainModel& model, const ChainModel& total, const Eigen::VectorXd& registration, const std::string& comment,
-                        bool emit) {
+std::string with_errors(const ChainModel& model, const ChainModel& total, const Eigen::VectorXd& registration,
+                        const std::string& comment, bool emit) {
   std::string text = without_errors(model.source_text, emit);
   if (!text.empty() && text.back() != '\n') text += "\n";
   text += "\n# Calibrated by kinegen: " + comment +
           "\n# The nominal arm these errors were identified on (kinegen refuses them for another).\nnominal_hash: " +
-          nominal_hash_of(model) + "\n# Identified error parameters (translations in " +
-          to_string(model.length_unit) + ", rotations in " + to_string(model.file_angle_unit) + ").\nerrors:\n";
+          nominal_hash_of(model) + "\n# Identified error parameters (translations in " + to_string(model.length_unit) +
+          ", rotations in " + to_string(model.file_angle_unit) + ").\nerrors:\n";
   text += error_lines(model, total.errors);
   return text + terms_section(total.joint_terms) + registration_section(model, registration);
 }
@@ -130,7 +134,8 @@ bool reads_back_as(const std::string& text, const ChainModel& total) {
 
 bool calibrated_detail::same_calibrated_arm(const ChainModel& reread, const ChainModel& total) {
   const int n = total.dof();
-  if (reread.dof() != n || joint_term_coefficients(reread.joint_terms, n) != joint_term_coefficients(total.joint_terms, n)) return false;
+  if (reread.dof() != n || joint_term_coefficients(reread.joint_terms, n) != joint_term_coefficients(total.joint_terms, n))
+    return false;
   const auto a = with_joint_terms(numeric_robot(reread), reread.joint_terms);
   const auto b = with_joint_terms(numeric_robot(total), total.joint_terms);
   std::vector<Eigen::VectorXd> qs = {Eigen::VectorXd::Zero(n), total.lower_limits(), total.upper_limits()};
@@ -153,14 +158,15 @@ std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd
   // Identified on top of the file's own terms (load_robot applies them): the file gets their sum.
   const JointTerms terms = joint_terms_sum(model.joint_terms, new_terms, model.dof());
   if (!errors.allFinite() || !joint_term_coefficients(terms, model.dof()).allFinite()) {
-    throw std::logic_error("kinegen: the identified errors or joint terms of '" + model.name + "' are not finite numbers: no calibrated file");
+    throw std::logic_error("kinegen: the identified errors or joint terms of '" + model.name +
+                           "' are not finite numbers: no calibrated file");
   }
   if (model.urdf_loop) return calibrated_loop_urdf_text(model, errors, terms, comment);
   if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, terms, comment);
   ChainModel total = model;
   apply_errors(total, errors);
   total.joint_terms = terms;
-  Eigen::VectorXd registered_errors;  // a start's own registration is not this calibration's
+  Eigen::VectorXd registered_errors;           // a start's own registration is not this calibration's
   if (registration.size() == errors.size()) {  // on top of the start's own errors, as `errors` are: their composition
     ChainModel registered = model;
     apply_errors(registered, registration);

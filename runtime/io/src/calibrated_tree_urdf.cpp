@@ -53,26 +53,28 @@ std::string calibrated_loop_urdf_text(const ChainModel& model, const Eigen::Vect
   const TreeModel tree = parse_urdf_tree(model.source_text, model.source_path);
   const TreeChain loop = tree_chain(tree, model.urdf_base, model.urdf_tip);
   urdf_edit::Edits edits;
-  for (const auto& [t, origin] : loop_origins(tree, loop, errors)) edits.origins.emplace_back(tree.joints[t].name, origin_tag(origin));
+  for (const auto& [t, origin] : loop_origins(tree, loop, errors))
+    edits.origins.emplace_back(tree.joints[t].name, origin_tag(origin));
   edits.comment = "<!-- Calibrated by kinegen: " + comment + ". The loop " + model.urdf_base + " -> " + model.urdf_tip +
                   "'s identified errors are folded into the origins of the joints on its way and of its two mounts. -->";
   // The loop's own element: the nominal it was identified on, and its registration.
   edits.removed_tags.push_back("kinegen_loop");
   auto numbers = [&](int frame) {
     std::string text;
-    for (int c = 0; c < kErrorsPerFrame; ++c) text += fmt::format("{}{:.17g}", c ? " " : "", registration[kErrorsPerFrame * frame + c]);
+    for (int c = 0; c < kErrorsPerFrame; ++c)
+      text += fmt::format("{}{:.17g}", c ? " " : "", registration[kErrorsPerFrame * frame + c]);
     return text;
   };
-  const std::string mounts = registration.size() == errors.size()
-                                 ? fmt::format(" mount_a=\"{}\" mount_b=\"{}\"", numbers(0), numbers(model.dof()))
-                                 : "";
+  const std::string mounts =
+      registration.size() == errors.size() ? fmt::format(" mount_a=\"{}\" mount_b=\"{}\"", numbers(0), numbers(model.dof())) : "";
   edits.appended += fmt::format("  <kinegen_loop a=\"{}\" b=\"{}\" nominal_hash=\"{}\"{}/>\n", model.urdf_base, model.urdf_tip,
                                 nominal_hash_of(model), mounts);
   const std::optional<std::string> edited = urdf_edit::apply(model.source_text, edits);
   ChainModel total = model;
   apply_errors(total, errors);
   if (!edited || !loop_reads_back(*edited, model, total)) {
-    throw std::invalid_argument(model.source_path + ": cannot write the calibrated loop into this URDF's text so that it reads "
+    throw std::invalid_argument(model.source_path +
+                                ": cannot write the calibrated loop into this URDF's text so that it reads "
                                 "back as the calibrated loop (unusual XML layout); check it with check_urdf");
   }
   return *edited;
@@ -122,27 +124,31 @@ std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<T
       const std::string tag = origin_tag(origin);
       if (!origins.emplace(t, tag).second && origins[t] != tag) {
         // Shared frames have one value; a joint two chains place differently is a caller's error.
-        throw std::invalid_argument("chains " + std::to_string(c) + " and another place joint " + tree.joints[t].name + " differently");
+        throw std::invalid_argument("chains " + std::to_string(c) + " and another place joint " + tree.joints[t].name +
+                                    " differently");
       }
     }
     totals.push_back(chains[c].chain);
     apply_errors(totals.back(), e);
   }
   for (const auto& [t, tag] : origins) edits.origins.emplace_back(tree.joints[t].name, tag);
-  edits.comment = "<!-- Calibrated by kinegen: " + comment + ". The identified errors of the chains from " + tree.links[chains.front().a].name +
-                  " are folded into the origins of the joints on their ways. -->";
+  edits.comment = "<!-- Calibrated by kinegen: " + comment + ". The identified errors of the chains from " +
+                  tree.links[chains.front().a].name + " are folded into the origins of the joints on their ways. -->";
   edits.removed_tags.push_back("kinegen_point");
   for (const LinkPoint& p : points) {
-    edits.appended += fmt::format("  <kinegen_point name=\"{}\" link=\"{}\" xyz=\"{:.17g} {:.17g} {:.17g}\"/>\n", p.name, p.link, p.xyz.x(),
-                                  p.xyz.y(), p.xyz.z());
+    edits.appended += fmt::format("  <kinegen_point name=\"{}\" link=\"{}\" xyz=\"{:.17g} {:.17g} {:.17g}\"/>\n", p.name, p.link,
+                                  p.xyz.x(), p.xyz.y(), p.xyz.z());
   }
   const std::optional<std::string> edited = urdf_edit::apply(tree.source_text, edits);
   for (std::size_t c = 0; edited && c < chains.size(); ++c) {
     if (!loop_reads_back(*edited, chains[c].chain, totals[c])) {
-      throw std::invalid_argument(tree.source_path + ": the calibrated chain to " + chains[c].chain.urdf_tip + " does not read back");
+      throw std::invalid_argument(tree.source_path + ": the calibrated chain to " + chains[c].chain.urdf_tip +
+                                  " does not read back");
     }
   }
-  if (!edited) throw std::invalid_argument(tree.source_path + ": cannot write the calibrated tree into this URDF's text (unusual XML layout)");
+  if (!edited)
+    throw std::invalid_argument(tree.source_path +
+                                ": cannot write the calibrated tree into this URDF's text (unusual XML layout)");
   return *edited;
 }
 
@@ -151,7 +157,8 @@ std::vector<LinkPoint> link_points(const TreeModel& calibrated) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(calibrated.source_text.c_str(), calibrated.source_text.size()) != tinyxml2::XML_SUCCESS) return out;
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
-  for (const auto* e = robot ? robot->FirstChildElement("kinegen_point") : nullptr; e; e = e->NextSiblingElement("kinegen_point")) {
+  for (const auto* e = robot ? robot->FirstChildElement("kinegen_point") : nullptr; e;
+       e = e->NextSiblingElement("kinegen_point")) {
     const char *name = e->Attribute("name"), *link = e->Attribute("link"), *xyz = e->Attribute("xyz");
     LinkPoint p;
     std::istringstream in(xyz ? xyz : "");

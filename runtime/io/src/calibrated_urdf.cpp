@@ -128,9 +128,10 @@ std::string add_tip_link(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* robot
   set_origin(j, E);
   robot->InsertEndChild(j);
   using urdf_edit::xml_attribute;
-  edits.appended += fmt::format("  <link name=\"{0}\"/>\n  <joint name=\"{1}\" type=\"fixed\">\n    <parent link=\"{2}\"/>\n"
-                                "    <child link=\"{0}\"/>\n    {3}\n  </joint>\n",
-                                xml_attribute(link), xml_attribute(joint), xml_attribute(model.urdf_tip), origin_tag(E));
+  edits.appended += fmt::format(
+      "  <link name=\"{0}\"/>\n  <joint name=\"{1}\" type=\"fixed\">\n    <parent link=\"{2}\"/>\n"
+      "    <child link=\"{0}\"/>\n    {3}\n  </joint>\n",
+      xml_attribute(link), xml_attribute(joint), xml_attribute(model.urdf_tip), origin_tag(E));
   return link;
 }
 
@@ -141,7 +142,8 @@ bool survives_round_trip(const ChainModel& model) {
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   try {
-    return calibrated_detail::same_calibrated_arm(parse_urdf_text(printer.CStr(), model.source_path, model.urdf_base, model.urdf_tip), model);
+    return calibrated_detail::same_calibrated_arm(
+        parse_urdf_text(printer.CStr(), model.source_path, model.urdf_base, model.urdf_tip), model);
   } catch (const RobotFileError&) {
     return false;
   }
@@ -161,8 +163,8 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
     throw std::invalid_argument(fmt::format("{} error parameters for a {}-joint robot", errors.size(), model.dof()));
   }
   urdf_edit::Edits edits;  // the same changes for the source text, which keeps the rest of the file as it is
-  int k = 0;                                                  // movable joints passed
-  Eigen::Isometry3d fixed = Eigen::Isometry3d::Identity();    // fixed joints since the last movable one
+  int k = 0;               // movable joints passed
+  Eigen::Isometry3d fixed = Eigen::Isometry3d::Identity();  // fixed joints since the last movable one
   bool tool_done = false;
   for (const urdf::JointConstSharedPtr& j : chain_joints(*urdf, model)) {
     tinyxml2::XMLElement* joint = element(robot, "joint", j->name);
@@ -181,7 +183,8 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
     ++k;
   }
   const std::string tip =
-      tool_done ? model.urdf_tip : add_tip_link(doc, robot, model, error_isometry(errors.data() + kErrorsPerFrame * model.dof()), edits);
+      tool_done ? model.urdf_tip
+                : add_tip_link(doc, robot, model, error_isometry(errors.data() + kErrorsPerFrame * model.dof()), edits);
   tinyxml2::XMLElement* kinegen = robot->FirstChildElement("kinegen");
   if (!kinegen) kinegen = static_cast<tinyxml2::XMLElement*>(robot->InsertFirstChild(doc.NewElement("kinegen")));
   kinegen->SetAttribute("base", model.urdf_base.c_str());
@@ -211,11 +214,16 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
     same = reads_back(text, model, total);
   } catch (const RobotFileError& e) {
     // tinyxml2 reads some malformed XML leniently and then writes it in a form it refuses; else the values are to blame.
-    if (survives_round_trip(model)) throw std::logic_error(fmt::format("kinegen: the calibrated URDF for '{}' does not read back ({})", model.name, e.what()));
-    throw std::invalid_argument(model.source_path + ": cannot write a calibrated URDF that URDF tools would read the same: the "
-                                "source file's XML does not survive a round trip (" + e.what() + "); check it with check_urdf");
+    if (survives_round_trip(model))
+      throw std::logic_error(fmt::format("kinegen: the calibrated URDF for '{}' does not read back ({})", model.name, e.what()));
+    throw std::invalid_argument(model.source_path +
+                                ": cannot write a calibrated URDF that URDF tools would read the same: the "
+                                "source file's XML does not survive a round trip (" +
+                                e.what() + "); check it with check_urdf");
   }
-  if (!same) throw std::logic_error(fmt::format("kinegen: the calibrated URDF for '{}' does not read back as the calibrated arm", model.name));
+  if (!same)
+    throw std::logic_error(
+        fmt::format("kinegen: the calibrated URDF for '{}' does not read back as the calibrated arm", model.name));
   return text;
 }
 

@@ -54,8 +54,9 @@ Reader::Reader(std::string path, Dialect dialect, std::size_t max_rows)
   }
   std::error_code ec;
   if (std::filesystem::file_size(path_, ec) > limits::kMaxDataFileBytes && !ec) {
-    throw MeasurementFileError(path_, 0, 0, "", "the file is larger than " + std::to_string(limits::kMaxDataFileBytes >> 20) +
-                                                    " MiB, the limit for a CSV file");
+    throw MeasurementFileError(
+        path_, 0, 0, "",
+        "the file is larger than " + std::to_string(limits::kMaxDataFileBytes >> 20) + " MiB, the limit for a CSV file");
   }
   in_.open(path_, std::ios::binary);
   if (!in_) throw MeasurementFileError(path_, 0, 0, "", "cannot open the file");
@@ -79,7 +80,8 @@ bool Reader::read_line(std::string& line) {
     ++line_;
     const std::uintmax_t start = offset_;
     offset_ += line.size() + 1;
-    if (line.find('\0') != std::string::npos) throw MeasurementFileError(path_, line_, 1, "", "a binary file (NUL bytes), not a CSV file");
+    if (line.find('\0') != std::string::npos)
+      throw MeasurementFileError(path_, line_, 1, "", "a binary file (NUL bytes), not a CSV file");
     std::size_t at = 0;
     if (const std::string problem = utf8_problem(line, start, nullptr, &at); !problem.empty()) {
       throw MeasurementFileError(path_, line_, static_cast<int>(at) + 1, "", problem);
@@ -96,11 +98,13 @@ bool Reader::next() {
     if (rows_ == 0) throw MeasurementFileError(path_, line_, 1, "", "no data rows (only a header)");
     return false;
   }
-  if (rows_ == max_rows_) throw MeasurementFileError(path_, line_, 1, "", "more than " + std::to_string(max_rows_) + " data rows (the limit)");
+  if (rows_ == max_rows_)
+    throw MeasurementFileError(path_, line_, 1, "", "more than " + std::to_string(max_rows_) + " data rows (the limit)");
   cells_ = split(line, dialect_.delimiter, offsets_);
   if (cells_.size() != header_.size()) {
-    throw MeasurementFileError(path_, line_, 1, "", "row has " + std::to_string(cells_.size()) + " columns, the header has " +
-                                                        std::to_string(header_.size()));
+    throw MeasurementFileError(
+        path_, line_, 1, "",
+        "row has " + std::to_string(cells_.size()) + " columns, the header has " + std::to_string(header_.size()));
   }
   ++rows_;
   return true;
@@ -141,7 +145,8 @@ Eigen::VectorXd Reader::joints(const std::vector<int>& columns, const ChainModel
   for (int i = 0; i < model.dof(); ++i) {
     const bool revolute = model.joints[i].type == JointType::Revolute;
     q[i] = number(columns[i], joint_value_max(model, i) / (revolute ? scale : 1.0),
-                  revolute && scale != 1 ? "deg" : joint_value_unit(model, i)) * (revolute ? scale : 1.0);
+                  revolute && scale != 1 ? "deg" : joint_value_unit(model, i)) *
+           (revolute ? scale : 1.0);
   }
   return q;
 }

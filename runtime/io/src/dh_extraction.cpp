@@ -24,8 +24,8 @@ struct Line {
 // Common normal from line a to line b: its direction (unit) and its feet on a
 // and b. Parallel lines: the normal through `hint` on a. Intersecting lines:
 // direction a x b.
-void common_normal(const Line& a, const Line& b, const Eigen::Vector3d& hint, Eigen::Vector3d& direction,
-                   Eigen::Vector3d& foot_a, Eigen::Vector3d& foot_b) {
+void common_normal(const Line& a, const Line& b, const Eigen::Vector3d& hint, Eigen::Vector3d& direction, Eigen::Vector3d& foot_a,
+                   Eigen::Vector3d& foot_b) {
   const Eigen::Vector3d cross = a.direction.cross(b.direction);
   if (cross.norm() < 1e-9) {
     foot_a = a.point + (hint - a.point).dot(a.direction) * a.direction;
@@ -129,7 +129,8 @@ std::string yaml_quoted(const std::string& text) {
 
 // A path for a comment line: line ends become spaces.
 std::string one_line(std::string text) {
-  std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+  std::replace_if(
+      text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
   return text;
 }
 
@@ -142,9 +143,10 @@ std::string dh_yaml(const ChainModel& model, const std::vector<DhRow>& rows, con
     const Joint& j = model.joints[i];
     const bool prismatic = j.type == JointType::Prismatic;
     const double lo = prismatic ? j.lower : j.lower * deg, hi = prismatic ? j.upper : j.upper * deg;
-    table += fmt::format("  - {{name: {}, type: {}, a: {:.15g}, d: {:.15g}, alpha: {:.15g}, theta: {:.15g}, limits: [{:.15g}, {:.15g}]}}\n",
-                         yaml_quoted(j.name), prismatic ? "prismatic" : "revolute", clean(rows[i].a), clean(rows[i].d),
-                         clean(rows[i].alpha * deg), clean(rows[i].theta * deg), lo, hi);
+    table += fmt::format(
+        "  - {{name: {}, type: {}, a: {:.15g}, d: {:.15g}, alpha: {:.15g}, theta: {:.15g}, limits: [{:.15g}, {:.15g}]}}\n",
+        yaml_quoted(j.name), prismatic ? "prismatic" : "revolute", clean(rows[i].a), clean(rows[i].d), clean(rows[i].alpha * deg),
+        clean(rows[i].theta * deg), lo, hi);
   }
   auto pose = [&](const Eigen::Isometry3d& t) {
     const Eigen::Vector3d p = t.translation(), r = rpy_of(t.linear()) * deg;
@@ -162,8 +164,7 @@ std::string dh_yaml(const ChainModel& model, const std::vector<DhRow>& rows, con
       "description: {}\nunits: {{length: {}, angle: deg}}\nconvention: {}\nbase: {}\ntool: {}\n{}joints:\n{}",
       modified ? "Modified (Craig)" : "Standard", one_line(model.source_path), modified ? "mdh" : "dh", model.name,
       modified ? "mdh" : "dh", yaml_quoted(model.description + (modified ? " as a modified DH table" : " as a standard DH table")),
-      to_string(model.length_unit),
-      modified ? "modified_dh" : "standard_dh", pose(base), pose(tool), prefer, table);
+      to_string(model.length_unit), modified ? "modified_dh" : "standard_dh", pose(base), pose(tool), prefer, table);
 }
 
 // "" when the table's forward kinematics equals the chain's at q = 0 and 199 random configurations, else where not.
@@ -176,9 +177,10 @@ std::string fk_mismatch(const ChainModel& model, const std::string& text) {
     const Eigen::Isometry3d a = numeric::fk(model, q), b = numeric::fk(dh, q);
     const double dp = (a.translation() - b.translation()).norm() / reach, dr = (a.linear() - b.linear()).norm();
     if (!(dp < 1e-9 && dr < 1e-9)) {
-      return fmt::format("the DH construction does not reproduce the chain at q = [{}] (position {:.3g} of reach, "
-                         "rotation {:.3g})",
-                         fmt::join(std::vector<double>(q.data(), q.data() + q.size()), ", "), dp, dr);
+      return fmt::format(
+          "the DH construction does not reproduce the chain at q = [{}] (position {:.3g} of reach, "
+          "rotation {:.3g})",
+          fmt::join(std::vector<double>(q.data(), q.data() + q.size()), ", "), dp, dr);
     }
   }
   return "";

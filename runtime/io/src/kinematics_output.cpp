@@ -37,7 +37,7 @@ std::string matrix_text(const Eigen::MatrixXd& m, const std::string& indent) {
     text += indent;
     for (int c = 0; c < m.cols(); ++c) {
       const double v = std::abs(m(r, c)) < 5e-9 ? 0.0 : m(r, c);  // no "-0.00000000" for rounding noise
-      text += fmt::format(" {:>14.8f}", v);                        // a separating space even for 1e6-mm coordinates
+      text += fmt::format(" {:>14.8f}", v);                       // a separating space even for 1e6-mm coordinates
     }
     text += "\n";
   }
@@ -69,9 +69,10 @@ std::string jacobian_json(const Robot& robot, const Eigen::VectorXd& q) {
 }
 
 std::string jacobian_text(const Robot& robot, const Eigen::VectorXd& q) {
-  return fmt::format("{} geometric Jacobian in the world frame ({} backend); rows 1-3 linear [{} per joint unit], rows 4-6 "
-                     "angular:\n",
-                     robot.model().name, robot.backend(), to_string(robot.model().length_unit)) +
+  return fmt::format(
+             "{} geometric Jacobian in the world frame ({} backend); rows 1-3 linear [{} per joint unit], rows 4-6 "
+             "angular:\n",
+             robot.model().name, robot.backend(), to_string(robot.model().length_unit)) +
          matrix_text(robot.jacobian(q));
 }
 

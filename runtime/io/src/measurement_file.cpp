@@ -79,9 +79,11 @@ namespace {
 
 std::string sigma_problem(const std::vector<Eigen::Vector3d>& sigmas, std::size_t rows, const char* what) {
   if (sigmas.empty()) return "";
-  if (sigmas.size() != rows) return std::string(what) + ": expected " + std::to_string(rows) + " rows, got " + std::to_string(sigmas.size());
+  if (sigmas.size() != rows)
+    return std::string(what) + ": expected " + std::to_string(rows) + " rows, got " + std::to_string(sigmas.size());
   for (std::size_t k = 0; k < rows; ++k) {
-    if (!sigmas[k].allFinite() || sigmas[k].minCoeff() <= 0) return std::string(what) + ": row " + std::to_string(k) + " is not positive and finite";
+    if (!sigmas[k].allFinite() || sigmas[k].minCoeff() <= 0)
+      return std::string(what) + ": row " + std::to_string(k) + " is not positive and finite";
   }
   return "";
 }
@@ -124,7 +126,8 @@ std::string repeated_series_problem(const std::vector<Measurements>& series, con
       const auto it = earlier.find(values(series[s], k));
       if (it == earlier.end()) continue;
       return names[s] + " row " + std::to_string(k + 1) + " repeats row " + std::to_string(it->second.second + 1) + " of " +
-             names[it->second.first] + " exactly: a measurement given twice would count twice (and shrink the standard deviations)";
+             names[it->second.first] +
+             " exactly: a measurement given twice would count twice (and shrink the standard deviations)";
     }
     for (std::size_t k = 0; k < series[s].size(); ++k) earlier.emplace(values(series[s], k), std::make_pair(s, k));
   }
@@ -174,11 +177,9 @@ void write_measurements(const std::string& path, const ChainModel& model, const 
   std::string text = joint_header(model) + ",x,y,z" + (m.kind == Measurement::Pose ? ",rx,ry,rz" : "") + "\n";
   for (std::size_t k = 0; k < m.size(); ++k) {
     for (int i = 0; i < model.dof(); ++i) text += number_text(m.q[k][i]) + ",";
-    text += number_text(m.position[k].x()) + "," + number_text(m.position[k].y()) + "," +
-            number_text(m.position[k].z());
+    text += number_text(m.position[k].x()) + "," + number_text(m.position[k].y()) + "," + number_text(m.position[k].z());
     if (m.kind == Measurement::Pose) {
-      text += "," + number_text(m.rotation[k].x()) + "," + number_text(m.rotation[k].y()) + "," +
-              number_text(m.rotation[k].z());
+      text += "," + number_text(m.rotation[k].x()) + "," + number_text(m.rotation[k].y()) + "," + number_text(m.rotation[k].z());
     }
     text += "\n";
   }

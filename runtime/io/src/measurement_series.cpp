@@ -15,8 +15,10 @@ void check_distinct_files(const std::vector<std::string>& files, const std::stri
     for (std::size_t j = 0; j < i; ++j) {
       std::error_code ec;
       if (files[i] == files[j] || std::filesystem::equivalent(files[i], files[j], ec)) {
-        throw std::invalid_argument(fmt::format("{} '{}' and '{}' are the same file: its rows would count twice (and shrink the "
-                                                "standard deviations)", name, files[j], files[i]));
+        throw std::invalid_argument(
+            fmt::format("{} '{}' and '{}' are the same file: its rows would count twice (and shrink the "
+                        "standard deviations)",
+                        name, files[j], files[i]));
       }
     }
   }
@@ -41,7 +43,8 @@ PointSeries read_point_series(const ChainModel& model, const std::vector<std::st
                               ReadMessages* messages, const std::string& name) {
   check_distinct_files(files, name);
   PointSeries series;
-  for (const std::string& file : files) series.push_back(read_tracker_points(file, model, f, messages ? &messages->notes : nullptr));
+  for (const std::string& file : files)
+    series.push_back(read_tracker_points(file, model, f, messages ? &messages->notes : nullptr));
   for (std::size_t p = 0; p < f.positions.size(); ++p) {
     std::vector<Measurements> same;
     for (const auto& s : series) same.push_back(s[p]);
@@ -60,7 +63,8 @@ Measurements joined_series(const std::vector<Measurements>& series, const std::s
     all.q.insert(all.q.end(), series[s].q.begin(), series[s].q.end());
     all.position.insert(all.position.end(), series[s].position.begin(), series[s].position.end());
     all.rotation.insert(all.rotation.end(), series[s].rotation.begin(), series[s].rotation.end());
-    if (series[s].position_sigma.empty() != all.position_sigma.empty() || series[s].rotation_sigma.empty() != all.rotation_sigma.empty()) {
+    if (series[s].position_sigma.empty() != all.position_sigma.empty() ||
+        series[s].rotation_sigma.empty() != all.rotation_sigma.empty()) {
       throw std::invalid_argument(name + ": either every file gives standard deviations or none does");
     }
     all.position_sigma.insert(all.position_sigma.end(), series[s].position_sigma.begin(), series[s].position_sigma.end());

@@ -53,8 +53,7 @@ std::pair<Eigen::Vector3d, double> nearest(const Axis& a, const Axis& b) {
 // The derivation's state: the configuration that is OPW's zero, joint by joint.
 class Derivation {
  public:
-  explicit Derivation(const ChainModel& model)
-      : model_(model), q_(Eigen::VectorXd::Zero(6)), length_(1e-9 * model.reach()) {}
+  explicit Derivation(const ChainModel& model) : model_(model), q_(Eigen::VectorXd::Zero(6)), length_(1e-9 * model.reach()) {}
 
   std::optional<OpwParameters> run(std::string* why);
 
@@ -82,8 +81,7 @@ bool Derivation::base(std::string* why) {
   Pose a = now();
   const Axis& j1 = a.axes[0];
   p_.sign_corrections[0] = sign_of(j1.direction.z());
-  if ((j1.direction - p_.sign_corrections[0] * Eigen::Vector3d::UnitZ()).norm() > kAngle ||
-      j1.point.head<2>().norm() > length_) {
+  if ((j1.direction - p_.sign_corrections[0] * Eigen::Vector3d::UnitZ()).norm() > kAngle || j1.point.head<2>().norm() > length_) {
     return fail(why, "joint 1's axis is not the base frame's z axis (OPW has no base transform)");
   }
   if (std::abs(a.axes[1].direction.z()) > kAngle) return fail(why, "joints 1 and 2 are not perpendicular");
@@ -168,11 +166,13 @@ bool Derivation::agrees(std::string* why) const {
   }
   if (worst <= 1e-9 * model_.reach() && worst_rotation <= 1e-9) return true;
   return fail(why, fmt::format("OPW's forward kinematics with the derived parameters is {:.3g} {} and {:.3g} rad from the "
-                               "arm's (the arm is not of OPW's form)", worst, to_string(model_.length_unit), worst_rotation));
+                               "arm's (the arm is not of OPW's form)",
+                               worst, to_string(model_.length_unit), worst_rotation));
 }
 
 std::optional<OpwParameters> Derivation::run(std::string* why) {
-  if (model_.dof() != 6) return fail(why, fmt::format("OPW is for 6-joint arms; {} has {}", model_.name, model_.dof())), std::nullopt;
+  if (model_.dof() != 6)
+    return fail(why, fmt::format("OPW is for 6-joint arms; {} has {}", model_.name, model_.dof())), std::nullopt;
   for (int i = 0; i < 6; ++i) {
     if (model_.joints[i].type != JointType::Revolute) return fail(why, fmt::format("joint {} is prismatic", i + 1)), std::nullopt;
   }
@@ -197,10 +197,10 @@ Eigen::Isometry3d opw_forward(const OpwParameters& p, const Eigen::Matrix<double
   // arm c2, the forearm (a2, c3) turned by q2 + q3; b across the plane.
   const Vector3d in_plane(p.a1 + p.c2 * std::sin(q[1]) + p.a2 * std::cos(q[1] + q[2]) + p.c3 * std::sin(q[1] + q[2]), p.b,
                           p.c1 + p.c2 * std::cos(q[1]) - p.a2 * std::sin(q[1] + q[2]) + p.c3 * std::cos(q[1] + q[2]));
-  const Eigen::Matrix3d R = (AngleAxisd(q[0], Vector3d::UnitZ()) * AngleAxisd(q[1] + q[2], Vector3d::UnitY()) *
-                             AngleAxisd(q[3], Vector3d::UnitZ()) * AngleAxisd(q[4], Vector3d::UnitY()) *
-                             AngleAxisd(q[5], Vector3d::UnitZ()))
-                                .toRotationMatrix();
+  const Eigen::Matrix3d R =
+      (AngleAxisd(q[0], Vector3d::UnitZ()) * AngleAxisd(q[1] + q[2], Vector3d::UnitY()) * AngleAxisd(q[3], Vector3d::UnitZ()) *
+       AngleAxisd(q[4], Vector3d::UnitY()) * AngleAxisd(q[5], Vector3d::UnitZ()))
+          .toRotationMatrix();
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = R;
   T.translation() = AngleAxisd(q[0], Vector3d::UnitZ()) * in_plane + p.c4 * R.col(2);

@@ -29,7 +29,8 @@ std::string point_name_problem(const std::string& name) {
     return (c < 0x80 && std::isalnum(c)) || c == '_' || c == '-' || c == '.';
   });
   if (valid) return "";
-  return "'" + (name.size() > 64 ? name.substr(0, 64) + "..." : name) + "' is not a point name (1 to 64 letters, digits, '_', '-', '.')";
+  return "'" + (name.size() > 64 ? name.substr(0, 64) + "..." : name) +
+         "' is not a point name (1 to 64 letters, digits, '_', '-', '.')";
 }
 
 NamedPoint parse_named_point(const std::string& text) {
@@ -38,7 +39,8 @@ NamedPoint parse_named_point(const std::string& text) {
   if (comma == std::string::npos) throw std::invalid_argument(expected);
   NamedPoint p;
   p.name = text.substr(0, comma);
-  if (const std::string problem = point_name_problem(p.name); !problem.empty()) throw std::invalid_argument("'" + text + "': " + problem);
+  if (const std::string problem = point_name_problem(p.name); !problem.empty())
+    throw std::invalid_argument("'" + text + "': " + problem);
   std::vector<double> x;
   std::stringstream in(text.substr(comma + 1));
   for (std::string part; std::getline(in, part, ',');) {
@@ -94,8 +96,9 @@ PointContacts read_point_contacts(const std::string& path, const ChainModel& mod
   }
   for (std::size_t p = 0; p < out.names.size(); ++p) {
     if (out.count(static_cast<int>(p)) < 2) {
-      throw MeasurementFileError(path, first_line[p], 1, "point",
-                                 "point '" + out.names[p] + "' has 1 row; a fixed point needs 2 rows or more (its position is unknown)");
+      throw MeasurementFileError(
+          path, first_line[p], 1, "point",
+          "point '" + out.names[p] + "' has 1 row; a fixed point needs 2 rows or more (its position is unknown)");
     }
   }
   return out;
@@ -115,8 +118,8 @@ std::vector<CornerTouch> read_corner_touches(const std::string& path, const Chai
   while (in.next()) {
     const double corner = in.number(model.dof(), 1e6, "");
     if (corner != std::floor(corner) || corner < 0 || corner >= corners) {
-      in.fail(model.dof(), in.cells()[model.dof()] + " is not a corner of the board: an index from 0 to " + std::to_string(corners - 1) +
-                               ", row by row");
+      in.fail(model.dof(), in.cells()[model.dof()] + " is not a corner of the board: an index from 0 to " +
+                               std::to_string(corners - 1) + ", row by row");
     }
     out.push_back({in.joints(joint_cells, model), static_cast<int>(corner)});
   }
@@ -152,8 +155,7 @@ KnownDistance parse_known_distance(const std::string& text) {
   return d;
 }
 
-void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances,
-                     const std::string& named) {
+void check_distances(const PointContacts& contacts, const std::vector<KnownDistance>& distances, const std::string& named) {
   for (std::size_t i = 0; i < distances.size(); ++i) {
     const KnownDistance& d = distances[i];
     const std::string text = named + d.a + "," + d.b + "," + number_text(d.value);
@@ -163,15 +165,15 @@ void check_distances(const PointContacts& contacts, const std::vector<KnownDista
     if (d.a == d.b) throw std::invalid_argument(text + ": a distance is between two different points");
     for (const std::string& name : {d.a, d.b}) {
       if (contacts.find(name) < 0) {
-        throw std::invalid_argument(text + ": no point '" + name + "' in " + contacts.path + " (its points: " +
-                                    names_text(contacts.names) + ")");
+        throw std::invalid_argument(text + ": no point '" + name + "' in " + contacts.path +
+                                    " (its points: " + names_text(contacts.names) + ")");
       }
     }
     for (std::size_t j = 0; j < i; ++j) {  // one pair, one distance: twice weighs it double, two values contradict
       const KnownDistance& e = distances[j];
       if ((e.a == d.a && e.b == d.b) || (e.a == d.b && e.b == d.a)) {
-        throw std::invalid_argument(text + ": the pair " + e.a + "-" + e.b + " already has a distance (" +
-                                    e.a + "," + e.b + "," + number_text(e.value) + "): expected each pair once");
+        throw std::invalid_argument(text + ": the pair " + e.a + "-" + e.b + " already has a distance (" + e.a + "," + e.b + "," +
+                                    number_text(e.value) + "): expected each pair once");
       }
     }
   }
@@ -185,7 +187,8 @@ std::map<std::string, int> contact_columns(const csv::Reader& in, const TreeMode
   for (std::size_t c = 0; c < in.header().size(); ++c) {
     const std::string& name = in.header()[c];
     if (name != "point" && name != "tool" && tree.joint(name) < 0) {
-      in.fail_header_cell(c, "'" + name + "' is not a joint of " + tree.robot_name + " (the header names URDF joints, point and tool)");
+      in.fail_header_cell(
+          c, "'" + name + "' is not a joint of " + tree.robot_name + " (the header names URDF joints, point and tool)");
     }
     if (!cells.emplace(name, static_cast<int>(c)).second) in.fail_header_cell(c, "'" + name + "' has a second column");
     if (held.count(name)) in.fail_header_cell(c, "joint '" + name + "' has a column and a --joint value: give one");
@@ -212,7 +215,8 @@ int contact_tool(const csv::Reader& in, const TreeModel& tree, const std::string
   for (int t : out.chains.back().joints) {
     const std::string& name = tree.joints[t].name;
     if (!cells.count(name) && !held.count(name)) {
-      in.fail(column, "joint '" + name + "' moves tool " + link + " and has no column (give it one, or hold it: --joint " + name + "=VALUE)");
+      in.fail(column, "joint '" + name + "' moves tool " + link + " and has no column (give it one, or hold it: --joint " + name +
+                          "=VALUE)");
     }
   }
   out.tools.push_back(link);
@@ -234,7 +238,8 @@ TreeContacts read_tree_contacts(const std::string& path, const TreeModel& tree, 
     Eigen::VectorXd q(chain.chain.dof());
     for (int k = 0; k < chain.chain.dof(); ++k) {
       const std::string& name = tree.joints[chain.joints[k]].name;
-      q[k] = cells.count(name) ? in.number(static_cast<std::size_t>(cells.at(name)), joint_value_max(chain.chain, k), joint_value_unit(chain.chain, k))
+      q[k] = cells.count(name) ? in.number(static_cast<std::size_t>(cells.at(name)), joint_value_max(chain.chain, k),
+                                           joint_value_unit(chain.chain, k))
                                : held.at(name);
     }
     const std::size_t point_cell = static_cast<std::size_t>(cells.at("point"));
@@ -253,8 +258,9 @@ TreeContacts read_tree_contacts(const std::string& path, const TreeModel& tree, 
   }
   for (std::size_t p = 0; p < out.names.size(); ++p) {
     if (std::count(out.point.begin(), out.point.end(), static_cast<int>(p)) < 2) {
-      throw MeasurementFileError(path, first_line[p], cells.at("point") + 1, "point",
-                                 "point '" + out.names[p] + "' has 1 row; a fixed point needs 2 rows or more (its position is unknown)");
+      throw MeasurementFileError(
+          path, first_line[p], cells.at("point") + 1, "point",
+          "point '" + out.names[p] + "' has 1 row; a fixed point needs 2 rows or more (its position is unknown)");
     }
   }
   return out;

@@ -35,9 +35,8 @@ void read_name_and_units(const Reader& r, const YAML::Node& root, ChainModel& mo
                                            {{"mm", LengthUnit::Millimetre}, {"m", LengthUnit::Metre}});
   model.file_angle_unit = r.choice<AngleUnit>(r.required(units, "units", "angle"), "units.angle",
                                               {{"deg", AngleUnit::Degree}, {"rad", AngleUnit::Radian}});
-  model.convention = r.choice<DhConvention>(
-      r.required(root, "", "convention"), "convention",
-      {{"standard_dh", DhConvention::Standard}, {"modified_dh", DhConvention::Modified}});
+  model.convention = r.choice<DhConvention>(r.required(root, "", "convention"), "convention",
+                                            {{"standard_dh", DhConvention::Standard}, {"modified_dh", DhConvention::Modified}});
 }
 
 // The file's units as the limits need them: the largest length and angle
@@ -95,8 +94,7 @@ void place_dh_joint(Joint& joint, const DhRow& row, bool standard) {
   if (joint.type == JointType::Revolute) {
     joint.offset = row.theta;
     joint.before = standard ? Eigen::Isometry3d::Identity() : rot_x(row.alpha) * translation(row.a, 0, 0);
-    joint.after = standard ? translation(0, 0, row.d) * translation(row.a, 0, 0) * rot_x(row.alpha)
-                           : translation(0, 0, row.d);
+    joint.after = standard ? translation(0, 0, row.d) * translation(row.a, 0, 0) * rot_x(row.alpha) : translation(0, 0, row.d);
   } else {
     joint.offset = row.d;
     joint.before = standard ? rot_z(row.theta) : rot_x(row.alpha) * translation(row.a, 0, 0) * rot_z(row.theta);
@@ -114,7 +112,8 @@ void check_joint_name(const Reader& r, const YAML::Node& node, const std::string
   }
   for (std::size_t k = 0; k < model.joints.size(); ++k) {
     if (model.joints[k].name == name) {
-      r.fail(node, key, "'" + name + "' is already the name of joint " + std::to_string(k + 1) + " (each joint needs its own name)");
+      r.fail(node, key,
+             "'" + name + "' is already the name of joint " + std::to_string(k + 1) + " (each joint needs its own name)");
     }
   }
 }
@@ -203,9 +202,11 @@ void read_joint_terms(const Reader& r, const YAML::Node& node, ChainModel& model
     const YAML::Node list = node[name];
     if (!list) return;
     const std::string key = std::string("joint_terms.") + name;
-    if (!list.IsSequence() || list.size() != n) r.fail(list, key, "expected a list of " + std::to_string(n) + " numbers (one per joint)");
+    if (!list.IsSequence() || list.size() != n)
+      r.fail(list, key, "expected a list of " + std::to_string(n) + " numbers (one per joint)");
     out.resize(static_cast<Eigen::Index>(n));
-    for (std::size_t i = 0; i < n; ++i) out[static_cast<Eigen::Index>(i)] = r.bounded(list[i], key + "[" + std::to_string(i) + "]", 1e3, "");
+    for (std::size_t i = 0; i < n; ++i)
+      out[static_cast<Eigen::Index>(i)] = r.bounded(list[i], key + "[" + std::to_string(i) + "]", 1e3, "");
   };
   read("compliance", model.joint_terms.compliance);
   read("sine", model.joint_terms.sine);
@@ -226,7 +227,8 @@ void read_ik(const Reader& r, const YAML::Node& ik, ChainModel& model) {
   if (const YAML::Node free = ik["free_joint"]) {
     const double n = r.bounded(free, "ik.free_joint", 1e3, "");
     if (n != std::floor(n) || n < 1 || n > static_cast<double>(model.dof())) {
-      r.fail(free, "ik.free_joint", fmt::format("expected a joint number from 1 to {}, got {}", model.dof(), r.text(free, "ik.free_joint")));
+      r.fail(free, "ik.free_joint",
+             fmt::format("expected a joint number from 1 to {}, got {}", model.dof(), r.text(free, "ik.free_joint")));
     }
     model.ik_free_joint = static_cast<int>(n) - 1;
   }
@@ -261,10 +263,11 @@ void read_ur_kinematics(const Reader& r, const YAML::Node& root, ChainModel& mod
   const YAML::Node k = root["kinematics"];
   const char* names[] = {"shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2", "wrist_3"};
   const char* joint_names[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                               "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+                               "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
   r.expect_map(k, "kinematics", {"shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2", "wrist_3", "hash"});
   const std::string hash = r.text(r.required(k, "kinematics", "hash"), "kinematics.hash");
-  if (!is_ur_hash(hash)) r.fail(k["hash"], "kinematics.hash", "expected calib_<digits> (UR's calibration checksum), got '" + hash.substr(0, 40) + "'");
+  if (!is_ur_hash(hash))
+    r.fail(k["hash"], "kinematics.hash", "expected calib_<digits> (UR's calibration checksum), got '" + hash.substr(0, 40) + "'");
   model.length_unit = LengthUnit::Metre;
   model.file_angle_unit = AngleUnit::Radian;
   const Units u = units_of(model);
@@ -311,7 +314,8 @@ bool is_urdf_path(const std::string& path) {
 }
 
 ChainModel load_chain(const std::string& path, const std::string& base, const std::string& tip, bool loop) {
-  if (loop && !is_urdf_path(path)) throw RobotFileError(path, 0, 0, "--loop", "a loop is between two links of a URDF tree, and this file is not a .urdf file");
+  if (loop && !is_urdf_path(path))
+    throw RobotFileError(path, 0, 0, "--loop", "a loop is between two links of a URDF tree, and this file is not a .urdf file");
   if (loop) return load_urdf_loop(path, base, tip);
   if (is_urdf_path(path)) return load_urdf_file(path, base, tip);
   if (!base.empty() || !tip.empty()) {
@@ -329,8 +333,9 @@ ChainModel parse_robot_text(const std::string& text, const std::string& path, co
 
 ChainModel parse_robot_text(const std::string& source, const std::string& path) {
   if (source.size() > limits::kMaxRobotFileBytes) {
-    throw RobotFileError(path, 0, 0, "", fmt::format("the file has {} bytes; robot files may have at most {} MiB",
-                                                     source.size(), limits::kMaxRobotFileBytes >> 20));
+    throw RobotFileError(path, 0, 0, "",
+                         fmt::format("the file has {} bytes; robot files may have at most {} MiB", source.size(),
+                                     limits::kMaxRobotFileBytes >> 20));
   }
   if (is_urdf_path(path)) return parse_urdf_text(source, path);
   const Reader r(path);
@@ -342,8 +347,9 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
     r.expect_map(root, "", {"kinematics", "errors", "joint_terms", "nominal_hash", "registration", "joint_offsets"});
     read_ur_kinematics(r, root, model);
   } else {
-    r.expect_map(root, "", {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors", "joint_terms", "nominal_hash",
-                            "registration", "joint_offsets"});
+    r.expect_map(root, "",
+                 {"name", "description", "units", "convention", "joints", "base", "tool", "ik", "errors", "joint_terms",
+                  "nominal_hash", "registration", "joint_offsets"});
     read_name_and_units(r, root, model);
     const Units u = units_of(model);
     model.base = read_transform(r, root, "base", u);
@@ -352,8 +358,10 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
     if (const YAML::Node ik = root["ik"]) read_ik(r, ik, model);
   }
   model.nominal_hash = read_nominal_hash(r, root["nominal_hash"], model);
-  if (const YAML::Node errors = root["errors"]) apply_errors(model, read_error_values(r, errors, units_of(model), model, "errors"));
-  if (const YAML::Node registration = root["registration"]) read_error_values(r, registration, units_of(model), model, "registration");
+  if (const YAML::Node errors = root["errors"])
+    apply_errors(model, read_error_values(r, errors, units_of(model), model, "errors"));
+  if (const YAML::Node registration = root["registration"])
+    read_error_values(r, registration, units_of(model), model, "registration");
   if (const YAML::Node offsets = root["joint_offsets"]) read_joint_offsets(r, offsets, units_of(model), model);
   if (const YAML::Node terms = root["joint_terms"]) {
     read_joint_terms(r, terms, model);

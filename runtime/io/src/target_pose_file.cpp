@@ -33,7 +33,8 @@ std::vector<int> joint_cells(const std::vector<std::string>& names, const TreeMo
     if (std::find(names.begin(), names.begin() + static_cast<long>(c), names[c]) != names.begin() + static_cast<long>(c)) {
       fail_at(c, "joint '" + names[c] + "' has a second column");
     }
-    if (held.count(names[c])) fail_at(c, "joint '" + names[c] + "' has a column and a " + held_words(words.label, names[c]) + " value: give one");
+    if (held.count(names[c]))
+      fail_at(c, "joint '" + names[c] + "' has a column and a " + held_words(words.label, names[c]) + " value: give one");
   }
   std::vector<int> cells;
   for (int k = 0; k < loop.chain.dof(); ++k) {
@@ -65,21 +66,25 @@ Eigen::Vector3d checked_rotation(const TreeChain& loop, const Eigen::Vector3d& p
   // The target is on the robot: within the loop's reach of the camera, whatever the frames.
   if (position.norm() > 10 * loop.chain.reach()) {
     fail(0, fmt::format("the target is {:.4g} m from the camera, more than 10 times the loop's reach ({:.4g} m): target "
-                        "poses are in metres (millimetres given?)", position.norm(), loop.chain.reach()));
+                        "poses are in metres (millimetres given?)",
+                        position.norm(), loop.chain.reach()));
   }
   if (first) {
     if (const std::string problem = position_problem(loop.chain, position, first); !problem.empty()) fail(0, problem);
   }
-  if (std::abs(xyzw.norm() - 1) > 1e-3) fail(3, fmt::format("the quaternion (qx,qy,qz,qw) has norm {:.6g}, not 1 (within 1e-3)", xyzw.norm()));
+  if (std::abs(xyzw.norm() - 1) > 1e-3)
+    fail(3, fmt::format("the quaternion (qx,qy,qz,qw) has norm {:.6g}, not 1 (within 1e-3)", xyzw.norm()));
   return so3::log(Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]).normalized().toRotationMatrix());
 }
 
 // The loop's joint values of the reader's row: from their cells, or held.
-Eigen::VectorXd row_joints(const csv::Reader& in, const std::vector<int>& cells, const TreeChain& loop, const std::map<std::string, double>& held) {
+Eigen::VectorXd row_joints(const csv::Reader& in, const std::vector<int>& cells, const TreeChain& loop,
+                           const std::map<std::string, double>& held) {
   Eigen::VectorXd q(loop.chain.dof());
   for (int k = 0; k < loop.chain.dof(); ++k) {
-    q[k] = cells[k] < 0 ? held.at(loop.chain.joints[k].name)
-                        : in.number(static_cast<std::size_t>(cells[k]), joint_value_max(loop.chain, k), joint_value_unit(loop.chain, k));
+    q[k] = cells[k] < 0
+               ? held.at(loop.chain.joints[k].name)
+               : in.number(static_cast<std::size_t>(cells[k]), joint_value_max(loop.chain, k), joint_value_unit(loop.chain, k));
   }
   return q;
 }
@@ -97,15 +102,17 @@ Measurements read_target_poses(const std::string& path, const TreeModel& tree, c
   csv::Reader in(path, {}, limits::kMaxMeasurementRows);
   const std::vector<std::string>& header = in.header();
   const std::size_t p = static_cast<std::size_t>(std::find(header.begin(), header.end(), "x") - header.begin());
-  const std::vector<int> cells = joint_cells({header.begin(), header.begin() + static_cast<long>(p)}, tree, loop, held, words,
-                                             " (the header names URDF joints, then x,y,z,qx,qy,qz,qw)", [&](std::size_t c, const std::string& why) { in.fail(c, why); },
-                                             [&](const std::string& why) { in.fail_header(why); });
+  const std::vector<int> cells = joint_cells(
+      {header.begin(), header.begin() + static_cast<long>(p)}, tree, loop, held, words,
+      " (the header names URDF joints, then x,y,z,qx,qy,qz,qw)", [&](std::size_t c, const std::string& why) { in.fail(c, why); },
+      [&](const std::string& why) { in.fail_header(why); });
   for (std::size_t i = 0; i < std::size(kTargetPoseColumns); ++i) {
     if (p + i >= header.size() || header[p + i] != kTargetPoseColumns[i]) {
       in.fail_header("expected the pose columns x,y,z,qx,qy,qz,qw after the joints (the target's pose in the camera's frame)");
     }
   }
-  if (header.size() != p + std::size(kTargetPoseColumns)) in.fail(p + std::size(kTargetPoseColumns), "unexpected column after qw");
+  if (header.size() != p + std::size(kTargetPoseColumns))
+    in.fail(p + std::size(kTargetPoseColumns), "unexpected column after qw");
   Measurements m;
   m.kind = Measurement::Pose;
   while (in.next()) {
@@ -128,9 +135,9 @@ std::vector<Eigen::VectorXd> read_loop_postures(const std::string& path, const T
     throw MeasurementFileError(path, 0, 0, held_words(words.label, name), why);
   });
   csv::Reader in(path, {}, limits::kMaxConfigurationRows);
-  const std::vector<int> cells = joint_cells(in.header(), tree, loop, held, words, " (the header names URDF joints)",
-                                             [&](std::size_t c, const std::string& why) { in.fail(c, why); },
-                                             [&](const std::string& why) { in.fail_header(why); });
+  const std::vector<int> cells = joint_cells(
+      in.header(), tree, loop, held, words, " (the header names URDF joints)",
+      [&](std::size_t c, const std::string& why) { in.fail(c, why); }, [&](const std::string& why) { in.fail_header(why); });
   std::vector<Eigen::VectorXd> out;
   while (in.next()) {
     out.push_back(row_joints(in, cells, loop, held));
@@ -139,9 +146,11 @@ std::vector<Eigen::VectorXd> read_loop_postures(const std::string& path, const T
 }
 
 Measurements target_poses_of(const TargetPoseArrays& rows, const TreeModel& tree, const TreeChain& loop,
-                             const std::map<std::string, double>& held, const HeldJointWords& words, const TargetPoseArrayNames& names) {
+                             const std::map<std::string, double>& held, const HeldJointWords& words,
+                             const TargetPoseArrayNames& names) {
   auto refuse = [](const std::string& what, const std::string& why) { throw std::invalid_argument(what + ": " + why); };
-  check_held(tree, loop, held, [&](const std::string& name, const std::string& why) { refuse(held_words(words.label, name), why); });
+  check_held(tree, loop, held,
+             [&](const std::string& name, const std::string& why) { refuse(held_words(words.label, name), why); });
   const std::vector<int> cells = joint_cells(
       rows.joints, tree, loop, held, words, " (the names are URDF joints)",
       [&](std::size_t c, const std::string& why) { refuse(fmt::format("{}[{}]", names.joints, c), why); },
@@ -157,7 +166,8 @@ Measurements target_poses_of(const TargetPoseArrays& rows, const TreeModel& tree
   for (std::size_t r = 0; r < n; ++r) {
     const std::string row = fmt::format("row {}", r);
     if (rows.q[r].size() != static_cast<long>(rows.joints.size())) {
-      refuse(names.q, fmt::format("{}: {} values for the {} joints of {}", row, rows.q[r].size(), rows.joints.size(), names.joints));
+      refuse(names.q,
+             fmt::format("{}: {} values for the {} joints of {}", row, rows.q[r].size(), rows.joints.size(), names.joints));
     }
     Eigen::VectorXd q(loop.chain.dof());
     for (int k = 0; k < loop.chain.dof(); ++k) {
@@ -173,13 +183,13 @@ Measurements target_poses_of(const TargetPoseArrays& rows, const TreeModel& tree
     }
     for (int c = 0; c < 4; ++c) {
       if (const std::string why = limits::range_problem(rows.quaternion[r][c], kMaxQuaternionComponent, ""); !why.empty()) {
-        refuse(names.quaternion, fmt::format("{}: {} {}, got {}", row, kTargetPoseColumns[3 + c], why, number_text(rows.quaternion[r][c])));
+        refuse(names.quaternion,
+               fmt::format("{}: {} {}, got {}", row, kTargetPoseColumns[3 + c], why, number_text(rows.quaternion[r][c])));
       }
     }
-    m.rotation.push_back(checked_rotation(loop, rows.position[r], r ? &rows.position.front() : nullptr, rows.quaternion[r],
-                                          [&](std::size_t c, const std::string& why) {
-                                            refuse(c < 3 ? names.position : names.quaternion, row + ": " + why);
-                                          }));
+    m.rotation.push_back(checked_rotation(
+        loop, rows.position[r], r ? &rows.position.front() : nullptr, rows.quaternion[r],
+        [&](std::size_t c, const std::string& why) { refuse(c < 3 ? names.position : names.quaternion, row + ": " + why); }));
     m.q.push_back(q);
     m.position.push_back(rows.position[r]);
   }
@@ -203,7 +213,8 @@ void write_tree_postures(const std::string& path, const TreeModel& tree, const T
                          const std::vector<Eigen::VectorXd>& postures) {
   std::vector<int> order = loop.joints;
   for (std::size_t t = 0; t < tree.joints.size(); ++t) {
-    if (tree.joints[t].moves() && std::find(order.begin(), order.end(), static_cast<int>(t)) == order.end()) order.push_back(static_cast<int>(t));
+    if (tree.joints[t].moves() && std::find(order.begin(), order.end(), static_cast<int>(t)) == order.end())
+      order.push_back(static_cast<int>(t));
   }
   std::ostringstream text;
   for (std::size_t c = 0; c < order.size(); ++c) text << (c ? "," : "") << tree.joints[order[c]].name;
@@ -223,15 +234,17 @@ std::vector<Eigen::VectorXd> read_tree_postures(const std::string& path, const T
   for (std::size_t c = 0; c < header.size(); ++c) {
     const int t = tree.joint(header[c]);
     if (t < 0 || !tree.joints[t].moves()) {
-      in.fail(c, "'" + header[c] + "' is not a moving joint of " + tree.robot_name + " (the header names the joints of each posture)");
+      in.fail(
+          c, "'" + header[c] + "' is not a moving joint of " + tree.robot_name + " (the header names the joints of each posture)");
     }
-    if (std::find(joint_of.begin(), joint_of.end(), t) != joint_of.end()) in.fail(c, "joint '" + header[c] + "' has a second column");
+    if (std::find(joint_of.begin(), joint_of.end(), t) != joint_of.end())
+      in.fail(c, "joint '" + header[c] + "' has a second column");
     joint_of.push_back(t);
   }
   for (int t : loop.joints) {
     if (std::find(joint_of.begin(), joint_of.end(), t) == joint_of.end()) {
-      in.fail_header("joint '" + tree.joints[t].name + "' moves the loop " + tree.links[loop.a].name + " -> " + tree.links[loop.b].name +
-                     " and has no column");
+      in.fail_header("joint '" + tree.joints[t].name + "' moves the loop " + tree.links[loop.a].name + " -> " +
+                     tree.links[loop.b].name + " and has no column");
     }
   }
   std::vector<Eigen::VectorXd> postures;
@@ -254,7 +267,8 @@ Eigen::VectorXd loop_values(const TreeChain& loop, const Eigen::VectorXd& postur
 
 std::pair<std::string, double> parse_joint_value(const std::string& text) {
   const std::size_t eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--joint '" + text + "': expected NAME=VALUE (radians, or metres for a prismatic joint)");
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument("--joint '" + text + "': expected NAME=VALUE (radians, or metres for a prismatic joint)");
   double value = 0;
   std::size_t used = 0;
   try {

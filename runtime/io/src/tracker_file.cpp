@@ -25,8 +25,9 @@ Eigen::Matrix3d euler(const std::string& sequence, const Eigen::Vector3d& angles
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   for (int i = 0; i < 3; ++i) {
     const char axis = static_cast<char>(std::tolower(static_cast<unsigned char>(sequence[i])));
-    const Eigen::Vector3d unit = axis == 'x' ? Eigen::Vector3d::UnitX() : axis == 'y' ? Eigen::Vector3d::UnitY()
-                                                                                      : Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d unit = axis == 'x'   ? Eigen::Vector3d::UnitX()
+                                 : axis == 'y' ? Eigen::Vector3d::UnitY()
+                                               : Eigen::Vector3d::UnitZ();
     const Eigen::Matrix3d Ri = Eigen::AngleAxisd(angles[i], unit).toRotationMatrix();
     R = std::isupper(static_cast<unsigned char>(sequence[0])) ? Eigen::Matrix3d(R * Ri) : Eigen::Matrix3d(Ri * R);
   }
@@ -34,7 +35,8 @@ Eigen::Matrix3d euler(const std::string& sequence, const Eigen::Vector3d& angles
 }
 
 std::vector<std::string> names(const Reader& r, const YAML::Node& node, const std::string& key, std::size_t count) {
-  if (!node.IsSequence() || node.size() != count) r.fail(node, key, "expected a list of " + std::to_string(count) + " column names");
+  if (!node.IsSequence() || node.size() != count)
+    r.fail(node, key, "expected a list of " + std::to_string(count) + " column names");
   std::vector<std::string> list;
   for (std::size_t i = 0; i < count; ++i) list.push_back(r.text(node[i], key + "[" + std::to_string(i) + "]"));
   return list;
@@ -53,9 +55,11 @@ std::vector<std::string> sigma_names(const Reader& r, const YAML::Node& node, co
 
 void read_orientation(const Reader& r, const YAML::Node& o, TrackerFormat& f) {
   r.expect_map(o, "orientation", {"type", "columns", "sequence", "unit"});
-  f.orientation = r.choice<std::string>(r.required(o, "orientation", "type"), "orientation.type",
-                                        {{"rotation_vector", "rotation_vector"}, {"quaternion", "quaternion"}, {"euler", "euler"}});
-  f.orientation_columns = names(r, r.required(o, "orientation", "columns"), "orientation.columns", f.orientation == "quaternion" ? 4 : 3);
+  f.orientation =
+      r.choice<std::string>(r.required(o, "orientation", "type"), "orientation.type",
+                            {{"rotation_vector", "rotation_vector"}, {"quaternion", "quaternion"}, {"euler", "euler"}});
+  f.orientation_columns =
+      names(r, r.required(o, "orientation", "columns"), "orientation.columns", f.orientation == "quaternion" ? 4 : 3);
   if (o["sequence"]) {
     if (f.orientation != "euler") r.fail(o["sequence"], "orientation.sequence", "only Euler angles have a sequence");
     f.euler_sequence = r.text(o["sequence"], "orientation.sequence");
@@ -76,7 +80,8 @@ void read_positions(const Reader& r, const YAML::Node& root, TrackerFormat& f) {
   if (!p.IsSequence() || p.size() == 0) r.fail(p, "positions", "expected a list of points, each a list of 3 column names");
   for (std::size_t i = 0; i < p.size(); ++i) f.positions.push_back(three_names(r, p[i], "positions[" + std::to_string(i) + "]"));
   for (const char* key : {"orientation", "sigma"}) {
-    if (root[key]) r.fail(root[key], key, "several points per pose (positions) are positions only: no orientation or sigma columns yet");
+    if (root[key])
+      r.fail(root[key], key, "several points per pose (positions) are positions only: no orientation or sigma columns yet");
   }
 }
 
@@ -91,7 +96,8 @@ char single_character(const Reader& r, const YAML::Node& node, const std::string
 TrackerFormat read_tracker_format(const std::string& path, const ChainModel& model) {
   const Reader r(path);
   const YAML::Node root = r.load(read_input_file<MeasurementFileError>(path, 1u << 20, "tracker format file"));
-  r.expect_map(root, "", {"delimiter", "decimal", "joints", "joint_unit", "position", "positions", "position_unit", "orientation", "sigma"});
+  r.expect_map(root, "",
+               {"delimiter", "decimal", "joints", "joint_unit", "position", "positions", "position_unit", "orientation", "sigma"});
   TrackerFormat f;
   if (root["delimiter"]) f.delimiter = single_character(r, root["delimiter"], "delimiter");
   if (root["decimal"]) f.decimal = single_character(r, root["decimal"], "decimal");
@@ -148,7 +154,8 @@ Eigen::Vector3d rotation(const csv::Reader& in, const TrackerFormat& f, const st
   if (f.orientation == "quaternion") {
     Eigen::Vector4d wxyz;
     for (int c = 0; c < 4; ++c) wxyz[c] = in.number(index[at + c], 1e3, "");
-    if (std::abs(wxyz.norm() - 1) > 1e-3) in.fail(index[at], "the quaternion's norm is " + std::to_string(wxyz.norm()) + ", not 1");
+    if (std::abs(wxyz.norm() - 1) > 1e-3)
+      in.fail(index[at], "the quaternion's norm is " + std::to_string(wxyz.norm()) + ", not 1");
     const Eigen::Quaterniond q(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
     return so3::log(q.normalized().toRotationMatrix());
   }
@@ -213,9 +220,11 @@ std::optional<Eigen::Vector3d> point_cells(const csv::Reader& in, const std::vec
   for (int c = 0; c < 3; ++c) empty += in.empty(index[at + c]);
   if (empty == 3) return std::nullopt;
   for (int c = 0; c < 3 && empty > 0; ++c) {
-    if (in.empty(index[at + c])) in.fail(index[at + c], "empty, and the point's other cells are not: a hidden point leaves all three empty");
+    if (in.empty(index[at + c]))
+      in.fail(index[at + c], "empty, and the point's other cells are not: a hidden point leaves all three empty");
   }
-  return Eigen::Vector3d(in.number(index[at], max, ""), in.number(index[at + 1], max, ""), in.number(index[at + 2], max, "")) * scale;
+  return Eigen::Vector3d(in.number(index[at], max, ""), in.number(index[at + 1], max, ""), in.number(index[at + 2], max, "")) *
+         scale;
 }
 
 }  // namespace
@@ -248,7 +257,8 @@ std::vector<Measurements> read_tracker_points(const std::string& path, const Cha
   }
   for (std::size_t p = 0; p < points; ++p) {
     if (out[p].size() > 0) continue;
-    in.fail_header_cell(index[n + 3 * p], "point " + std::to_string(p + 1) + " of positions is empty on every row (no measurement of it)");
+    in.fail_header_cell(index[n + 3 * p],
+                        "point " + std::to_string(p + 1) + " of positions is empty on every row (no measurement of it)");
   }
   if (unseen > 0 && notes) notes->push_back(path + ": " + std::to_string(unseen) + " rows see no point (skipped)");
   return out;
@@ -287,14 +297,17 @@ TreePointsFormat read_tree_points_format(const std::string& path, const TreeMode
   if (f.decimal != '.' && f.decimal != ',') r.fail(root["decimal"], "decimal", "must be '.' or ','");
   if (f.decimal == f.delimiter) r.fail(root["decimal"], "decimal", "cannot be the delimiter");
   if (root["joint_unit"]) f.joint_scale = r.choice<double>(root["joint_unit"], "joint_unit", {{"rad", 1.0}, {"deg", M_PI / 180}});
-  if (const YAML::Node u = root["position_unit"]) f.position_scale = r.choice<double>(u, "position_unit", {{"mm", 1e-3}, {"m", 1.0}});
+  if (const YAML::Node u = root["position_unit"])
+    f.position_scale = r.choice<double>(u, "position_unit", {{"mm", 1e-3}, {"m", 1.0}});
   const YAML::Node points = r.required(root, "", "points");
-  if (!points.IsSequence() || points.size() == 0) r.fail(points, "points", "expected a list of points, each {link: LINK, columns: [X, Y, Z]}");
+  if (!points.IsSequence() || points.size() == 0)
+    r.fail(points, "points", "expected a list of points, each {link: LINK, columns: [X, Y, Z]}");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string key = "points[" + std::to_string(i) + "]";
     f.points.push_back(tree_point(r, points[i], key, tree, base));
     for (std::size_t j = 0; j < i; ++j) {
-      if (f.points[j].name == f.points[i].name) r.fail(points[i], key, "a second point named '" + f.points[i].name + "' (give each a name)");
+      if (f.points[j].name == f.points[i].name)
+        r.fail(points[i], key, "a second point named '" + f.points[i].name + "' (give each a name)");
     }
   }
   return f;
@@ -308,17 +321,21 @@ std::map<int, int> tree_joint_cells(const csv::Reader& in, const TreeModel& tree
   std::map<int, int> cells;
   for (const auto& [name, value] : held) {
     if (tree.joint(name) < 0) throw MeasurementFileError(in.path(), 0, 0, "--joint " + name, "not a joint of " + tree.robot_name);
-    if (!std::isfinite(value) || std::abs(value) > limits::kMaxAngle) throw MeasurementFileError(in.path(), 0, 0, "--joint " + name, "the value must be finite and within 100");
+    if (!std::isfinite(value) || std::abs(value) > limits::kMaxAngle)
+      throw MeasurementFileError(in.path(), 0, 0, "--joint " + name, "the value must be finite and within 100");
   }
   for (const TreePointColumns& p : f.points) {
     for (int t : p.chain.joints) {
       const std::string& name = tree.joints[t].name;
       const auto it = std::find(in.header().begin(), in.header().end(), name);
       const int cell = it == in.header().end() ? -1 : static_cast<int>(it - in.header().begin());
-      if (cell >= 0 && held.count(name)) in.fail_header_cell(cell, "joint '" + name + "' has a column and a --joint value: give one");
+      if (cell >= 0 && held.count(name))
+        in.fail_header_cell(cell, "joint '" + name + "' has a column and a --joint value: give one");
       if (cell < 0 && !held.count(name)) {
-        in.fail_header("joint '" + name + "' moves point " + p.name + " (on " + p.link + ") and has no column (give it one, or hold "
-                       "it: --joint " + name + "=VALUE)");
+        in.fail_header("joint '" + name + "' moves point " + p.name + " (on " + p.link +
+                       ") and has no column (give it one, or hold "
+                       "it: --joint " +
+                       name + "=VALUE)");
       }
       cells[t] = cell;
     }
@@ -352,7 +369,8 @@ std::vector<Measurements> read_tree_points(const std::string& path, const TreeMo
         const int t = f.points[p].chain.joints[k], cell = cells.at(t);
         const double scale = chain.joints[k].type == JointType::Revolute ? f.joint_scale : 1.0;
         q[k] = cell < 0 ? held.at(tree.joints[t].name)
-                        : scale * in.number(static_cast<std::size_t>(cell), joint_value_max(chain, k) / scale, joint_value_unit(chain, k));
+                        : scale * in.number(static_cast<std::size_t>(cell), joint_value_max(chain, k) / scale,
+                                            joint_value_unit(chain, k));
       }
       out[p].q.push_back(q);
       out[p].position.push_back(*x);
@@ -362,7 +380,8 @@ std::vector<Measurements> read_tree_points(const std::string& path, const TreeMo
     unseen += !seen;
   }
   for (std::size_t p = 0; p < f.points.size(); ++p) {
-    if (out[p].size() == 0) in.fail_header_cell(index[3 * p], "point " + f.points[p].name + " is empty on every row (no measurement of it)");
+    if (out[p].size() == 0)
+      in.fail_header_cell(index[3 * p], "point " + f.points[p].name + " is empty on every row (no measurement of it)");
   }
   if (unseen > 0 && notes) notes->push_back(path + ": " + std::to_string(unseen) + " rows see no point (skipped)");
   return out;

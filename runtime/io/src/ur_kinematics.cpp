@@ -42,7 +42,8 @@ std::string source_hash(const ChainModel& model) {
 // follows it commutes with it and goes into O_i (ur_calibration's form).
 std::vector<Eigen::Isometry3d> origins(const ChainModel& model, UrWorldFrame world, Eigen::Isometry3d& rest) {
   std::vector<Eigen::Isometry3d> O;
-  Eigen::Isometry3d carry = (world == UrWorldFrame::BaseLink ? base_link_to_base().inverse() : Eigen::Isometry3d::Identity()) * model.base;
+  Eigen::Isometry3d carry =
+      (world == UrWorldFrame::BaseLink ? base_link_to_base().inverse() : Eigen::Isometry3d::Identity()) * model.base;
   for (const Joint& j : model.joints) {
     if (!O.empty()) {
       const double along = carry.translation().z();
@@ -64,7 +65,8 @@ std::string number(double v) { return fmt::format("{}", std::abs(v) < 1e-15 ? 0.
 std::string text_of(const ChainModel& model, UrWorldFrame world, const std::vector<Eigen::Isometry3d>& O, const std::string& hash) {
   const double to_m = metres_per_unit(model.length_unit);
   std::string source = model.source_path;
-  std::replace_if(source.begin(), source.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+  std::replace_if(
+      source.begin(), source.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
   std::string s = fmt::format(
       "# UR calibration file of {} (kinegen export --format ur{}{}).\n"
       "# ur_description's kinematics parameters: each joint's origin from the previous link (x, y, z in m;\n"
@@ -122,9 +124,10 @@ ChainModel without_tool_errors(const ChainModel& nominal, const Eigen::VectorXd&
   apply_errors(model, arm);
   if (notes && tool.any()) {
     const char* unit = to_string(nominal.length_unit);
-    notes->push_back(fmt::format("E_{} (after the last joint: the tool's offset from tool0, x y z {:.6g} {:.6g} {:.6g} {}, "
-                                 "rotations p r s {:.6g} {:.6g} {:.6g} rad) has no place in UR's format and is left out",
-                                 n, tool[0], tool[1], tool[2], unit, tool[3], tool[4], tool[5]));
+    notes->push_back(
+        fmt::format("E_{} (after the last joint: the tool's offset from tool0, x y z {:.6g} {:.6g} {:.6g} {}, "
+                    "rotations p r s {:.6g} {:.6g} {:.6g} rad) has no place in UR's format and is left out",
+                    n, tool[0], tool[1], tool[2], unit, tool[3], tool[4], tool[5]));
   }
   return model;
 }
@@ -148,7 +151,8 @@ std::optional<std::string> ur_kinematics_text(const ChainModel& nominal, const E
                                               const UrKinematicsOptions& options, std::string* why_not,
                                               std::vector<std::string>* notes) {
   const ChainModel model = without_tool_errors(nominal, errors, notes);
-  if (model.dof() != 6) return fail(why_not, fmt::format("UR's format has 6 joints; {} has {}", model.name, model.dof())), std::nullopt;
+  if (model.dof() != 6)
+    return fail(why_not, fmt::format("UR's format has 6 joints; {} has {}", model.name, model.dof())), std::nullopt;
   for (int i = 0; i < 6; ++i) {
     if (model.joints[i].type != JointType::Revolute) {
       return fail(why_not, fmt::format("UR's format has revolute joints; joint {} is prismatic", i + 1)), std::nullopt;
@@ -167,21 +171,27 @@ std::optional<std::string> ur_kinematics_text(const ChainModel& nominal, const E
   const double lateral = off.translation().norm(), tilt = Eigen::AngleAxisd(off.linear()).angle();
   const char* unit = to_string(model.length_unit);
   if (lateral > 1e-9 * model.reach() || tilt > 1e-9) {
-    const std::string what = fmt::format("the robot's tip is {:.6g} {} off joint 6's axis and tilted {:.6g} rad from it "
-                                         "(tool0 is wrist_3_link: UR's format has no tool transform)", lateral, unit, tilt);
+    const std::string what = fmt::format(
+        "the robot's tip is {:.6g} {} off joint 6's axis and tilted {:.6g} rad from it "
+        "(tool0 is wrist_3_link: UR's format has no tool transform)",
+        lateral, unit, tilt);
     if (!options.drop_tool) return fail(why_not, what + "; give --drop-tool to write the arm without it"), std::nullopt;
     if (notes) {
-      const Eigen::Vector3d t = off.translation(), w = Eigen::AngleAxisd(off.linear()).angle() * Eigen::AngleAxisd(off.linear()).axis();
-      notes->push_back(fmt::format("{}; left out: a tool transform of ({:.6g}, {:.6g}, {:.6g}) {} and a rotation vector "
-                                     "({:.6g}, {:.6g}, {:.6g}) rad after joint 6",
-                                     what, t.x(), t.y(), t.z(), unit, w.x(), w.y(), w.z()));
+      const Eigen::Vector3d t = off.translation(),
+                            w = Eigen::AngleAxisd(off.linear()).angle() * Eigen::AngleAxisd(off.linear()).axis();
+      notes->push_back(
+          fmt::format("{}; left out: a tool transform of ({:.6g}, {:.6g}, {:.6g}) {} and a rotation vector "
+                      "({:.6g}, {:.6g}, {:.6g}) rad after joint 6",
+                      what, t.x(), t.y(), t.z(), unit, w.x(), w.y(), w.z()));
     }
   }
   O[5] = O[5] * kept;
   if (notes && model.tool.translation().norm() > 1e-12 * model.reach()) {
     const Eigen::Vector3d t = model.tool.translation();
-    notes->push_back(fmt::format("the robot file's tool transform (translation {:.6g}, {:.6g}, {:.6g} {}) is part of the "
-                                 "exported chain: its tip is written as tool0", t.x(), t.y(), t.z(), unit));
+    notes->push_back(
+        fmt::format("the robot file's tool transform (translation {:.6g}, {:.6g}, {:.6g} {}) is part of the "
+                    "exported chain: its tip is written as tool0",
+                    t.x(), t.y(), t.z(), unit));
   }
   std::string hash = options.hash.empty() ? source_hash(model) : options.hash;
   if (hash.empty()) hash = "calib_" + std::to_string(std::stoull(geometry_hash(model), nullptr, 16));

@@ -32,8 +32,7 @@ urdf::ModelInterfaceSharedPtr parse_urdf_quietly(const std::string& text, std::s
 // The joints from `base` to `tip`, in order. Throws RobotFileError for a missing
 // link, a tip not below the base, and a mimic joint in the chain.
 std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& urdf_model, const UrdfLines& lines,
-                                                    const std::string& base, const std::string& tip,
-                                                    const std::string& path);
+                                                    const std::string& base, const std::string& tip, const std::string& path);
 
 // A URDF read and checked: the XML (with its lines), then urdfdom's model.
 struct UrdfDocument {

@@ -79,7 +79,8 @@ UrdfLines check_structure(const tinyxml2::XMLElement* robot, const std::string& 
     const std::string parent = attribute(e->FirstChildElement("parent"), "link");
     const std::string child = attribute(e->FirstChildElement("child"), "link");
     if (!child.empty() && !parent_of.emplace(child, parent).second) {
-      throw RobotFileError(path, e->GetLineNum(), 0, key, fmt::format("link '{}' already has a parent joint (a URDF is a tree)", child));
+      throw RobotFileError(path, e->GetLineNum(), 0, key,
+                           fmt::format("link '{}' already has a parent joint (a URDF is a tree)", child));
     }
   }
   for (const auto& [start, ignored] : parent_of) {
@@ -169,12 +170,14 @@ void expect_entities(const std::string& source, const std::string& path) {
 void check_joint_terms_element(const tinyxml2::XMLElement* e, const std::string& path) {
   const std::string where = "kinegen_joint_terms";
   if (e->NextSiblingElement("kinegen_joint_terms")) {
-    throw RobotFileError(path, e->NextSiblingElement("kinegen_joint_terms")->GetLineNum(), 0, where, "a second element (give one)");
+    throw RobotFileError(path, e->NextSiblingElement("kinegen_joint_terms")->GetLineNum(), 0, where,
+                         "a second element (give one)");
   }
   for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
     const std::string name = a->Name();
     if (name != "compliance" && name != "sine" && name != "cosine" && name != "lever") {
-      throw RobotFileError(path, e->GetLineNum(), 0, where + "." + name, "unknown attribute (expected compliance, sine, cosine, lever)");
+      throw RobotFileError(path, e->GetLineNum(), 0, where + "." + name,
+                           "unknown attribute (expected compliance, sine, cosine, lever)");
     }
   }
   if (e->FirstChild()) throw RobotFileError(path, e->GetLineNum(), 0, where, "the element takes attributes only, no content");
@@ -198,8 +201,10 @@ void read_lever(const tinyxml2::XMLElement* e, const std::string& path, ChainMod
     }
   }
   if (v.size() != 6 * (model.joints.size() + 1)) {
-    throw RobotFileError(path, e->GetLineNum(), 0, key, fmt::format("expected {} numbers (x y z roll pitch yaw of each of the {} "
-                                                                    "joints and of the tip), got {}", 6 * (model.dof() + 1), model.dof(), v.size()));
+    throw RobotFileError(path, e->GetLineNum(), 0, key,
+                         fmt::format("expected {} numbers (x y z roll pitch yaw of each of the {} "
+                                     "joints and of the tip), got {}",
+                                     6 * (model.dof() + 1), model.dof(), v.size()));
   }
   for (std::size_t k = 0; k < v.size(); k += 6) {
     model.joint_terms.lever.push_back(xyz_rpy({v[k], v[k + 1], v[k + 2]}, {v[k + 3], v[k + 4], v[k + 5]}));
@@ -219,7 +224,8 @@ void read_joint_terms(const tinyxml2::XMLElement* robot, const std::string& path
     for (std::string word; in >> word;) {
       values.push_back(std::regex_match(word, decimal) ? std::strtod(word.c_str(), nullptr) : NAN);
       if (!std::isfinite(values.back()) || std::abs(values.back()) > 1e3) {
-        throw RobotFileError(path, e->GetLineNum(), 0, std::string("kinegen_joint_terms.") + name, "'" + word + "' is not a decimal number up to 1e3");
+        throw RobotFileError(path, e->GetLineNum(), 0, std::string("kinegen_joint_terms.") + name,
+                             "'" + word + "' is not a decimal number up to 1e3");
       }
       const std::size_t joint = values.size() - 1;
       if (std::string(name) != "compliance" && values.back() != 0 && joint < model.joints.size() &&
@@ -262,12 +268,13 @@ void expect_tags(const std::string& text, const std::string& path) {
 void expect_same_origin(const Eigen::Isometry3d& ours, const urdf::Pose& theirs, const std::string& path, int line,
                         const std::string& key) {
   const Eigen::Vector3d p(theirs.position.x, theirs.position.y, theirs.position.z);
-  const Eigen::Matrix3d R = Eigen::Quaterniond(theirs.rotation.w, theirs.rotation.x, theirs.rotation.y, theirs.rotation.z)
-                                .normalized().toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond(theirs.rotation.w, theirs.rotation.x, theirs.rotation.y, theirs.rotation.z).normalized().toRotationMatrix();
   if ((ours.translation() - p).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, p.norm()) ||
       (ours.linear() - R).cwiseAbs().maxCoeff() > 1e-9) {
-    throw RobotFileError(path, line, 0, key + ".origin", "urdfdom reads this origin differently from the XML's own numbers "
-                                                         "(malformed or unusual XML)");
+    throw RobotFileError(path, line, 0, key + ".origin",
+                         "urdfdom reads this origin differently from the XML's own numbers "
+                         "(malformed or unusual XML)");
   }
 }
 
@@ -297,8 +304,7 @@ urdf::ModelInterfaceSharedPtr parse_urdf_quietly(const std::string& text, std::s
 }
 
 std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& urdf_model, const UrdfLines& lines,
-                                                    const std::string& base, const std::string& tip,
-                                                    const std::string& path) {
+                                                    const std::string& base, const std::string& tip, const std::string& path) {
   const auto tip_link = urdf_model.getLink(tip);
   if (!tip_link) throw RobotFileError(path, 0, 0, "tip", fmt::format("no link named '{}' in the file", tip));
   if (!urdf_model.getLink(base)) throw RobotFileError(path, 0, 0, "base", fmt::format("no link named '{}' in the file", base));
@@ -324,7 +330,6 @@ std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& 
   return joints;
 }
 
-
 // One movable URDF joint as a chain joint (its origin composed after `pending`).
 Joint movable_joint(const urdf::Joint& j, const Eigen::Isometry3d& origin, const std::string& path, int line) {
   const std::string key = fmt::format("joint '{}'", j.name);
@@ -339,7 +344,8 @@ Joint movable_joint(const urdf::Joint& j, const Eigen::Isometry3d& origin, const
   joint.type = j.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
   joint.before = origin;
   const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
-  if (!axis.allFinite() || axis.norm() < 1e-12) throw RobotFileError(path, line, 0, key + ".axis", "the axis is zero or not finite");
+  if (!axis.allFinite() || axis.norm() < 1e-12)
+    throw RobotFileError(path, line, 0, key + ".axis", "the axis is zero or not finite");
   joint.axis = axis.normalized();
   if (j.type == urdf::Joint::CONTINUOUS) {
     joint.lower = -M_PI;
@@ -362,8 +368,9 @@ Joint movable_joint(const urdf::Joint& j, const Eigen::Isometry3d& origin, const
 
 UrdfDocument read_urdf_document(const std::string& text, const std::string& path) {
   if (text.size() > limits::kMaxRobotFileBytes) {
-    throw RobotFileError(path, 0, 0, "", fmt::format("the file has {} bytes; robot files may have at most {} MiB",
-                                                     text.size(), limits::kMaxRobotFileBytes >> 20));
+    throw RobotFileError(
+        path, 0, 0, "",
+        fmt::format("the file has {} bytes; robot files may have at most {} MiB", text.size(), limits::kMaxRobotFileBytes >> 20));
   }
   expect_utf8<RobotFileError>(text, path);
   expect_entities(text, path);
@@ -383,8 +390,8 @@ void read_urdf_model(UrdfDocument& d, const std::string& text, const std::string
   std::string urdfdom_says;
   d.model = parse_urdf_quietly(text, &urdfdom_says);
   if (!d.model) {
-    throw RobotFileError(path, 0, 0, "robot", "urdfdom rejected the file: " +
-                                              (urdfdom_says.empty() ? std::string("it gave no reason") : urdfdom_says));
+    throw RobotFileError(path, 0, 0, "robot",
+                         "urdfdom rejected the file: " + (urdfdom_says.empty() ? std::string("it gave no reason") : urdfdom_says));
   }
 }
 
@@ -427,12 +434,14 @@ ChainModel parse_urdf_text(const std::string& text, const std::string& path, con
     model.joints.push_back(movable_joint(*j, pending * origin, path, line));
     pending = Eigen::Isometry3d::Identity();
     if (model.dof() > limits::kMaxJoints) {
-      throw RobotFileError(path, line, 0, "chain", fmt::format("more than {} movable joints between '{}' and '{}' are not supported",
-                                                               limits::kMaxJoints, model.urdf_base, model.urdf_tip));
+      throw RobotFileError(path, line, 0, "chain",
+                           fmt::format("more than {} movable joints between '{}' and '{}' are not supported", limits::kMaxJoints,
+                                       model.urdf_base, model.urdf_tip));
     }
   }
   if (model.joints.empty()) {
-    throw RobotFileError(path, 0, 0, "chain", fmt::format("no movable joint between '{}' and '{}'", model.urdf_base, model.urdf_tip));
+    throw RobotFileError(path, 0, 0, "chain",
+                         fmt::format("no movable joint between '{}' and '{}'", model.urdf_base, model.urdf_tip));
   }
   model.tool = pending;
   read_joint_terms(robot_element, path, model);

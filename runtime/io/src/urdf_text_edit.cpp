@@ -53,7 +53,8 @@ std::string with_attributes(std::string tag, const std::vector<std::pair<std::st
     const std::regex present("\\b" + escaped(name) + "\\s*=\\s*(\"[^\"]*\"|'[^']*')");
     std::smatch m;
     if (std::regex_search(tag, m, present)) {
-      tag.replace(static_cast<std::size_t>(m.position()), static_cast<std::size_t>(m.length()), name + "=\"" + xml_attribute(value) + "\"");
+      tag.replace(static_cast<std::size_t>(m.position()), static_cast<std::size_t>(m.length()),
+                  name + "=\"" + xml_attribute(value) + "\"");
     } else {
       tag.insert(tag.size() - 2, " " + name + "=\"" + xml_attribute(value) + "\"");
     }
@@ -134,9 +135,9 @@ std::optional<std::string> apply(const std::string& source, const Edits& edits) 
   if (count > 1) return std::nullopt;
   if (std::regex_search(view, kinegen, std::regex(R"(<kinegen\b[^>]*/>)"))) {
     const std::string indent = indent_at(text, static_cast<std::size_t>(kinegen.position()));
-    const std::string tag = with_attributes(text.substr(static_cast<std::size_t>(kinegen.position()),
-                                                        static_cast<std::size_t>(kinegen.length())),
-                                            edits.kinegen_attributes);
+    const std::string tag =
+        with_attributes(text.substr(static_cast<std::size_t>(kinegen.position()), static_cast<std::size_t>(kinegen.length())),
+                        edits.kinegen_attributes);
     text.replace(static_cast<std::size_t>(kinegen.position()), static_cast<std::size_t>(kinegen.length()),
                  lead.empty() ? tag : lead + "\n" + indent + tag);
   } else {

@@ -14,8 +14,8 @@ struct Edits {
   std::vector<std::pair<std::string, std::string>> origins;  // joint name, its new <origin .../> tag
   // Attributes of the file's <kinegen .../> element, set (others kept), or of a new one first in <robot>.
   std::vector<std::pair<std::string, std::string>> kinegen_attributes;
-  std::string comment;          // a comment line put before the kinegen element
-  std::string appended;         // elements added at the end of <robot>, before </robot>
+  std::string comment;                    // a comment line put before the kinegen element
+  std::string appended;                   // elements added at the end of <robot>, before </robot>
   std::vector<std::string> removed_tags;  // self-closing elements to remove first (e.g. "kinegen_joint_terms")
 };
 

@@ -20,7 +20,9 @@ TreeJoint tree_joint(const UrdfDocument& d, const urdf::Joint& j, const TreeMode
   if (j.type == urdf::Joint::FIXED) return t;
   if (j.type == urdf::Joint::FLOATING || j.type == urdf::Joint::PLANAR || j.type == urdf::Joint::UNKNOWN) {
     t.kind = TreeJointKind::Unsupported;
-    t.unsupported = j.type == urdf::Joint::FLOATING ? "floating" : j.type == urdf::Joint::PLANAR ? "planar" : "of an unknown type";
+    t.unsupported = j.type == urdf::Joint::FLOATING ? "floating"
+                    : j.type == urdf::Joint::PLANAR ? "planar"
+                                                    : "of an unknown type";
     return t;
   }
   const Joint chain = movable_joint(j, t.origin, path, t.source_line);  // the axis and limits checked as in a chain
@@ -52,7 +54,8 @@ TreeModel parse_urdf_tree(const std::string& text, const std::string& path) {
   // Joints in file order (their lines), so that messages and outputs follow the file.
   std::vector<urdf::JointSharedPtr> joints;
   for (const auto& [name, j] : d.model->joints_) joints.push_back(j);
-  std::sort(joints.begin(), joints.end(), [&](const auto& x, const auto& y) { return joint_line(d, x->name) < joint_line(d, y->name); });
+  std::sort(joints.begin(), joints.end(),
+            [&](const auto& x, const auto& y) { return joint_line(d, x->name) < joint_line(d, y->name); });
   for (const auto& j : joints) {
     tree.joints.push_back(tree_joint(d, *j, tree, path));
     tree.links[tree.joints.back().child].parent_joint = static_cast<int>(tree.joints.size()) - 1;
@@ -79,7 +82,8 @@ ChainModel parse_urdf_loop(const std::string& text, const std::string& path, con
     if (!e->Attribute("a", a.c_str()) || !e->Attribute("b", b.c_str())) continue;
     const std::string hash = e->Attribute("nominal_hash") ? e->Attribute("nominal_hash") : "";
     if (hash.size() != 16 || hash.find_first_not_of("0123456789abcdef") != std::string::npos) {
-      throw RobotFileError(path, e->GetLineNum(), 0, "kinegen_loop.nominal_hash", "expected 16 hex digits (written by kinegen calibrate --loop)");
+      throw RobotFileError(path, e->GetLineNum(), 0, "kinegen_loop.nominal_hash",
+                           "expected 16 hex digits (written by kinegen calibrate --loop)");
     }
     loop.nominal_hash = hash;
   }

@@ -47,7 +47,8 @@ std::string kinegen_element(const ChainModel& model) {
   std::string prefer;
   for (IkPreference p : model.ik_preferences) prefer += (prefer.empty() ? "" : " ") + std::string(to_string(p));
   std::string attributes = prefer.empty() ? "" : " prefer=\"" + prefer + "\"";
-  if (model.ik_free_joint >= 0) attributes += " free_joint=\"" + urdf_edit::xml_attribute(model.joints[model.ik_free_joint].name) + "\"";
+  if (model.ik_free_joint >= 0)
+    attributes += " free_joint=\"" + urdf_edit::xml_attribute(model.joints[model.ik_free_joint].name) + "\"";
   return "  <kinegen base=\"world\" tip=\"tool\"" + attributes + "/>\n";
 }
 
@@ -100,23 +101,24 @@ std::string urdf_text(const ChainModel& model) {
                     "  <link name=\"world\"/>\n";
   for (int i = 0; i <= model.dof(); ++i) out += fmt::format("  <link name=\"link{}\"/>\n", i);
   out += "  <link name=\"tool\"/>\n";
-  out += fmt::format("  <joint name=\"{}\" type=\"fixed\"><parent link=\"world\"/><child link=\"link0\"/>{}</joint>\n", base_joint,
-                     origin_tag(model.base, to_metres));
+  out += fmt::format("  <joint name=\"{}\" type=\"fixed\"><parent link=\"world\"/><child link=\"link0\"/>{}</joint>\n",
+                     base_joint, origin_tag(model.base, to_metres));
   Eigen::Isometry3d carry = Eigen::Isometry3d::Identity();  // the previous joint's `after`
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& j = model.joints[i];
     const bool prismatic = j.type == JointType::Prismatic;
     const double scale = prismatic ? to_metres : 1.0;
-    out += fmt::format("  <joint name=\"{}\" type=\"{}\"><parent link=\"link{}\"/><child link=\"link{}\"/>{}"
-                       "<axis xyz=\"{:.17g} {:.17g} {:.17g}\"/><limit lower=\"{:.17g}\" upper=\"{:.17g}\" effort=\"0\" "
-                       "velocity=\"0\"/></joint>\n",
-                       urdf_edit::xml_attribute(j.name), prismatic ? "prismatic" : "revolute", i, i + 1,
-                       origin_tag(with_offset(carry * j.before, j), to_metres), j.axis.x(), j.axis.y(), j.axis.z(),
-                       j.lower * scale, j.upper * scale);
+    out += fmt::format(
+        "  <joint name=\"{}\" type=\"{}\"><parent link=\"link{}\"/><child link=\"link{}\"/>{}"
+        "<axis xyz=\"{:.17g} {:.17g} {:.17g}\"/><limit lower=\"{:.17g}\" upper=\"{:.17g}\" effort=\"0\" "
+        "velocity=\"0\"/></joint>\n",
+        urdf_edit::xml_attribute(j.name), prismatic ? "prismatic" : "revolute", i, i + 1,
+        origin_tag(with_offset(carry * j.before, j), to_metres), j.axis.x(), j.axis.y(), j.axis.z(), j.lower * scale,
+        j.upper * scale);
     carry = j.after;
   }
-  out += fmt::format("  <joint name=\"{}\" type=\"fixed\"><parent link=\"link{}\"/><child link=\"tool\"/>{}</joint>\n", tool_joint,
-                     model.dof(), origin_tag(carry * model.tool, to_metres));
+  out += fmt::format("  <joint name=\"{}\" type=\"fixed\"><parent link=\"link{}\"/><child link=\"tool\"/>{}</joint>\n",
+                     tool_joint, model.dof(), origin_tag(carry * model.tool, to_metres));
   out += "</robot>\n";
   check_reads_back(out, model);
   return out;

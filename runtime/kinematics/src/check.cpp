@@ -42,8 +42,7 @@ CheckReport check_against_reference(const Robot& generated, int samples, std::ui
     const Eigen::MatrixXd Je = generated.error_jacobian(q);
     const Eigen::MatrixXd dJe = Je - reference->error_jacobian(q);
     error_jacobian.max_abs_length = std::max(error_jacobian.max_abs_length, dJe.topRows(3).cwiseAbs().maxCoeff());
-    error_jacobian.max_abs_unitless =
-        std::max(error_jacobian.max_abs_unitless, dJe.bottomRows(3).cwiseAbs().maxCoeff());
+    error_jacobian.max_abs_unitless = std::max(error_jacobian.max_abs_unitless, dJe.bottomRows(3).cwiseAbs().maxCoeff());
     if (k < fd_samples) {
       const double h = 1e-6;
       for (int p = 0; p < parameters; ++p) {
@@ -58,11 +57,10 @@ CheckReport check_against_reference(const Robot& generated, int samples, std::ui
         const Eigen::Vector3d dw(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1));
         // Rotation columns are length per radian: compare them relative to the reach.
         const double column_scale = rotation ? report.reach : 1.0;
-        error_fd.max_abs_length = std::max(error_fd.max_abs_length, (Je.col(p).head<3>() - dp).cwiseAbs().maxCoeff() /
-                                                                        column_scale * report.reach);
-        error_fd.max_abs_unitless =
-            std::max(error_fd.max_abs_unitless, (Je.col(p).tail<3>() - dw / 2).cwiseAbs().maxCoeff() *
-                                                    (rotation ? 1.0 : report.reach));
+        error_fd.max_abs_length =
+            std::max(error_fd.max_abs_length, (Je.col(p).head<3>() - dp).cwiseAbs().maxCoeff() / column_scale * report.reach);
+        error_fd.max_abs_unitless = std::max(
+            error_fd.max_abs_unitless, (Je.col(p).tail<3>() - dw / 2).cwiseAbs().maxCoeff() * (rotation ? 1.0 : report.reach));
       }
     }
   }

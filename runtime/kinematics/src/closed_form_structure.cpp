@@ -46,9 +46,9 @@ polish::Chain polish_chain(const ChainModel& original) {
   polish::Chain chain;
   chain.reach = model.reach() > 0 ? model.reach() : 1.0;
   for (int k = 0; k <= polish::kJoints; ++k) {
-    const Eigen::Isometry3d C = k == 0 ? Eigen::Isometry3d(model.base * model.joints[0].before)
+    const Eigen::Isometry3d C = k == 0                 ? Eigen::Isometry3d(model.base * model.joints[0].before)
                                 : k == polish::kJoints ? Eigen::Isometry3d(model.joints[k - 1].after * model.tool)
-                                                      : Eigen::Isometry3d(model.joints[k - 1].after * model.joints[k].before);
+                                                       : Eigen::Isometry3d(model.joints[k - 1].after * model.joints[k].before);
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) chain.C[k][4 * r + c] = C.linear()(r, c);
       chain.C[k][4 * r + 3] = C.translation()[r];
@@ -182,8 +182,7 @@ std::optional<ClosedFormStructure> find_closed_form(const ChainModel& model, std
   }
   passed.push_back(why);
   if ((s.wrist = find_spherical_wrist(reversed, &why))) {
-    return use(Kind::SphericalWrist, "spherical wrist", "joint axes 1, 2 and 3 meet in one point (Pieper, from the tool)",
-               true);
+    return use(Kind::SphericalWrist, "spherical wrist", "joint axes 1, 2 and 3 meet in one point (Pieper, from the tool)", true);
   }
   passed.push_back(from_the_tool(why));
   const double reach = model.reach();
@@ -194,8 +193,8 @@ std::optional<ClosedFormStructure> find_closed_form(const ChainModel& model, std
   }
   passed.push_back(why);
   if ((s.parallel = find_parallel_axes(*axis_chain(reversed, nullptr), reach, &why))) {
-    return use(Kind::ParallelAxes, "three parallel axes",
-               "joint axes 3, 4 and 5 parallel, axes 1 and 2 meet (from the tool)", true);
+    return use(Kind::ParallelAxes, "three parallel axes", "joint axes 3, 4 and 5 parallel, axes 1 and 2 meet (from the tool)",
+               true);
   }
   passed.push_back(from_the_tool(why));
   // The elimination can lose rank for every target of a special geometry (a

@@ -20,7 +20,8 @@ class Lever {
     const std::size_t n = static_cast<std::size_t>(m.dof());
     if (!m.joint_terms.lever.empty() && m.joint_terms.lever.size() != n + 1) {
       throw std::invalid_argument("joint terms: a lever geometry of " + std::to_string(m.joint_terms.lever.size()) +
-                                  " transforms for a " + std::to_string(n) + "-joint chain (expected " + std::to_string(n + 1) + ")");
+                                  " transforms for a " + std::to_string(n) + "-joint chain (expected " + std::to_string(n + 1) +
+                                  ")");
     }
   }
   Eigen::Isometry3d base() const { return errors_ ? m_.base * error(0) : m_.base; }
@@ -53,7 +54,9 @@ ChainModel joint_term_geometry(ChainModel m) {
 
 Eigen::MatrixXd joint_term_basis(const ChainModel& model, const Eigen::VectorXd& q) {
   const int n = model.dof();
-  if (q.size() != n) throw std::invalid_argument("joint terms: " + std::to_string(q.size()) + " joint values for a " + std::to_string(n) + "-joint robot");
+  if (q.size() != n)
+    throw std::invalid_argument("joint terms: " + std::to_string(q.size()) + " joint values for a " + std::to_string(n) +
+                                "-joint robot");
   const Lever lever(model);
   // Where each joint moves (`at`) and the lumped masses: every link frame's origin and the tool point.
   std::vector<Eigen::Isometry3d> at;
@@ -93,7 +96,8 @@ Eigen::VectorXd joint_term_coefficients(const JointTerms& terms, int dof) {
 
 std::string joint_term_coefficient_name(int index, int dof) {
   static const char* const kinds[] = {"compliance", "sine", "cosine"};
-  if (index < 0 || index >= 3 * dof) throw std::out_of_range("joint term coefficient " + std::to_string(index) + " of " + std::to_string(3 * dof));
+  if (index < 0 || index >= 3 * dof)
+    throw std::out_of_range("joint term coefficient " + std::to_string(index) + " of " + std::to_string(3 * dof));
   return std::string(kinds[index / dof]) + "_" + std::to_string(index % dof + 1);
 }
 

@@ -11,8 +11,7 @@
 
 namespace kinegen {
 
-std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const JointTerms& terms,
-                                                const Eigen::VectorXd& q_eff) {
+std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const JointTerms& terms, const Eigen::VectorXd& q_eff) {
   Eigen::VectorXd q = q_eff;
   for (int step = 0; step < 50; ++step) {
     const Eigen::VectorXd next = q_eff - (effective_joints(model, terms, q) - q);
@@ -58,18 +57,12 @@ class JointTermsRobot final : public Robot {
   const char* backend() const override { return inner_->backend(); }
   const JointTerms* applied_terms() const override { return &model_.joint_terms; }
   Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override { return inner_->fk(effective(q)); }
-  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override {
-    return inner_->jacobian(effective(q)) * chain_rule(q);
-  }
-  std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override {
-    return inner_->frames(effective(q));
-  }
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override { return inner_->jacobian(effective(q)) * chain_rule(q); }
+  std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override { return inner_->frames(effective(q)); }
   Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& eps) const override {
     return inner_->fk_errors(effective(q), eps);
   }
-  Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override {
-    return inner_->error_jacobian(effective(q));
-  }
+  Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override { return inner_->error_jacobian(effective(q)); }
   std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const override {
     return inner_->link_transforms(effective(q));
   }
@@ -107,9 +100,8 @@ class JointTermsRobot final : public Robot {
 };
 
 // The inner robot's solutions reach the target at q_eff; commanded_solutions maps them.
-std::optional<std::vector<IkSolution>> JointTermsRobot::analytic_ik(const Eigen::Isometry3d& target,
-                                                                    const Eigen::VectorXd& current, double tolerance,
-                                                                    std::string* note) const {
+std::optional<std::vector<IkSolution>> JointTermsRobot::analytic_ik(const Eigen::Isometry3d& target, const Eigen::VectorXd& current,
+                                                                    double tolerance, std::string* note) const {
   const auto effective_solutions = inner_->analytic_ik(target, effective(current), tolerance, note);
   if (!effective_solutions) return std::nullopt;
   return commanded_solutions(*this, lever_, model_.joint_terms, *effective_solutions, target, tolerance);

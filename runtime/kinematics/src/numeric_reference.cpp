@@ -10,8 +10,8 @@ namespace kinegen::numeric {
 namespace {
 void check_size(const ChainModel& model, const Eigen::VectorXd& q) {
   if (q.size() != model.dof()) {
-    throw std::invalid_argument("robot '" + model.name + "' has " + std::to_string(model.dof()) +
-                                " joints, got " + std::to_string(q.size()) + " joint values");
+    throw std::invalid_argument("robot '" + model.name + "' has " + std::to_string(model.dof()) + " joints, got " +
+                                std::to_string(q.size()) + " joint values");
   }
 }
 }  // namespace
@@ -38,11 +38,11 @@ std::vector<Eigen::Isometry3d> frames(const ChainModel& model, const Eigen::Vect
   return result;
 }
 
-Eigen::Isometry3d fk(const ChainModel& model, const Eigen::VectorXd& q) {
-  return frames(model, q).back() * model.tool;
-}
+Eigen::Isometry3d fk(const ChainModel& model, const Eigen::VectorXd& q) { return frames(model, q).back() * model.tool; }
 
-Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q) { return jacobian_from_frames(model, frames(model, q)); }
+Eigen::MatrixXd jacobian(const ChainModel& model, const Eigen::VectorXd& q) {
+  return jacobian_from_frames(model, frames(model, q));
+}
 
 Eigen::MatrixXd jacobian_from_frames(const ChainModel& model, const std::vector<Eigen::Isometry3d>& link) {
   const Eigen::Vector3d tip = (link.back() * model.tool).translation();
@@ -61,9 +61,8 @@ Eigen::MatrixXd jacobian_from_frames(const ChainModel& model, const std::vector<
 Eigen::Isometry3d fk_errors(const ChainModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& eps) {
   check_size(model, q);
   if (eps.size() != error_parameter_count(model.dof())) {
-    throw std::invalid_argument("robot '" + model.name + "' has " +
-                                std::to_string(error_parameter_count(model.dof())) + " error parameters, got " +
-                                std::to_string(eps.size()));
+    throw std::invalid_argument("robot '" + model.name + "' has " + std::to_string(error_parameter_count(model.dof())) +
+                                " error parameters, got " + std::to_string(eps.size()));
   }
   auto error = [&](int frame) { return error_isometry(eps.data() + kErrorsPerFrame * frame); };
   Eigen::Isometry3d T = model.base * error(0);
@@ -78,8 +77,7 @@ Eigen::MatrixXd error_jacobian(const ChainModel& model, const Eigen::VectorXd& q
   return error_jacobian_from_frames(frames(model, q), model.tool);
 }
 
-Eigen::MatrixXd error_jacobian_from_frames(const std::vector<Eigen::Isometry3d>& error_frames,
-                                           const Eigen::Isometry3d& tool) {
+Eigen::MatrixXd error_jacobian_from_frames(const std::vector<Eigen::Isometry3d>& error_frames, const Eigen::Isometry3d& tool) {
   const Eigen::Vector3d tip = (error_frames.back() * tool).translation();
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, kErrorsPerFrame * error_frames.size());
   for (std::size_t k = 0; k < error_frames.size(); ++k) {

@@ -37,15 +37,11 @@ class NumericRobot final : public Robot {
   const char* backend() const override { return "numeric"; }
   Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override { return numeric::fk(model_, q); }
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override { return numeric::jacobian(model_, q); }
-  std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override {
-    return numeric::frames(model_, q);
-  }
+  std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override { return numeric::frames(model_, q); }
   Eigen::Isometry3d fk_errors(const Eigen::VectorXd& q, const Eigen::VectorXd& eps) const override {
     return numeric::fk_errors(model_, q, eps);
   }
-  Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override {
-    return numeric::error_jacobian(model_, q);
-  }
+  Eigen::MatrixXd error_jacobian(const Eigen::VectorXd& q) const override { return numeric::error_jacobian(model_, q); }
   std::vector<Eigen::Isometry3d> link_transforms(const Eigen::VectorXd& q) const override {
     if (q.size() != model_.dof()) numeric::frames(model_, q);  // throws the size error
     std::vector<Eigen::Isometry3d> links;

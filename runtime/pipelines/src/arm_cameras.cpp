@@ -58,7 +58,8 @@ std::vector<ArmImages> read_arm_images(const std::vector<Eigen::VectorXd>& qs, c
 std::vector<TargetTouch> read_board_touches(const std::string& path, const ChainModel& model, const kv::Board& board) {
   if (path.empty()) return {};
   std::vector<TargetTouch> out;
-  for (const CornerTouch& t : read_corner_touches(path, model, board.inner_cols * board.inner_rows)) out.push_back({t.q, t.corner});
+  for (const CornerTouch& t : read_corner_touches(path, model, board.inner_cols * board.inner_rows))
+    out.push_back({t.q, t.corner});
   return out;
 }
 
@@ -99,11 +100,11 @@ std::string board_scale_problem(const ChainModel& model, const kv::Camera& left,
   if (ratio >= 1e-2 && ratio <= 1e2) return "";
   const char* unit = to_string(model.length_unit);
   const bool small = ratio < 1e-2;  // e.g. metres on a mm arm
-  return fmt::format("square: a {} {} square puts the board {:.3g} {} from the left camera (the median of {} views), {:.2g} of the "
-                     "arm's reach ({:.4g} {}): the square size is in the robot file's length unit ({}); {} would be {} {}",
-                     board.square, unit, d, unit, corners.size(), ratio, reach, unit, unit,
-                     small ? "given in m on a mm arm, it" : "given in mm on a m arm, it",
-                     small ? board.square * 1000 : board.square / 1000, unit);
+  return fmt::format(
+      "square: a {} {} square puts the board {:.3g} {} from the left camera (the median of {} views), {:.2g} of the "
+      "arm's reach ({:.4g} {}): the square size is in the robot file's length unit ({}); {} would be {} {}",
+      board.square, unit, d, unit, corners.size(), ratio, reach, unit, unit,
+      small ? "given in m on a mm arm, it" : "given in mm on a m arm, it", small ? board.square * 1000 : board.square / 1000, unit);
 }
 
 CameraViews camera_views(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board,
@@ -150,8 +151,8 @@ ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const kv::StereoR
   std::size_t seen = 0;
   for (const ArmCameraPose& p : poses) seen += p.left.has_value();
   if (static_cast<int>(seen) < minimum_poses) {
-    throw std::invalid_argument(fmt::format("the board was found at {} of {} arm poses, fewer than the {} needed", seen,
-                                            poses.size(), minimum_poses));
+    throw std::invalid_argument(
+        fmt::format("the board was found at {} of {} arm poses, fewer than the {} needed", seen, poses.size(), minimum_poses));
   }
   const bool stereo = std::any_of(poses.begin(), poses.end(), [](const ArmCameraPose& p) { return p.right.has_value(); });
   if (stereo) detail::check_rig_scale(robot.model(), rig);
@@ -169,8 +170,8 @@ ArmCameraResult calibrate_arm_from_cameras(const Robot& robot, const kv::StereoR
   out.views = views.views.size();
   out.calibration = calibrate_with_cameras(robot, views, options);
   if (out.calibration.fit_check.far_outside) {
-    throw std::invalid_argument("the fit is far outside its noise model: " + out.calibration.fit_check.why + ". Likely cause: " +
-                                detail::likely_cause(robot, rig, board, poses, views, options));
+    throw std::invalid_argument("the fit is far outside its noise model: " + out.calibration.fit_check.why +
+                                ". Likely cause: " + detail::likely_cause(robot, rig, board, poses, views, options));
   }
   return out;
 }

@@ -37,8 +37,10 @@ using Observations = std::vector<std::pair<std::size_t, Eigen::Vector2d>>;  // (
 std::vector<Observations> match_to_reference(const std::vector<ArmImages>& poses, std::vector<std::size_t>& unmatched) {
   const kv::Features reference = kv::detect_sift(poses[0].left, kKeypoints);
   if (reference.keypoints.size() < 20) {
-    throw std::invalid_argument(fmt::format("the first pose's left image has {} SIFT keypoints (a uniform or empty image?): the "
-                                            "features are taken from it", reference.keypoints.size()));
+    throw std::invalid_argument(
+        fmt::format("the first pose's left image has {} SIFT keypoints (a uniform or empty image?): the "
+                    "features are taken from it",
+                    reference.keypoints.size()));
   }
   std::vector<Observations> tracks(reference.keypoints.size());
   for (std::size_t k = 0; k < tracks.size(); ++k) {
@@ -48,8 +50,8 @@ std::vector<Observations> match_to_reference(const std::vector<ArmImages>& poses
   match.model = kv::MatchModel::Fundamental;
   for (std::size_t i = 1; i < 2 * poses.size(); ++i) {
     try {
-      const kv::MatchResult m = kv::match_features(reference, kv::detect_sift(image_of(poses, i), kKeypoints),
-                                                   poses[0].left.size(), match);
+      const kv::MatchResult m =
+          kv::match_features(reference, kv::detect_sift(image_of(poses, i), kKeypoints), poses[0].left.size(), match);
       for (const kv::PointMatch& p : m.inliers) tracks[p.first].push_back({i, p.second_px});
     } catch (const kv::VisionError&) {
       unmatched.push_back(i);
@@ -62,8 +64,9 @@ std::vector<Observations> match_to_reference(const std::vector<ArmImages>& poses
 // both images, too few poses, a rig of another scale, right images that repeat the left ones.
 void check_feature_inputs(const Robot& robot, const kv::StereoRig& rig, const std::vector<ArmImages>& poses, int minimum_poses) {
   if (!rig.has_tool_from_left) {
-    throw std::invalid_argument("natural features need a starting mount: the camera file has no tool_from_left (the camera mount); give the "
-                                "design's value or run hand-eye");
+    throw std::invalid_argument(
+        "natural features need a starting mount: the camera file has no tool_from_left (the camera mount); give the "
+        "design's value or run hand-eye");
   }
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (poses[k].left.empty() || poses[k].right.empty()) {
@@ -87,11 +90,14 @@ ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::Stere
   ArmFeatureResult out;
   const std::vector<Observations> tracks = match_to_reference(poses, out.unmatched);
   std::vector<char> seen(poses.size(), 0);  // a pose counts when an image of it other than the reference matched
-  for (std::size_t i = 1; i < 2 * poses.size(); ++i) seen[i / 2] |= std::find(out.unmatched.begin(), out.unmatched.end(), i) == out.unmatched.end();
+  for (std::size_t i = 1; i < 2 * poses.size(); ++i)
+    seen[i / 2] |= std::find(out.unmatched.begin(), out.unmatched.end(), i) == out.unmatched.end();
   const int matched = static_cast<int>(std::count(seen.begin(), seen.end(), 1));
   if (matched < minimum_poses) {
-    throw std::invalid_argument(fmt::format("the images of {} of {} arm poses match the first pose's left image, fewer than the {} "
-                                            "needed: do the poses look at the same place?", matched, poses.size(), minimum_poses));
+    throw std::invalid_argument(
+        fmt::format("the images of {} of {} arm poses match the first pose's left image, fewer than the {} "
+                    "needed: do the poses look at the same place?",
+                    matched, poses.size(), minimum_poses));
   }
   CameraViews views;
   views.cameras = rig_cameras(rig);
@@ -118,13 +124,17 @@ ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const kv::Stere
     for (const auto& [image, pixel] : track) per_image[image].points.push_back(feature), per_image[image].pixels.push_back(pixel);
   }
   if (views.target.size() < 20 && untriangulated > views.target.size()) {
-    throw std::invalid_argument(fmt::format("{} features are matched in {} images or more, but the nominal arm poses triangulate only "
-                                            "{} of them: are --poses, the left and right images and the camera file's "
-                                            "tool_from_left right?", untriangulated + views.target.size(), min_views, views.target.size()));
+    throw std::invalid_argument(
+        fmt::format("{} features are matched in {} images or more, but the nominal arm poses triangulate only "
+                    "{} of them: are --poses, the left and right images and the camera file's "
+                    "tool_from_left right?",
+                    untriangulated + views.target.size(), min_views, views.target.size()));
   }
   if (views.target.size() < 20) {
-    throw std::invalid_argument(fmt::format("only {} features of the first pose's left image are matched in {} images or more: "
-                                            "the scene needs texture the cameras see from every pose", views.target.size(), min_views));
+    throw std::invalid_argument(
+        fmt::format("only {} features of the first pose's left image are matched in {} images or more: "
+                    "the scene needs texture the cameras see from every pose",
+                    views.target.size(), min_views));
   }
   for (std::size_t i = 0; i < per_image.size(); ++i) {
     if (per_image[i].points.empty()) continue;

@@ -44,7 +44,8 @@ void check_rig_scale(const ChainModel& model, const kv::StereoRig& rig) {
   const char* unit = to_string(model.length_unit);
   throw std::invalid_argument(fmt::format(
       "the camera file's baseline is {:.4g} {}, longer than the arm's reach ({:.4g} {}): a stereo pair on the tool is smaller "
-      "than the arm{}", rig.baseline(), unit, reach, unit,
+      "than the arm{}",
+      rig.baseline(), unit, reach, unit,
       rig.baseline() / 1e3 < reach ? "; the camera file's lengths look 1000 times too large for the unit it states (mm values "
                                      "under `length: m`?)"
                                    : ""));
@@ -65,9 +66,11 @@ void check_distinct_stereo_corners(const kv::StereoRig& rig, const kv::Board& bo
     }
   }
   if (pairs == 0 || 2 * alike <= pairs) return;
-  throw std::invalid_argument(fmt::format("the right images look identical to the left ones: at {} of {} poses their board corners "
-                                          "agree within {:.3g} px (the detector's noise){}: are the right images the right "
-                                          "camera's?", alike, pairs, pixel_sigma, shift));
+  throw std::invalid_argument(
+      fmt::format("the right images look identical to the left ones: at {} of {} poses their board corners "
+                  "agree within {:.3g} px (the detector's noise){}: are the right images the right "
+                  "camera's?",
+                  alike, pairs, pixel_sigma, shift));
 }
 
 void check_distinct_stereo_images(const std::vector<ArmImages>& poses) {
@@ -78,15 +81,18 @@ void check_distinct_stereo_images(const std::vector<ArmImages>& poses) {
     alike += mean < 0.5;
   }
   if (2 * alike <= poses.size()) return;
-  throw std::invalid_argument(fmt::format("the right images look identical to the left ones: at {} of {} poses the two images "
-                                          "differ by less than half a grey level on average (less than any sensor's noise): are "
-                                          "the right images the right camera's?", alike, poses.size()));
+  throw std::invalid_argument(
+      fmt::format("the right images look identical to the left ones: at {} of {} poses the two images "
+                  "differ by less than half a grey level on average (less than any sensor's noise): are "
+                  "the right images the right camera's?",
+                  alike, poses.size()));
 }
 
 namespace {
 
 // A fit with corrected inputs, when it is within its noise model.
-std::optional<CameraArmCalibration> fit_within_noise(const Robot& robot, const CameraViews& views, const CalibrationOptions& options) {
+std::optional<CameraArmCalibration> fit_within_noise(const Robot& robot, const CameraViews& views,
+                                                     const CalibrationOptions& options) {
   try {
     CameraArmCalibration c = calibrate_with_cameras(robot, views, options);
     if (!c.fit_check.far_outside) return c;
@@ -96,7 +102,8 @@ std::optional<CameraArmCalibration> fit_within_noise(const Robot& robot, const C
 }
 
 // The right camera from the left one as the images show it: the median of every pose's two PnP poses of the board.
-std::optional<Eigen::Vector3d> seen_baseline(const kv::StereoRig& rig, const kv::Board& board, const std::vector<ArmCameraPose>& poses) {
+std::optional<Eigen::Vector3d> seen_baseline(const kv::StereoRig& rig, const kv::Board& board,
+                                             const std::vector<ArmCameraPose>& poses) {
   std::vector<double> x, y, z;
   for (const ArmCameraPose& p : poses) {
     if (!p.left || !p.right) continue;
@@ -117,8 +124,8 @@ std::optional<Eigen::Vector3d> seen_baseline(const kv::StereoRig& rig, const kv:
 }
 
 // The camera file's lengths in another unit, or the two cameras' images swapped: a fit with the rig corrected.
-std::string rig_cause(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board, const std::vector<ArmCameraPose>& poses,
-                      const CameraViews& views, const CalibrationOptions& options) {
+std::string rig_cause(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board,
+                      const std::vector<ArmCameraPose>& poses, const CameraViews& views, const CalibrationOptions& options) {
   const std::optional<Eigen::Vector3d> seen = seen_baseline(rig, board, poses);
   if (!seen) return "";
   const char* unit = to_string(robot.model().length_unit);
@@ -129,13 +136,16 @@ std::string rig_cause(const Robot& robot, const kv::StereoRig& rig, const kv::Bo
   std::string cause;
   if (std::abs(std::log10(ratio)) > 1.5) {  // nearer a factor 1000 than 1
     fixed.right_from_left.translation() *= ratio < 1 ? 1e-3 : 1e3;
-    cause = fmt::format("the camera file's lengths look 1000 times too {} for the unit it states ({} values under `length: {}`?): "
-                        "its baseline is {:.4g} {}, the images show {:.4g}", ratio < 1 ? "large" : "small", ratio < 1 ? "mm" : "m",
-                        ratio < 1 ? "m" : "mm", file.norm(), unit, seen->norm());
+    cause = fmt::format(
+        "the camera file's lengths look 1000 times too {} for the unit it states ({} values under `length: {}`?): "
+        "its baseline is {:.4g} {}, the images show {:.4g}",
+        ratio < 1 ? "large" : "small", ratio < 1 ? "mm" : "m", ratio < 1 ? "m" : "mm", file.norm(), unit, seen->norm());
   } else if ((*seen - swapped).norm() < (*seen - file).norm()) {
     fixed.left = rig.right, fixed.right = rig.left, fixed.right_from_left = rig.right_from_left.inverse();
-    cause = fmt::format("the left and right images look swapped: the images show the right camera at {} {} from the left one, "
-                        "the camera file at {}", vector_text(*seen), unit, vector_text(file));
+    cause = fmt::format(
+        "the left and right images look swapped: the images show the right camera at {} {} from the left one, "
+        "the camera file at {}",
+        vector_text(*seen), unit, vector_text(file));
   } else {
     return "";
   }
@@ -187,13 +197,17 @@ std::string relabel_text(const std::vector<TargetTouch>& touches, const std::vec
     if (corners.size() == 1 && *corners.begin() != label) moved.emplace_back(label, *corners.begin());
   }
   if (moved.size() == 2 && moved[0].first == moved[1].second && moved[1].first == moved[0].second) {
-    return fmt::format("touch corners {} and {} look swapped: the touches that name corner {} were at corner {}, and the other way "
-                       "round", moved[0].first, moved[0].second, moved[0].first, moved[0].second);
+    return fmt::format(
+        "touch corners {} and {} look swapped: the touches that name corner {} were at corner {}, and the other way "
+        "round",
+        moved[0].first, moved[0].second, moved[0].first, moved[0].second);
   }
   for (int way = 0; way < 4 && cols != rows; ++way) {
     if (all_match([&](int k) { return transposed(k, cols, rows, way); })) {
-      return fmt::format("the touches name the corners of a {}x{} board, where the board is given as {}x{} (inner corners, columns "
-                         "x rows, as the images show them)", rows, cols, cols, rows);
+      return fmt::format(
+          "the touches name the corners of a {}x{} board, where the board is given as {}x{} (inner corners, columns "
+          "x rows, as the images show them)",
+          rows, cols, cols, rows);
     }
   }
   if (all_match([&](int k) { return turned(k, cols, rows); })) {
@@ -201,21 +215,24 @@ std::string relabel_text(const std::vector<TargetTouch>& touches, const std::vec
   }
   std::string list;
   for (std::size_t k = 0; k < touches.size() && list.size() < 400; ++k) {
-    if (touches[k].point != at[k]) list += fmt::format("{}touch {} names corner {} but was at corner {}", list.empty() ? "" : ", ", k + 1,
-                                                       touches[k].point, at[k]);
+    if (touches[k].point != at[k])
+      list +=
+          fmt::format("{}touch {} names corner {} but was at corner {}", list.empty() ? "" : ", ", k + 1, touches[k].point, at[k]);
   }
   return "the touches name other corners than the tool was at: " + list;
 }
 
 // Touches that name other corners than the tool was at: relabelled by the nearest corner of a fit of the
 // cameras alone, confirmed by a fit with the relabelled touches.
-std::string touch_cause(const Robot& robot, const vision::Board& board, const CameraViews& views, const CalibrationOptions& options) {
+std::string touch_cause(const Robot& robot, const vision::Board& board, const CameraViews& views,
+                        const CalibrationOptions& options) {
   if (views.touches.empty()) return "";
   const std::optional<std::vector<int>> at = nearest_corners(robot, views, options);
   if (!at) return "";
   CameraViews relabelled = views;
   bool changed = false;
-  for (std::size_t k = 0; k < at->size(); ++k) changed |= relabelled.touches[k].point != (*at)[k], relabelled.touches[k].point = (*at)[k];
+  for (std::size_t k = 0; k < at->size(); ++k)
+    changed |= relabelled.touches[k].point != (*at)[k], relabelled.touches[k].point = (*at)[k];
   if (!changed) {
     return "the cameras alone fit within their noise, and each touch is nearest the corner it names: is the touches' play "
            "larger than declared?";
@@ -225,8 +242,8 @@ std::string touch_cause(const Robot& robot, const vision::Board& board, const Ca
 
 }  // namespace
 
-std::string likely_cause(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board, const std::vector<ArmCameraPose>& poses,
-                         const CameraViews& views, const CalibrationOptions& options) {
+std::string likely_cause(const Robot& robot, const kv::StereoRig& rig, const kv::Board& board,
+                         const std::vector<ArmCameraPose>& poses, const CameraViews& views, const CalibrationOptions& options) {
   if (std::string cause = rig_cause(robot, rig, board, poses, views, options); !cause.empty()) return cause;
   if (std::string cause = touch_cause(robot, board, views, options); !cause.empty()) return cause;
   return "none found: check that the poses give each image's joint values in sorted file order, that the camera file is this "

@@ -33,7 +33,6 @@ void check_distinct_stereo_images(const std::vector<ArmImages>& poses);
 // corners of the transposed board, counted from the other end); each tried by
 // a fit with the input corrected. A sentence, or a list of what to check.
 std::string likely_cause(const Robot& robot, const vision::StereoRig& rig, const vision::Board& board,
-                         const std::vector<ArmCameraPose>& poses, const CameraViews& views,
-                         const CalibrationOptions& options);
+                         const std::vector<ArmCameraPose>& poses, const CameraViews& views, const CalibrationOptions& options);
 
 }  // namespace kinegen::pipelines::detail

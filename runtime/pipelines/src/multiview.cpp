@@ -8,10 +8,9 @@ namespace kinegen::pipelines {
 
 namespace kv = kinegen::vision;
 
-MultiViewPoints refine_over_views(const std::vector<kv::View>& pair, const kv::Features& left_features,
-                                  cv::Size left_size, const std::vector<PairObservation>& observations,
-                                  const std::vector<FurtherImage>& further, const kv::MatchOptions& match,
-                                  double pixel_sigma) {
+MultiViewPoints refine_over_views(const std::vector<kv::View>& pair, const kv::Features& left_features, cv::Size left_size,
+                                  const std::vector<PairObservation>& observations, const std::vector<FurtherImage>& further,
+                                  const kv::MatchOptions& match, double pixel_sigma) {
   // Each point's observations (view index -> pixel); views 0 and 1 are the pair.
   std::vector<std::map<int, Eigen::Vector2d>> observed;
   std::map<int, int> point_of_keypoint;

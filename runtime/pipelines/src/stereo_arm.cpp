@@ -9,8 +9,7 @@ namespace kinegen::pipelines {
 
 namespace kv = kinegen::vision;
 
-std::vector<kv::View> rig_views(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
-                                const kv::StereoRig& rig) {
+std::vector<kv::View> rig_views(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps, const kv::StereoRig& rig) {
   if (!rig.has_tool_from_left) {
     throw std::invalid_argument("the camera file has no tool_from_left (the camera mount): run hand-eye calibration first");
   }
@@ -18,8 +17,8 @@ std::vector<kv::View> rig_views(const Robot& robot, const Eigen::VectorXd& q, co
   return {kv::View{rig.left, left}, kv::View{rig.right, left * rig.right_from_left.inverse()}};
 }
 
-LocatedPoints locate_points(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps,
-                            const kv::StereoRig& rig, const cv::Mat& left, const cv::Mat& right) {
+LocatedPoints locate_points(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& eps, const kv::StereoRig& rig,
+                            const cv::Mat& left, const cv::Mat& right) {
   kv::MatchOptions options;
   options.model = kv::MatchModel::Epipolar;
   options.first_camera = rig.left;
@@ -77,11 +76,10 @@ ReachResult reach_pixel(const Robot& robot, const Eigen::VectorXd& eps, const Ei
   out.ik = eps.isZero(0) ? nominal : refine_for_errors(robot, eps, out.target, nominal, ik);
   const int chosen = choose_solution(robot.model(), out.ik, current);
   if (chosen < 0 || !out.ik.solutions[chosen].within_limits) {
-    const std::string detail = out.ik.solutions.empty()
-                                   ? std::string()
-                                   : joints_outside(robot.model(), out.ik.solutions[std::max(chosen, 0)].q);
-    out.refusal = fmt::format("outside joint limits: none of the {} IK solutions is within them (e.g.{})",
-                              out.ik.solutions.size(), detail);
+    const std::string detail =
+        out.ik.solutions.empty() ? std::string() : joints_outside(robot.model(), out.ik.solutions[std::max(chosen, 0)].q);
+    out.refusal =
+        fmt::format("outside joint limits: none of the {} IK solutions is within them (e.g.{})", out.ik.solutions.size(), detail);
     return out;
   }
   out.chosen = chosen;

@@ -33,8 +33,6 @@ std::string find_in_path(const std::string& name) {
   return "";
 }
 
-
-
 std::string file_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), {});
@@ -88,10 +86,10 @@ fs::path default_cache() {
   if (xdg && *xdg) return fs::path(xdg) / "kinegen" / "robots";
   const char* home = std::getenv("HOME");
   if (home && *home) return fs::path(home) / ".cache" / "kinegen" / "robots";
-  throw CompileError("compiled robots are kept in $XDG_CACHE_HOME/kinegen or ~/.cache/kinegen, and neither "
-                     "XDG_CACHE_HOME nor HOME is set");
+  throw CompileError(
+      "compiled robots are kept in $XDG_CACHE_HOME/kinegen or ~/.cache/kinegen, and neither "
+      "XDG_CACHE_HOME nor HOME is set");
 }
-
 
 // A module is loaded only when its bytes hash to what was recorded beside it when it was built
 // (a truncated or foreign file would crash the process inside dlopen).
@@ -113,7 +111,8 @@ void build_module(const Toolchain& tools, const std::string& file, const std::st
   std::ofstream(dir / "CMakeLists.txt") << kModuleProject;
   std::ofstream(dir / "robot.cpp") << kModuleSource;
   try {
-    build_cmake_project(tools, dir, package, {"KINEGEN_ROBOT_FILE=" + cmake_safe_path(file, dir), "KINEGEN_BASE=" + base, "KINEGEN_TIP=" + tip},
+    build_cmake_project(tools, dir, package,
+                        {"KINEGEN_ROBOT_FILE=" + cmake_safe_path(file, dir), "KINEGEN_BASE=" + base, "KINEGEN_TIP=" + tip},
                         "compiling " + file);
   } catch (const std::runtime_error& e) {
     fs::remove_all(dir);
@@ -183,8 +182,13 @@ std::string find_package_dir(const fs::path& prefix) {
 void build_cmake_project(const Toolchain& tools, const fs::path& dir, const std::string& package,
                          const std::vector<std::string>& definitions, const std::string& what) {
   // Argument vectors, no shell: a file's path may hold any character.
-  std::vector<std::string> configure = {tools.cmake, "-S", dir.string(), "-B", (dir / "build").string(),
-                                        "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_COMPILER=" + tools.cxx,
+  std::vector<std::string> configure = {tools.cmake,
+                                        "-S",
+                                        dir.string(),
+                                        "-B",
+                                        (dir / "build").string(),
+                                        "-DCMAKE_BUILD_TYPE=Release",
+                                        "-DCMAKE_CXX_COMPILER=" + tools.cxx,
                                         "-Dkinegen_DIR=" + package};
   for (const std::string& d : definitions) configure.push_back("-D" + d);
   const fs::path log = dir / "log.txt";

@@ -21,14 +21,14 @@ std::unique_ptr<Robot> generated_for(const ChainModel& model) {
   const auto same_chain = [&](bool loop, std::string_view base, std::string_view tip) {
     return loop == model.urdf_loop && (!loop || (base == model.urdf_base && tip == model.urdf_tip));
   };
-#define KINEGEN_MATCH(G)                                                                                        \
+#define KINEGEN_MATCH(G)                                                                                                \
   if (!result && G::kName == model.name && G::kSourceHash == hash && same_chain(G::kLoop, G::kBaseLink, G::kTipLink)) { \
-    result = std::make_unique<GeneratedRobot<G>>(model, compiled_batch_kernels(G::kName, batch_isa_level())); \
-    if (!G::kJointTerms) result = with_joint_terms(std::move(result), model.joint_terms);                      \
+    result = std::make_unique<GeneratedRobot<G>>(model, compiled_batch_kernels(G::kName, batch_isa_level()));           \
+    if (!G::kJointTerms) result = with_joint_terms(std::move(result), model.joint_terms);                               \
   }
   KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_MATCH)
 #undef KINEGEN_MATCH
-  return result;
+      return result;
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ std::vector<std::string> compiled_robot_names() {
 #define KINEGEN_NAME(G) names.emplace_back(G::kName);
   KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_NAME)
 #undef KINEGEN_NAME
-  return names;
+      return names;
 }
 
 std::unique_ptr<Robot> robot_for(ChainModel model) {
@@ -67,13 +67,13 @@ std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::st
   }
   // A compiled-in robot by name: its model from the source its header embeds, and its generated code.
   std::unique_ptr<Robot> named;
-#define KINEGEN_EMBEDDED(G)                                                                                           \
-  if (!named && G::kName == name_or_file) {                                                                           \
+#define KINEGEN_EMBEDDED(G)                                                                                                 \
+  if (!named && G::kName == name_or_file) {                                                                                 \
     named = std::make_unique<GeneratedRobot<G>>(generated_model<G>(), compiled_batch_kernels(G::kName, batch_isa_level())); \
   }
   KINEGEN_FOR_EACH_ROBOT_main(KINEGEN_EMBEDDED)
 #undef KINEGEN_EMBEDDED
-  if (named) return named;
+      if (named) return named;
   const bool looks_like_file = name_or_file.find('/') != std::string::npos || name_or_file.find('.') != std::string::npos;
   if (!std::filesystem::exists(name_or_file) && looks_like_file) {
     throw RobotFileError(name_or_file, 0, 0, "", "cannot open the file: no such file");

@@ -12,8 +12,8 @@ namespace {
 void add_sensor_frames(CalibrationSummary& s, const std::vector<std::string>& files, const std::vector<SensorFrame>& frames) {
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const SensorFrame& f = frames[k];
-    s.mounts.push_back({"sensor-frame", k < files.size() ? files[k] : std::to_string(k), "world", f.world_from_sensor, f.stddev, f.rows,
-                        f.rms_after});
+    s.mounts.push_back({"sensor-frame", k < files.size() ? files[k] : std::to_string(k), "world", f.world_from_sensor, f.stddev,
+                        f.rows, f.rms_after});
   }
 }
 
@@ -51,7 +51,8 @@ CalibrationSummary tool_points_summary(const ChainModel& model, const std::vecto
   CalibrationSummary s = summary_of(model, sensor ? CalibrationKind::SensorFrames : CalibrationKind::Instrument, c.arm);
   s.measurement = to_string(Measurement::Position);
   s.sources = files;
-  s.residual_note = fmt::format("over every point; the nominal arm with the points' offsets{} fitted first", sensor ? " and the frames" : "");
+  s.residual_note =
+      fmt::format("over every point; the nominal arm with the points' offsets{} fitted first", sensor ? " and the frames" : "");
   for (std::size_t p = 0; p < c.points.size(); ++p) {
     const ToolPoint& t = c.points[p];
     IdentifiedPoint point{p < columns.size() ? columns[p][0] + "," + columns[p][1] + "," + columns[p][2] : std::to_string(p + 1),
@@ -65,8 +66,8 @@ CalibrationSummary tool_points_summary(const ChainModel& model, const std::vecto
     s.points.push_back(point);
   }
   add_sensor_frames(s, files, c.frames);
-  s.header = fmt::format("{}: {} points per pose in {} file(s) ({} frame), {} identifiable arm parameters\n", model.name, c.points.size(),
-                         files.size(), sensor ? "sensor" : "world", c.arm.identifiability.kept.size());
+  s.header = fmt::format("{}: {} points per pose in {} file(s) ({} frame), {} identifiable arm parameters\n", model.name,
+                         c.points.size(), files.size(), sensor ? "sensor" : "world", c.arm.identifiability.kept.size());
   return s;
 }
 
@@ -90,8 +91,10 @@ CalibrationSummary fixed_points_summary(const ChainModel& model, const PointCont
     const FixedPointEstimate& e = c.points[p];
     s.points.push_back({e.name, e.position, e.stddev, e.rows, p < after.points.size() ? after.points[p].spread_rms : -1});
   }
-  s.sections.emplace_back("fixed_points", json{{"contacts", contacts.size()}, {"points", contacts.names.size()},
-                                               {"known_distances", known_distances}, {"after", point_evaluation_json(after)}});
+  s.sections.emplace_back("fixed_points", json{{"contacts", contacts.size()},
+                                               {"points", contacts.names.size()},
+                                               {"known_distances", known_distances},
+                                               {"after", point_evaluation_json(after)}});
   for (const DistanceError& d : after.distances) {
     s.details_text += fmt::format("  distance {}-{}: {:.6g} {} (expected {:.6g}, error {:+.3g})\n", d.a, d.b, d.measured,
                                   s.length_unit, d.expected, d.error);
@@ -117,8 +120,10 @@ json camera_section_json(const CameraArmCalibration& c, const CameraViewsSeen& s
   }
   j["reprojection_rms_before_px"] = c.rms_before_px;
   j["reprojection_rms_after_px"] = c.rms_after_px;
-  j["noise_model"] = {{"pixel_sigma_px", c.fit_check.pixel_sigma}, {"touch_play", c.fit_check.touch_sigma},
-                      {"reprojection_over_noise", c.fit_check.pixel_ratio}, {"touches_over_play", c.fit_check.touch_ratio},
+  j["noise_model"] = {{"pixel_sigma_px", c.fit_check.pixel_sigma},
+                      {"touch_play", c.fit_check.touch_sigma},
+                      {"reprojection_over_noise", c.fit_check.pixel_ratio},
+                      {"touches_over_play", c.fit_check.touch_ratio},
                       {"refused_beyond", kFarOutsideNoise}};
   return j;
 }
@@ -145,13 +150,14 @@ CalibrationSummary camera_summary(const ChainModel& model, const CameraArmCalibr
   s.mounts.push_back({"camera", "left camera", "tool", c.tool_from_camera, c.tool_from_camera_stddev});
   if (!seen.features) s.mounts.push_back({"target", "board", "world", c.world_from_target, c.world_from_target_stddev});
   if (seen.features) {
-    s.header = fmt::format("{}: {} camera views of {} natural features ({} observations, {} left out as mismatches), {} "
-                           "identifiable parameters\n", model.name, seen.views, seen.features_found, c.observations, c.rejected,
-                           c.arm.identifiability.kept.size());
+    s.header = fmt::format(
+        "{}: {} camera views of {} natural features ({} observations, {} left out as mismatches), {} "
+        "identifiable parameters\n",
+        model.name, seen.views, seen.features_found, c.observations, c.rejected, c.arm.identifiability.kept.size());
     for (const std::string& m : seen.left_out) s.header += "  matched too little of the first image: " + m + "\n";
   } else {
-    s.header = fmt::format("{}: {} camera views of a board ({}), {} identifiable parameters\n", model.name, seen.views, seen.board,
-                           c.arm.identifiability.kept.size());
+    s.header = fmt::format("{}: {} camera views of a board ({}), {} identifiable parameters\n", model.name, seen.views,
+                           seen.board, c.arm.identifiability.kept.size());
     for (const std::string& m : seen.left_out) s.header += "  board not found: " + m + "\n";
   }
   if (seen.touches) {

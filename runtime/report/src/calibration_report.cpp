@@ -65,15 +65,18 @@ void write_data(const fs::path& dir, const PoseErrors& fit, const PoseErrors* he
 // Bars per pose; points beyond 200 poses, where bars would merge. `data` is a
 // file name in the report's folder (gnuplot runs there).
 std::string bars(const std::string& data, const std::string& title, const std::string& unit, std::size_t poses) {
-  const std::string head = fmt::format("set title '{}'\nset xlabel 'pose'\nset ylabel 'error ({})'\nset logscale y\nset grid\n", title, unit);
+  const std::string head =
+      fmt::format("set title '{}'\nset xlabel 'pose'\nset ylabel 'error ({})'\nset logscale y\nset grid\n", title, unit);
   if (poses > 200) {
-    return head + fmt::format("plot '{}' using 1:2 with points pt 7 ps 0.3 title 'nominal model', '' using 1:3 with points pt 7 "
-                              "ps 0.3 title 'calibrated model'\n",
-                              data);
+    return head + fmt::format(
+                      "plot '{}' using 1:2 with points pt 7 ps 0.3 title 'nominal model', '' using 1:3 with points pt 7 "
+                      "ps 0.3 title 'calibrated model'\n",
+                      data);
   }
-  return head + fmt::format("set style fill solid 0.6\nset boxwidth 0.4\nplot '{}' using ($1-0.2):2 with boxes title 'nominal "
-                            "model', '' using ($1+0.2):3 with boxes title 'calibrated model'\n",
-                            data);
+  return head + fmt::format(
+                    "set style fill solid 0.6\nset boxwidth 0.4\nplot '{}' using ($1-0.2):2 with boxes title 'nominal "
+                    "model', '' using ($1+0.2):3 with boxes title 'calibrated model'\n",
+                    data);
 }
 
 // The plots; the names of those gnuplot drew.
@@ -83,8 +86,8 @@ std::vector<std::string> draw(const fs::path& dir, const PoseErrors& fit, const 
   if (gnuplot_png(dir, "poses", bars("poses.dat", "Tool position error per fitted pose", unit, fit.before.size()))) {
     drawn.push_back("poses");
   }
-  if (held && gnuplot_png(dir, "validation", bars("validation.dat", "Tool position error per held-out pose", unit,
-                                                  held->before.size()))) {
+  if (held &&
+      gnuplot_png(dir, "validation", bars("validation.dat", "Tool position error per held-out pose", unit, held->before.size()))) {
     drawn.push_back("validation");
   }
   double largest = 0;
@@ -104,31 +107,37 @@ std::vector<std::string> draw(const fs::path& dir, const PoseErrors& fit, const 
 json iso_json(const std::vector<RepeatedPose>& groups) {
   json out = json::array();
   for (const auto& g : groups) {
-    out.push_back({{"q", std::vector<double>(g.q.data(), g.q.data() + g.q.size())}, {"measurements", g.rows.size()},
-                   {"AP_nominal", g.accuracy_nominal}, {"AP_calibrated", g.accuracy_calibrated}, {"RP", g.repeatability}});
+    out.push_back({{"q", std::vector<double>(g.q.data(), g.q.data() + g.q.size())},
+                   {"measurements", g.rows.size()},
+                   {"AP_nominal", g.accuracy_nominal},
+                   {"AP_calibrated", g.accuracy_calibrated},
+                   {"RP", g.repeatability}});
   }
   return out;
 }
 
 std::string stats_row(const std::string& label, const ErrorStatistics& s) {
-  return fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td></tr>", label,
-                     s.rms, s.mean, s.p95, s.max);
+  return fmt::format("<tr><td style='text-align:left'>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td></tr>",
+                     label, s.rms, s.mean, s.p95, s.max);
 }
 
 std::string html_iso(const std::vector<RepeatedPose>& groups, const std::string& unit) {
   std::string html = "<h2>ISO 9283 pose accuracy and repeatability</h2>";
   if (groups.empty()) {
-    return html + "<p>No configuration was measured more than once, so ISO 9283 repeatability cannot be given. Measure "
-                  "the same poses several times (ISO 9283 uses 30 cycles) to have it.</p>";
+    return html +
+           "<p>No configuration was measured more than once, so ISO 9283 repeatability cannot be given. Measure "
+           "the same poses several times (ISO 9283 uses 30 cycles) to have it.</p>";
   }
-  html += fmt::format("<p>{} configurations measured more than once (joint values within the repeat tolerance). AP: distance from the barycentre of the measured "
-                      "positions to the model's position (nominal and calibrated); RP: mean distance to the barycentre "
-                      "plus 3 standard deviations ({}).</p><table><tr><th>pose</th><th>measurements</th><th>AP nominal</th>"
-                      "<th>AP calibrated</th><th>RP</th></tr>",
-                      groups.size(), unit);
+  html += fmt::format(
+      "<p>{} configurations measured more than once (joint values within the repeat tolerance). AP: distance from the barycentre "
+      "of the measured "
+      "positions to the model's position (nominal and calibrated); RP: mean distance to the barycentre "
+      "plus 3 standard deviations ({}).</p><table><tr><th>pose</th><th>measurements</th><th>AP nominal</th>"
+      "<th>AP calibrated</th><th>RP</th></tr>",
+      groups.size(), unit);
   for (std::size_t i = 0; i < groups.size(); ++i) {
-    html += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td></tr>", i + 1, groups[i].rows.size(),
-                        groups[i].accuracy_nominal, groups[i].accuracy_calibrated, groups[i].repeatability);
+    html += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td></tr>", i + 1,
+                        groups[i].rows.size(), groups[i].accuracy_nominal, groups[i].accuracy_calibrated, groups[i].repeatability);
   }
   return html + "</table>";
 }
@@ -144,7 +153,8 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
                       html_escape(info.sources), html_escape(info.method), unit);
   html += "<table><tr><th></th><th>RMS</th><th>mean</th><th>p95</th><th>max</th></tr>";
   html += stats_row("fitted poses, nominal model", j["fit"]["nominal"].get<ErrorStatistics>());
-  if (j["fit"].contains("registration")) html += stats_row("fitted poses, registration", j["fit"]["registration"].get<ErrorStatistics>());
+  if (j["fit"].contains("registration"))
+    html += stats_row("fitted poses, registration", j["fit"]["registration"].get<ErrorStatistics>());
   html += stats_row("fitted poses, calibrated model", j["fit"]["calibrated"].get<ErrorStatistics>());
   if (info.validation) {
     html += stats_row("held-out poses, nominal model", j["validation"]["nominal"].get<ErrorStatistics>());
@@ -155,9 +165,10 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
   }
   html += fmt::format("</table><p>Estimated noise: {:.4g} {} per coordinate.", j["sigma"].get<double>(), unit);
   if (j.contains("pose_weights") && j["pose_weights"]["mode"] == "estimated") {
-    html += fmt::format(" Rotation rows weighted against position rows by their residual levels (variance components): "
-                        "{:.4g} {} and {:.4g} rad per coordinate.",
-                        j["pose_weights"]["position_sigma"].get<double>(), unit, j["pose_weights"]["rotation_sigma"].get<double>());
+    html += fmt::format(
+        " Rotation rows weighted against position rows by their residual levels (variance components): "
+        "{:.4g} {} and {:.4g} rad per coordinate.",
+        j["pose_weights"]["position_sigma"].get<double>(), unit, j["pose_weights"]["rotation_sigma"].get<double>());
   }
   html += "</p>";
   if (!info.notes.empty()) {
@@ -168,11 +179,14 @@ std::string html_page(const Robot& robot, const CalibrationReport& info, const j
   html += "<h2>Per-pose error</h2>" + image("poses") + image("histogram");
   if (info.validation) html += "<h2>Held-out validation: " + html_escape(info.validation_source) + "</h2>" + image("validation");
   if (j.contains("cross_validation")) html += cross_validation_html(j["cross_validation"]);
-  html += html_parameters(j["parameters"]["identified"], j["parameters"]["eliminated"], j["parameters"].value("choice", std::string()));
+  html += html_parameters(j["parameters"]["identified"], j["parameters"]["eliminated"],
+                          j["parameters"].value("choice", std::string()));
   html += html_terms(j["joint_terms"], unit);
   html += "<h2>Correlation of the identified parameters</h2>" + image("correlation");
-  if (j.contains("view")) html += html_view("The calibrated arm (blue) over the nominal one (grey), each fitted pose's measured "
-                                           "point with its residual arrow");
+  if (j.contains("view"))
+    html += html_view(
+        "The calibrated arm (blue) over the nominal one (grey), each fitted pose's measured "
+        "point with its residual arrow");
   return html + html_iso(iso, unit) + "</body></html>\n";
 }
 
@@ -189,10 +203,14 @@ json joint_terms_json(const CalibrationResult& r) {
     eliminated.push_back({{"name", e.name}, {"rule", e.rule}, {"explanation", e.explanation}});
     if (e.rule == "undetermined") eliminated.back()["estimate"] = e.estimate, eliminated.back()["stddev"] = e.stddev;
   }
-  return {{"cross_validation", selection}, {"eliminated", eliminated},
-          {"compliance", vector(t.compliance)}, {"compliance_stddev", vector(s.compliance)},
-          {"sine", vector(t.sine)}, {"sine_stddev", vector(s.sine)},
-          {"cosine", vector(t.cosine)}, {"cosine_stddev", vector(s.cosine)}};
+  return {{"cross_validation", selection},
+          {"eliminated", eliminated},
+          {"compliance", vector(t.compliance)},
+          {"compliance_stddev", vector(s.compliance)},
+          {"sine", vector(t.sine)},
+          {"sine_stddev", vector(s.sine)},
+          {"cosine", vector(t.cosine)},
+          {"cosine_stddev", vector(s.cosine)}};
 }
 
 json pose_weights_json(const CalibrationResult& r) {
@@ -218,13 +236,21 @@ std::vector<std::string> write_calibration_report(const std::string& dir_text, c
   PoseErrors held_errors;
   if (info.validation) held_errors = pose_errors(robot, result.errors, result.joint_terms, *info.validation);
   const Eigen::MatrixXd corr = correlation(result.covariance);
-  const std::vector<RepeatedPose> iso = iso9283_repeated_poses(robot, result.errors, fit, info.repeat_tolerance, result.joint_terms);
-  json j = {{"robot", robot.model().name}, {"units", {{"length", to_string(robot.model().length_unit)}, {"angle", "rad"}}},
-            {"sources", info.sources}, {"method", info.method}, {"measurements", fit.size()},
-            {"measurement", to_string(fit.kind)}, {"sigma", result.sigma},
-            {"fit", {{"nominal", position_errors(robot, zero, fit)}, {"calibrated", position_errors(robot, result.errors, fit, result.joint_terms)}}}};
+  const std::vector<RepeatedPose> iso =
+      iso9283_repeated_poses(robot, result.errors, fit, info.repeat_tolerance, result.joint_terms);
+  json j = {{"robot", robot.model().name},
+            {"units", {{"length", to_string(robot.model().length_unit)}, {"angle", "rad"}}},
+            {"sources", info.sources},
+            {"method", info.method},
+            {"measurements", fit.size()},
+            {"measurement", to_string(fit.kind)},
+            {"sigma", result.sigma},
+            {"fit",
+             {{"nominal", position_errors(robot, zero, fit)},
+              {"calibrated", position_errors(robot, result.errors, fit, result.joint_terms)}}}};
   if (info.validation) {
-    j["validation"] = {{"source", info.validation_source}, {"poses", info.validation->size()},
+    j["validation"] = {{"source", info.validation_source},
+                       {"poses", info.validation->size()},
                        {"nominal", position_errors(robot, zero, *info.validation)},
                        {"calibrated", position_errors(robot, result.errors, *info.validation, result.joint_terms)}};
   }
@@ -235,13 +261,14 @@ std::vector<std::string> write_calibration_report(const std::string& dir_text, c
   }
   j["parameters"] = parameters_json(robot, result, corr);
   j["iso9283"] = iso_json(iso);
-  if (info.cross_validation) j["cross_validation"] = cross_validation_json(*info.cross_validation, to_string(robot.model().length_unit));
+  if (info.cross_validation)
+    j["cross_validation"] = cross_validation_json(*info.cross_validation, to_string(robot.model().length_unit));
   j["joint_terms"] = joint_terms_json(result);
   if (fit.kind == Measurement::Pose) j["pose_weights"] = pose_weights_json(result);
   j["per_pose"] = {{"nominal", fit_errors.before}, {"calibrated", fit_errors.after}};
   write_data(dir, fit_errors, info.validation ? &held_errors : nullptr, corr);
-  const std::vector<std::string> drawn = draw(dir, fit_errors, info.validation ? &held_errors : nullptr, result.identifiability.kept,
-                                              to_string(robot.model().length_unit));
+  const std::vector<std::string> drawn = draw(dir, fit_errors, info.validation ? &held_errors : nullptr,
+                                              result.identifiability.kept, to_string(robot.model().length_unit));
   j["plots"] = drawn;
   // A figure gnuplot could not draw is said, in the report and to the caller.
   std::vector<std::string> missing;
@@ -252,8 +279,9 @@ std::vector<std::string> write_calibration_report(const std::string& dir_text, c
   }
   CalibrationReport shown = info;
   shown.notes.insert(shown.notes.end(), missing.begin(), missing.end());
-  finish_report(staged, j, shown.notes, [&] { return view_page(robot, fit, result, info); },
-                [&](const json& final) { return html_page(robot, shown, final, drawn, iso); });
+  finish_report(
+      staged, j, shown.notes, [&] { return view_page(robot, fit, result, info); },
+      [&](const json& final) { return html_page(robot, shown, final, drawn, iso); });
   return missing;
 }
 

@@ -34,12 +34,13 @@ void add_parameters(const CalibrationSummary& s, json& j) {
   json parameters = json::array(), held = json::array(), eliminated = json::array();
   for (int k : r.identifiability.kept) {
     const std::string name = error_parameter_name(k);
-    json p = {{"name", name}, {"frame", error_frame(k)}, {"estimate", r.errors[k]}, {"stddev", r.stddev[k]},
-              {"unit", unit_of(s, k)}, {"held_by_prior", held_by_prior(r, name)}};
+    json p = {{"name", name},          {"frame", error_frame(k)}, {"estimate", r.errors[k]},
+              {"stddev", r.stddev[k]}, {"unit", unit_of(s, k)},   {"held_by_prior", held_by_prior(r, name)}};
     if (s.describe_frame) p["in_tree"] = s.describe_frame(error_frame(k));
     parameters.push_back(p);
     if (held_by_prior(r, name)) {
-      held.push_back({{"name", name}, {"rule", "prior"},
+      held.push_back({{"name", name},
+                      {"rule", "prior"},
                       {"explanation", "the relevance prior holds it at nominal: the data determine it less than 5 %"}});
     }
   }
@@ -50,7 +51,8 @@ void add_parameters(const CalibrationSummary& s, json& j) {
     eliminated.push_back(e);
   }
   json poorly = json::array();
-  for (const PoorlyObservable& p : r.poorly_observable) poorly.push_back({{"name", p.name}, {"variance_inflation", p.variance_inflation}});
+  for (const PoorlyObservable& p : r.poorly_observable)
+    poorly.push_back({{"name", p.name}, {"variance_inflation", p.variance_inflation}});
   j["identifiable"] = r.identifiability.kept.size();
   j["parameters"] = parameters;
   j["held"] = held;
@@ -59,8 +61,8 @@ void add_parameters(const CalibrationSummary& s, json& j) {
   // The level or list identified (calibrate --parameters, --fix) and what it holds of the full model at its start values.
   json unreached = json::array();
   for (int c : r.choice.unreached) unreached.push_back(error_parameter_name(c));
-  j["parameter_level"] = {{"level", r.choice.level}, {"identifiable_in_full", r.choice.identifiable_in_full},
-                          {"held_at_start", unreached}};
+  j["parameter_level"] = {
+      {"level", r.choice.level}, {"identifiable_in_full", r.choice.identifiable_in_full}, {"held_at_start", unreached}};
 }
 
 json mounts_json(const CalibrationSummary& s) {
@@ -78,7 +80,10 @@ json mounts_json(const CalibrationSummary& s) {
 json points_json(const CalibrationSummary& s) {
   json out = json::array();
   for (const IdentifiedPoint& p : s.points) {
-    json j = {{"name", p.name}, {"parent", p.parent}, {"rows", p.rows}, {"position", {p.position.x(), p.position.y(), p.position.z()}},
+    json j = {{"name", p.name},
+              {"parent", p.parent},
+              {"rows", p.rows},
+              {"position", {p.position.x(), p.position.y(), p.position.z()}},
               {"stddev", {p.stddev.x(), p.stddev.y(), p.stddev.z()}}};
     if (p.spread_rms >= 0) j["spread_rms"] = p.spread_rms;
     if (p.rms_before >= 0) j["rms_before"] = p.rms_before;
@@ -91,8 +96,8 @@ json points_json(const CalibrationSummary& s) {
 
 json termination_json(const CalibrationSummary& s) {
   const CalibrationResult& r = *s.result;
-  return {{"method", to_string(s.method)}, {"loss", to_string(s.loss)}, {"status", to_string(r.termination)},
-          {"converged", r.converged()}, {"iterations", r.iterations}, {"message", r.termination_message}};
+  return {{"method", to_string(s.method)}, {"loss", to_string(s.loss)},  {"status", to_string(r.termination)},
+          {"converged", r.converged()},    {"iterations", r.iterations}, {"message", r.termination_message}};
 }
 
 std::string parameter_lines(const CalibrationSummary& s) {
@@ -102,9 +107,11 @@ std::string parameter_lines(const CalibrationSummary& s) {
   for (int k : r.identifiability.kept) {
     const std::string name = error_parameter_name(k);
     if (held_by_prior(r, name)) {
-      out += fmt::format("  {:<8} held at nominal by the prior (the data determine it less than 5 %){}\n", name, described(error_frame(k)));
+      out += fmt::format("  {:<8} held at nominal by the prior (the data determine it less than 5 %){}\n", name,
+                         described(error_frame(k)));
     } else {
-      out += fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}{}\n", name, r.errors[k], r.stddev[k], unit_of(s, k), described(error_frame(k)));
+      out += fmt::format("  {:<8} {:>14.6g} +- {:<11.3g} {}{}\n", name, r.errors[k], r.stddev[k], unit_of(s, k),
+                         described(error_frame(k)));
     }
   }
   // The eliminated ones, one line per rule (the JSON gives each one's explanation).
@@ -128,19 +135,19 @@ std::string mount_lines(const CalibrationSummary& s) {
     const Eigen::Vector3d t = m.pose.translation(), r = rpy_of(m.pose.linear());
     out += fmt::format("  {} {} in {}", m.kind == "sensor-frame" ? "sensor frame" : m.kind + " mount", m.name, m.parent);
     if (m.rows > 0) out += fmt::format(" ({} rows)", m.rows);
-    out += fmt::format(": xyz ({:.6g}, {:.6g}, {:.6g}) +- ({:.2g}, {:.2g}, {:.2g}) {}, rpy ({:.6f}, {:.6f}, {:.6f}) rad", t.x(), t.y(),
-                       t.z(), m.stddev[3], m.stddev[4], m.stddev[5], s.length_unit, r.x(), r.y(), r.z());
+    out += fmt::format(": xyz ({:.6g}, {:.6g}, {:.6g}) +- ({:.2g}, {:.2g}, {:.2g}) {}, rpy ({:.6f}, {:.6f}, {:.6f}) rad", t.x(),
+                       t.y(), t.z(), m.stddev[3], m.stddev[4], m.stddev[5], s.length_unit, r.x(), r.y(), r.z());
     if (m.rms_after >= 0) out += fmt::format(", residual RMS {:.4g} {}", m.rms_after, s.residual_unit);
     out += "\n";
   }
   for (const IdentifiedPoint& p : s.points) {
-    out += fmt::format("  point {} ({} rows): ({:.6g}, {:.6g}, {:.6g}) +- ({:.2g}, {:.2g}, {:.2g}) {}", p.name, p.rows, p.position.x(),
-                       p.position.y(), p.position.z(), p.stddev.x(), p.stddev.y(), p.stddev.z(), s.length_unit);
+    out += fmt::format("  point {} ({} rows): ({:.6g}, {:.6g}, {:.6g}) +- ({:.2g}, {:.2g}, {:.2g}) {}", p.name, p.rows,
+                       p.position.x(), p.position.y(), p.position.z(), p.stddev.x(), p.stddev.y(), p.stddev.z(), s.length_unit);
     if (p.parent != "world") out += " on the " + p.parent;
     if (p.spread_rms >= 0) out += fmt::format(", spread {:.4g} {}", p.spread_rms, s.length_unit);
     if (p.rms_after >= 0) {
-      out += fmt::format(", residual RMS {}{:.4g} {}", p.rms_before >= 0 ? fmt::format("{:.4g} -> ", p.rms_before) : "", p.rms_after,
-                         s.residual_unit);
+      out += fmt::format(", residual RMS {}{:.4g} {}", p.rms_before >= 0 ? fmt::format("{:.4g} -> ", p.rms_before) : "",
+                         p.rms_after, s.residual_unit);
     }
     if (p.estimated_sigma > 0) out += fmt::format(", weighted by its level {:.4g} {}", p.estimated_sigma, s.length_unit);
     out += "\n";
@@ -190,17 +197,22 @@ void set_output(CalibrationSummary& s, const std::string& key, const std::string
 
 json calibration_json(const CalibrationSummary& s) {
   const CalibrationResult& r = *s.result;
-  json j = {{"schema", kCalibrationSchema}, {"schema_version", kCalibrationSchemaVersion}, {"robot", s.robot},
-            {"mode", to_string(s.mode)}, {"units", units_json(s)}, {"measurement", s.measurement},
-            {"measurements", s.measurements}, {"sources", s.sources}};
+  json j = {{"schema", kCalibrationSchema},
+            {"schema_version", kCalibrationSchemaVersion},
+            {"robot", s.robot},
+            {"mode", to_string(s.mode)},
+            {"units", units_json(s)},
+            {"measurement", s.measurement},
+            {"measurements", s.measurements},
+            {"sources", s.sources}};
   add_parameters(s, j);
   j["joint_terms"] = joint_terms_json(r);
   j["prior"] = prior_json(r);
   j["pose_weights"] = s.weights_per_point ? json{{"mode", "estimated"}, {"per_point", true}} : pose_weights_json(r);
   j["mounts"] = mounts_json(s);
   j["points"] = points_json(s);
-  j["residuals"] = {{"what", s.residual}, {"unit", s.residual_unit}, {"rms_before", s.rms_before}, {"rms_after", s.rms_after},
-                    {"sigma", r.sigma}};
+  j["residuals"] = {
+      {"what", s.residual}, {"unit", s.residual_unit}, {"rms_before", s.rms_before}, {"rms_after", s.rms_after}, {"sigma", r.sigma}};
   j["termination"] = termination_json(s);
   json outputs = json::object();
   for (const auto& [key, path] : s.outputs) outputs[key] = path;
@@ -260,7 +272,9 @@ std::string pose_weights_text(const CalibrationResult& r, const std::string& len
 
 json prior_json(const CalibrationResult& r) {
   if (r.prior == Prior::None) return {{"kind", to_string(r.prior)}};
-  return {{"kind", to_string(r.prior)}, {"parameters", r.prior_parameters}, {"effective_parameters", r.effective_parameters},
+  return {{"kind", to_string(r.prior)},
+          {"parameters", r.prior_parameters},
+          {"effective_parameters", r.effective_parameters},
           {"held_at_nominal", r.held_by_prior}};
 }
 

@@ -30,7 +30,8 @@ std::string score_text(const HeldOutScore& s) {
 
 std::string cell_html(const json& s) {
   if (!s.value("solved", false)) return "<td>not fitted: " + html_escape(s.value("why", std::string())) + "</td>";
-  std::string cell = fmt::format("<td>{:.4g} / {:.4g} / {:.4g}", s["rms"].get<double>(), s["p95"].get<double>(), s["max"].get<double>());
+  std::string cell =
+      fmt::format("<td>{:.4g} / {:.4g} / {:.4g}", s["rms"].get<double>(), s["p95"].get<double>(), s["max"].get<double>());
   if (s.contains("distance_error")) cell += fmt::format("<br>distance {:.4g}", s["distance_error"].get<double>());
   return cell + "</td>";
 }
@@ -45,17 +46,22 @@ json cross_validation_json(const SessionCrossValidation& cv, const std::string& 
   for (const LevelScores& l : cv.levels) {
     json held = json::array();
     for (const HeldOutScore& s : l.sessions) held.push_back(score_json(s));
-    levels.push_back({{"level", l.level}, {"description", l.description}, {"held_out", held},
-                      {"mean_rms", std::isfinite(l.mean_rms) ? json(l.mean_rms) : json(nullptr)}, {"holds", l.holds}});
+    levels.push_back({{"level", l.level},
+                      {"description", l.description},
+                      {"held_out", held},
+                      {"mean_rms", std::isfinite(l.mean_rms) ? json(l.mean_rms) : json(nullptr)},
+                      {"holds", l.holds}});
   }
-  return {{"by", "sessions"}, {"what", cv.what}, {"unit", length_unit}, {"sessions", sessions}, {"levels", levels},
-          {"recommended", cv.recommended}, {"rule", cv.rule}};
+  return {{"by", "sessions"},     {"what", cv.what},  {"unit", length_unit},
+          {"sessions", sessions}, {"levels", levels}, {"recommended", cv.recommended},
+          {"rule", cv.rule}};
 }
 
 std::string cross_validation_text(const SessionCrossValidation& cv, const std::string& length_unit) {
-  std::string out = fmt::format("cross-validation by session: held-out {} ({}), each session held out and every level fitted on "
-                                "the others\n    {:<14} {:>10} {:>10} {:>10}\n",
-                                cv.what, length_unit, "", "rms", "p95", "max");
+  std::string out = fmt::format(
+      "cross-validation by session: held-out {} ({}), each session held out and every level fitted on "
+      "the others\n    {:<14} {:>10} {:>10} {:>10}\n",
+      cv.what, length_unit, "", "rms", "p95", "max");
   for (std::size_t s = 0; s < cv.sessions.size(); ++s) {
     out += fmt::format("  session {} ({} rows)\n    {:<14} {}\n", cv.sessions[s], cv.rows[s], "nominal", score_text(cv.nominal[s]));
     for (const LevelScores& l : cv.levels) out += fmt::format("    {:<14} {}\n", l.level, score_text(l.sessions[s]));
@@ -74,9 +80,10 @@ void add_cross_validation(CalibrationSummary& s, const SessionCrossValidation& c
 }
 
 std::string cross_validation_html(const json& cv) {
-  std::string html = fmt::format("<h2>Cross-validation by session</h2><p>Each session held out in turn, every level fitted on the "
-                                 "others; held-out {} ({}): RMS / p95 / max.</p><table><tr><th>session</th><th>rows</th><th>nominal</th>",
-                                 html_escape(cv["what"].get<std::string>()), html_escape(cv["unit"].get<std::string>()));
+  std::string html = fmt::format(
+      "<h2>Cross-validation by session</h2><p>Each session held out in turn, every level fitted on the "
+      "others; held-out {} ({}): RMS / p95 / max.</p><table><tr><th>session</th><th>rows</th><th>nominal</th>",
+      html_escape(cv["what"].get<std::string>()), html_escape(cv["unit"].get<std::string>()));
   for (const json& l : cv["levels"]) html += "<th>" + html_escape(l["level"].get<std::string>()) + "</th>";
   html += "</tr>";
   for (std::size_t s = 0; s < cv["sessions"].size(); ++s) {
@@ -88,8 +95,9 @@ std::string cross_validation_html(const json& cv) {
   }
   html += "<tr><td style='text-align:left'>mean RMS</td><td></td><td></td>";
   for (const json& l : cv["levels"]) {
-    html += l["mean_rms"].is_number() ? fmt::format("<td>{:.4g}{}</td>", l["mean_rms"].get<double>(), l["holds"].get<bool>() ? "" : " (does not hold)")
-                                      : "<td>not fitted on every fold</td>";
+    html += l["mean_rms"].is_number()
+                ? fmt::format("<td>{:.4g}{}</td>", l["mean_rms"].get<double>(), l["holds"].get<bool>() ? "" : " (does not hold)")
+                : "<td>not fitted on every fold</td>";
   }
   return html + "</tr></table><p><b>Recommended level: " + html_escape(cv["recommended"].get<std::string>()) + "</b> (" +
          html_escape(cv["rule"].get<std::string>()) + ").</p>";

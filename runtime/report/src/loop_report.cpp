@@ -42,7 +42,9 @@ json mounts_json(const LoopRun& run) {
       registration[error_parameter_name(k)] = run.result.registration[k];
       calibrated[error_parameter_name(k)] = run.result.chain.errors[k];
     }
-    out.push_back({{"frame", frame}, {"what", describe_gap(run.tree, run.loop, frame)}, {"registration", registration},
+    out.push_back({{"frame", frame},
+                   {"what", describe_gap(run.tree, run.loop, frame)},
+                   {"registration", registration},
                    {"calibrated", calibrated}});
   }
   return out;
@@ -59,14 +61,19 @@ bool draw_postures(const fs::path& dir, const std::string& name, const std::stri
     data << "\n";
   }
   data.close();
-  std::string plot = fmt::format("set title '{}'\nset xlabel 'posture'\nset ylabel '{}'\nset grid\nset yrange [0:*]\n", title, unit);
+  std::string plot =
+      fmt::format("set title '{}'\nset xlabel 'posture'\nset ylabel '{}'\nset grid\nset yrange [0:*]\n", title, unit);
   if (n > 120) {
-    plot += fmt::format("plot '{0}.dat' using 1:2 with points pt 7 ps 0.4 title 'nominal', '' using 1:3 with points pt 7 ps 0.4 "
-                        "title 'registration (mounts alone)', '' using 1:4 with points pt 7 ps 0.4 title 'calibrated'\n", name);
+    plot += fmt::format(
+        "plot '{0}.dat' using 1:2 with points pt 7 ps 0.4 title 'nominal', '' using 1:3 with points pt 7 ps 0.4 "
+        "title 'registration (mounts alone)', '' using 1:4 with points pt 7 ps 0.4 title 'calibrated'\n",
+        name);
   } else {
-    plot += fmt::format("set style fill solid 0.6\nset boxwidth 0.27\nplot '{0}.dat' using ($1-0.28):2 with boxes title 'nominal', "
-                        "'' using 1:3 with boxes title 'registration (mounts alone)', '' using ($1+0.28):4 with boxes title "
-                        "'calibrated'\n", name);
+    plot += fmt::format(
+        "set style fill solid 0.6\nset boxwidth 0.27\nplot '{0}.dat' using ($1-0.28):2 with boxes title 'nominal', "
+        "'' using 1:3 with boxes title 'registration (mounts alone)', '' using ($1+0.28):4 with boxes title "
+        "'calibrated'\n",
+        name);
   }
   return gnuplot_png(dir, name, plot);
 }
@@ -83,10 +90,11 @@ std::string html_fits(const json& j) {
 }
 
 std::string html_mounts(const json& mounts) {
-  std::string html = "<h2>The registration baseline</h2><p>What a user without this calibration would do: the nominal loop with "
-                     "its two mounts (the camera on its link, the target on its link) fitted alone to the same poses. It is "
-                     "stored in the calibrated URDF, so that <code>kinegen validate --loop</code> compares the calibration with "
-                     "it on held-out poses.</p><table><tr><th>frame</th><th style='text-align:left'>what it is</th><th></th>";
+  std::string html =
+      "<h2>The registration baseline</h2><p>What a user without this calibration would do: the nominal loop with "
+      "its two mounts (the camera on its link, the target on its link) fitted alone to the same poses. It is "
+      "stored in the calibrated URDF, so that <code>kinegen validate --loop</code> compares the calibration with "
+      "it on held-out poses.</p><table><tr><th>frame</th><th style='text-align:left'>what it is</th><th></th>";
   for (int c = 0; c < kErrorsPerFrame; ++c) html += "<th>" + std::string(error_parameter_name(c)).substr(0, 1) + "</th>";
   html += "</tr>";
   for (const json& m : mounts) {
@@ -101,14 +109,17 @@ std::string html_mounts(const json& mounts) {
 }
 
 std::string html_loop(const LoopRun& run, const json& j) {
-  std::string html = fmt::format("<h2>The loop</h2><p>{}: from link {} (the camera) up to their common ancestor {}, down to link {} "
-                                 "(the target).</p>", html_escape(describe_way(run.tree, run.loop)), html_escape(j["loop"]["a"].get<std::string>()),
-                                 html_escape(j["loop"]["common_ancestor"].get<std::string>()), html_escape(j["loop"]["b"].get<std::string>()));
+  std::string html = fmt::format(
+      "<h2>The loop</h2><p>{}: from link {} (the camera) up to their common ancestor {}, down to link {} "
+      "(the target).</p>",
+      html_escape(describe_way(run.tree, run.loop)), html_escape(j["loop"]["a"].get<std::string>()),
+      html_escape(j["loop"]["common_ancestor"].get<std::string>()), html_escape(j["loop"]["b"].get<std::string>()));
   html += "<h3>What the loop cannot see, and why</h3><ul>";
   for (const std::string& u : unseen_by_loop(run.tree, run.loop)) html += "<li>" + html_escape(u) + "</li>";
-  html += "<li>Within the loop, the identifiability analysis of its chain eliminates what the measurements cannot tell apart "
-          "(below: each parameter's rule and what absorbs it).</li></ul><h3>What each error frame is in the tree</h3>"
-          "<table><tr><th>frame</th><th style='text-align:left'>what it is</th><th>identified parameters</th></tr>";
+  html +=
+      "<li>Within the loop, the identifiability analysis of its chain eliminates what the measurements cannot tell apart "
+      "(below: each parameter's rule and what absorbs it).</li></ul><h3>What each error frame is in the tree</h3>"
+      "<table><tr><th>frame</th><th style='text-align:left'>what it is</th><th>identified parameters</th></tr>";
   for (int k = 0; k <= run.loop.chain.dof(); ++k) {
     int kept = 0;
     for (int p : run.result.chain.identifiability.kept) kept += error_frame(p) == k;
@@ -118,23 +129,28 @@ std::string html_loop(const LoopRun& run, const json& j) {
   return html + "</table>";
 }
 
-std::string html_page(const LoopRun& run, const json& j, const std::vector<std::string>& notes, const std::vector<std::string>& drawn) {
+std::string html_page(const LoopRun& run, const json& j, const std::vector<std::string>& notes,
+                      const std::vector<std::string>& drawn) {
   auto image = [&](const std::string& name) {
-    return std::find(drawn.begin(), drawn.end(), name) == drawn.end() ? "" : "<p><img src='" + name + ".png' alt='" + name + "'></p>";
+    return std::find(drawn.begin(), drawn.end(), name) == drawn.end() ? ""
+                                                                      : "<p><img src='" + name + ".png' alt='" + name + "'></p>";
   };
   std::string html = html_head("kinegen loop calibration report");
-  html += fmt::format("<h1>Calibration of {} through the loop {} &rarr; {}</h1><p>{} target poses from {}: the pose of link {} (the "
-                      "target) seen in the frame of link {} (the camera). Lengths in m, angles in rad.</p>",
-                      html_escape(run.tree.robot_name), html_escape(run.loop.chain.urdf_base), html_escape(run.loop.chain.urdf_tip),
-                      run.poses.size(), html_escape(run.source), html_escape(run.loop.chain.urdf_tip), html_escape(run.loop.chain.urdf_base));
+  html += fmt::format(
+      "<h1>Calibration of {} through the loop {} &rarr; {}</h1><p>{} target poses from {}: the pose of link {} (the "
+      "target) seen in the frame of link {} (the camera). Lengths in m, angles in rad.</p>",
+      html_escape(run.tree.robot_name), html_escape(run.loop.chain.urdf_base), html_escape(run.loop.chain.urdf_tip),
+      run.poses.size(), html_escape(run.source), html_escape(run.loop.chain.urdf_tip), html_escape(run.loop.chain.urdf_base));
   html += html_fits(j);
   const json& prior = j["prior"];
-  html += fmt::format("<p>{} identifiable parameters; pose rows weighted by their estimated levels ({:.4g} m and {:.4g} rad per "
-                      "coordinate).", j["identifiable"].get<int>(), j["pose_weights"].value("position_sigma", 0.0),
-                      j["pose_weights"].value("rotation_sigma", 0.0));
+  html += fmt::format(
+      "<p>{} identifiable parameters; pose rows weighted by their estimated levels ({:.4g} m and {:.4g} rad per "
+      "coordinate).",
+      j["identifiable"].get<int>(), j["pose_weights"].value("position_sigma", 0.0), j["pose_weights"].value("rotation_sigma", 0.0));
   if (prior["kind"] != "none") {
-    html += fmt::format(" Relevance prior: the poses determine {:.1f} of the {} parameters; {} held at nominal.",
-                        prior["effective_parameters"].get<double>(), prior["parameters"].get<int>(), prior["held_at_nominal"].size());
+    html +=
+        fmt::format(" Relevance prior: the poses determine {:.1f} of the {} parameters; {} held at nominal.",
+                    prior["effective_parameters"].get<double>(), prior["parameters"].get<int>(), prior["held_at_nominal"].size());
   }
   html += fmt::format(" The solve: {} after {} iterations.</p>", j["termination"]["status"].get<std::string>(),
                       j["termination"]["iterations"].get<int>());
@@ -143,15 +159,17 @@ std::string html_page(const LoopRun& run, const json& j, const std::vector<std::
     for (const auto& n : notes) html += "<li>" + html_escape(n) + "</li>";
     html += "</ul>";
   }
-  html += "<h2>Residuals per posture</h2><p>The distance from each measured target position to the model's, and the angle between "
-          "the rotations, before (nominal), with the registration and after calibration.</p>" +
-          image("posture_position") + image("posture_rotation");
+  html +=
+      "<h2>Residuals per posture</h2><p>The distance from each measured target position to the model's, and the angle between "
+      "the rotations, before (nominal), with the registration and after calibration.</p>" +
+      image("posture_position") + image("posture_rotation");
   html += html_loop(run, j) + html_parameters(j["parameters"], j["eliminated"]) + html_mounts(j["registered_mounts"]);
   html += "<h2>Correlation of the identified parameters</h2>" + image("correlation");
   if (j.contains("view")) {
-    html += html_view("The whole tree (grey) at the first posture, the loop's way over it (the calibrated loop blue, the nominal grey), "
-                      "the camera and target frames, and each pose's measured target position in the camera's frame with its "
-                      "residual arrow");
+    html += html_view(
+        "The whole tree (grey) at the first posture, the loop's way over it (the calibrated loop blue, the nominal grey), "
+        "the camera and target frames, and each pose's measured target position in the camera's frame with its "
+        "residual arrow");
   }
   return html + "</body></html>\n";
 }
@@ -177,8 +195,10 @@ std::vector<std::string> write_loop_report(const std::string& dir_text, const Lo
   j["per_posture"] = per_posture_json(r);
   write_correlation_data(dir, corr);
   std::vector<std::string> drawn, missing;
-  if (draw_postures(dir, "posture_position", "Target position error per posture", "mm", 1e3, r, false)) drawn.push_back("posture_position");
-  if (draw_postures(dir, "posture_rotation", "Target rotation error per posture", "mrad", 1e3, r, true)) drawn.push_back("posture_rotation");
+  if (draw_postures(dir, "posture_position", "Target position error per posture", "mm", 1e3, r, false))
+    drawn.push_back("posture_position");
+  if (draw_postures(dir, "posture_rotation", "Target rotation error per posture", "mrad", 1e3, r, true))
+    drawn.push_back("posture_rotation");
   if (draw_correlation(dir, run.result.chain.identifiability.kept)) drawn.push_back("correlation");
   for (const char* figure : {"posture_position", "posture_rotation", "correlation"}) {
     if (std::find(drawn.begin(), drawn.end(), figure) == drawn.end()) {
@@ -188,8 +208,8 @@ std::vector<std::string> write_loop_report(const std::string& dir_text, const Lo
   j["plots"] = drawn;
   std::vector<std::string> notes = run.warnings;
   notes.insert(notes.end(), missing.begin(), missing.end());
-  finish_report(staged, j, notes, [&] { return view_page(run); },
-                [&](const json& final) { return html_page(run, final, notes, drawn); });
+  finish_report(
+      staged, j, notes, [&] { return view_page(run); }, [&](const json& final) { return html_page(run, final, notes, drawn); });
   return missing;
 }
 

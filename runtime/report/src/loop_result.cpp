@@ -27,9 +27,12 @@ json way_json(const TreeModel& tree, const TreeChain& loop) {
   for (std::size_t k = 0; k < loop.joints.size(); ++k) {
     joints.push_back({{"name", tree.joints[loop.joints[k]].name}, {"traversed", loop.up[k] ? "up" : "down"}});
   }
-  return {{"a", tree.links[loop.a].name}, {"b", tree.links[loop.b].name},
-          {"common_ancestor", tree.links[loop.ancestor].name}, {"way", describe_way(tree, loop)},
-          {"joints", joints}, {"moves_both_ends", shared}};
+  return {{"a", tree.links[loop.a].name},
+          {"b", tree.links[loop.b].name},
+          {"common_ancestor", tree.links[loop.ancestor].name},
+          {"way", describe_way(tree, loop)},
+          {"joints", joints},
+          {"moves_both_ends", shared}};
 }
 
 // The summary every loop mode starts from: the tree's robot, the loop's frames described in the tree.
@@ -62,7 +65,8 @@ CalibrationSummary loop_calibration_summary(const LoopRun& run) {
   set_output(s, "calibrated_robot", run.out);
   set_output(s, "report", run.report);
   json loop = way_json(run.tree, run.loop);
-  loop["fit"] = {{"nominal", loop_fit_json(run.result.nominal)}, {"registration", loop_fit_json(run.result.registered)},
+  loop["fit"] = {{"nominal", loop_fit_json(run.result.nominal)},
+                 {"registration", loop_fit_json(run.result.registered)},
                  {"calibrated", loop_fit_json(run.result.calibrated)}};
   s.sections.emplace_back("loop", loop);
   s.header = loop_header(run.tree, run.loop) +
@@ -96,7 +100,8 @@ void check_loop_outputs(const std::string& out, const std::string& report, const
 std::vector<std::string> write_loop_outputs(const LoopRun& run, const std::string& report) {
   const CalibrationResult& r = run.result.chain;
   if (!r.converged()) {
-    throw std::runtime_error("the loop's Levenberg-Marquardt solve did not converge (" + r.termination_message + "); nothing written");
+    throw std::runtime_error("the loop's Levenberg-Marquardt solve did not converge (" + r.termination_message +
+                             "); nothing written");
   }
   // The URDF is made (and checked to read back) before anything is written.
   std::string urdf;
@@ -125,7 +130,9 @@ json loop_validation_json(const TreeModel& tree, const TreeChain& loop, const Lo
 std::string loop_validation_text(const TreeModel& tree, const TreeChain& loop, const LoopValidation& v) {
   std::string out = fmt::format("{}: loop {}, target-pose error on {} poses\n  {:<13} {:>12} {:>12}\n", tree.robot_name,
                                 describe_way(tree, loop), v.nominal.count, "", "position m", "rotation rad");
-  auto row = [&](const char* name, const LoopFit& f) { out += fmt::format("  {:<13} {:>12.4g} {:>12.4g}\n", name, f.position_rms, f.rotation_rms); };
+  auto row = [&](const char* name, const LoopFit& f) {
+    out += fmt::format("  {:<13} {:>12.4g} {:>12.4g}\n", name, f.position_rms, f.rotation_rms);
+  };
   row("nominal", v.nominal);
   if (v.registration) row("registration", *v.registration);
   row("calibrated", v.calibrated);

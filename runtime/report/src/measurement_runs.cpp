@@ -34,7 +34,8 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
   check_parameters(model, CalibrationKind::Instrument, m.kind, in.options);
   check_writable({in.out});
   std::optional<Measurements> validation;
-  if (!in.validation.empty()) validation = joined_series(read_measurement_series(model, {in.validation}, in.format, &read, in.name), in.name);
+  if (!in.validation.empty())
+    validation = joined_series(read_measurement_series(model, {in.validation}, in.format, &read, in.name), in.name);
   const CalibrationResult r = calibrate(robot, m, in.options);
   std::optional<SessionCrossValidation> cv;
   if (in.cross_validate) cv = cross_validate_sessions(robot, series, in.files, in.options, SessionFrame::World);
@@ -43,14 +44,17 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
   const CalibrationMethod method = in.options.method;
   const RobustLoss loss = in.options.loss;
   // Checked to reproduce the fit on these rows before anything is written.
-  const std::string text = in.out.empty() ? "" : calibrated_file_text(
-      robot, r, m.q, in.out,
-      fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}", m.size(), to_string(m.kind),
-                  sources, to_string(method), to_string(loss), r.rms_before, r.rms_after, to_string(model.length_unit)));
+  const std::string text =
+      in.out.empty()
+          ? ""
+          : calibrated_file_text(robot, r, m.q, in.out,
+                                 fmt::format("{} {} measurements from {}, method {}, loss {}, residual RMS {:.4g} -> {:.4g} {}",
+                                             m.size(), to_string(m.kind), sources, to_string(method), to_string(loss),
+                                             r.rms_before, r.rms_after, to_string(model.length_unit)));
   CalibrationRun run;
   if (!in.report.empty()) {
-    CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(method), to_string(loss)), validation ? &*validation : nullptr,
-                           in.validation, read.notes};
+    CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(method), to_string(loss)),
+                           validation ? &*validation : nullptr, in.validation, read.notes};
     info.notes.insert(info.notes.end(), warnings.begin(), warnings.end());
     if (cv) info.notes.insert(info.notes.end(), cv->warnings.begin(), cv->warnings.end()), info.cross_validation = &*cv;
     run.report_missing = write_calibration_report(in.report, robot, m, r, info);
@@ -64,7 +68,8 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
   if (cv) add_cross_validation(s, *cv);
   finish(run, s);
   for (const PoorlyObservable& p : r.poorly_observable) {
-    run.details.push_back(fmt::format("  {:<8} poorly observable: variance inflated {}x by correlation", p.name, number_text(p.variance_inflation)));
+    run.details.push_back(fmt::format("  {:<8} poorly observable: variance inflated {}x by correlation", p.name,
+                                      number_text(p.variance_inflation)));
   }
   return run;
 }
@@ -84,14 +89,18 @@ CalibrationRun in_sensor_frames(const Robot& robot, const MeasurementCalibration
   std::vector<Measurements> in_world;
   for (std::size_t s = 0; s < series.size(); ++s) in_world.push_back(to_world(series[s], c.frames[s].world_from_sensor));
   // The file is checked to reproduce the fit on every row before anything is written.
-  const std::string text = in.out.empty() ? "" : calibrated_file_text(robot, c.arm, rows_of(series), in.out,
-      fmt::format("{} series in the sensor's frame, residual RMS {:.4g} {}", series.size(), c.arm.rms_after, to_string(model.length_unit)));
+  const std::string text = in.out.empty()
+                               ? ""
+                               : calibrated_file_text(robot, c.arm, rows_of(series), in.out,
+                                                      fmt::format("{} series in the sensor's frame, residual RMS {:.4g} {}",
+                                                                  series.size(), c.arm.rms_after, to_string(model.length_unit)));
   CalibrationRun run;
   if (!in.report.empty()) {
     if (validation) validation = to_world(*validation, c.frames.front().world_from_sensor);
     std::vector<std::string> notes = read.notes;
     notes.insert(notes.end(), read.warnings.begin(), read.warnings.end());
-    notes.push_back(fmt::format("{} sensor frame(s) identified with the arm; positions shown in the robot's world frame", series.size()));
+    notes.push_back(
+        fmt::format("{} sensor frame(s) identified with the arm; positions shown in the robot's world frame", series.size()));
     notes.insert(notes.end(), c.arm.warnings.begin(), c.arm.warnings.end());
     if (cv) notes.insert(notes.end(), cv->warnings.begin(), cv->warnings.end());
     run.report_missing = write_calibration_report(in.report, robot, joined_series(in_world, in.name), c.arm,
@@ -123,10 +132,13 @@ CalibrationRun with_point_series(const Robot& robot, const MeasurementCalibratio
     const std::vector<Eigen::VectorXd> more = rows_of(s);
     rows.insert(rows.end(), more.begin(), more.end());
   }
-  const std::string text = in.out.empty() ? "" : calibrated_file_text(robot, c.arm, rows, in.out,
-      fmt::format("{} points per pose ({} frame), residual RMS {:.4g} {}; the points: {}", c.points.size(),
-                  in.sensor ? "sensor" : "world", c.arm.rms_after, to_string(model.length_unit),
-                  in.points_out.empty() ? "not written" : in.points_out));
+  const std::string text =
+      in.out.empty()
+          ? ""
+          : calibrated_file_text(robot, c.arm, rows, in.out,
+                                 fmt::format("{} points per pose ({} frame), residual RMS {:.4g} {}; the points: {}",
+                                             c.points.size(), in.sensor ? "sensor" : "world", c.arm.rms_after,
+                                             to_string(model.length_unit), in.points_out.empty() ? "not written" : in.points_out));
   if (!in.out.empty()) write_file_atomically(in.out, text);
   if (!in.points_out.empty()) write_tool_points(in.points_out, model, format.positions, c);
   if (!in.frames_out.empty()) write_sensor_frames(in.frames_out, model, in.files, {c.arm, c.frames});

@@ -29,17 +29,27 @@ std::string observability_table(const ObservabilityIndices& planned, const Obser
 }
 
 json view_counts_json(const ViewCounts& c) {
-  return {{"drawn", c.drawn}, {"seen", c.seen},
-          {"refused", {{"out_of_reach", c.unreached}, {"out_of_view", c.out_of_view}, {"out_of_range", c.out_of_range},
-                       {"not_facing", c.not_facing}, {"collision", c.collision}}}};
+  return {{"drawn", c.drawn},
+          {"seen", c.seen},
+          {"refused",
+           {{"out_of_reach", c.unreached},
+            {"out_of_view", c.out_of_view},
+            {"out_of_range", c.out_of_range},
+            {"not_facing", c.not_facing},
+            {"collision", c.collision}}}};
 }
 
 json view_limits_json(const LoopView& view) {
   const ViewLimits& v = view.limits();
-  json fov = v.cone ? json{{"cone_deg", v.horizontal / kDeg}} : json{{"horizontal_deg", v.horizontal / kDeg}, {"vertical_deg", v.vertical / kDeg}};
-  return {{"fov", fov}, {"range", {v.near, v.far}}, {"facing_deg", v.facing / kDeg},
-          {"target_normal", {v.normal.x(), v.normal.y(), v.normal.z()}}, {"clearance", v.clearance},
-          {"collision_pairs", {{"tested", view.collision().tested_pairs()}, {"touching_by_construction", view.collision().untested_pairs()}}}};
+  json fov = v.cone ? json{{"cone_deg", v.horizontal / kDeg}}
+                    : json{{"horizontal_deg", v.horizontal / kDeg}, {"vertical_deg", v.vertical / kDeg}};
+  return {{"fov", fov},
+          {"range", {v.near, v.far}},
+          {"facing_deg", v.facing / kDeg},
+          {"target_normal", {v.normal.x(), v.normal.y(), v.normal.z()}},
+          {"clearance", v.clearance},
+          {"collision_pairs",
+           {{"tested", view.collision().tested_pairs()}, {"touching_by_construction", view.collision().untested_pairs()}}}};
 }
 
 json rest_posture_json(const LoopView& view) {

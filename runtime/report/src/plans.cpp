@@ -25,10 +25,15 @@ RunOutput plan_chain_poses(const ChainModel& model, Measurement kind, int count,
   const auto planned = observability(scaled_identification_matrix(model, identifiable, plan), count);
   const auto drawn = observability(scaled_identification_matrix(model, identifiable, random), count);
   RunOutput run;
-  run.json = {{"robot", model.name}, {"poses", count}, {"criterion", to_string(criterion)}, {"out", out},
-              {"planned", observability_json(planned)}, {"random", observability_json(drawn)}};
+  run.json = {{"robot", model.name},
+              {"poses", count},
+              {"criterion", to_string(criterion)},
+              {"out", out},
+              {"planned", observability_json(planned)},
+              {"random", observability_json(drawn)}};
   run.text = fmt::format("{}: {} poses maximizing {} for {} measurements -> {}\n", model.name, count, to_string(criterion),
-                         to_string(kind), out) + observability_table(planned, drawn);
+                         to_string(kind), out) +
+             observability_table(planned, drawn);
   return run;
 }
 
@@ -43,10 +48,13 @@ RunOutput plan_fixed_point_poses(const ChainModel& model, const std::vector<Name
   }
   write_point_contacts(out, model, plan);
   RunOutput run;
-  run.json = {{"robot", model.name}, {"units", units_json(to_string(model.length_unit))}, {"points", plan.names},
-              {"per_point", count}, {"out", out}};
-  run.text = fmt::format("{}: {} configurations at each of {} fixed points (D-optimal with the points unknown) -> {}\n", model.name,
-                         count, points.size(), out);
+  run.json = {{"robot", model.name},
+              {"units", units_json(to_string(model.length_unit))},
+              {"points", plan.names},
+              {"per_point", count},
+              {"out", out}};
+  run.text = fmt::format("{}: {} configurations at each of {} fixed points (D-optimal with the points unknown) -> {}\n",
+                         model.name, count, points.size(), out);
   return run;
 }
 
@@ -60,18 +68,26 @@ RunOutput plan_loop_postures(const LoopView& view, const TreeModel& tree, const 
   const std::string way = describe_way(tree, loop);
   RunOutput run;
   const nlohmann::ordered_json rest = rest_posture_json(view);
-  run.json = {{"robot", tree.robot_name}, {"units", units_json("m")},
+  run.json = {{"robot", tree.robot_name},
+              {"units", units_json("m")},
               {"loop", {{"a", loop.chain.urdf_base}, {"b", loop.chain.urdf_tip}, {"way", way}}},
-              {"poses", count}, {"criterion", to_string(criterion)}, {"out", out}, {"view", view_limits_json(view)},
-              {"rest", rest}, {"candidates", view_counts_json(plan.counts)},
-              {"planned", observability_json(plan.planned)}, {"random", observability_json(plan.random)}};
+              {"poses", count},
+              {"criterion", to_string(criterion)},
+              {"out", out},
+              {"view", view_limits_json(view)},
+              {"rest", rest},
+              {"candidates", view_counts_json(plan.counts)},
+              {"planned", observability_json(plan.planned)},
+              {"random", observability_json(plan.random)}};
   run.text = fmt::format("{}: {} postures of the loop {} maximizing {} for target poses -> {}\n", tree.robot_name, count, way,
                          to_string(criterion), out);
   run.text += "  candidates: " + plan.counts.summary() + "\n";
   std::string off_way;
-  for (const auto& [name, value] : rest.items()) off_way += fmt::format("{}{}={:g}", off_way.empty() ? "" : ", ", name, value.get<double>());
+  for (const auto& [name, value] : rest.items())
+    off_way += fmt::format("{}{}={:g}", off_way.empty() ? "" : ", ", name, value.get<double>());
   if (!off_way.empty()) run.text += "  joints off the way (collision test; written after the loop's): " + off_way + "\n";
-  run.text += fmt::format("  observability against {} random seen postures:\n", count) + observability_table(plan.planned, plan.random);
+  run.text +=
+      fmt::format("  observability against {} random seen postures:\n", count) + observability_table(plan.planned, plan.random);
   return run;
 }
 

@@ -13,8 +13,7 @@ bool gnuplot_png(const std::filesystem::path& dir, const std::string& name, cons
   // files relative to it, so no path of the user's enters the script or a shell.
   for (const char* terminal : {"pngcairo", "png"}) {
     std::ofstream(dir / (name + ".gp")) << fmt::format("set terminal {} size {},{}{}\nset output '{}.png'\n", terminal, width,
-                                                        height, std::string(terminal) == "pngcairo" ? " font 'Sans,11'" : "",
-                                                        name)
+                                                       height, std::string(terminal) == "pngcairo" ? " font 'Sans,11'" : "", name)
                                         << script;
     if (run_program({"gnuplot", name + ".gp"}, "/dev/null", dir) == 0) return true;
   }

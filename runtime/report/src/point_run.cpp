@@ -56,8 +56,9 @@ std::vector<std::string> report_notes(const ChainModel& model, const PointContac
       fmt::format("no instrument: {} contacts at {} fixed points of unknown position; each row's 'measured' position is its "
                   "identified point, so the nominal errors are against those points",
                   contacts.size(), contacts.names.size()),
-      fmt::format("spread of the predicted tool points (RMS distance from each point's mean): nominal {:.4g}, calibrated {:.4g} {}",
-                  c.arm.rms_before, after.spread_rms, to_string(model.length_unit))};
+      fmt::format(
+          "spread of the predicted tool points (RMS distance from each point's mean): nominal {:.4g}, calibrated {:.4g} {}",
+          c.arm.rms_before, after.spread_rms, to_string(model.length_unit))};
   const std::string prior = prior_text(c.arm);
   if (!prior.empty()) notes.push_back(prior.substr(2, prior.size() - 3));
   for (const DistanceError& d : after.distances) {
@@ -86,9 +87,12 @@ CalibrationRun calibrate_fixed_points(const Robot& robot, const FixedPointCalibr
   std::optional<SessionCrossValidation> cv;
   if (in.cross_validate) cv = cross_validate_placements(robot, contacts, in.distances, in.options);
   // Checked to reproduce the fit on the contacts before anything is written.
-  const std::string text = in.out.empty() ? "" : calibrated_file_text(robot, c.arm, contacts.q, in.out,
-      fmt::format("{} contacts at {} fixed points ({}), spread RMS {:.4g} -> {:.4g} {}", contacts.size(), contacts.names.size(),
-                  in.points, c.arm.rms_before, c.arm.rms_after, to_string(model.length_unit)));
+  const std::string text =
+      in.out.empty() ? ""
+                     : calibrated_file_text(robot, c.arm, contacts.q, in.out,
+                                            fmt::format("{} contacts at {} fixed points ({}), spread RMS {:.4g} -> {:.4g} {}",
+                                                        contacts.size(), contacts.names.size(), in.points, c.arm.rms_before,
+                                                        c.arm.rms_after, to_string(model.length_unit)));
   CalibrationRun run;
   if (!in.report.empty()) {
     std::vector<std::string> notes = report_notes(model, contacts, c, after);

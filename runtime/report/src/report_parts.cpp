@@ -22,11 +22,14 @@ json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen
   json kept = json::array(), eliminated = json::array();
   const std::string unit = to_string(robot.model().length_unit);
   for (int k : r.identifiability.kept) {
-    kept.push_back({{"name", error_parameter_name(k)}, {"estimate", r.errors[k]}, {"stddev", r.stddev[k]},
+    kept.push_back({{"name", error_parameter_name(k)},
+                    {"estimate", r.errors[k]},
+                    {"stddev", r.stddev[k]},
                     {"unit", is_rotation_parameter(k) ? "rad" : unit}});
   }
   for (const ErrorParameter& p : r.identifiability.parameters) {
-    if (!p.kept) eliminated.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation}, {"absorbed", p.absorption}});
+    if (!p.kept)
+      eliminated.push_back({{"name", p.name}, {"rule", p.rule}, {"explanation", p.explanation}, {"absorbed", p.absorption}});
   }
   json matrix = json::array();
   for (int i = 0; i < corr.rows(); ++i) {
@@ -37,12 +40,13 @@ json parameters_json(const Robot& robot, const CalibrationResult& r, const Eigen
   // The level or list the calibration identified (calibrate --parameters, --fix) and what it held.
   json held = json::array();
   for (int c : r.choice.unreached) held.push_back(error_parameter_name(c));
-  return {{"identified", kept}, {"eliminated", eliminated}, {"correlation", matrix}, {"level", r.choice.level},
-          {"held_at_start", held}, {"choice", choice_summary(r.choice, r.identifiability)}};
+  return {{"identified", kept},      {"eliminated", eliminated}, {"correlation", matrix},
+          {"level", r.choice.level}, {"held_at_start", held},    {"choice", choice_summary(r.choice, r.identifiability)}};
 }
 
 std::string html_terms(const json& terms, const std::string& unit) {
-  if (terms["cross_validation"].empty() && terms["compliance"].empty() && terms["sine"].empty() && terms["cosine"].empty()) return "";
+  if (terms["cross_validation"].empty() && terms["compliance"].empty() && terms["sine"].empty() && terms["cosine"].empty())
+    return "";
   std::string html = "<h2>Non-geometric joint terms</h2>";
   if (!terms["cross_validation"].empty()) {
     html += "<table><tr><th>terms</th><th>cross-validated RMS (" + unit + ")</th><th></th></tr>";
@@ -67,20 +71,23 @@ std::string html_parameters(const json& identified, const json& eliminated, cons
   std::string html = "<h2>Identified parameters</h2>" + (choice.empty() ? "" : "<p>" + html_escape(choice) + "</p>") +
                      "<table><tr><th>parameter</th>" + in_tree + "<th>estimate</th>" + (truth ? "<th>true</th>" : "") +
                      "<th>std. dev.</th><th>unit</th></tr>";
-  auto frame = [&](const json& p) { return tree ? "<td style='text-align:left'>" + html_escape(p["in_tree"].get<std::string>()) + "</td>" : ""; };
+  auto frame = [&](const json& p) {
+    return tree ? "<td style='text-align:left'>" + html_escape(p["in_tree"].get<std::string>()) + "</td>" : "";
+  };
   for (const auto& p : identified) {
     const bool held = p.value("held_by_prior", false);
     const std::string true_value = truth ? fmt::format("<td>{:.6g}</td>", p["true"].get<double>()) : "";
-    html += fmt::format("<tr><td style='text-align:left'>{}</td>{}<td>{:.6g}</td>{}<td>{}</td><td>{}</td></tr>", p["name"].get<std::string>(),
-                        frame(p), p["estimate"].get<double>(), true_value,
-                        held ? "held at nominal by the prior" : fmt::format("{:.3g}", p["stddev"].get<double>()), p["unit"].get<std::string>());
+    html += fmt::format("<tr><td style='text-align:left'>{}</td>{}<td>{:.6g}</td>{}<td>{}</td><td>{}</td></tr>",
+                        p["name"].get<std::string>(), frame(p), p["estimate"].get<double>(), true_value,
+                        held ? "held at nominal by the prior" : fmt::format("{:.3g}", p["stddev"].get<double>()),
+                        p["unit"].get<std::string>());
   }
   html += "</table><h2>Why the other parameters are not identified</h2><table><tr><th>parameter</th>" + in_tree +
           "<th>rule</th><th style='text-align:left'>explanation</th></tr>";
   for (const auto& p : eliminated) {
     html += fmt::format("<tr><td style='text-align:left'>{}</td>{}<td>{}</td><td style='text-align:left'>{} {}</td></tr>",
-                        p["name"].get<std::string>(), frame(p), p["rule"].get<std::string>(), html_escape(p["explanation"].get<std::string>()),
-                        html_escape(p["absorbed"].get<std::string>()));
+                        p["name"].get<std::string>(), frame(p), p["rule"].get<std::string>(),
+                        html_escape(p["explanation"].get<std::string>()), html_escape(p["absorbed"].get<std::string>()));
   }
   return html + "</table>";
 }
@@ -95,7 +102,8 @@ void write_correlation_data(const fs::path& dir, const Eigen::MatrixXd& corr) {
 
 bool draw_correlation(const fs::path& dir, const std::vector<int>& kept) {
   std::string tics;
-  for (std::size_t i = 0; i < kept.size(); ++i) tics += fmt::format("{}\"{}\" {}", i ? ", " : "", error_parameter_name(kept[i]), i);
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    tics += fmt::format("{}\"{}\" {}", i ? ", " : "", error_parameter_name(kept[i]), i);
   const std::string matrix = fmt::format(
       "set title 'Correlation of the identified parameters'\nset palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n"
       "set cbrange [-1:1]\nset size ratio -1\nset xtics ({}) rotate by 90 font ',8'\nset ytics ({}) font ',8'\n"
@@ -105,14 +113,16 @@ bool draw_correlation(const fs::path& dir, const std::vector<int>& kept) {
 }
 
 std::string html_head(const std::string& title) {
-  return "<!doctype html><html><head><meta charset='utf-8'><title>" + html_escape(title) + "</title><style>"
+  return "<!doctype html><html><head><meta charset='utf-8'><title>" + html_escape(title) +
+         "</title><style>"
          "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}img{max-width:100%;border:1px "
          "solid #ccc}table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #ccc;padding:2px 6px;"
          "text-align:right}th{background:#eee}h2{border-bottom:2px solid #468;margin-top:1.6em}</style></head><body>";
 }
 
 std::string html_view(const std::string& what) {
-  return "<h2>The arm in 3D</h2><p>" + html_escape(what) + "; drag to turn, the sliders move the joints "
+  return "<h2>The arm in 3D</h2><p>" + html_escape(what) +
+         "; drag to turn, the sliders move the joints "
          "(<a href='view.html'>full page</a>).</p>"
          "<iframe src='view.html' title='kinegen view' style='width:100%;height:640px;border:1px solid #ccc'></iframe>";
 }

@@ -38,8 +38,8 @@ std::string simulated_markers_csv(const Robot& robot, const Eigen::VectorXd& tru
   return text;
 }
 
-DrawnPostures draw_loop_postures(const LoopView& view, const TreeModel& tree, const TreeChain& loop, const std::string& configurations,
-                                 int count, bool anywhere, std::mt19937_64& rng) {
+DrawnPostures draw_loop_postures(const LoopView& view, const TreeModel& tree, const TreeChain& loop,
+                                 const std::string& configurations, int count, bool anywhere, std::mt19937_64& rng) {
   DrawnPostures out;
   if (!configurations.empty()) {
     std::size_t refused = 0;
@@ -49,8 +49,8 @@ DrawnPostures draw_loop_postures(const LoopView& view, const TreeModel& tree, co
     }
     out.view = {{"configurations", out.q.size()}, {"outside_view_limits", refused}};
     if (refused) {
-      out.warnings.push_back(fmt::format("{} of the {} configurations are outside the view limits (simulated all the same)", refused,
-                                         out.q.size()));
+      out.warnings.push_back(
+          fmt::format("{} of the {} configurations are outside the view limits (simulated all the same)", refused, out.q.size()));
     }
     return out;
   }
@@ -69,9 +69,15 @@ namespace {
 
 RunOutput said(const ChainModel& model, const CampaignSimulation& in, const Measurements& m, const DrawnPostures& drawn) {
   RunOutput run;
-  run.json = {{"robot", model.name}, {"measurements", in.out}, {"poses", m.size()}, {"measurement", to_string(m.kind)},
-              {"noise", in.options.noise}, {"outliers", in.options.outlier_fraction}, {"units", units_json(to_string(model.length_unit))},
-              {"truth", in.truth_out}, {"view", drawn.view}};
+  run.json = {{"robot", model.name},
+              {"measurements", in.out},
+              {"poses", m.size()},
+              {"measurement", to_string(m.kind)},
+              {"noise", in.options.noise},
+              {"outliers", in.options.outlier_fraction},
+              {"units", units_json(to_string(model.length_unit))},
+              {"truth", in.truth_out},
+              {"view", drawn.view}};
   run.text = fmt::format("simulated {} {} measurements of {} (noise {} {}) -> {}\n", m.size(), to_string(m.kind), model.name,
                          in.options.noise, to_string(model.length_unit), in.out);
   if (!drawn.text.empty()) run.text += drawn.text + "\n";
@@ -96,13 +102,15 @@ RunOutput simulate_campaign(const Robot& robot, const CampaignSimulation& in) {
   DrawnPostures drawn;
   if (in.draw_postures) drawn = in.draw_postures(rng);
   std::vector<Eigen::VectorXd> qs = in.draw_postures ? drawn.q : in.configurations;
-  for (int k = 0; !in.draw_postures && in.configurations.empty() && k < in.poses; ++k) qs.push_back(random_configuration(model, rng));
+  for (int k = 0; !in.draw_postures && in.configurations.empty() && k < in.poses; ++k)
+    qs.push_back(random_configuration(model, rng));
   SimulationOptions options = in.options;
   if (options.outlier_size < 0) options.outlier_size = 10 * std::max(options.noise, 1e-6 * model.reach());
   if (in.compliance != 0) options.terms.compliance = Eigen::VectorXd::Constant(model.dof(), in.compliance);
   if (in.true_arm && !model.urdf_loop) options.terms = in.true_arm->joint_terms;
   const Robot& arm = true_robot ? *true_robot : robot;
-  const std::string markers = in.markers.empty() ? "" : simulated_markers_csv(arm, truth, qs, in.markers, options.noise, in.hidden, rng);
+  const std::string markers =
+      in.markers.empty() ? "" : simulated_markers_csv(arm, truth, qs, in.markers, options.noise, in.hidden, rng);
   const Measurements m = simulate_measurements(arm, truth, qs, options, rng);
   check_writable({in.out, in.truth_out});  // refuse before either file is written
   const std::string truth_note = "simulated TRUE errors (seed " + std::to_string(in.seed) + "); hidden from calibration";

@@ -19,9 +19,12 @@ struct TreeData {
 };
 
 TreeData read_tree_data(const TreeInputs& in) {
-  if (in.points.empty() == in.contacts.empty()) throw std::invalid_argument("give --tree-points (with --format) or --tree-contacts");
-  if (!in.points.empty() && in.format.empty()) throw std::invalid_argument("--tree-points: give its --format (the points' links and columns)");
-  if (!in.contacts.empty() && (!in.format.empty() || in.sensor)) throw std::invalid_argument("--tree-contacts: no --format or --frame sensor");
+  if (in.points.empty() == in.contacts.empty())
+    throw std::invalid_argument("give --tree-points (with --format) or --tree-contacts");
+  if (!in.points.empty() && in.format.empty())
+    throw std::invalid_argument("--tree-points: give its --format (the points' links and columns)");
+  if (!in.contacts.empty() && (!in.format.empty() || in.sensor))
+    throw std::invalid_argument("--tree-contacts: no --format or --frame sensor");
   TreeData d{load_urdf_tree(in.robot), in.base, {}, {}, {}, {}, {}, {}};
   if (d.base.empty()) d.base = d.tree.links[d.tree.root()].name;
   if (!in.points.empty()) {

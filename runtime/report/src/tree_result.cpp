@@ -42,7 +42,8 @@ std::vector<Tally> tallies(const TreeRun& run, bool by_point) {
   std::vector<Tally> out(by_point ? run.fixed_points.size() : run.chains.size());
   for (std::size_t i = 0; i < run.rows.size(); ++i) {
     const ChainRows& r = run.rows[i];
-    out[by_point ? static_cast<std::size_t>(r.point) : r.chain].add(r.rows.size(), run.result.rms_before[i], run.result.rms_after[i]);
+    out[by_point ? static_cast<std::size_t>(r.point) : r.chain].add(r.rows.size(), run.result.rms_before[i],
+                                                                    run.result.rms_after[i]);
   }
   return out;
 }
@@ -51,8 +52,12 @@ json tree_section(const TreeRun& run) {
   json chains = json::array();
   const std::vector<Tally> t = tallies(run, false);
   for (std::size_t c = 0; c < run.chains.size(); ++c) {
-    chains.push_back({{"name", run.chain_names[c]}, {"link", run.chains[c].chain.urdf_tip}, {"way", describe_way(run.tree, run.chains[c])},
-                      {"rows", t[c].rows}, {"rms_before", t[c].rms(t[c].before)}, {"rms_after", t[c].rms(t[c].after)}});
+    chains.push_back({{"name", run.chain_names[c]},
+                      {"link", run.chains[c].chain.urdf_tip},
+                      {"way", describe_way(run.tree, run.chains[c])},
+                      {"rows", t[c].rows},
+                      {"rms_before", t[c].rms(t[c].before)},
+                      {"rms_after", t[c].rms(t[c].after)}});
   }
   json shared = json::array();
   for (std::size_t u = 0; u < run.result.unknowns.size(); u += kErrorsPerFrame) {
@@ -77,8 +82,8 @@ void add_points(const TreeRun& run, CalibrationSummary& s) {
     s.points.push_back({lp.name, lp.xyz, sd, t[p].rows, -1, lp.link, t[p].rms(t[p].before), t[p].rms(t[p].after), 0});
   }
   for (std::size_t p = 0; p < run.fixed_points.size(); ++p) {
-    s.points.push_back({run.fixed_points[p], run.result.points[p], Eigen::Vector3d::Zero(), t[p].rows, t[p].rms(t[p].after), "world",
-                        t[p].rms(t[p].before), t[p].rms(t[p].after), 0});
+    s.points.push_back({run.fixed_points[p], run.result.points[p], Eigen::Vector3d::Zero(), t[p].rows, t[p].rms(t[p].after),
+                        "world", t[p].rms(t[p].before), t[p].rms(t[p].after), 0});
   }
 }
 
@@ -86,8 +91,9 @@ CalibrationSummary tree_summary(const TreeRun& run, const CalibrationResult& r) 
   CalibrationSummary s;
   s.result = &r;
   s.robot = run.tree.robot_name;
-  s.mode = run.frame == TreeFrame::World ? CalibrationKind::Instrument
-           : run.frame == TreeFrame::Sensor ? CalibrationKind::SensorFrames : CalibrationKind::FixedPoints;
+  s.mode = run.frame == TreeFrame::World    ? CalibrationKind::Instrument
+           : run.frame == TreeFrame::Sensor ? CalibrationKind::SensorFrames
+                                            : CalibrationKind::FixedPoints;
   s.measurement = run.frame == TreeFrame::FixedPoints ? "contacts" : "position";
   for (const ChainRows& rows : run.rows) s.measurements += rows.rows.size();
   s.sources = {run.source};
@@ -98,23 +104,30 @@ CalibrationSummary tree_summary(const TreeRun& run, const CalibrationResult& r) 
   s.rms_after = r.rms_after;
   s.describe_frame = [&run](int f) { return frame_words(run, f); };
   s.notes = run.notes;
-  if (run.frame == TreeFrame::Sensor) s.mounts.push_back({"sensor-frame", run.source, run.tree.links[run.chains.front().a].name, run.result.world_from_sensor});
+  if (run.frame == TreeFrame::Sensor)
+    s.mounts.push_back({"sensor-frame", run.source, run.tree.links[run.chains.front().a].name, run.result.world_from_sensor});
   add_points(run, s);
   set_output(s, "calibrated_robot", run.out);
   if (run.frame == TreeFrame::FixedPoints) {  // the fixed-point mode's own section: each point's spread at the solution
     const std::vector<Tally> t = tallies(run, true);
     json points = json::object();
-    for (std::size_t p = 0; p < run.fixed_points.size(); ++p) points[run.fixed_points[p]] = {{"spread_rms", t[p].rms(t[p].after)}, {"count", t[p].rows}};
-    s.sections.emplace_back("fixed_points", json{{"contacts", s.measurements}, {"points", run.fixed_points.size()}, {"known_distances", 0},
-                                                 {"after", {{"points", points}, {"distances", json::array()}, {"spread_rms", r.rms_after}}}});
+    for (std::size_t p = 0; p < run.fixed_points.size(); ++p)
+      points[run.fixed_points[p]] = {{"spread_rms", t[p].rms(t[p].after)}, {"count", t[p].rows}};
+    s.sections.emplace_back("fixed_points",
+                            json{{"contacts", s.measurements},
+                                 {"points", run.fixed_points.size()},
+                                 {"known_distances", 0},
+                                 {"after", {{"points", points}, {"distances", json::array()}, {"spread_rms", r.rms_after}}}});
   }
   s.sections.emplace_back("tree", tree_section(run));
-  s.header = fmt::format("{}: {} chains from {} calibrated together, {} rows, {} identifiable parameters\n", run.tree.robot_name,
-                         run.chains.size(), run.tree.links[run.chains.front().a].name, s.measurements, r.identifiability.kept.size());
+  s.header =
+      fmt::format("{}: {} chains from {} calibrated together, {} rows, {} identifiable parameters\n", run.tree.robot_name,
+                  run.chains.size(), run.tree.links[run.chains.front().a].name, s.measurements, r.identifiability.kept.size());
   const std::vector<Tally> t = tallies(run, false);
   for (std::size_t c = 0; c < run.chains.size(); ++c) {
-    s.details_text += fmt::format("  chain {} ({} rows): {} RMS {:.4g} -> {:.4g} m\n", run.chain_names[c], t[c].rows,
-                                  run.frame == TreeFrame::FixedPoints ? "spread" : "position", t[c].rms(t[c].before), t[c].rms(t[c].after));
+    s.details_text +=
+        fmt::format("  chain {} ({} rows): {} RMS {:.4g} -> {:.4g} m\n", run.chain_names[c], t[c].rows,
+                    run.frame == TreeFrame::FixedPoints ? "spread" : "position", t[c].rms(t[c].before), t[c].rms(t[c].after));
   }
   return s;
 }
@@ -141,7 +154,8 @@ CalibrationResult tree_result(const TreeRun& run) {
   }
   r.choice.identifiable_in_full = static_cast<int>(r.identifiability.kept.size());
   r.sigma = c.sigma, r.iterations = c.iterations, r.termination = c.termination, r.termination_message = c.termination_message;
-  r.prior = c.prior, r.prior_parameters = c.prior_parameters, r.effective_parameters = c.effective_parameters, r.held_by_prior = c.held_by_prior;
+  r.prior = c.prior, r.prior_parameters = c.prior_parameters, r.effective_parameters = c.effective_parameters,
+  r.held_by_prior = c.held_by_prior;
   Tally all;
   for (std::size_t i = 0; i < run.rows.size(); ++i) all.add(run.rows[i].rows.size(), c.rms_before[i], c.rms_after[i]);
   r.rms_before = all.rms(all.before), r.rms_after = all.rms(all.after);
@@ -167,13 +181,14 @@ void check_tree_outputs(const std::string& out) {
 
 void write_tree_outputs(const TreeRun& run) {
   if (run.result.termination != Termination::Converged) {
-    throw std::runtime_error("the tree's Levenberg-Marquardt solve did not converge (" + run.result.termination_message + "); nothing written");
+    throw std::runtime_error("the tree's Levenberg-Marquardt solve did not converge (" + run.result.termination_message +
+                             "); nothing written");
   }
   if (run.out.empty()) return;
   const CalibrationResult r = tree_result(run);
-  const std::string comment = fmt::format("{} chains from {} in {}, {} RMS {:.4g} -> {:.4g} m", run.chains.size(),
-                                          run.tree.links[run.chains.front().a].name, run.source,
-                                          run.frame == TreeFrame::FixedPoints ? "contact spread" : "position", r.rms_before, r.rms_after);
+  const std::string comment = fmt::format(
+      "{} chains from {} in {}, {} RMS {:.4g} -> {:.4g} m", run.chains.size(), run.tree.links[run.chains.front().a].name,
+      run.source, run.frame == TreeFrame::FixedPoints ? "contact spread" : "position", r.rms_before, r.rms_after);
   const std::string urdf = calibrated_tree_urdf_text(run.tree, run.chains, run.result.errors, run.frame == TreeFrame::FixedPoints,
                                                      run.link_points, comment);
   write_file_atomically(run.out, urdf);
@@ -188,16 +203,23 @@ json fit_json(const TreePointFit& f, std::size_t p) { return {{"rms", f.rms[p]},
 json tree_points_validation_json(const TreeModel& tree, const TreePointsFormat& format, const TreePointsValidation& v) {
   json points = json::array();
   for (std::size_t p = 0; p < format.points.size(); ++p) {
-    points.push_back({{"name", format.points[p].name}, {"link", format.points[p].link}, {"nominal", fit_json(v.nominal, p)},
+    points.push_back({{"name", format.points[p].name},
+                      {"link", format.points[p].link},
+                      {"nominal", fit_json(v.nominal, p)},
                       {"calibrated", fit_json(v.calibrated, p)}});
   }
-  return {{"robot", tree.robot_name}, {"units", {{"length", "m"}, {"angle", "rad"}}}, {"base", format.base}, {"points", points},
-          {"nominal", {{"rms", v.nominal.rms_all}}}, {"calibrated", {{"rms", v.calibrated.rms_all}}}};
+  return {{"robot", tree.robot_name},
+          {"units", {{"length", "m"}, {"angle", "rad"}}},
+          {"base", format.base},
+          {"points", points},
+          {"nominal", {{"rms", v.nominal.rms_all}}},
+          {"calibrated", {{"rms", v.calibrated.rms_all}}}};
 }
 
 std::string tree_points_validation_text(const TreeModel& tree, const TreePointsFormat& format, const TreePointsValidation& v) {
-  std::string out = fmt::format("{}: points on {} links from {}, position RMS (m; nominal: its points and frame fitted on these rows)\n",
-                                tree.robot_name, format.points.size(), format.base);
+  std::string out =
+      fmt::format("{}: points on {} links from {}, position RMS (m; nominal: its points and frame fitted on these rows)\n",
+                  tree.robot_name, format.points.size(), format.base);
   for (std::size_t p = 0; p < format.points.size(); ++p) {
     out += fmt::format("  {:<16} on {:<20} {:>5} rows  nominal {:>10.4g}  calibrated {:>10.4g}\n", format.points[p].name,
                        format.points[p].link, v.nominal.rows[p], v.nominal.rms[p], v.calibrated.rms[p]);
@@ -208,15 +230,22 @@ std::string tree_points_validation_text(const TreeModel& tree, const TreePointsF
 json tree_contacts_validation_json(const TreeModel& tree, const TreeContacts& contacts, const TreeContactsValidation& v) {
   json points = json::array();
   for (std::size_t p = 0; p < contacts.names.size(); ++p) {
-    points.push_back({{"name", contacts.names[p]}, {"nominal", {{"spread_rms", v.nominal[p]}}}, {"calibrated", {{"spread_rms", v.calibrated[p]}}}});
+    points.push_back({{"name", contacts.names[p]},
+                      {"nominal", {{"spread_rms", v.nominal[p]}}},
+                      {"calibrated", {{"spread_rms", v.calibrated[p]}}}});
   }
-  return {{"robot", tree.robot_name}, {"units", {{"length", "m"}, {"angle", "rad"}}}, {"tools", contacts.tools}, {"contacts", contacts.size()},
-          {"points", points}, {"nominal", {{"spread_rms", v.nominal_all}}}, {"calibrated", {{"spread_rms", v.calibrated_all}}}};
+  return {{"robot", tree.robot_name},
+          {"units", {{"length", "m"}, {"angle", "rad"}}},
+          {"tools", contacts.tools},
+          {"contacts", contacts.size()},
+          {"points", points},
+          {"nominal", {{"spread_rms", v.nominal_all}}},
+          {"calibrated", {{"spread_rms", v.calibrated_all}}}};
 }
 
 std::string tree_contacts_validation_text(const TreeModel& tree, const TreeContacts& contacts, const TreeContactsValidation& v) {
-  std::string out = fmt::format("{}: {} contacts of {} tools at {} fixed points, spread RMS (m)\n", tree.robot_name, contacts.size(),
-                                contacts.tools.size(), contacts.names.size());
+  std::string out = fmt::format("{}: {} contacts of {} tools at {} fixed points, spread RMS (m)\n", tree.robot_name,
+                                contacts.size(), contacts.tools.size(), contacts.names.size());
   for (std::size_t p = 0; p < contacts.names.size(); ++p) {
     out += fmt::format("  {:<16} nominal {:>10.4g}  calibrated {:>10.4g}\n", contacts.names[p], v.nominal[p], v.calibrated[p]);
   }

@@ -54,7 +54,8 @@ json validation_json(const ValidationSummary& s) {
 }
 
 std::string validation_text(const ValidationSummary& s) {
-  std::string out = s.header + "\n" + fmt::format("  {:<24} {:>6} {:>10} {:>10} {:>10} {:>10}\n", "", "rows", "rms", "mean", "p95", "max");
+  std::string out =
+      s.header + "\n" + fmt::format("  {:<24} {:>6} {:>10} {:>10} {:>10} {:>10}\n", "", "rows", "rms", "mean", "p95", "max");
   for (std::size_t p = 0; p < s.points.size(); ++p) out += lines(fmt::format("point {} ", p + 1), s.points[p]);
   out += lines(s.points.empty() ? "" : "all ", s.all);
   if (!s.remark.empty()) out += s.remark + "\n";
@@ -78,16 +79,21 @@ FixedPointValidation validate_fixed_points(const Robot& nominal, const Robot& ca
 }
 
 json fixed_point_validation_json(const FixedPointValidation& v) {
-  return {{"robot", v.robot}, {"units", units_json(v.length_unit)}, {"contacts", v.contacts.size()},
-          {"nominal", point_evaluation_json(v.nominal)}, {"calibrated", point_evaluation_json(v.calibrated)}};
+  return {{"robot", v.robot},
+          {"units", units_json(v.length_unit)},
+          {"contacts", v.contacts.size()},
+          {"nominal", point_evaluation_json(v.nominal)},
+          {"calibrated", point_evaluation_json(v.calibrated)}};
 }
 
 std::string fixed_point_validation_text(const FixedPointValidation& v) {
   const PointEvaluation &a = v.nominal, &b = v.calibrated;
-  std::string out = fmt::format("{}: {} contacts at {} fixed points ({})\n", v.robot, v.contacts.size(), v.contacts.names.size(), v.length_unit);
+  std::string out =
+      fmt::format("{}: {} contacts at {} fixed points ({})\n", v.robot, v.contacts.size(), v.contacts.names.size(), v.length_unit);
   out += fmt::format("  {:<24} {:>6} {:>12} {:>12}\n", "spread (RMS)", "rows", "nominal", "calibrated");
   for (std::size_t p = 0; p < a.points.size(); ++p) {
-    out += fmt::format("  {:<24} {:>6} {:>12.4g} {:>12.4g}\n", a.points[p].name, a.points[p].count, a.points[p].spread_rms, b.points[p].spread_rms);
+    out += fmt::format("  {:<24} {:>6} {:>12.4g} {:>12.4g}\n", a.points[p].name, a.points[p].count, a.points[p].spread_rms,
+                       b.points[p].spread_rms);
   }
   for (std::size_t d = 0; d < a.distances.size(); ++d) {
     out += fmt::format("  distance {}-{} (expected {:.6g}): error {:+.4g} -> {:+.4g}\n", a.distances[d].a, a.distances[d].b,

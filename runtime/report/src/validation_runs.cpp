@@ -47,7 +47,8 @@ ValidationSummary one_point(const Robot& nominal, const Robot& calibrated, const
     m_nominal = in_world_frame(nominal, rows);
     m = in_world_frame(calibrated, rows, in.frames.empty() ? nullptr : &frame);
   }
-  ValidationSummary s = summary_for(model, fmt::format("{}: position error on {} poses ({})", model.name, m.size(), to_string(model.length_unit)));
+  ValidationSummary s =
+      summary_for(model, fmt::format("{}: position error on {} poses ({})", model.name, m.size(), to_string(model.length_unit)));
   s.notes = read.notes;
   s.all = {"all", m.size(), position_errors(nominal, zero, m_nominal), position_errors(calibrated, zero, m), std::nullopt};
   // The registration the calibration stored (its base and tool fitted alone on
@@ -85,7 +86,8 @@ std::vector<Measurements> through(const std::vector<Measurements>& rows, const E
 }
 
 // The calibrated arm's points registered in closed form on the rows (a sensor frame without a frames file).
-Eigen::Isometry3d registered(const Robot& calibrated, const std::vector<Measurements>& rows, const std::vector<Eigen::Vector3d>& offsets) {
+Eigen::Isometry3d registered(const Robot& calibrated, const std::vector<Measurements>& rows,
+                             const std::vector<Eigen::Vector3d>& offsets) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(calibrated.model().dof()));
   std::vector<Eigen::Vector3d> world, measured;
   for (std::size_t p = 0; p < offsets.size(); ++p) {
@@ -100,23 +102,26 @@ Eigen::Isometry3d registered(const Robot& calibrated, const std::vector<Measurem
 ValidationSummary several_points(const Robot& nominal, const Robot& calibrated, const MeasurementValidation& in) {
   const ChainModel& model = nominal.model();
   if (in.tool_points.empty()) {
-    throw std::invalid_argument("tool_points: a format with several points per pose (positions) needs the points calibrate wrote");
+    throw std::invalid_argument(
+        "tool_points: a format with several points per pose (positions) needs the points calibrate wrote");
   }
   const TrackerFormat format = read_tracker_format(in.format, model);
   ReadMessages read;
   const std::vector<Measurements> rows = read_point_series(model, {in.measurements}, format, &read, in.name).front();
   const std::vector<Eigen::Vector3d> offsets = read_tool_points(in.tool_points, model);
   if (offsets.size() != format.positions.size()) {
-    throw std::invalid_argument(fmt::format("tool_points: {} has {} points, the format {}", in.tool_points, offsets.size(), format.positions.size()));
+    throw std::invalid_argument(
+        fmt::format("tool_points: {} has {} points, the format {}", in.tool_points, offsets.size(), format.positions.size()));
   }
   const bool sensor = in.sensor || !in.frames.empty();
   const PointFit fit = fit_tool_points(nominal, Eigen::VectorXd::Zero(error_parameter_count(model.dof())), {rows}, sensor);
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
   if (!in.frames.empty()) frame = frame_of(in.frames, in.series);
   else if (sensor) frame = registered(calibrated, rows, offsets);
-  ValidationSummary s = summary_for(model, fmt::format("{}: position error of {} points per pose ({}; the nominal arm with offsets{} fitted "
-                                                       "on these rows)", model.name, offsets.size(), to_string(model.length_unit),
-                                                       sensor ? " and frame" : ""));
+  ValidationSummary s =
+      summary_for(model, fmt::format("{}: position error of {} points per pose ({}; the nominal arm with offsets{} fitted "
+                                     "on these rows)",
+                                     model.name, offsets.size(), to_string(model.length_unit), sensor ? " and frame" : ""));
   s.count_key = "measurements";
   s.notes = read.notes;
   std::vector<ErrorStatistics> a, b;

@@ -30,10 +30,9 @@ StereoRig seed_rig(int width, const std::string& unit) {
   rig.right.distortion << -0.06, 0.18, -0.0001, 0.0002, 0;
   // Right camera 20 mm to the right (+x of the left camera), toed in by 0.4 deg.
   rig.right_from_left = Eigen::Isometry3d::Identity();
-  rig.right_from_left.linear() =
-      (Eigen::AngleAxisd(-0.4 * M_PI / 180, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(0.1 * M_PI / 180, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
+  rig.right_from_left.linear() = (Eigen::AngleAxisd(-0.4 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(0.1 * M_PI / 180, Eigen::Vector3d::UnitX()))
+                                     .toRotationMatrix();
   rig.right_from_left.translation() = rig.right_from_left.linear() * Eigen::Vector3d(-20, 0.3, 0.2) * scale;
   // Left camera on a bracket beside the tool (on the tool frame's -y side), looking along the tool z axis.
   rig.has_tool_from_left = true;
@@ -44,7 +43,6 @@ StereoRig seed_rig(int width, const std::string& unit) {
   rig.tool_from_left.translation() = Eigen::Vector3d(-25, -85, -150) * scale;
   return rig;
 }
-
 
 namespace {
 
@@ -96,8 +94,8 @@ void draw_marker(cv::Mat& tex, cv::Rect where, std::mt19937_64& rng) {
   for (int i = 0; i < 5; ++i) {
     for (int j = 0; j < 5; ++j) {
       if (bit(rng)) {
-        cv::rectangle(tex, cv::Rect(inner.x + cell * (j + 1), inner.y + cell * (i + 1), cell, cell),
-                      cv::Scalar(255, 255, 255), cv::FILLED);
+        cv::rectangle(tex, cv::Rect(inner.x + cell * (j + 1), inner.y + cell * (i + 1), cell, cell), cv::Scalar(255, 255, 255),
+                      cv::FILLED);
       }
     }
   }
@@ -116,8 +114,7 @@ void draw_gauge(cv::Mat& tex, cv::Point c, int r, double needle, const std::stri
   cv::line(tex, c, {c.x + static_cast<int>(r * 0.75 * std::cos(a)), c.y + static_cast<int>(r * 0.75 * std::sin(a))},
            cv::Scalar(0, 0, 200), 3, cv::LINE_AA);
   cv::circle(tex, c, 5, cv::Scalar(20, 20, 20), cv::FILLED, cv::LINE_AA);
-  cv::putText(tex, label, {c.x - r / 2, c.y + r / 2}, cv::FONT_HERSHEY_SIMPLEX, r / 90.0, cv::Scalar(30, 30, 30), 1,
-              cv::LINE_AA);
+  cv::putText(tex, label, {c.x - r / 2, c.y + r / 2}, cv::FONT_HERSHEY_SIMPLEX, r / 90.0, cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
 }
 
 void label(cv::Mat& tex, const std::string& text, cv::Point at, double scale, cv::Scalar colour, int thickness = 2) {
@@ -175,8 +172,8 @@ cv::Mat valve_texture(cv::Size size, const std::string& tag, std::mt19937_64& rn
   const double a0 = phase(rng);
   for (int k = 0; k < 5; ++k) {
     const double a = a0 + 2 * M_PI * k / 5;
-    cv::line(tex, c, {c.x + static_cast<int>(r * std::cos(a)), c.y + static_cast<int>(r * std::sin(a))},
-             cv::Scalar(30, 40, 210), 9, cv::LINE_AA);
+    cv::line(tex, c, {c.x + static_cast<int>(r * std::cos(a)), c.y + static_cast<int>(r * std::sin(a))}, cv::Scalar(30, 40, 210),
+             9, cv::LINE_AA);
   }
   cv::circle(tex, c, r / 5, cv::Scalar(200, 200, 200), cv::FILLED, cv::LINE_AA);
   cv::circle(tex, c, r / 12, cv::Scalar(20, 20, 20), cv::FILLED, cv::LINE_AA);
@@ -248,7 +245,8 @@ std::shared_ptr<const std::vector<Eigen::Vector3f>> sample_rays(const Camera& ca
   static std::mutex mutex;
   static std::map<Key, std::shared_ptr<const std::vector<Eigen::Vector3f>>> cache;
   const auto& k = camera.distortion;
-  const Key key{camera.size.width, camera.size.height, camera.fx, camera.fy, camera.cx, camera.cy, k(0), k(1), k(2), k(3), k(4), s};
+  const Key key{
+      camera.size.width, camera.size.height, camera.fx, camera.fy, camera.cx, camera.cy, k(0), k(1), k(2), k(3), k(4), s};
   {
     std::lock_guard lock(mutex);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
@@ -332,8 +330,8 @@ Rendering render(const Scene& scene, const Camera& camera, const Eigen::Isometry
         const auto& n = xy[static_cast<std::size_t>(v) * width + u];
         const Eigen::Vector3d d = r * Eigen::Vector3d(n.x(), n.y(), 1).normalized();
         const auto hit = cast(scene, o, d);
-        const Eigen::Vector3d p = hit ? Eigen::Vector3d(o + hit->distance * d)
-                                      : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+        const Eigen::Vector3d p =
+            hit ? Eigen::Vector3d(o + hit->distance * d) : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
         out.points.at<cv::Vec3d>(v, u) = cv::Vec3d(p.x(), p.y(), p.z());
       }
     }
@@ -341,8 +339,8 @@ Rendering render(const Scene& scene, const Camera& camera, const Eigen::Isometry
   return out;
 }
 
-std::optional<Eigen::Vector3d> ray_hit(const Scene& scene, const Camera& camera,
-                                       const Eigen::Isometry3d& world_from_camera, const Eigen::Vector2d& pixel) {
+std::optional<Eigen::Vector3d> ray_hit(const Scene& scene, const Camera& camera, const Eigen::Isometry3d& world_from_camera,
+                                       const Eigen::Vector2d& pixel) {
   const auto xy = normalized(camera, {pixel});
   const Eigen::Vector3d d = world_from_camera.linear() * Eigen::Vector3d(xy[0].x(), xy[0].y(), 1).normalized();
   const auto hit = cast(scene, world_from_camera.translation(), d);
@@ -376,8 +374,7 @@ Scene subsea_site(const Eigen::Isometry3d& world_from_site, std::uint64_t seed, 
     return world_from_site * p;
   };
   const double texel = 0.5;  // mm per texel
-  TexturedPlane rock{"rock wall", facing(-450, -900, -700), 1800 * mm, 1400 * mm,
-                     rock_texture({900, 700}, rng)};
+  TexturedPlane rock{"rock wall", facing(-450, -900, -700), 1800 * mm, 1400 * mm, rock_texture({900, 700}, rng)};
   TexturedPlane panel{"control panel", facing(0, -220, -150), 440 * mm, 300 * mm,
                       panel_texture({static_cast<int>(440 / texel), static_cast<int>(300 / texel)}, rng)};
   scene.planes.push_back(rock);
@@ -390,8 +387,8 @@ Scene subsea_site(const Eigen::Isometry3d& world_from_site, std::uint64_t seed, 
     const double size = 100;
     scene.planes.push_back({std::string("valve ") + v.tag, facing(v.depth, v.left, v.top), size * mm, size * mm,
                             valve_texture({static_cast<int>(size / texel), static_cast<int>(size / texel)}, v.tag, rng)});
-    scene.targets.push_back(
-        {std::string("valve ") + v.tag + " hub", facing(v.depth, v.left, v.top) * Eigen::Vector3d(size / 2 * mm, size / 2 * mm, 0)});
+    scene.targets.push_back({std::string("valve ") + v.tag + " hub",
+                             facing(v.depth, v.left, v.top) * Eigen::Vector3d(size / 2 * mm, size / 2 * mm, 0)});
   }
   return scene;
 }
@@ -405,7 +402,7 @@ std::vector<Eigen::Vector3d> chessboard_corners(int inner_cols, int inner_rows, 
 }
 
 TexturedPlane chessboard(int inner_cols, int inner_rows, double square, const Eigen::Isometry3d& world_from_board) {
-  const int px = 40;  // texels per square
+  const int px = 40;                                       // texels per square
   const int cols = inner_cols + 3, rows = inner_rows + 3;  // one white square of margin each side
   cv::Mat tex(rows * px, cols * px, CV_8UC3, cv::Scalar(245, 245, 245));
   for (int i = 0; i <= inner_rows; ++i) {
@@ -436,7 +433,8 @@ std::vector<Eigen::Isometry3d> board_viewpoints(const Eigen::Isometry3d& world_f
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> angle(-0.5, 0.5), dist(850 * unit_scale, 1150 * unit_scale),
       jitter(-25 * unit_scale, 25 * unit_scale);
-  const Eigen::Vector3d centre = world_from_board * Eigen::Vector3d((inner_cols - 1) * square / 2, (inner_rows - 1) * square / 2, 0);
+  const Eigen::Vector3d centre =
+      world_from_board * Eigen::Vector3d((inner_cols - 1) * square / 2, (inner_rows - 1) * square / 2, 0);
   std::vector<Eigen::Isometry3d> poses;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d dir = Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitY()) *

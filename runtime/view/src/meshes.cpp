@@ -73,7 +73,8 @@ void add_meshes(Scene& scene) {
     total += bytes.size();
     scene.meshes.push_back({m.frame, m.origin, m.scale, extension.substr(1), m.filename, std::move(bytes)});
   }
-  if (!meshes.empty()) scene.notes.push_back(fmt::format("{} of the {} URDF visual meshes embedded", scene.meshes.size(), meshes.size()));
+  if (!meshes.empty())
+    scene.notes.push_back(fmt::format("{} of the {} URDF visual meshes embedded", scene.meshes.size(), meshes.size()));
 }
 
 }  // namespace kinegen::view

@@ -59,12 +59,12 @@ std::string page_html(const Scene& scene) {
   std::string arms = arm_script(scene.nominal, scene.source_name);
   if (scene.calibrated) arms += ",\n" + arm_script(*scene.calibrated, scene.source_name + " (calibrated)");
   std::string html = "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>kinegen view: " +
-                     scene.nominal.name /* an identifier: nothing to escape */ + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n" +
-                     "<div id=\"panel\"></div>\n<div id=\"scene\"></div>\n" +
+                     scene.nominal.name /* an identifier: nothing to escape */ + "</title>\n<style>" + kStyle +
+                     "</style>\n</head>\n<body>\n" + "<div id=\"panel\"></div>\n<div id=\"scene\"></div>\n" +
                      "<script type=\"application/json\" id=\"kinegen-view-data\">" +
-                     script_safe(scene_json(scene).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), true) + "</script>\n<script>\nwindow.kinegenArms = [\n" +
-                     script_safe(arms, false) + "\n];\n</script>\n<script>\n" + script_safe(viewer_bundle(), false) +
-                     "</script>\n</body>\n</html>\n";
+                     script_safe(scene_json(scene).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), true) +
+                     "</script>\n<script>\nwindow.kinegenArms = [\n" + script_safe(arms, false) + "\n];\n</script>\n<script>\n" +
+                     script_safe(viewer_bundle(), false) + "</script>\n</body>\n</html>\n";
   return html;
 }
 

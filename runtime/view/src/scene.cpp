@@ -55,8 +55,9 @@ void set_calibration(Scene& scene, const ChainModel& calibrated, const Eigen::Ve
     if (!p.kept) scene.eliminated.push_back({p.name, p.rule + ": " + p.explanation});
   }
   if (!calibrated.joint_terms.empty()) {
-    scene.notes.push_back("the calibrated arm is drawn with its joint terms (compliance, sine, cosine), as "
-                          "kinegen fk CALIBRATED_FILE computes it");
+    scene.notes.push_back(
+        "the calibrated arm is drawn with its joint terms (compliance, sine, cosine), as "
+        "kinegen fk CALIBRATED_FILE computes it");
   }
 }
 
@@ -70,7 +71,8 @@ void set_solutions(Scene& scene, const Eigen::Isometry3d& target, const IkResult
   scene.notes.push_back(result.solutions.empty()
                             ? "kinegen ik finds no solution of the target" + std::string(result.reachable ? "" : " (out of reach)")
                             : fmt::format("{} IK solutions of the target ({} IK); ghosts: green chosen, red outside the "
-                                          "limits, orange singular", result.solutions.size(), to_string(result.method)));
+                                          "limits, orange singular",
+                                          result.solutions.size(), to_string(result.method)));
 }
 
 void set_calibration(Scene& scene, const Eigen::VectorXd& eps, const JointTerms& terms) {

@@ -69,8 +69,8 @@ json table_json(const ChainModel& model) {
   std::string title;
   const bool dh = model.convention && model.dh.size() == model.joints.size();
   if (dh) {
-    title = std::string(*model.convention == DhConvention::Modified ? "Modified DH table" : "DH table") + " (" + l_unit +
-            ", " + a_unit + ")";
+    title = std::string(*model.convention == DhConvention::Modified ? "Modified DH table" : "DH table") + " (" + l_unit + ", " +
+            a_unit + ")";
     columns = {"joint", "type", "a", "d", "alpha", "theta", "limits"};
   } else {
     title = "Joint origins (" + l_unit + ", " + a_unit + ")";
@@ -83,13 +83,14 @@ json table_json(const ChainModel& model) {
     const std::string limits = fmt::format("[{}, {}]", number(j.lower * scale), number(j.upper * scale));
     if (dh) {
       const DhRow& r = model.dh[i];
-      rows.push_back({j.name, to_string(j.type), number(r.a), number(r.d), number(r.alpha * angle), number(r.theta * angle), limits});
+      rows.push_back(
+          {j.name, to_string(j.type), number(r.a), number(r.d), number(r.alpha * angle), number(r.theta * angle), limits});
     } else {
       const Eigen::Vector3d p = j.before.translation(), rpy = rpy_of(j.before.rotation());
       rows.push_back({j.name, fmt::format("xyz {} {} {}", number(p.x()), number(p.y()), number(p.z())),
                       fmt::format("rpy {} {} {}", number(rpy.x() * angle), number(rpy.y() * angle), number(rpy.z() * angle)),
-                      fmt::format("{} {} {}", number(j.axis.x()), number(j.axis.y()), number(j.axis.z())),
-                      to_string(j.type), limits});
+                      fmt::format("{} {} {}", number(j.axis.x()), number(j.axis.y()), number(j.axis.z())), to_string(j.type),
+                      limits});
     }
     frames.push_back(i + 1);
   }
@@ -145,13 +146,23 @@ json tree_json(const TreeLoop& t) {
   for (const TreeLink& l : t.tree.links) links.push_back({{"name", l.name}, {"parentJoint", l.parent_joint}});
   for (std::size_t i = 0; i < t.tree.joints.size(); ++i) {
     const TreeJoint& j = t.tree.joints[i];
-    joints.push_back({{"name", j.name}, {"type", kind_word(j.kind)}, {"parent", j.parent}, {"child", j.child},
-                      {"origin", column_major(j.origin)}, {"axis", {j.axis.x(), j.axis.y(), j.axis.z()}},
+    joints.push_back({{"name", j.name},
+                      {"type", kind_word(j.kind)},
+                      {"parent", j.parent},
+                      {"child", j.child},
+                      {"origin", column_major(j.origin)},
+                      {"axis", {j.axis.x(), j.axis.y(), j.axis.z()}},
                       {"value", t.values[static_cast<Eigen::Index>(i)]}});
   }
   for (int j : t.loop.joints) loop_joints.push_back(j);
-  return {{"links", links}, {"joints", joints}, {"a", t.loop.a}, {"b", t.loop.b}, {"ancestor", t.loop.ancestor},
-          {"loopJoints", loop_joints}, {"way", describe_way(t.tree, t.loop)}, {"unseen", unseen_by_loop(t.tree, t.loop)}};
+  return {{"links", links},
+          {"joints", joints},
+          {"a", t.loop.a},
+          {"b", t.loop.b},
+          {"ancestor", t.loop.ancestor},
+          {"loopJoints", loop_joints},
+          {"way", describe_way(t.tree, t.loop)},
+          {"unseen", unseen_by_loop(t.tree, t.loop)}};
 }
 
 }  // namespace
@@ -160,27 +171,39 @@ json scene_json(const Scene& scene) {
   const ChainModel& model = scene.nominal;
   json joints = json::array();
   for (const Joint& j : model.joints) {
-    joints.push_back({{"name", j.name}, {"type", to_string(j.type)}, {"lower", limit_json(j.lower)}, {"upper", limit_json(j.upper)}});
+    joints.push_back(
+        {{"name", j.name}, {"type", to_string(j.type)}, {"lower", limit_json(j.lower)}, {"upper", limit_json(j.upper)}});
   }
   json arms = json::array({arm_json(model, "nominal", scene.calibrated ? "nominal arm (grey)" : "arm")});
   if (scene.calibrated) arms.push_back(arm_json(*scene.calibrated, "calibrated", "calibrated arm (blue)"));
   json solutions = json::array();
   for (const Solution& s : scene.solutions) {
-    solutions.push_back({{"q", vector_json(s.q)}, {"withinLimits", s.within_limits}, {"singular", s.singular}, {"chosen", s.chosen}});
+    solutions.push_back(
+        {{"q", vector_json(s.q)}, {"withinLimits", s.within_limits}, {"singular", s.singular}, {"chosen", s.chosen}});
   }
   json target = nullptr;
   if (scene.target) {
     const Eigen::Vector3d p = scene.target->translation(), rpy = rpy_of(scene.target->rotation());
-    const json given = scene.target_xyzrpy.size() == 6 ? json(scene.target_xyzrpy) : json{p.x(), p.y(), p.z(), rpy.x(), rpy.y(), rpy.z()};
+    const json given =
+        scene.target_xyzrpy.size() == 6 ? json(scene.target_xyzrpy) : json{p.x(), p.y(), p.z(), rpy.x(), rpy.y(), rpy.z()};
     target = {{"pose", column_major(*scene.target)}, {"xyzrpy", given}};
   }
   json meshes = json::array();
   for (const Mesh& m : scene.meshes) {
-    meshes.push_back({{"frame", m.frame}, {"origin", column_major(m.origin)}, {"scale", {m.scale.x(), m.scale.y(), m.scale.z()}},
-                      {"format", m.format}, {"name", m.name}, {"data", base64(m.bytes)}});
+    meshes.push_back({{"frame", m.frame},
+                      {"origin", column_major(m.origin)},
+                      {"scale", {m.scale.x(), m.scale.y(), m.scale.z()}},
+                      {"format", m.format},
+                      {"name", m.name},
+                      {"data", base64(m.bytes)}});
   }
-  return {{"robot", {{"name", model.name}, {"description", model.description}, {"dof", model.dof()},
-                     {"lengthUnit", to_string(model.length_unit)}, {"reach", model.reach()}, {"source", scene.source_name}}},
+  return {{"robot",
+           {{"name", model.name},
+            {"description", model.description},
+            {"dof", model.dof()},
+            {"lengthUnit", to_string(model.length_unit)},
+            {"reach", model.reach()},
+            {"source", scene.source_name}}},
           {"joints", joints},
           {"arms", arms},
           {"table", table_json(model)},

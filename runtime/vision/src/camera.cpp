@@ -123,7 +123,8 @@ Eigen::Isometry3d read_pose(const Reader& r, const YAML::Node& node, const std::
   }
   for (int i = 0; i < 3; ++i) {
     // Camera files are in mm or m; the larger bound (mm) applies here, the unit is checked with the file's units.
-    if (std::abs(t[i]) > limits::max_length(1e-3)) r.fail(node["translation"], key + ".translation", "is out of range (at most 1e6)");
+    if (std::abs(t[i]) > limits::max_length(1e-3))
+      r.fail(node["translation"], key + ".translation", "is out of range (at most 1e6)");
   }
   pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
   return pose;
@@ -171,8 +172,8 @@ StereoRig in_length_unit(StereoRig rig, const std::string& unit) {
 
 void check_image_size(const Camera& camera, const cv::Mat& image, const std::string& what) {
   if (image.cols != camera.size.width || image.rows != camera.size.height) {
-    throw std::invalid_argument(fmt::format("{} is {}x{} pixels, but the camera was calibrated for {}x{} (its image_size)",
-                                            what, image.cols, image.rows, camera.size.width, camera.size.height));
+    throw std::invalid_argument(fmt::format("{} is {}x{} pixels, but the camera was calibrated for {}x{} (its image_size)", what,
+                                            image.cols, image.rows, camera.size.width, camera.size.height));
   }
 }
 

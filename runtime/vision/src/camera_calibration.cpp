@@ -99,9 +99,10 @@ void expect_distinct_views(const std::vector<std::vector<Eigen::Vector2d>>& view
       double sum = 0;
       for (std::size_t k = 0; k < views[i].size(); ++k) sum += (views[i][k] - views[j][k]).squaredNorm();
       if (std::sqrt(sum / views[i].size()) < 0.5) {
-        throw VisionError(fmt::format("board views {} and {} are the same image (corners within 0.5 px): move or tilt the "
-                                      "board between views",
-                                      i + 1, j + 1));
+        throw VisionError(
+            fmt::format("board views {} and {} are the same image (corners within 0.5 px): move or tilt the "
+                        "board between views",
+                        i + 1, j + 1));
       }
     }
   }
@@ -118,9 +119,10 @@ void expect_tilted_views(const std::vector<Eigen::Isometry3d>& camera_from_board
     }
   }
   if (largest < 5) {
-    throw VisionError(fmt::format("the board planes of all views are within {:.1f} degrees of each other; tilt the board by "
-                                  "at least 5 degrees between views so that the focal length is observable",
-                                  largest));
+    throw VisionError(
+        fmt::format("the board planes of all views are within {:.1f} degrees of each other; tilt the board by "
+                    "at least 5 degrees between views so that the focal length is observable",
+                    largest));
   }
 }
 
@@ -129,7 +131,8 @@ void expect_tilted_views(const std::vector<Eigen::Isometry3d>& camera_from_board
 CameraCalibration calibrate_camera(const Board& board, const std::vector<std::vector<Eigen::Vector2d>>& views,
                                    cv::Size image_size, bool estimate_k3) {
   if (views.size() < 3) {
-    throw VisionError(fmt::format("camera calibration needs at least 3 board views (8 or more give good intrinsics), got {}", views.size()));
+    throw VisionError(
+        fmt::format("camera calibration needs at least 3 board views (8 or more give good intrinsics), got {}", views.size()));
   }
   expect_distinct_views(views);
   std::vector<std::vector<cv::Point3f>> objects(views.size(), object_points(board));
@@ -156,8 +159,8 @@ CameraCalibration calibrate_camera(const Board& board, const std::vector<std::ve
 }
 
 StereoCalibration calibrate_stereo(const Board& board, const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& left,
-                                   const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& right,
-                                   cv::Size left_size, cv::Size right_size, bool estimate_k3) {
+                                   const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& right, cv::Size left_size,
+                                   cv::Size right_size, bool estimate_k3) {
   if (left.size() != right.size()) {
     throw VisionError(fmt::format("stereo calibration needs image pairs: {} left and {} right images", left.size(), right.size()));
   }
@@ -174,7 +177,8 @@ StereoCalibration calibrate_stereo(const Board& board, const std::vector<std::op
   StereoCalibration out;
   out.left = calibrate_camera(board, lv, left_size, estimate_k3);
   out.right = calibrate_camera(board, rv, right_size, estimate_k3);
-  if (lp.size() < 3) throw VisionError(fmt::format("stereo calibration needs at least 3 pairs that both see the board, got {}", lp.size()));
+  if (lp.size() < 3)
+    throw VisionError(fmt::format("stereo calibration needs at least 3 pairs that both see the board, got {}", lp.size()));
   std::vector<std::vector<cv::Point3f>> objects(lp.size(), object_points(board));
   cv::Mat k1(out.left.camera.camera_matrix()), d1 = out.left.camera.distortion_mat();
   cv::Mat k2(out.right.camera.camera_matrix()), d2 = out.right.camera.distortion_mat();
@@ -249,7 +253,8 @@ Eigen::Isometry3d from_params(const double* p) {
 // The poses must make A_C observable and belong to the images: relative
 // rotations about at least two axes, and each turning the camera by the angle
 // it turns the tool (AX = XB).
-void check_hand_eye_views(const std::vector<Eigen::Isometry3d>& base_from_tool, const std::vector<Eigen::Isometry3d>& cam_from_board) {
+void check_hand_eye_views(const std::vector<Eigen::Isometry3d>& base_from_tool,
+                          const std::vector<Eigen::Isometry3d>& cam_from_board) {
   double spread = 0;
   for (std::size_t i = 1; i < base_from_tool.size(); ++i) {
     const Eigen::AngleAxisd a((base_from_tool[0].linear().transpose() * base_from_tool[i].linear()));
@@ -259,23 +264,25 @@ void check_hand_eye_views(const std::vector<Eigen::Isometry3d>& base_from_tool, 
     }
   }
   if (spread < 0.05) {
-    throw VisionError("hand-eye calibration: the arm poses rotate about (nearly) one axis; the camera mount is not observable "
-                      "(use poses that rotate about at least two different axes)");
+    throw VisionError(
+        "hand-eye calibration: the arm poses rotate about (nearly) one axis; the camera mount is not observable "
+        "(use poses that rotate about at least two different axes)");
   }
   for (std::size_t i = 1; i < base_from_tool.size(); ++i) {
     const double arm = Eigen::AngleAxisd(base_from_tool[0].linear().transpose() * base_from_tool[i].linear()).angle();
     const double cam = Eigen::AngleAxisd(cam_from_board[0].linear() * cam_from_board[i].linear().transpose()).angle();
     if (std::abs(arm - cam) > 5 * M_PI / 180) {
-      throw VisionError(fmt::format("hand-eye calibration: between views 1 and {} the arm turns {:.1f} degrees but the "
-                                    "camera's view of the board {:.1f}: the images and the poses do not belong together",
-                                    i + 1, arm * 180 / M_PI, cam * 180 / M_PI));
+      throw VisionError(
+          fmt::format("hand-eye calibration: between views 1 and {} the arm turns {:.1f} degrees but the "
+                      "camera's view of the board {:.1f}: the images and the poses do not belong together",
+                      i + 1, arm * 180 / M_PI, cam * 180 / M_PI));
     }
   }
 }
 
 // OpenCV's five closed-form solutions of AX = XB, by method name.
 std::map<std::string, Eigen::Isometry3d> hand_eye_closed_forms(const std::vector<Eigen::Isometry3d>& base_from_tool,
-                                                              const std::vector<Eigen::Isometry3d>& cam_from_board) {
+                                                               const std::vector<Eigen::Isometry3d>& cam_from_board) {
   auto mat = [](const auto& m) {
     cv::Mat out(m.rows(), m.cols(), CV_64F);
     for (int i = 0; i < m.rows(); ++i) {
@@ -290,10 +297,11 @@ std::map<std::string, Eigen::Isometry3d> hand_eye_closed_forms(const std::vector
     r_t2c.push_back(mat(cam_from_board[i].linear()));
     t_t2c.push_back(mat(cam_from_board[i].translation()));
   }
-  const std::pair<const char*, cv::HandEyeCalibrationMethod> methods[] = {
-      {"tsai", cv::CALIB_HAND_EYE_TSAI},       {"park", cv::CALIB_HAND_EYE_PARK},
-      {"horaud", cv::CALIB_HAND_EYE_HORAUD},   {"andreff", cv::CALIB_HAND_EYE_ANDREFF},
-      {"daniilidis", cv::CALIB_HAND_EYE_DANIILIDIS}};
+  const std::pair<const char*, cv::HandEyeCalibrationMethod> methods[] = {{"tsai", cv::CALIB_HAND_EYE_TSAI},
+                                                                          {"park", cv::CALIB_HAND_EYE_PARK},
+                                                                          {"horaud", cv::CALIB_HAND_EYE_HORAUD},
+                                                                          {"andreff", cv::CALIB_HAND_EYE_ANDREFF},
+                                                                          {"daniilidis", cv::CALIB_HAND_EYE_DANIILIDIS}};
   std::map<std::string, Eigen::Isometry3d> out;
   for (const auto& [name, method] : methods) {
     cv::Mat r, t;
@@ -351,15 +359,16 @@ void refine_hand_eye(const Camera& camera, const Board& board, const std::vector
 // A square size the arm's motion contradicts: the scale more than 5 of its standard deviations from 1.
 void check_board_scale(const BoardScale& s, const Board& board) {
   if (!(std::abs(s.scale - 1) > kFarOutsideScale * s.stddev)) return;
-  throw VisionError(fmt::format("the square size is likely wrong: the board's scale fits {:.4g} better than {:.4g} (the arm's "
-                                "motion shows the board at {:.4f} +- {:.2g} times the given size; expected 1 within {:.0f} "
-                                "standard deviations)", s.scale * board.square, board.square, s.scale, s.stddev, kFarOutsideScale));
+  throw VisionError(
+      fmt::format("the square size is likely wrong: the board's scale fits {:.4g} better than {:.4g} (the arm's "
+                  "motion shows the board at {:.4f} +- {:.2g} times the given size; expected 1 within {:.0f} "
+                  "standard deviations)",
+                  s.scale * board.square, board.square, s.scale, s.stddev, kFarOutsideScale));
 }
 
 }  // namespace
 
-HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
-                                 const std::vector<Eigen::Isometry3d>& base_from_tool,
+HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board, const std::vector<Eigen::Isometry3d>& base_from_tool,
                                  const std::vector<std::vector<Eigen::Vector2d>>& corners) {
   if (base_from_tool.size() != corners.size()) {
     throw VisionError(fmt::format("hand-eye calibration: {} arm poses but {} board views", base_from_tool.size(), corners.size()));

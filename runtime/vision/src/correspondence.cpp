@@ -61,8 +61,7 @@ std::vector<cv::DMatch> ratio_matches(const Features& first, const Features& sec
   return kept;
 }
 
-std::vector<std::vector<int>> hough_clusters(const std::vector<cv::KeyPoint>& first,
-                                             const std::vector<cv::KeyPoint>& second,
+std::vector<std::vector<int>> hough_clusters(const std::vector<cv::KeyPoint>& first, const std::vector<cv::KeyPoint>& second,
                                              const std::vector<cv::DMatch>& matches, cv::Size first_size,
                                              const HoughOptions& options) {
   const int orientation_bins = static_cast<int>(std::lround(360.0 / options.orientation_bin_deg));
@@ -100,8 +99,7 @@ std::vector<std::vector<int>> hough_clusters(const std::vector<cv::KeyPoint>& fi
   return clusters;
 }
 
-Eigen::Matrix3d fundamental_from_pose(const Camera& first, const Camera& second,
-                                      const Eigen::Isometry3d& second_from_first) {
+Eigen::Matrix3d fundamental_from_pose(const Camera& first, const Camera& second, const Eigen::Isometry3d& second_from_first) {
   const Eigen::Vector3d t = second_from_first.translation();
   Eigen::Matrix3d tx;
   tx << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
@@ -250,8 +248,8 @@ void fit_fundamental(const Candidates& c, double threshold, MatchResult& result,
 
 // Final fit weighted by keypoint scale: a SIFT location's error grows with its
 // scale, so large blobs should count less.
-void refine_weighted(const Features& first, const Features& second, const Candidates& c, double threshold,
-                     MatchResult& result, Fit& fit) {
+void refine_weighted(const Features& first, const Features& second, const Candidates& c, double threshold, MatchResult& result,
+                     Fit& fit) {
   std::vector<Eigen::Vector2d> a, b;
   std::vector<double> w;
   for (std::size_t i = 0; i < c.p1.size(); ++i) {
@@ -271,10 +269,10 @@ void refine_weighted(const Features& first, const Features& second, const Candid
 // the model comes from the strongest Hough cluster (RANSAC within it), then is
 // refitted on every clustered match it explains. RANSAC over the union of all
 // clusters can settle on a compromise between two surfaces.
-void fit_planar(const Features& first, const Features& second, const Candidates& c, const MatchOptions& options,
-                double threshold, MatchResult& result, Fit& fit) {
-  const auto& peak = *std::max_element(c.clusters.begin(), c.clusters.end(),
-                                       [](const auto& a, const auto& b) { return a.size() < b.size(); });
+void fit_planar(const Features& first, const Features& second, const Candidates& c, const MatchOptions& options, double threshold,
+                MatchResult& result, Fit& fit) {
+  const auto& peak =
+      *std::max_element(c.clusters.begin(), c.clusters.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
   std::vector<cv::Point2d> s1, s2;
   for (int m : peak) s1.push_back(c.c1[m]), s2.push_back(c.c2[m]);
   auto estimate = [&](const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& b, int method) {
@@ -304,8 +302,7 @@ void fit_planar(const Features& first, const Features& second, const Candidates&
 
 }  // namespace
 
-MatchResult match_features(const Features& first, const Features& second, cv::Size first_size,
-                           const MatchOptions& options) {
+MatchResult match_features(const Features& first, const Features& second, cv::Size first_size, const MatchOptions& options) {
   MatchResult result;
   result.model = options.model;
   result.keypoints_first = first.keypoints.size();
@@ -333,9 +330,10 @@ MatchResult match_features(const Features& first, const Features& second, cv::Si
     sum += fit.errors[i] * fit.errors[i];
   }
   if (static_cast<int>(result.inliers.size()) < need) {
-    throw VisionError(fmt::format("too few matches: {} tentative, {} in Hough clusters, {} consistent with the {} model "
-                                  "(need {})",
-                                  result.tentative, c.matches.size(), result.inliers.size(), to_string(options.model), need));
+    throw VisionError(
+        fmt::format("too few matches: {} tentative, {} in Hough clusters, {} consistent with the {} model "
+                    "(need {})",
+                    result.tentative, c.matches.size(), result.inliers.size(), to_string(options.model), need));
   }
   result.rms_error_px = std::sqrt(sum / result.inliers.size());
   return result;

@@ -50,7 +50,8 @@ cv::Mat read_image(const std::string& path, const Camera* camera) {
     throw std::invalid_argument(fmt::format("{}: {}", path, problem));
   }
   if (std::filesystem::file_size(path, ec) > limits::kMaxImageFileBytes) {
-    throw std::invalid_argument(fmt::format("{}: larger than {} MiB, the limit for an image file", path, limits::kMaxImageFileBytes >> 20));
+    throw std::invalid_argument(
+        fmt::format("{}: larger than {} MiB, the limit for an image file", path, limits::kMaxImageFileBytes >> 20));
   }
   if (const auto size = header_size(path)) {
     const auto [width, height] = *size;
@@ -74,8 +75,8 @@ cv::Mat read_image(const std::string& path, const Camera* camera) {
                                             limits::kMaxImagePixels / 1e6));
   }
   if (image.cols < 16 || image.rows < 16) {
-    throw std::invalid_argument(fmt::format("{}: {}x{} pixels is too small to find features in (at least 16x16)", path,
-                                            image.cols, image.rows));
+    throw std::invalid_argument(
+        fmt::format("{}: {}x{} pixels is too small to find features in (at least 16x16)", path, image.cols, image.rows));
   }
   if (camera) check_image_size(*camera, image, path);
   return image;
@@ -87,8 +88,8 @@ StereoBoardViews find_board_pairs(const Board& board, const std::vector<std::str
   for (std::size_t i = 0; i < left_files.size() && i < right_files.size(); ++i) {
     const cv::Mat a = read_image(left_files[i]), b = read_image(right_files[i]);
     if (i > 0 && (a.size() != views.left_size || b.size() != views.right_size)) {
-      throw std::invalid_argument(
-          fmt::format("{}: image size differs from the first pair's", a.size() != views.left_size ? left_files[i] : right_files[i]));
+      throw std::invalid_argument(fmt::format("{}: image size differs from the first pair's",
+                                              a.size() != views.left_size ? left_files[i] : right_files[i]));
     }
     views.left_size = a.size();
     views.right_size = b.size();

@@ -94,8 +94,7 @@ Eigen::Vector3d linear_triangulation(const std::vector<View>& views, const std::
 
 }  // namespace
 
-TriangulatedPoint triangulate(const std::vector<View>& views, const std::vector<Eigen::Vector2d>& pixels,
-                              double pixel_sigma) {
+TriangulatedPoint triangulate(const std::vector<View>& views, const std::vector<Eigen::Vector2d>& pixels, double pixel_sigma) {
   if (views.size() < 2 || views.size() != pixels.size()) return {};
   std::vector<int> all(views.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
@@ -176,8 +175,8 @@ Eigen::Matrix3d mount_covariance(const Eigen::Isometry3d& base_from_tool, const 
 // A plane through points near an image point (least squares, then one pass
 // without points farther than 3 x RMS), and the pixel's ray through it.
 std::optional<SurfacePoint> surface_point_at_pixel(const std::vector<Eigen::Vector2d>& pixels,
-                                                  const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& pick,
-                                                  const View& view, double radius, std::string* why) {
+                                                   const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& pick,
+                                                   const View& view, double radius, std::string* why) {
   std::vector<std::pair<double, int>> by_distance;
   for (std::size_t i = 0; i < pixels.size(); ++i) by_distance.emplace_back((pixels[i] - pick).norm(), static_cast<int>(i));
   std::sort(by_distance.begin(), by_distance.end());

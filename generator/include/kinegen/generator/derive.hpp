@@ -15,19 +15,18 @@ struct DerivedKinematics {
   // c<i+1> likewise, for all joints at once. An offset that is a multiple of
   // 90 degrees is folded into the expressions instead, and its entry is 0.
   std::vector<double> angle_offset;
-  Program fk;                   // outputs the pose `pose`
-  Program jacobian;             // outputs the matrix J, 6 x n
-  Program frames;               // outputs the poses frame[0] .. frame[n]
-  Program links;                // outputs the poses link[i]: the local transform A_{i+1}(q)
-  Program base, tool;           // constant: output the pose `pose`
-  Program error_jacobian_pose;      // outputs the matrix J, 6 x 6(n+1)
+  Program fk;                              // outputs the pose `pose`
+  Program jacobian;                        // outputs the matrix J, 6 x n
+  Program frames;                          // outputs the poses frame[0] .. frame[n]
+  Program links;                           // outputs the poses link[i]: the local transform A_{i+1}(q)
+  Program base, tool;                      // constant: output the pose `pose`
+  Program error_jacobian_pose;             // outputs the matrix J, 6 x 6(n+1)
   Program identification_matrix_position;  // outputs the matrix G, 3 x the kept position columns
   Program identification_matrix_pose;      // outputs the matrix G, 6 x the kept pose columns
 };
 
 // `position` and `pose` say which error parameters are kept for each measurement.
-DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& position,
-                         const IdentifiabilityReport& pose);
+DerivedKinematics derive(const ChainModel& model, const IdentifiabilityReport& position, const IdentifiabilityReport& pose);
 
 // A calibrated file's joint terms (JointTerms, kinematics/joint_terms.hpp) over
 // the commanded joints q: `offsets` outputs the vector delta, delta[i] the change

@@ -28,14 +28,14 @@ struct DerivedIk {
   // closed form (two solutions), then joints 2 and 3 as a planar arm
   // (|h(x)| = |g|: two more). Otherwise Pieper's general reduction below.
   bool decoupled = false;
-  double shoulder_offset = 0;                          // d
+  double shoulder_offset = 0;                               // d
   Eigen::Vector2d shoulder_axis = Eigen::Vector2d::Zero();  // joint 2's axis in frame 1: (cos beta, sin beta)
   // c1, s1, wx, wy, wz -> gx, gy, gg = |g|^2 (decoupled only).
   Program plane;
   std::string refusal;  // why there is no closed form, when not available
   Joint3Equation equation = Joint3Equation::Harmonic;
-  int degree = 0;        // of the equation: 1 (Harmonic) or the polynomial's structural degree
-  bool full_rank = true; // false: the shoulder leaves a line-circle intersection for joint 2
+  int degree = 0;                                   // of the equation: 1 (Harmonic) or the polynomial's structural degree
+  bool full_rank = true;                            // false: the shoulder leaves a line-circle intersection for joint 2
   Eigen::Vector2d along = Eigen::Vector2d::Zero();  // the line's direction when not full rank
   Eigen::Vector3d wrist_in_6 = Eigen::Vector3d::Zero();
   double travel_scale = 1;

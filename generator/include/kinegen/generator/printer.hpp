@@ -69,7 +69,6 @@ std::vector<std::string> statement_lines(const std::string& lhs, const std::stri
 // columns after `indent` spaces. skip_zeros: outputs that are exactly zero are
 // left out (the function cleared its outputs first).
 std::vector<std::string> temporary_statements(const Program& program, const Dialect& dialect, int indent);
-std::vector<std::string> output_statements(const Program& program, const Dialect& dialect, int indent,
-                                           bool skip_zeros = false);
+std::vector<std::string> output_statements(const Program& program, const Dialect& dialect, int indent, bool skip_zeros = false);
 
 }  // namespace kinegen::gen

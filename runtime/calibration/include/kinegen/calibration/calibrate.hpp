@@ -130,11 +130,11 @@ inline constexpr double kTermSignificance = 2.0;
 
 struct CalibrationResult {
   IdentifiabilityReport identifiability;  // which parameters were estimated
-  Eigen::VectorXd errors;                  // all 6(n+1); eliminated ones 0
-  Eigen::VectorXd stddev;                  // all 6(n+1); eliminated ones 0
-  Eigen::MatrixXd covariance;              // of the kept parameters, in identifiability.kept order
-  double sigma = 0;                        // noise level estimated from the residuals
-  double rms_before = 0, rms_after = 0;    // position residual RMS (length unit)
+  Eigen::VectorXd errors;                 // all 6(n+1); eliminated ones 0
+  Eigen::VectorXd stddev;                 // all 6(n+1); eliminated ones 0
+  Eigen::MatrixXd covariance;             // of the kept parameters, in identifiability.kept order
+  double sigma = 0;                       // noise level estimated from the residuals
+  double rms_before = 0, rms_after = 0;   // position residual RMS (length unit)
   int iterations = 0;
   Termination termination = Termination::Converged;
   std::string termination_message;  // the solver's own words when it did not converge (also in warnings)
@@ -142,9 +142,9 @@ struct CalibrationResult {
   std::vector<std::string> warnings;
   // Every poorly observable parameter, worst first (warnings holds one line that sums them up).
   std::vector<PoorlyObservable> poorly_observable;
-  JointTerms joint_terms;              // identified non-geometric terms (empty without)
-  JointTerms joint_terms_stddev;       // their standard deviations
-  std::vector<TermCandidate> term_selection;  // the cross-validation, with JointTermSet::Auto
+  JointTerms joint_terms;                         // identified non-geometric terms (empty without)
+  JointTerms joint_terms_stddev;                  // their standard deviations
+  std::vector<TermCandidate> term_selection;      // the cross-validation, with JointTermSet::Auto
   std::vector<TermElimination> terms_eliminated;  // of the set asked for (or chosen), those left out
   // PoseWeights::Estimated: the per-coordinate residual levels that weighted the
   // rows, position (length unit) and rotation (rad); 0 when not estimated.

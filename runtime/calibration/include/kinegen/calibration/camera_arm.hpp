@@ -31,9 +31,9 @@ struct ViewCamera {
 };
 
 struct TargetView {
-  Eigen::VectorXd q;                  // commanded joints
-  int camera = 0;                     // index into CameraViews::cameras
-  std::vector<int> points;            // which target points were seen
+  Eigen::VectorXd q;                    // commanded joints
+  int camera = 0;                       // index into CameraViews::cameras
+  std::vector<int> points;              // which target points were seen
   std::vector<Eigen::Vector2d> pixels;  // where
 };
 
@@ -94,7 +94,7 @@ struct CameraArmCalibration {
   // That nominal arm's best mount and target (the registration a calibration is compared with; not with unknown_points).
   Eigen::Isometry3d registered_tool_from_camera = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d registered_world_from_target = Eigen::Isometry3d::Identity();
-  double touch_rms = 0;  // the touches' tool point against the target's points (length unit), calibrated
+  double touch_rms = 0;             // the touches' tool point against the target's points (length unit), calibrated
   std::vector<double> view_rms_px;  // per view, calibrated
   // unknown_points: the features' identified positions (world frame; NaN for
   // one no kept observation sees), the observations used, and those left out
@@ -106,7 +106,6 @@ struct CameraArmCalibration {
 
 // `unit`: the touches' length unit, for `why`.
 CameraFitCheck check_camera_fit(const CameraViews& views, const CameraArmCalibration& c, const std::string& unit);
-
 
 // Arm poses for camera views (the nominal arm, design's cameras, mount and
 // target pose): every target point seen by every camera at a depth between

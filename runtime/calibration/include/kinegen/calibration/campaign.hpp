@@ -13,16 +13,15 @@ namespace kinegen {
 
 // Hidden "true" errors of a simulated arm: Gaussian, per frame, translations
 // with `translation_sigma` (length unit) and rotations with `rotation_sigma` (rad).
-Eigen::VectorXd draw_errors(const ChainModel& model, double translation_sigma, double rotation_sigma,
-                            std::mt19937_64& rng);
+Eigen::VectorXd draw_errors(const ChainModel& model, double translation_sigma, double rotation_sigma, std::mt19937_64& rng);
 
 struct SimulationOptions {
   Measurement kind = Measurement::Position;
   double noise = 0;            // Gaussian per coordinate (length unit; rad / reach-scaled for orientation)
   double rotation_noise = -1;  // pose measurements: Gaussian per rotation coordinate (rad); negative: noise / reach
   double outlier_fraction = 0;
-  double outlier_size = 0;     // extra Gaussian error of an outlier (length unit)
-  JointTerms terms;            // the true arm's non-geometric terms (compliance sag, harmonics)
+  double outlier_size = 0;  // extra Gaussian error of an outlier (length unit)
+  JointTerms terms;         // the true arm's non-geometric terms (compliance sag, harmonics)
 };
 // "" or why a simulation is refused before any work (the CLI's option ranges):
 // noise and outlier size from 0 to 1e6 (length unit), a rotation noise up to

@@ -29,8 +29,8 @@ struct HeldOutScore {
 };
 
 struct LevelScores {
-  std::string level;        // "registration", "joint-offsets", "geometric" or "as-given"
-  std::string description;  // what it identifies, in words
+  std::string level;                   // "registration", "joint-offsets", "geometric" or "as-given"
+  std::string description;             // what it identifies, in words
   std::vector<HeldOutScore> sessions;  // one per session, in order
   double mean_rms = 0;  // of the held-out RMS over the sessions it was fitted without, each counting once (NaN: none)
   // Fitted without more than half of the sessions, and at or below nominal's

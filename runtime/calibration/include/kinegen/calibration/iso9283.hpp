@@ -12,7 +12,7 @@
 namespace kinegen {
 
 struct RepeatedPose {
-  Eigen::VectorXd q;            // the commanded configuration
+  Eigen::VectorXd q;              // the commanded configuration
   std::vector<std::size_t> rows;  // the measurements of it
   // AP_p = |barycentre of the attained positions - commanded position|, with
   // the commanded position from the model (nominal, then with the errors).

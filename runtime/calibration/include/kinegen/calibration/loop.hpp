@@ -50,7 +50,8 @@ Eigen::VectorXd register_loop(const Robot& loop, const Measurements& poses);
 struct LoopResiduals {
   std::vector<double> position, rotation;
 };
-LoopResiduals loop_residuals(const Robot& loop, const Eigen::VectorXd& eps, const Measurements& poses, const JointTerms& terms = {});
+LoopResiduals loop_residuals(const Robot& loop, const Eigen::VectorXd& eps, const Measurements& poses,
+                             const JointTerms& terms = {});
 
 // The target-pose errors of the loop with errors eps (and joint terms) on rows: their RMS.
 LoopFit loop_fit(const Robot& loop, const Eigen::VectorXd& eps, const Measurements& poses, const JointTerms& terms = {});

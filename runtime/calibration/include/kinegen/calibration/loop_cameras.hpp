@@ -31,6 +31,7 @@ TreeChain reversed_loop(const TreeModel& tree, const TreeChain& ab);
 Eigen::VectorXd joints_in(const TreeChain& from, const TreeChain& to, const Eigen::VectorXd& q);
 
 // `cameras`: calibrate_with_cameras on the chain of `ba` (reversed_loop(ab)).
-LoopCameraCalibration loop_from_cameras(const TreeModel& tree, const TreeChain& ab, const TreeChain& ba, const CameraArmCalibration& cameras);
+LoopCameraCalibration loop_from_cameras(const TreeModel& tree, const TreeChain& ab, const TreeChain& ba,
+                                        const CameraArmCalibration& cameras);
 
 }  // namespace kinegen

@@ -19,8 +19,8 @@ namespace kinegen {
 
 // Greedy selection from `candidates` random configurations, then one exchange
 // pass. Throws std::invalid_argument ("count: ...") when `count` is not between 1 and `candidates`.
-std::vector<Eigen::VectorXd> plan_poses(const ChainModel& model, Measurement kind, int count,
-                                        ObservabilityIndex criterion, std::uint64_t seed, int candidates = 1500);
+std::vector<Eigen::VectorXd> plan_poses(const ChainModel& model, Measurement kind, int count, ObservabilityIndex criterion,
+                                        std::uint64_t seed, int candidates = 1500);
 
 // The same selection from given candidates (configurations of `model`), `rng`
 // for the exchange pass. Throws std::invalid_argument when `count` is not

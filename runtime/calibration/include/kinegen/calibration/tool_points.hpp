@@ -22,8 +22,9 @@ struct ToolPoint {
   // The point in the last link's frame (frame n, where the robot file's tool
   // xyz is given; length unit), and its standard deviations.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero(), stddev = Eigen::Vector3d::Zero();
-  std::size_t rows = 0;                 // rows that see it
-  double rms_before = 0, rms_after = 0; // its position residual RMS: the nominal arm (offsets and frames fitted alone), calibrated
+  std::size_t rows = 0;  // rows that see it
+  double rms_before = 0,
+         rms_after = 0;  // its position residual RMS: the nominal arm (offsets and frames fitted alone), calibrated
   // PoseWeights::Estimated: its per-coordinate residual level, which weighted
   // its rows (length unit); 0 when not estimated.
   double estimated_sigma = 0;
@@ -70,7 +71,8 @@ ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSerie
 // Simulated rows of several points (`offsets`, in frame n) on the arm with
 // errors `truth` (E_n included), each coordinate with Gaussian `noise`; each
 // point hidden in a row with probability `hidden` (at least one seen).
-std::vector<Measurements> simulate_tool_points(const Robot& robot, const Eigen::VectorXd& truth, const std::vector<Eigen::Vector3d>& offsets,
+std::vector<Measurements> simulate_tool_points(const Robot& robot, const Eigen::VectorXd& truth,
+                                               const std::vector<Eigen::Vector3d>& offsets,
                                                const std::vector<Eigen::VectorXd>& configurations, double noise, double hidden,
                                                std::mt19937_64& rng);
 

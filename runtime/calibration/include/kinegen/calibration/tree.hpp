@@ -36,8 +36,8 @@ enum class TreeFrame { World, Sensor, FixedPoints };
 
 // One unknown error parameter of the tree.
 struct TreeUnknown {
-  std::string name;   // "eps_x" ... "eps_s" of its frame
-  std::string frame;  // what its frame is in the tree (describe_gap), e.g. "the placement of right_arm_3_joint"
+  std::string name;                 // "eps_x" ... "eps_s" of its frame
+  std::string frame;                // what its frame is in the tree (describe_gap), e.g. "the placement of right_arm_3_joint"
   std::vector<std::size_t> chains;  // the chains that have it
   bool kept = false;
   std::string why;  // eliminated: the reason
@@ -45,8 +45,8 @@ struct TreeUnknown {
 };
 
 struct TreeCalibration {
-  std::vector<TreeUnknown> unknowns;         // every frame of every chain, shared frames once
-  std::vector<Eigen::VectorXd> errors;       // each chain's errors, 6(n+1), from the unknowns
+  std::vector<TreeUnknown> unknowns;                                    // every frame of every chain, shared frames once
+  std::vector<Eigen::VectorXd> errors;                                  // each chain's errors, 6(n+1), from the unknowns
   Eigen::Isometry3d world_from_sensor = Eigen::Isometry3d::Identity();  // TreeFrame::Sensor
   std::vector<Eigen::Vector3d> points;  // TreeFrame::FixedPoints: each point in the base link's frame
   // Position RMS of each ChainRows (length unit): against the instrument, or
@@ -72,7 +72,7 @@ struct TreeCalibration {
 // for options that do not validate, chains of other bases, a rows entry naming
 // no chain or (fixed points) no point, too few equations, and rows that leave
 // kept unknowns unexcited (named).
-TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeChain>& chains,
-                                 const std::vector<ChainRows>& rows, TreeFrame frame, const CalibrationOptions& options);
+TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeChain>& chains, const std::vector<ChainRows>& rows,
+                                 TreeFrame frame, const CalibrationOptions& options);
 
 }  // namespace kinegen

@@ -21,10 +21,10 @@ struct CFunctionError {
 // The C ik against solve_ik (`kinegen ik`) on a set of targets.
 struct CIkAgreement {
   int targets = 0;
-  int same_count = 0;           // targets where the C code returns solve_ik's number of solutions
-  int reference_solutions = 0;  // solve_ik's solutions, and of them
-  int lost = 0;                 // how many the C code does not return (the counts' difference)
-  int moved = 0;                // those the C code has none near (1e-6 rad in double, 1e-3 in float; ill-conditioned ones)
+  int same_count = 0;                 // targets where the C code returns solve_ik's number of solutions
+  int reference_solutions = 0;        // solve_ik's solutions, and of them
+  int lost = 0;                       // how many the C code does not return (the counts' difference)
+  int moved = 0;                      // those the C code has none near (1e-6 rad in double, 1e-3 in float; ill-conditioned ones)
   double position = 0, rotation = 0;  // largest residual of a C solution under the reference's fk
   std::vector<double> positions;      // every C solution's position residual (for the median)
   double median_position() const;
@@ -38,8 +38,8 @@ struct CTargetReport {
   double tolerance = 0;  // of fk, jacobian, frames, identification: relative to the reach, and rad
   std::vector<CFunctionError> functions;
   bool has_ik = false;
-  CIkAgreement ik;                 // random configurations' targets
-  CIkAgreement near_singular[3];   // targets 1e-2, 1e-4, 1e-6 rad from a singular configuration
+  CIkAgreement ik;                // random configurations' targets
+  CIkAgreement near_singular[3];  // targets 1e-2, 1e-4, 1e-6 rad from a singular configuration
   bool pass = false;
   void judge();
 };

@@ -160,8 +160,8 @@ void keep_solution(Solutions& out, typename G::template JointVector<double> q, d
 // exceeds the tolerance. For candidates one at a time (codegen/joint_terms.hpp);
 // finish() below checks a closed form's candidates together.
 template <class G, class Solutions>
-void add_solution(Solutions& out, typename G::template JointVector<double> q, Pose<double> reached,
-                  const Pose<double>& target, double tolerance, bool wrist_singular, bool shoulder_singular) {
+void add_solution(Solutions& out, typename G::template JointVector<double> q, Pose<double> reached, const Pose<double>& target,
+                  double tolerance, bool wrist_singular, bool shoulder_singular) {
   double position = (reached.translation - target.translation).norm();
   double rotation = rotation_angle(reached.rotation, target.rotation);
   if (position > tolerance * G::kReach || rotation > tolerance) {
@@ -259,8 +259,7 @@ void keep_polished(const IkCandidates<polish::kJoints, Capacity>& c, const Joint
 // The polished candidates that converged (steps >= 0) within `accept`, added to
 // `out` where they are not among its solutions yet (distinct_from's rule).
 template <int Capacity, class Solutions>
-void merge_converged(const IkCandidates<polish::kJoints, Capacity>& c, const JointBounds& joints, Solutions& out,
-                     double accept) {
+void merge_converged(const IkCandidates<polish::kJoints, Capacity>& c, const JointBounds& joints, Solutions& out, double accept) {
   constexpr int N = polish::kJoints;
   const polish::Candidates& p = c.p;
   for (int k = 0; k < c.count && out.count < static_cast<int>(out.solution.size()); ++k) {
@@ -282,8 +281,8 @@ void merge_converged(const IkCandidates<polish::kJoints, Capacity>& c, const Joi
 
 // What generated ik() returns: the candidates polished on `chain` and kept.
 template <class G, int Capacity, class Solutions = typename G::IkSolutions>
-Solutions finish(const polish::Chain& chain, IkCandidates<G::kDof, Capacity>& c, const Pose<double>& target,
-                 double tolerance, int max_steps = 4, double accept = 1e-9) {
+Solutions finish(const polish::Chain& chain, IkCandidates<G::kDof, Capacity>& c, const Pose<double>& target, double tolerance,
+                 int max_steps = 4, double accept = 1e-9) {
   polish_candidates(chain, c, target, tolerance, max_steps);
   Solutions out;
   keep_polished(c, joint_bounds<G>(), out, accept);

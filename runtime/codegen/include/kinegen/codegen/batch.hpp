@@ -20,10 +20,20 @@ inline constexpr int kNativeBatchWidth = 2;
 
 namespace detail {
 // GCC/Clang vector types (the attribute cannot take a template-dependent size).
-template <int W> struct DoubleVector;
-template <> struct DoubleVector<2> { typedef double type __attribute__((vector_size(16))); };
-template <> struct DoubleVector<4> { typedef double type __attribute__((vector_size(32))); };
-template <> struct DoubleVector<8> { typedef double type __attribute__((vector_size(64))); };
+template <int W>
+struct DoubleVector;
+template <>
+struct DoubleVector<2> {
+  typedef double type __attribute__((vector_size(16)));
+};
+template <>
+struct DoubleVector<4> {
+  typedef double type __attribute__((vector_size(32)));
+};
+template <>
+struct DoubleVector<8> {
+  typedef double type __attribute__((vector_size(64)));
+};
 }  // namespace detail
 
 template <int W>
@@ -41,23 +51,68 @@ struct Batch {
   double operator[](int lane) const { return v[lane]; }
   double& lane(int i) { return reinterpret_cast<double*>(&v)[i]; }
 
-  Batch& operator+=(const Batch& o) { v += o.v; return *this; }
-  Batch& operator-=(const Batch& o) { v -= o.v; return *this; }
-  Batch& operator*=(const Batch& o) { v *= o.v; return *this; }
-  Batch& operator/=(const Batch& o) { v /= o.v; return *this; }
+  Batch& operator+=(const Batch& o) {
+    v += o.v;
+    return *this;
+  }
+  Batch& operator-=(const Batch& o) {
+    v -= o.v;
+    return *this;
+  }
+  Batch& operator*=(const Batch& o) {
+    v *= o.v;
+    return *this;
+  }
+  Batch& operator/=(const Batch& o) {
+    v /= o.v;
+    return *this;
+  }
 };
 
-template <int W> inline Batch<W> operator+(Batch<W> a, const Batch<W>& b) { return a += b; }
-template <int W> inline Batch<W> operator-(Batch<W> a, const Batch<W>& b) { return a -= b; }
-template <int W> inline Batch<W> operator*(Batch<W> a, const Batch<W>& b) { return a *= b; }
-template <int W> inline Batch<W> operator/(Batch<W> a, const Batch<W>& b) { return a /= b; }
-template <int W> inline Batch<W> operator+(Batch<W> a, double b) { return a += Batch<W>(b); }
-template <int W> inline Batch<W> operator-(Batch<W> a, double b) { return a -= Batch<W>(b); }
-template <int W> inline Batch<W> operator*(Batch<W> a, double b) { return a *= Batch<W>(b); }
-template <int W> inline Batch<W> operator+(double a, const Batch<W>& b) { return Batch<W>(a) += b; }
-template <int W> inline Batch<W> operator-(double a, const Batch<W>& b) { return Batch<W>(a) -= b; }
-template <int W> inline Batch<W> operator*(double a, const Batch<W>& b) { return Batch<W>(a) *= b; }
-template <int W> inline Batch<W> operator-(const Batch<W>& a) { return Batch<W>::from(-a.v); }
+template <int W>
+inline Batch<W> operator+(Batch<W> a, const Batch<W>& b) {
+  return a += b;
+}
+template <int W>
+inline Batch<W> operator-(Batch<W> a, const Batch<W>& b) {
+  return a -= b;
+}
+template <int W>
+inline Batch<W> operator*(Batch<W> a, const Batch<W>& b) {
+  return a *= b;
+}
+template <int W>
+inline Batch<W> operator/(Batch<W> a, const Batch<W>& b) {
+  return a /= b;
+}
+template <int W>
+inline Batch<W> operator+(Batch<W> a, double b) {
+  return a += Batch<W>(b);
+}
+template <int W>
+inline Batch<W> operator-(Batch<W> a, double b) {
+  return a -= Batch<W>(b);
+}
+template <int W>
+inline Batch<W> operator*(Batch<W> a, double b) {
+  return a *= Batch<W>(b);
+}
+template <int W>
+inline Batch<W> operator+(double a, const Batch<W>& b) {
+  return Batch<W>(a) += b;
+}
+template <int W>
+inline Batch<W> operator-(double a, const Batch<W>& b) {
+  return Batch<W>(a) -= b;
+}
+template <int W>
+inline Batch<W> operator*(double a, const Batch<W>& b) {
+  return Batch<W>(a) *= b;
+}
+template <int W>
+inline Batch<W> operator-(const Batch<W>& a) {
+  return Batch<W>::from(-a.v);
+}
 
 namespace detail {
 // One stage of an in-register transpose: rows a and b (H apart) swap their
@@ -96,8 +151,7 @@ struct NumTraits<kinegen::Batch<W>> : NumTraits<double> {
   typedef kinegen::Batch<W> NonInteger;
   typedef kinegen::Batch<W> Nested;
   typedef kinegen::Batch<W> Literal;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0,
-         ReadCost = 1, AddCost = 1, MulCost = 1 };
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0, ReadCost = 1, AddCost = 1, MulCost = 1 };
 };
 namespace internal {
 // A Batch is aligned by its own vector type (16 to 64 bytes). Eigen's static

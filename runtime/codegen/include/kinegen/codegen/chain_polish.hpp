@@ -24,9 +24,9 @@ inline constexpr int kMaxCandidates = 24;  // the general 6R elimination's candi
 // motion, q_j + offset_j. C[k] is [R | t] row by row.
 struct Chain {
   double C[kJoints + 1][12] = {};
-  unsigned prismatic = 0;        // bit j set: joint j + 1 is prismatic
-  double reach = 1;              // positions are compared in reaches
-  double offset[kJoints] = {};   // x_j = q_j + offset_j
+  unsigned prismatic = 0;       // bit j set: joint j + 1 is prismatic
+  double reach = 1;             // positions are compared in reaches
+  double offset[kJoints] = {};  // x_j = q_j + offset_j
 };
 
 struct Candidates {

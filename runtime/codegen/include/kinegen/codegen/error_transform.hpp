@@ -35,9 +35,9 @@ Pose<Scalar> error_transform(const Scalar* e) {
     b = (Scalar(1.0) - cos(theta)) / theta2;
   }
   Pose<Scalar> E;
-  E.rotation << Scalar(1.0) - b * (wy * wy + wz * wz), b * wx * wy - a * wz, b * wx * wz + a * wy,
-      b * wx * wy + a * wz, Scalar(1.0) - b * (wx * wx + wz * wz), b * wy * wz - a * wx,
-      b * wx * wz - a * wy, b * wy * wz + a * wx, Scalar(1.0) - b * (wx * wx + wy * wy);
+  E.rotation << Scalar(1.0) - b * (wy * wy + wz * wz), b * wx * wy - a * wz, b * wx * wz + a * wy, b * wx * wy + a * wz,
+      Scalar(1.0) - b * (wx * wx + wz * wz), b * wy * wz - a * wx, b * wx * wz - a * wy, b * wy * wz + a * wx,
+      Scalar(1.0) - b * (wx * wx + wy * wy);
   E.translation << e[kErrX], e[kErrY], e[kErrZ];
   return E;
 }

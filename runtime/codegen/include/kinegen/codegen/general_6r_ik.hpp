@@ -46,8 +46,8 @@ int general_6r_candidates(const General6R& d, const Eigen::Matrix<double, 14, 9>
 // Calls out(Candidate) for each real root; false (with the reason) when the
 // elimination loses rank for this target.
 template <class Add>
-bool general_6r_solve(const General6R& d, const Eigen::Matrix<double, 14, 9>& right, const Eigen::Isometry3d& fk,
-                      Add&& out, const char** why_not = nullptr) {
+bool general_6r_solve(const General6R& d, const Eigen::Matrix<double, 14, 9>& right, const Eigen::Isometry3d& fk, Add&& out,
+                      const char** why_not = nullptr) {
   Candidate found[kGeneral6RMaxCandidates];
   const int count = general_6r_candidates(d, right, fk, found, why_not);
   for (int i = 0; i < count; ++i) out(found[i]);

@@ -19,9 +19,7 @@ enum class IsaLevel {
 
 // Configurations per batch call at a level (doubles in its vector registers),
 // and the level of a width.
-constexpr int batch_width(IsaLevel level) {
-  return level == IsaLevel::Avx512 ? 8 : level == IsaLevel::Avx2 ? 4 : 2;
-}
+constexpr int batch_width(IsaLevel level) { return level == IsaLevel::Avx512 ? 8 : level == IsaLevel::Avx2 ? 4 : 2; }
 constexpr IsaLevel isa_level_of_width(int width) {
   return width == 8 ? IsaLevel::Avx512 : width == 4 ? IsaLevel::Avx2 : IsaLevel::Baseline;
 }

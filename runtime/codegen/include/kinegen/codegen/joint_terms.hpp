@@ -130,7 +130,8 @@ struct WithJointTerms : Geometric {
       ik_detail::add_solution<WithJointTerms>(out, q, fk<double>(q), target, tolerance, s.wrist_singular, s.shoulder_singular);
     }
     // Terms too large for the mapping: the caller's run-time solver takes over (GeneratedRobot reads failure).
-    if (found.count > 0 && out.count == 0 && !out.failure) out.failure = "the joint terms' Newton steps back to the commanded joints did not converge";
+    if (found.count > 0 && out.count == 0 && !out.failure)
+      out.failure = "the joint terms' Newton steps back to the commanded joints did not converge";
     return out;
   }
 };

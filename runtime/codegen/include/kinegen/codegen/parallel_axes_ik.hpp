@@ -15,9 +15,9 @@
 namespace kinegen::closed_form {
 
 struct ParallelAxes {
-  AxisChain chain;               // C[2] and C[3] turn about z only (by psi2, psi3)
-  Eigen::Vector3d point_in_6;    // where axes 5 and 6 meet, in frame 6
-  double height = 0;             // that point's coordinate along the parallel axes, in frame 2
+  AxisChain chain;             // C[2] and C[3] turn about z only (by psi2, psi3)
+  Eigen::Vector3d point_in_6;  // where axes 5 and 6 meet, in frame 6
+  double height = 0;           // that point's coordinate along the parallel axes, in frame 2
   double psi2 = 0, psi3 = 0;
   double reach = 1;
 };
@@ -26,8 +26,8 @@ struct ParallelAxes {
 // (angles phi) keeps joints 1 and 6 at their singular branches. With `margins`,
 // how near the count came to changing (analytic_ik.hpp's DecisionMargins).
 template <class Add>
-void parallel_axes_solve(const ParallelAxes& d, const Eigen::Isometry3d& fk, const std::array<double, 6>& current,
-                         Add&& add, DecisionMargins* margins = nullptr) {
+void parallel_axes_solve(const ParallelAxes& d, const Eigen::Isometry3d& fk, const std::array<double, 6>& current, Add&& add,
+                         DecisionMargins* margins = nullptr) {
   const AxisChain& c = d.chain;
   const Eigen::Isometry3d T = c.inverse[0] * fk * c.inverse[6];
   const Eigen::Vector3d w = T * d.point_in_6;
@@ -75,8 +75,7 @@ void parallel_axes_solve(const ParallelAxes& d, const Eigen::Isometry3d& fk, con
         k.s[5] = (v.y() * u.x() - v.x() * u.y()) / (vv * uu);
       }
       // Joints 2 to 4: the planar motion G = Rz(phi2) C2 Rz(phi3) C3 Rz(phi4).
-      const Eigen::Isometry3d G =
-          F * rz(k.c[5], -k.s[5]) * c.inverse[5] * rz(c5s[j], -s5s[j]) * c.inverse[4];
+      const Eigen::Isometry3d G = F * rz(k.c[5], -k.s[5]) * c.inverse[5] * rz(c5s[j], -s5s[j]) * c.inverse[4];
       const Eigen::Vector2d g = G.translation().head<2>();
       const double ct = G.linear()(0, 0), st = G.linear()(1, 0);  // the planar rotation's angle
       double cbs[2], sbs[2];

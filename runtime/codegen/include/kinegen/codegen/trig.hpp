@@ -65,8 +65,7 @@ inline void sincos_lanes(const double* q, const double* offset, int count, doubl
 #else
 inline constexpr int kLanes = 2;
 inline void sincos_lanes(const double* q, const double* offset, int count, double* s, double* c) {
-  const __m128d angle = count > 1 ? _mm_add_pd(_mm_loadu_pd(q), _mm_loadu_pd(offset))
-                                  : _mm_set_pd(0, q[0] + offset[0]);
+  const __m128d angle = count > 1 ? _mm_add_pd(_mm_loadu_pd(q), _mm_loadu_pd(offset)) : _mm_set_pd(0, q[0] + offset[0]);
   const Sleef___m128d_2 r = Sleef_sincosd2_u10sse2(angle);
   alignas(16) double out_s[2], out_c[2];
   _mm_store_pd(out_s, r.x);

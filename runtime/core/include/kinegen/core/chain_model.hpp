@@ -16,9 +16,9 @@
 namespace kinegen {
 
 const char* to_string(JointType type);
-const char* to_string(LengthUnit unit);  // "mm" or "m"
+const char* to_string(LengthUnit unit);   // "mm" or "m"
 double metres_per_unit(LengthUnit unit);  // 1e-3 or 1
-const char* to_string(AngleUnit unit);   // "deg" or "rad"
+const char* to_string(AngleUnit unit);    // "deg" or "rad"
 const char* to_string(DhConvention convention);
 
 // Sine and cosine of an angle in radians; exact 0 and +-1 when the angle is a
@@ -71,7 +71,7 @@ struct Joint {
 // line from the shoulder (frame 1) to the wrist centre (frame 4), along world z;
 // the wrist rules the sign of joint 5.
 enum class IkPreference { ElbowUp, ElbowDown, WristNoFlip, WristFlip };
-const char* to_string(IkPreference preference);  // "elbow_up", ...
+const char* to_string(IkPreference preference);                                  // "elbow_up", ...
 std::optional<IkPreference> ik_preference_from_string(const std::string& word);  // nothing for another word
 inline constexpr const char* kIkPreferenceWords = "elbow_up, elbow_down, wrist_noflip, wrist_flip";
 
@@ -98,8 +98,8 @@ struct ChainModel {
   std::string source_text;  // the file's exact content
   LengthUnit length_unit = LengthUnit::Metre;
   AngleUnit file_angle_unit = AngleUnit::Radian;  // angles inside the model are radians
-  std::optional<DhConvention> convention;          // set when built from a DH table
-  std::vector<DhRow> dh;                           // the table, when built from one
+  std::optional<DhConvention> convention;         // set when built from a DH table
+  std::vector<DhRow> dh;                          // the table, when built from one
   // world (mounting) frame -> frame 0; frame n -> tool frame
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
@@ -109,10 +109,10 @@ struct ChainModel {
   // are already folded into the chain: base <- base E_0, joint i's after <-
   // after E_i, so everything that reads the chain sees the calibrated arm.
   Eigen::VectorXd errors;
-  JointTerms joint_terms;  // from a calibrated robot file's `joint_terms` section; empty otherwise
+  JointTerms joint_terms;                    // from a calibrated robot file's `joint_terms` section; empty otherwise
   std::vector<IkPreference> ik_preferences;  // in order of importance
   int ik_free_joint = -1;  // 0-based: the joint a 7-joint arm's closed-form IK holds (robot file ik.free_joint), -1: chosen
-  std::string urdf_base, urdf_tip;           // the chain's links, when read from a URDF
+  std::string urdf_base, urdf_tip;  // the chain's links, when read from a URDF
   bool urdf_loop = false;  // read as the loop urdf_base -> urdf_tip through a URDF tree (tree_model.hpp), not down from the base
   // geometry_hash of the nominal chain a calibrated file was identified on:
   // stored in a calibrated file, else (robot YAML) computed before its errors

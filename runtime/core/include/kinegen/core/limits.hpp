@@ -13,21 +13,21 @@
 namespace kinegen::limits {
 
 // Files.
-inline constexpr std::uintmax_t kMaxRobotFileBytes = 8u << 20;        // YAML or URDF
-inline constexpr std::uintmax_t kMaxDataFileBytes = 1ull << 30;       // measurement / configuration CSV
-inline constexpr std::uintmax_t kMaxCameraFileBytes = 1u << 20;       // camera YAML
-inline constexpr std::uintmax_t kMaxImageFileBytes = 256u << 20;      // PNG, JPEG, ...
-inline constexpr std::size_t kMaxUrdfElements = 4000;                 // <link> plus <joint> elements
-inline constexpr int kMaxJoints = 32;                                 // moving joints of one chain
-inline constexpr std::size_t kMaxMeasurementRows = 1'000'000;         // poses of one calibration file
-inline constexpr std::size_t kMaxConfigurationRows = 10'000'000;      // rows of one batch / configuration file
-inline constexpr double kMaxImagePixels = 50e6;                       // width * height of one image
-inline constexpr int kMaxImageSide = 20'000;                          // pixels along either side
+inline constexpr std::uintmax_t kMaxRobotFileBytes = 8u << 20;    // YAML or URDF
+inline constexpr std::uintmax_t kMaxDataFileBytes = 1ull << 30;   // measurement / configuration CSV
+inline constexpr std::uintmax_t kMaxCameraFileBytes = 1u << 20;   // camera YAML
+inline constexpr std::uintmax_t kMaxImageFileBytes = 256u << 20;  // PNG, JPEG, ...
+inline constexpr std::size_t kMaxUrdfElements = 4000;             // <link> plus <joint> elements
+inline constexpr int kMaxJoints = 32;                             // moving joints of one chain
+inline constexpr std::size_t kMaxMeasurementRows = 1'000'000;     // poses of one calibration file
+inline constexpr std::size_t kMaxConfigurationRows = 10'000'000;  // rows of one batch / configuration file
+inline constexpr double kMaxImagePixels = 50e6;                   // width * height of one image
+inline constexpr int kMaxImageSide = 20'000;                      // pixels along either side
 
 // Values. Lengths are in metres here; a robot file in mm allows 1000 times the number.
-inline constexpr double kMaxLengthMetres = 1000;   // DH lengths, base/tool offsets, prismatic travel, positions
-inline constexpr double kMaxAngle = 100;           // radians (about 16 turns): DH angles, limits, joint values
-inline constexpr int kMaxCount = 1'000'000;        // simulated poses, check samples, random restarts
+inline constexpr double kMaxLengthMetres = 1000;  // DH lengths, base/tool offsets, prismatic travel, positions
+inline constexpr double kMaxAngle = 100;          // radians (about 16 turns): DH angles, limits, joint values
+inline constexpr int kMaxCount = 1'000'000;       // simulated poses, check samples, random restarts
 
 // The largest length accepted in a unit with `metres_per_unit` metres.
 inline double max_length(double metres_per_unit) { return kMaxLengthMetres / metres_per_unit; }

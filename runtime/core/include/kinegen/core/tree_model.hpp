@@ -26,10 +26,10 @@ enum class TreeJointKind { Revolute, Prismatic, Fixed, Unsupported };
 struct TreeJoint {
   std::string name;
   TreeJointKind kind = TreeJointKind::Fixed;
-  std::string unsupported;  // for Unsupported: what it is ("floating", "planar", "mimics 'x'")
-  int parent = -1, child = -1;  // link indices
+  std::string unsupported;                                   // for Unsupported: what it is ("floating", "planar", "mimics 'x'")
+  int parent = -1, child = -1;                               // link indices
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // child frame (before motion) in the parent's frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();            // unit, in the joint frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the joint frame
   double lower = 0, upper = 0;
   int source_line = 0;
   bool moves() const { return kind == TreeJointKind::Revolute || kind == TreeJointKind::Prismatic; }
@@ -87,7 +87,7 @@ struct ChainGap {
 };
 
 struct TreeChain {
-  ChainModel chain;  // tool pose = the pose of link b in link a's frame
+  ChainModel chain;                   // tool pose = the pose of link b in link a's frame
   int a = -1, b = -1, ancestor = -1;  // link indices
   std::vector<int> joints;            // the tree joint of each chain joint
   std::vector<bool> up;               // traversed upwards (on A's side: about -axis)
@@ -115,7 +115,7 @@ TreeChain tree_chain(const TreeModel& tree, const std::string& a, const std::str
 // mount has no fixed joint to carry it (link A or B is itself the child of a
 // moving joint) and its error is not zero.
 std::vector<std::pair<int, Eigen::Isometry3d>> loop_origins(const TreeModel& tree, const TreeChain& loop,
-                                                             const Eigen::VectorXd& errors);
+                                                            const Eigen::VectorXd& errors);
 
 // The tree with new origins for some of its joints (loop_origins' result).
 TreeModel with_origins(TreeModel tree, const std::vector<std::pair<int, Eigen::Isometry3d>>& origins);
@@ -125,7 +125,8 @@ TreeModel with_origins(TreeModel tree, const std::vector<std::pair<int, Eigen::I
 // reversed loop (b:a, identified from the board's link by a camera's problem)
 // or any loop through the same tree (errors_between of the two chains).
 // Throws as loop_origins does.
-Eigen::VectorXd loop_errors_through(const TreeModel& tree, const TreeChain& from, const Eigen::VectorXd& errors, const TreeChain& to);
+Eigen::VectorXd loop_errors_through(const TreeModel& tree, const TreeChain& from, const Eigen::VectorXd& errors,
+                                    const TreeChain& to);
 
 // The link that carries loop end A: the child of the first joint on A's side
 // (a camera's head link), or the common ancestor when A's side has no joint.

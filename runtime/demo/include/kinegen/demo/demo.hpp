@@ -26,9 +26,9 @@ struct DemoOptions {
   std::string joint_calibration = "cameras";
   // Size of the run (the test suite uses a smaller one).
   int calibration_poses = 40;  // tracker poses, or camera poses (each a stereo pair)
-  int board_views = 10;         // per camera, for camera calibration
+  int board_views = 10;        // per camera, for camera calibration
   int hand_eye_views = 10;
-  int extra_poses = 4;          // multi-view refinement
+  int extra_poses = 4;  // multi-view refinement
   int supersampling = 3;
   int image_width = 960;
 };

@@ -15,9 +15,9 @@
 namespace kinegen {
 
 struct FreeFrame {
-  int frame = 0;          // the error frame it absorbs: 0 (in front of the arm) or dof() (behind it)
-  std::string rule;       // e.g. "sensor-frame"
-  std::string absorbed;   // why its own error frame goes, e.g. "the base error E_0 is absorbed by the sensor frames"
+  int frame = 0;         // the error frame it absorbs: 0 (in front of the arm) or dof() (behind it)
+  std::string rule;      // e.g. "sensor-frame"
+  std::string absorbed;  // why its own error frame goes, e.g. "the base error E_0 is absorbed by the sensor frames"
 };
 
 // Eliminates what the free frames absorb from report (rule of the first free

@@ -47,8 +47,8 @@ struct IdentifiabilityReport {
 
 // Throws std::invalid_argument when the check cannot be made reliable (a joint
 // whose limits leave it no motion).
-IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measurement measurement,
-                                              int configurations = 0, std::uint64_t seed = 1);
+IdentifiabilityReport analyze_identifiability(const ChainModel& model, Measurement measurement, int configurations = 0,
+                                              std::uint64_t seed = 1);
 
 // The identification matrix of the kept columns stacked over configurations,
 // scaled so that entries are dimensionless: rotation-parameter columns divided

@@ -59,7 +59,8 @@ struct ChoiceSummary {
   int identifiable_in_full = 0;
   std::vector<int> unreached;
 };
-ChoiceSummary summarize_choice(const IdentifiabilityReport& full, const IdentifiabilityReport& chosen, const ParameterChoice& choice);
+ChoiceSummary summarize_choice(const IdentifiabilityReport& full, const IdentifiabilityReport& chosen,
+                               const ParameterChoice& choice);
 
 // One sentence on it, e.g. "parameters: registration, 9 identified of the full
 // model's 25; held at their start values (the set cannot reach them): eps_x1,

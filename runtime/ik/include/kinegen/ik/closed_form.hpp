@@ -58,8 +58,8 @@ class ClosedFormIk {
   static std::optional<ClosedFormIk> derive_on(const ChainModel& arm, const ChainModel& structure, std::string* why_not);
   bool candidates(const Eigen::Isometry3d& target, const IkOptions& options,
                   IkCandidates<6, closed_form::kGeneral6RMaxCandidates>& c, const char** why_not) const;
-  IkResult solve_exactly(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options,
-                         const char* reason, const IkCandidates<6, closed_form::kGeneral6RMaxCandidates>& polished) const;
+  IkResult solve_exactly(const Robot& robot, const Eigen::Isometry3d& target, const IkOptions& options, const char* reason,
+                         const IkCandidates<6, closed_form::kGeneral6RMaxCandidates>& polished) const;
   std::shared_ptr<const Plan> plan_;
 };
 
@@ -75,14 +75,13 @@ class FreeJointIk {
   int free_joint() const { return free_joint_; }
   const IkMethod& method() const { return method_; }
   // Every solution with q[free_joint] = free_value (7 joint values each).
-  IkResult solve(const Robot& robot, const Eigen::Isometry3d& target, double free_value,
-                 const IkOptions& options) const;
+  IkResult solve(const Robot& robot, const Eigen::Isometry3d& target, double free_value, const IkOptions& options) const;
 
   struct Scan {
-    std::vector<double> free_values;     // the sampled values, across the free joint's limits
-    std::vector<IkSolution> solutions;   // every solution found at any of them
-    std::vector<int> sample_of;          // the free_values index each solution came from
-    int nearest = -1;                    // the solution nearest options.current (or the limits' middle), -1 if none
+    std::vector<double> free_values;    // the sampled values, across the free joint's limits
+    std::vector<IkSolution> solutions;  // every solution found at any of them
+    std::vector<int> sample_of;         // the free_values index each solution came from
+    int nearest = -1;                   // the solution nearest options.current (or the limits' middle), -1 if none
   };
   // Solutions at `samples` evenly spaced values of the free joint.
   Scan scan(const Robot& robot, const Eigen::Isometry3d& target, int samples, const IkOptions& options) const;

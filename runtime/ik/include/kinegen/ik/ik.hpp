@@ -32,8 +32,8 @@ std::optional<IkCode> ik_code_from_string(const std::string& word);
 struct IkResult {
   IkSolveMethod method = IkSolveMethod::Numeric;
   IkCode code = IkCode::None;  // with IkSolveMethod::Analytic
-  std::string structure;  // analytic: the closed form's IkMethod::name ("spherical wrist", ...)
-  std::string note;       // why a closed form fell back to the numeric search, when it did
+  std::string structure;       // analytic: the closed form's IkMethod::name ("spherical wrist", ...)
+  std::string note;            // why a closed form fell back to the numeric search, when it did
   bool reachable = false;
   double distance_outside = 0;  // how far the target position lies outside the reachable workspace
                                 // (0 when unreachable: the position is in reach, its orientation is not)
@@ -49,7 +49,7 @@ struct IkOptions {
   std::optional<Eigen::VectorXd> current;  // current configuration: seeds, singular branches, chooser
   int seeds = 24;                          // numeric IK restarts
   std::uint64_t seed = 1;
-  double tolerance = 1e-10;                // relative to the reach (position) / rad (rotation)
+  double tolerance = 1e-10;  // relative to the reach (position) / rad (rotation)
   // 7-joint arms: hold the free joint (FreeJointIk; free_joint 0-based, -1 the
   // robot file's or the chosen one) at this value and solve the rest in closed form.
   std::optional<double> free_value;
@@ -130,7 +130,7 @@ class IkSolver {
   mutable std::shared_ptr<const Robot> geometric_;
   mutable std::shared_ptr<const ChainModel> lever_;
   mutable std::shared_ptr<const ClosedFormIk> closed_form_;  // the run-time closed form (also where the generated one fails)
-  mutable std::shared_ptr<const FreeJointIk> free_joint_;    // 7 joints: the free-joint solver of the robot file's (or chosen) joint
+  mutable std::shared_ptr<const FreeJointIk> free_joint_;  // 7 joints: the free-joint solver of the robot file's (or chosen) joint
   int rank_ = 0, position_rank_ = 0;
 };
 

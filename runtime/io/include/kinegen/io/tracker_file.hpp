@@ -25,18 +25,18 @@ struct TrackerFormat {
   // link, all measured in the same pose): the columns of each; empty for one
   // point (`position`).
   std::vector<std::array<std::string, 3>> positions;
-  double position_scale = 1;        // the file's length unit in the robot's
+  double position_scale = 1;  // the file's length unit in the robot's
   // Orientation: none, "rotation_vector", "quaternion" (columns w, x, y, z in
   // that order) or "euler" (sequence of axes: upper case intrinsic, lower case
   // extrinsic, as scipy's from_euler), angles in rad or deg.
   std::string orientation;
   std::vector<std::string> orientation_columns;
   std::string euler_sequence = "XYZ";
-  double angle_scale = 1;           // to rad
+  double angle_scale = 1;  // to rad
   // Standard deviations per row: none, one column for the three coordinates,
   // or three; position in the position unit, orientation in the angle unit.
   std::vector<std::string> position_sigma, orientation_sigma;
-  double joint_scale = 1;           // joint angles to rad (joint_unit: deg)
+  double joint_scale = 1;  // joint angles to rad (joint_unit: deg)
 };
 
 // The format file: delimiter, decimal, joints, joint_unit (rad | deg), position

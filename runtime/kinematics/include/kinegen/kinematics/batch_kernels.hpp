@@ -38,9 +38,11 @@ struct batch_blocks {
     for (std::size_t b = 0; b < blocks; ++b, q += W * n, out += 16 * W) {
       const auto pose = G::template fk<B>(gather(q));
       if constexpr (W == 8) {
-        transposed<16>([&](int k) { return k < 12 ? (k % 4 == 3 ? pose.translation[k / 4] : pose.rotation(k / 4, k % 4))
-                                                  : B(k == 15 ? 1.0 : 0.0); },
-                       out);
+        transposed<16>(
+            [&](int k) {
+              return k < 12 ? (k % 4 == 3 ? pose.translation[k / 4] : pose.rotation(k / 4, k % 4)) : B(k == 15 ? 1.0 : 0.0);
+            },
+            out);
       } else {
         for (int lane = 0; lane < W; ++lane) {
           double* T = out + 16 * lane;

@@ -27,8 +27,7 @@ polish::Chain polish_chain(const ChainModel& model);
 
 // Joint axes 2, 3 and 4 parallel (antiparallel ones are turned over), axes 1
 // and 2 not, axis 5 not parallel to them, axes 5 and 6 meeting.
-std::optional<closed_form::ParallelAxes> find_parallel_axes(closed_form::AxisChain chain, double reach,
-                                                            std::string* why_not);
+std::optional<closed_form::ParallelAxes> find_parallel_axes(closed_form::AxisChain chain, double reach, std::string* why_not);
 
 // Any chain: the left side of the elimination, checked at random angles.
 std::optional<closed_form::General6R> find_general_6r(const closed_form::AxisChain& chain, std::string* why_not);

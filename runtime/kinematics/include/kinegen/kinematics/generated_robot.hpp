@@ -25,12 +25,8 @@ class GeneratedRobot final : public Robot {
   const ChainModel& model() const override { return model_; }
   const char* backend() const override { return "generated"; }
   const JointTerms* applied_terms() const override { return Generated::kJointTerms ? &model_.joint_terms : nullptr; }
-  Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override {
-    return to_isometry(Generated::template fk<double>(joints(q)));
-  }
-  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override {
-    return Generated::template jacobian<double>(joints(q));
-  }
+  Eigen::Isometry3d fk(const Eigen::VectorXd& q) const override { return to_isometry(Generated::template fk<double>(joints(q))); }
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const override { return Generated::template jacobian<double>(joints(q)); }
   std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const override {
     std::vector<Eigen::Isometry3d> result;
     for (const auto& pose : Generated::template frames<double>(joints(q))) result.push_back(to_isometry(pose));
@@ -114,8 +110,8 @@ class GeneratedRobot final : public Robot {
   }
   typename Generated::template JointVector<double> joints(const Eigen::VectorXd& q) const {
     if (q.size() != Generated::kDof) {
-      throw std::invalid_argument("robot '" + model_.name + "' has " + std::to_string(Generated::kDof) +
-                                  " joints, got " + std::to_string(q.size()) + " joint values");
+      throw std::invalid_argument("robot '" + model_.name + "' has " + std::to_string(Generated::kDof) + " joints, got " +
+                                  std::to_string(q.size()) + " joint values");
     }
     return q;
   }

@@ -51,8 +51,7 @@ Eigen::VectorXd effective_joints(const ChainModel& model, const JointTerms& term
 // The commanded joints that reach the effective joints q_eff: q + delta(q) = q_eff,
 // by fixed-point iteration (delta changes by far less than q does). Empty when
 // it does not converge to 1e-14 rad in 50 steps.
-std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const JointTerms& terms,
-                                                const Eigen::VectorXd& q_eff);
+std::optional<Eigen::VectorXd> commanded_joints(const ChainModel& model, const JointTerms& terms, const Eigen::VectorXd& q_eff);
 
 // Solutions of the geometric arm (its joints at the effective values) as
 // commanded joints of `robot`, the arm with `terms` (lever: joint_term_geometry):

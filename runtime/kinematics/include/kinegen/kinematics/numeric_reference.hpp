@@ -30,8 +30,7 @@ Eigen::Isometry3d fk_errors(const ChainModel& model, const Eigen::VectorXd& q, c
 Eigen::MatrixXd error_jacobian(const ChainModel& model, const Eigen::VectorXd& q);
 // The same from the frames just after each error transform (world frame) and
 // the tool transform: a twist of frame k moves the tool point by v + w x lever.
-Eigen::MatrixXd error_jacobian_from_frames(const std::vector<Eigen::Isometry3d>& error_frames,
-                                           const Eigen::Isometry3d& tool);
+Eigen::MatrixXd error_jacobian_from_frames(const std::vector<Eigen::Isometry3d>& error_frames, const Eigen::Isometry3d& tool);
 
 // Motion of one joint (rotation about / translation along its axis by value).
 Eigen::Isometry3d joint_motion(const Joint& joint, double value);

@@ -30,7 +30,7 @@ struct SphericalWrist {
   Eigen::Matrix2d M;
   bool full_rank = true;
   Eigen::Vector2d left_null = Eigen::Vector2d::Zero();  // when not full rank: left_null^T M = 0
-  int line_row = 0;                                      // the row of M used as a line when not full rank
+  int line_row = 0;                                     // the row of M used as a line when not full rank
   // The wrist centre in frame 2 (before joint 2's motion) as a function of x:
   // h = P + cos(x) U + sin(x) V (revolute joint 3) or P + x U (prismatic).
   bool prismatic3 = false;

@@ -140,8 +140,8 @@ struct ArmFeatureResult {
 // `minimum_poses` poses matched, too few features, a baseline longer than the
 // arm's reach, right images equal to the left ones, or a fit far outside
 // `noise` (check_camera_fit).
-ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const vision::StereoRig& rig, const std::vector<ArmImages>& poses,
-                                             const CalibrationOptions& options, int min_views = 4, int minimum_poses = 10,
-                                             const CameraNoise& noise = {});
+ArmFeatureResult calibrate_arm_from_features(const Robot& robot, const vision::StereoRig& rig,
+                                             const std::vector<ArmImages>& poses, const CalibrationOptions& options,
+                                             int min_views = 4, int minimum_poses = 10, const CameraNoise& noise = {});
 
 }  // namespace kinegen::pipelines

@@ -29,7 +29,7 @@ struct FurtherImage {
 };
 
 struct MultiViewPoints {
-  std::vector<vision::Track> tracks;             // per pair observation: view indices (0, 1 = the pair) and pixels
+  std::vector<vision::Track> tracks;              // per pair observation: view indices (0, 1 = the pair) and pixels
   std::vector<vision::TriangulatedPoint> points;  // bundle-adjusted, covariances scaled to the residuals
   double residual_sigma = 0;                      // pixel noise the residuals show
 };
@@ -39,8 +39,7 @@ struct MultiViewPoints {
 // replaced per further image). An image that sees too little to match is skipped.
 MultiViewPoints refine_over_views(const std::vector<vision::View>& pair, const vision::Features& left_features,
                                   cv::Size left_size, const std::vector<PairObservation>& observations,
-                                  const std::vector<FurtherImage>& further, const vision::MatchOptions& match,
-                                  double pixel_sigma);
+                                  const std::vector<FurtherImage>& further, const vision::MatchOptions& match, double pixel_sigma);
 
 // The uncertainty every view shares and the residuals cannot show: the camera
 // mount's (A_C covariance, 6 x 6) and the principal point's (a shift turns

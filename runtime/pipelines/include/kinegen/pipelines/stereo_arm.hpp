@@ -48,8 +48,8 @@ struct ReachResult {
   std::optional<vision::SurfacePoint> surface;
   Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  IkResult ik;     // refined for eps (the nominal solutions when eps is zero)
-  int chosen = -1;  // index into ik.solutions, within the joint limits; -1 with `refusal`
+  IkResult ik;          // refined for eps (the nominal solutions when eps is zero)
+  int chosen = -1;      // index into ik.solutions, within the joint limits; -1 with `refusal`
   std::string refusal;  // why it cannot: no depth there, unreachable, outside the limits
   bool reached() const { return refusal.empty(); }
 };

@@ -32,8 +32,8 @@ std::vector<std::string> compiled_robot_names();
 // A loop is generated code when this build compiled in that loop of that file
 // (kinegen_add_robot's LOOP; a tree robot's loop in the main group).
 // Throws UnknownRobot or RobotFileError.
-std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base = "",
-                                  const std::string& tip = "", bool loop = false);
+std::unique_ptr<Robot> load_robot(const std::string& name_or_file, const std::string& base = "", const std::string& tip = "",
+                                  bool loop = false);
 
 // The robot of a chain model already read (a loop's chain from tree_chain):
 // the compiled-in code generated for exactly this chain of this file, else

@@ -39,13 +39,13 @@ nlohmann::ordered_json point_evaluation_json(const PointEvaluation& e);
 
 // What a camera calibration saw: the section "cameras".
 struct CameraViewsSeen {
-  bool features = false;               // natural features instead of a board
-  std::string images;                  // the --images pattern(s)
-  std::string board;                   // a board: its corners and squares
-  std::size_t views = 0;               // camera views used
-  std::vector<std::string> left_out;   // a board: images with no board; features: images that matched too little
-  std::size_t features_found = 0;      // features: how many were identified
-  bool touches = false;                // a board: tool-point touches of its corners were fitted
+  bool features = false;              // natural features instead of a board
+  std::string images;                 // the --images pattern(s)
+  std::string board;                  // a board: its corners and squares
+  std::size_t views = 0;              // camera views used
+  std::vector<std::string> left_out;  // a board: images with no board; features: images that matched too little
+  std::size_t features_found = 0;     // features: how many were identified
+  bool touches = false;               // a board: tool-point touches of its corners were fitted
 };
 // A camera calibration's measurement, sources, residuals (reprojection, px) and section "cameras".
 void add_camera_views(CalibrationSummary& s, const CameraArmCalibration& c, const CameraViewsSeen& seen);

@@ -22,8 +22,8 @@ void from_json(const nlohmann::ordered_json& j, ErrorStatistics& s);
 namespace kinegen::report {
 
 struct CalibrationReport {
-  std::string sources;            // the measurement files, for the title
-  std::string method;             // e.g. "lm, loss none"
+  std::string sources;                       // the measurement files, for the title
+  std::string method;                        // e.g. "lm, loss none"
   const Measurements* validation = nullptr;  // held-out measurements in the same frame, or none
   std::string validation_source;
   std::vector<std::string> notes;  // warnings and notes shown as a list

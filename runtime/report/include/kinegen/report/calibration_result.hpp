@@ -28,13 +28,13 @@ inline constexpr int kCalibrationSchemaVersion = 1;
 
 // A frame identified with the arm: a sensor's frame, a camera's mount, a target's pose.
 struct IdentifiedMount {
-  std::string kind;    // "sensor-frame", "camera" or "target"
-  std::string name;    // the series' file, the camera, the board
-  std::string parent;  // the frame it is given in: "world", "tool" or a link's name
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();               // parent_from_mount
+  std::string kind;                                        // "sensor-frame", "camera" or "target"
+  std::string name;                                        // the series' file, the camera, the board
+  std::string parent;                                      // the frame it is given in: "world", "tool" or a link's name
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // parent_from_mount
   Eigen::Matrix<double, 6, 1> stddev = Eigen::Matrix<double, 6, 1>::Zero();  // rotation vector (rad), then translation
-  std::size_t rows = 0;   // the rows measured in it (0: not said)
-  double rms_after = -1;  // their residual RMS at the solution (< 0: not said)
+  std::size_t rows = 0;                                                      // the rows measured in it (0: not said)
+  double rms_after = -1;                                                     // their residual RMS at the solution (< 0: not said)
 };
 
 // A point identified with the arm: a fixed point in the world, or a point
@@ -43,7 +43,7 @@ struct IdentifiedPoint {
   std::string name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero(), stddev = Eigen::Vector3d::Zero();
   std::size_t rows = 0;
-  double spread_rms = -1;  // the calibrated arm's tool points about it (< 0: not said)
+  double spread_rms = -1;        // the calibrated arm's tool points about it (< 0: not said)
   std::string parent = "world";  // the frame it is given in: "world" or "last link"
   // Its rows' residual RMS, the nominal arm (its offset and frames fitted alone)
   // and at the solution, and the level that weighted them (< 0, 0: not said).

@@ -60,7 +60,7 @@ struct FixedPointCalibration {
   CalibrationOptions options;
   std::string out, report;
   std::string distance_name = "distance ";  // how messages name a distance (the CLI: "--distance ")
-  bool cross_validate = false;  // each placement (points joined by distances) held out in turn
+  bool cross_validate = false;              // each placement (points joined by distances) held out in turn
 };
 CalibrationRun calibrate_fixed_points(const Robot& robot, const FixedPointCalibration& in);
 

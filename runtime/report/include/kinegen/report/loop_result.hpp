@@ -65,8 +65,8 @@ struct LoopCameraRun {
   const LoopCameraCalibration& result;
   std::size_t views = 0;
   std::vector<std::string> board_missing;
-  std::string images, board;   // the pattern and the board's description
-  std::string out, cameras;    // the calibrated URDF ("" when none) and the camera file written
+  std::string images, board;  // the pattern and the board's description
+  std::string out, cameras;   // the calibrated URDF ("" when none) and the camera file written
 };
 CalibrationSummary loop_camera_summary(const LoopCameraRun& run);
 nlohmann::ordered_json loop_camera_json(const LoopCameraRun& run);

@@ -32,18 +32,18 @@ struct DrawnPostures {
 // simulate --loop's postures of `view`'s loop: a postures file's (`configurations`;
 // a warning counts the rows outside the view limits), else `count` random ones
 // where the camera sees the target or, `anywhere`, inside the joint limits alone.
-DrawnPostures draw_loop_postures(const LoopView& view, const TreeModel& tree, const TreeChain& loop, const std::string& configurations,
-                                 int count, bool anywhere, std::mt19937_64& rng);
+DrawnPostures draw_loop_postures(const LoopView& view, const TreeModel& tree, const TreeChain& loop,
+                                 const std::string& configurations, int count, bool anywhere, std::mt19937_64& rng);
 
 struct CampaignSimulation {
   // The true arm's robot file (its errors and joint terms; a calibrated URDF's geometry), or none: errors drawn.
   const ChainModel* true_arm = nullptr;
-  std::string truth_out, out;            // the true arm's robot file ("": none) and the measurements
+  std::string truth_out, out;                   // the true arm's robot file ("": none) and the measurements
   std::vector<Eigen::VectorXd> configurations;  // given configurations, or none: `poses` random ones
   int poses = 100;
   double translation_error = -1, rotation_error = 0.15 * M_PI / 180;  // the drawn errors' sigmas (< 0: 5e-4 x reach)
-  double compliance = 0;         // the true arm sags: every joint's compliance
-  SimulationOptions options;     // kind, noise, rotation noise, outliers (outlier_size < 0: 10 x noise)
+  double compliance = 0;                                              // the true arm sags: every joint's compliance
+  SimulationOptions options;  // kind, noise, rotation noise, outliers (outlier_size < 0: 10 x noise)
   std::uint64_t seed = 1;
   std::vector<Eigen::Vector3d> markers;  // several points per pose on the last link, or none
   double hidden = 0;                     // with markers: the fraction of rows that miss each

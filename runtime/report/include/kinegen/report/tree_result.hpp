@@ -26,7 +26,7 @@ struct TreeRun {
   const std::vector<ChainRows>& rows;
   const TreeCalibration& result;
   TreeFrame frame = TreeFrame::World;
-  std::vector<std::string> chain_names;  // each chain's point (markers) or tool link (contacts)
+  std::vector<std::string> chain_names;   // each chain's point (markers) or tool link (contacts)
   std::vector<std::string> fixed_points;  // contacts: the fixed points' names
   std::vector<LinkPoint> link_points;     // markers: the points on their links
   std::string source, out;                // the measurement file, the calibrated URDF ("" when none)
@@ -47,20 +47,22 @@ void check_tree_outputs(const std::string& out);
 // their points stored; tools' points at fixed points folded in).
 void write_tree_outputs(const TreeRun& run);
 
-nlohmann::ordered_json tree_points_validation_json(const TreeModel& tree, const TreePointsFormat& format, const TreePointsValidation& v);
+nlohmann::ordered_json tree_points_validation_json(const TreeModel& tree, const TreePointsFormat& format,
+                                                   const TreePointsValidation& v);
 std::string tree_points_validation_text(const TreeModel& tree, const TreePointsFormat& format, const TreePointsValidation& v);
-nlohmann::ordered_json tree_contacts_validation_json(const TreeModel& tree, const TreeContacts& contacts, const TreeContactsValidation& v);
+nlohmann::ordered_json tree_contacts_validation_json(const TreeModel& tree, const TreeContacts& contacts,
+                                                     const TreeContactsValidation& v);
 std::string tree_contacts_validation_text(const TreeModel& tree, const TreeContacts& contacts, const TreeContactsValidation& v);
 
 // The commands' workflow (the CLI's calibrate and validate with --tree-points
 // or --tree-contacts): the URDF read whole, the files read with every input
 // check, the outputs checked before the solve and written after it.
 struct TreeInputs {
-  std::string robot;           // the tree's URDF
-  std::string base;            // the chains' first link ("": the tree's root)
-  std::string points, format;  // points on several links (--tree-points, --format)
-  std::string contacts;        // or contacts of several tools at fixed points (--tree-contacts)
-  bool sensor = false;         // the points in the instrument's own frame (--frame sensor)
+  std::string robot;                   // the tree's URDF
+  std::string base;                    // the chains' first link ("": the tree's root)
+  std::string points, format;          // points on several links (--tree-points, --format)
+  std::string contacts;                // or contacts of several tools at fixed points (--tree-contacts)
+  bool sensor = false;                 // the points in the instrument's own frame (--frame sensor)
   std::map<std::string, double> held;  // joints the file has no column for (--joint)
   Prior prior = Prior::Relevance;
 };

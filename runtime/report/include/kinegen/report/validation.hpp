@@ -30,12 +30,12 @@ struct ValidationRow {
 
 struct ValidationSummary {
   std::string robot, length_unit;
-  std::string count_key = "poses";  // what the rows are counted as in the JSON ("poses", "measurements")
-  ValidationRow all;                // every row together
+  std::string count_key = "poses";    // what the rows are counted as in the JSON ("poses", "measurements")
+  ValidationRow all;                  // every row together
   std::vector<ValidationRow> points;  // several points per pose: each point
-  std::string header;               // the text's first line
-  std::vector<std::string> notes;   // the readers' notes (stderr with the text)
-  std::string remark;               // a text line under the table, or ""
+  std::string header;                 // the text's first line
+  std::vector<std::string> notes;     // the readers' notes (stderr with the text)
+  std::string remark;                 // a text line under the table, or ""
 };
 
 nlohmann::ordered_json validation_json(const ValidationSummary& s);
@@ -63,7 +63,8 @@ struct FixedPointValidation {
   PointEvaluation nominal, calibrated;
 };
 FixedPointValidation validate_fixed_points(const Robot& nominal, const Robot& calibrated, const std::string& points,
-                                           const std::vector<KnownDistance>& distances, const std::string& distance_name = "distance ");
+                                           const std::vector<KnownDistance>& distances,
+                                           const std::string& distance_name = "distance ");
 nlohmann::ordered_json fixed_point_validation_json(const FixedPointValidation& v);
 std::string fixed_point_validation_text(const FixedPointValidation& v);
 

@@ -27,7 +27,6 @@ using vision::StereoRig;
 // ("mm" or "m").
 StereoRig seed_rig(int width = 960, const std::string& unit = "mm");
 
-
 // A rectangle in its own frame: x in [0, width], y in [0, height], z = 0, seen
 // from its -z side (z points away from the viewer, as a camera's z does, so a
 // texture reads left to right along x and top to bottom along y). Texture pixel
@@ -52,12 +51,12 @@ struct Scene {
 };
 
 struct RenderOptions {
-  int supersampling = 3;       // samples per pixel along each axis (anti-aliasing)
-  double noise_sigma = 0;      // Gaussian pixel noise, grey levels
-  double blur_sigma = 0;       // Gaussian blur, pixels (defocus)
-  double haze_per_unit = 0;    // underwater attenuation coefficient per length unit
-  double light = 1.0;          // illumination gain (< 1: low light)
-  std::uint64_t seed = 1;      // for the noise
+  int supersampling = 3;     // samples per pixel along each axis (anti-aliasing)
+  double noise_sigma = 0;    // Gaussian pixel noise, grey levels
+  double blur_sigma = 0;     // Gaussian blur, pixels (defocus)
+  double haze_per_unit = 0;  // underwater attenuation coefficient per length unit
+  double light = 1.0;        // illumination gain (< 1: low light)
+  std::uint64_t seed = 1;    // for the noise
 };
 
 struct Rendering {
@@ -70,8 +69,8 @@ Rendering render(const Scene& scene, const Camera& camera, const Eigen::Isometry
                  const RenderOptions& options = {});
 
 // The world point seen at a (sub-pixel) pixel, if any: ground truth for features.
-std::optional<Eigen::Vector3d> ray_hit(const Scene& scene, const Camera& camera,
-                                       const Eigen::Isometry3d& world_from_camera, const Eigen::Vector2d& pixel);
+std::optional<Eigen::Vector3d> ray_hit(const Scene& scene, const Camera& camera, const Eigen::Isometry3d& world_from_camera,
+                                       const Eigen::Vector2d& pixel);
 
 // The subsea work site in the frame `world_from_site`: a control panel
 // (labels, gauges, markers) in the site's y-z plane, centred on the origin and

@@ -65,7 +65,7 @@ struct Scene {
   Eigen::VectorXd q;                     // the configuration shown first
   std::optional<Eigen::Isometry3d> target;
   std::vector<double> target_xyzrpy;  // the target as given (x, y, z, roll, pitch, yaw); empty: from `target`
-  std::vector<Solution> solutions;  // kinegen's IK solutions of `target`
+  std::vector<Solution> solutions;    // kinegen's IK solutions of `target`
   std::vector<MeasuredPoint> points;
   std::vector<Parameter> identified;
   std::vector<Eliminated> eliminated;

@@ -17,7 +17,7 @@ namespace kinegen::vision {
 
 struct Board {
   int inner_cols = 9, inner_rows = 6;
-  double square = 1;  // length unit
+  double square = 1;                             // length unit
   std::vector<Eigen::Vector3d> corners() const;  // board frame, row by row
 };
 
@@ -53,8 +53,8 @@ struct StereoCalibration {
 // Each camera on its own views, then the pair (pairs where both found the
 // board) with intrinsics fixed. Throws VisionError.
 StereoCalibration calibrate_stereo(const Board& board, const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& left,
-                                   const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& right,
-                                   cv::Size left_size, cv::Size right_size, bool estimate_k3 = false);
+                                   const std::vector<std::optional<std::vector<Eigen::Vector2d>>>& right, cv::Size left_size,
+                                   cv::Size right_size, bool estimate_k3 = false);
 
 // Camera pose relative to a board from one view (solvePnP, iterative).
 Eigen::Isometry3d camera_from_board(const Camera& camera, const Board& board, const std::vector<Eigen::Vector2d>& corners);
@@ -95,8 +95,7 @@ struct HandEyeResult {
 // over all views) starts from Tsai's result. At least 3 views with
 // non-parallel rotation axes. Throws VisionError, also for a board whose
 // scale the arm's motion contradicts (board_scale_from_motion: a wrong --square).
-HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board,
-                                 const std::vector<Eigen::Isometry3d>& base_from_tool,
+HandEyeResult calibrate_hand_eye(const Camera& camera, const Board& board, const std::vector<Eigen::Isometry3d>& base_from_tool,
                                  const std::vector<std::vector<Eigen::Vector2d>>& corners);
 
 }  // namespace kinegen::vision

@@ -28,8 +28,7 @@ struct TriangulatedPoint {
 
 // Linear (DLT on undistorted normalized coordinates) then Gauss-Newton on the
 // reprojection error through the full camera model. Two or more views.
-TriangulatedPoint triangulate(const std::vector<View>& views, const std::vector<Eigen::Vector2d>& pixels,
-                              double pixel_sigma);
+TriangulatedPoint triangulate(const std::vector<View>& views, const std::vector<Eigen::Vector2d>& pixels, double pixel_sigma);
 
 // Many points at once, with Ceres: each point's observations (view index, pixel)
 // in a structure-only bundle adjustment (camera poses fixed: they come from the
@@ -58,8 +57,8 @@ struct SurfacePoint {
   double rms = 0;                                     // their distance to the plane
 };
 std::optional<SurfacePoint> surface_point_at_pixel(const std::vector<Eigen::Vector2d>& pixels,
-                                                  const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& pick,
-                                                  const View& view, double radius, std::string* why);
+                                                   const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& pick,
+                                                   const View& view, double radius, std::string* why);
 
 // Covariance a base-frame point inherits from the camera mount's uncertainty:
 // J C J^T, where C is the covariance of A_C's (rotation vector, translation)

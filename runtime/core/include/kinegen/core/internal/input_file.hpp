@@ -21,8 +21,9 @@ std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, c
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > max_bytes) {
-    throw Error(path, 0, 0, "", "the file has " + std::to_string(size) + " bytes; a " + kind + " may have at most " +
-                                    std::to_string(max_bytes >> 20) + " MiB");
+    throw Error(path, 0, 0, "",
+                "the file has " + std::to_string(size) + " bytes; a " + kind + " may have at most " +
+                    std::to_string(max_bytes >> 20) + " MiB");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, 0, 0, "", std::string("cannot open the file: ") + std::strerror(errno));

@@ -112,8 +112,7 @@ class YamlReader {
 
   // One of a fixed set of words, e.g. units.length: mm | m.
   template <class E>
-  E choice(const YAML::Node& node, const std::string& key,
-           std::initializer_list<std::pair<const char*, E>> options) const {
+  E choice(const YAML::Node& node, const std::string& key, std::initializer_list<std::pair<const char*, E>> options) const {
     const std::string word = text(node, key);
     std::string list;
     for (const auto& [name, value] : options) {
