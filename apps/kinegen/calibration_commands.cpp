@@ -124,7 +124,7 @@ std::vector<KnownDistance> parse_distances(const std::vector<std::string>& texts
 
 // What each input of calibrate and validate takes (docs/calibration.md), as data: an option given with an
 // input that does not take it is refused, with the option's own message or else the input's.
-enum Mode { kLoop = 1, kPoints = 2, kToolPoints = 4, kToolPointsSensor = 8, kSensor = 16, kWorld = 32 };
+enum Mode { kLoop = 1, kPoints = 2, kToolPoints = 4, kToolPointsSensor = 8, kSensor = 16, kWorld = 32, kTree = 64 };
 struct Rule {
   const char* option;
   int modes;            // the inputs that take it
@@ -153,11 +153,11 @@ void check_rules(int mode, const std::vector<Given>& given, const std::vector<Ru
 
 const int kInstrument = kToolPoints | kToolPointsSensor | kSensor | kWorld;
 const std::vector<Rule> kCalibrateRules = {
-    {"--joint", kLoop, "--joint: only with --target-poses", true},
+    {"--joint", kLoop | kTree, "--joint: only with --target-poses, --tree-points or --tree-contacts", true},
     {"--distance", kPoints, "--distance: only with --points", true},
-    {"--prior", kLoop | kPoints, "--prior: only with --points or --target-poses (fixed-point and loop calibrations)", true},
-    {"--frame", kInstrument, nullptr},
-    {"--format", kInstrument, nullptr},
+    {"--prior", kLoop | kPoints | kTree, "--prior: only with --points or --target-poses (fixed-point and loop calibrations)", true},
+    {"--frame", kInstrument | kTree, nullptr},
+    {"--format", kInstrument | kTree, nullptr},
     {"--validation", kSensor | kWorld, nullptr},
     {"--method", kSensor | kWorld, nullptr},
     {"--loss", kSensor | kWorld, nullptr},
@@ -182,6 +182,7 @@ const std::map<int, const char*> kCalibrateInputs = {
      "validation, method, loss, pose weights or --verbose)"},
     {kToolPoints, kToolPointsOnly},
     {kToolPointsSensor, kToolPointsOnly},
+    {kTree, "--tree-points, --tree-contacts: only with --format, --frame, --base, --joint, --prior, --out and --json"},
 };
 
 int calibrate_mode(const CalibrateOptions& o, const ChainModel* model) {
@@ -213,12 +214,10 @@ void check_calibrate_options(const CalibrateOptions& o, int mode) {
 }
 
 int run_calibrate(const CalibrateOptions& o) {
-  if (o.tree.given() && (!o.frames_out.empty() || !o.report.empty() || !o.validation.empty() || !o.cross_validate.empty() ||
-                         o.terms != JointTermSet::None || o.method != CalibrationMethod::LevenbergMarquardt ||
-                         o.loss != RobustLoss::None || !o.distances.empty())) {
-    throw UsageError("--tree-points, --tree-contacts: only with --format, --frame, --base, --joint, --prior, --out and --json");
+  if (o.tree.given()) {
+    check_calibrate_options(o, kTree);
+    return tree_command(o.robot, o.tree, o.format, o.frame, o.joints, o.prior, o.out, false, o.json);
   }
-  if (o.tree.given()) return tree_command(o.robot, o.tree, o.format, o.frame, o.joints, o.prior, o.out, false, o.json);
   if (!o.target_poses.empty()) {
     check_calibrate_options(o, kLoop);
     LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior),
