@@ -18,6 +18,7 @@ option(KINEGEN_NATIVE "Compile kinegen for the building machine's CPU (-march=na
 option(KINEGEN_BUILD_TESTS "Build the test suite" ON)
 option(KINEGEN_BUILD_BENCH "Build the benchmarks" ON)
 option(KINEGEN_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; tools/fuzz.sh)" OFF)
+option(KINEGEN_PRECOMPILED_HEADERS "Precompile the standard and Eigen headers of kinegen's own larger targets" ON)
 # The Python module, on by default when Debian's python3-dev, pybind11-dev and
 # python3-numpy are there. Debian's python3 is preferred to one on the PATH
 # (a pyenv or virtualenv interpreter would not see python3-numpy).

@@ -35,6 +35,7 @@ function(kinegen_component NAME)
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(${target} PUBLIC ${deps} ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
     set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    kinegen_precompile_headers(${target} ${ARG_SOURCES})
   endif()
   add_library(kinegen::${NAME} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${NAME})
@@ -81,9 +82,33 @@ function(kinegen_isa_sources OUT_VAR)
   cmake_parse_arguments(ARG "" "" "AVX2;AVX512" ${ARGN})
   set(files "")
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-    set_source_files_properties(${ARG_AVX2} PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-mtune=generic")
-    set_source_files_properties(${ARG_AVX512} PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4;-mtune=generic")
+    # Their own -march: parsed alone (a precompiled header holds the baseline's code).
+    set_source_files_properties(${ARG_AVX2} PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-mtune=generic" SKIP_PRECOMPILE_HEADERS ON)
+    set_source_files_properties(${ARG_AVX512} PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4;-mtune=generic" SKIP_PRECOMPILE_HEADERS ON)
     set(files ${ARG_AVX2} ${ARG_AVX512})
   endif()
   set(${OUT_VAR} ${files} PARENT_SCOPE)
+endfunction()
+
+# Precompiled headers (KINEGEN_PRECOMPILED_HEADERS, default ON): the standard and
+# Eigen headers nearly every file includes, parsed once per target instead of once
+# per file. Parsing them is about a quarter of a typical file's compile time, with
+# GCC as with the sanitizer build's clang. Only for kinegen's own targets of
+# several files (a one-file target gains nothing), and PRIVATE: nothing reaches
+# a consumer's build. With ccache, GCC needs -fpch-preprocess and clang
+# -fno-pch-timestamp for the cache to hold such files (and ccache's sloppiness
+# pch_defines,time_macros; docs/development.md).
+#   kinegen_precompile_headers(TARGET SOURCE...)
+function(kinegen_precompile_headers target)
+  list(LENGTH ARGN count)
+  if(NOT KINEGEN_PRECOMPILED_HEADERS OR count LESS 4)
+    return()
+  endif()
+  set(headers algorithm cmath map memory optional random stdexcept string vector Eigen/Core Eigen/Geometry)
+  list(TRANSFORM headers REPLACE "(.+)" "$<$<COMPILE_LANGUAGE:CXX>:<\\1>>")
+  target_precompile_headers(${target} PRIVATE ${headers})
+  if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+    target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fpch-preprocess>
+                                             "$<$<CXX_COMPILER_ID:Clang>:SHELL:-Xclang -fno-pch-timestamp>")
+  endif()
 endfunction()

@@ -31,6 +31,7 @@ function(kinegen_test_executable NAME LABELS)
   # and (portable build) without FMA, a result does not depend on the level.
   # The libraries and programs under test keep the build type's flags.
   target_compile_options(${NAME} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+  kinegen_precompile_headers(${NAME} ${ARGN})
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${LABELS})
 endfunction()
 
