@@ -17,6 +17,7 @@ set(KINEGEN_TEST_LIBRARIES
   GTest::gtest_main kinegen_registry kinegen_calibration kinegen_ik kinegen_sim kinegen_pipelines kinegen_report
   kinegen_generator kinegen_view kinegen_robots kinegen_test_robots kinegen_terms_robots
   kinegen_kdl_reference Ceres::ceres nlohmann_json::nlohmann_json fmt::fmt)
+set(KINEGEN_UNIT_TEST_LEVEL -O1 CACHE STRING "Optimisation level of the unit tests' own files")
 function(kinegen_test_executable NAME LABELS)
   add_executable(${NAME} ${ARGN})
   target_link_libraries(${NAME} PRIVATE ${KINEGEN_TEST_LIBRARIES})
@@ -30,7 +31,15 @@ function(kinegen_test_executable NAME LABELS)
   # -O3 for the files that instantiate every generated robot; without fast-math
   # and (portable build) without FMA, a result does not depend on the level.
   # The libraries and programs under test keep the build type's flags.
-  target_compile_options(${NAME} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+  # The command-line and demo tests only run programs and read their output: -O0 (a third less compile time).
+  # The sanitizer build compiles the unit tests' own files at -O0 too (KINEGEN_UNIT_TEST_LEVEL): the code
+  # under test keeps its level.
+  if(LABELS STREQUAL "unit")
+    set(level ${KINEGEN_UNIT_TEST_LEVEL})
+  else()
+    set(level -O0)
+  endif()
+  target_compile_options(${NAME} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<CONFIG:Release,RelWithDebInfo>:${level}>)
   kinegen_precompile_headers(${NAME} ${ARGN})
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${LABELS})
 endfunction()

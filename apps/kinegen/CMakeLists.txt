@@ -17,7 +17,9 @@ add_executable(kinegen-vision main_vision.cpp vision_commands.cpp vision_inputs.
 target_link_libraries(kinegen-vision PRIVATE kinegen_cli_common kinegen_demo kinegen_pipelines kinegen_report)
 add_executable(kinegen-generate main_generate.cpp generate_command.cpp view_command.cpp)
 target_link_libraries(kinegen-generate PRIVATE kinegen_cli_common kinegen_generator kinegen_view)
+kinegen_build_flags(kinegen_cli_common cli)
 foreach(tool kinegen kinegen-calibration kinegen-vision kinegen-generate)
+  kinegen_build_flags(${tool} cli)
   # Load only the shared libraries a tool calls into (start-up time).
   target_link_options(${tool} PRIVATE -Wl,--as-needed)
 endforeach()

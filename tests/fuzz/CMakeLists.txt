@@ -11,7 +11,7 @@ foreach(entry IN LISTS fuzzers)
   list(GET parts 1 component)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE kinegen_${component})
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,undefined -fno-sanitize-recover=undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${name} PRIVATE KINEGEN_FUZZ_ROBOT="${PROJECT_SOURCE_DIR}/robots/ta40.yaml"
                                              KINEGEN_FUZZ_TRACKER_FORMAT="${PROJECT_SOURCE_DIR}/tests/fuzz/tracker_format.yaml")
