@@ -75,6 +75,10 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml2)
 # The components, lowest first; each may use only those above it in this list
 # (its DEPENDS; docs/architecture.md, checked by tests/architecture).
 include(cmake/KinegenComponent.cmake)
+# Every program, test executable and the Python module loads only the shared libraries it calls into
+# (OpenCV's package names every module, each with its codec and video libraries): a test process started
+# in 0.25 CPU-s with all of them and in 0.17 with these, 1 300 times in the test command.
+add_link_options(LINKER:--as-needed)
 add_subdirectory(runtime/codegen)
 add_subdirectory(runtime/core)
 add_subdirectory(runtime/kinematics)

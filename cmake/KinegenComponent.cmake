@@ -99,13 +99,15 @@ endfunction()
 # a consumer's build. With ccache, GCC needs -fpch-preprocess and clang
 # -fno-pch-timestamp for the cache to hold such files (and ccache's sloppiness
 # pch_defines,time_macros; README).
-#   kinegen_precompile_headers(TARGET SOURCE...)
+#   kinegen_precompile_headers(TARGET SOURCE... [HEADERS header...])
+# HEADERS adds a target's own common headers (the tests: GoogleTest, JSON, fmt).
 function(kinegen_precompile_headers target)
-  list(LENGTH ARGN count)
+  cmake_parse_arguments(ARG "" "" "HEADERS" ${ARGN})
+  list(LENGTH ARG_UNPARSED_ARGUMENTS count)
   if(NOT KINEGEN_PRECOMPILED_HEADERS OR count LESS 4)
     return()
   endif()
-  set(headers algorithm cmath map memory optional random stdexcept string vector Eigen/Core Eigen/Geometry)
+  set(headers algorithm cmath map memory optional random stdexcept string vector Eigen/Core Eigen/Geometry ${ARG_HEADERS})
   list(TRANSFORM headers REPLACE "(.+)" "$<$<COMPILE_LANGUAGE:CXX>:<\\1>>")
   target_precompile_headers(${target} PRIVATE ${headers})
   if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")

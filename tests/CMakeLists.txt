@@ -40,7 +40,7 @@ function(kinegen_test_executable NAME LABELS)
     set(level -O0)
   endif()
   target_compile_options(${NAME} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<CONFIG:Release,RelWithDebInfo>:${level}>)
-  kinegen_precompile_headers(${NAME} ${ARGN})
+  kinegen_precompile_headers(${NAME} ${ARGN} HEADERS gtest/gtest.h nlohmann/json.hpp fmt/format.h)
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${LABELS})
 endfunction()
 

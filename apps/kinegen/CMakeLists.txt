@@ -20,8 +20,6 @@ target_link_libraries(kinegen-generate PRIVATE kinegen_cli_common kinegen_genera
 kinegen_build_flags(kinegen_cli_common cli)
 foreach(tool kinegen kinegen-calibration kinegen-vision kinegen-generate)
   kinegen_build_flags(${tool} cli)
-  # Load only the shared libraries a tool calls into (start-up time).
-  target_link_options(${tool} PRIVATE -Wl,--as-needed)
 endforeach()
 # One translation unit per executable: CLI11's header alone costs each file
 # that includes it about 10 s of compile time (code for its validator objects),
