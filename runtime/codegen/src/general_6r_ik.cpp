@@ -1,15 +1,20 @@
-// Closed-form IK of any 6R arm (kinegen/codegen/general_6r_ik.hpp): compiled
-// once here, not in every file that includes a generated header (its 24 x 24
-// eigenproblems are most of such a file's compile time otherwise).
+// Closed-form IK of any 6R arm (kinegen/codegen/general_6r_ik.hpp, and
+// general_6r_roots.hpp for how joint 3's roots are found): compiled once here,
+// not in every file that includes a generated header; the 24 x 24
+// eigenproblems, most of its compile time, in general_6r_pencil.cpp.
 #include "kinegen/codegen/general_6r_ik.hpp"
+#include "kinegen/codegen/general_6r_roots.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <complex>
+#include <utility>
 
 #include "kinegen/codegen/linalg.hpp"
+#include "kinegen/codegen/trig_polynomial.hpp"
+#include "general_6r_pencil.hpp"
 
 namespace kinegen::closed_form {
 
@@ -18,7 +23,6 @@ namespace {
 
 using Vector14 = Eigen::Matrix<double, 14, 1>;
 using Matrix69 = Eigen::Matrix<double, 6, 9>;
-using Matrix12 = Eigen::Matrix<double, 12, 12>;
 
 // The 14 quantities of a line (point p, direction l) that Raghavan and Roth
 // showed stay linear in the sines and cosines on either side: p, l, p.p, p.l,
@@ -40,14 +44,16 @@ inline const Eigen::Matrix3d& basis_inverse() {
 }
 inline double sample_angle(int s) { return 2 * M_PI * s / 3; }
 inline Eigen::Vector3d basis(double angle) { return {1, std::cos(angle), std::sin(angle)}; }
+// The 27 products b3[i] b4[j] b5[l] of three bases (1, cos, sin).
+inline Eigen::Matrix<double, 27, 1> products(const Eigen::Vector3d& b3, const Eigen::Vector3d& b4, const Eigen::Vector3d& b5) {
+  Eigen::Matrix<double, 27, 1> x;
+  for (int i = 0; i < 27; ++i) x[i] = b3[i / 9] * b4[(i / 3) % 3] * b5[i % 3];
+  return x;
+}
 
 // Joint k's angle shifted by these before its half-angle tangent is taken, so
 // that a root at tangent infinity (angle pi) is as unlikely as any other value.
 constexpr double kShift[3] = {0.7123, -0.4567, 1.2345};
-
-// Eigenvalues whose imaginary part is below this (relative) are taken as real roots (a
-// candidate that is no solution costs only its FK check; the spurious roots +-i stay out).
-constexpr double kRealRoot = 1e-6;
 
 // (1 + x^2) (1, cos(psi + shift), sin(psi + shift)) in powers (1, x, x^2) of x = tan(psi / 2).
 inline Eigen::Matrix3d half_angle(double shift) {
@@ -100,8 +106,7 @@ struct Root {
   template <class Add>
   void add(double psi, Add& out) const {
     Candidate k;
-    double phi[6];
-    phi[2] = psi + kShift[0];
+    k.set(2, psi + kShift[0]);
     // Inverse iteration for the null vector, shifted by 1e-14 of the matrix's size so that a
     // root that rounding made exactly singular still factors.
     Matrix12 m = sigma(E, psi);
@@ -128,18 +133,37 @@ struct Root {
       if (std::abs(at(i, column)) + std::abs(at(i + 1, column)) > std::abs(at(i4, column)) + std::abs(at(i4 + 1, column))) i4 = i;
     }
     if (std::abs(at(row, 2)) + std::abs(at(row, 1)) > std::abs(at(row, 1)) + std::abs(at(row, 0))) j5 = 1;
-    phi[3] = 2 * std::atan2(at(i4 + 1, column), at(i4, column)) + kShift[1];
-    phi[4] = 2 * std::atan2(at(row, j5 + 1), at(row, j5)) + kShift[2];
-    const Eigen::Matrix<double, 27, 1> x = general_6r_monomials(phi[2], phi[3], phi[4]);
+    // Joints 4 and 5 from their half-angle tangents (x = sin / cos of the half angle), joints 1
+    // and 2 from the eliminated system, joint 6 from the orientation: cosines and sines throughout.
+    half_angle_turn(at(i4, column), at(i4 + 1, column), 1, k);
+    half_angle_turn(at(row, j5), at(row, j5 + 1), 2, k);
+    const Eigen::Matrix<double, 27, 1> x = monomials(k);
     const Eigen::Matrix<double, 8, 1> x12 = qr.solve(Vector14(left * x));
-    phi[0] = std::atan2(x12[5], x12[2]);
-    phi[1] = std::atan2(x12[1], x12[0]);
-    Eigen::Isometry3d upto = Eigen::Isometry3d::Identity();
-    for (int j = 0; j < 5; ++j) upto = upto * rz(phi[j]) * c.C[j + 1];
-    const Eigen::Matrix3d last = (upto.inverse() * T).linear();
-    phi[5] = std::atan2(last(1, 0), last(0, 0));
-    for (int j = 0; j < 6; ++j) k.set(j, phi[j]);
+    unit(x12[2], x12[5], 0, k);
+    unit(x12[0], x12[1], 1, k);
+    Eigen::Matrix3d upto = Eigen::Matrix3d::Identity();
+    for (int j = 0; j < 5; ++j) upto = upto * rz(k.c[j], k.s[j]).linear() * c.C[j + 1].linear();
+    const Eigen::Matrix3d last = upto.transpose() * T.linear();
+    unit(last(0, 0), last(1, 0), 5, k);
     out(k);
+  }
+
+  // Joint 3 + j's angle 2 atan2(b, a) + kShift[j] as its cosine and sine.
+  static void half_angle_turn(double a, double b, int j, Candidate& k) {
+    const double r = a * a + b * b, cd = r > 0 ? (a * a - b * b) / r : 1, sd = r > 0 ? 2 * a * b / r : 0;
+    const double cs = std::cos(kShift[j]), sn = std::sin(kShift[j]);
+    k.c[2 + j] = cd * cs - sd * sn;
+    k.s[2 + j] = sd * cs + cd * sn;
+  }
+  // Joint j's angle atan2(y, x) as its cosine and sine.
+  static void unit(double x, double y, int j, Candidate& k) {
+    const double r = std::hypot(x, y);
+    k.c[j] = r > 0 ? x / r : 1;
+    k.s[j] = r > 0 ? y / r : 0;
+  }
+  // general_6r_monomials of joints 3 to 5's cosines and sines.
+  static Eigen::Matrix<double, 27, 1> monomials(const Candidate& k) {
+    return products({1, k.c[2], k.s[2]}, {1, k.c[3], k.s[3]}, {1, k.c[4], k.s[4]});
   }
 };
 
@@ -171,10 +195,7 @@ Eigen::Matrix<double, 14, 1> general_6r_left_at(const AxisChain& chain, double p
 
 Eigen::Matrix<double, 27, 1> general_6r_monomials(double phi3, double phi4, double phi5) {
   using general_6r_detail::basis;
-  const Eigen::Vector3d b3 = basis(phi3), b4 = basis(phi4), b5 = basis(phi5);
-  Eigen::Matrix<double, 27, 1> x;
-  for (int i = 0; i < 27; ++i) x[i] = b3[i / 9] * b4[(i / 3) % 3] * b5[i % 3];
-  return x;
+  return general_6r_detail::products(basis(phi3), basis(phi4), basis(phi5));
 }
 
 Eigen::Matrix<double, 14, 9> general_6r_right(const AxisChain& chain, const Eigen::Isometry3d& fk) {
@@ -192,72 +213,144 @@ namespace {
 
 using general_6r_detail::Matrix12;
 using general_6r_detail::Matrix69;
+using general_6r_detail::pencil_roots;
 
-// The real roots psi of det((1 + y^2) sigma) = det(S0 + S1 y + S2 y^2), y = tan(psi / 2),
-// from a 24 x 24 (generalized, when S2 is singular) eigenproblem; -1 with the
-// reason when the pencil is singular for every y or the eigensolver fails.
-int pencil_roots(const Matrix12 (&S)[3], double (&psis)[24], const char** why_not) {
-  using general_6r_detail::kRealRoot;
-  // A pencil singular at every y (det identically zero) has no isolated roots:
-  // special geometries (several axes meeting or parallel) do this. Its leading
-  // matrix is then singular too, so only that case needs the check: one LU at
-  // a generic y (its pivots' spread).
-  auto spread = [](const Eigen::PartialPivLU<Matrix12>& lu) {
-    const auto d = lu.matrixLU().diagonal().cwiseAbs();
-    return d.minCoeff() / d.maxCoeff();
-  };
-  const Eigen::PartialPivLU<Matrix12> lead(S[2]);
-  const bool monic = spread(lead) > 1e-10;
-  if (!monic && !(spread(Eigen::PartialPivLU<Matrix12>(S[0] + 0.37 * S[1] + 0.37 * 0.37 * S[2])) > 1e-14)) {
-    if (why_not) *why_not = "the elimination's 12 x 12 matrix is singular for every joint 3 (a special geometry)";
-    return -1;
+// det sigma at the angle of cosine c and sine s, by Gaussian elimination with partial pivoting on a
+// plain array; a zero multiplier skips its row (sigma's zero blocks: half the work of the first
+// three columns). Eigen's PartialPivLU of a fixed 12 x 12 works through dynamic-size blocks.
+double sigma_determinant(const Matrix69 (&e)[3], double c, double s) {
+  double a[12][12] = {};
+  for (int r = 0; r < 6; ++r)
+    for (int j = 0; j < 9; ++j) a[r][j] = a[r + 6][j + 3] = e[0](r, j) + c * e[1](r, j) + s * e[2](r, j);
+  double det = 1;
+  for (int k = 0; k < 12; ++k) {
+    int pivot = k;
+    for (int i = k + 1; i < 12; ++i) pivot = std::abs(a[i][k]) > std::abs(a[pivot][k]) ? i : pivot;
+    if (a[pivot][k] == 0) return 0;
+    if (pivot != k) {
+      std::swap(a[pivot], a[k]);
+      det = -det;
+    }
+    det *= a[k][k];
+    const double inverse = 1 / a[k][k];
+    for (int i = k + 1; i < 12; ++i) {
+      const double l = a[i][k] * inverse;
+      if (l == 0) continue;
+      for (int j = k + 1; j < 12; ++j) a[i][j] -= l * a[k][j];
+    }
   }
-  using Matrix24 = Eigen::Matrix<double, 24, 24>;
-  int roots = 0;
-  if (monic) {
-    Matrix24 A = Matrix24::Zero();
-    A.topRightCorner<12, 12>().setIdentity();
-    A.bottomLeftCorner<12, 12>() = -lead.solve(S[0]);
-    A.bottomRightCorner<12, 12>() = -lead.solve(S[1]);
-    const Eigen::EigenSolver<Matrix24> eigen(A, false);
-    if (eigen.info() != Eigen::Success) {
-      if (why_not) *why_not = "the eigenproblem did not converge for this target";
+  return det;
+}
+
+// A root of the interpolated determinant f is as accurate as f's rounding (`noise`, about 1e-15 of
+// the samples' sum) over its slope. Where that is coarser than 1e-11 rad (the determinant is small
+// there against its largest values) the root is refined on the determinant itself, within a bracket
+// of 100 times that error and no further than halfway to its neighbouring roots (below, above), by
+// Illinois steps; kept as it is when the bracket holds no sign change.
+double refined(const Matrix69 (&e)[3], const trig::Polynomial& f, double psi, double below, double above, double noise) {
+  double slope;
+  trig::evaluate(f, psi, &slope);
+  const double error = noise / std::abs(slope);
+  if (!(error > 1e-11)) return psi;
+  auto det = [&](double x) { return sigma_determinant(e, std::cos(x), std::sin(x)); };
+  double lo = std::max(psi - 100 * error, 0.5 * (below + psi)), hi = std::min(psi + 100 * error, 0.5 * (psi + above));
+  double flo = det(lo), fhi = det(hi), x = psi;
+  if (!(flo * fhi < 0)) return psi;
+  for (int it = 0, side = 0; it < 60; ++it) {
+    const double next = (lo * fhi - hi * flo) / (fhi - flo), fx = det(next);
+    const bool done = std::abs(next - x) <= 1e-15 * (1 + std::abs(next));
+    x = next;
+    if (fx == 0 || done) break;
+    if ((fx < 0) == (flo < 0)) {
+      lo = x, flo = fx;
+      if (side == -1) fhi /= 2;
+      side = -1;
+    } else {
+      hi = x, fhi = fx;
+      if (side == 1) flo /= 2;
+      side = 1;
+    }
+  }
+  return x;
+}
+
+// The real roots psi of det sigma(psi), a trigonometric polynomial of degree 8, from its values at
+// 17 angles (exact interpolation), isolated with certificates; -1 where the eigenproblem must decide.
+int determinant_roots(const Matrix69 (&E)[3], double (&psis)[24]) {
+  // Each row scaled to 1 (the same roots; the pivots are chosen on comparable rows).
+  Matrix69 e[3];
+  for (int r = 0; r < 6; ++r) {
+    const double size =
+        std::max({E[0].row(r).cwiseAbs().maxCoeff(), E[1].row(r).cwiseAbs().maxCoeff(), E[2].row(r).cwiseAbs().maxCoeff()});
+    if (!(size > 0) || !std::isfinite(size)) return -1;
+    for (int k = 0; k < 3; ++k) e[k].row(r) = E[k].row(r) / size;
+  }
+  static const std::array<double, 2 * trig::kSamples> cs = [] {
+    std::array<double, 2 * trig::kSamples> v;
+    for (int j = 0; j < trig::kSamples; ++j)
+      v[2 * j] = std::cos(trig::sample_angle(j)), v[2 * j + 1] = std::sin(trig::sample_angle(j));
+    return v;
+  }();
+  double samples[trig::kSamples], largest = 0;
+  for (int j = 0; j < trig::kSamples; ++j) {
+    samples[j] = sigma_determinant(e, cs[2 * j], cs[2 * j + 1]);
+    largest = std::max(largest, std::abs(samples[j]));
+  }
+  // With rows of size 1 a determinant this small everywhere is a pencil singular, or nearly so, at every psi.
+  if (!(largest > 1e-12)) return -1;
+  const trig::Polynomial f = trig::interpolate(samples);
+  // det sigma has degree 8, not the 12 its entries allow (the pencil's 8 spurious eigenvalues +-i are
+  // the difference): that and the samples' rounding, checked at one more angle between the samples.
+  constexpr double kCheck = 1.2345;
+  if (!(std::abs(trig::evaluate(f, kCheck) - sigma_determinant(e, std::cos(kCheck), std::sin(kCheck))) <= 1e-9 * largest))
+    return -1;
+  double roots[trig::kMaxRoots], total = 0;
+  for (double v : samples) total += std::abs(v);
+  const int n = trig::real_roots(f, roots);
+  for (int i = 0; i < n; ++i) {  // the roots come in increasing order in [0, 2 pi)
+    const double below = i > 0 ? roots[i - 1] : roots[n - 1] - 2 * M_PI, above = i + 1 < n ? roots[i + 1] : roots[0] + 2 * M_PI;
+    psis[i] = refined(e, f, roots[i], below, above, 1e-15 * total);
+  }
+  return n;
+}
+
+// The pencil's matrices: (1 + y^2) sigma(psi) = S0 + S1 y + S2 y^2, y = tan(psi / 2).
+void pencil(const Matrix69 (&E)[3], Matrix12 (&S)[3]) {
+  const Matrix69 H[3] = {E[0] + E[1], 2 * E[2], E[0] - E[1]};
+  for (int k = 0; k < 3; ++k) {
+    S[k].setZero();
+    S[k].topLeftCorner<6, 9>() = H[k];
+    S[k].bottomRightCorner<6, 9>() = H[k];
+  }
+}
+
+// Joint 3's roots by `method` (General6RRoots); -1 with the reason.
+int joint3_roots(const Matrix69 (&E)[3], General6RRoots method, General6RRoots* used, double (&psis)[24], const char** why_not) {
+  if (method != General6RRoots::eigenproblem) {
+    const int n = determinant_roots(E, psis);
+    if (used) *used = General6RRoots::determinant;
+    if (n >= 0) return n;
+    if (method == General6RRoots::determinant) {
+      if (why_not) *why_not = "the determinant's roots in joint 3 could not be isolated for this target";
       return -1;
     }
-    for (int i = 0; i < 24; ++i) {
-      const std::complex<double> y = eigen.eigenvalues()[i];
-      if (std::abs(y.imag()) <= kRealRoot * (1 + std::abs(y))) psis[roots++] = 2 * std::atan(y.real());
-    }
-    return roots;
   }
-  Matrix24 A = Matrix24::Zero(), B = Matrix24::Zero();
-  A.topRightCorner<12, 12>().setIdentity();
-  A.bottomLeftCorner<12, 12>() = -S[0];
-  A.bottomRightCorner<12, 12>() = -S[1];
-  B.topLeftCorner<12, 12>().setIdentity();
-  B.bottomRightCorner<12, 12>() = S[2];
-  Eigen::GeneralizedEigenSolver<Matrix24> eigen(A, B, false);
-  if (eigen.info() != Eigen::Success) {
-    if (why_not) *why_not = "the generalized eigenproblem did not converge for this target";
-    return -1;
-  }
-  for (int i = 0; i < 24; ++i) {
-    const std::complex<double> alpha = eigen.alphas()[i];
-    const double beta = eigen.betas()[i];
-    if (std::abs(beta) < 1e-12 * std::abs(alpha)) {  // y at infinity: psi = pi
-      psis[roots++] = M_PI;
-      continue;
-    }
-    const std::complex<double> y = alpha / beta;
-    if (std::abs(y.imag()) <= kRealRoot * (1 + std::abs(y))) psis[roots++] = 2 * std::atan(y.real());
-  }
-  return roots;
+  if (used) *used = General6RRoots::eigenproblem;
+  Matrix12 S[3];
+  pencil(E, S);
+  return pencil_roots(S, psis, why_not);
 }
 
 }  // namespace
 
 int general_6r_candidates(const General6R& d, const Eigen::Matrix<double, 14, 9>& right, const Eigen::Isometry3d& fk,
                           Candidate (&out)[kGeneral6RMaxCandidates], const char** why_not) {
+  return general_6r_candidates_by(d, right, fk, out, why_not, General6RRoots::eigenproblem);
+}
+
+int general_6r_candidates_by(const General6R& d, const Eigen::Matrix<double, 14, 9>& right, const Eigen::Isometry3d& fk,
+                             Candidate (&out)[kGeneral6RMaxCandidates], const char** why_not, General6RRoots method,
+                             General6RRoots* used) {
   using namespace general_6r_detail;
   const AxisChain& c = d.chain;
   const Eigen::Isometry3d T = c.inverse[0] * fk * c.inverse[6];
@@ -281,19 +374,11 @@ int general_6r_candidates(const General6R& d, const Eigen::Matrix<double, 14, 9>
   const Matrix69 A1 = M[1] * cs + M[2] * sn, A2 = M[2] * cs - M[1] * sn;
   const Eigen::Matrix<double, 9, 9> K = kron(half_angle(kShift[1]), half_angle(kShift[2]));
   const Matrix69 E[3] = {M[0] * K, A1 * K, A2 * K};
-  // Its half-angle form (1 + y^2) sigma(psi) = S0 + S1 y + S2 y^2, y = tan(psi / 2), solved as a
-  // 24 x 24 eigenproblem. (det sigma(psi) is a trigonometric polynomial of degree 8, but the
-  // roots of its degree-16 tangent polynomial, from a companion matrix, cost more and are
-  // less accurate than the eigenvalues of this pencil: measured.)
-  Matrix12 S[3];
-  const Matrix69 H[3] = {E[0] + E[1], 2 * E[2], E[0] - E[1]};
-  for (int k = 0; k < 3; ++k) {
-    S[k].setZero();
-    S[k].topLeftCorner<6, 9>() = H[k];
-    S[k].bottomRightCorner<6, 9>() = H[k];
-  }
+  // The real roots of det sigma(psi): from the determinant's trigonometric polynomial, or the
+  // pencil's eigenvalues where its roots cannot be isolated. (The roots of the degree-16 tangent
+  // polynomial from a companion matrix cost more than the pencil and are less accurate: measured.)
   double psis[24];
-  const int roots = pencil_roots(S, psis, why_not);
+  const int roots = joint3_roots(E, method, used, psis, why_not);
   if (roots < 0) return -1;
   const Root root{c, E, qr, left, T};
   int found = 0;
