@@ -47,7 +47,7 @@ kinegen_test_executable(kinegen_tests unit
   calibration/test_loop.cpp calibration/test_loop_views.cpp pipelines/test_arm_features.cpp pipelines/test_loop_cameras.cpp
   calibration/test_parameter_levels.cpp calibration/test_tool_points.cpp calibration/test_cross_validation.cpp calibration/test_real_cross_validation.cpp
   ik/test_ik_output.cpp io/test_kinematics_output.cpp identification/test_model_report.cpp pipelines/test_vision_results.cpp view/test_scene_summary.cpp
-  io/test_measurement_series.cpp report/test_calibration_runs.cpp report/test_plans.cpp)
+  io/test_measurement_series.cpp report/test_calibration_runs.cpp report/test_plans.cpp report/test_registration_baseline.cpp)
 kinegen_test_executable(kinegen_cli_tests integration apps/test_cli.cpp apps/test_cli_batch.cpp apps/test_cli_report.cpp
   apps/test_cli_hand_eye.cpp apps/test_cli_c_target.cpp apps/test_cli_points.cpp apps/test_cli_arm_cameras.cpp apps/test_cli_arm_features.cpp
   apps/test_cli_noise.cpp bad_input/test_bad_input.cpp apps/test_cli_loop.cpp apps/test_cli_truth.cpp apps/test_cli_loop_cameras.cpp

@@ -168,11 +168,11 @@ const std::vector<Rule> kCalibrateRules = {
      "--tool-points-out: only with a --format that gives several points per pose (positions)"},
     {"--frames-out", kToolPointsSensor | kSensor, "--frames-out: only with --frame sensor"},
     {"--verbose", kWorld, "--verbose: only with --frame world (the sensor frames' solve lists nothing more)"},
-    {"--cross-validate", kPoints | kSensor | kWorld, nullptr},
+    {"--cross-validate", kPoints | kInstrument, nullptr},
 };
 const char* const kToolPointsOnly =
     "--format with several points per pose (positions): only with --frame, --frames-out, --pose-weights, "
-    "--out, --tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)";
+    "--cross-validate, --out, --tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)";
 const std::map<int, const char*> kCalibrateInputs = {
     {kLoop,
      "--target-poses: only with --loop, --joint, --prior, --pose-weights, --out, --report and --json (no instrument frame, "

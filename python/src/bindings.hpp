@@ -8,12 +8,16 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "kinegen/calibration/calibrate.hpp"
+#include "kinegen/calibration/fixed_points.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/io/measurement_file.hpp"
@@ -65,10 +69,38 @@ Measurements series_measurements(const PyRobot& r, const py::handle& item);
 // The options' words (calibration.cpp): ValueError "prior: expected ..., got ..." otherwise.
 Prior prior_named(const std::string& name);
 PoseWeights pose_weights_named(const std::string& name);
+JointTermSet term_set_named(const std::string& name);
+void choose_method(CalibrationOptions& options, const std::string& method, const std::string& loss);
+// parameters=: a level ("registration", "joint-offsets", "geometric") or a list
+// of names as `kinegen model` prints them; fix=: names held at their start values.
+void choose_parameters(CalibrationOptions& options, const py::object& parameters, const std::vector<std::string>& fix);
+// Contacts at fixed points from Q (N, dof) and N point names, and known distances (A, B, length).
+PointContacts contacts_of(const PyRobot& r, const py::object& Q, const std::vector<std::string>& names);
+std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string, std::string, double>>& d);
+// calibrate_points' arguments as the library takes them (ValueError naming the argument).
+struct PointWords {
+  std::string terms, prior;
+  py::object parameters;
+  std::vector<std::string> fix;
+};
+struct PointInputs {
+  CalibrationOptions options;
+  PointContacts contacts;
+  std::vector<KnownDistance> distances;
+};
+PointInputs point_inputs(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
+                         const std::vector<std::tuple<std::string, std::string, double>>& distances, const PointWords& words);
+
+// Several points per pose (tool_points.cpp): whether a series is a read_measurements dict with 'points', and
+// the rows of every such series (each point's; `columns` names the points, from the first series' dicts).
+bool is_point_series(const py::handle& item);
+std::vector<std::vector<Measurements>> point_series(const PyRobot& r, const py::list& series,
+                                                    std::vector<std::array<std::string, 3>>& columns);
 
 void bind_calibration(py::module_& m);
 void bind_measurements(py::module_& m);
-void bind_loop(py::module_& m);         // loop.cpp: calibrate_loop, validate_loop
-void bind_tool_points(py::module_& m);  // tool_points.cpp: calibrate_tool_points
+void bind_loop(py::module_& m);              // loop.cpp: calibrate_loop, validate_loop
+void bind_tool_points(py::module_& m);       // tool_points.cpp: calibrate_tool_points
+void bind_cross_validation(py::module_& m);  // cross_validation.cpp: cross_validate_sessions, cross_validate_placements
 
 }  // namespace kinegen::python

@@ -30,34 +30,18 @@ PoseWeights pose_weights_named(const std::string& name) {
   throw std::invalid_argument("pose_weights: expected 'reach' or 'estimated', got '" + name + "'");
 }
 
-namespace {
-
-struct PyCalibration {
-  CalibrationResult result;
-  std::shared_ptr<PyRobot> calibrated;
-  py::dict parameters;  // name -> identified value (rad or length unit), the identifiable ones
-  py::dict stddev;
-  std::vector<SensorFrame> frames;         // calibrate_sensor_frames: one per series
-  std::vector<FixedPointEstimate> points;  // calibrate_points: one per point
-  nlohmann::ordered_json json;             // what kinegen calibrate --json prints (report/calibration_result.hpp)
-};
-
 JointTermSet term_set_named(const std::string& name) {
   if (const auto t = joint_term_set_from_string(name)) return *t;
   throw std::invalid_argument("terms: expected 'none', 'compliance', 'harmonics', 'all' or 'auto', got '" + name + "'");
 }
 
-py::dict terms_dict(const JointTerms& t, const JointTerms& sd) {
-  py::dict d;
-  auto put = [&](const char* name, const Eigen::VectorXd& v, const Eigen::VectorXd& s) {
-    if (v.size() == 0) return;
-    d[name] = v;
-    d[(std::string(name) + "_stddev").c_str()] = s;
-  };
-  put("compliance", t.compliance, sd.compliance);
-  put("sine", t.sine, sd.sine);
-  put("cosine", t.cosine, sd.cosine);
-  return d;
+void choose_method(CalibrationOptions& options, const std::string& method, const std::string& loss) {
+  const auto chosen_method = calibration_method_from_string(method);
+  if (!chosen_method) throw std::invalid_argument("method: expected 'lm' or 'linear', got '" + method + "'");
+  options.method = *chosen_method;
+  const auto chosen_loss = robust_loss_from_string(loss);
+  if (!chosen_loss) throw std::invalid_argument("loss: expected 'none', 'huber' or 'cauchy', got '" + loss + "'");
+  options.loss = *chosen_loss;
 }
 
 // parameters=: a level ("registration", "joint-offsets", "geometric") or a list
@@ -77,6 +61,73 @@ void choose_parameters(CalibrationOptions& options, const py::object& parameters
   }
   options.parameters = ParameterLevel::List;
   options.parameter_names = parameters.cast<std::vector<std::string>>();
+}
+
+// Contacts from Q (N, dof) and N point names.
+PointContacts contacts_of(const PyRobot& r, const py::object& Q_object, const std::vector<std::string>& names) {
+  const int n = r.model().dof();
+  const Array Q = real_array(Q_object, "Q");
+  const Rows rows = checked_joint_rows(Q, r.model(), "Q");
+  if (rows.count != names.size()) {
+    throw std::invalid_argument("points: expected one name per row of Q (" + std::to_string(rows.count) + "), got " +
+                                std::to_string(names.size()));
+  }
+  PointContacts c;
+  c.path = "the points given";
+  for (const std::string& name : names) {
+    if (const std::string problem = point_name_problem(name); !problem.empty()) throw std::invalid_argument("points: " + problem);
+  }
+  for (std::size_t k = 0; k < rows.count; ++k) {
+    int p = c.find(names[k]);
+    if (p < 0) p = static_cast<int>(c.names.size()), c.names.push_back(names[k]);
+    c.q.push_back(row(Q, k, n));
+    c.point.push_back(p);
+    c.line.push_back(0);
+  }
+  return c;
+}
+
+// Checked by the library (check_distances), in words that name the distance, not an option.
+std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string, std::string, double>>& d) {
+  std::vector<KnownDistance> out;
+  for (const auto& [a, b, v] : d) out.push_back({a, b, v});
+  return out;
+}
+
+PointInputs point_inputs(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
+                         const std::vector<std::tuple<std::string, std::string, double>>& distances, const PointWords& words) {
+  PointInputs in;
+  choose_parameters(in.options, words.parameters, words.fix);
+  in.options.terms = term_set_named(words.terms);
+  in.options.prior = prior_named(words.prior);
+  in.contacts = contacts_of(r, Q, points);
+  in.distances = distances_of(distances);
+  return in;
+}
+
+namespace {
+
+struct PyCalibration {
+  CalibrationResult result;
+  std::shared_ptr<PyRobot> calibrated;
+  py::dict parameters;  // name -> identified value (rad or length unit), the identifiable ones
+  py::dict stddev;
+  std::vector<SensorFrame> frames;         // calibrate_sensor_frames: one per series
+  std::vector<FixedPointEstimate> points;  // calibrate_points: one per point
+  nlohmann::ordered_json json;             // what kinegen calibrate --json prints (report/calibration_result.hpp)
+};
+
+py::dict terms_dict(const JointTerms& t, const JointTerms& sd) {
+  py::dict d;
+  auto put = [&](const char* name, const Eigen::VectorXd& v, const Eigen::VectorXd& s) {
+    if (v.size() == 0) return;
+    d[name] = v;
+    d[(std::string(name) + "_stddev").c_str()] = s;
+  };
+  put("compliance", t.compliance, sd.compliance);
+  put("sine", t.sine, sd.sine);
+  put("cosine", t.cosine, sd.cosine);
+  return d;
 }
 
 // The parameters by name and the calibrated arm (the robot's own joint terms,
@@ -101,12 +152,7 @@ PyCalibration calibrate(const PyRobot& r, const py::object& Q, const py::object&
   choose_parameters(options, parameters, fix);
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
-  const auto chosen_method = calibration_method_from_string(method);
-  if (!chosen_method) throw std::invalid_argument("method: expected 'lm' or 'linear', got '" + method + "'");
-  options.method = *chosen_method;
-  const auto chosen_loss = robust_loss_from_string(loss);
-  if (!chosen_loss) throw std::invalid_argument("loss: expected 'none', 'huber' or 'cauchy', got '" + loss + "'");
-  options.loss = *chosen_loss;
+  choose_method(options, method, loss);
   const Measurements m = measurements(r, Q, P, position_sigma, rotation_sigma);
   PyCalibration out;
   {
@@ -201,46 +247,13 @@ Eigen::MatrixXd simulate(const PyRobot& r, const py::object& Q_object, const py:
   return out;
 }
 
-// Contacts from Q (N, dof) and N point names.
-PointContacts contacts_of(const PyRobot& r, const py::object& Q_object, const std::vector<std::string>& names) {
-  const int n = r.model().dof();
-  const Array Q = real_array(Q_object, "Q");
-  const Rows rows = checked_joint_rows(Q, r.model(), "Q");
-  if (rows.count != names.size()) {
-    throw std::invalid_argument("points: expected one name per row of Q (" + std::to_string(rows.count) + "), got " +
-                                std::to_string(names.size()));
-  }
-  PointContacts c;
-  c.path = "the points given";
-  for (const std::string& name : names) {
-    if (const std::string problem = point_name_problem(name); !problem.empty()) throw std::invalid_argument("points: " + problem);
-  }
-  for (std::size_t k = 0; k < rows.count; ++k) {
-    int p = c.find(names[k]);
-    if (p < 0) p = static_cast<int>(c.names.size()), c.names.push_back(names[k]);
-    c.q.push_back(row(Q, k, n));
-    c.point.push_back(p);
-    c.line.push_back(0);
-  }
-  return c;
-}
-
-// Checked by the library (check_distances), in words that name the distance, not an option.
-std::vector<KnownDistance> distances_of(const std::vector<std::tuple<std::string, std::string, double>>& d) {
-  std::vector<KnownDistance> out;
-  for (const auto& [a, b, v] : d) out.push_back({a, b, v});
-  return out;
-}
-
 PyCalibration calibrate_points(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
                                const std::vector<std::tuple<std::string, std::string, double>>& distances, const std::string& terms,
                                const std::string& prior, const py::object& parameters, const std::vector<std::string>& fix) {
-  CalibrationOptions options;
-  choose_parameters(options, parameters, fix);
-  options.terms = term_set_named(terms);
-  options.prior = prior_named(prior);
-  const PointContacts c = contacts_of(r, Q, points);
-  const std::vector<KnownDistance> d = distances_of(distances);
+  const PointInputs in = point_inputs(r, Q, points, distances, {terms, prior, parameters, fix});
+  const CalibrationOptions& options = in.options;
+  const PointContacts& c = in.contacts;
+  const std::vector<KnownDistance>& d = in.distances;
   PyCalibration out;
   {
     py::gil_scoped_release release;

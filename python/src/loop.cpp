@@ -7,10 +7,12 @@
 
 #include "bindings.hpp"
 #include "kinegen/calibration/loop.hpp"
+#include "kinegen/core/error_model.hpp"
 #include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/io/target_pose_file.hpp"
 #include "kinegen/io/urdf_file.hpp"
 #include "kinegen/registry/registry.hpp"
+#include "kinegen/report/calibration_runs.hpp"
 #include "kinegen/report/loop_result.hpp"
 
 namespace kinegen::python {
@@ -76,12 +78,19 @@ struct LoopArguments {
   std::map<std::string, double> joints;
 };
 
+// What a loop calibration identifies (as calibrate --loop --parameters/--fix).
+struct LoopChoice {
+  py::object parameters;
+  std::vector<std::string> fix;
+};
+
 PyLoopCalibration calibrate_loop(const py::object& robot, const std::string& a, const std::string& b, const LoopArguments& in,
-                                 const std::string& prior, const std::string& pose_weights, const py::object& out_object,
-                                 const py::object& report_object) {
+                                 const std::string& prior, const std::string& pose_weights, const LoopChoice& choice,
+                                 const py::object& out_object, const py::object& report_object) {
   CalibrationOptions options;
   options.prior = prior_named(prior);
   options.pose_weights = pose_weights_named(pose_weights);
+  choose_parameters(options, choice.parameters, choice.fix);
   PyLoopCalibration c;
   c.tree = std::make_shared<const TreeModel>(load_urdf_tree(path_text(robot)));
   c.loop = tree_chain(*c.tree, a, b);
@@ -89,6 +98,7 @@ PyLoopCalibration calibrate_loop(const py::object& robot, const std::string& a, 
   const std::string out = out_object.is_none() ? "" : path_text(out_object),
                     report = report_object.is_none() ? "" : path_text(report_object);
   report::check_loop_outputs(out, report, {"out", "report"});
+  report::check_parameters(c.loop.chain, CalibrationKind::Loop, Measurement::Pose, options);  // before the solve, as the CLI
   const std::string source = in.target_poses.is_none() ? "the arrays given" : path_text(in.target_poses);
   std::vector<std::string> notes;
   const auto arm = robot_for(c.loop.chain);  // the loop's generated code when compiled in, as the CLI's
@@ -152,6 +162,17 @@ void bind_result(py::module_& m) {
           "termination", [](const PyLoopCalibration& c) { return field(c, "termination")["status"]; },
           "How the solve ended: converged, iteration-limit or failure (the JSON's termination.status)")
       .def_property_readonly("converged", [](const PyLoopCalibration& c) { return c.result.chain.converged(); })
+      .def_property_readonly(
+          "parameter_level", [](const PyLoopCalibration& c) { return c.result.chain.choice.level; },
+          "The level or list identified: registration, joint-offsets, geometric or list (parameters=)")
+      .def_property_readonly(
+          "held_at_start",
+          [](const PyLoopCalibration& c) {
+            std::vector<std::string> names;
+            for (int k : c.result.chain.choice.unreached) names.push_back(error_parameter_name(k));
+            return names;
+          },
+          "The full model's identifiable parameters the chosen set (parameters=, fix=) held at their start values")
       .def_property_readonly("warnings", [](const PyLoopCalibration& c) { return field(c, "warnings"); })
       .def_property_readonly(
           "errors", [](const PyLoopCalibration& c) { return c.result.chain.errors; },
@@ -178,19 +199,22 @@ void bind_loop(py::module_& m) {
       [](const py::object& robot, const std::string& a, const std::string& b, const py::object& target_poses, const py::object& q,
          const py::object& positions, const py::object& quaternions, const py::object& joint_names,
          const std::map<std::string, double>& joints, const std::string& prior, const std::string& pose_weights,
-         const py::object& out, const py::object& report) {
+         const py::object& parameters, const std::vector<std::string>& fix, const py::object& out, const py::object& report) {
         return calibrate_loop(robot, a, b, {target_poses, q, positions, quaternions, joint_names, joints}, prior, pose_weights,
-                              out, report);
+                              {parameters, fix}, out, report);
       },
       py::arg("robot"), py::arg("a"), py::arg("b"), py::arg("target_poses") = py::none(), py::kw_only(),
       py::arg("q") = py::none(), py::arg("positions") = py::none(), py::arg("quaternions") = py::none(),
       py::arg("joint_names") = py::none(), py::arg("joints") = std::map<std::string, double>{}, py::arg("prior") = "relevance",
-      py::arg("pose_weights") = "estimated", py::arg("out") = py::none(), py::arg("report") = py::none(),
+      py::arg("pose_weights") = "estimated", py::arg("parameters") = "geometric", py::arg("fix") = std::vector<std::string>{},
+      py::arg("out") = py::none(), py::arg("report") = py::none(),
       (std::string("Calibrate the loop a -> b of a URDF tree from target poses (a camera on link a sees a target on link b), as "
                    "kinegen calibrate ROBOT --loop A:B --target-poses: ") +
        poses_doc +
-       "; prior: relevance or none; pose_weights: estimated or reach; out: the calibrated URDF of the whole tree; report: a "
-       "directory for report.html and report.json")
+       "; prior: relevance or none; pose_weights: estimated or reach; parameters: registration (the two mounts), "
+       "joint-offsets (and each joint's zero offset), geometric or a list of names (as --parameters); fix: names held at "
+       "their start values (as --fix); out: the calibrated URDF of the whole tree; report: a directory for report.html and "
+       "report.json")
           .c_str());
   m.def(
       "validate_loop",

@@ -6,25 +6,22 @@
 #include "bindings.hpp"
 #include "kinegen/calibration/tool_points.hpp"
 #include "kinegen/report/calibration_modes.hpp"
+#include "kinegen/report/calibration_runs.hpp"
 
 namespace kinegen::python {
 
-namespace {
+bool is_point_series(const py::handle& item) {
+  return py::isinstance<py::dict>(item) && py::reinterpret_borrow<py::dict>(item).contains("points");
+}
 
-// series: a list of read_measurements dicts with 'points' ({'Q', 'P'} each), one per file or frame.
-py::dict calibrate_tool_points(const PyRobot& r, const py::list& series, const std::string& frame, const std::string& pose_weights) {
-  if (frame != "world" && frame != "sensor")
-    throw std::invalid_argument("frame: expected 'world' or 'sensor', got '" + frame + "'");
+PointSeries point_series(const PyRobot& r, const py::list& series, std::vector<std::array<std::string, 3>>& columns) {
   if (series.empty()) throw std::invalid_argument("series: expected a list of read_measurements dicts with 'points'");
   PointSeries rows;
-  std::vector<std::array<std::string, 3>> columns;  // the first series' (read_measurements: 'columns'), else x1,y1,z1, ...
-  std::vector<std::string> names;
   for (const py::handle& item : series) {
-    if (!py::isinstance<py::dict>(item) || !py::reinterpret_borrow<py::dict>(item).contains("points")) {
+    if (!is_point_series(item)) {
       throw std::invalid_argument("series: each item must be a read_measurements dict of several points per pose ('points')");
     }
     rows.emplace_back();
-    names.push_back("series[" + std::to_string(names.size()) + "]");
     for (const py::handle& point : py::reinterpret_borrow<py::dict>(item)["points"]) {
       rows.back().push_back(series_measurements(r, point));
       if (rows.size() > 1) continue;
@@ -37,8 +34,25 @@ py::dict calibrate_tool_points(const PyRobot& r, const py::list& series, const s
       columns.push_back(named);
     }
   }
+  return rows;
+}
+
+namespace {
+
+// series: a list of read_measurements dicts with 'points' ({'Q', 'P'} each), one per file or frame.
+py::dict calibrate_tool_points(const PyRobot& r, const py::list& series, const std::string& frame, const std::string& pose_weights,
+                               const py::object& parameters_object, const std::vector<std::string>& fix) {
+  if (frame != "world" && frame != "sensor")
+    throw std::invalid_argument("frame: expected 'world' or 'sensor', got '" + frame + "'");
+  std::vector<std::array<std::string, 3>> columns;  // the first series' (read_measurements: 'columns'), else x1,y1,z1, ...
+  const PointSeries rows = point_series(r, series, columns);
+  std::vector<std::string> names;
+  for (std::size_t s = 0; s < rows.size(); ++s) names.push_back("series[" + std::to_string(s) + "]");
   CalibrationOptions options;
   options.pose_weights = pose_weights_named(pose_weights);
+  choose_parameters(options, parameters_object, fix);
+  report::check_parameters(r.model(), frame == "sensor" ? CalibrationKind::SensorFrames : CalibrationKind::Instrument,
+                           Measurement::Pose, options);
   ToolPointsCalibration c;
   nlohmann::ordered_json summary;  // what `kinegen calibrate --json` prints for several points per pose
   {
@@ -85,8 +99,9 @@ py::dict calibrate_tool_points(const PyRobot& r, const py::list& series, const s
 
 void bind_tool_points(py::module_& m) {
   m.def("calibrate_tool_points", &calibrate_tool_points, py::arg("robot"), py::arg("series"), py::arg("frame") = "world",
-        py::arg("pose_weights") = "reach",
-        "Several points per pose: identify the arm's errors and each point on the last link from read_measurements "
+        py::arg("pose_weights") = "reach", py::arg("parameters") = "geometric", py::arg("fix") = std::vector<std::string>{},
+        "Several points per pose (parameters, fix: as in calibrate): identify the arm's errors and each point on the last link "
+        "from read_measurements "
         "dicts of a format with positions (one per file; frame 'sensor': one sensor frame each); points[p]['xyz'] in "
         "the last link's frame, the calibrated arm in 'calibrated' (its tool point unchanged); pose_weights 'estimated' "
         "weights each point by its own residual level; 'json': the result as `kinegen calibrate --json` prints it "

@@ -102,3 +102,27 @@ def test_calibrate_loop_refuses_bad_arguments(campaign, tmp_path):
             call()
         assert fragment in str(caught.value)
     assert not (tmp_path / "cal.yaml").exists()
+
+
+def test_calibrate_loop_parameters_and_fix_are_the_cli(campaign, tmp_path):
+    fit = campaign / "fit.csv"
+    res = kinegen.calibrate_loop(TREE, A, B, fit, parameters="joint-offsets", fix=["eps_x0"])
+    assert res.parameter_level == "joint-offsets"
+    names = [p["name"] for p in res.parameters]
+    assert "eps_x0" not in names
+    full = kinegen.calibrate_loop(TREE, A, B, fit)
+    assert full.parameter_level == "geometric" and len(names) < len(full.parameters)
+    assert "eps_x0" in res.held_at_start
+    cli = subprocess.run([CLI, "calibrate", TREE, *LOOP, "--target-poses", str(fit), "--parameters", "joint-offsets", "--fix",
+                          "eps_x0", "--json"], check=True, capture_output=True, text=True)
+    j = json.loads(cli.stdout)
+    assert [p["name"] for p in j["parameters"]] == names
+    for model, values in j["loop"]["fit"].items():
+        assert values == pytest.approx(res.fit[model], rel=1e-9)
+    listed = kinegen.calibrate_loop(TREE, A, B, fit, parameters=names[:4])
+    assert [p["name"] for p in listed.parameters] == names[:4] and listed.parameter_level == "list"
+    with pytest.raises(ValueError, match="parameters: 'eps_q1' is not an error parameter"):
+        kinegen.calibrate_loop(TREE, A, B, fit, parameters=["eps_q1"], out=tmp_path / "cal.urdf")
+    with pytest.raises(ValueError, match="fix: 'nope' is not an error parameter"):
+        kinegen.calibrate_loop(TREE, A, B, fit, fix=["nope"], out=tmp_path / "cal.urdf")
+    assert not (tmp_path / "cal.urdf").exists()

@@ -15,6 +15,7 @@
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/tool_points.hpp"
 #include "kinegen/registry/registry.hpp"
+#include "calibration_schema.hpp"
 #include "process.hpp"
 
 namespace {
@@ -51,6 +52,12 @@ void write_rows(const fs::path& file, const Robot& robot, const Eigen::VectorXd&
   }
 }
 
+// Three markers on the UR5's tool link, in its frame (m).
+std::vector<Eigen::Vector3d> markers_on(const ChainModel& model) {
+  const Eigen::Vector3d t = model.tool.translation();
+  return {t + Eigen::Vector3d(0.05, 0, 0.02), t + Eigen::Vector3d(0, 0.06, 0.03), t + Eigen::Vector3d(-0.04, -0.03, 0.06)};
+}
+
 class CliToolPoints : public ::testing::TestWithParam<bool> {};  // true: in the tracker's frame
 
 TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
@@ -59,9 +66,7 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
   const auto robot = load_robot("ur5");
   std::mt19937_64 rng(11);
   const Eigen::VectorXd truth = draw_errors(robot->model(), 1e-3 * robot->model().reach(), 0.003, rng);
-  const Eigen::Vector3d t = robot->model().tool.translation();
-  const std::vector<Eigen::Vector3d> markers = {t + Eigen::Vector3d(0.05, 0, 0.02), t + Eigen::Vector3d(0, 0.06, 0.03),
-                                                t + Eigen::Vector3d(-0.04, -0.03, 0.06)};
+  const std::vector<Eigen::Vector3d> markers = markers_on(robot->model());
   Eigen::Isometry3d S = Eigen::Isometry3d::Identity();
   if (sensor) {
     S.linear() = Eigen::AngleAxisd(2.0, Eigen::Vector3d(0.2, 0.5, 1).normalized()).toRotationMatrix();
@@ -138,6 +143,57 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
                                (dir / "held.csv").string() + " --format " + (dir / "format.yaml").string());
   EXPECT_EQ(missing.code, 2) << missing.out;
   EXPECT_NE(missing.out.find("give --tool-points"), std::string::npos) << missing.out;
+}
+
+// --cross-validate sessions with three markers: each file held out in turn, each point scored and all together;
+// --parameters chooses the arm's parameters as for one point per pose.
+TEST_P(CliToolPoints, CrossValidatesBySessionScoringEachPoint) {
+  const bool sensor = GetParam();
+  const fs::path dir = test_support::temp_dir(sensor ? "xval_sensor" : "xval_world");
+  const auto robot = load_robot("ur5");
+  std::mt19937_64 rng(12);
+  const Eigen::VectorXd truth = draw_errors(robot->model(), 1e-3 * robot->model().reach(), 0.003, rng);
+  const std::vector<Eigen::Vector3d> markers = markers_on(robot->model());
+  std::string files;
+  for (int s = 0; s < 3; ++s) {
+    Eigen::Isometry3d S = Eigen::Isometry3d::Identity();
+    if (sensor)
+      S.translation() = Eigen::Vector3d(1.0 + s, -0.5 * s, 0.2),
+      S.linear() = Eigen::AngleAxisd(0.7 * s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const fs::path file = dir / ("s" + std::to_string(s) + ".csv");
+    write_rows(file, *robot, truth, markers, 40, 0.2, S, 20 + s);
+    files += " --measurements " + file.string();
+  }
+  std::ofstream(dir / "format.yaml")
+      << "joints: [j1, j2, j3, j4, j5, j6]\npositions: [[m1x, m1y, m1z], [m2x, m2y, m2z], [m3x, m3y, m3z]]\n"
+         "position_unit: mm\n";
+  const std::string args = "calibrate ur5" + files + " --format " + (dir / "format.yaml").string() +
+                           (sensor ? " --frame sensor" : "") + " --cross-validate sessions --parameters joint-offsets --json";
+  const auto r = kinegen(args, false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  test_support::expect_calibration_schema(r.out, "calibrate --format (positions) --cross-validate sessions");
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["parameter_level"]["level"], "joint-offsets");
+  const auto& cv = j["cross_validation"];
+  EXPECT_EQ(cv["points"], nlohmann::json::array({"m1x,m1y,m1z", "m2x,m2y,m2z", "m3x,m3y,m3z"}));
+  ASSERT_EQ(cv["sessions"].size(), 3u);
+  ASSERT_EQ(cv["levels"].size(), 3u);
+  for (const auto& level : cv["levels"]) {
+    for (const auto& held : level["held_out"]) {
+      ASSERT_TRUE(held["solved"].get<bool>()) << held;
+      ASSERT_EQ(held["points"].size(), 3u);
+      for (const auto& p : held["points"]) EXPECT_LE(p["rms"].get<double>(), 1.5 * held["max"].get<double>());
+    }
+  }
+  EXPECT_EQ(cv["levels"][2]["level"], "geometric");
+  EXPECT_TRUE(cv["levels"][2]["holds"].get<bool>());
+  EXPECT_LT(cv["levels"][2]["mean_rms"].get<double>(), 3 * kNoise * std::sqrt(3.0));
+  EXPECT_LT(3 * cv["levels"][2]["mean_rms"].get<double>(), cv["levels"][0]["mean_rms"].get<double>());
+  EXPECT_EQ(cv["recommended"], "geometric");
+  const auto text = kinegen("calibrate ur5" + files + " --format " + (dir / "format.yaml").string() +
+                            (sensor ? " --frame sensor" : "") + " --cross-validate sessions");
+  ASSERT_EQ(text.code, 0) << text.out;
+  EXPECT_NE(text.out.find("points' RMS"), std::string::npos) << text.out;
 }
 
 // The text says each point on the last link (its rows, residuals and, with estimated weights, its level), the

@@ -5,11 +5,13 @@
 // placements, and what it refuses.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "kinegen/calibration/campaign.hpp"
 #include "kinegen/calibration/cross_validation.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/tool_points.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "simulated_sockets.hpp"
 
@@ -178,3 +180,60 @@ TEST(CrossValidation, PlacementsAreThePointsADistanceJoinsAndOneIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// Three markers on a UR5's tool in three sessions (each in its own sensor frame when `sensor`): each session held out,
+// each point scored and all together; the levels differ (the tool-point calibration takes the parameter level).
+void several_points_per_pose(bool sensor) {
+  const auto robot = kinegen::load_robot("ur5");
+  const kinegen::ChainModel& model = robot->model();
+  std::mt19937_64 rng(21);
+  const Eigen::VectorXd truth = kinegen::draw_errors(model, 1e-3 * model.reach(), 0.003, rng);
+  const Eigen::Vector3d t = model.tool.translation();
+  const std::vector<Eigen::Vector3d> markers = {t + Eigen::Vector3d(0.05, 0, 0.02), t + Eigen::Vector3d(0, 0.06, 0.03),
+                                                t + Eigen::Vector3d(-0.04, -0.03, 0.06)};
+  std::vector<std::vector<kinegen::Measurements>> sessions;
+  for (int s = 0; s < 3; ++s) {
+    std::vector<Eigen::VectorXd> qs;
+    for (int k = 0; k < 40; ++k) qs.push_back(kinegen::random_configuration(model, rng));
+    std::vector<kinegen::Measurements> rows = kinegen::simulate_tool_points(*robot, truth, markers, qs, 1e-4, 0.2, rng);
+    if (sensor) {
+      Eigen::Isometry3d sensor_from_world = Eigen::Isometry3d::Identity();
+      sensor_from_world.translation() = Eigen::Vector3d(1.0 + s, -0.5, 0.3 * s);
+      sensor_from_world.linear() = Eigen::AngleAxisd(0.9 * s + 0.3, Eigen::Vector3d(0.3, 0.1, 1).normalized()).toRotationMatrix();
+      for (kinegen::Measurements& m : rows) m = kinegen::to_world(m, sensor_from_world);
+    }
+    sessions.push_back(rows);
+  }
+  const kinegen::SessionFrame frame = sensor ? kinegen::SessionFrame::Sensor : kinegen::SessionFrame::World;
+  const kinegen::SessionCrossValidation cv = kinegen::cross_validate_point_sessions(*robot, sessions, {"a", "b", "c"}, {}, frame);
+  ASSERT_EQ(cv.levels.size(), 3u);
+  const kinegen::LevelScores& geometric = level(cv, "geometric");
+  EXPECT_TRUE(geometric.holds);
+  EXPECT_LT(geometric.mean_rms, 3e-4);  // the noise: 1e-4 m per coordinate, 1.7e-4 m in 3-D
+  EXPECT_LT(3 * geometric.mean_rms, level(cv, "registration").mean_rms);
+  EXPECT_EQ(cv.recommended, "geometric");
+  for (std::size_t s = 0; s < 3; ++s) {
+    ASSERT_EQ(geometric.sessions[s].points.size(), 3u);
+    ASSERT_EQ(cv.nominal[s].points.size(), 3u);
+    EXPECT_LT(geometric.sessions[s].error.rms, 0.2 * cv.nominal[s].error.rms);
+    // All together is the points' rows pooled: its mean square is theirs weighted by their rows.
+    double squares = 0;
+    std::size_t rows = 0;
+    for (std::size_t p = 0; p < 3; ++p) {
+      squares += std::pow(geometric.sessions[s].points[p].rms, 2) * sessions[s][p].size();
+      rows += sessions[s][p].size();
+    }
+    EXPECT_EQ(cv.rows[s], rows);
+    EXPECT_NEAR(std::sqrt(squares / rows), geometric.sessions[s].error.rms, 1e-12);
+  }
+  // One session is refused, as with one point per pose.
+  EXPECT_THROW(kinegen::cross_validate_point_sessions(*robot, {sessions[0]}, {"a"}, {}, frame), std::invalid_argument);
+}
+
+}  // namespace
+
+TEST(CrossValidation, SeveralPointsPerPoseAreScoredEachAndTogetherInTheWorldFrame) { several_points_per_pose(false); }
+
+TEST(CrossValidation, SeveralPointsPerPoseAreScoredEachAndTogetherInSensorFrames) { several_points_per_pose(true); }

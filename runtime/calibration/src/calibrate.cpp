@@ -264,9 +264,9 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   for (std::size_t c = 0; c < problem.kept.size(); ++c) result.stddev[problem.kept[c]] = std::sqrt(result.covariance(c, c));
   calibration_detail::warn_poorly_observable(x, problem.kept, result);
   if (options.terms != JointTermSet::None) add_joint_terms(robot, m, options, result);
-  result.registration = result.errors;
-  if (options.parameters != ParameterLevel::Registration || !options.fixed.empty()) {
-    result.registration = calibrate(robot, m, registration_options(options)).errors;
+  if (options.registration_baseline) {
+    result.registration =
+        is_registration_level(options) ? result.errors : calibrate(robot, m, registration_options(options)).errors;
   }
   return result;
 }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "kinegen/calibration/sensor_frames.hpp"
+#include "kinegen/calibration/tool_points.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/measurement_series.hpp"
 
@@ -58,6 +59,7 @@ std::vector<Level> levels_of(const CalibrationOptions& options, bool points) {
   if (options.parameters == ParameterLevel::List || !options.fixed.empty() || options.terms != JointTermSet::None) {
     out.push_back({"as-given", given_description(options), options});
   }
+  for (Level& level : out) level.options.registration_baseline = false;  // a fold is scored, not written
   return out;
 }
 
@@ -174,39 +176,104 @@ HeldOutScore sensor_score(const Robot& robot, const Eigen::VectorXd& eps, const 
 
 }  // namespace
 
-SessionCrossValidation cross_validate_sessions(const Robot& robot, const std::vector<Measurements>& sessions,
-                                               const std::vector<std::string>& names, const CalibrationOptions& options,
-                                               SessionFrame frame) {
+namespace {
+
+std::size_t rows_of(const Measurements& m) { return m.size(); }
+std::size_t rows_of(const std::vector<Measurements>& points) {
+  std::size_t rows = 0;
+  for (const Measurements& m : points) rows += m.size();
+  return rows;
+}
+
+// Each of `sessions` held out in turn: the nominal arm scored on it (`nominal`),
+// every level fitted on the others and scored on it (`fold(training, held, options)`).
+template <class Session, class Nominal, class Fold>
+SessionCrossValidation held_out_in_turn(const std::vector<Session>& sessions, const std::vector<std::string>& names,
+                                        const CalibrationOptions& options, SessionFrame frame, const Nominal& nominal,
+                                        const Fold& fold) {
   const bool sensor = frame == SessionFrame::Sensor;
   check_options(options, sensor ? CalibrationKind::SensorFrames : CalibrationKind::Instrument, sessions.size());
   if (names.size() != sessions.size()) throw std::invalid_argument("cross-validate: one name per session is needed");
   SessionCrossValidation cv;
   cv.what = "position error";
   cv.sessions = names;
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
-  for (const Measurements& m : sessions) {
-    cv.rows.push_back(m.size());
-    cv.nominal.push_back(scored([&] {
-      return sensor ? sensor_score(robot, zero, {}, m) : HeldOutScore{true, "", position_errors(robot, zero, m)};
-    }));
+  for (const Session& held : sessions) {
+    cv.rows.push_back(rows_of(held));
+    cv.nominal.push_back(scored([&] { return nominal(held); }));
   }
   for (const Level& level : levels_of(options, false)) {
     LevelScores scores{level.name, level.description, {}, 0, false};
     for (std::size_t s = 0; s < sessions.size(); ++s) {
-      std::vector<Measurements> training;
+      std::vector<Session> training;
       for (std::size_t t = 0; t < sessions.size(); ++t) {
         if (t != s) training.push_back(sessions[t]);
       }
-      scores.sessions.push_back(scored([&] {
-        if (!sensor) return world_fold(robot, training, sessions[s], level.options);
-        const SeriesCalibration c = calibrate_with_sensor_frames(robot, training, level.options);
-        return sensor_score(robot, c.arm.errors, c.arm.joint_terms, sessions[s]);
-      }));
+      scores.sessions.push_back(scored([&] { return fold(training, sessions[s], level.options); }));
     }
     cv.levels.push_back(scores);
   }
   conclude(cv, options.minimum_gain);
   return cv;
+}
+
+}  // namespace
+
+SessionCrossValidation cross_validate_sessions(const Robot& robot, const std::vector<Measurements>& sessions,
+                                               const std::vector<std::string>& names, const CalibrationOptions& options,
+                                               SessionFrame frame) {
+  const bool sensor = frame == SessionFrame::Sensor;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
+  return held_out_in_turn(
+      sessions, names, options, frame,
+      [&](const Measurements& held) {
+        return sensor ? sensor_score(robot, zero, {}, held) : HeldOutScore{true, "", position_errors(robot, zero, held)};
+      },
+      [&](const std::vector<Measurements>& training, const Measurements& held, const CalibrationOptions& o) {
+        if (!sensor) return world_fold(robot, training, held, o);
+        const SeriesCalibration c = calibrate_with_sensor_frames(robot, training, o);
+        return sensor_score(robot, c.arm.errors, c.arm.joint_terms, held);
+      });
+}
+
+namespace {
+
+// Session `held` (one Measurements per point) scored for the arm with errors
+// `arm` and the points at `offsets`; in a sensor's frame through a frame
+// registered on its rows (`sensor`), or through `frame` when given.
+HeldOutScore tool_point_score(const Robot& robot, const Eigen::VectorXd& arm, const std::vector<Eigen::Vector3d>& offsets,
+                              const std::vector<Measurements>& held, bool sensor, const Eigen::Isometry3d* frame = nullptr) {
+  const Eigen::Isometry3d world_from_sensor = frame    ? *frame
+                                              : sensor ? register_tool_points(robot, arm, held, offsets)
+                                                       : Eigen::Isometry3d::Identity();
+  std::vector<Measurements> world;
+  for (const Measurements& m : held) world.push_back(to_world(m, world_from_sensor));
+  const PointScores scores = score_tool_points(robot, arm, world, offsets);
+  HeldOutScore s;
+  s.error = scores.all;
+  s.points = scores.points;
+  return s;
+}
+
+}  // namespace
+
+SessionCrossValidation cross_validate_point_sessions(const Robot& robot, const std::vector<std::vector<Measurements>>& sessions,
+                                                     const std::vector<std::string>& names, const CalibrationOptions& options,
+                                                     SessionFrame frame) {
+  const bool sensor = frame == SessionFrame::Sensor;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(robot.model().dof()));
+  using Points = std::vector<Measurements>;
+  return held_out_in_turn(
+      sessions, names, options, frame,
+      [&](const Points& held) {
+        const PointFit fit = fit_tool_points(robot, zero, {held}, sensor);
+        return tool_point_score(robot, zero, fit.offsets, held, sensor, &fit.world_from_sensor[0]);
+      },
+      [&](const std::vector<Points>& training, const Points& held, const CalibrationOptions& o) {
+        const ToolPointsCalibration c = calibrate_tool_points(robot, training, sensor, o);
+        std::vector<Eigen::Vector3d> offsets;
+        for (const ToolPoint& p : c.points) offsets.push_back(p.offset);
+        return tool_point_score(robot, c.arm.errors, offsets, held, sensor);
+      });
 }
 
 std::vector<std::vector<int>> point_placements(const PointContacts& contacts, const std::vector<KnownDistance>& distances) {

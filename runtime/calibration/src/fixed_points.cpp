@@ -93,8 +93,12 @@ PointLayout layout_of(const ChainModel& model, const PointContacts& contacts, co
   return layout;
 }
 
-PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointContacts& contacts,
-                                             const std::vector<KnownDistance>& distances, const CalibrationOptions& options) {
+namespace {
+
+// The arm, the points and the terms fitted to the contacts (the nominal arm's
+// spread in `nominal`), before the checks that refuse a calibration.
+PointCalibration solve_fixed_points(const Robot& robot, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
+                                    const CalibrationOptions& options, PointEvaluation& nominal) {
   using namespace calibration_detail;
   const ChainModel& model = robot.model();
   if (std::string why; !options.validate(&why, CalibrationKind::FixedPoints)) throw std::invalid_argument("fixed points: " + why);
@@ -109,7 +113,7 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
       [&](const ParameterChoice& choice) { return analyze_point_identifiability(model, sampled, choice); }, out.arm);
   check_excitation(model, contacts, data, out.arm.identifiability);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
-  const PointEvaluation nominal = evaluate_points(robot, zero, contacts, {});
+  nominal = evaluate_points(robot, zero, contacts, {});
   check_against_nominal(model, contacts, distances, nominal);
   // One series per point: positions 0 in the point's frame, whose translation is the point.
   std::vector<Measurements> series;
@@ -149,7 +153,42 @@ PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointCont
     e.rows = series[p].size();
     out.points.push_back(e);
   }
-  check_point_fit(robot, contacts, distances, nominal, out);
+  return out;
+}
+
+// The registration baseline: the tool point (and the points) alone fitted on
+// the same contacts. A baseline is what a registration alone gives, so the
+// checks that refuse a calibration (a fit worse than the nominal arm) do not
+// apply to it; a solve that fails leaves none, with a warning.
+void add_registration(const Robot& robot, const PointContacts& contacts, const std::vector<KnownDistance>& distances,
+                      const CalibrationOptions& options, PointCalibration& out) {
+  if (is_registration_level(options)) {
+    out.arm.registration = out.arm.errors, out.registration_points = out.points;
+    return;
+  }
+  std::string why;
+  try {
+    PointEvaluation nominal;
+    const PointCalibration r = solve_fixed_points(robot, contacts, distances, registration_options(options), nominal);
+    out.arm.registration = r.arm.errors, out.registration_points = r.points;
+    return;
+  } catch (const std::invalid_argument& e) {
+    why = e.what();
+  } catch (const CalibrationFailure& e) {
+    why = e.what();
+  }
+  out.arm.warnings.push_back("no registration baseline (validate's registration row): the tool point alone cannot be fitted: " +
+                             why);
+}
+
+}  // namespace
+
+PointCalibration calibrate_with_fixed_points(const Robot& robot, const PointContacts& contacts,
+                                             const std::vector<KnownDistance>& distances, const CalibrationOptions& options) {
+  PointEvaluation nominal;
+  PointCalibration out = solve_fixed_points(robot, contacts, distances, options, nominal);
+  calibration_detail::check_point_fit(robot, contacts, distances, nominal, out);
+  if (options.registration_baseline) add_registration(robot, contacts, distances, options, out);
   return out;
 }
 

@@ -134,7 +134,12 @@ CalibrationOptions registration_options(const CalibrationOptions& options) {
   o.parameter_names.clear();
   o.fixed.clear();
   o.terms = JointTermSet::None;
+  o.registration_baseline = false;
   return o;
+}
+
+bool is_registration_level(const CalibrationOptions& options) {
+  return options.parameters == ParameterLevel::Registration && options.fixed.empty() && options.terms == JointTermSet::None;
 }
 
 ParameterChoice parameter_choice(const ChainModel& model, Measurement measurement, const CalibrationOptions& options) {

@@ -53,6 +53,7 @@ Result with_estimated_weights(const Robot& robot, const std::vector<Measurements
   fixed.pose_weights = PoseWeights::Reach;
   CalibrationOptions geometric = fixed;
   geometric.terms = JointTermSet::None;
+  geometric.registration_baseline = false;  // the last run, on the weighted rows, fits it
   Eigen::Vector2d levels;
   const auto weighted = weighted_by_levels(
       series, robot.model().reach(),

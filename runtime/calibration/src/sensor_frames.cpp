@@ -124,6 +124,12 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
     x = solve_with_terms(robot, problem, x, o, out.arm, true);
   }
   add_frames(robot, problem, x, store_solution(robot, problem, x, out.arm), out);
+  if (!options.registration_baseline) return out;
+  // The baseline: the frames and the tool point alone fitted on the same series, with its own frames.
+  const SeriesCalibration registration =
+      is_registration_level(options) ? out : calibrate_with_sensor_frames(robot, series, registration_options(options));
+  out.arm.registration = registration.arm.errors;
+  for (const SensorFrame& f : registration.frames) out.registration_frames.push_back(f.world_from_sensor);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include "arm_problem.hpp"
 #include "kinegen/codegen/linalg.hpp"
 #include "kinegen/identification/free_frames.hpp"
+#include "kinegen/io/measurement_series.hpp"
 #include "residuals.hpp"
 
 namespace kinegen {
@@ -130,13 +131,14 @@ int rank_of(const Eigen::MatrixXd& A, const std::vector<int>& columns) {
   return linalg::PivotedQr(S, 1e-9).rank();
 }
 
-// The arm's identifiable errors for these points: a pose measurement's, less E_n
-// (the offsets) and E_0 (sensor frames) and what they absorb, less what the rows
-// leave undetermined (kept while each raises the rank of the stacked columns).
+// The arm's identifiable errors for these points: a pose measurement's of the
+// chosen set, less E_n (the offsets) and E_0 (sensor frames) and what they absorb,
+// less what the rows leave undetermined (kept while each raises the rank of the stacked columns).
 std::vector<int> arm_unknowns(const Robot& robot, const PointSeries& series, bool sensor, const PointFit& start,
-                              IdentifiabilityReport& report) {
+                              const ParameterChoice& choice, IdentifiabilityReport& report) {
   const ChainModel& model = robot.model();
   report = analyze_identifiability(model, Measurement::Pose);
+  apply_choice(model, report, choice);  // the level or list asked for (registration: E_0 alone; the offsets are E_n)
   std::vector<FreeFrame> free = {{tool_frame(model), "tool-points", "the points' own offsets on the last link take E_n's place"}};
   if (sensor) free.push_back({0, "sensor-frame", "the base error E_0 is absorbed by the sensor frames"});
   std::vector<int> candidates = kept_with_free_frames(model, report, free,
@@ -245,7 +247,15 @@ ToolPointsCalibration solve_points(const Robot& robot, const PointSeries& series
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   const PointFit start = fit_tool_points(robot, zero, series, sensor);
   ToolPointsCalibration out;
-  const std::vector<int> kept = arm_unknowns(robot, series, sensor, start, out.arm.identifiability);
+  out.arm.identifiability = chosen_analysis(
+      model, Measurement::Pose, options,
+      [&](const ParameterChoice& choice) {
+        IdentifiabilityReport report;
+        arm_unknowns(robot, series, sensor, start, choice, report);
+        return report;
+      },
+      out.arm);
+  const std::vector<int> kept = out.arm.identifiability.kept;
   PointProblem pp = point_problem(robot, series, kept);
   std::size_t rows = 0;
   for (const Measurements& m : pp.series) rows += m.size();
@@ -308,6 +318,37 @@ ToolPointsCalibration solve_points(const Robot& robot, const PointSeries& series
 }
 
 }  // namespace
+
+PointScores score_tool_points(const Robot& robot, const Eigen::VectorXd& arm, const std::vector<Measurements>& world,
+                              const std::vector<Eigen::Vector3d>& offsets) {
+  PointScores out;
+  std::vector<Measurements> moved;  // point p's rows moved so that point 0's errors give point p's distances
+  const Eigen::VectorXd eps_0 = point_errors(robot.model(), arm, offsets[0]);
+  for (std::size_t p = 0; p < world.size(); ++p) {
+    const Eigen::VectorXd eps = point_errors(robot.model(), arm, offsets[p]);
+    out.points.push_back(position_errors(robot, eps, world[p]));
+    Measurements m = world[p];
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      m.position[k] += robot.fk_errors(m.q[k], eps_0).translation() - robot.fk_errors(m.q[k], eps).translation();
+    }
+    moved.push_back(m);
+  }
+  out.all = position_errors(robot, eps_0, joined_series(moved));
+  return out;
+}
+
+Eigen::Isometry3d register_tool_points(const Robot& robot, const Eigen::VectorXd& arm, const std::vector<Measurements>& rows,
+                                       const std::vector<Eigen::Vector3d>& offsets) {
+  std::vector<Eigen::Vector3d> world, measured;
+  for (std::size_t p = 0; p < offsets.size(); ++p) {
+    const Eigen::VectorXd eps = point_errors(robot.model(), arm, offsets[p]);
+    for (std::size_t k = 0; k < rows[p].size(); ++k) {
+      world.push_back(robot.fk_errors(rows[p].q[k], eps).translation());
+      measured.push_back(rows[p].position[k]);
+    }
+  }
+  return register_points(world, measured);
+}
 
 ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSeries& series, bool sensor,
                                             const CalibrationOptions& options) {

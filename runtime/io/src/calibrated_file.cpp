@@ -162,7 +162,7 @@ std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd
                            "' are not finite numbers: no calibrated file");
   }
   if (model.urdf_loop) return calibrated_loop_urdf_text(model, errors, terms, comment);
-  if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, terms, comment);
+  if (!model.urdf_tip.empty()) return calibrated_urdf_text(model, errors, terms, comment, registration);
   ChainModel total = model;
   apply_errors(total, errors);
   total.joint_terms = terms;

@@ -12,6 +12,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "calibrated_read_back.hpp"
 #include "urdf_text_edit.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/calibrated_file.hpp"
@@ -59,14 +60,9 @@ std::string calibrated_loop_urdf_text(const ChainModel& model, const Eigen::Vect
                   "'s identified errors are folded into the origins of the joints on its way and of its two mounts. -->";
   // The loop's own element: the nominal it was identified on, and its registration.
   edits.removed_tags.push_back("kinegen_loop");
-  auto numbers = [&](int frame) {
-    std::string text;
-    for (int c = 0; c < kErrorsPerFrame; ++c)
-      text += fmt::format("{}{:.17g}", c ? " " : "", registration[kErrorsPerFrame * frame + c]);
-    return text;
-  };
-  const std::string mounts =
-      registration.size() == errors.size() ? fmt::format(" mount_a=\"{}\" mount_b=\"{}\"", numbers(0), numbers(model.dof())) : "";
+  std::string mounts;
+  for (const auto& [name, value] : calibrated_detail::mount_attributes(registration, model.dof()))
+    mounts += fmt::format(" {}=\"{}\"", name, value);
   edits.appended += fmt::format("  <kinegen_loop a=\"{}\" b=\"{}\" nominal_hash=\"{}\"{}/>\n", model.urdf_base, model.urdf_tip,
                                 nominal_hash_of(model), mounts);
   const std::optional<std::string> edited = urdf_edit::apply(model.source_text, edits);
@@ -88,21 +84,46 @@ std::optional<Eigen::VectorXd> loop_registration(const ChainModel& loop) {
     const char *a = e->Attribute("a"), *b = e->Attribute("b");
     if (!a || !b || loop.urdf_base != a || loop.urdf_tip != b) continue;
     if (!e->Attribute("mount_a") && !e->Attribute("mount_b")) return std::nullopt;
-    Eigen::VectorXd errors = Eigen::VectorXd::Zero(error_parameter_count(loop.dof()));
-    for (const auto& [name, frame] : {std::pair{"mount_a", 0}, std::pair{"mount_b", loop.dof()}}) {
-      std::istringstream in(e->Attribute(name) ? e->Attribute(name) : "");
-      for (int c = 0; c < kErrorsPerFrame; ++c) {
-        double v = 0;
-        if (!(in >> v) || !std::isfinite(v) || std::abs(v) > 1e3) {
-          throw RobotFileError(loop.source_path, e->GetLineNum(), 0, std::string("kinegen_loop.") + name,
-                               "expected 6 error parameters (written by kinegen calibrate --loop)");
-        }
-        errors[kErrorsPerFrame * frame + c] = v;
-      }
-    }
-    return errors;
+    return calibrated_detail::mount_errors(*e, loop.dof(), loop.source_path, "kinegen_loop");
   }
   return std::nullopt;
+}
+
+std::vector<std::pair<std::string, std::string>> calibrated_detail::mount_attributes(const Eigen::VectorXd& registration, int dof) {
+  if (registration.size() != error_parameter_count(dof)) return {};
+  auto numbers = [&](int frame) {
+    std::string text;
+    for (int c = 0; c < kErrorsPerFrame; ++c)
+      text += fmt::format("{}{:.17g}", c ? " " : "", registration[kErrorsPerFrame * frame + c]);
+    return text;
+  };
+  return {{"mount_a", numbers(0)}, {"mount_b", numbers(dof)}};
+}
+
+Eigen::VectorXd calibrated_detail::mount_errors(const tinyxml2::XMLElement& e, int dof, const std::string& path,
+                                                const std::string& tag) {
+  Eigen::VectorXd errors = Eigen::VectorXd::Zero(error_parameter_count(dof));
+  for (const auto& [name, frame] : {std::pair{"mount_a", 0}, std::pair{"mount_b", dof}}) {
+    std::istringstream in(e.Attribute(name) ? e.Attribute(name) : "");
+    for (int c = 0; c < kErrorsPerFrame; ++c) {
+      double v = 0;
+      if (!(in >> v) || !std::isfinite(v) || std::abs(v) > 1e3) {
+        throw RobotFileError(path, e.GetLineNum(), 0, tag + "." + name,
+                             "expected 6 error parameters (written by kinegen calibrate)");
+      }
+      errors[kErrorsPerFrame * frame + c] = v;
+    }
+  }
+  return errors;
+}
+
+std::optional<Eigen::VectorXd> calibrated_detail::chain_registration(const ChainModel& model) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(model.source_text.c_str(), model.source_text.size()) != tinyxml2::XML_SUCCESS) return std::nullopt;
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  const tinyxml2::XMLElement* e = robot ? robot->FirstChildElement("kinegen_registration") : nullptr;
+  if (!e) return std::nullopt;
+  return mount_errors(*e, model.dof(), model.source_path, "kinegen_registration");
 }
 
 ChainModel load_calibrated_loop(const std::string& path, const ChainModel& nominal, const std::string& name) {

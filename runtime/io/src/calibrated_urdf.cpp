@@ -98,6 +98,24 @@ void set_joint_terms(tinyxml2::XMLElement* robot, const ChainModel& model, const
   edits.appended += tag + "/>\n";
 }
 
+// The registration baseline as a <kinegen_registration mount_a mount_b/> element
+// (calibrated_read_back.hpp: mount_attributes), replacing one written before.
+void set_registration(tinyxml2::XMLElement* robot, const ChainModel& model, const Eigen::VectorXd& registration,
+                      urdf_edit::Edits& edits) {
+  if (auto* old = robot->FirstChildElement("kinegen_registration")) robot->DeleteChild(old);
+  edits.removed_tags.push_back("kinegen_registration");
+  const auto attributes = calibrated_detail::mount_attributes(registration, model.dof());
+  if (attributes.empty()) return;
+  auto* e = robot->GetDocument()->NewElement("kinegen_registration");
+  std::string tag = "  <kinegen_registration";
+  for (const auto& [name, value] : attributes) {
+    e->SetAttribute(name.c_str(), value.c_str());
+    tag += fmt::format(" {}=\"{}\"", name, value);
+  }
+  robot->InsertEndChild(e);
+  edits.appended += tag + "/>\n";
+}
+
 // Whether `text` reads as `total` (the calibrated arm with its joint terms);
 // throws RobotFileError when URDF tools refuse it.
 bool reads_back(const std::string& text, const ChainModel& model, const ChainModel& total) {
@@ -152,7 +170,7 @@ bool survives_round_trip(const ChainModel& model) {
 }  // namespace
 
 std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
-                                 const std::string& comment) {
+                                 const std::string& comment, const Eigen::VectorXd& registration) {
   const urdf::ModelInterfaceSharedPtr urdf = parse_urdf_quietly(model.source_text);
   tinyxml2::XMLDocument doc;
   if (!urdf || doc.Parse(model.source_text.c_str(), model.source_text.size()) != tinyxml2::XML_SUCCESS) {
@@ -192,6 +210,9 @@ std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd&
   kinegen->SetAttribute("nominal_hash", nominal_hash_of(model).c_str());  // the arm the errors were identified on
   edits.kinegen_attributes = {{"base", model.urdf_base}, {"tip", tip}, {"nominal_hash", nominal_hash_of(model)}};
   set_joint_terms(robot, model, terms, edits);
+  // A registration on a calibrated URDF would be on its folded origins, not on
+  // the nominal arm validate compares with: only a nominal URDF's is kept.
+  set_registration(robot, model, model.nominal_hash.empty() ? registration : Eigen::VectorXd(), edits);
   const std::string note = urdf_edit::xml_comment(" Calibrated by kinegen: " + comment +
                                                   ". The identified errors are folded into the origins of the chain's joints. ");
   robot->InsertFirstChild(doc.NewComment(note.c_str()));

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "calibrated_read_back.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/core/internal/input_file.hpp"
 #include "kinegen/core/limits.hpp"
@@ -374,6 +375,7 @@ ChainModel parse_robot_text(const std::string& source, const std::string& path) 
 
 std::optional<Eigen::VectorXd> registration_of(const ChainModel& model) {
   if (model.urdf_loop) return loop_registration(model);
+  if (!model.urdf_tip.empty()) return calibrated_detail::chain_registration(model);
   if (!model.urdf_tip.empty() || model.source_text.empty() || is_urdf_path(model.source_path)) return std::nullopt;
   const Reader r(model.source_path);
   const YAML::Node root = r.load(model.source_text);

@@ -256,8 +256,9 @@ std::vector<std::string> write_calibration_report(const std::string& dir_text, c
   }
   // The registration baseline (the base and tool alone fitted on the training rows), where the calibration has one.
   if (result.registration.size() == zero.size()) {
-    j["fit"]["registration"] = position_errors(robot, result.registration, fit);
-    if (info.validation) j["validation"]["registration"] = position_errors(robot, result.registration, *info.validation);
+    j["fit"]["registration"] = position_errors(robot, result.registration, info.registration_fit ? *info.registration_fit : fit);
+    const Measurements* held = info.registration_validation ? info.registration_validation : info.validation;
+    if (info.validation) j["validation"]["registration"] = position_errors(robot, result.registration, *held);
   }
   j["parameters"] = parameters_json(robot, result, corr);
   j["iso9283"] = iso_json(iso);

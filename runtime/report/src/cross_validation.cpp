@@ -18,6 +18,7 @@ json score_json(const HeldOutScore& s) {
   json j = {{"solved", true}};
   j.update(json(s.error));
   if (s.distance_error >= 0) j["distance_error"] = s.distance_error;
+  if (!s.points.empty()) j["points"] = s.points;
   return j;
 }
 
@@ -25,6 +26,7 @@ std::string score_text(const HeldOutScore& s) {
   if (!s.solved) return "not fitted: " + s.why;
   std::string text = fmt::format("{:>10.4g} {:>10.4g} {:>10.4g}", s.error.rms, s.error.p95, s.error.max);
   if (s.distance_error >= 0) text += fmt::format("  distance error {:.4g}", s.distance_error);
+  for (std::size_t p = 0; p < s.points.size(); ++p) text += fmt::format("{} {:.4g}", p ? "," : "  points' RMS", s.points[p].rms);
   return text;
 }
 
@@ -52,9 +54,11 @@ json cross_validation_json(const SessionCrossValidation& cv, const std::string& 
                       {"mean_rms", std::isfinite(l.mean_rms) ? json(l.mean_rms) : json(nullptr)},
                       {"holds", l.holds}});
   }
-  return {{"by", "sessions"},     {"what", cv.what},  {"unit", length_unit},
-          {"sessions", sessions}, {"levels", levels}, {"recommended", cv.recommended},
-          {"rule", cv.rule}};
+  json j = {{"by", "sessions"},     {"what", cv.what},  {"unit", length_unit},
+            {"sessions", sessions}, {"levels", levels}, {"recommended", cv.recommended},
+            {"rule", cv.rule}};
+  if (!cv.points.empty()) j["points"] = cv.points;  // each score's "points" in this order; its rms etc. all together
+  return j;
 }
 
 std::string cross_validation_text(const SessionCrossValidation& cv, const std::string& length_unit) {

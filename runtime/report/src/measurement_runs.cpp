@@ -96,6 +96,14 @@ CalibrationRun in_sensor_frames(const Robot& robot, const MeasurementCalibration
                                                                   series.size(), c.arm.rms_after, to_string(model.length_unit)));
   CalibrationRun run;
   if (!in.report.empty()) {
+    // The registration baseline through its own frames (the same frame as the calibration's for the held-out rows).
+    std::vector<Measurements> registered = series;
+    std::optional<Measurements> registered_validation = validation;
+    if (c.registration_frames.size() == series.size()) {
+      for (std::size_t s = 0; s < series.size(); ++s) registered[s] = to_world(series[s], c.registration_frames[s]);
+      if (validation) registered_validation = to_world(*validation, c.registration_frames.front());
+    }
+    const Measurements registered_fit = joined_series(registered, in.name);
     if (validation) validation = to_world(*validation, c.frames.front().world_from_sensor);
     std::vector<std::string> notes = read.notes;
     notes.insert(notes.end(), read.warnings.begin(), read.warnings.end());
@@ -103,9 +111,10 @@ CalibrationRun in_sensor_frames(const Robot& robot, const MeasurementCalibration
         fmt::format("{} sensor frame(s) identified with the arm; positions shown in the robot's world frame", series.size()));
     notes.insert(notes.end(), c.arm.warnings.begin(), c.arm.warnings.end());
     if (cv) notes.insert(notes.end(), cv->warnings.begin(), cv->warnings.end());
-    run.report_missing = write_calibration_report(in.report, robot, joined_series(in_world, in.name), c.arm,
-                                                  {joined_names(in.files), "lm, sensor frames", validation ? &*validation : nullptr,
-                                                   in.validation, notes, 1e-4, cv ? &*cv : nullptr});
+    run.report_missing = write_calibration_report(
+        in.report, robot, joined_series(in_world, in.name), c.arm,
+        {joined_names(in.files), "lm, sensor frames", validation ? &*validation : nullptr, in.validation, notes, 1e-4,
+         cv ? &*cv : nullptr, &registered_fit, registered_validation ? &*registered_validation : nullptr});
   }
   if (!in.out.empty()) write_file_atomically(in.out, text);
   if (!in.frames_out.empty()) write_sensor_frames(in.frames_out, model, in.files, c);
@@ -125,7 +134,12 @@ CalibrationRun with_point_series(const Robot& robot, const MeasurementCalibratio
   ReadMessages read;
   const PointSeries series = read_point_series(model, in.files, format, &read, in.name);
   check_writable({in.out, in.frames_out, in.points_out});
-  if (in.cross_validate) throw std::invalid_argument("cross-validate: not with several points per pose yet");
+  check_parameters(model, in.sensor ? CalibrationKind::SensorFrames : CalibrationKind::Instrument, Measurement::Pose, in.options);
+  std::optional<SessionCrossValidation> cv;  // first: it refuses a single session before any solve
+  if (in.cross_validate) {
+    cv = cross_validate_point_sessions(robot, series, in.files, in.options, in.sensor ? SessionFrame::Sensor : SessionFrame::World);
+    for (const auto& columns : format.positions) cv->points.push_back(columns[0] + "," + columns[1] + "," + columns[2]);
+  }
   const ToolPointsCalibration c = calibrate_tool_points(robot, series, in.sensor, in.options);
   std::vector<Eigen::VectorXd> rows;  // the file is checked to reproduce the arm on every row before anything is written
   for (const auto& s : series) {
@@ -147,6 +161,7 @@ CalibrationRun with_point_series(const Robot& robot, const MeasurementCalibratio
   set_output(s, "sensor_frames", in.frames_out);
   set_output(s, "tool_points", in.points_out);
   with_read_messages(s, read);
+  if (cv) add_cross_validation(s, *cv);
   CalibrationRun run;
   finish(run, s);
   return run;

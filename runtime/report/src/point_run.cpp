@@ -43,10 +43,10 @@ void check_parameters(const ChainModel& model, CalibrationKind kind, Measurement
 namespace {
 
 // The rows in the world frame, each measured at its identified point (for the report).
-Measurements at_identified_points(const PointContacts& contacts, const PointCalibration& c) {
+Measurements at_identified_points(const PointContacts& contacts, const std::vector<FixedPointEstimate>& points) {
   Measurements m;
   m.q = contacts.q;
-  for (int p : contacts.point) m.position.push_back(c.points[p].position);
+  for (int p : contacts.point) m.position.push_back(points[p].position);
   return m;
 }
 
@@ -97,8 +97,12 @@ CalibrationRun calibrate_fixed_points(const Robot& robot, const FixedPointCalibr
   if (!in.report.empty()) {
     std::vector<std::string> notes = report_notes(model, contacts, c, after);
     if (cv) notes.insert(notes.end(), cv->warnings.begin(), cv->warnings.end());
-    run.report_missing = write_calibration_report(in.report, robot, at_identified_points(contacts, c), c.arm,
-                                                  {in.points, "lm, fixed points", nullptr, "", notes, 1e-4, cv ? &*cv : nullptr});
+    // The registration baseline against its own points.
+    const Measurements registered =
+        at_identified_points(contacts, c.registration_points.empty() ? c.points : c.registration_points);
+    run.report_missing = write_calibration_report(
+        in.report, robot, at_identified_points(contacts, c.points), c.arm,
+        {in.points, "lm, fixed points", nullptr, "", notes, 1e-4, cv ? &*cv : nullptr, &registered, nullptr});
   }
   if (!in.out.empty()) write_file_atomically(in.out, text);
   CalibrationSummary s = fixed_points_summary(model, contacts, in.distances.size(), c, after);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kinegen/io/calibrated_file.hpp"
 #include "kinegen/report/calibration_modes.hpp"
 #include "kinegen/report/calibration_report.hpp"
 #include "kinegen/report/run_output.hpp"
@@ -36,6 +37,13 @@ std::string lines(const std::string& prefix, const ValidationRow& r) {
 }
 
 }  // namespace
+
+std::unique_ptr<Robot> registration_arm(const ChainModel& nominal, const Eigen::VectorXd& registration) {
+  ChainModel arm = without_errors(nominal);
+  arm.joint_terms = {};
+  apply_errors(arm, registration);
+  return numeric_robot(std::move(arm));
+}
 
 json validation_json(const ValidationSummary& s) {
   json j = {{"robot", s.robot}, {"units", units_json(s.length_unit)}, {s.count_key, s.all.rows}};
@@ -75,31 +83,42 @@ FixedPointValidation validate_fixed_points(const Robot& nominal, const Robot& ca
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   v.nominal = evaluate_points(nominal, zero, v.contacts, distances);
   v.calibrated = evaluate_points(calibrated, zero, v.contacts, distances);  // load_robot applied its errors and terms
+  const std::optional<Eigen::VectorXd> stored = registration_of(calibrated.model());
+  if (stored && stored->size() == zero.size())
+    v.registration = evaluate_points(*registration_arm(model, *stored), zero, v.contacts, distances);
   return v;
 }
 
 json fixed_point_validation_json(const FixedPointValidation& v) {
-  return {{"robot", v.robot},
-          {"units", units_json(v.length_unit)},
-          {"contacts", v.contacts.size()},
-          {"nominal", point_evaluation_json(v.nominal)},
-          {"calibrated", point_evaluation_json(v.calibrated)}};
+  json j = {{"robot", v.robot},
+            {"units", units_json(v.length_unit)},
+            {"contacts", v.contacts.size()},
+            {"nominal", point_evaluation_json(v.nominal)}};
+  if (v.registration) j["registration"] = point_evaluation_json(*v.registration);
+  j["calibrated"] = point_evaluation_json(v.calibrated);
+  return j;
 }
 
 std::string fixed_point_validation_text(const FixedPointValidation& v) {
   const PointEvaluation &a = v.nominal, &b = v.calibrated;
+  const PointEvaluation* r = v.registration ? &*v.registration : nullptr;
+  auto cell = [](double value) { return fmt::format(" {:>12.4g}", value); };
   std::string out =
       fmt::format("{}: {} contacts at {} fixed points ({})\n", v.robot, v.contacts.size(), v.contacts.names.size(), v.length_unit);
-  out += fmt::format("  {:<24} {:>6} {:>12} {:>12}\n", "spread (RMS)", "rows", "nominal", "calibrated");
+  out += fmt::format("  {:<24} {:>6} {:>12}{} {:>12}\n", "spread (RMS)", "rows", "nominal",
+                     r ? fmt::format(" {:>12}", "registration") : "", "calibrated");
   for (std::size_t p = 0; p < a.points.size(); ++p) {
-    out += fmt::format("  {:<24} {:>6} {:>12.4g} {:>12.4g}\n", a.points[p].name, a.points[p].count, a.points[p].spread_rms,
-                       b.points[p].spread_rms);
+    out += fmt::format("  {:<24} {:>6} {:>12.4g}{} {:>12.4g}\n", a.points[p].name, a.points[p].count, a.points[p].spread_rms,
+                       r ? cell(r->points[p].spread_rms) : "", b.points[p].spread_rms);
   }
   for (std::size_t d = 0; d < a.distances.size(); ++d) {
-    out += fmt::format("  distance {}-{} (expected {:.6g}): error {:+.4g} -> {:+.4g}\n", a.distances[d].a, a.distances[d].b,
-                       a.distances[d].expected, a.distances[d].error, b.distances[d].error);
+    out += fmt::format("  distance {}-{} (expected {:.6g}): error {:+.4g} -> {:+.4g}{}\n", a.distances[d].a, a.distances[d].b,
+                       a.distances[d].expected, a.distances[d].error, b.distances[d].error,
+                       r ? fmt::format(" (registration {:+.4g})", r->distances[d].error) : "");
   }
-  return out + fmt::format("all rows: spread RMS {:.4g} -> {:.4g} {}\n", a.spread_rms, b.spread_rms, v.length_unit);
+  out += fmt::format("all rows: spread RMS {:.4g} -> {:.4g} {}", a.spread_rms, b.spread_rms, v.length_unit);
+  if (!r) return out + " (no registration row: the calibrated file stores none)\n";
+  return out + fmt::format("; registration {:.4g}\n", r->spread_rms);
 }
 
 }  // namespace kinegen::report

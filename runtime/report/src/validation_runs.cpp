@@ -33,6 +33,33 @@ ValidationSummary summary_for(const ChainModel& model, const std::string& header
   return s;
 }
 
+// The registration the calibration stored (the nominal joints with its base, or
+// sensor frames, and tool fitted alone on its own training rows): in the world
+// frame on `world` as they are; in a sensor's frame through the registration's
+// own frame of that series (a frames file), or, for a new set-up, through one
+// registered in closed form on these rows as the calibrated arm's is.
+void registration_row(const Robot& nominal, const Robot& calibrated, const Measurements& rows, const Measurements& world,
+                      const MeasurementValidation& in, ValidationSummary& s) {
+  const std::optional<Eigen::VectorXd> stored = registration_of(calibrated.model());
+  const bool sensor = in.sensor || !in.frames.empty();
+  std::string why = in.calibration + " stores none (calibrate writes one into the calibrated file)";
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(nominal.model().dof()));
+  if (stored && stored->size() == zero.size()) {
+    const std::unique_ptr<Robot> arm = registration_arm(nominal.model(), *stored);
+    if (!sensor) {
+      s.all.registration = position_errors(*arm, zero, world);
+    } else if (in.frames.empty()) {
+      s.all.registration = position_errors(*arm, zero, to_world(rows, register_series(*arm, zero, rows)));
+    } else if (const std::vector<Eigen::Isometry3d> frames = read_registration_frames(in.frames); !frames.empty()) {
+      if (in.series >= 0 && in.series < static_cast<int>(frames.size()))
+        s.all.registration = position_errors(*arm, zero, to_world(rows, frames[in.series]));
+    } else {
+      why = in.frames + " stores no registration frames (calibrate --frames-out writes them)";
+    }
+  }
+  if (!s.all.registration) s.remark = "  (no registration row: " + why + ")";
+}
+
 ValidationSummary one_point(const Robot& nominal, const Robot& calibrated, const MeasurementValidation& in) {
   const ChainModel& model = nominal.model();
   ReadMessages read;
@@ -51,52 +78,14 @@ ValidationSummary one_point(const Robot& nominal, const Robot& calibrated, const
       summary_for(model, fmt::format("{}: position error on {} poses ({})", model.name, m.size(), to_string(model.length_unit)));
   s.notes = read.notes;
   s.all = {"all", m.size(), position_errors(nominal, zero, m_nominal), position_errors(calibrated, zero, m), std::nullopt};
-  // The registration the calibration stored (its base and tool fitted alone on
-  // its own training data), in the world frame only: in a sensor's frame it
-  // would need a frame fitted on these rows.
-  const std::optional<Eigen::VectorXd> stored = is_urdf_path(in.calibration) ? std::nullopt : registration_of(calibrated.model());
-  if (!sensor && stored && stored->size() == zero.size()) s.all.registration = position_errors(nominal, *stored, m);
-  if (!sensor && !s.all.registration) {
-    s.remark = "  (no registration row: " + in.calibration + " stores none; calibrate writes one into a calibrated YAML)";
-  }
+  registration_row(nominal, calibrated, rows, m, in, s);
   return s;
-}
-
-// Every point's rows and all of them together, for an arm with offsets (point p's error vector: point_errors).
-void score(const Robot& robot, const std::vector<Measurements>& world, const std::vector<Eigen::Vector3d>& offsets,
-           std::vector<ErrorStatistics>& points, ErrorStatistics& all) {
-  std::vector<Measurements> moved;  // point p's rows moved so that point 0's errors give point p's distances
-  const Eigen::VectorXd eps_0 = point_errors(robot.model(), {}, offsets[0]);
-  for (std::size_t p = 0; p < world.size(); ++p) {
-    const Eigen::VectorXd eps = point_errors(robot.model(), {}, offsets[p]);
-    points.push_back(position_errors(robot, eps, world[p]));
-    Measurements m = world[p];
-    for (std::size_t k = 0; k < m.size(); ++k) {
-      m.position[k] += robot.fk_errors(m.q[k], eps_0).translation() - robot.fk_errors(m.q[k], eps).translation();
-    }
-    moved.push_back(m);
-  }
-  all = position_errors(robot, eps_0, joined_series(moved));
 }
 
 std::vector<Measurements> through(const std::vector<Measurements>& rows, const Eigen::Isometry3d& world_from_sensor) {
   std::vector<Measurements> out;
   for (const Measurements& m : rows) out.push_back(to_world(m, world_from_sensor));
   return out;
-}
-
-// The calibrated arm's points registered in closed form on the rows (a sensor frame without a frames file).
-Eigen::Isometry3d registered(const Robot& calibrated, const std::vector<Measurements>& rows,
-                             const std::vector<Eigen::Vector3d>& offsets) {
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(calibrated.model().dof()));
-  std::vector<Eigen::Vector3d> world, measured;
-  for (std::size_t p = 0; p < offsets.size(); ++p) {
-    for (std::size_t k = 0; k < rows[p].size(); ++k) {
-      world.push_back(calibrated.fk_errors(rows[p].q[k], point_errors(calibrated.model(), zero, offsets[p])).translation());
-      measured.push_back(rows[p].position[k]);
-    }
-  }
-  return register_points(world, measured);
 }
 
 ValidationSummary several_points(const Robot& nominal, const Robot& calibrated, const MeasurementValidation& in) {
@@ -117,20 +106,20 @@ ValidationSummary several_points(const Robot& nominal, const Robot& calibrated, 
   const PointFit fit = fit_tool_points(nominal, Eigen::VectorXd::Zero(error_parameter_count(model.dof())), {rows}, sensor);
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
   if (!in.frames.empty()) frame = frame_of(in.frames, in.series);
-  else if (sensor) frame = registered(calibrated, rows, offsets);
+  else if (sensor) frame = register_tool_points(calibrated, {}, rows, offsets);
   ValidationSummary s =
       summary_for(model, fmt::format("{}: position error of {} points per pose ({}; the nominal arm with offsets{} fitted "
                                      "on these rows)",
                                      model.name, offsets.size(), to_string(model.length_unit), sensor ? " and frame" : ""));
   s.count_key = "measurements";
   s.notes = read.notes;
-  std::vector<ErrorStatistics> a, b;
-  score(nominal, through(rows, fit.world_from_sensor[0]), fit.offsets, a, s.all.nominal);
-  score(calibrated, through(rows, frame), offsets, b, s.all.calibrated);
+  const PointScores a = score_tool_points(nominal, {}, through(rows, fit.world_from_sensor[0]), fit.offsets);
+  const PointScores b = score_tool_points(calibrated, {}, through(rows, frame), offsets);
+  s.all.nominal = a.all, s.all.calibrated = b.all;
   s.all.rows = joined_series(rows).size();
   for (std::size_t p = 0; p < offsets.size(); ++p) {
     const auto& c = format.positions[p];
-    s.points.push_back({c[0] + "," + c[1] + "," + c[2], rows[p].size(), a[p], b[p], std::nullopt});
+    s.points.push_back({c[0] + "," + c[1] + "," + c[2], rows[p].size(), a.points[p], b.points[p], std::nullopt});
   }
   return s;
 }

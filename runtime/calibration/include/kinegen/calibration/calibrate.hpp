@@ -82,6 +82,9 @@ struct CalibrationOptions {
   // Error parameters held at their start values (the robot file's: nominal, or
   // a calibrated file's), by name: left out of the analysis and the solve.
   std::vector<std::string> fixed;
+  // Also fit the registration baseline on the same rows (CalibrationResult::registration;
+  // cross-validation folds and the estimated pose weights' inner solves do without).
+  bool registration_baseline = true;
 
   // As Ceres' Options::IsValid, checked by every calibration before any work:
   // false, with the reason in *why, for a value out of range (max_iterations
@@ -161,8 +164,12 @@ struct CalibrationResult {
   // training data calibrated at ParameterLevel::Registration (the nominal
   // joints, the base and tool point alone fitted), written into the calibrated
   // file for validate's registration row. All 6(n+1), from calibrate (the
-  // world frame); empty from the others (sensor frames: each level's own
-  // frames; fixed points, cameras, loops: a registration of their own or none).
+  // world frame), calibrate_with_sensor_frames (its own frames in
+  // SeriesCalibration::registration_frames) and calibrate_with_fixed_points
+  // (its own points in PointCalibration::registration_points); empty without
+  // options.registration_baseline, from the cameras (the board and mount are
+  // their registration) and when the registration level is refused (fixed
+  // points: a warning says why). Loops keep their own (loop.hpp).
   Eigen::VectorXd registration;
   // CalibrationOptions::parameters and fixed: the level identified, and what
   // it holds of the full model (choice_summary says it in a sentence).
@@ -201,7 +208,11 @@ std::optional<ParameterLevel> parameter_level_from_string(const std::string& wor
 ParameterChoice parameter_choice(const ChainModel& model, Measurement measurement, const CalibrationOptions& options);
 // `options` at ParameterLevel::Registration, nothing fixed, no joint terms: the
 // registration baseline of a calibration (CalibrationResult::registration).
+// (registration_baseline off: it is its own baseline.)
 CalibrationOptions registration_options(const CalibrationOptions& options);
+// Whether `options` ask for the registration level itself (nothing fixed, no
+// joint terms): then a calibration's errors are its registration baseline.
+bool is_registration_level(const CalibrationOptions& options);
 
 // Identifies the error parameters from measurements, and the joint terms of
 // options.terms with them (one solve; Auto: by cross-validation, every

@@ -26,6 +26,8 @@ struct HeldOutScore {
   // sensor). Fixed points: each held-out row's distance from its point's mean.
   ErrorStatistics error;
   double distance_error = -1;  // fixed points: RMS error of the held-out known distances (< 0: none)
+  // Several points per pose: each point's error (`error` is all of them together), as validate scores them.
+  std::vector<ErrorStatistics> points;
 };
 
 struct LevelScores {
@@ -43,6 +45,7 @@ struct SessionCrossValidation {
   std::string what;  // "position error" or "spread about each point's mean"
   std::vector<std::string> sessions;
   std::vector<std::size_t> rows;
+  std::vector<std::string> points;    // several points per pose: each point's name (HeldOutScore::points), or none
   std::vector<HeldOutScore> nominal;  // the nominal arm on each session
   std::vector<LevelScores> levels;
   std::string recommended;  // a level's name, or "nominal" when none holds
@@ -62,6 +65,18 @@ enum class SessionFrame { World, Sensor };
 SessionCrossValidation cross_validate_sessions(const Robot& robot, const std::vector<Measurements>& sessions,
                                                const std::vector<std::string>& names, const CalibrationOptions& options,
                                                SessionFrame frame);
+
+// The same with several points per pose (a format with `positions`):
+// sessions[s][p] the rows of session s that see point p. Each fold fits the
+// arm and every point's offset (calibrate_tool_points) on the other sessions;
+// the held-out session is scored on each point and all of them together
+// (score_tool_points), in a sensor's frame through a frame registered in closed
+// form on its rows with the fitted offsets. The nominal arm, as validate scores
+// it: with the offsets (and frame) fitted on the held-out rows themselves, since
+// the robot file does not know where the points are. Throws as cross_validate_sessions.
+SessionCrossValidation cross_validate_point_sessions(const Robot& robot, const std::vector<std::vector<Measurements>>& sessions,
+                                                     const std::vector<std::string>& names, const CalibrationOptions& options,
+                                                     SessionFrame frame);
 
 // The placements of fixed points: the points a known distance joins (directly
 // or through others) are one placement of one tool; a point without a

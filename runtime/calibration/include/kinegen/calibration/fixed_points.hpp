@@ -30,6 +30,8 @@ struct PointCalibration {
   // tool points from their point (the nominal arm: from each point's mean).
   CalibrationResult arm;
   std::vector<FixedPointEstimate> points;  // in contacts.names order
+  // The registration baseline's own points (arm.registration: the tool point alone fitted), or none.
+  std::vector<FixedPointEstimate> registration_points;
 };
 
 // Identifies the arm's errors and the points, and the joint terms of

@@ -12,7 +12,7 @@ namespace kinegen {
 
 // The file's text: units, then one frame per series (`series` names each, in
 // order): xyz and rpy (as in URDF), their standard deviations, the residual RMS
-// and the row count.
+// and the row count; and the registration baseline's frame (c.registration_frames).
 std::string sensor_frames_text(const ChainModel& model, const std::vector<std::string>& series, const SeriesCalibration& c);
 // Writes it atomically (core/atomic_file.hpp; OutputError).
 void write_sensor_frames(const std::string& path, const ChainModel& model, const std::vector<std::string>& series,
@@ -22,6 +22,9 @@ void write_sensor_frames(const std::string& path, const ChainModel& model, const
 // input file is (size, binary and UTF-8 checks; MeasurementFileError naming the
 // file, line and key).
 std::vector<Eigen::Isometry3d> read_sensor_frames(const std::string& path);
+// The registration baseline's frame of each series (a frame's `registration:
+// {xyz, rpy}`, written when the calibration fitted one), or none when a frame lacks it.
+std::vector<Eigen::Isometry3d> read_registration_frames(const std::string& path);
 
 // A series measured in a sensor's frame, in the world frame of `robot` (its
 // identified errors applied by the robot itself): through the best rigid fit of

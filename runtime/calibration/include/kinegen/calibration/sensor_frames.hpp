@@ -25,6 +25,9 @@ struct SensorFrame {
 struct SeriesCalibration {
   CalibrationResult arm;            // errors of the arm; E_0 is absorbed by the frames (0)
   std::vector<SensorFrame> frames;  // one per series, in order
+  // The registration baseline's own frames (arm.registration: the frames and the
+  // tool point alone fitted on the same series), one per series, or none.
+  std::vector<Eigen::Isometry3d> registration_frames;
 };
 
 // The rigid transform that best maps `sensor` points onto `world` points

@@ -55,9 +55,25 @@ struct PointFit {
 };
 PointFit fit_tool_points(const Robot& robot, const Eigen::VectorXd& arm, const PointSeries& series, bool sensor);
 
+// Several points scored as validate scores them: the position error of every
+// point's rows (`world`: one Measurements per point, in the world frame) for the
+// arm with errors `arm` (E_n ignored) and the points at `offsets`, and of all of
+// them together.
+struct PointScores {
+  std::vector<ErrorStatistics> points;
+  ErrorStatistics all;
+};
+PointScores score_tool_points(const Robot& robot, const Eigen::VectorXd& arm, const std::vector<Measurements>& world,
+                              const std::vector<Eigen::Vector3d>& offsets);
+// The sensor frame of one series' rows (one Measurements per point) for that
+// arm and those offsets, registered in closed form on them (a new set-up).
+Eigen::Isometry3d register_tool_points(const Robot& robot, const Eigen::VectorXd& arm, const std::vector<Measurements>& rows,
+                                       const std::vector<Eigen::Vector3d>& offsets);
+
 // Identifies the arm's errors and every point's offset (and one sensor frame
 // per series with `sensor`). Levenberg-Marquardt without a robust loss or
-// joint terms; options.pose_weights Estimated weights each point's rows by
+// joint terms, at options.parameters (less options.fixed; registration: E_0 alone,
+// or nothing in sensor frames, besides the offsets); options.pose_weights Estimated weights each point's rows by
 // the inverse of its own residual level (variance components, re-estimated
 // until they settle). Which arm errors the points identify: those of a pose
 // measurement, less what a free frame on the last link (the offsets) and the

@@ -19,8 +19,11 @@ namespace kinegen {
 // the first fixed joint after the last movable one, or a new fixed joint and
 // link "<tip>_calibrated" when there is none), and a <kinegen base tip/>
 // element naming the chain. URDF tools read it as they read the original.
+// `registration` (all 6(n+1) errors, E_0 and E_n set; empty: none) goes into a
+// <kinegen_registration mount_a mount_b/> element, as a loop's into its
+// <kinegen_loop/>, when `model` is a nominal URDF (not one calibrated before).
 std::string calibrated_urdf_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
-                                 const std::string& comment);
+                                 const std::string& comment, const Eigen::VectorXd& registration = {});
 
 // For a loop through a URDF tree (model.urdf_loop: load_urdf_loop), the
 // source file with the loop's errors folded into the origins of the joints on
@@ -38,7 +41,7 @@ std::string calibrated_loop_urdf_text(const ChainModel& model, const Eigen::Vect
 std::optional<Eigen::VectorXd> loop_registration(const ChainModel& loop);
 // The registration a calibrated file stores: a robot YAML's `registration`
 // section (all 6(n+1) errors, in the model's units), a loop URDF's
-// (loop_registration), or nothing. Throws RobotFileError for a malformed one.
+// (loop_registration), a chain URDF's <kinegen_registration/>, or nothing. Throws RobotFileError for a malformed one.
 std::optional<Eigen::VectorXd> registration_of(const ChainModel& model);
 
 // The loop of `nominal` (a loop chain) read from a calibrated URDF for
@@ -74,7 +77,7 @@ std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd
 // that already applies them are increments; the sum is exact to first order).
 // A robot YAML also gets `registration` when given (the errors of the base and
 // tool fitted alone on the same training data, composed with the model's own
-// errors as `errors` are: registration_of); a URDF does not hold one yet.
+// errors as `errors` are: registration_of); a URDF as calibrated_urdf_text says.
 std::string calibrated_robot_text(const ChainModel& model, const Eigen::VectorXd& errors, const JointTerms& terms,
                                   const std::string& comment, const Eigen::VectorXd& registration = {});
 

@@ -32,6 +32,11 @@ struct CalibrationReport {
   double repeat_tolerance = 1e-4;
   // calibrate --cross-validate sessions: its table and recommendation (report.json's "cross_validation"), or none.
   const SessionCrossValidation* cross_validation = nullptr;
+  // The training and held-out rows as the registration baseline (result.registration)
+  // sees them in the world frame, where that differs from `fit` and `validation`:
+  // through its own sensor frames, at its own fixed points. nullptr: the same rows.
+  const Measurements* registration_fit = nullptr;
+  const Measurements* registration_validation = nullptr;
 };
 
 // The joint terms of a calibration as JSON (the cross-validation, the terms

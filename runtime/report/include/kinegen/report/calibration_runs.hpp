@@ -44,8 +44,8 @@ struct MeasurementCalibration {
   // sensor frames (with `sensor`), each point on the last link (several points per pose).
   std::string out, report, frames_out, points_out;
   std::string name = "measurements";  // how messages name the files (the CLI: "--measurements")
-  // Each file held out in turn at every level (cross_validation.hpp; not with several points per pose):
-  // the table, warnings and recommendation in the answer and the report.
+  // Each file held out in turn at every level (cross_validation.hpp; with several points per pose,
+  // each point scored too): the table, warnings and recommendation in the answer and the report.
   bool cross_validate = false;
 };
 CalibrationRun calibrate_measurements(const Robot& robot, const MeasurementCalibration& in);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -38,6 +39,13 @@ struct ValidationSummary {
   std::string remark;                 // a text line under the table, or ""
 };
 
+// The arm of a stored registration (registration_of: total errors, as a
+// calibrated file's `errors` are): the nominal chain of `nominal` (a calibrated
+// file given as the robot has its errors taken out) with `registration`, at
+// its nominal joints (no joint terms). Validate's registration row is this arm
+// on the validated rows, without any fit on them.
+std::unique_ptr<Robot> registration_arm(const ChainModel& nominal, const Eigen::VectorXd& registration);
+
 nlohmann::ordered_json validation_json(const ValidationSummary& s);
 std::string validation_text(const ValidationSummary& s);
 
@@ -48,7 +56,7 @@ std::string validation_text(const ValidationSummary& s);
 // A format of several points per pose needs `tool_points` (calibrate --tool-points-out).
 struct MeasurementValidation {
   std::string measurements, format, frames, tool_points;
-  std::string calibration;  // the calibrated file's name (a URDF stores no registration)
+  std::string calibration;  // the calibrated file's name (for the remark when it stores no registration)
   int series = 0;
   bool sensor = false;
   std::string name = "measurements";  // how messages name the measurement file (the CLI: "--measurements")
@@ -56,11 +64,14 @@ struct MeasurementValidation {
 ValidationSummary validate_measurements(const Robot& nominal, const Robot& calibrated, const MeasurementValidation& in);
 
 // Contacts at fixed points: the spread of every point and the error of every
-// known distance, for the nominal and the calibrated arm.
+// known distance, for the nominal arm, the nominal arm with the registration the
+// calibrated file stores (its tool point fitted alone on the calibration's own
+// contacts; none when it stores none) and the calibrated arm.
 struct FixedPointValidation {
   std::string robot, length_unit;
   PointContacts contacts;
   PointEvaluation nominal, calibrated;
+  std::optional<PointEvaluation> registration;
 };
 FixedPointValidation validate_fixed_points(const Robot& nominal, const Robot& calibrated, const std::string& points,
                                            const std::vector<KnownDistance>& distances,
