@@ -10,13 +10,15 @@
     res = kinegen.calibrate_tool_points(arm, [m])  # a format of several points per pose (positions): m["points"]
     res = kinegen.calibrate_points(arm, Q, names, distances=[("s0", "s1", 50)])  # no instrument: fixed points
     res = kinegen.calibrate_loop("tree.urdf", "camera_optical_frame", "right_board", "poses.csv")  # a tree's loop
+    cv = kinegen.cross_validate_sessions(arm, [(Q1, P1), (Q2, P2), (Q3, P3)])  # each session held out in turn
 
 Radians and the robot file's length unit everywhere (docs/python.md).
 """
 from ._kinegen import (Calibration, IkSolution, LoopCalibration, Robot, calibrate, calibrate_loop,  # noqa: F401
-                       calibrate_points, calibrate_sensor_frames, calibrate_tool_points, plan_point_poses, plan_poses, read_measurements, robots,
+                       cross_validate_placements, cross_validate_sessions, calibrate_points, calibrate_sensor_frames, calibrate_tool_points, plan_point_poses, plan_poses, read_measurements, robots,
                        simulate, validate, validate_loop, validate_points)
 
 __all__ = ["Calibration", "IkSolution", "LoopCalibration", "Robot", "calibrate", "calibrate_loop", "calibrate_points",
+           "cross_validate_placements", "cross_validate_sessions",
            "calibrate_sensor_frames", "calibrate_tool_points", "plan_point_poses", "plan_poses", "read_measurements", "robots", "simulate", "validate",
            "validate_loop", "validate_points"]

@@ -106,14 +106,14 @@ def test_calibrate_loop_refuses_bad_arguments(campaign, tmp_path):
 
 def test_calibrate_loop_parameters_and_fix_are_the_cli(campaign, tmp_path):
     fit = campaign / "fit.csv"
-    res = kinegen.calibrate_loop(TREE, A, B, fit, parameters="joint-offsets", fix=["eps_x0"])
-    assert res.parameter_level == "joint-offsets"
+    res = kinegen.calibrate_loop(TREE, A, B, fit, parameters="registration", fix=["eps_x0"])
+    assert res.parameter_level == "registration"
     names = [p["name"] for p in res.parameters]
     assert "eps_x0" not in names
     full = kinegen.calibrate_loop(TREE, A, B, fit)
     assert full.parameter_level == "geometric" and len(names) < len(full.parameters)
-    assert "eps_x0" in res.held_at_start
-    cli = subprocess.run([CLI, "calibrate", TREE, *LOOP, "--target-poses", str(fit), "--parameters", "joint-offsets", "--fix",
+    assert "eps_x1" in res.held_at_start  # a joint frame the registration leaves at its start
+    cli = subprocess.run([CLI, "calibrate", TREE, *LOOP, "--target-poses", str(fit), "--parameters", "registration", "--fix",
                           "eps_x0", "--json"], check=True, capture_output=True, text=True)
     j = json.loads(cli.stdout)
     assert [p["name"] for p in j["parameters"]] == names
