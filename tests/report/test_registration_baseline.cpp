@@ -138,22 +138,24 @@ TEST(RegistrationBaseline, FixedPointsStoreTheToolPointAlone) {
   const std::vector<KnownDistance> distances = {{"s0", "s1", 50}, {"a0", "a1", 50}}, held_distance = {{"b0", "b1", 50}};
   report::FixedPointCalibration in{(dir / "train.csv").string(), distances, {}, (dir / "cal.yaml").string(), "", "--distance "};
   report::calibrate_fixed_points(*robot, in);
-  const PointCalibration level =
-      calibrate_with_fixed_points(*robot, read_point_contacts(in.points, model), distances, registration_level());
+  // The baseline the calibration fitted (the tool point alone, on these contacts), stored even where the
+  // registration level is refused as a calibration (here: worse than nominal on a known distance).
+  const PointCalibration fit = calibrate_with_fixed_points(*robot, read_point_contacts(in.points, model), distances, {});
+  EXPECT_THROW(calibrate_with_fixed_points(*robot, read_point_contacts(in.points, model), distances, registration_level()),
+               std::invalid_argument);
+  ASSERT_EQ(fit.registration_points.size(), 4u);
+  const Eigen::VectorXd& baseline = fit.arm.registration;
   const auto calibrated = load_robot(in.out);
   const report::FixedPointValidation on_train = report::validate_fixed_points(*robot, *calibrated, in.points, distances);
   ASSERT_TRUE(on_train.registration.has_value());
-  const double spread = evaluate_points(*robot, level.arm.errors, on_train.contacts, distances).spread_rms;
+  const double spread = evaluate_points(*robot, baseline, on_train.contacts, distances).spread_rms;
   EXPECT_NEAR(on_train.registration->spread_rms, spread, 1e-9 * spread);
   const report::FixedPointValidation on_held =
       report::validate_fixed_points(*robot, *calibrated, (dir / "held.csv").string(), held_distance);
   ASSERT_TRUE(on_held.registration.has_value());
-  const double trained = evaluate_points(*robot, level.arm.errors, on_held.contacts, held_distance).spread_rms;
-  EXPECT_NEAR(on_held.registration->spread_rms, trained, 1e-9 * trained);
-  const PointCalibration fitted_on_held =
-      calibrate_with_fixed_points(*robot, on_held.contacts, held_distance, registration_level());
-  const double refit = evaluate_points(*robot, fitted_on_held.arm.errors, on_held.contacts, held_distance).spread_rms;
-  EXPECT_GT(std::abs(on_held.registration->spread_rms - refit), 1e-3 * refit);
+  const double trained = evaluate_points(*robot, baseline, on_held.contacts, held_distance).spread_rms;
+  EXPECT_NEAR(on_held.registration->spread_rms, trained, 1e-9 * trained);  // the training fit, evaluated there
+  EXPECT_GT(std::abs(on_held.registration->spread_rms - on_held.nominal.spread_rms), 1e-3 * on_held.nominal.spread_rms);
   EXPECT_LT(on_held.calibrated.spread_rms, on_held.registration->spread_rms);
   const auto j = report::fixed_point_validation_json(on_held);
   EXPECT_TRUE(j.contains("registration"));
