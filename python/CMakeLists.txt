@@ -2,7 +2,7 @@
 # importable from the build tree with PYTHONPATH=<build>/python and installed
 # into the prefix's Python directory (docs/python.md).
 find_package(pybind11 2.10 CONFIG REQUIRED)
-pybind11_add_module(_kinegen src/module.cpp src/calibration.cpp src/measurements.cpp src/loop.cpp src/tool_points.cpp)
+pybind11_add_module(_kinegen src/module.cpp src/calibration.cpp src/measurements.cpp src/loop.cpp src/tool_points.cpp src/tree.cpp)
 target_link_libraries(_kinegen PRIVATE kinegen_registry kinegen_ik kinegen_calibration kinegen_identification kinegen_report)
 set(KINEGEN_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python/kinegen)
 set_target_properties(_kinegen PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KINEGEN_PYTHON_BUILD_DIR})

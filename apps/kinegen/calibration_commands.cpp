@@ -30,7 +30,7 @@ struct SimulateOptions {
   RobotArgument robot;
   std::string truth_out, truth_in, configurations, out;
   int poses = 100;
-  double noise = 0, outliers = 0, outlier_size = -1, translation_error = -1, rotation_error_deg = 0.15, compliance = 0;
+  double noise = 0, outliers = 0, outlier_size = -1, translation_error = -1, rotation_error_deg = -1, compliance = 0;
   double rotation_noise_deg = -1;  // pose measurements: per rotation coordinate (default: noise / reach)
   Measurement measure = Measurement::Position;
   std::uint64_t seed = 1;
@@ -38,6 +38,7 @@ struct SimulateOptions {
   ViewOptions view;                  // --loop: where the camera sees the target
   std::vector<std::string> markers;  // --marker: several points per pose
   double hidden = 0;
+  TreeSimulationArguments tree;  // --tree-marker or --tree-tool: a tree's several chains
 };
 struct CalibrateOptions {
   RobotArgument robot;
@@ -70,6 +71,19 @@ struct ValidateOptions {
 };
 
 int run_simulate(const SimulateOptions& o) {
+  if (o.tree.given()) {
+    if (o.measure == Measurement::Pose || o.outliers > 0 || o.rotation_noise_deg >= 0 || o.compliance != 0 ||
+        !o.configurations.empty() || !o.markers.empty() || o.view.given())
+      throw UsageError(
+          "--tree-marker, --tree-tool: positions (markers) or contacts, without --measure pose, --outliers, --rotation-noise, "
+          "--compliance, --configurations, --marker or view limits");
+    return simulate_tree_command(
+        o.robot, o.tree,
+        {o.out, o.truth_in, o.truth_out, o.poses, o.noise, o.hidden, o.seed, o.translation_error, o.rotation_error_deg, o.json});
+  }
+  if (o.hidden > 0 && o.markers.empty()) throw UsageError("--hidden: only with --marker or --tree-marker");
+  if (o.tree.frame != "world" || !o.tree.points.empty())
+    throw UsageError("--frame, --point: only with --tree-marker or --tree-tool");
   const auto robot = load_robot(o.robot);
   const auto& model = robot->model();
   if (o.noise < 0 || !std::isfinite(o.noise)) throw UsageError("--noise must be a non-negative number");
@@ -88,7 +102,8 @@ int run_simulate(const SimulateOptions& o) {
   report::CampaignSimulation in;
   in.true_arm = true_arm ? &*true_arm : nullptr;
   in.truth_out = o.truth_out, in.out = o.out, in.poses = o.poses, in.seed = o.seed, in.hidden = o.hidden;
-  in.translation_error = o.translation_error, in.rotation_error = o.rotation_error_deg * M_PI / 180, in.compliance = o.compliance;
+  in.translation_error = o.translation_error, in.compliance = o.compliance;
+  in.rotation_error = (o.rotation_error_deg < 0 ? 0.15 : o.rotation_error_deg) * M_PI / 180;
   in.options.kind = o.measure, in.options.noise = o.noise, in.options.outlier_fraction = o.outliers,
   in.options.outlier_size = o.outlier_size;
   if (o.rotation_noise_deg >= 0) in.options.rotation_noise = o.rotation_noise_deg * M_PI / 180;
@@ -163,7 +178,7 @@ const std::vector<Rule> kCalibrateRules = {
     {"--loss", kSensor | kWorld, nullptr},
     {"--terms", kPoints | kSensor | kWorld, nullptr},
     {"--pose-weights", kLoop | kInstrument, nullptr},
-    {"--report", kLoop | kPoints | kSensor | kWorld, nullptr},
+    {"--report", kLoop | kPoints | kSensor | kWorld | kTree, nullptr},
     {"--tool-points-out", kToolPoints | kToolPointsSensor,
      "--tool-points-out: only with a --format that gives several points per pose (positions)"},
     {"--frames-out", kToolPointsSensor | kSensor, "--frames-out: only with --frame sensor"},
@@ -182,7 +197,7 @@ const std::map<int, const char*> kCalibrateInputs = {
      "validation, method, loss, pose weights or --verbose)"},
     {kToolPoints, kToolPointsOnly},
     {kToolPointsSensor, kToolPointsOnly},
-    {kTree, "--tree-points, --tree-contacts: only with --format, --frame, --base, --joint, --prior, --out and --json"},
+    {kTree, "--tree-points, --tree-contacts: only with --format, --frame, --base, --joint, --prior, --out, --report and --json"},
 };
 
 int calibrate_mode(const CalibrateOptions& o, const ChainModel* model) {
@@ -216,7 +231,7 @@ void check_calibrate_options(const CalibrateOptions& o, int mode) {
 int run_calibrate(const CalibrateOptions& o) {
   if (o.tree.given()) {
     check_calibrate_options(o, kTree);
-    return tree_command(o.robot, o.tree, o.format, o.frame, o.joints, o.prior, o.out, false, o.json);
+    return tree_command(o.robot, o.tree, o.format, o.frame, o.joints, o.prior, o.out, false, o.json, o.report);
   }
   if (!o.target_poses.empty()) {
     check_calibrate_options(o, kLoop);
@@ -318,10 +333,11 @@ void add_simulate(CLI::App& app, Command& command) {
                   "(default: the noise over the reach)")
       ->check(finite_in(0, 45));
   cmd->add_option("--seed", o->seed, "Random seed");
-  auto* translation =
-      cmd->add_option("--translation-error", o->translation_error, "True error sigma per frame (default 5e-4 x reach)")
-          ->check(finite_in(0, 1e6));
-  auto* rotation = cmd->add_option("--rotation-error", o->rotation_error_deg, "True rotation error sigma per frame, degrees")
+  auto* translation = cmd->add_option("--translation-error", o->translation_error,
+                                      "True error sigma per frame (default 5e-4 x reach; a tree's joints: 1 mm)")
+                          ->check(finite_in(0, 1e6));
+  auto* rotation = cmd->add_option("--rotation-error", o->rotation_error_deg,
+                                   "True rotation error sigma per frame, degrees (default 0.15; a tree's joints: 0.25)")
                        ->check(finite_in(0, 180));
   auto* compliance = cmd->add_option("--compliance", o->compliance,
                                      "The true arm sags: joint compliance under gravity, the "
@@ -337,12 +353,13 @@ void add_simulate(CLI::App& app, Command& command) {
       ->excludes(compliance);
   truth->require_option(0, 1);
   as_output(cmd->add_option("--out", o->out, "Measurement CSV"))->required();
-  auto* marker = cmd->add_option("--marker", o->markers,
-                                 "Several points per pose: a marker X,Y,Z on the last link (its frame, "
-                                 "length unit); repeatable. Columns x1,y1,z1, ... (docs/calibration.md)");
-  cmd->add_option("--hidden", o->hidden, "With --marker: the fraction of rows that miss each marker (empty cells)")
-      ->check(finite_in(0, 0.9))
-      ->needs(marker);
+  cmd->add_option("--marker", o->markers,
+                  "Several points per pose: a marker X,Y,Z on the last link (its frame, "
+                  "length unit); repeatable. Columns x1,y1,z1, ... (docs/calibration.md)");
+  cmd->add_option("--hidden", o->hidden,
+                  "With --marker or --tree-marker: the fraction of rows that miss each marker (empty cells)")
+      ->check(finite_in(0, 0.9));
+  add_tree_simulation_options(cmd, o->tree);
   cmd->add_flag("--json", o->json, "Print one JSON object");
   add_view_options(cmd, o->view, true);
   on_run(cmd, command, o, run_simulate);

@@ -10,13 +10,15 @@
     res = kinegen.calibrate_tool_points(arm, [m])  # a format of several points per pose (positions): m["points"]
     res = kinegen.calibrate_points(arm, Q, names, distances=[("s0", "s1", 50)])  # no instrument: fixed points
     res = kinegen.calibrate_loop("tree.urdf", "camera_optical_frame", "right_board", "poses.csv")  # a tree's loop
+    res = kinegen.calibrate_tree("tree.urdf", "mocap.csv", format="mocap.yaml", frame="sensor")  # markers on several links
 
 Radians and the robot file's length unit everywhere (docs/python.md).
 """
 from ._kinegen import (Calibration, IkSolution, LoopCalibration, Robot, calibrate, calibrate_loop,  # noqa: F401
                        calibrate_points, calibrate_sensor_frames, calibrate_tool_points, plan_point_poses, plan_poses, read_measurements, robots,
                        simulate, validate, validate_loop, validate_points)
+from ._kinegen import calibrate_tree, validate_tree  # noqa: F401
 
 __all__ = ["Calibration", "IkSolution", "LoopCalibration", "Robot", "calibrate", "calibrate_loop", "calibrate_points",
            "calibrate_sensor_frames", "calibrate_tool_points", "plan_point_poses", "plan_poses", "read_measurements", "robots", "simulate", "validate",
-           "validate_loop", "validate_points"]
+           "validate_loop", "validate_points", "calibrate_tree", "validate_tree"]

@@ -70,5 +70,6 @@ void bind_calibration(py::module_& m);
 void bind_measurements(py::module_& m);
 void bind_loop(py::module_& m);         // loop.cpp: calibrate_loop, validate_loop
 void bind_tool_points(py::module_& m);  // tool_points.cpp: calibrate_tool_points
+void bind_tree(py::module_& m);         // tree.cpp: calibrate_tree, validate_tree
 
 }  // namespace kinegen::python

@@ -398,4 +398,5 @@ PYBIND11_MODULE(_kinegen, m) {
   bind_measurements(m);
   bind_loop(m);
   bind_tool_points(m);
+  bind_tree(m);
 }

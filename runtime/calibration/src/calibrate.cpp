@@ -271,12 +271,18 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   return result;
 }
 
-ErrorStatistics position_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m, const JointTerms& terms) {
+std::vector<double> calibration_detail::position_distances(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m,
+                                                           const JointTerms& terms) {
   std::vector<double> d;
   for (std::size_t k = 0; k < m.size(); ++k) {
     const Eigen::VectorXd q = joints_with_terms(robot, terms, m.q[k]);
     d.push_back((robot.fk_errors(q, eps).translation() - m.position[k]).norm());
   }
+  return d;
+}
+
+ErrorStatistics position_errors(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& m, const JointTerms& terms) {
+  std::vector<double> d = calibration_detail::position_distances(robot, eps, m, terms);
   ErrorStatistics s;
   if (d.empty()) return s;
   double sum = 0, squares = 0;

@@ -43,4 +43,8 @@ inline Eigen::VectorXd expand_kept(const double* values, const std::vector<int>&
   return eps;
 }
 
+// The distances position_errors summarizes, one per measurement.
+std::vector<double> position_distances(const Robot& robot, const Eigen::VectorXd& eps, const Measurements& measurements,
+                                       const JointTerms& terms = {});
+
 }  // namespace kinegen::calibration_detail

@@ -224,15 +224,25 @@ void check_excitation(const Eigen::MatrixXd& data, int extra, const std::vector<
       "; use more varied configurations");
 }
 
-// Each rows entry's position RMS: against the instrument (through its frame) or about its point.
-std::vector<double> rms_of(const std::vector<std::unique_ptr<Robot>>& robots, const std::vector<ChainRows>& rows,
-                           const std::vector<Eigen::VectorXd>& errors, const ArmSolution& x, TreeFrame frame) {
-  std::vector<double> out;
+// Each rows entry's position residuals: against the instrument (through its frame) or about its point.
+std::vector<std::vector<double>> residuals_of(const std::vector<std::unique_ptr<Robot>>& robots, const std::vector<ChainRows>& rows,
+                                              const std::vector<Eigen::VectorXd>& errors, const ArmSolution& x, TreeFrame frame) {
+  std::vector<std::vector<double>> out;
   for (const ChainRows& r : rows) {
     Measurements world = r.rows;
     if (frame == TreeFrame::Sensor) world = to_world(r.rows, frame_isometry(x.frames[0]));
     if (frame == TreeFrame::FixedPoints) world.position.assign(r.rows.size(), x.frames[r.point].tail<3>());
-    out.push_back(position_errors(*robots[r.chain], errors[r.chain], world).rms);
+    out.push_back(position_distances(*robots[r.chain], errors[r.chain], world));
+  }
+  return out;
+}
+
+std::vector<double> rms_of(const std::vector<std::vector<double>>& residuals) {
+  std::vector<double> out;
+  for (const std::vector<double>& r : residuals) {
+    double sum = 0;
+    for (double d : r) sum += d * d;
+    out.push_back(r.empty() ? 0 : std::sqrt(sum / static_cast<double>(r.size())));
   }
   return out;
 }
@@ -246,6 +256,32 @@ std::vector<Eigen::VectorXd> chain_errors(const std::vector<TreeChain>& chains, 
     out.push_back(expand_kept(values.data(), map, chains[c].chain.dof()));
   }
   return out;
+}
+
+// The solution into the result: each kept unknown's value and deviation, each chain's errors, the frame or
+// the points with their deviations (the blocks of the one covariance after the kept unknowns), and that covariance.
+void store_solution(const std::vector<TreeChain>& chains, const std::vector<int>& kept, const ArmSolution& x, TreeFrame frame,
+                    std::size_t points, Layout& l, TreeCalibration& out) {
+  out.iterations = x.iterations;
+  out.termination = x.termination;
+  out.termination_message = x.message;
+  out.sigma = x.sigma;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    l.unknowns[kept[i]].value = x.geometric[i];
+    l.unknowns[kept[i]].stddev = std::sqrt(x.covariance(i, i));
+  }
+  out.errors = chain_errors(chains, l, kept, x.geometric);
+  const Eigen::Index at = static_cast<Eigen::Index>(kept.size());
+  if (frame == TreeFrame::Sensor) {
+    out.world_from_sensor = frame_isometry(x.frames[0]);
+    for (int i = 0; i < kErrorsPerFrame; ++i) out.frame_stddev[i] = std::sqrt(x.covariance(at + i, at + i));
+  }
+  for (std::size_t p = 0; frame == TreeFrame::FixedPoints && p < points; ++p) {
+    out.points.push_back(x.frames[p].tail<3>());
+    out.point_stddev.push_back(x.covariance.diagonal().segment<3>(at + 3 * static_cast<Eigen::Index>(p)).cwiseSqrt());
+  }
+  const Eigen::Index size = at + extra_columns(frame, points);
+  out.covariance = x.covariance.topLeftCorner(size, size);
 }
 
 }  // namespace
@@ -285,7 +321,8 @@ TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeCh
   if (fixed) x.frames = start_points(robots, rows, points);
   std::vector<Eigen::VectorXd> zero;
   for (const TreeChain& c : chains) zero.push_back(Eigen::VectorXd::Zero(error_parameter_count(c.chain.dof())));
-  out.rms_before = rms_of(robots, rows, zero, x, frame);
+  out.residuals_before = residuals_of(robots, rows, zero, x, frame);
+  out.rms_before = rms_of(out.residuals_before);
   const int iterations = std::max(options.max_iterations, 100);
   x = solve_arm(*robots.front(), problem, x, iterations, true);
   if (options.prior == Prior::Relevance) {
@@ -296,18 +333,9 @@ TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeCh
     out.effective_parameters = held.effective_parameters;
     out.held_by_prior = held.held_by_prior;
   }
-  out.iterations = x.iterations;
-  out.termination = x.termination;
-  out.termination_message = x.message;
-  out.sigma = x.sigma;
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    l.unknowns[kept[i]].value = x.geometric[i];
-    l.unknowns[kept[i]].stddev = std::sqrt(x.covariance(i, i));
-  }
-  out.errors = chain_errors(chains, l, kept, x.geometric);
-  if (sensor) out.world_from_sensor = frame_isometry(x.frames[0]);
-  for (std::size_t p = 0; fixed && p < points; ++p) out.points.push_back(x.frames[p].tail<3>());
-  out.rms_after = rms_of(robots, rows, out.errors, x, frame);
+  store_solution(chains, kept, x, frame, points, l, out);
+  out.residuals_after = residuals_of(robots, rows, out.errors, x, frame);
+  out.rms_after = rms_of(out.residuals_after);
   out.unknowns = std::move(l.unknowns);
   return out;
 }

@@ -70,8 +70,8 @@ Eigen::Isometry3d fitted_frame(const std::vector<ChainModel>& chains, const std:
 }  // namespace
 
 TreePointFit tree_point_fit(const std::vector<ChainModel>& chains, const std::vector<Measurements>& rows,
-                            const std::vector<Eigen::Vector3d>& points, bool sensor) {
-  const Eigen::Isometry3d world_from_sensor = fitted_frame(chains, rows, points, sensor);
+                            const std::vector<Eigen::Vector3d>& points, bool sensor, const Eigen::Isometry3d* frame) {
+  const Eigen::Isometry3d world_from_sensor = frame ? *frame : fitted_frame(chains, rows, points, sensor);
   TreePointFit fit;
   double all = 0;
   std::size_t count = 0;
@@ -124,7 +124,11 @@ TreePointsValidation validate_tree_points(const TreeModel& calibrated, const Tre
     calibrated_chains.push_back(tree_chain(calibrated, format.base, p.link).chain);
     points.push_back(it->xyz);
   }
-  return {tree_point_registration(nominal, rows, sensor), tree_point_fit(calibrated_chains, rows, points, sensor)};
+  TreePointsValidation v{
+      tree_point_registration(nominal, rows, sensor), tree_point_fit(calibrated_chains, rows, points, sensor), {}, sensor};
+  const std::optional<Eigen::Isometry3d> frame = sensor ? stored_sensor_frame(calibrated, format.base) : std::nullopt;
+  if (frame) v.stored_frame = tree_point_fit(calibrated_chains, rows, points, true, &*frame);
+  return v;
 }
 
 namespace {

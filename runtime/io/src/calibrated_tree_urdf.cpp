@@ -110,9 +110,56 @@ ChainModel load_calibrated_loop(const std::string& path, const ChainModel& nomin
   return load_urdf_loop(path, nominal.urdf_base, nominal.urdf_tip);
 }
 
+namespace {
+
+// The instrument's frame a tree was calibrated in: world_from_sensor in the base link's frame.
+std::string sensor_frame_element(const std::string& base, const Eigen::Isometry3d& frame) {
+  const Eigen::Vector3d p = frame.translation(), r = rpy_of(frame.linear());
+  return fmt::format("  <kinegen_sensor_frame base=\"{}\" xyz=\"{:.17g} {:.17g} {:.17g}\" rpy=\"{:.17g} {:.17g} {:.17g}\"/>\n",
+                     urdf_edit::xml_attribute(base), p.x(), p.y(), p.z(), r.x(), r.y(), r.z());
+}
+
+// The tree's text with new origin tags for some joints (tree joint -> tag), `points` as <kinegen_point/>
+// elements (replacing those it had) and a comment line; nullopt when the text's layout is not editable.
+std::optional<std::string> edited_tree(const TreeModel& tree, const std::map<int, std::string>& origins,
+                                       const std::vector<LinkPoint>& points, const std::string& comment,
+                                       const std::string& appended = "") {
+  urdf_edit::Edits edits;
+  for (const auto& [t, tag] : origins) edits.origins.emplace_back(tree.joints[t].name, tag);
+  edits.comment = "<!-- " + urdf_edit::xml_comment(comment) + " -->";
+  edits.removed_tags = {"kinegen_point", "kinegen_sensor_frame"};
+  edits.appended = appended;
+  for (const LinkPoint& p : points) {
+    edits.appended +=
+        fmt::format("  <kinegen_point name=\"{}\" link=\"{}\" xyz=\"{:.17g} {:.17g} {:.17g}\"/>\n",
+                    urdf_edit::xml_attribute(p.name), urdf_edit::xml_attribute(p.link), p.xyz.x(), p.xyz.y(), p.xyz.z());
+  }
+  return urdf_edit::apply(tree.source_text, edits);
+}
+
+}  // namespace
+
+std::string tree_urdf_text(const TreeModel& tree, const std::vector<std::pair<int, Eigen::Isometry3d>>& origins,
+                           const std::vector<LinkPoint>& points, const std::string& comment) {
+  std::map<int, std::string> tags;
+  for (const auto& [t, origin] : origins) tags[t] = origin_tag(origin);
+  const std::optional<std::string> edited = edited_tree(tree, tags, points, comment);
+  if (edited) {
+    const TreeModel reread = parse_urdf_tree(*edited, tree.source_path);
+    bool same = reread.joints.size() == tree.joints.size() && link_points(reread).size() == points.size();
+    const TreeModel expected = with_origins(tree, origins);
+    for (std::size_t t = 0; same && t < tree.joints.size(); ++t)
+      same = (reread.joints[t].origin.matrix() - expected.joints[t].origin.matrix()).cwiseAbs().maxCoeff() < 1e-12;
+    if (same) return *edited;
+  }
+  throw std::invalid_argument(tree.source_path +
+                              ": cannot write the tree's new joint origins into this URDF's text (unusual XML layout)");
+}
+
 std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<TreeChain>& chains,
                                       const std::vector<Eigen::VectorXd>& errors, bool fold_ends,
-                                      const std::vector<LinkPoint>& points, const std::string& comment) {
+                                      const std::vector<LinkPoint>& points, const std::string& comment,
+                                      const std::optional<Eigen::Isometry3d>& sensor_frame) {
   if (errors.size() != chains.size()) throw std::invalid_argument("one error vector per chain");
   urdf_edit::Edits edits;
   std::vector<ChainModel> totals;
@@ -131,15 +178,11 @@ std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<T
     totals.push_back(chains[c].chain);
     apply_errors(totals.back(), e);
   }
-  for (const auto& [t, tag] : origins) edits.origins.emplace_back(tree.joints[t].name, tag);
-  edits.comment = "<!-- Calibrated by kinegen: " + comment + ". The identified errors of the chains from " +
-                  tree.links[chains.front().a].name + " are folded into the origins of the joints on their ways. -->";
-  edits.removed_tags.push_back("kinegen_point");
-  for (const LinkPoint& p : points) {
-    edits.appended += fmt::format("  <kinegen_point name=\"{}\" link=\"{}\" xyz=\"{:.17g} {:.17g} {:.17g}\"/>\n", p.name, p.link,
-                                  p.xyz.x(), p.xyz.y(), p.xyz.z());
-  }
-  const std::optional<std::string> edited = urdf_edit::apply(tree.source_text, edits);
+  const std::optional<std::string> edited =
+      edited_tree(tree, origins, points,
+                  "Calibrated by kinegen: " + comment + ". The identified errors of the chains from " +
+                      tree.links[chains.front().a].name + " are folded into the origins of the joints on their ways.",
+                  sensor_frame ? sensor_frame_element(tree.links[chains.front().a].name, *sensor_frame) : "");
   for (std::size_t c = 0; edited && c < chains.size(); ++c) {
     if (!loop_reads_back(*edited, chains[c].chain, totals[c])) {
       throw std::invalid_argument(tree.source_path + ": the calibrated chain to " + chains[c].chain.urdf_tip +
@@ -172,6 +215,27 @@ std::vector<LinkPoint> link_points(const TreeModel& calibrated) {
     out.push_back(p);
   }
   return out;
+}
+
+std::optional<Eigen::Isometry3d> stored_sensor_frame(const TreeModel& calibrated, const std::string& base) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(calibrated.source_text.c_str(), calibrated.source_text.size()) != tinyxml2::XML_SUCCESS) return std::nullopt;
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  for (const auto* e = robot ? robot->FirstChildElement("kinegen_sensor_frame") : nullptr; e;
+       e = e->NextSiblingElement("kinegen_sensor_frame")) {
+    const char* at = e->Attribute("base");
+    if (!at || base != at) continue;
+    Eigen::Vector3d xyz, rpy;
+    std::istringstream in(std::string(e->Attribute("xyz") ? e->Attribute("xyz") : "") + " " +
+                          (e->Attribute("rpy") ? e->Attribute("rpy") : ""));
+    in >> xyz.x() >> xyz.y() >> xyz.z() >> rpy.x() >> rpy.y() >> rpy.z();
+    if (!in || !xyz.allFinite() || !rpy.allFinite() || xyz.norm() > 1e6 || rpy.cwiseAbs().maxCoeff() > 10) {
+      throw RobotFileError(calibrated.source_path, e->GetLineNum(), 0, "kinegen_sensor_frame",
+                           "expected xyz and rpy (written by kinegen calibrate --tree-points --frame sensor)");
+    }
+    return xyz_rpy(xyz, rpy);
+  }
+  return std::nullopt;
 }
 
 }  // namespace kinegen

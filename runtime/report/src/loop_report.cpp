@@ -50,32 +50,15 @@ json mounts_json(const LoopRun& run) {
   return out;
 }
 
-// Bars of a quantity per posture for the three models (points beyond 120 postures).
+// One quantity per posture for the three models.
 bool draw_postures(const fs::path& dir, const std::string& name, const std::string& title, const std::string& unit, double scale,
                    const std::vector<LoopResiduals>& r, bool rotation) {
-  std::ofstream data(dir / (name + ".dat"));
-  const std::size_t n = r[0].position.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    data << k + 1;
-    for (const LoopResiduals& m : r) data << " " << scale * (rotation ? m.rotation[k] : m.position[k]);
-    data << "\n";
+  std::vector<std::vector<double>> series;
+  for (const LoopResiduals& m : r) {
+    series.push_back(rotation ? m.rotation : m.position);
+    for (double& v : series.back()) v *= scale;
   }
-  data.close();
-  std::string plot =
-      fmt::format("set title '{}'\nset xlabel 'posture'\nset ylabel '{}'\nset grid\nset yrange [0:*]\n", title, unit);
-  if (n > 120) {
-    plot += fmt::format(
-        "plot '{0}.dat' using 1:2 with points pt 7 ps 0.4 title 'nominal', '' using 1:3 with points pt 7 ps 0.4 "
-        "title 'registration (mounts alone)', '' using 1:4 with points pt 7 ps 0.4 title 'calibrated'\n",
-        name);
-  } else {
-    plot += fmt::format(
-        "set style fill solid 0.6\nset boxwidth 0.27\nplot '{0}.dat' using ($1-0.28):2 with boxes title 'nominal', "
-        "'' using 1:3 with boxes title 'registration (mounts alone)', '' using ($1+0.28):4 with boxes title "
-        "'calibrated'\n",
-        name);
-  }
-  return gnuplot_png(dir, name, plot);
+  return draw_per_posture(dir, name, title, unit, series, {"nominal", "registration (mounts alone)", "calibrated"});
 }
 
 std::string html_fits(const json& j) {

@@ -112,6 +112,30 @@ bool draw_correlation(const fs::path& dir, const std::vector<int>& kept) {
   return gnuplot_png(dir, "correlation", matrix, 820, 760);
 }
 
+bool draw_per_posture(const fs::path& dir, const std::string& name, const std::string& title, const std::string& unit,
+                      const std::vector<std::vector<double>>& series, const std::vector<std::string>& labels,
+                      const std::string& xlabel) {
+  std::ofstream data(dir / (name + ".dat"));
+  const std::size_t n = series.empty() ? 0 : series[0].size();
+  for (std::size_t k = 0; k < n; ++k) {
+    data << k + 1;
+    for (const std::vector<double>& m : series) data << " " << m[k];
+    data << "\n";
+  }
+  data.close();
+  std::string plot =
+      fmt::format("set title '{}'\nset xlabel '{}'\nset ylabel '{}'\nset grid\nset yrange [0:*]\n", title, xlabel, unit);
+  const double count = static_cast<double>(series.size()), width = 0.8 / count;
+  plot += n > 120 ? "plot " : fmt::format("set style fill solid 0.6\nset boxwidth {:.3f}\nplot ", width);
+  for (std::size_t m = 0; m < series.size(); ++m) {
+    const double offset = (static_cast<double>(m) - (count - 1) / 2) * 1.04 * width;
+    plot += fmt::format("{}'{}.dat' using {}:{} with {} title '{}'", m ? ", " : "", name,
+                        n > 120 ? "1" : fmt::format("($1{:+.3f})", offset), m + 2, n > 120 ? "points pt 7 ps 0.4" : "boxes",
+                        labels[m]);
+  }
+  return gnuplot_png(dir, name, plot + "\n");
+}
+
 std::string html_head(const std::string& title) {
   return "<!doctype html><html><head><meta charset='utf-8'><title>" + html_escape(title) +
          "</title><style>"

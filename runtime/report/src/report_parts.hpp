@@ -31,6 +31,12 @@ std::string html_terms(const json& terms, const std::string& unit);
 // DIR/correlation.dat, and DIR/correlation.png drawn from it (false when gnuplot could not).
 void write_correlation_data(const fs::path& dir, const Eigen::MatrixXd& corr);
 bool draw_correlation(const fs::path& dir, const std::vector<int>& kept);
+// Bars (points beyond 120 postures) of one quantity per posture for several
+// models (series[m][k]: model m at posture k, in `unit`): DIR/NAME.dat and
+// DIR/NAME.png (false when gnuplot could not draw it).
+bool draw_per_posture(const fs::path& dir, const std::string& name, const std::string& title, const std::string& unit,
+                      const std::vector<std::vector<double>>& series, const std::vector<std::string>& labels,
+                      const std::string& xlabel = "posture");
 // The page up to <body>, with the reports' style.
 std::string html_head(const std::string& title);
 // The section embedding view.html, saying what it shows.

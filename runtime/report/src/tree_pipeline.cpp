@@ -41,19 +41,21 @@ TreeData read_tree_data(const TreeInputs& in) {
 
 }  // namespace
 
-TreeOutput calibrate_tree(const TreeInputs& in, const std::string& out) {
+TreeOutput calibrate_tree(const TreeInputs& in, const std::string& out, const std::string& report) {
   const TreeData d = read_tree_data(in);
-  check_tree_outputs(out);  // before the solve
+  check_tree_outputs(out, report);  // before the solve
   const bool contacts = !in.contacts.empty();
   const TreeFrame frame = contacts ? TreeFrame::FixedPoints : in.sensor ? TreeFrame::Sensor : TreeFrame::World;
   const std::vector<ChainRows> rows = contacts ? tree_contact_rows(d.contacts) : tree_point_rows(d.points);
   CalibrationOptions options;
   options.prior = in.prior;
   const TreeCalibration c = calibrate_chains(d.tree, d.chains, rows, frame, options);
-  TreeRun run{d.tree, d.chains, rows, c, frame, d.names, d.contacts.names, {}, contacts ? in.contacts : in.points, out, d.notes};
+  TreeRun run{d.tree, d.chains, rows,  c, frame, d.names, d.contacts.names, {}, contacts ? in.contacts : in.points,
+              out,    d.notes,  report};
   if (!contacts) run.link_points = identified_points(d.format, c);
-  write_tree_outputs(run);
-  return {tree_calibration_json(run), tree_calibration_text(run), d.notes};
+  std::vector<std::string> notes = d.notes;
+  for (const std::string& n : write_tree_outputs(run)) notes.push_back("report: " + n);
+  return {tree_calibration_json(run), tree_calibration_text(run), notes};
 }
 
 TreeOutput validate_tree(const TreeInputs& in, const std::string& calibration) {

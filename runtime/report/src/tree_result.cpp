@@ -7,6 +7,7 @@
 #include "kinegen/core/atomic_file.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/io/robot_file.hpp"
+#include "kinegen/report/tree_report.hpp"
 
 namespace kinegen::report {
 
@@ -82,7 +83,7 @@ void add_points(const TreeRun& run, CalibrationSummary& s) {
     s.points.push_back({lp.name, lp.xyz, sd, t[p].rows, -1, lp.link, t[p].rms(t[p].before), t[p].rms(t[p].after), 0});
   }
   for (std::size_t p = 0; p < run.fixed_points.size(); ++p) {
-    s.points.push_back({run.fixed_points[p], run.result.points[p], Eigen::Vector3d::Zero(), t[p].rows, t[p].rms(t[p].after),
+    s.points.push_back({run.fixed_points[p], run.result.points[p], run.result.point_stddev[p], t[p].rows, t[p].rms(t[p].after),
                         "world", t[p].rms(t[p].before), t[p].rms(t[p].after), 0});
   }
 }
@@ -105,9 +106,11 @@ CalibrationSummary tree_summary(const TreeRun& run, const CalibrationResult& r) 
   s.describe_frame = [&run](int f) { return frame_words(run, f); };
   s.notes = run.notes;
   if (run.frame == TreeFrame::Sensor)
-    s.mounts.push_back({"sensor-frame", run.source, run.tree.links[run.chains.front().a].name, run.result.world_from_sensor});
+    s.mounts.push_back({"sensor-frame", run.source, run.tree.links[run.chains.front().a].name, run.result.world_from_sensor,
+                        run.result.frame_stddev});
   add_points(run, s);
   set_output(s, "calibrated_robot", run.out);
+  set_output(s, "report", run.report);
   if (run.frame == TreeFrame::FixedPoints) {  // the fixed-point mode's own section: each point's spread at the solution
     const std::vector<Tally> t = tallies(run, true);
     json points = json::object();
@@ -172,31 +175,40 @@ std::string tree_calibration_text(const TreeRun& run) {
   return calibration_text(tree_summary(run, r));
 }
 
-void check_tree_outputs(const std::string& out) {
+void check_tree_outputs(const std::string& out, const std::string& report) {
   if (!out.empty() && !is_urdf_path(out)) {
     throw std::invalid_argument("--out: a tree's calibration is the whole tree's URDF: name it *.urdf, not '" + out + "'");
   }
   check_writable({out});
+  if (!report.empty()) check_output_directory(report);
 }
 
-void write_tree_outputs(const TreeRun& run) {
+std::vector<std::string> write_tree_outputs(const TreeRun& run) {
   if (run.result.termination != Termination::Converged) {
     throw std::runtime_error("the tree's Levenberg-Marquardt solve did not converge (" + run.result.termination_message +
                              "); nothing written");
   }
-  if (run.out.empty()) return;
-  const CalibrationResult r = tree_result(run);
-  const std::string comment = fmt::format(
-      "{} chains from {} in {}, {} RMS {:.4g} -> {:.4g} m", run.chains.size(), run.tree.links[run.chains.front().a].name,
-      run.source, run.frame == TreeFrame::FixedPoints ? "contact spread" : "position", r.rms_before, r.rms_after);
-  const std::string urdf = calibrated_tree_urdf_text(run.tree, run.chains, run.result.errors, run.frame == TreeFrame::FixedPoints,
-                                                     run.link_points, comment);
-  write_file_atomically(run.out, urdf);
+  std::string urdf;  // made (and checked to read back) before anything is written
+  if (!run.out.empty()) {
+    const CalibrationResult r = tree_result(run);
+    const std::string comment = fmt::format(
+        "{} chains from {} in {}, {} RMS {:.4g} -> {:.4g} m", run.chains.size(), run.tree.links[run.chains.front().a].name,
+        run.source, run.frame == TreeFrame::FixedPoints ? "contact spread" : "position", r.rms_before, r.rms_after);
+    const std::optional<Eigen::Isometry3d> frame =
+        run.frame == TreeFrame::Sensor ? std::optional(run.result.world_from_sensor) : std::nullopt;
+    urdf = calibrated_tree_urdf_text(run.tree, run.chains, run.result.errors, run.frame == TreeFrame::FixedPoints,
+                                     run.link_points, comment, frame);
+  }
+  std::vector<std::string> missing;
+  if (!run.report.empty()) missing = write_tree_report(run.report, run);
+  if (!run.out.empty()) write_file_atomically(run.out, urdf);
+  return missing;
 }
 
 namespace {
 
 json fit_json(const TreePointFit& f, std::size_t p) { return {{"rms", f.rms[p]}, {"rows", f.rows[p]}}; }
+json fit_json(const std::optional<TreePointFit>& f, std::size_t p) { return f ? fit_json(*f, p) : json(nullptr); }
 
 }  // namespace
 
@@ -206,25 +218,31 @@ json tree_points_validation_json(const TreeModel& tree, const TreePointsFormat& 
     points.push_back({{"name", format.points[p].name},
                       {"link", format.points[p].link},
                       {"nominal", fit_json(v.nominal, p)},
-                      {"calibrated", fit_json(v.calibrated, p)}});
+                      {"calibrated", fit_json(v.calibrated, p)},
+                      {"stored_frame", fit_json(v.stored_frame, p)}});
   }
   return {{"robot", tree.robot_name},
           {"units", {{"length", "m"}, {"angle", "rad"}}},
           {"base", format.base},
           {"points", points},
           {"nominal", {{"rms", v.nominal.rms_all}}},
-          {"calibrated", {{"rms", v.calibrated.rms_all}}}};
+          {"calibrated", {{"rms", v.calibrated.rms_all}}},
+          {"stored_frame", v.stored_frame ? json{{"rms", v.stored_frame->rms_all}} : json(nullptr)}};
 }
 
 std::string tree_points_validation_text(const TreeModel& tree, const TreePointsFormat& format, const TreePointsValidation& v) {
-  std::string out =
-      fmt::format("{}: points on {} links from {}, position RMS (m; nominal: its points and frame fitted on these rows)\n",
-                  tree.robot_name, format.points.size(), format.base);
+  std::string out = fmt::format(
+      "{}: points on {} links from {}, position RMS (m; nominal: its points{} fitted on these rows{}{})\n", tree.robot_name,
+      format.points.size(), format.base, v.sensor ? " and frame" : "", v.sensor ? "; calibrated: its frame fitted on them" : "",
+      v.stored_frame ? "; in the stored frame: the calibration's, nothing fitted" : "");
+  auto stored = [&](double rms) { return v.stored_frame ? fmt::format("  in the stored frame {:>10.4g}", rms) : std::string(); };
   for (std::size_t p = 0; p < format.points.size(); ++p) {
-    out += fmt::format("  {:<16} on {:<20} {:>5} rows  nominal {:>10.4g}  calibrated {:>10.4g}\n", format.points[p].name,
-                       format.points[p].link, v.nominal.rows[p], v.nominal.rms[p], v.calibrated.rms[p]);
+    out += fmt::format("  {:<16} on {:<20} {:>5} rows  nominal {:>10.4g}  calibrated {:>10.4g}{}\n", format.points[p].name,
+                       format.points[p].link, v.nominal.rows[p], v.nominal.rms[p], v.calibrated.rms[p],
+                       stored(v.stored_frame ? v.stored_frame->rms[p] : 0));
   }
-  return out + fmt::format("  all{:>50} nominal {:>10.4g}  calibrated {:>10.4g}\n", "", v.nominal.rms_all, v.calibrated.rms_all);
+  return out + fmt::format("  all{:>50} nominal {:>10.4g}  calibrated {:>10.4g}{}\n", "", v.nominal.rms_all, v.calibrated.rms_all,
+                           stored(v.stored_frame ? v.stored_frame->rms_all : 0));
 }
 
 json tree_contacts_validation_json(const TreeModel& tree, const TreeContacts& contacts, const TreeContactsValidation& v) {

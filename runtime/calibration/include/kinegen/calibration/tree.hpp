@@ -48,10 +48,16 @@ struct TreeCalibration {
   std::vector<TreeUnknown> unknowns;                                    // every frame of every chain, shared frames once
   std::vector<Eigen::VectorXd> errors;                                  // each chain's errors, 6(n+1), from the unknowns
   Eigen::Isometry3d world_from_sensor = Eigen::Isometry3d::Identity();  // TreeFrame::Sensor
-  std::vector<Eigen::Vector3d> points;  // TreeFrame::FixedPoints: each point in the base link's frame
+  // Its standard deviations, as SensorFrame's (rotation vector x, y, z (rad), then translation x, y, z).
+  Eigen::Matrix<double, 6, 1> frame_stddev = Eigen::Matrix<double, 6, 1>::Zero();
+  std::vector<Eigen::Vector3d> points;        // TreeFrame::FixedPoints: each point in the base link's frame
+  std::vector<Eigen::Vector3d> point_stddev;  // and its standard deviations (the solve's covariance)
   // Position RMS of each ChainRows (length unit): against the instrument, or
   // the tools' spread about their point.
   std::vector<double> rms_before, rms_after;
+  std::vector<std::vector<double>> residuals_before, residuals_after;  // each ChainRows' rows' distances
+  // Of the kept unknowns (in order), then the frame's six or each point's three parameters.
+  Eigen::MatrixXd covariance;
   double sigma = 0;
   int iterations = 0;
   Termination termination = Termination::Converged;

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,8 +37,9 @@ struct TreePointFit {
   std::vector<std::size_t> rows;
   double rms_all = 0;
 };
+// `frame`: the instrument's frame given (world_from_sensor), nothing fitted.
 TreePointFit tree_point_fit(const std::vector<ChainModel>& chains, const std::vector<Measurements>& rows,
-                            const std::vector<Eigen::Vector3d>& points, bool sensor);
+                            const std::vector<Eigen::Vector3d>& points, bool sensor, const Eigen::Isometry3d* frame = nullptr);
 // The registration alone: the points on their links (and in a sensor frame the
 // frame) fitted to the rows with the chains as they are (alternating closed
 // forms until they settle), then tree_point_fit. The best a nominal tree does there.
@@ -44,10 +47,15 @@ TreePointFit tree_point_registration(const std::vector<ChainModel>& chains, cons
 
 // validate --tree-points: the nominal tree with its registration fitted on
 // the rows, and the calibrated tree with the points it stores (link_points)
-// and, in a sensor frame, the frame fitted on the rows. Throws
-// std::invalid_argument naming a point of the format the calibrated file does not store.
+// and, in a sensor frame, the frame fitted on the rows; and, when the
+// calibrated file stores the instrument's frame (stored_sensor_frame), the
+// calibrated tree in that frame, nothing fitted on the rows (the instrument
+// has not moved since the calibration). Throws std::invalid_argument naming a
+// point of the format the calibrated file does not store.
 struct TreePointsValidation {
   TreePointFit nominal, calibrated;
+  std::optional<TreePointFit> stored_frame;
+  bool sensor = false;  // the rows are in the instrument's own frame
 };
 TreePointsValidation validate_tree_points(const TreeModel& calibrated, const TreePointsFormat& format,
                                           const std::vector<Measurements>& rows, bool sensor);

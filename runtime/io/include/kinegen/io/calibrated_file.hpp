@@ -59,9 +59,20 @@ struct LinkPoint {
 // else it is the chain's point on its link, written with `points` as
 // <kinegen_point name link xyz/> elements (which URDF tools ignore). Checked
 // to read back as every calibrated chain; throws std::invalid_argument.
+// With `sensor_frame` (the instrument's frame the points were measured in,
+// world_from_sensor), also a <kinegen_sensor_frame base xyz rpy/> element.
 std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<TreeChain>& chains,
                                       const std::vector<Eigen::VectorXd>& errors, bool fold_ends,
-                                      const std::vector<LinkPoint>& points, const std::string& comment);
+                                      const std::vector<LinkPoint>& points, const std::string& comment,
+                                      const std::optional<Eigen::Isometry3d>& sensor_frame = std::nullopt);
+// The instrument's frame a calibrated tree's URDF stores for chains from `base`, or none;
+// throws RobotFileError for a malformed element.
+std::optional<Eigen::Isometry3d> stored_sensor_frame(const TreeModel& calibrated, const std::string& base);
+// The tree's URDF with new origins for some joints (tree joint, origin: a
+// simulated true tree) and `points` as <kinegen_point/> elements, every other
+// line as it was; checked to read back so. Throws std::invalid_argument.
+std::string tree_urdf_text(const TreeModel& tree, const std::vector<std::pair<int, Eigen::Isometry3d>>& origins,
+                           const std::vector<LinkPoint>& points, const std::string& comment);
 // The <kinegen_point/> elements of a calibrated tree's URDF; throws RobotFileError for a malformed one.
 std::vector<LinkPoint> link_points(const TreeModel& calibrated);
 

@@ -31,6 +31,7 @@ struct TreeRun {
   std::vector<LinkPoint> link_points;     // markers: the points on their links
   std::string source, out;                // the measurement file, the calibrated URDF ("" when none)
   std::vector<std::string> notes;
+  std::string report;  // the report's directory ("" when none)
 };
 
 // The tree's unknowns as one result in the schema's terms (parameters eps_<c><f>).
@@ -39,13 +40,16 @@ nlohmann::ordered_json tree_calibration_json(const TreeRun& run);
 std::string tree_calibration_text(const TreeRun& run);
 
 // Before any work: `out` is empty or a *.urdf path that can be written
-// (std::invalid_argument naming --out, or OutputError).
-void check_tree_outputs(const std::string& out);
+// (std::invalid_argument naming --out, or OutputError), and `report` empty or
+// a directory that can be made.
+void check_tree_outputs(const std::string& out, const std::string& report = "");
 // After the solve: refuses one that did not converge (std::runtime_error,
-// nothing written); then the calibrated URDF of the whole tree at run.out,
-// when given (calibrated_tree_urdf_text: markers' chains keep their links,
-// their points stored; tools' points at fixed points folded in).
-void write_tree_outputs(const TreeRun& run);
+// nothing written); then the calibrated URDF of the whole tree (made and
+// checked first) at run.out, when given (calibrated_tree_urdf_text: markers'
+// chains keep their links, their points stored; tools' points at fixed points
+// folded in), and the report at run.report (tree_report.hpp). Returns the
+// report's notes (figures gnuplot could not draw).
+std::vector<std::string> write_tree_outputs(const TreeRun& run);
 
 nlohmann::ordered_json tree_points_validation_json(const TreeModel& tree, const TreePointsFormat& format,
                                                    const TreePointsValidation& v);
@@ -71,8 +75,8 @@ struct TreeOutput {
   std::string text;
   std::vector<std::string> notes;  // the readers' (columns ignored, rows skipped)
 };
-// Calibrates the tree and writes the calibrated URDF to `out` ("": none).
-TreeOutput calibrate_tree(const TreeInputs& in, const std::string& out);
+// Calibrates the tree and writes the calibrated URDF to `out` and the report to `report` ("": none).
+TreeOutput calibrate_tree(const TreeInputs& in, const std::string& out, const std::string& report = "");
 // Validates `calibration` (a URDF calibrate_tree wrote) on the held-out rows of `in`.
 TreeOutput validate_tree(const TreeInputs& in, const std::string& calibration);
 
