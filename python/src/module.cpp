@@ -399,4 +399,5 @@ PYBIND11_MODULE(_kinegen, m) {
   bind_loop(m);
   bind_tool_points(m);
   bind_cross_validation(m);
+  bind_tree(m);
 }
