@@ -125,23 +125,11 @@ std::string html_page(const LoopRun& run, const json& j, const std::vector<std::
       html_escape(run.tree.robot_name), html_escape(run.loop.chain.urdf_base), html_escape(run.loop.chain.urdf_tip),
       run.poses.size(), html_escape(run.source), html_escape(run.loop.chain.urdf_tip), html_escape(run.loop.chain.urdf_base));
   html += html_fits(j);
-  const json& prior = j["prior"];
   html += fmt::format(
       "<p>{} identifiable parameters; pose rows weighted by their estimated levels ({:.4g} m and {:.4g} rad per "
       "coordinate).",
       j["identifiable"].get<int>(), j["pose_weights"].value("position_sigma", 0.0), j["pose_weights"].value("rotation_sigma", 0.0));
-  if (prior["kind"] != "none") {
-    html +=
-        fmt::format(" Relevance prior: the poses determine {:.1f} of the {} parameters; {} held at nominal.",
-                    prior["effective_parameters"].get<double>(), prior["parameters"].get<int>(), prior["held_at_nominal"].size());
-  }
-  html += fmt::format(" The solve: {} after {} iterations.</p>", j["termination"]["status"].get<std::string>(),
-                      j["termination"]["iterations"].get<int>());
-  if (!notes.empty()) {
-    html += "<ul>";
-    for (const auto& n : notes) html += "<li>" + html_escape(n) + "</li>";
-    html += "</ul>";
-  }
+  html += html_prior_and_solve(j, "poses", notes);
   html +=
       "<h2>Residuals per posture</h2><p>The distance from each measured target position to the model's, and the angle between "
       "the rotations, before (nominal), with the registration and after calibration.</p>" +

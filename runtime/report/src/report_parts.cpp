@@ -144,6 +144,24 @@ std::string html_head(const std::string& title) {
          "text-align:right}th{background:#eee}h2{border-bottom:2px solid #468;margin-top:1.6em}</style></head><body>";
 }
 
+std::string html_prior_and_solve(const json& j, const std::string& rows, const std::vector<std::string>& notes) {
+  std::string html;
+  const json& prior = j["prior"];
+  if (prior["kind"] != "none") {
+    html +=
+        fmt::format(" Relevance prior: the {} determine {:.1f} of the {} parameters; {} held at nominal.", rows,
+                    prior["effective_parameters"].get<double>(), prior["parameters"].get<int>(), prior["held_at_nominal"].size());
+  }
+  html += fmt::format(" The solve: {} after {} iterations.</p>", j["termination"]["status"].get<std::string>(),
+                      j["termination"]["iterations"].get<int>());
+  if (!notes.empty()) {
+    html += "<ul>";
+    for (const auto& n : notes) html += "<li>" + html_escape(n) + "</li>";
+    html += "</ul>";
+  }
+  return html;
+}
+
 std::string html_view(const std::string& what) {
   return "<h2>The arm in 3D</h2><p>" + html_escape(what) +
          "; drag to turn, the sliders move the joints "

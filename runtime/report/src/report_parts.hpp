@@ -37,6 +37,9 @@ bool draw_correlation(const fs::path& dir, const std::vector<int>& kept);
 bool draw_per_posture(const fs::path& dir, const std::string& name, const std::string& title, const std::string& unit,
                       const std::vector<std::vector<double>>& series, const std::vector<std::string>& labels,
                       const std::string& xlabel = "posture");
+// The end of a solve's summary paragraph: the relevance prior's sentence (`rows`: what the rows are, "poses"),
+// the solve's status, "</p>", then the notes as a list.
+std::string html_prior_and_solve(const json& j, const std::string& rows, const std::vector<std::string>& notes);
 // The page up to <body>, with the reports' style.
 std::string html_head(const std::string& title);
 // The section embedding view.html, saying what it shows.

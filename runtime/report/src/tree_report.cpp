@@ -115,19 +115,7 @@ std::string html_page(const TreeRun& run, const json& j, const std::vector<std::
                   contacts ? "Contact spread" : "Position residual", 1e3 * j["residuals"]["rms_before"].get<double>(),
                   contacts ? "each point at the mean of its tools" : "its points and frame fitted alone",
                   1e3 * j["residuals"]["rms_after"].get<double>(), j["identifiable"].get<int>());
-  const json& prior = j["prior"];
-  if (prior["kind"] != "none") {
-    html +=
-        fmt::format(" Relevance prior: the rows determine {:.1f} of the {} parameters; {} held at nominal.",
-                    prior["effective_parameters"].get<double>(), prior["parameters"].get<int>(), prior["held_at_nominal"].size());
-  }
-  html += fmt::format(" The solve: {} after {} iterations.</p>", j["termination"]["status"].get<std::string>(),
-                      j["termination"]["iterations"].get<int>());
-  if (!notes.empty()) {
-    html += "<ul>";
-    for (const auto& n : notes) html += "<li>" + html_escape(n) + "</li>";
-    html += "</ul>";
-  }
+  html += html_prior_and_solve(j, "rows", notes);
   html += html_chains(j);
   html +=
       "<h2>Residuals per row</h2><p>The distance from each measured point to the model's (contacts: from its fixed point), "
