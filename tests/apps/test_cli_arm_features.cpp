@@ -93,7 +93,8 @@ TEST(CliArmFeatures, RenderedViewsOfTheWorkSiteCalibrateTheArmWithoutABoard) {
     Eigen::VectorXd a = q_work, b = q_work;
     for (int i = 0; i < 6; ++i) a[i] += near(rng), b[i] += near(rng);
     const Eigen::Vector3d real = (true_left(a).inverse() * true_left(b)).translation();
-    auto motion = [&](const Robot& arm, const Eigen::Isometry3d& mount) {
+    // A vector, not the translation block of a temporary (which -O0 leaves dangling).
+    auto motion = [&](const Robot& arm, const Eigen::Isometry3d& mount) -> Eigen::Vector3d {
       return ((arm.fk(a) * mount).inverse() * arm.fk(b) * mount).translation();
     };
     nominal += (motion(*robot, file.tool_from_left) - real).squaredNorm();
