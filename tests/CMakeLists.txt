@@ -31,13 +31,13 @@ function(kinegen_test_executable NAME LABELS)
   # -O3 for the files that instantiate every generated robot; without fast-math
   # and (portable build) without FMA, a result does not depend on the level.
   # The libraries and programs under test keep the build type's flags.
-  # The command-line and demo tests only run programs and read their output: -O0 (a third less compile time).
-  # The sanitizer build compiles the unit tests' own files at -O0 too (KINEGEN_UNIT_TEST_LEVEL): the code
-  # under test keeps its level.
+  # The sanitizer build compiles the unit tests' own files at -O0 (KINEGEN_UNIT_TEST_LEVEL): the code under
+  # test keeps its level. (The command-line tests stay at -O1: some compute their campaigns themselves, and one
+  # took 87 s instead of 2 at -O0.)
   if(LABELS STREQUAL "unit")
     set(level ${KINEGEN_UNIT_TEST_LEVEL})
   else()
-    set(level -O0)
+    set(level -O1)
   endif()
   target_compile_options(${NAME} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<CONFIG:Release,RelWithDebInfo>:${level}>)
   kinegen_precompile_headers(${NAME} ${ARGN} HEADERS gtest/gtest.h nlohmann/json.hpp fmt/format.h)
