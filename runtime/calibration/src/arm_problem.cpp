@@ -201,6 +201,21 @@ void note_termination(Termination termination, const std::string& message, Calib
   result.warnings.push_back(solve + " did not converge (" + message + "); the result may not be the least-squares optimum");
 }
 
+namespace {
+
+// ArmSolution::fit_dof of the pose rows' weighted Jacobian J (6 rows each:
+// position, rotation), with `inverse` the inverse of the information (the
+// prior's rows in it) and the held columns out of the fit.
+Eigen::Vector2d pose_fit_dof(Eigen::MatrixXd J, const Eigen::MatrixXd& inverse, const std::vector<int>& held) {
+  for (int h : held) J.col(h).setZero();
+  const Eigen::VectorXd leverage = (J * inverse).cwiseProduct(J).rowwise().sum();
+  Eigen::Vector2d dof = Eigen::Vector2d::Zero();
+  for (Eigen::Index i = 0; i < leverage.size(); ++i) dof[i % 6 < 3 ? 0 : 1] += leverage[i];
+  return dof;
+}
+
+}  // namespace
+
 // The stacked weighted residuals and Jacobian (columns [geometric; frames; terms]) at the solution.
 void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& x) {
   if (x.terms.size() == 0) x.terms = Eigen::VectorXd::Zero(problem.columns.size());
@@ -243,8 +258,10 @@ void arm_statistics(const Robot& robot, const ArmProblem& problem, ArmSolution& 
     for (std::size_t i = 0; i < at.size(); ++i) x.information(at[i], at[i]) += problem.prior[i] * problem.prior[i];
   }
   for (int h : problem.held) x.information.row(h).setZero(), x.information.col(h).setZero(), x.information(h, h) = 1;
-  x.covariance = x.sigma * x.sigma * x.information.inverse();
+  const Eigen::MatrixXd inverse = x.information.inverse();
+  x.covariance = x.sigma * x.sigma * inverse;
   for (int h : problem.held) x.covariance.row(h).setZero(), x.covariance.col(h).setZero(), x.information(h, h) = 0;
+  x.fit_dof = per == 6 ? pose_fit_dof(J.topRows(rows), inverse, problem.held) : Eigen::Vector2d::Zero();
 }
 
 std::vector<int> prior_positions(const ArmProblem& problem, const ArmSolution& x) {

@@ -92,6 +92,9 @@ struct ArmProblem {
   // coefficients: the residual prior[i] x value, in the weighted residuals'
   // unit (empty: none; relevance.hpp chooses it).
   std::vector<double> prior;
+  // The relevance prior's groups, one per prior entry: entries of one group
+  // share one precision (shared_prior_groups); empty: each its own.
+  std::vector<int> prior_groups;
   // One per series when they do not all share the robot the solve is given
   // (and its error parameters `kept`); empty: they do. Joint terms need one chain.
   std::vector<SeriesChain> chains;
@@ -112,6 +115,10 @@ struct ArmSolution {
   Eigen::MatrixXd covariance;           // of [geometric; frames (frame_size each); terms] (with statistics)
   Eigen::MatrixXd information;          // J^T J of the weighted residuals and the prior's, the same order (with statistics)
   double sigma = 0;                     // noise level from the residuals (with statistics)
+  // Pose rows (with statistics): the leverages (the hat matrix's diagonal)
+  // summed over the position rows and over the rotation rows, the degrees of
+  // freedom the fit takes from each kind.
+  Eigen::Vector2d fit_dof = Eigen::Vector2d::Zero();
   int iterations = 0;
   Termination termination = Termination::Converged;
   std::string message;  // the solver's, when it did not converge

@@ -260,6 +260,7 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
   }
   result.sigma = x.sigma;
   result.covariance = x.covariance;
+  result.fit_dof = x.fit_dof;
   result.stddev = Eigen::VectorXd::Zero(result.errors.size());
   for (std::size_t c = 0; c < problem.kept.size(); ++c) result.stddev[problem.kept[c]] = std::sqrt(result.covariance(c, c));
   calibration_detail::warn_poorly_observable(x, problem.kept, result);

@@ -242,6 +242,9 @@ std::vector<int> choose_term_columns(const Robot& robot, const ArmProblem& probl
 
 void drop_term_column(ArmProblem& problem, ArmSolution& x, std::size_t i) {
   if (!problem.prior.empty()) problem.prior.erase(problem.prior.begin() + static_cast<long>(problem.kept.size() + i));
+  if (problem.prior_groups.size() > problem.kept.size() + i) {
+    problem.prior_groups.erase(problem.prior_groups.begin() + static_cast<long>(problem.kept.size() + i));
+  }
   problem.columns.erase(problem.columns.begin() + static_cast<long>(i));
   Eigen::VectorXd terms(x.terms.size() - 1);
   terms << x.terms.head(i), x.terms.tail(x.terms.size() - 1 - i);
@@ -288,6 +291,7 @@ std::vector<double> store_solution(const Robot& robot, const ArmProblem& problem
   result.stddev = Eigen::VectorXd::Zero(result.errors.size());
   for (int i = 0; i < p; ++i) result.stddev[problem.kept[i]] = std::sqrt(result.covariance(i, i));
   result.sigma = x.sigma;
+  result.fit_dof = x.fit_dof;
   Eigen::VectorXd sd(problem.columns.size());
   for (std::size_t i = 0; i < problem.columns.size(); ++i) sd[i] = std::sqrt(x.covariance(terms_at + i, terms_at + i));
   result.joint_terms = terms_of(problem, x.terms, n);

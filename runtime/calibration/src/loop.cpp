@@ -36,6 +36,7 @@ LoopCalibration calibrate_weighted(const Robot& robot, const Measurements& poses
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   result.rms_before = loop_fit(robot, zero, poses).position_rms;
   ArmSolution x = solve_arm(robot, problem, {}, options.max_iterations, true);
+  problem.prior_groups = shared_prior_groups(problem.kept, model.dof(), problem.columns.size());
   if (options.prior == Prior::Relevance) apply_relevance_prior(robot, problem, x, options.max_iterations, result);
   store_solution(robot, problem, x, result);
   out.registration = register_loop(robot, poses);

@@ -1,5 +1,6 @@
 #include "pose_weights.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -33,7 +34,8 @@ bool estimates_pose_weights(const CalibrationOptions& options, const std::vector
 }
 
 Eigen::Vector2d residual_levels(const Robot& robot, const std::vector<Measurements>& series, const Eigen::VectorXd& eps,
-                                const JointTerms& terms, const std::vector<Eigen::Isometry3d>& frames) {
+                                const JointTerms& terms, const std::vector<Eigen::Isometry3d>& frames,
+                                const Eigen::Vector2d& fit_dof) {
   const double reach = robot.model().reach();
   double position = 0, rotation = 0;
   std::size_t rows = 0;
@@ -47,7 +49,10 @@ Eigen::Vector2d residual_levels(const Robot& robot, const std::vector<Measuremen
       rotation += r.tail<3>().squaredNorm() / (reach * reach);
     }
   }
-  return Eigen::Vector2d(std::sqrt(position / (3.0 * rows)), std::sqrt(rotation / (3.0 * rows)));
+  // At least one coordinate of each kind stays the residuals' own.
+  const double coordinates = 3.0 * static_cast<double>(rows);
+  const double position_dof = std::max(1.0, coordinates - fit_dof[0]), rotation_dof = std::max(1.0, coordinates - fit_dof[1]);
+  return Eigen::Vector2d(std::sqrt(position / position_dof), std::sqrt(rotation / rotation_dof));
 }
 
 namespace {

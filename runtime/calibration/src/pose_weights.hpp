@@ -19,11 +19,18 @@ namespace kinegen::calibration_detail {
 // series it cannot weigh: positions only, or rows that give their own sigmas.
 bool estimates_pose_weights(const CalibrationOptions& options, const std::vector<Measurements>& series);
 
-// Per-coordinate RMS of the position residuals (length unit) and of the
-// rotation residuals (rad) of every series, each through its frame
-// (world_from_sensor; the world frame when `frames` is empty).
+// Per-coordinate noise levels of the position residuals (length unit) and of
+// the rotation residuals (rad) of every series, each through its frame
+// (world_from_sensor; the world frame when `frames` is empty): each kind's
+// residual sum of squares over its coordinates less the degrees of freedom the
+// fit took from them (`fit_dof`, CalibrationResult::fit_dof), as in Helmert's
+// estimate of variance components. A fit with many parameters on few poses
+// absorbs more of one kind's noise than of the other's; without the
+// correction the kind it absorbs more would look more precise, weigh more and
+// be absorbed more still.
 Eigen::Vector2d residual_levels(const Robot& robot, const std::vector<Measurements>& series, const Eigen::VectorXd& eps,
-                                const JointTerms& terms, const std::vector<Eigen::Isometry3d>& frames);
+                                const JointTerms& terms, const std::vector<Eigen::Isometry3d>& frames,
+                                const Eigen::Vector2d& fit_dof = Eigen::Vector2d::Zero());
 
 // The series weighted by variance components: `levels_of_solve` solves from
 // the given series and returns residual_levels of its solution; the series are
@@ -59,7 +66,7 @@ Result with_estimated_weights(const Robot& robot, const std::vector<Measurements
       series, robot.model().reach(),
       [&](const std::vector<Measurements>& s) {
         Result r = solve(s, geometric);
-        return residual_levels(robot, s, arm_of(r).errors, {}, frames_of(r));
+        return residual_levels(robot, s, arm_of(r).errors, {}, frames_of(r), arm_of(r).fit_dof);
       },
       levels);
   Result out = solve(weighted, fixed);

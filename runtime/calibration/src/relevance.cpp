@@ -24,23 +24,33 @@ Eigen::VectorXd stacked(const ArmProblem& problem, const ArmSolution& x) {
 // One linearization: the data's precision H (information over the noise
 // variance) and b = H t0, t0 the least-squares point of the quadratic model.
 // MacKay's updates of the prior precisions `alpha` (entries at `at`; the
-// others 0, a flat prior) until they settle: alpha_i = gamma_i / theta_i^2,
+// others 0, a flat prior) until they settle: for each group G of entries that
+// share one precision, alpha_G = sum gamma_i / sum theta_i^2 over G,
 // gamma_i = 1 - alpha_i Sigma_ii, with theta = Sigma b the posterior mean and
-// Sigma = (H + diag alpha)^-1; alpha_i kept between low_i and high_i.
-// Returns the gammas.
+// Sigma = (H + diag alpha)^-1; alpha_G kept within the group members' bounds
+// (low_i, high_i). Returns the gammas.
 std::vector<double> update_precisions(const Eigen::MatrixXd& H, const Eigen::VectorXd& b, const std::vector<int>& at,
-                                      const Eigen::VectorXd& low, const Eigen::VectorXd& high, Eigen::VectorXd& alpha) {
+                                      const std::vector<int>& group, const Eigen::VectorXd& low, const Eigen::VectorXd& high,
+                                      Eigen::VectorXd& alpha) {
   std::vector<double> gamma(at.size(), 1.0);
+  const int groups = at.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
+  const auto within = [](double value, double low, double high) { return std::clamp(value, std::min(low, high), high); };
   for (int iteration = 0; iteration < 500; ++iteration) {
     const Eigen::MatrixXd A = H + Eigen::MatrixXd(alpha.asDiagonal());
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
     const Eigen::MatrixXd sigma = ldlt.solve(Eigen::MatrixXd::Identity(A.rows(), A.cols()));
     const Eigen::VectorXd theta = ldlt.solve(b);
-    double change = 0;
+    std::vector<double> count(groups, 0), square(groups, 0), lo(groups, 0), hi(groups, 1e300);
     for (std::size_t i = 0; i < at.size(); ++i) {
       const int k = at[i];
       gamma[i] = std::clamp(1 - alpha[k] * sigma(k, k), 0.0, 1.0);
-      const double next = std::clamp(std::max(gamma[i], 1e-12) / (theta[k] * theta[k] + 1e-300), low[k], high[k]);
+      count[group[i]] += std::max(gamma[i], 1e-12), square[group[i]] += theta[k] * theta[k];
+      lo[group[i]] = std::max(lo[group[i]], low[k]), hi[group[i]] = std::min(hi[group[i]], high[k]);
+    }
+    double change = 0;
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      const int k = at[i], G = group[i];
+      const double next = within(count[G] / (square[G] + 1e-300), lo[G], hi[G]);
       change = std::max(change, std::abs(std::log(next / alpha[k])));
       alpha[k] = next;
     }
@@ -60,12 +70,27 @@ Eigen::MatrixXd data_information(const Robot& robot, const ArmProblem& problem, 
 
 }  // namespace
 
+std::vector<int> shared_prior_groups(const std::vector<int>& kept, int dof, std::size_t columns) {
+  std::vector<int> group;
+  for (int k : kept) {
+    const bool end = error_frame(k) == 0 || error_frame(k) == dof;
+    group.push_back(end ? 2 + static_cast<int>(group.size()) : is_rotation_parameter(k) ? 1 : 0);
+  }
+  for (std::size_t c = 0; c < columns; ++c) group.push_back(2 + static_cast<int>(group.size()));
+  return group;
+}
+
 Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution& x, int max_iterations) {
   problem.prior.clear();  // x has the least-squares statistics already
   // The least-squares noise level: the data's precision is information / sigma^2,
   // and a prior precision alpha is the residual weight sigma sqrt(alpha).
   const double sigma = std::max(x.sigma, 1e-150);
   const std::vector<int> at = prior_positions(problem, x);
+  std::vector<int> group = problem.prior_groups;
+  if (group.size() != at.size()) {  // each entry its own precision
+    group.resize(at.size());
+    for (std::size_t i = 0; i < at.size(); ++i) group[i] = static_cast<int>(i);
+  }
   // Bounds relative to each parameter's own precision from the data (so that
   // they do not depend on its unit): weak at first, and at most 1e8 times
   // the data's (held at nominal).
@@ -82,7 +107,7 @@ Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, Ar
     Eigen::VectorXd b = H * mode;
     for (std::size_t i = 0; i < problem.prior.size(); ++i)
       b[at[i]] += problem.prior[i] * problem.prior[i] * mode[at[i]] / (sigma * sigma);
-    out.determined = update_precisions(H, b, at, low, high, alpha);
+    out.determined = update_precisions(H, b, at, group, low, high, alpha);
     problem.prior.assign(at.size(), 0);
     for (std::size_t i = 0; i < at.size(); ++i) problem.prior[i] = sigma * std::sqrt(alpha[at[i]]);
     x = solve_arm(robot, problem, x, max_iterations, round == 2);  // the posterior's statistics at the end

@@ -16,9 +16,19 @@ struct Relevance {
   double effective = 0;  // their sum
 };
 
+// ArmProblem::prior_groups for a chain's kept error parameters and `columns`
+// joint-term coefficients: the translations of the joints' frames (E_1 ..
+// E_n-1) share one precision, their rotations another; each parameter of the
+// two end frames (E_0, E_n: the base or a mount, the tool or a mount) and each
+// coefficient has its own. With few poses, one precision per parameter lets
+// the evidence explain the noise by the few parameters it leaves free (it
+// overfits); a shared one is a ridge whose width the data choose.
+std::vector<int> shared_prior_groups(const std::vector<int>& kept, int dof, std::size_t columns);
+
 // From x, a least-squares solution of `problem` with its statistics (solve_arm
 // with `statistics`), chooses one
-// prior precision per kept parameter and column coefficient by maximizing the
+// prior precision per group of kept parameters and column coefficients
+// (problem.prior_groups; without, one per entry) by maximizing the
 // evidence of the problem linearized at the solution (MacKay's fixed-point
 // updates; the points or frames keep a flat prior), re-solves with that prior
 // (problem.prior) and re-linearizes, three times. x becomes the posterior

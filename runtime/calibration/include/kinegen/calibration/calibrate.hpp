@@ -152,6 +152,10 @@ struct CalibrationResult {
   // PoseWeights::Estimated: the per-coordinate residual levels that weighted the
   // rows, position (length unit) and rotation (rad); 0 when not estimated.
   double estimated_position_sigma = 0, estimated_rotation_sigma = 0;
+  // Pose measurements: the degrees of freedom the fit takes from the position
+  // coordinates and from the rotation coordinates (its leverages summed over
+  // each kind; they add up to the number of parameters the data determine).
+  Eigen::Vector2d fit_dof = Eigen::Vector2d::Zero();
   // Prior::Relevance: how many parameters the data determine (the sum over the
   // parameters of 1 - prior precision x posterior variance, each from 0 to 1),
   // and the ones the data determine less than 5 % (the prior holds them at
