@@ -5,7 +5,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 # NO_EXTRAS: no link-time optimisation (it made the module's link a 20 s serial step of the build; the
 # bindings only convert arguments and call the libraries).
 pybind11_add_module(_kinegen NO_EXTRAS src/module.cpp src/calibration.cpp src/measurements.cpp src/loop.cpp src/tool_points.cpp
-  src/cross_validation.cpp src/tree.cpp)
+  src/cross_validation.cpp src/tree.cpp src/validation.cpp)
 target_link_libraries(_kinegen PRIVATE kinegen_registry kinegen_ik kinegen_calibration kinegen_identification kinegen_report)
 kinegen_build_flags(_kinegen python)
 set(KINEGEN_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python/kinegen)

@@ -18,6 +18,7 @@
 
 #include "kinegen/calibration/calibrate.hpp"
 #include "kinegen/calibration/fixed_points.hpp"
+#include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/identification/identifiability.hpp"
 #include "kinegen/ik/ik.hpp"
 #include "kinegen/io/measurement_file.hpp"
@@ -36,6 +37,21 @@ struct PyRobot {
   mutable std::shared_ptr<const IkSolver> ik_solver;  // built on the first ik call, kept for the next ones
   const ChainModel& model() const { return robot->model(); }
   const IdentifiabilityReport& report(Measurement m) const;
+};
+
+// What every calibrate function returns (kinegen.Calibration, calibration.cpp).
+struct PyCalibration {
+  CalibrationResult result;
+  std::shared_ptr<PyRobot> calibrated;
+  // The robot it was calibrated from, and the registration baseline's arm
+  // (result.registration on it, no joint terms; none without one): validate's rows.
+  std::shared_ptr<PyRobot> start;
+  std::shared_ptr<const Robot> registered;
+  py::dict parameters;  // name -> identified value (rad or length unit), the identifiable ones
+  py::dict stddev;
+  std::vector<SensorFrame> frames;         // calibrate_sensor_frames: one per series
+  std::vector<FixedPointEstimate> points;  // calibrate_points: one per point
+  nlohmann::ordered_json json;             // what kinegen calibrate --json prints (report/calibration_result.hpp)
 };
 
 Measurement measurement_of(const std::string& text);  // "position" or "pose", else ValueError
@@ -103,5 +119,6 @@ void bind_loop(py::module_& m);              // loop.cpp: calibrate_loop, valida
 void bind_tool_points(py::module_& m);       // tool_points.cpp: calibrate_tool_points
 void bind_cross_validation(py::module_& m);  // cross_validation.cpp: cross_validate_sessions, cross_validate_placements
 void bind_tree(py::module_& m);              // tree.cpp: calibrate_tree, validate_tree
+void bind_validation(py::module_& m);        // validation.cpp: validate, validate_points
 
 }  // namespace kinegen::python

@@ -107,16 +107,6 @@ PointInputs point_inputs(const PyRobot& r, const py::object& Q, const std::vecto
 
 namespace {
 
-struct PyCalibration {
-  CalibrationResult result;
-  std::shared_ptr<PyRobot> calibrated;
-  py::dict parameters;  // name -> identified value (rad or length unit), the identifiable ones
-  py::dict stddev;
-  std::vector<SensorFrame> frames;         // calibrate_sensor_frames: one per series
-  std::vector<FixedPointEstimate> points;  // calibrate_points: one per point
-  nlohmann::ordered_json json;             // what kinegen calibrate --json prints (report/calibration_result.hpp)
-};
-
 py::dict terms_dict(const JointTerms& t, const JointTerms& sd) {
   py::dict d;
   auto put = [&](const char* name, const Eigen::VectorXd& v, const Eigen::VectorXd& s) {
@@ -142,6 +132,13 @@ void finish(const PyRobot& r, PyCalibration& out) {
   const JointTerms total = joint_terms_sum(calibrated.joint_terms, out.result.joint_terms, calibrated.dof());
   out.calibrated = std::make_shared<PyRobot>();
   out.calibrated->robot = with_joint_terms(numeric_robot(std::move(calibrated)), total);
+  out.start = std::make_shared<PyRobot>(r);
+  if (out.result.registration.size() == out.result.errors.size()) {
+    ChainModel registered = r.model();  // on the start's own errors, as a calibrated file stores it
+    registered.joint_terms = {};
+    apply_errors(registered, out.result.registration);
+    out.registered = numeric_robot(std::move(registered));
+  }
 }
 
 PyCalibration calibrate(const PyRobot& r, const py::object& Q, const py::object& P, const std::string& method,
@@ -189,18 +186,6 @@ PyCalibration calibrate_sensor_frames(const PyRobot& r, const py::list& series, 
   }
   finish(r, out);
   return out;
-}
-
-py::dict validate(const PyRobot& r, const py::object& Q, const py::object& P) {
-  const Measurements m = measurements(r, Q, P, py::none(), py::none());
-  const ErrorStatistics s = position_errors(*r.robot, Eigen::VectorXd::Zero(error_parameter_count(r.model().dof())), m);
-  py::dict d;
-  d["rms"] = s.rms;
-  d["mean"] = s.mean;
-  d["max"] = s.max;
-  d["p95"] = s.p95;
-  d["unit"] = std::string(to_string(r.model().length_unit));
-  return d;
 }
 
 Eigen::MatrixXd plan(const PyRobot& r, int count, const std::string& measure, const std::string& criterion, std::uint64_t seed) {
@@ -264,34 +249,6 @@ PyCalibration calibrate_points(const PyRobot& r, const py::object& Q, const std:
     out.points = std::move(p.points);
   }
   finish(r, out);
-  return out;
-}
-
-py::dict validate_points(const PyRobot& r, const py::object& Q, const std::vector<std::string>& points,
-                         const std::vector<std::tuple<std::string, std::string, double>>& distances) {
-  const PointContacts c = contacts_of(r, Q, points);
-  const PointEvaluation e =
-      evaluate_points(*r.robot, Eigen::VectorXd::Zero(error_parameter_count(r.model().dof())), c, distances_of(distances));
-  py::dict spreads, out;
-  for (const PointSpread& s : e.points) {
-    py::dict d;
-    d["spread_rms"] = s.spread_rms;
-    d["count"] = s.count;
-    spreads[py::str(s.name)] = d;
-  }
-  py::list ds;
-  for (const DistanceError& x : e.distances) {
-    py::dict d;
-    d["between"] = py::make_tuple(x.a, x.b);
-    d["expected"] = x.expected;
-    d["measured"] = x.measured;
-    d["error"] = x.error;
-    ds.append(d);
-  }
-  out["points"] = spreads;
-  out["distances"] = ds;
-  out["spread_rms"] = e.spread_rms;
-  out["unit"] = std::string(to_string(r.model().length_unit));
   return out;
 }
 
@@ -468,14 +425,8 @@ void bind_calibration(py::module_& m) {
         "named fixed point points[k] (unknown positions; 2 rows or more each), with known distances [(A, B, length)]; "
         "the points in .points, what cannot be identified and why in .not_identifiable; prior: relevance (the "
         "parameters the contacts barely determine held at nominal: .prior) or none (docs/fixed-points.md)");
-  m.def("validate_points", &validate_points, py::arg("robot"), py::arg("Q"), py::arg("points"),
-        py::arg("distances") = std::vector<std::tuple<std::string, std::string, double>>{},
-        "How well the robot keeps each point fixed: points {name: {spread_rms, count}}, distances [{between, expected, "
-        "measured, error}], spread_rms, unit");
   m.def("plan_point_poses", &plan_points, py::arg("robot"), py::arg("points"), py::arg("count") = 30, py::arg("seed") = 1,
         "Configurations holding the tool at each point of {name: (x, y, z)}, D-optimal with the points unknown: (Q, names)");
-  m.def("validate", &validate, py::arg("robot"), py::arg("Q"), py::arg("P"),
-        "Position errors of the robot on measurements: rms, mean, max, p95");
   m.def("plan_poses", &plan, py::arg("robot"), py::arg("count") = 50, py::arg("measure") = "position",
         py::arg("criterion") = "O1", py::arg("seed") = 1, "Calibration poses maximizing an observability index, (count, dof)");
   m.def("simulate", &simulate, py::arg("robot"), py::arg("Q"), py::arg("truth"), py::arg("measure") = "position",

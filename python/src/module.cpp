@@ -398,6 +398,7 @@ PYBIND11_MODULE(_kinegen, m) {
   bind_measurements(m);
   bind_loop(m);
   bind_tool_points(m);
+  bind_validation(m);
   bind_cross_validation(m);
   bind_tree(m);
 }

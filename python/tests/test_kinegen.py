@@ -262,8 +262,76 @@ def test_calibration_at_fixed_points_of_a_real_panda():
     assert plain.prior == {"kind": "none"}
     held_plain = kinegen.validate_points(plain.calibrated, Qr, names_r, [("r0", "r1", 0.05)])
     assert after["spread_rms"] < held_plain["spread_rms"], (after, held_plain)
+    # Of the calibration itself: validate --points --json's three rows, the registration the tool point fitted
+    # alone on the front contacts.
+    rows = kinegen.validate_points(res, Qr, names_r, [("r0", "r1", 0.05)])
+    assert list(rows) == ["robot", "units", "contacts", "nominal", "registration", "calibrated"]
+    assert rows["nominal"]["spread_rms"] == pytest.approx(before["spread_rms"], rel=1e-12)
+    assert rows["calibrated"]["spread_rms"] == pytest.approx(after["spread_rms"], rel=1e-12)
+    assert after["spread_rms"] < rows["registration"]["spread_rms"] != rows["nominal"]["spread_rms"], rows
+    if CLI:  # the same rows as the command line's
+        d = pathlib.Path(os.environ.get("TMPDIR", "/tmp")) / f"kinegen_panda_points_{os.getpid()}"
+        d.mkdir(exist_ok=True)
+        header = [f"q{i + 1}" for i in range(panda.dof)] + ["point"]
+        write_csv(d / "front.csv", header, [list(q) + [n] for q, n in zip(Q, names)])
+        write_csv(d / "right.csv", header, [list(q) + [n] for q, n in zip(Qr, names_r)])
+        urdf = ["--base", "panda_link0", "--tip", "ball_link"]
+        cli_json("calibrate", str(MUKCA / "urdf/panda.urdf"), *urdf, "--points", str(d / "front.csv"), "--distance",
+                 "s0,s1,0.05", "--out", str(d / "cal.urdf"))
+        theirs = cli_json("validate", str(MUKCA / "urdf/panda.urdf"), *urdf, "--calibration", str(d / "cal.urdf"),
+                          "--points", str(d / "right.csv"), "--distance", "r0,r1,0.05")
+        shutil.rmtree(d)
+        for row in ("nominal", "registration", "calibrated"):
+            assert rows[row]["spread_rms"] == pytest.approx(theirs[row]["spread_rms"], rel=1e-6), row
     with pytest.raises(ValueError, match="prior: expected 'relevance' or 'none', got 'ridge'"):
         kinegen.calibrate_points(panda, Q, names, distances=[("s0", "s1", 0.05)], prior="ridge")
+
+
+def cli_json(*args):
+    if not CLI:
+        pytest.skip("KINEGEN_CLI is not set")
+    r = subprocess.run([CLI, *args, "--json"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return json.loads(r.stdout)
+
+
+def write_csv(path, header, rows):
+    with open(path, "w") as f:
+        f.write(",".join(header) + "\n")
+        for row in rows:
+            f.write(",".join(v if isinstance(v, str) else f"{v:.17g}" for v in row) + "\n")
+
+
+def test_validate_of_a_calibration_is_the_clis(tmp_path):
+    """validate(res, Q, P) returns `kinegen validate --json`'s rows: nominal, the registration (the base and
+    tool alone fitted on the calibration's own rows, evaluated on the held-out rows) and calibrated."""
+    arm = kinegen.Robot("ur5")
+    truth = np.random.default_rng(1).normal(0, 1e-3, 6 * (arm.dof + 1))
+    Q = np.random.default_rng(2).uniform(arm.lower_limits, arm.upper_limits, (40, arm.dof))
+    P = kinegen.simulate(arm, Q, truth, noise=1e-5, seed=3)
+    Qh = np.random.default_rng(4).uniform(arm.lower_limits, arm.upper_limits, (30, arm.dof))
+    Ph = kinegen.simulate(arm, Qh, truth, noise=1e-5, seed=5)
+    res = kinegen.calibrate(arm, Q, P)
+    v = kinegen.validate(res, Qh, Ph)
+    registration = kinegen.calibrate(arm, Q, P, parameters="registration")
+    assert v["registration"]["rms"] == pytest.approx(kinegen.validate(registration.calibrated, Qh, Ph)["rms"], rel=1e-9)
+    assert v["nominal"]["rms"] == pytest.approx(kinegen.validate(arm, Qh, Ph)["rms"], rel=1e-12)
+    assert v["calibrated"]["rms"] < 0.1 * v["registration"]["rms"] < v["nominal"]["rms"], v
+    header = [f"q{i + 1}" for i in range(arm.dof)] + ["x", "y", "z"]
+    write_csv(tmp_path / "fit.csv", header, np.hstack([Q, P]))
+    write_csv(tmp_path / "held.csv", header, np.hstack([Qh, Ph]))
+    cli_json("calibrate", "ur5", "--measurements", str(tmp_path / "fit.csv"), "--out", str(tmp_path / "cal.yaml"))
+    theirs = cli_json("validate", "ur5", "--calibration", str(tmp_path / "cal.yaml"), "--measurements",
+                      str(tmp_path / "held.csv"))
+    assert v.keys() == theirs.keys()
+    for row in ("nominal", "registration", "calibrated"):
+        assert v[row]["rms"] == pytest.approx(theirs[row]["rms"], rel=1e-6), row
+    # In a new sensor set-up (the default after calibrate_sensor_frames): each arm's frame registered on the rows.
+    turned = kinegen.calibrate_sensor_frames(arm, [(Q, P + [1.0, -0.5, 0.2])])
+    s = kinegen.validate(turned, Qh, Ph + [0.3, 0.1, -2.0])
+    assert s["calibrated"]["rms"] < 0.1 * s["registration"]["rms"], s
+    with pytest.raises(ValueError, match="frame: expected 'world' or 'sensor'"):
+        kinegen.validate(res, Qh, Ph, frame="tracker")
 
 
 def test_planned_contacts_hold_the_tool_at_each_point(ta40):

@@ -145,6 +145,68 @@ TEST_P(CliToolPoints, CalibratesThreeMarkersAndValidatesEachPoint) {
   EXPECT_NE(missing.out.find("give --tool-points"), std::string::npos) << missing.out;
 }
 
+// The registration baseline of several points (E_0 in the world frame, or the frames, and every point's offset,
+// fitted alone on the training rows at the registration level) is stored in the calibrated file, the tool-points
+// file (each point's `registration`) and the frames file; validate scores it on any rows without fitting on them:
+// on the training rows it is the registration level's own residual, point by point.
+TEST_P(CliToolPoints, StoresTheRegistrationRowOfEachPoint) {
+  const bool sensor = GetParam();
+  const fs::path dir = test_support::temp_dir(sensor ? "reg_sensor" : "reg_world");
+  const auto robot = load_robot("ur5");
+  std::mt19937_64 rng(13);
+  const Eigen::VectorXd truth = draw_errors(robot->model(), 1e-3 * robot->model().reach(), 0.003, rng);
+  Eigen::Isometry3d S = Eigen::Isometry3d::Identity();
+  if (sensor) S.translation() = Eigen::Vector3d(1.5, -0.5, 0.3);
+  write_rows(dir / "fit.csv", *robot, truth, markers_on(robot->model()), 50, 0.2, S, 3);
+  write_rows(dir / "held.csv", *robot, truth, markers_on(robot->model()), 40, 0.2, S, 4);
+  std::ofstream(dir / "format.yaml")
+      << "joints: [j1, j2, j3, j4, j5, j6]\npositions: [[m1x, m1y, m1z], [m2x, m2y, m2z], [m3x, m3y, m3z]]\n"
+         "position_unit: mm\n";
+  const std::string rows = " --format " + (dir / "format.yaml").string() + (sensor ? " --frame sensor" : "");
+  const std::string files = " --out " + (dir / "cal.yaml").string() + " --tool-points-out " + (dir / "points.yaml").string() +
+                            (sensor ? " --frames-out " + (dir / "frames.yaml").string() : "");
+  ASSERT_EQ(kinegen("calibrate ur5 --measurements " + (dir / "fit.csv").string() + rows + files, false).code, 0);
+  const auto level =
+      kinegen("calibrate ur5 --measurements " + (dir / "fit.csv").string() + rows + " --parameters registration --json", false);
+  ASSERT_EQ(level.code, 0) << level.out;
+  const auto l = nlohmann::json::parse(level.out);
+  const std::string points = " --tool-points " + (dir / "points.yaml").string();
+  auto validate = [&](const std::string& held, const std::string& more) {
+    const auto v = kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " +
+                               (dir / held).string() + " --format " + (dir / "format.yaml").string() + more + " --json",
+                           false);
+    EXPECT_EQ(v.code, 0) << v.out;
+    return nlohmann::json::parse(v.out);
+  };
+  // On the training rows (in a sensor's frame through the registration's own frame of that series).
+  const auto on_fit = validate("fit.csv", points + (sensor ? " --frames " + (dir / "frames.yaml").string() + " --series 0" : ""));
+  ASSERT_TRUE(on_fit.contains("registration")) << on_fit;
+  const double all = l["residuals"]["rms_after"].get<double>();
+  EXPECT_NEAR(on_fit["registration"]["rms"].get<double>(), all, 1e-6 * all);
+  for (int p = 0; p < 3; ++p) {
+    const double point = l["points"][p]["rms_after"].get<double>();
+    EXPECT_NEAR(on_fit["points"][p]["registration"]["rms"].get<double>(), point, 1e-6 * point) << p;
+  }
+  // On held-out rows (a new set-up in a sensor's frame): the training registration, which the calibration beats.
+  const auto on_held = validate("held.csv", points + (sensor ? " --frame sensor" : ""));
+  ASSERT_TRUE(on_held.contains("registration")) << on_held;
+  EXPECT_LT(5 * on_held["calibrated"]["rms"].get<double>(), on_held["registration"]["rms"].get<double>()) << on_held;
+  EXPECT_GT(on_held["improvement_rms_over_registration"].get<double>(), 5.0);
+  for (const auto& p : on_held["points"]) EXPECT_TRUE(p.contains("registration")) << p;
+  // A tool-points file without the registration's points (written before) gives no row, and the text says why.
+  std::string old = test_support::text_of(dir / "points.yaml");
+  for (std::size_t at; (at = old.find(",\n     registration: [")) != std::string::npos;)
+    old.erase(at, old.find(']', at) + 1 - at);
+  std::ofstream(dir / "old_points.yaml") << old;
+  EXPECT_FALSE(validate("held.csv", " --tool-points " + (dir / "old_points.yaml").string() + (sensor ? " --frame sensor" : ""))
+                   .contains("registration"));
+  const auto text =
+      kinegen("validate ur5 --calibration " + (dir / "cal.yaml").string() + " --measurements " + (dir / "held.csv").string() +
+              " --format " + (dir / "format.yaml").string() + points + (sensor ? " --frame sensor" : ""));
+  for (const char* line : {"point 1 registration", "point 3 registration", "all registration"})
+    EXPECT_NE(text.out.find(line), std::string::npos) << text.out;
+}
+
 // --cross-validate sessions with three markers: each file held out in turn, each point scored and all together;
 // --parameters chooses the arm's parameters as for one point per pose.
 TEST_P(CliToolPoints, CrossValidatesBySessionScoringEachPoint) {

@@ -110,6 +110,20 @@ TEST(CliTree, MarkersOnThreeLinksCalibrateTheHumanoidToItsNoise) {
             << w["calibrated"]["rms"] << " m (noise floor " << floor << " m)\n";
   EXPECT_LT(w["calibrated"]["rms"].get<double>(), 2 * floor) << v.out;
   EXPECT_GT(w["nominal"]["rms"].get<double>(), 3 * w["calibrated"]["rms"].get<double>()) << v.out;
+  // The registration row: the points fitted with the nominal tree on the training rows, stored in the URDF and scored
+  // on these rows without a fit on them (a nominal row fitted on them does at least as well); on the training rows
+  // it is that fit's own residual, the nominal row there.
+  EXPECT_EQ(registration_link_points(written).size(), 3u);
+  ASSERT_TRUE(w["registration"].is_object()) << v.out;
+  EXPECT_GE(w["registration"]["rms"].get<double>(), (1 - 1e-9) * w["nominal"]["rms"].get<double>()) << v.out;
+  EXPECT_GT(w["registration"]["rms"].get<double>(), 3 * w["calibrated"]["rms"].get<double>()) << v.out;
+  EXPECT_TRUE(w["points"][2]["registration"].is_object()) << v.out;
+  const auto on_fit = kinegen("validate " + common + " --calibration " + cal + " --tree-points " + fit + " --json", false);
+  ASSERT_EQ(on_fit.code, 0) << on_fit.out;
+  const auto f = nlohmann::json::parse(on_fit.out);
+  EXPECT_NEAR(f["registration"]["rms"].get<double>(), f["nominal"]["rms"].get<double>(), 1e-6 * f["nominal"]["rms"].get<double>());
+  EXPECT_NE(kinegen("validate " + common + " --calibration " + cal + " --tree-points " + held).out.find("  registration "),
+            std::string::npos);
   // In the base link's frame (no sensor frame): the world-frame mode, in the schema too.
   EXPECT_EQ(calibrated(t.robot + " --base pelvis --format " + format + " --tree-points " + fit, "instrument")["measurement"],
             "position");

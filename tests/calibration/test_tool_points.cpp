@@ -204,6 +204,13 @@ TEST(ToolPoints, FileRoundTripsAndRefusesAnotherUnit) {
   ASSERT_EQ(read.size(), 2u);
   EXPECT_EQ(read[0], c.points[0].offset);
   EXPECT_EQ(read[1], c.points[1].offset);
+  // The registration baseline's points, when fitted (none in a file without them).
+  EXPECT_TRUE(read_registration_tool_points(file, robot->model()).empty());
+  c.registration_points = {Eigen::Vector3d(0.04, -0.2, 0.11), Eigen::Vector3d(0.01, 0.05, 1.0 / 7)};
+  write_tool_points(file, robot->model(), columns, c);
+  EXPECT_EQ(read_registration_tool_points(file, robot->model()), c.registration_points);
+  EXPECT_EQ(read_tool_points(file, robot->model())[1], c.points[1].offset);
+  c.registration_points.clear();
   EXPECT_THROW(write_tool_points((dir / "short.yaml").string(), robot->model(), {columns[0]}, c), std::invalid_argument);
   EXPECT_FALSE(std::filesystem::exists(dir / "short.yaml"));
   std::string text = tool_points_text(robot->model(), columns, c);
@@ -213,7 +220,7 @@ TEST(ToolPoints, FileRoundTripsAndRefusesAnotherUnit) {
     read_tool_points((dir / "mm.yaml").string(), robot->model());
     FAIL() << "a tool-points file in mm was read for a robot in m";
   } catch (const MeasurementFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("mm.yaml:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mm.yaml:4:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("units.length: expected m, the robot's unit"), std::string::npos) << e.what();
   }
 }

@@ -18,16 +18,22 @@ std::string tool_points_text(const ChainModel& model, const std::vector<std::arr
   }
   std::string text = fmt::format(
       "# kinegen tool points: each measured point on the tool link, in the last link's frame (frame n, where the robot\n"
-      "# file's tool xyz is given), identified with the arm's errors (calibrate --tool-points-out; validate --tool-points).\n"
+      "# file's tool xyz is given), identified with the arm's errors (calibrate --tool-points-out; validate --tool-points);\n"
+      "# registration: the point as the registration baseline fitted it (validate's registration row), when fitted.\n"
       "units: {{length: {}}}\npoints:\n",
       to_string(model.length_unit));
   for (std::size_t p = 0; p < c.points.size(); ++p) {
     const ToolPoint& t = c.points[p];
     text += fmt::format(
         "  - {{columns: [\"{}\", \"{}\", \"{}\"], xyz: [{:.17g}, {:.17g}, {:.17g}], stddev: [{:.6g}, {:.6g}, {:.6g}], "
-        "rms: {:.6g}, rows: {}}}\n",
+        "rms: {:.6g}, rows: {}",
         columns[p][0], columns[p][1], columns[p][2], t.offset.x(), t.offset.y(), t.offset.z(), t.stddev.x(), t.stddev.y(),
         t.stddev.z(), t.rms_after, t.rows);
+    if (c.registration_points.size() == c.points.size()) {
+      const Eigen::Vector3d& g = c.registration_points[p];
+      text += fmt::format(",\n     registration: [{:.17g}, {:.17g}, {:.17g}]", g.x(), g.y(), g.z());
+    }
+    text += "}\n";
   }
   return text;
 }
@@ -37,7 +43,10 @@ void write_tool_points(const std::string& path, const ChainModel& model, const s
   write_file_atomically(path, tool_points_text(model, columns, c));
 }
 
-std::vector<Eigen::Vector3d> read_tool_points(const std::string& path, const ChainModel& model) {
+namespace {
+
+// Every point's xyz, or (`registration`) every point's registration baseline (none when one lacks it).
+std::vector<Eigen::Vector3d> points_in(const std::string& path, const ChainModel& model, bool registration) {
   const YamlReader<MeasurementFileError> r(path);
   const YAML::Node root = r.load(read_input_file<MeasurementFileError>(path, 1u << 20, "tool-points file"));
   r.expect_map(root, "", {"units", "points"});
@@ -52,10 +61,24 @@ std::vector<Eigen::Vector3d> read_tool_points(const std::string& path, const Cha
   std::vector<Eigen::Vector3d> out;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string key = "points[" + std::to_string(i) + "]";
-    r.expect_map(points[i], key, {"columns", "xyz", "stddev", "rms", "rows"});
-    out.push_back(r.vector3(r.required(points[i], key, "xyz"), key + ".xyz"));
+    r.expect_map(points[i], key, {"columns", "xyz", "stddev", "rms", "rows", "registration"});
+    const YAML::Node g = points[i]["registration"];
+    const Eigen::Vector3d xyz = r.vector3(r.required(points[i], key, "xyz"), key + ".xyz");
+    if (!registration) out.push_back(xyz);
+    else if (g) out.push_back(r.vector3(g, key + ".registration"));
+    else return {};
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> read_tool_points(const std::string& path, const ChainModel& model) {
+  return points_in(path, model, false);
+}
+
+std::vector<Eigen::Vector3d> read_registration_tool_points(const std::string& path, const ChainModel& model) {
+  return points_in(path, model, true);
 }
 
 }  // namespace kinegen

@@ -350,9 +350,10 @@ Eigen::Isometry3d register_tool_points(const Robot& robot, const Eigen::VectorXd
   return register_points(world, measured);
 }
 
-ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSeries& series, bool sensor,
-                                            const CalibrationOptions& options) {
-  check_series(robot, series, options, sensor);
+namespace {
+
+ToolPointsCalibration weighted_points(const Robot& robot, const PointSeries& series, bool sensor,
+                                      const CalibrationOptions& options) {
   if (options.pose_weights != PoseWeights::Estimated) return solve_points(robot, series, sensor, options);
   for (const auto& s : series) {
     for (const Measurements& m : s) {
@@ -376,6 +377,22 @@ ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSerie
     c = solve_points(robot, weighted(series, levels), sensor, options);
   }
   for (std::size_t p = 0; p < P; ++p) c.points[p].estimated_sigma = levels[p];
+  return c;
+}
+
+}  // namespace
+
+ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSeries& series, bool sensor,
+                                            const CalibrationOptions& options) {
+  check_series(robot, series, options, sensor);
+  ToolPointsCalibration c = weighted_points(robot, series, sensor, options);
+  if (!options.registration_baseline) return c;
+  // The baseline: E_0 (world frame) or the frames, and the points' offsets, alone fitted on the same rows.
+  const ToolPointsCalibration r =
+      is_registration_level(options) ? c : weighted_points(robot, series, sensor, registration_options(options));
+  c.arm.registration = r.arm.errors;
+  for (const ToolPoint& t : r.points) c.registration_points.push_back(t.offset);
+  for (const SensorFrame& f : r.frames) c.registration_frames.push_back(f.world_from_sensor);
   return c;
 }
 

@@ -88,7 +88,11 @@ TreePointFit tree_point_fit(const std::vector<ChainModel>& chains, const std::ve
   return fit;
 }
 
-TreePointFit tree_point_registration(const std::vector<ChainModel>& chains, const std::vector<Measurements>& rows, bool sensor) {
+namespace {
+
+// The registration's points on their links (alternating closed forms with the frame in a sensor's frame).
+std::vector<Eigen::Vector3d> registered_points(const std::vector<ChainModel>& chains, const std::vector<Measurements>& rows,
+                                               bool sensor) {
   std::vector<Eigen::Vector3d> points(chains.size(), Eigen::Vector3d::Zero());
   Eigen::Isometry3d world_from_sensor = Eigen::Isometry3d::Identity();
   for (int iteration = 0; iteration < (sensor ? 200 : 1); ++iteration) {
@@ -105,15 +109,33 @@ TreePointFit tree_point_registration(const std::vector<ChainModel>& chains, cons
     world_from_sensor = next;
     if (change < 1e-12) break;
   }
-  return tree_point_fit(chains, rows, points, sensor);
+  return points;
+}
+
+}  // namespace
+
+TreePointFit tree_point_registration(const std::vector<ChainModel>& chains, const std::vector<Measurements>& rows, bool sensor) {
+  return tree_point_fit(chains, rows, registered_points(chains, rows, sensor), sensor);
+}
+
+std::vector<LinkPoint> tree_points_registration(const TreePointsFormat& format, const std::vector<Measurements>& rows, bool sensor) {
+  std::vector<ChainModel> chains;
+  for (const TreePointColumns& p : format.points) chains.push_back(p.chain.chain);
+  const std::vector<Eigen::Vector3d> points = registered_points(chains, rows, sensor);
+  std::vector<LinkPoint> out;
+  for (std::size_t p = 0; p < points.size(); ++p) out.push_back({format.points[p].name, format.points[p].link, points[p]});
+  return out;
 }
 
 TreePointsValidation validate_tree_points(const TreeModel& calibrated, const TreePointsFormat& format,
                                           const std::vector<Measurements>& rows, bool sensor) {
-  const std::vector<LinkPoint> stored = link_points(calibrated);
+  const std::vector<LinkPoint> stored = link_points(calibrated), registration = registration_link_points(calibrated);
   std::vector<ChainModel> nominal, calibrated_chains;
-  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> points, registered;
   for (const TreePointColumns& p : format.points) {
+    const auto at = std::find_if(registration.begin(), registration.end(),
+                                 [&](const LinkPoint& s) { return s.name == p.name && s.link == p.link; });
+    if (at != registration.end()) registered.push_back(at->xyz);
     const auto it =
         std::find_if(stored.begin(), stored.end(), [&](const LinkPoint& s) { return s.name == p.name && s.link == p.link; });
     if (it == stored.end()) {
@@ -128,6 +150,7 @@ TreePointsValidation validate_tree_points(const TreeModel& calibrated, const Tre
       tree_point_registration(nominal, rows, sensor), tree_point_fit(calibrated_chains, rows, points, sensor), {}, sensor};
   const std::optional<Eigen::Isometry3d> frame = sensor ? stored_sensor_frame(calibrated, format.base) : std::nullopt;
   if (frame) v.stored_frame = tree_point_fit(calibrated_chains, rows, points, true, &*frame);
+  if (registered.size() == points.size()) v.registration = tree_point_fit(nominal, rows, registered, sensor);
   return v;
 }
 

@@ -140,6 +140,16 @@ std::string sensor_frame_element(const std::string& base, const Eigen::Isometry3
                      urdf_edit::xml_attribute(base), p.x(), p.y(), p.z(), r.x(), r.y(), r.z());
 }
 
+// Each point as a <`tag` name link xyz/> element.
+std::string point_elements(const char* tag, const std::vector<LinkPoint>& points) {
+  std::string out;
+  for (const LinkPoint& p : points) {
+    out += fmt::format("  <{} name=\"{}\" link=\"{}\" xyz=\"{:.17g} {:.17g} {:.17g}\"/>\n", tag, urdf_edit::xml_attribute(p.name),
+                       urdf_edit::xml_attribute(p.link), p.xyz.x(), p.xyz.y(), p.xyz.z());
+  }
+  return out;
+}
+
 // The tree's text with new origin tags for some joints (tree joint -> tag), `points` as <kinegen_point/>
 // elements (replacing those it had) and a comment line; nullopt when the text's layout is not editable.
 std::optional<std::string> edited_tree(const TreeModel& tree, const std::map<int, std::string>& origins,
@@ -148,13 +158,8 @@ std::optional<std::string> edited_tree(const TreeModel& tree, const std::map<int
   urdf_edit::Edits edits;
   for (const auto& [t, tag] : origins) edits.origins.emplace_back(tree.joints[t].name, tag);
   edits.comment = "<!-- " + urdf_edit::xml_comment(comment) + " -->";
-  edits.removed_tags = {"kinegen_point", "kinegen_sensor_frame"};
-  edits.appended = appended;
-  for (const LinkPoint& p : points) {
-    edits.appended +=
-        fmt::format("  <kinegen_point name=\"{}\" link=\"{}\" xyz=\"{:.17g} {:.17g} {:.17g}\"/>\n",
-                    urdf_edit::xml_attribute(p.name), urdf_edit::xml_attribute(p.link), p.xyz.x(), p.xyz.y(), p.xyz.z());
-  }
+  edits.removed_tags = {"kinegen_point", "kinegen_sensor_frame", "kinegen_registration_point"};
+  edits.appended = point_elements("kinegen_point", points) + appended;
   return urdf_edit::apply(tree.source_text, edits);
 }
 
@@ -180,7 +185,8 @@ std::string tree_urdf_text(const TreeModel& tree, const std::vector<std::pair<in
 std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<TreeChain>& chains,
                                       const std::vector<Eigen::VectorXd>& errors, bool fold_ends,
                                       const std::vector<LinkPoint>& points, const std::string& comment,
-                                      const std::optional<Eigen::Isometry3d>& sensor_frame) {
+                                      const std::optional<Eigen::Isometry3d>& sensor_frame,
+                                      const std::vector<LinkPoint>& registration) {
   if (errors.size() != chains.size()) throw std::invalid_argument("one error vector per chain");
   urdf_edit::Edits edits;
   std::vector<ChainModel> totals;
@@ -203,7 +209,8 @@ std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<T
       edited_tree(tree, origins, points,
                   "Calibrated by kinegen: " + comment + ". The identified errors of the chains from " +
                       tree.links[chains.front().a].name + " are folded into the origins of the joints on their ways.",
-                  sensor_frame ? sensor_frame_element(tree.links[chains.front().a].name, *sensor_frame) : "");
+                  (sensor_frame ? sensor_frame_element(tree.links[chains.front().a].name, *sensor_frame) : "") +
+                      point_elements("kinegen_registration_point", registration));
   for (std::size_t c = 0; edited && c < chains.size(); ++c) {
     if (!loop_reads_back(*edited, chains[c].chain, totals[c])) {
       throw std::invalid_argument(tree.source_path + ": the calibrated chain to " + chains[c].chain.urdf_tip +
@@ -216,19 +223,21 @@ std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<T
   return *edited;
 }
 
-std::vector<LinkPoint> link_points(const TreeModel& calibrated) {
+namespace {
+
+// The <`tag` name link xyz/> elements of a calibrated tree's URDF.
+std::vector<LinkPoint> points_tagged(const TreeModel& calibrated, const char* tag) {
   std::vector<LinkPoint> out;
   tinyxml2::XMLDocument doc;
   if (doc.Parse(calibrated.source_text.c_str(), calibrated.source_text.size()) != tinyxml2::XML_SUCCESS) return out;
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
-  for (const auto* e = robot ? robot->FirstChildElement("kinegen_point") : nullptr; e;
-       e = e->NextSiblingElement("kinegen_point")) {
+  for (const auto* e = robot ? robot->FirstChildElement(tag) : nullptr; e; e = e->NextSiblingElement(tag)) {
     const char *name = e->Attribute("name"), *link = e->Attribute("link"), *xyz = e->Attribute("xyz");
     LinkPoint p;
     std::istringstream in(xyz ? xyz : "");
     in >> p.xyz.x() >> p.xyz.y() >> p.xyz.z();
     if (!name || !link || calibrated.link(link) < 0 || !in || !p.xyz.allFinite() || p.xyz.norm() > 1e3) {
-      throw RobotFileError(calibrated.source_path, e->GetLineNum(), 0, "kinegen_point",
+      throw RobotFileError(calibrated.source_path, e->GetLineNum(), 0, tag,
                            "expected name, a link of the tree and xyz (written by kinegen calibrate --tree-points)");
     }
     p.name = name;
@@ -236,6 +245,14 @@ std::vector<LinkPoint> link_points(const TreeModel& calibrated) {
     out.push_back(p);
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<LinkPoint> link_points(const TreeModel& calibrated) { return points_tagged(calibrated, "kinegen_point"); }
+
+std::vector<LinkPoint> registration_link_points(const TreeModel& calibrated) {
+  return points_tagged(calibrated, "kinegen_registration_point");
 }
 
 std::optional<Eigen::Isometry3d> stored_sensor_frame(const TreeModel& calibrated, const std::string& base) {

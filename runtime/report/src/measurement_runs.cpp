@@ -155,7 +155,7 @@ CalibrationRun with_point_series(const Robot& robot, const MeasurementCalibratio
                                              to_string(model.length_unit), in.points_out.empty() ? "not written" : in.points_out));
   if (!in.out.empty()) write_file_atomically(in.out, text);
   if (!in.points_out.empty()) write_tool_points(in.points_out, model, format.positions, c);
-  if (!in.frames_out.empty()) write_sensor_frames(in.frames_out, model, in.files, {c.arm, c.frames});
+  if (!in.frames_out.empty()) write_sensor_frames(in.frames_out, model, in.files, {c.arm, c.frames, c.registration_frames});
   CalibrationSummary s = tool_points_summary(model, format.positions, in.files, c);
   set_output(s, "calibrated_robot", in.out);
   set_output(s, "sensor_frames", in.frames_out);

@@ -53,6 +53,7 @@ TreeOutput calibrate_tree(const TreeInputs& in, const std::string& out, const st
   TreeRun run{d.tree, d.chains, rows,  c, frame, d.names, d.contacts.names, {}, contacts ? in.contacts : in.points,
               out,    d.notes,  report};
   if (!contacts) run.link_points = identified_points(d.format, c);
+  if (!contacts) run.registration_points = tree_points_registration(d.format, d.points, in.sensor);
   std::vector<std::string> notes = d.notes;
   for (const std::string& n : write_tree_outputs(run)) notes.push_back("report: " + n);
   return {tree_calibration_json(run), tree_calibration_text(run), notes};

@@ -197,7 +197,7 @@ std::vector<std::string> write_tree_outputs(const TreeRun& run) {
     const std::optional<Eigen::Isometry3d> frame =
         run.frame == TreeFrame::Sensor ? std::optional(run.result.world_from_sensor) : std::nullopt;
     urdf = calibrated_tree_urdf_text(run.tree, run.chains, run.result.errors, run.frame == TreeFrame::FixedPoints,
-                                     run.link_points, comment, frame);
+                                     run.link_points, comment, frame, run.registration_points);
   }
   std::vector<std::string> missing;
   if (!run.report.empty()) missing = write_tree_report(run.report, run);
@@ -218,6 +218,7 @@ json tree_points_validation_json(const TreeModel& tree, const TreePointsFormat& 
     points.push_back({{"name", format.points[p].name},
                       {"link", format.points[p].link},
                       {"nominal", fit_json(v.nominal, p)},
+                      {"registration", fit_json(v.registration, p)},
                       {"calibrated", fit_json(v.calibrated, p)},
                       {"stored_frame", fit_json(v.stored_frame, p)}});
   }
@@ -226,6 +227,7 @@ json tree_points_validation_json(const TreeModel& tree, const TreePointsFormat& 
           {"base", format.base},
           {"points", points},
           {"nominal", {{"rms", v.nominal.rms_all}}},
+          {"registration", v.registration ? json{{"rms", v.registration->rms_all}} : json(nullptr)},
           {"calibrated", {{"rms", v.calibrated.rms_all}}},
           {"stored_frame", v.stored_frame ? json{{"rms", v.stored_frame->rms_all}} : json(nullptr)}};
 }
@@ -236,13 +238,19 @@ std::string tree_points_validation_text(const TreeModel& tree, const TreePointsF
       format.points.size(), format.base, v.sensor ? " and frame" : "", v.sensor ? "; calibrated: its frame fitted on them" : "",
       v.stored_frame ? "; in the stored frame: the calibration's, nothing fitted" : "");
   auto stored = [&](double rms) { return v.stored_frame ? fmt::format("  in the stored frame {:>10.4g}", rms) : std::string(); };
+  // The registration the calibration fitted on its own rows, scored on these.
+  auto registered = [&](double rms) { return v.registration ? fmt::format("  registration {:>10.4g}", rms) : std::string(); };
   for (std::size_t p = 0; p < format.points.size(); ++p) {
-    out += fmt::format("  {:<16} on {:<20} {:>5} rows  nominal {:>10.4g}  calibrated {:>10.4g}{}\n", format.points[p].name,
-                       format.points[p].link, v.nominal.rows[p], v.nominal.rms[p], v.calibrated.rms[p],
+    out += fmt::format("  {:<16} on {:<20} {:>5} rows  nominal {:>10.4g}{}  calibrated {:>10.4g}{}\n", format.points[p].name,
+                       format.points[p].link, v.nominal.rows[p], v.nominal.rms[p],
+                       registered(v.registration ? v.registration->rms[p] : 0), v.calibrated.rms[p],
                        stored(v.stored_frame ? v.stored_frame->rms[p] : 0));
   }
-  return out + fmt::format("  all{:>50} nominal {:>10.4g}  calibrated {:>10.4g}{}\n", "", v.nominal.rms_all, v.calibrated.rms_all,
-                           stored(v.stored_frame ? v.stored_frame->rms_all : 0));
+  out += fmt::format("  all{:>50} nominal {:>10.4g}{}  calibrated {:>10.4g}{}\n", "", v.nominal.rms_all,
+                     registered(v.registration ? v.registration->rms_all : 0), v.calibrated.rms_all,
+                     stored(v.stored_frame ? v.stored_frame->rms_all : 0));
+  if (!v.registration) out += "  (no registration row: the calibrated file stores no registration points)\n";
+  return out;
 }
 
 json tree_contacts_validation_json(const TreeModel& tree, const TreeContacts& contacts, const TreeContactsValidation& v) {

@@ -75,18 +75,26 @@ std::string validation_text(const ValidationSummary& s) {
                            b / std::max(a, 1e-300));
 }
 
-FixedPointValidation validate_fixed_points(const Robot& nominal, const Robot& calibrated, const std::string& points,
-                                           const std::vector<KnownDistance>& distances, const std::string& distance_name) {
+FixedPointValidation validate_contacts(const Robot& nominal, const Robot& calibrated, const Robot* registration,
+                                       const PointContacts& contacts, const std::vector<KnownDistance>& distances,
+                                       const std::string& distance_name) {
   const ChainModel& model = nominal.model();
-  FixedPointValidation v{model.name, to_string(model.length_unit), read_point_contacts(points, model), {}, {}};
+  FixedPointValidation v{model.name, to_string(model.length_unit), contacts, {}, {}};
   check_distances(v.contacts, distances, distance_name);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   v.nominal = evaluate_points(nominal, zero, v.contacts, distances);
-  v.calibrated = evaluate_points(calibrated, zero, v.contacts, distances);  // load_robot applied its errors and terms
-  const std::optional<Eigen::VectorXd> stored = registration_of(calibrated.model());
-  if (stored && stored->size() == zero.size())
-    v.registration = evaluate_points(*registration_arm(model, *stored), zero, v.contacts, distances);
+  v.calibrated = evaluate_points(calibrated, zero, v.contacts, distances);  // the calibrated arm's errors and terms are its own
+  if (registration) v.registration = evaluate_points(*registration, zero, v.contacts, distances);
   return v;
+}
+
+FixedPointValidation validate_fixed_points(const Robot& nominal, const Robot& calibrated, const std::string& points,
+                                           const std::vector<KnownDistance>& distances, const std::string& distance_name) {
+  const ChainModel& model = nominal.model();
+  const std::optional<Eigen::VectorXd> stored = registration_of(calibrated.model());
+  std::unique_ptr<Robot> arm;
+  if (stored && stored->size() == error_parameter_count(model.dof())) arm = registration_arm(model, *stored);
+  return validate_contacts(nominal, calibrated, arm.get(), read_point_contacts(points, model), distances, distance_name);
 }
 
 json fixed_point_validation_json(const FixedPointValidation& v) {

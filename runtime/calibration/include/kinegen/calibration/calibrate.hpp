@@ -165,8 +165,10 @@ struct CalibrationResult {
   // joints, the base and tool point alone fitted), written into the calibrated
   // file for validate's registration row. All 6(n+1), from calibrate (the
   // world frame), calibrate_with_sensor_frames (its own frames in
-  // SeriesCalibration::registration_frames) and calibrate_with_fixed_points
-  // (its own points in PointCalibration::registration_points); empty without
+  // SeriesCalibration::registration_frames), calibrate_with_fixed_points
+  // (its own points in PointCalibration::registration_points) and
+  // calibrate_tool_points (its own offsets and frames in
+  // ToolPointsCalibration::registration_points, registration_frames); empty without
   // options.registration_baseline, from the cameras (the board and mount are
   // their registration) and when the registration level is refused (fixed
   // points: a warning says why). Loops keep their own (loop.hpp).

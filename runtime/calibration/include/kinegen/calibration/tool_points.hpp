@@ -36,6 +36,12 @@ struct ToolPointsCalibration {
   CalibrationResult arm;
   std::vector<ToolPoint> points;
   std::vector<SensorFrame> frames;  // in sensor frames: one per series; empty in the world frame
+  // The registration baseline (validate's registration row; options.registration_baseline):
+  // arm.registration (E_0 in the world frame, nothing in sensor frames) with
+  // these points' offsets and frames, all fitted alone on the same rows at the
+  // registration level. Empty without it.
+  std::vector<Eigen::Vector3d> registration_points;
+  std::vector<Eigen::Isometry3d> registration_frames;  // in sensor frames: one per series
 };
 
 // Point p's error vector on `robot`: `arm` with E_n's translation putting
@@ -80,7 +86,9 @@ Eigen::Isometry3d register_tool_points(const Robot& robot, const Eigen::VectorXd
 // sensor frames absorb, less what these rows leave undetermined (one point, or
 // points on one line: rule "tool-points"). Throws std::invalid_argument for
 // options it cannot use, series of different point counts, a point no row
-// sees, and too few rows; CalibrationFailure as calibrate does.
+// sees, and too few rows; CalibrationFailure as calibrate does. With
+// options.registration_baseline, also the registration level on the same rows
+// (ToolPointsCalibration::registration_points).
 ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSeries& series, bool sensor,
                                             const CalibrationOptions& options);
 

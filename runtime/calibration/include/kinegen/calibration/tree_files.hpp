@@ -44,18 +44,27 @@ TreePointFit tree_point_fit(const std::vector<ChainModel>& chains, const std::ve
 // frame) fitted to the rows with the chains as they are (alternating closed
 // forms until they settle), then tree_point_fit. The best a nominal tree does there.
 TreePointFit tree_point_registration(const std::vector<ChainModel>& chains, const std::vector<Measurements>& rows, bool sensor);
+// The registration baseline of a tree calibrated from points, as the
+// calibrated URDF stores it (calibrated_tree_urdf_text's `registration`): each
+// point of the format on its link, fitted so with the nominal chains on the
+// calibration's own rows.
+std::vector<LinkPoint> tree_points_registration(const TreePointsFormat& format, const std::vector<Measurements>& rows, bool sensor);
 
 // validate --tree-points: the nominal tree with its registration fitted on
 // the rows, and the calibrated tree with the points it stores (link_points)
 // and, in a sensor frame, the frame fitted on the rows; and, when the
 // calibrated file stores the instrument's frame (stored_sensor_frame), the
 // calibrated tree in that frame, nothing fitted on the rows (the instrument
-// has not moved since the calibration). Throws std::invalid_argument naming a
-// point of the format the calibrated file does not store.
+// has not moved since the calibration); and, when it stores the registration
+// baseline's points (registration_link_points), the nominal tree with those
+// points (in a sensor frame, the frame fitted on the rows as the calibrated
+// tree's is): the training registration, never one fitted on these rows.
+// Throws std::invalid_argument naming a point of the format the calibrated file does not store.
 struct TreePointsValidation {
   TreePointFit nominal, calibrated;
   std::optional<TreePointFit> stored_frame;
   bool sensor = false;  // the rows are in the instrument's own frame
+  std::optional<TreePointFit> registration;
 };
 TreePointsValidation validate_tree_points(const TreeModel& calibrated, const TreePointsFormat& format,
                                           const std::vector<Measurements>& rows, bool sensor);

@@ -63,11 +63,15 @@ struct LinkPoint {
 // <kinegen_point name link xyz/> elements (which URDF tools ignore). Checked
 // to read back as every calibrated chain; throws std::invalid_argument.
 // With `sensor_frame` (the instrument's frame the points were measured in,
-// world_from_sensor), also a <kinegen_sensor_frame base xyz rpy/> element.
+// world_from_sensor), also a <kinegen_sensor_frame base xyz rpy/> element;
+// with `registration` (the registration baseline: each point on its link
+// fitted alone with the nominal joints on the same rows, validate's
+// registration row), <kinegen_registration_point name link xyz/> elements.
 std::string calibrated_tree_urdf_text(const TreeModel& tree, const std::vector<TreeChain>& chains,
                                       const std::vector<Eigen::VectorXd>& errors, bool fold_ends,
                                       const std::vector<LinkPoint>& points, const std::string& comment,
-                                      const std::optional<Eigen::Isometry3d>& sensor_frame = std::nullopt);
+                                      const std::optional<Eigen::Isometry3d>& sensor_frame = std::nullopt,
+                                      const std::vector<LinkPoint>& registration = {});
 // The instrument's frame a calibrated tree's URDF stores for chains from `base`, or none;
 // throws RobotFileError for a malformed element.
 std::optional<Eigen::Isometry3d> stored_sensor_frame(const TreeModel& calibrated, const std::string& base);
@@ -78,6 +82,8 @@ std::string tree_urdf_text(const TreeModel& tree, const std::vector<std::pair<in
                            const std::vector<LinkPoint>& points, const std::string& comment);
 // The <kinegen_point/> elements of a calibrated tree's URDF; throws RobotFileError for a malformed one.
 std::vector<LinkPoint> link_points(const TreeModel& calibrated);
+// Its <kinegen_registration_point/> elements (none in a file written without them), read the same way.
+std::vector<LinkPoint> registration_link_points(const TreeModel& calibrated);
 
 // Text of a calibrated robot file: the nominal file with an `errors` section
 // (file units), replacing one written before.

@@ -32,6 +32,8 @@ struct TreeRun {
   std::string source, out;                // the measurement file, the calibrated URDF ("" when none)
   std::vector<std::string> notes;
   std::string report;  // the report's directory ("" when none)
+  // markers: the registration baseline's points (tree_points_registration), stored in the calibrated URDF
+  std::vector<LinkPoint> registration_points;
 };
 
 // The tree's unknowns as one result in the schema's terms (parameters eps_<c><f>).

@@ -49,6 +49,20 @@ std::unique_ptr<Robot> registration_arm(const ChainModel& nominal, const Eigen::
 nlohmann::ordered_json validation_json(const ValidationSummary& s);
 std::string validation_text(const ValidationSummary& s);
 
+// validate's rows of one point per pose from rows already read (Python's
+// validate of a calibration; validate_measurements reads the files): the
+// nominal arm, the registration's arm (registration_arm; none: no row) and the
+// calibrated arm on `rows`. With `sensor` the rows are in a sensor's frame: the
+// calibrated arm's through frames.calibrated and the registration's through
+// frames.registration (a frames file's), each registered in closed form on the
+// rows when not given (a new set-up); the nominal arm through its own best rigid fit.
+struct RowFrames {
+  const Eigen::Isometry3d* calibrated = nullptr;
+  const Eigen::Isometry3d* registration = nullptr;
+};
+ValidationSummary validate_rows(const Robot& nominal, const Robot& calibrated, const Robot* registration,
+                                const Measurements& rows, bool sensor, RowFrames frames = {});
+
 // Held-out measurement rows (validate --measurements): one file, through a
 // tracker `format` when given; with `sensor` or `frames` measured in a sensor's
 // frame (the calibrated arm through frame `series` of the `frames` file, or one
@@ -76,6 +90,11 @@ struct FixedPointValidation {
 FixedPointValidation validate_fixed_points(const Robot& nominal, const Robot& calibrated, const std::string& points,
                                            const std::vector<KnownDistance>& distances,
                                            const std::string& distance_name = "distance ");
+// The same from contacts already read (Python's validate_points of a
+// calibration), with the registration's arm (registration_arm; none: no row).
+FixedPointValidation validate_contacts(const Robot& nominal, const Robot& calibrated, const Robot* registration,
+                                       const PointContacts& contacts, const std::vector<KnownDistance>& distances,
+                                       const std::string& distance_name = "distance ");
 nlohmann::ordered_json fixed_point_validation_json(const FixedPointValidation& v);
 std::string fixed_point_validation_text(const FixedPointValidation& v);
 
