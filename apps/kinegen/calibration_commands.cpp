@@ -47,7 +47,7 @@ struct CalibrateOptions {
   std::string out, format, frame = "world", frames_out, report, validation;
   std::string points_out;  // --tool-points-out: a format with several points per pose
   CalibrationMethod method = CalibrationMethod::LevenbergMarquardt;
-  RobustLoss loss = RobustLoss::None;
+  std::string loss = "none";  // or auto: chosen by holding each file out in turn
   JointTermSet terms = JointTermSet::None;
   PoseWeights pose_weights = PoseWeights::Reach;
   std::string prior;  // empty: the default (relevance with --points and --target-poses)
@@ -216,7 +216,7 @@ void check_calibrate_options(const CalibrateOptions& o, int mode) {
                                     {"--format", !o.format.empty()},
                                     {"--validation", !o.validation.empty()},
                                     {"--method", o.method != CalibrationMethod::LevenbergMarquardt},
-                                    {"--loss", o.loss != RobustLoss::None},
+                                    {"--loss", o.loss != "none"},
                                     {"--terms", o.terms != JointTermSet::None},
                                     {"--pose-weights", weights},
                                     {"--report", !o.report.empty()},
@@ -254,11 +254,11 @@ int run_calibrate(const CalibrateOptions& o) {
     return print_run(calibrate_errors([&] { return report::calibrate_fixed_points(*robot, in); }), o.json);
   }
   options.method = o.method;
-  options.loss = o.loss;
+  options.loss = o.loss == "auto" ? RobustLoss::None : *robust_loss_from_string(o.loss);
   options.pose_weights = o.pose_weights;
   const report::MeasurementCalibration in{
-      o.measurements, o.format,     o.validation,     o.frame == "sensor",      options, o.out, o.report,
-      o.frames_out,   o.points_out, "--measurements", !o.cross_validate.empty()};
+      o.measurements, o.format,     o.validation,     o.frame == "sensor",       options,         o.out, o.report,
+      o.frames_out,   o.points_out, "--measurements", !o.cross_validate.empty(), o.loss == "auto"};
   return print_run(calibrate_errors([&] { return report::calibrate_measurements(*robot, in); }), o.json, o.verbose);
 }
 
@@ -395,8 +395,10 @@ void add_calibrate(CLI::App& app, Command& command) {
                             "last link here (validate --tool-points)"));
   cmd->add_option("--method", o->method, "linear (iterated linear least squares) or lm (Levenberg-Marquardt, Ceres)")
       ->transform(words_of({CalibrationMethod::Linear, CalibrationMethod::LevenbergMarquardt}));
-  cmd->add_option("--loss", o->loss, "Robust loss for lm: none, huber or cauchy")
-      ->transform(words_of({RobustLoss::None, RobustLoss::Huber, RobustLoss::Cauchy}));
+  cmd->add_option("--loss", o->loss,
+                  "Robust loss for lm: none, huber, cauchy, or auto (with several --measurements files: each held out in "
+                  "turn, the loss with the lowest held-out RMS)")
+      ->check(CLI::IsMember({"none", "huber", "cauchy", "auto"}));
   as_output(cmd->add_option("--out", o->out, "Write the calibrated robot file"));
   cmd->add_option("--terms", o->terms,
                   "Non-geometric joint terms: none, compliance, harmonics, all, or auto (k-fold "

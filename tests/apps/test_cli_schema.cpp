@@ -29,6 +29,22 @@ const std::string kLoop = " --loop camera_optical_frame:right_board";
 // calibrate ARGS --json: exit 0, the mode it says, and the schema.
 nlohmann::json calibrated(const std::string& args, const std::string& mode) { return test_support::calibrated_json(args, mode); }
 
+// Three files a.csv, b.csv, c.csv of one simulated true TA-40 (50 poses, 0.05 mm noise; `extra`: more simulate
+// options), as --measurements arguments ("" when a simulation failed).
+std::string three_sessions(const fs::path& dir, const std::string& extra) {
+  std::string files;
+  for (const char* name : {"a", "b", "c"}) {
+    const std::string file = (dir / (std::string(name) + ".csv")).string();
+    const std::string truth = (dir / "truth.yaml").string(), seed = std::to_string(name[0]);
+    if (kinegen("simulate ta40 --poses 50 --noise 0.05" + extra + " --seed " + seed +
+                (name[0] == 'a' ? " --truth-out " : " --truth-in ") + truth + " --out " + file)
+            .code != 0)
+      return "";
+    files += " --measurements " + file;
+  }
+  return files;
+}
+
 TEST(CalibrationSchema, EveryInstrumentModeFollowsIt) {
   const fs::path dir = temp_dir("instrument");
   const std::string a = (dir / "a.csv").string(), b = (dir / "b.csv").string(), pose = (dir / "pose.csv").string();
@@ -110,16 +126,8 @@ TEST(CalibrationSchema, FixedPointsAndLoopsFollowIt) {
 // fixed points; the table in the JSON, the text and the report; one session is refused (exit 2, nothing written).
 TEST(CalibrationSchema, CrossValidationBySessionFollowsIt) {
   const fs::path dir = temp_dir("cross_validation");
-  std::string files;
-  for (const char* name : {"a", "b", "c"}) {
-    const std::string file = (dir / (std::string(name) + ".csv")).string();
-    const std::string truth = (dir / "truth.yaml").string(), seed = std::to_string(name[0]);
-    ASSERT_EQ(kinegen("simulate ta40 --poses 50 --noise 0.05 --seed " + seed +
-                      (name[0] == 'a' ? " --truth-out " : " --truth-in ") + truth + " --out " + file)
-                  .code,
-              0);
-    files += " --measurements " + file;
-  }
+  const std::string files = three_sessions(dir, "");
+  ASSERT_FALSE(files.empty());
   const std::string report = (dir / "report").string();
   const auto world = calibrated("ta40" + files + " --cross-validate sessions --report " + report, "instrument");
   const auto& cv = world["cross_validation"];
@@ -157,6 +165,34 @@ TEST(CalibrationSchema, CrossValidationBySessionFollowsIt) {
   EXPECT_NE(one.out.find("--cross-validate: sessions: holding each session out needs 2 sessions or more"), std::string::npos)
       << one.out;
   EXPECT_FALSE(fs::exists(dir / "one.yaml"));
+}
+
+// --loss auto: each file held out in turn, every loss fitted on the others; with 10 % gross outliers a robust loss
+// predicts the held-out files better and is the one the calibration then uses (JSON, text); one file or a sensor
+// frame is refused (exit 2, nothing written).
+TEST(CalibrationSchema, LossChosenBySessionFollowsIt) {
+  const fs::path dir = temp_dir("loss_auto");
+  const std::string files = three_sessions(dir, " --outliers 0.1 --outlier-size 2");
+  ASSERT_FALSE(files.empty());
+  const auto j = calibrated("ta40" + files + " --loss auto", "instrument");
+  const auto& losses = j["loss_selection"];
+  ASSERT_EQ(losses["candidates"].size(), 3u);
+  EXPECT_EQ(losses["sessions"][2], (dir / "c.csv").string());
+  EXPECT_NE(losses["chosen"], "none") << losses;
+  EXPECT_EQ(j["termination"]["loss"], losses["chosen"]);
+  EXPECT_LT(losses["candidates"][j["termination"]["loss"] == "huber" ? 1 : 2]["mean_rms"].get<double>(),
+            0.99 * losses["candidates"][0]["mean_rms"].get<double>());
+  const auto text = kinegen("calibrate ta40" + files + " --loss auto");
+  EXPECT_NE(text.out.find("loss chosen by holding each session out in turn: "), std::string::npos) << text.out;
+  const std::string out = (dir / "one.yaml").string();
+  const auto one = kinegen("calibrate ta40 --measurements " + (dir / "a.csv").string() + " --loss auto --out " + out);
+  EXPECT_EQ(one.code, 2);
+  EXPECT_NE(one.out.find("loss: auto holds each session out in turn: it needs 2 measurement files or more"), std::string::npos)
+      << one.out;
+  const auto sensor = kinegen("calibrate ta40 --frame sensor" + files + " --loss auto --out " + out);
+  EXPECT_EQ(sensor.code, 2);
+  EXPECT_NE(sensor.out.find("loss: auto is for one point per pose in the world frame"), std::string::npos) << sensor.out;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // The checker fails what breaks the schema, naming where: the old keys, a missing section, a wrong type.

@@ -5,6 +5,7 @@
 // placements, and what it refuses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -12,6 +13,7 @@
 #include "kinegen/calibration/cross_validation.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/tool_points.hpp"
+#include "kinegen/io/measurement_series.hpp"
 #include "kinegen/registry/registry.hpp"
 #include "simulated_sockets.hpp"
 
@@ -22,7 +24,7 @@ using namespace kinegen;
 // `count` measurements of the true arm at random configurations, or (spread > 0)
 // within `spread` rad of one random configuration: a session that sees one corner of the workspace.
 Measurements session(const Robot& robot, const Eigen::VectorXd& truth, int count, double noise, double spread,
-                     std::mt19937_64& rng) {
+                     std::mt19937_64& rng, double outliers = 0) {
   const ChainModel& model = robot.model();
   const Eigen::VectorXd centre = random_configuration(model, rng);
   std::uniform_real_distribution<double> within(-spread, spread);
@@ -38,6 +40,8 @@ Measurements session(const Robot& robot, const Eigen::VectorXd& truth, int count
   }
   SimulationOptions options;
   options.noise = noise;
+  options.outlier_fraction = outliers;
+  options.outlier_size = 40 * noise;
   return simulate_measurements(robot, truth, qs, options, rng);
 }
 
@@ -237,3 +241,38 @@ void several_points_per_pose(bool sensor) {
 TEST(CrossValidation, SeveralPointsPerPoseAreScoredEachAndTogetherInTheWorldFrame) { several_points_per_pose(false); }
 
 TEST(CrossValidation, SeveralPointsPerPoseAreScoredEachAndTogetherInSensorFrames) { several_points_per_pose(true); }
+
+// calibrate --loss auto: each session held out in turn, every loss fitted on the others. Gaussian rows keep least
+// squares (a robust loss gains nothing there); sessions with 10 % gross outliers choose a robust loss, whose fit on
+// the other sessions predicts each held-out one better. Each figure is the fold's own calibration scored on the held-out rows.
+TEST(CrossValidation, TheRobustLossIsChosenWithEachSessionHeldOut) {
+  const auto robot = load_robot("ur5");
+  std::mt19937_64 rng(8);
+  const Eigen::VectorXd truth = draw_errors(robot->model(), 1e-3 * robot->model().reach(), 0.002, rng);
+  for (const double outliers : {0.0, 0.1}) {
+    std::vector<Measurements> sessions;
+    for (int s = 0; s < 3; ++s) sessions.push_back(session(*robot, truth, 50, 1e-4, 0, rng, outliers));
+    const LossSelection losses = choose_loss_by_sessions(*robot, sessions, {"a", "b", "c"}, {});
+    ASSERT_EQ(losses.candidates.size(), 3u);
+    EXPECT_EQ(to_string(losses.candidates[1].loss), std::string("huber"));
+    for (const LossCandidate& c : losses.candidates) {
+      EXPECT_EQ(c.chosen, c.loss == losses.chosen);
+      ASSERT_EQ(c.sessions.size(), 3u);
+      EXPECT_TRUE(std::isfinite(c.mean_rms));
+    }
+    const LossCandidate& chosen =
+        *std::find_if(losses.candidates.begin(), losses.candidates.end(), [](const auto& c) { return c.chosen; });
+    CalibrationOptions o;
+    o.loss = chosen.loss;
+    o.registration_baseline = false;
+    const CalibrationResult fold = calibrate(*robot, joined_series({sessions[1], sessions[2]}), o);
+    EXPECT_NEAR(chosen.sessions[0].error.rms, position_errors(*robot, fold.errors, sessions[0]).rms, 1e-12);
+    if (outliers == 0) {
+      EXPECT_EQ(losses.chosen, RobustLoss::None);
+    } else {
+      EXPECT_NE(losses.chosen, RobustLoss::None);
+      EXPECT_LT(chosen.mean_rms, 0.99 * losses.candidates[0].mean_rms);
+    }
+  }
+  EXPECT_THROW(choose_loss_by_sessions(*robot, {session(*robot, truth, 50, 1e-4, 0, rng)}, {"a"}, {}), std::invalid_argument);
+}

@@ -371,4 +371,43 @@ SessionCrossValidation cross_validate_placements(const Robot& robot, const Point
   return cv;
 }
 
+LossSelection choose_loss_by_sessions(const Robot& robot, const std::vector<Measurements>& sessions,
+                                      const std::vector<std::string>& names, const CalibrationOptions& options) {
+  if (sessions.size() < 2 || names.size() != sessions.size()) {
+    throw std::invalid_argument("loss: auto holds each session out in turn: it needs 2 measurement files or more, got " +
+                                std::to_string(sessions.size()));
+  }
+  LossSelection out;
+  out.sessions = names;
+  double best = std::numeric_limits<double>::infinity();
+  for (const RobustLoss loss : {RobustLoss::None, RobustLoss::Huber, RobustLoss::Cauchy}) {
+    CalibrationOptions o = options;
+    o.loss = loss;
+    o.registration_baseline = false;  // a fold is scored, not written
+    if (std::string why; !o.validate(&why)) throw std::invalid_argument("loss: auto: " + why);
+    LossCandidate c{loss, {}, 0, false};
+    double sum = 0;
+    for (std::size_t s = 0; s < sessions.size(); ++s) {
+      std::vector<Measurements> training;
+      for (std::size_t t = 0; t < sessions.size(); ++t) {
+        if (t != s) training.push_back(sessions[t]);
+      }
+      c.sessions.push_back(scored([&] { return world_fold(robot, training, sessions[s], o); }));
+      sum += c.sessions.back().solved ? c.sessions.back().error.rms : std::numeric_limits<double>::quiet_NaN();
+    }
+    c.mean_rms = sum / static_cast<double>(sessions.size());
+    const double needed = loss == RobustLoss::None ? best : (out.chosen == RobustLoss::None ? 1 - options.minimum_gain : 1) * best;
+    if (std::isfinite(c.mean_rms) && (best == std::numeric_limits<double>::infinity() || c.mean_rms < needed)) {
+      out.chosen = loss, best = c.mean_rms;
+    }
+    out.candidates.push_back(c);
+  }
+  for (LossCandidate& c : out.candidates) c.chosen = c.loss == out.chosen;
+  out.rule =
+      "each session held out in turn, every loss fitted on the others; the lowest mean held-out RMS of the losses "
+      "fitted on every fold, a robust loss replacing none only when it lowers that mean by at least " +
+      number(100 * options.minimum_gain) + " %";
+  return out;
+}
+
 }  // namespace kinegen

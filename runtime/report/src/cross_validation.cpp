@@ -83,6 +83,30 @@ void add_cross_validation(CalibrationSummary& s, const SessionCrossValidation& c
   s.warnings.insert(s.warnings.end(), cv.warnings.begin(), cv.warnings.end());
 }
 
+void add_loss_selection(CalibrationSummary& s, const LossSelection& losses) {
+  json candidates = json::array();
+  std::string text = fmt::format("loss chosen by holding each session out in turn: {} (held-out RMS, {})\n",
+                                 to_string(losses.chosen), s.length_unit);
+  for (const LossCandidate& c : losses.candidates) {
+    json held = json::array();
+    for (const HeldOutScore& h : c.sessions) held.push_back(score_json(h));
+    candidates.push_back({{"loss", to_string(c.loss)},
+                          {"held_out", held},
+                          {"mean_rms", std::isfinite(c.mean_rms) ? json(c.mean_rms) : json(nullptr)},
+                          {"chosen", c.chosen}});
+    text += fmt::format("  {:<8} mean {:>10.4g}  per session", to_string(c.loss), c.mean_rms);
+    for (const HeldOutScore& h : c.sessions) text += h.solved ? fmt::format(" {:.4g}", h.error.rms) : " not fitted";
+    text += c.chosen ? "  (chosen)\n" : "\n";
+  }
+  s.sections.emplace_back("loss_selection", json{{"by", "sessions"},
+                                                 {"unit", s.length_unit},
+                                                 {"sessions", losses.sessions},
+                                                 {"candidates", candidates},
+                                                 {"chosen", to_string(losses.chosen)},
+                                                 {"rule", losses.rule}});
+  s.details_text += text + "  (" + losses.rule + ")\n";
+}
+
 std::string cross_validation_html(const json& cv) {
   std::string html = fmt::format(
       "<h2>Cross-validation by session</h2><p>Each session held out in turn, every level fitted on the "

@@ -31,18 +31,22 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
   const std::vector<Measurements> series = read_measurement_series(model, in.files, in.format, &read, in.name);
   const Measurements m = joined_series(series, in.name);
   const std::string sources = joined_names(in.files);
-  check_parameters(model, CalibrationKind::Instrument, m.kind, in.options);
+  CalibrationOptions options = in.options;
+  if (in.choose_loss) options.loss = RobustLoss::Huber;  // checked as a robust loss before any solve
+  check_parameters(model, CalibrationKind::Instrument, m.kind, options);
   check_writable({in.out});
   std::optional<Measurements> validation;
   if (!in.validation.empty())
     validation = joined_series(read_measurement_series(model, {in.validation}, in.format, &read, in.name), in.name);
-  const CalibrationResult r = calibrate(robot, m, in.options);
+  std::optional<LossSelection> losses;
+  if (in.choose_loss) losses = choose_loss_by_sessions(robot, series, in.files, options), options.loss = losses->chosen;
+  const CalibrationResult r = calibrate(robot, m, options);
   std::optional<SessionCrossValidation> cv;
-  if (in.cross_validate) cv = cross_validate_sessions(robot, series, in.files, in.options, SessionFrame::World);
+  if (in.cross_validate) cv = cross_validate_sessions(robot, series, in.files, options, SessionFrame::World);
   std::vector<std::string> warnings = read.warnings;
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
-  const CalibrationMethod method = in.options.method;
-  const RobustLoss loss = in.options.loss;
+  const CalibrationMethod method = options.method;
+  const RobustLoss loss = options.loss;
   // Checked to reproduce the fit on these rows before anything is written.
   const std::string text =
       in.out.empty()
@@ -56,6 +60,9 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
     CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(method), to_string(loss)),
                            validation ? &*validation : nullptr, in.validation, read.notes};
     info.notes.insert(info.notes.end(), warnings.begin(), warnings.end());
+    if (losses)
+      info.notes.push_back(std::string("loss ") + to_string(losses->chosen) + ", chosen by holding each session out in turn (" +
+                           losses->rule + ")");
     if (cv) info.notes.insert(info.notes.end(), cv->warnings.begin(), cv->warnings.end()), info.cross_validation = &*cv;
     run.report_missing = write_calibration_report(in.report, robot, m, r, info);
   }
@@ -65,6 +72,7 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
   set_output(s, "report", in.report);
   s.notes = read.notes;
   s.warnings = warnings;
+  if (losses) add_loss_selection(s, *losses);
   if (cv) add_cross_validation(s, *cv);
   finish(run, s);
   for (const PoorlyObservable& p : r.poorly_observable) {
@@ -174,6 +182,11 @@ bool gives_point_series(const std::string& format, const ChainModel& model) {
 }
 
 CalibrationRun calibrate_measurements(const Robot& robot, const MeasurementCalibration& in) {
+  if (in.choose_loss && (in.sensor || gives_point_series(in.format, robot.model()))) {
+    throw std::invalid_argument(
+        "loss: auto is for one point per pose in the world frame (a sensor frame's or several points' solve has no robust "
+        "loss)");
+  }
   if (gives_point_series(in.format, robot.model())) return with_point_series(robot, in);
   return in.sensor ? in_sensor_frames(robot, in) : in_world_frame(robot, in);
 }

@@ -90,4 +90,28 @@ std::vector<std::vector<int>> point_placements(const PointContacts& contacts, co
 SessionCrossValidation cross_validate_placements(const Robot& robot, const PointContacts& contacts,
                                                  const std::vector<KnownDistance>& distances, const CalibrationOptions& options);
 
+// calibrate --loss auto: the robust loss chosen on the training sessions alone.
+// Each session is held out in turn, every loss the CLI offers (none, huber,
+// cauchy) is fitted with `options` (world frame, Levenberg-Marquardt) on the
+// others and scored on it (validate's position error); the chosen loss has the
+// lowest mean held-out RMS of those fitted on every fold, a robust loss
+// replacing none only when it lowers that mean by options.minimum_gain (as
+// --terms auto: a difference within the noise keeps least squares).
+struct LossCandidate {
+  RobustLoss loss = RobustLoss::None;
+  std::vector<HeldOutScore> sessions;  // one per held-out session
+  double mean_rms = 0;                 // NaN when a fold could not be fitted
+  bool chosen = false;
+};
+struct LossSelection {
+  std::vector<std::string> sessions;
+  std::vector<LossCandidate> candidates;
+  RobustLoss chosen = RobustLoss::None;
+  std::string rule;
+};
+// Throws std::invalid_argument "loss: auto ..." for fewer than 2 sessions, names
+// that do not match, or options a calibration refuses with a robust loss (options.loss is replaced).
+LossSelection choose_loss_by_sessions(const Robot& robot, const std::vector<Measurements>& sessions,
+                                      const std::vector<std::string>& names, const CalibrationOptions& options);
+
 }  // namespace kinegen

@@ -47,6 +47,9 @@ struct MeasurementCalibration {
   // Each file held out in turn at every level (cross_validation.hpp; with several points per pose,
   // each point scored too): the table, warnings and recommendation in the answer and the report.
   bool cross_validate = false;
+  // calibrate --loss auto (world frame, two files or more): the robust loss chosen by holding each file out in
+  // turn (choose_loss_by_sessions; options.loss is replaced), then the calibration on every file with it.
+  bool choose_loss = false;
 };
 CalibrationRun calibrate_measurements(const Robot& robot, const MeasurementCalibration& in);
 

@@ -22,6 +22,11 @@ std::string cross_validation_text(const SessionCrossValidation& cv, const std::s
 // Adds it to a calibration's summary: the section, its lines and its warnings.
 void add_cross_validation(CalibrationSummary& s, const SessionCrossValidation& cv);
 
+// calibrate --loss auto: the "loss_selection" section ({by, unit, sessions,
+// candidates: [{loss, held_out, mean_rms, chosen}], chosen, rule}) and its
+// lines in the text, added to a calibration's summary.
+void add_loss_selection(CalibrationSummary& s, const LossSelection& losses);
+
 // The report's section (HTML) from the JSON above.
 std::string cross_validation_html(const nlohmann::ordered_json& cv);
 
