@@ -115,7 +115,8 @@ TEST(CliTree, MarkersOnThreeLinksCalibrateTheHumanoidToItsNoise) {
             "position");
 }
 
-// Contacts: each arm's true tool held at three sockets; `take` chooses which of the planned rows go to this file.
+// Contacts: each arm's true tool held at three sockets, missing its socket by 0.1 mm per coordinate (one
+// least-squares step of its joints); `fit` chooses which of the planned rows go to this file.
 void write_contacts(const std::string& path, const TreeModel& tree, const TreeModel& truth, bool fit, std::mt19937_64& rng) {
   const std::vector<NamedPoint> sockets = {{"a", {0.55, 0.0, 1.05}}, {"b", {0.6, 0.15, 1.2}}, {"c", {0.5, -0.15, 0.95}}};
   std::normal_distribution<double> n(0, 1);
@@ -129,8 +130,10 @@ void write_contacts(const std::string& path, const TreeModel& tree, const TreeMo
     for (std::size_t p = 0; p < sockets.size(); ++p) {
       for (std::size_t k = fit ? 0 : 16; k < (fit ? 16 : plan[p].size()); ++k) {
         Eigen::VectorXd v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tree.joints.size()));
-        for (int i = 0; i < chain.chain.dof(); ++i)
-          v[chain.joints[i]] = plan[p][k][i] + 1e-5 * n(rng);  // a ball's play in its socket
+        const Eigen::MatrixXd J = numeric::jacobian(chain.chain, plan[p][k]).topRows(3);
+        const Eigen::VectorXd q =
+            plan[p][k] + J.completeOrthogonalDecomposition().solve(Eigen::Vector3d(1e-4 * n(rng), 1e-4 * n(rng), 1e-4 * n(rng)));
+        for (int i = 0; i < chain.chain.dof(); ++i) v[chain.joints[i]] = q[i];
         for (int t : moving(tree)) out << v[t] << ",";
         out << sockets[p].name << "," << tool << "\n";
       }
@@ -153,7 +156,10 @@ TEST(CliTree, TwoHandsAtSharedSocketsCalibrateBothArms) {
   const auto w = nlohmann::json::parse(v.out);
   std::cout << "held-out contact spread RMS: nominal " << w["nominal"]["spread_rms"] << " m, calibrated "
             << w["calibrated"]["spread_rms"] << " m\n";
-  EXPECT_LT(w["calibrated"]["spread_rms"].get<double>(), 0.2e-3) << v.out;
+  const double floor = 1e-4 * std::sqrt(3.0);
+  EXPECT_LT(w["calibrated"]["spread_rms"].get<double>(), 2 * floor) << v.out;
+  EXPECT_GT(j["fixed_points"]["after"]["spread_rms"].get<double>(), 0.5 * floor)
+      << "the fit's spread is the noise's, not collapsed";
   EXPECT_GT(w["nominal"]["spread_rms"].get<double>(), 5 * w["calibrated"]["spread_rms"].get<double>()) << v.out;
   EXPECT_EQ(load_urdf_tree(cal).links.size(), t.tree.links.size());
 }

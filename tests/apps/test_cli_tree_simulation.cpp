@@ -95,7 +95,7 @@ TEST(CliTreeSimulation, SimulatedContactsCalibrateBothArmsAndFindTheSockets) {
   const std::string robot = kTrees + "dual_arm_torso.urdf", d = dir.string() + "/";
   const std::string common = "simulate " + robot +
                              " --tree-tool left_tool --tree-tool right_tool --point a,0.55,0,1.05 --point b,0.6,0.15,1.2 "
-                             "--point c,0.5,-0.15,0.95 --noise 0.00001 ";
+                             "--point c,0.5,-0.15,0.95 --noise 0.0001 ";
   const auto s = run_json(common + "--poses 16 --seed 5 --out " + d + "fit.csv --truth-out " + d + "true.urdf");
   EXPECT_EQ(s["rows"], 96);
   run_json(common + "--poses 8 --seed 6 --truth-in " + d + "true.urdf --out " + d + "held.csv");
@@ -111,8 +111,8 @@ TEST(CliTreeSimulation, SimulatedContactsCalibrateBothArmsAndFindTheSockets) {
     }
   }
   const auto v = run_json("validate " + robot + " --calibration " + d + "cal.urdf --tree-contacts " + d + "held.csv");
-  // The tools miss their point by 0.01 mm per coordinate.
-  const double floor = 1e-5 * std::sqrt(3.0);
+  // The tools miss their point by 0.1 mm per coordinate.
+  const double floor = 1e-4 * std::sqrt(3.0);
   std::cout << "simulated dual-arm contacts, held out: nominal spread " << v["nominal"]["spread_rms"] << " m, calibrated "
             << v["calibrated"]["spread_rms"] << " m (noise floor " << floor << " m)\n";
   EXPECT_LT(v["calibrated"]["spread_rms"].get<double>(), 2 * floor);

@@ -169,9 +169,15 @@ TEST(TreeCalibration, TwoHandsAtSharedFixedPoints) {
   }
   const TreeCalibration c = calibrate_chains(tree, chains, fit, TreeFrame::FixedPoints, {});
   ASSERT_EQ(c.points.size(), 3u);
+  // The frames both arms share (the base's mount under the waist) move every socket rigidly: the sockets absorb them.
   int shared = 0;
-  for (const TreeUnknown& u : c.unknowns) shared += u.kept && u.chains.size() == 2;
-  EXPECT_GT(shared, 0);  // the waist, once for both arms
+  for (const TreeUnknown& u : c.unknowns) {
+    if (u.chains.size() != 2) continue;
+    ++shared;
+    EXPECT_FALSE(u.kept) << u.name << " of " << u.frame;
+    EXPECT_FALSE(u.why.empty()) << u.name << " of " << u.frame;
+  }
+  EXPECT_GT(shared, 0);
   for (const ChainRows& h : held) {
     const auto robot = numeric_robot(chains[h.chain].chain);
     Measurements at = h.rows;

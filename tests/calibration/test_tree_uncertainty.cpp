@@ -89,47 +89,89 @@ TEST(TreeUncertainty, TheInstrumentsFrameDeviationsAreItsSpreadOverNoiseDraws) {
   expect_spread_matches<6>(estimates, claimed, "the instrument's frame");
 }
 
-// Both hands at three sockets of unknown position, each contact missing its
-// socket by 0.01 mm per coordinate (as simulate --tree-tool draws them): each
-// socket's deviations are its estimate's spread.
-// DISABLED: the claimed deviations come out about 40 times the spread over the draws (spread / claimed 0.025);
-// not understood yet (the contacts' sigma, or a direction the noise does not excite), so not claimed as checked.
-TEST(TreeUncertainty, DISABLED_TheFixedPointsDeviationsAreTheirSpreadOverNoiseDraws) {
-  const TreeModel tree = load_urdf_tree(kDualArm);
-  std::mt19937_64 rng(8);
-  const TreeModel truth = perturbed_tree(tree, rng);
-  const std::vector<TreeChain> chains = {tree_chain(tree, "base_link", "left_tool"), tree_chain(tree, "base_link", "right_tool")};
-  const std::vector<NamedPoint> sockets = {{"a", {0.55, 0.0, 1.05}}, {"b", {0.6, 0.15, 1.2}}, {"c", {0.5, -0.15, 0.95}}};
+// Both hands of the dual-arm torso at three sockets of unknown position (the true tree's plan, 16 contacts per
+// tool and socket), each contact missing its socket by `noise` per coordinate (as simulate --tree-tool draws
+// them: one least-squares step of the tool's joints).
+struct Contacts {
+  TreeModel tree = load_urdf_tree(kDualArm);
+  std::vector<TreeChain> chains = {tree_chain(tree, "base_link", "left_tool"), tree_chain(tree, "base_link", "right_tool")};
+  std::vector<NamedPoint> sockets = {{"a", {0.55, 0.0, 1.05}}, {"b", {0.6, 0.15, 1.2}}, {"c", {0.5, -0.15, 0.95}}};
   std::vector<std::vector<std::vector<Eigen::VectorXd>>> plans;
   std::vector<std::unique_ptr<Robot>> true_robots;
-  for (std::size_t c = 0; c < chains.size(); ++c) {
-    const ChainModel true_chain = tree_chain(truth, "base_link", chains[c].chain.urdf_tip).chain;
-    plans.push_back(plan_point_poses(true_chain, sockets, 16, 3 + c));
-    true_robots.push_back(numeric_robot(true_chain));
+  explicit Contacts(std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    const TreeModel truth = perturbed_tree(tree, rng);
+    for (std::size_t c = 0; c < chains.size(); ++c) {
+      const ChainModel true_chain = tree_chain(truth, "base_link", chains[c].chain.urdf_tip).chain;
+      plans.push_back(plan_point_poses(true_chain, sockets, 16, 3 + c));
+      true_robots.push_back(numeric_robot(true_chain));
+    }
   }
-  std::vector<Eigen::Matrix<double, 9, 1>> estimates, claimed;
-  for (int draw = 0; draw < kDraws; ++draw) {
-    std::mt19937_64 noise(200 + draw);
-    std::normal_distribution<double> n(0, 1e-5);
-    std::vector<ChainRows> rows;
+  std::vector<ChainRows> rows(double noise, std::uint64_t seed) const {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> n(0, noise);
+    std::vector<ChainRows> out;
     for (std::size_t c = 0; c < chains.size(); ++c) {
       for (std::size_t p = 0; p < sockets.size(); ++p) {
         ChainRows r{c, {}, static_cast<int>(p)};
         for (Eigen::VectorXd q : plans[c][p]) {
           const Eigen::MatrixXd J = true_robots[c]->jacobian(q).topRows(3);
-          q += J.completeOrthogonalDecomposition().solve(Eigen::Vector3d(n(noise), n(noise), n(noise)));
+          q += J.completeOrthogonalDecomposition().solve(Eigen::Vector3d(n(rng), n(rng), n(rng)));
           r.rows.q.push_back(q);
         }
-        rows.push_back(r);
+        out.push_back(r);
       }
     }
-    const TreeCalibration cal = calibrate_chains(tree, chains, rows, TreeFrame::FixedPoints, {});
-    ASSERT_EQ(cal.point_stddev.size(), sockets.size());
-    Eigen::Matrix<double, 9, 1> e, s;
-    for (std::size_t p = 0; p < sockets.size(); ++p)
-      e.segment<3>(3 * p) = cal.points[p], s.segment<3>(3 * p) = cal.point_stddev[p];
+    return out;
+  }
+};
+
+// At 0.1 mm per coordinate the contacts keep the tools apart: the fit's spread is the noise's (not the
+// zero-spread solution where a common scale shrinks every length and socket onto the base), the sockets come
+// out near where they are, and the held-out spread is near the noise floor. The scale is the gauge the contacts
+// cannot see without a known distance: one length is held, and the output says so.
+TEST(TreeContacts, ContactsAtATenthOfAMillimetreKeepTheToolsApart) {
+  const Contacts s(8);
+  const double noise = 1e-4, floor = noise * std::sqrt(3.0);
+  const TreeCalibration cal = calibrate_chains(s.tree, s.chains, s.rows(noise, 200), TreeFrame::FixedPoints, {});
+  double squares = 0, count = 0;
+  for (std::size_t r = 0; r < cal.residuals_after.size(); ++r) {
+    for (double d : cal.residuals_after[r]) squares += d * d, ++count;
+  }
+  std::cout << "fit spread RMS " << std::sqrt(squares / count) << " m (noise floor " << floor << " m)\n";
+  EXPECT_GT(std::sqrt(squares / count), 0.5 * floor);
+  for (std::size_t p = 0; p < s.sockets.size(); ++p) {
+    // Up to the gauges the contacts leave (the waist's placement, the held length): centimetres, not metres.
+    EXPECT_LT((cal.points[p] - s.sockets[p].position).norm(), 0.02) << s.sockets[p].name << ": " << cal.points[p].transpose();
+  }
+  bool scale = false;
+  for (const TreeUnknown& u : cal.unknowns) scale = scale || u.why.find("common scale") != std::string::npos;
+  EXPECT_TRUE(scale);
+  // Held out: the same true tree's other contacts, through the calibrated chains.
+  const std::vector<ChainRows> held = s.rows(noise, 300);
+  squares = count = 0;
+  for (const ChainRows& r : held) {
+    const auto robot = numeric_robot(s.chains[r.chain].chain);
+    for (const Eigen::VectorXd& q : r.rows.q) {
+      squares += (robot->fk_errors(q, cal.errors[r.chain]).translation() - cal.points[r.point]).squaredNorm(), ++count;
+    }
+  }
+  std::cout << "held-out distance from the identified sockets, RMS " << std::sqrt(squares / count) << " m\n";
+  EXPECT_LT(std::sqrt(squares / count), 2 * floor);
+}
+
+// Each socket's deviations are its estimate's spread over noise draws of the same contacts (0.1 mm).
+TEST(TreeUncertainty, TheFixedPointsDeviationsAreTheirSpreadOverNoiseDraws) {
+  const Contacts s(8);
+  std::vector<Eigen::Matrix<double, 9, 1>> estimates, claimed;
+  for (int draw = 0; draw < kDraws; ++draw) {
+    const TreeCalibration cal = calibrate_chains(s.tree, s.chains, s.rows(1e-4, 200 + draw), TreeFrame::FixedPoints, {});
+    ASSERT_EQ(cal.point_stddev.size(), s.sockets.size());
+    Eigen::Matrix<double, 9, 1> e, d;
+    for (std::size_t p = 0; p < s.sockets.size(); ++p)
+      e.segment<3>(3 * p) = cal.points[p], d.segment<3>(3 * p) = cal.point_stddev[p];
     estimates.push_back(e);
-    claimed.push_back(s);
+    claimed.push_back(d);
   }
   expect_spread_matches<9>(estimates, claimed, "the fixed points");
 }

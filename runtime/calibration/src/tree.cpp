@@ -8,6 +8,7 @@
 #include "arm_problem.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/codegen/linalg.hpp"
+#include "kinegen/identification/point_identifiability.hpp"
 #include "relevance.hpp"
 #include "residuals.hpp"
 
@@ -110,43 +111,109 @@ Eigen::MatrixXd stacked_columns(const std::vector<TreeChain>& chains, const std:
   return A;
 }
 
-// The unknowns that raise the rank, in order, after the frame's columns.
-std::vector<int> identifiable(const Eigen::MatrixXd& A, int extra, bool points, Layout& l) {
-  std::vector<int> kept;
+// Which unknowns raise the rank of A's columns after its first `extra` (always kept), tried in order: the
+// chains' ends first (a point's offset along its last joint's axis is the point's, not the joint's placement).
+std::vector<bool> raising(const Eigen::MatrixXd& A, int extra, const std::vector<bool>& end, double tolerance) {
   std::vector<int> columns;
   for (int f = 0; f < extra; ++f) columns.push_back(f);
   auto rank_of = [&](const std::vector<int>& cols) {
     Eigen::MatrixXd S(A.rows(), cols.size());
     for (std::size_t i = 0; i < cols.size(); ++i) S.col(i) = A.col(cols[i]);
-    return linalg::numeric_rank(S, 1e-9);
+    return linalg::numeric_rank(S, tolerance);
   };
   int rank = extra > 0 ? rank_of(columns) : 0;
-  // The chains' ends first: a point's offset along its last joint's axis is the point's, not the joint's placement.
-  std::vector<std::size_t> order;
+  std::vector<bool> out(end.size(), false);
   for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t u = 0; u < l.unknowns.size(); ++u) {
-      if (l.end[u] == (pass == 0)) order.push_back(u);
+    for (std::size_t u = 0; u < end.size(); ++u) {
+      if (end[u] != (pass == 0)) continue;
+      columns.push_back(extra + static_cast<int>(u));
+      const int grown = rank_of(columns);
+      if (grown > rank) rank = grown, out[u] = true;
+      else columns.pop_back();
     }
   }
-  for (std::size_t u : order) {
-    columns.push_back(extra + static_cast<int>(u));
-    const int grown = rank_of(columns);
+  return out;
+}
+
+// A with one more row: a known distance between fixed points 0 and 1 (at `points`), as the chain mode's
+// analysis adds one to tell the scale apart (point_identifiability.hpp).
+Eigen::MatrixXd with_a_distance(const Eigen::MatrixXd& A, const std::vector<FrameParameters>& points) {
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(A.rows() + 1, A.cols());
+  out.topRows(A.rows()) = A;
+  const Eigen::Vector3d u = (points[0].tail<3>() - points[1].tail<3>()).normalized();
+  out.block(A.rows(), 0, 1, 3) = u.transpose(), out.block(A.rows(), 3, 1, 3) = -u.transpose();
+  return out;
+}
+
+// Fixed points without a known distance: the one length the greedy order leaves out for the common scale
+// swapped for the one the scale moves most (the null direction's largest component: the longest lever, so that
+// its error, held at nominal, scales every length least), when one length is left out for it.
+void hold_longest_length(const Eigen::MatrixXd& A, int extra, std::vector<bool>& raises, const std::vector<bool>& with_distance) {
+  std::vector<int> columns, left_out;
+  std::vector<std::size_t> units;
+  for (int f = 0; f < extra; ++f) columns.push_back(f);
+  for (std::size_t u = 0; u < raises.size(); ++u) {
+    if (!raises[u] && with_distance[u]) left_out.push_back(static_cast<int>(u));
+    if (raises[u] || with_distance[u]) columns.push_back(extra + static_cast<int>(u)), units.push_back(u);
+  }
+  if (left_out.size() != 1) return;
+  Eigen::MatrixXd S(A.rows(), columns.size());
+  for (std::size_t i = 0; i < columns.size(); ++i) S.col(i) = A.col(columns[i]);
+  const Eigen::VectorXd v = linalg::smallest_right_singular_vector(S).tail(units.size()).cwiseAbs();
+  // The first of the longest (two arms' equal links tie; the noise must not choose between them).
+  std::size_t best = 0;
+  while (v[static_cast<Eigen::Index>(best)] < 0.9 * v.maxCoeff()) ++best;
+  raises[left_out.front()] = true;
+  raises[units[best]] = false;
+}
+
+// The unknowns that raise the rank, in order, after the frame's or the points' columns; each other one says why.
+std::vector<int> identifiable(const Eigen::MatrixXd& A, int extra, const std::vector<FrameParameters>& points, Layout& l) {
+  const double tolerance = 1e-9;
+  std::vector<bool> raises = raising(A, extra, l.end, tolerance);
+  const std::vector<bool> with_distance =
+      points.size() >= 2 ? raising(with_a_distance(A, points), extra, l.end, tolerance) : raises;
+  if (!points.empty()) hold_longest_length(A, extra, raises, with_distance);
+  auto absorbed = [&](std::size_t u) {
+    std::vector<int> cols = {0, 1, 2, 3, 4, 5, extra + static_cast<int>(u)};
+    Eigen::MatrixXd S(A.rows(), cols.size());
+    for (std::size_t i = 0; i < cols.size(); ++i) S.col(i) = A.col(cols[i]);
+    return linalg::numeric_rank(S, 1e-9) <= 6;
+  };
+  std::vector<int> kept;
+  for (std::size_t u = 0; u < l.unknowns.size(); ++u) {
     TreeUnknown& unknown = l.unknowns[u];
-    if (grown > rank) {
-      rank = grown;
+    if (raises[u]) {
       unknown.kept = true;
       kept.push_back(static_cast<int>(u));
       continue;
     }
-    columns.pop_back();
     unknown.why = A.col(extra + static_cast<int>(u)).norm() < 1e-12 ? "the rows do not see it (no effect on what is measured)"
-                  : points ? "the contacts do not determine it apart from the points and the unknowns kept before it"
-                  : extra > 0 && rank_of({0, 1, 2, 3, 4, 5, extra + static_cast<int>(u)}) <= 6
+                  : !points.empty() && with_distance[u]
+                      ? "with no known distance between the fixed points, a common scale of the tree's lengths fits unknown "
+                        "points as well (one length is held)"
+                  : !points.empty() ? "the contacts do not determine it apart from the points and the unknowns kept before it"
+                  : extra > 0 && absorbed(u)
                       ? "the instrument's frame absorbs it"
                       : "a combination of the unknowns kept before it (over random configurations of every chain)";
   }
-  std::sort(kept.begin(), kept.end());
   return kept;
+}
+
+// Fixed points: the rows as the rank checks see them (as the chain mode's, point_identifiability.hpp): each
+// contact moved to where its nominal chain holds the tool exactly at its point (`points`: where the nominal
+// chains put that point's tools on average). At the contacts themselves, which miss their point by the tree's
+// errors and the noise, the gauges of unknown points (a common scale of every length and of the points; a
+// rotation of everything about the base) are observed by the residuals' size only: kept, they make the
+// covariance huge along them, and the solve slides along the scale to the zero-spread solution.
+std::vector<ChainRows> held_rows(const std::vector<TreeChain>& chains, const std::vector<ChainRows>& rows,
+                                 const std::vector<FrameParameters>& points) {
+  std::vector<ChainRows> out = rows;
+  for (ChainRows& r : out) {
+    r.rows.q = held_at(chains[r.chain].chain, points[r.point].tail<3>(), r.rows.q);
+    r.rows.position.assign(r.rows.q.size(), points[r.point].tail<3>());
+  }
+  return out;
 }
 
 // The number of fixed points (the largest point index + 1), checking that rows name one exactly with fixed points.
@@ -299,12 +366,13 @@ TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeCh
   const bool sensor = frame == TreeFrame::Sensor, fixed = frame == TreeFrame::FixedPoints;
   const int extra = extra_columns(frame, points);
   TreeCalibration out;
-  // Random configurations do not hold tools at points: contacts decide on themselves.
-  const Eigen::MatrixXd data = stacked_columns(chains, rows, l, frame, points, false);
-  const std::vector<int> kept = identifiable(fixed ? data : stacked_columns(chains, rows, l, frame, points, true), extra, fixed, l);
-  check_excitation(data, extra, kept, l);
   std::vector<std::unique_ptr<Robot>> robots;
   for (const TreeChain& c : chains) robots.push_back(numeric_robot(c.chain));
+  const std::vector<FrameParameters> start = fixed ? start_points(robots, rows, points) : std::vector<FrameParameters>{};
+  // Random configurations do not hold tools at points: contacts decide on themselves, held at their points.
+  const Eigen::MatrixXd data = stacked_columns(chains, fixed ? held_rows(chains, rows, start) : rows, l, frame, points, false);
+  const std::vector<int> kept = identifiable(fixed ? data : stacked_columns(chains, rows, l, frame, points, true), extra, start, l);
+  check_excitation(data, extra, kept, l);
   std::vector<Measurements> series;
   for (const ChainRows& r : rows) {
     series.push_back(r.rows);
@@ -318,7 +386,7 @@ TreeCalibration calibrate_chains(const TreeModel& tree, const std::vector<TreeCh
   }
   ArmSolution x;
   if (sensor) x.frames = {start_frame(robots, rows)};
-  if (fixed) x.frames = start_points(robots, rows, points);
+  if (fixed) x.frames = start;
   std::vector<Eigen::VectorXd> zero;
   for (const TreeChain& c : chains) zero.push_back(Eigen::VectorXd::Zero(error_parameter_count(c.chain.dof())));
   out.residuals_before = residuals_of(robots, rows, zero, x, frame);
