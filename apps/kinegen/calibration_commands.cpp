@@ -176,7 +176,7 @@ const std::vector<Rule> kCalibrateRules = {
     {"--validation", kSensor | kWorld, nullptr},
     {"--method", kSensor | kWorld, nullptr},
     {"--loss", kSensor | kWorld, nullptr},
-    {"--terms", kPoints | kSensor | kWorld, nullptr},
+    {"--terms", kLoop | kPoints | kSensor | kWorld, nullptr},
     {"--pose-weights", kLoop | kInstrument, nullptr},
     {"--report", kLoop | kPoints | kSensor | kWorld | kTree, nullptr},
     {"--tool-points-out", kToolPoints | kToolPointsSensor,
@@ -190,8 +190,8 @@ const char* const kToolPointsOnly =
     "--cross-validate, --out, --tool-points-out and --json (no method, loss, joint terms, report, validation or --verbose yet)";
 const std::map<int, const char*> kCalibrateInputs = {
     {kLoop,
-     "--target-poses: only with --loop, --joint, --prior, --pose-weights, --out, --report and --json (no instrument frame, "
-     "format, validation, method, loss, joint terms or distances yet)"},
+     "--target-poses: only with --loop, --joint, --prior, --pose-weights, --terms, --out, --report and --json (no "
+     "instrument frame, format, validation, method, loss or distances yet)"},
     {kPoints,
      "--points: only with --distance, --terms, --prior, --out, --report and --json (no instrument frame, format, "
      "validation, method, loss, pose weights or --verbose)"},
@@ -238,6 +238,7 @@ int run_calibrate(const CalibrateOptions& o) {
     LoopInputs in{o.target_poses, o.joints, o.prior.empty() ? Prior::Relevance : *prior_from_string(o.prior),
                   PoseWeights::Estimated, o.parameters};
     if (o.pose_weights_option && o.pose_weights_option->count() > 0) in.pose_weights = o.pose_weights;
+    in.terms = o.terms;
     return calibrate_through_loop(o.robot, in, o.out, o.report, o.json);
   }
   const auto robot = load_robot(o.robot);

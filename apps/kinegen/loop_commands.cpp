@@ -38,6 +38,7 @@ int calibrate_through_loop(const RobotArgument& robot, const LoopInputs& in, con
   CalibrationOptions options = parameter_options(in.parameters);
   options.prior = in.prior;
   options.pose_weights = in.pose_weights;
+  options.terms = in.terms;
   const report::LoopCalibrationRun run{d.tree, d.loop, d.poses, in.target_poses, options, out, report};
   return print_run(calibrate_errors([&] { return report::calibrate_loop_poses(run); }), as_json);
 }

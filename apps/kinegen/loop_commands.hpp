@@ -18,6 +18,7 @@ struct LoopInputs {
   Prior prior = Prior::Relevance;
   PoseWeights pose_weights = PoseWeights::Estimated;
   ParameterOptions parameters;
+  JointTermSet terms = JointTermSet::None;  // --terms: harmonics only on a loop
 };
 
 // Identifies the loop's errors; writes the calibrated URDF of the whole tree

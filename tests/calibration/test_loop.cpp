@@ -6,6 +6,7 @@
 // deviations of what the loop can see of the truth.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 
 #include "kinegen/calibration/campaign.hpp"
@@ -15,6 +16,7 @@
 #include "kinegen/calibration/tree.hpp"
 #include "kinegen/core/tree_model.hpp"
 #include "kinegen/io/urdf_file.hpp"
+#include "kinegen/kinematics/joint_terms.hpp"
 #include "tree_values.hpp"
 
 namespace {
@@ -84,6 +86,40 @@ TEST(LoopCalibration, AHeadCameraSeeingTheHandCalibratesTheLoopToItsNoise) {
     ++checked;
   }
   EXPECT_GE(checked, 6);
+}
+
+// The joints' harmonics on a loop (gear eccentricity of two arm joints, 4-5 mrad): identified per joint of the way
+// with its placements, as a chain's are; the held-out target poses then land within twice the noise, which the
+// geometric errors alone do not reach.
+TEST(LoopCalibration, TheJointsHarmonicsAreIdentifiedThroughTheLoop) {
+  LoopCampaign campaign("mobile_manipulator", "camera_optical_frame", "right_board", 12);
+  const int dof = campaign.loop.chain.dof();
+  JointTerms truth;
+  truth.sine = truth.cosine = Eigen::VectorXd::Zero(dof);
+  truth.sine[3] = 4e-3, truth.cosine[3] = -3e-3, truth.sine[5] = -4e-3, truth.cosine[5] = 4e-3;  // right_arm_2, _4
+  campaign.robot = with_joint_terms(numeric_robot(campaign.loop.chain), truth);
+  const Measurements fit = campaign.poses(60), held_out = campaign.poses(200);
+  const auto nominal = numeric_robot(campaign.loop.chain);
+  CalibrationOptions options;
+  options.pose_weights = PoseWeights::Estimated;
+  const LoopCalibration geometric = calibrate_loop(*nominal, fit, options);
+  options.terms = JointTermSet::Harmonics;
+  const LoopCalibration c = calibrate_loop(*nominal, fit, options);
+  ASSERT_FALSE(c.chain.joint_terms.empty());
+  const double without = loop_fit(*nominal, geometric.chain.errors, held_out).position_rms;
+  const double with = loop_fit(*nominal, c.chain.errors, held_out, c.chain.joint_terms).position_rms;
+  const double noise = 0.5e-3 * std::sqrt(3.0);
+  std::cout << "held-out target position RMS: geometric " << without << " m, with harmonics " << with << " m (noise " << noise
+            << " m)\n";
+  EXPECT_LT(with, 2 * noise);
+  EXPECT_LT(with, 0.8 * without);
+  for (int j : {3, 5}) {  // the two joints' sine coefficients (a cosine trades with the joint's offset)
+    ASSERT_EQ(c.chain.joint_terms.sine.size(), dof);
+    EXPECT_NEAR(c.chain.joint_terms.sine[j], truth.sine[j], std::max(3 * c.chain.joint_terms_stddev.sine[j], 2e-4)) << j;
+  }
+  // No compliance on a loop: its gravity basis is the chain's base frame's, link A's, which moves.
+  options.terms = JointTermSet::Compliance;
+  EXPECT_THROW(calibrate_loop(*nominal, fit, options), std::invalid_argument);
 }
 
 }  // namespace

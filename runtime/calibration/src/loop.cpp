@@ -35,7 +35,13 @@ LoopCalibration calibrate_weighted(const Robot& robot, const Measurements& poses
   ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   result.rms_before = loop_fit(robot, zero, poses).position_rms;
-  ArmSolution x = solve_arm(robot, problem, {}, options.max_iterations, true);
+  ArmSolution x = solve_arm(robot, problem, {}, options.max_iterations, options.terms == JointTermSet::None);
+  if (options.terms != JointTermSet::None) {
+    // The terms with the geometric errors, in one solve (as the chain's fixed points: with the prior, it decides
+    // which the poses determine).
+    result.iterations = x.iterations;
+    x = solve_with_terms(robot, problem, x, options, result, options.prior == Prior::None);
+  }
   if (options.prior == Prior::Relevance) apply_relevance_prior(robot, problem, x, options.max_iterations, result);
   store_solution(robot, problem, x, result);
   out.registration = register_loop(robot, poses);

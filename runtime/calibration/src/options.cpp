@@ -99,10 +99,10 @@ bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const 
   if (prior != Prior::None && kind != CalibrationKind::FixedPoints && kind != CalibrationKind::Loop) {
     return refuse(std::string("the ") + to_string(prior) + " prior is for fixed-point and loop calibrations only");
   }
-  if (kind == CalibrationKind::Loop && terms != JointTermSet::None) {
+  if (kind == CalibrationKind::Loop && terms != JointTermSet::None && terms != JointTermSet::Harmonics) {
     return refuse(std::string("joint terms '") + to_string(terms) +
-                  "' on a loop: not supported yet (the lumped-mass compliance "
-                  "needs gravity in the chain's base frame, which a loop through moving links does not have)");
+                  "' on a loop: only 'harmonics' (the lumped-mass compliance needs gravity in the chain's base frame and "
+                  "the links each joint carries, which a loop through moving links does not have)");
   }
   if (prior != Prior::None && !plain) {
     return refuse(std::string("the ") + to_string(prior) +

@@ -115,6 +115,11 @@ CalibrationRun calibrate_fixed_points(const Robot& robot, const FixedPointCalibr
 
 CalibrationRun calibrate_loop_poses(const LoopCalibrationRun& in) {
   check_loop_outputs(in.out, in.report);  // before the solve
+  if (in.options.terms != JointTermSet::None && !in.out.empty()) {
+    throw std::invalid_argument(
+        "--out: a loop's joint terms are not written into the tree's URDF yet (they would be dropped); calibrate "
+        "with --terms without --out: --json and --report give them");
+  }
   check_parameters(in.loop.chain, CalibrationKind::Loop, Measurement::Pose, in.options);
   // The loop's generated code when this build compiled it in (its error Jacobian), else the numeric reference.
   const auto arm = robot_for(in.loop.chain);

@@ -93,7 +93,7 @@ struct CalibrationOptions {
   // Levenberg-Marquardt without a robust loss, and so
   // does every solve with more unknowns than the arm (every kind but
   // Instrument), which has no linear method or robust loss; a prior is for
-  // fixed points and loops only; a loop takes no compliance terms;
+  // fixed points and loops only; a loop takes the harmonics alone;
   // parameter_names are given with ParameterLevel::List only (and then at
   // least one), each of them and of `fixed` an error parameter's name
   // (error_parameter_index; parameter_choice checks them against a chain);

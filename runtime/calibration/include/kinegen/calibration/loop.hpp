@@ -36,8 +36,11 @@ struct LoopCalibration {
 
 // Identifies the loop's errors from target poses (Measurement::Pose: the
 // target's pose in A's frame, at the loop chain's joint values). Options:
-// Levenberg-Marquardt without a robust loss, no joint terms (not yet), any
-// prior, estimated pose weights. Throws std::invalid_argument for options
+// Levenberg-Marquardt without a robust loss, any prior, estimated pose
+// weights, and the joints' harmonics (JointTermSet::Harmonics: per joint of
+// the loop's way, in its order, identified with the geometric errors as a
+// chain's are; no compliance, whose gravity basis a loop's chain does not
+// have). Throws std::invalid_argument for options
 // that do not validate (CalibrationKind::Loop), position measurements, and
 // poses that do not excite the identifiable parameters (named).
 LoopCalibration calibrate_loop(const Robot& loop, const Measurements& poses, const CalibrationOptions& options);
