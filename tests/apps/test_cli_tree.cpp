@@ -73,7 +73,7 @@ struct TrueTree {
   std::mt19937_64 rng;
   TreeModel truth;
   TrueTree(const std::string& file, std::uint64_t seed)
-      : robot(kTrees + file), tree(load_urdf_tree(robot)), rng(seed), truth(kinegen::testing::perturbed_tree(tree, rng)) {}
+      : robot(kTrees + file), tree(load_urdf_tree(robot)), rng(seed), truth(kinegen::testing::true_tree(tree, rng)) {}
 };
 
 TEST(CliTree, MarkersOnThreeLinksCalibrateTheHumanoidToItsNoise) {

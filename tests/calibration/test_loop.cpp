@@ -126,7 +126,7 @@ TEST(LoopCalibration, TheJointsHarmonicsAreIdentifiedThroughTheLoop) {
 
 namespace {
 
-using kinegen::testing::perturbed_tree;
+using kinegen::testing::true_tree;
 
 // Motion capture of a humanoid: markers on both hands and the head, seen by
 // one camera system in its own frame. The shared waist is identified once
@@ -134,7 +134,7 @@ using kinegen::testing::perturbed_tree;
 TEST(TreeCalibration, MarkersOnThreeLinksInOneInstrumentFrame) {
   const TreeModel tree = load_urdf_tree(std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/humanoid_torso.urdf");
   std::mt19937_64 rng(21);
-  const TreeModel truth = perturbed_tree(tree, rng);
+  const TreeModel truth = true_tree(tree, rng);
   const std::vector<std::string> marked = {"left_board", "right_board", "camera_link"};
   std::vector<TreeChain> chains, true_chains;
   for (const std::string& link : marked)
@@ -184,7 +184,7 @@ namespace {
 TEST(TreeCalibration, TwoHandsAtSharedFixedPoints) {
   const TreeModel tree = load_urdf_tree(std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/dual_arm_torso.urdf");
   std::mt19937_64 rng(8);
-  const TreeModel truth = perturbed_tree(tree, rng);
+  const TreeModel truth = true_tree(tree, rng);
   std::vector<TreeChain> chains = {tree_chain(tree, "base_link", "left_tool"), tree_chain(tree, "base_link", "right_tool")};
   const std::vector<NamedPoint> sockets = {{"a", {0.55, 0.0, 1.05}}, {"b", {0.6, 0.15, 1.2}}, {"c", {0.5, -0.15, 0.95}}};
   std::vector<ChainRows> fit, held;

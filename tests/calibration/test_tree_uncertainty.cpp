@@ -19,7 +19,7 @@
 namespace {
 
 using namespace kinegen;
-using kinegen::testing::perturbed_tree;
+using kinegen::testing::true_tree;
 
 const std::string kDualArm = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/trees/dual_arm_torso.urdf";
 constexpr int kDraws = 16;
@@ -53,7 +53,7 @@ void expect_spread_matches(const std::vector<Eigen::Matrix<double, N, 1>>& estim
 TEST(TreeUncertainty, TheInstrumentsFrameDeviationsAreItsSpreadOverNoiseDraws) {
   const TreeModel tree = load_urdf_tree(kDualArm);
   std::mt19937_64 rng(5);
-  const TreeModel truth = perturbed_tree(tree, rng);
+  const TreeModel truth = true_tree(tree, rng);
   const std::vector<std::string> tools = {"left_tool", "right_tool"};
   std::vector<TreeChain> chains;
   std::vector<std::unique_ptr<Robot>> true_robots;
@@ -100,7 +100,7 @@ struct Contacts {
   std::vector<std::unique_ptr<Robot>> true_robots;
   explicit Contacts(std::uint64_t seed) {
     std::mt19937_64 rng(seed);
-    const TreeModel truth = perturbed_tree(tree, rng);
+    const TreeModel truth = true_tree(tree, rng);
     for (std::size_t c = 0; c < chains.size(); ++c) {
       const ChainModel true_chain = tree_chain(truth, "base_link", chains[c].chain.urdf_tip).chain;
       plans.push_back(plan_point_poses(true_chain, sockets, 16, 3 + c));

@@ -1,13 +1,15 @@
 // Random postures of a URDF tree for the tests of its loops: a value for every
-// moving tree joint inside its limits, and the values of a loop's joints among them.
+// moving tree joint inside its limits, the values of a loop's joints among them, and a true tree.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "kinegen/core/tree_model.hpp"
+#include "kinegen/report/tree_simulation.hpp"
 
 namespace kinegen::testing {
 
@@ -26,17 +28,11 @@ inline Eigen::VectorXd chain_values(const TreeChain& loop, const Eigen::VectorXd
   return q;
 }
 
-// A true tree: every joint origin off by ~1 mm / 0.25 deg (normal draws).
-inline TreeModel perturbed_tree(TreeModel tree, std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  for (TreeJoint& j : tree.joints) {
-    Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
-    e.translation() = 1e-3 * Eigen::Vector3d(n(rng), n(rng), n(rng));
-    e.linear() =
-        Eigen::AngleAxisd(0.25 * M_PI / 180 * n(rng), Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized()).toRotationMatrix();
-    j.origin = j.origin * e;
-  }
-  return tree;
+// A true tree as simulate draws one (drawn_true_tree), every joint off by the 1 mm / 0.25 deg.
+inline TreeModel true_tree(const TreeModel& tree, std::mt19937_64& rng) {
+  std::vector<int> every(tree.joints.size());
+  for (std::size_t t = 0; t < every.size(); ++t) every[t] = static_cast<int>(t);
+  return report::drawn_true_tree(tree, every, 1e-3, 0.25 * M_PI / 180, rng);
 }
 
 }  // namespace kinegen::testing

@@ -45,6 +45,23 @@ std::vector<int> way_joints(const TreeModel& tree, const TreeChain& c) {
   return out;
 }
 
+}  // namespace
+
+TreeModel drawn_true_tree(TreeModel tree, const std::vector<int>& joints, double translation_error, double rotation_error,
+                          std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  for (int j : joints) {
+    Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
+    error.translation() = translation_error * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    error.linear() = so3::exp(rotation_error * Eigen::Vector3d(n(rng), n(rng), n(rng)));
+    Eigen::Isometry3d& origin = tree.joints.at(static_cast<std::size_t>(j)).origin;
+    origin = origin * error;
+  }
+  return tree;
+}
+
+namespace {
+
 struct Truth {
   std::vector<std::pair<int, Eigen::Isometry3d>> origins;  // of every joint on the ways
   TreeModel tree;
@@ -68,16 +85,11 @@ Truth true_tree(const TreeModel& tree, const std::vector<TreeChain>& chains, con
       t.origins.emplace_back(j, given.joints[g].origin);
     }
     t.markers = link_points(given);
-  } else {
-    std::normal_distribution<double> n(0, 1);
-    for (int j : joints) {
-      Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
-      error.translation() = in.translation_error * Eigen::Vector3d(n(rng), n(rng), n(rng));
-      error.linear() = so3::exp(in.rotation_error * Eigen::Vector3d(n(rng), n(rng), n(rng)));
-      t.origins.emplace_back(j, tree.joints[j].origin * error);
-    }
+    t.tree = with_origins(tree, t.origins);
+    return t;
   }
-  t.tree = with_origins(tree, t.origins);
+  t.tree = drawn_true_tree(tree, {joints.begin(), joints.end()}, in.translation_error, in.rotation_error, rng);
+  for (int j : joints) t.origins.emplace_back(j, t.tree.joints[j].origin);
   return t;
 }
 

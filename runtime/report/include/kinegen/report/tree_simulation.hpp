@@ -10,9 +10,11 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "kinegen/core/tree_model.hpp"
 #include "kinegen/io/point_file.hpp"
 #include "kinegen/report/run_output.hpp"
 
@@ -39,6 +41,13 @@ struct TreeSimulation {
   std::uint64_t seed = 1;
   std::string out, format_out, truth_out;  // the CSV, the markers' format file, the true tree's URDF ("": none)
 };
+
+// A true tree (simulate's draw, and the tests'): each of `joints` (tree joint
+// indices, in this order) off its origin by a drawn error composed after it
+// (origin * error), a translation of `translation_error` per coordinate, then
+// a rotation of `rotation_error` per axis of a rotation vector (normal draws).
+TreeModel drawn_true_tree(TreeModel tree, const std::vector<int>& joints, double translation_error, double rotation_error,
+                          std::mt19937_64& rng);
 
 // Throws std::invalid_argument naming the option (--tree-marker, --tree-tool,
 // --point, --format-out, --truth-in, ...) for what cannot be simulated, and
