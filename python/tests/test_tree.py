@@ -17,7 +17,7 @@ TREE = str(SOURCE / "tests/robots/trees/dual_arm_torso.urdf")
 MARKERS = ["--tree-marker", "left_tool,0.03,-0.02,0.04", "--tree-marker", "right_tool,-0.02,0.03,0.04", "--frame", "sensor",
            "--noise", "0.0003"]
 CONTACTS = ["--tree-tool", "left_tool", "--tree-tool", "right_tool", "--point", "a,0.55,0,1.05", "--point", "b,0.6,0.15,1.2",
-            "--point", "c,0.5,-0.15,0.95", "--noise", "0.00001"]
+            "--point", "c,0.5,-0.15,0.95", "--noise", "0.0001"]
 
 
 def simulate(*args):
