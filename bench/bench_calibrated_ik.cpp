@@ -2,7 +2,7 @@
 // one run (docs/benchmarks.md, "Calibrated arms"): the TA-40 and the UR5 of
 // simulated 80-pose campaigns (tests/robots/*_campaign.yaml, compiled in), and
 // the real UR10 calibrated from its tracker data (IPA Series A, at run time:
-// ../shared/data/realdata, the run-time solver ClosedFormIk). "calibrated" is
+// KINEGEN_REAL_DATA or ../shared/data/realdata, the run-time solver ClosedFormIk). "calibrated" is
 // the nominal structure's closed form polished on the calibrated chain
 // (codegen/calibrated_ik.hpp), "exact" the general 6R elimination on the
 // calibrated chain, "nominal" the nominal arm's own closed form; all solve
@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -77,7 +78,9 @@ const std::optional<Ur10>& ur10() {
   static const std::optional<Ur10> arms = []() -> std::optional<Ur10> {
     namespace fs = std::filesystem;
     const std::string source = KINEGEN_SOURCE_DIR;
-    const fs::path data = fs::path(source) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
+    const char* real = std::getenv("KINEGEN_REAL_DATA");  // as the tests take it, else beside the source tree
+    const fs::path root = real ? fs::path(real) : fs::path(source) / "../shared/data/realdata";
+    const fs::path data = root / "ipa_ur10_landgraf/Series_A/measurements_grid.csv";
     if (!fs::exists(data)) return std::nullopt;
     Ur10 u{kinegen::load_robot_file(source + "/examples/python/ur10.yaml"), {}};
     const auto robot = kinegen::numeric_robot(u.nominal);
@@ -96,7 +99,7 @@ const std::optional<Ur10>& ur10() {
 // The run-time closed form on the UR10: 0 nominal, 1 calibrated (fast path), 2 the exact method.
 void ur10_runtime(benchmark::State& state, int which) {
   if (!ur10()) {
-    state.SkipWithError("../shared/data/realdata is not there");
+    state.SkipWithError("no real data: set KINEGEN_REAL_DATA (or ../shared/data/realdata beside the source tree)");
     return;
   }
   const kinegen::ChainModel& model = which == 0 ? ur10()->nominal : ur10()->calibrated;

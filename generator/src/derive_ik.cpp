@@ -334,9 +334,7 @@ DerivedIk derive_ik(const ChainModel& model) {
   // rounding terms from real ones (chop).
   const Joint3Symbols y(reach);
   const Eigen::Vector3d joint2_axis = w.R1.col(2);  // in frame 1
-  const double length_tolerance = 1e-12 * reach;
-  d.decoupled = std::abs(joint2_axis.z()) < 1e-12 && std::abs(w.U.z()) < length_tolerance && std::abs(w.V.z()) < length_tolerance &&
-                (w.prismatic3 ? w.U.norm() > length_tolerance : std::hypot(w.P.dot(w.U), w.P.dot(w.V)) > length_tolerance * reach);
+  d.decoupled = decoupled_shoulder(w, reach);
   if (d.decoupled) {
     d.shoulder_offset = w.P.z() + joint2_axis.dot(w.t1);
     d.shoulder_axis = joint2_axis.head<2>().normalized();

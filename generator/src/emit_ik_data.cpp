@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <string>
 
 #include "emit_helpers.hpp"
 #include "kinegen/generator/printer.hpp"
@@ -41,20 +42,25 @@ void set_calibrated_ik_data(kainjow::mustache::data& d, nlohmann::ordered_json& 
   if (!nominal.calibrated) return;
   // Rounded up to 3 significant digits: the same text from every build (the
   // last digits of the sampled distance follow the compiler's rounding).
-  const double unit = std::pow(10.0, std::floor(std::log10(nominal.distance)) - 2);
-  const double distance = std::ceil(nominal.distance / unit) * unit;
+  auto rounded = [](double v) {
+    const double unit = std::pow(10.0, std::floor(std::log10(v)) - 2);
+    return std::stod(fmt::format("{:.3g}", std::ceil(v / unit) * unit));  // the double nearest the 3 digits
+  };
+  const double distance = rounded(nominal.distance), file_distance = rounded(nominal.nominal_distance);
   d.set("ik_nominal_distance", format_double(distance));
   d.set("calibrated_lines",
         wrapped_lines(fmt::format(
-            "Calibrated arm: the closed form above is its nominal structure's ({}; the file's errors taken out, "
-            "which break it); every candidate is polished on the calibrated chain (kIkChain) to 1e-12 of the reach. "
-            "Near a fold or a singular set of the nominal structure, or where a candidate does not converge, the "
-            "target goes to the general 6R elimination on the calibrated chain (codegen/calibrated_ik.hpp), and the "
-            "result's exact_reason says why. The calibrated arm is within {:.3g} of its nominal chain (reaches, rad).",
-            nominal.structure, distance)));
+            "Calibrated arm: the closed form above is its nominal structure's ({}; the file's nominal chain with "
+            "the errors that keep it, those that break it taken out); every candidate is polished on the calibrated "
+            "chain (kIkChain) to 1e-12 of the reach. Near a fold or a singular set of the nominal structure, or where "
+            "a candidate does not converge, the target goes to the general 6R elimination on the calibrated chain "
+            "(codegen/calibrated_ik.hpp), and the result's exact_reason says why. The calibrated arm is within {:.3g} "
+            "of that structure's chain (reaches, rad; {:.3g} of the file's nominal chain).",
+            nominal.structure, distance, file_distance)));
   includes += "\n#include \"kinegen/codegen/calibrated_ik.hpp\"";
   manifest_ik["calibrated"] = {{"nominal_structure", nominal.structure},
                                {"distance_from_nominal", distance},
+                               {"distance_from_file_nominal", file_distance},
                                {"tolerance", 1e-12},
                                {"exact_method", "general_6r"}};
   manifest_ik["max_solutions"] = 16;

@@ -111,6 +111,12 @@ TEST(CalibratedIk, NominalStructureOfACalibratedArm) {
   EXPECT_LT(s.distance, 1e-2);
   EXPECT_TRUE(find_spherical_wrist(s.model, nullptr).has_value());
   EXPECT_FALSE(find_spherical_wrist(calibrated, nullptr).has_value());
+  // The chain the closed form starts from keeps the errors that keep the structure
+  // (the base's, the tool's, lengths...): nearer the arm than the file's nominal chain.
+  EXPECT_LT(s.distance, 0.7 * s.nominal_distance);
+  EXPECT_NEAR(s.nominal_distance, pose_distance(calibrated, without_errors(calibrated)), 1e-15);
+  std::printf("ta40, 0.3 mm / 0.3 mrad: %.3g from the fitted structure, %.3g from the nominal chain\n", s.distance,
+              s.nominal_distance);
   // A nominal file, and errors that keep the structure (the base's alone), stay as they are.
   EXPECT_FALSE(nominal_structure(load_robot_file(std::string(KINEGEN_SOURCE_DIR) + "/robots/ta40.yaml")).calibrated);
   ChainModel base_only = load_robot_file(std::string(KINEGEN_SOURCE_DIR) + "/robots/ta40.yaml");

@@ -13,6 +13,7 @@
 
 #include "kinegen/codegen/so3.hpp"
 #include "kinegen/io/tracker_file.hpp"
+#include "real_data.hpp"
 #include "kinegen/registry/registry.hpp"
 
 namespace kinegen::testing {
@@ -34,10 +35,10 @@ struct Ur10SeriesA {
   Measurements all, fit, held;
 };
 
-// Empty when ../shared/data/realdata is not there.
+// Empty when the real data (real_data.hpp: KINEGEN_REAL_DATA or ../shared/data/realdata) is not there.
 inline std::optional<Ur10SeriesA> ur10_series_a(const std::string& format_name) {
   namespace fs = std::filesystem;
-  const fs::path data = fs::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata/ipa_ur10_landgraf/Series_A/measurements_grid.csv";
+  const fs::path data = test_support::real_data_dir() / "ipa_ur10_landgraf/Series_A/measurements_grid.csv";
   if (!fs::exists(data)) return std::nullopt;
   Ur10SeriesA d;
   d.robot = load_robot(std::string(KINEGEN_SOURCE_DIR) + "/examples/python/ur10.yaml");

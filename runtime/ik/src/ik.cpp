@@ -102,7 +102,12 @@ std::vector<double> Reduction::joint3_roots(DecisionMargins& margins) const {
   std::vector<double> xs;
   const Eigen::Matrix<double, 5, 1> c = kVandermondeInverse * samples;
   std::array<double, 4> us;
-  const int root_count = real_roots({c[0], c[1], c[2], c[3], c[4]}, us, &margins, !d.prismatic3);
+  // The equation is (|g|^2 - e3) / reach^2: twice the units of the harmonic forms' margins
+  // ((|h|^2 - |g|^2) / (2 reach^2), the generated decoupled method's), so its gap is halved.
+  DecisionMargins own;
+  const int root_count = real_roots({c[0], c[1], c[2], c[3], c[4]}, us, &own, !d.prismatic3);
+  margins.note_gap(own.gap / 2);
+  margins.note_radius(own.radius);
   for (int k = 0; k < root_count; ++k) xs.push_back(x_of(us[k]));
   if (!d.prismatic3 && std::abs(equation(M_PI)) < 1e-9) xs.push_back(M_PI);  // the root at u = infinity
   // Polish each root on the unweighted equation (secant steps).

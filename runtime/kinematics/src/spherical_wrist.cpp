@@ -132,4 +132,11 @@ std::optional<SphericalWrist> find_spherical_wrist(const ChainModel& original, s
   return s;
 }
 
+bool decoupled_shoulder(const SphericalWrist& w, double reach) {
+  const Eigen::Vector3d joint2_axis = w.R1.col(2);  // in frame 1
+  const double length_tolerance = 1e-12 * reach;
+  return std::abs(joint2_axis.z()) < 1e-12 && std::abs(w.U.z()) < length_tolerance && std::abs(w.V.z()) < length_tolerance &&
+         (w.prismatic3 ? w.U.norm() > length_tolerance : std::hypot(w.P.dot(w.U), w.P.dot(w.V)) > length_tolerance * reach);
+}
+
 }  // namespace kinegen

@@ -49,4 +49,10 @@ struct SphericalWrist {
 // anywhere (URDF): each joint's frames are turned so that it moves about z.
 std::optional<SphericalWrist> find_spherical_wrist(const ChainModel& model, std::string* why_not);
 
+// Whether the wrist centre's component along joint 2's axis is a constant
+// (joint 2's axis perpendicular to joint 1's, joint 3 moving in the plane normal
+// to joint 2's axis, and moving the wrist centre): the generator's decoupled
+// method (docs/ik.md) applies, else Pieper's general reduction.
+bool decoupled_shoulder(const SphericalWrist& w, double reach);
+
 }  // namespace kinegen
