@@ -5,7 +5,7 @@ find_package(benchmark REQUIRED)
 kinegen_robot_group(kinegen_bench_robots bench OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated_bench
                     FILES ${PROJECT_SOURCE_DIR}/tests/robots/skew6.yaml ${PROJECT_SOURCE_DIR}/tests/generator/terms/ur5_terms.yaml
                           ${PROJECT_SOURCE_DIR}/tests/robots/ta40_campaign.yaml ${PROJECT_SOURCE_DIR}/tests/robots/ur5_campaign.yaml)
-add_executable(kinegen_bench bench_kinematics.cpp bench_joint_terms.cpp bench_calibrated_ik.cpp bench_general_6r.cpp kdl_lma.cpp)
+add_executable(kinegen_bench bench_kinematics.cpp bench_joint_terms.cpp bench_calibrated_ik.cpp kdl_lma.cpp)
 # The real UR10's calibration at run time (bench_calibrated_ik.cpp): the calibration library.
 target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots kinegen_bench_robots kinegen_registry
                                             kinegen_ik kinegen_calibration kinegen_kdl_reference

@@ -30,9 +30,6 @@
 
 void register_joint_term_benchmarks();     // bench_joint_terms.cpp
 void register_calibrated_ik_benchmarks();  // bench_calibrated_ik.cpp
-void register_general_6r_benchmarks();     // bench_general_6r.cpp
-void print_general_6r_table(const std::function<double(const std::string&)>& at,
-                            const std::function<double(const std::string&, const std::string&)>& counter);
 void print_calibrated_ik_tables(const std::function<double(const std::string&)>& at,
                                 const std::function<double(const std::string&, const std::string&)>& counter);
 
@@ -439,7 +436,6 @@ class RatioReporter : public benchmark::ConsoleReporter {
     }
     std::printf("sincos x6: libm %.1f ns, SIMD %.1f ns\n", at("sincos/libm_x6"), at("sincos/simd_x6"));
     const auto counter = [&](const std::string& run, const std::string& name) { return counters_[run][name]; };
-    print_general_6r_table(at, counter);
     print_calibrated_ik_tables(at, counter);
   }
 
@@ -455,7 +451,6 @@ class RatioReporter : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   register_joint_term_benchmarks();
   register_calibrated_ik_benchmarks();
-  register_general_6r_benchmarks();
   register_robot<kinegen::generated::Ta40>("ta40");
   register_robot<kinegen::generated::Puma560>("puma560");
   register_robot<kinegen::generated::Panda>("panda");

@@ -8,7 +8,7 @@
 kinegen_isa_sources(kinegen_sincos_sources AVX2 src/sincos_avx2.cpp src/chain_polish_avx2.cpp
                     AVX512 src/sincos_avx512.cpp src/chain_polish_avx512.cpp)
 kinegen_component(codegen
-  SOURCES src/chain_polish.cpp src/general_6r_ik.cpp src/general_6r_pencil.cpp src/trig_polynomial.cpp src/isa.cpp src/linalg.cpp src/sincos.cpp ${kinegen_sincos_sources}
+  SOURCES src/chain_polish.cpp src/general_6r_ik.cpp src/general_6r_pencil.cpp src/isa.cpp src/linalg.cpp src/sincos.cpp ${kinegen_sincos_sources}
   PUBLIC Eigen3::Eigen PkgConfig::SLEEF FIND Eigen3 SLEEF)
 if(kinegen_sincos_sources)
   target_compile_definitions(kinegen_codegen PRIVATE KINEGEN_SINCOS_DISPATCH=1)

@@ -6,7 +6,6 @@
 
 #include <random>
 
-#include "kinegen/codegen/general_6r_roots.hpp"
 #include "kinegen/codegen/linalg.hpp"
 #include "kinegen/core/chain_views.hpp"
 #include "kinegen/ik/closed_form.hpp"
@@ -175,59 +174,6 @@ TEST(General6R, RandomArmsAndSkew6RecoverTheConfiguration) {
   RecordProperty("skew6_nonsingular", t.nonsingular);
   EXPECT_LE(t.most, 16);
   numeric_finds_nothing_more(*skew6, *ik, 20);
-}
-
-// The determinant's roots (the default) lose no candidate the 24 x 24 eigenproblem finds: on
-// skew6, the 16-solution arm and random arms, every eigenproblem candidate on the target
-// (1e-8 of the reach) has a determinant candidate within 1e-6 rad; the eigenproblem decides
-// (automatic fallback) on few targets.
-TEST(General6R, DeterminantRootsFindEveryCandidateOfTheEigenproblem) {
-  using kinegen::closed_form::General6RRoots;
-  std::mt19937_64 arms(99);
-  std::vector<ChainModel> models = {robot_named("skew6")->model(), robot_named("sixteen_solutions")->model()};
-  for (int k = 0; k < 6; ++k) models.push_back(random_arm(arms));
-  int targets = 0, fallbacks = 0, matched = 0, on_target = 0;
-  for (const ChainModel& model : models) {
-    const auto general = kinegen::find_general_6r(*kinegen::axis_chain(model, nullptr), nullptr);
-    ASSERT_TRUE(general.has_value());
-    const auto& chain = general->chain;
-    std::mt19937_64 rng(5);
-    for (int k = 0; k < kinegen::testing::sample_count(400); ++k) {
-      const Eigen::Isometry3d target = chain.pose(chain.angles(kinegen::random_configuration(model, rng)));
-      const auto right = kinegen::closed_form::general_6r_right(chain, target);
-      kinegen::closed_form::Candidate fast[kinegen::closed_form::kGeneral6RMaxCandidates],
-          slow[kinegen::closed_form::kGeneral6RMaxCandidates];
-      General6RRoots used = General6RRoots::automatic;
-      const int n =
-          kinegen::closed_form::general_6r_candidates_by(*general, right, target, fast, nullptr, General6RRoots::automatic, &used);
-      const int m =
-          kinegen::closed_form::general_6r_candidates_by(*general, right, target, slow, nullptr, General6RRoots::eigenproblem);
-      if (m < 0) continue;
-      ASSERT_GE(n, 0);
-      ++targets;
-      fallbacks += used == General6RRoots::eigenproblem;
-      for (int j = 0; j < m; ++j) {
-        const Eigen::Isometry3d pose = chain.pose(slow[j].angles());
-        if ((pose.translation() - target.translation()).norm() > 1e-8 * model.reach() ||
-            (pose.linear() - target.linear()).norm() > 1e-8)
-          continue;
-        ++on_target;
-        bool found = false;
-        for (int i = 0; i < n && !found; ++i) {
-          double d = 0;
-          for (int a = 0; a < 6; ++a) d = std::max(d, std::abs(std::remainder(fast[i].angle(a) - slow[j].angle(a), 2 * M_PI)));
-          found = d < 1e-6;
-        }
-        matched += found;
-        EXPECT_TRUE(found) << model.name << " target " << k << " candidate " << j;
-      }
-    }
-  }
-  EXPECT_EQ(matched, on_target);
-  EXPECT_LE(fallbacks, 0.05 * targets) << fallbacks << " of " << targets;
-  RecordProperty("targets", targets);
-  RecordProperty("eigenproblem_fallbacks", fallbacks);
-  RecordProperty("candidates_on_target", on_target);
 }
 
 // Manocha and Canny (1994), Table III: the 16 real solutions (degrees) of

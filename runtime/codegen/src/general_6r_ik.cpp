@@ -1,9 +1,7 @@
-// Closed-form IK of any 6R arm (kinegen/codegen/general_6r_ik.hpp, and
-// general_6r_roots.hpp for how joint 3's roots are found): compiled once here,
+// Closed-form IK of any 6R arm (kinegen/codegen/general_6r_ik.hpp): compiled once here,
 // not in every file that includes a generated header; the 24 x 24
 // eigenproblems, most of its compile time, in general_6r_pencil.cpp.
 #include "kinegen/codegen/general_6r_ik.hpp"
-#include "kinegen/codegen/general_6r_roots.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -13,7 +11,6 @@
 #include <utility>
 
 #include "kinegen/codegen/linalg.hpp"
-#include "kinegen/codegen/trig_polynomial.hpp"
 #include "general_6r_pencil.hpp"
 
 namespace kinegen::closed_form {
@@ -215,105 +212,6 @@ using general_6r_detail::Matrix12;
 using general_6r_detail::Matrix69;
 using general_6r_detail::pencil_roots;
 
-// det sigma at the angle of cosine c and sine s, by Gaussian elimination with partial pivoting on a
-// plain array; a zero multiplier skips its row (sigma's zero blocks: half the work of the first
-// three columns). Eigen's PartialPivLU of a fixed 12 x 12 works through dynamic-size blocks.
-double sigma_determinant(const Matrix69 (&e)[3], double c, double s) {
-  double a[12][12] = {};
-  for (int r = 0; r < 6; ++r)
-    for (int j = 0; j < 9; ++j) a[r][j] = a[r + 6][j + 3] = e[0](r, j) + c * e[1](r, j) + s * e[2](r, j);
-  double det = 1;
-  for (int k = 0; k < 12; ++k) {
-    int pivot = k;
-    for (int i = k + 1; i < 12; ++i) pivot = std::abs(a[i][k]) > std::abs(a[pivot][k]) ? i : pivot;
-    if (a[pivot][k] == 0) return 0;
-    if (pivot != k) {
-      std::swap(a[pivot], a[k]);
-      det = -det;
-    }
-    det *= a[k][k];
-    const double inverse = 1 / a[k][k];
-    for (int i = k + 1; i < 12; ++i) {
-      const double l = a[i][k] * inverse;
-      if (l == 0) continue;
-      for (int j = k + 1; j < 12; ++j) a[i][j] -= l * a[k][j];
-    }
-  }
-  return det;
-}
-
-// A root of the interpolated determinant f is as accurate as f's rounding (`noise`, about 1e-15 of
-// the samples' sum) over its slope. Where that is coarser than 1e-11 rad (the determinant is small
-// there against its largest values) the root is refined on the determinant itself, within a bracket
-// of 100 times that error and no further than halfway to its neighbouring roots (below, above), by
-// Illinois steps; kept as it is when the bracket holds no sign change.
-double refined(const Matrix69 (&e)[3], const trig::Polynomial& f, double psi, double below, double above, double noise) {
-  double slope;
-  trig::evaluate(f, psi, &slope);
-  const double error = noise / std::abs(slope);
-  if (!(error > 1e-11)) return psi;
-  auto det = [&](double x) { return sigma_determinant(e, std::cos(x), std::sin(x)); };
-  double lo = std::max(psi - 100 * error, 0.5 * (below + psi)), hi = std::min(psi + 100 * error, 0.5 * (psi + above));
-  double flo = det(lo), fhi = det(hi), x = psi;
-  if (!(flo * fhi < 0)) return psi;
-  for (int it = 0, side = 0; it < 60; ++it) {
-    const double next = (lo * fhi - hi * flo) / (fhi - flo), fx = det(next);
-    const bool done = std::abs(next - x) <= 1e-15 * (1 + std::abs(next));
-    x = next;
-    if (fx == 0 || done) break;
-    if ((fx < 0) == (flo < 0)) {
-      lo = x, flo = fx;
-      if (side == -1) fhi /= 2;
-      side = -1;
-    } else {
-      hi = x, fhi = fx;
-      if (side == 1) flo /= 2;
-      side = 1;
-    }
-  }
-  return x;
-}
-
-// The real roots psi of det sigma(psi), a trigonometric polynomial of degree 8, from its values at
-// 17 angles (exact interpolation), isolated with certificates; -1 where the eigenproblem must decide.
-int determinant_roots(const Matrix69 (&E)[3], double (&psis)[24]) {
-  // Each row scaled to 1 (the same roots; the pivots are chosen on comparable rows).
-  Matrix69 e[3];
-  for (int r = 0; r < 6; ++r) {
-    const double size =
-        std::max({E[0].row(r).cwiseAbs().maxCoeff(), E[1].row(r).cwiseAbs().maxCoeff(), E[2].row(r).cwiseAbs().maxCoeff()});
-    if (!(size > 0) || !std::isfinite(size)) return -1;
-    for (int k = 0; k < 3; ++k) e[k].row(r) = E[k].row(r) / size;
-  }
-  static const std::array<double, 2 * trig::kSamples> cs = [] {
-    std::array<double, 2 * trig::kSamples> v;
-    for (int j = 0; j < trig::kSamples; ++j)
-      v[2 * j] = std::cos(trig::sample_angle(j)), v[2 * j + 1] = std::sin(trig::sample_angle(j));
-    return v;
-  }();
-  double samples[trig::kSamples], largest = 0;
-  for (int j = 0; j < trig::kSamples; ++j) {
-    samples[j] = sigma_determinant(e, cs[2 * j], cs[2 * j + 1]);
-    largest = std::max(largest, std::abs(samples[j]));
-  }
-  // With rows of size 1 a determinant this small everywhere is a pencil singular, or nearly so, at every psi.
-  if (!(largest > 1e-12)) return -1;
-  const trig::Polynomial f = trig::interpolate(samples);
-  // det sigma has degree 8, not the 12 its entries allow (the pencil's 8 spurious eigenvalues +-i are
-  // the difference): that and the samples' rounding, checked at one more angle between the samples.
-  constexpr double kCheck = 1.2345;
-  if (!(std::abs(trig::evaluate(f, kCheck) - sigma_determinant(e, std::cos(kCheck), std::sin(kCheck))) <= 1e-9 * largest))
-    return -1;
-  double roots[trig::kMaxRoots], total = 0;
-  for (double v : samples) total += std::abs(v);
-  const int n = trig::real_roots(f, roots);
-  for (int i = 0; i < n; ++i) {  // the roots come in increasing order in [0, 2 pi)
-    const double below = i > 0 ? roots[i - 1] : roots[n - 1] - 2 * M_PI, above = i + 1 < n ? roots[i + 1] : roots[0] + 2 * M_PI;
-    psis[i] = refined(e, f, roots[i], below, above, 1e-15 * total);
-  }
-  return n;
-}
-
 // The pencil's matrices: (1 + y^2) sigma(psi) = S0 + S1 y + S2 y^2, y = tan(psi / 2).
 void pencil(const Matrix69 (&E)[3], Matrix12 (&S)[3]) {
   const Matrix69 H[3] = {E[0] + E[1], 2 * E[2], E[0] - E[1]};
@@ -324,33 +222,10 @@ void pencil(const Matrix69 (&E)[3], Matrix12 (&S)[3]) {
   }
 }
 
-// Joint 3's roots by `method` (General6RRoots); -1 with the reason.
-int joint3_roots(const Matrix69 (&E)[3], General6RRoots method, General6RRoots* used, double (&psis)[24], const char** why_not) {
-  if (method != General6RRoots::eigenproblem) {
-    const int n = determinant_roots(E, psis);
-    if (used) *used = General6RRoots::determinant;
-    if (n >= 0) return n;
-    if (method == General6RRoots::determinant) {
-      if (why_not) *why_not = "the determinant's roots in joint 3 could not be isolated for this target";
-      return -1;
-    }
-  }
-  if (used) *used = General6RRoots::eigenproblem;
-  Matrix12 S[3];
-  pencil(E, S);
-  return pencil_roots(S, psis, why_not);
-}
-
 }  // namespace
 
 int general_6r_candidates(const General6R& d, const Eigen::Matrix<double, 14, 9>& right, const Eigen::Isometry3d& fk,
                           Candidate (&out)[kGeneral6RMaxCandidates], const char** why_not) {
-  return general_6r_candidates_by(d, right, fk, out, why_not, General6RRoots::eigenproblem);
-}
-
-int general_6r_candidates_by(const General6R& d, const Eigen::Matrix<double, 14, 9>& right, const Eigen::Isometry3d& fk,
-                             Candidate (&out)[kGeneral6RMaxCandidates], const char** why_not, General6RRoots method,
-                             General6RRoots* used) {
   using namespace general_6r_detail;
   const AxisChain& c = d.chain;
   const Eigen::Isometry3d T = c.inverse[0] * fk * c.inverse[6];
@@ -374,11 +249,13 @@ int general_6r_candidates_by(const General6R& d, const Eigen::Matrix<double, 14,
   const Matrix69 A1 = M[1] * cs + M[2] * sn, A2 = M[2] * cs - M[1] * sn;
   const Eigen::Matrix<double, 9, 9> K = kron(half_angle(kShift[1]), half_angle(kShift[2]));
   const Matrix69 E[3] = {M[0] * K, A1 * K, A2 * K};
-  // The real roots of det sigma(psi): from the determinant's trigonometric polynomial, or the
-  // pencil's eigenvalues where its roots cannot be isolated. (The roots of the degree-16 tangent
-  // polynomial from a companion matrix cost more than the pencil and are less accurate: measured.)
+  // The real roots of det sigma(psi): the pencil's eigenvalues. (The roots of the degree-16 tangent
+  // polynomial from a companion matrix, and of the determinant as a trigonometric polynomial of degree
+  // 8 isolated with certificates, cost more: measured, docs/benchmarks.md.)
   double psis[24];
-  const int roots = joint3_roots(E, method, used, psis, why_not);
+  Matrix12 S[3];
+  pencil(E, S);
+  const int roots = pencil_roots(S, psis, why_not);
   if (roots < 0) return -1;
   const Root root{c, E, qr, left, T};
   int found = 0;
