@@ -11,6 +11,7 @@ target_link_libraries(kinegen_bench PRIVATE benchmark::benchmark kinegen_robots 
                                             kinegen_ik kinegen_calibration kinegen_kdl_reference
                                             fmt::fmt)
 target_compile_definitions(kinegen_bench PRIVATE KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(kinegen_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # real_data_dir.hpp
 
 # The start-up benchmark's baseline (bench/cli_startup.sh).
 add_executable(kinegen_minimal_main minimal_main.cpp)

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "bench_robots.hpp"
+#include "real_data_dir.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/codegen/calibrated_ik.hpp"
 #include "kinegen/ik/closed_form.hpp"
@@ -78,9 +79,7 @@ const std::optional<Ur10>& ur10() {
   static const std::optional<Ur10> arms = []() -> std::optional<Ur10> {
     namespace fs = std::filesystem;
     const std::string source = KINEGEN_SOURCE_DIR;
-    const char* real = std::getenv("KINEGEN_REAL_DATA");  // as the tests take it, else beside the source tree
-    const fs::path root = real ? fs::path(real) : fs::path(source) / "../shared/data/realdata";
-    const fs::path data = root / "ipa_ur10_landgraf/Series_A/measurements_grid.csv";
+    const fs::path data = test_support::real_data_dir() / "ipa_ur10_landgraf/Series_A/measurements_grid.csv";
     if (!fs::exists(data)) return std::nullopt;
     Ur10 u{kinegen::load_robot_file(source + "/examples/python/ur10.yaml"), {}};
     const auto robot = kinegen::numeric_robot(u.nominal);

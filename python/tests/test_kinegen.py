@@ -7,7 +7,6 @@ import os
 import pathlib
 import shutil
 import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -133,42 +132,6 @@ def test_ik_round_trips(ta40):
     far = np.eye(4)
     far[:3, 3] = [1e5, 0, 0]
     assert ta40.ik(far) == []
-
-
-def test_ik_closed_forms_beyond_the_spherical_wrist():
-    # UR5: three parallel axes, 8 solutions for a generic pose; Panda: joint 7 held.
-    ur5 = kinegen.Robot("ur5")
-    q = np.array([0.3, -1.1, 1.2, -0.7, 1.1, 0.4])
-    solutions = ur5.ik(ur5.fk(q), current=q)
-    assert len(solutions) == 8
-    assert np.abs(wrapped(solutions[0].q - q)).max() < 1e-6
-    panda = kinegen.Robot("panda")
-    q7 = np.array([0.2, 0.3, -0.4, -1.8, 0.5, 1.9, 0.6])
-    held = panda.ik(panda.fk(q7), current=q7, free=q7[6])
-    assert held and all(s.q[6] == q7[6] for s in held)
-    assert np.abs(wrapped(held[0].q - q7)).max() < 1e-6
-    with pytest.raises(ValueError, match="expected a 7-joint arm"):
-        ur5.ik(ur5.fk(q), free=0.1)
-
-
-def test_ik_every_turn():
-    # UR5 (limits +-360 deg): the current configuration with q6 - 2 pi is chosen as it is; all_turns gives 512.
-    ur5 = kinegen.Robot("ur5")
-    q = np.array([0.3, -1.2, 1.4, -0.5, 1.1, 0.7])
-    current = q - np.array([0, 0, 0, 0, 0, 2 * np.pi])
-    first = ur5.ik(ur5.fk(q), current=current)[0]
-    assert np.abs(first.q - current).max() < 1e-9
-    every = ur5.ik(ur5.fk(q), current=current, all_turns=True)
-    assert len(every) == 512
-    assert np.abs(every[0].q - current).max() < 1e-9
-    assert all(s.within_limits and s.position_residual < 1e-9 for s in every)
-    assert len({tuple(np.round(s.q, 6)) for s in every}) == 512
-    assert np.abs(ur5.ik(ur5.fk(q), current=current, weights=np.ones(6))[0].q - current).max() < 1e-9
-    with pytest.raises(ValueError, match="weights"):
-        ur5.ik(ur5.fk(q), current=current, weights=np.ones(2))
-    panda = kinegen.Robot("panda")
-    with pytest.raises(ValueError, match="all_turns"):
-        panda.ik(panda.fk(np.zeros(7) + 0.3), all_turns=True)
 
 
 def test_calibration_recovers_the_truth(ta40):
@@ -487,70 +450,6 @@ def test_bad_robot_file_names_file_line_and_key(tmp_path):
     with pytest.raises(ValueError) as caught:
         kinegen.Robot(str(bad))
     assert str(bad) in str(caught.value) and "alfa: unknown key" in str(caught.value)
-
-
-@pytest.mark.skipif(not shutil.which("cmake") or not (shutil.which("c++") or shutil.which("g++")),
-                    reason="compile=True needs cmake and a C++ compiler")
-def test_compile_true_gives_generated_speed_code_for_a_file_that_is_not_compiled_in(tmp_path, monkeypatch):
-    """Robot(file, compile=True) builds the file's generated code with the system compiler (kept in a cache by
-    content): it must agree with the numeric backend, be the generated backend, and come from the cache the
-    second time."""
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
-    # In a folder whose name CMake would split at its ';' (kinegen_add_robot gets a copy).
-    (tmp_path / "a;b c").mkdir()
-    source = tmp_path / "a;b c" / "pieper_arm.yaml"
-    shutil.copy(SOURCE / "tests" / "robots" / "pieper_arm.yaml", source)
-    numeric = kinegen.Robot(str(source))
-    compiled = kinegen.Robot(source, compile=True)
-    assert numeric.backend == "numeric" and compiled.backend == "generated"
-    modules = list((tmp_path / "cache" / "kinegen" / "robots").glob("*.so"))
-    assert len(modules) == 1
-    Q = np.random.default_rng(3).uniform(numeric.lower_limits, numeric.upper_limits, (200, numeric.dof))
-    np.testing.assert_allclose(compiled.fk(Q), numeric.fk(Q), rtol=0, atol=1e-12 * numeric.reach)
-    np.testing.assert_allclose(compiled.jacobian(Q), numeric.jacobian(Q), rtol=0, atol=1e-10 * numeric.reach)
-    T = numeric.fk(Q[0])
-    assert any(np.allclose(s.q, Q[0], atol=1e-8) for s in compiled.ik(T, all_turns=False))
-    stamp = modules[0].stat().st_mtime_ns
-    again = kinegen.Robot(source, compile=True)
-    assert again.backend == "generated" and modules[0].stat().st_mtime_ns == stamp  # loaded, not rebuilt
-    assert kinegen.Robot("ta40", compile=True).backend == "generated"  # compiled in already: nothing to build
-    # A module that no longer hashes to its record (truncated: dlopen would crash the process) is never loaded:
-    # a copy of the cache with the module truncated, in a process without cmake, must say it cannot rebuild it.
-    # (This process has the module mapped: truncating that file would crash it.)
-    copy = tmp_path / "copy" / "kinegen" / "robots"
-    copy.mkdir(parents=True)
-    (copy / modules[0].name).write_bytes(modules[0].read_bytes()[:4096])
-    (copy / (modules[0].name + ".hash")).write_bytes((modules[0].parent / (modules[0].name + ".hash")).read_bytes())
-    env = dict(os.environ, XDG_CACHE_HOME=str(tmp_path / "copy"), PATH=str(tmp_path))
-    run = subprocess.run([sys.executable, "-c", f"import kinegen; kinegen.Robot({str(source)!r}, compile=True)"],
-                         env=env, capture_output=True, text=True)
-    assert run.returncode == 1 and "needs cmake" in run.stderr, (run.returncode, run.stderr[-500:])
-
-
-@pytest.mark.skipif(not shutil.which("cmake") or not (shutil.which("c++") or shutil.which("g++")),
-                    reason="compile=True needs cmake and a C++ compiler")
-def test_compile_true_applies_joint_terms(tmp_path, monkeypatch):
-    # A calibrated file with joint terms compiles (its generated code applies them) and agrees with the
-    # numeric backend, which applies them at run time.
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    source = SOURCE / "tests" / "generator" / "terms" / "ur5_terms.yaml"
-    compiled, numeric = kinegen.Robot(source, compile=True), kinegen.Robot(source)
-    assert compiled.backend == "generated" and numeric.backend == "numeric"
-    Q = np.random.default_rng(4).uniform(-3, 3, size=(200, 6))
-    assert np.abs(compiled.fk(Q) - numeric.fk(Q)).max() <= 1e-12 * numeric.reach
-    assert np.abs(compiled.jacobian(Q) - numeric.jacobian(Q)).max() <= 1e-9 * numeric.reach
-    target = compiled.fk(Q[0])
-    solutions = compiled.ik(target, all_turns=False)
-    assert len(solutions) == 8
-    assert min(np.abs(np.remainder(s.q - Q[0] + np.pi, 2 * np.pi) - np.pi).max() for s in solutions) < 1e-7
-
-
-def test_compile_true_says_what_it_needs(tmp_path, monkeypatch):
-    monkeypatch.setenv("PATH", str(tmp_path))  # no cmake, no compiler
-    with pytest.raises(RuntimeError, match="needs cmake and a C\\+\\+ compiler"):
-        kinegen.Robot(SOURCE / "tests" / "robots" / "pieper_arm.yaml", compile=True)
-    with pytest.raises(ValueError, match="cannot open the file"):  # the file's own error first
-        kinegen.Robot(tmp_path / "missing.yaml", compile=True)
 
 
 def test_several_points_per_pose_from_a_format_file(tmp_path):

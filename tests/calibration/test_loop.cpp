@@ -102,20 +102,25 @@ TEST(LoopCalibration, TheJointsHarmonicsAreIdentifiedThroughTheLoop) {
   const auto nominal = numeric_robot(campaign.loop.chain);
   CalibrationOptions options;
   options.pose_weights = PoseWeights::Estimated;
-  const LoopCalibration geometric = calibrate_loop(*nominal, fit, options);
-  options.terms = JointTermSet::Harmonics;
-  const LoopCalibration c = calibrate_loop(*nominal, fit, options);
-  ASSERT_FALSE(c.chain.joint_terms.empty());
-  const double without = loop_fit(*nominal, geometric.chain.errors, held_out).position_rms;
-  const double with = loop_fit(*nominal, c.chain.errors, held_out, c.chain.joint_terms).position_rms;
-  const double noise = 0.5e-3 * std::sqrt(3.0);
-  std::cout << "held-out target position RMS: geometric " << without << " m, with harmonics " << with << " m (noise " << noise
-            << " m)\n";
-  EXPECT_LT(with, 2 * noise);
-  EXPECT_LT(with, 0.8 * without);
-  for (int j : {3, 5}) {  // the two joints' sine coefficients (a cosine trades with the joint's offset)
-    ASSERT_EQ(c.chain.joint_terms.sine.size(), dof);
-    EXPECT_NEAR(c.chain.joint_terms.sine[j], truth.sine[j], std::max(3 * c.chain.joint_terms_stddev.sine[j], 2e-4)) << j;
+  for (const Prior prior : {Prior::None, Prior::Relevance}) {  // least squares, and the CLI's default for a loop
+    options.prior = prior;
+    options.terms = JointTermSet::None;
+    const LoopCalibration geometric = calibrate_loop(*nominal, fit, options);
+    options.terms = JointTermSet::Harmonics;
+    const LoopCalibration c = calibrate_loop(*nominal, fit, options);
+    ASSERT_FALSE(c.chain.joint_terms.empty()) << to_string(prior);
+    const double without = loop_fit(*nominal, geometric.chain.errors, held_out).position_rms;
+    const double with = loop_fit(*nominal, c.chain.errors, held_out, c.chain.joint_terms).position_rms;
+    const double noise = 0.5e-3 * std::sqrt(3.0);
+    std::cout << "prior " << to_string(prior) << ": held-out target position RMS: geometric " << without << " m, with harmonics "
+              << with << " m (noise " << noise << " m)\n";
+    EXPECT_LT(with, 2 * noise) << to_string(prior);
+    EXPECT_LT(with, 0.8 * without) << to_string(prior);
+    for (int j : {3, 5}) {  // the two joints' sine coefficients (a cosine trades with the joint's offset)
+      ASSERT_EQ(c.chain.joint_terms.sine.size(), dof);
+      EXPECT_NEAR(c.chain.joint_terms.sine[j], truth.sine[j], std::max(3 * c.chain.joint_terms_stddev.sine[j], 2e-4))
+          << j << " " << to_string(prior);
+    }
   }
   // No compliance on a loop: its gravity basis is the chain's base frame's, link A's, which moves.
   options.terms = JointTermSet::Compliance;

@@ -4,8 +4,8 @@
 // by their own Gauss-Newton on the numeric reference (no calibration code):
 // the two mounts with every joint's zero offset, and 6-D errors in every frame
 // of the loop with a weak Gaussian prior (10 mm, 2 deg). It must also come
-// within 10 % of the best linear estimate, the same model with the prior the
-// hidden errors were drawn from.
+// near the Bayes estimate, the same model with the prior the hidden errors
+// were drawn from: within 10 % on random postures, 20 % on nearby ones.
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>

@@ -66,10 +66,13 @@ TEST(PoseWeights, EstimatedLevelsMatchTheNoiseAndPredictBetterThanTheReach) {
               estimated.estimated_position_sigma, c.position_noise, estimated.estimated_rotation_sigma, c.rotation_noise,
               prediction_error(c, reach.errors), prediction_error(c, estimated.errors));
   EXPECT_EQ(reach.estimated_position_sigma, 0.0);
-  // The residual levels sit a few per cent under the noise: the fit absorbs some of
-  // it, and the levels are raw residual RMS, without a redundancy correction.
-  EXPECT_NEAR(estimated.estimated_position_sigma, c.position_noise, 0.15 * c.position_noise);
-  EXPECT_NEAR(estimated.estimated_rotation_sigma, c.rotation_noise, 0.15 * c.rotation_noise);
+  // The levels are corrected by the degrees of freedom the fit takes from each
+  // kind (without the correction the position level was 7 % under the noise);
+  // least squares takes one per parameter.
+  EXPECT_NEAR(estimated.estimated_position_sigma, c.position_noise, 0.06 * c.position_noise);
+  EXPECT_NEAR(estimated.estimated_rotation_sigma, c.rotation_noise, 0.06 * c.rotation_noise);
+  EXPECT_NEAR(estimated.fit_dof.sum(), static_cast<double>(estimated.identifiability.kept.size()), 1e-6);
+  EXPECT_GT(estimated.fit_dof.minCoeff(), 0.0);
   EXPECT_LT(prediction_error(c, estimated.errors), 0.7 * prediction_error(c, reach.errors));
 }
 

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "real_data_dir.hpp"
+
 #define KINEGEN_REQUIRE_REAL_DATA(present, what)                                 \
   do {                                                                           \
     if (!(present)) {                                                            \
@@ -16,12 +18,3 @@
       GTEST_SKIP() << (what) << " not found";                                    \
     }                                                                            \
   } while (false)
-
-namespace test_support {
-// Where the measured campaigns are: $KINEGEN_REAL_DATA when set (a worktree or
-// a build outside the checkout), else ../shared/data/realdata beside the source tree.
-inline std::filesystem::path real_data_dir() {
-  if (const char* given = std::getenv("KINEGEN_REAL_DATA"); given != nullptr && *given != 0) return given;
-  return std::filesystem::path(KINEGEN_SOURCE_DIR) / "../shared/data/realdata";
-}
-}  // namespace test_support

@@ -402,6 +402,14 @@ LossSelection choose_loss_by_sessions(const Robot& robot, const std::vector<Meas
     }
     out.candidates.push_back(c);
   }
+  if (!std::isfinite(best)) {
+    std::string why;
+    for (const HeldOutScore& s : out.candidates.front().sessions) {
+      if (!s.solved && why.empty()) why = s.why;
+    }
+    throw CalibrationFailure("loss: auto: no loss could be fitted with every session held out in turn (" + why +
+                             "): no calibration");
+  }
   for (LossCandidate& c : out.candidates) c.chosen = c.loss == out.chosen;
   out.rule =
       "each session held out in turn, every loss fitted on the others; the lowest mean held-out RMS of the losses "

@@ -1,5 +1,6 @@
 #include "kinegen/calibration/tool_points.hpp"
 
+#include <optional>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -388,8 +389,22 @@ ToolPointsCalibration calibrate_tool_points(const Robot& robot, const PointSerie
   ToolPointsCalibration c = weighted_points(robot, series, sensor, options);
   if (!options.registration_baseline) return c;
   // The baseline: E_0 (world frame) or the frames, and the points' offsets, alone fitted on the same rows.
-  const ToolPointsCalibration r =
-      is_registration_level(options) ? c : weighted_points(robot, series, sensor, registration_options(options));
+  // The calibration stands without it (a warning) if they cannot be fitted alone.
+  std::optional<ToolPointsCalibration> baseline;
+  std::string why;
+  try {
+    baseline = is_registration_level(options) ? c : weighted_points(robot, series, sensor, registration_options(options));
+  } catch (const std::invalid_argument& e) {
+    why = e.what();
+  } catch (const CalibrationFailure& e) {
+    why = e.what();
+  }
+  if (!baseline) {
+    c.arm.warnings.push_back(
+        "no registration baseline (validate's registration row): the points' offsets alone cannot be fitted: " + why);
+    return c;
+  }
+  const ToolPointsCalibration& r = *baseline;
   c.arm.registration = r.arm.errors;
   for (const ToolPoint& t : r.points) c.registration_points.push_back(t.offset);
   for (const SensorFrame& f : r.frames) c.registration_frames.push_back(f.world_from_sensor);

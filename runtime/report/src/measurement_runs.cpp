@@ -32,7 +32,15 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
   const Measurements m = joined_series(series, in.name);
   const std::string sources = joined_names(in.files);
   CalibrationOptions options = in.options;
-  if (in.choose_loss) options.loss = RobustLoss::Huber;  // checked as a robust loss before any solve
+  if (in.choose_loss) {  // then checked as a robust loss (huber) before any solve
+    if (options.method == CalibrationMethod::Linear)
+      throw std::invalid_argument("loss: auto compares robust losses, which need method lm; got method linear");
+    if (options.terms != JointTermSet::None) {
+      throw std::invalid_argument(std::string("loss: auto compares robust losses, which take no joint terms; got terms ") +
+                                  to_string(options.terms));
+    }
+    options.loss = RobustLoss::Huber;
+  }
   check_parameters(model, CalibrationKind::Instrument, m.kind, options);
   check_writable({in.out});
   std::optional<Measurements> validation;
