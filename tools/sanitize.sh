@@ -30,7 +30,9 @@ fi
 #   from pixels run the same solver);
 # - campaigns whose code a cheaper test of the same family runs: one or two of each of the pose-weight,
 #   compliance, socket, cross-validation, planning, Monte Carlo and 6-D measurement tests, the read-back of
-#   calibrations with terms on the 8-joint mobile arm, the joint-term robot's large terms and the two-hand tree.
+#   calibrations with terms on the 8-joint mobile arm, the joint-term robot's large terms and the two-hand tree;
+#   the loop on a dozen postures against its reference models (LoopCalibration runs the loop's solve), the fixed
+#   points' deviations over noise draws (TreeContacts runs the solve) and the loss chosen by sessions.
 slow=(
   '*GeneratedIk*.RoundTripsRecoverTheConfiguration*' '*GeneratedIk*.AgreesWithTheRuntimeSolver*'
   '*GeneratedIk*.NumericSearchFindsNoOtherSolution*' '*AnalyticIk.RoundTripRecoversTheConfiguration*'
@@ -50,6 +52,7 @@ slow=(
   '*CalibratedReadBack.ReproducesTheReportedFit/mobile_arm_all*' '*CalibratedReadBack.ReproducesTheReportedFit/mobile_arm_auto*'
   '*CalibratedReadBack.ReproducesTheReportedFit/mdh_prismatic_all*' '*CalibratedReadBack.ReproducesTheReportedFit/mdh_prismatic_auto*'
   '*JointTermsRobot.LargeTerms*' '*TreeCalibration.TwoHandsAtSharedFixedPoints*'
+  '*LoopFewPostures*' '*TreeUncertainty.TheFixedPointsDeviations*' '*CrossValidation.TheRobustLossIsChosen*'
 )
 filter="-$(IFS=:; echo "${slow[*]}")"
 # Two shards, each one process (gtest's sharding): a sanitized process costs about 0.35 CPU-s to start and to
