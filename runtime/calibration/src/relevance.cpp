@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "term_selection.hpp"
@@ -87,9 +89,11 @@ Relevance solve_with_relevance_prior(const Robot& robot, ArmProblem& problem, Ar
   const double sigma = std::max(x.sigma, 1e-150);
   const std::vector<int> at = prior_positions(problem, x);
   std::vector<int> group = problem.prior_groups;
-  if (group.size() != at.size()) {  // each entry its own precision
-    group.resize(at.size());
-    for (std::size_t i = 0; i < at.size(); ++i) group[i] = static_cast<int>(i);
+  if (group.empty()) {  // each entry its own precision
+    for (std::size_t i = 0; i < at.size(); ++i) group.push_back(static_cast<int>(i));
+  } else if (group.size() != at.size()) {
+    throw std::logic_error("relevance prior: " + std::to_string(group.size()) + " prior groups for " + std::to_string(at.size()) +
+                           " prior entries");
   }
   // Bounds relative to each parameter's own precision from the data (so that
   // they do not depend on its unit): weak at first, and at most 1e8 times
