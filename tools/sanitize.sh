@@ -32,7 +32,12 @@ fi
 #   compliance, socket, cross-validation, planning, Monte Carlo and 6-D measurement tests, the read-back of
 #   calibrations with terms on the 8-joint mobile arm, the joint-term robot's large terms and the two-hand tree;
 #   the loop on a dozen postures against its reference models (LoopCalibration runs the loop's solve), the fixed
-#   points' deviations over noise draws (TreeContacts runs the solve) and the loss chosen by sessions.
+#   points' deviations over noise draws (TreeContacts runs the solve) and the loss chosen by sessions;
+# - measured one by one under the sanitizers (67, 21, 21 and 17 s): the fixed points' registration row (the
+#   other registration rows and CalibrationRuns.FixedPoints run its code), the TA-40's 6-D sensor frames (the
+#   Puma's run them), several points per pose scored in sensor frames (their world-frame scoring and the three
+#   sensor series' cross-validation stay) and the instrument frame's deviations over noise draws (TreeCalibration
+#   solves that tree).
 slow=(
   '*GeneratedIk*.RoundTripsRecoverTheConfiguration*' '*GeneratedIk*.AgreesWithTheRuntimeSolver*'
   '*GeneratedIk*.NumericSearchFindsNoOtherSolution*' '*AnalyticIk.RoundTripRecoversTheConfiguration*'
@@ -53,46 +58,54 @@ slow=(
   '*CalibratedReadBack.ReproducesTheReportedFit/mdh_prismatic_all*' '*CalibratedReadBack.ReproducesTheReportedFit/mdh_prismatic_auto*'
   '*JointTermsRobot.LargeTerms*' '*TreeCalibration.TwoHandsAtSharedFixedPoints*'
   '*LoopFewPostures*' '*TreeUncertainty.TheFixedPointsDeviations*' '*CrossValidation.TheRobustLossIsChosen*'
+  '*RegistrationBaseline.FixedPointsStoreTheToolPointAlone*' '*SensorFrames.ConvergeFromAnyRelativePoseWithOneFramePerSeries/ta40_pose*'
+  '*CrossValidation.SeveralPointsPerPoseAreScoredEachAndTogetherInSensorFrames*'
+  '*TreeUncertainty.TheInstrumentsFrameDeviationsAreItsSpreadOverNoiseDraws*'
 )
 filter="-$(IFS=:; echo "${slow[*]}")"
 # Two shards, each one process (gtest's sharding): a sanitized process costs about 0.35 CPU-s to start and to
 # check for leaks at exit, which one process per test paid 580 times (a fifth of the run).
-shards=2
 mkdir -p sanitize
-run_shard() {
-  GTEST_TOTAL_SHARDS=$shards GTEST_SHARD_INDEX=$1 timeout 2400 tests/kinegen_tests --gtest_filter="$filter" \
-    --gtest_brief=1 > "sanitize/shard$1.log" 2>&1
-}
-# LeakSanitizer's stop-the-world tracer sometimes crashes at exit in a process with many threads ("Tracer caught
-# signal 11", google/sanitizers#1353): every test has passed and no leak is reported, LSan itself failed. Only
-# then is the shard run once more; any other failure fails at once.
+rm -f sanitize/shard*.log
+# LeakSanitizer's stop-the-world tracer sometimes crashes at exit ("Tracer caught signal 11", google/sanitizers#1353
+# and #1170): every test has passed and no leak is reported, LSan itself failed. CI saw it twice in a row on the
+# same shard, so a run again of the same process is not enough: such a shard is run again as its two halves, two
+# processes of other contents (shard I of N is shards I and I+N of 2N), down to eighths. Any other failure, or a
+# tracer crash in an eighth, fails at once.
 tracer_crash_only() {
-  local log=sanitize/shard$1.log
+  local log=$1
   grep -q 'Tracer caught signal' "$log" || return 1
   grep -q '^\[  PASSED  \]' "$log" || return 1
   grep -q '^\[  FAILED  \]' "$log" && return 1
   grep -qE 'ERROR: (Address|Leak|UndefinedBehavior)Sanitizer|runtime error:' "$log" && return 1
   return 0
 }
-pids=()
-for ((i = 0; i < shards; i++)); do
-  run_shard "$i" &
-  pids+=($!)
-done
-status=0
-for ((i = 0; i < shards; i++)); do
-  if ! wait "${pids[$i]}"; then
-    if tracer_crash_only "$i"; then
-      echo "kinegen: LeakSanitizer's tracer crashed after shard $i passed (no leak reported); running it again"
-      run_shard "$i" || { status=1; cat "sanitize/shard$i.log" | tail -200; }
-    else
-      status=1
-      echo "kinegen: sanitized shard $i failed (build-sanitize/sanitize/shard$i.log):"
-      tail -200 "sanitize/shard$i.log"
-    fi
+#   run_shard N I: the tests of shard I of N, with their leak check; 0 when they and the check passed.
+run_shard() {
+  local n=$1 i=$2 log=sanitize/shard$1-$2.log
+  if GTEST_TOTAL_SHARDS=$n GTEST_SHARD_INDEX=$i timeout 2400 tests/kinegen_tests --gtest_filter="$filter" \
+    --gtest_brief=1 > "$log" 2>&1; then
+    grep -h '^\[  PASSED  \]' "$log" | sed "s/^/kinegen: shard $i of $n: /" || true
+    return 0
   fi
-  grep -h '^\[  PASSED  \]\|^\[  FAILED  \]' "sanitize/shard$i.log" | sed "s/^/kinegen: shard $i: /" || true
-done
+  if tracer_crash_only "$log" && [ "$n" -lt 8 ]; then
+    echo "kinegen: LeakSanitizer's tracer crashed after shard $i of $n passed (no leak reported); running its halves"
+    run_shard $((2 * n)) "$i" &
+    local first=$!
+    local failed=0
+    run_shard $((2 * n)) $((i + n)) || failed=1
+    wait "$first" || failed=1
+    return $failed
+  fi
+  echo "kinegen: sanitized shard $i of $n failed ($PWD/$log):"
+  tail -200 "$log"
+  return 1
+}
+status=0
+run_shard 2 0 &
+first=$!
+run_shard 2 1 || status=1
+wait "$first" || status=1
 # The unit tests that are programs of their own: the sanitized generator's refusal of a wrong name.
 ctest --output-on-failure -R "^Generator\\.ExpectedNameIsChecked$" || status=1
 [ "$status" -eq 0 ] || exit 1

@@ -1,6 +1,7 @@
 // The main job in its quick configuration: the figures the README promises.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -62,6 +63,11 @@ TEST(Demo, CalibratedPipelinePutsTheTrueToolOnTheTarget) {
     ++images;
   }
   EXPECT_GE(images, 7);
+  // Every file of the run is one the demo checks before its first stage.
+  const auto& files = kinegen::demo::output_files();
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_NE(std::find(files.begin(), files.end(), e.path().filename().string()), files.end()) << e.path();
+  }
 
   // The operator's single step on the demo's files, through the CLI: the same
   // target point from the stereo pair alone, and joint angles within the limits.

@@ -40,12 +40,18 @@ double recovered_move_error(const SeriesCalibration& c, const Eigen::Isometry3d&
 }
 
 // The fit rows as two series, the second seen by a tracker deliberately moved
-// (a quarter turn about a tilted axis, 4 m away): the same goal, and the move recovered.
-void expect_two_series_meet_the_goal(const kinegen::testing::Ur10SeriesA& d, const CalibrationOptions& options) {
+// (a quarter turn about a tilted axis, 4 m away): the same goal, and the move recovered. The terms are the set
+// the one series' cross-validation chose (the selection itself is the test above; here the frames are).
+void expect_two_series_meet_the_goal(const kinegen::testing::Ur10SeriesA& d, const SeriesCalibration& one) {
+  CalibrationOptions options;
+  for (const auto& t : one.arm.term_selection) {
+    if (t.chosen) options.terms = joint_term_set_from_string(t.name).value();
+  }
+  ASSERT_NE(options.terms, JointTermSet::Auto);
   const Eigen::Isometry3d moved = sensor_pose(M_PI / 2, {0.2, 1, 0.4}, {4000, -1500, 300});
   const SeriesCalibration two = calibrate_with_sensor_frames(*d.robot, two_series(d.fit, moved), options);
   const double held_two = held_out_rms(*d.robot, two, d.held);
-  print_selection("  as two series, the second tracker moved", two, held_two);
+  std::printf("  as two series, the second tracker moved, terms %s: held-out RMS %.4f mm\n", to_string(options.terms), held_two);
   EXPECT_LT(held_two, 0.42);
   EXPECT_LT(recovered_move_error(two, moved), 0.5);
 }
@@ -65,7 +71,7 @@ TEST(RealArmTerms, Ur10SeriesAPositionsMeetTheGoal) {
   EXPECT_LT(with_terms, 0.42);  // the "Real arms" issue's goal
   EXPECT_LT(with_terms, 0.97 * geometric);
 
-  expect_two_series_meet_the_goal(*d, options);
+  expect_two_series_meet_the_goal(*d, c);
 }
 
 TEST(RealArmTerms, Ur10SeriesAPosesWithEstimatedWeightsMeetTheGoal) {

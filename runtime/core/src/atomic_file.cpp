@@ -102,9 +102,12 @@ void write_file_atomically(const std::string& path_text, const std::string& text
   }
 }
 
-StagedDirectory::StagedDirectory(const std::string& dir) : dir_(dir) {
+StagedDirectory::StagedDirectory(const std::string& dir, const std::vector<std::string>& files) : dir_(dir) {
   std::error_code ec;
   created_ = !fs::exists(dir, ec);
+  if (!created_) {
+    for (const std::string& name : files) check_one(fs::path(dir) / name);
+  }
   make_output_directory(dir);
   interrupted_ =
       std::make_unique<RemovedOnSignal>(RemovedOnSignal::Create::Directory, (fs::path(dir) / ".kinegen-stage-XXXXXX").string());

@@ -17,6 +17,15 @@ void use_quick_size(DemoOptions& options) {
   options.supersampling = 2;
 }
 
+const std::vector<std::string>& output_files() {
+  static const std::vector<std::string> files = {
+      "report.json",     "report.html",         "view.html",           "calibrated.yaml",     "cameras.yaml",
+      "left.png",        "right.png",           "keypoints_left.png",  "keypoints_right.png", "matches.png",
+      "target.png",      "board_left.png",      "site_board_left.png", "calibration_errors.png",
+      "calibration_errors.dat", "calibration_errors.gp", "points.png", "points.dat", "points.gp"};
+  return files;
+}
+
 json run_demo(const DemoOptions& o, const std::function<void(const std::string&)>& progress) {
   Run run{o, o.out_dir, std::mt19937_64(o.seed), json(), {}, progress, Stopwatch()};
   run.report["units"] = {{"length", "mm"}, {"angle", "deg"}, {"pixels", "px"}};
@@ -32,7 +41,7 @@ json run_demo(const DemoOptions& o, const std::function<void(const std::string&)
   }
   // Every file goes into a hidden stage of the output directory and moves in at
   // the end: a run that fails or is interrupted leaves no partial report.
-  StagedDirectory staged(o.out_dir);
+  StagedDirectory staged(o.out_dir, output_files());
   run.out = staged.path();
   run.report["robot"] = {{"name", world.model().name}, {"backend", world.robot->backend()}};
 

@@ -36,9 +36,12 @@ class RemovedOnSignal;
 // go into a hidden stage inside `dir`, and commit() moves them in only after
 // checking that every target can take its file. Without commit (an error, an
 // interrupt) `dir` gets no new file, and a directory made for it is removed.
+// `files` names the files the caller will write, when it knows them: their targets are checked at once as commit
+// checks them, so that a run of minutes is refused before its work, not at its end.
 class StagedDirectory {
  public:
-  explicit StagedDirectory(const std::string& dir);  // OutputError when dir cannot be made or written
+  // OutputError when dir cannot be made or written, or a file of `files` could not replace its target
+  explicit StagedDirectory(const std::string& dir, const std::vector<std::string>& files = {});
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;

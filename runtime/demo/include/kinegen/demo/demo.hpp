@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -36,6 +37,11 @@ struct DemoOptions {
 // The smaller run of `kinegen demo --quick` and the test suite: fewer poses and views (the camera
 // intrinsics carry into the arm's calibration), 2x2 anti-aliasing.
 void use_quick_size(DemoOptions& options);
+
+// The names of every file a run may write into out_dir (the pictures, the plots with their data and scripts,
+// the calibrated files and the reports): checked before the first stage, so that a target that cannot take its
+// file is refused at once, not after the run.
+const std::vector<std::string>& output_files();
 
 // Runs every stage, writes report.json, report.html and the pictures into
 // out_dir, prints one progress line per stage through `progress`, and returns
