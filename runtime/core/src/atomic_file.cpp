@@ -105,6 +105,7 @@ void write_file_atomically(const std::string& path_text, const std::string& text
 StagedDirectory::StagedDirectory(const std::string& dir, const std::vector<std::string>& files) : dir_(dir) {
   std::error_code ec;
   created_ = !fs::exists(dir, ec);
+  check_output_directory(dir);  // its own message first (a file in its place, a missing parent)
   if (!created_) {
     for (const std::string& name : files) check_one(fs::path(dir) / name);
   }
