@@ -18,11 +18,25 @@ void use_quick_size(DemoOptions& options) {
 }
 
 const std::vector<std::string>& output_files() {
-  static const std::vector<std::string> files = {
-      "report.json",     "report.html",         "view.html",           "calibrated.yaml",     "cameras.yaml",
-      "left.png",        "right.png",           "keypoints_left.png",  "keypoints_right.png", "matches.png",
-      "target.png",      "board_left.png",      "site_board_left.png", "calibration_errors.png",
-      "calibration_errors.dat", "calibration_errors.gp", "points.png", "points.dat", "points.gp"};
+  static const std::vector<std::string> files = {"report.json",
+                                                 "report.html",
+                                                 "view.html",
+                                                 "calibrated.yaml",
+                                                 "cameras.yaml",
+                                                 "left.png",
+                                                 "right.png",
+                                                 "keypoints_left.png",
+                                                 "keypoints_right.png",
+                                                 "matches.png",
+                                                 "target.png",
+                                                 "board_left.png",
+                                                 "site_board_left.png",
+                                                 "calibration_errors.png",
+                                                 "calibration_errors.dat",
+                                                 "calibration_errors.gp",
+                                                 "points.png",
+                                                 "points.dat",
+                                                 "points.gp"};
   return files;
 }
 
