@@ -22,9 +22,10 @@ namespace {
 using namespace kinegen;
 
 // `count` measurements of the true arm at random configurations, or (spread > 0)
-// within `spread` rad of one random configuration: a session that sees one corner of the workspace.
+// within `spread` rad of one random configuration: a session that sees one corner of the workspace;
+// a fraction `outliers` of the rows off by `outlier_size` x the noise.
 Measurements session(const Robot& robot, const Eigen::VectorXd& truth, int count, double noise, double spread,
-                     std::mt19937_64& rng, double outliers = 0) {
+                     std::mt19937_64& rng, double outliers = 0, double outlier_size = 40) {
   const ChainModel& model = robot.model();
   const Eigen::VectorXd centre = random_configuration(model, rng);
   std::uniform_real_distribution<double> within(-spread, spread);
@@ -41,7 +42,7 @@ Measurements session(const Robot& robot, const Eigen::VectorXd& truth, int count
   SimulationOptions options;
   options.noise = noise;
   options.outlier_fraction = outliers;
-  options.outlier_size = 40 * noise;
+  options.outlier_size = outlier_size * noise;
   return simulate_measurements(robot, truth, qs, options, rng);
 }
 
@@ -275,4 +276,41 @@ TEST(CrossValidation, TheRobustLossIsChosenWithEachSessionHeldOut) {
     }
   }
   EXPECT_THROW(choose_loss_by_sessions(*robot, {session(*robot, truth, 50, 1e-4, 0, rng)}, {"a"}, {}), std::invalid_argument);
+}
+
+// calibrate --frame sensor --loss auto: three sessions, each in its own sensor frame, one with a few rows off by 20x
+// the noise. Each session held out in turn: its frame is registered with the arm fitted on the other two (its own rows
+// fit nothing of the arm), so a robust loss, which ignores the outliers in training, predicts the clean sessions better
+// and is chosen; the same sessions without outliers keep least squares.
+TEST(CrossValidation, TheRobustLossIsChosenInSensorFramesWithEachSessionHeldOut) {
+  const auto robot = load_robot("ur5");
+  std::mt19937_64 rng(11);
+  const Eigen::VectorXd truth = draw_errors(robot->model(), 1e-3 * robot->model().reach(), 0.002, rng);
+  for (const double outliers : {0.0, 0.15}) {
+    std::vector<Measurements> sessions;
+    for (int s = 0; s < 3; ++s) {
+      Eigen::Isometry3d sensor_from_world = Eigen::Isometry3d::Identity();
+      sensor_from_world.translation() = Eigen::Vector3d(1.0 + s, -0.5, 0.3 * s);
+      sensor_from_world.linear() = Eigen::AngleAxisd(0.9 * s + 0.3, Eigen::Vector3d(0.3, 0.1, 1).normalized()).toRotationMatrix();
+      sessions.push_back(to_world(session(*robot, truth, 30, 1e-4, 0, rng, s == 0 ? outliers : 0, 20), sensor_from_world));
+    }
+    const LossSelection losses = choose_loss_by_sessions(*robot, sessions, {"a", "b", "c"}, {}, SessionFrame::Sensor);
+    ASSERT_EQ(losses.candidates.size(), 3u);
+    for (const LossCandidate& c : losses.candidates) ASSERT_TRUE(std::isfinite(c.mean_rms)) << to_string(c.loss);
+    const LossCandidate& chosen =
+        *std::find_if(losses.candidates.begin(), losses.candidates.end(), [](const auto& c) { return c.chosen; });
+    // Session b's figure: the arm fitted on a and c alone, b's frame registered with it.
+    CalibrationOptions o;
+    o.loss = chosen.loss;
+    o.registration_baseline = false;
+    const SeriesCalibration fold = calibrate_with_sensor_frames(*robot, {sessions[0], sessions[2]}, o);
+    const Eigen::Isometry3d frame = register_series(*robot, fold.arm.errors, sessions[1]);
+    EXPECT_NEAR(chosen.sessions[1].error.rms, position_errors(*robot, fold.arm.errors, to_world(sessions[1], frame)).rms, 1e-12);
+    if (outliers == 0) {
+      EXPECT_EQ(losses.chosen, RobustLoss::None);
+      continue;
+    }
+    EXPECT_NE(losses.chosen, RobustLoss::None);
+    for (int s : {1, 2}) EXPECT_LT(chosen.sessions[s].error.rms, 0.9 * losses.candidates[0].sessions[s].error.rms) << s;
+  }
 }

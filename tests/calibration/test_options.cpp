@@ -54,6 +54,10 @@ TEST(CalibrationOptions, ValidateNamesEveryValueOutOfRangeAndEveryImpossibleComb
   o.method = CalibrationMethod::Linear;
   EXPECT_EQ(why_not(o), "");
   EXPECT_NE(why_not(o, CalibrationKind::SensorFrames).find("more than the arm"), std::string::npos);
+  o = {};
+  o.loss = RobustLoss::Huber;  // sensor frames take a robust loss; fixed points do not
+  EXPECT_EQ(why_not(o, CalibrationKind::SensorFrames), "");
+  EXPECT_NE(why_not(o, CalibrationKind::FixedPoints).find("more than the arm"), std::string::npos);
 }
 
 TEST(CalibrationOptions, AnInvalidCombinationIsRefusedBeforeTheSolve) {
@@ -81,7 +85,12 @@ TEST(CalibrationOptions, SolvesWithMoreThanTheArmNoLongerIgnoreMethodAndLoss) {
   EXPECT_THROW(calibrate_with_sensor_frames(*robot, {m, m}, linear), std::invalid_argument);
   CalibrationOptions huber;
   huber.loss = RobustLoss::Huber;
-  EXPECT_THROW(calibrate_with_sensor_frames(*robot, {m}, huber), std::invalid_argument);
+  // A sensor frame's solve takes a robust loss (its robust rounds: CrossValidation.TheRobustLossIsChosenInSensorFrames...),
+  // but not with joint terms.
+  EXPECT_NO_THROW(calibrate_with_sensor_frames(*robot, {m}, huber));
+  CalibrationOptions huber_terms = huber;
+  huber_terms.terms = JointTermSet::Compliance;
+  EXPECT_THROW(calibrate_with_sensor_frames(*robot, {m}, huber_terms), std::invalid_argument);
   PointContacts c;
   c.names = {"a"};
   for (int k = 0; k < 30; ++k) c.q.push_back(m.q[k]), c.point.push_back(0), c.line.push_back(0);

@@ -387,6 +387,35 @@ ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution
   return x;
 }
 
+Eigen::VectorXd arm_residuals(const Robot& robot, const ArmProblem& problem, ArmSolution x) {
+  if (x.terms.size() == 0) x.terms = Eigen::VectorXd::Zero(problem.columns.size());
+  std::vector<std::size_t> series_of;
+  const std::vector<std::unique_ptr<ArmCost>> costs = arm_costs(robot, problem, series_of);
+  const int per = problem.series.empty() || problem.series[0].kind == Measurement::Position ? 3 : 6;
+  Eigen::VectorXd r(per * costs.size());
+  for (std::size_t k = 0; k < costs.size(); ++k) {
+    std::vector<const double*> parameters = {x.geometric.data()};
+    if (problem.frame_size() > 0) parameters.push_back(frame_block(problem, x, problem.frame_of(series_of[k])));
+    if (!problem.columns.empty()) parameters.push_back(x.terms.data());
+    costs[k]->Evaluate(parameters.data(), r.data() + per * k, nullptr);
+  }
+  return r;
+}
+
+ArmSolution solve_robustly(const Robot& robot, ArmProblem& problem, const ArmSolution& start,
+                           const std::function<ArmSolution(const ArmSolution&)>& solve) {
+  const RobustLoss loss = problem.loss;
+  problem.loss = RobustLoss::None;
+  ArmSolution x = solve(start);
+  for (int round = 0; loss != RobustLoss::None && round < 3; ++round) {
+    problem.loss = loss;
+    problem.loss_scale = 2.0 * robust_sigma(arm_residuals(robot, problem, x));
+    x = solve(x);
+  }
+  problem.loss = loss;
+  return x;
+}
+
 // The poses must give enough equations and excite every identifiable parameter.
 void check_excitation(const ChainModel& model, const Measurements& m, const IdentifiabilityReport& report) {
   const std::vector<int>& kept = report.kept;

@@ -159,6 +159,14 @@ class CentralDifferenceCost : public ceres::CostFunction {
 // Solves from `start` (its frames start the free frames; empty geometric or
 // terms start at zero). With `statistics`, also arm_statistics.
 ArmSolution solve_arm(const Robot& robot, const ArmProblem& problem, ArmSolution start, int max_iterations, bool statistics);
+// The weighted residuals of every measurement row at x (no distances, no prior), as the costs of the solve.
+Eigen::VectorXd arm_residuals(const Robot& robot, const ArmProblem& problem, ArmSolution x);
+// Levenberg-Marquardt by `solve` (from its start) with problem.loss: least
+// squares first; with a robust loss then iteratively reweighted, the loss scale
+// following the weighted residuals' robust spread (MAD, arm_residuals),
+// re-estimated after each robust fit. problem.loss is as given at the end.
+ArmSolution solve_robustly(const Robot& robot, ArmProblem& problem, const ArmSolution& start,
+                           const std::function<ArmSolution(const ArmSolution&)>& solve);
 // The noise level (sigma: from the residual sum of squares and the degrees of
 // freedom, or with a robust loss their robust spread), the information J^T J
 // and the covariance sigma^2 (J^T J)^-1 at x, from the same costs as the solve

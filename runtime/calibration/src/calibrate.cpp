@@ -175,28 +175,17 @@ void solve_linear(const Robot& robot, const Measurements& m, const CalibrationOp
 }
 
 // Levenberg-Marquardt on the one arm problem (arm_problem.hpp), the kept
-// parameters only; with a robust loss, iteratively reweighted: the loss scale
-// follows the residuals' robust spread (MAD), re-estimated after each robust fit.
-calibration_detail::ArmSolution solve_lm(const Robot& robot, calibration_detail::ArmProblem& problem, const Measurements& m,
+// parameters only; with a robust loss, iteratively reweighted (solve_robustly).
+calibration_detail::ArmSolution solve_lm(const Robot& robot, calibration_detail::ArmProblem& problem,
                                          const CalibrationOptions& options, CalibrationResult& result) {
   using namespace calibration_detail;
-  const RobustLoss loss = problem.loss;
-  auto solve = [&](const ArmSolution& start) {  // a solve that stopped short is reported, never silently returned
+  return solve_robustly(robot, problem, {}, [&](const ArmSolution& start) {
+    // a solve that stopped short is reported, never silently returned
     ArmSolution x = solve_arm(robot, problem, start, options.max_iterations, false);
     result.iterations += x.iterations;
     note_termination(x.termination, x.message, result);
     return x;
-  };
-  problem.loss = RobustLoss::None;
-  ArmSolution x = solve({});
-  for (int round = 0; loss != RobustLoss::None && round < 3; ++round) {
-    problem.loss = loss;
-    problem.loss_scale =
-        2.0 * robust_sigma(stacked_residual(robot, m, expand_kept(x.geometric.data(), problem.kept, robot.model().dof())));
-    x = solve(x);
-  }
-  problem.loss = loss;
-  return x;
+  });
 }
 
 }  // namespace
@@ -247,7 +236,7 @@ CalibrationResult calibrate(const Robot& robot, const Measurements& m, const Cal
     x.geometric = Eigen::VectorXd(problem.kept.size());
     for (std::size_t c = 0; c < problem.kept.size(); ++c) x.geometric[c] = eps[problem.kept[c]];
   } else {
-    x = solve_lm(robot, problem, m, options, result);
+    x = solve_lm(robot, problem, options, result);
     eps = expand_kept(x.geometric.data(), problem.kept, robot.model().dof());
   }
   arm_statistics(robot, problem, x);

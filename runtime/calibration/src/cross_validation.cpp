@@ -159,18 +159,25 @@ void check_options(const CalibrationOptions& options, CalibrationKind kind, std:
   }
 }
 
-HeldOutScore world_fold(const Robot& robot, const std::vector<Measurements>& training, const Measurements& held,
-                        const CalibrationOptions& o) {
-  const CalibrationResult r = calibrate(robot, joined_series(training), o);
-  HeldOutScore s;
-  s.error = position_errors(robot, r.errors, held, r.joint_terms);
-  return s;
-}
-
 // The held-out session through a frame registered in closed form on its own rows (validate --frame sensor).
 HeldOutScore sensor_score(const Robot& robot, const Eigen::VectorXd& eps, const JointTerms& terms, const Measurements& held) {
   HeldOutScore s;
   s.error = position_errors(robot, eps, to_world(held, register_series(robot, eps, held, terms)), terms);
+  return s;
+}
+
+// The arm fitted on `training` with `o` and scored on `held`: in the world
+// frame, or each session in its own sensor frame (the held-out one's frame
+// registered with the arm fitted without its rows).
+HeldOutScore session_fold(const Robot& robot, const std::vector<Measurements>& training, const Measurements& held,
+                          const CalibrationOptions& o, bool sensor) {
+  if (sensor) {
+    const SeriesCalibration c = calibrate_with_sensor_frames(robot, training, o);
+    return sensor_score(robot, c.arm.errors, c.arm.joint_terms, held);
+  }
+  const CalibrationResult r = calibrate(robot, joined_series(training), o);
+  HeldOutScore s;
+  s.error = position_errors(robot, r.errors, held, r.joint_terms);
   return s;
 }
 
@@ -229,9 +236,7 @@ SessionCrossValidation cross_validate_sessions(const Robot& robot, const std::ve
         return sensor ? sensor_score(robot, zero, {}, held) : HeldOutScore{true, "", position_errors(robot, zero, held)};
       },
       [&](const std::vector<Measurements>& training, const Measurements& held, const CalibrationOptions& o) {
-        if (!sensor) return world_fold(robot, training, held, o);
-        const SeriesCalibration c = calibrate_with_sensor_frames(robot, training, o);
-        return sensor_score(robot, c.arm.errors, c.arm.joint_terms, held);
+        return session_fold(robot, training, held, o, sensor);
       });
 }
 
@@ -372,7 +377,8 @@ SessionCrossValidation cross_validate_placements(const Robot& robot, const Point
 }
 
 LossSelection choose_loss_by_sessions(const Robot& robot, const std::vector<Measurements>& sessions,
-                                      const std::vector<std::string>& names, const CalibrationOptions& options) {
+                                      const std::vector<std::string>& names, const CalibrationOptions& options, SessionFrame frame) {
+  const bool sensor = frame == SessionFrame::Sensor;
   if (sessions.size() < 2 || names.size() != sessions.size()) {
     throw std::invalid_argument("loss: auto holds each session out in turn: it needs 2 measurement files or more, got " +
                                 std::to_string(sessions.size()));
@@ -384,7 +390,8 @@ LossSelection choose_loss_by_sessions(const Robot& robot, const std::vector<Meas
     CalibrationOptions o = options;
     o.loss = loss;
     o.registration_baseline = false;  // a fold is scored, not written
-    if (std::string why; !o.validate(&why)) throw std::invalid_argument("loss: auto: " + why);
+    if (std::string why; !o.validate(&why, sensor ? CalibrationKind::SensorFrames : CalibrationKind::Instrument))
+      throw std::invalid_argument("loss: auto: " + why);
     LossCandidate c{loss, {}, 0, false};
     double sum = 0;
     for (std::size_t s = 0; s < sessions.size(); ++s) {
@@ -392,7 +399,7 @@ LossSelection choose_loss_by_sessions(const Robot& robot, const std::vector<Meas
       for (std::size_t t = 0; t < sessions.size(); ++t) {
         if (t != s) training.push_back(sessions[t]);
       }
-      c.sessions.push_back(scored([&] { return world_fold(robot, training, sessions[s], o); }));
+      c.sessions.push_back(scored([&] { return session_fold(robot, training, sessions[s], o, sensor); }));
       sum += c.sessions.back().solved ? c.sessions.back().error.rms : std::numeric_limits<double>::quiet_NaN();
     }
     c.mean_rms = sum / static_cast<double>(sessions.size());

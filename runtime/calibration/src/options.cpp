@@ -110,9 +110,10 @@ bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const 
                   "method " +
                   to_string(method) + " and loss " + to_string(loss));
   }
-  if (!plain && !arm_only) {
+  const bool robust_frames = kind == CalibrationKind::SensorFrames && method == CalibrationMethod::LevenbergMarquardt;
+  if (!plain && !arm_only && !robust_frames) {
     return refuse(std::string("this calibration solves for more than the arm (sensor frames, fixed points or a camera mount) "
-                              "by Levenberg-Marquardt without a robust loss; got method ") +
+                              "by Levenberg-Marquardt (a robust loss in sensor frames only); got method ") +
                   to_string(method) + " and loss " + to_string(loss));
   }
   return true;

@@ -117,7 +117,16 @@ SeriesCalibration calibrate_with_sensor_frames(const Robot& robot, const std::ve
   CalibrationOptions o = options;
   o.max_iterations = std::max(options.max_iterations, 100);
   ArmProblem problem{series, kept, {}, true, false, {}};
-  x = solve_arm(robot, problem, x, o.max_iterations, options.terms == JointTermSet::None);
+  problem.loss = options.loss;
+  int iterations = 0;  // of every solve; store_solution notes how the last ended
+  x = solve_robustly(robot, problem, x, [&](const ArmSolution& start) {
+    ArmSolution y = solve_arm(robot, problem, start, o.max_iterations, false);
+    if (y.termination == Termination::Failure) note_termination(y.termination, y.message, out.arm);
+    iterations += y.iterations;
+    return y;
+  });
+  x.iterations = iterations;
+  if (options.terms == JointTermSet::None) arm_statistics(robot, problem, x);
   if (options.terms != JointTermSet::None) {
     // The terms with the frames and the geometric errors, in one solve.
     out.arm.iterations = x.iterations;

@@ -25,22 +25,31 @@ std::vector<Eigen::VectorXd> rows_of(const std::vector<Measurements>& series) {
   return rows;
 }
 
+std::string loss_note(const LossSelection& losses) {
+  return std::string("loss ") + to_string(losses.chosen) + ", chosen by holding each session out in turn (" + losses.rule + ")";
+}
+
+// The options as given; with --loss auto, checked as a robust loss (huber) before any solve.
+CalibrationOptions loss_checked(const MeasurementCalibration& in) {
+  CalibrationOptions options = in.options;
+  if (!in.choose_loss) return options;
+  if (options.method == CalibrationMethod::Linear)
+    throw std::invalid_argument("loss: auto compares robust losses, which need method lm; got method linear");
+  if (options.terms != JointTermSet::None) {
+    throw std::invalid_argument(std::string("loss: auto compares robust losses, which take no joint terms; got terms ") +
+                                to_string(options.terms));
+  }
+  options.loss = RobustLoss::Huber;
+  return options;
+}
+
 CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& in) {
   const ChainModel& model = robot.model();
   ReadMessages read;
   const std::vector<Measurements> series = read_measurement_series(model, in.files, in.format, &read, in.name);
   const Measurements m = joined_series(series, in.name);
   const std::string sources = joined_names(in.files);
-  CalibrationOptions options = in.options;
-  if (in.choose_loss) {  // then checked as a robust loss (huber) before any solve
-    if (options.method == CalibrationMethod::Linear)
-      throw std::invalid_argument("loss: auto compares robust losses, which need method lm; got method linear");
-    if (options.terms != JointTermSet::None) {
-      throw std::invalid_argument(std::string("loss: auto compares robust losses, which take no joint terms; got terms ") +
-                                  to_string(options.terms));
-    }
-    options.loss = RobustLoss::Huber;
-  }
+  CalibrationOptions options = loss_checked(in);
   check_parameters(model, CalibrationKind::Instrument, m.kind, options);
   check_writable({in.out});
   std::optional<Measurements> validation;
@@ -68,9 +77,7 @@ CalibrationRun in_world_frame(const Robot& robot, const MeasurementCalibration& 
     CalibrationReport info{sources, fmt::format("{}, loss {}", to_string(method), to_string(loss)),
                            validation ? &*validation : nullptr, in.validation, read.notes};
     info.notes.insert(info.notes.end(), warnings.begin(), warnings.end());
-    if (losses)
-      info.notes.push_back(std::string("loss ") + to_string(losses->chosen) + ", chosen by holding each session out in turn (" +
-                           losses->rule + ")");
+    if (losses) info.notes.push_back(loss_note(*losses));
     if (cv) info.notes.insert(info.notes.end(), cv->warnings.begin(), cv->warnings.end()), info.cross_validation = &*cv;
     run.report_missing = write_calibration_report(in.report, robot, m, r, info);
   }
@@ -97,10 +104,16 @@ CalibrationRun in_sensor_frames(const Robot& robot, const MeasurementCalibration
   std::optional<Measurements> validation;
   if (!in.validation.empty()) validation = read_measurement_series(model, {in.validation}, in.format, &read, in.name).front();
   check_writable({in.out, in.frames_out});
-  check_parameters(model, CalibrationKind::SensorFrames, series.front().kind, in.options);
-  const SeriesCalibration c = calibrate_with_sensor_frames(robot, series, in.options);
+  CalibrationOptions options = loss_checked(in);
+  check_parameters(model, CalibrationKind::SensorFrames, series.front().kind, options);
+  std::optional<LossSelection> losses;
+  if (in.choose_loss) {
+    losses = choose_loss_by_sessions(robot, series, in.files, options, SessionFrame::Sensor);
+    options.loss = losses->chosen;
+  }
+  const SeriesCalibration c = calibrate_with_sensor_frames(robot, series, options);
   std::optional<SessionCrossValidation> cv;
-  if (in.cross_validate) cv = cross_validate_sessions(robot, series, in.files, in.options, SessionFrame::Sensor);
+  if (in.cross_validate) cv = cross_validate_sessions(robot, series, in.files, options, SessionFrame::Sensor);
   // Every series in the world frame through its identified frame (for the report).
   std::vector<Measurements> in_world;
   for (std::size_t s = 0; s < series.size(); ++s) in_world.push_back(to_world(series[s], c.frames[s].world_from_sensor));
@@ -127,19 +140,25 @@ CalibrationRun in_sensor_frames(const Robot& robot, const MeasurementCalibration
         fmt::format("{} sensor frame(s) identified with the arm; positions shown in the robot's world frame", series.size()));
     notes.insert(notes.end(), c.arm.warnings.begin(), c.arm.warnings.end());
     if (cv) notes.insert(notes.end(), cv->warnings.begin(), cv->warnings.end());
+    if (losses) notes.push_back(loss_note(*losses));
     run.report_missing = write_calibration_report(
         in.report, robot, joined_series(in_world, in.name), c.arm,
-        {joined_names(in.files), "lm, sensor frames", validation ? &*validation : nullptr, in.validation, notes, 1e-4,
-         cv ? &*cv : nullptr, &registered_fit, registered_validation ? &*registered_validation : nullptr});
+        {joined_names(in.files),
+         options.loss == RobustLoss::None ? std::string("lm, sensor frames")
+                                          : fmt::format("lm, sensor frames, loss {}", to_string(options.loss)),
+         validation ? &*validation : nullptr, in.validation, notes, 1e-4, cv ? &*cv : nullptr, &registered_fit,
+         registered_validation ? &*registered_validation : nullptr});
   }
   if (!in.out.empty()) write_file_atomically(in.out, text);
   if (!in.frames_out.empty()) write_sensor_frames(in.frames_out, model, in.files, c);
   CalibrationSummary s = sensor_frames_summary(model, series, in.files, c);
+  s.loss = options.loss;
   set_output(s, "calibrated_robot", in.out);
   set_output(s, "report", in.report);
   set_output(s, "sensor_frames", in.frames_out);
   with_read_messages(s, read);
   if (cv) add_cross_validation(s, *cv);
+  if (losses) add_loss_selection(s, *losses);
   finish(run, s);
   return run;
 }
@@ -190,10 +209,8 @@ bool gives_point_series(const std::string& format, const ChainModel& model) {
 }
 
 CalibrationRun calibrate_measurements(const Robot& robot, const MeasurementCalibration& in) {
-  if (in.choose_loss && (in.sensor || gives_point_series(in.format, robot.model()))) {
-    throw std::invalid_argument(
-        "loss: auto is for one point per pose in the world frame (a sensor frame's or several points' solve has no robust "
-        "loss)");
+  if (in.choose_loss && gives_point_series(in.format, robot.model())) {
+    throw std::invalid_argument("loss: auto is for one point per pose (the solve of several points per pose has no robust loss)");
   }
   if (gives_point_series(in.format, robot.model())) return with_point_series(robot, in);
   return in.sensor ? in_sensor_frames(robot, in) : in_world_frame(robot, in);

@@ -92,8 +92,11 @@ SessionCrossValidation cross_validate_placements(const Robot& robot, const Point
 
 // calibrate --loss auto: the robust loss chosen on the training sessions alone.
 // Each session is held out in turn, every loss the CLI offers (none, huber,
-// cauchy) is fitted with `options` (world frame, Levenberg-Marquardt) on the
-// others and scored on it (validate's position error); the chosen loss has the
+// cauchy) is fitted with `options` (Levenberg-Marquardt) on the others and
+// scored on it (validate's position error). In the sensor frame every session
+// has its own frame: the folds calibrate_with_sensor_frames on the others and
+// score the held-out session through a frame registered with the arm fitted
+// without its rows (as cross_validate_sessions). The chosen loss has the
 // lowest mean held-out RMS of those fitted on every fold, a robust loss
 // replacing none only when it lowers that mean by options.minimum_gain (as
 // --terms auto: a difference within the noise keeps least squares).
@@ -112,6 +115,7 @@ struct LossSelection {
 // Throws std::invalid_argument "loss: auto ..." for fewer than 2 sessions, names
 // that do not match, or options a calibration refuses with a robust loss (options.loss is replaced).
 LossSelection choose_loss_by_sessions(const Robot& robot, const std::vector<Measurements>& sessions,
-                                      const std::vector<std::string>& names, const CalibrationOptions& options);
+                                      const std::vector<std::string>& names, const CalibrationOptions& options,
+                                      SessionFrame frame = SessionFrame::World);
 
 }  // namespace kinegen

@@ -47,7 +47,8 @@ Measurements to_world(const Measurements& series, const Eigen::Isometry3d& world
 // each sensor's frame), and the joint terms of options.terms with them: frames,
 // geometric errors and terms in one solve; Auto chooses the terms by
 // cross-validation that re-identifies the frames in every fold. Levenberg-
-// Marquardt only (options.method and options.loss are ignored). The base error
+// Marquardt only, with options.loss as calibrate applies it (iteratively
+// reweighted, on each row's residual; no joint terms with it). The base error
 // E_0 is replaced by the frames; error parameters that a frame makes
 // unidentifiable (e.g. joint 1's offset, when joint 1 turns about the base z
 // axis) are eliminated with the rule "sensor-frame". Throws
