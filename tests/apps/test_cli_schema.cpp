@@ -167,32 +167,46 @@ TEST(CalibrationSchema, CrossValidationBySessionFollowsIt) {
   EXPECT_FALSE(fs::exists(dir / "one.yaml"));
 }
 
-// --loss auto: each file held out in turn, every loss fitted on the others; with 10 % gross outliers a robust loss
-// predicts the held-out files better and is the one the calibration then uses (JSON, text); one file or a sensor
-// frame is refused (exit 2, nothing written).
-TEST(CalibrationSchema, LossChosenBySessionFollowsIt) {
-  const fs::path dir = temp_dir("loss_auto");
+// --loss auto (`frame`: "" for the world frame, or " --frame sensor") on three simulated TA-40 files with 10 % gross
+// outliers of 2 mm: each file held out in turn, every loss fitted on the others; a robust loss predicts the held-out
+// files better and is the one the calibration then uses (JSON, checked against the schema as `mode`); one file is
+// refused (exit 2, nothing written). Returns the files as --measurements arguments.
+std::string expect_robust_loss_chosen(const fs::path& dir, const std::string& frame, const std::string& mode) {
   const std::string files = three_sessions(dir, " --outliers 0.1 --outlier-size 2");
-  ASSERT_FALSE(files.empty());
-  const auto j = calibrated("ta40" + files + " --loss auto", "instrument");
+  EXPECT_FALSE(files.empty());
+  const auto j = calibrated("ta40" + frame + files + " --loss auto", mode);
   const auto& losses = j["loss_selection"];
-  ASSERT_EQ(losses["candidates"].size(), 3u);
+  EXPECT_EQ(losses["by"], "sessions");
   EXPECT_EQ(losses["sessions"][2], (dir / "c.csv").string());
   EXPECT_NE(losses["chosen"], "none") << losses;
   EXPECT_EQ(j["termination"]["loss"], losses["chosen"]);
-  EXPECT_LT(losses["candidates"][j["termination"]["loss"] == "huber" ? 1 : 2]["mean_rms"].get<double>(),
-            0.99 * losses["candidates"][0]["mean_rms"].get<double>());
-  const auto text = kinegen("calibrate ta40" + files + " --loss auto");
-  EXPECT_NE(text.out.find("loss chosen by holding each session out in turn: "), std::string::npos) << text.out;
+  if (losses["candidates"].size() == 3u) {
+    EXPECT_LT(losses["candidates"][losses["chosen"] == "huber" ? 1 : 2]["mean_rms"].get<double>(),
+              0.99 * losses["candidates"][0]["mean_rms"].get<double>());
+  } else {
+    ADD_FAILURE() << "expected 3 candidates: " << losses;
+  }
   const std::string out = (dir / "one.yaml").string();
-  const auto one = kinegen("calibrate ta40 --measurements " + (dir / "a.csv").string() + " --loss auto --out " + out);
+  const auto one = kinegen("calibrate ta40" + frame + " --measurements " + (dir / "a.csv").string() + " --loss auto --out " + out);
   EXPECT_EQ(one.code, 2);
   EXPECT_NE(one.out.find("loss: auto holds each session out in turn: it needs 2 measurement files or more"), std::string::npos)
       << one.out;
-  const auto sensor = kinegen("calibrate ta40 --frame sensor" + files + " --loss auto --out " + out);
-  EXPECT_EQ(sensor.code, 2);
-  EXPECT_NE(sensor.out.find("loss: auto is for one point per pose in the world frame"), std::string::npos) << sensor.out;
   EXPECT_FALSE(fs::exists(out));
+  return files;
+}
+
+// In the world frame, and the text says which loss was chosen.
+TEST(CalibrationSchema, LossChosenBySessionFollowsIt) {
+  const fs::path dir = temp_dir("loss_auto");
+  const std::string files = expect_robust_loss_chosen(dir, "", "instrument");
+  const auto text = kinegen("calibrate ta40" + files + " --loss auto");
+  EXPECT_NE(text.out.find("loss chosen by holding each session out in turn: "), std::string::npos) << text.out;
+}
+
+// In the sensor frame: each file in its own frame, the held-out file's frame registered with the arm fitted on the
+// others; the loss_selection section as in the world frame, and the sensor-frame solve uses the chosen loss.
+TEST(CalibrationSchema, LossChosenBySessionInSensorFrames) {
+  expect_robust_loss_chosen(temp_dir("loss_auto_sensor"), " --frame sensor", "sensor-frames");
 }
 
 // The checker fails what breaks the schema, naming where: the old keys, a missing section, a wrong type.
