@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <random>
 #include <tuple>
 
@@ -14,9 +15,11 @@
 #include "kinegen/calibration/planning.hpp"
 #include "kinegen/calibration/sensor_frames.hpp"
 #include "kinegen/calibration/calibrate.hpp"
+#include "kinegen/calibration/cross_validation.hpp"
 #include "kinegen/core/error_model.hpp"
 #include "kinegen/kinematics/joint_terms.hpp"
 #include "kinegen/report/calibration_modes.hpp"
+#include "kinegen/report/cross_validation.hpp"
 
 namespace kinegen::python {
 
@@ -164,13 +167,17 @@ PyCalibration calibrate(const PyRobot& r, const py::object& Q, const py::object&
 // Every series, (Q, P) or a read_measurements dict, measured in its own sensor frame.
 PyCalibration calibrate_sensor_frames(const PyRobot& r, const py::list& series, const std::string& terms,
                                       const std::string& pose_weights, const py::object& parameters,
-                                      const std::vector<std::string>& fix) {
+                                      const std::vector<std::string>& fix, const std::string& loss) {
   if (series.empty())
     throw std::invalid_argument("series: expected a list of (Q, P) pairs or measurement dicts, got an empty list");
   CalibrationOptions options;
   choose_parameters(options, parameters, fix);
   options.terms = term_set_named(terms);
   options.pose_weights = pose_weights_named(pose_weights);
+  const bool choose_loss = loss == "auto";  // as calibrate --frame sensor --loss auto: each series held out in turn
+  if (!choose_loss && !robust_loss_from_string(loss))
+    throw std::invalid_argument("loss: expected 'none', 'huber', 'cauchy' or 'auto', got '" + loss + "'");
+  choose_method(options, "lm", choose_loss ? "huber" : loss);
   std::vector<Measurements> m;
   std::vector<std::string> names;
   for (const py::handle& item : series)
@@ -179,8 +186,14 @@ PyCalibration calibrate_sensor_frames(const PyRobot& r, const py::list& series, 
   PyCalibration out;
   {
     py::gil_scoped_release release;
+    std::optional<LossSelection> losses;
+    if (choose_loss) losses = choose_loss_by_sessions(*r.robot, m, names, options, SessionFrame::Sensor);
+    if (losses) options.loss = losses->chosen;
     SeriesCalibration c = calibrate_with_sensor_frames(*r.robot, m, options);
-    out.json = report::calibration_json(report::sensor_frames_summary(r.model(), m, names, c));
+    report::CalibrationSummary s = report::sensor_frames_summary(r.model(), m, names, c);
+    s.loss = options.loss;
+    if (losses) report::add_loss_selection(s, *losses);
+    out.json = report::calibration_json(s);
     out.result = std::move(c.arm);
     out.frames = std::move(c.frames);
   }
@@ -413,10 +426,12 @@ void bind_calibration(py::module_& m) {
         "per-row standard deviations that weight the rows (length unit, rad)");
   m.def("calibrate_sensor_frames", &calibrate_sensor_frames, py::arg("robot"), py::arg("series"), py::arg("terms") = "none",
         py::arg("pose_weights") = "reach", py::arg("parameters") = "geometric", py::arg("fix") = std::vector<std::string>{},
+        py::arg("loss") = "none",
         "Identify the arm's errors (parameters, fix: as in calibrate) and one sensor frame per series from [(Q, P), ...] or "
         "read_measurements dicts "
         "(their sigmas weight the rows), measured in each sensor's own frame (a closed-form registration starts the "
-        "solve); the frames in .frames, the joint terms as in calibrate");
+        "solve); the frames in .frames, the joint terms as in calibrate; loss: none, huber, cauchy or auto (each series "
+        "held out in turn, as calibrate --frame sensor --loss auto; the choice in .json's loss_selection)");
   m.def("calibrate_points", &calibrate_points, py::arg("robot"), py::arg("Q"), py::arg("points"),
         py::arg("distances") = std::vector<std::tuple<std::string, std::string, double>>{}, py::arg("terms") = "none",
         py::arg("prior") = "relevance", py::arg("parameters") = "geometric", py::arg("fix") = std::vector<std::string>{},

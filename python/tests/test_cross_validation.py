@@ -142,3 +142,27 @@ def test_several_points_per_pose_are_the_cli(tmp_path):
             assert len(a["points"]) == 3
             assert a["rms"] == pytest.approx(b["rms"], rel=1e-6)
             assert [p["rms"] for p in a["points"]] == pytest.approx([p["rms"] for p in b["points"]], rel=1e-6)
+
+
+def test_loss_auto_in_sensor_frames(sessions):
+    """calibrate_sensor_frames(loss="auto") as calibrate --frame sensor --loss auto: each series in its own frame,
+    each held out in turn (its frame registered with the arm fitted on the others); a few rows off by 20x the noise
+    in one series choose a robust loss, which the calibration then uses."""
+    arm, s = sessions
+    series = []
+    for k, (Q, P, _) in enumerate(s):
+        c, n = np.cos(0.8 * k + 0.3), np.sin(0.8 * k + 0.3)
+        R = np.array([[c, -n, 0], [n, c, 0], [0, 0, 1]])
+        series.append((Q, (P - [1.0 + k, -0.5, 0.3 * k]) @ R))
+    dirty = series[0][1].copy()
+    dirty[::8] += 20 * 1e-5 * np.random.default_rng(3).normal(size=dirty[::8].shape)
+    series[0] = (series[0][0], dirty)
+    res = kinegen.calibrate_sensor_frames(arm, series, loss="auto")
+    losses = res.json["loss_selection"]
+    assert [c["loss"] for c in losses["candidates"]] == ["none", "huber", "cauchy"]
+    assert losses["sessions"] == ["series[0]", "series[1]", "series[2]"]
+    assert losses["chosen"] != "none" and res.json["termination"]["loss"] == losses["chosen"]
+    with pytest.raises(ValueError, match="loss: expected 'none', 'huber', 'cauchy' or 'auto'"):
+        kinegen.calibrate_sensor_frames(arm, series, loss="tukey")
+    with pytest.raises(ValueError, match="loss: auto holds each session out in turn"):
+        kinegen.calibrate_sensor_frames(arm, series[:1], loss="auto")
