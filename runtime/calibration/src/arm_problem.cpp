@@ -31,7 +31,13 @@ Eigen::Isometry3d frame_isometry(const FrameParameters& s) {
 Eigen::MatrixXd selected_basis(const ChainModel& model, const Eigen::VectorXd& q, const std::vector<int>& columns) {
   const Eigen::MatrixXd B = joint_term_basis(model, q);
   Eigen::MatrixXd S(B.rows(), columns.size());
-  for (std::size_t c = 0; c < columns.size(); ++c) S.col(c) = B.col(columns[c]);
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (columns[c] < B.cols()) {
+      S.col(c) = B.col(columns[c]);
+    } else {
+      S.col(c) = Eigen::VectorXd::Unit(B.rows(), columns[c] - B.cols());
+    }
+  }
   return S;
 }
 

@@ -26,7 +26,8 @@ using FrameParameters = Eigen::Matrix<double, 6, 1>;
 FrameParameters frame_parameters(const Eigen::Isometry3d& world_from_sensor);
 Eigen::Isometry3d frame_isometry(const FrameParameters& s);
 
-// Rows of joint_term_basis(model, q) restricted to `columns` (n x columns).
+// Rows of joint_term_basis(model, q) restricted to `columns` (n x columns);
+// a column 3n + i is joint i's constant zero offset (a unit column).
 Eigen::MatrixXd selected_basis(const ChainModel& model, const Eigen::VectorXd& q, const std::vector<int>& columns);
 
 // Weighted residual of measurement k (model minus measured, row_weights) with
@@ -181,11 +182,18 @@ void warn_poorly_observable(const ArmSolution& x, const std::vector<int>& kept, 
 // silently returned); a failure throws CalibrationFailure (no calibration).
 void note_termination(Termination termination, const std::string& message, CalibrationResult& result,
                       const std::string& solve = "the Levenberg-Marquardt solve");
+// parameter_choice, but with `offset_terms` (a loop's calibration, which
+// identifies such offsets as constant joint terms, offset_term_columns) a
+// joint-offsets level's joint whose zero offset is no single error parameter
+// goes into *offset_terms (0-based) instead of being refused.
+ParameterChoice choice_with_offset_terms(const ChainModel& model, Measurement measurement, const CalibrationOptions& options,
+                                         std::vector<int>* offset_terms);
 // A calibration's identifiability analysis, `analyze`, on the parameters
-// `options` choose (parameter_choice), with result.choice, its summary against
-// the full analysis (analyze({}), run only when there is a choice).
+// `options` choose (parameter_choice; choice_with_offset_terms with
+// `offset_terms`), with result.choice, its summary against the full analysis
+// (analyze({}), run only when there is a choice).
 IdentifiabilityReport chosen_analysis(const ChainModel& model, Measurement measurement, const CalibrationOptions& options,
                                       const std::function<IdentifiabilityReport(const ParameterChoice&)>& analyze,
-                                      CalibrationResult& result);
+                                      CalibrationResult& result, std::vector<int>* offset_terms = nullptr);
 
 }  // namespace kinegen::calibration_detail

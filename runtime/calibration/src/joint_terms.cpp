@@ -22,19 +22,11 @@ namespace kinegen {
 
 namespace calibration_detail {
 
-namespace {
+std::string term_column_name(int column, int dof) {
+  return column < 3 * dof ? joint_term_coefficient_name(column, dof) : "offset_" + std::to_string(column - 3 * dof + 1);
+}
 
-// The term columns of `set` (0 .. 3n) that the measurements can tell from the
-// geometric parameters, from a rigid motion of each free frame (or from each
-// fixed point's position), and from each other, and those they cannot (with
-// the reason): the scaled identification matrix on these poses with the term
-// columns appended (unit joint deflections), each column of unit length; the
-// term columns' parts outside the range of the others (which are always
-// identified) must be independent, by rank-revealing QR.
-struct TermColumns {
-  std::vector<int> usable;
-  std::vector<TermElimination> eliminated;
-};
+namespace {
 
 // The set's columns, and the stacked matrix [geometric | frames | terms] of `problem`'s poses.
 Eigen::MatrixXd term_matrix(const Robot& robot, const ArmProblem& problem, const std::vector<int>& columns,
@@ -77,14 +69,14 @@ Eigen::MatrixXd term_matrix(const Robot& robot, const ArmProblem& problem, const
   return A;
 }
 
-TermColumns usable_columns(const Robot& robot, const ArmProblem& problem, JointTermSet set) {
+}  // namespace
+
+// The scaled identification matrix on these poses with the term columns
+// appended (unit joint deflections), each column of unit length; the term
+// columns' parts outside the range of the others (which are always
+// identified) must be independent, by rank-revealing QR.
+TermColumns usable_term_columns(const Robot& robot, const ArmProblem& problem, const std::vector<int>& columns) {
   const int n = robot.model().dof();
-  std::vector<int> columns;
-  for (int c = 0; c < 3 * n; ++c) {
-    const bool compliance = c < n, prismatic = robot.model().joints[c % n].type == JointType::Prismatic;
-    if (!compliance && prismatic) continue;  // harmonics are for revolute joints
-    if (set == JointTermSet::All || (set == JointTermSet::Compliance) == compliance) columns.push_back(c);
-  }
   std::vector<bool> no_effect;
   const Eigen::MatrixXd A = term_matrix(robot, problem, columns, no_effect);
   const int t = static_cast<int>(columns.size()), g = static_cast<int>(A.cols()) - t;
@@ -96,7 +88,7 @@ TermColumns usable_columns(const Robot& robot, const ArmProblem& problem, JointT
   TermColumns out;
   std::vector<int> candidates;
   auto eliminate = [&](int c, const char* rule, const char* why) {
-    out.eliminated.push_back({joint_term_coefficient_name(columns[c], n), rule, why});
+    out.eliminated.push_back({term_column_name(columns[c], n), rule, why});
   };
   for (int c = 0; c < t; ++c) {
     if (no_effect[c]) {
@@ -127,6 +119,19 @@ TermColumns usable_columns(const Robot& robot, const ArmProblem& problem, JointT
   return out;
 }
 
+namespace {
+
+TermColumns usable_columns(const Robot& robot, const ArmProblem& problem, JointTermSet set) {
+  const int n = robot.model().dof();
+  std::vector<int> columns;
+  for (int c = 0; c < 3 * n; ++c) {
+    const bool compliance = c < n, prismatic = robot.model().joints[c % n].type == JointType::Prismatic;
+    if (!compliance && prismatic) continue;  // harmonics are for revolute joints
+    if (set == JointTermSet::All || (set == JointTermSet::Compliance) == compliance) columns.push_back(c);
+  }
+  return usable_term_columns(robot, problem, columns);
+}
+
 Measurements rows_of(const Measurements& m, int folds, int fold, bool held) {
   Measurements out;
   out.kind = m.kind;
@@ -145,7 +150,9 @@ Measurements rows_of(const Measurements& m, int folds, int fold, bool held) {
 // The joint terms of a solution's term values.
 JointTerms terms_of(const ArmProblem& problem, const Eigen::VectorXd& values, int dof) {
   Eigen::VectorXd c = Eigen::VectorXd::Zero(3 * dof);
-  for (std::size_t i = 0; i < problem.columns.size(); ++i) c[problem.columns[i]] = values[i];
+  for (std::size_t i = 0; i < problem.columns.size(); ++i) {
+    if (problem.columns[i] < 3 * dof) c[problem.columns[i]] = values[i];  // not the offsets (3n + i)
+  }
   return joint_terms_of(c, dof);
 }
 
@@ -259,6 +266,7 @@ void eliminate_undetermined_terms(const Robot& robot, ArmProblem& problem, ArmSo
     std::size_t worst = 0;
     double lowest = INFINITY;
     for (std::size_t i = 0; i < problem.columns.size(); ++i) {
+      if (problem.columns[i] >= 3 * n) continue;  // a level's offset stays whatever its size
       const double sd = std::sqrt(x.covariance(at + i, at + i));
       const double t = std::isfinite(sd) && sd > 0 ? std::abs(x.terms[i]) / sd : std::isfinite(sd) ? INFINITY : 0;
       if (t < lowest) lowest = t, worst = i;
@@ -266,8 +274,8 @@ void eliminate_undetermined_terms(const Robot& robot, ArmProblem& problem, ArmSo
     if (lowest >= kTermSignificance) return;
     char why[120];
     std::snprintf(why, sizeof why, "fewer than %.0f standard deviations from 0: the data do not determine it", kTermSignificance);
-    result.terms_eliminated.push_back({joint_term_coefficient_name(problem.columns[worst], n), "undetermined", why,
-                                       x.terms[worst], std::sqrt(x.covariance(at + worst, at + worst))});
+    result.terms_eliminated.push_back({term_column_name(problem.columns[worst], n), "undetermined", why, x.terms[worst],
+                                       std::sqrt(x.covariance(at + worst, at + worst))});
     drop_term_column(problem, x, worst);
     x = solve_arm(robot, problem, x, max_iterations, true);
   }
@@ -275,8 +283,21 @@ void eliminate_undetermined_terms(const Robot& robot, ArmProblem& problem, ArmSo
 
 ArmSolution solve_with_terms(const Robot& robot, ArmProblem& problem, const ArmSolution& start, const CalibrationOptions& options,
                              CalibrationResult& result, bool test_terms) {
-  problem.columns = choose_term_columns(robot, problem, start, options, result);
-  ArmSolution x = solve_arm(robot, problem, start, options.max_iterations, true);
+  // The level's offset columns (3n + i, already in the problem) stay, after the terms chosen, at their start values.
+  ArmSolution from = start;
+  std::vector<int> columns = choose_term_columns(robot, problem, start, options, result);
+  const int n = robot.model().dof(), terms = static_cast<int>(columns.size());
+  std::vector<double> values(terms, 0.0);
+  for (std::size_t i = 0; i < problem.columns.size(); ++i) {
+    if (problem.columns[i] < 3 * n) continue;
+    columns.push_back(problem.columns[i]);
+    values.push_back(i < static_cast<std::size_t>(start.terms.size()) ? start.terms[i] : 0.0);
+  }
+  problem.columns = columns;
+  from.terms.resize(0);
+  if (columns.size() > static_cast<std::size_t>(terms))
+    from.terms = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  ArmSolution x = solve_arm(robot, problem, from, options.max_iterations, true);
   if (test_terms) eliminate_undetermined_terms(robot, problem, x, options.max_iterations, result);
   return x;
 }

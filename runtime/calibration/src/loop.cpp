@@ -22,6 +22,7 @@ LoopCalibration calibrate_weighted(const Robot& robot, const Measurements& poses
   const ChainModel& model = robot.model();
   LoopCalibration out;
   CalibrationResult& result = out.chain;
+  std::vector<int> offset_joints;  // the joint-offsets level's offsets that are no single error parameter (the way up)
   result.identifiability = chosen_analysis(
       model, Measurement::Pose, options,
       [&](const ParameterChoice& choice) {
@@ -29,10 +30,11 @@ LoopCalibration calibrate_weighted(const Robot& robot, const Measurements& poses
         apply_choice(model, report, choice);
         return report;
       },
-      result);
+      result, &offset_joints);
   check_excitation(model, poses, result.identifiability);
   const std::vector<Measurements> series = {poses};
   ArmProblem problem{series, result.identifiability.kept, {}, false, false, {}};
+  problem.columns = offset_term_columns(robot, problem, offset_joints, result);  // those offsets as constant joint terms
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(error_parameter_count(model.dof()));
   result.rms_before = loop_fit(robot, zero, poses).position_rms;
   ArmSolution x = solve_arm(robot, problem, {}, options.max_iterations, options.terms == JointTermSet::None);
@@ -45,6 +47,7 @@ LoopCalibration calibrate_weighted(const Robot& robot, const Measurements& poses
   problem.prior_groups = shared_prior_groups(problem.kept, model.dof(), problem.columns.size());
   if (options.prior == Prior::Relevance) apply_relevance_prior(robot, problem, x, options.max_iterations, result);
   store_solution(robot, problem, x, result);
+  out.offsets = fold_offset_terms(robot, problem, x, result);
   out.registration = register_loop(robot, poses);
   out.nominal = loop_fit(robot, zero, poses);
   out.registered = loop_fit(robot, out.registration, poses);

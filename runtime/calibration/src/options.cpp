@@ -121,8 +121,9 @@ bool CalibrationOptions::validate(std::string* why, CalibrationKind kind) const 
 IdentifiabilityReport calibration_detail::chosen_analysis(const ChainModel& model, Measurement measurement,
                                                           const CalibrationOptions& options,
                                                           const std::function<IdentifiabilityReport(const ParameterChoice&)>& analyze,
-                                                          CalibrationResult& result) {
-  const ParameterChoice choice = parameter_choice(model, measurement, options);
+                                                          CalibrationResult& result, std::vector<int>* offset_terms) {
+  const ParameterChoice choice = offset_terms ? choice_with_offset_terms(model, measurement, options, offset_terms)
+                                              : parameter_choice(model, measurement, options);
   IdentifiabilityReport report = analyze(choice);
   if (!choice.everything()) result.choice = summarize_choice(analyze({}), report, choice);
   return report;
@@ -143,6 +144,11 @@ bool is_registration_level(const CalibrationOptions& options) {
 }
 
 ParameterChoice parameter_choice(const ChainModel& model, Measurement measurement, const CalibrationOptions& options) {
+  return calibration_detail::choice_with_offset_terms(model, measurement, options, nullptr);
+}
+
+ParameterChoice calibration_detail::choice_with_offset_terms(const ChainModel& model, Measurement measurement,
+                                                             const CalibrationOptions& options, std::vector<int>* offset_terms) {
   ParameterChoice choice;
   choice.level = to_string(options.parameters);
   const int count = error_parameter_count(model.dof());
@@ -162,6 +168,10 @@ ParameterChoice parameter_choice(const ChainModel& model, Measurement measuremen
   if (options.parameters != ParameterLevel::JointOffsets) return choice;
   const auto offsets = joint_offset_parameters(model);
   for (std::size_t i = 0; i < offsets.size(); ++i) {
+    if (!offsets[i] && offset_terms) {
+      offset_terms->push_back(static_cast<int>(i));
+      continue;
+    }
     if (!offsets[i]) {
       throw std::invalid_argument("parameters: joint-offsets: the axis of joint " + model.joints[i].name +
                                   " is no coordinate axis "

@@ -134,7 +134,7 @@ void apply_relevance_prior(const Robot& robot, ArmProblem& problem, ArmSolution&
   for (std::size_t i = r.determined.size(); i-- > 0;) {  // from the last, so that dropping a column keeps the others' places
     if (r.determined[i] >= 0.05) continue;
     const std::string name =
-        i < g ? error_parameter_name(problem.kept[i]) : joint_term_coefficient_name(problem.columns[i - g], robot.model().dof());
+        i < g ? error_parameter_name(problem.kept[i]) : term_column_name(problem.columns[i - g], robot.model().dof());
     result.held_by_prior.insert(result.held_by_prior.begin(), name);
     if (i < g) {
       problem.held.insert(problem.held.begin(), static_cast<int>(i));

@@ -7,8 +7,22 @@
 
 #include "arm_problem.hpp"
 #include "kinegen/calibration/calibrate.hpp"
+#include "kinegen/calibration/loop.hpp"
 
 namespace kinegen::calibration_detail {
+
+// "compliance_2", "sine_1", ... (joint_term_coefficient_name), "offset_3" for
+// column 3n + 2 (joint 3's constant zero offset, selected_basis).
+std::string term_column_name(int column, int dof);
+
+// Of these term columns, those the measurements can tell from the geometric
+// parameters, from a rigid motion of each free frame (or each fixed point's
+// position) and from each other, and those they cannot, with the reason.
+struct TermColumns {
+  std::vector<int> usable;
+  std::vector<TermElimination> eliminated;
+};
+TermColumns usable_term_columns(const Robot& robot, const ArmProblem& problem, const std::vector<int>& columns);
 
 // The joint-term columns options.terms asks for that the poses can identify
 // (next to the geometric parameters and a rigid motion of every free frame).
@@ -36,6 +50,21 @@ void eliminate_undetermined_terms(const Robot& robot, ArmProblem& problem, ArmSo
 // (eliminate_undetermined_terms). No columns: start re-solved.
 ArmSolution solve_with_terms(const Robot& robot, ArmProblem& problem, const ArmSolution& start, const CalibrationOptions& options,
                              CalibrationResult& result, bool test_terms);
+
+// The joint-offsets level's zero offsets that are no single error parameter
+// (choice.offset_terms, joints 0-based) as term columns 3n + i with a constant
+// basis: those the measurements can tell from the chosen error parameters
+// (usable_term_columns); the others (an offset the mount next to it makes, a
+// joint that moves both ends alike) named in result.terms_eliminated.
+std::vector<int> offset_term_columns(const Robot& robot, const ArmProblem& problem, const std::vector<int>& joints,
+                                     CalibrationResult& result);
+
+// The offset columns' values of a solve (after store_solution) folded exactly
+// into result.errors (LoopCalibration::offsets says where), with their
+// standard deviations; result.rms_after again on the first series. Nothing
+// without offset columns.
+std::vector<LoopCalibration::Offset> fold_offset_terms(const Robot& robot, const ArmProblem& problem, const ArmSolution& x,
+                                                       CalibrationResult& result);
 
 // result's errors, covariance, standard deviations, sigma, joint terms and
 // position RMS (every series through its frame) from a solve with statistics;

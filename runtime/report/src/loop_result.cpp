@@ -68,6 +68,10 @@ CalibrationSummary loop_calibration_summary(const LoopRun& run) {
   loop["fit"] = {{"nominal", loop_fit_json(run.result.nominal)},
                  {"registration", loop_fit_json(run.result.registered)},
                  {"calibrated", loop_fit_json(run.result.calibrated)}};
+  // The joint-offsets level's offsets identified as constant joint terms (folded into the errors, which the URDF holds).
+  for (const LoopCalibration::Offset& o : run.result.offsets) {
+    loop["joint_offsets"].push_back({{"joint", run.loop.chain.joints[o.joint].name}, {"value", o.value}, {"stddev", o.stddev}});
+  }
   s.sections.emplace_back("loop", loop);
   s.header = loop_header(run.tree, run.loop) +
              fmt::format("  {} target poses, {} identifiable parameters", run.poses.size(), r.identifiability.kept.size());
@@ -81,6 +85,10 @@ CalibrationSummary loop_calibration_summary(const LoopRun& run) {
   for (const auto& [name, fit] : {std::pair{"nominal", &run.result.nominal}, std::pair{"registration", &run.result.registered},
                                   std::pair{"calibrated", &run.result.calibrated}}) {
     s.details_text += fmt::format("  {:<13} {:>10.4g} {:>10.4g}\n", name, fit->position_rms, fit->rotation_rms);
+  }
+  for (const LoopCalibration::Offset& o : run.result.offsets) {
+    s.details_text += fmt::format("  zero offset of {} {:.6g} +- {:.3g} (a constant joint term, folded into its frames)\n",
+                                  run.loop.chain.joints[o.joint].name, o.value, o.stddev);
   }
   return s;
 }

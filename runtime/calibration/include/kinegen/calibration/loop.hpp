@@ -32,6 +32,19 @@ struct LoopCalibration {
   // rows: the registration a calibration is compared with.
   Eigen::VectorXd registration;
   LoopFit nominal, registered, calibrated;  // on the calibration's own rows
+  // The joint-offsets level's zero offsets that are no single error parameter
+  // (the joints on the way up: their axes are no coordinate axes through an
+  // error frame's origin): identified as constant joint terms (the joint at
+  // q + value), then folded exactly into chain.errors (the frame after the
+  // joint, or the one before it when only that holds no identified
+  // parameter: loop_origins puts either into the URDF), so the loop's
+  // fit, its calibrated URDF and every reader of the errors see the joint at
+  // q + value. Joint index (0-based), value (rad or m), standard deviation.
+  struct Offset {
+    int joint = -1;
+    double value = 0, stddev = 0;
+  };
+  std::vector<Offset> offsets;
 };
 
 // Identifies the loop's errors from target poses (Measurement::Pose: the
