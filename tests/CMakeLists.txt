@@ -53,7 +53,7 @@ kinegen_test_executable(kinegen_tests unit
   identification/test_error_model.cpp identification/test_identifiability.cpp
   calibration/test_calibration.cpp calibration/test_options.cpp calibration/test_sensor_frames.cpp calibration/test_sensor_frame_file.cpp calibration/test_real_ur10_terms.cpp
   calibration/test_pose_weights.cpp calibration/test_fixed_points.cpp calibration/test_real_mukca.cpp calibration/test_camera_arm.cpp calibration/test_calibrated_read_back.cpp ik/test_ik.cpp ik/test_ik_options.cpp ik/test_ik_solver.cpp ik/test_closed_form_ik.cpp ik/test_calibrated_ik.cpp ik/test_turns.cpp vision/test_vision.cpp
-  calibration/test_loop.cpp calibration/test_loop_few_postures.cpp calibration/test_tree_uncertainty.cpp calibration/test_loop_views.cpp pipelines/test_arm_features.cpp pipelines/test_loop_cameras.cpp
+  calibration/test_loop.cpp calibration/test_loop_joint_offsets.cpp calibration/test_loop_few_postures.cpp calibration/test_tree_uncertainty.cpp calibration/test_loop_views.cpp pipelines/test_arm_features.cpp pipelines/test_loop_cameras.cpp
   calibration/test_parameter_levels.cpp calibration/test_tool_points.cpp calibration/test_cross_validation.cpp calibration/test_real_cross_validation.cpp
   ik/test_ik_output.cpp io/test_kinematics_output.cpp identification/test_model_report.cpp pipelines/test_vision_results.cpp view/test_scene_summary.cpp
   io/test_measurement_series.cpp report/test_calibration_runs.cpp report/test_plans.cpp report/test_registration_baseline.cpp)
