@@ -205,3 +205,42 @@ TEST(CliLoop, ModelNamesWhatTheLoopCannotSee) {
 }
 
 }  // namespace
+
+namespace {
+
+// The joint-offsets level through the head camera (whose joints run up the tree), head_1_joint's axis made oblique:
+// its offset is no single error parameter, a constant joint term; calibrate writes the offsets into the URDF's
+// origins, and validate on the calibration's own rows reproduces the fit. The first head joint's offset, which the
+// camera mount takes, is named.
+TEST(CliLoop, TheJointOffsetsLevelCalibratesTheLoopAndItsUrdfReadsBack) {
+  const fs::path dir = temp_dir("offsets");
+  std::string text = text_of(kTree);
+  const std::size_t axis = text.find("<axis xyz=\"0 0 1\"/>", text.find("\"head_1_joint\""));
+  text.replace(axis, std::string("<axis xyz=\"0 0 1\"/>").size(), "<axis xyz=\"0 0.6 0.8\"/>");
+  const std::string tree = (dir / "oblique.urdf").string();
+  std::ofstream(tree) << text;
+  const std::string noise = kBoardFace + " --measure pose --noise 0.0005 --rotation-noise 0.1";
+  const auto sim =
+      kinegen("simulate " + tree + kLoop + noise +
+              " --poses 24 --translation-error 0.0002 --rotation-error 0.25 --seed 5 --out " + (dir / "fit.csv").string());
+  ASSERT_EQ(sim.code, 0) << sim.out;
+  const std::string poses = " --target-poses " + (dir / "fit.csv").string();
+  const auto fit = kinegen("calibrate " + tree + kLoop + poses + " --parameters joint-offsets --out " +
+                           (dir / "cal.urdf").string() + " --json");
+  ASSERT_EQ(fit.code, 0) << fit.out;
+  const auto j = nlohmann::json::parse(fit.out);
+  ASSERT_TRUE(j["loop"].contains("joint_offsets")) << fit.out;
+  EXPECT_EQ(j["loop"]["joint_offsets"][0]["joint"], "head_1_joint");
+  EXPECT_NE(fit.out.find("the zero offset of joint head_2_joint"), std::string::npos) << fit.out;
+  const double calibrated = j["loop"]["fit"]["calibrated"]["position_rms"].get<double>();
+  EXPECT_LT(calibrated, j["loop"]["fit"]["registration"]["position_rms"].get<double>());
+  const auto v = kinegen("validate " + tree + " --calibration " + (dir / "cal.urdf").string() + kLoop + poses + " --json");
+  ASSERT_EQ(v.code, 0) << v.out;
+  const auto h = nlohmann::json::parse(v.out.substr(v.out.find('{')));
+  EXPECT_NEAR(h["calibrated"]["position_rms"].get<double>(), calibrated, 1e-9 * calibrated);
+  EXPECT_NEAR(h["calibrated"]["rotation_rms"].get<double>(), j["loop"]["fit"]["calibrated"]["rotation_rms"].get<double>(),
+              1e-9 * calibrated);
+  fs::remove_all(dir);
+}
+
+}  // namespace
