@@ -37,6 +37,8 @@ void check_parameters(const ChainModel& model, CalibrationKind kind, Measurement
   if (std::string why; !options.validate(&why, kind) && (why.rfind("parameters: ", 0) == 0 || why.rfind("fix: ", 0) == 0)) {
     throw std::invalid_argument(why);
   }
+  // A loop's joint-offsets level takes every joint (an offset that is no single parameter is a constant term there).
+  if (kind == CalibrationKind::Loop && options.parameters == ParameterLevel::JointOffsets) return;
   parameter_choice(model, measurement, options);
 }
 
