@@ -211,7 +211,8 @@ namespace {
 // The joint-offsets level through the head camera (whose joints run up the tree), head_1_joint's axis made oblique:
 // its offset is no single error parameter, a constant joint term; calibrate writes the offsets into the URDF's
 // origins, and validate on the calibration's own rows reproduces the fit. The first head joint's offset, which the
-// camera mount takes, is named.
+// camera mount takes, is named. Least squares (--prior none): the relevance prior may hold an offset the poses
+// barely determine (offset_2 on these 24 poses).
 TEST(CliLoop, TheJointOffsetsLevelCalibratesTheLoopAndItsUrdfReadsBack) {
   const fs::path dir = temp_dir("offsets");
   std::string text = text_of(kTree);
@@ -225,7 +226,7 @@ TEST(CliLoop, TheJointOffsetsLevelCalibratesTheLoopAndItsUrdfReadsBack) {
               " --poses 24 --translation-error 0.0002 --rotation-error 0.25 --seed 5 --out " + (dir / "fit.csv").string());
   ASSERT_EQ(sim.code, 0) << sim.out;
   const std::string poses = " --target-poses " + (dir / "fit.csv").string();
-  const auto fit = kinegen("calibrate " + tree + kLoop + poses + " --parameters joint-offsets --out " +
+  const auto fit = kinegen("calibrate " + tree + kLoop + poses + " --parameters joint-offsets --prior none --out " +
                            (dir / "cal.urdf").string() + " --json");
   ASSERT_EQ(fit.code, 0) << fit.out;
   const auto j = nlohmann::json::parse(fit.out);
